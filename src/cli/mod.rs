@@ -1,0 +1,34 @@
+//! Command-line definitions (clap) and dispatch. Each subcommand's handler lives in its own file.
+
+use std::process::ExitCode;
+
+use anyhow::Result;
+use clap::{Parser, Subcommand};
+
+mod kin;
+mod output;
+
+/// ikpath: optimal IK configuration selection along Cartesian paths for 6-axis arms.
+#[derive(Debug, Parser)]
+#[command(name = "ikpath", version, about, long_about = None)]
+pub struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Forward kinematics: tool pose at a joint vector (radians).
+    Fk(kin::FkArgs),
+    /// Inverse kinematics: all eight labelled branches at a pose (metres, radians).
+    Ik(kin::IkArgs),
+}
+
+/// Parses the command line and runs the subcommand.
+pub fn run() -> Result<ExitCode> {
+    let cli = Cli::parse();
+    match cli.command {
+        Command::Fk(a) => kin::fk(a),
+        Command::Ik(a) => kin::ik(a),
+    }
+}

@@ -1,0 +1,124 @@
+//! The one error type of ikpath.
+//!
+//! `Err` means "the call was malformed": a non-finite number, a bad file, an impossible setting. A
+//! mathematical outcome (no IK solution, an uncovered path point, an infeasible QP) is never an error;
+//! it is a status in the result.
+
+use thiserror::Error;
+
+/// Everything that can go wrong when calling ikpath. Fields carry the numbers and names needed to
+/// find the problem; `Display` is a one-line message suitable for a command line.
+#[derive(Debug, Error)]
+#[non_exhaustive]
+pub enum Error {
+    /// An input number is NaN or infinite.
+    #[error("{what}[{index}] is not finite ({value})")]
+    NonFinite {
+        /// What the number is (for example `"pose.position"`, `"joints"`).
+        what: String,
+        /// Its index inside that input (0-based).
+        index: usize,
+        /// The offending value.
+        value: f64,
+    },
+    /// A robot description lies outside the class the analytic solver supports.
+    #[error("joint {joint}: DH {field} = {value} is not supported (the analytic solver needs {expected})")]
+    UnsupportedStructure {
+        /// 1-based joint (DH row) number.
+        joint: usize,
+        /// The DH entry: `"a"`, `"alpha"`, `"d"`.
+        field: &'static str,
+        /// Its value (metres or radians).
+        value: f64,
+        /// What the solver requires there, in words.
+        expected: String,
+    },
+    /// A joint's limits are inverted or not numbers.
+    #[error("joint {joint}: limits min = {min} > max = {max}")]
+    InvalidLimits {
+        /// 1-based joint number.
+        joint: usize,
+        /// Lower limit (radians).
+        min: f64,
+        /// Upper limit (radians).
+        max: f64,
+    },
+    /// A robot name is neither a preset nor a readable file.
+    #[error("unknown robot preset '{name}' (presets: {known}); a robot file path must end in .toml")]
+    UnknownPreset {
+        /// The name given.
+        name: String,
+        /// The preset names.
+        known: String,
+    },
+    /// A robot file could not be parsed or validated.
+    #[error("{path}: {message}")]
+    RobotFile {
+        /// The file.
+        path: String,
+        /// What is wrong, with the line or field where known.
+        message: String,
+    },
+    /// A path file (CSV or JSON) is malformed.
+    #[error("{path}:{line}:{column}: {message}")]
+    PathFile {
+        /// The file.
+        path: String,
+        /// 1-based line (0 when the error is not tied to a line).
+        line: usize,
+        /// 1-based column (0 when the error is not tied to a column).
+        column: usize,
+        /// What is wrong.
+        message: String,
+    },
+    /// Any other input file (availability JSON, scenario TOML, plan file, shard file) is malformed.
+    #[error("{path}: {message}")]
+    InputFile {
+        /// The file.
+        path: String,
+        /// What is wrong, naming the line or field.
+        message: String,
+    },
+    /// A setting is out of its domain.
+    #[error("invalid setting {field} = {value}: {reason}")]
+    InvalidSetting {
+        /// The field name, as written in settings and on the command line.
+        field: String,
+        /// The value given, formatted.
+        value: String,
+        /// Why it is invalid.
+        reason: String,
+    },
+    /// A file could not be read or written.
+    #[error("{path}: {cause}")]
+    Io {
+        /// The file.
+        path: String,
+        /// The underlying I/O error.
+        cause: std::io::Error,
+    },
+}
+
+/// Shorthand for `Result<T, ikpath::Error>`.
+pub type Result<T> = std::result::Result<T, Error>;
+
+/// Checks that every value is finite; names the first offender.
+///
+/// # Errors
+/// [`Error::NonFinite`] naming `what` and the index of the first NaN or infinite value.
+///
+/// # Example
+/// ```
+/// assert!(ikpath::error::check_finite("joints", &[0.0, 1.0]).is_ok());
+/// assert!(ikpath::error::check_finite("joints", &[0.0, f64::NAN]).is_err());
+/// ```
+pub fn check_finite(what: &str, values: &[f64]) -> Result<()> {
+    match values.iter().position(|v| !v.is_finite()) {
+        None => Ok(()),
+        Some(index) => Err(Error::NonFinite {
+            what: what.to_string(),
+            index,
+            value: values[index],
+        }),
+    }
+}

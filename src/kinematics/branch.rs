@@ -1,0 +1,232 @@
+//! Stable identities of the eight IK branches (SPEC section 3).
+//!
+//! A [`Branch`] is a shoulder (front / rear), an elbow (above / below) and a wrist (noflip / flip).
+//! Its index `0..8` is fixed: `1, 2, 3, 4, 1f, 2f, 3f, 4f`, so index `k < 4` is the paper's
+//! configuration `k + 1` and index `k + 4` its wrist-flipped partner.
+
+use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+/// Front shoulder (`q1 = atan2(Cy, Cx)`) or rear shoulder (`q1 = atan2(Cy, Cx) + pi`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Shoulder {
+    /// The arm reaches towards the wrist centre.
+    Front,
+    /// The arm reaches back over the base axis.
+    Rear,
+}
+
+/// Elbow above or below the line from shoulder to wrist centre (the paper's Table 2 naming).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Elbow {
+    /// Elbow above.
+    Above,
+    /// Elbow below.
+    Below,
+}
+
+/// The wrist branch: the paper's (`theta5` in `[0, pi]`) or its flip `(theta4 + pi, -theta5, theta6 + pi)`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Wrist {
+    /// The paper's branch.
+    NoFlip,
+    /// The flipped wrist.
+    Flip,
+}
+
+/// One of the eight IK branches, with a stable index `0..8`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct Branch(u8);
+
+const LABELS: [&str; 8] = ["1", "2", "3", "4", "1f", "2f", "3f", "4f"];
+
+impl Branch {
+    /// All eight, in index order `1, 2, 3, 4, 1f, 2f, 3f, 4f`.
+    pub const ALL: [Branch; 8] = [
+        Branch(0),
+        Branch(1),
+        Branch(2),
+        Branch(3),
+        Branch(4),
+        Branch(5),
+        Branch(6),
+        Branch(7),
+    ];
+
+    /// The paper's four configurations (noflip wrist), in order 1..4.
+    pub const PAPER: [Branch; 4] = [Branch(0), Branch(1), Branch(2), Branch(3)];
+
+    /// The branch with these labels.
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::kinematics::{Branch, Shoulder, Elbow, Wrist};
+    /// let b = Branch::new(Shoulder::Rear, Elbow::Below, Wrist::Flip);
+    /// assert_eq!(b.label(), "4f");
+    /// assert_eq!(b.index(), 7);
+    /// ```
+    pub const fn new(shoulder: Shoulder, elbow: Elbow, wrist: Wrist) -> Branch {
+        let arm = match (shoulder, elbow) {
+            (Shoulder::Front, Elbow::Above) => 0,
+            (Shoulder::Front, Elbow::Below) => 1,
+            (Shoulder::Rear, Elbow::Above) => 2,
+            (Shoulder::Rear, Elbow::Below) => 3,
+        };
+        let flip = match wrist {
+            Wrist::NoFlip => 0,
+            Wrist::Flip => 4,
+        };
+        Branch(arm + flip)
+    }
+
+    /// The branch with index `0..8`, or `None`.
+    ///
+    /// # Example
+    /// ```
+    /// assert_eq!(ikpath::kinematics::Branch::from_index(4).unwrap().label(), "1f");
+    /// assert!(ikpath::kinematics::Branch::from_index(8).is_none());
+    /// ```
+    pub const fn from_index(index: usize) -> Option<Branch> {
+        if index < 8 {
+            Some(Branch(index as u8))
+        } else {
+            None
+        }
+    }
+
+    /// The branch with a short label (`"1"`..`"4"`, `"1f"`..`"4f"`), or `None`.
+    ///
+    /// # Example
+    /// ```
+    /// assert_eq!(ikpath::kinematics::Branch::from_label("3f").unwrap().index(), 6);
+    /// ```
+    pub fn from_label(label: &str) -> Option<Branch> {
+        LABELS.iter().position(|l| *l == label).map(|i| Branch(i as u8))
+    }
+
+    /// Index `0..8`.
+    pub const fn index(self) -> usize {
+        self.0 as usize
+    }
+
+    /// Short label: `"1"`..`"4"` for the paper's configurations, `"1f"`..`"4f"` for their flips.
+    pub const fn label(self) -> &'static str {
+        LABELS[self.0 as usize]
+    }
+
+    /// The paper's arm configuration number 1..4 (front-above, front-below, rear-above, rear-below),
+    /// shared by a branch and its wrist flip.
+    pub const fn config(self) -> u8 {
+        self.0 % 4 + 1
+    }
+
+    /// Whether the wrist is flipped.
+    pub const fn is_flip(self) -> bool {
+        self.0 >= 4
+    }
+
+    /// Whether this is one of the paper's four configurations (noflip wrist).
+    pub const fn is_paper(self) -> bool {
+        self.0 < 4
+    }
+
+    /// Shoulder label.
+    pub const fn shoulder(self) -> Shoulder {
+        if self.0 % 4 < 2 {
+            Shoulder::Front
+        } else {
+            Shoulder::Rear
+        }
+    }
+
+    /// Elbow label.
+    pub const fn elbow(self) -> Elbow {
+        if self.0 % 2 == 0 {
+            Elbow::Above
+        } else {
+            Elbow::Below
+        }
+    }
+
+    /// Wrist label.
+    pub const fn wrist(self) -> Wrist {
+        if self.0 >= 4 {
+            Wrist::Flip
+        } else {
+            Wrist::NoFlip
+        }
+    }
+
+    /// The same arm configuration with the other wrist.
+    pub const fn flipped(self) -> Branch {
+        Branch((self.0 + 4) % 8)
+    }
+
+    /// Sign of the elbow bend `beta = theta3 - atan2(d4, a3)` on this branch: front-above and
+    /// rear-below have `beta <= 0` (`-1.0`), front-below and rear-above `beta >= 0` (`+1.0`).
+    pub const fn elbow_sign(self) -> f64 {
+        match self.0 % 4 {
+            0 | 3 => -1.0,
+            _ => 1.0,
+        }
+    }
+
+    /// A human-readable name, e.g. `"front-above"` or `"rear-below, flip"`.
+    pub fn describe(self) -> String {
+        let s = match self.shoulder() {
+            Shoulder::Front => "front",
+            Shoulder::Rear => "rear",
+        };
+        let e = match self.elbow() {
+            Elbow::Above => "above",
+            Elbow::Below => "below",
+        };
+        if self.is_flip() {
+            format!("{s}-{e}, flip")
+        } else {
+            format!("{s}-{e}")
+        }
+    }
+}
+
+impl std::fmt::Display for Branch {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.label())
+    }
+}
+
+impl Serialize for Branch {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.label())
+    }
+}
+
+impl<'de> Deserialize<'de> for Branch {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Branch, D::Error> {
+        let s = String::deserialize(d)?;
+        Branch::from_label(&s).ok_or_else(|| {
+            serde::de::Error::custom(format!(
+                "unknown branch label '{s}' (expected one of {})",
+                LABELS.join(", ")
+            ))
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn labels_round_trip_and_agree_with_parts() {
+        for b in Branch::ALL {
+            assert_eq!(Branch::from_label(b.label()), Some(b));
+            assert_eq!(Branch::new(b.shoulder(), b.elbow(), b.wrist()), b);
+            assert_eq!(b.flipped().flipped(), b);
+            assert_eq!(b.config(), b.flipped().config());
+        }
+        assert_eq!(Branch::PAPER.map(|b| b.describe()), ["front-above", "front-below", "rear-above", "rear-below"]);
+    }
+}

@@ -1,0 +1,14 @@
+//! Kinematics of the supported 6R class: branch identities, forward kinematics and the Jacobian,
+//! analytic inverse kinematics over all eight branches.
+
+mod branch;
+mod fk;
+mod ik;
+mod pose;
+
+pub use branch::{Branch, Elbow, Shoulder, Wrist};
+pub use fk::{fk, fk_frames, fk_matrix, jacobian};
+pub use ik::{expand_copies, ik, IkSolution, IkSolutions, Singularity};
+#[allow(unused_imports)]
+pub(crate) use ik::ik_unchecked;
+pub use pose::{Pose, PoseRecord};

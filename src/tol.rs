@@ -1,0 +1,42 @@
+//! Every numerical tolerance of ikpath, named and documented in one place.
+//!
+//! Lengths are in metres, angles in radians. A tolerance used by the library's decisions (is a pose
+//! singular, is a joint inside its limit) lives here; so do the acceptance bounds that the tests and
+//! the report's correctness witnesses check against, so that "FK-exact" means one number everywhere.
+
+/// Slack on inclusive joint limits, radians. A joint value `q` is inside `[min, max]` when
+/// `min - LIMIT_SLACK <= q <= max + LIMIT_SLACK`. It absorbs the last-bit rounding of an IK
+/// answer that lands exactly on a limit (for example a limit given in degrees and converted).
+pub const LIMIT_SLACK: f64 = 1e-12;
+
+/// Relative slack on the elbow's law of cosines: a pose whose `|cos(beta)|` exceeds 1 by at most
+/// this is treated as exactly at full stretch (or fully folded) instead of unreachable. The position
+/// error this introduces is below `1e-10 * a2 * L / |AC|`, far inside [`FK_POSITION`].
+pub const ELBOW_REACH: f64 = 1e-10;
+
+/// `|sin(beta)|` below this flags the elbow singularity: the elbow-above and elbow-below solutions
+/// coincide (full stretch, `beta = 0`, or fully folded, `beta = pi`).
+pub const ELBOW_SINGULAR: f64 = 1e-9;
+
+/// Horizontal distance (metres) of the wrist centre from the base axis `z0` below which the shoulder
+/// is flagged singular (`q1` is then free; ikpath keeps `atan2(Cy, Cx)`, which is exact).
+pub const SHOULDER_SINGULAR: f64 = 1e-9;
+
+/// `sin(theta5)` below this flags the wrist singularity. There ikpath pins `theta4 = 0` (the paper's
+/// Eq. 17 choice for theta4) and lets theta6 carry the whole rotation about the aligned axes; the
+/// orientation error this leaves is at most `2 * WRIST_SINGULAR`, inside [`FK_ROTATION`].
+pub const WRIST_SINGULAR: f64 = 1e-10;
+
+/// Acceptance bound for an IK answer: `|p_fk - p_target|` in metres.
+pub const FK_POSITION: f64 = 1e-9;
+
+/// Acceptance bound for an IK answer: the angle of `R_fk^T R_target`, radians.
+pub const FK_ROTATION: f64 = 1e-9;
+
+/// How close (radians) a DH twist must be to the supported pattern, and how close (metres) a length
+/// that must vanish must be to zero, for a robot to be accepted by the analytic solver.
+pub const STRUCTURE: f64 = 1e-9;
+
+/// Two joint vectors closer than this in every joint (radians) are the same solution: used when
+/// matching solution sets of two IK implementations and when de-duplicating 2pi copies.
+pub const SAME_JOINTS: f64 = 1e-7;
