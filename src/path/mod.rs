@@ -1,0 +1,96 @@
+//! Cartesian tool paths: a validated sequence of tool poses (base frame, metres, radians).
+//!
+//! Sources: the paper's Experiments 1-4 ([`experiments`]), CSV and JSON files ([`io`]) and a seeded
+//! generator of random smooth paths ([`random`]).
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{Error, Result};
+use crate::kinematics::{Pose, PoseRecord};
+
+/// A tool path: at least two poses, all finite. Points are 1-based in everything a user sees.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Path {
+    name: String,
+    poses: Vec<Pose>,
+}
+
+impl Path {
+    /// A path from poses.
+    ///
+    /// # Errors
+    /// [`Error::InvalidSetting`] when fewer than two poses are given. (A [`Pose`] built through its
+    /// constructors is always finite.)
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::{path::Path, kinematics::Pose};
+    /// let a = Pose::from_xyz_rpy([0.5, 0.0, 0.6], [0.0; 3]).unwrap();
+    /// let b = Pose::from_xyz_rpy([0.5, 0.1, 0.6], [0.0; 3]).unwrap();
+    /// assert_eq!(Path::new("two", vec![a, b]).unwrap().len(), 2);
+    /// assert!(Path::new("one", vec![a]).is_err());
+    /// ```
+    pub fn new(name: &str, poses: Vec<Pose>) -> Result<Path> {
+        if poses.len() < 2 {
+            return Err(Error::InvalidSetting {
+                field: "path".into(),
+                value: format!("{} point(s)", poses.len()),
+                reason: "a path needs at least 2 points".into(),
+            });
+        }
+        Ok(Path {
+            name: name.to_string(),
+            poses,
+        })
+    }
+
+    /// A name for reports (experiment name or file name).
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// The poses, in order.
+    pub fn poses(&self) -> &[Pose] {
+        &self.poses
+    }
+
+    /// Number of points (at least 2).
+    pub fn len(&self) -> usize {
+        self.poses.len()
+    }
+
+    /// Always false: a path has at least two points.
+    pub fn is_empty(&self) -> bool {
+        false
+    }
+
+    /// Total length of the tool point's polyline, metres.
+    pub fn length(&self) -> f64 {
+        self.poses
+            .windows(2)
+            .map(|w| (w[1].position - w[0].position).norm())
+            .sum()
+    }
+
+    /// Serde records, one per point.
+    pub fn records(&self) -> Vec<PoseRecord> {
+        self.poses
+            .iter()
+            .map(|p| PoseRecord {
+                position: p.position.into(),
+                rpy: p.rpy(),
+            })
+            .collect()
+    }
+}
+
+/// JSON form of a path: `{ "name": ..., "points": [ { "position": [..], "rpy": [..] }, ... ] }`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PathRecord {
+    /// Name.
+    #[serde(default)]
+    pub name: String,
+    /// Points in order.
+    pub points: Vec<PoseRecord>,
+}
