@@ -40,3 +40,6 @@ pub const STRUCTURE: f64 = 1e-9;
 /// Two joint vectors closer than this in every joint (radians) are the same solution: used when
 /// matching solution sets of two IK implementations and when de-duplicating 2pi copies.
 pub const SAME_JOINTS: f64 = 1e-7;
+
+/// Smallest nominal time step between path points, seconds (see [`crate::timing::Timing::time_step`]).
+pub const MIN_TIME_STEP: f64 = 1e-3;

@@ -172,7 +172,7 @@ pub trait Strategy: Send + Sync {
     fn name(&self) -> String;
 
     /// Per point, the index of the chosen candidate in `problem.availability.points()[i]`, or `None`
-    /// where the strategy leaves the point uncovered (only allowed where nothing is available).
+    /// where the strategy leaves the point uncovered.
     ///
     /// # Errors
     /// Only for a malformed call (for example settings the strategy cannot use); an uncoverable path
@@ -353,12 +353,14 @@ pub fn evaluate(availability: &Availability, settings: &PlanSettings, choice: &[
     })
 }
 
-/// Runs a strategy, checks its choice, and evaluates it.
+/// Runs a strategy and evaluates its choice.
+///
+/// A strategy may leave points uncovered that other candidates could cover (the `fixed` baseline
+/// does, by design); the metrics report them and the plan is then infeasible.
 ///
 /// # Errors
-/// [`Error::InvalidSetting`] for invalid settings (see [`PlanSettings::validate`]) and, as a guard
-/// against a faulty strategy, when the choice names a missing candidate or leaves a coverable point
-/// uncovered; any error of the strategy itself.
+/// [`Error::InvalidSetting`] for invalid settings (see [`PlanSettings::validate`]) or a choice that
+/// names a missing candidate; any error of the strategy itself.
 ///
 /// # Complexity
 /// The strategy's, plus `O(n)` for the evaluation.
@@ -377,15 +379,6 @@ pub fn plan(strategy: &dyn Strategy, problem: &Problem<'_>) -> Result<Plan> {
     problem.settings.validate()?;
     let choice = strategy.choose(problem)?;
     let metrics = evaluate(problem.availability, problem.settings, &choice)?;
-    for (i, (c, p)) in choice.iter().zip(problem.availability.points()).enumerate() {
-        if c.is_none() && !p.is_empty() {
-            return Err(Error::InvalidSetting {
-                field: format!("strategy {}", strategy.name()),
-                value: format!("point {}", i + 1),
-                reason: "left a coverable point uncovered (a strategy bug)".into(),
-            });
-        }
-    }
     Ok(Plan {
         strategy: strategy.name(),
         choice,
