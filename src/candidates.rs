@@ -278,3 +278,236 @@ pub struct AvailabilityRecord {
     #[serde(default)]
     pub uncovered: Vec<Run>,
 }
+
+impl Availability {
+    /// Availability of every candidate at every point of `path` for `robot` under `limits` (SPEC
+    /// section 4): branch `b` is available at point `i` when IK of pose `i` has branch `b` and its
+    /// joint vector is inside the limits. With [`CandidateSet::Paper4`] each of the four
+    /// configurations contributes its one IK solution if it is inside the limits; with
+    /// [`CandidateSet::All8`] every branch contributes its solution and its `2pi` copies inside the
+    /// limits ([`crate::kinematics::expand_copies`]), in that function's order.
+    ///
+    /// # Errors
+    /// None in practice for a validated [`crate::path::Path`] (its poses are finite); the errors of
+    /// [`crate::kinematics::ik`] are passed on.
+    ///
+    /// # Complexity
+    /// `O(n)`: one IK per point, at most `8 * 3^k` candidates per point.
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::{candidates::{Availability, CandidateSet}, robot::{Robot, LimitSet}, path::Path, kinematics::{fk, Pose}};
+    /// let r = Robot::akb_irv1();
+    /// let a = fk(&r, &[0.1, 0.2, -0.3, 0.1, 0.5, 0.0]).unwrap();
+    /// let b = fk(&r, &[0.2, 0.2, -0.3, 0.1, 0.5, 0.0]).unwrap();
+    /// let av = Availability::compute(&r, &Path::new("two", vec![a, b]).unwrap(), LimitSet::Table1, CandidateSet::Paper4).unwrap();
+    /// assert_eq!(av.runs()[&ikpath::Branch::PAPER[0]], vec![ikpath::Run { first: 1, last: 2 }]);
+    /// assert!(av.has_joints());
+    /// ```
+    pub fn compute(
+        robot: &crate::robot::Robot,
+        path: &crate::path::Path,
+        limits: crate::robot::LimitSet,
+        set: CandidateSet,
+    ) -> Result<Availability> {
+        let mut points = Vec::with_capacity(path.len());
+        for pose in path.poses() {
+            let sols = crate::kinematics::ik(robot, pose)?;
+            let mut here = Vec::new();
+            for &branch in set.branches() {
+                let Some(s) = sols.get(branch) else { continue };
+                match set {
+                    CandidateSet::Paper4 => {
+                        if robot.within_limits(&s.q, limits) {
+                            here.push(Candidate { branch, q: Some(s.q) });
+                        }
+                    }
+                    CandidateSet::All8 => {
+                        for q in crate::kinematics::expand_copies(robot, limits, &s.q) {
+                            here.push(Candidate { branch, q: Some(q) });
+                        }
+                    }
+                }
+            }
+            points.push(here);
+        }
+        Availability::new(set, points)
+    }
+
+    /// The JSON form (SPEC section 7): `points`, `candidates`, `runs` for every label of the set
+    /// (empty lists included), `uncovered`.
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::candidates::{Availability, AvailabilityRecord, CandidateSet, Candidate};
+    /// let c = Candidate { branch: ikpath::Branch::PAPER[1], q: None };
+    /// let a = Availability::new(CandidateSet::Paper4, vec![vec![c], vec![]]).unwrap();
+    /// let r = a.to_record();
+    /// assert_eq!(r.points, 2);
+    /// assert_eq!(r.uncovered, vec![ikpath::Run { first: 2, last: 2 }]);
+    /// assert_eq!(Availability::from_record(&r).unwrap(), a);
+    /// ```
+    pub fn to_record(&self) -> AvailabilityRecord {
+        AvailabilityRecord {
+            points: self.len(),
+            candidates: Some(self.set),
+            runs: self.runs(),
+            uncovered: self.uncovered(),
+        }
+    }
+
+    /// Published availability from its JSON form: labels only, no joint values.
+    ///
+    /// # Errors
+    /// [`Error::InvalidSetting`] naming the field: `points` below 2; `runs.<label>` outside
+    /// `1..=points`, overlapping within a label, or a label outside the record's `candidates` set;
+    /// `uncovered` present and not equal to the points the runs leave uncovered.
+    ///
+    /// # Example
+    /// ```
+    /// let text = r#"{"points": 4, "runs": {"1": [[1, 2]], "3": [[2, 4]]}, "uncovered": []}"#;
+    /// let rec: ikpath::candidates::AvailabilityRecord = serde_json::from_str(text).unwrap();
+    /// let a = ikpath::Availability::from_record(&rec).unwrap();
+    /// assert_eq!(a.points()[1].len(), 2);
+    /// ```
+    pub fn from_record(record: &AvailabilityRecord) -> Result<Availability> {
+        let set = record.candidates.unwrap_or(if record.runs.keys().any(|b| b.is_flip()) {
+            CandidateSet::All8
+        } else {
+            CandidateSet::Paper4
+        });
+        if record.points < 2 {
+            return Err(Error::InvalidSetting {
+                field: "points".into(),
+                value: record.points.to_string(),
+                reason: "availability needs at least 2 points".into(),
+            });
+        }
+        for (branch, runs) in &record.runs {
+            if !set.branches().contains(branch) {
+                return Err(Error::InvalidSetting {
+                    field: format!("runs.{}", branch.label()),
+                    value: branch.label().into(),
+                    reason: format!("label not in the {}-candidate set", set.size()),
+                });
+            }
+            for w in runs.windows(2) {
+                if w[1].first <= w[0].last + 1 {
+                    return Err(Error::InvalidSetting {
+                        field: format!("runs.{}", branch.label()),
+                        value: format!("[{}, {}], [{}, {}]", w[0].first, w[0].last, w[1].first, w[1].last),
+                        reason: "runs of one label must be sorted, disjoint and not adjacent".into(),
+                    });
+                }
+            }
+        }
+        let a = Availability::from_runs(set, record.points, &record.runs)?;
+        let derived = a.uncovered();
+        if !record.uncovered.is_empty() || derived.is_empty() {
+            if record.uncovered != derived {
+                return Err(Error::InvalidSetting {
+                    field: "uncovered".into(),
+                    value: serde_json::to_string(&record.uncovered).unwrap_or_default(),
+                    reason: format!(
+                        "inconsistent with the runs, which leave {} uncovered",
+                        serde_json::to_string(&derived).unwrap_or_default()
+                    ),
+                });
+            }
+        }
+        Ok(a)
+    }
+
+    /// Reads published or computed availability from a JSON file (the form printed by
+    /// `ikpath availability --json`).
+    ///
+    /// # Errors
+    /// [`Error::Io`] if the file cannot be read; [`Error::InputFile`] naming the file and the line
+    /// and column (malformed JSON, unknown label, bad run) or the field (see
+    /// [`Availability::from_record`]).
+    ///
+    /// # Example
+    /// ```
+    /// let f = std::env::temp_dir().join("ikpath-doc-availability.json");
+    /// std::fs::write(&f, r#"{"points": 3, "runs": {"2": [[1, 3]]}}"#).unwrap();
+    /// assert_eq!(ikpath::Availability::read_json(&f).unwrap().len(), 3);
+    /// ```
+    pub fn read_json(file: impl AsRef<std::path::Path>) -> Result<Availability> {
+        let file = file.as_ref();
+        let origin = file.display().to_string();
+        let text = std::fs::read_to_string(file).map_err(|cause| Error::Io {
+            path: origin.clone(),
+            cause,
+        })?;
+        Availability::parse_json(&text, &origin)
+    }
+
+    /// Parses availability JSON text; `origin` names the file in errors. See [`Availability::read_json`].
+    ///
+    /// # Errors
+    /// As [`Availability::read_json`], without the I/O error.
+    ///
+    /// # Example
+    /// ```
+    /// let e = ikpath::Availability::parse_json(r#"{"points": 3, "runs": {"9": [[1, 3]]}}"#, "a.json").unwrap_err();
+    /// assert!(e.to_string().starts_with("a.json: line 1 column"));
+    /// ```
+    pub fn parse_json(text: &str, origin: &str) -> Result<Availability> {
+        let rec: AvailabilityRecord = serde_json::from_str(text).map_err(|e| Error::InputFile {
+            path: origin.to_string(),
+            message: format!("line {} column {}: {}", e.line(), e.column(), e),
+        })?;
+        Availability::from_record(&rec).map_err(|e| Error::InputFile {
+            path: origin.to_string(),
+            message: e.to_string(),
+        })
+    }
+
+    /// The JSON text of [`Availability::to_record`], pretty-printed.
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(&self.to_record()).expect("an availability record is always serialisable")
+    }
+
+    /// A seeded random availability table for planner benchmarking: `points` points, and per label of
+    /// `set` between 0 and `max_runs` runs at uniformly random places with lengths uniform in
+    /// `1..=points / 2` (overlapping draws of one label merge). Labels only (`q = None`). The same
+    /// arguments always give the same table ([`crate::path::random::SplitMix64`]).
+    ///
+    /// # Errors
+    /// [`Error::InvalidSetting`] for `points < 2`.
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::candidates::{Availability, CandidateSet};
+    /// let a = Availability::random(1, 200, CandidateSet::Paper4, 3).unwrap();
+    /// assert_eq!(a, Availability::random(1, 200, CandidateSet::Paper4, 3).unwrap());
+    /// assert!(!a.has_joints() || a.points().iter().all(|p| p.is_empty()));
+    /// ```
+    pub fn random(seed: u64, points: usize, set: CandidateSet, max_runs: usize) -> Result<Availability> {
+        if points < 2 {
+            return Err(Error::InvalidSetting {
+                field: "points".into(),
+                value: points.to_string(),
+                reason: "availability needs at least 2 points".into(),
+            });
+        }
+        let mut rng = crate::path::random::SplitMix64::new(seed);
+        let mut table = vec![Vec::new(); points];
+        for &branch in set.branches() {
+            let k = rng.below(max_runs + 1);
+            for _ in 0..k {
+                let len = 1 + rng.below((points / 2).max(1));
+                let first = rng.below(points + 1 - len.min(points));
+                for p in &mut table[first..(first + len).min(points)] {
+                    if !p.iter().any(|c: &Candidate| c.branch == branch) {
+                        p.push(Candidate { branch, q: None });
+                    }
+                }
+            }
+        }
+        for p in &mut table {
+            p.sort_by_key(|c| c.branch);
+        }
+        Availability::new(set, table)
+    }
+}

@@ -94,3 +94,7 @@ pub struct PathRecord {
     /// Points in order.
     pub points: Vec<PoseRecord>,
 }
+
+pub mod experiments;
+pub mod io;
+pub mod random;
