@@ -361,7 +361,9 @@ impl Availability {
     /// # Errors
     /// [`Error::InvalidSetting`] naming the field: `points` below 2; `runs.<label>` outside
     /// `1..=points`, overlapping within a label, or a label outside the record's `candidates` set;
-    /// `uncovered` present and not equal to the points the runs leave uncovered.
+    /// `uncovered` non-empty and not equal to the points the runs leave uncovered (an empty list is
+    /// indistinguishable from an absent field here; [`Availability::parse_json`] checks a present
+    /// empty list too).
     ///
     /// # Example
     /// ```
@@ -371,6 +373,12 @@ impl Availability {
     /// assert_eq!(a.points()[1].len(), 2);
     /// ```
     pub fn from_record(record: &AvailabilityRecord) -> Result<Availability> {
+        Availability::from_record_checked(record, !record.uncovered.is_empty())
+    }
+
+    /// [`Availability::from_record`], checking `uncovered` whenever `uncovered_present` (the record
+    /// type cannot tell an absent field from an empty list).
+    fn from_record_checked(record: &AvailabilityRecord, uncovered_present: bool) -> Result<Availability> {
         let set = record.candidates.unwrap_or(if record.runs.keys().any(|b| b.is_flip()) {
             CandidateSet::All8
         } else {
@@ -403,17 +411,15 @@ impl Availability {
         }
         let a = Availability::from_runs(set, record.points, &record.runs)?;
         let derived = a.uncovered();
-        if !record.uncovered.is_empty() || derived.is_empty() {
-            if record.uncovered != derived {
-                return Err(Error::InvalidSetting {
-                    field: "uncovered".into(),
-                    value: serde_json::to_string(&record.uncovered).unwrap_or_default(),
-                    reason: format!(
-                        "inconsistent with the runs, which leave {} uncovered",
-                        serde_json::to_string(&derived).unwrap_or_default()
-                    ),
-                });
-            }
+        if uncovered_present && record.uncovered != derived {
+            return Err(Error::InvalidSetting {
+                field: "uncovered".into(),
+                value: serde_json::to_string(&record.uncovered).unwrap_or_default(),
+                reason: format!(
+                    "inconsistent with the runs, which leave {} uncovered",
+                    serde_json::to_string(&derived).unwrap_or_default()
+                ),
+            });
         }
         Ok(a)
     }
@@ -457,7 +463,10 @@ impl Availability {
             path: origin.to_string(),
             message: format!("line {} column {}: {}", e.line(), e.column(), e),
         })?;
-        Availability::from_record(&rec).map_err(|e| Error::InputFile {
+        let present = serde_json::from_str::<serde_json::Value>(text)
+            .ok()
+            .is_some_and(|v| v.get("uncovered").is_some());
+        Availability::from_record_checked(&rec, present).map_err(|e| Error::InputFile {
             path: origin.to_string(),
             message: e.to_string(),
         })

@@ -1,6 +1,10 @@
 #![doc = include_str!("../README.md")]
 #![warn(missing_docs)]
 
+// `baselines/` sits at the top level of the repository because the user fixed the layout; its
+// strategies implement the library's `Strategy` trait, so they compile as a module of the library.
+#[path = "../baselines/mod.rs"]
+pub mod baselines;
 pub mod candidates;
 pub mod error;
 pub mod kinematics;

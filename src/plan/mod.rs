@@ -2,6 +2,7 @@
 //! planner ([`exact`]).
 
 pub mod exact;
+pub mod registry;
 pub mod strategy;
 
 pub use exact::Exact;

@@ -1,0 +1,80 @@
+//! The strategies by name: one enum that clap and serde understand, and a constructor, so that new
+//! strategies slot in and every report compares all of them.
+
+use serde::{Deserialize, Serialize};
+
+use crate::baselines::{Fixed, Nearest, Paper};
+use crate::kinematics::Branch;
+use crate::plan::{Exact, Strategy};
+use crate::robot::Joints;
+
+/// A strategy name, as on the command line (`--strategy`) and in JSON.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "lowercase")]
+pub enum StrategyKind {
+    /// The paper's pair-priority rule ([`crate::baselines::Paper`]).
+    Paper,
+    /// The exact planner ([`crate::plan::Exact`]).
+    Exact,
+    /// One configuration for the whole path ([`crate::baselines::Fixed`]).
+    Fixed,
+    /// Greedy nearest in joint space ([`crate::baselines::Nearest`]).
+    Nearest,
+}
+
+/// Options of the strategies that take any. Plain data with `Default`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct StrategyOptions {
+    /// The label of [`crate::baselines::Fixed`] (default configuration 1).
+    pub fixed: Branch,
+    /// The home joint vector of [`crate::baselines::Nearest`], radians (default zeros).
+    pub home: Joints,
+}
+
+impl Default for StrategyOptions {
+    fn default() -> Self {
+        StrategyOptions {
+            fixed: Branch::PAPER[0],
+            home: [0.0; 6],
+        }
+    }
+}
+
+impl StrategyKind {
+    /// All strategies, in report order.
+    pub const ALL: [StrategyKind; 4] = [StrategyKind::Paper, StrategyKind::Exact, StrategyKind::Fixed, StrategyKind::Nearest];
+
+    /// The name (`paper`, `exact`, `fixed`, `nearest`).
+    pub fn name(self) -> &'static str {
+        match self {
+            StrategyKind::Paper => "paper",
+            StrategyKind::Exact => "exact",
+            StrategyKind::Fixed => "fixed",
+            StrategyKind::Nearest => "nearest",
+        }
+    }
+
+    /// The strategy itself.
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::plan::registry::{StrategyKind, StrategyOptions};
+    /// for k in StrategyKind::ALL {
+    ///     assert_eq!(k.build(&StrategyOptions::default()).name(), k.name());
+    /// }
+    /// ```
+    pub fn build(&self, options: &StrategyOptions) -> Box<dyn Strategy> {
+        match self {
+            StrategyKind::Paper => Box::new(Paper::default()),
+            StrategyKind::Exact => Box::new(Exact::default()),
+            StrategyKind::Fixed => Box::new(Fixed { label: options.fixed }),
+            StrategyKind::Nearest => Box::new(Nearest { home: options.home }),
+        }
+    }
+}
+
+impl std::fmt::Display for StrategyKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
