@@ -7,6 +7,7 @@ use clap::{Parser, Subcommand};
 
 mod kin;
 mod output;
+mod plan;
 
 /// ikpath: optimal IK configuration selection along Cartesian paths for 6-axis arms.
 #[derive(Debug, Parser)]
@@ -22,6 +23,10 @@ enum Command {
     Fk(kin::FkArgs),
     /// Inverse kinematics: all eight labelled branches at a pose (metres, radians).
     Ik(kin::IkArgs),
+    /// Availability of every candidate along a path: runs per label, uncovered runs.
+    Availability(plan::AvailabilityArgs),
+    /// Choose a candidate per path point with a strategy and report the plan's metrics.
+    Plan(plan::PlanArgs),
 }
 
 /// Parses the command line and runs the subcommand.
@@ -30,5 +35,7 @@ pub fn run() -> Result<ExitCode> {
     match cli.command {
         Command::Fk(a) => kin::fk(a),
         Command::Ik(a) => kin::ik(a),
+        Command::Availability(a) => plan::availability(a),
+        Command::Plan(a) => plan::plan(a),
     }
 }

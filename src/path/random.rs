@@ -3,11 +3,13 @@
 //!
 //! # The generator
 //! For a seed and a size `n`:
-//! 1. a centre joint vector `q_c` is drawn uniformly inside the robot's own limits (Table 1 for the
-//!    `akb-irv1` preset); the centre pose is `fk(q_c)`: position `p_c` (base frame, metres) and
-//!    rotation `R_c`. So every centre is available on at least one branch under Table 1, and since
-//!    `q_c` is uniform over the joint box, the centres sweep both sides of every configuration's
-//!    availability boundary;
+//! 1. a centre joint vector `q_c` is drawn uniformly from the middle
+//!    [`RandomPathSettings::centre_fraction`] of each joint range of the robot's own limits (Table 1
+//!    for the `akb-irv1` preset), with `q5 > 0` (the noflip wrist); the centre pose is `fk(q_c)`:
+//!    position `p_c` (base frame, metres) and rotation `R_c`. So every centre is available on one of
+//!    the paper's four configurations under Table 1, and since `q_c` ranges over the joint box
+//!    (front and rear shoulder, both elbows), the paths sweep across the regions where each
+//!    configuration is or is not available;
 //! 2. each position coordinate is `p_c + sum_k A_k sin(2 pi f_k s + phi_k)` for `s` from 0 to 1
 //!    (both ends included) with [`RandomPathSettings::components`] sinusoids, amplitudes `A_k`
 //!    uniform in `[0, position_amplitude / components]`, frequencies `f_k` uniform in `[0.25, 1.5]`
@@ -99,18 +101,25 @@ pub struct RandomPathSettings {
     pub position_amplitude: f64,
     /// Largest total orientation excursion per angle, radians, `>= 0`.
     pub orientation_amplitude: f64,
+    /// Fraction of each joint's range, around its middle, from which the centre joint vector is
+    /// drawn, in `(0, 1]`: below 1 keeps centres away from the limits, so most paths stay coverable.
+    pub centre_fraction: f64,
 }
 
 impl Default for RandomPathSettings {
-    /// Seed 0, 1000 points, 3 sinusoids, 0.25 m and 0.6 rad: wide enough that most paths cross a
-    /// configuration's availability boundary under Table 1 limits.
+    /// Seed 0, 1000 points, 3 sinusoids, 0.25 m, 0.8 rad, centres from the middle 60% of each joint
+    /// range. Measured on seeds 0..100 at 150 points (`akb-irv1`): under survey limits 65 paths have
+    /// a label whose availability starts or ends inside the path, and all 100 are fully coverable;
+    /// under Table 1 with 8 candidates 74 cross such a boundary and 18 are not fully coverable (34
+    /// and 24 with the paper's 4 candidates).
     fn default() -> Self {
         RandomPathSettings {
             seed: 0,
             points: 1000,
             components: 3,
             position_amplitude: 0.25,
-            orientation_amplitude: 0.6,
+            orientation_amplitude: 0.8,
+            centre_fraction: 0.6,
         }
     }
 }
@@ -151,6 +160,9 @@ impl RandomPathSettings {
                 "must be finite and >= 0 (radians)",
             );
         }
+        if !(self.centre_fraction > 0.0 && self.centre_fraction <= 1.0) {
+            return bad("centre_fraction", self.centre_fraction.to_string(), "must lie in (0, 1]");
+        }
         Ok(())
     }
 }
@@ -177,8 +189,13 @@ fn draw(robot: &Robot, s: &RandomPathSettings, rng: &mut SplitMix64) -> Result<V
     let limits = robot.limits();
     let qc: [f64; 6] = std::array::from_fn(|i| {
         let l = limits[i];
-        let (lo, hi) = if l.is_unbounded() { (-PI, PI) } else { (l.min.max(-4.0 * PI), l.max.min(4.0 * PI)) };
-        rng.uniform(lo, hi)
+        let (mut lo, hi) = if l.is_unbounded() { (-PI, PI) } else { (l.min.max(-4.0 * PI), l.max.min(4.0 * PI)) };
+        if i == 4 {
+            // q5 > 0: the noflip wrist, so the centre is one of the paper's four configurations.
+            lo = lo.max(0.0).min(hi);
+        }
+        let (mid, half) = (0.5 * (lo + hi), 0.5 * (hi - lo) * s.centre_fraction);
+        rng.uniform(mid - half, mid + half)
     });
     let centre = fk(robot, &qc)?;
     let pos: Vec<_> = (0..3).map(|_| sinusoids(rng, s.components, s.position_amplitude)).collect();

@@ -1,0 +1,241 @@
+//! `ikpath availability` and `ikpath plan`, and the shared path / robot / limits / candidates
+//! arguments ([`PathArgs`]) that `smooth` and `run` reuse.
+
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use anyhow::{bail, Result};
+use clap::Args;
+use serde::Serialize;
+
+use ikpath::candidates::{Availability, CandidateSet, Run};
+use ikpath::kinematics::Branch;
+use ikpath::path::{experiments, io, Path};
+use ikpath::plan::registry::{StrategyKind, StrategyOptions};
+use ikpath::plan::{plan as run_plan, Block, Criterion, PlanSettings, Problem, Switch};
+use ikpath::robot::{LimitSet, Robot};
+use ikpath::timing::{continuity_bound, Timing};
+
+use super::output::print_json;
+
+/// Where the path comes from, and the robot, limit set and candidate set to use on it.
+#[derive(Debug, Clone, Args)]
+pub struct PathArgs {
+    /// One of the paper's Experiments 1-4.
+    #[arg(long, value_parser = clap::value_parser!(u8).range(1..=4), conflicts_with = "path")]
+    pub experiment: Option<u8>,
+    /// Number of points of an experiment path (the paper uses 1000 and 20).
+    #[arg(long, default_value_t = experiments::DEFAULT_POINTS)]
+    pub points: usize,
+    /// A path file: CSV (`x,y,z,roll,pitch,yaw`, metres/radians, header line) or JSON (`.json`).
+    #[arg(long)]
+    pub path: Option<PathBuf>,
+    /// Robot preset name or robot TOML file.
+    #[arg(long, default_value = "akb-irv1")]
+    pub robot: String,
+    /// Joint-limit set.
+    #[arg(long, value_enum, default_value_t = LimitSet::Table1)]
+    pub limits: LimitSet,
+    /// Candidate set: the paper's 4 configurations, or all 8 branches with their 2pi copies.
+    #[arg(long, value_enum, default_value_t = CandidateSet::Paper4)]
+    pub candidates: CandidateSet,
+}
+
+impl PathArgs {
+    /// Whether a path source was given.
+    pub fn has_path(&self) -> bool {
+        self.experiment.is_some() || self.path.is_some()
+    }
+
+    /// The path named by `--experiment` or `--path`.
+    pub fn load_path(&self) -> Result<Path> {
+        match (self.experiment, &self.path) {
+            (Some(n), None) => Ok(experiments::experiment(n, self.points)?),
+            (None, Some(f)) => Ok(io::read(f)?),
+            (None, None) => bail!("give a path: --experiment N or --path FILE"),
+            (Some(_), Some(_)) => bail!("--experiment and --path exclude each other"),
+        }
+    }
+
+    /// The robot named by `--robot`.
+    pub fn load_robot(&self) -> Result<Robot> {
+        Ok(Robot::load(&self.robot)?)
+    }
+}
+
+/// Arguments of `ikpath availability`.
+#[derive(Debug, Args)]
+pub struct AvailabilityArgs {
+    #[command(flatten)]
+    path: PathArgs,
+    /// Print one JSON document instead of a table.
+    #[arg(long)]
+    json: bool,
+}
+
+/// Arguments of `ikpath plan`.
+#[derive(Debug, Args)]
+pub struct PlanArgs {
+    #[command(flatten)]
+    path: PathArgs,
+    /// Published or computed availability (the JSON of `ikpath availability --json`) instead of a path.
+    #[arg(long, conflicts_with_all = ["experiment", "path"])]
+    availability: Option<PathBuf>,
+    /// The selection strategy.
+    #[arg(long, value_enum)]
+    strategy: StrategyKind,
+    /// The primary criterion (the exact planner minimises it; the baselines are only measured by it).
+    #[arg(long, value_enum, default_value_t = Criterion::Label)]
+    criterion: Criterion,
+    /// Label of the `fixed` strategy.
+    #[arg(long, default_value = "1", value_parser = parse_label)]
+    fixed: Branch,
+    /// Home joint vector of the `nearest` strategy, radians.
+    #[arg(long, num_args = 6, allow_negative_numbers = true, value_names = ["Q1", "Q2", "Q3", "Q4", "Q5", "Q6"])]
+    home: Option<Vec<f64>>,
+    /// Print one JSON document instead of a table.
+    #[arg(long)]
+    json: bool,
+}
+
+fn parse_label(s: &str) -> std::result::Result<Branch, String> {
+    Branch::from_label(s).ok_or_else(|| format!("unknown label '{s}' (expected 1..4 or 1f..4f)"))
+}
+
+#[derive(Serialize)]
+struct AvailabilityOut {
+    path: String,
+    robot: String,
+    limits: LimitSet,
+    candidates: CandidateSet,
+    points: usize,
+    runs: BTreeMap<Branch, Vec<Run>>,
+    uncovered: Vec<Run>,
+}
+
+fn runs_text(runs: &[Run]) -> String {
+    if runs.is_empty() {
+        "-".into()
+    } else {
+        runs.iter().map(|r| format!("{}-{}", r.first, r.last)).collect::<Vec<_>>().join(", ")
+    }
+}
+
+/// `ikpath availability`.
+pub fn availability(a: AvailabilityArgs) -> Result<ExitCode> {
+    let robot = a.path.load_robot()?;
+    let path = a.path.load_path()?;
+    let av = Availability::compute(&robot, &path, a.path.limits, a.path.candidates)?;
+    let out = AvailabilityOut {
+        path: path.name().to_string(),
+        robot: robot.name().to_string(),
+        limits: a.path.limits,
+        candidates: a.path.candidates,
+        points: av.len(),
+        runs: av.runs(),
+        uncovered: av.uncovered(),
+    };
+    if a.json {
+        print_json(&out)?;
+    } else {
+        println!("path {}  robot {}  limits {}  points {}", out.path, out.robot, out.limits, out.points);
+        println!("label  available points (runs)");
+        for (b, r) in &out.runs {
+            println!("{:<6} {}", b.label(), runs_text(r));
+        }
+        println!("uncovered: {}", runs_text(&out.uncovered));
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+#[derive(Serialize)]
+struct PlanOut {
+    strategy: String,
+    criterion: Criterion,
+    points: usize,
+    feasible: bool,
+    uncovered: Vec<Run>,
+    label_switches: usize,
+    jumps: Option<usize>,
+    reconfigurations: Option<usize>,
+    joint_travel: Option<f64>,
+    blocks: Vec<Block>,
+    switches: Vec<Switch>,
+}
+
+/// `ikpath plan`.
+pub fn plan(a: PlanArgs) -> Result<ExitCode> {
+    let robot = a.path.load_robot()?;
+    let mut settings = PlanSettings {
+        criterion: a.criterion,
+        wrap: PlanSettings::wrap_for(&robot, a.path.limits),
+        ..PlanSettings::default()
+    };
+    let av = match &a.availability {
+        Some(f) => {
+            if a.path.has_path() {
+                bail!("--availability excludes --experiment and --path");
+            }
+            Availability::read_json(f)?
+        }
+        None => {
+            let path = a.path.load_path()?;
+            settings.continuity = continuity_bound(&robot, Timing::default().time_step(&path)?)?;
+            Availability::compute(&robot, &path, a.path.limits, a.path.candidates)?
+        }
+    };
+    let home: [f64; 6] = match &a.home {
+        None => [0.0; 6],
+        Some(v) => match v.as_slice().try_into() {
+            Ok(h) => h,
+            Err(_) => bail!("--home takes six joint values"),
+        },
+    };
+    let options = StrategyOptions { fixed: a.fixed, home };
+    let strategy = a.strategy.build(&options);
+    let p = match run_plan(strategy.as_ref(), &Problem { availability: &av, settings: &settings }) {
+        Ok(p) => p,
+        Err(e) => bail!("strategy {}: {e}", a.strategy),
+    };
+    let m = p.metrics;
+    let out = PlanOut {
+        strategy: p.strategy,
+        criterion: a.criterion,
+        points: av.len(),
+        feasible: m.feasible,
+        uncovered: m.uncovered,
+        label_switches: m.label_switches,
+        jumps: m.jumps,
+        reconfigurations: m.reconfigurations,
+        joint_travel: m.joint_travel,
+        blocks: m.blocks,
+        switches: m.switches,
+    };
+    if a.json {
+        print_json(&out)?;
+    } else {
+        let opt = |v: Option<usize>| v.map_or("-".to_string(), |v| v.to_string());
+        println!(
+            "strategy {}  points {}  feasible {}  label switches {}  reconfigurations {}  jumps {}",
+            out.strategy,
+            out.points,
+            if out.feasible { "yes" } else { "no" },
+            out.label_switches,
+            opt(out.reconfigurations),
+            opt(out.jumps)
+        );
+        if let Some(t) = out.joint_travel {
+            println!("joint travel {t:.6} rad (weighted)");
+        }
+        println!("uncovered: {}", runs_text(&out.uncovered));
+        println!("label  first  last");
+        for b in &out.blocks {
+            println!("{:<6} {:>5}  {:>4}", b.label.label(), b.first, b.last);
+        }
+        for s in &out.switches {
+            println!("switch at {}: {} -> {}", s.at, s.from.label(), s.to.label());
+        }
+    }
+    Ok(ExitCode::SUCCESS)
+}
