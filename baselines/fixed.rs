@@ -27,7 +27,9 @@ pub struct Fixed {
 impl Default for Fixed {
     /// Configuration 1 (front-above).
     fn default() -> Self {
-        Fixed { label: Branch::PAPER[0] }
+        Fixed {
+            label: Branch::PAPER[0],
+        }
     }
 }
 

@@ -44,7 +44,12 @@ use crate::plan::PlanSettings;
 /// assert_eq!(pick_in_label(&here, b, Some(&prev), &PlanSettings::default()), Some(1));
 /// assert_eq!(pick_in_label(&here, b, None, &PlanSettings::default()), Some(0));
 /// ```
-pub fn pick_in_label(here: &[Candidate], label: Branch, prev: Option<&Candidate>, settings: &PlanSettings) -> Option<usize> {
+pub fn pick_in_label(
+    here: &[Candidate],
+    label: Branch,
+    prev: Option<&Candidate>,
+    settings: &PlanSettings,
+) -> Option<usize> {
     let mut best: Option<(usize, f64)> = None;
     for (k, c) in here.iter().enumerate() {
         if c.branch != label {
@@ -54,7 +59,7 @@ pub fn pick_in_label(here: &[Candidate], label: Branch, prev: Option<&Candidate>
             (Some(a), Some(b)) => settings.travel(&a, &b),
             _ => 0.0,
         };
-        if best.is_none_or(|(_, b)| cost < b) {
+        if best.map_or(true, |(_, b)| cost < b) {
             best = Some((k, cost));
         }
     }

@@ -69,7 +69,7 @@ fn nearest(here: &[Candidate], from: &Joints, travel: impl Fn(&Joints, &Joints) 
     for (k, c) in here.iter().enumerate() {
         let Some(q) = c.q else { continue };
         let d = travel(from, &q);
-        if best.is_none_or(|(_, b)| d < b) {
+        if best.map_or(true, |(_, b)| d < b) {
             best = Some((k, d));
         }
     }

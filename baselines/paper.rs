@@ -104,7 +104,12 @@ pub struct PaperTrace {
 /// # Complexity
 /// `O(n * k)` for `k` candidates per point.
 pub fn priority_pair(a: &Availability) -> (Pair, (usize, usize)) {
-    let count = |pair: Pair| a.points().iter().filter(|p| p.iter().any(|c| pair.contains(c.branch))).count();
+    let count = |pair: Pair| {
+        a.points()
+            .iter()
+            .filter(|p| p.iter().any(|c| pair.contains(c.branch)))
+            .count()
+    };
     let (front, rear) = (count(Pair::Front), count(Pair::Rear));
     (if rear > front { Pair::Rear } else { Pair::Front }, (front, rear))
 }
@@ -165,7 +170,7 @@ pub fn step3(a: &Availability, priority: Pair) -> Vec<Option<Branch>> {
             let mut best: Option<(Branch, usize)> = None;
             for (b, r) in &reach {
                 if let (true, Some(end)) = (pair.contains(*b), r[i]) {
-                    if best.is_none_or(|(_, e)| end > e) {
+                    if best.map_or(true, |(_, e)| end > e) {
                         best = Some((*b, end));
                     }
                 }
@@ -207,9 +212,8 @@ fn blocks(labels: &[Option<Branch>]) -> Vec<(Branch, usize, usize)> {
 /// `O(B^2 * n)` in the worst case for `B` blocks from Step 3.
 pub fn step4(a: &Availability, mut labels: Vec<Option<Branch>>) -> Vec<Option<Branch>> {
     let masks: Vec<(Branch, Vec<bool>)> = a.set().branches().iter().map(|&b| (b, a.mask(b))).collect();
-    let covers = |l: Branch, first: usize, last: usize| {
-        masks.iter().any(|(b, m)| *b == l && m[first..=last].iter().all(|&x| x))
-    };
+    let covers =
+        |l: Branch, first: usize, last: usize| masks.iter().any(|(b, m)| *b == l && m[first..=last].iter().all(|&x| x));
     loop {
         let bs = blocks(&labels);
         let mut merged = false;

@@ -42,16 +42,31 @@ fn table(n: usize, runs: &[(&str, &[(usize, usize)])]) -> Availability {
     for (l, rs) in runs {
         m.insert(b(l), rs.iter().map(|&(first, last)| Run { first, last }).collect());
     }
-    let set = if runs.iter().any(|(l, _)| l.ends_with('f')) { CandidateSet::All8 } else { CandidateSet::Paper4 };
+    let set = if runs.iter().any(|(l, _)| l.ends_with('f')) {
+        CandidateSet::All8
+    } else {
+        CandidateSet::Paper4
+    };
     Availability::from_runs(set, n, &m).unwrap()
 }
 
 fn run(s: &dyn Strategy, a: &Availability) -> Plan {
-    plan(s, &Problem { availability: a, settings: &PlanSettings::default() }).unwrap()
+    plan(
+        s,
+        &Problem {
+            availability: a,
+            settings: &PlanSettings::default(),
+        },
+    )
+    .unwrap()
 }
 
 fn blocks(p: &Plan) -> Vec<(String, usize, usize)> {
-    p.metrics.blocks.iter().map(|b| (b.label.label().to_string(), b.first, b.last)).collect()
+    p.metrics
+        .blocks
+        .iter()
+        .map(|b| (b.label.label().to_string(), b.first, b.last))
+        .collect()
 }
 
 fn bl(v: &[(&str, usize, usize)]) -> Vec<(String, usize, usize)> {
@@ -67,7 +82,18 @@ fn table5() -> Availability {
 fn table5_file_is_the_papers_table() {
     let a = table5();
     assert_eq!(a.len(), 1000);
-    assert_eq!(a, table(1000, &[("1", &[(532, 1000)]), ("2", &[(1, 457)]), ("3", &[(389, 873)]), ("4", &[(168, 436)])]));
+    assert_eq!(
+        a,
+        table(
+            1000,
+            &[
+                ("1", &[(532, 1000)]),
+                ("2", &[(1, 457)]),
+                ("3", &[(389, 873)]),
+                ("4", &[(168, 436)])
+            ]
+        )
+    );
     assert!(a.uncovered().is_empty());
     assert!(!a.has_joints());
 }
@@ -88,7 +114,12 @@ fn paper_rule_on_table5() {
     assert!(p.metrics.feasible);
     assert_eq!(p.metrics.label_switches, 2);
     assert_eq!(blocks(&p), bl(&[("2", 1, 457), ("3", 458, 531), ("1", 532, 1000)]));
-    let at: Vec<(usize, &str, &str)> = p.metrics.switches.iter().map(|s| (s.at, s.from.label(), s.to.label())).collect();
+    let at: Vec<(usize, &str, &str)> = p
+        .metrics
+        .switches
+        .iter()
+        .map(|s| (s.at, s.from.label(), s.to.label()))
+        .collect();
     assert_eq!(at, vec![(458, "2", "3"), (532, "3", "1")]);
     // Step 4 has nothing to merge here: Step 3 already gives the final labels.
     let t = Paper::default().trace(&a);
@@ -101,7 +132,11 @@ fn paper_rule_on_table5() {
 /// The paper's reference data file is well-formed and self-consistent.
 #[test]
 fn paper_sequences_file_is_consistent() {
-    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/baselines/data/paper_sequences.json")).unwrap();
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/baselines/data/paper_sequences.json"
+    ))
+    .unwrap();
     let v: serde_json::Value = serde_json::from_str(&text).unwrap();
     assert!(v["source"].as_str().unwrap().contains("Section 4"));
     let ex = v["experiments"].as_array().unwrap();
@@ -112,7 +147,9 @@ fn paper_sequences_file_is_consistent() {
         let at = e["transition_points"].as_array().unwrap();
         assert_eq!(seq.len(), at.len() + 1);
         assert_eq!(e["transitions"].as_u64().unwrap() as usize, at.len());
-        assert!(seq.iter().all(|l| Branch::from_label(l.as_str().unwrap()).is_some_and(|b| b.is_paper())));
+        assert!(seq
+            .iter()
+            .all(|l| Branch::from_label(l.as_str().unwrap()).is_some_and(|b| b.is_paper())));
         assert!(at.windows(2).all(|w| w[0].as_u64() < w[1].as_u64()));
     }
 }
@@ -195,31 +232,60 @@ fn eight_candidates_pairs() {
 
 #[test]
 fn fixed_and_nearest_basics() {
-    let c = |l: &str, q1: f64| Candidate { branch: b(l), q: Some([q1, 0.0, 0.0, 0.0, 0.0, 0.0]) };
+    let c = |l: &str, q1: f64| Candidate {
+        branch: b(l),
+        q: Some([q1, 0.0, 0.0, 0.0, 0.0, 0.0]),
+    };
     let a = Availability::new(
         CandidateSet::Paper4,
-        vec![vec![c("1", 0.0), c("3", 3.0)], vec![c("3", 2.9)], vec![], vec![c("1", 2.0), c("3", 3.0)]],
+        vec![
+            vec![c("1", 0.0), c("3", 3.0)],
+            vec![c("3", 2.9)],
+            vec![],
+            vec![c("1", 2.0), c("3", 3.0)],
+        ],
     )
     .unwrap();
     // fixed 1: points 2 and 3 uncovered (3 has nothing at all, 2 has no 1).
     let f = run(&Fixed::default(), &a);
     assert_eq!(f.choice, vec![Some(0), None, None, Some(0)]);
     // fixed 3: point 3 only.
-    assert_eq!(run(&Fixed { label: b("3") }, &a).metrics.uncovered, vec![Run { first: 3, last: 3 }]);
+    assert_eq!(
+        run(&Fixed { label: b("3") }, &a).metrics.uncovered,
+        vec![Run { first: 3, last: 3 }]
+    );
     // nearest from home 0: 1 at point 1; only 3 at point 2; restart from home after the gap: 1 (2.0 < 3.0).
     let n = run(&Nearest::default(), &a);
     assert_eq!(n.choice, vec![Some(0), Some(0), None, Some(0)]);
     // From home 3.0 it starts at 3 and, after the gap, picks 3 again.
-    let n3 = run(&Nearest { home: [3.0, 0.0, 0.0, 0.0, 0.0, 0.0] }, &a);
+    let n3 = run(
+        &Nearest {
+            home: [3.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+        },
+        &a,
+    );
     assert_eq!(n3.choice, vec![Some(1), Some(0), None, Some(1)]);
     // fixed with a flipped label on the 4-candidate set is a malformed call.
-    let e = plan(&Fixed { label: b("1f") }, &Problem { availability: &a, settings: &PlanSettings::default() });
+    let e = plan(
+        &Fixed { label: b("1f") },
+        &Problem {
+            availability: &a,
+            settings: &PlanSettings::default(),
+        },
+    );
     assert!(matches!(e, Err(Error::InvalidSetting { .. })));
 }
 
 #[test]
 fn nearest_needs_joint_values() {
-    let e = plan(&Nearest::default(), &Problem { availability: &table5(), settings: &PlanSettings::default() }).unwrap_err();
+    let e = plan(
+        &Nearest::default(),
+        &Problem {
+            availability: &table5(),
+            settings: &PlanSettings::default(),
+        },
+    )
+    .unwrap_err();
     match e {
         Error::InvalidSetting { reason, .. } => assert!(reason.contains("joint values")),
         other => panic!("{other:?}"),
@@ -230,8 +296,19 @@ fn nearest_needs_joint_values() {
 #[test]
 fn copies_pick_least_travel() {
     let two_pi = 2.0 * std::f64::consts::PI;
-    let c = |q6: f64| Candidate { branch: b("1"), q: Some([0.0, 0.0, 0.0, 0.0, 0.0, q6]) };
-    let a = Availability::new(CandidateSet::Paper4, vec![vec![c(3.0), c(3.0 - two_pi)], vec![c(3.2), c(3.2 - two_pi)], vec![c(-3.0 + two_pi), c(-3.0)]]).unwrap();
+    let c = |q6: f64| Candidate {
+        branch: b("1"),
+        q: Some([0.0, 0.0, 0.0, 0.0, 0.0, q6]),
+    };
+    let a = Availability::new(
+        CandidateSet::Paper4,
+        vec![
+            vec![c(3.0), c(3.0 - two_pi)],
+            vec![c(3.2), c(3.2 - two_pi)],
+            vec![c(-3.0 + two_pi), c(-3.0)],
+        ],
+    )
+    .unwrap();
     let s = PlanSettings::default();
     assert_eq!(pick_in_label(&a.points()[0], b("1"), None, &s), Some(0));
     for strat in [&Paper::default() as &dyn Strategy, &Fixed::default()] {
@@ -249,28 +326,39 @@ fn copies_pick_least_travel() {
 #[test]
 fn paper_rule_properties_on_random_tables() {
     runner(300)
-        .run(&(any::<u64>(), 2usize..200, prop::bool::ANY, 0usize..4), |(seed, n, eight, max_runs)| {
-            let set = if eight { CandidateSet::All8 } else { CandidateSet::Paper4 };
-            let a = Availability::random(seed, n, set, max_runs).unwrap();
-            let p = run(&Paper::default(), &a);
-            for (i, c) in p.choice.iter().enumerate() {
-                match c {
-                    Some(k) => prop_assert!(*k < a.points()[i].len()),
-                    None => prop_assert!(a.points()[i].is_empty(), "coverable point {} left uncovered", i + 1),
+        .run(
+            &(any::<u64>(), 2usize..200, prop::bool::ANY, 0usize..4),
+            |(seed, n, eight, max_runs)| {
+                let set = if eight {
+                    CandidateSet::All8
+                } else {
+                    CandidateSet::Paper4
+                };
+                let a = Availability::random(seed, n, set, max_runs).unwrap();
+                let p = run(&Paper::default(), &a);
+                for (i, c) in p.choice.iter().enumerate() {
+                    match c {
+                        Some(k) => prop_assert!(*k < a.points()[i].len()),
+                        None => prop_assert!(a.points()[i].is_empty(), "coverable point {} left uncovered", i + 1),
+                    }
                 }
-            }
-            prop_assert_eq!(&p.metrics.uncovered, &a.uncovered());
-            let e = run(&Exact::default(), &a);
-            prop_assert!(p.metrics.label_switches >= e.metrics.label_switches);
-            let back = Availability::from_record(&a.to_record()).unwrap();
-            prop_assert_eq!(&back, &a);
-            prop_assert_eq!(run(&Paper::default(), &back).choice, p.choice);
-            // Step 4 never adds switches.
-            let t = Paper::default().trace(&a);
-            let switches = |v: &[Option<Branch>]| v.windows(2).filter(|w| matches!((w[0], w[1]), (Some(x), Some(y)) if x != y)).count();
-            prop_assert!(switches(&t.step4) <= switches(&t.step3));
-            Ok(())
-        })
+                prop_assert_eq!(&p.metrics.uncovered, &a.uncovered());
+                let e = run(&Exact::default(), &a);
+                prop_assert!(p.metrics.label_switches >= e.metrics.label_switches);
+                let back = Availability::from_record(&a.to_record()).unwrap();
+                prop_assert_eq!(&back, &a);
+                prop_assert_eq!(run(&Paper::default(), &back).choice, p.choice);
+                // Step 4 never adds switches.
+                let t = Paper::default().trace(&a);
+                let switches = |v: &[Option<Branch>]| {
+                    v.windows(2)
+                        .filter(|w| matches!((w[0], w[1]), (Some(x), Some(y)) if x != y))
+                        .count()
+                };
+                prop_assert!(switches(&t.step4) <= switches(&t.step3));
+                Ok(())
+            },
+        )
         .unwrap();
 }
 
@@ -281,12 +369,29 @@ fn paper_rule_properties_on_random_tables() {
 fn all_strategies_on_random_paths() {
     let robot = Robot::akb_irv1();
     for seed in 0..12 {
-        let path = random_path(&robot, &RandomPathSettings { seed, points: 120, ..Default::default() }).unwrap();
-        for (limits, set) in [(LimitSet::Table1, CandidateSet::All8), (LimitSet::Survey, CandidateSet::Paper4)] {
+        let path = random_path(
+            &robot,
+            &RandomPathSettings {
+                seed,
+                points: 120,
+                ..Default::default()
+            },
+        )
+        .unwrap();
+        for (limits, set) in [
+            (LimitSet::Table1, CandidateSet::All8),
+            (LimitSet::Survey, CandidateSet::Paper4),
+        ] {
             let a = Availability::compute(&robot, &path, limits, set).unwrap();
             assert!(a.has_joints());
-            let settings = PlanSettings { wrap: PlanSettings::wrap_for(&robot, limits), ..Default::default() };
-            let pr = Problem { availability: &a, settings: &settings };
+            let settings = PlanSettings {
+                wrap: PlanSettings::wrap_for(&robot, limits),
+                ..Default::default()
+            };
+            let pr = Problem {
+                availability: &a,
+                settings: &settings,
+            };
             let exact = plan(&Exact::default(), &pr).unwrap();
             for k in StrategyKind::ALL {
                 let p = plan(k.build(&StrategyOptions::default()).as_ref(), &pr).unwrap();
@@ -294,10 +399,15 @@ fn all_strategies_on_random_paths() {
                 if k != StrategyKind::Fixed {
                     assert_eq!(p.metrics.uncovered, a.uncovered(), "{k} seed {seed}");
                 }
-                assert!(p.metrics.label_switches >= exact.metrics.label_switches || !p.metrics.feasible, "{k} seed {seed}");
+                assert!(
+                    p.metrics.label_switches >= exact.metrics.label_switches || !p.metrics.feasible,
+                    "{k} seed {seed}"
+                );
                 assert!(p.metrics.reconfigurations.is_some());
             }
-            let labels = |av: &Availability, p: &Plan| -> Vec<Option<Branch>> { (0..av.len()).map(|i| p.candidate(av, i).map(|c| c.branch)).collect() };
+            let labels = |av: &Availability, p: &Plan| -> Vec<Option<Branch>> {
+                (0..av.len()).map(|i| p.candidate(av, i).map(|c| c.branch)).collect()
+            };
             let published = Availability::from_record(&a.to_record()).unwrap();
             let p1 = run(&Paper::default(), &a);
             let p2 = run(&Paper::default(), &published);
@@ -316,23 +426,49 @@ fn availability_record_checks() {
     bad(r#"{"points": 5, "runs": {"1": [[0, 3]]}}"#, "line 1 column");
     bad(r#"{"points": 5, "runs": {"1": [[3, 2]]}}"#, "line 1 column");
     bad(r#"{"points": 5, "runs": {"7": [[1, 2]]}}"#, "unknown branch label");
-    bad(r#"{"points": 5, "candidates": "4", "runs": {"1f": [[1, 2]]}}"#, "runs.1f");
+    bad(
+        r#"{"points": 5, "candidates": "4", "runs": {"1f": [[1, 2]]}}"#,
+        "runs.1f",
+    );
     bad(r#"{"points": 5, "runs": {"1": [[1, 3], [2, 5]]}}"#, "runs.1");
-    bad(r#"{"points": 5, "runs": {"1": [[1, 3]]}, "uncovered": [[4, 4]]}"#, "uncovered");
-    bad(r#"{"points": 5, "runs": {"1": [[1, 3]]}, "uncovered": []}"#, "uncovered");
+    bad(
+        r#"{"points": 5, "runs": {"1": [[1, 3]]}, "uncovered": [[4, 4]]}"#,
+        "uncovered",
+    );
+    bad(
+        r#"{"points": 5, "runs": {"1": [[1, 3]]}, "uncovered": []}"#,
+        "uncovered",
+    );
     bad(r#"{"points": 1, "runs": {}}"#, "points");
     // Absent uncovered is fine; a correct one too.
     assert!(Availability::parse_json(r#"{"points": 5, "runs": {"1": [[1, 3]]}}"#, "a.json").is_ok());
-    assert!(Availability::parse_json(r#"{"points": 5, "runs": {"1": [[1, 3]]}, "uncovered": [[4, 5]]}"#, "a.json").is_ok());
+    assert!(Availability::parse_json(
+        r#"{"points": 5, "runs": {"1": [[1, 3]]}, "uncovered": [[4, 5]]}"#,
+        "a.json"
+    )
+    .is_ok());
     // 8 candidates inferred from a flipped label.
-    assert_eq!(Availability::parse_json(r#"{"points": 3, "runs": {"2f": [[1, 3]]}}"#, "a.json").unwrap().set(), CandidateSet::All8);
+    assert_eq!(
+        Availability::parse_json(r#"{"points": 3, "runs": {"2f": [[1, 3]]}}"#, "a.json")
+            .unwrap()
+            .set(),
+        CandidateSet::All8
+    );
 }
 
 /// Availability computed from a path agrees with IK and the limits point by point (two routes).
 #[test]
 fn computed_availability_matches_ik_and_limits() {
     let robot = Robot::akb_irv1();
-    let path = random_path(&robot, &RandomPathSettings { seed: 5, points: 80, ..Default::default() }).unwrap();
+    let path = random_path(
+        &robot,
+        &RandomPathSettings {
+            seed: 5,
+            points: 80,
+            ..Default::default()
+        },
+    )
+    .unwrap();
     for limits in LimitSet::ALL {
         let a = Availability::compute(&robot, &path, limits, CandidateSet::Paper4).unwrap();
         for (i, pose) in path.poses().iter().enumerate() {

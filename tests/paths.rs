@@ -98,7 +98,18 @@ fn csv_and_json_round_trip_through_files() {
     let dir = std::env::temp_dir().join(format!("ikpath-paths-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let robot = Robot::akb_irv1();
-    for p in [experiment(4, 20).unwrap(), random_path(&robot, &RandomPathSettings { seed: 9, points: 30, ..Default::default() }).unwrap()] {
+    for p in [
+        experiment(4, 20).unwrap(),
+        random_path(
+            &robot,
+            &RandomPathSettings {
+                seed: 9,
+                points: 30,
+                ..Default::default()
+            },
+        )
+        .unwrap(),
+    ] {
         for name in ["p.csv", "p.json"] {
             let f = dir.join(name);
             write(&p, &f).unwrap();
@@ -114,7 +125,12 @@ fn csv_and_json_round_trip_through_files() {
 
 fn csv_err(text: &str) -> (usize, usize, String) {
     match parse_csv(text, "bad.csv") {
-        Err(Error::PathFile { path, line, column, message }) => {
+        Err(Error::PathFile {
+            path,
+            line,
+            column,
+            message,
+        }) => {
             assert_eq!(path, "bad.csv");
             (line, column, message)
         }
@@ -160,10 +176,17 @@ fn csv_bad_inputs_name_line_and_column() {
     assert_eq!(l, 3);
     assert!(m.contains("empty"), "{m}");
     // The message is one line naming file:line:column.
-    let e = parse_csv(&format!("{H}{ok}0.5,0,0.6,x,0,0\n"), "bad.csv").unwrap_err().to_string();
+    let e = parse_csv(&format!("{H}{ok}0.5,0,0.6,x,0,0\n"), "bad.csv")
+        .unwrap_err()
+        .to_string();
     assert!(e.starts_with("bad.csv:3:4: ") && !e.contains('\n'), "{e}");
     // CRLF line ends are accepted.
-    assert_eq!(parse_csv(&format!("{H}{ok}{ok}").replace('\n', "\r\n"), "crlf.csv").unwrap().len(), 2);
+    assert_eq!(
+        parse_csv(&format!("{H}{ok}{ok}").replace('\n', "\r\n"), "crlf.csv")
+            .unwrap()
+            .len(),
+        2
+    );
 }
 
 #[test]
@@ -177,9 +200,18 @@ fn json_bad_inputs_name_line_and_column() {
         other => panic!("expected a PathFile error, got {other:?}"),
     };
     // Wrong arity of a position, non-numeric, out-of-range (non-finite) number, unknown field.
-    check(&format!("{{\"points\": [\n{pt},\n{{\"position\": [0.5, 0], \"rpy\": [0, 0, 0]}}]}}"), 3);
-    check(&format!("{{\"points\": [\n{pt},\n{{\"position\": [0.5, \"a\", 0], \"rpy\": [0, 0, 0]}}]}}"), 3);
-    check(&format!("{{\"points\": [\n{pt},\n{{\"position\": [0.5, 1e999, 0], \"rpy\": [0, 0, 0]}}]}}"), 3);
+    check(
+        &format!("{{\"points\": [\n{pt},\n{{\"position\": [0.5, 0], \"rpy\": [0, 0, 0]}}]}}"),
+        3,
+    );
+    check(
+        &format!("{{\"points\": [\n{pt},\n{{\"position\": [0.5, \"a\", 0], \"rpy\": [0, 0, 0]}}]}}"),
+        3,
+    );
+    check(
+        &format!("{{\"points\": [\n{pt},\n{{\"position\": [0.5, 1e999, 0], \"rpy\": [0, 0, 0]}}]}}"),
+        3,
+    );
     check(&format!("{{\"points\": [{pt}, {pt}],\n\"extra\": 1}}"), 2);
     // Fewer than 2 points: a well-formed document, not tied to a line.
     let m = check(&format!("{{\"points\": [{pt}]}}"), 0);
@@ -189,7 +221,11 @@ fn json_bad_inputs_name_line_and_column() {
 #[test]
 fn random_paths_are_deterministic_reachable_and_seed_dependent() {
     let robot = Robot::akb_irv1();
-    let s = RandomPathSettings { seed: 42, points: 200, ..Default::default() };
+    let s = RandomPathSettings {
+        seed: 42,
+        points: 200,
+        ..Default::default()
+    };
     let a = random_path(&robot, &s).unwrap();
     let b = random_path(&robot, &s).unwrap();
     assert_eq!(a, b);
@@ -197,12 +233,26 @@ fn random_paths_are_deterministic_reachable_and_seed_dependent() {
     let c = random_path(&robot, &RandomPathSettings { seed: 43, ..s }).unwrap();
     assert_ne!(a, c);
     for p in a.poses().iter().chain(c.poses()) {
-        assert!(ik(&robot, p).unwrap().count() > 0, "every pose inside the reachable workspace");
+        assert!(
+            ik(&robot, p).unwrap().count() > 0,
+            "every pose inside the reachable workspace"
+        );
     }
     // Smooth: consecutive points are close (the sinusoids have at most 1.5 cycles per path).
-    let max_step = a.poses().windows(2).map(|w| (w[1].position - w[0].position).norm()).fold(0.0, f64::max);
+    let max_step = a
+        .poses()
+        .windows(2)
+        .map(|w| (w[1].position - w[0].position).norm())
+        .fold(0.0, f64::max);
     let bound = 2.0 * PI * 1.5 * s.position_amplitude * 3f64.sqrt() / (s.points - 1) as f64;
     assert!(max_step <= bound + 1e-12, "{max_step} > {bound}");
     assert!(random_path(&robot, &RandomPathSettings { points: 1, ..s }).is_err());
-    assert!(random_path(&robot, &RandomPathSettings { centre_fraction: 0.0, ..s }).is_err());
+    assert!(random_path(
+        &robot,
+        &RandomPathSettings {
+            centre_fraction: 0.0,
+            ..s
+        }
+    )
+    .is_err());
 }

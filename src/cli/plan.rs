@@ -118,7 +118,10 @@ fn runs_text(runs: &[Run]) -> String {
     if runs.is_empty() {
         "-".into()
     } else {
-        runs.iter().map(|r| format!("{}-{}", r.first, r.last)).collect::<Vec<_>>().join(", ")
+        runs.iter()
+            .map(|r| format!("{}-{}", r.first, r.last))
+            .collect::<Vec<_>>()
+            .join(", ")
     }
 }
 
@@ -139,7 +142,10 @@ pub fn availability(a: AvailabilityArgs) -> Result<ExitCode> {
     if a.json {
         print_json(&out)?;
     } else {
-        println!("path {}  robot {}  limits {}  points {}", out.path, out.robot, out.limits, out.points);
+        println!(
+            "path {}  robot {}  limits {}  points {}",
+            out.path, out.robot, out.limits, out.points
+        );
         println!("label  available points (runs)");
         for (b, r) in &out.runs {
             println!("{:<6} {}", b.label(), runs_text(r));
@@ -194,7 +200,13 @@ pub fn plan(a: PlanArgs) -> Result<ExitCode> {
     };
     let options = StrategyOptions { fixed: a.fixed, home };
     let strategy = a.strategy.build(&options);
-    let p = match run_plan(strategy.as_ref(), &Problem { availability: &av, settings: &settings }) {
+    let p = match run_plan(
+        strategy.as_ref(),
+        &Problem {
+            availability: &av,
+            settings: &settings,
+        },
+    ) {
         Ok(p) => p,
         Err(e) => bail!("strategy {}: {e}", a.strategy),
     };

@@ -30,25 +30,41 @@ type OrientationFn = fn(f64) -> [f64; 3];
 /// Experiment 1, paper Eq. 19, `pi/10 < t < pi/4`:
 /// `x = 0.4 sin(t) sin(5t)`, `y = 0.4 sin(t) cos(4t)`, `z = 0.4 cos(t) + 0.5`.
 fn position_1(t: f64) -> [f64; 3] {
-    [0.4 * t.sin() * (5.0 * t).sin(), 0.4 * t.sin() * (4.0 * t).cos(), 0.4 * t.cos() + 0.5]
+    [
+        0.4 * t.sin() * (5.0 * t).sin(),
+        0.4 * t.sin() * (4.0 * t).cos(),
+        0.4 * t.cos() + 0.5,
+    ]
 }
 
 /// Experiment 1, paper Eq. 20, `0 < t < 2pi`:
 /// `phi = 0.1 sin(t) cos(0.1t)`, `theta = 0.1 sin(t) cos(0.2t)`, `psi = 0.1 sin(t) cos(0.2t)`.
 fn orientation_1(t: f64) -> [f64; 3] {
-    [0.1 * t.sin() * (0.1 * t).cos(), 0.1 * t.sin() * (0.2 * t).cos(), 0.1 * t.sin() * (0.2 * t).cos()]
+    [
+        0.1 * t.sin() * (0.1 * t).cos(),
+        0.1 * t.sin() * (0.2 * t).cos(),
+        0.1 * t.sin() * (0.2 * t).cos(),
+    ]
 }
 
 /// Experiment 2 (the paper's "Experimental 2" block), `pi/10 < t < pi/4`:
 /// `x = 0.4 sin(t) sin(6t)`, `y = 0.4 sin(t) cos(6t)`, `z = 0.4 cos(t) + 0.4`.
 fn position_2(t: f64) -> [f64; 3] {
-    [0.4 * t.sin() * (6.0 * t).sin(), 0.4 * t.sin() * (6.0 * t).cos(), 0.4 * t.cos() + 0.4]
+    [
+        0.4 * t.sin() * (6.0 * t).sin(),
+        0.4 * t.sin() * (6.0 * t).cos(),
+        0.4 * t.cos() + 0.4,
+    ]
 }
 
 /// Experiment 2, `0 < t < 2pi`:
 /// `phi = 0.2 sin(t) cos(0.2t)`, `theta = 0.2 sin(t) cos(0.2t)`, `psi = 0.4 sin(t) cos(0.2t)`.
 fn orientation_2(t: f64) -> [f64; 3] {
-    [0.2 * t.sin() * (0.2 * t).cos(), 0.2 * t.sin() * (0.2 * t).cos(), 0.4 * t.sin() * (0.2 * t).cos()]
+    [
+        0.2 * t.sin() * (0.2 * t).cos(),
+        0.2 * t.sin() * (0.2 * t).cos(),
+        0.4 * t.sin() * (0.2 * t).cos(),
+    ]
 }
 
 /// Experiment 3 ("Experimental 3"), `-pi/2 < t < pi/2`:
@@ -61,13 +77,21 @@ fn position_3(t: f64) -> [f64; 3] {
 /// Experiments 3 and 4 ("Experimental 3/4"), `0 < t < 2pi`:
 /// `phi = 0.1 sin(t) cos(0.1t)`, `theta = -0.1 sin(t) cos(0.2t)`, `psi = -0.2 sin(t) cos(0.2t)`.
 fn orientation_34(t: f64) -> [f64; 3] {
-    [0.1 * t.sin() * (0.1 * t).cos(), -0.1 * t.sin() * (0.2 * t).cos(), -0.2 * t.sin() * (0.2 * t).cos()]
+    [
+        0.1 * t.sin() * (0.1 * t).cos(),
+        -0.1 * t.sin() * (0.2 * t).cos(),
+        -0.2 * t.sin() * (0.2 * t).cos(),
+    ]
 }
 
 /// Experiment 4 ("Experimental 4"), `0 < t < pi/2`:
 /// `x = 0.4 sin(t) sin(10t)`, `y = 0.4 sin(t) cos(10t)`, `z = 0.4 cos(t) + 0.5`.
 fn position_4(t: f64) -> [f64; 3] {
-    [0.4 * t.sin() * (10.0 * t).sin(), 0.4 * t.sin() * (10.0 * t).cos(), 0.4 * t.cos() + 0.5]
+    [
+        0.4 * t.sin() * (10.0 * t).sin(),
+        0.4 * t.sin() * (10.0 * t).cos(),
+        0.4 * t.cos() + 0.5,
+    ]
 }
 
 /// The functions and position interval of one experiment.

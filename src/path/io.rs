@@ -55,10 +55,18 @@ pub fn parse_csv(text: &str, origin: &str) -> Result<Path> {
         last_line = line;
         let row = raw.strip_suffix('\r').unwrap_or(raw);
         let fields: Vec<&str> = row.split(',').map(str::trim).collect();
-        let is_header = fields.iter().map(|f| f.to_ascii_lowercase()).eq(COLUMNS.iter().map(|c| c.to_string()));
+        let is_header = fields
+            .iter()
+            .map(|f| f.to_ascii_lowercase())
+            .eq(COLUMNS.iter().map(|c| c.to_string()));
         if line == 1 {
             if !is_header {
-                return Err(file_error(origin, 1, 1, format!("expected the header line '{CSV_HEADER}'")));
+                return Err(file_error(
+                    origin,
+                    1,
+                    1,
+                    format!("expected the header line '{CSV_HEADER}'"),
+                ));
             }
             continue;
         }
@@ -82,7 +90,12 @@ pub fn parse_csv(text: &str, origin: &str) -> Result<Path> {
                 .parse()
                 .map_err(|_| file_error(origin, line, c + 1, format!("{} = '{f}' is not a number", COLUMNS[c])))?;
             if !x.is_finite() {
-                return Err(file_error(origin, line, c + 1, format!("{} = '{f}' is not finite", COLUMNS[c])));
+                return Err(file_error(
+                    origin,
+                    line,
+                    c + 1,
+                    format!("{} = '{f}' is not finite", COLUMNS[c]),
+                ));
             }
             v[c] = x;
         }
@@ -118,7 +131,14 @@ pub fn to_csv(path: &Path) -> String {
     s.push_str(CSV_HEADER);
     s.push('\n');
     for r in path.records() {
-        let v = [r.position[0], r.position[1], r.position[2], r.rpy[0], r.rpy[1], r.rpy[2]];
+        let v = [
+            r.position[0],
+            r.position[1],
+            r.position[2],
+            r.rpy[0],
+            r.rpy[1],
+            r.rpy[2],
+        ];
         s.push_str(&v.map(|x| format!("{x:?}")).join(","));
         s.push('\n');
     }
@@ -152,8 +172,8 @@ pub fn parse_json(text: &str, origin: &str) -> Result<Path> {
     }
     let mut poses = Vec::with_capacity(rec.points.len());
     for (i, p) in rec.points.iter().enumerate() {
-        let pose = Pose::from_xyz_rpy(p.position, p.rpy)
-            .map_err(|e| file_error(origin, 0, 0, format!("points[{i}]: {e}")))?;
+        let pose =
+            Pose::from_xyz_rpy(p.position, p.rpy).map_err(|e| file_error(origin, 0, 0, format!("points[{i}]: {e}")))?;
         poses.push(pose);
     }
     let name = if rec.name.is_empty() { name_of(origin) } else { rec.name };

@@ -148,10 +148,18 @@ impl RandomPathSettings {
             return bad("points", self.points.to_string(), "a path needs at least 2 points");
         }
         if !(1..=3).contains(&self.components) {
-            return bad("components", self.components.to_string(), "1 to 3 sinusoids per coordinate");
+            return bad(
+                "components",
+                self.components.to_string(),
+                "1 to 3 sinusoids per coordinate",
+            );
         }
         if !(self.position_amplitude.is_finite() && self.position_amplitude > 0.0) {
-            return bad("position_amplitude", self.position_amplitude.to_string(), "must be finite and > 0 (metres)");
+            return bad(
+                "position_amplitude",
+                self.position_amplitude.to_string(),
+                "must be finite and > 0 (metres)",
+            );
         }
         if !(self.orientation_amplitude.is_finite() && self.orientation_amplitude >= 0.0) {
             return bad(
@@ -161,7 +169,11 @@ impl RandomPathSettings {
             );
         }
         if !(self.centre_fraction > 0.0 && self.centre_fraction <= 1.0) {
-            return bad("centre_fraction", self.centre_fraction.to_string(), "must lie in (0, 1]");
+            return bad(
+                "centre_fraction",
+                self.centre_fraction.to_string(),
+                "must lie in (0, 1]",
+            );
         }
         Ok(())
     }
@@ -189,7 +201,11 @@ fn draw(robot: &Robot, s: &RandomPathSettings, rng: &mut SplitMix64) -> Result<V
     let limits = robot.limits();
     let qc: [f64; 6] = std::array::from_fn(|i| {
         let l = limits[i];
-        let (mut lo, hi) = if l.is_unbounded() { (-PI, PI) } else { (l.min.max(-4.0 * PI), l.max.min(4.0 * PI)) };
+        let (mut lo, hi) = if l.is_unbounded() {
+            (-PI, PI)
+        } else {
+            (l.min.max(-4.0 * PI), l.max.min(4.0 * PI))
+        };
         if i == 4 {
             // q5 > 0: the noflip wrist, so the centre is one of the paper's four configurations.
             lo = lo.max(0.0).min(hi);
@@ -198,8 +214,12 @@ fn draw(robot: &Robot, s: &RandomPathSettings, rng: &mut SplitMix64) -> Result<V
         rng.uniform(mid - half, mid + half)
     });
     let centre = fk(robot, &qc)?;
-    let pos: Vec<_> = (0..3).map(|_| sinusoids(rng, s.components, s.position_amplitude)).collect();
-    let ori: Vec<_> = (0..3).map(|_| sinusoids(rng, s.components, s.orientation_amplitude)).collect();
+    let pos: Vec<_> = (0..3)
+        .map(|_| sinusoids(rng, s.components, s.position_amplitude))
+        .collect();
+    let ori: Vec<_> = (0..3)
+        .map(|_| sinusoids(rng, s.components, s.orientation_amplitude))
+        .collect();
     let mut poses = Vec::with_capacity(s.points);
     for i in 0..s.points {
         let u = i as f64 / (s.points - 1) as f64;

@@ -42,7 +42,12 @@ impl Default for StrategyOptions {
 
 impl StrategyKind {
     /// All strategies, in report order.
-    pub const ALL: [StrategyKind; 4] = [StrategyKind::Paper, StrategyKind::Exact, StrategyKind::Fixed, StrategyKind::Nearest];
+    pub const ALL: [StrategyKind; 4] = [
+        StrategyKind::Paper,
+        StrategyKind::Exact,
+        StrategyKind::Fixed,
+        StrategyKind::Nearest,
+    ];
 
     /// The name (`paper`, `exact`, `fixed`, `nearest`).
     pub fn name(self) -> &'static str {
