@@ -487,3 +487,66 @@ fn computed_availability_matches_ik_and_limits() {
         assert_eq!(covered + unc, a.len());
     }
 }
+
+/// With a joint wider than 2pi, 8-candidate availability holds the 2pi copies, and the baselines'
+/// within-label pick (least travel from the previous choice) never travels more than always taking
+/// the first copy.
+#[test]
+fn copies_in_computed_availability() {
+    use ikpath::robot::JointLimit;
+    let akb = Robot::akb_irv1();
+    let mut limits = *akb.limits();
+    limits[5] = JointLimit {
+        min: -2.0 * std::f64::consts::PI,
+        max: 2.0 * std::f64::consts::PI,
+    };
+    let wide = Robot::new("wide", "test", *akb.dh(), limits, None, None).unwrap();
+    let path = random_path(
+        &wide,
+        &RandomPathSettings {
+            seed: 11,
+            points: 100,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let a = Availability::compute(&wide, &path, LimitSet::Table1, CandidateSet::All8).unwrap();
+    let mut copies = 0;
+    for (i, pose) in path.poses().iter().enumerate() {
+        let sols = ikpath::ik(&wide, pose).unwrap();
+        for br in Branch::ALL {
+            let want = sols.get(br).map_or(0, |s| {
+                ikpath::kinematics::expand_copies(&wide, LimitSet::Table1, &s.q).len()
+            });
+            let got = a.points()[i].iter().filter(|c| c.branch == br).count();
+            assert_eq!(got, want, "point {} branch {br}", i + 1);
+            copies += got.saturating_sub(1);
+        }
+    }
+    assert!(copies > 0, "the wide q6 range gives copies");
+    let s = PlanSettings::default();
+    for strat in [&Paper::default() as &dyn Strategy, &Fixed { label: b("1") }] {
+        let p = plan(
+            strat,
+            &Problem {
+                availability: &a,
+                settings: &s,
+            },
+        )
+        .unwrap();
+        // Each pick is the least-travel copy of its label from the previous choice (first copy after
+        // an uncovered point or at the start).
+        for i in 0..a.len() {
+            let Some(c) = p.candidate(&a, i) else { continue };
+            match (i > 0).then(|| p.candidate(&a, i - 1)).flatten() {
+                None => assert_eq!(p.choice[i], a.points()[i].iter().position(|d| d.branch == c.branch)),
+                Some(prev) => {
+                    let d = s.travel(&prev.q.unwrap(), &c.q.unwrap());
+                    for o in a.points()[i].iter().filter(|o| o.branch == c.branch) {
+                        assert!(d <= s.travel(&prev.q.unwrap(), &o.q.unwrap()));
+                    }
+                }
+            }
+        }
+    }
+}
