@@ -43,3 +43,21 @@ pub const SAME_JOINTS: f64 = 1e-7;
 
 /// Smallest nominal time step between path points, seconds (see [`crate::timing::Timing::time_step`]).
 pub const MIN_TIME_STEP: f64 = 1e-3;
+
+/// Relative slack on verified velocity and acceleration limits of a smoothed trajectory: a rate
+/// `r` passes when `|r| <= limit * (1 + SMOOTH_RATE_SLACK)`. Clarabel meets constraints to its
+/// feasibility tolerance (1e-8, in scaled units where the limits are O(1)); this leaves room for it.
+pub const SMOOTH_RATE_SLACK: f64 = 1e-6;
+
+/// Relative margin on the tool-deviation bound under true FK. The smoother bounds the deviation
+/// linearised through the Jacobian at the plan, `||J (q - q_plan)|| <= eps`; the true deviation
+/// differs by the second-order term `O(|q - q_plan|^2)` (metres per rad^2 about the arm's reach),
+/// which the per-joint trust region `max_joint_deviation` keeps small: with the default bounds
+/// (1 mm, 5 mrad) the joint deviation is ~1e-3 rad and the second-order term ~1e-6, 0.1 % of the
+/// bound. A verified deviation passes when `<= eps * (1 + SMOOTH_LINEARISATION_MARGIN) +`
+/// [`FK_POSITION`]; the tests measure the actual excess.
+pub const SMOOTH_LINEARISATION_MARGIN: f64 = 0.1;
+
+/// Slack on verified position limits of a smoothed trajectory, radians. Clarabel meets a limit to
+/// its feasibility tolerance in scaled units (see `smooth::problem`), about 1e-8 rad here.
+pub const SMOOTH_POSITION_SLACK: f64 = 1e-7;
