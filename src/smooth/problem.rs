@@ -2,22 +2,29 @@
 //!
 //! Clarabel solves `min 1/2 x' P x + c' x  s.t.  A x + s = b, s in K` with `P` upper triangular.
 //!
-//! **Variables.** Joint `i` at window sample `t` (`n` samples, sample step `h` seconds) is the
-//! scaled value `u[i*n + t] = (q_i(t) - c_i) / s_i` (joint-major order), with the centre `c_i` the
-//! reference at sample 0 and the scale `s_i = a_i h^2` (the joint's acceleration limit over one
-//! sample: a second difference of 1 is the acceleration limit), or `v_i h` without an acceleration
-//! limit, or 1 rad without either. In these units the sample step is 1 and limits are O(1), so the
-//! objective and Clarabel's tolerances are meaningful (deps.md: unscaled, the objective was ~1e-7).
+//! **Scaling.** Joint `i` is measured in units `s_i = a_i h^2` (its acceleration limit over one
+//! sample step `h`), or `v_i h` without a positive acceleration limit, or 1 rad without either,
+//! about a centre `c_i` (the reference at sample 0); time is measured in samples. Rate limits are
+//! then O(1), and Clarabel's tolerances mean something (deps.md: unscaled, the objective was ~1e-7).
 //!
-//! **Objective.** `w_jerk * sum_t sum_i (D3 u_i)_t^2 + w_dev * sum_{tracking t} sum_i (u_i(t) -
-//! rho_i(t))^2`, `D3` the third difference (every row that touches a non-fixed sample) and `rho` the
-//! scaled reference.
+//! **Variables (lifted).** Per joint, in joint-major blocks: positions `u_t` (`n`), velocities
+//! `v_t = u_{t+1} - u_t` (`n - 1`), accelerations `a_t = v_{t+1} - v_t` (`n - 2`) and scaled jerks
+//! `sigma j_t = a_{t+1} - a_t` (`n - 3`), tied by equality rows. Writing the objective on positions
+//! directly gives a Hessian `D3' D3` with condition number ~`n^6` (Clarabel stalled at ~200 samples,
+//! returning a worse point than its start); lifted, `P` is diagonal and the KKT system is banded.
+//!
+//! **Objective.** `kappa (w_jerk sum_t sum_i j_{i,t}^2 + w_dev sum_{tracking t} sum_i (u_i(t) -
+//! rho_i(t))^2)`, `rho` the scaled reference, `kappa = 1 / J0` with `J0` the jerk term at a smooth
+//! guess (see [`ConicProgram::objective_scale`]), and `sigma = sqrt(J0 / w_jerk)`, so that the
+//! optimum is O(1) and `P`'s jerk entries are 2.
 //!
 //! **Constraints**, in this row order (the cone list follows it):
-//! 1. `ZeroCone`: fixed samples equal their reference (boundary states and the switch end points);
+//! 1. `ZeroCone`: fixed samples equal their reference (boundary states and the switch end points),
+//!    then the three difference definitions;
 //! 2. `NonnegativeCone`: position limits on non-fixed samples; on tracking samples a per-joint
-//!    trust region `|q - r| <= max_joint_deviation`; velocity `|q(t+1) - q(t)| <= v h` and
-//!    acceleration `|q(t+1) - 2 q(t) + q(t-1)| <= a h^2` on every difference with a non-fixed sample;
+//!    trust region `|q - r| <= max_joint_deviation`; velocity `|v_t| <= v_i h / s_i` and
+//!    acceleration `|a_t| <= a_i h^2 / s_i` on every difference (those of fixed samples only
+//!    included: a violated one makes the window infeasible, as it should);
 //! 3. per tracking sample two `SecondOrderCone(4)`: `|| J_p (q - r) || <= eps_p` (metres) and
 //!    `|| J_w (q - r) || <= eps_w` (radians), `J` the 6x6 base-frame Jacobian at the reference `r`.
 
@@ -80,7 +87,7 @@ pub struct WindowProblem {
 /// The assembled program in Clarabel's form, with the scaling needed to read the solution back.
 #[derive(Debug, Clone)]
 pub struct ConicProgram {
-    /// Upper-triangular quadratic term `P` (`6n x 6n`).
+    /// Upper-triangular (here diagonal) quadratic term `P` (`6 (4n - 6)` square).
     pub p: CscMatrix<f64>,
     /// Linear term `c`.
     pub c: Vec<f64>,
@@ -94,32 +101,64 @@ pub struct ConicProgram {
     pub centre: Joints,
     /// Per-joint scale `s_i`, radians per unit.
     pub scale: Joints,
+    /// Factor `kappa` the objective is multiplied by: `1 / J0`, `J0` the jerk term at a smooth
+    /// guess (reference on fixed and tracking samples, a quintic rest-to-rest blend across each run
+    /// of free samples), floored at [`JERK_FLOOR`].
+    pub objective_scale: f64,
+    /// Scale `sigma` of the jerk variables (`sigma j = a_{t+1} - a_t`).
+    pub jerk_scale: f64,
     /// Number of samples `n`.
     pub n: usize,
 }
 
 impl ConicProgram {
-    /// Joint vectors (radians) of a solution vector `x` (scaled, joint-major).
+    /// Number of variables per joint: `n + (n - 1) + (n - 2) + (n - 3)`.
+    pub fn per_joint(&self) -> usize {
+        4 * self.n - 6
+    }
+
+    /// Index of joint `i`'s position at sample `t` in `x`.
+    pub fn position_index(&self, i: usize, t: usize) -> usize {
+        i * self.per_joint() + t
+    }
+
+    /// Joint vectors (radians) of a solution vector `x`.
     ///
     /// # Example
     /// See [`assemble`].
     pub fn joints(&self, x: &[f64]) -> Vec<Joints> {
         (0..self.n)
-            .map(|t| std::array::from_fn(|i| self.centre[i] + self.scale[i] * x[i * self.n + t]))
+            .map(|t| std::array::from_fn(|i| self.centre[i] + self.scale[i] * x[self.position_index(i, t)]))
             .collect()
     }
 
-    /// The scaled variable vector of joint vectors (the inverse of [`ConicProgram::joints`]).
+    /// The variable vector of joint vectors `q` (radians, one per sample), with the lifted
+    /// differences filled in consistently (the inverse of [`ConicProgram::joints`]).
     pub fn scaled(&self, q: &[Joints]) -> Vec<f64> {
-        let mut x = vec![0.0; 6 * self.n];
-        for (t, qt) in q.iter().enumerate() {
-            for i in 0..6 {
-                x[i * self.n + t] = (qt[i] - self.centre[i]) / self.scale[i];
+        let n = self.n;
+        let mut x = vec![0.0; 6 * self.per_joint()];
+        for i in 0..6 {
+            let base = i * self.per_joint();
+            for (t, qt) in q.iter().enumerate().take(n) {
+                x[base + t] = (qt[i] - self.centre[i]) / self.scale[i];
+            }
+            for t in 0..n - 1 {
+                x[base + n + t] = x[base + t + 1] - x[base + t];
+            }
+            for t in 0..n - 2 {
+                x[base + 2 * n - 1 + t] = x[base + n + t + 1] - x[base + n + t];
+            }
+            for t in 0..n - 3 {
+                x[base + 3 * n - 3 + t] = (x[base + 2 * n - 1 + t + 1] - x[base + 2 * n - 1 + t]) / self.jerk_scale;
             }
         }
         x
     }
 }
+
+/// Smallest `J0` used to normalise the objective (scaled units): a window whose smooth guess has
+/// less jerk than this (a quadratic reference has none) is normalised as if it had this much.
+pub const JERK_FLOOR: f64 = 1e-9;
 
 /// The third-difference coefficients on samples `t..t+3`.
 const JERK: [f64; 4] = [-1.0, 3.0, -3.0, 1.0];
@@ -127,11 +166,11 @@ const JERK: [f64; 4] = [-1.0, 3.0, -3.0, 1.0];
 /// Assembles the window's program (see the module docs for the formulation).
 ///
 /// # Errors
-/// [`Error::InvalidSetting`] for fewer than 4 samples, a non-positive step, or invalid settings;
-/// [`Error::NonFinite`] for a NaN in a reference or Jacobian.
+/// [`Error::InvalidSetting`] for fewer than 4 samples, a non-positive step, a negative or NaN rate
+/// limit, or invalid settings; [`Error::NonFinite`] for a NaN in a reference or Jacobian.
 ///
 /// # Complexity
-/// `O(n)` time and memory: `P` has at most 4 entries per column, `A` a bounded number per column.
+/// `O(n)` time and memory: `P` is diagonal, `A` has a bounded number of entries per row.
 ///
 /// # Example
 /// ```
@@ -142,7 +181,7 @@ const JERK: [f64; 4] = [-1.0, 3.0, -3.0, 1.0];
 /// let samples = vec![fixed(0.0), fixed(0.0), fixed(0.0), free, free, fixed(1.0), fixed(1.0), fixed(1.0)];
 /// let limits = WindowLimits { position: [JointLimit::NONE; 6], velocity: None, acceleration: Some([10.0; 6]) };
 /// let prog = assemble(&WindowProblem { h: 0.1, samples, limits }, &Default::default()).unwrap();
-/// assert_eq!(prog.p.n, 6 * 8);
+/// assert_eq!(prog.p.n, 6 * (4 * 8 - 6));
 /// let back = prog.joints(&prog.scaled(&[[0.5; 6]; 8]));
 /// assert!((back[3][2] - 0.5).abs() < 1e-12);
 /// ```
@@ -171,52 +210,74 @@ pub fn assemble(problem: &WindowProblem, settings: &SmoothSettings) -> Result<Co
         }
     }
     let lim = &problem.limits;
-    let centre = problem.samples[0].reference;
-    let scale: Joints = std::array::from_fn(|i| match (lim.acceleration, lim.velocity) {
-        (Some(a), _) => a[i] * h * h,
-        (None, Some(v)) => v[i] * h,
-        (None, None) => 1.0,
-    });
-    let nv = 6 * n;
-    let col = |i: usize, t: usize| i * n + t;
-    let fixed: Vec<bool> = problem.samples.iter().map(|s| s.kind == SampleKind::Fixed).collect();
-    let rho = |t: usize, i: usize| (problem.samples[t].reference[i] - centre[i]) / scale[i];
-
-    // ---- objective: banded upper triangle, band[col][d] = P[col - d, col] ----
-    let (wj, wd) = (settings.jerk_weight, settings.deviation_weight);
-    let mut band = vec![[0.0f64; 4]; nv];
-    let mut c = vec![0.0; nv];
-    for t in 0..n - 3 {
-        if fixed[t..t + 4].iter().all(|&f| f) {
-            continue; // a constant term
-        }
-        for i in 0..6 {
-            for a in 0..4 {
-                for b in a..4 {
-                    band[col(i, t + b)][b - a] += 2.0 * wj * JERK[a] * JERK[b];
-                }
+    for (what, rates) in [("velocity", &lim.velocity), ("acceleration", &lim.acceleration)] {
+        if let Some(r) = rates {
+            if let Some(i) = (0..6).find(|&i| !(r[i].is_finite() && r[i] >= 0.0)) {
+                return Err(Error::InvalidSetting {
+                    field: format!("window.limits.{what}[{i}]"),
+                    value: r[i].to_string(),
+                    reason: "a rate limit must be finite and >= 0".into(),
+                });
             }
         }
     }
-    for (t, s) in problem.samples.iter().enumerate() {
-        if let SampleKind::Tracking { .. } = s.kind {
-            for i in 0..6 {
-                band[col(i, t)][0] += 2.0 * wd;
-                c[col(i, t)] -= 2.0 * wd * rho(t, i);
+    let centre = problem.samples[0].reference;
+    let scale: Joints = std::array::from_fn(|i| {
+        let a = lim.acceleration.map_or(0.0, |a| a[i] * h * h);
+        let v = lim.velocity.map_or(0.0, |v| v[i] * h);
+        if a > 0.0 {
+            a
+        } else if v > 0.0 {
+            v
+        } else {
+            1.0
+        }
+    });
+    let per = 4 * n - 6;
+    let nv = 6 * per;
+    let uq = |i: usize, t: usize| i * per + t;
+    let uv = |i: usize, t: usize| i * per + n + t;
+    let ua = |i: usize, t: usize| i * per + 2 * n - 1 + t;
+    let uj = |i: usize, t: usize| i * per + 3 * n - 3 + t;
+    let fixed: Vec<bool> = problem.samples.iter().map(|s| s.kind == SampleKind::Fixed).collect();
+    let rho = |t: usize, i: usize| (problem.samples[t].reference[i] - centre[i]) / scale[i];
+    let (wj, wd) = (settings.jerk_weight, settings.deviation_weight);
+
+    // ---- normalisation from a smooth guess ----
+    let guess = smooth_guess(problem);
+    let mut j0 = 0.0;
+    for t in 0..n - 3 {
+        for i in 0..6 {
+            let d3: f64 = (0..4).map(|a| JERK[a] * (guess[t + a][i] - centre[i]) / scale[i]).sum();
+            j0 += wj * d3 * d3;
+        }
+    }
+    let j0 = j0.max(JERK_FLOOR);
+    let kappa = 1.0 / j0;
+    let sigma = (j0 / wj).sqrt();
+
+    // ---- objective: diagonal P ----
+    let mut diag = vec![0.0f64; nv];
+    let mut c = vec![0.0; nv];
+    for i in 0..6 {
+        for t in 0..n - 3 {
+            diag[uj(i, t)] = 2.0 * kappa * wj * sigma * sigma; // = 2
+        }
+        for (t, s) in problem.samples.iter().enumerate() {
+            if let SampleKind::Tracking { .. } = s.kind {
+                diag[uq(i, t)] += 2.0 * kappa * wd;
+                c[uq(i, t)] -= 2.0 * kappa * wd * rho(t, i);
             }
         }
     }
     let mut p_colptr = Vec::with_capacity(nv + 1);
-    let mut p_rowval = Vec::with_capacity(4 * nv);
-    let mut p_nzval = Vec::with_capacity(4 * nv);
+    let mut p_rowval = Vec::new();
+    let mut p_nzval = Vec::new();
     p_colptr.push(0);
-    for j in 0..nv {
-        let t = j % n;
-        for d in (0..4).rev() {
-            if d <= t && band[j][d] != 0.0 {
-                p_rowval.push(j - d);
-                p_nzval.push(band[j][d]);
-            }
+    for (j, d) in diag.iter().enumerate() {
+        if *d != 0.0 {
+            p_rowval.push(j);
+            p_nzval.push(*d);
         }
         p_colptr.push(p_rowval.len());
     }
@@ -233,65 +294,59 @@ pub fn assemble(problem: &WindowProblem, settings: &SmoothSettings) -> Result<Co
         }
         b.push(rhs);
     };
-    // 1. equalities
-    let mut zeros = 0;
+    // 1. equalities: pins, then the difference definitions
     for t in (0..n).filter(|&t| fixed[t]) {
         for i in 0..6 {
-            row(&mut entries, &mut b, &[(col(i, t), 1.0)], rho(t, i));
-            zeros += 1;
+            row(&mut entries, &mut b, &[(uq(i, t), 1.0)], rho(t, i));
         }
     }
-    if zeros > 0 {
-        cones.push(SupportedConeT::ZeroConeT(zeros));
+    for i in 0..6 {
+        for t in 0..n - 1 {
+            row(&mut entries, &mut b, &[(uq(i, t), -1.0), (uq(i, t + 1), 1.0), (uv(i, t), -1.0)], 0.0);
+        }
+        for t in 0..n - 2 {
+            row(&mut entries, &mut b, &[(uv(i, t), -1.0), (uv(i, t + 1), 1.0), (ua(i, t), -1.0)], 0.0);
+        }
+        for t in 0..n - 3 {
+            row(&mut entries, &mut b, &[(ua(i, t), -1.0), (ua(i, t + 1), 1.0), (uj(i, t), -sigma)], 0.0);
+        }
     }
+    cones.push(SupportedConeT::ZeroConeT(b.len()));
     // 2. inequalities A x <= b
     let start = b.len();
     for t in (0..n).filter(|&t| !fixed[t]) {
         for i in 0..6 {
             let l = lim.position[i];
             if l.max.is_finite() {
-                row(&mut entries, &mut b, &[(col(i, t), 1.0)], (l.max - centre[i]) / scale[i]);
+                row(&mut entries, &mut b, &[(uq(i, t), 1.0)], (l.max - centre[i]) / scale[i]);
             }
             if l.min.is_finite() {
-                row(&mut entries, &mut b, &[(col(i, t), -1.0)], -(l.min - centre[i]) / scale[i]);
+                row(&mut entries, &mut b, &[(uq(i, t), -1.0)], -(l.min - centre[i]) / scale[i]);
             }
             if let SampleKind::Tracking { .. } = problem.samples[t].kind {
                 let d = settings.max_joint_deviation / scale[i];
-                row(&mut entries, &mut b, &[(col(i, t), 1.0)], rho(t, i) + d);
-                row(&mut entries, &mut b, &[(col(i, t), -1.0)], -rho(t, i) + d);
+                row(&mut entries, &mut b, &[(uq(i, t), 1.0)], rho(t, i) + d);
+                row(&mut entries, &mut b, &[(uq(i, t), -1.0)], -rho(t, i) + d);
             }
         }
     }
-    if let Some(v) = lim.velocity {
-        for t in 0..n - 1 {
-            for i in 0..6 {
-                let r = v[i] * h / scale[i];
-                if fixed[t] && fixed[t + 1] && (rho(t + 1, i) - rho(t, i)).abs() <= r {
-                    continue; // a constant constraint that holds
-                }
-                row(&mut entries, &mut b, &[(col(i, t), -1.0), (col(i, t + 1), 1.0)], r);
-                row(&mut entries, &mut b, &[(col(i, t), 1.0), (col(i, t + 1), -1.0)], r);
-            }
-        }
-    }
-    if let Some(a) = lim.acceleration {
-        for t in 1..n - 1 {
-            for i in 0..6 {
-                let r = a[i] * h * h / scale[i];
-                let all_fixed = fixed[t - 1] && fixed[t] && fixed[t + 1];
-                if all_fixed && (rho(t + 1, i) - 2.0 * rho(t, i) + rho(t - 1, i)).abs() <= r {
-                    continue; // a constant constraint that holds
-                }
-                let (l, m, rr) = (col(i, t - 1), col(i, t), col(i, t + 1));
-                row(&mut entries, &mut b, &[(l, 1.0), (m, -2.0), (rr, 1.0)], r);
-                row(&mut entries, &mut b, &[(l, -1.0), (m, 2.0), (rr, -1.0)], r);
+    for (rates, count, var, power) in [
+        (lim.velocity, n - 1, &uv as &dyn Fn(usize, usize) -> usize, 1),
+        (lim.acceleration, n - 2, &ua as &dyn Fn(usize, usize) -> usize, 2),
+    ] {
+        let Some(r) = rates else { continue };
+        for i in 0..6 {
+            let bound = r[i] * h.powi(power) / scale[i];
+            for t in 0..count {
+                row(&mut entries, &mut b, &[(var(i, t), 1.0)], bound);
+                row(&mut entries, &mut b, &[(var(i, t), -1.0)], bound);
             }
         }
     }
     if b.len() > start {
         cones.push(SupportedConeT::NonnegativeConeT(b.len() - start));
     }
-    // 3. second-order cones: s = (eps, J S u - J (r - c)) so that ||J (q - r)|| <= eps.
+    // 3. second-order cones: s = (eps, J (r - c) - J S u) so that ||J (q - r)|| <= eps.
     for (t, s) in problem.samples.iter().enumerate() {
         let SampleKind::Tracking { jacobian } = &s.kind else {
             continue;
@@ -299,8 +354,7 @@ pub fn assemble(problem: &WindowProblem, settings: &SmoothSettings) -> Result<Co
         for (first, eps) in [(0usize, settings.max_position_deviation), (3, settings.max_orientation_deviation)] {
             row(&mut entries, &mut b, &[], eps);
             for k in first..first + 3 {
-                let coefs: Vec<(usize, f64)> =
-                    (0..6).map(|i| (col(i, t), jacobian[(k, i)] * scale[i])).collect();
+                let coefs: Vec<(usize, f64)> = (0..6).map(|i| (uq(i, t), jacobian[(k, i)] * scale[i])).collect();
                 let rhs: f64 = (0..6).map(|i| jacobian[(k, i)] * (s.reference[i] - centre[i])).sum();
                 row(&mut entries, &mut b, &coefs, rhs);
             }
@@ -308,7 +362,35 @@ pub fn assemble(problem: &WindowProblem, settings: &SmoothSettings) -> Result<Co
         }
     }
     let a = csc_from_row_ordered(b.len(), nv, &entries);
-    Ok(ConicProgram { p, c, a, b, cones, centre, scale, n })
+    Ok(ConicProgram { p, c, a, b, cones, centre, scale, objective_scale: kappa, jerk_scale: sigma, n })
+}
+
+/// The smooth guess used to normalise the objective: references, with each run of free samples
+/// replaced by a quintic rest-to-rest blend between its neighbours (radians).
+fn smooth_guess(problem: &WindowProblem) -> Vec<Joints> {
+    let s = &problem.samples;
+    let mut g: Vec<Joints> = s.iter().map(|x| x.reference).collect();
+    let n = s.len();
+    let mut t = 0;
+    while t < n {
+        if s[t].kind != SampleKind::Free {
+            t += 1;
+            continue;
+        }
+        let first = t;
+        while t < n && s[t].kind == SampleKind::Free {
+            t += 1;
+        }
+        let lo = first.saturating_sub(1);
+        let hi = t.min(n - 1);
+        let (qa, qb) = (g[lo], g[hi]);
+        for (k, gk) in g.iter_mut().enumerate().take(t).skip(first) {
+            let x = (k - lo) as f64 / (hi - lo).max(1) as f64;
+            let blend = x * x * x * (10.0 - 15.0 * x + 6.0 * x * x);
+            *gk = std::array::from_fn(|i| qa[i] + blend * (qb[i] - qa[i]));
+        }
+    }
+    g
 }
 
 /// Builds a CSC matrix from entries listed in non-decreasing row order (a stable counting sort by
