@@ -1,9 +1,120 @@
-//! Placeholder: filled in by the smooth work.
-use criterion::{criterion_group, criterion_main, Criterion};
+//! One switch window of the smoother, 6 joints x ~200 samples (target <= 5 ms per solve), and the
+//! whole smoothing of a one-switch plan (duration search included).
+//!
+//! The window: a wrist-flip reconfiguration (branch `1` -> `1f`) of the AKB-IRV1 on a smooth joint
+//! trajectory, sampled at 20 ms, with 80 tracking samples on each side and the reconfiguration
+//! samples the duration search found. Clarabel's faer backend is not benchmarked: it needs the
+//! `faer-sparse` feature and a second faer (0.21), which this build does not enable.
+//!
+//! Run: `cargo bench --bench smooth -- --warm-up-time 1 --measurement-time 3`.
 
-fn placeholder(c: &mut Criterion) {
-    c.bench_function("smooth_placeholder", |b| b.iter(|| std::hint::black_box(1 + 1)));
+use criterion::{criterion_group, criterion_main, Criterion};
+use ikpath::kinematics::{fk, ik, jacobian, Branch, Pose};
+use ikpath::robot::{Joints, LimitSet, Robot};
+use ikpath::smooth::problem::{SampleKind, WindowLimits, WindowProblem, WindowSample};
+use ikpath::smooth::{smooth, solve_window, SmoothSettings};
+use ikpath::timing::Timing;
+
+const H: f64 = 0.02;
+
+struct Case {
+    robot: Robot,
+    poses: Vec<Pose>,
+    joints: Vec<Joints>,
+    labels: Vec<Branch>,
+    at: usize,
+    settings: SmoothSettings,
 }
 
-criterion_group!(benches, placeholder);
+fn case(window: usize) -> Case {
+    let robot = Robot::akb_irv1();
+    let n = 2 * window + 2;
+    let c = [0.2, 0.3, -0.3, 1.1, 0.6, 0.2];
+    let amp = [0.1, 0.05, 0.05, 0.1, 0.1, 0.2];
+    let plan_a: Vec<Joints> =
+        (0..n).map(|k| std::array::from_fn(|i| c[i] + amp[i] * (k as f64 * H + i as f64).sin())).collect();
+    let poses: Vec<Pose> = plan_a.iter().map(|q| fk(&robot, q).unwrap()).collect();
+    let a = Branch::from_label("1").unwrap();
+    let at = window + 2; // 1-based: the switch sits in the middle
+    let mut joints = plan_a.clone();
+    let mut labels = vec![a; n];
+    for k in at - 1..n {
+        joints[k] = ik(&robot, &poses[k]).unwrap().get(a.flipped()).unwrap().q;
+        labels[k] = a.flipped();
+    }
+    let settings = SmoothSettings {
+        timing: Timing { duration: Some((n - 1) as f64 * H), tool_speed: 0.1 },
+        window,
+        ..SmoothSettings::default()
+    };
+    Case { robot, poses, joints, labels, at, settings }
+}
+
+/// The window `smooth` builds for this case with `m` reconfiguration samples.
+fn window_problem(c: &Case, m: usize) -> WindowProblem {
+    let (sk, sk1) = (c.at - 2, c.at - 1);
+    let n = c.joints.len();
+    let mut samples = Vec::new();
+    for k in 0..=sk {
+        let kind = if k < 3 || k == sk {
+            SampleKind::Fixed
+        } else {
+            SampleKind::Tracking { jacobian: jacobian(&c.robot, &c.joints[k]).unwrap() }
+        };
+        samples.push(WindowSample { reference: c.joints[k], kind });
+    }
+    for _ in 0..m {
+        samples.push(WindowSample { reference: c.joints[sk], kind: SampleKind::Free });
+    }
+    for k in sk1..n {
+        let kind = if k == sk1 || k + 3 >= n {
+            SampleKind::Fixed
+        } else {
+            SampleKind::Tracking { jacobian: jacobian(&c.robot, &c.joints[k]).unwrap() }
+        };
+        samples.push(WindowSample { reference: c.joints[k], kind });
+    }
+    WindowProblem {
+        h: H,
+        samples,
+        limits: WindowLimits {
+            position: c.robot.limits_for(LimitSet::Table1),
+            velocity: c.robot.max_velocity().copied(),
+            acceleration: c.robot.max_acceleration().copied(),
+        },
+    }
+}
+
+fn bench(cr: &mut Criterion) {
+    let c = case(80);
+    let r = smooth(&c.robot, LimitSet::Table1, &c.poses, &c.joints, &c.labels, &[c.at], &c.settings).unwrap();
+    let sw = &r.summary.switches[0];
+    let w = window_problem(&c, sw.samples);
+    let sol = solve_window(&w, &c.settings).unwrap();
+    // Correctness witness next to the timing.
+    eprintln!(
+        "window: {} samples x 6 joints ({} reconfiguration), status {:?}, {} iterations, clarabel solve {:.2} ms; \
+         full smooth: {} attempts, +{:.2} s, limits_ok {}",
+        w.samples.len(),
+        sw.samples,
+        sol.status,
+        sol.iterations,
+        sol.solve_time_s * 1e3,
+        sw.attempts,
+        sw.added_duration,
+        r.summary.verified.limits_ok
+    );
+    cr.bench_function("smooth_window_6x200_qdldl", |b| {
+        b.iter(|| std::hint::black_box(solve_window(&w, &c.settings).unwrap()))
+    });
+    cr.bench_function("smooth_one_switch_plan_with_duration_search", |b| {
+        b.iter(|| {
+            std::hint::black_box(
+                smooth(&c.robot, LimitSet::Table1, &c.poses, &c.joints, &c.labels, &[c.at], &c.settings).unwrap(),
+            )
+        })
+    });
+}
+
+criterion_group!(benches, bench);
 criterion_main!(benches);

@@ -7,11 +7,12 @@
 //! about a centre `c_i` (the reference at sample 0); time is measured in samples. Rate limits are
 //! then O(1), and Clarabel's tolerances mean something (deps.md: unscaled, the objective was ~1e-7).
 //!
-//! **Variables (lifted).** Per joint, in joint-major blocks: positions `u_t` (`n`), velocities
-//! `v_t = u_{t+1} - u_t` (`n - 1`), accelerations `a_t = v_{t+1} - v_t` (`n - 2`) and scaled jerks
-//! `sigma j_t = a_{t+1} - a_t` (`n - 3`), tied by equality rows. Writing the objective on positions
-//! directly gives a Hessian `D3' D3` with condition number ~`n^6` (Clarabel stalled at ~200 samples,
-//! returning a worse point than its start); lifted, `P` is diagonal and the KKT system is banded.
+//! **Variables (lifted).** Per joint, in joint-major blocks: positions `u_t` (`n`), accelerations
+//! `a_t = u_{t+2} - 2 u_{t+1} + u_t` (`n - 2`) and scaled jerks `sigma j_t = a_{t+1} - a_t`
+//! (`n - 3`), tied by equality rows. Writing the objective on positions directly gives a Hessian
+//! `D3' D3` with condition number ~`n^6` (Clarabel stalled at ~200 samples, returning a worse point
+//! than its start); lifted, `P` is diagonal and the KKT system is banded. (Lifting velocities too
+//! converged as well but made the KKT system a third larger.)
 //!
 //! **Objective.** `kappa (w_jerk sum_t sum_i j_{i,t}^2 + w_dev sum_{tracking t} sum_i (u_i(t) -
 //! rho_i(t))^2)`, `rho` the scaled reference, `kappa = 1 / J0` with `J0` the jerk term at a smooth
@@ -21,10 +22,10 @@
 //! **Constraints**, in this row order (the cone list follows it):
 //! 1. `ZeroCone`: fixed samples equal their reference (boundary states and the switch end points),
 //!    then the three difference definitions;
-//! 2. `NonnegativeCone`: position limits on non-fixed samples; on tracking samples a per-joint
-//!    trust region `|q - r| <= max_joint_deviation`; velocity `|v_t| <= v_i h / s_i` and
-//!    acceleration `|a_t| <= a_i h^2 / s_i` on every difference (those of fixed samples only
-//!    included: a violated one makes the window infeasible, as it should);
+//! 2. `NonnegativeCone`: position limits on non-fixed samples, intersected on tracking samples with
+//!    a per-joint trust region `|q - r| <= max_joint_deviation`; velocity `|u_{t+1} - u_t| <=
+//!    v_i h / s_i` and acceleration `|a_t| <= a_i h^2 / s_i` on every difference (those of fixed
+//!    samples only included: a violated one makes the window infeasible, as it should);
 //! 3. per tracking sample two `SecondOrderCone(4)`: `|| J_p (q - r) || <= eps_p` (metres) and
 //!    `|| J_w (q - r) || <= eps_w` (radians), `J` the 6x6 base-frame Jacobian at the reference `r`.
 
@@ -87,7 +88,7 @@ pub struct WindowProblem {
 /// The assembled program in Clarabel's form, with the scaling needed to read the solution back.
 #[derive(Debug, Clone)]
 pub struct ConicProgram {
-    /// Upper-triangular (here diagonal) quadratic term `P` (`6 (4n - 6)` square).
+    /// Upper-triangular (here diagonal) quadratic term `P` (`6 (3n - 5)` square).
     pub p: CscMatrix<f64>,
     /// Linear term `c`.
     pub c: Vec<f64>,
@@ -112,9 +113,9 @@ pub struct ConicProgram {
 }
 
 impl ConicProgram {
-    /// Number of variables per joint: `n + (n - 1) + (n - 2) + (n - 3)`.
+    /// Number of variables per joint: `n` positions, `n - 2` accelerations, `n - 3` jerks.
     pub fn per_joint(&self) -> usize {
-        4 * self.n - 6
+        3 * self.n - 5
     }
 
     /// Index of joint `i`'s position at sample `t` in `x`.
@@ -142,14 +143,11 @@ impl ConicProgram {
             for (t, qt) in q.iter().enumerate().take(n) {
                 x[base + t] = (qt[i] - self.centre[i]) / self.scale[i];
             }
-            for t in 0..n - 1 {
-                x[base + n + t] = x[base + t + 1] - x[base + t];
-            }
             for t in 0..n - 2 {
-                x[base + 2 * n - 1 + t] = x[base + n + t + 1] - x[base + n + t];
+                x[base + n + t] = x[base + t + 2] - 2.0 * x[base + t + 1] + x[base + t];
             }
             for t in 0..n - 3 {
-                x[base + 3 * n - 3 + t] = (x[base + 2 * n - 1 + t + 1] - x[base + 2 * n - 1 + t]) / self.jerk_scale;
+                x[base + 2 * n - 2 + t] = (x[base + n + t + 1] - x[base + n + t]) / self.jerk_scale;
             }
         }
         x
@@ -181,7 +179,7 @@ const JERK: [f64; 4] = [-1.0, 3.0, -3.0, 1.0];
 /// let samples = vec![fixed(0.0), fixed(0.0), fixed(0.0), free, free, fixed(1.0), fixed(1.0), fixed(1.0)];
 /// let limits = WindowLimits { position: [JointLimit::NONE; 6], velocity: None, acceleration: Some([10.0; 6]) };
 /// let prog = assemble(&WindowProblem { h: 0.1, samples, limits }, &Default::default()).unwrap();
-/// assert_eq!(prog.p.n, 6 * (4 * 8 - 6));
+/// assert_eq!(prog.p.n, 6 * (3 * 8 - 5));
 /// let back = prog.joints(&prog.scaled(&[[0.5; 6]; 8]));
 /// assert!((back[3][2] - 0.5).abs() < 1e-12);
 /// ```
@@ -233,12 +231,11 @@ pub fn assemble(problem: &WindowProblem, settings: &SmoothSettings) -> Result<Co
             1.0
         }
     });
-    let per = 4 * n - 6;
+    let per = 3 * n - 5;
     let nv = 6 * per;
     let uq = |i: usize, t: usize| i * per + t;
-    let uv = |i: usize, t: usize| i * per + n + t;
-    let ua = |i: usize, t: usize| i * per + 2 * n - 1 + t;
-    let uj = |i: usize, t: usize| i * per + 3 * n - 3 + t;
+    let ua = |i: usize, t: usize| i * per + n + t;
+    let uj = |i: usize, t: usize| i * per + 2 * n - 2 + t;
     let fixed: Vec<bool> = problem.samples.iter().map(|s| s.kind == SampleKind::Fixed).collect();
     let rho = |t: usize, i: usize| (problem.samples[t].reference[i] - centre[i]) / scale[i];
     let (wj, wd) = (settings.jerk_weight, settings.deviation_weight);
@@ -301,11 +298,9 @@ pub fn assemble(problem: &WindowProblem, settings: &SmoothSettings) -> Result<Co
         }
     }
     for i in 0..6 {
-        for t in 0..n - 1 {
-            row(&mut entries, &mut b, &[(uq(i, t), -1.0), (uq(i, t + 1), 1.0), (uv(i, t), -1.0)], 0.0);
-        }
         for t in 0..n - 2 {
-            row(&mut entries, &mut b, &[(uv(i, t), -1.0), (uv(i, t + 1), 1.0), (ua(i, t), -1.0)], 0.0);
+            let coefs = [(uq(i, t), 1.0), (uq(i, t + 1), -2.0), (uq(i, t + 2), 1.0), (ua(i, t), -1.0)];
+            row(&mut entries, &mut b, &coefs, 0.0);
         }
         for t in 0..n - 3 {
             row(&mut entries, &mut b, &[(ua(i, t), -1.0), (ua(i, t + 1), 1.0), (uj(i, t), -sigma)], 0.0);
@@ -316,30 +311,36 @@ pub fn assemble(problem: &WindowProblem, settings: &SmoothSettings) -> Result<Co
     let start = b.len();
     for t in (0..n).filter(|&t| !fixed[t]) {
         for i in 0..6 {
-            let l = lim.position[i];
-            if l.max.is_finite() {
-                row(&mut entries, &mut b, &[(uq(i, t), 1.0)], (l.max - centre[i]) / scale[i]);
-            }
-            if l.min.is_finite() {
-                row(&mut entries, &mut b, &[(uq(i, t), -1.0)], -(l.min - centre[i]) / scale[i]);
-            }
+            // position limits, intersected with the trust region on tracking samples
+            let (mut lo, mut hi) = (lim.position[i].min, lim.position[i].max);
             if let SampleKind::Tracking { .. } = problem.samples[t].kind {
-                let d = settings.max_joint_deviation / scale[i];
-                row(&mut entries, &mut b, &[(uq(i, t), 1.0)], rho(t, i) + d);
-                row(&mut entries, &mut b, &[(uq(i, t), -1.0)], -rho(t, i) + d);
+                let r = problem.samples[t].reference[i];
+                lo = lo.max(r - settings.max_joint_deviation);
+                hi = hi.min(r + settings.max_joint_deviation);
+            }
+            if hi.is_finite() {
+                row(&mut entries, &mut b, &[(uq(i, t), 1.0)], (hi - centre[i]) / scale[i]);
+            }
+            if lo.is_finite() {
+                row(&mut entries, &mut b, &[(uq(i, t), -1.0)], -(lo - centre[i]) / scale[i]);
             }
         }
     }
-    for (rates, count, var, power) in [
-        (lim.velocity, n - 1, &uv as &dyn Fn(usize, usize) -> usize, 1),
-        (lim.acceleration, n - 2, &ua as &dyn Fn(usize, usize) -> usize, 2),
-    ] {
-        let Some(r) = rates else { continue };
+    if let Some(v) = lim.velocity {
         for i in 0..6 {
-            let bound = r[i] * h.powi(power) / scale[i];
-            for t in 0..count {
-                row(&mut entries, &mut b, &[(var(i, t), 1.0)], bound);
-                row(&mut entries, &mut b, &[(var(i, t), -1.0)], bound);
+            let bound = v[i] * h / scale[i];
+            for t in 0..n - 1 {
+                row(&mut entries, &mut b, &[(uq(i, t), -1.0), (uq(i, t + 1), 1.0)], bound);
+                row(&mut entries, &mut b, &[(uq(i, t), 1.0), (uq(i, t + 1), -1.0)], bound);
+            }
+        }
+    }
+    if let Some(a) = lim.acceleration {
+        for i in 0..6 {
+            let bound = a[i] * h * h / scale[i];
+            for t in 0..n - 2 {
+                row(&mut entries, &mut b, &[(ua(i, t), 1.0)], bound);
+                row(&mut entries, &mut b, &[(ua(i, t), -1.0)], bound);
             }
         }
     }

@@ -269,42 +269,34 @@ pub fn smooth(
             solve_window(&build(m), settings)
         };
         let mut m = lb.min(max_m);
+        // Grow by 1.5x until a window solves (or the cap is reached) ...
+        let mut last = (m, attempt(m)?);
         let mut failed: Option<usize> = None;
-        let mut best: Option<(usize, WindowSolution)> = None;
-        let mut last: Option<(usize, WindowSolution)> = None;
-        loop {
-            let sol = attempt(m)?;
-            if sol.status.is_solved() {
-                best = Some((m, sol));
-                break;
-            }
+        while !last.1.status.is_solved() && m < max_m {
             failed = Some(m);
-            last = Some((m, sol));
-            if m >= max_m {
-                break;
-            }
             m = max_m.min((m + 1).max((m as f64 * 1.5).ceil() as usize));
+            last = (m, attempt(m)?);
         }
-        if let (Some(lo), Some((hi, _))) = (failed, best.as_ref()) {
-            let (mut lo, mut hi) = (lo, *hi);
+        // ... then bisect between the last failure and the first success (feasibility is taken
+        // to be monotone in the duration: a longer reconfiguration can always idle).
+        if let (Some(lo), true) = (failed, last.1.status.is_solved()) {
+            let (mut lo, mut hi) = (lo, last.0);
             while hi - lo > 1 {
                 let mid = lo + (hi - lo) / 2;
                 let sol = attempt(mid)?;
                 if sol.status.is_solved() {
                     hi = mid;
-                    best = Some((mid, sol));
+                    last = (mid, sol);
                 } else {
                     lo = mid;
                 }
             }
         }
         // Splice stage.
-        let (m, sol, window_q) = match (best, last) {
-            (Some((m, sol)), _) => {
-                let q = sol.joints.clone().unwrap_or_default();
-                (m, sol, q)
-            }
-            (None, Some((m, sol))) => {
+        let (m, sol) = last;
+        let window_q: Vec<Joints> = match &sol.joints {
+            Some(q) => q.clone(),
+            None => {
                 // Unsolved: keep the window's current values, blend the reconfiguration.
                 let mut q: Vec<Joints> = (a..=sk).map(|i| nodes[i].q).collect();
                 q.extend((1..=m).map(|j| {
@@ -313,9 +305,8 @@ pub fn smooth(
                     std::array::from_fn(|i| qa[i] + blend * (qb[i] - qa[i]))
                 }));
                 q.extend((sk1..=b).map(|i| nodes[i].q));
-                (m, sol, q)
+                q
             }
-            (None, None) => unreachable!("the search makes at least one attempt"),
         };
         let roles: Vec<SampleRole> = (a..=sk)
             .map(|i| nodes[i].role)
