@@ -3,6 +3,9 @@
 //!
 //! Case count and seed come from the environment (`IKPATH_CASES`, `IKPATH_SEED`).
 
+// Index loops mirror the formulas they check (dense matrices, finite differences).
+#![allow(clippy::needless_range_loop)]
+
 use ikpath::kinematics::{fk, ik, Branch, Pose};
 use ikpath::robot::{JointLimit, Joints, LimitSet, Robot};
 use ikpath::smooth::problem::{assemble, to_dense, SampleKind, WindowLimits, WindowProblem, WindowSample};
@@ -432,7 +435,7 @@ fn random_switching_plans_hold_every_limit() {
     let strategy = (
         prop::array::uniform6(-0.4f64..0.4),
         prop::array::uniform6(0.0f64..0.15),
-        prop::array::uniform6(0.0f64..6.28),
+        prop::array::uniform6(0.0f64..std::f64::consts::TAU),
         any::<bool>(),
         25usize..55,
     );

@@ -40,6 +40,7 @@ use super::SmoothSettings;
 
 /// What a window sample is.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[allow(clippy::large_enum_variant)] // most samples of a window are tracking samples: boxing buys nothing
 pub enum SampleKind {
     /// Pinned to its reference (a boundary sample or a reconfiguration's end point).
     Fixed,
@@ -271,10 +272,10 @@ pub fn assemble(problem: &WindowProblem, settings: &SmoothSettings) -> Result<Co
     let mut p_rowval = Vec::new();
     let mut p_nzval = Vec::new();
     p_colptr.push(0);
-    for (j, d) in diag.iter().enumerate() {
-        if *d != 0.0 {
+    for (j, &d) in diag.iter().enumerate() {
+        if d != 0.0 {
             p_rowval.push(j);
-            p_nzval.push(*d);
+            p_nzval.push(d);
         }
         p_colptr.push(p_rowval.len());
     }
@@ -430,8 +431,8 @@ fn csc_from_row_ordered(m: usize, n: usize, entries: &[(usize, usize, f64)]) -> 
 /// ```
 pub fn to_dense(m: &CscMatrix<f64>) -> Vec<Vec<f64>> {
     let mut d = vec![vec![0.0; m.n]; m.m];
-    for j in 0..m.n {
-        for k in m.colptr[j]..m.colptr[j + 1] {
+    for (j, span) in m.colptr.windows(2).enumerate() {
+        for k in span[0]..span[1] {
             d[m.rowval[k]][j] += m.nzval[k];
         }
     }

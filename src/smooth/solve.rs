@@ -310,7 +310,7 @@ pub fn smooth(
         };
         let roles: Vec<SampleRole> = (a..=sk)
             .map(|i| nodes[i].role)
-            .chain(std::iter::repeat_n(SampleRole::Reconfiguration { at }, m))
+            .chain(std::iter::repeat(SampleRole::Reconfiguration { at }).take(m))
             .chain((sk1..=b).map(|i| nodes[i].role))
             .collect();
         let replacement: Vec<Node> = window_q.iter().zip(roles).map(|(q, role)| Node { q: *q, role }).collect();

@@ -77,7 +77,7 @@ pub fn verify(
         }
     }
     let within = |m: &[f64; 6], l: Option<&[f64; 6]>| {
-        l.is_none_or(|l| (0..6).all(|i| m[i] <= l[i] * (1.0 + tol::SMOOTH_RATE_SLACK)))
+        l.map_or(true, |l| (0..6).all(|i| m[i] <= l[i] * (1.0 + tol::SMOOTH_RATE_SLACK)))
     };
     let velocity_ok = within(&vel, robot.max_velocity());
     let acceleration_ok = within(&acc, robot.max_acceleration());
