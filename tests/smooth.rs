@@ -373,6 +373,9 @@ fn check_result(r: &SmoothResult, joints: &[Joints], at: &[usize], window: usize
         }
     }
     for s in &r.summary.switches {
+        assert!(s.verified.limits_ok, "switch at {}: {:?}", s.at, s.verified);
+        // A window's maxima cannot exceed the whole trajectory's.
+        assert!((0..6).all(|i| s.verified.max_abs_acceleration[i] <= v.max_abs_acceleration[i]));
         assert!(s.samples >= s.lower_bound_samples);
         assert!((s.added_duration - s.samples as f64 * r.summary.h).abs() < 1e-12);
     }
@@ -426,6 +429,28 @@ fn wrist_flip_switch_is_smoothed_within_every_limit() {
     let last: Vec<f64> = lines[lines.len() - 1].split(',').map(|v| v.parse().unwrap()).collect();
     assert_eq!(last[7], 2.0);
     assert_eq!(last[0], r.summary.duration);
+}
+
+#[test]
+fn two_close_switches_share_the_path_without_overlap() {
+    // Flip at point 30 and back at point 42: the windows (20 points each side) would overlap; the
+    // second may not reach back past the first's arrival point.
+    let robot = Robot::akb_irv1();
+    let (n, h) = (90usize, 0.02);
+    let (poses, plan_a) = smooth_reference(&robot, n, h, [0.2, 0.3, -0.3, 1.1, 0.6, 0.2], [0.1, 0.05, 0.05, 0.1, 0.1, 0.2], [0.0, 1.0, 2.0, 0.5, 0.3, 0.0]);
+    let a = branch_of(&robot, &poses[0], &plan_a[0]).unwrap();
+    let mut joints = plan_a.clone();
+    let mut labels = vec![a; n];
+    for k in 29..41 {
+        joints[k] = ik(&robot, &poses[k]).unwrap().get(a.flipped()).unwrap().q;
+        labels[k] = a.flipped();
+    }
+    let at = reconfigurations(&labels, &joints, None);
+    assert_eq!(at, vec![30, 42]);
+    let settings = settings_for(n, h);
+    let r = smooth(&robot, LimitSet::Table1, &poses, &joints, &labels, &at, &settings).unwrap();
+    check_result(&r, &joints, &at, settings.window);
+    assert_eq!(r.trajectory.samples.last().unwrap().segment, 4);
 }
 
 #[test]

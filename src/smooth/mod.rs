@@ -19,7 +19,8 @@
 //! continuity through 3 pinned samples at each end), and per tracking sample two second-order cones
 //! bounding the linearised tool deviation. [`solve`] calls Clarabel and searches the shortest `m`.
 //! Windows are processed left to right; a window never reaches back past the previous
-//! reconfiguration's arrival point.
+//! reconfiguration's arrival point, nor forward past the next one's departure point (both are
+//! pinned), so close reconfigurations share the samples between them without overlapping.
 //!
 //! **Verification.** [`verify`] recomputes every limit from the output samples by finite
 //! differences and the tool deviation with true FK.
@@ -274,6 +275,10 @@ pub struct SwitchSummary {
     pub iterations: u32,
     /// Number of solves the duration search made.
     pub attempts: usize,
+    /// The verified figures over this reconfiguration's window in the final trajectory: from
+    /// point `at - 1 - window` to point `at + window` (clipped to the path), reconfiguration
+    /// samples included.
+    pub verified: Verified,
 }
 
 /// Wall-clock figures of one reconfiguration (kept apart: they differ from run to run).

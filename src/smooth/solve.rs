@@ -224,7 +224,7 @@ pub fn smooth(
     let mut floor = 0usize;
     let mut switches = Vec::new();
     let mut timings = Vec::new();
-    for &at in reconfig_at {
+    for (j, &at) in reconfig_at.iter().enumerate() {
         let t0 = Instant::now();
         // Window stage: old point `at - 1` (0-based at - 2), new point `at` (0-based at - 1).
         let sk = nodes
@@ -233,7 +233,10 @@ pub fn smooth(
             .unwrap_or(0);
         let sk1 = sk + 1;
         let a = floor.max(sk.saturating_sub(settings.window));
-        let b = (nodes.len() - 1).min(sk1 + settings.window);
+        // The window ends at the latest at the next reconfiguration's departure point, which is
+        // pinned (the jump to the next branch is that reconfiguration's business).
+        let ceiling = reconfig_at.get(j + 1).map_or(nodes.len() - 1, |&next| sk + (next - at));
+        let b = ceiling.min(sk1 + settings.window);
         let pin_before = BOUNDARY.min(sk - a);
         let pin_after = BOUNDARY.min(b - sk1);
         let kind_of = |idx: usize| -> WindowSample {
@@ -326,6 +329,7 @@ pub fn smooth(
             status: sol.status,
             iterations: sol.iterations,
             attempts,
+            verified: empty_verified(),
         });
         timings.push(SwitchTiming { at, solve_time_s: sol.solve_time_s, search_time_s: t0.elapsed().as_secs_f64() });
     }
@@ -343,6 +347,17 @@ pub fn smooth(
         .collect();
     let trajectory = Trajectory { h, samples };
     let verified = verify(robot, limits, poses, &trajectory, settings)?;
+    // Per-reconfiguration verified figures, over each window's final extent.
+    let index_of = |p: usize| {
+        trajectory.samples.iter().position(|s| s.role == SampleRole::Tracking { point: p }).unwrap_or(0)
+    };
+    let mut switches = switches;
+    for (sw, _) in switches.iter_mut().zip(0..) {
+        let first = index_of((sw.at - 1).saturating_sub(settings.window).max(1));
+        let last = index_of((sw.at + settings.window).min(n));
+        let part = Trajectory { h, samples: trajectory.samples[first..=last].to_vec() };
+        sw.verified = verify(robot, limits, poses, &part, settings)?;
+    }
     let summary = SmoothSummary {
         h,
         samples: trajectory.samples.len(),
@@ -357,4 +372,23 @@ pub fn smooth(
         summary,
         timings: SmoothTimings { switches: timings, total_s: started.elapsed().as_secs_f64() },
     })
+}
+
+/// Placeholder figures, replaced once the whole trajectory exists.
+fn empty_verified() -> super::Verified {
+    super::Verified {
+        max_abs_velocity: [0.0; 6],
+        velocity_limit: None,
+        max_abs_acceleration: [0.0; 6],
+        acceleration_limit: None,
+        max_abs_jerk: [0.0; 6],
+        max_position_limit_excess: 0.0,
+        max_tool_position_deviation_m: 0.0,
+        max_tool_orientation_deviation_rad: 0.0,
+        position_ok: true,
+        velocity_ok: true,
+        acceleration_ok: true,
+        tool_deviation_ok: true,
+        limits_ok: true,
+    }
 }
