@@ -104,16 +104,22 @@ fn bench(cr: &mut Criterion) {
         sw.added_duration,
         r.summary.verified.limits_ok
     );
-    cr.bench_function("smooth_window_6x200_qdldl", |b| {
+    let mut g = cr.benchmark_group("smooth_window");
+    g.sample_size(20);
+    g.bench_function("6x201_qdldl", |b| {
         b.iter(|| std::hint::black_box(solve_window(&w, &c.settings).unwrap()))
     });
-    cr.bench_function("smooth_one_switch_plan_with_duration_search", |b| {
+    g.finish();
+    let mut g = cr.benchmark_group("smooth_plan");
+    g.sample_size(10);
+    g.bench_function("one_switch_with_duration_search", |b| {
         b.iter(|| {
             std::hint::black_box(
                 smooth(&c.robot, LimitSet::Table1, &c.poses, &c.joints, &c.labels, &[c.at], &c.settings).unwrap(),
             )
         })
     });
+    g.finish();
 }
 
 criterion_group!(benches, bench);
