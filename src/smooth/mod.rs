@@ -22,7 +22,7 @@
 //! reconfiguration's arrival point, nor forward past the next one's departure point (both are
 //! pinned), so close reconfigurations share the samples between them without overlapping.
 //!
-//! **Verification.** [`verify`] recomputes every limit from the output samples by finite
+//! **Verification.** [`verify()`] recomputes every limit from the output samples by finite
 //! differences and the tool deviation with true FK.
 //!
 //! A mathematical outcome (infeasible, iteration limit) is a [`Status`] in the summary, never an
@@ -116,7 +116,7 @@ pub struct SmoothSettings {
     /// Bound on the linearised tool orientation deviation on tracking samples, radians.
     pub max_orientation_deviation: f64,
     /// Per-joint trust region on tracking samples, radians: `|q - q_plan| <=` this. It keeps the
-    /// linearisation of the tool-deviation cones valid (see [`tol::SMOOTH_LINEARISATION_MARGIN`]).
+    /// linearisation of the tool-deviation cones valid (see [`crate::tol::SMOOTH_LINEARISATION_MARGIN`]).
     pub max_joint_deviation: f64,
     /// Largest number of reconfiguration samples the duration search tries.
     pub max_reconfiguration_samples: usize,
@@ -313,11 +313,11 @@ pub struct Verified {
     pub max_tool_orientation_deviation_rad: f64,
     /// Every joint value inside its position limits (slack [`crate::tol::SMOOTH_POSITION_SLACK`]).
     pub position_ok: bool,
-    /// Every velocity within its limit (relative slack [`tol::SMOOTH_RATE_SLACK`]).
+    /// Every velocity within its limit (relative slack [`crate::tol::SMOOTH_RATE_SLACK`]).
     pub velocity_ok: bool,
     /// Every acceleration within its limit (same slack).
     pub acceleration_ok: bool,
-    /// Tool deviation within the bounds plus [`tol::SMOOTH_LINEARISATION_MARGIN`].
+    /// Tool deviation within the bounds plus [`crate::tol::SMOOTH_LINEARISATION_MARGIN`].
     pub tool_deviation_ok: bool,
     /// All of the above.
     pub limits_ok: bool,

@@ -3,7 +3,7 @@
 //! Stages, named after the method: **timeline** (one tracking sample per point), per
 //! reconfiguration **window** (pin boundary and end points, mark tracking samples), **duration
 //! search** (the fewest reconfiguration samples whose window solves), **splice** (write the solved
-//! window back), and finally **verify** ([`super::verify`]).
+//! window back), and finally **verify** ([`super::verify()`]).
 
 use std::time::Instant;
 
