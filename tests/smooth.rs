@@ -464,7 +464,7 @@ fn random_switching_plans_hold_every_limit() {
         any::<bool>(),
         25usize..55,
     );
-    runner(6)
+    runner(10)
         .run(&strategy, |(offset, amp, phase, elbow, k_switch)| {
             let (n, h) = (80usize, 0.02);
             // Around a pose with the wrist bent (q5 away from 0) and q4 large enough for a flip.
