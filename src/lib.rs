@@ -11,6 +11,7 @@ pub mod kinematics;
 pub mod path;
 pub mod plan;
 pub mod robot;
+pub mod smooth;
 pub mod timing;
 pub mod tol;
 
