@@ -7,6 +7,7 @@ pub mod kinematics;
 pub mod path;
 pub mod plan;
 pub mod robot;
+pub mod survey;
 pub mod timing;
 pub mod tol;
 

@@ -43,3 +43,9 @@ pub const SAME_JOINTS: f64 = 1e-7;
 
 /// Smallest nominal time step between path points, seconds (see [`crate::timing::Timing::time_step`]).
 pub const MIN_TIME_STEP: f64 = 1e-3;
+
+/// Safety margin (metres) of the survey's reach culling ([`crate::survey::position_cull`],
+/// [`crate::survey::full_cull`]): a grid point is culled only when it is out of reach by more than
+/// this, far more than the reach slack [`ELBOW_REACH`] allows IK (about `1e-11` m here), so culling
+/// never removes a point IK would accept.
+pub const SURVEY_CULL_MARGIN: f64 = 1e-9;

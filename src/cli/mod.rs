@@ -7,6 +7,7 @@ use clap::{Parser, Subcommand};
 
 mod kin;
 mod output;
+mod survey;
 
 /// ikpath: optimal IK configuration selection along Cartesian paths for 6-axis arms.
 #[derive(Debug, Parser)]
@@ -22,6 +23,8 @@ enum Command {
     Fk(kin::FkArgs),
     /// Inverse kinematics: all eight labelled branches at a pose (metres, radians).
     Ik(kin::IkArgs),
+    /// Workspace surveys (the paper's Tables 3 and 4): per grid point, which branches are available.
+    Survey(survey::SurveyArgs),
 }
 
 /// Parses the command line and runs the subcommand.
@@ -30,5 +33,6 @@ pub fn run() -> Result<ExitCode> {
     match cli.command {
         Command::Fk(a) => kin::fk(a),
         Command::Ik(a) => kin::ik(a),
+        Command::Survey(a) => survey::run(a),
     }
 }

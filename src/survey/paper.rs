@@ -1,0 +1,230 @@
+//! The paper's Tables 3 and 4 ([`PAPER_TABLES_JSON`], `baselines/data/paper_tables_3_4.json`) beside
+//! ikpath's counts, with a note per difference derived from the counts themselves.
+//!
+//! Column mapping: the paper's "No joint limitation" column is compared with ikpath's `none` set and
+//! its "Joint limitation" column with the `survey` set (the limits Section 3.2.1 states for the
+//! survey); ikpath's `table1` count is shown beside them. The comparison is meaningful only at the
+//! paper's settings ([`super::SurveySettings::default`]); [`PaperComparison::paper_settings`] says
+//! whether they were used.
+
+use serde::{Deserialize, Serialize};
+
+use super::result::SurveyResult;
+use super::settings::{SurveyKind, SurveySettings};
+use crate::error::{Error, Result};
+use crate::kinematics::Branch;
+use crate::robot::{LimitSet, Robot};
+
+/// The paper's Tables 3 and 4 as published (JSON text of `baselines/data/paper_tables_3_4.json`).
+pub const PAPER_TABLES_JSON: &str = include_str!("../../baselines/data/paper_tables_3_4.json");
+
+/// One row of a published table.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PaperTableRow {
+    /// Configuration 1..4.
+    pub config: u8,
+    /// Name (configuration 4 corrected to rear-below).
+    pub name: String,
+    /// "No joint limitation (points)".
+    pub no_limits: u64,
+    /// "Joint limitation (points)".
+    pub with_limits: u64,
+}
+
+/// The published tables.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PaperTables {
+    /// Citation of the tables.
+    pub source: String,
+    /// What the two columns mean.
+    pub column_meaning: String,
+    /// The grid the paper states.
+    pub grid: String,
+    /// Table 3 (position survey).
+    pub table3: Vec<PaperTableRow>,
+    /// Table 4 (full survey).
+    pub table4: Vec<PaperTableRow>,
+}
+
+impl PaperTables {
+    /// Parses [`PAPER_TABLES_JSON`].
+    ///
+    /// # Errors
+    /// [`Error::InputFile`] if the shipped data file is malformed (a build defect).
+    ///
+    /// # Example
+    /// ```
+    /// let t = ikpath::survey::PaperTables::load().unwrap();
+    /// assert_eq!(t.table3[0].no_limits, 6348);
+    /// ```
+    pub fn load() -> Result<PaperTables> {
+        serde_json::from_str(PAPER_TABLES_JSON).map_err(|e| Error::InputFile {
+            path: "baselines/data/paper_tables_3_4.json".into(),
+            message: e.to_string(),
+        })
+    }
+}
+
+/// One configuration: the paper's two numbers, ours, and what the difference says.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PaperRow {
+    /// Configuration 1..4 (label `"1"`..`"4"`).
+    pub config: u8,
+    /// The paper's "No joint limitation" count.
+    pub paper_no_limits: u64,
+    /// The paper's "Joint limitation" count.
+    pub paper_with_limits: u64,
+    /// Our count with no limits (compared with `paper_no_limits`), if computed.
+    pub ours_none: Option<u64>,
+    /// Our count with the survey limits (compared with `paper_with_limits`), if computed.
+    pub ours_survey: Option<u64>,
+    /// Our count with Table 1's limits, if computed.
+    pub ours_table1: Option<u64>,
+    /// One note per difference, derived from the numbers.
+    pub notes: Vec<String>,
+}
+
+/// The comparison of one result with the paper's table for its kind.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PaperComparison {
+    /// `"Table 3"` or `"Table 4"`.
+    pub table: String,
+    /// Citation.
+    pub source: String,
+    /// Which of our limit sets each paper column is compared with.
+    pub columns: String,
+    /// Whether the result used the paper's grid, orientation(s) and the whole grid.
+    pub paper_settings: bool,
+    /// Rows for configurations 1..4.
+    pub rows: Vec<PaperRow>,
+    /// Notes about the table as a whole.
+    pub notes: Vec<String>,
+}
+
+/// Compares a (whole-grid) result with the paper's Table 3 (position) or Table 4 (full).
+///
+/// The notes are derived from the counts: a paper count above our geometric (no-limit) count, a
+/// limited count above the unlimited one, a configuration that can never be inside Table 1's limits
+/// (`theta3 >= atan2(d4, a3)` for configurations 2 and 3, checked against the robot), and the size
+/// and sign of each difference.
+///
+/// # Errors
+/// As [`PaperTables::load`].
+///
+/// # Example
+/// ```
+/// use ikpath::survey::{paper_comparison, survey_position, Axis, SurveySettings};
+/// let robot = ikpath::Robot::akb_irv1();
+/// let mut s = SurveySettings::default();
+/// (s.x, s.y, s.z) = (Axis::new(0.3, 0.6, 4), Axis::new(-0.2, 0.2, 3), Axis::new(0.2, 0.6, 3));
+/// let c = paper_comparison(&robot, &survey_position(&robot, &s).unwrap()).unwrap();
+/// assert_eq!(c.table, "Table 3");
+/// assert!(!c.paper_settings);
+/// ```
+pub fn paper_comparison(robot: &Robot, result: &SurveyResult) -> Result<PaperComparison> {
+    let tables = PaperTables::load()?;
+    let (table, rows) = match result.kind {
+        SurveyKind::Position => ("Table 3", &tables.table3),
+        SurveyKind::Full => ("Table 4", &tables.table4),
+    };
+    let paper = SurveySettings::default();
+    let s = &result.settings;
+    let paper_settings = s.x == paper.x
+        && s.y == paper.y
+        && s.z == paper.z
+        && s.shard == paper.shard
+        && match result.kind {
+            SurveyKind::Position => s.orientation == paper.orientation,
+            SurveyKind::Full => s.roll == paper.roll && s.pitch == paper.pitch && s.yaw == paper.yaw,
+        };
+    let ours = |set: LimitSet, config: u8| {
+        result
+            .set_counts(set)
+            .and_then(|c| c.branches.get(Branch::PAPER[(config - 1) as usize]))
+    };
+    let dh = robot.dh();
+    let forearm_angle = dh[3].d.atan2(dh[2].a);
+    let table1_q3_max = robot.limits()[2].max + dh[2].offset;
+    let mut table_notes = Vec::new();
+    if !paper_settings {
+        table_notes.push(
+            "these settings are not the paper's (grid, orientation or shard differ): the numbers are not comparable"
+                .to_string(),
+        );
+    }
+    let grid = s.grid_points();
+    let out_rows = rows
+        .iter()
+        .map(|row| {
+            let (none, survey, table1) = (
+                ours(LimitSet::None, row.config),
+                ours(LimitSet::Survey, row.config),
+                ours(LimitSet::Table1, row.config),
+            );
+            let mut notes = Vec::new();
+            let pct = |a: u64, b: u64| if b == 0 { f64::INFINITY } else { 100.0 * (a as f64 - b as f64) / b as f64 };
+            if let Some(n) = none {
+                if n != row.no_limits {
+                    notes.push(format!(
+                        "no limits: ours {n} vs paper {} ({:+.1}% of the paper's)",
+                        row.no_limits,
+                        pct(n, row.no_limits)
+                    ));
+                }
+                if row.with_limits > n {
+                    notes.push(format!(
+                        "the paper's limited count {} exceeds our unlimited (purely geometric) count {n}: limits can only remove points, so no limit set reproduces it on this grid",
+                        row.with_limits
+                    ));
+                }
+            }
+            if let Some(v) = survey {
+                if v != row.with_limits {
+                    notes.push(format!(
+                        "survey limits: ours {v} vs paper {} ({:+.1}% of the paper's)",
+                        row.with_limits,
+                        pct(v, row.with_limits)
+                    ));
+                }
+                if none == Some(v) {
+                    notes.push("the survey limits remove no point here: with |q2|, |q3|, |q5| <= 5pi/6 the loss comes from q5 alone, and this configuration never needs |q5| > 5pi/6 on this grid".into());
+                }
+            }
+            if row.no_limits < row.with_limits {
+                notes.push("the paper's limited count exceeds its own unlimited count".into());
+            }
+            if let Some(t) = table1 {
+                let bends_up = matches!(row.config, 2 | 3);
+                if bends_up && forearm_angle > table1_q3_max {
+                    notes.push(format!(
+                        "Table 1 limits: ours {t}; by Table 2 this configuration has theta3 >= atan2(d4, a3) = {:.1} deg > q3 max {:.1} deg, so it is never inside Table 1's limits",
+                        forearm_angle.to_degrees(),
+                        table1_q3_max.to_degrees()
+                    ));
+                } else if t != row.with_limits {
+                    notes.push(format!("Table 1 limits: ours {t} (the paper's limited column uses the survey limits)"));
+                }
+            }
+            if row.no_limits > grid {
+                notes.push(format!("the paper's count exceeds the {grid} grid points"));
+            }
+            PaperRow {
+                config: row.config,
+                paper_no_limits: row.no_limits,
+                paper_with_limits: row.with_limits,
+                ours_none: none,
+                ours_survey: survey,
+                ours_table1: table1,
+                notes,
+            }
+        })
+        .collect();
+    Ok(PaperComparison {
+        table: table.into(),
+        source: tables.source,
+        columns: "paper 'No joint limitation' vs ours 'none'; paper 'Joint limitation' vs ours 'survey' (Section 3.2.1's limits); ours 'table1' shown beside".into(),
+        paper_settings,
+        rows: out_rows,
+        notes: table_notes,
+    })
+}
