@@ -144,7 +144,15 @@ pub fn paper_comparison(robot: &Robot, result: &SurveyResult) -> Result<PaperCom
     };
     let dh = robot.dh();
     let forearm_angle = dh[3].d.atan2(dh[2].a);
-    let table1_q3_max = robot.limits()[2].max + dh[2].offset;
+    // Configurations 2 and 3 have theta3 = beta + atan2(d4, a3) with beta in [0, pi] (Table 2), so
+    // q3 = theta3 - offset3 sweeps an arc of length pi; it can never be inside Table 1's q3 range if
+    // that arc misses the range modulo 2pi.
+    let q3_arc = forearm_angle - dh[2].offset;
+    let q3 = robot.limits()[2];
+    let bent_never_in_table1 = (-2..=2).all(|k| {
+        let lo = q3_arc + k as f64 * 2.0 * std::f64::consts::PI;
+        lo > q3.max || lo + std::f64::consts::PI < q3.min
+    });
     let mut table_notes = Vec::new();
     if !paper_settings {
         table_notes.push(
@@ -195,11 +203,13 @@ pub fn paper_comparison(robot: &Robot, result: &SurveyResult) -> Result<PaperCom
             }
             if let Some(t) = table1 {
                 let bends_up = matches!(row.config, 2 | 3);
-                if bends_up && forearm_angle > table1_q3_max {
+                if bends_up && bent_never_in_table1 {
                     notes.push(format!(
-                        "Table 1 limits: ours {t}; by Table 2 this configuration has theta3 >= atan2(d4, a3) = {:.1} deg > q3 max {:.1} deg, so it is never inside Table 1's limits",
-                        forearm_angle.to_degrees(),
-                        table1_q3_max.to_degrees()
+                        "Table 1 limits: ours {t}; by Table 2 this configuration has theta3 = beta + atan2(d4, a3) with beta in [0, 180] deg, so q3 lies in [{:.1}, {:.1}] deg (mod 360), which misses Table 1's q3 range [{:.1}, {:.1}] deg: it is never inside Table 1's limits",
+                        q3_arc.to_degrees(),
+                        (q3_arc + std::f64::consts::PI).to_degrees(),
+                        q3.min.to_degrees(),
+                        q3.max.to_degrees()
                     ));
                 } else if t != row.with_limits {
                     notes.push(format!("Table 1 limits: ours {t} (the paper's limited column uses the survey limits)"));
