@@ -1,9 +1,44 @@
-//! Placeholder: filled in by the survey work.
-use criterion::{criterion_group, criterion_main, Criterion};
+//! Survey speed at reduced grids: the position survey at the paper's grid (27000 points, one
+//! orientation) and the full survey at 12^3 positions x 8^3 orientations, all three limit sets. Each
+//! benchmark prints its counts once, as the correctness witness next to the timing. The full
+//! paper-resolution run is timed with the release binary (see the survey issue's closing note).
+use std::f64::consts::PI;
 
-fn placeholder(c: &mut Criterion) {
-    c.bench_function("survey_placeholder", |b| b.iter(|| std::hint::black_box(1 + 1)));
+use criterion::{criterion_group, criterion_main, Criterion};
+use ikpath::robot::{LimitSet, Robot};
+use ikpath::survey::{survey_full, survey_position, Axis, SurveyResult, SurveySettings};
+
+fn witness(name: &str, r: &SurveyResult) {
+    for c in &r.counts {
+        let labels: Vec<String> = c.branches.0.iter().map(|(b, n)| format!("{}={n}", b.label())).collect();
+        eprintln!("{name} {:<6} {}  any8={}", c.set.name(), labels.join(" "), c.any_all8);
+    }
 }
 
-criterion_group!(benches, placeholder);
+fn bench(c: &mut Criterion) {
+    let robot = Robot::akb_irv1();
+    let paper = SurveySettings::default();
+    witness("position(30^3)", &survey_position(&robot, &paper).unwrap());
+    c.bench_function("survey_position_paper_grid_3_sets", |b| {
+        b.iter(|| survey_position(&robot, std::hint::black_box(&paper)).unwrap())
+    });
+
+    let mut reduced = SurveySettings::default();
+    reduced.x = Axis::new(-1.2, 1.2, 12);
+    reduced.y = Axis::new(-1.2, 1.2, 12);
+    reduced.z = Axis::new(0.0, 1.2, 12);
+    let a = Axis::new(-PI / 2.0, PI / 2.0, 8);
+    (reduced.roll, reduced.pitch, reduced.yaw) = (a, a, a);
+    witness("full(12^3 x 8^3)", &survey_full(&robot, &reduced).unwrap());
+    c.bench_function("survey_full_12cubed_x_8cubed_3_sets", |b| {
+        b.iter(|| survey_full(&robot, std::hint::black_box(&reduced)).unwrap())
+    });
+    let mut survey_only = reduced.clone();
+    survey_only.limit_sets = vec![LimitSet::Survey];
+    c.bench_function("survey_full_12cubed_x_8cubed_survey_limits", |b| {
+        b.iter(|| survey_full(&robot, std::hint::black_box(&survey_only)).unwrap())
+    });
+}
+
+criterion_group!(benches, bench);
 criterion_main!(benches);
