@@ -23,12 +23,16 @@ fn bench(c: &mut Criterion) {
         b.iter(|| survey_position(&robot, std::hint::black_box(&paper)).unwrap())
     });
 
-    let mut reduced = SurveySettings::default();
-    reduced.x = Axis::new(-1.2, 1.2, 12);
-    reduced.y = Axis::new(-1.2, 1.2, 12);
-    reduced.z = Axis::new(0.0, 1.2, 12);
     let a = Axis::new(-PI / 2.0, PI / 2.0, 8);
-    (reduced.roll, reduced.pitch, reduced.yaw) = (a, a, a);
+    let reduced = SurveySettings {
+        x: Axis::new(-1.2, 1.2, 12),
+        y: Axis::new(-1.2, 1.2, 12),
+        z: Axis::new(0.0, 1.2, 12),
+        roll: a,
+        pitch: a,
+        yaw: a,
+        ..SurveySettings::default()
+    };
     witness("full(12^3 x 8^3)", &survey_full(&robot, &reduced).unwrap());
     c.bench_function("survey_full_12cubed_x_8cubed_3_sets", |b| {
         b.iter(|| survey_full(&robot, std::hint::black_box(&reduced)).unwrap())

@@ -7,8 +7,7 @@ use std::f64::consts::PI;
 use ikpath::kinematics::{expand_copies, ik, Branch, Pose};
 use ikpath::robot::{DhRow, JointLimit, LimitSet, Robot};
 use ikpath::survey::{
-    bit, merge, read_csv, survey, survey_full, survey_position, Axis, Shard, SurveyKind, SurveyResult,
-    SurveySettings,
+    bit, merge, read_csv, survey, survey_full, survey_position, Axis, Shard, SurveyKind, SurveyResult, SurveySettings,
 };
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngSeed, TestRunner};
@@ -53,7 +52,8 @@ fn reference(kind: SurveyKind, robot: &Robot, s: &SurveySettings) -> Vec<(u64, u
             for b in Branch::ALL {
                 let ok = orientations.iter().all(|rpy| {
                     let sols = ik(robot, &Pose::from_xyz_rpy(s.position(p), *rpy).unwrap()).unwrap();
-                    sols.get(b).is_some_and(|sol| !expand_copies(robot, *set, &sol.q).is_empty())
+                    sols.get(b)
+                        .is_some_and(|sol| !expand_copies(robot, *set, &sol.q).is_empty())
                 });
                 if ok {
                     bits |= bit(*set, b);
@@ -72,13 +72,16 @@ fn fast(r: &SurveyResult) -> Vec<(u64, u32)> {
 }
 
 fn small() -> SurveySettings {
-    let mut s = SurveySettings::default();
-    s.x = Axis::new(-0.9, 0.9, 9);
-    s.y = Axis::new(-0.7, 0.7, 6);
-    s.z = Axis::new(0.0, 1.2, 7);
     let a = Axis::new(-PI / 2.0, PI / 2.0, 4);
-    (s.roll, s.pitch, s.yaw) = (a, a, a);
-    s
+    SurveySettings {
+        x: Axis::new(-0.9, 0.9, 9),
+        y: Axis::new(-0.7, 0.7, 6),
+        z: Axis::new(0.0, 1.2, 7),
+        roll: a,
+        pitch: a,
+        yaw: a,
+        ..SurveySettings::default()
+    }
 }
 
 /// A robot that exercises what the AKB preset does not: joint offsets, a joint range wider than 2pi
@@ -90,7 +93,10 @@ fn odd_robot() -> Robot {
     dh[2].offset = -0.4;
     dh[4].offset = 0.3;
     let mut limits = *akb.limits();
-    limits[0] = JointLimit { min: -1.5 * PI, max: 1.5 * PI };
+    limits[0] = JointLimit {
+        min: -1.5 * PI,
+        max: 1.5 * PI,
+    };
     limits[2] = JointLimit { min: -2.5, max: 2.0 };
     limits[5] = JointLimit { min: -1.0, max: 2.0 };
     Robot::new("odd", "test", dh, limits, None, None).unwrap()
@@ -102,7 +108,13 @@ fn fast_path_equals_direct_loop_on_small_grid() {
         let s = small();
         for kind in [SurveyKind::Position, SurveyKind::Full] {
             let r = survey(kind, &robot, &s).unwrap();
-            assert_eq!(fast(&r), reference(kind, &robot, &s), "{} {}", robot.name(), kind.name());
+            assert_eq!(
+                fast(&r),
+                reference(kind, &robot, &s),
+                "{} {}",
+                robot.name(),
+                kind.name()
+            );
             assert_eq!(r.computed, s.grid_points());
         }
     }
@@ -224,7 +236,10 @@ fn merge_of_shards_equals_whole() {
         // Missing, duplicated, mismatched shards are refused.
         let part = |k, n| survey(kind, &robot, &s.with_shard(Shard { index: k, count: n })).unwrap();
         assert!(merge(&[part(1, 2)]).unwrap_err().to_string().contains("missing"));
-        assert!(merge(&[part(1, 2), part(1, 2)]).unwrap_err().to_string().contains("twice"));
+        assert!(merge(&[part(1, 2), part(1, 2)])
+            .unwrap_err()
+            .to_string()
+            .contains("twice"));
         assert!(merge(&[part(1, 2), part(2, 3)]).is_err());
         let mut other = s.with_shard(Shard { index: 2, count: 2 });
         other.orientation[0] += 0.1;
@@ -261,7 +276,8 @@ fn json_and_csv_round_trip() {
 #[test]
 fn bad_settings_are_refused_with_the_field_named() {
     let robot = Robot::akb_irv1();
-    let cases: Vec<(&str, Box<dyn Fn(&mut SurveySettings)>)> = vec![
+    type Edit = Box<dyn Fn(&mut SurveySettings)>;
+    let cases: Vec<(&str, Edit)> = vec![
         ("x.max", Box::new(|s| s.x = Axis::new(1.0, -1.0, 5))),
         ("y.max", Box::new(|s| s.y = Axis::new(0.5, 0.5, 5))),
         ("z.samples", Box::new(|s| s.z.samples = 0)),
@@ -270,7 +286,10 @@ fn bad_settings_are_refused_with_the_field_named() {
         ("pitch.samples", Box::new(|s| s.pitch = Axis::new(0.0, 1.0, 1))),
         ("orientation[1]", Box::new(|s| s.orientation[1] = f64::NAN)),
         ("limit_sets", Box::new(|s| s.limit_sets.clear())),
-        ("limit_sets", Box::new(|s| s.limit_sets = vec![LimitSet::None, LimitSet::None])),
+        (
+            "limit_sets",
+            Box::new(|s| s.limit_sets = vec![LimitSet::None, LimitSet::None]),
+        ),
         ("shard", Box::new(|s| s.shard = Shard { index: 3, count: 2 })),
         ("shard", Box::new(|s| s.shard = Shard { index: 0, count: 2 })),
     ];
@@ -290,7 +309,9 @@ fn bad_settings_are_refused_with_the_field_named() {
 fn cli_json_has_stable_fields_and_bad_input_fails_in_one_line() {
     let exe = env!("CARGO_BIN_EXE_ikpath");
     let out = std::process::Command::new(exe)
-        .args(["survey", "position", "--json", "--x", "0.2", "0.6", "3", "--y", "-0.2", "0.2", "3"])
+        .args([
+            "survey", "position", "--json", "--x", "0.2", "0.6", "3", "--y", "-0.2", "0.2", "3",
+        ])
         .args(["--z", "0.2", "0.6", "3", "--limits", "survey"])
         .output()
         .unwrap();
@@ -321,10 +342,14 @@ fn cli_shards_merge_to_the_whole_run() {
     let exe = env!("CARGO_BIN_EXE_ikpath");
     let dir = std::env::temp_dir().join(format!("ikpath-survey-merge-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let grid = ["--x", "-0.6", "0.6", "5", "--y", "-0.6", "0.6", "4", "--z", "0.1", "0.9", "4"];
+    let grid = [
+        "--x", "-0.6", "0.6", "5", "--y", "-0.6", "0.6", "4", "--z", "0.1", "0.9", "4",
+    ];
     let run = |extra: &[&str], out: &std::path::Path| {
         let st = std::process::Command::new(exe)
-            .args(["survey", "full", "--roll", "-1", "1", "3", "--pitch", "-1", "1", "3", "--yaw", "-1", "1", "3"])
+            .args([
+                "survey", "full", "--roll", "-1", "1", "3", "--pitch", "-1", "1", "3", "--yaw", "-1", "1", "3",
+            ])
             .args(grid)
             .args(extra)
             .arg("--out")
@@ -349,6 +374,45 @@ fn cli_shards_merge_to_the_whole_run() {
         .output()
         .unwrap();
     assert!(st.status.success(), "{}", String::from_utf8_lossy(&st.stderr));
-    assert_eq!(std::fs::read(&merged).unwrap(), std::fs::read(&whole).unwrap(), "same bytes");
+    assert_eq!(
+        std::fs::read(&merged).unwrap(),
+        std::fs::read(&whole).unwrap(),
+        "same bytes"
+    );
     std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn svgs_show_every_projected_cell_and_are_deterministic() {
+    let robot = Robot::akb_irv1();
+    let r = survey_full(&robot, &small()).unwrap();
+    let base = std::env::temp_dir().join(format!("ikpath-survey-svg-{}", std::process::id()));
+    let (a, b) = (base.join("a"), base.join("b"));
+    let fa = ikpath::survey::write_svgs(&r, &a).unwrap();
+    let fb = ikpath::survey::write_svgs(&r, &b).unwrap();
+    assert_eq!(fa.len(), 3 * 8);
+    assert!(fa[0].ends_with("full-none-1.svg") && fa[23].ends_with("full-table1-4f.svg"));
+    let s = &r.settings;
+    for (pa, pb) in fa.iter().zip(&fb) {
+        let text = std::fs::read_to_string(pa).unwrap();
+        assert_eq!(text, std::fs::read_to_string(pb).unwrap(), "same bytes");
+        let name = pa.file_stem().unwrap().to_str().unwrap();
+        let mut parts = name.split('-').skip(1);
+        let set: LimitSet = parts.next().unwrap().parse().unwrap();
+        let branch = Branch::from_label(parts.next().unwrap()).unwrap();
+        let mut cells = [
+            std::collections::BTreeSet::new(),
+            Default::default(),
+            Default::default(),
+        ];
+        for p in r.points.iter().filter(|p| r.available(p.index, set, branch)) {
+            let [i, j, k] = s.grid_index(p.index);
+            cells[0].insert((i, j));
+            cells[1].insert((i, k));
+            cells[2].insert((j, k));
+        }
+        let drawn = text.matches("<rect").count() - 1; // minus the background
+        assert_eq!(drawn, cells.iter().map(|c| c.len()).sum::<usize>(), "{name}");
+    }
+    std::fs::remove_dir_all(&base).ok();
 }

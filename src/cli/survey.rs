@@ -12,8 +12,8 @@ use serde::Serialize;
 
 use ikpath::robot::{LimitSet, Robot};
 use ikpath::survey::{
-    merge, paper_comparison, survey_with_progress, write_svgs, Axis, LabelCounts, PaperComparison, Shard,
-    SurveyKind, SurveyResult, SurveySettings,
+    merge, paper_comparison, survey_with_progress, write_svgs, Axis, LabelCounts, PaperComparison, Shard, SurveyKind,
+    SurveyResult, SurveySettings,
 };
 
 use super::output::print_json;
@@ -28,9 +28,9 @@ pub struct SurveyArgs {
 #[derive(Debug, Subcommand)]
 enum SurveyCommand {
     /// Table 3: availability per grid point at one fixed orientation.
-    Position(RunArgs),
+    Position(Box<RunArgs>),
     /// Table 4: a point counts for a branch only if every orientation of the grid is available.
-    Full(RunArgs),
+    Full(Box<RunArgs>),
     /// Combine shard results (written with --out) into the whole grid's result.
     Merge(MergeArgs),
 }
@@ -104,8 +104,8 @@ struct OutputArgs {
 
 pub fn run(a: SurveyArgs) -> Result<ExitCode> {
     match a.command {
-        SurveyCommand::Position(r) => run_survey(SurveyKind::Position, r),
-        SurveyCommand::Full(r) => run_survey(SurveyKind::Full, r),
+        SurveyCommand::Position(r) => run_survey(SurveyKind::Position, *r),
+        SurveyCommand::Full(r) => run_survey(SurveyKind::Full, *r),
         SurveyCommand::Merge(m) => run_merge(m),
     }
 }
@@ -251,7 +251,11 @@ fn finish(robot: &Robot, result: &SurveyResult, elapsed: Option<f64>, o: &Output
         yaw: full.then_some(s.yaw),
         orientations: if full { s.orientation_count() } else { 1 },
     };
-    let paper = if s.shard == Shard::WHOLE { Some(paper_comparison(robot, result)?) } else { None };
+    let paper = if s.shard == Shard::WHOLE {
+        Some(paper_comparison(robot, result)?)
+    } else {
+        None
+    };
     let summary = Summary {
         survey: result.kind.name(),
         robot: &result.robot,
@@ -272,8 +276,20 @@ fn finish(robot: &Robot, result: &SurveyResult, elapsed: Option<f64>, o: &Output
                 (
                     c.set,
                     BTreeMap::from([
-                        ("4", ExactlyOne { total: c.exactly_one_paper4(), by_label: &c.only_paper4 }),
-                        ("8", ExactlyOne { total: c.exactly_one_all8(), by_label: &c.only_all8 }),
+                        (
+                            "4",
+                            ExactlyOne {
+                                total: c.exactly_one_paper4(),
+                                by_label: &c.only_paper4,
+                            },
+                        ),
+                        (
+                            "8",
+                            ExactlyOne {
+                                total: c.exactly_one_all8(),
+                                by_label: &c.only_all8,
+                            },
+                        ),
                     ]),
                 )
             })
@@ -312,10 +328,18 @@ fn print_human(s: &Summary) {
         }
         let any = &s.any[set];
         let one = &s.exactly_one[set];
-        println!("{:>8}{:>8}{:>9}{:>9}", any["4"], any["8"], one["4"].total, one["8"].total);
+        println!(
+            "{:>8}{:>8}{:>9}{:>9}",
+            any["4"], any["8"], one["4"].total, one["8"].total
+        );
     }
     for (set, one) in &s.exactly_one {
-        let by: Vec<String> = one["4"].by_label.0.iter().map(|(b, n)| format!("{}: {n}", b.label())).collect();
+        let by: Vec<String> = one["4"]
+            .by_label
+            .0
+            .iter()
+            .map(|(b, n)| format!("{}: {n}", b.label()))
+            .collect();
         println!("only one of the 4 available, {}: {}", set.name(), by.join(", "));
     }
     if let Some(p) = &s.paper {
@@ -324,12 +348,20 @@ fn print_human(s: &Summary) {
         for n in &p.notes {
             println!("  note: {n}");
         }
-        println!("{:<7}{:>12}{:>12}{:>12}{:>12}{:>12}", "config", "paper none", "ours none", "paper lim", "ours survey", "ours table1");
+        println!(
+            "{:<7}{:>12}{:>12}{:>12}{:>12}{:>12}",
+            "config", "paper none", "ours none", "paper lim", "ours survey", "ours table1"
+        );
         let f = |v: Option<u64>| v.map_or("-".to_string(), |v| v.to_string());
         for r in &p.rows {
             println!(
                 "{:<7}{:>12}{:>12}{:>12}{:>12}{:>12}",
-                r.config, r.paper_no_limits, f(r.ours_none), r.paper_with_limits, f(r.ours_survey), f(r.ours_table1)
+                r.config,
+                r.paper_no_limits,
+                f(r.ours_none),
+                r.paper_with_limits,
+                f(r.ours_survey),
+                f(r.ours_table1)
             );
             for n in &r.notes {
                 println!("    - {n}");

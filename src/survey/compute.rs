@@ -94,30 +94,31 @@ pub fn survey_with_progress(
     let shard = settings.shard;
     let total = settings.grid_points();
     let first = shard.index - 1;
-    let in_shard = if total > first { (total - first).div_ceil(shard.count) } else { 0 };
+    let in_shard = if total > first {
+        (total - first).div_ceil(shard.count)
+    } else {
+        0
+    };
     const BATCH: u64 = 64;
     let batches = in_shard.div_ceil(BATCH);
     let per_batch: Vec<(Vec<PointBits>, u64)> = (0..batches)
         .into_par_iter()
-        .map_init(
-            Killers::default,
-            |killers, b| {
-                let mut points = Vec::new();
-                let mut culled = 0;
-                let lo = b * BATCH;
-                let hi = (lo + BATCH).min(in_shard);
-                for j in lo..hi {
-                    let p = first + j * shard.count;
-                    match engine.point(p, killers) {
-                        None => culled += 1,
-                        Some(0) => {}
-                        Some(bits) => points.push(PointBits { index: p, bits }),
-                    }
+        .map_init(Killers::default, |killers, b| {
+            let mut points = Vec::new();
+            let mut culled = 0;
+            let lo = b * BATCH;
+            let hi = (lo + BATCH).min(in_shard);
+            for j in lo..hi {
+                let p = first + j * shard.count;
+                match engine.point(p, killers) {
+                    None => culled += 1,
+                    Some(0) => {}
+                    Some(bits) => points.push(PointBits { index: p, bits }),
                 }
-                progress(hi - lo);
-                (points, culled)
-            },
-        )
+            }
+            progress(hi - lo);
+            (points, culled)
+        })
         .collect();
     let culled = per_batch.iter().map(|(_, c)| c).sum();
     let points = per_batch.into_iter().flat_map(|(p, _)| p).collect();

@@ -161,6 +161,17 @@ pub fn paper_comparison(robot: &Robot, result: &SurveyResult) -> Result<PaperCom
         );
     }
     let grid = s.grid_points();
+    let any_none = result.set_counts(LimitSet::None).map(|c| c.any_paper4);
+    let none_of = |config: u8| ours(LimitSet::None, config);
+    if let (Some(n1), Some(n2), Some(n3), Some(n4)) = (none_of(1), none_of(2), none_of(3), none_of(4)) {
+        let p = |c: usize| rows[c - 1].no_limits;
+        if n1 == n2 && n3 == n4 && (p(1) != p(2) || p(3) != p(4)) {
+            table_notes.push(format!(
+                "with no limits ours has 1 = 2 ({n1}) and 3 = 4 ({n3}): the law of cosines gives both elbows wherever a shoulder's arm reaches the wrist centre, so no-limit counts cannot differ within a shoulder; the paper's do (1: {}, 2: {}; 3: {}, 4: {}), so its 'no joint limitation' column is not pure reachability under Table 2's IK",
+                p(1), p(2), p(3), p(4)
+            ));
+        }
+    }
     let out_rows = rows
         .iter()
         .map(|row| {
@@ -195,7 +206,10 @@ pub fn paper_comparison(robot: &Robot, result: &SurveyResult) -> Result<PaperCom
                     ));
                 }
                 if none == Some(v) {
-                    notes.push("the survey limits remove no point here: with |q2|, |q3|, |q5| <= 5pi/6 the loss comes from q5 alone, and this configuration never needs |q5| > 5pi/6 on this grid".into());
+                    notes.push("the survey limits remove no point of this configuration on this grid".into());
+                }
+                if v == 0 && row.with_limits > 0 {
+                    notes.push("with the survey limits no grid point of ours has this configuration available (for every orientation of the grid, in the full survey)".into());
                 }
             }
             if row.no_limits < row.with_limits {
@@ -213,6 +227,14 @@ pub fn paper_comparison(robot: &Robot, result: &SurveyResult) -> Result<PaperCom
                     ));
                 } else if t != row.with_limits {
                     notes.push(format!("Table 1 limits: ours {t} (the paper's limited column uses the survey limits)"));
+                }
+            }
+            if let Some(any) = any_none {
+                if row.no_limits > any {
+                    notes.push(format!(
+                        "the paper's count {} exceeds the {any} grid points that any configuration reaches at all here (ours, no limits): no limit set or branch labelling can reach it on this grid",
+                        row.no_limits
+                    ));
                 }
             }
             if row.no_limits > grid {

@@ -175,8 +175,8 @@ impl SurveyResult {
             path: origin.to_string(),
             message,
         };
-        let r: SurveyResult = serde_json::from_str(text)
-            .map_err(|e| err(format!("line {}, column {}: {e}", e.line(), e.column())))?;
+        let r: SurveyResult =
+            serde_json::from_str(text).map_err(|e| err(format!("line {}, column {}: {e}", e.line(), e.column())))?;
         r.settings.validate().map_err(|e| err(e.to_string()))?;
         if r.points.windows(2).any(|w| w[0].index >= w[1].index) {
             return Err(err("points are not in increasing index order".into()));
@@ -268,7 +268,9 @@ pub fn read_csv<R: Read>(input: R, origin: &str) -> Result<Vec<PointBits>> {
     for (i, rec) in r.records().enumerate() {
         let line = i as u64 + 2;
         let rec = rec.map_err(|e| err(line, e.to_string()))?;
-        let index: u64 = rec[0].parse().map_err(|_| err(line, format!("bad index '{}'", &rec[0])))?;
+        let index: u64 = rec[0]
+            .parse()
+            .map_err(|_| err(line, format!("bad index '{}'", &rec[0])))?;
         let mut bits = 0;
         for (field, b) in rec.iter().skip(CSV_HEADER.len()).zip(&bits_of_column) {
             match field {

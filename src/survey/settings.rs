@@ -103,7 +103,10 @@ impl Axis {
             return Err(bad(
                 "max",
                 self.max.to_string(),
-                &format!("empty range (min = max) with {} samples; use 1 sample for a single value", self.samples),
+                &format!(
+                    "empty range (min = max) with {} samples; use 1 sample for a single value",
+                    self.samples
+                ),
             ));
         }
         if self.samples == 1 && self.min != self.max {
@@ -311,14 +314,14 @@ impl SurveySettings {
 
     /// The limit sets asked for, in the fixed report order `none, survey, table1`.
     pub fn sets_in_order(&self) -> Vec<LimitSet> {
-        LimitSet::ALL.into_iter().filter(|s| self.limit_sets.contains(s)).collect()
+        LimitSet::ALL
+            .into_iter()
+            .filter(|s| self.limit_sets.contains(s))
+            .collect()
     }
 
     /// The settings with the same grid and orientations but a different shard (for merge checks).
     pub fn with_shard(&self, shard: Shard) -> SurveySettings {
-        SurveySettings {
-            shard,
-            ..self.clone()
-        }
+        SurveySettings { shard, ..self.clone() }
     }
 }

@@ -40,14 +40,18 @@ pub fn write_svgs(result: &SurveyResult, dir: &Path) -> Result<Vec<PathBuf>> {
     for set in result.settings.sets_in_order() {
         for b in Branch::ALL {
             let path = dir.join(format!("{}-{}-{}.svg", result.kind.name(), set.name(), b.label()));
-            let text = render(result, bit(set, b), &format!(
-                "{} survey, branch {} ({}), limits {}: {} points",
-                result.kind.name(),
-                b.label(),
-                b.describe(),
-                set.name(),
-                result.set_counts(set).and_then(|c| c.branches.get(b)).unwrap_or(0)
-            ));
+            let text = render(
+                result,
+                bit(set, b),
+                &format!(
+                    "{} survey, branch {} ({}), limits {}: {} points",
+                    result.kind.name(),
+                    b.label(),
+                    b.describe(),
+                    set.name(),
+                    result.set_counts(set).and_then(|c| c.branches.get(b)).unwrap_or(0)
+                ),
+            );
             std::fs::write(&path, text).map_err(|cause| Error::Io {
                 path: path.display().to_string(),
                 cause,
