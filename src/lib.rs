@@ -12,6 +12,7 @@ pub mod path;
 pub mod plan;
 pub mod robot;
 pub mod smooth;
+pub mod survey;
 pub mod timing;
 pub mod tol;
 

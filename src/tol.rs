@@ -61,3 +61,8 @@ pub const SMOOTH_LINEARISATION_MARGIN: f64 = 0.1;
 /// Slack on verified position limits of a smoothed trajectory, radians. Clarabel meets a limit to
 /// its feasibility tolerance in scaled units (see `smooth::problem`), about 1e-8 rad here.
 pub const SMOOTH_POSITION_SLACK: f64 = 1e-7;
+/// Safety margin (metres) of the survey's reach culling ([`crate::survey::position_cull`],
+/// [`crate::survey::full_cull`]): a grid point is culled only when it is out of reach by more than
+/// this, far more than the reach slack [`ELBOW_REACH`] allows IK (about `1e-11` m here), so culling
+/// never removes a point IK would accept.
+pub const SURVEY_CULL_MARGIN: f64 = 1e-9;

@@ -8,6 +8,7 @@ use clap::{Parser, Subcommand};
 mod kin;
 mod output;
 mod plan;
+mod survey;
 
 /// ikpath: optimal IK configuration selection along Cartesian paths for 6-axis arms.
 #[derive(Debug, Parser)]
@@ -27,6 +28,8 @@ enum Command {
     Availability(plan::AvailabilityArgs),
     /// Choose a candidate per path point with a strategy and report the plan's metrics.
     Plan(plan::PlanArgs),
+    /// Workspace surveys (the paper's Tables 3 and 4): per grid point, which branches are available.
+    Survey(survey::SurveyArgs),
 }
 
 /// Parses the command line and runs the subcommand.
@@ -37,5 +40,6 @@ pub fn run() -> Result<ExitCode> {
         Command::Ik(a) => kin::ik(a),
         Command::Availability(a) => plan::availability(a),
         Command::Plan(a) => plan::plan(a),
+        Command::Survey(a) => survey::run(a),
     }
 }
