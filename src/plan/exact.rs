@@ -1,14 +1,276 @@
-//! The exact planner: a shortest path over the layered (point x candidate) graph.
+//! The exact planner: a shortest path over the layered (point x candidate) graph, by a dynamic
+//! programme in layer order.
 //!
-//! PLACEHOLDER: a correct but unoptimised dynamic programme, to be replaced by the petgraph-built
-//! layered graph and the documented DP (issue 5).
+//! # The problem
+//! Points `i = 1..n`, each with its available candidates `C_i` (SPEC section 5). For a stretch of
+//! consecutive covered points `[f, l]` the planner solves
+//!
+//! ```text
+//! minimise_lex  ( sum_{i=f}^{l-1} primary(c_i, c_{i+1}),  sum_{i=f}^{l-1} secondary(c_i, c_{i+1}) )
+//! over          c_i in C_i
+//! ```
+//!
+//! where `primary` is the chosen criterion ([`Criterion::Label`]: a change of branch label;
+//! [`Criterion::Reconfiguration`]: a label change or a jump beyond the continuity bound) and
+//! `secondary` is weighted joint travel ([`PlanSettings::secondary`]). The comparison is
+//! lexicographic: the integer primary cost exactly, then the secondary cost with
+//! [`f64::total_cmp`]. Uncovered points (no candidate) split the path into independent stretches;
+//! each stretch is solved optimally and the [`ExactStatus`] says whether the path as a whole is
+//! feasible. An uncoverable path is a status, never an `Err`, never a panic, never a silent drop.
+//!
+//! # The algorithm and why it is exact
+//! This is the shortest source-to-sink path in the layered graph of [`crate::plan::graph`]: every
+//! edge joins consecutive layers, so the graph is a DAG whose topological order is the layer order,
+//! and a single forward pass (`cost_i(k) = min_j cost_{i-1}(j) + edge(j, k)`) followed by a backtrack
+//! along stored predecessors is exact. It is exact for the floating-point sums too, not only up to
+//! rounding: `x -> fl(x + e)` is monotone, so the minimum of the rounded left-to-right sums over all
+//! paths equals the DP's value, bit for bit. The tests check it against brute-force enumeration and
+//! against petgraph's Dijkstra on the same graph.
+//!
+//! # Tie-break rule (deterministic)
+//! - Forward pass: at each candidate `k` of point `i`, the predecessor is the **lowest-indexed**
+//!   candidate `j` of point `i - 1` among those reaching the lexicographic minimum (candidates are
+//!   scanned in index order and only a strictly smaller cost replaces the incumbent).
+//! - End of a stretch: the **lowest-indexed** candidate among the minimal ones at its last point.
+//! - Backtrack: follows the stored predecessors, so the plan is a function of the input alone.
+//!
+//! Candidate indices are positions in [`Availability::points`], which orders candidates by branch
+//! index and then copy order; the same input always gives the same plan.
 
-use super::strategy::{Problem, Strategy};
-use crate::error::Result;
+use std::cmp::Ordering;
+use std::ops::Add;
 
-/// The exact planner (lexicographic: primary criterion, then weighted joint travel).
+use serde::Serialize;
+
+use super::strategy::{evaluate, Criterion, Plan, PlanSettings, Problem, Strategy};
+use crate::candidates::{Availability, Candidate, Run};
+use crate::error::{Error, Result};
+use crate::path::Path;
+use crate::robot::{wrap, LimitSet, Robot};
+use crate::timing::{continuity_bound, Timing};
+
+/// A lexicographic plan cost: the primary criterion's count, then weighted joint travel (radians).
+///
+/// Ordered lexicographically: `primary` (exact integer) first, then `secondary` with
+/// [`f64::total_cmp`]; `==` is the same relation (so it is an [`Eq`]/[`Ord`] and a petgraph
+/// `Measure`).
+///
+/// # Example
+/// ```
+/// use ikpath::plan::exact::Cost;
+/// let a = Cost { primary: 1, secondary: 0.0 };
+/// let b = Cost { primary: 0, secondary: 100.0 };
+/// assert!(b < a);
+/// assert_eq!(a + b, Cost { primary: 1, secondary: 100.0 });
+/// ```
+#[derive(Debug, Clone, Copy, Default, Serialize)]
+pub struct Cost {
+    /// Number of label switches ([`Criterion::Label`]) or reconfigurations
+    /// ([`Criterion::Reconfiguration`]).
+    pub primary: u64,
+    /// Weighted joint travel, radians (0 without joint values).
+    pub secondary: f64,
+}
+
+impl Cost {
+    /// The zero cost.
+    pub const ZERO: Cost = Cost {
+        primary: 0,
+        secondary: 0.0,
+    };
+
+    /// The cost of the transition between two candidates at consecutive points: exactly
+    /// `(settings.primary(a, b), settings.secondary(a, b))`, with the joint step computed once.
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::{candidates::Candidate, kinematics::Branch, plan::{exact::Cost, PlanSettings}};
+    /// let a = Candidate { branch: Branch::ALL[0], q: Some([0.0; 6]) };
+    /// let b = Candidate { branch: Branch::ALL[4], q: Some([0.5; 6]) };
+    /// let s = PlanSettings::default();
+    /// assert_eq!(Cost::transition(&s, &a, &b), Cost { primary: 1, secondary: 3.0 });
+    /// ```
+    #[inline]
+    pub fn transition(settings: &PlanSettings, a: &Candidate, b: &Candidate) -> Cost {
+        let switch = a.branch != b.branch;
+        let (Some(qa), Some(qb)) = (&a.q, &b.q) else {
+            return Cost {
+                primary: u64::from(switch),
+                secondary: 0.0,
+            };
+        };
+        // Same expressions as PlanSettings::step / travel / is_jump, so the results are identical.
+        let step: [f64; 6] = std::array::from_fn(|i| {
+            let d = qb[i] - qa[i];
+            if settings.wrap[i] {
+                wrap(d).abs()
+            } else {
+                d.abs()
+            }
+        });
+        let secondary: f64 = (0..6).map(|i| settings.weights[i] * step[i]).sum();
+        let jump = match (settings.criterion, &settings.continuity) {
+            (Criterion::Reconfiguration, Some(c)) => (0..6).any(|i| step[i] > c[i]),
+            _ => false,
+        };
+        Cost {
+            primary: u64::from(switch || jump),
+            secondary,
+        }
+    }
+
+    /// Lexicographic comparison (primary, then `total_cmp` of the secondary).
+    #[inline]
+    pub fn lex_cmp(&self, other: &Cost) -> Ordering {
+        self.primary
+            .cmp(&other.primary)
+            .then(self.secondary.total_cmp(&other.secondary))
+    }
+
+    /// Whether the two costs agree: primary exactly, secondary within `rel` relative to the larger
+    /// magnitude (or absolutely below `rel`). For comparing two routes to one optimum.
+    pub fn approx_eq(&self, other: &Cost, rel: f64) -> bool {
+        let scale = self.secondary.abs().max(other.secondary.abs()).max(1.0);
+        self.primary == other.primary && (self.secondary - other.secondary).abs() <= rel * scale
+    }
+}
+
+impl Add for Cost {
+    type Output = Cost;
+    #[inline]
+    fn add(self, rhs: Cost) -> Cost {
+        Cost {
+            primary: self.primary + rhs.primary,
+            secondary: self.secondary + rhs.secondary,
+        }
+    }
+}
+
+impl PartialEq for Cost {
+    fn eq(&self, other: &Cost) -> bool {
+        self.lex_cmp(other) == Ordering::Equal
+    }
+}
+
+impl Eq for Cost {}
+
+impl PartialOrd for Cost {
+    fn partial_cmp(&self, other: &Cost) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl Ord for Cost {
+    fn cmp(&self, other: &Cost) -> Ordering {
+        self.lex_cmp(other)
+    }
+}
+
+/// Whether the exact plan covers the whole path.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+#[serde(tag = "status", rename_all = "lowercase")]
+pub enum ExactStatus {
+    /// Every point is covered and the plan is a global optimum.
+    Optimal,
+    /// Some points have no available candidate: the path as a whole is infeasible. Each covered
+    /// stretch between them is still planned optimally (see [`ExactSolution::stretches`]).
+    Infeasible {
+        /// The uncovered runs (1-based, inclusive).
+        uncovered: Vec<Run>,
+    },
+}
+
+/// The optimum of one covered stretch.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct StretchOptimum {
+    /// The stretch: a maximal run of covered points (1-based, inclusive).
+    pub run: Run,
+    /// Its optimal cost.
+    pub cost: Cost,
+}
+
+/// What [`Exact::solve`] returns: the plan, its optimal cost (the correctness witness reports
+/// print), per stretch and in total, and the status.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ExactSolution {
+    /// The plan, evaluated by the shared [`evaluate`] (blocks, switches, metrics).
+    pub plan: Plan,
+    /// Optimal or infeasible (uncovered runs).
+    pub status: ExactStatus,
+    /// Per covered stretch, in path order, its optimal cost.
+    pub stretches: Vec<StretchOptimum>,
+    /// Sum of the stretch optima (primary exact; secondary summed in stretch order).
+    pub cost: Cost,
+}
+
+/// The exact planner (lexicographic: primary criterion, then weighted joint travel). Strategy name
+/// `exact`. See the module docs for the problem, the proof sketch and the tie-break rule.
+///
+/// # Example
+/// ```
+/// use ikpath::candidates::{Availability, Candidate, CandidateSet};
+/// use ikpath::kinematics::Branch;
+/// use ikpath::plan::{exact::ExactStatus, Exact, PlanSettings, Problem};
+/// let c = |k: usize| Candidate { branch: Branch::PAPER[k], q: None };
+/// // point 2 has both labels; the rule "keep 1 while available" would switch once, so does the optimum.
+/// let a = Availability::new(CandidateSet::Paper4, vec![vec![c(0)], vec![c(0), c(1)], vec![c(1)], vec![c(0), c(1)]]).unwrap();
+/// let s = Exact::default().solve(&Problem { availability: &a, settings: &PlanSettings::default() }).unwrap();
+/// assert_eq!(s.status, ExactStatus::Optimal);
+/// assert_eq!(s.cost.primary, 1);
+/// assert_eq!(s.plan.metrics.label_switches, 1);
+/// assert_eq!(s.plan.choice, vec![Some(0), Some(0), Some(0), Some(1)]);
+/// ```
 #[derive(Debug, Clone, Default)]
 pub struct Exact {}
+
+impl Exact {
+    /// Plans optimally and returns the plan with its cost and status.
+    ///
+    /// # Errors
+    /// [`Error::InvalidSetting`] for invalid settings ([`PlanSettings::validate`]) or an
+    /// availability too large to index (more than `u32::MAX` candidates at one point). An
+    /// uncovered point is not an error: see [`ExactStatus::Infeasible`].
+    ///
+    /// # Complexity
+    /// Time `O(sum_i |C_i| |C_{i+1}|)` (64 transitions per point at 8 candidates); memory
+    /// `O(sum_i |C_i|)`: one predecessor byte per candidate (when no point has more than 256
+    /// candidates; 4 bytes otherwise) plus two cost rows.
+    pub fn solve(&self, problem: &Problem<'_>) -> Result<ExactSolution> {
+        problem.settings.validate()?;
+        let availability = problem.availability;
+        let width = availability.points().iter().map(Vec::len).max().unwrap_or(0);
+        let (choice, stretches) = if width <= 1 << 8 {
+            forward_backtrack::<u8>(availability, problem.settings, width)
+        } else if u32::try_from(width).is_ok() {
+            forward_backtrack::<u32>(availability, problem.settings, width)
+        } else {
+            return Err(Error::InvalidSetting {
+                field: "availability".into(),
+                value: width.to_string(),
+                reason: "more than u32::MAX candidates at one point".into(),
+            });
+        };
+        let metrics = evaluate(availability, problem.settings, &choice)?;
+        let status = if metrics.feasible {
+            ExactStatus::Optimal
+        } else {
+            ExactStatus::Infeasible {
+                uncovered: metrics.uncovered.clone(),
+            }
+        };
+        let cost = stretches.iter().fold(Cost::ZERO, |acc, s| acc + s.cost);
+        Ok(ExactSolution {
+            plan: Plan {
+                strategy: self.name(),
+                choice,
+                metrics,
+            },
+            status,
+            stretches,
+            cost,
+        })
+    }
+}
 
 impl Strategy for Exact {
     fn name(&self) -> String {
@@ -16,61 +278,155 @@ impl Strategy for Exact {
     }
 
     fn choose(&self, problem: &Problem<'_>) -> Result<Vec<Option<usize>>> {
-        let pts = problem.availability.points();
-        let s = problem.settings;
-        let n = pts.len();
-        // cost[i][k]: best (primary, secondary) of a plan for the stretch ending at point i in candidate k.
-        let mut cost: Vec<Vec<(u64, f64)>> = Vec::with_capacity(n);
-        let mut back: Vec<Vec<Option<usize>>> = Vec::with_capacity(n);
-        for i in 0..n {
-            let mut ci = Vec::with_capacity(pts[i].len());
-            let mut bi = Vec::with_capacity(pts[i].len());
-            for cand in &pts[i] {
-                if i == 0 || pts[i - 1].is_empty() {
-                    ci.push((0, 0.0));
-                    bi.push(None);
-                    continue;
-                }
-                let mut best: Option<((u64, f64), usize)> = None;
-                for (j, prev) in pts[i - 1].iter().enumerate() {
-                    let (p, q) = cost[i - 1][j];
-                    let c = (p + s.primary(prev, cand), q + s.secondary(prev, cand));
-                    if best.is_none_or(|(b, _)| c.0 < b.0 || (c.0 == b.0 && c.1 < b.1)) {
-                        best = Some((c, j));
-                    }
-                }
-                let (c, j) = best.expect("previous layer is non-empty");
-                ci.push(c);
-                bi.push(Some(j));
-            }
-            cost.push(ci);
-            back.push(bi);
-        }
-        let mut choice = vec![None; n];
-        let mut i = n;
-        while i > 0 {
-            i -= 1;
-            if pts[i].is_empty() {
-                continue;
-            }
-            // end of a stretch: pick the best candidate, then backtrack to the stretch start.
-            let mut k = (0..pts[i].len())
-                .min_by(|&a, &b| {
-                    let (x, y) = (cost[i][a], cost[i][b]);
-                    x.0.cmp(&y.0).then(x.1.total_cmp(&y.1))
-                })
-                .expect("non-empty");
-            loop {
-                choice[i] = Some(k);
-                match back[i][k] {
-                    Some(j) => {
-                        i -= 1;
-                        k = j;
-                    }
-                    None => break,
-                }
-            }
-        }
-        Ok(choice)
+        Ok(self.solve(problem)?.plan.choice)
     }
+}
+
+/// Settings for the reconfiguration criterion on a path: wrap-aware only on the joints the limit
+/// set leaves unbounded, and the default continuity bound (what each joint's velocity limit allows
+/// in one nominal time step of `timing`; no bound, hence no jumps, when the robot has no velocity
+/// limits). Weights are 1. Set `continuity` directly on the result to override the bound.
+///
+/// # Errors
+/// As [`Timing::time_step`].
+///
+/// # Example
+/// ```
+/// use ikpath::{kinematics::Pose, path::Path, robot::{LimitSet, Robot}, timing::Timing};
+/// use ikpath::plan::{exact::reconfiguration_settings, Criterion};
+/// let a = Pose::from_xyz_rpy([0.5, 0.0, 0.6], [0.0; 3]).unwrap();
+/// let b = Pose::from_xyz_rpy([0.5, 0.1, 0.6], [0.0; 3]).unwrap();
+/// let path = Path::new("two", vec![a, b]).unwrap();
+/// let s = reconfiguration_settings(&Robot::akb_irv1(), &path, LimitSet::Table1, &Timing::default()).unwrap();
+/// assert_eq!(s.criterion, Criterion::Reconfiguration);
+/// assert_eq!(s.wrap, [false; 6]);
+/// ```
+pub fn reconfiguration_settings(robot: &Robot, path: &Path, limits: LimitSet, timing: &Timing) -> Result<PlanSettings> {
+    let dt = timing.time_step(path)?;
+    Ok(PlanSettings {
+        criterion: Criterion::Reconfiguration,
+        weights: [1.0; 6],
+        continuity: continuity_bound(robot, dt)?,
+        wrap: PlanSettings::wrap_for(robot, limits),
+    })
+}
+
+/// A compact predecessor index (local candidate index at the previous point).
+trait Pred: Copy + Default {
+    fn from_index(k: usize) -> Self;
+    fn index(self) -> usize;
+}
+
+impl Pred for u8 {
+    #[inline]
+    fn from_index(k: usize) -> u8 {
+        k as u8 // width <= 256 checked by the caller
+    }
+    #[inline]
+    fn index(self) -> usize {
+        usize::from(self)
+    }
+}
+
+impl Pred for u32 {
+    #[inline]
+    fn from_index(k: usize) -> u32 {
+        k as u32 // width <= u32::MAX checked by the caller
+    }
+    #[inline]
+    fn index(self) -> usize {
+        self as usize
+    }
+}
+
+/// Forward pass over the layers, then a backtrack per stretch. `width` is the largest layer.
+fn forward_backtrack<P: Pred>(
+    availability: &Availability,
+    settings: &PlanSettings,
+    width: usize,
+) -> (Vec<Option<usize>>, Vec<StretchOptimum>) {
+    let pts = availability.points();
+    let n = pts.len();
+    // offsets[i]: position of point i's first candidate in the flat predecessor array.
+    let mut offsets = Vec::with_capacity(n + 1);
+    let mut total = 0usize;
+    for p in pts {
+        offsets.push(total);
+        total += p.len();
+    }
+    offsets.push(total);
+    let mut pred: Vec<P> = vec![P::default(); total];
+    let mut prev = vec![Cost::ZERO; width];
+    let mut cur = vec![Cost::ZERO; width];
+    // (first, last, best end candidate) per stretch, 0-based points.
+    let mut ends: Vec<(usize, usize, usize)> = Vec::new();
+    let mut stretches = Vec::new();
+    let mut start: Option<usize> = None;
+
+    let mut close = |first: usize, last: usize, costs: &[Cost], ends: &mut Vec<(usize, usize, usize)>| {
+        // Lowest index among the minima: strict < while scanning in index order.
+        let mut k = 0;
+        for j in 1..costs.len() {
+            if costs[j].lex_cmp(&costs[k]) == Ordering::Less {
+                k = j;
+            }
+        }
+        ends.push((first, last, k));
+        stretches.push(StretchOptimum {
+            run: Run {
+                first: first + 1,
+                last: last + 1,
+            },
+            cost: costs[k],
+        });
+    };
+
+    // Forward pass.
+    for i in 0..n {
+        let layer = &pts[i];
+        if layer.is_empty() {
+            if let Some(first) = start.take() {
+                close(first, i - 1, &prev[..pts[i - 1].len()], &mut ends);
+            }
+            continue;
+        }
+        if start.is_none() {
+            start = Some(i);
+            prev[..layer.len()].fill(Cost::ZERO);
+            continue;
+        }
+        let before = &pts[i - 1];
+        let pv = &prev[..before.len()];
+        let back = &mut pred[offsets[i]..offsets[i + 1]];
+        for (k, b) in layer.iter().enumerate() {
+            let mut best = pv[0] + Cost::transition(settings, &before[0], b);
+            let mut arg = 0;
+            for j in 1..before.len() {
+                let c = pv[j] + Cost::transition(settings, &before[j], b);
+                if c.lex_cmp(&best) == Ordering::Less {
+                    best = c;
+                    arg = j;
+                }
+            }
+            cur[k] = best;
+            back[k] = P::from_index(arg);
+        }
+        std::mem::swap(&mut prev, &mut cur);
+    }
+    if let Some(first) = start {
+        close(first, n - 1, &prev[..pts[n - 1].len()], &mut ends);
+    }
+
+    // Backtrack.
+    let mut choice = vec![None; n];
+    for &(first, last, end) in &ends {
+        let mut k = end;
+        for i in (first..=last).rev() {
+            choice[i] = Some(k);
+            if i > first {
+                k = pred[offsets[i] + k].index();
+            }
+        }
+    }
+    (choice, stretches)
 }
