@@ -1,0 +1,496 @@
+//! Proof obligations of the exact planner (issue 5), as tests.
+//!
+//! - brute force: on random small instances (up to 8 points x 8 candidates, random availability,
+//!   joint values and settings) the planner's cost equals the minimum over every sequence;
+//! - two routes to one optimum: the DP equals petgraph's Dijkstra on the layered graph;
+//! - the plan uses only available candidates and covers every coverable point; reordering the
+//!   candidates changes no cost; the same input gives the same plan (documented tie-break rule);
+//! - its primary cost is never above a simple local greedy strategy's (the real baselines are
+//!   checked in `tests/exact_vs_baselines.rs` once they exist);
+//! - known-answer problems with their optimum worked out in the comment.
+//!
+//! Case count and seed come from the environment (`IKPATH_CASES`, `IKPATH_SEED`).
+
+use std::collections::BTreeMap;
+
+use ikpath::candidates::{Availability, Candidate, CandidateSet, Run};
+use ikpath::kinematics::Branch;
+use ikpath::plan::exact::{Cost, Exact, ExactStatus};
+use ikpath::plan::graph::{LayeredGraph, Node};
+use ikpath::plan::{plan, Criterion, Metrics, PlanSettings, Problem, Strategy as PlanStrategy};
+use proptest::prelude::*;
+use proptest::test_runner::{Config, RngSeed, TestRunner};
+
+/// Relative tolerance between two summation orders of one travel total (a few ulps per term).
+const SUM_ORDER: f64 = 1e-9;
+
+fn runner(default_cases: u32) -> TestRunner {
+    let cases = std::env::var("IKPATH_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(default_cases);
+    let seed = std::env::var("IKPATH_SEED")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(0x1c9a_7e55u64);
+    TestRunner::new(Config {
+        cases,
+        rng_seed: RngSeed::Fixed(seed),
+        failure_persistence: None,
+        ..Config::default()
+    })
+}
+
+/// A random instance: availability plus settings.
+#[derive(Debug, Clone)]
+struct Instance {
+    availability: Availability,
+    settings: PlanSettings,
+}
+
+impl Instance {
+    fn problem(&self) -> Problem<'_> {
+        Problem {
+            availability: &self.availability,
+            settings: &self.settings,
+        }
+    }
+}
+
+fn settings() -> impl Strategy<Value = PlanSettings> {
+    (
+        prop_oneof![Just(Criterion::Label), Just(Criterion::Reconfiguration)],
+        prop::array::uniform6(prop_oneof![Just(0.0), Just(1.0), 0.0..2.0f64]),
+        prop::option::of(prop::array::uniform6(0.05..2.0f64)),
+        prop::array::uniform6(any::<bool>()),
+    )
+        .prop_map(|(criterion, weights, continuity, wrap)| PlanSettings {
+            criterion,
+            weights,
+            continuity,
+            wrap,
+        })
+}
+
+/// Per point a list of (branch index, joint vector) with at most `width` entries; branches may
+/// repeat (2pi copies of one branch). Joint values are drawn from a small grid half the time so
+/// that ties (equal travel, equal labels) are common and the tie-break rule is exercised.
+fn instance(max_points: usize, width: usize, max_product: u64) -> impl Strategy<Value = Instance> {
+    let joint = prop_oneof![(-8i32..=8).prop_map(|k| f64::from(k) * 0.5), -4.0..4.0f64];
+    let cand = (0usize..8, prop::array::uniform6(joint));
+    let point = prop::collection::vec(cand, 0..=width);
+    (
+        prop::collection::vec(point, 2..=max_points),
+        any::<bool>(),
+        any::<bool>(),
+        settings(),
+    )
+        .prop_map(move |(mut pts, all8, joints, settings)| {
+            // Keep the brute force affordable: shrink the widest point while the product is too big.
+            loop {
+                let product = pts.iter().fold(1u64, |a, p| a.saturating_mul(p.len().max(1) as u64));
+                if product <= max_product {
+                    break;
+                }
+                let widest = (0..pts.len()).max_by_key(|&i| (pts[i].len(), i)).unwrap_or(0);
+                pts[widest].pop();
+            }
+            let set = if all8 { CandidateSet::All8 } else { CandidateSet::Paper4 };
+            let points = pts
+                .into_iter()
+                .map(|p| {
+                    let mut p: Vec<Candidate> = p
+                        .into_iter()
+                        .map(|(b, q)| Candidate {
+                            branch: Branch::ALL[b % set.size()],
+                            q: joints.then_some(q),
+                        })
+                        .collect();
+                    p.sort_by_key(|c| c.branch);
+                    p
+                })
+                .collect();
+            Instance {
+                availability: Availability::new(set, points).expect("valid random availability"),
+                settings,
+            }
+        })
+}
+
+/// The primary count of evaluated metrics under a criterion.
+fn primary_of(m: &Metrics, criterion: Criterion) -> u64 {
+    match criterion {
+        Criterion::Label => m.label_switches as u64,
+        Criterion::Reconfiguration => m.reconfigurations.unwrap_or(m.label_switches) as u64,
+    }
+}
+
+/// Lexicographic cost of a full choice from the definitions in `PlanSettings` (pairs touching an
+/// uncovered point cost nothing), summed left to right.
+fn cost_of(inst: &Instance, choice: &[Option<usize>]) -> Cost {
+    let pts = inst.availability.points();
+    let s = &inst.settings;
+    let mut c = Cost::ZERO;
+    for i in 1..pts.len() {
+        if let (Some(a), Some(b)) = (choice[i - 1], choice[i]) {
+            let (a, b) = (&pts[i - 1][a], &pts[i][b]);
+            c = c + Cost {
+                primary: s.primary(a, b),
+                secondary: s.secondary(a, b),
+            };
+        }
+    }
+    c
+}
+
+/// Minimum cost over every sequence (each covered point takes each of its candidates).
+fn brute_force(inst: &Instance) -> Cost {
+    let pts = inst.availability.points();
+    let n = pts.len();
+    let mut choice: Vec<Option<usize>> = pts.iter().map(|p| (!p.is_empty()).then_some(0)).collect();
+    let mut best: Option<Cost> = None;
+    loop {
+        let c = cost_of(inst, &choice);
+        if best.is_none_or(|b| c < b) {
+            best = Some(c);
+        }
+        // Odometer increment over the covered points.
+        let mut i = 0;
+        loop {
+            if i == n {
+                return best.unwrap_or_default();
+            }
+            if let Some(k) = choice[i] {
+                if k + 1 < pts[i].len() {
+                    choice[i] = Some(k + 1);
+                    break;
+                }
+                choice[i] = Some(0);
+            }
+            i += 1;
+        }
+    }
+}
+
+/// Checks the invariants every exact solution satisfies; returns its cost.
+fn check_solution(inst: &Instance) -> Cost {
+    let sol = Exact::default().solve(&inst.problem()).expect("valid instance");
+    let pts = inst.availability.points();
+    // Only available candidates, every coverable point covered.
+    for (i, c) in sol.plan.choice.iter().enumerate() {
+        match c {
+            Some(k) => assert!(*k < pts[i].len(), "point {}: candidate {k} not available", i + 1),
+            None => assert!(pts[i].is_empty(), "point {} coverable but left uncovered", i + 1),
+        }
+    }
+    // Status and uncovered runs agree with the availability.
+    let uncovered = inst.availability.uncovered();
+    match &sol.status {
+        ExactStatus::Optimal => assert!(uncovered.is_empty()),
+        ExactStatus::Infeasible { uncovered: u } => assert_eq!(u, &uncovered),
+    }
+    assert_eq!(sol.plan.metrics.feasible, uncovered.is_empty());
+    // Stretches are the maximal covered runs, in order.
+    let mask: Vec<bool> = pts.iter().map(|p| !p.is_empty()).collect();
+    let runs: Vec<Run> = sol.stretches.iter().map(|s| s.run).collect();
+    assert_eq!(runs, ikpath::candidates::runs_of(&mask));
+    // The returned plan achieves the reported optimum (evaluated by the shared evaluate()).
+    let evaluated = cost_of(inst, &sol.plan.choice);
+    assert!(evaluated.approx_eq(&sol.cost, SUM_ORDER), "{evaluated:?} vs {:?}", sol.cost);
+    assert_eq!(primary_of(&sol.plan.metrics, inst.settings.criterion), sol.cost.primary);
+    if let Some(t) = sol.plan.metrics.joint_travel {
+        assert!(Cost { primary: sol.cost.primary, secondary: t }.approx_eq(&sol.cost, SUM_ORDER));
+    }
+    sol.cost
+}
+
+#[test]
+fn dp_equals_brute_force() {
+    runner(2000)
+        .run(&instance(8, 8, 4096), |inst| {
+            let dp = check_solution(&inst);
+            let bf = brute_force(&inst);
+            prop_assert!(dp.approx_eq(&bf, SUM_ORDER), "dp {dp:?} vs brute force {bf:?}");
+            Ok(())
+        })
+        .unwrap();
+}
+
+#[test]
+fn dp_equals_dijkstra() {
+    runner(1000)
+        .run(&instance(40, 8, u64::MAX), |inst| {
+            let dp = check_solution(&inst);
+            let g = LayeredGraph::build(&inst.availability, &inst.settings).unwrap();
+            let dj = g.shortest_cost();
+            if inst.availability.uncovered().is_empty() {
+                // One stretch: both sum the same edges left to right from 0, and x -> fl(x + e) is
+                // monotone, so the two minima agree bit for bit.
+                prop_assert_eq!(dp.primary, dj.primary);
+                prop_assert_eq!(dp.secondary.to_bits(), dj.secondary.to_bits());
+            } else {
+                prop_assert!(dp.approx_eq(&dj, SUM_ORDER), "dp {dp:?} vs dijkstra {dj:?}");
+            }
+            Ok(())
+        })
+        .unwrap();
+}
+
+#[test]
+fn graph_shape() {
+    runner(300)
+        .run(&instance(20, 8, u64::MAX), |inst| {
+            let g = LayeredGraph::build(&inst.availability, &inst.settings).unwrap();
+            let pts = inst.availability.points();
+            let cands: usize = pts.iter().map(Vec::len).sum();
+            let covered = pts.iter().filter(|p| !p.is_empty()).count();
+            // A gap node per uncovered run that follows a covered point.
+            let gaps = g.graph().node_weights().filter(|w| matches!(w, Node::Gap(_))).count();
+            prop_assert_eq!(g.graph().node_count(), cands + gaps + 2);
+            let inner: usize = pts.windows(2).map(|w| w[0].len() * w[1].len()).sum();
+            let starts = (0..pts.len()).filter(|&i| !pts[i].is_empty() && (i == 0 || pts[i - 1].is_empty()));
+            let ends = (0..pts.len()).filter(|&i| !pts[i].is_empty() && (i + 1 == pts.len() || pts[i + 1].is_empty()));
+            let join: usize = starts.chain(ends).map(|i| pts[i].len()).sum();
+            let extra = usize::from(pts.last().is_none_or(|p| p.is_empty()));
+            prop_assert_eq!(g.graph().edge_count(), inner + join + extra);
+            prop_assert!(covered == 0 || g.node(0, 0).is_some() == !pts[0].is_empty());
+            for (i, p) in pts.iter().enumerate() {
+                for k in 0..p.len() {
+                    let v = g.node(i, k).unwrap();
+                    prop_assert_eq!(g.graph()[v], Node::Candidate { point: i, index: k });
+                }
+                prop_assert!(g.node(i, p.len()).is_none());
+            }
+            Ok(())
+        })
+        .unwrap();
+}
+
+#[test]
+fn reordering_candidates_changes_no_cost() {
+    let strategy = (instance(12, 8, u64::MAX), any::<u64>());
+    runner(1000)
+        .run(&strategy, |(inst, seed)| {
+            let base = check_solution(&inst);
+            // Deterministic shuffle of each point's candidates from the seed.
+            let mut state = seed | 1;
+            let mut next = move || {
+                state ^= state << 13;
+                state ^= state >> 7;
+                state ^= state << 17;
+                state
+            };
+            let points: Vec<Vec<Candidate>> = inst
+                .availability
+                .points()
+                .iter()
+                .map(|p| {
+                    let mut p = p.clone();
+                    for i in (1..p.len()).rev() {
+                        p.swap(i, (next() % (i as u64 + 1)) as usize);
+                    }
+                    p
+                })
+                .collect();
+            let shuffled = Instance {
+                availability: Availability::new(inst.availability.set(), points).unwrap(),
+                settings: inst.settings.clone(),
+            };
+            let other = check_solution(&shuffled);
+            // The set of path sums is the same, each summed in the same order: bit for bit.
+            prop_assert_eq!(base.primary, other.primary);
+            prop_assert_eq!(base.secondary.to_bits(), other.secondary.to_bits());
+            Ok(())
+        })
+        .unwrap();
+}
+
+#[test]
+fn same_input_same_plan() {
+    runner(500)
+        .run(&instance(20, 8, u64::MAX), |inst| {
+            let a = Exact::default().solve(&inst.problem()).unwrap();
+            let b = Exact::default().solve(&inst.problem()).unwrap();
+            prop_assert_eq!(&a, &b);
+            let p = plan(&Exact::default(), &inst.problem()).unwrap();
+            prop_assert_eq!(p.strategy.as_str(), "exact");
+            prop_assert_eq!(&p.choice, &a.plan.choice);
+            prop_assert_eq!(&p.metrics, &a.plan.metrics);
+            Ok(())
+        })
+        .unwrap();
+}
+
+#[test]
+fn transition_cost_matches_the_definitions() {
+    let pair = (0usize..8, 0usize..8, prop::array::uniform6(-7.0..7.0f64), prop::array::uniform6(-7.0..7.0f64));
+    runner(2000)
+        .run(&(pair, settings(), any::<bool>()), |((ba, bb, qa, qb), s, joints)| {
+            let a = Candidate { branch: Branch::ALL[ba], q: joints.then_some(qa) };
+            let b = Candidate { branch: Branch::ALL[bb], q: joints.then_some(qb) };
+            let c = Cost::transition(&s, &a, &b);
+            prop_assert_eq!(c.primary, s.primary(&a, &b));
+            prop_assert_eq!(c.secondary.to_bits(), s.secondary(&a, &b).to_bits());
+            Ok(())
+        })
+        .unwrap();
+}
+
+/// A simple local greedy strategy: start with the first candidate; keep the current label while
+/// it is available (its first candidate of that label), else take the first available candidate.
+struct Greedy;
+
+impl PlanStrategy for Greedy {
+    fn name(&self) -> String {
+        "greedy".into()
+    }
+
+    fn choose(&self, problem: &Problem<'_>) -> ikpath::Result<Vec<Option<usize>>> {
+        let mut current: Option<Branch> = None;
+        Ok(problem
+            .availability
+            .points()
+            .iter()
+            .map(|p| {
+                let k = current
+                    .and_then(|b| p.iter().position(|c| c.branch == b))
+                    .or((!p.is_empty()).then_some(0));
+                current = k.map(|k| p[k].branch).or(current);
+                k
+            })
+            .collect())
+    }
+}
+
+/// Random published-style availability: per label a few random runs over n points (no joints).
+fn run_table() -> impl Strategy<Value = Instance> {
+    (2usize..200, any::<bool>())
+        .prop_flat_map(|(n, all8)| {
+            let set = if all8 { CandidateSet::All8 } else { CandidateSet::Paper4 };
+            let run = (1..=n, 0..n).prop_map(move |(f, len)| Run { first: f, last: (f + len / 3).min(n) });
+            let runs = prop::collection::vec(prop::collection::vec(run, 0..4), set.size());
+            (Just(n), Just(set), runs)
+        })
+        .prop_map(|(n, set, runs)| {
+            let table: BTreeMap<Branch, Vec<Run>> = set.branches().iter().copied().zip(runs).collect();
+            Instance {
+                availability: Availability::from_runs(set, n, &table).unwrap(),
+                settings: PlanSettings::default(),
+            }
+        })
+}
+
+#[test]
+fn never_worse_than_greedy() {
+    let check = |inst: &Instance| -> Result<(), TestCaseError> {
+        let exact = check_solution(inst);
+        let g = plan(&Greedy, &inst.problem()).unwrap();
+        prop_assert!(g.metrics.uncovered == inst.availability.uncovered());
+        let greedy = cost_of(inst, &g.choice);
+        prop_assert!(exact.primary <= greedy.primary, "exact {exact:?} vs greedy {greedy:?}");
+        prop_assert!(exact.primary < greedy.primary || exact.secondary <= greedy.secondary * (1.0 + SUM_ORDER) + SUM_ORDER);
+        Ok(())
+    };
+    runner(1000).run(&run_table(), |inst| check(&inst)).unwrap();
+    runner(1000).run(&instance(60, 8, u64::MAX), |inst| check(&inst)).unwrap();
+}
+
+fn cand(branch: usize, q: Option<[f64; 6]>) -> Candidate {
+    Candidate { branch: Branch::ALL[branch], q }
+}
+
+fn known(set: CandidateSet, points: Vec<Vec<Candidate>>, settings: PlanSettings) -> Instance {
+    Instance {
+        availability: Availability::new(set, points).unwrap(),
+        settings,
+    }
+}
+
+/// Labels {1, 2} available at p1, {2, 3} at p2, {3} at p3. Greedy keeps 1, is forced to 2 at p2
+/// and to 3 at p3: 2 switches. The optimum is 1 switch (2, 2, 3 or 1, 3, 3 or 2, 3, 3), and 0 is
+/// impossible (no label is available at both p1 and p3). Forward pass: p2's `2` (index 0) costs 0
+/// via p1's `2` (index 1); p2's `3` costs 1 from either p1 candidate, the tie goes to index 0. At
+/// p3, `3` costs 0 + 1 via p2's `2` and 1 + 0 via p2's `3`: a tie, index 0 (p2's `2`) wins. So
+/// the plan is 2, 2, 3: indices 1, 0, 0.
+#[test]
+fn known_answer_greedy_trap() {
+    let p = |b: &[usize]| b.iter().map(|&b| cand(b, None)).collect::<Vec<_>>();
+    let inst = known(CandidateSet::Paper4, vec![p(&[0, 1]), p(&[1, 2]), p(&[2])], PlanSettings::default());
+    let sol = Exact::default().solve(&inst.problem()).unwrap();
+    assert_eq!(sol.cost, Cost { primary: 1, secondary: 0.0 });
+    assert_eq!(sol.plan.choice, vec![Some(1), Some(0), Some(0)]);
+    let g = plan(&Greedy, &inst.problem()).unwrap();
+    assert_eq!(g.metrics.label_switches, 2);
+}
+
+/// One label at every point, two 2pi-style copies per point: q1 = 0 or 3 at p1, 3 or 0 at p2,
+/// 0 or 3 at p3 (other joints 0, unit weights, no wrap). Travel 0 is reached by staying at 0
+/// (indices 0, 1, 0); with a continuity bound of 1 rad the alternative 0 -> 3 would be a jump.
+#[test]
+fn known_answer_travel_and_jump() {
+    let q = |v: f64| Some([v, 0.0, 0.0, 0.0, 0.0, 0.0]);
+    let pts = vec![
+        vec![cand(0, q(0.0)), cand(0, q(3.0))],
+        vec![cand(0, q(3.0)), cand(0, q(0.0))],
+        vec![cand(0, q(0.0)), cand(0, q(3.0))],
+    ];
+    let s = PlanSettings {
+        criterion: Criterion::Reconfiguration,
+        continuity: Some([1.0; 6]),
+        ..PlanSettings::default()
+    };
+    let inst = known(CandidateSet::Paper4, pts, s);
+    let sol = Exact::default().solve(&inst.problem()).unwrap();
+    assert_eq!(sol.cost, Cost { primary: 0, secondary: 0.0 });
+    assert_eq!(sol.plan.choice, vec![Some(0), Some(1), Some(0)]);
+    // Forced jumps: only q1 = 0, 3, 0. Reconfiguration counts the two same-label jumps; the label
+    // criterion counts none; both pay the travel 6.
+    let forced = vec![vec![cand(0, q(0.0))], vec![cand(0, q(3.0))], vec![cand(0, q(0.0))]];
+    let inst = known(CandidateSet::Paper4, forced.clone(), inst.settings.clone());
+    let sol = Exact::default().solve(&inst.problem()).unwrap();
+    assert_eq!(sol.cost, Cost { primary: 2, secondary: 6.0 });
+    let label = known(CandidateSet::Paper4, forced, PlanSettings::default());
+    let sol = Exact::default().solve(&label.problem()).unwrap();
+    assert_eq!(sol.cost, Cost { primary: 0, secondary: 6.0 });
+}
+
+/// Ties everywhere (one label, no joint values): the rule gives the lowest indices.
+#[test]
+fn known_answer_tie_break_lowest_index() {
+    let pts = vec![vec![cand(1, None); 3]; 5];
+    let inst = known(CandidateSet::Paper4, pts, PlanSettings::default());
+    let sol = Exact::default().solve(&inst.problem()).unwrap();
+    assert_eq!(sol.plan.choice, vec![Some(0); 5]);
+}
+
+/// Uncovered points at the start, the middle and the end; and a path with no covered point.
+#[test]
+fn uncovered_runs_are_reported_not_dropped() {
+    let c = |b| cand(b, None);
+    let pts = vec![vec![], vec![c(0)], vec![c(0), c(1)], vec![], vec![], vec![c(1)], vec![c(0)], vec![]];
+    let inst = known(CandidateSet::Paper4, pts, PlanSettings::default());
+    let sol = Exact::default().solve(&inst.problem()).unwrap();
+    let r = |first, last| Run { first, last };
+    assert_eq!(sol.status, ExactStatus::Infeasible { uncovered: vec![r(1, 1), r(4, 5), r(8, 8)] });
+    assert_eq!(sol.stretches.iter().map(|s| s.run).collect::<Vec<_>>(), vec![r(2, 3), r(6, 7)]);
+    assert_eq!(sol.stretches.iter().map(|s| s.cost.primary).collect::<Vec<_>>(), vec![0, 1]);
+    assert_eq!(sol.plan.choice, vec![None, Some(0), Some(0), None, None, Some(0), Some(0), None]);
+    assert_eq!(LayeredGraph::build(&inst.availability, &inst.settings).unwrap().shortest_cost().primary, 1);
+
+    let none = known(CandidateSet::All8, vec![vec![]; 4], PlanSettings::default());
+    let sol = Exact::default().solve(&none.problem()).unwrap();
+    assert_eq!(sol.status, ExactStatus::Infeasible { uncovered: vec![r(1, 4)] });
+    assert!(sol.stretches.is_empty());
+    assert_eq!(sol.cost, Cost::ZERO);
+    assert_eq!(LayeredGraph::build(&none.availability, &none.settings).unwrap().shortest_cost(), Cost::ZERO);
+}
+
+#[test]
+fn invalid_settings_are_an_error_not_a_panic() {
+    let inst = known(CandidateSet::Paper4, vec![vec![cand(0, None)]; 2], PlanSettings {
+        continuity: Some([0.0; 6]),
+        ..PlanSettings::default()
+    });
+    assert!(Exact::default().solve(&inst.problem()).is_err());
+    assert!(LayeredGraph::build(&inst.availability, &inst.settings).is_err());
+}
