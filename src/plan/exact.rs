@@ -339,6 +339,105 @@ impl Pred for u32 {
     }
 }
 
+/// Lanes of the layer kernel: predecessors are processed in chunks of this many, in
+/// structure-of-arrays form, so that the joint-step arithmetic vectorises.
+const LANES: usize = 8;
+
+/// One layer in structure-of-arrays form, padded to a multiple of [`LANES`] (padding lanes hold
+/// zeros and are never read back as candidates).
+#[derive(Debug, Default)]
+struct SoaLayer {
+    len: usize,
+    /// `q[chunk * 6 + joint][lane]`.
+    q: Vec<[f64; LANES]>,
+    /// `label[chunk][lane]`: branch index.
+    label: Vec<[u8; LANES]>,
+    /// Whether every candidate of the layer has joint values.
+    joints: bool,
+}
+
+impl SoaLayer {
+    fn load(&mut self, layer: &[Candidate]) {
+        let chunks = layer.len().div_ceil(LANES);
+        self.len = layer.len();
+        self.q.clear();
+        self.q.resize(chunks * 6, [0.0; LANES]);
+        self.label.clear();
+        self.label.resize(chunks, [0; LANES]);
+        self.joints = true;
+        for (k, c) in layer.iter().enumerate() {
+            let (chunk, lane) = (k / LANES, k % LANES);
+            self.label[chunk][lane] = c.branch.index() as u8;
+            match &c.q {
+                Some(q) => {
+                    for (i, v) in q.iter().enumerate() {
+                        self.q[chunk * 6 + i][lane] = *v;
+                    }
+                }
+                None => self.joints = false,
+            }
+        }
+    }
+}
+
+/// The best predecessor of candidate `b` among the previous layer `prev` (costs `pv`): the
+/// lexicographic minimum of `pv[j] + transition(prev[j], b)`, lowest `j` on ties. Both layers
+/// carry joint values. `JUMP`: the reconfiguration criterion with a continuity bound.
+///
+/// The arithmetic is that of [`Cost::transition`] term by term (same step, same summation order),
+/// so the result is bit-identical; the tests check the DP against the graph built with
+/// [`Cost::transition`] bit for bit.
+#[inline]
+fn best_predecessor<const JUMP: bool>(
+    settings: &PlanSettings,
+    bound: &[f64; 6],
+    prev: &SoaLayer,
+    pv: &[Cost],
+    qb: &[f64; 6],
+    lb: u8,
+) -> (Cost, usize) {
+    let mut best = Cost::ZERO;
+    let mut arg = usize::MAX; // no incumbent yet (internal to this loop, never returned as such)
+    for chunk in 0..prev.label.len() {
+        let mut travel = [0.0f64; LANES];
+        let mut jump = [false; LANES];
+        for i in 0..6 {
+            let qa = &prev.q[chunk * 6 + i];
+            let mut d = [0.0f64; LANES];
+            for l in 0..LANES {
+                d[l] = qb[i] - qa[l];
+            }
+            if settings.wrap[i] && d.iter().any(|&x| !(x > -std::f64::consts::PI && x <= std::f64::consts::PI)) {
+                for x in &mut d {
+                    *x = wrap(*x);
+                }
+            }
+            let w = settings.weights[i];
+            for l in 0..LANES {
+                let step = d[l].abs();
+                travel[l] = if i == 0 { w * step } else { travel[l] + w * step };
+                if JUMP {
+                    jump[l] |= step > bound[i];
+                }
+            }
+        }
+        let labels = &prev.label[chunk];
+        let base = chunk * LANES;
+        for l in 0..LANES.min(prev.len - base) {
+            let p = u64::from(labels[l] != lb || (JUMP && jump[l]));
+            let c = Cost {
+                primary: pv[base + l].primary + p,
+                secondary: pv[base + l].secondary + travel[l],
+            };
+            if arg == usize::MAX || c.lex_cmp(&best) == Ordering::Less {
+                best = c;
+                arg = base + l;
+            }
+        }
+    }
+    (best, arg)
+}
+
 /// Forward pass over the layers, then a backtrack per stretch. `width` is the largest layer.
 fn forward_backtrack<P: Pred>(
     availability: &Availability,
@@ -362,6 +461,12 @@ fn forward_backtrack<P: Pred>(
     let mut ends: Vec<(usize, usize, usize)> = Vec::new();
     let mut stretches = Vec::new();
     let mut start: Option<usize> = None;
+    let mut soa_prev = SoaLayer::default();
+    let mut soa_cur = SoaLayer::default();
+    let jump_bound = match (settings.criterion, settings.continuity) {
+        (Criterion::Reconfiguration, Some(c)) => Some(c),
+        _ => None,
+    };
 
     let mut close = |first: usize, last: usize, costs: &[Cost], ends: &mut Vec<(usize, usize, usize)>| {
         // Lowest index among the minima: strict < while scanning in index order.
@@ -393,11 +498,28 @@ fn forward_backtrack<P: Pred>(
         if start.is_none() {
             start = Some(i);
             prev[..layer.len()].fill(Cost::ZERO);
+            soa_prev.load(layer);
             continue;
         }
         let before = &pts[i - 1];
         let pv = &prev[..before.len()];
         let back = &mut pred[offsets[i]..offsets[i + 1]];
+        soa_cur.load(layer);
+        if soa_prev.joints && soa_cur.joints {
+            // Fast path: the vectorised kernel.
+            for (k, b) in layer.iter().enumerate() {
+                let (qb, lb) = (b.q.unwrap_or_default(), b.branch.index() as u8);
+                let (best, arg) = match &jump_bound {
+                    Some(bound) => best_predecessor::<true>(settings, bound, &soa_prev, pv, &qb, lb),
+                    None => best_predecessor::<false>(settings, &[0.0; 6], &soa_prev, pv, &qb, lb),
+                };
+                cur[k] = best;
+                back[k] = P::from_index(arg);
+            }
+            std::mem::swap(&mut prev, &mut cur);
+            std::mem::swap(&mut soa_prev, &mut soa_cur);
+            continue;
+        }
         for (k, b) in layer.iter().enumerate() {
             let mut best = pv[0] + Cost::transition(settings, &before[0], b);
             let mut arg = 0;
@@ -412,6 +534,7 @@ fn forward_backtrack<P: Pred>(
             back[k] = P::from_index(arg);
         }
         std::mem::swap(&mut prev, &mut cur);
+        std::mem::swap(&mut soa_prev, &mut soa_cur);
     }
     if let Some(first) = start {
         close(first, n - 1, &prev[..pts[n - 1].len()], &mut ends);

@@ -1,0 +1,105 @@
+//! Peak memory and wall time of the exact planner on a synthetic 8-candidate instance.
+//!
+//! `cargo run --release --example plan_rss -- [N] [graph]`: plans N points (default 10^6) x 8
+//! candidates with the reconfiguration criterion and prints the time, the optimal cost (the
+//! correctness witness) and the peak resident set (`VmHWM` from /proc/self/status, Linux). With
+//! `graph`, also builds the petgraph layered graph and runs petgraph's Dijkstra on it.
+
+use std::time::Instant;
+
+use ikpath::candidates::{Availability, Candidate, CandidateSet};
+use ikpath::kinematics::Branch;
+use ikpath::plan::{graph::LayeredGraph, Criterion, Exact, PlanSettings, Problem};
+
+/// The same generator as `benches/plan.rs`: 8 branches per point, smooth joint values with a
+/// seeded ripple, so that some steps exceed the continuity bound.
+fn instance(n: usize) -> Availability {
+    let mut state = 0x9e37_79b9_7f4a_7c15u64;
+    let mut next = move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+    };
+    let points = (0..n)
+        .map(|i| {
+            let t = i as f64 * 1e-3;
+            Branch::ALL
+                .iter()
+                .map(|&b| {
+                    let k = b.index() as f64;
+                    let q = std::array::from_fn(|j| (t * (1.0 + j as f64) + k).sin() * 2.0 + 0.01 * next());
+                    Candidate { branch: b, q: Some(q) }
+                })
+                .collect()
+        })
+        .collect();
+    Availability::new(CandidateSet::All8, points).expect("valid synthetic availability")
+}
+
+fn settings() -> PlanSettings {
+    PlanSettings {
+        criterion: Criterion::Reconfiguration,
+        weights: [1.0, 1.0, 1.0, 0.5, 0.5, 0.5],
+        continuity: Some([0.02; 6]),
+        wrap: [false, false, false, true, false, true],
+    }
+}
+
+fn vm_hwm() -> String {
+    std::fs::read_to_string("/proc/self/status")
+        .ok()
+        .and_then(|s| s.lines().find(|l| l.starts_with("VmHWM")).map(|l| l.trim().to_string()))
+        .unwrap_or_else(|| "VmHWM unavailable".into())
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let n: usize = args.get(1).and_then(|a| a.parse().ok()).unwrap_or(1_000_000);
+    let graph = args.iter().any(|a| a == "graph");
+    let t = Instant::now();
+    let a = instance(n);
+    let s = settings();
+    eprintln!("instance: {n} points x 8 in {:.3} s; {}", t.elapsed().as_secs_f64(), vm_hwm());
+    // Best of three runs (the machine is shared; the minimum is the least disturbed).
+    let mut best = f64::INFINITY;
+    let mut sol = None;
+    for _ in 0..3 {
+        let t = Instant::now();
+        let s = Exact::default()
+            .solve(&Problem { availability: &a, settings: &s })
+            .expect("valid problem");
+        best = best.min(t.elapsed().as_secs_f64());
+        sol = Some(s);
+    }
+    let sol = sol.expect("ran three times");
+    println!(
+        "exact (best of 3): {:.3} s, cost (primary {}, secondary {:.6}), status {:?}; {}",
+        best,
+        sol.cost.primary,
+        sol.cost.secondary,
+        sol.status,
+        vm_hwm()
+    );
+    if graph {
+        let t = Instant::now();
+        let g = LayeredGraph::build(&a, &s).expect("graph fits u32 indices");
+        println!(
+            "graph build: {:.3} s, {} nodes, {} edges; {}",
+            t.elapsed().as_secs_f64(),
+            g.graph().node_count(),
+            g.graph().edge_count(),
+            vm_hwm()
+        );
+        let t = Instant::now();
+        let c = g.shortest_cost();
+        println!(
+            "dijkstra: {:.3} s, cost (primary {}, secondary {:.6}), equal to the DP: {}; {}",
+            t.elapsed().as_secs_f64(),
+            c.primary,
+            c.secondary,
+            c == sol.cost,
+            vm_hwm()
+        );
+    }
+}
