@@ -60,14 +60,21 @@ fn main() {
     let t = Instant::now();
     let a = instance(n);
     let s = settings();
-    eprintln!("instance: {n} points x 8 in {:.3} s; {}", t.elapsed().as_secs_f64(), vm_hwm());
+    eprintln!(
+        "instance: {n} points x 8 in {:.3} s; {}",
+        t.elapsed().as_secs_f64(),
+        vm_hwm()
+    );
     // Best of three runs (the machine is shared; the minimum is the least disturbed).
     let mut best = f64::INFINITY;
     let mut sol = None;
     for _ in 0..3 {
         let t = Instant::now();
         let s = Exact::default()
-            .solve(&Problem { availability: &a, settings: &s })
+            .solve(&Problem {
+                availability: &a,
+                settings: &s,
+            })
             .expect("valid problem");
         best = best.min(t.elapsed().as_secs_f64());
         sol = Some(s);

@@ -196,10 +196,18 @@ fn check_solution(inst: &Instance) -> Cost {
     assert_eq!(runs, ikpath::candidates::runs_of(&mask));
     // The returned plan achieves the reported optimum (evaluated by the shared evaluate()).
     let evaluated = cost_of(inst, &sol.plan.choice);
-    assert!(evaluated.approx_eq(&sol.cost, SUM_ORDER), "{evaluated:?} vs {:?}", sol.cost);
+    assert!(
+        evaluated.approx_eq(&sol.cost, SUM_ORDER),
+        "{evaluated:?} vs {:?}",
+        sol.cost
+    );
     assert_eq!(primary_of(&sol.plan.metrics, inst.settings.criterion), sol.cost.primary);
     if let Some(t) = sol.plan.metrics.joint_travel {
-        assert!(Cost { primary: sol.cost.primary, secondary: t }.approx_eq(&sol.cost, SUM_ORDER));
+        assert!(Cost {
+            primary: sol.cost.primary,
+            secondary: t
+        }
+        .approx_eq(&sol.cost, SUM_ORDER));
     }
     sol.cost
 }
@@ -216,23 +224,64 @@ fn dp_equals_brute_force() {
         .unwrap();
 }
 
+fn dp_matches_dijkstra(inst: &Instance) -> Result<(), TestCaseError> {
+    let dp = check_solution(inst);
+    let g = LayeredGraph::build(&inst.availability, &inst.settings).unwrap();
+    let dj = g.shortest_cost();
+    if inst.availability.uncovered().is_empty() {
+        // One stretch: both sum the same edges left to right from 0, and x -> fl(x + e) is
+        // monotone, so the two minima agree bit for bit.
+        prop_assert_eq!(dp.primary, dj.primary);
+        prop_assert_eq!(dp.secondary.to_bits(), dj.secondary.to_bits());
+    } else {
+        prop_assert!(dp.approx_eq(&dj, SUM_ORDER), "dp {dp:?} vs dijkstra {dj:?}");
+    }
+    Ok(())
+}
+
+/// Wide layers (many 2pi copies: several kernel chunks) and very wide ones (the 32-bit
+/// predecessor path, more than 256 candidates at a point).
+#[test]
+fn dp_equals_dijkstra_wide_layers() {
+    runner(300)
+        .run(&instance(10, 20, u64::MAX), |inst| dp_matches_dijkstra(&inst))
+        .unwrap();
+    runner(3)
+        .run(&instance(3, 300, u64::MAX), |inst| dp_matches_dijkstra(&inst))
+        .unwrap();
+    // Deterministically above 256 candidates per point.
+    let mut state = 0x2545_f491_4f6c_dd1du64;
+    let mut next = move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        state
+    };
+    let points = (0..4)
+        .map(|_| {
+            let mut p: Vec<Candidate> = (0..300)
+                .map(|_| {
+                    let q = std::array::from_fn(|_| (next() % 1000) as f64 * 0.01 - 5.0);
+                    cand((next() % 8) as usize, Some(q))
+                })
+                .collect();
+            p.sort_by_key(|c| c.branch);
+            p
+        })
+        .collect();
+    let s = PlanSettings {
+        criterion: Criterion::Reconfiguration,
+        continuity: Some([0.5; 6]),
+        wrap: [true; 6],
+        ..PlanSettings::default()
+    };
+    dp_matches_dijkstra(&known(CandidateSet::All8, points, s)).unwrap();
+}
+
 #[test]
 fn dp_equals_dijkstra() {
     runner(1000)
-        .run(&instance(40, 8, u64::MAX), |inst| {
-            let dp = check_solution(&inst);
-            let g = LayeredGraph::build(&inst.availability, &inst.settings).unwrap();
-            let dj = g.shortest_cost();
-            if inst.availability.uncovered().is_empty() {
-                // One stretch: both sum the same edges left to right from 0, and x -> fl(x + e) is
-                // monotone, so the two minima agree bit for bit.
-                prop_assert_eq!(dp.primary, dj.primary);
-                prop_assert_eq!(dp.secondary.to_bits(), dj.secondary.to_bits());
-            } else {
-                prop_assert!(dp.approx_eq(&dj, SUM_ORDER), "dp {dp:?} vs dijkstra {dj:?}");
-            }
-            Ok(())
-        })
+        .run(&instance(40, 8, u64::MAX), |inst| dp_matches_dijkstra(&inst))
         .unwrap();
 }
 
@@ -323,11 +372,22 @@ fn same_input_same_plan() {
 
 #[test]
 fn transition_cost_matches_the_definitions() {
-    let pair = (0usize..8, 0usize..8, prop::array::uniform6(-7.0..7.0f64), prop::array::uniform6(-7.0..7.0f64));
+    let pair = (
+        0usize..8,
+        0usize..8,
+        prop::array::uniform6(-7.0..7.0f64),
+        prop::array::uniform6(-7.0..7.0f64),
+    );
     runner(2000)
         .run(&(pair, settings(), any::<bool>()), |((ba, bb, qa, qb), s, joints)| {
-            let a = Candidate { branch: Branch::ALL[ba], q: joints.then_some(qa) };
-            let b = Candidate { branch: Branch::ALL[bb], q: joints.then_some(qb) };
+            let a = Candidate {
+                branch: Branch::ALL[ba],
+                q: joints.then_some(qa),
+            };
+            let b = Candidate {
+                branch: Branch::ALL[bb],
+                q: joints.then_some(qb),
+            };
             let c = Cost::transition(&s, &a, &b);
             prop_assert_eq!(c.primary, s.primary(&a, &b));
             prop_assert_eq!(c.secondary.to_bits(), s.secondary(&a, &b).to_bits());
@@ -367,7 +427,10 @@ fn run_table() -> impl Strategy<Value = Instance> {
     (2usize..200, any::<bool>())
         .prop_flat_map(|(n, all8)| {
             let set = if all8 { CandidateSet::All8 } else { CandidateSet::Paper4 };
-            let run = (1..=n, 0..n).prop_map(move |(f, len)| Run { first: f, last: (f + len / 3).min(n) });
+            let run = (1..=n, 0..n).prop_map(move |(f, len)| Run {
+                first: f,
+                last: (f + len / 3).min(n),
+            });
             let runs = prop::collection::vec(prop::collection::vec(run, 0..4), set.size());
             (Just(n), Just(set), runs)
         })
@@ -388,15 +451,22 @@ fn never_worse_than_greedy() {
         prop_assert!(g.metrics.uncovered == inst.availability.uncovered());
         let greedy = cost_of(inst, &g.choice);
         prop_assert!(exact.primary <= greedy.primary, "exact {exact:?} vs greedy {greedy:?}");
-        prop_assert!(exact.primary < greedy.primary || exact.secondary <= greedy.secondary * (1.0 + SUM_ORDER) + SUM_ORDER);
+        prop_assert!(
+            exact.primary < greedy.primary || exact.secondary <= greedy.secondary * (1.0 + SUM_ORDER) + SUM_ORDER
+        );
         Ok(())
     };
     runner(1000).run(&run_table(), |inst| check(&inst)).unwrap();
-    runner(1000).run(&instance(60, 8, u64::MAX), |inst| check(&inst)).unwrap();
+    runner(1000)
+        .run(&instance(60, 8, u64::MAX), |inst| check(&inst))
+        .unwrap();
 }
 
 fn cand(branch: usize, q: Option<[f64; 6]>) -> Candidate {
-    Candidate { branch: Branch::ALL[branch], q }
+    Candidate {
+        branch: Branch::ALL[branch],
+        q,
+    }
 }
 
 fn known(set: CandidateSet, points: Vec<Vec<Candidate>>, settings: PlanSettings) -> Instance {
@@ -415,9 +485,19 @@ fn known(set: CandidateSet, points: Vec<Vec<Candidate>>, settings: PlanSettings)
 #[test]
 fn known_answer_greedy_trap() {
     let p = |b: &[usize]| b.iter().map(|&b| cand(b, None)).collect::<Vec<_>>();
-    let inst = known(CandidateSet::Paper4, vec![p(&[0, 1]), p(&[1, 2]), p(&[2])], PlanSettings::default());
+    let inst = known(
+        CandidateSet::Paper4,
+        vec![p(&[0, 1]), p(&[1, 2]), p(&[2])],
+        PlanSettings::default(),
+    );
     let sol = Exact::default().solve(&inst.problem()).unwrap();
-    assert_eq!(sol.cost, Cost { primary: 1, secondary: 0.0 });
+    assert_eq!(
+        sol.cost,
+        Cost {
+            primary: 1,
+            secondary: 0.0
+        }
+    );
     assert_eq!(sol.plan.choice, vec![Some(1), Some(0), Some(0)]);
     let g = plan(&Greedy, &inst.problem()).unwrap();
     assert_eq!(g.metrics.label_switches, 2);
@@ -441,17 +521,35 @@ fn known_answer_travel_and_jump() {
     };
     let inst = known(CandidateSet::Paper4, pts, s);
     let sol = Exact::default().solve(&inst.problem()).unwrap();
-    assert_eq!(sol.cost, Cost { primary: 0, secondary: 0.0 });
+    assert_eq!(
+        sol.cost,
+        Cost {
+            primary: 0,
+            secondary: 0.0
+        }
+    );
     assert_eq!(sol.plan.choice, vec![Some(0), Some(1), Some(0)]);
     // Forced jumps: only q1 = 0, 3, 0. Reconfiguration counts the two same-label jumps; the label
     // criterion counts none; both pay the travel 6.
     let forced = vec![vec![cand(0, q(0.0))], vec![cand(0, q(3.0))], vec![cand(0, q(0.0))]];
     let inst = known(CandidateSet::Paper4, forced.clone(), inst.settings.clone());
     let sol = Exact::default().solve(&inst.problem()).unwrap();
-    assert_eq!(sol.cost, Cost { primary: 2, secondary: 6.0 });
+    assert_eq!(
+        sol.cost,
+        Cost {
+            primary: 2,
+            secondary: 6.0
+        }
+    );
     let label = known(CandidateSet::Paper4, forced, PlanSettings::default());
     let sol = Exact::default().solve(&label.problem()).unwrap();
-    assert_eq!(sol.cost, Cost { primary: 0, secondary: 6.0 });
+    assert_eq!(
+        sol.cost,
+        Cost {
+            primary: 0,
+            secondary: 6.0
+        }
+    );
 }
 
 /// Ties everywhere (one label, no joint values): the rule gives the lowest indices.
@@ -467,30 +565,73 @@ fn known_answer_tie_break_lowest_index() {
 #[test]
 fn uncovered_runs_are_reported_not_dropped() {
     let c = |b| cand(b, None);
-    let pts = vec![vec![], vec![c(0)], vec![c(0), c(1)], vec![], vec![], vec![c(1)], vec![c(0)], vec![]];
+    let pts = vec![
+        vec![],
+        vec![c(0)],
+        vec![c(0), c(1)],
+        vec![],
+        vec![],
+        vec![c(1)],
+        vec![c(0)],
+        vec![],
+    ];
     let inst = known(CandidateSet::Paper4, pts, PlanSettings::default());
     let sol = Exact::default().solve(&inst.problem()).unwrap();
     let r = |first, last| Run { first, last };
-    assert_eq!(sol.status, ExactStatus::Infeasible { uncovered: vec![r(1, 1), r(4, 5), r(8, 8)] });
-    assert_eq!(sol.stretches.iter().map(|s| s.run).collect::<Vec<_>>(), vec![r(2, 3), r(6, 7)]);
-    assert_eq!(sol.stretches.iter().map(|s| s.cost.primary).collect::<Vec<_>>(), vec![0, 1]);
-    assert_eq!(sol.plan.choice, vec![None, Some(0), Some(0), None, None, Some(0), Some(0), None]);
-    assert_eq!(LayeredGraph::build(&inst.availability, &inst.settings).unwrap().shortest_cost().primary, 1);
+    assert_eq!(
+        sol.status,
+        ExactStatus::Infeasible {
+            uncovered: vec![r(1, 1), r(4, 5), r(8, 8)]
+        }
+    );
+    assert_eq!(
+        sol.stretches.iter().map(|s| s.run).collect::<Vec<_>>(),
+        vec![r(2, 3), r(6, 7)]
+    );
+    assert_eq!(
+        sol.stretches.iter().map(|s| s.cost.primary).collect::<Vec<_>>(),
+        vec![0, 1]
+    );
+    assert_eq!(
+        sol.plan.choice,
+        vec![None, Some(0), Some(0), None, None, Some(0), Some(0), None]
+    );
+    assert_eq!(
+        LayeredGraph::build(&inst.availability, &inst.settings)
+            .unwrap()
+            .shortest_cost()
+            .primary,
+        1
+    );
 
     let none = known(CandidateSet::All8, vec![vec![]; 4], PlanSettings::default());
     let sol = Exact::default().solve(&none.problem()).unwrap();
-    assert_eq!(sol.status, ExactStatus::Infeasible { uncovered: vec![r(1, 4)] });
+    assert_eq!(
+        sol.status,
+        ExactStatus::Infeasible {
+            uncovered: vec![r(1, 4)]
+        }
+    );
     assert!(sol.stretches.is_empty());
     assert_eq!(sol.cost, Cost::ZERO);
-    assert_eq!(LayeredGraph::build(&none.availability, &none.settings).unwrap().shortest_cost(), Cost::ZERO);
+    assert_eq!(
+        LayeredGraph::build(&none.availability, &none.settings)
+            .unwrap()
+            .shortest_cost(),
+        Cost::ZERO
+    );
 }
 
 #[test]
 fn invalid_settings_are_an_error_not_a_panic() {
-    let inst = known(CandidateSet::Paper4, vec![vec![cand(0, None)]; 2], PlanSettings {
-        continuity: Some([0.0; 6]),
-        ..PlanSettings::default()
-    });
+    let inst = known(
+        CandidateSet::Paper4,
+        vec![vec![cand(0, None)]; 2],
+        PlanSettings {
+            continuity: Some([0.0; 6]),
+            ..PlanSettings::default()
+        },
+    );
     assert!(Exact::default().solve(&inst.problem()).is_err());
     assert!(LayeredGraph::build(&inst.availability, &inst.settings).is_err());
 }

@@ -407,7 +407,10 @@ fn best_predecessor<const JUMP: bool>(
             for l in 0..LANES {
                 d[l] = qb[i] - qa[l];
             }
-            if settings.wrap[i] && d.iter().any(|&x| !(x > -std::f64::consts::PI && x <= std::f64::consts::PI)) {
+            if settings.wrap[i]
+                && d.iter()
+                    .any(|&x| !(x > -std::f64::consts::PI && x <= std::f64::consts::PI))
+            {
                 for x in &mut d {
                     *x = wrap(*x);
                 }
