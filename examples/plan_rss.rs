@@ -81,7 +81,7 @@ fn main() {
     }
     let sol = sol.expect("ran three times");
     println!(
-        "exact (best of 3): {:.3} s, cost (primary {}, secondary {:.6}), status {:?}; {}",
+        "exact (best of 3): {:.6} s, cost (primary {}, secondary {:.6}), status {:?}; {}",
         best,
         sol.cost.primary,
         sol.cost.secondary,

@@ -151,7 +151,7 @@ fn brute_force(inst: &Instance) -> Cost {
     let mut best: Option<Cost> = None;
     loop {
         let c = cost_of(inst, &choice);
-        if best.is_none_or(|b| c < b) {
+        if best.map_or(true, |b| c < b) {
             best = Some(c);
         }
         // Odometer increment over the covered points.
@@ -292,7 +292,6 @@ fn graph_shape() {
             let g = LayeredGraph::build(&inst.availability, &inst.settings).unwrap();
             let pts = inst.availability.points();
             let cands: usize = pts.iter().map(Vec::len).sum();
-            let covered = pts.iter().filter(|p| !p.is_empty()).count();
             // A gap node per uncovered run that follows a covered point.
             let gaps = g.graph().node_weights().filter(|w| matches!(w, Node::Gap(_))).count();
             prop_assert_eq!(g.graph().node_count(), cands + gaps + 2);
@@ -300,9 +299,9 @@ fn graph_shape() {
             let starts = (0..pts.len()).filter(|&i| !pts[i].is_empty() && (i == 0 || pts[i - 1].is_empty()));
             let ends = (0..pts.len()).filter(|&i| !pts[i].is_empty() && (i + 1 == pts.len() || pts[i + 1].is_empty()));
             let join: usize = starts.chain(ends).map(|i| pts[i].len()).sum();
-            let extra = usize::from(pts.last().is_none_or(|p| p.is_empty()));
+            let extra = usize::from(pts.last().map_or(true, |p| p.is_empty()));
             prop_assert_eq!(g.graph().edge_count(), inner + join + extra);
-            prop_assert!(covered == 0 || g.node(0, 0).is_some() == !pts[0].is_empty());
+            prop_assert_eq!(g.node(0, 0).is_some(), !pts[0].is_empty());
             for (i, p) in pts.iter().enumerate() {
                 for k in 0..p.len() {
                     let v = g.node(i, k).unwrap();

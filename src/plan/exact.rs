@@ -397,7 +397,7 @@ fn best_predecessor<const JUMP: bool>(
     lb: u8,
 ) -> (Cost, usize) {
     let mut best = Cost::ZERO;
-    let mut arg = usize::MAX; // no incumbent yet (internal to this loop, never returned as such)
+    let mut arg = 0; // set from lane 0 of chunk 0 (a layer has at least one candidate)
     for chunk in 0..prev.label.len() {
         let mut travel = [0.0f64; LANES];
         let mut jump = [false; LANES];
@@ -426,14 +426,32 @@ fn best_predecessor<const JUMP: bool>(
         }
         let labels = &prev.label[chunk];
         let base = chunk * LANES;
-        for l in 0..LANES.min(prev.len - base) {
-            let p = u64::from(labels[l] != lb || (JUMP && jump[l]));
-            let c = Cost {
-                primary: pv[base + l].primary + p,
-                secondary: pv[base + l].secondary + travel[l],
+        let live = LANES.min(prev.len - base);
+        let mut primary = [0u64; LANES];
+        let mut secondary = [0.0f64; LANES];
+        for l in 0..live {
+            primary[l] = pv[base + l].primary + u64::from(labels[l] != lb || (JUMP && jump[l]));
+            secondary[l] = pv[base + l].secondary + travel[l];
+        }
+        // The scan: strict `<` in index order keeps the lowest index among equal costs.
+        let from = if chunk == 0 {
+            best = Cost {
+                primary: primary[0],
+                secondary: secondary[0],
             };
-            if arg == usize::MAX || c.lex_cmp(&best) == Ordering::Less {
-                best = c;
+            arg = 0;
+            1
+        } else {
+            0
+        };
+        for l in from..live {
+            let less = primary[l] < best.primary
+                || (primary[l] == best.primary && secondary[l].total_cmp(&best.secondary) == Ordering::Less);
+            if less {
+                best = Cost {
+                    primary: primary[l],
+                    secondary: secondary[l],
+                };
                 arg = base + l;
             }
         }
