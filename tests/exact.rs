@@ -7,6 +7,8 @@
 //!   candidates changes no cost; the same input gives the same plan (documented tie-break rule);
 //! - its primary cost is never above a simple local greedy strategy's (the real baselines are
 //!   checked in `tests/exact_vs_baselines.rs` once they exist);
+//! - on label-only availability, the optimum equals the fewest covering runs minus one per stretch
+//!   (interval covering, an independent route);
 //! - known-answer problems with their optimum worked out in the comment.
 //!
 //! Case count and seed come from the environment (`IKPATH_CASES`, `IKPATH_SEED`).
@@ -458,6 +460,38 @@ fn never_worse_than_greedy() {
     runner(1000).run(&run_table(), |inst| check(&inst)).unwrap();
     runner(1000)
         .run(&instance(60, 8, u64::MAX), |inst| check(&inst))
+        .unwrap();
+}
+
+/// The fewest label-runs covering each covered stretch (the classic furthest-reach greedy for
+/// interval covering, optimal there), minus one per stretch: the minimum number of label switches,
+/// by a route that shares nothing with the DP. A plan with `s` switches splits a stretch into
+/// `s + 1` one-label blocks, each inside one maximal run of its label, and conversely.
+fn interval_cover_switches(a: &Availability) -> u64 {
+    let runs: Vec<Run> = a.runs().into_values().flatten().collect();
+    let mut total = 0;
+    for stretch in ikpath::candidates::runs_of(&a.points().iter().map(|p| !p.is_empty()).collect::<Vec<_>>()) {
+        let mut p = stretch.first;
+        let mut used = 0u64;
+        while p <= stretch.last {
+            let reach = runs.iter().filter(|r| r.contains(p)).map(|r| r.last).max();
+            let reach = reach.expect("a covered point lies in some run");
+            used += 1;
+            p = reach + 1;
+        }
+        total += used - 1;
+    }
+    total
+}
+
+#[test]
+fn label_optimum_equals_interval_cover() {
+    runner(1000)
+        .run(&run_table(), |inst| {
+            let exact = check_solution(&inst);
+            prop_assert_eq!(exact.primary, interval_cover_switches(&inst.availability));
+            Ok(())
+        })
         .unwrap();
 }
 
