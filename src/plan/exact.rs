@@ -36,6 +36,14 @@
 //!
 //! Candidate indices are positions in [`Availability::points`], which orders candidates by branch
 //! index and then copy order; the same input always gives the same plan.
+//!
+//! # Speed
+//! Flat arrays only: one predecessor index per candidate (a byte up to 256 candidates per point),
+//! two rolling cost rows, and each previous layer in structure-of-arrays form so that the joint
+//! steps of a candidate against all its predecessors vectorise. At 8 candidates per point (64
+//! transitions) this plans 10^6 points in well under a second on one core (`benches/plan.rs`;
+//! petgraph's Dijkstra on the same graph is an order of magnitude slower and needs `O(n c^2)`
+//! memory for the edges).
 
 use std::cmp::Ordering;
 use std::ops::Add;
