@@ -41,7 +41,7 @@
 //! Flat arrays only: one predecessor index per candidate (a byte up to 256 candidates per point),
 //! two rolling cost rows, and each previous layer in structure-of-arrays form so that the joint
 //! steps of a candidate against all its predecessors vectorise. At 8 candidates per point (64
-//! transitions) this plans 10^6 points in well under a second on one core (`benches/plan.rs`;
+//! transitions) this plans 10^6 points in about 0.6-1 s on this (shared) machine (`benches/plan.rs`;
 //! petgraph's Dijkstra on the same graph is an order of magnitude slower and needs `O(n c^2)`
 //! memory for the edges).
 
