@@ -6,6 +6,7 @@ pub mod error;
 pub mod kinematics;
 pub mod path;
 pub mod plan;
+pub mod report;
 pub mod robot;
 pub mod timing;
 pub mod tol;
