@@ -7,6 +7,8 @@ use clap::{Parser, Subcommand};
 
 mod kin;
 mod output;
+mod plan;
+mod survey;
 
 /// ikpath: optimal IK configuration selection along Cartesian paths for 6-axis arms.
 #[derive(Debug, Parser)]
@@ -22,6 +24,12 @@ enum Command {
     Fk(kin::FkArgs),
     /// Inverse kinematics: all eight labelled branches at a pose (metres, radians).
     Ik(kin::IkArgs),
+    /// Availability of every candidate along a path: runs per label, uncovered runs.
+    Availability(plan::AvailabilityArgs),
+    /// Choose a candidate per path point with a strategy and report the plan's metrics.
+    Plan(plan::PlanArgs),
+    /// Workspace surveys (the paper's Tables 3 and 4): per grid point, which branches are available.
+    Survey(survey::SurveyArgs),
 }
 
 /// Parses the command line and runs the subcommand.
@@ -30,5 +38,8 @@ pub fn run() -> Result<ExitCode> {
     match cli.command {
         Command::Fk(a) => kin::fk(a),
         Command::Ik(a) => kin::ik(a),
+        Command::Availability(a) => plan::availability(a),
+        Command::Plan(a) => plan::plan(a),
+        Command::Survey(a) => survey::run(a),
     }
 }
