@@ -93,6 +93,32 @@ impl PlanSettings {
         Ok(())
     }
 
+    /// The settings a path run uses: `criterion`, unit weights, wrap-awareness from the limit set
+    /// ([`PlanSettings::wrap_for`]) and, when the nominal time step `dt` (seconds) is known, the
+    /// default continuity bound: what each joint's velocity limit allows in one step
+    /// ([`crate::timing::continuity_bound`]).
+    ///
+    /// # Errors
+    /// [`Error::InvalidSetting`] for a non-positive or non-finite `dt`.
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::{plan::{Criterion, PlanSettings}, robot::{Robot, LimitSet}};
+    /// let s = PlanSettings::for_robot(&Robot::akb_irv1(), LimitSet::Survey, Criterion::Reconfiguration, Some(0.01)).unwrap();
+    /// assert!(s.continuity.is_some() && s.wrap == [false; 6]);
+    /// ```
+    pub fn for_robot(robot: &Robot, limits: LimitSet, criterion: Criterion, dt: Option<f64>) -> Result<PlanSettings> {
+        Ok(PlanSettings {
+            criterion,
+            weights: [1.0; 6],
+            continuity: match dt {
+                Some(dt) => crate::timing::continuity_bound(robot, dt)?,
+                None => None,
+            },
+            wrap: PlanSettings::wrap_for(robot, limits),
+        })
+    }
+
     /// Wrap-awareness per joint for a limit set: a joint is continuous only when it is unbounded.
     ///
     /// # Example
