@@ -10,6 +10,7 @@ pub mod error;
 pub mod kinematics;
 pub mod path;
 pub mod plan;
+pub mod report;
 pub mod robot;
 pub mod smooth;
 pub mod survey;
