@@ -53,9 +53,7 @@ use serde::Serialize;
 use super::strategy::{evaluate, Criterion, Plan, PlanSettings, Problem, Strategy};
 use crate::candidates::{Availability, Candidate, Run};
 use crate::error::{Error, Result};
-use crate::path::Path;
-use crate::robot::{wrap, LimitSet, Robot};
-use crate::timing::{continuity_bound, Timing};
+use crate::robot::wrap;
 
 /// A lexicographic plan cost: the primary criterion's count, then weighted joint travel (radians).
 ///
@@ -288,35 +286,6 @@ impl Strategy for Exact {
     fn choose(&self, problem: &Problem<'_>) -> Result<Vec<Option<usize>>> {
         Ok(self.solve(problem)?.plan.choice)
     }
-}
-
-/// Settings for the reconfiguration criterion on a path: wrap-aware only on the joints the limit
-/// set leaves unbounded, and the default continuity bound (what each joint's velocity limit allows
-/// in one nominal time step of `timing`; no bound, hence no jumps, when the robot has no velocity
-/// limits). Weights are 1. Set `continuity` directly on the result to override the bound.
-///
-/// # Errors
-/// As [`Timing::time_step`].
-///
-/// # Example
-/// ```
-/// use ikpath::{kinematics::Pose, path::Path, robot::{LimitSet, Robot}, timing::Timing};
-/// use ikpath::plan::{exact::reconfiguration_settings, Criterion};
-/// let a = Pose::from_xyz_rpy([0.5, 0.0, 0.6], [0.0; 3]).unwrap();
-/// let b = Pose::from_xyz_rpy([0.5, 0.1, 0.6], [0.0; 3]).unwrap();
-/// let path = Path::new("two", vec![a, b]).unwrap();
-/// let s = reconfiguration_settings(&Robot::akb_irv1(), &path, LimitSet::Table1, &Timing::default()).unwrap();
-/// assert_eq!(s.criterion, Criterion::Reconfiguration);
-/// assert_eq!(s.wrap, [false; 6]);
-/// ```
-pub fn reconfiguration_settings(robot: &Robot, path: &Path, limits: LimitSet, timing: &Timing) -> Result<PlanSettings> {
-    let dt = timing.time_step(path)?;
-    Ok(PlanSettings {
-        criterion: Criterion::Reconfiguration,
-        weights: [1.0; 6],
-        continuity: continuity_bound(robot, dt)?,
-        wrap: PlanSettings::wrap_for(robot, limits),
-    })
 }
 
 /// A compact predecessor index (local candidate index at the previous point).

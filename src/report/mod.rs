@@ -1,0 +1,5 @@
+//! The experiment runner and the reproducible comparison report.
+pub mod run;
+pub mod scenario;
+pub mod svg;
+pub mod table;

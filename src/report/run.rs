@@ -1,0 +1,374 @@
+//! Running scenarios: sample -> availability -> every strategy's plan -> smoothing, with the
+//! timings kept apart from the results (results are deterministic, timings are not).
+
+use std::time::Instant;
+
+use rayon::prelude::*;
+use serde::Serialize;
+
+use super::scenario::{PathSource, Scenario};
+use crate::candidates::Availability;
+use crate::error::Result;
+use crate::path::random::{random_path, RandomPathSettings};
+use crate::path::{experiments, io, Path};
+use crate::plan::registry::{StrategyKind, StrategyOptions};
+use crate::plan::{plan, Criterion, Metrics, Plan, PlanSettings, Problem};
+use crate::smooth::{smooth_plan, SmoothSettings, SmoothSummary, Trajectory};
+
+/// How scenarios are run. Plain data with `Default`.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct RunSettings {
+    /// `reproduce --quick`: random suites shrink to their `quick_count`.
+    pub quick: bool,
+    /// Base smoothing settings; each scenario's timing replaces `timing`.
+    pub smoothing: SmoothSettings,
+}
+
+/// The smoothing of one plan.
+#[derive(Debug, Clone)]
+pub struct SmoothOutcome {
+    /// The deterministic summary (per switch: added duration, status, verified maxima).
+    pub summary: SmoothSummary,
+    /// The trajectory.
+    pub trajectory: Trajectory,
+}
+
+/// One strategy on one path.
+#[derive(Debug, Clone)]
+pub struct StrategyResult {
+    /// Which strategy.
+    pub strategy: StrategyKind,
+    /// Its plan, or why it could not plan (for example `nearest` without joint values).
+    pub plan: std::result::Result<Plan, String>,
+    /// The smoothing, where it ran (feasible plan with joint values, smoothing enabled), or why it
+    /// could not run.
+    pub smoothing: Option<std::result::Result<SmoothOutcome, String>>,
+    /// Wall time of planning, seconds (timings only).
+    pub plan_time_s: f64,
+    /// Wall time of smoothing, seconds (timings only).
+    pub smooth_time_s: f64,
+}
+
+/// A single-path scenario's result.
+#[derive(Debug, Clone)]
+pub struct SingleResult {
+    /// The path, when the source gives one (published availability does not).
+    pub path: Option<Path>,
+    /// Availability along it.
+    pub availability: Availability,
+    /// The plan settings used (criterion, continuity bound, wrap).
+    pub settings: PlanSettings,
+    /// The nominal time step, seconds, when a path is known.
+    pub time_step: Option<f64>,
+    /// One result per strategy, in the scenario's order.
+    pub strategies: Vec<StrategyResult>,
+    /// Wall time of computing availability, seconds (timings only).
+    pub availability_time_s: f64,
+}
+
+/// One path of a suite: the metrics of every strategy.
+#[derive(Debug, Clone, Serialize)]
+pub struct SuiteEntry {
+    /// The seed of this path (or availability table).
+    pub seed: u64,
+    /// Number of points with no candidate at all.
+    pub uncoverable: usize,
+    /// Per strategy (scenario order), its metrics or why it could not plan.
+    pub metrics: Vec<(StrategyKind, std::result::Result<Metrics, String>)>,
+}
+
+/// A suite scenario's result.
+#[derive(Debug, Clone)]
+pub struct SuiteResult {
+    /// One entry per path, in seed order.
+    pub entries: Vec<SuiteEntry>,
+    /// Wall time of the whole suite, seconds (timings only).
+    pub time_s: f64,
+}
+
+/// What a scenario produced.
+#[derive(Debug, Clone)]
+pub enum Outcome {
+    /// One path (or published availability).
+    Single(Box<SingleResult>),
+    /// A suite of random paths or availability tables.
+    Suite(SuiteResult),
+}
+
+/// A scenario with its outcome.
+#[derive(Debug, Clone)]
+pub struct ScenarioResult {
+    /// The scenario.
+    pub scenario: Scenario,
+    /// Its outcome.
+    pub outcome: Outcome,
+    /// Wall time, seconds (timings only).
+    pub time_s: f64,
+}
+
+/// The primary count of a plan under a criterion: label switches, or reconfigurations (label
+/// switches where no joint values are known).
+pub fn primary_count(m: &Metrics, criterion: Criterion) -> usize {
+    match criterion {
+        Criterion::Label => m.label_switches,
+        Criterion::Reconfiguration => m.reconfigurations.unwrap_or(m.label_switches),
+    }
+}
+
+/// Runs one scenario.
+///
+/// # Errors
+/// Only for malformed input (an unreadable path or availability file, invalid settings). A strategy
+/// that cannot plan, or a smoothing that cannot run, is recorded in the result, not an error.
+///
+/// # Complexity
+/// Availability `O(n)` IK calls; each strategy its own cost; smoothing one conic program per
+/// reconfiguration and duration-search step.
+///
+/// # Example
+/// ```
+/// use ikpath::report::{run::{run_scenario, RunSettings, Outcome}, scenario::Scenario};
+/// let s = Scenario::from_toml_str("name = \"demo\"\nlimits = \"survey\"\n[path]\nexperiment = 1\npoints = 20\n[smoothing]\nenabled = false\n", "demo.toml".as_ref()).unwrap();
+/// let r = run_scenario(&s, &RunSettings::default()).unwrap();
+/// let Outcome::Single(single) = r.outcome else { panic!() };
+/// assert_eq!(single.strategies.len(), 4);
+/// ```
+pub fn run_scenario(scenario: &Scenario, settings: &RunSettings) -> Result<ScenarioResult> {
+    let start = Instant::now();
+    let outcome = match &scenario.source {
+        PathSource::Experiment { number, points } => {
+            let path = experiments::experiment(*number, *points)?;
+            Outcome::Single(Box::new(run_path(scenario, settings, Some(path), None)?))
+        }
+        PathSource::File(f) => {
+            let path = io::read(f)?;
+            Outcome::Single(Box::new(run_path(scenario, settings, Some(path), None)?))
+        }
+        PathSource::Availability(f) => {
+            let a = Availability::read_json(f)?;
+            Outcome::Single(Box::new(run_path(scenario, settings, None, Some(a))?))
+        }
+        PathSource::Random {
+            seed,
+            count,
+            quick_count,
+            points,
+        } => {
+            let n = if settings.quick { *quick_count } else { *count };
+            Outcome::Suite(run_suite(scenario, *seed, n, *points, false)?)
+        }
+        PathSource::RandomAvailability {
+            seed,
+            count,
+            quick_count,
+            points,
+        } => {
+            let n = if settings.quick { *quick_count } else { *count };
+            Outcome::Suite(run_suite(scenario, *seed, n, *points, true)?)
+        }
+    };
+    Ok(ScenarioResult {
+        scenario: scenario.clone(),
+        outcome,
+        time_s: start.elapsed().as_secs_f64(),
+    })
+}
+
+fn run_path(
+    scenario: &Scenario,
+    settings: &RunSettings,
+    path: Option<Path>,
+    published: Option<Availability>,
+) -> Result<SingleResult> {
+    let t0 = Instant::now();
+    let (availability, time_step) = match (&path, published) {
+        (Some(p), _) => (
+            Availability::compute(&scenario.robot, p, scenario.limits, scenario.candidates)?,
+            Some(scenario.timing.time_step(p)?),
+        ),
+        (None, Some(a)) => (a, None),
+        (None, None) => unreachable!("a single scenario has a path or availability"),
+    };
+    let availability_time_s = t0.elapsed().as_secs_f64();
+    let plan_settings =
+        PlanSettings::for_robot(&scenario.robot, scenario.limits, scenario.criterion, time_step)?;
+    let mut smoothing = settings.smoothing.clone();
+    smoothing.timing = scenario.timing;
+    let options = StrategyOptions::default();
+    let strategies = scenario
+        .strategies
+        .par_iter()
+        .map(|&kind| {
+            let t = Instant::now();
+            let strategy = kind.build(&options);
+            let planned = plan(
+                &*strategy,
+                &Problem {
+                    availability: &availability,
+                    settings: &plan_settings,
+                },
+            )
+            .map_err(|e| e.to_string());
+            let plan_time_s = t.elapsed().as_secs_f64();
+            let t = Instant::now();
+            let smoothed = match (&planned, &path) {
+                (Ok(p), Some(path))
+                    if scenario.smoothing.enabled && p.metrics.feasible && availability.has_joints() =>
+                {
+                    Some(
+                        smooth_plan(&scenario.robot, scenario.limits, path.poses(), p, &availability, &smoothing)
+                            .map(|r| SmoothOutcome {
+                                summary: r.summary,
+                                trajectory: r.trajectory,
+                            })
+                            .map_err(|e| e.to_string()),
+                    )
+                }
+                _ => None,
+            };
+            StrategyResult {
+                strategy: kind,
+                plan: planned,
+                smoothing: smoothed,
+                plan_time_s,
+                smooth_time_s: t.elapsed().as_secs_f64(),
+            }
+        })
+        .collect();
+    Ok(SingleResult {
+        path,
+        availability,
+        settings: plan_settings,
+        time_step,
+        strategies,
+        availability_time_s,
+    })
+}
+
+fn run_suite(scenario: &Scenario, seed: u64, count: usize, points: usize, tables: bool) -> Result<SuiteResult> {
+    let start = Instant::now();
+    let options = StrategyOptions::default();
+    let entries: Vec<Result<SuiteEntry>> = (0..count as u64)
+        .into_par_iter()
+        .map(|k| {
+            let s = seed + k;
+            let (availability, settings) = if tables {
+                let a = Availability::random(s, points, scenario.candidates, 3)?;
+                let st = PlanSettings::for_robot(&scenario.robot, scenario.limits, scenario.criterion, None)?;
+                (a, st)
+            } else {
+                let path = random_path(
+                    &scenario.robot,
+                    &RandomPathSettings {
+                        seed: s,
+                        points,
+                        ..RandomPathSettings::default()
+                    },
+                )?;
+                let a = Availability::compute(&scenario.robot, &path, scenario.limits, scenario.candidates)?;
+                let dt = scenario.timing.time_step(&path)?;
+                let st = PlanSettings::for_robot(&scenario.robot, scenario.limits, scenario.criterion, Some(dt))?;
+                (a, st)
+            };
+            let metrics = scenario
+                .strategies
+                .iter()
+                .map(|&kind| {
+                    let m = plan(
+                        &*kind.build(&options),
+                        &Problem {
+                            availability: &availability,
+                            settings: &settings,
+                        },
+                    )
+                    .map(|p| p.metrics)
+                    .map_err(|e| e.to_string());
+                    (kind, m)
+                })
+                .collect();
+            Ok(SuiteEntry {
+                seed: s,
+                uncoverable: availability.uncovered().iter().map(|r| r.len()).sum(),
+                metrics,
+            })
+        })
+        .collect();
+    Ok(SuiteResult {
+        entries: entries.into_iter().collect::<Result<Vec<_>>>()?,
+        time_s: start.elapsed().as_secs_f64(),
+    })
+}
+
+/// Win / tie / loss of the exact planner against one baseline over a suite.
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+pub struct Comparison {
+    /// The baseline.
+    pub baseline: String,
+    /// Paths where the exact plan is strictly better: fewer uncovered points, or as many and fewer
+    /// primary switches.
+    pub wins: usize,
+    /// Paths with equal (uncovered points, primary switches).
+    pub ties: usize,
+    /// Paths where the exact plan is worse. The exact planner is optimal, so a non-zero count here is
+    /// a bug, and the report says so.
+    pub losses: usize,
+    /// Paths where the baseline could not plan at all.
+    pub not_run: usize,
+    /// Per path where both cover the same points: baseline's primary count minus the exact one.
+    pub savings: Vec<i64>,
+    /// Points the baseline leaves uncovered although a candidate exists, summed over the suite.
+    pub extra_uncovered: usize,
+}
+
+/// Compares the exact planner with every other strategy over a suite.
+///
+/// # Example
+/// ```
+/// let r = ikpath::report::run::compare_suite(&[], ikpath::plan::Criterion::Label);
+/// assert!(r.is_empty());
+/// ```
+pub fn compare_suite(entries: &[SuiteEntry], criterion: Criterion) -> Vec<Comparison> {
+    let Some(first) = entries.first() else {
+        return Vec::new();
+    };
+    let baselines: Vec<StrategyKind> = first
+        .metrics
+        .iter()
+        .map(|(k, _)| *k)
+        .filter(|k| *k != StrategyKind::Exact)
+        .collect();
+    baselines
+        .iter()
+        .map(|&b| {
+            let mut c = Comparison {
+                baseline: b.name().to_string(),
+                ..Comparison::default()
+            };
+            for e in entries {
+                let exact = e.metrics.iter().find(|(k, _)| *k == StrategyKind::Exact);
+                let base = e.metrics.iter().find(|(k, _)| *k == b);
+                let (Some((_, Ok(x))), Some((_, y))) = (exact, base) else {
+                    c.not_run += 1;
+                    continue;
+                };
+                let Ok(y) = y else {
+                    c.not_run += 1;
+                    continue;
+                };
+                let unc = |m: &Metrics| m.uncovered.iter().map(|r| r.len()).sum::<usize>();
+                let kx = (unc(x), primary_count(x, criterion));
+                let ky = (unc(y), primary_count(y, criterion));
+                c.extra_uncovered += unc(y) - e.uncoverable.min(unc(y));
+                match kx.cmp(&ky) {
+                    std::cmp::Ordering::Less => c.wins += 1,
+                    std::cmp::Ordering::Equal => c.ties += 1,
+                    std::cmp::Ordering::Greater => c.losses += 1,
+                }
+                if kx.0 == ky.0 {
+                    c.savings.push(ky.1 as i64 - kx.1 as i64);
+                }
+            }
+            c
+        })
+        .collect()
+}
