@@ -12,7 +12,8 @@ use crate::error::Result;
 use crate::path::random::{random_path, RandomPathSettings};
 use crate::path::{experiments, io, Path};
 use crate::plan::registry::{StrategyKind, StrategyOptions};
-use crate::plan::{plan, Criterion, Metrics, Plan, PlanSettings, Problem};
+use crate::kinematics::fk;
+use crate::plan::{plan, Cost, Criterion, Exact, Metrics, Plan, PlanSettings, Problem};
 use crate::smooth::{smooth_plan, SmoothSettings, SmoothSummary, Trajectory};
 
 /// How scenarios are run. Plain data with `Default`.
@@ -43,6 +44,12 @@ pub struct StrategyResult {
     /// The smoothing, where it ran (feasible plan with joint values, smoothing enabled), or why it
     /// could not run.
     pub smoothing: Option<std::result::Result<SmoothOutcome, String>>,
+    /// For the exact planner: the optimal cost its dynamic programme certifies (primary count,
+    /// weighted joint travel), a correctness witness beside the metrics.
+    pub witness: Option<Cost>,
+    /// Worst FK residual of the plan's joint values against the path poses (metres, radians), a
+    /// correctness witness; `None` without a path or joint values.
+    pub fk_residual: Option<(f64, f64)>,
     /// Wall time of planning, seconds (timings only).
     pub plan_time_s: f64,
     /// Wall time of smoothing, seconds (timings only).
@@ -200,16 +207,23 @@ fn run_path(
         .par_iter()
         .map(|&kind| {
             let t = Instant::now();
-            let strategy = kind.build(&options);
-            let planned = plan(
-                &*strategy,
-                &Problem {
-                    availability: &availability,
-                    settings: &plan_settings,
-                },
-            )
-            .map_err(|e| e.to_string());
+            let problem = Problem {
+                availability: &availability,
+                settings: &plan_settings,
+            };
+            let (planned, witness) = if kind == StrategyKind::Exact {
+                match Exact::default().solve(&problem) {
+                    Ok(sol) => (Ok(sol.plan), Some(sol.cost)),
+                    Err(e) => (Err(e.to_string()), None),
+                }
+            } else {
+                (plan(&*kind.build(&options), &problem).map_err(|e| e.to_string()), None)
+            };
             let plan_time_s = t.elapsed().as_secs_f64();
+            let fk_residual = match (&planned, &path) {
+                (Ok(p), Some(path)) if availability.has_joints() => Some(residual(scenario, path, p, &availability)),
+                _ => None,
+            };
             let t = Instant::now();
             let smoothed = match (&planned, &path) {
                 (Ok(p), Some(path))
@@ -230,6 +244,8 @@ fn run_path(
                 strategy: kind,
                 plan: planned,
                 smoothing: smoothed,
+                witness,
+                fk_residual,
                 plan_time_s,
                 smooth_time_s: t.elapsed().as_secs_f64(),
             }
@@ -243,6 +259,20 @@ fn run_path(
         strategies,
         availability_time_s,
     })
+}
+
+/// Worst FK residual of a plan's joint values against the path: (metres, radians).
+fn residual(scenario: &Scenario, path: &Path, plan: &Plan, availability: &Availability) -> (f64, f64) {
+    let mut worst = (0.0f64, 0.0f64);
+    for (pose, q) in path.poses().iter().zip(plan.joints(availability)) {
+        if let Some(q) = q {
+            if let Ok(p) = fk(&scenario.robot, &q) {
+                let (dp, dr) = p.distance(pose);
+                worst = (worst.0.max(dp), worst.1.max(dr));
+            }
+        }
+    }
+    worst
 }
 
 fn run_suite(scenario: &Scenario, seed: u64, count: usize, points: usize, tables: bool) -> Result<SuiteResult> {
