@@ -16,7 +16,12 @@ pub const ELBOW_REACH: f64 = 1e-10;
 
 /// `|sin(beta)|` below this flags the elbow singularity: the elbow-above and elbow-below solutions
 /// coincide (full stretch, `beta = 0`, or fully folded, `beta = pi`).
-pub const ELBOW_SINGULAR: f64 = 1e-9;
+///
+/// It must lie above the resolution of `beta = acos(cos(beta))` near `cos(beta) = +-1`, which is
+/// `sqrt(2 * eps * k) ~ 2e-8` for a `cos(beta)` rounded to a few ulps: with a smaller bound (it was
+/// 1e-9) a pose exactly at full stretch was flagged or not depending on the last bit of `cos(beta)`.
+/// At `1e-7` the two elbow solutions of a flagged pose differ by less than `2e-7` rad in `theta3`.
+pub const ELBOW_SINGULAR: f64 = 1e-7;
 
 /// Horizontal distance (metres) of the wrist centre from the base axis `z0` below which the shoulder
 /// is flagged singular (`q1` is then free; ikpath keeps `atan2(Cy, Cx)`, which is exact).
