@@ -3,11 +3,11 @@
 //! Case count and seed come from the environment (`IKPATH_CASES`, `IKPATH_SEED`) so CI runs a few
 //! thousand and a soak run a million (ruckig-style seeded stress tests).
 
-use ikpath::kinematics::{fk, ik, Branch, IkSolutions, Pose};
+use ikpath::kinematics::{fk, ik, Branch, IkSolution, IkSolutions, Pose};
 use ikpath::robot::{wrap, JointLimit, LimitSet, Robot};
 use ikpath::tol;
 use proptest::prelude::*;
-use proptest::test_runner::{Config, RngSeed, TestRunner};
+use proptest::test_runner::{Config, RngSeed, TestCaseError, TestRunner};
 
 fn runner(default_cases: u32) -> TestRunner {
     let cases = std::env::var("IKPATH_CASES")
@@ -46,6 +46,73 @@ fn angle_diff(a: f64, b: f64) -> f64 {
     wrap(a - b).abs()
 }
 
+/// Joint agreement for a recovered solution, radians. Random poses sit at a random distance from
+/// the singularities; the error of an IK joint grows like `1e-16 / distance`, so 1e-6 leaves room
+/// for poses 1e-9 from a singularity without excusing a wrong solution (wrong ones differ by O(1)).
+const RECOVER: f64 = 1e-6;
+
+/// Whether solution `s` is the joint vector `q`, up to what a singularity leaves undetermined:
+/// at the wrist, only q4 + q6 (theta5 = 0) or q4 - q6 (theta5 = pi) is determined; at the elbow the
+/// two elbow solutions coincide, so q may sit on the partner; at the shoulder q1 is free.
+fn recovers(s: &IkSolution, q: &[f64; 6], sols: &IkSolutions) -> bool {
+    let same = |a: &[f64; 6], idx: &[usize]| idx.iter().all(|&i| angle_diff(a[i], q[i]) < RECOVER);
+    if same(&s.q, &[0, 1, 2, 3, 4, 5]) {
+        return true;
+    }
+    let sg = s.singularity;
+    if sg.shoulder {
+        return true; // q1 free: every joint may differ; FK-exactness is checked separately
+    }
+    if sg.elbow {
+        let partner = Branch::PAPER[(s.branch.index() % 4) ^ 1];
+        let partner = if s.branch.is_flip() { partner.flipped() } else { partner };
+        if sols.get(partner).is_some_and(|p| same(&p.q, &[0, 1, 2, 3, 4, 5])) {
+            return true;
+        }
+    }
+    if sg.wrist && same(&s.q, &[0, 1, 2, 4]) {
+        let sum = if s.q[4].cos() > 0.0 { 1.0 } else { -1.0 };
+        return angle_diff(s.q[3] + sum * s.q[5], q[3] + sum * q[5]) < RECOVER;
+    }
+    false
+}
+
+/// Structural invariants of one IK answer: each slot holds its own branch; front and rear arms
+/// come in elbow pairs and with their flips (0, 4 or 8 solutions); a flip is exactly
+/// `(theta4 + pi, -theta5, theta6 + pi)` of its partner; the eight solutions of a non-singular pose are distinct.
+fn check_structure(robot: &Robot, sols: &IkSolutions) -> Result<(), TestCaseError> {
+    let off: [f64; 6] = std::array::from_fn(|i| robot.dh()[i].offset);
+    for (i, s) in sols.solutions.iter().enumerate() {
+        if let Some(s) = s {
+            prop_assert_eq!(s.branch.index(), i);
+        }
+        let partner = &sols.solutions[Branch::ALL[i].flipped().index()];
+        prop_assert_eq!(s.is_some(), partner.is_some());
+        let elbow = &sols.solutions[(i & 4) | ((i % 4) ^ 1)];
+        prop_assert_eq!(s.is_some(), elbow.is_some());
+    }
+    let pi = std::f64::consts::PI;
+    for b in Branch::PAPER {
+        if let (Some(n), Some(f)) = (sols.get(b), sols.get(b.flipped())) {
+            prop_assert!((0..3).all(|i| n.q[i] == f.q[i]));
+            // in DH angles theta = q + offset
+            prop_assert!(angle_diff(f.q[3] + off[3], n.q[3] + off[3] + pi) < 1e-12);
+            prop_assert!(angle_diff(f.q[4] + off[4], -(n.q[4] + off[4])) < 1e-12);
+            prop_assert!(angle_diff(f.q[5] + off[5], n.q[5] + off[5] + pi) < 1e-12);
+        }
+    }
+    let all: Vec<&IkSolution> = sols.solutions.iter().flatten().collect();
+    if all.iter().all(|s| !s.singularity.any()) {
+        for (i, a) in all.iter().enumerate() {
+            for b in &all[i + 1..] {
+                let d = (0..6).map(|k| angle_diff(a.q[k], b.q[k])).fold(0.0, f64::max);
+                prop_assert!(d > tol::SAME_JOINTS, "{} and {} coincide", a.branch, b.branch);
+            }
+        }
+    }
+    Ok(())
+}
+
 #[test]
 fn fk_ik_round_trip_table1_limits() {
     let robot = Robot::akb_irv1();
@@ -54,12 +121,14 @@ fn fk_ik_round_trip_table1_limits() {
             let target = fk(&robot, &q).unwrap();
             let sols = ik(&robot, &target).unwrap();
             assert_fk_exact(&robot, &target, &sols);
-            // q is among the solutions, under the label its geometry gives.
-            let found = sols.solutions.iter().flatten().any(|s| {
-                s.q.iter().zip(q).all(|(a, b)| angle_diff(*a, b) < 1e-6)
-                    || (s.singularity.any())
-            });
-            prop_assert!(found, "q = {q:?} not recovered: {sols:?}");
+            // q is among the solutions, under the label its geometry gives. No blanket excuse for
+            // singular solutions: a singular pose only relaxes the joints it leaves undetermined.
+            let b = label_of(&robot, &q);
+            let s = sols.get(b);
+            prop_assert!(s.is_some(), "q = {:?}: branch {} missing", q, b);
+            prop_assert!(recovers(s.unwrap(), &q, &sols), "q = {:?} not recovered on {}: {:?}", q, b, sols);
+            prop_assert!(sols.within_limits(&robot, LimitSet::Table1)[b.index()]);
+            check_structure(&robot, &sols)?;
             Ok(())
         })
         .unwrap();
@@ -76,14 +145,11 @@ fn fk_ik_round_trip_any_joint_values() {
             let sols = ik(&robot, &target).unwrap();
             assert_fk_exact(&robot, &target, &sols);
             prop_assert!(matches!(sols.count(), 4 | 8), "count {}", sols.count());
-            let hit = sols
-                .solutions
-                .iter()
-                .flatten()
-                .filter(|s| s.q.iter().zip(q).all(|(a, b)| angle_diff(*a, b) < 1e-6))
-                .count();
-            let singular = sols.solutions.iter().flatten().any(|s| s.singularity.any());
-            prop_assert!(hit >= 1 || singular, "q = {q:?} not recovered");
+            let b = label_of(&robot, &q);
+            let s = sols.get(b);
+            prop_assert!(s.is_some(), "q = {:?}: branch {} missing", q, b);
+            prop_assert!(recovers(s.unwrap(), &q, &sols), "q = {:?} not recovered on {}", q, b);
+            check_structure(&robot, &sols)?;
             Ok(())
         })
         .unwrap();
@@ -146,6 +212,40 @@ fn table1_limits_never_admit_configurations_2_and_3() {
             for label in ["2", "3", "2f", "3f"] {
                 prop_assert!(!ok[Branch::from_label(label).unwrap().index()]);
             }
+            Ok(())
+        })
+        .unwrap();
+}
+
+/// The class the solver covers is "the Table 1 structure with any lengths and offsets": the round
+/// trip must hold on random robots of that class too (signed a1, a2, a3, d1, d4, d6; any offsets).
+#[test]
+fn fk_ik_round_trip_random_robots_of_the_class() {
+    use ikpath::robot::DhRow;
+    let pi = std::f64::consts::PI;
+    let all = [JointLimit { min: -pi, max: pi }; 6];
+    let len = |lo: f64, hi: f64| lo..=hi;
+    let geometry = (
+        (len(-0.4, 0.4), len(0.05, 1.0), len(-0.4, 0.4)),
+        (len(-0.5, 1.0), len(0.05, 1.0), len(-0.3, 0.3)),
+        proptest::array::uniform6(-pi..=pi),
+        proptest::bool::ANY,
+    );
+    runner(2000)
+        .run(&(geometry, within(&all)), |(((a1, a2, a3), (d1, d4, d6), off, neg), q)| {
+            let alpha = [pi / 2.0, 0.0, pi / 2.0, -pi / 2.0, pi / 2.0, 0.0];
+            let a = [a1, if neg { -a2 } else { a2 }, a3, 0.0, 0.0, 0.0];
+            let d = [d1, 0.0, 0.0, if neg { -d4 } else { d4 }, 0.0, d6];
+            let dh = std::array::from_fn(|i| DhRow { a: a[i], alpha: alpha[i], d: d[i], offset: off[i] });
+            let robot = Robot::new("random", "proptest", dh, [JointLimit::NONE; 6], None, None).unwrap();
+            let target = fk(&robot, &q).unwrap();
+            let sols = ik(&robot, &target).unwrap();
+            assert_fk_exact(&robot, &target, &sols);
+            let b = label_of(&robot, &q);
+            let s = sols.get(b);
+            prop_assert!(s.is_some(), "q = {:?}: branch {} missing on {:?}", q, b, dh);
+            prop_assert!(recovers(s.unwrap(), &q, &sols), "q = {:?} not recovered on {}, {:?}", q, b, dh);
+            check_structure(&robot, &sols)?;
             Ok(())
         })
         .unwrap();
