@@ -250,3 +250,43 @@ fn fk_ik_round_trip_random_robots_of_the_class() {
         })
         .unwrap();
 }
+
+/// The paper's Section 3.1 point C: E at (0.12, -0.24, 0.82) m, (roll, pitch, yaw) = (pi/3, pi/5,
+/// pi/4). The geometry, computed here independently of the solver, says that both shoulders reach
+/// the wrist centre strictly inside the elbow's annulus `[|a2 - L|, a2 + L]`, so all four arm
+/// configurations (and their flips) exist; each returned solution is FK-exact, its q1 points at (or
+/// away from) the wrist centre, and its elbow distance is the law-of-cosines one.
+#[test]
+fn paper_section_3_1_point() {
+    use std::f64::consts::PI;
+    let robot = Robot::akb_irv1();
+    let target = Pose::from_xyz_rpy([0.12, -0.24, 0.82], [PI / 3.0, PI / 5.0, PI / 4.0]).unwrap();
+    let dh = robot.dh();
+    let z6 = target.rotation.matrix().column(2).into_owned();
+    let c = target.position - dh[5].d * z6;
+    let rho = c.x.hypot(c.y);
+    let l = dh[2].a.hypot(dh[3].d);
+    let (lo, hi) = ((dh[1].a - l).abs(), dh[1].a + l);
+    for r in [rho - dh[0].a, -rho - dh[0].a] {
+        let dist = r.hypot(c.z - dh[0].d);
+        assert!(lo < dist && dist < hi, "shoulder-to-wrist {dist} outside ({lo}, {hi})");
+    }
+    let sols = ik(&robot, &target).unwrap();
+    assert_eq!(sols.count(), 8);
+    assert_fk_exact(&robot, &target, &sols);
+    for s in sols.solutions.iter().flatten() {
+        assert!(!s.singularity.any());
+        let front = angle_diff(s.q[0], c.y.atan2(c.x)) < 1e-12;
+        let rear = angle_diff(s.q[0], c.y.atan2(c.x) + PI) < 1e-12;
+        assert_eq!(front, s.branch.shoulder() == ikpath::kinematics::Shoulder::Front);
+        assert!(front || rear);
+        assert_eq!(label_of(&robot, &s.q), s.branch);
+    }
+    // The four arm configurations are distinct in (q1, q2, q3).
+    for i in 0..4 {
+        for j in i + 1..4 {
+            let (a, b) = (sols.solutions[i].unwrap().q, sols.solutions[j].unwrap().q);
+            assert!((0..3).any(|k| angle_diff(a[k], b[k]) > 1e-3));
+        }
+    }
+}
