@@ -1,9 +1,110 @@
-//! Placeholder: filled in by the ik work.
-use criterion::{criterion_group, criterion_main, Criterion};
+//! IK throughput: all eight branches per pose with `ikpath::ik`, and rs-opw-kinematics' `inverse`
+//! on the same poses in the same run (conversion to its glam pose done outside the timed loop).
+//!
+//! Poses are FK images of seeded random joint vectors in (-pi, pi]^6, so every pose is reachable.
+//! Throughput is per pose: criterion's "elements" are poses, so time/element is ns per pose.
+//! Before timing, a correctness witness is printed: the worst FK residual over all returned solutions
+//! and the number of poses on which both libraries return the same number of solutions.
+//!
+//! Run: `cargo bench --bench ik -- --warm-up-time 1 --measurement-time 3`
 
-fn placeholder(c: &mut Criterion) {
-    c.bench_function("ik_placeholder", |b| b.iter(|| std::hint::black_box(1 + 1)));
+use std::f64::consts::PI;
+use std::hint::black_box;
+
+use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use ikpath::kinematics::{fk, ik, Pose};
+use ikpath::robot::Robot;
+use rs_opw_kinematics::glam::{DMat3, DQuat, DVec3};
+use rs_opw_kinematics::kinematic_traits::{Kinematics, Pose as OpwPose};
+use rs_opw_kinematics::kinematics_impl::OPWKinematics;
+use rs_opw_kinematics::parameters::opw_kinematics::Parameters;
+
+const POSES: usize = 1000;
+
+/// xorshift64*: a few lines of seeded randomness, no dependency.
+struct Rng(u64);
+impl Rng {
+    fn unit(&mut self) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
+    }
 }
 
-criterion_group!(benches, placeholder);
+/// The AKB-IRV1 in OPW parameters (derivation and proof: `tests/opw_crosscheck.rs`).
+fn opw_parameters(robot: &Robot) -> Parameters {
+    let dh = robot.dh();
+    Parameters {
+        a1: dh[0].a,
+        a2: -dh[2].a,
+        b: 0.0,
+        c1: dh[0].d,
+        c2: dh[1].a,
+        c3: dh[3].d,
+        c4: dh[5].d,
+        offsets: [0.0, -PI / 2.0, -PI / 2.0, PI, 0.0, 0.0],
+        sign_corrections: [1, -1, -1, 1, 1, 1],
+        dof: 6,
+    }
+}
+
+fn to_opw(p: &Pose) -> OpwPose {
+    let cols: [f64; 9] = p.rotation.matrix().as_slice().try_into().unwrap();
+    OpwPose::from_parts(
+        DVec3::new(p.position.x, p.position.y, p.position.z),
+        DQuat::from_mat3(&DMat3::from_cols_array(&cols)),
+    )
+}
+
+fn bench_ik(c: &mut Criterion) {
+    let robot = Robot::akb_irv1();
+    let opw = OPWKinematics::new(opw_parameters(&robot));
+    let mut rng = Rng(0x1c9a_7e55_0bad_cafe);
+    let poses: Vec<Pose> = (0..POSES)
+        .map(|_| {
+            let q: [f64; 6] = std::array::from_fn(|_| (2.0 * rng.unit() - 1.0) * PI);
+            fk(&robot, &q).unwrap()
+        })
+        .collect();
+    let opw_poses: Vec<OpwPose> = poses.iter().map(to_opw).collect();
+
+    // Correctness witness next to the timing.
+    let (mut worst, mut ours_total, mut theirs_total, mut same_count) = (0.0f64, 0, 0, 0);
+    for (p, o) in poses.iter().zip(&opw_poses) {
+        let s = ik(&robot, p).unwrap();
+        for sol in s.solutions.iter().flatten() {
+            let (dp, dr) = fk(&robot, &sol.q).unwrap().distance(p);
+            worst = worst.max(dp).max(dr);
+        }
+        let t = opw.inverse(o);
+        ours_total += s.count();
+        theirs_total += t.len();
+        same_count += usize::from(s.count() == t.len());
+    }
+    eprintln!(
+        "witness: {POSES} poses, ikpath {ours_total} solutions (worst FK residual {worst:.1e}), \
+         rs-opw-kinematics {theirs_total} solutions, same count on {same_count} poses"
+    );
+
+    let mut g = c.benchmark_group("ik_per_pose");
+    g.throughput(Throughput::Elements(POSES as u64));
+    g.bench_function("ikpath_ik_all8", |b| {
+        b.iter(|| {
+            for p in &poses {
+                black_box(ik(&robot, black_box(p)).unwrap());
+            }
+        })
+    });
+    g.bench_function("rs_opw_inverse", |b| {
+        b.iter(|| {
+            for p in &opw_poses {
+                black_box(opw.inverse(black_box(p)));
+            }
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, bench_ik);
 criterion_main!(benches);
