@@ -104,6 +104,51 @@ fn bench_ik(c: &mut Criterion) {
         })
     });
     g.finish();
+
+    // Criterion measures wall time; on a shared machine the thread is descheduled part of the time.
+    // The thread's own CPU time over the same loops gives the "one core" figure.
+    let reps = 400;
+    let cpu = |f: &dyn Fn()| {
+        let t0 = thread_cpu_ns();
+        for _ in 0..reps {
+            f();
+        }
+        (thread_cpu_ns() - t0) as f64 / (reps * POSES) as f64
+    };
+    let ours = cpu(&|| {
+        for p in &poses {
+            black_box(ik(&robot, black_box(p)).unwrap());
+        }
+    });
+    let theirs = cpu(&|| {
+        for p in &opw_poses {
+            black_box(opw.inverse(black_box(p)));
+        }
+    });
+    eprintln!(
+        "thread CPU time per pose: ikpath ik (8 branches) {ours:.0} ns, rs-opw-kinematics inverse {theirs:.0} ns, ratio {:.1}x",
+        theirs / ours
+    );
+}
+
+#[repr(C)]
+struct Timespec {
+    sec: i64,
+    nsec: i64,
+}
+
+extern "C" {
+    fn clock_gettime(clock: i32, ts: *mut Timespec) -> i32;
+}
+
+/// CPU time consumed by the calling thread, nanoseconds (Linux `CLOCK_THREAD_CPUTIME_ID`).
+fn thread_cpu_ns() -> i64 {
+    const CLOCK_THREAD_CPUTIME_ID: i32 = 3;
+    let mut ts = Timespec { sec: 0, nsec: 0 };
+    // SAFETY: clock_gettime writes one timespec into the valid pointer we pass.
+    let rc = unsafe { clock_gettime(CLOCK_THREAD_CPUTIME_ID, &mut ts) };
+    assert_eq!(rc, 0);
+    ts.sec * 1_000_000_000 + ts.nsec
 }
 
 criterion_group!(benches, bench_ik);

@@ -604,6 +604,13 @@ pub fn wrap(angle: f64) -> f64 {
     if angle > -PI && angle <= PI {
         return angle;
     }
+    // One period away: the subtraction is exact (Sterbenz), so this equals the general path below.
+    if angle > PI && angle <= 3.0 * PI {
+        return angle - 2.0 * PI;
+    }
+    if angle <= -PI && angle > -3.0 * PI {
+        return angle + 2.0 * PI;
+    }
     let mut a = angle.rem_euclid(2.0 * PI); // [0, 2pi)
     if a > PI {
         a -= 2.0 * PI;

@@ -28,7 +28,14 @@ fn runner(default_cases: u32) -> TestRunner {
 
 fn within(limits: &[JointLimit; 6]) -> impl Strategy<Value = [f64; 6]> {
     let r = |l: JointLimit| l.min..=l.max;
-    (r(limits[0]), r(limits[1]), r(limits[2]), r(limits[3]), r(limits[4]), r(limits[5]))
+    (
+        r(limits[0]),
+        r(limits[1]),
+        r(limits[2]),
+        r(limits[3]),
+        r(limits[4]),
+        r(limits[5]),
+    )
         .prop_map(|(a, b, c, d, e, f)| [a, b, c, d, e, f])
 }
 
@@ -37,8 +44,16 @@ fn assert_fk_exact(robot: &Robot, target: &Pose, sols: &IkSolutions) {
         assert!(s.q.iter().all(|v| v.is_finite()));
         let p = fk(robot, &s.q).unwrap();
         let (dp, dr) = p.distance(target);
-        assert!(dp <= tol::FK_POSITION, "branch {}: position error {dp:e}", s.branch);
-        assert!(dr <= tol::FK_ROTATION, "branch {}: rotation error {dr:e}", s.branch);
+        assert!(
+            dp <= tol::FK_POSITION,
+            "branch {}: position error {dp:e}",
+            s.branch
+        );
+        assert!(
+            dr <= tol::FK_ROTATION,
+            "branch {}: rotation error {dr:e}",
+            s.branch
+        );
     }
 }
 
@@ -65,8 +80,15 @@ fn recovers(s: &IkSolution, q: &[f64; 6], sols: &IkSolutions) -> bool {
     }
     if sg.elbow {
         let partner = Branch::PAPER[(s.branch.index() % 4) ^ 1];
-        let partner = if s.branch.is_flip() { partner.flipped() } else { partner };
-        if sols.get(partner).is_some_and(|p| same(&p.q, &[0, 1, 2, 3, 4, 5])) {
+        let partner = if s.branch.is_flip() {
+            partner.flipped()
+        } else {
+            partner
+        };
+        if sols
+            .get(partner)
+            .is_some_and(|p| same(&p.q, &[0, 1, 2, 3, 4, 5]))
+        {
             return true;
         }
     }
@@ -105,8 +127,15 @@ fn check_structure(robot: &Robot, sols: &IkSolutions) -> Result<(), TestCaseErro
     if all.iter().all(|s| !s.singularity.any()) {
         for (i, a) in all.iter().enumerate() {
             for b in &all[i + 1..] {
-                let d = (0..6).map(|k| angle_diff(a.q[k], b.q[k])).fold(0.0, f64::max);
-                prop_assert!(d > tol::SAME_JOINTS, "{} and {} coincide", a.branch, b.branch);
+                let d = (0..6)
+                    .map(|k| angle_diff(a.q[k], b.q[k]))
+                    .fold(0.0, f64::max);
+                prop_assert!(
+                    d > tol::SAME_JOINTS,
+                    "{} and {} coincide",
+                    a.branch,
+                    b.branch
+                );
             }
         }
     }
@@ -126,7 +155,13 @@ fn fk_ik_round_trip_table1_limits() {
             let b = label_of(&robot, &q);
             let s = sols.get(b);
             prop_assert!(s.is_some(), "q = {:?}: branch {} missing", q, b);
-            prop_assert!(recovers(s.unwrap(), &q, &sols), "q = {:?} not recovered on {}: {:?}", q, b, sols);
+            prop_assert!(
+                recovers(s.unwrap(), &q, &sols),
+                "q = {:?} not recovered on {}: {:?}",
+                q,
+                b,
+                sols
+            );
             prop_assert!(sols.within_limits(&robot, LimitSet::Table1)[b.index()]);
             check_structure(&robot, &sols)?;
             Ok(())
@@ -148,7 +183,12 @@ fn fk_ik_round_trip_any_joint_values() {
             let b = label_of(&robot, &q);
             let s = sols.get(b);
             prop_assert!(s.is_some(), "q = {:?}: branch {} missing", q, b);
-            prop_assert!(recovers(s.unwrap(), &q, &sols), "q = {:?} not recovered on {}", q, b);
+            prop_assert!(
+                recovers(s.unwrap(), &q, &sols),
+                "q = {:?} not recovered on {}",
+                q,
+                b
+            );
             check_structure(&robot, &sols)?;
             Ok(())
         })
@@ -169,7 +209,11 @@ fn label_of(robot: &Robot, q: &[f64; 6]) -> Branch {
     let above = if front { beta <= 0.0 } else { beta >= 0.0 };
     let flip = wrap(q[4] + dh[4].offset) < 0.0;
     Branch::new(
-        if front { Shoulder::Front } else { Shoulder::Rear },
+        if front {
+            Shoulder::Front
+        } else {
+            Shoulder::Rear
+        },
         if above { Elbow::Above } else { Elbow::Below },
         if flip { Wrist::Flip } else { Wrist::NoFlip },
     )
@@ -232,22 +276,37 @@ fn fk_ik_round_trip_random_robots_of_the_class() {
         proptest::bool::ANY,
     );
     runner(2000)
-        .run(&(geometry, within(&all)), |(((a1, a2, a3), (d1, d4, d6), off, neg), q)| {
-            let alpha = [pi / 2.0, 0.0, pi / 2.0, -pi / 2.0, pi / 2.0, 0.0];
-            let a = [a1, if neg { -a2 } else { a2 }, a3, 0.0, 0.0, 0.0];
-            let d = [d1, 0.0, 0.0, if neg { -d4 } else { d4 }, 0.0, d6];
-            let dh = std::array::from_fn(|i| DhRow { a: a[i], alpha: alpha[i], d: d[i], offset: off[i] });
-            let robot = Robot::new("random", "proptest", dh, [JointLimit::NONE; 6], None, None).unwrap();
-            let target = fk(&robot, &q).unwrap();
-            let sols = ik(&robot, &target).unwrap();
-            assert_fk_exact(&robot, &target, &sols);
-            let b = label_of(&robot, &q);
-            let s = sols.get(b);
-            prop_assert!(s.is_some(), "q = {:?}: branch {} missing on {:?}", q, b, dh);
-            prop_assert!(recovers(s.unwrap(), &q, &sols), "q = {:?} not recovered on {}, {:?}", q, b, dh);
-            check_structure(&robot, &sols)?;
-            Ok(())
-        })
+        .run(
+            &(geometry, within(&all)),
+            |(((a1, a2, a3), (d1, d4, d6), off, neg), q)| {
+                let alpha = [pi / 2.0, 0.0, pi / 2.0, -pi / 2.0, pi / 2.0, 0.0];
+                let a = [a1, if neg { -a2 } else { a2 }, a3, 0.0, 0.0, 0.0];
+                let d = [d1, 0.0, 0.0, if neg { -d4 } else { d4 }, 0.0, d6];
+                let dh = std::array::from_fn(|i| DhRow {
+                    a: a[i],
+                    alpha: alpha[i],
+                    d: d[i],
+                    offset: off[i],
+                });
+                let robot = Robot::new("random", "proptest", dh, [JointLimit::NONE; 6], None, None)
+                    .unwrap();
+                let target = fk(&robot, &q).unwrap();
+                let sols = ik(&robot, &target).unwrap();
+                assert_fk_exact(&robot, &target, &sols);
+                let b = label_of(&robot, &q);
+                let s = sols.get(b);
+                prop_assert!(s.is_some(), "q = {:?}: branch {} missing on {:?}", q, b, dh);
+                prop_assert!(
+                    recovers(s.unwrap(), &q, &sols),
+                    "q = {:?} not recovered on {}, {:?}",
+                    q,
+                    b,
+                    dh
+                );
+                check_structure(&robot, &sols)?;
+                Ok(())
+            },
+        )
         .unwrap();
 }
 
@@ -269,7 +328,10 @@ fn paper_section_3_1_point() {
     let (lo, hi) = ((dh[1].a - l).abs(), dh[1].a + l);
     for r in [rho - dh[0].a, -rho - dh[0].a] {
         let dist = r.hypot(c.z - dh[0].d);
-        assert!(lo < dist && dist < hi, "shoulder-to-wrist {dist} outside ({lo}, {hi})");
+        assert!(
+            lo < dist && dist < hi,
+            "shoulder-to-wrist {dist} outside ({lo}, {hi})"
+        );
     }
     let sols = ik(&robot, &target).unwrap();
     assert_eq!(sols.count(), 8);
@@ -278,7 +340,10 @@ fn paper_section_3_1_point() {
         assert!(!s.singularity.any());
         let front = angle_diff(s.q[0], c.y.atan2(c.x)) < 1e-12;
         let rear = angle_diff(s.q[0], c.y.atan2(c.x) + PI) < 1e-12;
-        assert_eq!(front, s.branch.shoulder() == ikpath::kinematics::Shoulder::Front);
+        assert_eq!(
+            front,
+            s.branch.shoulder() == ikpath::kinematics::Shoulder::Front
+        );
         assert!(front || rear);
         assert_eq!(label_of(&robot, &s.q), s.branch);
     }

@@ -30,9 +30,20 @@ use rs_opw_kinematics::kinematics_impl::OPWKinematics;
 use rs_opw_kinematics::parameters::opw_kinematics::Parameters;
 
 fn runner(default_cases: u32) -> TestRunner {
-    let cases = std::env::var("IKPATH_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(default_cases);
-    let seed = std::env::var("IKPATH_SEED").ok().and_then(|v| v.parse().ok()).unwrap_or(0x1c9a_7e55u64);
-    TestRunner::new(Config { cases, rng_seed: RngSeed::Fixed(seed), failure_persistence: None, ..Config::default() })
+    let cases = std::env::var("IKPATH_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(default_cases);
+    let seed = std::env::var("IKPATH_SEED")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(0x1c9a_7e55u64);
+    TestRunner::new(Config {
+        cases,
+        rng_seed: RngSeed::Fixed(seed),
+        failure_persistence: None,
+        ..Config::default()
+    })
 }
 
 /// The OPW parameters of a robot of ikpath's class (all DH offsets 0), per the derivation above.
@@ -55,7 +66,10 @@ fn opw_parameters(robot: &Robot) -> Parameters {
 fn to_opw(p: &Pose) -> OpwPose {
     let m = p.rotation.matrix();
     let cols: [f64; 9] = m.as_slice().try_into().unwrap(); // nalgebra and glam are both column-major
-    OpwPose::from_parts(DVec3::new(p.position.x, p.position.y, p.position.z), DQuat::from_mat3(&DMat3::from_cols_array(&cols)))
+    OpwPose::from_parts(
+        DVec3::new(p.position.x, p.position.y, p.position.z),
+        DQuat::from_mat3(&DMat3::from_cols_array(&cols)),
+    )
 }
 
 fn from_opw(p: &OpwPose) -> Pose {
@@ -86,7 +100,13 @@ fn fk_agrees_on_random_joints() {
             let theirs = from_opw(&opw.forward(&q));
             let (dp, dr) = ours.distance(&theirs);
             // OPW's pose goes through a quaternion: a few ulps of rotation, 1e-15 m of position.
-            prop_assert!(dp < 1e-12 && dr < 1e-12, "q = {:?}: {:e} m, {:e} rad", q, dp, dr);
+            prop_assert!(
+                dp < 1e-12 && dr < 1e-12,
+                "q = {:?}: {:e} m, {:e} rad",
+                q,
+                dp,
+                dr
+            );
             Ok(())
         })
         .unwrap();
@@ -108,11 +128,28 @@ fn ik_solution_sets_agree_on_random_poses() {
             if ours.solutions.iter().flatten().any(|s| s.singularity.any()) {
                 return Ok(()); // compared in `singular_poses_both_fk_exact`
             }
-            prop_assert_eq!(ours.count(), theirs.len(), "q = {:?}: ours {:?} theirs {:?}", q, ours, theirs);
+            prop_assert_eq!(
+                ours.count(),
+                theirs.len(),
+                "q = {:?}: ours {:?} theirs {:?}",
+                q,
+                ours,
+                theirs
+            );
             let mut used = [false; 8];
             for s in ours.solutions.iter().flatten() {
-                let k = theirs.iter().enumerate().position(|(k, t)| !used[k] && same(&s.q, t, tol::SAME_JOINTS));
-                prop_assert!(k.is_some(), "q = {:?}: our {} {:?} not among OPW's {:?}", q, s.branch, s.q, theirs);
+                let k = theirs
+                    .iter()
+                    .enumerate()
+                    .position(|(k, t)| !used[k] && same(&s.q, t, tol::SAME_JOINTS));
+                prop_assert!(
+                    k.is_some(),
+                    "q = {:?}: our {} {:?} not among OPW's {:?}",
+                    q,
+                    s.branch,
+                    s.q,
+                    theirs
+                );
                 used[k.unwrap()] = true;
             }
             compared.set(compared.get() + 1);
@@ -120,7 +157,10 @@ fn ik_solution_sets_agree_on_random_poses() {
         })
         .unwrap();
     let n = compared.get();
-    assert!(n > 1900 || std::env::var("IKPATH_CASES").is_ok(), "only {n} poses compared");
+    assert!(
+        n > 1900 || std::env::var("IKPATH_CASES").is_ok(),
+        "only {n} poses compared"
+    );
 }
 
 /// With the Table 1 limits as OPW constraints, both sides agree on which solutions are allowed.
@@ -131,7 +171,10 @@ fn limit_filtering_agrees() {
     let l = robot.limits();
     let from: [f64; 6] = std::array::from_fn(|i| l[i].min);
     let to: [f64; 6] = std::array::from_fn(|i| l[i].max);
-    let opw = OPWKinematics::new_with_constraints(opw_parameters(&robot), Constraints::new(from, to, 0.0));
+    let opw = OPWKinematics::new_with_constraints(
+        opw_parameters(&robot),
+        Constraints::new(from, to, 0.0),
+    );
     runner(1000)
         .run(&joints(-PI, PI), |q| {
             let target = fk(&robot, &q).unwrap();
@@ -176,6 +219,11 @@ fn singular_poses_both_fk_exact() {
             let (dp, dr) = fk(&robot, &s.q).unwrap().distance(&target);
             assert!(dp <= tol::FK_POSITION && dr <= tol::FK_ROTATION);
         }
-        assert!(ours.count() >= theirs.len(), "{q:?}: ours {} < theirs {}", ours.count(), theirs.len());
+        assert!(
+            ours.count() >= theirs.len(),
+            "{q:?}: ours {} < theirs {}",
+            ours.count(),
+            theirs.len()
+        );
     }
 }

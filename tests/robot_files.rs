@@ -22,7 +22,9 @@ fn cases() -> Vec<(PathBuf, String)> {
         .map(|p| {
             let text = std::fs::read_to_string(&p).unwrap();
             let first = text.lines().next().unwrap();
-            let expect = first.strip_prefix("# expect: ").unwrap_or_else(|| panic!("{}: no '# expect:' line", p.display()));
+            let expect = first
+                .strip_prefix("# expect: ")
+                .unwrap_or_else(|| panic!("{}: no '# expect:' line", p.display()));
             let expect = expect.replace("{path}", &p.display().to_string());
             (p, expect)
         })
@@ -38,14 +40,28 @@ fn every_bad_file_gives_its_exact_error() {
     let mut wrong = Vec::new();
     for (path, expect) in &cases {
         match Robot::from_file(path) {
-            Ok(_) => wrong.push(format!("{}: loaded, expected error {expect}", path.display())),
+            Ok(_) => wrong.push(format!(
+                "{}: loaded, expected error {expect}",
+                path.display()
+            )),
             Err(e) => {
-                assert!(matches!(e, Error::RobotFile { .. }), "{}: {e:?}", path.display());
+                assert!(
+                    matches!(e, Error::RobotFile { .. }),
+                    "{}: {e:?}",
+                    path.display()
+                );
                 let msg = e.to_string();
                 // Syntax errors: the parser's own wording after the line number is not ours to pin.
-                let ok = if expect.ends_with(": ") { msg.starts_with(expect.as_str()) } else { msg == *expect };
+                let ok = if expect.ends_with(": ") {
+                    msg.starts_with(expect.as_str())
+                } else {
+                    msg == *expect
+                };
                 if !ok {
-                    wrong.push(format!("{}:\n  got      {msg}\n  expected {expect}", path.display()));
+                    wrong.push(format!(
+                        "{}:\n  got      {msg}\n  expected {expect}",
+                        path.display()
+                    ));
                 }
                 assert!(!msg.contains('\n'), "multi-line message: {msg}");
             }
@@ -76,25 +92,49 @@ fn structure_check_names_each_fixed_entry() {
     let good = |a: [f64; 6], d: [f64; 6], alpha: [f64; 6]| {
         let mut s = String::from("name = \"t\"\n");
         for i in 0..6 {
-            s += &format!("[[joints]]\na = {:?}\nalpha = {:?}\nd = {:?}\noffset = 0.25\n", a[i], alpha[i], d[i]);
+            s += &format!(
+                "[[joints]]\na = {:?}\nalpha = {:?}\nd = {:?}\noffset = 0.25\n",
+                a[i], alpha[i], d[i]
+            );
         }
         s
     };
     let pi = std::f64::consts::PI;
-    let (a, d, alpha) = ([0.2, 0.5, -0.05, 0.0, 0.0, 0.0], [0.6, 0.0, 0.0, 0.45, 0.0, 0.1], [pi / 2.0, 0.0, pi / 2.0, -pi / 2.0, pi / 2.0, 0.0]);
+    let (a, d, alpha) = (
+        [0.2, 0.5, -0.05, 0.0, 0.0, 0.0],
+        [0.6, 0.0, 0.0, 0.45, 0.0, 0.1],
+        [pi / 2.0, 0.0, pi / 2.0, -pi / 2.0, pi / 2.0, 0.0],
+    );
     let r = Robot::from_toml_str(&good(a, d, alpha), "t.toml").unwrap();
     assert_eq!(r.dh()[2].a, -0.05);
     for (i, field) in [(3, "a"), (4, "a"), (5, "a"), (1, "d"), (2, "d"), (4, "d")] {
         let (mut a2, mut d2) = (a, d);
-        if field == "a" { a2[i] = 0.01 } else { d2[i] = 0.01 }
-        let msg = Robot::from_toml_str(&good(a2, d2, alpha), "t.toml").unwrap_err().to_string();
-        assert!(msg.starts_with(&format!("t.toml: joint {}: DH {field} = 0.01 is not supported", i + 1)), "{msg}");
+        if field == "a" {
+            a2[i] = 0.01
+        } else {
+            d2[i] = 0.01
+        }
+        let msg = Robot::from_toml_str(&good(a2, d2, alpha), "t.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            msg.starts_with(&format!(
+                "t.toml: joint {}: DH {field} = 0.01 is not supported",
+                i + 1
+            )),
+            "{msg}"
+        );
     }
     for i in 0..6 {
         let mut al = alpha;
         al[i] += 0.1;
-        let msg = Robot::from_toml_str(&good(a, d, al), "t.toml").unwrap_err().to_string();
-        assert!(msg.starts_with(&format!("t.toml: joint {}: DH alpha = ", i + 1)), "{msg}");
+        let msg = Robot::from_toml_str(&good(a, d, al), "t.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            msg.starts_with(&format!("t.toml: joint {}: DH alpha = ", i + 1)),
+            "{msg}"
+        );
     }
     // twists equal modulo 2pi are the same twist
     let mut al = alpha;

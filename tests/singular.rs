@@ -26,10 +26,23 @@ fn label(l: &str) -> Branch {
 /// Every returned solution is finite and reproduces `target`.
 fn assert_fk_exact(r: &Robot, target: &Pose, sols: &IkSolutions) {
     for s in sols.solutions.iter().flatten() {
-        assert!(s.q.iter().all(|v| v.is_finite()), "branch {}: {:?}", s.branch, s.q);
+        assert!(
+            s.q.iter().all(|v| v.is_finite()),
+            "branch {}: {:?}",
+            s.branch,
+            s.q
+        );
         let (dp, dr) = fk(r, &s.q).unwrap().distance(target);
-        assert!(dp <= tol::FK_POSITION, "branch {}: position error {dp:e}", s.branch);
-        assert!(dr <= tol::FK_ROTATION, "branch {}: rotation error {dr:e}", s.branch);
+        assert!(
+            dp <= tol::FK_POSITION,
+            "branch {}: position error {dp:e}",
+            s.branch
+        );
+        assert!(
+            dr <= tol::FK_ROTATION,
+            "branch {}: rotation error {dr:e}",
+            s.branch
+        );
     }
 }
 
@@ -56,7 +69,11 @@ fn wrist_singular_theta5_zero() {
     let s = sols.get(label("1")).expect("front-above exists");
     assert!(s.singularity.wrist && !s.singularity.shoulder && !s.singularity.elbow);
     assert_eq!(s.q[3], 0.0);
-    assert!(same_joints(&[s.q[0], s.q[1], s.q[2], 0.0, s.q[4], 0.0], &[q[0], q[1], q[2], 0.0, q[4], 0.0], 1e-9));
+    assert!(same_joints(
+        &[s.q[0], s.q[1], s.q[2], 0.0, s.q[4], 0.0],
+        &[q[0], q[1], q[2], 0.0, q[4], 0.0],
+        1e-9
+    ));
     assert!(wrap(s.q[3] + s.q[5] - (q[3] + q[5])).abs() < 1e-9);
     let f = sols.get(label("1f")).unwrap();
     assert!(f.singularity.wrist);
@@ -83,14 +100,24 @@ fn wrist_singular_theta5_pi() {
 #[test]
 fn wrist_near_singular() {
     let r = robot();
-    for (q5, flagged) in [(1e-12, true), (-1e-12, true), (1e-8, false), (-1e-8, false), (PI - 1e-12, true)] {
+    for (q5, flagged) in [
+        (1e-12, true),
+        (-1e-12, true),
+        (1e-8, false),
+        (-1e-8, false),
+        (PI - 1e-12, true),
+    ] {
         let q = [0.3, 0.2, -0.4, 0.7, q5, -0.5];
         let (_, sols) = ik_of(&r, &q);
         let b = if q5 < 0.0 { label("1f") } else { label("1") };
         let s = sols.get(b).unwrap();
         assert_eq!(s.singularity.wrist, flagged, "q5 = {q5:e}");
         // q1..q3 always determined exactly
-        assert!(same_joints(&[s.q[0], s.q[1], s.q[2], 0., 0., 0.], &[q[0], q[1], q[2], 0., 0., 0.], 1e-9));
+        assert!(same_joints(
+            &[s.q[0], s.q[1], s.q[2], 0., 0., 0.],
+            &[q[0], q[1], q[2], 0., 0., 0.],
+            1e-9
+        ));
         if !flagged {
             assert!(same_joints(&s.q, &q, 1e-6), "q5 = {q5:e}: {:?}", s.q);
         }
@@ -175,7 +202,10 @@ fn elbow_folded_exact() {
     let r = robot();
     let q = [0.2, 0.4, stretched_q3(&r) + PI, 0.3, 0.6, -0.2];
     let (_, sols) = ik_of(&r, &q);
-    let front: Vec<_> = [label("1"), label("2")].iter().filter_map(|b| sols.get(*b)).collect();
+    let front: Vec<_> = [label("1"), label("2")]
+        .iter()
+        .filter_map(|b| sols.get(*b))
+        .collect();
     assert_eq!(front.len(), 2);
     assert!(front.iter().all(|s| s.singularity.elbow));
 }
@@ -240,7 +270,11 @@ fn all_singularities_at_once() {
     // q1 is free here and ikpath keeps atan2(Cy, Cx) of a centre ~1e-17 m off the axis, so the
     // wrist of the returned solution need not be the (singular) wrist of q: only the shoulder and
     // the elbow flags are implied by the pose.
-    assert!(sols.solutions.iter().flatten().all(|s| s.singularity.shoulder));
+    assert!(sols
+        .solutions
+        .iter()
+        .flatten()
+        .all(|s| s.singularity.shoulder));
     for b in ["1", "2"] {
         assert!(sols.get(label(b)).unwrap().singularity.elbow, "{b}");
     }
@@ -255,16 +289,34 @@ fn limits_hit_exactly() {
     let r = robot();
     let lim = *r.limits();
     // q3 = 60 deg upper limit, q1 = -132 deg lower limit, q5 = 100 deg.
-    for (joint, value) in [(2, lim[2].max), (0, lim[0].min), (4, lim[4].max), (1, lim[1].min)] {
+    for (joint, value) in [
+        (2, lim[2].max),
+        (0, lim[0].min),
+        (4, lim[4].max),
+        (1, lim[1].min),
+    ] {
         for (delta, inside) in [(0.0, true), (-1e-12, true), (1e-9, false)] {
             let mut q = [0.1, 0.2, -0.3, 0.4, 0.5, 0.6];
             let towards_out = if value == lim[joint].max { 1.0 } else { -1.0 };
             q[joint] = value + towards_out * delta;
-            assert_eq!(r.within_limits(&q, LimitSet::Table1), inside, "joint {} delta {delta:e}", joint + 1);
+            assert_eq!(
+                r.within_limits(&q, LimitSet::Table1),
+                inside,
+                "joint {} delta {delta:e}",
+                joint + 1
+            );
             // The IK solution recovering q carries the same verdict (rounding inside LIMIT_SLACK).
             let (_, sols) = ik_of(&r, &q);
-            let s = sols.solutions.iter().flatten().find(|s| same_joints(&s.q, &q, 1e-9)).unwrap();
-            assert_eq!(sols.within_limits(&r, LimitSet::Table1)[s.branch.index()], inside);
+            let s = sols
+                .solutions
+                .iter()
+                .flatten()
+                .find(|s| same_joints(&s.q, &q, 1e-9))
+                .unwrap();
+            assert_eq!(
+                sols.within_limits(&r, LimitSet::Table1)[s.branch.index()],
+                inside
+            );
             let v = r.limit_violations(&q, LimitSet::Table1);
             if inside {
                 assert!(v.is_empty());
@@ -284,8 +336,14 @@ fn limits_hit_exactly() {
 fn non_finite_and_huge_inputs() {
     let r = robot();
     for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
-        assert!(matches!(fk(&r, &[0.0, bad, 0.0, 0.0, 0.0, 0.0]), Err(Error::NonFinite { index: 1, .. })));
-        assert!(matches!(Pose::from_xyz_rpy([bad, 0.0, 0.0], [0.0; 3]), Err(Error::NonFinite { .. })));
+        assert!(matches!(
+            fk(&r, &[0.0, bad, 0.0, 0.0, 0.0, 0.0]),
+            Err(Error::NonFinite { index: 1, .. })
+        ));
+        assert!(matches!(
+            Pose::from_xyz_rpy([bad, 0.0, 0.0], [0.0; 3]),
+            Err(Error::NonFinite { .. })
+        ));
         let p = Pose {
             position: Vector3::new(0.5, bad, 0.5),
             rotation: Rotation3::identity(),
@@ -305,7 +363,11 @@ fn non_finite_and_huge_inputs() {
     // Huge joint values are finite inputs: FK is periodic, IK recovers the wrapped angles.
     let q = [1e6, -2e5, 3e4, 0.1, 0.2, 0.3];
     let (_, sols) = ik_of(&r, &q);
-    assert!(sols.solutions.iter().flatten().any(|s| same_joints(&s.q, &q, 1e-6)));
+    assert!(sols
+        .solutions
+        .iter()
+        .flatten()
+        .any(|s| same_joints(&s.q, &q, 1e-6)));
     let _ = Matrix3::<f64>::identity();
 }
 
@@ -329,7 +391,12 @@ fn elbow_flag_is_reliable_at_exact_stretch() {
             (t * 0.91).sin() * 3.0,
         ];
         let (_, sols) = ik_of(&r, &q);
-        let s = sols.solutions.iter().flatten().find(|s| same_joints(&s.q, &q, 1e-6)).expect("q recovered");
+        let s = sols
+            .solutions
+            .iter()
+            .flatten()
+            .find(|s| same_joints(&s.q, &q, 1e-6))
+            .expect("q recovered");
         let partner = Branch::PAPER[(s.branch.index() % 4) ^ 1];
         if !(s.singularity.elbow && sols.get(partner).is_some_and(|p| p.singularity.elbow)) {
             missed += 1;

@@ -134,7 +134,11 @@ mod tests {
             qm[i] -= h;
             let (a, b) = (fk(&robot, &qp).unwrap(), fk(&robot, &qm).unwrap());
             let dp = (a.position - b.position) / (2.0 * h);
-            let dr = (b.rotation.inverse() * a.rotation).scaled_axis() / (2.0 * h);
+            // The rotation vector of R(q-h)^T R(q+h) from its skew part: nalgebra's `scaled_axis`
+            // takes the angle from acos(trace), which near identity loses ~1e-5 relative here
+            // (this test failed on the Jacobian's correct angular rows because of it).
+            let m = (b.rotation.inverse() * a.rotation).into_inner();
+            let dr = Vector3::new(m[(2, 1)] - m[(1, 2)], m[(0, 2)] - m[(2, 0)], m[(1, 0)] - m[(0, 1)]) / (4.0 * h);
             let dr_base = p0.rotation * dr; // body-frame difference expressed in base
             for k in 0..3 {
                 assert!((dp[k] - j[(k, i)]).abs() < 1e-7, "lin {k},{i}");

@@ -12,7 +12,6 @@
 //! `cos(beta) = (r^2 + s^2 - a2^2 - L^2) / (2 a2 L)` and
 //! `theta2 = atan2(s, r) - atan2(L sin(beta), a2 + L cos(beta))`.
 
-use nalgebra::{Matrix3, Vector3};
 use serde::Serialize;
 
 use super::branch::Branch;
@@ -99,7 +98,8 @@ impl IkSolutions {
 /// error.
 ///
 /// # Complexity
-/// Constant time: four arm solutions, each with one 3x3 rotation product.
+/// Constant time: four arm solutions, each with six dot products and four `atan2`; the flips are
+/// derived from them. About 0.2-0.3 microseconds per pose for all eight (see `benches/ik.rs`).
 ///
 /// # Example
 /// ```
@@ -117,91 +117,241 @@ pub fn ik(robot: &Robot, pose: &Pose) -> Result<IkSolutions> {
 }
 
 /// [`ik`] without the finiteness check, for callers that have validated their poses.
+///
+/// Written for speed (the survey and the planners call it millions of times), in three stages:
+/// 1. *geometry*: every sine and cosine is obtained algebraically from the vector whose angle it is
+///    (no trigonometric call), which yields, for all four arms, the `(y, x)` pairs of the 19 output
+///    angles (`q1`; per shoulder `|beta|`; per arm `theta2`, `theta4`, `theta5`, `theta6`);
+/// 2. *angles*: one batched, branch-free [`atan2`] over the 19 pairs (the compiler vectorises it);
+/// 3. *assembly*: joint values, wrapped, and the wrist flips derived from their partners.
 pub(crate) fn ik_unchecked(robot: &Robot, pose: &Pose) -> IkSolutions {
+    use std::f64::consts::PI;
     let dh = robot.dh();
     let geo = robot.geometry();
-    let rot = pose.rotation.matrix();
-    let z6 = rot.column(2);
-    let c: Vector3<f64> = pose.position - dh[5].d * z6;
-    let rho = c.x.hypot(c.y);
+    let m = pose.rotation.matrix();
+    // columns of R06 (base frame): x6 and the approach axis z6
+    let x6 = [m[(0, 0)], m[(1, 0)], m[(2, 0)]];
+    let z6 = [m[(0, 2)], m[(1, 2)], m[(2, 2)]];
+    let d6 = dh[5].d;
+    let (cx, cy, cz) = (
+        pose.position.x - d6 * z6[0],
+        pose.position.y - d6 * z6[1],
+        pose.position.z - d6 * z6[2],
+    );
+    // sqrt of the sum of squares instead of hypot (3x slower here): an overflow gives inf, which the
+    // reach test below rejects; an underflow gives 0, which is the shoulder singularity anyway.
+    let rho = (cx * cx + cy * cy).sqrt();
     let shoulder_singular = rho < tol::SHOULDER_SINGULAR;
-    let base_angle = c.y.atan2(c.x);
     let (a1, d1, a2, l) = (dh[0].a, dh[0].d, dh[1].a, geo.forearm);
-    let mut out = [None; 8];
+    // cos / sin of atan2(d4, a3), the angle of the virtual forearm against link 3's x axis
+    let (cphi, sphi) = (dh[2].a / l, dh[3].d / l);
+    let s = cz - d1;
 
-    for (shoulder_index, (theta1, r)) in [(base_angle, rho - a1), (base_angle + std::f64::consts::PI, -rho - a1)]
-        .into_iter()
-        .enumerate()
-    {
-        let s = c.z - d1;
-        let cos_beta_raw = (r * r + s * s - a2 * a2 - l * l) / (2.0 * a2 * l);
+    // Stage 1: geometry. Pair k holds (y, x) of an output angle: 0 = q1 (front), 1..3 = |beta| per
+    // shoulder, then per arm a: 3 + 4a + (0: theta2, 1: theta4, 2: theta5, 3: theta6).
+    let mut ys = [0.0f64; ANGLES];
+    let mut xs = [1.0f64; ANGLES];
+    ys[0] = cy;
+    xs[0] = cx;
+    // (sin, cos) of q1 (front), from the vector itself; at the axis, q1 = atan2(cy, cx) still holds
+    // for the values (0 or denormal) that reach it, and the libm sine and cosine of it are exact.
+    let (sb1, cb1) = if rho > 1e-150 && rho.is_finite() {
+        (cy / rho, cx / rho)
+    } else {
+        atan2(cy, cx).sin_cos()
+    };
+    let mut reach = [false; 2];
+    let mut elbow_singular = [false; 2];
+    let mut wrist_singular = [false; 4];
+    for sh in 0..2 {
+        let (r, s1, c1) = if sh == 0 { (rho - a1, sb1, cb1) } else { (-rho - a1, -sb1, -cb1) };
+        let dist2 = r * r + s * s;
+        let cos_beta_raw = (dist2 - a2 * a2 - l * l) / (2.0 * a2 * l);
         if !cos_beta_raw.is_finite() || cos_beta_raw.abs() > 1.0 + tol::ELBOW_REACH {
             continue;
         }
+        reach[sh] = true;
         let cos_beta = cos_beta_raw.clamp(-1.0, 1.0);
-        let beta_abs = cos_beta.acos();
-        let elbow_singular = beta_abs.sin() < tol::ELBOW_SINGULAR;
-        let reach_angle = s.atan2(r);
-        let (s1, c1) = theta1.sin_cos();
-        for elbow_index in 0..2 {
-            let arm = shoulder_index * 2 + elbow_index;
-            let branch = Branch::PAPER[arm];
-            let beta = branch.elbow_sign() * beta_abs;
-            let (sb, cb) = beta.sin_cos();
-            let theta2 = reach_angle - (l * sb).atan2(a2 + l * cb);
-            let theta3 = beta + geo.forearm_angle;
-            // R03 = R01 * Rz(theta2 + theta3) Rx(pi/2), with R01 = Rz(theta1) Rx(pi/2).
-            let (s23, c23) = (theta2 + theta3).sin_cos();
-            let r03 = Matrix3::new(
-                c1 * c23, s1, c1 * s23,
-                s1 * c23, -c1, s1 * s23,
-                s23, 0.0, -c23,
-            );
-            let r36 = r03.transpose() * rot;
-            let (r13, r23, r33) = (r36[(0, 2)], r36[(1, 2)], r36[(2, 2)]);
-            let s5 = r13.hypot(r23);
-            let wrist_singular = s5 < tol::WRIST_SINGULAR;
-            let theta4 = if wrist_singular { 0.0 } else { r23.atan2(r13) };
-            let theta5 = s5.atan2(r33);
-            // theta6 from what is left once joints 4 and 5 are applied: R56 = (R34 R45)^T R36 = Rz(theta6).
-            let (s4, c4) = theta4.sin_cos();
-            let (s5v, c5v) = theta5.sin_cos();
-            // R35 = Rz(t4) Rx(-pi/2) Rz(t5) Rx(pi/2)
-            let r35 = Matrix3::new(
-                c4 * c5v, -s4, c4 * s5v,
-                s4 * c5v, c4, s4 * s5v,
-                -s5v, 0.0, c5v,
-            );
-            let r56 = r35.transpose() * r36;
-            let theta6 = r56[(1, 0)].atan2(r56[(0, 0)]);
-            let singularity = Singularity {
-                wrist: wrist_singular,
-                shoulder: shoulder_singular,
-                elbow: elbow_singular,
+        let sin_beta_abs = ((1.0 - cos_beta) * (1.0 + cos_beta)).sqrt();
+        ys[1 + sh] = sin_beta_abs;
+        xs[1 + sh] = cos_beta;
+        elbow_singular[sh] = sin_beta_abs < tol::ELBOW_SINGULAR;
+        for el in 0..2 {
+            let arm = sh * 2 + el;
+            let sign = Branch::PAPER[arm].elbow_sign();
+            let (sb, cb) = (sign * sin_beta_abs, cos_beta);
+            // theta2 = atan2(s, r) - atan2(L sin(beta), a2 + L cos(beta)): the angle of the
+            // complex product (r + i s)(X - i Y).
+            let (bx, by) = (a2 + l * cb, l * sb);
+            let (u, v) = (r * bx + s * by, s * bx - r * by);
+            let k = 3 + 4 * arm;
+            ys[k] = v;
+            xs[k] = u;
+            let norm = (u * u + v * v).sqrt(); // |u|, |v| <= dist2 * (a2 + L): bounded by the reach test
+            let (s2, c2) = if norm > 1e-150 {
+                let inv = 1.0 / norm;
+                (v * inv, u * inv)
+            } else {
+                (0.0, 1.0) // atan2(0, 0) = 0
             };
-            let theta = [theta1, theta2, theta3, theta4, theta5, theta6];
-            let pi = std::f64::consts::PI;
-            let flip = [theta1, theta2, theta3, theta4 + pi, -theta5, theta6 + pi];
-            let to_q = |t: [f64; 6]| -> Joints {
-                let mut q = [0.0; 6];
-                for i in 0..6 {
-                    q[i] = wrap(t[i] - dh[i].offset);
-                }
-                q
+            let (s3, c3) = (sb * cphi + cb * sphi, cb * cphi - sb * sphi);
+            let (s23, c23) = (s2 * c3 + c2 * s3, c2 * c3 - s2 * s3);
+            // R03 = Rz(theta1) Rx(pi/2) Rz(theta2 + theta3) Rx(pi/2), by columns.
+            let x3 = [c1 * c23, s1 * c23, s23];
+            let y3 = [s1, -c1, 0.0];
+            let z3 = [c1 * s23, s1 * s23, -c23];
+            let dot = |a: &[f64; 3], b: &[f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+            // R36 = R03^T R06: its first and third columns.
+            let (r11, r21, r31) = (dot(&x3, &x6), dot(&y3, &x6), dot(&z3, &x6));
+            let (r13, r23, r33) = (dot(&x3, &z6), dot(&y3, &z6), dot(&z3, &z6));
+            let s5 = (r13 * r13 + r23 * r23).sqrt();
+            wrist_singular[arm] = s5 < tol::WRIST_SINGULAR;
+            let (s4, c4) = if wrist_singular[arm] {
+                (0.0, 1.0)
+            } else {
+                let inv = 1.0 / s5;
+                (r23 * inv, r13 * inv)
             };
-            out[arm] = Some(IkSolution {
-                branch,
-                q: to_q(theta),
-                singularity,
-            });
-            out[arm + 4] = Some(IkSolution {
-                branch: branch.flipped(),
-                q: to_q(flip),
-                singularity,
-            });
+            ys[k + 1] = s4; // atan2(s4, c4) = atan2(r23, r13), or 0 when pinned
+            xs[k + 1] = c4;
+            ys[k + 2] = s5;
+            xs[k + 2] = r33;
+            let n5 = (s5 * s5 + r33 * r33).sqrt();
+            let (s5v, c5v) = if n5 > 0.0 {
+                let inv = 1.0 / n5;
+                (s5 * inv, r33 * inv)
+            } else {
+                (0.0, 1.0)
+            };
+            // theta6 from what joints 4 and 5 leave: R56 = (R34 R45)^T R36 = Rz(theta6), with
+            // R35 = Rz(theta4) Ry(theta5): first column (c4 c5, s4 c5, -s5), second (-s4, c4, 0).
+            ys[k + 3] = -s4 * r11 + c4 * r21;
+            xs[k + 3] = c4 * c5v * r11 + s4 * c5v * r21 - s5v * r31;
         }
     }
+
+    // Stage 2: angles.
+    let mut angle = [0.0f64; ANGLES];
+    atan2_batch(&ys, &xs, &mut angle);
+
+    // Stage 3: assembly.
+    let mut out = [None; 8];
+    for arm in 0..4 {
+        let sh = arm / 2;
+        if !reach[sh] {
+            continue;
+        }
+        let branch = Branch::PAPER[arm];
+        let k = 3 + 4 * arm;
+        let theta1 = if sh == 0 { angle[0] } else { angle[0] + PI };
+        let theta3 = branch.elbow_sign() * angle[1 + sh] + geo.forearm_angle;
+        let (theta2, theta4, theta5, theta6) = (angle[k], angle[k + 1], angle[k + 2], angle[k + 3]);
+        let singularity = Singularity {
+            wrist: wrist_singular[arm],
+            shoulder: shoulder_singular,
+            elbow: elbow_singular[sh],
+        };
+        let q = [
+            wrap(theta1 - dh[0].offset),
+            wrap(theta2 - dh[1].offset),
+            wrap(theta3 - dh[2].offset),
+            wrap(theta4 - dh[3].offset),
+            wrap(theta5 - dh[4].offset),
+            wrap(theta6 - dh[5].offset),
+        ];
+        let flip = [
+            q[0],
+            q[1],
+            q[2],
+            wrap(theta4 + PI - dh[3].offset),
+            wrap(-theta5 - dh[4].offset),
+            wrap(theta6 + PI - dh[5].offset),
+        ];
+        out[arm] = Some(IkSolution { branch, q, singularity });
+        out[arm + 4] = Some(IkSolution {
+            branch: branch.flipped(),
+            q: flip,
+            singularity,
+        });
+    }
     IkSolutions { solutions: out }
+}
+
+/// Number of angles one IK call computes (19), padded to an even count for two-lane SIMD.
+const ANGLES: usize = 20;
+
+/// `out[i] = atan2(ys[i], xs[i])` for every lane, branch-free so that it vectorises; lanes with a
+/// zero, infinite or NaN argument are redone with `f64::atan2`.
+#[inline]
+fn atan2_batch(ys: &[f64; ANGLES], xs: &[f64; ANGLES], out: &mut [f64; ANGLES]) {
+    for i in 0..ANGLES {
+        out[i] = atan2_core(ys[i], xs[i]);
+    }
+    for i in 0..ANGLES {
+        if !ordinary(ys[i], xs[i]) {
+            out[i] = ys[i].atan2(xs[i]);
+        }
+    }
+}
+
+#[inline(always)]
+fn ordinary(y: f64, x: f64) -> bool {
+    let (ax, ay) = (x.abs(), y.abs());
+    ax > 0.0 && ay > 0.0 && ax < f64::INFINITY && ay < f64::INFINITY
+}
+
+/// `atan2(y, x)` in `(-pi, pi]`, a few ulps from the correctly rounded value: the Cephes `atan`
+/// rational approximation (relative error below 2e-16 on its reduced range) applied to
+/// `min(|x|, |y|) / max(|x|, |y|)`, with the octant fixed from the comparisons and signs.
+/// Zero, infinite and NaN arguments go to `f64::atan2`. `fast_atan2_matches_libm` bounds the
+/// difference from `f64::atan2`.
+#[inline]
+pub(crate) fn atan2(y: f64, x: f64) -> f64 {
+    if ordinary(y, x) {
+        atan2_core(y, x)
+    } else {
+        y.atan2(x)
+    }
+}
+
+/// The arithmetic of [`atan2`] for finite, non-zero arguments (other inputs give garbage).
+#[inline(always)]
+fn atan2_core(y: f64, x: f64) -> f64 {
+    use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
+    const P: [f64; 5] = [
+        -8.750_608_600_031_904_122_785e-1,
+        -1.615_753_718_733_365_076_637e1,
+        -7.500_855_792_314_704_667_340e1,
+        -1.228_866_684_490_136_173_410e2,
+        -6.485_021_904_942_025_371_773e1,
+    ];
+    const Q: [f64; 5] = [
+        2.485_846_490_142_306_297_962e1,
+        1.650_270_098_316_988_542_046e2,
+        4.328_810_604_912_902_668_951e2,
+        4.853_903_996_359_136_964_868e2,
+        1.945_506_571_482_613_964_425e2,
+    ];
+    const MOREBITS: f64 = 6.123_233_995_736_765_886_130e-17; // pi/2 - f64(pi/2)
+    let (ax, ay) = (x.abs(), y.abs());
+    let swapped = ay > ax;
+    let num = if swapped { ax } else { ay };
+    let den = if swapped { ay } else { ax };
+    // Above 0.66 (as Cephes) reduce to pi/4 + atan((num - den) / (num + den)): no extra division.
+    let reduced = num > 0.66 * den;
+    let t = if reduced { (num - den) / (num + den) } else { num / den };
+    let z = t * t;
+    let p = (((P[0] * z + P[1]) * z + P[2]) * z + P[3]) * z + P[4];
+    let q = ((((z + Q[0]) * z + Q[1]) * z + Q[2]) * z + Q[3]) * z + Q[4];
+    let w = t * z * p / q;
+    let a = if reduced { FRAC_PI_4 + (t + (w + 0.5 * MOREBITS)) } else { t + w };
+    let a = if swapped { (FRAC_PI_2 - a) + MOREBITS } else { a };
+    let a = if x < 0.0 { (PI - a) + 2.0 * MOREBITS } else { a };
+    if y < 0.0 {
+        -a
+    } else {
+        a
+    }
 }
 
 /// The joint vector `q` and its copies at `+-2pi` in every joint whose limit range is wider than
@@ -261,4 +411,39 @@ pub fn expand_copies(robot: &Robot, set: LimitSet, q: &Joints) -> Vec<Joints> {
         out = next;
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::atan2;
+
+    /// The fast atan2 against libm on a wide spread of arguments, signs and magnitudes, including
+    /// the reduction boundaries and the special values that fall back to libm.
+    #[test]
+    fn fast_atan2_matches_libm() {
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let mut worst = 0.0f64;
+        for _ in 0..2_000_000 {
+            let a = (next() >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0;
+            let b = (next() >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0;
+            let e = ((next() % 40) as i32 - 20) as f64;
+            let (y, x) = (a * 10f64.powf(e / 4.0), b);
+            let (f, g) = (atan2(y, x), y.atan2(x));
+            worst = worst.max((f - g).abs() / g.abs().max(1e-300));
+            assert!((f - g).abs() <= 4.0 * f64::EPSILON * g.abs().max(f64::MIN_POSITIVE), "atan2({y:e}, {x:e}) = {f:e} vs {g:e}");
+        }
+        assert!(worst < 4.0 * f64::EPSILON, "worst relative difference {worst:e}");
+        let t = (std::f64::consts::PI / 8.0).tan();
+        for (y, x) in [(0.0, 1.0), (0.0, -1.0), (-0.0, -1.0), (1.0, 0.0), (-1.0, 0.0), (0.0, 0.0), (0.66, 1.0), (t, 1.0), (1.0, 1.0), (-1.0, -1.0),
+                       (f64::INFINITY, 1.0), (1.0, f64::NEG_INFINITY), (f64::NAN, 1.0), (5e-324, 1.0), (1.0, 5e-324), (f64::MAX, f64::MIN_POSITIVE)] {
+            let (f, g) = (atan2(y, x), y.atan2(x));
+            assert!(f == g || (f - g).abs() <= 4.0 * f64::EPSILON * g.abs() || (f.is_nan() && g.is_nan()), "atan2({y:e}, {x:e}) = {f:e} vs {g:e}");
+        }
+    }
 }
