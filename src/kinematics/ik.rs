@@ -164,7 +164,11 @@ pub(crate) fn ik_unchecked(robot: &Robot, pose: &Pose) -> IkSolutions {
     let mut elbow_singular = [false; 2];
     let mut wrist_singular = [false; 4];
     for sh in 0..2 {
-        let (r, s1, c1) = if sh == 0 { (rho - a1, sb1, cb1) } else { (-rho - a1, -sb1, -cb1) };
+        let (r, s1, c1) = if sh == 0 {
+            (rho - a1, sb1, cb1)
+        } else {
+            (-rho - a1, -sb1, -cb1)
+        };
         let dist2 = r * r + s * s;
         let cos_beta_raw = (dist2 - a2 * a2 - l * l) / (2.0 * a2 * l);
         if !cos_beta_raw.is_finite() || cos_beta_raw.abs() > 1.0 + tol::ELBOW_REACH {
@@ -267,7 +271,11 @@ pub(crate) fn ik_unchecked(robot: &Robot, pose: &Pose) -> IkSolutions {
             wrap(-theta5 - dh[4].offset),
             wrap(theta6 + PI - dh[5].offset),
         ];
-        out[arm] = Some(IkSolution { branch, q, singularity });
+        out[arm] = Some(IkSolution {
+            branch,
+            q,
+            singularity,
+        });
         out[arm + 4] = Some(IkSolution {
             branch: branch.flipped(),
             q: flip,
@@ -339,14 +347,30 @@ fn atan2_core(y: f64, x: f64) -> f64 {
     let den = if swapped { ay } else { ax };
     // Above 0.66 (as Cephes) reduce to pi/4 + atan((num - den) / (num + den)): no extra division.
     let reduced = num > 0.66 * den;
-    let t = if reduced { (num - den) / (num + den) } else { num / den };
+    let t = if reduced {
+        (num - den) / (num + den)
+    } else {
+        num / den
+    };
     let z = t * t;
     let p = (((P[0] * z + P[1]) * z + P[2]) * z + P[3]) * z + P[4];
     let q = ((((z + Q[0]) * z + Q[1]) * z + Q[2]) * z + Q[3]) * z + Q[4];
     let w = t * z * p / q;
-    let a = if reduced { FRAC_PI_4 + (t + (w + 0.5 * MOREBITS)) } else { t + w };
-    let a = if swapped { (FRAC_PI_2 - a) + MOREBITS } else { a };
-    let a = if x < 0.0 { (PI - a) + 2.0 * MOREBITS } else { a };
+    let a = if reduced {
+        FRAC_PI_4 + (t + (w + 0.5 * MOREBITS))
+    } else {
+        t + w
+    };
+    let a = if swapped {
+        (FRAC_PI_2 - a) + MOREBITS
+    } else {
+        a
+    };
+    let a = if x < 0.0 {
+        (PI - a) + 2.0 * MOREBITS
+    } else {
+        a
+    };
     if y < 0.0 {
         -a
     } else {
@@ -436,14 +460,41 @@ mod tests {
             let (y, x) = (a * 10f64.powf(e / 4.0), b);
             let (f, g) = (atan2(y, x), y.atan2(x));
             worst = worst.max((f - g).abs() / g.abs().max(1e-300));
-            assert!((f - g).abs() <= 4.0 * f64::EPSILON * g.abs().max(f64::MIN_POSITIVE), "atan2({y:e}, {x:e}) = {f:e} vs {g:e}");
+            assert!(
+                (f - g).abs() <= 4.0 * f64::EPSILON * g.abs().max(f64::MIN_POSITIVE),
+                "atan2({y:e}, {x:e}) = {f:e} vs {g:e}"
+            );
         }
-        assert!(worst < 4.0 * f64::EPSILON, "worst relative difference {worst:e}");
+        assert!(
+            worst < 4.0 * f64::EPSILON,
+            "worst relative difference {worst:e}"
+        );
         let t = (std::f64::consts::PI / 8.0).tan();
-        for (y, x) in [(0.0, 1.0), (0.0, -1.0), (-0.0, -1.0), (1.0, 0.0), (-1.0, 0.0), (0.0, 0.0), (0.66, 1.0), (t, 1.0), (1.0, 1.0), (-1.0, -1.0),
-                       (f64::INFINITY, 1.0), (1.0, f64::NEG_INFINITY), (f64::NAN, 1.0), (5e-324, 1.0), (1.0, 5e-324), (f64::MAX, f64::MIN_POSITIVE)] {
+        for (y, x) in [
+            (0.0, 1.0),
+            (0.0, -1.0),
+            (-0.0, -1.0),
+            (1.0, 0.0),
+            (-1.0, 0.0),
+            (0.0, 0.0),
+            (0.66, 1.0),
+            (t, 1.0),
+            (1.0, 1.0),
+            (-1.0, -1.0),
+            (f64::INFINITY, 1.0),
+            (1.0, f64::NEG_INFINITY),
+            (f64::NAN, 1.0),
+            (5e-324, 1.0),
+            (1.0, 5e-324),
+            (f64::MAX, f64::MIN_POSITIVE),
+        ] {
             let (f, g) = (atan2(y, x), y.atan2(x));
-            assert!(f == g || (f - g).abs() <= 4.0 * f64::EPSILON * g.abs() || (f.is_nan() && g.is_nan()), "atan2({y:e}, {x:e}) = {f:e} vs {g:e}");
+            assert!(
+                f == g
+                    || (f - g).abs() <= 4.0 * f64::EPSILON * g.abs()
+                    || (f.is_nan() && g.is_nan()),
+                "atan2({y:e}, {x:e}) = {f:e} vs {g:e}"
+            );
         }
     }
 }
