@@ -48,3 +48,8 @@ pub const SAME_JOINTS: f64 = 1e-7;
 
 /// Smallest nominal time step between path points, seconds (see [`crate::timing::Timing::time_step`]).
 pub const MIN_TIME_STEP: f64 = 1e-3;
+
+/// How far from orthonormal (max entry of `|R^T R - I|`) a pose's rotation matrix may be for
+/// [`crate::kinematics::ik`] to accept it. Rotations built from angles are orthonormal to ~1e-15;
+/// this admits matrices read from files with about seven significant digits.
+pub const ROTATION_ORTHONORMAL: f64 = 1e-6;

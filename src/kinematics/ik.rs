@@ -94,8 +94,10 @@ impl IkSolutions {
 /// [`super::fk`] to within [`tol::FK_POSITION`] and [`tol::FK_ROTATION`], singular poses included.
 ///
 /// # Errors
-/// [`crate::Error::NonFinite`] if the pose holds a NaN or infinite number. Unreachability is not an
-/// error.
+/// [`crate::Error::NonFinite`] if the pose holds a NaN or infinite number;
+/// [`crate::Error::InvalidSetting`] (field `pose.rotation`) if the rotation is not a rotation matrix
+/// (`max |R^T R - I| > tol::ROTATION_ORTHONORMAL` or `det R < 0`), which a `Pose` built by hand
+/// can hold. Unreachability is not an error.
 ///
 /// # Complexity
 /// Constant time: four arm solutions, each with six dot products and four `atan2`; the flips are
@@ -113,10 +115,38 @@ impl IkSolutions {
 pub fn ik(robot: &Robot, pose: &Pose) -> Result<IkSolutions> {
     check_finite("pose.position", pose.position.as_slice())?;
     check_finite("pose.rotation", pose.rotation.matrix().as_slice())?;
+    check_rotation(pose.rotation.matrix())?;
     Ok(ik_unchecked(robot, pose))
 }
 
-/// [`ik`] without the finiteness check, for callers that have validated their poses.
+/// Refuses a matrix that is not a rotation (found by fuzzing: with entries near `f64::MAX` the
+/// products inside the solver overflow and `inf - inf` reached a joint value as NaN; any
+/// non-orthonormal matrix also breaks the FK-exactness promise).
+fn check_rotation(m: &nalgebra::Matrix3<f64>) -> Result<()> {
+    let c = [m.column(0), m.column(1), m.column(2)];
+    let mut worst = 0.0f64;
+    for i in 0..3 {
+        for j in i..3 {
+            let want = if i == j { 1.0 } else { 0.0 };
+            worst = worst.max((c[i].dot(&c[j]) - want).abs());
+        }
+    }
+    // NaN-safe: `!(worst <= tol)` is true for a NaN from overflowing products.
+    if !(worst <= tol::ROTATION_ORTHONORMAL) || m.determinant() < 0.0 {
+        return Err(crate::Error::InvalidSetting {
+            field: "pose.rotation".into(),
+            value: format!("{:?}", m.as_slice()),
+            reason: format!(
+                "not a rotation matrix (max |R^T R - I| = {worst:e}, det = {:e}; tolerance {:e})",
+                m.determinant(),
+                tol::ROTATION_ORTHONORMAL
+            ),
+        });
+    }
+    Ok(())
+}
+
+/// [`ik`] without the finiteness and rotation checks, for callers that have validated their poses.
 ///
 /// Written for speed (the survey and the planners call it millions of times), in three stages:
 /// 1. *geometry*: every sine and cosine is obtained algebraically from the vector whose angle it is
