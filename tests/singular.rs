@@ -404,3 +404,63 @@ fn elbow_flag_is_reliable_at_exact_stretch() {
     }
     assert_eq!(missed, 0, "stretched/folded poses not flagged");
 }
+
+// ---------------------------------------------------------------- 2pi copies at the limits
+
+/// Candidate expansion against brute force: for joints whose range exceeds 2pi, every copy
+/// `q + 2pi k` inside the limits is listed (limits hit exactly included), nothing else is, every copy
+/// has q's pose, the original comes first when it is inside, and nothing is listed twice.
+#[test]
+fn two_pi_copies_match_brute_force() {
+    use ikpath::kinematics::expand_copies;
+    use ikpath::robot::JointLimit;
+    let akb = robot();
+    let mut limits = *akb.limits();
+    limits[3] = JointLimit {
+        min: -2.0 * PI,
+        max: 2.0 * PI,
+    }; // width 4pi: up to 3 values
+    limits[5] = JointLimit {
+        min: -1.5 * PI,
+        max: 2.5 * PI,
+    }; // asymmetric, width 4pi
+    let wide = Robot::new("wide", "test", *akb.dh(), limits, None, None).unwrap();
+    for q4 in [0.0, 1.0, -PI + 1e-12, PI, -1.0] {
+        for q6 in [0.5 * PI, -0.5 * PI, 0.0, 2.5 * PI - 2.0 * PI, 1.0] {
+            let q = [0.1, 0.2, -0.3, q4, 0.5, q6];
+            let copies = expand_copies(&wide, LimitSet::Table1, &q);
+            let count = |i: usize| {
+                (-2..=2)
+                    .filter(|k| limits[i].contains(q[i] + *k as f64 * 2.0 * PI))
+                    .count()
+            };
+            assert_eq!(
+                copies.len(),
+                count(3) * count(5),
+                "q4 {q4} q6 {q6}: {copies:?}"
+            );
+            assert_eq!(copies[0], q);
+            let p = fk(&wide, &q).unwrap();
+            for (i, c) in copies.iter().enumerate() {
+                assert!(wide.within_limits(c, LimitSet::Table1));
+                let (dp, dr) = fk(&wide, c).unwrap().distance(&p);
+                assert!(dp < 1e-12 && dr < 1e-12);
+                for d in &copies[i + 1..] {
+                    assert!(c != d);
+                }
+            }
+        }
+    }
+    // exactly at the limit: q4 = 0 has copies at -2pi and +2pi, both limits hit exactly
+    let c = expand_copies(&wide, LimitSet::Table1, &[0.1, 0.2, -0.3, 0.0, 0.5, 1.0]);
+    assert!(c.iter().any(|c| c[3] == -2.0 * PI) && c.iter().any(|c| c[3] == 2.0 * PI));
+    // widths of exactly 2pi (Table 1's q6, the survey set) and LimitSet::None make no copies
+    assert_eq!(
+        expand_copies(&akb, LimitSet::Table1, &[0.1, 0.2, -0.3, 0.4, 0.5, PI]).len(),
+        1
+    );
+    assert_eq!(
+        expand_copies(&wide, LimitSet::None, &[0.1, 0.2, -0.3, 0.4, 0.5, 1.0]).len(),
+        1
+    );
+}
