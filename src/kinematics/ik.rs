@@ -101,7 +101,7 @@ impl IkSolutions {
 ///
 /// # Complexity
 /// Constant time: four arm solutions, each with six dot products and four `atan2`; the flips are
-/// derived from them. About 0.2-0.3 microseconds per pose for all eight (see `benches/ik.rs`).
+/// derived from them. A few hundred nanoseconds per pose for all eight (`benches/ik.rs`).
 ///
 /// # Example
 /// ```
