@@ -325,9 +325,16 @@ fn atan2_batch(ys: &[f64; ANGLES], xs: &[f64; ANGLES], out: &mut [f64; ANGLES]) 
     for i in 0..ANGLES {
         out[i] = atan2_core(ys[i], xs[i]);
     }
+    // One vectorisable test over all lanes, then the (rare) per-lane fix-up.
+    let mut all_ordinary = true;
     for i in 0..ANGLES {
-        if !ordinary(ys[i], xs[i]) {
-            out[i] = ys[i].atan2(xs[i]);
+        all_ordinary &= ordinary(ys[i], xs[i]);
+    }
+    if !all_ordinary {
+        for i in 0..ANGLES {
+            if !ordinary(ys[i], xs[i]) {
+                out[i] = ys[i].atan2(xs[i]);
+            }
         }
     }
 }
