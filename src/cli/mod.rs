@@ -8,6 +8,7 @@ use clap::{Parser, Subcommand};
 mod kin;
 mod output;
 mod plan;
+mod report;
 mod survey;
 
 /// ikpath: optimal IK configuration selection along Cartesian paths for 6-axis arms.
@@ -30,6 +31,10 @@ enum Command {
     Plan(plan::PlanArgs),
     /// Workspace surveys (the paper's Tables 3 and 4): per grid point, which branches are available.
     Survey(survey::SurveyArgs),
+    /// The whole comparison: every scenario in experiments/, the surveys, the report in report/.
+    Reproduce(report::ReproduceArgs),
+    /// Run one scenario file into a report folder.
+    Run(report::RunArgs),
 }
 
 /// Parses the command line and runs the subcommand.
@@ -41,5 +46,7 @@ pub fn run() -> Result<ExitCode> {
         Command::Availability(a) => plan::availability(a),
         Command::Plan(a) => plan::plan(a),
         Command::Survey(a) => survey::run(a),
+        Command::Reproduce(a) => report::reproduce(a),
+        Command::Run(a) => report::run(a),
     }
 }

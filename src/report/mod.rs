@@ -1,5 +1,9 @@
-//! The experiment runner and the reproducible comparison report.
+//! The experiment runner and the reproducible comparison report: scenario files ([`scenario`]),
+//! running them ([`run`]), writing the report folder ([`write`]), its tables ([`table`]) and figures
+//! ([`svg`]).
+pub mod reproduce;
 pub mod run;
 pub mod scenario;
 pub mod svg;
 pub mod table;
+pub mod write;
