@@ -477,6 +477,39 @@ impl Availability {
         serde_json::to_string_pretty(&self.to_record()).expect("an availability record is always serialisable")
     }
 
+    /// Like [`Availability::random`], then every uncovered run is closed by one more run of a random
+    /// label that covers it and reaches a random distance (up to `points / 10`) beyond it on both
+    /// sides, so that every point is coverable and the strategies compete on switches alone. The
+    /// same arguments always give the same table.
+    ///
+    /// # Errors
+    /// As [`Availability::random`].
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::candidates::{Availability, CandidateSet};
+    /// let a = Availability::random_coverable(7, 300, CandidateSet::All8, 3).unwrap();
+    /// assert!(a.uncovered().is_empty());
+    /// ```
+    pub fn random_coverable(seed: u64, points: usize, set: CandidateSet, max_runs: usize) -> Result<Availability> {
+        let base = Availability::random(seed, points, set, max_runs)?;
+        let mut rng = crate::path::random::SplitMix64::new(seed ^ 0x9e37_79b9_7f4a_7c15);
+        let mut table = base.points;
+        let reach = (points / 10).max(1);
+        for gap in runs_of(&table.iter().map(|p| p.is_empty()).collect::<Vec<_>>()) {
+            let branch = set.branches()[rng.below(set.size())];
+            let first = (gap.first - 1).saturating_sub(rng.below(reach + 1));
+            let last = (gap.last - 1 + rng.below(reach + 1)).min(points - 1);
+            for p in &mut table[first..=last] {
+                if !p.iter().any(|c: &Candidate| c.branch == branch) {
+                    p.push(Candidate { branch, q: None });
+                    p.sort_by_key(|c| c.branch);
+                }
+            }
+        }
+        Availability::new(set, table)
+    }
+
     /// A seeded random availability table for planner benchmarking: `points` points, and per label of
     /// `set` between 0 and `max_runs` runs at uniformly random places with lengths uniform in
     /// `1..=points / 2` (overlapping draws of one label merge). Labels only (`q = None`). The same

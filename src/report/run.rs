@@ -283,7 +283,7 @@ fn run_suite(scenario: &Scenario, seed: u64, count: usize, points: usize, tables
         .map(|k| {
             let s = seed + k;
             let (availability, settings) = if tables {
-                let a = Availability::random(s, points, scenario.candidates, 3)?;
+                let a = Availability::random_coverable(s, points, scenario.candidates, 3)?;
                 let st = PlanSettings::for_robot(&scenario.robot, scenario.limits, scenario.criterion, None)?;
                 (a, st)
             } else {

@@ -48,8 +48,9 @@ pub enum PathSource {
     /// Published availability (JSON as printed by `ikpath availability --json`), resolved against
     /// the scenario file's folder. Plans then have labels only, no joint values.
     Availability(PathBuf),
-    /// A suite of seeded random availability tables (labels only, no joint values), for planner
-    /// benchmarking on instances with many runs.
+    /// A suite of seeded random availability tables (labels only, no joint values, every point
+    /// coverable: [`crate::candidates::Availability::random_coverable`]), for planner benchmarking on
+    /// instances with many runs.
     RandomAvailability {
         /// Seed of the first table; table `k` uses `seed + k`.
         seed: u64,
