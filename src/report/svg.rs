@@ -69,6 +69,7 @@ pub fn availability_plot(availability: &Availability, plans: &[Plan], title: &st
                 }
             })
             .x_desc("path point")
+            .x_label_formatter(&|x| format!("{x:.0}"))
             .draw()
             .map_err(draw_err)?;
         let grey = RGBColor(200, 200, 200);
