@@ -8,6 +8,7 @@ use clap::{Parser, Subcommand};
 mod kin;
 mod output;
 mod plan;
+mod smooth;
 mod survey;
 
 /// ikpath: optimal IK configuration selection along Cartesian paths for 6-axis arms.
@@ -28,6 +29,8 @@ enum Command {
     Availability(plan::AvailabilityArgs),
     /// Choose a candidate per path point with a strategy and report the plan's metrics.
     Plan(plan::PlanArgs),
+    /// Smooth a plan into a limit-respecting sampled joint trajectory (CSV) with per-switch added durations.
+    Smooth(smooth::SmoothArgs),
     /// Workspace surveys (the paper's Tables 3 and 4): per grid point, which branches are available.
     Survey(survey::SurveyArgs),
 }
@@ -40,6 +43,7 @@ pub fn run() -> Result<ExitCode> {
         Command::Ik(a) => kin::ik(a),
         Command::Availability(a) => plan::availability(a),
         Command::Plan(a) => plan::plan(a),
+        Command::Smooth(a) => smooth::smooth(a),
         Command::Survey(a) => survey::run(a),
     }
 }

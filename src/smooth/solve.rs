@@ -105,7 +105,11 @@ pub fn solve_window(problem: &WindowProblem, settings: &SmoothSettings) -> Resul
     let status = map_status(sol.status);
     let ok = status.is_solved() && sol.x.iter().all(|v| v.is_finite());
     Ok(WindowSolution {
-        status: if status.is_solved() && !ok { Status::NumericalError } else { status },
+        status: if status.is_solved() && !ok {
+            Status::NumericalError
+        } else {
+            status
+        },
         iterations: sol.iterations,
         solve_time_s: sol.solve_time,
         objective: ok.then_some(sol.obj_val),
@@ -137,7 +141,9 @@ fn unwrap_continuous(robot: &Robot, limits: LimitSet, joints: &[Joints]) -> Vec<
 /// Fewest reconfiguration samples the velocity limits allow: `(m + 1) h >= |dq_i| / v_i`.
 fn lower_bound(dq: &Joints, velocity: Option<&[f64; 6]>, h: f64) -> usize {
     let Some(v) = velocity else { return 0 };
-    let steps = (0..6).map(|i| (dq[i].abs() / (v[i] * h) - 1e-9).ceil()).fold(1.0, f64::max);
+    let steps = (0..6)
+        .map(|i| (dq[i].abs() / (v[i] * h) - 1e-9).ceil())
+        .fold(1.0, f64::max);
     (steps as usize).saturating_sub(1)
 }
 
@@ -192,7 +198,12 @@ pub fn smooth(
     if joints.len() != n || labels.len() != n {
         return Err(Error::InvalidSetting {
             field: "plan".into(),
-            value: format!("{} poses, {} joint vectors, {} labels", n, joints.len(), labels.len()),
+            value: format!(
+                "{} poses, {} joint vectors, {} labels",
+                n,
+                joints.len(),
+                labels.len()
+            ),
             reason: "one joint vector and one label per pose".into(),
         });
     }
@@ -218,9 +229,15 @@ pub fn smooth(
     let mut nodes: Vec<Node> = plan
         .iter()
         .enumerate()
-        .map(|(k, q)| Node { q: *q, role: SampleRole::Tracking { point: k + 1 } })
+        .map(|(k, q)| Node {
+            q: *q,
+            role: SampleRole::Tracking { point: k + 1 },
+        })
         .collect();
-    let jac: Vec<_> = plan.iter().map(|q| jacobian(robot, q)).collect::<Result<_>>()?;
+    let jac: Vec<_> = plan
+        .iter()
+        .map(|q| jacobian(robot, q))
+        .collect::<Result<_>>()?;
     let mut floor = 0usize;
     let mut switches = Vec::new();
     let mut timings = Vec::new();
@@ -235,7 +252,9 @@ pub fn smooth(
         let a = floor.max(sk.saturating_sub(settings.window));
         // The window ends at the latest at the next reconfiguration's departure point, which is
         // pinned (the jump to the next branch is that reconfiguration's business).
-        let ceiling = reconfig_at.get(j + 1).map_or(nodes.len() - 1, |&next| sk + (next - at));
+        let ceiling = reconfig_at
+            .get(j + 1)
+            .map_or(nodes.len() - 1, |&next| sk + (next - at));
         let b = ceiling.min(sk1 + settings.window);
         let pin_before = BOUNDARY.min(sk - a);
         let pin_after = BOUNDARY.min(b - sk1);
@@ -245,9 +264,14 @@ pub fn smooth(
             match nd.role {
                 SampleRole::Tracking { point } if !pinned => WindowSample {
                     reference: plan[point - 1],
-                    kind: SampleKind::Tracking { jacobian: jac[point - 1] },
+                    kind: SampleKind::Tracking {
+                        jacobian: jac[point - 1],
+                    },
                 },
-                _ => WindowSample { reference: nd.q, kind: SampleKind::Fixed },
+                _ => WindowSample {
+                    reference: nd.q,
+                    kind: SampleKind::Fixed,
+                },
             }
         };
         let before: Vec<WindowSample> = (a..=sk).map(kind_of).collect();
@@ -257,10 +281,17 @@ pub fn smooth(
             let mut samples = before.clone();
             samples.extend((1..=m).map(|j| {
                 let s = j as f64 / (m + 1) as f64;
-                WindowSample { reference: std::array::from_fn(|i| qa[i] + s * (qb[i] - qa[i])), kind: SampleKind::Free }
+                WindowSample {
+                    reference: std::array::from_fn(|i| qa[i] + s * (qb[i] - qa[i])),
+                    kind: SampleKind::Free,
+                }
             }));
             samples.extend(after.iter().copied());
-            WindowProblem { h, samples, limits: wl }
+            WindowProblem {
+                h,
+                samples,
+                limits: wl,
+            }
         };
         let dq: Joints = std::array::from_fn(|i| qb[i] - qa[i]);
         let lb = lower_bound(&dq, wl.velocity.as_ref(), h);
@@ -271,7 +302,10 @@ pub fn smooth(
             attempts += 1;
             solve_window(&build(m), settings)
         };
-        let mut m = lb.min(max_m);
+        // A window needs one third difference (4 samples): between two reconfigurations on
+        // consecutive points it has only the two pinned end points, so it gets free samples.
+        let short = 4usize.saturating_sub(before.len() + after.len());
+        let mut m = lb.max(short).min(max_m.max(short));
         // Grow by 1.5x until a window solves (or the cap is reached) ...
         let mut last = (m, attempt(m)?);
         let mut failed: Option<usize> = None;
@@ -316,7 +350,11 @@ pub fn smooth(
             .chain(std::iter::repeat(SampleRole::Reconfiguration { at }).take(m))
             .chain((sk1..=b).map(|i| nodes[i].role))
             .collect();
-        let replacement: Vec<Node> = window_q.iter().zip(roles).map(|(q, role)| Node { q: *q, role }).collect();
+        let replacement: Vec<Node> = window_q
+            .iter()
+            .zip(roles)
+            .map(|(q, role)| Node { q: *q, role })
+            .collect();
         nodes.splice(a..=b, replacement);
         floor = sk + 1 + m;
         switches.push(SwitchSummary {
@@ -331,7 +369,11 @@ pub fn smooth(
             attempts,
             verified: empty_verified(),
         });
-        timings.push(SwitchTiming { at, solve_time_s: sol.solve_time_s, search_time_s: t0.elapsed().as_secs_f64() });
+        timings.push(SwitchTiming {
+            at,
+            solve_time_s: sol.solve_time_s,
+            search_time_s: t0.elapsed().as_secs_f64(),
+        });
     }
     // Trajectory and verify stages.
     let samples: Vec<Sample> = nodes
@@ -339,23 +381,39 @@ pub fn smooth(
         .enumerate()
         .map(|(idx, nd)| {
             let segment = match nd.role {
-                SampleRole::Tracking { point } => 2 * reconfig_at.iter().filter(|&&a| a <= point).count(),
-                SampleRole::Reconfiguration { at } => 2 * reconfig_at.iter().filter(|&&a| a <= at).count() - 1,
+                SampleRole::Tracking { point } => {
+                    2 * reconfig_at.iter().filter(|&&a| a <= point).count()
+                }
+                SampleRole::Reconfiguration { at } => {
+                    2 * reconfig_at.iter().filter(|&&a| a <= at).count() - 1
+                }
             };
-            Sample { time: idx as f64 * h, q: nd.q, segment, role: nd.role }
+            Sample {
+                time: idx as f64 * h,
+                q: nd.q,
+                segment,
+                role: nd.role,
+            }
         })
         .collect();
     let trajectory = Trajectory { h, samples };
     let verified = verify(robot, limits, poses, &trajectory, settings)?;
     // Per-reconfiguration verified figures, over each window's final extent.
     let index_of = |p: usize| {
-        trajectory.samples.iter().position(|s| s.role == SampleRole::Tracking { point: p }).unwrap_or(0)
+        trajectory
+            .samples
+            .iter()
+            .position(|s| s.role == SampleRole::Tracking { point: p })
+            .unwrap_or(0)
     };
     let mut switches = switches;
     for (sw, _) in switches.iter_mut().zip(0..) {
         let first = index_of((sw.at - 1).saturating_sub(settings.window).max(1));
         let last = index_of((sw.at + settings.window).min(n));
-        let part = Trajectory { h, samples: trajectory.samples[first..=last].to_vec() };
+        let part = Trajectory {
+            h,
+            samples: trajectory.samples[first..=last].to_vec(),
+        };
         sw.verified = verify(robot, limits, poses, &part, settings)?;
     }
     let summary = SmoothSummary {
@@ -370,7 +428,10 @@ pub fn smooth(
     Ok(SmoothResult {
         trajectory,
         summary,
-        timings: SmoothTimings { switches: timings, total_s: started.elapsed().as_secs_f64() },
+        timings: SmoothTimings {
+            switches: timings,
+            total_s: started.elapsed().as_secs_f64(),
+        },
     })
 }
 
