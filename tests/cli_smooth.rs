@@ -6,10 +6,7 @@ use std::process::Command;
 use serde_json::Value;
 
 fn ikpath(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_ikpath"))
-        .args(args)
-        .output()
-        .unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_ikpath")).args(args).output().unwrap();
     (
         out.status.code().unwrap_or(-1),
         String::from_utf8(out.stdout).unwrap(),
@@ -34,10 +31,7 @@ fn fails_cleanly(args: &[&str], needle: &str) {
     assert_ne!(code, 0, "{args:?} should fail");
     assert!(out.is_empty(), "{args:?}: nothing on stdout, got {out}");
     assert!(!err.contains("panicked"), "{args:?}: {err}");
-    assert!(
-        err.contains(needle),
-        "{args:?}: expected '{needle}' in: {err}"
-    );
+    assert!(err.contains(needle), "{args:?}: expected '{needle}' in: {err}");
 }
 
 #[test]
@@ -74,10 +68,7 @@ fn experiment_1_json_and_csv_agree() {
     }
     assert_eq!(v["points"], 20);
     let switches = v["switches"].as_array().unwrap();
-    assert_eq!(
-        switches.len() as u64,
-        v["reconfigurations"].as_u64().unwrap()
-    );
+    assert_eq!(switches.len() as u64, v["reconfigurations"].as_u64().unwrap());
     let h = v["h"].as_f64().unwrap();
     let mut added = 0.0;
     for s in switches {
@@ -114,10 +105,7 @@ fn experiment_1_json_and_csv_agree() {
     // Durations: total = nominal + sum of the per-switch additions = (samples - 1) h.
     let samples = v["samples"].as_u64().unwrap() as usize;
     assert!((v["duration"].as_f64().unwrap() - (samples - 1) as f64 * h).abs() < 1e-9);
-    assert!(
-        (v["duration"].as_f64().unwrap() - v["nominal_duration"].as_f64().unwrap() - added).abs()
-            < 1e-9
-    );
+    assert!((v["duration"].as_f64().unwrap() - v["nominal_duration"].as_f64().unwrap() - added).abs() < 1e-9);
     // The CSV: the header, one row per sample, times k h, segments even while tracking.
     let text = std::fs::read_to_string(&csv).unwrap();
     let mut lines = text.lines();
@@ -150,15 +138,7 @@ fn duration_option_sets_the_step_and_the_table_prints() {
     ]);
     assert!((v["h"].as_f64().unwrap() - 1.0).abs() < 1e-12);
     assert!((v["nominal_duration"].as_f64().unwrap() - 19.0).abs() < 1e-9);
-    let (code, out, err) = ikpath(&[
-        "smooth",
-        "--experiment",
-        "1",
-        "--points",
-        "20",
-        "--limits",
-        "survey",
-    ]);
+    let (code, out, err) = ikpath(&["smooth", "--experiment", "1", "--points", "20", "--limits", "survey"]);
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("all solved yes"), "{out}");
 }
@@ -180,45 +160,18 @@ fn infeasible_plan_and_bad_options_fail_with_one_line() {
         "uncovered points 2-5",
     );
     fails_cleanly(
-        &[
-            "smooth",
-            "--experiment",
-            "1",
-            "--points",
-            "20",
-            "--duration",
-            "0",
-        ],
+        &["smooth", "--experiment", "1", "--points", "20", "--duration", "0"],
         "timing.duration",
     );
     fails_cleanly(
-        &[
-            "smooth",
-            "--experiment",
-            "1",
-            "--points",
-            "20",
-            "--tool-speed",
-            "-1",
-        ],
+        &["smooth", "--experiment", "1", "--points", "20", "--tool-speed", "-1"],
         "timing.tool_speed",
     );
     fails_cleanly(
-        &[
-            "smooth",
-            "--experiment",
-            "1",
-            "--points",
-            "20",
-            "--window",
-            "1",
-        ],
+        &["smooth", "--experiment", "1", "--points", "20", "--window", "1"],
         "window",
     );
-    fails_cleanly(
-        &["smooth", "--path", "/nonexistent/path.csv"],
-        "/nonexistent/path.csv",
-    );
+    fails_cleanly(&["smooth", "--path", "/nonexistent/path.csv"], "/nonexistent/path.csv");
     fails_cleanly(&["smooth"], "--experiment");
     fails_cleanly(
         &[

@@ -134,10 +134,7 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
             Err(_) => bail!("--home takes six joint values"),
         },
     };
-    let strategy = a.strategy.build(&StrategyOptions {
-        fixed: a.fixed,
-        home,
-    });
+    let strategy = a.strategy.build(&StrategyOptions { fixed: a.fixed, home });
     let p = match run_plan(
         strategy.as_ref(),
         &Problem {
@@ -160,10 +157,8 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
     }
     let r = smooth_plan(&robot, a.path.limits, path.poses(), &p, &av, &settings)?;
     if let Some(file) = &a.out {
-        let f = std::fs::File::create(file)
-            .with_context(|| format!("{}: cannot create", file.display()))?;
-        write_csv(&r.trajectory, std::io::BufWriter::new(f))
-            .with_context(|| format!("{}", file.display()))?;
+        let f = std::fs::File::create(file).with_context(|| format!("{}: cannot create", file.display()))?;
+        write_csv(&r.trajectory, std::io::BufWriter::new(f)).with_context(|| format!("{}", file.display()))?;
     }
     let s = r.summary;
     let switches: Vec<SwitchOut> = s

@@ -17,8 +17,8 @@ use crate::Pose;
 
 use super::problem::{assemble, SampleKind, WindowLimits, WindowProblem, WindowSample};
 use super::{
-    verify, Sample, SampleRole, SmoothResult, SmoothSettings, SmoothSummary, SmoothTimings, Status,
-    SwitchSummary, SwitchTiming, Trajectory,
+    verify, Sample, SampleRole, SmoothResult, SmoothSettings, SmoothSummary, SmoothTimings, Status, SwitchSummary,
+    SwitchTiming, Trajectory,
 };
 
 /// Samples pinned at each end of a window: position, velocity and acceleration continuity.
@@ -198,12 +198,7 @@ pub fn smooth(
     if joints.len() != n || labels.len() != n {
         return Err(Error::InvalidSetting {
             field: "plan".into(),
-            value: format!(
-                "{} poses, {} joint vectors, {} labels",
-                n,
-                joints.len(),
-                labels.len()
-            ),
+            value: format!("{} poses, {} joint vectors, {} labels", n, joints.len(), labels.len()),
             reason: "one joint vector and one label per pose".into(),
         });
     }
@@ -234,10 +229,7 @@ pub fn smooth(
             role: SampleRole::Tracking { point: k + 1 },
         })
         .collect();
-    let jac: Vec<_> = plan
-        .iter()
-        .map(|q| jacobian(robot, q))
-        .collect::<Result<_>>()?;
+    let jac: Vec<_> = plan.iter().map(|q| jacobian(robot, q)).collect::<Result<_>>()?;
     let mut floor = 0usize;
     let mut switches = Vec::new();
     let mut timings = Vec::new();
@@ -252,9 +244,7 @@ pub fn smooth(
         let a = floor.max(sk.saturating_sub(settings.window));
         // The window ends at the latest at the next reconfiguration's departure point, which is
         // pinned (the jump to the next branch is that reconfiguration's business).
-        let ceiling = reconfig_at
-            .get(j + 1)
-            .map_or(nodes.len() - 1, |&next| sk + (next - at));
+        let ceiling = reconfig_at.get(j + 1).map_or(nodes.len() - 1, |&next| sk + (next - at));
         let b = ceiling.min(sk1 + settings.window);
         let pin_before = BOUNDARY.min(sk - a);
         let pin_after = BOUNDARY.min(b - sk1);
@@ -287,11 +277,7 @@ pub fn smooth(
                 }
             }));
             samples.extend(after.iter().copied());
-            WindowProblem {
-                h,
-                samples,
-                limits: wl,
-            }
+            WindowProblem { h, samples, limits: wl }
         };
         let dq: Joints = std::array::from_fn(|i| qb[i] - qa[i]);
         let lb = lower_bound(&dq, wl.velocity.as_ref(), h);
@@ -381,12 +367,8 @@ pub fn smooth(
         .enumerate()
         .map(|(idx, nd)| {
             let segment = match nd.role {
-                SampleRole::Tracking { point } => {
-                    2 * reconfig_at.iter().filter(|&&a| a <= point).count()
-                }
-                SampleRole::Reconfiguration { at } => {
-                    2 * reconfig_at.iter().filter(|&&a| a <= at).count() - 1
-                }
+                SampleRole::Tracking { point } => 2 * reconfig_at.iter().filter(|&&a| a <= point).count(),
+                SampleRole::Reconfiguration { at } => 2 * reconfig_at.iter().filter(|&&a| a <= at).count() - 1,
             };
             Sample {
                 time: idx as f64 * h,
