@@ -1,0 +1,262 @@
+//! The smoother on real plans: every strategy on the paper's Experiments 1-4 and on seeded random
+//! paths, with 4 and 8 candidates. Each result is checked from its samples by a second route (own
+//! finite differences, own FK), not only through `verify`'s flags:
+//! - every joint inside its position limits, every velocity and acceleration within its limit;
+//! - the tool deviation under true FK within the bound times `1 + SMOOTH_LINEARISATION_MARGIN`;
+//! - boundary continuity: outside every window the samples are the plan's own joint values (mod 2pi
+//!   on joints without position limits), so position, velocity and acceleration are continuous
+//!   where the windows are spliced in; the switch end points are the plan's values;
+//! - durations add up: samples = points + reconfiguration samples, each switch's `m h`.
+//!
+//! Infeasible plans (Experiment 2 under the survey limits has uncovered points 2-5 at n = 20) give an
+//! `Err` from `smooth_plan`, never a panic.
+
+use ikpath::candidates::{Availability, CandidateSet};
+use ikpath::kinematics::fk;
+use ikpath::path::random::{random_path, RandomPathSettings};
+use ikpath::path::{experiments, Path};
+use ikpath::plan::registry::{StrategyKind, StrategyOptions};
+use ikpath::plan::{plan, PlanSettings, Problem};
+use ikpath::robot::{LimitSet, Robot};
+use ikpath::smooth::{smooth_plan, PlanData, SampleRole, SmoothResult, SmoothSettings};
+use ikpath::timing::continuity_bound;
+use ikpath::tol;
+
+/// Plans `path` with `kind`, or `None` when the plan leaves points uncovered.
+fn plan_of(
+    robot: &Robot,
+    path: &Path,
+    limits: LimitSet,
+    set: CandidateSet,
+    kind: StrategyKind,
+    settings: &SmoothSettings,
+) -> (Availability, ikpath::plan::Plan) {
+    let av = Availability::compute(robot, path, limits, set).unwrap();
+    let h = settings.timing.time_step(path).unwrap();
+    let ps = PlanSettings {
+        wrap: PlanSettings::wrap_for(robot, limits),
+        continuity: continuity_bound(robot, h).unwrap(),
+        ..PlanSettings::default()
+    };
+    let strategy = kind.build(&StrategyOptions::default());
+    let p = plan(
+        strategy.as_ref(),
+        &Problem {
+            availability: &av,
+            settings: &ps,
+        },
+    )
+    .unwrap();
+    (av, p)
+}
+
+/// Checks every property listed in the module docs; returns the number of reconfigurations.
+fn check(robot: &Robot, limits: LimitSet, path: &Path, data: &PlanData, r: &SmoothResult, s: &SmoothSettings) -> usize {
+    let what = path.name();
+    let sum = &r.summary;
+    assert!(sum.all_solved, "{what}: {:?}", sum.switches);
+    assert!(sum.verified.limits_ok, "{what}: {:?}", sum.verified);
+    let samples = &r.trajectory.samples;
+    let h = r.trajectory.h;
+    let added: usize = sum.switches.iter().map(|s| s.samples).sum();
+    assert_eq!(samples.len(), path.len() + added, "{what}");
+    let pos = robot.limits_for(limits);
+    let vel = robot.max_velocity().copied();
+    let acc = robot.max_acceleration().copied();
+    let slack = 1.0 + tol::SMOOTH_RATE_SLACK;
+    for (k, smp) in samples.iter().enumerate() {
+        assert!((smp.time - k as f64 * h).abs() < 1e-9 * (1.0 + smp.time));
+        for i in 0..6 {
+            let q = smp.q[i];
+            assert!(
+                q >= pos[i].min - tol::SMOOTH_POSITION_SLACK && q <= pos[i].max + tol::SMOOTH_POSITION_SLACK,
+                "{what}: sample {k} joint {i} = {q} outside {:?}",
+                pos[i]
+            );
+            if let (Some(v), Some(next)) = (vel, samples.get(k + 1)) {
+                let rate = (next.q[i] - q).abs() / h;
+                assert!(
+                    rate <= v[i] * slack,
+                    "{what}: sample {k} joint {i} velocity {rate} > {}",
+                    v[i]
+                );
+            }
+            if let (Some(a), true) = (acc, k >= 1 && k + 1 < samples.len()) {
+                let d2 = samples[k + 1].q[i] - 2.0 * q + samples[k - 1].q[i];
+                let rate = d2.abs() / (h * h);
+                assert!(
+                    rate <= a[i] * slack,
+                    "{what}: sample {k} joint {i} acceleration {rate} > {}",
+                    a[i]
+                );
+            }
+        }
+    }
+    // Tool deviation under true FK, on tracking samples, own route.
+    let margin = 1.0 + tol::SMOOTH_LINEARISATION_MARGIN;
+    for smp in samples {
+        if let SampleRole::Tracking { point } = smp.role {
+            let (dp, dr) = fk(robot, &smp.q).unwrap().distance(&path.poses()[point - 1]);
+            assert!(
+                dp <= s.max_position_deviation * margin + tol::FK_POSITION,
+                "{what}: point {point}: {dp} m"
+            );
+            assert!(
+                dr <= s.max_orientation_deviation * margin + tol::FK_ROTATION,
+                "{what}: point {point}: {dr} rad"
+            );
+        }
+    }
+    // Boundary continuity: outside every window, and at the switch end points, the plan's values.
+    let at: Vec<usize> = sum.switches.iter().map(|s| s.at).collect();
+    let same = |x: f64, y: f64, i: usize| {
+        let d = if pos[i].is_unbounded() {
+            ikpath::robot::wrap(x - y)
+        } else {
+            x - y
+        };
+        d.abs() < 1e-7
+    };
+    for smp in samples {
+        if let SampleRole::Tracking { point } = smp.role {
+            let far = at.iter().all(|&a| point + s.window < a - 1 || point > a + s.window);
+            let end = at.iter().any(|&a| point == a || point + 1 == a);
+            if far || end {
+                let q = data.joints[point - 1];
+                assert!(
+                    (0..6).all(|i| same(smp.q[i], q[i], i)),
+                    "{what}: point {point} {:?} vs plan {q:?}",
+                    smp.q
+                );
+            }
+        }
+    }
+    for sw in &sum.switches {
+        assert!(sw.verified.limits_ok, "{what}: switch at {}: {:?}", sw.at, sw.verified);
+        assert!(sw.samples >= sw.lower_bound_samples);
+        assert!((sw.added_duration - sw.samples as f64 * h).abs() < 1e-12);
+    }
+    sum.switches.len()
+}
+
+fn run_all(robot: &Robot, path: &Path, limits: LimitSet, settings: &SmoothSettings) -> (usize, usize) {
+    let (mut feasible, mut switches) = (0, 0);
+    for set in [CandidateSet::Paper4, CandidateSet::All8] {
+        for kind in StrategyKind::ALL {
+            let (av, p) = plan_of(robot, path, limits, set, kind, settings);
+            let r = smooth_plan(robot, limits, path.poses(), &p, &av, settings);
+            if !p.metrics.feasible {
+                assert!(r.is_err(), "{}: an infeasible {kind} plan must not smooth", path.name());
+                continue;
+            }
+            let r = r.unwrap_or_else(|e| panic!("{} {kind} {set:?}: {e}", path.name()));
+            let data = PlanData::from_plan(&p, &av).unwrap();
+            switches += check(robot, limits, path, &data, &r, settings);
+            feasible += 1;
+        }
+    }
+    (feasible, switches)
+}
+
+#[test]
+fn experiments_under_survey_limits() {
+    let robot = Robot::akb_irv1();
+    let s = SmoothSettings::default();
+    let mut feasible = 0;
+    for e in 1..=4 {
+        let path = experiments::experiment(e, 20).unwrap();
+        let (f, _) = run_all(&robot, &path, LimitSet::Survey, &s);
+        feasible += f;
+    }
+    // Experiment 1 is coverable by every strategy; the others have uncovered points at n = 20.
+    assert!(feasible >= 8, "{feasible}");
+}
+
+#[test]
+fn experiment_2_infeasible_is_a_clean_error() {
+    let robot = Robot::akb_irv1();
+    let s = SmoothSettings::default();
+    let path = experiments::experiment(2, 20).unwrap();
+    let (av, p) = plan_of(
+        &robot,
+        &path,
+        LimitSet::Survey,
+        CandidateSet::Paper4,
+        StrategyKind::Exact,
+        &s,
+    );
+    assert!(!p.metrics.feasible);
+    let e = smooth_plan(&robot, LimitSet::Survey, path.poses(), &p, &av, &s).unwrap_err();
+    assert!(e.to_string().contains("point 2"), "{e}");
+}
+
+#[test]
+fn experiments_without_position_limits() {
+    // Rate limits still apply; every experiment is coverable, several plans have switches on
+    // consecutive points (a window of two pinned samples: the regression of `short` windows).
+    let robot = Robot::akb_irv1();
+    let s = SmoothSettings::default();
+    let mut switches = 0;
+    for e in 1..=4 {
+        let path = experiments::experiment(e, 20).unwrap();
+        let (f, n) = run_all(&robot, &path, LimitSet::None, &s);
+        assert_eq!(f, 8, "experiment {e}");
+        switches += n;
+    }
+    assert!(switches >= 10, "{switches}");
+}
+
+#[test]
+fn experiment_1_at_1000_points() {
+    let robot = Robot::akb_irv1();
+    let s = SmoothSettings::default();
+    let path = experiments::experiment(1, 1000).unwrap();
+    let (av, p) = plan_of(
+        &robot,
+        &path,
+        LimitSet::Survey,
+        CandidateSet::Paper4,
+        StrategyKind::Exact,
+        &s,
+    );
+    assert!(p.metrics.feasible);
+    let r = smooth_plan(&robot, LimitSet::Survey, path.poses(), &p, &av, &s).unwrap();
+    check(
+        &robot,
+        LimitSet::Survey,
+        &path,
+        &PlanData::from_plan(&p, &av).unwrap(),
+        &r,
+        &s,
+    );
+}
+
+#[test]
+fn random_paths() {
+    // Under the survey limits most random paths stay on one branch; Table 1's tighter limits make
+    // more of them cross an availability boundary (and leave some uncovered: those must not smooth).
+    let robot = Robot::akb_irv1();
+    let s = SmoothSettings::default();
+    let (mut feasible, mut switches) = (0, 0);
+    for limits in [LimitSet::Survey, LimitSet::Table1] {
+        for seed in 0..10 {
+            let path = random_path(
+                &robot,
+                &RandomPathSettings {
+                    seed,
+                    points: 80,
+                    ..Default::default()
+                },
+            )
+            .unwrap();
+            let (f, n) = run_all(&robot, &path, limits, &s);
+            eprintln!("{limits} seed {seed}: {f} feasible plans, {n} reconfigurations");
+            feasible += f;
+            switches += n;
+        }
+    }
+    assert!(
+        feasible > 0 && switches > 0,
+        "{feasible} feasible plans, {switches} reconfigurations"
+    );
+}
