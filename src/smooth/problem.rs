@@ -24,8 +24,11 @@
 //!    then the three difference definitions;
 //! 2. `NonnegativeCone`: position limits on non-fixed samples, intersected on tracking samples with
 //!    a per-joint trust region `|q - r| <= max_joint_deviation`; velocity `|u_{t+1} - u_t| <=
-//!    v_i h / s_i` and acceleration `|a_t| <= a_i h^2 / s_i` on every difference (those of fixed
-//!    samples only included: a violated one makes the window infeasible, as it should);
+//!    v_i h / s_i` and acceleration `|a_t| <= a_i h^2 / s_i` on every difference that involves a
+//!    non-fixed sample. A difference of fixed samples only is a constant: a row for it would make
+//!    the window infeasible when the pinned values sit on a limit up to the previous solve's
+//!    tolerance (two reconfigurations sharing a point) or when the plan itself is too fast there;
+//!    such a constant is not the window's to change, and [`super::verify()`] reports it;
 //! 3. per tracking sample two `SecondOrderCone(4)`: `|| J_p (q - r) || <= eps_p` (metres) and
 //!    `|| J_w (q - r) || <= eps_w` (radians), `J` the 6x6 base-frame Jacobian at the reference `r`.
 
@@ -330,7 +333,7 @@ pub fn assemble(problem: &WindowProblem, settings: &SmoothSettings) -> Result<Co
     if let Some(v) = lim.velocity {
         for i in 0..6 {
             let bound = v[i] * h / scale[i];
-            for t in 0..n - 1 {
+            for t in (0..n - 1).filter(|&t| !(fixed[t] && fixed[t + 1])) {
                 row(&mut entries, &mut b, &[(uq(i, t), -1.0), (uq(i, t + 1), 1.0)], bound);
                 row(&mut entries, &mut b, &[(uq(i, t), 1.0), (uq(i, t + 1), -1.0)], bound);
             }
@@ -339,7 +342,7 @@ pub fn assemble(problem: &WindowProblem, settings: &SmoothSettings) -> Result<Co
     if let Some(a) = lim.acceleration {
         for i in 0..6 {
             let bound = a[i] * h * h / scale[i];
-            for t in 0..n - 2 {
+            for t in (0..n - 2).filter(|&t| !(fixed[t] && fixed[t + 1] && fixed[t + 2])) {
                 row(&mut entries, &mut b, &[(ua(i, t), 1.0)], bound);
                 row(&mut entries, &mut b, &[(ua(i, t), -1.0)], bound);
             }

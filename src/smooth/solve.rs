@@ -241,7 +241,10 @@ pub fn smooth(
             .position(|nd| nd.role == SampleRole::Tracking { point: at - 1 })
             .unwrap_or(0);
         let sk1 = sk + 1;
-        let a = floor.max(sk.saturating_sub(settings.window));
+        // The window may reach back 2 samples past the previous reconfiguration's arrival point
+        // (`floor`), all pinned: without them a window clipped at `floor` would constrain neither
+        // the velocity nor the acceleration across that point, which the previous window ends at.
+        let a = floor.saturating_sub(2).max(sk.saturating_sub(settings.window));
         // The window ends at the latest at the next reconfiguration's departure point, which is
         // pinned (the jump to the next branch is that reconfiguration's business).
         let ceiling = reconfig_at.get(j + 1).map_or(nodes.len() - 1, |&next| sk + (next - at));
