@@ -104,6 +104,20 @@ fn bench(cr: &mut Criterion) {
         sw.added_duration,
         r.summary.verified.limits_ok
     );
+    // CPU time per solve (the machine is shared, so wall time alone overstates the cost).
+    let reps = 10;
+    let (cpu0, wall0) = (thread_cpu_ns(), std::time::Instant::now());
+    for _ in 0..reps {
+        std::hint::black_box(solve_window(&w, &c.settings).unwrap());
+    }
+    let (cpu1, wall) = (thread_cpu_ns(), wall0.elapsed().as_secs_f64());
+    if let (Some(a), Some(b)) = (cpu0, cpu1) {
+        eprintln!(
+            "window solve: {:.2} ms CPU, {:.2} ms wall per solve (mean of {reps})",
+            (b - a) as f64 / reps as f64 * 1e-6,
+            wall / reps as f64 * 1e3
+        );
+    }
     let mut g = cr.benchmark_group("smooth_window");
     g.sample_size(20);
     g.bench_function("6x201_qdldl", |b| {
@@ -120,6 +134,12 @@ fn bench(cr: &mut Criterion) {
         })
     });
     g.finish();
+}
+
+/// CPU time of the calling thread, nanoseconds, from `/proc/thread-self/schedstat` (Linux);
+/// `None` elsewhere.
+fn thread_cpu_ns() -> Option<u64> {
+    std::fs::read_to_string("/proc/thread-self/schedstat").ok()?.split_whitespace().next()?.parse().ok()
 }
 
 criterion_group!(benches, bench);
