@@ -179,7 +179,7 @@ fn assembly_matches_a_dense_reference() {
     // at the lifted point x = scaled(q).
     let per = prog.per_joint();
     let nv = 6 * per;
-    assert_eq!(per, 3 * n - 5);
+    assert_eq!(per, 2 * n - 3);
     let mut d3 = vec![vec![0.0; n]; n - 3];
     for t in 0..n - 3 {
         for (a, cf) in [-1.0, 3.0, -3.0, 1.0].iter().enumerate() {

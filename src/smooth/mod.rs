@@ -84,10 +84,16 @@ pub struct SolverSettings {
     pub tol_feas: f64,
     /// Linear-solver backend.
     pub linear_solver: LinearSolver,
+    /// Clarabel's iterative refinement of every KKT solve. Off by default: on the benchmark
+    /// window it took half the solve time (up to 10 extra triangular solves and products per KKT
+    /// solve, to a relative residual of 1e-13) and changed the objective by 1e-13 relative, the
+    /// iteration count not at all; the verification checks the result either way.
+    pub iterative_refinement: bool,
 }
 
 impl Default for SolverSettings {
-    /// Clarabel's own defaults (200 iterations, 1e-8 tolerances), automatic backend.
+    /// Clarabel's own defaults (200 iterations, 1e-8 tolerances), automatic backend, no
+    /// iterative refinement.
     fn default() -> Self {
         SolverSettings {
             max_iter: 200,
@@ -95,6 +101,7 @@ impl Default for SolverSettings {
             tol_gap_rel: 1e-8,
             tol_feas: 1e-8,
             linear_solver: LinearSolver::Auto,
+            iterative_refinement: false,
         }
     }
 }
@@ -156,17 +163,29 @@ impl SmoothSettings {
     pub fn validate(&self) -> Result<()> {
         self.timing.validate()?;
         let bad = |field: &str, value: String, reason: &str| {
-            Err(Error::InvalidSetting { field: field.into(), value, reason: reason.into() })
+            Err(Error::InvalidSetting {
+                field: field.into(),
+                value,
+                reason: reason.into(),
+            })
         };
         let pos = |v: f64| v.is_finite() && v > 0.0;
         if self.window < 3 {
-            return bad("window", self.window.to_string(), "at least 3 tracking samples per side");
+            return bad(
+                "window",
+                self.window.to_string(),
+                "at least 3 tracking samples per side",
+            );
         }
         if !pos(self.jerk_weight) {
             return bad("jerk_weight", self.jerk_weight.to_string(), "must be finite and > 0");
         }
         if !(self.deviation_weight.is_finite() && self.deviation_weight >= 0.0) {
-            return bad("deviation_weight", self.deviation_weight.to_string(), "must be finite and >= 0");
+            return bad(
+                "deviation_weight",
+                self.deviation_weight.to_string(),
+                "must be finite and >= 0",
+            );
         }
         for (f, v) in [
             ("max_position_deviation", self.max_position_deviation),
@@ -475,12 +494,19 @@ pub fn smooth_plan(
 /// assert_eq!(String::from_utf8(out).unwrap(), "time,q1,q2,q3,q4,q5,q6,segment\n0,0,0,0,0,0,0,0\n");
 /// ```
 pub fn write_csv(trajectory: &Trajectory, mut out: impl Write) -> Result<()> {
-    let io = |cause| Error::Io { path: "<trajectory csv>".into(), cause };
+    let io = |cause| Error::Io {
+        path: "<trajectory csv>".into(),
+        cause,
+    };
     writeln!(out, "time,q1,q2,q3,q4,q5,q6,segment").map_err(io)?;
     for s in &trajectory.samples {
         let q = s.q;
-        writeln!(out, "{},{},{},{},{},{},{},{}", s.time, q[0], q[1], q[2], q[3], q[4], q[5], s.segment)
-            .map_err(io)?;
+        writeln!(
+            out,
+            "{},{},{},{},{},{},{},{}",
+            s.time, q[0], q[1], q[2], q[3], q[4], q[5], s.segment
+        )
+        .map_err(io)?;
     }
     out.flush().map_err(io)
 }

@@ -7,12 +7,14 @@
 //! about a centre `c_i` (the reference at sample 0); time is measured in samples. Rate limits are
 //! then O(1), and Clarabel's tolerances mean something (deps.md: unscaled, the objective was ~1e-7).
 //!
-//! **Variables (lifted).** Per joint, in joint-major blocks: positions `u_t` (`n`), accelerations
-//! `a_t = u_{t+2} - 2 u_{t+1} + u_t` (`n - 2`) and scaled jerks `sigma j_t = a_{t+1} - a_t`
-//! (`n - 3`), tied by equality rows. Writing the objective on positions directly gives a Hessian
-//! `D3' D3` with condition number ~`n^6` (Clarabel stalled at ~200 samples, returning a worse point
-//! than its start); lifted, `P` is diagonal and the KKT system is banded. (Lifting velocities too
-//! converged as well but made the KKT system a third larger.)
+//! **Variables (jerks lifted).** Per joint, in joint-major blocks: positions `u_t` (`n`) and
+//! scaled jerks `sigma j_t = u_{t+3} - 3 u_{t+2} + 3 u_{t+1} - u_t` (`n - 3`), tied by equality
+//! rows. Writing the objective on positions directly gives a Hessian `D3' D3` with condition number
+//! ~`n^6` (Clarabel stalled at ~200 samples, returning a worse point than its start); with the
+//! jerks as variables `P` is diagonal. (An earlier form also lifted the accelerations, `a_t` tied
+//! to positions and `sigma j_t = a_{t+1} - a_t`; it converged the same, in one more iteration, on
+//! a KKT system 1200 rows and columns larger at 200 samples; lifting velocities as well made it a
+//! third larger still.)
 //!
 //! **Objective.** `kappa (w_jerk sum_t sum_i j_{i,t}^2 + w_dev sum_{tracking t} sum_i (u_i(t) -
 //! rho_i(t))^2)`, `rho` the scaled reference, `kappa = 1 / J0` with `J0` the jerk term at a smooth
@@ -21,11 +23,14 @@
 //!
 //! **Constraints**, in this row order (the cone list follows it):
 //! 1. `ZeroCone`: fixed samples equal their reference (boundary states and the switch end points),
-//!    then the three difference definitions;
+//!    then the jerk definitions;
 //! 2. `NonnegativeCone`: position limits on non-fixed samples, intersected on tracking samples with
 //!    a per-joint trust region `|q - r| <= max_joint_deviation`; velocity `|u_{t+1} - u_t| <=
-//!    v_i h / s_i` and acceleration `|a_t| <= a_i h^2 / s_i` on every difference that involves a
-//!    non-fixed sample. A difference of fixed samples only is a constant: a row for it would make
+//!    v_i h / s_i` and acceleration `|u_{t+2} - 2 u_{t+1} + u_t| <= a_i h^2 / s_i` on every
+//!    difference that involves a non-fixed sample and is not already implied by the samples' boxes
+//!    (pinned: the value; tracking: the trust region), e.g. `|r_{t+1} - r_t| + 2 max_joint_deviation
+//!    <= v_i h` (with a relative margin of 1e-3): such a row can never be active, and leaving it
+//!    out keeps the KKT system small (at 200 samples it removes ~1900 of ~9500 rows). A difference of fixed samples only is a constant: a row for it would make
 //!    the window infeasible when the pinned values sit on a limit up to the previous solve's
 //!    tolerance (two reconfigurations sharing a point) or when the plan itself is too fast there;
 //!    such a constant is not the window's to change, and [`super::verify()`] reports it;
@@ -92,7 +97,7 @@ pub struct WindowProblem {
 /// The assembled program in Clarabel's form, with the scaling needed to read the solution back.
 #[derive(Debug, Clone)]
 pub struct ConicProgram {
-    /// Upper-triangular (here diagonal) quadratic term `P` (`6 (3n - 5)` square).
+    /// Upper-triangular (here diagonal) quadratic term `P` (`6 (2n - 3)` square).
     pub p: CscMatrix<f64>,
     /// Linear term `c`.
     pub c: Vec<f64>,
@@ -117,9 +122,9 @@ pub struct ConicProgram {
 }
 
 impl ConicProgram {
-    /// Number of variables per joint: `n` positions, `n - 2` accelerations, `n - 3` jerks.
+    /// Number of variables per joint: `n` positions and `n - 3` scaled jerks.
     pub fn per_joint(&self) -> usize {
-        3 * self.n - 5
+        2 * self.n - 3
     }
 
     /// Index of joint `i`'s position at sample `t` in `x`.
@@ -147,11 +152,9 @@ impl ConicProgram {
             for (t, qt) in q.iter().enumerate().take(n) {
                 x[base + t] = (qt[i] - self.centre[i]) / self.scale[i];
             }
-            for t in 0..n - 2 {
-                x[base + n + t] = x[base + t + 2] - 2.0 * x[base + t + 1] + x[base + t];
-            }
             for t in 0..n - 3 {
-                x[base + 2 * n - 2 + t] = (x[base + n + t + 1] - x[base + n + t]) / self.jerk_scale;
+                let d3: f64 = (0..4).map(|a| JERK[a] * x[base + t + a]).sum();
+                x[base + n + t] = d3 / self.jerk_scale;
             }
         }
         x
@@ -161,6 +164,10 @@ impl ConicProgram {
 /// Smallest `J0` used to normalise the objective (scaled units): a window whose smooth guess has
 /// less jerk than this (a quadratic reference has none) is normalised as if it had this much.
 pub const JERK_FLOOR: f64 = 1e-9;
+
+/// Relative margin by which a rate row must be implied by the sample boxes to be left out: the
+/// box rows hold to the solver's feasibility tolerance, far below this.
+const IMPLIED_MARGIN: f64 = 1e-3;
 
 /// The third-difference coefficients on samples `t..t+3`.
 const JERK: [f64; 4] = [-1.0, 3.0, -3.0, 1.0];
@@ -183,7 +190,7 @@ const JERK: [f64; 4] = [-1.0, 3.0, -3.0, 1.0];
 /// let samples = vec![fixed(0.0), fixed(0.0), fixed(0.0), free, free, fixed(1.0), fixed(1.0), fixed(1.0)];
 /// let limits = WindowLimits { position: [JointLimit::NONE; 6], velocity: None, acceleration: Some([10.0; 6]) };
 /// let prog = assemble(&WindowProblem { h: 0.1, samples, limits }, &Default::default()).unwrap();
-/// assert_eq!(prog.p.n, 6 * (3 * 8 - 5));
+/// assert_eq!(prog.p.n, 6 * (2 * 8 - 3));
 /// let back = prog.joints(&prog.scaled(&[[0.5; 6]; 8]));
 /// assert!((back[3][2] - 0.5).abs() < 1e-12);
 /// ```
@@ -235,11 +242,10 @@ pub fn assemble(problem: &WindowProblem, settings: &SmoothSettings) -> Result<Co
             1.0
         }
     });
-    let per = 3 * n - 5;
+    let per = 2 * n - 3;
     let nv = 6 * per;
     let uq = |i: usize, t: usize| i * per + t;
-    let ua = |i: usize, t: usize| i * per + n + t;
-    let uj = |i: usize, t: usize| i * per + 2 * n - 2 + t;
+    let uj = |i: usize, t: usize| i * per + n + t;
     let fixed: Vec<bool> = problem.samples.iter().map(|s| s.kind == SampleKind::Fixed).collect();
     let rho = |t: usize, i: usize| (problem.samples[t].reference[i] - centre[i]) / scale[i];
     let (wj, wd) = (settings.jerk_weight, settings.deviation_weight);
@@ -302,12 +308,13 @@ pub fn assemble(problem: &WindowProblem, settings: &SmoothSettings) -> Result<Co
         }
     }
     for i in 0..6 {
-        for t in 0..n - 2 {
-            let coefs = [(uq(i, t), 1.0), (uq(i, t + 1), -2.0), (uq(i, t + 2), 1.0), (ua(i, t), -1.0)];
-            row(&mut entries, &mut b, &coefs, 0.0);
-        }
         for t in 0..n - 3 {
-            row(&mut entries, &mut b, &[(ua(i, t), -1.0), (ua(i, t + 1), 1.0), (uj(i, t), -sigma)], 0.0);
+            let mut coefs = [(0, 0.0); 5];
+            for a in 0..4 {
+                coefs[a] = (uq(i, t + a), JERK[a]);
+            }
+            coefs[4] = (uj(i, t), -sigma);
+            row(&mut entries, &mut b, &coefs, 0.0);
         }
     }
     cones.push(SupportedConeT::ZeroConeT(b.len()));
@@ -330,10 +337,26 @@ pub fn assemble(problem: &WindowProblem, settings: &SmoothSettings) -> Result<Co
             }
         }
     }
+    // Half-width of each sample's box about its reference (radians): 0 when pinned, the trust
+    // region on tracking samples, unbounded on free samples. A rate row whose stencil the boxes
+    // already keep within the limit (with margin) is implied by the box rows and left out.
+    let box_half: Vec<f64> = problem
+        .samples
+        .iter()
+        .map(|s| match s.kind {
+            SampleKind::Fixed => 0.0,
+            SampleKind::Tracking { .. } => settings.max_joint_deviation,
+            SampleKind::Free => f64::INFINITY,
+        })
+        .collect();
     if let Some(v) = lim.velocity {
         for i in 0..6 {
             let bound = v[i] * h / scale[i];
-            for t in (0..n - 1).filter(|&t| !(fixed[t] && fixed[t + 1])) {
+            let implied = |t: usize| {
+                let (r0, r1) = (problem.samples[t].reference[i], problem.samples[t + 1].reference[i]);
+                (r1 - r0).abs() + box_half[t] + box_half[t + 1] <= (1.0 - IMPLIED_MARGIN) * v[i] * h
+            };
+            for t in (0..n - 1).filter(|&t| !(fixed[t] && fixed[t + 1]) && !implied(t)) {
                 row(&mut entries, &mut b, &[(uq(i, t), -1.0), (uq(i, t + 1), 1.0)], bound);
                 row(&mut entries, &mut b, &[(uq(i, t), 1.0), (uq(i, t + 1), -1.0)], bound);
             }
@@ -342,9 +365,15 @@ pub fn assemble(problem: &WindowProblem, settings: &SmoothSettings) -> Result<Co
     if let Some(a) = lim.acceleration {
         for i in 0..6 {
             let bound = a[i] * h * h / scale[i];
-            for t in (0..n - 2).filter(|&t| !(fixed[t] && fixed[t + 1] && fixed[t + 2])) {
-                row(&mut entries, &mut b, &[(ua(i, t), 1.0)], bound);
-                row(&mut entries, &mut b, &[(ua(i, t), -1.0)], bound);
+            let implied = |t: usize| {
+                let r = |k: usize| problem.samples[t + k].reference[i];
+                let reach = box_half[t] + 2.0 * box_half[t + 1] + box_half[t + 2];
+                (r(2) - 2.0 * r(1) + r(0)).abs() + reach <= (1.0 - IMPLIED_MARGIN) * a[i] * h * h
+            };
+            for t in (0..n - 2).filter(|&t| !(fixed[t] && fixed[t + 1] && fixed[t + 2]) && !implied(t)) {
+                let d2 = [(uq(i, t), 1.0), (uq(i, t + 1), -2.0), (uq(i, t + 2), 1.0)];
+                row(&mut entries, &mut b, &d2, bound);
+                row(&mut entries, &mut b, &d2.map(|(j, v)| (j, -v)), bound);
             }
         }
     }
@@ -356,7 +385,10 @@ pub fn assemble(problem: &WindowProblem, settings: &SmoothSettings) -> Result<Co
         let SampleKind::Tracking { jacobian } = &s.kind else {
             continue;
         };
-        for (first, eps) in [(0usize, settings.max_position_deviation), (3, settings.max_orientation_deviation)] {
+        for (first, eps) in [
+            (0usize, settings.max_position_deviation),
+            (3, settings.max_orientation_deviation),
+        ] {
             row(&mut entries, &mut b, &[], eps);
             for k in first..first + 3 {
                 let coefs: Vec<(usize, f64)> = (0..6).map(|i| (uq(i, t), jacobian[(k, i)] * scale[i])).collect();
@@ -367,7 +399,18 @@ pub fn assemble(problem: &WindowProblem, settings: &SmoothSettings) -> Result<Co
         }
     }
     let a = csc_from_row_ordered(b.len(), nv, &entries);
-    Ok(ConicProgram { p, c, a, b, cones, centre, scale, objective_scale: kappa, jerk_scale: sigma, n })
+    Ok(ConicProgram {
+        p,
+        c,
+        a,
+        b,
+        cones,
+        centre,
+        scale,
+        objective_scale: kappa,
+        jerk_scale: sigma,
+        n,
+    })
 }
 
 /// The smooth guess used to normalise the objective: references, with each run of free samples

@@ -86,6 +86,7 @@ pub fn solve_window(problem: &WindowProblem, settings: &SmoothSettings) -> Resul
         tol_feas: s.tol_feas,
         verbose: false,
         direct_solve_method: s.linear_solver.method().to_string(),
+        iterative_refinement_enable: s.iterative_refinement,
         ..DefaultSettings::default()
     };
     let mut solver = match DefaultSolver::new(&prog.p, &prog.c, &prog.a, &prog.b, &prog.cones, cs) {
