@@ -1,5 +1,7 @@
-//! One switch window of the smoother, 6 joints x ~200 samples (target <= 5 ms per solve), and the
-//! whole smoothing of a one-switch plan (duration search included).
+//! One switch window of the smoother, 6 joints x ~200 samples (target <= 5 ms per solve), the same
+//! switch in a default-size window (20 tracking samples per side), and the whole smoothing of a
+//! one-switch plan (duration search included). The CPU time per solve is printed too (the machine
+//! running the bench may be shared).
 //!
 //! The window: a wrist-flip reconfiguration (branch `1` -> `1f`) of the AKB-IRV1 on a smooth joint
 //! trajectory, sampled at 20 ms, with 80 tracking samples on each side and the reconfiguration
@@ -122,6 +124,19 @@ fn bench(cr: &mut Criterion) {
     g.sample_size(20);
     g.bench_function("6x201_qdldl", |b| {
         b.iter(|| std::hint::black_box(solve_window(&w, &c.settings).unwrap()))
+    });
+    // The default window (20 tracking samples per side) with the same reconfiguration samples.
+    let c20 = case(SmoothSettings::default().window);
+    let w20 = window_problem(&c20, sw.samples);
+    let sol20 = solve_window(&w20, &c.settings).unwrap();
+    eprintln!(
+        "default-size window: {} samples, status {:?}, {} iterations",
+        w20.samples.len(),
+        sol20.status,
+        sol20.iterations
+    );
+    g.bench_function("6x81_default_window", |b| {
+        b.iter(|| std::hint::black_box(solve_window(&w20, &c.settings).unwrap()))
     });
     g.finish();
     let mut g = cr.benchmark_group("smooth_plan");
