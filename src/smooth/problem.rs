@@ -356,7 +356,7 @@ pub fn assemble(problem: &WindowProblem, settings: &SmoothSettings) -> Result<Co
                 let (r0, r1) = (problem.samples[t].reference[i], problem.samples[t + 1].reference[i]);
                 (r1 - r0).abs() + box_half[t] + box_half[t + 1] <= (1.0 - IMPLIED_MARGIN) * v[i] * h
             };
-            for t in (0..n - 1).filter(|&t| !(fixed[t] && fixed[t + 1]) && !implied(t)) {
+            for t in (0..n - 1).filter(|&t| !((fixed[t] && fixed[t + 1]) || implied(t))) {
                 row(&mut entries, &mut b, &[(uq(i, t), -1.0), (uq(i, t + 1), 1.0)], bound);
                 row(&mut entries, &mut b, &[(uq(i, t), 1.0), (uq(i, t + 1), -1.0)], bound);
             }
@@ -370,7 +370,7 @@ pub fn assemble(problem: &WindowProblem, settings: &SmoothSettings) -> Result<Co
                 let reach = box_half[t] + 2.0 * box_half[t + 1] + box_half[t + 2];
                 (r(2) - 2.0 * r(1) + r(0)).abs() + reach <= (1.0 - IMPLIED_MARGIN) * a[i] * h * h
             };
-            for t in (0..n - 2).filter(|&t| !(fixed[t] && fixed[t + 1] && fixed[t + 2]) && !implied(t)) {
+            for t in (0..n - 2).filter(|&t| !((fixed[t] && fixed[t + 1] && fixed[t + 2]) || implied(t))) {
                 let d2 = [(uq(i, t), 1.0), (uq(i, t + 1), -2.0), (uq(i, t + 2), 1.0)];
                 row(&mut entries, &mut b, &d2, bound);
                 row(&mut entries, &mut b, &d2.map(|(j, v)| (j, -v)), bound);

@@ -392,8 +392,7 @@ pub fn smooth(
             .position(|s| s.role == SampleRole::Tracking { point: p })
             .unwrap_or(0)
     };
-    let mut switches = switches;
-    for (sw, _) in switches.iter_mut().zip(0..) {
+    for sw in switches.iter_mut() {
         let first = index_of((sw.at - 1).saturating_sub(settings.window).max(1));
         let last = index_of((sw.at + settings.window).min(n));
         let part = Trajectory {
