@@ -9,6 +9,14 @@
 //! `faer-sparse` feature and a second faer (0.21), which this build does not enable.
 //!
 //! Run: `cargo bench --bench smooth -- --warm-up-time 1 --measurement-time 3`.
+//!
+//! Measured on the shared 2-core build machine (load average 3-3.6), the formulation before and
+//! after dropping the lifted accelerations, leaving out implied rate rows and turning Clarabel's
+//! iterative refinement off, both binaries run alternately: 201-sample window 75-81 -> 27-33 ms
+//! wall (66-70 -> 33-36 ms CPU), 18 -> 17 iterations; 81-sample default window 19-21 -> 8.5-8.8 ms
+//! wall; one-switch plan with duration search 390-506 -> 146-157 ms. The 5 ms per solve is
+//! not reached: per interior-point iteration Clarabel's QDLDL factorisation and solves of a
+//! ~10,000-row KKT system cost ~1.5-2 ms here.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use ikpath::kinematics::{fk, ik, jacobian, Branch, Pose};
