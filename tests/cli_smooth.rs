@@ -188,3 +188,122 @@ fn infeasible_plan_and_bad_options_fail_with_one_line() {
         "/nonexistent/dir/t.csv",
     );
 }
+
+/// The summary without its timings (the only fields that differ from run to run).
+fn without_timings(mut v: Value) -> Value {
+    v.as_object_mut().unwrap().remove("total_time_s");
+    for s in v["switches"].as_array_mut().unwrap() {
+        let s = s.as_object_mut().unwrap();
+        s.remove("solve_time_s");
+        s.remove("search_time_s");
+    }
+    v
+}
+
+#[test]
+fn a_plan_file_smooths_like_its_strategy() {
+    // Two routes to one trajectory: plan and smooth in one call, or `ikpath plan --json` to a file
+    // and `ikpath smooth --plan FILE` on the same path, limits and candidates.
+    for (e, limits) in [("1", "survey"), ("2", "none")] {
+        for cands in ["4", "8"] {
+            for strategy in ["paper", "exact", "fixed", "nearest"] {
+                let common = [
+                    "--experiment",
+                    e,
+                    "--points",
+                    "20",
+                    "--limits",
+                    limits,
+                    "--candidates",
+                    cands,
+                    "--json",
+                ];
+                let file = tmp(&format!("plan-{e}-{cands}-{strategy}.json"));
+                let (code, out, err) = ikpath(&[&["plan", "--strategy", strategy][..], &common[..]].concat());
+                assert_eq!(code, 0, "{err}");
+                std::fs::write(&file, out).unwrap();
+                let direct = json(&[&["smooth", "--strategy", strategy][..], &common[..]].concat());
+                let via_file = json(&[&["smooth", "--plan", file.to_str().unwrap()][..], &common[..]].concat());
+                assert_eq!(
+                    without_timings(direct),
+                    without_timings(via_file),
+                    "experiment {e} {limits} {cands} {strategy}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn a_bad_plan_file_fails_with_one_line() {
+    let file = tmp("plan-e1.json");
+    let (code, out, _) = ikpath(&[
+        "plan",
+        "--experiment",
+        "1",
+        "--points",
+        "20",
+        "--limits",
+        "survey",
+        "--strategy",
+        "exact",
+        "--json",
+    ]);
+    assert_eq!(code, 0);
+    std::fs::write(&file, out).unwrap();
+    let f = file.to_str().unwrap();
+    fails_cleanly(
+        &[
+            "smooth",
+            "--plan",
+            f,
+            "--experiment",
+            "1",
+            "--points",
+            "30",
+            "--limits",
+            "survey",
+        ],
+        "field points = 20",
+    );
+    fails_cleanly(
+        &[
+            "smooth",
+            "--plan",
+            f,
+            "--experiment",
+            "1",
+            "--points",
+            "20",
+            "--limits",
+            "table1",
+        ],
+        "is not available",
+    );
+    let bad = tmp("bad.json");
+    std::fs::write(&bad, "{\"points\": 20}").unwrap();
+    fails_cleanly(
+        &[
+            "smooth",
+            "--plan",
+            bad.to_str().unwrap(),
+            "--experiment",
+            "1",
+            "--points",
+            "20",
+        ],
+        "line 1",
+    );
+    fails_cleanly(
+        &[
+            "smooth",
+            "--plan",
+            "/nonexistent/plan.json",
+            "--experiment",
+            "1",
+            "--points",
+            "20",
+        ],
+        "/nonexistent/plan.json",
+    );
+}

@@ -1,8 +1,12 @@
-//! `ikpath smooth`: plan a path with a strategy (the options of `ikpath plan`), then smooth the plan
-//! into a sampled joint trajectory with [`ikpath::smooth::smooth_plan`]; the CSV with `--out`, the
-//! summary as JSON with `--json`.
+//! `ikpath smooth`: plan a path with a strategy (the options of `ikpath plan`), or read the plan that
+//! `ikpath plan --json` printed (`--plan FILE`), then smooth it into a sampled joint trajectory with
+//! [`ikpath::smooth::smooth_plan`]; the CSV with `--out`, the summary as JSON with `--json`.
+//!
+//! A plan file carries labels per block, not joint values; they are rebuilt on the same path,
+//! limits and candidate set: at each point the candidate of the block's label (with 8 candidates a
+//! label may have 2pi copies: the one with the least weighted travel from the previous point's).
 
-use std::path::PathBuf;
+use std::path::{Path as FsPath, PathBuf};
 use std::process::ExitCode;
 
 use anyhow::{bail, Context, Result};
@@ -12,7 +16,7 @@ use serde::Serialize;
 use ikpath::candidates::{Availability, Run};
 use ikpath::kinematics::Branch;
 use ikpath::plan::registry::{StrategyKind, StrategyOptions};
-use ikpath::plan::{plan as run_plan, Criterion, PlanSettings, Problem};
+use ikpath::plan::{evaluate, plan as run_plan, Block, Criterion, Plan, PlanSettings, Problem};
 use ikpath::robot::LimitSet;
 use ikpath::smooth::{smooth_plan, write_csv, SmoothSettings, Status, Verified};
 use ikpath::timing::{continuity_bound, Timing};
@@ -28,6 +32,10 @@ pub struct SmoothArgs {
     /// The selection strategy that makes the plan.
     #[arg(long, value_enum, default_value_t = StrategyKind::Exact)]
     strategy: StrategyKind,
+    /// A plan as printed by `ikpath plan --json` (its `points`, `strategy` and `blocks`), on the
+    /// path, limits and candidates given here, instead of planning with --strategy.
+    #[arg(long, conflicts_with_all = ["strategy", "criterion", "fixed", "home"])]
+    plan: Option<PathBuf>,
     /// The primary criterion of the plan.
     #[arg(long, value_enum, default_value_t = Criterion::Label)]
     criterion: Criterion,
@@ -94,6 +102,86 @@ struct SmoothOut {
     total_time_s: f64,
 }
 
+/// The fields of `ikpath plan --json` a plan file needs.
+#[derive(serde::Deserialize)]
+struct PlanFile {
+    strategy: String,
+    points: usize,
+    blocks: Vec<Block>,
+}
+
+/// Reads a plan file and rebuilds its choice on `av` (see the module docs).
+fn read_plan(file: &FsPath, av: &Availability, settings: &PlanSettings) -> Result<Plan> {
+    let f = file.display();
+    let text = std::fs::read_to_string(file).with_context(|| format!("{f}: cannot read"))?;
+    let pf: PlanFile = serde_json::from_str(&text).map_err(|e| {
+        anyhow::anyhow!(
+            "{f}: line {} column {}: not a plan (ikpath plan --json): {e}",
+            e.line(),
+            e.column()
+        )
+    })?;
+    if pf.points != av.len() {
+        bail!(
+            "{f}: field points = {}, but the path has {} points",
+            pf.points,
+            av.len()
+        );
+    }
+    let mut label = vec![None; av.len()];
+    for b in &pf.blocks {
+        if b.first < 1 || b.first > b.last || b.last > av.len() {
+            bail!(
+                "{f}: block {}-{} of label {} is outside 1..={}",
+                b.first,
+                b.last,
+                b.label,
+                av.len()
+            );
+        }
+        for l in &mut label[b.first - 1..b.last] {
+            if l.is_some() {
+                bail!("{f}: blocks overlap at {}-{}", b.first, b.last);
+            }
+            *l = Some(b.label);
+        }
+    }
+    let mut choice: Vec<Option<usize>> = Vec::with_capacity(av.len());
+    let mut prev: Option<[f64; 6]> = None;
+    for (i, cands) in av.points().iter().enumerate() {
+        let Some(l) = label[i] else {
+            choice.push(None);
+            prev = None;
+            continue;
+        };
+        let cost = |q: &Option<[f64; 6]>| match (prev, q) {
+            (Some(p), Some(q)) => settings.travel(&p, q),
+            _ => 0.0,
+        };
+        let best = cands
+            .iter()
+            .enumerate()
+            .filter(|(_, c)| c.branch == l && c.q.is_some())
+            .min_by(|(_, x), (_, y)| cost(&x.q).total_cmp(&cost(&y.q)));
+        match best {
+            Some((k, c)) => {
+                choice.push(Some(k));
+                prev = c.q;
+            }
+            None => bail!(
+                "{f}: point {}: label {l} is not available there under these limits and candidates",
+                i + 1
+            ),
+        }
+    }
+    let metrics = evaluate(av, settings, &choice)?;
+    Ok(Plan {
+        strategy: pf.strategy,
+        choice,
+        metrics,
+    })
+}
+
 fn runs_text(runs: &[Run]) -> String {
     runs.iter()
         .map(|r| format!("{}-{}", r.first, r.last))
@@ -134,22 +222,27 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
             Err(_) => bail!("--home takes six joint values"),
         },
     };
-    let strategy = a.strategy.build(&StrategyOptions { fixed: a.fixed, home });
-    let p = match run_plan(
-        strategy.as_ref(),
-        &Problem {
-            availability: &av,
-            settings: &plan_settings,
-        },
-    ) {
-        Ok(p) => p,
-        Err(e) => bail!("strategy {}: {e}", a.strategy),
+    let p = match &a.plan {
+        Some(file) => read_plan(file, &av, &plan_settings)?,
+        None => {
+            let strategy = a.strategy.build(&StrategyOptions { fixed: a.fixed, home });
+            match run_plan(
+                strategy.as_ref(),
+                &Problem {
+                    availability: &av,
+                    settings: &plan_settings,
+                },
+            ) {
+                Ok(p) => p,
+                Err(e) => bail!("strategy {}: {e}", a.strategy),
+            }
+        }
     };
     if !p.metrics.feasible {
         bail!(
             "path {}: the {} plan is infeasible, uncovered points {} (limits {}, candidates {}); nothing to smooth",
             path.name(),
-            a.strategy,
+            p.strategy,
             runs_text(&p.metrics.uncovered),
             a.path.limits,
             av.set().size()
