@@ -307,3 +307,47 @@ fn a_bad_plan_file_fails_with_one_line() {
         "/nonexistent/plan.json",
     );
 }
+
+#[test]
+fn an_unsolved_window_is_a_status_with_exit_0() {
+    // Seed 8 of the random paths passes near a wrist singularity where the plan's own motion at the
+    // nominal timing leaves some window infeasible (see tests/smooth_experiments.rs::random_paths).
+    use ikpath::path::random::{random_path, RandomPathSettings};
+    let robot = ikpath::robot::Robot::akb_irv1();
+    let path = random_path(
+        &robot,
+        &RandomPathSettings {
+            seed: 8,
+            points: 80,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let file = tmp("random-8.csv");
+    ikpath::path::io::write(&path, &file).unwrap();
+    let mut seen = false;
+    for strategy in ["paper", "exact", "fixed", "nearest"] {
+        let (code, out, err) = ikpath(&[
+            "smooth",
+            "--path",
+            file.to_str().unwrap(),
+            "--limits",
+            "survey",
+            "--strategy",
+            strategy,
+            "--json",
+        ]);
+        assert_eq!(code, 0, "{strategy}: {err}");
+        let v: Value = serde_json::from_str(&out).unwrap();
+        let statuses: Vec<&str> = v["switches"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|s| s["status"].as_str().unwrap())
+            .collect();
+        let unsolved = statuses.iter().any(|s| *s != "solved" && *s != "almost_solved");
+        assert_eq!(v["all_solved"], !unsolved, "{strategy}: {statuses:?}");
+        seen |= unsolved;
+    }
+    assert!(seen, "no strategy's plan had an unsolved window on this path");
+}
