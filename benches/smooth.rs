@@ -1,5 +1,7 @@
-//! One switch window of the smoother, 6 joints x ~200 samples (target <= 5 ms per solve), and the
-//! whole smoothing of a one-switch plan (duration search included).
+//! One switch window of the smoother, 6 joints x ~200 samples (target <= 5 ms per solve), the same
+//! switch in a default-size window (20 tracking samples per side), and the whole smoothing of a
+//! one-switch plan (duration search included). The CPU time per solve is printed too (the machine
+//! running the bench may be shared).
 //!
 //! The window: a wrist-flip reconfiguration (branch `1` -> `1f`) of the AKB-IRV1 on a smooth joint
 //! trajectory, sampled at 20 ms, with 80 tracking samples on each side and the reconfiguration
@@ -7,6 +9,14 @@
 //! `faer-sparse` feature and a second faer (0.21), which this build does not enable.
 //!
 //! Run: `cargo bench --bench smooth -- --warm-up-time 1 --measurement-time 3`.
+//!
+//! Measured on the shared 2-core build machine (load average 3-3.6), the formulation before and
+//! after dropping the lifted accelerations, leaving out implied rate rows and turning Clarabel's
+//! iterative refinement off, both binaries run alternately: 201-sample window 75-81 -> 27-33 ms
+//! wall (66-70 -> 33-36 ms CPU), 18 -> 17 iterations; 81-sample default window 19-21 -> 8.5-8.8 ms
+//! wall; one-switch plan with duration search 390-506 -> 146-157 ms. The 5 ms per solve is
+//! not reached: per interior-point iteration Clarabel's QDLDL factorisation and solves of a
+//! ~10,000-row KKT system cost ~1.5-2 ms here.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use ikpath::kinematics::{fk, ik, jacobian, Branch, Pose};
@@ -104,10 +114,37 @@ fn bench(cr: &mut Criterion) {
         sw.added_duration,
         r.summary.verified.limits_ok
     );
+    // CPU time per solve (the machine is shared, so wall time alone overstates the cost).
+    let reps = 10;
+    let (cpu0, wall0) = (thread_cpu_ns(), std::time::Instant::now());
+    for _ in 0..reps {
+        std::hint::black_box(solve_window(&w, &c.settings).unwrap());
+    }
+    let (cpu1, wall) = (thread_cpu_ns(), wall0.elapsed().as_secs_f64());
+    if let (Some(a), Some(b)) = (cpu0, cpu1) {
+        eprintln!(
+            "window solve: {:.2} ms CPU, {:.2} ms wall per solve (mean of {reps})",
+            (b - a) as f64 / reps as f64 * 1e-6,
+            wall / reps as f64 * 1e3
+        );
+    }
     let mut g = cr.benchmark_group("smooth_window");
     g.sample_size(20);
     g.bench_function("6x201_qdldl", |b| {
         b.iter(|| std::hint::black_box(solve_window(&w, &c.settings).unwrap()))
+    });
+    // The default window (20 tracking samples per side) with the same reconfiguration samples.
+    let c20 = case(SmoothSettings::default().window);
+    let w20 = window_problem(&c20, sw.samples);
+    let sol20 = solve_window(&w20, &c.settings).unwrap();
+    eprintln!(
+        "default-size window: {} samples, status {:?}, {} iterations",
+        w20.samples.len(),
+        sol20.status,
+        sol20.iterations
+    );
+    g.bench_function("6x81_default_window", |b| {
+        b.iter(|| std::hint::black_box(solve_window(&w20, &c.settings).unwrap()))
     });
     g.finish();
     let mut g = cr.benchmark_group("smooth_plan");
@@ -120,6 +157,12 @@ fn bench(cr: &mut Criterion) {
         })
     });
     g.finish();
+}
+
+/// CPU time of the calling thread, nanoseconds, from `/proc/thread-self/schedstat` (Linux);
+/// `None` elsewhere.
+fn thread_cpu_ns() -> Option<u64> {
+    std::fs::read_to_string("/proc/thread-self/schedstat").ok()?.split_whitespace().next()?.parse().ok()
 }
 
 criterion_group!(benches, bench);

@@ -17,8 +17,8 @@ use crate::Pose;
 
 use super::problem::{assemble, SampleKind, WindowLimits, WindowProblem, WindowSample};
 use super::{
-    verify, Sample, SampleRole, SmoothResult, SmoothSettings, SmoothSummary, SmoothTimings, Status,
-    SwitchSummary, SwitchTiming, Trajectory,
+    verify, Sample, SampleRole, SmoothResult, SmoothSettings, SmoothSummary, SmoothTimings, Status, SwitchSummary,
+    SwitchTiming, Trajectory,
 };
 
 /// Samples pinned at each end of a window: position, velocity and acceleration continuity.
@@ -86,6 +86,7 @@ pub fn solve_window(problem: &WindowProblem, settings: &SmoothSettings) -> Resul
         tol_feas: s.tol_feas,
         verbose: false,
         direct_solve_method: s.linear_solver.method().to_string(),
+        iterative_refinement_enable: s.iterative_refinement,
         ..DefaultSettings::default()
     };
     let mut solver = match DefaultSolver::new(&prog.p, &prog.c, &prog.a, &prog.b, &prog.cones, cs) {
@@ -105,7 +106,11 @@ pub fn solve_window(problem: &WindowProblem, settings: &SmoothSettings) -> Resul
     let status = map_status(sol.status);
     let ok = status.is_solved() && sol.x.iter().all(|v| v.is_finite());
     Ok(WindowSolution {
-        status: if status.is_solved() && !ok { Status::NumericalError } else { status },
+        status: if status.is_solved() && !ok {
+            Status::NumericalError
+        } else {
+            status
+        },
         iterations: sol.iterations,
         solve_time_s: sol.solve_time,
         objective: ok.then_some(sol.obj_val),
@@ -137,7 +142,9 @@ fn unwrap_continuous(robot: &Robot, limits: LimitSet, joints: &[Joints]) -> Vec<
 /// Fewest reconfiguration samples the velocity limits allow: `(m + 1) h >= |dq_i| / v_i`.
 fn lower_bound(dq: &Joints, velocity: Option<&[f64; 6]>, h: f64) -> usize {
     let Some(v) = velocity else { return 0 };
-    let steps = (0..6).map(|i| (dq[i].abs() / (v[i] * h) - 1e-9).ceil()).fold(1.0, f64::max);
+    let steps = (0..6)
+        .map(|i| (dq[i].abs() / (v[i] * h) - 1e-9).ceil())
+        .fold(1.0, f64::max);
     (steps as usize).saturating_sub(1)
 }
 
@@ -218,7 +225,10 @@ pub fn smooth(
     let mut nodes: Vec<Node> = plan
         .iter()
         .enumerate()
-        .map(|(k, q)| Node { q: *q, role: SampleRole::Tracking { point: k + 1 } })
+        .map(|(k, q)| Node {
+            q: *q,
+            role: SampleRole::Tracking { point: k + 1 },
+        })
         .collect();
     let jac: Vec<_> = plan.iter().map(|q| jacobian(robot, q)).collect::<Result<_>>()?;
     let mut floor = 0usize;
@@ -232,7 +242,10 @@ pub fn smooth(
             .position(|nd| nd.role == SampleRole::Tracking { point: at - 1 })
             .unwrap_or(0);
         let sk1 = sk + 1;
-        let a = floor.max(sk.saturating_sub(settings.window));
+        // The window may reach back 2 samples past the previous reconfiguration's arrival point
+        // (`floor`), all pinned: without them a window clipped at `floor` would constrain neither
+        // the velocity nor the acceleration across that point, which the previous window ends at.
+        let a = floor.saturating_sub(2).max(sk.saturating_sub(settings.window));
         // The window ends at the latest at the next reconfiguration's departure point, which is
         // pinned (the jump to the next branch is that reconfiguration's business).
         let ceiling = reconfig_at.get(j + 1).map_or(nodes.len() - 1, |&next| sk + (next - at));
@@ -245,9 +258,14 @@ pub fn smooth(
             match nd.role {
                 SampleRole::Tracking { point } if !pinned => WindowSample {
                     reference: plan[point - 1],
-                    kind: SampleKind::Tracking { jacobian: jac[point - 1] },
+                    kind: SampleKind::Tracking {
+                        jacobian: jac[point - 1],
+                    },
                 },
-                _ => WindowSample { reference: nd.q, kind: SampleKind::Fixed },
+                _ => WindowSample {
+                    reference: nd.q,
+                    kind: SampleKind::Fixed,
+                },
             }
         };
         let before: Vec<WindowSample> = (a..=sk).map(kind_of).collect();
@@ -257,7 +275,10 @@ pub fn smooth(
             let mut samples = before.clone();
             samples.extend((1..=m).map(|j| {
                 let s = j as f64 / (m + 1) as f64;
-                WindowSample { reference: std::array::from_fn(|i| qa[i] + s * (qb[i] - qa[i])), kind: SampleKind::Free }
+                WindowSample {
+                    reference: std::array::from_fn(|i| qa[i] + s * (qb[i] - qa[i])),
+                    kind: SampleKind::Free,
+                }
             }));
             samples.extend(after.iter().copied());
             WindowProblem { h, samples, limits: wl }
@@ -271,7 +292,10 @@ pub fn smooth(
             attempts += 1;
             solve_window(&build(m), settings)
         };
-        let mut m = lb.min(max_m);
+        // A window needs one third difference (4 samples): between two reconfigurations on
+        // consecutive points it has only the two pinned end points, so it gets free samples.
+        let short = 4usize.saturating_sub(before.len() + after.len());
+        let mut m = lb.max(short).min(max_m.max(short));
         // Grow by 1.5x until a window solves (or the cap is reached) ...
         let mut last = (m, attempt(m)?);
         let mut failed: Option<usize> = None;
@@ -316,7 +340,11 @@ pub fn smooth(
             .chain(std::iter::repeat(SampleRole::Reconfiguration { at }).take(m))
             .chain((sk1..=b).map(|i| nodes[i].role))
             .collect();
-        let replacement: Vec<Node> = window_q.iter().zip(roles).map(|(q, role)| Node { q: *q, role }).collect();
+        let replacement: Vec<Node> = window_q
+            .iter()
+            .zip(roles)
+            .map(|(q, role)| Node { q: *q, role })
+            .collect();
         nodes.splice(a..=b, replacement);
         floor = sk + 1 + m;
         switches.push(SwitchSummary {
@@ -331,7 +359,11 @@ pub fn smooth(
             attempts,
             verified: empty_verified(),
         });
-        timings.push(SwitchTiming { at, solve_time_s: sol.solve_time_s, search_time_s: t0.elapsed().as_secs_f64() });
+        timings.push(SwitchTiming {
+            at,
+            solve_time_s: sol.solve_time_s,
+            search_time_s: t0.elapsed().as_secs_f64(),
+        });
     }
     // Trajectory and verify stages.
     let samples: Vec<Sample> = nodes
@@ -342,20 +374,31 @@ pub fn smooth(
                 SampleRole::Tracking { point } => 2 * reconfig_at.iter().filter(|&&a| a <= point).count(),
                 SampleRole::Reconfiguration { at } => 2 * reconfig_at.iter().filter(|&&a| a <= at).count() - 1,
             };
-            Sample { time: idx as f64 * h, q: nd.q, segment, role: nd.role }
+            Sample {
+                time: idx as f64 * h,
+                q: nd.q,
+                segment,
+                role: nd.role,
+            }
         })
         .collect();
     let trajectory = Trajectory { h, samples };
     let verified = verify(robot, limits, poses, &trajectory, settings)?;
     // Per-reconfiguration verified figures, over each window's final extent.
     let index_of = |p: usize| {
-        trajectory.samples.iter().position(|s| s.role == SampleRole::Tracking { point: p }).unwrap_or(0)
+        trajectory
+            .samples
+            .iter()
+            .position(|s| s.role == SampleRole::Tracking { point: p })
+            .unwrap_or(0)
     };
-    let mut switches = switches;
-    for (sw, _) in switches.iter_mut().zip(0..) {
+    for sw in switches.iter_mut() {
         let first = index_of((sw.at - 1).saturating_sub(settings.window).max(1));
         let last = index_of((sw.at + settings.window).min(n));
-        let part = Trajectory { h, samples: trajectory.samples[first..=last].to_vec() };
+        let part = Trajectory {
+            h,
+            samples: trajectory.samples[first..=last].to_vec(),
+        };
         sw.verified = verify(robot, limits, poses, &part, settings)?;
     }
     let summary = SmoothSummary {
@@ -370,7 +413,10 @@ pub fn smooth(
     Ok(SmoothResult {
         trajectory,
         summary,
-        timings: SmoothTimings { switches: timings, total_s: started.elapsed().as_secs_f64() },
+        timings: SmoothTimings {
+            switches: timings,
+            total_s: started.elapsed().as_secs_f64(),
+        },
     })
 }
 
