@@ -9,11 +9,12 @@
 //! - lengths: `a1 = a1`, `c1 = d1`, `c2 = a2(DH)`, `c3 = d4`, `c4 = d6`, `b = 0`,
 //!   `a2(OPW) = -a3(DH)` (so that `atan2(a2, c3) = atan2(d4, a3) - pi/2`);
 //! - joints (OPW internal angle `= j * sign - offset`): `q2 = pi/2 - theta2`, `q3 = pi/2 - theta3`,
-//!   i.e. sign -1, offset -pi/2 on joints 2 and 3;
+//!   that is sign -1, offset -pi/2 on joints 2 and 3;
 //! - wrist: our `R03 = Rz(theta1) Rx(pi/2) Rz(theta2 + theta3) Rx(pi/2)` equals OPW's `R0c * Rz(pi)`
 //!   (column by column: x and y flip, z agrees), and our `R36 = Rz(theta4) Rx(-pi/2) Rz(theta5)
 //!   Rx(pi/2) Rz(theta6) = Rz(theta4) Ry(theta5) Rz(theta6)` is OPW's ZYZ wrist, so `q4 = theta4 - pi`
 //!   (offset pi), `q5 = theta5`, `q6 = theta6`; the tool frames coincide (no constant rotation).
+//!
 //! With these signs and offsets the external OPW joint vector is *our* joint vector, which
 //! `fk_agrees_on_random_joints` proves before any IK comparison is trusted.
 

@@ -106,9 +106,9 @@ pub fn jacobian(robot: &Robot, q: &Joints) -> Result<Matrix6<f64>> {
     let frames = fk_frames(robot, q)?;
     let pe = frames[6].position;
     let mut j = Matrix6::zeros();
-    for i in 0..6 {
-        let z = frames[i].rotation.matrix().column(2).into_owned();
-        let o = frames[i].position;
+    for (i, frame) in frames.iter().take(6).enumerate() {
+        let z = frame.rotation.matrix().column(2).into_owned();
+        let o = frame.position;
         let lin = z.cross(&(pe - o));
         j.fixed_view_mut::<3, 1>(0, i).copy_from(&lin);
         j.fixed_view_mut::<3, 1>(3, i).copy_from(&z);

@@ -131,8 +131,9 @@ fn check_rotation(m: &nalgebra::Matrix3<f64>) -> Result<()> {
             worst = worst.max((c[i].dot(&c[j]) - want).abs());
         }
     }
-    // NaN-safe: `!(worst <= tol)` is true for a NaN from overflowing products.
-    if !(worst <= tol::ROTATION_ORTHONORMAL) || m.determinant() < 0.0 {
+    // NaN-safe: the comparison is false for a NaN from overflowing products.
+    let orthonormal = worst <= tol::ROTATION_ORTHONORMAL;
+    if !orthonormal || m.determinant() < 0.0 {
         return Err(crate::Error::InvalidSetting {
             field: "pose.rotation".into(),
             value: format!("{:?}", m.as_slice()),
@@ -361,6 +362,7 @@ pub(crate) fn atan2(y: f64, x: f64) -> f64 {
 
 /// The arithmetic of [`atan2`] for finite, non-zero arguments (other inputs give garbage).
 #[inline(always)]
+#[allow(clippy::excessive_precision)] // Cephes' published coefficients, kept digit for digit
 fn atan2_core(y: f64, x: f64) -> f64 {
     use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
     const P: [f64; 5] = [
