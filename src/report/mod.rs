@@ -1,5 +1,5 @@
 //! The experiment runner and the reproducible comparison report: scenario files ([`scenario`]),
-//! running them ([`run`]), writing the report folder ([`write`]), its tables ([`table`]) and figures
+//! running them ([`run`]), writing the report folder ([`mod@write`]), its tables ([`table`]) and figures
 //! ([`svg`]).
 pub mod reproduce;
 pub mod run;

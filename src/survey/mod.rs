@@ -19,7 +19,7 @@
 //!
 //! Speed without changing any answer: rayon over points; IK is solved once per (position,
 //! orientation) and all 8 branches x 3 limit sets are tested from that one answer; a point whose tool
-//! point is out of the arm's reach for every orientation is culled (see [`reach`]); the full survey
+//! point is out of the arm's reach for every orientation is culled (see [`ReachBound`]); the full survey
 //! keeps an "alive" bit mask per point and stops its orientation loop when the mask is empty; the
 //! orientation that ended the previous point's loop is tried first (the answer is a conjunction over
 //! orientations, so the order cannot change it). `tests/survey.rs` checks the result against a
