@@ -83,7 +83,14 @@ impl Serialize for Run {
 
 impl<'de> Deserialize<'de> for Run {
     fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Run, D::Error> {
-        let [first, last] = <[usize; 2]>::deserialize(d)?;
+        // A list, not `[usize; 2]`: a run of three numbers then gets this message, not serde's
+        // "trailing characters".
+        let v = Vec::<usize>::deserialize(d)?;
+        let [first, last] = v[..] else {
+            return Err(serde::de::Error::custom(format!(
+                "run {v:?} is not [first, last] (a run is two 1-based point numbers)"
+            )));
+        };
         if first == 0 || last < first {
             return Err(serde::de::Error::custom(format!(
                 "run [{first}, {last}] is not a 1-based inclusive run (need 1 <= first <= last)"
@@ -91,6 +98,18 @@ impl<'de> Deserialize<'de> for Run {
         }
         Ok(Run { first, last })
     }
+}
+
+/// [`Error::InvalidSetting`] on `points` above [`crate::tol::MAX_POINTS`], before anything is allocated.
+fn check_max_points(n: usize) -> Result<()> {
+    if n > crate::tol::MAX_POINTS {
+        return Err(Error::InvalidSetting {
+            field: "points".into(),
+            value: n.to_string(),
+            reason: format!("at most {} points (tol::MAX_POINTS)", crate::tol::MAX_POINTS),
+        });
+    }
+    Ok(())
 }
 
 /// Maximal runs of `true` in a per-point mask, as 1-based inclusive runs.
@@ -176,7 +195,8 @@ impl Availability {
     /// Availability from published runs per label (no joint values): `n` points, 1-based runs.
     ///
     /// # Errors
-    /// [`Error::InvalidSetting`] for a run beyond `n`, `n < 2`, or a label outside `set`.
+    /// [`Error::InvalidSetting`] for a run beyond `n`, `n < 2`, `n` above [`crate::tol::MAX_POINTS`],
+    /// or a label outside `set`.
     ///
     /// # Example
     /// ```
@@ -189,6 +209,7 @@ impl Availability {
     /// assert_eq!(a.uncovered(), vec![Run { first: 4, last: 4 }]);
     /// ```
     pub fn from_runs(set: CandidateSet, n: usize, runs: &BTreeMap<Branch, Vec<Run>>) -> Result<Availability> {
+        check_max_points(n)?;
         let mut points = vec![Vec::new(); n];
         for (&branch, rs) in runs {
             for r in rs {
@@ -359,7 +380,7 @@ impl Availability {
     /// Published availability from its JSON form: labels only, no joint values.
     ///
     /// # Errors
-    /// [`Error::InvalidSetting`] naming the field: `points` below 2; `runs.<label>` outside
+    /// [`Error::InvalidSetting`] naming the field: `points` below 2 or above [`crate::tol::MAX_POINTS`]; `runs.<label>` outside
     /// `1..=points`, overlapping within a label, or a label outside the record's `candidates` set;
     /// `uncovered` non-empty and not equal to the points the runs leave uncovered (an empty list is
     /// indistinguishable from an absent field here; [`Availability::parse_json`] checks a present
@@ -391,7 +412,7 @@ impl Availability {
                 reason: "availability needs at least 2 points".into(),
             });
         }
-        for (branch, runs) in &record.runs {
+        for branch in record.runs.keys() {
             if !set.branches().contains(branch) {
                 return Err(Error::InvalidSetting {
                     field: format!("runs.{}", branch.label()),
@@ -399,6 +420,11 @@ impl Availability {
                     reason: format!("label not in the {}-candidate set", set.size()),
                 });
             }
+        }
+        // Ranges first (inside `from_runs`): after it every `last <= points`, so `last + 1` below
+        // cannot overflow (a run ending at usize::MAX did, found by the availability_json fuzz corpus).
+        let a = Availability::from_runs(set, record.points, &record.runs)?;
+        for (branch, runs) in &record.runs {
             for w in runs.windows(2) {
                 if w[1].first <= w[0].last + 1 {
                     return Err(Error::InvalidSetting {
@@ -409,7 +435,6 @@ impl Availability {
                 }
             }
         }
-        let a = Availability::from_runs(set, record.points, &record.runs)?;
         let derived = a.uncovered();
         if uncovered_present && record.uncovered != derived {
             return Err(Error::InvalidSetting {
@@ -500,6 +525,7 @@ impl Availability {
                 reason: "availability needs at least 2 points".into(),
             });
         }
+        check_max_points(points)?;
         let mut rng = crate::path::random::SplitMix64::new(seed);
         let mut table = vec![Vec::new(); points];
         for &branch in set.branches() {

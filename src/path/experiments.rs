@@ -154,6 +154,13 @@ fn check_points(n: usize) -> Result<()> {
             reason: "an experiment path needs at least 2 points".into(),
         });
     }
+    if n > crate::tol::MAX_POINTS {
+        return Err(Error::InvalidSetting {
+            field: "points".into(),
+            value: n.to_string(),
+            reason: format!("at most {} points (tol::MAX_POINTS)", crate::tol::MAX_POINTS),
+        });
+    }
     Ok(())
 }
 

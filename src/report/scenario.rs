@@ -185,7 +185,8 @@ impl Scenario {
     /// # Errors
     /// [`Error::Io`] if unreadable; [`Error::InputFile`] naming the file and the key for a syntax
     /// error, an unknown key, a missing or doubled path source, an impossible value (experiment
-    /// outside 1..=4, fewer than 2 points, an empty suite), or a robot that cannot be loaded.
+    /// outside 1..=4, fewer than 2 or more than [`crate::tol::MAX_POINTS`] points, an empty suite),
+    /// or a robot that cannot be loaded.
     ///
     /// # Example
     /// ```
@@ -278,6 +279,16 @@ impl Scenario {
                 Ok(v as usize)
             }
         };
+        let points_count = |field: &str, v: i64| -> Result<usize> {
+            let n = count(field, v, 2)?;
+            if n > crate::tol::MAX_POINTS {
+                return Err(err(format!(
+                    "path.{field} = {v}: at most {} points (tol::MAX_POINTS)",
+                    crate::tol::MAX_POINTS
+                )));
+            }
+            Ok(n)
+        };
         let source = if let Some(number) = p.experiment {
             if !(1..=4).contains(&number) {
                 return Err(err(format!(
@@ -286,7 +297,7 @@ impl Scenario {
             }
             PathSource::Experiment {
                 number: number as u8,
-                points: count("points", p.points.unwrap_or(1000), 2)?,
+                points: points_count("points", p.points.unwrap_or(1000))?,
             }
         } else if let Some(file) = &p.file {
             let pb = resolve(file);
@@ -313,7 +324,7 @@ impl Scenario {
                     "path.{key}.quick_count = {quick} exceeds count = {full}"
                 )));
             }
-            let points = count(&format!("{key}.points"), r.points, 2)?;
+            let points = points_count(&format!("{key}.points"), r.points)?;
             if key == "random" {
                 PathSource::Random { seed: r.seed, count: full, quick_count: quick, points }
             } else {
