@@ -44,7 +44,7 @@ pub enum Error {
         max: f64,
     },
     /// A robot name is neither a preset nor a readable file.
-    #[error("unknown robot preset '{name}' (presets: {known}); a robot file path must end in .toml")]
+    #[error("unknown robot preset '{}' (presets: {known}); a robot file path must end in .toml", one_line(name))]
     UnknownPreset {
         /// The name given.
         name: String,
@@ -52,7 +52,7 @@ pub enum Error {
         known: String,
     },
     /// A robot file could not be parsed or validated.
-    #[error("{path}: {message}")]
+    #[error("{}: {}", one_line(path), one_line(message))]
     RobotFile {
         /// The file.
         path: String,
@@ -60,7 +60,7 @@ pub enum Error {
         message: String,
     },
     /// A path file (CSV or JSON) is malformed.
-    #[error("{path}:{line}:{column}: {message}")]
+    #[error("{}:{line}:{column}: {}", one_line(path), one_line(message))]
     PathFile {
         /// The file.
         path: String,
@@ -72,7 +72,7 @@ pub enum Error {
         message: String,
     },
     /// Any other input file (availability JSON, scenario TOML, plan file, shard file) is malformed.
-    #[error("{path}: {message}")]
+    #[error("{}: {}", one_line(path), one_line(message))]
     InputFile {
         /// The file.
         path: String,
@@ -80,7 +80,7 @@ pub enum Error {
         message: String,
     },
     /// A setting is out of its domain.
-    #[error("invalid setting {field} = {value}: {reason}")]
+    #[error("invalid setting {} = {}: {}", one_line(field), one_line(value), one_line(reason))]
     InvalidSetting {
         /// The field name, as written in settings and on the command line.
         field: String,
@@ -90,7 +90,7 @@ pub enum Error {
         reason: String,
     },
     /// A file could not be read or written.
-    #[error("{path}: {cause}")]
+    #[error("{}: {cause}", one_line(path))]
     Io {
         /// The file.
         path: String,
@@ -120,5 +120,26 @@ pub fn check_finite(what: &str, values: &[f64]) -> Result<()> {
             index,
             value: values[index],
         }),
+    }
+}
+
+/// `s` with every control character (newline, carriage return, tab, ...) written as its Rust escape
+/// (`\n`, `\r`, `\t`, `\u{..}`), so that an error's `Display` stays one line whatever the input
+/// file held: messages quote names, labels and values taken from the file (a JSON key or a TOML
+/// string may contain an escaped newline; found by the availability_json fuzz target).
+///
+/// # Example
+/// ```
+/// assert_eq!(ikpath::error::one_line("a\nb"), "a\\nb");
+/// assert_eq!(ikpath::error::one_line("plain"), "plain");
+/// ```
+pub fn one_line(s: &str) -> std::borrow::Cow<'_, str> {
+    if s.chars().any(char::is_control) {
+        s.chars()
+            .map(|c| if c.is_control() { c.escape_default().to_string() } else { c.to_string() })
+            .collect::<String>()
+            .into()
+    } else {
+        s.into()
     }
 }

@@ -7,6 +7,8 @@ mod cli;
 fn main() -> ExitCode {
     match cli::run() {
         Ok(code) => code,
+        // The reader of stdout went away (`ikpath ... | head`): not a failure, nothing to report.
+        Err(e) if cli::output::is_broken_pipe(&e) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("ikpath: error: {e:#}");
             ExitCode::from(2)

@@ -96,7 +96,11 @@ fn every_bad_path_file_gives_its_exact_error() {
         Ok(e)
     });
     for (p, _) in &c {
-        assert!(matches!(ikpath::path::io::read(p), Err(Error::PathFile { .. })), "{}", p.display());
+        assert!(
+            matches!(ikpath::path::io::read(p), Err(Error::PathFile { .. })),
+            "{}",
+            p.display()
+        );
     }
 }
 
@@ -106,7 +110,11 @@ fn every_bad_availability_file_gives_its_exact_error() {
     assert!(c.len() >= 20, "only {} cases", c.len());
     check_all(&c, |p| Availability::read_json(p).map(|_| ()));
     for (p, _) in &c {
-        assert!(matches!(Availability::read_json(p), Err(Error::InputFile { .. })), "{}", p.display());
+        assert!(
+            matches!(Availability::read_json(p), Err(Error::InputFile { .. })),
+            "{}",
+            p.display()
+        );
     }
 }
 
@@ -116,7 +124,11 @@ fn every_bad_scenario_file_gives_its_exact_error() {
     assert!(c.len() >= 25, "only {} cases", c.len());
     check_all(&c, |p| Scenario::from_file(p).map(|_| ()));
     for (p, _) in &c {
-        assert!(matches!(Scenario::from_file(p), Err(Error::InputFile { .. })), "{}", p.display());
+        assert!(
+            matches!(Scenario::from_file(p), Err(Error::InputFile { .. })),
+            "{}",
+            p.display()
+        );
     }
 }
 
@@ -138,7 +150,10 @@ fn check_cli(cases: &[(PathBuf, String)], args: impl Fn(&str) -> Vec<String>) {
         let (code, stdout, stderr) = ikpath(&a.iter().map(String::as_str).collect::<Vec<_>>());
         let want = format!("ikpath: error: {expect}\n");
         if code.is_none_or(|c| c == 0) || !stdout.is_empty() || stderr != want || stderr.contains("panicked") {
-            wrong.push(format!("ikpath {}: exit {code:?}\n  stdout {stdout:?}\n  stderr {stderr:?}\n  want   {want:?}", a.join(" ")));
+            wrong.push(format!(
+                "ikpath {}: exit {code:?}\n  stdout {stdout:?}\n  stderr {stderr:?}\n  want   {want:?}",
+                a.join(" ")
+            ));
         }
         assert!(stderr.contains(&p), "{stderr}");
     }
@@ -147,13 +162,17 @@ fn check_cli(cases: &[(PathBuf, String)], args: impl Fn(&str) -> Vec<String>) {
 
 #[test]
 fn cli_rejects_every_bad_path_file_with_its_message() {
-    check_cli(&path_cases(), |p| ["plan", "--path", p, "--strategy", "exact"].map(String::from).to_vec());
+    check_cli(&path_cases(), |p| {
+        ["plan", "--path", p, "--strategy", "exact"].map(String::from).to_vec()
+    });
 }
 
 #[test]
 fn cli_rejects_every_bad_availability_file_with_its_message() {
     check_cli(&availability_cases(), |p| {
-        ["plan", "--availability", p, "--strategy", "paper"].map(String::from).to_vec()
+        ["plan", "--availability", p, "--strategy", "paper"]
+            .map(String::from)
+            .to_vec()
     });
 }
 
@@ -167,6 +186,9 @@ fn missing_files_are_named() {
     let (code, stdout, stderr) = ikpath(&["plan", "--path", p.to_str().unwrap(), "--strategy", "exact"]);
     assert_eq!(code, Some(2));
     assert!(stdout.is_empty());
-    assert!(stderr.starts_with(&format!("ikpath: error: {}: ", p.display())), "{stderr}");
+    assert!(
+        stderr.starts_with(&format!("ikpath: error: {}: ", p.display())),
+        "{stderr}"
+    );
     assert_eq!(stderr.lines().count(), 1, "{stderr}");
 }

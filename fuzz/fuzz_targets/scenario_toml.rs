@@ -12,12 +12,25 @@ fuzz_target!(|data: &[u8]| {
     match Scenario::from_toml_str(&text, "no-such-dir/fuzz.toml".as_ref()) {
         Ok(s) => {
             assert!(!s.name.is_empty());
-            assert!(s.name.chars().all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_'));
+            assert!(s
+                .name
+                .chars()
+                .all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_'));
             assert!(!s.strategies.is_empty());
             match s.source {
                 PathSource::Experiment { number, points } => assert!((1..=4).contains(&number) && points >= 2),
-                PathSource::Random { count, quick_count, points, .. }
-                | PathSource::RandomAvailability { count, quick_count, points, .. } => {
+                PathSource::Random {
+                    count,
+                    quick_count,
+                    points,
+                    ..
+                }
+                | PathSource::RandomAvailability {
+                    count,
+                    quick_count,
+                    points,
+                    ..
+                } => {
                     assert!(1 <= quick_count && quick_count <= count && points >= 2)
                 }
                 PathSource::File(_) | PathSource::Availability(_) => {}

@@ -9,13 +9,13 @@ use serde::Serialize;
 use ikpath::kinematics::{fk as fk_pose, ik as ik_solve, Branch, Elbow, Pose, Shoulder};
 use ikpath::robot::{LimitSet, Robot};
 
-use super::output::{fixed, print_json};
+use super::output::{fixed, outln, print_json};
 
 /// Arguments of `ikpath fk`.
 #[derive(Debug, Args)]
 pub struct FkArgs {
     /// Six joint values, radians.
-    #[arg(long, num_args = 6, allow_negative_numbers = true, value_names = ["Q1", "Q2", "Q3", "Q4", "Q5", "Q6"])]
+    #[arg(long, num_args = 6, allow_negative_numbers = true, allow_hyphen_values = true, value_names = ["Q1", "Q2", "Q3", "Q4", "Q5", "Q6"])]
     joints: Vec<f64>,
     /// Robot preset name or robot TOML file.
     #[arg(long, default_value = "akb-irv1")]
@@ -29,7 +29,7 @@ pub struct FkArgs {
 #[derive(Debug, Args)]
 pub struct IkArgs {
     /// Tool pose: x y z (metres) roll pitch yaw (radians), R = Rz(yaw) Ry(pitch) Rx(roll).
-    #[arg(long, num_args = 6, allow_negative_numbers = true, value_names = ["X", "Y", "Z", "ROLL", "PITCH", "YAW"])]
+    #[arg(long, num_args = 6, allow_negative_numbers = true, allow_hyphen_values = true, value_names = ["X", "Y", "Z", "ROLL", "PITCH", "YAW"])]
     pose: Vec<f64>,
     /// Robot preset name or robot TOML file.
     #[arg(long, default_value = "akb-irv1")]
@@ -66,9 +66,9 @@ pub fn fk(a: FkArgs) -> Result<ExitCode> {
     } else {
         let p = out.position.map(|v| fixed(v, 6));
         let r = out.rpy.map(|v| fixed(v, 6));
-        println!("robot     {}", out.robot);
-        println!("position  x {}  y {}  z {}  (m)", p[0], p[1], p[2]);
-        println!("rpy       roll {}  pitch {}  yaw {}  (rad)", r[0], r[1], r[2]);
+        outln!("robot     {}", out.robot);
+        outln!("position  x {}  y {}  z {}  (m)", p[0], p[1], p[2]);
+        outln!("rpy       roll {}  pitch {}  yaw {}  (rad)", r[0], r[1], r[2]);
     }
     Ok(ExitCode::SUCCESS)
 }
@@ -128,14 +128,14 @@ pub fn ik(a: IkArgs) -> Result<ExitCode> {
     if a.json {
         print_json(&out)?;
     } else {
-        println!("robot {}  limits {}", out.robot, out.limits);
-        println!("label  branch             q1..q6 (deg)                                          in limits");
+        outln!("robot {}  limits {}", out.robot, out.limits);
+        outln!("label  branch             q1..q6 (deg)                                          in limits");
         for (e, b) in out.solutions.iter().zip(Branch::ALL) {
             let q = match e.q {
                 Some(q) => q.map(|v| format!("{:8.3}", v.to_degrees())).join(" "),
                 None => format!("{:<53}", "unreachable"),
             };
-            println!("{:<6} {:<18} {}  {}", e.label, b.describe(), q, if e.within_limits { "yes" } else { "no" });
+            outln!("{:<6} {:<18} {}  {}", e.label, b.describe(), q, if e.within_limits { "yes" } else { "no" });
         }
     }
     Ok(ExitCode::SUCCESS)

@@ -6,7 +6,7 @@ use anyhow::Result;
 use clap::{Parser, Subcommand};
 
 mod kin;
-mod output;
+pub(crate) mod output;
 mod plan;
 mod survey;
 

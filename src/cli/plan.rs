@@ -17,7 +17,7 @@ use ikpath::plan::{plan as run_plan, Block, Criterion, PlanSettings, Problem, Sw
 use ikpath::robot::{LimitSet, Robot};
 use ikpath::timing::{continuity_bound, Timing};
 
-use super::output::print_json;
+use super::output::{outln, print_json};
 
 /// Where the path comes from, and the robot, limit set and candidate set to use on it.
 #[derive(Debug, Clone, Args)]
@@ -92,7 +92,7 @@ pub struct PlanArgs {
     #[arg(long, default_value = "1", value_parser = parse_label)]
     fixed: Branch,
     /// Home joint vector of the `nearest` strategy, radians.
-    #[arg(long, num_args = 6, allow_negative_numbers = true, value_names = ["Q1", "Q2", "Q3", "Q4", "Q5", "Q6"])]
+    #[arg(long, num_args = 6, allow_negative_numbers = true, allow_hyphen_values = true, value_names = ["Q1", "Q2", "Q3", "Q4", "Q5", "Q6"])]
     home: Option<Vec<f64>>,
     /// Print one JSON document instead of a table.
     #[arg(long)]
@@ -142,15 +142,15 @@ pub fn availability(a: AvailabilityArgs) -> Result<ExitCode> {
     if a.json {
         print_json(&out)?;
     } else {
-        println!(
+        outln!(
             "path {}  robot {}  limits {}  points {}",
             out.path, out.robot, out.limits, out.points
         );
-        println!("label  available points (runs)");
+        outln!("label  available points (runs)");
         for (b, r) in &out.runs {
-            println!("{:<6} {}", b.label(), runs_text(r));
+            outln!("{:<6} {}", b.label(), runs_text(r));
         }
-        println!("uncovered: {}", runs_text(&out.uncovered));
+        outln!("uncovered: {}", runs_text(&out.uncovered));
     }
     Ok(ExitCode::SUCCESS)
 }
@@ -228,7 +228,7 @@ pub fn plan(a: PlanArgs) -> Result<ExitCode> {
         print_json(&out)?;
     } else {
         let opt = |v: Option<usize>| v.map_or("-".to_string(), |v| v.to_string());
-        println!(
+        outln!(
             "strategy {}  points {}  feasible {}  label switches {}  reconfigurations {}  jumps {}",
             out.strategy,
             out.points,
@@ -238,15 +238,15 @@ pub fn plan(a: PlanArgs) -> Result<ExitCode> {
             opt(out.jumps)
         );
         if let Some(t) = out.joint_travel {
-            println!("joint travel {t:.6} rad (weighted)");
+            outln!("joint travel {t:.6} rad (weighted)");
         }
-        println!("uncovered: {}", runs_text(&out.uncovered));
-        println!("label  first  last");
+        outln!("uncovered: {}", runs_text(&out.uncovered));
+        outln!("label  first  last");
         for b in &out.blocks {
-            println!("{:<6} {:>5}  {:>4}", b.label.label(), b.first, b.last);
+            outln!("{:<6} {:>5}  {:>4}", b.label.label(), b.first, b.last);
         }
         for s in &out.switches {
-            println!("switch at {}: {} -> {}", s.at, s.from.label(), s.to.label());
+            outln!("switch at {}: {} -> {}", s.at, s.from.label(), s.to.label());
         }
     }
     Ok(ExitCode::SUCCESS)

@@ -16,7 +16,7 @@ use ikpath::survey::{
     SurveyResult, SurveySettings,
 };
 
-use super::output::print_json;
+use super::output::{out, outln, print_json};
 
 /// Arguments of `ikpath survey`.
 #[derive(Debug, Args)]
@@ -301,34 +301,34 @@ fn finish(robot: &Robot, result: &SurveyResult, elapsed: Option<f64>, o: &Output
     if o.json {
         print_json(&summary)?;
     } else {
-        print_human(&summary);
+        print_human(&summary)?;
     }
     Ok(ExitCode::SUCCESS)
 }
 
-fn print_human(s: &Summary) {
-    println!(
+fn print_human(s: &Summary) -> Result<()> {
+    outln!(
         "{} survey of {}: {} grid points ({} x {} x {}), {} orientation(s), shard {}; {} computed, {} culled by the reach bound",
         s.survey, s.robot, s.grid.points, s.grid.x.samples, s.grid.y.samples, s.grid.z.samples,
         s.grid.orientations, s.shard, s.computed, s.culled
     );
     if let Some(t) = s.elapsed_s {
-        println!("wall time {t:.2} s");
+        outln!("wall time {t:.2} s");
     }
-    println!();
-    print!("{:<8}", "limits");
+    outln!();
+    out!("{:<8}", "limits");
     for b in ikpath::Branch::ALL {
-        print!("{:>7}", b.label());
+        out!("{:>7}", b.label());
     }
-    println!("{:>8}{:>8}{:>9}{:>9}", "any4", "any8", "only1of4", "only1of8");
+    outln!("{:>8}{:>8}{:>9}{:>9}", "any4", "any8", "only1of4", "only1of8");
     for (set, labels) in &s.counts {
-        print!("{:<8}", set.name());
+        out!("{:<8}", set.name());
         for (_, n) in &labels.0 {
-            print!("{n:>7}");
+            out!("{n:>7}");
         }
         let any = &s.any[set];
         let one = &s.exactly_one[set];
-        println!(
+        outln!(
             "{:>8}{:>8}{:>9}{:>9}",
             any["4"], any["8"], one["4"].total, one["8"].total
         );
@@ -340,21 +340,21 @@ fn print_human(s: &Summary) {
             .iter()
             .map(|(b, n)| format!("{}: {n}", b.label()))
             .collect();
-        println!("only one of the 4 available, {}: {}", set.name(), by.join(", "));
+        outln!("only one of the 4 available, {}: {}", set.name(), by.join(", "));
     }
     if let Some(p) = &s.paper {
-        println!();
-        println!("{} of the paper beside ours ({})", p.table, p.columns);
+        outln!();
+        outln!("{} of the paper beside ours ({})", p.table, p.columns);
         for n in &p.notes {
-            println!("  note: {n}");
+            outln!("  note: {n}");
         }
-        println!(
+        outln!(
             "{:<7}{:>12}{:>12}{:>12}{:>12}{:>12}",
             "config", "paper none", "ours none", "paper lim", "ours survey", "ours table1"
         );
         let f = |v: Option<u64>| v.map_or("-".to_string(), |v| v.to_string());
         for r in &p.rows {
-            println!(
+            outln!(
                 "{:<7}{:>12}{:>12}{:>12}{:>12}{:>12}",
                 r.config,
                 r.paper_no_limits,
@@ -364,11 +364,12 @@ fn print_human(s: &Summary) {
                 f(r.ours_table1)
             );
             for n in &r.notes {
-                println!("    - {n}");
+                outln!("    - {n}");
             }
         }
     }
     for f in &s.files {
-        println!("wrote {f}");
+        outln!("wrote {f}");
     }
+    Ok(())
 }
