@@ -192,3 +192,28 @@ fn missing_files_are_named() {
     );
     assert_eq!(stderr.lines().count(), 1, "{stderr}");
 }
+
+/// Point counts far beyond any real path are refused with the field named before anything is
+/// allocated (a `points` of 10^18 in an availability file used to abort on a capacity overflow).
+#[test]
+fn huge_point_counts_are_refused_not_allocated() {
+    let e = ikpath::path::experiments::experiment(1, 1 << 40).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        format!(
+            "invalid setting points = {}: at most 10000000 points (tol::MAX_POINTS)",
+            1u64 << 40
+        )
+    );
+    assert_eq!(ikpath::tol::MAX_POINTS, 10_000_000);
+    let (code, stdout, stderr) = ikpath(&["availability", "--experiment", "1", "--points", "1000000000000"]);
+    assert_eq!(code, Some(2));
+    assert!(stdout.is_empty());
+    assert_eq!(
+        stderr,
+        "ikpath: error: invalid setting points = 1000000000000: at most 10000000 points (tol::MAX_POINTS)\n"
+    );
+    let runs = std::collections::BTreeMap::new();
+    assert!(Availability::from_runs(ikpath::CandidateSet::Paper4, usize::MAX, &runs).is_err());
+    assert!(Availability::random(1, usize::MAX, ikpath::CandidateSet::Paper4, 3).is_err());
+}
