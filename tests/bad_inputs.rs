@@ -91,10 +91,7 @@ fn scenario_cases() -> Vec<(PathBuf, String)> {
 fn every_bad_path_file_gives_its_exact_error() {
     let c = path_cases();
     assert!(c.len() >= 24, "only {} cases", c.len());
-    check_all(&c, |p| {
-        let e = ikpath::path::io::read(p).map(|_| ())?;
-        Ok(e)
-    });
+    check_all(&c, |p| ikpath::path::io::read(p).map(|_| ()));
     for (p, _) in &c {
         assert!(
             matches!(ikpath::path::io::read(p), Err(Error::PathFile { .. })),
@@ -149,7 +146,7 @@ fn check_cli(cases: &[(PathBuf, String)], args: impl Fn(&str) -> Vec<String>) {
         let a = args(&p);
         let (code, stdout, stderr) = ikpath(&a.iter().map(String::as_str).collect::<Vec<_>>());
         let want = format!("ikpath: error: {expect}\n");
-        if code.is_none_or(|c| c == 0) || !stdout.is_empty() || stderr != want || stderr.contains("panicked") {
+        if code.unwrap_or(0) == 0 || !stdout.is_empty() || stderr != want || stderr.contains("panicked") {
             wrong.push(format!(
                 "ikpath {}: exit {code:?}\n  stdout {stdout:?}\n  stderr {stderr:?}\n  want   {want:?}",
                 a.join(" ")
