@@ -380,9 +380,9 @@ impl Availability {
     /// Published availability from its JSON form: labels only, no joint values.
     ///
     /// # Errors
-    /// [`Error::InvalidSetting`] naming the field: `points` below 2 or above [`crate::tol::MAX_POINTS`]; `runs.<label>` outside
-    /// `1..=points`, overlapping within a label, or a label outside the record's `candidates` set;
-    /// `uncovered` non-empty and not equal to the points the runs leave uncovered (an empty list is
+    /// [`Error::InvalidSetting`] naming the field: `points` below 2 or above [`crate::tol::MAX_POINTS`];
+    /// `runs.<label>` outside `1..=points`, overlapping within a label, or a label outside the
+    /// record's `candidates` set; `uncovered` non-empty and not equal to the points the runs leave uncovered (an empty list is
     /// indistinguishable from an absent field here; [`Availability::parse_json`] checks a present
     /// empty list too).
     ///
@@ -422,7 +422,7 @@ impl Availability {
             }
         }
         // Ranges first (inside `from_runs`): after it every `last <= points`, so `last + 1` below
-        // cannot overflow (a run ending at usize::MAX did, found by the availability_json fuzz corpus).
+        // cannot overflow (a run ending at usize::MAX did; found while writing tests/data/bad_availability).
         let a = Availability::from_runs(set, record.points, &record.runs)?;
         for (branch, runs) in &record.runs {
             for w in runs.windows(2) {
@@ -508,7 +508,7 @@ impl Availability {
     /// arguments always give the same table ([`crate::path::random::SplitMix64`]).
     ///
     /// # Errors
-    /// [`Error::InvalidSetting`] for `points < 2`.
+    /// [`Error::InvalidSetting`] for `points < 2` or above [`crate::tol::MAX_POINTS`].
     ///
     /// # Example
     /// ```
