@@ -21,7 +21,7 @@ use ikpath::robot::LimitSet;
 use ikpath::smooth::{smooth_plan, write_csv, SmoothSettings, Status, Verified};
 use ikpath::timing::{continuity_bound, Timing};
 
-use super::output::print_json;
+use super::output::{outln, print_json};
 use super::plan::PathArgs;
 
 /// Arguments of `ikpath smooth`.
@@ -295,11 +295,11 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
         print_json(&out)?;
     } else {
         let v = &out.verified;
-        println!(
+        outln!(
             "path {}  strategy {}  points {}  reconfigurations {}  step {:.6} s  samples {}",
             out.path, out.strategy, out.points, out.reconfigurations, out.h, out.samples
         );
-        println!(
+        outln!(
             "duration {:.4} s (nominal {:.4} s, added {:.4} s)  all solved {}  limits ok {}",
             out.duration,
             out.nominal_duration,
@@ -307,13 +307,13 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
             if out.all_solved { "yes" } else { "no" },
             if v.limits_ok { "yes" } else { "no" }
         );
-        println!(
+        outln!(
             "max tool deviation {:.3e} m, {:.3e} rad",
             v.max_tool_position_deviation_m, v.max_tool_orientation_deviation_rad
         );
-        println!("at     from to   added s   status          iters attempts solve ms");
+        outln!("at     from to   added s   status          iters attempts solve ms");
         for sw in &out.switches {
-            println!(
+            outln!(
                 "{:<6} {:<4} {:<4} {:>8.4}  {:<15} {:>5} {:>8} {:>8.2}",
                 sw.at,
                 sw.from.label(),
@@ -327,7 +327,7 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
         }
         for i in 0..6 {
             let lim = |l: &Option<[f64; 6]>| l.map_or("-".to_string(), |l| format!("{:.3}", l[i]));
-            println!(
+            outln!(
                 "q{}  |v| {:.3} / {}  |a| {:.3} / {}  |j| {:.3}",
                 i + 1,
                 v.max_abs_velocity[i],
