@@ -5,10 +5,12 @@
 //!
 //! The window: a wrist-flip reconfiguration (branch `1` -> `1f`) of the AKB-IRV1 on a smooth joint
 //! trajectory, sampled at 20 ms, with 80 tracking samples on each side and the reconfiguration
-//! samples the duration search found. Clarabel's faer backend is not benchmarked: it needs the
-//! `faer-sparse` feature and a second faer (0.21), which this build does not enable.
+//! samples the duration search found. Clarabel's faer backend is benchmarked on the same two
+//! windows only with ikpath's `faer-sparse` feature (it pulls in a second faer, 0.21): entries
+//! `*_faer`, after a witness that its status and objective match QDLDL's.
 //!
-//! Run: `cargo bench --bench smooth -- --warm-up-time 1 --measurement-time 3`.
+//! Run: `cargo bench --bench smooth -- --warm-up-time 1 --measurement-time 3` (add
+//! `--features faer-sparse` for the faer entries).
 //!
 //! Measured on the shared 2-core build machine (load average 3-3.6), the formulation before and
 //! after dropping the lifted accelerations, leaving out implied rate rows and turning Clarabel's
@@ -146,6 +148,8 @@ fn bench(cr: &mut Criterion) {
     g.bench_function("6x81_default_window", |b| {
         b.iter(|| std::hint::black_box(solve_window(&w20, &c.settings).unwrap()))
     });
+    #[cfg(feature = "faer-sparse")]
+    faer_backend(&mut g, &[("6x201", &w, &sol), ("6x81_default_window", &w20, &sol20)], &c.settings);
     g.finish();
     let mut g = cr.benchmark_group("smooth_plan");
     g.sample_size(10);
@@ -157,6 +161,59 @@ fn bench(cr: &mut Criterion) {
         })
     });
     g.finish();
+}
+
+/// With `--features faer-sparse`: the same windows with Clarabel's faer LDL. Witness first: the
+/// status equals QDLDL's and the objective (scaled units, O(1)) agrees within twice Clarabel's
+/// duality-gap criterion `tol_gap_abs + tol_gap_rel |obj|`; then the CPU and wall time per solve of
+/// both backends, measured alternately, and a criterion entry `<name>_faer` next to QDLDL's.
+#[cfg(feature = "faer-sparse")]
+fn faer_backend(
+    g: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
+    windows: &[(&str, &WindowProblem, &ikpath::smooth::WindowSolution)],
+    settings: &SmoothSettings,
+) {
+    use ikpath::smooth::LinearSolver;
+    let with = |b: LinearSolver| {
+        let mut s = settings.clone();
+        s.solver.linear_solver = b;
+        s
+    };
+    let (qdldl, faer, auto) = (with(LinearSolver::Qdldl), with(LinearSolver::Faer), with(LinearSolver::Auto));
+    for &(name, w, base) in windows {
+        let q = solve_window(w, &qdldl).unwrap();
+        let f = solve_window(w, &faer).unwrap();
+        let a = solve_window(w, &auto).unwrap();
+        let (oq, of) = (q.objective.unwrap(), f.objective.unwrap());
+        let tol = 2.0 * (qdldl.solver.tol_gap_abs + qdldl.solver.tol_gap_rel * oq.abs().max(of.abs()));
+        assert_eq!(q.status, f.status, "{name}: status");
+        assert!((oq - of).abs() <= tol, "{name}: objective qdldl {oq} vs faer {of} (tol {tol:.1e})");
+        eprintln!(
+            "{name}: status {:?}; objective qdldl {oq:.12}, faer {of:.12} (|diff| {:.1e} <= {tol:.1e}); \
+             iterations qdldl {}, faer {}; auto = qdldl bit for bit: {}",
+            f.status,
+            (oq - of).abs(),
+            q.iterations,
+            f.iterations,
+            a.objective == q.objective && a.joints == q.joints && base.objective == q.objective
+        );
+        let reps = 10;
+        for (label, s) in [("qdldl", &qdldl), ("faer", &faer), ("qdldl", &qdldl), ("faer", &faer)] {
+            let (cpu0, wall0) = (thread_cpu_ns(), std::time::Instant::now());
+            for _ in 0..reps {
+                std::hint::black_box(solve_window(w, s).unwrap());
+            }
+            let (cpu1, wall) = (thread_cpu_ns(), wall0.elapsed().as_secs_f64());
+            if let (Some(a), Some(b)) = (cpu0, cpu1) {
+                eprintln!(
+                    "{name} {label}: {:.2} ms CPU, {:.2} ms wall per solve (mean of {reps})",
+                    (b - a) as f64 / reps as f64 * 1e-6,
+                    wall / reps as f64 * 1e3
+                );
+            }
+        }
+        g.bench_function(format!("{name}_faer"), |b| b.iter(|| std::hint::black_box(solve_window(w, &faer).unwrap())));
+    }
 }
 
 /// CPU time of the calling thread, nanoseconds, from `/proc/thread-self/schedstat` (Linux);

@@ -9,8 +9,10 @@
 use ikpath::kinematics::{fk, ik, Branch, Pose};
 use ikpath::robot::{JointLimit, Joints, LimitSet, Robot};
 use ikpath::smooth::problem::{assemble, to_dense, SampleKind, WindowLimits, WindowProblem, WindowSample};
+use ikpath::error::Error;
 use ikpath::smooth::{
-    reconfigurations, smooth, solve_window, write_csv, SampleRole, SmoothResult, SmoothSettings, Status,
+    reconfigurations, smooth, solve_window, write_csv, LinearSolver, SampleRole, SmoothResult, SmoothSettings,
+    Status,
 };
 use ikpath::timing::Timing;
 use ikpath::tol;
@@ -529,4 +531,115 @@ fn hopeless_settings_give_a_status_not_a_panic() {
     assert!(smooth(&akb, LimitSet::Table1, &poses, &joints[1..], &labels, &[], &settings).is_err());
     let bad = SmoothSettings { window: 1, ..settings };
     assert!(smooth(&akb, LimitSet::Table1, &poses, &joints, &labels, &[], &bad).is_err());
+}
+
+// ---------------------------------------------------------------------------------------------
+// Linear-solver backends.
+// ---------------------------------------------------------------------------------------------
+
+#[test]
+fn faer_backend_is_refused_without_the_feature_and_accepted_with_it() {
+    let mut s = SmoothSettings::default();
+    s.solver.linear_solver = LinearSolver::Faer;
+    match s.validate() {
+        Ok(()) => assert!(cfg!(feature = "faer-sparse"), "faer accepted without the feature"),
+        Err(Error::InvalidSetting { field, value, .. }) => {
+            assert!(!cfg!(feature = "faer-sparse"), "faer refused with the feature");
+            assert_eq!(field, "solver.linear_solver");
+            assert_eq!(value, "faer");
+        }
+        Err(e) => panic!("wrong error: {e}"),
+    }
+    // The solver entry points validate too: an error, never a panic inside Clarabel.
+    let w = rest_to_rest(21, 0.01, 1.0, None);
+    assert_eq!(solve_window(&w, &s).is_ok(), cfg!(feature = "faer-sparse"));
+    // The always-available backends pass.
+    for b in [LinearSolver::Auto, LinearSolver::Qdldl] {
+        s.solver.linear_solver = b;
+        assert!(s.validate().is_ok(), "{b:?}");
+    }
+}
+
+/// Solves `w` with QDLDL and with faer and checks they agree to the solver's tolerance: the same
+/// status; objectives (scaled units, O(1)) within twice Clarabel's duality-gap criterion
+/// `tol_gap_abs + tol_gap_rel |obj|` (each solve is that close to the optimum); joint values within
+/// `sqrt(tol_gap_rel)` of the window's largest joint excursion (an interior-point solution is
+/// accurate to about the square root of its objective accuracy, relative to the problem's scale).
+#[cfg(feature = "faer-sparse")]
+fn backends_agree(w: &WindowProblem, settings: &SmoothSettings) {
+    let with = |b: LinearSolver| {
+        let mut s = settings.clone();
+        s.solver.linear_solver = b;
+        solve_window(w, &s).unwrap()
+    };
+    let (q, f) = (with(LinearSolver::Qdldl), with(LinearSolver::Faer));
+    assert_eq!(q.status, f.status);
+    assert!(q.status.is_solved(), "{:?}", q.status);
+    let (oq, of) = (q.objective.unwrap(), f.objective.unwrap());
+    let s = &settings.solver;
+    let obj_tol = 2.0 * (s.tol_gap_abs + s.tol_gap_rel * oq.abs().max(of.abs()));
+    assert!((oq - of).abs() <= obj_tol, "objective {oq} vs {of} (tol {obj_tol:.3e})");
+    let (jq, jf) = (q.joints.unwrap(), f.joints.unwrap());
+    assert_eq!(jq.len(), jf.len());
+    let mut lo = [f64::INFINITY; 6];
+    let mut hi = [f64::NEG_INFINITY; 6];
+    for v in &jq {
+        for i in 0..6 {
+            lo[i] = lo[i].min(v[i]);
+            hi[i] = hi[i].max(v[i]);
+        }
+    }
+    let scale = (0..6).map(|i| hi[i] - lo[i]).fold(0.0, f64::max).max(1.0);
+    let q_tol = s.tol_gap_rel.sqrt() * scale;
+    let worst = jq
+        .iter()
+        .zip(&jf)
+        .flat_map(|(a, b)| (0..6).map(move |i| (a[i] - b[i]).abs()))
+        .fold(0.0, f64::max);
+    eprintln!(
+        "qdldl vs faer: {} samples, objective {oq:.12} vs {of:.12}, iterations {} vs {}, max joint difference {worst:.3e} rad (tol {q_tol:.1e})",
+        jq.len(),
+        q.iterations,
+        f.iterations
+    );
+    assert!(worst <= q_tol, "joint difference {worst:.3e} > {q_tol:.3e}");
+}
+
+#[cfg(feature = "faer-sparse")]
+#[test]
+fn qdldl_and_faer_give_the_same_window_solution() {
+    // A velocity-limited rest-to-rest move (limit active) ...
+    let (d, total, n) = (1.0, 1.0, 201usize);
+    let h = total / (n - 1) as f64;
+    let vmax = 0.75 * 1.875 * d / ((n - 5) as f64 * h);
+    backends_agree(&rest_to_rest(n, h, d, Some(vmax)), &SmoothSettings::default());
+    // ... and a wrist-flip switch smoothed end to end (tool-deviation cones, every limit).
+    let robot = Robot::akb_irv1();
+    let (n, h) = (80usize, 0.02);
+    let (poses, plan_a) = smooth_reference(&robot, n, h, [0.2, 0.3, -0.3, 1.1, 0.6, 0.2], [0.1, 0.05, 0.05, 0.1, 0.1, 0.2], [0.0, 1.0, 2.0, 0.5, 0.3, 0.0]);
+    let a = branch_of(&robot, &poses[0], &plan_a[0]).unwrap();
+    let mut joints = plan_a.clone();
+    let mut labels = vec![a; n];
+    for k in 39..n {
+        joints[k] = ik(&robot, &poses[k]).unwrap().get(a.flipped()).unwrap().q;
+        labels[k] = a.flipped();
+    }
+    let run = |b: LinearSolver| {
+        let mut s = settings_for(n, h);
+        s.solver.linear_solver = b;
+        smooth(&robot, LimitSet::Table1, &poses, &joints, &labels, &[40], &s).unwrap()
+    };
+    let (rq, rf) = (run(LinearSolver::Qdldl), run(LinearSolver::Faer));
+    let (sq, sf) = (&rq.summary.switches[0], &rf.summary.switches[0]);
+    assert_eq!((sq.status, sq.samples), (sf.status, sf.samples));
+    assert!(rq.summary.verified.limits_ok && rf.summary.verified.limits_ok);
+    let worst = rq
+        .trajectory
+        .samples
+        .iter()
+        .zip(&rf.trajectory.samples)
+        .flat_map(|(a, b)| (0..6).map(move |i| (a.q[i] - b.q[i]).abs()))
+        .fold(0.0, f64::max);
+    eprintln!("wrist flip, qdldl vs faer: {} samples each, max joint difference {worst:.3e} rad", rq.trajectory.samples.len());
+    assert!(worst <= SmoothSettings::default().solver.tol_gap_rel.sqrt() * std::f64::consts::PI, "{worst:.3e}");
 }

@@ -49,16 +49,34 @@ pub use verify::verify;
 
 /// Which sparse LDL factorisation Clarabel uses.
 ///
-/// Clarabel's faer backend needs its `faer-sparse` feature, which pulls in a second faer (0.21)
-/// next to ikpath's 0.24; it is not enabled, so only its built-in QDLDL is available.
+/// QDLDL is Clarabel's built-in pure-Rust factorisation and always available. Clarabel's faer
+/// backend ([`LinearSolver::Faer`]) needs ikpath's cargo feature `faer-sparse` (which enables
+/// Clarabel's feature of that name and pulls in a second faer, 0.21, next to ikpath's 0.24); it is
+/// off by default.
+///
+/// # Example
+/// ```
+/// use ikpath::smooth::{LinearSolver, SmoothSettings};
+/// assert_eq!(LinearSolver::Qdldl.method(), "qdldl");
+/// let mut s = SmoothSettings::default();
+/// s.solver.linear_solver = LinearSolver::Faer;
+/// // Accepted exactly when the crate is built with `--features faer-sparse`.
+/// assert_eq!(s.validate().is_ok(), LinearSolver::Faer.is_available());
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum LinearSolver {
-    /// Clarabel's choice (`"auto"`, which is QDLDL in this build).
+    /// Clarabel's choice (`"auto"`): QDLDL without the `faer-sparse` feature; with it, Clarabel
+    /// 0.11.1 picks QDLDL when the AMD-ordered factor needs fewer than 40 flops per nonzero, faer
+    /// otherwise (the banded smoothing windows stay on QDLDL by that rule).
     #[default]
     Auto,
     /// Clarabel's QDLDL.
     Qdldl,
+    /// Clarabel's faer-based sparse LDL (`"faer"`). Available only when ikpath is built with
+    /// `--features faer-sparse`; without it, [`SmoothSettings::validate`] refuses it with
+    /// [`Error::InvalidSetting`] naming `solver.linear_solver` (never a panic).
+    Faer,
 }
 
 impl LinearSolver {
@@ -67,6 +85,16 @@ impl LinearSolver {
         match self {
             LinearSolver::Auto => "auto",
             LinearSolver::Qdldl => "qdldl",
+            LinearSolver::Faer => "faer",
+        }
+    }
+
+    /// Whether this build can use the backend: always for [`LinearSolver::Auto`] and
+    /// [`LinearSolver::Qdldl`]; for [`LinearSolver::Faer`] only with the `faer-sparse` feature.
+    pub fn is_available(self) -> bool {
+        match self {
+            LinearSolver::Auto | LinearSolver::Qdldl => true,
+            LinearSolver::Faer => cfg!(feature = "faer-sparse"),
         }
     }
 }
@@ -201,6 +229,13 @@ impl SmoothSettings {
         }
         if self.solver.max_iter == 0 {
             return bad("solver.max_iter", "0".into(), "must be > 0");
+        }
+        if !self.solver.linear_solver.is_available() {
+            return bad(
+                "solver.linear_solver",
+                self.solver.linear_solver.method().into(),
+                "needs ikpath built with `--features faer-sparse`",
+            );
         }
         Ok(())
     }
