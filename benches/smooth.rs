@@ -19,6 +19,12 @@
 //! wall; one-switch plan with duration search 390-506 -> 146-157 ms. The 5 ms per solve is
 //! not reached: per interior-point iteration Clarabel's QDLDL factorisation and solves of a
 //! ~10,000-row KKT system cost ~1.5-2 ms here.
+//!
+//! QDLDL against faer (`--features faer-sparse`, load average 0.2-0.6, criterion means and CPU per
+//! solve of alternating 10-solve runs): 201-sample window QDLDL 26.1 ms (26.0-27.2 ms CPU), faer
+//! 28.1 ms (28.4-29.6 ms CPU); 81-sample window QDLDL 8.40 ms (8.4 ms CPU), faer 9.28 ms (9.2-9.6
+//! ms CPU). Same 17 iterations, objectives equal to 5e-16 relative; faer is 7-10 % slower, and
+//! `Auto` stays on QDLDL (bit-identical results) on these banded windows.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use ikpath::kinematics::{fk, ik, jacobian, Branch, Pose};
@@ -164,7 +170,7 @@ fn bench(cr: &mut Criterion) {
 }
 
 /// With `--features faer-sparse`: the same windows with Clarabel's faer LDL. Witness first: the
-/// status equals QDLDL's and the objective (scaled units, O(1)) agrees within twice Clarabel's
+/// status equals QDLDL's and the objective (scaled units) agrees within twice Clarabel's
 /// duality-gap criterion `tol_gap_abs + tol_gap_rel |obj|`; then the CPU and wall time per solve of
 /// both backends, measured alternately, and a criterion entry `<name>_faer` next to QDLDL's.
 #[cfg(feature = "faer-sparse")]

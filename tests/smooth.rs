@@ -561,7 +561,7 @@ fn faer_backend_is_refused_without_the_feature_and_accepted_with_it() {
 }
 
 /// Solves `w` with QDLDL and with faer and checks they agree to the solver's tolerance: the same
-/// status; objectives (scaled units, O(1)) within twice Clarabel's duality-gap criterion
+/// status; objectives (scaled units) within twice Clarabel's duality-gap criterion
 /// `tol_gap_abs + tol_gap_rel |obj|` (each solve is that close to the optimum); joint values within
 /// `sqrt(tol_gap_rel)` of the window's largest joint excursion (an interior-point solution is
 /// accurate to about the square root of its objective accuracy, relative to the problem's scale).
