@@ -49,8 +49,9 @@ fn case(window: usize) -> Case {
     let n = 2 * window + 2;
     let c = [0.2, 0.3, -0.3, 1.1, 0.6, 0.2];
     let amp = [0.1, 0.05, 0.05, 0.1, 0.1, 0.2];
-    let plan_a: Vec<Joints> =
-        (0..n).map(|k| std::array::from_fn(|i| c[i] + amp[i] * (k as f64 * H + i as f64).sin())).collect();
+    let plan_a: Vec<Joints> = (0..n)
+        .map(|k| std::array::from_fn(|i| c[i] + amp[i] * (k as f64 * H + i as f64).sin()))
+        .collect();
     let poses: Vec<Pose> = plan_a.iter().map(|q| fk(&robot, q).unwrap()).collect();
     let a = Branch::from_label("1").unwrap();
     let at = window + 2; // 1-based: the switch sits in the middle
@@ -61,11 +62,21 @@ fn case(window: usize) -> Case {
         labels[k] = a.flipped();
     }
     let settings = SmoothSettings {
-        timing: Timing { duration: Some((n - 1) as f64 * H), tool_speed: 0.1 },
+        timing: Timing {
+            duration: Some((n - 1) as f64 * H),
+            tool_speed: 0.1,
+        },
         window,
         ..SmoothSettings::default()
     };
-    Case { robot, poses, joints, labels, at, settings }
+    Case {
+        robot,
+        poses,
+        joints,
+        labels,
+        at,
+        settings,
+    }
 }
 
 /// The window `smooth` builds for this case with `m` reconfiguration samples.
@@ -77,20 +88,33 @@ fn window_problem(c: &Case, m: usize) -> WindowProblem {
         let kind = if k < 3 || k == sk {
             SampleKind::Fixed
         } else {
-            SampleKind::Tracking { jacobian: jacobian(&c.robot, &c.joints[k]).unwrap() }
+            SampleKind::Tracking {
+                jacobian: jacobian(&c.robot, &c.joints[k]).unwrap(),
+            }
         };
-        samples.push(WindowSample { reference: c.joints[k], kind });
+        samples.push(WindowSample {
+            reference: c.joints[k],
+            kind,
+        });
     }
     for _ in 0..m {
-        samples.push(WindowSample { reference: c.joints[sk], kind: SampleKind::Free });
+        samples.push(WindowSample {
+            reference: c.joints[sk],
+            kind: SampleKind::Free,
+        });
     }
     for k in sk1..n {
         let kind = if k == sk1 || k + 3 >= n {
             SampleKind::Fixed
         } else {
-            SampleKind::Tracking { jacobian: jacobian(&c.robot, &c.joints[k]).unwrap() }
+            SampleKind::Tracking {
+                jacobian: jacobian(&c.robot, &c.joints[k]).unwrap(),
+            }
         };
-        samples.push(WindowSample { reference: c.joints[k], kind });
+        samples.push(WindowSample {
+            reference: c.joints[k],
+            kind,
+        });
     }
     WindowProblem {
         h: H,
@@ -105,7 +129,16 @@ fn window_problem(c: &Case, m: usize) -> WindowProblem {
 
 fn bench(cr: &mut Criterion) {
     let c = case(80);
-    let r = smooth(&c.robot, LimitSet::Table1, &c.poses, &c.joints, &c.labels, &[c.at], &c.settings).unwrap();
+    let r = smooth(
+        &c.robot,
+        LimitSet::Table1,
+        &c.poses,
+        &c.joints,
+        &c.labels,
+        &[c.at],
+        &c.settings,
+    )
+    .unwrap();
     let sw = &r.summary.switches[0];
     let w = window_problem(&c, sw.samples);
     let sol = solve_window(&w, &c.settings).unwrap();
@@ -155,14 +188,27 @@ fn bench(cr: &mut Criterion) {
         b.iter(|| std::hint::black_box(solve_window(&w20, &c.settings).unwrap()))
     });
     #[cfg(feature = "faer-sparse")]
-    faer_backend(&mut g, &[("6x201", &w, &sol), ("6x81_default_window", &w20, &sol20)], &c.settings);
+    faer_backend(
+        &mut g,
+        &[("6x201", &w, &sol), ("6x81_default_window", &w20, &sol20)],
+        &c.settings,
+    );
     g.finish();
     let mut g = cr.benchmark_group("smooth_plan");
     g.sample_size(10);
     g.bench_function("one_switch_with_duration_search", |b| {
         b.iter(|| {
             std::hint::black_box(
-                smooth(&c.robot, LimitSet::Table1, &c.poses, &c.joints, &c.labels, &[c.at], &c.settings).unwrap(),
+                smooth(
+                    &c.robot,
+                    LimitSet::Table1,
+                    &c.poses,
+                    &c.joints,
+                    &c.labels,
+                    &[c.at],
+                    &c.settings,
+                )
+                .unwrap(),
             )
         })
     });
@@ -185,7 +231,11 @@ fn faer_backend(
         s.solver.linear_solver = b;
         s
     };
-    let (qdldl, faer, auto) = (with(LinearSolver::Qdldl), with(LinearSolver::Faer), with(LinearSolver::Auto));
+    let (qdldl, faer, auto) = (
+        with(LinearSolver::Qdldl),
+        with(LinearSolver::Faer),
+        with(LinearSolver::Auto),
+    );
     for &(name, w, base) in windows {
         let q = solve_window(w, &qdldl).unwrap();
         let f = solve_window(w, &faer).unwrap();
@@ -193,7 +243,10 @@ fn faer_backend(
         let (oq, of) = (q.objective.unwrap(), f.objective.unwrap());
         let tol = 2.0 * (qdldl.solver.tol_gap_abs + qdldl.solver.tol_gap_rel * oq.abs().max(of.abs()));
         assert_eq!(q.status, f.status, "{name}: status");
-        assert!((oq - of).abs() <= tol, "{name}: objective qdldl {oq} vs faer {of} (tol {tol:.1e})");
+        assert!(
+            (oq - of).abs() <= tol,
+            "{name}: objective qdldl {oq} vs faer {of} (tol {tol:.1e})"
+        );
         eprintln!(
             "{name}: status {:?}; objective qdldl {oq:.12}, faer {of:.12} (|diff| {:.1e} <= {tol:.1e}); \
              iterations qdldl {}, faer {}; auto = qdldl bit for bit: {}",
@@ -218,14 +271,21 @@ fn faer_backend(
                 );
             }
         }
-        g.bench_function(format!("{name}_faer"), |b| b.iter(|| std::hint::black_box(solve_window(w, &faer).unwrap())));
+        g.bench_function(format!("{name}_faer"), |b| {
+            b.iter(|| std::hint::black_box(solve_window(w, &faer).unwrap()))
+        });
     }
 }
 
 /// CPU time of the calling thread, nanoseconds, from `/proc/thread-self/schedstat` (Linux);
 /// `None` elsewhere.
 fn thread_cpu_ns() -> Option<u64> {
-    std::fs::read_to_string("/proc/thread-self/schedstat").ok()?.split_whitespace().next()?.parse().ok()
+    std::fs::read_to_string("/proc/thread-self/schedstat")
+        .ok()?
+        .split_whitespace()
+        .next()?
+        .parse()
+        .ok()
 }
 
 criterion_group!(benches, bench);

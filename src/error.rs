@@ -44,7 +44,10 @@ pub enum Error {
         max: f64,
     },
     /// A robot name is neither a preset nor a readable file.
-    #[error("unknown robot preset '{}' (presets: {known}); a robot file path must end in .toml", one_line(name))]
+    #[error(
+        "unknown robot preset '{}' (presets: {known}); a robot file path must end in .toml",
+        one_line(name)
+    )]
     UnknownPreset {
         /// The name given.
         name: String,
@@ -136,7 +139,13 @@ pub fn check_finite(what: &str, values: &[f64]) -> Result<()> {
 pub fn one_line(s: &str) -> std::borrow::Cow<'_, str> {
     if s.chars().any(char::is_control) {
         s.chars()
-            .map(|c| if c.is_control() { c.escape_default().to_string() } else { c.to_string() })
+            .map(|c| {
+                if c.is_control() {
+                    c.escape_default().to_string()
+                } else {
+                    c.to_string()
+                }
+            })
             .collect::<String>()
             .into()
     } else {

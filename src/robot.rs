@@ -72,8 +72,7 @@ impl JointLimit {
 }
 
 /// Which set of joint limits a computation uses (SPEC section 2).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
-#[derive(clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize, clap::ValueEnum)]
 #[serde(rename_all = "lowercase")]
 pub enum LimitSet {
     /// No limits: every joint is continuous.
@@ -211,8 +210,7 @@ impl Robot {
                     joint: i + 1,
                     field,
                     value,
-                    expected: "0 m (a4 = a5 = a6 = 0, d2 = d3 = d5 = 0: spherical wrist, planar arm)"
-                        .into(),
+                    expected: "0 m (a4 = a5 = a6 = 0, d2 = d3 = d5 = 0: spherical wrist, planar arm)".into(),
                 });
             }
         }

@@ -80,9 +80,7 @@ impl Timing {
     /// ```
     pub fn time_step(&self, path: &Path) -> Result<f64> {
         self.validate()?;
-        let duration = self
-            .duration
-            .unwrap_or_else(|| path.length() / self.tool_speed);
+        let duration = self.duration.unwrap_or_else(|| path.length() / self.tool_speed);
         Ok((duration / (path.len() - 1) as f64).max(tol::MIN_TIME_STEP))
     }
 }

@@ -26,11 +26,7 @@ fn json(args: &[&str]) -> Value {
 }
 
 fn floats(v: &Value) -> Vec<f64> {
-    v.as_array()
-        .unwrap()
-        .iter()
-        .map(|x| x.as_f64().unwrap())
-        .collect()
+    v.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect()
 }
 
 fn args_of(v: &[f64]) -> Vec<String> {
@@ -69,21 +65,12 @@ fn ik_json_fields_and_order() {
         let v = ik_json(&pose, &["--limits", limits]);
         let sols = v["solutions"].as_array().expect("solutions array");
         assert_eq!(sols.len(), 8);
-        let target =
-            Pose::from_xyz_rpy([pose[0], pose[1], pose[2]], [pose[3], pose[4], pose[5]]).unwrap();
+        let target = Pose::from_xyz_rpy([pose[0], pose[1], pose[2]], [pose[3], pose[4], pose[5]]).unwrap();
         let lib = ikpath::ik(&robot, &target).unwrap();
         let set: LimitSet = limits.parse().unwrap();
         let inside = lib.within_limits(&robot, set);
         for (e, b) in sols.iter().zip(Branch::ALL) {
-            for key in [
-                "label",
-                "config",
-                "flip",
-                "shoulder",
-                "elbow",
-                "q",
-                "within_limits",
-            ] {
+            for key in ["label", "config", "flip", "shoulder", "elbow", "q", "within_limits"] {
                 assert!(e.get(key).is_some(), "missing {key} in {e}");
             }
             assert_eq!(e["label"], b.label());
@@ -100,17 +87,13 @@ fn ik_json_fields_and_order() {
                     // JSON floats round-trip exactly (serde_json prints shortest round-trip form)
                     assert_eq!(q, s.q.to_vec());
                     // and the printed q reproduces the pose
-                    let (dp, dr) = fk(&robot, &q.try_into().unwrap())
-                        .unwrap()
-                        .distance(&target);
+                    let (dp, dr) = fk(&robot, &q.try_into().unwrap()).unwrap().distance(&target);
                     assert!(dp <= tol::FK_POSITION && dr <= tol::FK_ROTATION);
                 }
             }
         }
         if pose[0] == 2.0 {
-            assert!(sols
-                .iter()
-                .all(|e| e["q"].is_null() && e["within_limits"] == false));
+            assert!(sols.iter().all(|e| e["q"].is_null() && e["within_limits"] == false));
         }
     }
 }
@@ -141,10 +124,7 @@ fn fk_of_ik_reproduces_the_pose() {
         assert!(m.iter().all(|r| r.len() == 4));
         assert_eq!(m[3], vec![0.0, 0.0, 0.0, 1.0]);
         for i in 0..3 {
-            assert_eq!(
-                m[i][3], pos[i],
-                "translation column is the position (row-major)"
-            );
+            assert_eq!(m[i][3], pos[i], "translation column is the position (row-major)");
         }
         let got = Pose::from_xyz_rpy([pos[0], pos[1], pos[2]], [rpy[0], rpy[1], rpy[2]]).unwrap();
         // rpy and matrix describe the same rotation
@@ -155,17 +135,10 @@ fn fk_of_ik_reproduces_the_pose() {
             }
         }
         let (dp, dr) = got.distance(&target);
-        assert!(
-            dp <= tol::FK_POSITION && dr <= 1e-9,
-            "{}: {dp:e} {dr:e}",
-            e["label"]
-        );
+        assert!(dp <= tol::FK_POSITION && dr <= 1e-9, "{}: {dp:e} {dr:e}", e["label"]);
         checked += 1;
     }
-    assert_eq!(
-        checked, 8,
-        "the paper's point C is reachable on all eight branches"
-    );
+    assert_eq!(checked, 8, "the paper's point C is reachable on all eight branches");
 }
 
 fn assert_clean_failure(args: &[&str], needle: &str) {
@@ -174,10 +147,7 @@ fn assert_clean_failure(args: &[&str], needle: &str) {
     assert!(!out.status.success(), "{args:?} succeeded");
     assert!(!stderr.contains("panicked"), "{args:?} panicked: {stderr}");
     assert!(out.stdout.is_empty(), "{args:?} printed on stdout");
-    assert!(
-        stderr.contains(needle),
-        "{args:?}: stderr {stderr:?} lacks {needle:?}"
-    );
+    assert!(stderr.contains(needle), "{args:?}: stderr {stderr:?} lacks {needle:?}");
     if !needle.starts_with("error: ") {
         // our own errors: exactly one line
         assert_eq!(stderr.trim_end().lines().count(), 1, "{stderr}");
@@ -200,15 +170,11 @@ fn bad_input_fails_cleanly() {
         "pose.position[1] is not finite",
     );
     assert_clean_failure(
-        &[
-            "ik", "--pose", "0.5", "0", "0.5", "0", "0", "-1e400", "--json",
-        ],
+        &["ik", "--pose", "0.5", "0", "0.5", "0", "0", "-1e400", "--json"],
         "pose.rpy[2] is not finite (-inf)",
     );
     assert_clean_failure(
-        &[
-            "ik", "--pose", "0.5", "0", "0.5", "0", "0", "0", "--robot", "puma",
-        ],
+        &["ik", "--pose", "0.5", "0", "0.5", "0", "0", "0", "--robot", "puma"],
         "unknown robot preset 'puma'",
     );
     assert_clean_failure(
@@ -230,9 +196,7 @@ fn bad_input_fails_cleanly() {
     assert_clean_failure(&["fk", "--joints", "0", "0", "0", "0", "0"], "error: ");
     assert_clean_failure(&["fk", "--joints", "0", "0", "x", "0", "0", "0"], "error: ");
     assert_clean_failure(
-        &[
-            "ik", "--pose", "0", "0", "0", "0", "0", "0", "--limits", "tight",
-        ],
+        &["ik", "--pose", "0", "0", "0", "0", "0", "0", "--limits", "tight"],
         "error: ",
     );
 }
@@ -246,24 +210,15 @@ fn bad_robot_files_fail_cleanly() {
     for e in std::fs::read_dir(dir).unwrap() {
         let p = e.unwrap().path();
         let text = std::fs::read_to_string(&p).unwrap();
-        let expect = text
-            .lines()
-            .next()
-            .unwrap()
-            .strip_prefix("# expect: ")
-            .unwrap();
+        let expect = text.lines().next().unwrap().strip_prefix("# expect: ").unwrap();
         let ps = p.to_str().unwrap();
         let expect = expect.replace("{path}", ps);
         assert_clean_failure(
-            &[
-                "fk", "--json", "--joints", "0", "0", "0", "0", "0", "0", "--robot", ps,
-            ],
+            &["fk", "--json", "--joints", "0", "0", "0", "0", "0", "0", "--robot", ps],
             &expect,
         );
         assert_clean_failure(
-            &[
-                "ik", "--pose", "0.5", "0", "0.5", "0", "0", "0", "--robot", ps,
-            ],
+            &["ik", "--pose", "0.5", "0", "0.5", "0", "0", "0", "--robot", ps],
             &expect,
         );
         n += 1;

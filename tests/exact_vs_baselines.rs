@@ -73,11 +73,22 @@ fn never_worse(problem: &Problem<'_>) -> Result<(), TestCaseError> {
             );
         }
         if p.metrics.uncovered != unavoidable {
-            prop_assert!(!covers, "{} left coverable points uncovered: {:?}", p.strategy, p.metrics.uncovered);
+            prop_assert!(
+                !covers,
+                "{} left coverable points uncovered: {:?}",
+                p.strategy,
+                p.metrics.uncovered
+            );
             continue;
         }
         let base = primary_of(&p.metrics, criterion);
-        prop_assert!(exact.cost.primary <= base, "exact {} > {} {}", exact.cost.primary, p.strategy, base);
+        prop_assert!(
+            exact.cost.primary <= base,
+            "exact {} > {} {}",
+            exact.cost.primary,
+            p.strategy,
+            base
+        );
         if exact.cost.primary == base {
             if let Some(t) = p.metrics.joint_travel {
                 prop_assert!(
@@ -101,7 +112,11 @@ fn run_table() -> impl Strategy<Value = (Availability, Criterion)> {
                 last: (f + len / 3).min(n),
             });
             let runs = prop::collection::vec(prop::collection::vec(run, 0..5), set.size());
-            let criterion = if label { Criterion::Label } else { Criterion::Reconfiguration };
+            let criterion = if label {
+                Criterion::Label
+            } else {
+                Criterion::Reconfiguration
+            };
             (Just(n), Just(set), runs, Just(criterion))
         })
         .prop_map(|(n, set, runs, criterion)| {
@@ -145,7 +160,11 @@ fn never_worse_than_baselines_on_random_paths() {
                 )
                 .unwrap();
                 let a = Availability::compute(&robot, &path, limits, set).unwrap();
-                let criterion = if label { Criterion::Label } else { Criterion::Reconfiguration };
+                let criterion = if label {
+                    Criterion::Label
+                } else {
+                    Criterion::Reconfiguration
+                };
                 let dt = Timing::default().time_step(&path).unwrap();
                 let settings = PlanSettings::for_robot(&robot, limits, criterion, Some(dt)).unwrap();
                 never_worse(&Problem {

@@ -44,16 +44,8 @@ fn assert_fk_exact(robot: &Robot, target: &Pose, sols: &IkSolutions) {
         assert!(s.q.iter().all(|v| v.is_finite()));
         let p = fk(robot, &s.q).unwrap();
         let (dp, dr) = p.distance(target);
-        assert!(
-            dp <= tol::FK_POSITION,
-            "branch {}: position error {dp:e}",
-            s.branch
-        );
-        assert!(
-            dr <= tol::FK_ROTATION,
-            "branch {}: rotation error {dr:e}",
-            s.branch
-        );
+        assert!(dp <= tol::FK_POSITION, "branch {}: position error {dp:e}", s.branch);
+        assert!(dr <= tol::FK_ROTATION, "branch {}: rotation error {dr:e}", s.branch);
     }
 }
 
@@ -80,15 +72,8 @@ fn recovers(s: &IkSolution, q: &[f64; 6], sols: &IkSolutions) -> bool {
     }
     if sg.elbow {
         let partner = Branch::PAPER[(s.branch.index() % 4) ^ 1];
-        let partner = if s.branch.is_flip() {
-            partner.flipped()
-        } else {
-            partner
-        };
-        if sols
-            .get(partner)
-            .is_some_and(|p| same(&p.q, &[0, 1, 2, 3, 4, 5]))
-        {
+        let partner = if s.branch.is_flip() { partner.flipped() } else { partner };
+        if sols.get(partner).is_some_and(|p| same(&p.q, &[0, 1, 2, 3, 4, 5])) {
             return true;
         }
     }
@@ -127,15 +112,8 @@ fn check_structure(robot: &Robot, sols: &IkSolutions) -> Result<(), TestCaseErro
     if all.iter().all(|s| !s.singularity.any()) {
         for (i, a) in all.iter().enumerate() {
             for b in &all[i + 1..] {
-                let d = (0..6)
-                    .map(|k| angle_diff(a.q[k], b.q[k]))
-                    .fold(0.0, f64::max);
-                prop_assert!(
-                    d > tol::SAME_JOINTS,
-                    "{} and {} coincide",
-                    a.branch,
-                    b.branch
-                );
+                let d = (0..6).map(|k| angle_diff(a.q[k], b.q[k])).fold(0.0, f64::max);
+                prop_assert!(d > tol::SAME_JOINTS, "{} and {} coincide", a.branch, b.branch);
             }
         }
     }
@@ -183,12 +161,7 @@ fn fk_ik_round_trip_any_joint_values() {
             let b = label_of(&robot, &q);
             let s = sols.get(b);
             prop_assert!(s.is_some(), "q = {:?}: branch {} missing", q, b);
-            prop_assert!(
-                recovers(s.unwrap(), &q, &sols),
-                "q = {:?} not recovered on {}",
-                q,
-                b
-            );
+            prop_assert!(recovers(s.unwrap(), &q, &sols), "q = {:?} not recovered on {}", q, b);
             check_structure(&robot, &sols)?;
             Ok(())
         })
@@ -209,11 +182,7 @@ fn label_of(robot: &Robot, q: &[f64; 6]) -> Branch {
     let above = if front { beta <= 0.0 } else { beta >= 0.0 };
     let flip = wrap(q[4] + dh[4].offset) < 0.0;
     Branch::new(
-        if front {
-            Shoulder::Front
-        } else {
-            Shoulder::Rear
-        },
+        if front { Shoulder::Front } else { Shoulder::Rear },
         if above { Elbow::Above } else { Elbow::Below },
         if flip { Wrist::Flip } else { Wrist::NoFlip },
     )
@@ -288,8 +257,7 @@ fn fk_ik_round_trip_random_robots_of_the_class() {
                     d: d[i],
                     offset: off[i],
                 });
-                let robot = Robot::new("random", "proptest", dh, [JointLimit::NONE; 6], None, None)
-                    .unwrap();
+                let robot = Robot::new("random", "proptest", dh, [JointLimit::NONE; 6], None, None).unwrap();
                 let target = fk(&robot, &q).unwrap();
                 let sols = ik(&robot, &target).unwrap();
                 assert_fk_exact(&robot, &target, &sols);
@@ -328,10 +296,7 @@ fn paper_section_3_1_point() {
     let (lo, hi) = ((dh[1].a - l).abs(), dh[1].a + l);
     for r in [rho - dh[0].a, -rho - dh[0].a] {
         let dist = r.hypot(c.z - dh[0].d);
-        assert!(
-            lo < dist && dist < hi,
-            "shoulder-to-wrist {dist} outside ({lo}, {hi})"
-        );
+        assert!(lo < dist && dist < hi, "shoulder-to-wrist {dist} outside ({lo}, {hi})");
     }
     let sols = ik(&robot, &target).unwrap();
     assert_eq!(sols.count(), 8);
@@ -340,10 +305,7 @@ fn paper_section_3_1_point() {
         assert!(!s.singularity.any());
         let front = angle_diff(s.q[0], c.y.atan2(c.x)) < 1e-12;
         let rear = angle_diff(s.q[0], c.y.atan2(c.x) + PI) < 1e-12;
-        assert_eq!(
-            front,
-            s.branch.shoulder() == ikpath::kinematics::Shoulder::Front
-        );
+        assert_eq!(front, s.branch.shoulder() == ikpath::kinematics::Shoulder::Front);
         assert!(front || rear);
         assert_eq!(label_of(&robot, &s.q), s.branch);
     }

@@ -101,13 +101,7 @@ fn fk_agrees_on_random_joints() {
             let theirs = from_opw(&opw.forward(&q));
             let (dp, dr) = ours.distance(&theirs);
             // OPW's pose goes through a quaternion: a few ulps of rotation, 1e-15 m of position.
-            prop_assert!(
-                dp < 1e-12 && dr < 1e-12,
-                "q = {:?}: {:e} m, {:e} rad",
-                q,
-                dp,
-                dr
-            );
+            prop_assert!(dp < 1e-12 && dr < 1e-12, "q = {:?}: {:e} m, {:e} rad", q, dp, dr);
             Ok(())
         })
         .unwrap();
@@ -172,10 +166,7 @@ fn limit_filtering_agrees() {
     let l = robot.limits();
     let from: [f64; 6] = std::array::from_fn(|i| l[i].min);
     let to: [f64; 6] = std::array::from_fn(|i| l[i].max);
-    let opw = OPWKinematics::new_with_constraints(
-        opw_parameters(&robot),
-        Constraints::new(from, to, 0.0),
-    );
+    let opw = OPWKinematics::new_with_constraints(opw_parameters(&robot), Constraints::new(from, to, 0.0));
     runner(1000)
         .run(&joints(-PI, PI), |q| {
             let target = fk(&robot, &q).unwrap();

@@ -36,11 +36,7 @@ fn files(root: &Path) -> BTreeMap<PathBuf, Vec<u8>> {
 
 fn quick_report(dir: &Path) {
     let _ = std::fs::remove_dir_all(dir);
-    let out = bin()
-        .args(["reproduce", "--quick", "--out"])
-        .arg(dir)
-        .output()
-        .unwrap();
+    let out = bin().args(["reproduce", "--quick", "--out"]).arg(dir).output().unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
 }
 
@@ -104,7 +100,10 @@ fn quick_report_is_deterministic_valid_and_the_librarys() {
     assert!(fa.contains_key(Path::new("REPORT.md")));
 
     // every figure is a well-formed SVG document
-    let svgs: Vec<_> = fa.iter().filter(|(n, _)| n.extension().is_some_and(|x| x == "svg")).collect();
+    let svgs: Vec<_> = fa
+        .iter()
+        .filter(|(n, _)| n.extension().is_some_and(|x| x == "svg"))
+        .collect();
     assert!(svgs.len() > 10, "only {} figures", svgs.len());
     for (name, bytes) in svgs {
         let text = std::str::from_utf8(bytes).unwrap();
@@ -134,7 +133,10 @@ fn quick_report_is_deterministic_valid_and_the_librarys() {
         assert_eq!(row["label switches"], p.metrics.label_switches as u64);
         assert_eq!(row["reconfigurations"], p.metrics.reconfigurations.unwrap() as u64);
         let travel = row["joint travel (rad)"].as_f64().unwrap();
-        assert!((travel - p.metrics.joint_travel.unwrap()).abs() <= 5e-4, "{kind:?}: {travel}");
+        assert!(
+            (travel - p.metrics.joint_travel.unwrap()).abs() <= 5e-4,
+            "{kind:?}: {travel}"
+        );
         assert_eq!(row["feasible"], if p.metrics.feasible { "yes" } else { "no" });
     }
     // and the availability file is the library's availability
@@ -148,7 +150,13 @@ fn run_fails_naming(scenario: &str, needles: &[&str]) {
     std::fs::create_dir_all(&dir).unwrap();
     let file = dir.join("bad.toml");
     std::fs::write(&file, scenario).unwrap();
-    let out = bin().arg("run").arg(&file).arg("--out").arg(dir.join("out")).output().unwrap();
+    let out = bin()
+        .arg("run")
+        .arg(&file)
+        .arg("--out")
+        .arg(dir.join("out"))
+        .output()
+        .unwrap();
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(!out.status.success(), "accepted: {scenario}");
     assert!(!err.contains("panicked"), "{err}");
@@ -162,7 +170,10 @@ fn run_fails_naming(scenario: &str, needles: &[&str]) {
 #[test]
 fn bad_scenarios_name_the_file_and_key() {
     run_fails_naming("name = \"x\"\ncolour = 1\n[path]\nexperiment = 1\n", &["colour"]);
-    run_fails_naming("name = \"x\"\nrobot = \"nowhere.toml\"\n[path]\nexperiment = 1\n", &["nowhere.toml"]);
+    run_fails_naming(
+        "name = \"x\"\nrobot = \"nowhere.toml\"\n[path]\nexperiment = 1\n",
+        &["nowhere.toml"],
+    );
     run_fails_naming("name = \"x\"\n[path]\nexperiment = 5\n", &["path.experiment", "5"]);
     run_fails_naming("name = \"x\"\n[path]\nexperiment = 1\npoints = 1\n", &["path.points"]);
     run_fails_naming(
@@ -178,7 +189,8 @@ fn bad_scenarios_name_the_file_and_key() {
 
 #[test]
 fn every_shipped_scenario_loads() {
-    let all = ikpath::report::scenario::Scenario::load_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/experiments")).unwrap();
+    let all =
+        ikpath::report::scenario::Scenario::load_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/experiments")).unwrap();
     // Experiments 1-4 x n in {20, 1000} x {table1, survey} x {4, 8}, Table 5, >= 100-path suites.
     for e in 1..=4 {
         for n in [20, 1000] {

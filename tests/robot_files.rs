@@ -40,16 +40,9 @@ fn every_bad_file_gives_its_exact_error() {
     let mut wrong = Vec::new();
     for (path, expect) in &cases {
         match Robot::from_file(path) {
-            Ok(_) => wrong.push(format!(
-                "{}: loaded, expected error {expect}",
-                path.display()
-            )),
+            Ok(_) => wrong.push(format!("{}: loaded, expected error {expect}", path.display())),
             Err(e) => {
-                assert!(
-                    matches!(e, Error::RobotFile { .. }),
-                    "{}: {e:?}",
-                    path.display()
-                );
+                assert!(matches!(e, Error::RobotFile { .. }), "{}: {e:?}", path.display());
                 let msg = e.to_string();
                 // Syntax errors: the parser's own wording after the line number is not ours to pin.
                 let ok = if expect.ends_with(": ") {
@@ -58,10 +51,7 @@ fn every_bad_file_gives_its_exact_error() {
                     msg == *expect
                 };
                 if !ok {
-                    wrong.push(format!(
-                        "{}:\n  got      {msg}\n  expected {expect}",
-                        path.display()
-                    ));
+                    wrong.push(format!("{}:\n  got      {msg}\n  expected {expect}", path.display()));
                 }
                 assert!(!msg.contains('\n'), "multi-line message: {msg}");
             }
@@ -118,19 +108,14 @@ fn structure_check_names_each_fixed_entry() {
             .unwrap_err()
             .to_string();
         assert!(
-            msg.starts_with(&format!(
-                "t.toml: joint {}: DH {field} = 0.01 is not supported",
-                i + 1
-            )),
+            msg.starts_with(&format!("t.toml: joint {}: DH {field} = 0.01 is not supported", i + 1)),
             "{msg}"
         );
     }
     for i in 0..6 {
         let mut al = alpha;
         al[i] += 0.1;
-        let msg = Robot::from_toml_str(&good(a, d, al), "t.toml")
-            .unwrap_err()
-            .to_string();
+        let msg = Robot::from_toml_str(&good(a, d, al), "t.toml").unwrap_err().to_string();
         assert!(
             msg.starts_with(&format!("t.toml: joint {}: DH alpha = ", i + 1)),
             "{msg}"

@@ -48,8 +48,8 @@ fn finite(v: &[f64]) -> bool {
 /// The library-level check a fuzz target makes on one IK call.
 fn check_ik(robot: &Robot, pose: &Pose) {
     let m = pose.rotation.matrix();
-    let orthonormal = (m.transpose() * m - Matrix3::identity()).amax() <= tol::ROTATION_ORTHONORMAL
-        && m.determinant() > 0.0;
+    let orthonormal =
+        (m.transpose() * m - Matrix3::identity()).amax() <= tol::ROTATION_ORTHONORMAL && m.determinant() > 0.0;
     let r = ik(robot, pose);
     assert_eq!(
         r.is_ok(),
@@ -71,9 +71,7 @@ fn fk_and_jacobian_on_arbitrary_joints() {
             match fk(&robot, &q) {
                 Ok(p) => {
                     prop_assert!(finite(&q));
-                    prop_assert!(
-                        finite(p.position.as_slice()) && finite(p.rotation.matrix().as_slice())
-                    );
+                    prop_assert!(finite(p.position.as_slice()) && finite(p.rotation.matrix().as_slice()));
                     let j = jacobian(&robot, &q).unwrap();
                     prop_assert!(finite(j.as_slice()));
                     // FK of any finite q is reachable: IK returns q's pose on some branch, FK-exact
@@ -138,8 +136,7 @@ fn ik_on_arbitrary_matrices() {
                 proptest::array::uniform9(any_f64()),
             ),
             |(p, m)| {
-                if let Ok(pose) = Pose::from_parts(Vector3::from(p), Matrix3::from_column_slice(&m))
-                {
+                if let Ok(pose) = Pose::from_parts(Vector3::from(p), Matrix3::from_column_slice(&m)) {
                     check_ik(&robot, &pose);
                 }
                 Ok(())
@@ -164,14 +161,10 @@ fn robot_parser_on_arbitrary_bytes() {
 /// that IK handles without NaN.
 #[test]
 fn robot_parser_on_mutated_files() {
-    let base =
-        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/robots/akb-irv1.toml"))
-            .unwrap();
+    let base = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/robots/akb-irv1.toml")).unwrap();
     let lines: Vec<String> = base.lines().map(str::to_string).collect();
     let numeric: Vec<usize> = (0..lines.len())
-        .filter(|&i| {
-            !lines[i].starts_with('#') && lines[i].contains(" = ") && !lines[i].contains('"')
-        })
+        .filter(|&i| !lines[i].starts_with('#') && lines[i].contains(" = ") && !lines[i].contains('"'))
         .collect();
     runner(5000)
         .run(
@@ -218,11 +211,7 @@ fn robot_parser_on_mutated_files() {
                     }
                     Err(e) => {
                         let msg = e.to_string();
-                        prop_assert!(
-                            msg.starts_with("mutated.toml: ") && !msg.contains('\n'),
-                            "{}",
-                            msg
-                        );
+                        prop_assert!(msg.starts_with("mutated.toml: ") && !msg.contains('\n'), "{}", msg);
                     }
                 }
                 Ok(())
@@ -244,8 +233,7 @@ fn ik_on_reachable_centre_with_arbitrary_x_axis() {
                 proptest::array::uniform3(-1.0f64..1.0),
             ),
             |(x, y, z)| {
-                let m =
-                    Matrix3::from_columns(&[Vector3::from(x), Vector3::from(y), Vector3::from(z)]);
+                let m = Matrix3::from_columns(&[Vector3::from(x), Vector3::from(y), Vector3::from(z)]);
                 if let Ok(pose) = Pose::from_parts(Vector3::new(0.4, 0.1, 0.5), m) {
                     check_ik(&robot, &pose);
                 }

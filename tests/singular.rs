@@ -26,23 +26,10 @@ fn label(l: &str) -> Branch {
 /// Every returned solution is finite and reproduces `target`.
 fn assert_fk_exact(r: &Robot, target: &Pose, sols: &IkSolutions) {
     for s in sols.solutions.iter().flatten() {
-        assert!(
-            s.q.iter().all(|v| v.is_finite()),
-            "branch {}: {:?}",
-            s.branch,
-            s.q
-        );
+        assert!(s.q.iter().all(|v| v.is_finite()), "branch {}: {:?}", s.branch, s.q);
         let (dp, dr) = fk(r, &s.q).unwrap().distance(target);
-        assert!(
-            dp <= tol::FK_POSITION,
-            "branch {}: position error {dp:e}",
-            s.branch
-        );
-        assert!(
-            dr <= tol::FK_ROTATION,
-            "branch {}: rotation error {dr:e}",
-            s.branch
-        );
+        assert!(dp <= tol::FK_POSITION, "branch {}: position error {dp:e}", s.branch);
+        assert!(dr <= tol::FK_ROTATION, "branch {}: rotation error {dr:e}", s.branch);
     }
 }
 
@@ -202,10 +189,7 @@ fn elbow_folded_exact() {
     let r = robot();
     let q = [0.2, 0.4, stretched_q3(&r) + PI, 0.3, 0.6, -0.2];
     let (_, sols) = ik_of(&r, &q);
-    let front: Vec<_> = [label("1"), label("2")]
-        .iter()
-        .filter_map(|b| sols.get(*b))
-        .collect();
+    let front: Vec<_> = [label("1"), label("2")].iter().filter_map(|b| sols.get(*b)).collect();
     assert_eq!(front.len(), 2);
     assert!(front.iter().all(|s| s.singularity.elbow));
 }
@@ -270,11 +254,7 @@ fn all_singularities_at_once() {
     // q1 is free here and ikpath keeps atan2(Cy, Cx) of a centre ~1e-17 m off the axis, so the
     // wrist of the returned solution need not be the (singular) wrist of q: only the shoulder and
     // the elbow flags are implied by the pose.
-    assert!(sols
-        .solutions
-        .iter()
-        .flatten()
-        .all(|s| s.singularity.shoulder));
+    assert!(sols.solutions.iter().flatten().all(|s| s.singularity.shoulder));
     for b in ["1", "2"] {
         assert!(sols.get(label(b)).unwrap().singularity.elbow, "{b}");
     }
@@ -289,12 +269,7 @@ fn limits_hit_exactly() {
     let r = robot();
     let lim = *r.limits();
     // q3 = 60 deg upper limit, q1 = -132 deg lower limit, q5 = 100 deg.
-    for (joint, value) in [
-        (2, lim[2].max),
-        (0, lim[0].min),
-        (4, lim[4].max),
-        (1, lim[1].min),
-    ] {
+    for (joint, value) in [(2, lim[2].max), (0, lim[0].min), (4, lim[4].max), (1, lim[1].min)] {
         for (delta, inside) in [(0.0, true), (-1e-12, true), (1e-9, false)] {
             let mut q = [0.1, 0.2, -0.3, 0.4, 0.5, 0.6];
             let towards_out = if value == lim[joint].max { 1.0 } else { -1.0 };
@@ -313,10 +288,7 @@ fn limits_hit_exactly() {
                 .flatten()
                 .find(|s| same_joints(&s.q, &q, 1e-9))
                 .unwrap();
-            assert_eq!(
-                sols.within_limits(&r, LimitSet::Table1)[s.branch.index()],
-                inside
-            );
+            assert_eq!(sols.within_limits(&r, LimitSet::Table1)[s.branch.index()], inside);
             let v = r.limit_violations(&q, LimitSet::Table1);
             if inside {
                 assert!(v.is_empty());
@@ -363,11 +335,7 @@ fn non_finite_and_huge_inputs() {
     // Huge joint values are finite inputs: FK is periodic, IK recovers the wrapped angles.
     let q = [1e6, -2e5, 3e4, 0.1, 0.2, 0.3];
     let (_, sols) = ik_of(&r, &q);
-    assert!(sols
-        .solutions
-        .iter()
-        .flatten()
-        .any(|s| same_joints(&s.q, &q, 1e-6)));
+    assert!(sols.solutions.iter().flatten().any(|s| same_joints(&s.q, &q, 1e-6)));
     let _ = Matrix3::<f64>::identity();
 }
 
@@ -434,11 +402,7 @@ fn two_pi_copies_match_brute_force() {
                     .filter(|k| limits[i].contains(q[i] + *k as f64 * 2.0 * PI))
                     .count()
             };
-            assert_eq!(
-                copies.len(),
-                count(3) * count(5),
-                "q4 {q4} q6 {q6}: {copies:?}"
-            );
+            assert_eq!(copies.len(), count(3) * count(5), "q4 {q4} q6 {q6}: {copies:?}");
             assert_eq!(copies[0], q);
             let p = fk(&wide, &q).unwrap();
             for (i, c) in copies.iter().enumerate() {

@@ -6,17 +6,16 @@
 // Index loops mirror the formulas they check (dense matrices, finite differences).
 #![allow(clippy::needless_range_loop)]
 
+use clarabel::solver::SupportedConeT::ZeroConeT as ClarabelZero;
+use ikpath::error::Error;
 use ikpath::kinematics::{fk, ik, Branch, Pose};
 use ikpath::robot::{JointLimit, Joints, LimitSet, Robot};
 use ikpath::smooth::problem::{assemble, to_dense, SampleKind, WindowLimits, WindowProblem, WindowSample};
-use ikpath::error::Error;
 use ikpath::smooth::{
-    reconfigurations, smooth, solve_window, write_csv, LinearSolver, SampleRole, SmoothResult, SmoothSettings,
-    Status,
+    reconfigurations, smooth, solve_window, write_csv, LinearSolver, SampleRole, SmoothResult, SmoothSettings, Status,
 };
 use ikpath::timing::Timing;
 use ikpath::tol;
-use clarabel::solver::SupportedConeT::ZeroConeT as ClarabelZero;
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngSeed, TestRunner};
 
@@ -50,8 +49,14 @@ fn runner(default_cases: u32) -> TestRunner {
 // ---------------------------------------------------------------------------------------------
 
 fn rest_to_rest(n: usize, h: f64, d: f64, velocity: Option<f64>) -> WindowProblem {
-    let pin = |v: f64| WindowSample { reference: [v, 0.0, 0.0, 0.0, 0.0, 0.0], kind: SampleKind::Fixed };
-    let free = WindowSample { reference: [0.0; 6], kind: SampleKind::Free };
+    let pin = |v: f64| WindowSample {
+        reference: [v, 0.0, 0.0, 0.0, 0.0, 0.0],
+        kind: SampleKind::Fixed,
+    };
+    let free = WindowSample {
+        reference: [0.0; 6],
+        kind: SampleKind::Free,
+    };
     let mut samples = vec![pin(0.0); 3];
     samples.extend(vec![free; n - 6]);
     samples.extend(vec![pin(d); 3]);
@@ -111,21 +116,36 @@ fn velocity_limited_rest_to_rest_touches_the_limit() {
     let sol = solve_window(&rest_to_rest(n, h, d, Some(vmax)), &SmoothSettings::default()).unwrap();
     assert_eq!(sol.status, Status::Solved);
     let q = sol.joints.unwrap();
-    let peak = q.windows(2).map(|w| ((w[1][0] - w[0][0]) / h).abs()).fold(0.0, f64::max);
-    assert!(peak <= vmax * (1.0 + tol::SMOOTH_RATE_SLACK), "peak {peak} > limit {vmax}");
+    let peak = q
+        .windows(2)
+        .map(|w| ((w[1][0] - w[0][0]) / h).abs())
+        .fold(0.0, f64::max);
+    assert!(
+        peak <= vmax * (1.0 + tol::SMOOTH_RATE_SLACK),
+        "peak {peak} > limit {vmax}"
+    );
     assert!(peak >= vmax * (1.0 - 1e-4), "limit not active: peak {peak} < {vmax}");
     let tol = 1.875 * d * h / tp;
-    assert!(quintic_error(&q, d) > 2.0 * tol, "the limited solution should differ from the quintic");
+    assert!(
+        quintic_error(&q, d) > 2.0 * tol,
+        "the limited solution should differ from the quintic"
+    );
 }
 
 #[test]
 fn infeasible_window_is_a_status() {
     // D = 1 rad in ~0.2 s at 0.1 rad/s: impossible.
     let w = rest_to_rest(21, 0.01, 1.0, Some(0.1));
-    assert_eq!(solve_window(&w, &SmoothSettings::default()).unwrap().status, Status::Infeasible);
+    assert_eq!(
+        solve_window(&w, &SmoothSettings::default()).unwrap().status,
+        Status::Infeasible
+    );
     // A velocity limit of exactly 0 is a valid (infeasible) program, not a panic or an error.
     let w = rest_to_rest(21, 0.01, 1.0, Some(0.0));
-    assert_eq!(solve_window(&w, &SmoothSettings::default()).unwrap().status, Status::Infeasible);
+    assert_eq!(
+        solve_window(&w, &SmoothSettings::default()).unwrap().status,
+        Status::Infeasible
+    );
     // An iteration limit is a status too.
     let mut s = SmoothSettings::default();
     s.solver.max_iter = 1;
@@ -152,15 +172,30 @@ fn assembly_matches_a_dense_reference() {
         SampleKind::Tracking { jacobian: j },
         SampleKind::Fixed,
     ];
-    let samples: Vec<_> = kinds.iter().enumerate().map(|(k, &kind)| WindowSample { reference: at(k as f64), kind }).collect();
+    let samples: Vec<_> = kinds
+        .iter()
+        .enumerate()
+        .map(|(k, &kind)| WindowSample {
+            reference: at(k as f64),
+            kind,
+        })
+        .collect();
     let n = samples.len();
     let limits = WindowLimits {
         position: robot.limits_for(LimitSet::Table1),
         velocity: robot.max_velocity().copied(),
         acceleration: robot.max_acceleration().copied(),
     };
-    let settings = SmoothSettings { deviation_weight: 0.3, jerk_weight: 2.0, ..SmoothSettings::default() };
-    let w = WindowProblem { h: 0.05, samples: samples.clone(), limits };
+    let settings = SmoothSettings {
+        deviation_weight: 0.3,
+        jerk_weight: 2.0,
+        ..SmoothSettings::default()
+    };
+    let w = WindowProblem {
+        h: 0.05,
+        samples: samples.clone(),
+        limits,
+    };
     let prog = assemble(&w, &settings).unwrap();
     // CSC well-formed: sorted rows, P upper triangular.
     for m in [&prog.p, &prog.a] {
@@ -175,7 +210,10 @@ fn assembly_matches_a_dense_reference() {
             assert_eq!(pd[r][c], 0.0, "P not upper triangular at ({r},{c})");
         }
     }
-    assert!(prog.p.colptr.windows(2).all(|w| w[1] - w[0] <= 1), "lifted P is diagonal");
+    assert!(
+        prog.p.colptr.windows(2).all(|w| w[1] - w[0] <= 1),
+        "lifted P is diagonal"
+    );
     // Dense reference: the objective written on positions, kappa (wj |D3 u|^2 + wd |E (u - rho)|^2),
     // evaluated with dense third-difference matrices at random points, against 1/2 x'Px + c'x + const
     // at the lifted point x = scaled(q).
@@ -217,11 +255,17 @@ fn assembly_matches_a_dense_reference() {
                 }
             }
         }
-        assert!(((quad + lin + constant) - direct).abs() <= 1e-9 * direct.abs().max(1.0), "{} vs {direct}", quad + lin + constant);
+        assert!(
+            ((quad + lin + constant) - direct).abs() <= 1e-9 * direct.abs().max(1.0),
+            "{} vs {direct}",
+            quad + lin + constant
+        );
         // The lifted point satisfies every difference definition (zero rows past the pins).
         let ad = to_dense(&prog.a);
         let pins = 6 * samples.iter().filter(|s| s.kind == SampleKind::Fixed).count();
-        let ClarabelZero(zeros) = prog.cones[0] else { panic!("first cone is the zero cone") };
+        let ClarabelZero(zeros) = prog.cones[0] else {
+            panic!("first cone is the zero cone")
+        };
         for row in pins..zeros {
             let sl = prog.b[row] - (0..nv).map(|c| ad[row][c] * x[c]).sum::<f64>();
             assert!(sl.abs() < 1e-9, "difference row {row}: {sl}");
@@ -232,7 +276,9 @@ fn assembly_matches_a_dense_reference() {
     let r: Vec<Joints> = samples.iter().map(|s| s.reference).collect();
     let xr = prog.scaled(&r);
     let ad = to_dense(&prog.a);
-    let slack: Vec<f64> = (0..ad.len()).map(|row| prog.b[row] - (0..nv).map(|c| ad[row][c] * xr[c]).sum::<f64>()).collect();
+    let slack: Vec<f64> = (0..ad.len())
+        .map(|row| prog.b[row] - (0..nv).map(|c| ad[row][c] * xr[c]).sum::<f64>())
+        .collect();
     let mut row = 0;
     for cone in &prog.cones {
         use clarabel::solver::SupportedConeT::*;
@@ -265,7 +311,11 @@ fn assembly_matches_a_dense_reference() {
     let cone_rows = prog.b.len() - 16; // four cones of 4 rows; the first two belong to sample 2
     for k in 0..3 {
         let s = prog.b[cone_rows + 1 + k] - (0..nv).map(|c| ad[cone_rows + 1 + k][c] * xd[c]).sum::<f64>();
-        assert!((s.abs() - want[k].abs()).abs() < 1e-12, "linear row {k}: {s} vs {}", want[k]);
+        assert!(
+            (s.abs() - want[k].abs()).abs() < 1e-12,
+            "linear row {k}: {s} vs {}",
+            want[k]
+        );
         let s = prog.b[cone_rows + 5 + k] - (0..nv).map(|c| ad[cone_rows + 5 + k][c] * xd[c]).sum::<f64>();
         assert!((s.abs() - want[3 + k].abs()).abs() < 1e-12, "angular row {k}");
     }
@@ -276,7 +326,14 @@ fn assembly_matches_a_dense_reference() {
 // ---------------------------------------------------------------------------------------------
 
 /// Poses and joints of `q(t) = c + amp sin(w t + phase)`, `n` points `h` apart.
-fn smooth_reference(robot: &Robot, n: usize, h: f64, c: Joints, amp: Joints, phase: Joints) -> (Vec<Pose>, Vec<Joints>) {
+fn smooth_reference(
+    robot: &Robot,
+    n: usize,
+    h: f64,
+    c: Joints,
+    amp: Joints,
+    phase: Joints,
+) -> (Vec<Pose>, Vec<Joints>) {
     let joints: Vec<Joints> = (0..n)
         .map(|k| std::array::from_fn(|i| c[i] + amp[i] * (k as f64 * h + phase[i]).sin()))
         .collect();
@@ -286,7 +343,10 @@ fn smooth_reference(robot: &Robot, n: usize, h: f64, c: Joints, amp: Joints, pha
 
 fn settings_for(n: usize, h: f64) -> SmoothSettings {
     SmoothSettings {
-        timing: Timing { duration: Some((n - 1) as f64 * h), tool_speed: 0.1 },
+        timing: Timing {
+            duration: Some((n - 1) as f64 * h),
+            tool_speed: 0.1,
+        },
         ..SmoothSettings::default()
     }
 }
@@ -315,19 +375,43 @@ fn quadratic_reference_through_a_null_window_is_unchanged() {
         .collect();
     let poses: Vec<Pose> = joints.iter().map(|q| fk(&robot, q).unwrap()).collect();
     let labels = vec![Branch::PAPER[0]; n];
-    let r = smooth(&robot, LimitSet::Table1, &poses, &joints, &labels, &[31], &settings_for(n, h)).unwrap();
+    let r = smooth(
+        &robot,
+        LimitSet::Table1,
+        &poses,
+        &joints,
+        &labels,
+        &[31],
+        &settings_for(n, h),
+    )
+    .unwrap();
     assert_eq!(r.summary.switches.len(), 1);
     assert_eq!(r.summary.switches[0].status, Status::Solved);
     assert_eq!(r.summary.switches[0].samples, 0);
     assert_eq!(r.trajectory.samples.len(), n);
     for (s, q) in r.trajectory.samples.iter().zip(&joints) {
         for i in 0..6 {
-            assert!((s.q[i] - q[i]).abs() < 1e-6, "{} joint {i}: {} vs {}", s.time, s.q[i], q[i]);
+            assert!(
+                (s.q[i] - q[i]).abs() < 1e-6,
+                "{} joint {i}: {} vs {}",
+                s.time,
+                s.q[i],
+                q[i]
+            );
         }
     }
     assert!(r.summary.verified.limits_ok);
     // And with no reconfiguration at all, the output is the reference, bit for bit.
-    let r = smooth(&robot, LimitSet::Table1, &poses, &joints, &labels, &[], &settings_for(n, h)).unwrap();
+    let r = smooth(
+        &robot,
+        LimitSet::Table1,
+        &poses,
+        &joints,
+        &labels,
+        &[],
+        &settings_for(n, h),
+    )
+    .unwrap();
     assert!(r.trajectory.samples.iter().zip(&joints).all(|(s, q)| s.q == *q));
 }
 
@@ -337,7 +421,11 @@ fn check_result(r: &SmoothResult, joints: &[Joints], at: &[usize], window: usize
     let v = &r.summary.verified;
     assert!(r.summary.all_solved, "{:?}", r.summary.switches);
     assert!(v.velocity_ok && v.acceleration_ok && v.position_ok, "{v:?}");
-    assert!(v.tool_deviation_ok, "tool deviation {} m, {} rad", v.max_tool_position_deviation_m, v.max_tool_orientation_deviation_rad);
+    assert!(
+        v.tool_deviation_ok,
+        "tool deviation {} m, {} rad",
+        v.max_tool_position_deviation_m, v.max_tool_orientation_deviation_rad
+    );
     let samples = &r.trajectory.samples;
     // Every point appears once, in order; reconfiguration samples sit between at - 1 and at.
     let points: Vec<usize> = samples
@@ -362,7 +450,10 @@ fn check_result(r: &SmoothResult, joints: &[Joints], at: &[usize], window: usize
     // Switch end points are the plan's joint vectors (the tool is on the path there).
     for &a in at {
         for p in [a - 1, a] {
-            let s = samples.iter().find(|s| s.role == SampleRole::Tracking { point: p }).unwrap();
+            let s = samples
+                .iter()
+                .find(|s| s.role == SampleRole::Tracking { point: p })
+                .unwrap();
             assert!(s.q.iter().zip(&joints[p - 1]).all(|(x, y)| (x - y).abs() < 1e-7));
         }
     }
@@ -387,7 +478,14 @@ fn check_result(r: &SmoothResult, joints: &[Joints], at: &[usize], window: usize
 fn wrist_flip_switch_is_smoothed_within_every_limit() {
     let robot = Robot::akb_irv1();
     let (n, h) = (80usize, 0.02);
-    let (poses, plan_a) = smooth_reference(&robot, n, h, [0.2, 0.3, -0.3, 1.1, 0.6, 0.2], [0.1, 0.05, 0.05, 0.1, 0.1, 0.2], [0.0, 1.0, 2.0, 0.5, 0.3, 0.0]);
+    let (poses, plan_a) = smooth_reference(
+        &robot,
+        n,
+        h,
+        [0.2, 0.3, -0.3, 1.1, 0.6, 0.2],
+        [0.1, 0.05, 0.05, 0.1, 0.1, 0.2],
+        [0.0, 1.0, 2.0, 0.5, 0.3, 0.0],
+    );
     let a = branch_of(&robot, &poses[0], &plan_a[0]).unwrap();
     let b = a.flipped();
     let k_switch = 40usize; // 1-based arrival point
@@ -407,7 +505,10 @@ fn wrist_flip_switch_is_smoothed_within_every_limit() {
     // The duration search is tight: one sample fewer does not solve.
     let m = r.summary.switches[0].samples;
     if m > r.summary.switches[0].lower_bound_samples {
-        let fewer = SmoothSettings { max_reconfiguration_samples: m - 1, ..settings.clone() };
+        let fewer = SmoothSettings {
+            max_reconfiguration_samples: m - 1,
+            ..settings.clone()
+        };
         let r2 = smooth(&robot, LimitSet::Table1, &poses, &joints, &labels, &at, &fewer).unwrap();
         assert!(!r2.summary.switches[0].status.is_solved());
         assert!(!r2.summary.all_solved);
@@ -439,7 +540,14 @@ fn two_close_switches_share_the_path_without_overlap() {
     // second may not reach back past the first's arrival point.
     let robot = Robot::akb_irv1();
     let (n, h) = (90usize, 0.02);
-    let (poses, plan_a) = smooth_reference(&robot, n, h, [0.2, 0.3, -0.3, 1.1, 0.6, 0.2], [0.1, 0.05, 0.05, 0.1, 0.1, 0.2], [0.0, 1.0, 2.0, 0.5, 0.3, 0.0]);
+    let (poses, plan_a) = smooth_reference(
+        &robot,
+        n,
+        h,
+        [0.2, 0.3, -0.3, 1.1, 0.6, 0.2],
+        [0.1, 0.05, 0.05, 0.1, 0.1, 0.2],
+        [0.0, 1.0, 2.0, 0.5, 0.3, 0.0],
+    );
     let a = branch_of(&robot, &poses[0], &plan_a[0]).unwrap();
     let mut joints = plan_a.clone();
     let mut labels = vec![a; n];
@@ -470,17 +578,31 @@ fn random_switching_plans_hold_every_limit() {
         .run(&strategy, |(offset, amp, phase, elbow, k_switch)| {
             let (n, h) = (80usize, 0.02);
             // Around a pose with the wrist bent (q5 away from 0) and q4 large enough for a flip.
-            let c = [0.2 + offset[0], 0.3 + offset[1] * 0.5, -0.3 + offset[2] * 0.5, 1.2 + offset[3] * 0.3, 0.7 + offset[4], offset[5]];
+            let c = [
+                0.2 + offset[0],
+                0.3 + offset[1] * 0.5,
+                -0.3 + offset[2] * 0.5,
+                1.2 + offset[3] * 0.3,
+                0.7 + offset[4],
+                offset[5],
+            ];
             let (poses, plan_a) = smooth_reference(&robot, n, h, c, amp, phase);
             let limits = if elbow { LimitSet::Survey } else { LimitSet::Table1 };
             prop_assume!(plan_a.iter().all(|q| robot.within_limits(q, limits)));
-            let Some(a) = branch_of(&robot, &poses[0], &plan_a[0]) else { return Ok(()) };
-            prop_assume!(plan_a.iter().zip(&poses).all(|(q, p)| branch_of(&robot, p, q) == Some(a)));
+            let Some(a) = branch_of(&robot, &poses[0], &plan_a[0]) else {
+                return Ok(());
+            };
+            prop_assume!(plan_a
+                .iter()
+                .zip(&poses)
+                .all(|(q, p)| branch_of(&robot, p, q) == Some(a)));
             let b = if elbow { Branch::ALL[a.index() ^ 1] } else { a.flipped() };
             let mut joints = plan_a.clone();
             let mut labels = vec![a; n];
             for k in k_switch - 1..n {
-                let Some(s) = ik(&robot, &poses[k]).unwrap().get(b).copied() else { return Ok(()) };
+                let Some(s) = ik(&robot, &poses[k]).unwrap().get(b).copied() else {
+                    return Ok(());
+                };
                 prop_assume!(robot.within_limits(&s.q, limits));
                 joints[k] = s.q;
                 labels[k] = b;
@@ -502,14 +624,25 @@ fn random_switching_plans_hold_every_limit() {
         })
         .unwrap();
     let w = worst.get();
-    eprintln!("worst true-FK deviation / bound: position {:.4}, orientation {:.4}", w.0, w.1);
+    eprintln!(
+        "worst true-FK deviation / bound: position {:.4}, orientation {:.4}",
+        w.0, w.1
+    );
 }
 
 #[test]
 fn hopeless_settings_give_a_status_not_a_panic() {
     // A robot that can barely move: the reconfiguration never fits in the allowed samples.
     let akb = Robot::akb_irv1();
-    let slow = Robot::new("slow", "test", *akb.dh(), *akb.limits(), Some([1e-3; 6]), Some([1e-2; 6])).unwrap();
+    let slow = Robot::new(
+        "slow",
+        "test",
+        *akb.dh(),
+        *akb.limits(),
+        Some([1e-3; 6]),
+        Some([1e-2; 6]),
+    )
+    .unwrap();
     let (n, h) = (40usize, 0.02);
     let (poses, plan_a) = smooth_reference(&akb, n, h, [0.2, 0.3, -0.3, 1.1, 0.6, 0.2], [0.0; 6], [0.0; 6]);
     let a = branch_of(&akb, &poses[0], &plan_a[0]).unwrap();
@@ -519,7 +652,10 @@ fn hopeless_settings_give_a_status_not_a_panic() {
         joints[k] = ik(&akb, &poses[k]).unwrap().get(a.flipped()).unwrap().q;
         labels[k] = a.flipped();
     }
-    let settings = SmoothSettings { max_reconfiguration_samples: 30, ..settings_for(n, h) };
+    let settings = SmoothSettings {
+        max_reconfiguration_samples: 30,
+        ..settings_for(n, h)
+    };
     let r = smooth(&slow, LimitSet::Table1, &poses, &joints, &labels, &[21], &settings).unwrap();
     let s = &r.summary.switches[0];
     assert!(!s.status.is_solved(), "{s:?}");
@@ -541,10 +677,11 @@ fn hopeless_settings_give_a_status_not_a_panic() {
 fn faer_backend_is_refused_without_the_feature_and_accepted_with_it() {
     let mut s = SmoothSettings::default();
     s.solver.linear_solver = LinearSolver::Faer;
+    let with_feature = cfg!(feature = "faer-sparse");
     match s.validate() {
-        Ok(()) => assert!(cfg!(feature = "faer-sparse"), "faer accepted without the feature"),
+        Ok(()) => assert!(with_feature, "faer accepted without the feature"),
         Err(Error::InvalidSetting { field, value, .. }) => {
-            assert!(!cfg!(feature = "faer-sparse"), "faer refused with the feature");
+            assert!(!with_feature, "faer refused with the feature");
             assert_eq!(field, "solver.linear_solver");
             assert_eq!(value, "faer");
         }
@@ -616,7 +753,14 @@ fn qdldl_and_faer_give_the_same_window_solution() {
     // ... and a wrist-flip switch smoothed end to end (tool-deviation cones, every limit).
     let robot = Robot::akb_irv1();
     let (n, h) = (80usize, 0.02);
-    let (poses, plan_a) = smooth_reference(&robot, n, h, [0.2, 0.3, -0.3, 1.1, 0.6, 0.2], [0.1, 0.05, 0.05, 0.1, 0.1, 0.2], [0.0, 1.0, 2.0, 0.5, 0.3, 0.0]);
+    let (poses, plan_a) = smooth_reference(
+        &robot,
+        n,
+        h,
+        [0.2, 0.3, -0.3, 1.1, 0.6, 0.2],
+        [0.1, 0.05, 0.05, 0.1, 0.1, 0.2],
+        [0.0, 1.0, 2.0, 0.5, 0.3, 0.0],
+    );
     let a = branch_of(&robot, &poses[0], &plan_a[0]).unwrap();
     let mut joints = plan_a.clone();
     let mut labels = vec![a; n];
@@ -640,6 +784,12 @@ fn qdldl_and_faer_give_the_same_window_solution() {
         .zip(&rf.trajectory.samples)
         .flat_map(|(a, b)| (0..6).map(move |i| (a.q[i] - b.q[i]).abs()))
         .fold(0.0, f64::max);
-    eprintln!("wrist flip, qdldl vs faer: {} samples each, max joint difference {worst:.3e} rad", rq.trajectory.samples.len());
-    assert!(worst <= SmoothSettings::default().solver.tol_gap_rel.sqrt() * std::f64::consts::PI, "{worst:.3e}");
+    eprintln!(
+        "wrist flip, qdldl vs faer: {} samples each, max joint difference {worst:.3e} rad",
+        rq.trajectory.samples.len()
+    );
+    assert!(
+        worst <= SmoothSettings::default().solver.tol_gap_rel.sqrt() * std::f64::consts::PI,
+        "{worst:.3e}"
+    );
 }

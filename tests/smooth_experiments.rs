@@ -308,7 +308,10 @@ fn random_paths() {
     // survey, points 53-56, q4 at 17.8 rad/s^2 against 17.45 next to two jumps). Those are counted,
     // must be `Infeasible` (not a numerical failure), and must stay rare.
     let robot = Robot::akb_irv1();
-    let s = SmoothSettings { max_reconfiguration_samples: 300, ..SmoothSettings::default() };
+    let s = SmoothSettings {
+        max_reconfiguration_samples: 300,
+        ..SmoothSettings::default()
+    };
     let (mut feasible, mut switches, mut unsolved) = (0, 0, 0);
     for limits in [LimitSet::Survey, LimitSet::Table1] {
         for seed in 0..10 {

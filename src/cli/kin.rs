@@ -135,7 +135,13 @@ pub fn ik(a: IkArgs) -> Result<ExitCode> {
                 Some(q) => q.map(|v| format!("{:8.3}", v.to_degrees())).join(" "),
                 None => format!("{:<53}", "unreachable"),
             };
-            outln!("{:<6} {:<18} {}  {}", e.label, b.describe(), q, if e.within_limits { "yes" } else { "no" });
+            outln!(
+                "{:<6} {:<18} {}  {}",
+                e.label,
+                b.describe(),
+                q,
+                if e.within_limits { "yes" } else { "no" }
+            );
         }
     }
     Ok(ExitCode::SUCCESS)

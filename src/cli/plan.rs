@@ -144,7 +144,10 @@ pub fn availability(a: AvailabilityArgs) -> Result<ExitCode> {
     } else {
         outln!(
             "path {}  robot {}  limits {}  points {}",
-            out.path, out.robot, out.limits, out.points
+            out.path,
+            out.robot,
+            out.limits,
+            out.points
         );
         outln!("label  available points (runs)");
         for (b, r) in &out.runs {

@@ -39,7 +39,10 @@ pub struct RunArgs {
 }
 
 fn commit() -> Option<String> {
-    let out = std::process::Command::new("git").args(["rev-parse", "HEAD"]).output().ok()?;
+    let out = std::process::Command::new("git")
+        .args(["rev-parse", "HEAD"])
+        .output()
+        .ok()?;
     out.status
         .success()
         .then(|| String::from_utf8_lossy(&out.stdout).trim().to_string())
@@ -55,7 +58,11 @@ pub fn reproduce(a: ReproduceArgs) -> Result<ExitCode> {
         commit: commit(),
     };
     let files = run_reproduce(&settings)?;
-    eprintln!("ikpath: wrote {} files; the report is {}", files.len(), a.out.join("REPORT.md").display());
+    eprintln!(
+        "ikpath: wrote {} files; the report is {}",
+        files.len(),
+        a.out.join("REPORT.md").display()
+    );
     Ok(ExitCode::SUCCESS)
 }
 
@@ -69,6 +76,10 @@ pub fn run(a: RunArgs) -> Result<ExitCode> {
         ..ReproduceSettings::default()
     };
     let files = run_file(&a.file, &settings)?;
-    eprintln!("ikpath: wrote {} files; the report is {}", files.len(), a.out.join("REPORT.md").display());
+    eprintln!(
+        "ikpath: wrote {} files; the report is {}",
+        files.len(),
+        a.out.join("REPORT.md").display()
+    );
     Ok(ExitCode::SUCCESS)
 }

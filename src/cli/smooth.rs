@@ -297,7 +297,12 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
         let v = &out.verified;
         outln!(
             "path {}  strategy {}  points {}  reconfigurations {}  step {:.6} s  samples {}",
-            out.path, out.strategy, out.points, out.reconfigurations, out.h, out.samples
+            out.path,
+            out.strategy,
+            out.points,
+            out.reconfigurations,
+            out.h,
+            out.samples
         );
         outln!(
             "duration {:.4} s (nominal {:.4} s, added {:.4} s)  all solved {}  limits ok {}",
@@ -309,7 +314,8 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
         );
         outln!(
             "max tool deviation {:.3e} m, {:.3e} rad",
-            v.max_tool_position_deviation_m, v.max_tool_orientation_deviation_rad
+            v.max_tool_position_deviation_m,
+            v.max_tool_orientation_deviation_rad
         );
         outln!("at     from to   added s   status          iters attempts solve ms");
         for sw in &out.switches {

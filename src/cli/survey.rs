@@ -330,7 +330,10 @@ fn print_human(s: &Summary) -> Result<()> {
         let one = &s.exactly_one[set];
         outln!(
             "{:>8}{:>8}{:>9}{:>9}",
-            any["4"], any["8"], one["4"].total, one["8"].total
+            any["4"],
+            any["8"],
+            one["4"].total,
+            one["8"].total
         );
     }
     for (set, one) in &s.exactly_one {
@@ -350,7 +353,12 @@ fn print_human(s: &Summary) -> Result<()> {
         }
         outln!(
             "{:<7}{:>12}{:>12}{:>12}{:>12}{:>12}",
-            "config", "paper none", "ours none", "paper lim", "ours survey", "ours table1"
+            "config",
+            "paper none",
+            "ours none",
+            "paper lim",
+            "ours survey",
+            "ours table1"
         );
         let f = |v: Option<u64>| v.map_or("-".to_string(), |v| v.to_string());
         for r in &p.rows {

@@ -227,6 +227,9 @@ mod tests {
             assert_eq!(b.flipped().flipped(), b);
             assert_eq!(b.config(), b.flipped().config());
         }
-        assert_eq!(Branch::PAPER.map(|b| b.describe()), ["front-above", "front-below", "rear-above", "rear-below"]);
+        assert_eq!(
+            Branch::PAPER.map(|b| b.describe()),
+            ["front-above", "front-below", "rear-above", "rear-below"]
+        );
     }
 }

@@ -302,11 +302,7 @@ pub(crate) fn ik_unchecked(robot: &Robot, pose: &Pose) -> IkSolutions {
             wrap(-theta5 - dh[4].offset),
             wrap(theta6 + PI - dh[5].offset),
         ];
-        out[arm] = Some(IkSolution {
-            branch,
-            q,
-            singularity,
-        });
+        out[arm] = Some(IkSolution { branch, q, singularity });
         out[arm + 4] = Some(IkSolution {
             branch: branch.flipped(),
             q: flip,
@@ -386,11 +382,7 @@ fn atan2_core(y: f64, x: f64) -> f64 {
     let den = if swapped { ay } else { ax };
     // Above 0.66 (as Cephes) reduce to pi/4 + atan((num - den) / (num + den)): no extra division.
     let reduced = num > 0.66 * den;
-    let t = if reduced {
-        (num - den) / (num + den)
-    } else {
-        num / den
-    };
+    let t = if reduced { (num - den) / (num + den) } else { num / den };
     let z = t * t;
     let p = (((P[0] * z + P[1]) * z + P[2]) * z + P[3]) * z + P[4];
     let q = ((((z + Q[0]) * z + Q[1]) * z + Q[2]) * z + Q[3]) * z + Q[4];
@@ -400,16 +392,8 @@ fn atan2_core(y: f64, x: f64) -> f64 {
     } else {
         t + w
     };
-    let a = if swapped {
-        (FRAC_PI_2 - a) + MOREBITS
-    } else {
-        a
-    };
-    let a = if x < 0.0 {
-        (PI - a) + 2.0 * MOREBITS
-    } else {
-        a
-    };
+    let a = if swapped { (FRAC_PI_2 - a) + MOREBITS } else { a };
+    let a = if x < 0.0 { (PI - a) + 2.0 * MOREBITS } else { a };
     if y < 0.0 {
         -a
     } else {
@@ -504,10 +488,7 @@ mod tests {
                 "atan2({y:e}, {x:e}) = {f:e} vs {g:e}"
             );
         }
-        assert!(
-            worst < 4.0 * f64::EPSILON,
-            "worst relative difference {worst:e}"
-        );
+        assert!(worst < 4.0 * f64::EPSILON, "worst relative difference {worst:e}");
         let t = (std::f64::consts::PI / 8.0).tan();
         for (y, x) in [
             (0.0, 1.0),
@@ -529,9 +510,7 @@ mod tests {
         ] {
             let (f, g) = (atan2(y, x), y.atan2(x));
             assert!(
-                f == g
-                    || (f - g).abs() <= 4.0 * f64::EPSILON * g.abs()
-                    || (f.is_nan() && g.is_nan()),
+                f == g || (f - g).abs() <= 4.0 * f64::EPSILON * g.abs() || (f.is_nan() && g.is_nan()),
                 "atan2({y:e}, {x:e}) = {f:e} vs {g:e}"
             );
         }

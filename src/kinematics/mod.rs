@@ -8,7 +8,7 @@ mod pose;
 
 pub use branch::{Branch, Elbow, Shoulder, Wrist};
 pub use fk::{fk, fk_frames, fk_matrix, jacobian};
-pub use ik::{expand_copies, ik, IkSolution, IkSolutions, Singularity};
 #[allow(unused_imports)]
 pub(crate) use ik::ik_unchecked;
+pub use ik::{expand_copies, ik, IkSolution, IkSolutions, Singularity};
 pub use pose::{Pose, PoseRecord};

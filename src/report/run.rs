@@ -9,10 +9,10 @@ use serde::Serialize;
 use super::scenario::{PathSource, Scenario};
 use crate::candidates::Availability;
 use crate::error::Result;
+use crate::kinematics::fk;
 use crate::path::random::{random_path, RandomPathSettings};
 use crate::path::{experiments, io, Path};
 use crate::plan::registry::{StrategyKind, StrategyOptions};
-use crate::kinematics::fk;
 use crate::plan::{plan, Cost, Criterion, Exact, Metrics, Plan, PlanSettings, Problem};
 use crate::smooth::{smooth_plan, SmoothSettings, SmoothSummary, Trajectory};
 
@@ -197,8 +197,7 @@ fn run_path(
         (None, None) => unreachable!("a single scenario has a path or availability"),
     };
     let availability_time_s = t0.elapsed().as_secs_f64();
-    let plan_settings =
-        PlanSettings::for_robot(&scenario.robot, scenario.limits, scenario.criterion, time_step)?;
+    let plan_settings = PlanSettings::for_robot(&scenario.robot, scenario.limits, scenario.criterion, time_step)?;
     let mut smoothing = settings.smoothing.clone();
     smoothing.timing = scenario.timing;
     let options = StrategyOptions::default();
@@ -230,12 +229,19 @@ fn run_path(
                     if scenario.smoothing.enabled && p.metrics.feasible && availability.has_joints() =>
                 {
                     Some(
-                        smooth_plan(&scenario.robot, scenario.limits, path.poses(), p, &availability, &smoothing)
-                            .map(|r| SmoothOutcome {
-                                summary: r.summary,
-                                trajectory: r.trajectory,
-                            })
-                            .map_err(|e| e.to_string()),
+                        smooth_plan(
+                            &scenario.robot,
+                            scenario.limits,
+                            path.poses(),
+                            p,
+                            &availability,
+                            &smoothing,
+                        )
+                        .map(|r| SmoothOutcome {
+                            summary: r.summary,
+                            trajectory: r.trajectory,
+                        })
+                        .map_err(|e| e.to_string()),
                     )
                 }
                 _ => None,

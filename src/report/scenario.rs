@@ -319,23 +319,34 @@ impl Scenario {
                 (None, None) => unreachable!("exactly one source is set"),
             };
             let full = count(&format!("{key}.count"), r.count, 1)?;
-            let quick = count(&format!("{key}.quick_count"), r.quick_count.unwrap_or(r.count.min(5)), 1)?;
+            let quick = count(
+                &format!("{key}.quick_count"),
+                r.quick_count.unwrap_or(r.count.min(5)),
+                1,
+            )?;
             if quick > full {
-                return Err(err(format!(
-                    "path.{key}.quick_count = {quick} exceeds count = {full}"
-                )));
+                return Err(err(format!("path.{key}.quick_count = {quick} exceeds count = {full}")));
             }
             let points = points_count(&format!("{key}.points"), r.points)?;
             if key == "random" {
-                PathSource::Random { seed: r.seed, count: full, quick_count: quick, points }
+                PathSource::Random {
+                    seed: r.seed,
+                    count: full,
+                    quick_count: quick,
+                    points,
+                }
             } else {
-                PathSource::RandomAvailability { seed: r.seed, count: full, quick_count: quick, points }
+                PathSource::RandomAvailability {
+                    seed: r.seed,
+                    count: full,
+                    quick_count: quick,
+                    points,
+                }
             }
         };
         if p.points.is_some() && p.experiment.is_none() {
             return Err(err(
-                "path.points applies to experiment sources only (random suites use random.points)"
-                    .into(),
+                "path.points applies to experiment sources only (random suites use random.points)".into(),
             ));
         }
         let timing = f.timing.unwrap_or_default();
@@ -389,11 +400,7 @@ impl Scenario {
             if let Some(other) = out.iter().find(|o| o.name == s.name) {
                 return Err(Error::InputFile {
                     path: f.display().to_string(),
-                    message: format!(
-                        "scenario name '{}' is also used by {}",
-                        s.name,
-                        other.file.display()
-                    ),
+                    message: format!("scenario name '{}' is also used by {}", s.name, other.file.display()),
                 });
             }
             out.push(s);

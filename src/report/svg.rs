@@ -216,12 +216,7 @@ pub fn joint_plot(
             reason: "no samples to draw".into(),
         });
     }
-    let t_max = before
-        .iter()
-        .chain(after)
-        .map(|s| s.0)
-        .fold(0.0f64, f64::max)
-        .max(1e-6);
+    let t_max = before.iter().chain(after).map(|s| s.0).fold(0.0f64, f64::max).max(1e-6);
     let mut s = String::new();
     {
         let root = SVGBackend::with_string(&mut s, (900, 900)).into_drawing_area();
@@ -259,9 +254,14 @@ pub fn joint_plot(
                     .map_err(draw_err)?;
             }
             chart
-                .draw_series(after.iter().map(|s| (s.0, s.1[j].to_degrees())).collect::<Vec<_>>().windows(2).map(|w| {
-                    PathElement::new(vec![w[0], w[1]], PALETTE[0].stroke_width(2))
-                }))
+                .draw_series(
+                    after
+                        .iter()
+                        .map(|s| (s.0, s.1[j].to_degrees()))
+                        .collect::<Vec<_>>()
+                        .windows(2)
+                        .map(|w| PathElement::new(vec![w[0], w[1]], PALETTE[0].stroke_width(2))),
+                )
                 .map_err(draw_err)?;
             chart
                 .draw_series(

@@ -112,7 +112,15 @@ impl Table {
     pub fn markdown(&self) -> String {
         let mut s = String::new();
         let esc = |c: String| c.replace('|', "\\|");
-        let _ = writeln!(s, "| {} |", self.header.iter().map(|h| esc(h.clone())).collect::<Vec<_>>().join(" | "));
+        let _ = writeln!(
+            s,
+            "| {} |",
+            self.header
+                .iter()
+                .map(|h| esc(h.clone()))
+                .collect::<Vec<_>>()
+                .join(" | ")
+        );
         let _ = writeln!(
             s,
             "|{}|",
@@ -138,7 +146,11 @@ impl Table {
             }
         };
         let mut s = String::new();
-        let _ = writeln!(s, "{}", self.header.iter().map(|h| q(h.clone())).collect::<Vec<_>>().join(","));
+        let _ = writeln!(
+            s,
+            "{}",
+            self.header.iter().map(|h| q(h.clone())).collect::<Vec<_>>().join(",")
+        );
         for r in &self.rows {
             let _ = writeln!(s, "{}", r.iter().map(|c| q(c.render(""))).collect::<Vec<_>>().join(","));
         }

@@ -210,8 +210,15 @@ fn robot_section(md: &mut String, robot: &Robot) {
         robot.source()
     );
     let mut t = Table::new(&[
-        "joint", "a (m)", "α (deg)", "d (m)", "offset (deg)", "Table 1 min..max (deg)", "survey min..max (deg)",
-        "v max (deg/s)*", "a max (deg/s²)*",
+        "joint",
+        "a (m)",
+        "α (deg)",
+        "d (m)",
+        "offset (deg)",
+        "Table 1 min..max (deg)",
+        "survey min..max (deg)",
+        "v max (deg/s)*",
+        "a max (deg/s²)*",
     ]);
     let survey = robot.limits_for(LimitSet::Survey);
     for i in 0..6 {
@@ -224,7 +231,11 @@ fn robot_section(md: &mut String, robot: &Robot) {
             num(r.d, 3),
             num(r.offset.to_degrees(), 1),
             text(format!("{:.0}..{:.0}", l.min.to_degrees(), l.max.to_degrees())),
-            text(format!("{:.0}..{:.0}", survey[i].min.to_degrees(), survey[i].max.to_degrees())),
+            text(format!(
+                "{:.0}..{:.0}",
+                survey[i].min.to_degrees(),
+                survey[i].max.to_degrees()
+            )),
             opt_num(robot.max_velocity().map(|v| v[i].to_degrees()), 0),
             opt_num(robot.max_acceleration().map(|v| v[i].to_degrees()), 0),
         ]);
@@ -248,20 +259,40 @@ fn survey_section(w: &mut Writer, md: &mut String, robot: &Robot, s: &SurveyBund
          position survey at the fixed orientation (roll, pitch, yaw) = ({:.4}, {:.4}, {:.4}) rad; full survey \
          over roll × pitch × yaw with {} × {} × {} samples in −π/2..π/2 (a point counts for a branch only if \
          every orientation is reachable in it within the limits).\n",
-        g.x.min, g.x.max, g.x.samples, g.y.min, g.y.max, g.y.samples, g.z.min, g.z.max, g.z.samples,
-        g.orientation[0], g.orientation[1], g.orientation[2],
-        s.full.settings.roll.samples, s.full.settings.pitch.samples, s.full.settings.yaw.samples
+        g.x.min,
+        g.x.max,
+        g.x.samples,
+        g.y.min,
+        g.y.max,
+        g.y.samples,
+        g.z.min,
+        g.z.max,
+        g.z.samples,
+        g.orientation[0],
+        g.orientation[1],
+        g.orientation[2],
+        s.full.settings.roll.samples,
+        s.full.settings.pitch.samples,
+        s.full.settings.yaw.samples
     );
     for (k, (result, name)) in [(&s.position, "position"), (&s.full, "full")].iter().enumerate() {
         let cmp = paper_comparison(robot, result)?;
         let _ = writeln!(md, "### 2.{} {} ({} survey)\n", k + 1, cmp.table, name);
         let mut t = Table::new(&[
-            "config", "paper: no limits", "ours: none", "paper: with limits", "ours: survey limits",
+            "config",
+            "paper: no limits",
+            "ours: none",
+            "paper: with limits",
+            "ours: survey limits",
             "ours: Table 1 limits",
         ]);
         for row in &cmp.rows {
             t.push(vec![
-                text(format!("{} ({})", row.config, Branch::PAPER[row.config as usize - 1].describe())),
+                text(format!(
+                    "{} ({})",
+                    row.config,
+                    Branch::PAPER[row.config as usize - 1].describe()
+                )),
                 int(row.paper_no_limits),
                 opt_int(row.ours_none.map(|v| v as usize)),
                 int(row.paper_with_limits),
@@ -273,7 +304,10 @@ fn survey_section(w: &mut Writer, md: &mut String, robot: &Robot, s: &SurveyBund
         w.table(&format!("data/survey-{name}-paper"), &t)?;
         let _ = writeln!(md, "Compared columns: {}\n", cmp.columns);
         if !cmp.paper_settings {
-            let _ = writeln!(md, "*This run did not use the paper's grid, so the counts are not comparable with the paper's.*\n");
+            let _ = writeln!(
+                md,
+                "*This run did not use the paper's grid, so the counts are not comparable with the paper's.*\n"
+            );
         }
         for row in &cmp.rows {
             for n in &row.notes {
@@ -286,7 +320,18 @@ fn survey_section(w: &mut Writer, md: &mut String, robot: &Robot, s: &SurveyBund
         let _ = writeln!(md);
         // all 8 branches, the three limit sets, and what the paper does not give
         let mut t = Table::new(&[
-            "limit set", "1", "2", "3", "4", "1f", "2f", "3f", "4f", "any of 4", "any of 8", "only one of 4",
+            "limit set",
+            "1",
+            "2",
+            "3",
+            "4",
+            "1f",
+            "2f",
+            "3f",
+            "4f",
+            "any of 4",
+            "any of 8",
+            "only one of 4",
             "only one of 8",
         ]);
         for c in &result.counts {
@@ -333,10 +378,13 @@ fn survey_section(w: &mut Writer, md: &mut String, robot: &Robot, s: &SurveyBund
 }
 
 fn find<'a>(results: &'a [ScenarioResult], name: &str) -> Option<&'a SingleResult> {
-    results.iter().find(|r| r.scenario.name == name).and_then(|r| match &r.outcome {
-        Outcome::Single(s) => Some(s.as_ref()),
-        Outcome::Suite(_) => None,
-    })
+    results
+        .iter()
+        .find(|r| r.scenario.name == name)
+        .and_then(|r| match &r.outcome {
+            Outcome::Single(s) => Some(s.as_ref()),
+            Outcome::Suite(_) => None,
+        })
 }
 
 fn plan_of(s: &SingleResult, kind: StrategyKind) -> Option<&Plan> {
@@ -401,7 +449,10 @@ fn paper_section(w: &mut Writer, md: &mut String, robot: &Robot, results: &[Scen
     );
     // Table 5
     let _ = writeln!(md, "## 4. Table 5 and the selected sequences\n");
-    let _ = writeln!(md, "### 4.1 Availability on Experiment 1 (n = 1000): the paper's Table 5 beside ours\n");
+    let _ = writeln!(
+        md,
+        "### 4.1 Availability on Experiment 1 (n = 1000): the paper's Table 5 beside ours\n"
+    );
     let cols = [
         ("exp1-n1000-table1-c4", "ours: Table 1"),
         ("exp1-n1000-survey-c4", "ours: survey limits"),
@@ -429,7 +480,10 @@ fn paper_section(w: &mut Writer, md: &mut String, robot: &Robot, results: &[Scen
         }
         t.push(row);
     }
-    let mut row = vec![text("uncovered"), text(paper5.map_or("—".into(), |p| runs_text(&p.availability.uncovered())))];
+    let mut row = vec![
+        text("uncovered"),
+        text(paper5.map_or("—".into(), |p| runs_text(&p.availability.uncovered()))),
+    ];
     for (name, _) in cols {
         row.push(find(results, name).map_or(Cell::Missing, |s| text(runs_text(&s.availability.uncovered()))));
     }
@@ -449,7 +503,13 @@ fn paper_section(w: &mut Writer, md: &mut String, robot: &Robot, results: &[Scen
         message: e.to_string(),
     })?;
     let _ = writeln!(md, "### 4.2 The paper's selected sequences beside ours\n");
-    let mut t = Table::new(&["experiment", "source", "sequence (blocks)", "switches", "label switches"]);
+    let mut t = Table::new(&[
+        "experiment",
+        "source",
+        "sequence (blocks)",
+        "switches",
+        "label switches",
+    ]);
     for p in &seqs.experiments {
         let paper_seq = p
             .sequence
@@ -534,12 +594,25 @@ fn scenario_section(w: &mut Writer, md: &mut String, r: &ScenarioResult, s: &Sin
     for (b, rs) in &runs {
         let _ = write!(av, "`{}`: {}; ", b, runs_text(rs));
     }
-    let _ = writeln!(md, "Availability: {}uncovered: {}.\n", av, runs_text(&s.availability.uncovered()));
+    let _ = writeln!(
+        md,
+        "Availability: {}uncovered: {}.\n",
+        av,
+        runs_text(&s.availability.uncovered())
+    );
     w.put(&format!("{stem}/availability.json"), &s.availability.to_json())?;
     // metrics
     let mut t = Table::new(&[
-        "strategy", "feasible", "uncovered points", "label switches", "reconfigurations", "joint travel (rad)",
-        "added time (s)", "peak jerk (rad/s³)", "smoothing", "witness",
+        "strategy",
+        "feasible",
+        "uncovered points",
+        "label switches",
+        "reconfigurations",
+        "joint travel (rad)",
+        "added time (s)",
+        "peak jerk (rad/s³)",
+        "smoothing",
+        "witness",
     ]);
     for sr in &s.strategies {
         let name = sr.strategy.name();
@@ -550,7 +623,11 @@ fn scenario_section(w: &mut Writer, md: &mut String, r: &ScenarioResult, s: &Sin
             Ok(p) => {
                 let m = &p.metrics;
                 let (added, jerk, status) = match &sr.smoothing {
-                    None => (Cell::Missing, Cell::Missing, text(if sc.smoothing.enabled { "not applicable" } else { "off" })),
+                    None => (
+                        Cell::Missing,
+                        Cell::Missing,
+                        text(if sc.smoothing.enabled { "not applicable" } else { "off" }),
+                    ),
                     Some(Err(e)) => (Cell::Missing, Cell::Missing, text(format!("error: {e}"))),
                     Some(Ok(o)) => {
                         let added: f64 = o.summary.switches.iter().map(|x| x.added_duration).sum();
@@ -585,13 +662,20 @@ fn scenario_section(w: &mut Writer, md: &mut String, r: &ScenarioResult, s: &Sin
                     added,
                     jerk,
                     status,
-                    text(if witness.is_empty() { "—".into() } else { witness.join("; ") }),
+                    text(if witness.is_empty() {
+                        "—".into()
+                    } else {
+                        witness.join("; ")
+                    }),
                 ]);
                 w.put(&format!("{stem}/plans/{name}.json"), &json(&PlanRecord::new(p))?)?;
                 if let Some(Ok(o)) = &sr.smoothing {
                     let mut csv = Vec::new();
                     crate::smooth::write_csv(&o.trajectory, &mut csv)?;
-                    w.put(&format!("{stem}/trajectories/{name}.csv"), &String::from_utf8_lossy(&csv))?;
+                    w.put(
+                        &format!("{stem}/trajectories/{name}.csv"),
+                        &String::from_utf8_lossy(&csv),
+                    )?;
                     w.put(&format!("{stem}/smoothing/{name}.json"), &json(&o.summary)?)?;
                 }
             }
@@ -600,9 +684,16 @@ fn scenario_section(w: &mut Writer, md: &mut String, r: &ScenarioResult, s: &Sin
     let _ = writeln!(md, "{}", t.markdown());
     w.table(&format!("{stem}/metrics"), &t)?;
     // figures
-    let plans: Vec<Plan> = s.strategies.iter().filter_map(|x| x.plan.as_ref().ok().cloned()).collect();
+    let plans: Vec<Plan> = s
+        .strategies
+        .iter()
+        .filter_map(|x| x.plan.as_ref().ok().cloned())
+        .collect();
     let fig = format!("figures/{}-availability.svg", sc.name);
-    w.put(&fig, &svg::availability_plot(&s.availability, &plans, &format!("{}: availability and plans", sc.name))?)?;
+    w.put(
+        &fig,
+        &svg::availability_plot(&s.availability, &plans, &format!("{}: availability and plans", sc.name))?,
+    )?;
     let mut figs = vec![format!("[availability and plans]({fig})")];
     for sr in &s.strategies {
         if !matches!(sr.strategy, StrategyKind::Exact | StrategyKind::Paper) {
@@ -625,7 +716,16 @@ fn scenario_section(w: &mut Writer, md: &mut String, r: &ScenarioResult, s: &Sin
             let f = format!("figures/{}-joints-{}.svg", sc.name, sr.strategy.name());
             w.put(
                 &f,
-                &svg::joint_plot(&before, &after, &times, &format!("{}: {} plan (dots) and smoothed trajectory (line)", sc.name, sr.strategy.name()))?,
+                &svg::joint_plot(
+                    &before,
+                    &after,
+                    &times,
+                    &format!(
+                        "{}: {} plan (dots) and smoothed trajectory (line)",
+                        sc.name,
+                        sr.strategy.name()
+                    ),
+                )?,
             )?;
             figs.push(format!("[joints, {}]({f})", sr.strategy.name()));
         }
@@ -701,12 +801,23 @@ fn suite_section(w: &mut Writer, md: &mut String, suites: &[&ScenarioResult]) ->
         );
         let cmp: Vec<Comparison> = compare_suite(&s.entries, sc.criterion);
         let mut t = Table::new(&[
-            "baseline", "wins", "ties", "losses", "not run", "mean savings", "max savings", "total savings",
+            "baseline",
+            "wins",
+            "ties",
+            "losses",
+            "not run",
+            "mean savings",
+            "max savings",
+            "total savings",
             "extra uncovered",
         ]);
         for c in &cmp {
             let total: i64 = c.savings.iter().sum();
-            let mean = if c.savings.is_empty() { None } else { Some(total as f64 / c.savings.len() as f64) };
+            let mean = if c.savings.is_empty() {
+                None
+            } else {
+                Some(total as f64 / c.savings.len() as f64)
+            };
             t.push(vec![
                 text(&c.baseline),
                 int(c.wins),
@@ -719,7 +830,14 @@ fn suite_section(w: &mut Writer, md: &mut String, suites: &[&ScenarioResult]) ->
                 int(c.extra_uncovered),
             ]);
             let f = format!("figures/{}-savings-{}.svg", sc.name, c.baseline);
-            w.put(&f, &svg::histogram(&c.savings, &format!("switches saved by exact vs {}", c.baseline), "paths")?)?;
+            w.put(
+                &f,
+                &svg::histogram(
+                    &c.savings,
+                    &format!("switches saved by exact vs {}", c.baseline),
+                    "paths",
+                )?,
+            )?;
         }
         let _ = writeln!(md, "{}", t.markdown());
         w.table(&format!("data/{}/comparison", sc.name), &t)?;
@@ -733,7 +851,10 @@ fn suite_section(w: &mut Writer, md: &mut String, suites: &[&ScenarioResult]) ->
         );
         // per path
         let mut header = vec!["seed".to_string(), "uncoverable points".to_string()];
-        let kinds: Vec<StrategyKind> = s.entries.first().map_or(Vec::new(), |e| e.metrics.iter().map(|(k, _)| *k).collect());
+        let kinds: Vec<StrategyKind> = s
+            .entries
+            .first()
+            .map_or(Vec::new(), |e| e.metrics.iter().map(|(k, _)| *k).collect());
         for k in &kinds {
             header.push(format!("{} switches", k.name()));
             header.push(format!("{} uncovered", k.name()));
@@ -825,12 +946,27 @@ fn timings(w: &mut Writer, survey: Option<&SurveyBundle>, results: &[ScenarioRes
         env.total_s
     );
     if let Some(s) = survey {
-        let _ = writeln!(md, "Surveys: position {:.3} s, full {:.3} s (all three limit sets).\n", s.times_s.0, s.times_s.1);
+        let _ = writeln!(
+            md,
+            "Surveys: position {:.3} s, full {:.3} s (all three limit sets).\n",
+            s.times_s.0, s.times_s.1
+        );
     }
-    let mut tab = Table::new(&["scenario", "total (s)", "availability (s)", "strategy", "plan (ms)", "smoothing (s)"]);
+    let mut tab = Table::new(&[
+        "scenario",
+        "total (s)",
+        "availability (s)",
+        "strategy",
+        "plan (ms)",
+        "smoothing (s)",
+    ]);
     for sc in &t.scenarios {
         if sc.strategies.is_empty() {
-            tab.push(vec![text(&sc.scenario), num(sc.total_s, 3), opt_num(sc.availability_s, 3)]);
+            tab.push(vec![
+                text(&sc.scenario),
+                num(sc.total_s, 3),
+                opt_num(sc.availability_s, 3),
+            ]);
         }
         for st in &sc.strategies {
             tab.push(vec![

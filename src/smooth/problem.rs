@@ -19,7 +19,9 @@
 //! **Objective.** `kappa (w_jerk sum_t sum_i j_{i,t}^2 + w_dev sum_{tracking t} sum_i (u_i(t) -
 //! rho_i(t))^2)`, `rho` the scaled reference, `kappa = 1 / J0` with `J0` the jerk term at a smooth
 //! guess (see [`ConicProgram::objective_scale`]), and `sigma = sqrt(J0 / w_jerk)`, so that the
-//! optimum is O(1) and `P`'s jerk entries are 2.
+//! jerk term of the objective is O(1) at the guess and `P`'s jerk entries are 2. The reported objective
+//! omits the constant `w_dev sum rho^2` term of the deviation, so it can be large and negative; the
+//! solver's gap tolerances are relative to it.
 //!
 //! **Constraints**, in this row order (the cone list follows it):
 //! 1. `ZeroCone`: fixed samples equal their reference (boundary states and the switch end points),
