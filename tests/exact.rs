@@ -21,27 +21,12 @@ use ikpath::plan::exact::{Cost, Exact, ExactStatus};
 use ikpath::plan::graph::{LayeredGraph, Node};
 use ikpath::plan::{plan, Criterion, Metrics, PlanSettings, Problem, Strategy as PlanStrategy};
 use proptest::prelude::*;
-use proptest::test_runner::{Config, RngSeed, TestRunner};
+
+mod common;
+use common::runner;
 
 /// Relative tolerance between two summation orders of one travel total (a few ulps per term).
 const SUM_ORDER: f64 = 1e-9;
-
-fn runner(default_cases: u32) -> TestRunner {
-    let cases = std::env::var("IKPATH_CASES")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(default_cases);
-    let seed = std::env::var("IKPATH_SEED")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(0x1c9a_7e55u64);
-    TestRunner::new(Config {
-        cases,
-        rng_seed: RngSeed::Fixed(seed),
-        failure_persistence: None,
-        ..Config::default()
-    })
-}
 
 /// A random instance: availability plus settings.
 #[derive(Debug, Clone)]

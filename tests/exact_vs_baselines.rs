@@ -18,27 +18,12 @@ use ikpath::plan::{plan, Criterion, Exact, Metrics, PlanSettings, Problem, Strat
 use ikpath::robot::{LimitSet, Robot};
 use ikpath::timing::Timing;
 use proptest::prelude::*;
-use proptest::test_runner::{Config, RngSeed, TestRunner};
+
+mod common;
+use common::runner;
 
 /// Relative tolerance between two summation orders of one travel total.
 const SUM_ORDER: f64 = 1e-9;
-
-fn runner(default_cases: u32) -> TestRunner {
-    let cases = std::env::var("IKPATH_CASES")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(default_cases);
-    let seed = std::env::var("IKPATH_SEED")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(0x1c9a_7e55u64);
-    TestRunner::new(Config {
-        cases,
-        rng_seed: RngSeed::Fixed(seed),
-        failure_persistence: None,
-        ..Config::default()
-    })
-}
 
 /// The baselines, and whether each is expected to cover every coverable point. `nearest` needs
 /// joint values, so it runs only where the availability has them.

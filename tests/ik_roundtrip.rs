@@ -7,24 +7,10 @@ use ikpath::kinematics::{fk, ik, Branch, IkSolution, IkSolutions, Pose};
 use ikpath::robot::{wrap, JointLimit, LimitSet, Robot};
 use ikpath::tol;
 use proptest::prelude::*;
-use proptest::test_runner::{Config, RngSeed, TestCaseError, TestRunner};
+use proptest::test_runner::TestCaseError;
 
-fn runner(default_cases: u32) -> TestRunner {
-    let cases = std::env::var("IKPATH_CASES")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(default_cases);
-    let seed = std::env::var("IKPATH_SEED")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(0x1c9a_7e55u64);
-    TestRunner::new(Config {
-        cases,
-        rng_seed: RngSeed::Fixed(seed),
-        failure_persistence: None,
-        ..Config::default()
-    })
-}
+mod common;
+use common::runner;
 
 fn within(limits: &[JointLimit; 6]) -> impl Strategy<Value = [f64; 6]> {
     let r = |l: JointLimit| l.min..=l.max;

@@ -13,24 +13,10 @@ use ikpath::candidates::Availability;
 use ikpath::path::{experiments, io};
 use ikpath::report::scenario::Scenario;
 use proptest::prelude::*;
-use proptest::test_runner::{Config, RngSeed, TestCaseError, TestRunner};
+use proptest::test_runner::TestCaseError;
 
-fn runner(default_cases: u32) -> TestRunner {
-    let cases = std::env::var("IKPATH_CASES")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(default_cases);
-    let seed = std::env::var("IKPATH_SEED")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(0x1c9a_7e55u64);
-    TestRunner::new(Config {
-        cases,
-        rng_seed: RngSeed::Fixed(seed),
-        failure_persistence: None,
-        ..Config::default()
-    })
-}
+mod common;
+use common::runner;
 
 fn root() -> &'static FsPath {
     FsPath::new(env!("CARGO_MANIFEST_DIR"))

@@ -10,24 +10,9 @@ use ikpath::robot::Robot;
 use ikpath::tol;
 use nalgebra::{Matrix3, Vector3};
 use proptest::prelude::*;
-use proptest::test_runner::{Config, RngSeed, TestRunner};
 
-fn runner(default_cases: u32) -> TestRunner {
-    let cases = std::env::var("IKPATH_CASES")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(default_cases);
-    let seed = std::env::var("IKPATH_SEED")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(0x1c9a_7e55u64);
-    TestRunner::new(Config {
-        cases,
-        rng_seed: RngSeed::Fixed(seed),
-        failure_persistence: None,
-        ..Config::default()
-    })
-}
+mod common;
+use common::runner;
 
 /// Any f64, weighted towards the awkward ones.
 fn any_f64() -> impl Strategy<Value = f64> {

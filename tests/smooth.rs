@@ -17,23 +17,11 @@ use ikpath::smooth::{
 use ikpath::timing::Timing;
 use ikpath::tol;
 use proptest::prelude::*;
-use proptest::test_runner::{Config, RngSeed, TestRunner};
 
-fn runner(default_cases: u32) -> TestRunner {
-    let cases = std::env::var("IKPATH_CASES")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(default_cases);
-    let seed = std::env::var("IKPATH_SEED")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(0x5e00_7e55u64);
-    TestRunner::new(Config {
-        cases,
-        rng_seed: RngSeed::Fixed(seed),
-        failure_persistence: None,
-        ..Config::default()
-    })
+mod common;
+
+fn runner(default_cases: u32) -> proptest::test_runner::TestRunner {
+    common::runner_seeded(default_cases, 0x5e00_7e55)
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -10,24 +10,9 @@ use ikpath::survey::{
     bit, merge, read_csv, survey, survey_full, survey_position, Axis, Shard, SurveyKind, SurveyResult, SurveySettings,
 };
 use proptest::prelude::*;
-use proptest::test_runner::{Config, RngSeed, TestRunner};
 
-fn runner(default_cases: u32) -> TestRunner {
-    let cases = std::env::var("IKPATH_CASES")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(default_cases);
-    let seed = std::env::var("IKPATH_SEED")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(0x1c9a_7e55u64);
-    TestRunner::new(Config {
-        cases,
-        rng_seed: RngSeed::Fixed(seed),
-        failure_persistence: None,
-        ..Config::default()
-    })
-}
+mod common;
+use common::runner;
 
 /// The unoptimised survey: every grid point, every orientation, plain `ik` and `expand_copies`.
 fn reference(kind: SurveyKind, robot: &Robot, s: &SurveySettings) -> Vec<(u64, u32)> {
