@@ -180,7 +180,9 @@ pub(crate) fn ik_unchecked(robot: &Robot, pose: &Pose) -> IkSolutions {
 
     // Stage 1: geometry. Pair k holds (y, x) of an output angle: 0 = q1 (front), 1..3 = |beta| per
     // shoulder, then per arm a: 3 + 4a + (0: theta2, 1: theta4, 2: theta5, 3: theta6).
-    let mut ys = [0.0f64; ANGLES];
+    // Lanes that stay unused (the padding lane, an unreachable shoulder's) hold (1, 1), an ordinary
+    // argument, so that they do not send the whole batch through the per-lane fix-up of `atan2_batch`.
+    let mut ys = [1.0f64; ANGLES];
     let mut xs = [1.0f64; ANGLES];
     ys[0] = cy;
     xs[0] = cx;
