@@ -15,7 +15,7 @@ use ikpath::path::{experiments, io, Path};
 use ikpath::plan::registry::{StrategyKind, StrategyOptions};
 use ikpath::plan::{plan as run_plan, Block, Criterion, PlanSettings, Problem, Switch};
 use ikpath::robot::{LimitSet, Robot};
-use ikpath::timing::{continuity_bound, Timing};
+use ikpath::timing::Timing;
 
 use super::output::{outln, print_json};
 
@@ -176,24 +176,23 @@ struct PlanOut {
 /// `ikpath plan`.
 pub fn plan(a: PlanArgs) -> Result<ExitCode> {
     let robot = a.path.load_robot()?;
-    let mut settings = PlanSettings {
-        criterion: a.criterion,
-        wrap: PlanSettings::wrap_for(&robot, a.path.limits),
-        ..PlanSettings::default()
-    };
-    let av = match &a.availability {
+    let (av, dt) = match &a.availability {
         Some(f) => {
             if a.path.has_path() {
                 bail!("--availability excludes --experiment and --path");
             }
-            Availability::read_json(f)?
+            (Availability::read_json(f)?, None)
         }
         None => {
             let path = a.path.load_path()?;
-            settings.continuity = continuity_bound(&robot, Timing::default().time_step(&path)?)?;
-            Availability::compute(&robot, &path, a.path.limits, a.path.candidates)?
+            let dt = Timing::default().time_step(&path)?;
+            (
+                Availability::compute(&robot, &path, a.path.limits, a.path.candidates)?,
+                Some(dt),
+            )
         }
     };
+    let settings = PlanSettings::for_robot(&robot, a.path.limits, a.criterion, dt)?;
     let home: [f64; 6] = match &a.home {
         None => [0.0; 6],
         Some(v) => match v.as_slice().try_into() {

@@ -19,7 +19,7 @@ use ikpath::plan::registry::{StrategyKind, StrategyOptions};
 use ikpath::plan::{evaluate, plan as run_plan, Block, Criterion, Plan, PlanSettings, Problem};
 use ikpath::robot::LimitSet;
 use ikpath::smooth::{smooth_plan, write_csv, SmoothSettings, Status, Verified};
-use ikpath::timing::{continuity_bound, Timing};
+use ikpath::timing::Timing;
 
 use super::output::{outln, print_json};
 use super::plan::PathArgs;
@@ -208,12 +208,7 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
     }
     settings.validate()?;
     let h = settings.timing.time_step(&path)?;
-    let plan_settings = PlanSettings {
-        criterion: a.criterion,
-        wrap: PlanSettings::wrap_for(&robot, a.path.limits),
-        continuity: continuity_bound(&robot, h)?,
-        ..PlanSettings::default()
-    };
+    let plan_settings = PlanSettings::for_robot(&robot, a.path.limits, a.criterion, Some(h))?;
     let av = Availability::compute(&robot, &path, a.path.limits, a.path.candidates)?;
     let home: [f64; 6] = match &a.home {
         None => [0.0; 6],
