@@ -181,13 +181,21 @@ pub fn paper_comparison(robot: &Robot, result: &SurveyResult) -> Result<PaperCom
                 ours(LimitSet::Table1, row.config),
             );
             let mut notes = Vec::new();
-            let pct = |a: u64, b: u64| if b == 0 { f64::INFINITY } else { 100.0 * (a as f64 - b as f64) / b as f64 };
+            let relative = |a: u64, b: u64| -> String {
+                if b == 0 {
+                    "the paper has none".into()
+                } else if a < b {
+                    format!("{:.1}% fewer than the paper", 100.0 * (b - a) as f64 / b as f64)
+                } else {
+                    format!("{:.1}% more than the paper", 100.0 * (a - b) as f64 / b as f64)
+                }
+            };
             if let Some(n) = none {
                 if n != row.no_limits {
                     notes.push(format!(
-                        "no limits: ours {n} vs paper {} ({:+.1}% of the paper's)",
+                        "no limits: ours {n} vs paper {} ({})",
                         row.no_limits,
-                        pct(n, row.no_limits)
+                        relative(n, row.no_limits)
                     ));
                 }
                 if row.with_limits > n {
@@ -200,9 +208,9 @@ pub fn paper_comparison(robot: &Robot, result: &SurveyResult) -> Result<PaperCom
             if let Some(v) = survey {
                 if v != row.with_limits {
                     notes.push(format!(
-                        "survey limits: ours {v} vs paper {} ({:+.1}% of the paper's)",
+                        "survey limits: ours {v} vs paper {} ({})",
                         row.with_limits,
-                        pct(v, row.with_limits)
+                        relative(v, row.with_limits)
                     ));
                 }
                 if none == Some(v) {
