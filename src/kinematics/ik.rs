@@ -341,7 +341,9 @@ fn atan2_batch(ys: &[f64; ANGLES], xs: &[f64; ANGLES], out: &mut [f64; ANGLES]) 
 #[inline(always)]
 fn ordinary(y: f64, x: f64) -> bool {
     let (ax, ay) = (x.abs(), y.abs());
-    ax > 0.0 && ay > 0.0 && ax < f64::INFINITY && ay < f64::INFINITY
+    // Non-short-circuit `&`: four compares and no branch, so the lane loop vectorises (with `&&`
+    // it compiled to a chain of branches that cost a fifth of the whole IK call).
+    (ax > 0.0) & (ay > 0.0) & (ax < f64::INFINITY) & (ay < f64::INFINITY)
 }
 
 /// `atan2(y, x)` in `(-pi, pi]`, a few ulps from the correctly rounded value: the Cephes `atan`
