@@ -7,13 +7,13 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use super::scenario::{PathSource, Scenario};
-use crate::candidates::Availability;
+use crate::candidates::{runs_of, Availability, Run};
 use crate::error::Result;
 use crate::kinematics::fk;
 use crate::path::random::{random_path, RandomPathSettings};
 use crate::path::{experiments, io, Path};
 use crate::plan::registry::{StrategyKind, StrategyOptions};
-use crate::plan::{plan, Cost, Criterion, Exact, Metrics, Plan, PlanSettings, Problem};
+use crate::plan::{evaluate, plan, Cost, Criterion, Exact, Metrics, Plan, PlanSettings, Problem};
 use crate::smooth::{smooth_plan, SmoothSettings, SmoothSummary, Trajectory};
 
 /// How scenarios are run. Plain data with `Default`.
@@ -25,9 +25,11 @@ pub struct RunSettings {
     pub smoothing: SmoothSettings,
 }
 
-/// The smoothing of one plan.
+/// The smoothing of one covered stretch of a plan (the whole path when the plan is feasible).
 #[derive(Debug, Clone)]
 pub struct SmoothOutcome {
+    /// The stretch of path points, 1-based inclusive.
+    pub stretch: Run,
     /// The deterministic summary (per switch: added duration, status, verified maxima).
     pub summary: SmoothSummary,
     /// The trajectory.
@@ -41,9 +43,10 @@ pub struct StrategyResult {
     pub strategy: StrategyKind,
     /// Its plan, or why it could not plan (for example `nearest` without joint values).
     pub plan: std::result::Result<Plan, String>,
-    /// The smoothing, where it ran (feasible plan with joint values, smoothing enabled), or why it
-    /// could not run.
-    pub smoothing: Option<std::result::Result<SmoothOutcome, String>>,
+    /// The smoothing, where it ran (a plan with joint values, smoothing enabled): one outcome per
+    /// covered stretch of at least 2 points, each timed and smoothed on its own (an infeasible plan
+    /// cannot be followed across its uncovered points), or why it could not run.
+    pub smoothing: Option<std::result::Result<Vec<SmoothOutcome>, String>>,
     /// For the exact planner: the optimal cost its dynamic programme certifies (primary count,
     /// weighted joint travel), a correctness witness beside the metrics.
     pub witness: Option<Cost>,
@@ -225,25 +228,9 @@ fn run_path(
             };
             let t = Instant::now();
             let smoothed = match (&planned, &path) {
-                (Ok(p), Some(path))
-                    if scenario.smoothing.enabled && p.metrics.feasible && availability.has_joints() =>
-                {
-                    Some(
-                        smooth_plan(
-                            &scenario.robot,
-                            scenario.limits,
-                            path.poses(),
-                            p,
-                            &availability,
-                            &smoothing,
-                        )
-                        .map(|r| SmoothOutcome {
-                            summary: r.summary,
-                            trajectory: r.trajectory,
-                        })
-                        .map_err(|e| e.to_string()),
-                    )
-                }
+                (Ok(p), Some(path)) if scenario.smoothing.enabled && availability.has_joints() => Some(
+                    smooth_stretches(scenario, path, p, &availability, &plan_settings, &smoothing),
+                ),
                 _ => None,
             };
             StrategyResult {
@@ -265,6 +252,46 @@ fn run_path(
         strategies,
         availability_time_s,
     })
+}
+
+/// Smooths every covered stretch (at least 2 points) of a plan on its own.
+fn smooth_stretches(
+    scenario: &Scenario,
+    path: &Path,
+    plan: &Plan,
+    availability: &Availability,
+    settings: &PlanSettings,
+    smoothing: &SmoothSettings,
+) -> std::result::Result<Vec<SmoothOutcome>, String> {
+    let covered: Vec<bool> = plan.choice.iter().map(|c| c.is_some()).collect();
+    let mut out = Vec::new();
+    for stretch in runs_of(&covered).into_iter().filter(|r| r.len() >= 2) {
+        let range = stretch.first - 1..stretch.last;
+        let sub_av = Availability::new(availability.set(), availability.points()[range.clone()].to_vec())
+            .map_err(|e| e.to_string())?;
+        let choice = plan.choice[range.clone()].to_vec();
+        let metrics = evaluate(&sub_av, settings, &choice).map_err(|e| e.to_string())?;
+        let sub_plan = Plan {
+            strategy: plan.strategy.clone(),
+            choice,
+            metrics,
+        };
+        let r = smooth_plan(
+            &scenario.robot,
+            scenario.limits,
+            &path.poses()[range],
+            &sub_plan,
+            &sub_av,
+            smoothing,
+        )
+        .map_err(|e| e.to_string())?;
+        out.push(SmoothOutcome {
+            stretch,
+            summary: r.summary,
+            trajectory: r.trajectory,
+        });
+    }
+    Ok(out)
 }
 
 /// Worst FK residual of a plan's joint values against the path: (metres, radians).

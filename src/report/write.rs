@@ -629,18 +629,36 @@ fn scenario_section(w: &mut Writer, md: &mut String, r: &ScenarioResult, s: &Sin
                         text(if sc.smoothing.enabled { "not applicable" } else { "off" }),
                     ),
                     Some(Err(e)) => (Cell::Missing, Cell::Missing, text(format!("error: {e}"))),
-                    Some(Ok(o)) => {
-                        let added: f64 = o.summary.switches.iter().map(|x| x.added_duration).sum();
-                        let peak = o.summary.verified.max_abs_jerk.iter().copied().fold(0.0, f64::max);
-                        let solved = o.summary.switches.iter().filter(|x| x.status.is_solved()).count();
+                    Some(Ok(pieces)) if pieces.is_empty() => (
+                        Cell::Missing,
+                        Cell::Missing,
+                        text("no covered stretch of 2 or more points"),
+                    ),
+                    Some(Ok(pieces)) => {
+                        let switches: Vec<_> = pieces.iter().flat_map(|o| &o.summary.switches).collect();
+                        let added: f64 = switches.iter().map(|x| x.added_duration).sum();
+                        let solved = switches.iter().filter(|x| x.status.is_solved()).count();
+                        let peak = pieces
+                            .iter()
+                            .flat_map(|o| o.summary.verified.max_abs_jerk)
+                            .fold(0.0, f64::max);
+                        let ok = pieces.iter().all(|o| o.summary.verified.limits_ok);
+                        let scope = if pieces.len() == 1 && pieces[0].stretch.len() == s.availability.len() {
+                            String::new()
+                        } else {
+                            let runs: Vec<String> = pieces
+                                .iter()
+                                .map(|o| format!("{}-{}", o.stretch.first, o.stretch.last))
+                                .collect();
+                            format!(" (covered stretches {})", runs.join(", "))
+                        };
                         (
                             num(added, 3),
                             num(peak, 1),
                             text(format!(
-                                "{}/{} solved, limits {}",
-                                solved,
-                                o.summary.switches.len(),
-                                if o.summary.verified.limits_ok { "ok" } else { "VIOLATED" }
+                                "{solved}/{} solved, limits {}{scope}",
+                                switches.len(),
+                                if ok { "ok" } else { "VIOLATED" }
                             )),
                         )
                     }
@@ -669,14 +687,21 @@ fn scenario_section(w: &mut Writer, md: &mut String, r: &ScenarioResult, s: &Sin
                     }),
                 ]);
                 w.put(&format!("{stem}/plans/{name}.json"), &json(&PlanRecord::new(p))?)?;
-                if let Some(Ok(o)) = &sr.smoothing {
-                    let mut csv = Vec::new();
-                    crate::smooth::write_csv(&o.trajectory, &mut csv)?;
-                    w.put(
-                        &format!("{stem}/trajectories/{name}.csv"),
-                        &String::from_utf8_lossy(&csv),
-                    )?;
-                    w.put(&format!("{stem}/smoothing/{name}.json"), &json(&o.summary)?)?;
+                if let Some(Ok(pieces)) = &sr.smoothing {
+                    for o in pieces {
+                        let file = if pieces.len() == 1 && o.stretch.len() == s.availability.len() {
+                            name.to_string()
+                        } else {
+                            format!("{name}-{}-{}", o.stretch.first, o.stretch.last)
+                        };
+                        let mut csv = Vec::new();
+                        crate::smooth::write_csv(&o.trajectory, &mut csv)?;
+                        w.put(
+                            &format!("{stem}/trajectories/{file}.csv"),
+                            &String::from_utf8_lossy(&csv),
+                        )?;
+                        w.put(&format!("{stem}/smoothing/{file}.json"), &json(&o.summary)?)?;
+                    }
                 }
             }
         }
@@ -699,7 +724,13 @@ fn scenario_section(w: &mut Writer, md: &mut String, r: &ScenarioResult, s: &Sin
         if !matches!(sr.strategy, StrategyKind::Exact | StrategyKind::Paper) {
             continue;
         }
-        if let (Ok(p), Some(Ok(o)), Some(dt)) = (&sr.plan, &sr.smoothing, s.time_step) {
+        let whole = match &sr.smoothing {
+            Some(Ok(pieces)) if pieces.len() == 1 && pieces[0].stretch.len() == s.availability.len() => {
+                Some(&pieces[0])
+            }
+            _ => None,
+        };
+        if let (Ok(p), Some(o), Some(dt)) = (&sr.plan, whole, s.time_step) {
             let before: Vec<(f64, [f64; 6])> = p
                 .joints(&s.availability)
                 .iter()
