@@ -14,10 +14,12 @@ use std::hint::black_box;
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use ikpath::kinematics::{fk, ik, Pose};
 use ikpath::robot::Robot;
-use rs_opw_kinematics::glam::{DMat3, DQuat, DVec3};
 use rs_opw_kinematics::kinematic_traits::{Kinematics, Pose as OpwPose};
 use rs_opw_kinematics::kinematics_impl::OPWKinematics;
-use rs_opw_kinematics::parameters::opw_kinematics::Parameters;
+
+#[path = "../tests/common/opw.rs"]
+mod opw;
+use opw::{opw_parameters, to_opw};
 
 const POSES: usize = 1000;
 
@@ -30,31 +32,6 @@ impl Rng {
         self.0 ^= self.0 >> 27;
         (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
     }
-}
-
-/// The AKB-IRV1 in OPW parameters (derivation and proof: `tests/opw_crosscheck.rs`).
-fn opw_parameters(robot: &Robot) -> Parameters {
-    let dh = robot.dh();
-    Parameters {
-        a1: dh[0].a,
-        a2: -dh[2].a,
-        b: 0.0,
-        c1: dh[0].d,
-        c2: dh[1].a,
-        c3: dh[3].d,
-        c4: dh[5].d,
-        offsets: [0.0, -PI / 2.0, -PI / 2.0, PI, 0.0, 0.0],
-        sign_corrections: [1, -1, -1, 1, 1, 1],
-        dof: 6,
-    }
-}
-
-fn to_opw(p: &Pose) -> OpwPose {
-    let cols: [f64; 9] = p.rotation.matrix().as_slice().try_into().unwrap();
-    OpwPose::from_parts(
-        DVec3::new(p.position.x, p.position.y, p.position.z),
-        DQuat::from_mat3(&DMat3::from_cols_array(&cols)),
-    )
 }
 
 fn bench_ik(c: &mut Criterion) {

@@ -7,44 +7,11 @@
 
 use std::time::Instant;
 
-use ikpath::candidates::{Availability, Candidate, CandidateSet};
-use ikpath::kinematics::Branch;
-use ikpath::plan::{graph::LayeredGraph, Criterion, Exact, PlanSettings, Problem};
+use ikpath::plan::{graph::LayeredGraph, Exact, Problem};
 
-/// The same generator as `benches/plan.rs`: 8 branches per point, smooth joint values with a
-/// seeded ripple, so that some steps exceed the continuity bound.
-fn instance(n: usize) -> Availability {
-    let mut state = 0x9e37_79b9_7f4a_7c15u64;
-    let mut next = move || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-    };
-    let points = (0..n)
-        .map(|i| {
-            let t = i as f64 * 1e-3;
-            Branch::ALL
-                .iter()
-                .map(|&b| {
-                    let k = b.index() as f64;
-                    let q = std::array::from_fn(|j| (t * (1.0 + j as f64) + k).sin() * 2.0 + 0.01 * next());
-                    Candidate { branch: b, q: Some(q) }
-                })
-                .collect()
-        })
-        .collect();
-    Availability::new(CandidateSet::All8, points).expect("valid synthetic availability")
-}
-
-fn settings() -> PlanSettings {
-    PlanSettings {
-        criterion: Criterion::Reconfiguration,
-        weights: [1.0, 1.0, 1.0, 0.5, 0.5, 0.5],
-        continuity: Some([0.02; 6]),
-        wrap: [false, false, false, true, false, true],
-    }
-}
+#[path = "../benches/support/plan_instance.rs"]
+mod plan_instance;
+use plan_instance::{instance, settings};
 
 fn vm_hwm() -> String {
     std::fs::read_to_string("/proc/self/status")

@@ -24,39 +24,16 @@ use ikpath::kinematics::{fk, ik, Pose};
 use ikpath::robot::{wrap, Robot};
 use ikpath::tol;
 use proptest::prelude::*;
-use rs_opw_kinematics::glam::{DMat3, DQuat, DVec3};
+use rs_opw_kinematics::glam::DMat3;
 use rs_opw_kinematics::kinematic_traits::{Kinematics, Pose as OpwPose};
 use rs_opw_kinematics::kinematics_impl::OPWKinematics;
-use rs_opw_kinematics::parameters::opw_kinematics::Parameters;
 
 mod common;
 use common::runner;
 
-/// The OPW parameters of a robot of ikpath's class (all DH offsets 0), per the derivation above.
-fn opw_parameters(robot: &Robot) -> Parameters {
-    let dh = robot.dh();
-    Parameters {
-        a1: dh[0].a,
-        a2: -dh[2].a,
-        b: 0.0,
-        c1: dh[0].d,
-        c2: dh[1].a,
-        c3: dh[3].d,
-        c4: dh[5].d,
-        offsets: [0.0, -PI / 2.0, -PI / 2.0, PI, 0.0, 0.0],
-        sign_corrections: [1, -1, -1, 1, 1, 1],
-        dof: 6,
-    }
-}
-
-fn to_opw(p: &Pose) -> OpwPose {
-    let m = p.rotation.matrix();
-    let cols: [f64; 9] = m.as_slice().try_into().unwrap(); // nalgebra and glam are both column-major
-    OpwPose::from_parts(
-        DVec3::new(p.position.x, p.position.y, p.position.z),
-        DQuat::from_mat3(&DMat3::from_cols_array(&cols)),
-    )
-}
+#[path = "common/opw.rs"]
+mod opw;
+use opw::{opw_parameters, to_opw};
 
 fn from_opw(p: &OpwPose) -> Pose {
     let m = DMat3::from_quat(p.rotation).to_cols_array();
