@@ -185,8 +185,9 @@ fn assembly_matches_a_dense_reference() {
         limits,
     };
     let prog = assemble(&w, &settings).unwrap();
+    let full = prog.full();
     // CSC well-formed: sorted rows, P upper triangular.
-    for m in [&prog.p, &prog.a] {
+    for m in [&prog.p, &full.a] {
         for c in 0..m.n {
             let rows = &m.rowval[m.colptr[c]..m.colptr[c + 1]];
             assert!(rows.windows(2).all(|r| r[0] < r[1]), "unsorted column {c}");
@@ -198,16 +199,10 @@ fn assembly_matches_a_dense_reference() {
             assert_eq!(pd[r][c], 0.0, "P not upper triangular at ({r},{c})");
         }
     }
-    assert!(
-        prog.p.colptr.windows(2).all(|w| w[1] - w[0] <= 1),
-        "lifted P is diagonal"
-    );
-    // Dense reference: the objective written on positions, kappa (wj |D3 u|^2 + wd |E (u - rho)|^2),
-    // evaluated with dense third-difference matrices at random points, against 1/2 x'Px + c'x + const
-    // at the lifted point x = scaled(q).
-    let per = prog.per_joint();
-    let nv = 6 * per;
-    assert_eq!(per, 2 * n - 3);
+    // Dense reference: the objective kappa (wj |D3 u|^2 + wd |E (u - rho)|^2), evaluated with dense
+    // third-difference matrices at random points, against 1/2 x'Px + c'x + const at x = scaled(q).
+    let nv = prog.variables();
+    assert_eq!(nv, 6 * (n + prog.lifted.len()));
     let mut d3 = vec![vec![0.0; n]; n - 3];
     for t in 0..n - 3 {
         for (a, cf) in [-1.0, 3.0, -3.0, 1.0].iter().enumerate() {
@@ -215,6 +210,7 @@ fn assembly_matches_a_dense_reference() {
         }
     }
     let kappa = prog.objective_scale;
+    let pins = 6 * samples.iter().filter(|s| s.kind == SampleKind::Fixed).count();
     for trial in 0..3 {
         let xq: Vec<Joints> = (0..n)
             .map(|k| std::array::from_fn(|i| at(k as f64)[i] + 0.003 * ((k * 7 + i * 3 + trial) % 5) as f64))
@@ -248,27 +244,32 @@ fn assembly_matches_a_dense_reference() {
             "{} vs {direct}",
             quad + lin + constant
         );
-        // The lifted point satisfies every difference definition (zero rows past the pins).
-        let ad = to_dense(&prog.a);
-        let pins = 6 * samples.iter().filter(|s| s.kind == SampleKind::Fixed).count();
-        let ClarabelZero(zeros) = prog.cones[0] else {
-            panic!("first cone is the zero cone")
-        };
-        for row in pins..zeros {
-            let sl = prog.b[row] - (0..nv).map(|c| ad[row][c] * x[c]).sum::<f64>();
-            assert!(sl.abs() < 1e-9, "difference row {row}: {sl}");
+        // The scaled point satisfies every lifted jerk's definition (zero rows past the pins).
+        let res = prog.residuals(&x);
+        for (row, r) in res.iter().enumerate().take(prog.equalities).skip(pins) {
+            assert!(r.abs() < 1e-9, "jerk definition row {row}: {r}");
         }
     }
+    let ClarabelZero(zeros) = full.cones[0] else {
+        panic!("first cone is the zero cone")
+    };
+    assert_eq!(zeros, prog.equalities);
+    // Free samples 3 and 4: stencils 0..=3 touch them, all lifted; P is diagonal on their jerks.
+    assert_eq!(prog.lifted, vec![0, 1, 2, 3]);
+    assert_eq!(prog.equalities, pins + 6 * prog.lifted.len());
     // Constraints at the reference (inside every limit): zero rows vanish, the rest are >= 0,
     // and each cone's slack is (eps, 0, 0, 0).
     let r: Vec<Joints> = samples.iter().map(|s| s.reference).collect();
     let xr = prog.scaled(&r);
-    let ad = to_dense(&prog.a);
+    let ad = to_dense(&full.a);
     let slack: Vec<f64> = (0..ad.len())
-        .map(|row| prog.b[row] - (0..nv).map(|c| ad[row][c] * xr[c]).sum::<f64>())
+        .map(|row| full.b[row] - (0..nv).map(|c| ad[row][c] * xr[c]).sum::<f64>())
         .collect();
+    // The row-major residuals agree with the CSC matrix.
+    let residuals = prog.residuals(&xr);
+    assert!(slack.iter().zip(&residuals).all(|(a, b)| (a - b).abs() < 1e-12));
     let mut row = 0;
-    for cone in &prog.cones {
+    for cone in &full.cones {
         use clarabel::solver::SupportedConeT::*;
         let d = match cone {
             ZeroConeT(d) => {
@@ -276,6 +277,7 @@ fn assembly_matches_a_dense_reference() {
                 *d
             }
             NonnegativeConeT(d) => {
+                assert_eq!(*d, prog.inequalities.len());
                 (row..row + d).for_each(|k| assert!(slack[k] >= -1e-9, "row {k}: {}", slack[k]));
                 *d
             }
@@ -288,7 +290,8 @@ fn assembly_matches_a_dense_reference() {
         };
         row += d;
     }
-    assert_eq!(row, prog.b.len());
+    assert_eq!(row, full.b.len());
+    assert_eq!(prog.cone_tags.len(), 4, "two cones per tracking sample");
     // And the cone rows of a displaced point give J (q - r), by a dense 6x6 product.
     let mut disp = r.clone();
     disp[2][1] += 0.01;
@@ -296,16 +299,33 @@ fn assembly_matches_a_dense_reference() {
     let xd = prog.scaled(&disp);
     let dq = nalgebra::Vector6::from_iterator((0..6).map(|i| disp[2][i] - r[2][i]));
     let want = j * dq;
-    let cone_rows = prog.b.len() - 16; // four cones of 4 rows; the first two belong to sample 2
+    let cone_rows = full.b.len() - 16; // four cones of 4 rows; the first two belong to sample 2
     for k in 0..3 {
-        let s = prog.b[cone_rows + 1 + k] - (0..nv).map(|c| ad[cone_rows + 1 + k][c] * xd[c]).sum::<f64>();
+        let s = full.b[cone_rows + 1 + k] - (0..nv).map(|c| ad[cone_rows + 1 + k][c] * xd[c]).sum::<f64>();
         assert!(
             (s.abs() - want[k].abs()).abs() < 1e-12,
             "linear row {k}: {s} vs {}",
             want[k]
         );
-        let s = prog.b[cone_rows + 5 + k] - (0..nv).map(|c| ad[cone_rows + 5 + k][c] * xd[c]).sum::<f64>();
+        let s = full.b[cone_rows + 5 + k] - (0..nv).map(|c| ad[cone_rows + 5 + k][c] * xd[c]).sum::<f64>();
         assert!((s.abs() - want[3 + k].abs()).abs() < 1e-12, "angular row {k}");
+    }
+    // A relaxation keeps the pins and exactly the chosen rows and cones, in program order.
+    let keep_rows: Vec<bool> = (0..prog.inequalities.len()).map(|k| k % 3 == 0).collect();
+    let rel = prog.relaxation(&keep_rows, &[false, true, false, false]);
+    let kept: Vec<usize> = (0..prog.equalities)
+        .chain(
+            (0..prog.inequalities.len())
+                .filter(|k| k % 3 == 0)
+                .map(|k| prog.equalities + k),
+        )
+        .chain((0..4).map(|k| prog.equalities + prog.inequalities.len() + 4 + k))
+        .collect();
+    assert_eq!(rel.a.m, kept.len());
+    let rd = to_dense(&rel.a);
+    for (new, &old) in kept.iter().enumerate() {
+        assert_eq!(rd[new], ad[old], "relaxation row {new} (program row {old})");
+        assert_eq!(rel.b[new], full.b[old]);
     }
 }
 
@@ -780,4 +800,125 @@ fn qdldl_and_faer_give_the_same_window_solution() {
         worst <= SmoothSettings::default().solver.tol_gap_rel.sqrt() * std::f64::consts::PI,
         "{worst:.3e}"
     );
+}
+
+// ---------------------------------------------------------------------------------------------
+// The working-set method against the whole program.
+// ---------------------------------------------------------------------------------------------
+
+/// On random wrist-flip windows (random smooth plan, window length, reconfiguration samples and
+/// rate limits scaled from loose to infeasible): the working-set solve and the whole-program solve
+/// agree on the status; where solved, the working-set point satisfies every row of the whole
+/// program (to the feasibility tolerance) and the objectives agree to the gap tolerance, so it is
+/// an optimum of the whole program. (The joint values themselves need not agree closely: on a long
+/// free run the jerk objective is nearly flat in its slowest modes, whose eigenvalues fall like
+/// `m^-6`, and two points within the gap tolerance of the optimum can differ by ~1e-3 rad there.)
+#[test]
+fn working_set_matches_the_whole_program() {
+    let robot = Robot::akb_irv1();
+    let strategy = (
+        prop::array::uniform6(-0.3f64..0.3),
+        prop::array::uniform6(0.0f64..0.15),
+        10usize..40,
+        0usize..60,
+        0.3f64..3.0,
+        any::<bool>(),
+    );
+    let stats = std::cell::Cell::new((0usize, 0usize, 0u32));
+    runner(24)
+        .run(&strategy, |(offset, amp, side, m, rate_scale, survey)| {
+            let h = 0.02;
+            let n = 2 * side + 2;
+            let c = [
+                0.2 + offset[0],
+                0.3 + offset[1] * 0.5,
+                -0.3 + offset[2] * 0.5,
+                1.1 + offset[3],
+                0.6 + offset[4],
+                offset[5],
+            ];
+            let (poses, plan) = smooth_reference(&robot, n, h, c, amp, [0.0, 1.0, 2.0, 3.0, 4.0, 5.0]);
+            let limits = if survey { LimitSet::Survey } else { LimitSet::Table1 };
+            let Some(a) = branch_of(&robot, &poses[0], &plan[0]) else {
+                return Ok(());
+            };
+            let flipped: Option<Vec<Joints>> = poses[side + 1..]
+                .iter()
+                .map(|p| ik(&robot, p).unwrap().get(a.flipped()).map(|s| s.q))
+                .collect();
+            let Some(flipped) = flipped else { return Ok(()) };
+            let mut samples = Vec::new();
+            for k in 0..=side {
+                let kind = if k < 3 || k == side {
+                    SampleKind::Fixed
+                } else {
+                    SampleKind::Tracking {
+                        jacobian: ikpath::kinematics::jacobian(&robot, &plan[k]).unwrap(),
+                    }
+                };
+                samples.push(WindowSample {
+                    reference: plan[k],
+                    kind,
+                });
+            }
+            samples.extend((0..m).map(|_| WindowSample {
+                reference: plan[side],
+                kind: SampleKind::Free,
+            }));
+            for (j, q) in flipped.iter().enumerate() {
+                let kind = if j == 0 || j + 3 >= flipped.len() {
+                    SampleKind::Fixed
+                } else {
+                    SampleKind::Tracking {
+                        jacobian: ikpath::kinematics::jacobian(&robot, q).unwrap(),
+                    }
+                };
+                samples.push(WindowSample { reference: *q, kind });
+            }
+            let scale = |r: Option<&[f64; 6]>| r.map(|r| r.map(|v| v * rate_scale));
+            let w = WindowProblem {
+                h,
+                samples,
+                limits: WindowLimits {
+                    position: robot.limits_for(limits),
+                    velocity: scale(robot.max_velocity()),
+                    acceleration: scale(robot.max_acceleration()),
+                },
+            };
+            let on = SmoothSettings::default();
+            let mut off = on.clone();
+            off.solver.working_set = false;
+            let (ws, whole) = (solve_window(&w, &on).unwrap(), solve_window(&w, &off).unwrap());
+            prop_assert_eq!(
+                ws.status,
+                whole.status,
+                "working set {:?} vs whole {:?}",
+                ws,
+                whole.status
+            );
+            let (mut solved, mut rows, mut rounds) = stats.get();
+            if let (Some(q), Some(o), Some(ow)) = (&ws.joints, ws.objective, whole.objective) {
+                let prog = assemble(&w, &on).unwrap();
+                let (rs, cs) = prog.slacks(&prog.scaled(q));
+                let tol = 10.0 * on.solver.tol_feas;
+                for (k, r) in rs.iter().enumerate() {
+                    let b = prog.b[prog.equalities + k].abs().max(1.0);
+                    prop_assert!(*r >= -tol * b, "row {:?}: slack {}", prog.inequalities[k], r);
+                }
+                for (k, r) in cs.iter().enumerate() {
+                    prop_assert!(*r >= -tol, "cone {:?}: {}", prog.cone_tags[k], r);
+                }
+                let gap = 2.0 * (on.solver.tol_gap_abs + on.solver.tol_gap_rel * o.abs().max(ow.abs()));
+                prop_assert!((o - ow).abs() <= gap, "objective {} vs {} (tol {:e})", o, ow, gap);
+                solved += 1;
+                rows += ws.rows_solved;
+                rounds += ws.rounds;
+            }
+            stats.set((solved, rows, rounds));
+            Ok(())
+        })
+        .unwrap();
+    let (solved, rows, rounds) = stats.get();
+    eprintln!("working set: {solved} solved windows, {rows} rows solved in all, {rounds} rounds in all");
+    assert!(solved > 0, "no case was solved: the generator is broken");
 }

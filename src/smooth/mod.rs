@@ -117,6 +117,11 @@ pub struct SolverSettings {
     /// solve, to a relative residual of 1e-13) and changed the objective by 1e-13 relative, the
     /// iteration count not at all; the verification checks the result either way.
     pub iterative_refinement: bool,
+    /// Solve each window by the working-set method of [`solve_window`] (on by default): Clarabel
+    /// gets the rows likely to bind, and the rows left out are checked and added until none is
+    /// violated, which gives the same optimum as the whole program, several times faster. Off:
+    /// every window is solved whole (for comparison and tests).
+    pub working_set: bool,
 }
 
 impl Default for SolverSettings {
@@ -130,6 +135,7 @@ impl Default for SolverSettings {
             tol_feas: 1e-8,
             linear_solver: LinearSolver::Auto,
             iterative_refinement: false,
+            working_set: true,
         }
     }
 }

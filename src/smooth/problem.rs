@@ -7,37 +7,45 @@
 //! about a centre `c_i` (the reference at sample 0); time is measured in samples. Rate limits are
 //! then O(1), and Clarabel's tolerances mean something (deps.md: unscaled, the objective was ~1e-7).
 //!
-//! **Variables (jerks lifted).** Per joint, in joint-major blocks: positions `u_t` (`n`) and
-//! scaled jerks `sigma j_t = u_{t+3} - 3 u_{t+2} + 3 u_{t+1} - u_t` (`n - 3`), tied by equality
-//! rows. Writing the objective on positions directly gives a Hessian `D3' D3` with condition number
-//! ~`n^6` (Clarabel stalled at ~200 samples, returning a worse point than its start); with the
-//! jerks as variables `P` is diagonal. (An earlier form also lifted the accelerations, `a_t` tied
-//! to positions and `sigma j_t = a_{t+1} - a_t`; it converged the same, in one more iteration, on
-//! a KKT system 1200 rows and columns larger at 200 samples; lifting velocities as well made it a
-//! third larger still.)
+//! **Variables.** Per joint, in joint-major blocks of `n`, the positions `u_t`; then, for the
+//! third differences whose stencil touches a free sample, lifted scaled jerks `sigma j_t = u_{t+3}
+//! - 3 u_{t+2} + 3 u_{t+1} - u_t`, tied by equality rows. Every other jerk term is written on the
+//! positions directly, so `P` is banded (bandwidth 3 inside each joint's block) plus a diagonal.
+//! Why the mix: on tracking samples the deviation term keeps the banded `P` well conditioned, and
+//! writing the jerks there on the positions makes the KKT system `12` rows per stencil smaller,
+//! which roughly halves each interior-point iteration on the small relaxations of
+//! [`super::solve`]. On a run of free samples nothing but `D3' D3` is left, whose condition number
+//! grows like `m^6` for `m` samples: written on positions, a 200-sample rest-to-rest move stalled
+//! at Clarabel's iteration limit; lifted, `P` is diagonal there and it converges in ~20 iterations.
 //!
 //! **Objective.** `kappa (w_jerk sum_t sum_i j_{i,t}^2 + w_dev sum_{tracking t} sum_i (u_i(t) -
-//! rho_i(t))^2)`, `rho` the scaled reference, `kappa = 1 / J0` with `J0` the jerk term at a smooth
-//! guess (see [`ConicProgram::objective_scale`]), and `sigma = sqrt(J0 / w_jerk)`, so that the
-//! jerk term of the objective is O(1) at the guess and `P`'s jerk entries are 2. The reported objective
-//! omits the constant `w_dev sum rho^2` term of the deviation, so it can be large and negative; the
-//! solver's gap tolerances are relative to it.
+//! rho_i(t))^2)`, `j = D3 u`, `rho` the scaled reference, `kappa = 1 / J0` with `J0` the jerk term at
+//! a smooth guess (see [`ConicProgram::objective_scale`]), and `sigma = sqrt(J0 / w_jerk)`, so that
+//! the jerk term is O(1) at the guess and `P`'s lifted-jerk entries are 2. The reported objective omits the constant `w_dev sum rho^2` term of the deviation, so it
+//! can be large and negative; the solver's gap tolerances are relative to it.
 //!
 //! **Constraints**, in this row order (the cone list follows it):
 //! 1. `ZeroCone`: fixed samples equal their reference (boundary states and the switch end points),
-//!    then the jerk definitions;
+//!    then the definitions of the lifted jerks;
 //! 2. `NonnegativeCone`: position limits on non-fixed samples, intersected on tracking samples with
 //!    a per-joint trust region `|q - r| <= max_joint_deviation`; velocity `|u_{t+1} - u_t| <=
 //!    v_i h / s_i` and acceleration `|u_{t+2} - 2 u_{t+1} + u_t| <= a_i h^2 / s_i` on every
 //!    difference that involves a non-fixed sample and is not already implied by the samples' boxes
-//!    (pinned: the value; tracking: the trust region), e.g. `|r_{t+1} - r_t| + 2 max_joint_deviation
-//!    <= v_i h` (with a relative margin of 1e-3): such a row can never be active, and leaving it
-//!    out keeps the KKT system small (at 200 samples it removes ~1900 of ~9500 rows). A difference of fixed samples only is a constant: a row for it would make
-//!    the window infeasible when the pinned values sit on a limit up to the previous solve's
-//!    tolerance (two reconfigurations sharing a point) or when the plan itself is too fast there;
-//!    such a constant is not the window's to change, and [`super::verify()`] reports it;
+//!    (pinned: the value; tracking: the trust region, or the tighter per-joint bound the two tool
+//!    cones imply, see [`cone_joint_bound`]), e.g. `|r_{t+1} - r_t| + 2 max_joint_deviation <=
+//!    v_i h` (with a relative margin of 1e-3): such a row can never be active, and leaving it out
+//!    keeps the program small. For the same reason a tracking sample's trust-region row is left out
+//!    where the cones already imply it. A difference of fixed samples only is a constant: a row for
+//!    it would make the window infeasible when the pinned values sit on a limit up to the previous
+//!    solve's tolerance (two reconfigurations sharing a point) or when the plan itself is too fast
+//!    there; such a constant is not the window's to change, and [`super::verify()`] reports it;
 //! 3. per tracking sample two `SecondOrderCone(4)`: `|| J_p (q - r) || <= eps_p` (metres) and
 //!    `|| J_w (q - r) || <= eps_w` (radians), `J` the 6x6 base-frame Jacobian at the reference `r`.
+//!
+//! Every row is kept in row-major form with a [`RowTag`] saying which limit, joint and sample it is
+//! about, so that [`ConicProgram::relaxation`] can hand Clarabel any subset of the inequality rows
+//! and cones (the working-set method of [`super::solve`]) and [`ConicProgram::slacks`] can check the
+//! rows left out.
 
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::SupportedConeT;
@@ -96,19 +104,88 @@ pub struct WindowProblem {
     pub limits: WindowLimits,
 }
 
-/// The assembled program in Clarabel's form, with the scaling needed to read the solution back.
+/// Which limit an inequality row or cone expresses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum RowKind {
+    /// Upper position bound (limit or trust region), on one sample.
+    PositionMax,
+    /// Lower position bound (limit or trust region), on one sample.
+    PositionMin,
+    /// `u_{t+1} - u_t <= bound`.
+    VelocityMax,
+    /// `u_t - u_{t+1} <= bound`.
+    VelocityMin,
+    /// `u_t - 2 u_{t+1} + u_{t+2} <= bound`.
+    AccelerationMax,
+    /// `-(u_t - 2 u_{t+1} + u_{t+2}) <= bound`.
+    AccelerationMin,
+    /// The tool-position cone of a tracking sample (4 rows; `joint` is unused).
+    PositionCone,
+    /// The tool-orientation cone of a tracking sample (4 rows; `joint` is unused).
+    OrientationCone,
+}
+
+impl RowKind {
+    /// The six inequality kinds, in the order of [`RowKind::group`].
+    pub const INEQUALITIES: [RowKind; 6] = [
+        RowKind::PositionMax,
+        RowKind::PositionMin,
+        RowKind::VelocityMax,
+        RowKind::VelocityMin,
+        RowKind::AccelerationMax,
+        RowKind::AccelerationMin,
+    ];
+
+    /// Index of the kind among the inequality kinds (0..6), or 6 and 7 for the two cones.
+    pub fn group(self) -> usize {
+        match self {
+            RowKind::PositionMax => 0,
+            RowKind::PositionMin => 1,
+            RowKind::VelocityMax => 2,
+            RowKind::VelocityMin => 3,
+            RowKind::AccelerationMax => 4,
+            RowKind::AccelerationMin => 5,
+            RowKind::PositionCone => 6,
+            RowKind::OrientationCone => 7,
+        }
+    }
+}
+
+/// What one inequality row or one cone is about: its kind, joint and first sample of its stencil.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct RowTag {
+    /// The limit it expresses.
+    pub kind: RowKind,
+    /// The joint (0-based; 0 for cones, which involve all six).
+    pub joint: usize,
+    /// The first window sample its stencil touches.
+    pub sample: usize,
+}
+
+/// The assembled program, with the scaling needed to read the solution back.
+///
+/// The constraint rows are stored row-major: `equalities` equality rows first, then one inequality row
+/// per entry of [`ConicProgram::inequalities`], then four rows per entry of
+/// [`ConicProgram::cone_tags`].
 #[derive(Debug, Clone)]
 pub struct ConicProgram {
-    /// Upper-triangular (here diagonal) quadratic term `P` (`6 (2n - 3)` square).
+    /// Upper-triangular quadratic term `P` (`6 n` square, banded inside each joint's block).
     pub p: CscMatrix<f64>,
     /// Linear term `c`.
     pub c: Vec<f64>,
-    /// Constraint matrix `A`.
-    pub a: CscMatrix<f64>,
-    /// Right-hand side `b`.
+    /// Number of equality rows: the pins, then the definitions of the lifted jerks.
+    pub equalities: usize,
+    /// Per inequality row, what it is about.
+    pub inequalities: Vec<RowTag>,
+    /// Per second-order cone, what it is about.
+    pub cone_tags: Vec<RowTag>,
+    /// Row-major storage of every row: row `r`'s entries are `row_start[r]..row_start[r + 1]` of
+    /// `cols` and `vals`.
+    row_start: Vec<usize>,
+    cols: Vec<usize>,
+    vals: Vec<f64>,
+    /// Right-hand side `b` of every row.
     pub b: Vec<f64>,
-    /// Cones, in row order.
-    pub cones: Vec<SupportedConeT<f64>>,
     /// Per-joint centre `c_i`, radians.
     pub centre: Joints,
     /// Per-joint scale `s_i`, radians per unit.
@@ -117,21 +194,43 @@ pub struct ConicProgram {
     /// guess (reference on fixed and tracking samples, a quintic rest-to-rest blend across each run
     /// of free samples), floored at [`JERK_FLOOR`].
     pub objective_scale: f64,
-    /// Scale `sigma` of the jerk variables (`sigma j = a_{t+1} - a_t`).
-    pub jerk_scale: f64,
     /// Number of samples `n`.
     pub n: usize,
+    /// First samples `t` of the lifted third differences (see the module docs); joint `i`'s lifted
+    /// jerk `k` is variable `6 n + i * lifted.len() + k`.
+    pub lifted: Vec<usize>,
+    /// Scale `sigma` of the lifted jerk variables (`sigma j = D3 u` on the stencil).
+    pub jerk_scale: f64,
+    /// The smooth guess of [`ConicProgram::objective_scale`], in scaled units (a point to judge
+    /// which rows are likely to matter).
+    pub guess: Vec<f64>,
+}
+
+/// A program in Clarabel's form: `A`, `b` and the cone list.
+#[derive(Debug, Clone)]
+pub struct Constraints {
+    /// Constraint matrix `A`.
+    pub a: CscMatrix<f64>,
+    /// Right-hand side `b`.
+    pub b: Vec<f64>,
+    /// Cones, in row order.
+    pub cones: Vec<SupportedConeT<f64>>,
 }
 
 impl ConicProgram {
-    /// Number of variables per joint: `n` positions and `n - 3` scaled jerks.
-    pub fn per_joint(&self) -> usize {
-        2 * self.n - 3
-    }
-
     /// Index of joint `i`'s position at sample `t` in `x`.
     pub fn position_index(&self, i: usize, t: usize) -> usize {
-        i * self.per_joint() + t
+        i * self.n + t
+    }
+
+    /// Number of variables, `6 (n + lifted.len())`.
+    pub fn variables(&self) -> usize {
+        6 * (self.n + self.lifted.len())
+    }
+
+    /// Index of joint `i`'s `k`-th lifted jerk in `x`.
+    pub fn jerk_index(&self, i: usize, k: usize) -> usize {
+        6 * self.n + i * self.lifted.len() + k
     }
 
     /// Joint vectors (radians) of a solution vector `x`.
@@ -144,22 +243,140 @@ impl ConicProgram {
             .collect()
     }
 
-    /// The variable vector of joint vectors `q` (radians, one per sample), with the lifted
-    /// differences filled in consistently (the inverse of [`ConicProgram::joints`]).
+    /// The variable vector of joint vectors `q` (radians, one per sample), with the lifted jerks
+    /// filled in consistently: the inverse of [`ConicProgram::joints`].
     pub fn scaled(&self, q: &[Joints]) -> Vec<f64> {
-        let n = self.n;
-        let mut x = vec![0.0; 6 * self.per_joint()];
+        let mut x = vec![0.0; self.variables()];
         for i in 0..6 {
-            let base = i * self.per_joint();
-            for (t, qt) in q.iter().enumerate().take(n) {
-                x[base + t] = (qt[i] - self.centre[i]) / self.scale[i];
+            for (t, qt) in q.iter().enumerate().take(self.n) {
+                x[self.position_index(i, t)] = (qt[i] - self.centre[i]) / self.scale[i];
             }
-            for t in 0..n - 3 {
-                let d3: f64 = (0..4).map(|a| JERK[a] * x[base + t + a]).sum();
-                x[base + n + t] = d3 / self.jerk_scale;
+            for (k, &t) in self.lifted.iter().enumerate() {
+                let d3: f64 = (0..4).map(|a| JERK[a] * x[self.position_index(i, t + a)]).sum();
+                x[self.jerk_index(i, k)] = d3 / self.jerk_scale;
             }
         }
         x
+    }
+
+    /// The whole program's constraints.
+    ///
+    /// # Complexity
+    /// `O(nnz(A))`.
+    pub fn full(&self) -> Constraints {
+        self.relaxation(&vec![true; self.inequalities.len()], &vec![true; self.cone_tags.len()])
+    }
+
+    /// The constraints with only the inequality rows `keep_rows[k]` and the cones `keep_cones[k]`
+    /// (the equality rows are always kept), in the row order of the whole program.
+    ///
+    /// # Complexity
+    /// `O(nnz)` of the kept rows plus `O(6 n)`.
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::robot::JointLimit;
+    /// use ikpath::smooth::problem::{assemble, SampleKind, WindowLimits, WindowProblem, WindowSample};
+    /// let fixed = |v: f64| WindowSample { reference: [v; 6], kind: SampleKind::Fixed };
+    /// let free = WindowSample { reference: [0.0; 6], kind: SampleKind::Free };
+    /// let samples = vec![fixed(0.0), fixed(0.0), fixed(0.0), free, free, fixed(1.0), fixed(1.0), fixed(1.0)];
+    /// let limits = WindowLimits { position: [JointLimit::NONE; 6], velocity: None, acceleration: Some([10.0; 6]) };
+    /// let prog = assemble(&WindowProblem { h: 0.1, samples, limits }, &Default::default()).unwrap();
+    /// let all = prog.full();
+    /// let none = prog.relaxation(&vec![false; prog.inequalities.len()], &[]);
+    /// assert_eq!(all.a.m, prog.equalities + prog.inequalities.len());
+    /// assert_eq!(none.a.m, prog.equalities);
+    /// ```
+    pub fn relaxation(&self, keep_rows: &[bool], keep_cones: &[bool]) -> Constraints {
+        let ni = self.inequalities.len();
+        let mut rows: Vec<usize> = (0..self.equalities).collect();
+        rows.extend(
+            (0..ni)
+                .filter(|&k| keep_rows.get(k).copied().unwrap_or(false))
+                .map(|k| self.equalities + k),
+        );
+        let kept_ineq = rows.len() - self.equalities;
+        let mut cones = vec![SupportedConeT::ZeroConeT(self.equalities)];
+        if kept_ineq > 0 {
+            cones.push(SupportedConeT::NonnegativeConeT(kept_ineq));
+        }
+        let first_cone_row = self.equalities + ni;
+        for (k, _) in self.cone_tags.iter().enumerate() {
+            if keep_cones.get(k).copied().unwrap_or(false) {
+                rows.extend((0..4).map(|r| first_cone_row + 4 * k + r));
+                cones.push(SupportedConeT::SecondOrderConeT(4));
+            }
+        }
+        if self.equalities == 0 {
+            cones.remove(0);
+        }
+        let b = rows.iter().map(|&r| self.b[r]).collect();
+        Constraints {
+            a: self.csc_of_rows(&rows),
+            b,
+            cones,
+        }
+    }
+
+    /// `b - A x` for every row of the whole program (equality, inequality and cone rows, in order).
+    ///
+    /// # Complexity
+    /// `O(nnz(A))`.
+    pub fn residuals(&self, x: &[f64]) -> Vec<f64> {
+        (0..self.b.len())
+            .map(|r| {
+                let span = self.row_start[r]..self.row_start[r + 1];
+                self.b[r]
+                    - self.cols[span.clone()]
+                        .iter()
+                        .zip(&self.vals[span])
+                        .map(|(&j, &v)| v * x[j])
+                        .sum::<f64>()
+            })
+            .collect()
+    }
+
+    /// At `x`: per inequality row its slack (`>= 0` when satisfied) and per cone `s_0 - ||s_1..3||`
+    /// (`>= 0` when satisfied), both in the row's own units.
+    ///
+    /// # Complexity
+    /// `O(nnz(A))`.
+    pub fn slacks(&self, x: &[f64]) -> (Vec<f64>, Vec<f64>) {
+        let s = self.residuals(x);
+        let ni = self.inequalities.len();
+        let rows = s[self.equalities..self.equalities + ni].to_vec();
+        let cones = s[self.equalities + ni..]
+            .chunks_exact(4)
+            .map(|c| c[0] - (c[1] * c[1] + c[2] * c[2] + c[3] * c[3]).sqrt())
+            .collect();
+        (rows, cones)
+    }
+
+    /// CSC matrix of the listed rows (in that order).
+    fn csc_of_rows(&self, rows: &[usize]) -> CscMatrix<f64> {
+        let nv = self.variables();
+        let mut colptr = vec![0usize; nv + 1];
+        for &r in rows {
+            for &j in &self.cols[self.row_start[r]..self.row_start[r + 1]] {
+                colptr[j + 1] += 1;
+            }
+        }
+        for j in 0..nv {
+            colptr[j + 1] += colptr[j];
+        }
+        let nnz = colptr[nv];
+        let mut next = colptr.clone();
+        let mut rowval = vec![0usize; nnz];
+        let mut nzval = vec![0.0; nnz];
+        for (new, &r) in rows.iter().enumerate() {
+            for k in self.row_start[r]..self.row_start[r + 1] {
+                let j = self.cols[k];
+                rowval[next[j]] = new;
+                nzval[next[j]] = self.vals[k];
+                next[j] += 1;
+            }
+        }
+        CscMatrix::new(rows.len(), nv, colptr, rowval, nzval)
     }
 }
 
@@ -167,12 +384,45 @@ impl ConicProgram {
 /// less jerk than this (a quadratic reference has none) is normalised as if it had this much.
 pub const JERK_FLOOR: f64 = 1e-9;
 
-/// Relative margin by which a rate row must be implied by the sample boxes to be left out: the
-/// box rows hold to the solver's feasibility tolerance, far below this.
+/// Relative margin by which a row must be implied by other rows to be left out: the rows hold to
+/// the solver's feasibility tolerance, far below this.
 const IMPLIED_MARGIN: f64 = 1e-3;
 
 /// The third-difference coefficients on samples `t..t+3`.
 const JERK: [f64; 4] = [-1.0, 3.0, -3.0, 1.0];
+
+/// Per joint, a bound on `|q_i - r_i|` that the two tool cones of a tracking sample imply:
+/// `||J_p dq|| <= eps_p` and `||J_w dq|| <= eps_w` give `dq = M (y_p, y_w)` with `M = (D J)^-1`,
+/// `D = diag(1/eps_p I, 1/eps_w I)` and `||y_p||, ||y_w|| <= 1`, so `|dq_i| <= ||M_i,p|| + ||M_i,w||`
+/// (the norms of row `i`'s two halves). Infinite where `J` is singular (to working precision).
+///
+/// # Example
+/// ```
+/// use nalgebra::Matrix6;
+/// use ikpath::smooth::problem::cone_joint_bound;
+/// // J = I: joint i moves the tool by dq_i (m or rad), so |dq| <= eps per joint.
+/// let b = cone_joint_bound(&Matrix6::identity(), 1e-3, 5e-3);
+/// assert!((b[0] - 1e-3).abs() < 1e-15 && (b[5] - 5e-3).abs() < 1e-15);
+/// assert!(cone_joint_bound(&Matrix6::zeros(), 1e-3, 5e-3)[0].is_infinite());
+/// ```
+pub fn cone_joint_bound(jacobian: &Matrix6<f64>, eps_p: f64, eps_w: f64) -> Joints {
+    let mut dj = *jacobian;
+    for k in 0..6 {
+        let w = if k < 3 { eps_p } else { eps_w };
+        for i in 0..6 {
+            dj[(k, i)] /= w;
+        }
+    }
+    // A near-singular J gives a huge inverse, hence a huge (never binding) bound: sound either way,
+    // as the bound only decides whether a row may be left out.
+    match dj.try_inverse() {
+        Some(m) if m.iter().all(|v| v.is_finite()) => std::array::from_fn(|i| {
+            let half = |cols: std::ops::Range<usize>| cols.map(|c| m[(i, c)] * m[(i, c)]).sum::<f64>().sqrt();
+            half(0..3) + half(3..6)
+        }),
+        _ => [f64::INFINITY; 6],
+    }
+}
 
 /// Assembles the window's program (see the module docs for the formulation).
 ///
@@ -181,7 +431,7 @@ const JERK: [f64; 4] = [-1.0, 3.0, -3.0, 1.0];
 /// limit, or invalid settings; [`Error::NonFinite`] for a NaN in a reference or Jacobian.
 ///
 /// # Complexity
-/// `O(n)` time and memory: `P` is diagonal, `A` has a bounded number of entries per row.
+/// `O(n)` time and memory: `P` is banded, every row has at most 6 entries.
 ///
 /// # Example
 /// ```
@@ -192,7 +442,8 @@ const JERK: [f64; 4] = [-1.0, 3.0, -3.0, 1.0];
 /// let samples = vec![fixed(0.0), fixed(0.0), fixed(0.0), free, free, fixed(1.0), fixed(1.0), fixed(1.0)];
 /// let limits = WindowLimits { position: [JointLimit::NONE; 6], velocity: None, acceleration: Some([10.0; 6]) };
 /// let prog = assemble(&WindowProblem { h: 0.1, samples, limits }, &Default::default()).unwrap();
-/// assert_eq!(prog.p.n, 6 * (2 * 8 - 3));
+/// // 8 positions and 5 lifted jerks (every stencil touches a free sample) per joint
+/// assert_eq!(prog.p.n, 6 * (8 + 5));
 /// let back = prog.joints(&prog.scaled(&[[0.5; 6]; 8]));
 /// assert!((back[3][2] - 0.5).abs() < 1e-12);
 /// ```
@@ -244,10 +495,7 @@ pub fn assemble(problem: &WindowProblem, settings: &SmoothSettings) -> Result<Co
             1.0
         }
     });
-    let per = 2 * n - 3;
-    let nv = 6 * per;
-    let uq = |i: usize, t: usize| i * per + t;
-    let uj = |i: usize, t: usize| i * per + n + t;
+    let uq = |i: usize, t: usize| i * n + t;
     let fixed: Vec<bool> = problem.samples.iter().map(|s| s.kind == SampleKind::Fixed).collect();
     let rho = |t: usize, i: usize| (problem.samples[t].reference[i] - centre[i]) / scale[i];
     let (wj, wd) = (settings.jerk_weight, settings.deviation_weight);
@@ -264,103 +512,139 @@ pub fn assemble(problem: &WindowProblem, settings: &SmoothSettings) -> Result<Co
     let j0 = j0.max(JERK_FLOOR);
     let kappa = 1.0 / j0;
     let sigma = (j0 / wj).sqrt();
+    let free = |t: usize| problem.samples[t].kind == SampleKind::Free;
+    let lifted: Vec<usize> = (0..n - 3).filter(|&t| (t..t + 4).any(free)).collect();
+    let nl = lifted.len();
+    let nv = 6 * (n + nl);
 
-    // ---- objective: diagonal P ----
-    let mut diag = vec![0.0f64; nv];
-    let mut c = vec![0.0; nv];
-    for i in 0..6 {
-        for t in 0..n - 3 {
-            diag[uj(i, t)] = 2.0 * kappa * wj * sigma * sigma; // = 2
-        }
-        for (t, s) in problem.samples.iter().enumerate() {
-            if let SampleKind::Tracking { .. } = s.kind {
-                diag[uq(i, t)] += 2.0 * kappa * wd;
-                c[uq(i, t)] -= 2.0 * kappa * wd * rho(t, i);
+    // ---- objective: P = 2 kappa (wj D3'D3 + wd E) on positions (banded) + 2 on lifted jerks ----
+    // band[t][d] = P[t - d][t] inside one joint's block (the same for every joint but the diagonal).
+    let mut band = vec![[0.0f64; 4]; n];
+    for r in (0..n - 3).filter(|&r| !(r..r + 4).any(free)) {
+        for a in 0..4 {
+            for b in a..4 {
+                band[r + b][b - a] += 2.0 * kappa * wj * JERK[a] * JERK[b];
             }
         }
     }
+    let mut c = vec![0.0; nv];
     let mut p_colptr = Vec::with_capacity(nv + 1);
-    let mut p_rowval = Vec::new();
-    let mut p_nzval = Vec::new();
+    let mut p_rowval = Vec::with_capacity(4 * nv);
+    let mut p_nzval = Vec::with_capacity(4 * nv);
     p_colptr.push(0);
-    for (j, &d) in diag.iter().enumerate() {
-        if d != 0.0 {
-            p_rowval.push(j);
-            p_nzval.push(d);
+    for i in 0..6 {
+        for t in 0..n {
+            let tracking = matches!(problem.samples[t].kind, SampleKind::Tracking { .. });
+            for d in (0..4.min(t + 1)).rev() {
+                let mut v = band[t][d];
+                if d == 0 && tracking {
+                    v += 2.0 * kappa * wd;
+                }
+                if v != 0.0 {
+                    p_rowval.push(uq(i, t - d));
+                    p_nzval.push(v);
+                }
+            }
+            if tracking {
+                c[uq(i, t)] -= 2.0 * kappa * wd * rho(t, i);
+            }
+            p_colptr.push(p_rowval.len());
         }
+    }
+    for j in 6 * n..nv {
+        p_rowval.push(j);
+        p_nzval.push(2.0 * kappa * wj * sigma * sigma); // = 2
         p_colptr.push(p_rowval.len());
     }
     let p = CscMatrix::new(nv, nv, p_colptr, p_rowval, p_nzval);
 
-    // ---- constraints, generated row by row as (row, col, value) ----
-    let mut entries: Vec<(usize, usize, f64)> = Vec::new();
-    let mut b: Vec<f64> = Vec::new();
-    let mut cones: Vec<SupportedConeT<f64>> = Vec::new();
-    let row = |entries: &mut Vec<(usize, usize, f64)>, b: &mut Vec<f64>, coefs: &[(usize, f64)], rhs: f64| {
-        let r = b.len();
-        for &(j, v) in coefs {
-            entries.push((r, j, v));
-        }
-        b.push(rhs);
-    };
-    // 1. equalities: pins, then the difference definitions
+    // ---- constraints, row by row ----
+    let mut rows = RowBuilder::default();
+    // 1. equalities: pins, then the lifted jerks' definitions
     for t in (0..n).filter(|&t| fixed[t]) {
         for i in 0..6 {
-            row(&mut entries, &mut b, &[(uq(i, t), 1.0)], rho(t, i));
+            rows.push(&[(uq(i, t), 1.0)], rho(t, i));
         }
     }
     for i in 0..6 {
-        for t in 0..n - 3 {
+        for (k, &t) in lifted.iter().enumerate() {
             let mut coefs = [(0, 0.0); 5];
             for a in 0..4 {
                 coefs[a] = (uq(i, t + a), JERK[a]);
             }
-            coefs[4] = (uj(i, t), -sigma);
-            row(&mut entries, &mut b, &coefs, 0.0);
+            coefs[4] = (6 * n + i * nl + k, -sigma);
+            rows.push(&coefs, 0.0);
         }
     }
-    cones.push(SupportedConeT::ZeroConeT(b.len()));
+    let equalities = rows.b.len();
     // 2. inequalities A x <= b
-    let start = b.len();
+    let mut inequalities = Vec::new();
+    let (eps_p, eps_w) = (settings.max_position_deviation, settings.max_orientation_deviation);
+    // Half-width of each sample's box about its reference (radians): 0 when pinned, the trust
+    // region or the cone-implied bound on tracking samples, unbounded on free samples. A row whose
+    // stencil the boxes already keep within its limit (with margin) is implied and left out.
+    let mut box_half = vec![[f64::INFINITY; 6]; n];
+    for (t, s) in problem.samples.iter().enumerate() {
+        match &s.kind {
+            SampleKind::Fixed => box_half[t] = [0.0; 6],
+            SampleKind::Tracking { jacobian } => {
+                let cone = cone_joint_bound(jacobian, eps_p, eps_w);
+                box_half[t] = std::array::from_fn(|i| cone[i].min(settings.max_joint_deviation));
+            }
+            SampleKind::Free => {}
+        }
+    }
     for t in (0..n).filter(|&t| !fixed[t]) {
         for i in 0..6 {
             // position limits, intersected with the trust region on tracking samples
             let (mut lo, mut hi) = (lim.position[i].min, lim.position[i].max);
-            if let SampleKind::Tracking { .. } = problem.samples[t].kind {
+            if let SampleKind::Tracking { jacobian } = &problem.samples[t].kind {
                 let r = problem.samples[t].reference[i];
-                lo = lo.max(r - settings.max_joint_deviation);
-                hi = hi.min(r + settings.max_joint_deviation);
+                // the trust region, unless the cones already imply it
+                let cone = cone_joint_bound(jacobian, eps_p, eps_w)[i];
+                if cone > (1.0 - IMPLIED_MARGIN) * settings.max_joint_deviation {
+                    lo = lo.max(r - settings.max_joint_deviation);
+                    hi = hi.min(r + settings.max_joint_deviation);
+                } else if (r - cone / (1.0 - IMPLIED_MARGIN)) > lo && (r + cone / (1.0 - IMPLIED_MARGIN)) < hi {
+                    // the cones keep the joint inside its limits too
+                    continue;
+                }
             }
+            let tag = |kind| RowTag {
+                kind,
+                joint: i,
+                sample: t,
+            };
             if hi.is_finite() {
-                row(&mut entries, &mut b, &[(uq(i, t), 1.0)], (hi - centre[i]) / scale[i]);
+                rows.push(&[(uq(i, t), 1.0)], (hi - centre[i]) / scale[i]);
+                inequalities.push(tag(RowKind::PositionMax));
             }
             if lo.is_finite() {
-                row(&mut entries, &mut b, &[(uq(i, t), -1.0)], -(lo - centre[i]) / scale[i]);
+                rows.push(&[(uq(i, t), -1.0)], -(lo - centre[i]) / scale[i]);
+                inequalities.push(tag(RowKind::PositionMin));
             }
         }
     }
-    // Half-width of each sample's box about its reference (radians): 0 when pinned, the trust
-    // region on tracking samples, unbounded on free samples. A rate row whose stencil the boxes
-    // already keep within the limit (with margin) is implied by the box rows and left out.
-    let box_half: Vec<f64> = problem
-        .samples
-        .iter()
-        .map(|s| match s.kind {
-            SampleKind::Fixed => 0.0,
-            SampleKind::Tracking { .. } => settings.max_joint_deviation,
-            SampleKind::Free => f64::INFINITY,
-        })
-        .collect();
     if let Some(v) = lim.velocity {
         for i in 0..6 {
             let bound = v[i] * h / scale[i];
             let implied = |t: usize| {
                 let (r0, r1) = (problem.samples[t].reference[i], problem.samples[t + 1].reference[i]);
-                (r1 - r0).abs() + box_half[t] + box_half[t + 1] <= (1.0 - IMPLIED_MARGIN) * v[i] * h
+                (r1 - r0).abs() + box_half[t][i] + box_half[t + 1][i] <= (1.0 - IMPLIED_MARGIN) * v[i] * h
             };
             for t in (0..n - 1).filter(|&t| !((fixed[t] && fixed[t + 1]) || implied(t))) {
-                row(&mut entries, &mut b, &[(uq(i, t), -1.0), (uq(i, t + 1), 1.0)], bound);
-                row(&mut entries, &mut b, &[(uq(i, t), 1.0), (uq(i, t + 1), -1.0)], bound);
+                rows.push(&[(uq(i, t), -1.0), (uq(i, t + 1), 1.0)], bound);
+                inequalities.push(RowTag {
+                    kind: RowKind::VelocityMax,
+                    joint: i,
+                    sample: t,
+                });
+                rows.push(&[(uq(i, t), 1.0), (uq(i, t + 1), -1.0)], bound);
+                inequalities.push(RowTag {
+                    kind: RowKind::VelocityMin,
+                    joint: i,
+                    sample: t,
+                });
             }
         }
     }
@@ -369,50 +653,102 @@ pub fn assemble(problem: &WindowProblem, settings: &SmoothSettings) -> Result<Co
             let bound = a[i] * h * h / scale[i];
             let implied = |t: usize| {
                 let r = |k: usize| problem.samples[t + k].reference[i];
-                let reach = box_half[t] + 2.0 * box_half[t + 1] + box_half[t + 2];
+                let reach = box_half[t][i] + 2.0 * box_half[t + 1][i] + box_half[t + 2][i];
                 (r(2) - 2.0 * r(1) + r(0)).abs() + reach <= (1.0 - IMPLIED_MARGIN) * a[i] * h * h
             };
             for t in (0..n - 2).filter(|&t| !((fixed[t] && fixed[t + 1] && fixed[t + 2]) || implied(t))) {
                 let d2 = [(uq(i, t), 1.0), (uq(i, t + 1), -2.0), (uq(i, t + 2), 1.0)];
-                row(&mut entries, &mut b, &d2, bound);
-                row(&mut entries, &mut b, &d2.map(|(j, v)| (j, -v)), bound);
+                rows.push(&d2, bound);
+                inequalities.push(RowTag {
+                    kind: RowKind::AccelerationMax,
+                    joint: i,
+                    sample: t,
+                });
+                rows.push(&d2.map(|(j, v)| (j, -v)), bound);
+                inequalities.push(RowTag {
+                    kind: RowKind::AccelerationMin,
+                    joint: i,
+                    sample: t,
+                });
             }
         }
     }
-    if b.len() > start {
-        cones.push(SupportedConeT::NonnegativeConeT(b.len() - start));
-    }
     // 3. second-order cones: s = (eps, J (r - c) - J S u) so that ||J (q - r)|| <= eps.
+    let mut cone_tags = Vec::new();
     for (t, s) in problem.samples.iter().enumerate() {
         let SampleKind::Tracking { jacobian } = &s.kind else {
             continue;
         };
-        for (first, eps) in [
-            (0usize, settings.max_position_deviation),
-            (3, settings.max_orientation_deviation),
+        for (first, eps, kind) in [
+            (0usize, eps_p, RowKind::PositionCone),
+            (3, eps_w, RowKind::OrientationCone),
         ] {
-            row(&mut entries, &mut b, &[], eps);
+            rows.push(&[], eps);
             for k in first..first + 3 {
-                let coefs: Vec<(usize, f64)> = (0..6).map(|i| (uq(i, t), jacobian[(k, i)] * scale[i])).collect();
+                let coefs: [(usize, f64); 6] = std::array::from_fn(|i| (uq(i, t), jacobian[(k, i)] * scale[i]));
                 let rhs: f64 = (0..6).map(|i| jacobian[(k, i)] * (s.reference[i] - centre[i])).sum();
-                row(&mut entries, &mut b, &coefs, rhs);
+                rows.push(&coefs, rhs);
             }
-            cones.push(SupportedConeT::SecondOrderConeT(4));
+            cone_tags.push(RowTag {
+                kind,
+                joint: 0,
+                sample: t,
+            });
         }
     }
-    let a = csc_from_row_ordered(b.len(), nv, &entries);
-    Ok(ConicProgram {
+    let guess_q = guess;
+    let mut prog = ConicProgram {
         p,
         c,
-        a,
-        b,
-        cones,
+        equalities,
+        inequalities,
+        cone_tags,
+        row_start: rows.row_start,
+        cols: rows.cols,
+        vals: rows.vals,
+        b: rows.b,
         centre,
         scale,
         objective_scale: kappa,
-        jerk_scale: sigma,
         n,
-    })
+        lifted,
+        jerk_scale: sigma,
+        guess: Vec::new(),
+    };
+    prog.guess = prog.scaled(&guess_q);
+    Ok(prog)
+}
+
+/// Row-major accumulation of constraint rows (zero coefficients dropped).
+struct RowBuilder {
+    row_start: Vec<usize>,
+    cols: Vec<usize>,
+    vals: Vec<f64>,
+    b: Vec<f64>,
+}
+
+impl Default for RowBuilder {
+    fn default() -> Self {
+        RowBuilder {
+            row_start: vec![0],
+            cols: Vec::new(),
+            vals: Vec::new(),
+            b: Vec::new(),
+        }
+    }
+}
+
+impl RowBuilder {
+    fn push(&mut self, coefs: &[(usize, f64)], rhs: f64) {
+        for &(j, v) in coefs {
+            if v != 0.0 {
+                self.cols.push(j);
+                self.vals.push(v);
+            }
+        }
+        self.row_start.push(self.cols.len());
+        self.b.push(rhs);
+    }
 }
 
 /// The smooth guess used to normalise the objective: references, with each run of free samples
@@ -441,32 +777,6 @@ fn smooth_guess(problem: &WindowProblem) -> Vec<Joints> {
         }
     }
     g
-}
-
-/// Builds a CSC matrix from entries listed in non-decreasing row order (a stable counting sort by
-/// column keeps every column's rows sorted). Zero values are dropped.
-fn csc_from_row_ordered(m: usize, n: usize, entries: &[(usize, usize, f64)]) -> CscMatrix<f64> {
-    let mut colptr = vec![0usize; n + 1];
-    for &(_, j, v) in entries {
-        if v != 0.0 {
-            colptr[j + 1] += 1;
-        }
-    }
-    for j in 0..n {
-        colptr[j + 1] += colptr[j];
-    }
-    let nnz = colptr[n];
-    let mut next = colptr.clone();
-    let mut rowval = vec![0usize; nnz];
-    let mut nzval = vec![0.0; nnz];
-    for &(r, j, v) in entries {
-        if v != 0.0 {
-            rowval[next[j]] = r;
-            nzval[next[j]] = v;
-            next[j] += 1;
-        }
-    }
-    CscMatrix::new(m, n, colptr, rowval, nzval)
 }
 
 /// A dense copy of a CSC matrix (row-major `Vec<Vec<f64>>`), for tests and diagnostics.

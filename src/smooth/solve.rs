@@ -15,7 +15,7 @@ use crate::path::Path;
 use crate::robot::{Joints, LimitSet, Robot};
 use crate::Pose;
 
-use super::problem::{assemble, SampleKind, WindowLimits, WindowProblem, WindowSample};
+use super::problem::{assemble, ConicProgram, RowKind, RowTag, SampleKind, WindowLimits, WindowProblem, WindowSample};
 use super::{
     verify, Sample, SampleRole, SmoothResult, SmoothSettings, SmoothSummary, SmoothTimings, Status, SwitchSummary,
     SwitchTiming, Trajectory,
@@ -29,14 +29,20 @@ const BOUNDARY: usize = 3;
 pub struct WindowSolution {
     /// Outcome.
     pub status: Status,
-    /// Interior-point iterations.
+    /// Interior-point iterations, summed over the working-set rounds.
     pub iterations: u32,
-    /// Clarabel's solve time, seconds.
+    /// Clarabel's solve time, seconds, summed over the rounds.
     pub solve_time_s: f64,
     /// Objective value (scaled units), where solved.
     pub objective: Option<f64>,
     /// Joint vectors per window sample, radians, where solved.
     pub joints: Option<Vec<Joints>>,
+    /// Clarabel solves of the working-set method (1 when the first working set held).
+    pub rounds: u32,
+    /// Constraint rows handed to Clarabel in the last round (equality, inequality and cone rows).
+    pub rows_solved: usize,
+    /// Constraint rows of the whole program.
+    pub rows_total: usize,
 }
 
 fn map_status(s: SolverStatus) -> Status {
@@ -51,14 +57,144 @@ fn map_status(s: SolverStatus) -> Status {
     }
 }
 
+/// Samples around a violated row within which rows of the same limit and joint (or, for a cone,
+/// both cones) join the working set with it: limits bind on runs of samples, so the neighbours of a
+/// violated row are likely to bind next (this saves rounds, never changes the answer).
+const WORKING_SET_SPREAD: usize = 3;
+
+/// Tracking samples within this many samples of a free sample (or of a pinned sample inside the
+/// window) start with their tool cones in the working set: that is where the reconfiguration pulls
+/// the tool off the path.
+const WORKING_SET_CONE_REACH: usize = 8;
+
+/// A rate row starts in the working set (with its neighbours, [`WORKING_SET_SPREAD`]) when the
+/// smooth guess uses more than this fraction of its limit; a position row when the guess comes
+/// within `1 -` this fraction of the joint's range (or of pi for a one-sided limit) of the bound.
+/// On the benchmark window 0.5 took 412 rows and 19 iterations, 0.7 154 rows and 17 iterations,
+/// 0.9 and above missed rows and needed a second round.
+const WORKING_SET_INITIAL_USE: f64 = 0.7;
+
+/// Rounds after which the working-set method gives up shrinking and solves the whole program.
+const WORKING_SET_MAX_ROUNDS: u32 = 8;
+
+/// The first working set: the rows the smooth guess comes close to, and the cones near the
+/// reconfiguration (see the constants above).
+fn initial_working_set(prog: &ConicProgram, problem: &WindowProblem) -> (Vec<bool>, Vec<bool>) {
+    let (rows, _) = prog.slacks(&prog.guess);
+    let n = prog.n;
+    let near: Vec<bool> = prog
+        .inequalities
+        .iter()
+        .zip(&rows)
+        .enumerate()
+        .map(|(k, (tag, &slack))| match tag.kind {
+            RowKind::PositionMax | RowKind::PositionMin => {
+                let l = problem.limits.position[tag.joint];
+                let width = if l.width().is_finite() {
+                    l.width()
+                } else {
+                    std::f64::consts::PI
+                };
+                slack < (1.0 - WORKING_SET_INITIAL_USE) * width / prog.scale[tag.joint]
+            }
+            _ => slack < (1.0 - WORKING_SET_INITIAL_USE) * prog.b[prog.equalities + k],
+        })
+        .collect();
+    // Limits bind on runs of samples, and the smooth guess starts and ends its runs more gently
+    // than the optimum: spread each row's neighbours of the same limit and joint in.
+    let key = |tag: &RowTag, t: usize| (tag.kind.group() * 6 + tag.joint) * n + t;
+    let mut hot = vec![false; 8 * 6 * n];
+    for (tag, _) in prog.inequalities.iter().zip(&near).filter(|(_, &x)| x) {
+        for t in tag.sample.saturating_sub(WORKING_SET_SPREAD)..(tag.sample + WORKING_SET_SPREAD + 1).min(n) {
+            hot[key(tag, t)] = true;
+        }
+    }
+    let keep_rows = prog.inequalities.iter().map(|tag| hot[key(tag, tag.sample)]).collect();
+    // Cones near a free sample or a pin between tracking samples (a reconfiguration's end point).
+    let tracking = |k: &WindowSample| matches!(k.kind, SampleKind::Tracking { .. });
+    let first = problem.samples.iter().position(tracking).unwrap_or(n);
+    let last = problem.samples.iter().rposition(tracking).unwrap_or(0);
+    let interior = |t: usize| match problem.samples[t].kind {
+        SampleKind::Free => true,
+        SampleKind::Fixed => first < t && t < last,
+        SampleKind::Tracking { .. } => false,
+    };
+    let mut near = vec![false; n];
+    for t in (0..n).filter(|&t| interior(t)) {
+        for flag in &mut near[t.saturating_sub(WORKING_SET_CONE_REACH)..(t + WORKING_SET_CONE_REACH + 1).min(n)] {
+            *flag = true;
+        }
+    }
+    let keep_cones = prog.cone_tags.iter().map(|tag| near[tag.sample]).collect();
+    (keep_rows, keep_cones)
+}
+
+/// Adds to the working set every row and cone left out that `x` violates (beyond the feasibility
+/// tolerance), with its neighbours ([`WORKING_SET_SPREAD`]). Returns how many were violated.
+fn grow_working_set(
+    prog: &ConicProgram,
+    x: &[f64],
+    tol: f64,
+    keep_rows: &mut [bool],
+    keep_cones: &mut [bool],
+) -> usize {
+    let (rows, cones) = prog.slacks(x);
+    let n = prog.n;
+    let spread = |t: usize| t.saturating_sub(WORKING_SET_SPREAD)..(t + WORKING_SET_SPREAD + 1).min(n);
+    // (group, joint, sample) of the violated rows, then every row near one of them.
+    let mut hot = vec![false; 8 * 6 * n];
+    let key = |tag: &RowTag, t: usize| (tag.kind.group() * 6 + tag.joint) * n + t;
+    let mut violated = 0;
+    for (k, tag) in prog.inequalities.iter().enumerate() {
+        if !keep_rows[k] && rows[k] < -tol * prog.b[prog.equalities + k].abs().max(1.0) {
+            violated += 1;
+            for t in spread(tag.sample) {
+                hot[key(tag, t)] = true;
+            }
+        }
+    }
+    for (k, tag) in prog.cone_tags.iter().enumerate() {
+        if !keep_cones[k] && cones[k] < -tol {
+            violated += 1;
+            for t in spread(tag.sample) {
+                for kind in [RowKind::PositionCone, RowKind::OrientationCone] {
+                    hot[key(&RowTag { kind, ..*tag }, t)] = true;
+                }
+            }
+        }
+    }
+    if violated > 0 {
+        for (k, tag) in prog.inequalities.iter().enumerate() {
+            keep_rows[k] |= hot[key(tag, tag.sample)];
+        }
+        for (k, tag) in prog.cone_tags.iter().enumerate() {
+            keep_cones[k] |= hot[key(tag, tag.sample)];
+        }
+    }
+    violated
+}
+
 /// Assembles and solves one window.
+///
+/// **Working set.** Of the window's thousands of limit rows and hundreds of tool cones only a few
+/// dozen bind at the optimum (on the benchmark window, 40 of ~2,000 rows and 8 of 308 cones), and
+/// the interior-point cost grows with every row. So Clarabel first gets only the rows the smooth
+/// guess comes close to and the cones near the reconfiguration; every row left out is then checked
+/// at the solution, and any violated one joins (with its neighbours) for another round. The
+/// answer is exact: the last round's optimum minimises the objective over a superset of the
+/// window's feasible set and satisfies every row of the window, so it is the window's optimum
+/// (within Clarabel's tolerances); an infeasible round proves the window infeasible. After
+/// [`WORKING_SET_MAX_ROUNDS`] rounds, or when a round fails otherwise (numerical error, iteration
+/// limit), the whole program is solved instead.
+/// `SolverSettings::working_set = false` always solves the whole program.
 ///
 /// # Errors
 /// As [`assemble`]. An infeasible window, an iteration limit or a numerical failure is a
 /// [`Status`] in the result.
 ///
 /// # Complexity
-/// Each interior-point iteration factors a banded KKT system: about `O(n)` for `n` samples.
+/// Each interior-point iteration factors a banded KKT system: about `O(n)` for `n` samples; the
+/// working set usually holds after one or two rounds.
 ///
 /// # Example
 /// ```
@@ -89,33 +225,65 @@ pub fn solve_window(problem: &WindowProblem, settings: &SmoothSettings) -> Resul
         iterative_refinement_enable: s.iterative_refinement,
         ..DefaultSettings::default()
     };
-    let mut solver = match DefaultSolver::new(&prog.p, &prog.c, &prog.a, &prog.b, &prog.cones, cs) {
-        Ok(solver) => solver,
-        Err(_) => {
-            return Ok(WindowSolution {
-                status: Status::SetupFailed,
-                iterations: 0,
-                solve_time_s: 0.0,
-                objective: None,
-                joints: None,
-            })
-        }
+    let rows_total = prog.b.len();
+    let (mut keep_rows, mut keep_cones) = if s.working_set {
+        initial_working_set(&prog, problem)
+    } else {
+        (vec![true; prog.inequalities.len()], vec![true; prog.cone_tags.len()])
     };
-    solver.solve();
-    let sol = &solver.solution;
-    let status = map_status(sol.status);
-    let ok = status.is_solved() && sol.x.iter().all(|v| v.is_finite());
-    Ok(WindowSolution {
-        status: if status.is_solved() && !ok {
-            Status::NumericalError
-        } else {
-            status
-        },
-        iterations: sol.iterations,
-        solve_time_s: sol.solve_time,
-        objective: ok.then_some(sol.obj_val),
-        joints: ok.then(|| prog.joints(&sol.x)),
-    })
+    let mut out = WindowSolution {
+        status: Status::SetupFailed,
+        iterations: 0,
+        solve_time_s: 0.0,
+        objective: None,
+        joints: None,
+        rounds: 0,
+        rows_solved: 0,
+        rows_total,
+    };
+    loop {
+        out.rounds += 1;
+        if out.rounds > WORKING_SET_MAX_ROUNDS {
+            keep_rows.fill(true);
+            keep_cones.fill(true);
+        }
+        let cons = prog.relaxation(&keep_rows, &keep_cones);
+        out.rows_solved = cons.b.len();
+        let Ok(mut solver) = DefaultSolver::new(&prog.p, &prog.c, &cons.a, &cons.b, &cons.cones, cs.clone()) else {
+            out.status = Status::SetupFailed;
+            return Ok(out);
+        };
+        solver.solve();
+        let sol = &solver.solution;
+        out.iterations += sol.iterations;
+        out.solve_time_s += sol.solve_time;
+        let status = map_status(sol.status);
+        let finite = sol.x.iter().all(|v| v.is_finite());
+        let everything = keep_rows.iter().all(|&k| k) && keep_cones.iter().all(|&k| k);
+        if !status.is_solved() || !finite {
+            // An infeasible relaxation proves the window infeasible. Any other failure of a
+            // relaxation (a numerical error, an iteration limit) says nothing about the window:
+            // solve it whole (found on a random path whose window is infeasible, where a
+            // relaxation ended in a numerical error instead of a certificate).
+            if status == Status::Infeasible || everything {
+                out.status = if status.is_solved() {
+                    Status::NumericalError
+                } else {
+                    status
+                };
+                return Ok(out);
+            }
+            keep_rows.fill(true);
+            keep_cones.fill(true);
+            continue;
+        }
+        if everything || grow_working_set(&prog, &sol.x, s.tol_feas, &mut keep_rows, &mut keep_cones) == 0 {
+            out.status = status;
+            out.objective = Some(sol.obj_val);
+            out.joints = Some(prog.joints(&sol.x));
+            return Ok(out);
+        }
+    }
 }
 
 /// One timeline node while the trajectory is being built.
