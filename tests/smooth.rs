@@ -200,9 +200,12 @@ fn assembly_matches_a_dense_reference() {
         }
     }
     // Dense reference: the objective kappa (wj |D3 u|^2 + wd |E (u - rho)|^2), evaluated with dense
-    // third-difference matrices at random points, against 1/2 x'Px + c'x + const at x = scaled(q).
+    // third-difference matrices at random points (fixed samples at their pinned values), against
+    // 1/2 x'Px + c'x at x = scaled(q): the two must differ by the same constant at every point.
     let nv = prog.variables();
-    assert_eq!(nv, 6 * (n + prog.lifted.len()));
+    let fixed = samples.iter().filter(|s| s.kind == SampleKind::Fixed).count();
+    assert_eq!(nv, 6 * (n - fixed + prog.lifted.len()));
+    assert!((0..n).all(|t| (samples[t].kind == SampleKind::Fixed) == prog.position_index(0, t).is_none()));
     let mut d3 = vec![vec![0.0; n]; n - 3];
     for t in 0..n - 3 {
         for (a, cf) in [-1.0, 3.0, -3.0, 1.0].iter().enumerate() {
@@ -210,11 +213,20 @@ fn assembly_matches_a_dense_reference() {
         }
     }
     let kappa = prog.objective_scale;
-    let pins = 6 * samples.iter().filter(|s| s.kind == SampleKind::Fixed).count();
+    let mut constants = Vec::new();
     for trial in 0..3 {
         let xq: Vec<Joints> = (0..n)
-            .map(|k| std::array::from_fn(|i| at(k as f64)[i] + 0.003 * ((k * 7 + i * 3 + trial) % 5) as f64))
+            .map(|k| match samples[k].kind {
+                SampleKind::Fixed => samples[k].reference,
+                _ => std::array::from_fn(|i| at(k as f64)[i] + 0.003 * ((k * 7 + i * 3 + trial) % 5) as f64),
+            })
             .collect();
+        // joints() inverts scaled(), and holds fixed samples at their pins exactly
+        let back = prog.joints(&prog.scaled(&xq));
+        assert!(back
+            .iter()
+            .zip(&xq)
+            .all(|(a, b)| a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-12)));
         let x = prog.scaled(&xq);
         let mut quad = 0.0;
         for r in 0..nv {
@@ -224,39 +236,37 @@ fn assembly_matches_a_dense_reference() {
             }
         }
         let lin: f64 = prog.c.iter().zip(&x).map(|(a, b)| a * b).sum();
-        let (mut direct, mut constant) = (0.0, 0.0);
+        let mut direct = 0.0;
         for i in 0..6 {
-            let u: Vec<f64> = (0..n).map(|t| (xq[t][i] - prog.centre[i]) / prog.scale[i]).collect();
+            let u: Vec<f64> = (0..n).map(|t| xq[t][i] / prog.scale[i]).collect();
             for row in &d3 {
                 let v: f64 = row.iter().zip(&u).map(|(a, b)| a * b).sum();
                 direct += kappa * settings.jerk_weight * v * v;
             }
             for (t, s) in samples.iter().enumerate() {
                 if matches!(s.kind, SampleKind::Tracking { .. }) {
-                    let rho = (s.reference[i] - prog.centre[i]) / prog.scale[i];
+                    let rho = s.reference[i] / prog.scale[i];
                     direct += kappa * settings.deviation_weight * (u[t] - rho).powi(2);
-                    constant += kappa * settings.deviation_weight * rho * rho;
                 }
             }
         }
-        assert!(
-            ((quad + lin + constant) - direct).abs() <= 1e-9 * direct.abs().max(1.0),
-            "{} vs {direct}",
-            quad + lin + constant
-        );
-        // The scaled point satisfies every lifted jerk's definition (zero rows past the pins).
+        constants.push((direct - (quad + lin), direct.abs().max(1.0)));
+        // The scaled point satisfies every lifted jerk's definition (the equality rows).
         let res = prog.residuals(&x);
-        for (row, r) in res.iter().enumerate().take(prog.equalities).skip(pins) {
+        for (row, r) in res.iter().enumerate().take(prog.equalities) {
             assert!(r.abs() < 1e-9, "jerk definition row {row}: {r}");
         }
+    }
+    for &(k, size) in &constants[1..] {
+        assert!((k - constants[0].0).abs() <= 1e-9 * size, "{constants:?}");
     }
     let ClarabelZero(zeros) = full.cones[0] else {
         panic!("first cone is the zero cone")
     };
     assert_eq!(zeros, prog.equalities);
-    // Free samples 3 and 4: stencils 0..=3 touch them, all lifted; P is diagonal on their jerks.
+    // Free samples 3 and 4: stencils 0..=3 touch them, all lifted.
     assert_eq!(prog.lifted, vec![0, 1, 2, 3]);
-    assert_eq!(prog.equalities, pins + 6 * prog.lifted.len());
+    assert_eq!(prog.equalities, 6 * prog.lifted.len());
     // Constraints at the reference (inside every limit): zero rows vanish, the rest are >= 0,
     // and each cone's slack is (eps, 0, 0, 0).
     let r: Vec<Joints> = samples.iter().map(|s| s.reference).collect();
@@ -902,7 +912,7 @@ fn working_set_matches_the_whole_program() {
                 let (rs, cs) = prog.slacks(&prog.scaled(q));
                 let tol = 10.0 * on.solver.tol_feas;
                 for (k, r) in rs.iter().enumerate() {
-                    let b = prog.b[prog.equalities + k].abs().max(1.0);
+                    let b = prog.limits[k].max(1.0);
                     prop_assert!(*r >= -tol * b, "row {:?}: slack {}", prog.inequalities[k], r);
                 }
                 for (k, r) in cs.iter().enumerate() {
@@ -921,4 +931,30 @@ fn working_set_matches_the_whole_program() {
     let (solved, rows, rounds) = stats.get();
     eprintln!("working set: {solved} solved windows, {rows} rows solved in all, {rounds} rounds in all");
     assert!(solved > 0, "no case was solved: the generator is broken");
+}
+
+/// A window whose samples are all pinned has no variable (Clarabel refuses an empty problem, and
+/// panicked on it before this was handled): it is solved, and returns its pins exactly.
+#[test]
+fn all_pinned_window_is_solved_without_a_solver() {
+    let samples: Vec<WindowSample> = (0..6)
+        .map(|k| WindowSample {
+            reference: [0.1 * k as f64; 6],
+            kind: SampleKind::Fixed,
+        })
+        .collect();
+    let w = WindowProblem {
+        h: 0.1,
+        samples: samples.clone(),
+        limits: WindowLimits {
+            position: [JointLimit::NONE; 6],
+            velocity: Some([1.0; 6]),
+            acceleration: Some([1.0; 6]),
+        },
+    };
+    let sol = solve_window(&w, &SmoothSettings::default()).unwrap();
+    assert_eq!(sol.status, Status::Solved);
+    assert_eq!((sol.iterations, sol.rows_solved), (0, 0));
+    let q = sol.joints.unwrap();
+    assert!(q.iter().zip(&samples).all(|(a, s)| *a == s.reference));
 }

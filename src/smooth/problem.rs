@@ -4,10 +4,17 @@
 //!
 //! **Scaling.** Joint `i` is measured in units `s_i = a_i h^2` (its acceleration limit over one
 //! sample step `h`), or `v_i h` without a positive acceleration limit, or 1 rad without either,
-//! about a centre `c_i` (the reference at sample 0); time is measured in samples. Rate limits are
-//! then O(1), and Clarabel's tolerances mean something (deps.md: unscaled, the objective was ~1e-7).
+//! relative to a smooth guess `g_t` (the reference on fixed and tracking samples, a quintic
+//! rest-to-rest blend across each run of free samples): `x_{i,t} = (q_{i,t} - g_{i,t}) / s_i`; time
+//! is measured in samples. Rate limits are then O(1), and Clarabel's tolerances mean something
+//! (deps.md: unscaled, the objective was ~1e-7). Measuring from the guess makes a fixed sample's
+//! value 0 and the constant the objective leaves out at most 1 (the guess's jerk term, normalised
+//! below): measured from one centre, that constant was ~1e5 and more, and Clarabel's relative gap
+//! tolerance, applied to an objective that large, accepted points 1e-3 worse than optimal.
 //!
-//! **Variables.** Per joint, in joint-major blocks of `n`, the positions `u_t`; then, for the
+//! **Variables.** Per joint, in joint-major blocks, the positions `u_t` of the samples that are not
+//! fixed (a fixed sample's value is a constant: its terms go to `c`, `b` and the dropped constant
+//! of the objective, so the solution holds it exactly); then, for the
 //! third differences whose stencil touches a free sample, lifted scaled jerks `sigma j_t = u_{t+3}
 //! - 3 u_{t+2} + 3 u_{t+1} - u_t`, tied by equality rows. Every other jerk term is written on the
 //! positions directly, so `P` is banded (bandwidth 3 inside each joint's block) plus a diagonal.
@@ -18,15 +25,15 @@
 //! grows like `m^6` for `m` samples: written on positions, a 200-sample rest-to-rest move stalled
 //! at Clarabel's iteration limit; lifted, `P` is diagonal there and it converges in ~20 iterations.
 //!
-//! **Objective.** `kappa (w_jerk sum_t sum_i j_{i,t}^2 + w_dev sum_{tracking t} sum_i (u_i(t) -
-//! rho_i(t))^2)`, `j = D3 u`, `rho` the scaled reference, `kappa = 1 / J0` with `J0` the jerk term at
-//! a smooth guess (see [`ConicProgram::objective_scale`]), and `sigma = sqrt(J0 / w_jerk)`, so that
-//! the jerk term is O(1) at the guess and `P`'s lifted-jerk entries are 2. The reported objective omits the constant `w_dev sum rho^2` term of the deviation, so it
-//! can be large and negative; the solver's gap tolerances are relative to it.
+//! **Objective.** `kappa (w_jerk sum_t sum_i j_{i,t}^2 + w_dev sum_{tracking t} sum_i x_{i,t}^2)`,
+//! `j = D3 (x + g / s)` the scaled jerk, `kappa = 1 / J0` with `J0` the jerk term at the guess (see
+//! [`ConicProgram::objective_scale`]), and `sigma = sqrt(J0 / w_jerk)`, so that the jerk term is 1 at
+//! the guess and `P`'s lifted-jerk entries are 2. The reported objective omits the constant part of
+//! the jerk terms written on positions, `kappa w_jerk |D3 g / s|^2` over those stencils, which lies
+//! in `[0, 1]`.
 //!
 //! **Constraints**, in this row order (the cone list follows it):
-//! 1. `ZeroCone`: fixed samples equal their reference (boundary states and the switch end points),
-//!    then the definitions of the lifted jerks;
+//! 1. `ZeroCone`: the definitions of the lifted jerks (fixed samples are not variables);
 //! 2. `NonnegativeCone`: position limits on non-fixed samples, intersected on tracking samples with
 //!    a per-joint trust region `|q - r| <= max_joint_deviation`; velocity `|u_{t+1} - u_t| <=
 //!    v_i h / s_i` and acceleration `|u_{t+2} - 2 u_{t+1} + u_t| <= a_i h^2 / s_i` on every
@@ -164,7 +171,8 @@ pub struct RowTag {
 
 /// The assembled program, with the scaling needed to read the solution back.
 ///
-/// The constraint rows are stored row-major: `equalities` equality rows first, then one inequality row
+/// The constraint rows are stored row-major: `equalities` equality rows (the lifted jerks'
+/// definitions) first, then one inequality row
 /// per entry of [`ConicProgram::inequalities`], then four rows per entry of
 /// [`ConicProgram::cone_tags`].
 #[derive(Debug, Clone)]
@@ -173,10 +181,21 @@ pub struct ConicProgram {
     pub p: CscMatrix<f64>,
     /// Linear term `c`.
     pub c: Vec<f64>,
-    /// Number of equality rows: the pins, then the definitions of the lifted jerks.
+    /// Number of equality rows: the definitions of the lifted jerks.
     pub equalities: usize,
+    /// Per joint and sample (`i * n + t`), the index of its position variable, `usize::MAX` for a
+    /// fixed sample.
+    position_var: Vec<usize>,
+    /// Number of position variables.
+    positions: usize,
+    /// Per sample, its pinned joint vector (radians) if it is fixed.
+    fixed: Vec<Option<Joints>>,
     /// Per inequality row, what it is about.
     pub inequalities: Vec<RowTag>,
+    /// Per inequality row, the size of its limit in scaled units: the rate bound for a velocity or
+    /// acceleration row, the joint's range (pi when one-sided) for a position row; the scale a
+    /// row's slack is judged on.
+    pub limits: Vec<f64>,
     /// Per second-order cone, what it is about.
     pub cone_tags: Vec<RowTag>,
     /// Row-major storage of every row: row `r`'s entries are `row_start[r]..row_start[r + 1]` of
@@ -186,8 +205,8 @@ pub struct ConicProgram {
     vals: Vec<f64>,
     /// Right-hand side `b` of every row.
     pub b: Vec<f64>,
-    /// Per-joint centre `c_i`, radians.
-    pub centre: Joints,
+    /// Per sample, the origin `g_t` the variables are measured from (the smooth guess), radians.
+    pub origin: Vec<Joints>,
     /// Per-joint scale `s_i`, radians per unit.
     pub scale: Joints,
     /// Factor `kappa` the objective is multiplied by: `1 / J0`, `J0` the jerk term at a smooth
@@ -197,7 +216,7 @@ pub struct ConicProgram {
     /// Number of samples `n`.
     pub n: usize,
     /// First samples `t` of the lifted third differences (see the module docs); joint `i`'s lifted
-    /// jerk `k` is variable `6 n + i * lifted.len() + k`.
+    /// jerk `k` is variable [`ConicProgram::jerk_index`].
     pub lifted: Vec<usize>,
     /// Scale `sigma` of the lifted jerk variables (`sigma j = D3 u` on the stencil).
     pub jerk_scale: f64,
@@ -218,19 +237,29 @@ pub struct Constraints {
 }
 
 impl ConicProgram {
-    /// Index of joint `i`'s position at sample `t` in `x`.
-    pub fn position_index(&self, i: usize, t: usize) -> usize {
-        i * self.n + t
+    /// Index of joint `i`'s position at sample `t` in `x`, `None` for a fixed sample.
+    pub fn position_index(&self, i: usize, t: usize) -> Option<usize> {
+        let v = self.position_var[i * self.n + t];
+        (v != usize::MAX).then_some(v)
     }
 
-    /// Number of variables, `6 (n + lifted.len())`.
+    /// Number of variables: positions of the samples that are not fixed, then the lifted jerks.
     pub fn variables(&self) -> usize {
-        6 * (self.n + self.lifted.len())
+        self.positions + 6 * self.lifted.len()
     }
 
     /// Index of joint `i`'s `k`-th lifted jerk in `x`.
     pub fn jerk_index(&self, i: usize, k: usize) -> usize {
-        6 * self.n + i * self.lifted.len() + k
+        self.positions + i * self.lifted.len() + k
+    }
+
+    /// Joint `i` at sample `t` of the point `x`, scaled units (a fixed sample's pinned value).
+    fn position(&self, x: &[f64], i: usize, t: usize) -> f64 {
+        match (self.position_index(i, t), &self.fixed[t]) {
+            (Some(v), _) => x[v],
+            (None, Some(q)) => (q[i] - self.origin[t][i]) / self.scale[i],
+            (None, None) => unreachable!("a sample without a variable is fixed"),
+        }
     }
 
     /// Joint vectors (radians) of a solution vector `x`.
@@ -239,20 +268,28 @@ impl ConicProgram {
     /// See [`assemble`].
     pub fn joints(&self, x: &[f64]) -> Vec<Joints> {
         (0..self.n)
-            .map(|t| std::array::from_fn(|i| self.centre[i] + self.scale[i] * x[self.position_index(i, t)]))
+            .map(|t| match self.fixed[t] {
+                Some(q) => q,
+                None => std::array::from_fn(|i| self.origin[t][i] + self.scale[i] * self.position(x, i, t)),
+            })
             .collect()
     }
 
-    /// The variable vector of joint vectors `q` (radians, one per sample), with the lifted jerks
-    /// filled in consistently: the inverse of [`ConicProgram::joints`].
+    /// The variable vector of joint vectors `q` (radians, one per sample; the values at fixed
+    /// samples are ignored, the pinned ones count), with the lifted jerks filled in consistently:
+    /// the inverse of [`ConicProgram::joints`] on the samples that are not fixed.
     pub fn scaled(&self, q: &[Joints]) -> Vec<f64> {
         let mut x = vec![0.0; self.variables()];
         for i in 0..6 {
             for (t, qt) in q.iter().enumerate().take(self.n) {
-                x[self.position_index(i, t)] = (qt[i] - self.centre[i]) / self.scale[i];
+                if let Some(v) = self.position_index(i, t) {
+                    x[v] = (qt[i] - self.origin[t][i]) / self.scale[i];
+                }
             }
             for (k, &t) in self.lifted.iter().enumerate() {
-                let d3: f64 = (0..4).map(|a| JERK[a] * x[self.position_index(i, t + a)]).sum();
+                let d3: f64 = (0..4)
+                    .map(|a| JERK[a] * (self.position(&x, i, t + a) + self.origin[t + a][i] / self.scale[i]))
+                    .sum();
                 x[self.jerk_index(i, k)] = d3 / self.jerk_scale;
             }
         }
@@ -442,8 +479,8 @@ pub fn cone_joint_bound(jacobian: &Matrix6<f64>, eps_p: f64, eps_w: f64) -> Join
 /// let samples = vec![fixed(0.0), fixed(0.0), fixed(0.0), free, free, fixed(1.0), fixed(1.0), fixed(1.0)];
 /// let limits = WindowLimits { position: [JointLimit::NONE; 6], velocity: None, acceleration: Some([10.0; 6]) };
 /// let prog = assemble(&WindowProblem { h: 0.1, samples, limits }, &Default::default()).unwrap();
-/// // 8 positions and 5 lifted jerks (every stencil touches a free sample) per joint
-/// assert_eq!(prog.p.n, 6 * (8 + 5));
+/// // 2 positions (6 samples are fixed) and 5 lifted jerks (every stencil touches a free sample)
+/// assert_eq!(prog.p.n, 6 * (2 + 5));
 /// let back = prog.joints(&prog.scaled(&[[0.5; 6]; 8]));
 /// assert!((back[3][2] - 0.5).abs() < 1e-12);
 /// ```
@@ -483,7 +520,6 @@ pub fn assemble(problem: &WindowProblem, settings: &SmoothSettings) -> Result<Co
             }
         }
     }
-    let centre = problem.samples[0].reference;
     let scale: Joints = std::array::from_fn(|i| {
         let a = lim.acceleration.map_or(0.0, |a| a[i] * h * h);
         let v = lim.velocity.map_or(0.0, |v| v[i] * h);
@@ -497,16 +533,18 @@ pub fn assemble(problem: &WindowProblem, settings: &SmoothSettings) -> Result<Co
     });
     let uq = |i: usize, t: usize| i * n + t;
     let fixed: Vec<bool> = problem.samples.iter().map(|s| s.kind == SampleKind::Fixed).collect();
-    let rho = |t: usize, i: usize| (problem.samples[t].reference[i] - centre[i]) / scale[i];
     let (wj, wd) = (settings.jerk_weight, settings.deviation_weight);
 
-    // ---- normalisation from a smooth guess ----
+    // ---- the origin (smooth guess) and the normalisation from its jerk ----
     let guess = smooth_guess(problem);
+    // scaled reference relative to the origin (0 wherever the guess is the reference)
+    let rho = |t: usize, i: usize| (problem.samples[t].reference[i] - guess[t][i]) / scale[i];
+    // the guess's scaled third difference on stencil t
+    let d3g = |i: usize, t: usize| -> f64 { (0..4).map(|a| JERK[a] * guess[t + a][i] / scale[i]).sum() };
     let mut j0 = 0.0;
     for t in 0..n - 3 {
         for i in 0..6 {
-            let d3: f64 = (0..4).map(|a| JERK[a] * (guess[t + a][i] - centre[i]) / scale[i]).sum();
-            j0 += wj * d3 * d3;
+            j0 += wj * d3g(i, t).powi(2);
         }
     }
     let j0 = j0.max(JERK_FLOOR);
@@ -515,7 +553,21 @@ pub fn assemble(problem: &WindowProblem, settings: &SmoothSettings) -> Result<Co
     let free = |t: usize| problem.samples[t].kind == SampleKind::Free;
     let lifted: Vec<usize> = (0..n - 3).filter(|&t| (t..t + 4).any(free)).collect();
     let nl = lifted.len();
-    let nv = 6 * (n + nl);
+    // Variables: positions of the samples that are not fixed (joint-major), then the lifted jerks.
+    // `uq` indexes every joint and sample; `var[uq]` is its variable, or MAX for a fixed sample,
+    // whose scaled value `pinned[uq]` enters as a constant.
+    let mut var = vec![usize::MAX; 6 * n];
+    let mut positions = 0;
+    for i in 0..6 {
+        for t in (0..n).filter(|&t| !fixed[t]) {
+            var[uq(i, t)] = positions;
+            positions += 1;
+        }
+    }
+    let pinned: Vec<f64> = (0..6 * n).map(|u| rho(u % n, u / n)).collect();
+    let nv = positions + 6 * nl;
+    let uj = |i: usize, k: usize| 6 * n + i * nl + k; // a lifted jerk in the `uq` numbering
+    let map = |u: usize| if u < 6 * n { var[u] } else { positions + (u - 6 * n) };
 
     // ---- objective: P = 2 kappa (wj D3'D3 + wd E) on positions (banded) + 2 on lifted jerks ----
     // band[t][d] = P[t - d][t] inside one joint's block (the same for every joint but the diagonal).
@@ -528,30 +580,56 @@ pub fn assemble(problem: &WindowProblem, settings: &SmoothSettings) -> Result<Co
         }
     }
     let mut c = vec![0.0; nv];
+    // the cross term 2 kappa wj (D3 g/s)' D3 x of every stencil written on positions
+    for r in (0..n - 3).filter(|&r| !(r..r + 4).any(free)) {
+        for i in 0..6 {
+            let d = d3g(i, r);
+            for a in 0..4 {
+                if !fixed[r + a] {
+                    c[var[uq(i, r + a)]] += 2.0 * kappa * wj * d * JERK[a];
+                }
+            }
+        }
+    }
     let mut p_colptr = Vec::with_capacity(nv + 1);
     let mut p_rowval = Vec::with_capacity(4 * nv);
     let mut p_nzval = Vec::with_capacity(4 * nv);
     p_colptr.push(0);
     for i in 0..6 {
+        // `P`'s columns of a fixed sample vanish: an off-diagonal entry `v` between it and a
+        // variable `x` contributes `v pin x` to the objective, a linear term.
         for t in 0..n {
+            if fixed[t] {
+                continue;
+            }
             let tracking = matches!(problem.samples[t].kind, SampleKind::Tracking { .. });
             for d in (0..4.min(t + 1)).rev() {
                 let mut v = band[t][d];
                 if d == 0 && tracking {
                     v += 2.0 * kappa * wd;
                 }
-                if v != 0.0 {
-                    p_rowval.push(uq(i, t - d));
+                if v == 0.0 {
+                    continue;
+                }
+                if fixed[t - d] {
+                    c[var[uq(i, t)]] += v * pinned[uq(i, t - d)];
+                } else {
+                    p_rowval.push(var[uq(i, t - d)]);
                     p_nzval.push(v);
                 }
             }
+            for d in 1..4 {
+                if t + d < n && fixed[t + d] && band[t + d][d] != 0.0 {
+                    c[var[uq(i, t)]] += band[t + d][d] * pinned[uq(i, t + d)];
+                }
+            }
             if tracking {
-                c[uq(i, t)] -= 2.0 * kappa * wd * rho(t, i);
+                c[var[uq(i, t)]] -= 2.0 * kappa * wd * rho(t, i);
             }
             p_colptr.push(p_rowval.len());
         }
     }
-    for j in 6 * n..nv {
+    for j in positions..nv {
         p_rowval.push(j);
         p_nzval.push(2.0 * kappa * wj * sigma * sigma); // = 2
         p_colptr.push(p_rowval.len());
@@ -559,49 +637,63 @@ pub fn assemble(problem: &WindowProblem, settings: &SmoothSettings) -> Result<Co
     let p = CscMatrix::new(nv, nv, p_colptr, p_rowval, p_nzval);
 
     // ---- constraints, row by row ----
-    let mut rows = RowBuilder::default();
-    // 1. equalities: pins, then the lifted jerks' definitions
-    for t in (0..n).filter(|&t| fixed[t]) {
-        for i in 0..6 {
-            rows.push(&[(uq(i, t), 1.0)], rho(t, i));
-        }
-    }
+    let mut rows = RowBuilder {
+        row_start: vec![0],
+        cols: Vec::new(),
+        vals: Vec::new(),
+        b: Vec::new(),
+        var: &map,
+        pinned: &pinned,
+    };
+    // 1. equalities: the lifted jerks' definitions
     for i in 0..6 {
         for (k, &t) in lifted.iter().enumerate() {
             let mut coefs = [(0, 0.0); 5];
             for a in 0..4 {
                 coefs[a] = (uq(i, t + a), JERK[a]);
             }
-            coefs[4] = (6 * n + i * nl + k, -sigma);
-            rows.push(&coefs, 0.0);
+            coefs[4] = (uj(i, k), -sigma);
+            rows.push(&coefs, -d3g(i, t));
         }
     }
     let equalities = rows.b.len();
     // 2. inequalities A x <= b
     let mut inequalities = Vec::new();
+    let mut limits = Vec::new();
     let (eps_p, eps_w) = (settings.max_position_deviation, settings.max_orientation_deviation);
     // Half-width of each sample's box about its reference (radians): 0 when pinned, the trust
     // region or the cone-implied bound on tracking samples, unbounded on free samples. A row whose
     // stencil the boxes already keep within its limit (with margin) is implied and left out.
-    let mut box_half = vec![[f64::INFINITY; 6]; n];
-    for (t, s) in problem.samples.iter().enumerate() {
-        match &s.kind {
-            SampleKind::Fixed => box_half[t] = [0.0; 6],
-            SampleKind::Tracking { jacobian } => {
-                let cone = cone_joint_bound(jacobian, eps_p, eps_w);
-                box_half[t] = std::array::from_fn(|i| cone[i].min(settings.max_joint_deviation));
-            }
-            SampleKind::Free => {}
-        }
-    }
+    let cone_bound: Vec<Joints> = problem
+        .samples
+        .iter()
+        .map(|s| match &s.kind {
+            SampleKind::Tracking { jacobian } => cone_joint_bound(jacobian, eps_p, eps_w),
+            _ => [f64::INFINITY; 6],
+        })
+        .collect();
+    let box_half: Vec<Joints> = problem
+        .samples
+        .iter()
+        .zip(&cone_bound)
+        .map(|(s, cone)| match s.kind {
+            SampleKind::Fixed => [0.0; 6],
+            SampleKind::Tracking { .. } => std::array::from_fn(|i| cone[i].min(settings.max_joint_deviation)),
+            SampleKind::Free => [f64::INFINITY; 6],
+        })
+        .collect();
+    let range = |i: usize| {
+        let w = lim.position[i].width();
+        (if w.is_finite() { w } else { std::f64::consts::PI }) / scale[i]
+    };
     for t in (0..n).filter(|&t| !fixed[t]) {
         for i in 0..6 {
             // position limits, intersected with the trust region on tracking samples
             let (mut lo, mut hi) = (lim.position[i].min, lim.position[i].max);
-            if let SampleKind::Tracking { jacobian } = &problem.samples[t].kind {
+            if let SampleKind::Tracking { .. } = problem.samples[t].kind {
                 let r = problem.samples[t].reference[i];
                 // the trust region, unless the cones already imply it
-                let cone = cone_joint_bound(jacobian, eps_p, eps_w)[i];
+                let cone = cone_bound[t][i];
                 if cone > (1.0 - IMPLIED_MARGIN) * settings.max_joint_deviation {
                     lo = lo.max(r - settings.max_joint_deviation);
                     hi = hi.min(r + settings.max_joint_deviation);
@@ -616,12 +708,14 @@ pub fn assemble(problem: &WindowProblem, settings: &SmoothSettings) -> Result<Co
                 sample: t,
             };
             if hi.is_finite() {
-                rows.push(&[(uq(i, t), 1.0)], (hi - centre[i]) / scale[i]);
+                rows.push(&[(uq(i, t), 1.0)], (hi - guess[t][i]) / scale[i]);
                 inequalities.push(tag(RowKind::PositionMax));
+                limits.push(range(i));
             }
             if lo.is_finite() {
-                rows.push(&[(uq(i, t), -1.0)], -(lo - centre[i]) / scale[i]);
+                rows.push(&[(uq(i, t), -1.0)], -(lo - guess[t][i]) / scale[i]);
                 inequalities.push(tag(RowKind::PositionMin));
+                limits.push(range(i));
             }
         }
     }
@@ -633,18 +727,21 @@ pub fn assemble(problem: &WindowProblem, settings: &SmoothSettings) -> Result<Co
                 (r1 - r0).abs() + box_half[t][i] + box_half[t + 1][i] <= (1.0 - IMPLIED_MARGIN) * v[i] * h
             };
             for t in (0..n - 1).filter(|&t| !((fixed[t] && fixed[t + 1]) || implied(t))) {
-                rows.push(&[(uq(i, t), -1.0), (uq(i, t + 1), 1.0)], bound);
+                let dg = (guess[t + 1][i] - guess[t][i]) / scale[i];
+                rows.push(&[(uq(i, t), -1.0), (uq(i, t + 1), 1.0)], bound - dg);
                 inequalities.push(RowTag {
                     kind: RowKind::VelocityMax,
                     joint: i,
                     sample: t,
                 });
-                rows.push(&[(uq(i, t), 1.0), (uq(i, t + 1), -1.0)], bound);
+                limits.push(bound);
+                rows.push(&[(uq(i, t), 1.0), (uq(i, t + 1), -1.0)], bound + dg);
                 inequalities.push(RowTag {
                     kind: RowKind::VelocityMin,
                     joint: i,
                     sample: t,
                 });
+                limits.push(bound);
             }
         }
     }
@@ -658,22 +755,25 @@ pub fn assemble(problem: &WindowProblem, settings: &SmoothSettings) -> Result<Co
             };
             for t in (0..n - 2).filter(|&t| !((fixed[t] && fixed[t + 1] && fixed[t + 2]) || implied(t))) {
                 let d2 = [(uq(i, t), 1.0), (uq(i, t + 1), -2.0), (uq(i, t + 2), 1.0)];
-                rows.push(&d2, bound);
+                let d2g = (guess[t][i] - 2.0 * guess[t + 1][i] + guess[t + 2][i]) / scale[i];
+                rows.push(&d2, bound - d2g);
                 inequalities.push(RowTag {
                     kind: RowKind::AccelerationMax,
                     joint: i,
                     sample: t,
                 });
-                rows.push(&d2.map(|(j, v)| (j, -v)), bound);
+                limits.push(bound);
+                rows.push(&d2.map(|(j, v)| (j, -v)), bound + d2g);
                 inequalities.push(RowTag {
                     kind: RowKind::AccelerationMin,
                     joint: i,
                     sample: t,
                 });
+                limits.push(bound);
             }
         }
     }
-    // 3. second-order cones: s = (eps, J (r - c) - J S u) so that ||J (q - r)|| <= eps.
+    // 3. second-order cones: s = (eps, J (r - g) - J S x) so that ||J (q - r)|| <= eps.
     let mut cone_tags = Vec::new();
     for (t, s) in problem.samples.iter().enumerate() {
         let SampleKind::Tracking { jacobian } = &s.kind else {
@@ -686,7 +786,7 @@ pub fn assemble(problem: &WindowProblem, settings: &SmoothSettings) -> Result<Co
             rows.push(&[], eps);
             for k in first..first + 3 {
                 let coefs: [(usize, f64); 6] = std::array::from_fn(|i| (uq(i, t), jacobian[(k, i)] * scale[i]));
-                let rhs: f64 = (0..6).map(|i| jacobian[(k, i)] * (s.reference[i] - centre[i])).sum();
+                let rhs: f64 = (0..6).map(|i| jacobian[(k, i)] * (s.reference[i] - guess[t][i])).sum();
                 rows.push(&coefs, rhs);
             }
             cone_tags.push(RowTag {
@@ -697,17 +797,26 @@ pub fn assemble(problem: &WindowProblem, settings: &SmoothSettings) -> Result<Co
         }
     }
     let guess_q = guess;
+    let (row_start, cols, vals, b) = (rows.row_start, rows.cols, rows.vals, rows.b);
     let mut prog = ConicProgram {
         p,
         c,
         equalities,
+        position_var: var,
+        positions,
+        fixed: problem
+            .samples
+            .iter()
+            .map(|s| (s.kind == SampleKind::Fixed).then_some(s.reference))
+            .collect(),
         inequalities,
+        limits,
         cone_tags,
-        row_start: rows.row_start,
-        cols: rows.cols,
-        vals: rows.vals,
-        b: rows.b,
-        centre,
+        row_start,
+        cols,
+        vals,
+        b,
+        origin: guess_q.clone(),
         scale,
         objective_scale: kappa,
         n,
@@ -719,31 +828,32 @@ pub fn assemble(problem: &WindowProblem, settings: &SmoothSettings) -> Result<Co
     Ok(prog)
 }
 
-/// Row-major accumulation of constraint rows (zero coefficients dropped).
-struct RowBuilder {
+/// Row-major accumulation of constraint rows, with coefficients given in the `uq` numbering of
+/// [`assemble`]: a fixed sample's term moves to the right-hand side, zero coefficients are dropped.
+struct RowBuilder<'a> {
     row_start: Vec<usize>,
     cols: Vec<usize>,
     vals: Vec<f64>,
     b: Vec<f64>,
+    /// Variable of a `uq` index (`usize::MAX` for a fixed sample).
+    var: &'a dyn Fn(usize) -> usize,
+    /// Scaled pinned value of each position `uq` index.
+    pinned: &'a [f64],
 }
 
-impl Default for RowBuilder {
-    fn default() -> Self {
-        RowBuilder {
-            row_start: vec![0],
-            cols: Vec::new(),
-            vals: Vec::new(),
-            b: Vec::new(),
-        }
-    }
-}
-
-impl RowBuilder {
+impl RowBuilder<'_> {
     fn push(&mut self, coefs: &[(usize, f64)], rhs: f64) {
-        for &(j, v) in coefs {
-            if v != 0.0 {
-                self.cols.push(j);
-                self.vals.push(v);
+        let mut rhs = rhs;
+        for &(u, v) in coefs {
+            if v == 0.0 {
+                continue;
+            }
+            match (self.var)(u) {
+                usize::MAX => rhs -= v * self.pinned[u],
+                j => {
+                    self.cols.push(j);
+                    self.vals.push(v);
+                }
             }
         }
         self.row_start.push(self.cols.len());

@@ -82,23 +82,10 @@ const WORKING_SET_MAX_ROUNDS: u32 = 8;
 fn initial_working_set(prog: &ConicProgram, problem: &WindowProblem) -> (Vec<bool>, Vec<bool>) {
     let (rows, _) = prog.slacks(&prog.guess);
     let n = prog.n;
-    let near: Vec<bool> = prog
-        .inequalities
+    let near: Vec<bool> = rows
         .iter()
-        .zip(&rows)
-        .enumerate()
-        .map(|(k, (tag, &slack))| match tag.kind {
-            RowKind::PositionMax | RowKind::PositionMin => {
-                let l = problem.limits.position[tag.joint];
-                let width = if l.width().is_finite() {
-                    l.width()
-                } else {
-                    std::f64::consts::PI
-                };
-                slack < (1.0 - WORKING_SET_INITIAL_USE) * width / prog.scale[tag.joint]
-            }
-            _ => slack < (1.0 - WORKING_SET_INITIAL_USE) * prog.b[prog.equalities + k],
-        })
+        .zip(&prog.limits)
+        .map(|(&slack, &limit)| slack < (1.0 - WORKING_SET_INITIAL_USE) * limit)
         .collect();
     // Limits bind on runs of samples, and the smooth guess starts and ends its runs more gently
     // than the optimum: spread each row's neighbours of the same limit and joint in.
@@ -146,7 +133,7 @@ fn grow_working_set(
     let key = |tag: &RowTag, t: usize| (tag.kind.group() * 6 + tag.joint) * n + t;
     let mut violated = 0;
     for (k, tag) in prog.inequalities.iter().enumerate() {
-        if !keep_rows[k] && rows[k] < -tol * prog.b[prog.equalities + k].abs().max(1.0) {
+        if !keep_rows[k] && rows[k] < -tol * prog.limits[k].max(1.0) {
             violated += 1;
             for t in spread(tag.sample) {
                 hot[key(tag, t)] = true;
@@ -241,6 +228,18 @@ pub fn solve_window(problem: &WindowProblem, settings: &SmoothSettings) -> Resul
         rows_solved: 0,
         rows_total,
     };
+    if prog.variables() == 0 {
+        // Every sample is pinned (e.g. a window between two reconfigurations on consecutive points
+        // with no free sample): nothing to optimise, and Clarabel does not take an empty problem.
+        // Rows only exist for stencils with a variable, so there is nothing to violate either.
+        let x = [];
+        let (rows, cones) = prog.slacks(&x);
+        let ok = rows.iter().chain(&cones).all(|&r| r >= 0.0);
+        out.status = if ok { Status::Solved } else { Status::Infeasible };
+        out.objective = ok.then_some(0.0);
+        out.joints = ok.then(|| prog.joints(&x));
+        return Ok(out);
+    }
     loop {
         out.rounds += 1;
         if out.rounds > WORKING_SET_MAX_ROUNDS {
