@@ -958,3 +958,47 @@ fn all_pinned_window_is_solved_without_a_solver() {
     let q = sol.joints.unwrap();
     assert!(q.iter().zip(&samples).all(|(a, s)| *a == s.reference));
 }
+
+/// A window whose first working set is empty (no free sample, no interior pin, no rate limit):
+/// every variable is minimised out in closed form, no Clarabel call (it panics on an empty
+/// problem); the rows left out are still checked, and the answer is the whole program's.
+#[test]
+fn window_with_an_empty_working_set_is_solved_in_closed_form() {
+    let robot = Robot::akb_irv1();
+    let q0 = [0.1, 0.2, -0.3, 0.9, 0.5, 0.2];
+    let samples: Vec<WindowSample> = (0..30)
+        .map(|k| {
+            let q: Joints = std::array::from_fn(|i| q0[i] + 0.001 * (k as f64 * 0.3 + i as f64).sin());
+            let kind = if !(3..27).contains(&k) {
+                SampleKind::Fixed
+            } else {
+                SampleKind::Tracking {
+                    jacobian: ikpath::kinematics::jacobian(&robot, &q).unwrap(),
+                }
+            };
+            WindowSample { reference: q, kind }
+        })
+        .collect();
+    let w = WindowProblem {
+        h: 0.02,
+        samples,
+        limits: WindowLimits {
+            position: [JointLimit::NONE; 6],
+            velocity: None,
+            acceleration: None,
+        },
+    };
+    let on = SmoothSettings::default();
+    let mut off = on.clone();
+    off.solver.working_set = false;
+    let (ws, whole) = (solve_window(&w, &on).unwrap(), solve_window(&w, &off).unwrap());
+    assert_eq!((ws.status, whole.status), (Status::Solved, Status::Solved));
+    let (o, ow) = (ws.objective.unwrap(), whole.objective.unwrap());
+    assert!(
+        (o - ow).abs() <= 2.0 * (on.solver.tol_gap_abs + on.solver.tol_gap_rel * ow.abs()),
+        "{o} vs {ow}"
+    );
+    let prog = assemble(&w, &on).unwrap();
+    let (rows, cones) = prog.slacks(&prog.scaled(ws.joints.as_ref().unwrap()));
+    assert!(rows.iter().chain(&cones).all(|&r| r >= -1e-9));
+}

@@ -28,6 +28,7 @@
 //! A mathematical outcome (infeasible, iteration limit) is a [`Status`] in the summary, never an
 //! `Err`.
 
+mod condense;
 pub mod problem;
 pub mod solve;
 pub mod verify;

@@ -3,7 +3,9 @@
 //! Clarabel solves `min 1/2 x' P x + c' x  s.t.  A x + s = b, s in K` with `P` upper triangular.
 //!
 //! **Scaling.** Joint `i` is measured in units `s_i = a_i h^2` (its acceleration limit over one
-//! sample step `h`), or `v_i h` without a positive acceleration limit, or 1 rad without either,
+//! sample step `h`), or `v_i h` without a positive acceleration limit, or the trust region
+//! `max_joint_deviation` without either (1 rad, the earlier choice, left a window of millimetre
+//! motions so badly scaled that Clarabel stopped with insufficient progress),
 //! relative to a smooth guess `g_t` (the reference on fixed and tracking samples, a quintic
 //! rest-to-rest blend across each run of free samples): `x_{i,t} = (q_{i,t} - g_{i,t}) / s_i`; time
 //! is measured in samples. Rate limits are then O(1), and Clarabel's tolerances mean something
@@ -246,6 +248,12 @@ impl ConicProgram {
     /// Number of variables: positions of the samples that are not fixed, then the lifted jerks.
     pub fn variables(&self) -> usize {
         self.positions + 6 * self.lifted.len()
+    }
+
+    /// Per joint, the range of its position variables in `x` (consecutive, in sample order).
+    pub fn position_blocks(&self) -> Vec<std::ops::Range<usize>> {
+        let per = self.positions / 6;
+        (0..6).map(|i| i * per..(i + 1) * per).collect()
     }
 
     /// Index of joint `i`'s `k`-th lifted jerk in `x`.
@@ -528,7 +536,7 @@ pub fn assemble(problem: &WindowProblem, settings: &SmoothSettings) -> Result<Co
         } else if v > 0.0 {
             v
         } else {
-            1.0
+            settings.max_joint_deviation
         }
     });
     let uq = |i: usize, t: usize| i * n + t;

@@ -15,6 +15,7 @@ use crate::path::Path;
 use crate::robot::{Joints, LimitSet, Robot};
 use crate::Pose;
 
+use super::condense::{condense, objective};
 use super::problem::{assemble, ConicProgram, RowKind, RowTag, SampleKind, WindowLimits, WindowProblem, WindowSample};
 use super::{
     verify, Sample, SampleRole, SmoothResult, SmoothSettings, SmoothSummary, SmoothTimings, Status, SwitchSummary,
@@ -175,6 +176,13 @@ fn grow_working_set(
 /// limit), the whole program is solved instead.
 /// `SolverSettings::working_set = false` always solves the whole program.
 ///
+/// **Condensing.** The tracking samples far from the reconfiguration then carry no row at all,
+/// only the banded objective: before each round, every run of such variables is minimised out in
+/// closed form (a banded Cholesky and a small Schur complement per run, module `condense`), so
+/// Clarabel sees only the samples near the reconfiguration, and the eliminated ones are recovered
+/// exactly for the check. On the 201-sample benchmark window this leaves ~300 of the 1,400
+/// variables.
+///
 /// # Errors
 /// As [`assemble`]. An infeasible window, an iteration limit or a numerical failure is a
 /// [`Status`] in the result.
@@ -240,6 +248,7 @@ pub fn solve_window(problem: &WindowProblem, settings: &SmoothSettings) -> Resul
         out.joints = ok.then(|| prog.joints(&x));
         return Ok(out);
     }
+    let blocks = prog.position_blocks();
     loop {
         out.rounds += 1;
         if out.rounds > WORKING_SET_MAX_ROUNDS {
@@ -248,16 +257,35 @@ pub fn solve_window(problem: &WindowProblem, settings: &SmoothSettings) -> Resul
         }
         let cons = prog.relaxation(&keep_rows, &keep_cones);
         out.rows_solved = cons.b.len();
-        let Ok(mut solver) = DefaultSolver::new(&prog.p, &prog.c, &cons.a, &cons.b, &cons.cones, cs.clone()) else {
-            out.status = Status::SetupFailed;
-            return Ok(out);
+        // Variables no kept row touches are minimised out exactly (see `condense`).
+        let reduced = condense(&prog.p, &prog.c, &cons.a, &blocks);
+        let (p, c, a) = match &reduced {
+            Some(r) => (&r.p, &r.c[..], &r.a),
+            None => (&prog.p, &prog.c[..], &cons.a),
         };
-        solver.solve();
-        let sol = &solver.solution;
-        out.iterations += sol.iterations;
-        out.solve_time_s += sol.solve_time;
-        let status = map_status(sol.status);
-        let finite = sol.x.iter().all(|v| v.is_finite());
+        let (status, x) = if reduced.as_ref().is_some_and(|r| r.kept.is_empty()) {
+            // Every variable was minimised out: no kept row has a variable left (rows exist only
+            // where one does), so the closed-form minimiser is the relaxation's optimum.
+            (
+                Status::Solved,
+                reduced.as_ref().map(|r| r.expand(&[])).unwrap_or_default(),
+            )
+        } else {
+            let Ok(mut solver) = DefaultSolver::new(p, c, a, &cons.b, &cons.cones, cs.clone()) else {
+                out.status = Status::SetupFailed;
+                return Ok(out);
+            };
+            solver.solve();
+            let sol = &solver.solution;
+            out.iterations += sol.iterations;
+            out.solve_time_s += sol.solve_time;
+            let x = match &reduced {
+                Some(r) => r.expand(&sol.x),
+                None => sol.x.clone(),
+            };
+            (map_status(sol.status), x)
+        };
+        let finite = x.iter().all(|v| v.is_finite());
         let everything = keep_rows.iter().all(|&k| k) && keep_cones.iter().all(|&k| k);
         if !status.is_solved() || !finite {
             // An infeasible relaxation proves the window infeasible. Any other failure of a
@@ -276,10 +304,10 @@ pub fn solve_window(problem: &WindowProblem, settings: &SmoothSettings) -> Resul
             keep_cones.fill(true);
             continue;
         }
-        if everything || grow_working_set(&prog, &sol.x, s.tol_feas, &mut keep_rows, &mut keep_cones) == 0 {
+        if everything || grow_working_set(&prog, &x, s.tol_feas, &mut keep_rows, &mut keep_cones) == 0 {
             out.status = status;
-            out.objective = Some(sol.obj_val);
-            out.joints = Some(prog.joints(&sol.x));
+            out.objective = Some(objective(&prog.p, &prog.c, &x));
+            out.joints = Some(prog.joints(&x));
             return Ok(out);
         }
     }
