@@ -194,6 +194,27 @@ fn elbow_folded_exact() {
     assert!(front.iter().all(|s| s.singularity.elbow));
 }
 
+/// Regression: a robot whose upper arm equals its virtual forearm (`a2 = L`) puts the wrist centre
+/// on joint 2's axis at the folded elbow, where `theta2` is free. There the elbow vector `(u, v)`
+/// of `theta2` is a pair of signed zeros: IK once built `R03` for `theta2 = 0` but reported
+/// `atan2(0, -0) = pi`, an answer 0.2 m and pi rad away from the pose. Every branch is FK-exact.
+#[test]
+fn elbow_folded_onto_joint_two() {
+    let akb = robot();
+    let mut dh = *akb.dh();
+    dh[1].a = dh[2].a.hypot(dh[3].d);
+    let r = Robot::new("a2-equals-forearm", "test", dh, *akb.limits(), None, None).unwrap();
+    for q in [
+        [0.3, 0.2, stretched_q3(&r) + PI, 0.4, 0.5, 0.6],
+        [0.3, 1.2, stretched_q3(&r) + PI, -0.4, 1.5, 0.6],
+        [0.0, 0.0, stretched_q3(&r) + PI, 0.0, 0.0, 0.0],
+    ] {
+        let (_, sols) = ik_of(&r, &q);
+        assert_eq!(sols.count(), 8, "{q:?}");
+        assert!(sols.get(label("1")).unwrap().singularity.elbow);
+    }
+}
+
 /// Beyond full stretch: 1e-12 m further out is treated as at full stretch (flagged, FK-exact to
 /// 1e-12 m); 1e-6 m further out is unreachable for the front arm (None, not an error, not NaN).
 #[test]

@@ -100,8 +100,9 @@ impl IkSolutions {
 /// can hold. Unreachability is not an error.
 ///
 /// # Complexity
-/// Constant time: four arm solutions, each with six dot products and four `atan2`; the flips are
-/// derived from them. A few hundred nanoseconds per pose for all eight (`benches/ik.rs`).
+/// Constant time: four arm solutions, each with a few dozen multiplications, one square root and
+/// four `atan2` (no division); the flips are derived from them. A few hundred nanoseconds per pose
+/// for all eight (`benches/ik.rs`).
 ///
 /// # Example
 /// ```
@@ -150,9 +151,12 @@ fn check_rotation(m: &nalgebra::Matrix3<f64>) -> Result<()> {
 /// [`ik`] without the finiteness and rotation checks, for callers that have validated their poses.
 ///
 /// Written for speed (the survey and the planners call it millions of times), in three stages:
-/// 1. *geometry*: every sine and cosine is obtained algebraically from the vector whose angle it is
-///    (no trigonometric call), which yields, for all four arms, the `(y, x)` pairs of the 19 output
-///    angles (`q1`; per shoulder `|beta|`; per arm `theta2`, `theta4`, `theta5`, `theta6`);
+/// 1. *geometry*: every sine and cosine is taken algebraically from the vector whose angle it is
+///    (no trigonometric call) and, past `q1` and `beta`, left unnormalised: each arm's `R36` is
+///    computed times one positive factor (the length of `theta2`'s vector), which no `atan2` of a
+///    pair of its entries sees, so the arm needs one square root and no division. This yields, for
+///    all four arms, the `(y, x)` pairs of the 19 output angles (`q1`; per shoulder `|beta|`; per
+///    arm `theta2`, `theta4`, `theta5`, `theta6`);
 /// 2. *angles*: one batched, branch-free [`atan2`] over the 19 pairs (the compiler vectorises it);
 /// 3. *assembly*: joint values, wrapped, and the wrist flips derived from their partners.
 pub(crate) fn ik_unchecked(robot: &Robot, pose: &Pose) -> IkSolutions {
@@ -193,6 +197,8 @@ pub(crate) fn ik_unchecked(robot: &Robot, pose: &Pose) -> IkSolutions {
     } else {
         atan2(cy, cx).sin_cos()
     };
+    // |z6|: 1 for a rotation, and the length of R36's third column below up to the common scale.
+    let zn = (z6[0] * z6[0] + z6[1] * z6[1] + z6[2] * z6[2]).sqrt();
     let mut reach = [false; 2];
     let mut elbow_singular = [false; 2];
     let mut wrist_singular = [false; 4];
@@ -213,57 +219,68 @@ pub(crate) fn ik_unchecked(robot: &Robot, pose: &Pose) -> IkSolutions {
         ys[1 + sh] = sin_beta_abs;
         xs[1 + sh] = cos_beta;
         elbow_singular[sh] = sin_beta_abs < tol::ELBOW_SINGULAR;
+        // The parts of R36 = R03^T R06 that depend on the shoulder only: with R03 = Rz(theta1) Rx(pi/2)
+        // Rz(theta2 + theta3) Rx(pi/2), its columns are x3 = (c1 c23, s1 c23, s23), y3 = (s1, -c1, 0),
+        // z3 = (c1 s23, s1 s23, -c23), so x3.w = c23 (c1 wx + s1 wy) + s23 wz and y3.w = s1 wx - c1 wy.
+        let (hx, hz) = (c1 * x6[0] + s1 * x6[1], c1 * z6[0] + s1 * z6[1]);
+        let (r21, r23) = (s1 * x6[0] - c1 * x6[1], s1 * z6[0] - c1 * z6[1]);
+        // theta2 = atan2(s, r) - atan2(L sin(beta), a2 + L cos(beta)) is the angle of the complex
+        // product (r + i s)(X - i Y), whose length |r + i s| |X + i Y| is the same for both elbows.
+        let (bx, by_abs) = (a2 + l * cos_beta, l * sin_beta_abs);
+        let shoulder_norm = (dist2 * (bx * bx + by_abs * by_abs)).sqrt();
         for el in 0..2 {
             let arm = sh * 2 + el;
             let sign = Branch::PAPER[arm].elbow_sign();
             let (sb, cb) = (sign * sin_beta_abs, cos_beta);
-            // theta2 = atan2(s, r) - atan2(L sin(beta), a2 + L cos(beta)): the angle of the
-            // complex product (r + i s)(X - i Y).
-            let (bx, by) = (a2 + l * cb, l * sb);
+            let by = sign * by_abs;
             let (u, v) = (r * bx + s * by, s * bx - r * by);
+            // (u, v) = norm (cos theta2, sin theta2) is not normalised: R03's columns x3, z3 are built
+            // from it and y3 is scaled by `norm` too, so every entry of R36 below is `norm` times its
+            // value, and every (y, x) pair taken from it has a positive common factor, which atan2
+            // ignores. `norm` is bounded by the reach test (|r + i s| |X + i Y| <= (a2 + L)^2); outside
+            // a range where the products below (up to norm^3) neither overflow nor underflow, as at the
+            // folded elbow of a robot with a2 = L (norm = 0), the pair is normalised first.
+            let (u, v, norm) = if shoulder_norm > 1e-50 && shoulder_norm < 1e50 {
+                (u, v, shoulder_norm)
+            } else {
+                let n = (u * u + v * v).sqrt();
+                if n > 1e-150 && n.is_finite() {
+                    (u / n, v / n, 1.0)
+                } else {
+                    (1.0, 0.0, 1.0) // theta2 = 0, as atan2(0, 0)
+                }
+            };
             let k = 3 + 4 * arm;
             ys[k] = v;
             xs[k] = u;
-            let norm = (u * u + v * v).sqrt(); // |u|, |v| <= dist2 * (a2 + L): bounded by the reach test
-            let (s2, c2) = if norm > 1e-150 {
-                let inv = 1.0 / norm;
-                (v * inv, u * inv)
-            } else {
-                (0.0, 1.0) // atan2(0, 0) = 0
-            };
             let (s3, c3) = (sb * cphi + cb * sphi, cb * cphi - sb * sphi);
-            let (s23, c23) = (s2 * c3 + c2 * s3, c2 * c3 - s2 * s3);
-            // R03 = Rz(theta1) Rx(pi/2) Rz(theta2 + theta3) Rx(pi/2), by columns.
-            let x3 = [c1 * c23, s1 * c23, s23];
-            let y3 = [s1, -c1, 0.0];
-            let z3 = [c1 * s23, s1 * s23, -c23];
-            let dot = |a: &[f64; 3], b: &[f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-            // R36 = R03^T R06: its first and third columns.
-            let (r11, r21, r31) = (dot(&x3, &x6), dot(&y3, &x6), dot(&z3, &x6));
-            let (r13, r23, r33) = (dot(&x3, &z6), dot(&y3, &z6), dot(&z3, &z6));
-            let s5 = (r13 * r13 + r23 * r23).sqrt();
-            wrist_singular[arm] = s5 < tol::WRIST_SINGULAR;
-            let (s4, c4) = if wrist_singular[arm] {
-                (0.0, 1.0)
-            } else {
-                let inv = 1.0 / s5;
-                (r23 * inv, r13 * inv)
-            };
-            ys[k + 1] = s4; // atan2(s4, c4) = atan2(r23, r13), or 0 when pinned
-            xs[k + 1] = c4;
+            // norm times (sin, cos) of theta2 + theta3
+            let (s23, c23) = (v * c3 + u * s3, u * c3 - v * s3);
+            // R36 = R03^T R06, times norm: its first and third columns.
+            let (r11, r21, r31) = (c23 * hx + s23 * x6[2], norm * r21, s23 * hx - c23 * x6[2]);
+            let (r13, r23, r33) = (c23 * hz + s23 * z6[2], norm * r23, s23 * hz - c23 * z6[2]);
+            let s5_sq = r13 * r13 + r23 * r23;
+            let s5 = s5_sq.sqrt(); // norm sin(theta5), as R36 is scaled by norm
+            let n5 = norm * zn; // |(s5, r33)|: norm (cos, sin) of theta5 scaled by |z6|
+            let singular = s5 < tol::WRIST_SINGULAR * norm;
+            wrist_singular[arm] = singular;
+            // theta4 = atan2(r23, r13), or 0 when pinned.
+            (ys[k + 1], xs[k + 1]) = if singular { (0.0, 1.0) } else { (r23, r13) };
             ys[k + 2] = s5;
             xs[k + 2] = r33;
-            let n5 = (s5 * s5 + r33 * r33).sqrt();
-            let (s5v, c5v) = if n5 > 0.0 {
-                let inv = 1.0 / n5;
-                (s5 * inv, r33 * inv)
-            } else {
-                (0.0, 1.0)
-            };
             // theta6 from what joints 4 and 5 leave: R56 = (R34 R45)^T R36 = Rz(theta6), with
-            // R35 = Rz(theta4) Ry(theta5): first column (c4 c5, s4 c5, -s5), second (-s4, c4, 0).
-            ys[k + 3] = -s4 * r11 + c4 * r21;
-            xs[k + 3] = c4 * c5v * r11 + s4 * c5v * r21 - s5v * r31;
+            // R35 = Rz(theta4) Ry(theta5): first column (c4 c5, s4 c5, -s5), second (-s4, c4, 0), so
+            // theta6 = atan2(c4 r21 - s4 r11, c5 (c4 r11 + s4 r21) - s5 r31). With (c4, s4) = (r13, r23)
+            // / s5 and (c5, s5) = (r33, s5) / n5 (pinned: (1, 0)), both components times s5 n5
+            // (pinned: n5) need no division.
+            (ys[k + 3], xs[k + 3]) = if singular {
+                (n5 * r21, r33 * r11 - s5 * r31)
+            } else {
+                (
+                    n5 * (r13 * r21 - r23 * r11),
+                    r33 * (r13 * r11 + r23 * r21) - s5_sq * r31,
+                )
+            };
         }
     }
 
