@@ -114,16 +114,28 @@ impl IkSolutions {
 /// assert!(front_above.q.iter().zip(q).all(|(a, b)| (a - b).abs() < 1e-9));
 /// ```
 pub fn ik(robot: &Robot, pose: &Pose) -> Result<IkSolutions> {
-    check_finite("pose.position", pose.position.as_slice())?;
-    check_finite("pose.rotation", pose.rotation.matrix().as_slice())?;
-    check_rotation(pose.rotation.matrix())?;
+    check_pose(pose)?;
     Ok(ik_unchecked(robot, pose))
 }
 
-/// Refuses a matrix that is not a rotation (found by fuzzing: with entries near `f64::MAX` the
-/// products inside the solver overflow and `inf - inf` reached a joint value as NaN; any
-/// non-orthonormal matrix also breaks the FK-exactness promise).
-fn check_rotation(m: &nalgebra::Matrix3<f64>) -> Result<()> {
+/// Refuses a pose with a NaN or infinite number, or whose matrix is not a rotation (found by
+/// fuzzing: with entries near `f64::MAX` the products inside the solver overflow and `inf - inf`
+/// reached a joint value as NaN; any non-orthonormal matrix also breaks the FK-exactness promise).
+///
+/// The accepting path is a handful of vector operations and two well-predicted branches; the errors
+/// are built out of line, by the same tests that decide them.
+#[inline]
+fn check_pose(pose: &Pose) -> Result<()> {
+    let (p, m) = (pose.position.as_slice(), pose.rotation.matrix());
+    let r = m.as_slice();
+    // One test for all twelve numbers: `v - v` is 0 for a finite `v` and NaN otherwise.
+    let mut probe = 0.0;
+    for v in [p[0], p[1], p[2], r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8]] {
+        probe += v - v;
+    }
+    if probe != 0.0 {
+        name_non_finite(pose)?;
+    }
     let c = [m.column(0), m.column(1), m.column(2)];
     let mut worst = 0.0f64;
     for i in 0..3 {
@@ -132,20 +144,35 @@ fn check_rotation(m: &nalgebra::Matrix3<f64>) -> Result<()> {
             worst = worst.max((c[i].dot(&c[j]) - want).abs());
         }
     }
-    // NaN-safe: the comparison is false for a NaN from overflowing products.
-    let orthonormal = worst <= tol::ROTATION_ORTHONORMAL;
-    if !orthonormal || m.determinant() < 0.0 {
-        return Err(crate::Error::InvalidSetting {
-            field: "pose.rotation".into(),
-            value: format!("{:?}", m.as_slice()),
-            reason: format!(
-                "not a rotation matrix (max |R^T R - I| = {worst:e}, det = {:e}; tolerance {:e})",
-                m.determinant(),
-                tol::ROTATION_ORTHONORMAL
-            ),
-        });
+    // `max` drops a NaN from overflowing products, but an entry large enough to overflow one makes
+    // its column's squared length infinite, which fails the test anyway.
+    let det = m.determinant();
+    if !(worst <= tol::ROTATION_ORTHONORMAL) | (det < 0.0) {
+        return Err(not_a_rotation(m, worst, det));
     }
     Ok(())
+}
+
+/// The error for a pose with a non-finite number: the first one, position before rotation.
+#[cold]
+#[inline(never)]
+fn name_non_finite(pose: &Pose) -> Result<()> {
+    check_finite("pose.position", pose.position.as_slice())?;
+    check_finite("pose.rotation", pose.rotation.matrix().as_slice())
+}
+
+/// The error [`check_pose`] returns for a matrix that is not a rotation.
+#[cold]
+#[inline(never)]
+fn not_a_rotation(m: &nalgebra::Matrix3<f64>, worst: f64, det: f64) -> crate::Error {
+    crate::Error::InvalidSetting {
+        field: "pose.rotation".into(),
+        value: format!("{:?}", m.as_slice()),
+        reason: format!(
+            "not a rotation matrix (max |R^T R - I| = {worst:e}, det = {det:e}; tolerance {:e})",
+            tol::ROTATION_ORTHONORMAL
+        ),
+    }
 }
 
 /// [`ik`] without the finiteness and rotation checks, for callers that have validated their poses.
