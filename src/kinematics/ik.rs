@@ -315,47 +315,81 @@ pub(crate) fn ik_unchecked(robot: &Robot, pose: &Pose) -> IkSolutions {
     let mut angle = [0.0f64; ANGLES];
     atan2_batch(&ys, &xs, &mut angle);
 
-    // Stage 3: assembly.
-    let mut out = [None; 8];
+    // Stage 3: assembly. Per arm nine joint values (its six, then its flip's wrist: q1..q3 are
+    // shared), all 36 wrapped in one branch-free pass.
+    let mut raw = [0.0f64; 36];
+    for arm in 0..4 {
+        let sh = arm / 2;
+        let k = 3 + 4 * arm;
+        let theta1 = if sh == 0 { angle[0] } else { angle[0] + PI };
+        let theta3 = Branch::PAPER[arm].elbow_sign() * angle[1 + sh] + geo.forearm_angle;
+        let (theta2, theta4, theta5, theta6) = (angle[k], angle[k + 1], angle[k + 2], angle[k + 3]);
+        raw[9 * arm..9 * arm + 9].copy_from_slice(&[
+            theta1 - dh[0].offset,
+            theta2 - dh[1].offset,
+            theta3 - dh[2].offset,
+            theta4 - dh[3].offset,
+            theta5 - dh[4].offset,
+            theta6 - dh[5].offset,
+            theta4 + PI - dh[3].offset,
+            -theta5 - dh[4].offset,
+            theta6 + PI - dh[5].offset,
+        ]);
+    }
+    wrap_batch(&mut raw);
+    let q = &raw;
+    let mut sols = IkSolutions { solutions: [None; 8] };
     for arm in 0..4 {
         let sh = arm / 2;
         if !reach[sh] {
             continue;
         }
-        let branch = Branch::PAPER[arm];
-        let k = 3 + 4 * arm;
-        let theta1 = if sh == 0 { angle[0] } else { angle[0] + PI };
-        let theta3 = branch.elbow_sign() * angle[1 + sh] + geo.forearm_angle;
-        let (theta2, theta4, theta5, theta6) = (angle[k], angle[k + 1], angle[k + 2], angle[k + 3]);
         let singularity = Singularity {
             wrist: wrist_singular[arm],
             shoulder: shoulder_singular,
             elbow: elbow_singular[sh],
         };
-        let q = [
-            wrap(theta1 - dh[0].offset),
-            wrap(theta2 - dh[1].offset),
-            wrap(theta3 - dh[2].offset),
-            wrap(theta4 - dh[3].offset),
-            wrap(theta5 - dh[4].offset),
-            wrap(theta6 - dh[5].offset),
-        ];
-        let flip = [
-            q[0],
-            q[1],
-            q[2],
-            wrap(theta4 + PI - dh[3].offset),
-            wrap(-theta5 - dh[4].offset),
-            wrap(theta6 + PI - dh[5].offset),
-        ];
-        out[arm] = Some(IkSolution { branch, q, singularity });
-        out[arm + 4] = Some(IkSolution {
-            branch: branch.flipped(),
-            q: flip,
+        let j = &q[9 * arm..9 * arm + 9];
+        sols.solutions[arm] = Some(IkSolution {
+            branch: Branch::ALL[arm],
+            q: [j[0], j[1], j[2], j[3], j[4], j[5]],
+            singularity,
+        });
+        sols.solutions[arm + 4] = Some(IkSolution {
+            branch: Branch::ALL[arm + 4],
+            q: [j[0], j[1], j[2], j[6], j[7], j[8]],
             singularity,
         });
     }
-    IkSolutions { solutions: out }
+    sols
+}
+
+/// [`wrap`] of every lane, in place and branch-free so that it vectorises: on `(-3pi, 3pi]` one
+/// period down or up is a select (exactly `wrap`'s own arithmetic there); lanes outside that range,
+/// rare as angles from `atan2` minus a joint offset, are left as they are and then redone with
+/// `wrap` (in place, because a copy of the input was kept as a memcpy call).
+#[inline]
+fn wrap_batch<const N: usize>(v: &mut [f64; N]) {
+    use std::f64::consts::PI;
+    let near = |a: f64| (a > -3.0 * PI) & (a <= 3.0 * PI);
+    let mut all_near = true;
+    for x in v.iter_mut() {
+        let a = *x;
+        let (above, below) = (a > -3.0 * PI, a <= 3.0 * PI);
+        all_near &= above & below;
+        // `a - 0.0` is `a`, signed zeros included, and `a - (-2pi)` is `a + 2pi`.
+        let down = if (a > PI) & below { 2.0 * PI } else { 0.0 };
+        let up = if (a <= -PI) & above { -2.0 * PI } else { 0.0 };
+        *x = (a - down) - up;
+    }
+    if !all_near {
+        for x in v.iter_mut() {
+            // the lanes left as they were: the others are now inside (-pi, pi]
+            if !near(*x) {
+                *x = wrap(*x);
+            }
+        }
+    }
 }
 
 /// Number of angles one IK call computes (19), padded to an even count for two-lane SIMD.
@@ -510,7 +544,51 @@ pub fn expand_copies(robot: &Robot, set: LimitSet, q: &Joints) -> Vec<Joints> {
 
 #[cfg(test)]
 mod tests {
-    use super::atan2;
+    use super::{atan2, wrap_batch};
+    use crate::robot::wrap;
+
+    /// The batched wrap equals `wrap` bit for bit, at the period boundaries, the ends of its
+    /// select range, signed zeros and special values, and on a spread of magnitudes.
+    #[test]
+    fn wrap_batch_matches_wrap() {
+        use std::f64::consts::PI;
+        let mut v = vec![
+            0.0,
+            -0.0,
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::MAX,
+            f64::MIN,
+            5e-324,
+            -5e-324,
+        ];
+        for c in [PI, -PI, 3.0 * PI, -3.0 * PI, 5.0 * PI, -5.0 * PI, 2.0 * PI, -2.0 * PI] {
+            for k in -3i64..=3 {
+                v.push(f64::from_bits((c.to_bits() as i64 + k) as u64));
+            }
+        }
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        for _ in 0..100_000 {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            let unit = (state >> 11) as f64 / (1u64 << 53) as f64;
+            v.push((2.0 * unit - 1.0) * 10f64.powi((state % 7) as i32 - 1));
+        }
+        for chunk in v.chunks(36) {
+            let mut lanes = [1.0f64; 36];
+            lanes[..chunk.len()].copy_from_slice(chunk);
+            let want = lanes.map(wrap);
+            wrap_batch(&mut lanes);
+            for (got, want) in lanes.iter().zip(want) {
+                assert!(
+                    got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan()),
+                    "{got:e} vs {want:e}"
+                );
+            }
+        }
+    }
 
     /// The fast atan2 against libm on a wide spread of arguments, signs and magnitudes, including
     /// the reduction boundaries and the special values that fall back to libm.
