@@ -399,13 +399,11 @@ const ANGLES: usize = 20;
 /// zero, infinite or NaN argument are redone with `f64::atan2`.
 #[inline]
 fn atan2_batch(ys: &[f64; ANGLES], xs: &[f64; ANGLES], out: &mut [f64; ANGLES]) {
-    for i in 0..ANGLES {
-        out[i] = atan2_core(ys[i], xs[i]);
-    }
-    // One vectorisable test over all lanes, then the (rare) per-lane fix-up.
+    // One vectorisable test over all lanes alongside the arithmetic, then the (rare) per-lane fix-up.
     let mut all_ordinary = true;
     for i in 0..ANGLES {
-        all_ordinary &= ordinary(ys[i], xs[i]);
+        out[i] = atan2_core(ys[i], xs[i]);
+        all_ordinary &= ordinary_by_range(ys[i], xs[i]);
     }
     if !all_ordinary {
         for i in 0..ANGLES {
@@ -422,6 +420,20 @@ fn ordinary(y: f64, x: f64) -> bool {
     // Non-short-circuit `&`: four compares and no branch, so the lane loop vectorises (with `&&`
     // it compiled to a chain of branches that cost a fifth of the whole IK call).
     (ax > 0.0) & (ay > 0.0) & (ax < f64::INFINITY) & (ay < f64::INFINITY)
+}
+
+/// [`ordinary`] as the batch computes it: the smaller of `|x|, |y|` above 0 and the larger below
+/// infinity, with the selects [`atan2_core`] makes anyway (a NaN falls through both: `ay > ax` is
+/// false, so a NaN `y` is the smaller and a NaN `x` the larger). Written as [`ordinary`]'s four
+/// compares, LLVM turned each lane into scalar bit tests on the float's integer image, about a
+/// sixth of the whole IK call; this form stays in vector registers.
+#[inline(always)]
+fn ordinary_by_range(y: f64, x: f64) -> bool {
+    let (ax, ay) = (x.abs(), y.abs());
+    let swapped = ay > ax;
+    let smaller = if swapped { ax } else { ay };
+    let larger = if swapped { ay } else { ax };
+    (smaller > 0.0) & (larger < f64::INFINITY)
 }
 
 /// `atan2(y, x)` in `(-pi, pi]`, a few ulps from the correctly rounded value: the Cephes `atan`
