@@ -118,6 +118,34 @@ pub fn ik(robot: &Robot, pose: &Pose) -> Result<IkSolutions> {
     Ok(ik_unchecked(robot, pose))
 }
 
+/// The solver compiled a second time with AVX2 enabled, chosen at run time by
+/// [`ik_unchecked`]: the lane loops (`atan2_batch`, `wrap_batch`) then run four lanes wide instead of
+/// SSE2's two (measured on the bench machine: about a fifth less time per pose; an AVX-512 copy was
+/// slower than this one, its wider divisions being no faster per lane). The answers are
+/// bit-identical to the portable path's: every operation is the same IEEE operation in wider
+/// registers, FMA is not enabled, and rustc never contracts `a * b + c` by itself;
+/// `wide_matches_portable` checks it.
+#[cfg(target_arch = "x86_64")]
+mod wide {
+    use super::*;
+
+    /// Whether this CPU can run [`solve_wide`] (`is_x86_feature_detected!` caches its CPUID query
+    /// in a static, so this is a relaxed load and a bit test).
+    #[inline]
+    pub(super) fn available() -> bool {
+        std::arch::is_x86_feature_detected!("avx2")
+    }
+
+    /// [`super::solve`] for CPUs with AVX2.
+    ///
+    /// # Safety
+    /// Only on a CPU where [`available`] is true.
+    #[target_feature(enable = "avx2")]
+    pub(super) unsafe fn solve_wide(robot: &Robot, pose: &Pose) -> IkSolutions {
+        solve(robot, pose)
+    }
+}
+
 /// Refuses a pose with a NaN or infinite number, or whose matrix is not a rotation (found by
 /// fuzzing: with entries near `f64::MAX` the products inside the solver overflow and `inf - inf`
 /// reached a joint value as NaN; any non-orthonormal matrix also breaks the FK-exactness promise).
@@ -128,10 +156,14 @@ pub fn ik(robot: &Robot, pose: &Pose) -> Result<IkSolutions> {
 fn check_pose(pose: &Pose) -> Result<()> {
     let (p, m) = (pose.position.as_slice(), pose.rotation.matrix());
     let r = m.as_slice();
-    // One test for all twelve numbers: `v - v` is 0 for a finite `v` and NaN otherwise.
+    // One test for all twelve numbers: `v - v` is 0 for a finite `v` and NaN otherwise (twelve
+    // `is_finite` calls compile to scalar integer tests, one branch each).
     let mut probe = 0.0;
     for v in [p[0], p[1], p[2], r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8]] {
-        probe += v - v;
+        #[allow(clippy::eq_op)] // deliberate: NaN exactly for the non-finite
+        {
+            probe += v - v;
+        }
     }
     if probe != 0.0 {
         name_non_finite(pose)?;
@@ -147,7 +179,8 @@ fn check_pose(pose: &Pose) -> Result<()> {
     // `max` drops a NaN from overflowing products, but an entry large enough to overflow one makes
     // its column's squared length infinite, which fails the test anyway.
     let det = m.determinant();
-    if !(worst <= tol::ROTATION_ORTHONORMAL) | (det < 0.0) {
+    let orthonormal = worst <= tol::ROTATION_ORTHONORMAL; // false for a NaN
+    if !orthonormal | (det < 0.0) {
         return Err(not_a_rotation(m, worst, det));
     }
     Ok(())
@@ -186,7 +219,21 @@ fn not_a_rotation(m: &nalgebra::Matrix3<f64>, worst: f64, det: f64) -> crate::Er
 ///    arm `theta2`, `theta4`, `theta5`, `theta6`);
 /// 2. *angles*: one batched, branch-free [`atan2`] over the 19 pairs (the compiler vectorises it);
 /// 3. *assembly*: joint values, wrapped, and the wrist flips derived from their partners.
+///
+/// Where the CPU has AVX2 it runs a copy of the solver compiled for it (`mod wide`), with the same
+/// results.
 pub(crate) fn ik_unchecked(robot: &Robot, pose: &Pose) -> IkSolutions {
+    #[cfg(target_arch = "x86_64")]
+    if wide::available() {
+        // SAFETY: the CPU has AVX2, the feature `solve_wide` is compiled for (checked at run time).
+        return unsafe { wide::solve_wide(robot, pose) };
+    }
+    solve(robot, pose)
+}
+
+/// The body of [`ik_unchecked`], inlined into each of its compiled copies.
+#[inline(always)]
+fn solve(robot: &Robot, pose: &Pose) -> IkSolutions {
     use std::f64::consts::PI;
     let dh = robot.dh();
     let geo = robot.geometry();
@@ -368,7 +415,7 @@ pub(crate) fn ik_unchecked(robot: &Robot, pose: &Pose) -> IkSolutions {
 /// period down or up is a select (exactly `wrap`'s own arithmetic there); lanes outside that range,
 /// rare as angles from `atan2` minus a joint offset, are left as they are and then redone with
 /// `wrap` (in place, because a copy of the input was kept as a memcpy call).
-#[inline]
+#[inline(always)]
 fn wrap_batch<const N: usize>(v: &mut [f64; N]) {
     use std::f64::consts::PI;
     let near = |a: f64| (a > -3.0 * PI) & (a <= 3.0 * PI);
@@ -397,7 +444,7 @@ const ANGLES: usize = 20;
 
 /// `out[i] = atan2(ys[i], xs[i])` for every lane, branch-free so that it vectorises; lanes with a
 /// zero, infinite or NaN argument are redone with `f64::atan2`.
-#[inline]
+#[inline(always)]
 fn atan2_batch(ys: &[f64; ANGLES], xs: &[f64; ANGLES], out: &mut [f64; ANGLES]) {
     // One vectorisable test over all lanes alongside the arithmetic, then the (rare) per-lane fix-up.
     let mut all_ordinary = true;
@@ -556,8 +603,80 @@ pub fn expand_copies(robot: &Robot, set: LimitSet, q: &Joints) -> Vec<Joints> {
 
 #[cfg(test)]
 mod tests {
-    use super::{atan2, wrap_batch};
+    use super::{atan2, wrap_batch, IkSolutions, Pose, Robot};
     use crate::robot::wrap;
+
+    /// The AVX2 copy of the solver gives the portable copy's answers bit for bit, on FK images of
+    /// random joints (also at each singularity), on random poses that may be out of reach, for
+    /// robots with joint offsets (the wrap fall-back) and with `a2 = L` (the degenerate `theta2`).
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn wide_matches_portable() {
+        use crate::kinematics::fk;
+        use crate::robot::DhRow;
+        use std::f64::consts::PI;
+        if !super::wide::available() {
+            eprintln!("no AVX2 on this CPU: only the portable path runs here");
+            return;
+        }
+        let akb = Robot::akb_irv1();
+        let with = |edit: &dyn Fn(&mut [DhRow; 6])| {
+            let mut dh = *akb.dh();
+            edit(&mut dh);
+            Robot::new("test", "test", dh, *akb.limits(), None, None).unwrap()
+        };
+        let offsets = [3.0, -2.5, 1.0, 7.0, -9.0, 2.9];
+        let robots = [
+            akb.clone(),
+            with(&|dh| dh.iter_mut().zip(offsets).for_each(|(r, o)| r.offset = o)),
+            with(&|dh| dh[1].a = dh[2].a.hypot(dh[3].d)),
+        ];
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut unit = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let bits = |s: &IkSolutions| {
+            s.solutions
+                .map(|o| o.map(|s| (s.branch, s.q.map(f64::to_bits), s.singularity)))
+        };
+        let mut compared = 0;
+        for robot in &robots {
+            let stretched = robot.dh()[3].d.atan2(robot.dh()[2].a) - robot.dh()[2].offset;
+            for i in 0..30_000 {
+                let mut q: [f64; 6] = std::array::from_fn(|_| (2.0 * unit() - 1.0) * PI);
+                match i % 6 {
+                    1 => q[4] = 0.0,
+                    2 => q[4] = 1e-11 * (2.0 * unit() - 1.0),
+                    3 => q[2] = stretched + PI * (i % 2) as f64,
+                    _ => {}
+                }
+                let pose = if i % 6 == 5 {
+                    let xyz = [1.6 * unit() - 0.8, 1.6 * unit() - 0.8, 1.2 * unit() - 0.1];
+                    Pose::from_xyz_rpy(xyz, [2.0 * PI * unit(), PI * unit(), 2.0 * PI * unit()]).unwrap()
+                } else if i % 6 == 4 {
+                    // the wrist centre on the base axis
+                    let p = fk(robot, &q).unwrap();
+                    let z6 = p.rotation.matrix().column(2).into_owned();
+                    let c = nalgebra::Vector3::new(0.0, 0.0, 0.3 + 0.6 * unit());
+                    Pose {
+                        position: c + robot.dh()[5].d * z6,
+                        ..p
+                    }
+                } else {
+                    fk(robot, &q).unwrap()
+                };
+                let portable = super::solve(robot, &pose);
+                // SAFETY: `available` said the CPU has AVX2.
+                let wide = unsafe { super::wide::solve_wide(robot, &pose) };
+                assert_eq!(bits(&portable), bits(&wide), "{pose:?}");
+                compared += portable.count();
+            }
+        }
+        assert!(compared > 500_000, "{compared} solutions compared");
+    }
 
     /// The batched wrap equals `wrap` bit for bit, at the period boundaries, the ends of its
     /// select range, signed zeros and special values, and on a spread of magnitudes.
