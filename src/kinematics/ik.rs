@@ -4,7 +4,9 @@
 //! `theta1` (front / rear, Eq. 6) and, through the law of cosines in the arm plane, `theta2, theta3`
 //! (elbow above / below, Table 2); `R36 = R03^T R06` then gives `theta5 = atan2(sqrt(r13^2 + r23^2), r33)`
 //! (Eq. 14), `theta4 = atan2(r23, r13)` and `theta6` from the remaining rotation, plus the wrist flip
-//! `(theta4 + pi, -theta5, theta6 + pi)`.
+//! `(theta4 + pi, -theta5, theta6 + pi)`. Every `atan2` here takes a pair of entries of `R36` (or of
+//! vectors in the arm plane), so the code computes `R36` times a positive factor and never
+//! normalises (see [`ik_unchecked`]).
 //!
 //! In the arm plane (axes `x1`, `z0` through joint 2) the wrist centre sits at
 //! `r = a2 cos(theta2) + L cos(theta2 + beta)`, `s = a2 sin(theta2) + L sin(theta2 + beta)` where
@@ -101,8 +103,9 @@ impl IkSolutions {
 ///
 /// # Complexity
 /// Constant time: four arm solutions, each with a few dozen multiplications, one square root and
-/// four `atan2` (no division); the flips are derived from them. A few hundred nanoseconds per pose
-/// for all eight (`benches/ik.rs`).
+/// four `atan2` (no division; the 19 `atan2` of a pose are evaluated as one batch); the flips are
+/// derived from them. About 200 ns per pose for all eight on the bench machine with AVX2, about
+/// 235 ns on its portable SSE2 path (`benches/ik.rs`).
 ///
 /// # Example
 /// ```
@@ -210,7 +213,8 @@ fn not_a_rotation(m: &nalgebra::Matrix3<f64>, worst: f64, det: f64) -> crate::Er
 
 /// [`ik`] without the finiteness and rotation checks, for callers that have validated their poses.
 ///
-/// Written for speed (the survey and the planners call it millions of times), in three stages:
+/// Written for speed (availability and path generation call [`ik`] once per pose, millions of
+/// times in the experiments), in three stages:
 /// 1. *geometry*: every sine and cosine is taken algebraically from the vector whose angle it is
 ///    (no trigonometric call) and, past `q1` and `beta`, left unnormalised: each arm's `R36` is
 ///    computed times one positive factor (the length of `theta2`'s vector), which no `atan2` of a
@@ -218,7 +222,8 @@ fn not_a_rotation(m: &nalgebra::Matrix3<f64>, worst: f64, det: f64) -> crate::Er
 ///    all four arms, the `(y, x)` pairs of the 19 output angles (`q1`; per shoulder `|beta|`; per
 ///    arm `theta2`, `theta4`, `theta5`, `theta6`);
 /// 2. *angles*: one batched, branch-free [`atan2`] over the 19 pairs (the compiler vectorises it);
-/// 3. *assembly*: joint values, wrapped, and the wrist flips derived from their partners.
+/// 3. *assembly*: the nine joint values of each arm (its six and its flip's wrist `theta4 + pi`,
+///    `-theta5`, `theta6 + pi`), all 36 wrapped to `(-pi, pi]` in one branch-free pass.
 ///
 /// Where the CPU has AVX2 it runs a copy of the solver compiled for it (`mod wide`), with the same
 /// results.

@@ -289,11 +289,16 @@ impl<'a> Engine<'a> {
 
     /// The bits of `alive` that survive orientation `k` at tool point `position`.
     ///
-    /// This is [`crate::kinematics::ik`] evaluated lazily: the same floating-point operations in the
-    /// same order (so the same bits), but an arm's wrist is solved only while a limited bit of that arm
-    /// is still alive, and joint 6 only if some limit set can reject it. `tests/survey.rs` checks the
-    /// whole survey against plain `ik` + [`crate::kinematics::expand_copies`], and the unit test below
-    /// checks the joint values against `ik` bit for bit.
+    /// This is [`crate::kinematics::ik`]'s method evaluated lazily: an arm's wrist is solved only
+    /// while a limited bit of that arm is still alive, and joint 6 only if some limit set can reject
+    /// it. The arithmetic is an older form of `ik`'s (libm `atan2`, `acos`, `sin_cos` and `hypot`
+    /// and a normalised `R36`, where `ik` takes sines and cosines algebraically, leaves `R36` scaled
+    /// and evaluates one batched `atan2`), so a joint value can differ from `ik`'s in its last bits,
+    /// and so can the wrist centre's distance from the base axis that the reach test uses (`hypot`
+    /// here, the square root of the sum of squares there): the two disagree only for a joint within
+    /// such a difference of a limit, or a pose that close to the edge of reach. `tests/survey.rs`
+    /// checks the whole survey against plain `ik` + [`crate::kinematics::expand_copies`], and the
+    /// unit test below checks the availability bits against theirs on 20,000 random poses.
     fn step(&self, position: &Vector3<f64>, k: usize, mut alive: u32) -> u32 {
         let robot = self.robot;
         let dh = robot.dh();
