@@ -123,7 +123,7 @@ pub fn ik(robot: &Robot, pose: &Pose) -> Result<IkSolutions> {
 
 /// The solver compiled a second time with AVX2 enabled, chosen at run time by
 /// [`ik_unchecked`]: the lane loops (`atan2_batch`, `wrap_batch`) then run four lanes wide instead of
-/// SSE2's two (measured on the bench machine: about a fifth less time per pose; an AVX-512 copy was
+/// SSE2's two (measured on the bench machine: about a sixth less time per pose; an AVX-512 copy was
 /// slower than this one, its wider divisions being no faster per lane). The answers are
 /// bit-identical to the portable path's: every operation is the same IEEE operation in wider
 /// registers, FMA is not enabled, and rustc never contracts `a * b + c` by itself;
