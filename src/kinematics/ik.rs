@@ -4,7 +4,9 @@
 //! `theta1` (front / rear, Eq. 6) and, through the law of cosines in the arm plane, `theta2, theta3`
 //! (elbow above / below, Table 2); `R36 = R03^T R06` then gives `theta5 = atan2(sqrt(r13^2 + r23^2), r33)`
 //! (Eq. 14), `theta4 = atan2(r23, r13)` and `theta6` from the remaining rotation, plus the wrist flip
-//! `(theta4 + pi, -theta5, theta6 + pi)`.
+//! `(theta4 + pi, -theta5, theta6 + pi)`. Every `atan2` here takes a pair of entries of `R36` (or of
+//! vectors in the arm plane), so the code computes `R36` times a positive factor and never
+//! normalises (see [`ik_unchecked`]).
 //!
 //! In the arm plane (axes `x1`, `z0` through joint 2) the wrist centre sits at
 //! `r = a2 cos(theta2) + L cos(theta2 + beta)`, `s = a2 sin(theta2) + L sin(theta2 + beta)` where
@@ -100,8 +102,10 @@ impl IkSolutions {
 /// can hold. Unreachability is not an error.
 ///
 /// # Complexity
-/// Constant time: four arm solutions, each with six dot products and four `atan2`; the flips are
-/// derived from them. A few hundred nanoseconds per pose for all eight (`benches/ik.rs`).
+/// Constant time: four arm solutions, each with a few dozen multiplications, one square root and
+/// four `atan2` (no division; the 19 `atan2` of a pose are evaluated as one batch); the flips are
+/// derived from them. About 200 ns per pose for all eight on the bench machine with AVX2, about
+/// 235 ns on its portable SSE2 path (`benches/ik.rs`).
 ///
 /// # Example
 /// ```
@@ -113,16 +117,60 @@ impl IkSolutions {
 /// assert!(front_above.q.iter().zip(q).all(|(a, b)| (a - b).abs() < 1e-9));
 /// ```
 pub fn ik(robot: &Robot, pose: &Pose) -> Result<IkSolutions> {
-    check_finite("pose.position", pose.position.as_slice())?;
-    check_finite("pose.rotation", pose.rotation.matrix().as_slice())?;
-    check_rotation(pose.rotation.matrix())?;
+    check_pose(pose)?;
     Ok(ik_unchecked(robot, pose))
 }
 
-/// Refuses a matrix that is not a rotation (found by fuzzing: with entries near `f64::MAX` the
-/// products inside the solver overflow and `inf - inf` reached a joint value as NaN; any
-/// non-orthonormal matrix also breaks the FK-exactness promise).
-fn check_rotation(m: &nalgebra::Matrix3<f64>) -> Result<()> {
+/// The solver compiled a second time with AVX2 enabled, chosen at run time by
+/// [`ik_unchecked`]: the lane loops (`atan2_batch`, `wrap_batch`) then run four lanes wide instead of
+/// SSE2's two (measured on the bench machine: about a sixth less time per pose; an AVX-512 copy was
+/// slower than this one, its wider divisions being no faster per lane). The answers are
+/// bit-identical to the portable path's: every operation is the same IEEE operation in wider
+/// registers, FMA is not enabled, and rustc never contracts `a * b + c` by itself;
+/// `wide_matches_portable` checks it.
+#[cfg(target_arch = "x86_64")]
+mod wide {
+    use super::*;
+
+    /// Whether this CPU can run [`solve_wide`] (`is_x86_feature_detected!` caches its CPUID query
+    /// in a static, so this is a relaxed load and a bit test).
+    #[inline]
+    pub(super) fn available() -> bool {
+        std::arch::is_x86_feature_detected!("avx2")
+    }
+
+    /// [`super::solve`] for CPUs with AVX2.
+    ///
+    /// # Safety
+    /// Only on a CPU where [`available`] is true.
+    #[target_feature(enable = "avx2")]
+    pub(super) unsafe fn solve_wide(robot: &Robot, pose: &Pose) -> IkSolutions {
+        solve(robot, pose)
+    }
+}
+
+/// Refuses a pose with a NaN or infinite number, or whose matrix is not a rotation (found by
+/// fuzzing: with entries near `f64::MAX` the products inside the solver overflow and `inf - inf`
+/// reached a joint value as NaN; any non-orthonormal matrix also breaks the FK-exactness promise).
+///
+/// The accepting path is a handful of vector operations and two well-predicted branches; the errors
+/// are built out of line, by the same tests that decide them.
+#[inline]
+fn check_pose(pose: &Pose) -> Result<()> {
+    let (p, m) = (pose.position.as_slice(), pose.rotation.matrix());
+    let r = m.as_slice();
+    // One test for all twelve numbers: `v - v` is 0 for a finite `v` and NaN otherwise (twelve
+    // `is_finite` calls compile to scalar integer tests, one branch each).
+    let mut probe = 0.0;
+    for v in [p[0], p[1], p[2], r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8]] {
+        #[allow(clippy::eq_op)] // deliberate: NaN exactly for the non-finite
+        {
+            probe += v - v;
+        }
+    }
+    if probe != 0.0 {
+        name_non_finite(pose)?;
+    }
     let c = [m.column(0), m.column(1), m.column(2)];
     let mut worst = 0.0f64;
     for i in 0..3 {
@@ -131,31 +179,66 @@ fn check_rotation(m: &nalgebra::Matrix3<f64>) -> Result<()> {
             worst = worst.max((c[i].dot(&c[j]) - want).abs());
         }
     }
-    // NaN-safe: the comparison is false for a NaN from overflowing products.
-    let orthonormal = worst <= tol::ROTATION_ORTHONORMAL;
-    if !orthonormal || m.determinant() < 0.0 {
-        return Err(crate::Error::InvalidSetting {
-            field: "pose.rotation".into(),
-            value: format!("{:?}", m.as_slice()),
-            reason: format!(
-                "not a rotation matrix (max |R^T R - I| = {worst:e}, det = {:e}; tolerance {:e})",
-                m.determinant(),
-                tol::ROTATION_ORTHONORMAL
-            ),
-        });
+    // `max` drops a NaN from overflowing products, but an entry large enough to overflow one makes
+    // its column's squared length infinite, which fails the test anyway.
+    let det = m.determinant();
+    let orthonormal = worst <= tol::ROTATION_ORTHONORMAL; // false for a NaN
+    if !orthonormal | (det < 0.0) {
+        return Err(not_a_rotation(m, worst, det));
     }
     Ok(())
 }
 
+/// The error for a pose with a non-finite number: the first one, position before rotation.
+#[cold]
+#[inline(never)]
+fn name_non_finite(pose: &Pose) -> Result<()> {
+    check_finite("pose.position", pose.position.as_slice())?;
+    check_finite("pose.rotation", pose.rotation.matrix().as_slice())
+}
+
+/// The error [`check_pose`] returns for a matrix that is not a rotation.
+#[cold]
+#[inline(never)]
+fn not_a_rotation(m: &nalgebra::Matrix3<f64>, worst: f64, det: f64) -> crate::Error {
+    crate::Error::InvalidSetting {
+        field: "pose.rotation".into(),
+        value: format!("{:?}", m.as_slice()),
+        reason: format!(
+            "not a rotation matrix (max |R^T R - I| = {worst:e}, det = {det:e}; tolerance {:e})",
+            tol::ROTATION_ORTHONORMAL
+        ),
+    }
+}
+
 /// [`ik`] without the finiteness and rotation checks, for callers that have validated their poses.
 ///
-/// Written for speed (the survey and the planners call it millions of times), in three stages:
-/// 1. *geometry*: every sine and cosine is obtained algebraically from the vector whose angle it is
-///    (no trigonometric call), which yields, for all four arms, the `(y, x)` pairs of the 19 output
-///    angles (`q1`; per shoulder `|beta|`; per arm `theta2`, `theta4`, `theta5`, `theta6`);
+/// Written for speed (availability and path generation call [`ik`] once per pose, millions of
+/// times in the experiments), in three stages:
+/// 1. *geometry*: every sine and cosine is taken algebraically from the vector whose angle it is
+///    (no trigonometric call) and, past `q1` and `beta`, left unnormalised: each arm's `R36` is
+///    computed times one positive factor (the length of `theta2`'s vector), which no `atan2` of a
+///    pair of its entries sees, so the arm needs one square root and no division. This yields, for
+///    all four arms, the `(y, x)` pairs of the 19 output angles (`q1`; per shoulder `|beta|`; per
+///    arm `theta2`, `theta4`, `theta5`, `theta6`);
 /// 2. *angles*: one batched, branch-free [`atan2`] over the 19 pairs (the compiler vectorises it);
-/// 3. *assembly*: joint values, wrapped, and the wrist flips derived from their partners.
+/// 3. *assembly*: the nine joint values of each arm (its six and its flip's wrist `theta4 + pi`,
+///    `-theta5`, `theta6 + pi`), all 36 wrapped to `(-pi, pi]` in one branch-free pass.
+///
+/// Where the CPU has AVX2 it runs a copy of the solver compiled for it (`mod wide`), with the same
+/// results.
 pub(crate) fn ik_unchecked(robot: &Robot, pose: &Pose) -> IkSolutions {
+    #[cfg(target_arch = "x86_64")]
+    if wide::available() {
+        // SAFETY: the CPU has AVX2, the feature `solve_wide` is compiled for (checked at run time).
+        return unsafe { wide::solve_wide(robot, pose) };
+    }
+    solve(robot, pose)
+}
+
+/// The body of [`ik_unchecked`], inlined into each of its compiled copies.
+#[inline(always)]
+fn solve(robot: &Robot, pose: &Pose) -> IkSolutions {
     use std::f64::consts::PI;
     let dh = robot.dh();
     let geo = robot.geometry();
@@ -193,6 +276,8 @@ pub(crate) fn ik_unchecked(robot: &Robot, pose: &Pose) -> IkSolutions {
     } else {
         atan2(cy, cx).sin_cos()
     };
+    // |z6|: 1 for a rotation, and the length of R36's third column below up to the common scale.
+    let zn = (z6[0] * z6[0] + z6[1] * z6[1] + z6[2] * z6[2]).sqrt();
     let mut reach = [false; 2];
     let mut elbow_singular = [false; 2];
     let mut wrist_singular = [false; 4];
@@ -213,57 +298,68 @@ pub(crate) fn ik_unchecked(robot: &Robot, pose: &Pose) -> IkSolutions {
         ys[1 + sh] = sin_beta_abs;
         xs[1 + sh] = cos_beta;
         elbow_singular[sh] = sin_beta_abs < tol::ELBOW_SINGULAR;
+        // The parts of R36 = R03^T R06 that depend on the shoulder only: with R03 = Rz(theta1) Rx(pi/2)
+        // Rz(theta2 + theta3) Rx(pi/2), its columns are x3 = (c1 c23, s1 c23, s23), y3 = (s1, -c1, 0),
+        // z3 = (c1 s23, s1 s23, -c23), so x3.w = c23 (c1 wx + s1 wy) + s23 wz and y3.w = s1 wx - c1 wy.
+        let (hx, hz) = (c1 * x6[0] + s1 * x6[1], c1 * z6[0] + s1 * z6[1]);
+        let (r21, r23) = (s1 * x6[0] - c1 * x6[1], s1 * z6[0] - c1 * z6[1]);
+        // theta2 = atan2(s, r) - atan2(L sin(beta), a2 + L cos(beta)) is the angle of the complex
+        // product (r + i s)(X - i Y), whose length |r + i s| |X + i Y| is the same for both elbows.
+        let (bx, by_abs) = (a2 + l * cos_beta, l * sin_beta_abs);
+        let shoulder_norm = (dist2 * (bx * bx + by_abs * by_abs)).sqrt();
         for el in 0..2 {
             let arm = sh * 2 + el;
             let sign = Branch::PAPER[arm].elbow_sign();
             let (sb, cb) = (sign * sin_beta_abs, cos_beta);
-            // theta2 = atan2(s, r) - atan2(L sin(beta), a2 + L cos(beta)): the angle of the
-            // complex product (r + i s)(X - i Y).
-            let (bx, by) = (a2 + l * cb, l * sb);
+            let by = sign * by_abs;
             let (u, v) = (r * bx + s * by, s * bx - r * by);
+            // (u, v) = norm (cos theta2, sin theta2) is not normalised: R03's columns x3, z3 are built
+            // from it and y3 is scaled by `norm` too, so every entry of R36 below is `norm` times its
+            // value, and every (y, x) pair taken from it has a positive common factor, which atan2
+            // ignores. `norm` is bounded by the reach test (|r + i s| |X + i Y| <= (a2 + L)^2); outside
+            // a range where the products below (up to norm^3) neither overflow nor underflow, as at the
+            // folded elbow of a robot with a2 = L (norm = 0), the pair is normalised first.
+            let (u, v, norm) = if shoulder_norm > 1e-50 && shoulder_norm < 1e50 {
+                (u, v, shoulder_norm)
+            } else {
+                let n = (u * u + v * v).sqrt();
+                if n > 1e-150 && n.is_finite() {
+                    (u / n, v / n, 1.0)
+                } else {
+                    (1.0, 0.0, 1.0) // theta2 = 0, as atan2(0, 0)
+                }
+            };
             let k = 3 + 4 * arm;
             ys[k] = v;
             xs[k] = u;
-            let norm = (u * u + v * v).sqrt(); // |u|, |v| <= dist2 * (a2 + L): bounded by the reach test
-            let (s2, c2) = if norm > 1e-150 {
-                let inv = 1.0 / norm;
-                (v * inv, u * inv)
-            } else {
-                (0.0, 1.0) // atan2(0, 0) = 0
-            };
             let (s3, c3) = (sb * cphi + cb * sphi, cb * cphi - sb * sphi);
-            let (s23, c23) = (s2 * c3 + c2 * s3, c2 * c3 - s2 * s3);
-            // R03 = Rz(theta1) Rx(pi/2) Rz(theta2 + theta3) Rx(pi/2), by columns.
-            let x3 = [c1 * c23, s1 * c23, s23];
-            let y3 = [s1, -c1, 0.0];
-            let z3 = [c1 * s23, s1 * s23, -c23];
-            let dot = |a: &[f64; 3], b: &[f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-            // R36 = R03^T R06: its first and third columns.
-            let (r11, r21, r31) = (dot(&x3, &x6), dot(&y3, &x6), dot(&z3, &x6));
-            let (r13, r23, r33) = (dot(&x3, &z6), dot(&y3, &z6), dot(&z3, &z6));
-            let s5 = (r13 * r13 + r23 * r23).sqrt();
-            wrist_singular[arm] = s5 < tol::WRIST_SINGULAR;
-            let (s4, c4) = if wrist_singular[arm] {
-                (0.0, 1.0)
-            } else {
-                let inv = 1.0 / s5;
-                (r23 * inv, r13 * inv)
-            };
-            ys[k + 1] = s4; // atan2(s4, c4) = atan2(r23, r13), or 0 when pinned
-            xs[k + 1] = c4;
+            // norm times (sin, cos) of theta2 + theta3
+            let (s23, c23) = (v * c3 + u * s3, u * c3 - v * s3);
+            // R36 = R03^T R06, times norm: its first and third columns.
+            let (r11, r21, r31) = (c23 * hx + s23 * x6[2], norm * r21, s23 * hx - c23 * x6[2]);
+            let (r13, r23, r33) = (c23 * hz + s23 * z6[2], norm * r23, s23 * hz - c23 * z6[2]);
+            let s5_sq = r13 * r13 + r23 * r23;
+            let s5 = s5_sq.sqrt(); // norm sin(theta5), as R36 is scaled by norm
+            let n5 = norm * zn; // |(s5, r33)|: norm (cos, sin) of theta5 scaled by |z6|
+            let singular = s5 < tol::WRIST_SINGULAR * norm;
+            wrist_singular[arm] = singular;
+            // theta4 = atan2(r23, r13), or 0 when pinned.
+            (ys[k + 1], xs[k + 1]) = if singular { (0.0, 1.0) } else { (r23, r13) };
             ys[k + 2] = s5;
             xs[k + 2] = r33;
-            let n5 = (s5 * s5 + r33 * r33).sqrt();
-            let (s5v, c5v) = if n5 > 0.0 {
-                let inv = 1.0 / n5;
-                (s5 * inv, r33 * inv)
-            } else {
-                (0.0, 1.0)
-            };
             // theta6 from what joints 4 and 5 leave: R56 = (R34 R45)^T R36 = Rz(theta6), with
-            // R35 = Rz(theta4) Ry(theta5): first column (c4 c5, s4 c5, -s5), second (-s4, c4, 0).
-            ys[k + 3] = -s4 * r11 + c4 * r21;
-            xs[k + 3] = c4 * c5v * r11 + s4 * c5v * r21 - s5v * r31;
+            // R35 = Rz(theta4) Ry(theta5): first column (c4 c5, s4 c5, -s5), second (-s4, c4, 0), so
+            // theta6 = atan2(c4 r21 - s4 r11, c5 (c4 r11 + s4 r21) - s5 r31). With (c4, s4) = (r13, r23)
+            // / s5 and (c5, s5) = (r33, s5) / n5 (pinned: (1, 0)), both components times s5 n5
+            // (pinned: n5) need no division.
+            (ys[k + 3], xs[k + 3]) = if singular {
+                (n5 * r21, r33 * r11 - s5 * r31)
+            } else {
+                (
+                    n5 * (r13 * r21 - r23 * r11),
+                    r33 * (r13 * r11 + r23 * r21) - s5_sq * r31,
+                )
+            };
         }
     }
 
@@ -271,47 +367,81 @@ pub(crate) fn ik_unchecked(robot: &Robot, pose: &Pose) -> IkSolutions {
     let mut angle = [0.0f64; ANGLES];
     atan2_batch(&ys, &xs, &mut angle);
 
-    // Stage 3: assembly.
-    let mut out = [None; 8];
+    // Stage 3: assembly. Per arm nine joint values (its six, then its flip's wrist: q1..q3 are
+    // shared), all 36 wrapped in one branch-free pass.
+    let mut raw = [0.0f64; 36];
+    for arm in 0..4 {
+        let sh = arm / 2;
+        let k = 3 + 4 * arm;
+        let theta1 = if sh == 0 { angle[0] } else { angle[0] + PI };
+        let theta3 = Branch::PAPER[arm].elbow_sign() * angle[1 + sh] + geo.forearm_angle;
+        let (theta2, theta4, theta5, theta6) = (angle[k], angle[k + 1], angle[k + 2], angle[k + 3]);
+        raw[9 * arm..9 * arm + 9].copy_from_slice(&[
+            theta1 - dh[0].offset,
+            theta2 - dh[1].offset,
+            theta3 - dh[2].offset,
+            theta4 - dh[3].offset,
+            theta5 - dh[4].offset,
+            theta6 - dh[5].offset,
+            theta4 + PI - dh[3].offset,
+            -theta5 - dh[4].offset,
+            theta6 + PI - dh[5].offset,
+        ]);
+    }
+    wrap_batch(&mut raw);
+    let q = &raw;
+    let mut sols = IkSolutions { solutions: [None; 8] };
     for arm in 0..4 {
         let sh = arm / 2;
         if !reach[sh] {
             continue;
         }
-        let branch = Branch::PAPER[arm];
-        let k = 3 + 4 * arm;
-        let theta1 = if sh == 0 { angle[0] } else { angle[0] + PI };
-        let theta3 = branch.elbow_sign() * angle[1 + sh] + geo.forearm_angle;
-        let (theta2, theta4, theta5, theta6) = (angle[k], angle[k + 1], angle[k + 2], angle[k + 3]);
         let singularity = Singularity {
             wrist: wrist_singular[arm],
             shoulder: shoulder_singular,
             elbow: elbow_singular[sh],
         };
-        let q = [
-            wrap(theta1 - dh[0].offset),
-            wrap(theta2 - dh[1].offset),
-            wrap(theta3 - dh[2].offset),
-            wrap(theta4 - dh[3].offset),
-            wrap(theta5 - dh[4].offset),
-            wrap(theta6 - dh[5].offset),
-        ];
-        let flip = [
-            q[0],
-            q[1],
-            q[2],
-            wrap(theta4 + PI - dh[3].offset),
-            wrap(-theta5 - dh[4].offset),
-            wrap(theta6 + PI - dh[5].offset),
-        ];
-        out[arm] = Some(IkSolution { branch, q, singularity });
-        out[arm + 4] = Some(IkSolution {
-            branch: branch.flipped(),
-            q: flip,
+        let j = &q[9 * arm..9 * arm + 9];
+        sols.solutions[arm] = Some(IkSolution {
+            branch: Branch::ALL[arm],
+            q: [j[0], j[1], j[2], j[3], j[4], j[5]],
+            singularity,
+        });
+        sols.solutions[arm + 4] = Some(IkSolution {
+            branch: Branch::ALL[arm + 4],
+            q: [j[0], j[1], j[2], j[6], j[7], j[8]],
             singularity,
         });
     }
-    IkSolutions { solutions: out }
+    sols
+}
+
+/// [`wrap`] of every lane, in place and branch-free so that it vectorises: on `(-3pi, 3pi]` one
+/// period down or up is a select (exactly `wrap`'s own arithmetic there); lanes outside that range,
+/// rare as angles from `atan2` minus a joint offset, are left as they are and then redone with
+/// `wrap` (in place, because a copy of the input was kept as a memcpy call).
+#[inline(always)]
+fn wrap_batch<const N: usize>(v: &mut [f64; N]) {
+    use std::f64::consts::PI;
+    let near = |a: f64| (a > -3.0 * PI) & (a <= 3.0 * PI);
+    let mut all_near = true;
+    for x in v.iter_mut() {
+        let a = *x;
+        let (above, below) = (a > -3.0 * PI, a <= 3.0 * PI);
+        all_near &= above & below;
+        // `a - 0.0` is `a`, signed zeros included, and `a - (-2pi)` is `a + 2pi`.
+        let down = if (a > PI) & below { 2.0 * PI } else { 0.0 };
+        let up = if (a <= -PI) & above { -2.0 * PI } else { 0.0 };
+        *x = (a - down) - up;
+    }
+    if !all_near {
+        for x in v.iter_mut() {
+            // the lanes left as they were: the others are now inside (-pi, pi]
+            if !near(*x) {
+                *x = wrap(*x);
+            }
+        }
+    }
 }
 
 /// Number of angles one IK call computes (19), padded to an even count for two-lane SIMD.
@@ -319,15 +449,13 @@ const ANGLES: usize = 20;
 
 /// `out[i] = atan2(ys[i], xs[i])` for every lane, branch-free so that it vectorises; lanes with a
 /// zero, infinite or NaN argument are redone with `f64::atan2`.
-#[inline]
+#[inline(always)]
 fn atan2_batch(ys: &[f64; ANGLES], xs: &[f64; ANGLES], out: &mut [f64; ANGLES]) {
-    for i in 0..ANGLES {
-        out[i] = atan2_core(ys[i], xs[i]);
-    }
-    // One vectorisable test over all lanes, then the (rare) per-lane fix-up.
+    // One vectorisable test over all lanes alongside the arithmetic, then the (rare) per-lane fix-up.
     let mut all_ordinary = true;
     for i in 0..ANGLES {
-        all_ordinary &= ordinary(ys[i], xs[i]);
+        out[i] = atan2_core(ys[i], xs[i]);
+        all_ordinary &= ordinary_by_range(ys[i], xs[i]);
     }
     if !all_ordinary {
         for i in 0..ANGLES {
@@ -344,6 +472,20 @@ fn ordinary(y: f64, x: f64) -> bool {
     // Non-short-circuit `&`: four compares and no branch, so the lane loop vectorises (with `&&`
     // it compiled to a chain of branches that cost a fifth of the whole IK call).
     (ax > 0.0) & (ay > 0.0) & (ax < f64::INFINITY) & (ay < f64::INFINITY)
+}
+
+/// [`ordinary`] as the batch computes it: the smaller of `|x|, |y|` above 0 and the larger below
+/// infinity, with the selects [`atan2_core`] makes anyway (a NaN falls through both: `ay > ax` is
+/// false, so a NaN `y` is the smaller and a NaN `x` the larger). Written as [`ordinary`]'s four
+/// compares, LLVM turned each lane into scalar bit tests on the float's integer image, about a
+/// sixth of the whole IK call; this form stays in vector registers.
+#[inline(always)]
+fn ordinary_by_range(y: f64, x: f64) -> bool {
+    let (ax, ay) = (x.abs(), y.abs());
+    let swapped = ay > ax;
+    let smaller = if swapped { ax } else { ay };
+    let larger = if swapped { ay } else { ax };
+    (smaller > 0.0) & (larger < f64::INFINITY)
 }
 
 /// `atan2(y, x)` in `(-pi, pi]`, a few ulps from the correctly rounded value: the Cephes `atan`
@@ -466,7 +608,123 @@ pub fn expand_copies(robot: &Robot, set: LimitSet, q: &Joints) -> Vec<Joints> {
 
 #[cfg(test)]
 mod tests {
-    use super::atan2;
+    use super::{atan2, wrap_batch, IkSolutions, Pose, Robot};
+    use crate::robot::wrap;
+
+    /// The AVX2 copy of the solver gives the portable copy's answers bit for bit, on FK images of
+    /// random joints (also at each singularity), on random poses that may be out of reach, for
+    /// robots with joint offsets (the wrap fall-back) and with `a2 = L` (the degenerate `theta2`).
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn wide_matches_portable() {
+        use crate::kinematics::fk;
+        use crate::robot::DhRow;
+        use std::f64::consts::PI;
+        if !super::wide::available() {
+            eprintln!("no AVX2 on this CPU: only the portable path runs here");
+            return;
+        }
+        let akb = Robot::akb_irv1();
+        let with = |edit: &dyn Fn(&mut [DhRow; 6])| {
+            let mut dh = *akb.dh();
+            edit(&mut dh);
+            Robot::new("test", "test", dh, *akb.limits(), None, None).unwrap()
+        };
+        let offsets = [3.0, -2.5, 1.0, 7.0, -9.0, 2.9];
+        let robots = [
+            akb.clone(),
+            with(&|dh| dh.iter_mut().zip(offsets).for_each(|(r, o)| r.offset = o)),
+            with(&|dh| dh[1].a = dh[2].a.hypot(dh[3].d)),
+        ];
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut unit = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let bits = |s: &IkSolutions| {
+            s.solutions
+                .map(|o| o.map(|s| (s.branch, s.q.map(f64::to_bits), s.singularity)))
+        };
+        let mut compared = 0;
+        for robot in &robots {
+            let stretched = robot.dh()[3].d.atan2(robot.dh()[2].a) - robot.dh()[2].offset;
+            for i in 0..30_000 {
+                let mut q: [f64; 6] = std::array::from_fn(|_| (2.0 * unit() - 1.0) * PI);
+                match i % 6 {
+                    1 => q[4] = 0.0,
+                    2 => q[4] = 1e-11 * (2.0 * unit() - 1.0),
+                    3 => q[2] = stretched + PI * (i % 2) as f64,
+                    _ => {}
+                }
+                let pose = if i % 6 == 5 {
+                    let xyz = [1.6 * unit() - 0.8, 1.6 * unit() - 0.8, 1.2 * unit() - 0.1];
+                    Pose::from_xyz_rpy(xyz, [2.0 * PI * unit(), PI * unit(), 2.0 * PI * unit()]).unwrap()
+                } else if i % 6 == 4 {
+                    // the wrist centre on the base axis
+                    let p = fk(robot, &q).unwrap();
+                    let z6 = p.rotation.matrix().column(2).into_owned();
+                    let c = nalgebra::Vector3::new(0.0, 0.0, 0.3 + 0.6 * unit());
+                    Pose {
+                        position: c + robot.dh()[5].d * z6,
+                        ..p
+                    }
+                } else {
+                    fk(robot, &q).unwrap()
+                };
+                let portable = super::solve(robot, &pose);
+                // SAFETY: `available` said the CPU has AVX2.
+                let wide = unsafe { super::wide::solve_wide(robot, &pose) };
+                assert_eq!(bits(&portable), bits(&wide), "{pose:?}");
+                compared += portable.count();
+            }
+        }
+        assert!(compared > 500_000, "{compared} solutions compared");
+    }
+
+    /// The batched wrap equals `wrap` bit for bit, at the period boundaries, the ends of its
+    /// select range, signed zeros and special values, and on a spread of magnitudes.
+    #[test]
+    fn wrap_batch_matches_wrap() {
+        use std::f64::consts::PI;
+        let mut v = vec![
+            0.0,
+            -0.0,
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::MAX,
+            f64::MIN,
+            5e-324,
+            -5e-324,
+        ];
+        for c in [PI, -PI, 3.0 * PI, -3.0 * PI, 5.0 * PI, -5.0 * PI, 2.0 * PI, -2.0 * PI] {
+            for k in -3i64..=3 {
+                v.push(f64::from_bits((c.to_bits() as i64 + k) as u64));
+            }
+        }
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        for _ in 0..100_000 {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            let unit = (state >> 11) as f64 / (1u64 << 53) as f64;
+            v.push((2.0 * unit - 1.0) * 10f64.powi((state % 7) as i32 - 1));
+        }
+        for chunk in v.chunks(36) {
+            let mut lanes = [1.0f64; 36];
+            lanes[..chunk.len()].copy_from_slice(chunk);
+            let want = lanes.map(wrap);
+            wrap_batch(&mut lanes);
+            for (got, want) in lanes.iter().zip(want) {
+                assert!(
+                    got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan()),
+                    "{got:e} vs {want:e}"
+                );
+            }
+        }
+    }
 
     /// The fast atan2 against libm on a wide spread of arguments, signs and magnitudes, including
     /// the reduction boundaries and the special values that fall back to libm.
