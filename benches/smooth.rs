@@ -12,19 +12,17 @@
 //! Run: `cargo bench --bench smooth -- --warm-up-time 1 --measurement-time 3` (add
 //! `--features faer-sparse` for the faer entries).
 //!
-//! Measured on the shared 2-core build machine (load average 3-3.6), the formulation before and
-//! after dropping the lifted accelerations, leaving out implied rate rows and turning Clarabel's
-//! iterative refinement off, both binaries run alternately: 201-sample window 75-81 -> 27-33 ms
-//! wall (66-70 -> 33-36 ms CPU), 18 -> 17 iterations; 81-sample default window 19-21 -> 8.5-8.8 ms
-//! wall; one-switch plan with duration search 390-506 -> 146-157 ms. The 5 ms per solve is
-//! not reached: per interior-point iteration Clarabel's QDLDL factorisation and solves of a
-//! ~10,000-row KKT system cost ~1.5-2 ms here.
-//!
-//! QDLDL against faer (`--features faer-sparse`, load average 0.2-0.6, criterion means and CPU per
-//! solve of alternating 10-solve runs): 201-sample window QDLDL 26.1 ms (26.0-27.2 ms CPU), faer
-//! 28.1 ms (28.4-29.6 ms CPU); 81-sample window QDLDL 8.40 ms (8.4 ms CPU), faer 9.28 ms (9.2-9.6
-//! ms CPU). Same 17 iterations, objectives equal to 5e-16 relative; faer is 7-10 % slower, and
-//! `Auto` stays on QDLDL (bit-identical results) on these banded windows.
+//! History (2-core build machine). Session 1, the whole program (lifted jerks, every row): after
+//! dropping the lifted accelerations, leaving out implied rate rows and turning Clarabel's
+//! iterative refinement off, 201-sample window 75-81 -> 27-33 ms, 81-sample window 19-21 -> 8.5-8.8
+//! ms, one-switch plan with duration search 390-506 -> 146-157 ms; QDLDL against faer then: faer
+//! 7-10 % slower. Session 2, same windows, load average ~1: banded jerk term on tracking stencils,
+//! the rows the tool cones imply left out (4,788 rows in all), a working set (534 rows handed to
+//! Clarabel, one round) and condensing of the variables no kept row touches: **201-sample window
+//! 3.15 ms** (3.05 ms CPU, 15 iterations), 81-sample window 3.05 ms, one-switch plan with duration
+//! search 20.3 ms. The whole program in the new form (`working_set: false`) took 22-25 ms, 20
+//! iterations (measured under load), so the working set and condensing give ~7x and the reformulation the rest.
+//! Objectives of the two agree to 3e-9 relative (`tests/smooth.rs` checks it on random windows).
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use ikpath::kinematics::{fk, ik, jacobian, Branch, Pose};

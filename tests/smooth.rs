@@ -830,12 +830,12 @@ fn working_set_matches_the_whole_program() {
         prop::array::uniform6(-0.3f64..0.3),
         prop::array::uniform6(0.0f64..0.15),
         10usize..40,
-        0usize..60,
+        0usize..45,
         0.3f64..3.0,
         any::<bool>(),
     );
-    let stats = std::cell::Cell::new((0usize, 0usize, 0u32));
-    runner(24)
+    let stats = std::cell::Cell::new((0usize, 0usize, 0u32, 0usize));
+    runner(80)
         .run(&strategy, |(offset, amp, side, m, rate_scale, survey)| {
             let h = 0.02;
             let n = 2 * side + 2;
@@ -906,7 +906,7 @@ fn working_set_matches_the_whole_program() {
                 ws,
                 whole.status
             );
-            let (mut solved, mut rows, mut rounds) = stats.get();
+            let (mut solved, mut rows, mut rounds, mut relaxed) = stats.get();
             if let (Some(q), Some(o), Some(ow)) = (&ws.joints, ws.objective, whole.objective) {
                 let prog = assemble(&w, &on).unwrap();
                 let (rs, cs) = prog.slacks(&prog.scaled(q));
@@ -923,14 +923,21 @@ fn working_set_matches_the_whole_program() {
                 solved += 1;
                 rows += ws.rows_solved;
                 rounds += ws.rounds;
+                relaxed += usize::from(ws.rows_solved < ws.rows_total);
             }
-            stats.set((solved, rows, rounds));
+            stats.set((solved, rows, rounds, relaxed));
             Ok(())
         })
         .unwrap();
-    let (solved, rows, rounds) = stats.get();
-    eprintln!("working set: {solved} solved windows, {rows} rows solved in all, {rounds} rounds in all");
-    assert!(solved > 0, "no case was solved: the generator is broken");
+    let (solved, rows, rounds, relaxed) = stats.get();
+    eprintln!(
+        "working set: {solved} solved windows ({relaxed} ended on a relaxation), {rows} rows solved in all, \
+         {rounds} rounds in all"
+    );
+    assert!(
+        relaxed > 0,
+        "no case ended on a relaxation: the generator does not test the working set"
+    );
 }
 
 /// A window whose samples are all pinned has no variable (Clarabel refuses an empty problem, and

@@ -17,7 +17,11 @@
 //! weighted deviation from the plan, subject to position, velocity and acceleration limits, the
 //! boundary samples pinned to the untouched trajectory (position, velocity and acceleration
 //! continuity through 3 pinned samples at each end), and per tracking sample two second-order cones
-//! bounding the linearised tool deviation. [`solve`] calls Clarabel and searches the shortest `m`.
+//! bounding the linearised tool deviation. [`solve`] calls Clarabel and searches the shortest `m`;
+//! each window is solved by a working set (only the rows likely to bind go to Clarabel, every row
+//! left out is checked, violated ones are added) on a condensed program (the variables no kept row
+//! touches are minimised out in closed form), which gives the whole program's optimum several times
+//! faster ([`solve_window`]).
 //! Windows are processed left to right; a window never reaches back past the previous
 //! reconfiguration's arrival point, nor forward past the next one's departure point (both are
 //! pinned), so close reconfigurations share the samples between them without overlapping.
