@@ -75,10 +75,10 @@ const WORKING_SET_CONE_REACH: usize = 8;
 /// 0.9 and above missed rows and needed a second round.
 const WORKING_SET_INITIAL_USE: f64 = 0.7;
 
-/// A reconfiguration of more free samples than this starts with every row that touches a free
-/// sample in the working set. Without them a long free run leaves only the jerk term, whose
-/// slowest modes are nearly flat, and Clarabel needed ~100 iterations per round where the whole
-/// program needs ~25 (Experiment 2, n = 1000, survey limits: 340-515 free samples).
+/// A window with more free samples than this is solved whole. Most of its rows then sit on the
+/// free samples, where they bind, and a relaxation without them leaves only the jerk term over a
+/// long run, whose slowest modes are nearly flat: Clarabel needed ~100 iterations per round where
+/// the whole program needs ~25 (Experiment 2, n = 1000, survey limits: 340-515 free samples).
 const WORKING_SET_LONG_RUN: usize = 100;
 
 /// Rounds after which the working-set method gives up shrinking and solves the whole program.
@@ -103,13 +103,7 @@ fn initial_working_set(prog: &ConicProgram, problem: &WindowProblem) -> (Vec<boo
             hot[key(tag, t)] = true;
         }
     }
-    let free = |t: usize| problem.samples[t].kind == SampleKind::Free;
-    let long_run = problem.samples.iter().filter(|s| s.kind == SampleKind::Free).count() > WORKING_SET_LONG_RUN;
-    let keep_rows = prog
-        .inequalities
-        .iter()
-        .map(|tag| hot[key(tag, tag.sample)] || (long_run && (tag.sample..(tag.sample + 3).min(n)).any(free)))
-        .collect();
+    let keep_rows = prog.inequalities.iter().map(|tag| hot[key(tag, tag.sample)]).collect();
     // Cones near a free sample or a pin between tracking samples (a reconfiguration's end point).
     let tracking = |k: &WindowSample| matches!(k.kind, SampleKind::Tracking { .. });
     let first = problem.samples.iter().position(tracking).unwrap_or(n);
@@ -186,11 +180,10 @@ fn grow_working_set(
 /// (within Clarabel's tolerances); an infeasible round proves the window infeasible. After
 /// [`WORKING_SET_MAX_ROUNDS`] rounds, or when a round fails otherwise (numerical error, iteration
 /// limit), the whole program is solved instead.
-/// The working set is used where it pays, on windows with at most as many free samples as tracking
-/// samples: a window that is mostly reconfiguration has most of its rows on free samples, where
-/// they bind, and one whole solve beat two or more rounds there (`ikpath reproduce`: 14 s whole,
-/// 20 s working set everywhere, 13-14 s with this rule). `SolverSettings::working_set = false`
-/// always solves the whole program.
+/// The working set is used where it pays, on windows of at most [`WORKING_SET_LONG_RUN`] free
+/// samples; a longer reconfiguration is solved whole (`ikpath reproduce`: 14 s with every window
+/// whole, 20 s with the working set everywhere, 13-14 s with this rule).
+/// `SolverSettings::working_set = false` always solves the whole program.
 ///
 /// **Condensing.** The tracking samples far from the reconfiguration then carry no row at all,
 /// only the banded objective: before each round, every run of such variables is minimised out in
@@ -237,10 +230,8 @@ pub fn solve_window(problem: &WindowProblem, settings: &SmoothSettings) -> Resul
         ..DefaultSettings::default()
     };
     let rows_total = prog.b.len();
-    let count = |f: fn(&SampleKind) -> bool| problem.samples.iter().filter(|s| f(&s.kind)).count();
-    let free = count(|k| *k == SampleKind::Free);
-    let tracking = count(|k| matches!(k, SampleKind::Tracking { .. }));
-    let (mut keep_rows, mut keep_cones) = if s.working_set && free <= tracking {
+    let free = problem.samples.iter().filter(|s| s.kind == SampleKind::Free).count();
+    let (mut keep_rows, mut keep_cones) = if s.working_set && free <= WORKING_SET_LONG_RUN {
         initial_working_set(&prog, problem)
     } else {
         (vec![true; prog.inequalities.len()], vec![true; prog.cone_tags.len()])
