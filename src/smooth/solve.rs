@@ -84,6 +84,16 @@ const WORKING_SET_LONG_RUN: usize = 100;
 /// Rounds after which the working-set method gives up shrinking and solves the whole program.
 const WORKING_SET_MAX_ROUNDS: u32 = 8;
 
+/// Index of (limit kind, joint, sample `t`) in a mark table of `8 * 6 * n` flags.
+fn mark_key(tag: &RowTag, t: usize, n: usize) -> usize {
+    (tag.kind.group() * 6 + tag.joint) * n + t
+}
+
+/// The samples within [`WORKING_SET_SPREAD`] of `t`, clipped to the window.
+fn spread(t: usize, n: usize) -> std::ops::Range<usize> {
+    t.saturating_sub(WORKING_SET_SPREAD)..(t + WORKING_SET_SPREAD + 1).min(n)
+}
+
 /// The first working set: the rows the smooth guess comes close to, and the cones near the
 /// reconfiguration (see the constants above).
 fn initial_working_set(prog: &ConicProgram, problem: &WindowProblem) -> (Vec<bool>, Vec<bool>) {
@@ -96,14 +106,17 @@ fn initial_working_set(prog: &ConicProgram, problem: &WindowProblem) -> (Vec<boo
         .collect();
     // Limits bind on runs of samples, and the smooth guess starts and ends its runs more gently
     // than the optimum: spread each row's neighbours of the same limit and joint in.
-    let key = |tag: &RowTag, t: usize| (tag.kind.group() * 6 + tag.joint) * n + t;
     let mut hot = vec![false; 8 * 6 * n];
     for (tag, _) in prog.inequalities.iter().zip(&near).filter(|(_, &x)| x) {
-        for t in tag.sample.saturating_sub(WORKING_SET_SPREAD)..(tag.sample + WORKING_SET_SPREAD + 1).min(n) {
-            hot[key(tag, t)] = true;
+        for t in spread(tag.sample, n) {
+            hot[mark_key(tag, t, n)] = true;
         }
     }
-    let keep_rows = prog.inequalities.iter().map(|tag| hot[key(tag, tag.sample)]).collect();
+    let keep_rows = prog
+        .inequalities
+        .iter()
+        .map(|tag| hot[mark_key(tag, tag.sample, n)])
+        .collect();
     // Cones near a free sample or a pin between tracking samples (a reconfiguration's end point).
     let tracking = |k: &WindowSample| matches!(k.kind, SampleKind::Tracking { .. });
     let first = problem.samples.iter().position(tracking).unwrap_or(n);
@@ -134,35 +147,33 @@ fn grow_working_set(
 ) -> usize {
     let (rows, cones) = prog.slacks(x);
     let n = prog.n;
-    let spread = |t: usize| t.saturating_sub(WORKING_SET_SPREAD)..(t + WORKING_SET_SPREAD + 1).min(n);
     // (group, joint, sample) of the violated rows, then every row near one of them.
     let mut hot = vec![false; 8 * 6 * n];
-    let key = |tag: &RowTag, t: usize| (tag.kind.group() * 6 + tag.joint) * n + t;
     let mut violated = 0;
     for (k, tag) in prog.inequalities.iter().enumerate() {
         if !keep_rows[k] && rows[k] < -tol * prog.limits[k].max(1.0) {
             violated += 1;
-            for t in spread(tag.sample) {
-                hot[key(tag, t)] = true;
+            for t in spread(tag.sample, n) {
+                hot[mark_key(tag, t, n)] = true;
             }
         }
     }
     for (k, tag) in prog.cone_tags.iter().enumerate() {
         if !keep_cones[k] && cones[k] < -tol {
             violated += 1;
-            for t in spread(tag.sample) {
+            for t in spread(tag.sample, n) {
                 for kind in [RowKind::PositionCone, RowKind::OrientationCone] {
-                    hot[key(&RowTag { kind, ..*tag }, t)] = true;
+                    hot[mark_key(&RowTag { kind, ..*tag }, t, n)] = true;
                 }
             }
         }
     }
     if violated > 0 {
         for (k, tag) in prog.inequalities.iter().enumerate() {
-            keep_rows[k] |= hot[key(tag, tag.sample)];
+            keep_rows[k] |= hot[mark_key(tag, tag.sample, n)];
         }
         for (k, tag) in prog.cone_tags.iter().enumerate() {
-            keep_cones[k] |= hot[key(tag, tag.sample)];
+            keep_cones[k] |= hot[mark_key(tag, tag.sample, n)];
         }
     }
     violated
