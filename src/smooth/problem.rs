@@ -135,16 +135,6 @@ pub enum RowKind {
 }
 
 impl RowKind {
-    /// The six inequality kinds, in the order of [`RowKind::group`].
-    pub const INEQUALITIES: [RowKind; 6] = [
-        RowKind::PositionMax,
-        RowKind::PositionMin,
-        RowKind::VelocityMax,
-        RowKind::VelocityMin,
-        RowKind::AccelerationMax,
-        RowKind::AccelerationMin,
-    ];
-
     /// Index of the kind among the inequality kinds (0..6), or 6 and 7 for the two cones.
     pub fn group(self) -> usize {
         match self {
@@ -179,7 +169,8 @@ pub struct RowTag {
 /// [`ConicProgram::cone_tags`].
 #[derive(Debug, Clone)]
 pub struct ConicProgram {
-    /// Upper-triangular quadratic term `P` (`6 n` square, banded inside each joint's block).
+    /// Upper-triangular quadratic term `P` ([`ConicProgram::variables`] square: banded on each
+    /// joint's positions, diagonal on the lifted jerks).
     pub p: CscMatrix<f64>,
     /// Linear term `c`.
     pub c: Vec<f64>,
@@ -222,9 +213,6 @@ pub struct ConicProgram {
     pub lifted: Vec<usize>,
     /// Scale `sigma` of the lifted jerk variables (`sigma j = D3 u` on the stencil).
     pub jerk_scale: f64,
-    /// The smooth guess of [`ConicProgram::objective_scale`], in scaled units (a point to judge
-    /// which rows are likely to matter).
-    pub guess: Vec<f64>,
 }
 
 /// A program in Clarabel's form: `A`, `b` and the cone list.
@@ -804,9 +792,8 @@ pub fn assemble(problem: &WindowProblem, settings: &SmoothSettings) -> Result<Co
             });
         }
     }
-    let guess_q = guess;
     let (row_start, cols, vals, b) = (rows.row_start, rows.cols, rows.vals, rows.b);
-    let mut prog = ConicProgram {
+    Ok(ConicProgram {
         p,
         c,
         equalities,
@@ -824,16 +811,13 @@ pub fn assemble(problem: &WindowProblem, settings: &SmoothSettings) -> Result<Co
         cols,
         vals,
         b,
-        origin: guess_q.clone(),
+        origin: guess,
         scale,
         objective_scale: kappa,
         n,
         lifted,
         jerk_scale: sigma,
-        guess: Vec::new(),
-    };
-    prog.guess = prog.scaled(&guess_q);
-    Ok(prog)
+    })
 }
 
 /// Row-major accumulation of constraint rows, with coefficients given in the `uq` numbering of

@@ -97,7 +97,8 @@ fn spread(t: usize, n: usize) -> std::ops::Range<usize> {
 /// The first working set: the rows the smooth guess comes close to, and the cones near the
 /// reconfiguration (see the constants above).
 fn initial_working_set(prog: &ConicProgram, problem: &WindowProblem) -> (Vec<bool>, Vec<bool>) {
-    let (rows, _) = prog.slacks(&prog.guess);
+    // The guess is the origin of the variables: x = scaled(origin) (0 but for the lifted jerks).
+    let (rows, _) = prog.slacks(&prog.scaled(&prog.origin));
     let n = prog.n;
     let near: Vec<bool> = rows
         .iter()
