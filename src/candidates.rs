@@ -309,7 +309,7 @@ impl Availability {
     /// limits ([`crate::kinematics::expand_copies`]), in that function's order.
     ///
     /// # Errors
-    /// None in practice for a validated [`crate::path::Path`] (its poses are finite); the errors of
+    /// None in practice for a validated [`crate::path::ToolPath`] (its poses are finite); the errors of
     /// [`crate::kinematics::ik`] are passed on.
     ///
     /// # Complexity
@@ -317,17 +317,17 @@ impl Availability {
     ///
     /// # Example
     /// ```
-    /// use ikpath::{candidates::{Availability, CandidateSet}, robot::{Robot, LimitSet}, path::Path, kinematics::{fk, Pose}};
+    /// use ikpath::{candidates::{Availability, CandidateSet}, robot::{Robot, LimitSet}, path::ToolPath, kinematics::{fk, Pose}};
     /// let r = Robot::akb_irv1();
     /// let a = fk(&r, &[0.1, 0.2, -0.3, 0.1, 0.5, 0.0]).unwrap();
     /// let b = fk(&r, &[0.2, 0.2, -0.3, 0.1, 0.5, 0.0]).unwrap();
-    /// let av = Availability::compute(&r, &Path::new("two", vec![a, b]).unwrap(), LimitSet::Table1, CandidateSet::Paper4).unwrap();
+    /// let av = Availability::compute(&r, &ToolPath::new("two", vec![a, b]).unwrap(), LimitSet::Table1, CandidateSet::Paper4).unwrap();
     /// assert_eq!(av.runs()[&ikpath::Branch::PAPER[0]], vec![ikpath::Run { first: 1, last: 2 }]);
     /// assert!(av.has_joints());
     /// ```
     pub fn compute(
         robot: &crate::robot::Robot,
-        path: &crate::path::Path,
+        path: &crate::path::ToolPath,
         limits: crate::robot::LimitSet,
         set: CandidateSet,
     ) -> Result<Availability> {

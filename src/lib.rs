@@ -20,6 +20,6 @@ pub mod tol;
 pub use candidates::{Availability, Candidate, CandidateSet, Run};
 pub use error::{Error, Result};
 pub use kinematics::{fk, ik, Branch, IkSolution, IkSolutions, Pose};
-pub use path::Path;
+pub use path::ToolPath;
 pub use plan::{plan, Criterion, Plan, PlanSettings, Problem, Strategy};
 pub use robot::{Joints, LimitSet, Robot};

@@ -7,7 +7,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
-use crate::path::Path;
+use crate::path::ToolPath;
 use crate::robot::Robot;
 use crate::tol;
 
@@ -75,10 +75,10 @@ impl Timing {
     /// use ikpath::{path::Path, kinematics::Pose, timing::Timing};
     /// let a = Pose::from_xyz_rpy([0.5, 0.0, 0.6], [0.0; 3]).unwrap();
     /// let b = Pose::from_xyz_rpy([0.5, 0.1, 0.6], [0.0; 3]).unwrap();
-    /// let path = Path::new("two", vec![a, b]).unwrap();
+    /// let path = ToolPath::new("two", vec![a, b]).unwrap();
     /// assert!((Timing::default().time_step(&path).unwrap() - 1.0).abs() < 1e-12);
     /// ```
-    pub fn time_step(&self, path: &Path) -> Result<f64> {
+    pub fn time_step(&self, path: &ToolPath) -> Result<f64> {
         self.validate()?;
         let duration = self.duration.unwrap_or_else(|| path.length() / self.tool_speed);
         Ok((duration / (path.len() - 1) as f64).max(tol::MIN_TIME_STEP))

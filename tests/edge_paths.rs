@@ -11,7 +11,7 @@ use std::process::Command;
 
 use ikpath::candidates::{Availability, CandidateSet, Run};
 use ikpath::kinematics::{fk, Pose};
-use ikpath::path::{io, Path};
+use ikpath::path::{io, ToolPath};
 use ikpath::plan::exact::ExactStatus;
 use ikpath::plan::registry::{StrategyKind, StrategyOptions};
 use ikpath::plan::{plan, Criterion, Exact, PlanSettings, Problem};
@@ -25,12 +25,12 @@ fn q(k: usize) -> [f64; 6] {
     [0.1 + t, 0.4, -0.3 + t, 0.2, 0.6, -0.1 + t]
 }
 
-fn path_of(poses: Vec<Pose>) -> Path {
-    Path::new("edge", poses).unwrap()
+fn path_of(poses: Vec<Pose>) -> ToolPath {
+    ToolPath::new("edge", poses).unwrap()
 }
 
 /// Plans with every strategy; returns (kind, plan) pairs.
-fn all_plans(robot: &Robot, path: &Path, limits: LimitSet) -> (Availability, Vec<(StrategyKind, ikpath::Plan)>) {
+fn all_plans(robot: &Robot, path: &ToolPath, limits: LimitSet) -> (Availability, Vec<(StrategyKind, ikpath::Plan)>) {
     let av = Availability::compute(robot, path, limits, CandidateSet::Paper4).unwrap();
     let dt = Timing::default().time_step(path).unwrap();
     let settings = PlanSettings::for_robot(robot, limits, Criterion::Label, Some(dt)).unwrap();
@@ -118,7 +118,7 @@ fn dwelling_path_plans_like_the_path_without_repeats() {
 }
 
 /// Far outside the reach (about 0.8 m) of the AKB-IRV1.
-fn outside(n: usize) -> Path {
+fn outside(n: usize) -> ToolPath {
     path_of(
         (0..n)
             .map(|k| Pose::from_xyz_rpy([3.0, 0.1 * k as f64, 2.0], [0.0, 0.0, 0.0]).unwrap())
@@ -158,7 +158,7 @@ fn path_outside_the_workspace_is_one_uncovered_run_for_every_strategy() {
 
 // ---- the same through the command line ----
 
-fn write_tmp(name: &str, path: &Path) -> PathBuf {
+fn write_tmp(name: &str, path: &ToolPath) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("ikpath-edge-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let f = dir.join(name);

@@ -18,7 +18,7 @@
 use ikpath::candidates::{Availability, CandidateSet};
 use ikpath::kinematics::fk;
 use ikpath::path::random::{random_path, RandomPathSettings};
-use ikpath::path::{experiments, Path};
+use ikpath::path::{experiments, ToolPath};
 use ikpath::plan::registry::{StrategyKind, StrategyOptions};
 use ikpath::plan::{plan, PlanSettings, Problem};
 use ikpath::robot::{LimitSet, Robot};
@@ -29,7 +29,7 @@ use ikpath::tol;
 /// Plans `path` with `kind`, or `None` when the plan leaves points uncovered.
 fn plan_of(
     robot: &Robot,
-    path: &Path,
+    path: &ToolPath,
     limits: LimitSet,
     set: CandidateSet,
     kind: StrategyKind,
@@ -55,7 +55,14 @@ fn plan_of(
 }
 
 /// Checks every property listed in the module docs; returns the number of reconfigurations.
-fn check(robot: &Robot, limits: LimitSet, path: &Path, data: &PlanData, r: &SmoothResult, s: &SmoothSettings) -> usize {
+fn check(
+    robot: &Robot,
+    limits: LimitSet,
+    path: &ToolPath,
+    data: &PlanData,
+    r: &SmoothResult,
+    s: &SmoothSettings,
+) -> usize {
     let what = path.name();
     let sum = &r.summary;
     assert!(sum.all_solved, "{what}: {:?}", sum.switches);
@@ -192,7 +199,7 @@ fn check(robot: &Robot, limits: LimitSet, path: &Path, data: &PlanData, r: &Smoo
 /// accepted when its status is `Infeasible` (a mathematical outcome, see `random_paths`).
 fn run_all(
     robot: &Robot,
-    path: &Path,
+    path: &ToolPath,
     limits: LimitSet,
     settings: &SmoothSettings,
     allow_unsolved: bool,

@@ -11,7 +11,7 @@ use serde::Serialize;
 
 use ikpath::candidates::{Availability, CandidateSet, Run};
 use ikpath::kinematics::Branch;
-use ikpath::path::{experiments, io, Path};
+use ikpath::path::{experiments, io, ToolPath};
 use ikpath::plan::registry::{StrategyKind, StrategyOptions};
 use ikpath::plan::{plan as run_plan, Block, Criterion, PlanSettings, Problem, Switch};
 use ikpath::robot::{LimitSet, Robot};
@@ -49,7 +49,7 @@ impl PathArgs {
     }
 
     /// The path named by `--experiment` or `--path`.
-    pub fn load_path(&self) -> Result<Path> {
+    pub fn load_path(&self) -> Result<ToolPath> {
         match (self.experiment, &self.path) {
             (Some(n), None) => Ok(experiments::experiment(n, self.points)?),
             (None, Some(f)) => Ok(io::read(f)?),

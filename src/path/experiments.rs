@@ -14,7 +14,7 @@ use std::f64::consts::PI;
 
 use crate::error::{Error, Result};
 use crate::kinematics::Pose;
-use crate::path::Path;
+use crate::path::ToolPath;
 
 /// Default number of points (the paper's n = 1000; it also uses n = 20).
 pub const DEFAULT_POINTS: usize = 1000;
@@ -180,12 +180,12 @@ fn check_points(n: usize) -> Result<()> {
 /// let z = 0.4 * (std::f64::consts::PI / 10.0).cos() + 0.5;
 /// assert!((p.poses()[0].position.z - z).abs() < 1e-12);
 /// ```
-pub fn experiment(number: u8, n: usize) -> Result<Path> {
+pub fn experiment(number: u8, n: usize) -> Result<ToolPath> {
     check_points(n)?;
     let mut poses = Vec::with_capacity(n);
     for point in 1..=n {
         let (xyz, rpy) = sample_point(number, n, point)?;
         poses.push(Pose::from_xyz_rpy(xyz, rpy)?);
     }
-    Path::new(&format!("experiment-{number}"), poses)
+    ToolPath::new(&format!("experiment-{number}"), poses)
 }

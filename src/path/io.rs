@@ -9,7 +9,7 @@ use std::path::Path as FsPath;
 
 use crate::error::{Error, Result};
 use crate::kinematics::Pose;
-use crate::path::{Path, PathRecord};
+use crate::path::{PathRecord, ToolPath};
 
 /// The CSV header line, exactly.
 pub const CSV_HEADER: &str = "x,y,z,roll,pitch,yaw";
@@ -46,7 +46,7 @@ fn name_of(origin: &str) -> String {
 /// let e = parse_csv("x,y,z,roll,pitch,yaw\n0.5,0,0.6,0,0,0\n0.5,0.1,oops,0,0,0\n", "mem.csv").unwrap_err();
 /// assert_eq!(e.to_string(), "mem.csv:3:3: z = 'oops' is not a number");
 /// ```
-pub fn parse_csv(text: &str, origin: &str) -> Result<Path> {
+pub fn parse_csv(text: &str, origin: &str) -> Result<ToolPath> {
     let body = text.strip_suffix('\n').unwrap_or(text);
     let mut poses = Vec::new();
     let mut last_line = 0;
@@ -109,12 +109,12 @@ pub fn parse_csv(text: &str, origin: &str) -> Result<Path> {
             format!("a path needs at least 2 points, found {}", poses.len()),
         ));
     }
-    Path::new(&name_of(origin), poses)
+    ToolPath::new(&name_of(origin), poses)
 }
 
 /// The CSV text of a path: the header, then one row per point, each number in Rust's shortest
 /// round-trip form. The numbers read back exactly; the pose rebuilt from roll, pitch, yaw matches the
-/// original rotation to a few ulps (the rotation matrix is what a [`Path`] stores).
+/// original rotation to a few ulps (the rotation matrix is what a [`ToolPath`] stores).
 ///
 /// # Example
 /// ```
@@ -126,7 +126,7 @@ pub fn parse_csv(text: &str, origin: &str) -> Result<Path> {
 ///     assert!(dp == 0.0 && dr < 1e-12);
 /// }
 /// ```
-pub fn to_csv(path: &Path) -> String {
+pub fn to_csv(path: &ToolPath) -> String {
     let mut s = String::with_capacity(64 * (path.len() + 1));
     s.push_str(CSV_HEADER);
     s.push('\n');
@@ -159,7 +159,7 @@ pub fn to_csv(path: &Path) -> String {
 /// assert_eq!(parse_json(t, "p.json").unwrap().len(), 2);
 /// assert!(parse_json(r#"{"points": [1]}"#, "p.json").unwrap_err().to_string().starts_with("p.json:1:"));
 /// ```
-pub fn parse_json(text: &str, origin: &str) -> Result<Path> {
+pub fn parse_json(text: &str, origin: &str) -> Result<ToolPath> {
     let rec: PathRecord =
         serde_json::from_str(text).map_err(|e| file_error(origin, e.line(), e.column(), e.to_string()))?;
     if rec.points.len() < 2 {
@@ -177,7 +177,7 @@ pub fn parse_json(text: &str, origin: &str) -> Result<Path> {
         poses.push(pose);
     }
     let name = if rec.name.is_empty() { name_of(origin) } else { rec.name };
-    Path::new(&name, poses)
+    ToolPath::new(&name, poses)
 }
 
 /// The JSON text of a path ([`PathRecord`], pretty-printed).
@@ -189,7 +189,7 @@ pub fn parse_json(text: &str, origin: &str) -> Result<Path> {
 /// let q = parse_json(&to_json(&p), "x.json").unwrap();
 /// assert!(p.poses().iter().zip(q.poses()).all(|(a, b)| a.distance(b).1 < 1e-12));
 /// ```
-pub fn to_json(path: &Path) -> String {
+pub fn to_json(path: &ToolPath) -> String {
     let rec = PathRecord {
         name: path.name().to_string(),
         points: path.records(),
@@ -209,7 +209,7 @@ pub fn to_json(path: &Path) -> String {
 /// ikpath::path::io::write(&p, &dir).unwrap();
 /// assert_eq!(ikpath::path::io::read(&dir).unwrap().len(), p.len());
 /// ```
-pub fn read(file: impl AsRef<FsPath>) -> Result<Path> {
+pub fn read(file: impl AsRef<FsPath>) -> Result<ToolPath> {
     let file = file.as_ref();
     let origin = file.display().to_string();
     let text = std::fs::read_to_string(file).map_err(|cause| Error::Io {
@@ -227,7 +227,7 @@ pub fn read(file: impl AsRef<FsPath>) -> Result<Path> {
 ///
 /// # Errors
 /// [`Error::Io`] when the file cannot be written.
-pub fn write(path: &Path, file: impl AsRef<FsPath>) -> Result<()> {
+pub fn write(path: &ToolPath, file: impl AsRef<FsPath>) -> Result<()> {
     let file = file.as_ref();
     let text = if is_json(file) { to_json(path) } else { to_csv(path) };
     std::fs::write(file, text).map_err(|cause| Error::Io {

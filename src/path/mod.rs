@@ -10,12 +10,12 @@ use crate::kinematics::{Pose, PoseRecord};
 
 /// A tool path: at least two poses, all finite. Points are 1-based in everything a user sees.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Path {
+pub struct ToolPath {
     name: String,
     poses: Vec<Pose>,
 }
 
-impl Path {
+impl ToolPath {
     /// A path from poses.
     ///
     /// # Errors
@@ -27,10 +27,10 @@ impl Path {
     /// use ikpath::{path::Path, kinematics::Pose};
     /// let a = Pose::from_xyz_rpy([0.5, 0.0, 0.6], [0.0; 3]).unwrap();
     /// let b = Pose::from_xyz_rpy([0.5, 0.1, 0.6], [0.0; 3]).unwrap();
-    /// assert_eq!(Path::new("two", vec![a, b]).unwrap().len(), 2);
-    /// assert!(Path::new("one", vec![a]).is_err());
+    /// assert_eq!(ToolPath::new("two", vec![a, b]).unwrap().len(), 2);
+    /// assert!(ToolPath::new("one", vec![a]).is_err());
     /// ```
-    pub fn new(name: &str, poses: Vec<Pose>) -> Result<Path> {
+    pub fn new(name: &str, poses: Vec<Pose>) -> Result<ToolPath> {
         if poses.len() < 2 {
             return Err(Error::InvalidSetting {
                 field: "path".into(),
@@ -38,7 +38,7 @@ impl Path {
                 reason: "a path needs at least 2 points".into(),
             });
         }
-        Ok(Path {
+        Ok(ToolPath {
             name: name.to_string(),
             poses,
         })

@@ -29,7 +29,7 @@ use nalgebra::Rotation3;
 
 use crate::error::{Error, Result};
 use crate::kinematics::{fk, ik, Pose};
-use crate::path::Path;
+use crate::path::ToolPath;
 use crate::robot::Robot;
 
 /// How many draws [`random_path`] tries before giving up.
@@ -249,7 +249,7 @@ fn draw(robot: &Robot, s: &RandomPathSettings, rng: &mut SplitMix64) -> Result<V
 /// assert_eq!(a, random_path(&r, &s).unwrap());
 /// assert_eq!(a.len(), 50);
 /// ```
-pub fn random_path(robot: &Robot, settings: &RandomPathSettings) -> Result<Path> {
+pub fn random_path(robot: &Robot, settings: &RandomPathSettings) -> Result<ToolPath> {
     settings.validate()?;
     let mut rng = SplitMix64::new(settings.seed);
     for _ in 0..MAX_ATTEMPTS {
@@ -262,7 +262,7 @@ pub fn random_path(robot: &Robot, settings: &RandomPathSettings) -> Result<Path>
             }
         }
         if reachable {
-            return Path::new(&format!("random-{}", settings.seed), poses);
+            return ToolPath::new(&format!("random-{}", settings.seed), poses);
         }
     }
     Err(Error::InvalidSetting {

@@ -11,7 +11,7 @@ use crate::candidates::{runs_of, Availability, Run};
 use crate::error::Result;
 use crate::kinematics::fk;
 use crate::path::random::{random_path, RandomPathSettings};
-use crate::path::{experiments, io, Path};
+use crate::path::{experiments, io, ToolPath};
 use crate::plan::registry::{StrategyKind, StrategyOptions};
 use crate::plan::{evaluate, plan, Cost, Criterion, Exact, Metrics, Plan, PlanSettings, Problem};
 use crate::smooth::{smooth_plan, SmoothSettings, SmoothSummary, Trajectory};
@@ -63,7 +63,7 @@ pub struct StrategyResult {
 #[derive(Debug, Clone)]
 pub struct SingleResult {
     /// The path, when the source gives one (published availability does not).
-    pub path: Option<Path>,
+    pub path: Option<ToolPath>,
     /// Availability along it.
     pub availability: Availability,
     /// The plan settings used (criterion, continuity bound, wrap).
@@ -187,7 +187,7 @@ pub fn run_scenario(scenario: &Scenario, settings: &RunSettings) -> Result<Scena
 fn run_path(
     scenario: &Scenario,
     settings: &RunSettings,
-    path: Option<Path>,
+    path: Option<ToolPath>,
     published: Option<Availability>,
 ) -> Result<SingleResult> {
     let t0 = Instant::now();
@@ -257,7 +257,7 @@ fn run_path(
 /// Smooths every covered stretch (at least 2 points) of a plan on its own.
 fn smooth_stretches(
     scenario: &Scenario,
-    path: &Path,
+    path: &ToolPath,
     plan: &Plan,
     availability: &Availability,
     settings: &PlanSettings,
@@ -295,7 +295,7 @@ fn smooth_stretches(
 }
 
 /// Worst FK residual of a plan's joint values against the path: (metres, radians).
-fn residual(scenario: &Scenario, path: &Path, plan: &Plan, availability: &Availability) -> (f64, f64) {
+fn residual(scenario: &Scenario, path: &ToolPath, plan: &Plan, availability: &Availability) -> (f64, f64) {
     let mut worst = (0.0f64, 0.0f64);
     for (pose, q) in path.poses().iter().zip(plan.joints(availability)) {
         if let Some(q) = q {

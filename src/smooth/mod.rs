@@ -517,7 +517,7 @@ pub fn smooth_plan(
     settings: &SmoothSettings,
 ) -> Result<SmoothResult> {
     let data = PlanData::from_plan(plan, availability)?;
-    let path = crate::path::Path::new("smooth", poses.to_vec())?;
+    let path = crate::path::ToolPath::new("smooth", poses.to_vec())?;
     let h = settings.timing.time_step(&path)?;
     let bound = crate::timing::continuity_bound(robot, h)?;
     let at = reconfigurations(&data.labels, &data.joints, bound);

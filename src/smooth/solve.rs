@@ -11,7 +11,7 @@ use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, SolverStatus};
 
 use crate::error::{check_finite, Error, Result};
 use crate::kinematics::{jacobian, Branch};
-use crate::path::Path;
+use crate::path::ToolPath;
 use crate::robot::{Joints, LimitSet, Robot};
 use crate::Pose;
 
@@ -423,7 +423,7 @@ pub fn smooth(
     for q in joints {
         check_finite("plan.joints", q)?;
     }
-    let path = Path::new("smooth", poses.to_vec())?;
+    let path = ToolPath::new("smooth", poses.to_vec())?;
     if reconfig_at.windows(2).any(|w| w[0] >= w[1]) || reconfig_at.iter().any(|&a| a < 2 || a > n) {
         return Err(Error::InvalidSetting {
             field: "reconfigurations".into(),
