@@ -72,7 +72,7 @@ impl Timing {
     ///
     /// # Example
     /// ```
-    /// use ikpath::{path::Path, kinematics::Pose, timing::Timing};
+    /// use ikpath::{path::ToolPath, kinematics::Pose, timing::Timing};
     /// let a = Pose::from_xyz_rpy([0.5, 0.0, 0.6], [0.0; 3]).unwrap();
     /// let b = Pose::from_xyz_rpy([0.5, 0.1, 0.6], [0.0; 3]).unwrap();
     /// let path = ToolPath::new("two", vec![a, b]).unwrap();

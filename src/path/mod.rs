@@ -24,7 +24,7 @@ impl ToolPath {
     ///
     /// # Example
     /// ```
-    /// use ikpath::{path::Path, kinematics::Pose};
+    /// use ikpath::{path::ToolPath, kinematics::Pose};
     /// let a = Pose::from_xyz_rpy([0.5, 0.0, 0.6], [0.0; 3]).unwrap();
     /// let b = Pose::from_xyz_rpy([0.5, 0.1, 0.6], [0.0; 3]).unwrap();
     /// assert_eq!(ToolPath::new("two", vec![a, b]).unwrap().len(), 2);
