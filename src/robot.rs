@@ -151,9 +151,26 @@ pub struct Robot {
     source: String,
     dh: [DhRow; 6],
     limits: [JointLimit; 6],
-    max_velocity: Option<[f64; 6]>,
-    max_acceleration: Option<[f64; 6]>,
+    rates: Rates,
     geometry: ArmGeometry,
+}
+
+/// Per-joint rate limits (magnitudes), where known: velocity rad/s, acceleration rad/s^2, jerk
+/// rad/s^3. Each is given for all six joints or not at all.
+///
+/// # Example
+/// ```
+/// let r = ikpath::robot::Rates { velocity: Some([1.0; 6]), ..Default::default() };
+/// assert!(r.acceleration.is_none() && r.jerk.is_none());
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Rates {
+    /// Velocity limits, rad/s.
+    pub velocity: Option<[f64; 6]>,
+    /// Acceleration limits, rad/s^2.
+    pub acceleration: Option<[f64; 6]>,
+    /// Jerk limits, rad/s^3.
+    pub jerk: Option<[f64; 6]>,
 }
 
 /// The names of the built-in presets.
@@ -164,7 +181,8 @@ const AKB_SOURCE: &str = "Table 1 of 'Automated inverse kinematics configuration
 impl Robot {
     /// Builds and validates a robot.
     ///
-    /// `max_velocity` (rad/s) and `max_acceleration` (rad/s^2) are optional per-joint magnitudes.
+    /// `rates` are optional per-joint magnitudes: velocity (rad/s), acceleration (rad/s^2) and jerk
+    /// (rad/s^3).
     ///
     /// # Errors
     /// [`Error::NonFinite`] for a NaN in any row or rate; [`Error::UnsupportedStructure`] naming the
@@ -175,17 +193,10 @@ impl Robot {
     /// ```
     /// use ikpath::robot::Robot;
     /// let akb = Robot::akb_irv1();
-    /// let copy = Robot::new("copy", "test", *akb.dh(), *akb.limits(), None, None).unwrap();
+    /// let copy = Robot::new("copy", "test", *akb.dh(), *akb.limits(), Default::default()).unwrap();
     /// assert_eq!(copy.dh(), akb.dh());
     /// ```
-    pub fn new(
-        name: &str,
-        source: &str,
-        dh: [DhRow; 6],
-        limits: [JointLimit; 6],
-        max_velocity: Option<[f64; 6]>,
-        max_acceleration: Option<[f64; 6]>,
-    ) -> Result<Robot> {
+    pub fn new(name: &str, source: &str, dh: [DhRow; 6], limits: [JointLimit; 6], rates: Rates) -> Result<Robot> {
         for (i, row) in dh.iter().enumerate() {
             check_finite_field(i, "a", row.a)?;
             check_finite_field(i, "alpha", row.alpha)?;
@@ -240,8 +251,12 @@ impl Robot {
                 });
             }
         }
-        for (what, rates) in [("max_velocity", &max_velocity), ("max_acceleration", &max_acceleration)] {
-            if let Some(r) = rates {
+        for (what, values) in [
+            ("max_velocity", &rates.velocity),
+            ("max_acceleration", &rates.acceleration),
+            ("max_jerk", &rates.jerk),
+        ] {
+            if let Some(r) = values {
                 for (i, v) in r.iter().enumerate() {
                     if !(v.is_finite() && *v > 0.0) {
                         return Err(Error::InvalidSetting {
@@ -258,8 +273,7 @@ impl Robot {
             source: source.to_string(),
             dh,
             limits,
-            max_velocity,
-            max_acceleration,
+            rates,
             geometry: ArmGeometry {
                 forearm,
                 forearm_angle: dh[3].d.atan2(dh[2].a),
@@ -313,8 +327,11 @@ impl Robot {
             },
             dh,
             limits,
-            max_velocity: Some(AKB_VELOCITY_DEG.map(deg)),
-            max_acceleration: Some(AKB_ACCELERATION_DEG.map(deg)),
+            rates: Rates {
+                velocity: Some(AKB_VELOCITY_DEG.map(deg)),
+                acceleration: Some(AKB_ACCELERATION_DEG.map(deg)),
+                jerk: Some(AKB_JERK_DEG.map(deg)),
+            },
         }
     }
 
@@ -438,7 +455,8 @@ impl Robot {
         let mut limits = [JointLimit::NONE; 6];
         let mut vel = [0.0; 6];
         let mut acc = [0.0; 6];
-        let (mut nvel, mut nacc) = (0, 0);
+        let mut jerk = [0.0; 6];
+        let (mut nvel, mut nacc, mut njerk) = (0, 0, 0);
         for (i, j) in file.joints.iter().enumerate() {
             dh[i] = DhRow {
                 a: j.a,
@@ -458,6 +476,10 @@ impl Robot {
                 acc[i] = v * scale;
                 nacc += 1;
             }
+            if let Some(v) = j.max_jerk {
+                jerk[i] = v * scale;
+                njerk += 1;
+            }
         }
         let rates = |n: usize, what: &str, v: [f64; 6]| -> Result<Option<[f64; 6]>> {
             match n {
@@ -468,10 +490,13 @@ impl Robot {
                 ))),
             }
         };
-        let vel = rates(nvel, "max_velocity", vel)?;
-        let acc = rates(nacc, "max_acceleration", acc)?;
+        let rates = Rates {
+            velocity: rates(nvel, "max_velocity", vel)?,
+            acceleration: rates(nacc, "max_acceleration", acc)?,
+            jerk: rates(njerk, "max_jerk", jerk)?,
+        };
         let name = file.name.unwrap_or_else(|| origin.to_string());
-        Robot::new(&name, file.source.as_deref().unwrap_or(origin), dh, limits, vel, acc)
+        Robot::new(&name, file.source.as_deref().unwrap_or(origin), dh, limits, rates)
             .map_err(|e| file_err(e.to_string()))
     }
 
@@ -497,12 +522,22 @@ impl Robot {
 
     /// Per-joint velocity magnitude limits, rad/s, where known.
     pub fn max_velocity(&self) -> Option<&[f64; 6]> {
-        self.max_velocity.as_ref()
+        self.rates.velocity.as_ref()
     }
 
     /// Per-joint acceleration magnitude limits, rad/s^2, where known.
     pub fn max_acceleration(&self) -> Option<&[f64; 6]> {
-        self.max_acceleration.as_ref()
+        self.rates.acceleration.as_ref()
+    }
+
+    /// Per-joint jerk magnitude limits, rad/s^3, where known.
+    pub fn max_jerk(&self) -> Option<&[f64; 6]> {
+        self.rates.jerk.as_ref()
+    }
+
+    /// All rate limits.
+    pub fn rates(&self) -> &Rates {
+        &self.rates
     }
 
     pub(crate) fn geometry(&self) -> &ArmGeometry {
@@ -588,6 +623,8 @@ pub struct LimitViolation {
 const AKB_VELOCITY_DEG: [f64; 6] = [156.0, 156.0, 156.0, 330.0, 330.0, 615.0];
 /// Assumed AKB-IRV1 acceleration limits, deg/s^2 (not in the paper; see `robots/akb-irv1.toml`).
 const AKB_ACCELERATION_DEG: [f64; 6] = [500.0, 500.0, 500.0, 1000.0, 1000.0, 1500.0];
+/// Assumed AKB-IRV1 jerk limits, deg/s^3 (not in the paper; see `robots/akb-irv1.toml`).
+const AKB_JERK_DEG: [f64; 6] = [5000.0, 5000.0, 5000.0, 10000.0, 10000.0, 15000.0];
 
 /// Wraps an angle to `(-pi, pi]`.
 ///
@@ -662,6 +699,7 @@ struct JointFile {
     max: Option<f64>,
     max_velocity: Option<f64>,
     max_acceleration: Option<f64>,
+    max_jerk: Option<f64>,
 }
 
 #[cfg(test)]
@@ -685,6 +723,8 @@ mod tests {
                 assert!((fv[i] - pv[i]).abs() < 1e-12);
                 let (fa, pa) = (file.max_acceleration().unwrap(), preset.max_acceleration().unwrap());
                 assert!((fa[i] - pa[i]).abs() < 1e-12);
+                let (fj, pj) = (file.max_jerk().unwrap(), preset.max_jerk().unwrap());
+                assert!((fj[i] - pj[i]).abs() < 1e-9);
             }
         }
     }

@@ -243,7 +243,7 @@ fn fk_ik_round_trip_random_robots_of_the_class() {
                     d: d[i],
                     offset: off[i],
                 });
-                let robot = Robot::new("random", "proptest", dh, [JointLimit::NONE; 6], None, None).unwrap();
+                let robot = Robot::new("random", "proptest", dh, [JointLimit::NONE; 6], Default::default()).unwrap();
                 let target = fk(&robot, &q).unwrap();
                 let sols = ik(&robot, &target).unwrap();
                 assert_fk_exact(&robot, &target, &sols);

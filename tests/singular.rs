@@ -203,7 +203,7 @@ fn elbow_folded_onto_joint_two() {
     let akb = robot();
     let mut dh = *akb.dh();
     dh[1].a = dh[2].a.hypot(dh[3].d);
-    let r = Robot::new("a2-equals-forearm", "test", dh, *akb.limits(), None, None).unwrap();
+    let r = Robot::new("a2-equals-forearm", "test", dh, *akb.limits(), Default::default()).unwrap();
     for q in [
         [0.3, 0.2, stretched_q3(&r) + PI, 0.4, 0.5, 0.6],
         [0.3, 1.2, stretched_q3(&r) + PI, -0.4, 1.5, 0.6],
@@ -413,7 +413,7 @@ fn two_pi_copies_match_brute_force() {
         min: -1.5 * PI,
         max: 2.5 * PI,
     }; // asymmetric, width 4pi
-    let wide = Robot::new("wide", "test", *akb.dh(), limits, None, None).unwrap();
+    let wide = Robot::new("wide", "test", *akb.dh(), limits, Default::default()).unwrap();
     for q4 in [0.0, 1.0, -PI + 1e-12, PI, -1.0] {
         for q6 in [0.5 * PI, -0.5 * PI, 0.0, 2.5 * PI - 2.0 * PI, 1.0] {
             let q = [0.1, 0.2, -0.3, q4, 0.5, q6];

@@ -657,8 +657,11 @@ fn hopeless_settings_give_a_status_not_a_panic() {
         "test",
         *akb.dh(),
         *akb.limits(),
-        Some([1e-3; 6]),
-        Some([1e-2; 6]),
+        ikpath::robot::Rates {
+            velocity: Some([1e-3; 6]),
+            acceleration: Some([1e-2; 6]),
+            jerk: None,
+        },
     )
     .unwrap();
     let (n, h) = (40usize, 0.02);

@@ -84,7 +84,7 @@ fn odd_robot() -> Robot {
     };
     limits[2] = JointLimit { min: -2.5, max: 2.0 };
     limits[5] = JointLimit { min: -1.0, max: 2.0 };
-    Robot::new("odd", "test", dh, limits, None, None).unwrap()
+    Robot::new("odd", "test", dh, limits, Default::default()).unwrap()
 }
 
 #[test]

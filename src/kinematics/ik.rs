@@ -564,7 +564,7 @@ fn atan2_core(y: f64, x: f64) -> f64 {
 /// assert_eq!(expand_copies(&akb, LimitSet::Table1, &[0.0; 6]).len(), 1);
 /// let mut limits = *akb.limits();
 /// limits[5] = JointLimit { min: -2.0 * std::f64::consts::PI, max: 2.0 * std::f64::consts::PI };
-/// let wide = Robot::new("wide", "doc", *akb.dh(), limits, None, None).unwrap();
+/// let wide = Robot::new("wide", "doc", *akb.dh(), limits, Default::default()).unwrap();
 /// assert_eq!(expand_copies(&wide, LimitSet::Table1, &[0.0, 0.0, 0.0, 0.0, 0.0, 1.0]).len(), 2);
 /// ```
 pub fn expand_copies(robot: &Robot, set: LimitSet, q: &Joints) -> Vec<Joints> {
@@ -628,7 +628,7 @@ mod tests {
         let with = |edit: &dyn Fn(&mut [DhRow; 6])| {
             let mut dh = *akb.dh();
             edit(&mut dh);
-            Robot::new("test", "test", dh, *akb.limits(), None, None).unwrap()
+            Robot::new("test", "test", dh, *akb.limits(), Default::default()).unwrap()
         };
         let offsets = [3.0, -2.5, 1.0, 7.0, -9.0, 2.9];
         let robots = [
