@@ -92,6 +92,28 @@ pub enum Error {
         /// Why it is invalid.
         reason: String,
     },
+    /// The robot lacks a rate limit that timing a trajectory needs (velocity and acceleration
+    /// limits per joint; jerk limits are optional).
+    #[error(
+        "robot {}: no {field} in its description: a trajectory cannot be timed without velocity and acceleration limits (give {field} for every joint)",
+        one_line(robot)
+    )]
+    MissingRates {
+        /// The robot's name.
+        robot: String,
+        /// The missing field, as written in robot files (`max_velocity`, `max_acceleration`).
+        field: &'static str,
+    },
+    /// The motion generator (Ruckig) refused a motion between two valid joint states. Reported
+    /// with its result code, never a panic; with validated limits and finite joint values this
+    /// does not happen.
+    #[error("ruckig failed (result {code}) on the motion {what}")]
+    MotionGenerator {
+        /// Ruckig's result code (negative: an error).
+        code: i32,
+        /// Which motion, with its end points.
+        what: String,
+    },
     /// A file could not be read or written.
     #[error("{}: {cause}", one_line(path))]
     Io {

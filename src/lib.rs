@@ -15,6 +15,7 @@ pub mod robot;
 pub mod smooth;
 pub mod survey;
 pub mod timing;
+pub mod trajectory;
 pub mod tol;
 
 pub use candidates::{Availability, Candidate, CandidateSet, Run};
