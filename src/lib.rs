@@ -16,6 +16,7 @@ pub mod smooth;
 pub mod survey;
 pub mod timing;
 pub mod tol;
+pub mod trajectory;
 
 pub use candidates::{Availability, Candidate, CandidateSet, Run};
 pub use error::{Error, Result};

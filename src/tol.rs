@@ -82,3 +82,51 @@ pub const ROTATION_ORTHONORMAL: f64 = 1e-6;
 /// and minutes of IK, far beyond the paper's `n = 1000`; above it a file's number is almost surely a
 /// typo, and an allocation of that size would abort the process instead of reporting the field.
 pub const MAX_POINTS: usize = 10_000_000;
+
+// ---- Joint paths of tracking segments (`trajectory::path`) ----
+
+/// Two consecutive waypoint joint vectors closer than this in every joint (radians) are one knot of
+/// the joint path: a repeated waypoint is a zero-length stretch, not a knot interval of length ~0
+/// (whose spline curvature would be the inverse of IK's rounding noise).
+pub const PATH_SAME_POINT: f64 = 1e-9;
+
+/// How far FK of a waypoint's joint vector may be from the waypoint's pose (metres, and radians of
+/// rotation) for the joint path to accept the pair: far above IK's own residual ([`FK_POSITION`]),
+/// far below the default tool-deviation bound (1 mm, 5 mrad).
+pub const PATH_WAYPOINT_POSITION: f64 = 1e-6;
+
+/// As [`PATH_WAYPOINT_POSITION`], radians.
+pub const PATH_WAYPOINT_ROTATION: f64 = 1e-6;
+
+/// A joint vector lies on a branch when that branch's IK solution of its FK pose equals it modulo
+/// `2 pi` to within this, radians (at a singularity several branches match).
+pub const PATH_BRANCH_MATCH: f64 = 1e-6;
+
+/// Interior samples per knot interval at which the joint path's tool deviation is checked by FK.
+pub const DEVIATION_SAMPLES: usize = 8;
+
+/// Relative margin on the tool-deviation bound for the sampled check: a knot interval passes when
+/// every sampled deviation is at most `(1 - DEVIATION_SAMPLING_MARGIN)` times the bound, which
+/// covers the deviation between samples (it varies smoothly, like the square of the distance between
+/// samples times the path's curvature in joint space, a few per cent of the bound at most at
+/// [`DEVIATION_SAMPLES`] = 8).
+pub const DEVIATION_SAMPLING_MARGIN: f64 = 0.1;
+
+/// The most times an original waypoint interval is halved by inserted IK solutions (its pieces are
+/// then `2^-16` of it): past that the deviation is reported as not within the bound.
+pub const PATH_MAX_BISECTIONS: u32 = 16;
+
+/// The most IK solutions inserted into one joint path (a resource cap; about 10 MB of knots).
+pub const PATH_MAX_INSERTIONS: usize = 100_000;
+
+// ---- Time parameterisation of tracking segments (`trajectory::param`) ----
+
+/// Default relative safety margin of the time parameterisation ([`crate::trajectory::param::ParamSettings::margin`]):
+/// the grid problem is solved with every limit times `1 - PARAM_MARGIN`. It absorbs the variation of
+/// the constraints between grid points (second order in the grid step, about `1e-6` relative on a
+/// 1000-point grid) and rounding, so that the continuous-time check rarely has to tighten; it costs
+/// at most this fraction of the duration.
+pub const PARAM_MARGIN: f64 = 1e-4;
+
+/// The most grid intervals of one parameterisation (a resource cap: about 100 MB of grid data).
+pub const PARAM_MAX_GRID: usize = 1_000_000;

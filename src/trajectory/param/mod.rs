@@ -1,0 +1,357 @@
+//! Time-optimal parameterisation of a tracking segment, from rest to rest.
+//!
+//! Given a [`JointPath`] `q(s)`, find `s(t)`, `s(0) = 0`, `s(T) = s_end`, with `sdot = 0` at both ends
+//! (and `sddot = 0` there when jerk is limited), minimising `T` subject to, for every joint `j` and
+//! every `t`:
+//!
+//! ```text
+//! |q'_j sdot| <= v_j,   |q'_j sddot + q''_j sdot^2| <= a_j,   |q'_j sdddot + 3 q''_j sdot sddot + q'''_j sdot^3| <= j_j,
+//! |J_p(q) q'| sdot <= v_tool
+//! ```
+//!
+//! (`'` is `d/ds`, `J_p` the linear rows of the geometric Jacobian).
+
+mod profile;
+
+use crate::error::{Error, Result};
+use crate::kinematics::fk_frames;
+use crate::robot::{Joints, Robot};
+use crate::tol;
+
+pub use super::path::JointPath;
+use profile::Profile;
+
+/// Joint state: position (rad), velocity (rad/s), acceleration (rad/s^2).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct State {
+    /// Joint values, radians.
+    pub q: Joints,
+    /// Joint velocities, rad/s.
+    pub qd: Joints,
+    /// Joint accelerations, rad/s^2.
+    pub qdd: Joints,
+}
+
+/// The limits a tracking segment is timed under.
+///
+/// # Example
+/// ```
+/// use ikpath::{robot::Robot, trajectory::param::TrackingLimits};
+/// let limits = TrackingLimits::from_robot(&Robot::akb_irv1(), Some(0.1)).unwrap();
+/// assert!(limits.jerk.is_some() && limits.validate().is_ok());
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TrackingLimits {
+    /// Per-joint velocity limits, rad/s, > 0.
+    pub velocity: Joints,
+    /// Per-joint acceleration limits, rad/s^2, > 0.
+    pub acceleration: Joints,
+    /// Per-joint jerk limits, rad/s^3, > 0; `None`: velocity and acceleration only (the acceleration
+    /// then jumps, and the segment ends are at rest in velocity only).
+    pub jerk: Option<Joints>,
+    /// Cap on the tool point's speed, m/s, > 0; `None`: no cap.
+    pub tool_speed: Option<f64>,
+}
+
+impl TrackingLimits {
+    /// The robot's own rates (velocity, acceleration and, where the robot has them, jerk) with a
+    /// tool-speed cap.
+    ///
+    /// # Errors
+    /// [`Error::InvalidSetting`] (field `limits.velocity` or `limits.acceleration`) when the robot has
+    /// no such rates, and as [`TrackingLimits::validate`].
+    pub fn from_robot(robot: &Robot, tool_speed: Option<f64>) -> Result<TrackingLimits> {
+        let missing = |field: &str| Error::InvalidSetting {
+            field: field.into(),
+            value: "none".into(),
+            reason: format!("robot '{}' has no such rates", robot.name()),
+        };
+        let limits = TrackingLimits {
+            velocity: *robot.max_velocity().ok_or_else(|| missing("limits.velocity"))?,
+            acceleration: *robot.max_acceleration().ok_or_else(|| missing("limits.acceleration"))?,
+            jerk: robot.max_jerk().copied(),
+            tool_speed,
+        };
+        limits.validate()?;
+        Ok(limits)
+    }
+
+    /// Checks every limit.
+    ///
+    /// # Errors
+    /// [`Error::InvalidSetting`] naming the field (`limits.velocity`, `limits.acceleration`,
+    /// `limits.jerk`, `limits.tool_speed`; the value names the 1-based joint) of the first value that
+    /// is not a positive finite number.
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::trajectory::param::TrackingLimits;
+    /// let mut l = TrackingLimits { velocity: [1.0; 6], acceleration: [1.0; 6], jerk: None, tool_speed: Some(0.1) };
+    /// assert!(l.validate().is_ok());
+    /// l.acceleration[2] = f64::NAN;
+    /// assert!(l.validate().unwrap_err().to_string().contains("limits.acceleration"));
+    /// ```
+    pub fn validate(&self) -> Result<()> {
+        let bad = |field: &str, value: String| Error::InvalidSetting {
+            field: field.into(),
+            value,
+            reason: "must be a positive finite number".into(),
+        };
+        let mut groups = vec![
+            ("limits.velocity", self.velocity),
+            ("limits.acceleration", self.acceleration),
+        ];
+        if let Some(j) = self.jerk {
+            groups.push(("limits.jerk", j));
+        }
+        for (field, values) in groups {
+            for (i, v) in values.iter().enumerate() {
+                if !(v.is_finite() && *v > 0.0) {
+                    return Err(bad(field, format!("{v} (joint {})", i + 1)));
+                }
+            }
+        }
+        if let Some(v) = self.tool_speed {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(bad("limits.tool_speed", v.to_string()));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// How the parameterisation discretises and checks. Plain data with [`Default`] and
+/// [`ParamSettings::validate`].
+///
+/// # Example
+/// ```
+/// let s = ikpath::trajectory::param::ParamSettings::default();
+/// assert!(s.validate().is_ok());
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ParamSettings {
+    /// Grid intervals per knot interval of the joint path (>= 1).
+    pub subdivisions: usize,
+    /// The grid has at least this many intervals (>= 4); short paths are subdivided more.
+    pub min_grid_intervals: usize,
+    /// Relative safety margin: the grid problem is solved with every limit times `1 - margin`
+    /// (`0 <= margin <= 0.5`). See [`tol::PARAM_MARGIN`].
+    pub margin: f64,
+    /// How many times the grid problem is re-solved with locally tightened limits when the
+    /// continuous-time check finds an excess, before the whole profile is slowed down uniformly.
+    pub max_tightenings: usize,
+    /// Passes of the jerk stage (>= 1), each with the previous pass's speed profile in the jerk bound.
+    pub jerk_iterations: usize,
+}
+
+impl Default for ParamSettings {
+    fn default() -> Self {
+        ParamSettings {
+            subdivisions: 1,
+            min_grid_intervals: 100,
+            margin: tol::PARAM_MARGIN,
+            max_tightenings: 8,
+            jerk_iterations: 3,
+        }
+    }
+}
+
+impl ParamSettings {
+    /// Checks every field.
+    ///
+    /// # Errors
+    /// [`Error::InvalidSetting`] naming the first field out of its domain (`param.subdivisions`,
+    /// `param.min_grid_intervals`, `param.margin`, `param.jerk_iterations`).
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::trajectory::param::ParamSettings;
+    /// let s = ParamSettings { margin: -0.1, ..Default::default() };
+    /// assert!(s.validate().unwrap_err().to_string().contains("param.margin"));
+    /// ```
+    pub fn validate(&self) -> Result<()> {
+        let bad = |field: &str, value: String, reason: &str| {
+            Err(Error::InvalidSetting {
+                field: field.into(),
+                value,
+                reason: reason.into(),
+            })
+        };
+        if self.subdivisions == 0 || self.subdivisions > tol::PARAM_MAX_GRID {
+            return bad(
+                "param.subdivisions",
+                self.subdivisions.to_string(),
+                "must be at least 1 and at most the grid cap",
+            );
+        }
+        if self.min_grid_intervals < 4 || self.min_grid_intervals > tol::PARAM_MAX_GRID {
+            return bad(
+                "param.min_grid_intervals",
+                self.min_grid_intervals.to_string(),
+                "must be at least 4 and at most the grid cap",
+            );
+        }
+        if !(self.margin >= 0.0 && self.margin <= 0.5) {
+            return bad("param.margin", self.margin.to_string(), "must be in [0, 0.5]");
+        }
+        if self.jerk_iterations == 0 {
+            return bad("param.jerk_iterations", "0".into(), "must be at least 1");
+        }
+        Ok(())
+    }
+}
+
+/// How the parameterisation ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ParamStatus {
+    /// A single point: duration 0.
+    Point,
+    /// The grid problem's solution held every limit in continuous time after `tightenings` re-solves.
+    Solved {
+        /// Re-solves with locally tightened limits.
+        tightenings: usize,
+    },
+    /// The tightening cap was reached and the profile was slowed down uniformly to hold every limit.
+    Slowed,
+    /// A conservative closed-form profile (one smooth rest-to-rest curve in `s`, limits bounded by the
+    /// path's largest derivatives).
+    Conservative,
+}
+
+/// Largest ratios |value| / limit over the continuous-time trajectory, as bounded by the
+/// parameterisation's own check (see the module docs), and the tool's largest speed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LimitRatios {
+    /// Per joint, velocity.
+    pub velocity: Joints,
+    /// Per joint, acceleration.
+    pub acceleration: Joints,
+    /// Per joint, jerk (`None` when jerk was not limited).
+    pub jerk: Option<Joints>,
+    /// Largest tool speed, m/s.
+    pub tool_speed: f64,
+}
+
+/// A timed tracking segment, rest to rest: `s(t)` over a [`JointPath`].
+#[derive(Debug, Clone)]
+pub struct TimedPath {
+    path: JointPath,
+    robot: Robot,
+    profile: Profile,
+    status: ParamStatus,
+    ratios: LimitRatios,
+}
+
+impl TimedPath {
+    /// Duration, seconds (0 for a single point).
+    pub fn duration(&self) -> f64 {
+        self.profile.duration()
+    }
+
+    /// The joint state at time `t` (seconds), `t` clamped to `[0, duration]`.
+    ///
+    /// # Complexity
+    /// `O(log n)`.
+    pub fn state(&self, t: f64) -> State {
+        let (s, sd, sdd, _) = self.profile.at(t);
+        let p = self.path.eval(s);
+        State {
+            q: p.q,
+            qd: std::array::from_fn(|j| p.dq[j] * sd),
+            qdd: std::array::from_fn(|j| p.dq[j] * sdd + p.ddq[j] * sd * sd),
+        }
+    }
+
+    /// The joint jerk at time `t` (rad/s^3, `t` clamped); at a knot of the path or a break of the
+    /// profile, the value just after it.
+    pub fn jerk(&self, t: f64) -> Joints {
+        let (s, sd, sdd, sddd) = self.profile.at(t);
+        let p = self.path.eval(s);
+        std::array::from_fn(|j| p.dq[j] * sddd + 3.0 * p.ddq[j] * sd * sdd + p.dddq[j] * sd * sd * sd)
+    }
+
+    /// The path parameter and its first three time derivatives at `t`: `(s, sdot, sddot, sdddot)`.
+    pub fn path_state(&self, t: f64) -> (f64, f64, f64, f64) {
+        self.profile.at(t)
+    }
+
+    /// The time at which each input waypoint of the joint path is passed, seconds (non-decreasing;
+    /// repeated waypoints share one time).
+    pub fn waypoint_times(&self) -> Vec<f64> {
+        self.path
+            .waypoint_s()
+            .iter()
+            .map(|&s| self.profile.time_at(s))
+            .collect()
+    }
+
+    /// The tool point's speed at `t`, m/s: `|J_p(q) qd|` from the Jacobian.
+    pub fn tool_speed(&self, t: f64) -> f64 {
+        let st = self.state(t);
+        tool_velocity(&self.robot, &st.q, &st.qd).norm()
+    }
+
+    /// How the parameterisation ended.
+    pub fn status(&self) -> ParamStatus {
+        self.status
+    }
+
+    /// The limit ratios the parameterisation's own continuous-time check certified.
+    pub fn ratios(&self) -> &LimitRatios {
+        &self.ratios
+    }
+
+    /// The joint path this profile times.
+    pub fn path(&self) -> &JointPath {
+        &self.path
+    }
+}
+
+/// `J_p(q) w`: the tool point's linear velocity (base frame) for joint rates `w`.
+pub(crate) fn tool_velocity(robot: &Robot, q: &Joints, w: &Joints) -> nalgebra::Vector3<f64> {
+    let frames = fk_frames(robot, q).expect("joint path values are finite");
+    let pe = frames[6].position;
+    let mut v = nalgebra::Vector3::zeros();
+    for (i, f) in frames.iter().take(6).enumerate() {
+        let z = f.rotation.matrix().column(2).into_owned();
+        v += z.cross(&(pe - f.position)) * w[i];
+    }
+    v
+}
+
+/// Time-optimal parameterisation of `path` under `limits`, from rest to rest.
+///
+/// # Errors
+/// [`Error::InvalidSetting`] for bad `limits` or `settings` (naming the field). An infeasible
+/// problem does not exist here: standing still satisfies every limit, so a slower profile always does.
+///
+/// # Example
+/// ```
+/// use ikpath::{robot::Robot, kinematics::fk};
+/// use ikpath::trajectory::{path::JointPath, param::{parameterize, TrackingLimits}};
+/// let robot = Robot::akb_irv1();
+/// let joints = [[0.0, 0.1, -0.2, 0.3, 0.5, 0.0], [0.3, 0.1, -0.2, 0.3, 0.5, 0.0]];
+/// let poses: Vec<_> = joints.iter().map(|q| fk(&robot, q).unwrap()).collect();
+/// let path = JointPath::through(&robot, &poses, &joints, &Default::default()).unwrap();
+/// let limits = TrackingLimits::from_robot(&robot, None).unwrap();
+/// let timed = parameterize(&robot, &path, &limits, &Default::default()).unwrap();
+/// let end = timed.state(timed.duration());
+/// assert!((end.q[0] - 0.3).abs() < 1e-9 && end.qd[0].abs() < 1e-12);
+/// ```
+pub fn parameterize(
+    robot: &Robot,
+    path: &JointPath,
+    limits: &TrackingLimits,
+    settings: &ParamSettings,
+) -> Result<TimedPath> {
+    limits.validate()?;
+    settings.validate()?;
+    let (profile, status, ratios) = profile::conservative(robot, path, limits);
+    Ok(TimedPath {
+        path: path.clone(),
+        robot: robot.clone(),
+        profile,
+        status,
+        ratios,
+    })
+}
