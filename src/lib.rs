@@ -17,7 +17,6 @@ pub mod survey;
 pub mod timing;
 pub mod trajectory;
 pub mod tol;
-pub mod trajectory;
 
 pub use candidates::{Availability, Candidate, CandidateSet, Run};
 pub use error::{Error, Result};

@@ -1,8 +1,16 @@
-//! Nominal timing of a path: the time step between consecutive points.
+//! Path timing at the tool-speed cap, and the continuity bound of the reconfiguration criterion.
 //!
-//! The paper gives no timing. ikpath visits the points at a constant nominal time step, from a path
-//! duration or a tool speed; it sets the reconfiguration criterion's default continuity bound
-//! (velocity limit x time step) and the smoothing problem's sampling.
+//! The tool speed is a **cap** (a process speed such as a weld or glue speed is an upper bound, not a
+//! schedule): a trajectory ([`crate::trajectory`]) tracks the path as fast as the joint limits allow
+//! and never faster than the cap, [`DEFAULT_SPEED`] unless told otherwise (`ikpath smooth --speed`).
+//!
+//! The **nominal step** of a path ([`Timing::time_step`]) is the time one point step takes at a tool
+//! speed: the path's length over the speed, divided by its `n - 1` steps. At the reference speed
+//! [`DEFAULT_SPEED`] it sets the reconfiguration criterion's default continuity bound
+//! ([`continuity_bound`]: velocity limit x nominal step): a step that would need more than a joint's
+//! velocity limit at the reference speed is a jump. The bound is a property of the plan: `plan` and
+//! `smooth` compute it the same way whatever `--speed` the trajectory is later run at, so both count
+//! the same reconfigurations.
 
 use serde::{Deserialize, Serialize};
 
@@ -11,48 +19,38 @@ use crate::path::ToolPath;
 use crate::robot::Robot;
 use crate::tol;
 
-/// How long the path takes. Plain data with [`Timing::validate`].
+/// The default tool-speed cap and the reference speed of the continuity bound, m/s.
+pub const DEFAULT_SPEED: f64 = 0.1;
+
+/// A tool speed to time a path's point steps at. Plain data with [`Timing::validate`].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Timing {
-    /// Total duration of the path, seconds. When `None`, the duration is the tool-point path length
-    /// divided by `tool_speed`.
-    pub duration: Option<f64>,
-    /// Tool-point speed along the path, m/s (used when `duration` is `None`).
+    /// Tool-point speed along the path, m/s.
     pub tool_speed: f64,
 }
 
 impl Default for Timing {
-    /// 0.1 m/s along the path, a typical process speed.
+    /// [`DEFAULT_SPEED`]: the reference the continuity bound is measured at.
     fn default() -> Self {
         Timing {
-            duration: None,
-            tool_speed: 0.1,
+            tool_speed: DEFAULT_SPEED,
         }
     }
 }
 
 impl Timing {
-    /// Checks the fields.
+    /// Checks the field.
     ///
     /// # Errors
-    /// [`Error::InvalidSetting`] for a non-positive or non-finite duration or tool speed.
+    /// [`Error::InvalidSetting`] (field `timing.tool_speed`) for a non-positive or non-finite speed.
     ///
     /// # Example
     /// ```
     /// assert!(ikpath::timing::Timing::default().validate().is_ok());
-    /// assert!(ikpath::timing::Timing { duration: Some(0.0), tool_speed: 0.1 }.validate().is_err());
+    /// assert!(ikpath::timing::Timing { tool_speed: 0.0 }.validate().is_err());
     /// ```
     pub fn validate(&self) -> Result<()> {
-        if let Some(d) = self.duration {
-            if !(d.is_finite() && d > 0.0) {
-                return Err(Error::InvalidSetting {
-                    field: "timing.duration".into(),
-                    value: d.to_string(),
-                    reason: "must be a positive number of seconds".into(),
-                });
-            }
-        }
         if !(self.tool_speed.is_finite() && self.tool_speed > 0.0) {
             return Err(Error::InvalidSetting {
                 field: "timing.tool_speed".into(),
@@ -63,9 +61,9 @@ impl Timing {
         Ok(())
     }
 
-    /// The nominal time step between consecutive points of `path`, seconds:
-    /// `duration / (n - 1)`, at least [`tol::MIN_TIME_STEP`] (a path that does not move the tool
-    /// point, such as a pure reorientation, would otherwise get a zero step).
+    /// The nominal step of `path` at this speed, seconds: `length / (tool_speed (n - 1))`, at least
+    /// [`tol::MIN_TIME_STEP`] (a path that does not move the tool point, such as a pure
+    /// reorientation, would otherwise get a zero step).
     ///
     /// # Errors
     /// As [`Timing::validate`].
@@ -80,7 +78,7 @@ impl Timing {
     /// ```
     pub fn time_step(&self, path: &ToolPath) -> Result<f64> {
         self.validate()?;
-        let duration = self.duration.unwrap_or_else(|| path.length() / self.tool_speed);
+        let duration = path.length() / self.tool_speed;
         Ok((duration / (path.len() - 1) as f64).max(tol::MIN_TIME_STEP))
     }
 }

@@ -1,6 +1,11 @@
-//! `ikpath smooth`: plan a path with a strategy (the options of `ikpath plan`), or read the plan that
-//! `ikpath plan --json` printed (`--plan FILE`), then smooth it into a sampled joint trajectory with
-//! [`ikpath::smooth::smooth_plan`]; the CSV with `--out`, the summary as JSON with `--json`.
+//! `ikpath smooth`: plan a path with a strategy (the options and defaults of `ikpath plan`), or read
+//! the plan that `ikpath plan --json` printed (`--plan FILE`), then turn it into the trajectory a
+//! controller can run ([`ikpath::trajectory::from_plan`]): sampled at `--rate` Hz as CSV with
+//! `--out`, the summary as JSON with `--json`.
+//!
+//! Exit codes: 0 when the trajectory verifies on every sample; 3 when a trajectory was made (and
+//! written with `--out`) but fails a check, each failed check named on stderr; 2 on bad input (a
+//! one-line message naming the flag, file or field).
 //!
 //! A plan file carries labels per block, not joint values; they are rebuilt on the same path,
 //! limits and candidate set: at each point the candidate of the block's label (with 8 candidates a
@@ -18,11 +23,14 @@ use ikpath::kinematics::Branch;
 use ikpath::plan::registry::{StrategyKind, StrategyOptions};
 use ikpath::plan::{evaluate, plan as run_plan, Block, Criterion, Plan, PlanSettings, Problem};
 use ikpath::robot::LimitSet;
-use ikpath::smooth::{smooth_plan, write_csv, SmoothSettings, Status, Verified};
-use ikpath::timing::Timing;
+use ikpath::timing::{Timing, DEFAULT_SPEED};
+use ikpath::trajectory::{self, Method, Settings, Summary};
 
 use super::output::{outln, print_json};
 use super::plan::PathArgs;
+
+/// Exit code of a trajectory that was written but fails a check.
+const EXIT_UNVERIFIED: u8 = 3;
 
 /// Arguments of `ikpath smooth`.
 #[derive(Debug, Args)]
@@ -36,7 +44,7 @@ pub struct SmoothArgs {
     /// path, limits and candidates given here, instead of planning with --strategy.
     #[arg(long, conflicts_with_all = ["strategy", "criterion", "fixed", "home"])]
     plan: Option<PathBuf>,
-    /// The primary criterion of the plan.
+    /// The primary criterion of the plan (as in `ikpath plan`).
     #[arg(long, value_enum, default_value_t = Criterion::Label)]
     criterion: Criterion,
     /// Label of the `fixed` strategy.
@@ -45,16 +53,18 @@ pub struct SmoothArgs {
     /// Home joint vector of the `nearest` strategy, radians.
     #[arg(long, num_args = 6, allow_negative_numbers = true, value_names = ["Q1", "Q2", "Q3", "Q4", "Q5", "Q6"])]
     home: Option<Vec<f64>>,
-    /// Total nominal duration of the path, seconds (excludes --tool-speed).
-    #[arg(long, conflicts_with = "tool_speed", allow_negative_numbers = true)]
-    duration: Option<f64>,
-    /// Nominal tool-point speed along the path, m/s (default 0.1).
-    #[arg(long, allow_negative_numbers = true)]
-    tool_speed: Option<f64>,
-    /// Tracking samples before and after each reconfiguration that the smoother may change.
+    /// Cap on the tool speed while tracking the path, m/s (a process speed is an upper bound; the
+    /// trajectory is slower where the joints need it).
+    #[arg(long, default_value_t = DEFAULT_SPEED, allow_negative_numbers = true)]
+    speed: f64,
+    /// Output sample rate, Hz.
+    #[arg(long, default_value_t = 250.0, allow_negative_numbers = true)]
+    rate: f64,
+    /// Stop at every reconfiguration (no blends through them).
     #[arg(long)]
-    window: Option<usize>,
-    /// Write the trajectory as CSV (`time,q1,...,q6,segment`; seconds, radians) to this file.
+    no_blend: bool,
+    /// Write the trajectory as CSV to this file: time,q1..q6,qd1..qd6,qdd1..qdd6,segment (seconds,
+    /// radians, rad/s, rad/s^2; segment track1, reconf1, track2, ...).
     #[arg(long)]
     out: Option<PathBuf>,
     /// Print one JSON document instead of a table.
@@ -66,40 +76,17 @@ fn parse_label(s: &str) -> std::result::Result<Branch, String> {
     Branch::from_label(s).ok_or_else(|| format!("unknown label '{s}' (expected 1..4 or 1f..4f)"))
 }
 
+/// The JSON document: the trajectory's summary (its fields first), then what was smoothed.
 #[derive(Serialize)]
-struct SwitchOut {
-    at: usize,
-    from: Branch,
-    to: Branch,
-    samples: usize,
-    added_duration: f64,
-    lower_bound_samples: usize,
-    status: Status,
-    iterations: u32,
-    attempts: usize,
-    solve_time_s: f64,
-    search_time_s: f64,
-    verified: Verified,
-}
-
-#[derive(Serialize)]
-struct SmoothOut {
+struct SmoothOut<'a> {
+    #[serde(flatten)]
+    summary: &'a Summary,
     path: String,
     robot: String,
-    limits: LimitSet,
+    limit_set: LimitSet,
     strategy: String,
     points: usize,
     label_switches: usize,
-    reconfigurations: usize,
-    h: f64,
-    samples: usize,
-    duration: f64,
-    nominal_duration: f64,
-    added_duration: f64,
-    all_solved: bool,
-    switches: Vec<SwitchOut>,
-    verified: Verified,
-    total_time_s: f64,
 }
 
 /// The fields of `ikpath plan --json` a plan file needs.
@@ -189,26 +176,34 @@ fn runs_text(runs: &[Run]) -> String {
         .join(", ")
 }
 
+/// A flag that must be a positive finite number.
+fn positive(flag: &str, value: f64, unit: &str) -> Result<()> {
+    if !(value.is_finite() && value > 0.0) {
+        bail!("--{flag} must be a positive number of {unit}, got {value}");
+    }
+    Ok(())
+}
+
 /// `ikpath smooth`.
 pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
+    positive("speed", a.speed, "m/s")?;
+    positive("rate", a.rate, "Hz")?;
     let robot = a.path.load_robot()?;
     let path = a.path.load_path()?;
-    let mut settings = SmoothSettings::default();
-    if let Some(d) = a.duration {
-        settings.timing.duration = Some(d);
-    }
-    if let Some(v) = a.tool_speed {
-        settings.timing = Timing {
-            duration: None,
-            tool_speed: v,
-        };
-    }
-    if let Some(w) = a.window {
-        settings.window = w;
-    }
+    let settings = Settings {
+        speed: a.speed,
+        rate: a.rate,
+        blend: trajectory::BlendSettings {
+            enabled: !a.no_blend,
+            ..Default::default()
+        },
+        ..Settings::default()
+    };
     settings.validate()?;
-    let h = settings.timing.time_step(&path)?;
-    let plan_settings = PlanSettings::for_robot(&robot, a.path.limits, a.criterion, Some(h))?;
+    // The plan's settings exactly as `ikpath plan` makes them: the continuity bound is measured at
+    // the reference speed whatever --speed is, so both count the same reconfigurations.
+    let dt = Timing::default().time_step(&path)?;
+    let plan_settings = PlanSettings::for_robot(&robot, a.path.limits, a.criterion, Some(dt))?;
     let av = Availability::compute(&robot, &path, a.path.limits, a.path.candidates)?;
     let home: [f64; 6] = match &a.home {
         None => [0.0; 6],
@@ -243,101 +238,91 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
             av.set().size()
         );
     }
-    let r = smooth_plan(&robot, a.path.limits, path.poses(), &p, &av, &settings)?;
+    let traj = trajectory::from_plan(&robot, a.path.limits, &path, &p, &av, &plan_settings, &settings)?;
     if let Some(file) = &a.out {
+        let samples = traj.samples()?;
         let f = std::fs::File::create(file).with_context(|| format!("{}: cannot create", file.display()))?;
-        write_csv(&r.trajectory, std::io::BufWriter::new(f)).with_context(|| format!("{}", file.display()))?;
+        trajectory::sample::write_csv(&samples, std::io::BufWriter::new(f))
+            .with_context(|| format!("{}", file.display()))?;
     }
-    let s = r.summary;
-    let switches: Vec<SwitchOut> = s
-        .switches
-        .into_iter()
-        .zip(&r.timings.switches)
-        .map(|(sw, t)| SwitchOut {
-            at: sw.at,
-            from: sw.from,
-            to: sw.to,
-            samples: sw.samples,
-            added_duration: sw.added_duration,
-            lower_bound_samples: sw.lower_bound_samples,
-            status: sw.status,
-            iterations: sw.iterations,
-            attempts: sw.attempts,
-            solve_time_s: t.solve_time_s,
-            search_time_s: t.search_time_s,
-            verified: sw.verified,
-        })
-        .collect();
+    let s = traj.summary();
     let out = SmoothOut {
+        summary: s,
         path: path.name().to_string(),
         robot: robot.name().to_string(),
-        limits: a.path.limits,
-        strategy: p.strategy,
+        limit_set: a.path.limits,
+        strategy: p.strategy.clone(),
         points: path.len(),
         label_switches: p.metrics.label_switches,
-        reconfigurations: switches.len(),
-        h: s.h,
-        samples: s.samples,
-        duration: s.duration,
-        nominal_duration: s.nominal_duration,
-        added_duration: s.duration - s.nominal_duration,
-        all_solved: s.all_solved,
-        switches,
-        verified: s.verified,
-        total_time_s: r.timings.total_s,
     };
     if a.json {
         print_json(&out)?;
     } else {
-        let v = &out.verified;
+        let v = &s.verified;
         outln!(
-            "path {}  strategy {}  points {}  reconfigurations {}  step {:.6} s  samples {}",
+            "path {}  strategy {}  points {}  reconfigurations {}  samples {} at {} Hz",
             out.path,
             out.strategy,
             out.points,
-            out.reconfigurations,
-            out.h,
-            out.samples
+            s.reconfigurations.len(),
+            s.samples,
+            s.rate
         );
         outln!(
-            "duration {:.4} s (nominal {:.4} s, added {:.4} s)  all solved {}  limits ok {}",
-            out.duration,
-            out.nominal_duration,
-            out.added_duration,
-            if out.all_solved { "yes" } else { "no" },
-            if v.limits_ok { "yes" } else { "no" }
+            "duration {:.4} s (stopping at every reconfiguration: {:.4} s)  speed cap {} m/s  verified {}",
+            s.duration,
+            s.stop_duration,
+            s.speed,
+            if v.ok { "yes" } else { "NO" }
         );
         outln!(
-            "max tool deviation {:.3e} m, {:.3e} rad",
+            "max tool speed {:.4} m/s, tool deviation {:.3e} m, {:.3e} rad",
+            v.max_tool_speed,
             v.max_tool_position_deviation_m,
             v.max_tool_orientation_deviation_rad
         );
-        outln!("at     from to   added s   status          iters attempts solve ms");
-        for sw in &out.switches {
+        outln!("segment  points      start s     end s");
+        for t in &s.segments {
+            outln!("{:<8} {:>5}-{:<5} {:>8.4} {:>9.4}", t.name.to_string(), t.first, t.last, t.start, t.end);
+        }
+        outln!("at     from to    start s     end s  method  rest-to-rest s");
+        for r in &s.reconfigurations {
             outln!(
-                "{:<6} {:<4} {:<4} {:>8.4}  {:<15} {:>5} {:>8} {:>8.2}",
-                sw.at,
-                sw.from.label(),
-                sw.to.label(),
-                sw.added_duration,
-                format!("{:?}", sw.status),
-                sw.iterations,
-                sw.attempts,
-                sw.solve_time_s * 1e3
+                "{:<6} {:<4} {:<4} {:>8.4} {:>9.4}  {:<6} {:>10.4}",
+                r.at,
+                r.from.label(),
+                r.to.label(),
+                r.start,
+                r.end,
+                match r.method {
+                    Method::Stop => "stop",
+                    Method::Blend => "blend",
+                },
+                r.rest_to_rest_duration
             );
         }
+        let jerk = v.max_jerk_ratio;
         for i in 0..6 {
-            let lim = |l: &Option<[f64; 6]>| l.map_or("-".to_string(), |l| format!("{:.3}", l[i]));
             outln!(
-                "q{}  |v| {:.3} / {}  |a| {:.3} / {}  |j| {:.3}",
+                "q{}  velocity {:.3}  acceleration {:.3}  jerk {}  (of the limits)",
                 i + 1,
-                v.max_abs_velocity[i],
-                lim(&v.velocity_limit),
-                v.max_abs_acceleration[i],
-                lim(&v.acceleration_limit),
-                v.max_abs_jerk[i]
+                v.max_velocity_ratio[i],
+                v.max_acceleration_ratio[i],
+                jerk.map_or("-".to_string(), |j| format!("{:.3}", j[i]))
             );
         }
     }
-    Ok(ExitCode::SUCCESS)
+    if s.verified.ok {
+        return Ok(ExitCode::SUCCESS);
+    }
+    for f in &s.verified.failures {
+        eprintln!("ikpath: check failed: {}: {}", f.check, f.message);
+    }
+    if let Some(file) = &a.out {
+        eprintln!(
+            "ikpath: the trajectory in {} does not verify (written for inspection)",
+            file.display()
+        );
+    }
+    Ok(ExitCode::from(EXIT_UNVERIFIED))
 }

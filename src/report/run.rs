@@ -1,5 +1,6 @@
-//! Running scenarios: sample -> availability -> every strategy's plan -> smoothing, with the
-//! timings kept apart from the results (results are deterministic, timings are not).
+//! Running scenarios: sample -> availability -> every strategy's plan -> its executed trajectory
+//! ([`crate::trajectory`]), with the timings kept apart from the results (results are
+//! deterministic, timings are not).
 
 use std::time::Instant;
 
@@ -14,25 +15,24 @@ use crate::path::random::{random_path, RandomPathSettings};
 use crate::path::{experiments, io, ToolPath};
 use crate::plan::registry::{StrategyKind, StrategyOptions};
 use crate::plan::{evaluate, plan, Cost, Criterion, Exact, Metrics, Plan, PlanSettings, Problem};
-use crate::smooth::{smooth_plan, SmoothSettings, SmoothSummary, Trajectory};
+use crate::trajectory::{self, Trajectory};
 
 /// How scenarios are run. Plain data with `Default`.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct RunSettings {
     /// `reproduce --quick`: random suites shrink to their `quick_count`.
     pub quick: bool,
-    /// Base smoothing settings; each scenario's timing replaces `timing`.
-    pub smoothing: SmoothSettings,
+    /// Base trajectory settings; each scenario's tool speed replaces `speed`.
+    pub trajectory: trajectory::Settings,
 }
 
-/// The smoothing of one covered stretch of a plan (the whole path when the plan is feasible).
+/// The executed trajectory of one covered stretch of a plan (the whole path when the plan is
+/// feasible).
 #[derive(Debug, Clone)]
 pub struct SmoothOutcome {
     /// The stretch of path points, 1-based inclusive.
     pub stretch: Run,
-    /// The deterministic summary (per switch: added duration, status, verified maxima).
-    pub summary: SmoothSummary,
-    /// The trajectory.
+    /// The trajectory, with its deterministic summary (duration, verification, reconfigurations).
     pub trajectory: Trajectory,
 }
 
@@ -43,8 +43,8 @@ pub struct StrategyResult {
     pub strategy: StrategyKind,
     /// Its plan, or why it could not plan (for example `nearest` without joint values).
     pub plan: std::result::Result<Plan, String>,
-    /// The smoothing, where it ran (a plan with joint values, smoothing enabled): one outcome per
-    /// covered stretch of at least 2 points, each timed and smoothed on its own (an infeasible plan
+    /// The executed trajectory, where it ran (a plan with joint values, smoothing enabled): one
+    /// outcome per covered stretch of at least 2 points, each timed on its own (an infeasible plan
     /// cannot be followed across its uncovered points), or why it could not run.
     pub smoothing: Option<std::result::Result<Vec<SmoothOutcome>, String>>,
     /// For the exact planner: the optimal cost its dynamic programme certifies (primary count,
@@ -55,7 +55,7 @@ pub struct StrategyResult {
     pub fk_residual: Option<(f64, f64)>,
     /// Wall time of planning, seconds (timings only).
     pub plan_time_s: f64,
-    /// Wall time of smoothing, seconds (timings only).
+    /// Wall time of building the trajectories, seconds (timings only).
     pub smooth_time_s: f64,
 }
 
@@ -132,8 +132,8 @@ pub fn primary_count(m: &Metrics, criterion: Criterion) -> usize {
 /// that cannot plan, or a smoothing that cannot run, is recorded in the result, not an error.
 ///
 /// # Complexity
-/// Availability `O(n)` IK calls; each strategy its own cost; smoothing one conic program per
-/// reconfiguration and duration-search step.
+/// Availability `O(n)` IK calls; each strategy its own cost; per plan its trajectory
+/// ([`crate::trajectory::build`]).
 ///
 /// # Example
 /// ```
@@ -201,8 +201,8 @@ fn run_path(
     };
     let availability_time_s = t0.elapsed().as_secs_f64();
     let plan_settings = PlanSettings::for_robot(&scenario.robot, scenario.limits, scenario.criterion, time_step)?;
-    let mut smoothing = settings.smoothing.clone();
-    smoothing.timing = scenario.timing;
+    let mut smoothing = settings.trajectory.clone();
+    smoothing.speed = scenario.timing.tool_speed;
     let options = StrategyOptions::default();
     let strategies = scenario
         .strategies
@@ -254,14 +254,14 @@ fn run_path(
     })
 }
 
-/// Smooths every covered stretch (at least 2 points) of a plan on its own.
+/// Builds the trajectory of every covered stretch (at least 2 points) of a plan on its own.
 fn smooth_stretches(
     scenario: &Scenario,
     path: &ToolPath,
     plan: &Plan,
     availability: &Availability,
     settings: &PlanSettings,
-    smoothing: &SmoothSettings,
+    smoothing: &trajectory::Settings,
 ) -> std::result::Result<Vec<SmoothOutcome>, String> {
     let covered: Vec<bool> = plan.choice.iter().map(|c| c.is_some()).collect();
     let mut out = Vec::new();
@@ -276,20 +276,18 @@ fn smooth_stretches(
             choice,
             metrics,
         };
-        let r = smooth_plan(
+        let sub_path = ToolPath::new(path.name(), path.poses()[range].to_vec()).map_err(|e| e.to_string())?;
+        let trajectory = trajectory::from_plan(
             &scenario.robot,
             scenario.limits,
-            &path.poses()[range],
+            &sub_path,
             &sub_plan,
             &sub_av,
+            settings,
             smoothing,
         )
         .map_err(|e| e.to_string())?;
-        out.push(SmoothOutcome {
-            stretch,
-            summary: r.summary,
-            trajectory: r.trajectory,
-        });
+        out.push(SmoothOutcome { stretch, trajectory });
     }
     Ok(out)
 }

@@ -168,9 +168,12 @@ pub fn write_report(
          plan with the same metrics (`ikpath::plan::evaluate`). *Label switches* count consecutive points with \
          different branch labels (the paper's transitions); *reconfigurations* count label switches or joint \
          steps beyond what the velocity limits allow in one nominal time step (the robot must leave the path); \
-         *joint travel* is the sum of |Δq| over the path (rad). *Added time* is the reconfiguration time the \
-         smoother needs beyond the nominal path timing, *peak jerk* the largest |jerk| over joints after \
-         smoothing. The exact row carries its dynamic programme's certified optimum (primary, travel) as a \
+         *joint travel* is the sum of |Δq| over the path (rad). *Executed* is the duration of the plan's \
+         trajectory (`ikpath::trajectory`: every tracking segment timed as fast as the joint velocity, \
+         acceleration and jerk limits and the 0.1 m/s tool-speed cap allow, rest to rest, and every \
+         reconfiguration a rest-to-rest jerk-limited joint motion or a verified faster blend), *reconfiguration \
+         time* the part of it the tool spends off the path, *peak jerk* the largest |jerk| over joints of its \
+         samples (finite differences at 250 Hz). The exact row carries its dynamic programme's certified optimum (primary, travel) as a \
          witness; every row with joint values carries the worst FK residual of its joint values against the \
          path poses.\n"
     );
@@ -187,7 +190,7 @@ pub fn write_report(
     let _ = writeln!(md, "## 7. Timings\n");
     let _ = writeln!(
         md,
-        "Compute times (survey, availability, each strategy, smoothing) vary from run to run and machine to \
+        "Compute times (survey, availability, each strategy, trajectory) vary from run to run and machine to \
          machine: they are in [`timings.md`](timings.md) and `timings.json`, next to the environment they were \
          measured in.\n"
     );
@@ -219,6 +222,7 @@ fn robot_section(md: &mut String, robot: &Robot) {
         "survey min..max (deg)",
         "v max (deg/s)*",
         "a max (deg/s²)*",
+        "j max (deg/s³)*",
     ]);
     let survey = robot.limits_for(LimitSet::Survey);
     for i in 0..6 {
@@ -238,13 +242,14 @@ fn robot_section(md: &mut String, robot: &Robot) {
             )),
             opt_num(robot.max_velocity().map(|v| v[i].to_degrees()), 0),
             opt_num(robot.max_acceleration().map(|v| v[i].to_degrees()), 0),
+            opt_num(robot.max_jerk().map(|v| v[i].to_degrees()), 0),
         ]);
     }
     let _ = writeln!(md, "{}", t.markdown());
     let _ = writeln!(
         md,
         "\\* Rates are **assumptions** (the paper gives none), of the order of a 15 kg-class six-axis arm; they \
-         set the continuity bound of the reconfiguration criterion and the smoothing limits. The three limit \
+         set the continuity bound of the reconfiguration criterion and the trajectories' limits. The three limit \
          sets: `table1` (Table 1, the literal robot), `survey` (Section 3.2.1: −π < q1, q4, q6 < π, \
          |q2|, |q3|, |q5| ≤ 5π/6) and `none`.\n"
     );
@@ -609,9 +614,10 @@ fn scenario_section(w: &mut Writer, md: &mut String, r: &ScenarioResult, s: &Sin
         "label switches",
         "reconfigurations",
         "joint travel (rad)",
-        "added time (s)",
+        "executed (s)",
+        "reconfiguration time (s)",
         "peak jerk (rad/s³)",
-        "smoothing",
+        "trajectory",
         "witness",
     ]);
     for sr in &s.strategies {
@@ -622,27 +628,39 @@ fn scenario_section(w: &mut Writer, md: &mut String, r: &ScenarioResult, s: &Sin
             }
             Ok(p) => {
                 let m = &p.metrics;
-                let (added, jerk, status) = match &sr.smoothing {
+                let (executed, added, jerk, status) = match &sr.smoothing {
                     None => (
+                        Cell::Missing,
                         Cell::Missing,
                         Cell::Missing,
                         text(if sc.smoothing.enabled { "not applicable" } else { "off" }),
                     ),
-                    Some(Err(e)) => (Cell::Missing, Cell::Missing, text(format!("error: {e}"))),
+                    Some(Err(e)) => (
+                        Cell::Missing,
+                        Cell::Missing,
+                        Cell::Missing,
+                        text(format!("error: {e}")),
+                    ),
                     Some(Ok(pieces)) if pieces.is_empty() => (
+                        Cell::Missing,
                         Cell::Missing,
                         Cell::Missing,
                         text("no covered stretch of 2 or more points"),
                     ),
                     Some(Ok(pieces)) => {
-                        let switches: Vec<_> = pieces.iter().flat_map(|o| &o.summary.switches).collect();
-                        let added: f64 = switches.iter().map(|x| x.added_duration).sum();
-                        let solved = switches.iter().filter(|x| x.status.is_solved()).count();
-                        let peak = pieces
+                        let summaries: Vec<_> = pieces.iter().map(|o| o.trajectory.summary()).collect();
+                        let reconfs: Vec<_> = summaries.iter().flat_map(|x| &x.reconfigurations).collect();
+                        let executed: f64 = summaries.iter().map(|x| x.duration).sum();
+                        let added: f64 = reconfs.iter().map(|x| x.end - x.start).sum();
+                        let blends = reconfs
                             .iter()
-                            .flat_map(|o| o.summary.verified.max_abs_jerk)
+                            .filter(|x| x.method == crate::trajectory::Method::Blend)
+                            .count();
+                        let peak = summaries
+                            .iter()
+                            .flat_map(|x| x.verified.max_abs_jerk)
                             .fold(0.0, f64::max);
-                        let ok = pieces.iter().all(|o| o.summary.verified.limits_ok);
+                        let ok = summaries.iter().all(|x| x.verified.ok);
                         let scope = if pieces.len() == 1 && pieces[0].stretch.len() == s.availability.len() {
                             String::new()
                         } else {
@@ -653,12 +671,13 @@ fn scenario_section(w: &mut Writer, md: &mut String, r: &ScenarioResult, s: &Sin
                             format!(" (covered stretches {})", runs.join(", "))
                         };
                         (
+                            num(executed, 3),
                             num(added, 3),
                             num(peak, 1),
                             text(format!(
-                                "{solved}/{} solved, limits {}{scope}",
-                                switches.len(),
-                                if ok { "ok" } else { "VIOLATED" }
+                                "{}; {} stop, {blends} blend{scope}",
+                                if ok { "verified" } else { "VIOLATES A LIMIT" },
+                                reconfs.len() - blends
                             )),
                         )
                     }
@@ -677,6 +696,7 @@ fn scenario_section(w: &mut Writer, md: &mut String, r: &ScenarioResult, s: &Sin
                     int(m.label_switches),
                     opt_int(m.reconfigurations),
                     opt_num(m.joint_travel, 3),
+                    executed,
                     added,
                     jerk,
                     status,
@@ -695,12 +715,16 @@ fn scenario_section(w: &mut Writer, md: &mut String, r: &ScenarioResult, s: &Sin
                             format!("{name}-{}-{}", o.stretch.first, o.stretch.last)
                         };
                         let mut csv = Vec::new();
-                        crate::smooth::write_csv(&o.trajectory, &mut csv)?;
+                        let samples = crate::trajectory::sample::uniform(&o.trajectory, REPORT_RATE)?;
+                        crate::trajectory::sample::write_csv(&samples, &mut csv)?;
                         w.put(
                             &format!("{stem}/trajectories/{file}.csv"),
                             &String::from_utf8_lossy(&csv),
                         )?;
-                        w.put(&format!("{stem}/smoothing/{file}.json"), &json(&o.summary)?)?;
+                        w.put(
+                            &format!("{stem}/trajectories/{file}.json"),
+                            &json(o.trajectory.summary())?,
+                        )?;
                     }
                 }
             }
@@ -730,19 +754,24 @@ fn scenario_section(w: &mut Writer, md: &mut String, r: &ScenarioResult, s: &Sin
             }
             _ => None,
         };
-        if let (Ok(p), Some(o), Some(dt)) = (&sr.plan, whole, s.time_step) {
+        if let (Ok(p), Some(o)) = (&sr.plan, whole) {
+            let point_times = o.trajectory.point_times();
             let before: Vec<(f64, [f64; 6])> = p
                 .joints(&s.availability)
                 .iter()
-                .enumerate()
-                .filter_map(|(i, q)| q.map(|q| (i as f64 * dt + shift(o, i, dt), q)))
+                .zip(&point_times)
+                .filter_map(|(q, &t)| q.map(|q| (t, q)))
                 .collect();
-            let after: Vec<(f64, [f64; 6])> = o.trajectory.samples.iter().map(|x| (x.time, x.q)).collect();
-            let times: Vec<f64> = o
-                .summary
-                .switches
+            let after: Vec<(f64, [f64; 6])> = crate::trajectory::sample::uniform(&o.trajectory, REPORT_RATE)?
                 .iter()
-                .map(|x| (x.at - 1) as f64 * dt + shift(o, x.at - 1, dt) - x.added_duration / 2.0)
+                .map(|x| (x.time, x.q))
+                .collect();
+            let times: Vec<f64> = o
+                .trajectory
+                .summary()
+                .reconfigurations
+                .iter()
+                .map(|x| (x.start + x.end) / 2.0)
                 .collect();
             let f = format!("figures/{}-joints-{}.svg", sc.name, sr.strategy.name());
             w.put(
@@ -752,7 +781,7 @@ fn scenario_section(w: &mut Writer, md: &mut String, r: &ScenarioResult, s: &Sin
                     &after,
                     &times,
                     &format!(
-                        "{}: {} plan (dots) and smoothed trajectory (line)",
+                        "{}: {} plan (dots, at the times the trajectory passes them) and executed trajectory (line)",
                         sc.name,
                         sr.strategy.name()
                     ),
@@ -765,16 +794,9 @@ fn scenario_section(w: &mut Writer, md: &mut String, r: &ScenarioResult, s: &Sin
     Ok(())
 }
 
-/// Time shift of 0-based point `i` in the smoothed trajectory: the added durations of the switches
-/// before it.
-fn shift(o: &super::run::SmoothOutcome, i: usize, _dt: f64) -> f64 {
-    o.summary
-        .switches
-        .iter()
-        .filter(|x| x.at - 1 <= i)
-        .map(|x| x.added_duration)
-        .sum()
-}
+/// Sample rate of the trajectories the report writes and plots, Hz (`ikpath smooth --rate` gives
+/// any other; the trajectories are verified at their own 250 Hz).
+const REPORT_RATE: f64 = 50.0;
 
 /// The JSON of one plan (SPEC section 7's `plan` fields).
 #[derive(Serialize)]
@@ -989,7 +1011,7 @@ fn timings(w: &mut Writer, survey: Option<&SurveyBundle>, results: &[ScenarioRes
         "availability (s)",
         "strategy",
         "plan (ms)",
-        "smoothing (s)",
+        "trajectory (s)",
     ]);
     for sc in &t.scenarios {
         if sc.strategies.is_empty() {

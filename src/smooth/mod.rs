@@ -1,56 +1,33 @@
-//! Smooth, limit-respecting joint trajectories around reconfigurations (issue 6).
+//! The window program of a blend: a smooth, limit-respecting joint motion through a
+//! reconfiguration that does not stop, as one conic program solved by Clarabel.
 //!
-//! A plan is a joint vector per path point with a jump at every reconfiguration. [`smooth`] turns it
-//! into a uniformly sampled joint trajectory a controller can run, and measures what each
-//! reconfiguration costs in time.
+//! A window is a run of uniformly spaced joint samples `u_t` (step `h`): **fixed** samples (pinned
+//! values: the boundary states and the reconfiguration's end points), **tracking** samples (the tool
+//! stays near the pose of a reference joint vector, through two second-order cones on the
+//! linearised tool deviation) and **free** samples (only joint limits apply: the tool leaves the
+//! path). The program ([`problem`]) minimises squared jerk plus weighted deviation from the
+//! references subject to position, velocity, acceleration and jerk limits on the samples'
+//! differences. [`solve_window`] solves it by a working set (only the rows likely to bind go to
+//! Clarabel, every row left out is checked, violated ones are added) on a condensed program (the
+//! variables no kept row touches are minimised out in closed form), which gives the whole
+//! program's optimum several times faster.
 //!
-//! **Timing.** Points are visited at the nominal step `h` of [`SmoothSettings::timing`]
-//! ([`crate::timing::Timing::time_step`]); the output is sampled at that same step. A reconfiguration
-//! between 1-based points `at - 1` and `at` replaces that one step by `m + 1` steps: the robot stops
-//! tracking at point `at - 1` on the old branch's joint vector, moves through `m` free
-//! reconfiguration samples (the tool leaves the path), and arrives at point `at` on the new branch's
-//! joint vector; the added duration is `m h`. (The end points are the plan's own joint vectors at the
-//! two points, not both at one pose: the plan has no new-branch value at the old point in general.)
+//! [`crate::trajectory::blend`] builds the windows (from the timed tracking segments on both sides
+//! of a reconfiguration), reads the samples as the control points of a cubic B-spline, whose
+//! velocity, acceleration and jerk are bounded by exactly these differences, and keeps a window
+//! only where it verifies and beats stopping.
 //!
-//! **Smoothing.** Around each reconfiguration a window of [`SmoothSettings::window`] tracking
-//! samples before and after is re-optimised as one conic program ([`problem`]): squared jerk plus
-//! weighted deviation from the plan, subject to position, velocity and acceleration limits, the
-//! boundary samples pinned to the untouched trajectory (position, velocity and acceleration
-//! continuity through 3 pinned samples at each end), and per tracking sample two second-order cones
-//! bounding the linearised tool deviation. [`solve`] calls Clarabel and searches the shortest `m`;
-//! each window is solved by a working set (only the rows likely to bind go to Clarabel, every row
-//! left out is checked, violated ones are added) on a condensed program (the variables no kept row
-//! touches are minimised out in closed form), which gives the whole program's optimum several times
-//! faster ([`solve_window`]).
-//! Windows are processed left to right; a window never reaches back past the previous
-//! reconfiguration's arrival point, nor forward past the next one's departure point (both are
-//! pinned), so close reconfigurations share the samples between them without overlapping.
-//!
-//! **Verification.** [`verify()`] recomputes every limit from the output samples by finite
-//! differences and the tool deviation with true FK.
-//!
-//! A mathematical outcome (infeasible, iteration limit) is a [`Status`] in the summary, never an
-//! `Err`.
+//! A mathematical outcome (infeasible, iteration limit) is a [`Status`], never an `Err`.
 
 mod condense;
 pub mod problem;
 pub mod solve;
-pub mod verify;
-
-use std::io::Write;
 
 use serde::{Deserialize, Serialize};
 
-use crate::candidates::Availability;
 use crate::error::{Error, Result};
-use crate::kinematics::Branch;
-use crate::plan::Plan;
-use crate::robot::{Joints, LimitSet, Robot};
-use crate::timing::Timing;
-use crate::Pose;
 
-pub use solve::{smooth, solve_window, WindowSolution};
-pub use verify::verify;
+pub use solve::{solve_window, WindowSolution};
 
 /// Which sparse LDL factorisation Clarabel uses.
 ///
@@ -145,27 +122,20 @@ impl Default for SolverSettings {
     }
 }
 
-/// Settings of the smoother. Plain data with [`SmoothSettings::validate`].
+/// Settings of the window program. Plain data with [`SmoothSettings::validate`].
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SmoothSettings {
-    /// Nominal timing: the sample step is `timing.time_step(path)`.
-    pub timing: Timing,
-    /// Tracking samples before and after each reconfiguration that the smoother may change (the
-    /// outermost 3 on each side are pinned as boundary states).
-    pub window: usize,
     /// Weight of squared third differences (scaled units, see [`problem`]), `> 0`.
     pub jerk_weight: f64,
-    /// Weight of squared deviation from the plan on tracking samples (scaled units), `>= 0`.
+    /// Weight of squared deviation from the references on tracking samples (scaled units), `>= 0`.
     pub deviation_weight: f64,
     /// Bound on the linearised tool-point deviation on tracking samples, metres.
     pub max_position_deviation: f64,
     /// Bound on the linearised tool orientation deviation on tracking samples, radians.
     pub max_orientation_deviation: f64,
-    /// Per-joint trust region on tracking samples, radians: `|q - q_plan| <=` this. It keeps the
-    /// linearisation of the tool-deviation cones valid (see [`crate::tol::SMOOTH_LINEARISATION_MARGIN`]).
+    /// Per-joint trust region on tracking samples, radians: `|q - q_ref| <=` this. It keeps the
+    /// linearisation of the tool-deviation cones valid (the deviation is verified by true FK).
     pub max_joint_deviation: f64,
-    /// Largest number of reconfiguration samples the duration search tries.
-    pub max_reconfiguration_samples: usize,
     /// Clarabel's settings.
     pub solver: SolverSettings,
 }
@@ -173,14 +143,11 @@ pub struct SmoothSettings {
 impl Default for SmoothSettings {
     fn default() -> Self {
         SmoothSettings {
-            timing: Timing::default(),
-            window: 20,
             jerk_weight: 1.0,
             deviation_weight: 1e-2,
             max_position_deviation: 1e-3,
             max_orientation_deviation: 5e-3,
             max_joint_deviation: 0.02,
-            max_reconfiguration_samples: 2000,
             solver: SolverSettings::default(),
         }
     }
@@ -200,7 +167,6 @@ impl SmoothSettings {
     /// assert!(s.validate().is_err());
     /// ```
     pub fn validate(&self) -> Result<()> {
-        self.timing.validate()?;
         let bad = |field: &str, value: String, reason: &str| {
             Err(Error::InvalidSetting {
                 field: field.into(),
@@ -209,13 +175,6 @@ impl SmoothSettings {
             })
         };
         let pos = |v: f64| v.is_finite() && v > 0.0;
-        if self.window < 3 {
-            return bad(
-                "window",
-                self.window.to_string(),
-                "at least 3 tracking samples per side",
-            );
-        }
         if !pos(self.jerk_weight) {
             return bad("jerk_weight", self.jerk_weight.to_string(), "must be finite and > 0");
         }
@@ -279,280 +238,4 @@ impl Status {
     pub fn is_solved(self) -> bool {
         matches!(self, Status::Solved | Status::AlmostSolved)
     }
-}
-
-/// What a trajectory sample is doing.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-pub enum SampleRole {
-    /// Tracking the path at 1-based point `point`.
-    Tracking {
-        /// 1-based path point.
-        point: usize,
-    },
-    /// Inside the reconfiguration that arrives at 1-based point `at`.
-    Reconfiguration {
-        /// 1-based point where the new block starts.
-        at: usize,
-    },
-}
-
-/// One output sample.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct Sample {
-    /// Time from the start, seconds.
-    pub time: f64,
-    /// Joint vector, radians.
-    pub q: Joints,
-    /// Segment number: tracking segments are even (0, 2, 4, ...), the `j`-th reconfiguration
-    /// (1-based `j`) is segment `2j - 1`. This is the CSV's `segment` column.
-    pub segment: usize,
-    /// Role of the sample.
-    pub role: SampleRole,
-}
-
-/// A uniformly sampled joint trajectory.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Trajectory {
-    /// Sample step, seconds.
-    pub h: f64,
-    /// The samples, in time order (`time = index * h`).
-    pub samples: Vec<Sample>,
-}
-
-/// One reconfiguration's result (deterministic: no timings; see [`SwitchTiming`]).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct SwitchSummary {
-    /// 1-based point where the new block starts (the reconfiguration is between `at - 1` and `at`).
-    pub at: usize,
-    /// Label before.
-    pub from: Branch,
-    /// Label from `at` on.
-    pub to: Branch,
-    /// Reconfiguration samples `m` of the shortest solved window (or the last tried when unsolved).
-    pub samples: usize,
-    /// Added duration `m h`, seconds.
-    pub added_duration: f64,
-    /// Lower bound on `m` from the velocity limits, where the search started.
-    pub lower_bound_samples: usize,
-    /// Status of the solve that was kept (the shortest solved one, else the last tried).
-    pub status: Status,
-    /// Interior-point iterations of that solve.
-    pub iterations: u32,
-    /// Number of solves the duration search made.
-    pub attempts: usize,
-    /// The verified figures over this reconfiguration's window in the final trajectory: from
-    /// point `at - 1 - window` to point `at + window` (clipped to the path), reconfiguration
-    /// samples included.
-    pub verified: Verified,
-}
-
-/// Wall-clock figures of one reconfiguration (kept apart: they differ from run to run).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct SwitchTiming {
-    /// 1-based point, as [`SwitchSummary::at`].
-    pub at: usize,
-    /// Clarabel's solve time of the kept solve, seconds.
-    pub solve_time_s: f64,
-    /// Total time of the duration search (assembly and every solve), seconds.
-    pub search_time_s: f64,
-}
-
-/// Limits and deviations recomputed from the output samples.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Verified {
-    /// Max `|q(t+1) - q(t)| / h` per joint, rad/s.
-    pub max_abs_velocity: Joints,
-    /// Velocity limits, rad/s, where the robot has them.
-    pub velocity_limit: Option<Joints>,
-    /// Max `|second difference| / h^2` per joint, rad/s^2.
-    pub max_abs_acceleration: Joints,
-    /// Acceleration limits, rad/s^2, where the robot has them.
-    pub acceleration_limit: Option<Joints>,
-    /// Max `|third difference| / h^3` per joint, rad/s^3 (no limit: reported only).
-    pub max_abs_jerk: Joints,
-    /// Largest excess of a joint value over its position limit, radians (0 when inside).
-    pub max_position_limit_excess: f64,
-    /// Largest FK tool-point distance from the path pose on tracking samples, metres.
-    pub max_tool_position_deviation_m: f64,
-    /// Largest FK tool rotation angle from the path pose on tracking samples, radians.
-    pub max_tool_orientation_deviation_rad: f64,
-    /// Every joint value inside its position limits (slack [`crate::tol::SMOOTH_POSITION_SLACK`]).
-    pub position_ok: bool,
-    /// Every velocity within its limit (relative slack [`crate::tol::SMOOTH_RATE_SLACK`]).
-    pub velocity_ok: bool,
-    /// Every acceleration within its limit (same slack).
-    pub acceleration_ok: bool,
-    /// Tool deviation within the bounds plus [`crate::tol::SMOOTH_LINEARISATION_MARGIN`].
-    pub tool_deviation_ok: bool,
-    /// All of the above.
-    pub limits_ok: bool,
-}
-
-/// The deterministic summary of a smoothing run (the JSON summary's content, minus timings).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct SmoothSummary {
-    /// Sample step, seconds.
-    pub h: f64,
-    /// Number of output samples.
-    pub samples: usize,
-    /// Total duration, seconds.
-    pub duration: f64,
-    /// Nominal duration without reconfigurations, `(points - 1) h`, seconds.
-    pub nominal_duration: f64,
-    /// Per reconfiguration, in order.
-    pub switches: Vec<SwitchSummary>,
-    /// Every reconfiguration solved.
-    pub all_solved: bool,
-    /// The verified figures.
-    pub verified: Verified,
-}
-
-/// Wall-clock figures of a run.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct SmoothTimings {
-    /// Per reconfiguration, in order.
-    pub switches: Vec<SwitchTiming>,
-    /// The whole run, seconds.
-    pub total_s: f64,
-}
-
-/// What [`smooth`] returns.
-#[derive(Debug, Clone, PartialEq)]
-pub struct SmoothResult {
-    /// The trajectory.
-    pub trajectory: Trajectory,
-    /// Deterministic summary.
-    pub summary: SmoothSummary,
-    /// Timings (not deterministic).
-    pub timings: SmoothTimings,
-}
-
-/// A plan's data in the form [`smooth`] takes.
-#[derive(Debug, Clone, PartialEq)]
-pub struct PlanData {
-    /// One joint vector per point, radians.
-    pub joints: Vec<Joints>,
-    /// One label per point.
-    pub labels: Vec<Branch>,
-}
-
-impl PlanData {
-    /// Extracts joint vectors and labels from a plan.
-    ///
-    /// # Errors
-    /// [`Error::InvalidSetting`] (field `plan`) naming the first point without a joint vector (an
-    /// uncovered point or availability without joint values): such a plan cannot be executed.
-    ///
-    /// # Example
-    /// ```
-    /// use ikpath::candidates::{Availability, Candidate, CandidateSet};
-    /// use ikpath::kinematics::Branch;
-    /// use ikpath::plan::{evaluate, Plan, PlanSettings};
-    /// let c = Candidate { branch: Branch::PAPER[0], q: Some([0.0; 6]) };
-    /// let a = Availability::new(CandidateSet::Paper4, vec![vec![c], vec![c]]).unwrap();
-    /// let choice = vec![Some(0), Some(0)];
-    /// let metrics = evaluate(&a, &PlanSettings::default(), &choice).unwrap();
-    /// let plan = Plan { strategy: "x".into(), choice, metrics };
-    /// let d = ikpath::smooth::PlanData::from_plan(&plan, &a).unwrap();
-    /// assert_eq!(d.labels, vec![Branch::PAPER[0]; 2]);
-    /// ```
-    pub fn from_plan(plan: &Plan, availability: &Availability) -> Result<PlanData> {
-        let mut joints = Vec::with_capacity(plan.choice.len());
-        let mut labels = Vec::with_capacity(plan.choice.len());
-        for i in 0..plan.choice.len() {
-            match plan.candidate(availability, i) {
-                Some(c) if c.q.is_some() => {
-                    joints.push(c.q.unwrap_or_default());
-                    labels.push(c.branch);
-                }
-                _ => {
-                    return Err(Error::InvalidSetting {
-                        field: "plan".into(),
-                        value: format!("point {}", i + 1),
-                        reason: "no joint vector at this point (uncovered, or availability without joints)".into(),
-                    })
-                }
-            }
-        }
-        Ok(PlanData { joints, labels })
-    }
-}
-
-/// The reconfigurations of a plan, as 1-based `at` (the first point of the new block): a label
-/// change, or a step beyond `continuity` (radians per point step) in some joint (SPEC section 5).
-///
-/// # Example
-/// ```
-/// use ikpath::kinematics::Branch;
-/// let (a, b) = (Branch::PAPER[0], Branch::PAPER[1]);
-/// let q = vec![[0.0; 6], [0.0; 6], [1.0, 0.0, 0.0, 0.0, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0, 0.0, 0.0]];
-/// let at = ikpath::smooth::reconfigurations(&[a, a, a, b], &q, Some([0.1; 6]));
-/// assert_eq!(at, vec![3, 4]);
-/// ```
-pub fn reconfigurations(labels: &[Branch], joints: &[Joints], continuity: Option<[f64; 6]>) -> Vec<usize> {
-    (1..labels.len().min(joints.len()))
-        .filter(|&k| {
-            labels[k] != labels[k - 1]
-                || continuity.is_some_and(|c| (0..6).any(|i| (joints[k][i] - joints[k - 1][i]).abs() > c[i]))
-        })
-        .map(|k| k + 1)
-        .collect()
-}
-
-/// Smooths a plan taken from a strategy's [`Plan`]: joint vectors and labels from `availability`,
-/// reconfigurations from labels and the default continuity bound (velocity limit x time step).
-///
-/// # Errors
-/// As [`PlanData::from_plan`] and [`smooth`].
-///
-/// # Example
-/// See `tests/smooth.rs`; the one-line form is
-/// `smooth_plan(&robot, LimitSet::Table1, path.poses(), &plan, &availability, &SmoothSettings::default())`.
-pub fn smooth_plan(
-    robot: &Robot,
-    limits: LimitSet,
-    poses: &[Pose],
-    plan: &Plan,
-    availability: &Availability,
-    settings: &SmoothSettings,
-) -> Result<SmoothResult> {
-    let data = PlanData::from_plan(plan, availability)?;
-    let path = crate::path::ToolPath::new("smooth", poses.to_vec())?;
-    let h = settings.timing.time_step(&path)?;
-    let bound = crate::timing::continuity_bound(robot, h)?;
-    let at = reconfigurations(&data.labels, &data.joints, bound);
-    smooth(robot, limits, poses, &data.joints, &data.labels, &at, settings)
-}
-
-/// Writes a trajectory as CSV: header `time,q1,q2,q3,q4,q5,q6,segment`, one row per sample, seconds
-/// and radians, `segment` as in [`Sample::segment`]. Floats are written with Rust's shortest
-/// round-trip formatting, so the bytes are deterministic.
-///
-/// # Errors
-/// [`Error::Io`] (path `"<trajectory csv>"`) when the writer fails.
-///
-/// # Example
-/// ```
-/// use ikpath::smooth::{write_csv, Sample, SampleRole, Trajectory};
-/// let s = Sample { time: 0.0, q: [0.0; 6], segment: 0, role: SampleRole::Tracking { point: 1 } };
-/// let mut out = Vec::new();
-/// write_csv(&Trajectory { h: 0.1, samples: vec![s] }, &mut out).unwrap();
-/// assert_eq!(String::from_utf8(out).unwrap(), "time,q1,q2,q3,q4,q5,q6,segment\n0,0,0,0,0,0,0,0\n");
-/// ```
-pub fn write_csv(trajectory: &Trajectory, mut out: impl Write) -> Result<()> {
-    let io = |cause| Error::Io {
-        path: "<trajectory csv>".into(),
-        cause,
-    };
-    writeln!(out, "time,q1,q2,q3,q4,q5,q6,segment").map_err(io)?;
-    for s in &trajectory.samples {
-        let q = s.q;
-        writeln!(
-            out,
-            "{},{},{},{},{},{},{},{}",
-            s.time, q[0], q[1], q[2], q[3], q[4], q[5], s.segment
-        )
-        .map_err(io)?;
-    }
-    out.flush().map_err(io)
 }

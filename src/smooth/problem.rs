@@ -38,7 +38,9 @@
 //! 1. `ZeroCone`: the definitions of the lifted jerks (fixed samples are not variables);
 //! 2. `NonnegativeCone`: position limits on non-fixed samples, intersected on tracking samples with
 //!    a per-joint trust region `|q - r| <= max_joint_deviation`; velocity `|u_{t+1} - u_t| <=
-//!    v_i h / s_i` and acceleration `|u_{t+2} - 2 u_{t+1} + u_t| <= a_i h^2 / s_i` on every
+//!    v_i h / s_i`, acceleration `|u_{t+2} - 2 u_{t+1} + u_t| <= a_i h^2 / s_i` and jerk
+//!    `|u_{t+3} - 3 u_{t+2} + 3 u_{t+1} - u_t| <= j_i h^3 / s_i` (on the lifted jerk variable where
+//!    the stencil has one: `|sigma j| <= j_i h^3 / s_i`) on every
 //!    difference that involves a non-fixed sample and is not already implied by the samples' boxes
 //!    (pinned: the value; tracking: the trust region, or the tighter per-joint bound the two tool
 //!    cones imply, see [`cone_joint_bound`]), e.g. `|r_{t+1} - r_t| + 2 max_joint_deviation <=
@@ -46,8 +48,8 @@
 //!    keeps the program small. For the same reason a tracking sample's trust-region row is left out
 //!    where the cones already imply it. A difference of fixed samples only is a constant: a row for
 //!    it would make the window infeasible when the pinned values sit on a limit up to the previous
-//!    solve's tolerance (two reconfigurations sharing a point) or when the plan itself is too fast
-//!    there; such a constant is not the window's to change, and [`super::verify()`] reports it;
+//!    solve's tolerance) or when the reference itself is too fast there; such a constant is not
+//!    the window's to change, and the trajectory's verification reports it;
 //! 3. per tracking sample two `SecondOrderCone(4)`: `|| J_p (q - r) || <= eps_p` (metres) and
 //!    `|| J_w (q - r) || <= eps_w` (radians), `J` the 6x6 base-frame Jacobian at the reference `r`.
 //!
@@ -100,6 +102,8 @@ pub struct WindowLimits {
     pub velocity: Option<[f64; 6]>,
     /// Acceleration magnitude limits, rad/s^2 (`None`: unconstrained).
     pub acceleration: Option<[f64; 6]>,
+    /// Jerk magnitude limits, rad/s^3 (`None`: unconstrained), on third differences.
+    pub jerk: Option<[f64; 6]>,
 }
 
 /// One window's smoothing problem: uniformly spaced samples with their roles and limits.
@@ -128,6 +132,10 @@ pub enum RowKind {
     AccelerationMax,
     /// `-(u_t - 2 u_{t+1} + u_{t+2}) <= bound`.
     AccelerationMin,
+    /// `u_{t+3} - 3 u_{t+2} + 3 u_{t+1} - u_t <= bound` (on the lifted jerk where there is one).
+    JerkMax,
+    /// `-(u_{t+3} - 3 u_{t+2} + 3 u_{t+1} - u_t) <= bound`.
+    JerkMin,
     /// The tool-position cone of a tracking sample (4 rows; `joint` is unused).
     PositionCone,
     /// The tool-orientation cone of a tracking sample (4 rows; `joint` is unused).
@@ -135,7 +143,10 @@ pub enum RowKind {
 }
 
 impl RowKind {
-    /// Index of the kind among the inequality kinds (0..6), or 6 and 7 for the two cones.
+    /// Number of kinds ([`RowKind::group`] is below it).
+    pub const GROUPS: usize = 10;
+
+    /// Index of the kind among the inequality kinds (0..8), or 8 and 9 for the two cones.
     pub fn group(self) -> usize {
         match self {
             RowKind::PositionMax => 0,
@@ -144,8 +155,10 @@ impl RowKind {
             RowKind::VelocityMin => 3,
             RowKind::AccelerationMax => 4,
             RowKind::AccelerationMin => 5,
-            RowKind::PositionCone => 6,
-            RowKind::OrientationCone => 7,
+            RowKind::JerkMax => 6,
+            RowKind::JerkMin => 7,
+            RowKind::PositionCone => 8,
+            RowKind::OrientationCone => 9,
         }
     }
 }
@@ -313,7 +326,7 @@ impl ConicProgram {
     /// let fixed = |v: f64| WindowSample { reference: [v; 6], kind: SampleKind::Fixed };
     /// let free = WindowSample { reference: [0.0; 6], kind: SampleKind::Free };
     /// let samples = vec![fixed(0.0), fixed(0.0), fixed(0.0), free, free, fixed(1.0), fixed(1.0), fixed(1.0)];
-    /// let limits = WindowLimits { position: [JointLimit::NONE; 6], velocity: None, acceleration: Some([10.0; 6]) };
+    /// let limits = WindowLimits { position: [JointLimit::NONE; 6], velocity: None, acceleration: Some([10.0; 6]), jerk: None };
     /// let prog = assemble(&WindowProblem { h: 0.1, samples, limits }, &Default::default()).unwrap();
     /// let all = prog.full();
     /// let none = prog.relaxation(&vec![false; prog.inequalities.len()], &[]);
@@ -473,7 +486,7 @@ pub fn cone_joint_bound(jacobian: &Matrix6<f64>, eps_p: f64, eps_w: f64) -> Join
 /// let fixed = |v: f64| WindowSample { reference: [v; 6], kind: SampleKind::Fixed };
 /// let free = WindowSample { reference: [0.0; 6], kind: SampleKind::Free };
 /// let samples = vec![fixed(0.0), fixed(0.0), fixed(0.0), free, free, fixed(1.0), fixed(1.0), fixed(1.0)];
-/// let limits = WindowLimits { position: [JointLimit::NONE; 6], velocity: None, acceleration: Some([10.0; 6]) };
+/// let limits = WindowLimits { position: [JointLimit::NONE; 6], velocity: None, acceleration: Some([10.0; 6]), jerk: None };
 /// let prog = assemble(&WindowProblem { h: 0.1, samples, limits }, &Default::default()).unwrap();
 /// // 2 positions (6 samples are fixed) and 5 lifted jerks (every stencil touches a free sample)
 /// assert_eq!(prog.p.n, 6 * (2 + 5));
@@ -505,7 +518,11 @@ pub fn assemble(problem: &WindowProblem, settings: &SmoothSettings) -> Result<Co
         }
     }
     let lim = &problem.limits;
-    for (what, rates) in [("velocity", &lim.velocity), ("acceleration", &lim.acceleration)] {
+    for (what, rates) in [
+        ("velocity", &lim.velocity),
+        ("acceleration", &lim.acceleration),
+        ("jerk", &lim.jerk),
+    ] {
         if let Some(r) = rates {
             if let Some(i) = (0..6).find(|&i| !(r[i].is_finite() && r[i] >= 0.0)) {
                 return Err(Error::InvalidSetting {
@@ -766,6 +783,49 @@ pub fn assemble(problem: &WindowProblem, settings: &SmoothSettings) -> Result<Co
                     sample: t,
                 });
                 limits.push(bound);
+            }
+        }
+    }
+    if let Some(jl) = lim.jerk {
+        let mut lifted_index = vec![None; n - 3];
+        for (k, &t) in lifted.iter().enumerate() {
+            lifted_index[t] = Some(k);
+        }
+        for i in 0..6 {
+            let bound = jl[i] * h * h * h; // radians per third difference
+            let implied = |t: usize| {
+                let r = |k: usize| problem.samples[t + k].reference[i];
+                let reach = box_half[t][i] + 3.0 * box_half[t + 1][i] + 3.0 * box_half[t + 2][i] + box_half[t + 3][i];
+                (r(3) - 3.0 * r(2) + 3.0 * r(1) - r(0)).abs() + reach <= (1.0 - IMPLIED_MARGIN) * bound
+            };
+            for t in (0..n - 3).filter(|&t| !((t..t + 4).all(|k| fixed[k]) || implied(t))) {
+                let tag = |kind| RowTag {
+                    kind,
+                    joint: i,
+                    sample: t,
+                };
+                match lifted_index[t] {
+                    // sigma j = D3 q / s on a lifted stencil: a bound on one variable
+                    Some(k) => {
+                        let b = bound / (scale[i] * sigma);
+                        rows.push(&[(uj(i, k), 1.0)], b);
+                        inequalities.push(tag(RowKind::JerkMax));
+                        limits.push(b);
+                        rows.push(&[(uj(i, k), -1.0)], b);
+                        inequalities.push(tag(RowKind::JerkMin));
+                        limits.push(b);
+                    }
+                    None => {
+                        let d3: [(usize, f64); 4] = std::array::from_fn(|a| (uq(i, t + a), JERK[a]));
+                        let b = bound / scale[i];
+                        rows.push(&d3, b - d3g(i, t));
+                        inequalities.push(tag(RowKind::JerkMax));
+                        limits.push(b);
+                        rows.push(&d3.map(|(j, v)| (j, -v)), b + d3g(i, t));
+                        inequalities.push(tag(RowKind::JerkMin));
+                        limits.push(b);
+                    }
+                }
             }
         }
     }

@@ -1,29 +1,14 @@
-//! Solving windows with Clarabel, the duration search, and the whole-plan smoother.
-//!
-//! Stages, named after the method: **timeline** (one tracking sample per point), per
-//! reconfiguration **window** (pin boundary and end points, mark tracking samples), **duration
-//! search** (the fewest reconfiguration samples whose window solves), **splice** (write the solved
-//! window back), and finally **verify** ([`super::verify()`]).
-
-use std::time::Instant;
+//! Solving one window with Clarabel: a working set of the rows likely to bind, on a condensed
+//! program, checked against every row left out.
 
 use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, SolverStatus};
 
-use crate::error::{check_finite, Error, Result};
-use crate::kinematics::{jacobian, Branch};
-use crate::path::ToolPath;
-use crate::robot::{Joints, LimitSet, Robot};
-use crate::Pose;
+use crate::error::Result;
+use crate::robot::Joints;
 
 use super::condense::{condense, objective};
-use super::problem::{assemble, ConicProgram, RowKind, RowTag, SampleKind, WindowLimits, WindowProblem, WindowSample};
-use super::{
-    verify, Sample, SampleRole, SmoothResult, SmoothSettings, SmoothSummary, SmoothTimings, Status, SwitchSummary,
-    SwitchTiming, Trajectory,
-};
-
-/// Samples pinned at each end of a window: position, velocity and acceleration continuity.
-const BOUNDARY: usize = 3;
+use super::problem::{assemble, ConicProgram, RowKind, RowTag, SampleKind, WindowProblem, WindowSample};
+use super::{SmoothSettings, Status};
 
 /// One window's solve.
 #[derive(Debug, Clone, PartialEq)]
@@ -84,7 +69,7 @@ const WORKING_SET_LONG_RUN: usize = 100;
 /// Rounds after which the working-set method gives up shrinking and solves the whole program.
 const WORKING_SET_MAX_ROUNDS: u32 = 8;
 
-/// Index of (limit kind, joint, sample `t`) in a mark table of `8 * 6 * n` flags.
+/// Index of (limit kind, joint, sample `t`) in a mark table of `RowKind::GROUPS * 6 * n` flags.
 fn mark_key(tag: &RowTag, t: usize, n: usize) -> usize {
     (tag.kind.group() * 6 + tag.joint) * n + t
 }
@@ -107,7 +92,7 @@ fn initial_working_set(prog: &ConicProgram, problem: &WindowProblem) -> (Vec<boo
         .collect();
     // Limits bind on runs of samples, and the smooth guess starts and ends its runs more gently
     // than the optimum: spread each row's neighbours of the same limit and joint in.
-    let mut hot = vec![false; 8 * 6 * n];
+    let mut hot = vec![false; RowKind::GROUPS * 6 * n];
     for (tag, _) in prog.inequalities.iter().zip(&near).filter(|(_, &x)| x) {
         for t in spread(tag.sample, n) {
             hot[mark_key(tag, t, n)] = true;
@@ -149,7 +134,7 @@ fn grow_working_set(
     let (rows, cones) = prog.slacks(x);
     let n = prog.n;
     // (group, joint, sample) of the violated rows, then every row near one of them.
-    let mut hot = vec![false; 8 * 6 * n];
+    let mut hot = vec![false; RowKind::GROUPS * 6 * n];
     let mut violated = 0;
     for (k, tag) in prog.inequalities.iter().enumerate() {
         if !keep_rows[k] && rows[k] < -tol * prog.limits[k].max(1.0) {
@@ -222,7 +207,7 @@ fn grow_working_set(
 /// let mut samples = vec![pin(0.0); 3];
 /// samples.extend(vec![free; 20]);
 /// samples.extend(vec![pin(1.0); 3]);
-/// let limits = WindowLimits { position: [JointLimit::NONE; 6], velocity: Some([1.0; 6]), acceleration: None };
+/// let limits = WindowLimits { position: [JointLimit::NONE; 6], velocity: Some([1.0; 6]), acceleration: None, jerk: None };
 /// let w = WindowProblem { h: 0.1, samples, limits };
 /// assert_eq!(solve_window(&w, &SmoothSettings::default()).unwrap().status, Status::Solved);
 /// let slow = WindowProblem { limits: WindowLimits { velocity: Some([0.1; 6]), ..limits }, ..w };
@@ -332,326 +317,5 @@ pub fn solve_window(problem: &WindowProblem, settings: &SmoothSettings) -> Resul
             out.joints = Some(prog.joints(&x));
             return Ok(out);
         }
-    }
-}
-
-/// One timeline node while the trajectory is being built.
-#[derive(Debug, Clone, Copy)]
-struct Node {
-    q: Joints,
-    role: SampleRole,
-}
-
-/// Makes joints that have no position limit continuous along the plan (adds multiples of 2 pi), so
-/// a wrapped value crossing pi is not taken for a jump.
-fn unwrap_continuous(robot: &Robot, limits: LimitSet, joints: &[Joints]) -> Vec<Joints> {
-    let lim = robot.limits_for(limits);
-    let mut out = joints.to_vec();
-    for i in (0..6).filter(|&i| lim[i].is_unbounded()) {
-        for k in 1..out.len() {
-            let d = crate::robot::wrap(out[k][i] - out[k - 1][i]);
-            out[k][i] = out[k - 1][i] + d;
-        }
-    }
-    out
-}
-
-/// Fewest reconfiguration samples the velocity limits allow: `(m + 1) h >= |dq_i| / v_i`.
-fn lower_bound(dq: &Joints, velocity: Option<&[f64; 6]>, h: f64) -> usize {
-    let Some(v) = velocity else { return 0 };
-    let steps = (0..6)
-        .map(|i| (dq[i].abs() / (v[i] * h) - 1e-9).ceil())
-        .fold(1.0, f64::max);
-    (steps as usize).saturating_sub(1)
-}
-
-/// Smooths a complete plan: one tracking sample per point, a reconfiguration window around every
-/// `at` in `reconfig_at`, each with the shortest reconfiguration duration that solves.
-///
-/// # Arguments
-/// * `poses`: the path poses, base frame, one per point;
-/// * `joints`, `labels`: the plan, one joint vector (radians) and label per point;
-/// * `reconfig_at`: 1-based points where a reconfiguration arrives (between `at - 1` and `at`),
-///   strictly increasing, e.g. from [`super::reconfigurations`];
-/// * `limits`: the position limits that apply (rates come from the robot).
-///
-/// # Returns
-/// The trajectory, a deterministic summary (per reconfiguration its added duration, status and
-/// iterations; the verified figures) and the timings. An unsolved window (never feasible up to
-/// `max_reconfiguration_samples`) is kept at that many samples, filled with a quintic
-/// rest-to-rest blend, and its status says why; the verification then shows what it violates.
-///
-/// # Errors
-/// [`Error::InvalidSetting`] for mismatched lengths, fewer than 2 points or a bad `reconfig_at`
-/// list, and as [`SmoothSettings::validate`]; [`Error::NonFinite`] for a NaN joint value.
-///
-/// # Complexity
-/// Per reconfiguration `O(log(m))` window solves for the duration search (growth by 1.5x, then
-/// bisection), each `O(window)` per iteration.
-///
-/// # Example
-/// ```
-/// use ikpath::{fk, kinematics::Branch, robot::{LimitSet, Robot}};
-/// use ikpath::smooth::{smooth, SmoothSettings};
-/// let robot = Robot::akb_irv1();
-/// let joints: Vec<[f64; 6]> = (0..30).map(|k| [0.01 * k as f64, 0.3, -0.2, 0.1, 0.5, 0.0]).collect();
-/// let poses: Vec<_> = joints.iter().map(|q| fk(&robot, q).unwrap()).collect();
-/// let labels = vec![Branch::PAPER[0]; 30];
-/// let r = smooth(&robot, LimitSet::Table1, &poses, &joints, &labels, &[], &SmoothSettings::default()).unwrap();
-/// assert_eq!(r.trajectory.samples.len(), 30);
-/// assert!(r.summary.verified.limits_ok);
-/// ```
-pub fn smooth(
-    robot: &Robot,
-    limits: LimitSet,
-    poses: &[Pose],
-    joints: &[Joints],
-    labels: &[Branch],
-    reconfig_at: &[usize],
-    settings: &SmoothSettings,
-) -> Result<SmoothResult> {
-    let started = Instant::now();
-    settings.validate()?;
-    let n = poses.len();
-    if joints.len() != n || labels.len() != n {
-        return Err(Error::InvalidSetting {
-            field: "plan".into(),
-            value: format!("{} poses, {} joint vectors, {} labels", n, joints.len(), labels.len()),
-            reason: "one joint vector and one label per pose".into(),
-        });
-    }
-    for q in joints {
-        check_finite("plan.joints", q)?;
-    }
-    let path = ToolPath::new("smooth", poses.to_vec())?;
-    if reconfig_at.windows(2).any(|w| w[0] >= w[1]) || reconfig_at.iter().any(|&a| a < 2 || a > n) {
-        return Err(Error::InvalidSetting {
-            field: "reconfigurations".into(),
-            value: format!("{reconfig_at:?}"),
-            reason: format!("1-based arrival points, strictly increasing, within 2..={n}"),
-        });
-    }
-    let h = settings.timing.time_step(&path)?;
-    let plan = unwrap_continuous(robot, limits, joints);
-    let wl = WindowLimits {
-        position: robot.limits_for(limits),
-        velocity: robot.max_velocity().copied(),
-        acceleration: robot.max_acceleration().copied(),
-    };
-    // Timeline stage.
-    let mut nodes: Vec<Node> = plan
-        .iter()
-        .enumerate()
-        .map(|(k, q)| Node {
-            q: *q,
-            role: SampleRole::Tracking { point: k + 1 },
-        })
-        .collect();
-    let jac: Vec<_> = plan.iter().map(|q| jacobian(robot, q)).collect::<Result<_>>()?;
-    let mut floor = 0usize;
-    let mut switches = Vec::new();
-    let mut timings = Vec::new();
-    for (j, &at) in reconfig_at.iter().enumerate() {
-        let t0 = Instant::now();
-        // Window stage: old point `at - 1` (0-based at - 2), new point `at` (0-based at - 1).
-        let sk = nodes
-            .iter()
-            .position(|nd| nd.role == SampleRole::Tracking { point: at - 1 })
-            .unwrap_or(0);
-        let sk1 = sk + 1;
-        // The window may reach back 2 samples past the previous reconfiguration's arrival point
-        // (`floor`), all pinned: without them a window clipped at `floor` would constrain neither
-        // the velocity nor the acceleration across that point, which the previous window ends at.
-        let a = floor.saturating_sub(2).max(sk.saturating_sub(settings.window));
-        // The window ends at the latest at the next reconfiguration's departure point, which is
-        // pinned (the jump to the next branch is that reconfiguration's business).
-        let ceiling = reconfig_at.get(j + 1).map_or(nodes.len() - 1, |&next| sk + (next - at));
-        let b = ceiling.min(sk1 + settings.window);
-        let pin_before = BOUNDARY.min(sk - a);
-        let pin_after = BOUNDARY.min(b - sk1);
-        let kind_of = |idx: usize| -> WindowSample {
-            let nd = nodes[idx];
-            let pinned = idx == sk || idx == sk1 || idx < a + pin_before || idx + pin_after > b;
-            match nd.role {
-                SampleRole::Tracking { point } if !pinned => WindowSample {
-                    reference: plan[point - 1],
-                    kind: SampleKind::Tracking {
-                        jacobian: jac[point - 1],
-                    },
-                },
-                _ => WindowSample {
-                    reference: nd.q,
-                    kind: SampleKind::Fixed,
-                },
-            }
-        };
-        let before: Vec<WindowSample> = (a..=sk).map(kind_of).collect();
-        let after: Vec<WindowSample> = (sk1..=b).map(kind_of).collect();
-        let (qa, qb) = (nodes[sk].q, nodes[sk1].q);
-        let build = |m: usize| -> WindowProblem {
-            let mut samples = before.clone();
-            samples.extend((1..=m).map(|j| {
-                let s = j as f64 / (m + 1) as f64;
-                WindowSample {
-                    reference: std::array::from_fn(|i| qa[i] + s * (qb[i] - qa[i])),
-                    kind: SampleKind::Free,
-                }
-            }));
-            samples.extend(after.iter().copied());
-            WindowProblem { h, samples, limits: wl }
-        };
-        let dq: Joints = std::array::from_fn(|i| qb[i] - qa[i]);
-        let lb = lower_bound(&dq, wl.velocity.as_ref(), h);
-        let max_m = settings.max_reconfiguration_samples;
-        // Duration-search stage.
-        let mut attempts = 0usize;
-        let mut attempt = |m: usize| -> Result<WindowSolution> {
-            attempts += 1;
-            solve_window(&build(m), settings)
-        };
-        // A window needs one third difference (4 samples): between two reconfigurations on
-        // consecutive points it has only the two pinned end points, so it gets free samples.
-        let short = 4usize.saturating_sub(before.len() + after.len());
-        let mut m = lb.max(short).min(max_m.max(short));
-        // Grow by 1.5x until a window solves (or the cap is reached) ...
-        let mut last = (m, attempt(m)?);
-        let mut failed: Option<usize> = None;
-        while !last.1.status.is_solved() && m < max_m {
-            failed = Some(m);
-            m = max_m.min((m + 1).max((m as f64 * 1.5).ceil() as usize));
-            last = (m, attempt(m)?);
-        }
-        // ... then bisect between the last failure and the first success (feasibility is taken
-        // to be monotone in the duration: a longer reconfiguration can always idle).
-        if let (Some(lo), true) = (failed, last.1.status.is_solved()) {
-            let (mut lo, mut hi) = (lo, last.0);
-            while hi - lo > 1 {
-                let mid = lo + (hi - lo) / 2;
-                let sol = attempt(mid)?;
-                if sol.status.is_solved() {
-                    hi = mid;
-                    last = (mid, sol);
-                } else {
-                    lo = mid;
-                }
-            }
-        }
-        // Splice stage.
-        let (m, sol) = last;
-        let window_q: Vec<Joints> = match &sol.joints {
-            Some(q) => q.clone(),
-            None => {
-                // Unsolved: keep the window's current values, blend the reconfiguration.
-                let mut q: Vec<Joints> = (a..=sk).map(|i| nodes[i].q).collect();
-                q.extend((1..=m).map(|j| {
-                    let s = j as f64 / (m + 1) as f64;
-                    let blend = s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);
-                    std::array::from_fn(|i| qa[i] + blend * (qb[i] - qa[i]))
-                }));
-                q.extend((sk1..=b).map(|i| nodes[i].q));
-                q
-            }
-        };
-        let roles: Vec<SampleRole> = (a..=sk)
-            .map(|i| nodes[i].role)
-            .chain(std::iter::repeat(SampleRole::Reconfiguration { at }).take(m))
-            .chain((sk1..=b).map(|i| nodes[i].role))
-            .collect();
-        let replacement: Vec<Node> = window_q
-            .iter()
-            .zip(roles)
-            .map(|(q, role)| Node { q: *q, role })
-            .collect();
-        nodes.splice(a..=b, replacement);
-        floor = sk + 1 + m;
-        switches.push(SwitchSummary {
-            at,
-            from: labels[at - 2],
-            to: labels[at - 1],
-            samples: m,
-            added_duration: m as f64 * h,
-            lower_bound_samples: lb,
-            status: sol.status,
-            iterations: sol.iterations,
-            attempts,
-            verified: empty_verified(),
-        });
-        timings.push(SwitchTiming {
-            at,
-            solve_time_s: sol.solve_time_s,
-            search_time_s: t0.elapsed().as_secs_f64(),
-        });
-    }
-    // Trajectory and verify stages.
-    let samples: Vec<Sample> = nodes
-        .iter()
-        .enumerate()
-        .map(|(idx, nd)| {
-            let segment = match nd.role {
-                SampleRole::Tracking { point } => 2 * reconfig_at.iter().filter(|&&a| a <= point).count(),
-                SampleRole::Reconfiguration { at } => 2 * reconfig_at.iter().filter(|&&a| a <= at).count() - 1,
-            };
-            Sample {
-                time: idx as f64 * h,
-                q: nd.q,
-                segment,
-                role: nd.role,
-            }
-        })
-        .collect();
-    let trajectory = Trajectory { h, samples };
-    let verified = verify(robot, limits, poses, &trajectory, settings)?;
-    // Per-reconfiguration verified figures, over each window's final extent.
-    let index_of = |p: usize| {
-        trajectory
-            .samples
-            .iter()
-            .position(|s| s.role == SampleRole::Tracking { point: p })
-            .unwrap_or(0)
-    };
-    for sw in switches.iter_mut() {
-        let first = index_of((sw.at - 1).saturating_sub(settings.window).max(1));
-        let last = index_of((sw.at + settings.window).min(n));
-        let part = Trajectory {
-            h,
-            samples: trajectory.samples[first..=last].to_vec(),
-        };
-        sw.verified = verify(robot, limits, poses, &part, settings)?;
-    }
-    let summary = SmoothSummary {
-        h,
-        samples: trajectory.samples.len(),
-        duration: (trajectory.samples.len() - 1) as f64 * h,
-        nominal_duration: (n - 1) as f64 * h,
-        all_solved: switches.iter().all(|s| s.status.is_solved()),
-        switches,
-        verified,
-    };
-    Ok(SmoothResult {
-        trajectory,
-        summary,
-        timings: SmoothTimings {
-            switches: timings,
-            total_s: started.elapsed().as_secs_f64(),
-        },
-    })
-}
-
-/// Placeholder figures, replaced once the whole trajectory exists.
-fn empty_verified() -> super::Verified {
-    super::Verified {
-        max_abs_velocity: [0.0; 6],
-        velocity_limit: None,
-        max_abs_acceleration: [0.0; 6],
-        acceleration_limit: None,
-        max_abs_jerk: [0.0; 6],
-        max_position_limit_excess: 0.0,
-        max_tool_position_deviation_m: 0.0,
-        max_tool_orientation_deviation_rad: 0.0,
-        position_ok: true,
-        velocity_ok: true,
-        acceleration_ok: true,
-        tool_deviation_ok: true,
-        limits_ok: true,
     }
 }

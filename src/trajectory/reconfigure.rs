@@ -194,6 +194,76 @@ pub fn rest_to_rest_duration(limits: &RateLimits, from: &Joints, to: &Joints) ->
         .fold(0.0, f64::max)
 }
 
+/// A joint state for [`state_to_state_duration`]: position (rad), velocity (rad/s), acceleration
+/// (rad/s^2).
+pub type JointState = (Joints, Joints, Joints);
+
+/// Duration (seconds) of the time-optimal jerk-limited motion from joint state `from` to joint
+/// state `to` (each position, velocity, acceleration), as Ruckig computes it (time-synchronised).
+/// The blend uses it as the lower bound of the time a motion between two moving states needs.
+///
+/// # Errors
+/// [`Error::NonFinite`] for a NaN or infinite value; as [`RateLimits::validate`];
+/// [`Error::MotionGenerator`] when Ruckig finds no motion (a state beyond the limits).
+///
+/// # Complexity
+/// One Ruckig calculation: a few microseconds.
+///
+/// # Example
+/// ```
+/// use ikpath::trajectory::{reconfigure::state_to_state_duration, rest_to_rest_duration, RateLimits};
+/// let limits = RateLimits { velocity: [1.0; 6], acceleration: [1.0; 6], jerk: None };
+/// let (a, b) = ([0.0; 6], [0.5; 6]);
+/// let still = state_to_state_duration(&limits, &(a, [0.0; 6], [0.0; 6]), &(b, [0.0; 6], [0.0; 6])).unwrap();
+/// assert!((still - rest_to_rest_duration(&limits, &a, &b)).abs() < 1e-9);
+/// // already moving towards the target: faster
+/// let moving = state_to_state_duration(&limits, &(a, [0.5; 6], [0.0; 6]), &(b, [0.0; 6], [0.0; 6])).unwrap();
+/// assert!(moving < still);
+/// ```
+pub fn state_to_state_duration(limits: &RateLimits, from: &JointState, to: &JointState) -> Result<f64> {
+    for (what, v) in [
+        ("state.from.q", &from.0),
+        ("state.from.qd", &from.1),
+        ("state.from.qdd", &from.2),
+        ("state.to.q", &to.0),
+        ("state.to.qd", &to.1),
+        ("state.to.qdd", &to.2),
+    ] {
+        check_finite(what, v)?;
+    }
+    limits.validate()?;
+    let mut input = ruckig_input(limits);
+    input.current_position = from.0.to_vec();
+    input.current_velocity = from.1.to_vec();
+    input.current_acceleration = from.2.to_vec();
+    input.target_position = to.0.to_vec();
+    input.target_velocity = to.1.to_vec();
+    input.target_acceleration = to.2.to_vec();
+    input.synchronization = ruckig::Synchronization::Time;
+    let mut generator = ruckig::Ruckig::new_direct_and_offline(6);
+    let mut trajectory = ruckig::Trajectory::new_direct(6);
+    let result = generator.calculate(&mut input, &mut trajectory);
+    if !matches!(result, ruckig::Result::Working | ruckig::Result::Finished) {
+        return Err(Error::MotionGenerator {
+            code: result as i32,
+            what: format!("from state {from:?} to state {to:?}"),
+        });
+    }
+    Ok(trajectory.get_duration())
+}
+
+/// Ruckig's input with the limits filled in (an infinite jerk when the robot has none).
+fn ruckig_input(limits: &RateLimits) -> ruckig::InputParameter {
+    let mut input = ruckig::InputParameter::new(6);
+    input.max_velocity = limits.velocity.to_vec();
+    input.max_acceleration = limits.acceleration.to_vec();
+    input.max_jerk = match limits.jerk {
+        Some(j) => j.to_vec(),
+        None => vec![f64::INFINITY; 6],
+    };
+    input
+}
+
 /// Ruckig's computed trajectory. Ruckig's C++ `Trajectory` is plain data once calculated (the
 /// per-joint profiles and their durations), and the only method called on it afterwards,
 /// `at_time`, is `const` and touches no shared state; the binding marks it neither `Send` nor
@@ -258,16 +328,10 @@ impl Motion {
                 inner: None,
             });
         }
-        let mut input = ruckig::InputParameter::new(6);
+        let mut input = ruckig_input(limits);
         input.synchronization = ruckig::Synchronization::Phase;
         input.current_position = from.to_vec();
         input.target_position = to.to_vec();
-        input.max_velocity = limits.velocity.to_vec();
-        input.max_acceleration = limits.acceleration.to_vec();
-        input.max_jerk = match limits.jerk {
-            Some(j) => j.to_vec(),
-            None => vec![f64::INFINITY; 6],
-        };
         let mut generator = ruckig::Ruckig::new_direct_and_offline(6);
         let mut trajectory = ruckig::Trajectory::new_direct(6);
         let result = generator.calculate(&mut input, &mut trajectory);
