@@ -1,289 +1,207 @@
-//! One switch window of the smoother, 6 joints x ~200 samples (target <= 5 ms per solve), the same
-//! switch in a default-size window (20 tracking samples per side), and the whole smoothing of a
-//! one-switch plan (duration search included). The CPU time per solve is printed too (the machine
-//! running the bench may be shared).
+//! The executed trajectory of a plan, end to end, and its parts.
 //!
-//! The window: a wrist-flip reconfiguration (branch `1` -> `1f`) of the AKB-IRV1 on a smooth joint
-//! trajectory, sampled at 20 ms, with 80 tracking samples on each side and the reconfiguration
-//! samples the duration search found. Clarabel's faer backend is benchmarked on the same two
-//! windows only with ikpath's `faer-sparse` feature (it pulls in a second faer, 0.21): entries
-//! `*_faer`, after a witness that its status and objective match QDLDL's.
+//! - `smooth/exp4_survey_c8`: what `ikpath smooth --experiment 4 --limits survey --candidates 8`
+//!   does (target <= 100 ms): availability of the 1000 points, the exact plan, and its trajectory
+//!   (every tracking segment timed, every reconfiguration a Ruckig motion or a verified blend,
+//!   sampled at 250 Hz and verified on every sample). Experiment 4 leaves points 1-8 uncovered
+//!   under the survey limits, so the trajectory is that of the covered stretch 9-1000, as the report
+//!   executes it. `exp4_trajectory` times the trajectory alone (the plan given), `exp4_no_blend`
+//!   the same with every reconfiguration stopping.
+//! - `reconfiguration/ruckig_rest_to_rest`: Ruckig's own calculation of one of those
+//!   reconfigurations (the peer of the closed form beside it, `closed_form_duration`, which the
+//!   time criterion uses as an edge cost).
+//! - `smooth_window/6x201`: one blend window program (a wrist flip with jerk limits, 201 samples).
 //!
-//! Run: `cargo bench --bench smooth -- --warm-up-time 1 --measurement-time 3` (add
-//! `--features faer-sparse` for the faer entries).
-//!
-//! History (2-core build machine). Session 1, the whole program (lifted jerks, every row): after
-//! dropping the lifted accelerations, leaving out implied rate rows and turning Clarabel's
-//! iterative refinement off, 201-sample window 75-81 -> 27-33 ms, 81-sample window 19-21 -> 8.5-8.8
-//! ms, one-switch plan with duration search 390-506 -> 146-157 ms; QDLDL against faer then: faer
-//! 7-10 % slower. Session 2, same windows, load average ~1: banded jerk term on tracking stencils,
-//! the rows the tool cones imply left out (4,788 rows in all), a working set (534 rows handed to
-//! Clarabel, one round) and condensing of the variables no kept row touches: **201-sample window
-//! 3.15 ms** (3.05 ms CPU, 15 iterations), 81-sample window 3.05 ms, one-switch plan with duration
-//! search 20.3 ms. The whole program in the new form (`working_set: false`) took 22-25 ms, 20
-//! iterations (measured under load), so the working set and condensing give ~7x and the reformulation the rest.
-//! Objectives of the two agree to 3e-9 relative (`tests/smooth.rs` checks it on random windows).
+//! Each entry prints its correctness witness first (verification verdict, durations, Ruckig against
+//! the closed form). Run: `cargo bench --bench smooth -- --warm-up-time 1 --measurement-time 3`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use ikpath::kinematics::{fk, ik, jacobian, Branch, Pose};
+use ikpath::candidates::{Availability, CandidateSet};
+use ikpath::kinematics::{fk, ik, jacobian, Branch};
+use ikpath::path::{experiments, ToolPath};
+use ikpath::plan::{evaluate, Criterion as PlanCriterion, Exact, Plan, PlanSettings, Problem};
 use ikpath::robot::{Joints, LimitSet, Robot};
 use ikpath::smooth::problem::{SampleKind, WindowLimits, WindowProblem, WindowSample};
-use ikpath::smooth::{smooth, solve_window, SmoothSettings};
+use ikpath::smooth::{solve_window, SmoothSettings};
 use ikpath::timing::Timing;
+use ikpath::trajectory::{self, reconfigure::Motion, rest_to_rest_duration, RateLimits, Settings, Trajectory};
 
-const H: f64 = 0.02;
-
-struct Case {
-    robot: Robot,
-    poses: Vec<Pose>,
-    joints: Vec<Joints>,
-    labels: Vec<Branch>,
-    at: usize,
-    settings: SmoothSettings,
+/// The trajectory of the covered stretch of a plan (the whole path when it is feasible).
+fn covered_trajectory(
+    robot: &Robot,
+    path: &ToolPath,
+    av: &Availability,
+    ps: &PlanSettings,
+    plan: &Plan,
+    settings: &Settings,
+) -> Trajectory {
+    let first = plan.choice.iter().position(|c| c.is_some()).unwrap();
+    let last = plan.choice.iter().rposition(|c| c.is_some()).unwrap();
+    let sub_av = Availability::new(av.set(), av.points()[first..=last].to_vec()).unwrap();
+    let choice = plan.choice[first..=last].to_vec();
+    let metrics = evaluate(&sub_av, ps, &choice).unwrap();
+    let sub_plan = Plan {
+        strategy: plan.strategy.clone(),
+        choice,
+        metrics,
+    };
+    let sub_path = ToolPath::new("covered", path.poses()[first..=last].to_vec()).unwrap();
+    trajectory::from_plan(robot, LimitSet::Survey, &sub_path, &sub_plan, &sub_av, ps, settings).unwrap()
 }
 
-fn case(window: usize) -> Case {
-    let robot = Robot::akb_irv1();
-    let n = 2 * window + 2;
+/// `ikpath smooth` on Experiment 4: availability, exact plan, trajectory of the covered stretch.
+fn exp4(robot: &Robot, path: &ToolPath, settings: &Settings) -> Trajectory {
+    let av = Availability::compute(robot, path, LimitSet::Survey, CandidateSet::All8).unwrap();
+    let dt = Timing::default().time_step(path).unwrap();
+    let ps = PlanSettings::for_robot(robot, LimitSet::Survey, PlanCriterion::Label, Some(dt)).unwrap();
+    let exact = Exact::default()
+        .solve(&Problem {
+            availability: &av,
+            settings: &ps,
+        })
+        .unwrap();
+    covered_trajectory(robot, path, &av, &ps, &exact.plan, settings)
+}
+
+/// A wrist-flip window (branch `1` -> `1f`) on a smooth joint trajectory, 20 ms knots: 83 tracking
+/// samples per side (3 pinned at each end and one at each side of the switch), 35 free samples, the AKB-IRV1's rates with jerk.
+fn wrist_flip_window(robot: &Robot) -> WindowProblem {
+    let h = 0.02;
+    let side = 83;
     let c = [0.2, 0.3, -0.3, 1.1, 0.6, 0.2];
     let amp = [0.1, 0.05, 0.05, 0.1, 0.1, 0.2];
-    let plan_a: Vec<Joints> = (0..n)
-        .map(|k| std::array::from_fn(|i| c[i] + amp[i] * (k as f64 * H + i as f64).sin()))
+    let q: Vec<Joints> = (0..2 * side)
+        .map(|k| std::array::from_fn(|i| c[i] + amp[i] * (k as f64 * h + i as f64).sin()))
         .collect();
-    let poses: Vec<Pose> = plan_a.iter().map(|q| fk(&robot, q).unwrap()).collect();
     let a = Branch::from_label("1").unwrap();
-    let at = window + 2; // 1-based: the switch sits in the middle
-    let mut joints = plan_a.clone();
-    let mut labels = vec![a; n];
-    for k in at - 1..n {
-        joints[k] = ik(&robot, &poses[k]).unwrap().get(a.flipped()).unwrap().q;
-        labels[k] = a.flipped();
-    }
-    let settings = SmoothSettings {
-        timing: Timing {
-            duration: Some((n - 1) as f64 * H),
-            tool_speed: 0.1,
-        },
-        window,
-        ..SmoothSettings::default()
-    };
-    Case {
-        robot,
-        poses,
-        joints,
-        labels,
-        at,
-        settings,
-    }
-}
-
-/// The window `smooth` builds for this case with `m` reconfiguration samples.
-fn window_problem(c: &Case, m: usize) -> WindowProblem {
-    let (sk, sk1) = (c.at - 2, c.at - 1);
-    let n = c.joints.len();
     let mut samples = Vec::new();
-    for k in 0..=sk {
-        let kind = if k < 3 || k == sk {
+    for (k, qk) in q.iter().enumerate() {
+        let reference = if k < side {
+            *qk
+        } else {
+            ik(robot, &fk(robot, qk).unwrap()).unwrap().get(a.flipped()).unwrap().q
+        };
+        let pinned = k < 3 || k + 3 >= 2 * side || k == side - 1 || k == side;
+        let kind = if pinned {
             SampleKind::Fixed
         } else {
             SampleKind::Tracking {
-                jacobian: jacobian(&c.robot, &c.joints[k]).unwrap(),
+                jacobian: jacobian(robot, &reference).unwrap(),
             }
         };
-        samples.push(WindowSample {
-            reference: c.joints[k],
-            kind,
-        });
-    }
-    for _ in 0..m {
-        samples.push(WindowSample {
-            reference: c.joints[sk],
-            kind: SampleKind::Free,
-        });
-    }
-    for k in sk1..n {
-        let kind = if k == sk1 || k + 3 >= n {
-            SampleKind::Fixed
-        } else {
-            SampleKind::Tracking {
-                jacobian: jacobian(&c.robot, &c.joints[k]).unwrap(),
-            }
-        };
-        samples.push(WindowSample {
-            reference: c.joints[k],
-            kind,
-        });
+        samples.push(WindowSample { reference, kind });
+        if k == side - 1 {
+            let free = WindowSample {
+                reference,
+                kind: SampleKind::Free,
+            };
+            samples.extend(std::iter::repeat(free).take(35));
+        }
     }
     WindowProblem {
-        h: H,
+        h,
         samples,
         limits: WindowLimits {
-            position: c.robot.limits_for(LimitSet::Table1),
-            velocity: c.robot.max_velocity().copied(),
-            acceleration: c.robot.max_acceleration().copied(),
+            position: robot.limits_for(LimitSet::Table1),
+            velocity: robot.max_velocity().copied(),
+            acceleration: robot.max_acceleration().copied(),
+            jerk: robot.max_jerk().copied(),
         },
     }
 }
 
 fn bench(cr: &mut Criterion) {
-    let c = case(80);
-    let r = smooth(
-        &c.robot,
-        LimitSet::Table1,
-        &c.poses,
-        &c.joints,
-        &c.labels,
-        &[c.at],
-        &c.settings,
-    )
-    .unwrap();
-    let sw = &r.summary.switches[0];
-    let w = window_problem(&c, sw.samples);
-    let sol = solve_window(&w, &c.settings).unwrap();
-    // Correctness witness next to the timing.
+    let robot = Robot::akb_irv1();
+    let path = experiments::experiment(4, 1000).unwrap();
+    let settings = Settings::default();
+    // Witness: the trajectory verifies; what the blends saved.
+    let traj = exp4(&robot, &path, &settings);
+    let s = traj.summary();
+    let blends = s
+        .reconfigurations
+        .iter()
+        .filter(|r| r.method == trajectory::Method::Blend)
+        .count();
     eprintln!(
-        "window: {} samples x 6 joints ({} reconfiguration), status {:?}, {} iterations, clarabel solve {:.2} ms; \
-         full smooth: {} attempts, +{:.2} s, limits_ok {}",
-        w.samples.len(),
-        sw.samples,
-        sol.status,
-        sol.iterations,
-        sol.solve_time_s * 1e3,
-        sw.attempts,
-        sw.added_duration,
-        r.summary.verified.limits_ok
+        "exp4 (points 9-1000): {} reconfigurations ({} blended), duration {:.3} s (stopping at all: {:.3} s), \
+         {} samples, verified {}",
+        s.reconfigurations.len(),
+        blends,
+        s.duration,
+        s.stop_duration,
+        s.samples,
+        s.verified.ok
     );
-    // CPU time per solve (the machine is shared, so wall time alone overstates the cost).
-    let reps = 10;
-    let (cpu0, wall0) = (thread_cpu_ns(), std::time::Instant::now());
-    for _ in 0..reps {
-        std::hint::black_box(solve_window(&w, &c.settings).unwrap());
-    }
-    let (cpu1, wall) = (thread_cpu_ns(), wall0.elapsed().as_secs_f64());
-    if let (Some(a), Some(b)) = (cpu0, cpu1) {
-        eprintln!(
-            "window solve: {:.2} ms CPU, {:.2} ms wall per solve (mean of {reps})",
-            (b - a) as f64 / reps as f64 * 1e-6,
-            wall / reps as f64 * 1e3
-        );
-    }
-    let mut g = cr.benchmark_group("smooth_window");
-    g.sample_size(20);
-    g.bench_function("6x201_qdldl", |b| {
-        b.iter(|| std::hint::black_box(solve_window(&w, &c.settings).unwrap()))
-    });
-    // The default window (20 tracking samples per side) with the same reconfiguration samples.
-    let c20 = case(SmoothSettings::default().window);
-    let w20 = window_problem(&c20, sw.samples);
-    let sol20 = solve_window(&w20, &c.settings).unwrap();
-    eprintln!(
-        "default-size window: {} samples, status {:?}, {} iterations",
-        w20.samples.len(),
-        sol20.status,
-        sol20.iterations
-    );
-    g.bench_function("6x81_default_window", |b| {
-        b.iter(|| std::hint::black_box(solve_window(&w20, &c.settings).unwrap()))
-    });
-    #[cfg(feature = "faer-sparse")]
-    faer_backend(
-        &mut g,
-        &[("6x201", &w, &sol), ("6x81_default_window", &w20, &sol20)],
-        &c.settings,
-    );
-    g.finish();
-    let mut g = cr.benchmark_group("smooth_plan");
+    assert!(s.verified.ok, "{:?}", s.verified.failures);
+    let mut g = cr.benchmark_group("smooth");
     g.sample_size(10);
-    g.bench_function("one_switch_with_duration_search", |b| {
+    g.bench_function("exp4_survey_c8", |b| {
+        b.iter(|| std::hint::black_box(exp4(&robot, &path, &settings)))
+    });
+    let av = Availability::compute(&robot, &path, LimitSet::Survey, CandidateSet::All8).unwrap();
+    let dt = Timing::default().time_step(&path).unwrap();
+    let ps = PlanSettings::for_robot(&robot, LimitSet::Survey, PlanCriterion::Label, Some(dt)).unwrap();
+    let plan = Exact::default()
+        .solve(&Problem {
+            availability: &av,
+            settings: &ps,
+        })
+        .unwrap()
+        .plan;
+    g.bench_function("exp4_trajectory", |b| {
+        b.iter(|| std::hint::black_box(covered_trajectory(&robot, &path, &av, &ps, &plan, &settings)))
+    });
+    let mut stop_only = settings.clone();
+    stop_only.blend.enabled = false;
+    g.bench_function("exp4_no_blend", |b| {
+        b.iter(|| std::hint::black_box(covered_trajectory(&robot, &path, &av, &ps, &plan, &stop_only)))
+    });
+    g.finish();
+
+    // One of Experiment 4's reconfigurations: Ruckig against the closed form.
+    let rates = RateLimits::of_robot(&robot).unwrap();
+    let segments: Vec<_> = traj.tracking_segments().collect();
+    let (from, to) = (segments[0].state(segments[0].duration()).q, segments[1].state(0.0).q);
+    let m = Motion::rest_to_rest(&rates, &from, &to).unwrap();
+    let closed = rest_to_rest_duration(&rates, &from, &to);
+    eprintln!(
+        "reconfiguration at point {}: Ruckig {:.9} s, closed form {:.9} s",
+        s.reconfigurations[0].at,
+        m.duration(),
+        closed
+    );
+    assert!((m.duration() - closed).abs() < 1e-9);
+    let mut g = cr.benchmark_group("reconfiguration");
+    g.bench_function("ruckig_rest_to_rest", |b| {
+        b.iter(|| std::hint::black_box(Motion::rest_to_rest(&rates, &from, &to).unwrap()))
+    });
+    g.bench_function("closed_form_duration", |b| {
         b.iter(|| {
-            std::hint::black_box(
-                smooth(
-                    &c.robot,
-                    LimitSet::Table1,
-                    &c.poses,
-                    &c.joints,
-                    &c.labels,
-                    &[c.at],
-                    &c.settings,
-                )
-                .unwrap(),
-            )
+            std::hint::black_box(rest_to_rest_duration(
+                &rates,
+                std::hint::black_box(&from),
+                std::hint::black_box(&to),
+            ))
         })
     });
     g.finish();
-}
 
-/// With `--features faer-sparse`: the same windows with Clarabel's faer LDL. Witness first: the
-/// status equals QDLDL's and the objective (scaled units) agrees within twice Clarabel's
-/// duality-gap criterion `tol_gap_abs + tol_gap_rel |obj|`; then the CPU and wall time per solve of
-/// both backends, measured alternately, and a criterion entry `<name>_faer` next to QDLDL's.
-#[cfg(feature = "faer-sparse")]
-fn faer_backend(
-    g: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
-    windows: &[(&str, &WindowProblem, &ikpath::smooth::WindowSolution)],
-    settings: &SmoothSettings,
-) {
-    use ikpath::smooth::LinearSolver;
-    let with = |b: LinearSolver| {
-        let mut s = settings.clone();
-        s.solver.linear_solver = b;
-        s
-    };
-    let (qdldl, faer, auto) = (
-        with(LinearSolver::Qdldl),
-        with(LinearSolver::Faer),
-        with(LinearSolver::Auto),
+    let w = wrist_flip_window(&robot);
+    let ws = SmoothSettings::default();
+    let sol = solve_window(&w, &ws).unwrap();
+    eprintln!(
+        "window: {} samples x 6 joints, status {:?}, {} iterations, {} rounds, {} of {} rows to Clarabel",
+        w.samples.len(),
+        sol.status,
+        sol.iterations,
+        sol.rounds,
+        sol.rows_solved,
+        sol.rows_total
     );
-    for &(name, w, base) in windows {
-        let q = solve_window(w, &qdldl).unwrap();
-        let f = solve_window(w, &faer).unwrap();
-        let a = solve_window(w, &auto).unwrap();
-        let (oq, of) = (q.objective.unwrap(), f.objective.unwrap());
-        let tol = 2.0 * (qdldl.solver.tol_gap_abs + qdldl.solver.tol_gap_rel * oq.abs().max(of.abs()));
-        assert_eq!(q.status, f.status, "{name}: status");
-        assert!(
-            (oq - of).abs() <= tol,
-            "{name}: objective qdldl {oq} vs faer {of} (tol {tol:.1e})"
-        );
-        eprintln!(
-            "{name}: status {:?}; objective qdldl {oq:.12}, faer {of:.12} (|diff| {:.1e} <= {tol:.1e}); \
-             iterations qdldl {}, faer {}; auto = qdldl bit for bit: {}",
-            f.status,
-            (oq - of).abs(),
-            q.iterations,
-            f.iterations,
-            a.objective == q.objective && a.joints == q.joints && base.objective == q.objective
-        );
-        let reps = 10;
-        for (label, s) in [("qdldl", &qdldl), ("faer", &faer), ("qdldl", &qdldl), ("faer", &faer)] {
-            let (cpu0, wall0) = (thread_cpu_ns(), std::time::Instant::now());
-            for _ in 0..reps {
-                std::hint::black_box(solve_window(w, s).unwrap());
-            }
-            let (cpu1, wall) = (thread_cpu_ns(), wall0.elapsed().as_secs_f64());
-            if let (Some(a), Some(b)) = (cpu0, cpu1) {
-                eprintln!(
-                    "{name} {label}: {:.2} ms CPU, {:.2} ms wall per solve (mean of {reps})",
-                    (b - a) as f64 / reps as f64 * 1e-6,
-                    wall / reps as f64 * 1e3
-                );
-            }
-        }
-        g.bench_function(format!("{name}_faer"), |b| {
-            b.iter(|| std::hint::black_box(solve_window(w, &faer).unwrap()))
-        });
-    }
-}
-
-/// CPU time of the calling thread, nanoseconds, from `/proc/thread-self/schedstat` (Linux);
-/// `None` elsewhere.
-fn thread_cpu_ns() -> Option<u64> {
-    std::fs::read_to_string("/proc/thread-self/schedstat")
-        .ok()?
-        .split_whitespace()
-        .next()?
-        .parse()
-        .ok()
+    let mut g = cr.benchmark_group("smooth_window");
+    g.sample_size(20);
+    g.bench_function("6x201", |b| b.iter(|| std::hint::black_box(solve_window(&w, &ws).unwrap())));
+    g.finish();
 }
 
 criterion_group!(benches, bench);

@@ -1,16 +1,18 @@
-//! Smooth a plan: time the exact plan of Experiment 1 (n = 20, survey limits, all 8 branches) and
-//! replace each reconfiguration by a jerk-minimising joint move solved as a conic program.
+//! Execute a plan: the exact plan of Experiment 1 (n = 20, survey limits, all 8 branches) turned
+//! into the trajectory a controller can run, sampled at 250 Hz.
 //!
-//! `cargo run --release --example smooth_plan`. Prints, per reconfiguration, the solver status and
-//! the added duration, then the verified figures of the whole trajectory (the witness: every joint
-//! inside its limits, velocities and accelerations within the robot's rates, the tool on the path at
-//! every tracking sample, checked by FK on the final samples, not taken from the solver).
+//! `cargo run --release --example smooth_plan`. Prints, per reconfiguration, how it is executed
+//! (`stop`: a rest-to-rest Ruckig motion; `blend`: a verified faster window through it), then the
+//! duration and the verified figures (the witness: every sample within every joint limit, by its
+//! columns and by finite differences; the tool within the cap and on the path by FK; rest at both
+//! ends; checked on the output samples, not taken from the pieces).
 
 use ikpath::candidates::{Availability, CandidateSet};
 use ikpath::path::experiments;
 use ikpath::plan::{Criterion, Exact, PlanSettings, Problem};
 use ikpath::robot::{LimitSet, Robot};
-use ikpath::smooth::{smooth_plan, SmoothSettings};
+use ikpath::timing::Timing;
+use ikpath::trajectory::{self, Settings};
 
 fn main() -> Result<(), ikpath::Error> {
     let robot = Robot::akb_irv1();
@@ -19,12 +21,11 @@ fn main() -> Result<(), ikpath::Error> {
     let availability = Availability::compute(&robot, &path, limits, CandidateSet::All8)?;
 
     // Plan with the reconfiguration criterion: label switches and same-label joint jumps both count.
-    let smoothing = SmoothSettings::default();
-    let dt = smoothing.timing.time_step(&path)?;
-    let settings = PlanSettings::for_robot(&robot, limits, Criterion::Reconfiguration, Some(dt))?;
+    let dt = Timing::default().time_step(&path)?;
+    let plan_settings = PlanSettings::for_robot(&robot, limits, Criterion::Reconfiguration, Some(dt))?;
     let exact = Exact::default().solve(&Problem {
         availability: &availability,
-        settings: &settings,
+        settings: &plan_settings,
     })?;
     println!(
         "exact plan: status {:?}, {} reconfiguration(s), certified cost {}",
@@ -33,34 +34,52 @@ fn main() -> Result<(), ikpath::Error> {
         exact.cost.primary
     );
     if !exact.plan.metrics.feasible {
-        println!("the path has uncovered points: nothing to smooth");
+        println!("the path has uncovered points: nothing to execute");
         return Ok(());
     }
 
-    let r = smooth_plan(&robot, limits, path.poses(), &exact.plan, &availability, &smoothing)?;
-    let s = &r.summary;
-    for (k, sw) in s.switches.iter().enumerate() {
+    let settings = Settings::default();
+    let traj = trajectory::from_plan(
+        &robot,
+        limits,
+        &path,
+        &exact.plan,
+        &availability,
+        &plan_settings,
+        &settings,
+    )?;
+    let s = traj.summary();
+    for r in &s.reconfigurations {
         println!(
-            "  reconfiguration {}: solver {:?} after {} iteration(s)",
-            k + 1,
-            sw.status,
-            sw.iterations
+            "  reconfiguration at point {} ({} -> {}): {:?}, {:.3} s off the path (rest to rest: {:.3} s)",
+            r.at,
+            r.from,
+            r.to,
+            r.method,
+            r.end - r.start,
+            r.rest_to_rest_duration
         );
     }
     let v = &s.verified;
     println!(
-        "{} samples at h = {:.4} s: duration {:.3} s (nominal {:.3} s); all solved {}",
-        s.samples, s.h, s.duration, s.nominal_duration, s.all_solved
+        "{} samples at {} Hz: duration {:.3} s (stopping at every reconfiguration: {:.3} s)",
+        s.samples, s.rate, s.duration, s.stop_duration
     );
+    let worst = |r: &[f64; 6]| r.iter().copied().fold(0.0, f64::max);
     println!(
-        "verified: limits ok {} (position {}, velocity {}, acceleration {}, tool {}); tool deviation {:.2e} m, {:.2e} rad",
-        v.limits_ok,
-        v.position_ok,
-        v.velocity_ok,
-        v.acceleration_ok,
-        v.tool_deviation_ok,
+        "verified: ok {}; peak velocity {:.3}, acceleration {:.3}, jerk {:.3} of the limits; tool speed {:.4} m/s \
+         (cap {}); tool deviation {:.2e} m, {:.2e} rad",
+        v.ok,
+        worst(&v.max_velocity_ratio),
+        worst(&v.max_acceleration_ratio),
+        v.max_jerk_ratio.as_ref().map_or(0.0, worst),
+        v.max_tool_speed,
+        s.speed,
         v.max_tool_position_deviation_m,
         v.max_tool_orientation_deviation_rad
     );
+    for f in &v.failures {
+        println!("  failed: {}: {}", f.check, f.message);
+    }
     Ok(())
 }

@@ -62,8 +62,8 @@ fn plan_csv_path_plans_with_exact_and_paper() {
 #[test]
 fn smooth_plan_verifies_its_trajectory() {
     let Some(out) = run("smooth_plan") else { return };
-    assert!(out.contains("all solved true"), "{out}");
-    assert!(out.contains("verified: limits ok true"), "{out}");
+    assert!(out.contains("verified: ok true"), "{out}");
+    assert!(!out.contains("failed:"), "{out}");
 }
 
 #[test]

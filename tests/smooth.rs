@@ -1,5 +1,6 @@
-//! Known-answer problems for the smoother (Drake style), assembly against a dense reference, and
-//! seeded stress tests on switching plans built from FK/IK of smooth joint trajectories.
+//! The blend's window program: known-answer problems (Drake style), assembly against a dense
+//! reference, jerk-limited windows against Ruckig's time-optimal motions, the working-set method
+//! against the whole program, and the linear-solver backends.
 //!
 //! Case count and seed come from the environment (`IKPATH_CASES`, `IKPATH_SEED`).
 
@@ -11,11 +12,7 @@ use ikpath::error::Error;
 use ikpath::kinematics::{fk, ik, Branch, Pose};
 use ikpath::robot::{JointLimit, Joints, LimitSet, Robot};
 use ikpath::smooth::problem::{assemble, to_dense, SampleKind, WindowLimits, WindowProblem, WindowSample};
-use ikpath::smooth::{
-    reconfigurations, smooth, solve_window, write_csv, LinearSolver, SampleRole, SmoothResult, SmoothSettings, Status,
-};
-use ikpath::timing::Timing;
-use ikpath::tol;
+use ikpath::smooth::{solve_window, LinearSolver, SmoothSettings, Status};
 use proptest::prelude::*;
 
 mod common;
@@ -55,6 +52,7 @@ fn rest_to_rest(n: usize, h: f64, d: f64, velocity: Option<f64>) -> WindowProble
             position: [JointLimit::NONE; 6],
             velocity: velocity.map(|v| [v; 6]),
             acceleration: Some([1e3; 6]),
+            jerk: None,
         },
     }
 }
@@ -109,7 +107,7 @@ fn velocity_limited_rest_to_rest_touches_the_limit() {
         .map(|w| ((w[1][0] - w[0][0]) / h).abs())
         .fold(0.0, f64::max);
     assert!(
-        peak <= vmax * (1.0 + tol::SMOOTH_RATE_SLACK),
+        peak <= vmax * (1.0 + 1e-6),
         "peak {peak} > limit {vmax}"
     );
     assert!(peak >= vmax * (1.0 - 1e-4), "limit not active: peak {peak} < {vmax}");
@@ -173,6 +171,7 @@ fn assembly_matches_a_dense_reference() {
         position: robot.limits_for(LimitSet::Table1),
         velocity: robot.max_velocity().copied(),
         acceleration: robot.max_acceleration().copied(),
+        jerk: robot.max_jerk().copied(),
     };
     let settings = SmoothSettings {
         deviation_weight: 0.3,
@@ -340,354 +339,87 @@ fn assembly_matches_a_dense_reference() {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Plans built from smooth joint trajectories.
+// Jerk rows: no window is faster than Ruckig.
+//
+// With three equal pins at each end the window's samples are the control points of a cubic
+// B-spline that starts and ends at rest, whose velocity, acceleration and jerk are bounded by the
+// samples' first, second and third differences over h, h^2, h^3. A window that solves under
+// velocity, acceleration and jerk limits is therefore a jerk-limited rest-to-rest motion of
+// duration (n - 3) h (knot 1 to knot n - 2), which can never beat the time-optimal one: Ruckig's.
 // ---------------------------------------------------------------------------------------------
 
-/// Poses and joints of `q(t) = c + amp sin(w t + phase)`, `n` points `h` apart.
-fn smooth_reference(
-    robot: &Robot,
-    n: usize,
-    h: f64,
-    c: Joints,
-    amp: Joints,
-    phase: Joints,
-) -> (Vec<Pose>, Vec<Joints>) {
-    let joints: Vec<Joints> = (0..n)
-        .map(|k| std::array::from_fn(|i| c[i] + amp[i] * (k as f64 * h + phase[i]).sin()))
-        .collect();
-    let poses = joints.iter().map(|q| fk(robot, q).unwrap()).collect();
-    (poses, joints)
-}
-
-fn settings_for(n: usize, h: f64) -> SmoothSettings {
-    SmoothSettings {
-        timing: Timing {
-            duration: Some((n - 1) as f64 * h),
-            tool_speed: 0.1,
+fn jerk_window(n: usize, h: f64, d: Joints, v: f64, a: f64, j: f64) -> WindowProblem {
+    let pin = |q: Joints| WindowSample {
+        reference: q,
+        kind: SampleKind::Fixed,
+    };
+    let free = WindowSample {
+        reference: [0.0; 6],
+        kind: SampleKind::Free,
+    };
+    let mut samples = vec![pin([0.0; 6]); 3];
+    samples.extend(vec![free; n - 6]);
+    samples.extend(vec![pin(d); 3]);
+    WindowProblem {
+        h,
+        samples,
+        limits: WindowLimits {
+            position: [JointLimit::NONE; 6],
+            velocity: Some([v; 6]),
+            acceleration: Some([a; 6]),
+            jerk: Some([j; 6]),
         },
-        ..SmoothSettings::default()
-    }
-}
-
-/// The branch of `q` (the IK branch whose solution is `q`).
-fn branch_of(robot: &Robot, pose: &Pose, q: &Joints) -> Option<Branch> {
-    let sols = ik(robot, pose).unwrap();
-    sols.solutions
-        .iter()
-        .flatten()
-        .find(|s| s.q.iter().zip(q).all(|(a, b)| ikpath::robot::wrap(a - b).abs() < 1e-7))
-        .map(|s| s.branch)
-}
-
-#[test]
-fn quadratic_reference_through_a_null_window_is_unchanged() {
-    // A "reconfiguration" with no jump around a reference with zero third differences: the
-    // reference is the unique optimum (objective 0), so the smoother must return it.
-    let robot = Robot::akb_irv1();
-    let (n, h) = (60usize, 0.02);
-    let joints: Vec<Joints> = (0..n)
-        .map(|k| {
-            let t = k as f64 * h;
-            std::array::from_fn(|i| [0.1, 0.3, -0.2, 0.8, 0.5, 0.1][i] + 0.1 * t + 0.05 * t * t * (i as f64 - 2.0))
-        })
-        .collect();
-    let poses: Vec<Pose> = joints.iter().map(|q| fk(&robot, q).unwrap()).collect();
-    let labels = vec![Branch::PAPER[0]; n];
-    let r = smooth(
-        &robot,
-        LimitSet::Table1,
-        &poses,
-        &joints,
-        &labels,
-        &[31],
-        &settings_for(n, h),
-    )
-    .unwrap();
-    assert_eq!(r.summary.switches.len(), 1);
-    assert_eq!(r.summary.switches[0].status, Status::Solved);
-    assert_eq!(r.summary.switches[0].samples, 0);
-    assert_eq!(r.trajectory.samples.len(), n);
-    for (s, q) in r.trajectory.samples.iter().zip(&joints) {
-        for i in 0..6 {
-            assert!(
-                (s.q[i] - q[i]).abs() < 1e-6,
-                "{} joint {i}: {} vs {}",
-                s.time,
-                s.q[i],
-                q[i]
-            );
-        }
-    }
-    assert!(r.summary.verified.limits_ok);
-    // And with no reconfiguration at all, the output is the reference, bit for bit.
-    let r = smooth(
-        &robot,
-        LimitSet::Table1,
-        &poses,
-        &joints,
-        &labels,
-        &[],
-        &settings_for(n, h),
-    )
-    .unwrap();
-    assert!(r.trajectory.samples.iter().zip(&joints).all(|(s, q)| s.q == *q));
-}
-
-/// Checks a smoothing result against the plan it came from: verified limits, tool deviation,
-/// untouched samples outside the windows, the role / segment bookkeeping and the duration search.
-fn check_result(r: &SmoothResult, joints: &[Joints], at: &[usize], window: usize) {
-    let v = &r.summary.verified;
-    assert!(r.summary.all_solved, "{:?}", r.summary.switches);
-    assert!(v.velocity_ok && v.acceleration_ok && v.position_ok, "{v:?}");
-    assert!(
-        v.tool_deviation_ok,
-        "tool deviation {} m, {} rad",
-        v.max_tool_position_deviation_m, v.max_tool_orientation_deviation_rad
-    );
-    let samples = &r.trajectory.samples;
-    // Every point appears once, in order; reconfiguration samples sit between at - 1 and at.
-    let points: Vec<usize> = samples
-        .iter()
-        .filter_map(|s| match s.role {
-            SampleRole::Tracking { point } => Some(point),
-            _ => None,
-        })
-        .collect();
-    assert_eq!(points, (1..=joints.len()).collect::<Vec<_>>());
-    let added: usize = r.summary.switches.iter().map(|s| s.samples).sum();
-    assert_eq!(samples.len(), joints.len() + added);
-    // Samples farther than `window` points from every reconfiguration are the plan's own values.
-    for s in samples {
-        if let SampleRole::Tracking { point } = s.role {
-            let far = at.iter().all(|&a| point + window < a - 1 || point > a + window);
-            if far {
-                assert_eq!(s.q, joints[point - 1], "point {point} changed outside every window");
-            }
-        }
-    }
-    // Switch end points are the plan's joint vectors (the tool is on the path there).
-    for &a in at {
-        for p in [a - 1, a] {
-            let s = samples
-                .iter()
-                .find(|s| s.role == SampleRole::Tracking { point: p })
-                .unwrap();
-            assert!(s.q.iter().zip(&joints[p - 1]).all(|(x, y)| (x - y).abs() < 1e-7));
-        }
-    }
-    // Segments: even while tracking, 2j - 1 inside the j-th reconfiguration, non-decreasing.
-    assert!(samples.windows(2).all(|w| w[0].segment <= w[1].segment));
-    for s in samples {
-        if let SampleRole::Reconfiguration { at: a } = s.role {
-            let j = at.iter().position(|&x| x == a).unwrap() + 1;
-            assert_eq!(s.segment, 2 * j - 1);
-        }
-    }
-    for s in &r.summary.switches {
-        assert!(s.verified.limits_ok, "switch at {}: {:?}", s.at, s.verified);
-        // A window's maxima cannot exceed the whole trajectory's.
-        assert!((0..6).all(|i| s.verified.max_abs_acceleration[i] <= v.max_abs_acceleration[i]));
-        assert!(s.samples >= s.lower_bound_samples);
-        assert!((s.added_duration - s.samples as f64 * r.summary.h).abs() < 1e-12);
     }
 }
 
 #[test]
-fn wrist_flip_switch_is_smoothed_within_every_limit() {
-    let robot = Robot::akb_irv1();
-    let (n, h) = (80usize, 0.02);
-    let (poses, plan_a) = smooth_reference(
-        &robot,
-        n,
-        h,
-        [0.2, 0.3, -0.3, 1.1, 0.6, 0.2],
-        [0.1, 0.05, 0.05, 0.1, 0.1, 0.2],
-        [0.0, 1.0, 2.0, 0.5, 0.3, 0.0],
-    );
-    let a = branch_of(&robot, &poses[0], &plan_a[0]).unwrap();
-    let b = a.flipped();
-    let k_switch = 40usize; // 1-based arrival point
-    let mut joints = plan_a.clone();
-    let mut labels = vec![a; n];
-    for k in k_switch - 1..n {
-        let s = ik(&robot, &poses[k]).unwrap();
-        joints[k] = s.get(b).unwrap().q;
-        labels[k] = b;
-        assert!(robot.within_limits(&joints[k], LimitSet::Table1));
-    }
-    let at = reconfigurations(&labels, &joints, None);
-    assert_eq!(at, vec![k_switch]);
-    let settings = settings_for(n, h);
-    let r = smooth(&robot, LimitSet::Table1, &poses, &joints, &labels, &at, &settings).unwrap();
-    check_result(&r, &joints, &at, settings.window);
-    // The duration search is tight: one sample fewer does not solve.
-    let m = r.summary.switches[0].samples;
-    if m > r.summary.switches[0].lower_bound_samples {
-        let fewer = SmoothSettings {
-            max_reconfiguration_samples: m - 1,
-            ..settings.clone()
-        };
-        let r2 = smooth(&robot, LimitSet::Table1, &poses, &joints, &labels, &at, &fewer).unwrap();
-        assert!(!r2.summary.switches[0].status.is_solved());
-        assert!(!r2.summary.all_solved);
-    }
-    eprintln!(
-        "flip switch: {} samples, +{:.3} s, {} iterations; tool deviation {:.3e} m / {:.3e} rad",
-        m,
-        r.summary.switches[0].added_duration,
-        r.summary.switches[0].iterations,
-        r.summary.verified.max_tool_position_deviation_m,
-        r.summary.verified.max_tool_orientation_deviation_rad
-    );
-    // CSV: header, one row per sample, the documented columns.
-    let mut out = Vec::new();
-    write_csv(&r.trajectory, &mut out).unwrap();
-    let text = String::from_utf8(out).unwrap();
-    let lines: Vec<&str> = text.lines().collect();
-    assert_eq!(lines[0], "time,q1,q2,q3,q4,q5,q6,segment");
-    assert_eq!(lines.len(), r.trajectory.samples.len() + 1);
-    assert!(lines[1..].iter().all(|l| l.split(',').count() == 8));
-    let last: Vec<f64> = lines[lines.len() - 1].split(',').map(|v| v.parse().unwrap()).collect();
-    assert_eq!(last[7], 2.0);
-    assert_eq!(last[0], r.summary.duration);
-}
-
-#[test]
-fn two_close_switches_share_the_path_without_overlap() {
-    // Flip at point 30 and back at point 42: the windows (20 points each side) would overlap; the
-    // second may not reach back past the first's arrival point.
-    let robot = Robot::akb_irv1();
-    let (n, h) = (90usize, 0.02);
-    let (poses, plan_a) = smooth_reference(
-        &robot,
-        n,
-        h,
-        [0.2, 0.3, -0.3, 1.1, 0.6, 0.2],
-        [0.1, 0.05, 0.05, 0.1, 0.1, 0.2],
-        [0.0, 1.0, 2.0, 0.5, 0.3, 0.0],
-    );
-    let a = branch_of(&robot, &poses[0], &plan_a[0]).unwrap();
-    let mut joints = plan_a.clone();
-    let mut labels = vec![a; n];
-    for k in 29..41 {
-        joints[k] = ik(&robot, &poses[k]).unwrap().get(a.flipped()).unwrap().q;
-        labels[k] = a.flipped();
-    }
-    let at = reconfigurations(&labels, &joints, None);
-    assert_eq!(at, vec![30, 42]);
-    let settings = settings_for(n, h);
-    let r = smooth(&robot, LimitSet::Table1, &poses, &joints, &labels, &at, &settings).unwrap();
-    check_result(&r, &joints, &at, settings.window);
-    assert_eq!(r.trajectory.samples.last().unwrap().segment, 4);
-}
-
-#[test]
-fn random_switching_plans_hold_every_limit() {
-    let robot = Robot::akb_irv1();
-    let worst = std::cell::Cell::new((0.0f64, 0.0f64));
+fn jerk_limited_windows_never_beat_ruckig_and_hold_the_jerk_bound() {
+    use ikpath::trajectory::{rest_to_rest_duration, RateLimits};
     let strategy = (
-        prop::array::uniform6(-0.4f64..0.4),
-        prop::array::uniform6(0.0f64..0.15),
-        prop::array::uniform6(0.0f64..std::f64::consts::TAU),
-        any::<bool>(),
-        25usize..55,
+        prop::array::uniform6(-1.5f64..1.5),
+        0.5f64..3.0,
+        2.0f64..10.0,
+        20.0f64..200.0,
     );
-    runner(10)
-        .run(&strategy, |(offset, amp, phase, elbow, k_switch)| {
-            let (n, h) = (80usize, 0.02);
-            // Around a pose with the wrist bent (q5 away from 0) and q4 large enough for a flip.
-            let c = [
-                0.2 + offset[0],
-                0.3 + offset[1] * 0.5,
-                -0.3 + offset[2] * 0.5,
-                1.2 + offset[3] * 0.3,
-                0.7 + offset[4],
-                offset[5],
-            ];
-            let (poses, plan_a) = smooth_reference(&robot, n, h, c, amp, phase);
-            let limits = if elbow { LimitSet::Survey } else { LimitSet::Table1 };
-            prop_assume!(plan_a.iter().all(|q| robot.within_limits(q, limits)));
-            let Some(a) = branch_of(&robot, &poses[0], &plan_a[0]) else {
-                return Ok(());
+    let counts = std::cell::Cell::new((0usize, 0usize));
+    runner(40)
+        .run(&strategy, |(d, v, a, j)| {
+            let limits = RateLimits {
+                velocity: [v; 6],
+                acceleration: [a; 6],
+                jerk: Some([j; 6]),
             };
-            prop_assume!(plan_a
-                .iter()
-                .zip(&poses)
-                .all(|(q, p)| branch_of(&robot, p, q) == Some(a)));
-            let b = if elbow { Branch::ALL[a.index() ^ 1] } else { a.flipped() };
-            let mut joints = plan_a.clone();
-            let mut labels = vec![a; n];
-            for k in k_switch - 1..n {
-                let Some(s) = ik(&robot, &poses[k]).unwrap().get(b).copied() else {
-                    return Ok(());
-                };
-                prop_assume!(robot.within_limits(&s.q, limits));
-                joints[k] = s.q;
-                labels[k] = b;
+            let t_min = rest_to_rest_duration(&limits, &[0.0; 6], &d);
+            let h = 0.01;
+            // knot 1 to knot n - 2: (n - 3) steps
+            let steps_min = (t_min / h).ceil() as usize;
+            for (steps, expect_feasible) in [(steps_min.saturating_sub(2).max(3), false), (steps_min + steps_min / 5 + 6, true)] {
+                let w = jerk_window(steps + 3, h, d, v, a, j);
+                let sol = solve_window(&w, &SmoothSettings::default()).unwrap();
+                if steps as f64 * h < t_min {
+                    prop_assert!(!sol.status.is_solved(), "{} steps of {} s beat Ruckig's {} s", steps, h, t_min);
+                }
+                let (mut infeasible, mut feasible) = counts.get();
+                if let Some(q) = sol.joints.filter(|_| sol.status.is_solved()) {
+                    feasible += 1;
+                    for k in 0..q.len() - 3 {
+                        for i in 0..6 {
+                            let d3 = q[k + 3][i] - 3.0 * q[k + 2][i] + 3.0 * q[k + 1][i] - q[k][i];
+                            prop_assert!(d3.abs() / (h * h * h) <= j * (1.0 + 1e-6), "jerk {} > {}", d3.abs() / (h * h * h), j);
+                        }
+                    }
+                } else {
+                    infeasible += 1;
+                    prop_assert!(!expect_feasible, "{} steps (Ruckig {} s) did not solve: {:?}", steps, t_min, sol.status);
+                }
+                counts.set((infeasible, feasible));
             }
-            // The new branch must itself be a smooth reference (no same-label jumps).
-            let bound = ikpath::timing::continuity_bound(&robot, h).unwrap();
-            let at = reconfigurations(&labels, &joints, bound);
-            prop_assume!(at == vec![k_switch]);
-            let settings = settings_for(n, h);
-            let r = smooth(&robot, limits, &poses, &joints, &labels, &at, &settings).unwrap();
-            check_result(&r, &joints, &at, settings.window);
-            let v = &r.summary.verified;
-            let w = worst.get();
-            worst.set((
-                w.0.max(v.max_tool_position_deviation_m / settings.max_position_deviation),
-                w.1.max(v.max_tool_orientation_deviation_rad / settings.max_orientation_deviation),
-            ));
             Ok(())
         })
         .unwrap();
-    let w = worst.get();
-    eprintln!(
-        "worst true-FK deviation / bound: position {:.4}, orientation {:.4}",
-        w.0, w.1
-    );
-}
-
-#[test]
-fn hopeless_settings_give_a_status_not_a_panic() {
-    // A robot that can barely move: the reconfiguration never fits in the allowed samples.
-    let akb = Robot::akb_irv1();
-    let slow = Robot::new(
-        "slow",
-        "test",
-        *akb.dh(),
-        *akb.limits(),
-        ikpath::robot::Rates {
-            velocity: Some([1e-3; 6]),
-            acceleration: Some([1e-2; 6]),
-            jerk: None,
-        },
-    )
-    .unwrap();
-    let (n, h) = (40usize, 0.02);
-    let (poses, plan_a) = smooth_reference(&akb, n, h, [0.2, 0.3, -0.3, 1.1, 0.6, 0.2], [0.0; 6], [0.0; 6]);
-    let a = branch_of(&akb, &poses[0], &plan_a[0]).unwrap();
-    let mut joints = plan_a.clone();
-    let mut labels = vec![a; n];
-    for k in 20..n {
-        joints[k] = ik(&akb, &poses[k]).unwrap().get(a.flipped()).unwrap().q;
-        labels[k] = a.flipped();
-    }
-    let settings = SmoothSettings {
-        max_reconfiguration_samples: 30,
-        ..settings_for(n, h)
-    };
-    let r = smooth(&slow, LimitSet::Table1, &poses, &joints, &labels, &[21], &settings).unwrap();
-    let s = &r.summary.switches[0];
-    assert!(!s.status.is_solved(), "{s:?}");
-    assert_eq!(s.status, Status::Infeasible);
-    assert!(!r.summary.all_solved && !r.summary.verified.limits_ok);
-    assert_eq!(r.trajectory.samples.len(), n + s.samples);
-    // Bad calls are errors, not statuses.
-    assert!(smooth(&akb, LimitSet::Table1, &poses, &joints, &labels, &[1], &settings).is_err());
-    assert!(smooth(&akb, LimitSet::Table1, &poses, &joints[1..], &labels, &[], &settings).is_err());
-    let bad = SmoothSettings { window: 1, ..settings };
-    assert!(smooth(&akb, LimitSet::Table1, &poses, &joints, &labels, &[], &bad).is_err());
+    let (infeasible, feasible) = counts.get();
+    eprintln!("jerk windows: {feasible} solved, {infeasible} infeasible");
+    assert!(infeasible > 0 && feasible > 0);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -771,53 +503,37 @@ fn qdldl_and_faer_give_the_same_window_solution() {
     let h = total / (n - 1) as f64;
     let vmax = 0.75 * 1.875 * d / ((n - 5) as f64 * h);
     backends_agree(&rest_to_rest(n, h, d, Some(vmax)), &SmoothSettings::default());
-    // ... and a wrist-flip switch smoothed end to end (tool-deviation cones, every limit).
-    let robot = Robot::akb_irv1();
-    let (n, h) = (80usize, 0.02);
-    let (poses, plan_a) = smooth_reference(
-        &robot,
-        n,
-        h,
-        [0.2, 0.3, -0.3, 1.1, 0.6, 0.2],
-        [0.1, 0.05, 0.05, 0.1, 0.1, 0.2],
-        [0.0, 1.0, 2.0, 0.5, 0.3, 0.0],
-    );
-    let a = branch_of(&robot, &poses[0], &plan_a[0]).unwrap();
-    let mut joints = plan_a.clone();
-    let mut labels = vec![a; n];
-    for k in 39..n {
-        joints[k] = ik(&robot, &poses[k]).unwrap().get(a.flipped()).unwrap().q;
-        labels[k] = a.flipped();
-    }
-    let run = |b: LinearSolver| {
-        let mut s = settings_for(n, h);
-        s.solver.linear_solver = b;
-        smooth(&robot, LimitSet::Table1, &poses, &joints, &labels, &[40], &s).unwrap()
-    };
-    let (rq, rf) = (run(LinearSolver::Qdldl), run(LinearSolver::Faer));
-    let (sq, sf) = (&rq.summary.switches[0], &rf.summary.switches[0]);
-    assert_eq!((sq.status, sq.samples), (sf.status, sf.samples));
-    assert!(rq.summary.verified.limits_ok && rf.summary.verified.limits_ok);
-    let worst = rq
-        .trajectory
-        .samples
-        .iter()
-        .zip(&rf.trajectory.samples)
-        .flat_map(|(a, b)| (0..6).map(move |i| (a.q[i] - b.q[i]).abs()))
-        .fold(0.0, f64::max);
-    eprintln!(
-        "wrist flip, qdldl vs faer: {} samples each, max joint difference {worst:.3e} rad",
-        rq.trajectory.samples.len()
-    );
-    assert!(
-        worst <= SmoothSettings::default().solver.tol_gap_rel.sqrt() * std::f64::consts::PI,
-        "{worst:.3e}"
-    );
 }
 
 // ---------------------------------------------------------------------------------------------
 // The working-set method against the whole program.
 // ---------------------------------------------------------------------------------------------
+
+/// Poses and joints of `q(t) = c + amp sin(w t + phase)`, `n` points `h` apart.
+fn smooth_reference(
+    robot: &Robot,
+    n: usize,
+    h: f64,
+    c: Joints,
+    amp: Joints,
+    phase: Joints,
+) -> (Vec<Pose>, Vec<Joints>) {
+    let joints: Vec<Joints> = (0..n)
+        .map(|k| std::array::from_fn(|i| c[i] + amp[i] * (k as f64 * h + phase[i]).sin()))
+        .collect();
+    let poses = joints.iter().map(|q| fk(robot, q).unwrap()).collect();
+    (poses, joints)
+}
+
+/// The branch of `q` (the IK branch whose solution is `q`).
+fn branch_of(robot: &Robot, pose: &Pose, q: &Joints) -> Option<Branch> {
+    let sols = ik(robot, pose).unwrap();
+    sols.solutions
+        .iter()
+        .flatten()
+        .find(|s| s.q.iter().zip(q).all(|(a, b)| ikpath::robot::wrap(a - b).abs() < 1e-7))
+        .map(|s| s.branch)
+}
 
 /// On random wrist-flip windows (random smooth plan, window length, reconfiguration samples and
 /// rate limits scaled from loose to infeasible): the working-set solve and the whole-program solve
@@ -896,6 +612,7 @@ fn working_set_matches_the_whole_program() {
                     position: robot.limits_for(limits),
                     velocity: scale(robot.max_velocity()),
                     acceleration: scale(robot.max_acceleration()),
+                    jerk: scale(robot.max_jerk()),
                 },
             };
             let on = SmoothSettings::default();
@@ -960,6 +677,7 @@ fn all_pinned_window_is_solved_without_a_solver() {
             position: [JointLimit::NONE; 6],
             velocity: Some([1.0; 6]),
             acceleration: Some([1.0; 6]),
+            jerk: Some([1.0; 6]),
         },
     };
     let sol = solve_window(&w, &SmoothSettings::default()).unwrap();
@@ -996,6 +714,7 @@ fn window_with_an_empty_working_set_is_solved_in_closed_form() {
             position: [JointLimit::NONE; 6],
             velocity: None,
             acceleration: None,
+            jerk: None,
         },
     };
     let on = SmoothSettings::default();

@@ -247,7 +247,12 @@ pub struct Reconfiguration {
     pub method: Method,
     /// Duration of the rest-to-rest joint motion between the two joint vectors (Ruckig's), seconds.
     pub rest_to_rest_duration: f64,
-    /// Seconds the kept method saves against stop-move-resume (0 for [`Method::Stop`]).
+    /// Seconds stop-move-resume needs over the stretch the kept method covers: the rest-to-rest
+    /// motion for [`Method::Stop`]; for [`Method::Blend`], its window's stretch (braking to rest on
+    /// the old segment, the rest-to-rest motion, accelerating on the new one).
+    pub stop_time: f64,
+    /// Seconds the kept method saves against stop-move-resume (0 for [`Method::Stop`]; the blend's
+    /// window takes `stop_time - saved`, which includes its time off the path, `end - start`).
     pub saved: f64,
 }
 
@@ -679,7 +684,7 @@ pub fn build(
         if k < at.len() {
             let m = &motions[k];
             stop_duration += m.duration();
-            let (start, end, method, saved);
+            let (start, end, method, saved, stop_time);
             match blend {
                 Some(b) => {
                     let b = Arc::new(b.clone());
@@ -687,6 +692,7 @@ pub fn build(
                     start = window_start + b.depart;
                     end = window_start + b.arrive;
                     saved = b.saved;
+                    stop_time = b.duration + b.saved;
                     method = Method::Blend;
                     for (segment, from, to) in [
                         (SegmentId::Track(k + 1), 0.0, b.depart),
@@ -710,6 +716,7 @@ pub fn build(
                     start = clock;
                     end = clock + m.duration();
                     saved = 0.0;
+                    stop_time = m.duration();
                     method = Method::Stop;
                     pieces.push(Piece {
                         segment: SegmentId::Reconf(k + 1),
@@ -729,6 +736,7 @@ pub fn build(
                 end,
                 method,
                 rest_to_rest_duration: m.duration(),
+                stop_time,
                 saved,
             });
         }
