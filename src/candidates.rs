@@ -466,10 +466,7 @@ impl Availability {
     pub fn read_json(file: impl AsRef<std::path::Path>) -> Result<Availability> {
         let file = file.as_ref();
         let origin = file.display().to_string();
-        let text = std::fs::read_to_string(file).map_err(|cause| Error::Io {
-            path: origin.clone(),
-            cause,
-        })?;
+        let text = crate::fsio::read_text(file)?;
         Availability::parse_json(&text, &origin)
     }
 

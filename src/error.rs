@@ -12,7 +12,7 @@ use thiserror::Error;
 #[non_exhaustive]
 pub enum Error {
     /// An input number is NaN or infinite.
-    #[error("{what}[{index}] is not finite ({value})")]
+    #[error("{}[{index}] is not finite ({value})", clip(what, 60))]
     NonFinite {
         /// What the number is (for example `"pose.position"`, `"joints"`).
         what: String,
@@ -22,7 +22,10 @@ pub enum Error {
         value: f64,
     },
     /// A robot description lies outside the class the analytic solver supports.
-    #[error("joint {joint}: DH {field} = {value} is not supported (the analytic solver needs {expected})")]
+    #[error(
+        "joint {joint}: DH {field} = {value} is not supported (the analytic solver needs {})",
+        clip(expected, 150)
+    )]
     UnsupportedStructure {
         /// 1-based joint (DH row) number.
         joint: usize,
@@ -45,8 +48,9 @@ pub enum Error {
     },
     /// A robot name is neither a preset nor a readable file.
     #[error(
-        "unknown robot preset '{}' (presets: {known}); a robot file path must end in .toml",
-        one_line(name)
+        "unknown robot preset '{}' (presets: {}); a robot file path must end in .toml",
+        clip(name, 60),
+        clip(known, 100)
     )]
     UnknownPreset {
         /// The name given.
@@ -55,7 +59,7 @@ pub enum Error {
         known: String,
     },
     /// A robot file could not be parsed or validated.
-    #[error("{}: {}", one_line(path), one_line(message))]
+    #[error("{}: {}", clip(path, 100), clip(message, 190))]
     RobotFile {
         /// The file.
         path: String,
@@ -63,7 +67,7 @@ pub enum Error {
         message: String,
     },
     /// A path file (CSV or JSON) is malformed.
-    #[error("{}:{line}:{column}: {}", one_line(path), one_line(message))]
+    #[error("{}:{line}:{column}: {}", clip(path, 100), clip(message, 170))]
     PathFile {
         /// The file.
         path: String,
@@ -75,7 +79,7 @@ pub enum Error {
         message: String,
     },
     /// Any other input file (availability JSON, scenario TOML, plan file, shard file) is malformed.
-    #[error("{}: {}", one_line(path), one_line(message))]
+    #[error("{}: {}", clip(path, 100), clip(message, 190))]
     InputFile {
         /// The file.
         path: String,
@@ -83,7 +87,7 @@ pub enum Error {
         message: String,
     },
     /// A setting is out of its domain.
-    #[error("invalid setting {} = {}: {}", one_line(field), one_line(value), one_line(reason))]
+    #[error("invalid setting {} = {}: {}", clip(field, 50), clip(value, 60), clip(reason, 160))]
     InvalidSetting {
         /// The field name, as written in settings and on the command line.
         field: String,
@@ -93,7 +97,7 @@ pub enum Error {
         reason: String,
     },
     /// A file could not be read or written.
-    #[error("{}: {cause}", one_line(path))]
+    #[error("{}: {}", clip(path, 100), clip(&cause.to_string(), 190))]
     Io {
         /// The file.
         path: String,
@@ -151,4 +155,35 @@ pub fn one_line(s: &str) -> std::borrow::Cow<'_, str> {
     } else {
         s.into()
     }
+}
+
+/// `s` on one line ([`one_line`]) and at most `max` characters: a longer text keeps its first two
+/// thirds and its end, joined by `...`, so that a message quoting an 18 MB value or a line of
+/// zeros still fits a terminal line and still starts with the file, line and field it names
+/// ([`crate::limits::MAX_MESSAGE_CHARS`] bounds a whole message).
+///
+/// # Example
+/// ```
+/// use ikpath::error::clip;
+/// assert_eq!(clip("short", 10), "short");
+/// let long = "0".repeat(1000);
+/// let c = clip(&long, 40);
+/// assert_eq!(c.chars().count(), 40);
+/// assert!(c.contains("..."));
+/// assert_eq!(clip("a\nb", 10), "a\\nb");
+/// ```
+pub fn clip(s: &str, max: usize) -> std::borrow::Cow<'_, str> {
+    let s = one_line(s);
+    let n = s.chars().count();
+    if n <= max {
+        return s;
+    }
+    const DOTS: &str = "...";
+    let keep = max.saturating_sub(DOTS.len());
+    let head = keep * 2 / 3;
+    let tail = keep - head;
+    let mut out: String = s.chars().take(head).collect();
+    out.push_str(DOTS);
+    out.extend(s.chars().skip(n - tail));
+    out.into()
 }

@@ -7,7 +7,9 @@
 pub mod baselines;
 pub mod candidates;
 pub mod error;
+pub mod fsio;
 pub mod kinematics;
+pub mod limits;
 pub mod path;
 pub mod plan;
 pub mod report;

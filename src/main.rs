@@ -10,7 +10,12 @@ fn main() -> ExitCode {
         // The reader of stdout went away (`ikpath ... | head`): not a failure, nothing to report.
         Err(e) if cli::output::is_broken_pipe(&e) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("ikpath: error: {e:#}");
+            // One line, at most limits::MAX_MESSAGE_CHARS characters, whatever the input held.
+            let message = format!("{e:#}");
+            eprintln!(
+                "ikpath: error: {}",
+                ikpath::error::clip(&message, ikpath::limits::MAX_MESSAGE_CHARS - "ikpath: error: ".len())
+            );
             ExitCode::from(2)
         }
     }

@@ -403,10 +403,7 @@ impl Robot {
     /// ```
     pub fn from_file(path: impl AsRef<Path>) -> Result<Robot> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|cause| Error::Io {
-            path: path.display().to_string(),
-            cause,
-        })?;
+        let text = crate::fsio::read_text(path)?;
         Robot::from_toml_str(&text, &path.display().to_string())
     }
 

@@ -77,8 +77,6 @@ pub const SURVEY_CULL_MARGIN: f64 = 1e-9;
 /// this admits matrices read from files with about seven significant digits.
 pub const ROTATION_ORTHONORMAL: f64 = 1e-6;
 
-/// The most path points any input may ask for (availability files, scenario files, `--points`).
-/// Not a tolerance but a resource bound: `10^7` points is about 240 MB of empty availability lists
-/// and minutes of IK, far beyond the paper's `n = 1000`; above it a file's number is almost surely a
-/// typo, and an allocation of that size would abort the process instead of reporting the field.
-pub const MAX_POINTS: usize = 10_000_000;
+/// The resource caps ([`crate::limits`]) are re-exported here, so that every named bound of ikpath is
+/// found from this module.
+pub use crate::limits::*;

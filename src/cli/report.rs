@@ -30,9 +30,9 @@ pub struct ReproduceArgs {
 pub struct RunArgs {
     /// A scenario file (TOML, see `experiments/`).
     file: PathBuf,
-    /// The report folder.
-    #[arg(long, default_value = "report")]
-    out: PathBuf,
+    /// The report folder (default `runs/<file name without .toml>`; never `reproduce`'s `report/`).
+    #[arg(long)]
+    out: Option<PathBuf>,
     /// Cut random suites to their `quick_count`.
     #[arg(long)]
     quick: bool,
@@ -68,8 +68,12 @@ pub fn reproduce(a: ReproduceArgs) -> Result<ExitCode> {
 
 /// `ikpath run FILE`.
 pub fn run(a: RunArgs) -> Result<ExitCode> {
+    let out = a.out.unwrap_or_else(|| {
+        let stem = a.file.file_stem().map_or_else(|| "run".into(), |s| s.to_os_string());
+        PathBuf::from("runs").join(stem)
+    });
     let settings = ReproduceSettings {
-        out: a.out.clone(),
+        out: out.clone(),
         quick: a.quick,
         survey: false,
         commit: commit(),
@@ -79,7 +83,7 @@ pub fn run(a: RunArgs) -> Result<ExitCode> {
     eprintln!(
         "ikpath: wrote {} files; the report is {}",
         files.len(),
-        a.out.join("REPORT.md").display()
+        out.join("REPORT.md").display()
     );
     Ok(ExitCode::SUCCESS)
 }

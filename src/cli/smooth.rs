@@ -9,7 +9,7 @@
 use std::path::{Path as FsPath, PathBuf};
 use std::process::ExitCode;
 
-use anyhow::{bail, Context, Result};
+use anyhow::{bail, Result};
 use clap::Args;
 use serde::Serialize;
 
@@ -113,7 +113,7 @@ struct PlanFile {
 /// Reads a plan file and rebuilds its choice on `av` (see the module docs).
 fn read_plan(file: &FsPath, av: &Availability, settings: &PlanSettings) -> Result<Plan> {
     let f = file.display();
-    let text = std::fs::read_to_string(file).with_context(|| format!("{f}: cannot read"))?;
+    let text = ikpath::fsio::read_text(file)?;
     let pf: PlanFile = serde_json::from_str(&text).map_err(|e| {
         anyhow::anyhow!(
             "{f}: line {} column {}: not a plan (ikpath plan --json): {e}",
@@ -191,6 +191,14 @@ fn runs_text(runs: &[Run]) -> String {
 
 /// `ikpath smooth`.
 pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
+    if let Some(out) = &a.out {
+        let robot_file = std::path::Path::new(&a.path.robot);
+        let inputs: Vec<&FsPath> = [a.path.path.as_deref(), a.plan.as_deref(), Some(robot_file)]
+            .into_iter()
+            .flatten()
+            .collect();
+        ikpath::fsio::check_not_input("--out", out, &inputs)?;
+    }
     let robot = a.path.load_robot()?;
     let path = a.path.load_path()?;
     let mut settings = SmoothSettings::default();
@@ -245,8 +253,7 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
     }
     let r = smooth_plan(&robot, a.path.limits, path.poses(), &p, &av, &settings)?;
     if let Some(file) = &a.out {
-        let f = std::fs::File::create(file).with_context(|| format!("{}: cannot create", file.display()))?;
-        write_csv(&r.trajectory, std::io::BufWriter::new(f)).with_context(|| format!("{}", file.display()))?;
+        ikpath::fsio::write_atomic(file, |w| write_csv(&r.trajectory, w).map_err(std::io::Error::other))?;
     }
     let s = r.summary;
     let switches: Vec<SwitchOut> = s

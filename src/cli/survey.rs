@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
 
-use anyhow::{bail, Context, Result};
+use anyhow::{bail, Result};
 use clap::{Args, Subcommand};
 use serde::Serialize;
 
@@ -172,10 +172,16 @@ fn run_survey(kind: SurveyKind, r: RunArgs) -> Result<ExitCode> {
 }
 
 fn run_merge(m: MergeArgs) -> Result<ExitCode> {
+    let inputs: Vec<&std::path::Path> = m.files.iter().map(PathBuf::as_path).collect();
+    for (flag, out) in [("--out", &m.out.out), ("--csv", &m.out.csv)] {
+        if let Some(out) = out {
+            ikpath::fsio::check_not_input(flag, out, &inputs)?;
+        }
+    }
     let robot = Robot::load(&m.robot)?;
     let mut parts = Vec::new();
     for f in &m.files {
-        let text = std::fs::read_to_string(f).with_context(|| format!("{}: cannot read", f.display()))?;
+        let text = ikpath::fsio::read_text(f)?;
         parts.push(SurveyResult::from_json_str(&text, &f.display().to_string())?);
     }
     let result = merge(&parts)?;
@@ -227,12 +233,11 @@ fn finish(robot: &Robot, result: &SurveyResult, elapsed: Option<f64>, o: &Output
     let mut files = Vec::new();
     if let Some(p) = &o.out {
         let text = serde_json::to_string(result)?;
-        std::fs::write(p, text + "\n").with_context(|| format!("{}: cannot write", p.display()))?;
+        ikpath::fsio::write_file(p, (text + "\n").as_bytes())?;
         files.push(p.display().to_string());
     }
     if let Some(p) = &o.csv {
-        let f = std::fs::File::create(p).with_context(|| format!("{}: cannot create", p.display()))?;
-        result.write_csv(std::io::BufWriter::new(f))?;
+        ikpath::fsio::write_atomic(p, |w| result.write_csv(w).map_err(std::io::Error::other))?;
         files.push(p.display().to_string());
     }
     if let Some(dir) = &o.svg {

@@ -212,10 +212,7 @@ pub fn to_json(path: &ToolPath) -> String {
 pub fn read(file: impl AsRef<FsPath>) -> Result<ToolPath> {
     let file = file.as_ref();
     let origin = file.display().to_string();
-    let text = std::fs::read_to_string(file).map_err(|cause| Error::Io {
-        path: origin.clone(),
-        cause,
-    })?;
+    let text = crate::fsio::read_text(file)?;
     if is_json(file) {
         parse_json(&text, &origin)
     } else {
@@ -223,17 +220,15 @@ pub fn read(file: impl AsRef<FsPath>) -> Result<ToolPath> {
     }
 }
 
-/// Writes a path file: JSON when the name ends in `.json`, CSV otherwise.
+/// Writes a path file: JSON when the name ends in `.json`, CSV otherwise; atomically
+/// ([`crate::fsio::write_file`]: a failure leaves an existing file as it was).
 ///
 /// # Errors
 /// [`Error::Io`] when the file cannot be written.
 pub fn write(path: &ToolPath, file: impl AsRef<FsPath>) -> Result<()> {
     let file = file.as_ref();
     let text = if is_json(file) { to_json(path) } else { to_csv(path) };
-    std::fs::write(file, text).map_err(|cause| Error::Io {
-        path: file.display().to_string(),
-        cause,
-    })
+    crate::fsio::write_file(file, text.as_bytes())
 }
 
 fn is_json(file: &FsPath) -> bool {

@@ -96,15 +96,27 @@ pub fn run_all(scenarios: &[Scenario], settings: &RunSettings) -> Result<Vec<Sce
 /// The whole job: every scenario of `settings.experiments` (or the quick ones), the surveys, the
 /// report in `settings.out`. Returns the files written.
 ///
+/// The report folder is built beside `settings.out` and swapped in whole
+/// ([`crate::fsio::replace_dir`]): after a failure or an interrupt `settings.out` holds the previous
+/// report or the new one, never a mix. It is marked as `reproduce`'s
+/// ([`crate::fsio::MANIFEST`]); a folder holding another command's report (`ikpath run`) or files
+/// ikpath did not write is refused before anything runs.
+///
 /// # Errors
-/// A scenario file's error (naming the file and key), an I/O error writing the report.
+/// A scenario file's error (naming the file and key), an I/O error writing the report;
+/// [`crate::Error::InvalidSetting`] (field `--out`) for an output folder that another command wrote,
+/// that ikpath did not write, or that holds the scenario folder or a file a scenario reads.
 ///
 /// # Complexity
 /// Dominated by the full survey (~27 000 positions x 27 000 orientations, culled and cut short) and
 /// the smoothing of every feasible plan.
 pub fn reproduce(settings: &ReproduceSettings) -> Result<Vec<PathBuf>> {
     let start = Instant::now();
+    check_inputs(&settings.out, std::slice::from_ref(&settings.experiments))?;
+    check_out(&settings.out, REPRODUCE)?;
     let mut scenarios = Scenario::load_dir(&settings.experiments)?;
+    let inputs: Vec<PathBuf> = scenarios.iter().flat_map(scenario_inputs).collect();
+    check_inputs(&settings.out, &inputs)?;
     if settings.quick {
         scenarios.retain(|s| s.quick);
     }
@@ -119,27 +131,56 @@ pub fn reproduce(settings: &ReproduceSettings) -> Result<Vec<PathBuf>> {
         ..RunSettings::default()
     };
     let results = run_all(&scenarios, &run)?;
-    write(&settings.out, &robot, survey.as_ref(), &results, settings, start)
+    write(REPRODUCE, &robot, survey.as_ref(), &results, settings, start)
 }
 
-/// One scenario file into a report folder (no surveys).
+/// The command names in the report folders' manifests.
+const REPRODUCE: &str = "reproduce";
+const RUN: &str = "run";
+
+/// Refuses, before any work, an output folder the command may not replace.
+fn check_out(out: &FsPath, command: &str) -> Result<()> {
+    // The same check runs again at the swap; here it saves a run whose output would be refused.
+    crate::fsio::replace_dir_check(out, command, "--out")
+}
+
+/// The files a scenario reads besides itself.
+fn scenario_inputs(s: &Scenario) -> Vec<PathBuf> {
+    let mut v = vec![s.file.clone()];
+    match &s.source {
+        super::scenario::PathSource::File(f) | super::scenario::PathSource::Availability(f) => v.push(f.clone()),
+        _ => {}
+    }
+    v
+}
+
+fn check_inputs(out: &FsPath, inputs: &[PathBuf]) -> Result<()> {
+    let refs: Vec<&FsPath> = inputs.iter().map(PathBuf::as_path).collect();
+    crate::fsio::check_dir_holds_no_input("--out", out, &refs)
+}
+
+/// One scenario file into a report folder (no surveys), swapped in whole as in [`reproduce`] and
+/// marked as `run`'s: it never replaces `reproduce`'s report.
 ///
 /// # Errors
 /// As [`reproduce`].
 pub fn run_file(file: &FsPath, settings: &ReproduceSettings) -> Result<Vec<PathBuf>> {
     let start = Instant::now();
+    check_inputs(&settings.out, &[file.to_path_buf()])?;
+    check_out(&settings.out, RUN)?;
     let scenario = Scenario::from_file(file)?;
+    check_inputs(&settings.out, &scenario_inputs(&scenario))?;
     let run = RunSettings {
         quick: settings.quick,
         ..RunSettings::default()
     };
     let robot = scenario.robot.clone();
     let results = vec![run_scenario(&scenario, &run)?];
-    write(&settings.out, &robot, None, &results, settings, start)
+    write(RUN, &robot, None, &results, settings, start)
 }
 
 fn write(
-    out: &FsPath,
+    command: &str,
     robot: &Robot,
     survey: Option<&SurveyBundle>,
     results: &[ScenarioResult],
@@ -153,5 +194,14 @@ fn write(
         os: format!("{} {}", std::env::consts::OS, std::env::consts::ARCH),
         total_s: start.elapsed().as_secs_f64(),
     };
-    write_report(out, robot, survey, results, &env, settings.quick)
+    let out = &settings.out;
+    let files = crate::fsio::replace_dir(out, command, "--out", |dir| {
+        write_report(dir, robot, survey, results, &env, settings.quick).map(|files| {
+            files
+                .iter()
+                .map(|f| out.join(f.strip_prefix(dir).unwrap_or(f)))
+                .collect::<Vec<_>>()
+        })
+    })?;
+    Ok(files)
 }

@@ -197,10 +197,7 @@ impl Scenario {
     /// ```
     pub fn from_file(path: impl AsRef<FsPath>) -> Result<Scenario> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|cause| Error::Io {
-            path: path.display().to_string(),
-            cause,
-        })?;
+        let text = crate::fsio::read_text(path)?;
         Scenario::from_toml_str(&text, path)
     }
 

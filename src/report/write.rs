@@ -61,10 +61,9 @@ impl Writer {
                 cause,
             })?;
         }
-        std::fs::write(&p, content).map_err(|cause| Error::Io {
-            path: p.display().to_string(),
-            cause,
-        })?;
+        // Each file atomically; no fsync each: `reproduce` and `run` build the folder beside the
+        // target and swap it in whole (`fsio::replace_dir`).
+        crate::fsio::write_file_unsynced(&p, content.as_bytes())?;
         self.files.push(p);
         Ok(())
     }
@@ -119,7 +118,10 @@ fn switches_text(plan: &Plan) -> String {
         .join(", ")
 }
 
-/// Writes the whole report into `out` and returns the files written, in order.
+/// Writes the whole report into `out` and returns the files written, in order. Each file is
+/// written atomically, but the folder is filled file by file: [`super::reproduce::reproduce`] and
+/// [`super::reproduce::run_file`] call this on a fresh folder that they then swap in whole
+/// ([`crate::fsio::replace_dir`]).
 ///
 /// # Errors
 /// [`Error::Io`] when a file cannot be written; [`Error::InvalidSetting`] if a figure cannot be drawn.

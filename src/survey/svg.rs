@@ -13,7 +13,8 @@ use super::result::SurveyResult;
 use crate::error::{Error, Result};
 use crate::kinematics::Branch;
 
-/// Writes one SVG per (limit set, branch) into `dir` (created if missing), named
+/// Writes one SVG per (limit set, branch) into `dir` (created if missing), each atomically
+/// ([`crate::fsio::write_file`]), named
 /// `<kind>-<set>-<label>.svg` (for example `full-survey-1.svg`), and returns their paths in the order
 /// written (sets `none, survey, table1`, then branches `1..4, 1f..4f`).
 ///
@@ -52,10 +53,7 @@ pub fn write_svgs(result: &SurveyResult, dir: &Path) -> Result<Vec<PathBuf>> {
                     result.set_counts(set).and_then(|c| c.branches.get(b)).unwrap_or(0)
                 ),
             );
-            std::fs::write(&path, text).map_err(|cause| Error::Io {
-                path: path.display().to_string(),
-                cause,
-            })?;
+            crate::fsio::write_file(&path, text.as_bytes())?;
             out.push(path);
         }
     }

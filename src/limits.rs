@@ -1,0 +1,88 @@
+//! Every resource cap of ikpath, named and documented in one place (re-exported by [`crate::tol`]).
+//!
+//! A cap is not a tolerance but a bound on what one input may make ikpath allocate or compute. Each
+//! is checked *before* the allocation it bounds, with checked arithmetic, so that a number in a file
+//! or on the command line that is far too large is an error naming its field instead of an aborted
+//! allocation, a wrapped integer or a run that never ends. The values are far above every real use
+//! (the paper's paths have 20 and 1000 points, its surveys 27 000 grid points) and far below what a
+//! 2-core, 24 GB machine can hold.
+
+/// The most path points any input may ask for (path files, availability files, scenario files,
+/// `--points`). `10^7` points is about 240 MB of empty availability lists and about a minute of IK,
+/// far beyond the paper's `n = 1000`; above it a file's number is almost surely a typo.
+pub const MAX_POINTS: usize = 10_000_000;
+
+/// The most IK candidates at one path point, over every source of candidates together: the 8
+/// branches times the `2pi` copies the joint limits allow, times any other per-point samples a
+/// planner adds. A generator multiplies its factors with checked arithmetic and compares the
+/// product with this cap before it generates anything (see [`check_candidates_per_point`]).
+///
+/// The exact planner's work per path step is the square of the candidates: 1024 candidates are
+/// about 10^6 edge costs per step (a millisecond), 128 times the 8 branches, which leaves room
+/// for real arms (a joint with `+-360` degrees has 2 or 3 copies) and per-point samples. A robot
+/// with `+-1000` degrees on every joint (6^6 copies x 8 branches = 373 248 per point) would make
+/// one path point cost minutes; it is refused when it is loaded, naming the joint.
+pub const MAX_CANDIDATES_PER_POINT: u64 = 1024;
+
+/// The most candidates one availability table may hold over all its points together: `2^25`
+/// candidates are 2 GiB (a candidate with joint values is 64 bytes), a twelfth of this machine
+/// class's memory; 10^6 points with all 8 branches hold 8 x 10^6. Checked before the table is
+/// allocated for published and random availability (from the runs' lengths and the point count)
+/// and point by point while it is computed from IK.
+pub const MAX_CANDIDATES: u64 = 1 << 25;
+
+/// The most paths (or availability tables) in one random suite of a scenario file. Each entry of
+/// a suite keeps every strategy's metrics for the report; `10^5` entries are a few hundred MB at
+/// most, and far more than a comparison needs to be significant.
+pub const MAX_SUITE_COUNT: u64 = 100_000;
+
+/// The most points a random suite may compute over all its paths (`count x points`): about `10^8`
+/// IK calls and plans, a few minutes on this machine class. A suite of 10^9 tables of 10 points
+/// would otherwise allocate one result per table up front.
+pub const MAX_SUITE_POINTS: u64 = 100_000_000;
+
+/// The most grid points of a survey (`nx * ny * nz`), and so the most shards (a shard holds at
+/// least one grid point, so `N <= grid points` too). Grid indices are `u64`, and the per-point
+/// bits of a whole survey are at most 12 bytes a point.
+pub const MAX_GRID_POINTS: u64 = u32::MAX as u64;
+
+/// The most orientations of a full survey's orientation grid (`nroll * npitch * nyaw`), so that
+/// the product of three sample counts from the command line cannot overflow.
+pub const MAX_ORIENTATIONS: u64 = u32::MAX as u64;
+
+/// The largest input file ikpath reads, bytes (path, availability, scenario, robot, plan and shard
+/// files). A CSV path of [`MAX_POINTS`] points at about 64 bytes a row is 640 MB; the cap is above
+/// it and bounds the memory one read can take. Streams that are not regular files (`/dev/zero`, a
+/// pipe) are read with the same cap, and refused at their first NUL byte or invalid UTF-8.
+pub const MAX_INPUT_BYTES: u64 = 1 << 30;
+
+/// The longest error message ikpath prints, characters (one line). Values quoted from inputs are
+/// shortened in the middle ([`crate::error::clip`]) so that the message still names the file, line
+/// and field at its start.
+pub const MAX_MESSAGE_CHARS: usize = 300;
+
+/// Checks a per-point candidate count against [`MAX_CANDIDATES_PER_POINT`]. `factors` are the
+/// multiplied counts (for example 8 branches, then each joint's `2pi` copies); `what` says where they
+/// come from, for the message.
+///
+/// # Errors
+/// [`crate::Error::InvalidSetting`] (field `candidates per point`) when the product, computed with
+/// checked arithmetic, exceeds the cap.
+///
+/// # Example
+/// ```
+/// use ikpath::limits::check_candidates_per_point;
+/// assert_eq!(check_candidates_per_point(&[8, 2, 3], "branches x copies").unwrap(), 48);
+/// assert!(check_candidates_per_point(&[8, 6, 6, 6, 6, 6, 6], "branches x copies").is_err());
+/// ```
+pub fn check_candidates_per_point(factors: &[u64], what: &str) -> crate::Result<u64> {
+    let product = factors.iter().try_fold(1u64, |acc, &f| acc.checked_mul(f));
+    match product {
+        Some(p) if p <= MAX_CANDIDATES_PER_POINT => Ok(p),
+        _ => Err(crate::Error::InvalidSetting {
+            field: "candidates per point".into(),
+            value: product.map_or_else(|| "more than 2^64".to_string(), |p| p.to_string()),
+            reason: format!("{what}: at most {MAX_CANDIDATES_PER_POINT} (limits::MAX_CANDIDATES_PER_POINT)"),
+        }),
+    }
+}
