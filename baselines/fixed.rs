@@ -7,15 +7,15 @@ use crate::plan::{Problem, Strategy};
 /// One label for the whole path, as an expert-trained cell runs (the paper's Section 3 remarks
 /// that configuration 1 is "typically" chosen by expert experience; that is the default). Points
 /// where the label is not available are left uncovered, so the plan is then infeasible; within the
-/// label, `2pi` copies are picked by [`super::pick_in_label`].
+/// label, `2pi` copies are picked by the rule of [`crate::baselines`] (nearest continuation).
 ///
 /// # Example
 /// ```
 /// use ikpath::{baselines::Fixed, candidates::{Availability, Candidate, CandidateSet}, kinematics::Branch, plan::{plan, PlanSettings, Problem}};
-/// let c = |k: usize| Candidate { branch: Branch::PAPER[k], q: None };
+/// let c = |k: usize| Candidate::labelled(Branch::PAPER[k]);
 /// let a = Availability::new(CandidateSet::Paper4, vec![vec![c(0)], vec![c(1)], vec![c(0), c(1)]]).unwrap();
-/// let p = plan(&Fixed::default(), &Problem { availability: &a, settings: &PlanSettings::default() }).unwrap();
-/// assert_eq!(p.choice, vec![Some(0), None, Some(0)]);
+/// let p = plan(&Fixed::default(), &Problem::new(&a, &PlanSettings::default())).unwrap();
+/// assert_eq!(p.choice(), vec![Some(0), None, Some(0)]);
 /// assert!(!p.metrics.feasible);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

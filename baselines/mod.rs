@@ -1,7 +1,7 @@
 //! Baseline selection strategies, each implementing [`crate::plan::Strategy`] so that every report
 //! compares them with the exact planner by the same metrics ([`crate::plan::evaluate`]):
 //!
-//! - [`paper::Paper`]: the paper's pair-priority rule, Steps 1-4 (Section 4; SPEC section 5);
+//! - [`paper::Paper`]: the paper's pair-priority rule, Steps 1-4 (the paper's Section 4);
 //! - [`fixed::Fixed`]: one configuration for the whole path (what an expert-trained cell does);
 //! - [`nearest::Nearest`]: at each point the candidate nearest in joint space to the previous one
 //!   (what a seeded-IK controller such as MoveIt's Cartesian planner does).
@@ -11,10 +11,12 @@
 //! published data: its Table 5 availability runs (`table5.json`, readable with
 //! [`crate::Availability::read_json`]) and its reported selected sequences (`paper_sequences.json`).
 //!
-//! Within one label, when several candidates (`2pi` copies) are available at a point, every baseline
-//! picks deterministically: the one with least weighted joint travel
-//! ([`crate::plan::PlanSettings::travel`]) from the previous point's choice, and the first in order
-//! where there is no previous choice or no joint values ([`pick_in_label`]).
+//! Within one label, when several candidates are available at a point (`2pi` copies, and with a
+//! free tool axis the sampled tool angles), every baseline picks deterministically: the one with
+//! least weighted joint travel ([`crate::plan::PlanSettings::travel`]) from the previous point's
+//! choice, the nearest continuation; where there is no previous choice (the first point of a
+//! stretch) or no joint values, the one closest to the path's own orientation (least `|tool angle|`);
+//! ties go to the first in order (`pick_in_label` below).
 
 pub mod fixed;
 pub mod nearest;
@@ -24,27 +26,29 @@ pub use fixed::Fixed;
 pub use nearest::Nearest;
 pub use paper::Paper;
 
-use crate::candidates::Candidate;
+use crate::candidates::{Availability, Candidate};
 use crate::kinematics::Branch;
 use crate::plan::PlanSettings;
 
-/// Index of the candidate of `label` in `here` (one point's candidates) with least joint travel from
-/// `prev`; the first in order on ties, without a previous choice, or without joint values. `None`
-/// when `label` is not available here.
-///
-/// # Complexity
-/// `O(len(here))`.
+/// The paper's Table 5 (availability runs of its four configurations on Experiment 1, n = 1000), as
+/// published: the JSON of `baselines/data/table5.json`, compiled in.
+pub const TABLE5_JSON: &str = include_str!("data/table5.json");
+
+/// The paper's Table 5 as availability (labels only, no joint values).
 ///
 /// # Example
 /// ```
-/// use ikpath::{baselines::pick_in_label, candidates::Candidate, kinematics::Branch, plan::PlanSettings};
-/// let b = Branch::PAPER[0];
-/// let here = [Candidate { branch: b, q: Some([0.0; 6]) }, Candidate { branch: b, q: Some([6.0, 0.0, 0.0, 0.0, 0.0, 0.0]) }];
-/// let prev = Candidate { branch: b, q: Some([5.5, 0.0, 0.0, 0.0, 0.0, 0.0]) };
-/// assert_eq!(pick_in_label(&here, b, Some(&prev), &PlanSettings::default()), Some(1));
-/// assert_eq!(pick_in_label(&here, b, None, &PlanSettings::default()), Some(0));
+/// let a = ikpath::baselines::table5();
+/// assert_eq!((a.len(), a.has_joints()), (1000, false));
 /// ```
-pub fn pick_in_label(
+pub fn table5() -> Availability {
+    Availability::parse_json(TABLE5_JSON, "baselines/data/table5.json").expect("the shipped Table 5 parses")
+}
+
+/// Index of the candidate of `label` in `here` (one point's candidates) with least joint travel from
+/// `prev`; without a previous choice or without joint values, the one with least `|tool angle|`;
+/// the first in order on ties. `None` when `label` is not available here.
+pub(crate) fn pick_in_label(
     here: &[Candidate],
     label: Branch,
     prev: Option<&Candidate>,
@@ -57,7 +61,7 @@ pub fn pick_in_label(
         }
         let cost = match (prev.and_then(|p| p.q), c.q) {
             (Some(a), Some(b)) => settings.travel(&a, &b),
-            _ => 0.0,
+            _ => c.tool_angle.abs(),
         };
         if best.map_or(true, |(_, b)| cost < b) {
             best = Some((k, cost));
@@ -80,4 +84,46 @@ pub(crate) fn indices_for_labels(
         out.push(k);
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn b(l: &str) -> Branch {
+        Branch::from_label(l).expect("a valid label")
+    }
+
+    #[test]
+    fn pick_in_label_nearest_continuation_then_first() {
+        let one = b("1");
+        let here = [
+            Candidate::new(one, [0.0; 6]),
+            Candidate::new(one, [6.0, 0.0, 0.0, 0.0, 0.0, 0.0]),
+            Candidate::new(b("2"), [5.5, 0.0, 0.0, 0.0, 0.0, 0.0]),
+        ];
+        let prev = Candidate::new(one, [5.5, 0.0, 0.0, 0.0, 0.0, 0.0]);
+        let s = PlanSettings::default();
+        assert_eq!(pick_in_label(&here, one, Some(&prev), &s), Some(1));
+        assert_eq!(pick_in_label(&here, one, None, &s), Some(0));
+        assert_eq!(pick_in_label(&here, b("3"), None, &s), None);
+        // equal travel: the first in order
+        let tie = [Candidate::new(one, [1.0; 6]), Candidate::new(one, [-1.0; 6])];
+        assert_eq!(
+            pick_in_label(&tie, one, Some(&Candidate::new(one, [0.0; 6])), &s),
+            Some(0)
+        );
+    }
+
+    #[test]
+    fn pick_in_label_starts_nearest_the_paths_orientation() {
+        let one = b("1");
+        let at = |angle: f64| Candidate {
+            branch: one,
+            q: Some([angle; 6]),
+            tool_angle: angle,
+        };
+        let here = [at(-0.5), at(0.2), at(-0.2), at(1.0)];
+        assert_eq!(pick_in_label(&here, one, None, &PlanSettings::default()), Some(1));
+    }
 }

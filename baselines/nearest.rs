@@ -14,10 +14,10 @@ use crate::robot::Joints;
 /// # Example
 /// ```
 /// use ikpath::{baselines::Nearest, candidates::{Availability, Candidate, CandidateSet}, kinematics::Branch, plan::{plan, PlanSettings, Problem}};
-/// let c = |k: usize, q1: f64| Candidate { branch: Branch::PAPER[k], q: Some([q1, 0.0, 0.0, 0.0, 0.0, 0.0]) };
+/// let c = |k: usize, q1: f64| Candidate::new(Branch::PAPER[k], [q1, 0.0, 0.0, 0.0, 0.0, 0.0]);
 /// let a = Availability::new(CandidateSet::Paper4, vec![vec![c(0, 0.1), c(2, 3.0)], vec![c(0, 2.0), c(2, 2.9)]]).unwrap();
-/// let p = plan(&Nearest::default(), &Problem { availability: &a, settings: &PlanSettings::default() }).unwrap();
-/// assert_eq!(p.choice, vec![Some(0), Some(0)]); // 0.1 -> 2.0 beats 0.1 -> 2.9
+/// let p = plan(&Nearest::default(), &Problem::new(&a, &PlanSettings::default())).unwrap();
+/// assert_eq!(p.choice(), vec![Some(0), Some(0)]); // 0.1 -> 2.0 beats 0.1 -> 2.9
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Nearest {

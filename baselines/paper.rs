@@ -3,10 +3,13 @@
 //! The paper states the rule in four sentences and an 18-line pseudo-code; it leaves several
 //! choices open. Each reading ikpath takes is documented on the item that implements it:
 //! - the **pairs** with 8 candidates: [`Pair`];
-//! - **Step 2 counting** (what "the longest segments" means, and ties): [`priority_pair`];
+//! - **Step 2 counting** (what "the longest segments" means, and ties): `priority_pair` below;
 //! - **Step 3** ("switching points at the beginning and end of the determined segment", "reaches
-//!   furthest", fill from the other pair, tie-breaks): [`step3`];
-//! - **Step 4** (which "adjustment" reduces transitions, merge order): [`step4`].
+//!   furthest", fill from the other pair, tie-breaks): `step3` below;
+//! - **Step 4** (which "adjustment" reduces transitions, merge order): `step4` below.
+//!
+//! Each stage's result is public through [`Paper::trace`] ([`PaperTrace`]); the stages themselves
+//! are internal.
 //!
 //! # On the paper's Table 5 data
 //! Runs 1: `[532, 1000]`, 2: `[1, 457]`, 3: `[389, 873]`, 4: `[168, 436]` (n = 1000). Step 2: the
@@ -31,12 +34,12 @@ use crate::plan::{Problem, Strategy};
 /// The paper's pair-priority rule. Labels only: it never looks at joint values (so it behaves the
 /// same on computed and published availability) and ignores [`crate::plan::Criterion`]; it
 /// minimises nothing, it follows Steps 1-4. Within a label, `2pi` copies are picked by
-/// [`super::pick_in_label`].
+/// the rule of [`crate::baselines`] (nearest continuation).
 ///
 /// # Example
 /// ```
-/// let a = ikpath::Availability::read_json(concat!(env!("CARGO_MANIFEST_DIR"), "/baselines/data/table5.json")).unwrap();
-/// let p = ikpath::plan(&ikpath::baselines::Paper::default(), &ikpath::Problem { availability: &a, settings: &Default::default() }).unwrap();
+/// let a = ikpath::baselines::table5();
+/// let p = ikpath::plan(&ikpath::baselines::Paper::default(), &ikpath::Problem::new(&a, &Default::default())).unwrap();
 /// assert_eq!(p.metrics.label_switches, 2);
 /// assert_eq!(p.metrics.switches.iter().map(|s| s.at).collect::<Vec<_>>(), vec![458, 532]);
 /// ```
@@ -103,7 +106,7 @@ pub struct PaperTrace {
 ///
 /// # Complexity
 /// `O(n * k)` for `k` candidates per point.
-pub fn priority_pair(a: &Availability) -> (Pair, (usize, usize)) {
+pub(crate) fn priority_pair(a: &Availability) -> (Pair, (usize, usize)) {
     let count = |pair: Pair| {
         a.points()
             .iter()
@@ -155,7 +158,7 @@ fn reaches(a: &Availability) -> Vec<(Branch, Vec<Option<usize>>)> {
 ///
 /// # Complexity
 /// `O(n * k)`.
-pub fn step3(a: &Availability, priority: Pair) -> Vec<Option<Branch>> {
+pub(crate) fn step3(a: &Availability, priority: Pair) -> Vec<Option<Branch>> {
     let reach = reaches(a);
     let mut out = Vec::with_capacity(a.len());
     let mut current: Option<Branch> = None;
@@ -210,7 +213,7 @@ fn blocks(labels: &[Option<Branch>]) -> Vec<(Branch, usize, usize)> {
 ///
 /// # Complexity
 /// `O(B^2 * n)` in the worst case for `B` blocks from Step 3.
-pub fn step4(a: &Availability, mut labels: Vec<Option<Branch>>) -> Vec<Option<Branch>> {
+pub(crate) fn step4(a: &Availability, mut labels: Vec<Option<Branch>>) -> Vec<Option<Branch>> {
     let masks: Vec<(Branch, Vec<bool>)> = a.set().branches().iter().map(|&b| (b, a.mask(b))).collect();
     let covers =
         |l: Branch, first: usize, last: usize| masks.iter().any(|(b, m)| *b == l && m[first..=last].iter().all(|&x| x));
@@ -241,9 +244,8 @@ impl Paper {
     ///
     /// # Example
     /// ```
-    /// use ikpath::{baselines::paper::{Paper, Pair}, Availability};
-    /// let a = Availability::read_json(concat!(env!("CARGO_MANIFEST_DIR"), "/baselines/data/table5.json")).unwrap();
-    /// let t = Paper::default().trace(&a);
+    /// use ikpath::baselines::paper::{Paper, Pair};
+    /// let t = Paper::default().trace(&ikpath::baselines::table5());
     /// assert_eq!(t.priority, Pair::Front);
     /// assert_eq!(t.coverage, (926, 706));
     /// ```

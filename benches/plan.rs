@@ -23,6 +23,10 @@ use ikpath::plan::{graph::LayeredGraph, Exact, Problem};
 mod plan_instance;
 use plan_instance::{instance, settings};
 
+fn cert(p: &ikpath::Plan) -> &ikpath::plan::Certificate {
+    p.certificate.as_ref().expect("an exact plan carries its certificate")
+}
+
 fn sizes() -> (Vec<usize>, usize) {
     let big = std::env::var("IKPATH_BENCH_BIG").is_ok_and(|v| v == "1");
     (
@@ -36,14 +40,13 @@ fn plan(c: &mut Criterion) {
     let s = settings();
     for &n in &all {
         let a = instance(n);
-        let problem = Problem {
-            availability: &a,
-            settings: &s,
-        };
+        let problem = Problem::new(&a, &s);
         let sol = Exact::default().solve(&problem).expect("valid problem");
         eprintln!(
             "n = {n}: DP optimum (primary {}, secondary {:.9}), status {:?}",
-            sol.cost.primary, sol.cost.secondary, sol.status
+            cert(&sol).cost.primary,
+            cert(&sol).cost.secondary,
+            cert(&sol).status
         );
         let mut g = c.benchmark_group("plan/search");
         g.throughput(Throughput::Elements(n as u64));
@@ -61,7 +64,7 @@ fn plan(c: &mut Criterion) {
         let dj = graph.shortest_cost();
         assert_eq!(
             (dj.primary, dj.secondary.to_bits()),
-            (sol.cost.primary, sol.cost.secondary.to_bits()),
+            (cert(&sol).cost.primary, cert(&sol).cost.secondary.to_bits()),
             "DP and Dijkstra disagree at n = {n}"
         );
         let mut g = c.benchmark_group("plan/graph_build");

@@ -1,17 +1,15 @@
-//! Plan a path read from a CSV file, with the exact planner and the paper's rule.
+//! Plan a path read from a CSV file, with the exact planner and the paper's rule, and compare them.
 //!
 //! `cargo run --example plan_csv_path [FILE.csv]`. Writes the paper's Experiment 1 at 50 points as
-//! CSV (`x,y,z,roll,pitch,yaw`, metres and radians) to FILE (default: a file in the temporary folder), reads it
-//! back as a user's file would be read, computes availability under the survey limits and plans it
-//! with `exact` and `paper`. The witness: the exact plan's certified optimal cost (the dynamic
-//! programme's value) equals its measured switch count, and is never above the paper rule's.
+//! CSV (`x,y,z,roll,pitch,yaw`, metres and radians) to FILE (default: a file in the temporary
+//! folder), reads it back as a user's file would be read, and plans it in one call per strategy
+//! (survey limits, the paper's four configurations, label switches). The witness: the exact plan's
+//! certified optimal cost (the dynamic programme's value) equals its measured switch count, is never
+//! above the paper rule's, and FK of every planned joint vector reproduces its path pose.
 
-use ikpath::baselines::Paper;
-use ikpath::candidates::{Availability, CandidateSet};
 use ikpath::path::{experiments, io};
-use ikpath::plan::{plan, Criterion, Exact, PlanSettings, Problem};
-use ikpath::robot::{LimitSet, Robot};
-use ikpath::timing::Timing;
+use ikpath::plan::StrategyKind;
+use ikpath::{compare, fk, plan_path, CandidateSet, Criterion, LimitSet, PlanOptions, Robot};
 
 fn main() -> Result<(), ikpath::Error> {
     let file = match std::env::args().nth(1) {
@@ -23,43 +21,51 @@ fn main() -> Result<(), ikpath::Error> {
     let path = io::read(&file)?;
     println!("read {} points from {}", path.len(), file.display());
 
-    // 2. Availability of the paper's four configurations at every point, survey limits.
+    // 2. One call per strategy: availability, settings and the plan.
     let robot = Robot::akb_irv1();
-    let limits = LimitSet::Survey;
-    let availability = Availability::compute(&robot, &path, limits, CandidateSet::Paper4)?;
-    println!("uncovered runs: {:?}", availability.uncovered());
-
-    // 3. Plan settings from the robot: continuity bound from velocity limits x the time step.
-    let dt = Timing::default().time_step(&path)?;
-    let settings = PlanSettings::for_robot(&robot, limits, Criterion::Label, Some(dt))?;
-    let problem = Problem {
-        availability: &availability,
-        settings: &settings,
+    let options = PlanOptions {
+        limits: LimitSet::Survey,
+        candidates: CandidateSet::Paper4,
+        criterion: Criterion::Label,
+        ..PlanOptions::default()
     };
+    let exact = plan_path(&robot, &path, &options)?;
+    let paper = plan_path(
+        &robot,
+        &path,
+        &PlanOptions {
+            strategy: StrategyKind::Paper,
+            ..options.clone()
+        },
+    )?;
 
-    // 4. The exact planner (with its optimality certificate) and the paper's pair-priority rule.
-    let exact = Exact::default().solve(&problem)?;
-    let paper = plan(&Paper::default(), &problem)?;
-    for p in [&exact.plan, &paper] {
+    // 3. Per point: label and joints; per plan: blocks; and the comparison table.
+    for p in [&exact, &paper] {
         let blocks: Vec<String> = p
             .metrics
             .blocks
             .iter()
-            .map(|b| format!("{}:{}-{}", b.label.label(), b.first, b.last))
+            .map(|b| format!("{}:{}-{}", b.label, b.first, b.last))
             .collect();
-        println!(
-            "{:<6} feasible {:<5} label switches {}  blocks {}",
-            p.strategy,
-            p.metrics.feasible,
-            p.metrics.label_switches,
-            blocks.join(" ")
-        );
+        println!("{:<6} blocks {}", p.strategy, blocks.join(" "));
     }
+    println!("{}", compare(&[exact.clone(), paper.clone()]));
+    let mut worst = 0.0f64;
+    for i in 0..exact.len() {
+        if let (Some(q), Some(pose)) = (exact.joints(i), exact.pose(i, &path)) {
+            worst = worst.max(fk(&robot, &q)?.distance(&pose).0);
+        }
+    }
+    let cert = exact
+        .certificate
+        .as_ref()
+        .expect("the exact planner certifies its plan");
     println!(
-        "exact status {:?}, certified optimal cost: {} switches, joint travel {:.4} rad",
-        exact.status, exact.cost.primary, exact.cost.secondary
+        "exact status {:?}, certified optimal cost: {} switches, joint travel {:.4} rad; worst FK residual {worst:.1e} m",
+        cert.status, cert.cost.primary, cert.cost.secondary
     );
-    assert_eq!(exact.cost.primary as usize, exact.plan.metrics.label_switches);
-    assert!(exact.plan.metrics.label_switches <= paper.metrics.label_switches);
+    assert_eq!(cert.cost.primary as usize, exact.metrics.label_switches);
+    assert!(exact.metrics.label_switches <= paper.metrics.label_switches);
+    assert!(worst < ikpath::tol::FK_POSITION);
     Ok(())
 }

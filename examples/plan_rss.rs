@@ -37,22 +37,18 @@ fn main() {
     let mut sol = None;
     for _ in 0..3 {
         let t = Instant::now();
-        let s = Exact::default()
-            .solve(&Problem {
-                availability: &a,
-                settings: &s,
-            })
-            .expect("valid problem");
+        let s = Exact::default().solve(&Problem::new(&a, &s)).expect("valid problem");
         best = best.min(t.elapsed().as_secs_f64());
         sol = Some(s);
     }
     let sol = sol.expect("ran three times");
+    let cert = sol.certificate.as_ref().expect("the exact planner certifies its plan");
     println!(
         "exact (best of 3): {:.6} s, cost (primary {}, secondary {:.6}), status {:?}; {}",
         best,
-        sol.cost.primary,
-        sol.cost.secondary,
-        sol.status,
+        cert.cost.primary,
+        cert.cost.secondary,
+        cert.status,
         vm_hwm()
     );
     if graph {
@@ -72,7 +68,7 @@ fn main() {
             t.elapsed().as_secs_f64(),
             c.primary,
             c.secondary,
-            c == sol.cost,
+            c == cert.cost,
             vm_hwm()
         );
     }

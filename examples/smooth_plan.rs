@@ -6,38 +6,40 @@
 //! inside its limits, velocities and accelerations within the robot's rates, the tool on the path at
 //! every tracking sample, checked by FK on the final samples, not taken from the solver).
 
-use ikpath::candidates::{Availability, CandidateSet};
 use ikpath::path::experiments;
-use ikpath::plan::{Criterion, Exact, PlanSettings, Problem};
-use ikpath::robot::{LimitSet, Robot};
 use ikpath::smooth::{smooth_plan, SmoothSettings};
+use ikpath::{plan_path, LimitSet, PlanOptions, Robot};
 
 fn main() -> Result<(), ikpath::Error> {
     let robot = Robot::akb_irv1();
     let limits = LimitSet::Survey;
     let path = experiments::experiment(1, 20)?;
-    let availability = Availability::compute(&robot, &path, limits, CandidateSet::All8)?;
 
-    // Plan with the reconfiguration criterion: label switches and same-label joint jumps both count.
+    // Plan with the reconfiguration criterion (the default): label switches and same-label joint
+    // jumps both count; the continuity bound comes from the same timing the smoother uses.
     let smoothing = SmoothSettings::default();
-    let dt = smoothing.timing.time_step(&path)?;
-    let settings = PlanSettings::for_robot(&robot, limits, Criterion::Reconfiguration, Some(dt))?;
-    let exact = Exact::default().solve(&Problem {
-        availability: &availability,
-        settings: &settings,
-    })?;
+    let options = PlanOptions {
+        limits,
+        timing: smoothing.timing,
+        ..PlanOptions::default()
+    };
+    let exact = plan_path(&robot, &path, &options)?;
+    let cert = exact
+        .certificate
+        .as_ref()
+        .expect("the exact planner certifies its plan");
     println!(
         "exact plan: status {:?}, {} reconfiguration(s), certified cost {}",
-        exact.status,
-        exact.plan.metrics.reconfigurations.unwrap_or_default(),
-        exact.cost.primary
+        cert.status,
+        exact.metrics.reconfigurations.unwrap_or_default(),
+        cert.cost.primary
     );
-    if !exact.plan.metrics.feasible {
+    if !exact.metrics.feasible {
         println!("the path has uncovered points: nothing to smooth");
         return Ok(());
     }
 
-    let r = smooth_plan(&robot, limits, path.poses(), &exact.plan, &availability, &smoothing)?;
+    let r = smooth_plan(&robot, limits, path.poses(), &exact, &smoothing)?;
     let s = &r.summary;
     for (k, sw) in s.switches.iter().enumerate() {
         println!(

@@ -41,12 +41,45 @@ impl CandidateSet {
 }
 
 /// One available candidate at one point.
+///
+/// # Example
+/// ```
+/// use ikpath::{candidates::Candidate, kinematics::Branch};
+/// let c = Candidate::new(Branch::ALL[0], [0.0; 6]);
+/// assert_eq!((c.q, c.tool_angle), (Some([0.0; 6]), 0.0));
+/// assert_eq!(Candidate::labelled(Branch::ALL[1]).q, None);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Candidate {
     /// Its IK branch (the label).
     pub branch: Branch,
     /// Joint values (radians), or `None` for published availability that gives only labels.
     pub q: Option<Joints>,
+    /// Rotation about the tool z axis (radians) of the pose this candidate reaches, relative to the
+    /// path's pose: the candidate's joints give `pose * Rz(tool_angle)`. 0 unless the path declares
+    /// the tool axis free.
+    #[serde(default)]
+    pub tool_angle: f64,
+}
+
+impl Candidate {
+    /// A candidate with joint values at the path's own orientation (tool angle 0).
+    pub fn new(branch: Branch, q: Joints) -> Candidate {
+        Candidate {
+            branch,
+            q: Some(q),
+            tool_angle: 0.0,
+        }
+    }
+
+    /// A candidate known only by its label (published availability: no joint values).
+    pub fn labelled(branch: Branch) -> Candidate {
+        Candidate {
+            branch,
+            q: None,
+            tool_angle: 0.0,
+        }
+    }
 }
 
 /// An inclusive run of path points, 1-based: `[first, last]`.
@@ -163,7 +196,7 @@ impl Availability {
     /// ```
     /// use ikpath::candidates::{Availability, Candidate, CandidateSet};
     /// use ikpath::kinematics::Branch;
-    /// let c = Candidate { branch: Branch::PAPER[0], q: None };
+    /// let c = Candidate::labelled(Branch::PAPER[0]);
     /// let a = Availability::new(CandidateSet::Paper4, vec![vec![c], vec![], vec![c]]).unwrap();
     /// assert_eq!(a.uncovered().len(), 1);
     /// ```
@@ -222,7 +255,7 @@ impl Availability {
                 }
                 for p in &mut points[r.first - 1..r.last] {
                     if !p.iter().any(|c: &Candidate| c.branch == branch) {
-                        p.push(Candidate { branch, q: None });
+                        p.push(Candidate::labelled(branch));
                     }
                 }
             }
@@ -301,19 +334,22 @@ pub struct AvailabilityRecord {
 }
 
 impl Availability {
-    /// Availability of every candidate at every point of `path` for `robot` under `limits` (SPEC
-    /// section 4): branch `b` is available at point `i` when IK of pose `i` has branch `b` and its
-    /// joint vector is inside the limits. With [`CandidateSet::Paper4`] each of the four
-    /// configurations contributes its one IK solution if it is inside the limits; with
-    /// [`CandidateSet::All8`] every branch contributes its solution and its `2pi` copies inside the
-    /// limits ([`crate::kinematics::expand_copies`]), in that function's order.
+    /// Availability of every candidate at every point of `path` for `robot` under `limits`: branch
+    /// `b` is available at point `i` when IK of pose `i` has branch `b` and its joint vector is inside
+    /// the limits. With [`CandidateSet::Paper4`] each of the four configurations contributes its one
+    /// IK solution if it is inside the limits; with [`CandidateSet::All8`] every branch contributes
+    /// its solution and its `2pi` copies inside the limits ([`crate::kinematics::expand_copies`]), in
+    /// that function's order. When the path declares its tool axis free ([`ToolPath::tool_axis`]),
+    /// see [`Availability::compute_with`].
+    ///
+    /// [`ToolPath::tool_axis`]: crate::path::ToolPath::tool_axis
     ///
     /// # Errors
-    /// None in practice for a validated [`crate::path::ToolPath`] (its poses are finite); the errors of
-    /// [`crate::kinematics::ik`] are passed on.
+    /// As [`Availability::compute_with`].
     ///
     /// # Complexity
-    /// `O(n)`: one IK per point, at most `8 * 3^k` candidates per point.
+    /// `O(n)`: one IK per point (per tool-angle sample), at most `8 * 3^k` candidates per point and
+    /// sample.
     ///
     /// # Example
     /// ```
@@ -331,24 +367,110 @@ impl Availability {
         limits: crate::robot::LimitSet,
         set: CandidateSet,
     ) -> Result<Availability> {
+        Availability::compute_with(robot, path, limits, set, path.tool_axis().as_ref())
+    }
+
+    /// [`Availability::compute`] with an explicit tool axis: `None` plans the path's poses as given;
+    /// a free axis ([`crate::tool_axis::ToolAxis`]) adds, per point, the candidates of every sampled
+    /// pose `pose_i * Rz(theta_k)` ([`crate::tool_axis::rotated`]), each with its
+    /// [`Candidate::tool_angle`]. Candidates at a point are ordered by branch index, then angle
+    /// (ascending), then copy order, so per point there are up to branches x angle samples x copies.
+    ///
+    /// # Errors
+    /// [`Error::InvalidSetting`] for an invalid tool axis ([`crate::tool_axis::ToolAxis::validate`]),
+    /// or when the candidates would exceed [`crate::tol::MAX_CANDIDATES`] in total (checked before
+    /// they are computed from the worst case of one candidate per branch and sample, and again as
+    /// copies are added); the errors of [`crate::kinematics::ik`] are passed on (none in practice
+    /// for a validated path).
+    ///
+    /// # Complexity
+    /// `O(n s)` IK calls for `s` angle samples; memory `O(total candidates)`, about 72 bytes each.
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::{candidates::{Availability, CandidateSet}, robot::{Robot, LimitSet}, tool_axis::ToolAxis};
+    /// let (r, path) = (Robot::akb_irv1(), ikpath::path::experiments::experiment(1, 20).unwrap());
+    /// let fixed = Availability::compute_with(&r, &path, LimitSet::Survey, CandidateSet::All8, None).unwrap();
+    /// let axis = ToolAxis { step_deg: 30.0, range_deg: None };
+    /// let free = Availability::compute_with(&r, &path, LimitSet::Survey, CandidateSet::All8, Some(&axis)).unwrap();
+    /// // the fixed orientation is the sample at angle 0
+    /// for (f, g) in fixed.points().iter().zip(free.points()) {
+    ///     assert!(f.iter().all(|c| g.contains(c)));
+    /// }
+    /// ```
+    pub fn compute_with(
+        robot: &crate::robot::Robot,
+        path: &crate::path::ToolPath,
+        limits: crate::robot::LimitSet,
+        set: CandidateSet,
+        tool_axis: Option<&crate::tool_axis::ToolAxis>,
+    ) -> Result<Availability> {
+        let angles = match tool_axis {
+            Some(t) => t.samples()?,
+            None => vec![0.0],
+        };
+        let too_many = |count: usize| Error::InvalidSetting {
+            field: "candidates".into(),
+            value: count.to_string(),
+            reason: format!(
+                "more than {} candidates in total (tol::MAX_CANDIDATES): use fewer points, a coarser tool-axis step \
+                 or a narrower tool-axis range",
+                crate::tol::MAX_CANDIDATES
+            ),
+        };
+        let worst = path.len().saturating_mul(angles.len()).saturating_mul(set.size());
+        if worst > crate::tol::MAX_CANDIDATES {
+            return Err(too_many(worst));
+        }
+        let turns: Vec<_> = angles
+            .iter()
+            .map(|&a| nalgebra::Rotation3::from_axis_angle(&nalgebra::Vector3::z_axis(), a))
+            .collect();
+        let mut total = 0usize;
         let mut points = Vec::with_capacity(path.len());
+        let mut sols = Vec::with_capacity(angles.len());
         for pose in path.poses() {
-            let sols = crate::kinematics::ik(robot, pose)?;
+            sols.clear();
+            for (&angle, turn) in angles.iter().zip(&turns) {
+                let turned = if angle == 0.0 {
+                    *pose
+                } else {
+                    crate::kinematics::Pose {
+                        position: pose.position,
+                        rotation: pose.rotation * turn,
+                    }
+                };
+                sols.push(crate::kinematics::ik(robot, &turned)?);
+            }
             let mut here = Vec::new();
             for &branch in set.branches() {
-                let Some(s) = sols.get(branch) else { continue };
-                match set {
-                    CandidateSet::Paper4 => {
-                        if robot.within_limits(&s.q, limits) {
-                            here.push(Candidate { branch, q: Some(s.q) });
+                for (s, &tool_angle) in sols.iter().zip(&angles) {
+                    let Some(s) = s.get(branch) else { continue };
+                    match set {
+                        CandidateSet::Paper4 => {
+                            if robot.within_limits(&s.q, limits) {
+                                here.push(Candidate {
+                                    branch,
+                                    q: Some(s.q),
+                                    tool_angle,
+                                });
+                            }
                         }
-                    }
-                    CandidateSet::All8 => {
-                        for q in crate::kinematics::expand_copies(robot, limits, &s.q) {
-                            here.push(Candidate { branch, q: Some(q) });
+                        CandidateSet::All8 => {
+                            for q in crate::kinematics::expand_copies(robot, limits, &s.q) {
+                                here.push(Candidate {
+                                    branch,
+                                    q: Some(q),
+                                    tool_angle,
+                                });
+                            }
                         }
                     }
                 }
+            }
+            total += here.len();
+            if total > crate::tol::MAX_CANDIDATES {
+                return Err(too_many(total));
             }
             points.push(here);
         }
@@ -361,7 +483,7 @@ impl Availability {
     /// # Example
     /// ```
     /// use ikpath::candidates::{Availability, AvailabilityRecord, CandidateSet, Candidate};
-    /// let c = Candidate { branch: ikpath::Branch::PAPER[1], q: None };
+    /// let c = Candidate::labelled(ikpath::Branch::PAPER[1]);
     /// let a = Availability::new(CandidateSet::Paper4, vec![vec![c], vec![]]).unwrap();
     /// let r = a.to_record();
     /// assert_eq!(r.points, 2);
@@ -527,7 +649,7 @@ impl Availability {
             let last = (gap.last - 1 + rng.below(reach + 1)).min(points - 1);
             for p in &mut table[first..=last] {
                 if !p.iter().any(|c: &Candidate| c.branch == branch) {
-                    p.push(Candidate { branch, q: None });
+                    p.push(Candidate::labelled(branch));
                     p.sort_by_key(|c| c.branch);
                 }
             }
@@ -568,7 +690,7 @@ impl Availability {
                 let first = rng.below(points + 1 - len.min(points));
                 for p in &mut table[first..(first + len).min(points)] {
                     if !p.iter().any(|c: &Candidate| c.branch == branch) {
-                        p.push(Candidate { branch, q: None });
+                        p.push(Candidate::labelled(branch));
                     }
                 }
             }

@@ -16,10 +16,11 @@ pub mod smooth;
 pub mod survey;
 pub mod timing;
 pub mod tol;
+pub mod tool_axis;
 
 pub use candidates::{Availability, Candidate, CandidateSet, Run};
 pub use error::{Error, Result};
 pub use kinematics::{fk, ik, Branch, IkSolution, IkSolutions, Pose};
 pub use path::ToolPath;
-pub use plan::{plan, Criterion, Plan, PlanSettings, Problem, Strategy};
+pub use plan::{compare, plan, plan_path, Criterion, Plan, PlanOptions, PlanSettings, Problem, Strategy};
 pub use robot::{Joints, LimitSet, Robot};

@@ -82,3 +82,15 @@ pub const ROTATION_ORTHONORMAL: f64 = 1e-6;
 /// and minutes of IK, far beyond the paper's `n = 1000`; above it a file's number is almost surely a
 /// typo, and an allocation of that size would abort the process instead of reporting the field.
 pub const MAX_POINTS: usize = 10_000_000;
+
+/// The most candidates (summed over all points) one availability may hold: a resource bound, not
+/// a tolerance. A candidate takes about 72 bytes, so this is about 7 GB; it exists so that a
+/// request such as 10^6 points x a 0.1 degree tool-axis step is refused with the field named instead
+/// of aborting on allocation. 10^4 points x 288 candidates (8 branches x 36 tool angles) is 2.9 x
+/// 10^6, far inside it.
+pub const MAX_CANDIDATES: usize = 100_000_000;
+
+/// Relative tolerance within which two plans' joint travels count as a tie when plans are compared
+/// ([`crate::plan::compare`]): the same joints summed in different orders differ by a few ulps per
+/// term.
+pub const COMPARE_TRAVEL: f64 = 1e-9;

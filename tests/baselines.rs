@@ -3,8 +3,8 @@
 
 use std::collections::BTreeMap;
 
-use ikpath::baselines::paper::{priority_pair, Pair, Paper};
-use ikpath::baselines::{pick_in_label, Fixed, Nearest};
+use ikpath::baselines::paper::{Pair, Paper};
+use ikpath::baselines::{Fixed, Nearest};
 use ikpath::candidates::{Availability, Candidate, CandidateSet, Run};
 use ikpath::kinematics::Branch;
 use ikpath::path::random::{random_path, RandomPathSettings};
@@ -36,14 +36,7 @@ fn table(n: usize, runs: &[(&str, &[(usize, usize)])]) -> Availability {
 }
 
 fn run(s: &dyn Strategy, a: &Availability) -> Plan {
-    plan(
-        s,
-        &Problem {
-            availability: a,
-            settings: &PlanSettings::default(),
-        },
-    )
-    .unwrap()
+    plan(s, &Problem::new(a, &PlanSettings::default())).unwrap()
 }
 
 fn blocks(p: &Plan) -> Vec<(String, usize, usize)> {
@@ -92,7 +85,8 @@ fn table5_file_is_the_papers_table() {
 #[test]
 fn paper_rule_on_table5() {
     let a = table5();
-    let (pair, coverage) = priority_pair(&a);
+    let t = Paper::default().trace(&a);
+    let (pair, coverage) = (t.priority, t.coverage);
     // Front covers 1..=457 and 532..=1000: 457 + 469; rear 168..=873: 706 (the paper: 925 and 705).
     assert_eq!((pair, coverage), (Pair::Front, (457 + 469, 873 - 168 + 1)));
     let p = run(&Paper::default(), &a);
@@ -220,6 +214,7 @@ fn fixed_and_nearest_basics() {
     let c = |l: &str, q1: f64| Candidate {
         branch: b(l),
         q: Some([q1, 0.0, 0.0, 0.0, 0.0, 0.0]),
+        tool_angle: 0.0,
     };
     let a = Availability::new(
         CandidateSet::Paper4,
@@ -233,7 +228,7 @@ fn fixed_and_nearest_basics() {
     .unwrap();
     // fixed 1: points 2 and 3 uncovered (3 has nothing at all, 2 has no 1).
     let f = run(&Fixed::default(), &a);
-    assert_eq!(f.choice, vec![Some(0), None, None, Some(0)]);
+    assert_eq!(f.choice(), vec![Some(0), None, None, Some(0)]);
     // fixed 3: point 3 only.
     assert_eq!(
         run(&Fixed { label: b("3") }, &a).metrics.uncovered,
@@ -241,7 +236,7 @@ fn fixed_and_nearest_basics() {
     );
     // nearest from home 0: 1 at point 1; only 3 at point 2; restart from home after the gap: 1 (2.0 < 3.0).
     let n = run(&Nearest::default(), &a);
-    assert_eq!(n.choice, vec![Some(0), Some(0), None, Some(0)]);
+    assert_eq!(n.choice(), vec![Some(0), Some(0), None, Some(0)]);
     // From home 3.0 it starts at 3 and, after the gap, picks 3 again.
     let n3 = run(
         &Nearest {
@@ -249,28 +244,15 @@ fn fixed_and_nearest_basics() {
         },
         &a,
     );
-    assert_eq!(n3.choice, vec![Some(1), Some(0), None, Some(1)]);
+    assert_eq!(n3.choice(), vec![Some(1), Some(0), None, Some(1)]);
     // fixed with a flipped label on the 4-candidate set is a malformed call.
-    let e = plan(
-        &Fixed { label: b("1f") },
-        &Problem {
-            availability: &a,
-            settings: &PlanSettings::default(),
-        },
-    );
+    let e = plan(&Fixed { label: b("1f") }, &Problem::new(&a, &PlanSettings::default()));
     assert!(matches!(e, Err(Error::InvalidSetting { .. })));
 }
 
 #[test]
 fn nearest_needs_joint_values() {
-    let e = plan(
-        &Nearest::default(),
-        &Problem {
-            availability: &table5(),
-            settings: &PlanSettings::default(),
-        },
-    )
-    .unwrap_err();
+    let e = plan(&Nearest::default(), &Problem::new(&table5(), &PlanSettings::default())).unwrap_err();
     match e {
         Error::InvalidSetting { reason, .. } => assert!(reason.contains("joint values")),
         other => panic!("{other:?}"),
@@ -284,6 +266,7 @@ fn copies_pick_least_travel() {
     let c = |q6: f64| Candidate {
         branch: b("1"),
         q: Some([0.0, 0.0, 0.0, 0.0, 0.0, q6]),
+        tool_angle: 0.0,
     };
     let a = Availability::new(
         CandidateSet::Paper4,
@@ -294,15 +277,13 @@ fn copies_pick_least_travel() {
         ],
     )
     .unwrap();
-    let s = PlanSettings::default();
-    assert_eq!(pick_in_label(&a.points()[0], b("1"), None, &s), Some(0));
     for strat in [&Paper::default() as &dyn Strategy, &Fixed::default()] {
         let p = run(strat, &a);
         // 3.0 -> 3.2 -> 2pi - 3.0 = 3.28: always the copy near the previous value.
-        assert_eq!(p.choice, vec![Some(0), Some(0), Some(0)]);
+        assert_eq!(p.choice(), vec![Some(0), Some(0), Some(0)]);
     }
     // nearest from home 0 picks the copy nearest 0 at point 1: 3.0 vs 3.28: 3.0 (index 0).
-    assert_eq!(run(&Nearest::default(), &a).choice[0], Some(0));
+    assert_eq!(run(&Nearest::default(), &a).choice()[0], Some(0));
 }
 
 /// Properties on seeded random tables: the paper rule uses only available candidates, leaves
@@ -321,7 +302,7 @@ fn paper_rule_properties_on_random_tables() {
                 };
                 let a = Availability::random(seed, n, set, max_runs).unwrap();
                 let p = run(&Paper::default(), &a);
-                for (i, c) in p.choice.iter().enumerate() {
+                for (i, c) in p.choice().iter().enumerate() {
                     match c {
                         Some(k) => prop_assert!(*k < a.points()[i].len()),
                         None => prop_assert!(a.points()[i].is_empty(), "coverable point {} left uncovered", i + 1),
@@ -332,7 +313,7 @@ fn paper_rule_properties_on_random_tables() {
                 prop_assert!(p.metrics.label_switches >= e.metrics.label_switches);
                 let back = Availability::from_record(&a.to_record()).unwrap();
                 prop_assert_eq!(&back, &a);
-                prop_assert_eq!(run(&Paper::default(), &back).choice, p.choice);
+                prop_assert_eq!(run(&Paper::default(), &back).choice(), p.choice());
                 // Step 4 never adds switches.
                 let t = Paper::default().trace(&a);
                 let switches = |v: &[Option<Branch>]| {
@@ -373,10 +354,7 @@ fn all_strategies_on_random_paths() {
                 wrap: PlanSettings::wrap_for(&robot, limits),
                 ..Default::default()
             };
-            let pr = Problem {
-                availability: &a,
-                settings: &settings,
-            };
+            let pr = Problem::new(&a, &settings);
             let exact = plan(&Exact::default(), &pr).unwrap();
             for k in StrategyKind::ALL {
                 let p = plan(k.build(&StrategyOptions::default()).as_ref(), &pr).unwrap();
@@ -390,9 +368,7 @@ fn all_strategies_on_random_paths() {
                 );
                 assert!(p.metrics.reconfigurations.is_some());
             }
-            let labels = |av: &Availability, p: &Plan| -> Vec<Option<Branch>> {
-                (0..av.len()).map(|i| p.candidate(av, i).map(|c| c.branch)).collect()
-            };
+            let labels = |_: &Availability, p: &Plan| -> Vec<Option<Branch>> { p.labels() };
             let published = Availability::from_record(&a.to_record()).unwrap();
             let p1 = run(&Paper::default(), &a);
             let p2 = run(&Paper::default(), &published);
@@ -511,24 +487,17 @@ fn copies_in_computed_availability() {
     assert!(copies > 0, "the wide q6 range gives copies");
     let s = PlanSettings::default();
     for strat in [&Paper::default() as &dyn Strategy, &Fixed { label: b("1") }] {
-        let p = plan(
-            strat,
-            &Problem {
-                availability: &a,
-                settings: &s,
-            },
-        )
-        .unwrap();
+        let p = plan(strat, &Problem::new(&a, &s)).unwrap();
         // Each pick is the least-travel copy of its label from the previous choice (first copy after
         // an uncovered point or at the start).
         for i in 0..a.len() {
-            let Some(c) = p.candidate(&a, i) else { continue };
-            match (i > 0).then(|| p.candidate(&a, i - 1)).flatten() {
-                None => assert_eq!(p.choice[i], a.points()[i].iter().position(|d| d.branch == c.branch)),
+            let Some(c) = p.point(i) else { continue };
+            match (i > 0).then(|| p.point(i - 1)).flatten() {
+                None => assert_eq!(p.choice()[i], a.points()[i].iter().position(|d| d.branch == c.label)),
                 Some(prev) => {
-                    let d = s.travel(&prev.q.unwrap(), &c.q.unwrap());
-                    for o in a.points()[i].iter().filter(|o| o.branch == c.branch) {
-                        assert!(d <= s.travel(&prev.q.unwrap(), &o.q.unwrap()));
+                    let d = s.travel(&prev.joints.unwrap(), &c.joints.unwrap());
+                    for o in a.points()[i].iter().filter(|o| o.branch == c.label) {
+                        assert!(d <= s.travel(&prev.joints.unwrap(), &o.q.unwrap()));
                     }
                 }
             }

@@ -12,8 +12,8 @@ use std::process::Command;
 use ikpath::candidates::{Availability, CandidateSet, Run};
 use ikpath::kinematics::{fk, Pose};
 use ikpath::path::{io, ToolPath};
-use ikpath::plan::exact::ExactStatus;
 use ikpath::plan::registry::{StrategyKind, StrategyOptions};
+use ikpath::plan::ExactStatus;
 use ikpath::plan::{plan, Criterion, Exact, PlanSettings, Problem};
 use ikpath::robot::{LimitSet, Robot};
 use ikpath::timing::Timing;
@@ -34,10 +34,7 @@ fn all_plans(robot: &Robot, path: &ToolPath, limits: LimitSet) -> (Availability,
     let av = Availability::compute(robot, path, limits, CandidateSet::Paper4).unwrap();
     let dt = Timing::default().time_step(path).unwrap();
     let settings = PlanSettings::for_robot(robot, limits, Criterion::Label, Some(dt)).unwrap();
-    let problem = Problem {
-        availability: &av,
-        settings: &settings,
-    };
+    let problem = Problem::new(&av, &settings);
     let plans = StrategyKind::ALL
         .iter()
         .map(|&k| (k, plan(&*k.build(&StrategyOptions::default()), &problem).unwrap()))
@@ -45,15 +42,11 @@ fn all_plans(robot: &Robot, path: &ToolPath, limits: LimitSet) -> (Availability,
     (av, plans)
 }
 
-fn exact_status(av: &Availability, robot: &Robot, limits: LimitSet, dt: f64) -> (ExactStatus, u64) {
+fn exact_status(av: &Availability, robot: &Robot, limits: LimitSet, dt: f64) -> (ExactStatus, f64) {
     let settings = PlanSettings::for_robot(robot, limits, Criterion::Label, Some(dt)).unwrap();
-    let s = Exact::default()
-        .solve(&Problem {
-            availability: av,
-            settings: &settings,
-        })
-        .unwrap();
-    (s.status, s.cost.primary)
+    let s = Exact::default().solve(&Problem::new(av, &settings)).unwrap();
+    let c = s.certificate.expect("an exact plan carries its certificate");
+    (c.status, c.cost.primary)
 }
 
 #[test]
@@ -65,11 +58,11 @@ fn two_point_path_plans_optimally_with_every_strategy() {
     assert!(av.uncovered().is_empty());
     for (k, p) in &plans {
         assert!(p.metrics.feasible, "{k:?}");
-        assert_eq!(p.choice.len(), 2, "{k:?}");
+        assert_eq!(p.choice().len(), 2, "{k:?}");
     }
     // Configuration 1 covers both points, so the optimum keeps it: 0 switches.
     let dt = Timing::default().time_step(&path).unwrap();
-    assert_eq!(exact_status(&av, &r, LimitSet::Table1, dt), (ExactStatus::Optimal, 0));
+    assert_eq!(exact_status(&av, &r, LimitSet::Table1, dt), (ExactStatus::Optimal, 0.0));
     // One step of length L at the default 0.1 m/s.
     assert_eq!(dt, (path.length() / 0.1).max(tol::MIN_TIME_STEP));
 }
@@ -96,7 +89,7 @@ fn zero_length_path_falls_back_to_the_minimum_time_step() {
     }
     assert_eq!(
         exact_status(&av, &r, LimitSet::Table1, tol::MIN_TIME_STEP),
-        (ExactStatus::Optimal, 0)
+        (ExactStatus::Optimal, 0.0)
     );
 }
 
@@ -140,7 +133,7 @@ fn path_outside_the_workspace_is_one_uncovered_run_for_every_strategy() {
         for (k, p) in &plans {
             assert!(!p.metrics.feasible, "{k:?}");
             assert_eq!(p.metrics.uncovered, whole, "{k:?}");
-            assert!(p.choice.iter().all(Option::is_none), "{k:?}");
+            assert!(p.choice().iter().all(Option::is_none), "{k:?}");
             assert_eq!(p.metrics.label_switches, 0, "{k:?}");
         }
         let dt = Timing::default().time_step(&path).unwrap();
@@ -150,7 +143,7 @@ fn path_outside_the_workspace_is_one_uncovered_run_for_every_strategy() {
                 ExactStatus::Infeasible {
                     uncovered: whole.clone()
                 },
-                0
+                0.0
             )
         );
     }

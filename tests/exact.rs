@@ -17,13 +17,13 @@ use std::collections::BTreeMap;
 
 use ikpath::candidates::{Availability, Candidate, CandidateSet, Run};
 use ikpath::kinematics::Branch;
-use ikpath::plan::exact::{Cost, Exact, ExactStatus};
 use ikpath::plan::graph::{LayeredGraph, Node};
 use ikpath::plan::{plan, Criterion, Metrics, PlanSettings, Problem, Strategy as PlanStrategy};
+use ikpath::plan::{Cost, Exact, ExactStatus};
 use proptest::prelude::*;
 
 mod common;
-use common::runner;
+use common::{cert, runner};
 
 /// Relative tolerance between two summation orders of one travel total (a few ulps per term).
 const SUM_ORDER: f64 = 1e-9;
@@ -37,10 +37,7 @@ struct Instance {
 
 impl Instance {
     fn problem(&self) -> Problem<'_> {
-        Problem {
-            availability: &self.availability,
-            settings: &self.settings,
-        }
+        Problem::new(&self.availability, &self.settings)
     }
 }
 
@@ -91,6 +88,7 @@ fn instance(max_points: usize, width: usize, max_product: u64) -> impl Strategy<
                         .map(|(b, q)| Candidate {
                             branch: Branch::ALL[b % set.size()],
                             q: joints.then_some(q),
+                            tool_angle: 0.0,
                         })
                         .collect();
                     p.sort_by_key(|c| c.branch);
@@ -105,10 +103,10 @@ fn instance(max_points: usize, width: usize, max_product: u64) -> impl Strategy<
 }
 
 /// The primary count of evaluated metrics under a criterion.
-fn primary_of(m: &Metrics, criterion: Criterion) -> u64 {
+fn primary_of(m: &Metrics, criterion: Criterion) -> f64 {
     match criterion {
-        Criterion::Label => m.label_switches as u64,
-        Criterion::Reconfiguration => m.reconfigurations.unwrap_or(m.label_switches) as u64,
+        Criterion::Label => m.label_switches as f64,
+        Criterion::Reconfiguration => m.reconfigurations.unwrap_or(m.label_switches) as f64,
     }
 }
 
@@ -122,7 +120,7 @@ fn cost_of(inst: &Instance, choice: &[Option<usize>]) -> Cost {
         if let (Some(a), Some(b)) = (choice[i - 1], choice[i]) {
             let (a, b) = (&pts[i - 1][a], &pts[i][b]);
             c = c + Cost {
-                primary: s.primary(a, b),
+                primary: s.primary(a, b) as f64,
                 secondary: s.secondary(a, b),
             };
         }
@@ -164,7 +162,7 @@ fn check_solution(inst: &Instance) -> Cost {
     let sol = Exact::default().solve(&inst.problem()).expect("valid instance");
     let pts = inst.availability.points();
     // Only available candidates, every coverable point covered.
-    for (i, c) in sol.plan.choice.iter().enumerate() {
+    for (i, c) in sol.choice().iter().enumerate() {
         match c {
             Some(k) => assert!(*k < pts[i].len(), "point {}: candidate {k} not available", i + 1),
             None => assert!(pts[i].is_empty(), "point {} coverable but left uncovered", i + 1),
@@ -172,31 +170,34 @@ fn check_solution(inst: &Instance) -> Cost {
     }
     // Status and uncovered runs agree with the availability.
     let uncovered = inst.availability.uncovered();
-    match &sol.status {
+    match &cert(&sol).status {
         ExactStatus::Optimal => assert!(uncovered.is_empty()),
-        ExactStatus::Infeasible { uncovered: u } => assert_eq!(u, &uncovered),
+        ExactStatus::Infeasible { uncovered: u } => assert_eq!(u, &uncovered[..]),
     }
-    assert_eq!(sol.plan.metrics.feasible, uncovered.is_empty());
+    assert_eq!(sol.metrics.feasible, uncovered.is_empty());
     // Stretches are the maximal covered runs, in order.
     let mask: Vec<bool> = pts.iter().map(|p| !p.is_empty()).collect();
-    let runs: Vec<Run> = sol.stretches.iter().map(|s| s.run).collect();
+    let runs: Vec<Run> = cert(&sol).stretches.iter().map(|s| s.run).collect();
     assert_eq!(runs, ikpath::candidates::runs_of(&mask));
     // The returned plan achieves the reported optimum (evaluated by the shared evaluate()).
-    let evaluated = cost_of(inst, &sol.plan.choice);
+    let evaluated = cost_of(inst, &sol.choice());
     assert!(
-        evaluated.approx_eq(&sol.cost, SUM_ORDER),
+        evaluated.approx_eq(&cert(&sol).cost, SUM_ORDER),
         "{evaluated:?} vs {:?}",
-        sol.cost
+        cert(&sol).cost
     );
-    assert_eq!(primary_of(&sol.plan.metrics, inst.settings.criterion), sol.cost.primary);
-    if let Some(t) = sol.plan.metrics.joint_travel {
+    assert_eq!(
+        primary_of(&sol.metrics, inst.settings.criterion),
+        cert(&sol).cost.primary
+    );
+    if let Some(t) = sol.metrics.joint_travel {
         assert!(Cost {
-            primary: sol.cost.primary,
+            primary: cert(&sol).cost.primary,
             secondary: t
         }
-        .approx_eq(&sol.cost, SUM_ORDER));
+        .approx_eq(&cert(&sol).cost, SUM_ORDER));
     }
-    sol.cost
+    cert(&sol).cost
 }
 
 #[test]
@@ -349,8 +350,8 @@ fn same_input_same_plan() {
             prop_assert_eq!(&a, &b);
             let p = plan(&Exact::default(), &inst.problem()).unwrap();
             prop_assert_eq!(p.strategy.as_str(), "exact");
-            prop_assert_eq!(&p.choice, &a.plan.choice);
-            prop_assert_eq!(&p.metrics, &a.plan.metrics);
+            prop_assert_eq!(&p.choice(), &a.choice());
+            prop_assert_eq!(&p.metrics, &a.metrics);
             Ok(())
         })
         .unwrap();
@@ -369,13 +370,15 @@ fn transition_cost_matches_the_definitions() {
             let a = Candidate {
                 branch: Branch::ALL[ba],
                 q: joints.then_some(qa),
+                tool_angle: 0.0,
             };
             let b = Candidate {
                 branch: Branch::ALL[bb],
                 q: joints.then_some(qb),
+                tool_angle: 0.0,
             };
             let c = Cost::transition(&s, &a, &b);
-            prop_assert_eq!(c.primary, s.primary(&a, &b));
+            prop_assert_eq!(c.primary, s.primary(&a, &b) as f64);
             prop_assert_eq!(c.secondary.to_bits(), s.secondary(&a, &b).to_bits());
             Ok(())
         })
@@ -435,7 +438,7 @@ fn never_worse_than_greedy() {
         let exact = check_solution(inst);
         let g = plan(&Greedy, &inst.problem()).unwrap();
         prop_assert!(g.metrics.uncovered == inst.availability.uncovered());
-        let greedy = cost_of(inst, &g.choice);
+        let greedy = cost_of(inst, &g.choice());
         prop_assert!(exact.primary <= greedy.primary, "exact {exact:?} vs greedy {greedy:?}");
         prop_assert!(
             exact.primary < greedy.primary || exact.secondary <= greedy.secondary * (1.0 + SUM_ORDER) + SUM_ORDER
@@ -474,7 +477,7 @@ fn label_optimum_equals_interval_cover() {
     runner(1000)
         .run(&run_table(), |inst| {
             let exact = check_solution(&inst);
-            prop_assert_eq!(exact.primary, interval_cover_switches(&inst.availability));
+            prop_assert_eq!(exact.primary, interval_cover_switches(&inst.availability) as f64);
             Ok(())
         })
         .unwrap();
@@ -484,6 +487,7 @@ fn cand(branch: usize, q: Option<[f64; 6]>) -> Candidate {
     Candidate {
         branch: Branch::ALL[branch],
         q,
+        tool_angle: 0.0,
     }
 }
 
@@ -510,13 +514,13 @@ fn known_answer_greedy_trap() {
     );
     let sol = Exact::default().solve(&inst.problem()).unwrap();
     assert_eq!(
-        sol.cost,
+        cert(&sol).cost,
         Cost {
-            primary: 1,
+            primary: 1.0,
             secondary: 0.0
         }
     );
-    assert_eq!(sol.plan.choice, vec![Some(1), Some(0), Some(0)]);
+    assert_eq!(sol.choice(), vec![Some(1), Some(0), Some(0)]);
     let g = plan(&Greedy, &inst.problem()).unwrap();
     assert_eq!(g.metrics.label_switches, 2);
 }
@@ -540,31 +544,31 @@ fn known_answer_travel_and_jump() {
     let inst = known(CandidateSet::Paper4, pts, s);
     let sol = Exact::default().solve(&inst.problem()).unwrap();
     assert_eq!(
-        sol.cost,
+        cert(&sol).cost,
         Cost {
-            primary: 0,
+            primary: 0.0,
             secondary: 0.0
         }
     );
-    assert_eq!(sol.plan.choice, vec![Some(0), Some(1), Some(0)]);
+    assert_eq!(sol.choice(), vec![Some(0), Some(1), Some(0)]);
     // Forced jumps: only q1 = 0, 3, 0. Reconfiguration counts the two same-label jumps; the label
     // criterion counts none; both pay the travel 6.
     let forced = vec![vec![cand(0, q(0.0))], vec![cand(0, q(3.0))], vec![cand(0, q(0.0))]];
     let inst = known(CandidateSet::Paper4, forced.clone(), inst.settings.clone());
     let sol = Exact::default().solve(&inst.problem()).unwrap();
     assert_eq!(
-        sol.cost,
+        cert(&sol).cost,
         Cost {
-            primary: 2,
+            primary: 2.0,
             secondary: 6.0
         }
     );
     let label = known(CandidateSet::Paper4, forced, PlanSettings::default());
     let sol = Exact::default().solve(&label.problem()).unwrap();
     assert_eq!(
-        sol.cost,
+        cert(&sol).cost,
         Cost {
-            primary: 0,
+            primary: 0.0,
             secondary: 6.0
         }
     );
@@ -576,7 +580,7 @@ fn known_answer_tie_break_lowest_index() {
     let pts = vec![vec![cand(1, None); 3]; 5];
     let inst = known(CandidateSet::Paper4, pts, PlanSettings::default());
     let sol = Exact::default().solve(&inst.problem()).unwrap();
-    assert_eq!(sol.plan.choice, vec![Some(0); 5]);
+    assert_eq!(sol.choice(), vec![Some(0); 5]);
 }
 
 /// Uncovered points at the start, the middle and the end; and a path with no covered point.
@@ -597,21 +601,21 @@ fn uncovered_runs_are_reported_not_dropped() {
     let sol = Exact::default().solve(&inst.problem()).unwrap();
     let r = |first, last| Run { first, last };
     assert_eq!(
-        sol.status,
+        cert(&sol).status,
         ExactStatus::Infeasible {
             uncovered: vec![r(1, 1), r(4, 5), r(8, 8)]
         }
     );
     assert_eq!(
-        sol.stretches.iter().map(|s| s.run).collect::<Vec<_>>(),
+        cert(&sol).stretches.iter().map(|s| s.run).collect::<Vec<_>>(),
         vec![r(2, 3), r(6, 7)]
     );
     assert_eq!(
-        sol.stretches.iter().map(|s| s.cost.primary).collect::<Vec<_>>(),
-        vec![0, 1]
+        cert(&sol).stretches.iter().map(|s| s.cost.primary).collect::<Vec<_>>(),
+        vec![0.0, 1.0]
     );
     assert_eq!(
-        sol.plan.choice,
+        sol.choice(),
         vec![None, Some(0), Some(0), None, None, Some(0), Some(0), None]
     );
     assert_eq!(
@@ -619,19 +623,19 @@ fn uncovered_runs_are_reported_not_dropped() {
             .unwrap()
             .shortest_cost()
             .primary,
-        1
+        1.0
     );
 
     let none = known(CandidateSet::All8, vec![vec![]; 4], PlanSettings::default());
     let sol = Exact::default().solve(&none.problem()).unwrap();
     assert_eq!(
-        sol.status,
+        cert(&sol).status,
         ExactStatus::Infeasible {
             uncovered: vec![r(1, 4)]
         }
     );
-    assert!(sol.stretches.is_empty());
-    assert_eq!(sol.cost, Cost::ZERO);
+    assert!(cert(&sol).stretches.is_empty());
+    assert_eq!(cert(&sol).cost, Cost::ZERO);
     assert_eq!(
         LayeredGraph::build(&none.availability, &none.settings)
             .unwrap()

@@ -20,7 +20,7 @@ use ikpath::timing::Timing;
 use proptest::prelude::*;
 
 mod common;
-use common::runner;
+use common::{cert, runner};
 
 /// Relative tolerance between two summation orders of one travel total.
 const SUM_ORDER: f64 = 1e-9;
@@ -36,11 +36,8 @@ fn baselines(with_joints: bool) -> Vec<(Box<dyn PlanStrategy>, bool)> {
     v
 }
 
-fn primary_of(m: &Metrics, criterion: Criterion) -> u64 {
-    match criterion {
-        Criterion::Label => m.label_switches as u64,
-        Criterion::Reconfiguration => m.reconfigurations.unwrap_or(m.label_switches) as u64,
-    }
+fn primary_of(m: &Metrics, criterion: Criterion) -> f64 {
+    m.primary_count(criterion) as f64
 }
 
 fn never_worse(problem: &Problem<'_>) -> Result<(), TestCaseError> {
@@ -68,16 +65,16 @@ fn never_worse(problem: &Problem<'_>) -> Result<(), TestCaseError> {
         }
         let base = primary_of(&p.metrics, criterion);
         prop_assert!(
-            exact.cost.primary <= base,
+            cert(&exact).cost.primary <= base,
             "exact {} > {} {}",
-            exact.cost.primary,
+            cert(&exact).cost.primary,
             p.strategy,
             base
         );
-        if exact.cost.primary == base {
+        if cert(&exact).cost.primary == base {
             if let Some(t) = p.metrics.joint_travel {
                 prop_assert!(
-                    exact.cost.secondary <= t * (1.0 + SUM_ORDER) + SUM_ORDER,
+                    cert(&exact).cost.secondary <= t * (1.0 + SUM_ORDER) + SUM_ORDER,
                     "{}: travel",
                     p.strategy
                 );
@@ -118,10 +115,7 @@ fn never_worse_than_baselines_on_tables() {
                 criterion,
                 ..PlanSettings::default()
             };
-            never_worse(&Problem {
-                availability: &a,
-                settings: &settings,
-            })
+            never_worse(&Problem::new(&a, &settings))
         })
         .unwrap();
 }
@@ -152,10 +146,7 @@ fn never_worse_than_baselines_on_random_paths() {
                 };
                 let dt = Timing::default().time_step(&path).unwrap();
                 let settings = PlanSettings::for_robot(&robot, limits, criterion, Some(dt)).unwrap();
-                never_worse(&Problem {
-                    availability: &a,
-                    settings: &settings,
-                })
+                never_worse(&Problem::new(&a, &settings))
             },
         )
         .unwrap();

@@ -43,14 +43,7 @@ fn plan_of(
         ..PlanSettings::default()
     };
     let strategy = kind.build(&StrategyOptions::default());
-    let p = plan(
-        strategy.as_ref(),
-        &Problem {
-            availability: &av,
-            settings: &ps,
-        },
-    )
-    .unwrap();
+    let p = plan(strategy.as_ref(), &Problem::new(&av, &ps)).unwrap();
     (av, p)
 }
 
@@ -207,14 +200,14 @@ fn run_all(
     let (mut feasible, mut switches, mut unsolved) = (0, 0, 0);
     for set in [CandidateSet::Paper4, CandidateSet::All8] {
         for kind in StrategyKind::ALL {
-            let (av, p) = plan_of(robot, path, limits, set, kind, settings);
-            let r = smooth_plan(robot, limits, path.poses(), &p, &av, settings);
+            let (_, p) = plan_of(robot, path, limits, set, kind, settings);
+            let r = smooth_plan(robot, limits, path.poses(), &p, settings);
             if !p.metrics.feasible {
                 assert!(r.is_err(), "{}: an infeasible {kind} plan must not smooth", path.name());
                 continue;
             }
             let r = r.unwrap_or_else(|e| panic!("{} {kind} {set:?}: {e}", path.name()));
-            let data = PlanData::from_plan(&p, &av).unwrap();
+            let data = PlanData::from_plan(&p).unwrap();
             feasible += 1;
             if allow_unsolved && !r.summary.all_solved {
                 let bad: Vec<_> = r.summary.switches.iter().filter(|s| !s.status.is_solved()).collect();
@@ -251,7 +244,7 @@ fn experiment_2_infeasible_is_a_clean_error() {
     let robot = Robot::akb_irv1();
     let s = SmoothSettings::default();
     let path = experiments::experiment(2, 20).unwrap();
-    let (av, p) = plan_of(
+    let (_, p) = plan_of(
         &robot,
         &path,
         LimitSet::Survey,
@@ -260,7 +253,7 @@ fn experiment_2_infeasible_is_a_clean_error() {
         &s,
     );
     assert!(!p.metrics.feasible);
-    let e = smooth_plan(&robot, LimitSet::Survey, path.poses(), &p, &av, &s).unwrap_err();
+    let e = smooth_plan(&robot, LimitSet::Survey, path.poses(), &p, &s).unwrap_err();
     assert!(e.to_string().contains("point 2"), "{e}");
 }
 
@@ -285,7 +278,7 @@ fn experiment_1_at_1000_points() {
     let robot = Robot::akb_irv1();
     let s = SmoothSettings::default();
     let path = experiments::experiment(1, 1000).unwrap();
-    let (av, p) = plan_of(
+    let (_, p) = plan_of(
         &robot,
         &path,
         LimitSet::Survey,
@@ -294,12 +287,12 @@ fn experiment_1_at_1000_points() {
         &s,
     );
     assert!(p.metrics.feasible);
-    let r = smooth_plan(&robot, LimitSet::Survey, path.poses(), &p, &av, &s).unwrap();
+    let r = smooth_plan(&robot, LimitSet::Survey, path.poses(), &p, &s).unwrap();
     check(
         &robot,
         LimitSet::Survey,
         &path,
-        &PlanData::from_plan(&p, &av).unwrap(),
+        &PlanData::from_plan(&p).unwrap(),
         &r,
         &s,
     );

@@ -23,7 +23,11 @@ pub fn instance(n: usize) -> Availability {
                 .map(|&b| {
                     let k = b.index() as f64;
                     let q = std::array::from_fn(|j| (t * (1.0 + j as f64) + k).sin() * 2.0 + 0.01 * next());
-                    Candidate { branch: b, q: Some(q) }
+                    Candidate {
+                        branch: b,
+                        q: Some(q),
+                        tool_angle: 0.0,
+                    }
                 })
                 .collect()
         })

@@ -202,13 +202,7 @@ pub fn plan(a: PlanArgs) -> Result<ExitCode> {
     };
     let options = StrategyOptions { fixed: a.fixed, home };
     let strategy = a.strategy.build(&options);
-    let p = match run_plan(
-        strategy.as_ref(),
-        &Problem {
-            availability: &av,
-            settings: &settings,
-        },
-    ) {
+    let p = match run_plan(strategy.as_ref(), &Problem::new(&av, &settings)) {
         Ok(p) => p,
         Err(e) => bail!("strategy {}: {e}", a.strategy),
     };

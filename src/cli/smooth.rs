@@ -16,7 +16,7 @@ use serde::Serialize;
 use ikpath::candidates::{Availability, Run};
 use ikpath::kinematics::Branch;
 use ikpath::plan::registry::{StrategyKind, StrategyOptions};
-use ikpath::plan::{evaluate, plan as run_plan, Block, Criterion, Plan, PlanSettings, Problem};
+use ikpath::plan::{plan as run_plan, Block, Criterion, Plan, PlanSettings, Problem};
 use ikpath::robot::LimitSet;
 use ikpath::smooth::{smooth_plan, write_csv, SmoothSettings, Status, Verified};
 use ikpath::timing::Timing;
@@ -174,12 +174,7 @@ fn read_plan(file: &FsPath, av: &Availability, settings: &PlanSettings) -> Resul
             ),
         }
     }
-    let metrics = evaluate(av, settings, &choice)?;
-    Ok(Plan {
-        strategy: pf.strategy,
-        choice,
-        metrics,
-    })
+    Ok(Plan::from_choice(pf.strategy, av, settings, choice)?)
 }
 
 fn runs_text(runs: &[Run]) -> String {
@@ -221,13 +216,7 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
         Some(file) => read_plan(file, &av, &plan_settings)?,
         None => {
             let strategy = a.strategy.build(&StrategyOptions { fixed: a.fixed, home });
-            match run_plan(
-                strategy.as_ref(),
-                &Problem {
-                    availability: &av,
-                    settings: &plan_settings,
-                },
-            ) {
+            match run_plan(strategy.as_ref(), &Problem::new(&av, &plan_settings)) {
                 Ok(p) => p,
                 Err(e) => bail!("strategy {}: {e}", a.strategy),
             }
@@ -243,7 +232,7 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
             av.set().size()
         );
     }
-    let r = smooth_plan(&robot, a.path.limits, path.poses(), &p, &av, &settings)?;
+    let r = smooth_plan(&robot, a.path.limits, path.poses(), &p, &settings)?;
     if let Some(file) = &a.out {
         let f = std::fs::File::create(file).with_context(|| format!("{}: cannot create", file.display()))?;
         write_csv(&r.trajectory, std::io::BufWriter::new(f)).with_context(|| format!("{}", file.display()))?;

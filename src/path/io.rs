@@ -177,7 +177,9 @@ pub fn parse_json(text: &str, origin: &str) -> Result<ToolPath> {
         poses.push(pose);
     }
     let name = if rec.name.is_empty() { name_of(origin) } else { rec.name };
-    ToolPath::new(&name, poses)
+    ToolPath::new(&name, poses)?
+        .with_tool_axis(rec.tool_axis_free)
+        .map_err(|e| file_error(origin, 0, 0, e.to_string()))
 }
 
 /// The JSON text of a path ([`PathRecord`], pretty-printed).
@@ -192,6 +194,7 @@ pub fn parse_json(text: &str, origin: &str) -> Result<ToolPath> {
 pub fn to_json(path: &ToolPath) -> String {
     let rec = PathRecord {
         name: path.name().to_string(),
+        tool_axis_free: path.tool_axis(),
         points: path.records(),
     };
     serde_json::to_string_pretty(&rec).expect("a path record is always serialisable")

@@ -7,12 +7,14 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
 use crate::kinematics::{Pose, PoseRecord};
+use crate::tool_axis::ToolAxis;
 
 /// A tool path: at least two poses, all finite. Points are 1-based in everything a user sees.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ToolPath {
     name: String,
     poses: Vec<Pose>,
+    tool_axis: Option<ToolAxis>,
 }
 
 impl ToolPath {
@@ -41,7 +43,34 @@ impl ToolPath {
         Ok(ToolPath {
             name: name.to_string(),
             poses,
+            tool_axis: None,
         })
+    }
+
+    /// The same path declaring its rotation about the tool z axis free (or fixed again with `None`);
+    /// see [`crate::tool_axis`].
+    ///
+    /// # Errors
+    /// As [`ToolAxis::validate`].
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::tool_axis::ToolAxis;
+    /// let p = ikpath::path::experiments::experiment(1, 20).unwrap();
+    /// let axis = ToolAxis { step_deg: 10.0, range_deg: None };
+    /// assert_eq!(p.with_tool_axis(Some(axis)).unwrap().tool_axis(), Some(axis));
+    /// ```
+    pub fn with_tool_axis(mut self, tool_axis: Option<ToolAxis>) -> Result<ToolPath> {
+        if let Some(t) = &tool_axis {
+            t.validate()?;
+        }
+        self.tool_axis = tool_axis;
+        Ok(self)
+    }
+
+    /// The declared free rotation about the tool z axis; `None`: the orientation is fixed.
+    pub fn tool_axis(&self) -> Option<ToolAxis> {
+        self.tool_axis
     }
 
     /// A name for reports (experiment name or file name).
@@ -84,13 +113,17 @@ impl ToolPath {
     }
 }
 
-/// JSON form of a path: `{ "name": ..., "points": [ { "position": [..], "rpy": [..] }, ... ] }`.
+/// JSON form of a path: `{ "name": ..., "points": [ { "position": [..], "rpy": [..] }, ... ] }`,
+/// optionally `"tool_axis_free": { "step_deg": 10, "range_deg": [-45, 45] }` ([`ToolAxis`]).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PathRecord {
     /// Name.
     #[serde(default)]
     pub name: String,
+    /// A free rotation about the tool z axis ([`ToolPath::tool_axis`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tool_axis_free: Option<ToolAxis>,
     /// Points in order.
     pub points: Vec<PoseRecord>,
 }

@@ -46,168 +46,14 @@
 //! memory for the edges).
 
 use std::cmp::Ordering;
-use std::ops::Add;
 
-use serde::Serialize;
-
-use super::strategy::{evaluate, Criterion, Plan, PlanSettings, Problem, Strategy};
+use super::cost::Cost;
+use super::result::{Certificate, ExactStatus, Plan, StretchOptimum};
+use super::settings::{Criterion, PlanSettings};
+use super::strategy::{Problem, Strategy};
 use crate::candidates::{Availability, Candidate, Run};
 use crate::error::{Error, Result};
 use crate::robot::wrap;
-
-/// A lexicographic plan cost: the primary criterion's count, then weighted joint travel (radians).
-///
-/// Ordered lexicographically: `primary` (exact integer) first, then `secondary` with
-/// [`f64::total_cmp`]; `==` is the same relation (so it is an [`Eq`]/[`Ord`] and a petgraph
-/// `Measure`).
-///
-/// # Example
-/// ```
-/// use ikpath::plan::exact::Cost;
-/// let a = Cost { primary: 1, secondary: 0.0 };
-/// let b = Cost { primary: 0, secondary: 100.0 };
-/// assert!(b < a);
-/// assert_eq!(a + b, Cost { primary: 1, secondary: 100.0 });
-/// ```
-#[derive(Debug, Clone, Copy, Default, Serialize)]
-pub struct Cost {
-    /// Number of label switches ([`Criterion::Label`]) or reconfigurations
-    /// ([`Criterion::Reconfiguration`]).
-    pub primary: u64,
-    /// Weighted joint travel, radians (0 without joint values).
-    pub secondary: f64,
-}
-
-impl Cost {
-    /// The zero cost.
-    pub const ZERO: Cost = Cost {
-        primary: 0,
-        secondary: 0.0,
-    };
-
-    /// The cost of the transition between two candidates at consecutive points: exactly
-    /// `(settings.primary(a, b), settings.secondary(a, b))`, with the joint step computed once.
-    ///
-    /// # Example
-    /// ```
-    /// use ikpath::{candidates::Candidate, kinematics::Branch, plan::{exact::Cost, PlanSettings}};
-    /// let a = Candidate { branch: Branch::ALL[0], q: Some([0.0; 6]) };
-    /// let b = Candidate { branch: Branch::ALL[4], q: Some([0.5; 6]) };
-    /// let s = PlanSettings::default();
-    /// assert_eq!(Cost::transition(&s, &a, &b), Cost { primary: 1, secondary: 3.0 });
-    /// ```
-    #[inline]
-    pub fn transition(settings: &PlanSettings, a: &Candidate, b: &Candidate) -> Cost {
-        let switch = a.branch != b.branch;
-        let (Some(qa), Some(qb)) = (&a.q, &b.q) else {
-            return Cost {
-                primary: u64::from(switch),
-                secondary: 0.0,
-            };
-        };
-        // Same expressions as PlanSettings::step / travel / is_jump, so the results are identical.
-        let step: [f64; 6] = std::array::from_fn(|i| {
-            let d = qb[i] - qa[i];
-            if settings.wrap[i] {
-                wrap(d).abs()
-            } else {
-                d.abs()
-            }
-        });
-        let secondary: f64 = (0..6).map(|i| settings.weights[i] * step[i]).sum();
-        let jump = match (settings.criterion, &settings.continuity) {
-            (Criterion::Reconfiguration, Some(c)) => (0..6).any(|i| step[i] > c[i]),
-            _ => false,
-        };
-        Cost {
-            primary: u64::from(switch || jump),
-            secondary,
-        }
-    }
-
-    /// Lexicographic comparison (primary, then `total_cmp` of the secondary).
-    #[inline]
-    pub fn lex_cmp(&self, other: &Cost) -> Ordering {
-        self.primary
-            .cmp(&other.primary)
-            .then(self.secondary.total_cmp(&other.secondary))
-    }
-
-    /// Whether the two costs agree: primary exactly, secondary within `rel` relative to the larger
-    /// magnitude (or absolutely below `rel`). For comparing two routes to one optimum.
-    pub fn approx_eq(&self, other: &Cost, rel: f64) -> bool {
-        let scale = self.secondary.abs().max(other.secondary.abs()).max(1.0);
-        self.primary == other.primary && (self.secondary - other.secondary).abs() <= rel * scale
-    }
-}
-
-impl Add for Cost {
-    type Output = Cost;
-    #[inline]
-    fn add(self, rhs: Cost) -> Cost {
-        Cost {
-            primary: self.primary + rhs.primary,
-            secondary: self.secondary + rhs.secondary,
-        }
-    }
-}
-
-impl PartialEq for Cost {
-    fn eq(&self, other: &Cost) -> bool {
-        self.lex_cmp(other) == Ordering::Equal
-    }
-}
-
-impl Eq for Cost {}
-
-impl PartialOrd for Cost {
-    fn partial_cmp(&self, other: &Cost) -> Option<Ordering> {
-        Some(self.cmp(other))
-    }
-}
-
-impl Ord for Cost {
-    fn cmp(&self, other: &Cost) -> Ordering {
-        self.lex_cmp(other)
-    }
-}
-
-/// Whether the exact plan covers the whole path.
-#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
-#[serde(tag = "status", rename_all = "lowercase")]
-pub enum ExactStatus {
-    /// Every point is covered and the plan is a global optimum.
-    Optimal,
-    /// Some points have no available candidate: the path as a whole is infeasible. Each covered
-    /// stretch between them is still planned optimally (see [`ExactSolution::stretches`]).
-    Infeasible {
-        /// The uncovered runs (1-based, inclusive).
-        uncovered: Vec<Run>,
-    },
-}
-
-/// The optimum of one covered stretch.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct StretchOptimum {
-    /// The stretch: a maximal run of covered points (1-based, inclusive).
-    pub run: Run,
-    /// Its optimal cost.
-    pub cost: Cost,
-}
-
-/// What [`Exact::solve`] returns: the plan, its optimal cost (the correctness witness reports
-/// print), per stretch and in total, and the status.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ExactSolution {
-    /// The plan, evaluated by the shared [`evaluate`] (blocks, switches, metrics).
-    pub plan: Plan,
-    /// Optimal or infeasible (uncovered runs).
-    pub status: ExactStatus,
-    /// Per covered stretch, in path order, its optimal cost.
-    pub stretches: Vec<StretchOptimum>,
-    /// Sum of the stretch optima (primary exact; secondary summed in stretch order).
-    pub cost: Cost,
-}
 
 /// The exact planner (lexicographic: primary criterion, then weighted joint travel). Strategy name
 /// `exact`. See the module docs for the problem, the proof sketch and the tie-break rule.
@@ -216,21 +62,23 @@ pub struct ExactSolution {
 /// ```
 /// use ikpath::candidates::{Availability, Candidate, CandidateSet};
 /// use ikpath::kinematics::Branch;
-/// use ikpath::plan::{exact::ExactStatus, Exact, PlanSettings, Problem};
-/// let c = |k: usize| Candidate { branch: Branch::PAPER[k], q: None };
+/// use ikpath::plan::{Exact, ExactStatus, PlanSettings, Problem};
+/// let c = |k: usize| Candidate::labelled(Branch::PAPER[k]);
 /// // point 2 has both labels; the rule "keep 1 while available" would switch once, so does the optimum.
 /// let a = Availability::new(CandidateSet::Paper4, vec![vec![c(0)], vec![c(0), c(1)], vec![c(1)], vec![c(0), c(1)]]).unwrap();
-/// let s = Exact::default().solve(&Problem { availability: &a, settings: &PlanSettings::default() }).unwrap();
-/// assert_eq!(s.status, ExactStatus::Optimal);
-/// assert_eq!(s.cost.primary, 1);
-/// assert_eq!(s.plan.metrics.label_switches, 1);
-/// assert_eq!(s.plan.choice, vec![Some(0), Some(0), Some(0), Some(1)]);
+/// let p = Exact::default().solve(&Problem::new(&a, &PlanSettings::default())).unwrap();
+/// let cert = p.certificate.as_ref().unwrap();
+/// assert_eq!(cert.status, ExactStatus::Optimal);
+/// assert_eq!(cert.cost.primary, 1.0);
+/// assert_eq!(p.metrics.label_switches, 1);
+/// assert_eq!(p.choice(), vec![Some(0), Some(0), Some(0), Some(1)]);
 /// ```
 #[derive(Debug, Clone, Default)]
 pub struct Exact {}
 
 impl Exact {
-    /// Plans optimally and returns the plan with its cost and status.
+    /// Plans optimally and returns the plan with its [`Certificate`] (optimal cost per stretch and
+    /// in total, status).
     ///
     /// # Errors
     /// [`Error::InvalidSetting`] for invalid settings ([`PlanSettings::validate`]) or an
@@ -241,7 +89,7 @@ impl Exact {
     /// Time `O(sum_i |C_i| |C_{i+1}|)` (64 transitions per point at 8 candidates); memory
     /// `O(sum_i |C_i|)`: one predecessor byte per candidate (when no point has more than 256
     /// candidates; 4 bytes otherwise) plus two cost rows.
-    pub fn solve(&self, problem: &Problem<'_>) -> Result<ExactSolution> {
+    pub fn solve(&self, problem: &Problem<'_>) -> Result<Plan> {
         problem.settings.validate()?;
         let availability = problem.availability;
         let width = availability.points().iter().map(Vec::len).max().unwrap_or(0);
@@ -256,25 +104,20 @@ impl Exact {
                 reason: "more than u32::MAX candidates at one point".into(),
             });
         };
-        let metrics = evaluate(availability, problem.settings, &choice)?;
-        let status = if metrics.feasible {
+        let plan = Plan::from_choice(self.name(), availability, problem.settings, choice)?;
+        let status = if plan.metrics.feasible {
             ExactStatus::Optimal
         } else {
             ExactStatus::Infeasible {
-                uncovered: metrics.uncovered.clone(),
+                uncovered: plan.metrics.uncovered.clone(),
             }
         };
         let cost = stretches.iter().fold(Cost::ZERO, |acc, s| acc + s.cost);
-        Ok(ExactSolution {
-            plan: Plan {
-                strategy: self.name(),
-                choice,
-                metrics,
-            },
+        Ok(plan.with_certificate(Certificate {
             status,
-            stretches,
             cost,
-        })
+            stretches,
+        }))
     }
 }
 
@@ -284,7 +127,11 @@ impl Strategy for Exact {
     }
 
     fn choose(&self, problem: &Problem<'_>) -> Result<Vec<Option<usize>>> {
-        Ok(self.solve(problem)?.plan.choice)
+        Ok(self.solve(problem)?.choice())
+    }
+
+    fn plan(&self, problem: &Problem<'_>) -> Result<Plan> {
+        self.solve(problem)
     }
 }
 
@@ -404,10 +251,10 @@ fn best_predecessor<const JUMP: bool>(
         let labels = &prev.label[chunk];
         let base = chunk * LANES;
         let live = LANES.min(prev.len - base);
-        let mut primary = [0u64; LANES];
+        let mut primary = [0.0f64; LANES];
         let mut secondary = [0.0f64; LANES];
         for l in 0..live {
-            primary[l] = pv[base + l].primary + u64::from(labels[l] != lb || (JUMP && jump[l]));
+            primary[l] = pv[base + l].primary + f64::from(u8::from(labels[l] != lb || (JUMP && jump[l])));
             secondary[l] = pv[base + l].secondary + travel[l];
         }
         // The scan: strict `<` in index order keeps the lowest index among equal costs.
@@ -422,8 +269,7 @@ fn best_predecessor<const JUMP: bool>(
             0
         };
         for l in from..live {
-            let less = primary[l] < best.primary
-                || (primary[l] == best.primary && secondary[l].total_cmp(&best.secondary) == Ordering::Less);
+            let less = primary[l] < best.primary || (primary[l] == best.primary && secondary[l] < best.secondary);
             if less {
                 best = Cost {
                     primary: primary[l],

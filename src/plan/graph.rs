@@ -17,8 +17,8 @@
 use petgraph::algo::dijkstra;
 use petgraph::graph::{DiGraph, NodeIndex};
 
-use super::exact::Cost;
-use super::strategy::PlanSettings;
+use super::cost::Cost;
+use super::settings::PlanSettings;
 use crate::candidates::{Availability, Candidate, Run};
 use crate::error::{Error, Result};
 
@@ -47,12 +47,12 @@ pub enum Node {
 /// use ikpath::candidates::{Availability, Candidate, CandidateSet};
 /// use ikpath::kinematics::Branch;
 /// use ikpath::plan::{graph::LayeredGraph, PlanSettings};
-/// let c = |k: usize| Candidate { branch: Branch::PAPER[k], q: None };
+/// let c = |k: usize| Candidate::labelled(Branch::PAPER[k]);
 /// let a = Availability::new(CandidateSet::Paper4, vec![vec![c(0), c(1)], vec![c(1)], vec![c(0), c(1)]]).unwrap();
 /// let g = LayeredGraph::build(&a, &PlanSettings::default()).unwrap();
 /// assert_eq!(g.graph().node_count(), 5 + 2);
 /// assert_eq!(g.graph().edge_count(), 2 + 2 + 2 + 2);
-/// assert_eq!(g.shortest_cost().primary, 0);
+/// assert_eq!(g.shortest_cost().primary, 0.0);
 /// ```
 #[derive(Debug, Clone)]
 pub struct LayeredGraph {

@@ -1,11 +1,29 @@
-//! Planning: the strategy interface and metrics ([`strategy`]), the layered graph ([`graph`]), the
-//! exact planner ([`exact`]) and the strategies by name ([`registry`]).
+//! Planning: choose one candidate per path point.
+//!
+//! - [`plan_path`] with [`PlanOptions`]: robot + path -> [`Plan`] in one call;
+//! - the pieces it is made of: the criterion and settings ([`settings`]), the strategy interface
+//!   ([`strategy`]), the shared metrics ([`metrics`]), the plan type every strategy returns
+//!   ([`result`]), the exact planner ([`exact`]) and its cost ([`cost`]), the strategies by name
+//!   ([`registry`]), the petgraph reference graph ([`graph`]) and plan comparison ([`compare()`]).
 
+pub mod compare;
+pub mod cost;
 pub mod exact;
 pub mod graph;
+pub mod metrics;
+pub mod options;
 pub mod registry;
+pub mod result;
+pub mod settings;
 pub mod strategy;
 
-pub use exact::{Cost, Exact, ExactSolution, ExactStatus, StretchOptimum};
+pub use compare::{compare, Best, Comparison, ComparisonRow, Metric};
+pub use cost::Cost;
+pub use exact::Exact;
 pub use graph::LayeredGraph;
-pub use strategy::{evaluate, plan, Block, Criterion, Metrics, Plan, PlanSettings, Problem, Strategy, Switch};
+pub use metrics::{evaluate, Block, Metrics, Switch};
+pub use options::{plan_path, PlanOptions};
+pub use registry::{StrategyKind, StrategyOptions};
+pub use result::{Certificate, ExactStatus, Plan, PlanPoint, StretchOptimum};
+pub use settings::{Criterion, PlanSettings};
+pub use strategy::{plan, Problem, Strategy};

@@ -13,7 +13,7 @@ use crate::kinematics::fk;
 use crate::path::random::{random_path, RandomPathSettings};
 use crate::path::{experiments, io, ToolPath};
 use crate::plan::registry::{StrategyKind, StrategyOptions};
-use crate::plan::{evaluate, plan, Cost, Criterion, Exact, Metrics, Plan, PlanSettings, Problem};
+use crate::plan::{plan, Cost, Criterion, Metrics, Plan, PlanSettings, Problem};
 use crate::smooth::{smooth_plan, SmoothSettings, SmoothSummary, Trajectory};
 
 /// How scenarios are run. Plain data with `Default`.
@@ -209,21 +209,16 @@ fn run_path(
         .par_iter()
         .map(|&kind| {
             let t = Instant::now();
-            let problem = Problem {
-                availability: &availability,
-                settings: &plan_settings,
-            };
-            let (planned, witness) = if kind == StrategyKind::Exact {
-                match Exact::default().solve(&problem) {
-                    Ok(sol) => (Ok(sol.plan), Some(sol.cost)),
-                    Err(e) => (Err(e.to_string()), None),
-                }
-            } else {
-                (plan(&*kind.build(&options), &problem).map_err(|e| e.to_string()), None)
-            };
+            let problem = Problem::new(&availability, &plan_settings);
+            let planned = plan(&*kind.build(&options), &problem).map_err(|e| e.to_string());
+            let witness = planned
+                .as_ref()
+                .ok()
+                .and_then(|p| p.certificate.as_ref())
+                .map(|c| c.cost);
             let plan_time_s = t.elapsed().as_secs_f64();
             let fk_residual = match (&planned, &path) {
-                (Ok(p), Some(path)) if availability.has_joints() => Some(residual(scenario, path, p, &availability)),
+                (Ok(p), Some(path)) if availability.has_joints() => Some(residual(scenario, path, p)),
                 _ => None,
             };
             let t = Instant::now();
@@ -263,25 +258,20 @@ fn smooth_stretches(
     settings: &PlanSettings,
     smoothing: &SmoothSettings,
 ) -> std::result::Result<Vec<SmoothOutcome>, String> {
-    let covered: Vec<bool> = plan.choice.iter().map(|c| c.is_some()).collect();
+    let covered: Vec<bool> = plan.points().iter().map(Option::is_some).collect();
     let mut out = Vec::new();
     for stretch in runs_of(&covered).into_iter().filter(|r| r.len() >= 2) {
         let range = stretch.first - 1..stretch.last;
         let sub_av = Availability::new(availability.set(), availability.points()[range.clone()].to_vec())
             .map_err(|e| e.to_string())?;
-        let choice = plan.choice[range.clone()].to_vec();
-        let metrics = evaluate(&sub_av, settings, &choice).map_err(|e| e.to_string())?;
-        let sub_plan = Plan {
-            strategy: plan.strategy.clone(),
-            choice,
-            metrics,
-        };
+        let choice = plan.choice()[range.clone()].to_vec();
+        let sub_plan =
+            Plan::from_choice(plan.strategy.clone(), &sub_av, settings, choice).map_err(|e| e.to_string())?;
         let r = smooth_plan(
             &scenario.robot,
             scenario.limits,
             &path.poses()[range],
             &sub_plan,
-            &sub_av,
             smoothing,
         )
         .map_err(|e| e.to_string())?;
@@ -294,13 +284,14 @@ fn smooth_stretches(
     Ok(out)
 }
 
-/// Worst FK residual of a plan's joint values against the path: (metres, radians).
-fn residual(scenario: &Scenario, path: &ToolPath, plan: &Plan, availability: &Availability) -> (f64, f64) {
+/// Worst FK residual of a plan's joint values against the poses it reaches (the path's, turned by
+/// each point's tool angle): (metres, radians).
+fn residual(scenario: &Scenario, path: &ToolPath, plan: &Plan) -> (f64, f64) {
     let mut worst = (0.0f64, 0.0f64);
-    for (pose, q) in path.poses().iter().zip(plan.joints(availability)) {
-        if let Some(q) = q {
+    for i in 0..plan.len() {
+        if let (Some(q), Some(pose)) = (plan.joints(i), plan.pose(i, path)) {
             if let Ok(p) = fk(&scenario.robot, &q) {
-                let (dp, dr) = p.distance(pose);
+                let (dp, dr) = p.distance(&pose);
                 worst = (worst.0.max(dp), worst.1.max(dr));
             }
         }
@@ -337,15 +328,9 @@ fn run_suite(scenario: &Scenario, seed: u64, count: usize, points: usize, tables
                 .strategies
                 .iter()
                 .map(|&kind| {
-                    let m = plan(
-                        &*kind.build(&options),
-                        &Problem {
-                            availability: &availability,
-                            settings: &settings,
-                        },
-                    )
-                    .map(|p| p.metrics)
-                    .map_err(|e| e.to_string());
+                    let m = plan(&*kind.build(&options), &Problem::new(&availability, &settings))
+                        .map(|p| p.metrics)
+                        .map_err(|e| e.to_string());
                     (kind, m)
                 })
                 .collect();

@@ -35,7 +35,7 @@ fn draw_err<E: std::fmt::Debug>(e: E) -> Error {
 /// ```
 /// use ikpath::candidates::{Availability, Candidate, CandidateSet};
 /// use ikpath::kinematics::Branch;
-/// let c = Candidate { branch: Branch::PAPER[0], q: None };
+/// let c = Candidate { branch: Branch::PAPER[0], q: None, tool_angle: 0.0 };
 /// let a = Availability::new(CandidateSet::Paper4, vec![vec![c], vec![c]]).unwrap();
 /// let svg = ikpath::report::svg::availability_plot(&a, &[], "demo").unwrap();
 /// assert!(svg.starts_with("<svg"));
@@ -90,8 +90,8 @@ pub fn availability_plot(availability: &Availability, plans: &[Plan], title: &st
             let colour = PALETTE[k % PALETTE.len()];
             let offset = (k as f64 - (plans.len() as f64 - 1.0) / 2.0) * 0.08;
             let row_of = |i: usize| -> Option<f64> {
-                p.candidate(availability, i)
-                    .and_then(|c| branches.iter().position(|b| *b == c.branch))
+                p.label(i)
+                    .and_then(|l| branches.iter().position(|b| *b == l))
                     .map(|r| r as f64 + offset)
             };
             // one polyline per covered stretch; vertical segments at switches

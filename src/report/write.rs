@@ -732,7 +732,7 @@ fn scenario_section(w: &mut Writer, md: &mut String, r: &ScenarioResult, s: &Sin
         };
         if let (Ok(p), Some(o), Some(dt)) = (&sr.plan, whole, s.time_step) {
             let before: Vec<(f64, [f64; 6])> = p
-                .joints(&s.availability)
+                .joint_vectors()
                 .iter()
                 .enumerate()
                 .filter_map(|(i, q)| q.map(|q| (i as f64 * dt + shift(o, i, dt), q)))
@@ -801,7 +801,7 @@ impl<'a> PlanRecord<'a> {
             joint_travel: p.metrics.joint_travel,
             blocks: &p.metrics.blocks,
             switches: &p.metrics.switches,
-            choice: p.choice.clone(),
+            choice: p.choice(),
         }
     }
 }

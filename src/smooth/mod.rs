@@ -41,7 +41,6 @@ use std::io::Write;
 
 use serde::{Deserialize, Serialize};
 
-use crate::candidates::Availability;
 use crate::error::{Error, Result};
 use crate::kinematics::Branch;
 use crate::plan::Plan;
@@ -447,23 +446,23 @@ impl PlanData {
     /// ```
     /// use ikpath::candidates::{Availability, Candidate, CandidateSet};
     /// use ikpath::kinematics::Branch;
-    /// use ikpath::plan::{evaluate, Plan, PlanSettings};
-    /// let c = Candidate { branch: Branch::PAPER[0], q: Some([0.0; 6]) };
+    /// use ikpath::plan::{Plan, PlanSettings};
+    /// let c = Candidate::new(Branch::PAPER[0], [0.0; 6]);
     /// let a = Availability::new(CandidateSet::Paper4, vec![vec![c], vec![c]]).unwrap();
-    /// let choice = vec![Some(0), Some(0)];
-    /// let metrics = evaluate(&a, &PlanSettings::default(), &choice).unwrap();
-    /// let plan = Plan { strategy: "x".into(), choice, metrics };
-    /// let d = ikpath::smooth::PlanData::from_plan(&plan, &a).unwrap();
+    /// let plan = Plan::from_choice("x", &a, &PlanSettings::default(), vec![Some(0), Some(0)]).unwrap();
+    /// let d = ikpath::smooth::PlanData::from_plan(&plan).unwrap();
     /// assert_eq!(d.labels, vec![Branch::PAPER[0]; 2]);
     /// ```
-    pub fn from_plan(plan: &Plan, availability: &Availability) -> Result<PlanData> {
-        let mut joints = Vec::with_capacity(plan.choice.len());
-        let mut labels = Vec::with_capacity(plan.choice.len());
-        for i in 0..plan.choice.len() {
-            match plan.candidate(availability, i) {
-                Some(c) if c.q.is_some() => {
-                    joints.push(c.q.unwrap_or_default());
-                    labels.push(c.branch);
+    pub fn from_plan(plan: &Plan) -> Result<PlanData> {
+        let mut joints = Vec::with_capacity(plan.len());
+        let mut labels = Vec::with_capacity(plan.len());
+        for i in 0..plan.len() {
+            match plan.point(i) {
+                Some(&crate::plan::PlanPoint {
+                    joints: Some(q), label, ..
+                }) => {
+                    joints.push(q);
+                    labels.push(label);
                 }
                 _ => {
                     return Err(Error::InvalidSetting {
@@ -499,7 +498,7 @@ pub fn reconfigurations(labels: &[Branch], joints: &[Joints], continuity: Option
         .collect()
 }
 
-/// Smooths a plan taken from a strategy's [`Plan`]: joint vectors and labels from `availability`,
+/// Smooths a plan taken from a strategy's [`Plan`]: its joint vectors and labels,
 /// reconfigurations from labels and the default continuity bound (velocity limit x time step).
 ///
 /// # Errors
@@ -507,16 +506,15 @@ pub fn reconfigurations(labels: &[Branch], joints: &[Joints], continuity: Option
 ///
 /// # Example
 /// See `tests/smooth.rs`; the one-line form is
-/// `smooth_plan(&robot, LimitSet::Table1, path.poses(), &plan, &availability, &SmoothSettings::default())`.
+/// `smooth_plan(&robot, LimitSet::Table1, path.poses(), &plan, &SmoothSettings::default())`.
 pub fn smooth_plan(
     robot: &Robot,
     limits: LimitSet,
     poses: &[Pose],
     plan: &Plan,
-    availability: &Availability,
     settings: &SmoothSettings,
 ) -> Result<SmoothResult> {
-    let data = PlanData::from_plan(plan, availability)?;
+    let data = PlanData::from_plan(plan)?;
     let path = crate::path::ToolPath::new("smooth", poses.to_vec())?;
     let h = settings.timing.time_step(&path)?;
     let bound = crate::timing::continuity_bound(robot, h)?;

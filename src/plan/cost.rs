@@ -1,0 +1,145 @@
+//! The lexicographic cost the exact planner minimises, and the cost of one transition.
+
+use std::cmp::Ordering;
+use std::ops::Add;
+
+use serde::Serialize;
+
+use super::settings::{Criterion, PlanSettings};
+use crate::candidates::Candidate;
+use crate::robot::wrap;
+
+/// A lexicographic plan cost: the primary criterion, then weighted joint travel (radians).
+///
+/// `primary` is a count of label switches ([`Criterion::Label`]) or reconfigurations
+/// ([`Criterion::Reconfiguration`]). It is held as an `f64` so that every criterion shares one type;
+/// a count is an integer below `2^53`, which `f64` represents and adds exactly, so for counts the
+/// comparison is as exact as an integer one.
+///
+/// Ordered lexicographically: `primary` first, then `secondary`, both with [`f64::total_cmp`]; `==`
+/// is the same relation (so it is an [`Eq`]/[`Ord`] and a petgraph `Measure`). Costs are sums of
+/// non-negative finite terms, so `total_cmp` and `<` agree on them.
+///
+/// # Example
+/// ```
+/// use ikpath::plan::Cost;
+/// let a = Cost { primary: 1.0, secondary: 0.0 };
+/// let b = Cost { primary: 0.0, secondary: 100.0 };
+/// assert!(b < a);
+/// assert_eq!(a + b, Cost { primary: 1.0, secondary: 100.0 });
+/// ```
+#[derive(Debug, Clone, Copy, Default, Serialize)]
+pub struct Cost {
+    /// The primary criterion's value: a count (label switches or reconfigurations).
+    pub primary: f64,
+    /// Weighted joint travel, radians (0 without joint values).
+    pub secondary: f64,
+}
+
+impl Cost {
+    /// The zero cost.
+    pub const ZERO: Cost = Cost {
+        primary: 0.0,
+        secondary: 0.0,
+    };
+
+    /// The cost of the transition between two candidates at consecutive points: exactly
+    /// `(settings.primary(a, b), settings.secondary(a, b))`, with the joint step computed once.
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::{candidates::Candidate, kinematics::Branch, plan::{Cost, PlanSettings}};
+    /// let a = Candidate::new(Branch::ALL[0], [0.0; 6]);
+    /// let b = Candidate::new(Branch::ALL[4], [0.5; 6]);
+    /// let s = PlanSettings::default();
+    /// assert_eq!(Cost::transition(&s, &a, &b), Cost { primary: 1.0, secondary: 3.0 });
+    /// ```
+    #[inline]
+    pub fn transition(settings: &PlanSettings, a: &Candidate, b: &Candidate) -> Cost {
+        let switch = a.branch != b.branch;
+        let (Some(qa), Some(qb)) = (&a.q, &b.q) else {
+            return Cost {
+                primary: f64::from(u8::from(switch)),
+                secondary: 0.0,
+            };
+        };
+        // Same expressions as PlanSettings::step / travel / is_jump, so the results are identical.
+        let step: [f64; 6] = std::array::from_fn(|i| {
+            let d = qb[i] - qa[i];
+            if settings.wrap[i] {
+                wrap(d).abs()
+            } else {
+                d.abs()
+            }
+        });
+        let secondary: f64 = (0..6).map(|i| settings.weights[i] * step[i]).sum();
+        let jump = match (settings.criterion, &settings.continuity) {
+            (Criterion::Reconfiguration, Some(c)) => (0..6).any(|i| step[i] > c[i]),
+            _ => false,
+        };
+        Cost {
+            primary: f64::from(u8::from(switch || jump)),
+            secondary,
+        }
+    }
+
+    /// Lexicographic comparison (`total_cmp` of the primary, then of the secondary).
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::plan::Cost;
+    /// assert!(Cost { primary: 0.0, secondary: 2.0 }.lex_cmp(&Cost { primary: 1.0, secondary: 0.0 }).is_lt());
+    /// ```
+    #[inline]
+    pub fn lex_cmp(&self, other: &Cost) -> Ordering {
+        self.primary
+            .total_cmp(&other.primary)
+            .then(self.secondary.total_cmp(&other.secondary))
+    }
+
+    /// Whether the two costs agree within `rel` relative to the larger magnitude (or absolutely below
+    /// `rel`), each component on its own. For comparing two routes to one optimum whose sums run in
+    /// different orders.
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::plan::Cost;
+    /// let a = Cost { primary: 1.0, secondary: 1.0 };
+    /// assert!(a.approx_eq(&Cost { primary: 1.0, secondary: 1.0 + 1e-12 }, 1e-9));
+    /// ```
+    pub fn approx_eq(&self, other: &Cost, rel: f64) -> bool {
+        let close = |a: f64, b: f64| (a - b).abs() <= rel * a.abs().max(b.abs()).max(1.0);
+        close(self.primary, other.primary) && close(self.secondary, other.secondary)
+    }
+}
+
+impl Add for Cost {
+    type Output = Cost;
+    #[inline]
+    fn add(self, rhs: Cost) -> Cost {
+        Cost {
+            primary: self.primary + rhs.primary,
+            secondary: self.secondary + rhs.secondary,
+        }
+    }
+}
+
+impl PartialEq for Cost {
+    fn eq(&self, other: &Cost) -> bool {
+        self.lex_cmp(other) == Ordering::Equal
+    }
+}
+
+impl Eq for Cost {}
+
+impl PartialOrd for Cost {
+    fn partial_cmp(&self, other: &Cost) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl Ord for Cost {
+    fn cmp(&self, other: &Cost) -> Ordering {
+        self.lex_cmp(other)
+    }
+}

@@ -1,0 +1,200 @@
+//! The metrics every strategy is judged by, computed by one function ([`evaluate`]) for all of them.
+//!
+//! Pairs of consecutive points that touch an uncovered point are neither switches nor jumps: the path
+//! is broken there and the plan is infeasible. Blocks are maximal runs of covered points with one
+//! label; an uncovered point ends a block.
+
+use serde::{Deserialize, Serialize};
+
+use super::settings::PlanSettings;
+use crate::candidates::{Availability, Candidate, Run};
+use crate::error::{Error, Result};
+use crate::kinematics::Branch;
+
+/// One block of a plan: a maximal run of covered points with one label.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Block {
+    /// The label.
+    pub label: Branch,
+    /// First point, 1-based.
+    pub first: usize,
+    /// Last point, 1-based.
+    pub last: usize,
+}
+
+/// One label switch: at 1-based point `at` (the first point of the new block) the label changes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Switch {
+    /// First point of the new block, 1-based.
+    pub at: usize,
+    /// Label before.
+    pub from: Branch,
+    /// Label from `at` on.
+    pub to: Branch,
+}
+
+/// What a plan achieves; the same evaluation for every strategy.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Metrics {
+    /// Every point covered.
+    pub feasible: bool,
+    /// Runs of points left uncovered.
+    pub uncovered: Vec<Run>,
+    /// Number of label switches.
+    pub label_switches: usize,
+    /// Number of same-label or cross-label jumps beyond the continuity bound; `None` without joint
+    /// values or without a continuity bound.
+    pub jumps: Option<usize>,
+    /// Number of reconfigurations (label switch or jump); `None` where no joint values are known.
+    pub reconfigurations: Option<usize>,
+    /// Weighted joint travel over covered consecutive pairs, radians; `None` without joint values.
+    pub joint_travel: Option<f64>,
+    /// The blocks, in order.
+    pub blocks: Vec<Block>,
+    /// The label switches, in order.
+    pub switches: Vec<Switch>,
+}
+
+impl Metrics {
+    /// Number of uncovered points (the sum of the lengths of [`Metrics::uncovered`]).
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::candidates::{Availability, Candidate, CandidateSet};
+    /// use ikpath::plan::{evaluate, PlanSettings};
+    /// let c = Candidate::labelled(ikpath::Branch::PAPER[0]);
+    /// let a = Availability::new(CandidateSet::Paper4, vec![vec![c], vec![], vec![]]).unwrap();
+    /// assert_eq!(evaluate(&a, &PlanSettings::default(), &[Some(0), None, None]).unwrap().uncovered_points(), 2);
+    /// ```
+    pub fn uncovered_points(&self) -> usize {
+        self.uncovered.iter().map(Run::len).sum()
+    }
+
+    /// The primary count under a criterion: label switches, or reconfigurations (label switches
+    /// where no joint values are known).
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::candidates::{Availability, Candidate, CandidateSet};
+    /// use ikpath::plan::{evaluate, Criterion, PlanSettings};
+    /// let c = |k| Candidate::labelled(ikpath::Branch::PAPER[k]);
+    /// let a = Availability::new(CandidateSet::Paper4, vec![vec![c(0)], vec![c(1)]]).unwrap();
+    /// let m = evaluate(&a, &PlanSettings::default(), &[Some(0), Some(0)]).unwrap();
+    /// assert_eq!(m.primary_count(Criterion::Reconfiguration), 1);
+    /// ```
+    pub fn primary_count(&self, criterion: super::settings::Criterion) -> usize {
+        match criterion {
+            super::settings::Criterion::Label => self.label_switches,
+            super::settings::Criterion::Reconfiguration => self.reconfigurations.unwrap_or(self.label_switches),
+        }
+    }
+}
+
+/// Evaluates a choice (see the module docs for the definitions).
+///
+/// # Errors
+/// [`Error::InvalidSetting`] if the choice has the wrong length or names a candidate that does not
+/// exist at its point.
+///
+/// # Complexity
+/// `O(n)`.
+///
+/// # Example
+/// ```
+/// use ikpath::candidates::{Availability, Candidate, CandidateSet};
+/// use ikpath::kinematics::Branch;
+/// use ikpath::plan::{evaluate, PlanSettings};
+/// let (c1, c2) = (Candidate::labelled(Branch::PAPER[0]), Candidate::labelled(Branch::PAPER[1]));
+/// let a = Availability::new(CandidateSet::Paper4, vec![vec![c1], vec![c1, c2], vec![c2]]).unwrap();
+/// let m = evaluate(&a, &PlanSettings::default(), &[Some(0), Some(1), Some(0)]).unwrap();
+/// assert_eq!(m.label_switches, 1);
+/// assert_eq!(m.switches[0].at, 2);
+/// ```
+pub fn evaluate(availability: &Availability, settings: &PlanSettings, choice: &[Option<usize>]) -> Result<Metrics> {
+    let chosen = chosen_candidates(availability, choice)?;
+    let has_joints = availability.has_joints();
+    let mut label_switches = 0;
+    let mut jumps = 0;
+    let mut reconfigurations = 0;
+    let mut travel = 0.0;
+    let mut blocks: Vec<Block> = Vec::new();
+    let mut switches = Vec::new();
+    for i in 0..chosen.len() {
+        let Some(c) = chosen[i] else { continue };
+        let prev = if i > 0 { chosen[i - 1] } else { None };
+        match prev {
+            Some(p) => {
+                let switch = p.branch != c.branch;
+                let jump = match (p.q, c.q) {
+                    (Some(a), Some(b)) => {
+                        travel += settings.travel(&a, &b);
+                        settings.is_jump(&a, &b)
+                    }
+                    _ => false,
+                };
+                label_switches += usize::from(switch);
+                jumps += usize::from(jump);
+                reconfigurations += usize::from(switch || jump);
+                if switch {
+                    switches.push(Switch {
+                        at: i + 1,
+                        from: p.branch,
+                        to: c.branch,
+                    });
+                    blocks.push(Block {
+                        label: c.branch,
+                        first: i + 1,
+                        last: i + 1,
+                    });
+                } else if let Some(b) = blocks.last_mut() {
+                    b.last = i + 1;
+                }
+            }
+            None => blocks.push(Block {
+                label: c.branch,
+                first: i + 1,
+                last: i + 1,
+            }),
+        }
+    }
+    let mask: Vec<bool> = chosen.iter().map(|c| c.is_none()).collect();
+    let uncovered = crate::candidates::runs_of(&mask);
+    Ok(Metrics {
+        feasible: uncovered.is_empty(),
+        uncovered,
+        label_switches,
+        jumps: (has_joints && settings.continuity.is_some()).then_some(jumps),
+        reconfigurations: has_joints.then_some(reconfigurations),
+        joint_travel: has_joints.then_some(travel),
+        blocks,
+        switches,
+    })
+}
+
+/// The candidate each entry of `choice` names, checked: one entry per point, each index inside its
+/// point's candidate list.
+pub(crate) fn chosen_candidates<'a>(
+    availability: &'a Availability,
+    choice: &[Option<usize>],
+) -> Result<Vec<Option<&'a Candidate>>> {
+    let pts = availability.points();
+    if choice.len() != pts.len() {
+        return Err(Error::InvalidSetting {
+            field: "choice".into(),
+            value: choice.len().to_string(),
+            reason: format!("expected one entry per point ({})", pts.len()),
+        });
+    }
+    choice
+        .iter()
+        .enumerate()
+        .map(|(i, c)| match c {
+            None => Ok(None),
+            Some(k) => pts[i].get(*k).map(Some).ok_or_else(|| Error::InvalidSetting {
+                field: format!("choice[point {}]", i + 1),
+                value: k.to_string(),
+                reason: format!("only {} candidate(s) available there", pts[i].len()),
+            }),
+        })
+        .collect()
+}

@@ -1,0 +1,168 @@
+//! Planning a path in one call: [`plan_path`] with [`PlanOptions`].
+
+use serde::{Deserialize, Serialize};
+
+use super::registry::{StrategyKind, StrategyOptions};
+use super::result::Plan;
+use super::settings::{Criterion, PlanSettings};
+use super::strategy::{plan, Problem};
+use crate::candidates::{Availability, CandidateSet};
+use crate::error::Result;
+use crate::path::ToolPath;
+use crate::robot::{LimitSet, Robot};
+use crate::timing::Timing;
+use crate::tool_axis::ToolAxis;
+
+/// Everything [`plan_path`] needs besides the robot and the path. Plain data with `Default` and
+/// [`PlanOptions::validate`].
+///
+/// The defaults plan what a cell would run: the exact planner, minimising reconfigurations (the
+/// motions that leave the path), over all eight branches with their `2pi` copies, inside the robot's
+/// own limits ([`LimitSet::Table1`]), at the default process speed ([`Timing::default`]).
+///
+/// # Example
+/// ```
+/// use ikpath::{PlanOptions, LimitSet, plan::registry::StrategyKind};
+/// let o = PlanOptions { strategy: StrategyKind::Paper, limits: LimitSet::Survey, ..PlanOptions::default() };
+/// assert!(o.validate().is_ok());
+/// ```
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PlanOptions {
+    /// The selection strategy (default [`StrategyKind::Exact`]).
+    pub strategy: StrategyKind,
+    /// The primary criterion (default [`Criterion::Reconfiguration`]): what the exact planner
+    /// minimises and the baselines are measured by.
+    pub criterion: Criterion,
+    /// The joint-limit set candidates must lie in (default [`LimitSet::Table1`], the robot's own).
+    pub limits: LimitSet,
+    /// The candidate set (default [`CandidateSet::All8`]).
+    pub candidates: CandidateSet,
+    /// Path timing: the nominal time step that sets the continuity bound (default 0.1 m/s).
+    pub timing: Timing,
+    /// Per-joint weights of joint travel, the secondary cost (default all 1).
+    pub weights: [f64; 6],
+    /// Options of the `fixed` and `nearest` strategies (label, home joint vector).
+    pub strategy_options: StrategyOptions,
+    /// A free rotation about the tool z axis to sample; `None` (the default): the path's own
+    /// declaration ([`ToolPath::tool_axis`]), fixed orientation if it declares none.
+    pub tool_axis: Option<ToolAxis>,
+}
+
+impl Default for PlanOptions {
+    fn default() -> Self {
+        PlanOptions {
+            strategy: StrategyKind::Exact,
+            criterion: Criterion::Reconfiguration,
+            limits: LimitSet::Table1,
+            candidates: CandidateSet::All8,
+            timing: Timing::default(),
+            weights: [1.0; 6],
+            strategy_options: StrategyOptions::default(),
+            tool_axis: None,
+        }
+    }
+}
+
+impl PlanOptions {
+    /// Checks every field.
+    ///
+    /// # Errors
+    /// [`crate::Error::InvalidSetting`] naming the field: the timing ([`Timing::validate`]), a weight
+    /// ([`PlanSettings::validate`]) or the tool axis ([`ToolAxis::validate`]).
+    ///
+    /// # Example
+    /// ```
+    /// let mut o = ikpath::PlanOptions::default();
+    /// o.weights[0] = f64::NAN;
+    /// assert!(o.validate().unwrap_err().to_string().contains("weights[0]"));
+    /// ```
+    pub fn validate(&self) -> Result<()> {
+        self.timing.validate()?;
+        PlanSettings {
+            weights: self.weights,
+            ..PlanSettings::default()
+        }
+        .validate()?;
+        if let Some(t) = &self.tool_axis {
+            t.validate()?;
+        }
+        Ok(())
+    }
+
+    /// The plan settings these options give on `path`: the criterion, the weights, wrap-awareness
+    /// from the limit set and the continuity bound from the nominal time step.
+    ///
+    /// # Errors
+    /// As [`PlanOptions::validate`].
+    ///
+    /// # Example
+    /// ```
+    /// let path = ikpath::path::experiments::experiment(1, 20).unwrap();
+    /// let s = ikpath::PlanOptions::default().settings(&ikpath::Robot::akb_irv1(), &path).unwrap();
+    /// assert!(s.continuity.is_some());
+    /// ```
+    pub fn settings(&self, robot: &Robot, path: &ToolPath) -> Result<PlanSettings> {
+        self.validate()?;
+        let dt = self.timing.time_step(path)?;
+        let mut s = PlanSettings::for_robot(robot, self.limits, self.criterion, Some(dt))?;
+        s.weights = self.weights;
+        Ok(s)
+    }
+
+    /// The availability these options give on `path`: every candidate of the set inside the limits at
+    /// every point, at every sampled tool angle when the tool axis is free (these options' or the
+    /// path's).
+    ///
+    /// # Errors
+    /// As [`PlanOptions::validate`] and [`Availability::compute_with`].
+    ///
+    /// # Example
+    /// ```
+    /// let path = ikpath::path::experiments::experiment(1, 20).unwrap();
+    /// let o = ikpath::PlanOptions { limits: ikpath::LimitSet::Survey, ..Default::default() };
+    /// assert_eq!(o.availability(&ikpath::Robot::akb_irv1(), &path).unwrap().len(), 20);
+    /// ```
+    pub fn availability(&self, robot: &Robot, path: &ToolPath) -> Result<Availability> {
+        self.validate()?;
+        let axis = self.tool_axis.or(path.tool_axis());
+        Availability::compute_with(robot, path, self.limits, self.candidates, axis.as_ref())
+    }
+}
+
+/// Plans a path in one call: availability of the chosen candidates along `path`, the plan settings
+/// from the robot and the timing, then the chosen strategy. The plan carries per point the label,
+/// joint vector and tool angle ([`Plan::point`]), the metrics, and for the exact planner its
+/// certificate of optimality.
+///
+/// An uncoverable path is not an error: the plan says so (`metrics.feasible`, the uncovered runs,
+/// the certificate's status).
+///
+/// # Errors
+/// [`crate::Error::InvalidSetting`] naming a bad option ([`PlanOptions::validate`]); a strategy that
+/// cannot run on this input (`nearest` needs joint values, `fixed` a label of the candidate set).
+///
+/// # Complexity
+/// One IK per point and tool-angle sample, then the strategy's cost (the exact planner:
+/// `O(sum_i |C_i| |C_{i+1}|)`).
+///
+/// # Example
+/// ```
+/// use ikpath::{plan_path, PlanOptions, LimitSet, Robot};
+/// let robot = Robot::akb_irv1();
+/// let path = ikpath::path::experiments::experiment(3, 200).unwrap();
+/// let plan = plan_path(&robot, &path, &PlanOptions { limits: LimitSet::Survey, ..PlanOptions::default() }).unwrap();
+/// let cert = plan.certificate.as_ref().unwrap();
+/// assert_eq!(cert.cost.primary as usize, plan.metrics.reconfigurations.unwrap());
+/// for i in 0..plan.len() {
+///     if let Some(q) = plan.joints(i) {
+///         let (dp, _) = ikpath::fk(&robot, &q).unwrap().distance(&path.poses()[i]);
+///         assert!(dp < 1e-9);
+///     }
+/// }
+/// ```
+pub fn plan_path(robot: &Robot, path: &ToolPath, options: &PlanOptions) -> Result<Plan> {
+    let availability = options.availability(robot, path)?;
+    let settings = options.settings(robot, path)?;
+    let strategy = options.strategy.build(&options.strategy_options);
+    plan(strategy.as_ref(), &Problem::new(&availability, &settings))
+}

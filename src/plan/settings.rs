@@ -1,0 +1,218 @@
+//! What every strategy is measured by: the criterion and the settings that define a transition's cost.
+//!
+//! Definitions (the conventions document, section "Plans and switches"): a **label switch** is a pair
+//! of consecutive points with different branch labels; a **jump** is a pair of consecutive points whose
+//! joint step exceeds the continuity bound in some joint; a **reconfiguration** is a pair that is a
+//! label switch or a jump.
+
+use serde::{Deserialize, Serialize};
+
+use crate::candidates::Candidate;
+use crate::error::{Error, Result};
+use crate::robot::{wrap, Joints, LimitSet, Robot};
+
+/// What the first (primary) cost counts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "lowercase")]
+pub enum Criterion {
+    /// Label switches (the paper's "configuration transitions").
+    Label,
+    /// Reconfigurations: label switches or jumps beyond the continuity bound.
+    Reconfiguration,
+}
+
+/// Settings shared by all strategies. Plain data with documented fields and [`PlanSettings::validate`].
+///
+/// # Example
+/// ```
+/// use ikpath::plan::{Criterion, PlanSettings};
+/// let s = PlanSettings { criterion: Criterion::Reconfiguration, continuity: Some([0.1; 6]), ..PlanSettings::default() };
+/// assert!(s.is_jump(&[0.0; 6], &[0.0, 0.0, 0.0, 0.0, 0.0, 0.2]));
+/// assert!((s.travel(&[0.0; 6], &[0.1; 6]) - 0.6).abs() < 1e-15);
+/// ```
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PlanSettings {
+    /// The primary criterion.
+    pub criterion: Criterion,
+    /// Per-joint weights of joint travel (dimensionless, `>= 0`): travel is `sum_i w_i |dq_i|`.
+    pub weights: [f64; 6],
+    /// Per-joint continuity bound, radians per point step: a step larger than this in any joint is a
+    /// jump. `None`: no jumps are counted (reconfigurations = label switches).
+    pub continuity: Option<[f64; 6]>,
+    /// Which joints are continuous, so that their travel is measured the short way round (wrap-aware).
+    /// Set from the limit set with [`PlanSettings::wrap_for`]: only unbounded joints wrap.
+    pub wrap: [bool; 6],
+}
+
+impl Default for PlanSettings {
+    fn default() -> Self {
+        PlanSettings {
+            criterion: Criterion::Label,
+            weights: [1.0; 6],
+            continuity: None,
+            wrap: [false; 6],
+        }
+    }
+}
+
+impl PlanSettings {
+    /// Checks every field.
+    ///
+    /// # Errors
+    /// [`Error::InvalidSetting`] naming the first bad field (negative or non-finite weight,
+    /// non-positive or non-finite continuity bound).
+    ///
+    /// # Example
+    /// ```
+    /// let mut s = ikpath::plan::PlanSettings::default();
+    /// assert!(s.validate().is_ok());
+    /// s.weights[2] = -1.0;
+    /// assert!(s.validate().is_err());
+    /// ```
+    pub fn validate(&self) -> Result<()> {
+        for (i, w) in self.weights.iter().enumerate() {
+            if !(w.is_finite() && *w >= 0.0) {
+                return Err(Error::InvalidSetting {
+                    field: format!("weights[{i}]"),
+                    value: w.to_string(),
+                    reason: "a joint weight must be finite and >= 0".into(),
+                });
+            }
+        }
+        if let Some(c) = &self.continuity {
+            for (i, b) in c.iter().enumerate() {
+                if !(b.is_finite() && *b > 0.0) {
+                    return Err(Error::InvalidSetting {
+                        field: format!("continuity[{i}]"),
+                        value: b.to_string(),
+                        reason: "a continuity bound must be finite and > 0 (radians per step)".into(),
+                    });
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The settings a path run uses: `criterion`, unit weights, wrap-awareness from the limit set
+    /// ([`PlanSettings::wrap_for`]) and, when the nominal time step `dt` (seconds) is known, the
+    /// default continuity bound: what each joint's velocity limit allows in one step
+    /// ([`crate::timing::continuity_bound`]).
+    ///
+    /// # Errors
+    /// [`Error::InvalidSetting`] for a non-positive or non-finite `dt`.
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::{plan::{Criterion, PlanSettings}, robot::{Robot, LimitSet}};
+    /// let s = PlanSettings::for_robot(&Robot::akb_irv1(), LimitSet::Survey, Criterion::Reconfiguration, Some(0.01)).unwrap();
+    /// assert!(s.continuity.is_some() && s.wrap == [false; 6]);
+    /// ```
+    pub fn for_robot(robot: &Robot, limits: LimitSet, criterion: Criterion, dt: Option<f64>) -> Result<PlanSettings> {
+        Ok(PlanSettings {
+            criterion,
+            weights: [1.0; 6],
+            continuity: match dt {
+                Some(dt) => crate::timing::continuity_bound(robot, dt)?,
+                None => None,
+            },
+            wrap: PlanSettings::wrap_for(robot, limits),
+        })
+    }
+
+    /// Wrap-awareness per joint for a limit set: a joint is continuous only when it is unbounded.
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::{plan::PlanSettings, robot::{Robot, LimitSet}};
+    /// let r = Robot::akb_irv1();
+    /// assert_eq!(PlanSettings::wrap_for(&r, LimitSet::None), [true; 6]);
+    /// assert_eq!(PlanSettings::wrap_for(&r, LimitSet::Table1), [false; 6]);
+    /// ```
+    pub fn wrap_for(robot: &Robot, set: LimitSet) -> [bool; 6] {
+        robot.limits_for(set).map(|l| l.is_unbounded())
+    }
+
+    /// Joint step `|q_b - q_a|` per joint (radians), the short way round on wrap-aware joints.
+    ///
+    /// # Example
+    /// ```
+    /// let s = ikpath::plan::PlanSettings { wrap: [true; 6], ..Default::default() };
+    /// let d = s.step(&[3.0; 6], &[-3.0; 6]);
+    /// assert!((d[0] - (2.0 * std::f64::consts::PI - 6.0)).abs() < 1e-12);
+    /// ```
+    pub fn step(&self, a: &Joints, b: &Joints) -> Joints {
+        std::array::from_fn(|i| {
+            let d = b[i] - a[i];
+            if self.wrap[i] {
+                wrap(d).abs()
+            } else {
+                d.abs()
+            }
+        })
+    }
+
+    /// Weighted joint travel between two joint vectors, radians: `sum_i w_i |dq_i|` (summed in joint
+    /// order).
+    ///
+    /// # Example
+    /// ```
+    /// let s = ikpath::plan::PlanSettings::default();
+    /// assert_eq!(s.travel(&[0.0; 6], &[0.5; 6]), 3.0);
+    /// ```
+    pub fn travel(&self, a: &Joints, b: &Joints) -> f64 {
+        let s = self.step(a, b);
+        (0..6).map(|i| self.weights[i] * s[i]).sum()
+    }
+
+    /// Whether the step `a -> b` is a jump (exceeds the continuity bound in some joint).
+    ///
+    /// # Example
+    /// ```
+    /// let s = ikpath::plan::PlanSettings { continuity: Some([0.1; 6]), ..Default::default() };
+    /// assert!(!s.is_jump(&[0.0; 6], &[0.1; 6]));
+    /// ```
+    pub fn is_jump(&self, a: &Joints, b: &Joints) -> bool {
+        match &self.continuity {
+            None => false,
+            Some(c) => {
+                let s = self.step(a, b);
+                (0..6).any(|i| s[i] > c[i])
+            }
+        }
+    }
+
+    /// Primary cost of the transition between two candidates at consecutive points: 1 for a
+    /// label switch (either criterion) or, under [`Criterion::Reconfiguration`], for a jump; else 0.
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::{candidates::Candidate, kinematics::Branch, plan::PlanSettings};
+    /// let (a, b) = (Candidate::labelled(Branch::ALL[0]), Candidate::labelled(Branch::ALL[1]));
+    /// assert_eq!(PlanSettings::default().primary(&a, &b), 1);
+    /// ```
+    pub fn primary(&self, a: &Candidate, b: &Candidate) -> u64 {
+        if a.branch != b.branch {
+            return 1;
+        }
+        match (self.criterion, a.q, b.q) {
+            (Criterion::Reconfiguration, Some(qa), Some(qb)) => u64::from(self.is_jump(&qa, &qb)),
+            _ => 0,
+        }
+    }
+
+    /// Secondary cost of the transition: weighted joint travel, radians (0 without joint values).
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::{candidates::Candidate, kinematics::Branch, plan::PlanSettings};
+    /// let a = Candidate::new(Branch::ALL[0], [0.0; 6]);
+    /// let b = Candidate::new(Branch::ALL[0], [0.5; 6]);
+    /// assert_eq!(PlanSettings::default().secondary(&a, &b), 3.0);
+    /// ```
+    pub fn secondary(&self, a: &Candidate, b: &Candidate) -> f64 {
+        match (a.q, b.q) {
+            (Some(qa), Some(qb)) => self.travel(&qa, &qb),
+            _ => 0.0,
+        }
+    }
+}
