@@ -50,7 +50,7 @@ fn check_accessors(robot: &Robot, path: &ikpath::ToolPath, av: &Availability, p:
                 assert_eq!((pt.label, pt.joints, pt.tool_angle), (c.branch, c.q, c.tool_angle));
                 assert_eq!(p.label(i), Some(c.branch));
                 let b = p.block(i).expect("a covered point lies in a block");
-                assert!(b.first <= i + 1 && i + 1 <= b.last && b.label == c.branch);
+                assert!(b.first <= i + 1 && i < b.last && b.label == c.branch);
                 let q = p.joints(i).expect("computed availability has joints");
                 let reached = p.pose(i, path).expect("covered");
                 let (dp, dr) = fk(robot, &q).unwrap().distance(&reached);
