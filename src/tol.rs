@@ -80,3 +80,8 @@ pub const ROTATION_ORTHONORMAL: f64 = 1e-6;
 /// The resource caps ([`crate::limits`]) are re-exported here, so that every named bound of ikpath is
 /// found from this module.
 pub use crate::limits::*;
+
+/// Relative tolerance within which two plans' joint travels count as a tie when plans are compared
+/// ([`crate::plan::compare`]): the same joints summed in different orders differ by a few ulps per
+/// term.
+pub const COMPARE_TRAVEL: f64 = 1e-9;
