@@ -19,7 +19,7 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use ikpath::candidates::{Availability, CandidateSet};
 use ikpath::kinematics::{fk, ik, jacobian, Branch};
 use ikpath::path::{experiments, ToolPath};
-use ikpath::plan::{evaluate, Criterion as PlanCriterion, Exact, Plan, PlanSettings, Problem};
+use ikpath::plan::{plan, Criterion as PlanCriterion, Exact, Plan, PlanSettings, Problem};
 use ikpath::robot::{Joints, LimitSet, Robot};
 use ikpath::smooth::problem::{SampleKind, WindowLimits, WindowProblem, WindowSample};
 use ikpath::smooth::{solve_window, SmoothSettings};
@@ -35,18 +35,13 @@ fn covered_trajectory(
     plan: &Plan,
     settings: &Settings,
 ) -> Trajectory {
-    let first = plan.choice.iter().position(|c| c.is_some()).unwrap();
-    let last = plan.choice.iter().rposition(|c| c.is_some()).unwrap();
+    let first = plan.points().iter().position(Option::is_some).unwrap();
+    let last = plan.points().iter().rposition(Option::is_some).unwrap();
     let sub_av = Availability::new(av.set(), av.points()[first..=last].to_vec()).unwrap();
-    let choice = plan.choice[first..=last].to_vec();
-    let metrics = evaluate(&sub_av, ps, &choice).unwrap();
-    let sub_plan = Plan {
-        strategy: plan.strategy.clone(),
-        choice,
-        metrics,
-    };
+    let choice = plan.choice()[first..=last].to_vec();
+    let sub_plan = Plan::from_choice(plan.strategy.clone(), &sub_av, ps, choice).unwrap();
     let sub_path = ToolPath::new("covered", path.poses()[first..=last].to_vec()).unwrap();
-    trajectory::from_plan(robot, LimitSet::Survey, &sub_path, &sub_plan, &sub_av, ps, settings).unwrap()
+    trajectory::from_plan(robot, LimitSet::Survey, &sub_path, &sub_plan, ps, settings).unwrap()
 }
 
 /// `ikpath smooth` on Experiment 4: availability, exact plan, trajectory of the covered stretch.
@@ -54,13 +49,8 @@ fn exp4(robot: &Robot, path: &ToolPath, settings: &Settings) -> Trajectory {
     let av = Availability::compute(robot, path, LimitSet::Survey, CandidateSet::All8).unwrap();
     let dt = Timing::default().time_step(path).unwrap();
     let ps = PlanSettings::for_robot(robot, LimitSet::Survey, PlanCriterion::Label, Some(dt)).unwrap();
-    let exact = Exact::default()
-        .solve(&Problem {
-            availability: &av,
-            settings: &ps,
-        })
-        .unwrap();
-    covered_trajectory(robot, path, &av, &ps, &exact.plan, settings)
+    let exact = plan(&Exact::default(), &Problem::new(&av, &ps)).unwrap();
+    covered_trajectory(robot, path, &av, &ps, &exact, settings)
 }
 
 /// A wrist-flip window (branch `1` -> `1f`) on a smooth joint trajectory, 20 ms knots: 83 tracking
@@ -141,20 +131,14 @@ fn bench(cr: &mut Criterion) {
     let av = Availability::compute(&robot, &path, LimitSet::Survey, CandidateSet::All8).unwrap();
     let dt = Timing::default().time_step(&path).unwrap();
     let ps = PlanSettings::for_robot(&robot, LimitSet::Survey, PlanCriterion::Label, Some(dt)).unwrap();
-    let plan = Exact::default()
-        .solve(&Problem {
-            availability: &av,
-            settings: &ps,
-        })
-        .unwrap()
-        .plan;
+    let exact = plan(&Exact::default(), &Problem::new(&av, &ps)).unwrap();
     g.bench_function("exp4_trajectory", |b| {
-        b.iter(|| std::hint::black_box(covered_trajectory(&robot, &path, &av, &ps, &plan, &settings)))
+        b.iter(|| std::hint::black_box(covered_trajectory(&robot, &path, &av, &ps, &exact, &settings)))
     });
     let mut stop_only = settings.clone();
     stop_only.blend.enabled = false;
     g.bench_function("exp4_no_blend", |b| {
-        b.iter(|| std::hint::black_box(covered_trajectory(&robot, &path, &av, &ps, &plan, &stop_only)))
+        b.iter(|| std::hint::black_box(covered_trajectory(&robot, &path, &av, &ps, &exact, &stop_only)))
     });
     g.finish();
 

@@ -2,52 +2,46 @@
 //! into the trajectory a controller can run, sampled at 250 Hz.
 //!
 //! `cargo run --release --example smooth_plan`. Prints, per reconfiguration, how it is executed
-//! (`stop`: a rest-to-rest Ruckig motion; `blend`: a verified faster window through it), then the
+//! (`Stop`: a rest-to-rest Ruckig motion; `Blend`: a verified faster window through it), then the
 //! duration and the verified figures (the witness: every sample within every joint limit, by its
 //! columns and by finite differences; the tool within the cap and on the path by FK; rest at both
 //! ends; checked on the output samples, not taken from the pieces).
 
-use ikpath::candidates::{Availability, CandidateSet};
 use ikpath::path::experiments;
-use ikpath::plan::{Criterion, Exact, PlanSettings, Problem};
-use ikpath::robot::{LimitSet, Robot};
-use ikpath::timing::Timing;
 use ikpath::trajectory::{self, Settings};
+use ikpath::{plan_path, LimitSet, PlanOptions, Robot};
 
 fn main() -> Result<(), ikpath::Error> {
     let robot = Robot::akb_irv1();
     let limits = LimitSet::Survey;
     let path = experiments::experiment(1, 20)?;
-    let availability = Availability::compute(&robot, &path, limits, CandidateSet::All8)?;
 
-    // Plan with the reconfiguration criterion: label switches and same-label joint jumps both count.
-    let dt = Timing::default().time_step(&path)?;
-    let plan_settings = PlanSettings::for_robot(&robot, limits, Criterion::Reconfiguration, Some(dt))?;
-    let exact = Exact::default().solve(&Problem {
-        availability: &availability,
-        settings: &plan_settings,
-    })?;
+    // Plan with the reconfiguration criterion (the default): label switches and same-label joint
+    // jumps both count.
+    let options = PlanOptions {
+        limits,
+        ..PlanOptions::default()
+    };
+    let exact = plan_path(&robot, &path, &options)?;
+    let cert = exact
+        .certificate
+        .as_ref()
+        .expect("the exact planner certifies its plan");
     println!(
         "exact plan: status {:?}, {} reconfiguration(s), certified cost {}",
-        exact.status,
-        exact.plan.metrics.reconfigurations.unwrap_or_default(),
-        exact.cost.primary
+        cert.status,
+        exact.metrics.reconfigurations.unwrap_or_default(),
+        cert.cost.primary
     );
-    if !exact.plan.metrics.feasible {
+    if !exact.metrics.feasible {
         println!("the path has uncovered points: nothing to execute");
         return Ok(());
     }
 
+    // The plan's own settings: its continuity bound decides which steps are reconfigurations.
+    let plan_settings = options.settings(&robot, &path)?;
     let settings = Settings::default();
-    let traj = trajectory::from_plan(
-        &robot,
-        limits,
-        &path,
-        &exact.plan,
-        &availability,
-        &plan_settings,
-        &settings,
-    )?;
+    let traj = trajectory::from_plan(&robot, limits, &path, &exact, &plan_settings, &settings)?;
     let s = traj.summary();
     for r in &s.reconfigurations {
         println!(

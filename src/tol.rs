@@ -94,10 +94,6 @@ pub const FD_ROUNDING: f64 = 4.0 * f64::EPSILON;
 /// pure rounding noise).
 pub const SAMPLE_MIN_LAST_STEP: f64 = 1e-6;
 
-/// The most output samples of one trajectory (a resource bound, like [`MAX_POINTS`]: 10^7 samples
-/// are about 1.7 GB of states, 11 hours at 250 Hz).
-pub const MAX_SAMPLES: usize = 10_000_000;
-
 /// Safety margin (metres) of the survey's reach culling ([`crate::survey::position_cull`],
 /// [`crate::survey::full_cull`]): a grid point is culled only when it is out of reach by more than
 /// this, far more than the reach slack [`ELBOW_REACH`] allows IK (about `1e-11` m here), so culling
@@ -109,11 +105,14 @@ pub const SURVEY_CULL_MARGIN: f64 = 1e-9;
 /// this admits matrices read from files with about seven significant digits.
 pub const ROTATION_ORTHONORMAL: f64 = 1e-6;
 
-/// The most path points any input may ask for (availability files, scenario files, `--points`).
-/// Not a tolerance but a resource bound: `10^7` points is about 240 MB of empty availability lists
-/// and minutes of IK, far beyond the paper's `n = 1000`; above it a file's number is almost surely a
-/// typo, and an allocation of that size would abort the process instead of reporting the field.
-pub const MAX_POINTS: usize = 10_000_000;
+/// The resource caps ([`crate::limits`]) are re-exported here, so that every named bound of ikpath is
+/// found from this module.
+pub use crate::limits::*;
+
+/// Relative tolerance within which two plans' joint travels count as a tie when plans are compared
+/// ([`crate::plan::compare`]): the same joints summed in different orders differ by a few ulps per
+/// term.
+pub const COMPARE_TRAVEL: f64 = 1e-9;
 
 // ---- Joint paths of tracking segments (`trajectory::path`) ----
 

@@ -41,19 +41,12 @@ struct Seen {
     samples: usize,
 }
 
-fn plan_of(robot: &Robot, path: &ToolPath, limits: LimitSet, set: CandidateSet, kind: StrategyKind, criterion: Criterion) -> (Availability, PlanSettings, Plan) {
+fn plan_of(robot: &Robot, path: &ToolPath, limits: LimitSet, set: CandidateSet, kind: StrategyKind, criterion: Criterion) -> (PlanSettings, Plan) {
     let av = Availability::compute(robot, path, limits, set).unwrap();
     let dt = Timing::default().time_step(path).unwrap();
     let ps = PlanSettings::for_robot(robot, limits, criterion, Some(dt)).unwrap();
-    let p = plan(
-        kind.build(&StrategyOptions::default()).as_ref(),
-        &Problem {
-            availability: &av,
-            settings: &ps,
-        },
-    )
-    .unwrap();
-    (av, ps, p)
+    let p = plan(kind.build(&StrategyOptions::default()).as_ref(), &Problem::new(&av, &ps)).unwrap();
+    (ps, p)
 }
 
 fn point_segment(a: &Vector3<f64>, b: &Vector3<f64>, x: &Vector3<f64>) -> f64 {
@@ -78,7 +71,7 @@ fn divided(t: &[f64], v: &[f64]) -> f64 {
 
 /// Every property of the module docs; panics naming the first violation.
 #[allow(clippy::too_many_arguments)]
-fn check(robot: &Robot, limits: LimitSet, path: &ToolPath, data: &PlanData, ps: &PlanSettings, p: &Plan, s: &Settings, traj: &Trajectory, what: &str) -> Seen {
+fn check(robot: &Robot, limits: LimitSet, data: &PlanData, ps: &PlanSettings, p: &Plan, s: &Settings, traj: &Trajectory, what: &str) -> Seen {
     let rates = RateLimits::of_robot(robot).unwrap();
     let sum = traj.summary();
     let samples = traj.samples().unwrap();
@@ -145,7 +138,7 @@ fn check(robot: &Robot, limits: LimitSet, path: &ToolPath, data: &PlanData, ps: 
             continue;
         };
         let seg = &sum.segments[k - 1];
-        let poses = &path.poses()[seg.first - 1..seg.last];
+        let poses = &data.poses[seg.first - 1..seg.last];
         if current != Some(k) {
             current = Some(k);
             near = 0;
@@ -237,9 +230,9 @@ fn run_all(robot: &Robot, path: &ToolPath, limits: LimitSet, settings: &Settings
                 if kind != StrategyKind::Exact && criterion == Criterion::Reconfiguration {
                     continue; // the baselines do not minimise a criterion
                 }
-                let (av, ps, p) = plan_of(robot, path, limits, set, kind, criterion);
+                let (ps, p) = plan_of(robot, path, limits, set, kind, criterion);
                 let what = format!("{} {limits} {set:?} {kind} {criterion:?}", path.name());
-                let r = trajectory::from_plan(robot, limits, path, &p, &av, &ps, settings);
+                let r = trajectory::from_plan(robot, limits, path, &p, &ps, settings);
                 if !p.metrics.feasible {
                     let e = r.err().unwrap_or_else(|| panic!("{what}: an infeasible plan must not execute")).to_string();
                     assert!(e.contains("point"), "{what}: {e}");
@@ -247,8 +240,8 @@ fn run_all(robot: &Robot, path: &ToolPath, limits: LimitSet, settings: &Settings
                 }
                 let traj = r.unwrap_or_else(|e| panic!("{what}: {e}"));
                 assert!(traj.summary().verified.ok, "{what}: {:?}", traj.summary().verified.failures);
-                let data = PlanData::from_plan(&p, &av).unwrap();
-                seen = add(seen, check(robot, limits, path, &data, &ps, &p, settings, &traj, &what));
+                let data = PlanData::from_plan(&p, path).unwrap();
+                seen = add(seen, check(robot, limits, &data, &ps, &p, settings, &traj, &what));
             }
         }
     }
@@ -278,15 +271,15 @@ fn experiments_at_1000_points_without_blends_and_with() {
     for e in [1u8, 4] {
         let limits = if e == 1 { LimitSet::Survey } else { LimitSet::None };
         let path = experiments::experiment(e, 1000).unwrap();
-        let (av, ps, p) = plan_of(&robot, &path, limits, CandidateSet::All8, StrategyKind::Exact, Criterion::Label);
-        let data = PlanData::from_plan(&p, &av).unwrap();
+        let (ps, p) = plan_of(&robot, &path, limits, CandidateSet::All8, StrategyKind::Exact, Criterion::Label);
+        let data = PlanData::from_plan(&p, &path).unwrap();
         let mut durations = Vec::new();
         for blend in [false, true] {
             let mut s = Settings::default();
             s.blend.enabled = blend;
-            let traj = trajectory::build(&robot, limits, &path, &data, &ps, &s).unwrap();
+            let traj = trajectory::build(&robot, limits, &data, &ps, &s).unwrap();
             assert!(traj.summary().verified.ok, "{:?}", traj.summary().verified.failures);
-            check(&robot, limits, &path, &data, &ps, &p, &s, &traj, &format!("experiment {e}, blend {blend}"));
+            check(&robot, limits, &data, &ps, &p, &s, &traj, &format!("experiment {e}, blend {blend}"));
             durations.push(traj.duration());
         }
         // keeping the better of the two never makes the trajectory slower
@@ -312,14 +305,14 @@ fn random_paths_property() {
             )
             .unwrap();
             let limits = if table1 { LimitSet::Table1 } else { LimitSet::Survey };
-            let (av, ps, p) = plan_of(&robot, &path, limits, CandidateSet::All8, StrategyKind::Exact, Criterion::Reconfiguration);
+            let (ps, p) = plan_of(&robot, &path, limits, CandidateSet::All8, StrategyKind::Exact, Criterion::Reconfiguration);
             if !p.metrics.feasible {
                 return Ok(());
             }
-            let traj = trajectory::from_plan(&robot, limits, &path, &p, &av, &ps, &s).unwrap();
+            let traj = trajectory::from_plan(&robot, limits, &path, &p, &ps, &s).unwrap();
             assert!(traj.summary().verified.ok, "seed {seed} {limits}: {:?}", traj.summary().verified.failures);
-            let data = PlanData::from_plan(&p, &av).unwrap();
-            let seen = check(&robot, limits, &path, &data, &ps, &p, &s, &traj, &format!("random seed {seed} {limits}"));
+            let data = PlanData::from_plan(&p, &path).unwrap();
+            let seen = check(&robot, limits, &data, &ps, &p, &s, &traj, &format!("random seed {seed} {limits}"));
             totals.set(add(totals.get(), seen));
             Ok(())
         })
@@ -337,8 +330,8 @@ fn plan_and_trajectory_agree_on_reconfigurations_without_limits() {
     for e in 1..=4 {
         let path = experiments::experiment(e, 1000).unwrap();
         for set in [CandidateSet::Paper4, CandidateSet::All8] {
-            let (av, ps, p) = plan_of(&robot, &path, LimitSet::None, set, StrategyKind::Exact, Criterion::Label);
-            let data = PlanData::from_plan(&p, &av).unwrap();
+            let (ps, p) = plan_of(&robot, &path, LimitSet::None, set, StrategyKind::Exact, Criterion::Label);
+            let data = PlanData::from_plan(&p, &path).unwrap();
             let at = reconfiguration_points(&ps, &data.labels, &data.joints);
             assert_eq!(Some(at.len()), p.metrics.reconfigurations, "experiment {e} {set:?}");
         }
@@ -349,7 +342,7 @@ fn plan_and_trajectory_agree_on_reconfigurations_without_limits() {
 fn bad_settings_and_robots_are_errors_naming_the_field() {
     let robot = Robot::akb_irv1();
     let path = experiments::experiment(1, 20).unwrap();
-    let (av, ps, p) = plan_of(&robot, &path, LimitSet::Survey, CandidateSet::All8, StrategyKind::Exact, Criterion::Label);
+    let (ps, p) = plan_of(&robot, &path, LimitSet::Survey, CandidateSet::All8, StrategyKind::Exact, Criterion::Label);
     for (field, s) in [
         ("speed", Settings { speed: 0.0, ..Settings::default() }),
         ("speed", Settings { speed: -0.1, ..Settings::default() }),
@@ -357,19 +350,20 @@ fn bad_settings_and_robots_are_errors_naming_the_field() {
         ("rate", Settings { rate: 0.0, ..Settings::default() }),
         ("rate", Settings { rate: f64::INFINITY, ..Settings::default() }),
     ] {
-        let e = trajectory::from_plan(&robot, LimitSet::Survey, &path, &p, &av, &ps, &s).unwrap_err().to_string();
+        let e = trajectory::from_plan(&robot, LimitSet::Survey, &path, &p, &ps, &s).unwrap_err().to_string();
         assert!(e.contains(field) && !e.contains('\n'), "{e}");
     }
     let bare = Robot::new("bare", "test", *robot.dh(), *robot.limits(), Default::default()).unwrap();
-    let e = trajectory::from_plan(&bare, LimitSet::Survey, &path, &p, &av, &ps, &Settings::default()).unwrap_err().to_string();
+    let e = trajectory::from_plan(&bare, LimitSet::Survey, &path, &p, &ps, &Settings::default()).unwrap_err().to_string();
     assert!(e.contains("max_velocity"), "{e}");
     // A plan that does not fit the path.
-    let data = PlanData::from_plan(&p, &av).unwrap();
+    let data = PlanData::from_plan(&p, &path).unwrap();
     let short = PlanData {
+        poses: data.poses.clone(),
         joints: data.joints[1..].to_vec(),
         labels: data.labels[1..].to_vec(),
     };
-    let e = trajectory::build(&robot, LimitSet::Survey, &path, &short, &ps, &Settings::default()).unwrap_err().to_string();
+    let e = trajectory::build(&robot, LimitSet::Survey, &short, &ps, &Settings::default()).unwrap_err().to_string();
     assert!(e.contains("plan"), "{e}");
 }
 
@@ -382,14 +376,14 @@ fn without_jerk_limits_the_motion_is_acceleration_limited_and_verifies() {
     };
     let robot = Robot::new("no-jerk", "test", *akb.dh(), *akb.limits(), rates).unwrap();
     let path = experiments::experiment(1, 200).unwrap();
-    let (av, ps, p) = plan_of(&robot, &path, LimitSet::Survey, CandidateSet::All8, StrategyKind::Exact, Criterion::Label);
-    let traj = trajectory::from_plan(&robot, LimitSet::Survey, &path, &p, &av, &ps, &Settings::default()).unwrap();
+    let (ps, p) = plan_of(&robot, &path, LimitSet::Survey, CandidateSet::All8, StrategyKind::Exact, Criterion::Label);
+    let traj = trajectory::from_plan(&robot, LimitSet::Survey, &path, &p, &ps, &Settings::default()).unwrap();
     let v = &traj.summary().verified;
     assert!(v.ok && v.max_jerk_ratio.is_none(), "{:?}", v.failures);
     assert!(traj.summary().limits.jerk.is_none());
-    let data = PlanData::from_plan(&p, &av).unwrap();
-    check(&robot, LimitSet::Survey, &path, &data, &ps, &p, &Settings::default(), &traj, "no jerk limits");
+    let data = PlanData::from_plan(&p, &path).unwrap();
+    check(&robot, LimitSet::Survey, &data, &ps, &p, &Settings::default(), &traj, "no jerk limits");
     // and it is faster than with them
-    let with = trajectory::from_plan(&akb, LimitSet::Survey, &path, &p, &av, &ps, &Settings::default()).unwrap();
+    let with = trajectory::from_plan(&akb, LimitSet::Survey, &path, &p, &ps, &Settings::default()).unwrap();
     assert!(traj.duration() <= with.duration() + 1e-9);
 }

@@ -14,14 +14,14 @@
 use std::path::{Path as FsPath, PathBuf};
 use std::process::ExitCode;
 
-use anyhow::{bail, Context, Result};
+use anyhow::{bail, Result};
 use clap::Args;
 use serde::Serialize;
 
 use ikpath::candidates::{Availability, Run};
 use ikpath::kinematics::Branch;
 use ikpath::plan::registry::{StrategyKind, StrategyOptions};
-use ikpath::plan::{evaluate, plan as run_plan, Block, Criterion, Plan, PlanSettings, Problem};
+use ikpath::plan::{plan as run_plan, Block, Criterion, Plan, PlanSettings, Problem};
 use ikpath::robot::LimitSet;
 use ikpath::timing::{Timing, DEFAULT_SPEED};
 use ikpath::trajectory::{self, Method, Settings, Summary};
@@ -100,7 +100,7 @@ struct PlanFile {
 /// Reads a plan file and rebuilds its choice on `av` (see the module docs).
 fn read_plan(file: &FsPath, av: &Availability, settings: &PlanSettings) -> Result<Plan> {
     let f = file.display();
-    let text = std::fs::read_to_string(file).with_context(|| format!("{f}: cannot read"))?;
+    let text = ikpath::fsio::read_text(file)?;
     let pf: PlanFile = serde_json::from_str(&text).map_err(|e| {
         anyhow::anyhow!(
             "{f}: line {} column {}: not a plan (ikpath plan --json): {e}",
@@ -161,12 +161,7 @@ fn read_plan(file: &FsPath, av: &Availability, settings: &PlanSettings) -> Resul
             ),
         }
     }
-    let metrics = evaluate(av, settings, &choice)?;
-    Ok(Plan {
-        strategy: pf.strategy,
-        choice,
-        metrics,
-    })
+    Ok(Plan::from_choice(pf.strategy, av, settings, choice)?)
 }
 
 fn runs_text(runs: &[Run]) -> String {
@@ -188,6 +183,14 @@ fn positive(flag: &str, value: f64, unit: &str) -> Result<()> {
 pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
     positive("speed", a.speed, "m/s")?;
     positive("rate", a.rate, "Hz")?;
+    if let Some(out) = &a.out {
+        let robot_file = std::path::Path::new(&a.path.robot);
+        let inputs: Vec<&FsPath> = [a.path.path.as_deref(), a.plan.as_deref(), Some(robot_file)]
+            .into_iter()
+            .flatten()
+            .collect();
+        ikpath::fsio::check_not_input("--out", out, &inputs)?;
+    }
     let robot = a.path.load_robot()?;
     let path = a.path.load_path()?;
     let settings = Settings {
@@ -216,13 +219,7 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
         Some(file) => read_plan(file, &av, &plan_settings)?,
         None => {
             let strategy = a.strategy.build(&StrategyOptions { fixed: a.fixed, home });
-            match run_plan(
-                strategy.as_ref(),
-                &Problem {
-                    availability: &av,
-                    settings: &plan_settings,
-                },
-            ) {
+            match run_plan(strategy.as_ref(), &Problem::new(&av, &plan_settings)) {
                 Ok(p) => p,
                 Err(e) => bail!("strategy {}: {e}", a.strategy),
             }
@@ -238,12 +235,12 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
             av.set().size()
         );
     }
-    let traj = trajectory::from_plan(&robot, a.path.limits, &path, &p, &av, &plan_settings, &settings)?;
+    let traj = trajectory::from_plan(&robot, a.path.limits, &path, &p, &plan_settings, &settings)?;
     if let Some(file) = &a.out {
         let samples = traj.samples()?;
-        let f = std::fs::File::create(file).with_context(|| format!("{}: cannot create", file.display()))?;
-        trajectory::sample::write_csv(&samples, std::io::BufWriter::new(f))
-            .with_context(|| format!("{}", file.display()))?;
+        ikpath::fsio::write_atomic(file, |w| {
+            trajectory::sample::write_csv(&samples, w).map_err(std::io::Error::other)
+        })?;
     }
     let s = traj.summary();
     let out = SmoothOut {

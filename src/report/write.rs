@@ -61,10 +61,9 @@ impl Writer {
                 cause,
             })?;
         }
-        std::fs::write(&p, content).map_err(|cause| Error::Io {
-            path: p.display().to_string(),
-            cause,
-        })?;
+        // Each file atomically; no fsync each: `reproduce` and `run` build the folder beside the
+        // target and swap it in whole (`fsio::replace_dir`).
+        crate::fsio::write_file_unsynced(&p, content.as_bytes())?;
         self.files.push(p);
         Ok(())
     }
@@ -119,7 +118,10 @@ fn switches_text(plan: &Plan) -> String {
         .join(", ")
 }
 
-/// Writes the whole report into `out` and returns the files written, in order.
+/// Writes the whole report into `out` and returns the files written, in order. Each file is
+/// written atomically, but the folder is filled file by file: [`super::reproduce::reproduce`] and
+/// [`super::reproduce::run_file`] call this on a fresh folder that they then swap in whole
+/// ([`crate::fsio::replace_dir`]).
 ///
 /// # Errors
 /// [`Error::Io`] when a file cannot be written; [`Error::InvalidSetting`] if a figure cannot be drawn.
@@ -757,7 +759,7 @@ fn scenario_section(w: &mut Writer, md: &mut String, r: &ScenarioResult, s: &Sin
         if let (Ok(p), Some(o)) = (&sr.plan, whole) {
             let point_times = o.trajectory.point_times();
             let before: Vec<(f64, [f64; 6])> = p
-                .joints(&s.availability)
+                .joint_vectors()
                 .iter()
                 .zip(&point_times)
                 .filter_map(|(q, &t)| q.map(|q| (t, q)))
@@ -823,7 +825,7 @@ impl<'a> PlanRecord<'a> {
             joint_travel: p.metrics.joint_travel,
             blocks: &p.metrics.blocks,
             switches: &p.metrics.switches,
-            choice: p.choice.clone(),
+            choice: p.choice(),
         }
     }
 }

@@ -36,19 +36,17 @@
 //!
 //! # Example
 //! ```
-//! use ikpath::candidates::{Availability, CandidateSet};
 //! use ikpath::path::experiments::experiment;
-//! use ikpath::plan::{plan, Criterion, Exact, PlanSettings, Problem};
 //! use ikpath::trajectory::{self, Settings};
-//! use ikpath::{LimitSet, Robot};
+//! use ikpath::{plan_path, LimitSet, PlanOptions, Robot};
 //!
 //! let robot = Robot::akb_irv1();
 //! let path = experiment(1, 20).unwrap();
-//! let av = Availability::compute(&robot, &path, LimitSet::Survey, CandidateSet::All8).unwrap();
-//! let dt = ikpath::timing::Timing::default().time_step(&path).unwrap(); // the continuity bound's step
-//! let ps = PlanSettings::for_robot(&robot, LimitSet::Survey, Criterion::Label, Some(dt)).unwrap();
-//! let p = plan(&Exact::default(), &Problem { availability: &av, settings: &ps }).unwrap();
-//! let traj = trajectory::from_plan(&robot, LimitSet::Survey, &path, &p, &av, &ps, &Settings::default()).unwrap();
+//! let options = PlanOptions { limits: LimitSet::Survey, ..PlanOptions::default() };
+//! let p = plan_path(&robot, &path, &options).unwrap();
+//! // the settings the plan was made with: its continuity bound decides the reconfigurations
+//! let ps = options.settings(&robot, &path).unwrap();
+//! let traj = trajectory::from_plan(&robot, LimitSet::Survey, &path, &p, &ps, &Settings::default()).unwrap();
 //! assert!(traj.summary().verified.ok);
 //! assert_eq!(traj.summary().reconfigurations.len(), p.metrics.reconfigurations.unwrap());
 //! let (q, qd, _) = traj.sample(traj.duration());
@@ -68,7 +66,6 @@ use std::sync::Arc;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use crate::candidates::Availability;
 use crate::error::{check_finite, Error, Result};
 use crate::kinematics::{Branch, Pose};
 use crate::path::ToolPath;
@@ -144,9 +141,12 @@ impl Settings {
     }
 }
 
-/// A plan's joint vectors and labels, one per path point: the pipeline's input.
+/// A plan's tool poses, joint vectors and labels, one per path point: the pipeline's input.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlanData {
+    /// The tool pose the plan reaches at each point (base frame): the path's pose, turned about
+    /// its own z axis by the point's tool angle where the path's tool axis is free.
+    pub poses: Vec<Pose>,
     /// One joint vector per point, radians.
     pub joints: Vec<Joints>,
     /// One label per point.
@@ -154,35 +154,42 @@ pub struct PlanData {
 }
 
 impl PlanData {
-    /// Extracts joint vectors and labels from a strategy's plan.
+    /// Extracts poses, joint vectors and labels from a strategy's plan on `path`.
     ///
     /// # Errors
     /// [`Error::InvalidSetting`] (field `plan`) naming the first point without a joint vector (an
-    /// uncovered point, or availability without joint values): such a plan cannot be executed.
+    /// uncovered point, or a plan of published availability without joint values): such a plan
+    /// cannot be executed; or a plan whose length is not the path's.
     ///
     /// # Example
     /// ```
-    /// use ikpath::candidates::{Availability, Candidate, CandidateSet};
-    /// use ikpath::kinematics::Branch;
-    /// use ikpath::plan::{evaluate, Plan, PlanSettings};
-    /// let c = Candidate { branch: Branch::PAPER[0], q: Some([0.0; 6]) };
-    /// let a = Availability::new(CandidateSet::Paper4, vec![vec![c], vec![c]]).unwrap();
-    /// let choice = vec![Some(0), Some(0)];
-    /// let metrics = evaluate(&a, &PlanSettings::default(), &choice).unwrap();
-    /// let plan = Plan { strategy: "x".into(), choice, metrics };
-    /// let d = ikpath::trajectory::PlanData::from_plan(&plan, &a).unwrap();
-    /// assert_eq!(d.labels, vec![Branch::PAPER[0]; 2]);
+    /// use ikpath::{plan_path, PlanOptions, LimitSet, Robot, path::experiments::experiment};
+    /// let path = experiment(1, 20).unwrap();
+    /// let plan = plan_path(&Robot::akb_irv1(), &path, &PlanOptions { limits: LimitSet::Survey, ..Default::default() }).unwrap();
+    /// let d = ikpath::trajectory::PlanData::from_plan(&plan, &path).unwrap();
+    /// assert_eq!((d.poses.len(), d.joints.len(), d.labels.len()), (20, 20, 20));
     /// ```
-    pub fn from_plan(plan: &Plan, availability: &Availability) -> Result<PlanData> {
-        let mut joints = Vec::with_capacity(plan.choice.len());
-        let mut labels = Vec::with_capacity(plan.choice.len());
-        for i in 0..plan.choice.len() {
-            match plan.candidate(availability, i).and_then(|c| c.q.map(|q| (q, c.branch))) {
-                Some((q, branch)) => {
-                    joints.push(q);
-                    labels.push(branch);
+    pub fn from_plan(plan: &Plan, path: &ToolPath) -> Result<PlanData> {
+        if plan.len() != path.len() {
+            return Err(Error::InvalidSetting {
+                field: "plan".into(),
+                value: format!("{} points", plan.len()),
+                reason: format!("the path has {} points", path.len()),
+            });
+        }
+        let mut data = PlanData {
+            poses: Vec::with_capacity(plan.len()),
+            joints: Vec::with_capacity(plan.len()),
+            labels: Vec::with_capacity(plan.len()),
+        };
+        for i in 0..plan.len() {
+            match (plan.point(i), plan.pose(i, path)) {
+                (Some(p), Some(pose)) if p.joints.is_some() => {
+                    data.poses.push(pose);
+                    data.joints.push(p.joints.unwrap_or_default());
+                    data.labels.push(p.label);
                 }
-                None => {
+                _ => {
                     return Err(Error::InvalidSetting {
                         field: "plan".into(),
                         value: format!("point {}", i + 1),
@@ -191,7 +198,7 @@ impl PlanData {
                 }
             }
         }
-        Ok(PlanData { joints, labels })
+        Ok(data)
     }
 }
 
@@ -543,14 +550,14 @@ fn timing_name(status: param::ParamStatus) -> String {
 ///
 /// # Arguments
 /// * `limits`: the joint position limits the plan was made under (rates come from the robot);
-/// * `path`: the tool path, one pose per plan point;
-/// * `plan`: one joint vector and label per point;
+/// * `plan`: one tool pose, joint vector and label per point;
 /// * `plan_settings`: the settings the plan was made with: its continuity bound and wrap-awareness
 ///   decide the reconfiguration points ([`reconfiguration_points`]).
 ///
 /// # Errors
 /// [`Error::MissingRates`] for a robot without velocity or acceleration limits;
-/// [`Error::InvalidSetting`] for bad settings or a plan whose length is not the path's;
+/// [`Error::InvalidSetting`] for bad settings, fewer than 2 points, or a plan whose lists differ in
+/// length;
 /// [`Error::NonFinite`] for a NaN joint value; the joint path's errors (a joint vector whose FK is
 /// not its pose). A trajectory that fails a check is `Ok`: see [`Summary::verified`].
 ///
@@ -564,7 +571,6 @@ fn timing_name(status: param::ParamStatus) -> String {
 pub fn build(
     robot: &Robot,
     limits: LimitSet,
-    path: &ToolPath,
     plan: &PlanData,
     plan_settings: &PlanSettings,
     settings: &Settings,
@@ -572,16 +578,17 @@ pub fn build(
     settings.validate()?;
     plan_settings.validate()?;
     let rates = RateLimits::of_robot(robot)?;
-    let n = path.len();
-    if plan.joints.len() != n || plan.labels.len() != n {
+    let n = plan.poses.len();
+    if plan.joints.len() != n || plan.labels.len() != n || n < 2 {
         return Err(Error::InvalidSetting {
             field: "plan".into(),
             value: format!(
-                "{} joint vectors and {} labels",
+                "{} poses, {} joint vectors and {} labels",
+                n,
                 plan.joints.len(),
                 plan.labels.len()
             ),
-            reason: format!("the path has {n} points: one joint vector and one label per point"),
+            reason: "one pose, joint vector and label per point, at least 2 points".into(),
         });
     }
     for q in &plan.joints {
@@ -589,7 +596,7 @@ pub fn build(
     }
     let at = reconfiguration_points(plan_settings, &plan.labels, &plan.joints);
     let q = unwrap_joints(&plan.joints, &plan_settings.wrap);
-    let poses = path.poses();
+    let poses = &plan.poses[..];
 
     // Tracking segments: maximal runs between reconfigurations, timed from rest to rest.
     let bounds: Vec<(usize, usize)> = std::iter::once(0)
@@ -795,8 +802,7 @@ pub fn build(
     Ok(traj)
 }
 
-/// [`build`] for a strategy's [`Plan`]: joint vectors and labels from `availability`
-/// ([`PlanData::from_plan`]).
+/// [`build`] for a strategy's [`Plan`] on `path` ([`PlanData::from_plan`]).
 ///
 /// # Errors
 /// As [`PlanData::from_plan`] and [`build`].
@@ -808,10 +814,9 @@ pub fn from_plan(
     limits: LimitSet,
     path: &ToolPath,
     plan: &Plan,
-    availability: &Availability,
     plan_settings: &PlanSettings,
     settings: &Settings,
 ) -> Result<Trajectory> {
-    let data = PlanData::from_plan(plan, availability)?;
-    build(robot, limits, path, &data, plan_settings, settings)
+    let data = PlanData::from_plan(plan, path)?;
+    build(robot, limits, &data, plan_settings, settings)
 }

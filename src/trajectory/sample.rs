@@ -111,7 +111,7 @@ pub struct Sample {
 ///
 /// # Errors
 /// [`Error::InvalidSetting`] (field `rate`) for a rate that is not a positive finite number, or one
-/// that would give more than [`tol::MAX_SAMPLES`] samples.
+/// that would give more than [`tol::MAX_TRAJECTORY_SAMPLES`] samples.
 ///
 /// # Example
 /// ```
@@ -129,13 +129,13 @@ pub fn times(duration: f64, rate: f64) -> Result<Vec<f64>> {
     }
     let duration = duration.max(0.0);
     let steps = (duration * rate).floor();
-    if !(steps < tol::MAX_SAMPLES as f64) {
+    if !(steps < tol::MAX_TRAJECTORY_SAMPLES as f64) {
         return Err(Error::InvalidSetting {
             field: "rate".into(),
             value: rate.to_string(),
             reason: format!(
                 "{duration} s at this rate is more than {} samples (the output cap)",
-                tol::MAX_SAMPLES
+                tol::MAX_TRAJECTORY_SAMPLES
             ),
         });
     }
