@@ -49,51 +49,6 @@ pub const SAME_JOINTS: f64 = 1e-7;
 /// Smallest nominal time step between path points, seconds (see [`crate::timing::Timing::time_step`]).
 pub const MIN_TIME_STEP: f64 = 1e-3;
 
-/// Relative slack on verified velocity and acceleration limits of a smoothed trajectory: a rate
-/// `r` passes when `|r| <= limit * (1 + SMOOTH_RATE_SLACK)`. Clarabel meets constraints to its
-/// feasibility tolerance (1e-8, in scaled units where the limits are O(1)); this leaves room for it.
-pub const SMOOTH_RATE_SLACK: f64 = 1e-6;
-
-/// Relative margin on the tool-deviation bound under true FK. The smoother bounds the deviation
-/// linearised through the Jacobian at the plan, `||J (q - q_plan)|| <= eps`; the true deviation
-/// differs by the second-order term `O(|q - q_plan|^2)` (metres per rad^2 about the arm's reach),
-/// which the per-joint trust region `max_joint_deviation` keeps small: with the default bounds
-/// (1 mm, 5 mrad) the joint deviation is ~1e-3 rad and the second-order term ~1e-6, 0.1 % of the
-/// bound. A verified deviation passes when `<= eps * (1 + SMOOTH_LINEARISATION_MARGIN) +`
-/// [`FK_POSITION`]; the tests measure the actual excess.
-pub const SMOOTH_LINEARISATION_MARGIN: f64 = 0.1;
-
-/// Slack on verified position limits of a smoothed trajectory, radians. Clarabel meets a limit to
-/// its feasibility tolerance in scaled units (see `smooth::problem`), about 1e-8 rad here.
-pub const SMOOTH_POSITION_SLACK: f64 = 1e-7;
-// ---- Verification of trajectories (`trajectory::verify`) ----
-
-/// Relative slack on every verified rate of a trajectory (joint velocity, acceleration, jerk, tool
-/// speed): a value `r` passes when `|r| <= limit * (1 + TRAJECTORY_RATE_SLACK)`. The pieces hold
-/// their limits to far better than this: the time parameterisation keeps a margin of
-/// [`PARAM_MARGIN`] below them, Ruckig meets its limits to about `1e-8` relative, the blend's conic
-/// program to Clarabel's feasibility tolerance (`1e-8` in scaled units).
-pub const TRAJECTORY_RATE_SLACK: f64 = 1e-6;
-
-/// Slack on verified joint position limits of a trajectory, radians (rounding of values that sit
-/// on a limit; a spline overshooting a limit is a real violation and far larger).
-pub const TRAJECTORY_POSITION_SLACK: f64 = 1e-9;
-
-/// A sample is at rest when every joint's `|qd|` (rad/s) and, under jerk limits, `|qdd|` (rad/s^2)
-/// is at most this.
-pub const TRAJECTORY_REST: f64 = 1e-9;
-
-/// Relative rounding of a sampled value assumed by the finite-difference checks: a divided
-/// difference may exceed its limit by the rounding error it amplifies, with every value off by
-/// `FD_ROUNDING * max(1, |value|)` (a few ulps: the value as evaluated and as printed).
-pub const FD_ROUNDING: f64 = 4.0 * f64::EPSILON;
-
-/// The last grid sample before a trajectory's end is dropped when the end (which always gets a
-/// sample) is closer than this fraction of the sample period, so that no step is shorter than
-/// `SAMPLE_MIN_LAST_STEP / rate` (a near-zero step would make finite differences of the samples
-/// pure rounding noise).
-pub const SAMPLE_MIN_LAST_STEP: f64 = 1e-6;
-
 /// Safety margin (metres) of the survey's reach culling ([`crate::survey::position_cull`],
 /// [`crate::survey::full_cull`]): a grid point is culled only when it is out of reach by more than
 /// this, far more than the reach slack [`ELBOW_REACH`] allows IK (about `1e-11` m here), so culling
@@ -161,3 +116,31 @@ pub const PARAM_MARGIN: f64 = 1e-4;
 
 /// The most grid intervals of one parameterisation (a resource cap: about 100 MB of grid data).
 pub const PARAM_MAX_GRID: usize = 1_000_000;
+
+// ---- Verification of trajectories (`trajectory::verify`) ----
+
+/// Relative slack on every verified rate of a trajectory (joint velocity, acceleration, jerk, tool
+/// speed): a value `r` passes when `|r| <= limit * (1 + TRAJECTORY_RATE_SLACK)`. The pieces hold
+/// their limits to far better than this: the time parameterisation keeps a margin of
+/// [`PARAM_MARGIN`] below them, Ruckig meets its limits to about `1e-8` relative, the blend's conic
+/// program to Clarabel's feasibility tolerance (`1e-8` in scaled units).
+pub const TRAJECTORY_RATE_SLACK: f64 = 1e-6;
+
+/// Slack on verified joint position limits of a trajectory, radians (rounding of values that sit
+/// on a limit; a spline overshooting a limit is a real violation and far larger).
+pub const TRAJECTORY_POSITION_SLACK: f64 = 1e-9;
+
+/// A sample is at rest when every joint's `|qd|` (rad/s) and, under jerk limits, `|qdd|` (rad/s^2)
+/// is at most this.
+pub const TRAJECTORY_REST: f64 = 1e-9;
+
+/// Relative rounding of a sampled value assumed by the finite-difference checks: a divided
+/// difference may exceed its limit by the rounding error it amplifies, with every value off by
+/// `FD_ROUNDING * max(1, |value|)` (a few ulps: the value as evaluated and as printed).
+pub const FD_ROUNDING: f64 = 4.0 * f64::EPSILON;
+
+/// The last grid sample before a trajectory's end is dropped when the end (which always gets a
+/// sample) is closer than this fraction of the sample period, so that no step is shorter than
+/// `SAMPLE_MIN_LAST_STEP / rate` (a near-zero step would make finite differences of the samples
+/// pure rounding noise).
+pub const SAMPLE_MIN_LAST_STEP: f64 = 1e-6;

@@ -717,7 +717,7 @@ fn scenario_section(w: &mut Writer, md: &mut String, r: &ScenarioResult, s: &Sin
                             format!("{name}-{}-{}", o.stretch.first, o.stretch.last)
                         };
                         let mut csv = Vec::new();
-                        let samples = crate::trajectory::sample::uniform(&o.trajectory, REPORT_RATE)?;
+                        let samples = report_samples(&o.trajectory)?;
                         crate::trajectory::sample::write_csv(&samples, &mut csv)?;
                         w.put(
                             &format!("{stem}/trajectories/{file}.csv"),
@@ -764,7 +764,7 @@ fn scenario_section(w: &mut Writer, md: &mut String, r: &ScenarioResult, s: &Sin
                 .zip(&point_times)
                 .filter_map(|(q, &t)| q.map(|q| (t, q)))
                 .collect();
-            let after: Vec<(f64, [f64; 6])> = crate::trajectory::sample::uniform(&o.trajectory, REPORT_RATE)?
+            let after: Vec<(f64, [f64; 6])> = report_samples(&o.trajectory)?
                 .iter()
                 .map(|x| (x.time, x.q))
                 .collect();
@@ -797,8 +797,18 @@ fn scenario_section(w: &mut Writer, md: &mut String, r: &ScenarioResult, s: &Sin
 }
 
 /// Sample rate of the trajectories the report writes and plots, Hz (`ikpath smooth --rate` gives
-/// any other; the trajectories are verified at their own 250 Hz).
+/// any other; the trajectories are verified at their own 250 Hz), lowered for a long trajectory so
+/// that none has more than [`REPORT_SAMPLES`] samples.
 const REPORT_RATE: f64 = 50.0;
+
+/// The most samples of one trajectory the report writes or plots.
+const REPORT_SAMPLES: f64 = 5000.0;
+
+/// The report's samples of a trajectory (see [`REPORT_RATE`]).
+fn report_samples(t: &crate::trajectory::Trajectory) -> Result<Vec<crate::trajectory::Sample>> {
+    let rate = REPORT_RATE.min(REPORT_SAMPLES / t.duration().max(1e-9));
+    crate::trajectory::sample::uniform(t, rate)
+}
 
 /// The JSON of one plan (SPEC section 7's `plan` fields).
 #[derive(Serialize)]
