@@ -184,7 +184,9 @@ fn bench(cr: &mut Criterion) {
     );
     let mut g = cr.benchmark_group("smooth_window");
     g.sample_size(20);
-    g.bench_function("6x201", |b| b.iter(|| std::hint::black_box(solve_window(&w, &ws).unwrap())));
+    g.bench_function("6x201", |b| {
+        b.iter(|| std::hint::black_box(solve_window(&w, &ws).unwrap()))
+    });
     g.finish();
 }
 

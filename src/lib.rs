@@ -17,9 +17,9 @@ pub mod robot;
 pub mod smooth;
 pub mod survey;
 pub mod timing;
-pub mod trajectory;
 pub mod tol;
 pub mod tool_axis;
+pub mod trajectory;
 
 pub use candidates::{Availability, Candidate, CandidateSet, Run};
 pub use error::{Error, Result};

@@ -87,7 +87,10 @@ fn experiment_1_json_and_csv_agree() {
     assert!(ver["max_tool_position_deviation_m"].as_f64().unwrap() <= 1e-3);
     assert!(ver["max_tool_orientation_deviation_rad"].as_f64().unwrap() <= 5e-3);
     let reconfs = v["reconfigurations"].as_array().unwrap();
-    assert!(!reconfs.is_empty(), "Experiment 1 has a reconfiguration (a 2pi unwinding of joint 6)");
+    assert!(
+        !reconfs.is_empty(),
+        "Experiment 1 has a reconfiguration (a 2pi unwinding of joint 6)"
+    );
     for r in reconfs {
         for f in ["at", "from", "to", "start", "end", "method"] {
             assert!(!r[f].is_null(), "reconfiguration field {f}: {r}");
@@ -106,7 +109,10 @@ fn experiment_1_json_and_csv_agree() {
         .map(|l| {
             let cells: Vec<&str> = l.split(',').collect();
             assert_eq!(cells.len(), 20, "{l}");
-            (cells[..19].iter().map(|x| x.parse().unwrap()).collect(), cells[19].to_string())
+            (
+                cells[..19].iter().map(|x| x.parse().unwrap()).collect(),
+                cells[19].to_string(),
+            )
         })
         .collect();
     assert_eq!(rows.len() as u64, v["samples"].as_u64().unwrap());
@@ -136,16 +142,28 @@ fn experiment_1_json_and_csv_agree() {
     for (k, r) in reconfs.iter().enumerate() {
         let (a, b) = (r["start"].as_f64().unwrap(), r["end"].as_f64().unwrap());
         let name = format!("reconf{}", k + 1);
-        assert!(rows.iter().filter(|(_, s)| *s == name).all(|(x, _)| x[0] >= a && x[0] <= b));
+        assert!(rows
+            .iter()
+            .filter(|(_, s)| *s == name)
+            .all(|(x, _)| x[0] >= a && x[0] <= b));
     }
     // Velocities by differences of the CSV's q are within the JSON's limits, and no larger than the
     // ratios it reports.
-    let vlim: Vec<f64> = v["limits"]["velocity"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+    let vlim: Vec<f64> = v["limits"]["velocity"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
     for w in rows.windows(2) {
         let dt = w[1].0[0] - w[0].0[0];
         for i in 0..6 {
             let r = ((w[1].0[1 + i] - w[0].0[1 + i]) / dt).abs() / vlim[i];
-            assert!(r <= ver["max_velocity_ratio"][i].as_f64().unwrap() + 1e-9, "joint {}: {r}", i + 1);
+            assert!(
+                r <= ver["max_velocity_ratio"][i].as_f64().unwrap() + 1e-9,
+                "joint {}: {r}",
+                i + 1
+            );
         }
     }
     // The table prints too.
@@ -195,7 +213,16 @@ fn plan_and_smooth_count_the_same_reconfigurations() {
 
 #[test]
 fn speed_is_a_cap_and_rate_sets_the_samples() {
-    let base = ["smooth", "--experiment", "1", "--points", "200", "--limits", "survey", "--json"];
+    let base = [
+        "smooth",
+        "--experiment",
+        "1",
+        "--points",
+        "200",
+        "--limits",
+        "survey",
+        "--json",
+    ];
     let slow = json(&[&base[..], &["--speed", "0.05", "--rate", "100"]].concat());
     let fast = json(&[&base[..], &["--speed", "0.2"]].concat());
     assert_eq!(slow["speed"], 0.05);
@@ -210,7 +237,10 @@ fn speed_is_a_cap_and_rate_sets_the_samples() {
     );
     let d = slow["duration"].as_f64().unwrap();
     let n = slow["samples"].as_u64().unwrap() as f64;
-    assert!((n - ((d * 100.0).ceil() + 1.0)).abs() <= 1.0, "{n} samples for {d} s at 100 Hz");
+    assert!(
+        (n - ((d * 100.0).ceil() + 1.0)).abs() <= 1.0,
+        "{n} samples for {d} s at 100 Hz"
+    );
 }
 
 #[test]
@@ -231,7 +261,10 @@ fn bad_input_is_exit_2_naming_the_flag_or_field() {
     let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/robots/akb-irv1.toml")).unwrap();
     let zero_jerk = tmp("zero-jerk.toml");
     std::fs::write(&zero_jerk, text.replacen("max_jerk = 5000", "max_jerk = 0", 1)).unwrap();
-    bad_input(&[&e1[..], &["--robot", zero_jerk.to_str().unwrap()]].concat(), "max_jerk");
+    bad_input(
+        &[&e1[..], &["--robot", zero_jerk.to_str().unwrap()]].concat(),
+        "max_jerk",
+    );
     let no_rates = tmp("no-rates.toml");
     let stripped: String = text
         .lines()
@@ -239,14 +272,20 @@ fn bad_input_is_exit_2_naming_the_flag_or_field() {
         .map(|l| format!("{l}\n"))
         .collect();
     std::fs::write(&no_rates, stripped).unwrap();
-    bad_input(&[&e1[..], &["--robot", no_rates.to_str().unwrap()]].concat(), "max_velocity");
+    bad_input(
+        &[&e1[..], &["--robot", no_rates.to_str().unwrap()]].concat(),
+        "max_velocity",
+    );
     // Experiment 2 under the survey limits has uncovered points: nothing to execute.
     bad_input(
         &["smooth", "--experiment", "2", "--points", "20", "--limits", "survey"],
         "uncovered points",
     );
     bad_input(&["smooth", "--path", "/nonexistent/path.csv"], "/nonexistent/path.csv");
-    bad_input(&[&e1[..], &["--out", "/nonexistent/dir/t.csv"]].concat(), "/nonexistent/dir/t.csv");
+    bad_input(
+        &[&e1[..], &["--out", "/nonexistent/dir/t.csv"]].concat(),
+        "/nonexistent/dir/t.csv",
+    );
 }
 
 /// A two-point path whose straight line between the points needs a joint beyond its limit (found
@@ -278,7 +317,9 @@ fn coarse_path_beyond_a_limit() -> (std::path::PathBuf, String) {
                 .find(|s| s.q.iter().zip(q).all(|(a, b)| ikpath::robot::wrap(a - b).abs() < 1e-7))
                 .map(|s| s.branch)
         };
-        let (Some(ba), Some(bb)) = (branch(&qa, &pa), branch(&qb, &pb)) else { continue };
+        let (Some(ba), Some(bb)) = (branch(&qa, &pa), branch(&qb, &pb)) else {
+            continue;
+        };
         if ba != bb || !ba.is_paper() {
             continue;
         }
@@ -322,7 +363,10 @@ fn a_trajectory_that_fails_a_check_is_written_and_exits_3() {
     assert!(failures.iter().any(|f| f["check"] == "position_limits"), "{failures:?}");
     // every failed check is named on stderr
     for f in failures {
-        assert!(err.contains(&format!("check failed: {}", f["check"].as_str().unwrap())), "{err}");
+        assert!(
+            err.contains(&format!("check failed: {}", f["check"].as_str().unwrap())),
+            "{err}"
+        );
     }
     let csv = std::fs::read_to_string(&out).unwrap();
     assert_eq!(csv.lines().count() as u64, v["samples"].as_u64().unwrap() + 1);
@@ -394,11 +438,27 @@ fn a_bad_plan_file_fails_with_one_line() {
     let bad = tmp("bad.json");
     std::fs::write(&bad, "{\"points\": 20}").unwrap();
     bad_input(
-        &["smooth", "--plan", bad.to_str().unwrap(), "--experiment", "1", "--points", "20"],
+        &[
+            "smooth",
+            "--plan",
+            bad.to_str().unwrap(),
+            "--experiment",
+            "1",
+            "--points",
+            "20",
+        ],
         "line 1",
     );
     bad_input(
-        &["smooth", "--plan", "/nonexistent/plan.json", "--experiment", "1", "--points", "20"],
+        &[
+            "smooth",
+            "--plan",
+            "/nonexistent/plan.json",
+            "--experiment",
+            "1",
+            "--points",
+            "20",
+        ],
         "/nonexistent/plan.json",
     );
 }

@@ -54,7 +54,12 @@ fn closed_form_equals_ruckig_on_small_moves() {
             let a = [0.0; 6];
             let m = Motion::rest_to_rest(&limits, &a, &b).unwrap();
             let t = rest_to_rest_duration(&limits, &a, &b);
-            prop_assert!((m.duration() - t).abs() <= 1e-9 * t.max(1e-3), "{} vs {}", m.duration(), t);
+            prop_assert!(
+                (m.duration() - t).abs() <= 1e-9 * t.max(1e-3),
+                "{} vs {}",
+                m.duration(),
+                t
+            );
             Ok(())
         })
         .unwrap();

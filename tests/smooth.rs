@@ -106,10 +106,7 @@ fn velocity_limited_rest_to_rest_touches_the_limit() {
         .windows(2)
         .map(|w| ((w[1][0] - w[0][0]) / h).abs())
         .fold(0.0, f64::max);
-    assert!(
-        peak <= vmax * (1.0 + 1e-6),
-        "peak {peak} > limit {vmax}"
-    );
+    assert!(peak <= vmax * (1.0 + 1e-6), "peak {peak} > limit {vmax}");
     assert!(peak >= vmax * (1.0 - 1e-4), "limit not active: peak {peak} < {vmax}");
     let tol = 1.875 * d * h / tp;
     assert!(
@@ -393,11 +390,20 @@ fn jerk_limited_windows_never_beat_ruckig_and_hold_the_jerk_bound() {
             let h = 0.01;
             // knot 1 to knot n - 2: (n - 3) steps
             let steps_min = (t_min / h).ceil() as usize;
-            for (steps, expect_feasible) in [(steps_min.saturating_sub(2).max(3), false), (steps_min + steps_min / 5 + 6, true)] {
+            for (steps, expect_feasible) in [
+                (steps_min.saturating_sub(2).max(3), false),
+                (steps_min + steps_min / 5 + 6, true),
+            ] {
                 let w = jerk_window(steps + 3, h, d, v, a, j);
                 let sol = solve_window(&w, &SmoothSettings::default()).unwrap();
                 if steps as f64 * h < t_min {
-                    prop_assert!(!sol.status.is_solved(), "{} steps of {} s beat Ruckig's {} s", steps, h, t_min);
+                    prop_assert!(
+                        !sol.status.is_solved(),
+                        "{} steps of {} s beat Ruckig's {} s",
+                        steps,
+                        h,
+                        t_min
+                    );
                 }
                 let (mut infeasible, mut feasible) = counts.get();
                 if let Some(q) = sol.joints.filter(|_| sol.status.is_solved()) {
@@ -405,12 +411,23 @@ fn jerk_limited_windows_never_beat_ruckig_and_hold_the_jerk_bound() {
                     for k in 0..q.len() - 3 {
                         for i in 0..6 {
                             let d3 = q[k + 3][i] - 3.0 * q[k + 2][i] + 3.0 * q[k + 1][i] - q[k][i];
-                            prop_assert!(d3.abs() / (h * h * h) <= j * (1.0 + 1e-6), "jerk {} > {}", d3.abs() / (h * h * h), j);
+                            prop_assert!(
+                                d3.abs() / (h * h * h) <= j * (1.0 + 1e-6),
+                                "jerk {} > {}",
+                                d3.abs() / (h * h * h),
+                                j
+                            );
                         }
                     }
                 } else {
                     infeasible += 1;
-                    prop_assert!(!expect_feasible, "{} steps (Ruckig {} s) did not solve: {:?}", steps, t_min, sol.status);
+                    prop_assert!(
+                        !expect_feasible,
+                        "{} steps (Ruckig {} s) did not solve: {:?}",
+                        steps,
+                        t_min,
+                        sol.status
+                    );
                 }
                 counts.set((infeasible, feasible));
             }

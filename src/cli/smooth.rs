@@ -280,7 +280,14 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
         );
         outln!("segment  points      start s     end s");
         for t in &s.segments {
-            outln!("{:<8} {:>5}-{:<5} {:>8.4} {:>9.4}", t.name.to_string(), t.first, t.last, t.start, t.end);
+            outln!(
+                "{:<8} {:>5}-{:<5} {:>8.4} {:>9.4}",
+                t.name.to_string(),
+                t.first,
+                t.last,
+                t.start,
+                t.end
+            );
         }
         outln!("at     from to    start s     end s  method  rest-to-rest s");
         for r in &s.reconfigurations {

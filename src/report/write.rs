@@ -637,12 +637,7 @@ fn scenario_section(w: &mut Writer, md: &mut String, r: &ScenarioResult, s: &Sin
                         Cell::Missing,
                         text(if sc.smoothing.enabled { "not applicable" } else { "off" }),
                     ),
-                    Some(Err(e)) => (
-                        Cell::Missing,
-                        Cell::Missing,
-                        Cell::Missing,
-                        text(format!("error: {e}")),
-                    ),
+                    Some(Err(e)) => (Cell::Missing, Cell::Missing, Cell::Missing, text(format!("error: {e}"))),
                     Some(Ok(pieces)) if pieces.is_empty() => (
                         Cell::Missing,
                         Cell::Missing,
@@ -764,10 +759,7 @@ fn scenario_section(w: &mut Writer, md: &mut String, r: &ScenarioResult, s: &Sin
                 .zip(&point_times)
                 .filter_map(|(q, &t)| q.map(|q| (t, q)))
                 .collect();
-            let after: Vec<(f64, [f64; 6])> = report_samples(&o.trajectory)?
-                .iter()
-                .map(|x| (x.time, x.q))
-                .collect();
+            let after: Vec<(f64, [f64; 6])> = report_samples(&o.trajectory)?.iter().map(|x| (x.time, x.q)).collect();
             let times: Vec<f64> = o
                 .trajectory
                 .summary()

@@ -115,22 +115,42 @@ impl BlendSettings {
             })
         };
         if !(self.step.is_finite() && self.step > 0.0) {
-            return bad("blend.step", self.step.to_string(), "must be a positive number of seconds");
+            return bad(
+                "blend.step",
+                self.step.to_string(),
+                "must be a positive number of seconds",
+            );
         }
         if self.max_solves == 0 {
             return bad("blend.max_solves", "0".into(), "must be at least 1");
         }
         if self.max_free_steps < 3 {
-            return bad("blend.max_free_steps", self.max_free_steps.to_string(), "must be at least 3");
+            return bad(
+                "blend.max_free_steps",
+                self.max_free_steps.to_string(),
+                "must be at least 3",
+            );
         }
         if self.max_track_steps < 4 {
-            return bad("blend.max_track_steps", self.max_track_steps.to_string(), "must be at least 4");
+            return bad(
+                "blend.max_track_steps",
+                self.max_track_steps.to_string(),
+                "must be at least 4",
+            );
         }
         if !(self.min_saving.is_finite() && self.min_saving >= 0.0) {
-            return bad("blend.min_saving", self.min_saving.to_string(), "must be finite and >= 0");
+            return bad(
+                "blend.min_saving",
+                self.min_saving.to_string(),
+                "must be finite and >= 0",
+            );
         }
         if !(self.cone_fraction > 0.0 && self.cone_fraction <= 1.0) {
-            return bad("blend.cone_fraction", self.cone_fraction.to_string(), "must be in (0, 1]");
+            return bad(
+                "blend.cone_fraction",
+                self.cone_fraction.to_string(),
+                "must be in (0, 1]",
+            );
         }
         self.window.validate().map_err(|e| match e {
             Error::InvalidSetting { field, value, reason } => Error::InvalidSetting {
@@ -207,14 +227,23 @@ impl Blend {
         let (k, u) = self.interval(tau);
         let p = &self.control[k..k + 4];
         let (u2, u3, w) = (u * u, u * u * u, 1.0 - u);
-        let b = [w * w * w, 3.0 * u3 - 6.0 * u2 + 4.0, -3.0 * u3 + 3.0 * u2 + 3.0 * u + 1.0, u3];
+        let b = [
+            w * w * w,
+            3.0 * u3 - 6.0 * u2 + 4.0,
+            -3.0 * u3 + 3.0 * u2 + 3.0 * u + 1.0,
+            u3,
+        ];
         let d = [-3.0 * w * w, 9.0 * u2 - 12.0 * u, -9.0 * u2 + 6.0 * u + 3.0, 3.0 * u2];
         let dd = [6.0 * w, 18.0 * u - 12.0, -18.0 * u + 6.0, 6.0 * u];
         let h = self.h;
         let comb = |c: &[f64; 4], scale: f64| -> Joints {
             std::array::from_fn(|i| (0..4).map(|m| c[m] * p[m][i]).sum::<f64>() * scale)
         };
-        (comb(&b, 1.0 / 6.0), comb(&d, 1.0 / (6.0 * h)), comb(&dd, 1.0 / (6.0 * h * h)))
+        (
+            comb(&b, 1.0 / 6.0),
+            comb(&d, 1.0 / (6.0 * h)),
+            comb(&dd, 1.0 / (6.0 * h * h)),
+        )
     }
 
     /// Jerk on the knot interval containing `tau`, rad/s^3 (constant there).
@@ -378,7 +407,11 @@ pub(crate) fn try_blend(
     }
     let n_max = ((budget / h).floor() as usize).min(settings.max_free_steps);
     let delta = (n0 / 20).max(1);
-    let mut tries: Vec<usize> = [0, 1, 3, 7, 15].iter().map(|k| n0 + k * delta).filter(|&n| n <= n_max).collect();
+    let mut tries: Vec<usize> = [0, 1, 3, 7, 15]
+        .iter()
+        .map(|k| n0 + k * delta)
+        .filter(|&n| n <= n_max)
+        .collect();
     tries.truncate(settings.max_solves);
 
     let mut window = settings.window.clone();
@@ -423,11 +456,7 @@ pub(crate) fn try_blend(
             samples.push(tracking(b, new.s((e - k + 1) as f64 * h))?);
         }
         samples.extend(pins(&(end.q, end.qd, end.qdd), h).map(fixed));
-        let problem = WindowProblem {
-            h,
-            samples,
-            limits,
-        };
+        let problem = WindowProblem { h, samples, limits };
         let solution = solve_window(&problem, &window)?;
         let Some(control) = solution.joints.filter(|_| solution.status.is_solved()) else {
             continue;
@@ -486,7 +515,11 @@ fn verifies(
         let Some((segment, s)) = blend.locate(tau) else {
             continue;
         };
-        let (timed, poses) = if segment == blend.segment_before { (a, poses_a) } else { (b, poses_b) };
+        let (timed, poses) = if segment == blend.segment_before {
+            (a, poses_a)
+        } else {
+            (b, poses_b)
+        };
         let pose = fk(cx.robot, &q)?;
         let (dp, dr) = deviation_at(poses, timed.path().waypoint_s(), s, &pose);
         let speed = (jacobian(cx.robot, &q)?.fixed_rows::<3>(0) * nalgebra::Vector6::from_row_slice(&qd)).norm();

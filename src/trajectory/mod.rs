@@ -452,7 +452,11 @@ impl Trajectory {
             } else {
                 self.summary.reconfigurations[k - 1].end
             };
-            let hi = self.summary.reconfigurations.get(k).map_or(self.duration(), |r| r.start);
+            let hi = self
+                .summary
+                .reconfigurations
+                .get(k)
+                .map_or(self.duration(), |r| r.start);
             let reached = |t: f64, s: f64| match self.locate(t) {
                 Some((j, x)) if j == k => x >= s,
                 _ => t >= hi,
@@ -488,9 +492,10 @@ impl Trajectory {
     fn locate(&self, t: f64) -> Option<(usize, f64)> {
         let p = &self.pieces[self.piece_index(t)];
         match &p.source {
-            Source::Track { segment, offset } => {
-                Some((*segment, self.segments[*segment].timed.path_state(offset + (t - p.start)).0))
-            }
+            Source::Track { segment, offset } => Some((
+                *segment,
+                self.segments[*segment].timed.path_state(offset + (t - p.start)).0,
+            )),
             Source::Stop(_) => None,
             Source::Blend { blend, origin } => blend.locate(t - origin),
         }
@@ -514,7 +519,10 @@ pub(crate) fn deviation_at(poses: &[Pose], waypoint_s: &[f64], s: f64, pose: &Po
     if poses.len() < 2 {
         return poses.first().map_or((0.0, 0.0), |p| p.distance(pose));
     }
-    let i = waypoint_s.partition_point(|&w| w <= s).saturating_sub(1).min(poses.len() - 2);
+    let i = waypoint_s
+        .partition_point(|&w| w <= s)
+        .saturating_sub(1)
+        .min(poses.len() - 2);
     let mut best = (f64::INFINITY, f64::INFINITY);
     for j in i.saturating_sub(1)..=(i + 1).min(poses.len() - 2) {
         let (dp, dr) = path::segment_deviation(&poses[j], &poses[j + 1], pose);

@@ -146,7 +146,11 @@ pub fn rest_to_rest_time(distance: f64, v: f64, a: f64, j: Option<f64>) -> f64 {
         }
         Some(j) => {
             // time to reach velocity v from rest
-            let t_v = if v * j >= a * a { v / a + a / j } else { 2.0 * (v / j).sqrt() };
+            let t_v = if v * j >= a * a {
+                v / a + a / j
+            } else {
+                2.0 * (v / j).sqrt()
+            };
             if d >= v * t_v {
                 d / v + t_v
             } else if d * j * j >= 2.0 * a * a * a {

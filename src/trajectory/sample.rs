@@ -129,7 +129,7 @@ pub fn times(duration: f64, rate: f64) -> Result<Vec<f64>> {
     }
     let duration = duration.max(0.0);
     let steps = (duration * rate).floor();
-    if !(steps < tol::MAX_TRAJECTORY_SAMPLES as f64) {
+    if steps.is_nan() || steps >= tol::MAX_TRAJECTORY_SAMPLES as f64 {
         return Err(Error::InvalidSetting {
             field: "rate".into(),
             value: rate.to_string(),
@@ -177,8 +177,7 @@ pub fn uniform(trajectory: &Trajectory, rate: f64) -> Result<Vec<Sample>> {
 }
 
 /// The CSV header (see the module docs).
-pub const CSV_HEADER: &str =
-    "time,q1,q2,q3,q4,q5,q6,qd1,qd2,qd3,qd4,qd5,qd6,qdd1,qdd2,qdd3,qdd4,qdd5,qdd6,segment";
+pub const CSV_HEADER: &str = "time,q1,q2,q3,q4,q5,q6,qd1,qd2,qd3,qd4,qd5,qd6,qdd1,qdd2,qdd3,qdd4,qdd5,qdd6,segment";
 
 /// Writes samples as CSV (see the module docs for the columns and units).
 ///

@@ -30,7 +30,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::Result;
 use crate::kinematics::{fk, jacobian};
-use crate::robot::{Joints, JointLimit};
+use crate::robot::{JointLimit, Joints};
 use crate::tol;
 
 use super::path::DeviationBound;
@@ -200,14 +200,35 @@ pub fn verify(trajectory: &Trajectory, samples: &[Sample], bounds: &Bounds) -> R
         let s = &samples[k];
         for i in 0..6 {
             vel.see(i, s.time, s.qd[i], 0.0, rates.velocity[i], "velocity (qd column)");
-            acc.see(i, s.time, s.qdd[i], 0.0, rates.acceleration[i], "acceleration (qdd column)");
+            acc.see(
+                i,
+                s.time,
+                s.qdd[i],
+                0.0,
+                rates.acceleration[i],
+                "acceleration (qdd column)",
+            );
             if k + 1 < n {
                 let s1 = &samples[k + 1];
                 let (t0, t1) = (t(k), t(k + 1));
                 let v = dd1(t0, exact(s.q[i]), t1, exact(s1.q[i]));
-                vel.see(i, t0, v.value, v.error, rates.velocity[i], "velocity (differences of q)");
+                vel.see(
+                    i,
+                    t0,
+                    v.value,
+                    v.error,
+                    rates.velocity[i],
+                    "velocity (differences of q)",
+                );
                 let a = dd1(t0, exact(s.qd[i]), t1, exact(s1.qd[i]));
-                acc.see(i, t0, a.value, a.error, rates.acceleration[i], "acceleration (differences of qd)");
+                acc.see(
+                    i,
+                    t0,
+                    a.value,
+                    a.error,
+                    rates.acceleration[i],
+                    "acceleration (differences of qd)",
+                );
                 let j = dd1(t0, exact(s.qdd[i]), t1, exact(s1.qdd[i]));
                 max_abs_jerk[i] = max_abs_jerk[i].max(j.value.abs());
                 if let Some(jl) = &rates.jerk {
