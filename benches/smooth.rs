@@ -10,7 +10,8 @@
 //! - `reconfiguration/ruckig_rest_to_rest`: Ruckig's own calculation of one of those
 //!   reconfigurations (the peer of the closed form beside it, `closed_form_duration`, which the
 //!   time criterion uses as an edge cost).
-//! - `smooth_window/6x201`: one blend window program (a wrist flip with jerk limits, 201 samples).
+//! - `smooth_window/6xN`: one blend window program (a wrist flip with jerk limits at the blend's
+//!   default 20 ms knots, 40 tracking samples per side: about N = 150 samples).
 //!
 //! Each entry prints its correctness witness first (verification verdict, durations, Ruckig against
 //! the closed form). Run: `cargo bench --bench smooth -- --warm-up-time 1 --measurement-time 3`.
@@ -53,24 +54,23 @@ fn exp4(robot: &Robot, path: &ToolPath, settings: &Settings) -> Trajectory {
     covered_trajectory(robot, path, &av, &ps, &exact, settings)
 }
 
-/// A wrist-flip window (branch `1` -> `1f`) on a smooth joint trajectory, 20 ms knots: 83 tracking
-/// samples per side (3 pinned at each end and one at each side of the switch), 35 free samples, the AKB-IRV1's rates with jerk.
-fn wrist_flip_window(robot: &Robot) -> WindowProblem {
+/// A wrist-flip window (branch `1` -> `1f`) on a smooth joint trajectory, 20 ms knots: `side`
+/// tracking samples per side (3 pinned at each end and one at each side of the switch) and free
+/// samples for 1.3 times Ruckig's rest-to-rest time of the flip, under the AKB-IRV1's rates with jerk.
+fn wrist_flip_window(robot: &Robot, side: usize) -> WindowProblem {
     let h = 0.02;
-    let side = 83;
     let c = [0.2, 0.3, -0.3, 1.1, 0.6, 0.2];
     let amp = [0.1, 0.05, 0.05, 0.1, 0.1, 0.2];
     let q: Vec<Joints> = (0..2 * side)
         .map(|k| std::array::from_fn(|i| c[i] + amp[i] * (k as f64 * h + i as f64).sin()))
         .collect();
     let a = Branch::from_label("1").unwrap();
+    let flip = |q: &Joints| ik(robot, &fk(robot, q).unwrap()).unwrap().get(a.flipped()).unwrap().q;
+    let rates = RateLimits::of_robot(robot).unwrap();
+    let free_count = (1.3 * rest_to_rest_duration(&rates, &q[side - 1], &flip(&q[side])) / h).ceil() as usize;
     let mut samples = Vec::new();
     for (k, qk) in q.iter().enumerate() {
-        let reference = if k < side {
-            *qk
-        } else {
-            ik(robot, &fk(robot, qk).unwrap()).unwrap().get(a.flipped()).unwrap().q
-        };
+        let reference = if k < side { *qk } else { flip(qk) };
         let pinned = k < 3 || k + 3 >= 2 * side || k == side - 1 || k == side;
         let kind = if pinned {
             SampleKind::Fixed
@@ -85,7 +85,7 @@ fn wrist_flip_window(robot: &Robot) -> WindowProblem {
                 reference,
                 kind: SampleKind::Free,
             };
-            samples.extend(std::iter::repeat(free).take(35));
+            samples.extend(std::iter::repeat(free).take(free_count));
         }
     }
     WindowProblem {
@@ -170,7 +170,7 @@ fn bench(cr: &mut Criterion) {
     });
     g.finish();
 
-    let w = wrist_flip_window(&robot);
+    let w = wrist_flip_window(&robot, 40);
     let ws = SmoothSettings::default();
     let sol = solve_window(&w, &ws).unwrap();
     eprintln!(

@@ -89,7 +89,7 @@ impl Default for BlendSettings {
     fn default() -> Self {
         BlendSettings {
             enabled: true,
-            step: 0.01,
+            step: 0.02,
             max_solves: 3,
             max_free_steps: 400,
             max_track_steps: 50,
