@@ -9,7 +9,8 @@
 //!   the same with every reconfiguration stopping.
 //! - `reconfiguration/ruckig_rest_to_rest`: Ruckig's own calculation of one of those
 //!   reconfigurations (the peer of the closed form beside it, `closed_form_duration`, which the
-//!   time criterion uses as an edge cost).
+//!   time criterion uses as an edge cost; `closed_form_precomputed` with the limits' constants kept,
+//!   `reconfigure::RestToRest`).
 //! - `smooth_window/6xN`: one blend window program (a wrist flip with jerk limits at the blend's
 //!   default 20 ms knots, 40 tracking samples per side: about N = 150 samples).
 //!
@@ -25,7 +26,8 @@ use ikpath::robot::{Joints, LimitSet, Robot};
 use ikpath::smooth::problem::{SampleKind, WindowLimits, WindowProblem, WindowSample};
 use ikpath::smooth::{solve_window, SmoothSettings};
 use ikpath::timing::Timing;
-use ikpath::trajectory::{self, reconfigure::Motion, rest_to_rest_duration, RateLimits, Settings, Trajectory};
+use ikpath::trajectory::reconfigure::{Motion, RestToRest};
+use ikpath::trajectory::{self, rest_to_rest_duration, RateLimits, Settings, Trajectory};
 
 /// The trajectory of the covered stretch of a plan (the whole path when it is feasible).
 fn covered_trajectory(
@@ -167,6 +169,10 @@ fn bench(cr: &mut Criterion) {
                 std::hint::black_box(&to),
             ))
         })
+    });
+    let timer = RestToRest::new(&rates);
+    g.bench_function("closed_form_precomputed", |b| {
+        b.iter(|| std::hint::black_box(timer.duration(std::hint::black_box(&from), std::hint::black_box(&to))))
     });
     g.finish();
 

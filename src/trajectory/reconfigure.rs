@@ -116,8 +116,8 @@ impl RateLimits {
 /// - else the peak `w` solves `|d| = w T(w)`: with the acceleration limit reached
 ///   (`|d| >= 2 a^3/j^2`), `t = a/j + sqrt((a/j)^2 + 4|d|/a)`; without, `t = 4 (|d| / (2j))^(1/3)`.
 ///
-/// Without a jerk limit (`j = None`, Ruckig's infinite jerk): `t = |d|/v + v/a` when
-/// `|d| >= v^2/a`, `t = 2 sqrt(|d|/a)` otherwise.
+/// Without a jerk limit (`j = None`, Ruckig's infinite jerk): `T(w) = w/a`, so `t = |d|/v + v/a`
+/// when `|d| >= v^2/a`, `t = 2 sqrt(|d|/a)` otherwise.
 ///
 /// # Complexity
 /// Constant: a division or two and one square or cube root; no allocation.
@@ -132,35 +132,7 @@ impl RateLimits {
 /// assert_eq!(rest_to_rest_time(0.0, 1.0, 1.0, Some(1.0)), 0.0);
 /// ```
 pub fn rest_to_rest_time(distance: f64, v: f64, a: f64, j: Option<f64>) -> f64 {
-    let d = distance.abs();
-    if d == 0.0 {
-        return 0.0;
-    }
-    match j {
-        None => {
-            if d * a >= v * v {
-                d / v + v / a
-            } else {
-                2.0 * (d / a).sqrt()
-            }
-        }
-        Some(j) => {
-            // time to reach velocity v from rest
-            let t_v = if v * j >= a * a {
-                v / a + a / j
-            } else {
-                2.0 * (v / j).sqrt()
-            };
-            if d >= v * t_v {
-                d / v + t_v
-            } else if d * j * j >= 2.0 * a * a * a {
-                let r = a / j;
-                r + (r * r + 4.0 * d / a).sqrt()
-            } else {
-                4.0 * (d / (2.0 * j)).cbrt()
-            }
-        }
-    }
+    JointTimer::new(v, a, j).time(distance)
 }
 
 /// Duration (seconds) of the rest-to-rest, time-optimal, jerk-limited motion between two joint
@@ -173,9 +145,10 @@ pub fn rest_to_rest_time(distance: f64, v: f64, a: f64, j: Option<f64>) -> f64 {
 /// before calling if the short way round is meant.
 ///
 /// # Complexity
-/// Constant: six closed forms, about 30-60 ns on the development machine (see
-/// `benches/smooth.rs`, which times it beside Ruckig's own calculation); no allocation, no FFI.
-/// Limits are not validated here (call [`RateLimits::validate`] once).
+/// Constant: six closed forms, tens of nanoseconds (`benches/smooth.rs` times it beside Ruckig's
+/// own calculation of the same motion, which takes microseconds); no allocation, no FFI. Limits are
+/// not validated here (call [`RateLimits::validate`] once). [`RestToRest`] keeps the per-joint
+/// constants for repeated calls under one set of limits.
 ///
 /// # Example
 /// ```
@@ -186,16 +159,98 @@ pub fn rest_to_rest_time(distance: f64, v: f64, a: f64, j: Option<f64>) -> f64 {
 /// assert!((rest_to_rest_duration(&limits, &[0.0; 6], &to) - 2.0).abs() < 1e-12);
 /// ```
 pub fn rest_to_rest_duration(limits: &RateLimits, from: &Joints, to: &Joints) -> f64 {
-    (0..6)
-        .map(|i| {
-            rest_to_rest_time(
-                to[i] - from[i],
-                limits.velocity[i],
-                limits.acceleration[i],
-                limits.jerk.map(|j| j[i]),
-            )
-        })
-        .fold(0.0, f64::max)
+    RestToRest::new(limits).duration(from, to)
+}
+
+/// [`rest_to_rest_duration`] with the per-joint constants of the limits computed once, for callers
+/// that evaluate it many times under the same limits (a planner's edge cost).
+///
+/// # Example
+/// ```
+/// use ikpath::trajectory::{reconfigure::RestToRest, rest_to_rest_duration, RateLimits};
+/// let limits = RateLimits::of_robot(&ikpath::Robot::akb_irv1()).unwrap();
+/// let timer = RestToRest::new(&limits);
+/// let (a, b) = ([0.0; 6], [0.4, -1.0, 0.2, 3.0, 0.001, -2.5]);
+/// assert_eq!(timer.duration(&a, &b), rest_to_rest_duration(&limits, &a, &b));
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RestToRest {
+    joints: [JointTimer; 6],
+}
+
+/// One joint's constants of [`rest_to_rest_time`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct JointTimer {
+    v: f64,
+    a: f64,
+    j: Option<f64>,
+    /// Time to reach `v` from rest.
+    t_v: f64,
+    /// Shortest distance at which the velocity limit is reached (`v t_v`).
+    d_cruise: f64,
+    /// Shortest distance at which the acceleration limit is reached (`2 a^3 / j^2`).
+    d_accel: f64,
+}
+
+impl JointTimer {
+    fn new(v: f64, a: f64, j: Option<f64>) -> JointTimer {
+        let t_v = match j {
+            None => v / a,
+            Some(j) if v * j >= a * a => v / a + a / j,
+            Some(j) => 2.0 * (v / j).sqrt(),
+        };
+        JointTimer {
+            v,
+            a,
+            j,
+            t_v,
+            d_cruise: v * t_v,
+            d_accel: j.map_or(0.0, |j| 2.0 * a * a * a / (j * j)),
+        }
+    }
+
+    /// The formulas of [`rest_to_rest_time`].
+    fn time(&self, distance: f64) -> f64 {
+        let d = distance.abs();
+        if d == 0.0 {
+            0.0
+        } else if d >= self.d_cruise {
+            d / self.v + self.t_v
+        } else {
+            match self.j {
+                None => 2.0 * (d / self.a).sqrt(),
+                Some(j) if d >= self.d_accel => {
+                    let r = self.a / j;
+                    r + (r * r + 4.0 * d / self.a).sqrt()
+                }
+                Some(j) => 4.0 * (d / (2.0 * j)).cbrt(),
+            }
+        }
+    }
+}
+
+impl RestToRest {
+    /// The constants of `limits` (not validated: see [`RateLimits::validate`]).
+    pub fn new(limits: &RateLimits) -> RestToRest {
+        RestToRest {
+            joints: std::array::from_fn(|i| {
+                JointTimer::new(limits.velocity[i], limits.acceleration[i], limits.jerk.map(|j| j[i]))
+            }),
+        }
+    }
+
+    /// As [`rest_to_rest_duration`] (the same formulas: equal bit for bit).
+    ///
+    /// # Complexity
+    /// Constant: per joint a comparison and a division in the usual case (a move long enough to
+    /// reach the velocity limit), a square or cube root for short moves; no allocation.
+    pub fn duration(&self, from: &Joints, to: &Joints) -> f64 {
+        self.joints
+            .iter()
+            .enumerate()
+            .map(|(i, c)| c.time(to[i] - from[i]))
+            .fold(0.0, f64::max)
+    }
 }
 
 /// A joint state for [`state_to_state_duration`]: position (rad), velocity (rad/s), acceleration
