@@ -373,6 +373,32 @@ struct Segment {
 
 /// A timed joint trajectory: pieces chained in time, from rest to rest, with its summary.
 /// Cheap to clone (the pieces' data are shared).
+///
+/// # Example
+/// ```
+/// use ikpath::path::experiments::experiment;
+/// use ikpath::trajectory::{self, SegmentId, Settings};
+/// use ikpath::{plan_path, LimitSet, PlanOptions, Robot};
+/// let robot = Robot::akb_irv1();
+/// let path = experiment(1, 20).unwrap();
+/// let options = PlanOptions { limits: LimitSet::Survey, ..PlanOptions::default() };
+/// let plan = plan_path(&robot, &path, &options).unwrap();
+/// let ps = options.settings(&robot, &path).unwrap();
+/// let traj = trajectory::from_plan(&robot, LimitSet::Survey, &path, &plan, &ps, &Settings::default()).unwrap();
+/// // pieces in time order, from 0 to the duration, tracking first and last
+/// let pieces = traj.pieces();
+/// assert_eq!(pieces[0].start(), 0.0);
+/// assert_eq!(pieces.last().unwrap().end(), traj.duration());
+/// assert_eq!(traj.segment_at(0.0), SegmentId::Track(1));
+/// // the tool passes the path points in order, the first at 0 and the last at the end (where it
+/// // comes to rest so gently that the path parameter rounds to the end a moment earlier)
+/// let times = traj.point_times();
+/// assert!(times.windows(2).all(|w| w[0] <= w[1]));
+/// assert_eq!(times[0], 0.0);
+/// assert!(times[19] <= traj.duration() && times[19] > traj.duration() - 0.01);
+/// // the samples at the summary's rate are the ones it was verified on
+/// assert_eq!(traj.samples().unwrap().len(), traj.summary().samples);
+/// ```
 #[derive(Debug, Clone)]
 pub struct Trajectory {
     robot: Robot,
