@@ -1,7 +1,7 @@
 //! Baseline selection strategies, each implementing [`crate::plan::Strategy`] so that every report
 //! compares them with the exact planner by the same metrics ([`crate::plan::evaluate`]):
 //!
-//! - [`paper::Paper`]: the paper's pair-priority rule, Steps 1-4 (Section 4; SPEC section 5);
+//! - [`paper::Paper`]: the paper's pair-priority rule, Steps 1-4 (Section 4; docs/conventions.md section 5);
 //! - [`fixed::Fixed`]: one configuration for the whole path (what an expert-trained cell does);
 //! - [`nearest::Nearest`]: at each point the candidate nearest in joint space to the previous one
 //!   (what a seeded-IK controller such as MoveIt's Cartesian planner does).

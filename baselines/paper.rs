@@ -1,4 +1,4 @@
-//! The paper's pair-priority rule (Section 4, Steps 1-4 and its Algorithm box; SPEC section 5).
+//! The paper's pair-priority rule (Section 4, Steps 1-4 and its Algorithm box; docs/conventions.md section 5).
 //!
 //! The paper states the rule in four sentences and an 18-line pseudo-code; it leaves several
 //! choices open. Each reading ikpath takes is documented on the item that implements it:
@@ -17,7 +17,7 @@
 //! configuration 1 (a front member) is available again and takes over to the end. Step 4 changes
 //! nothing (3's block `[458, 531]` is covered by neither 2 nor 1; 1's block is not covered by 3
 //! beyond 873). Result: 2 -> 3 -> 1 with 2 transitions, the paper's answer. Our switches, stated as
-//! the first point of the new block (SPEC section 7's `at`), are at **458** (2 -> 3) and **532**
+//! the first point of the new block (the `at` of docs/conventions.md section 7), are at **458** (2 -> 3) and **532**
 //! (3 -> 1). The paper says it "transitions to configuration 3 at the 457th point" and "to
 //! configuration 1 at the 532nd point": its 457 is the last point of configuration 2's segment
 //! (the transition happens between 457 and 458), its 532 the first point of configuration 1's; so
@@ -35,7 +35,7 @@ use crate::plan::{Problem, Strategy};
 ///
 /// # Example
 /// ```
-/// let a = ikpath::Availability::read_json(concat!(env!("CARGO_MANIFEST_DIR"), "/baselines/data/table5.json")).unwrap();
+/// let a = ikpath::builtin::table5();
 /// let p = ikpath::plan(&ikpath::baselines::Paper::default(), &ikpath::Problem { availability: &a, settings: &Default::default() }).unwrap();
 /// assert_eq!(p.metrics.label_switches, 2);
 /// assert_eq!(p.metrics.switches.iter().map(|s| s.at).collect::<Vec<_>>(), vec![458, 532]);
@@ -242,7 +242,7 @@ impl Paper {
     /// # Example
     /// ```
     /// use ikpath::{baselines::paper::{Paper, Pair}, Availability};
-    /// let a = Availability::read_json(concat!(env!("CARGO_MANIFEST_DIR"), "/baselines/data/table5.json")).unwrap();
+    /// let a = ikpath::builtin::table5();
     /// let t = Paper::default().trace(&a);
     /// assert_eq!(t.priority, Pair::Front);
     /// assert_eq!(t.coverage, (926, 706));

@@ -1,4 +1,4 @@
-//! The exact planner at scale (issue 5): 8 candidates per point, n = 10^3 .. 10^6 points.
+//! The exact planner at scale: 8 candidates per point, n = 10^3 .. 10^6 points.
 //!
 //! Groups:
 //! - `plan/search`: [`Exact::solve`] (the layer-order DP, its backtrack and the shared evaluation);

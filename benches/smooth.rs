@@ -12,11 +12,11 @@
 //! Run: `cargo bench --bench smooth -- --warm-up-time 1 --measurement-time 3` (add
 //! `--features faer-sparse` for the faer entries).
 //!
-//! History (2-core build machine). Session 1, the whole program (lifted jerks, every row): after
+//! History (2-core build machine). The first form, the whole program (lifted jerks, every row): after
 //! dropping the lifted accelerations, leaving out implied rate rows and turning Clarabel's
 //! iterative refinement off, 201-sample window 75-81 -> 27-33 ms, 81-sample window 19-21 -> 8.5-8.8
 //! ms, one-switch plan with duration search 390-506 -> 146-157 ms; QDLDL against faer then: faer
-//! 7-10 % slower. Session 2, same windows, load average ~1: banded jerk term on tracking stencils,
+//! 7-10 % slower. The current form, same windows, load average ~1: banded jerk term on tracking stencils,
 //! the rows the tool cones imply left out (4,788 rows in all), a working set (534 rows handed to
 //! Clarabel, one round) and condensing of the variables no kept row touches: **201-sample window
 //! 3.15 ms** (3.05 ms CPU, 15 iterations), 81-sample window 3.05 ms, one-switch plan with duration

@@ -1,5 +1,5 @@
 //! Availability: per path point, the IK candidates inside the limits, with their joint values
-//! (SPEC section 4); runs of availability per label (the paper's Table 5) and uncovered runs.
+//! (docs/conventions.md section 4); runs of availability per label (the paper's Table 5) and uncovered runs.
 //!
 //! Published availability (runs without joint values, such as the paper's Table 5) is an
 //! [`Availability`] too, whose candidates carry `q = None`, so every planner runs on both.
@@ -13,15 +13,16 @@ use crate::kinematics::Branch;
 use crate::robot::Joints;
 
 /// Which candidates a computation considers.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 pub enum CandidateSet {
-    /// The paper's four configurations (noflip wrist): labels `1`..`4`.
+    /// The paper's four configurations (noflip wrist): labels 1..4.
     #[serde(rename = "4")]
-    #[value(name = "4")]
+    #[cfg_attr(feature = "cli", value(name = "4"))]
     Paper4,
-    /// All eight branches with their `2pi` copies: labels `1`..`4`, `1f`..`4f`.
+    /// All eight branches with their 2pi copies: labels 1..4, 1f..4f.
     #[serde(rename = "8")]
-    #[value(name = "8")]
+    #[cfg_attr(feature = "cli", value(name = "8"))]
     All8,
 }
 
@@ -283,7 +284,7 @@ impl Availability {
     }
 }
 
-/// JSON form of availability (SPEC section 7): `points`, `runs` from label to 1-based runs, and
+/// JSON form of availability (docs/conventions.md section 7): `points`, `runs` from label to 1-based runs, and
 /// `uncovered`. Written by `ikpath availability --json`, read by `--availability FILE`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct AvailabilityRecord {
@@ -301,7 +302,7 @@ pub struct AvailabilityRecord {
 }
 
 impl Availability {
-    /// Availability of every candidate at every point of `path` for `robot` under `limits` (SPEC
+    /// Availability of every candidate at every point of `path` for `robot` under `limits` (docs/conventions.md
     /// section 4): branch `b` is available at point `i` when IK of pose `i` has branch `b` and its
     /// joint vector is inside the limits. With [`CandidateSet::Paper4`] each of the four
     /// configurations contributes its one IK solution if it is inside the limits; with
@@ -355,7 +356,7 @@ impl Availability {
         Availability::new(set, points)
     }
 
-    /// The JSON form (SPEC section 7): `points`, `candidates`, `runs` for every label of the set
+    /// The JSON form (docs/conventions.md section 7): `points`, `candidates`, `runs` for every label of the set
     /// (empty lists included), `uncovered`.
     ///
     /// # Example

@@ -5,11 +5,13 @@
 // strategies implement the library's `Strategy` trait, so they compile as a module of the library.
 #[path = "../baselines/mod.rs"]
 pub mod baselines;
+pub mod builtin;
 pub mod candidates;
 pub mod error;
 pub mod kinematics;
 pub mod path;
 pub mod plan;
+#[cfg(feature = "report")]
 pub mod report;
 pub mod robot;
 pub mod smooth;

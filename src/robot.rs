@@ -1,6 +1,6 @@
 //! The immutable robot description: six standard-DH rows, joint offsets, limits and rates.
 //!
-//! Conventions (SPEC section 2): standard (Spong) DH, `A_i = Rz(theta_i) Tz(d_i) Tx(a_i) Rx(alpha_i)`,
+//! Conventions (docs/conventions.md section 2): standard (Spong) DH, `A_i = Rz(theta_i) Tz(d_i) Tx(a_i) Rx(alpha_i)`,
 //! joint value `q_i = theta_i - offset_i`, lengths in metres, angles in radians. Limits are inclusive
 //! and apply to joint values `q`. A `Robot` is validated once, at construction, and never changes: the
 //! kinematics functions take it by reference (Pinocchio's model / data split).
@@ -71,17 +71,19 @@ impl JointLimit {
     }
 }
 
-/// Which set of joint limits a computation uses (SPEC section 2).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize, clap::ValueEnum)]
+/// Which set of joint limits a computation uses (docs/conventions.md section 2).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 #[serde(rename_all = "lowercase")]
 pub enum LimitSet {
     /// No limits: every joint is continuous.
     None,
-    /// The paper's Section 3.2.1 survey limits: `-pi < q1, q4, q6 < pi`, `|q2|, |q3|, |q5| <= 5pi/6`.
+    /// The paper's Section 3.2.1 survey limits: -pi < q1, q4, q6 < pi and |q2|, |q3|, |q5| <= 5pi/6.
+    ///
     /// Joint values are wrapped to `(-pi, pi]`, so the open bounds on q1, q4, q6 exclude only `q = pi`
     /// exactly; ikpath treats them as the closed interval `[-pi, pi]` (a set of measure zero apart).
     Survey,
-    /// The robot description's own limits (for the `akb-irv1` preset: the paper's Table 1).
+    /// The robot description's own limits (for the akb-irv1 preset: the paper's Table 1).
     #[serde(alias = "robot")]
     Table1,
 }
@@ -281,7 +283,7 @@ impl Robot {
         })
     }
 
-    /// The AKB-IRV1 exactly as in the paper's Table 1 (SPEC section 2): all offsets 0, Table 1
+    /// The AKB-IRV1 exactly as in the paper's Table 1 (docs/conventions.md section 2): all offsets 0, Table 1
     /// limits, and assumed rates (not in the paper; see `robots/akb-irv1.toml`).
     ///
     /// # Example
@@ -398,7 +400,9 @@ impl Robot {
     ///
     /// # Example
     /// ```
-    /// let r = ikpath::robot::Robot::from_file(concat!(env!("CARGO_MANIFEST_DIR"), "/robots/akb-irv1.toml")).unwrap();
+    /// let f = std::env::temp_dir().join("ikpath-doc-akb-irv1.toml");
+    /// std::fs::write(&f, ikpath::builtin::AKB_IRV1_TOML).unwrap(); // the repository's robots/akb-irv1.toml
+    /// let r = ikpath::robot::Robot::from_file(&f).unwrap();
     /// assert_eq!(r.dh(), ikpath::robot::Robot::akb_irv1().dh());
     /// ```
     pub fn from_file(path: impl AsRef<Path>) -> Result<Robot> {
@@ -417,8 +421,8 @@ impl Robot {
     ///
     /// # Example
     /// ```
-    /// let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/robots/akb-irv1.toml")).unwrap();
-    /// assert!(ikpath::robot::Robot::from_toml_str(&text, "akb-irv1.toml").is_ok());
+    /// let text = ikpath::builtin::AKB_IRV1_TOML; // the repository's robots/akb-irv1.toml
+    /// assert!(ikpath::robot::Robot::from_toml_str(text, "akb-irv1.toml").is_ok());
     /// assert!(ikpath::robot::Robot::from_toml_str("name = 1", "bad.toml").is_err());
     /// ```
     pub fn from_toml_str(text: &str, origin: &str) -> Result<Robot> {

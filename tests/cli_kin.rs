@@ -1,4 +1,4 @@
-//! `ikpath fk` and `ikpath ik` as a user runs them: the binary, its `--json` fields (SPEC section 7),
+//! `ikpath fk` and `ikpath ik` as a user runs them: the binary, its `--json` fields (docs/conventions.md section 7),
 //! and its behaviour on bad input (non-zero exit, one-line message naming the field, no panic).
 
 use std::process::{Command, Output};
@@ -50,8 +50,8 @@ fn ik_json(pose: &[f64; 6], extra: &[&str]) -> Value {
     json(&a)
 }
 
-/// `ik --json`: eight entries in the fixed branch order with the SPEC 7 fields, labels and parts
-/// consistent with `Branch`, `q` null exactly where the library has no solution, and
+/// `ik --json`: eight entries in the fixed branch order with the fields of docs/conventions.md
+/// section 7, labels and parts consistent with `Branch`, `q` null exactly where the library has no solution, and
 /// `within_limits` equal to the library's verdict.
 #[test]
 fn ik_json_fields_and_order() {

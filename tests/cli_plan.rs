@@ -1,5 +1,6 @@
-//! The `availability` and `plan` subcommands: SPEC section 7's JSON fields, published availability
-//! through the same planners, and one-line errors with a non-zero exit for bad input.
+//! The `availability` and `plan` subcommands: the JSON fields of docs/conventions.md section 7,
+//! published availability through the same planners, and one-line errors with a non-zero exit for
+//! bad input.
 
 use std::process::Command;
 

@@ -1,4 +1,4 @@
-//! Proof obligations of the exact planner (issue 5), as tests.
+//! Proof obligations of the exact planner, as tests.
 //!
 //! - brute force: on random small instances (up to 8 points x 8 candidates, random availability,
 //!   joint values and settings) the planner's cost equals the minimum over every sequence;

@@ -1,4 +1,4 @@
-//! The exact planner's primary cost is never above any baseline's (issue 5): on random
+//! The exact planner's primary cost is never above any baseline's: on random
 //! availability tables and on random smooth paths from the seeded generator.
 //!
 //! A baseline that leaves coverable points uncovered (`fixed` does, by design) solves a smaller

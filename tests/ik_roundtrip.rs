@@ -200,7 +200,7 @@ fn every_solution_carries_the_label_its_geometry_gives() {
 
 #[test]
 fn table1_limits_never_admit_configurations_2_and_3() {
-    // SPEC section 6: theta3 = DBC + (pi - ABC) >= atan(d4/a3) = 69.6 deg > 60 deg.
+    // docs/conventions.md section 6: theta3 = DBC + (pi - ABC) >= atan(d4/a3) = 69.6 deg > 60 deg.
     let robot = Robot::akb_irv1();
     let pi = std::f64::consts::PI;
     let all = [JointLimit { min: -pi, max: pi }; 6];

@@ -1,4 +1,4 @@
-//! Singular poses of each kind (SPEC section 3) and numerical edge cases: poses exactly at and
+//! Singular poses of each kind (docs/conventions.md section 3) and numerical edge cases: poses exactly at and
 //! 1e-12 away from each singularity, limits hit exactly, out-of-range inputs. Each case states the
 //! status it must produce: which flag, which branches exist, and that every returned solution is
 //! finite and FK-exact (`tol::FK_POSITION`, `tol::FK_ROTATION`).

@@ -10,13 +10,24 @@ use clarabel::solver::SupportedConeT::ZeroConeT as ClarabelZero;
 use ikpath::error::Error;
 use ikpath::kinematics::{fk, ik, Branch, Pose};
 use ikpath::robot::{JointLimit, Joints, LimitSet, Robot};
-use ikpath::smooth::problem::{assemble, to_dense, SampleKind, WindowLimits, WindowProblem, WindowSample};
+use ikpath::smooth::problem::{assemble, SampleKind, WindowLimits, WindowProblem, WindowSample};
 use ikpath::smooth::{
     reconfigurations, smooth, solve_window, write_csv, LinearSolver, SampleRole, SmoothResult, SmoothSettings, Status,
 };
 use ikpath::timing::Timing;
 use ikpath::tol;
 use proptest::prelude::*;
+
+/// A dense row-major copy of a CSC matrix.
+fn to_dense(m: &clarabel::algebra::CscMatrix<f64>) -> Vec<Vec<f64>> {
+    let mut d = vec![vec![0.0; m.n]; m.m];
+    for (j, span) in m.colptr.windows(2).enumerate() {
+        for k in span[0]..span[1] {
+            d[m.rowval[k]][j] += m.nzval[k];
+        }
+    }
+    d
+}
 
 mod common;
 

@@ -7,7 +7,7 @@ use std::f64::consts::PI;
 use ikpath::kinematics::{expand_copies, ik, Branch, Pose};
 use ikpath::robot::{DhRow, JointLimit, LimitSet, Robot};
 use ikpath::survey::{
-    bit, merge, read_csv, survey, survey_full, survey_position, Axis, Shard, SurveyKind, SurveyResult, SurveySettings,
+    merge, read_csv, survey, survey_full, survey_position, Axis, Shard, SurveyKind, SurveyResult, SurveySettings,
 };
 use proptest::prelude::*;
 
@@ -41,7 +41,7 @@ fn reference(kind: SurveyKind, robot: &Robot, s: &SurveySettings) -> Vec<(u64, u
                         .is_some_and(|sol| !expand_copies(robot, *set, &sol.q).is_empty())
                 });
                 if ok {
-                    bits |= bit(*set, b);
+                    bits |= code(*set, b);
                 }
             }
         }
@@ -52,8 +52,28 @@ fn reference(kind: SurveyKind, robot: &Robot, s: &SurveySettings) -> Vec<(u64, u
     out
 }
 
+/// This test's own code for (limit set, branch), independent of the crate's bit layout.
+fn code(set: LimitSet, b: Branch) -> u32 {
+    let slot = LimitSet::ALL.iter().position(|s| *s == set).unwrap();
+    1 << (8 * slot + b.index())
+}
+
+/// The result's points in this test's code, read through [`ikpath::survey::PointBits::has`].
 fn fast(r: &SurveyResult) -> Vec<(u64, u32)> {
-    r.points.iter().map(|p| (p.index, p.bits)).collect()
+    r.points
+        .iter()
+        .map(|p| {
+            let mut bits = 0;
+            for set in LimitSet::ALL {
+                for b in Branch::ALL {
+                    if p.has(set, b) {
+                        bits |= code(set, b);
+                    }
+                }
+            }
+            (p.index, bits)
+        })
+        .collect()
 }
 
 fn small() -> SurveySettings {

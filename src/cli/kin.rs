@@ -10,16 +10,19 @@ use ikpath::kinematics::{fk as fk_pose, ik as ik_solve, Branch, Elbow, Pose, Sho
 use ikpath::robot::{LimitSet, Robot};
 
 use super::output::{fixed, outln, print_json};
+use super::units::{AngleUnit, UnitArgs};
 
 /// Arguments of `ikpath fk`.
 #[derive(Debug, Args)]
 pub struct FkArgs {
-    /// Six joint values, radians.
+    /// Six joint values, radians (degrees with --degrees).
     #[arg(long, num_args = 6, allow_negative_numbers = true, allow_hyphen_values = true, value_names = ["Q1", "Q2", "Q3", "Q4", "Q5", "Q6"])]
     joints: Vec<f64>,
     /// Robot preset name or robot TOML file.
     #[arg(long, default_value = "akb-irv1")]
     robot: String,
+    #[command(flatten)]
+    units: UnitArgs,
     /// Print one JSON document instead of a table.
     #[arg(long)]
     json: bool,
@@ -28,15 +31,18 @@ pub struct FkArgs {
 /// Arguments of `ikpath ik`.
 #[derive(Debug, Args)]
 pub struct IkArgs {
-    /// Tool pose: x y z (metres) roll pitch yaw (radians), R = Rz(yaw) Ry(pitch) Rx(roll).
+    /// Tool pose: x y z (metres) roll pitch yaw (radians; degrees with --degrees),
+    /// R = Rz(yaw) Ry(pitch) Rx(roll).
     #[arg(long, num_args = 6, allow_negative_numbers = true, allow_hyphen_values = true, value_names = ["X", "Y", "Z", "ROLL", "PITCH", "YAW"])]
     pose: Vec<f64>,
     /// Robot preset name or robot TOML file.
     #[arg(long, default_value = "akb-irv1")]
     robot: String,
-    /// Limit set used for `within_limits`.
+    /// Limit set of the "in limits" column (within_limits in JSON).
     #[arg(long, value_enum, default_value_t = LimitSet::Table1)]
     limits: LimitSet,
+    #[command(flatten)]
+    units: UnitArgs,
     /// Print one JSON document instead of a table.
     #[arg(long)]
     json: bool,
@@ -45,6 +51,7 @@ pub struct IkArgs {
 #[derive(Serialize)]
 struct FkOut {
     robot: String,
+    angle_unit: AngleUnit,
     position: [f64; 3],
     rpy: [f64; 3],
     matrix: [[f64; 4]; 4],
@@ -53,12 +60,13 @@ struct FkOut {
 pub fn fk(a: FkArgs) -> Result<ExitCode> {
     let robot = Robot::load(&a.robot)?;
     let q: [f64; 6] = a.joints.as_slice().try_into().context("--joints takes six values")?;
-    let pose = fk_pose(&robot, &q)?;
+    let pose = fk_pose(&robot, &q.map(|v| a.units.input(v)))?;
     let m = pose.matrix();
     let out = FkOut {
         robot: robot.name().to_string(),
+        angle_unit: a.units.unit(),
         position: pose.position.into(),
-        rpy: pose.rpy(),
+        rpy: pose.rpy().map(|v| a.units.output(v)),
         matrix: std::array::from_fn(|r| std::array::from_fn(|c| m[(r, c)])),
     };
     if a.json {
@@ -68,7 +76,13 @@ pub fn fk(a: FkArgs) -> Result<ExitCode> {
         let r = out.rpy.map(|v| fixed(v, 6));
         outln!("robot     {}", out.robot);
         outln!("position  x {}  y {}  z {}  (m)", p[0], p[1], p[2]);
-        outln!("rpy       roll {}  pitch {}  yaw {}  (rad)", r[0], r[1], r[2]);
+        outln!(
+            "rpy       roll {}  pitch {}  yaw {}  ({})",
+            r[0],
+            r[1],
+            r[2],
+            a.units.short()
+        );
     }
     Ok(ExitCode::SUCCESS)
 }
@@ -89,13 +103,15 @@ struct IkEntry {
 struct IkOut {
     robot: String,
     limits: LimitSet,
+    angle_unit: AngleUnit,
     solutions: Vec<IkEntry>,
 }
 
 pub fn ik(a: IkArgs) -> Result<ExitCode> {
     let robot = Robot::load(&a.robot)?;
     let p: [f64; 6] = a.pose.as_slice().try_into().context("--pose takes six values")?;
-    let pose = Pose::from_xyz_rpy([p[0], p[1], p[2]], [p[3], p[4], p[5]])?;
+    let u = a.units;
+    let pose = Pose::from_xyz_rpy([p[0], p[1], p[2]], [u.input(p[3]), u.input(p[4]), u.input(p[5])])?;
     let sols = ik_solve(&robot, &pose)?;
     let inside = sols.within_limits(&robot, a.limits);
     let solutions: Vec<IkEntry> = Branch::ALL
@@ -114,7 +130,7 @@ pub fn ik(a: IkArgs) -> Result<ExitCode> {
                     Elbow::Above => "above",
                     Elbow::Below => "below",
                 },
-                q: s.map(|s| s.q),
+                q: s.map(|s| s.q.map(|v| u.output(v))),
                 within_limits: inside[b.index()],
                 singular: s.map(|s| s.singularity),
             }
@@ -123,16 +139,21 @@ pub fn ik(a: IkArgs) -> Result<ExitCode> {
     let out = IkOut {
         robot: robot.name().to_string(),
         limits: a.limits,
+        angle_unit: u.unit(),
         solutions,
     };
     if a.json {
         print_json(&out)?;
     } else {
         outln!("robot {}  limits {}", out.robot, out.limits);
-        outln!("label  branch             q1..q6 (deg)                                          in limits");
+        outln!(
+            "label  branch             {:<54}in limits",
+            format!("q1..q6 ({})", u.short())
+        );
         for (e, b) in out.solutions.iter().zip(Branch::ALL) {
             let q = match e.q {
-                Some(q) => q.map(|v| format!("{:8.3}", v.to_degrees())).join(" "),
+                Some(q) if u.degrees => q.map(|v| format!("{v:8.3}")).join(" "),
+                Some(q) => q.map(|v| format!("{v:8.4}")).join(" "),
                 None => format!("{:<53}", "unreachable"),
             };
             outln!(

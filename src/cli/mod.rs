@@ -11,6 +11,7 @@ mod plan;
 mod report;
 mod smooth;
 mod survey;
+mod units;
 
 /// ikpath: optimal IK configuration selection along Cartesian paths for 6-axis arms.
 #[derive(Debug, Parser)]

@@ -2,22 +2,25 @@
 //! arguments ([`PathArgs`]) that `smooth` and `run` reuse.
 
 use std::collections::BTreeMap;
-use std::path::PathBuf;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use anyhow::{bail, Result};
+use anyhow::{bail, Context, Result};
 use clap::Args;
 use serde::Serialize;
 
 use ikpath::candidates::{Availability, CandidateSet, Run};
 use ikpath::kinematics::Branch;
 use ikpath::path::{experiments, io, ToolPath};
+use ikpath::plan::exact::Cost;
 use ikpath::plan::registry::{StrategyKind, StrategyOptions};
-use ikpath::plan::{plan as run_plan, Block, Criterion, PlanSettings, Problem, Switch};
+use ikpath::plan::{plan as run_plan, Block, Criterion, Exact, Plan, PlanSettings, Problem, Switch};
 use ikpath::robot::{LimitSet, Robot};
 use ikpath::timing::Timing;
 
 use super::output::{outln, print_json};
+use super::units::{AngleUnit, UnitArgs};
 
 /// Where the path comes from, and the robot, limit set and candidate set to use on it.
 #[derive(Debug, Clone, Args)]
@@ -79,11 +82,13 @@ pub struct AvailabilityArgs {
 pub struct PlanArgs {
     #[command(flatten)]
     path: PathArgs,
-    /// Published or computed availability (the JSON of `ikpath availability --json`) instead of a path.
-    #[arg(long, conflicts_with_all = ["experiment", "path"])]
+    /// Published or computed availability (the JSON of `ikpath availability --json`) instead of a
+    /// path; `table5` (or `baselines/data/table5.json` where no such file exists) is the paper's
+    /// published Table 5, built in.
+    #[arg(long, conflicts_with_all = ["experiment", "path"], value_name = "FILE")]
     availability: Option<PathBuf>,
     /// The selection strategy.
-    #[arg(long, value_enum)]
+    #[arg(long, value_enum, default_value_t = StrategyKind::Exact)]
     strategy: StrategyKind,
     /// The primary criterion (the exact planner minimises it; the baselines are only measured by it).
     #[arg(long, value_enum, default_value_t = Criterion::Label)]
@@ -91,12 +96,35 @@ pub struct PlanArgs {
     /// Label of the `fixed` strategy.
     #[arg(long, default_value = "1", value_parser = parse_label)]
     fixed: Branch,
-    /// Home joint vector of the `nearest` strategy, radians.
+    /// Home joint vector of the `nearest` strategy, radians (degrees with --degrees).
     #[arg(long, num_args = 6, allow_negative_numbers = true, allow_hyphen_values = true, value_names = ["Q1", "Q2", "Q3", "Q4", "Q5", "Q6"])]
     home: Option<Vec<f64>>,
+    /// Write the plan per point as CSV: point,label,q1..q6 (1-based points, radians; an uncovered
+    /// point has an empty label and empty joints; without joint values the q columns are empty).
+    #[arg(long, value_name = "FILE")]
+    out: Option<PathBuf>,
+    #[command(flatten)]
+    units: UnitArgs,
     /// Print one JSON document instead of a table.
     #[arg(long)]
     json: bool,
+}
+
+/// The availability file `plan --availability` means: the file if it exists, else the built-in
+/// published data of that name (`table5`, `table5.json`, `baselines/data/table5.json`).
+fn read_availability(arg: &Path) -> Result<Availability> {
+    if arg.is_file() {
+        return Ok(Availability::read_json(arg)?);
+    }
+    let text = arg.to_string_lossy();
+    let bare = text.strip_prefix("baselines/data/").unwrap_or(&text);
+    if !bare.contains(['/', '\\']) {
+        if let Some(f) = ikpath::builtin::data(bare) {
+            return Ok(Availability::parse_json(f.text, f.path)?);
+        }
+    }
+    // Not built in either: read it, so that the error names the file and the cause.
+    Ok(Availability::read_json(arg)?)
 }
 
 fn parse_label(s: &str) -> std::result::Result<Branch, String> {
@@ -162,6 +190,7 @@ pub fn availability(a: AvailabilityArgs) -> Result<ExitCode> {
 struct PlanOut {
     strategy: String,
     criterion: Criterion,
+    angle_unit: AngleUnit,
     points: usize,
     feasible: bool,
     uncovered: Vec<Run>,
@@ -169,8 +198,34 @@ struct PlanOut {
     jumps: Option<usize>,
     reconfigurations: Option<usize>,
     joint_travel: Option<f64>,
+    /// The exact planner's certified optimum: the criterion's count, then the weighted joint travel
+    /// (in `angle_unit`); `None` for the other strategies, which certify nothing.
+    certified_cost: Option<CostOut>,
     blocks: Vec<Block>,
     switches: Vec<Switch>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    out: Option<String>,
+}
+
+#[derive(Serialize)]
+struct CostOut {
+    primary: u64,
+    joint_travel: f64,
+}
+
+/// The CSV of `plan --out`: `point,label,q1..q6`, one row per path point (radians).
+fn plan_csv(plan: &Plan, availability: &Availability) -> String {
+    let mut s = String::from("point,label,q1,q2,q3,q4,q5,q6\n");
+    for i in 0..plan.choice.len() {
+        let c = plan.candidate(availability, i);
+        let label = c.map_or("", |c| c.branch.label());
+        let q = match c.and_then(|c| c.q) {
+            Some(q) => q.map(|v| format!("{v}")).join(","),
+            None => ",,,,,".to_string(),
+        };
+        let _ = writeln!(s, "{},{label},{q}", i + 1);
+    }
+    s
 }
 
 /// `ikpath plan`.
@@ -181,7 +236,7 @@ pub fn plan(a: PlanArgs) -> Result<ExitCode> {
             if a.path.has_path() {
                 bail!("--availability excludes --experiment and --path");
             }
-            (Availability::read_json(f)?, None)
+            (read_availability(f)?, None)
         }
         None => {
             let path = a.path.load_path()?;
@@ -193,38 +248,50 @@ pub fn plan(a: PlanArgs) -> Result<ExitCode> {
         }
     };
     let settings = PlanSettings::for_robot(&robot, a.path.limits, a.criterion, dt)?;
+    let u = a.units;
     let home: [f64; 6] = match &a.home {
         None => [0.0; 6],
-        Some(v) => match v.as_slice().try_into() {
-            Ok(h) => h,
+        Some(v) => match <[f64; 6]>::try_from(v.as_slice()) {
+            Ok(h) => h.map(|v| u.input(v)),
             Err(_) => bail!("--home takes six joint values"),
         },
     };
     let options = StrategyOptions { fixed: a.fixed, home };
-    let strategy = a.strategy.build(&options);
-    let p = match run_plan(
-        strategy.as_ref(),
-        &Problem {
-            availability: &av,
-            settings: &settings,
-        },
-    ) {
+    let problem = Problem {
+        availability: &av,
+        settings: &settings,
+    };
+    let planned: ikpath::Result<(Plan, Option<Cost>)> = if a.strategy == StrategyKind::Exact {
+        Exact::default().solve(&problem).map(|s| (s.plan, Some(s.cost)))
+    } else {
+        run_plan(a.strategy.build(&options).as_ref(), &problem).map(|p| (p, None))
+    };
+    let (p, cost) = match planned {
         Ok(p) => p,
         Err(e) => bail!("strategy {}: {e}", a.strategy),
     };
+    if let Some(f) = &a.out {
+        std::fs::write(f, plan_csv(&p, &av)).with_context(|| format!("{}: cannot write", f.display()))?;
+    }
     let m = p.metrics;
     let out = PlanOut {
         strategy: p.strategy,
         criterion: a.criterion,
+        angle_unit: u.unit(),
         points: av.len(),
         feasible: m.feasible,
         uncovered: m.uncovered,
         label_switches: m.label_switches,
         jumps: m.jumps,
         reconfigurations: m.reconfigurations,
-        joint_travel: m.joint_travel,
+        joint_travel: m.joint_travel.map(|v| u.output(v)),
+        certified_cost: cost.map(|c| CostOut {
+            primary: c.primary,
+            joint_travel: u.output(c.secondary),
+        }),
         blocks: m.blocks,
         switches: m.switches,
+        out: a.out.as_ref().map(|f| f.display().to_string()),
     };
     if a.json {
         print_json(&out)?;
@@ -240,7 +307,16 @@ pub fn plan(a: PlanArgs) -> Result<ExitCode> {
             opt(out.jumps)
         );
         if let Some(t) = out.joint_travel {
-            outln!("joint travel {t:.6} rad (weighted)");
+            outln!("joint travel {t:.6} {} (weighted)", u.short());
+        }
+        if let Some(c) = &out.certified_cost {
+            outln!(
+                "certified optimum: primary {} (criterion {}), then joint travel {:.6} {}",
+                c.primary,
+                serde_json::to_value(out.criterion)?.as_str().unwrap_or("?"),
+                c.joint_travel,
+                u.short()
+            );
         }
         outln!("uncovered: {}", runs_text(&out.uncovered));
         outln!("label  first  last");
@@ -249,6 +325,9 @@ pub fn plan(a: PlanArgs) -> Result<ExitCode> {
         }
         for s in &out.switches {
             outln!("switch at {}: {} -> {}", s.at, s.from.label(), s.to.label());
+        }
+        if let Some(f) = &out.out {
+            outln!("wrote {f}");
         }
     }
     Ok(ExitCode::SUCCESS)

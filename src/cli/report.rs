@@ -1,12 +1,15 @@
 //! `ikpath reproduce` and `ikpath run`.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use anyhow::Result;
+use anyhow::{bail, Result};
 use clap::Args;
 
 use ikpath::report::reproduce::{reproduce as run_reproduce, run_file, ReproduceSettings};
+use ikpath::report::scenario::Scenario;
+
+use super::output::outln;
 
 /// Arguments of `ikpath reproduce`.
 #[derive(Debug, Args)]
@@ -17,9 +20,10 @@ pub struct ReproduceArgs {
     /// The report folder.
     #[arg(long, default_value = "report")]
     out: PathBuf,
-    /// The folder of scenario files.
-    #[arg(long, default_value = "experiments")]
-    experiments: PathBuf,
+    /// A folder of scenario files to run instead of the built-in ones (the repository's
+    /// experiments/, compiled into the binary).
+    #[arg(long, value_name = "DIR")]
+    experiments: Option<PathBuf>,
     /// Skip the workspace surveys (Tables 3 and 4).
     #[arg(long)]
     no_survey: bool,
@@ -28,8 +32,14 @@ pub struct ReproduceArgs {
 /// Arguments of `ikpath run`.
 #[derive(Debug, Args)]
 pub struct RunArgs {
-    /// A scenario file (TOML, see `experiments/`).
-    file: PathBuf,
+    /// A scenario file (TOML, format in docs/conventions.md), or the name of a built-in scenario
+    /// (`exp3-n1000-survey-c8`, or `experiments/exp3-n1000-survey-c8.toml` where no such file exists:
+    /// see --list).
+    #[arg(required_unless_present = "list", value_name = "FILE|NAME")]
+    file: Option<PathBuf>,
+    /// List the built-in scenarios (name and description) and exit.
+    #[arg(long, conflicts_with = "file")]
+    list: bool,
     /// The report folder.
     #[arg(long, default_value = "report")]
     out: PathBuf,
@@ -66,8 +76,42 @@ pub fn reproduce(a: ReproduceArgs) -> Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
+/// The scenario file `ikpath run` means by `arg`: the file if it exists; else the built-in scenario
+/// of that name, given bare (`table5`, `table5.toml`) or as its repository path
+/// (`experiments/table5.toml`). Anything else is an error naming the argument.
+fn scenario_file(arg: &Path) -> Result<PathBuf> {
+    if arg.is_file() {
+        return Ok(arg.to_path_buf());
+    }
+    let text = arg.to_string_lossy();
+    let bare = text.strip_prefix("experiments/").unwrap_or(&text);
+    let name = bare.strip_suffix(".toml").unwrap_or(bare);
+    if !name.contains(['/', '\\']) {
+        if let Some(f) = ikpath::builtin::EXPERIMENTS
+            .iter()
+            .find(|f| f.file_name().strip_suffix(".toml") == Some(name))
+        {
+            return Ok(f.virtual_path());
+        }
+    }
+    bail!(
+        "{}: no such scenario file, and no built-in scenario of that name (`ikpath run --list` lists them)",
+        arg.display()
+    )
+}
+
 /// `ikpath run FILE`.
 pub fn run(a: RunArgs) -> Result<ExitCode> {
+    if a.list {
+        for s in Scenario::builtin()? {
+            outln!("{:<40} {}", s.name, s.description);
+        }
+        return Ok(ExitCode::SUCCESS);
+    }
+    let Some(arg) = a.file else {
+        bail!("give a scenario file or name (or --list)")
+    };
+    let file = scenario_file(&arg)?;
     let settings = ReproduceSettings {
         out: a.out.clone(),
         quick: a.quick,
@@ -75,7 +119,7 @@ pub fn run(a: RunArgs) -> Result<ExitCode> {
         commit: commit(),
         ..ReproduceSettings::default()
     };
-    let files = run_file(&a.file, &settings)?;
+    let files = run_file(&file, &settings)?;
     eprintln!(
         "ikpath: wrote {} files; the report is {}",
         files.len(),

@@ -17,6 +17,7 @@ use ikpath::survey::{
 };
 
 use super::output::{out, outln, print_json};
+use super::units::{AngleUnit, UnitArgs};
 
 /// Arguments of `ikpath survey`.
 #[derive(Debug, Args)]
@@ -52,21 +53,24 @@ struct RunArgs {
     /// Tool-point z grid: MIN MAX SAMPLES (metres).
     #[arg(long, num_args = 3, allow_negative_numbers = true, value_names = ["MIN", "MAX", "N"])]
     z: Option<Vec<f64>>,
-    /// Position survey's fixed orientation: ROLL PITCH YAW (radians), R = Rz(yaw) Ry(pitch) Rx(roll).
+    /// Position survey's fixed orientation: ROLL PITCH YAW (radians; degrees with --degrees),
+    /// R = Rz(yaw) Ry(pitch) Rx(roll).
     #[arg(long, num_args = 3, allow_negative_numbers = true, value_names = ["ROLL", "PITCH", "YAW"])]
     orientation: Option<Vec<f64>>,
-    /// Full survey's roll grid: MIN MAX SAMPLES (radians).
+    /// Full survey's roll grid: MIN MAX SAMPLES (radians; degrees with --degrees).
     #[arg(long, num_args = 3, allow_negative_numbers = true, value_names = ["MIN", "MAX", "N"])]
     roll: Option<Vec<f64>>,
-    /// Full survey's pitch grid: MIN MAX SAMPLES (radians).
+    /// Full survey's pitch grid: MIN MAX SAMPLES (radians; degrees with --degrees).
     #[arg(long, num_args = 3, allow_negative_numbers = true, value_names = ["MIN", "MAX", "N"])]
     pitch: Option<Vec<f64>>,
-    /// Full survey's yaw grid: MIN MAX SAMPLES (radians).
+    /// Full survey's yaw grid: MIN MAX SAMPLES (radians; degrees with --degrees).
     #[arg(long, num_args = 3, allow_negative_numbers = true, value_names = ["MIN", "MAX", "N"])]
     yaw: Option<Vec<f64>>,
     /// Compute only shard K of N (1-based; interleaved points); combine with `ikpath survey merge`.
     #[arg(long, value_name = "K/N")]
     shard: Option<Shard>,
+    #[command(flatten)]
+    units: UnitArgs,
     #[command(flatten)]
     out: OutputArgs,
 }
@@ -79,6 +83,8 @@ struct MergeArgs {
     /// Robot the shards were computed with (for the paper comparison's Table 1 note).
     #[arg(long, default_value = "akb-irv1")]
     robot: String,
+    #[command(flatten)]
+    units: UnitArgs,
     #[command(flatten)]
     out: OutputArgs,
 }
@@ -110,28 +116,40 @@ pub fn run(a: SurveyArgs) -> Result<ExitCode> {
     }
 }
 
-fn axis(flag: &str, v: &Option<Vec<f64>>, default: Axis) -> Result<Axis> {
+/// An axis flag `MIN MAX SAMPLES`; `scale` turns MIN and MAX into the library's unit (metres, radians).
+fn axis(flag: &str, v: &Option<Vec<f64>>, default: Axis, scale: impl Fn(f64) -> f64) -> Result<Axis> {
     let Some(v) = v else { return Ok(default) };
     let n = v[2];
     if !(n >= 0.0 && n.fract() == 0.0 && n <= u32::MAX as f64) {
         bail!("invalid setting {flag}.samples = {n}: must be a whole number of samples");
     }
-    Ok(Axis::new(v[0], v[1], n as usize))
+    Ok(Axis::new(scale(v[0]), scale(v[1]), n as usize))
+}
+
+/// An angle axis in the output unit.
+fn angle_axis(a: Axis, u: UnitArgs) -> Axis {
+    Axis {
+        min: u.output(a.min),
+        max: u.output(a.max),
+        samples: a.samples,
+    }
 }
 
 fn settings(r: &RunArgs) -> Result<SurveySettings> {
     let d = SurveySettings::default();
+    let u = r.units;
+    let metres = |v: f64| v;
     let s = SurveySettings {
-        x: axis("x", &r.x, d.x)?,
-        y: axis("y", &r.y, d.y)?,
-        z: axis("z", &r.z, d.z)?,
+        x: axis("x", &r.x, d.x, metres)?,
+        y: axis("y", &r.y, d.y, metres)?,
+        z: axis("z", &r.z, d.z, metres)?,
         orientation: match &r.orientation {
-            Some(v) => [v[0], v[1], v[2]],
+            Some(v) => [u.input(v[0]), u.input(v[1]), u.input(v[2])],
             None => d.orientation,
         },
-        roll: axis("roll", &r.roll, d.roll)?,
-        pitch: axis("pitch", &r.pitch, d.pitch)?,
-        yaw: axis("yaw", &r.yaw, d.yaw)?,
+        roll: axis("roll", &r.roll, d.roll, |v| u.input(v))?,
+        pitch: axis("pitch", &r.pitch, d.pitch, |v| u.input(v))?,
+        yaw: axis("yaw", &r.yaw, d.yaw, |v| u.input(v))?,
         limit_sets: match r.limits {
             Some(l) => vec![l],
             None => LimitSet::ALL.to_vec(),
@@ -168,7 +186,7 @@ fn run_survey(kind: SurveyKind, r: RunArgs) -> Result<ExitCode> {
     if let Some(pb) = bar {
         pb.finish_and_clear();
     }
-    finish(&robot, &result, Some(elapsed), &r.out)
+    finish(&robot, &result, Some(elapsed), r.units, &r.out)
 }
 
 fn run_merge(m: MergeArgs) -> Result<ExitCode> {
@@ -179,7 +197,7 @@ fn run_merge(m: MergeArgs) -> Result<ExitCode> {
         parts.push(SurveyResult::from_json_str(&text, &f.display().to_string())?);
     }
     let result = merge(&parts)?;
-    finish(&robot, &result, None, &m.out)
+    finish(&robot, &result, None, m.units, &m.out)
 }
 
 #[derive(Serialize)]
@@ -209,6 +227,7 @@ struct ExactlyOne<'a> {
 struct Summary<'a> {
     survey: &'static str,
     robot: &'a str,
+    angle_unit: AngleUnit,
     grid: Grid,
     shard: String,
     computed: u64,
@@ -223,7 +242,7 @@ struct Summary<'a> {
     files: Vec<String>,
 }
 
-fn finish(robot: &Robot, result: &SurveyResult, elapsed: Option<f64>, o: &OutputArgs) -> Result<ExitCode> {
+fn finish(robot: &Robot, result: &SurveyResult, elapsed: Option<f64>, u: UnitArgs, o: &OutputArgs) -> Result<ExitCode> {
     let mut files = Vec::new();
     if let Some(p) = &o.out {
         let text = serde_json::to_string(result)?;
@@ -245,10 +264,10 @@ fn finish(robot: &Robot, result: &SurveyResult, elapsed: Option<f64>, o: &Output
         y: s.y,
         z: s.z,
         points: s.grid_points(),
-        orientation: (!full).then_some(s.orientation),
-        roll: full.then_some(s.roll),
-        pitch: full.then_some(s.pitch),
-        yaw: full.then_some(s.yaw),
+        orientation: (!full).then_some(s.orientation.map(|v| u.output(v))),
+        roll: full.then_some(angle_axis(s.roll, u)),
+        pitch: full.then_some(angle_axis(s.pitch, u)),
+        yaw: full.then_some(angle_axis(s.yaw, u)),
         orientations: if full { s.orientation_count() } else { 1 },
     };
     let paper = if s.shard == Shard::WHOLE {
@@ -259,6 +278,7 @@ fn finish(robot: &Robot, result: &SurveyResult, elapsed: Option<f64>, o: &Output
     let summary = Summary {
         survey: result.kind.name(),
         robot: &result.robot,
+        angle_unit: u.unit(),
         grid,
         shard: s.shard.to_string(),
         computed: result.computed,

@@ -1,4 +1,4 @@
-//! Stable identities of the eight IK branches (SPEC section 3).
+//! Stable identities of the eight IK branches (docs/conventions.md section 3).
 //!
 //! A [`Branch`] is a shoulder (front / rear), an elbow (above / below) and a wrist (noflip / flip).
 //! Its index `0..8` is fixed: `1, 2, 3, 4, 1f, 2f, 3f, 4f`, so index `k < 4` is the paper's

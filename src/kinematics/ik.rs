@@ -1,4 +1,4 @@
-//! Analytic inverse kinematics: all eight branches (SPEC section 3), each with its stable identity.
+//! Analytic inverse kinematics: all eight branches (docs/conventions.md section 3), each with its stable identity.
 //!
 //! The method is the paper's two-stage geometric solution: the wrist centre `C = E - d6 z6` fixes
 //! `theta1` (front / rear, Eq. 6) and, through the law of cosines in the arm plane, `theta2, theta3`
@@ -548,7 +548,7 @@ fn atan2_core(y: f64, x: f64) -> f64 {
 }
 
 /// The joint vector `q` and its copies at `+-2pi` in every joint whose limit range is wider than
-/// `2pi`, keeping only combinations inside the limits (SPEC section 3). With [`LimitSet::None`] the
+/// `2pi`, keeping only combinations inside the limits (docs/conventions.md section 3). With [`LimitSet::None`] the
 /// joints are continuous and no copies are made (joint travel is then wrap-aware instead). The
 /// original comes first; the order is deterministic (joint 1's copies vary slowest, `-2pi` before `+2pi`).
 /// The result is empty when `q` itself and all its copies are outside the limits.

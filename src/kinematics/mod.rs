@@ -1,9 +1,10 @@
 //! Kinematics of the supported 6R class: branch identities, forward kinematics and the Jacobian,
-//! analytic inverse kinematics over all eight branches.
+//! analytic inverse kinematics over all eight branches, and the solution nearest a joint vector.
 
 mod branch;
 mod fk;
 mod ik;
+mod nearest;
 mod pose;
 
 pub use branch::{Branch, Elbow, Shoulder, Wrist};

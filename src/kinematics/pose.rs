@@ -1,4 +1,4 @@
-//! Tool poses in the base frame (SPEC section 1).
+//! Tool poses in the base frame (docs/conventions.md section 1).
 
 use nalgebra::{Matrix3, Matrix4, Rotation3, Vector3};
 use serde::{Deserialize, Serialize};

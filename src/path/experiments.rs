@@ -1,4 +1,4 @@
-//! The paper's Experiments 1-4 (Section 4; SPEC section 4).
+//! The paper's Experiments 1-4 (Section 4; docs/conventions.md section 4).
 //!
 //! Each experiment gives position functions `x(t), y(t), z(t)` (metres) over its own t-interval and
 //! orientation functions `phi(t), theta(t), psi(t)` (radians) over `0..2pi`. Both are sampled at `n`

@@ -2,7 +2,7 @@
 //! programme in layer order.
 //!
 //! # The problem
-//! Points `i = 1..n`, each with its available candidates `C_i` (SPEC section 5). For a stretch of
+//! Points `i = 1..n`, each with its available candidates `C_i` (docs/conventions.md section 5). For a stretch of
 //! consecutive covered points `[f, l]` the planner solves
 //!
 //! ```text

@@ -1,4 +1,4 @@
-//! The strategies by name: one enum that clap and serde understand, and a constructor, so that new
+//! The strategies by name: one enum that the command line and serde understand, and a constructor, so that new
 //! strategies slot in and every report compares all of them.
 
 use serde::{Deserialize, Serialize};
@@ -8,17 +8,19 @@ use crate::kinematics::Branch;
 use crate::plan::{Exact, Strategy};
 use crate::robot::Joints;
 
-/// A strategy name, as on the command line (`--strategy`) and in JSON.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize, clap::ValueEnum)]
+/// A strategy name, as on the command line (`--strategy`) and in JSON: [`crate::baselines::Paper`],
+/// [`crate::plan::Exact`], [`crate::baselines::Fixed`], [`crate::baselines::Nearest`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 #[serde(rename_all = "lowercase")]
 pub enum StrategyKind {
-    /// The paper's pair-priority rule ([`crate::baselines::Paper`]).
+    /// The paper's pair-priority rule.
     Paper,
-    /// The exact planner ([`crate::plan::Exact`]).
+    /// The exact planner, provably optimal.
     Exact,
-    /// One configuration for the whole path ([`crate::baselines::Fixed`]).
+    /// One configuration for the whole path.
     Fixed,
-    /// Greedy nearest in joint space ([`crate::baselines::Nearest`]).
+    /// Greedy nearest in joint space.
     Nearest,
 }
 

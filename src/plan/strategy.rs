@@ -5,7 +5,7 @@
 //! with [`evaluate`], so that the paper's rule, the baselines and the exact planner are measured by
 //! exactly the same code.
 //!
-//! Definitions (SPEC section 5): a **label switch** is a pair of consecutive points with different
+//! Definitions (docs/conventions.md section 5): a **label switch** is a pair of consecutive points with different
 //! branch labels; a **jump** is a pair of consecutive points whose joint step exceeds the continuity
 //! bound in some joint; a **reconfiguration** is a pair that is a label switch or a jump. Pairs that
 //! touch an uncovered point are neither: the path is broken there and the plan is infeasible. Blocks
@@ -19,7 +19,8 @@ use crate::kinematics::Branch;
 use crate::robot::{wrap, Joints, LimitSet, Robot};
 
 /// What the first (primary) cost counts.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 #[serde(rename_all = "lowercase")]
 pub enum Criterion {
     /// Label switches (the paper's "configuration transitions").

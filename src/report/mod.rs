@@ -1,9 +1,9 @@
 //! The experiment runner and the reproducible comparison report: scenario files ([`scenario`]),
-//! running them ([`run`]), writing the report folder ([`mod@write`]), its tables ([`table`]) and figures
+//! running them ([`run`]), writing the report folder ([`mod@write`]), its tables and figures
 //! ([`svg`]).
 pub mod reproduce;
 pub mod run;
 pub mod scenario;
 pub mod svg;
-pub mod table;
+pub(crate) mod table;
 pub mod write;

@@ -16,8 +16,9 @@ use crate::survey::{survey_full, survey_position, Axis, SurveySettings};
 /// What `reproduce` runs. Plain data with `Default`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ReproduceSettings {
-    /// The folder of scenario files (default `experiments/`).
-    pub experiments: PathBuf,
+    /// The folder of scenario files; `None` (the default) runs the compiled-in scenarios
+    /// ([`crate::builtin::EXPERIMENTS`], the repository's `experiments/`), from any directory.
+    pub experiments: Option<PathBuf>,
     /// The report folder (default `report/`).
     pub out: PathBuf,
     /// Reduced run for CI: only scenarios with `quick = true`, random suites cut to their
@@ -32,7 +33,7 @@ pub struct ReproduceSettings {
 impl Default for ReproduceSettings {
     fn default() -> Self {
         ReproduceSettings {
-            experiments: PathBuf::from("experiments"),
+            experiments: None,
             out: PathBuf::from("report"),
             quick: false,
             survey: true,
@@ -93,8 +94,9 @@ pub fn run_all(scenarios: &[Scenario], settings: &RunSettings) -> Result<Vec<Sce
         .collect()
 }
 
-/// The whole job: every scenario of `settings.experiments` (or the quick ones), the surveys, the
-/// report in `settings.out`. Returns the files written.
+/// The whole job: every scenario of `settings.experiments` (the compiled-in ones by default; only
+/// the quick ones with `settings.quick`), the surveys, the report in `settings.out`. Returns the
+/// files written.
 ///
 /// # Errors
 /// A scenario file's error (naming the file and key), an I/O error writing the report.
@@ -104,7 +106,10 @@ pub fn run_all(scenarios: &[Scenario], settings: &RunSettings) -> Result<Vec<Sce
 /// the smoothing of every feasible plan.
 pub fn reproduce(settings: &ReproduceSettings) -> Result<Vec<PathBuf>> {
     let start = Instant::now();
-    let mut scenarios = Scenario::load_dir(&settings.experiments)?;
+    let mut scenarios = match &settings.experiments {
+        Some(dir) => Scenario::load_dir(dir)?,
+        None => Scenario::builtin()?,
+    };
     if settings.quick {
         scenarios.retain(|s| s.quick);
     }

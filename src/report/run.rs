@@ -151,11 +151,17 @@ pub fn run_scenario(scenario: &Scenario, settings: &RunSettings) -> Result<Scena
             Outcome::Single(Box::new(run_path(scenario, settings, Some(path), None)?))
         }
         PathSource::File(f) => {
-            let path = io::read(f)?;
+            let origin = f.display().to_string();
+            let text = crate::builtin::read_to_string(f)?;
+            let path = if f.extension().is_some_and(|e| e.eq_ignore_ascii_case("json")) {
+                io::parse_json(&text, &origin)?
+            } else {
+                io::parse_csv(&text, &origin)?
+            };
             Outcome::Single(Box::new(run_path(scenario, settings, Some(path), None)?))
         }
         PathSource::Availability(f) => {
-            let a = Availability::read_json(f)?;
+            let a = Availability::parse_json(&crate::builtin::read_to_string(f)?, &f.display().to_string())?;
             Outcome::Single(Box::new(run_path(scenario, settings, None, Some(a))?))
         }
         PathSource::Random {

@@ -183,6 +183,9 @@ fn default_criterion() -> Criterion {
 impl Scenario {
     /// Reads and validates a scenario file.
     ///
+    /// A path under [`crate::builtin::ROOT`] names a compiled-in scenario
+    /// ([`crate::builtin::EXPERIMENTS`]).
+    ///
     /// # Errors
     /// [`Error::Io`] if unreadable; [`Error::InputFile`] naming the file and the key for a syntax
     /// error, an unknown key, a missing or doubled path source, an impossible value (experiment
@@ -191,16 +194,14 @@ impl Scenario {
     ///
     /// # Example
     /// ```
-    /// let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/experiments/");
-    /// let s = ikpath::report::scenario::Scenario::from_file(format!("{dir}table5.toml")).unwrap();
-    /// assert_eq!(s.name, "table5");
+    /// let f = std::env::temp_dir().join("ikpath-doc-scenario.toml");
+    /// std::fs::write(&f, "name = \"demo\"\nlimits = \"survey\"\n[path]\nexperiment = 3\npoints = 20\n").unwrap();
+    /// let s = ikpath::report::scenario::Scenario::from_file(&f).unwrap();
+    /// assert_eq!(s.name, "demo");
     /// ```
     pub fn from_file(path: impl AsRef<FsPath>) -> Result<Scenario> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|cause| Error::Io {
-            path: path.display().to_string(),
-            cause,
-        })?;
+        let text = crate::builtin::read_to_string(path)?;
         Scenario::from_toml_str(&text, path)
     }
 
@@ -302,13 +303,13 @@ impl Scenario {
             }
         } else if let Some(file) = &p.file {
             let pb = resolve(file);
-            if !pb.is_file() {
+            if !crate::builtin::is_file(&pb) {
                 return Err(err(format!("path.file = '{file}': no such file")));
             }
             PathSource::File(pb)
         } else if let Some(file) = &p.availability {
             let pb = resolve(file);
-            if !pb.is_file() {
+            if !crate::builtin::is_file(&pb) {
                 return Err(err(format!("path.availability = '{file}': no such file")));
             }
             PathSource::Availability(pb)
@@ -379,8 +380,11 @@ impl Scenario {
     ///
     /// # Example
     /// ```
-    /// let all = ikpath::report::scenario::Scenario::load_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/experiments")).unwrap();
-    /// assert!(all.len() >= 34);
+    /// let dir = std::env::temp_dir().join("ikpath-doc-scenarios");
+    /// std::fs::create_dir_all(&dir).unwrap();
+    /// std::fs::write(dir.join("a.toml"), "name = \"a\"\n[path]\nexperiment = 1\npoints = 20\n").unwrap();
+    /// let all = ikpath::report::scenario::Scenario::load_dir(&dir).unwrap();
+    /// assert_eq!(all[0].name, "a");
     /// ```
     pub fn load_dir(dir: impl AsRef<FsPath>) -> Result<Vec<Scenario>> {
         let dir = dir.as_ref();
@@ -400,6 +404,34 @@ impl Scenario {
             if let Some(other) = out.iter().find(|o| o.name == s.name) {
                 return Err(Error::InputFile {
                     path: f.display().to_string(),
+                    message: format!("scenario name '{}' is also used by {}", s.name, other.file.display()),
+                });
+            }
+            out.push(s);
+        }
+        Ok(out)
+    }
+
+    /// The compiled-in scenarios ([`crate::builtin::EXPERIMENTS`], the repository's `experiments/`
+    /// when the library was built), sorted by file name: what `ikpath reproduce` runs from any
+    /// directory.
+    ///
+    /// # Errors
+    /// As [`Scenario::load_dir`] (the compiled-in files are tested, so none in practice).
+    ///
+    /// # Example
+    /// ```
+    /// let all = ikpath::report::scenario::Scenario::builtin().unwrap();
+    /// assert!(all.iter().any(|s| s.name == "table5"));
+    /// ```
+    pub fn builtin() -> Result<Vec<Scenario>> {
+        let mut out: Vec<Scenario> = Vec::with_capacity(crate::builtin::EXPERIMENTS.len());
+        for f in crate::builtin::EXPERIMENTS {
+            let path = f.virtual_path();
+            let s = Scenario::from_toml_str(f.text, &path)?;
+            if let Some(other) = out.iter().find(|o| o.name == s.name) {
+                return Err(Error::InputFile {
+                    path: path.display().to_string(),
                     message: format!("scenario name '{}' is also used by {}", s.name, other.file.display()),
                 });
             }

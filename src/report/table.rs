@@ -58,12 +58,6 @@ pub fn opt_int(v: Option<usize>) -> Cell {
 }
 
 /// Formats a float with fixed decimals, writing negative zero as zero.
-///
-/// # Example
-/// ```
-/// assert_eq!(ikpath::report::table::fixed(-0.0001, 3), "0.000");
-/// assert_eq!(ikpath::report::table::fixed(2.5, 1), "2.5");
-/// ```
 pub fn fixed(v: f64, decimals: usize) -> String {
     let s = format!("{v:.decimals$}");
     if s.starts_with('-') && s[1..].chars().all(|c| c == '0' || c == '.') {
@@ -188,6 +182,13 @@ impl Table {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn fixed_writes_no_negative_zero() {
+        assert_eq!(fixed(-0.0001, 3), "0.000");
+        assert_eq!(fixed(2.5, 1), "2.5");
+        assert_eq!(fixed(-2.5, 1), "-2.5");
+    }
 
     #[test]
     fn formats_agree_and_escape() {

@@ -3,7 +3,7 @@
 //!
 //! Everything but the two timing files is a pure function of the inputs: fixed ordering (scenario
 //! files sorted by name, strategies in scenario order, labels in branch order), fixed float
-//! formatting ([`super::table`]), no timestamps.
+//! formatting (a missing value as an em dash), no timestamps.
 
 use std::fmt::Write as _;
 use std::path::{Path as FsPath, PathBuf};
@@ -407,8 +407,6 @@ struct PaperSequence {
     transitions: usize,
 }
 
-const PAPER_SEQUENCES: &str = include_str!("../../baselines/data/paper_sequences.json");
-
 fn paper_section(w: &mut Writer, md: &mut String, robot: &Robot, results: &[ScenarioResult]) -> Result<()> {
     let _ = writeln!(md, "## 3. What the paper's numbers are, measured\n");
     let phi = robot.dh()[3].d.atan2(robot.dh()[2].a).to_degrees();
@@ -434,7 +432,8 @@ fn paper_section(w: &mut Writer, md: &mut String, robot: &Robot, results: &[Scen
         let _ = writeln!(
             md,
             "- **The literal robot cannot follow any of the four paths.** With Table 1's limits and no offsets \
-             (SPEC section 2), the points where at least one of the paper's 4 configurations is available: {}. \
+             (docs/conventions.md section 2), the points where at least one of the paper's 4 configurations is \
+             available: {}. \
              The method is reproduced exactly; run on the literal robot it has nothing to select from. The \
              scenarios with the survey limits of Section 3.2.1 are where the strategies can be compared on the \
              paper's paths.",
@@ -493,13 +492,17 @@ fn paper_section(w: &mut Writer, md: &mut String, robot: &Robot, results: &[Scen
     let _ = writeln!(
         md,
         "Our runs differ from the paper's because no reading of the paper's model we know reproduces its \
-         Table 5 (SPEC section 6): under Table 1 the path is uncoverable (section 3), and under the survey \
-         limits configuration 1 covers most of the path by itself. We show the paper's runs as published and \
+         Table 5 (docs/conventions.md section 6): under Table 1 the path is uncoverable (section 3), and under the \
+         survey limits configuration 1 covers most of the path by itself. We show the paper's runs as published and \
          plan on them as they are (scenario `table5`).\n"
     );
     // sequences
-    let seqs: PaperSequences = serde_json::from_str(PAPER_SEQUENCES).map_err(|e| Error::InputFile {
+    let file = crate::builtin::data("paper_sequences.json").ok_or_else(|| Error::InputFile {
         path: "baselines/data/paper_sequences.json".into(),
+        message: "not compiled in".into(),
+    })?;
+    let seqs: PaperSequences = serde_json::from_str(file.text).map_err(|e| Error::InputFile {
+        path: file.path.into(),
         message: e.to_string(),
     })?;
     let _ = writeln!(md, "### 4.2 The paper's selected sequences beside ours\n");
@@ -776,7 +779,7 @@ fn shift(o: &super::run::SmoothOutcome, i: usize, _dt: f64) -> f64 {
         .sum()
 }
 
-/// The JSON of one plan (SPEC section 7's `plan` fields).
+/// The JSON of one plan (the `plan` fields of docs/conventions.md section 7).
 #[derive(Serialize)]
 struct PlanRecord<'a> {
     strategy: &'a str,

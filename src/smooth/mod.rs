@@ -1,4 +1,4 @@
-//! Smooth, limit-respecting joint trajectories around reconfigurations (issue 6).
+//! Smooth, limit-respecting joint trajectories around reconfigurations.
 //!
 //! A plan is a joint vector per path point with a jump at every reconfiguration. [`smooth`] turns it
 //! into a uniformly sampled joint trajectory a controller can run, and measures what each
@@ -479,7 +479,7 @@ impl PlanData {
 }
 
 /// The reconfigurations of a plan, as 1-based `at` (the first point of the new block): a label
-/// change, or a step beyond `continuity` (radians per point step) in some joint (SPEC section 5).
+/// change, or a step beyond `continuity` (radians per point step) in some joint (docs/conventions.md section 5).
 ///
 /// # Example
 /// ```

@@ -880,21 +880,3 @@ fn smooth_guess(problem: &WindowProblem) -> Vec<Joints> {
     }
     g
 }
-
-/// A dense copy of a CSC matrix (row-major `Vec<Vec<f64>>`), for tests and diagnostics.
-///
-/// # Example
-/// ```
-/// use clarabel::algebra::CscMatrix;
-/// let m = CscMatrix::new(2, 2, vec![0, 1, 2], vec![0, 1], vec![3.0, 4.0]);
-/// assert_eq!(ikpath::smooth::problem::to_dense(&m), vec![vec![3.0, 0.0], vec![0.0, 4.0]]);
-/// ```
-pub fn to_dense(m: &CscMatrix<f64>) -> Vec<Vec<f64>> {
-    let mut d = vec![vec![0.0; m.n]; m.m];
-    for (j, span) in m.colptr.windows(2).enumerate() {
-        for k in span[0]..span[1] {
-            d[m.rowval[k]][j] += m.nzval[k];
-        }
-    }
-    d
-}

@@ -7,11 +7,11 @@
 //! - **full** (Table 4): a branch counts at a grid point only if it is available for *every*
 //!   orientation of an orientation grid ("fully available").
 //!
-//! Availability is SPEC section 4's: the branch has an IK solution and its joint vector (or one of its
-//! `2pi` copies, [`crate::kinematics::expand_copies`]) is inside the limits. The result stores, for
-//! every grid point of its shard, one bit per (limit set, branch), so the counts, the "reachable by
-//! any" and "reachable by exactly one" counts, the CSV and the pictures are all derived from one
-//! source.
+//! Availability is as in docs/conventions.md section 4: the branch has an IK solution and its joint
+//! vector (or one of its `2pi` copies, [`crate::kinematics::expand_copies`]) is inside the limits.
+//! The result stores, for every grid point of its shard, one bit per (limit set, branch), so the
+//! counts, the "reachable by any" and "reachable by exactly one" counts, the CSV and the pictures are
+//! all derived from one source.
 //!
 //! Grid points are numbered `index = ix + nx * (iy + ny * iz)` (x fastest), 0-based, and a sample
 //! `i` of an axis is `min + i * (max - min) / (samples - 1)` (both ends included). Orientations are
@@ -30,6 +30,7 @@ mod paper;
 mod reach;
 mod result;
 mod settings;
+#[cfg(feature = "report")]
 mod svg;
 
 pub use compute::{survey, survey_full, survey_position, survey_with_progress};
@@ -37,6 +38,7 @@ pub use paper::{paper_comparison, PaperComparison, PaperRow, PaperTableRow, Pape
 pub use reach::{full_cull, full_safe, position_cull, ReachBound};
 pub use result::{merge, read_csv, LabelCounts, PointBits, SetCounts, SurveyCounts, SurveyResult, CSV_HEADER};
 pub use settings::{Axis, Shard, SurveyKind, SurveySettings};
+#[cfg(feature = "report")]
 pub use svg::write_svgs;
 
 use crate::kinematics::Branch;
@@ -44,7 +46,7 @@ use crate::robot::LimitSet;
 
 /// Slot of a limit set in a point's bit mask: `none` 0, `survey` 1, `table1` 2 (fixed, whatever the
 /// settings ask for).
-pub fn set_slot(set: LimitSet) -> usize {
+pub(crate) fn set_slot(set: LimitSet) -> usize {
     match set {
         LimitSet::None => 0,
         LimitSet::Survey => 1,
@@ -53,18 +55,25 @@ pub fn set_slot(set: LimitSet) -> usize {
 }
 
 /// The bit of (limit set, branch) in a point's mask: `1 << (8 * set_slot + branch.index())`.
-///
-/// # Example
-/// ```
-/// use ikpath::{survey::bit, robot::LimitSet, Branch};
-/// assert_eq!(bit(LimitSet::None, Branch::ALL[0]), 1);
-/// assert_eq!(bit(LimitSet::Table1, Branch::ALL[7]), 1 << 23);
-/// ```
-pub fn bit(set: LimitSet, branch: Branch) -> u32 {
+pub(crate) fn bit(set: LimitSet, branch: Branch) -> u32 {
     1u32 << (8 * set_slot(set) + branch.index())
 }
 
 /// The 8 bits of one limit set in a point's mask.
-pub fn set_mask(set: LimitSet) -> u32 {
+pub(crate) fn set_mask(set: LimitSet) -> u32 {
     0xffu32 << (8 * set_slot(set))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bit_layout() {
+        assert_eq!(bit(LimitSet::None, Branch::ALL[0]), 1);
+        assert_eq!(bit(LimitSet::Table1, Branch::ALL[7]), 1 << 23);
+        assert_eq!(set_mask(LimitSet::Survey), 0xff00);
+        let all = LimitSet::ALL.iter().flat_map(|s| Branch::ALL.map(|b| bit(*s, b)));
+        assert_eq!(all.fold(0, |m, b| m | b), 0x00ff_ffff);
+    }
 }

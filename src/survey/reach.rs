@@ -88,7 +88,7 @@ pub fn full_cull(b: &ReachBound, e: [f64; 3]) -> bool {
     d > b.outer + b.d6 + tol::SURVEY_CULL_MARGIN
 }
 
-/// The branch bits (all limit sets, [`super::bit`] layout) of the shoulders that reach the wrist
+/// The branch bits (all limit sets, in the layout of [`super::PointBits`]) of the shoulders that reach the wrist
 /// centre for *every* orientation when the tool point is `e`: `FRONT` bits when
 /// `|(rho_E - a1, z_E - d1)|` lies in `[inner + d6, outer - d6]` with a safe margin, `REAR` bits
 /// likewise with `rho_E + a1`. The map `C -> (rho, z)` is 1-Lipschitz and `|C - E| = d6`, so the arm

@@ -12,8 +12,8 @@ use crate::kinematics::Branch;
 use crate::robot::LimitSet;
 
 /// One grid point with at least one bit set: its index (x fastest, 0-based, see [`super`]) and its
-/// availability mask, bit `8 * set_slot + branch.index()` ([`super::bit`]). Serialised as
-/// `[index, bits]`.
+/// availability mask, bit `8 * slot + branch.index()` with slot 0, 1, 2 for the limit sets `none`,
+/// `survey`, `table1` (read it with [`PointBits::has`]). Serialised as `[index, bits]`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
 #[serde(from = "(u64, u32)", into = "(u64, u32)")]
 pub struct PointBits {
@@ -21,6 +21,21 @@ pub struct PointBits {
     pub index: u64,
     /// Availability mask.
     pub bits: u32,
+}
+
+impl PointBits {
+    /// Whether `branch` is available at this point under `set`.
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::{survey::PointBits, robot::LimitSet, Branch};
+    /// let p = PointBits { index: 0, bits: 1 << 8 }; // branch 1 under the survey limits
+    /// assert!(p.has(LimitSet::Survey, Branch::ALL[0]));
+    /// assert!(!p.has(LimitSet::None, Branch::ALL[0]));
+    /// ```
+    pub fn has(&self, set: LimitSet, branch: Branch) -> bool {
+        self.bits & bit(set, branch) != 0
+    }
 }
 
 impl From<(u64, u32)> for PointBits {

@@ -1,0 +1,222 @@
+//! Files compiled into the library: the paper's published data (`baselines/data/`), the experiment
+//! scenario files that `ikpath reproduce` runs (`experiments/`) and the AKB-IRV1 robot file, so that the
+//! binary works from any directory and a dependent crate needs no checkout of this repository.
+//!
+//! Each file keeps its repository path (`baselines/data/table5.json`). Scenario files refer to data
+//! files by relative paths (`availability = "../baselines/data/table5.json"`); a built-in scenario is
+//! named `<built-in>/experiments/NAME.toml` ([`ROOT`]), so its relative paths resolve, lexically, to
+//! `<built-in>/baselines/data/...`, which [`lookup`] finds here. A file on disk always wins over a
+//! built-in one: [`lookup`] only answers for paths under [`ROOT`].
+
+use std::path::{Component, Path, PathBuf};
+
+use crate::candidates::Availability;
+
+/// One compiled-in file: its path in the repository and its text.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct BuiltinFile {
+    /// Path relative to the repository root, `/`-separated (for example `baselines/data/table5.json`).
+    pub path: &'static str,
+    /// The file's text, as in the repository when the library was built.
+    pub text: &'static str,
+}
+
+impl BuiltinFile {
+    /// The file name without its folder (`table5.json`).
+    pub fn file_name(&self) -> &'static str {
+        self.path.rsplit('/').next().unwrap_or(self.path)
+    }
+
+    /// The path under which this file is known: [`ROOT`] joined with its repository path.
+    pub fn virtual_path(&self) -> PathBuf {
+        Path::new(ROOT).join(self.path)
+    }
+}
+
+macro_rules! embed {
+    ($path:literal) => {
+        BuiltinFile {
+            path: $path,
+            text: include_str!(concat!("../", $path)),
+        }
+    };
+}
+
+/// The first component of every built-in file's [virtual path](BuiltinFile::virtual_path). It
+/// cannot be mistaken for a relative path a user means: error messages show it as is
+/// (`<built-in>/experiments/table5.toml: ...`).
+pub const ROOT: &str = "<built-in>";
+
+/// The paper's published data: its Table 5 availability (`table5.json`, the input of the `table5`
+/// scenario), its Tables 3-4 (`paper_tables_3_4.json`) and its selected sequences
+/// (`paper_sequences.json`), each with its `source` field naming where in the paper it is from.
+pub const DATA: &[BuiltinFile] = &[
+    embed!("baselines/data/paper_sequences.json"),
+    embed!("baselines/data/paper_tables_3_4.json"),
+    embed!("baselines/data/table5.json"),
+];
+
+/// The AKB-IRV1 robot file (`robots/akb-irv1.toml`): Table 1 of the paper in the robot-file format,
+/// with its assumed rates commented. A template for describing another robot of the same class.
+///
+/// # Example
+/// ```
+/// let r = ikpath::Robot::from_toml_str(ikpath::builtin::AKB_IRV1_TOML, "akb-irv1.toml").unwrap();
+/// assert_eq!(r.dh(), ikpath::Robot::akb_irv1().dh());
+/// ```
+pub const AKB_IRV1_TOML: &str = include_str!("../robots/akb-irv1.toml");
+
+/// The scenario files of `experiments/`, sorted by file name: what `ikpath reproduce` runs unless
+/// `--experiments DIR` names another folder.
+#[cfg(feature = "report")]
+pub const EXPERIMENTS: &[BuiltinFile] = &[
+    embed!("experiments/exp1-n1000-survey-c4.toml"),
+    embed!("experiments/exp1-n1000-survey-c8-reconfiguration.toml"),
+    embed!("experiments/exp1-n1000-survey-c8.toml"),
+    embed!("experiments/exp1-n1000-table1-c4.toml"),
+    embed!("experiments/exp1-n1000-table1-c8.toml"),
+    embed!("experiments/exp1-n20-survey-c4.toml"),
+    embed!("experiments/exp1-n20-survey-c8-reconfiguration.toml"),
+    embed!("experiments/exp1-n20-survey-c8.toml"),
+    embed!("experiments/exp1-n20-table1-c4.toml"),
+    embed!("experiments/exp1-n20-table1-c8.toml"),
+    embed!("experiments/exp2-n1000-survey-c4.toml"),
+    embed!("experiments/exp2-n1000-survey-c8-reconfiguration.toml"),
+    embed!("experiments/exp2-n1000-survey-c8.toml"),
+    embed!("experiments/exp2-n1000-table1-c4.toml"),
+    embed!("experiments/exp2-n1000-table1-c8.toml"),
+    embed!("experiments/exp2-n20-survey-c4.toml"),
+    embed!("experiments/exp2-n20-survey-c8.toml"),
+    embed!("experiments/exp2-n20-table1-c4.toml"),
+    embed!("experiments/exp2-n20-table1-c8.toml"),
+    embed!("experiments/exp3-n1000-survey-c4.toml"),
+    embed!("experiments/exp3-n1000-survey-c8-reconfiguration.toml"),
+    embed!("experiments/exp3-n1000-survey-c8.toml"),
+    embed!("experiments/exp3-n1000-table1-c4.toml"),
+    embed!("experiments/exp3-n1000-table1-c8.toml"),
+    embed!("experiments/exp3-n20-survey-c4.toml"),
+    embed!("experiments/exp3-n20-survey-c8.toml"),
+    embed!("experiments/exp3-n20-table1-c4.toml"),
+    embed!("experiments/exp3-n20-table1-c8.toml"),
+    embed!("experiments/exp4-n1000-survey-c4.toml"),
+    embed!("experiments/exp4-n1000-survey-c8-reconfiguration.toml"),
+    embed!("experiments/exp4-n1000-survey-c8.toml"),
+    embed!("experiments/exp4-n1000-table1-c4.toml"),
+    embed!("experiments/exp4-n1000-table1-c8.toml"),
+    embed!("experiments/exp4-n20-survey-c4.toml"),
+    embed!("experiments/exp4-n20-survey-c8.toml"),
+    embed!("experiments/exp4-n20-table1-c4.toml"),
+    embed!("experiments/exp4-n20-table1-c8.toml"),
+    embed!("experiments/random-survey-c4.toml"),
+    embed!("experiments/random-survey-c8-reconfiguration.toml"),
+    embed!("experiments/random-survey-c8.toml"),
+    embed!("experiments/random-table1-c4.toml"),
+    embed!("experiments/random-table1-c8-reconfiguration.toml"),
+    embed!("experiments/random-table1-c8.toml"),
+    embed!("experiments/random-tables-c4.toml"),
+    embed!("experiments/random-tables-c8.toml"),
+    embed!("experiments/table5.toml"),
+];
+
+/// The paper's published Table 5 (availability of its four configurations on Experiment 1,
+/// n = 1000): labels only, no joint values.
+///
+/// # Example
+/// ```
+/// let a = ikpath::builtin::table5();
+/// assert_eq!(a.len(), 1000);
+/// assert_eq!(a.runs()[&ikpath::Branch::PAPER[1]], vec![ikpath::Run { first: 1, last: 457 }]);
+/// ```
+pub fn table5() -> Availability {
+    let f = data("table5.json").expect("table5.json is compiled in");
+    Availability::parse_json(f.text, f.path).expect("the compiled-in Table 5 parses (tested)")
+}
+
+/// A data file of [`DATA`] by file name (`table5.json`) or by name without the extension (`table5`).
+///
+/// # Example
+/// ```
+/// assert_eq!(ikpath::builtin::data("table5").unwrap().path, "baselines/data/table5.json");
+/// assert!(ikpath::builtin::data("table6").is_none());
+/// ```
+pub fn data(name: &str) -> Option<&'static BuiltinFile> {
+    DATA.iter()
+        .find(|f| f.file_name() == name || f.file_name().strip_suffix(".json") == Some(name))
+}
+
+/// The built-in file at `path`, if `path` lies under [`ROOT`] and names one (`..` and `.` are
+/// resolved lexically, so a scenario's `../baselines/data/table5.json` is found).
+///
+/// # Example
+/// ```
+/// use std::path::Path;
+/// let p = Path::new(ikpath::builtin::ROOT).join("experiments/../baselines/data/table5.json");
+/// assert!(ikpath::builtin::lookup(&p).is_some());
+/// assert!(ikpath::builtin::lookup(Path::new("baselines/data/table5.json")).is_none()); // a disk path
+/// ```
+pub fn lookup(path: &Path) -> Option<&'static BuiltinFile> {
+    let mut parts = path.components();
+    if parts.next() != Some(Component::Normal(ROOT.as_ref())) {
+        return None;
+    }
+    let mut rel: Vec<&str> = Vec::new();
+    for c in parts {
+        match c {
+            Component::Normal(s) => rel.push(s.to_str()?),
+            Component::ParentDir => {
+                rel.pop()?;
+            }
+            Component::CurDir => {}
+            Component::RootDir | Component::Prefix(_) => return None,
+        }
+    }
+    let rel = rel.join("/");
+    let all = DATA.iter();
+    #[cfg(feature = "report")]
+    let all = all.chain(EXPERIMENTS);
+    all.into_iter().find(|f| f.path == rel)
+}
+
+/// Whether `path` names a built-in file ([`lookup`]) or a file on disk.
+pub fn is_file(path: &Path) -> bool {
+    lookup(path).is_some() || path.is_file()
+}
+
+/// The text of `path`: the built-in file it names ([`lookup`]), else the file on disk.
+///
+/// # Errors
+/// [`crate::Error::Io`] naming the path when it is not built in and cannot be read.
+///
+/// # Example
+/// ```
+/// let p = std::path::Path::new(ikpath::builtin::ROOT).join("baselines/data/table5.json");
+/// assert!(ikpath::builtin::read_to_string(&p).unwrap().contains("\"points\": 1000"));
+/// ```
+pub fn read_to_string(path: &Path) -> crate::Result<String> {
+    match lookup(path) {
+        Some(f) => Ok(f.text.to_string()),
+        None => std::fs::read_to_string(path).map_err(|cause| crate::Error::Io {
+            path: path.display().to_string(),
+            cause,
+        }),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_data_file_is_found_by_its_virtual_path() {
+        for f in DATA {
+            assert_eq!(lookup(&f.virtual_path()), Some(f));
+        }
+        assert!(lookup(Path::new("<built-in>/../baselines/data/table5.json")).is_none());
+        assert!(lookup(Path::new("<built-in>/baselines/data/nothing.json")).is_none());
+    }
+
+    #[test]
+    fn table5_parses() {
+        assert_eq!(table5().set(), crate::CandidateSet::Paper4);
+    }
+}
