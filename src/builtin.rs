@@ -182,10 +182,11 @@ pub fn is_file(path: &Path) -> bool {
     lookup(path).is_some() || path.is_file()
 }
 
-/// The text of `path`: the built-in file it names ([`lookup`]), else the file on disk.
+/// The text of `path`: the built-in file it names ([`lookup`]), else the file on disk, read with the
+/// caps and checks of [`crate::fsio::read_text`].
 ///
 /// # Errors
-/// [`crate::Error::Io`] naming the path when it is not built in and cannot be read.
+/// As [`crate::fsio::read_text`] (naming the path) when it is not built in.
 ///
 /// # Example
 /// ```
@@ -195,10 +196,7 @@ pub fn is_file(path: &Path) -> bool {
 pub fn read_to_string(path: &Path) -> crate::Result<String> {
     match lookup(path) {
         Some(f) => Ok(f.text.to_string()),
-        None => std::fs::read_to_string(path).map_err(|cause| crate::Error::Io {
-            path: path.display().to_string(),
-            cause,
-        }),
+        None => crate::fsio::read_text(path),
     }
 }
 

@@ -8,7 +8,9 @@ pub mod baselines;
 pub mod builtin;
 pub mod candidates;
 pub mod error;
+pub mod fsio;
 pub mod kinematics;
+pub mod limits;
 pub mod path;
 pub mod plan;
 #[cfg(feature = "report")]

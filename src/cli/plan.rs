@@ -6,7 +6,7 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use anyhow::{bail, Context, Result};
+use anyhow::{bail, Result};
 use clap::Args;
 use serde::Serialize;
 
@@ -271,7 +271,12 @@ pub fn plan(a: PlanArgs) -> Result<ExitCode> {
         Err(e) => bail!("strategy {}: {e}", a.strategy),
     };
     if let Some(f) = &a.out {
-        std::fs::write(f, plan_csv(&p, &av)).with_context(|| format!("{}: cannot write", f.display()))?;
+        let inputs: Vec<&Path> = [a.path.path.as_deref(), a.availability.as_deref()]
+            .into_iter()
+            .flatten()
+            .collect();
+        ikpath::fsio::check_not_input("--out", f, &inputs)?;
+        ikpath::fsio::write_file(f, plan_csv(&p, &av).as_bytes())?;
     }
     let m = p.metrics;
     let out = PlanOut {

@@ -40,9 +40,9 @@ pub struct RunArgs {
     /// List the built-in scenarios (name and description) and exit.
     #[arg(long, conflicts_with = "file")]
     list: bool,
-    /// The report folder.
-    #[arg(long, default_value = "report")]
-    out: PathBuf,
+    /// The report folder (default `runs/<scenario name>`; never `reproduce`'s `report/`).
+    #[arg(long)]
+    out: Option<PathBuf>,
     /// Cut random suites to their `quick_count`.
     #[arg(long)]
     quick: bool,
@@ -112,8 +112,12 @@ pub fn run(a: RunArgs) -> Result<ExitCode> {
         bail!("give a scenario file or name (or --list)")
     };
     let file = scenario_file(&arg)?;
+    let out = a.out.unwrap_or_else(|| {
+        let stem = file.file_stem().map_or_else(|| "run".into(), |s| s.to_os_string());
+        PathBuf::from("runs").join(stem)
+    });
     let settings = ReproduceSettings {
-        out: a.out.clone(),
+        out: out.clone(),
         quick: a.quick,
         survey: false,
         commit: commit(),
@@ -123,7 +127,7 @@ pub fn run(a: RunArgs) -> Result<ExitCode> {
     eprintln!(
         "ikpath: wrote {} files; the report is {}",
         files.len(),
-        a.out.join("REPORT.md").display()
+        out.join("REPORT.md").display()
     );
     Ok(ExitCode::SUCCESS)
 }
