@@ -109,6 +109,7 @@ where
 /// [`write_file`] without the `fsync`, for the files of a folder that [`replace_dir`] swaps in
 /// whole: the folder becomes visible only after every file in it is complete, and a report of a
 /// hundred files would spend about a second in `fsync` alone.
+#[cfg(feature = "report")]
 pub(crate) fn write_file_unsynced(path: &Path, bytes: &[u8]) -> Result<()> {
     write_atomic_impl(path, false, |w| w.write_all(bytes))
 }
