@@ -1,7 +1,7 @@
 //! Baseline selection strategies, each implementing [`crate::plan::Strategy`] so that every report
 //! compares them with the exact planner by the same metrics ([`crate::plan::evaluate`]):
 //!
-//! - [`paper::Paper`]: the paper's pair-priority rule, Steps 1-4 (the paper's Section 4);
+//! - [`paper::Paper`]: the paper's pair-priority rule, Steps 1-4 (Section 4; docs/conventions.md section 5);
 //! - [`fixed::Fixed`]: one configuration for the whole path (what an expert-trained cell does);
 //! - [`nearest::Nearest`]: at each point the candidate nearest in joint space to the previous one
 //!   (what a seeded-IK controller such as MoveIt's Cartesian planner does).
@@ -26,24 +26,9 @@ pub use fixed::Fixed;
 pub use nearest::Nearest;
 pub use paper::Paper;
 
-use crate::candidates::{Availability, Candidate};
+use crate::candidates::Candidate;
 use crate::kinematics::Branch;
 use crate::plan::PlanSettings;
-
-/// The paper's Table 5 (availability runs of its four configurations on Experiment 1, n = 1000), as
-/// published: the JSON of `baselines/data/table5.json`, compiled in.
-pub const TABLE5_JSON: &str = include_str!("data/table5.json");
-
-/// The paper's Table 5 as availability (labels only, no joint values).
-///
-/// # Example
-/// ```
-/// let a = ikpath::baselines::table5();
-/// assert_eq!((a.len(), a.has_joints()), (1000, false));
-/// ```
-pub fn table5() -> Availability {
-    Availability::parse_json(TABLE5_JSON, "baselines/data/table5.json").expect("the shipped Table 5 parses")
-}
 
 /// Index of the candidate of `label` in `here` (one point's candidates) with least joint travel from
 /// `prev`; without a previous choice or without joint values, the one with least `|tool angle|`;
