@@ -462,3 +462,30 @@ fn a_bad_plan_file_fails_with_one_line() {
         "/nonexistent/plan.json",
     );
 }
+
+#[test]
+fn degrees_change_the_printed_limits_not_the_trajectory() {
+    let base = [
+        "smooth",
+        "--experiment",
+        "1",
+        "--points",
+        "20",
+        "--limits",
+        "survey",
+        "--json",
+    ];
+    let rad = json(&base);
+    let deg = json(&[&base[..], &["--degrees"]].concat());
+    assert_eq!(
+        (rad["angle_unit"].as_str(), deg["angle_unit"].as_str()),
+        (Some("radians"), Some("degrees"))
+    );
+    let (vr, vd) = (
+        rad["limits"]["velocity"][0].as_f64().unwrap(),
+        deg["limits"]["velocity"][0].as_f64().unwrap(),
+    );
+    assert!((vr.to_degrees() - vd).abs() < 1e-9, "{vr} rad/s vs {vd} deg/s");
+    assert_eq!(rad["duration"], deg["duration"]);
+    assert_eq!(rad["verified"], deg["verified"]);
+}

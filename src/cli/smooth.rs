@@ -28,6 +28,7 @@ use ikpath::trajectory::{self, Method, Settings, Summary};
 
 use super::output::{outln, print_json};
 use super::plan::PathArgs;
+use super::units::{AngleUnit, UnitArgs};
 
 /// Exit code of a trajectory that was written but fails a check.
 const EXIT_UNVERIFIED: u8 = 3;
@@ -50,7 +51,7 @@ pub struct SmoothArgs {
     /// Label of the `fixed` strategy.
     #[arg(long, default_value = "1", value_parser = parse_label)]
     fixed: Branch,
-    /// Home joint vector of the `nearest` strategy, radians.
+    /// Home joint vector of the `nearest` strategy, radians (degrees with --degrees).
     #[arg(long, num_args = 6, allow_negative_numbers = true, value_names = ["Q1", "Q2", "Q3", "Q4", "Q5", "Q6"])]
     home: Option<Vec<f64>>,
     /// Cap on the tool speed while tracking the path, m/s (a process speed is an upper bound; the
@@ -67,6 +68,8 @@ pub struct SmoothArgs {
     /// radians, rad/s, rad/s^2; segment track1, reconf1, track2, ...).
     #[arg(long)]
     out: Option<PathBuf>,
+    #[command(flatten)]
+    units: UnitArgs,
     /// Print one JSON document instead of a table.
     #[arg(long)]
     json: bool,
@@ -76,11 +79,13 @@ fn parse_label(s: &str) -> std::result::Result<Branch, String> {
     Branch::from_label(s).ok_or_else(|| format!("unknown label '{s}' (expected 1..4 or 1f..4f)"))
 }
 
-/// The JSON document: the trajectory's summary (its fields first), then what was smoothed.
+/// The JSON document: the trajectory's summary (its fields first; `limits` in the angle unit of
+/// `angle_unit`, every field whose name ends in a unit in that unit), then what was smoothed.
 #[derive(Serialize)]
 struct SmoothOut<'a> {
     #[serde(flatten)]
     summary: &'a Summary,
+    angle_unit: AngleUnit,
     path: String,
     robot: String,
     limit_set: LimitSet,
@@ -210,8 +215,8 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
     let av = Availability::compute(&robot, &path, a.path.limits, a.path.candidates)?;
     let home: [f64; 6] = match &a.home {
         None => [0.0; 6],
-        Some(v) => match v.as_slice().try_into() {
-            Ok(h) => h,
+        Some(v) => match <[f64; 6]>::try_from(v.as_slice()) {
+            Ok(h) => h.map(|v| a.units.input(v)),
             Err(_) => bail!("--home takes six joint values"),
         },
     };
@@ -243,8 +248,15 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
         })?;
     }
     let s = traj.summary();
+    let mut shown = s.clone();
+    let u = a.units;
+    let deg = |v: [f64; 6]| v.map(|x| u.output(x));
+    shown.limits.velocity = deg(s.limits.velocity);
+    shown.limits.acceleration = deg(s.limits.acceleration);
+    shown.limits.jerk = s.limits.jerk.map(deg);
     let out = SmoothOut {
-        summary: s,
+        summary: &shown,
+        angle_unit: u.unit(),
         path: path.name().to_string(),
         robot: robot.name().to_string(),
         limit_set: a.path.limits,

@@ -12,7 +12,8 @@ use crate::error::{Error, Result};
 use crate::robot::{wrap, Joints, LimitSet, Robot};
 
 /// What the first (primary) cost counts.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 #[serde(rename_all = "lowercase")]
 pub enum Criterion {
     /// Label switches (the paper's "configuration transitions").
