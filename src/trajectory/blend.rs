@@ -40,7 +40,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
-use crate::kinematics::{fk, jacobian, Pose};
+use crate::kinematics::{jacobian, Pose};
 use crate::robot::{JointLimit, Joints, Robot};
 use crate::smooth::problem::{SampleKind, WindowLimits, WindowProblem, WindowSample};
 use crate::smooth::{solve_window, SmoothSettings};
@@ -520,9 +520,8 @@ fn verifies(
         } else {
             (b, poses_b)
         };
-        let pose = fk(cx.robot, &q)?;
+        let (pose, speed) = super::verify::tool_pose_and_speed(cx.robot, &q, &qd)?;
         let (dp, dr) = deviation_at(poses, timed.path().waypoint_s(), s, &pose);
-        let speed = (jacobian(cx.robot, &q)?.fixed_rows::<3>(0) * nalgebra::Vector6::from_row_slice(&qd)).norm();
         if dp > cx.deviation.position || dr > cx.deviation.orientation || speed > cx.speed * slack {
             return Ok(false);
         }

@@ -29,8 +29,8 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::Result;
-use crate::kinematics::{fk, jacobian};
-use crate::robot::{JointLimit, Joints};
+use crate::kinematics::{fk_frames, Pose};
+use crate::robot::{JointLimit, Joints, Robot};
 use crate::tol;
 
 use super::path::DeviationBound;
@@ -174,6 +174,21 @@ impl Worst {
     }
 }
 
+/// The tool pose by FK at `q` and the tool point's speed `|J_p(q) qd|` (m/s), from one pass over
+/// the frames (the linear rows of the geometric Jacobian: `z_i x (p_tool - p_i)` per joint).
+///
+/// # Errors
+/// [`crate::Error::NonFinite`] for a NaN joint value.
+pub(crate) fn tool_pose_and_speed(robot: &Robot, q: &Joints, qd: &Joints) -> Result<(Pose, f64)> {
+    let frames = fk_frames(robot, q)?;
+    let tool = frames[6];
+    let mut v = nalgebra::Vector3::zeros();
+    for (i, f) in frames.iter().take(6).enumerate() {
+        v += f.rotation.matrix().column(2).cross(&(tool.position - f.position)) * qd[i];
+    }
+    Ok((tool, v.norm()))
+}
+
 /// Verifies `samples` of `trajectory` against `bounds` (see the module docs).
 ///
 /// # Errors
@@ -291,10 +306,7 @@ pub fn verify(trajectory: &Trajectory, samples: &[Sample], bounds: &Bounds) -> R
             prev_tool = None;
             continue;
         }
-        let pose = fk(trajectory.robot(), &s.q)?;
-        let jac = jacobian(trajectory.robot(), &s.q)?;
-        let qd = nalgebra::Vector6::from_row_slice(&s.qd);
-        let speed = (jac.fixed_rows::<3>(0) * qd).norm();
+        let (pose, speed) = tool_pose_and_speed(trajectory.robot(), &s.q, &s.qd)?;
         max_tool_speed = max_tool_speed.max(speed);
         if speed > cap && speed_worst.map_or(true, |w| speed > w.0) {
             speed_worst = Some((speed, s.time, "Jacobian"));
