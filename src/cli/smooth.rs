@@ -244,7 +244,10 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
     if let Some(file) = &a.out {
         let samples = traj.samples()?;
         ikpath::fsio::write_atomic(file, |w| {
-            trajectory::sample::write_csv(&samples, w).map_err(std::io::Error::other)
+            trajectory::sample::write_csv(&samples, w).map_err(|e| match e {
+                ikpath::Error::Io { cause, .. } => cause,
+                e => std::io::Error::other(e),
+            })
         })?;
     }
     let s = traj.summary();
