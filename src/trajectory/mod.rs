@@ -707,7 +707,8 @@ pub fn build(
     let mut resume = 0.0;
     for (k, seg) in segments.iter().enumerate() {
         let tk = seg.timed.duration();
-        let track_start = clock;
+        // the tool is on this segment from the previous reconfiguration's end
+        let track_start = reconfigurations.last().map_or(0.0, |r: &Reconfiguration| r.end);
         stop_duration += tk;
         // Where this segment hands over to the next piece: its end, or a blend's window start.
         let blend = blends.get(k).and_then(|b| b.as_ref());
@@ -792,12 +793,6 @@ pub fn build(
             timing: timing_name(seg.timed.status()),
         });
     }
-    // Blends shift everything after them: a segment's recorded start is when the tool is back on
-    // it (the previous reconfiguration's end).
-    for k in 1..tracks.len() {
-        tracks[k].start = reconfigurations[k - 1].end;
-    }
-
     let mut traj = Trajectory {
         robot: robot.clone(),
         poses: Arc::new(poses.to_vec()),
