@@ -100,6 +100,22 @@ impl<'de> Deserialize<'de> for Run {
     }
 }
 
+/// [`Error::InvalidSetting`] when a table would hold more than [`crate::limits::MAX_CANDIDATES`]
+/// candidates; `what` says which count, for the message.
+fn check_max_candidates(total: u64, what: &str) -> Result<()> {
+    if total > crate::limits::MAX_CANDIDATES {
+        return Err(Error::InvalidSetting {
+            field: "candidates".into(),
+            value: total.to_string(),
+            reason: format!(
+                "{what}: at most {} candidates in one table (limits::MAX_CANDIDATES)",
+                crate::limits::MAX_CANDIDATES
+            ),
+        });
+    }
+    Ok(())
+}
+
 /// [`Error::InvalidSetting`] on `points` above [`crate::tol::MAX_POINTS`], before anything is allocated.
 fn check_max_points(n: usize) -> Result<()> {
     if n > crate::tol::MAX_POINTS {
@@ -196,7 +212,8 @@ impl Availability {
     ///
     /// # Errors
     /// [`Error::InvalidSetting`] for a run beyond `n`, `n < 2`, `n` above [`crate::tol::MAX_POINTS`],
-    /// or a label outside `set`.
+    /// runs whose lengths add up to more than [`crate::limits::MAX_CANDIDATES`] (both checked
+    /// before anything is allocated), or a label outside `set`.
     ///
     /// # Example
     /// ```
@@ -210,7 +227,7 @@ impl Availability {
     /// ```
     pub fn from_runs(set: CandidateSet, n: usize, runs: &BTreeMap<Branch, Vec<Run>>) -> Result<Availability> {
         check_max_points(n)?;
-        let mut points = vec![Vec::new(); n];
+        let mut total: u64 = 0;
         for (&branch, rs) in runs {
             for r in rs {
                 if r.first == 0 || r.last < r.first || r.last > n {
@@ -220,6 +237,13 @@ impl Availability {
                         reason: format!("runs are 1-based inclusive within 1..={n}"),
                     });
                 }
+                total = total.saturating_add(r.len() as u64);
+            }
+        }
+        check_max_candidates(total, "the runs' lengths add up to this")?;
+        let mut points = vec![Vec::new(); n];
+        for (&branch, rs) in runs {
+            for r in rs {
                 for p in &mut points[r.first - 1..r.last] {
                     if !p.iter().any(|c: &Candidate| c.branch == branch) {
                         p.push(Candidate { branch, q: None });
@@ -286,6 +310,7 @@ impl Availability {
 /// JSON form of availability (SPEC section 7): `points`, `runs` from label to 1-based runs, and
 /// `uncovered`. Written by `ikpath availability --json`, read by `--availability FILE`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct AvailabilityRecord {
     /// Number of path points.
     pub points: usize,
@@ -293,7 +318,8 @@ pub struct AvailabilityRecord {
     /// appears, else `"4"`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub candidates: Option<CandidateSet>,
-    /// Runs per label.
+    /// Runs per label (a label given twice is an error on reading).
+    #[serde(deserialize_with = "crate::strict::unique_map")]
     pub runs: BTreeMap<Branch, Vec<Run>>,
     /// Runs where no candidate is available (derived; checked on reading when present).
     #[serde(default)]
@@ -309,7 +335,9 @@ impl Availability {
     /// limits ([`crate::kinematics::expand_copies`]), in that function's order.
     ///
     /// # Errors
-    /// None in practice for a validated [`crate::path::ToolPath`] (its poses are finite); the errors of
+    /// [`Error::InvalidSetting`] when the table grows past [`crate::limits::MAX_CANDIDATES`]
+    /// (checked point by point, before the point's candidates are stored); otherwise none in
+    /// practice for a validated [`crate::path::ToolPath`] (its poses are finite); the errors of
     /// [`crate::kinematics::ik`] are passed on.
     ///
     /// # Complexity
@@ -332,6 +360,7 @@ impl Availability {
         set: CandidateSet,
     ) -> Result<Availability> {
         let mut points = Vec::with_capacity(path.len());
+        let mut total: u64 = 0;
         for pose in path.poses() {
             let sols = crate::kinematics::ik(robot, pose)?;
             let mut here = Vec::new();
@@ -350,6 +379,8 @@ impl Availability {
                     }
                 }
             }
+            total += here.len() as u64;
+            check_max_candidates(total, &format!("candidates at points 1..={}", points.len() + 1))?;
             points.push(here);
         }
         Availability::new(set, points)
@@ -454,7 +485,7 @@ impl Availability {
     ///
     /// # Errors
     /// [`Error::Io`] if the file cannot be read; [`Error::InputFile`] naming the file and the line
-    /// and column (malformed JSON, unknown label, bad run) or the field (see
+    /// and column (malformed JSON, unknown label or field, a label given twice, bad run) or the field (see
     /// [`Availability::from_record`]).
     ///
     /// # Example
@@ -481,6 +512,7 @@ impl Availability {
     /// assert!(e.to_string().starts_with("a.json: line 1 column"));
     /// ```
     pub fn parse_json(text: &str, origin: &str) -> Result<Availability> {
+        let text = crate::fsio::strip_bom(text);
         let rec: AvailabilityRecord = serde_json::from_str(text).map_err(|e| Error::InputFile {
             path: origin.to_string(),
             message: format!("line {} column {}: {}", e.line(), e.column(), e),
@@ -538,7 +570,8 @@ impl Availability {
     /// arguments always give the same table ([`crate::path::random::SplitMix64`]).
     ///
     /// # Errors
-    /// [`Error::InvalidSetting`] for `points < 2` or above [`crate::tol::MAX_POINTS`].
+    /// [`Error::InvalidSetting`] for `points < 2` or above [`crate::tol::MAX_POINTS`], or `points`
+    /// times the labels of `set` above [`crate::limits::MAX_CANDIDATES`].
     ///
     /// # Example
     /// ```
@@ -556,6 +589,10 @@ impl Availability {
             });
         }
         check_max_points(points)?;
+        check_max_candidates(
+            (points as u64).saturating_mul(set.size() as u64),
+            &format!("{points} points x {} labels", set.size()),
+        )?;
         let mut rng = crate::path::random::SplitMix64::new(seed);
         let mut table = vec![Vec::new(); points];
         for &branch in set.branches() {

@@ -15,6 +15,7 @@ pub mod plan;
 pub mod report;
 pub mod robot;
 pub mod smooth;
+mod strict;
 pub mod survey;
 pub mod timing;
 pub mod tol;

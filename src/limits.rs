@@ -61,6 +61,27 @@ pub const MAX_INPUT_BYTES: u64 = 1 << 30;
 /// and field at its start.
 pub const MAX_MESSAGE_CHARS: usize = 300;
 
+// Robot descriptions: the ranges `robot::check_ranges` accepts.
+
+/// The largest length of a robot's arm (the largest `|a_i|`, `|d_i|`) may lie in
+/// `[MIN_ARM_SCALE, MAX_ARM_SCALE]` metres. The tolerances of [`crate::tol`] are absolute
+/// (`FK_POSITION` = 1e-9 m): for an arm of 1 km the rounding of a position is still ~1e-13 m, for a
+/// much larger one IK answers fail their own FK check (a robot with `a2 = 1e100` found reachable
+/// poses unreachable); below 1 mm the tolerances are no longer small against the arm.
+pub const MAX_ARM_SCALE: f64 = 1e3;
+/// See [`MAX_ARM_SCALE`].
+pub const MIN_ARM_SCALE: f64 = 1e-3;
+/// Every non-zero length of a robot must be at least this fraction of its largest length: a length
+/// a million times smaller than the arm is below the arm's rounding scale in the IK's sums (write
+/// `0` for a length that is meant to vanish).
+pub const MIN_LENGTH_RATIO: f64 = 1e-6;
+/// The largest `|offset|` and `|alpha|`, radians: one turn. Angles beyond it are the same angle
+/// written with whole turns added, almost surely a unit mistake (degrees given as radians).
+pub const MAX_DH_ANGLE: f64 = 2.0 * std::f64::consts::PI;
+/// The largest `|min|`, `|max|` of a finite joint limit, radians (32 turns). Beyond it the joint
+/// value's `2pi` copies are computed from far-off numbers; an endless joint has no limits at all.
+pub const MAX_LIMIT_ANGLE: f64 = 64.0 * std::f64::consts::PI;
+
 /// Checks a per-point candidate count against [`MAX_CANDIDATES_PER_POINT`]. `factors` are the
 /// multiplied counts (for example 8 branches, then each joint's `2pi` copies); `what` says where they
 /// come from, for the message.

@@ -15,6 +15,7 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
+use crate::limits::{MAX_ARM_SCALE, MAX_DH_ANGLE, MAX_LIMIT_ANGLE, MIN_ARM_SCALE, MIN_LENGTH_RATIO};
 use crate::tol;
 
 /// A joint vector: six joint values, radians, `q_i = theta_i - offset_i`.
@@ -185,9 +186,12 @@ impl Robot {
     /// (rad/s^3).
     ///
     /// # Errors
-    /// [`Error::NonFinite`] for a NaN in any row or rate; [`Error::UnsupportedStructure`] naming the
-    /// first DH entry outside the supported class; [`Error::InvalidLimits`] for `min > max` or a NaN
-    /// limit; [`Error::InvalidSetting`] for a non-positive rate.
+    /// [`Error::NonFinite`] for a NaN in any row or rate; [`Error::InvalidSetting`] naming the field
+    /// for a badly scaled number ([`check_ranges`]: lengths, offsets, twists, limits, and limits
+    /// whose `2pi` copies would exceed [`crate::limits::MAX_CANDIDATES_PER_POINT`]);
+    /// [`Error::UnsupportedStructure`] naming the first DH entry outside the supported class;
+    /// [`Error::InvalidLimits`] for `min > max` or a NaN limit; [`Error::InvalidSetting`] for a
+    /// non-positive rate.
     ///
     /// # Example
     /// ```
@@ -203,6 +207,7 @@ impl Robot {
             check_finite_field(i, "d", row.d)?;
             check_finite_field(i, "offset", row.offset)?;
         }
+        check_ranges(&dh, &limits)?;
         let alphas = [PI / 2.0, 0.0, PI / 2.0, -PI / 2.0, PI / 2.0, 0.0];
         for (i, (row, want)) in dh.iter().zip(alphas).enumerate() {
             if (wrap(row.alpha - want)).abs() > tol::STRUCTURE {
@@ -419,6 +424,7 @@ impl Robot {
     /// assert!(ikpath::robot::Robot::from_toml_str("name = 1", "bad.toml").is_err());
     /// ```
     pub fn from_toml_str(text: &str, origin: &str) -> Result<Robot> {
+        let text = crate::fsio::strip_bom(text);
         let file_err = |message: String| Error::RobotFile {
             path: origin.to_string(),
             message,
@@ -651,6 +657,143 @@ pub fn wrap(angle: f64) -> f64 {
         a += 2.0 * PI;
     }
     a
+}
+
+/// Number of `2pi` copies of one joint value that limits of width `w` can hold, at most:
+/// `floor(w / 2pi) + 1` for a joint limited on both sides and wider than one turn, else 1 (an
+/// unlimited joint is wrap-aware and has one value).
+fn copies_within(l: &JointLimit) -> u64 {
+    let two_pi = 2.0 * PI;
+    if l.is_unbounded() || l.width() <= two_pi {
+        1
+    } else {
+        (l.width() / two_pi).floor() as u64 + 1
+    }
+}
+
+/// Checks that a robot's numbers are sensibly scaled, naming the field at fault, before anything
+/// uses them (called by [`Robot::new`], so every way of loading a robot runs it):
+///
+/// - the largest length `|a_i|`, `|d_i|` lies in [`MIN_ARM_SCALE`]..=[`MAX_ARM_SCALE`] metres and
+///   every non-zero length is at least [`MIN_LENGTH_RATIO`] times it;
+/// - `|offset_i|` and `|alpha_i|` are at most [`MAX_DH_ANGLE`];
+/// - each joint is limited on both sides or on neither, finite limits within
+///   `+-`[`MAX_LIMIT_ANGLE`];
+/// - the 8 branches times every joint's `2pi` copies inside its limits stay within
+///   [`crate::limits::MAX_CANDIDATES_PER_POINT`] (`+-1000` degrees on every joint would give
+///   373 248 candidates per point); the refusal names the joint with the most copies.
+///
+/// # Errors
+/// [`Error::InvalidSetting`] naming the joint and field (for example `joint 2 a`).
+///
+/// # Example
+/// ```
+/// use ikpath::robot::{check_ranges, Robot};
+/// let r = Robot::akb_irv1();
+/// assert!(check_ranges(r.dh(), r.limits()).is_ok());
+/// let mut dh = *r.dh();
+/// dh[1].a = 1e100;
+/// assert!(check_ranges(&dh, r.limits()).unwrap_err().to_string().contains("joint 2 a"));
+/// ```
+pub fn check_ranges(dh: &[DhRow; 6], limits: &[JointLimit; 6]) -> Result<()> {
+    let bad = |joint: usize, field: &str, value: f64, reason: String| Error::InvalidSetting {
+        field: format!("joint {} {field}", joint + 1),
+        value: format!("{value:?}"), // shortest form: 1e100, not a hundred digits
+        reason,
+    };
+    let lengths: Vec<(usize, &str, f64)> = dh
+        .iter()
+        .enumerate()
+        .flat_map(|(i, r)| [(i, "a", r.a.abs()), (i, "d", r.d.abs())])
+        .collect();
+    let &(li, lf, largest) = lengths.iter().max_by(|x, y| x.2.total_cmp(&y.2)).expect("six rows");
+    if largest > MAX_ARM_SCALE {
+        return Err(bad(
+            li,
+            lf,
+            if lf == "a" { dh[li].a } else { dh[li].d },
+            format!("the largest length of an arm may be at most {MAX_ARM_SCALE} m (limits::MAX_ARM_SCALE)"),
+        ));
+    }
+    if largest < MIN_ARM_SCALE {
+        return Err(bad(
+            li,
+            lf,
+            largest,
+            format!("the largest length of an arm must be at least {MIN_ARM_SCALE} m (limits::MIN_ARM_SCALE)"),
+        ));
+    }
+    for &(i, f, v) in &lengths {
+        if v != 0.0 && v < largest * MIN_LENGTH_RATIO {
+            return Err(bad(
+                i,
+                f,
+                if f == "a" { dh[i].a } else { dh[i].d },
+                format!(
+                    "below {MIN_LENGTH_RATIO:?} x the largest length (joint {} {lf} = {largest:?} m): badly scaled; write 0 for a length that vanishes",
+                    li + 1
+                ),
+            ));
+        }
+    }
+    for (i, r) in dh.iter().enumerate() {
+        for (f, v) in [("offset", r.offset), ("alpha", r.alpha)] {
+            if v.abs() > MAX_DH_ANGLE {
+                return Err(bad(i, f, v, "beyond one turn (2pi rad): a unit mistake?".into()));
+            }
+        }
+    }
+    for (i, l) in limits.iter().enumerate() {
+        if l.min.is_infinite() != l.max.is_infinite() && !l.min.is_nan() && !l.max.is_nan() {
+            let (f, v) = if l.min.is_infinite() {
+                ("min", l.min)
+            } else {
+                ("max", l.max)
+            };
+            return Err(bad(
+                i,
+                f,
+                v,
+                "a joint is limited on both sides or on neither (an endless joint)".into(),
+            ));
+        }
+        for (f, v) in [("min", l.min), ("max", l.max)] {
+            if v.is_finite() && v.abs() > MAX_LIMIT_ANGLE {
+                return Err(bad(
+                    i,
+                    f,
+                    v,
+                    "beyond 32 turns (limits::MAX_LIMIT_ANGLE); give an endless joint no limits".into(),
+                ));
+            }
+        }
+    }
+    let copies: Vec<u64> = limits.iter().map(copies_within).collect();
+    let mut factors = vec![8u64];
+    factors.extend(&copies);
+    if let Err(e) = crate::limits::check_candidates_per_point(&factors, "8 branches x each joint's 2pi copies") {
+        let (i, n) = copies
+            .iter()
+            .enumerate()
+            .max_by_key(|(i, n)| (**n, std::cmp::Reverse(*i)))
+            .map(|(i, n)| (i, *n))
+            .expect("six joints");
+        let l = limits[i];
+        return Err(Error::InvalidSetting {
+            field: format!("joint {} limits", i + 1),
+            value: format!("[{:.4}, {:.4}] rad", l.min, l.max),
+            reason: format!(
+                "{n} copies 2pi apart fit; 8 branches x copies ({}) = {} per point > limits::MAX_CANDIDATES_PER_POINT = {}",
+                copies.iter().map(u64::to_string).collect::<Vec<_>>().join(" x "),
+                match e {
+                    Error::InvalidSetting { value, .. } => value,
+                    other => other.to_string(),
+                },
+                crate::limits::MAX_CANDIDATES_PER_POINT
+            ),
+        });
+    }
+    Ok(())
 }
 
 fn check_finite_field(row: usize, field: &str, value: f64) -> Result<()> {

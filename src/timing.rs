@@ -68,7 +68,8 @@ impl Timing {
     /// point, such as a pure reorientation, would otherwise get a zero step).
     ///
     /// # Errors
-    /// As [`Timing::validate`].
+    /// As [`Timing::validate`]; [`Error::InvalidSetting`] naming `timing.tool_speed` (or
+    /// `timing.duration`) when the step is not finite (a tool speed of `1e-310` m/s).
     ///
     /// # Example
     /// ```
@@ -81,7 +82,23 @@ impl Timing {
     pub fn time_step(&self, path: &ToolPath) -> Result<f64> {
         self.validate()?;
         let duration = self.duration.unwrap_or_else(|| path.length() / self.tool_speed);
-        Ok((duration / (path.len() - 1) as f64).max(tol::MIN_TIME_STEP))
+        let dt = (duration / (path.len() - 1) as f64).max(tol::MIN_TIME_STEP);
+        if !dt.is_finite() {
+            let (field, value) = match self.duration {
+                Some(d) => ("timing.duration", d),
+                None => ("timing.tool_speed", self.tool_speed),
+            };
+            return Err(Error::InvalidSetting {
+                field: field.into(),
+                value: value.to_string(),
+                reason: format!(
+                    "gives a time step of {dt} s along this path ({} points, {} m): not a usable step",
+                    path.len(),
+                    path.length()
+                ),
+            });
+        }
+        Ok(dt)
     }
 }
 

@@ -181,6 +181,13 @@ pub fn plan(a: PlanArgs) -> Result<ExitCode> {
             if a.path.has_path() {
                 bail!("--availability excludes --experiment and --path");
             }
+            // Checked before the file is read: published availability has labels only.
+            if a.strategy == StrategyKind::Nearest {
+                bail!(
+                    "--strategy nearest needs joint values, which --availability {} (labels only) does not have; plan a path (--experiment, --path) instead",
+                    f.display()
+                );
+            }
             (Availability::read_json(f)?, None)
         }
         None => {

@@ -102,19 +102,37 @@ struct SmoothOut {
     total_time_s: f64,
 }
 
-/// The fields of `ikpath plan --json` a plan file needs.
+/// A plan file: the document `ikpath plan --json` prints. `strategy`, `points` and `blocks` are
+/// used; the other fields are recomputed on the path here, not trusted; any other field is an error.
 #[derive(serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 struct PlanFile {
-    strategy: String,
+    strategy: StrategyKind,
     points: usize,
     blocks: Vec<Block>,
+    #[serde(default, rename = "criterion")]
+    _criterion: Option<serde::de::IgnoredAny>,
+    #[serde(default, rename = "feasible")]
+    _feasible: Option<serde::de::IgnoredAny>,
+    #[serde(default, rename = "uncovered")]
+    _uncovered: Option<serde::de::IgnoredAny>,
+    #[serde(default, rename = "label_switches")]
+    _label_switches: Option<serde::de::IgnoredAny>,
+    #[serde(default, rename = "jumps")]
+    _jumps: Option<serde::de::IgnoredAny>,
+    #[serde(default, rename = "reconfigurations")]
+    _reconfigurations: Option<serde::de::IgnoredAny>,
+    #[serde(default, rename = "joint_travel")]
+    _joint_travel: Option<serde::de::IgnoredAny>,
+    #[serde(default, rename = "switches")]
+    _switches: Option<serde::de::IgnoredAny>,
 }
 
 /// Reads a plan file and rebuilds its choice on `av` (see the module docs).
 fn read_plan(file: &FsPath, av: &Availability, settings: &PlanSettings) -> Result<Plan> {
     let f = file.display();
     let text = ikpath::fsio::read_text(file)?;
-    let pf: PlanFile = serde_json::from_str(&text).map_err(|e| {
+    let pf: PlanFile = serde_json::from_str(ikpath::fsio::strip_bom(&text)).map_err(|e| {
         anyhow::anyhow!(
             "{f}: line {} column {}: not a plan (ikpath plan --json): {e}",
             e.line(),
@@ -176,7 +194,7 @@ fn read_plan(file: &FsPath, av: &Availability, settings: &PlanSettings) -> Resul
     }
     let metrics = evaluate(av, settings, &choice)?;
     Ok(Plan {
-        strategy: pf.strategy,
+        strategy: pf.strategy.name().to_string(),
         choice,
         metrics,
     })

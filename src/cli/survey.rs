@@ -12,8 +12,8 @@ use serde::Serialize;
 
 use ikpath::robot::{LimitSet, Robot};
 use ikpath::survey::{
-    merge, paper_comparison, survey_with_progress, write_svgs, Axis, LabelCounts, PaperComparison, Shard, SurveyKind,
-    SurveyResult, SurveySettings,
+    merge_files, paper_comparison, survey_with_progress, write_svgs, Axis, LabelCounts, PaperComparison, Shard,
+    SurveyKind, SurveyResult, SurveySettings,
 };
 
 use super::output::{out, outln, print_json};
@@ -182,9 +182,11 @@ fn run_merge(m: MergeArgs) -> Result<ExitCode> {
     let mut parts = Vec::new();
     for f in &m.files {
         let text = ikpath::fsio::read_text(f)?;
-        parts.push(SurveyResult::from_json_str(&text, &f.display().to_string())?);
+        let name = f.display().to_string();
+        let part = SurveyResult::from_json_str(&text, &name)?;
+        parts.push((name, part));
     }
-    let result = merge(&parts)?;
+    let result = merge_files(&parts)?;
     finish(&robot, &result, None, &m.out)
 }
 

@@ -547,14 +547,15 @@ fn atan2_core(y: f64, x: f64) -> f64 {
     }
 }
 
-/// The joint vector `q` and its copies at `+-2pi` in every joint whose limit range is wider than
-/// `2pi`, keeping only combinations inside the limits (SPEC section 3). With [`LimitSet::None`] the
+/// The joint vector `q` and its copies at whole turns (`+-2pi`, `+-4pi`, ...) in every joint whose
+/// limit range is wider than `2pi`, keeping only combinations inside the limits (SPEC section 3). With [`LimitSet::None`] the
 /// joints are continuous and no copies are made (joint travel is then wrap-aware instead). The
 /// original comes first; the order is deterministic (joint 1's copies vary slowest, `-2pi` before `+2pi`).
 /// The result is empty when `q` itself and all its copies are outside the limits.
 ///
 /// # Complexity
-/// At most `3^k` combinations for `k` joints wider than `2pi` (in practice `k <= 2`).
+/// The product over the joints of the copies inside each joint's limits, at most
+/// [`crate::limits::MAX_CANDIDATES_PER_POINT`] / 8 for a robot `Robot::new` accepted.
 ///
 /// # Example
 /// ```
@@ -579,8 +580,12 @@ pub fn expand_copies(robot: &Robot, set: LimitSet, q: &Joints) -> Vec<Joints> {
                 v.push(q[i]);
             }
         } else {
-            for k in [0.0, -1.0, 1.0, -2.0, 2.0] {
-                let c = q[i] + k * two_pi;
+            // Every copy inside the limits, in the order 0, -1, 1, -2, 2, ... turns. `Robot::new`
+            // refuses limits limited on one side only and limits whose copies would exceed
+            // `limits::MAX_CANDIDATES_PER_POINT`, so this range is finite and small.
+            let reach = ((l.min - q[i]).abs().max((l.max - q[i]).abs()) / two_pi).ceil() as i64;
+            for k in (0..=reach).flat_map(|k| if k == 0 { vec![0] } else { vec![-k, k] }) {
+                let c = q[i] + k as f64 * two_pi;
                 if l.contains(c) {
                     v.push(c);
                 }
@@ -630,7 +635,7 @@ mod tests {
             edit(&mut dh);
             Robot::new("test", "test", dh, *akb.limits(), Default::default()).unwrap()
         };
-        let offsets = [3.0, -2.5, 1.0, 7.0, -9.0, 2.9];
+        let offsets = [3.0, -2.5, 1.0, 6.2, -6.2, 2.9]; // within the +-2pi robot::check_ranges allows
         let robots = [
             akb.clone(),
             with(&|dh| dh.iter_mut().zip(offsets).for_each(|(r, o)| r.offset = o)),

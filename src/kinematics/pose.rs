@@ -94,6 +94,7 @@ impl Pose {
 
 /// Serde form of a pose: `{ "position": [x, y, z], "rpy": [roll, pitch, yaw] }`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct PoseRecord {
     /// Metres.
     pub position: [f64; 3],

@@ -9,6 +9,7 @@ use std::path::Path as FsPath;
 
 use crate::error::{Error, Result};
 use crate::kinematics::Pose;
+use crate::limits::MAX_POINTS;
 use crate::path::{PathRecord, ToolPath};
 
 /// The CSV header line, exactly.
@@ -36,7 +37,8 @@ fn name_of(origin: &str) -> String {
 ///
 /// # Errors
 /// [`Error::PathFile`] for a missing or repeated header, a wrong column count, a field that is not a
-/// number or not finite, an empty line, or fewer than 2 points.
+/// number or not finite, an empty line, fewer than 2 points or more than
+/// [`crate::limits::MAX_POINTS`]. A leading byte-order mark is ignored.
 ///
 /// # Example
 /// ```
@@ -47,6 +49,7 @@ fn name_of(origin: &str) -> String {
 /// assert_eq!(e.to_string(), "mem.csv:3:3: z = 'oops' is not a number");
 /// ```
 pub fn parse_csv(text: &str, origin: &str) -> Result<ToolPath> {
+    let text = crate::fsio::strip_bom(text);
     let body = text.strip_suffix('\n').unwrap_or(text);
     let mut poses = Vec::new();
     let mut last_line = 0;
@@ -75,6 +78,14 @@ pub fn parse_csv(text: &str, origin: &str) -> Result<ToolPath> {
         }
         if row.trim().is_empty() {
             return Err(file_error(origin, line, 1, "empty line"));
+        }
+        if poses.len() == MAX_POINTS {
+            return Err(file_error(
+                origin,
+                line,
+                1,
+                format!("more than {MAX_POINTS} points (limits::MAX_POINTS)"),
+            ));
         }
         if fields.len() != 6 {
             return Err(file_error(
@@ -148,8 +159,9 @@ pub fn to_csv(path: &ToolPath) -> String {
 /// Parses JSON text in the [`PathRecord`] form; `origin` names the file in errors.
 ///
 /// # Errors
-/// [`Error::PathFile`] with serde's line and column for malformed JSON, unknown fields or
-/// out-of-range numbers; with the line 0 / column 0 convention ("not tied to a line") when the
+/// [`Error::PathFile`] with serde's line and column for malformed JSON, unknown or repeated fields,
+/// out-of-range numbers or more than [`crate::limits::MAX_POINTS`] points (refused as they are read,
+/// before more are allocated); with the line 0 / column 0 convention ("not tied to a line") when the
 /// document is well-formed but has fewer than 2 points.
 ///
 /// # Example
@@ -160,6 +172,7 @@ pub fn to_csv(path: &ToolPath) -> String {
 /// assert!(parse_json(r#"{"points": [1]}"#, "p.json").unwrap_err().to_string().starts_with("p.json:1:"));
 /// ```
 pub fn parse_json(text: &str, origin: &str) -> Result<ToolPath> {
+    let text = crate::fsio::strip_bom(text);
     let rec: PathRecord =
         serde_json::from_str(text).map_err(|e| file_error(origin, e.line(), e.column(), e.to_string()))?;
     if rec.points.len() < 2 {

@@ -91,8 +91,35 @@ pub struct PathRecord {
     /// Name.
     #[serde(default)]
     pub name: String,
-    /// Points in order.
+    /// Points in order (at most [`crate::limits::MAX_POINTS`] on reading).
+    #[serde(deserialize_with = "capped_points")]
     pub points: Vec<PoseRecord>,
+}
+
+/// Reads the `points` list, refusing it as soon as it holds more than [`crate::limits::MAX_POINTS`]
+/// records (so a huge file is refused before its records are all allocated).
+fn capped_points<'de, D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Vec<PoseRecord>, D::Error> {
+    struct Capped;
+    impl<'de> serde::de::Visitor<'de> for Capped {
+        type Value = Vec<PoseRecord>;
+        fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+            f.write_str("a list of pose records")
+        }
+        fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut seq: A) -> std::result::Result<Self::Value, A::Error> {
+            let cap = crate::limits::MAX_POINTS;
+            let mut v = Vec::with_capacity(seq.size_hint().unwrap_or(0).min(1 << 16));
+            while let Some(p) = seq.next_element()? {
+                if v.len() == cap {
+                    return Err(serde::de::Error::custom(format!(
+                        "points: more than {cap} points (limits::MAX_POINTS)"
+                    )));
+                }
+                v.push(p);
+            }
+            Ok(v)
+        }
+    }
+    d.deserialize_seq(Capped)
 }
 
 pub mod experiments;

@@ -208,6 +208,7 @@ pub trait Strategy: Send + Sync {
 
 /// One block of a plan: a maximal run of covered points with one label.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Block {
     /// The label.
     pub label: Branch,

@@ -194,7 +194,7 @@ fn run_path(
     let (availability, time_step) = match (&path, published) {
         (Some(p), _) => (
             Availability::compute(&scenario.robot, p, scenario.limits, scenario.candidates)?,
-            Some(scenario.timing.time_step(p)?),
+            Some(scenario.time_step(p)?),
         ),
         (None, Some(a)) => (a, None),
         (None, None) => unreachable!("a single scenario has a path or availability"),
@@ -314,7 +314,7 @@ fn run_suite(scenario: &Scenario, seed: u64, count: usize, points: usize, tables
     let entries: Vec<Result<SuiteEntry>> = (0..count as u64)
         .into_par_iter()
         .map(|k| {
-            let s = seed + k;
+            let s = seed.wrapping_add(k); // documented as seed + k; wraps at 2^64
             let (availability, settings) = if tables {
                 let a = Availability::random_coverable(s, points, scenario.candidates, 3)?;
                 let st = PlanSettings::for_robot(&scenario.robot, scenario.limits, scenario.criterion, None)?;
@@ -329,7 +329,7 @@ fn run_suite(scenario: &Scenario, seed: u64, count: usize, points: usize, tables
                     },
                 )?;
                 let a = Availability::compute(&scenario.robot, &path, scenario.limits, scenario.candidates)?;
-                let dt = scenario.timing.time_step(&path)?;
+                let dt = scenario.time_step(&path)?;
                 let st = PlanSettings::for_robot(&scenario.robot, scenario.limits, scenario.criterion, Some(dt))?;
                 (a, st)
             };

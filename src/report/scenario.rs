@@ -116,6 +116,8 @@ pub struct Scenario {
     pub quick: bool,
     /// Path timing (nominal time step).
     pub timing: Timing,
+    /// The line of the file's `[timing]` table, where it has one (errors of the time step name it).
+    pub timing_line: Option<usize>,
     /// Smoothing.
     pub smoothing: SmoothingSection,
     /// The file it was read from.
@@ -142,7 +144,7 @@ struct ScenarioFile {
     quick: bool,
     path: PathSection,
     #[serde(default)]
-    timing: Option<Timing>,
+    timing: Option<toml::Spanned<Timing>>,
     #[serde(default)]
     smoothing: SmoothingSection,
 }
@@ -214,6 +216,7 @@ impl Scenario {
     /// assert!(Scenario::from_toml_str("name = \"x\"\ncolour = 1\n[path]\nexperiment = 2\n", "x.toml".as_ref()).is_err());
     /// ```
     pub fn from_toml_str(text: &str, file: &FsPath) -> Result<Scenario> {
+        let text = crate::fsio::strip_bom(text);
         let origin = file.display().to_string();
         let err = |message: String| Error::InputFile {
             path: origin.clone(),
@@ -325,6 +328,19 @@ impl Scenario {
                 return Err(err(format!("path.{key}.quick_count = {quick} exceeds count = {full}")));
             }
             let points = points_count(&format!("{key}.points"), r.points)?;
+            if full as u64 > crate::limits::MAX_SUITE_COUNT {
+                return Err(err(format!(
+                    "path.{key}.count = {full}: at most {} per suite (limits::MAX_SUITE_COUNT)",
+                    crate::limits::MAX_SUITE_COUNT
+                )));
+            }
+            let total = (full as u64).checked_mul(points as u64);
+            if !matches!(total, Some(t) if t <= crate::limits::MAX_SUITE_POINTS) {
+                return Err(err(format!(
+                    "path.{key}: count x points = {full} x {points} exceeds {} points per suite (limits::MAX_SUITE_POINTS)",
+                    crate::limits::MAX_SUITE_POINTS
+                )));
+            }
             if key == "random" {
                 PathSource::Random {
                     seed: r.seed,
@@ -346,8 +362,13 @@ impl Scenario {
                 "path.points applies to experiment sources only (random suites use random.points)".into(),
             ));
         }
-        let timing = f.timing.unwrap_or_default();
-        timing.validate().map_err(|e| err(e.to_string()))?;
+        let line_of = |offset: usize| text[..offset.min(text.len())].matches('\n').count() + 1;
+        let timing_line = f.timing.as_ref().map(|t| line_of(t.span().start));
+        let timing = f.timing.map(toml::Spanned::into_inner).unwrap_or_default();
+        timing.validate().map_err(|e| match timing_line {
+            Some(l) => err(format!("line {l}: {e}")),
+            None => err(e.to_string()),
+        })?;
         let strategies = f.strategies.unwrap_or_else(|| StrategyKind::ALL.to_vec());
         if strategies.is_empty() {
             return Err(err("strategies = []: name at least one strategy".into()));
@@ -363,8 +384,34 @@ impl Scenario {
             source,
             quick: f.quick,
             timing,
+            timing_line,
             smoothing: f.smoothing,
             file: file.to_path_buf(),
+        })
+    }
+
+    /// The nominal time step of `path` under the scenario's timing ([`Timing::time_step`]), with
+    /// errors naming the scenario file and the line of its `[timing]` table.
+    ///
+    /// # Errors
+    /// [`Error::InputFile`] naming the file (and line) when the step is not usable (a tool speed so
+    /// small that the step is infinite).
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::report::scenario::Scenario;
+    /// let s = Scenario::from_toml_str("name = \"x\"\n[path]\nexperiment = 1\npoints = 20\n[timing]\ntool_speed = 1e-310\n", "x.toml".as_ref()).unwrap();
+    /// let path = ikpath::path::experiments::experiment(1, 20).unwrap();
+    /// let e = s.time_step(&path).unwrap_err().to_string();
+    /// assert!(e.starts_with("x.toml: line 5: ") && e.contains("timing.tool_speed"), "{e}");
+    /// ```
+    pub fn time_step(&self, path: &crate::path::ToolPath) -> Result<f64> {
+        self.timing.time_step(path).map_err(|e| Error::InputFile {
+            path: self.file.display().to_string(),
+            message: match self.timing_line {
+                Some(l) => format!("line {l}: {e}"),
+                None => format!("[timing] (defaults): {e}"),
+            },
         })
     }
 

@@ -216,6 +216,15 @@ impl SmoothSettings {
                 "at least 3 tracking samples per side",
             );
         }
+        if self.window > crate::limits::MAX_POINTS {
+            // A window beyond the longest path is the whole path; larger numbers would overflow
+            // the sample arithmetic (`at + window`).
+            return bad(
+                "window",
+                self.window.to_string(),
+                "at most limits::MAX_POINTS tracking samples per side",
+            );
+        }
         if !pos(self.jerk_weight) {
             return bad("jerk_weight", self.jerk_weight.to_string(), "must be finite and > 0");
         }

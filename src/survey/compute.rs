@@ -92,13 +92,8 @@ pub fn survey_with_progress(
     settings.validate()?;
     let engine = Engine::new(kind, robot, settings);
     let shard = settings.shard;
-    let total = settings.grid_points();
     let first = shard.index - 1;
-    let in_shard = if total > first {
-        (total - first).div_ceil(shard.count)
-    } else {
-        0
-    };
+    let in_shard = settings.shard_points();
     const BATCH: u64 = 64;
     let batches = in_shard.div_ceil(BATCH);
     let per_batch: Vec<(Vec<PointBits>, u64)> = (0..batches)

@@ -35,7 +35,9 @@ mod svg;
 pub use compute::{survey, survey_full, survey_position, survey_with_progress};
 pub use paper::{paper_comparison, PaperComparison, PaperRow, PaperTableRow, PaperTables, PAPER_TABLES_JSON};
 pub use reach::{full_cull, full_safe, position_cull, ReachBound};
-pub use result::{merge, read_csv, LabelCounts, PointBits, SetCounts, SurveyCounts, SurveyResult, CSV_HEADER};
+pub use result::{
+    merge, merge_files, read_csv, LabelCounts, PointBits, SetCounts, SurveyCounts, SurveyResult, CSV_HEADER,
+};
 pub use settings::{Axis, Shard, SurveyKind, SurveySettings};
 pub use svg::write_svgs;
 

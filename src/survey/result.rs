@@ -69,13 +69,14 @@ impl Serialize for LabelCounts {
 
 impl<'de> Deserialize<'de> for LabelCounts {
     fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
-        let m = BTreeMap::<Branch, u64>::deserialize(d)?;
+        let m: BTreeMap<Branch, u64> = crate::strict::unique_map(d)?;
         Ok(LabelCounts(m.into_iter().collect()))
     }
 }
 
 /// The counts of one limit set.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct SetCounts {
     /// The limit set.
     pub set: LimitSet,
@@ -112,6 +113,7 @@ pub type SurveyCounts = Vec<SetCounts>;
 /// Equality is exact: two results are equal when they have the same settings, robot and bits, which
 /// is how `tests/survey.rs` proves `merge(shards) == whole`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct SurveyResult {
     /// Which survey.
     pub kind: SurveyKind,
@@ -165,12 +167,28 @@ impl SurveyResult {
     }
 
     /// Parses a result written by `serde_json` (for example `ikpath survey ... --out FILE`), checking
-    /// that the stored counts agree with the stored points.
+    /// everything that can be recomputed: the settings, that the points are sorted, inside the grid
+    /// and inside the shard, that `computed` is the number of grid points of the shard, that
+    /// `culled` and the stored points fit in it, and that the stored counts agree with the points.
+    /// A leading byte-order mark is ignored.
     ///
     /// # Errors
-    /// [`Error::InputFile`] naming `origin` for malformed JSON, invalid settings, unsorted points or
-    /// counts that disagree with the points.
+    /// [`Error::InputFile`] naming `origin` and the field for malformed JSON (an unknown field, a
+    /// field or label given twice), invalid settings, or any of the checks above.
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::survey::{survey_position, Axis, SurveyResult, SurveySettings};
+    /// let mut s = SurveySettings::default();
+    /// (s.x, s.y, s.z) = (Axis::new(0.3, 0.6, 4), Axis::new(-0.2, 0.2, 3), Axis::new(0.2, 0.6, 3));
+    /// let r = survey_position(&ikpath::Robot::akb_irv1(), &s).unwrap();
+    /// let text = serde_json::to_string(&r).unwrap();
+    /// assert_eq!(SurveyResult::from_json_str(&text, "s.json").unwrap(), r);
+    /// let tampered = text.replace("\"computed\":36", "\"computed\":35");
+    /// assert!(SurveyResult::from_json_str(&tampered, "s.json").unwrap_err().to_string().contains("computed"));
+    /// ```
     pub fn from_json_str(text: &str, origin: &str) -> Result<SurveyResult> {
+        let text = crate::fsio::strip_bom(text);
         let err = |message: String| Error::InputFile {
             path: origin.to_string(),
             message,
@@ -182,7 +200,39 @@ impl SurveyResult {
             return Err(err("points are not in increasing index order".into()));
         }
         if let Some(p) = r.points.iter().find(|p| p.index >= r.settings.grid_points()) {
-            return Err(err(format!("point index {} is outside the grid", p.index)));
+            return Err(err(format!("points: index {} is outside the grid", p.index)));
+        }
+        let shard = r.settings.shard;
+        if let Some(p) = r.points.iter().find(|p| !shard.contains(p.index)) {
+            return Err(err(format!("points: index {} is not in shard {shard}", p.index)));
+        }
+        let in_shard = r.settings.shard_points();
+        if r.computed != in_shard {
+            return Err(err(format!(
+                "computed = {}, but shard {shard} of this grid has {in_shard} points",
+                r.computed
+            )));
+        }
+        if r.culled > r.computed {
+            return Err(err(format!("culled = {} exceeds computed = {}", r.culled, r.computed)));
+        }
+        if r.points.len() as u64 > r.computed - r.culled {
+            return Err(err(format!(
+                "points: {} stored, but only computed - culled = {} points were evaluated",
+                r.points.len(),
+                r.computed - r.culled
+            )));
+        }
+        let mask = r
+            .settings
+            .sets_in_order()
+            .iter()
+            .fold(0u32, |m, s| m | (0xff << (8 * set_slot(*s))));
+        if let Some(p) = r.points.iter().find(|p| p.bits == 0 || p.bits & !mask != 0) {
+            return Err(err(format!(
+                "points: index {} has bits {:#x}, not a non-empty set of the surveyed limit sets' bits",
+                p.index, p.bits
+            )));
         }
         if count(&r.settings, &r.points) != r.counts {
             return Err(err("counts do not match the points".into()));
@@ -322,13 +372,10 @@ fn count(settings: &SurveySettings, points: &[PointBits]) -> SurveyCounts {
 }
 
 /// Combines the shard results `1/N .. N/N` of one survey into the result of the whole grid, equal to
-/// the unsharded run's result.
+/// the unsharded run's result. Errors name the part (`part 2`); [`merge_files`] names files.
 ///
 /// # Errors
-/// [`Error::InvalidSetting`] (field `shard`) when `parts` is empty, when the parts differ in kind,
-/// robot or settings (other than the shard), when the shard counts differ, or when a shard is missing
-/// or given twice; [`Error::InvalidSetting`] (field `points`) when a part holds a point outside its
-/// shard.
+/// As [`merge_files`].
 ///
 /// # Complexity
 /// `O(P log P)` for `P` stored points.
@@ -346,47 +393,143 @@ fn count(settings: &SurveySettings, points: &[PointBits]) -> SurveyCounts {
 /// assert_eq!(merge(&parts).unwrap(), whole);
 /// ```
 pub fn merge(parts: &[SurveyResult]) -> Result<SurveyResult> {
-    let bad = |field: &str, value: String, reason: String| Error::InvalidSetting {
-        field: field.into(),
-        value,
-        reason,
+    let named: Vec<(String, &SurveyResult)> = parts
+        .iter()
+        .enumerate()
+        .map(|(i, p)| (format!("part {}", i + 1), p))
+        .collect();
+    merge_impl(&named)
+}
+
+/// [`merge`] of shard results read from files, each given with its file name: every error names the
+/// file and the field at fault.
+///
+/// # Errors
+/// [`Error::InputFile`] naming the part's file: nothing to merge; a field that differs from the first
+/// part's (`kind`, `robot`, `settings.x`, ..., `settings.shard` count; the message quotes both
+/// values and the first file); a shard given twice or missing; `computed` not the shard's number of
+/// grid points; a point outside its shard.
+///
+/// # Complexity
+/// `O(P log P)` for `P` stored points; nothing is allocated per shard of `N` beyond the parts given.
+///
+/// # Example
+/// ```
+/// use ikpath::survey::{merge_files, survey_position, Axis, Shard, SurveySettings};
+/// let robot = ikpath::Robot::akb_irv1();
+/// let mut s = SurveySettings::default();
+/// (s.x, s.y, s.z) = (Axis::new(0.3, 0.6, 4), Axis::new(-0.2, 0.2, 3), Axis::new(0.2, 0.6, 3));
+/// let a = survey_position(&robot, &s.with_shard(Shard { index: 1, count: 2 })).unwrap();
+/// let mut b = survey_position(&robot, &s.with_shard(Shard { index: 2, count: 2 })).unwrap();
+/// b.settings.z.samples = 4;
+/// let e = merge_files(&[("a.json".into(), a), ("b.json".into(), b)]).unwrap_err().to_string();
+/// assert!(e.starts_with("b.json: ") && e.contains("settings.z"), "{e}");
+/// ```
+pub fn merge_files(parts: &[(String, SurveyResult)]) -> Result<SurveyResult> {
+    let named: Vec<(String, &SurveyResult)> = parts.iter().map(|(n, p)| (n.clone(), p)).collect();
+    merge_impl(&named)
+}
+
+/// The first field in which two parts' surveys differ (the shard's index aside): its name and both
+/// values, as JSON.
+fn first_difference(a: &SurveyResult, b: &SurveyResult) -> Option<(String, String, String)> {
+    let show = |v: &serde_json::Value| v.to_string();
+    if a.kind != b.kind {
+        return Some(("kind".into(), a.kind.name().into(), b.kind.name().into()));
+    }
+    if a.robot != b.robot {
+        return Some(("robot".into(), a.robot.clone(), b.robot.clone()));
+    }
+    let (va, vb) = (
+        serde_json::to_value(&a.settings).ok()?,
+        serde_json::to_value(&b.settings).ok()?,
+    );
+    let (oa, ob) = (va.as_object()?, vb.as_object()?);
+    for (k, x) in oa {
+        let y = ob.get(k)?;
+        if k == "shard" {
+            if a.settings.shard.count != b.settings.shard.count {
+                return Some((
+                    "settings.shard".into(),
+                    a.settings.shard.to_string(),
+                    b.settings.shard.to_string(),
+                ));
+            }
+        } else if x != y {
+            return Some((format!("settings.{k}"), show(x), show(y)));
+        }
+    }
+    None
+}
+
+fn merge_impl(parts: &[(String, &SurveyResult)]) -> Result<SurveyResult> {
+    let bad = |name: &str, message: String| Error::InputFile {
+        path: name.to_string(),
+        message,
     };
-    let first = parts
-        .first()
-        .ok_or_else(|| bad("shard", "[]".into(), "nothing to merge".into()))?;
+    let Some((first_name, first)) = parts.first() else {
+        return Err(Error::InvalidSetting {
+            field: "shard".into(),
+            value: "[]".into(),
+            reason: "nothing to merge".into(),
+        });
+    };
     let n = first.settings.shard.count;
     let whole = first.settings.with_shard(Shard::WHOLE);
-    let mut seen = vec![false; n as usize];
-    for p in parts {
+    let mut seen: BTreeMap<u64, &str> = BTreeMap::new();
+    for (name, p) in parts {
         let s = p.settings.shard;
-        if p.kind != first.kind || p.robot != first.robot || p.settings.with_shard(Shard::WHOLE) != whole {
+        if let Some((field, want, got)) = first_difference(first, p) {
             return Err(bad(
-                "shard",
-                s.to_string(),
-                "parts come from different surveys (kind, robot or settings differ)".into(),
+                name,
+                format!("{field} = {got} differs from {first_name}'s {want}: the parts come from different surveys"),
             ));
         }
-        if s.count != n {
-            return Err(bad("shard", s.to_string(), format!("expected shards of {n}")));
+        if let Some(other) = seen.insert(s.index, name) {
+            return Err(bad(name, format!("settings.shard = {s} is also given by {other}")));
         }
-        if std::mem::replace(&mut seen[(s.index - 1) as usize], true) {
-            return Err(bad("shard", s.to_string(), "given twice".into()));
+        let in_shard = p.settings.shard_points();
+        if p.computed != in_shard {
+            return Err(bad(
+                name,
+                format!(
+                    "computed = {}, but shard {s} of this grid has {in_shard} points",
+                    p.computed
+                ),
+            ));
+        }
+        if p.culled > p.computed {
+            return Err(bad(
+                name,
+                format!("culled = {} exceeds computed = {}", p.culled, p.computed),
+            ));
         }
         if let Some(q) = p.points.iter().find(|q| !s.contains(q.index)) {
-            return Err(bad("points", q.index.to_string(), format!("point is not in shard {s}")));
+            return Err(bad(name, format!("points: index {} is not in shard {s}", q.index)));
         }
     }
-    if let Some(k) = seen.iter().position(|x| !x) {
-        return Err(bad("shard", format!("{}/{n}", k + 1), "missing".into()));
+    if seen.len() as u64 != n {
+        // `seen` is sorted by index: the first gap is the first missing shard.
+        let missing = (1..=n)
+            .zip(seen.keys())
+            .find(|(k, i)| k != *i)
+            .map_or(seen.len() as u64 + 1, |(k, _)| k);
+        return Err(bad(
+            first_name,
+            format!(
+                "settings.shard: shard {missing}/{n} is missing ({} of {n} given)",
+                seen.len()
+            ),
+        ));
     }
-    let mut points: Vec<PointBits> = parts.iter().flat_map(|p| p.points.iter().copied()).collect();
+    let mut points: Vec<PointBits> = parts.iter().flat_map(|(_, p)| p.points.iter().copied()).collect();
     points.sort_unstable();
     Ok(SurveyResult::new(
         first.kind,
         &first.robot,
         whole,
-        parts.iter().map(|p| p.computed).sum(),
-        parts.iter().map(|p| p.culled).sum(),
+        parts.iter().map(|(_, p)| p.computed).sum(),
+        parts.iter().map(|(_, p)| p.culled).sum(),
         points,
     ))
 }

@@ -32,6 +32,7 @@ impl SurveyKind {
 
 /// One sampled axis: `samples` values from `min` to `max`, both ends included.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Axis {
     /// First sample (metres for positions, radians for angles).
     pub min: f64,
@@ -124,6 +125,7 @@ impl Axis {
 /// the grid points whose index `p` satisfies `p % count == index - 1` (interleaved, so every shard gets
 /// a similar mix of easy and hard points). `1/1` is the whole grid.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Shard {
     /// 1-based shard number.
     pub index: u64,
@@ -193,6 +195,7 @@ impl FromStr for Shard {
 /// `(roll, pitch, yaw) = (pi/3, -pi/3, pi/4)`, orientation grid of 30 samples per angle over
 /// `-pi/2..pi/2`, all three limit sets, the whole grid.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct SurveySettings {
     /// Tool-point x samples, metres, base frame.
     pub x: Axis,
@@ -238,7 +241,10 @@ impl SurveySettings {
     /// # Errors
     /// [`Error::InvalidSetting`] naming the first bad field (`x.min`, `roll.samples`, `orientation`,
     /// `limit_sets`, `shard`, ...), as [`Axis::validate`] and [`Shard::validate`]; a grid with more
-    /// than `2^32` points is refused (`grid`).
+    /// than [`crate::limits::MAX_GRID_POINTS`] points (`grid`), an orientation grid with more than
+    /// [`crate::limits::MAX_ORIENTATIONS`] (`orientations`), and more shards than grid points
+    /// (`shard`: every shard holds at least one point) are refused; the products are computed with
+    /// checked arithmetic.
     ///
     /// # Example
     /// ```
@@ -278,15 +284,58 @@ impl SurveySettings {
             }
         }
         self.shard.validate()?;
-        let total = (self.x.samples as u128) * (self.y.samples as u128) * (self.z.samples as u128);
-        if total > u32::MAX as u128 {
+        let product = |a: &Axis, b: &Axis, c: &Axis| (a.samples as u128) * (b.samples as u128) * (c.samples as u128);
+        let total = product(&self.x, &self.y, &self.z);
+        if total > crate::limits::MAX_GRID_POINTS as u128 {
             return Err(Error::InvalidSetting {
                 field: "grid".into(),
                 value: total.to_string(),
-                reason: "more than 2^32 grid points".into(),
+                reason: format!(
+                    "more than {} grid points (limits::MAX_GRID_POINTS)",
+                    crate::limits::MAX_GRID_POINTS
+                ),
+            });
+        }
+        let orientations = product(&self.roll, &self.pitch, &self.yaw);
+        if orientations > crate::limits::MAX_ORIENTATIONS as u128 {
+            return Err(Error::InvalidSetting {
+                field: "orientations".into(),
+                value: orientations.to_string(),
+                reason: format!(
+                    "more than {} orientations (limits::MAX_ORIENTATIONS)",
+                    crate::limits::MAX_ORIENTATIONS
+                ),
+            });
+        }
+        if self.shard.count as u128 > total {
+            return Err(Error::InvalidSetting {
+                field: "shard".into(),
+                value: self.shard.to_string(),
+                reason: format!("more shards than the {total} grid points (each shard holds at least one)"),
             });
         }
         Ok(())
+    }
+
+    /// Number of grid points in this settings' shard: those `p < grid_points()` with
+    /// `p % count == index - 1`.
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::survey::{Axis, Shard, SurveySettings};
+    /// let mut s = SurveySettings::default();
+    /// (s.x, s.y, s.z) = (Axis::new(0.0, 1.0, 10), Axis::new(0.0, 0.0, 1), Axis::new(0.0, 0.0, 1));
+    /// assert_eq!(s.with_shard(Shard { index: 1, count: 3 }).shard_points(), 4); // 0, 3, 6, 9
+    /// assert_eq!(s.with_shard(Shard { index: 3, count: 3 }).shard_points(), 3); // 2, 5, 8
+    /// ```
+    pub fn shard_points(&self) -> u64 {
+        let first = self.shard.index - 1;
+        let total = self.grid_points();
+        if total > first {
+            (total - first).div_ceil(self.shard.count)
+        } else {
+            0
+        }
     }
 
     /// Number of grid points `nx * ny * nz` (all shards).
