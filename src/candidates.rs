@@ -312,6 +312,18 @@ impl Availability {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct AvailabilityRecord {
+    /// Where published numbers come from (free text; not written for computed availability).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub source: Option<String>,
+    /// The path's name, as `ikpath availability --json` prints it (informational, not checked).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub path: Option<String>,
+    /// The robot's name, as `ikpath availability --json` prints it (informational, not checked).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub robot: Option<String>,
+    /// The limit set, as `ikpath availability --json` prints it (informational, not checked).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub limits: Option<crate::robot::LimitSet>,
     /// Number of path points.
     pub points: usize,
     /// The candidate set (`"4"` or `"8"`); when absent on reading, `"8"` if any flipped label
@@ -401,6 +413,10 @@ impl Availability {
     /// ```
     pub fn to_record(&self) -> AvailabilityRecord {
         AvailabilityRecord {
+            source: None,
+            path: None,
+            robot: None,
+            limits: None,
             points: self.len(),
             candidates: Some(self.set),
             runs: self.runs(),

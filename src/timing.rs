@@ -90,9 +90,9 @@ impl Timing {
             };
             return Err(Error::InvalidSetting {
                 field: field.into(),
-                value: value.to_string(),
+                value: format!("{value:?}"),
                 reason: format!(
-                    "gives a time step of {dt} s along this path ({} points, {} m): not a usable step",
+                    "gives a time step of {dt} s on this path of {} points and {:.3} m",
                     path.len(),
                     path.length()
                 ),

@@ -208,7 +208,8 @@ fn merge_of_shards_equals_whole() {
     for kind in [SurveyKind::Position, SurveyKind::Full] {
         let s = small();
         let whole = survey(kind, &robot, &s).unwrap();
-        for n in [1u64, 2, 3, 7, 500] {
+        // Up to one shard per grid point (more would leave shards empty: refused).
+        for n in [1u64, 2, 3, 7, s.grid_points()] {
             let parts: Vec<SurveyResult> = (1..=n)
                 .map(|k| survey(kind, &robot, &s.with_shard(Shard { index: k, count: n })).unwrap())
                 .collect();
@@ -231,6 +232,14 @@ fn merge_of_shards_equals_whole() {
         other.roll.max += 0.1;
         assert!(merge(&[part(1, 2), survey(kind, &robot, &other).unwrap()]).is_err());
         assert!(merge(&[]).is_err());
+        let too_many = s.with_shard(Shard {
+            index: 1,
+            count: s.grid_points() + 1,
+        });
+        assert!(survey(kind, &robot, &too_many)
+            .unwrap_err()
+            .to_string()
+            .contains("shard"));
     }
 }
 

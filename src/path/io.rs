@@ -51,6 +51,16 @@ fn name_of(origin: &str) -> String {
 pub fn parse_csv(text: &str, origin: &str) -> Result<ToolPath> {
     let text = crate::fsio::strip_bom(text);
     let body = text.strip_suffix('\n').unwrap_or(text);
+    // More lines than points a path may have: refused before any is parsed.
+    let lines = body.bytes().filter(|&b| b == b'\n').count() + 1;
+    if lines > MAX_POINTS + 1 {
+        return Err(file_error(
+            origin,
+            MAX_POINTS + 2,
+            1,
+            format!("{} lines: more than {MAX_POINTS} points (limits::MAX_POINTS)", lines),
+        ));
+    }
     let mut poses = Vec::new();
     let mut last_line = 0;
     for (k, raw) in body.split('\n').enumerate() {

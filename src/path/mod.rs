@@ -99,14 +99,21 @@ pub struct PathRecord {
 /// Reads the `points` list, refusing it as soon as it holds more than [`crate::limits::MAX_POINTS`]
 /// records (so a huge file is refused before its records are all allocated).
 fn capped_points<'de, D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Vec<PoseRecord>, D::Error> {
-    struct Capped;
+    capped_points_at(d, crate::limits::MAX_POINTS)
+}
+
+fn capped_points_at<'de, D: serde::Deserializer<'de>>(
+    d: D,
+    cap: usize,
+) -> std::result::Result<Vec<PoseRecord>, D::Error> {
+    struct Capped(usize);
     impl<'de> serde::de::Visitor<'de> for Capped {
         type Value = Vec<PoseRecord>;
         fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
             f.write_str("a list of pose records")
         }
         fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut seq: A) -> std::result::Result<Self::Value, A::Error> {
-            let cap = crate::limits::MAX_POINTS;
+            let cap = self.0;
             let mut v = Vec::with_capacity(seq.size_hint().unwrap_or(0).min(1 << 16));
             while let Some(p) = seq.next_element()? {
                 if v.len() == cap {
@@ -119,7 +126,20 @@ fn capped_points<'de, D: serde::Deserializer<'de>>(d: D) -> std::result::Result<
             Ok(v)
         }
     }
-    d.deserialize_seq(Capped)
+    d.deserialize_seq(Capped(cap))
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn the_point_cap_refuses_the_record_after_it() {
+        let rec = r#"{"position": [0, 0, 0], "rpy": [0, 0, 0]}"#;
+        let list = |n: usize| format!("[{}]", vec![rec; n].join(","));
+        let read = |n: usize| super::capped_points_at(&mut serde_json::Deserializer::from_str(&list(n)), 3);
+        assert_eq!(read(3).unwrap().len(), 3);
+        let e = read(4).unwrap_err().to_string();
+        assert!(e.contains("more than 3 points"), "{e}");
+    }
 }
 
 pub mod experiments;

@@ -486,7 +486,10 @@ fn merge_impl(parts: &[(String, &SurveyResult)]) -> Result<SurveyResult> {
             ));
         }
         if let Some(other) = seen.insert(s.index, name) {
-            return Err(bad(name, format!("settings.shard = {s} is also given by {other}")));
+            return Err(bad(
+                name,
+                format!("settings.shard = {s} is given twice (also by {other})"),
+            ));
         }
         let in_shard = p.settings.shard_points();
         if p.computed != in_shard {
