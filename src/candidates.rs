@@ -380,8 +380,10 @@ impl Availability {
                 let Some(s) = sols.get(branch) else { continue };
                 match set {
                     CandidateSet::Paper4 => {
-                        if robot.within_limits(&s.q, limits) {
-                            here.push(Candidate { branch, q: Some(s.q) });
+                        // One solution per configuration: the first copy inside the limits (the
+                        // IK value itself when it is inside).
+                        if let Some(&q) = crate::kinematics::expand_copies(robot, limits, &s.q).first() {
+                            here.push(Candidate { branch, q: Some(q) });
                         }
                     }
                     CandidateSet::All8 => {

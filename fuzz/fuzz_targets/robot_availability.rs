@@ -5,7 +5,11 @@
 //! `limits::MAX_MESSAGE_CHARS` characters naming the file and a joint; an accepted robot keeps every
 //! point within `limits::MAX_CANDIDATES_PER_POINT` candidates, every candidate inside the limits and
 //! reproducing its pose under FK, and a pose made by FK from joint values inside the limits is
-//! available (a reachable pose is never reported unreachable).
+//! available (a reachable pose is never reported unreachable) when every joint is at least 1e-6 rad
+//! inside its limits (IK's rounding on a robot whose lengths span the accepted ratio of 10^6 is
+//! about 1e-11 rad, above `tol::LIMIT_SLACK`: a joint exactly at its limit may come back just outside)
+//! and the pose is not wrist- or shoulder-singular (there IK returns one member of a family of
+//! solutions, `theta4 = 0` or `q1 = atan2(Cy, Cx)`, which need not be the one inside the limits).
 #![no_main]
 
 use ikpath::candidates::{Availability, CandidateSet};
@@ -68,7 +72,14 @@ fuzz_target!(|data: &[u8]| {
             assert!(dp <= 1e-6 * scale.max(1.0) && dr <= 1e-6, "candidate misses its pose: {dp:e} m, {dr:e} rad");
         }
     }
-    if robot.within_limits(&q, LimitSet::Table1) {
+    let inside = robot.limits().iter().zip(q).all(|(l, v)| v >= l.min + 1e-6 && v <= l.max - 1e-6);
+    let singular = ikpath::ik(&robot, &pose)
+        .expect("an FK pose is valid")
+        .solutions
+        .iter()
+        .flatten()
+        .any(|s| s.singularity.wrist || s.singularity.shoulder);
+    if inside && !singular {
         assert!(!av.points()[0].is_empty(), "a pose FK made from in-limit joints {q:?} is unavailable");
     }
 });

@@ -548,7 +548,9 @@ fn atan2_core(y: f64, x: f64) -> f64 {
 }
 
 /// The joint vector `q` and its copies at whole turns (`+-2pi`, `+-4pi`, ...) in every joint whose
-/// limit range is wider than `2pi`, keeping only combinations inside the limits (SPEC section 3). With [`LimitSet::None`] the
+/// limit range is wider than `2pi`, keeping only combinations inside the limits (SPEC section 3). A
+/// joint whose range is at most `2pi` wide gets the one copy inside it, which is `q` itself unless
+/// the range lies outside `(-pi, pi]` (limits of `[190, 350]` degrees hold `q = -90` degrees as 270). With [`LimitSet::None`] the
 /// joints are continuous and no copies are made (joint travel is then wrap-aware instead). The
 /// original comes first; the order is deterministic (joint 1's copies vary slowest, `-2pi` before `+2pi`).
 /// The result is empty when `q` itself and all its copies are outside the limits.
@@ -575,19 +577,24 @@ pub fn expand_copies(robot: &Robot, set: LimitSet, q: &Joints) -> Vec<Joints> {
     for i in 0..6 {
         let l = limits[i];
         let mut v = Vec::with_capacity(3);
-        if l.is_unbounded() || l.width() <= two_pi {
-            if l.contains(q[i]) {
-                v.push(q[i]);
-            }
+        if l.is_unbounded() {
+            v.push(q[i]);
         } else {
-            // Every copy inside the limits, in the order 0, -1, 1, -2, 2, ... turns. `Robot::new`
-            // refuses limits limited on one side only and limits whose copies would exceed
+            // The copies inside the limits, in the order 0, -1, 1, -2, 2, ... turns: every one of
+            // them for a range wider than 2pi, the first one otherwise (a range of at most one turn
+            // holds one value of each angle, but it need not contain the wrapped value: limits of
+            // [190, 350] degrees hold q = -90 degrees as 270). `Robot::new` refuses limits on one
+            // side only, limits beyond `limits::MAX_LIMIT_ANGLE` and copies beyond
             // `limits::MAX_CANDIDATES_PER_POINT`, so this range is finite and small.
+            let one = l.width() <= two_pi;
             let reach = ((l.min - q[i]).abs().max((l.max - q[i]).abs()) / two_pi).ceil() as i64;
             for k in (0..=reach).flat_map(|k| if k == 0 { vec![0] } else { vec![-k, k] }) {
                 let c = q[i] + k as f64 * two_pi;
                 if l.contains(c) {
                     v.push(c);
+                    if one {
+                        break;
+                    }
                 }
             }
         }

@@ -154,8 +154,6 @@ impl Killers {
 struct LimitCheck {
     slot: usize,
     limits: [JointLimit; 6],
-    /// Joints whose range is wider than `2pi`, where `2pi` copies are further candidates.
-    wide: [bool; 6],
     /// Joints that can fail: those whose range does not hold all of `[-pi, pi]` (joint values are
     /// wrapped to `(-pi, pi]`, so the others always pass).
     needs: [bool; 6],
@@ -166,9 +164,12 @@ impl LimitCheck {
     /// joint, the test of [`crate::kinematics::expand_copies`] returning a non-empty list.
     fn joint_ok(&self, i: usize, q: f64) -> bool {
         let l = self.limits[i];
-        !self.needs[i]
-            || l.contains(q)
-            || (self.wide[i] && [-1.0, 1.0, -2.0, 2.0].iter().any(|k| l.contains(q + k * (2.0 * PI))))
+        if !self.needs[i] || l.contains(q) {
+            return true;
+        }
+        // The smallest copy at or above `min` is `q + k0 2pi`; one turn less covers the slack.
+        let k0 = ((l.min - q) / (2.0 * PI)).ceil();
+        [k0 - 1.0, k0].iter().any(|k| l.contains(q + k * (2.0 * PI)))
     }
 }
 
@@ -214,7 +215,6 @@ impl<'a> Engine<'a> {
                 LimitCheck {
                     slot: set_slot(*s),
                     limits,
-                    wide: limits.map(|l| !l.is_unbounded() && l.width() > 2.0 * PI),
                     needs: limits.map(|l| !(l.contains(-PI) && l.contains(PI))),
                 }
             })
