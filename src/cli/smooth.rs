@@ -16,7 +16,7 @@ use serde::Serialize;
 use ikpath::candidates::{Availability, Run};
 use ikpath::kinematics::Branch;
 use ikpath::plan::registry::{StrategyKind, StrategyOptions};
-use ikpath::plan::{evaluate, plan as run_plan, Block, Criterion, Plan, PlanSettings, Problem};
+use ikpath::plan::{plan as run_plan, Block, Criterion, Plan, PlanSettings, Problem};
 use ikpath::robot::LimitSet;
 use ikpath::smooth::{smooth_plan, write_csv, SmoothSettings, Status, Verified};
 use ikpath::timing::Timing;
@@ -126,6 +126,12 @@ struct PlanFile {
     _joint_travel: Option<serde::de::IgnoredAny>,
     #[serde(default, rename = "switches")]
     _switches: Option<serde::de::IgnoredAny>,
+    #[serde(default, rename = "angle_unit")]
+    _angle_unit: Option<serde::de::IgnoredAny>,
+    #[serde(default, rename = "certified_cost")]
+    _certified_cost: Option<serde::de::IgnoredAny>,
+    #[serde(default, rename = "out")]
+    _out: Option<serde::de::IgnoredAny>,
 }
 
 /// Reads a plan file and rebuilds its choice on `av` (see the module docs).
@@ -192,12 +198,7 @@ fn read_plan(file: &FsPath, av: &Availability, settings: &PlanSettings) -> Resul
             ),
         }
     }
-    let metrics = evaluate(av, settings, &choice)?;
-    Ok(Plan {
-        strategy: pf.strategy.name().to_string(),
-        choice,
-        metrics,
-    })
+    Ok(Plan::from_choice(pf.strategy.name(), av, settings, choice)?)
 }
 
 fn runs_text(runs: &[Run]) -> String {
@@ -247,13 +248,7 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
         Some(file) => read_plan(file, &av, &plan_settings)?,
         None => {
             let strategy = a.strategy.build(&StrategyOptions { fixed: a.fixed, home });
-            match run_plan(
-                strategy.as_ref(),
-                &Problem {
-                    availability: &av,
-                    settings: &plan_settings,
-                },
-            ) {
+            match run_plan(strategy.as_ref(), &Problem::new(&av, &plan_settings)) {
                 Ok(p) => p,
                 Err(e) => bail!("strategy {}: {e}", a.strategy),
             }
@@ -269,7 +264,7 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
             av.set().size()
         );
     }
-    let r = smooth_plan(&robot, a.path.limits, path.poses(), &p, &av, &settings)?;
+    let r = smooth_plan(&robot, a.path.limits, path.poses(), &p, &settings)?;
     if let Some(file) = &a.out {
         ikpath::fsio::write_atomic(file, |w| write_csv(&r.trajectory, w).map_err(std::io::Error::other))?;
     }
