@@ -98,7 +98,11 @@ fn robot_availability_case(data: &[u8]) -> (String, [f64; 6]) {
         match b(4) % 8 {
             0 => {}
             1 => text.push_str(&format!("max = {centre}\n")),
-            _ => text.push_str(&format!("min = {}\nmax = {}\n", centre - width / 2.0, centre + width / 2.0)),
+            _ => text.push_str(&format!(
+                "min = {}\nmax = {}\n",
+                centre - width / 2.0,
+                centre + width / 2.0
+            )),
         }
         q[j] = (centre + (f64::from(b(5)) / 255.0 - 0.5) * width).to_radians();
     }
@@ -120,7 +124,10 @@ fn robot_availability_findings() {
         match Robot::from_toml_str(&text, &origin) {
             Err(e) => one_line_naming(&e.to_string(), &origin),
             Ok(robot) => {
-                assert!(robot.within_limits(&q, LimitSet::Table1), "{origin}: the case is in the limits");
+                assert!(
+                    robot.within_limits(&q, LimitSet::Table1),
+                    "{origin}: the case is in the limits"
+                );
                 let pose = ikpath::fk(&robot, &q).unwrap();
                 let path = ikpath::ToolPath::new("fuzz", vec![pose, pose]).unwrap();
                 for set in [CandidateSet::Paper4, CandidateSet::All8] {
@@ -132,7 +139,11 @@ fn robot_availability_findings() {
                     });
                     // With 4 candidates only the 4 noflip configurations count: the FK joints are
                     // one of them here (q5 > 0 after wrapping).
-                    assert!(found, "{origin}: {set:?}: the FK joints are not among {:?}", av.points()[0]);
+                    assert!(
+                        found,
+                        "{origin}: {set:?}: the FK joints are not among {:?}",
+                        av.points()[0]
+                    );
                 }
             }
         }
