@@ -66,7 +66,8 @@ impl Timing {
     /// reorientation, would otherwise get a zero step).
     ///
     /// # Errors
-    /// As [`Timing::validate`].
+    /// As [`Timing::validate`]; [`Error::InvalidSetting`] naming `timing.tool_speed` when the step
+    /// is not finite (a tool speed of `1e-310` m/s).
     ///
     /// # Example
     /// ```
@@ -79,7 +80,19 @@ impl Timing {
     pub fn time_step(&self, path: &ToolPath) -> Result<f64> {
         self.validate()?;
         let duration = path.length() / self.tool_speed;
-        Ok((duration / (path.len() - 1) as f64).max(tol::MIN_TIME_STEP))
+        let dt = (duration / (path.len() - 1) as f64).max(tol::MIN_TIME_STEP);
+        if !dt.is_finite() {
+            return Err(Error::InvalidSetting {
+                field: "timing.tool_speed".into(),
+                value: format!("{:?}", self.tool_speed),
+                reason: format!(
+                    "gives a time step of {dt} s on this path of {} points and {:.3} m",
+                    path.len(),
+                    path.length()
+                ),
+            });
+        }
+        Ok(dt)
     }
 }
 

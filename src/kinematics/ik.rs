@@ -547,14 +547,17 @@ fn atan2_core(y: f64, x: f64) -> f64 {
     }
 }
 
-/// The joint vector `q` and its copies at `+-2pi` in every joint whose limit range is wider than
-/// `2pi`, keeping only combinations inside the limits (docs/conventions.md section 3). With [`LimitSet::None`] the
+/// The joint vector `q` and its copies at whole turns (`+-2pi`, `+-4pi`, ...) in every joint whose
+/// limit range is wider than `2pi`, keeping only combinations inside the limits (docs/conventions.md section 3). A
+/// joint whose range is at most `2pi` wide gets the one copy inside it, which is `q` itself unless
+/// the range lies outside `(-pi, pi]` (limits of `[190, 350]` degrees hold `q = -90` degrees as 270). With [`LimitSet::None`] the
 /// joints are continuous and no copies are made (joint travel is then wrap-aware instead). The
 /// original comes first; the order is deterministic (joint 1's copies vary slowest, `-2pi` before `+2pi`).
 /// The result is empty when `q` itself and all its copies are outside the limits.
 ///
 /// # Complexity
-/// At most `3^k` combinations for `k` joints wider than `2pi` (in practice `k <= 2`).
+/// The product over the joints of the copies inside each joint's limits, at most
+/// [`crate::limits::MAX_CANDIDATES_PER_POINT`] / 8 for a robot `Robot::new` accepted.
 ///
 /// # Example
 /// ```
@@ -574,15 +577,24 @@ pub fn expand_copies(robot: &Robot, set: LimitSet, q: &Joints) -> Vec<Joints> {
     for i in 0..6 {
         let l = limits[i];
         let mut v = Vec::with_capacity(3);
-        if l.is_unbounded() || l.width() <= two_pi {
-            if l.contains(q[i]) {
-                v.push(q[i]);
-            }
+        if l.is_unbounded() {
+            v.push(q[i]);
         } else {
-            for k in [0.0, -1.0, 1.0, -2.0, 2.0] {
-                let c = q[i] + k * two_pi;
+            // The copies inside the limits, in the order 0, -1, 1, -2, 2, ... turns: every one of
+            // them for a range wider than 2pi, the first one otherwise (a range of at most one turn
+            // holds one value of each angle, but it need not contain the wrapped value: limits of
+            // [190, 350] degrees hold q = -90 degrees as 270). `Robot::new` refuses limits on one
+            // side only, limits beyond `limits::MAX_LIMIT_ANGLE` and copies beyond
+            // `limits::MAX_CANDIDATES_PER_POINT`, so this range is finite and small.
+            let one = l.width() <= two_pi;
+            let reach = ((l.min - q[i]).abs().max((l.max - q[i]).abs()) / two_pi).ceil() as i64;
+            for k in (0..=reach).flat_map(|k| if k == 0 { vec![0] } else { vec![-k, k] }) {
+                let c = q[i] + k as f64 * two_pi;
                 if l.contains(c) {
                     v.push(c);
+                    if one {
+                        break;
+                    }
                 }
             }
         }
@@ -630,7 +642,7 @@ mod tests {
             edit(&mut dh);
             Robot::new("test", "test", dh, *akb.limits(), Default::default()).unwrap()
         };
-        let offsets = [3.0, -2.5, 1.0, 7.0, -9.0, 2.9];
+        let offsets = [3.0, -2.5, 1.0, 6.2, -6.2, 2.9]; // within the +-2pi robot::check_ranges allows
         let robots = [
             akb.clone(),
             with(&|dh| dh.iter_mut().zip(offsets).for_each(|(r, o)| r.offset = o)),

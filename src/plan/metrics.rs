@@ -13,6 +13,7 @@ use crate::kinematics::Branch;
 
 /// One block of a plan: a maximal run of covered points with one label.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Block {
     /// The label.
     pub label: Branch,

@@ -128,17 +128,7 @@ pub fn times(duration: f64, rate: f64) -> Result<Vec<f64>> {
         });
     }
     let duration = duration.max(0.0);
-    let steps = (duration * rate).floor();
-    if steps.is_nan() || steps >= tol::MAX_TRAJECTORY_SAMPLES as f64 {
-        return Err(Error::InvalidSetting {
-            field: "rate".into(),
-            value: rate.to_string(),
-            reason: format!(
-                "{duration} s at this rate is more than {} samples (the output cap)",
-                tol::MAX_TRAJECTORY_SAMPLES
-            ),
-        });
-    }
+    let steps = check_count(duration, rate)?;
     let last = duration - tol::SAMPLE_MIN_LAST_STEP / rate;
     let mut out: Vec<f64> = (0..=steps as usize)
         .map(|k| k as f64 / rate)
@@ -148,6 +138,28 @@ pub fn times(duration: f64, rate: f64) -> Result<Vec<f64>> {
         out.push(duration);
     }
     Ok(out)
+}
+
+/// The number of whole sample periods in `duration` seconds at `rate` Hz, checked against the
+/// output cap.
+///
+/// # Errors
+/// [`Error::InvalidSetting`] (field `rate`) when that is more than [`tol::MAX_TRAJECTORY_SAMPLES`]
+/// samples (or not a number).
+pub(crate) fn check_count(duration: f64, rate: f64) -> Result<f64> {
+    let duration = duration.max(0.0);
+    let steps = (duration * rate).floor();
+    if steps.is_nan() || steps >= tol::MAX_TRAJECTORY_SAMPLES as f64 {
+        return Err(Error::InvalidSetting {
+            field: "rate".into(),
+            value: format!("{rate:?}"),
+            reason: format!(
+                "a trajectory of {duration:?} s at this rate is more than {} samples (the output cap)",
+                tol::MAX_TRAJECTORY_SAMPLES
+            ),
+        });
+    }
+    Ok(steps)
 }
 
 /// The trajectory sampled at `rate` Hz (see the module docs).
