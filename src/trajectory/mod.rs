@@ -669,8 +669,8 @@ pub fn build(
 
     // The output's sample count is known up to the blends' savings: refuse a rate beyond the cap
     // now, before the blends sample their windows at that rate.
-    let longest = segments.iter().map(|s| s.timed.duration()).sum::<f64>()
-        + motions.iter().map(Motion::duration).sum::<f64>();
+    let longest =
+        segments.iter().map(|s| s.timed.duration()).sum::<f64>() + motions.iter().map(Motion::duration).sum::<f64>();
     sample::check_count(longest, settings.rate)?;
 
     // Blends: per reconfiguration, a verified faster window through it, where one exists.
