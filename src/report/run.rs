@@ -85,6 +85,33 @@ pub struct SuiteEntry {
     pub uncoverable: usize,
     /// Per strategy (scenario order), its metrics or why it could not plan.
     pub metrics: Vec<(StrategyKind, std::result::Result<Metrics, String>)>,
+    /// Per strategy (scenario order), its plan's executed trajectory: `None` where smoothing is off
+    /// for the scenario, the source has no joint values (random availability tables), the plan
+    /// failed, or its trajectory could not be built.
+    pub executed: Vec<Option<Executed>>,
+}
+
+/// What executing a plan took: its trajectories' durations summed over the plan's covered
+/// stretches (each of at least 2 points, timed on its own).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Executed {
+    /// Seconds.
+    pub duration: f64,
+    /// Whether every trajectory verified on every sample.
+    pub verified: bool,
+}
+
+impl Executed {
+    /// A plan's executed stretches summed; `None` for no stretch.
+    fn of(outcomes: &[SmoothOutcome]) -> Option<Executed> {
+        if outcomes.is_empty() {
+            return None;
+        }
+        Some(Executed {
+            duration: outcomes.iter().map(|o| o.trajectory.duration()).sum(),
+            verified: outcomes.iter().all(|o| o.trajectory.summary().verified.ok),
+        })
+    }
 }
 
 /// A suite scenario's result.
@@ -171,7 +198,7 @@ pub fn run_scenario(scenario: &Scenario, settings: &RunSettings) -> Result<Scena
             points,
         } => {
             let n = if settings.quick { *quick_count } else { *count };
-            Outcome::Suite(run_suite(scenario, *seed, n, *points, false)?)
+            Outcome::Suite(run_suite(scenario, settings, *seed, n, *points, false)?)
         }
         PathSource::RandomAvailability {
             seed,
@@ -180,7 +207,7 @@ pub fn run_scenario(scenario: &Scenario, settings: &RunSettings) -> Result<Scena
             points,
         } => {
             let n = if settings.quick { *quick_count } else { *count };
-            Outcome::Suite(run_suite(scenario, *seed, n, *points, true)?)
+            Outcome::Suite(run_suite(scenario, settings, *seed, n, *points, true)?)
         }
     };
     Ok(ScenarioResult {
@@ -303,17 +330,26 @@ fn residual(scenario: &Scenario, path: &ToolPath, plan: &Plan) -> (f64, f64) {
     worst
 }
 
-fn run_suite(scenario: &Scenario, seed: u64, count: usize, points: usize, tables: bool) -> Result<SuiteResult> {
+fn run_suite(
+    scenario: &Scenario,
+    run: &RunSettings,
+    seed: u64,
+    count: usize,
+    points: usize,
+    tables: bool,
+) -> Result<SuiteResult> {
     let start = Instant::now();
     let options = StrategyOptions::default();
+    let mut smoothing = run.trajectory.clone();
+    smoothing.speed = scenario.timing.tool_speed;
     let entries: Vec<Result<SuiteEntry>> = (0..count as u64)
         .into_par_iter()
         .map(|k| {
             let s = seed.wrapping_add(k); // documented as seed + k; wraps at 2^64
-            let (availability, settings) = if tables {
+            let (availability, settings, path) = if tables {
                 let a = Availability::random_coverable(s, points, scenario.candidates, 3)?;
                 let st = PlanSettings::for_robot(&scenario.robot, scenario.limits, scenario.criterion, None)?;
-                (a, st)
+                (a, st, None)
             } else {
                 let path = random_path(
                     &scenario.robot,
@@ -326,22 +362,29 @@ fn run_suite(scenario: &Scenario, seed: u64, count: usize, points: usize, tables
                 let a = Availability::compute(&scenario.robot, &path, scenario.limits, scenario.candidates)?;
                 let dt = scenario.time_step(&path)?;
                 let st = PlanSettings::for_robot(&scenario.robot, scenario.limits, scenario.criterion, Some(dt))?;
-                (a, st)
+                (a, st, Some(path))
             };
-            let metrics = scenario
+            let (metrics, executed) = scenario
                 .strategies
                 .iter()
                 .map(|&kind| {
-                    let m = plan(&*kind.build(&options), &Problem::new(&availability, &settings))
-                        .map(|p| p.metrics)
-                        .map_err(|e| e.to_string());
-                    (kind, m)
+                    let planned = plan(&*kind.build(&options), &Problem::new(&availability, &settings));
+                    let executed = match (&planned, &path) {
+                        (Ok(p), Some(path)) if scenario.smoothing.enabled && availability.has_joints() => {
+                            smooth_stretches(scenario, path, p, &availability, &settings, &smoothing)
+                                .ok()
+                                .and_then(|o| Executed::of(&o))
+                        }
+                        _ => None,
+                    };
+                    ((kind, planned.map(|p| p.metrics).map_err(|e| e.to_string())), executed)
                 })
-                .collect();
+                .unzip();
             Ok(SuiteEntry {
                 seed: s,
                 uncoverable: availability.uncovered().iter().map(|r| r.len()).sum(),
                 metrics,
+                executed,
             })
         })
         .collect();

@@ -901,6 +901,7 @@ fn suite_section(w: &mut Writer, md: &mut String, suites: &[&ScenarioResult]) ->
         }
         let _ = writeln!(md, "{}", t.markdown());
         w.table(&format!("data/{}/comparison", sc.name), &t)?;
+        suite_executed(md, s, sc.strategies.len());
         let _ = writeln!(
             md,
             "Histograms: {}.\n",
@@ -919,12 +920,13 @@ fn suite_section(w: &mut Writer, md: &mut String, suites: &[&ScenarioResult]) ->
             header.push(format!("{} switches", k.name()));
             header.push(format!("{} uncovered", k.name()));
             header.push(format!("{} travel", k.name()));
+            header.push(format!("{} executed (s)", k.name()));
         }
         let hdr: Vec<&str> = header.iter().map(|h| h.as_str()).collect();
         let mut t = Table::new(&hdr);
         for e in &s.entries {
             let mut row = vec![int(e.seed as i64), int(e.uncoverable)];
-            for (_, m) in &e.metrics {
+            for (k, (_, m)) in e.metrics.iter().enumerate() {
                 match m {
                     Ok(m) => {
                         row.push(int(primary_count(m, sc.criterion)));
@@ -933,12 +935,49 @@ fn suite_section(w: &mut Writer, md: &mut String, suites: &[&ScenarioResult]) ->
                     }
                     Err(_) => row.extend([Cell::Missing, Cell::Missing, Cell::Missing]),
                 }
+                row.push(opt_num(e.executed.get(k).copied().flatten().map(|x| x.duration), 3));
             }
             t.push(row);
         }
         w.table(&format!("data/{}/paths", sc.name), &t)?;
     }
     Ok(())
+}
+
+/// The suite's executed durations: per strategy the mean over the paths where every strategy's
+/// plan was executed and covers every point (so that the means compare the same paths), and how
+/// many of its trajectories failed a check. Nothing when the suite ran without smoothing.
+fn suite_executed(md: &mut String, s: &super::run::SuiteResult, strategies: usize) {
+    let complete: Vec<&super::run::SuiteEntry> = s
+        .entries
+        .iter()
+        .filter(|e| {
+            e.executed.len() == strategies
+                && e.executed.iter().all(Option::is_some)
+                && e.metrics.iter().all(|(_, m)| m.as_ref().is_ok_and(|m| m.feasible))
+        })
+        .collect();
+    if complete.is_empty() {
+        return;
+    }
+    let mut t = Table::new(&["strategy", "mean executed (s)", "total executed (s)", "failing a check"]);
+    for k in 0..strategies {
+        let d: Vec<super::run::Executed> = complete.iter().filter_map(|e| e.executed[k]).collect();
+        let total: f64 = d.iter().map(|x| x.duration).sum();
+        t.push(vec![
+            text(complete[0].metrics[k].0.name()),
+            num(total / d.len() as f64, 3),
+            num(total, 3),
+            int(d.iter().filter(|x| !x.verified).count()),
+        ]);
+    }
+    let _ = writeln!(
+        md,
+        "Executed durations (the plans' time-optimal trajectories, stopping or blending at each \
+         reconfiguration), over the {} paths every strategy covers:\n\n{}",
+        complete.len(),
+        t.markdown()
+    );
 }
 
 fn timings(w: &mut Writer, survey: Option<&SurveyBundle>, results: &[ScenarioResult], env: &Environment) -> Result<()> {
