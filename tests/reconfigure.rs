@@ -4,8 +4,8 @@
 
 mod common;
 
-use ikpath::trajectory::reconfigure::{rest_to_rest_time, Motion};
-use ikpath::trajectory::{rest_to_rest_duration, RateLimits};
+use ikpath::trajectory::reconfigure::{rest_to_rest_time, state_to_state_duration, Motion};
+use ikpath::trajectory::{rest_to_rest_duration, stop_resume_time, RateLimits};
 use proptest::prelude::*;
 
 fn joints(range: f64) -> impl Strategy<Value = [f64; 6]> {
@@ -38,6 +38,32 @@ fn closed_form_equals_ruckig() {
                 "ruckig {} closed form {}",
                 m.duration(),
                 t
+            );
+            Ok(())
+        })
+        .unwrap();
+}
+
+/// The on-path stop model against Ruckig: a straight joint motion at joint velocity `qd` that
+/// brakes to rest covers `qd T / 2` in the braking time `T`, so the time-optimal motion from that
+/// state to rest `qd T / 2` further on takes exactly `T = stop_resume_time(qd)` (the braking adds
+/// `T / 2` over cruising, the re-acceleration as much). The target is put a millionth further on
+/// (exactly at the braking distance, Ruckig's profile search sits on a tangency and may fail), which
+/// lets the motion cruise a millionth of `T / 2` longer.
+#[test]
+fn stop_resume_time_is_ruckigs_braking_time() {
+    let mut runner = common::runner(1000);
+    let velocities = (rates(), proptest::array::uniform6(-1.0f64..1.0));
+    runner
+        .run(&velocities, |(limits, frac)| {
+            let qd: [f64; 6] = std::array::from_fn(|i| frac[i] * limits.velocity[i]);
+            let t = stop_resume_time(&limits, &qd);
+            let to: [f64; 6] = std::array::from_fn(|i| qd[i] * t / 2.0 * (1.0 + 1e-6));
+            let ruckig =
+                state_to_state_duration(&limits, &([0.0; 6], qd, [0.0; 6]), &(to, [0.0; 6], [0.0; 6])).unwrap();
+            prop_assert!(
+                ruckig >= t * (1.0 - 1e-9) && ruckig <= t * (1.0 + 1e-4),
+                "ruckig {ruckig} model {t}"
             );
             Ok(())
         })

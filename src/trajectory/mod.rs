@@ -76,7 +76,7 @@ use crate::timing;
 pub use blend::BlendSettings;
 pub use param::{ParamSettings, State, TimedPath, TrackingLimits};
 pub use path::{DeviationBound, JointPath};
-pub use reconfigure::{rest_to_rest_duration, Motion, RateLimits};
+pub use reconfigure::{rest_to_rest_duration, stop_resume_time, Motion, RateLimits};
 pub use sample::{Sample, SegmentId};
 pub use verify::{Check, Failure, Verified};
 

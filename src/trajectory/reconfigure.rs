@@ -253,6 +253,50 @@ impl RestToRest {
     }
 }
 
+/// Seconds a stop on the path adds: braking to rest from the joint velocity `qd` (rad/s) along the
+/// path and accelerating back to it afterwards, beyond crossing the same stretch at constant
+/// velocity. With [`rest_to_rest_duration`] it models what a stop-move-resume reconfiguration
+/// costs over tracking on at full speed: arriving at `from` with joint velocity `qd_old` and
+/// leaving `to` with `qd_new`, it adds `stop_resume_time(qd_old) / 2 + rest_to_rest_duration(from,
+/// to) + stop_resume_time(qd_new) / 2` seconds (braking, the joint motion, accelerating).
+///
+/// For one joint braking from `|w|` with the fastest profile of [`rest_to_rest_time`] (a jerk
+/// ramp, constant deceleration where the acceleration limit is reached, a jerk ramp back), the
+/// braking takes `T(w)` (`w/a + a/j`, or `2 sqrt(w/j)` when the acceleration limit is not reached;
+/// `w/a` without jerk) and covers `w T(w) / 2`, which at constant velocity takes `T(w) / 2`: it
+/// adds `T(w) / 2`; accelerating back adds as much. On a joint path whose tangent is constant
+/// over the braking distance (a straight joint path, or a short enough stop), all joints scale
+/// together and the slowest joint sets `T`, so the result is `max_i T_i(|qd_i|)`: exact there, and
+/// a model elsewhere (curvature changes the joint velocities during the stop). Half of it is the
+/// cost of a stop at one end (the braking before a reconfiguration, or the start from rest after).
+///
+/// # Complexity
+/// Constant: per joint a division or a square root; no allocation. Limits are not validated
+/// here (call [`RateLimits::validate`] once).
+///
+/// # Example
+/// ```
+/// use ikpath::trajectory::{reconfigure::stop_resume_time, RateLimits};
+/// let limits = RateLimits { velocity: [1.0; 6], acceleration: [2.0; 6], jerk: None };
+/// let mut qd = [0.0; 6];
+/// qd[1] = 0.5; // braking from 0.5 rad/s at 2 rad/s^2 takes 0.25 s and adds 0.125 s; twice that
+/// assert!((stop_resume_time(&limits, &qd) - 0.25).abs() < 1e-12);
+/// assert_eq!(stop_resume_time(&limits, &[0.0; 6]), 0.0);
+/// ```
+pub fn stop_resume_time(limits: &RateLimits, qd: &Joints) -> f64 {
+    (0..6)
+        .map(|i| {
+            let w = qd[i].abs();
+            let a = limits.acceleration[i];
+            match limits.jerk.map(|j| j[i]) {
+                None => w / a,
+                Some(j) if w * j >= a * a => w / a + a / j,
+                Some(j) => 2.0 * (w / j).sqrt(),
+            }
+        })
+        .fold(0.0, f64::max)
+}
+
 /// A joint state for [`state_to_state_duration`]: position (rad), velocity (rad/s), acceleration
 /// (rad/s^2).
 pub type JointState = (Joints, Joints, Joints);
