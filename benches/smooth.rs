@@ -27,7 +27,7 @@ use ikpath::smooth::problem::{SampleKind, WindowLimits, WindowProblem, WindowSam
 use ikpath::smooth::{solve_window, SmoothSettings};
 use ikpath::timing::Timing;
 use ikpath::trajectory::reconfigure::{Motion, RestToRest};
-use ikpath::trajectory::{self, rest_to_rest_duration, RateLimits, Settings, Trajectory};
+use ikpath::trajectory::{self, rest_to_rest_duration, stop_resume_time, RateLimits, Settings, Trajectory};
 
 /// The trajectory of the covered stretch of a plan (the whole path when it is feasible).
 fn covered_trajectory(
@@ -173,6 +173,10 @@ fn bench(cr: &mut Criterion) {
     let timer = RestToRest::new(&rates);
     g.bench_function("closed_form_precomputed", |b| {
         b.iter(|| std::hint::black_box(timer.duration(std::hint::black_box(&from), std::hint::black_box(&to))))
+    });
+    let qd = segments[0].state(0.5 * segments[0].duration()).qd;
+    g.bench_function("stop_resume_time", |b| {
+        b.iter(|| std::hint::black_box(stop_resume_time(&rates, std::hint::black_box(&qd))))
     });
     g.finish();
 
