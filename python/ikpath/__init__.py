@@ -1,0 +1,34 @@
+"""ikpath: choose, along a Cartesian tool path, which IK configuration a 6-axis arm uses at every
+point, prove the choice optimal, and time it into a trajectory.
+
+The functions are those of the Rust library, with numpy arrays in and out; see ``__init__.pyi``
+for every signature, shape and unit.
+"""
+
+from ikpath._ikpath import (
+    BRANCHES,
+    PRESETS,
+    Plan,
+    Robot,
+    __version__,
+    compare,
+    experiment,
+    fk,
+    ik,
+    plan,
+    read_path,
+)
+
+__all__ = [
+    "BRANCHES",
+    "PRESETS",
+    "Plan",
+    "Robot",
+    "__version__",
+    "compare",
+    "experiment",
+    "fk",
+    "ik",
+    "plan",
+    "read_path",
+]

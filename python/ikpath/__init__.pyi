@@ -1,0 +1,234 @@
+"""ikpath: optimal inverse-kinematics configuration selection along Cartesian paths for 6-axis arms.
+
+Conventions (the same as the Rust library and the ``ikpath`` command line):
+
+- SI units everywhere: metres and radians (seconds, rad/s, ... for rates and trajectories).
+- Base frame = DH frame 0; tool frame = DH frame 6, origin at the end-effector point.
+- A pose row is ``[x, y, z, roll, pitch, yaw]`` with ``R = Rz(yaw) @ Ry(pitch) @ Rx(roll)``; a
+  pose matrix is the homogeneous ``base_T_tool`` (last row ``[0, 0, 0, 1]``).
+- Joint values ``q_i = theta_i - offset_i``, wrapped to ``(-pi, pi]``.
+- The eight IK branches have stable labels, :data:`BRANCHES`: ``1``..``4`` front-above,
+  front-below, rear-above, rear-below (the paper's configurations), ``1f``..``4f`` their wrist
+  flips ``(q4 + pi, -q5, q6 + pi)``.
+- Points are 1-based and runs inclusive ``[first, last]`` in every dict (blocks, switches,
+  uncovered runs); array rows are 0-based as usual in numpy.
+- Limit sets: ``"table1"`` (the robot's own limits; alias ``"robot"``), ``"survey"`` (the paper's
+  Section 3.2.1 set: q1, q4, q6 in [-pi, pi], |q2|, |q3|, |q5| <= 5 pi / 6) or ``"none"``.
+- Candidate sets: ``4`` (the paper's four configurations) or ``8`` (all branches with their
+  2 pi copies inside the limits).
+
+Arrays: every array argument is read as float64. A C- or Fortran-ordered or strided float64
+array is read in place (no copy); float32, float16 and integer arrays, and nested lists, are
+converted to float64; boolean, complex, string and object arrays are refused with a ValueError.
+
+Errors: bad input (a NaN, a wrong shape or dtype, an unknown name, a malformed file) raises
+``ValueError`` with the one-line message the command line prints for it, naming the argument and
+row (``poses[3]: pose.position[0] is not finite (NaN)``). An uncoverable path is not an error: the
+plan says so (``feasible``, ``metrics["uncovered"]``). A ``RuntimeError`` starting with
+``ikpath: internal error`` is a bug of ikpath (a Rust panic stopped at the boundary).
+
+Batch calls (``ik``, ``fk``, ``plan``, ``compare``, ``smooth``) release the GIL while they compute.
+"""
+
+import os
+from typing import Any, Literal, Optional, Sequence, Tuple, Union
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: str
+
+BRANCHES: list[str]
+"""The eight branch labels in slot order: ``['1', '2', '3', '4', '1f', '2f', '3f', '4f']``.
+Axis 1 of :func:`ik`'s answer follows this order."""
+
+PRESETS: list[str]
+"""The built-in robot names accepted by :class:`Robot` (``'akb-irv1'``, ...)."""
+
+LimitSetName = Literal["none", "survey", "table1", "robot"]
+StrategyName = Literal["paper", "exact", "fixed", "nearest"]
+CriterionName = Literal["label", "reconfiguration"]
+PathLike = Union[str, "os.PathLike[str]"]
+ArrayLike = npt.ArrayLike
+RobotLike = Union["Robot", PathLike]
+"""Every ``robot`` argument takes a :class:`Robot`, or a preset name or robot file as
+:class:`Robot` does."""
+PosesLike = Union[ArrayLike, PathLike]
+"""A path: ``(N, 6)`` pose rows or ``(N, 4, 4)`` pose matrices (N >= 2), or a path file name
+(CSV ``x,y,z,roll,pitch,yaw`` with a header line, or ``.json``) read exactly as the command line's
+``--path FILE`` reads it (with the file's name and tool-axis declaration)."""
+
+class Robot:
+    """An immutable 6-axis robot of the supported class (the paper's AKB-IRV1 and arms of its
+    geometry), validated on construction.
+
+    ``Robot(name_or_file)`` takes a preset name (:data:`PRESETS`) or a robot file, exactly as the
+    command line's ``--robot``. Raises ``ValueError`` naming the file, line or field for an unknown
+    preset or a bad file.
+    """
+
+    def __init__(self, name_or_file: PathLike) -> None: ...
+    @property
+    def name(self) -> str:
+        """The robot's name."""
+    @property
+    def source(self) -> str:
+        """Where its numbers come from."""
+    @property
+    def dh(self) -> npt.NDArray[np.float64]:
+        """Standard (Spong) DH rows ``A_i = Rz(theta_i) Tz(d_i) Tx(a_i) Rx(alpha_i)``, shape (6, 4):
+        columns ``a`` (m), ``alpha`` (rad), ``d`` (m), ``offset`` (rad)."""
+    @property
+    def limits(self) -> npt.NDArray[np.float64]:
+        """The robot's own joint limits (limit set ``"table1"``), shape (6, 2): ``[min, max]`` per
+        joint, radians, inclusive."""
+    def limits_for(self, limits: LimitSetName) -> npt.NDArray[np.float64]:
+        """The limits a limit set selects, shape (6, 2), radians (``-inf``/``inf`` where unbounded)."""
+    @property
+    def max_velocity(self) -> Optional[npt.NDArray[np.float64]]:
+        """Joint velocity limits (magnitudes), rad/s, shape (6,); None if the robot gives none."""
+    @property
+    def max_acceleration(self) -> Optional[npt.NDArray[np.float64]]:
+        """Joint acceleration limits, rad/s^2, shape (6,); None if the robot gives none."""
+    @property
+    def max_jerk(self) -> Optional[npt.NDArray[np.float64]]:
+        """Joint jerk limits, rad/s^3, shape (6,); None if the robot gives none."""
+
+def ik(robot: RobotLike, poses: ArrayLike, limits: LimitSetName = "none") -> npt.NDArray[np.float64]:
+    """All eight IK branches of every pose.
+
+    ``poses``: shape ``(N, 6)`` rows ``[x, y, z, roll, pitch, yaw]`` or ``(N, 4, 4)`` matrices
+    (a rotation block that is not a rotation matrix is refused).
+
+    Returns shape ``(N, 8, 6)`` float64: ``out[i, b]`` is the joint vector (radians, wrapped to
+    ``(-pi, pi]``) of branch ``BRANCHES[b]`` at pose ``i``, or a row of NaN where that branch has no
+    solution inside the limit set (``"none"``: where the pose is out of its reach). Every
+    non-NaN row reproduces its pose under :func:`fk` to 1e-9. The same numbers as
+    ``ikpath ik --pose ... --limits L --json`` (its ``q`` where ``within_limits``).
+    """
+
+def fk(robot: RobotLike, q: ArrayLike) -> npt.NDArray[np.float64]:
+    """Forward kinematics of every joint vector: ``q`` shape ``(N, 6)`` radians -> shape
+    ``(N, 4, 4)`` float64 homogeneous matrices ``base_T_tool`` (metres). The same numbers as
+    ``ikpath fk --joints ... --json`` (its ``matrix``)."""
+
+def experiment(number: int, points: int = 1000) -> npt.NDArray[np.float64]:
+    """The paper's Experiment ``number`` (1-4) sampled at ``points`` points (>= 2, both ends
+    included): shape ``(points, 6)`` rows ``[x, y, z, roll, pitch, yaw]``, the very numbers the
+    library samples, so ``plan(robot, experiment(3, 200))`` plans the path
+    ``ikpath plan --experiment 3 --points 200`` plans."""
+
+def read_path(file: PathLike) -> npt.NDArray[np.float64]:
+    """A path file (CSV ``x,y,z,roll,pitch,yaw`` with a header line, or ``.json``) as shape
+    ``(N, 6)`` rows. Roll, pitch, yaw are recomputed from the parsed rotation (equal to the
+    file's to rounding); pass the file name itself to :func:`plan`, :func:`compare` or
+    :func:`smooth` to plan exactly what the command line plans."""
+
+class Plan:
+    """A strategy's plan of a path (returned by :func:`plan`): per point the chosen branch and
+    joint vector, the metrics every strategy is judged by, and, for the exact planner, its
+    certificate of optimality. Immutable; every property returns a new object."""
+
+    @property
+    def strategy(self) -> str:
+        """The strategy's name (``"exact"``, ``"paper"``, ...)."""
+    def __len__(self) -> int:
+        """Number of points."""
+    @property
+    def labels(self) -> list[Optional[str]]:
+        """Per point the chosen branch label; None where the point is uncovered."""
+    @property
+    def joints(self) -> npt.NDArray[np.float64]:
+        """Per point the chosen joint vector, shape (N, 6), radians; NaN rows where uncovered."""
+    @property
+    def tool_angles(self) -> npt.NDArray[np.float64]:
+        """Per point the rotation about the tool z axis (radians) the joints realise on top of the
+        path's pose: 0 unless the tool axis is free; NaN where uncovered. Shape (N,)."""
+    @property
+    def feasible(self) -> bool:
+        """Whether every point is covered."""
+    @property
+    def metrics(self) -> dict[str, Any]:
+        """The plan's metrics, the fields of ``ikpath plan --json``: ``feasible`` (bool),
+        ``uncovered`` (list of ``[first, last]`` runs), ``label_switches`` (int), ``jumps`` (int or
+        None), ``reconfigurations`` (int: label switches plus joint jumps the velocity limits
+        cannot make in one nominal time step; None without joint values), ``joint_travel``
+        (weighted, radians; None without joint values), ``blocks``, ``switches``."""
+    @property
+    def blocks(self) -> list[dict[str, Any]]:
+        """The blocks: maximal runs of covered points with one label,
+        ``{"label": str, "first": int, "last": int}`` (1-based, inclusive)."""
+    @property
+    def switches(self) -> list[dict[str, Any]]:
+        """The label switches, ``{"at": int, "from": str, "to": str}``; ``at`` is the first
+        (1-based) point of the new block."""
+    @property
+    def certificate(self) -> Optional[dict[str, Any]]:
+        """The exact planner's certificate: ``status`` (``"optimal"`` or ``"infeasible"`` with
+        ``uncovered`` runs), ``cost`` ``{"primary", "secondary"}`` (the proven optimum: primary =
+        the criterion's count, secondary = joint travel) and ``stretches`` (per covered stretch
+        its ``run`` and optimal ``cost``). None for every other strategy."""
+    @property
+    def options(self) -> dict[str, Any]:
+        """The options the plan was made with (strategy, criterion, limits, candidates, timing,
+        weights, strategy_options, tool_axis)."""
+
+def plan(
+    robot: RobotLike,
+    poses: PosesLike,
+    strategy: StrategyName = "exact",
+    criterion: CriterionName = "reconfiguration",
+    limits: LimitSetName = "survey",
+    candidates: Literal[4, 8] = 8,
+    *,
+    fixed: str = "1",
+    home: Optional[Sequence[float]] = None,
+    weights: Optional[Sequence[float]] = None,
+    tool_speed: Optional[float] = None,
+    duration: Optional[float] = None,
+    tool_axis_step_deg: Optional[float] = None,
+    tool_axis_range_deg: Optional[Tuple[float, float]] = None,
+) -> Plan:
+    """Plans a path: per point one available candidate, chosen by ``strategy``.
+
+    - ``strategy``: ``"exact"`` (the exact planner: provably minimises the criterion's count,
+      then weighted joint travel, over the candidate set), ``"paper"`` (the paper's pair-priority
+      rule), ``"fixed"`` (one label for the whole path, ``fixed``), ``"nearest"`` (greedy nearest
+      in joint space from ``home``, radians, default zeros).
+    - ``criterion``: ``"reconfiguration"`` (label switches or joint jumps beyond what the velocity
+      limits allow in one nominal time step) or ``"label"`` (label switches only).
+    - ``limits``, ``candidates``: the limit set and candidate set (module docs).
+    - ``weights``: per-joint weights of joint travel (default all 1).
+    - ``tool_speed`` (m/s, default 0.1) or ``duration`` (s): the nominal timing that sets the
+      continuity bound of the reconfiguration criterion.
+    - ``tool_axis_step_deg`` (and optionally ``tool_axis_range_deg``, degrees): declare the
+      rotation about the tool z axis free and sample it at this step (a path file's own
+      declaration is used when not given).
+
+    The same plan as ``ikpath plan --strategy S --criterion C --limits L --candidates K --json``
+    on the same path. Raises ValueError for bad input; an uncoverable path gives an infeasible
+    plan, not an error.
+    """
+
+def compare(
+    robot: RobotLike,
+    poses: PosesLike,
+    strategies: Sequence[StrategyName] = ("paper", "exact", "fixed", "nearest"),
+    criterion: CriterionName = "reconfiguration",
+    limits: LimitSetName = "survey",
+    candidates: Literal[4, 8] = 8,
+    *,
+    fixed: str = "1",
+    home: Optional[Sequence[float]] = None,
+    weights: Optional[Sequence[float]] = None,
+    tool_speed: Optional[float] = None,
+    duration: Optional[float] = None,
+    tool_axis_step_deg: Optional[float] = None,
+    tool_axis_range_deg: Optional[Tuple[float, float]] = None,
+) -> list[dict[str, Any]]:
+    """Plans a path with each strategy (the options of :func:`plan`) and tabulates the plans: one
+    dict per strategy, in the order given, ready for ``pandas.DataFrame``:
+    ``strategy``, ``feasible``, ``uncovered_points``, ``label_switches``, ``reconfigurations``,
+    ``joint_travel`` (None where unknown) and ``best``: the metrics (``"uncovered_points"``,
+    ``"label_switches"``, ``"reconfigurations"``, ``"joint_travel"``) for which this strategy is
+    among the best (lowest; compared among the plans covering the most points)."""

@@ -1,0 +1,102 @@
+//! `ikpath.Robot`: an immutable robot (DH rows, limits, rates) from a preset name or a robot file,
+//! as the command line's `--robot` takes it.
+
+use std::path::Path;
+
+use numpy::ndarray::Array2;
+use numpy::{PyArray1, PyArray2};
+use pyo3::prelude::*;
+
+use ikpath::robot::JointLimit;
+use ikpath::Robot;
+
+use crate::boundary::{guard, input_error, value_error};
+use crate::options::limit_set;
+
+/// Loads a robot the way `--robot` does ([`Robot::load`]).
+pub fn load(name_or_file: &Path) -> PyResult<Robot> {
+    let name = name_or_file
+        .to_str()
+        .ok_or_else(|| input_error("robot", format!("{} is not valid UTF-8", name_or_file.display())))?;
+    Robot::load(name).map_err(value_error)
+}
+
+fn limits_array<'py>(py: Python<'py>, limits: &[JointLimit; 6]) -> Bound<'py, PyArray2<f64>> {
+    let a = Array2::from_shape_fn((6, 2), |(i, k)| if k == 0 { limits[i].min } else { limits[i].max });
+    PyArray2::from_owned_array(py, a)
+}
+
+fn rates_array<'py>(py: Python<'py>, rates: Option<&[f64; 6]>) -> Option<Bound<'py, PyArray1<f64>>> {
+    rates.map(|r| PyArray1::from_slice(py, r))
+}
+
+/// A 6-axis robot of the supported class: immutable, validated, cheap to pass around.
+#[pyclass(frozen, module = "ikpath", name = "Robot")]
+pub struct PyRobot {
+    pub robot: Robot,
+}
+
+#[pymethods]
+impl PyRobot {
+    #[new]
+    fn new(name_or_file: std::path::PathBuf) -> PyResult<Self> {
+        guard(|| Ok(PyRobot { robot: load(&name_or_file)? }))
+    }
+
+    /// The robot's name.
+    #[getter]
+    fn name(&self) -> &str {
+        self.robot.name()
+    }
+
+    /// Where its numbers come from.
+    #[getter]
+    fn source(&self) -> &str {
+        self.robot.source()
+    }
+
+    /// The DH rows, shape (6, 4): columns a (m), alpha (rad), d (m), offset (rad).
+    #[getter]
+    fn dh<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        let dh = self.robot.dh();
+        let a = Array2::from_shape_fn((6, 4), |(i, k)| [dh[i].a, dh[i].alpha, dh[i].d, dh[i].offset][k]);
+        PyArray2::from_owned_array(py, a)
+    }
+
+    /// The robot's own joint limits (the limit set "table1"), shape (6, 2): min, max, radians.
+    #[getter]
+    fn limits<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        limits_array(py, self.robot.limits())
+    }
+
+    /// The limits a limit set selects, shape (6, 2), radians (+-inf where unbounded).
+    fn limits_for<'py>(&self, py: Python<'py>, limits: &str) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        guard(|| Ok(limits_array(py, &self.robot.limits_for(limit_set(limits)?))))
+    }
+
+    /// Joint velocity limits, rad/s, shape (6,); None where the robot gives none.
+    #[getter]
+    fn max_velocity<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
+        rates_array(py, self.robot.max_velocity())
+    }
+
+    /// Joint acceleration limits, rad/s^2, shape (6,); None where the robot gives none.
+    #[getter]
+    fn max_acceleration<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
+        rates_array(py, self.robot.max_acceleration())
+    }
+
+    /// Joint jerk limits, rad/s^3, shape (6,); None where the robot gives none.
+    #[getter]
+    fn max_jerk<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
+        rates_array(py, self.robot.max_jerk())
+    }
+
+    fn __repr__(&self) -> String {
+        format!("ikpath.Robot('{}')", self.robot.name())
+    }
+
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        other.cast::<PyRobot>().is_ok_and(|o| o.get().robot == self.robot)
+    }
+}
