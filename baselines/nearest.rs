@@ -1,7 +1,7 @@
 //! The `nearest` baseline: greedy nearest candidate in joint space.
 
 use crate::candidates::Candidate;
-use crate::error::{Error, Result};
+use crate::error::{check_finite, Error, Result};
 use crate::plan::{Problem, Strategy};
 use crate::robot::Joints;
 
@@ -38,9 +38,12 @@ impl Strategy for Nearest {
     }
 
     /// # Errors
-    /// [`Error::InvalidSetting`] when the availability has no joint values (published availability
-    /// such as the paper's Table 5): nearness in joint space needs them.
+    /// [`Error::NonFinite`] (naming `home`) for a NaN or infinite home joint value (every distance
+    /// from it would be NaN, and the first choice arbitrary); [`Error::InvalidSetting`] when the
+    /// availability has no joint values (published availability such as the paper's Table 5):
+    /// nearness in joint space needs them.
     fn choose(&self, problem: &Problem<'_>) -> Result<Vec<Option<usize>>> {
+        check_finite("home", &self.home)?;
         let a = problem.availability;
         let s = problem.settings;
         if !a.has_joints() {

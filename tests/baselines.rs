@@ -259,6 +259,27 @@ fn nearest_needs_joint_values() {
     }
 }
 
+/// A non-finite home is refused, naming the joint: with it every distance would be NaN and the
+/// first choice arbitrary.
+#[test]
+fn nearest_refuses_a_non_finite_home() {
+    let c = Candidate {
+        branch: b("1"),
+        q: Some([0.0; 6]),
+        tool_angle: 0.0,
+    };
+    let a = Availability::new(CandidateSet::Paper4, vec![vec![c], vec![c]]).unwrap();
+    for bad in [f64::NAN, f64::INFINITY] {
+        let mut home = [0.0; 6];
+        home[2] = bad;
+        let e = plan(&Nearest { home }, &Problem::new(&a, &PlanSettings::default())).unwrap_err();
+        match e {
+            Error::NonFinite { what, index, .. } => assert_eq!((what.as_str(), index), ("home", 2)),
+            other => panic!("{other:?}"),
+        }
+    }
+}
+
 /// Within a label, 2pi copies: least travel from the previous choice, first at the start.
 #[test]
 fn copies_pick_least_travel() {

@@ -177,12 +177,13 @@ pub fn row_error(what: &str, i: usize, e: ikpath::Error) -> PyErr {
 /// A value the library serialises (metrics, certificates, summaries) as plain Python data:
 /// objects as dicts, arrays as lists, integers as int, null as None.
 pub fn to_python<'py>(py: Python<'py>, value: &impl serde::Serialize) -> PyResult<Bound<'py, PyAny>> {
-    let v = serde_json::to_value(value)
-        .map_err(|e| value_error(ikpath::Error::InvalidSetting {
+    let v = serde_json::to_value(value).map_err(|e| {
+        value_error(ikpath::Error::InvalidSetting {
             field: "output".into(),
             value: "a library value".into(),
             reason: format!("not serialisable: {e}"),
-        }))?;
+        })
+    })?;
     json_to_python(py, &v)
 }
 

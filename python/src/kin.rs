@@ -14,7 +14,12 @@ use crate::options::{limit_set, RobotArg};
 /// Per pose, all eight branches in [`ikpath::Branch::ALL`] order into `out` (48 numbers per
 /// pose): a branch's joint vector where it has a solution inside `set`, NaN elsewhere. The first
 /// failing pose stops the batch with its index.
-fn solve_batch(robot: &Robot, poses: &PoseView<'_>, set: LimitSet, out: &mut [f64]) -> Result<(), (usize, ikpath::Error)> {
+fn solve_batch(
+    robot: &Robot,
+    poses: &PoseView<'_>,
+    set: LimitSet,
+    out: &mut [f64],
+) -> Result<(), (usize, ikpath::Error)> {
     for (i, block) in out.chunks_exact_mut(48).enumerate() {
         let pose = poses.pose(i).map_err(|e| (i, e))?;
         let solutions = ikpath::ik(robot, &pose).map_err(|e| (i, e))?;
@@ -59,7 +64,11 @@ pub fn ik<'py>(
 
 /// FK of every joint vector: `(N, 6)` -> `(N, 4, 4)` float64 homogeneous matrices `base_T_tool`.
 #[pyfunction]
-pub fn fk<'py>(py: Python<'py>, robot: &Bound<'py, PyAny>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray3<f64>>> {
+pub fn fk<'py>(
+    py: Python<'py>,
+    robot: &Bound<'py, PyAny>,
+    q: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, PyArray3<f64>>> {
     guard(|| {
         let robot = RobotArg::from_py(robot)?;
         let array = float64_array("q", q)?;

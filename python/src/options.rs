@@ -76,7 +76,7 @@ pub enum RobotArg<'py> {
     /// A `Robot` object.
     Object(Bound<'py, PyRobot>),
     /// Loaded from a name or file.
-    Loaded(Robot),
+    Loaded(Box<Robot>),
 }
 
 impl<'py> RobotArg<'py> {
@@ -90,7 +90,7 @@ impl<'py> RobotArg<'py> {
                 "robot: expected an ikpath.Robot, a preset name or a robot file path",
             )
         })?;
-        Ok(RobotArg::Loaded(crate::robot::load(&name)?))
+        Ok(RobotArg::Loaded(Box::new(crate::robot::load(&name)?)))
     }
 
     /// The robot.
@@ -127,10 +127,10 @@ impl PlanArgs<'_> {
         let tool_axis = match (self.tool_axis_step_deg, self.tool_axis_range_deg) {
             (None, None) => None,
             (Some(step_deg), range_deg) => Some(ToolAxis { step_deg, range_deg }),
-            (None, Some(_)) => {
+            (None, Some([lo, hi])) => {
                 return Err(value_error(Error::InvalidSetting {
                     field: "tool_axis_range_deg".into(),
-                    value: format!("{:?}", self.tool_axis_range_deg),
+                    value: format!("({lo}, {hi})"),
                     reason: "a range needs tool_axis_step_deg (the sampling step)".into(),
                 }))
             }

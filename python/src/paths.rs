@@ -8,9 +8,10 @@ use numpy::PyArray2;
 use pyo3::prelude::*;
 
 use ikpath::path::{experiments, io, ToolPath};
+use ikpath::Robot;
 
 use crate::boundary::{guard, value_error};
-use crate::convert::{float64_array, PoseView};
+use crate::convert::{float64_array, row_error, PoseView};
 use crate::options::count;
 
 /// The paper's Experiment `number` (1-4) at `points` points: `(points, 6)` rows
@@ -24,7 +25,7 @@ pub fn experiment<'py>(py: Python<'py>, number: i64, points: i64) -> PyResult<Bo
             value_error(ikpath::Error::InvalidSetting {
                 field: "experiment".into(),
                 value: number.to_string(),
-                reason: format!("the paper's experiments are numbered {:?}", experiments::NUMBERS),
+                reason: "the paper's experiments are numbered 1 to 4".into(),
             })
         })?;
         let n = count("points", points)?;
@@ -67,12 +68,20 @@ pub fn rows_of<'py>(py: Python<'py>, path: &ToolPath) -> Bound<'py, PyArray2<f64
 
 /// The path argument: a file name (`str` or `os.PathLike`, read as `--path FILE` reads it, with
 /// its name and tool-axis declaration) or a pose array (`(N, 6)` or `(N, 4, 4)`, named `poses`).
-pub fn tool_path(obj: &Bound<'_, PyAny>) -> PyResult<ToolPath> {
+/// A matrix whose 3x3 block is not a rotation is refused here, naming its row, by the check IK
+/// makes on every pose (planning would meet it without the row).
+pub fn tool_path(robot: &Robot, obj: &Bound<'_, PyAny>) -> PyResult<ToolPath> {
     if obj.is_instance_of::<pyo3::types::PyString>() || obj.hasattr("__fspath__")? {
         let file: PathBuf = obj.extract()?;
         return io::read(&file).map_err(value_error);
     }
     let array = float64_array("poses", obj)?;
-    let poses = PoseView::new("poses", &array)?.poses("poses")?;
+    let view = PoseView::new("poses", &array)?;
+    let poses = view.poses("poses")?;
+    if matches!(view, PoseView::Matrix(_)) {
+        for (i, pose) in poses.iter().enumerate() {
+            ikpath::ik(robot, pose).map_err(|e| row_error("poses", i, e))?;
+        }
+    }
     ToolPath::new("poses", poses).map_err(value_error)
 }

@@ -118,7 +118,8 @@ impl PyPlan {
 
 /// Plans `path` with `options` without the interpreter lock.
 pub fn plan_detached(py: Python<'_>, robot: &Robot, path: &ToolPath, options: &PlanOptions) -> PyResult<Plan> {
-    py.detach(|| ikpath::plan_path(robot, path, options)).map_err(value_error)
+    py.detach(|| ikpath::plan_path(robot, path, options))
+        .map_err(value_error)
 }
 
 /// Plans a path: `ikpath plan` with every option as a keyword.
@@ -160,7 +161,7 @@ pub fn plan(
             tool_axis_range_deg,
         };
         let options = args.options(strategy)?;
-        let path = tool_path(poses)?;
+        let path = tool_path(robot.get(), poses)?;
         let plan = plan_detached(py, robot.get(), &path, &options)?;
         Ok(PyPlan {
             plan,
@@ -211,7 +212,7 @@ pub fn compare<'py>(
             tool_axis_range_deg,
         };
         let options: Vec<PlanOptions> = strategies.iter().map(|s| args.options(s)).collect::<PyResult<_>>()?;
-        let path = tool_path(poses)?;
+        let path = tool_path(robot.get(), poses)?;
         let plans: Vec<Plan> = options
             .iter()
             .map(|o| plan_detached(py, robot.get(), &path, o))

@@ -40,7 +40,11 @@ pub struct PyRobot {
 impl PyRobot {
     #[new]
     fn new(name_or_file: std::path::PathBuf) -> PyResult<Self> {
-        guard(|| Ok(PyRobot { robot: load(&name_or_file)? }))
+        guard(|| {
+            Ok(PyRobot {
+                robot: load(&name_or_file)?,
+            })
+        })
     }
 
     /// The robot's name.
