@@ -5,6 +5,7 @@
 // strategies implement the library's `Strategy` trait, so they compile as a module of the library.
 #[path = "../baselines/mod.rs"]
 pub mod baselines;
+pub mod builtin;
 pub mod candidates;
 pub mod error;
 pub mod fsio;
@@ -12,6 +13,7 @@ pub mod kinematics;
 pub mod limits;
 pub mod path;
 pub mod plan;
+#[cfg(feature = "report")]
 pub mod report;
 pub mod robot;
 pub mod smooth;
