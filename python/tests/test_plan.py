@@ -17,9 +17,18 @@ METRIC_FIELDS = ["feasible", "uncovered", "label_switches", "jumps", "reconfigur
                  "blocks", "switches"]
 
 
-def cli_plan(cli, source, strategy, criterion, limits, candidates):
-    return cli.json("plan", *source, "--strategy", strategy, "--criterion", criterion, "--limits", limits,
-                    "--candidates", str(candidates))
+def cli_plan(cli, source, strategy, criterion, limits, candidates, out=None):
+    """`ikpath plan ... --json`, with the plan CSV (`--out`) read back as labels and joints."""
+    extra = ["--out", out] if out is not None else []
+    doc = cli.json("plan", *source, "--strategy", strategy, "--criterion", criterion, "--limits", limits,
+                   "--candidates", str(candidates), *extra)
+    if out is not None:
+        lines = out.read_text().splitlines()
+        assert lines[0].split(",")[:8] == ["point", "label", "q1", "q2", "q3", "q4", "q5", "q6"]
+        cells = [line.split(",") for line in lines[1:]]
+        doc["csv_labels"] = [c[1] or None for c in cells]
+        doc["csv_joints"] = np.array([[float(v) if v else np.nan for v in c[2:8]] for c in cells])
+    return doc
 
 
 def assert_same_plan(plan, out):
@@ -30,15 +39,24 @@ def assert_same_plan(plan, out):
     assert plan.feasible == out["feasible"]
     assert plan.blocks == out["blocks"]
     assert plan.switches == out["switches"]
+    if plan.certificate is None:
+        assert out["certified_cost"] is None
+    else:
+        cost = plan.certificate["cost"]
+        assert out["certified_cost"] == {"primary": cost["primary"], "joint_travel": cost["secondary"]}
+    if "csv_joints" in out:
+        assert plan.labels == out["csv_labels"]
+        np.testing.assert_array_equal(plan.joints, out["csv_joints"])
 
 
 @pytest.mark.parametrize("number", [1, 2, 3, 4])
 @pytest.mark.parametrize("limits,candidates", [("survey", 8), ("survey", 4), ("table1", 8)])
-def test_experiments_equal_cli(cli, number, limits, candidates):
+def test_experiments_equal_cli(cli, tmp_path, number, limits, candidates):
     poses = ikpath.experiment(number, 120)
     for strategy, criterion in itertools.product(STRATEGIES, ["label", "reconfiguration"]):
         p = ikpath.plan(ROBOT, poses, strategy, criterion, limits, candidates)
-        out = cli_plan(cli, ["--experiment", number, "--points", 120], strategy, criterion, limits, candidates)
+        out = cli_plan(cli, ["--experiment", number, "--points", 120], strategy, criterion, limits, candidates,
+                       out=tmp_path / "plan.csv")
         assert_same_plan(p, out)
 
 
@@ -56,7 +74,7 @@ def test_random_paths_equal_cli(cli, rng, tmp_path, case):
         rng.random()
     rows, f = random_path_file(rng, tmp_path)
     for strategy, limits in itertools.product(STRATEGIES, ["survey", "none"]):
-        out = cli_plan(cli, ["--path", f], strategy, "reconfiguration", limits, 8)
+        out = cli_plan(cli, ["--path", f], strategy, "reconfiguration", limits, 8, out=tmp_path / "plan.csv")
         from_rows = ikpath.plan(ROBOT, rows, strategy, "reconfiguration", limits, 8)
         from_file = ikpath.plan(ROBOT, f, strategy, "reconfiguration", limits, 8)
         assert_same_plan(from_rows, out)
