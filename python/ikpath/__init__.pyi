@@ -31,10 +31,24 @@ Batch calls (``ik``, ``fk``, ``plan``, ``compare``, ``smooth``) release the GIL 
 """
 
 import os
-from typing import Any, Literal, Optional, Sequence, Tuple, Union
+from typing import Any, Literal, Optional, Sequence, Tuple, Union, final
 
 import numpy as np
 import numpy.typing as npt
+
+__all__ = [
+    "BRANCHES",
+    "PRESETS",
+    "Plan",
+    "Robot",
+    "__version__",
+    "compare",
+    "experiment",
+    "fk",
+    "ik",
+    "plan",
+    "read_path",
+]
 
 __version__: str
 
@@ -45,19 +59,20 @@ Axis 1 of :func:`ik`'s answer follows this order."""
 PRESETS: list[str]
 """The built-in robot names accepted by :class:`Robot` (``'akb-irv1'``, ...)."""
 
-LimitSetName = Literal["none", "survey", "table1", "robot"]
-StrategyName = Literal["paper", "exact", "fixed", "nearest"]
-CriterionName = Literal["label", "reconfiguration"]
-PathLike = Union[str, "os.PathLike[str]"]
-ArrayLike = npt.ArrayLike
-RobotLike = Union["Robot", PathLike]
+_LimitSetName = Literal["none", "survey", "table1", "robot"]
+_StrategyName = Literal["paper", "exact", "fixed", "nearest"]
+_CriterionName = Literal["label", "reconfiguration"]
+_PathLike = Union[str, "os.PathLike[str]"]
+_ArrayLike = npt.ArrayLike
+_RobotLike = Union["Robot", _PathLike]
 """Every ``robot`` argument takes a :class:`Robot`, or a preset name or robot file as
 :class:`Robot` does."""
-PosesLike = Union[ArrayLike, PathLike]
+_PosesLike = Union[_ArrayLike, _PathLike]
 """A path: ``(N, 6)`` pose rows or ``(N, 4, 4)`` pose matrices (N >= 2), or a path file name
 (CSV ``x,y,z,roll,pitch,yaw`` with a header line, or ``.json``) read exactly as the command line's
 ``--path FILE`` reads it (with the file's name and tool-axis declaration)."""
 
+@final
 class Robot:
     """An immutable 6-axis robot of the supported class (the paper's AKB-IRV1 and arms of its
     geometry), validated on construction.
@@ -67,7 +82,7 @@ class Robot:
     preset or a bad file.
     """
 
-    def __init__(self, name_or_file: PathLike) -> None: ...
+    def __new__(cls, name_or_file: _PathLike) -> "Robot": ...
     @property
     def name(self) -> str:
         """The robot's name."""
@@ -82,7 +97,7 @@ class Robot:
     def limits(self) -> npt.NDArray[np.float64]:
         """The robot's own joint limits (limit set ``"table1"``), shape (6, 2): ``[min, max]`` per
         joint, radians, inclusive."""
-    def limits_for(self, limits: LimitSetName) -> npt.NDArray[np.float64]:
+    def limits_for(self, limits: _LimitSetName) -> npt.NDArray[np.float64]:
         """The limits a limit set selects, shape (6, 2), radians (``-inf``/``inf`` where unbounded)."""
     @property
     def max_velocity(self) -> Optional[npt.NDArray[np.float64]]:
@@ -94,7 +109,7 @@ class Robot:
     def max_jerk(self) -> Optional[npt.NDArray[np.float64]]:
         """Joint jerk limits, rad/s^3, shape (6,); None if the robot gives none."""
 
-def ik(robot: RobotLike, poses: ArrayLike, limits: LimitSetName = "none") -> npt.NDArray[np.float64]:
+def ik(robot: _RobotLike, poses: _ArrayLike, limits: _LimitSetName = "none") -> npt.NDArray[np.float64]:
     """All eight IK branches of every pose.
 
     ``poses``: shape ``(N, 6)`` rows ``[x, y, z, roll, pitch, yaw]`` or ``(N, 4, 4)`` matrices
@@ -107,7 +122,7 @@ def ik(robot: RobotLike, poses: ArrayLike, limits: LimitSetName = "none") -> npt
     ``ikpath ik --pose ... --limits L --json`` (its ``q`` where ``within_limits``).
     """
 
-def fk(robot: RobotLike, q: ArrayLike) -> npt.NDArray[np.float64]:
+def fk(robot: _RobotLike, q: _ArrayLike) -> npt.NDArray[np.float64]:
     """Forward kinematics of every joint vector: ``q`` shape ``(N, 6)`` radians -> shape
     ``(N, 4, 4)`` float64 homogeneous matrices ``base_T_tool`` (metres). The same numbers as
     ``ikpath fk --joints ... --json`` (its ``matrix``)."""
@@ -118,12 +133,13 @@ def experiment(number: int, points: int = 1000) -> npt.NDArray[np.float64]:
     library samples, so ``plan(robot, experiment(3, 200))`` plans the path
     ``ikpath plan --experiment 3 --points 200`` plans."""
 
-def read_path(file: PathLike) -> npt.NDArray[np.float64]:
+def read_path(file: _PathLike) -> npt.NDArray[np.float64]:
     """A path file (CSV ``x,y,z,roll,pitch,yaw`` with a header line, or ``.json``) as shape
     ``(N, 6)`` rows. Roll, pitch, yaw are recomputed from the parsed rotation (equal to the
     file's to rounding); pass the file name itself to :func:`plan`, :func:`compare` or
     :func:`smooth` to plan exactly what the command line plans."""
 
+@final
 class Plan:
     """A strategy's plan of a path (returned by :func:`plan`): per point the chosen branch and
     joint vector, the metrics every strategy is judged by, and, for the exact planner, its
@@ -174,11 +190,11 @@ class Plan:
         weights, strategy_options, tool_axis)."""
 
 def plan(
-    robot: RobotLike,
-    poses: PosesLike,
-    strategy: StrategyName = "exact",
-    criterion: CriterionName = "reconfiguration",
-    limits: LimitSetName = "survey",
+    robot: _RobotLike,
+    poses: _PosesLike,
+    strategy: _StrategyName = "exact",
+    criterion: _CriterionName = "reconfiguration",
+    limits: _LimitSetName = "survey",
     candidates: Literal[4, 8] = 8,
     *,
     fixed: str = "1",
@@ -211,11 +227,11 @@ def plan(
     """
 
 def compare(
-    robot: RobotLike,
-    poses: PosesLike,
-    strategies: Sequence[StrategyName] = ("paper", "exact", "fixed", "nearest"),
-    criterion: CriterionName = "reconfiguration",
-    limits: LimitSetName = "survey",
+    robot: _RobotLike,
+    poses: _PosesLike,
+    strategies: Sequence[_StrategyName] = ("paper", "exact", "fixed", "nearest"),
+    criterion: _CriterionName = "reconfiguration",
+    limits: _LimitSetName = "survey",
     candidates: Literal[4, 8] = 8,
     *,
     fixed: str = "1",

@@ -18,7 +18,7 @@ use crate::options::count;
 /// `[x, y, z, roll, pitch, yaw]`, the numbers the library samples (so that planning these rows
 /// plans exactly the path `--experiment` plans).
 #[pyfunction]
-#[pyo3(signature = (number, points = experiments::DEFAULT_POINTS as i64))]
+#[pyo3(signature = (number, points = experiments::DEFAULT_POINTS as i64), text_signature = "(number, points=1000)")]
 pub fn experiment<'py>(py: Python<'py>, number: i64, points: i64) -> PyResult<Bound<'py, PyArray2<f64>>> {
     guard(|| {
         let number = u8::try_from(number).map_err(|_| {

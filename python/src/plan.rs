@@ -179,7 +179,9 @@ pub fn plan(
     criterion = "reconfiguration", limits = "survey", candidates = 8,
     *, fixed = "1", home = None, weights = None, tool_speed = None, duration = None,
     tool_axis_step_deg = None, tool_axis_range_deg = None
-))]
+), text_signature = "(robot, poses, strategies=('paper', 'exact', 'fixed', 'nearest'), criterion='reconfiguration', \
+    limits='survey', candidates=8, *, fixed='1', home=None, weights=None, tool_speed=None, duration=None, \
+    tool_axis_step_deg=None, tool_axis_range_deg=None)")]
 #[allow(clippy::too_many_arguments)] // the keywords of the Python signature
 pub fn compare<'py>(
     py: Python<'py>,
