@@ -213,6 +213,7 @@ fn dp_equals_brute_force() {
 }
 
 fn dp_matches_dijkstra(inst: &Instance) -> Result<(), TestCaseError> {
+    dp_matches_reference(inst)?;
     let dp = check_solution(inst);
     let g = LayeredGraph::build(&inst.availability, &inst.settings).unwrap();
     let dj = g.shortest_cost();
@@ -264,6 +265,149 @@ fn dp_equals_dijkstra_wide_layers() {
         ..PlanSettings::default()
     };
     dp_matches_dijkstra(&known(CandidateSet::All8, points, s)).unwrap();
+}
+
+/// The dynamic programme written plainly: per stretch, `cost(k) = min_j cost(j) + transition(j, k)`
+/// scanning `j` in index order with a strict `<` (lowest index on ties), the lowest-indexed minimum
+/// at the end, then the backtrack. The planner's kernel must give the same choice and the same
+/// cost bits.
+fn reference_dp(inst: &Instance) -> (Vec<Option<usize>>, Vec<Cost>) {
+    let pts = inst.availability.points();
+    let mut choice = vec![None; pts.len()];
+    let mut optima = Vec::new();
+    let mut i = 0;
+    while i < pts.len() {
+        if pts[i].is_empty() {
+            i += 1;
+            continue;
+        }
+        let first = i;
+        let mut costs = vec![Cost::ZERO; pts[i].len()];
+        let mut preds: Vec<Vec<usize>> = vec![vec![0; pts[i].len()]];
+        i += 1;
+        while i < pts.len() && !pts[i].is_empty() {
+            let mut next = Vec::with_capacity(pts[i].len());
+            let mut pred = Vec::with_capacity(pts[i].len());
+            for b in &pts[i] {
+                let mut best = costs[0] + Cost::transition(&inst.settings, &pts[i - 1][0], b);
+                let mut arg = 0;
+                for (j, a) in pts[i - 1].iter().enumerate().skip(1) {
+                    let c = costs[j] + Cost::transition(&inst.settings, a, b);
+                    if c < best {
+                        best = c;
+                        arg = j;
+                    }
+                }
+                next.push(best);
+                pred.push(arg);
+            }
+            costs = next;
+            preds.push(pred);
+            i += 1;
+        }
+        let mut k = 0;
+        for j in 1..costs.len() {
+            if costs[j] < costs[k] {
+                k = j;
+            }
+        }
+        optima.push(costs[k]);
+        for p in (first..i).rev() {
+            choice[p] = Some(k);
+            k = preds[p - first][k];
+        }
+    }
+    (choice, optima)
+}
+
+/// The planner equals [`reference_dp`]: the same choice (the tie-break rule) and the same stretch
+/// optima, bit for bit.
+fn dp_matches_reference(inst: &Instance) -> Result<(), TestCaseError> {
+    let sol = Exact::default().solve(&inst.problem()).unwrap();
+    let (choice, optima) = reference_dp(inst);
+    prop_assert_eq!(sol.choice(), choice);
+    let got: Vec<(u64, u64)> = cert(&sol)
+        .stretches
+        .iter()
+        .map(|s| (s.cost.primary.to_bits(), s.cost.secondary.to_bits()))
+        .collect();
+    let want: Vec<(u64, u64)> = optima
+        .iter()
+        .map(|c| (c.primary.to_bits(), c.secondary.to_bits()))
+        .collect();
+    prop_assert_eq!(got, want);
+    Ok(())
+}
+
+/// Wide layers shaped like a free tool axis: per point, tracks (branch, angle) whose joints move
+/// smoothly along the path, the angle shifting joint 6; some tracks jump, some vanish for a while,
+/// values repeat (ties), and every setting varies (wrap-aware joints, zero weights, continuity
+/// bounds). These layers take the kernel's branch and bound; the optimum must equal Dijkstra's on
+/// the same graph bit for bit (one stretch) or to summation order (several).
+#[test]
+fn dp_equals_dijkstra_on_wide_structured_layers() {
+    let tracks = (
+        2usize..30,
+        1usize..=8,
+        3usize..=40,
+        any::<u64>(),
+        0.0..0.3f64,
+        settings(),
+        any::<bool>(),
+    )
+        .prop_map(|(n, branches, angles, seed, noise, settings, gaps)| {
+            let mut state = seed | 1;
+            let mut next = move || {
+                state ^= state << 13;
+                state ^= state >> 7;
+                state ^= state << 17;
+                (state >> 11) as f64 / (1u64 << 53) as f64
+            };
+            let points = (0..n)
+                .map(|i| {
+                    let t = i as f64 * 0.05;
+                    let mut p = Vec::new();
+                    for b in 0..branches {
+                        if gaps && next() < 0.1 {
+                            continue;
+                        }
+                        for a in 0..angles {
+                            if next() < 0.05 {
+                                continue;
+                            }
+                            let angle = a as f64 * 2.0 * std::f64::consts::PI / angles as f64;
+                            let mut q: [f64; 6] =
+                                std::array::from_fn(|j| (t * (1.0 + j as f64) + b as f64).sin() * 2.0);
+                            q[5] = ikpath::robot::wrap(q[5] + angle);
+                            // A jump now and then; rounded values now and then (ties); near
+                            // duplicates (1e-6 apart) now and then, which bounds must not cut off.
+                            if next() < 0.02 {
+                                q[3] += 1.0;
+                            }
+                            if next() < 0.3 {
+                                q = q.map(|v| (v * 4.0).round() / 4.0);
+                            } else {
+                                q = q.map(|v| v + noise * (next() - 0.5));
+                            }
+                            p.push(cand(b, Some(q)));
+                            if next() < 0.1 {
+                                let mut r = q;
+                                r[(next() * 6.0) as usize % 6] += 1e-6 * (next() - 0.5);
+                                p.push(cand(b, Some(r)));
+                            }
+                        }
+                    }
+                    p
+                })
+                .collect();
+            known(CandidateSet::All8, points, settings)
+        });
+    runner(150)
+        .run(&tracks, |inst| {
+            dp_matches_reference(&inst)?;
+            dp_matches_dijkstra(&inst)
+        })
+        .unwrap();
 }
 
 #[test]

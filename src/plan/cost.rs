@@ -16,9 +16,8 @@ use crate::robot::wrap;
 /// a count is an integer below `2^53`, which `f64` represents and adds exactly, so for counts the
 /// comparison is as exact as an integer one.
 ///
-/// Ordered lexicographically: `primary` first, then `secondary`, both with [`f64::total_cmp`]; `==`
-/// is the same relation (so it is an [`Eq`]/[`Ord`] and a petgraph `Measure`). Costs are sums of
-/// non-negative finite terms, so `total_cmp` and `<` agree on them.
+/// Ordered lexicographically ([`Cost::lex_cmp`]): `primary` first, then `secondary`; `==` is the
+/// same relation (so it is an [`Eq`]/[`Ord`] and a petgraph `Measure`).
 ///
 /// # Example
 /// ```
@@ -83,7 +82,9 @@ impl Cost {
         }
     }
 
-    /// Lexicographic comparison (`total_cmp` of the primary, then of the secondary).
+    /// Lexicographic comparison: the primary, then the secondary, each by `<` and `==` (so `-0.0`
+    /// and `0.0` are equal). Costs are sums of finite non-negative terms, never NaN, so this is a
+    /// total order on them.
     ///
     /// # Example
     /// ```
@@ -92,9 +93,16 @@ impl Cost {
     /// ```
     #[inline]
     pub fn lex_cmp(&self, other: &Cost) -> Ordering {
-        self.primary
-            .total_cmp(&other.primary)
-            .then(self.secondary.total_cmp(&other.secondary))
+        let cmp = |a: f64, b: f64| {
+            if a < b {
+                Ordering::Less
+            } else if a > b {
+                Ordering::Greater
+            } else {
+                Ordering::Equal
+            }
+        };
+        cmp(self.primary, other.primary).then(cmp(self.secondary, other.secondary))
     }
 
     /// Whether the two costs agree within `rel` relative to the larger magnitude (or absolutely below

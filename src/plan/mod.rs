@@ -10,6 +10,7 @@ pub mod compare;
 pub mod cost;
 pub mod exact;
 pub mod graph;
+mod kernel;
 pub mod metrics;
 pub mod options;
 pub mod registry;
