@@ -1,14 +1,21 @@
-//! The exact planner at scale (issue 5): 8 candidates per point, n = 10^3 .. 10^6 points.
+//! The exact planner at scale.
 //!
 //! Groups:
-//! - `plan/search`: [`Exact::solve`] (the layer-order DP, its backtrack and the shared evaluation);
-//! - `plan/graph_build`: building the petgraph [`LayeredGraph`] (64 edges per point);
-//! - `plan/dijkstra`: petgraph's Dijkstra on that graph (the peer the DP is compared with).
+//! - `plan/search`: [`Exact::solve`] (the layer-order DP, its backtrack and the shared evaluation),
+//!   8 candidates per point, n = 10^3 .. 10^6;
+//! - `plan/graph_build`, `plan/dijkstra`: the petgraph [`LayeredGraph`] of the same instances (64
+//!   edges per point) and petgraph's Dijkstra on it, the peer the DP is compared with;
+//! - `plan/free_axis_search`: the tool axis free (36 angles x 8 branches = 288 candidates per point,
+//!   Experiment 4, no joint limits), n = 10^3 and 10^4;
+//! - `plan/free_axis_dijkstra`: petgraph's Dijkstra on the 1000-point free-axis graph (83 million
+//!   edges, about 2.7 GB).
 //!
-//! The petgraph groups stop at 10^5 points by default: at 10^6 the graph holds 64 million edges
-//! (about 2 GB) and one Dijkstra run takes seconds. Set `IKPATH_BENCH_BIG=1` to include 10^6
-//! there too. Every measurement first checks its correctness witness: the DP's optimal cost equals
-//! Dijkstra's (bit for bit; one covered stretch) wherever both run.
+//! The petgraph groups of the 8-candidate instance stop at 10^5 points by default: at 10^6 the graph
+//! holds 64 million edges (about 2 GB) and one Dijkstra run takes seconds. Set `IKPATH_BENCH_BIG=1`
+//! to include 10^6 there too. Every measurement first checks its correctness witness: the DP's
+//! optimal cost equals Dijkstra's (bit for bit; one covered stretch) wherever both run. Beside
+//! criterion's wall-clock figures each free-axis group prints the thread CPU time of one run (the
+//! figure to compare on a shared machine).
 //!
 //! Run with short times on a shared machine:
 //! `cargo bench --bench plan -- --warm-up-time 1 --measurement-time 3`.
@@ -21,7 +28,7 @@ use ikpath::plan::{graph::LayeredGraph, Exact, Problem};
 
 #[path = "support/plan_instance.rs"]
 mod plan_instance;
-use plan_instance::{instance, settings};
+use plan_instance::{free_axis_instance, instance, settings};
 
 fn cert(p: &ikpath::Plan) -> &ikpath::plan::Certificate {
     p.certificate.as_ref().expect("an exact plan carries its certificate")
@@ -33,6 +40,37 @@ fn sizes() -> (Vec<usize>, usize) {
         vec![1_000, 10_000, 100_000, 1_000_000],
         if big { 1_000_000 } else { 100_000 },
     )
+}
+
+#[repr(C)]
+struct Timespec {
+    sec: i64,
+    nsec: i64,
+}
+
+extern "C" {
+    fn clock_gettime(clock: i32, ts: *mut Timespec) -> i32;
+}
+
+/// CPU time consumed by the calling thread, seconds (Linux `CLOCK_THREAD_CPUTIME_ID`).
+fn thread_cpu() -> f64 {
+    const CLOCK_THREAD_CPUTIME_ID: i32 = 3;
+    let mut ts = Timespec { sec: 0, nsec: 0 };
+    // SAFETY: clock_gettime writes one timespec into the valid pointer we pass.
+    let rc = unsafe { clock_gettime(CLOCK_THREAD_CPUTIME_ID, &mut ts) };
+    assert_eq!(rc, 0);
+    ts.sec as f64 + ts.nsec as f64 * 1e-9
+}
+
+/// The least thread CPU time of `reps` runs of `f`, seconds.
+fn cpu_time(reps: usize, mut f: impl FnMut()) -> f64 {
+    (0..reps)
+        .map(|_| {
+            let t = thread_cpu();
+            f();
+            thread_cpu() - t
+        })
+        .fold(f64::INFINITY, f64::min)
 }
 
 fn plan(c: &mut Criterion) {
@@ -63,8 +101,8 @@ fn plan(c: &mut Criterion) {
         let graph = LayeredGraph::build(&a, &s).expect("graph fits u32 indices");
         let dj = graph.shortest_cost();
         assert_eq!(
-            (dj.primary, dj.secondary.to_bits()),
-            (cert(&sol).cost.primary, cert(&sol).cost.secondary.to_bits()),
+            (dj.primary.to_bits(), dj.secondary.to_bits()),
+            (cert(&sol).cost.primary.to_bits(), cert(&sol).cost.secondary.to_bits()),
             "DP and Dijkstra disagree at n = {n}"
         );
         let mut g = c.benchmark_group("plan/graph_build");
@@ -88,9 +126,59 @@ fn plan(c: &mut Criterion) {
     }
 }
 
+fn free_axis(c: &mut Criterion) {
+    for n in [1_000, 10_000] {
+        let (a, s) = free_axis_instance(n);
+        let problem = Problem::new(&a, &s);
+        let sol = Exact::default().solve(&problem).expect("valid problem");
+        let cpu = cpu_time(5, || {
+            black_box(Exact::default().solve(&problem).expect("valid problem"));
+        });
+        eprintln!(
+            "free axis, n = {n} x 288: DP optimum (primary {}, secondary {:.9}), status {:?}; thread CPU {:.1} ms",
+            cert(&sol).cost.primary,
+            cert(&sol).cost.secondary,
+            cert(&sol).status,
+            cpu * 1e3
+        );
+        let mut g = c.benchmark_group("plan/free_axis_search");
+        g.throughput(Throughput::Elements(n as u64));
+        g.sample_size(10);
+        g.bench_with_input(BenchmarkId::from_parameter(n), &problem, |b, p| {
+            b.iter(|| black_box(Exact::default().solve(black_box(p)).expect("valid problem")))
+        });
+        g.finish();
+        if n != 1_000 {
+            continue;
+        }
+        let graph = LayeredGraph::build(&a, &s).expect("graph fits u32 indices");
+        let mut dj = graph.shortest_cost();
+        let dj_cpu = cpu_time(1, || dj = graph.shortest_cost());
+        assert_eq!(
+            (dj.primary.to_bits(), dj.secondary.to_bits()),
+            (cert(&sol).cost.primary.to_bits(), cert(&sol).cost.secondary.to_bits()),
+            "DP and Dijkstra disagree on the free-axis instance"
+        );
+        eprintln!(
+            "free axis, n = {n}: petgraph graph {} nodes, {} edges; Dijkstra optimum equal to the DP's; thread CPU {:.0} ms ({:.0}x the DP)",
+            graph.graph().node_count(),
+            graph.graph().edge_count(),
+            dj_cpu * 1e3,
+            dj_cpu / cpu
+        );
+        let mut g = c.benchmark_group("plan/free_axis_dijkstra");
+        g.throughput(Throughput::Elements(n as u64));
+        g.sample_size(10);
+        g.bench_with_input(BenchmarkId::from_parameter(n), &graph, |b, graph| {
+            b.iter(|| black_box(graph.shortest_cost()))
+        });
+        g.finish();
+    }
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default().warm_up_time(Duration::from_secs(1)).measurement_time(Duration::from_secs(3));
-    targets = plan
+    targets = plan, free_axis
 }
 criterion_main!(benches);

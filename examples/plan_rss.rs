@@ -1,9 +1,11 @@
-//! Peak memory and wall time of the exact planner on a synthetic 8-candidate instance.
+//! Peak memory and wall time of the exact planner on a synthetic 8-candidate instance, or on the
+//! free-axis instance (288 candidates per point).
 //!
-//! `cargo run --release --example plan_rss -- [N] [graph]`: plans N points (default 10^6) x 8
-//! candidates with the reconfiguration criterion and prints the time, the optimal cost (the
-//! correctness witness) and the peak resident set (`VmHWM` from /proc/self/status, Linux). With
-//! `graph`, also builds the petgraph layered graph and runs petgraph's Dijkstra on it.
+//! `cargo run --release --example plan_rss -- [N] [graph] [free]`: plans N points (default 10^6) x 8
+//! candidates (with `free`: N x 288, Experiment 4 with the tool axis free) with the reconfiguration
+//! criterion and prints the time, the optimal cost (the correctness witness) and the peak resident
+//! set (`VmHWM` from /proc/self/status, Linux). With `graph`, also builds the petgraph layered graph
+//! and runs petgraph's Dijkstra on it.
 
 use std::time::Instant;
 
@@ -11,7 +13,7 @@ use ikpath::plan::{graph::LayeredGraph, Exact, Problem};
 
 #[path = "../benches/support/plan_instance.rs"]
 mod plan_instance;
-use plan_instance::{instance, settings};
+use plan_instance::{free_axis_instance, instance, settings};
 
 fn vm_hwm() -> String {
     std::fs::read_to_string("/proc/self/status")
@@ -24,11 +26,16 @@ fn main() {
     let args: Vec<String> = std::env::args().collect();
     let n: usize = args.get(1).and_then(|a| a.parse().ok()).unwrap_or(1_000_000);
     let graph = args.iter().any(|a| a == "graph");
+    let free = args.iter().any(|a| a == "free");
     let t = Instant::now();
-    let a = instance(n);
-    let s = settings();
+    let (a, s) = if free {
+        free_axis_instance(n)
+    } else {
+        (instance(n), settings())
+    };
     eprintln!(
-        "instance: {n} points x 8 in {:.3} s; {}",
+        "instance: {n} points x {} in {:.3} s; {}",
+        a.points()[0].len(),
         t.elapsed().as_secs_f64(),
         vm_hwm()
     );

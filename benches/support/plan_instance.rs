@@ -1,6 +1,7 @@
-//! The synthetic planner instance shared by `benches/plan.rs` and `examples/plan_rss.rs` (included
-//! with `#[path]`): 8 branches per point, smooth joint values with a seeded ripple, so that some
-//! steps exceed the continuity bound of [`settings`].
+//! The planner instances shared by `benches/plan.rs` and `examples/plan_rss.rs` (included with
+//! `#[path]`): a synthetic one, 8 branches per point with smooth joint values and a seeded ripple, so
+//! that some steps exceed the continuity bound of [`settings`]; and a free-axis one, 288 candidates
+//! per point on the paper's Experiment 4 ([`free_axis_instance`]).
 
 use ikpath::candidates::{Availability, Candidate, CandidateSet};
 use ikpath::kinematics::Branch;
@@ -43,4 +44,28 @@ pub fn settings() -> PlanSettings {
         continuity: Some([0.02; 6]),
         wrap: [false, false, false, true, false, true],
     }
+}
+
+/// The paper's Experiment 4 at `n` points with the tool axis free (10 degree step: 36 angles), all 8
+/// branches, no joint limits: exactly 8 x 36 = 288 candidates at every point (no limit removes any,
+/// and unbounded joints have no `2pi` copies). Settings as `plan_path` makes them (reconfiguration
+/// criterion, continuity bound from the default tool speed).
+#[allow(dead_code)] // not every includer uses both instances
+pub fn free_axis_instance(n: usize) -> (Availability, PlanSettings) {
+    let robot = ikpath::Robot::akb_irv1();
+    let path = ikpath::path::experiments::experiment(4, n).expect("a valid experiment");
+    let options = ikpath::PlanOptions {
+        limits: ikpath::LimitSet::None,
+        tool_axis: Some(ikpath::tool_axis::ToolAxis {
+            step_deg: 10.0,
+            range_deg: None,
+        }),
+        ..ikpath::PlanOptions::default()
+    };
+    let a = options.availability(&robot, &path).expect("valid options");
+    assert!(
+        a.points().iter().all(|p| p.len() == 288),
+        "288 candidates at every point"
+    );
+    (a, options.settings(&robot, &path).expect("valid options"))
 }

@@ -574,15 +574,21 @@ fn less(p: f64, s: f64, i: f64, bp: f64, bs: f64, bi: f64) -> bool {
     (p < bp) | ((p == bp) & ((s < bs) | ((s == bs) & (i < bi))))
 }
 
-/// Evaluates `chunks` against `t`, folding into `best`.
+/// Evaluates `chunks` against `t`, folding into `best`. `ORDERED`: the chunks hold candidates in
+/// index order (lane `l` of chunk `c` is candidate `c * LANES + l`), so within a lane a later
+/// candidate has a higher index and a strict `<` on the cost alone keeps the lowest index.
 #[inline(always)]
-fn scan<M: EdgeModel>(model: &M, chunks: &[Chunk], t: &Target, best: &mut Best) {
+fn scan<M: EdgeModel, const ORDERED: bool>(model: &M, chunks: &[Chunk], t: &Target, best: &mut Best) {
     for c in chunks {
         let (ep, es) = model.chunk(c, t);
         for l in 0..LANES {
             let p = c.p[l] + ep[l];
             let s = c.s[l] + es[l];
-            let take = less(p, s, c.idx[l], best.p[l], best.s[l], best.idx[l]);
+            let take = if ORDERED {
+                (p < best.p[l]) | ((p == best.p[l]) & (s < best.s[l]))
+            } else {
+                less(p, s, c.idx[l], best.p[l], best.s[l], best.idx[l])
+            };
             best.p[l] = if take { p } else { best.p[l] };
             best.s[l] = if take { s } else { best.s[l] };
             best.idx[l] = if take { c.idx[l] } else { best.idx[l] };
@@ -595,6 +601,7 @@ fn scan<M: EdgeModel>(model: &M, chunks: &[Chunk], t: &Target, best: &mut Best) 
 pub(crate) struct Scratch {
     p: Vec<f64>,
     s: Vec<f64>,
+    targets: Vec<Target>,
 }
 
 #[inline(always)]
@@ -630,7 +637,7 @@ fn visit_super<M: EdgeModel>(
             }
         }
         let (a, b) = prev.groups[g0 + first];
-        scan(model, &prev.chunks[a..b], t, best);
+        scan::<M, false>(model, &prev.chunks[a..b], t, best);
         *incumbent = Some(best.reduce().0);
         bp[first] = f64::INFINITY;
     }
@@ -640,7 +647,7 @@ fn visit_super<M: EdgeModel>(
             continue;
         }
         let (a, b) = prev.groups[g0 + g];
-        scan(model, &prev.chunks[a..b], t, best);
+        scan::<M, false>(model, &prev.chunks[a..b], t, best);
         *incumbent = Some(best.reduce().0);
     }
 }
@@ -650,7 +657,7 @@ fn visit_super<M: EdgeModel>(
 fn best_predecessor<M: EdgeModel>(model: &M, prev: &PrevLayer, t: &Target, scratch: &mut Scratch) -> (Cost, usize) {
     let mut best = Best::NONE;
     if prev.supers.is_empty() {
-        scan(model, &prev.chunks, t, &mut best);
+        scan::<M, true>(model, &prev.chunks, t, &mut best);
     } else {
         let supers = prev.supers.len();
         scratch.p.clear();
@@ -711,11 +718,17 @@ fn relax_portable<M: EdgeModel>(
     preds: &mut [usize],
     scratch: &mut Scratch,
 ) {
-    for (k, c) in layer.iter().enumerate() {
-        let (cost, j) = best_predecessor(model, prev, &Target::of(c), scratch);
+    // The targets first, in their own pass: building one right before its use stalls on store
+    // forwarding (its joint values are stored and reloaded at other widths).
+    scratch.targets.clear();
+    scratch.targets.extend(layer.iter().map(Target::of));
+    let targets = std::mem::take(&mut scratch.targets);
+    for (k, t) in targets.iter().enumerate() {
+        let (cost, j) = best_predecessor(model, prev, t, scratch);
         costs[k] = cost;
         preds[k] = j;
     }
+    scratch.targets = targets;
 }
 
 /// [`relax_portable`] compiled for AVX2: wider lanes, the same operations in the same order (no

@@ -112,7 +112,12 @@ impl Metrics {
 /// ```
 pub fn evaluate(availability: &Availability, settings: &PlanSettings, choice: &[Option<usize>]) -> Result<Metrics> {
     let chosen = chosen_candidates(availability, choice)?;
-    let has_joints = availability.has_joints();
+    Ok(evaluate_chosen(availability.has_joints(), settings, &chosen))
+}
+
+/// [`evaluate`] of checked chosen candidates (`has_joints`: whether the availability carries joint
+/// values everywhere).
+pub(crate) fn evaluate_chosen(has_joints: bool, settings: &PlanSettings, chosen: &[Option<&Candidate>]) -> Metrics {
     let mut label_switches = 0;
     let mut jumps = 0;
     let mut reconfigurations = 0;
@@ -159,7 +164,7 @@ pub fn evaluate(availability: &Availability, settings: &PlanSettings, choice: &[
     }
     let mask: Vec<bool> = chosen.iter().map(|c| c.is_none()).collect();
     let uncovered = crate::candidates::runs_of(&mask);
-    Ok(Metrics {
+    Metrics {
         feasible: uncovered.is_empty(),
         uncovered,
         label_switches,
@@ -168,7 +173,7 @@ pub fn evaluate(availability: &Availability, settings: &PlanSettings, choice: &[
         joint_travel: has_joints.then_some(travel),
         blocks,
         switches,
-    })
+    }
 }
 
 /// The candidate each entry of `choice` names, checked: one entry per point, each index inside its

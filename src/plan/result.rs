@@ -4,7 +4,7 @@
 use serde::Serialize;
 
 use super::cost::Cost;
-use super::metrics::{chosen_candidates, evaluate, Block, Metrics};
+use super::metrics::{chosen_candidates, evaluate_chosen, Block, Metrics};
 use super::settings::PlanSettings;
 use crate::candidates::{Availability, Run};
 use crate::error::Result;
@@ -97,7 +97,7 @@ pub struct Plan {
 impl Plan {
     /// A plan from a choice of candidate indices (per point an index into
     /// `availability.points()[i]`, or `None` to leave the point uncovered), evaluated with
-    /// [`evaluate`]. No certificate.
+    /// [`crate::plan::evaluate`]. No certificate.
     ///
     /// # Errors
     /// [`crate::Error::InvalidSetting`] for a choice of the wrong length or naming a missing candidate.
@@ -113,8 +113,8 @@ impl Plan {
         settings: &PlanSettings,
         choice: Vec<Option<usize>>,
     ) -> Result<Plan> {
-        let metrics = evaluate(availability, settings, &choice)?;
         let chosen = chosen_candidates(availability, &choice)?;
+        let metrics = evaluate_chosen(availability.has_joints(), settings, &chosen);
         let points = choice
             .iter()
             .zip(chosen)
