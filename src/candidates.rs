@@ -419,7 +419,7 @@ impl Availability {
             ),
         };
         let worst = path.len().saturating_mul(angles.len()).saturating_mul(set.size());
-        if worst > crate::tol::MAX_CANDIDATES {
+        if worst as u64 > crate::tol::MAX_CANDIDATES {
             return Err(too_many(worst));
         }
         let turns: Vec<_> = angles
@@ -469,7 +469,7 @@ impl Availability {
                 }
             }
             total += here.len();
-            if total > crate::tol::MAX_CANDIDATES {
+            if total as u64 > crate::tol::MAX_CANDIDATES {
                 return Err(too_many(total));
             }
             points.push(here);
@@ -588,10 +588,7 @@ impl Availability {
     pub fn read_json(file: impl AsRef<std::path::Path>) -> Result<Availability> {
         let file = file.as_ref();
         let origin = file.display().to_string();
-        let text = std::fs::read_to_string(file).map_err(|cause| Error::Io {
-            path: origin.clone(),
-            cause,
-        })?;
+        let text = crate::fsio::read_text(file)?;
         Availability::parse_json(&text, &origin)
     }
 
