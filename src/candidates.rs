@@ -145,6 +145,18 @@ fn check_max_points(n: usize) -> Result<()> {
     Ok(())
 }
 
+/// The most `2pi` copies of one joint value inside a joint range of `width` radians that
+/// [`crate::kinematics::expand_copies`] generates: 1 for an unbounded joint or a range of at most
+/// `2pi`, else the multiples of `2pi` the range can hold, at most 5 (copies at `-2pi..=2pi`).
+fn most_copies(width: f64, unbounded: bool) -> u64 {
+    let two_pi = 2.0 * std::f64::consts::PI;
+    if unbounded || width <= two_pi {
+        1
+    } else {
+        ((width / two_pi).floor() as u64 + 1).min(5)
+    }
+}
+
 /// Maximal runs of `true` in a per-point mask, as 1-based inclusive runs.
 ///
 /// # Complexity
@@ -377,10 +389,12 @@ impl Availability {
     /// (ascending), then copy order, so per point there are up to branches x angle samples x copies.
     ///
     /// # Errors
-    /// [`Error::InvalidSetting`] for an invalid tool axis ([`crate::tool_axis::ToolAxis::validate`]),
-    /// or when the candidates would exceed [`crate::tol::MAX_CANDIDATES`] in total (checked before
-    /// they are computed from the worst case of one candidate per branch and sample, and again as
-    /// copies are added); the errors of [`crate::kinematics::ik`] are passed on (none in practice
+    /// [`Error::InvalidSetting`] for an invalid tool axis ([`crate::tool_axis::ToolAxis::validate`]);
+    /// when branches x angle samples x each joint's most `2pi` copies exceed
+    /// [`crate::limits::MAX_CANDIDATES_PER_POINT`] (field `candidates per point`, checked before
+    /// anything is computed); when the candidates would exceed [`crate::limits::MAX_CANDIDATES`] in
+    /// total (field `candidates`: checked first from one candidate per branch and sample, then as
+    /// points are computed); the errors of [`crate::kinematics::ik`] are passed on (none in practice
     /// for a validated path).
     ///
     /// # Complexity
@@ -409,24 +423,38 @@ impl Availability {
             Some(t) => t.samples()?,
             None => vec![0.0],
         };
-        let too_many = |count: usize| Error::InvalidSetting {
+        // Per point: branches x tool-angle samples x each joint's most 2pi copies, before anything
+        // is computed.
+        let mut factors = vec![set.size() as u64, angles.len() as u64];
+        if set == CandidateSet::All8 {
+            factors.extend(
+                robot
+                    .limits_for(limits)
+                    .iter()
+                    .map(|l| most_copies(l.width(), l.is_unbounded())),
+            );
+        }
+        crate::limits::check_candidates_per_point(&factors, "branches x tool-axis samples x 2pi copies")?;
+        let too_many = |count: u64| Error::InvalidSetting {
             field: "candidates".into(),
             value: count.to_string(),
             reason: format!(
-                "more than {} candidates in total (tol::MAX_CANDIDATES): use fewer points, a coarser tool-axis step \
+                "more than {} candidates in total (limits::MAX_CANDIDATES): use fewer points, a coarser tool-axis step \
                  or a narrower tool-axis range",
-                crate::tol::MAX_CANDIDATES
+                crate::limits::MAX_CANDIDATES
             ),
         };
-        let worst = path.len().saturating_mul(angles.len()).saturating_mul(set.size());
-        if worst as u64 > crate::tol::MAX_CANDIDATES {
+        let worst = (path.len() as u64)
+            .saturating_mul(angles.len() as u64)
+            .saturating_mul(set.size() as u64);
+        if worst > crate::limits::MAX_CANDIDATES {
             return Err(too_many(worst));
         }
         let turns: Vec<_> = angles
             .iter()
             .map(|&a| nalgebra::Rotation3::from_axis_angle(&nalgebra::Vector3::z_axis(), a))
             .collect();
-        let mut total = 0usize;
+        let mut total = 0u64;
         let mut points = Vec::with_capacity(path.len());
         let mut sols = Vec::with_capacity(angles.len());
         for pose in path.poses() {
@@ -468,8 +496,8 @@ impl Availability {
                     }
                 }
             }
-            total += here.len();
-            if total as u64 > crate::tol::MAX_CANDIDATES {
+            total += here.len() as u64;
+            if total > crate::limits::MAX_CANDIDATES {
                 return Err(too_many(total));
             }
             points.push(here);

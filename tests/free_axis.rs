@@ -433,9 +433,19 @@ fn a_path_file_declares_the_free_axis() {
 #[test]
 fn too_many_candidates_is_a_clear_error() {
     let robot = Robot::akb_irv1();
-    let p = experiment(1, 100_000).unwrap();
-    let e = Availability::compute_with(&robot, &p, LimitSet::None, CandidateSet::All8, Some(&axis(0.1, None)))
+    // Per point: 8 branches x 360 angles = 2880 > limits::MAX_CANDIDATES_PER_POINT, refused before IK.
+    let p = experiment(1, 20).unwrap();
+    let e = Availability::compute_with(&robot, &p, LimitSet::None, CandidateSet::All8, Some(&axis(1.0, None)))
         .unwrap_err()
         .to_string();
-    assert!(e.contains("candidates") && e.contains("MAX_CANDIDATES"), "{e}");
+    assert!(
+        e.contains("candidates per point") && e.contains("MAX_CANDIDATES_PER_POINT"),
+        "{e}"
+    );
+    // In total: 200 000 points x 288 > limits::MAX_CANDIDATES, refused before IK.
+    let p = experiment(1, 200_000).unwrap();
+    let e = Availability::compute_with(&robot, &p, LimitSet::None, CandidateSet::All8, Some(&axis(10.0, None)))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("candidates") && e.contains("limits::MAX_CANDIDATES"), "{e}");
 }

@@ -16,6 +16,7 @@ use ikpath::plan::registry::{StrategyKind, StrategyOptions};
 use ikpath::plan::{plan as run_plan, Block, Criterion, PlanSettings, Problem, Switch};
 use ikpath::robot::{LimitSet, Robot};
 use ikpath::timing::Timing;
+use ikpath::tool_axis::ToolAxis;
 
 use super::output::{outln, print_json};
 
@@ -40,6 +41,53 @@ pub struct PathArgs {
     /// Candidate set: the paper's 4 configurations, or all 8 branches with their 2pi copies.
     #[arg(long, value_enum, default_value_t = CandidateSet::Paper4)]
     pub candidates: CandidateSet,
+    #[command(flatten)]
+    pub tool_axis: ToolAxisArgs,
+}
+
+/// A free rotation about the tool z axis (a tool symmetric about its own axis).
+#[derive(Debug, Clone, Args)]
+pub struct ToolAxisArgs {
+    /// Let the rotation about the tool z axis free, sampled every STEP_DEG degrees (360 / STEP_DEG
+    /// angles, 0 among them) for tools symmetric about their axis (welding, gluing, deburring,
+    /// drilling); overrides a path file's `tool_axis_free`.
+    #[arg(long, value_name = "STEP_DEG", allow_negative_numbers = true)]
+    pub tool_axis_free: Option<f64>,
+    /// Admit only rotations about the tool axis between MIN_DEG and MAX_DEG (a partly symmetric tool);
+    /// needs --tool-axis-free.
+    #[arg(
+        long,
+        num_args = 2,
+        value_names = ["MIN_DEG", "MAX_DEG"],
+        requires = "tool_axis_free",
+        allow_negative_numbers = true,
+        allow_hyphen_values = true
+    )]
+    pub tool_axis_range: Option<Vec<f64>>,
+}
+
+impl ToolAxisArgs {
+    /// The free tool axis these flags ask for (`None` without `--tool-axis-free`).
+    pub fn tool_axis(&self) -> Result<Option<ToolAxis>> {
+        let Some(step_deg) = self.tool_axis_free else {
+            return Ok(None);
+        };
+        let range_deg = match self.tool_axis_range.as_deref() {
+            None => None,
+            Some(&[lo, hi]) => Some([lo, hi]),
+            Some(_) => bail!("--tool-axis-range takes two values: MIN_DEG MAX_DEG"),
+        };
+        let t = ToolAxis { step_deg, range_deg };
+        if let Err(e) = t.validate() {
+            let flag = if e.to_string().contains("range_deg") {
+                "--tool-axis-range"
+            } else {
+                "--tool-axis-free"
+            };
+            bail!("{flag}: {e}");
+        }
+        Ok(Some(t))
+    }
 }
 
 impl PathArgs {
@@ -48,13 +96,18 @@ impl PathArgs {
         self.experiment.is_some() || self.path.is_some()
     }
 
-    /// The path named by `--experiment` or `--path`.
+    /// The path named by `--experiment` or `--path`, with the tool axis of `--tool-axis-free` (else
+    /// the path file's own declaration).
     pub fn load_path(&self) -> Result<ToolPath> {
-        match (self.experiment, &self.path) {
-            (Some(n), None) => Ok(experiments::experiment(n, self.points)?),
-            (None, Some(f)) => Ok(io::read(f)?),
+        let path = match (self.experiment, &self.path) {
+            (Some(n), None) => experiments::experiment(n, self.points)?,
+            (None, Some(f)) => io::read(f)?,
             (None, None) => bail!("give a path: --experiment N or --path FILE"),
             (Some(_), Some(_)) => bail!("--experiment and --path exclude each other"),
+        };
+        match self.tool_axis.tool_axis()? {
+            Some(t) => Ok(path.with_tool_axis(Some(t))?),
+            None => Ok(path),
         }
     }
 
@@ -109,6 +162,8 @@ struct AvailabilityOut {
     robot: String,
     limits: LimitSet,
     candidates: CandidateSet,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    tool_axis_free: Option<ToolAxis>,
     points: usize,
     runs: BTreeMap<Branch, Vec<Run>>,
     uncovered: Vec<Run>,
@@ -135,6 +190,7 @@ pub fn availability(a: AvailabilityArgs) -> Result<ExitCode> {
         robot: robot.name().to_string(),
         limits: a.path.limits,
         candidates: a.path.candidates,
+        tool_axis_free: path.tool_axis(),
         points: av.len(),
         runs: av.runs(),
         uncovered: av.uncovered(),
@@ -180,6 +236,11 @@ pub fn plan(a: PlanArgs) -> Result<ExitCode> {
         Some(f) => {
             if a.path.has_path() {
                 bail!("--availability excludes --experiment and --path");
+            }
+            if a.path.tool_axis.tool_axis_free.is_some() {
+                bail!(
+                    "--tool-axis-free needs a path (--experiment or --path): availability tables have no poses to turn"
+                );
             }
             (Availability::read_json(f)?, None)
         }

@@ -36,6 +36,8 @@ pub struct RunArgs {
     /// Cut random suites to their `quick_count`.
     #[arg(long)]
     quick: bool,
+    #[command(flatten)]
+    tool_axis: super::plan::ToolAxisArgs,
 }
 
 fn commit() -> Option<String> {
@@ -56,6 +58,7 @@ pub fn reproduce(a: ReproduceArgs) -> Result<ExitCode> {
         quick: a.quick,
         survey: !a.no_survey,
         commit: commit(),
+        tool_axis: None,
     };
     let files = run_reproduce(&settings)?;
     eprintln!(
@@ -77,6 +80,7 @@ pub fn run(a: RunArgs) -> Result<ExitCode> {
         quick: a.quick,
         survey: false,
         commit: commit(),
+        tool_axis: a.tool_axis.tool_axis()?,
         ..ReproduceSettings::default()
     };
     let files = run_file(&a.file, &settings)?;

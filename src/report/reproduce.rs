@@ -27,6 +27,9 @@ pub struct ReproduceSettings {
     pub survey: bool,
     /// The git commit to record in the timings, where known.
     pub commit: Option<String>,
+    /// A free rotation about the tool z axis that replaces the scenario's (`ikpath run
+    /// --tool-axis-free`); `None`: each scenario's own.
+    pub tool_axis: Option<crate::tool_axis::ToolAxis>,
 }
 
 impl Default for ReproduceSettings {
@@ -37,6 +40,7 @@ impl Default for ReproduceSettings {
             quick: false,
             survey: true,
             commit: None,
+            tool_axis: None,
         }
     }
 }
@@ -168,8 +172,26 @@ pub fn run_file(file: &FsPath, settings: &ReproduceSettings) -> Result<Vec<PathB
     let start = Instant::now();
     check_inputs(&settings.out, &[file.to_path_buf()])?;
     check_out(&settings.out, RUN)?;
-    let scenario = Scenario::from_file(file)?;
+    let mut scenario = Scenario::from_file(file)?;
     check_inputs(&settings.out, &scenario_inputs(&scenario))?;
+    if let Some(t) = settings.tool_axis {
+        t.validate()?;
+        if matches!(
+            scenario.source,
+            crate::report::scenario::PathSource::Availability(_)
+                | crate::report::scenario::PathSource::RandomAvailability { .. }
+        ) {
+            return Err(crate::error::Error::InvalidSetting {
+                field: "--tool-axis-free".into(),
+                value: t.step_deg.to_string(),
+                reason: format!(
+                    "scenario {} plans availability tables, which have no poses to turn",
+                    scenario.name
+                ),
+            });
+        }
+        scenario.tool_axis = Some(t);
+    }
     let run = RunSettings {
         quick: settings.quick,
         ..RunSettings::default()

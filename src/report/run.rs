@@ -193,7 +193,13 @@ fn run_path(
     let t0 = Instant::now();
     let (availability, time_step) = match (&path, published) {
         (Some(p), _) => (
-            Availability::compute(&scenario.robot, p, scenario.limits, scenario.candidates)?,
+            Availability::compute_with(
+                &scenario.robot,
+                p,
+                scenario.limits,
+                scenario.candidates,
+                scenario.tool_axis.or(p.tool_axis()).as_ref(),
+            )?,
             Some(scenario.timing.time_step(p)?),
         ),
         (None, Some(a)) => (a, None),
@@ -319,7 +325,13 @@ fn run_suite(scenario: &Scenario, seed: u64, count: usize, points: usize, tables
                         ..RandomPathSettings::default()
                     },
                 )?;
-                let a = Availability::compute(&scenario.robot, &path, scenario.limits, scenario.candidates)?;
+                let a = Availability::compute_with(
+                    &scenario.robot,
+                    &path,
+                    scenario.limits,
+                    scenario.candidates,
+                    scenario.tool_axis.as_ref(),
+                )?;
                 let dt = scenario.timing.time_step(&path)?;
                 let st = PlanSettings::for_robot(&scenario.robot, scenario.limits, scenario.criterion, Some(dt))?;
                 (a, st)

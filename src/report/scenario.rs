@@ -12,6 +12,7 @@
 //! limits = "survey"           # none | survey | table1
 //! candidates = "8"            # "4" | "8"
 //! criterion = "label"         # label | reconfiguration
+//! tool_axis_free = { step_deg = 10 }   # optional: rotation about the tool z axis free (range_deg = [min, max])
 //! quick = true                # part of `reproduce --quick`
 //!
 //! [path]
@@ -32,6 +33,7 @@ use crate::plan::registry::StrategyKind;
 use crate::plan::Criterion;
 use crate::robot::{LimitSet, Robot};
 use crate::timing::Timing;
+use crate::tool_axis::ToolAxis;
 
 /// Where a scenario's path (or availability) comes from. Exactly one source per scenario.
 #[derive(Debug, Clone, PartialEq)]
@@ -108,6 +110,9 @@ pub struct Scenario {
     pub candidates: CandidateSet,
     /// The primary criterion.
     pub criterion: Criterion,
+    /// A free rotation about the tool z axis (`tool_axis_free`); `None`: the path's own declaration
+    /// (a path file's `tool_axis_free`), fixed orientation without one.
+    pub tool_axis: Option<ToolAxis>,
     /// Strategies to compare, in report order.
     pub strategies: Vec<StrategyKind>,
     /// The path source.
@@ -136,6 +141,8 @@ struct ScenarioFile {
     candidates: CandidateSet,
     #[serde(default = "default_criterion")]
     criterion: Criterion,
+    #[serde(default)]
+    tool_axis_free: Option<ToolAxis>,
     #[serde(default)]
     strategies: Option<Vec<StrategyKind>>,
     #[serde(default)]
@@ -348,6 +355,18 @@ impl Scenario {
         }
         let timing = f.timing.unwrap_or_default();
         timing.validate().map_err(|e| err(e.to_string()))?;
+        if let Some(t) = &f.tool_axis_free {
+            t.validate().map_err(|e| err(e.to_string()))?;
+            if matches!(
+                source,
+                PathSource::Availability(_) | PathSource::RandomAvailability { .. }
+            ) {
+                return Err(err(
+                    "tool_axis_free needs a path (experiment, file or random): availability tables have no poses to turn"
+                        .into(),
+                ));
+            }
+        }
         let strategies = f.strategies.unwrap_or_else(|| StrategyKind::ALL.to_vec());
         if strategies.is_empty() {
             return Err(err("strategies = []: name at least one strategy".into()));
@@ -359,6 +378,7 @@ impl Scenario {
             limits: f.limits,
             candidates: f.candidates,
             criterion: f.criterion,
+            tool_axis: f.tool_axis_free,
             strategies,
             source,
             quick: f.quick,

@@ -500,6 +500,8 @@ pub fn reconfigurations(labels: &[Branch], joints: &[Joints], continuity: Option
 
 /// Smooths a plan taken from a strategy's [`Plan`]: its joint vectors and labels,
 /// reconfigurations from labels and the default continuity bound (velocity limit x time step).
+/// `poses` are the path's; the trajectory tracks the poses the plan reaches, each turned about its
+/// tool z axis by the plan's tool angle there (the path's own where the tool axis is not free).
 ///
 /// # Errors
 /// As [`PlanData::from_plan`] and [`smooth`].
@@ -515,11 +517,16 @@ pub fn smooth_plan(
     settings: &SmoothSettings,
 ) -> Result<SmoothResult> {
     let data = PlanData::from_plan(plan)?;
-    let path = crate::path::ToolPath::new("smooth", poses.to_vec())?;
+    let reached: Vec<Pose> = poses
+        .iter()
+        .enumerate()
+        .map(|(i, p)| crate::tool_axis::rotated(p, plan.tool_angle(i).unwrap_or(0.0)))
+        .collect();
+    let path = crate::path::ToolPath::new("smooth", reached)?;
     let h = settings.timing.time_step(&path)?;
     let bound = crate::timing::continuity_bound(robot, h)?;
     let at = reconfigurations(&data.labels, &data.joints, bound);
-    smooth(robot, limits, poses, &data.joints, &data.labels, &at, settings)
+    smooth(robot, limits, path.poses(), &data.joints, &data.labels, &at, settings)
 }
 
 /// Writes a trajectory as CSV: header `time,q1,q2,q3,q4,q5,q6,segment`, one row per sample, seconds
