@@ -449,3 +449,37 @@ fn too_many_candidates_is_a_clear_error() {
         .to_string();
     assert!(e.contains("candidates") && e.contains("limits::MAX_CANDIDATES"), "{e}");
 }
+
+#[test]
+fn the_report_says_what_the_freedom_saves() {
+    use ikpath::report::freedom::{pairs, savings, section};
+    use ikpath::report::run::{run_scenario, Outcome, RunSettings};
+    use ikpath::report::scenario::Scenario;
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/experiments/");
+    let run = RunSettings {
+        quick: true,
+        ..RunSettings::default()
+    };
+    let results: Vec<_> = [
+        "random-survey-c8-reconfiguration",
+        "random-survey-c8-reconfiguration-free-axis",
+    ]
+    .iter()
+    .map(|n| run_scenario(&Scenario::from_file(format!("{dir}{n}.toml")).unwrap(), &run).unwrap())
+    .collect();
+    let refs: Vec<_> = results.iter().collect();
+    let found = pairs(&refs);
+    assert_eq!(found.len(), 1);
+    let (Outcome::Suite(fixed), Outcome::Suite(free)) = (&found[0].0.outcome, &found[0].1.outcome) else {
+        panic!("suites")
+    };
+    let s = savings(fixed, free, Criterion::Reconfiguration);
+    let exact = s.iter().find(|x| x.strategy == StrategyKind::Exact).unwrap();
+    assert!(exact.paths > 0);
+    assert_eq!(exact.more, 0, "the freedom never costs the exact planner");
+    assert_eq!(exact.fewer + exact.equal, exact.paths);
+    assert!(exact.free_total <= exact.fixed_total);
+    let (md, tables) = section(&refs);
+    assert!(md.contains("What a free tool axis saves") && md.contains("random-survey-c8-reconfiguration-free-axis"));
+    assert_eq!(tables.len(), 1);
+}

@@ -33,6 +33,10 @@
 //! Padding lanes of a chunk hold an infinite cost-to-come, so they never win a comparison; they are
 //! an implementation detail of the lanes and never leave this module.
 
+// Lane loops index several arrays in lockstep (structure of arrays); index loops say so plainly and
+// are what the vectoriser turns into straight-line vector code.
+#![allow(clippy::needless_range_loop)]
+
 use super::cost::Cost;
 use super::settings::{Criterion, PlanSettings};
 use crate::candidates::Candidate;
@@ -216,7 +220,7 @@ impl CountModel {
                     // joint values only) the chunk is recomputed with `wrap` itself below.
                     for l in 0..LANES {
                         let x = d[l];
-                        far |= !(x > -3.0 * PI) | (x > 3.0 * PI);
+                        far |= (x <= -3.0 * PI) | (x > 3.0 * PI);
                         let up = if x > PI { 2.0 * PI } else { 0.0 };
                         let down = if x <= -PI { 2.0 * PI } else { 0.0 };
                         d[l] = (x - up) + down;
@@ -619,9 +623,9 @@ fn visit_super<M: EdgeModel>(
     t: &Target,
     best: &mut Best,
     incumbent: &mut Option<Cost>,
-    bp: &mut [f64; SUPER],
-    bs: &mut [f64; SUPER],
+    bounds: &mut ([f64; SUPER], [f64; SUPER]),
 ) {
+    let (bp, bs) = bounds;
     let (g0, g1) = prev.supers[sup];
     for (k, gl) in prev.boxes[g0 / LANES..g1 / LANES].iter().enumerate() {
         let (p, s) = model.bound(gl, t);
@@ -675,14 +679,14 @@ fn best_predecessor<M: EdgeModel>(model: &M, prev: &PrevLayer, t: &Target, scrat
             }
         }
         let mut incumbent = None;
-        let (mut bp, mut bs) = ([0.0; SUPER], [0.0; SUPER]);
-        visit_super(model, prev, first, t, &mut best, &mut incumbent, &mut bp, &mut bs);
+        let mut bounds = ([0.0; SUPER], [0.0; SUPER]);
+        visit_super(model, prev, first, t, &mut best, &mut incumbent, &mut bounds);
         for u in 0..supers {
             let inc = incumbent.expect("set by the first supergroup");
             if u == first || above(sp[u], ss[u], &inc) {
                 continue;
             }
-            visit_super(model, prev, u, t, &mut best, &mut incumbent, &mut bp, &mut bs);
+            visit_super(model, prev, u, t, &mut best, &mut incumbent, &mut bounds);
         }
     }
     let (cost, idx) = best.reduce();

@@ -1,6 +1,7 @@
 //! The experiment runner and the reproducible comparison report: scenario files ([`scenario`]),
 //! running them ([`run`]), writing the report folder ([`mod@write`]), its tables ([`table`]) and figures
 //! ([`svg`]).
+pub mod freedom;
 pub mod reproduce;
 pub mod run;
 pub mod scenario;

@@ -911,6 +911,11 @@ fn suite_section(w: &mut Writer, md: &mut String, suites: &[&ScenarioResult]) ->
         }
         w.table(&format!("data/{}/paths", sc.name), &t)?;
     }
+    let (free_md, free_tables) = super::freedom::section(suites);
+    md.push_str(&free_md);
+    for (stem, t) in &free_tables {
+        w.table(stem, t)?;
+    }
     Ok(())
 }
 

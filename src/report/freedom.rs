@@ -1,0 +1,191 @@
+//! What a free tool axis saves: random suites that differ only in their tool axis (fixed orientation
+//! against `tool_axis_free`), compared strategy by strategy on the same seeds.
+
+use std::fmt::Write as _;
+
+use serde::Serialize;
+
+use super::run::{primary_count, Outcome, ScenarioResult, SuiteResult};
+use super::scenario::{PathSource, Scenario};
+use super::table::{int, num, text, Table};
+use crate::plan::registry::StrategyKind;
+use crate::plan::Criterion;
+
+/// One strategy's primary counts with and without the freedom, over the paths of a suite pair
+/// where both plans exist and cover the same points.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+pub struct FreedomSaving {
+    /// The strategy.
+    pub strategy: StrategyKind,
+    /// Paths compared.
+    pub paths: usize,
+    /// Paths where the freedom gives fewer primary switches (reconfigurations or label switches).
+    pub fewer: usize,
+    /// Paths where it gives as many.
+    pub equal: usize,
+    /// Paths where it gives more (never for the exact planner: its fixed-orientation plan is a
+    /// plan of the free graph; a greedy baseline may be led astray by more candidates).
+    pub more: usize,
+    /// Total primary count at the fixed orientation.
+    pub fixed_total: usize,
+    /// Total primary count with the free axis.
+    pub free_total: usize,
+}
+
+/// Whether two scenarios plan the same random suite with the same robot, limits, candidates and
+/// criterion, the first at the fixed orientation and the second with a free tool axis.
+fn same_but_free(fixed: &Scenario, free: &Scenario) -> bool {
+    let suite = |s: &Scenario| match s.source {
+        PathSource::Random {
+            seed,
+            count,
+            quick_count,
+            points,
+        } => Some((seed, count, quick_count, points)),
+        _ => None,
+    };
+    fixed.tool_axis.is_none()
+        && free.tool_axis.is_some()
+        && suite(fixed).is_some()
+        && suite(fixed) == suite(free)
+        && fixed.robot.name() == free.robot.name()
+        && fixed.limits == free.limits
+        && fixed.candidates == free.candidates
+        && fixed.criterion == free.criterion
+}
+
+/// The pairs (fixed, free) among the suites, in the order of the free ones.
+pub fn pairs<'a>(suites: &[&'a ScenarioResult]) -> Vec<(&'a ScenarioResult, &'a ScenarioResult)> {
+    suites
+        .iter()
+        .filter_map(|free| {
+            suites
+                .iter()
+                .find(|fixed| same_but_free(&fixed.scenario, &free.scenario))
+                .map(|fixed| (*fixed, *free))
+        })
+        .collect()
+}
+
+/// Per strategy, what the freedom changes on the seeds both suites ran.
+///
+/// # Example
+/// ```
+/// use ikpath::report::{freedom::savings, run::SuiteResult};
+/// let empty = SuiteResult { entries: vec![], time_s: 0.0 };
+/// assert!(savings(&empty, &empty, ikpath::Criterion::Reconfiguration).is_empty());
+/// ```
+pub fn savings(fixed: &SuiteResult, free: &SuiteResult, criterion: Criterion) -> Vec<FreedomSaving> {
+    let kinds: Vec<StrategyKind> = free
+        .entries
+        .first()
+        .map_or(Vec::new(), |e| e.metrics.iter().map(|(k, _)| *k).collect());
+    kinds
+        .into_iter()
+        .map(|kind| {
+            let mut s = FreedomSaving {
+                strategy: kind,
+                paths: 0,
+                fewer: 0,
+                equal: 0,
+                more: 0,
+                fixed_total: 0,
+                free_total: 0,
+            };
+            for e in &free.entries {
+                let Some(f) = fixed.entries.iter().find(|f| f.seed == e.seed) else {
+                    continue;
+                };
+                let get = |entry: &super::run::SuiteEntry| {
+                    entry
+                        .metrics
+                        .iter()
+                        .find(|(k, _)| *k == kind)
+                        .and_then(|(_, m)| m.as_ref().ok())
+                        .cloned()
+                };
+                let (Some(a), Some(b)) = (get(f), get(e)) else { continue };
+                if a.uncovered != b.uncovered {
+                    continue;
+                }
+                let (x, y) = (primary_count(&a, criterion), primary_count(&b, criterion));
+                s.paths += 1;
+                s.fixed_total += x;
+                s.free_total += y;
+                match y.cmp(&x) {
+                    std::cmp::Ordering::Less => s.fewer += 1,
+                    std::cmp::Ordering::Equal => s.equal += 1,
+                    std::cmp::Ordering::Greater => s.more += 1,
+                }
+            }
+            s
+        })
+        .collect()
+}
+
+/// The report's section on the free tool axis: per pair of suites, a table of what the freedom saves
+/// per strategy. Returns the markdown and, per pair, its table (for `data/`) named after the free
+/// suite; empty when no suite pair is present.
+pub fn section(suites: &[&ScenarioResult]) -> (String, Vec<(String, Table)>) {
+    let mut md = String::new();
+    let mut tables = Vec::new();
+    let found = pairs(suites);
+    if found.is_empty() {
+        return (md, tables);
+    }
+    let _ = writeln!(md, "### What a free tool axis saves\n");
+    let _ = writeln!(
+        md,
+        "Suites planned twice on the same seeds, at the path's fixed orientation and with the rotation about \
+         the tool z axis free (candidates at every sampled angle). Per strategy: the paths where the freedom \
+         gives fewer, as many or more primary switches (paths where both plans cover the same points), and \
+         the totals. The exact planner can never do worse with the freedom (its fixed plan is one of the free \
+         plans); the comparison of exact against each baseline *with* the freedom is the free suite's own \
+         table above.\n"
+    );
+    for (fixed, free) in found {
+        let (Outcome::Suite(a), Outcome::Suite(b)) = (&fixed.outcome, &free.outcome) else {
+            continue;
+        };
+        let axis = free.scenario.tool_axis.expect("a free suite");
+        let _ = writeln!(
+            md,
+            "**{}** against **{}** (step {} degrees{}):\n",
+            free.scenario.name,
+            fixed.scenario.name,
+            axis.step_deg,
+            axis.range_deg
+                .map_or(String::new(), |[lo, hi]| format!(", range {lo} to {hi} degrees"))
+        );
+        let mut t = Table::new(&[
+            "strategy",
+            "paths",
+            "fewer with freedom",
+            "as many",
+            "more",
+            "total fixed",
+            "total free",
+            "saved per path",
+        ]);
+        for s in savings(a, b, free.scenario.criterion) {
+            let per = if s.paths == 0 {
+                0.0
+            } else {
+                (s.fixed_total as f64 - s.free_total as f64) / s.paths as f64
+            };
+            t.push(vec![
+                text(s.strategy.name()),
+                int(s.paths),
+                int(s.fewer),
+                int(s.equal),
+                int(s.more),
+                int(s.fixed_total),
+                int(s.free_total),
+                num(per, 2),
+            ]);
+        }
+        let _ = writeln!(md, "{}", t.markdown());
+        tables.push((format!("data/{}/freedom", free.scenario.name), t));
+    }
+    (md, tables)
+}
