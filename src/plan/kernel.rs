@@ -41,8 +41,10 @@ use super::cost::Cost;
 use super::settings::{Criterion, PlanSettings};
 use crate::candidates::Candidate;
 
-/// Candidates per chunk (one vector of four `f64` with AVX2, two with SSE2).
-pub(crate) const LANES: usize = 4;
+#[cfg(target_arch = "x86_64")]
+use super::lanes::Avx;
+pub(crate) use super::lanes::LANES;
+use super::lanes::{Lanes, Portable};
 
 /// Largest group of the branch and bound, in candidates (two chunks).
 pub(crate) const GROUP: usize = 2 * LANES;
@@ -140,12 +142,12 @@ pub(crate) trait EdgeModel: Sync {
     /// Lane-wise `(primary, secondary)` edge costs from the candidates of `c` to `t`, with the
     /// arithmetic of the criterion's reference edge cost (for the count criteria
     /// [`Cost::transition`]), so bit for bit the same (padding lanes: anything).
-    fn chunk(&self, c: &Chunk, t: &Target) -> ([f64; LANES], [f64; LANES]);
+    fn chunk<V: Lanes>(&self, c: &Chunk, t: &Target) -> (V, V);
 
     /// Lane-wise lower bounds `(primary, secondary)` on `cost-to-come + edge cost` over every member
     /// of each of the four groups of `g`, as the kernel computes them (see the module docs for why
     /// a bound never exceeds a member's computed value).
-    fn bound(&self, g: &GroupLanes, t: &Target) -> ([f64; LANES], [f64; LANES]);
+    fn bound<V: Lanes>(&self, g: &GroupLanes, t: &Target) -> (V, V);
 
     /// The joint the groups of a layer are sorted along, from the layer's per-joint value range:
     /// where candidates spread most, relative to what the model distinguishes.
@@ -178,83 +180,78 @@ impl CountModel {
     }
 }
 
+/// Lane-wise joint step `t - q` the short way round on a wrap-aware joint: one period away, `wrap`
+/// is one exact subtraction, and this is it; `far` collects lanes further away (hand-made joint
+/// values only), which the caller recomputes with `wrap` itself.
+#[inline(always)]
+pub(crate) fn wrapped_step<V: Lanes>(d: V, far: &mut bool) -> V {
+    let two_pi = V::splat(2.0 * PI);
+    let zero = V::splat(0.0);
+    *far |= V::any(V::or(d.le(V::splat(-3.0 * PI)), d.gt(V::splat(3.0 * PI))));
+    let up = V::select(d.gt(V::splat(PI)), two_pi, zero);
+    let down = V::select(d.le(V::splat(-PI)), two_pi, zero);
+    d.sub(up).add(down)
+}
+
 /// Lane-wise distance from `v` to each box interval `[lo, hi]` on one joint: `lo - v` below, `v - hi`
 /// above, 0 inside, each rounded as a member's step is (so never above it); the short way round on
 /// a wrap-aware joint, less [`WRAP_BOUND_MARGIN`] for the wrap's rounding (0 when `v` lies outside
 /// `(-pi, pi]`).
 #[inline(always)]
-pub(crate) fn box_distance(v: f64, lo: &[f64; LANES], hi: &[f64; LANES], wrapped: bool) -> [f64; LANES] {
-    let mut d = [0.0f64; LANES];
-    for l in 0..LANES {
-        d[l] = (lo[l] - v).max(v - hi[l]).max(0.0);
+pub(crate) fn box_distance<V: Lanes>(v: f64, lo: &[f64; LANES], hi: &[f64; LANES], wrapped: bool) -> V {
+    let (lo, hi, x) = (V::load(lo), V::load(hi), V::splat(v));
+    let zero = V::splat(0.0);
+    let d = lo.sub(x).max(x.sub(hi)).max(zero);
+    if !wrapped {
+        return d;
     }
-    if wrapped {
-        if v > -PI && v <= PI {
-            for l in 0..LANES {
-                let around = 2.0 * PI - (hi[l] - lo[l]) - d[l];
-                d[l] = (d[l].min(around) - WRAP_BOUND_MARGIN).max(0.0);
-            }
-        } else {
-            d = [0.0; LANES];
-        }
+    if v > -PI && v <= PI {
+        let around = V::splat(2.0 * PI).sub(hi.sub(lo)).sub(d);
+        around.min(d).sub(V::splat(WRAP_BOUND_MARGIN)).max(zero)
+    } else {
+        zero
     }
-    d
 }
 
 impl CountModel {
     #[inline(always)]
-    fn chunk_with<const JUMP: bool>(&self, c: &Chunk, t: &Target) -> ([f64; LANES], [f64; LANES]) {
+    fn chunk_with<V: Lanes, const JUMP: bool>(&self, c: &Chunk, t: &Target) -> (V, V) {
         let s = &self.settings;
         let bound = self.jump.unwrap_or([0.0; 6]);
-        let mut travel = [0.0f64; LANES];
-        let mut jump = [0.0f64; LANES];
+        let zero = V::splat(0.0);
+        let one = V::splat(1.0);
+        let mut travel = zero;
+        let mut jump = zero;
         if t.has_q {
             let mut far = false;
             for i in 0..6 {
-                let mut d = [0.0f64; LANES];
-                for l in 0..LANES {
-                    d[l] = t.q[i] - c.q[i][l];
-                }
+                let mut d = V::splat(t.q[i]).sub(V::load(&c.q[i]));
                 if s.wrap[i] {
-                    // One period away, `wrap` is one exact subtraction; further away (hand-made
-                    // joint values only) the chunk is recomputed with `wrap` itself below.
-                    for l in 0..LANES {
-                        let x = d[l];
-                        far |= (x <= -3.0 * PI) | (x > 3.0 * PI);
-                        let up = if x > PI { 2.0 * PI } else { 0.0 };
-                        let down = if x <= -PI { 2.0 * PI } else { 0.0 };
-                        d[l] = (x - up) + down;
-                    }
+                    d = wrapped_step(d, &mut far);
                 }
-                let w = s.weights[i];
-                for l in 0..LANES {
-                    let step = d[l].abs();
-                    // The first term alone: `-0.0 + x == x` bit for bit, as in `Iterator::sum`.
-                    travel[l] = if i == 0 { w * step } else { travel[l] + w * step };
-                    if JUMP {
-                        jump[l] = if step > bound[i] { 1.0 } else { jump[l] };
-                    }
+                let step = d.abs();
+                let term = V::splat(s.weights[i]).mul(step);
+                // The first term alone: `-0.0 + x == x` bit for bit, as in `Iterator::sum`.
+                travel = if i == 0 { term } else { travel.add(term) };
+                if JUMP {
+                    jump = V::select(step.gt(V::splat(bound[i])), one, jump);
                 }
             }
             if far {
-                return self.chunk_wrapped_far::<JUMP>(c, t);
+                return self.chunk_wrapped_far::<V>(c, t);
             }
-            for l in 0..LANES {
-                let has = c.has_q[l] != 0.0;
-                travel[l] = if has { travel[l] } else { 0.0 };
-                jump[l] = if has { jump[l] } else { 0.0 };
-            }
+            let has = V::load(&c.has_q).ne(zero);
+            travel = V::select(has, travel, zero);
+            jump = V::select(has, jump, zero);
         }
-        let mut primary = [0.0f64; LANES];
-        for l in 0..LANES {
-            primary[l] = if c.label[l] != t.label { 1.0 } else { jump[l] };
-        }
+        let primary = V::select(V::load(&c.label).ne(V::splat(t.label)), one, jump);
         (primary, travel)
     }
 
-    /// [`CountModel::chunk_with`] through [`crate::robot::wrap`] itself (joint steps more than one period away).
+    /// [`CountModel::chunk_with`] through [`crate::robot::wrap`] itself (joint steps more than one
+    /// period away).
     #[cold]
-    fn chunk_wrapped_far<const JUMP: bool>(&self, c: &Chunk, t: &Target) -> ([f64; LANES], [f64; LANES]) {
+    fn chunk_wrapped_far<V: Lanes>(&self, c: &Chunk, t: &Target) -> (V, V) {
         let s = &self.settings;
         let mut primary = [0.0f64; LANES];
         let mut travel = [0.0f64; LANES];
@@ -274,53 +271,48 @@ impl CountModel {
             travel[l] = e.secondary;
             primary[l] = if c.label[l] != t.label { 1.0 } else { e.primary };
         }
-        (primary, travel)
+        (V::load(&primary), V::load(&travel))
     }
 
     #[inline(always)]
-    fn bound_with<const JUMP: bool>(&self, g: &GroupLanes, t: &Target) -> ([f64; LANES], [f64; LANES]) {
+    fn bound_with<V: Lanes, const JUMP: bool>(&self, g: &GroupLanes, t: &Target) -> (V, V) {
         let s = &self.settings;
         let bound = self.jump.unwrap_or([0.0; 6]);
-        let mut travel = [0.0f64; LANES];
-        let mut jump = [0.0f64; LANES];
+        let zero = V::splat(0.0);
+        let one = V::splat(1.0);
+        let mut travel = zero;
+        let mut jump = zero;
         if t.has_q {
             for i in 0..6 {
-                let d = box_distance(t.q[i], &g.lo[i], &g.hi[i], s.wrap[i]);
-                let w = s.weights[i];
-                for l in 0..LANES {
-                    travel[l] = if i == 0 { w * d[l] } else { travel[l] + w * d[l] };
-                    if JUMP {
-                        jump[l] = if d[l] > bound[i] { 1.0 } else { jump[l] };
-                    }
+                let d: V = box_distance(t.q[i], &g.lo[i], &g.hi[i], s.wrap[i]);
+                let term = V::splat(s.weights[i]).mul(d);
+                travel = if i == 0 { term } else { travel.add(term) };
+                if JUMP {
+                    jump = V::select(d.gt(V::splat(bound[i])), one, jump);
                 }
             }
         }
-        let mut p = [0.0f64; LANES];
-        let mut sec = [0.0f64; LANES];
-        for l in 0..LANES {
-            p[l] = g.p[l] + if g.label[l] != t.label { 1.0 } else { jump[l] };
-            sec[l] = g.s[l] + travel[l];
-        }
-        (p, sec)
+        let edge = V::select(V::load(&g.label).ne(V::splat(t.label)), one, jump);
+        (V::load(&g.p).add(edge), V::load(&g.s).add(travel))
     }
 }
 
 impl EdgeModel for CountModel {
     #[inline(always)]
-    fn chunk(&self, c: &Chunk, t: &Target) -> ([f64; LANES], [f64; LANES]) {
+    fn chunk<V: Lanes>(&self, c: &Chunk, t: &Target) -> (V, V) {
         if self.jump.is_some() {
-            self.chunk_with::<true>(c, t)
+            self.chunk_with::<V, true>(c, t)
         } else {
-            self.chunk_with::<false>(c, t)
+            self.chunk_with::<V, false>(c, t)
         }
     }
 
     #[inline(always)]
-    fn bound(&self, g: &GroupLanes, t: &Target) -> ([f64; LANES], [f64; LANES]) {
+    fn bound<V: Lanes>(&self, g: &GroupLanes, t: &Target) -> (V, V) {
         if self.jump.is_some() {
-            self.bound_with::<true>(g, t)
+            self.bound_with::<V, true>(g, t)
         } else {
-            self.bound_with::<false>(g, t)
+            self.bound_with::<V, false>(g, t)
         }
     }
 
@@ -540,63 +532,70 @@ fn put(ch: &mut Chunk, l: usize, k: usize, c: &Candidate, cost: &Cost) {
 
 /// Lane-wise lexicographic best `(p, s, idx)`.
 #[derive(Debug, Clone, Copy)]
-struct Best {
-    p: [f64; LANES],
-    s: [f64; LANES],
-    idx: [f64; LANES],
+struct Best<V: Lanes> {
+    p: V,
+    s: V,
+    idx: V,
 }
 
-impl Best {
-    const NONE: Best = Best {
-        p: [f64::INFINITY; LANES],
-        s: [f64::INFINITY; LANES],
-        idx: [f64::INFINITY; LANES],
-    };
+impl<V: Lanes> Best<V> {
+    #[inline(always)]
+    fn none() -> Best<V> {
+        let inf = V::splat(f64::INFINITY);
+        Best {
+            p: inf,
+            s: inf,
+            idx: inf,
+        }
+    }
 
-    /// The lexicographic minimum over the lanes.
+    /// The lexicographic minimum over the lanes, and its index.
     #[inline(always)]
     fn reduce(&self) -> (Cost, f64) {
+        let (mut p, mut s, mut i) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
+        self.p.store(&mut p);
+        self.s.store(&mut s);
+        self.idx.store(&mut i);
         let mut k = 0;
         for l in 1..LANES {
-            if less(self.p[l], self.s[l], self.idx[l], self.p[k], self.s[k], self.idx[k]) {
+            let less = p[l] < p[k] || (p[l] == p[k] && (s[l] < s[k] || (s[l] == s[k] && i[l] < i[k])));
+            if less {
                 k = l;
             }
         }
         (
             Cost {
-                primary: self.p[k],
-                secondary: self.s[k],
+                primary: p[k],
+                secondary: s[k],
             },
-            self.idx[k],
+            i[k],
         )
     }
-}
-
-#[inline(always)]
-fn less(p: f64, s: f64, i: f64, bp: f64, bs: f64, bi: f64) -> bool {
-    // Non-short-circuit forms, so that lanes compile to masks.
-    (p < bp) | ((p == bp) & ((s < bs) | ((s == bs) & (i < bi))))
 }
 
 /// Evaluates `chunks` against `t`, folding into `best`. `ORDERED`: the chunks hold candidates in
 /// index order (lane `l` of chunk `c` is candidate `c * LANES + l`), so within a lane a later
 /// candidate has a higher index and a strict `<` on the cost alone keeps the lowest index.
 #[inline(always)]
-fn scan<M: EdgeModel, const ORDERED: bool>(model: &M, chunks: &[Chunk], t: &Target, best: &mut Best) {
+fn scan<M: EdgeModel, V: Lanes, const ORDERED: bool>(model: &M, chunks: &[Chunk], t: &Target, best: &mut Best<V>) {
     for c in chunks {
-        let (ep, es) = model.chunk(c, t);
-        for l in 0..LANES {
-            let p = c.p[l] + ep[l];
-            let s = c.s[l] + es[l];
-            let take = if ORDERED {
-                (p < best.p[l]) | ((p == best.p[l]) & (s < best.s[l]))
-            } else {
-                less(p, s, c.idx[l], best.p[l], best.s[l], best.idx[l])
-            };
-            best.p[l] = if take { p } else { best.p[l] };
-            best.s[l] = if take { s } else { best.s[l] };
-            best.idx[l] = if take { c.idx[l] } else { best.idx[l] };
-        }
+        let (ep, es) = model.chunk::<V>(c, t);
+        let p = V::load(&c.p).add(ep);
+        let s = V::load(&c.s).add(es);
+        let idx = V::load(&c.idx);
+        let tie_p = p.eq(best.p);
+        let take = if ORDERED {
+            V::or(p.lt(best.p), V::and(tie_p, s.lt(best.s)))
+        } else {
+            let tie_s = V::and(tie_p, s.eq(best.s));
+            V::or(
+                V::or(p.lt(best.p), V::and(tie_p, s.lt(best.s))),
+                V::and(tie_s, idx.lt(best.idx)),
+            )
+        };
+        best.p = V::select(take, p, best.p);
+        best.s = V::select(take, s, best.s);
+        best.idx = V::select(take, idx, best.idx);
     }
 }
 
@@ -616,21 +615,24 @@ fn above(p: f64, s: f64, incumbent: &Cost) -> bool {
 /// Evaluates the groups of supergroup `sup` whose bound is not above the incumbent (the group with
 /// the least bound first when there is no incumbent yet).
 #[inline(always)]
-fn visit_super<M: EdgeModel>(
+fn visit_super<M: EdgeModel, V: Lanes>(
     model: &M,
     prev: &PrevLayer,
     sup: usize,
     t: &Target,
-    best: &mut Best,
+    best: &mut Best<V>,
     incumbent: &mut Option<Cost>,
     bounds: &mut ([f64; SUPER], [f64; SUPER]),
 ) {
     let (bp, bs) = bounds;
     let (g0, g1) = prev.supers[sup];
     for (k, gl) in prev.boxes[g0 / LANES..g1 / LANES].iter().enumerate() {
-        let (p, s) = model.bound(gl, t);
-        bp[k * LANES..(k + 1) * LANES].copy_from_slice(&p);
-        bs[k * LANES..(k + 1) * LANES].copy_from_slice(&s);
+        let (p, s) = model.bound::<V>(gl, t);
+        let (mut pa, mut sa) = ([0.0; LANES], [0.0; LANES]);
+        p.store(&mut pa);
+        s.store(&mut sa);
+        bp[k * LANES..(k + 1) * LANES].copy_from_slice(&pa);
+        bs[k * LANES..(k + 1) * LANES].copy_from_slice(&sa);
     }
     let n = g1 - g0;
     if incumbent.is_none() {
@@ -641,7 +643,7 @@ fn visit_super<M: EdgeModel>(
             }
         }
         let (a, b) = prev.groups[g0 + first];
-        scan::<M, false>(model, &prev.chunks[a..b], t, best);
+        scan::<M, V, false>(model, &prev.chunks[a..b], t, best);
         *incumbent = Some(best.reduce().0);
         bp[first] = f64::INFINITY;
     }
@@ -651,25 +653,33 @@ fn visit_super<M: EdgeModel>(
             continue;
         }
         let (a, b) = prev.groups[g0 + g];
-        scan::<M, false>(model, &prev.chunks[a..b], t, best);
+        scan::<M, V, false>(model, &prev.chunks[a..b], t, best);
         *incumbent = Some(best.reduce().0);
     }
 }
 
 /// The best predecessor of `t` in `prev`: its cost-to-come plus edge cost, and its index.
 #[inline(always)]
-fn best_predecessor<M: EdgeModel>(model: &M, prev: &PrevLayer, t: &Target, scratch: &mut Scratch) -> (Cost, usize) {
-    let mut best = Best::NONE;
+fn best_predecessor<M: EdgeModel, V: Lanes>(
+    model: &M,
+    prev: &PrevLayer,
+    t: &Target,
+    scratch: &mut Scratch,
+) -> (Cost, usize) {
+    let mut best = Best::<V>::none();
     if prev.supers.is_empty() {
-        scan::<M, true>(model, &prev.chunks, t, &mut best);
+        scan::<M, V, true>(model, &prev.chunks, t, &mut best);
     } else {
         let supers = prev.supers.len();
         scratch.p.clear();
         scratch.s.clear();
         for sb in &prev.super_boxes {
-            let (p, s) = model.bound(sb, t);
-            scratch.p.extend_from_slice(&p);
-            scratch.s.extend_from_slice(&s);
+            let (p, s) = model.bound::<V>(sb, t);
+            let (mut pa, mut sa) = ([0.0; LANES], [0.0; LANES]);
+            p.store(&mut pa);
+            s.store(&mut sa);
+            scratch.p.extend_from_slice(&pa);
+            scratch.s.extend_from_slice(&sa);
         }
         let (sp, ss) = (&scratch.p[..supers], &scratch.s[..supers]);
         let mut first = 0;
@@ -680,13 +690,13 @@ fn best_predecessor<M: EdgeModel>(model: &M, prev: &PrevLayer, t: &Target, scrat
         }
         let mut incumbent = None;
         let mut bounds = ([0.0; SUPER], [0.0; SUPER]);
-        visit_super(model, prev, first, t, &mut best, &mut incumbent, &mut bounds);
+        visit_super::<M, V>(model, prev, first, t, &mut best, &mut incumbent, &mut bounds);
         for u in 0..supers {
             let inc = incumbent.expect("set by the first supergroup");
             if u == first || above(sp[u], ss[u], &inc) {
                 continue;
             }
-            visit_super(model, prev, u, t, &mut best, &mut incumbent, &mut bounds);
+            visit_super::<M, V>(model, prev, u, t, &mut best, &mut incumbent, &mut bounds);
         }
     }
     let (cost, idx) = best.reduce();
@@ -710,11 +720,11 @@ pub(crate) fn relax<M: EdgeModel>(
             return;
         }
     }
-    relax_portable(model, prev, layer, costs, preds, scratch);
+    relax_with::<M, Portable>(model, prev, layer, costs, preds, scratch);
 }
 
 #[inline(always)]
-fn relax_portable<M: EdgeModel>(
+fn relax_with<M: EdgeModel, V: Lanes>(
     model: &M,
     prev: &PrevLayer,
     layer: &[Candidate],
@@ -728,15 +738,15 @@ fn relax_portable<M: EdgeModel>(
     scratch.targets.extend(layer.iter().map(Target::of));
     let targets = std::mem::take(&mut scratch.targets);
     for (k, t) in targets.iter().enumerate() {
-        let (cost, j) = best_predecessor(model, prev, t, scratch);
+        let (cost, j) = best_predecessor::<M, V>(model, prev, t, scratch);
         costs[k] = cost;
         preds[k] = j;
     }
     scratch.targets = targets;
 }
 
-/// [`relax_portable`] compiled for AVX2: wider lanes, the same operations in the same order (no
-/// fused multiply-add is formed: Rust never contracts `a * b + c`), so the same bits.
+/// [`relax_with`] on AVX2 registers: the same operations in the same order as the portable lanes
+/// (no fused multiply-add is formed: Rust never contracts `a * b + c`), so the same bits.
 ///
 /// # Safety
 /// Only on a CPU with AVX2.
@@ -750,5 +760,103 @@ unsafe fn relax_avx2<M: EdgeModel>(
     preds: &mut [usize],
     scratch: &mut Scratch,
 ) {
-    relax_portable(model, prev, layer, costs, preds, scratch);
+    relax_with::<M, Avx>(model, prev, layer, costs, preds, scratch);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::kinematics::Branch;
+
+    /// A layer of `n` candidates of a few labels with joint values on a coarse grid (ties) and some
+    /// without joints.
+    fn layer(seed: u64, n: usize) -> Vec<Candidate> {
+        let mut state = seed | 1;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        (0..n)
+            .map(|_| {
+                let branch = Branch::ALL[(next() % 3) as usize];
+                let q = std::array::from_fn(|_| (next() % 25) as f64 * 0.25 - 3.0);
+                Candidate {
+                    branch,
+                    q: (next() % 10 != 0).then_some(q),
+                    tool_angle: 0.0,
+                }
+            })
+            .collect()
+    }
+
+    /// The portable lanes and the AVX2 lanes relax wide and narrow layers to the same bits and the
+    /// same predecessors, under every criterion and wrap pattern.
+    #[test]
+    fn portable_and_avx2_paths_agree() {
+        #[cfg(target_arch = "x86_64")]
+        {
+            if !std::arch::is_x86_feature_detected!("avx2") {
+                return;
+            }
+            for seed in 0..40u64 {
+                let n = [5usize, 20, 40, 120][seed as usize % 4];
+                let (a, b) = (layer(seed * 2 + 1, n), layer(seed * 2 + 2, n + 3));
+                let settings = PlanSettings {
+                    criterion: if seed % 2 == 0 {
+                        Criterion::Reconfiguration
+                    } else {
+                        Criterion::Label
+                    },
+                    weights: [1.0, 0.5, 0.0, 2.0, 1.0, 1.0],
+                    continuity: Some([0.6; 6]),
+                    wrap: std::array::from_fn(|i| (seed >> i) & 1 == 1),
+                };
+                let model = CountModel::new(&settings);
+                let costs: Vec<Cost> = (0..a.len())
+                    .map(|k| Cost {
+                        primary: (k % 3) as f64,
+                        secondary: (k % 7) as f64 * 0.5,
+                    })
+                    .collect();
+                let mut prev = PrevLayer::default();
+                prev.load(&model, &a, &costs);
+                let run = |avx: bool| {
+                    let mut c = vec![Cost::ZERO; b.len()];
+                    let mut p = vec![0usize; b.len()];
+                    let mut scratch = Scratch::default();
+                    if avx {
+                        // SAFETY: AVX2 is present (checked above).
+                        unsafe { relax_avx2(&model, &prev, &b, &mut c, &mut p, &mut scratch) };
+                    } else {
+                        relax_with::<CountModel, Portable>(&model, &prev, &b, &mut c, &mut p, &mut scratch);
+                    }
+                    let bits: Vec<(u64, u64)> =
+                        c.iter().map(|c| (c.primary.to_bits(), c.secondary.to_bits())).collect();
+                    (bits, p)
+                };
+                assert_eq!(run(true), run(false), "seed {seed}");
+                // Both equal the plain minimum over the predecessors, lowest index on ties.
+                let (bits, preds) = run(false);
+                for (k, t) in b.iter().enumerate() {
+                    let mut best = costs[0] + Cost::transition(&settings, &a[0], t);
+                    let mut arg = 0;
+                    for j in 1..a.len() {
+                        let c = costs[j] + Cost::transition(&settings, &a[j], t);
+                        if c < best {
+                            best = c;
+                            arg = j;
+                        }
+                    }
+                    assert_eq!(
+                        bits[k],
+                        (best.primary.to_bits(), best.secondary.to_bits()),
+                        "seed {seed} target {k}"
+                    );
+                    assert_eq!(preds[k], arg, "seed {seed} target {k}");
+                }
+            }
+        }
+    }
 }

@@ -11,6 +11,7 @@ pub mod cost;
 pub mod exact;
 pub mod graph;
 mod kernel;
+mod lanes;
 pub mod metrics;
 pub mod options;
 pub mod registry;
