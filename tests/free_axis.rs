@@ -451,6 +451,7 @@ fn too_many_candidates_is_a_clear_error() {
 }
 
 #[test]
+#[cfg(feature = "report")]
 fn the_report_says_what_the_freedom_saves() {
     use ikpath::report::freedom::{pairs, savings, section};
     use ikpath::report::run::{run_scenario, Outcome, RunSettings};

@@ -3,7 +3,7 @@
 //!
 //! # The problem
 //! Points `i = 1..n`, each with its available candidates `C_i` (branches, their `2pi` copies and,
-//! with a free tool axis, the sampled tool angles). For a stretch of consecutive covered points
+//! with a free tool axis, the sampled tool angles; docs/conventions.md section 5). For a stretch of consecutive covered points
 //! `[f, l]` the planner solves
 //!
 //! ```text
