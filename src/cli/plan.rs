@@ -302,6 +302,13 @@ pub fn plan(a: PlanArgs) -> Result<ExitCode> {
                     "--tool-axis-free needs a path (--experiment or --path): availability tables have no poses to turn"
                 );
             }
+            // Checked before the file is read: published availability has labels only.
+            if a.strategy == StrategyKind::Nearest {
+                bail!(
+                    "--strategy nearest needs joint values, which --availability {} (labels only) does not have; plan a path (--experiment, --path) instead",
+                    f.display()
+                );
+            }
             (read_availability(f)?, None)
         }
         None => {
