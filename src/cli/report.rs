@@ -46,6 +46,8 @@ pub struct RunArgs {
     /// Cut random suites to their `quick_count`.
     #[arg(long)]
     quick: bool,
+    #[command(flatten)]
+    tool_axis: super::plan::ToolAxisArgs,
 }
 
 fn commit() -> Option<String> {
@@ -66,6 +68,7 @@ pub fn reproduce(a: ReproduceArgs) -> Result<ExitCode> {
         quick: a.quick,
         survey: !a.no_survey,
         commit: commit(),
+        tool_axis: None,
     };
     let files = run_reproduce(&settings)?;
     eprintln!(
@@ -121,6 +124,7 @@ pub fn run(a: RunArgs) -> Result<ExitCode> {
         quick: a.quick,
         survey: false,
         commit: commit(),
+        tool_axis: a.tool_axis.tool_axis()?,
         ..ReproduceSettings::default()
     };
     let files = run_file(&file, &settings)?;
