@@ -10,6 +10,8 @@ pub mod compare;
 pub mod cost;
 pub mod exact;
 pub mod graph;
+mod kernel;
+mod lanes;
 pub mod metrics;
 pub mod options;
 pub mod registry;
