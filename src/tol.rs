@@ -130,3 +130,40 @@ pub const PARAM_MARGIN: f64 = 1e-4;
 
 /// The most grid intervals of one parameterisation (a resource cap: about 100 MB of grid data).
 pub const PARAM_MAX_GRID: usize = 1_000_000;
+
+/// A joint whose `|dq/ds|` at a grid point is below this is treated as standing still there by the
+/// grid problem: its acceleration constraint becomes a cap on `sdot^2` from `q''` alone. The term
+/// dropped, `q' sddot`, is below `1e-12 |sddot|`; the continuous-time check still uses the full
+/// expression.
+pub const PARAM_STILL_JOINT: f64 = 1e-12;
+
+/// Cap on the path speed `sdot` (units of `s`, radians of joint-space chord, per second) where no
+/// limit bounds it: a stretch along which no joint moves. Far above any joint's real speed.
+pub const PARAM_MAX_SDOT: f64 = 1e6;
+
+/// The most vertices of a controllable set of the jerk stage (a convex polygon in `(sdot^2, sddot)`).
+/// Past it the vertex whose removal loses the least area goes: the set shrinks (stays controllable),
+/// the profile may lose a little speed.
+pub const JERK_MAX_VERTICES: usize = 16;
+
+/// Floor of the jerk stage's cap on `sdot^2` at interior grid points, so that the jerk bound's
+/// `1 / sqrt(cap)` stays finite where the velocity + acceleration optimum is (nearly) at rest.
+pub const PARAM_MIN_CAP: f64 = 1e-30;
+
+/// Halvings of the first and last grid intervals for the jerk stage (see
+/// [`crate::trajectory::param::ParamSettings`]): the end pieces of constant `sdddot` then span
+/// `2^-6` of a grid interval, so the rest of the jerk ramp is shaped by the grid problem.
+pub const JERK_END_REFINEMENT: usize = 6;
+
+/// Ratio of neighbouring grid points' distances from the ends in the jerk stage's graded grid (see
+/// [`JERK_END_REFINEMENT`]): `sdot` then varies by about 6 % over an interval near the ends (the
+/// jerk a constant `d sddot / ds` produces varies with it), at about 60 extra points per end.
+pub const JERK_END_GRADING: f64 = 1.1;
+
+/// Relative margin on joint velocity and tool speed in the jerk stage (in place of
+/// [`PARAM_MARGIN`] when larger). There `sdot^2` is quadratic between grid points and is held at
+/// the ends and the midpoint of each interval; where it hugs a curved speed cap it bulges between
+/// them by up to about `2e-4` relative on the 1000-point segments of the tests, which this covers,
+/// so that the continuous-time check rarely has to tighten. It costs at most this fraction of the
+/// duration.
+pub const JERK_SPEED_MARGIN: f64 = 1e-3;

@@ -11,7 +11,14 @@
 //!
 //! (`'` is `d/ds`, `J_p` the linear rows of the geometric Jacobian).
 
+mod check;
+mod eliminate;
+mod grid;
+mod jerk;
+mod polygon;
 mod profile;
+mod solve;
+mod topp;
 
 use crate::error::{Error, Result};
 use crate::kinematics::fk_frames;
@@ -151,7 +158,7 @@ impl Default for ParamSettings {
             min_grid_intervals: 100,
             margin: tol::PARAM_MARGIN,
             max_tightenings: 8,
-            jerk_iterations: 3,
+            jerk_iterations: 2,
         }
     }
 }
@@ -346,7 +353,27 @@ pub fn parameterize(
 ) -> Result<TimedPath> {
     limits.validate()?;
     settings.validate()?;
-    let (profile, status, ratios) = profile::conservative(robot, path, limits);
+    let (profile, status, ratios) = if path.s_end() <= 0.0 {
+        profile::conservative(robot, path, limits)
+    } else {
+        let grid = grid::build(
+            robot,
+            path,
+            settings,
+            limits.tool_speed.is_some(),
+            limits.jerk.is_some(),
+        );
+        let solved = match solve::accel_only(&grid, limits, settings) {
+            Some((x_va, outcome)) if limits.jerk.is_some() => {
+                // The velocity + acceleration profile jumps in acceleration: not admissible here.
+                let _ = outcome;
+                solve::with_jerk(&grid, limits, settings, &x_va)
+            }
+            Some((_, outcome)) => Some(outcome),
+            None => None,
+        };
+        solved.unwrap_or_else(|| profile::conservative(robot, path, limits))
+    };
     Ok(TimedPath {
         path: path.clone(),
         robot: robot.clone(),
