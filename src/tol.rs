@@ -167,3 +167,19 @@ pub const JERK_END_GRADING: f64 = 1.1;
 /// so that the continuous-time check rarely has to tighten. It costs at most this fraction of the
 /// duration.
 pub const JERK_SPEED_MARGIN: f64 = 1e-3;
+
+/// Relative accuracy asked of the quadratic interpolant of `|dp/ds|^2` (the tool point's speed per
+/// unit of path parameter) between grid points, by which the tool-speed cap is checked between grid
+/// points: the grid is split where the estimated miss is larger (far inside [`PARAM_MARGIN`]).
+pub const TOOL_INTERPOLATION: f64 = 1e-6;
+
+/// Rounds of that splitting (each at most doubles the intervals it splits).
+pub const TOOL_REFINE_ROUNDS: usize = 8;
+
+/// Largest factor `1 + JERK_SPEED_STEP` by which the velocity + acceleration profile's `sdot` may
+/// change over one grid interval before the grid is split there for the jerk stage (which holds
+/// `d sddot / ds` constant per interval, while the jerk scales with `sdot` inside it).
+pub const JERK_SPEED_STEP: f64 = 0.1;
+
+/// Rounds of that splitting.
+pub const JERK_REFINE_ROUNDS: usize = 3;

@@ -51,19 +51,13 @@ impl Grid {
     }
 }
 
-/// Builds the grid of a path with `s_end > 0`. With `refine_ends`, the grid is graded towards both
+/// The grid points of a path with `s_end > 0`: knots, each knot interval split evenly. With `refine_ends`, the grid is graded towards both
 /// ends: points `s_min * r^k` (`r = tol::JERK_END_GRADING`, `s_min` the first interval over
 /// `2^JERK_END_REFINEMENT`) until the spacing reaches the regular one, and the same from the end. The
 /// jerk stage holds `d sddot / ds` constant per interval, while from rest `sdot` grows like
 /// `s^(2/3)`: with neighbouring points in a ratio `r`, `sdot` varies by about `(r^(2/3) - 1)` over an
 /// interval, and so does the jerk the interval's constant `d sddot / ds` produces.
-pub(crate) fn build(
-    robot: &Robot,
-    path: &JointPath,
-    settings: &ParamSettings,
-    with_tool: bool,
-    refine_ends: bool,
-) -> Grid {
+pub(crate) fn points(path: &JointPath, settings: &ParamSettings, refine_ends: bool) -> Vec<f64> {
     let knots = path.knots();
     let pieces = knots.len() - 1;
     let per = settings
@@ -102,6 +96,15 @@ pub(crate) fn build(
         *out.last_mut().expect("the grid has points") = s_end;
         s = out;
     }
+    s
+}
+
+/// The grid on the points `s` (strictly increasing, from 0 to `s_end`, every knot among them), with
+/// the tool factors when `with_tool` (which may split intervals, see [`refine_for_tool`]).
+pub(crate) fn from_points(robot: &Robot, path: &JointPath, mut s: Vec<f64>, with_tool: bool) -> Grid {
+    let knots = path.knots();
+    let pieces = knots.len() - 1;
+    let tool = with_tool.then(|| refine_for_tool(robot, path, &mut s));
     let n = s.len() - 1;
     let mut g = Grid {
         d1: Vec::with_capacity(n + 1),
@@ -137,15 +140,102 @@ pub(crate) fn build(
             g.d1[i][j] + 0.5 * h * g.d2[i][j] + 0.125 * h * h * g.d3[i][j]
         }));
     }
-    if with_tool {
-        let factor = |s: f64| {
-            let p = path.eval(s);
-            tool_velocity(robot, &p.q, &p.dq).norm()
-        };
-        g.tool = Some(ToolFactors {
-            at: g.s.iter().map(|&s| factor(s)).collect(),
-            mid: g.s.windows(2).map(|w| factor(0.5 * (w[0] + w[1]))).collect(),
-        });
-    }
+    g.tool = tool;
     g
+}
+
+/// `|dp/ds|` of the tool point at `s`.
+fn tool_factor(robot: &Robot, path: &JointPath, s: f64) -> f64 {
+    let p = path.eval(s);
+    tool_velocity(robot, &p.q, &p.dq).norm()
+}
+
+/// The tool factors at the grid points and midpoints, the grid split where the quadratic through
+/// an interval's three values of `|dp/ds|^2` may miss the function by more than
+/// [`tol::TOOL_INTERPOLATION`] (relative). The miss is estimated from the third divided difference
+/// over the interval's three samples and the next one: `max |w (w - 1/2) (w - 1)| h^3 |f'''| / 6`
+/// with `f''' ~ 6 f[x0, x1, x2, x3]`. A split interval's midpoint becomes a grid point (its value is
+/// known); only the new midpoints cost an FK each.
+fn refine_for_tool(robot: &Robot, path: &JointPath, s: &mut Vec<f64>) -> ToolFactors {
+    let mut at: Vec<f64> = s.iter().map(|&x| tool_factor(robot, path, x).powi(2)).collect();
+    let mut mid: Vec<f64> = s
+        .windows(2)
+        .map(|w| tool_factor(robot, path, 0.5 * (w[0] + w[1])).powi(2))
+        .collect();
+    for _ in 0..tol::TOOL_REFINE_ROUNDS {
+        let n = s.len() - 1;
+        if n >= tol::PARAM_MAX_GRID {
+            break;
+        }
+        let split: Vec<bool> = (0..n)
+            .map(|i| {
+                let (xs, fs) = if i + 1 < n {
+                    let xs = [s[i], 0.5 * (s[i] + s[i + 1]), s[i + 1], 0.5 * (s[i + 1] + s[i + 2])];
+                    (xs, [at[i], mid[i], at[i + 1], mid[i + 1]])
+                } else if i > 0 {
+                    let xs = [0.5 * (s[i - 1] + s[i]), s[i], 0.5 * (s[i] + s[i + 1]), s[i + 1]];
+                    (xs, [mid[i - 1], at[i], mid[i], at[i + 1]])
+                } else {
+                    return false;
+                };
+                let dd = third_divided_difference(xs, fs);
+                let h = s[i + 1] - s[i];
+                let miss = 0.0481 * h * h * h * dd.abs();
+                miss > tol::TOOL_INTERPOLATION * at[i].max(mid[i]).max(at[i + 1])
+            })
+            .collect();
+        if !split.iter().any(|&b| b) {
+            break;
+        }
+        let (mut s2, mut at2, mut mid2) = (Vec::with_capacity(s.len() * 2), Vec::new(), Vec::new());
+        for i in 0..n {
+            s2.push(s[i]);
+            at2.push(at[i]);
+            if split[i] {
+                let m = 0.5 * (s[i] + s[i + 1]);
+                s2.push(m);
+                at2.push(mid[i]);
+                mid2.push(tool_factor(robot, path, 0.5 * (s[i] + m)).powi(2));
+                mid2.push(tool_factor(robot, path, 0.5 * (m + s[i + 1])).powi(2));
+            } else {
+                mid2.push(mid[i]);
+            }
+        }
+        s2.push(s[n]);
+        at2.push(at[n]);
+        (*s, at, mid) = (s2, at2, mid2);
+    }
+    ToolFactors {
+        at: at.iter().map(|v| v.sqrt()).collect(),
+        mid: mid.iter().map(|v| v.sqrt()).collect(),
+    }
+}
+
+fn third_divided_difference(x: [f64; 4], f: [f64; 4]) -> f64 {
+    let d1 = [0, 1, 2].map(|k| (f[k + 1] - f[k]) / (x[k + 1] - x[k]));
+    let d2 = [0, 1].map(|k| (d1[k + 1] - d1[k]) / (x[k + 2] - x[k]));
+    (d2[1] - d2[0]) / (x[3] - x[0])
+}
+
+/// The grid points split where the profile `x = sdot^2` (on `grid`) changes speed by more than the
+/// factor `1 + step` over an interval (each such interval into equal parts that change it by at most
+/// that much, at most 16); `None` when none does. Intervals ending at rest are left alone (the
+/// speed changes without bound there).
+pub(crate) fn split_fast_changes(grid: &Grid, x: &[f64], step: f64) -> Option<Vec<f64>> {
+    let n = grid.intervals();
+    let mut out = Vec::with_capacity(n + 1);
+    let mut any = false;
+    for i in 0..n {
+        out.push(grid.s[i]);
+        let (a, b) = (x[i].sqrt(), x[i + 1].sqrt());
+        let (lo, hi) = (a.min(b), a.max(b));
+        if lo > 0.0 && hi > lo * (1.0 + step) {
+            let parts = ((hi / lo).ln() / (1.0 + step).ln()).ceil().min(16.0) as usize;
+            let h = grid.step(i);
+            out.extend((1..parts).map(|k| grid.s[i] + h * k as f64 / parts as f64));
+            any |= parts > 1;
+        }
+    }
+    out.push(grid.s[n]);
+    any.then_some(out)
 }

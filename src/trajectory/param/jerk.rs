@@ -9,8 +9,9 @@
 //! since `sqrt(r) (3 - r) / 2 <= 1` for every `r = x / xbar >= 0`, with equality only at `r = 1`, it
 //! implies the true bound (every solution is feasible) and is exact at `x = xbar` (the reference is
 //! feasible for the next pass). The constraints of a middle interval are then linear in `(z_i, v_i)`:
-//! acceleration at `s_i`, jerk at both ends of the interval, `x_i <= cap_i` (velocity, tool speed,
-//! the velocity + acceleration optimum), and `z_{i+1}` in the next controllable set.
+//! acceleration at `s_i` and at the interval's midpoint, jerk at both ends of the interval,
+//! `x_i <= cap_i` (velocity, tool speed, the velocity + acceleration optimum) and the velocity and
+//! tool-speed cap at the midpoint, and `z_{i+1}` in the next controllable set.
 //!
 //! **Backward pass.** The controllable set `K_i` (states from which the end is reachable) is a convex
 //! polygon: the projection onto `z` of a polytope in `(z, v)`, computed by eliminating `v`
@@ -170,17 +171,19 @@ impl VRows {
         }
     }
 
-    /// The rows of middle interval `i`: jerk at both ends (linearised about `xbar`) and `z_{i+1}` in
-    /// `next`.
+    /// The rows of middle interval `i`: jerk at both ends (linearised about `xbar`), acceleration,
+    /// velocity and tool speed at the midpoint, and `z_{i+1}` in `next`. `limits` are the jerk and
+    /// the acceleration limits.
     fn build(
         &mut self,
         grid: &Grid,
-        jl: &[f64; 6],
+        limits: (&[f64; 6], &[f64; 6]),
         ctx: (&[f64], &[f64], &JerkScales),
         i: usize,
         next: &[Half],
         scale: [f64; 2],
     ) {
+        let (jl, accel) = limits;
         let (xbar, mid_caps, scales) = ctx;
         self.lower.clear();
         self.upper.clear();
@@ -193,6 +196,14 @@ impl VRows {
         }
         // Velocity and tool speed at the midpoint, where x = x_i + h u + h^2 v / 4.
         self.push([1.0, h], 0.25 * h * h, mid_caps[i]);
+        // Acceleration at the midpoint, where also u = u_i + h v / 2 (q'' is linear: the mean).
+        for j in 0..6 {
+            let (a, b) = (grid.d1_mid[i][j], 0.5 * (grid.d2[i][j] + grid.d2[i + 1][j]));
+            let lim = scales.acc[i].min(scales.acc[i + 1]) * accel[j];
+            let (g, hv) = ([b, a + h * b], 0.5 * h * a + 0.25 * h * h * b);
+            self.push(g, hv, lim);
+            self.push([-g[0], -g[1]], -hv, lim);
+        }
         for j in 0..6 {
             let d3 = grid.d3[i][j];
             // |P| sqrt(x) <= J, with P = q''' x + 3 q'' u + q' v, holds wherever
@@ -281,7 +292,14 @@ pub(crate) fn pass(
     let mut kept_at = vec![(0, 0); n + 1];
     for i in (1..n - 1).rev() {
         let ub = u_bound(grid, limits, caps[i], i);
-        rows.build(grid, jl, (xbar, mid_caps, scales), i, &sets[i + 1], [caps[i], ub]);
+        rows.build(
+            grid,
+            (jl, &limits.acceleration),
+            (xbar, mid_caps, scales),
+            i,
+            &sets[i + 1],
+            [caps[i], ub],
+        );
         let mut poly = Polygon::rect(0.0, caps[i], -ub, ub);
         acc_rows(grid, limits, scales, i, &mut acc);
         // x stays positive inside the interval: x(sigma) = x + 2 u sigma + v sigma^2 is above its
@@ -289,6 +307,19 @@ pub(crate) fn pass(
         acc.push(Half {
             n: [-1.0, -2.0 * grid.step(i)],
             c: 0.0,
+        });
+        // The speed cap half an interval ahead and behind, predicted to first order from the state:
+        // x + h u <= cap_mid. A state on the cap must arrive and leave tangentially; without this
+        // the greedy pass may bounce off a cap in alternate intervals (u flipping sign), which the
+        // grid points allow but which bulges above the cap between them. It restricts a smooth
+        // profile only by the second-order term h^2 |v| / 4 where it follows a concave cap.
+        acc.push(Half {
+            n: [1.0, grid.step(i)],
+            c: mid_caps[i],
+        });
+        acc.push(Half {
+            n: [1.0, -grid.step(i - 1)],
+            c: mid_caps[i - 1],
         });
         let scale = [caps[i], ub];
         for h in acc.iter().chain(&rows.z_only) {

@@ -356,22 +356,7 @@ pub fn parameterize(
     let (profile, status, ratios) = if path.s_end() <= 0.0 {
         profile::conservative(robot, path, limits)
     } else {
-        let grid = grid::build(
-            robot,
-            path,
-            settings,
-            limits.tool_speed.is_some(),
-            limits.jerk.is_some(),
-        );
-        let solved = match solve::accel_only(&grid, limits, settings) {
-            Some((x_va, outcome)) if limits.jerk.is_some() => {
-                // The velocity + acceleration profile jumps in acceleration: not admissible here.
-                let _ = outcome;
-                solve::with_jerk(&grid, limits, settings, &x_va)
-            }
-            Some((_, outcome)) => Some(outcome),
-            None => None,
-        };
+        let solved = solve::run(robot, path, limits, settings);
         solved.unwrap_or_else(|| profile::conservative(robot, path, limits))
     };
     Ok(TimedPath {

@@ -4,11 +4,13 @@
 #![allow(clippy::needless_range_loop)]
 
 use super::check::{self, IntervalRatios};
-use super::grid::Grid;
+use super::grid::{self, Grid};
 use super::jerk::{self, JerkScales, JerkSolution};
 use super::profile::{GridProfile, Profile};
 use super::topp::{self, Scales};
 use super::{LimitRatios, ParamSettings, ParamStatus, TrackingLimits};
+use crate::robot::Robot;
+use crate::trajectory::path::JointPath;
 use crate::tol;
 
 /// What a stage hands back: the profile, how it ended and the certified ratios.
@@ -244,4 +246,28 @@ pub(crate) fn with_jerk(
             }
         }
     }
+}
+
+/// The stages in order on a path with `s_end > 0`: the grid, velocity + acceleration (+ tool speed),
+/// and with jerk limits the grid split where that profile changes speed fast
+/// ([`tol::JERK_SPEED_STEP`]; the jerk stage holds `d sddot / ds` constant per interval, and the jerk
+/// `sqrt(x) (...)` varies with `sqrt(x)` inside it), then the jerk stage. `None` when a stage yields
+/// no profile (the caller falls back to the conservative one).
+pub(crate) fn run(robot: &Robot, path: &JointPath, limits: &TrackingLimits, settings: &ParamSettings) -> Option<Outcome> {
+    let with_tool = limits.tool_speed.is_some();
+    let jerk = limits.jerk.is_some();
+    let mut g = grid::from_points(robot, path, grid::points(path, settings, jerk), with_tool);
+    let (mut x_va, outcome) = accel_only(&g, limits, settings)?;
+    if !jerk {
+        return Some(outcome);
+    }
+    for _ in 0..tol::JERK_REFINE_ROUNDS {
+        let Some(points) = grid::split_fast_changes(&g, &x_va, tol::JERK_SPEED_STEP) else { break };
+        if points.len() > tol::PARAM_MAX_GRID {
+            break;
+        }
+        g = grid::from_points(robot, path, points, with_tool);
+        x_va = accel_only(&g, limits, settings)?.0;
+    }
+    with_jerk(&g, limits, settings, &x_va)
 }
