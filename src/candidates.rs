@@ -1,5 +1,5 @@
 //! Availability: per path point, the IK candidates inside the limits, with their joint values
-//! (SPEC section 4); runs of availability per label (the paper's Table 5) and uncovered runs.
+//! (docs/conventions.md section 4); runs of availability per label (the paper's Table 5) and uncovered runs.
 //!
 //! Published availability (runs without joint values, such as the paper's Table 5) is an
 //! [`Availability`] too, whose candidates carry `q = None`, so every planner runs on both.
@@ -13,15 +13,16 @@ use crate::kinematics::Branch;
 use crate::robot::Joints;
 
 /// Which candidates a computation considers.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 pub enum CandidateSet {
-    /// The paper's four configurations (noflip wrist): labels `1`..`4`.
+    /// The paper's four configurations (noflip wrist): labels 1..4.
     #[serde(rename = "4")]
-    #[value(name = "4")]
+    #[cfg_attr(feature = "cli", value(name = "4"))]
     Paper4,
-    /// All eight branches with their `2pi` copies: labels `1`..`4`, `1f`..`4f`.
+    /// All eight branches with their 2pi copies: labels 1..4, 1f..4f.
     #[serde(rename = "8")]
-    #[value(name = "8")]
+    #[cfg_attr(feature = "cli", value(name = "8"))]
     All8,
 }
 
@@ -41,12 +42,45 @@ impl CandidateSet {
 }
 
 /// One available candidate at one point.
+///
+/// # Example
+/// ```
+/// use ikpath::{candidates::Candidate, kinematics::Branch};
+/// let c = Candidate::new(Branch::ALL[0], [0.0; 6]);
+/// assert_eq!((c.q, c.tool_angle), (Some([0.0; 6]), 0.0));
+/// assert_eq!(Candidate::labelled(Branch::ALL[1]).q, None);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Candidate {
     /// Its IK branch (the label).
     pub branch: Branch,
     /// Joint values (radians), or `None` for published availability that gives only labels.
     pub q: Option<Joints>,
+    /// Rotation about the tool z axis (radians) of the pose this candidate reaches, relative to the
+    /// path's pose: the candidate's joints give `pose * Rz(tool_angle)`. 0 unless the path declares
+    /// the tool axis free.
+    #[serde(default)]
+    pub tool_angle: f64,
+}
+
+impl Candidate {
+    /// A candidate with joint values at the path's own orientation (tool angle 0).
+    pub fn new(branch: Branch, q: Joints) -> Candidate {
+        Candidate {
+            branch,
+            q: Some(q),
+            tool_angle: 0.0,
+        }
+    }
+
+    /// A candidate known only by its label (published availability: no joint values).
+    pub fn labelled(branch: Branch) -> Candidate {
+        Candidate {
+            branch,
+            q: None,
+            tool_angle: 0.0,
+        }
+    }
 }
 
 /// An inclusive run of path points, 1-based: `[first, last]`.
@@ -98,6 +132,22 @@ impl<'de> Deserialize<'de> for Run {
         }
         Ok(Run { first, last })
     }
+}
+
+/// [`Error::InvalidSetting`] when a table would hold more than [`crate::limits::MAX_CANDIDATES`]
+/// candidates; `what` says which count, for the message.
+fn check_max_candidates(total: u64, what: &str) -> Result<()> {
+    if total > crate::limits::MAX_CANDIDATES {
+        return Err(Error::InvalidSetting {
+            field: "candidates".into(),
+            value: total.to_string(),
+            reason: format!(
+                "{what}: at most {} candidates in one table (limits::MAX_CANDIDATES)",
+                crate::limits::MAX_CANDIDATES
+            ),
+        });
+    }
+    Ok(())
 }
 
 /// [`Error::InvalidSetting`] on `points` above [`crate::tol::MAX_POINTS`], before anything is allocated.
@@ -163,7 +213,7 @@ impl Availability {
     /// ```
     /// use ikpath::candidates::{Availability, Candidate, CandidateSet};
     /// use ikpath::kinematics::Branch;
-    /// let c = Candidate { branch: Branch::PAPER[0], q: None };
+    /// let c = Candidate::labelled(Branch::PAPER[0]);
     /// let a = Availability::new(CandidateSet::Paper4, vec![vec![c], vec![], vec![c]]).unwrap();
     /// assert_eq!(a.uncovered().len(), 1);
     /// ```
@@ -196,7 +246,8 @@ impl Availability {
     ///
     /// # Errors
     /// [`Error::InvalidSetting`] for a run beyond `n`, `n < 2`, `n` above [`crate::tol::MAX_POINTS`],
-    /// or a label outside `set`.
+    /// runs whose lengths add up to more than [`crate::limits::MAX_CANDIDATES`] (both checked
+    /// before anything is allocated), or a label outside `set`.
     ///
     /// # Example
     /// ```
@@ -210,7 +261,7 @@ impl Availability {
     /// ```
     pub fn from_runs(set: CandidateSet, n: usize, runs: &BTreeMap<Branch, Vec<Run>>) -> Result<Availability> {
         check_max_points(n)?;
-        let mut points = vec![Vec::new(); n];
+        let mut total: u64 = 0;
         for (&branch, rs) in runs {
             for r in rs {
                 if r.first == 0 || r.last < r.first || r.last > n {
@@ -220,9 +271,16 @@ impl Availability {
                         reason: format!("runs are 1-based inclusive within 1..={n}"),
                     });
                 }
+                total = total.saturating_add(r.len() as u64);
+            }
+        }
+        check_max_candidates(total, "the runs' lengths add up to this")?;
+        let mut points = vec![Vec::new(); n];
+        for (&branch, rs) in runs {
+            for r in rs {
                 for p in &mut points[r.first - 1..r.last] {
                     if !p.iter().any(|c: &Candidate| c.branch == branch) {
-                        p.push(Candidate { branch, q: None });
+                        p.push(Candidate::labelled(branch));
                     }
                 }
             }
@@ -283,17 +341,31 @@ impl Availability {
     }
 }
 
-/// JSON form of availability (SPEC section 7): `points`, `runs` from label to 1-based runs, and
+/// JSON form of availability (docs/conventions.md section 7): `points`, `runs` from label to 1-based runs, and
 /// `uncovered`. Written by `ikpath availability --json`, read by `--availability FILE`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct AvailabilityRecord {
+    /// Where published numbers come from (free text; not written for computed availability).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub source: Option<String>,
+    /// The path's name, as `ikpath availability --json` prints it (informational, not checked).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub path: Option<String>,
+    /// The robot's name, as `ikpath availability --json` prints it (informational, not checked).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub robot: Option<String>,
+    /// The limit set, as `ikpath availability --json` prints it (informational, not checked).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub limits: Option<crate::robot::LimitSet>,
     /// Number of path points.
     pub points: usize,
     /// The candidate set (`"4"` or `"8"`); when absent on reading, `"8"` if any flipped label
     /// appears, else `"4"`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub candidates: Option<CandidateSet>,
-    /// Runs per label.
+    /// Runs per label (a label given twice is an error on reading).
+    #[serde(deserialize_with = "crate::strict::unique_map")]
     pub runs: BTreeMap<Branch, Vec<Run>>,
     /// Runs where no candidate is available (derived; checked on reading when present).
     #[serde(default)]
@@ -301,19 +373,22 @@ pub struct AvailabilityRecord {
 }
 
 impl Availability {
-    /// Availability of every candidate at every point of `path` for `robot` under `limits` (SPEC
-    /// section 4): branch `b` is available at point `i` when IK of pose `i` has branch `b` and its
-    /// joint vector is inside the limits. With [`CandidateSet::Paper4`] each of the four
-    /// configurations contributes its one IK solution if it is inside the limits; with
+    /// Availability of every candidate at every point of `path` for `robot` under `limits`
+    /// (docs/conventions.md section 4): branch `b` is available at point `i` when IK of pose `i` has
+    /// branch `b` and its joint vector is inside the limits. With [`CandidateSet::Paper4`] each of the
+    /// four configurations contributes its one IK solution if it is inside the limits; with
     /// [`CandidateSet::All8`] every branch contributes its solution and its `2pi` copies inside the
-    /// limits ([`crate::kinematics::expand_copies`]), in that function's order.
+    /// limits ([`crate::kinematics::expand_copies`]), in that function's order. When the path declares
+    /// its tool axis free ([`ToolPath::tool_axis`]), see [`Availability::compute_with`].
+    ///
+    /// [`ToolPath::tool_axis`]: crate::path::ToolPath::tool_axis
     ///
     /// # Errors
-    /// None in practice for a validated [`crate::path::ToolPath`] (its poses are finite); the errors of
-    /// [`crate::kinematics::ik`] are passed on.
+    /// As [`Availability::compute_with`].
     ///
     /// # Complexity
-    /// `O(n)`: one IK per point, at most `8 * 3^k` candidates per point.
+    /// `O(n)`: one IK per point (per tool-angle sample), at most `8 * 3^k` candidates per point and
+    /// sample.
     ///
     /// # Example
     /// ```
@@ -331,37 +406,126 @@ impl Availability {
         limits: crate::robot::LimitSet,
         set: CandidateSet,
     ) -> Result<Availability> {
+        Availability::compute_with(robot, path, limits, set, path.tool_axis().as_ref())
+    }
+
+    /// [`Availability::compute`] with an explicit tool axis: `None` plans the path's poses as given;
+    /// a free axis ([`crate::tool_axis::ToolAxis`]) adds, per point, the candidates of every sampled
+    /// pose `pose_i * Rz(theta_k)` ([`crate::tool_axis::rotated`]), each with its
+    /// [`Candidate::tool_angle`]. Candidates at a point are ordered by branch index, then angle
+    /// (ascending), then copy order, so per point there are up to branches x angle samples x copies.
+    ///
+    /// # Errors
+    /// [`Error::InvalidSetting`] for an invalid tool axis ([`crate::tool_axis::ToolAxis::validate`]),
+    /// or when the candidates would exceed [`crate::tol::MAX_CANDIDATES`] in total (checked before
+    /// they are computed from the worst case of one candidate per branch and sample, and again as
+    /// copies are added); the errors of [`crate::kinematics::ik`] are passed on (none in practice
+    /// for a validated path).
+    ///
+    /// # Complexity
+    /// `O(n s)` IK calls for `s` angle samples; memory `O(total candidates)`, about 72 bytes each.
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::{candidates::{Availability, CandidateSet}, robot::{Robot, LimitSet}, tool_axis::ToolAxis};
+    /// let (r, path) = (Robot::akb_irv1(), ikpath::path::experiments::experiment(1, 20).unwrap());
+    /// let fixed = Availability::compute_with(&r, &path, LimitSet::Survey, CandidateSet::All8, None).unwrap();
+    /// let axis = ToolAxis { step_deg: 30.0, range_deg: None };
+    /// let free = Availability::compute_with(&r, &path, LimitSet::Survey, CandidateSet::All8, Some(&axis)).unwrap();
+    /// // the fixed orientation is the sample at angle 0
+    /// for (f, g) in fixed.points().iter().zip(free.points()) {
+    ///     assert!(f.iter().all(|c| g.contains(c)));
+    /// }
+    /// ```
+    pub fn compute_with(
+        robot: &crate::robot::Robot,
+        path: &crate::path::ToolPath,
+        limits: crate::robot::LimitSet,
+        set: CandidateSet,
+        tool_axis: Option<&crate::tool_axis::ToolAxis>,
+    ) -> Result<Availability> {
+        let angles = match tool_axis {
+            Some(t) => t.samples()?,
+            None => vec![0.0],
+        };
+        let too_many = |count: usize| Error::InvalidSetting {
+            field: "candidates".into(),
+            value: count.to_string(),
+            reason: format!(
+                "more than {} candidates in total (tol::MAX_CANDIDATES): use fewer points, a coarser tool-axis step \
+                 or a narrower tool-axis range",
+                crate::tol::MAX_CANDIDATES
+            ),
+        };
+        let worst = path.len().saturating_mul(angles.len()).saturating_mul(set.size());
+        if worst as u64 > crate::tol::MAX_CANDIDATES {
+            return Err(too_many(worst));
+        }
+        let turns: Vec<_> = angles
+            .iter()
+            .map(|&a| nalgebra::Rotation3::from_axis_angle(&nalgebra::Vector3::z_axis(), a))
+            .collect();
+        let mut total = 0usize;
         let mut points = Vec::with_capacity(path.len());
+        let mut sols = Vec::with_capacity(angles.len());
         for pose in path.poses() {
-            let sols = crate::kinematics::ik(robot, pose)?;
+            sols.clear();
+            for (&angle, turn) in angles.iter().zip(&turns) {
+                let turned = if angle == 0.0 {
+                    *pose
+                } else {
+                    crate::kinematics::Pose {
+                        position: pose.position,
+                        rotation: pose.rotation * turn,
+                    }
+                };
+                sols.push(crate::kinematics::ik(robot, &turned)?);
+            }
             let mut here = Vec::new();
             for &branch in set.branches() {
-                let Some(s) = sols.get(branch) else { continue };
-                match set {
-                    CandidateSet::Paper4 => {
-                        if robot.within_limits(&s.q, limits) {
-                            here.push(Candidate { branch, q: Some(s.q) });
+                for (s, &tool_angle) in sols.iter().zip(&angles) {
+                    let Some(s) = s.get(branch) else { continue };
+                    match set {
+                        CandidateSet::Paper4 => {
+                            // One solution per configuration: the first copy inside the limits
+                            // (the IK value itself when it is inside; a copy one turn away for
+                            // limits outside (-pi, pi]).
+                            if let Some(&q) = crate::kinematics::expand_copies(robot, limits, &s.q).first() {
+                                here.push(Candidate {
+                                    branch,
+                                    q: Some(q),
+                                    tool_angle,
+                                });
+                            }
                         }
-                    }
-                    CandidateSet::All8 => {
-                        for q in crate::kinematics::expand_copies(robot, limits, &s.q) {
-                            here.push(Candidate { branch, q: Some(q) });
+                        CandidateSet::All8 => {
+                            for q in crate::kinematics::expand_copies(robot, limits, &s.q) {
+                                here.push(Candidate {
+                                    branch,
+                                    q: Some(q),
+                                    tool_angle,
+                                });
+                            }
                         }
                     }
                 }
+            }
+            total += here.len();
+            if total as u64 > crate::tol::MAX_CANDIDATES {
+                return Err(too_many(total));
             }
             points.push(here);
         }
         Availability::new(set, points)
     }
 
-    /// The JSON form (SPEC section 7): `points`, `candidates`, `runs` for every label of the set
+    /// The JSON form (docs/conventions.md section 7): `points`, `candidates`, `runs` for every label of the set
     /// (empty lists included), `uncovered`.
     ///
     /// # Example
     /// ```
     /// use ikpath::candidates::{Availability, AvailabilityRecord, CandidateSet, Candidate};
-    /// let c = Candidate { branch: ikpath::Branch::PAPER[1], q: None };
+    /// let c = Candidate::labelled(ikpath::Branch::PAPER[1]);
     /// let a = Availability::new(CandidateSet::Paper4, vec![vec![c], vec![]]).unwrap();
     /// let r = a.to_record();
     /// assert_eq!(r.points, 2);
@@ -370,6 +534,10 @@ impl Availability {
     /// ```
     pub fn to_record(&self) -> AvailabilityRecord {
         AvailabilityRecord {
+            source: None,
+            path: None,
+            robot: None,
+            limits: None,
             points: self.len(),
             candidates: Some(self.set),
             runs: self.runs(),
@@ -454,7 +622,7 @@ impl Availability {
     ///
     /// # Errors
     /// [`Error::Io`] if the file cannot be read; [`Error::InputFile`] naming the file and the line
-    /// and column (malformed JSON, unknown label, bad run) or the field (see
+    /// and column (malformed JSON, unknown label or field, a label given twice, bad run) or the field (see
     /// [`Availability::from_record`]).
     ///
     /// # Example
@@ -466,10 +634,7 @@ impl Availability {
     pub fn read_json(file: impl AsRef<std::path::Path>) -> Result<Availability> {
         let file = file.as_ref();
         let origin = file.display().to_string();
-        let text = std::fs::read_to_string(file).map_err(|cause| Error::Io {
-            path: origin.clone(),
-            cause,
-        })?;
+        let text = crate::fsio::read_text(file)?;
         Availability::parse_json(&text, &origin)
     }
 
@@ -484,6 +649,7 @@ impl Availability {
     /// assert!(e.to_string().starts_with("a.json: line 1 column"));
     /// ```
     pub fn parse_json(text: &str, origin: &str) -> Result<Availability> {
+        let text = crate::fsio::strip_bom(text);
         let rec: AvailabilityRecord = serde_json::from_str(text).map_err(|e| Error::InputFile {
             path: origin.to_string(),
             message: format!("line {} column {}: {}", e.line(), e.column(), e),
@@ -527,7 +693,7 @@ impl Availability {
             let last = (gap.last - 1 + rng.below(reach + 1)).min(points - 1);
             for p in &mut table[first..=last] {
                 if !p.iter().any(|c: &Candidate| c.branch == branch) {
-                    p.push(Candidate { branch, q: None });
+                    p.push(Candidate::labelled(branch));
                     p.sort_by_key(|c| c.branch);
                 }
             }
@@ -541,7 +707,8 @@ impl Availability {
     /// arguments always give the same table ([`crate::path::random::SplitMix64`]).
     ///
     /// # Errors
-    /// [`Error::InvalidSetting`] for `points < 2` or above [`crate::tol::MAX_POINTS`].
+    /// [`Error::InvalidSetting`] for `points < 2` or above [`crate::tol::MAX_POINTS`], or `points`
+    /// times the labels of `set` above [`crate::limits::MAX_CANDIDATES`].
     ///
     /// # Example
     /// ```
@@ -559,6 +726,10 @@ impl Availability {
             });
         }
         check_max_points(points)?;
+        check_max_candidates(
+            (points as u64).saturating_mul(set.size() as u64),
+            &format!("{points} points x {} labels", set.size()),
+        )?;
         let mut rng = crate::path::random::SplitMix64::new(seed);
         let mut table = vec![Vec::new(); points];
         for &branch in set.branches() {
@@ -568,7 +739,7 @@ impl Availability {
                 let first = rng.below(points + 1 - len.min(points));
                 for p in &mut table[first..(first + len).min(points)] {
                     if !p.iter().any(|c: &Candidate| c.branch == branch) {
-                        p.push(Candidate { branch, q: None });
+                        p.push(Candidate::labelled(branch));
                     }
                 }
             }

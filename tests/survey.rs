@@ -7,7 +7,7 @@ use std::f64::consts::PI;
 use ikpath::kinematics::{expand_copies, ik, Branch, Pose};
 use ikpath::robot::{DhRow, JointLimit, LimitSet, Robot};
 use ikpath::survey::{
-    bit, merge, read_csv, survey, survey_full, survey_position, Axis, Shard, SurveyKind, SurveyResult, SurveySettings,
+    merge, read_csv, survey, survey_full, survey_position, Axis, Shard, SurveyKind, SurveyResult, SurveySettings,
 };
 use proptest::prelude::*;
 
@@ -41,7 +41,7 @@ fn reference(kind: SurveyKind, robot: &Robot, s: &SurveySettings) -> Vec<(u64, u
                         .is_some_and(|sol| !expand_copies(robot, *set, &sol.q).is_empty())
                 });
                 if ok {
-                    bits |= bit(*set, b);
+                    bits |= code(*set, b);
                 }
             }
         }
@@ -52,8 +52,28 @@ fn reference(kind: SurveyKind, robot: &Robot, s: &SurveySettings) -> Vec<(u64, u
     out
 }
 
+/// This test's own code for (limit set, branch), independent of the crate's bit layout.
+fn code(set: LimitSet, b: Branch) -> u32 {
+    let slot = LimitSet::ALL.iter().position(|s| *s == set).unwrap();
+    1 << (8 * slot + b.index())
+}
+
+/// The result's points in this test's code, read through [`ikpath::survey::PointBits::has`].
 fn fast(r: &SurveyResult) -> Vec<(u64, u32)> {
-    r.points.iter().map(|p| (p.index, p.bits)).collect()
+    r.points
+        .iter()
+        .map(|p| {
+            let mut bits = 0;
+            for set in LimitSet::ALL {
+                for b in Branch::ALL {
+                    if p.has(set, b) {
+                        bits |= code(set, b);
+                    }
+                }
+            }
+            (p.index, bits)
+        })
+        .collect()
 }
 
 fn small() -> SurveySettings {
@@ -208,7 +228,8 @@ fn merge_of_shards_equals_whole() {
     for kind in [SurveyKind::Position, SurveyKind::Full] {
         let s = small();
         let whole = survey(kind, &robot, &s).unwrap();
-        for n in [1u64, 2, 3, 7, 500] {
+        // Up to one shard per grid point (more would leave shards empty: refused).
+        for n in [1u64, 2, 3, 7, s.grid_points()] {
             let parts: Vec<SurveyResult> = (1..=n)
                 .map(|k| survey(kind, &robot, &s.with_shard(Shard { index: k, count: n })).unwrap())
                 .collect();
@@ -231,6 +252,14 @@ fn merge_of_shards_equals_whole() {
         other.roll.max += 0.1;
         assert!(merge(&[part(1, 2), survey(kind, &robot, &other).unwrap()]).is_err());
         assert!(merge(&[]).is_err());
+        let too_many = s.with_shard(Shard {
+            index: 1,
+            count: s.grid_points() + 1,
+        });
+        assert!(survey(kind, &robot, &too_many)
+            .unwrap_err()
+            .to_string()
+            .contains("shard"));
     }
 }
 

@@ -9,14 +9,14 @@
 use std::path::{Path as FsPath, PathBuf};
 use std::process::ExitCode;
 
-use anyhow::{bail, Context, Result};
+use anyhow::{bail, Result};
 use clap::Args;
 use serde::Serialize;
 
 use ikpath::candidates::{Availability, Run};
 use ikpath::kinematics::Branch;
 use ikpath::plan::registry::{StrategyKind, StrategyOptions};
-use ikpath::plan::{evaluate, plan as run_plan, Block, Criterion, Plan, PlanSettings, Problem};
+use ikpath::plan::{plan as run_plan, Block, Criterion, Plan, PlanSettings, Problem};
 use ikpath::robot::LimitSet;
 use ikpath::smooth::{smooth_plan, write_csv, SmoothSettings, Status, Verified};
 use ikpath::timing::Timing;
@@ -102,19 +102,43 @@ struct SmoothOut {
     total_time_s: f64,
 }
 
-/// The fields of `ikpath plan --json` a plan file needs.
+/// A plan file: the document `ikpath plan --json` prints. `strategy`, `points` and `blocks` are
+/// used; the other fields are recomputed on the path here, not trusted; any other field is an error.
 #[derive(serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 struct PlanFile {
-    strategy: String,
+    strategy: StrategyKind,
     points: usize,
     blocks: Vec<Block>,
+    #[serde(default, rename = "criterion")]
+    _criterion: Option<serde::de::IgnoredAny>,
+    #[serde(default, rename = "feasible")]
+    _feasible: Option<serde::de::IgnoredAny>,
+    #[serde(default, rename = "uncovered")]
+    _uncovered: Option<serde::de::IgnoredAny>,
+    #[serde(default, rename = "label_switches")]
+    _label_switches: Option<serde::de::IgnoredAny>,
+    #[serde(default, rename = "jumps")]
+    _jumps: Option<serde::de::IgnoredAny>,
+    #[serde(default, rename = "reconfigurations")]
+    _reconfigurations: Option<serde::de::IgnoredAny>,
+    #[serde(default, rename = "joint_travel")]
+    _joint_travel: Option<serde::de::IgnoredAny>,
+    #[serde(default, rename = "switches")]
+    _switches: Option<serde::de::IgnoredAny>,
+    #[serde(default, rename = "angle_unit")]
+    _angle_unit: Option<serde::de::IgnoredAny>,
+    #[serde(default, rename = "certified_cost")]
+    _certified_cost: Option<serde::de::IgnoredAny>,
+    #[serde(default, rename = "out")]
+    _out: Option<serde::de::IgnoredAny>,
 }
 
 /// Reads a plan file and rebuilds its choice on `av` (see the module docs).
 fn read_plan(file: &FsPath, av: &Availability, settings: &PlanSettings) -> Result<Plan> {
     let f = file.display();
-    let text = std::fs::read_to_string(file).with_context(|| format!("{f}: cannot read"))?;
-    let pf: PlanFile = serde_json::from_str(&text).map_err(|e| {
+    let text = ikpath::fsio::read_text(file)?;
+    let pf: PlanFile = serde_json::from_str(ikpath::fsio::strip_bom(&text)).map_err(|e| {
         anyhow::anyhow!(
             "{f}: line {} column {}: not a plan (ikpath plan --json): {e}",
             e.line(),
@@ -174,12 +198,7 @@ fn read_plan(file: &FsPath, av: &Availability, settings: &PlanSettings) -> Resul
             ),
         }
     }
-    let metrics = evaluate(av, settings, &choice)?;
-    Ok(Plan {
-        strategy: pf.strategy,
-        choice,
-        metrics,
-    })
+    Ok(Plan::from_choice(pf.strategy.name(), av, settings, choice)?)
 }
 
 fn runs_text(runs: &[Run]) -> String {
@@ -191,6 +210,14 @@ fn runs_text(runs: &[Run]) -> String {
 
 /// `ikpath smooth`.
 pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
+    if let Some(out) = &a.out {
+        let robot_file = std::path::Path::new(&a.path.robot);
+        let inputs: Vec<&FsPath> = [a.path.path.as_deref(), a.plan.as_deref(), Some(robot_file)]
+            .into_iter()
+            .flatten()
+            .collect();
+        ikpath::fsio::check_not_input("--out", out, &inputs)?;
+    }
     let robot = a.path.load_robot()?;
     let path = a.path.load_path()?;
     let mut settings = SmoothSettings::default();
@@ -221,13 +248,7 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
         Some(file) => read_plan(file, &av, &plan_settings)?,
         None => {
             let strategy = a.strategy.build(&StrategyOptions { fixed: a.fixed, home });
-            match run_plan(
-                strategy.as_ref(),
-                &Problem {
-                    availability: &av,
-                    settings: &plan_settings,
-                },
-            ) {
+            match run_plan(strategy.as_ref(), &Problem::new(&av, &plan_settings)) {
                 Ok(p) => p,
                 Err(e) => bail!("strategy {}: {e}", a.strategy),
             }
@@ -243,10 +264,9 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
             av.set().size()
         );
     }
-    let r = smooth_plan(&robot, a.path.limits, path.poses(), &p, &av, &settings)?;
+    let r = smooth_plan(&robot, a.path.limits, path.poses(), &p, &settings)?;
     if let Some(file) = &a.out {
-        let f = std::fs::File::create(file).with_context(|| format!("{}: cannot create", file.display()))?;
-        write_csv(&r.trajectory, std::io::BufWriter::new(f)).with_context(|| format!("{}", file.display()))?;
+        ikpath::fsio::write_atomic(file, |w| write_csv(&r.trajectory, w).map_err(std::io::Error::other))?;
     }
     let s = r.summary;
     let switches: Vec<SwitchOut> = s

@@ -1,4 +1,4 @@
-//! Tool poses in the base frame (SPEC section 1).
+//! Tool poses in the base frame (docs/conventions.md section 1).
 
 use nalgebra::{Matrix3, Matrix4, Rotation3, Vector3};
 use serde::{Deserialize, Serialize};
@@ -94,6 +94,7 @@ impl Pose {
 
 /// Serde form of a pose: `{ "position": [x, y, z], "rpy": [roll, pitch, yaw] }`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct PoseRecord {
     /// Metres.
     pub position: [f64; 3],

@@ -9,6 +9,7 @@ use std::path::Path as FsPath;
 
 use crate::error::{Error, Result};
 use crate::kinematics::Pose;
+use crate::limits::MAX_POINTS;
 use crate::path::{PathRecord, ToolPath};
 
 /// The CSV header line, exactly.
@@ -36,7 +37,8 @@ fn name_of(origin: &str) -> String {
 ///
 /// # Errors
 /// [`Error::PathFile`] for a missing or repeated header, a wrong column count, a field that is not a
-/// number or not finite, an empty line, or fewer than 2 points.
+/// number or not finite, an empty line, fewer than 2 points or more than
+/// [`crate::limits::MAX_POINTS`]. A leading byte-order mark is ignored.
 ///
 /// # Example
 /// ```
@@ -47,7 +49,18 @@ fn name_of(origin: &str) -> String {
 /// assert_eq!(e.to_string(), "mem.csv:3:3: z = 'oops' is not a number");
 /// ```
 pub fn parse_csv(text: &str, origin: &str) -> Result<ToolPath> {
+    let text = crate::fsio::strip_bom(text);
     let body = text.strip_suffix('\n').unwrap_or(text);
+    // More lines than points a path may have: refused before any is parsed.
+    let lines = body.bytes().filter(|&b| b == b'\n').count() + 1;
+    if lines > MAX_POINTS + 1 {
+        return Err(file_error(
+            origin,
+            MAX_POINTS + 2,
+            1,
+            format!("{} lines: more than {MAX_POINTS} points (limits::MAX_POINTS)", lines),
+        ));
+    }
     let mut poses = Vec::new();
     let mut last_line = 0;
     for (k, raw) in body.split('\n').enumerate() {
@@ -75,6 +88,14 @@ pub fn parse_csv(text: &str, origin: &str) -> Result<ToolPath> {
         }
         if row.trim().is_empty() {
             return Err(file_error(origin, line, 1, "empty line"));
+        }
+        if poses.len() == MAX_POINTS {
+            return Err(file_error(
+                origin,
+                line,
+                1,
+                format!("more than {MAX_POINTS} points (limits::MAX_POINTS)"),
+            ));
         }
         if fields.len() != 6 {
             return Err(file_error(
@@ -148,8 +169,9 @@ pub fn to_csv(path: &ToolPath) -> String {
 /// Parses JSON text in the [`PathRecord`] form; `origin` names the file in errors.
 ///
 /// # Errors
-/// [`Error::PathFile`] with serde's line and column for malformed JSON, unknown fields or
-/// out-of-range numbers; with the line 0 / column 0 convention ("not tied to a line") when the
+/// [`Error::PathFile`] with serde's line and column for malformed JSON, unknown or repeated fields,
+/// out-of-range numbers or more than [`crate::limits::MAX_POINTS`] points (refused as they are read,
+/// before more are allocated); with the line 0 / column 0 convention ("not tied to a line") when the
 /// document is well-formed but has fewer than 2 points.
 ///
 /// # Example
@@ -160,6 +182,7 @@ pub fn to_csv(path: &ToolPath) -> String {
 /// assert!(parse_json(r#"{"points": [1]}"#, "p.json").unwrap_err().to_string().starts_with("p.json:1:"));
 /// ```
 pub fn parse_json(text: &str, origin: &str) -> Result<ToolPath> {
+    let text = crate::fsio::strip_bom(text);
     let rec: PathRecord =
         serde_json::from_str(text).map_err(|e| file_error(origin, e.line(), e.column(), e.to_string()))?;
     if rec.points.len() < 2 {
@@ -177,7 +200,9 @@ pub fn parse_json(text: &str, origin: &str) -> Result<ToolPath> {
         poses.push(pose);
     }
     let name = if rec.name.is_empty() { name_of(origin) } else { rec.name };
-    ToolPath::new(&name, poses)
+    ToolPath::new(&name, poses)?
+        .with_tool_axis(rec.tool_axis_free)
+        .map_err(|e| file_error(origin, 0, 0, e.to_string()))
 }
 
 /// The JSON text of a path ([`PathRecord`], pretty-printed).
@@ -192,6 +217,7 @@ pub fn parse_json(text: &str, origin: &str) -> Result<ToolPath> {
 pub fn to_json(path: &ToolPath) -> String {
     let rec = PathRecord {
         name: path.name().to_string(),
+        tool_axis_free: path.tool_axis(),
         points: path.records(),
     };
     serde_json::to_string_pretty(&rec).expect("a path record is always serialisable")
@@ -212,10 +238,7 @@ pub fn to_json(path: &ToolPath) -> String {
 pub fn read(file: impl AsRef<FsPath>) -> Result<ToolPath> {
     let file = file.as_ref();
     let origin = file.display().to_string();
-    let text = std::fs::read_to_string(file).map_err(|cause| Error::Io {
-        path: origin.clone(),
-        cause,
-    })?;
+    let text = crate::fsio::read_text(file)?;
     if is_json(file) {
         parse_json(&text, &origin)
     } else {
@@ -223,17 +246,15 @@ pub fn read(file: impl AsRef<FsPath>) -> Result<ToolPath> {
     }
 }
 
-/// Writes a path file: JSON when the name ends in `.json`, CSV otherwise.
+/// Writes a path file: JSON when the name ends in `.json`, CSV otherwise; atomically
+/// ([`crate::fsio::write_file`]: a failure leaves an existing file as it was).
 ///
 /// # Errors
 /// [`Error::Io`] when the file cannot be written.
 pub fn write(path: &ToolPath, file: impl AsRef<FsPath>) -> Result<()> {
     let file = file.as_ref();
     let text = if is_json(file) { to_json(path) } else { to_csv(path) };
-    std::fs::write(file, text).map_err(|cause| Error::Io {
-        path: file.display().to_string(),
-        cause,
-    })
+    crate::fsio::write_file(file, text.as_bytes())
 }
 
 fn is_json(file: &FsPath) -> bool {

@@ -116,6 +116,8 @@ pub struct Scenario {
     pub quick: bool,
     /// Path timing (nominal time step).
     pub timing: Timing,
+    /// The line of the file's `[timing]` table, where it has one (errors of the time step name it).
+    pub timing_line: Option<usize>,
     /// Smoothing.
     pub smoothing: SmoothingSection,
     /// The file it was read from.
@@ -142,7 +144,7 @@ struct ScenarioFile {
     quick: bool,
     path: PathSection,
     #[serde(default)]
-    timing: Option<Timing>,
+    timing: Option<toml::Spanned<Timing>>,
     #[serde(default)]
     smoothing: SmoothingSection,
 }
@@ -183,6 +185,9 @@ fn default_criterion() -> Criterion {
 impl Scenario {
     /// Reads and validates a scenario file.
     ///
+    /// A path under [`crate::builtin::ROOT`] names a compiled-in scenario
+    /// ([`crate::builtin::EXPERIMENTS`]).
+    ///
     /// # Errors
     /// [`Error::Io`] if unreadable; [`Error::InputFile`] naming the file and the key for a syntax
     /// error, an unknown key, a missing or doubled path source, an impossible value (experiment
@@ -191,16 +196,14 @@ impl Scenario {
     ///
     /// # Example
     /// ```
-    /// let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/experiments/");
-    /// let s = ikpath::report::scenario::Scenario::from_file(format!("{dir}table5.toml")).unwrap();
-    /// assert_eq!(s.name, "table5");
+    /// let f = std::env::temp_dir().join("ikpath-doc-scenario.toml");
+    /// std::fs::write(&f, "name = \"demo\"\nlimits = \"survey\"\n[path]\nexperiment = 3\npoints = 20\n").unwrap();
+    /// let s = ikpath::report::scenario::Scenario::from_file(&f).unwrap();
+    /// assert_eq!(s.name, "demo");
     /// ```
     pub fn from_file(path: impl AsRef<FsPath>) -> Result<Scenario> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|cause| Error::Io {
-            path: path.display().to_string(),
-            cause,
-        })?;
+        let text = crate::builtin::read_to_string(path)?;
         Scenario::from_toml_str(&text, path)
     }
 
@@ -217,6 +220,7 @@ impl Scenario {
     /// assert!(Scenario::from_toml_str("name = \"x\"\ncolour = 1\n[path]\nexperiment = 2\n", "x.toml".as_ref()).is_err());
     /// ```
     pub fn from_toml_str(text: &str, file: &FsPath) -> Result<Scenario> {
+        let text = crate::fsio::strip_bom(text);
         let origin = file.display().to_string();
         let err = |message: String| Error::InputFile {
             path: origin.clone(),
@@ -302,13 +306,13 @@ impl Scenario {
             }
         } else if let Some(file) = &p.file {
             let pb = resolve(file);
-            if !pb.is_file() {
+            if !crate::builtin::is_file(&pb) {
                 return Err(err(format!("path.file = '{file}': no such file")));
             }
             PathSource::File(pb)
         } else if let Some(file) = &p.availability {
             let pb = resolve(file);
-            if !pb.is_file() {
+            if !crate::builtin::is_file(&pb) {
                 return Err(err(format!("path.availability = '{file}': no such file")));
             }
             PathSource::Availability(pb)
@@ -328,6 +332,19 @@ impl Scenario {
                 return Err(err(format!("path.{key}.quick_count = {quick} exceeds count = {full}")));
             }
             let points = points_count(&format!("{key}.points"), r.points)?;
+            if full as u64 > crate::limits::MAX_SUITE_COUNT {
+                return Err(err(format!(
+                    "path.{key}.count = {full}: at most {} per suite (limits::MAX_SUITE_COUNT)",
+                    crate::limits::MAX_SUITE_COUNT
+                )));
+            }
+            let total = (full as u64).checked_mul(points as u64);
+            if !matches!(total, Some(t) if t <= crate::limits::MAX_SUITE_POINTS) {
+                return Err(err(format!(
+                    "path.{key}: count x points = {full} x {points} exceeds {} points per suite (limits::MAX_SUITE_POINTS)",
+                    crate::limits::MAX_SUITE_POINTS
+                )));
+            }
             if key == "random" {
                 PathSource::Random {
                     seed: r.seed,
@@ -349,8 +366,13 @@ impl Scenario {
                 "path.points applies to experiment sources only (random suites use random.points)".into(),
             ));
         }
-        let timing = f.timing.unwrap_or_default();
-        timing.validate().map_err(|e| err(e.to_string()))?;
+        let line_of = |offset: usize| text[..offset.min(text.len())].matches('\n').count() + 1;
+        let timing_line = f.timing.as_ref().map(|t| line_of(t.span().start));
+        let timing = f.timing.map(toml::Spanned::into_inner).unwrap_or_default();
+        timing.validate().map_err(|e| match timing_line {
+            Some(l) => err(format!("line {l}: {e}")),
+            None => err(e.to_string()),
+        })?;
         let strategies = f.strategies.unwrap_or_else(|| StrategyKind::ALL.to_vec());
         if strategies.is_empty() {
             return Err(err("strategies = []: name at least one strategy".into()));
@@ -366,8 +388,34 @@ impl Scenario {
             source,
             quick: f.quick,
             timing,
+            timing_line,
             smoothing: f.smoothing,
             file: file.to_path_buf(),
+        })
+    }
+
+    /// The nominal time step of `path` under the scenario's timing ([`Timing::time_step`]), with
+    /// errors naming the scenario file and the line of its `[timing]` table.
+    ///
+    /// # Errors
+    /// [`Error::InputFile`] naming the file (and line) when the step is not usable (a tool speed so
+    /// small that the step is infinite).
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::report::scenario::Scenario;
+    /// let s = Scenario::from_toml_str("name = \"x\"\n[path]\nexperiment = 1\npoints = 20\n[timing]\ntool_speed = 1e-310\n", "x.toml".as_ref()).unwrap();
+    /// let path = ikpath::path::experiments::experiment(1, 20).unwrap();
+    /// let e = s.time_step(&path).unwrap_err().to_string();
+    /// assert!(e.starts_with("x.toml: line 5: ") && e.contains("timing.tool_speed"), "{e}");
+    /// ```
+    pub fn time_step(&self, path: &crate::path::ToolPath) -> Result<f64> {
+        self.timing.time_step(path).map_err(|e| Error::InputFile {
+            path: self.file.display().to_string(),
+            message: match self.timing_line {
+                Some(l) => format!("line {l}: {e}"),
+                None => format!("[timing] (defaults): {e}"),
+            },
         })
     }
 
@@ -379,8 +427,11 @@ impl Scenario {
     ///
     /// # Example
     /// ```
-    /// let all = ikpath::report::scenario::Scenario::load_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/experiments")).unwrap();
-    /// assert!(all.len() >= 34);
+    /// let dir = std::env::temp_dir().join("ikpath-doc-scenarios");
+    /// std::fs::create_dir_all(&dir).unwrap();
+    /// std::fs::write(dir.join("a.toml"), "name = \"a\"\n[path]\nexperiment = 1\npoints = 20\n").unwrap();
+    /// let all = ikpath::report::scenario::Scenario::load_dir(&dir).unwrap();
+    /// assert_eq!(all[0].name, "a");
     /// ```
     pub fn load_dir(dir: impl AsRef<FsPath>) -> Result<Vec<Scenario>> {
         let dir = dir.as_ref();
@@ -400,6 +451,34 @@ impl Scenario {
             if let Some(other) = out.iter().find(|o| o.name == s.name) {
                 return Err(Error::InputFile {
                     path: f.display().to_string(),
+                    message: format!("scenario name '{}' is also used by {}", s.name, other.file.display()),
+                });
+            }
+            out.push(s);
+        }
+        Ok(out)
+    }
+
+    /// The compiled-in scenarios ([`crate::builtin::EXPERIMENTS`], the repository's `experiments/`
+    /// when the library was built), sorted by file name: what `ikpath reproduce` runs from any
+    /// directory.
+    ///
+    /// # Errors
+    /// As [`Scenario::load_dir`] (the compiled-in files are tested, so none in practice).
+    ///
+    /// # Example
+    /// ```
+    /// let all = ikpath::report::scenario::Scenario::builtin().unwrap();
+    /// assert!(all.iter().any(|s| s.name == "table5"));
+    /// ```
+    pub fn builtin() -> Result<Vec<Scenario>> {
+        let mut out: Vec<Scenario> = Vec::with_capacity(crate::builtin::EXPERIMENTS.len());
+        for f in crate::builtin::EXPERIMENTS {
+            let path = f.virtual_path();
+            let s = Scenario::from_toml_str(f.text, &path)?;
+            if let Some(other) = out.iter().find(|o| o.name == s.name) {
+                return Err(Error::InputFile {
+                    path: path.display().to_string(),
                     message: format!("scenario name '{}' is also used by {}", s.name, other.file.display()),
                 });
             }
