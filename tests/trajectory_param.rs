@@ -333,6 +333,10 @@ fn bad_settings_name_the_field() {
             ..Default::default()
         },
         ParamSettings {
+            min_jerk_grid_intervals: 0,
+            ..Default::default()
+        },
+        ParamSettings {
             jerk_iterations: 0,
             ..Default::default()
         },
@@ -428,4 +432,148 @@ fn check_timed(
         (f64::INFINITY, f64::INFINITY)
     };
     support::assert_within(&f, bound, "random segment");
+}
+
+fn reference_limits(lim: &TrackingLimits) -> support::reference::RefLimits {
+    support::reference::RefLimits {
+        velocity: lim.velocity,
+        acceleration: lim.acceleration,
+        tool_speed: lim.tool_speed,
+    }
+}
+
+/// Checks `timed` against the independent reference of `path` on `n` and `2 n` grid intervals:
+/// never faster than the reference (beyond the reference's own discretisation error, estimated from
+/// its two grids, and rounding), and within 1 % of it. Returns `duration / reference`.
+fn against_reference(robot: &Robot, path: &JointPath, lim: &TrackingLimits, timed: &TimedPath, n: usize) -> f64 {
+    let (reference, err) = support::reference::reference_duration(robot, path, &reference_limits(lim), n);
+    let d = timed.duration();
+    assert!(
+        err <= 1e-3 * reference,
+        "the reference has not converged: {reference} +- {err}"
+    );
+    assert!(
+        d >= reference - 2.0 * err - 1e-9 * reference,
+        "{d} is faster than the time-optimal reference {reference} (+- {err}): some limit must be broken"
+    );
+    assert!(
+        d <= 1.01 * reference,
+        "{d} is more than 1 % slower than the reference {reference}"
+    );
+    d / reference
+}
+
+/// The reference itself against the closed forms (one joint: trapezoid or bang-bang), so that the
+/// optimality test below compares with a reference known to be right.
+#[test]
+fn reference_matches_closed_forms() {
+    let robot = Robot::akb_irv1();
+    for (d, v, a) in [(1.0, 10.0, 2.0), (1.0, 0.5, 2.0), (2.0, 2.7, 8.7)] {
+        let (_, path) = joint6(&robot, d, 3);
+        let lim = support::reference::RefLimits {
+            velocity: [v; 6],
+            acceleration: [a; 6],
+            tool_speed: None,
+        };
+        let (r, err) = support::reference::reference_duration(&robot, &path, &lim, 2000);
+        let exact = trapezoid(d, v, a);
+        assert!(
+            (r - exact).abs() <= 1e-4 * exact && err <= 1e-4 * exact,
+            "{r} +- {err} vs {exact}"
+        );
+    }
+}
+
+/// Optimality on small cases: seeded random segments of 2 to 8 points under random velocity,
+/// acceleration and (or not) tool-speed limits, against the independent reference.
+#[test]
+fn duration_matches_an_independent_reference() {
+    let robot = Robot::akb_irv1();
+    let base = TrackingLimits::from_robot(&robot, None).unwrap();
+    let strategy = (
+        any::<u64>(),
+        2usize..9,
+        0.05f64..1.0,
+        (0.3f64..3.0, 0.3f64..3.0),
+        prop::option::of(0.02f64..1.0),
+    );
+    let worst = std::cell::Cell::new(0.0f64);
+    let mut runner = common::runner(24);
+    runner
+        .run(&strategy, |(seed, points, scale, (kv, ka), tool)| {
+            let (_, joints) = support::segment(&robot, seed % 100_000, points, scale);
+            let poses: Vec<Pose> = joints.iter().map(|q| fk(&robot, q).unwrap()).collect();
+            let path = JointPath::through(&robot, &poses, &joints, &DeviationBound::default()).unwrap();
+            let lim = TrackingLimits {
+                velocity: base.velocity.map(|v| v * kv),
+                acceleration: base.acceleration.map(|a| a * ka),
+                jerk: None,
+                tool_speed: tool,
+            };
+            let timed = parameterize(&robot, &path, &lim, &ParamSettings::default()).unwrap();
+            let r = against_reference(&robot, &path, &lim, &timed, 4000);
+            worst.set(worst.get().max(r));
+            Ok(())
+        })
+        .unwrap();
+    println!("largest duration / reference: {}", worst.get());
+}
+
+/// The longest tracking segment of each of the paper's Experiments 1-4 (1000 points; the longest
+/// run of consecutive points on one branch without a joint jump): every limit held in continuous
+/// time under the robot's rates with and without jerk, with and without the 0.1 m/s tool-speed cap,
+/// rest at both ends; without jerk, the duration against the independent reference.
+#[test]
+fn experiment_segments() {
+    use ikpath::kinematics::Branch;
+    use ikpath::path::experiments::{experiment, DEFAULT_POINTS, NUMBERS};
+    let robot = Robot::akb_irv1();
+    let rates = TrackingLimits::from_robot(&robot, Some(0.1)).unwrap();
+    for number in NUMBERS {
+        let tool_path = experiment(number, DEFAULT_POINTS).unwrap();
+        let all = tool_path.poses();
+        let (first, joints) = Branch::ALL
+            .iter()
+            .flat_map(|&b| support::runs_on_branch(&robot, all, b))
+            .max_by_key(|(_, run)| run.len())
+            .unwrap_or_else(|| panic!("Experiment {number}: no segment"));
+        let poses = &all[first..first + joints.len()];
+        let path = JointPath::through(&robot, poses, &joints, &DeviationBound::default()).unwrap();
+        for (jerk, tool) in [(true, true), (false, true), (true, false), (false, false)] {
+            let lim = TrackingLimits {
+                jerk: if jerk { rates.jerk } else { None },
+                tool_speed: if tool { rates.tool_speed } else { None },
+                ..rates
+            };
+            let timed = parameterize(&robot, &path, &lim, &ParamSettings::default()).unwrap();
+            check_timed(&robot, &timed, &lim, poses, &joints, path.deviation().within_bound);
+            if !jerk {
+                let n = 20 * path.knots().len();
+                let r = against_reference(&robot, &path, &lim, &timed, n);
+                println!(
+                    "Experiment {number}: {} points from {first}, tool cap {tool}: {} s, {r} x reference",
+                    joints.len(),
+                    timed.duration()
+                );
+            }
+        }
+    }
+}
+
+/// A seeded case whose jerk stage once bounced off the speed cap in alternate intervals (the
+/// profile bulged above the cap between grid points).
+#[test]
+fn speed_cap_without_bouncing() {
+    let robot = Robot::akb_irv1();
+    let base = TrackingLimits::from_robot(&robot, Some(0.1)).unwrap();
+    let (poses, joints) = support::segment(&robot, 12775727492977286947u64 % 100_000, 54, 0.8826614357114895);
+    let path = JointPath::through(&robot, &poses, &joints, &DeviationBound::default()).unwrap();
+    let lim = TrackingLimits {
+        velocity: base.velocity.map(|v| v * 0.733742490716826),
+        acceleration: base.acceleration.map(|a| a * 2.0868229643386975),
+        jerk: base.jerk.map(|j| j.map(|x| x * 0.749915894763777)),
+        tool_speed: None,
+    };
+    let timed = parameterize(&robot, &path, &lim, &ParamSettings::default()).unwrap();
+    check_timed(&robot, &timed, &lim, &poses, &joints, path.deviation().within_bound);
 }

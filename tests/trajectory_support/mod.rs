@@ -6,6 +6,8 @@
 
 #![allow(dead_code)] // each including target uses part of it
 
+pub mod reference;
+
 use ikpath::kinematics::{ik, Branch, Pose};
 use ikpath::path::random::{random_path, RandomPathSettings};
 use ikpath::robot::{Joints, Robot};
@@ -33,6 +35,43 @@ pub fn on_branch(robot: &Robot, poses: &[Pose], branch: Branch) -> Option<Vec<Jo
         out.push(q);
     }
     Some(out)
+}
+
+/// The maximal runs of consecutive `poses` that lie on `branch` with no joint stepping more than
+/// [`MAX_STEP`] (each joint continued across `2 pi`): `(index of the first pose, joint vectors)`,
+/// runs of at least 2 points only.
+pub fn runs_on_branch(robot: &Robot, poses: &[Pose], branch: Branch) -> Vec<(usize, Vec<Joints>)> {
+    let tau = 2.0 * std::f64::consts::PI;
+    let mut runs: Vec<(usize, Vec<Joints>)> = Vec::new();
+    let mut cur: Option<(usize, Vec<Joints>)> = None;
+    for (i, p) in poses.iter().enumerate() {
+        let q = ik(robot, p).ok().and_then(|s| s.get(branch).map(|x| x.q));
+        let next = match (q, cur.as_mut()) {
+            (None, _) => None,
+            (Some(q), None) => Some(q),
+            (Some(q), Some((_, run))) => {
+                let prev = run.last().expect("runs are not empty");
+                let q: Joints = std::array::from_fn(|j| q[j] + tau * ((prev[j] - q[j]) / tau).round());
+                if q.iter().zip(prev).all(|(a, b)| (a - b).abs() <= MAX_STEP) {
+                    run.push(q);
+                    continue;
+                }
+                Some(q)
+            }
+        };
+        if let Some(done) = cur.take() {
+            if done.1.len() >= 2 {
+                runs.push(done);
+            }
+        }
+        cur = next.map(|q| (i, vec![q]));
+    }
+    if let Some(done) = cur {
+        if done.1.len() >= 2 {
+            runs.push(done);
+        }
+    }
+    runs
 }
 
 /// A tracking segment of `points` points from the seeded random path family: the first seed from

@@ -139,8 +139,16 @@ impl TrackingLimits {
 pub struct ParamSettings {
     /// Grid intervals per knot interval of the joint path (>= 1).
     pub subdivisions: usize,
-    /// The grid has at least this many intervals (>= 4); short paths are subdivided more.
+    /// Without jerk limits the grid has at least this many intervals (>= 4): short paths are
+    /// subdivided more. The grid problem's solution is slower than the optimum by about `C / n` on
+    /// `n` intervals (`C` up to about 5 on the tests' short segments, where the acceleration limits
+    /// bind along a curved path), so the default, 2000, keeps it within about 0.3 %.
     pub min_grid_intervals: usize,
+    /// With jerk limits the grid has at least this many intervals (>= 4), before the jerk stage's
+    /// own refinements (graded ends, splits where the speed changes fast). The jerk stage's cost
+    /// grows with the grid faster than linearly and its result does not improve past a few hundred
+    /// intervals on short paths (its linearised jerk bound dominates the loss), hence the default, 100.
+    pub min_jerk_grid_intervals: usize,
     /// Relative safety margin: the grid problem is solved with every limit times `1 - margin`
     /// (`0 <= margin <= 0.5`). See [`tol::PARAM_MARGIN`].
     pub margin: f64,
@@ -155,7 +163,8 @@ impl Default for ParamSettings {
     fn default() -> Self {
         ParamSettings {
             subdivisions: 1,
-            min_grid_intervals: 100,
+            min_grid_intervals: 2000,
+            min_jerk_grid_intervals: 100,
             margin: tol::PARAM_MARGIN,
             max_tightenings: 8,
             jerk_iterations: 2,
@@ -168,7 +177,8 @@ impl ParamSettings {
     ///
     /// # Errors
     /// [`Error::InvalidSetting`] naming the first field out of its domain (`param.subdivisions`,
-    /// `param.min_grid_intervals`, `param.margin`, `param.jerk_iterations`).
+    /// `param.min_grid_intervals`, `param.min_jerk_grid_intervals`, `param.margin`,
+    /// `param.jerk_iterations`).
     ///
     /// # Example
     /// ```
@@ -195,6 +205,13 @@ impl ParamSettings {
             return bad(
                 "param.min_grid_intervals",
                 self.min_grid_intervals.to_string(),
+                "must be at least 4 and at most the grid cap",
+            );
+        }
+        if self.min_jerk_grid_intervals < 4 || self.min_jerk_grid_intervals > tol::PARAM_MAX_GRID {
+            return bad(
+                "param.min_jerk_grid_intervals",
+                self.min_jerk_grid_intervals.to_string(),
                 "must be at least 4 and at most the grid cap",
             );
         }

@@ -10,8 +10,8 @@ use super::profile::{GridProfile, Profile};
 use super::topp::{self, Scales};
 use super::{LimitRatios, ParamSettings, ParamStatus, TrackingLimits};
 use crate::robot::Robot;
-use crate::trajectory::path::JointPath;
 use crate::tol;
+use crate::trajectory::path::JointPath;
 
 /// What a stage hands back: the profile, how it ended and the certified ratios.
 pub(crate) type Outcome = (Profile, ParamStatus, LimitRatios);
@@ -253,7 +253,12 @@ pub(crate) fn with_jerk(
 /// ([`tol::JERK_SPEED_STEP`]; the jerk stage holds `d sddot / ds` constant per interval, and the jerk
 /// `sqrt(x) (...)` varies with `sqrt(x)` inside it), then the jerk stage. `None` when a stage yields
 /// no profile (the caller falls back to the conservative one).
-pub(crate) fn run(robot: &Robot, path: &JointPath, limits: &TrackingLimits, settings: &ParamSettings) -> Option<Outcome> {
+pub(crate) fn run(
+    robot: &Robot,
+    path: &JointPath,
+    limits: &TrackingLimits,
+    settings: &ParamSettings,
+) -> Option<Outcome> {
     let with_tool = limits.tool_speed.is_some();
     let jerk = limits.jerk.is_some();
     let mut g = grid::from_points(robot, path, grid::points(path, settings, jerk), with_tool);
@@ -262,7 +267,9 @@ pub(crate) fn run(robot: &Robot, path: &JointPath, limits: &TrackingLimits, sett
         return Some(outcome);
     }
     for _ in 0..tol::JERK_REFINE_ROUNDS {
-        let Some(points) = grid::split_fast_changes(&g, &x_va, tol::JERK_SPEED_STEP) else { break };
+        let Some(points) = grid::split_fast_changes(&g, &x_va, tol::JERK_SPEED_STEP) else {
+            break;
+        };
         if points.len() > tol::PARAM_MAX_GRID {
             break;
         }
