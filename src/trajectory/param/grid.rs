@@ -1,9 +1,9 @@
 //! The grid in `s` and the path's derivatives on it.
 //!
 //! Grid points are the joint path's knots, each knot interval split into equal parts (at least
-//! [`super::ParamSettings::subdivisions`], more when the path has fewer knot intervals than
+//! [`super::ParamSettings::subdivisions`], more when the path has far fewer knot intervals than
 //! [`super::ParamSettings::min_grid_intervals`], or with jerk limits
-//! [`super::ParamSettings::min_jerk_grid_intervals`]). Every grid interval therefore lies inside one knot
+//! [`super::ParamSettings::min_jerk_grid_intervals`]: about that many intervals in all). Every grid interval therefore lies inside one knot
 //! interval, where `q'` is a quadratic, `q''` a line and `q'''` a constant in `s`: the continuous-time
 //! check bounds the constraints between grid points exactly from these.
 
@@ -52,10 +52,10 @@ impl Grid {
     }
 }
 
-/// The grid points of a path with `s_end > 0`: knots, each knot interval split evenly into at least
-/// `subdivisions` parts, and into more when the path has fewer knot intervals than
+/// The grid points of a path with `s_end > 0`: knots, each knot interval split evenly into
+/// `max(subdivisions, round(min / pieces))` parts, `pieces` the knot intervals and `min`
 /// `min_grid_intervals` (`min_jerk_grid_intervals` with `refine_ends`, which the jerk stage asks
-/// for). With `refine_ends`, the grid is also graded towards both ends: points `s_min * r^k` (`r = tol::JERK_END_GRADING`, `s_min` the first interval over
+/// for): about `min` intervals in all on paths of fewer knots. With `refine_ends`, the grid is also graded towards both ends: points `s_min * r^k` (`r = tol::JERK_END_GRADING`, `s_min` the first interval over
 /// `2^JERK_END_REFINEMENT`) until the spacing reaches the regular one, and the same from the end. The
 /// jerk stage holds `d sddot / ds` constant per interval, while from rest `sdot` grows like
 /// `s^(2/3)`: with neighbouring points in a ratio `r`, `sdot` varies by about `(r^(2/3) - 1)` over an
@@ -70,7 +70,7 @@ pub(crate) fn points(path: &JointPath, settings: &ParamSettings, refine_ends: bo
     };
     let per = settings
         .subdivisions
-        .max(min.div_ceil(pieces))
+        .max((min as f64 / pieces as f64).round() as usize)
         .min((tol::PARAM_MAX_GRID / pieces).max(1));
     let mut s: Vec<f64> = Vec::with_capacity(pieces * per + 1);
     for k in 0..pieces {

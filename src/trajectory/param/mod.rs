@@ -139,12 +139,15 @@ impl TrackingLimits {
 pub struct ParamSettings {
     /// Grid intervals per knot interval of the joint path (>= 1).
     pub subdivisions: usize,
-    /// Without jerk limits the grid has at least this many intervals (>= 4): short paths are
-    /// subdivided more. The grid problem's solution is slower than the optimum by about `C / n` on
-    /// `n` intervals (`C` up to about 5 on the tests' short segments, where the acceleration limits
-    /// bind along a curved path), so the default, 2000, keeps it within about 0.3 %.
+    /// Without jerk limits the grid has about this many intervals (>= 4) when the path has fewer
+    /// knot intervals: each knot interval is split into `round(min_grid_intervals / knot
+    /// intervals)` parts (at least `subdivisions`). The grid problem's solution is slower than the
+    /// optimum by about `C / n` on `n` intervals (`C` up to about 5 on the tests' short segments,
+    /// where the acceleration limits bind along a curved path; far smaller per interval on long
+    /// segments, whose knot intervals are short), so the default, 1000, keeps it within about
+    /// 0.5 % and leaves a 1000-point segment at one interval per knot interval.
     pub min_grid_intervals: usize,
-    /// With jerk limits the grid has at least this many intervals (>= 4), before the jerk stage's
+    /// With jerk limits the grid has about this many intervals (>= 4, as `min_grid_intervals`), before the jerk stage's
     /// own refinements (graded ends, splits where the speed changes fast). The jerk stage's cost
     /// grows with the grid faster than linearly and its result does not improve past a few hundred
     /// intervals on short paths (its linearised jerk bound dominates the loss), hence the default, 100.
@@ -163,7 +166,7 @@ impl Default for ParamSettings {
     fn default() -> Self {
         ParamSettings {
             subdivisions: 1,
-            min_grid_intervals: 2000,
+            min_grid_intervals: 1000,
             min_jerk_grid_intervals: 100,
             margin: tol::PARAM_MARGIN,
             max_tightenings: 8,

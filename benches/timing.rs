@@ -1,0 +1,121 @@
+//! Time parameterisation of one tracking segment: 1000 waypoints, 6 joints, the AKB-IRV1's rates.
+//!
+//! Entries:
+//! - `timing/path_1000`: building the [`JointPath`] (spline through the waypoints, FK deviation
+//!   check, inserted IK solutions where needed) — not part of the targets, shown for scale;
+//! - `timing/va_tool_1000`: [`parameterize`] under velocity + acceleration + 0.1 m/s tool-speed cap
+//!   (target <= 1 ms);
+//! - `timing/jerk_1000`: the same with the robot's jerk limits (target <= 10 ms).
+//!
+//! The segment comes from the seeded random path family (`tests/trajectory_support`, seed 7, first
+//! branch that holds all 1000 points). Before measuring, each entry's result is checked: status
+//! `Solved`, at rest at both ends. The bench also writes the segment's waypoints and limits to
+//! `target/timing_segment.json` for the peer, `benches/toppra_peer.py` (the `toppra` Python package
+//! on the same waypoints, velocity + acceleration, 1000 grid points), to be run right after it:
+//!
+//! ```text
+//! cargo bench --bench timing -- --warm-up-time 1 --measurement-time 3
+//! python3 benches/toppra_peer.py target/timing_segment.json
+//! ```
+//!
+//! Figures (2-core machine shared with other builds, load average about 4; medians):
+//! RESULTS
+
+use std::hint::black_box;
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use ikpath::robot::Robot;
+use ikpath::trajectory::param::{parameterize, ParamSettings, ParamStatus, TrackingLimits};
+use ikpath::trajectory::path::{DeviationBound, JointPath};
+
+#[path = "../tests/trajectory_support/mod.rs"]
+mod support;
+
+fn write_segment(joints: &[[f64; 6]], limits: &TrackingLimits) {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target");
+    let rows: Vec<String> = joints
+        .iter()
+        .map(|q| format!("[{}]", q.map(|v| format!("{v:.17e}")).join(",")))
+        .collect();
+    let fmt = |a: &[f64; 6]| format!("[{}]", a.map(|v| v.to_string()).join(","));
+    let text = format!(
+        "{{\"velocity\":{},\"acceleration\":{},\"joints\":[{}]}}\n",
+        fmt(&limits.velocity),
+        fmt(&limits.acceleration),
+        rows.join(",")
+    );
+    if let Err(e) = std::fs::write(dir.join("timing_segment.json"), text) {
+        eprintln!("timing: could not write the peer's segment: {e}");
+    }
+}
+
+fn bench(c: &mut Criterion) {
+    let robot = Robot::akb_irv1();
+    let (poses, joints) = support::segment(&robot, 7, 1000, 1.0);
+    let bound = DeviationBound::default();
+    let path = JointPath::through(&robot, &poses, &joints, &bound).expect("a valid segment");
+    let with_jerk = TrackingLimits::from_robot(&robot, Some(0.1)).expect("the robot has rates");
+    assert!(with_jerk.jerk.is_some());
+    let va = TrackingLimits {
+        jerk: None,
+        ..with_jerk
+    };
+    write_segment(&joints, &va);
+    let settings = ParamSettings::default();
+    for (name, lim) in [("va_tool", &va), ("jerk", &with_jerk)] {
+        let t = parameterize(&robot, &path, lim, &settings).expect("valid limits");
+        assert!(
+            matches!(t.status(), ParamStatus::Solved { .. }),
+            "{name}: {:?}",
+            t.status()
+        );
+        let (a, b) = (t.state(0.0), t.state(t.duration()));
+        assert!(
+            a.qd.iter().chain(&b.qd).all(|v| v.abs() < 1e-12),
+            "{name}: rest at both ends"
+        );
+        // CPU time per call (the machine is shared, so wall time alone overstates the cost).
+        let reps = 50;
+        let (cpu0, wall0) = (thread_cpu_ns(), std::time::Instant::now());
+        for _ in 0..reps {
+            black_box(parameterize(&robot, black_box(&path), lim, &settings).unwrap());
+        }
+        let (cpu1, wall) = (thread_cpu_ns(), wall0.elapsed().as_secs_f64());
+        let cpu = match (cpu0, cpu1) {
+            (Some(a), Some(b)) => format!("{:.3} ms CPU", (b - a) as f64 * 1e-6 / reps as f64),
+            _ => "CPU time unavailable".into(),
+        };
+        eprintln!(
+            "timing/{name}_1000: {} knots, duration {:.4} s, {:?}; {cpu}, {:.3} ms wall per call (mean of {reps})",
+            path.knots().len(),
+            t.duration(),
+            t.status(),
+            wall * 1e3 / reps as f64
+        );
+    }
+    let mut g = c.benchmark_group("timing");
+    g.sample_size(20);
+    g.bench_function("path_1000", |b| {
+        b.iter(|| JointPath::through(&robot, black_box(&poses), black_box(&joints), &bound).unwrap())
+    });
+    g.bench_function("va_tool_1000", |b| {
+        b.iter(|| parameterize(&robot, black_box(&path), &va, &settings).unwrap())
+    });
+    g.bench_function("jerk_1000", |b| {
+        b.iter(|| parameterize(&robot, black_box(&path), &with_jerk, &settings).unwrap())
+    });
+    g.finish();
+}
+
+/// This thread's CPU time, nanoseconds (Linux).
+fn thread_cpu_ns() -> Option<u64> {
+    std::fs::read_to_string("/proc/thread-self/schedstat")
+        .ok()?
+        .split_whitespace()
+        .next()?
+        .parse()
+        .ok()
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
