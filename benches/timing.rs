@@ -62,7 +62,9 @@ fn bench(c: &mut Criterion) {
     };
     write_segment(&joints, &va);
     let settings = ParamSettings::default();
-    for (name, lim) in [("va_tool", &va), ("jerk", &with_jerk)] {
+    let va_only = TrackingLimits { tool_speed: None, ..va };
+    // `va` (no tool cap) is the peer's problem: its duration is printed for comparison, not benched.
+    for (name, lim) in [("va", &va_only), ("va_tool", &va), ("jerk", &with_jerk)] {
         let t = parameterize(&robot, &path, lim, &settings).expect("valid limits");
         assert!(
             matches!(t.status(), ParamStatus::Solved { .. }),
