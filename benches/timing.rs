@@ -18,8 +18,21 @@
 //! python3 benches/toppra_peer.py target/timing_segment.json
 //! ```
 //!
-//! Figures (2-core machine shared with other builds, load average about 4; medians):
-//! RESULTS
+//! Figures, one run of both (2-core machine shared with other builds, load average about 9, so wall
+//! times are about 3x the CPU times; the CPU time per call is the figure comparable across loads):
+//!
+//! | entry | ikpath CPU | ikpath wall (criterion median) | duration |
+//! |---|---|---|---|
+//! | `va_1000` (velocity + acceleration, check only) | 0.55 ms | 1.48 ms (mean) | 1.3934 s |
+//! | `va_tool_1000` (+ 0.1 m/s tool cap) | 0.88 ms | 2.85 ms | 4.4238 s |
+//! | `jerk_1000` (+ jerk limits) | 10.15 ms | 32.2 ms | 4.5292 s |
+//! | `path_1000` (joint path) | | 8.98 ms | |
+//! | toppra 0.6.10 `compute_parameterization` (velocity + acceleration, 1000 intervals) | 17.8 ms | 54.6 ms | 1.3941 s |
+//!
+//! Ratios, same problem (velocity + acceleration): toppra / ikpath 32x in CPU time, 37x in wall
+//! time; toppra's velocity + acceleration problem against ikpath's with the tool cap as well: 20x
+//! (CPU). toppra checks its limits at grid points only; ikpath's profile holds them between grid
+//! points too and is 0.05 % shorter here.
 
 use std::hint::black_box;
 

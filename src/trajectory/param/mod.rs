@@ -10,6 +10,69 @@
 //! ```
 //!
 //! (`'` is `d/ds`, `J_p` the linear rows of the geometric Jacobian).
+//!
+//! # Method
+//!
+//! **Velocity, acceleration, tool speed: TOPP-RA** (Pham and Pham, IEEE T-RO 2018; `topp`). With
+//! `x = sdot^2` and `u = sddot` every limit above except jerk is linear in `(x, u)` at a given `s`,
+//! so on a grid in `s` the problem is a chain of two-variable stages: a backward pass computes each
+//! grid point's controllable set `[0, hi_i]` (the speeds from which rest at the end stays
+//! reachable), a greedy forward pass from rest takes the largest admissible `u` at each stage. Each
+//! stage's one-dimensional problem is solved exactly in closed form (the largest root of a concave
+//! piecewise-linear function), not by an LP solver. Chosen over the convex formulation of
+//! Verscheure et al. (IEEE TAC 2009, an SOCP over the same variables) because it is `O(N)` with a
+//! small constant and needs no iterative solver: about 0.5-0.9 ms for a 1000-point segment here
+//! (`benches/timing.rs`), against about 18 ms CPU for the `toppra` package on the same segment and
+//! grid; the SOCP would cost an interior-point solve of several thousand variables.
+//!
+//! **Jerk: a second reachability pass over `(sdot^2, sddot)`** (`jerk`). Jerk is not linear in
+//! `(x, u)`, so the state becomes `z = (x, u)` with the control `v = d sddot / ds` constant per
+//! interval; the jerk bound `|P| sqrt(x) <= J` is replaced by a linear bound about a reference
+//! profile (first the velocity + acceleration optimum, then the previous pass) that implies it for
+//! every `x`, so every pass is feasible; controllable sets are convex polygons, built by eliminating
+//! `v` and simplified only by shrinking them (inner approximations stay controllable). The ends are
+//! pieces of constant `sdddot` from rest with zero acceleration. This replaces a clarabel pass over
+//! timed samples: it keeps the `O(N)` structure, and its result is a continuous `s(t)` rather than
+//! samples. It is not proved time-optimal (the linearised bound is conservative away from the
+//! reference and the polygons are inner approximations); the tests compare it with closed-form
+//! S-curves.
+//!
+//! **Continuous time** (`check`). Between grid points the path is a cubic and the profile a
+//! polynomial, so every constraint is a polynomial in the interval's local parameter, and its
+//! Bernstein coefficients bound it: velocity, acceleration and jerk are bounded rigorously
+//! everywhere, not only at grid points (the tool speed through the quadratic interpolant of
+//! `|J_p q'|^2`, with the grid refined until that interpolant is within
+//! [`tol::TOOL_INTERPOLATION`], far inside the margin). Where a bound exceeds a limit, the stage is
+//! re-solved with that interval's limits tightened (at most [`ParamSettings::max_tightenings`]
+//! times), then the profile is slowed down uniformly; [`ParamStatus`] says which happened. Every
+//! grid problem is solved with the limits times `1 - margin` ([`tol::PARAM_MARGIN`]).
+//!
+//! # What is proved and what is tested
+//!
+//! - Feasibility: every returned profile satisfies every limit in continuous time, by the check
+//!   above (the tool speed to third order in the grid step); `tests/trajectory_param.rs` checks it
+//!   independently on dense samplings (2 kHz) and on finite differences of the positions at 250 Hz,
+//!   on seeded random segments and on segments of Experiments 1-4, with the tool speed from the
+//!   Jacobian and the tool's deviation from the Cartesian path by FK.
+//! - Rest at both ends (zero acceleration too with jerk limits): by construction, and tested.
+//! - Optimality, velocity + acceleration (+ tool speed): TOPP-RA's greedy profile is optimal for the
+//!   grid problem (the paper's Theorem 2); the grid problem is slower than the continuous optimum
+//!   by about `C / N` on `N` intervals. Tested against an independent slow reference (numerical
+//!   integration of the maximum acceleration and deceleration curves on a dense grid, the maximum
+//!   velocity curve by bisection, written in the test support): within 1 % of it (0.51 % at worst
+//!   over 300 seeded short segments with the default grid; 0.01-0.19 % on the Experiment segments)
+//!   and never faster than it beyond its own discretisation error, which would mean a broken limit.
+//!   Against closed forms (one joint: trapezoid, bang-bang) within 0.2 %.
+//! - Jerk: within 1 % of the closed-form S-curves of one joint (tested), no proof beyond that.
+//!
+//! # Complexity
+//!
+//! `N` grid intervals (about `max(knot intervals, min_grid_intervals)`): velocity + acceleration +
+//! tool speed `O(N)` time and memory per solve (`6` joints, a fixed number of constraint lines per
+//! stage), plus one FK per grid point and midpoint for the tool speed; the continuous-time check
+//! `O(N)`; each tightening re-solves once. The jerk stage is `O(N V B)` per pass, `V <=`
+//! [`tol::JERK_MAX_VERTICES`] polygon vertices and `B` about 40 bounds per stage, times
+//! [`ParamSettings::jerk_iterations`]: about 10 ms for a 1000-point segment here.
 
 mod check;
 mod eliminate;
