@@ -31,13 +31,18 @@ fn tmp(name: &str) -> std::path::PathBuf {
 fn rows(file: &std::path::Path) -> Vec<(usize, String, Option<[f64; 6]>)> {
     let text = std::fs::read_to_string(file).unwrap();
     let mut lines = text.lines();
-    assert_eq!(lines.next(), Some("point,label,q1,q2,q3,q4,q5,q6"));
+    assert_eq!(lines.next(), Some("point,label,q1,q2,q3,q4,q5,q6,tool_angle"));
     lines
         .map(|l| {
             let f: Vec<&str> = l.split(',').collect();
-            assert_eq!(f.len(), 8, "{l}");
+            assert_eq!(f.len(), 9, "{l}");
+            // The fixed orientation: angle 0 wherever a point is covered.
+            assert!(
+                f[8].is_empty() == f[1].is_empty() && (f[8].is_empty() || f[8] == "0"),
+                "{l}"
+            );
             let q = if f[2].is_empty() {
-                assert!(f[2..].iter().all(|x| x.is_empty()), "{l}");
+                assert!(f[2..8].iter().all(|x| x.is_empty()), "{l}");
                 None
             } else {
                 Some(std::array::from_fn(|j| f[2 + j].parse::<f64>().unwrap()))
