@@ -373,7 +373,8 @@ pub(crate) fn try_blend(
     };
     // Old side: s = s_a + sd_a x + c x^2 reaches s_end after `d` steps.
     let s_end = a.path().s_end();
-    let d = (((s_end - s_a) / (sd_a * h)).round() as usize).max(MIN_STEPS);
+    // Rounded up, so that the law only slows down (`c <= 0`): the segment may be at a speed limit.
+    let d = (((s_end - s_a) / (sd_a * h) - 1e-9).ceil() as usize).max(MIN_STEPS);
     let xd = d as f64 * h;
     let old = Law {
         s0: s_a,
@@ -382,7 +383,7 @@ pub(crate) fn try_blend(
         steps: d,
     };
     // New side, in time until the window's end: s = s_b - sd_b y + c y^2 is 0 after `e` steps.
-    let e = ((s_b / (sd_b * h)).round() as usize).max(MIN_STEPS);
+    let e = ((s_b / (sd_b * h) - 1e-9).ceil() as usize).max(MIN_STEPS);
     let ye = e as f64 * h;
     let new = Law {
         s0: s_b,
