@@ -407,6 +407,8 @@ fn experiments_under_every_limit_set() {
     // Experiment 1 under the survey limits and all four without position limits are coverable.
     assert!(seen.trajectories >= 5 * 10, "{seen:?}");
     assert!(seen.reconfigurations > 0, "{seen:?}");
+    // the blend path is exercised: some reconfigurations keep a verified blend (checked above)
+    assert!(seen.blends > 0, "{seen:?}");
 }
 
 #[test]
