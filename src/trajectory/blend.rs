@@ -74,7 +74,9 @@ pub struct BlendSettings {
     /// steps of path speed before the departure point, even when the old segment is still speeding
     /// up there (and likewise after the arrival).
     pub max_track_steps: usize,
-    /// A blend is kept only when it saves at least this many seconds over stopping (`>= 0`).
+    /// A blend is tried, and kept, only when it can save at least this many seconds over stopping
+    /// (`>= 0`). The default, one knot step, skips window programs (milliseconds each) for savings
+    /// below the blend's own time resolution.
     pub min_saving: f64,
     /// Fraction of the trajectory's deviation bound given to the window's linearised tool cones
     /// (in `(0, 1]`): the references themselves deviate up to the joint path's own deviation, and
@@ -93,7 +95,7 @@ impl Default for BlendSettings {
             max_solves: 3,
             max_free_steps: 400,
             max_track_steps: 50,
-            min_saving: 1e-3,
+            min_saving: 0.02,
             cone_fraction: 0.5,
             window: SmoothSettings::default(),
         }
