@@ -145,7 +145,7 @@ pub fn rest_to_rest_time(distance: f64, v: f64, a: f64, j: Option<f64>) -> f64 {
 /// before calling if the short way round is meant.
 ///
 /// # Complexity
-/// Constant: six closed forms, tens of nanoseconds (`benches/smooth.rs` times it beside Ruckig's
+/// Constant: six closed forms, a fraction of a microsecond (`benches/smooth.rs` times it beside Ruckig's
 /// own calculation of the same motion, which takes microseconds); no allocation, no FFI. Limits are
 /// not validated here (call [`RateLimits::validate`] once). [`RestToRest`] keeps the per-joint
 /// constants for repeated calls under one set of limits.
