@@ -45,7 +45,7 @@ pub enum Error {
     },
     /// A robot name is neither a preset nor a readable file.
     #[error(
-        "unknown robot preset '{}' (presets: {known}); a robot file path must end in .toml",
+        "unknown robot preset '{}' (presets: {known}); a robot file path ends in .toml, .yaml, .yml or .urdf",
         one_line(name)
     )]
     UnknownPreset {

@@ -23,9 +23,18 @@ pub const ELBOW_REACH: f64 = 1e-10;
 /// At `1e-7` the two elbow solutions of a flagged pose differ by less than `2e-7` rad in `theta3`.
 pub const ELBOW_SINGULAR: f64 = 1e-7;
 
-/// Horizontal distance (metres) of the wrist centre from the base axis `z0` below which the shoulder
-/// is flagged singular (`q1` is then free; ikpath keeps `atan2(Cy, Cx)`, which is exact).
+/// Horizontal distance (metres) of the wrist centre from the arm plane's line through the base axis,
+/// `sqrt(rho^2 - b^2)`, below which the shoulder is flagged singular: for `b = 0` the wrist centre is
+/// on the base axis `z0` (`q1` is then free; ikpath keeps `atan2(Cy, Cx)`, which is exact); for
+/// `b != 0` it is on the cylinder `rho = |b|`, where the front and rear shoulders coincide.
 pub const SHOULDER_SINGULAR: f64 = 1e-9;
+
+/// Relative slack on the shoulder's reach when the arm plane is off the base axis (`b != 0`): a wrist
+/// centre at horizontal distance `rho` from the base axis is reachable only for `rho >= |b|`; a
+/// pose with `rho^2 - b^2 >= -SHOULDER_REACH * b^2` is treated as on the cylinder `rho = |b|`
+/// (front and rear shoulders coincide). The position error this introduces is below
+/// `SHOULDER_REACH * |b| / 2`, far inside [`FK_POSITION`].
+pub const SHOULDER_REACH: f64 = 1e-10;
 
 /// `sin(theta5)` below this flags the wrist singularity. There ikpath pins `theta4 = 0` (the paper's
 /// Eq. 17 choice for theta4) and lets theta6 carry the whole rotation about the aligned axes; the
@@ -82,3 +91,18 @@ pub const ROTATION_ORTHONORMAL: f64 = 1e-6;
 /// and minutes of IK, far beyond the paper's `n = 1000`; above it a file's number is almost surely a
 /// typo, and an allocation of that size would abort the process instead of reporting the field.
 pub const MAX_POINTS: usize = 10_000_000;
+
+/// The largest robot file (TOML, YAML or URDF) ikpath reads, bytes. Robot descriptions are a few
+/// kilobytes (a URDF with inline geometry a few hundred); a larger file is almost surely the wrong
+/// file, and reading it whole would hold it all in memory.
+pub const MAX_ROBOT_FILE_BYTES: u64 = 16 * 1024 * 1024;
+
+/// How far (radians) two URDF joint axes may be from perpendicular or parallel where the OPW class
+/// needs them so, for the file to be read as an OPW arm. URDFs written by xacro carry full double
+/// precision (`1.5707963267948966`); one with `1.5708` for a right angle is off by `3.7e-6` and is
+/// refused with the angle named, rather than silently idealised.
+pub const URDF_ANGLE: f64 = 1e-6;
+
+/// How far (metres) URDF joint axes may miss a point where the OPW class needs them to meet (the
+/// wrist axes at the wrist centre), or a length must vanish, for the file to be read as an OPW arm.
+pub const URDF_LENGTH: f64 = 1e-6;

@@ -485,7 +485,7 @@ fn copies_in_computed_availability() {
         min: -2.0 * std::f64::consts::PI,
         max: 2.0 * std::f64::consts::PI,
     };
-    let wide = Robot::new("wide", "test", *akb.dh(), limits, Default::default()).unwrap();
+    let wide = Robot::new("wide", "test", *akb.dh().unwrap(), limits, Default::default()).unwrap();
     let path = random_path(
         &wide,
         &RandomPathSettings {

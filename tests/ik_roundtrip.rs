@@ -74,7 +74,7 @@ fn recovers(s: &IkSolution, q: &[f64; 6], sols: &IkSolutions) -> bool {
 /// come in elbow pairs and with their flips (0, 4 or 8 solutions); a flip is exactly
 /// `(theta4 + pi, -theta5, theta6 + pi)` of its partner; the eight solutions of a non-singular pose are distinct.
 fn check_structure(robot: &Robot, sols: &IkSolutions) -> Result<(), TestCaseError> {
-    let off: [f64; 6] = std::array::from_fn(|i| robot.dh()[i].offset);
+    let model = |q: &[f64; 6]| robot.opw().model_angles(q);
     for (i, s) in sols.solutions.iter().enumerate() {
         if let Some(s) = s {
             prop_assert_eq!(s.branch.index(), i);
@@ -88,10 +88,11 @@ fn check_structure(robot: &Robot, sols: &IkSolutions) -> Result<(), TestCaseErro
     for b in Branch::PAPER {
         if let (Some(n), Some(f)) = (sols.get(b), sols.get(b.flipped())) {
             prop_assert!((0..3).all(|i| n.q[i] == f.q[i]));
-            // in DH angles theta = q + offset
-            prop_assert!(angle_diff(f.q[3] + off[3], n.q[3] + off[3] + pi) < 1e-12);
-            prop_assert!(angle_diff(f.q[4] + off[4], -(n.q[4] + off[4])) < 1e-12);
-            prop_assert!(angle_diff(f.q[5] + off[5], n.q[5] + off[5] + pi) < 1e-12);
+            // in model angles m = s q - o: (m4 + pi, -m5, m6 + pi)
+            let (mn, mf) = (model(&n.q), model(&f.q));
+            prop_assert!(angle_diff(mf[3], mn[3] + pi) < 1e-12);
+            prop_assert!(angle_diff(mf[4], -mn[4]) < 1e-12);
+            prop_assert!(angle_diff(mf[5], mn[5] + pi) < 1e-12);
         }
     }
     let all: Vec<&IkSolution> = sols.solutions.iter().flatten().collect();
@@ -154,24 +155,13 @@ fn fk_ik_round_trip_any_joint_values() {
         .unwrap();
 }
 
+#[path = "common/labels.rs"]
+mod labels;
+
 /// The label of a joint vector, from its geometry alone (independent of the solver's code path):
-/// the shoulder by the sign of the wrist centre's projection on x1, the elbow by the sign of beta,
-/// the wrist by the sign of theta5.
+/// see `tests/common/labels.rs`.
 fn label_of(robot: &Robot, q: &[f64; 6]) -> Branch {
-    use ikpath::kinematics::{fk_frames, Elbow, Shoulder, Wrist};
-    let f = fk_frames(robot, q).unwrap();
-    let c = f[4].position;
-    let x1 = f[1].rotation.matrix().column(0).into_owned();
-    let front = c.x * x1.x + c.y * x1.y >= 0.0;
-    let dh = robot.dh();
-    let beta = wrap(q[2] + dh[2].offset - dh[3].d.atan2(dh[2].a));
-    let above = if front { beta <= 0.0 } else { beta >= 0.0 };
-    let flip = wrap(q[4] + dh[4].offset) < 0.0;
-    Branch::new(
-        if front { Shoulder::Front } else { Shoulder::Rear },
-        if above { Elbow::Above } else { Elbow::Below },
-        if flip { Wrist::Flip } else { Wrist::NoFlip },
-    )
+    labels::geometric_label(robot, q).0
 }
 
 #[test]
@@ -274,7 +264,7 @@ fn paper_section_3_1_point() {
     use std::f64::consts::PI;
     let robot = Robot::akb_irv1();
     let target = Pose::from_xyz_rpy([0.12, -0.24, 0.82], [PI / 3.0, PI / 5.0, PI / 4.0]).unwrap();
-    let dh = robot.dh();
+    let dh = robot.dh().unwrap();
     let z6 = target.rotation.matrix().column(2).into_owned();
     let c = target.position - dh[5].d * z6;
     let rho = c.x.hypot(c.y);

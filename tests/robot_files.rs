@@ -96,7 +96,7 @@ fn structure_check_names_each_fixed_entry() {
         [pi / 2.0, 0.0, pi / 2.0, -pi / 2.0, pi / 2.0, 0.0],
     );
     let r = Robot::from_toml_str(&good(a, d, alpha), "t.toml").unwrap();
-    assert_eq!(r.dh()[2].a, -0.05);
+    assert_eq!(r.dh().unwrap()[2].a, -0.05);
     for (i, field) in [(3, "a"), (4, "a"), (5, "a"), (1, "d"), (2, "d"), (4, "d")] {
         let (mut a2, mut d2) = (a, d);
         if field == "a" {

@@ -178,7 +178,7 @@ fn robot_parser_on_mutated_files() {
                 let text = l.join("\n");
                 match Robot::from_toml_str(&text, "mutated.toml") {
                     Ok(r) => {
-                        for row in r.dh() {
+                        for row in r.dh().into_iter().flatten() {
                             prop_assert!(
                                 row.a.is_finite()
                                     && row.d.is_finite()

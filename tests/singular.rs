@@ -16,7 +16,7 @@ fn robot() -> Robot {
 
 /// The DH angle of the fully stretched elbow, `theta3 = atan2(d4, a3)` (beta = 0).
 fn stretched_q3(r: &Robot) -> f64 {
-    r.dh()[3].d.atan2(r.dh()[2].a)
+    r.dh().unwrap()[3].d.atan2(r.dh().unwrap()[2].a)
 }
 
 fn label(l: &str) -> Branch {
@@ -117,7 +117,7 @@ fn wrist_near_singular() {
 fn pose_with_centre(r: &Robot, c: Vector3<f64>, rot: Rotation3<f64>) -> Pose {
     let z6 = rot.matrix().column(2).into_owned();
     Pose {
-        position: c + r.dh()[5].d * z6,
+        position: c + r.dh().unwrap()[5].d * z6,
         rotation: rot,
     }
 }
@@ -201,7 +201,7 @@ fn elbow_folded_exact() {
 #[test]
 fn elbow_folded_onto_joint_two() {
     let akb = robot();
-    let mut dh = *akb.dh();
+    let mut dh = *akb.dh().unwrap();
     dh[1].a = dh[2].a.hypot(dh[3].d);
     let r = Robot::new("a2-equals-forearm", "test", dh, *akb.limits(), Default::default()).unwrap();
     for q in [
@@ -267,7 +267,7 @@ fn elbow_near_stretched() {
 fn all_singularities_at_once() {
     let r = robot();
     // q2 such that the stretched arm puts C on z0: a1 + (a2 + L) cos(theta2) = 0.
-    let dh = r.dh();
+    let dh = r.dh().unwrap();
     let l = dh[2].a.hypot(dh[3].d);
     let t2 = (-dh[0].a / (dh[1].a + l)).acos();
     let q = [0.0, t2, stretched_q3(&r), 0.0, 0.0, 0.3];
@@ -413,7 +413,7 @@ fn two_pi_copies_match_brute_force() {
         min: -1.5 * PI,
         max: 2.5 * PI,
     }; // asymmetric, width 4pi
-    let wide = Robot::new("wide", "test", *akb.dh(), limits, Default::default()).unwrap();
+    let wide = Robot::new("wide", "test", *akb.dh().unwrap(), limits, Default::default()).unwrap();
     for q4 in [0.0, 1.0, -PI + 1e-12, PI, -1.0] {
         for q6 in [0.5 * PI, -0.5 * PI, 0.0, 2.5 * PI - 2.0 * PI, 1.0] {
             let q = [0.1, 0.2, -0.3, q4, 0.5, q6];

@@ -655,7 +655,7 @@ fn hopeless_settings_give_a_status_not_a_panic() {
     let slow = Robot::new(
         "slow",
         "test",
-        *akb.dh(),
+        *akb.dh().unwrap(),
         *akb.limits(),
         ikpath::robot::Rates {
             velocity: Some([1e-3; 6]),

@@ -73,7 +73,7 @@ fn small() -> SurveySettings {
 /// (copies), and a restrictive joint 6.
 fn odd_robot() -> Robot {
     let akb = Robot::akb_irv1();
-    let mut dh: [DhRow; 6] = *akb.dh();
+    let mut dh: [DhRow; 6] = *akb.dh().unwrap();
     dh[1].offset = PI / 2.0;
     dh[2].offset = -0.4;
     dh[4].offset = 0.3;
@@ -184,7 +184,7 @@ fn configurations_2_and_3_never_satisfy_table1() {
     // beta in [0, pi] for these two, so q3 (wrapped) lies in [69.6 deg, 249.6 deg] mod 2pi, an arc
     // that misses Table 1's [-90 deg, 60 deg].
     let s = SurveySettings::default();
-    let bound = robot.dh()[3].d.atan2(robot.dh()[2].a);
+    let bound = robot.dh().unwrap()[3].d.atan2(robot.dh().unwrap()[2].a);
     let lim = robot.limits()[2];
     assert!(bound > lim.max && bound + PI - 2.0 * PI < lim.min);
     let mut seen = 0;

@@ -10,7 +10,7 @@ fuzz_target!(|data: &[u8]| {
     let text = String::from_utf8_lossy(data);
     match Robot::from_toml_str(&text, "fuzz.toml") {
         Ok(r) => {
-            for row in r.dh() {
+            for row in r.dh().into_iter().flatten() {
                 assert!(row.a.is_finite() && row.d.is_finite() && row.alpha.is_finite() && row.offset.is_finite());
             }
             for l in r.limits() {

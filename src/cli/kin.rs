@@ -17,7 +17,7 @@ pub struct FkArgs {
     /// Six joint values, radians.
     #[arg(long, num_args = 6, allow_negative_numbers = true, allow_hyphen_values = true, value_names = ["Q1", "Q2", "Q3", "Q4", "Q5", "Q6"])]
     joints: Vec<f64>,
-    /// Robot preset name or robot TOML file.
+    /// Robot: a preset name (`ikpath robots` lists them) or a robot file (.toml, .yaml, .urdf).
     #[arg(long, default_value = "akb-irv1")]
     robot: String,
     /// Print one JSON document instead of a table.
@@ -31,7 +31,7 @@ pub struct IkArgs {
     /// Tool pose: x y z (metres) roll pitch yaw (radians), R = Rz(yaw) Ry(pitch) Rx(roll).
     #[arg(long, num_args = 6, allow_negative_numbers = true, allow_hyphen_values = true, value_names = ["X", "Y", "Z", "ROLL", "PITCH", "YAW"])]
     pose: Vec<f64>,
-    /// Robot preset name or robot TOML file.
+    /// Robot: a preset name (`ikpath robots` lists them) or a robot file (.toml, .yaml, .urdf).
     #[arg(long, default_value = "akb-irv1")]
     robot: String,
     /// Limit set used for `within_limits`.

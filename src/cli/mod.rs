@@ -9,6 +9,7 @@ mod kin;
 pub(crate) mod output;
 mod plan;
 mod report;
+mod robots;
 mod smooth;
 mod survey;
 
@@ -38,6 +39,8 @@ enum Command {
     Reproduce(report::ReproduceArgs),
     /// Run one scenario file into a report folder.
     Run(report::RunArgs),
+    /// The built-in robots (presets): name, maker, model, and whether limits and rates are sourced or assumed.
+    Robots(robots::RobotsArgs),
 }
 
 /// Parses the command line and runs the subcommand.
@@ -52,5 +55,6 @@ pub fn run() -> Result<ExitCode> {
         Command::Survey(a) => survey::run(a),
         Command::Reproduce(a) => report::reproduce(a),
         Command::Run(a) => report::run(a),
+        Command::Robots(a) => robots::robots(a),
     }
 }

@@ -31,7 +31,7 @@ pub struct PathArgs {
     /// A path file: CSV (`x,y,z,roll,pitch,yaw`, metres/radians, header line) or JSON (`.json`).
     #[arg(long)]
     pub path: Option<PathBuf>,
-    /// Robot preset name or robot TOML file.
+    /// Robot: a preset name (`ikpath robots` lists them) or a robot file (.toml, .yaml, .urdf).
     #[arg(long, default_value = "akb-irv1")]
     pub robot: String,
     /// Joint-limit set.

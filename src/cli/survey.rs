@@ -37,7 +37,7 @@ enum SurveyCommand {
 
 #[derive(Debug, Args)]
 struct RunArgs {
-    /// Robot preset name or robot TOML file.
+    /// Robot: a preset name (`ikpath robots` lists them) or a robot file (.toml, .yaml, .urdf).
     #[arg(long, default_value = "akb-irv1")]
     robot: String,
     /// Evaluate only this limit set (default: none, survey and table1).

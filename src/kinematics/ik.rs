@@ -73,7 +73,9 @@ impl IkSolutions {
         self.solutions.iter().flatten().count()
     }
 
-    /// Per branch: whether it has a solution inside the given limits.
+    /// Per branch: whether it has a solution inside the given limits, itself or one of its `2pi`
+    /// copies ([`expand_copies`] non-empty: a joint range such as `[-190, 45]` deg holds a wrapped
+    /// `175` deg as `-185` deg).
     ///
     /// # Example
     /// ```
@@ -85,7 +87,7 @@ impl IkSolutions {
     /// ```
     pub fn within_limits(&self, robot: &Robot, set: LimitSet) -> [bool; 8] {
         self.solutions
-            .map(|s| s.is_some_and(|s| robot.within_limits(&s.q, set)))
+            .map(|s| s.is_some_and(|s| !expand_copies(robot, set, &s.q).is_empty()))
     }
 }
 
@@ -240,56 +242,72 @@ pub(crate) fn ik_unchecked(robot: &Robot, pose: &Pose) -> IkSolutions {
 #[inline(always)]
 fn solve(robot: &Robot, pose: &Pose) -> IkSolutions {
     use std::f64::consts::PI;
-    let dh = robot.dh();
-    let geo = robot.geometry();
+    let model = robot.model();
+    let flange;
+    let pose = if model.has_frames() {
+        flange = model.flange_of(pose);
+        &flange
+    } else {
+        pose
+    };
+    let p = &model.opw;
     let m = pose.rotation.matrix();
-    // columns of R06 (base frame): x6 and the approach axis z6
+    // columns of the flange rotation (model base frame): x6 and the approach axis z6
     let x6 = [m[(0, 0)], m[(1, 0)], m[(2, 0)]];
     let z6 = [m[(0, 2)], m[(1, 2)], m[(2, 2)]];
-    let d6 = dh[5].d;
     let (cx, cy, cz) = (
-        pose.position.x - d6 * z6[0],
-        pose.position.y - d6 * z6[1],
-        pose.position.z - d6 * z6[2],
+        pose.position.x - p.c4 * z6[0],
+        pose.position.y - p.c4 * z6[1],
+        pose.position.z - p.c4 * z6[2],
     );
-    // sqrt of the sum of squares instead of hypot (3x slower here): an overflow gives inf, which the
-    // reach test below rejects; an underflow gives 0, which is the shoulder singularity anyway.
-    let rho = (cx * cx + cy * cy).sqrt();
-    let shoulder_singular = rho < tol::SHOULDER_SINGULAR;
-    let (a1, d1, a2, l) = (dh[0].a, dh[0].d, dh[1].a, geo.forearm);
-    // cos / sin of atan2(d4, a3), the angle of the virtual forearm against link 3's x axis
-    let (cphi, sphi) = (dh[2].a / l, dh[3].d / l);
-    let s = cz - d1;
+    // The arm plane lies at `b` from the base axis, so the wrist centre is at `ell` from the plane's
+    // line through the axis: ell^2 = rho^2 - b^2 (sum of squares, not hypot: an overflow gives inf,
+    // which the reach test rejects). A small negative ell^2 from rounding is the cylinder itself.
+    let rho2 = cx * cx + cy * cy;
+    let b = p.b;
+    let ell2 = rho2 - b * b;
+    let on_plane = ell2 >= -tol::SHOULDER_REACH * (b * b); // false for NaN
+    let ell = if ell2 > 0.0 { ell2.sqrt() } else { 0.0 };
+    let shoulder_singular = ell < tol::SHOULDER_SINGULAR;
+    let (a1, h, c2, k) = (p.a1, p.c1, p.c2, model.forearm);
+    let (cpsi, spsi) = model.forearm_dir;
+    let s = cz - h;
 
-    // Stage 1: geometry. Pair k holds (y, x) of an output angle: 0 = q1 (front), 1..3 = |beta| per
-    // shoulder, then per arm a: 3 + 4a + (0: theta2, 1: theta4, 2: theta5, 3: theta6).
-    // Lanes that stay unused (the padding lane, an unreachable shoulder's) hold (1, 1), an ordinary
-    // argument, so that they do not send the whole batch through the per-lane fix-up of `atan2_batch`.
+    // Stage 1: geometry. Pair k holds (y, x) of an output model angle: 0 = m1 (front), 1..3 = |beta|
+    // per shoulder, then per arm a: 3 + 4a + (0: m2, 1: m4, 2: m5, 3: m6), and 19 = m1 (rear).
+    // Lanes that stay unused (an unreachable shoulder's) hold (1, 1), an ordinary argument, so that
+    // they do not send the whole batch through the per-lane fix-up of `atan2_batch`.
     let mut ys = [1.0f64; ANGLES];
     let mut xs = [1.0f64; ANGLES];
-    ys[0] = cy;
-    xs[0] = cx;
-    // (sin, cos) of q1 (front), from the vector itself; at the axis, q1 = atan2(cy, cx) still holds
-    // for the values (0 or denormal) that reach it, and the libm sine and cosine of it are exact.
-    let (sb1, cb1) = if rho > 1e-150 && rho.is_finite() {
-        (cy / rho, cx / rho)
+    // (cos, sin) of m1 per shoulder, from the vectors themselves: the front arm's x1 satisfies
+    // C = ell x1 + b y1 (horizontally), the rear arm's C = -ell x1 + b y1, so x1 is (ell cx + b cy,
+    // ell cy - b cx) / rho^2 and (-ell cx + b cy, -ell cy - b cx) / rho^2. At the base axis (b = 0)
+    // m1 = atan2(cy, cx) still holds for the values (0 or denormal) that reach it, and the libm
+    // sine and cosine of it are exact.
+    let (front, rear) = if rho2 > 1e-300 && rho2.is_finite() {
+        let inv = 1.0 / rho2;
+        let (fc, fs) = (ell * cx + b * cy, ell * cy - b * cx);
+        let (rc, rs) = (-ell * cx + b * cy, -ell * cy - b * cx);
+        (ys[0], xs[0], ys[19], xs[19]) = (fs, fc, rs, rc);
+        ((fc * inv, fs * inv), (rc * inv, rs * inv))
     } else {
-        atan2(cy, cx).sin_cos()
+        (ys[0], xs[0], ys[19], xs[19]) = (cy, cx, -cy, -cx);
+        let (sn, cs) = atan2(cy, cx).sin_cos();
+        ((cs, sn), (-cs, -sn))
     };
-    // |z6|: 1 for a rotation, and the length of R36's third column below up to the common scale.
+    // |z6|: 1 for a rotation, and the length of Rce's third column below up to the common scale.
     let zn = (z6[0] * z6[0] + z6[1] * z6[1] + z6[2] * z6[2]).sqrt();
     let mut reach = [false; 2];
     let mut elbow_singular = [false; 2];
     let mut wrist_singular = [false; 4];
     for sh in 0..2 {
-        let (r, s1, c1) = if sh == 0 {
-            (rho - a1, sb1, cb1)
-        } else {
-            (-rho - a1, -sb1, -cb1)
-        };
+        // r: the wrist centre ahead of joint 2's axis along x1, in the arm plane
+        let (r, (c1, s1)) = if sh == 0 { (ell - a1, front) } else { (-ell - a1, rear) };
         let dist2 = r * r + s * s;
-        let cos_beta_raw = (dist2 - a2 * a2 - l * l) / (2.0 * a2 * l);
-        if !cos_beta_raw.is_finite() || cos_beta_raw.abs() > 1.0 + tol::ELBOW_REACH {
+        // divided, as written (a reciprocal's last-bit rounding moves cos(beta) off -1 at the
+        // folded elbow of an arm with c2 = k, and beta by 1.5e-8)
+        let cos_beta_raw = (dist2 - c2 * c2 - k * k) / (2.0 * c2 * k);
+        if !on_plane || !cos_beta_raw.is_finite() || cos_beta_raw.abs() > 1.0 + tol::ELBOW_REACH {
             continue;
         }
         reach[sh] = true;
@@ -298,14 +316,15 @@ fn solve(robot: &Robot, pose: &Pose) -> IkSolutions {
         ys[1 + sh] = sin_beta_abs;
         xs[1 + sh] = cos_beta;
         elbow_singular[sh] = sin_beta_abs < tol::ELBOW_SINGULAR;
-        // The parts of R36 = R03^T R06 that depend on the shoulder only: with R03 = Rz(theta1) Rx(pi/2)
-        // Rz(theta2 + theta3) Rx(pi/2), its columns are x3 = (c1 c23, s1 c23, s23), y3 = (s1, -c1, 0),
-        // z3 = (c1 s23, s1 s23, -c23), so x3.w = c23 (c1 wx + s1 wy) + s23 wz and y3.w = s1 wx - c1 wy.
+        // The parts of Rce = R0c^T R06 that depend on the shoulder only: with R0c = Rz(m1) Ry(g),
+        // its columns are x_c = (c1 cg, s1 cg, -sg), y_c = (-s1, c1, 0), z_c = (c1 sg, s1 sg, cg), so
+        // x_c.w = cg (c1 wx + s1 wy) - sg wz, z_c.w = sg (c1 wx + s1 wy) + cg wz, y_c.w = c1 wy - s1 wx.
         let (hx, hz) = (c1 * x6[0] + s1 * x6[1], c1 * z6[0] + s1 * z6[1]);
-        let (r21, r23) = (s1 * x6[0] - c1 * x6[1], s1 * z6[0] - c1 * z6[1]);
-        // theta2 = atan2(s, r) - atan2(L sin(beta), a2 + L cos(beta)) is the angle of the complex
-        // product (r + i s)(X - i Y), whose length |r + i s| |X + i Y| is the same for both elbows.
-        let (bx, by_abs) = (a2 + l * cos_beta, l * sin_beta_abs);
+        let (r21, r23) = (c1 * x6[1] - s1 * x6[0], c1 * z6[1] - s1 * z6[0]);
+        // The upper arm's angle from x1, phi2 = atan2(s, r) - atan2(k sin(beta), c2 + k cos(beta)), is
+        // the angle of the complex product (r + i s)(X - i Y), whose length |r + i s| |X + i Y| is the
+        // same for both elbows.
+        let (bx, by_abs) = (c2 + k * cos_beta, k * sin_beta_abs);
         let shoulder_norm = (dist2 * (bx * bx + by_abs * by_abs)).sqrt();
         for el in 0..2 {
             let arm = sh * 2 + el;
@@ -313,12 +332,12 @@ fn solve(robot: &Robot, pose: &Pose) -> IkSolutions {
             let (sb, cb) = (sign * sin_beta_abs, cos_beta);
             let by = sign * by_abs;
             let (u, v) = (r * bx + s * by, s * bx - r * by);
-            // (u, v) = norm (cos theta2, sin theta2) is not normalised: R03's columns x3, z3 are built
-            // from it and y3 is scaled by `norm` too, so every entry of R36 below is `norm` times its
+            // (u, v) = norm (cos phi2, sin phi2) is not normalised: R0c's columns x_c, z_c are built
+            // from it and y_c is scaled by `norm` too, so every entry of Rce below is `norm` times its
             // value, and every (y, x) pair taken from it has a positive common factor, which atan2
-            // ignores. `norm` is bounded by the reach test (|r + i s| |X + i Y| <= (a2 + L)^2); outside
+            // ignores. `norm` is bounded by the reach test (|r + i s| |X + i Y| <= (c2 + k)^2); outside
             // a range where the products below (up to norm^3) neither overflow nor underflow, as at the
-            // folded elbow of a robot with a2 = L (norm = 0), the pair is normalised first.
+            // folded elbow of a robot with c2 = k (norm = 0), the pair is normalised first.
             let (u, v, norm) = if shoulder_norm > 1e-50 && shoulder_norm < 1e50 {
                 (u, v, shoulder_norm)
             } else {
@@ -326,34 +345,37 @@ fn solve(robot: &Robot, pose: &Pose) -> IkSolutions {
                 if n > 1e-150 && n.is_finite() {
                     (u / n, v / n, 1.0)
                 } else {
-                    (1.0, 0.0, 1.0) // theta2 = 0, as atan2(0, 0)
+                    (1.0, 0.0, 1.0) // phi2 = 0, as atan2(0, 0)
                 }
             };
-            let k = 3 + 4 * arm;
-            ys[k] = v;
-            xs[k] = u;
-            let (s3, c3) = (sb * cphi + cb * sphi, cb * cphi - sb * sphi);
-            // norm times (sin, cos) of theta2 + theta3
-            let (s23, c23) = (v * c3 + u * s3, u * c3 - v * s3);
-            // R36 = R03^T R06, times norm: its first and third columns.
-            let (r11, r21, r31) = (c23 * hx + s23 * x6[2], norm * r21, s23 * hx - c23 * x6[2]);
-            let (r13, r23, r33) = (c23 * hz + s23 * z6[2], norm * r23, s23 * hz - c23 * z6[2]);
+            let kk = 3 + 4 * arm;
+            // m2 = pi/2 - phi2 (measured from the vertical): the pair swapped.
+            ys[kk] = u;
+            xs[kk] = v;
+            // (cos, sin) of beta + psi3, the forearm's angle past the upper arm's direction
+            let (c, sn) = (cb * cpsi - sb * spsi, sb * cpsi + cb * spsi);
+            // norm times (sin, cos) of g = m2 + m3 = pi/2 - (phi2 + beta + psi3)
+            let (sg, cg) = (u * c - v * sn, v * c + u * sn);
+            // Rce = R0c^T R06, times norm: its first and third columns.
+            let (r11, r21, r31) = (cg * hx - sg * x6[2], norm * r21, sg * hx + cg * x6[2]);
+            let (r13, r23, r33) = (cg * hz - sg * z6[2], norm * r23, sg * hz + cg * z6[2]);
             let s5_sq = r13 * r13 + r23 * r23;
-            let s5 = s5_sq.sqrt(); // norm sin(theta5), as R36 is scaled by norm
-            let n5 = norm * zn; // |(s5, r33)|: norm (cos, sin) of theta5 scaled by |z6|
+            let s5 = s5_sq.sqrt(); // norm sin(m5), as Rce is scaled by norm
+            let n5 = norm * zn; // |(s5, r33)|: norm (cos, sin) of m5 scaled by |z6|
             let singular = s5 < tol::WRIST_SINGULAR * norm;
             wrist_singular[arm] = singular;
-            // theta4 = atan2(r23, r13), or 0 when pinned.
-            (ys[k + 1], xs[k + 1]) = if singular { (0.0, 1.0) } else { (r23, r13) };
-            ys[k + 2] = s5;
-            xs[k + 2] = r33;
-            // theta6 from what joints 4 and 5 leave: R56 = (R34 R45)^T R36 = Rz(theta6), with
-            // R35 = Rz(theta4) Ry(theta5): first column (c4 c5, s4 c5, -s5), second (-s4, c4, 0), so
-            // theta6 = atan2(c4 r21 - s4 r11, c5 (c4 r11 + s4 r21) - s5 r31). With (c4, s4) = (r13, r23)
-            // / s5 and (c5, s5) = (r33, s5) / n5 (pinned: (1, 0)), both components times s5 n5
-            // (pinned: n5) need no division.
-            (ys[k + 3], xs[k + 3]) = if singular {
-                (n5 * r21, r33 * r11 - s5 * r31)
+            // m4 = atan2(r23, r13), or pinned where the noflip joint 4 reads 0.
+            let (c4p, s4p) = model.pin4;
+            (ys[kk + 1], xs[kk + 1]) = if singular { (s4p, c4p) } else { (r23, r13) };
+            ys[kk + 2] = s5;
+            xs[kk + 2] = r33;
+            // m6 from what joints 4 and 5 leave: R56 = (R_c4 R_45)^T Rce = Rz(m6), with
+            // Rz(m4) Ry(m5): first column (c4 c5, s4 c5, -s5), second (-s4, c4, 0), so
+            // m6 = atan2(c4 r21 - s4 r11, c5 (c4 r11 + s4 r21) - s5 r31). With (c4, s4) = (r13, r23) / s5
+            // (pinned: the pin's) and (c5, s5) = (r33, s5) / n5, both components times s5 n5 (pinned:
+            // n5) need no division.
+            (ys[kk + 3], xs[kk + 3]) = if singular {
+                (n5 * (c4p * r21 - s4p * r11), r33 * (c4p * r11 + s4p * r21) - s5 * r31)
             } else {
                 (
                     n5 * (r13 * r21 - r23 * r11),
@@ -367,29 +389,32 @@ fn solve(robot: &Robot, pose: &Pose) -> IkSolutions {
     let mut angle = [0.0f64; ANGLES];
     atan2_batch(&ys, &xs, &mut angle);
 
-    // Stage 3: assembly. Per arm nine joint values (its six, then its flip's wrist: q1..q3 are
-    // shared), all 36 wrapped in one branch-free pass.
+    // Stage 3: assembly. Per arm nine joint values (q1..q3, then the wrist with m5 in [0, pi], then
+    // its flip (m4 + pi, -m5, m6 + pi)), q = s m + s o, all 36 wrapped in one branch-free pass.
+    let (sg, so) = (&model.sign, &model.sign_offset);
     let mut raw = [0.0f64; 36];
     for arm in 0..4 {
         let sh = arm / 2;
-        let k = 3 + 4 * arm;
-        let theta1 = if sh == 0 { angle[0] } else { angle[0] + PI };
-        let theta3 = Branch::PAPER[arm].elbow_sign() * angle[1 + sh] + geo.forearm_angle;
-        let (theta2, theta4, theta5, theta6) = (angle[k], angle[k + 1], angle[k + 2], angle[k + 3]);
+        let kk = 3 + 4 * arm;
+        let m1 = if sh == 0 { angle[0] } else { angle[19] };
+        let m3 = -(Branch::PAPER[arm].elbow_sign() * angle[1 + sh]) - model.psi3;
+        let (m2, m4, m5, m6) = (angle[kk], angle[kk + 1], angle[kk + 2], angle[kk + 3]);
         raw[9 * arm..9 * arm + 9].copy_from_slice(&[
-            theta1 - dh[0].offset,
-            theta2 - dh[1].offset,
-            theta3 - dh[2].offset,
-            theta4 - dh[3].offset,
-            theta5 - dh[4].offset,
-            theta6 - dh[5].offset,
-            theta4 + PI - dh[3].offset,
-            -theta5 - dh[4].offset,
-            theta6 + PI - dh[5].offset,
+            sg[0] * m1 + so[0],
+            sg[1] * m2 + so[1],
+            sg[2] * m3 + so[2],
+            sg[3] * m4 + so[3],
+            sg[4] * m5 + so[4],
+            sg[5] * m6 + so[5],
+            sg[3] * (m4 + PI) + so[3],
+            sg[4] * -m5 + so[4],
+            sg[5] * (m6 + PI) + so[5],
         ]);
     }
     wrap_batch(&mut raw);
-    let q = &raw;
+    // "noflip" is the bend of joint 5 in the direction its value increases: the model's m5 in
+    // [0, pi] when joint 5's sign correction is +1, its flip otherwise.
+    let (noflip, flip) = if model.swap_wrist { (6, 3) } else { (3, 6) };
     let mut sols = IkSolutions { solutions: [None; 8] };
     for arm in 0..4 {
         let sh = arm / 2;
@@ -401,15 +426,23 @@ fn solve(robot: &Robot, pose: &Pose) -> IkSolutions {
             shoulder: shoulder_singular,
             elbow: elbow_singular[sh],
         };
-        let j = &q[9 * arm..9 * arm + 9];
+        let j = &raw[9 * arm..9 * arm + 9];
+        let (mut n, mut f) = (
+            [j[0], j[1], j[2], j[noflip], j[noflip + 1], j[noflip + 2]],
+            [j[0], j[1], j[2], j[flip], j[flip + 1], j[flip + 2]],
+        );
+        if singularity.wrist {
+            // pinned: exactly 0 and pi, not their images through the model's offset
+            (n[3], f[3]) = (0.0, PI);
+        }
         sols.solutions[arm] = Some(IkSolution {
             branch: Branch::ALL[arm],
-            q: [j[0], j[1], j[2], j[3], j[4], j[5]],
+            q: n,
             singularity,
         });
         sols.solutions[arm + 4] = Some(IkSolution {
             branch: Branch::ALL[arm + 4],
-            q: [j[0], j[1], j[2], j[6], j[7], j[8]],
+            q: f,
             singularity,
         });
     }
@@ -444,7 +477,7 @@ fn wrap_batch<const N: usize>(v: &mut [f64; N]) {
     }
 }
 
-/// Number of angles one IK call computes (19), padded to an even count for two-lane SIMD.
+/// Number of angles one IK call computes (20: q1 of each shoulder, |beta| of each, four per arm).
 const ANGLES: usize = 20;
 
 /// `out[i] = atan2(ys[i], xs[i])` for every lane, branch-free so that it vectorises; lanes with a
@@ -547,14 +580,17 @@ fn atan2_core(y: f64, x: f64) -> f64 {
     }
 }
 
-/// The joint vector `q` and its copies at `+-2pi` in every joint whose limit range is wider than
-/// `2pi`, keeping only combinations inside the limits (SPEC section 3). With [`LimitSet::None`] the
+/// The joint vector `q` and its copies at `+-2pi` (and `+-4pi`) in every joint whose limit range
+/// reaches outside `[-pi, pi]` (wider than `2pi`, or shifted like KUKA's A2 range `[-190, 45]` deg,
+/// where a wrapped `175` deg is the joint at `-185` deg), keeping only combinations inside the
+/// limits (SPEC section 3). With [`LimitSet::None`] the
 /// joints are continuous and no copies are made (joint travel is then wrap-aware instead). The
 /// original comes first; the order is deterministic (joint 1's copies vary slowest, `-2pi` before `+2pi`).
 /// The result is empty when `q` itself and all its copies are outside the limits.
 ///
 /// # Complexity
-/// At most `3^k` combinations for `k` joints wider than `2pi` (in practice `k <= 2`).
+/// At most `5^k` combinations for `k` joints reaching outside `[-pi, pi]` (in practice `k <= 2`
+/// and at most 3 copies a joint).
 ///
 /// # Example
 /// ```
@@ -564,8 +600,14 @@ fn atan2_core(y: f64, x: f64) -> f64 {
 /// assert_eq!(expand_copies(&akb, LimitSet::Table1, &[0.0; 6]).len(), 1);
 /// let mut limits = *akb.limits();
 /// limits[5] = JointLimit { min: -2.0 * std::f64::consts::PI, max: 2.0 * std::f64::consts::PI };
-/// let wide = Robot::new("wide", "doc", *akb.dh(), limits, Default::default()).unwrap();
+/// let wide = Robot::new("wide", "doc", *akb.dh().unwrap(), limits, Default::default()).unwrap();
 /// assert_eq!(expand_copies(&wide, LimitSet::Table1, &[0.0, 0.0, 0.0, 0.0, 0.0, 1.0]).len(), 2);
+/// // KUKA KR 6 R700 sixx: A2 in [-190, 45] deg; a wrapped 175 deg is reachable as -185 deg
+/// let kr6 = Robot::preset("kuka-kr6-r700-sixx").unwrap();
+/// let q = [0.0, 175f64.to_radians(), 0.0, 0.0, 0.0, 0.0];
+/// let c = expand_copies(&kr6, LimitSet::Table1, &q);
+/// assert_eq!(c.len(), 1);
+/// assert!((c[0][1] - (-185f64).to_radians()).abs() < 1e-12);
 /// ```
 pub fn expand_copies(robot: &Robot, set: LimitSet, q: &Joints) -> Vec<Joints> {
     let limits = robot.limits_for(set);
@@ -574,7 +616,7 @@ pub fn expand_copies(robot: &Robot, set: LimitSet, q: &Joints) -> Vec<Joints> {
     for i in 0..6 {
         let l = limits[i];
         let mut v = Vec::with_capacity(3);
-        if l.is_unbounded() || l.width() <= two_pi {
+        if l.is_unbounded() || !l.reaches_past_pi() {
             if l.contains(q[i]) {
                 v.push(q[i]);
             }
@@ -613,7 +655,8 @@ mod tests {
 
     /// The AVX2 copy of the solver gives the portable copy's answers bit for bit, on FK images of
     /// random joints (also at each singularity), on random poses that may be out of reach, for
-    /// robots with joint offsets (the wrap fall-back) and with `a2 = L` (the degenerate `theta2`).
+    /// robots with joint offsets (the wrap fall-back), with `c2 = k` (the degenerate upper-arm
+    /// angle), with a lateral offset `b`, with sign corrections and with base and tool frames.
     #[cfg(target_arch = "x86_64")]
     #[test]
     fn wide_matches_portable() {
@@ -626,7 +669,7 @@ mod tests {
         }
         let akb = Robot::akb_irv1();
         let with = |edit: &dyn Fn(&mut [DhRow; 6])| {
-            let mut dh = *akb.dh();
+            let mut dh = *akb.dh().unwrap();
             edit(&mut dh);
             Robot::new("test", "test", dh, *akb.limits(), Default::default()).unwrap()
         };
@@ -635,6 +678,15 @@ mod tests {
             akb.clone(),
             with(&|dh| dh.iter_mut().zip(offsets).for_each(|(r, o)| r.offset = o)),
             with(&|dh| dh[1].a = dh[2].a.hypot(dh[3].d)),
+            Robot::preset("staubli-tx40").unwrap(),
+            Robot::preset("fanuc-m20ia").unwrap(),
+            Robot::preset("kuka-kr6-r700-sixx").unwrap(),
+            akb.clone()
+                .with_frames(
+                    Some(Pose::from_xyz_rpy([0.3, -0.2, 0.1], [0.1, -0.2, 0.7]).unwrap()),
+                    Some(Pose::from_xyz_rpy([0.01, 0.02, 0.15], [0.3, 0.4, -0.5]).unwrap()),
+                )
+                .unwrap(),
         ];
         let mut state = 0x9e37_79b9_7f4a_7c15u64;
         let mut unit = || {
@@ -649,7 +701,9 @@ mod tests {
         };
         let mut compared = 0;
         for robot in &robots {
-            let stretched = robot.dh()[3].d.atan2(robot.dh()[2].a) - robot.dh()[2].offset;
+            let p = *robot.opw();
+            // beta = 0: m3 = -psi3
+            let stretched = crate::robot::joint_from_model(&p, 2, -p.a2.atan2(p.c3));
             for i in 0..30_000 {
                 let mut q: [f64; 6] = std::array::from_fn(|_| (2.0 * unit() - 1.0) * PI);
                 match i % 6 {
@@ -662,14 +716,15 @@ mod tests {
                     let xyz = [1.6 * unit() - 0.8, 1.6 * unit() - 0.8, 1.2 * unit() - 0.1];
                     Pose::from_xyz_rpy(xyz, [2.0 * PI * unit(), PI * unit(), 2.0 * PI * unit()]).unwrap()
                 } else if i % 6 == 4 {
-                    // the wrist centre on the base axis
-                    let p = fk(robot, &q).unwrap();
-                    let z6 = p.rotation.matrix().column(2).into_owned();
-                    let c = nalgebra::Vector3::new(0.0, 0.0, 0.3 + 0.6 * unit());
-                    Pose {
-                        position: c + robot.dh()[5].d * z6,
-                        ..p
-                    }
+                    // the wrist centre on the base axis (b = 0) or the cylinder rho = |b|, in the
+                    // model frame
+                    let f = robot.model().flange_of(&fk(robot, &q).unwrap());
+                    let z6 = f.rotation.matrix().column(2).into_owned();
+                    let c = nalgebra::Vector3::new(0.0, p.b, 0.3 + 0.6 * unit());
+                    robot.model().tool_of(&Pose {
+                        position: c + p.c4 * z6,
+                        ..f
+                    })
                 } else {
                     fk(robot, &q).unwrap()
                 };

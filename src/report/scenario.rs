@@ -251,7 +251,7 @@ impl Scenario {
                 f.name
             )));
         }
-        let robot = if f.robot.ends_with(".toml") {
+        let robot = if [".toml", ".yaml", ".yml", ".urdf"].iter().any(|e| f.robot.ends_with(e)) {
             let p = resolve(&f.robot);
             Robot::from_file(&p).map_err(|e| err(format!("robot = '{}': {e}", f.robot)))?
         } else {

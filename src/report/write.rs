@@ -221,8 +221,18 @@ fn robot_section(md: &mut String, robot: &Robot) {
         "a max (deg/s²)*",
     ]);
     let survey = robot.limits_for(LimitSet::Survey);
+    let Some(dh) = robot.dh() else {
+        let p = robot.opw();
+        let _ = writeln!(
+            md,
+            "OPW parameters (m): a1 = {}, a2 = {}, b = {}, c1 = {}, c2 = {}, c3 = {}, c4 = {}; offsets (rad) {:?}; \
+             sign corrections {:?}.\n",
+            p.a1, p.a2, p.b, p.c1, p.c2, p.c3, p.c4, p.offsets, p.sign_corrections
+        );
+        return;
+    };
     for i in 0..6 {
-        let r = robot.dh()[i];
+        let r = dh[i];
         let l = robot.limits()[i];
         t.push(vec![
             int(i + 1),
@@ -411,7 +421,8 @@ const PAPER_SEQUENCES: &str = include_str!("../../baselines/data/paper_sequences
 
 fn paper_section(w: &mut Writer, md: &mut String, robot: &Robot, results: &[ScenarioResult]) -> Result<()> {
     let _ = writeln!(md, "## 3. What the paper's numbers are, measured\n");
-    let phi = robot.dh()[3].d.atan2(robot.dh()[2].a).to_degrees();
+    // the bent elbow's theta3 = atan2(d4, a3) in DH terms: psi3 + pi/2 in OPW terms
+    let phi = (robot.opw().a2.atan2(robot.opw().c3) + std::f64::consts::FRAC_PI_2).to_degrees();
     let lim3 = robot.limits()[2].max.to_degrees();
     let _ = writeln!(
         md,

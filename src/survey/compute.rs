@@ -2,7 +2,7 @@
 
 use std::f64::consts::PI;
 
-use nalgebra::{Matrix3, Rotation3, Vector3};
+use nalgebra::{Rotation3, Vector3};
 use rayon::prelude::*;
 
 use super::reach::{full_cull, full_safe, position_cull, ReachBound};
@@ -10,9 +10,8 @@ use super::result::{PointBits, SurveyResult};
 use super::settings::{SurveyKind, SurveySettings};
 use super::{set_mask, set_slot};
 use crate::error::Result;
-use crate::kinematics::Branch;
-use crate::robot::{wrap, JointLimit, Joints, LimitSet, Robot};
-use crate::tol;
+use crate::kinematics::{ik_unchecked, Branch, Pose};
+use crate::robot::{JointLimit, LimitSet, Robot};
 
 /// The position survey (the paper's Table 3) of `robot` over `settings`' grid at its fixed orientation.
 ///
@@ -132,11 +131,6 @@ pub fn survey_with_progress(
     ))
 }
 
-/// Bits of the front-shoulder branches (`1`, `2`, `1f`, `2f`) in every limit set.
-const FRONT: u32 = 0x33 * 0x010101;
-/// Bits of the rear-shoulder branches (`3`, `4`, `3f`, `4f`) in every limit set.
-const REAR: u32 = 0xcc * 0x010101;
-
 /// A worker's most recent killing orientations, most recent first (`usize::MAX`: none yet).
 #[derive(Clone, Copy)]
 struct Killers([usize; 4]);
@@ -159,7 +153,7 @@ impl Killers {
 struct LimitCheck {
     slot: usize,
     limits: [JointLimit; 6],
-    /// Joints whose range is wider than `2pi`, where `2pi` copies are further candidates.
+    /// Joints whose range reaches outside `[-pi, pi]`, where `2pi` copies are further candidates.
     wide: [bool; 6],
     /// Joints that can fail: those whose range does not hold all of `[-pi, pi]` (joint values are
     /// wrapped to `(-pi, pi]`, so the others always pass).
@@ -186,8 +180,6 @@ struct Engine<'a> {
     requested: u32,
     limited: Vec<LimitCheck>,
     limited_mask: u32,
-    /// Whether any limit set can reject joint 6 (else theta6 is not computed).
-    need6: bool,
 }
 
 impl<'a> Engine<'a> {
@@ -219,13 +211,12 @@ impl<'a> Engine<'a> {
                 LimitCheck {
                     slot: set_slot(*s),
                     limits,
-                    wide: limits.map(|l| !l.is_unbounded() && l.width() > 2.0 * PI),
+                    wide: limits.map(|l| !l.is_unbounded() && l.reaches_past_pi()),
                     needs: limits.map(|l| !(l.contains(-PI) && l.contains(PI))),
                 }
             })
             .collect();
         let limited_mask = limited.iter().fold(0, |m, c| m | (0xff << (8 * c.slot)));
-        let need6 = limited.iter().any(|c| c.needs[5]);
         Engine {
             kind,
             robot,
@@ -235,7 +226,6 @@ impl<'a> Engine<'a> {
             requested,
             limited,
             limited_mask,
-            need6,
         }
     }
 
@@ -245,13 +235,22 @@ impl<'a> Engine<'a> {
     /// conjunction over all orientations, so the order changes only the time.
     fn point(&self, p: u64, killers: &mut Killers) -> Option<u32> {
         let e = self.settings.position(p);
-        let d6 = self.robot.dh()[5].d;
         let culled = match self.kind {
             SurveyKind::Position => {
-                let z6 = self.rotations[0].matrix().column(2);
-                position_cull(&self.bound, [e[0] - d6 * z6[0], e[1] - d6 * z6[1], e[2] - d6 * z6[2]])
+                let pose = Pose {
+                    position: Vector3::from(e),
+                    rotation: self.rotations[0],
+                };
+                let c = self.robot.wrist_centre(&pose);
+                position_cull(&self.bound, [c.x, c.y, c.z])
             }
-            SurveyKind::Full => full_cull(&self.bound, e),
+            SurveyKind::Full => {
+                let em = match self.robot.base_frame() {
+                    Some(b) => b.rotation.inverse() * (Vector3::from(e) - b.position),
+                    None => Vector3::from(e),
+                };
+                full_cull(&self.bound, [em.x, em.y, em.z])
+            }
         };
         if culled {
             return None;
@@ -261,7 +260,10 @@ impl<'a> Engine<'a> {
         let tried = killers.0;
         // No-limit bits of an arm that reaches C for every orientation need no test (see `full_safe`).
         let proven = match self.kind {
-            SurveyKind::Full => full_safe(&self.bound, e) & self.requested & set_mask(LimitSet::None),
+            SurveyKind::Full if self.robot.base_frame().is_none() => {
+                full_safe(&self.bound, e) & self.requested & set_mask(LimitSet::None)
+            }
+            SurveyKind::Full => 0,
             SurveyKind::Position => 0,
         };
         let mut alive = self.requested & !proven;
@@ -287,125 +289,42 @@ impl<'a> Engine<'a> {
         Some(alive | proven)
     }
 
-    /// The bits of `alive` that survive orientation `k` at tool point `position`.
-    ///
-    /// This is [`crate::kinematics::ik`]'s method evaluated lazily: an arm's wrist is solved only
-    /// while a limited bit of that arm is still alive, and joint 6 only if some limit set can reject
-    /// it. The arithmetic is an older form of `ik`'s (libm `atan2`, `acos`, `sin_cos` and `hypot`
-    /// and a normalised `R36`, where `ik` takes sines and cosines algebraically, leaves `R36` scaled
-    /// and evaluates one batched `atan2`), so a joint value can differ from `ik`'s in its last bits,
-    /// and so can the wrist centre's distance from the base axis that the reach test uses (`hypot`
-    /// here, the square root of the sum of squares there): the two disagree only for a joint within
-    /// such a difference of a limit, or a pose that close to the edge of reach. `tests/survey.rs`
-    /// checks the whole survey against plain `ik` + [`crate::kinematics::expand_copies`], and the
-    /// unit test below checks the availability bits against theirs on 20,000 random poses.
+    /// The bits of `alive` that survive orientation `k` at tool point `position`: a branch's bits
+    /// die where [`crate::kinematics::ik`] has no solution on it, and a limited bit where the
+    /// solution (or each of its `2pi` copies) leaves the set's limits. The one IK solver answers, so
+    /// the survey agrees with `ik` + [`crate::kinematics::expand_copies`] by construction (the unit
+    /// test below checks it on 20,000 random poses).
     fn step(&self, position: &Vector3<f64>, k: usize, mut alive: u32) -> u32 {
-        let robot = self.robot;
-        let dh = robot.dh();
-        let geo = robot.geometry();
-        let rot = self.rotations[k].matrix();
-        let z6 = rot.column(2);
-        let c: Vector3<f64> = position - dh[5].d * z6;
-        let rho = c.x.hypot(c.y);
-        let (a1, d1, a2, l) = (dh[0].a, dh[0].d, dh[1].a, geo.forearm);
-        let s = c.z - d1;
-        let mut base_angle = None;
-        for (shoulder_index, r, bits) in [(0usize, rho - a1, FRONT), (1, -rho - a1, REAR)] {
+        let pose = Pose {
+            position: *position,
+            rotation: self.rotations[k],
+        };
+        let sols = ik_unchecked(self.robot, &pose);
+        for b in Branch::ALL {
+            let bits = 0x010101u32 << b.index();
             if alive & bits == 0 {
                 continue;
             }
-            let cos_beta_raw = (r * r + s * s - a2 * a2 - l * l) / (2.0 * a2 * l);
-            if !cos_beta_raw.is_finite() || cos_beta_raw.abs() > 1.0 + tol::ELBOW_REACH {
-                alive &= !bits;
-                continue;
-            }
-            if alive & bits & self.limited_mask == 0 {
-                continue;
-            }
-            let base = *base_angle.get_or_insert_with(|| c.y.atan2(c.x));
-            let theta1 = if shoulder_index == 0 { base } else { base + PI };
-            let cos_beta = cos_beta_raw.clamp(-1.0, 1.0);
-            let beta_abs = cos_beta.acos();
-            let reach_angle = s.atan2(r);
-            let (s1, c1) = theta1.sin_cos();
-            for elbow_index in 0..2 {
-                let arm = shoulder_index * 2 + elbow_index;
-                let pair = (0x010101u32 << arm) | (0x010101u32 << (arm + 4));
-                if alive & pair & self.limited_mask == 0 {
-                    continue;
-                }
-                let beta = Branch::PAPER[arm].elbow_sign() * beta_abs;
-                let (sb, cb) = beta.sin_cos();
-                let theta2 = reach_angle - (l * sb).atan2(a2 + l * cb);
-                let theta3 = beta + geo.forearm_angle;
-                let mut q = [[0.0; 6]; 2];
-                for t in &mut q {
-                    t[0] = wrap(theta1 - dh[0].offset);
-                    t[1] = wrap(theta2 - dh[1].offset);
-                    t[2] = wrap(theta3 - dh[2].offset);
-                }
-                self.reject(&mut alive, arm, &q, 0..3);
-                if alive & pair & self.limited_mask == 0 {
-                    continue;
-                }
-                // R03 = R01 * Rz(theta2 + theta3) Rx(pi/2), with R01 = Rz(theta1) Rx(pi/2).
-                let (s23, c23) = (theta2 + theta3).sin_cos();
-                #[rustfmt::skip]
-                let r03 = Matrix3::new(
-                    c1 * c23, s1, c1 * s23,
-                    s1 * c23, -c1, s1 * s23,
-                    s23, 0.0, -c23,
-                );
-                let r36 = r03.transpose() * rot;
-                let (r13, r23, r33) = (r36[(0, 2)], r36[(1, 2)], r36[(2, 2)]);
-                let s5 = r13.hypot(r23);
-                let wrist_singular = s5 < tol::WRIST_SINGULAR;
-                let theta4 = if wrist_singular { 0.0 } else { r23.atan2(r13) };
-                let theta5 = s5.atan2(r33);
-                let theta6 = if self.need6 {
-                    let (s4, c4) = theta4.sin_cos();
-                    let (s5v, c5v) = theta5.sin_cos();
-                    // R35 = Rz(t4) Rx(-pi/2) Rz(t5) Rx(pi/2)
-                    #[rustfmt::skip]
-                    let r35 = Matrix3::new(
-                        c4 * c5v, -s4, c4 * s5v,
-                        s4 * c5v, c4, s4 * s5v,
-                        -s5v, 0.0, c5v,
-                    );
-                    let r56 = r35.transpose() * r36;
-                    r56[(1, 0)].atan2(r56[(0, 0)])
-                } else {
-                    0.0 // never tested: no limit set can reject joint 6
-                };
-                let wrist = [[theta4, theta5, theta6], [theta4 + PI, -theta5, theta6 + PI]];
-                for w in 0..2 {
-                    for i in 3..6 {
-                        q[w][i] = wrap(wrist[w][i - 3] - dh[i].offset);
+            match sols.get(b) {
+                None => alive &= !bits,
+                Some(s) => {
+                    for ch in &self.limited {
+                        let bit = 1u32 << (8 * ch.slot + b.index());
+                        if alive & bit != 0 && !(0..6).all(|i| ch.joint_ok(i, s.q[i])) {
+                            alive &= !bit;
+                        }
                     }
                 }
-                self.reject(&mut alive, arm, &q, 3..6);
             }
         }
         alive
-    }
-
-    /// Clears the limited bits of arm `arm` (noflip `q[0]`, flip `q[1]`) whose joints `joints` fail.
-    fn reject(&self, alive: &mut u32, arm: usize, q: &[Joints; 2], joints: std::ops::Range<usize>) {
-        for ch in &self.limited {
-            for (w, b) in [arm, arm + 4].into_iter().enumerate() {
-                let bit = 1u32 << (8 * ch.slot + b);
-                if *alive & bit != 0 && !joints.clone().all(|i| ch.joint_ok(i, q[w][i])) {
-                    *alive &= !bit;
-                }
-            }
-        }
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::kinematics::{ik, Pose};
+    use crate::kinematics::ik;
 
     /// The lazy step agrees with `ik` + `expand_copies` on random poses, for every set and branch.
     #[test]

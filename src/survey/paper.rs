@@ -142,12 +142,17 @@ pub fn paper_comparison(robot: &Robot, result: &SurveyResult) -> Result<PaperCom
             .set_counts(set)
             .and_then(|c| c.branches.get(Branch::PAPER[(config - 1) as usize]))
     };
-    let dh = robot.dh();
-    let forearm_angle = dh[3].d.atan2(dh[2].a);
-    // Configurations 2 and 3 have theta3 = beta + atan2(d4, a3) with beta in [0, pi] (Table 2), so
-    // q3 = theta3 - offset3 sweeps an arc of length pi; it can never be inside Table 1's q3 range if
+    // Configurations 2 and 3 have the elbow bend beta in [0, pi] (Table 2: theta3 = beta + atan2(d4,
+    // a3)); in OPW model angles m3 = -beta - psi3 with psi3 = atan2(a2, c3), and q3 = s3 (m3 + o3)
+    // sweeps an arc of length pi starting at `q3_arc`; it can never be inside Table 1's q3 range if
     // that arc misses the range modulo 2pi.
-    let q3_arc = forearm_angle - dh[2].offset;
+    let p = robot.opw();
+    let psi3 = p.a2.atan2(p.c3);
+    let q3_arc = if p.sign_corrections[2] > 0 {
+        p.offsets[2] - std::f64::consts::PI - psi3
+    } else {
+        psi3 - p.offsets[2]
+    };
     let q3 = robot.limits()[2];
     let bent_never_in_table1 = (-2..=2).all(|k| {
         let lo = q3_arc + k as f64 * 2.0 * std::f64::consts::PI;

@@ -1,0 +1,260 @@
+//! The OPW parameters (Brandstötter, Angerer, Hofbaur 2014): the kinematic class of every robot
+//! ikpath solves, and the constants the solver derives from them once.
+//!
+//! An OPW arm has an ortho-parallel base and a spherical wrist. In its *model* angles
+//! `m_i = s_i q_i - o_i` (joint value `q_i`, sign correction `s_i = +-1`, joint offset `o_i`; the
+//! convention of ROS-Industrial's opw_kinematics and of rs-opw-kinematics), with every model angle
+//! zero the arm points straight up, and the chain from the base frame is
+//!
+//! `Rz(m1) . T(a1, b, c1) . Ry(m2) . T(0, 0, c2) . Ry(m3) . T(a2, 0, 0) . Rz(m4) . T(0, 0, c3) . Ry(m5) . T(0, 0, c4) . Rz(m6)`
+//!
+//! (lengths in metres): joint 1 turns about the base `z` axis; joint 2's axis is horizontal, at
+//! `a1` ahead of the base axis, `b` to its side and `c1` above the base; `c2` is the upper arm
+//! (joint 2 to joint 3, both axes parallel); `a2` the elbow offset and `c3` the forearm, from joint
+//! 3 to the wrist centre `C` where the axes of joints 4, 5, 6 meet; `c4` is the distance from `C`
+//! to the flange along joint 6's axis. The flange frame is the tool frame of an OPW robot.
+
+use std::f64::consts::PI;
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{Error, Result};
+use crate::kinematics::Pose;
+use crate::tol;
+
+/// The OPW parameters of one arm: seven lengths (metres), six joint offsets (radians) and six sign
+/// corrections, with model angle `m_i = sign_corrections[i] * q_i - offsets[i]`.
+///
+/// # Example
+/// ```
+/// use ikpath::robot::OpwParameters;
+/// let p = OpwParameters { a1: 0.1, a2: -0.135, c1: 0.615, c2: 0.705, c3: 0.755, c4: 0.085, ..Default::default() };
+/// assert!(p.validate().is_ok());
+/// assert_eq!(p.sign_corrections, [1; 6]);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct OpwParameters {
+    /// Shoulder offset ahead of the base axis (along the arm plane's `x1`), metres.
+    pub a1: f64,
+    /// Elbow offset: from joint 3 to the forearm's axis (joint 4's), perpendicular to it, metres.
+    pub a2: f64,
+    /// Lateral offset of the arm plane from the base axis (along joint 2's axis), metres.
+    pub b: f64,
+    /// Height of joint 2's axis above the base frame, metres.
+    pub c1: f64,
+    /// Upper arm: distance between the parallel axes of joints 2 and 3, metres (positive).
+    pub c2: f64,
+    /// Forearm: from joint 3 (plus `a2`) to the wrist centre along joint 4's axis, metres.
+    pub c3: f64,
+    /// Wrist centre to flange along joint 6's axis, metres.
+    pub c4: f64,
+    /// Joint offsets `o_i`, radians.
+    pub offsets: [f64; 6],
+    /// Sign corrections `s_i`, each `1` or `-1`.
+    pub sign_corrections: [i8; 6],
+}
+
+impl Default for OpwParameters {
+    /// All lengths 0, offsets 0, signs `+1` (not a valid arm by itself: set the lengths).
+    fn default() -> Self {
+        OpwParameters {
+            a1: 0.0,
+            a2: 0.0,
+            b: 0.0,
+            c1: 0.0,
+            c2: 0.0,
+            c3: 0.0,
+            c4: 0.0,
+            offsets: [0.0; 6],
+            sign_corrections: [1; 6],
+        }
+    }
+}
+
+impl OpwParameters {
+    /// The seven lengths with their names, in the order `a1, a2, b, c1, c2, c3, c4`.
+    pub fn lengths(&self) -> [(&'static str, f64); 7] {
+        [
+            ("a1", self.a1),
+            ("a2", self.a2),
+            ("b", self.b),
+            ("c1", self.c1),
+            ("c2", self.c2),
+            ("c3", self.c3),
+            ("c4", self.c4),
+        ]
+    }
+
+    /// Checks that the parameters describe an arm the solver handles.
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] for a NaN or infinite length or offset (named `opw.<field>`);
+    /// [`Error::InvalidSetting`] for a sign correction other than `+-1`, an upper arm `c2` that is
+    /// not positive, or a forearm with `a2 = c3 = 0`.
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::robot::OpwParameters;
+    /// let bad = OpwParameters { c2: 0.0, c3: 0.5, ..Default::default() };
+    /// assert!(bad.validate().unwrap_err().to_string().contains("opw.c2"));
+    /// ```
+    pub fn validate(&self) -> Result<()> {
+        for (name, v) in self.lengths() {
+            if !v.is_finite() {
+                return Err(Error::NonFinite {
+                    what: format!("opw.{name}"),
+                    index: 0,
+                    value: v,
+                });
+            }
+        }
+        crate::error::check_finite("opw.offsets", &self.offsets)?;
+        if let Some(i) = self.sign_corrections.iter().position(|s| *s != 1 && *s != -1) {
+            return Err(Error::InvalidSetting {
+                field: format!("opw.sign_corrections[{i}]"),
+                value: self.sign_corrections[i].to_string(),
+                reason: "a sign correction is 1 or -1".into(),
+            });
+        }
+        if self.c2 <= tol::STRUCTURE {
+            return Err(Error::InvalidSetting {
+                field: "opw.c2".into(),
+                value: self.c2.to_string(),
+                reason: "the upper arm (distance between the axes of joints 2 and 3) must be positive".into(),
+            });
+        }
+        if self.a2.hypot(self.c3) <= tol::STRUCTURE {
+            return Err(Error::InvalidSetting {
+                field: "opw.c3".into(),
+                value: self.c3.to_string(),
+                reason: "the forearm from joint 3 to the wrist centre (a2, c3) must not vanish".into(),
+            });
+        }
+        Ok(())
+    }
+
+    /// Model angles `m_i = s_i q_i - o_i` of the joint vector `q` (radians).
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::robot::OpwParameters;
+    /// let p = OpwParameters { offsets: [0.0, 0.0, -1.0, 0.0, 0.0, 0.0], sign_corrections: [1, 1, 1, -1, 1, 1], ..Default::default() };
+    /// assert_eq!(p.model_angles(&[0.0, 0.0, 0.0, 0.5, 0.0, 0.0])[2..4], [1.0, -0.5]);
+    /// ```
+    pub fn model_angles(&self, q: &[f64; 6]) -> [f64; 6] {
+        std::array::from_fn(|i| f64::from(self.sign_corrections[i]) * q[i] - self.offsets[i])
+    }
+}
+
+/// What the solver needs of a robot, derived once from its OPW parameters and frames (the
+/// "data" half of Pinocchio's model / data split is the caller's stack; this is model).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Model {
+    /// The parameters themselves.
+    pub opw: OpwParameters,
+    /// Length of the virtual forearm from joint 3 to the wrist centre, `k = sqrt(a2^2 + c3^2)`, metres.
+    pub forearm: f64,
+    /// `(cos, sin)` of `psi3 = atan2(a2, c3)`, the forearm's angle against joint 4's axis, i.e.
+    /// `(c3 / k, a2 / k)`.
+    pub forearm_dir: (f64, f64),
+    /// `psi3 = atan2(a2, c3)`, radians.
+    pub psi3: f64,
+    /// Sign corrections as floats.
+    pub sign: [f64; 6],
+    /// `s_i * o_i`: a joint value is `q_i = s_i * m_i + s_i * o_i`.
+    pub sign_offset: [f64; 6],
+    /// Whether the noflip slot takes the model wrist with `m5` in `[-pi, 0]` (joint 5's sign
+    /// correction is `-1`): "noflip" means the bend of joint 5 in the direction its value increases.
+    pub swap_wrist: bool,
+    /// `(cos, sin)` of the model angle `m4` at which the noflip solution's joint 4 reads 0, used at
+    /// the wrist singularity (`m4 = -o4`, or `pi - o4` when the wrists are swapped).
+    pub pin4: (f64, f64),
+    /// The model base frame in the robot's base frame, when they differ.
+    pub base: Option<Pose>,
+    /// The robot's tool frame in the model's flange frame, when they differ.
+    pub tool: Option<Pose>,
+}
+
+impl Model {
+    /// Derives the solver constants. The parameters must be validated.
+    pub fn new(opw: OpwParameters, base: Option<Pose>, tool: Option<Pose>) -> Model {
+        let forearm = opw.a2.hypot(opw.c3);
+        let sign = opw.sign_corrections.map(f64::from);
+        let swap_wrist = sign[4] < 0.0;
+        let pin = -opw.offsets[3] + if swap_wrist { PI } else { 0.0 };
+        let (s, c) = pin.sin_cos();
+        Model {
+            opw,
+            forearm,
+            forearm_dir: (opw.c3 / forearm, opw.a2 / forearm),
+            psi3: opw.a2.atan2(opw.c3),
+            sign,
+            sign_offset: std::array::from_fn(|i| sign[i] * opw.offsets[i]),
+            swap_wrist,
+            pin4: (c, s),
+            base,
+            tool,
+        }
+    }
+
+    /// Whether the robot's frames differ from the model's (a base or tool transform applies).
+    #[inline]
+    pub fn has_frames(&self) -> bool {
+        self.base.is_some() || self.tool.is_some()
+    }
+
+    /// The model flange pose (model base frame) of a tool pose given in the robot's base frame.
+    #[inline]
+    pub fn flange_of(&self, pose: &Pose) -> Pose {
+        let mut p = *pose;
+        if let Some(b) = &self.base {
+            let rt = b.rotation.inverse();
+            p = Pose {
+                position: rt * (p.position - b.position),
+                rotation: rt * p.rotation,
+            };
+        }
+        if let Some(t) = &self.tool {
+            let rotation = p.rotation * t.rotation.inverse();
+            p = Pose {
+                position: p.position - rotation * t.position,
+                rotation,
+            };
+        }
+        p
+    }
+
+    /// The tool pose in the robot's base frame of a model flange pose.
+    #[inline]
+    pub fn tool_of(&self, flange: &Pose) -> Pose {
+        let mut p = *flange;
+        if let Some(t) = &self.tool {
+            p = Pose {
+                position: p.position + p.rotation * t.position,
+                rotation: p.rotation * t.rotation,
+            };
+        }
+        if let Some(b) = &self.base {
+            p = Pose {
+                position: b.position + b.rotation * p.position,
+                rotation: b.rotation * p.rotation,
+            };
+        }
+        p
+    }
+}
+
+/// The joint value `q_i = s_i (m_i + o_i)` (radians) of joint `joint` (0-based) at model angle
+/// `model_angle`: the inverse of [`OpwParameters::model_angles`].
+///
+/// # Example
+/// ```
+/// use ikpath::robot::{joint_from_model, OpwParameters};
+/// let p = OpwParameters { offsets: [0.0, 0.0, -1.0, 0.0, 0.0, 0.0], sign_corrections: [1, 1, -1, 1, 1, 1], ..Default::default() };
+/// let q = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6];
+/// let m = p.model_angles(&q);
+/// assert!((joint_from_model(&p, 2, m[2]) - 0.3).abs() < 1e-15);
+/// ```
+pub fn joint_from_model(opw: &OpwParameters, joint: usize, model_angle: f64) -> f64 {
+    f64::from(opw.sign_corrections[joint]) * (model_angle + opw.offsets[joint])
+}

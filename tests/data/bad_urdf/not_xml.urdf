@@ -1,0 +1,2 @@
+<!-- expect: {path}: not a readable URDF:  -->
+<robot name='x'><link name='a'></robot>

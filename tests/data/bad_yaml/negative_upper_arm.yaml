@@ -1,0 +1,11 @@
+# expect: {path}: invalid setting opw.c2 = -0.77: the upper arm (distance between the axes of joints 2 and 3) must be positive
+opw_kinematics_geometric_parameters:
+  a1: 0.15
+  a2: -0.10
+  b: 0.0
+  c1: 0.525
+  c2: -0.77
+  c3: 0.74
+  c4: 0.10
+opw_kinematics_joint_offsets: [0, 0, deg(-90), 0, 0, deg(180)]
+opw_kinematics_joint_sign_corrections: [1, 1, -1, -1, -1, -1]
