@@ -7,7 +7,9 @@
 pub mod baselines;
 pub mod candidates;
 pub mod error;
+pub mod fsio;
 pub mod kinematics;
+pub mod limits;
 pub mod path;
 pub mod plan;
 pub mod report;
@@ -16,10 +18,11 @@ pub mod smooth;
 pub mod survey;
 pub mod timing;
 pub mod tol;
+pub mod tool_axis;
 
 pub use candidates::{Availability, Candidate, CandidateSet, Run};
 pub use error::{Error, Result};
 pub use kinematics::{fk, ik, Branch, IkSolution, IkSolutions, Pose};
 pub use path::ToolPath;
-pub use plan::{plan, Criterion, Plan, PlanSettings, Problem, Strategy};
+pub use plan::{compare, plan, plan_path, Criterion, Plan, PlanOptions, PlanSettings, Problem, Strategy};
 pub use robot::{Joints, LimitSet, Robot};

@@ -1,18 +1,25 @@
-//! Analytic inverse kinematics: all eight branches (SPEC section 3), each with its stable identity.
+//! Analytic inverse kinematics of the OPW class: all eight branches (SPEC section 3), each with its
+//! stable identity, defined by the geometry (see [`Branch`]).
 //!
-//! The method is the paper's two-stage geometric solution: the wrist centre `C = E - d6 z6` fixes
-//! `theta1` (front / rear, Eq. 6) and, through the law of cosines in the arm plane, `theta2, theta3`
-//! (elbow above / below, Table 2); `R36 = R03^T R06` then gives `theta5 = atan2(sqrt(r13^2 + r23^2), r33)`
-//! (Eq. 14), `theta4 = atan2(r23, r13)` and `theta6` from the remaining rotation, plus the wrist flip
-//! `(theta4 + pi, -theta5, theta6 + pi)`. Every `atan2` here takes a pair of entries of `R36` (or of
-//! vectors in the arm plane), so the code computes `R36` times a positive factor and never
-//! normalises (see [`ik_unchecked`]).
+//! The method is the paper's two-stage geometric solution, in OPW model angles
+//! ([`crate::robot::OpwParameters`], `m = s q - o`): the wrist centre `C = P - c4 z6` (of the flange
+//! pose, after the robot's base and tool frames are taken off) fixes `m1` for the front and the rear
+//! shoulder (with the arm plane at `b` from the base axis, `C` is at `ell = sqrt(rho^2 - b^2)` from the
+//! plane's line through the axis: `x1 = (ell cx + b cy, ell cy - b cx) / rho^2` in front,
+//! `(-ell cx + b cy, -ell cy - b cx) / rho^2` behind) and, through the law of cosines in the arm
+//! plane, `m2, m3` (elbow above / below, Table 2); `Rce = R0c^T R06` with `R0c = Rz(m1) Ry(m2 + m3)`
+//! then gives `m5 = atan2(sqrt(r13^2 + r23^2), r33)` (Eq. 14), `m4 = atan2(r23, r13)` and `m6` from
+//! the remaining rotation, plus the wrist flip `(m4 + pi, -m5, m6 + pi)`. Every `atan2` here takes
+//! a pair of entries of `Rce` (or of vectors in the arm plane), so the code computes `Rce` times a
+//! positive factor and never normalises (see [`ik_unchecked`]).
 //!
 //! In the arm plane (axes `x1`, `z0` through joint 2) the wrist centre sits at
-//! `r = a2 cos(theta2) + L cos(theta2 + beta)`, `s = a2 sin(theta2) + L sin(theta2 + beta)` where
-//! `L = sqrt(a3^2 + d4^2)` is the virtual forearm and `beta = theta3 - atan2(d4, a3)` its bend, so
-//! `cos(beta) = (r^2 + s^2 - a2^2 - L^2) / (2 a2 L)` and
-//! `theta2 = atan2(s, r) - atan2(L sin(beta), a2 + L cos(beta))`.
+//! `r = c2 cos(phi2) + k cos(phi2 + beta)`, `s = c2 sin(phi2) + k sin(phi2 + beta)` where `phi2 = pi/2 -
+//! m2` is the upper arm's angle from `x1`, `k = sqrt(a2^2 + c3^2)` the virtual forearm and `beta =
+//! -(m3 + atan2(a2, c3))` its bend, so `cos(beta) = (r^2 + s^2 - c2^2 - k^2) / (2 c2 k)` and
+//! `phi2 = atan2(s, r) - atan2(k sin(beta), c2 + k cos(beta))`. Joint values are `q = s m + s o`; the
+//! noflip slot takes the wrist whose joint-5 bend is positive in the direction `q5` increases (the
+//! model's `m5 >= 0` when `s5 = +1`, its flip when `s5 = -1`).
 
 use serde::Serialize;
 
@@ -25,10 +32,11 @@ use crate::tol;
 /// Which singularities an IK solution sits at (within the tolerances of [`crate::tol`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
 pub struct Singularity {
-    /// `sin(theta5) = 0`: joints 4 and 6 are aligned; ikpath pins `theta4 = 0` and lets theta6 carry
-    /// the rotation (the flip partner then has `theta4 = pi`).
+    /// `sin(m5) = 0`: joints 4 and 6 are aligned; ikpath pins the noflip solution's `q4 = 0` and lets
+    /// joint 6 carry the rotation (the flip partner then has `q4 = pi`).
     pub wrist: bool,
-    /// The wrist centre is on the base axis `z0`: `q1` is free; ikpath keeps `atan2(Cy, Cx)`.
+    /// The wrist centre is on the base axis `z0` (`b = 0`: `q1` is free; ikpath keeps
+    /// `atan2(Cy, Cx)`), or on the cylinder `rho = |b|` (`b != 0`: front and rear coincide).
     pub shoulder: bool,
     /// The elbow is fully stretched or fully folded: elbow-above and elbow-below coincide.
     pub elbow: bool,

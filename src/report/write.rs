@@ -61,10 +61,9 @@ impl Writer {
                 cause,
             })?;
         }
-        std::fs::write(&p, content).map_err(|cause| Error::Io {
-            path: p.display().to_string(),
-            cause,
-        })?;
+        // Each file atomically; no fsync each: `reproduce` and `run` build the folder beside the
+        // target and swap it in whole (`fsio::replace_dir`).
+        crate::fsio::write_file_unsynced(&p, content.as_bytes())?;
         self.files.push(p);
         Ok(())
     }
@@ -119,7 +118,10 @@ fn switches_text(plan: &Plan) -> String {
         .join(", ")
 }
 
-/// Writes the whole report into `out` and returns the files written, in order.
+/// Writes the whole report into `out` and returns the files written, in order. Each file is
+/// written atomically, but the folder is filled file by file: [`super::reproduce::reproduce`] and
+/// [`super::reproduce::run_file`] call this on a fresh folder that they then swap in whole
+/// ([`crate::fsio::replace_dir`]).
 ///
 /// # Errors
 /// [`Error::Io`] when a file cannot be written; [`Error::InvalidSetting`] if a figure cannot be drawn.
@@ -198,6 +200,34 @@ pub fn write_report(
 
 fn robot_section(md: &mut String, robot: &Robot) {
     let _ = writeln!(md, "## 1. Robot and conventions\n");
+    if robot.dh().is_none() {
+        let p = robot.opw();
+        let _ = writeln!(
+            md,
+            "Robot `{}` ({}). OPW parameters (Brandstötter et al. 2014; metres): a1 = {}, a2 = {}, b = {}, \
+             c1 = {}, c2 = {}, c3 = {}, c4 = {}; model angle `m_i = s_i q_i − o_i` with offsets o (rad) {:?} and \
+             sign corrections s {:?}{}. SI units; orientation (roll, pitch, yaw) with `R = Rz(yaw) Ry(pitch) \
+             Rx(roll)`. Eight IK branches with stable labels, defined geometrically: `1`..`4` front-above, \
+             front-below, rear-above, rear-below, `1f`..`4f` their wrist flips.\n",
+            robot.name(),
+            robot.source(),
+            p.a1,
+            p.a2,
+            p.b,
+            p.c1,
+            p.c2,
+            p.c3,
+            p.c4,
+            p.offsets,
+            p.sign_corrections,
+            if robot.tool_frame().is_some() || robot.base_frame().is_some() {
+                "; the reported pose is the robot file's tool frame"
+            } else {
+                ""
+            }
+        );
+        return;
+    }
     let _ = writeln!(
         md,
         "Robot `{}` ({}). Standard (Spong) DH, `A_i = Rz(θ_i) Tz(d_i) Tx(a_i) Rx(α_i)`, joint value \
@@ -222,13 +252,6 @@ fn robot_section(md: &mut String, robot: &Robot) {
     ]);
     let survey = robot.limits_for(LimitSet::Survey);
     let Some(dh) = robot.dh() else {
-        let p = robot.opw();
-        let _ = writeln!(
-            md,
-            "OPW parameters (m): a1 = {}, a2 = {}, b = {}, c1 = {}, c2 = {}, c3 = {}, c4 = {}; offsets (rad) {:?}; \
-             sign corrections {:?}.\n",
-            p.a1, p.a2, p.b, p.c1, p.c2, p.c3, p.c4, p.offsets, p.sign_corrections
-        );
         return;
     };
     for i in 0..6 {
@@ -743,7 +766,7 @@ fn scenario_section(w: &mut Writer, md: &mut String, r: &ScenarioResult, s: &Sin
         };
         if let (Ok(p), Some(o), Some(dt)) = (&sr.plan, whole, s.time_step) {
             let before: Vec<(f64, [f64; 6])> = p
-                .joints(&s.availability)
+                .joint_vectors()
                 .iter()
                 .enumerate()
                 .filter_map(|(i, q)| q.map(|q| (i as f64 * dt + shift(o, i, dt), q)))
@@ -812,7 +835,7 @@ impl<'a> PlanRecord<'a> {
             joint_travel: p.metrics.joint_travel,
             blocks: &p.metrics.blocks,
             switches: &p.metrics.switches,
-            choice: p.choice.clone(),
+            choice: p.choice(),
         }
     }
 }

@@ -1,14 +1,20 @@
 //! ikpath's robot TOML, in two forms.
 //!
+//! A third form names a preset (`preset = "kuka-kr10-r1420"`) and adds only frames, name and
+//! sources: the arm, its limits and its rates are the preset's.
+//!
 //! DH rows of the paper's class (`robots/akb-irv1.toml`): `[[joints]]` six times, each with `a`,
 //! `alpha`, `d`, `offset` and optionally `min`, `max`, `max_velocity`, `max_acceleration`,
 //! `max_jerk`. OPW parameters (`robots/presets/*.toml`): an `[opw]` table (`a1, a2, b, c1, c2, c3,
 //! c4`, `offsets`, `sign_corrections`) with `[limits]` (`min`, `max`: six each) and `[rates]`
 //! (`max_velocity`, `max_acceleration`, `max_jerk`: six each), all optional but `[opw]`. Both forms
 //! take `name`, `source`, `angle_unit` (`radians`, the default, or `degrees`: then every angle and
-//! rate in the file is in degrees) and a `[sources]` table (`maker`, `model`, `geometry`,
+//! rate in the file is in degrees), a `[sources]` table (`maker`, `model`, `geometry`,
 //! `limits`, `velocity`, `acceleration`, `jerk`: where each number comes from, `assumed: <rule>`
-//! where no public source gives it). Unknown keys are errors.
+//! where no public source gives it), and optional fixed frames `[tool]` (the tool frame in the
+//! flange frame, e.g. a torch's TCP) and `[base]` (the arm's base in the cell frame), each with
+//! `xyz` (metres) and `rpy` (roll, pitch, yaw with `R = Rz(yaw) Ry(pitch) Rx(roll)`). Unknown keys
+//! are errors.
 
 use std::f64::consts::PI;
 
@@ -29,6 +35,7 @@ enum AngleUnit {
 #[serde(deny_unknown_fields)]
 struct RobotFile {
     name: Option<String>,
+    preset: Option<String>,
     source: Option<String>,
     #[serde(default)]
     angle_unit: AngleUnit,
@@ -37,6 +44,16 @@ struct RobotFile {
     limits: Option<LimitsFile>,
     rates: Option<RatesFile>,
     sources: Option<Provenance>,
+    base: Option<FrameFile>,
+    tool: Option<FrameFile>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FrameFile {
+    xyz: [f64; 3],
+    #[serde(default)]
+    rpy: [f64; 3],
 }
 
 #[derive(Debug, Deserialize)]
@@ -112,6 +129,18 @@ pub(super) fn parse(text: &str, origin: &str) -> Result<Robot> {
     let name = file.name.clone().unwrap_or_else(|| origin.to_string());
     let source = file.source.clone().unwrap_or_else(|| origin.to_string());
     let robot = match (&file.joints, &file.opw) {
+        _ if file.preset.is_some() => {
+            if file.joints.is_some() || file.opw.is_some() || file.limits.is_some() || file.rates.is_some() {
+                return Err(file_err(
+                    "preset = ... takes the arm, its limits and its rates from the preset: give no [[joints]], [opw], [limits] or [rates]".into(),
+                ));
+            }
+            let p = file.preset.as_deref().unwrap_or_default();
+            let r = Robot::preset(p).map_err(|e| file_err(format!("preset: {e}")))?;
+            let provenance = r.provenance().clone();
+            let name = file.name.clone().unwrap_or_else(|| r.name().to_string());
+            r.with_provenance(&name, provenance)
+        }
         (Some(_), Some(_)) => {
             return Err(file_err(
                 "both [[joints]] (DH rows) and [opw]: give the arm one way".into(),
@@ -142,7 +171,25 @@ pub(super) fn parse(text: &str, origin: &str) -> Result<Robot> {
             dh_robot(joints, scale, &name, &source).map_err(&file_err)?
         }
     };
-    let mut provenance = file.sources.unwrap_or_default();
+    let frame = |f: &Option<FrameFile>, what: &str| -> Result<Option<crate::kinematics::Pose>> {
+        f.as_ref()
+            .map(|f| {
+                crate::kinematics::Pose::from_xyz_rpy(f.xyz, f.rpy.map(|a| a * scale))
+                    .map_err(|e| file_err(format!("[{what}]: {e}")))
+            })
+            .transpose()
+    };
+    let (base, tool) = (frame(&file.base, "base")?, frame(&file.tool, "tool")?);
+    let robot = if base.is_some() || tool.is_some() {
+        robot.with_frames(base, tool).map_err(|e| file_err(e.to_string()))?
+    } else {
+        robot
+    };
+    let mut provenance = match (file.sources, file.preset.is_some()) {
+        (Some(s), _) => s,
+        (None, true) => robot.provenance().clone(),
+        (None, false) => Provenance::default(),
+    };
     if provenance.geometry.is_none() {
         provenance.geometry = Some(source);
     }

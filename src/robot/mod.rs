@@ -486,8 +486,8 @@ impl Robot {
     /// rows, `robots/presets/*.toml` for OPW parameters).
     ///
     /// # Errors
-    /// [`Error::Io`] if unreadable (or larger than [`tol::MAX_ROBOT_FILE_BYTES`]); otherwise the
-    /// errors of the format's parser, as [`Error::RobotFile`] naming the file.
+    /// The errors of [`crate::fsio::read_text`] (unreadable, too large, not UTF-8 text); otherwise
+    /// the errors of the format's parser, as [`Error::RobotFile`] naming the file.
     ///
     /// # Example
     /// ```
@@ -496,18 +496,7 @@ impl Robot {
     /// ```
     pub fn from_file(path: impl AsRef<Path>) -> Result<Robot> {
         let path = path.as_ref();
-        let io = |cause| Error::Io {
-            path: path.display().to_string(),
-            cause,
-        };
-        let len = std::fs::metadata(path).map_err(io)?.len();
-        if len > tol::MAX_ROBOT_FILE_BYTES {
-            return Err(io(std::io::Error::other(format!(
-                "{len} bytes: a robot file is at most {} bytes (tol::MAX_ROBOT_FILE_BYTES)",
-                tol::MAX_ROBOT_FILE_BYTES
-            ))));
-        }
-        let text = std::fs::read_to_string(path).map_err(io)?;
+        let text = crate::fsio::read_text(path)?;
         let origin = path.display().to_string();
         let ext = path
             .extension()

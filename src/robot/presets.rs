@@ -175,13 +175,40 @@ pub fn preset_info() -> Vec<PresetInfo> {
         .collect()
 }
 
+/// The presets to name in an error about `name`: those whose name contains it (or the first ones),
+/// as many as fit in 74 characters (the message quotes at most 100 of the list), then where to find
+/// them all.
+fn known_like(name: &str) -> String {
+    let lower = name.to_lowercase();
+    let like: Vec<&str> = PRESETS
+        .iter()
+        .copied()
+        .filter(|p| !lower.is_empty() && p.contains(lower.as_str()))
+        .collect();
+    let pool = if like.is_empty() { PRESETS.to_vec() } else { like };
+    let mut shown = String::new();
+    let mut count = 0;
+    for p in &pool {
+        if shown.len() + p.len() + 2 > 74 {
+            break;
+        }
+        if !shown.is_empty() {
+            shown += ", ";
+        }
+        shown += p;
+        count += 1;
+    }
+    let more = if count < pool.len() { ", ..." } else { "" };
+    format!("{shown}{more}; see `ikpath robots`")
+}
+
 /// An industrial preset by name.
 pub(super) fn load(name: &str) -> Result<Robot> {
     match FILES.iter().find(|(n, _)| *n == name) {
         Some((n, text)) => Robot::from_toml_str(text, &format!("robots/presets/{n}.toml")),
         None => Err(Error::UnknownPreset {
             name: name.into(),
-            known: PRESETS.join(", "),
+            known: known_like(name),
         }),
     }
 }
