@@ -60,7 +60,7 @@ fn joints(lo: f64, hi: f64) -> impl Strategy<Value = [f64; 6]> {
     proptest::array::uniform6(lo..=hi)
 }
 
-/// 1. Every preset's parameters are exactly rs-opw-kinematics' constructor's (offsets written in
+/// Check 1: Every preset's parameters are exactly rs-opw-kinematics' constructor's (offsets written in
 /// degrees in the preset files agree to the last bits of the conversion).
 #[test]
 fn preset_parameters_equal_rs_opw_constructors() {
@@ -104,7 +104,7 @@ fn dh_fk(dh: &[DhRow; 6], q: &[f64; 6]) -> Pose {
     Pose::from_parts(p, r).unwrap()
 }
 
-/// 2. A DH robot of the paper's class is converted to OPW parameters at load: the converted
+/// Check 2: A DH robot of the paper's class is converted to OPW parameters at load: the converted
 /// robot's FK equals the DH chain's, for the AKB-IRV1 and for random robots of the class (signed
 /// lengths, any offsets).
 #[test]
@@ -150,7 +150,7 @@ fn dh_conversion_is_fk_exact() {
         .unwrap();
 }
 
-/// 3. FK equals rs-opw-kinematics' `forward` on every robot, with its constructor's parameters for
+/// Check 3: FK equals rs-opw-kinematics' `forward` on every robot, with its constructor's parameters for
 /// the presets and with ikpath's converted parameters for the AKB-IRV1.
 #[test]
 fn fk_agrees_with_rs_opw_on_every_robot() {
@@ -198,7 +198,7 @@ fn flat(sols: &IkSolutions) -> Vec<[f64; 6]> {
     sols.solutions.iter().flatten().map(|s| s.q).collect()
 }
 
-/// 4. On random poses (FK of random joints) the two solution sets are equal, solution for solution.
+/// Check 4: On random poses (FK of random joints) the two solution sets are equal, solution for solution.
 #[test]
 fn ik_sets_agree_on_random_poses() {
     for robot in robots() {
@@ -245,7 +245,7 @@ fn covered(a: &[[f64; 6]], b: &[[f64; 6]], eps: f64) -> bool {
     a.iter().all(|x| b.iter().any(|y| same(x, y, eps)))
 }
 
-/// 5. Singular poses of each kind on every robot.
+/// Check 5: Singular poses of each kind on every robot.
 #[test]
 fn ik_sets_agree_at_singular_poses() {
     let mut cases = 0;
@@ -320,7 +320,7 @@ fn ik_sets_agree_at_singular_poses() {
     assert!(cases > 100, "{cases} singular cases compared");
 }
 
-/// 6. With the robot's limits as rs-opw-kinematics constraints, both keep the same solutions: ours
+/// Check 6: With the robot's limits as rs-opw-kinematics constraints, both keep the same solutions: ours
 /// are those with a copy inside the limits ([`ikpath::kinematics::expand_copies`]), theirs the
 /// solutions within its circular constraint ranges.
 #[test]

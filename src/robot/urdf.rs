@@ -94,9 +94,9 @@ impl Chain {
     /// The tool link's frame in the root frame at joint vector `q`.
     fn fk(&self, q: &[f64; 6]) -> Frame {
         let mut t = Frame::IDENTITY;
-        for i in 0..6 {
+        for (i, qi) in q.iter().enumerate() {
             t = t.then(&self.before[i]);
-            let rot = Rotation3::from_axis_angle(&Unit::new_unchecked(self.local_axes[i]), q[i]);
+            let rot = Rotation3::from_axis_angle(&Unit::new_unchecked(self.local_axes[i]), *qi);
             t = t.then(&Frame {
                 r: *rot.matrix(),
                 p: Vector3::zeros(),
@@ -109,14 +109,14 @@ impl Chain {
     fn axes(&self, q: &[f64; 6]) -> Vec<Axis> {
         let mut t = Frame::IDENTITY;
         let mut out = Vec::with_capacity(6);
-        for i in 0..6 {
+        for (i, qi) in q.iter().enumerate() {
             t = t.then(&self.before[i]);
             out.push(Axis {
                 name: self.names[i].clone(),
                 dir: t.r * self.local_axes[i],
                 point: t.p,
             });
-            let rot = Rotation3::from_axis_angle(&Unit::new_unchecked(self.local_axes[i]), q[i]);
+            let rot = Rotation3::from_axis_angle(&Unit::new_unchecked(self.local_axes[i]), *qi);
             t = t.then(&Frame {
                 r: *rot.matrix(),
                 p: Vector3::zeros(),
