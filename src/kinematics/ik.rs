@@ -397,9 +397,10 @@ fn solve(robot: &Robot, pose: &Pose) -> IkSolutions {
     let mut angle = [0.0f64; ANGLES];
     atan2_batch(&ys, &xs, &mut angle);
 
-    // Stage 3: assembly. Per arm nine joint values (q1..q3, then the wrist with m5 in [0, pi], then
-    // its flip (m4 + pi, -m5, m6 + pi)), q = s m + s o, all 36 wrapped in one branch-free pass.
-    let (sg, so) = (&model.sign, &model.sign_offset);
+    // Stage 3: assembly. Per arm nine joint values (q1..q3, the noflip wrist, the flip wrist), each
+    // `mul * angle + add` with the robot's signs, offsets and wrist order folded into the constants
+    // (`Model::mul`), all 36 wrapped in one branch-free pass.
+    let (mul, add) = (&model.mul, &model.add);
     let mut raw = [0.0f64; 36];
     for arm in 0..4 {
         let sh = arm / 2;
@@ -407,22 +408,12 @@ fn solve(robot: &Robot, pose: &Pose) -> IkSolutions {
         let m1 = if sh == 0 { angle[0] } else { angle[19] };
         let m3 = -(Branch::PAPER[arm].elbow_sign() * angle[1 + sh]) - model.psi3;
         let (m2, m4, m5, m6) = (angle[kk], angle[kk + 1], angle[kk + 2], angle[kk + 3]);
-        raw[9 * arm..9 * arm + 9].copy_from_slice(&[
-            sg[0] * m1 + so[0],
-            sg[1] * m2 + so[1],
-            sg[2] * m3 + so[2],
-            sg[3] * m4 + so[3],
-            sg[4] * m5 + so[4],
-            sg[5] * m6 + so[5],
-            sg[3] * (m4 + PI) + so[3],
-            sg[4] * -m5 + so[4],
-            sg[5] * (m6 + PI) + so[5],
-        ]);
+        let m = [m1, m2, m3, m4, m5, m6, m4, m5, m6];
+        for i in 0..9 {
+            raw[9 * arm + i] = mul[i] * m[i] + add[i];
+        }
     }
     wrap_batch(&mut raw);
-    // "noflip" is the bend of joint 5 in the direction its value increases: the model's m5 in
-    // [0, pi] when joint 5's sign correction is +1, its flip otherwise.
-    let (noflip, flip) = if model.swap_wrist { (6, 3) } else { (3, 6) };
     let mut sols = IkSolutions { solutions: [None; 8] };
     for arm in 0..4 {
         let sh = arm / 2;
@@ -436,8 +427,8 @@ fn solve(robot: &Robot, pose: &Pose) -> IkSolutions {
         };
         let j = &raw[9 * arm..9 * arm + 9];
         let (mut n, mut f) = (
-            [j[0], j[1], j[2], j[noflip], j[noflip + 1], j[noflip + 2]],
-            [j[0], j[1], j[2], j[flip], j[flip + 1], j[flip + 2]],
+            [j[0], j[1], j[2], j[3], j[4], j[5]],
+            [j[0], j[1], j[2], j[6], j[7], j[8]],
         );
         if singularity.wrist {
             // pinned: exactly 0 and pi, not their images through the model's offset

@@ -159,13 +159,16 @@ pub(crate) struct Model {
     pub forearm_dir: (f64, f64),
     /// `psi3 = atan2(a2, c3)`, radians.
     pub psi3: f64,
-    /// Sign corrections as floats.
-    pub sign: [f64; 6],
-    /// `s_i * o_i`: a joint value is `q_i = s_i * m_i + s_i * o_i`.
-    pub sign_offset: [f64; 6],
     /// Whether the noflip slot takes the model wrist with `m5` in `[-pi, 0]` (joint 5's sign
     /// correction is `-1`): "noflip" means the bend of joint 5 in the direction its value increases.
     pub swap_wrist: bool,
+    /// The IK's nine joint values of an arm, `q1, q2, q3`, the noflip wrist `q4, q5, q6` and the flip
+    /// wrist, are `mul[i] * angle_i + add[i]` of the model angles `m1, m2, m3, m4, m5, m6, m4, m5, m6`
+    /// (the model's wrist with `m5` in `[0, pi]`): `q = s (m + o)` with the flip `(m4 + pi, -m5, m6 +
+    /// pi)` and the swap of [`Model::swap_wrist`] folded in.
+    pub mul: [f64; 9],
+    /// See [`Model::mul`].
+    pub add: [f64; 9],
     /// `(cos, sin)` of the model angle `m4` at which the noflip solution's joint 4 reads 0, used at
     /// the wrist singularity (`m4 = -o4`, or `pi - o4` when the wrists are swapped).
     pub pin4: (f64, f64),
@@ -181,6 +184,32 @@ impl Model {
         let forearm = opw.a2.hypot(opw.c3);
         let sign = opw.sign_corrections.map(f64::from);
         let swap_wrist = sign[4] < 0.0;
+        // noflip = (m4 + d, e m5, m6 + d), flip = (m4 + pi - d, -e m5, m6 + pi - d): d = 0, e = 1, or
+        // d = pi, e = -1 when swapped
+        let (d, e) = if swap_wrist { (PI, -1.0) } else { (0.0, 1.0) };
+        let o = &opw.offsets;
+        let mul = [
+            sign[0],
+            sign[1],
+            sign[2],
+            sign[3],
+            sign[4] * e,
+            sign[5],
+            sign[3],
+            -sign[4] * e,
+            sign[5],
+        ];
+        let add = [
+            sign[0] * o[0],
+            sign[1] * o[1],
+            sign[2] * o[2],
+            sign[3] * (d + o[3]),
+            sign[4] * o[4],
+            sign[5] * (d + o[5]),
+            sign[3] * (PI - d + o[3]),
+            sign[4] * o[4],
+            sign[5] * (PI - d + o[5]),
+        ];
         let pin = -opw.offsets[3] + if swap_wrist { PI } else { 0.0 };
         let (s, c) = pin.sin_cos();
         Model {
@@ -188,9 +217,9 @@ impl Model {
             forearm,
             forearm_dir: (opw.c3 / forearm, opw.a2 / forearm),
             psi3: opw.a2.atan2(opw.c3),
-            sign,
-            sign_offset: std::array::from_fn(|i| sign[i] * opw.offsets[i]),
             swap_wrist,
+            mul,
+            add,
             pin4: (c, s),
             base,
             tool,
