@@ -113,9 +113,9 @@ impl IkSolutions {
 ///
 /// # Complexity
 /// Constant time: four arm solutions, each with a few dozen multiplications, one square root and
-/// four `atan2` (no division; the 19 `atan2` of a pose are evaluated as one batch); the flips are
-/// derived from them. About 200 ns per pose for all eight on the bench machine with AVX2, about
-/// 235 ns on its portable SSE2 path (`benches/ik.rs`).
+/// four `atan2` (no division; the 20 `atan2` of a pose are evaluated as one batch); the flips are
+/// derived from them. About 195-205 ns per pose for all eight on the bench machine with AVX2
+/// (`benches/ik.rs`: AKB-IRV1, Staubli TX40, KUKA KR 6 R700 sixx).
 ///
 /// # Example
 /// ```
@@ -292,7 +292,12 @@ fn solve(robot: &Robot, pose: &Pose) -> IkSolutions {
     // ell cy - b cx) / rho^2 and (-ell cx + b cy, -ell cy - b cx) / rho^2. At the base axis (b = 0)
     // m1 = atan2(cy, cx) still holds for the values (0 or denormal) that reach it, and the libm
     // sine and cosine of it are exact.
-    let (front, rear) = if rho2 > 1e-300 && rho2.is_finite() {
+    let (front, rear) = if b == 0.0 && ell > 1e-150 && ell.is_finite() {
+        // the arm plane through the base axis (most arms): x1 = +-(cx, cy) / rho
+        (ys[0], xs[0], ys[19], xs[19]) = (cy, cx, -cy, -cx);
+        let (c, sn) = (cx / ell, cy / ell);
+        ((c, sn), (-c, -sn))
+    } else if b != 0.0 && rho2 > 1e-300 && rho2.is_finite() {
         let inv = 1.0 / rho2;
         let (fc, fs) = (ell * cx + b * cy, ell * cy - b * cx);
         let (rc, rs) = (-ell * cx + b * cy, -ell * cy - b * cx);
