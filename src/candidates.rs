@@ -1,5 +1,5 @@
 //! Availability: per path point, the IK candidates inside the limits, with their joint values
-//! (SPEC section 4); runs of availability per label (the paper's Table 5) and uncovered runs.
+//! (docs/conventions.md section 4); runs of availability per label (the paper's Table 5) and uncovered runs.
 //!
 //! Published availability (runs without joint values, such as the paper's Table 5) is an
 //! [`Availability`] too, whose candidates carry `q = None`, so every planner runs on both.
@@ -13,15 +13,16 @@ use crate::kinematics::Branch;
 use crate::robot::Joints;
 
 /// Which candidates a computation considers.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 pub enum CandidateSet {
-    /// The paper's four configurations (noflip wrist): labels `1`..`4`.
+    /// The paper's four configurations (noflip wrist): labels 1..4.
     #[serde(rename = "4")]
-    #[value(name = "4")]
+    #[cfg_attr(feature = "cli", value(name = "4"))]
     Paper4,
-    /// All eight branches with their `2pi` copies: labels `1`..`4`, `1f`..`4f`.
+    /// All eight branches with their 2pi copies: labels 1..4, 1f..4f.
     #[serde(rename = "8")]
-    #[value(name = "8")]
+    #[cfg_attr(feature = "cli", value(name = "8"))]
     All8,
 }
 
@@ -133,6 +134,22 @@ impl<'de> Deserialize<'de> for Run {
     }
 }
 
+/// [`Error::InvalidSetting`] when a table would hold more than [`crate::limits::MAX_CANDIDATES`]
+/// candidates; `what` says which count, for the message.
+fn check_max_candidates(total: u64, what: &str) -> Result<()> {
+    if total > crate::limits::MAX_CANDIDATES {
+        return Err(Error::InvalidSetting {
+            field: "candidates".into(),
+            value: total.to_string(),
+            reason: format!(
+                "{what}: at most {} candidates in one table (limits::MAX_CANDIDATES)",
+                crate::limits::MAX_CANDIDATES
+            ),
+        });
+    }
+    Ok(())
+}
+
 /// [`Error::InvalidSetting`] on `points` above [`crate::tol::MAX_POINTS`], before anything is allocated.
 fn check_max_points(n: usize) -> Result<()> {
     if n > crate::tol::MAX_POINTS {
@@ -229,7 +246,8 @@ impl Availability {
     ///
     /// # Errors
     /// [`Error::InvalidSetting`] for a run beyond `n`, `n < 2`, `n` above [`crate::tol::MAX_POINTS`],
-    /// or a label outside `set`.
+    /// runs whose lengths add up to more than [`crate::limits::MAX_CANDIDATES`] (both checked
+    /// before anything is allocated), or a label outside `set`.
     ///
     /// # Example
     /// ```
@@ -243,7 +261,7 @@ impl Availability {
     /// ```
     pub fn from_runs(set: CandidateSet, n: usize, runs: &BTreeMap<Branch, Vec<Run>>) -> Result<Availability> {
         check_max_points(n)?;
-        let mut points = vec![Vec::new(); n];
+        let mut total: u64 = 0;
         for (&branch, rs) in runs {
             for r in rs {
                 if r.first == 0 || r.last < r.first || r.last > n {
@@ -253,6 +271,13 @@ impl Availability {
                         reason: format!("runs are 1-based inclusive within 1..={n}"),
                     });
                 }
+                total = total.saturating_add(r.len() as u64);
+            }
+        }
+        check_max_candidates(total, "the runs' lengths add up to this")?;
+        let mut points = vec![Vec::new(); n];
+        for (&branch, rs) in runs {
+            for r in rs {
                 for p in &mut points[r.first - 1..r.last] {
                     if !p.iter().any(|c: &Candidate| c.branch == branch) {
                         p.push(Candidate::labelled(branch));
@@ -316,17 +341,31 @@ impl Availability {
     }
 }
 
-/// JSON form of availability (SPEC section 7): `points`, `runs` from label to 1-based runs, and
+/// JSON form of availability (docs/conventions.md section 7): `points`, `runs` from label to 1-based runs, and
 /// `uncovered`. Written by `ikpath availability --json`, read by `--availability FILE`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct AvailabilityRecord {
+    /// Where published numbers come from (free text; not written for computed availability).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub source: Option<String>,
+    /// The path's name, as `ikpath availability --json` prints it (informational, not checked).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub path: Option<String>,
+    /// The robot's name, as `ikpath availability --json` prints it (informational, not checked).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub robot: Option<String>,
+    /// The limit set, as `ikpath availability --json` prints it (informational, not checked).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub limits: Option<crate::robot::LimitSet>,
     /// Number of path points.
     pub points: usize,
     /// The candidate set (`"4"` or `"8"`); when absent on reading, `"8"` if any flipped label
     /// appears, else `"4"`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub candidates: Option<CandidateSet>,
-    /// Runs per label.
+    /// Runs per label (a label given twice is an error on reading).
+    #[serde(deserialize_with = "crate::strict::unique_map")]
     pub runs: BTreeMap<Branch, Vec<Run>>,
     /// Runs where no candidate is available (derived; checked on reading when present).
     #[serde(default)]
@@ -334,13 +373,13 @@ pub struct AvailabilityRecord {
 }
 
 impl Availability {
-    /// Availability of every candidate at every point of `path` for `robot` under `limits`: branch
-    /// `b` is available at point `i` when IK of pose `i` has branch `b` and its joint vector is inside
-    /// the limits. With [`CandidateSet::Paper4`] each of the four configurations contributes its one
-    /// IK solution if it is inside the limits; with [`CandidateSet::All8`] every branch contributes
-    /// its solution and its `2pi` copies inside the limits ([`crate::kinematics::expand_copies`]), in
-    /// that function's order. When the path declares its tool axis free ([`ToolPath::tool_axis`]),
-    /// see [`Availability::compute_with`].
+    /// Availability of every candidate at every point of `path` for `robot` under `limits`
+    /// (docs/conventions.md section 4): branch `b` is available at point `i` when IK of pose `i` has
+    /// branch `b` and its joint vector is inside the limits. With [`CandidateSet::Paper4`] each of the
+    /// four configurations contributes its one IK solution if it is inside the limits; with
+    /// [`CandidateSet::All8`] every branch contributes its solution and its `2pi` copies inside the
+    /// limits ([`crate::kinematics::expand_copies`]), in that function's order. When the path declares
+    /// its tool axis free ([`ToolPath::tool_axis`]), see [`Availability::compute_with`].
     ///
     /// [`ToolPath::tool_axis`]: crate::path::ToolPath::tool_axis
     ///
@@ -448,10 +487,13 @@ impl Availability {
                     let Some(s) = s.get(branch) else { continue };
                     match set {
                         CandidateSet::Paper4 => {
-                            if robot.within_limits(&s.q, limits) {
+                            // One solution per configuration: the first copy inside the limits
+                            // (the IK value itself when it is inside; a copy one turn away for
+                            // limits outside (-pi, pi]).
+                            if let Some(&q) = crate::kinematics::expand_copies(robot, limits, &s.q).first() {
                                 here.push(Candidate {
                                     branch,
-                                    q: Some(s.q),
+                                    q: Some(q),
                                     tool_angle,
                                 });
                             }
@@ -477,7 +519,7 @@ impl Availability {
         Availability::new(set, points)
     }
 
-    /// The JSON form (SPEC section 7): `points`, `candidates`, `runs` for every label of the set
+    /// The JSON form (docs/conventions.md section 7): `points`, `candidates`, `runs` for every label of the set
     /// (empty lists included), `uncovered`.
     ///
     /// # Example
@@ -492,6 +534,10 @@ impl Availability {
     /// ```
     pub fn to_record(&self) -> AvailabilityRecord {
         AvailabilityRecord {
+            source: None,
+            path: None,
+            robot: None,
+            limits: None,
             points: self.len(),
             candidates: Some(self.set),
             runs: self.runs(),
@@ -576,7 +622,7 @@ impl Availability {
     ///
     /// # Errors
     /// [`Error::Io`] if the file cannot be read; [`Error::InputFile`] naming the file and the line
-    /// and column (malformed JSON, unknown label, bad run) or the field (see
+    /// and column (malformed JSON, unknown label or field, a label given twice, bad run) or the field (see
     /// [`Availability::from_record`]).
     ///
     /// # Example
@@ -603,6 +649,7 @@ impl Availability {
     /// assert!(e.to_string().starts_with("a.json: line 1 column"));
     /// ```
     pub fn parse_json(text: &str, origin: &str) -> Result<Availability> {
+        let text = crate::fsio::strip_bom(text);
         let rec: AvailabilityRecord = serde_json::from_str(text).map_err(|e| Error::InputFile {
             path: origin.to_string(),
             message: format!("line {} column {}: {}", e.line(), e.column(), e),
@@ -660,7 +707,8 @@ impl Availability {
     /// arguments always give the same table ([`crate::path::random::SplitMix64`]).
     ///
     /// # Errors
-    /// [`Error::InvalidSetting`] for `points < 2` or above [`crate::tol::MAX_POINTS`].
+    /// [`Error::InvalidSetting`] for `points < 2` or above [`crate::tol::MAX_POINTS`], or `points`
+    /// times the labels of `set` above [`crate::limits::MAX_CANDIDATES`].
     ///
     /// # Example
     /// ```
@@ -678,6 +726,10 @@ impl Availability {
             });
         }
         check_max_points(points)?;
+        check_max_candidates(
+            (points as u64).saturating_mul(set.size() as u64),
+            &format!("{points} points x {} labels", set.size()),
+        )?;
         let mut rng = crate::path::random::SplitMix64::new(seed);
         let mut table = vec![Vec::new(); points];
         for &branch in set.branches() {

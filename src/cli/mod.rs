@@ -12,6 +12,7 @@ mod report;
 mod robots;
 mod smooth;
 mod survey;
+mod units;
 
 /// ikpath: optimal IK configuration selection along Cartesian paths for 6-axis arms.
 #[derive(Debug, Parser)]

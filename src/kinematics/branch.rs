@@ -1,4 +1,4 @@
-//! Stable identities of the eight IK branches (SPEC section 3).
+//! Stable identities of the eight IK branches (docs/conventions.md section 3).
 //!
 //! A [`Branch`] is a shoulder (front / rear), an elbow (above / below) and a wrist (noflip / flip),
 //! each defined by the arm's geometry, for every robot of the OPW class (see [`Shoulder`], [`Elbow`],

@@ -1,5 +1,5 @@
-//! Analytic inverse kinematics of the OPW class: all eight branches (SPEC section 3), each with its
-//! stable identity, defined by the geometry (see [`Branch`]).
+//! Analytic inverse kinematics of the OPW class: all eight branches (docs/conventions.md section 3),
+//! each with its stable identity, defined by the geometry (see [`Branch`]).
 //!
 //! The method is the paper's two-stage geometric solution, in OPW model angles
 //! ([`crate::robot::OpwParameters`], `m = s q - o`): the wrist centre `C = P - c4 z6` (of the flange
@@ -584,17 +584,20 @@ fn atan2_core(y: f64, x: f64) -> f64 {
     }
 }
 
-/// The joint vector `q` and its copies at `+-2pi` (and `+-4pi`) in every joint whose limit range
-/// reaches outside `[-pi, pi]` (wider than `2pi`, or shifted like KUKA's A2 range `[-190, 45]` deg,
-/// where a wrapped `175` deg is the joint at `-185` deg), keeping only combinations inside the
-/// limits (SPEC section 3). With [`LimitSet::None`] the
+/// The joint vector `q` and its copies at whole turns (`+-2pi`, `+-4pi`, ...) in every joint whose
+/// limit range is wider than `2pi`, keeping only combinations inside the limits
+/// (docs/conventions.md section 3). A joint whose range is at most `2pi` wide gets the one copy
+/// inside it, which is `q` itself unless the range reaches outside `(-pi, pi]` (KUKA's A2 range
+/// `[-190, 45]` degrees holds a wrapped `175` degrees as `-185`; limits of `[190, 350]` degrees hold
+/// `q = -90` degrees as 270). With [`LimitSet::None`] the
 /// joints are continuous and no copies are made (joint travel is then wrap-aware instead). The
 /// original comes first; the order is deterministic (joint 1's copies vary slowest, `-2pi` before `+2pi`).
 /// The result is empty when `q` itself and all its copies are outside the limits.
 ///
 /// # Complexity
-/// At most `5^k` combinations for `k` joints reaching outside `[-pi, pi]` (in practice `k <= 2`
-/// and at most 3 copies a joint).
+/// The product over the joints of the copies inside each joint's limits, at most
+/// [`crate::limits::MAX_CANDIDATES_PER_POINT`] / 8 for a robot that loaded (see
+/// [`crate::robot::check_ranges`]).
 ///
 /// # Example
 /// ```
@@ -620,15 +623,24 @@ pub fn expand_copies(robot: &Robot, set: LimitSet, q: &Joints) -> Vec<Joints> {
     for i in 0..6 {
         let l = limits[i];
         let mut v = Vec::with_capacity(3);
-        if l.is_unbounded() || !l.reaches_past_pi() {
-            if l.contains(q[i]) {
-                v.push(q[i]);
-            }
+        if l.is_unbounded() {
+            v.push(q[i]);
         } else {
-            for k in [0.0, -1.0, 1.0, -2.0, 2.0] {
-                let c = q[i] + k * two_pi;
+            // The copies inside the limits, in the order 0, -1, 1, -2, 2, ... turns: every one of
+            // them for a range wider than 2pi, the first one otherwise (a range of at most one turn
+            // holds one value of each angle, but it need not contain the wrapped value: limits of
+            // [190, 350] degrees hold q = -90 degrees as 270). `Robot::new` refuses limits on one
+            // side only, limits beyond `limits::MAX_LIMIT_ANGLE` and copies beyond
+            // `limits::MAX_CANDIDATES_PER_POINT`, so this range is finite and small.
+            let one = l.width() <= two_pi;
+            let reach = ((l.min - q[i]).abs().max((l.max - q[i]).abs()) / two_pi).ceil() as i64;
+            for k in (0..=reach).flat_map(|k| if k == 0 { vec![0] } else { vec![-k, k] }) {
+                let c = q[i] + k as f64 * two_pi;
                 if l.contains(c) {
                     v.push(c);
+                    if one {
+                        break;
+                    }
                 }
             }
         }
@@ -677,7 +689,7 @@ mod tests {
             edit(&mut dh);
             Robot::new("test", "test", dh, *akb.limits(), Default::default()).unwrap()
         };
-        let offsets = [3.0, -2.5, 1.0, 7.0, -9.0, 2.9];
+        let offsets = [3.0, -2.5, 1.0, 6.2, -6.2, 2.9]; // within the +-2pi robot::check_ranges allows
         let robots = [
             akb.clone(),
             with(&|dh| dh.iter_mut().zip(offsets).for_each(|(r, o)| r.offset = o)),

@@ -124,8 +124,55 @@ pub struct PathRecord {
     /// A free rotation about the tool z axis ([`ToolPath::tool_axis`]).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tool_axis_free: Option<ToolAxis>,
-    /// Points in order.
+    /// Points in order (at most [`crate::limits::MAX_POINTS`] on reading).
+    #[serde(deserialize_with = "capped_points")]
     pub points: Vec<PoseRecord>,
+}
+
+/// Reads the `points` list, refusing it as soon as it holds more than [`crate::limits::MAX_POINTS`]
+/// records (so a huge file is refused before its records are all allocated).
+fn capped_points<'de, D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Vec<PoseRecord>, D::Error> {
+    capped_points_at(d, crate::limits::MAX_POINTS)
+}
+
+fn capped_points_at<'de, D: serde::Deserializer<'de>>(
+    d: D,
+    cap: usize,
+) -> std::result::Result<Vec<PoseRecord>, D::Error> {
+    struct Capped(usize);
+    impl<'de> serde::de::Visitor<'de> for Capped {
+        type Value = Vec<PoseRecord>;
+        fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+            f.write_str("a list of pose records")
+        }
+        fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut seq: A) -> std::result::Result<Self::Value, A::Error> {
+            let cap = self.0;
+            let mut v = Vec::with_capacity(seq.size_hint().unwrap_or(0).min(1 << 16));
+            while let Some(p) = seq.next_element()? {
+                if v.len() == cap {
+                    return Err(serde::de::Error::custom(format!(
+                        "points: more than {cap} points (limits::MAX_POINTS)"
+                    )));
+                }
+                v.push(p);
+            }
+            Ok(v)
+        }
+    }
+    d.deserialize_seq(Capped(cap))
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn the_point_cap_refuses_the_record_after_it() {
+        let rec = r#"{"position": [0, 0, 0], "rpy": [0, 0, 0]}"#;
+        let list = |n: usize| format!("[{}]", vec![rec; n].join(","));
+        let read = |n: usize| super::capped_points_at(&mut serde_json::Deserializer::from_str(&list(n)), 3);
+        assert_eq!(read(3).unwrap().len(), 3);
+        let e = read(4).unwrap_err().to_string();
+        assert!(e.contains("more than 3 points"), "{e}");
+    }
 }
 
 pub mod experiments;

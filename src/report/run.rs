@@ -151,11 +151,17 @@ pub fn run_scenario(scenario: &Scenario, settings: &RunSettings) -> Result<Scena
             Outcome::Single(Box::new(run_path(scenario, settings, Some(path), None)?))
         }
         PathSource::File(f) => {
-            let path = io::read(f)?;
+            let origin = f.display().to_string();
+            let text = crate::builtin::read_to_string(f)?;
+            let path = if f.extension().is_some_and(|e| e.eq_ignore_ascii_case("json")) {
+                io::parse_json(&text, &origin)?
+            } else {
+                io::parse_csv(&text, &origin)?
+            };
             Outcome::Single(Box::new(run_path(scenario, settings, Some(path), None)?))
         }
         PathSource::Availability(f) => {
-            let a = Availability::read_json(f)?;
+            let a = Availability::parse_json(&crate::builtin::read_to_string(f)?, &f.display().to_string())?;
             Outcome::Single(Box::new(run_path(scenario, settings, None, Some(a))?))
         }
         PathSource::Random {
@@ -194,7 +200,7 @@ fn run_path(
     let (availability, time_step) = match (&path, published) {
         (Some(p), _) => (
             Availability::compute(&scenario.robot, p, scenario.limits, scenario.candidates)?,
-            Some(scenario.timing.time_step(p)?),
+            Some(scenario.time_step(p)?),
         ),
         (None, Some(a)) => (a, None),
         (None, None) => unreachable!("a single scenario has a path or availability"),
@@ -305,7 +311,7 @@ fn run_suite(scenario: &Scenario, seed: u64, count: usize, points: usize, tables
     let entries: Vec<Result<SuiteEntry>> = (0..count as u64)
         .into_par_iter()
         .map(|k| {
-            let s = seed + k;
+            let s = seed.wrapping_add(k); // documented as seed + k; wraps at 2^64
             let (availability, settings) = if tables {
                 let a = Availability::random_coverable(s, points, scenario.candidates, 3)?;
                 let st = PlanSettings::for_robot(&scenario.robot, scenario.limits, scenario.criterion, None)?;
@@ -320,7 +326,7 @@ fn run_suite(scenario: &Scenario, seed: u64, count: usize, points: usize, tables
                     },
                 )?;
                 let a = Availability::compute(&scenario.robot, &path, scenario.limits, scenario.candidates)?;
-                let dt = scenario.timing.time_step(&path)?;
+                let dt = scenario.time_step(&path)?;
                 let st = PlanSettings::for_robot(&scenario.robot, scenario.limits, scenario.criterion, Some(dt))?;
                 (a, st)
             };

@@ -57,12 +57,7 @@ pub const DH_TWISTS: [f64; 6] = [PI / 2.0, 0.0, PI / 2.0, -PI / 2.0, PI / 2.0, 0
 /// assert!(check_dh_class(&dh).unwrap_err().to_string().starts_with("joint 5: DH a = 0.01"));
 /// ```
 pub fn check_dh_class(dh: &[DhRow; 6]) -> Result<()> {
-    for (i, row) in dh.iter().enumerate() {
-        check_finite_field(i, "a", row.a)?;
-        check_finite_field(i, "alpha", row.alpha)?;
-        check_finite_field(i, "d", row.d)?;
-        check_finite_field(i, "offset", row.offset)?;
-    }
+    check_dh_finite(dh)?;
     for (i, (row, want)) in dh.iter().zip(DH_TWISTS).enumerate() {
         if (wrap(row.alpha - want)).abs() > tol::STRUCTURE {
             return Err(Error::UnsupportedStructure {
@@ -126,7 +121,8 @@ pub fn to_opw(dh: &[DhRow; 6]) -> OpwParameters {
         c3: dh[3].d,
         c4: dh[5].d,
         // m = s q - o with m1 = theta1, m2 = pi/2 - theta2 (+ fold), m3 = pi/2 - theta3 (- fold),
-        // m4 = theta4 - pi, m5 = theta5, m6 = theta6, theta = q + offset.
+        // m4 = theta4 - pi, m5 = theta5, m6 = theta6, theta = q + offset; each wrapped to (-pi, pi]
+        // (a whole turn in an offset turns no joint: FK reads model angles mod 2pi, IK wraps q).
         offsets: [
             -o[0],
             o[1] - PI / 2.0 - fold,
@@ -134,9 +130,21 @@ pub fn to_opw(dh: &[DhRow; 6]) -> OpwParameters {
             PI - o[3],
             -o[4],
             -o[5],
-        ],
+        ]
+        .map(wrap),
         sign_corrections: [1, -1, -1, 1, 1, 1],
     }
+}
+
+/// Refuses a NaN or infinite DH entry, naming the joint and field.
+pub(super) fn check_dh_finite(dh: &[DhRow; 6]) -> Result<()> {
+    for (i, row) in dh.iter().enumerate() {
+        check_finite_field(i, "a", row.a)?;
+        check_finite_field(i, "alpha", row.alpha)?;
+        check_finite_field(i, "d", row.d)?;
+        check_finite_field(i, "offset", row.offset)?;
+    }
+    Ok(())
 }
 
 fn check_finite_field(row: usize, field: &str, value: f64) -> Result<()> {

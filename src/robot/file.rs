@@ -108,6 +108,7 @@ struct RatesFile {
 
 /// See [`Robot::from_toml_str`].
 pub(super) fn parse(text: &str, origin: &str) -> Result<Robot> {
+    let text = crate::fsio::strip_bom(text);
     let file_err = |message: String| Error::RobotFile {
         path: origin.to_string(),
         message,

@@ -31,6 +31,7 @@ mod dh;
 mod file;
 pub mod opw;
 mod presets;
+mod ranges;
 mod urdf;
 mod yaml;
 
@@ -39,6 +40,7 @@ pub use file::to_opw_toml;
 pub(crate) use opw::Model;
 pub use opw::{joint_from_model, OpwParameters};
 pub use presets::{preset_info, PresetInfo, PRESETS};
+pub use ranges::{check_dh_ranges, check_ranges};
 
 /// A joint vector: six joint values, radians.
 pub type Joints = [f64; 6];
@@ -94,17 +96,19 @@ impl JointLimit {
     }
 }
 
-/// Which set of joint limits a computation uses (SPEC section 2).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize, clap::ValueEnum)]
+/// Which set of joint limits a computation uses (docs/conventions.md section 2).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 #[serde(rename_all = "lowercase")]
 pub enum LimitSet {
     /// No limits: every joint is continuous.
     None,
-    /// The paper's Section 3.2.1 survey limits: `-pi < q1, q4, q6 < pi`, `|q2|, |q3|, |q5| <= 5pi/6`.
+    /// The paper's Section 3.2.1 survey limits: -pi < q1, q4, q6 < pi and |q2|, |q3|, |q5| <= 5pi/6.
+    ///
     /// Joint values are wrapped to `(-pi, pi]`, so the open bounds on q1, q4, q6 exclude only `q = pi`
     /// exactly; ikpath treats them as the closed interval `[-pi, pi]` (a set of measure zero apart).
     Survey,
-    /// The robot description's own limits (for the `akb-irv1` preset: the paper's Table 1).
+    /// The robot description's own limits (for the akb-irv1 preset: the paper's Table 1).
     #[serde(alias = "robot")]
     Table1,
 }
@@ -254,7 +258,10 @@ impl Robot {
     /// (rad/s^3).
     ///
     /// # Errors
-    /// [`Error::NonFinite`] for a NaN in any row or rate; [`Error::UnsupportedStructure`] naming the
+    /// [`Error::NonFinite`] for a NaN in any row or rate; [`Error::InvalidSetting`] naming the field
+    /// for a badly scaled number ([`check_dh_ranges`], then [`check_ranges`]: lengths, offsets,
+    /// twists, limits, and limits whose `2pi` copies would exceed
+    /// [`crate::limits::MAX_CANDIDATES_PER_POINT`]); [`Error::UnsupportedStructure`] naming the
     /// first DH entry outside the supported class; [`Error::InvalidLimits`] for `min > max` or a NaN
     /// limit; [`Error::InvalidSetting`] for a non-positive rate.
     ///
@@ -266,6 +273,8 @@ impl Robot {
     /// assert_eq!(copy.opw(), akb.opw());
     /// ```
     pub fn new(name: &str, source: &str, dh: [DhRow; 6], limits: [JointLimit; 6], rates: Rates) -> Result<Robot> {
+        dh::check_dh_finite(&dh)?;
+        check_dh_ranges(&dh)?;
         check_dh_class(&dh)?;
         let mut r = Robot::from_opw(name, source, to_opw(&dh), limits, rates)?;
         r.dh = Some(dh);
@@ -276,8 +285,11 @@ impl Robot {
     /// tool frame; see [`Robot::with_frames`] for others).
     ///
     /// # Errors
-    /// The errors of [`OpwParameters::validate`]; [`Error::InvalidLimits`] for `min > max` or a NaN
-    /// limit; [`Error::NonFinite`] / [`Error::InvalidSetting`] for a non-positive or NaN rate.
+    /// The errors of [`OpwParameters::validate`]; [`Error::InvalidSetting`] naming the field for a
+    /// badly scaled number ([`check_ranges`]: lengths, offsets, one-sided or far-off limits, limits
+    /// whose `2pi` copies would exceed [`crate::limits::MAX_CANDIDATES_PER_POINT`]);
+    /// [`Error::InvalidLimits`] for `min > max` or a NaN limit; [`Error::InvalidSetting`] for a
+    /// non-positive or NaN rate.
     ///
     /// # Example
     /// ```
@@ -295,6 +307,7 @@ impl Robot {
         rates: Rates,
     ) -> Result<Robot> {
         opw.validate()?;
+        check_ranges(&opw, &limits)?;
         check_limits(&limits)?;
         check_rates(&rates)?;
         Ok(Robot {
@@ -365,7 +378,7 @@ impl Robot {
         self
     }
 
-    /// The AKB-IRV1 exactly as in the paper's Table 1 (SPEC section 2): all offsets 0, Table 1
+    /// The AKB-IRV1 exactly as in the paper's Table 1 (docs/conventions.md section 2): all offsets 0, Table 1
     /// limits, and assumed rates (not in the paper; see `robots/akb-irv1.toml`).
     ///
     /// # Example
@@ -491,12 +504,29 @@ impl Robot {
     ///
     /// # Example
     /// ```
-    /// let r = ikpath::robot::Robot::from_file(concat!(env!("CARGO_MANIFEST_DIR"), "/robots/akb-irv1.toml")).unwrap();
+    /// let f = std::env::temp_dir().join("ikpath-doc-akb-irv1.toml");
+    /// std::fs::write(&f, ikpath::builtin::AKB_IRV1_TOML).unwrap(); // the repository's robots/akb-irv1.toml
+    /// let r = ikpath::robot::Robot::from_file(&f).unwrap();
     /// assert_eq!(r.dh(), ikpath::robot::Robot::akb_irv1().dh());
     /// ```
     pub fn from_file(path: impl AsRef<Path>) -> Result<Robot> {
         let path = path.as_ref();
-        let text = crate::fsio::read_text(path)?;
+        Robot::from_file_text(&crate::fsio::read_text(path)?, path)
+    }
+
+    /// Parses the text of a robot file named `path` (its extension chooses the format, as in
+    /// [`Robot::from_file`]; the path names it in errors). For text that is not read from disk: a
+    /// compiled-in file ([`crate::builtin`]), a download.
+    ///
+    /// # Errors
+    /// The errors of the format's parser, as [`Error::RobotFile`] naming `path`.
+    ///
+    /// # Example
+    /// ```
+    /// let r = ikpath::robot::Robot::from_file_text(ikpath::builtin::AKB_IRV1_TOML, "akb-irv1.toml".as_ref()).unwrap();
+    /// assert_eq!(r.name(), "akb-irv1");
+    /// ```
+    pub fn from_file_text(text: &str, path: &Path) -> Result<Robot> {
         let origin = path.display().to_string();
         let ext = path
             .extension()
@@ -504,9 +534,9 @@ impl Robot {
             .map(str::to_ascii_lowercase)
             .unwrap_or_default();
         match ext.as_str() {
-            "yaml" | "yml" => Robot::from_yaml_str(&text, &origin),
-            "urdf" => Robot::from_urdf_str(&text, &origin),
-            _ => Robot::from_toml_str(&text, &origin),
+            "yaml" | "yml" => Robot::from_yaml_str(text, &origin),
+            "urdf" => Robot::from_urdf_str(text, &origin),
+            _ => Robot::from_toml_str(text, &origin),
         }
     }
 
@@ -522,8 +552,8 @@ impl Robot {
     ///
     /// # Example
     /// ```
-    /// let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/robots/akb-irv1.toml")).unwrap();
-    /// assert!(ikpath::robot::Robot::from_toml_str(&text, "akb-irv1.toml").is_ok());
+    /// let text = ikpath::builtin::AKB_IRV1_TOML; // the repository's robots/akb-irv1.toml
+    /// assert!(ikpath::robot::Robot::from_toml_str(text, "akb-irv1.toml").is_ok());
     /// assert!(ikpath::robot::Robot::from_toml_str("name = 1", "bad.toml").is_err());
     /// ```
     pub fn from_toml_str(text: &str, origin: &str) -> Result<Robot> {
@@ -566,7 +596,14 @@ impl Robot {
     ///
     /// # Example
     /// ```
-    /// let urdf = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/urdf/kuka-kr6-r700-sixx.urdf")).unwrap();
+    /// // the KUKA KR 6 R700 sixx's chain, joint by joint: origin (metres) and axis
+    /// let joint = |n: usize, xyz: &str, axis: &str| format!(
+    ///     r#"<joint name="a{n}" type="revolute"><origin xyz="{xyz}"/><parent link="l{}"/><child link="l{n}"/>
+    ///        <axis xyz="{axis}"/><limit lower="-3" upper="3" effort="0" velocity="6"/></joint>"#, n - 1);
+    /// let links: String = (0..7).map(|i| format!(r#"<link name="l{i}"/>"#)).collect();
+    /// let urdf = format!(r#"<robot name="kr6">{links}{}{}{}{}{}{}</robot>"#,
+    ///     joint(1, "0 0 0.4", "0 0 -1"), joint(2, "0.025 0 0", "0 1 0"), joint(3, "0.315 0 0", "0 1 0"),
+    ///     joint(4, "0 0 0.035", "-1 0 0"), joint(5, "0.365 0 0", "0 1 0"), joint(6, "0.08 0 0", "-1 0 0"));
     /// let r = ikpath::robot::Robot::from_urdf_str(&urdf, "kr6.urdf").unwrap();
     /// assert!((r.opw().c2 - 0.315).abs() < 1e-12);
     /// ```

@@ -128,6 +128,7 @@ impl Chain {
 
 /// See [`Robot::from_urdf_str`].
 pub(super) fn parse(text: &str, origin: &str) -> Result<Robot> {
+    let text = crate::fsio::strip_bom(text);
     let err = |message: String| Error::RobotFile {
         path: origin.to_string(),
         message,

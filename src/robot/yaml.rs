@@ -61,6 +61,7 @@ struct Constraints {
 
 /// See [`Robot::from_yaml_str`].
 pub(super) fn parse(text: &str, origin: &str) -> Result<Robot> {
+    let text = crate::fsio::strip_bom(text);
     let err = |message: String| Error::RobotFile {
         path: origin.to_string(),
         message,

@@ -105,14 +105,14 @@ pub fn full_cull(b: &ReachBound, e: [f64; 3]) -> bool {
     d > b.outer + b.wrist + tol::SURVEY_CULL_MARGIN
 }
 
-/// The branch bits (all limit sets, [`super::bit`] layout) of the shoulders that reach the wrist
-/// centre for *every* orientation when the tool point is `e` (model base frame): `FRONT` bits when
-/// `|(rho_E - a1, z_E - c1)|` lies in `[inner + w, outer - w]` with a safe margin, `REAR` bits
-/// likewise with `rho_E + a1`. The map `C -> (rho, z)` is 1-Lipschitz and `|C - E| = w`, so the arm
-/// distance of `C` is within `w` of that of `E`: such an arm's law of cosines always holds. For an
-/// arm plane off the base axis (`b != 0`) the map `C -> sqrt(rho^2 - b^2)` is not Lipschitz near the
-/// cylinder, and no bits are proven. The full survey uses it to skip the per-orientation test of
-/// no-limit bits; limits still need IK.
+/// The branch bits (all limit sets, in the layout of [`super::PointBits`]) of the shoulders that
+/// reach the wrist centre for *every* orientation when the tool point is `e` (model base frame):
+/// `FRONT` bits when `|(rho_E - a1, z_E - c1)|` lies in `[inner + w, outer - w]` with a safe margin,
+/// `REAR` bits likewise with `rho_E + a1`. The map `C -> (rho, z)` is 1-Lipschitz and `|C - E| = w`,
+/// so the arm distance of `C` is within `w` of that of `E`: such an arm's law of cosines always
+/// holds. For an arm plane off the base axis (`b != 0`) the map `C -> sqrt(rho^2 - b^2)` is not
+/// Lipschitz near the cylinder, and no bits are proven. The full survey uses it to skip the
+/// per-orientation test of no-limit bits; limits still need IK.
 ///
 /// # Example
 /// ```
