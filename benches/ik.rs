@@ -1,7 +1,8 @@
 //! IK throughput: all eight branches per pose with `ikpath::ik`, beside rs-opw-kinematics'
 //! `inverse` on the same poses in the same run (conversion to its glam pose done outside the timed
 //! loop), on three robots: the AKB-IRV1 (with, as well, the previous DH-only solver frozen in
-//! `tests/common/ik_dh_reference.rs`: the AKB-IRV1 must not get slower), the Staubli TX40 (lateral
+//! `tests/common/ik_dh_reference.rs`, timed with the pose checks of its public `ik` as callers
+//! paid them: the AKB-IRV1 must not get slower), the Staubli TX40 (lateral
 //! offset `b = 0.035 m`) and the KUKA KR 6 R700 sixx (`b = 0`, sign corrections on three joints).
 //!
 //! Poses are FK images of seeded random joint vectors in (-pi, pi]^6, so every pose is reachable.
@@ -104,7 +105,7 @@ fn bench_ik(c: &mut Criterion) {
     g.bench_function("akb-irv1/previous_dh_solver", |b| {
         b.iter(|| {
             for p in &akb.poses {
-                black_box(reference::ik_reference(&old, black_box(p)));
+                black_box(reference::ik_reference_checked(&old, black_box(p)).unwrap());
             }
         })
     });
@@ -150,7 +151,7 @@ fn bench_ik(c: &mut Criterion) {
     for _ in 0..rounds {
         previous.push(cpu(&|| {
             for p in &akb.poses {
-                black_box(reference::ik_reference(&old, black_box(p)));
+                black_box(reference::ik_reference_checked(&old, black_box(p)).unwrap());
             }
         }));
         for (k, cs) in cases.iter().enumerate() {

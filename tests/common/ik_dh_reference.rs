@@ -27,6 +27,46 @@ impl DhRobot {
     }
 }
 
+/// The old `ik`: the pose checks of the public entry point (the same arithmetic as ikpath's
+/// `check_pose`; its errors are built out of line there, here they are one fixed error), then
+/// [`ik_reference`]. This is what
+/// the previous solver's callers paid per pose, so `benches/ik.rs` times it against `ikpath::ik`.
+pub fn ik_reference_checked(robot: &DhRobot, pose: &Pose) -> ikpath::Result<IkSolutions> {
+    let (p, m) = (pose.position.as_slice(), pose.rotation.matrix());
+    let r = m.as_slice();
+    let mut probe = 0.0;
+    for v in [p[0], p[1], p[2], r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8]] {
+        probe += v - v;
+    }
+    if probe != 0.0 {
+        return Err(refused());
+    }
+    let c = [m.column(0), m.column(1), m.column(2)];
+    let mut worst = 0.0f64;
+    for i in 0..3 {
+        for j in i..3 {
+            let want = if i == j { 1.0 } else { 0.0 };
+            worst = worst.max((c[i].dot(&c[j]) - want).abs());
+        }
+    }
+    let det = m.determinant();
+    let orthonormal = worst <= tol::ROTATION_ORTHONORMAL;
+    if !orthonormal | (det < 0.0) {
+        return Err(refused());
+    }
+    Ok(ik_reference(robot, pose))
+}
+
+#[cold]
+#[inline(never)]
+fn refused() -> ikpath::Error {
+    ikpath::Error::InvalidSetting {
+        field: "pose".into(),
+        value: String::new(),
+        reason: "not finite or not a rotation".into(),
+    }
+}
+
 /// All eight branches, as the old `ik_unchecked` computed them (AVX2 copy where available).
 pub fn ik_reference(robot: &DhRobot, pose: &Pose) -> IkSolutions {
     #[cfg(target_arch = "x86_64")]
