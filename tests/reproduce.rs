@@ -98,6 +98,14 @@ fn quick_report_is_deterministic_valid_and_the_librarys() {
         assert!(fa.contains_key(t), "{} missing", t.display());
     }
     assert!(fa.contains_key(Path::new("REPORT.md")));
+    // the industrial scenario is part of the quick report: its section, covered by the exact plan
+    let report = std::str::from_utf8(&fa[Path::new("REPORT.md")]).unwrap();
+    let weld = report
+        .split("\n### ")
+        .find(|s| s.starts_with("weld-box-kr10-c8-reconfiguration\n"))
+        .expect("the weld scenario's section");
+    assert!(weld.contains("KUKA KR 10 R1420"), "{weld}");
+    assert!(weld.lines().any(|l| l.starts_with("| exact | yes | 0 |")), "{weld}");
 
     // every figure is a well-formed SVG document
     let svgs: Vec<_> = fa
