@@ -118,6 +118,22 @@ pub const EXPERIMENTS: &[BuiltinFile] = &[
     embed!("experiments/random-tables-c4.toml"),
     embed!("experiments/random-tables-c8.toml"),
     embed!("experiments/table5.toml"),
+    embed!("experiments/weld-box-kr10-c8-reconfiguration.toml"),
+];
+
+/// The files the scenarios of [`EXPERIMENTS`] read besides the paper's data: path files
+/// (`experiments/paths/`) and robot files (`experiments/robots/`), found by the scenarios' relative
+/// paths as [`DATA`] is.
+///
+/// # Example
+/// ```
+/// let p = std::path::Path::new(ikpath::builtin::ROOT).join("experiments/paths/weld-box-seam.csv");
+/// assert!(ikpath::builtin::read_to_string(&p).unwrap().starts_with("x,y,z,roll,pitch,yaw"));
+/// ```
+#[cfg(feature = "report")]
+pub const EXPERIMENT_INPUTS: &[BuiltinFile] = &[
+    embed!("experiments/paths/weld-box-seam.csv"),
+    embed!("experiments/robots/kuka-kr10-r1420-torch.toml"),
 ];
 
 /// The paper's published Table 5 (availability of its four configurations on Experiment 1,
@@ -175,7 +191,7 @@ pub fn lookup(path: &Path) -> Option<&'static BuiltinFile> {
     let rel = rel.join("/");
     let all = DATA.iter();
     #[cfg(feature = "report")]
-    let all = all.chain(EXPERIMENTS);
+    let all = all.chain(EXPERIMENTS).chain(EXPERIMENT_INPUTS);
     all.into_iter().find(|f| f.path == rel)
 }
 

@@ -6,7 +6,7 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use ikpath::builtin::{BuiltinFile, DATA, EXPERIMENTS};
+use ikpath::builtin::{BuiltinFile, DATA, EXPERIMENTS, EXPERIMENT_INPUTS};
 
 fn root() -> &'static Path {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -55,6 +55,11 @@ fn same_as_folder(files: &[BuiltinFile], folder: &str, ext: &str) {
 fn compiled_in_files_are_the_repository_files() {
     same_as_folder(EXPERIMENTS, "experiments", ".toml");
     same_as_folder(DATA, "baselines/data", ".json");
+    let (paths, robots): (Vec<BuiltinFile>, Vec<BuiltinFile>) = EXPERIMENT_INPUTS
+        .iter()
+        .partition(|f| f.path.starts_with("experiments/paths/"));
+    same_as_folder(&paths, "experiments/paths", "");
+    same_as_folder(&robots, "experiments/robots", "");
     assert_eq!(
         ikpath::builtin::AKB_IRV1_TOML,
         std::fs::read_to_string(root().join("robots/akb-irv1.toml")).unwrap()

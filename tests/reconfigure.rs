@@ -160,7 +160,7 @@ fn robot_without_rates_is_refused_naming_the_field() {
         velocity: akb.max_velocity().copied(),
         ..Default::default()
     };
-    let r = ikpath::Robot::new("v-only", "test", *akb.dh(), *akb.limits(), only_v).unwrap();
+    let r = ikpath::Robot::new("v-only", "test", *akb.dh().unwrap(), *akb.limits(), only_v).unwrap();
     let e = RateLimits::of_robot(&r).unwrap_err().to_string();
     assert!(e.contains("max_acceleration") && e.contains("v-only"), "{e}");
 }

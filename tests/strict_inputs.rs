@@ -358,7 +358,7 @@ fn wide_limits_get_every_copy_inside_them() {
         min: (-1000f64).to_radians(),
         max: 1000f64.to_radians(),
     };
-    let wide = Robot::new("wide", "test", *akb.dh(), limits, Default::default()).unwrap();
+    let wide = Robot::new("wide", "test", *akb.dh().unwrap(), limits, Default::default()).unwrap();
     // q6 = 3.0: the copies 3 + 2pi k inside +-17.45 rad are k = -3..=2, six of them.
     let q = [0.1, 0.2, -0.3, 0.4, 0.5, 3.0];
     let copies = ikpath::kinematics::expand_copies(&wide, LimitSet::Table1, &q);
@@ -371,7 +371,7 @@ fn wide_limits_get_every_copy_inside_them() {
     let mut three = limits;
     three[0] = limits[5];
     three[3] = limits[5];
-    let e = Robot::new("wide3", "test", *akb.dh(), three, Default::default())
+    let e = Robot::new("wide3", "test", *akb.dh().unwrap(), three, Default::default())
         .unwrap_err()
         .to_string();
     assert!(
@@ -383,14 +383,14 @@ fn wide_limits_get_every_copy_inside_them() {
 #[test]
 fn a_robot_with_a_badly_scaled_length_is_refused_not_silently_wrong() {
     let akb = Robot::akb_irv1();
-    let mut dh = *akb.dh();
+    let mut dh = *akb.dh().unwrap();
     dh[1].a = 1e100;
     let e = Robot::new("big", "test", dh, *akb.limits(), Default::default())
         .unwrap_err()
         .to_string();
     assert!(e.contains("joint 2 a = 1e100"), "{e}");
     // A robot at the edge of the accepted scale still reproduces its poses.
-    let mut dh = *akb.dh();
+    let mut dh = *akb.dh().unwrap();
     for r in &mut dh {
         r.a *= 1000.0;
         r.d *= 1000.0;

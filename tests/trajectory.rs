@@ -581,7 +581,14 @@ fn bad_settings_and_robots_are_errors_naming_the_field() {
             .to_string();
         assert!(e.contains(field) && !e.contains('\n'), "{e}");
     }
-    let bare = Robot::new("bare", "test", *robot.dh(), *robot.limits(), Default::default()).unwrap();
+    let bare = Robot::new(
+        "bare",
+        "test",
+        *robot.dh().unwrap(),
+        *robot.limits(),
+        Default::default(),
+    )
+    .unwrap();
     let e = trajectory::from_plan(&bare, LimitSet::Survey, &path, &p, &ps, &Settings::default())
         .unwrap_err()
         .to_string();
@@ -606,7 +613,7 @@ fn without_jerk_limits_the_motion_is_acceleration_limited_and_verifies() {
         jerk: None,
         ..*akb.rates()
     };
-    let robot = Robot::new("no-jerk", "test", *akb.dh(), *akb.limits(), rates).unwrap();
+    let robot = Robot::new("no-jerk", "test", *akb.dh().unwrap(), *akb.limits(), rates).unwrap();
     let path = experiments::experiment(1, 200).unwrap();
     let (ps, p) = plan_of(
         &robot,

@@ -163,8 +163,10 @@ def main():
     far = rng.random(args.poses) < 0.1
     rows[far, :3] *= 3
 
+    dh = robot.dh
+    assert dh is not None  # the AKB-IRV1 is given by DH rows
     ours = ikpath.ik(robot, rows)
-    theirs = numpy_ik(rows, robot.dh)
+    theirs = numpy_ik(rows, dh)
     both = ~np.isnan(ours[:, :, 0]) & ~np.isnan(theirs[:, :, 0])
     agree = np.array_equal(np.isnan(ours[:, :, 0]), np.isnan(theirs[:, :, 0]))
     diff = float(np.abs(wrap(ours[both] - theirs[both])).max()) if both.any() else float("nan")
@@ -175,7 +177,7 @@ def main():
 
     rows_wall, rows_cpu = timed(lambda: ikpath.ik(robot, rows), args.repeats)
     mat_wall, mat_cpu = timed(lambda: ikpath.ik(robot, matrices), args.repeats)
-    np_wall, np_cpu = timed(lambda: numpy_ik(rows, robot.dh), max(3, args.repeats // 3))
+    np_wall, np_cpu = timed(lambda: numpy_ik(rows, dh), max(3, args.repeats // 3))
     n = args.poses
     print(f"{'solver (medians)':<34}{'CPU ms':>9}{'ns/pose':>9}{'wall ms':>10}")
     for name, wall, cpu in [("ikpath.ik, (N, 6) rows", rows_wall, rows_cpu),

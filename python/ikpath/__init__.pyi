@@ -90,9 +90,10 @@ class Robot:
     def source(self) -> str:
         """Where its numbers come from."""
     @property
-    def dh(self) -> npt.NDArray[np.float64]:
+    def dh(self) -> Optional[npt.NDArray[np.float64]]:
         """Standard (Spong) DH rows ``A_i = Rz(theta_i) Tz(d_i) Tx(a_i) Rx(alpha_i)``, shape (6, 4):
-        columns ``a`` (m), ``alpha`` (rad), ``d`` (m), ``offset`` (rad)."""
+        columns ``a`` (m), ``alpha`` (rad), ``d`` (m), ``offset`` (rad); ``None`` for a robot given
+        by its OPW parameters (an industrial preset, a YAML or URDF file)."""
     @property
     def limits(self) -> npt.NDArray[np.float64]:
         """The robot's own joint limits (limit set ``"table1"``), shape (6, 2): ``[min, max]`` per

@@ -9,6 +9,7 @@ mod kin;
 pub(crate) mod output;
 mod plan;
 mod report;
+mod robots;
 mod smooth;
 mod survey;
 mod units;
@@ -39,6 +40,8 @@ enum Command {
     Reproduce(report::ReproduceArgs),
     /// Run one scenario file into a report folder.
     Run(report::RunArgs),
+    /// The built-in robots (presets): name, maker, model, and whether limits and rates are sourced or assumed.
+    Robots(robots::RobotsArgs),
 }
 
 /// Parses the command line and runs the subcommand.
@@ -53,5 +56,6 @@ pub fn run() -> Result<ExitCode> {
         Command::Survey(a) => survey::run(a),
         Command::Reproduce(a) => report::reproduce(a),
         Command::Run(a) => report::run(a),
+        Command::Robots(a) => robots::robots(a),
     }
 }

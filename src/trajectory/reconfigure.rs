@@ -56,7 +56,7 @@ impl RateLimits {
     /// ```
     /// use ikpath::{robot::Robot, trajectory::RateLimits};
     /// let akb = Robot::akb_irv1();
-    /// let bare = Robot::new("bare", "test", *akb.dh(), *akb.limits(), Default::default()).unwrap();
+    /// let bare = Robot::new("bare", "test", *akb.dh().unwrap(), *akb.limits(), Default::default()).unwrap();
     /// let e = RateLimits::of_robot(&bare).unwrap_err().to_string();
     /// assert!(e.contains("max_velocity"), "{e}");
     /// ```

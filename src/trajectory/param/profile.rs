@@ -227,10 +227,17 @@ pub(crate) fn derivative_bounds(path: &JointPath) -> [[f64; 6]; 3] {
     m
 }
 
-/// An upper bound on the distance of the tool point from any joint axis, metres: the sum of all DH
-/// lengths.
+/// An upper bound on the distance of the tool point from any joint axis, metres: the sum of the OPW
+/// lengths along the chain (every joint axis passes through a point of it) and the tool frame's
+/// offset from the flange.
 pub(crate) fn reach_bound(robot: &Robot) -> f64 {
-    robot.dh().iter().map(|r| r.a.abs() + r.d.abs()).sum()
+    let o = robot.opw();
+    let tool = robot.tool_frame().map_or(0.0, |t| t.position.norm());
+    [o.a1, o.a2, o.b, o.c1, o.c2, o.c3, o.c4]
+        .iter()
+        .map(|v| v.abs())
+        .sum::<f64>()
+        + tool
 }
 
 /// The conservative profile: one quintic smoothstep in `s`, its duration the least that holds every
