@@ -577,3 +577,22 @@ fn speed_cap_without_bouncing() {
     let timed = parameterize(&robot, &path, &lim, &ParamSettings::default()).unwrap();
     check_timed(&robot, &timed, &lim, &poses, &joints, path.deviation().within_bound);
 }
+
+/// A seeded case whose jerk-stage end piece was cut by the acceleration at its inner end: the end
+/// piece's `sdddot` must follow the cut (it once did not, and `sdot` jumped where the piece
+/// starts, which only finite differences see). Coarse grid, no margin, tightening allowed.
+#[test]
+fn end_piece_cut_by_the_acceleration() {
+    let robot = Robot::akb_irv1();
+    let lim = TrackingLimits::from_robot(&robot, Some(0.1)).unwrap();
+    let (poses, joints) = support::segment(&robot, 10099167577844069373u64 % 100_000, 15, 0.32030381696718313);
+    let path = JointPath::through(&robot, &poses, &joints, &DeviationBound::default()).unwrap();
+    let settings = ParamSettings {
+        margin: 0.0,
+        min_grid_intervals: 20,
+        min_jerk_grid_intervals: 20,
+        ..Default::default()
+    };
+    let timed = parameterize(&robot, &path, &lim, &settings).unwrap();
+    check_timed(&robot, &timed, &lim, &poses, &joints, path.deviation().within_bound);
+}

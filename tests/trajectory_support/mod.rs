@@ -118,7 +118,8 @@ pub struct Found {
     pub orientation_deviation: f64,
 }
 
-/// Samples `timed` at `rate` Hz (plus both ends) and finite-differences `q` at 250 Hz: every ratio
+/// Samples `timed` at `rate` Hz (plus both ends) and finite-differences `q` at 250 Hz (at most
+/// 10^6 samples): every ratio
 /// against `limits`, the tool speed from the Jacobian (computed here, not by `TimedPath`), and the
 /// tool's deviation from the Cartesian path by FK (the sample's segment from the waypoint times).
 pub fn dense_check(robot: &Robot, timed: &TimedPath, limits: &TrackingLimits, poses: &[Pose], rate: f64) -> Found {
@@ -157,8 +158,9 @@ pub fn dense_check(robot: &Robot, timed: &TimedPath, limits: &TrackingLimits, po
             f.orientation_deviation = f.orientation_deviation.max(dr);
         }
     }
-    // Finite differences of q sampled at 250 Hz.
-    let h = 1.0 / 250.0;
+    // Finite differences of q sampled at 250 Hz (more coarsely past 10^6 samples: the differences
+    // still average the derivatives over their stencil).
+    let h = (1.0 / 250.0f64).max(d / 1e6);
     let m = (d / h).floor() as usize;
     let q: Vec<Joints> = (0..=m).map(|k| timed.state(k as f64 * h).q).collect();
     for k in 0..q.len() {

@@ -283,8 +283,10 @@ pub(crate) fn pass(
         n: [1.0, 0.0],
         c: caps[n - 1],
     });
-    let lambda = along_ray(ze, &acc);
-    let ze = [lambda * ze[0], lambda * ze[1]];
+    // The segment is cut where the acceleration at s_{n-1} or the cap binds: its far end `ze` is
+    // then the state of sigma_e_max * lambda_e^1.5 (x scales as sigma^(2/3) along it).
+    let lambda_e = along_ray(ze, &acc);
+    let ze = [lambda_e * ze[0], lambda_e * ze[1]];
     Polygon::from_vertices(vec![[0.0, 0.0], ze]).halfplanes(&mut sets[n - 1], [caps[n - 1], ze[1].abs().max(1e-300)]);
     // Backward pass. The bounds on v that can bind somewhere in K_i are kept for the forward pass.
     let mut rows = VRows::new();
@@ -382,7 +384,7 @@ pub(crate) fn pass(
     if lambda.is_nan() || lambda <= 0.0 {
         return None;
     }
-    let sigma_end = sigma_e_max * lambda.powf(1.5);
+    let sigma_end = sigma_e_max * (lambda_e * lambda).powf(1.5);
     Some(JerkSolution {
         x,
         u,
