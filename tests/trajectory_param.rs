@@ -402,10 +402,26 @@ fn check_timed(
     let d = timed.duration();
     assert!(d.is_finite() && d >= 0.0);
     assert!(
-        matches!(timed.status(), ParamStatus::Solved { .. } | ParamStatus::Point),
+        matches!(
+            timed.status(),
+            ParamStatus::Solved { .. } | ParamStatus::Point | ParamStatus::Slowed
+        ),
         "status {:?}",
         timed.status()
     );
+    if timed.status() == ParamStatus::Slowed {
+        // The uniform slow-down past the tightening cap costs little: against many more tightenings.
+        let more = ParamSettings {
+            max_tightenings: 64,
+            ..Default::default()
+        };
+        let tighter = parameterize(robot, timed.path(), lim, &more).unwrap();
+        assert!(
+            d <= 1.001 * tighter.duration(),
+            "slowed down to {d}, {} with more tightenings",
+            tighter.duration()
+        );
+    }
     let (a, b) = (timed.state(0.0), timed.state(d));
     for j in 0..6 {
         assert!(a.qd[j] == 0.0 && b.qd[j].abs() < 1e-12, "rest at both ends");

@@ -232,7 +232,7 @@ impl Default for ParamSettings {
             min_grid_intervals: 1000,
             min_jerk_grid_intervals: 100,
             margin: tol::PARAM_MARGIN,
-            max_tightenings: 8,
+            max_tightenings: 16,
             jerk_iterations: 2,
         }
     }
