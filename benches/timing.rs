@@ -18,21 +18,21 @@
 //! python3 benches/toppra_peer.py target/timing_segment.json
 //! ```
 //!
-//! Figures, one run of both (2-core machine shared with other builds, load average about 9, so wall
-//! times are about 3x the CPU times; the CPU time per call is the figure comparable across loads):
+//! Figures (criterion medians; toppra: median of 30 calls, run right after in the same shell):
 //!
-//! | entry | ikpath CPU | ikpath wall (criterion median) | duration |
+//! | entry | quiet (load 0.6) | load 2 | load 9 (CPU time per call) |
 //! |---|---|---|---|
-//! | `va_1000` (velocity + acceleration, check only) | 0.55 ms | 1.48 ms (mean) | 1.3934 s |
-//! | `va_tool_1000` (+ 0.1 m/s tool cap) | 0.88 ms | 2.85 ms | 4.4238 s |
-//! | `jerk_1000` (+ jerk limits) | 10.15 ms | 32.2 ms | 4.5292 s |
-//! | `path_1000` (joint path) | | 8.98 ms | |
-//! | toppra 0.6.10 `compute_parameterization` (velocity + acceleration, 1000 intervals) | 17.8 ms | 54.6 ms | 1.3941 s |
+//! | `va_1000` (velocity + acceleration) | | 0.63 ms | 0.55 ms |
+//! | `va_tool_1000` (+ 0.1 m/s tool cap; target 1 ms) | 0.93 ms | 1.27 ms | 0.88 ms |
+//! | `jerk_1000` (+ jerk limits; target 10 ms) | 9.54 ms | 10.5 ms | 10.15 ms |
+//! | `path_1000` (joint path) | 2.94 ms | 3.05 ms | |
+//! | toppra 0.6.10 `compute_parameterization` (velocity + acceleration) | 17.3 ms | 16.6 ms | 17.8 ms |
 //!
-//! Ratios, same problem (velocity + acceleration): toppra / ikpath 32x in CPU time, 37x in wall
-//! time; toppra's velocity + acceleration problem against ikpath's with the tool cap as well: 20x
-//! (CPU). toppra checks its limits at grid points only; ikpath's profile holds them between grid
-//! points too and is 0.05 % shorter here.
+//! Durations: ikpath 1.3934 s (velocity + acceleration), 4.4238 s (+ tool cap), 4.5292 s (+ jerk);
+//! toppra 1.3941 s (velocity + acceleration; its limits hold at grid points only, ikpath's between
+//! them too). Ratio on the same problem (velocity + acceleration), toppra / ikpath: 26x (load 2),
+//! 32x (load 9, CPU time); toppra's velocity + acceleration against ikpath with the tool cap as
+//! well: 19x (quiet).
 
 use std::hint::black_box;
 
@@ -76,7 +76,7 @@ fn bench(c: &mut Criterion) {
     write_segment(&joints, &va);
     let settings = ParamSettings::default();
     let va_only = TrackingLimits { tool_speed: None, ..va };
-    // `va` (no tool cap) is the peer's problem: its duration is printed for comparison, not benched.
+    // `va` (no tool cap) is the peer's problem.
     for (name, lim) in [("va", &va_only), ("va_tool", &va), ("jerk", &with_jerk)] {
         let t = parameterize(&robot, &path, lim, &settings).expect("valid limits");
         assert!(
@@ -112,6 +112,9 @@ fn bench(c: &mut Criterion) {
     g.sample_size(20);
     g.bench_function("path_1000", |b| {
         b.iter(|| JointPath::through(&robot, black_box(&poses), black_box(&joints), &bound).unwrap())
+    });
+    g.bench_function("va_1000", |b| {
+        b.iter(|| parameterize(&robot, black_box(&path), &va_only, &settings).unwrap())
     });
     g.bench_function("va_tool_1000", |b| {
         b.iter(|| parameterize(&robot, black_box(&path), &va, &settings).unwrap())

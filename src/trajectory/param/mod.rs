@@ -21,9 +21,9 @@
 //! stage's one-dimensional problem is solved exactly in closed form (the largest root of a concave
 //! piecewise-linear function), not by an LP solver. Chosen over the convex formulation of
 //! Verscheure et al. (IEEE TAC 2009, an SOCP over the same variables) because it is `O(N)` with a
-//! small constant and needs no iterative solver: about 0.5-0.9 ms for a 1000-point segment here
-//! (`benches/timing.rs`), against about 18 ms CPU for the `toppra` package on the same segment and
-//! grid; the SOCP would cost an interior-point solve of several thousand variables.
+//! small constant and needs no iterative solver: about 0.6 ms for a 1000-point segment here, 0.9-1.3
+//! ms with the tool-speed cap (`benches/timing.rs`), against about 17 ms for the `toppra` package
+//! on the same segment and grid; the SOCP would cost an interior-point solve of several thousand variables.
 //!
 //! **Jerk: a second reachability pass over `(sdot^2, sddot)`** (`jerk`). Jerk is not linear in
 //! `(x, u)`, so the state becomes `z = (x, u)` with the control `v = d sddot / ds` constant per
@@ -72,7 +72,7 @@
 //! stage), plus one FK per grid point and midpoint for the tool speed; the continuous-time check
 //! `O(N)`; each tightening re-solves once. The jerk stage is `O(N V B)` per pass, `V <=`
 //! [`tol::JERK_MAX_VERTICES`] polygon vertices and `B` about 40 bounds per stage, times
-//! [`ParamSettings::jerk_iterations`]: about 10 ms for a 1000-point segment here.
+//! [`ParamSettings::jerk_iterations`]: about 9.5-10.5 ms for a 1000-point segment here.
 
 mod check;
 mod eliminate;
