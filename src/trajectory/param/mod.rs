@@ -56,7 +56,8 @@
 //!   Jacobian and the tool's deviation from the Cartesian path by FK.
 //! - Rest at both ends (zero acceleration too with jerk limits): by construction, and tested.
 //! - Optimality, velocity + acceleration (+ tool speed): TOPP-RA's greedy profile is optimal for the
-//!   grid problem (the paper's Theorem 2); the grid problem is slower than the continuous optimum
+//!   grid problem (the paper's Theorem 2) when the grid is fine against the path's curvature (see
+//!   `topp`: on grids of tens of intervals over a curved path it need not be); the grid problem is slower than the continuous optimum
 //!   by about `C / N` on `N` intervals. Tested against an independent slow reference (numerical
 //!   integration of the maximum acceleration and deceleration curves on a dense grid, the maximum
 //!   velocity curve by bisection, written in the test support): within 1 % of it (0.51 % at worst

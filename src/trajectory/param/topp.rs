@@ -22,7 +22,12 @@
 //! a few steps, each over the stage's 39 lines; no LP solver).
 //! **Forward pass** (greedy): `x_0 = 0` (rest at the start), `u_i` the largest admissible control
 //! that keeps `x_{i+1}` in `K_{i+1}`. By the paper's Theorem 2 the greedy profile is time-optimal for
-//! this discretised problem; it is also the pointwise largest admissible profile.
+//! this discretised problem when the largest next state `x + 2 Δ u_max(x)` grows with `x`. Here the
+//! acceleration is also imposed at the midpoint and the far end of the interval, whose upper bounds
+//! `u <= gamma + delta x` have slopes `delta` of order `-q''/q'`; where `1 + 2 Δ delta < 0` (a grid
+//! coarse against the path's curvature: tens of intervals over a curved path) the greedy choice can
+//! be far from optimal, down to near standstill at a grid point. The default grids (about 1000
+//! intervals, or one per knot interval on longer paths) keep `Δ` small enough on every tested path.
 
 // Per-joint loops index several arrays by the joint number, as the formulas are written.
 #![allow(clippy::needless_range_loop)]
