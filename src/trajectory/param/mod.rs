@@ -402,9 +402,11 @@ impl TimedPath {
 pub(crate) fn tool_velocity(robot: &Robot, q: &Joints, w: &Joints) -> nalgebra::Vector3<f64> {
     let frames = fk_frames(robot, q).expect("joint path values are finite");
     let pe = frames[6].position;
+    let sign = robot.opw().sign_corrections;
     let mut v = nalgebra::Vector3::zeros();
     for (i, f) in frames.iter().take(6).enumerate() {
-        let z = f.rotation.matrix().column(2).into_owned();
+        // joint i + 1's axis: the frame's z or y axis, as in kinematics::jacobian
+        let z = f.rotation.matrix().column(super::verify::JOINT_AXIS[i]) * f64::from(sign[i]);
         v += z.cross(&(pe - f.position)) * w[i];
     }
     v
