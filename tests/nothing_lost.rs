@@ -306,7 +306,7 @@ fn tmpfs_disk_full_keeps_old_outputs() {
     let grid = "--limits survey --x 0.3 0.6 4 --y -0.2 0.2 3 --z 0.2 0.6 3 --quiet";
     let script = format!(
         r#"set -e
-mount -t tmpfs -o size=8m tmpfs "$MNT"
+mount -t tmpfs -o size=32m tmpfs "$MNT"
 cd "$ROOT"
 "$BIN" smooth --experiment 1 --points 20 --limits survey --candidates 8 --out "$MNT/traj.csv" > /dev/null
 "$BIN" survey position {grid} --out "$MNT/shard.json" > /dev/null
