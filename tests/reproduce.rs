@@ -209,3 +209,84 @@ fn every_shipped_scenario_loads() {
         .count();
     assert!(suites >= 1);
 }
+
+/// The report opens with its summary, embeds its figures with a numbered caption under each, and
+/// every figure or file it names exists.
+#[test]
+fn report_opens_with_a_summary_and_captions_every_figure() {
+    let dir = std::env::temp_dir().join(format!("ikpath-reproduce-layout-{}", std::process::id()));
+    quick_report(&dir);
+    let md = std::fs::read_to_string(dir.join("REPORT.md")).unwrap();
+    let sections: Vec<&str> = md.lines().filter(|l| l.starts_with("## ")).collect();
+    assert_eq!(sections.first(), Some(&"## 1. Summary"), "{sections:?}");
+    let summary = &md[md.find("## 1. Summary").unwrap()..md.find("## 2.").unwrap()];
+    assert!(summary.contains("exact"), "{summary}");
+    let lines: Vec<&str> = md.lines().collect();
+    let mut embedded = 0;
+    for (k, l) in lines.iter().enumerate() {
+        if let Some(rest) = l.strip_prefix("![") {
+            let target = &rest[rest.find("](").unwrap() + 2..rest.rfind(')').unwrap()];
+            assert!(dir.join(target).is_file(), "embedded figure {target} missing");
+            embedded += 1;
+            assert!(
+                lines[k + 1].starts_with(&format!("*Figure {embedded}. ")),
+                "no caption under {target}: {}",
+                lines[k + 1]
+            );
+        }
+    }
+    assert!(embedded >= 5, "{embedded} embedded figures");
+    // every link to a file of the report resolves
+    for part in md.split("](").skip(1) {
+        let target = &part[..part.find(')').unwrap()];
+        if !target.starts_with("http") {
+            assert!(dir.join(target).exists(), "link to {target} does not resolve");
+        }
+    }
+    // the summary's figure is the first one
+    assert!(summary.contains("](figures/summary.svg)"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The summary table's numbers obey what the planners promise: the exact plan minimising
+/// reconfigurations has no more of them than any other strategy covering as many points, and the
+/// verdict column says what the numbers say.
+#[test]
+fn summary_table_is_consistent_with_optimality() {
+    let dir = std::env::temp_dir().join(format!("ikpath-reproduce-summary-{}", std::process::id()));
+    quick_report(&dir);
+    let rows: Vec<serde_json::Value> =
+        serde_json::from_slice(&std::fs::read(dir.join("data/summary-experiments.json")).unwrap()).unwrap();
+    assert!(!rows.is_empty());
+    let mut groups: Vec<Vec<&serde_json::Value>> = Vec::new();
+    for r in &rows {
+        if r["experiment"] != "" {
+            groups.push(Vec::new());
+        }
+        groups.last_mut().unwrap().push(r);
+    }
+    let n = |r: &serde_json::Value, k: &str| r[k].as_u64().unwrap();
+    for g in &groups {
+        let paper = g.iter().find(|r| r["strategy"] == "paper").unwrap();
+        for r in g {
+            let expected = match (n(r, "uncovered points"), n(r, "reconfigurations"))
+                .cmp(&(n(paper, "uncovered points"), n(paper, "reconfigurations")))
+            {
+                std::cmp::Ordering::Less => "win",
+                std::cmp::Ordering::Equal => "tie",
+                std::cmp::Ordering::Greater => "loss",
+            };
+            if r["strategy"] != "paper" {
+                assert_eq!(r["against the paper"], expected, "{r}");
+            }
+        }
+        if let Some(best) = g.iter().find(|r| r["strategy"] == "exact, fewest reconfigurations") {
+            for r in g {
+                if n(r, "uncovered points") == n(best, "uncovered points") {
+                    assert!(n(best, "reconfigurations") <= n(r, "reconfigurations"), "{best} vs {r}");
+                }
+            }
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -1,12 +1,13 @@
 //! `ikpath reproduce` and `ikpath run`.
 
+use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use anyhow::{bail, Result};
 use clap::Args;
 
-use ikpath::report::reproduce::{reproduce as run_reproduce, run_file, ReproduceSettings};
+use ikpath::report::reproduce::{reproduce_with_progress, run_file, Progress, ReproduceSettings};
 use ikpath::report::scenario::Scenario;
 
 use super::output::outln;
@@ -27,6 +28,9 @@ pub struct ReproduceArgs {
     /// Skip the workspace surveys (Tables 3 and 4).
     #[arg(long)]
     no_survey: bool,
+    /// No progress bar and no closing line on stderr (the bar is only shown on a terminal anyway).
+    #[arg(long)]
+    quiet: bool,
 }
 
 /// Arguments of `ikpath run`.
@@ -46,6 +50,9 @@ pub struct RunArgs {
     /// Cut random suites to their `quick_count`.
     #[arg(long)]
     quick: bool,
+    /// No closing line on stderr.
+    #[arg(long)]
+    quiet: bool,
 }
 
 fn commit() -> Option<String> {
@@ -67,12 +74,37 @@ pub fn reproduce(a: ReproduceArgs) -> Result<ExitCode> {
         survey: !a.no_survey,
         commit: commit(),
     };
-    let files = run_reproduce(&settings)?;
-    eprintln!(
-        "ikpath: wrote {} files; the report is {}",
-        files.len(),
-        a.out.join("REPORT.md").display()
-    );
+    let bar = (!a.quiet && std::io::stderr().is_terminal()).then(|| {
+        let pb = indicatif::ProgressBar::new(0);
+        pb.set_style(
+            indicatif::ProgressStyle::with_template("reproduce [{bar:40}] {pos}/{len} steps, {elapsed} ({msg})")
+                .map(|st| st.progress_chars("=> "))
+                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        );
+        pb
+    });
+    let files = reproduce_with_progress(&settings, &|p| {
+        if let Some(pb) = &bar {
+            match p {
+                Progress::Start(n) => pb.set_length(n),
+                Progress::Done(what) => {
+                    pb.set_message(what.to_string());
+                    pb.inc(1);
+                }
+            }
+        }
+    });
+    if let Some(pb) = bar {
+        pb.finish_and_clear();
+    }
+    let files = files?;
+    if !a.quiet {
+        eprintln!(
+            "ikpath: wrote {} files; the report is {}",
+            files.len(),
+            a.out.join("REPORT.md").display()
+        );
+    }
     Ok(ExitCode::SUCCESS)
 }
 
@@ -124,10 +156,12 @@ pub fn run(a: RunArgs) -> Result<ExitCode> {
         ..ReproduceSettings::default()
     };
     let files = run_file(&file, &settings)?;
-    eprintln!(
-        "ikpath: wrote {} files; the report is {}",
-        files.len(),
-        out.join("REPORT.md").display()
-    );
+    if !a.quiet {
+        eprintln!(
+            "ikpath: wrote {} files; the report is {}",
+            files.len(),
+            out.join("REPORT.md").display()
+        );
+    }
     Ok(ExitCode::SUCCESS)
 }

@@ -1,9 +1,14 @@
 //! The experiment runner and the reproducible comparison report: scenario files ([`scenario`]),
-//! running them ([`run`]), writing the report folder ([`mod@write`]), its tables and figures
-//! ([`svg`]).
+//! running them ([`run`]), writing the report folder ([`mod@write`]): a one-screen summary, the
+//! paper's tables beside ours, the details of every scenario and suite, and their figures.
+mod arm;
+mod facts;
+mod paper;
 pub mod reproduce;
 pub mod run;
 pub mod scenario;
-pub mod svg;
+mod scenarios;
+mod summary;
+mod svg;
 pub(crate) mod table;
 pub mod write;

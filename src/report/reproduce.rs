@@ -86,12 +86,35 @@ pub fn run_surveys(robot: &Robot, quick: bool) -> Result<SurveyBundle> {
 /// # Errors
 /// The first scenario error, in scenario order.
 pub fn run_all(scenarios: &[Scenario], settings: &RunSettings) -> Result<Vec<ScenarioResult>> {
+    run_all_with_progress(scenarios, settings, &|_| {})
+}
+
+fn run_all_with_progress(
+    scenarios: &[Scenario],
+    settings: &RunSettings,
+    progress: &(dyn Fn(Progress<'_>) + Sync),
+) -> Result<Vec<ScenarioResult>> {
     scenarios
         .par_iter()
-        .map(|s| run_scenario(s, settings))
+        .map(|s| {
+            let r = run_scenario(s, settings);
+            progress(Progress::Done(&s.name));
+            r
+        })
         .collect::<Vec<_>>()
         .into_iter()
         .collect()
+}
+
+/// What [`reproduce_with_progress`] reports while it runs, for a progress bar: first the number of
+/// steps, then each step as it finishes (the two surveys, every scenario, in the order they finish,
+/// and the writing of the report).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Progress<'a> {
+    /// The run has this many steps.
+    Start(u64),
+    /// A step is done: `survey position`, `survey full`, a scenario's name, or `report`.
+    Done(&'a str),
 }
 
 /// The whole job: every scenario of `settings.experiments` (the compiled-in ones by default; only
@@ -113,6 +136,34 @@ pub fn run_all(scenarios: &[Scenario], settings: &RunSettings) -> Result<Vec<Sce
 /// Dominated by the full survey (~27 000 positions x 27 000 orientations, culled and cut short) and
 /// the smoothing of every feasible plan.
 pub fn reproduce(settings: &ReproduceSettings) -> Result<Vec<PathBuf>> {
+    reproduce_with_progress(settings, &|_| {})
+}
+
+/// [`reproduce`], calling `progress` as it goes ([`Progress`]; from several threads at once, hence
+/// `Sync`). The report's bytes do not depend on it.
+///
+/// # Errors
+/// As [`reproduce`].
+///
+/// # Example
+/// ```
+/// use std::sync::atomic::{AtomicU64, Ordering};
+/// use ikpath::report::reproduce::{reproduce_with_progress, Progress, ReproduceSettings};
+/// let out = std::env::temp_dir().join(format!("ikpath-doc-progress-{}", std::process::id()));
+/// let settings = ReproduceSettings { out: out.clone(), quick: true, survey: false, ..Default::default() };
+/// let (steps, done) = (AtomicU64::new(0), AtomicU64::new(0));
+/// reproduce_with_progress(&settings, &|p| match p {
+///     Progress::Start(n) => steps.store(n, Ordering::Relaxed),
+///     Progress::Done(_) => { done.fetch_add(1, Ordering::Relaxed); }
+/// }).unwrap();
+/// assert!(steps.load(Ordering::Relaxed) > 1);
+/// assert_eq!(done.load(Ordering::Relaxed), steps.load(Ordering::Relaxed));
+/// # std::fs::remove_dir_all(&out).unwrap();
+/// ```
+pub fn reproduce_with_progress(
+    settings: &ReproduceSettings,
+    progress: &(dyn Fn(Progress<'_>) + Sync),
+) -> Result<Vec<PathBuf>> {
     let start = Instant::now();
     check_out(&settings.out, REPRODUCE)?;
     let mut scenarios = match &settings.experiments {
@@ -128,8 +179,22 @@ pub fn reproduce(settings: &ReproduceSettings) -> Result<Vec<PathBuf>> {
         scenarios.retain(|s| s.quick);
     }
     let robot = Robot::akb_irv1();
+    let surveys = if settings.survey { 2 } else { 0 };
+    progress(Progress::Start(surveys + scenarios.len() as u64 + 1));
     let survey = if settings.survey {
-        Some(run_surveys(&robot, settings.quick)?)
+        let s = survey_settings(settings.quick);
+        let t = Instant::now();
+        let position = survey_position(&robot, &s)?;
+        let tp = t.elapsed().as_secs_f64();
+        progress(Progress::Done("survey position"));
+        let t = Instant::now();
+        let full = survey_full(&robot, &s)?;
+        progress(Progress::Done("survey full"));
+        Some(SurveyBundle {
+            position,
+            full,
+            times_s: (tp, t.elapsed().as_secs_f64()),
+        })
     } else {
         None
     };
@@ -137,8 +202,10 @@ pub fn reproduce(settings: &ReproduceSettings) -> Result<Vec<PathBuf>> {
         quick: settings.quick,
         ..RunSettings::default()
     };
-    let results = run_all(&scenarios, &run)?;
-    write(REPRODUCE, &robot, survey.as_ref(), &results, settings, start)
+    let results = run_all_with_progress(&scenarios, &run, progress)?;
+    let files = write(REPRODUCE, &robot, survey.as_ref(), &results, settings, start)?;
+    progress(Progress::Done("report"));
+    Ok(files)
 }
 
 /// The command names in the report folders' manifests.

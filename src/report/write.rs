@@ -10,16 +10,14 @@ use std::path::{Path as FsPath, PathBuf};
 
 use serde::Serialize;
 
-use super::run::{compare_suite, primary_count, Comparison, Outcome, ScenarioResult, SingleResult};
-use super::svg;
-use super::table::{int, num, opt_int, opt_num, text, Cell, Table};
+use super::run::{Outcome, ScenarioResult};
+use super::table::{num, opt_num, text, Table};
+use super::{paper, scenarios, summary};
 use crate::candidates::Run;
 use crate::error::{Error, Result};
-use crate::kinematics::Branch;
-use crate::plan::registry::StrategyKind;
-use crate::plan::{Criterion, Plan};
-use crate::robot::{LimitSet, Robot};
-use crate::survey::{paper_comparison, SurveyResult};
+use crate::plan::Plan;
+use crate::robot::Robot;
+use crate::survey::SurveyResult;
 
 /// The survey part of a report: the position (Table 3) and full (Table 4) surveys.
 #[derive(Debug, Clone)]
@@ -47,13 +45,21 @@ pub struct Environment {
     pub total_s: f64,
 }
 
-struct Writer {
+/// The report folder being written: its files, in order, and the figure counter of `REPORT.md`.
+pub(crate) struct Writer {
     root: PathBuf,
     files: Vec<PathBuf>,
+    figures: usize,
 }
 
 impl Writer {
-    fn put(&mut self, rel: &str, content: &str) -> Result<()> {
+    /// The folder written into.
+    pub(crate) fn root(&self) -> &FsPath {
+        &self.root
+    }
+
+    /// Writes `content` to `rel` (a `/`-separated path inside the folder).
+    pub(crate) fn put(&mut self, rel: &str, content: &str) -> Result<()> {
         let p = self.root.join(rel);
         if let Some(dir) = p.parent() {
             std::fs::create_dir_all(dir).map_err(|cause| Error::Io {
@@ -68,13 +74,35 @@ impl Writer {
         Ok(())
     }
 
-    fn table(&mut self, rel_stem: &str, t: &Table) -> Result<()> {
+    /// Records files written by someone else (the survey's SVG writer) into the folder.
+    pub(crate) fn extend(&mut self, files: impl IntoIterator<Item = PathBuf>) {
+        self.files.extend(files);
+    }
+
+    /// Writes a table as `rel_stem.csv` and `rel_stem.json`.
+    pub(crate) fn table(&mut self, rel_stem: &str, t: &Table) -> Result<()> {
         self.put(&format!("{rel_stem}.csv"), &t.csv())?;
         self.put(&format!("{rel_stem}.json"), &json(&t.json())?)
     }
+
+    /// Writes a figure to `rel` and embeds it in `md`: the image (with `alt` as its text), then its
+    /// numbered caption on the line below.
+    pub(crate) fn figure(&mut self, md: &mut String, rel: &str, svg: &str, alt: &str, caption: &str) -> Result<()> {
+        self.put(rel, svg)?;
+        self.embed(md, rel, alt, caption);
+        Ok(())
+    }
+
+    /// Embeds the figure at `rel` (already written) in `md` with its numbered caption.
+    pub(crate) fn embed(&mut self, md: &mut String, rel: &str, alt: &str, caption: &str) {
+        self.figures += 1;
+        let alt = alt.replace(['[', ']'], "");
+        let _ = writeln!(md, "![{alt}]({rel})\n*Figure {}. {caption}*\n", self.figures);
+    }
 }
 
-fn json<T: Serialize>(v: &T) -> Result<String> {
+/// Pretty JSON with a final newline.
+pub(crate) fn json<T: Serialize>(v: &T) -> Result<String> {
     serde_json::to_string_pretty(v)
         .map(|s| s + "\n")
         .map_err(|e| Error::InvalidSetting {
@@ -84,7 +112,8 @@ fn json<T: Serialize>(v: &T) -> Result<String> {
         })
 }
 
-fn runs_text(runs: &[Run]) -> String {
+/// `1-20, 31-40`, or an em dash for none.
+pub(crate) fn runs_text(runs: &[Run]) -> String {
     if runs.is_empty() {
         return "—".into();
     }
@@ -94,7 +123,8 @@ fn runs_text(runs: &[Run]) -> String {
         .join(", ")
 }
 
-fn sequence_text(plan: &Plan) -> String {
+/// `3 [5-245] → 1 [246-475]`, or an em dash for an empty plan.
+pub(crate) fn sequence_text(plan: &Plan) -> String {
     if plan.metrics.blocks.is_empty() {
         return "—".into();
     }
@@ -106,7 +136,8 @@ fn sequence_text(plan: &Plan) -> String {
         .join(" → ")
 }
 
-fn switches_text(plan: &Plan) -> String {
+/// `3→1 @246, 1f→3f @753`, or an em dash for none.
+pub(crate) fn switches_text(plan: &Plan) -> String {
     if plan.metrics.switches.is_empty() {
         return "—".into();
     }
@@ -118,10 +149,22 @@ fn switches_text(plan: &Plan) -> String {
         .join(", ")
 }
 
+/// The name of a criterion as in scenario files and on the command line (`label`, ...).
+pub(crate) fn criterion_name(c: crate::plan::Criterion) -> String {
+    serde_json::to_value(c)
+        .ok()
+        .and_then(|v| v.as_str().map(str::to_string))
+        .unwrap_or_default()
+}
+
 /// Writes the whole report into `out` and returns the files written, in order. Each file is
 /// written atomically, but the folder is filled file by file: [`super::reproduce::reproduce`] and
 /// [`super::reproduce::run_file`] call this on a fresh folder that they then swap in whole
 /// ([`crate::fsio::replace_dir`]).
+///
+/// `REPORT.md` opens with a one-screen summary (the paper's experiments and the random suites: where
+/// the exact planner beats the paper's rule and by how much), then the paper's tables beside ours,
+/// then the details of every scenario and suite.
 ///
 /// # Errors
 /// [`Error::Io`] when a file cannot be written; [`Error::InvalidSetting`] if a figure cannot be drawn.
@@ -139,15 +182,16 @@ pub fn write_report(
     let mut w = Writer {
         root: out.to_path_buf(),
         files: Vec::new(),
+        figures: 0,
     };
     let mut md = String::new();
     let _ = writeln!(md, "# ikpath comparison report\n");
     let _ = writeln!(
         md,
-        "Written by `ikpath reproduce{}` (ikpath {}). Every file in this folder except `timings.json` and \
-         `timings.md` is a pure function of the inputs (the scenario files in `experiments/`, the robot \
-         files, the paper's data in `baselines/data/`): running the command again gives the same bytes. \
-         Compute times vary from run to run, so they live only in `timings.md` / `timings.json`.\n",
+        "ikpath chooses, along a tool path, which of a 6-axis arm's IK configurations to use at every point. \
+         This report compares its exact planner (a provably optimal choice) with the paper's pair-priority \
+         rule and two industrial baselines on the paper's experiments and on seeded random suites. Written by \
+         `ikpath reproduce{}` (ikpath {}); conventions in docs/conventions.md.\n",
         if quick { " --quick" } else { "" },
         env.version
     );
@@ -158,763 +202,33 @@ pub fn write_report(
              random suites cut to their `quick_count`). Run `ikpath reproduce` for the full report.\n"
         );
     }
-    robot_section(&mut md, robot);
+    summary::section(&mut w, &mut md, results)?;
+    paper::measured_section(&mut md, robot, results);
     if let Some(s) = survey {
-        survey_section(&mut w, &mut md, robot, s)?;
+        paper::survey_section(&mut w, &mut md, robot, s)?;
     }
-    paper_section(&mut w, &mut md, robot, results)?;
-    let _ = writeln!(md, "## 5. Scenarios\n");
-    let _ = writeln!(
-        md,
-        "Per scenario: availability along the path (runs per label, 1-based inclusive), and every strategy's \
-         plan with the same metrics (`ikpath::plan::evaluate`). *Label switches* count consecutive points with \
-         different branch labels (the paper's transitions); *reconfigurations* count label switches or joint \
-         steps beyond what the velocity limits allow in one nominal time step (the robot must leave the path); \
-         *joint travel* is the sum of |Δq| over the path (rad). *Added time* is the reconfiguration time the \
-         smoother needs beyond the nominal path timing, *peak jerk* the largest |jerk| over joints after \
-         smoothing. The exact row carries its dynamic programme's certified optimum (primary, travel) as a \
-         witness; every row with joint values carries the worst FK residual of its joint values against the \
-         path poses.\n"
-    );
-    let mut suites = Vec::new();
-    for r in results {
-        match &r.outcome {
-            Outcome::Single(s) => scenario_section(&mut w, &mut md, r, s)?,
-            Outcome::Suite(_) => suites.push(r),
-        }
-    }
+    paper::table5_section(&mut w, &mut md, results)?;
+    paper::robot_section(&mut md, robot);
+    scenarios::scenarios_section(&mut w, &mut md, results)?;
+    let suites: Vec<&ScenarioResult> = results
+        .iter()
+        .filter(|r| matches!(r.outcome, Outcome::Suite(_)))
+        .collect();
     if !suites.is_empty() {
-        suite_section(&mut w, &mut md, &suites)?;
+        scenarios::suite_section(&mut w, &mut md, &suites)?;
     }
-    let _ = writeln!(md, "## 7. Timings\n");
+    let _ = writeln!(md, "## 8. Reproducibility and timings\n");
     let _ = writeln!(
         md,
-        "Compute times (survey, availability, each strategy, smoothing) vary from run to run and machine to \
-         machine: they are in [`timings.md`](timings.md) and `timings.json`, next to the environment they were \
-         measured in.\n"
+        "Every file in this folder except `timings.json` and `timings.md` is a pure function of the inputs (the \
+         scenario files, the robot, the paper's data in `baselines/data/`): running the command again gives the \
+         same bytes. Compute times (survey, availability, each strategy, smoothing) vary from run to run and \
+         machine to machine: they are in [`timings.md`](timings.md) and `timings.json`, next to the environment \
+         they were measured in.\n"
     );
     w.put("REPORT.md", &md)?;
     timings(&mut w, survey, results, env)?;
     Ok(w.files)
-}
-
-fn robot_section(md: &mut String, robot: &Robot) {
-    let _ = writeln!(md, "## 1. Robot and conventions\n");
-    let _ = writeln!(
-        md,
-        "Robot `{}` ({}). Standard (Spong) DH, `A_i = Rz(θ_i) Tz(d_i) Tx(a_i) Rx(α_i)`, joint value \
-         `q_i = θ_i − offset_i`; SI units (metres, radians; degrees in this table only). Tool pose = DH frame \
-         6, orientation (roll, pitch, yaw) with `R = Rz(yaw) Ry(pitch) Rx(roll)` (the paper's Eq. 8). Eight IK \
-         branches with stable labels: `1`..`4` = the paper's configurations front-above, front-below, \
-         rear-above, rear-below (its Table 2; its tables call the 4th \"rear-above\" by mistake), `1f`..`4f` \
-         their wrist flips `(θ4 + π, −θ5, θ6 + π)`.\n",
-        robot.name(),
-        robot.source()
-    );
-    let mut t = Table::new(&[
-        "joint",
-        "a (m)",
-        "α (deg)",
-        "d (m)",
-        "offset (deg)",
-        "Table 1 min..max (deg)",
-        "survey min..max (deg)",
-        "v max (deg/s)*",
-        "a max (deg/s²)*",
-    ]);
-    let survey = robot.limits_for(LimitSet::Survey);
-    for i in 0..6 {
-        let r = robot.dh()[i];
-        let l = robot.limits()[i];
-        t.push(vec![
-            int(i + 1),
-            num(r.a, 5),
-            num(r.alpha.to_degrees(), 1),
-            num(r.d, 3),
-            num(r.offset.to_degrees(), 1),
-            text(format!("{:.0}..{:.0}", l.min.to_degrees(), l.max.to_degrees())),
-            text(format!(
-                "{:.0}..{:.0}",
-                survey[i].min.to_degrees(),
-                survey[i].max.to_degrees()
-            )),
-            opt_num(robot.max_velocity().map(|v| v[i].to_degrees()), 0),
-            opt_num(robot.max_acceleration().map(|v| v[i].to_degrees()), 0),
-        ]);
-    }
-    let _ = writeln!(md, "{}", t.markdown());
-    let _ = writeln!(
-        md,
-        "\\* Rates are **assumptions** (the paper gives none), of the order of a 15 kg-class six-axis arm; they \
-         set the continuity bound of the reconfiguration criterion and the smoothing limits. The three limit \
-         sets: `table1` (Table 1, the literal robot), `survey` (Section 3.2.1: −π < q1, q4, q6 < π, \
-         |q2|, |q3|, |q5| ≤ 5π/6) and `none`.\n"
-    );
-}
-
-fn survey_section(w: &mut Writer, md: &mut String, robot: &Robot, s: &SurveyBundle) -> Result<()> {
-    let _ = writeln!(md, "## 2. Workspace surveys: the paper's Tables 3 and 4 beside ours\n");
-    let g = &s.position.settings;
-    let _ = writeln!(
-        md,
-        "Grid: x {:.2}..{:.2} m ({} samples), y {:.2}..{:.2} m ({}), z {:.2}..{:.2} m ({}), both ends included; \
-         position survey at the fixed orientation (roll, pitch, yaw) = ({:.4}, {:.4}, {:.4}) rad; full survey \
-         over roll × pitch × yaw with {} × {} × {} samples in −π/2..π/2 (a point counts for a branch only if \
-         every orientation is reachable in it within the limits).\n",
-        g.x.min,
-        g.x.max,
-        g.x.samples,
-        g.y.min,
-        g.y.max,
-        g.y.samples,
-        g.z.min,
-        g.z.max,
-        g.z.samples,
-        g.orientation[0],
-        g.orientation[1],
-        g.orientation[2],
-        s.full.settings.roll.samples,
-        s.full.settings.pitch.samples,
-        s.full.settings.yaw.samples
-    );
-    for (k, (result, name)) in [(&s.position, "position"), (&s.full, "full")].iter().enumerate() {
-        let cmp = paper_comparison(robot, result)?;
-        let _ = writeln!(md, "### 2.{} {} ({} survey)\n", k + 1, cmp.table, name);
-        let mut t = Table::new(&[
-            "config",
-            "paper: no limits",
-            "ours: none",
-            "paper: with limits",
-            "ours: survey limits",
-            "ours: Table 1 limits",
-        ]);
-        for row in &cmp.rows {
-            t.push(vec![
-                text(format!(
-                    "{} ({})",
-                    row.config,
-                    Branch::PAPER[row.config as usize - 1].describe()
-                )),
-                int(row.paper_no_limits),
-                opt_int(row.ours_none.map(|v| v as usize)),
-                int(row.paper_with_limits),
-                opt_int(row.ours_survey.map(|v| v as usize)),
-                opt_int(row.ours_table1.map(|v| v as usize)),
-            ]);
-        }
-        let _ = writeln!(md, "{}", t.markdown());
-        w.table(&format!("data/survey-{name}-paper"), &t)?;
-        let _ = writeln!(md, "Compared columns: {}\n", cmp.columns);
-        if !cmp.paper_settings {
-            let _ = writeln!(
-                md,
-                "*This run did not use the paper's grid, so the counts are not comparable with the paper's.*\n"
-            );
-        }
-        for row in &cmp.rows {
-            for n in &row.notes {
-                let _ = writeln!(md, "- configuration {}: {n}", row.config);
-            }
-        }
-        for n in &cmp.notes {
-            let _ = writeln!(md, "- {n}");
-        }
-        let _ = writeln!(md);
-        // all 8 branches, the three limit sets, and what the paper does not give
-        let mut t = Table::new(&[
-            "limit set",
-            "1",
-            "2",
-            "3",
-            "4",
-            "1f",
-            "2f",
-            "3f",
-            "4f",
-            "any of 4",
-            "any of 8",
-            "only one of 4",
-            "only one of 8",
-        ]);
-        for c in &result.counts {
-            let mut row = vec![text(c.set.name())];
-            for b in Branch::ALL {
-                row.push(opt_int(c.branches.get(b).map(|v| v as usize)));
-            }
-            row.extend([
-                int(c.any_paper4),
-                int(c.any_all8),
-                int(c.exactly_one_paper4()),
-                int(c.exactly_one_all8()),
-            ]);
-            t.push(row);
-        }
-        let _ = writeln!(md, "All eight branches, and the points reachable by any and by exactly one (where a configuration is forced):\n");
-        let _ = writeln!(md, "{}", t.markdown());
-        w.table(&format!("data/survey-{name}-counts"), &t)?;
-        let mut csv = Vec::new();
-        result.write_csv(&mut csv)?;
-        w.put(
-            &format!("data/survey-{name}-points.csv"),
-            &String::from_utf8_lossy(&csv),
-        )?;
-        let dir = w.root.join("figures").join("survey");
-        let files = crate::survey::write_svgs(result, &dir)?;
-        let names: Vec<String> = files
-            .iter()
-            .filter_map(|f| f.file_name().map(|n| n.to_string_lossy().into_owned()))
-            .filter(|n| n.contains("-survey-") && !n.ends_with("f.svg"))
-            .collect();
-        w.files.extend(files);
-        let _ = writeln!(
-            md,
-            "Projections (xy, xz, yz) per branch and limit set in `figures/survey/`; the survey-limit ones for the paper's 4: {}\n",
-            names
-                .iter()
-                .map(|n| format!("[{n}](figures/survey/{n})"))
-                .collect::<Vec<_>>()
-                .join(", ")
-        );
-    }
-    Ok(())
-}
-
-fn find<'a>(results: &'a [ScenarioResult], name: &str) -> Option<&'a SingleResult> {
-    results
-        .iter()
-        .find(|r| r.scenario.name == name)
-        .and_then(|r| match &r.outcome {
-            Outcome::Single(s) => Some(s.as_ref()),
-            Outcome::Suite(_) => None,
-        })
-}
-
-fn plan_of(s: &SingleResult, kind: StrategyKind) -> Option<&Plan> {
-    s.strategies
-        .iter()
-        .find(|r| r.strategy == kind)
-        .and_then(|r| r.plan.as_ref().ok())
-}
-
-#[derive(serde::Deserialize)]
-struct PaperSequences {
-    experiments: Vec<PaperSequence>,
-}
-
-#[derive(serde::Deserialize)]
-struct PaperSequence {
-    experiment: u8,
-    sequence: Vec<String>,
-    transition_points: Vec<usize>,
-    transitions: usize,
-}
-
-fn paper_section(w: &mut Writer, md: &mut String, robot: &Robot, results: &[ScenarioResult]) -> Result<()> {
-    let _ = writeln!(md, "## 3. What the paper's numbers are, measured\n");
-    let phi = robot.dh()[3].d.atan2(robot.dh()[2].a).to_degrees();
-    let lim3 = robot.limits()[2].max.to_degrees();
-    let _ = writeln!(
-        md,
-        "- **Configurations 2 and 3 can never satisfy Table 1.** With `β = θ3 − atan2(d4, a3)` the elbow bend, \
-         configurations 2 (front-below) and 3 (rear-above) have `β ≥ 0` (Table 2: `θ3 = DBC + (π − ABC)`), so \
-         `θ3 ∈ [{phi:.1}°, {:.1}°]` (mod 360°), while Table 1 allows `q3 ≤ {lim3:.0}°` (and ≥ −90°). No pose \
-         can put them inside Table 1's limits; the surveys above and every Table 1 scenario below count 0 for \
-         them, yet the paper's Tables 3-5 list points for them.",
-        phi + 180.0
-    );
-    let table1_empty: Vec<String> = (1..=4)
-        .filter_map(|e| {
-            find(results, &format!("exp{e}-n1000-table1-c4")).map(|s| {
-                let covered = s.availability.points().iter().filter(|p| !p.is_empty()).count();
-                format!("Experiment {e}: {covered} of {} points", s.availability.len())
-            })
-        })
-        .collect();
-    if !table1_empty.is_empty() {
-        let _ = writeln!(
-            md,
-            "- **The literal robot cannot follow any of the four paths.** With Table 1's limits and no offsets \
-             (docs/conventions.md section 2), the points where at least one of the paper's 4 configurations is \
-             available: {}. \
-             The method is reproduced exactly; run on the literal robot it has nothing to select from. The \
-             scenarios with the survey limits of Section 3.2.1 are where the strategies can be compared on the \
-             paper's paths.",
-            table1_empty.join("; ")
-        );
-    }
-    let _ = writeln!(
-        md,
-        "- **The selection step does reproduce from the paper's own data.** On the paper's published Table 5 \
-         segments (scenario `table5`), the pair-priority rule gives the paper's sequence 2 → 3 → 1 with 2 \
-         transitions (section 4).\n"
-    );
-    // Table 5
-    let _ = writeln!(md, "## 4. Table 5 and the selected sequences\n");
-    let _ = writeln!(
-        md,
-        "### 4.1 Availability on Experiment 1 (n = 1000): the paper's Table 5 beside ours\n"
-    );
-    let cols = [
-        ("exp1-n1000-table1-c4", "ours: Table 1"),
-        ("exp1-n1000-survey-c4", "ours: survey limits"),
-        ("exp1-n1000-survey-c8", "ours: survey limits, 8 branches"),
-    ];
-    let paper5 = find(results, "table5");
-    let mut header = vec!["config", "paper (Table 5)"];
-    header.extend(cols.iter().map(|c| c.1));
-    let mut t = Table::new(&header);
-    for b in Branch::ALL {
-        let mut row = vec![text(b.label())];
-        row.push(match paper5 {
-            Some(p) if b.is_paper() => text(runs_text(&p.availability.runs()[&b])),
-            _ => text("—"),
-        });
-        for (name, _) in cols {
-            row.push(match find(results, name) {
-                Some(s) => s
-                    .availability
-                    .runs()
-                    .get(&b)
-                    .map_or(Cell::Missing, |r| text(runs_text(r))),
-                None => Cell::Missing,
-            });
-        }
-        t.push(row);
-    }
-    let mut row = vec![
-        text("uncovered"),
-        text(paper5.map_or("—".into(), |p| runs_text(&p.availability.uncovered()))),
-    ];
-    for (name, _) in cols {
-        row.push(find(results, name).map_or(Cell::Missing, |s| text(runs_text(&s.availability.uncovered()))));
-    }
-    t.push(row);
-    let _ = writeln!(md, "{}", t.markdown());
-    w.table("data/table5-comparison", &t)?;
-    let _ = writeln!(
-        md,
-        "Our runs differ from the paper's because no reading of the paper's model we know reproduces its \
-         Table 5 (docs/conventions.md section 6): under Table 1 the path is uncoverable (section 3), and under the \
-         survey limits configuration 1 covers most of the path by itself. We show the paper's runs as published and \
-         plan on them as they are (scenario `table5`).\n"
-    );
-    // sequences
-    let file = crate::builtin::data("paper_sequences.json").ok_or_else(|| Error::InputFile {
-        path: "baselines/data/paper_sequences.json".into(),
-        message: "not compiled in".into(),
-    })?;
-    let seqs: PaperSequences = serde_json::from_str(file.text).map_err(|e| Error::InputFile {
-        path: file.path.into(),
-        message: e.to_string(),
-    })?;
-    let _ = writeln!(md, "### 4.2 The paper's selected sequences beside ours\n");
-    let mut t = Table::new(&[
-        "experiment",
-        "source",
-        "sequence (blocks)",
-        "switches",
-        "label switches",
-    ]);
-    for p in &seqs.experiments {
-        let paper_seq = p
-            .sequence
-            .iter()
-            .zip(std::iter::once(1).chain(p.transition_points.iter().copied()))
-            .map(|(l, at)| format!("{l} @{at}"))
-            .collect::<Vec<_>>()
-            .join(" → ");
-        t.push(vec![
-            int(p.experiment),
-            text("paper (as published)"),
-            text(paper_seq),
-            text(
-                p.transition_points
-                    .iter()
-                    .map(|v| v.to_string())
-                    .collect::<Vec<_>>()
-                    .join(", "),
-            ),
-            int(p.transitions),
-        ]);
-        let mut sources: Vec<(String, &SingleResult, StrategyKind)> = Vec::new();
-        if p.experiment == 1 {
-            if let Some(s) = paper5 {
-                sources.push(("paper rule on the paper's Table 5".into(), s, StrategyKind::Paper));
-                sources.push(("exact on the paper's Table 5".into(), s, StrategyKind::Exact));
-            }
-        }
-        for (scn, label) in [
-            (format!("exp{}-n1000-survey-c4", p.experiment), "survey limits, 4"),
-            (format!("exp{}-n1000-survey-c8", p.experiment), "survey limits, 8"),
-        ] {
-            if let Some(s) = find(results, &scn) {
-                sources.push((format!("paper rule, ours ({label})"), s, StrategyKind::Paper));
-                sources.push((format!("exact, ours ({label})"), s, StrategyKind::Exact));
-            }
-        }
-        for (label, s, kind) in sources {
-            if let Some(plan) = plan_of(s, kind) {
-                t.push(vec![
-                    int(p.experiment),
-                    text(label),
-                    text(sequence_text(plan)),
-                    text(switches_text(plan)),
-                    int(plan.metrics.label_switches),
-                ]);
-            }
-        }
-    }
-    let _ = writeln!(md, "{}", t.markdown());
-    w.table("data/sequences-comparison", &t)?;
-    let _ = writeln!(
-        md,
-        "ikpath reports a switch at the first point of the new block; the paper names, for Experiment 1, the \
-         last point of configuration 2's segment (457) and the first of configuration 1's (532): the same \
-         boundaries as our 458 and 532. Uncovered points end a block (a gap in the sequence).\n"
-    );
-    Ok(())
-}
-
-fn scenario_section(w: &mut Writer, md: &mut String, r: &ScenarioResult, s: &SingleResult) -> Result<()> {
-    let sc = &r.scenario;
-    let stem = format!("data/{}", sc.name);
-    let _ = writeln!(md, "### {}\n", sc.name);
-    let _ = writeln!(
-        md,
-        "{}. Robot `{}`, limits `{}`, {} candidates, criterion `{}`{}.\n",
-        sc.description,
-        sc.robot.name(),
-        sc.limits,
-        sc.candidates.size(),
-        match sc.criterion {
-            Criterion::Label => "label",
-            Criterion::Reconfiguration => "reconfiguration",
-        },
-        s.time_step
-            .map_or(String::new(), |dt| format!(", nominal time step {dt:.4} s"))
-    );
-    // availability
-    let runs = s.availability.runs();
-    let mut av = String::new();
-    for (b, rs) in &runs {
-        let _ = write!(av, "`{}`: {}; ", b, runs_text(rs));
-    }
-    let _ = writeln!(
-        md,
-        "Availability: {}uncovered: {}.\n",
-        av,
-        runs_text(&s.availability.uncovered())
-    );
-    w.put(&format!("{stem}/availability.json"), &s.availability.to_json())?;
-    // metrics
-    let mut t = Table::new(&[
-        "strategy",
-        "feasible",
-        "uncovered points",
-        "label switches",
-        "reconfigurations",
-        "joint travel (rad)",
-        "added time (s)",
-        "peak jerk (rad/s³)",
-        "smoothing",
-        "witness",
-    ]);
-    for sr in &s.strategies {
-        let name = sr.strategy.name();
-        match &sr.plan {
-            Err(e) => {
-                t.push(vec![text(name), text(format!("not run: {e}"))]);
-            }
-            Ok(p) => {
-                let m = &p.metrics;
-                let (added, jerk, status) = match &sr.smoothing {
-                    None => (
-                        Cell::Missing,
-                        Cell::Missing,
-                        text(if sc.smoothing.enabled { "not applicable" } else { "off" }),
-                    ),
-                    Some(Err(e)) => (Cell::Missing, Cell::Missing, text(format!("error: {e}"))),
-                    Some(Ok(pieces)) if pieces.is_empty() => (
-                        Cell::Missing,
-                        Cell::Missing,
-                        text("no covered stretch of 2 or more points"),
-                    ),
-                    Some(Ok(pieces)) => {
-                        let switches: Vec<_> = pieces.iter().flat_map(|o| &o.summary.switches).collect();
-                        let added: f64 = switches.iter().map(|x| x.added_duration).sum();
-                        let solved = switches.iter().filter(|x| x.status.is_solved()).count();
-                        let peak = pieces
-                            .iter()
-                            .flat_map(|o| o.summary.verified.max_abs_jerk)
-                            .fold(0.0, f64::max);
-                        let ok = pieces.iter().all(|o| o.summary.verified.limits_ok);
-                        let scope = if pieces.len() == 1 && pieces[0].stretch.len() == s.availability.len() {
-                            String::new()
-                        } else {
-                            let runs: Vec<String> = pieces
-                                .iter()
-                                .map(|o| format!("{}-{}", o.stretch.first, o.stretch.last))
-                                .collect();
-                            format!(" (covered stretches {})", runs.join(", "))
-                        };
-                        (
-                            num(added, 3),
-                            num(peak, 1),
-                            text(format!(
-                                "{solved}/{} solved, limits {}{scope}",
-                                switches.len(),
-                                if ok { "ok" } else { "VIOLATED" }
-                            )),
-                        )
-                    }
-                };
-                let mut witness = Vec::new();
-                if let Some(c) = sr.witness {
-                    witness.push(format!("DP optimum ({}, {:.3})", c.primary, c.secondary));
-                }
-                if let Some((dp, dr)) = sr.fk_residual {
-                    witness.push(format!("FK residual {dp:.1e} m, {dr:.1e} rad"));
-                }
-                t.push(vec![
-                    text(name),
-                    text(if m.feasible { "yes" } else { "no" }),
-                    int(m.uncovered.iter().map(|r| r.len()).sum::<usize>()),
-                    int(m.label_switches),
-                    opt_int(m.reconfigurations),
-                    opt_num(m.joint_travel, 3),
-                    added,
-                    jerk,
-                    status,
-                    text(if witness.is_empty() {
-                        "—".into()
-                    } else {
-                        witness.join("; ")
-                    }),
-                ]);
-                w.put(&format!("{stem}/plans/{name}.json"), &json(&PlanRecord::new(p))?)?;
-                if let Some(Ok(pieces)) = &sr.smoothing {
-                    for o in pieces {
-                        let file = if pieces.len() == 1 && o.stretch.len() == s.availability.len() {
-                            name.to_string()
-                        } else {
-                            format!("{name}-{}-{}", o.stretch.first, o.stretch.last)
-                        };
-                        let mut csv = Vec::new();
-                        crate::smooth::write_csv(&o.trajectory, &mut csv)?;
-                        w.put(
-                            &format!("{stem}/trajectories/{file}.csv"),
-                            &String::from_utf8_lossy(&csv),
-                        )?;
-                        w.put(&format!("{stem}/smoothing/{file}.json"), &json(&o.summary)?)?;
-                    }
-                }
-            }
-        }
-    }
-    let _ = writeln!(md, "{}", t.markdown());
-    w.table(&format!("{stem}/metrics"), &t)?;
-    // figures
-    let plans: Vec<Plan> = s
-        .strategies
-        .iter()
-        .filter_map(|x| x.plan.as_ref().ok().cloned())
-        .collect();
-    let fig = format!("figures/{}-availability.svg", sc.name);
-    w.put(
-        &fig,
-        &svg::availability_plot(&s.availability, &plans, &format!("{}: availability and plans", sc.name))?,
-    )?;
-    let mut figs = vec![format!("[availability and plans]({fig})")];
-    for sr in &s.strategies {
-        if !matches!(sr.strategy, StrategyKind::Exact | StrategyKind::Paper) {
-            continue;
-        }
-        let whole = match &sr.smoothing {
-            Some(Ok(pieces)) if pieces.len() == 1 && pieces[0].stretch.len() == s.availability.len() => {
-                Some(&pieces[0])
-            }
-            _ => None,
-        };
-        if let (Ok(p), Some(o), Some(dt)) = (&sr.plan, whole, s.time_step) {
-            let before: Vec<(f64, [f64; 6])> = p
-                .joints(&s.availability)
-                .iter()
-                .enumerate()
-                .filter_map(|(i, q)| q.map(|q| (i as f64 * dt + shift(o, i, dt), q)))
-                .collect();
-            let after: Vec<(f64, [f64; 6])> = o.trajectory.samples.iter().map(|x| (x.time, x.q)).collect();
-            let times: Vec<f64> = o
-                .summary
-                .switches
-                .iter()
-                .map(|x| (x.at - 1) as f64 * dt + shift(o, x.at - 1, dt) - x.added_duration / 2.0)
-                .collect();
-            let f = format!("figures/{}-joints-{}.svg", sc.name, sr.strategy.name());
-            w.put(
-                &f,
-                &svg::joint_plot(
-                    &before,
-                    &after,
-                    &times,
-                    &format!(
-                        "{}: {} plan (dots) and smoothed trajectory (line)",
-                        sc.name,
-                        sr.strategy.name()
-                    ),
-                )?,
-            )?;
-            figs.push(format!("[joints, {}]({f})", sr.strategy.name()));
-        }
-    }
-    let _ = writeln!(md, "Figures: {}.\n", figs.join(", "));
-    Ok(())
-}
-
-/// Time shift of 0-based point `i` in the smoothed trajectory: the added durations of the switches
-/// before it.
-fn shift(o: &super::run::SmoothOutcome, i: usize, _dt: f64) -> f64 {
-    o.summary
-        .switches
-        .iter()
-        .filter(|x| x.at - 1 <= i)
-        .map(|x| x.added_duration)
-        .sum()
-}
-
-/// The JSON of one plan (the `plan` fields of docs/conventions.md section 7).
-#[derive(Serialize)]
-struct PlanRecord<'a> {
-    strategy: &'a str,
-    feasible: bool,
-    uncovered: &'a [Run],
-    label_switches: usize,
-    reconfigurations: Option<usize>,
-    joint_travel: Option<f64>,
-    blocks: &'a [crate::plan::Block],
-    switches: &'a [crate::plan::Switch],
-    choice: Vec<Option<usize>>,
-}
-
-impl<'a> PlanRecord<'a> {
-    fn new(p: &'a Plan) -> PlanRecord<'a> {
-        PlanRecord {
-            strategy: &p.strategy,
-            feasible: p.metrics.feasible,
-            uncovered: &p.metrics.uncovered,
-            label_switches: p.metrics.label_switches,
-            reconfigurations: p.metrics.reconfigurations,
-            joint_travel: p.metrics.joint_travel,
-            blocks: &p.metrics.blocks,
-            switches: &p.metrics.switches,
-            choice: p.choice.clone(),
-        }
-    }
-}
-
-fn suite_section(w: &mut Writer, md: &mut String, suites: &[&ScenarioResult]) -> Result<()> {
-    let _ = writeln!(md, "## 6. Benchmark suites: the exact planner against each baseline\n");
-    let _ = writeln!(
-        md,
-        "Per path: *win* = the exact plan leaves fewer points uncovered or, as many, has fewer primary switches \
-         (label switches, or reconfigurations under that criterion); *tie* = equal; *loss* = worse (the exact \
-         planner is optimal over the same candidates, so a loss would be a bug and would show here). *Savings* = \
-         the baseline's primary count minus the exact one, over paths where both cover the same points. *Extra \
-         uncovered* = points the baseline leaves uncovered although a candidate exists.\n"
-    );
-    for r in suites {
-        let Outcome::Suite(s) = &r.outcome else { continue };
-        let sc = &r.scenario;
-        let _ = writeln!(md, "### {}\n", sc.name);
-        let feasible = s.entries.iter().filter(|e| e.uncoverable == 0).count();
-        let _ = writeln!(
-            md,
-            "{}: {} instances ({} fully coverable), limits `{}`, {} candidates.\n",
-            sc.description,
-            s.entries.len(),
-            feasible,
-            sc.limits,
-            sc.candidates.size()
-        );
-        let cmp: Vec<Comparison> = compare_suite(&s.entries, sc.criterion);
-        let mut t = Table::new(&[
-            "baseline",
-            "wins",
-            "ties",
-            "losses",
-            "not run",
-            "mean savings",
-            "max savings",
-            "total savings",
-            "extra uncovered",
-        ]);
-        for c in &cmp {
-            let total: i64 = c.savings.iter().sum();
-            let mean = if c.savings.is_empty() {
-                None
-            } else {
-                Some(total as f64 / c.savings.len() as f64)
-            };
-            t.push(vec![
-                text(&c.baseline),
-                int(c.wins),
-                int(c.ties),
-                int(c.losses),
-                int(c.not_run),
-                opt_num(mean, 2),
-                opt_int(c.savings.iter().copied().max().map(|v| v.max(0) as usize)),
-                int(total),
-                int(c.extra_uncovered),
-            ]);
-            let f = format!("figures/{}-savings-{}.svg", sc.name, c.baseline);
-            w.put(
-                &f,
-                &svg::histogram(
-                    &c.savings,
-                    &format!("switches saved by exact vs {}", c.baseline),
-                    "paths",
-                )?,
-            )?;
-        }
-        let _ = writeln!(md, "{}", t.markdown());
-        w.table(&format!("data/{}/comparison", sc.name), &t)?;
-        let _ = writeln!(
-            md,
-            "Histograms: {}.\n",
-            cmp.iter()
-                .map(|c| format!("[{}](figures/{}-savings-{}.svg)", c.baseline, sc.name, c.baseline))
-                .collect::<Vec<_>>()
-                .join(", ")
-        );
-        // per path
-        let mut header = vec!["seed".to_string(), "uncoverable points".to_string()];
-        let kinds: Vec<StrategyKind> = s
-            .entries
-            .first()
-            .map_or(Vec::new(), |e| e.metrics.iter().map(|(k, _)| *k).collect());
-        for k in &kinds {
-            header.push(format!("{} switches", k.name()));
-            header.push(format!("{} uncovered", k.name()));
-            header.push(format!("{} travel", k.name()));
-        }
-        let hdr: Vec<&str> = header.iter().map(|h| h.as_str()).collect();
-        let mut t = Table::new(&hdr);
-        for e in &s.entries {
-            let mut row = vec![int(e.seed as i64), int(e.uncoverable)];
-            for (_, m) in &e.metrics {
-                match m {
-                    Ok(m) => {
-                        row.push(int(primary_count(m, sc.criterion)));
-                        row.push(int(m.uncovered.iter().map(|r| r.len()).sum::<usize>()));
-                        row.push(opt_num(m.joint_travel, 3));
-                    }
-                    Err(_) => row.extend([Cell::Missing, Cell::Missing, Cell::Missing]),
-                }
-            }
-            t.push(row);
-        }
-        w.table(&format!("data/{}/paths", sc.name), &t)?;
-    }
-    Ok(())
 }
 
 fn timings(w: &mut Writer, survey: Option<&SurveyBundle>, results: &[ScenarioResult], env: &Environment) -> Result<()> {

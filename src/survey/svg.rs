@@ -2,7 +2,8 @@
 //! branch, the grid points where the branch is available, projected on the xy, xz and yz planes.
 //!
 //! A projected cell is drawn when at least one point along the projection axis is available; its
-//! shade is the fraction of those points (darker = more). The bytes depend only on the result.
+//! shade is the fraction of those points (darker = more), and a colour bar under the panels gives the
+//! scale. The bytes depend only on the result.
 
 use std::path::{Path, PathBuf};
 
@@ -61,6 +62,18 @@ pub fn write_svgs(result: &SurveyResult, dir: &Path) -> Result<Vec<PathBuf>> {
 }
 
 const PANEL: u32 = 340;
+/// Height of the colour bar strip under the panels, pixels.
+const BAR: u32 = 44;
+
+/// The cell colour of a fraction `f` in `(0, 1]` of the points along the projection axis.
+fn shade(f: f64) -> RGBColor {
+    let shade = 0.25 + 0.75 * f;
+    let level = (255.0 * (1.0 - shade)).round() as u8;
+    RGBColor(level, level, 255)
+}
+
+/// The fractions the colour bar shows.
+const BAR_STEPS: [f64; 5] = [0.2, 0.4, 0.6, 0.8, 1.0];
 
 fn render(result: &SurveyResult, mask: u32, title: &str) -> String {
     let s = &result.settings;
@@ -80,10 +93,33 @@ fn render(result: &SurveyResult, mask: u32, title: &str) -> String {
     }
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, (3 * PANEL, PANEL + 30)).into_drawing_area();
+        let root = SVGBackend::with_string(&mut svg, (3 * PANEL, PANEL + 30 + BAR)).into_drawing_area();
         let _ = root.fill(&WHITE);
         let _ = root.draw(&Text::new(title.to_string(), (10, 8), ("sans-serif", 16).into_font()));
-        let body = root.margin(30, 0, 0, 0);
+        let bar_top = (PANEL + 30) as i32 + 6;
+        let _ = root.draw(&Text::new(
+            "colour: share of the grid points along the projection axis where the branch is available (white: none)"
+                .to_string(),
+            (10, bar_top),
+            ("sans-serif", 12).into_font(),
+        ));
+        for (k, f) in BAR_STEPS.iter().enumerate() {
+            let x = 10 + 70 * k as i32;
+            let _ = root.draw(&Rectangle::new(
+                [(x, bar_top + 18), (x + 22, bar_top + 34)],
+                shade(*f).filled(),
+            ));
+            let _ = root.draw(&Rectangle::new(
+                [(x, bar_top + 18), (x + 22, bar_top + 34)],
+                BLACK.stroke_width(1),
+            ));
+            let _ = root.draw(&Text::new(
+                format!("{:.0}%", 100.0 * f),
+                (x + 27, bar_top + 20),
+                ("sans-serif", 12).into_font(),
+            ));
+        }
+        let body = root.margin(30, BAR, 0, 0);
         let panels = body.split_evenly((1, 3));
         for (k, ((h, v, depth, name), area)) in planes.iter().zip(panels.iter()).enumerate() {
             let (ah, av) = (axes[*h], axes[*v]);
@@ -117,11 +153,9 @@ fn render(result: &SurveyResult, mask: u32, title: &str) -> String {
             let cells = grids[k].iter().enumerate().filter(|(_, c)| **c > 0).map(|(i, c)| {
                 let (ih, iv) = (i % n[*h], i / n[*h]);
                 let (x, y) = (ah.value(ih), av.value(iv));
-                let shade = 0.25 + 0.75 * (*c as f64 / depth_n);
-                let level = (255.0 * (1.0 - shade)).round() as u8;
                 Rectangle::new(
                     [(x - dh, y - dv), (x + dh, y + dv)],
-                    RGBColor(level, level, 255).filled(),
+                    shade(*c as f64 / depth_n).filled(),
                 )
             });
             let _ = chart.draw_series(cells);
@@ -129,4 +163,40 @@ fn render(result: &SurveyResult, mask: u32, title: &str) -> String {
         let _ = root.present();
     }
     svg
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::robot::LimitSet;
+    use crate::survey::{survey_position, Axis, SurveySettings};
+
+    #[test]
+    fn projections_draw_every_available_column_and_a_colour_bar() {
+        let mut s = SurveySettings::default();
+        (s.x, s.y, s.z) = (Axis::new(0.3, 0.6, 4), Axis::new(-0.2, 0.2, 3), Axis::new(0.2, 0.6, 3));
+        s.limit_sets = vec![LimitSet::None];
+        let r = survey_position(&crate::Robot::akb_irv1(), &s).unwrap();
+        let b = Branch::ALL[0];
+        let svg = render(&r, bit(LimitSet::None, b), "demo survey");
+        assert!(svg.contains("demo survey"));
+        assert!(svg.contains("colour: share of the grid points"));
+        for f in BAR_STEPS {
+            assert!(svg.contains(&format!("{:.0}%", 100.0 * f)));
+        }
+        // one cell per (projection, column with an available point), plus the five swatches
+        let mut cells = 0;
+        for (h, v) in [(0, 1), (0, 2), (1, 2)] {
+            let mut seen = std::collections::BTreeSet::new();
+            for p in r.points.iter().filter(|p| p.has(LimitSet::None, b)) {
+                let g = s.grid_index(p.index);
+                seen.insert((g[h], g[v]));
+            }
+            assert!(!seen.is_empty());
+            cells += seen.len();
+        }
+        let filled = svg.matches("<rect").count();
+        // the background, the swatches (filled and outlined) and the cells
+        assert_eq!(filled, 1 + 2 * BAR_STEPS.len() + cells, "{svg}");
+    }
 }

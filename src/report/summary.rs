@@ -1,0 +1,603 @@
+//! Section 1 of the report, the one-screen summary: on the paper's Experiments 1-4 (survey limits,
+//! all 8 branches) and on every random suite, the exact planner against the paper's rule and the two
+//! industrial baselines, in the figures a user pays in, and what a reader would ask about them.
+//!
+//! Every sentence is computed from the run: which experiment the exact planner wins and by how much,
+//! where its peak jerk is higher than the paper's rule's and at which reconfiguration, which
+//! reconfigurations are joint unwindings rather than label switches.
+
+use std::f64::consts::PI;
+use std::fmt::Write as _;
+
+use super::facts::{Facts, TIME};
+use super::run::{compare_suite, Outcome, ScenarioResult, SingleResult};
+use super::scenario::PathSource;
+use super::svg::{grouped_bars, BarPanel};
+use super::table::{int, num, opt_int, opt_num, text, Cell, Table};
+use super::write::{criterion_name, Writer};
+use crate::candidates::CandidateSet;
+use crate::error::Result;
+use crate::plan::registry::StrategyKind;
+use crate::plan::Criterion;
+use crate::robot::{LimitSet, Robot};
+
+/// One experiment of the summary: its scenarios (label criterion, reconfiguration criterion).
+struct Experiment<'a> {
+    number: u8,
+    points: usize,
+    label: Option<(&'a ScenarioResult, &'a SingleResult)>,
+    reconfiguration: Option<(&'a ScenarioResult, &'a SingleResult)>,
+}
+
+/// The rows of the summary: the strategies, with the exact planner once per criterion.
+const ROWS: [(&str, StrategyKind, Criterion); 5] = [
+    ("paper", StrategyKind::Paper, Criterion::Label),
+    ("exact, fewest label switches", StrategyKind::Exact, Criterion::Label),
+    (
+        "exact, fewest reconfigurations",
+        StrategyKind::Exact,
+        Criterion::Reconfiguration,
+    ),
+    ("fixed", StrategyKind::Fixed, Criterion::Label),
+    ("nearest", StrategyKind::Nearest, Criterion::Label),
+];
+
+/// Per experiment 1-4, the scenarios on the survey limits with all 8 branches, at the largest point
+/// count present.
+fn experiments(results: &[ScenarioResult]) -> Vec<Experiment<'_>> {
+    let mut out = Vec::new();
+    for number in crate::path::experiments::NUMBERS {
+        let of = |criterion: Criterion, points: Option<usize>| {
+            results
+                .iter()
+                .filter_map(|r| match (&r.outcome, &r.scenario.source) {
+                    (Outcome::Single(s), PathSource::Experiment { number: e, points: n })
+                        if *e == number
+                            && r.scenario.limits == LimitSet::Survey
+                            && r.scenario.candidates == CandidateSet::All8
+                            && r.scenario.criterion == criterion
+                            && points.map_or(true, |p| p == *n) =>
+                    {
+                        Some((r, s.as_ref(), *n))
+                    }
+                    _ => None,
+                })
+                .max_by_key(|x| x.2)
+        };
+        let label = of(Criterion::Label, None);
+        let points = label
+            .map(|x| x.2)
+            .or_else(|| of(Criterion::Reconfiguration, None).map(|x| x.2));
+        let Some(points) = points else { continue };
+        let reconfiguration = of(Criterion::Reconfiguration, Some(points));
+        out.push(Experiment {
+            number,
+            points,
+            label: label.filter(|x| x.2 == points).map(|x| (x.0, x.1)),
+            reconfiguration: reconfiguration.map(|x| (x.0, x.1)),
+        });
+    }
+    out
+}
+
+impl Experiment<'_> {
+    /// The facts of one summary row, where its scenario ran and its strategy planned.
+    fn row(&self, kind: StrategyKind, criterion: Criterion) -> Option<Facts> {
+        let (_, s) = match (kind, criterion) {
+            (StrategyKind::Exact, Criterion::Reconfiguration) => self.reconfiguration?,
+            _ => self.label.or(self.reconfiguration)?,
+        };
+        let sr = s.strategies.iter().find(|x| x.strategy == kind)?;
+        Facts::of(s, sr)
+    }
+
+    fn robot(&self) -> Option<&Robot> {
+        self.label.or(self.reconfiguration).map(|(r, _)| &r.scenario.robot)
+    }
+
+    fn availability_points(&self) -> usize {
+        self.label
+            .or(self.reconfiguration)
+            .map_or(0, |(_, s)| s.availability.len())
+    }
+}
+
+fn secs(f: &Facts) -> Option<f64> {
+    f.seconds.map(|s| s.value)
+}
+
+/// `5 reconfigurations` / `1 reconfiguration`.
+fn count_text(n: usize, what: &str) -> String {
+    if n == 1 {
+        format!("{n} {what}")
+    } else {
+        format!("{n} {what}s")
+    }
+}
+
+/// Section 1.
+pub(super) fn section(w: &mut Writer, md: &mut String, results: &[ScenarioResult]) -> Result<()> {
+    let exps = experiments(results);
+    let suites: Vec<&ScenarioResult> = results
+        .iter()
+        .filter(|r| matches!(r.outcome, Outcome::Suite(_)))
+        .collect();
+    if exps.is_empty() && suites.is_empty() {
+        return Ok(());
+    }
+    let _ = writeln!(md, "## 1. Summary\n");
+    let suite_table = suites_table(&suites);
+    let mut bottom = experiment_headline(&exps);
+    bottom.extend(suite_table.1.iter().cloned());
+    for line in &bottom {
+        let _ = writeln!(md, "- {line}");
+    }
+    if !bottom.is_empty() {
+        let _ = writeln!(md);
+    }
+    if !exps.is_empty() {
+        experiments_summary(w, md, &exps)?;
+    }
+    if !suites.is_empty() {
+        let _ = writeln!(md, "### Random suites\n");
+        let _ = writeln!(
+            md,
+            "Seeded random paths (and random availability tables) nobody tuned: per suite, the exact planner \
+             against each baseline, as paths won / tied / lost on (uncovered points, then the suite's criterion), \
+             and in brackets the total of that criterion's count it saves (section 7 has the details).\n"
+        );
+        let _ = writeln!(md, "{}", suite_table.0.markdown());
+        w.table("data/summary-suites", &suite_table.0)?;
+    }
+    Ok(())
+}
+
+fn experiments_summary(w: &mut Writer, md: &mut String, exps: &[Experiment<'_>]) -> Result<()> {
+    let points: Vec<String> = exps.iter().map(|e| e.points.to_string()).collect();
+    let mut uniq = points.clone();
+    uniq.dedup();
+    let _ = writeln!(
+        md,
+        "### The paper's Experiments 1-4 (survey limits, all 8 branches, n = {})\n",
+        uniq.join(", ")
+    );
+    let _ = writeln!(
+        md,
+        "Every strategy on the paper's paths under the limits of its Section 3.2.1 (the paper's Table 1 limits \
+         leave nothing to plan, section 2), choosing among all 8 IK branches. *{}* is {}. *Against the paper*: \
+         win / tie / loss on (uncovered points, then reconfigurations).\n",
+        TIME.header(),
+        TIME.meaning()
+    );
+    let mut t = Table::new(&[
+        "experiment",
+        "strategy",
+        "uncovered points",
+        "reconfigurations",
+        "label switches",
+        TIME.header(),
+        "joint travel (rad)",
+        "peak jerk (rad/s³)",
+        "against the paper",
+    ]);
+    for e in exps {
+        let paper = e.row(StrategyKind::Paper, Criterion::Label);
+        for (k, (name, kind, criterion)) in ROWS.iter().enumerate() {
+            let Some(f) = e.row(*kind, *criterion) else { continue };
+            let verdict = match (&paper, *kind) {
+                (_, StrategyKind::Paper) | (None, _) => text("—"),
+                (Some(p), _) => text(f.verdict(p).word()),
+            };
+            t.push(vec![
+                if k == 0 {
+                    text(format!("{}", e.number))
+                } else {
+                    text("")
+                },
+                text(*name),
+                int(f.uncovered),
+                opt_int(f.reconfigurations),
+                int(f.label_switches),
+                f.seconds.map_or(Cell::Missing, |s| num(s.value, 2)),
+                opt_num(f.joint_travel, 1),
+                f.peak_jerk.map_or(Cell::Missing, |j| num(j.value, 0)),
+                verdict,
+            ]);
+        }
+    }
+    let _ = writeln!(md, "{}", t.markdown());
+    w.table("data/summary-experiments", &t)?;
+    for line in experiment_notes(exps) {
+        let _ = writeln!(md, "- {line}");
+    }
+    let _ = writeln!(md);
+    headline_figure(w, md, exps)?;
+    Ok(())
+}
+
+/// The bottom line of the experiments: where the exact planner beats the paper's rule and by how
+/// much, and where it ties. The exact plan compared is the one minimising reconfigurations (on
+/// reconfigurations, where no plan of the exact planner can lose), or else the one minimising label
+/// switches (on label switches).
+fn experiment_headline(exps: &[Experiment<'_>]) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut wins = Vec::new();
+    let mut ties = Vec::new();
+    for e in exps {
+        let Some(p) = e.row(StrategyKind::Paper, Criterion::Label) else {
+            continue;
+        };
+        let (x, what) = match e.row(StrategyKind::Exact, Criterion::Reconfiguration) {
+            Some(x) => (x, "reconfiguration"),
+            None => match e.row(StrategyKind::Exact, Criterion::Label) {
+                Some(x) => (x, "label switch"),
+                None => continue,
+            },
+        };
+        let (xc, pc) = if what == "label switch" {
+            (x.label_switches, p.label_switches)
+        } else {
+            (x.count(), p.count())
+        };
+        match (x.uncovered, xc).cmp(&(p.uncovered, pc)) {
+            std::cmp::Ordering::Less => {
+                let time = match (secs(&x), secs(&p)) {
+                    (Some(a), Some(b)) => format!(
+                        ", {a:.2} s instead of {b:.2} s of {}",
+                        TIME.header().trim_end_matches(" (s)")
+                    ),
+                    _ => String::new(),
+                };
+                wins.push(format!(
+                    "Experiment {} ({} instead of {pc}{time})",
+                    e.number,
+                    count_text(xc, what)
+                ));
+            }
+            std::cmp::Ordering::Equal => ties.push(e.number.to_string()),
+            std::cmp::Ordering::Greater => out.push(format!(
+                "**Experiment {}: the exact plan has more {what}s than the paper's rule, which its optimality \
+                 excludes: a bug.**",
+                e.number
+            )),
+        }
+    }
+    let plural = |v: &[String]| if v.len() > 1 { "s" } else { "" };
+    if !wins.is_empty() {
+        out.insert(
+            0,
+            format!(
+                "**On the paper's experiments the exact planner beats the paper's rule in {}**{}.",
+                wins.join(" and "),
+                if ties.is_empty() {
+                    String::new()
+                } else {
+                    format!(
+                        "; it ties in Experiment{} {}, where the rule's plan is already optimal",
+                        plural(&ties),
+                        ties.join(", ")
+                    )
+                }
+            ),
+        );
+    } else if !ties.is_empty() {
+        out.insert(
+            0,
+            format!(
+                "On the paper's experiments the exact planner ties the paper's rule (Experiment{} {}): the rule's \
+                 plan is already optimal there.",
+                plural(&ties),
+                ties.join(", ")
+            ),
+        );
+    }
+    out
+}
+
+/// What a reader asks about the experiments table, answered from the data.
+fn experiment_notes(exps: &[Experiment<'_>]) -> Vec<String> {
+    let mut notes = Vec::new();
+    notes.extend(jerk_notes(exps));
+    notes.extend(unwinding_note(exps));
+    notes.extend(uncovered_note(exps));
+    notes
+}
+
+/// Where an exact plan's peak jerk is clearly above the paper rule's: by how much, where, and why.
+fn jerk_notes(exps: &[Experiment<'_>]) -> Vec<String> {
+    let mut notes = Vec::new();
+    for e in exps {
+        let Some(p) = e.row(StrategyKind::Paper, Criterion::Label) else {
+            continue;
+        };
+        let Some(pj) = p.peak_jerk else { continue };
+        let mut higher: Vec<(&str, Facts)> = Vec::new();
+        for (name, criterion) in [
+            ("fewest label switches", Criterion::Label),
+            ("fewest reconfigurations", Criterion::Reconfiguration),
+        ] {
+            if let Some(x) = e.row(StrategyKind::Exact, criterion) {
+                if x.peak_jerk.is_some_and(|j| j.value > 1.05 * pj.value) {
+                    higher.push((name, x));
+                }
+            }
+        }
+        let same = higher.len() == 2 && higher[0].1.list == higher[1].1.list;
+        let which = match (higher.len(), same) {
+            (0, _) => continue,
+            (2, true) => "exact plan (both criteria give the same plan)".to_string(),
+            _ => higher
+                .iter()
+                .map(|(n, _)| format!("exact plan ({n})"))
+                .collect::<Vec<_>>()
+                .join(" and "),
+        };
+        let x = &higher[0].1;
+        let Some(xj) = x.peak_jerk else { continue };
+        let at = |f: &Facts| f.list.iter().map(|r| r.at.to_string()).collect::<Vec<_>>().join(", ");
+        let window = xj
+            .at
+            .map(|a| format!(", in the smoothing window of its reconfiguration at point {a}"))
+            .unwrap_or_default();
+        let travel = match (x.joint_travel, p.joint_travel) {
+            (Some(a), Some(b)) if a < b => format!(" and less joint travel ({a:.1} against {b:.1} rad)"),
+            _ => String::new(),
+        };
+        let counts = if x.count() == p.count() {
+            format!("for the same {}", count_text(x.count(), "reconfiguration"))
+        } else {
+            format!("for {} against {}", x.count(), p.count())
+        };
+        let limit = e
+            .robot()
+            .and_then(|r| r.max_jerk().map(|l| l[xj.joint - 1]))
+            .map(|l| {
+                let both = pj.value > l;
+                format!(
+                    " {} the robot's assumed jerk limit of joint {} ({l:.0} rad/s³).",
+                    if both && xj.value > l {
+                        "Both exceed"
+                    } else if xj.value > l {
+                        "It exceeds"
+                    } else {
+                        "Both stay within"
+                    },
+                    xj.joint
+                )
+            })
+            .unwrap_or_default();
+        notes.push(format!(
+            "Experiment {}: the {which} has a higher peak jerk than the paper's rule, {:.0} against {:.0} rad/s³ \
+             (joint {}{window}), {counts}{travel}. It reconfigures at points {} where the rule does at {}, and the \
+             planner weighs joint travel, not jerk.{limit}",
+            e.number,
+            xj.value,
+            pj.value,
+            xj.joint,
+            at(x),
+            at(&p),
+        ));
+    }
+    notes
+}
+
+/// The reconfigurations that are no label switch but a joint turning back almost a full turn.
+fn unwinding_note(exps: &[Experiment<'_>]) -> Option<String> {
+    let mut parts = Vec::new();
+    let mut count = 0;
+    for e in exps {
+        let Some(x) = e
+            .row(StrategyKind::Exact, Criterion::Reconfiguration)
+            .or_else(|| e.row(StrategyKind::Exact, Criterion::Label))
+        else {
+            continue;
+        };
+        let mut items = Vec::new();
+        for r in x.list.iter().filter(|r| r.is_jump_only()) {
+            let Some((joint, step)) = r.largest_step.filter(|(_, d)| d.abs() > PI) else {
+                continue;
+            };
+            let every = ROWS
+                .iter()
+                .filter_map(|(_, k, c)| e.row(*k, *c))
+                .all(|f| f.list.iter().any(|o| o.at == r.at && o.is_jump_only()));
+            count += 1;
+            items.push(format!(
+                "point {} (joint {joint}, {:+.0}° in label {}, {})",
+                r.at,
+                step.to_degrees(),
+                r.from,
+                if every { "every plan" } else { "exact plan" }
+            ));
+        }
+        if !items.is_empty() {
+            parts.push(format!("Experiment {}: {}", e.number, items.join(", ")));
+        }
+    }
+    (count > 0).then(|| {
+        format!(
+            "{} of the exact plans' reconfigurations {} no label switch but a joint turning back almost a full \
+             turn within one branch: the joint reaches the end of its range, the same angle lies {} away the \
+             other way, and no time step is long enough for that. {}.",
+            count,
+            if count == 1 { "is" } else { "are" },
+            "2π",
+            parts.join("; ")
+        )
+    })
+}
+
+/// The points no strategy can cover, and where a strategy leaves more uncovered.
+fn uncovered_note(exps: &[Experiment<'_>]) -> Option<String> {
+    let mut parts = Vec::new();
+    let mut more = Vec::new();
+    for e in exps {
+        let Some((_, s)) = e.label.or(e.reconfiguration) else {
+            continue;
+        };
+        let unc = s.availability.uncovered();
+        let n: usize = unc.iter().map(|r| r.len()).sum();
+        if n > 0 {
+            parts.push(format!(
+                "{n} of the {} points of Experiment {} ({})",
+                e.availability_points(),
+                e.number,
+                super::write::runs_text(&unc)
+            ));
+        }
+        for (name, k, c) in ROWS {
+            if let Some(f) = e.row(k, c) {
+                if f.uncovered > n {
+                    more.push(format!("{name} {} in Experiment {}", f.uncovered, e.number));
+                }
+            }
+        }
+    }
+    if parts.is_empty() {
+        return None;
+    }
+    Some(format!(
+        "No strategy can cover {}: no candidate is inside the limits there, so the robot leaves the path whatever \
+         it chooses{}.",
+        parts.join(", "),
+        if more.is_empty() {
+            String::new()
+        } else {
+            format!(
+                "; a strategy that keeps one label leaves more uncovered ({})",
+                more.join(", ")
+            )
+        }
+    ))
+}
+
+/// The summary's figure: reconfigurations and seconds per experiment and strategy.
+fn headline_figure(w: &mut Writer, md: &mut String, exps: &[Experiment<'_>]) -> Result<()> {
+    let groups: Vec<String> = exps.iter().map(|e| format!("Experiment {}", e.number)).collect();
+    let series: Vec<String> = ROWS.iter().map(|r| r.0.to_string()).collect();
+    let rows = |f: &dyn Fn(&Facts) -> Option<f64>| -> Vec<Vec<Option<f64>>> {
+        exps.iter()
+            .map(|e| ROWS.iter().map(|(_, k, c)| e.row(*k, *c).and_then(|x| f(&x))).collect())
+            .collect()
+    };
+    let reconf = rows(&|f| f.reconfigurations.map(|v| v as f64));
+    let time = rows(&|f| secs(f));
+    let mut panels = vec![BarPanel {
+        y_desc: "reconfigurations".into(),
+        values: reconf,
+        decimals: 0,
+    }];
+    if time.iter().flatten().any(Option::is_some) {
+        panels.push(BarPanel {
+            y_desc: TIME.header().into(),
+            values: time,
+            decimals: 2,
+        });
+    }
+    let uncovered = rows(&|f| Some(f.uncovered as f64));
+    let differ = uncovered.iter().any(|g| {
+        let v: Vec<f64> = g.iter().flatten().copied().collect();
+        v.first().is_some_and(|first| v.iter().any(|x| x != first))
+    });
+    if differ {
+        panels.push(BarPanel {
+            y_desc: "uncovered points".into(),
+            values: uncovered,
+            decimals: 0,
+        });
+    }
+    let what: Vec<&str> = panels.iter().map(|p| p.y_desc.as_str()).collect();
+    let svg = grouped_bars(
+        "The paper's experiments: each strategy's plan",
+        &groups,
+        &series,
+        &panels,
+    )?;
+    w.figure(
+        md,
+        "figures/summary.svg",
+        &svg,
+        "Reconfigurations, time and uncovered points of each strategy on the paper's experiments",
+        &format!(
+            "Per strategy on the paper's Experiments 1-4 (survey limits, 8 branches), from top to bottom: {}; fewer \
+             is better. Values above the bars; n/a where a strategy has no value.",
+            what.join(", ")
+        ),
+    )
+}
+
+/// The suites' table, and their bottom line: where the exact planner gains most against the paper's
+/// rule, and whether it ever loses.
+fn suites_table(suites: &[&ScenarioResult]) -> (Table, Vec<String>) {
+    let baselines = [StrategyKind::Paper, StrategyKind::Nearest, StrategyKind::Fixed];
+    let mut header = vec![
+        "suite".to_string(),
+        "paths".to_string(),
+        "limits".to_string(),
+        "candidates".to_string(),
+        "criterion".to_string(),
+    ];
+    header.extend(
+        baselines
+            .iter()
+            .map(|b| format!("exact vs {}: W / T / L (saved)", b.name())),
+    );
+    let hdr: Vec<&str> = header.iter().map(String::as_str).collect();
+    let mut t = Table::new(&hdr);
+    let mut losses = 0;
+    let mut paths = 0;
+    // (suite, criterion, wins, ties, paths, saved) of the suite with the most wins against the paper
+    let mut best: Option<(String, String, usize, usize, usize, i64)> = None;
+    for r in suites {
+        let Outcome::Suite(s) = &r.outcome else { continue };
+        let sc = &r.scenario;
+        paths += s.entries.len();
+        let cmp = compare_suite(&s.entries, sc.criterion);
+        let mut row = vec![
+            text(&sc.name),
+            int(s.entries.len()),
+            text(sc.limits.name()),
+            int(sc.candidates.size()),
+            text(criterion_name(sc.criterion)),
+        ];
+        for b in baselines {
+            match cmp.iter().find(|c| c.baseline == b.name()) {
+                Some(c) => {
+                    losses += c.losses;
+                    let saved: i64 = c.savings.iter().sum();
+                    if b == StrategyKind::Paper && best.as_ref().map_or(true, |x| c.wins > x.2) {
+                        best = Some((
+                            sc.name.clone(),
+                            criterion_name(sc.criterion),
+                            c.wins,
+                            c.ties,
+                            s.entries.len(),
+                            saved,
+                        ));
+                    }
+                    row.push(text(format!("{} / {} / {} ({saved})", c.wins, c.ties, c.losses)));
+                }
+                None => row.push(Cell::Missing),
+            }
+        }
+        t.push(row);
+    }
+    let mut lines = Vec::new();
+    if let Some((name, criterion, wins, ties, n, saved)) = best.filter(|b| b.2 > 0) {
+        lines.push(format!(
+            "**On the random suites the exact planner gains most in `{name}`**: it beats the paper's rule on {wins} of \
+             {n} paths, saving {saved} in all (criterion `{criterion}`), and ties on {ties}."
+        ));
+    }
+    if !suites.is_empty() {
+        lines.push(if losses == 0 {
+            format!(
+                "No loss on any of the {paths} suite paths: the exact planner is never worse than a baseline on its \
+                 criterion, as its optimality requires."
+            )
+        } else {
+            format!("**{losses} losses on the suites: the exact planner is optimal, so each is a bug (section 7).**")
+        });
+    }
+    (t, lines)
+}
