@@ -13,9 +13,8 @@ use serde::Serialize;
 use ikpath::candidates::{Availability, CandidateSet, Run};
 use ikpath::kinematics::Branch;
 use ikpath::path::{experiments, io, ToolPath};
-use ikpath::plan::exact::Cost;
 use ikpath::plan::registry::{StrategyKind, StrategyOptions};
-use ikpath::plan::{plan as run_plan, Block, Criterion, Exact, Plan, PlanSettings, Problem, Switch};
+use ikpath::plan::{plan as run_plan, Block, Criterion, Plan, PlanSettings, Problem, Switch};
 use ikpath::robot::{LimitSet, Robot};
 use ikpath::timing::Timing;
 
@@ -209,17 +208,16 @@ struct PlanOut {
 
 #[derive(Serialize)]
 struct CostOut {
-    primary: u64,
+    primary: f64,
     joint_travel: f64,
 }
 
 /// The CSV of `plan --out`: `point,label,q1..q6`, one row per path point (radians).
-fn plan_csv(plan: &Plan, availability: &Availability) -> String {
+fn plan_csv(plan: &Plan) -> String {
     let mut s = String::from("point,label,q1,q2,q3,q4,q5,q6\n");
-    for i in 0..plan.choice.len() {
-        let c = plan.candidate(availability, i);
-        let label = c.map_or("", |c| c.branch.label());
-        let q = match c.and_then(|c| c.q) {
+    for i in 0..plan.len() {
+        let label = plan.label(i).map_or("", |b| b.label());
+        let q = match plan.joints(i) {
             Some(q) => q.map(|v| format!("{v}")).join(","),
             None => ",,,,,".to_string(),
         };
@@ -257,15 +255,11 @@ pub fn plan(a: PlanArgs) -> Result<ExitCode> {
         },
     };
     let options = StrategyOptions { fixed: a.fixed, home };
-    let problem = Problem {
-        availability: &av,
-        settings: &settings,
-    };
-    let planned: ikpath::Result<(Plan, Option<Cost>)> = if a.strategy == StrategyKind::Exact {
-        Exact::default().solve(&problem).map(|s| (s.plan, Some(s.cost)))
-    } else {
-        run_plan(a.strategy.build(&options).as_ref(), &problem).map(|p| (p, None))
-    };
+    let strategy = a.strategy.build(&options);
+    let planned = run_plan(strategy.as_ref(), &Problem::new(&av, &settings)).map(|p| {
+        let cost = p.certificate.as_ref().map(|c| c.cost);
+        (p, cost)
+    });
     let (p, cost) = match planned {
         Ok(p) => p,
         Err(e) => bail!("strategy {}: {e}", a.strategy),
@@ -276,7 +270,7 @@ pub fn plan(a: PlanArgs) -> Result<ExitCode> {
             .flatten()
             .collect();
         ikpath::fsio::check_not_input("--out", f, &inputs)?;
-        ikpath::fsio::write_file(f, plan_csv(&p, &av).as_bytes())?;
+        ikpath::fsio::write_file(f, plan_csv(&p).as_bytes())?;
     }
     let m = p.metrics;
     let out = PlanOut {

@@ -10,7 +10,6 @@
 use std::cmp::Ordering;
 
 use super::run::{SingleResult, StrategyResult};
-use crate::candidates::Availability;
 use crate::kinematics::Branch;
 use crate::plan::registry::StrategyKind;
 use crate::plan::{Plan, PlanSettings};
@@ -144,24 +143,20 @@ impl Reconfiguration {
 /// Every reconfiguration of a plan, in path order: consecutive covered points with different labels
 /// or a joint step beyond the continuity bound (docs/conventions.md section 5). Without joint values
 /// only label switches are known.
-pub(crate) fn reconfigurations(
-    plan: &Plan,
-    availability: &Availability,
-    settings: &PlanSettings,
-) -> Vec<Reconfiguration> {
+pub(crate) fn reconfigurations(plan: &Plan, settings: &PlanSettings) -> Vec<Reconfiguration> {
     let mut out = Vec::new();
-    for i in 1..plan.choice.len() {
-        let (Some(a), Some(b)) = (plan.candidate(availability, i - 1), plan.candidate(availability, i)) else {
+    for i in 1..plan.len() {
+        let (Some(a), Some(b)) = (plan.point(i - 1), plan.point(i)) else {
             continue;
         };
-        let jump = match (a.q, b.q) {
+        let jump = match (a.joints, b.joints) {
             (Some(qa), Some(qb)) => settings.is_jump(&qa, &qb),
             _ => false,
         };
-        if a.branch == b.branch && !jump {
+        if a.label == b.label && !jump {
             continue;
         }
-        let largest_step = match (a.q, b.q) {
+        let largest_step = match (a.joints, b.joints) {
             (Some(qa), Some(qb)) => (0..6)
                 .map(|j| (j + 1, qb[j] - qa[j]))
                 .max_by(|x, y| x.1.abs().partial_cmp(&y.1.abs()).unwrap_or(Ordering::Equal)),
@@ -169,10 +164,10 @@ pub(crate) fn reconfigurations(
         };
         out.push(Reconfiguration {
             at: i + 1,
-            from: a.branch,
-            to: b.branch,
-            before: a.q,
-            after: b.q,
+            from: a.label,
+            to: b.label,
+            before: a.joints,
+            after: b.joints,
             largest_step,
         });
     }
@@ -213,7 +208,7 @@ impl Facts {
             joint_travel: m.joint_travel,
             seconds: time_of(sr),
             peak_jerk: peak_jerk(sr),
-            list: reconfigurations(p, &s.availability, &s.settings),
+            list: reconfigurations(p, &s.settings),
         })
     }
 

@@ -41,7 +41,7 @@ pub(crate) fn shape(s: &SingleResult) -> Shape {
     }
     let plans: Vec<Option<&Plan>> = s.strategies.iter().map(|x| x.plan.as_ref().ok()).collect();
     match plans.first() {
-        Some(Some(first)) if plans.iter().all(|p| p.is_some_and(|p| p.choice == first.choice)) => Shape::Identical,
+        Some(Some(first)) if plans.iter().all(|p| p.is_some_and(|p| p.points() == first.points())) => Shape::Identical,
         _ => Shape::Differs,
     }
 }
@@ -71,7 +71,7 @@ impl<'a> PlanRecord<'a> {
             joint_travel: p.metrics.joint_travel,
             blocks: &p.metrics.blocks,
             switches: &p.metrics.switches,
-            choice: p.choice.clone(),
+            choice: p.choice(),
         }
     }
 }

@@ -82,8 +82,8 @@ pub(crate) fn availability_plot(availability: &Availability, plans: &[Plan], tit
             let colour = PALETTE[k % PALETTE.len()];
             let offset = (k as f64 - (plans.len() as f64 - 1.0) / 2.0) * 0.08;
             let row_of = |i: usize| -> Option<f64> {
-                p.candidate(availability, i)
-                    .and_then(|c| branches.iter().position(|b| *b == c.branch))
+                p.label(i)
+                    .and_then(|l| branches.iter().position(|b| *b == l))
                     .map(|r| r as f64 + offset)
             };
             // one polyline per covered stretch; vertical segments at switches
@@ -500,22 +500,19 @@ mod tests {
     use super::*;
     use crate::candidates::{Candidate, CandidateSet};
     use crate::kinematics::Branch;
-    use crate::plan::{evaluate, PlanSettings};
+    use crate::plan::PlanSettings;
 
     #[test]
     fn availability_plot_draws_every_run_and_plan() {
         let c = |k: usize| Candidate {
             branch: Branch::PAPER[k],
             q: None,
+            tool_angle: 0.0,
         };
         let points = vec![vec![c(0)], vec![c(0), c(1)], vec![c(1)], vec![], vec![c(1)]];
         let a = Availability::new(CandidateSet::Paper4, points).unwrap();
         let choice = vec![Some(0), Some(1), Some(0), None, Some(0)];
-        let plan = Plan {
-            strategy: "demo-plan".into(),
-            metrics: evaluate(&a, &PlanSettings::default(), &choice).unwrap(),
-            choice,
-        };
+        let plan = Plan::from_choice("demo-plan", &a, &PlanSettings::default(), choice).unwrap();
         let svg = availability_plot(&a, &[plan], "availability demo").unwrap();
         let t = texts(&svg);
         assert!(t.contains(&"availability demo".to_string()));
