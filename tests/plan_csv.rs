@@ -76,7 +76,7 @@ fn default_strategy_is_exact_with_its_certified_optimum() {
         } else {
             &v["reconfigurations"]
         };
-        assert_eq!(v["certified_cost"]["primary"], *count, "{v}");
+        assert_eq!(v["certified_cost"]["primary"].as_f64(), count.as_f64(), "{v}");
         let travel = v["joint_travel"].as_f64().unwrap();
         assert!((v["certified_cost"]["joint_travel"].as_f64().unwrap() - travel).abs() <= 1e-9 * travel);
         // No baseline beats the certificate.

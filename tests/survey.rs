@@ -416,7 +416,12 @@ fn svgs_show_every_projected_cell_and_are_deterministic() {
             cells[1].insert((i, k));
             cells[2].insert((j, k));
         }
-        let drawn = text.matches("<rect").count() - 1; // minus the background
+        // minus the background and the colour bar's five swatches (each filled, then outlined)
+        assert!(
+            text.contains("colour: share of the grid points"),
+            "{name}: no colour bar"
+        );
+        let drawn = text.matches("<rect").count() - 1 - 2 * 5;
         assert_eq!(drawn, cells.iter().map(|c| c.len()).sum::<usize>(), "{name}");
     }
     std::fs::remove_dir_all(&base).ok();
