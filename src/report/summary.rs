@@ -136,7 +136,7 @@ pub(super) fn section(w: &mut Writer, md: &mut String, results: &[ScenarioResult
         let _ = writeln!(md);
     }
     if !exps.is_empty() {
-        experiments_summary(w, md, &exps)?;
+        experiments_summary(w, md, &exps, results)?;
     }
     if !suites.is_empty() {
         let _ = writeln!(md, "### Random suites\n");
@@ -152,7 +152,29 @@ pub(super) fn section(w: &mut Writer, md: &mut String, results: &[ScenarioResult
     Ok(())
 }
 
-fn experiments_summary(w: &mut Writer, md: &mut String, exps: &[Experiment<'_>]) -> Result<()> {
+/// Whether the run holds experiment scenarios under the Table 1 limits and none of them has a point
+/// with a candidate.
+fn table1_is_empty(results: &[ScenarioResult]) -> bool {
+    let mut any = false;
+    for r in results {
+        if let (Outcome::Single(s), PathSource::Experiment { .. }) = (&r.outcome, &r.scenario.source) {
+            if r.scenario.limits == LimitSet::Table1 {
+                any = true;
+                if s.availability.points().iter().any(|p| !p.is_empty()) {
+                    return false;
+                }
+            }
+        }
+    }
+    any
+}
+
+fn experiments_summary(
+    w: &mut Writer,
+    md: &mut String,
+    exps: &[Experiment<'_>],
+    results: &[ScenarioResult],
+) -> Result<()> {
     let points: Vec<String> = exps.iter().map(|e| e.points.to_string()).collect();
     let mut uniq = points.clone();
     uniq.dedup();
@@ -163,9 +185,14 @@ fn experiments_summary(w: &mut Writer, md: &mut String, exps: &[Experiment<'_>])
     );
     let _ = writeln!(
         md,
-        "Every strategy on the paper's paths under the limits of its Section 3.2.1 (the paper's Table 1 limits \
-         leave nothing to plan, section 2), choosing among all 8 IK branches. *{}* is {}. *Against the paper*: \
-         win / tie / loss on (uncovered points, then reconfigurations).\n",
+        "Every strategy on the paper's paths under the limits of its Section 3.2.1{}, choosing among all 8 IK \
+         branches. *{}* is {}. *Against the paper*: win / tie / loss on (uncovered points, then \
+         reconfigurations).\n",
+        if table1_is_empty(results) {
+            " (under its Table 1 limits no point of these paths has a candidate: nothing to plan, section 2)"
+        } else {
+            ""
+        },
         TIME.header(),
         TIME.meaning()
     );
@@ -517,7 +544,7 @@ fn headline_figure(w: &mut Writer, md: &mut String, exps: &[Experiment<'_>]) -> 
         md,
         "figures/summary.svg",
         &svg,
-        "Reconfigurations, time and uncovered points of each strategy on the paper's experiments",
+        &format!("The paper's experiments, per strategy: {}", what.join(", ")),
         &format!(
             "Per strategy on the paper's Experiments 1-4 (survey limits, 8 branches), from top to bottom: {}; fewer \
              is better. Values above the bars; n/a where a strategy has no value.",
