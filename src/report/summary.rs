@@ -573,7 +573,7 @@ fn suites_table(suites: &[&ScenarioResult]) -> (Table, Vec<String>) {
     let mut t = Table::new(&hdr);
     let mut losses = 0;
     let mut paths = 0;
-    // (suite, criterion, wins, ties, paths, saved) of the suite with the most wins against the paper
+    // (suite, criterion, wins, ties, paths, saved) of the suite where exact saves most against the paper
     let mut best: Option<(String, String, usize, usize, usize, i64)> = None;
     for r in suites {
         let Outcome::Suite(s) = &r.outcome else { continue };
@@ -592,7 +592,7 @@ fn suites_table(suites: &[&ScenarioResult]) -> (Table, Vec<String>) {
                 Some(c) => {
                     losses += c.losses;
                     let saved: i64 = c.savings.iter().sum();
-                    if b == StrategyKind::Paper && best.as_ref().map_or(true, |x| c.wins > x.2) {
+                    if b == StrategyKind::Paper && best.as_ref().map_or(true, |x| (saved, c.wins) > (x.5, x.2)) {
                         best = Some((
                             sc.name.clone(),
                             criterion_name(sc.criterion),
@@ -611,9 +611,14 @@ fn suites_table(suites: &[&ScenarioResult]) -> (Table, Vec<String>) {
     }
     let mut lines = Vec::new();
     if let Some((name, criterion, wins, ties, n, saved)) = best.filter(|b| b.2 > 0) {
+        let what = match criterion.as_str() {
+            "label" => "label switches".to_string(),
+            "reconfiguration" => "reconfigurations".to_string(),
+            other => format!("of its `{other}` count"),
+        };
         lines.push(format!(
             "**On the random suites the exact planner gains most in `{name}`**: it beats the paper's rule on {wins} of \
-             {n} paths, saving {saved} in all (criterion `{criterion}`), and ties on {ties}."
+             {n} paths, saving {saved} {what} in all, and ties on {ties}."
         ));
     }
     if !suites.is_empty() {
