@@ -283,3 +283,64 @@ fn summary_table_is_consistent_with_optimality() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Every suite's totals obey the exact planner's optimality: it leaves no more points uncovered than
+/// any strategy and, where a strategy leaves as many uncovered in all (so as many on every path), it
+/// has no more of its criterion's count; and the totals are the sums of the per-path file.
+#[test]
+fn suite_totals_are_sums_and_exact_is_never_behind() {
+    let dir = std::env::temp_dir().join(format!("ikpath-reproduce-totals-{}", std::process::id()));
+    quick_report(&dir);
+    let summary: Vec<serde_json::Value> =
+        serde_json::from_slice(&std::fs::read(dir.join("data/summary-suites.json")).unwrap()).unwrap();
+    let mut checked = 0;
+    for entry in std::fs::read_dir(dir.join("data")).unwrap() {
+        let d = entry.unwrap().path();
+        let Ok(bytes) = std::fs::read(d.join("totals.json")) else {
+            continue;
+        };
+        let name = d.file_name().unwrap().to_str().unwrap().to_string();
+        let rows: Vec<serde_json::Value> = serde_json::from_slice(&bytes).unwrap();
+        let paths: Vec<serde_json::Value> =
+            serde_json::from_slice(&std::fs::read(d.join("paths.json")).unwrap()).unwrap();
+        let criterion = &summary
+            .iter()
+            .find(|r| r["suite"] == name.as_str())
+            .expect("suite in the summary")["criterion"];
+        let primary = if criterion == "label" {
+            "label switches"
+        } else {
+            "reconfigurations"
+        };
+        let n = |r: &serde_json::Value, k: &str| r[k].as_u64();
+        let exact = rows.iter().find(|r| r["strategy"] == "exact").expect("exact row");
+        for r in &rows {
+            let s = r["strategy"].as_str().unwrap();
+            // the per-path file's columns: `<strategy> switches` is the primary count
+            let planned: Vec<&serde_json::Value> =
+                paths.iter().filter(|p| !p[format!("{s} switches")].is_null()).collect();
+            assert_eq!(n(r, "paths planned"), Some(planned.len() as u64), "{name} {s}");
+            let sum = |k: &str| {
+                planned
+                    .iter()
+                    .map(|p| p[format!("{s} {k}")].as_u64().unwrap())
+                    .sum::<u64>()
+            };
+            assert_eq!(n(r, "uncovered points"), Some(sum("uncovered")), "{name} {s}");
+            assert_eq!(n(r, primary), Some(sum("switches")), "{name} {s}: {primary}");
+            if n(r, "paths planned") != n(exact, "paths planned") {
+                continue;
+            }
+            assert!(
+                n(exact, "uncovered points") <= n(r, "uncovered points"),
+                "{name}: exact vs {s}"
+            );
+            if n(exact, "uncovered points") == n(r, "uncovered points") {
+                assert!(n(exact, primary) <= n(r, primary), "{name}: exact vs {s} on {primary}");
+            }
+        }
+        checked += 1;
+    }
+    assert!(checked >= 1, "no suite totals written");
+    let _ = std::fs::remove_dir_all(&dir);
+}

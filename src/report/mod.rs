@@ -8,6 +8,7 @@ pub mod reproduce;
 pub mod run;
 pub mod scenario;
 mod scenarios;
+mod suites;
 mod summary;
 mod svg;
 pub(crate) mod table;

@@ -13,7 +13,7 @@ use serde::Serialize;
 
 use super::arm::{arm_figure, ArmRow};
 use super::facts::{time_of, trajectory_of, Facts, Reconfiguration, TIME};
-use super::run::{compare_suite, primary_count, Comparison, Outcome, ScenarioResult, SingleResult, StrategyResult};
+use super::run::{Outcome, ScenarioResult, SingleResult, StrategyResult};
 use super::svg::{self, JointSeries};
 use super::table::{int, num, opt_int, opt_num, text, Cell, Table};
 use super::write::{criterion_name, json, runs_text, Writer};
@@ -497,124 +497,6 @@ fn scenario_detail(w: &mut Writer, md: &mut String, r: &ScenarioResult, s: &Sing
                 ),
             )?;
         }
-    }
-    Ok(())
-}
-
-/// Section 7.
-pub(super) fn suite_section(w: &mut Writer, md: &mut String, suites: &[&ScenarioResult]) -> Result<()> {
-    let _ = writeln!(md, "## 7. Benchmark suites: the exact planner against each baseline\n");
-    let _ = writeln!(
-        md,
-        "Per path: *win* = the exact plan leaves fewer points uncovered or, as many, has a lower primary count \
-         (label switches, or reconfigurations under that criterion); *tie* = equal; *loss* = worse (the exact \
-         planner is optimal over the same candidates, so a loss would be a bug and would show here). *Savings* = \
-         the baseline's primary count minus the exact one, over paths where both cover the same points. *Extra \
-         uncovered* = points the baseline leaves uncovered although a candidate exists. A histogram of the \
-         savings is drawn where some path saves anything.\n"
-    );
-    for r in suites {
-        let Outcome::Suite(s) = &r.outcome else { continue };
-        let sc = &r.scenario;
-        let _ = writeln!(md, "### {}\n", sc.name);
-        let feasible = s.entries.iter().filter(|e| e.uncoverable == 0).count();
-        let _ = writeln!(
-            md,
-            "{}: {} instances ({} fully coverable), limits `{}`, {} candidates, criterion `{}`.\n",
-            sc.description,
-            s.entries.len(),
-            feasible,
-            sc.limits,
-            sc.candidates.size(),
-            criterion_name(sc.criterion)
-        );
-        let cmp: Vec<Comparison> = compare_suite(&s.entries, sc.criterion);
-        let mut t = Table::new(&[
-            "baseline",
-            "wins",
-            "ties",
-            "losses",
-            "not run",
-            "mean savings",
-            "max savings",
-            "total savings",
-            "extra uncovered",
-        ]);
-        for c in &cmp {
-            let total: i64 = c.savings.iter().sum();
-            let mean = if c.savings.is_empty() {
-                None
-            } else {
-                Some(total as f64 / c.savings.len() as f64)
-            };
-            t.push(vec![
-                text(&c.baseline),
-                int(c.wins),
-                int(c.ties),
-                int(c.losses),
-                int(c.not_run),
-                opt_num(mean, 2),
-                opt_int(c.savings.iter().copied().max().map(|v| v.max(0) as usize)),
-                int(total),
-                int(c.extra_uncovered),
-            ]);
-        }
-        let _ = writeln!(md, "{}", t.markdown());
-        w.table(&format!("data/{}/comparison", sc.name), &t)?;
-        let what = match criterion_name(sc.criterion).as_str() {
-            "label" => "label switches".to_string(),
-            "reconfiguration" => "reconfigurations".to_string(),
-            other => format!("{other} (primary count)"),
-        };
-        for c in &cmp {
-            if c.savings.iter().all(|v| *v == 0) {
-                continue;
-            }
-            let title = format!("{}: {what} saved by exact vs {}", sc.name, c.baseline);
-            if let Some(svg) = svg::histogram(&c.savings, &title, &format!("{what} saved"), "paths")? {
-                w.figure(
-                    md,
-                    &format!("figures/{}-savings-{}.svg", sc.name, c.baseline),
-                    &svg,
-                    &format!("{}: {what} saved against {}", sc.name, c.baseline),
-                    &format!(
-                        "{}: how many {what} the exact plan saves against the {} plan on each of the {} paths where \
-                         both cover the same points (bar labels: number of paths).",
-                        sc.name,
-                        c.baseline,
-                        c.savings.len()
-                    ),
-                )?;
-            }
-        }
-        // per path
-        let mut header = vec!["seed".to_string(), "uncoverable points".to_string()];
-        let kinds: Vec<StrategyKind> = s
-            .entries
-            .first()
-            .map_or(Vec::new(), |e| e.metrics.iter().map(|(k, _)| *k).collect());
-        for k in &kinds {
-            header.push(format!("{} switches", k.name()));
-            header.push(format!("{} uncovered", k.name()));
-            header.push(format!("{} travel", k.name()));
-        }
-        let hdr: Vec<&str> = header.iter().map(|h| h.as_str()).collect();
-        let mut t = Table::new(&hdr);
-        for e in &s.entries {
-            let mut row = vec![int(e.seed as i64), int(e.uncoverable)];
-            for (_, m) in &e.metrics {
-                match m {
-                    Ok(m) => {
-                        row.push(int(primary_count(m, sc.criterion)));
-                        row.push(int(m.uncovered.iter().map(|r| r.len()).sum::<usize>()));
-                        row.push(opt_num(m.joint_travel, 3));
-                    }
-                    Err(_) => row.extend([Cell::Missing, Cell::Missing, Cell::Missing]),
-                }
-            }
-            t.push(row);
-        }
-        w.table(&format!("data/{}/paths", sc.name), &t)?;
     }
     Ok(())
 }

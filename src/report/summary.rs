@@ -10,11 +10,11 @@ use std::f64::consts::PI;
 use std::fmt::Write as _;
 
 use super::facts::{Facts, TIME};
-use super::run::{compare_suite, Outcome, ScenarioResult, SingleResult};
+use super::run::{Outcome, ScenarioResult, SingleResult};
 use super::scenario::PathSource;
 use super::svg::{grouped_bars, BarPanel};
 use super::table::{int, num, opt_int, opt_num, text, Cell, Table};
-use super::write::{criterion_name, Writer};
+use super::write::Writer;
 use crate::candidates::CandidateSet;
 use crate::error::Result;
 use crate::plan::registry::StrategyKind;
@@ -126,7 +126,7 @@ pub(super) fn section(w: &mut Writer, md: &mut String, results: &[ScenarioResult
         return Ok(());
     }
     let _ = writeln!(md, "## 1. Summary\n");
-    let suite_table = suites_table(&suites);
+    let suite_table = super::suites::summary_table(&suites);
     let mut bottom = experiment_headline(&exps);
     bottom.extend(suite_table.1.iter().cloned());
     for line in &bottom {
@@ -142,9 +142,12 @@ pub(super) fn section(w: &mut Writer, md: &mut String, results: &[ScenarioResult
         let _ = writeln!(md, "### Random suites\n");
         let _ = writeln!(
             md,
-            "Seeded random paths (and random availability tables) nobody tuned: per suite, the exact planner \
-             against each baseline, as paths won / tied / lost on (uncovered points, then the suite's criterion), \
-             and in brackets the total of that criterion's count it saves (section 7 has the details).\n"
+            "Seeded random paths (and random availability tables) nobody tuned. Per suite, every strategy's totals \
+             over the paths (paper / exact / fixed / nearest; a dash where a strategy cannot plan every path or \
+             has no joint values to count with), then the exact planner against each baseline as paths won / tied \
+             / lost on (uncovered points, then the suite's criterion), in brackets the total of that criterion's \
+             count it saves. The suites are planned, not executed: no seconds or jerk (section 7 has the \
+             details).\n"
         );
         let _ = writeln!(md, "{}", suite_table.0.markdown());
         w.table("data/summary-suites", &suite_table.0)?;
@@ -551,85 +554,4 @@ fn headline_figure(w: &mut Writer, md: &mut String, exps: &[Experiment<'_>]) -> 
             what.join(", ")
         ),
     )
-}
-
-/// The suites' table, and their bottom line: where the exact planner gains most against the paper's
-/// rule, and whether it ever loses.
-fn suites_table(suites: &[&ScenarioResult]) -> (Table, Vec<String>) {
-    let baselines = [StrategyKind::Paper, StrategyKind::Nearest, StrategyKind::Fixed];
-    let mut header = vec![
-        "suite".to_string(),
-        "paths".to_string(),
-        "limits".to_string(),
-        "candidates".to_string(),
-        "criterion".to_string(),
-    ];
-    header.extend(
-        baselines
-            .iter()
-            .map(|b| format!("exact vs {}: W / T / L (saved)", b.name())),
-    );
-    let hdr: Vec<&str> = header.iter().map(String::as_str).collect();
-    let mut t = Table::new(&hdr);
-    let mut losses = 0;
-    let mut paths = 0;
-    // (suite, criterion, wins, ties, paths, saved) of the suite where exact saves most against the paper
-    let mut best: Option<(String, String, usize, usize, usize, i64)> = None;
-    for r in suites {
-        let Outcome::Suite(s) = &r.outcome else { continue };
-        let sc = &r.scenario;
-        paths += s.entries.len();
-        let cmp = compare_suite(&s.entries, sc.criterion);
-        let mut row = vec![
-            text(&sc.name),
-            int(s.entries.len()),
-            text(sc.limits.name()),
-            int(sc.candidates.size()),
-            text(criterion_name(sc.criterion)),
-        ];
-        for b in baselines {
-            match cmp.iter().find(|c| c.baseline == b.name()) {
-                Some(c) => {
-                    losses += c.losses;
-                    let saved: i64 = c.savings.iter().sum();
-                    if b == StrategyKind::Paper && best.as_ref().map_or(true, |x| (saved, c.wins) > (x.5, x.2)) {
-                        best = Some((
-                            sc.name.clone(),
-                            criterion_name(sc.criterion),
-                            c.wins,
-                            c.ties,
-                            s.entries.len(),
-                            saved,
-                        ));
-                    }
-                    row.push(text(format!("{} / {} / {} ({saved})", c.wins, c.ties, c.losses)));
-                }
-                None => row.push(Cell::Missing),
-            }
-        }
-        t.push(row);
-    }
-    let mut lines = Vec::new();
-    if let Some((name, criterion, wins, ties, n, saved)) = best.filter(|b| b.2 > 0) {
-        let what = match criterion.as_str() {
-            "label" => "label switches".to_string(),
-            "reconfiguration" => "reconfigurations".to_string(),
-            other => format!("of its `{other}` count"),
-        };
-        lines.push(format!(
-            "**On the random suites the exact planner gains most in `{name}`**: it beats the paper's rule on {wins} of \
-             {n} paths, saving {saved} {what} in all, and ties on {ties}."
-        ));
-    }
-    if !suites.is_empty() {
-        lines.push(if losses == 0 {
-            format!(
-                "No loss on any of the {paths} suite paths: the exact planner is never worse than a baseline on its \
-                 criterion, as its optimality requires."
-            )
-        } else {
-            format!("**{losses} losses on the suites: the exact planner is optimal, so each is a bug (section 7).**")
-        });
-    }
-    (t, lines)
 }

@@ -12,7 +12,7 @@ use serde::Serialize;
 
 use super::run::{Outcome, ScenarioResult};
 use super::table::{num, opt_num, text, Table};
-use super::{paper, scenarios, summary};
+use super::{paper, scenarios, suites, summary};
 use crate::candidates::Run;
 use crate::error::{Error, Result};
 use crate::plan::Plan;
@@ -215,7 +215,7 @@ pub fn write_report(
         .filter(|r| matches!(r.outcome, Outcome::Suite(_)))
         .collect();
     if !suites.is_empty() {
-        scenarios::suite_section(&mut w, &mut md, &suites)?;
+        suites::section(&mut w, &mut md, &suites)?;
     }
     let _ = writeln!(md, "## 8. Reproducibility and timings\n");
     let _ = writeln!(
