@@ -344,3 +344,62 @@ fn suite_totals_are_sums_and_exact_is_never_behind() {
     assert!(checked >= 1, "no suite totals written");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The progress bar is drawn on a terminal only: with stderr a pipe, `reproduce` writes its one
+/// closing line; with `--quiet`, nothing; on a pseudo-terminal (util-linux `script`, where present)
+/// the bar with its step count, and with `--quiet` nothing there either.
+#[test]
+fn progress_bar_only_on_a_terminal_and_never_with_quiet() {
+    let dir = std::env::temp_dir().join(format!("ikpath-reproduce-progress-{}", std::process::id()));
+    let out_dir = dir.join("r");
+    let run = |quiet: bool| {
+        let mut c = bin();
+        c.args(["reproduce", "--quick", "--no-survey", "--out"]).arg(&out_dir);
+        if quiet {
+            c.arg("--quiet");
+        }
+        let o = c.output().unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        (
+            String::from_utf8(o.stdout).unwrap(),
+            String::from_utf8(o.stderr).unwrap(),
+        )
+    };
+    let (stdout, stderr) = run(false);
+    assert_eq!(stdout, "");
+    assert_eq!(stderr.lines().count(), 1, "{stderr:?}");
+    assert!(
+        stderr.starts_with("ikpath: wrote ") && !stderr.contains("steps"),
+        "{stderr:?}"
+    );
+    assert_eq!(run(true), (String::new(), String::new()));
+
+    let script = Path::new("/usr/bin/script");
+    if !script.is_file() {
+        eprintln!("skipped the terminal half: no /usr/bin/script");
+        let _ = std::fs::remove_dir_all(&dir);
+        return;
+    }
+    let on_terminal = |quiet: &str| {
+        let cmd = format!(
+            "{} reproduce --quick --no-survey {quiet} --out {}",
+            env!("CARGO_BIN_EXE_ikpath"),
+            out_dir.display()
+        );
+        let o = Command::new(script)
+            .args(["-qec", &cmd, "/dev/null"])
+            .env("COLUMNS", "100")
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{o:?}");
+        String::from_utf8_lossy(&o.stdout).into_owned()
+    };
+    let shown = on_terminal("");
+    assert!(shown.contains("reproduce [") && shown.contains("steps"), "{shown:?}");
+    let quick_steps = shown.matches(" steps ").count();
+    assert!(quick_steps >= 2, "the bar advanced: {shown:?}");
+    assert!(shown.contains("ikpath: wrote "), "{shown:?}");
+    let quiet = on_terminal("--quiet");
+    assert!(!quiet.contains("steps") && !quiet.contains("ikpath:"), "{quiet:?}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

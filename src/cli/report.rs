@@ -28,7 +28,8 @@ pub struct ReproduceArgs {
     /// Skip the workspace surveys (Tables 3 and 4).
     #[arg(long)]
     no_survey: bool,
-    /// No progress bar and no closing line on stderr (the bar is only shown on a terminal anyway).
+    /// No progress bar and no closing line on stderr. The bar (steps done of all: the surveys, each
+    /// scenario, the report) is drawn on stderr only when stderr is a terminal.
     #[arg(long)]
     quiet: bool,
 }
@@ -77,7 +78,7 @@ pub fn reproduce(a: ReproduceArgs) -> Result<ExitCode> {
     let bar = (!a.quiet && std::io::stderr().is_terminal()).then(|| {
         let pb = indicatif::ProgressBar::new(0);
         pb.set_style(
-            indicatif::ProgressStyle::with_template("reproduce [{bar:40}] {pos}/{len} steps, {elapsed} ({msg})")
+            indicatif::ProgressStyle::with_template("reproduce [{bar:30}] {pos}/{len} steps {elapsed:>4} {wide_msg}")
                 .map(|st| st.progress_chars("=> "))
                 .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
         );
@@ -88,7 +89,7 @@ pub fn reproduce(a: ReproduceArgs) -> Result<ExitCode> {
             match p {
                 Progress::Start(n) => pb.set_length(n),
                 Progress::Done(what) => {
-                    pb.set_message(what.to_string());
+                    pb.set_message(format!("done: {what}"));
                     pb.inc(1);
                 }
             }
