@@ -6,11 +6,13 @@
 //! The skeleton is the chain of DH frame origins with each `d_i` offset drawn as its own segment
 //! (frame `i-1` origin, then `d_i` along `z_{i-1}`, then `a_i` along `x_i`), from forward kinematics
 //! ([`crate::kinematics::fk_frames`]). Views: top (x right, y up), front (x right, z up), side (y
-//! right, z up), base frame, one scale for the three views of a row. Written by hand (no plotting
-//! crate): plain SVG with coordinates at 0.1 px, so the bytes depend only on the input.
+//! right, z up), base frame, axes in metres at one scale for the three views of a row (a metre is as
+//! long in each view). Drawn with plotters' SVG backend (deterministic bytes).
 
-use std::fmt::Write as _;
+use plotters::prelude::*;
 
+use super::svg::{draw_err, PALETTE};
+use super::table::fixed;
 use crate::error::Result;
 use crate::kinematics::fk_frames;
 use crate::robot::{Joints, Robot};
@@ -30,20 +32,30 @@ pub(crate) struct ArmRow {
     pub after_label: String,
 }
 
-const PANEL: f64 = 300.0;
-const PAD: f64 = 18.0;
-const ROW_HEAD: f64 = 44.0;
-const TITLE: f64 = 36.0;
-const BEFORE: &str = "#1f77b4";
-const AFTER: &str = "#d62728";
-const PATH: &str = "#aaaaaa";
+/// Width of one view, pixels.
+const PANEL_W: u32 = 320;
+/// Height of one view, pixels.
+const PANEL_H: u32 = 320;
+/// Height of a row's heading (title and legend), pixels.
+const ROW_HEAD: u32 = 46;
+/// Height of the figure's title, pixels.
+const TITLE: u32 = 36;
+/// Space for the axis labels and descriptions of a view, pixels (bottom, left).
+const X_LABELS: u32 = 34;
+const Y_LABELS: u32 = 46;
+/// Margin around a view, pixels.
+const MARGIN: u32 = 8;
+/// Height of a view's caption, pixels.
+const CAPTION: u32 = 18;
+const PATH: RGBColor = RGBColor(170, 170, 170);
 
-/// The three views: name and the two base-frame axes drawn (horizontal, vertical).
+/// The three views: name, the two base-frame axes drawn (horizontal, vertical) and their names.
 const VIEWS: [(&str, usize, usize); 3] = [
     ("top view (x, y)", 0, 1),
     ("front view (x, z)", 0, 2),
     ("side view (y, z)", 1, 2),
 ];
+const AXIS: [&str; 3] = ["x (m)", "y (m)", "z (m)"];
 
 /// The skeleton points of the arm at `q`, base frame, metres: the base origin, then per joint the
 /// `d_i` offset point (where `d_i != 0`) and the next frame origin.
@@ -67,159 +79,135 @@ pub(crate) fn skeleton(robot: &Robot, q: &Joints) -> Result<Vec<[f64; 3]>> {
     Ok(pts)
 }
 
-/// Pixel mapping of one row: per view the data origin, and one scale for all three views.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct Mapping {
-    /// Pixels per metre.
-    pub scale: f64,
-    /// Per view: (min of the horizontal axis, max of the vertical axis), metres, after centring.
-    pub origin: [(f64, f64); 3],
-    /// Top edge of the row's panels, pixels.
-    pub top: f64,
-}
-
-impl Mapping {
-    /// Fits every point of `clouds` into the three panels of a row whose panels start at `top`.
-    pub(crate) fn fit(clouds: &[&[[f64; 3]]], top: f64) -> Mapping {
-        let mut lo = [f64::INFINITY; 3];
-        let mut hi = [f64::NEG_INFINITY; 3];
-        for p in clouds.iter().flat_map(|c| c.iter()) {
-            for k in 0..3 {
-                lo[k] = lo[k].min(p[k]);
-                hi[k] = hi[k].max(p[k]);
-            }
+/// The axis ranges of one row's three views, metres: every point inside, the data centred, and one
+/// scale (pixels per metre) for all three plotting areas of `w` x `h` pixels.
+pub(crate) fn ranges(clouds: &[&[[f64; 3]]], w: f64, h: f64) -> [(std::ops::Range<f64>, std::ops::Range<f64>); 3] {
+    let mut lo = [f64::INFINITY; 3];
+    let mut hi = [f64::NEG_INFINITY; 3];
+    for p in clouds.iter().flat_map(|c| c.iter()) {
+        for k in 0..3 {
+            lo[k] = lo[k].min(p[k]);
+            hi[k] = hi[k].max(p[k]);
         }
-        let span = |k: usize| (hi[k] - lo[k]).max(0.05);
-        let usable = PANEL - 2.0 * PAD;
-        let scale = VIEWS
-            .iter()
-            .map(|(_, h, v)| usable / span(*h).max(span(*v)))
-            .fold(f64::INFINITY, f64::min);
-        let origin = VIEWS.map(|(_, h, v)| {
-            // centre the data in the panel
-            let extra_h = usable / scale - span(h);
-            let extra_v = usable / scale - span(v);
-            (lo[h] - 0.5 * extra_h, hi[v].max(lo[v] + span(v)) + 0.5 * extra_v)
-        });
-        Mapping { scale, origin, top }
     }
-
-    /// The pixel of base-frame point `p` in view `view` (0 top, 1 front, 2 side).
-    pub(crate) fn project(&self, view: usize, p: &[f64; 3]) -> (f64, f64) {
-        let (_, h, v) = VIEWS[view];
-        let (h0, v0) = self.origin[view];
-        (
-            view as f64 * PANEL + PAD + (p[h] - h0) * self.scale,
-            self.top + PAD + (v0 - p[v]) * self.scale,
-        )
-    }
+    // 8 % room on each side, at least 5 cm of span
+    let span = |k: usize| (hi[k] - lo[k]).max(0.05) * 1.16;
+    let scale = VIEWS
+        .iter()
+        .map(|(_, a, b)| (w / span(*a)).min(h / span(*b)))
+        .fold(f64::INFINITY, f64::min);
+    let centred = |k: usize, pixels: f64| {
+        let mid = 0.5 * (lo[k] + hi[k]);
+        let half = 0.5 * pixels / scale;
+        (mid - half)..(mid + half)
+    };
+    VIEWS.map(|(_, a, b)| (centred(a, w), centred(b, h)))
 }
 
-fn esc(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
-}
-
-fn points_attr(m: &Mapping, view: usize, pts: &[[f64; 3]]) -> String {
-    pts.iter()
-        .map(|p| {
-            let (x, y) = m.project(view, p);
-            format!("{x:.1},{y:.1}")
-        })
-        .collect::<Vec<_>>()
-        .join(" ")
-}
-
-/// The figure: a title, then one row per reconfiguration with the three views, the tool path in grey,
-/// the arm before in blue and after in red (joints as dots, the tool point as a ring), and the row's
-/// legend.
+/// The figure: a title, then one row per reconfiguration with the three views (axes in metres), the
+/// tool path in grey, the arm before in blue and after in red (joints as dots, the tool point as a
+/// ring), and the row's legend.
 ///
 /// # Errors
-/// [`crate::Error::NonFinite`] if a joint vector holds a non-finite value.
+/// [`crate::Error::NonFinite`] if a joint vector holds a non-finite value;
+/// [`crate::Error::InvalidSetting`] if drawing fails.
 pub(crate) fn arm_figure(robot: &Robot, path: &[[f64; 3]], rows: &[ArmRow], title: &str) -> Result<String> {
-    let width = 3.0 * PANEL;
-    let height = TITLE + rows.len() as f64 * (ROW_HEAD + PANEL);
+    let (before_c, after_c) = (PALETTE[0], PALETTE[1]);
+    let width = 3 * PANEL_W;
+    let height = TITLE + rows.len() as u32 * (ROW_HEAD + PANEL_H);
+    let skeletons = rows
+        .iter()
+        .map(|r| Ok((skeleton(robot, &r.before)?, skeleton(robot, &r.after)?)))
+        .collect::<Result<Vec<_>>>()?;
     let mut s = String::new();
-    let _ = writeln!(
-        s,
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{width:.0}\" height=\"{height:.0}\" viewBox=\"0 0 {width:.0} {height:.0}\">"
-    );
-    let _ = writeln!(
-        s,
-        "<rect x=\"0\" y=\"0\" width=\"{width:.0}\" height=\"{height:.0}\" fill=\"#ffffff\"/>"
-    );
-    let _ = writeln!(
-        s,
-        "<text x=\"{:.1}\" y=\"24\" text-anchor=\"middle\" font-family=\"sans-serif\" font-size=\"16\">{}</text>",
-        width / 2.0,
-        esc(title)
-    );
-    for (r, row) in rows.iter().enumerate() {
-        let head = TITLE + r as f64 * (ROW_HEAD + PANEL);
-        let before = skeleton(robot, &row.before)?;
-        let after = skeleton(robot, &row.after)?;
-        let m = Mapping::fit(&[&before, &after, path], head + ROW_HEAD);
-        let _ = writeln!(
-            s,
-            "<text x=\"8\" y=\"{:.1}\" font-family=\"sans-serif\" font-size=\"14\" font-weight=\"bold\">{}</text>",
-            head + 16.0,
-            esc(&row.title)
-        );
-        let _ = writeln!(
-            s,
-            "<text x=\"8\" y=\"{:.1}\" font-family=\"sans-serif\" font-size=\"12\"><tspan fill=\"{BEFORE}\">■ {}</tspan>   <tspan fill=\"{AFTER}\">■ {}</tspan>   <tspan fill=\"{PATH}\">— tool path</tspan></text>",
-            head + 34.0,
-            esc(&row.before_label),
-            esc(&row.after_label)
-        );
-        for (v, (name, _, _)) in VIEWS.iter().enumerate() {
-            let x0 = v as f64 * PANEL;
-            let y0 = head + ROW_HEAD;
-            let _ = writeln!(
-                s,
-                "<rect x=\"{:.1}\" y=\"{y0:.1}\" width=\"{:.1}\" height=\"{:.1}\" fill=\"none\" stroke=\"#cccccc\"/>",
-                x0 + 2.0,
-                PANEL - 4.0,
-                PANEL - 4.0
-            );
-            let _ = writeln!(
-                s,
-                "<text x=\"{:.1}\" y=\"{:.1}\" font-family=\"sans-serif\" font-size=\"11\" fill=\"#555555\">{name}</text>",
-                x0 + 8.0,
-                y0 + 13.0
-            );
-            if path.len() >= 2 {
-                let _ = writeln!(
-                    s,
-                    "<polyline points=\"{}\" fill=\"none\" stroke=\"{PATH}\" stroke-width=\"1\"/>",
-                    points_attr(&m, v, path)
-                );
+    {
+        let root = SVGBackend::with_string(&mut s, (width, height)).into_drawing_area();
+        root.fill(&WHITE).map_err(draw_err)?;
+        let (top, body) = root.split_vertically(TITLE);
+        top.titled(title, ("sans-serif", 18)).map_err(draw_err)?;
+        let plot_w = f64::from(PANEL_W - 2 * MARGIN - Y_LABELS);
+        let plot_h = f64::from(PANEL_H - 2 * MARGIN - X_LABELS - CAPTION);
+        for ((row, (before, after)), area) in rows.iter().zip(&skeletons).zip(body.split_evenly((rows.len(), 1))) {
+            let (head, views) = area.split_vertically(ROW_HEAD);
+            head.draw(&Text::new(
+                row.title.clone(),
+                (8, 6),
+                ("sans-serif", 14).into_font().style(FontStyle::Bold),
+            ))
+            .map_err(draw_err)?;
+            let mut x = 8;
+            for (text, colour, width) in [
+                (&row.before_label, before_c, 3),
+                (&row.after_label, after_c, 3),
+                (&"tool path".to_string(), PATH, 1),
+            ] {
+                head.draw(&PathElement::new(
+                    vec![(x, 32), (x + 22, 32)],
+                    colour.stroke_width(width),
+                ))
+                .map_err(draw_err)?;
+                head.draw(&Text::new(text.clone(), (x + 28, 25), ("sans-serif", 12).into_font()))
+                    .map_err(draw_err)?;
+                x += 50 + 7 * text.chars().count() as i32;
             }
-            for (pts, colour) in [(&before, BEFORE), (&after, AFTER)] {
-                let _ = writeln!(
-                    s,
-                    "<polyline points=\"{}\" fill=\"none\" stroke=\"{colour}\" stroke-width=\"3\" stroke-linejoin=\"round\" opacity=\"0.85\"/>",
-                    points_attr(&m, v, pts)
-                );
-                for p in pts.iter().take(pts.len() - 1) {
-                    let (x, y) = m.project(v, p);
-                    let _ = writeln!(s, "<circle cx=\"{x:.1}\" cy=\"{y:.1}\" r=\"3\" fill=\"{colour}\"/>");
+            let axes = ranges(&[before, after, path], plot_w, plot_h);
+            for (v, panel) in views.split_evenly((1, 3)).iter().enumerate() {
+                let (name, a, b) = VIEWS[v];
+                let mut chart = ChartBuilder::on(panel)
+                    .caption(name, ("sans-serif", 12))
+                    .margin(MARGIN)
+                    .x_label_area_size(X_LABELS)
+                    .y_label_area_size(Y_LABELS)
+                    .build_cartesian_2d(axes[v].0.clone(), axes[v].1.clone())
+                    .map_err(draw_err)?;
+                chart
+                    .configure_mesh()
+                    .x_desc(AXIS[a])
+                    .y_desc(AXIS[b])
+                    .x_labels(5)
+                    .y_labels(5)
+                    .x_label_formatter(&|x| fixed(*x, 1))
+                    .y_label_formatter(&|y| fixed(*y, 1))
+                    .label_style(("sans-serif", 10))
+                    .light_line_style(WHITE)
+                    .draw()
+                    .map_err(draw_err)?;
+                let project = |p: &[f64; 3]| (p[a], p[b]);
+                if path.len() >= 2 {
+                    chart
+                        .draw_series(LineSeries::new(path.iter().map(project), PATH.stroke_width(1)))
+                        .map_err(draw_err)?;
                 }
-                if let Some(tool) = pts.last() {
-                    let (x, y) = m.project(v, tool);
-                    let _ = writeln!(
-                        s,
-                        "<circle cx=\"{x:.1}\" cy=\"{y:.1}\" r=\"5\" fill=\"none\" stroke=\"{colour}\" stroke-width=\"2\"/>"
-                    );
+                for (pts, colour) in [(before, before_c), (after, after_c)] {
+                    chart
+                        .draw_series(LineSeries::new(
+                            pts.iter().map(project),
+                            colour.mix(0.85).stroke_width(3),
+                        ))
+                        .map_err(draw_err)?;
+                    chart
+                        .draw_series(
+                            pts[..pts.len() - 1]
+                                .iter()
+                                .map(|p| Circle::new(project(p), 3, colour.filled())),
+                        )
+                        .map_err(draw_err)?;
+                    if let Some(tool) = pts.last() {
+                        chart
+                            .draw_series(std::iter::once(Circle::new(project(tool), 5, colour.stroke_width(2))))
+                            .map_err(draw_err)?;
+                    }
                 }
             }
         }
+        root.present().map_err(draw_err)?;
     }
-    s.push_str("</svg>\n");
     Ok(s)
 }
 
 #[cfg(test)]
 mod tests {
+    use super::super::svg::{polylines, texts};
     use super::*;
     use crate::kinematics::fk;
 
@@ -238,57 +226,90 @@ mod tests {
     }
 
     #[test]
-    fn figure_contains_both_poses_in_every_view() {
+    fn ranges_hold_every_point_at_one_scale() {
+        let a: Vec<[f64; 3]> = vec![[0.0, 0.0, 0.0], [0.5, -0.2, 1.1], [0.9, 0.3, 0.4]];
+        let r = ranges(&[&a], 250.0, 200.0);
+        let mut scales = Vec::new();
+        for (v, (h, vr)) in r.iter().enumerate() {
+            let (_, i, j) = VIEWS[v];
+            for p in &a {
+                assert!(h.contains(&p[i]) && vr.contains(&p[j]), "view {v}: {p:?}");
+            }
+            scales.push(250.0 / (h.end - h.start));
+            scales.push(200.0 / (vr.end - vr.start));
+        }
+        assert!(scales.windows(2).all(|w| (w[0] - w[1]).abs() < 1e-9), "{scales:?}");
+    }
+
+    /// Per view, in drawing order: the tool path, then per pose its skeleton.
+    #[test]
+    fn figure_contains_both_poses_in_every_view_at_one_scale() {
         let r = Robot::akb_irv1();
         let before = [0.3, 0.9, -0.4, 0.5, 0.7, -0.2];
         let after = [0.3 - std::f64::consts::PI, 2.1, 2.3, -0.5, 0.4, 1.0];
         let path: Vec<[f64; 3]> = (0..10).map(|k| [0.4, -0.2 + 0.04 * k as f64, 0.5]).collect();
-        let rows = [ArmRow {
+        let row = ArmRow {
             title: "point 501: 1 → 3 (label switch)".into(),
             before,
             after,
             before_label: "before: label 1 at point 500".into(),
             after_label: "after: label 3 at point 501".into(),
-        }];
-        let svg = arm_figure(&r, &path, &rows, "reconfigurations of a demo plan").unwrap();
+        };
+        let svg = arm_figure(&r, &path, &[row.clone(), row], "reconfigurations of a demo plan").unwrap();
+        let t = texts(&svg);
         for want in [
             "reconfigurations of a demo plan",
             "point 501: 1 → 3 (label switch)",
             "before: label 1 at point 500",
             "after: label 3 at point 501",
+            "tool path",
             "top view (x, y)",
             "front view (x, z)",
             "side view (y, z)",
+            "x (m)",
+            "y (m)",
+            "z (m)",
         ] {
-            assert!(svg.contains(&esc(want)), "{want}");
+            assert!(t.iter().any(|x| x == want), "{want} missing from {t:?}");
         }
+        assert_eq!(
+            t.iter().filter(|x| *x == "point 501: 1 → 3 (label switch)").count(),
+            2,
+            "one heading per row"
+        );
         let (sb, sa) = (skeleton(&r, &before).unwrap(), skeleton(&r, &after).unwrap());
-        let m = Mapping::fit(&[&sb, &sa, &path], TITLE + ROW_HEAD);
-        for v in 0..3 {
-            for pts in [&sb, &sa, &path] {
-                let attr = format!("points=\"{}\"", points_attr(&m, v, pts));
-                assert!(svg.contains(&attr), "view {v}: {attr}");
-            }
-            // the tool point of each pose, where FK puts it
-            for q in [before, after] {
-                let t = fk(&r, &q).unwrap().position;
-                let (x, y) = m.project(v, &[t.x, t.y, t.z]);
-                assert!(
-                    svg.contains(&format!("cx=\"{x:.1}\" cy=\"{y:.1}\" r=\"5\"")),
-                    "tool ring, view {v}"
+        // two rows x three views x (path, before, after), plus the legend's three swatches per row
+        let lines: Vec<Vec<(f64, f64)>> = polylines(&svg).into_iter().filter(|l| l.len() >= 3).collect();
+        assert_eq!(lines.len(), 2 * 3 * 3, "{lines:?}");
+        for row in lines.chunks(9) {
+            for view in row.chunks(3) {
+                assert_eq!(
+                    (view[0].len(), view[1].len(), view[2].len()),
+                    (path.len(), sb.len(), sa.len())
                 );
             }
+            // one scale: the x extent of the before pose is as wide in the top view as in the front
+            // view (both draw x across), its z extent as tall in the front view as in the side view
+            let extent = |l: &Vec<(f64, f64)>, horizontal: bool| {
+                let vals = l.iter().map(|p| if horizontal { p.0 } else { p.1 });
+                let (lo, hi) = vals.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(x), b.max(x)));
+                hi - lo
+            };
+            assert!((extent(&row[1], true) - extent(&row[4], true)).abs() <= 2.0);
+            assert!((extent(&row[4], false) - extent(&row[7], false)).abs() <= 2.0);
+            // and the pixels are the metres: x extent over z extent in the front view
+            let xs = sb.iter().map(|p| p[0]).fold(f64::NEG_INFINITY, f64::max)
+                - sb.iter().map(|p| p[0]).fold(f64::INFINITY, f64::min);
+            let zs = sb.iter().map(|p| p[2]).fold(f64::NEG_INFINITY, f64::max)
+                - sb.iter().map(|p| p[2]).fold(f64::INFINITY, f64::min);
+            let ratio = extent(&row[4], true) / extent(&row[4], false);
+            assert!((ratio - xs / zs).abs() < 0.05 * xs / zs, "{ratio} vs {}", xs / zs);
         }
-        // every drawn point lies inside its panel
-        for v in 0..3 {
-            for p in sb.iter().chain(&sa).chain(&path) {
-                let (x, y) = m.project(v, p);
-                let x0 = v as f64 * PANEL;
-                assert!((x0..=x0 + PANEL).contains(&x), "x {x} outside view {v}");
-                let top = TITLE + ROW_HEAD;
-                assert!((top..=top + PANEL).contains(&y), "y {y} outside view {v}");
-            }
-        }
+        // joints as dots and the tool as a ring, per pose and view: 2 rows x 3 views x 2 poses
+        let rings = svg.matches("r=\"5\"").count();
+        assert_eq!(rings, 2 * 3 * 2, "tool rings");
+        let dots = svg.matches("r=\"3\"").count();
+        assert_eq!(dots, 2 * 3 * (sb.len() - 1 + sa.len() - 1), "joint dots");
         assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
     }
 }

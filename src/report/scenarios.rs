@@ -491,8 +491,8 @@ fn scenario_detail(w: &mut Writer, md: &mut String, r: &ScenarioResult, s: &Sing
                 &format!("{}: the arm at each reconfiguration of the {name} plan", sc.name),
                 &format!(
                     "{}: the arm before (blue) and after (red) each reconfiguration of the {name} plan, in top, front \
-                     and side view of the base frame; grey: the tool path. (The paper's Fig. 11 draws its \
-                     configurations this way.)",
+                     and side view of the base frame (metres, one scale in the three views; dots: the joints, ring: the tool \
+                     point); grey: the tool path. (The paper's Fig. 11 draws its configurations this way.)",
                     sc.name
                 ),
             )?;

@@ -21,7 +21,7 @@ pub(crate) const PALETTE: [RGBColor; 6] = [
     RGBColor(23, 190, 207),
 ];
 
-fn draw_err<E: std::fmt::Debug>(e: E) -> Error {
+pub(crate) fn draw_err<E: std::fmt::Debug>(e: E) -> Error {
     Error::InvalidSetting {
         field: "figure".into(),
         value: String::new(),
@@ -265,7 +265,14 @@ pub(crate) fn joint_comparison(series: &[JointSeries<'_>], title: &str) -> Resul
             }
             let pad = 0.06 * (hi - lo);
             // the top panel keeps room above the data for the reconfiguration labels
-            let head = if j == 0 { 0.5 * (hi - lo) } else { 0.0 };
+            let head = if j == 0 {
+                // the label rows take LABEL_TOP + LABEL_ROW per row of the panel's height
+                let rows = marks.iter().map(|m| m.row + 1).max().unwrap_or(0) as f64;
+                let f = (LABEL_TOP + LABEL_ROW * rows).min(0.6);
+                (hi - lo + 2.0 * pad) * f / (1.0 - f)
+            } else {
+                0.0
+            };
             let (y0, y1) = (lo - pad, hi + pad + head);
             let mut chart = ChartBuilder::on(area)
                 .margin(4)
@@ -305,12 +312,21 @@ pub(crate) fn joint_comparison(series: &[JointSeries<'_>], title: &str) -> Resul
             }
             if j == 0 {
                 for m in &marks {
-                    let y = y1 - (0.03 + 0.11 * m.row as f64) * (y1 - y0);
+                    let y = y1 - (LABEL_TOP + LABEL_ROW * m.row as f64) * (y1 - y0);
+                    // labels near the right edge end at their mark instead of running out of the figure
+                    let h = if ends_at_mark(m, t_max) {
+                        HPos::Right
+                    } else {
+                        HPos::Left
+                    };
                     chart
                         .draw_series(std::iter::once(Text::new(
                             m.label.clone(),
                             (m.time, y),
-                            ("sans-serif", 11).into_font().color(&m.colour),
+                            ("sans-serif", 11)
+                                .into_font()
+                                .color(&m.colour)
+                                .pos(Pos::new(h, VPos::Top)),
                         )))
                         .map_err(draw_err)?;
                 }
@@ -321,6 +337,13 @@ pub(crate) fn joint_comparison(series: &[JointSeries<'_>], title: &str) -> Resul
     Ok(out)
 }
 
+/// Room above the first label row of [`joint_comparison`]'s top panel, and the height of a label
+/// row, as fractions of the panel's height.
+const LABEL_TOP: f64 = 0.03;
+const LABEL_ROW: f64 = 0.09;
+/// At most this many label rows; more labels than fit share the emptiest row.
+const LABEL_ROWS: usize = 5;
+
 /// A reconfiguration mark of [`joint_comparison`]: where, what, in which colour, on which label row.
 struct Mark {
     time: f64,
@@ -330,7 +353,7 @@ struct Mark {
 }
 
 /// The marks of every series, those that every series shares (same label, same time within 0.5 % of
-/// the time axis) merged into one grey mark, sorted by time, each label on the first of three rows
+/// the time axis) merged into one grey mark, sorted by time, each label on the first of [`LABEL_ROWS`] rows
 /// where it does not run into the previous label.
 fn label_rows(series: &[JointSeries<'_>], t_max: f64) -> Vec<Mark> {
     let near = |a: f64, b: f64| (a - b).abs() <= 0.005 * t_max;
@@ -357,16 +380,39 @@ fn label_rows(series: &[JointSeries<'_>], t_max: f64) -> Vec<Mark> {
         }
     }
     marks.sort_by(|a, b| a.time.total_cmp(&b.time).then_with(|| a.label.cmp(&b.label)));
-    let width = |m: &Mark| 0.0105 * t_max * m.label.chars().count() as f64;
-    let mut ends = [f64::NEG_INFINITY; 3];
+    let mut ends = [f64::NEG_INFINITY; LABEL_ROWS];
     for m in &mut marks {
-        let row = (0..3)
-            .find(|r| ends[*r] < m.time)
-            .unwrap_or_else(|| (0..3).min_by(|a, b| ends[*a].total_cmp(&ends[*b])).unwrap_or(0));
+        let (start, end) = label_span(m, t_max);
+        let row = (0..LABEL_ROWS).find(|r| ends[*r] < start).unwrap_or_else(|| {
+            (0..LABEL_ROWS)
+                .min_by(|a, b| ends[*a].total_cmp(&ends[*b]))
+                .unwrap_or(0)
+        });
         m.row = row;
-        ends[row] = m.time + width(m);
+        ends[row] = end;
     }
     marks
+}
+
+/// The length of a mark's label on the time axis (estimated from its length at 11 px in the 960 px
+/// wide figure).
+fn label_width(m: &Mark, t_max: f64) -> f64 {
+    0.0105 * t_max * m.label.chars().count() as f64
+}
+
+/// Whether a mark's label ends at the mark (it would run out of the figure if it started there).
+fn ends_at_mark(m: &Mark, t_max: f64) -> bool {
+    m.time + label_width(m, t_max) > t_max
+}
+
+/// The stretch of the time axis a mark's label covers.
+fn label_span(m: &Mark, t_max: f64) -> (f64, f64) {
+    let w = label_width(m, t_max);
+    if ends_at_mark(m, t_max) {
+        (m.time - w, m.time)
+    } else {
+        (m.time, m.time + w)
+    }
 }
 
 /// One panel of [`grouped_bars`]: per group, per series, a value (or none).
@@ -613,6 +659,42 @@ mod tests {
             .collect();
         assert!(starts.windows(2).all(|w| w[0] == w[1]), "{starts:?}");
         assert!(joint_comparison(&[], "empty").is_err());
+    }
+
+    #[test]
+    fn mark_labels_stay_apart_and_inside_the_time_axis() {
+        let none: Vec<Vec<(f64, Joints)>> = Vec::new();
+        let times = [1.0, 3.0, 43.0, 46.0, 47.0, 48.5, 50.0];
+        let series = [JointSeries {
+            name: "a".into(),
+            segments: &none,
+            marks: times
+                .iter()
+                .map(|t| (*t, format!("1 jump @{}", (t * 20.0) as usize)))
+                .collect(),
+            colour: 0,
+        }];
+        let marks = label_rows(&series, 50.0);
+        assert_eq!(marks.len(), times.len());
+        for m in &marks {
+            let (a, b) = label_span(m, 50.0);
+            assert!(a >= 0.0 && b <= 50.0 + 1e-9, "{} runs out: {a}..{b}", m.label);
+        }
+        // five labels crowd the last seventh: each on a row of its own, none overlapping within a row
+        for (i, m) in marks.iter().enumerate() {
+            for n in &marks[i + 1..] {
+                if m.row == n.row {
+                    let (a, b) = (label_span(m, 50.0), label_span(n, 50.0));
+                    assert!(
+                        a.1 < b.0 || b.1 < a.0,
+                        "{} and {} overlap on row {}",
+                        m.label,
+                        n.label,
+                        m.row
+                    );
+                }
+            }
+        }
     }
 
     #[test]
