@@ -8,6 +8,9 @@
 //! that is neither `ikpath ...` nor one of the `cargo` lines below fails the test until it is added
 //! here. The examples the README's table names are run by `tests/examples_run.rs`; this test checks
 //! that each one exists and is run there.
+//!
+//! Lines not run here, each with its reason: the test suite itself (`cargo test --release`, `.ci/test`)
+//! and the Python install (`.ci/test` does it).
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -86,8 +89,11 @@ fn action(line: &Line) -> Action {
     if let Some(args) = line.text.strip_prefix("cargo run --release -- ") {
         return Action::Binary(args.split_whitespace().map(str::to_string).collect());
     }
-    if line.text == "cargo test --release" {
+    if line.text == "cargo test --release" || line.text == ".ci/test" {
         return Action::Not("the test suite this test is part of");
+    }
+    if line.text == "python3 -m venv .venv && .venv/bin/pip install ./python" {
+        return Action::Not("installs the Python bindings; .ci/test installs and tests them the same way");
     }
     panic!(
         "README.md:{}: `{}` is neither an `ikpath` line nor a cargo line tests/readme_commands.rs knows: add it there",
@@ -245,7 +251,9 @@ fn readme_examples_exist_and_are_run() {
     let text = readme();
     let runner = std::fs::read_to_string(root().join("tests/examples_run.rs")).unwrap();
     let mut named = 0;
-    for part in text.split("--example ").skip(1) {
+    // the README's table of examples: rows `| `cargo run [--release] --example NAME ...` | ... |`
+    let rows: Vec<&str> = text.lines().filter(|l| l.starts_with("| `cargo run")).collect();
+    for part in rows.iter().filter_map(|r| r.split_once("--example ").map(|x| x.1)) {
         let name: String = part
             .chars()
             .take_while(|c| c.is_ascii_alphanumeric() || *c == '_')

@@ -54,6 +54,8 @@ pub struct RunArgs {
     /// No closing line on stderr.
     #[arg(long)]
     quiet: bool,
+    #[command(flatten)]
+    tool_axis: super::plan::ToolAxisArgs,
 }
 
 fn commit() -> Option<String> {
@@ -74,6 +76,7 @@ pub fn reproduce(a: ReproduceArgs) -> Result<ExitCode> {
         quick: a.quick,
         survey: !a.no_survey,
         commit: commit(),
+        tool_axis: None,
     };
     let bar = (!a.quiet && std::io::stderr().is_terminal()).then(|| {
         let pb = indicatif::ProgressBar::new(0);
@@ -154,6 +157,7 @@ pub fn run(a: RunArgs) -> Result<ExitCode> {
         quick: a.quick,
         survey: false,
         commit: commit(),
+        tool_axis: a.tool_axis.tool_axis()?,
         ..ReproduceSettings::default()
     };
     let files = run_file(&file, &settings)?;

@@ -3,6 +3,7 @@
 //! paper's tables beside ours, the details of every scenario and suite, and their figures.
 mod arm;
 mod facts;
+pub mod freedom;
 mod paper;
 pub mod reproduce;
 pub mod run;

@@ -285,6 +285,11 @@ pub(super) fn section(w: &mut Writer, md: &mut String, suites: &[&ScenarioResult
         }
         paths_table(w, s, sc)?;
     }
+    let (free_md, free_tables) = super::freedom::section(suites);
+    md.push_str(&free_md);
+    for (stem, t) in &free_tables {
+        w.table(stem, t)?;
+    }
     Ok(())
 }
 
