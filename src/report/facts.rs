@@ -5,11 +5,15 @@
 //! The time column is [`Facts::seconds`]: today the reconfiguration time the smoother adds to the
 //! nominal path timing ([`TimeKind::Added`]). A trajectory module that executes whole plans gives
 //! each plan its executed duration instead; [`time_of`] is the one place that chooses the figure,
-//! and every table takes its column header from [`TimeKind::header`].
+//! and every table takes its column header from [`TimeKind::header`]. Everything the report reads
+//! from a plan's trajectories goes through this module ([`time_of`], [`trajectory_status`],
+//! [`trajectory_files`], [`trajectory_of`] and the peak jerk of [`Facts`]).
 
 use std::cmp::Ordering;
 
-use super::run::{SingleResult, StrategyResult};
+use super::run::{SingleResult, SmoothOutcome, StrategyResult};
+use super::write::json;
+use crate::error::Result;
 use crate::kinematics::Branch;
 use crate::plan::registry::StrategyKind;
 use crate::plan::{Plan, PlanSettings};
@@ -66,6 +70,34 @@ pub(crate) fn time_of(sr: &StrategyResult) -> Option<Seconds> {
         .map(|s| s.added_duration)
         .sum();
     Some(Seconds { value, kind: TIME })
+}
+
+/// The peak |jerk| (rad/s^3, where any sample was verified) and the status text of a strategy's
+/// smoothed stretches, for its row in the scenario table.
+pub(crate) fn trajectory_status(pieces: &[SmoothOutcome]) -> (Option<f64>, String) {
+    let switches: Vec<_> = pieces.iter().flat_map(|o| &o.summary.switches).collect();
+    let solved = switches.iter().filter(|x| x.status.is_solved()).count();
+    let peak = pieces
+        .iter()
+        .flat_map(|o| o.summary.verified.max_abs_jerk)
+        .reduce(f64::max);
+    let ok = pieces.iter().all(|o| o.summary.verified.limits_ok);
+    let status = format!(
+        "{solved}/{} solved, limits {}",
+        switches.len(),
+        if ok { "ok" } else { "VIOLATED" }
+    );
+    (peak, status)
+}
+
+/// The files of one smoothed stretch: its samples as CSV and its summary as JSON.
+///
+/// # Errors
+/// Serialisation failures (none expected for finite data).
+pub(crate) fn trajectory_files(o: &SmoothOutcome) -> Result<(String, String)> {
+    let mut csv = Vec::new();
+    crate::smooth::write_csv(&o.trajectory, &mut csv)?;
+    Ok((String::from_utf8_lossy(&csv).into_owned(), json(&o.summary)?))
 }
 
 /// The largest |jerk| over joints and samples of the smoothed trajectory, rad/s^3, with the joint

@@ -12,7 +12,7 @@ use std::fmt::Write as _;
 use serde::Serialize;
 
 use super::arm::{arm_figure, ArmRow};
-use super::facts::{time_of, trajectory_of, Facts, Reconfiguration, TIME};
+use super::facts::{time_of, trajectory_files, trajectory_of, trajectory_status, Facts, Reconfiguration, TIME};
 use super::run::{Outcome, ScenarioResult, SingleResult, StrategyResult};
 use super::svg::{self, JointSeries};
 use super::table::{int, num, opt_int, opt_num, text, Cell, Table};
@@ -95,13 +95,7 @@ fn smoothing_cells(r: &ScenarioResult, s: &SingleResult, sr: &StrategyResult) ->
             text("no covered stretch of 2 or more points"),
         ),
         Some(Ok(pieces)) => {
-            let switches: Vec<_> = pieces.iter().flat_map(|o| &o.summary.switches).collect();
-            let solved = switches.iter().filter(|x| x.status.is_solved()).count();
-            let peak = pieces
-                .iter()
-                .flat_map(|o| o.summary.verified.max_abs_jerk)
-                .fold(0.0, f64::max);
-            let ok = pieces.iter().all(|o| o.summary.verified.limits_ok);
+            let (peak, status) = trajectory_status(pieces);
             let scope = if pieces.len() == 1 && pieces[0].stretch.len() == s.availability.len() {
                 String::new()
             } else {
@@ -113,12 +107,8 @@ fn smoothing_cells(r: &ScenarioResult, s: &SingleResult, sr: &StrategyResult) ->
             };
             (
                 time_of(sr).map_or(Cell::Missing, |t| num(t.value, 3)),
-                num(peak, 1),
-                text(format!(
-                    "{solved}/{} solved, limits {}{scope}",
-                    switches.len(),
-                    if ok { "ok" } else { "VIOLATED" }
-                )),
+                opt_num(peak, 1),
+                text(format!("{status}{scope}")),
             )
         }
     }
@@ -187,13 +177,9 @@ fn write_data(w: &mut Writer, r: &ScenarioResult, s: &SingleResult) -> Result<Ta
                 } else {
                     format!("{name}-{}-{}", o.stretch.first, o.stretch.last)
                 };
-                let mut csv = Vec::new();
-                crate::smooth::write_csv(&o.trajectory, &mut csv)?;
-                w.put(
-                    &format!("{stem}/trajectories/{file}.csv"),
-                    &String::from_utf8_lossy(&csv),
-                )?;
-                w.put(&format!("{stem}/smoothing/{file}.json"), &json(&o.summary)?)?;
+                let (csv, summary) = trajectory_files(o)?;
+                w.put(&format!("{stem}/trajectories/{file}.csv"), &csv)?;
+                w.put(&format!("{stem}/smoothing/{file}.json"), &summary)?;
             }
         }
     }
