@@ -57,6 +57,25 @@ const VIEWS: [(&str, usize, usize); 3] = [
 ];
 const AXIS: [&str; 3] = ["x (m)", "y (m)", "z (m)"];
 
+/// At most this many points of the tool path are drawn per view (a grey reference line: every
+/// k-th point, the last one included).
+const MAX_PATH_POINTS: usize = 250;
+
+/// Every k-th point of `path` and its last, at most `cap` points (all of them when fewer).
+pub(crate) fn thin(path: &[[f64; 3]], cap: usize) -> Vec<[f64; 3]> {
+    if path.len() <= cap || cap < 2 {
+        return path.to_vec();
+    }
+    let step = path.len().div_ceil(cap - 1);
+    let mut out: Vec<[f64; 3]> = path.iter().step_by(step).copied().collect();
+    if let Some(last) = path.last() {
+        if out.last() != Some(last) {
+            out.push(*last);
+        }
+    }
+    out
+}
+
 /// The skeleton points of the arm at `q`, base frame, metres: the base origin, then per joint the
 /// `d_i` offset point (where `d_i != 0`) and the next frame origin.
 pub(crate) fn skeleton(robot: &Robot, q: &Joints) -> Result<Vec<[f64; 3]>> {
@@ -119,6 +138,7 @@ pub(crate) fn arm_figure(robot: &Robot, path: &[[f64; 3]], rows: &[ArmRow], titl
         .iter()
         .map(|r| Ok((skeleton(robot, &r.before)?, skeleton(robot, &r.after)?)))
         .collect::<Result<Vec<_>>>()?;
+    let path = &thin(path, MAX_PATH_POINTS)[..];
     let mut s = String::new();
     {
         let root = SVGBackend::with_string(&mut s, (width, height)).into_drawing_area();
@@ -223,6 +243,16 @@ mod tests {
         // base, d1 up the column, a1 out, a2, a3, d4 to the wrist centre, d6 to the tool
         assert_eq!(pts.len(), 7);
         assert!((pts[1][2] - 0.370).abs() < 1e-12);
+    }
+
+    #[test]
+    fn thinning_keeps_the_ends_and_the_cap() {
+        let path: Vec<[f64; 3]> = (0..1000).map(|k| [k as f64, 0.0, 0.0]).collect();
+        let t = thin(&path, 250);
+        assert!(t.len() <= 250, "{}", t.len());
+        assert_eq!((t[0], *t.last().unwrap()), (path[0], path[999]));
+        assert!(t.windows(2).all(|w| w[1][0] - w[0][0] <= 5.0), "even steps");
+        assert_eq!(thin(&path[..10], 250), path[..10].to_vec());
     }
 
     #[test]

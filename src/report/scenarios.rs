@@ -459,6 +459,9 @@ fn scenario_detail(w: &mut Writer, md: &mut String, r: &ScenarioResult, s: &Sing
             ),
         )?;
     }
+    // the arm at each reconfiguration: embedded for the paper's rule and the exact planner, linked for
+    // the other plans (once per distinct plan)
+    let mut drawn: Vec<(&Plan, StrategyKind)> = Vec::new();
     for (x, f) in &pair {
         let name = match x.strategy {
             StrategyKind::Paper => "paper rule's",
@@ -482,7 +485,41 @@ fn scenario_detail(w: &mut Writer, md: &mut String, r: &ScenarioResult, s: &Sing
                     sc.name
                 ),
             )?;
+            if let Ok(p) = &x.plan {
+                drawn.push((p, x.strategy));
+            }
         }
+    }
+    let mut links = Vec::new();
+    for x in s
+        .strategies
+        .iter()
+        .filter(|x| !matches!(x.strategy, StrategyKind::Paper | StrategyKind::Exact))
+    {
+        let Ok(p) = &x.plan else { continue };
+        if let Some((_, same)) = drawn.iter().find(|(q, _)| q.choice() == p.choice()) {
+            links.push(format!("{} (the same plan as {})", x.strategy.name(), same.name()));
+            continue;
+        }
+        let Some(f) = Facts::of(s, x) else { continue };
+        let title = format!(
+            "{}: the {} plan, before and after each reconfiguration",
+            sc.name,
+            x.strategy.name()
+        );
+        if let Some(svg) = arm_svg(&sc.robot, s, &f, &title)? {
+            let rel = format!("figures/{}-arm-{}.svg", sc.name, x.strategy.name());
+            w.put(&rel, &svg)?;
+            links.push(format!("[{}]({rel})", x.strategy.name()));
+            drawn.push((p, x.strategy));
+        }
+    }
+    if !links.is_empty() {
+        let _ = writeln!(
+            md,
+            "The arm at each reconfiguration of the other plans, drawn the same way: {}.\n",
+            links.join(", ")
+        );
     }
     Ok(())
 }
