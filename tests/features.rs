@@ -46,3 +46,14 @@ fn library_alone_has_no_cli_or_plotting_dependency() {
         assert!(full.iter().any(|x| x == c), "{c} is missing from the default tree");
     }
 }
+
+/// The `report` feature alone is the report writer without the command line: plotters, but neither
+/// clap, indicatif nor anyhow (the progress bar and the argument parser belong to `cli`).
+#[test]
+fn report_feature_alone_has_plotters_but_no_cli_dependency() {
+    let tree = crates(&normal_tree(&["--no-default-features", "--features", "report"]));
+    assert!(tree.iter().any(|c| c == "plotters"), "{tree:?}");
+    for c in ["clap", "indicatif", "anyhow"] {
+        assert!(!tree.iter().any(|x| x == c), "{c} is in the report-only tree");
+    }
+}
