@@ -38,11 +38,29 @@ pub(crate) fn availability_plot(availability: &Availability, plans: &[Plan], tit
     let n = availability.len();
     let mut s = String::new();
     {
-        let height = 120 + 48 * rows as u32;
+        let height = 140 + 48 * rows as u32;
         let root = SVGBackend::with_string(&mut s, (900, height)).into_drawing_area();
         root.fill(&WHITE).map_err(draw_err)?;
-        let mut chart = ChartBuilder::on(&root)
-            .caption(title, ("sans-serif", 18))
+        let (top, rest) = root.split_vertically(34);
+        top.titled(title, ("sans-serif", 18)).map_err(draw_err)?;
+        // the legend, in a strip above the chart so that it hides no band
+        let (legend, body) = rest.split_vertically(22);
+        let mut x = 70;
+        for (k, p) in plans.iter().enumerate() {
+            let colour = PALETTE[k % PALETTE.len()];
+            legend
+                .draw(&PathElement::new(vec![(x, 10), (x + 24, 10)], colour.stroke_width(2)))
+                .map_err(draw_err)?;
+            legend
+                .draw(&Text::new(
+                    p.strategy.clone(),
+                    (x + 30, 4),
+                    ("sans-serif", 13).into_font(),
+                ))
+                .map_err(draw_err)?;
+            x += 44 + 8 * p.strategy.chars().count() as i32;
+        }
+        let mut chart = ChartBuilder::on(&body)
             .margin(10)
             .x_label_area_size(35)
             .y_label_area_size(55)
@@ -114,19 +132,6 @@ pub(crate) fn availability_plot(availability: &Availability, plans: &[Plan], tit
                 }
             }
             flush(&mut segment)?;
-            chart
-                .draw_series(std::iter::once(PathElement::new(vec![(0.0, 0.0)], colour)))
-                .map_err(draw_err)?
-                .label(p.strategy.clone())
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2)));
-        }
-        if !plans.is_empty() {
-            chart
-                .configure_series_labels()
-                .background_style(WHITE.mix(0.8))
-                .border_style(BLACK)
-                .draw()
-                .map_err(draw_err)?;
         }
         root.present().map_err(draw_err)?;
     }
