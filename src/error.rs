@@ -48,7 +48,7 @@ pub enum Error {
     },
     /// A robot name is neither a preset nor a readable file.
     #[error(
-        "unknown robot preset '{}' (presets: {}); a robot file path must end in .toml",
+        "unknown robot preset '{}' (presets: {}); a robot file is .toml, .yaml or .urdf",
         clip(name, 60),
         clip(known, 100)
     )]

@@ -59,12 +59,13 @@ impl PyRobot {
         self.robot.source()
     }
 
-    /// The DH rows, shape (6, 4): columns a (m), alpha (rad), d (m), offset (rad).
+    /// The DH rows, shape (6, 4): columns a (m), alpha (rad), d (m), offset (rad); None for a
+    /// robot given by its OPW parameters (a preset of an industrial arm, a YAML or URDF file).
     #[getter]
-    fn dh<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        let dh = self.robot.dh();
+    fn dh<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray2<f64>>> {
+        let dh = self.robot.dh()?;
         let a = Array2::from_shape_fn((6, 4), |(i, k)| [dh[i].a, dh[i].alpha, dh[i].d, dh[i].offset][k]);
-        PyArray2::from_owned_array(py, a)
+        Some(PyArray2::from_owned_array(py, a))
     }
 
     /// The robot's own joint limits (the limit set "table1"), shape (6, 2): min, max, radians.

@@ -3,8 +3,8 @@
 //! reconfiguration does: which joints swing, whether the elbow or the shoulder changes side, how far
 //! the tool leaves the path.
 //!
-//! The skeleton is the chain of DH frame origins with each `d_i` offset drawn as its own segment
-//! (frame `i-1` origin, then `d_i` along `z_{i-1}`, then `a_i` along `x_i`), from forward kinematics
+//! The skeleton is the chain of the OPW model's points (base, column, joint 2 and 3 axes, the
+//! elbow's corner, the wrist centre, the tool point), from forward kinematics
 //! ([`crate::kinematics::fk_frames`]). Views: top (x right, y up), front (x right, z up), side (y
 //! right, z up), base frame, axes in metres at one scale for the three views of a row (a metre is as
 //! long in each view). Drawn with plotters' SVG backend (deterministic bytes).
@@ -76,23 +76,32 @@ pub(crate) fn thin(path: &[[f64; 3]], cap: usize) -> Vec<[f64; 3]> {
     out
 }
 
-/// The skeleton points of the arm at `q`, base frame, metres: the base origin, then per joint the
-/// `d_i` offset point (where `d_i != 0`) and the next frame origin.
+/// The skeleton points of the arm at `q`, base frame, metres: the base origin, the top of the
+/// column (`c1` up the base's z axis), joint 2's axis point `A`, joint 3's `B`, the elbow's corner
+/// (`a2` along the forearm frame's x from `B`), the wrist centre `C`, the tool point; a point equal
+/// to the one before it is left out.
 pub(crate) fn skeleton(robot: &Robot, q: &Joints) -> Result<Vec<[f64; 3]>> {
-    let frames = fk_frames(robot, q)?;
-    let mut pts = vec![[0.0; 3]];
-    for i in 1..=6 {
-        let prev = &frames[i - 1];
-        let d = robot.dh()[i - 1].d;
-        if d != 0.0 {
-            let z = prev.rotation * nalgebra::Vector3::z();
-            let p = prev.position + d * z;
-            pts.push([p.x, p.y, p.z]);
-        }
-        let p = frames[i].position;
-        let p = [p.x, p.y, p.z];
-        if pts.last() != Some(&p) {
-            pts.push(p);
+    let f = fk_frames(robot, q)?;
+    let p = robot.opw();
+    let z = nalgebra::Vector3::z();
+    let column = f[0].position + f[0].rotation * (p.c1 * z);
+    let corner = f[3].position - f[3].rotation * (p.c3 * z);
+    let mut pts: Vec<[f64; 3]> = Vec::new();
+    for v in [
+        f[0].position,
+        column,
+        f[1].position,
+        f[2].position,
+        corner,
+        f[3].position,
+        f[6].position,
+    ] {
+        let v = [v.x, v.y, v.z];
+        let same = pts
+            .last()
+            .is_some_and(|l| (0..3).all(|k| (l[k] - v[k]).abs() <= crate::tol::STRUCTURE));
+        if !same {
+            pts.push(v);
         }
     }
     Ok(pts)
@@ -240,7 +249,7 @@ mod tests {
         let end = pts.last().unwrap();
         assert!((end[0] - tool.x).abs() < 1e-12 && (end[1] - tool.y).abs() < 1e-12 && (end[2] - tool.z).abs() < 1e-12);
         assert_eq!(pts[0], [0.0; 3]);
-        // base, d1 up the column, a1 out, a2, a3, d4 to the wrist centre, d6 to the tool
+        // base, up the column, out to joint 2, up the arm to joint 3, the elbow offset, the forearm, the tool
         assert_eq!(pts.len(), 7);
         assert!((pts[1][2] - 0.370).abs() < 1e-12);
     }

@@ -17,6 +17,34 @@ use crate::survey::paper_comparison;
 /// Section 5: the robot, its DH table, limits and assumed rates, and the conventions in brief.
 pub(super) fn robot_section(md: &mut String, robot: &Robot) {
     let _ = writeln!(md, "## 5. Robot and conventions\n");
+    if robot.dh().is_none() {
+        let p = robot.opw();
+        let _ = writeln!(
+            md,
+            "Robot `{}` ({}). OPW parameters (Brandstötter et al. 2014; metres): a1 = {}, a2 = {}, b = {}, \
+             c1 = {}, c2 = {}, c3 = {}, c4 = {}; model angle `m_i = s_i q_i − o_i` with offsets o (rad) {:?} and \
+             sign corrections s {:?}{}. SI units; orientation (roll, pitch, yaw) with `R = Rz(yaw) Ry(pitch) \
+             Rx(roll)`. Eight IK branches with stable labels, defined geometrically: `1`..`4` front-above, \
+             front-below, rear-above, rear-below, `1f`..`4f` their wrist flips.\n",
+            robot.name(),
+            robot.source(),
+            p.a1,
+            p.a2,
+            p.b,
+            p.c1,
+            p.c2,
+            p.c3,
+            p.c4,
+            p.offsets,
+            p.sign_corrections,
+            if robot.tool_frame().is_some() || robot.base_frame().is_some() {
+                "; the reported pose is the robot file's tool frame"
+            } else {
+                ""
+            }
+        );
+        return;
+    }
     let _ = writeln!(
         md,
         "Robot `{}` ({}). Standard (Spong) DH, `A_i = Rz(θ_i) Tz(d_i) Tx(a_i) Rx(α_i)`, joint value \
@@ -40,8 +68,11 @@ pub(super) fn robot_section(md: &mut String, robot: &Robot) {
         "a max (deg/s²)*",
     ]);
     let survey = robot.limits_for(LimitSet::Survey);
+    let Some(dh) = robot.dh() else {
+        return;
+    };
     for i in 0..6 {
-        let r = robot.dh()[i];
+        let r = dh[i];
         let l = robot.limits()[i];
         t.push(vec![
             int(i + 1),
@@ -236,7 +267,8 @@ struct PaperSequence {
 /// Section 2: what the paper's numbers are, measured: its contradictions, computed from this run.
 pub(super) fn measured_section(md: &mut String, robot: &Robot, results: &[ScenarioResult]) {
     let _ = writeln!(md, "## 2. What the paper's numbers are, measured\n");
-    let phi = robot.dh()[3].d.atan2(robot.dh()[2].a).to_degrees();
+    // the bent elbow's theta3 = atan2(d4, a3) in DH terms: psi3 + pi/2 in OPW terms
+    let phi = (robot.opw().a2.atan2(robot.opw().c3) + std::f64::consts::FRAC_PI_2).to_degrees();
     let lim3 = robot.limits()[2].max.to_degrees();
     let _ = writeln!(
         md,

@@ -225,6 +225,7 @@ fn check_out(out: &FsPath, command: &str) -> Result<()> {
 /// The files a scenario reads besides itself.
 fn scenario_inputs(s: &Scenario) -> Vec<PathBuf> {
     let mut v = vec![s.file.clone()];
+    v.extend(s.robot_file.clone());
     match &s.source {
         super::scenario::PathSource::File(f) | super::scenario::PathSource::Availability(f) => v.push(f.clone()),
         _ => {}

@@ -104,6 +104,9 @@ pub struct Scenario {
     pub description: String,
     /// The robot.
     pub robot: Robot,
+    /// The robot file it was read from (resolved against the scenario file's folder), `None` for
+    /// a preset.
+    pub robot_file: Option<PathBuf>,
     /// The limit set.
     pub limits: LimitSet,
     /// The candidate set.
@@ -262,11 +265,14 @@ impl Scenario {
                 f.name
             )));
         }
-        let robot = if f.robot.ends_with(".toml") {
+        let (robot, robot_file) = if [".toml", ".yaml", ".yml", ".urdf"].iter().any(|e| f.robot.ends_with(e)) {
             let p = resolve(&f.robot);
-            Robot::from_file(&p).map_err(|e| err(format!("robot = '{}': {e}", f.robot)))?
+            let r = crate::builtin::read_to_string(&p)
+                .and_then(|text| Robot::from_file_text(&text, &p))
+                .map_err(|e| err(format!("robot = '{}': {e}", f.robot)))?;
+            (r, Some(p))
         } else {
-            Robot::preset(&f.robot).map_err(|e| err(format!("robot: {e}")))?
+            (Robot::preset(&f.robot).map_err(|e| err(format!("robot: {e}")))?, None)
         };
         let p = &f.path;
         let given = [
@@ -400,6 +406,7 @@ impl Scenario {
             name: f.name,
             description: f.description,
             robot,
+            robot_file,
             limits: f.limits,
             candidates: f.candidates,
             criterion: f.criterion,
