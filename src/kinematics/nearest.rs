@@ -171,7 +171,7 @@ mod tests {
             min: -2.0 * PI,
             max: 2.0 * PI,
         };
-        let robot = Robot::new("wide", "test", *akb.dh(), limits, Default::default()).unwrap();
+        let robot = Robot::new("wide", "test", *akb.dh().unwrap(), limits, Default::default()).unwrap();
         let q = [0.2, 0.3, -0.4, 0.5, 0.6, 1.0];
         let sols = ik(&robot, &fk(&robot, &q).unwrap()).unwrap();
         // The controller at q6 = 1 - 2pi: the copy inside the wide limit is the answer.

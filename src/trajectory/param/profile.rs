@@ -227,10 +227,21 @@ pub(crate) fn derivative_bounds(path: &JointPath) -> [[f64; 6]; 3] {
     m
 }
 
-/// An upper bound on the distance of the tool point from any joint axis, metres: the sum of all DH
-/// lengths.
+/// An upper bound on the distance of the tool point from any joint axis, metres: the length of the
+/// chain from the first axis to the tool point, bounded by the sum of all link lengths (DH `a` and
+/// `d`, or the OPW lengths for a robot given by OPW parameters) plus the tool frame's offset.
 pub(crate) fn reach_bound(robot: &Robot) -> f64 {
-    robot.dh().iter().map(|r| r.a.abs() + r.d.abs()).sum()
+    let links = match robot.dh() {
+        Some(dh) => dh.iter().map(|r| r.a.abs() + r.d.abs()).sum(),
+        None => {
+            let p = robot.opw();
+            [p.a1, p.a2, p.b, p.c1, p.c2, p.c3, p.c4]
+                .iter()
+                .map(|v| v.abs())
+                .sum::<f64>()
+        }
+    };
+    links + robot.tool_frame().map_or(0.0, |t| t.position.norm())
 }
 
 /// The conservative profile: one quintic smoothstep in `s`, its duration the least that holds every
