@@ -20,18 +20,18 @@
 //!
 //! Figures (criterion medians; toppra: median of 30 calls, run right after in the same shell):
 //!
-//! | entry | quiet (load 0.6) | load 2 | load 9 (CPU time per call) |
-//! |---|---|---|---|
-//! | `va_1000` (velocity + acceleration) | | 0.63 ms | 0.55 ms |
-//! | `va_tool_1000` (+ 0.1 m/s tool cap; target 1 ms) | 0.93 ms | 1.27 ms | 0.88 ms |
-//! | `jerk_1000` (+ jerk limits; target 10 ms) | 9.54 ms | 10.5 ms | 10.15 ms |
-//! | `path_1000` (joint path) | 2.94 ms | 3.05 ms | |
-//! | toppra 0.6.10 `compute_parameterization` (velocity + acceleration) | 17.3 ms | 16.6 ms | 17.8 ms |
+//! | entry | quiet (load 0.6) | load 2 | load 4 (tool speed from `jacobian`) | load 9 (CPU time per call) |
+//! |---|---|---|---|---|
+//! | `va_1000` (velocity + acceleration) | | 0.63 ms | 0.79 ms | 0.55 ms |
+//! | `va_tool_1000` (+ 0.1 m/s tool cap; target 1 ms) | 0.93 ms | 1.27 ms | 1.20 ms | 0.88 ms |
+//! | `jerk_1000` (+ jerk limits; target 10 ms) | 9.54 ms | 10.5 ms | 10.4 ms | 10.15 ms |
+//! | `path_1000` (joint path) | 2.94 ms | 3.05 ms | 2.33 ms | |
+//! | toppra 0.6.10 `compute_parameterization` (velocity + acceleration) | 17.3 ms | 16.6 ms | 17.9 ms | 17.8 ms |
 //!
 //! Durations: ikpath 1.3934 s (velocity + acceleration), 4.4238 s (+ tool cap), 4.5292 s (+ jerk);
 //! toppra 1.3941 s (velocity + acceleration; its limits hold at grid points only, ikpath's between
 //! them too). Ratio on the same problem (velocity + acceleration), toppra / ikpath: 26x (load 2),
-//! 32x (load 9, CPU time); toppra's velocity + acceleration against ikpath with the tool cap as
+//! 23x (load 4), 32x (load 9, CPU time); toppra's velocity + acceleration against ikpath with the tool cap as
 //! well: 19x (quiet).
 
 use std::hint::black_box;
