@@ -154,3 +154,24 @@ def test_robot_properties_are_table_1():
     np.testing.assert_array_equal(from_file.limits, r.limits)
     assert repr(r) == "ikpath.Robot('akb-irv1')"
     assert set(ikpath.PRESETS) >= {"akb-irv1", "akb-irv1-survey"}
+
+
+@pytest.mark.parametrize("name", ["kuka-kr6-r700-sixx", "staubli-tx40"])
+def test_preset_given_by_parameters_equals_cli(cli, rng, name):
+    robot = ikpath.Robot(name)
+    assert robot.name == name and robot.dh is None, "an OPW-parameter arm has no DH table"
+    assert name in ikpath.PRESETS and robot.limits.shape == (6, 2)
+    q = rng.uniform(robot.limits[:, 0], robot.limits[:, 1], size=(6, 6)) * 0.8
+    poses = ikpath.fk(robot, q)
+    rows = np.array([row_of_matrix(m) for m in poses])
+    sols = ikpath.ik(robot, rows)
+    for i in range(len(q)):
+        fk_out = cli.json("fk", "--robot", name, "--joints", *map(num, q[i]))
+        np.testing.assert_array_equal(poses[i], np.array(fk_out["matrix"]))
+        ik_out = cli.json("ik", "--robot", name, "--pose", *map(num, rows[i]), "--limits", "none")
+        want = np.array([s["q"] if s["q"] is not None else [np.nan] * 6 for s in ik_out["solutions"]])
+        np.testing.assert_array_equal(sols[i], want, err_msg=f"pose {i}: {rows[i]}")
+        found = ~np.isnan(sols[i, :, 0])
+        assert found.any()
+        np.testing.assert_allclose(ikpath.fk(robot, sols[i, found]), np.repeat(poses[i][None], found.sum(), 0),
+                                   atol=1e-9, rtol=0)
