@@ -22,6 +22,7 @@ pub mod survey;
 pub mod timing;
 pub mod tol;
 pub mod tool_axis;
+pub mod trajectory;
 
 pub use candidates::{Availability, Candidate, CandidateSet, Run};
 pub use error::{Error, Result};

@@ -58,23 +58,6 @@ pub const SAME_JOINTS: f64 = 1e-7;
 /// Smallest nominal time step between path points, seconds (see [`crate::timing::Timing::time_step`]).
 pub const MIN_TIME_STEP: f64 = 1e-3;
 
-/// Relative slack on verified velocity and acceleration limits of a smoothed trajectory: a rate
-/// `r` passes when `|r| <= limit * (1 + SMOOTH_RATE_SLACK)`. Clarabel meets constraints to its
-/// feasibility tolerance (1e-8, in scaled units where the limits are O(1)); this leaves room for it.
-pub const SMOOTH_RATE_SLACK: f64 = 1e-6;
-
-/// Relative margin on the tool-deviation bound under true FK. The smoother bounds the deviation
-/// linearised through the Jacobian at the plan, `||J (q - q_plan)|| <= eps`; the true deviation
-/// differs by the second-order term `O(|q - q_plan|^2)` (metres per rad^2 about the arm's reach),
-/// which the per-joint trust region `max_joint_deviation` keeps small: with the default bounds
-/// (1 mm, 5 mrad) the joint deviation is ~1e-3 rad and the second-order term ~1e-6, 0.1 % of the
-/// bound. A verified deviation passes when `<= eps * (1 + SMOOTH_LINEARISATION_MARGIN) +`
-/// [`FK_POSITION`]; the tests measure the actual excess.
-pub const SMOOTH_LINEARISATION_MARGIN: f64 = 0.1;
-
-/// Slack on verified position limits of a smoothed trajectory, radians. Clarabel meets a limit to
-/// its feasibility tolerance in scaled units (see `smooth::problem`), about 1e-8 rad here.
-pub const SMOOTH_POSITION_SLACK: f64 = 1e-7;
 /// Safety margin (metres) of the survey's reach culling ([`crate::survey::position_cull`],
 /// [`crate::survey::full_cull`]): a grid point is culled only when it is out of reach by more than
 /// this, far more than the reach slack [`ELBOW_REACH`] allows IK (about `1e-11` m here), so culling
@@ -104,3 +87,132 @@ pub const URDF_ANGLE: f64 = 1e-6;
 /// How far (metres) URDF joint axes may miss a point where the OPW class needs them to meet (the
 /// wrist axes at the wrist centre), or a length must vanish, for the file to be read as an OPW arm.
 pub const URDF_LENGTH: f64 = 1e-6;
+
+// ---- Joint paths of tracking segments (`trajectory::path`) ----
+
+/// Two consecutive waypoint joint vectors closer than this in every joint (radians) are one knot of
+/// the joint path: a repeated waypoint is a zero-length stretch, not a knot interval of length ~0
+/// (whose spline curvature would be the inverse of IK's rounding noise).
+pub const PATH_SAME_POINT: f64 = 1e-9;
+
+/// How far FK of a waypoint's joint vector may be from the waypoint's pose (metres, and radians of
+/// rotation) for the joint path to accept the pair: far above IK's own residual ([`FK_POSITION`]),
+/// far below the default tool-deviation bound (1 mm, 5 mrad).
+pub const PATH_WAYPOINT_POSITION: f64 = 1e-6;
+
+/// As [`PATH_WAYPOINT_POSITION`], radians.
+pub const PATH_WAYPOINT_ROTATION: f64 = 1e-6;
+
+/// A joint vector lies on a branch when that branch's IK solution of its FK pose equals it modulo
+/// `2 pi` to within this, radians (at a singularity several branches match).
+pub const PATH_BRANCH_MATCH: f64 = 1e-6;
+
+/// Interior samples per knot interval at which the joint path's tool deviation is checked by FK.
+pub const DEVIATION_SAMPLES: usize = 8;
+
+/// Relative margin on the tool-deviation bound for the sampled check: a knot interval passes when
+/// every sampled deviation is at most `(1 - DEVIATION_SAMPLING_MARGIN)` times the bound, which
+/// covers the deviation between samples (it varies smoothly, like the square of the distance between
+/// samples times the path's curvature in joint space, a few per cent of the bound at most at
+/// [`DEVIATION_SAMPLES`] = 8).
+pub const DEVIATION_SAMPLING_MARGIN: f64 = 0.1;
+
+/// The most times an original waypoint interval is halved by inserted IK solutions (its pieces are
+/// then `2^-16` of it): past that the deviation is reported as not within the bound.
+pub const PATH_MAX_BISECTIONS: u32 = 16;
+
+/// The most IK solutions inserted into one joint path (a resource cap; about 10 MB of knots).
+pub const PATH_MAX_INSERTIONS: usize = 100_000;
+
+// ---- Time parameterisation of tracking segments (`trajectory::param`) ----
+
+/// Default relative safety margin of the time parameterisation ([`crate::trajectory::param::ParamSettings::margin`]):
+/// the grid problem is solved with every limit times `1 - PARAM_MARGIN`. It absorbs the variation of
+/// the constraints between grid points (second order in the grid step, about `1e-6` relative on a
+/// 1000-point grid) and rounding, so that the continuous-time check rarely has to tighten; it costs
+/// at most this fraction of the duration.
+pub const PARAM_MARGIN: f64 = 1e-4;
+
+/// The most grid intervals of one parameterisation (a resource cap: about 100 MB of grid data).
+pub const PARAM_MAX_GRID: usize = 1_000_000;
+
+// ---- Verification of trajectories (`trajectory::verify`) ----
+
+/// Relative slack on every verified rate of a trajectory (joint velocity, acceleration, jerk, tool
+/// speed): a value `r` passes when `|r| <= limit * (1 + TRAJECTORY_RATE_SLACK)`. The pieces hold
+/// their limits to far better than this: the time parameterisation keeps a margin of
+/// [`PARAM_MARGIN`] below them, Ruckig meets its limits to about `1e-8` relative, the blend's conic
+/// program to Clarabel's feasibility tolerance (`1e-8` in scaled units).
+pub const TRAJECTORY_RATE_SLACK: f64 = 1e-6;
+
+/// Slack on verified joint position limits of a trajectory, radians (rounding of values that sit
+/// on a limit; a spline overshooting a limit is a real violation and far larger).
+pub const TRAJECTORY_POSITION_SLACK: f64 = 1e-9;
+
+/// A sample is at rest when every joint's `|qd|` (rad/s) and, under jerk limits, `|qdd|` (rad/s^2)
+/// is at most this.
+pub const TRAJECTORY_REST: f64 = 1e-9;
+
+/// Relative rounding of a sampled value assumed by the finite-difference checks: a divided
+/// difference may exceed its limit by the rounding error it amplifies, with every value off by
+/// `FD_ROUNDING * max(1, |value|)` (a few ulps: the value as evaluated and as printed).
+pub const FD_ROUNDING: f64 = 4.0 * f64::EPSILON;
+
+/// The last grid sample before a trajectory's end is dropped when the end (which always gets a
+/// sample) is closer than this fraction of the sample period, so that no step is shorter than
+/// `SAMPLE_MIN_LAST_STEP / rate` (a near-zero step would make finite differences of the samples
+/// pure rounding noise).
+pub const SAMPLE_MIN_LAST_STEP: f64 = 1e-6;
+
+/// A joint whose `|dq/ds|` at a grid point is below this is treated as standing still there by the
+/// grid problem: its acceleration constraint becomes a cap on `sdot^2` from `q''` alone. The term
+/// dropped, `q' sddot`, is below `1e-12 |sddot|`; the continuous-time check still uses the full
+/// expression.
+pub const PARAM_STILL_JOINT: f64 = 1e-12;
+
+/// Cap on the path speed `sdot` (units of `s`, radians of joint-space chord, per second) where no
+/// limit bounds it: a stretch along which no joint moves. Far above any joint's real speed.
+pub const PARAM_MAX_SDOT: f64 = 1e6;
+
+/// The most vertices of a controllable set of the jerk stage (a convex polygon in `(sdot^2, sddot)`).
+/// Past it the vertex whose removal loses the least area goes: the set shrinks (stays controllable),
+/// the profile may lose a little speed.
+pub const JERK_MAX_VERTICES: usize = 16;
+
+/// Floor of the jerk stage's cap on `sdot^2` at interior grid points, so that the jerk bound's
+/// `1 / sqrt(cap)` stays finite where the velocity + acceleration optimum is (nearly) at rest.
+pub const PARAM_MIN_CAP: f64 = 1e-30;
+
+/// Halvings of the first and last grid intervals for the jerk stage (see
+/// [`crate::trajectory::param::ParamSettings`]): the end pieces of constant `sdddot` then span
+/// `2^-6` of a grid interval, so the rest of the jerk ramp is shaped by the grid problem.
+pub const JERK_END_REFINEMENT: usize = 6;
+
+/// Ratio of neighbouring grid points' distances from the ends in the jerk stage's graded grid (see
+/// [`JERK_END_REFINEMENT`]): `sdot` then varies by about 6 % over an interval near the ends (the
+/// jerk a constant `d sddot / ds` produces varies with it), at about 60 extra points per end.
+pub const JERK_END_GRADING: f64 = 1.1;
+
+/// Relative margin on joint velocity and tool speed in the jerk stage (in place of
+/// [`PARAM_MARGIN`] when larger). There `sdot^2` is quadratic between grid points and is held at
+/// the ends and the midpoint of each interval; where it hugs a curved speed cap it bulges between
+/// them by up to about `2e-4` relative on the 1000-point segments of the tests, which this covers,
+/// so that the continuous-time check rarely has to tighten. It costs at most this fraction of the
+/// duration.
+pub const JERK_SPEED_MARGIN: f64 = 1e-3;
+
+/// Relative accuracy asked of the quadratic interpolant of `|dp/ds|^2` (the tool point's speed per
+/// unit of path parameter) between grid points, by which the tool-speed cap is checked between grid
+/// points: the grid is split where the estimated miss is larger (far inside [`PARAM_MARGIN`]).
+pub const TOOL_INTERPOLATION: f64 = 1e-6;
+
+/// Rounds of that splitting (each at most doubles the intervals it splits).
+pub const TOOL_REFINE_ROUNDS: usize = 8;
+
+/// Largest factor `1 + JERK_SPEED_STEP` by which the velocity + acceleration profile's `sdot` may
+/// change over one grid interval before the grid is split there for the jerk stage (which holds
+/// `d sddot / ds` constant per interval, while the jerk scales with `sdot` inside it).
+pub const JERK_SPEED_STEP: f64 = 0.1;
+
+/// Rounds of that splitting.
+pub const JERK_REFINE_ROUNDS: usize = 3;

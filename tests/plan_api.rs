@@ -223,10 +223,7 @@ fn bad_options_name_the_field() {
     let e = plan_path(&robot, &path, &o).unwrap_err().to_string();
     assert!(e.contains("weights[3]"), "{e}");
     let o = PlanOptions {
-        timing: ikpath::timing::Timing {
-            duration: None,
-            tool_speed: 0.0,
-        },
+        timing: ikpath::timing::Timing { tool_speed: 0.0 },
         ..PlanOptions::default()
     };
     let e = plan_path(&robot, &path, &o).unwrap_err().to_string();

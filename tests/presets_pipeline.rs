@@ -5,21 +5,23 @@
 //! on the branch of the motion, whatever the robot's dimensions), away from the wrist singularity:
 //! a smooth sweep of every joint, and the same sweep with a jump of joint 1 half way, which no
 //! joint motion within the rates can follow point to point and so is a reconfiguration the
-//! smoother must bridge. Properties checked on each preset: the exact plan covers every point,
+//! trajectory must bridge. Properties checked on each preset: the exact plan covers every point,
 //! each planned joint vector lies inside the limits and reproduces its pose under FK, and its
-//! certified cost is no worse than the generating motion's; the smoothed trajectories solve every
-//! transition and keep every sample inside the position limits, within the velocity limits and
-//! on the path, as verified on the final samples.
+//! certified cost is no worse than the generating motion's; the executed trajectory has the plan's
+//! reconfigurations and verifies on every sample (position, velocity, acceleration and jerk
+//! limits, tool speed, tool on the path, rest at both ends), and every sample is inside the
+//! position limits.
 
 use ikpath::kinematics::{fk, Pose};
 use ikpath::robot::{wrap, JointLimit, PRESETS};
-use ikpath::smooth::{smooth_plan, SmoothSettings};
+use ikpath::timing::Timing;
+use ikpath::trajectory::{self, Settings};
 use ikpath::{plan_path, LimitSet, PlanOptions, Robot, ToolPath};
 
 /// Points per path: short, so the 28 presets plan and smooth in well under a second each.
 const POINTS: usize = 16;
 
-/// The duration of every path, seconds: a nominal step of 0.1 s, in which no preset's joint 1
+/// The nominal duration of every path at the planning tool speed, seconds: a step of 0.1 s, in which no preset's joint 1
 /// moves 1 rad within its velocity limit (so the jump below is a reconfiguration on every robot),
 /// while the sweep moves each joint about 0.2-0.5 rad in all.
 const DURATION: f64 = 1.5;
@@ -70,15 +72,15 @@ fn label_of(robot: &Robot, pose: &Pose, q: &[f64; 6]) -> Option<ikpath::Branch> 
 }
 
 /// Plans `path` (the FK images of `joints`) exactly under the robot's own limits and checks the
-/// plan's coverage, FK and optimality against the generating motion; then smooths it and checks
-/// the verified trajectory. Returns the number of transitions the smoother bridged, or what failed.
+/// plan's coverage, FK and optimality against the generating motion; then executes it and checks
+/// the verified trajectory. Returns the number of reconfigurations, or what failed.
 fn plan_and_smooth(robot: &Robot, path: &ToolPath, joints: &[[f64; 6]], jumps: usize) -> Result<usize, String> {
     let name = robot.name();
-    let mut smoothing = SmoothSettings::default();
-    smoothing.timing.duration = Some(DURATION);
     let options = PlanOptions {
         limits: LimitSet::Table1,
-        timing: smoothing.timing,
+        timing: Timing {
+            tool_speed: path.length() / DURATION,
+        },
         ..PlanOptions::default()
     };
     let plan = plan_path(robot, path, &options).map_err(|e| format!("{name}: plan: {e}"))?;
@@ -119,41 +121,34 @@ fn plan_and_smooth(robot: &Robot, path: &ToolPath, joints: &[[f64; 6]], jumps: u
             cert.cost.primary
         ));
     }
-    let r = smooth_plan(robot, LimitSet::Table1, path.poses(), &plan, &smoothing)
-        .map_err(|e| format!("{name}: smooth: {e}"))?;
-    let s = &r.summary;
-    if !s.all_solved {
-        return Err(format!("{name}: a transition was not solved: {:?}", s.switches));
-    }
-    // The transitions and every sample: positions within the limits, velocities within the rates,
-    // the tool on the path. Accelerations are not asserted: the tracked stretches keep the path's
-    // nominal timing, which is not parameterised against the acceleration limits (a sweep at a
-    // uniform time step can exceed them where the joint speeds change from step to step).
-    let v = &s.verified;
-    if !(v.position_ok && v.velocity_ok && v.tool_deviation_ok) {
+    let ps = options
+        .settings(robot, path)
+        .map_err(|e| format!("{name}: settings: {e}"))?;
+    let traj = trajectory::from_plan(robot, LimitSet::Table1, path, &plan, &ps, &Settings::default())
+        .map_err(|e| format!("{name}: trajectory: {e}"))?;
+    let s = traj.summary();
+    if Some(s.reconfigurations.len()) != plan.metrics.reconfigurations {
         return Err(format!(
-            "{name}: the smoothed trajectory breaks a limit (position {}, velocity {}, tool {}; transitions at {:?}): {v:?}",
-            v.position_ok,
-            v.velocity_ok,
-            v.tool_deviation_ok,
-            s.switches.iter().map(|w| w.at).collect::<Vec<_>>()
+            "{name}: {} reconfigurations executed, the plan counts {:?}",
+            s.reconfigurations.len(),
+            plan.metrics.reconfigurations
         ));
     }
-    if s.duration < s.nominal_duration {
-        return Err(format!("{name}: {} s < nominal {} s", s.duration, s.nominal_duration));
+    if !s.verified.ok {
+        return Err(format!(
+            "{name}: the trajectory fails a check (reconfigurations at {:?}): {:?}",
+            s.reconfigurations.iter().map(|r| r.at).collect::<Vec<_>>(),
+            s.verified.failures
+        ));
     }
-    if let Some(sample) = r
-        .trajectory
-        .samples
-        .iter()
-        .find(|x| !robot.within_limits(&x.q, LimitSet::Table1))
-    {
+    let samples = traj.samples().map_err(|e| format!("{name}: samples: {e}"))?;
+    if let Some(sample) = samples.iter().find(|x| !robot.within_limits(&x.q, LimitSet::Table1)) {
         return Err(format!(
             "{name}: sample at {} s outside the limits: {:?}",
             sample.time, sample.q
         ));
     }
-    Ok(s.switches.len())
+    Ok(s.reconfigurations.len())
 }
 
 fn run_all(jump: f64, check: impl Fn(&str, usize) -> Option<String>) {

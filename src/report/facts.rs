@@ -2,10 +2,10 @@
 //! row (uncovered points, switches, reconfigurations, seconds, joint travel, peak jerk), its
 //! reconfigurations with the joint vectors on both sides, and the comparisons between rows.
 //!
-//! The time column is [`Facts::seconds`]: today the reconfiguration time the smoother adds to the
-//! nominal path timing ([`TimeKind::Added`]). A trajectory module that executes whole plans gives
-//! each plan its executed duration instead; [`time_of`] is the one place that chooses the figure,
-//! and every table takes its column header from [`TimeKind::header`]. Everything the report reads
+//! The time column is [`Facts::seconds`]: the plan's executed duration ([`TimeKind::Executed`],
+//! its trajectories from [`crate::trajectory`] summed over its covered stretches); [`time_of`] is
+//! the one place that chooses the figure, and every table takes its column header from
+//! [`TimeKind::header`]. Everything the report reads
 //! from a plan's trajectories goes through this module ([`time_of`], [`trajectory_status`],
 //! [`trajectory_files`], [`trajectory_of`] and the peak jerk of [`Facts`]).
 
@@ -18,36 +18,36 @@ use crate::kinematics::Branch;
 use crate::plan::registry::StrategyKind;
 use crate::plan::{Plan, PlanSettings};
 use crate::robot::Joints;
-use crate::smooth::SampleRole;
 
 /// Which duration the time column holds.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) enum TimeKind {
-    /// Seconds the reconfigurations add to the nominal path timing (smoothing windows).
-    Added,
+    /// The executed duration of the plan's trajectory.
+    Executed,
 }
 
 impl TimeKind {
     /// The column header.
     pub(crate) fn header(self) -> &'static str {
         match self {
-            TimeKind::Added => "added time (s)",
+            TimeKind::Executed => "executed (s)",
         }
     }
 
     /// What the figure is, for the report's explanations.
     pub(crate) fn meaning(self) -> &'static str {
         match self {
-            TimeKind::Added => {
-                "the time the reconfigurations add to the nominal path timing (the smoother's windows around \
-                 each reconfiguration; tracking at the nominal tool speed costs the same for every plan)"
+            TimeKind::Executed => {
+                "the executed duration of the plan's trajectory (every tracking segment timed as fast as the joint \
+                 velocity, acceleration and jerk limits and the tool-speed cap allow, from rest to rest; every \
+                 reconfiguration a rest-to-rest jerk-limited joint motion, or a verified faster blend)"
             }
         }
     }
 }
 
 /// The duration the report's time columns show (see the module docs).
-pub(crate) const TIME: TimeKind = TimeKind::Added;
+pub(crate) const TIME: TimeKind = TimeKind::Executed;
 
 /// A plan's duration figure and what it means.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -58,36 +58,50 @@ pub(crate) struct Seconds {
     pub kind: TimeKind,
 }
 
-/// The duration figure of a strategy's result, where its smoothing ran on every covered stretch.
+/// The duration figure of a strategy's result, where its trajectory ran on every covered stretch.
 pub(crate) fn time_of(sr: &StrategyResult) -> Option<Seconds> {
     let pieces = sr.smoothing.as_ref()?.as_ref().ok()?;
     if pieces.is_empty() {
         return None;
     }
-    let value = pieces
-        .iter()
-        .flat_map(|o| &o.summary.switches)
-        .map(|s| s.added_duration)
-        .sum();
+    let value = pieces.iter().map(|o| o.trajectory.duration()).sum();
     Some(Seconds { value, kind: TIME })
 }
 
-/// The peak |jerk| (rad/s^3, where any sample was verified) and the status text of a strategy's
-/// smoothed stretches, for its row in the scenario table.
+/// The peak |jerk| (rad/s^3) and the status text of a strategy's executed stretches, for its row
+/// in the scenario table.
 pub(crate) fn trajectory_status(pieces: &[SmoothOutcome]) -> (Option<f64>, String) {
-    let switches: Vec<_> = pieces.iter().flat_map(|o| &o.summary.switches).collect();
-    let solved = switches.iter().filter(|x| x.status.is_solved()).count();
+    let reconfs: Vec<_> = pieces
+        .iter()
+        .flat_map(|o| &o.trajectory.summary().reconfigurations)
+        .collect();
+    let blends = reconfs
+        .iter()
+        .filter(|x| x.method == crate::trajectory::Method::Blend)
+        .count();
     let peak = pieces
         .iter()
-        .flat_map(|o| o.summary.verified.max_abs_jerk)
+        .flat_map(|o| o.trajectory.summary().verified.max_abs_jerk)
         .reduce(f64::max);
-    let ok = pieces.iter().all(|o| o.summary.verified.limits_ok);
+    let ok = pieces.iter().all(|o| o.trajectory.summary().verified.ok);
     let status = format!(
-        "{solved}/{} solved, limits {}",
-        switches.len(),
-        if ok { "ok" } else { "VIOLATED" }
+        "{}; {} stop, {blends} blend",
+        if ok { "verified" } else { "VIOLATES A LIMIT" },
+        reconfs.len() - blends
     );
     (peak, status)
+}
+
+/// Report trajectories are written at this rate, Hz (at most [`REPORT_SAMPLES`] samples each).
+const REPORT_RATE: f64 = 50.0;
+
+/// The most samples of one report trajectory file.
+const REPORT_SAMPLES: f64 = 5000.0;
+
+/// A report trajectory's samples: [`REPORT_RATE`], fewer for a long trajectory.
+fn report_samples(t: &crate::trajectory::Trajectory) -> Result<Vec<crate::trajectory::Sample>> {
+    let rate = REPORT_RATE.min(REPORT_SAMPLES / t.duration().max(1e-9));
+    crate::trajectory::sample::uniform(t, rate)
 }
 
 /// The files of one smoothed stretch: its samples as CSV and its summary as JSON.
@@ -96,8 +110,11 @@ pub(crate) fn trajectory_status(pieces: &[SmoothOutcome]) -> (Option<f64>, Strin
 /// Serialisation failures (none expected for finite data).
 pub(crate) fn trajectory_files(o: &SmoothOutcome) -> Result<(String, String)> {
     let mut csv = Vec::new();
-    crate::smooth::write_csv(&o.trajectory, &mut csv)?;
-    Ok((String::from_utf8_lossy(&csv).into_owned(), json(&o.summary)?))
+    crate::trajectory::sample::write_csv(&report_samples(&o.trajectory)?, &mut csv)?;
+    Ok((
+        String::from_utf8_lossy(&csv).into_owned(),
+        json(o.trajectory.summary())?,
+    ))
 }
 
 /// The largest |jerk| over joints and samples of the smoothed trajectory, rad/s^3, with the joint
@@ -116,7 +133,7 @@ fn peak_jerk(sr: &StrategyResult) -> Option<PeakJerk> {
     let pieces = sr.smoothing.as_ref()?.as_ref().ok()?;
     let mut best: Option<PeakJerk> = None;
     for o in pieces {
-        for (j, &v) in o.summary.verified.max_abs_jerk.iter().enumerate() {
+        for (j, &v) in o.trajectory.summary().verified.max_abs_jerk.iter().enumerate() {
             if best.map_or(true, |b| v > b.value) {
                 best = Some(PeakJerk {
                     value: v,
@@ -126,16 +143,8 @@ fn peak_jerk(sr: &StrategyResult) -> Option<PeakJerk> {
             }
         }
     }
-    let mut best = best?;
-    'find: for o in pieces {
-        for s in &o.summary.switches {
-            if s.verified.max_abs_jerk[best.joint - 1] >= best.value {
-                best.at = Some(s.at + o.stretch.first - 1);
-                break 'find;
-            }
-        }
-    }
-    Some(best)
+    // the verification gives each joint's peak over the whole trajectory, not where it is: no `at`
+    best
 }
 
 /// One reconfiguration of a plan: a label switch or a jump between points `at - 1` and `at`.
@@ -303,21 +312,13 @@ pub(crate) fn trajectory_of(sr: &StrategyResult) -> Option<Smoothed> {
     let mut offset = 0.0;
     for o in pieces {
         let shift = o.stretch.first - 1;
+        let samples = report_samples(&o.trajectory).ok()?;
         out.segments
-            .push(o.trajectory.samples.iter().map(|x| (offset + x.time, x.q)).collect());
-        for s in &o.summary.switches {
-            let times: Vec<f64> = o
-                .trajectory
-                .samples
-                .iter()
-                .filter(|x| matches!(x.role, SampleRole::Reconfiguration { at } if at == s.at))
-                .map(|x| x.time)
-                .collect();
-            if let (Some(a), Some(b)) = (times.first(), times.last()) {
-                out.marks.push((offset + 0.5 * (a + b), s.at + shift));
-            }
+            .push(samples.iter().map(|x| (offset + x.time, x.q)).collect());
+        for r in &o.trajectory.summary().reconfigurations {
+            out.marks.push((offset + 0.5 * (r.start + r.end), r.at + shift));
         }
-        offset += o.trajectory.samples.last().map_or(0.0, |x| x.time);
+        offset += o.trajectory.duration();
     }
     Some(out)
 }

@@ -1,5 +1,6 @@
-//! Running scenarios: sample -> availability -> every strategy's plan -> smoothing, with the
-//! timings kept apart from the results (results are deterministic, timings are not).
+//! Running scenarios: sample -> availability -> every strategy's plan -> its executed trajectory
+//! ([`crate::trajectory`]), with the timings kept apart from the results (results are
+//! deterministic, timings are not).
 
 use std::time::Instant;
 
@@ -14,25 +15,24 @@ use crate::path::random::{random_path, RandomPathSettings};
 use crate::path::{experiments, io, ToolPath};
 use crate::plan::registry::{StrategyKind, StrategyOptions};
 use crate::plan::{plan, Cost, Criterion, Metrics, Plan, PlanSettings, Problem};
-use crate::smooth::{smooth_plan, SmoothSettings, SmoothSummary, Trajectory};
+use crate::trajectory::{self, Trajectory};
 
 /// How scenarios are run. Plain data with `Default`.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct RunSettings {
     /// `reproduce --quick`: random suites shrink to their `quick_count`.
     pub quick: bool,
-    /// Base smoothing settings; each scenario's timing replaces `timing`.
-    pub smoothing: SmoothSettings,
+    /// Base trajectory settings; each scenario's tool speed replaces `speed`.
+    pub trajectory: trajectory::Settings,
 }
 
-/// The smoothing of one covered stretch of a plan (the whole path when the plan is feasible).
+/// The executed trajectory of one covered stretch of a plan (the whole path when the plan is
+/// feasible).
 #[derive(Debug, Clone)]
 pub struct SmoothOutcome {
     /// The stretch of path points, 1-based inclusive.
     pub stretch: Run,
-    /// The deterministic summary (per switch: added duration, status, verified maxima).
-    pub summary: SmoothSummary,
-    /// The trajectory.
+    /// The trajectory, with its deterministic summary (duration, verification, reconfigurations).
     pub trajectory: Trajectory,
 }
 
@@ -43,8 +43,8 @@ pub struct StrategyResult {
     pub strategy: StrategyKind,
     /// Its plan, or why it could not plan (for example `nearest` without joint values).
     pub plan: std::result::Result<Plan, String>,
-    /// The smoothing, where it ran (a plan with joint values, smoothing enabled): one outcome per
-    /// covered stretch of at least 2 points, each timed and smoothed on its own (an infeasible plan
+    /// The executed trajectory, where it ran (a plan with joint values, smoothing enabled): one
+    /// outcome per covered stretch of at least 2 points, each timed on its own (an infeasible plan
     /// cannot be followed across its uncovered points), or why it could not run.
     pub smoothing: Option<std::result::Result<Vec<SmoothOutcome>, String>>,
     /// For the exact planner: the optimal cost its dynamic programme certifies (primary count,
@@ -55,7 +55,7 @@ pub struct StrategyResult {
     pub fk_residual: Option<(f64, f64)>,
     /// Wall time of planning, seconds (timings only).
     pub plan_time_s: f64,
-    /// Wall time of smoothing, seconds (timings only).
+    /// Wall time of building the trajectories, seconds (timings only).
     pub smooth_time_s: f64,
 }
 
@@ -85,6 +85,33 @@ pub struct SuiteEntry {
     pub uncoverable: usize,
     /// Per strategy (scenario order), its metrics or why it could not plan.
     pub metrics: Vec<(StrategyKind, std::result::Result<Metrics, String>)>,
+    /// Per strategy (scenario order), its plan's executed trajectory: `None` where smoothing is off
+    /// for the scenario, the source has no joint values (random availability tables), the plan
+    /// failed, or its trajectory could not be built.
+    pub executed: Vec<Option<Executed>>,
+}
+
+/// What executing a plan took: its trajectories' durations summed over the plan's covered
+/// stretches (each of at least 2 points, timed on its own).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Executed {
+    /// Seconds.
+    pub duration: f64,
+    /// Whether every trajectory verified on every sample.
+    pub verified: bool,
+}
+
+impl Executed {
+    /// A plan's executed stretches summed; `None` for no stretch.
+    fn of(outcomes: &[SmoothOutcome]) -> Option<Executed> {
+        if outcomes.is_empty() {
+            return None;
+        }
+        Some(Executed {
+            duration: outcomes.iter().map(|o| o.trajectory.duration()).sum(),
+            verified: outcomes.iter().all(|o| o.trajectory.summary().verified.ok),
+        })
+    }
 }
 
 /// A suite scenario's result.
@@ -132,8 +159,8 @@ pub fn primary_count(m: &Metrics, criterion: Criterion) -> usize {
 /// that cannot plan, or a smoothing that cannot run, is recorded in the result, not an error.
 ///
 /// # Complexity
-/// Availability `O(n)` IK calls; each strategy its own cost; smoothing one conic program per
-/// reconfiguration and duration-search step.
+/// Availability `O(n)` IK calls; each strategy its own cost; per plan its trajectory
+/// ([`crate::trajectory::build`]).
 ///
 /// # Example
 /// ```
@@ -171,7 +198,7 @@ pub fn run_scenario(scenario: &Scenario, settings: &RunSettings) -> Result<Scena
             points,
         } => {
             let n = if settings.quick { *quick_count } else { *count };
-            Outcome::Suite(run_suite(scenario, *seed, n, *points, false)?)
+            Outcome::Suite(run_suite(scenario, settings, *seed, n, *points, false)?)
         }
         PathSource::RandomAvailability {
             seed,
@@ -180,7 +207,7 @@ pub fn run_scenario(scenario: &Scenario, settings: &RunSettings) -> Result<Scena
             points,
         } => {
             let n = if settings.quick { *quick_count } else { *count };
-            Outcome::Suite(run_suite(scenario, *seed, n, *points, true)?)
+            Outcome::Suite(run_suite(scenario, settings, *seed, n, *points, true)?)
         }
     };
     Ok(ScenarioResult {
@@ -213,8 +240,8 @@ fn run_path(
     };
     let availability_time_s = t0.elapsed().as_secs_f64();
     let plan_settings = PlanSettings::for_robot(&scenario.robot, scenario.limits, scenario.criterion, time_step)?;
-    let mut smoothing = settings.smoothing.clone();
-    smoothing.timing = scenario.timing;
+    let mut smoothing = settings.trajectory.clone();
+    smoothing.speed = scenario.timing.tool_speed;
     let options = StrategyOptions::default();
     let strategies = scenario
         .strategies
@@ -261,14 +288,14 @@ fn run_path(
     })
 }
 
-/// Smooths every covered stretch (at least 2 points) of a plan on its own.
+/// Builds the trajectory of every covered stretch (at least 2 points) of a plan on its own.
 fn smooth_stretches(
     scenario: &Scenario,
     path: &ToolPath,
     plan: &Plan,
     availability: &Availability,
     settings: &PlanSettings,
-    smoothing: &SmoothSettings,
+    smoothing: &trajectory::Settings,
 ) -> std::result::Result<Vec<SmoothOutcome>, String> {
     let covered: Vec<bool> = plan.points().iter().map(Option::is_some).collect();
     let mut out = Vec::new();
@@ -279,19 +306,17 @@ fn smooth_stretches(
         let choice = plan.choice()[range.clone()].to_vec();
         let sub_plan =
             Plan::from_choice(plan.strategy.clone(), &sub_av, settings, choice).map_err(|e| e.to_string())?;
-        let r = smooth_plan(
+        let sub_path = ToolPath::new(path.name(), path.poses()[range].to_vec()).map_err(|e| e.to_string())?;
+        let trajectory = trajectory::from_plan(
             &scenario.robot,
             scenario.limits,
-            &path.poses()[range],
+            &sub_path,
             &sub_plan,
+            settings,
             smoothing,
         )
         .map_err(|e| e.to_string())?;
-        out.push(SmoothOutcome {
-            stretch,
-            summary: r.summary,
-            trajectory: r.trajectory,
-        });
+        out.push(SmoothOutcome { stretch, trajectory });
     }
     Ok(out)
 }
@@ -311,17 +336,26 @@ fn residual(scenario: &Scenario, path: &ToolPath, plan: &Plan) -> (f64, f64) {
     worst
 }
 
-fn run_suite(scenario: &Scenario, seed: u64, count: usize, points: usize, tables: bool) -> Result<SuiteResult> {
+fn run_suite(
+    scenario: &Scenario,
+    run: &RunSettings,
+    seed: u64,
+    count: usize,
+    points: usize,
+    tables: bool,
+) -> Result<SuiteResult> {
     let start = Instant::now();
     let options = StrategyOptions::default();
+    let mut smoothing = run.trajectory.clone();
+    smoothing.speed = scenario.timing.tool_speed;
     let entries: Vec<Result<SuiteEntry>> = (0..count as u64)
         .into_par_iter()
         .map(|k| {
             let s = seed.wrapping_add(k); // documented as seed + k; wraps at 2^64
-            let (availability, settings) = if tables {
+            let (availability, settings, path) = if tables {
                 let a = Availability::random_coverable(s, points, scenario.candidates, 3)?;
                 let st = PlanSettings::for_robot(&scenario.robot, scenario.limits, scenario.criterion, None)?;
-                (a, st)
+                (a, st, None)
             } else {
                 let path = random_path(
                     &scenario.robot,
@@ -340,22 +374,29 @@ fn run_suite(scenario: &Scenario, seed: u64, count: usize, points: usize, tables
                 )?;
                 let dt = scenario.time_step(&path)?;
                 let st = PlanSettings::for_robot(&scenario.robot, scenario.limits, scenario.criterion, Some(dt))?;
-                (a, st)
+                (a, st, Some(path))
             };
-            let metrics = scenario
+            let (metrics, executed) = scenario
                 .strategies
                 .iter()
                 .map(|&kind| {
-                    let m = plan(&*kind.build(&options), &Problem::new(&availability, &settings))
-                        .map(|p| p.metrics)
-                        .map_err(|e| e.to_string());
-                    (kind, m)
+                    let planned = plan(&*kind.build(&options), &Problem::new(&availability, &settings));
+                    let executed = match (&planned, &path) {
+                        (Ok(p), Some(path)) if scenario.smoothing.enabled && availability.has_joints() => {
+                            smooth_stretches(scenario, path, p, &availability, &settings, &smoothing)
+                                .ok()
+                                .and_then(|o| Executed::of(&o))
+                        }
+                        _ => None,
+                    };
+                    ((kind, planned.map(|p| p.metrics).map_err(|e| e.to_string())), executed)
                 })
-                .collect();
+                .unzip();
             Ok(SuiteEntry {
                 seed: s,
                 uncoverable: availability.uncovered().iter().map(|r| r.len()).sum(),
                 metrics,
+                executed,
             })
         })
         .collect();

@@ -1,8 +1,8 @@
 //! The benchmark suites in the report: their table in the summary (section 1) and their details
 //! (section 7). Per suite, the exact planner against each baseline (paths won, tied and lost, the
 //! counts it saves) and every strategy's totals over the suite's paths (uncovered points, label
-//! switches, reconfigurations, joint travel). Suites are planned, not executed: they carry no
-//! trajectory, so no seconds and no jerk.
+//! switches, reconfigurations, joint travel). A suite whose scenario enables smoothing also executes
+//! every plan: its per-path data carry each plan's executed seconds.
 
 use std::fmt::Write as _;
 
@@ -293,7 +293,8 @@ pub(super) fn section(w: &mut Writer, md: &mut String, suites: &[&ScenarioResult
     Ok(())
 }
 
-/// The per-path data file of a suite: per strategy its primary count, uncovered points and travel.
+/// The per-path data file of a suite: per strategy its primary count, uncovered points, travel and
+/// executed seconds (empty where the scenario does not execute its plans).
 fn paths_table(w: &mut Writer, s: &super::run::SuiteResult, sc: &super::scenario::Scenario) -> Result<()> {
     let mut header = vec!["seed".to_string(), "uncoverable points".to_string()];
     let kinds: Vec<StrategyKind> = s
@@ -304,12 +305,13 @@ fn paths_table(w: &mut Writer, s: &super::run::SuiteResult, sc: &super::scenario
         header.push(format!("{} switches", k.name()));
         header.push(format!("{} uncovered", k.name()));
         header.push(format!("{} travel", k.name()));
+        header.push(format!("{} executed (s)", k.name()));
     }
     let hdr: Vec<&str> = header.iter().map(|h| h.as_str()).collect();
     let mut t = Table::new(&hdr);
     for e in &s.entries {
         let mut row = vec![int(e.seed as i64), int(e.uncoverable)];
-        for (_, m) in &e.metrics {
+        for (k, (_, m)) in e.metrics.iter().enumerate() {
             match m {
                 Ok(m) => {
                     row.push(int(primary_count(m, sc.criterion)));
@@ -318,6 +320,8 @@ fn paths_table(w: &mut Writer, s: &super::run::SuiteResult, sc: &super::scenario
                 }
                 Err(_) => row.extend([Cell::Missing, Cell::Missing, Cell::Missing]),
             }
+            // seconds of the executed plan, where the scenario executes its plans
+            row.push(opt_num(e.executed.get(k).copied().flatten().map(|x| x.duration), 3));
         }
         t.push(row);
     }
@@ -354,6 +358,7 @@ mod tests {
         let e = |m: Vec<(StrategyKind, std::result::Result<Metrics, String>)>| SuiteEntry {
             seed: 1,
             uncoverable: 0,
+            executed: vec![None; m.len()],
             metrics: m,
         };
         let entries = vec![
