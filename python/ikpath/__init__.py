@@ -10,6 +10,7 @@ from ikpath._ikpath import (
     PRESETS,
     Plan,
     Robot,
+    Trajectory,
     __version__,
     compare,
     experiment,
@@ -17,6 +18,7 @@ from ikpath._ikpath import (
     ik,
     plan,
     read_path,
+    smooth,
 )
 
 __all__ = [
@@ -24,6 +26,7 @@ __all__ = [
     "PRESETS",
     "Plan",
     "Robot",
+    "Trajectory",
     "__version__",
     "compare",
     "experiment",
@@ -31,4 +34,5 @@ __all__ = [
     "ik",
     "plan",
     "read_path",
+    "smooth",
 ]

@@ -41,6 +41,7 @@ __all__ = [
     "PRESETS",
     "Plan",
     "Robot",
+    "Trajectory",
     "__version__",
     "compare",
     "experiment",
@@ -48,6 +49,7 @@ __all__ = [
     "ik",
     "plan",
     "read_path",
+    "smooth",
 ]
 
 __version__: str
@@ -202,7 +204,6 @@ def plan(
     home: Optional[Sequence[float]] = None,
     weights: Optional[Sequence[float]] = None,
     tool_speed: Optional[float] = None,
-    duration: Optional[float] = None,
     tool_axis_step_deg: Optional[float] = None,
     tool_axis_range_deg: Optional[Tuple[float, float]] = None,
 ) -> Plan:
@@ -216,7 +217,7 @@ def plan(
       limits allow in one nominal time step) or ``"label"`` (label switches only).
     - ``limits``, ``candidates``: the limit set and candidate set (module docs).
     - ``weights``: per-joint weights of joint travel (default all 1).
-    - ``tool_speed`` (m/s, default 0.1) or ``duration`` (s): the nominal timing that sets the
+    - ``tool_speed`` (m/s, default 0.1): the nominal timing that sets the
       continuity bound of the reconfiguration criterion.
     - ``tool_axis_step_deg`` (and optionally ``tool_axis_range_deg``, degrees): declare the
       rotation about the tool z axis free and sample it at this step (a path file's own
@@ -225,6 +226,84 @@ def plan(
     The same plan as ``ikpath plan --strategy S --criterion C --limits L --candidates K --json``
     on the same path. Raises ValueError for bad input; an uncoverable path gives an infeasible
     plan, not an error.
+    """
+
+@final
+class Trajectory:
+    """A time-optimal, jerk-limited trajectory along a plan, at rest at both ends (returned by
+    :func:`smooth`): tracking segments timed under the joint velocity, acceleration and jerk limits
+    and the tool-speed cap, joined by the reconfigurations (stop, move, resume, or a verified blend
+    through them). The arrays are the samples at the summary's rate, the ones the trajectory was
+    verified on (the rows of ``ikpath smooth --out``). Immutable; every property returns a new
+    object."""
+
+    @property
+    def time(self) -> npt.NDArray[np.float64]:
+        """Sample times, seconds, shape (M,): uniform at the rate, the last sample at the end."""
+    @property
+    def q(self) -> npt.NDArray[np.float64]:
+        """Joint positions at the sample times, shape (M, 6), radians."""
+    @property
+    def qd(self) -> npt.NDArray[np.float64]:
+        """Joint velocities at the sample times, shape (M, 6), rad/s."""
+    @property
+    def qdd(self) -> npt.NDArray[np.float64]:
+        """Joint accelerations at the sample times, shape (M, 6), rad/s^2."""
+    @property
+    def segment(self) -> list[str]:
+        """Per sample the piece it belongs to: ``"track1"``, ``"reconf1"``, ``"track2"``, ..."""
+    @property
+    def duration(self) -> float:
+        """Duration, seconds."""
+    @property
+    def verified(self) -> bool:
+        """Whether every sample verifies: joint limits (by the sampled values and by finite
+        differences), tool speed, tool deviation by FK, rest at both ends. The failed checks are
+        ``summary["verified"]["failures"]``."""
+    @property
+    def summary(self) -> dict[str, Any]:
+        """The document ``ikpath smooth --json`` prints (radians): ``duration``, ``speed``,
+        ``limits``, ``verified``, ``reconfigurations`` (per reconfiguration ``at``, ``from``, ``to``,
+        ``start``, ``end``, ``method``, ...), ``rate``, ``samples``, ``stop_duration``, ``segments``,
+        ``angle_unit``, ``path``, ``robot``, ``limit_set``, ``strategy``, ``points``,
+        ``label_switches``."""
+    def sample(
+        self, t: float
+    ) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]]:
+        """Position (rad), velocity (rad/s) and acceleration (rad/s^2) at ``t`` seconds (clamped to
+        ``[0, duration]``), three arrays of shape (6,)."""
+    def __len__(self) -> int:
+        """Number of samples."""
+
+def smooth(
+    robot: _RobotLike,
+    plan_or_poses: Union[Plan, _PosesLike],
+    speed: float = 0.1,
+    rate: float = 250.0,
+    *,
+    blend: bool = True,
+    strategy: Optional[_StrategyName] = None,
+    criterion: Optional[_CriterionName] = None,
+    limits: Optional[_LimitSetName] = None,
+    candidates: Optional[Literal[4, 8]] = None,
+    fixed: Optional[str] = None,
+    home: Optional[Sequence[float]] = None,
+) -> Trajectory:
+    """Turns a plan into a trajectory a controller can run: ``ikpath smooth``.
+
+    - ``plan_or_poses``: a :class:`Plan` (smoothed on its own path, limits and options; no
+      planning keyword may then be given), or poses / a path file, planned here with the planning
+      keywords and the defaults of ``ikpath smooth``: ``strategy="exact"``,
+      ``criterion="label"``, ``limits="table1"``, ``candidates=4``, ``fixed="1"``, ``home`` zeros
+      (meanings as in :func:`plan`).
+    - ``speed``: cap on the tool speed while tracking, m/s; ``rate``: sample rate, Hz.
+    - ``blend``: try a verified blend through each reconfiguration instead of stopping
+      (``False``: ``--no-blend``, stop at every reconfiguration).
+
+    The same trajectory as ``ikpath smooth`` with the same options on the same path: ``summary``
+    is its ``--json`` document, the arrays the rows of its ``--out`` CSV. A trajectory that fails
+    a check is returned (``verified`` False, the failures in the summary), as the command line
+    writes it and exits 3. Raises ValueError for bad input and for an infeasible plan.
     """
 
 def compare(
@@ -239,7 +318,6 @@ def compare(
     home: Optional[Sequence[float]] = None,
     weights: Optional[Sequence[float]] = None,
     tool_speed: Optional[float] = None,
-    duration: Optional[float] = None,
     tool_axis_step_deg: Optional[float] = None,
     tool_axis_range_deg: Optional[Tuple[float, float]] = None,
 ) -> list[dict[str, Any]]:

@@ -13,6 +13,7 @@ mod options;
 mod paths;
 mod plan;
 mod robot;
+mod smooth;
 
 use pyo3::prelude::*;
 
@@ -32,12 +33,14 @@ fn _ikpath(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add_class::<robot::PyRobot>()?;
     m.add_class::<plan::PyPlan>()?;
+    m.add_class::<smooth::PyTrajectory>()?;
     m.add_function(wrap_pyfunction!(kin::ik, m)?)?;
     m.add_function(wrap_pyfunction!(kin::fk, m)?)?;
     m.add_function(wrap_pyfunction!(paths::experiment, m)?)?;
     m.add_function(wrap_pyfunction!(paths::read_path, m)?)?;
     m.add_function(wrap_pyfunction!(plan::plan, m)?)?;
     m.add_function(wrap_pyfunction!(plan::compare, m)?)?;
+    m.add_function(wrap_pyfunction!(smooth::smooth, m)?)?;
     m.add_function(wrap_pyfunction!(_panic_for_tests, m)?)?;
     Ok(())
 }

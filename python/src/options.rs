@@ -111,7 +111,6 @@ pub struct PlanArgs<'a> {
     pub home: Option<[f64; 6]>,
     pub weights: Option<[f64; 6]>,
     pub tool_speed: Option<f64>,
-    pub duration: Option<f64>,
     pub tool_axis_step_deg: Option<f64>,
     pub tool_axis_range_deg: Option<[f64; 2]>,
 }
@@ -121,7 +120,6 @@ impl PlanArgs<'_> {
     pub fn options(&self, strategy_name: &str) -> PyResult<PlanOptions> {
         let defaults = PlanOptions::default();
         let timing = Timing {
-            duration: self.duration,
             tool_speed: self.tool_speed.unwrap_or(defaults.timing.tool_speed),
         };
         let tool_axis = match (self.tool_axis_step_deg, self.tool_axis_range_deg) {

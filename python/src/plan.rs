@@ -126,7 +126,7 @@ pub fn plan_detached(py: Python<'_>, robot: &Robot, path: &ToolPath, options: &P
 #[pyfunction]
 #[pyo3(signature = (
     robot, poses, strategy = "exact", criterion = "reconfiguration", limits = "survey", candidates = 8,
-    *, fixed = "1", home = None, weights = None, tool_speed = None, duration = None,
+    *, fixed = "1", home = None, weights = None, tool_speed = None,
     tool_axis_step_deg = None, tool_axis_range_deg = None
 ))]
 #[allow(clippy::too_many_arguments)] // the keywords of the Python signature
@@ -142,7 +142,6 @@ pub fn plan(
     home: Option<[f64; 6]>,
     weights: Option<[f64; 6]>,
     tool_speed: Option<f64>,
-    duration: Option<f64>,
     tool_axis_step_deg: Option<f64>,
     tool_axis_range_deg: Option<[f64; 2]>,
 ) -> PyResult<PyPlan> {
@@ -156,7 +155,6 @@ pub fn plan(
             home,
             weights,
             tool_speed,
-            duration,
             tool_axis_step_deg,
             tool_axis_range_deg,
         };
@@ -177,10 +175,10 @@ pub fn plan(
 #[pyo3(signature = (
     robot, poses, strategies = vec!["paper".to_string(), "exact".to_string(), "fixed".to_string(), "nearest".to_string()],
     criterion = "reconfiguration", limits = "survey", candidates = 8,
-    *, fixed = "1", home = None, weights = None, tool_speed = None, duration = None,
+    *, fixed = "1", home = None, weights = None, tool_speed = None,
     tool_axis_step_deg = None, tool_axis_range_deg = None
 ), text_signature = "(robot, poses, strategies=('paper', 'exact', 'fixed', 'nearest'), criterion='reconfiguration', \
-    limits='survey', candidates=8, *, fixed='1', home=None, weights=None, tool_speed=None, duration=None, \
+    limits='survey', candidates=8, *, fixed='1', home=None, weights=None, tool_speed=None, \
     tool_axis_step_deg=None, tool_axis_range_deg=None)")]
 #[allow(clippy::too_many_arguments)] // the keywords of the Python signature
 pub fn compare<'py>(
@@ -195,7 +193,6 @@ pub fn compare<'py>(
     home: Option<[f64; 6]>,
     weights: Option<[f64; 6]>,
     tool_speed: Option<f64>,
-    duration: Option<f64>,
     tool_axis_step_deg: Option<f64>,
     tool_axis_range_deg: Option<[f64; 2]>,
 ) -> PyResult<Bound<'py, PyList>> {
@@ -209,7 +206,6 @@ pub fn compare<'py>(
             home,
             weights,
             tool_speed,
-            duration,
             tool_axis_step_deg,
             tool_axis_range_deg,
         };

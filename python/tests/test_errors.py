@@ -121,7 +121,6 @@ def test_short_paths():
     ({"weights": [1, 1, -1, 1, 1, 1]}, "weights[2]"),
     ({"weights": [1, 1, 1, 1, np.nan, 1]}, "weights[4]"),
     ({"tool_speed": 0.0}, "timing.tool_speed"),
-    ({"duration": -1.0}, "timing.duration"),
     ({"tool_axis_step_deg": 0.0}, "tool_axis_free.step_deg"),
     ({"tool_axis_range_deg": (0.0, 10.0)}, "tool_axis_range_deg"),
 ])

@@ -171,7 +171,7 @@ def test_plan_options_reach_the_library(cli):
     assert_same_plan(near, out)
     assert near.options["strategy_options"]["home"] == home
     slow = ikpath.plan(ROBOT, poses, tool_speed=0.01)
-    fast = ikpath.plan(ROBOT, poses, duration=0.5)
+    fast = ikpath.plan(ROBOT, poses, tool_speed=1.0)
     assert slow.metrics["jumps"] <= fast.metrics["jumps"]
     heavy = ikpath.plan(ROBOT, poses, criterion="label", weights=[1, 1, 1, 0, 0, 0])
     assert heavy.options["weights"] == [1, 1, 1, 0, 0, 0]

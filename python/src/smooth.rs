@@ -1,0 +1,279 @@
+//! `ikpath.smooth` through the library's trajectory API ([`ikpath::trajectory::from_plan`]), and
+//! `ikpath.Trajectory`: the trajectory's samples as arrays, its summary as `ikpath smooth --json`
+//! prints it, and its continuous-time evaluation.
+
+use numpy::ndarray::{Array1, Array2};
+use numpy::{PyArray1, PyArray2};
+use pyo3::prelude::*;
+use serde::Serialize;
+
+use ikpath::robot::LimitSet;
+use ikpath::timing::DEFAULT_SPEED;
+use ikpath::trajectory::{self, BlendSettings, Sample, Settings, Summary, Trajectory};
+use ikpath::Error;
+
+use crate::boundary::{guard, value_error};
+use crate::options::{PlanArgs, RobotArg};
+use crate::paths::tool_path;
+use crate::plan::{plan_detached, PyPlan};
+
+/// The planning defaults of `ikpath smooth` (those of `ikpath plan`), used when poses are given.
+const STRATEGY: &str = "exact";
+const CRITERION: &str = "label";
+const LIMITS: &str = "table1";
+const CANDIDATES: i64 = 4;
+/// The output sample rate of `ikpath smooth`, Hz.
+const RATE: f64 = 250.0;
+
+/// The summary document of `ikpath smooth --json` (in radians): the trajectory's summary, then
+/// what was smoothed.
+#[derive(Serialize)]
+struct SmoothOut<'a> {
+    #[serde(flatten)]
+    summary: &'a Summary,
+    angle_unit: &'static str,
+    path: &'a str,
+    robot: &'a str,
+    limit_set: LimitSet,
+    strategy: &'a str,
+    points: usize,
+    label_switches: usize,
+}
+
+/// A time-optimal, jerk-limited trajectory along a plan, at rest at both ends: its samples at the
+/// summary's rate (the samples it was verified on) and its continuous-time evaluation.
+#[pyclass(frozen, module = "ikpath", name = "Trajectory")]
+pub struct PyTrajectory {
+    trajectory: Trajectory,
+    samples: Vec<Sample>,
+    summary: serde_json::Value,
+}
+
+impl PyTrajectory {
+    fn columns<'py>(&self, py: Python<'py>, f: impl Fn(&Sample) -> &[f64; 6]) -> Bound<'py, PyArray2<f64>> {
+        let a = Array2::from_shape_fn((self.samples.len(), 6), |(i, k)| f(&self.samples[i])[k]);
+        PyArray2::from_owned_array(py, a)
+    }
+}
+
+#[pymethods]
+impl PyTrajectory {
+    /// Sample times, seconds, shape (M,): uniform at the rate, the last at the end.
+    #[getter]
+    fn time<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_owned_array(py, Array1::from_iter(self.samples.iter().map(|s| s.time)))
+    }
+
+    /// Joint positions at the sample times, shape (M, 6), radians.
+    #[getter]
+    fn q<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        self.columns(py, |s| &s.q)
+    }
+
+    /// Joint velocities at the sample times, shape (M, 6), rad/s.
+    #[getter]
+    fn qd<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        self.columns(py, |s| &s.qd)
+    }
+
+    /// Joint accelerations at the sample times, shape (M, 6), rad/s^2.
+    #[getter]
+    fn qdd<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        self.columns(py, |s| &s.qdd)
+    }
+
+    /// Per sample, the piece it belongs to: "track1", "reconf1", "track2", ...
+    #[getter]
+    fn segment(&self) -> Vec<String> {
+        self.samples.iter().map(|s| s.segment.to_string()).collect()
+    }
+
+    /// Duration, seconds.
+    #[getter]
+    fn duration(&self) -> f64 {
+        self.trajectory.duration()
+    }
+
+    /// Whether every sample verifies (joint limits, tool speed and deviation, rest at both ends);
+    /// the failed checks are in `summary["verified"]["failures"]`.
+    #[getter]
+    fn verified(&self) -> bool {
+        self.trajectory.summary().verified.ok
+    }
+
+    /// The summary, the document `ikpath smooth --json` prints (radians): duration, speed, limits,
+    /// verified, reconfigurations, rate, samples, stop_duration, segments, angle_unit, path, robot,
+    /// limit_set, strategy, points, label_switches.
+    #[getter]
+    fn summary<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        crate::convert::json_to_python(py, &self.summary)
+    }
+
+    /// Position (rad), velocity (rad/s) and acceleration (rad/s^2) at `t` seconds (clamped to
+    /// `[0, duration]`), three arrays of shape (6,).
+    #[allow(clippy::type_complexity)] // the three arrays of the Python tuple
+    fn sample<'py>(
+        &self,
+        py: Python<'py>,
+        t: f64,
+    ) -> (
+        Bound<'py, PyArray1<f64>>,
+        Bound<'py, PyArray1<f64>>,
+        Bound<'py, PyArray1<f64>>,
+    ) {
+        let (q, qd, qdd) = self.trajectory.sample(t);
+        let a = |v: [f64; 6]| PyArray1::from_owned_array(py, Array1::from_iter(v));
+        (a(q), a(qd), a(qdd))
+    }
+
+    fn __len__(&self) -> usize {
+        self.samples.len()
+    }
+
+    fn __repr__(&self) -> String {
+        let s = self.trajectory.summary();
+        format!(
+            "ikpath.Trajectory(duration={}, samples={}, reconfigurations={}, verified={})",
+            s.duration,
+            s.samples,
+            s.reconfigurations.len(),
+            if s.verified.ok { "True" } else { "False" }
+        )
+    }
+}
+
+/// The 1-based runs `first-last, ...` of uncovered points, as the command line prints them.
+fn runs_text(runs: &[ikpath::candidates::Run]) -> String {
+    runs.iter()
+        .map(|r| format!("{}-{}", r.first, r.last))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// Turns a plan, or poses planned here, into a trajectory: `ikpath smooth` with every option as
+/// a keyword.
+#[pyfunction]
+#[pyo3(signature = (
+    robot, plan_or_poses, speed = DEFAULT_SPEED, rate = RATE, *, blend = true, strategy = None, criterion = None,
+    limits = None, candidates = None, fixed = None, home = None
+), text_signature = "(robot, plan_or_poses, speed=0.1, rate=250.0, *, blend=True, strategy=None, criterion=None, \
+    limits=None, candidates=None, fixed=None, home=None)")]
+#[allow(clippy::too_many_arguments)] // the keywords of the Python signature
+pub fn smooth(
+    py: Python<'_>,
+    robot: &Bound<'_, PyAny>,
+    plan_or_poses: &Bound<'_, PyAny>,
+    speed: f64,
+    rate: f64,
+    blend: bool,
+    strategy: Option<&str>,
+    criterion: Option<&str>,
+    limits: Option<&str>,
+    candidates: Option<i64>,
+    fixed: Option<&str>,
+    home: Option<[f64; 6]>,
+) -> PyResult<PyTrajectory> {
+    guard(|| {
+        let robot = RobotArg::from_py(robot)?;
+        let robot = robot.get();
+        let settings = Settings {
+            speed,
+            rate,
+            blend: BlendSettings {
+                enabled: blend,
+                ..Default::default()
+            },
+            ..Settings::default()
+        };
+        settings.validate().map_err(value_error)?;
+        let given = [
+            ("strategy", strategy.is_some()),
+            ("criterion", criterion.is_some()),
+            ("limits", limits.is_some()),
+            ("candidates", candidates.is_some()),
+            ("fixed", fixed.is_some()),
+            ("home", home.is_some()),
+        ];
+        let planned;
+        let (plan, path, options) = match plan_or_poses.cast::<PyPlan>() {
+            Ok(p) => {
+                let p = p.get();
+                if let Some((field, _)) = given.iter().find(|(_, g)| *g) {
+                    return Err(value_error(Error::InvalidSetting {
+                        field: (*field).into(),
+                        value: "given with a Plan".into(),
+                        reason: "a Plan carries its own planning options (pass poses to plan here)".into(),
+                    }));
+                }
+                if p.robot.name() != robot.name() {
+                    return Err(value_error(Error::InvalidSetting {
+                        field: "robot".into(),
+                        value: robot.name().into(),
+                        reason: format!("the plan was made for robot {}", p.robot.name()),
+                    }));
+                }
+                (&p.plan, &p.path, &p.options)
+            }
+            Err(_) => {
+                let args = PlanArgs {
+                    criterion: criterion.unwrap_or(CRITERION),
+                    limits: limits.unwrap_or(LIMITS),
+                    candidates: candidates.unwrap_or(CANDIDATES),
+                    fixed: fixed.unwrap_or("1"),
+                    home,
+                    weights: None,
+                    tool_speed: None,
+                    tool_axis_step_deg: None,
+                    tool_axis_range_deg: None,
+                };
+                let options = args.options(strategy.unwrap_or(STRATEGY))?;
+                let path = tool_path(robot, plan_or_poses)?;
+                let plan = plan_detached(py, robot, &path, &options)?;
+                planned = (plan, path, options);
+                (&planned.0, &planned.1, &planned.2)
+            }
+        };
+        if !plan.metrics.feasible {
+            return Err(value_error(Error::InvalidSetting {
+                field: "plan".into(),
+                value: format!("the {} plan of path {}", plan.strategy, path.name()),
+                reason: format!(
+                    "infeasible, uncovered points {} (limits {}, candidates {}); nothing to smooth",
+                    runs_text(&plan.metrics.uncovered),
+                    options.limits,
+                    options.candidates.size()
+                ),
+            }));
+        }
+        let (trajectory, samples) = py
+            .detach(|| {
+                let plan_settings = options.settings(robot, path)?;
+                let t = trajectory::from_plan(robot, options.limits, path, plan, &plan_settings, &settings)?;
+                let samples = t.samples()?;
+                Ok::<_, Error>((t, samples))
+            })
+            .map_err(value_error)?;
+        let out = SmoothOut {
+            summary: trajectory.summary(),
+            angle_unit: "radians",
+            path: path.name(),
+            robot: robot.name(),
+            limit_set: options.limits,
+            strategy: &plan.strategy,
+            points: path.len(),
+            label_switches: plan.metrics.label_switches,
+        };
+        let summary = serde_json::to_value(&out).map_err(|e| {
+            value_error(Error::InvalidSetting {
+                field: "summary".into(),
+                value: "the trajectory's summary".into(),
+                reason: format!("not serialisable: {e}"),
+            })
+        })?;
+        Ok(PyTrajectory {
+            trajectory,
+            samples,
+            summary,
+        })
+    })
+}
