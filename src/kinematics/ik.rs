@@ -95,7 +95,7 @@ impl IkSolutions {
     /// ```
     pub fn within_limits(&self, robot: &Robot, set: LimitSet) -> [bool; 8] {
         self.solutions
-            .map(|s| s.is_some_and(|s| !expand_copies(robot, set, &s.q).is_empty()))
+            .map(|s| s.is_some_and(|s| has_copy_within(robot, set, &s.q)))
     }
 }
 
@@ -584,6 +584,23 @@ fn atan2_core(y: f64, x: f64) -> f64 {
     }
 }
 
+/// Whether `expand_copies(robot, set, q)` is non-empty, without building the copies: every joint
+/// has a copy `q_i + 2 pi k` inside its limit (the same candidate values, computed by the same
+/// arithmetic, as [`expand_copies`]). At most a few turns per joint for a robot that `Robot::new`
+/// accepted; no allocation (this is the per-branch check of [`IkSolutions::within_limits`]).
+fn has_copy_within(robot: &Robot, set: LimitSet, q: &Joints) -> bool {
+    let limits = robot.limits_for(set);
+    let two_pi = 2.0 * std::f64::consts::PI;
+    (0..6).all(|i| {
+        let l = limits[i];
+        if l.is_unbounded() {
+            return true;
+        }
+        let reach = ((l.min - q[i]).abs().max((l.max - q[i]).abs()) / two_pi).ceil() as i64;
+        (0..=reach).any(|k| l.contains(q[i] + k as f64 * two_pi) || (k > 0 && l.contains(q[i] - k as f64 * two_pi)))
+    })
+}
+
 /// The joint vector `q` and its copies at whole turns (`+-2pi`, `+-4pi`, ...) in every joint whose
 /// limit range is wider than `2pi`, keeping only combinations inside the limits
 /// (docs/conventions.md section 3). A joint whose range is at most `2pi` wide gets the one copy
@@ -666,8 +683,52 @@ pub fn expand_copies(robot: &Robot, set: LimitSet, q: &Joints) -> Vec<Joints> {
 
 #[cfg(test)]
 mod tests {
-    use super::{atan2, wrap_batch, IkSolutions, Pose, Robot};
-    use crate::robot::wrap;
+    use super::{atan2, expand_copies, has_copy_within, wrap_batch, IkSolutions, Pose, Robot};
+    use crate::robot::{wrap, JointLimit, LimitSet};
+
+    /// The allocation-free check agrees with building the copies, on limits narrower than, equal
+    /// to and wider than a turn, on both sides of `(-pi, pi]`, at values on and near the bounds.
+    #[test]
+    fn has_copy_within_matches_expand_copies() {
+        use std::f64::consts::PI;
+        let akb = Robot::akb_irv1();
+        let ranges = [
+            (-PI, PI),
+            (-2.0 * PI, 2.0 * PI),
+            (190f64.to_radians(), 350f64.to_radians()),
+            (-0.3, 0.2),
+            (-7.0, 9.5),
+        ];
+        let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for &(min, max) in &ranges {
+            let mut limits = *akb.limits();
+            limits[5] = JointLimit { min, max };
+            limits[0] = JointLimit { min, max };
+            let robot = Robot::new("wide", "test", *akb.dh().unwrap(), limits, Default::default()).unwrap();
+            for case in 0..2000 {
+                let mut q = [0.0; 6];
+                for v in &mut q {
+                    *v = (next() * 2.0 - 1.0) * 4.0 * PI;
+                }
+                if case % 4 == 0 {
+                    q[5] = if case % 8 == 0 { min } else { max };
+                }
+                for set in [LimitSet::None, LimitSet::Table1, LimitSet::Survey] {
+                    assert_eq!(
+                        has_copy_within(&robot, set, &q),
+                        !expand_copies(&robot, set, &q).is_empty(),
+                        "{set:?} {q:?} in [{min}, {max}]"
+                    );
+                }
+            }
+        }
+    }
 
     /// The AVX2 copy of the solver gives the portable copy's answers bit for bit, on FK images of
     /// random joints (also at each singularity), on random poses that may be out of reach, for
