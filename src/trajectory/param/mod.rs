@@ -85,7 +85,7 @@ mod solve;
 mod topp;
 
 use crate::error::{Error, Result};
-use crate::kinematics::fk_frames;
+use crate::kinematics::jacobian;
 use crate::robot::{Joints, Robot};
 use crate::tol;
 
@@ -400,14 +400,10 @@ impl TimedPath {
 
 /// `J_p(q) w`: the tool point's linear velocity (base frame) for joint rates `w`.
 pub(crate) fn tool_velocity(robot: &Robot, q: &Joints, w: &Joints) -> nalgebra::Vector3<f64> {
-    let frames = fk_frames(robot, q).expect("joint path values are finite");
-    let pe = frames[6].position;
-    let sign = robot.opw().sign_corrections;
+    let jac = jacobian(robot, q).expect("joint path values are finite");
     let mut v = nalgebra::Vector3::zeros();
-    for (i, f) in frames.iter().take(6).enumerate() {
-        // joint i + 1's axis: the frame's z or y axis, as in kinematics::jacobian
-        let z = f.rotation.matrix().column(super::verify::JOINT_AXIS[i]) * f64::from(sign[i]);
-        v += z.cross(&(pe - f.position)) * w[i];
+    for (c, &wc) in w.iter().enumerate() {
+        v += jac.fixed_view::<3, 1>(0, c) * wc;
     }
     v
 }
