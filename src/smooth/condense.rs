@@ -41,13 +41,14 @@ pub struct Condensed {
 }
 
 /// One eliminated run: its variables, its neighbours and the solved systems
-/// `Y = P_RR^-1 [P_RN, c_R]`.
+/// `Y = P_RR^-1 [P_RN, c_R]`. Crate-visible, like [`eliminate`], for `benches/condense.rs`, which
+/// compiles this file and measures the factorisation against faer's.
 #[derive(Debug, Clone)]
-struct Run {
-    vars: std::ops::Range<usize>,
-    neighbours: Vec<usize>,
+pub(crate) struct Run {
+    pub(crate) vars: std::ops::Range<usize>,
+    pub(crate) neighbours: Vec<usize>,
     /// `|R| x (|N| + 1)`, row-major: the columns for `P_RN`, then the one for `c_R`.
-    y: Vec<f64>,
+    pub(crate) y: Vec<f64>,
 }
 
 impl Condensed {
@@ -216,7 +217,12 @@ pub fn condense(
 
 /// Factors the run's banded `P_RR` (Cholesky, bandwidth [`BAND`]) and solves it for `[P_RN, c_R]`.
 /// `None` if it is not positive definite to working precision.
-fn eliminate(vars: std::ops::Range<usize>, adj: &[Vec<(usize, f64)>], diag: &[f64], c: &[f64]) -> Option<Run> {
+pub(crate) fn eliminate(
+    vars: std::ops::Range<usize>,
+    adj: &[Vec<(usize, f64)>],
+    diag: &[f64],
+    c: &[f64],
+) -> Option<Run> {
     let len = vars.len();
     // Banded lower factor: l[i][d] = L[i][i - d], d = 0..=BAND.
     let mut m = vec![[0.0f64; BAND + 1]; len];
