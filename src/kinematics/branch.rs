@@ -1,12 +1,17 @@
 //! Stable identities of the eight IK branches (docs/conventions.md section 3).
 //!
-//! A [`Branch`] is a shoulder (front / rear), an elbow (above / below) and a wrist (noflip / flip).
+//! A [`Branch`] is a shoulder (front / rear), an elbow (above / below) and a wrist (noflip / flip),
+//! each defined by the arm's geometry, for every robot of the OPW class (see [`Shoulder`], [`Elbow`],
+//! [`Wrist`]); for the paper's AKB-IRV1 they are its Table 2 configurations.
 //! Its index `0..8` is fixed: `1, 2, 3, 4, 1f, 2f, 3f, 4f`, so index `k < 4` is the paper's
 //! configuration `k + 1` and index `k + 4` its wrist-flipped partner.
 
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
-/// Front shoulder (`q1 = atan2(Cy, Cx)`) or rear shoulder (`q1 = atan2(Cy, Cx) + pi`).
+/// Front shoulder: the wrist centre `C` lies ahead of the base axis along the arm plane's `x1` (the
+/// direction of the shoulder offset `a1`; for an arm plane on the base axis, `b = 0`, this is
+/// `q1 = atan2(Cy, Cx)` in model angle); rear shoulder: behind it (`atan2(Cy, Cx) + pi`). With a
+/// lateral offset `b` the two differ by `pi - 2 atan2(b, sqrt(rho^2 - b^2))`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Shoulder {
@@ -16,7 +21,10 @@ pub enum Shoulder {
     Rear,
 }
 
-/// Elbow above or below the line from shoulder to wrist centre (the paper's Table 2 naming).
+/// Elbow above or below the line from the shoulder (joint 2's axis) to the wrist centre: seen in the
+/// arm plane with the wrist centre's horizontal direction to the right and the base `z` axis up, the
+/// arm turns clockwise at the elbow (above) or anticlockwise (below) going shoulder -> elbow (joint
+/// 3's axis) -> wrist centre (the paper's Table 2 naming).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Elbow {
@@ -26,7 +34,10 @@ pub enum Elbow {
     Below,
 }
 
-/// The wrist branch: the paper's (`theta5` in `[0, pi]`) or its flip `(theta4 + pi, -theta5, theta6 + pi)`.
+/// The wrist branch. NoFlip: joint 5's bend from the straight wrist (joint 4's and 6's axes
+/// aligned), measured about joint 5's axis in the direction in which its joint value increases, lies
+/// in `[0, pi]` (the paper's `theta5` in `[0, pi]`); Flip: its partner, `(m4 + pi, -m5, m6 + pi)` in
+/// OPW model angles (`(theta4 + pi, -theta5, theta6 + pi)` in the paper's DH angles).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Wrist {
@@ -164,8 +175,10 @@ impl Branch {
         Branch((self.0 + 4) % 8)
     }
 
-    /// Sign of the elbow bend `beta = theta3 - atan2(d4, a3)` on this branch: front-above and
-    /// rear-below have `beta <= 0` (`-1.0`), front-below and rear-above `beta >= 0` (`+1.0`).
+    /// Sign of the elbow bend `beta` on this branch, the angle from the upper arm's direction to the
+    /// virtual forearm's (joint 3 -> wrist centre), counter-clockwise in the arm plane seen with `x1`
+    /// to the right and `z0` up (for the paper's DH robot `beta = theta3 - atan2(d4, a3)`): front-above
+    /// and rear-below have `beta <= 0` (`-1.0`), front-below and rear-above `beta >= 0` (`+1.0`).
     pub const fn elbow_sign(self) -> f64 {
         match self.0 % 4 {
             0 | 3 => -1.0,
