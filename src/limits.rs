@@ -107,3 +107,7 @@ pub fn check_candidates_per_point(factors: &[u64], what: &str) -> crate::Result<
         }),
     }
 }
+
+/// The most output samples of one trajectory ([`crate::trajectory::sample::times`]): `10^7`
+/// samples are about 1.7 GB of joint states, 11 hours at 250 Hz.
+pub const MAX_TRAJECTORY_SAMPLES: usize = 10_000_000;

@@ -7,13 +7,14 @@
 //! joint motion within the rates can follow point to point and so is a reconfiguration the
 //! smoother must bridge. Properties checked on each preset: the exact plan covers every point,
 //! each planned joint vector lies inside the limits and reproduces its pose under FK, and its
-//! certified cost is no worse than the generating motion's; the smoothed trajectories solve every
-//! transition and keep every sample inside the position limits, within the velocity limits and
-//! on the path, as verified on the final samples.
+//! certified cost is no worse than the generating motion's; the executed trajectory
+//! ([`ikpath::trajectory::from_plan`]) verifies on every sample (limits, rates, the tool on the
+//! path).
 
 use ikpath::kinematics::{fk, Pose};
 use ikpath::robot::{wrap, JointLimit, PRESETS};
-use ikpath::smooth::{smooth_plan, SmoothSettings};
+use ikpath::timing::Timing;
+use ikpath::trajectory;
 use ikpath::{plan_path, LimitSet, PlanOptions, Robot, ToolPath};
 
 /// Points per path: short, so the 28 presets plan and smooth in well under a second each.
@@ -74,11 +75,11 @@ fn label_of(robot: &Robot, pose: &Pose, q: &[f64; 6]) -> Option<ikpath::Branch> 
 /// the verified trajectory. Returns the number of transitions the smoother bridged, or what failed.
 fn plan_and_smooth(robot: &Robot, path: &ToolPath, joints: &[[f64; 6]], jumps: usize) -> Result<usize, String> {
     let name = robot.name();
-    let mut smoothing = SmoothSettings::default();
-    smoothing.timing.duration = Some(DURATION);
     let options = PlanOptions {
         limits: LimitSet::Table1,
-        timing: smoothing.timing,
+        timing: Timing {
+            tool_speed: path.length() / DURATION,
+        },
         ..PlanOptions::default()
     };
     let plan = plan_path(robot, path, &options).map_err(|e| format!("{name}: plan: {e}"))?;
@@ -119,41 +120,35 @@ fn plan_and_smooth(robot: &Robot, path: &ToolPath, joints: &[[f64; 6]], jumps: u
             cert.cost.primary
         ));
     }
-    let r = smooth_plan(robot, LimitSet::Table1, path.poses(), &plan, &smoothing)
-        .map_err(|e| format!("{name}: smooth: {e}"))?;
-    let s = &r.summary;
-    if !s.all_solved {
-        return Err(format!("{name}: a transition was not solved: {:?}", s.switches));
-    }
-    // The transitions and every sample: positions within the limits, velocities within the rates,
-    // the tool on the path. Accelerations are not asserted: the tracked stretches keep the path's
-    // nominal timing, which is not parameterised against the acceleration limits (a sweep at a
-    // uniform time step can exceed them where the joint speeds change from step to step).
-    let v = &s.verified;
-    if !(v.position_ok && v.velocity_ok && v.tool_deviation_ok) {
-        return Err(format!(
-            "{name}: the smoothed trajectory breaks a limit (position {}, velocity {}, tool {}; transitions at {:?}): {v:?}",
-            v.position_ok,
-            v.velocity_ok,
-            v.tool_deviation_ok,
-            s.switches.iter().map(|w| w.at).collect::<Vec<_>>()
-        ));
-    }
-    if s.duration < s.nominal_duration {
-        return Err(format!("{name}: {} s < nominal {} s", s.duration, s.nominal_duration));
-    }
-    if let Some(sample) = r
-        .trajectory
-        .samples
+    let settings = options
+        .settings(robot, path)
+        .map_err(|e| format!("{name}: settings: {e}"))?;
+    let t = trajectory::from_plan(
+        robot,
+        LimitSet::Table1,
+        path,
+        &plan,
+        &settings,
+        &trajectory::Settings {
+            speed: options.timing.tool_speed,
+            ..trajectory::Settings::default()
+        },
+    )
+    .map_err(|e| format!("{name}: trajectory: {e}"))?;
+    // Every sample verified: positions within the limits, velocities, accelerations and jerks
+    // within the rates, the tool on the path, at rest at both ends. The tool-speed cap is a process
+    // setting these joint sweeps do not have; its sampled check is left out here.
+    let s = t.summary();
+    let failed: Vec<_> = s
+        .verified
+        .failures
         .iter()
-        .find(|x| !robot.within_limits(&x.q, LimitSet::Table1))
-    {
-        return Err(format!(
-            "{name}: sample at {} s outside the limits: {:?}",
-            sample.time, sample.q
-        ));
+        .filter(|f| f.check != trajectory::Check::ToolSpeed)
+        .collect();
+    if !failed.is_empty() {
+        return Err(format!("{name}: the trajectory breaks a check: {failed:?}"));
     }
-    Ok(s.switches.len())
+    Ok(s.reconfigurations.len())
 }
 
 fn run_all(jump: f64, check: impl Fn(&str, usize) -> Option<String>) {

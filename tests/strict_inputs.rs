@@ -279,10 +279,10 @@ fn numbers_that_size_work_are_refused() {
             "20",
             "--limits",
             "survey",
-            "--window",
-            "18446744073709551615",
+            "--rate",
+            "1e300",
         ],
-        &["window"],
+        &["rate", "samples"],
     );
     fails_with(
         &["availability", "--experiment", "1", "--points", "1000000000000"],

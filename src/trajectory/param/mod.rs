@@ -1,0 +1,452 @@
+//! Time-optimal parameterisation of a tracking segment, from rest to rest.
+//!
+//! Given a [`JointPath`] `q(s)`, find `s(t)`, `s(0) = 0`, `s(T) = s_end`, with `sdot = 0` at both ends
+//! (and `sddot = 0` there when jerk is limited), minimising `T` subject to, for every joint `j` and
+//! every `t`:
+//!
+//! ```text
+//! |q'_j sdot| <= v_j,   |q'_j sddot + q''_j sdot^2| <= a_j,   |q'_j sdddot + 3 q''_j sdot sddot + q'''_j sdot^3| <= j_j,
+//! |J_p(q) q'| sdot <= v_tool
+//! ```
+//!
+//! (`'` is `d/ds`, `J_p` the linear rows of the geometric Jacobian).
+//!
+//! # Method
+//!
+//! **Velocity, acceleration, tool speed: TOPP-RA** (Pham and Pham, IEEE T-RO 2018; `topp`). With
+//! `x = sdot^2` and `u = sddot` every limit above except jerk is linear in `(x, u)` at a given `s`,
+//! so on a grid in `s` the problem is a chain of two-variable stages: a backward pass computes each
+//! grid point's controllable set `[0, hi_i]` (the speeds from which rest at the end stays
+//! reachable), a greedy forward pass from rest takes the largest admissible `u` at each stage. Each
+//! stage's one-dimensional problem is solved exactly in closed form (the largest root of a concave
+//! piecewise-linear function), not by an LP solver. Chosen over the convex formulation of
+//! Verscheure et al. (IEEE TAC 2009, an SOCP over the same variables) because it is `O(N)` with a
+//! small constant and needs no iterative solver: about 0.5-0.9 ms for a 1000-point segment here
+//! (`benches/timing.rs`), against about 18 ms CPU for the `toppra` package on the same segment and
+//! grid; the SOCP would cost an interior-point solve of several thousand variables.
+//!
+//! **Jerk: a second reachability pass over `(sdot^2, sddot)`** (`jerk`). Jerk is not linear in
+//! `(x, u)`, so the state becomes `z = (x, u)` with the control `v = d sddot / ds` constant per
+//! interval; the jerk bound `|P| sqrt(x) <= J` is replaced by a linear bound about a reference
+//! profile (first the velocity + acceleration optimum, then the previous pass) that implies it for
+//! every `x`, so every pass is feasible; controllable sets are convex polygons, built by eliminating
+//! `v` and simplified only by shrinking them (inner approximations stay controllable). The ends are
+//! pieces of constant `sdddot` from rest with zero acceleration. This replaces a clarabel pass over
+//! timed samples: it keeps the `O(N)` structure, and its result is a continuous `s(t)` rather than
+//! samples. It is not proved time-optimal (the linearised bound is conservative away from the
+//! reference and the polygons are inner approximations); the tests compare it with closed-form
+//! S-curves.
+//!
+//! **Continuous time** (`check`). Between grid points the path is a cubic and the profile a
+//! polynomial, so every constraint is a polynomial in the interval's local parameter, and its
+//! Bernstein coefficients bound it: velocity, acceleration and jerk are bounded rigorously
+//! everywhere, not only at grid points (the tool speed through the quadratic interpolant of
+//! `|J_p q'|^2`, with the grid refined until that interpolant is within
+//! [`tol::TOOL_INTERPOLATION`], far inside the margin). Where a bound exceeds a limit, the stage is
+//! re-solved with that interval's limits tightened (at most [`ParamSettings::max_tightenings`]
+//! times), then the profile is slowed down uniformly; [`ParamStatus`] says which happened. Every
+//! grid problem is solved with the limits times `1 - margin` ([`tol::PARAM_MARGIN`]).
+//!
+//! # What is proved and what is tested
+//!
+//! - Feasibility: every returned profile satisfies every limit in continuous time, by the check
+//!   above (the tool speed to third order in the grid step); `tests/trajectory_param.rs` checks it
+//!   independently on dense samplings (2 kHz) and on finite differences of the positions at 250 Hz,
+//!   on seeded random segments and on segments of Experiments 1-4, with the tool speed from the
+//!   Jacobian and the tool's deviation from the Cartesian path by FK.
+//! - Rest at both ends (zero acceleration too with jerk limits): by construction, and tested.
+//! - Optimality, velocity + acceleration (+ tool speed): TOPP-RA's greedy profile is optimal for the
+//!   grid problem (the paper's Theorem 2); the grid problem is slower than the continuous optimum
+//!   by about `C / N` on `N` intervals. Tested against an independent slow reference (numerical
+//!   integration of the maximum acceleration and deceleration curves on a dense grid, the maximum
+//!   velocity curve by bisection, written in the test support): within 1 % of it (0.51 % at worst
+//!   over 300 seeded short segments with the default grid; 0.01-0.19 % on the Experiment segments)
+//!   and never faster than it beyond its own discretisation error, which would mean a broken limit.
+//!   Against closed forms (one joint: trapezoid, bang-bang) within 0.2 %.
+//! - Jerk: within 1 % of the closed-form S-curves of one joint (tested), no proof beyond that.
+//!
+//! # Complexity
+//!
+//! `N` grid intervals (about `max(knot intervals, min_grid_intervals)`): velocity + acceleration +
+//! tool speed `O(N)` time and memory per solve (`6` joints, a fixed number of constraint lines per
+//! stage), plus one FK per grid point and midpoint for the tool speed; the continuous-time check
+//! `O(N)`; each tightening re-solves once. The jerk stage is `O(N V B)` per pass, `V <=`
+//! [`tol::JERK_MAX_VERTICES`] polygon vertices and `B` about 40 bounds per stage, times
+//! [`ParamSettings::jerk_iterations`]: about 10 ms for a 1000-point segment here.
+
+mod check;
+mod eliminate;
+mod grid;
+mod jerk;
+mod polygon;
+mod profile;
+mod solve;
+mod topp;
+
+use crate::error::{Error, Result};
+use crate::kinematics::fk_frames;
+use crate::robot::{Joints, Robot};
+use crate::tol;
+
+pub use super::path::JointPath;
+use profile::Profile;
+
+/// Joint state: position (rad), velocity (rad/s), acceleration (rad/s^2).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct State {
+    /// Joint values, radians.
+    pub q: Joints,
+    /// Joint velocities, rad/s.
+    pub qd: Joints,
+    /// Joint accelerations, rad/s^2.
+    pub qdd: Joints,
+}
+
+/// The limits a tracking segment is timed under.
+///
+/// # Example
+/// ```
+/// use ikpath::{robot::Robot, trajectory::param::TrackingLimits};
+/// let limits = TrackingLimits::from_robot(&Robot::akb_irv1(), Some(0.1)).unwrap();
+/// assert!(limits.jerk.is_some() && limits.validate().is_ok());
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TrackingLimits {
+    /// Per-joint velocity limits, rad/s, > 0.
+    pub velocity: Joints,
+    /// Per-joint acceleration limits, rad/s^2, > 0.
+    pub acceleration: Joints,
+    /// Per-joint jerk limits, rad/s^3, > 0; `None`: velocity and acceleration only (the acceleration
+    /// then jumps, and the segment ends are at rest in velocity only).
+    pub jerk: Option<Joints>,
+    /// Cap on the tool point's speed, m/s, > 0; `None`: no cap.
+    pub tool_speed: Option<f64>,
+}
+
+impl TrackingLimits {
+    /// The robot's own rates (velocity, acceleration and, where the robot has them, jerk) with a
+    /// tool-speed cap.
+    ///
+    /// # Errors
+    /// [`Error::InvalidSetting`] (field `limits.velocity` or `limits.acceleration`) when the robot has
+    /// no such rates, and as [`TrackingLimits::validate`].
+    pub fn from_robot(robot: &Robot, tool_speed: Option<f64>) -> Result<TrackingLimits> {
+        let missing = |field: &str| Error::InvalidSetting {
+            field: field.into(),
+            value: "none".into(),
+            reason: format!("robot '{}' has no such rates", robot.name()),
+        };
+        let limits = TrackingLimits {
+            velocity: *robot.max_velocity().ok_or_else(|| missing("limits.velocity"))?,
+            acceleration: *robot.max_acceleration().ok_or_else(|| missing("limits.acceleration"))?,
+            jerk: robot.max_jerk().copied(),
+            tool_speed,
+        };
+        limits.validate()?;
+        Ok(limits)
+    }
+
+    /// Checks every limit.
+    ///
+    /// # Errors
+    /// [`Error::InvalidSetting`] naming the field (`limits.velocity`, `limits.acceleration`,
+    /// `limits.jerk`, `limits.tool_speed`; the value names the 1-based joint) of the first value that
+    /// is not a positive finite number.
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::trajectory::param::TrackingLimits;
+    /// let mut l = TrackingLimits { velocity: [1.0; 6], acceleration: [1.0; 6], jerk: None, tool_speed: Some(0.1) };
+    /// assert!(l.validate().is_ok());
+    /// l.acceleration[2] = f64::NAN;
+    /// assert!(l.validate().unwrap_err().to_string().contains("limits.acceleration"));
+    /// ```
+    pub fn validate(&self) -> Result<()> {
+        let bad = |field: &str, value: String| Error::InvalidSetting {
+            field: field.into(),
+            value,
+            reason: "must be a positive finite number".into(),
+        };
+        let mut groups = vec![
+            ("limits.velocity", self.velocity),
+            ("limits.acceleration", self.acceleration),
+        ];
+        if let Some(j) = self.jerk {
+            groups.push(("limits.jerk", j));
+        }
+        for (field, values) in groups {
+            for (i, v) in values.iter().enumerate() {
+                if !(v.is_finite() && *v > 0.0) {
+                    return Err(bad(field, format!("{v} (joint {})", i + 1)));
+                }
+            }
+        }
+        if let Some(v) = self.tool_speed {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(bad("limits.tool_speed", v.to_string()));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// How the parameterisation discretises and checks. Plain data with [`Default`] and
+/// [`ParamSettings::validate`].
+///
+/// # Example
+/// ```
+/// let s = ikpath::trajectory::param::ParamSettings::default();
+/// assert!(s.validate().is_ok());
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ParamSettings {
+    /// Grid intervals per knot interval of the joint path (>= 1).
+    pub subdivisions: usize,
+    /// Without jerk limits the grid has about this many intervals (>= 4) when the path has fewer
+    /// knot intervals: each knot interval is split into `round(min_grid_intervals / knot
+    /// intervals)` parts (at least `subdivisions`). The grid problem's solution is slower than the
+    /// optimum by about `C / n` on `n` intervals (`C` up to about 5 on the tests' short segments,
+    /// where the acceleration limits bind along a curved path; far smaller per interval on long
+    /// segments, whose knot intervals are short), so the default, 1000, keeps it within about
+    /// 0.5 % and leaves a 1000-point segment at one interval per knot interval.
+    pub min_grid_intervals: usize,
+    /// With jerk limits the grid has about this many intervals (>= 4, as `min_grid_intervals`), before the jerk stage's
+    /// own refinements (graded ends, splits where the speed changes fast). The jerk stage's cost
+    /// grows with the grid faster than linearly and its result does not improve past a few hundred
+    /// intervals on short paths (its linearised jerk bound dominates the loss), hence the default, 100.
+    pub min_jerk_grid_intervals: usize,
+    /// Relative safety margin: the grid problem is solved with every limit times `1 - margin`
+    /// (`0 <= margin <= 0.5`). See [`tol::PARAM_MARGIN`].
+    pub margin: f64,
+    /// How many times the grid problem is re-solved with locally tightened limits when the
+    /// continuous-time check finds an excess, before the whole profile is slowed down uniformly.
+    pub max_tightenings: usize,
+    /// Passes of the jerk stage (>= 1), each with the previous pass's speed profile in the jerk bound.
+    pub jerk_iterations: usize,
+}
+
+impl Default for ParamSettings {
+    fn default() -> Self {
+        ParamSettings {
+            subdivisions: 1,
+            min_grid_intervals: 1000,
+            min_jerk_grid_intervals: 100,
+            margin: tol::PARAM_MARGIN,
+            max_tightenings: 8,
+            jerk_iterations: 2,
+        }
+    }
+}
+
+impl ParamSettings {
+    /// Checks every field.
+    ///
+    /// # Errors
+    /// [`Error::InvalidSetting`] naming the first field out of its domain (`param.subdivisions`,
+    /// `param.min_grid_intervals`, `param.min_jerk_grid_intervals`, `param.margin`,
+    /// `param.jerk_iterations`).
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::trajectory::param::ParamSettings;
+    /// let s = ParamSettings { margin: -0.1, ..Default::default() };
+    /// assert!(s.validate().unwrap_err().to_string().contains("param.margin"));
+    /// ```
+    pub fn validate(&self) -> Result<()> {
+        let bad = |field: &str, value: String, reason: &str| {
+            Err(Error::InvalidSetting {
+                field: field.into(),
+                value,
+                reason: reason.into(),
+            })
+        };
+        if self.subdivisions == 0 || self.subdivisions > tol::PARAM_MAX_GRID {
+            return bad(
+                "param.subdivisions",
+                self.subdivisions.to_string(),
+                "must be at least 1 and at most the grid cap",
+            );
+        }
+        if self.min_grid_intervals < 4 || self.min_grid_intervals > tol::PARAM_MAX_GRID {
+            return bad(
+                "param.min_grid_intervals",
+                self.min_grid_intervals.to_string(),
+                "must be at least 4 and at most the grid cap",
+            );
+        }
+        if self.min_jerk_grid_intervals < 4 || self.min_jerk_grid_intervals > tol::PARAM_MAX_GRID {
+            return bad(
+                "param.min_jerk_grid_intervals",
+                self.min_jerk_grid_intervals.to_string(),
+                "must be at least 4 and at most the grid cap",
+            );
+        }
+        if !(self.margin >= 0.0 && self.margin <= 0.5) {
+            return bad("param.margin", self.margin.to_string(), "must be in [0, 0.5]");
+        }
+        if self.jerk_iterations == 0 {
+            return bad("param.jerk_iterations", "0".into(), "must be at least 1");
+        }
+        Ok(())
+    }
+}
+
+/// How the parameterisation ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ParamStatus {
+    /// A single point: duration 0.
+    Point,
+    /// The grid problem's solution held every limit in continuous time after `tightenings` re-solves.
+    Solved {
+        /// Re-solves with locally tightened limits.
+        tightenings: usize,
+    },
+    /// The tightening cap was reached and the profile was slowed down uniformly to hold every limit.
+    Slowed,
+    /// A conservative closed-form profile (one smooth rest-to-rest curve in `s`, limits bounded by the
+    /// path's largest derivatives).
+    Conservative,
+}
+
+/// Largest ratios |value| / limit over the continuous-time trajectory, as bounded by the
+/// parameterisation's own check (see the module docs), and the tool's largest speed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LimitRatios {
+    /// Per joint, velocity.
+    pub velocity: Joints,
+    /// Per joint, acceleration.
+    pub acceleration: Joints,
+    /// Per joint, jerk (`None` when jerk was not limited).
+    pub jerk: Option<Joints>,
+    /// Largest tool speed, m/s.
+    pub tool_speed: f64,
+}
+
+/// A timed tracking segment, rest to rest: `s(t)` over a [`JointPath`].
+#[derive(Debug, Clone)]
+pub struct TimedPath {
+    path: JointPath,
+    robot: Robot,
+    profile: Profile,
+    status: ParamStatus,
+    ratios: LimitRatios,
+}
+
+impl TimedPath {
+    /// Duration, seconds (0 for a single point).
+    pub fn duration(&self) -> f64 {
+        self.profile.duration()
+    }
+
+    /// The joint state at time `t` (seconds), `t` clamped to `[0, duration]`.
+    ///
+    /// # Complexity
+    /// `O(log n)`.
+    pub fn state(&self, t: f64) -> State {
+        let (s, sd, sdd, _) = self.profile.at(t);
+        let p = self.path.eval(s);
+        State {
+            q: p.q,
+            qd: std::array::from_fn(|j| p.dq[j] * sd),
+            qdd: std::array::from_fn(|j| p.dq[j] * sdd + p.ddq[j] * sd * sd),
+        }
+    }
+
+    /// The joint jerk at time `t` (rad/s^3, `t` clamped); at a knot of the path or a break of the
+    /// profile, the value just after it.
+    pub fn jerk(&self, t: f64) -> Joints {
+        let (s, sd, sdd, sddd) = self.profile.at(t);
+        let p = self.path.eval(s);
+        std::array::from_fn(|j| p.dq[j] * sddd + 3.0 * p.ddq[j] * sd * sdd + p.dddq[j] * sd * sd * sd)
+    }
+
+    /// The path parameter and its first three time derivatives at `t`: `(s, sdot, sddot, sdddot)`.
+    pub fn path_state(&self, t: f64) -> (f64, f64, f64, f64) {
+        self.profile.at(t)
+    }
+
+    /// The time at which each input waypoint of the joint path is passed, seconds (non-decreasing;
+    /// repeated waypoints share one time).
+    pub fn waypoint_times(&self) -> Vec<f64> {
+        self.path
+            .waypoint_s()
+            .iter()
+            .map(|&s| self.profile.time_at(s))
+            .collect()
+    }
+
+    /// The tool point's speed at `t`, m/s: `|J_p(q) qd|` from the Jacobian.
+    pub fn tool_speed(&self, t: f64) -> f64 {
+        let st = self.state(t);
+        tool_velocity(&self.robot, &st.q, &st.qd).norm()
+    }
+
+    /// How the parameterisation ended.
+    pub fn status(&self) -> ParamStatus {
+        self.status
+    }
+
+    /// The limit ratios the parameterisation's own continuous-time check certified.
+    pub fn ratios(&self) -> &LimitRatios {
+        &self.ratios
+    }
+
+    /// The joint path this profile times.
+    pub fn path(&self) -> &JointPath {
+        &self.path
+    }
+}
+
+/// `J_p(q) w`: the tool point's linear velocity (base frame) for joint rates `w`.
+pub(crate) fn tool_velocity(robot: &Robot, q: &Joints, w: &Joints) -> nalgebra::Vector3<f64> {
+    let frames = fk_frames(robot, q).expect("joint path values are finite");
+    let pe = frames[6].position;
+    let mut v = nalgebra::Vector3::zeros();
+    for (i, f) in frames.iter().take(6).enumerate() {
+        let z = f.rotation.matrix().column(2).into_owned();
+        v += z.cross(&(pe - f.position)) * w[i];
+    }
+    v
+}
+
+/// Time-optimal parameterisation of `path` under `limits`, from rest to rest.
+///
+/// # Errors
+/// [`Error::InvalidSetting`] for bad `limits` or `settings` (naming the field). An infeasible
+/// problem does not exist here: standing still satisfies every limit, so a slower profile always does.
+///
+/// # Example
+/// ```
+/// use ikpath::{robot::Robot, kinematics::fk};
+/// use ikpath::trajectory::{path::JointPath, param::{parameterize, TrackingLimits}};
+/// let robot = Robot::akb_irv1();
+/// let joints = [[0.0, 0.1, -0.2, 0.3, 0.5, 0.0], [0.3, 0.1, -0.2, 0.3, 0.5, 0.0]];
+/// let poses: Vec<_> = joints.iter().map(|q| fk(&robot, q).unwrap()).collect();
+/// let path = JointPath::through(&robot, &poses, &joints, &Default::default()).unwrap();
+/// let limits = TrackingLimits::from_robot(&robot, None).unwrap();
+/// let timed = parameterize(&robot, &path, &limits, &Default::default()).unwrap();
+/// let end = timed.state(timed.duration());
+/// assert!((end.q[0] - 0.3).abs() < 1e-9 && end.qd[0].abs() < 1e-12);
+/// ```
+pub fn parameterize(
+    robot: &Robot,
+    path: &JointPath,
+    limits: &TrackingLimits,
+    settings: &ParamSettings,
+) -> Result<TimedPath> {
+    limits.validate()?;
+    settings.validate()?;
+    let (profile, status, ratios) = if path.s_end() <= 0.0 {
+        profile::conservative(robot, path, limits)
+    } else {
+        let solved = solve::run(robot, path, limits, settings);
+        solved.unwrap_or_else(|| profile::conservative(robot, path, limits))
+    };
+    Ok(TimedPath {
+        path: path.clone(),
+        robot: robot.clone(),
+        profile,
+        status,
+        ratios,
+    })
+}
