@@ -5,6 +5,9 @@
 //!   8 candidates per point, n = 10^3 .. 10^6;
 //! - `plan/graph_build`, `plan/dijkstra`: the petgraph [`LayeredGraph`] of the same instances (64
 //!   edges per point) and petgraph's Dijkstra on it, the peer the DP is compared with;
+//! - `plan/time_search`: [`Exact::solve`] under the time criterion on the same instances (durations
+//!   from the timing model: continuous steps and jerk-limited rest-to-rest reconfigurations), each
+//!   beside `plan/search` in the same run; at 10^3 and 10^4 points checked against Dijkstra;
 //! - `plan/free_axis_search`: the tool axis free (36 angles x 8 branches = 288 candidates per point,
 //!   Experiment 4, no joint limits), n = 10^3 and 10^4;
 //! - `plan/free_axis_dijkstra`: petgraph's Dijkstra on the 1000-point free-axis graph (83 million
@@ -28,7 +31,7 @@ use ikpath::plan::{graph::LayeredGraph, Exact, Problem};
 
 #[path = "support/plan_instance.rs"]
 mod plan_instance;
-use plan_instance::{free_axis_instance, instance, settings};
+use plan_instance::{free_axis_instance, instance, settings, time_settings};
 
 fn cert(p: &ikpath::Plan) -> &ikpath::plan::Certificate {
     p.certificate.as_ref().expect("an exact plan carries its certificate")
@@ -95,6 +98,7 @@ fn plan(c: &mut Criterion) {
             b.iter(|| black_box(Exact::default().solve(black_box(p)).expect("valid problem")))
         });
         g.finish();
+        time_search(c, &a, &problem);
         if n > petgraph_max {
             continue;
         }
@@ -124,6 +128,50 @@ fn plan(c: &mut Criterion) {
         });
         g.finish();
     }
+}
+
+/// The time criterion on the instance of `count` (the count criterion's problem), beside it: both
+/// thread CPU times, their ratio, and at up to 10^4 points Dijkstra's optimum on the same graph.
+fn time_search(c: &mut Criterion, a: &ikpath::candidates::Availability, count: &Problem<'_>) {
+    let n = a.len();
+    let s = time_settings(n);
+    let problem = Problem::new(a, &s);
+    let sol = Exact::default().solve(&problem).expect("valid problem");
+    let reps = if n >= 100_000 { 1 } else { 5 };
+    let t_time = cpu_time(reps, || {
+        black_box(Exact::default().solve(&problem).expect("valid problem"));
+    });
+    let t_count = cpu_time(reps, || {
+        black_box(Exact::default().solve(count).expect("valid problem"));
+    });
+    eprintln!(
+        "n = {n}: time DP optimum {:.6} s (secondary {:.6}), {} reconfigurations; thread CPU time DP {:.3} ms, count DP {:.3} ms ({:.2}x)",
+        cert(&sol).cost.primary,
+        cert(&sol).cost.secondary,
+        sol.metrics.reconfigurations.unwrap_or(0),
+        t_time * 1e3,
+        t_count * 1e3,
+        t_time / t_count
+    );
+    if n <= 10_000 {
+        let dj = LayeredGraph::build(a, &s)
+            .expect("graph fits u32 indices")
+            .shortest_cost();
+        assert_eq!(
+            (dj.primary.to_bits(), dj.secondary.to_bits()),
+            (cert(&sol).cost.primary.to_bits(), cert(&sol).cost.secondary.to_bits()),
+            "time DP and Dijkstra disagree at n = {n}"
+        );
+    }
+    let mut g = c.benchmark_group("plan/time_search");
+    g.throughput(Throughput::Elements(n as u64));
+    if n >= 100_000 {
+        g.sample_size(10);
+    }
+    g.bench_with_input(BenchmarkId::from_parameter(n), &problem, |b, p| {
+        b.iter(|| black_box(Exact::default().solve(black_box(p)).expect("valid problem")))
+    });
+    g.finish();
 }
 
 fn free_axis(c: &mut Criterion) {

@@ -53,6 +53,7 @@ fn settings() -> impl Strategy<Value = PlanSettings> {
             weights,
             continuity,
             wrap,
+            time: None,
         })
 }
 
@@ -107,6 +108,7 @@ fn primary_of(m: &Metrics, criterion: Criterion) -> f64 {
     match criterion {
         Criterion::Label => m.label_switches as f64,
         Criterion::Reconfiguration => m.reconfigurations.unwrap_or(m.label_switches) as f64,
+        Criterion::Time => m.model_duration.expect("time instances have a model"),
     }
 }
 

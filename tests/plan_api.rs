@@ -100,7 +100,7 @@ fn plan_path_equals_the_step_by_step_route() {
             },
         )
         .unwrap();
-        for criterion in [Criterion::Label, Criterion::Reconfiguration] {
+        for criterion in [Criterion::Label, Criterion::Reconfiguration, Criterion::Time] {
             let options = PlanOptions {
                 criterion,
                 limits: LimitSet::Survey,
@@ -108,8 +108,7 @@ fn plan_path_equals_the_step_by_step_route() {
                 ..PlanOptions::default()
             };
             let av = Availability::compute(&robot, &path, options.limits, options.candidates).unwrap();
-            let dt = options.timing.time_step(&path).unwrap();
-            let settings = PlanSettings::for_robot(&robot, options.limits, criterion, Some(dt)).unwrap();
+            let settings = PlanSettings::for_path(&robot, options.limits, criterion, &path, &options.timing).unwrap();
             for kind in StrategyKind::ALL {
                 let one = plan_path(
                     &robot,

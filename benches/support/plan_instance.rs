@@ -1,7 +1,8 @@
 //! The planner instances shared by `benches/plan.rs` and `examples/plan_rss.rs` (included with
 //! `#[path]`): a synthetic one, 8 branches per point with smooth joint values and a seeded ripple, so
 //! that some steps exceed the continuity bound of [`settings`]; and a free-axis one, 288 candidates
-//! per point on the paper's Experiment 4 ([`free_axis_instance`]).
+//! per point on the paper's Experiment 4 ([`free_axis_instance`]); [`time_settings`] times the
+//! synthetic one.
 
 use ikpath::candidates::{Availability, Candidate, CandidateSet};
 use ikpath::kinematics::Branch;
@@ -43,6 +44,22 @@ pub fn settings() -> PlanSettings {
         weights: [1.0, 1.0, 1.0, 0.5, 0.5, 0.5],
         continuity: Some([0.02; 6]),
         wrap: [false, false, false, true, false, true],
+        time: None,
+    }
+}
+
+/// [`settings`] under the time criterion for `n` points: the AKB-IRV1's rates (jerk-limited
+/// rest-to-rest reconfigurations) and 10 ms per path step.
+#[allow(dead_code)] // not every includer uses it
+pub fn time_settings(n: usize) -> PlanSettings {
+    let rates = ikpath::trajectory::RateLimits::of_robot(&ikpath::Robot::akb_irv1()).expect("the preset has rates");
+    PlanSettings {
+        criterion: Criterion::Time,
+        time: Some(ikpath::plan::TimeModel {
+            rates,
+            step_time: vec![0.01; n.saturating_sub(1)],
+        }),
+        ..settings()
     }
 }
 

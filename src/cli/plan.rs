@@ -255,7 +255,11 @@ struct PlanOut {
     jumps: Option<usize>,
     reconfigurations: Option<usize>,
     joint_travel: Option<f64>,
-    /// The exact planner's certified optimum: the criterion's count, then the weighted joint travel
+    /// The plan's duration under the timing model, seconds (`None` without the robot's rates or
+    /// joint values).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    model_duration: Option<f64>,
+    /// The exact planner's certified optimum: the criterion's value, then the weighted joint travel
     /// (in `angle_unit`); `None` for the other strategies, which certify nothing.
     certified_cost: Option<CostOut>,
     blocks: Vec<Block>,
@@ -266,9 +270,27 @@ struct PlanOut {
 
 #[derive(Serialize)]
 struct CostOut {
-    /// The criterion's value: a count (label switches or reconfigurations), written as an integer.
-    primary: u64,
+    /// The criterion's value: a count (label switches or reconfigurations), written as an integer,
+    /// or seconds (the time criterion).
+    primary: Primary,
     joint_travel: f64,
+}
+
+/// A primary cost as written: counts as integers, durations as numbers of seconds.
+#[derive(Serialize)]
+#[serde(untagged)]
+enum Primary {
+    Count(u64),
+    Seconds(f64),
+}
+
+impl std::fmt::Display for Primary {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Primary::Count(n) => write!(f, "{n}"),
+            Primary::Seconds(t) => write!(f, "{t:.6} s"),
+        }
+    }
 }
 
 /// The CSV of `plan --out`: `point,label,q1..q6,tool_angle`, one row per path point (joints in
@@ -292,7 +314,7 @@ fn plan_csv(plan: &Plan) -> String {
 /// `ikpath plan`.
 pub fn plan(a: PlanArgs) -> Result<ExitCode> {
     let robot = a.path.load_robot()?;
-    let (av, dt) = match &a.availability {
+    let (av, path) = match &a.availability {
         Some(f) => {
             if a.path.has_path() {
                 bail!("--availability excludes --experiment and --path");
@@ -309,18 +331,31 @@ pub fn plan(a: PlanArgs) -> Result<ExitCode> {
                     f.display()
                 );
             }
+            if a.criterion == Criterion::Time {
+                bail!(
+                    "--criterion time needs a path (--experiment or --path): --availability {} has no step lengths to time",
+                    f.display()
+                );
+            }
             (read_availability(f)?, None)
         }
         None => {
             let path = a.path.load_path()?;
-            let dt = Timing::default().time_step(&path)?;
             (
                 Availability::compute(&robot, &path, a.path.limits, a.path.candidates)?,
-                Some(dt),
+                Some(path),
             )
         }
     };
-    let settings = PlanSettings::for_robot(&robot, a.path.limits, a.criterion, dt)?;
+    let settings = match &path {
+        Some(p) => PlanSettings::for_path(&robot, a.path.limits, a.criterion, p, &Timing::default()),
+        None => PlanSettings::for_robot(&robot, a.path.limits, a.criterion, None),
+    };
+    let settings = match settings {
+        Ok(s) => s,
+        Err(e) if a.criterion == Criterion::Time => bail!("--criterion time: {e}"),
+        Err(e) => return Err(e.into()),
+    };
     let u = a.units;
     let home: [f64; 6] = match &a.home {
         None => [0.0; 6],
@@ -359,9 +394,14 @@ pub fn plan(a: PlanArgs) -> Result<ExitCode> {
         jumps: m.jumps,
         reconfigurations: m.reconfigurations,
         joint_travel: m.joint_travel.map(|v| u.output(v)),
+        model_duration: m.model_duration,
         certified_cost: cost.map(|c| CostOut {
-            // A count: an integer held exactly in the f64.
-            primary: c.primary as u64,
+            primary: if a.criterion == Criterion::Time {
+                Primary::Seconds(c.primary)
+            } else {
+                // A count: an integer held exactly in the f64.
+                Primary::Count(c.primary as u64)
+            },
             joint_travel: u.output(c.secondary),
         }),
         blocks: m.blocks,
@@ -383,6 +423,9 @@ pub fn plan(a: PlanArgs) -> Result<ExitCode> {
         );
         if let Some(t) = out.joint_travel {
             outln!("joint travel {t:.6} {} (weighted)", u.short());
+        }
+        if let Some(t) = out.model_duration {
+            outln!("model duration {t:.6} s");
         }
         if let Some(c) = &out.certified_cost {
             outln!(

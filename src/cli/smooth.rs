@@ -232,10 +232,9 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
         ..Settings::default()
     };
     settings.validate()?;
-    // The plan's settings exactly as `ikpath plan` makes them: the continuity bound is measured at
-    // the reference speed whatever --speed is, so both count the same reconfigurations.
-    let dt = Timing::default().time_step(&path)?;
-    let plan_settings = PlanSettings::for_robot(&robot, a.path.limits, a.criterion, Some(dt))?;
+    // The plan's settings exactly as `ikpath plan` makes them: the continuity bound and the time
+    // model are measured at the reference speed whatever --speed is, so both make the same plan.
+    let plan_settings = PlanSettings::for_path(&robot, a.path.limits, a.criterion, &path, &Timing::default())?;
     let av = Availability::compute(&robot, &path, a.path.limits, a.path.candidates)?;
     let home: [f64; 6] = match &a.home {
         None => [0.0; 6],

@@ -12,9 +12,9 @@ use crate::robot::wrap;
 /// A lexicographic plan cost: the primary criterion, then weighted joint travel (radians).
 ///
 /// `primary` is a count of label switches ([`Criterion::Label`]) or reconfigurations
-/// ([`Criterion::Reconfiguration`]). It is held as an `f64` so that every criterion shares one type;
-/// a count is an integer below `2^53`, which `f64` represents and adds exactly, so for counts the
-/// comparison is as exact as an integer one.
+/// ([`Criterion::Reconfiguration`]), or a duration in seconds ([`Criterion::Time`]). It is held as
+/// an `f64` so that every criterion shares one type; a count is an integer below `2^53`, which
+/// `f64` represents and adds exactly, so for counts the comparison is as exact as an integer one.
 ///
 /// Ordered lexicographically ([`Cost::lex_cmp`]): `primary` first, then `secondary`; `==` is the
 /// same relation (so it is an [`Eq`]/[`Ord`] and a petgraph `Measure`).
@@ -29,7 +29,7 @@ use crate::robot::wrap;
 /// ```
 #[derive(Debug, Clone, Copy, Default, Serialize)]
 pub struct Cost {
-    /// The primary criterion's value: a count (label switches or reconfigurations).
+    /// The primary criterion's value: a count (label switches or reconfigurations) or seconds.
     pub primary: f64,
     /// Weighted joint travel, radians (0 without joint values).
     pub secondary: f64,
@@ -42,8 +42,10 @@ impl Cost {
         secondary: 0.0,
     };
 
-    /// The cost of the transition between two candidates at consecutive points: exactly
-    /// `(settings.primary(a, b), settings.secondary(a, b))`, with the joint step computed once.
+    /// The cost of the transition between two candidates at consecutive points under the count
+    /// criteria: exactly `(settings.primary(a, b), settings.secondary(a, b))`, with the joint step
+    /// computed once. Under [`Criterion::Time`] the primary is a duration that depends on the path
+    /// step: see [`Cost::edge`] (this function then counts reconfigurations).
     ///
     /// # Example
     /// ```
@@ -73,12 +75,47 @@ impl Cost {
         });
         let secondary: f64 = (0..6).map(|i| settings.weights[i] * step[i]).sum();
         let jump = match (settings.criterion, &settings.continuity) {
-            (Criterion::Reconfiguration, Some(c)) => (0..6).any(|i| step[i] > c[i]),
+            (Criterion::Reconfiguration | Criterion::Time, Some(c)) => (0..6).any(|i| step[i] > c[i]),
             _ => false,
         };
         Cost {
             primary: f64::from(u8::from(switch || jump)),
             secondary,
+        }
+    }
+
+    /// The cost of path step `step` (0-based: from point `step + 1` to point `step + 2`, 1-based)
+    /// from candidate `a` to candidate `b`: the edge cost every planner and the reference graph use.
+    /// Under [`Criterion::Time`] with joint values and a time model, the primary is the step's
+    /// duration ([`crate::plan::TimeModel::step`]) and the secondary the weighted joint travel;
+    /// otherwise it is [`Cost::transition`].
+    ///
+    /// # Panics
+    /// Under [`Criterion::Time`] if `step` is not below the time model's number of step times
+    /// (the planners check the model against the availability first).
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::{candidates::Candidate, kinematics::Branch, plan::{Cost, Criterion, PlanSettings, TimeModel}, trajectory::RateLimits};
+    /// let rates = RateLimits { velocity: [1.0; 6], acceleration: [1.0; 6], jerk: None };
+    /// let s = PlanSettings { criterion: Criterion::Time, time: Some(TimeModel { rates, step_time: vec![0.5] }), ..PlanSettings::default() };
+    /// let (a, b) = (Candidate::new(Branch::ALL[0], [0.0; 6]), Candidate::new(Branch::ALL[0], [0.1; 6]));
+    /// let e = Cost::edge(&s, 0, &a, &b); // a continuous step: the path's 0.5 s, joints need 0.1 s
+    /// assert_eq!(e.primary, 0.5);
+    /// assert!((e.secondary - 0.6).abs() < 1e-12);
+    /// ```
+    #[inline]
+    pub fn edge(settings: &PlanSettings, step: usize, a: &Candidate, b: &Candidate) -> Cost {
+        let t = Cost::transition(settings, a, b);
+        match (settings.criterion, &settings.time) {
+            (Criterion::Time, Some(m)) => match m.step(settings, step, a, b) {
+                Some(primary) => Cost {
+                    primary,
+                    secondary: t.secondary,
+                },
+                None => t,
+            },
+            _ => t,
         }
     }
 

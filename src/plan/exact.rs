@@ -12,9 +12,10 @@
 //! ```
 //!
 //! where `primary` is the chosen criterion ([`Criterion::Label`](crate::plan::Criterion::Label): a change of branch label;
-//! [`Criterion::Reconfiguration`](crate::plan::Criterion::Reconfiguration): a label change or a jump beyond the continuity bound) and
+//! [`Criterion::Reconfiguration`](crate::plan::Criterion::Reconfiguration): a label change or a jump beyond the continuity bound;
+//! [`Criterion::Time`](crate::plan::Criterion::Time): the step's duration under the timing model of [`crate::plan::time`]) and
 //! `secondary` is weighted joint travel ([`PlanSettings::secondary`](crate::plan::PlanSettings::secondary)); an edge's cost is
-//! [`Cost::transition`]. The comparison is lexicographic ([`Cost::lex_cmp`]). Uncovered points (no
+//! [`Cost::edge`]. The comparison is lexicographic ([`Cost::lex_cmp`]). Uncovered points (no
 //! candidate) split the path into independent stretches; each stretch is solved optimally and the
 //! [`ExactStatus`] says whether the path as a whole is feasible. An uncoverable path is a status,
 //! never an `Err`, never a panic, never a silent drop.
@@ -26,7 +27,11 @@
 //! along stored predecessors is exact. It is exact for the floating-point sums too, not only up to
 //! rounding: the primary counts are integers, which `f64` adds exactly, and `x -> fl(x + e)` is
 //! monotone, so the minimum of the rounded left-to-right sums over all paths equals the DP's value,
-//! bit for bit. Each layer's minimum is found by the kernel of `plan/kernel.rs`: lanes of four
+//! bit for bit. Under the time criterion the primary is a sum of durations; the same monotonicity
+//! makes the DP's primary the least rounded left-to-right sum over all plans, bit for bit. The
+//! secondary then breaks ties among the plans with that primary, exactly except where two
+//! different partial sums of durations round to the same value at a later step (the DP has kept
+//! only the smaller one): the plan is still a least-duration plan. Each layer's minimum is found by the kernel of `plan/kernel.rs`: lanes of four
 //! predecessors, and on wide layers a branch and bound over groups of predecessors whose lower
 //! bounds never exceed a member's computed cost, so it returns exactly the brute-force minimum
 //! (ties included). The tests check the planner against brute-force enumeration and against
@@ -53,7 +58,10 @@ use rayon::prelude::*;
 use super::cost::Cost;
 use super::kernel::{relax, CountModel, EdgeModel, PrevLayer, Scratch};
 use super::result::{Certificate, ExactStatus, Plan, StretchOptimum};
+use super::settings::Criterion;
 use super::strategy::{Problem, Strategy};
+use super::time::check_time;
+use super::time_kernel::TimeEdges;
 use crate::candidates::{runs_of, Availability, Candidate};
 use crate::error::{Error, Result};
 
@@ -84,13 +92,17 @@ impl Exact {
     ///
     /// # Errors
     /// [`Error::InvalidSetting`] for invalid settings ([`PlanSettings::validate`](crate::plan::PlanSettings::validate)) or an
-    /// availability too large to index (more than `u32::MAX` candidates at one point). An
-    /// uncovered point is not an error: see [`ExactStatus::Infeasible`].
+    /// availability too large to index (more than `u32::MAX` candidates at one point); under
+    /// [`Criterion::Time`], an availability without joint values or a time model of another
+    /// length ([`TimeModel::validate_for`](crate::plan::TimeModel::validate_for)). An uncovered point is not an error: see
+    /// [`ExactStatus::Infeasible`].
     ///
     /// # Complexity
     /// Time `O(sum_i |C_i| |C_{i+1}|)` in the worst case (64 transitions per point at 8 candidates);
     /// on wide layers the branch and bound evaluates only the groups of predecessors whose bound
-    /// does not exceed the best found (typically a few per candidate). Memory `O(sum_i |C_i|)`: one
+    /// does not exceed the best found (typically a few per candidate). Under the time criterion a
+    /// reconfiguration's rest-to-rest closed form is evaluated only where its velocity bound does not
+    /// already exceed the best continuous step into the candidate. Memory `O(sum_i |C_i|)`: one
     /// predecessor index per candidate (1, 2 or 4 bytes by the widest point) plus two cost rows.
     pub fn solve(&self, problem: &Problem<'_>) -> Result<Plan> {
         problem.settings.validate()?;
@@ -103,8 +115,13 @@ impl Exact {
                 reason: "more than u32::MAX candidates at one point".into(),
             });
         }
-        let model = CountModel::new(problem.settings);
-        let (choice, stretches) = solve_stretches(&model, availability);
+        let (choice, stretches) = match (problem.settings.criterion, &problem.settings.time) {
+            (Criterion::Time, Some(time)) => {
+                check_time(availability, time)?;
+                solve_stretches(&TimeEdges::new(problem.settings, time), availability)
+            }
+            _ => solve_stretches(&CountModel::new(problem.settings), availability),
+        };
         let plan = Plan::from_choice(self.name(), availability, problem.settings, choice)?;
         let status = if plan.metrics.feasible {
             ExactStatus::Optimal
@@ -146,11 +163,11 @@ pub(crate) fn solve_stretches<M: EdgeModel>(
     let runs = runs_of(&covered);
     let solved: Vec<(Vec<usize>, Cost)> = if runs.len() > 1 {
         runs.par_iter()
-            .map(|r| solve_stretch(model, &pts[r.first - 1..r.last]))
+            .map(|r| solve_stretch(model, r.first - 1, &pts[r.first - 1..r.last]))
             .collect()
     } else {
         runs.iter()
-            .map(|r| solve_stretch(model, &pts[r.first - 1..r.last]))
+            .map(|r| solve_stretch(model, r.first - 1, &pts[r.first - 1..r.last]))
             .collect()
     };
     let mut choice = vec![None; pts.len()];
@@ -164,16 +181,16 @@ pub(crate) fn solve_stretches<M: EdgeModel>(
     (choice, stretches)
 }
 
-/// The optimum of one covered stretch (every layer non-empty): per point the chosen candidate, and
-/// the optimal cost.
-fn solve_stretch<M: EdgeModel>(model: &M, layers: &[Vec<Candidate>]) -> (Vec<usize>, Cost) {
+/// The optimum of one covered stretch (every layer non-empty; `first` is the 0-based index of its
+/// first point along the path): per point the chosen candidate, and the optimal cost.
+fn solve_stretch<M: EdgeModel>(model: &M, first: usize, layers: &[Vec<Candidate>]) -> (Vec<usize>, Cost) {
     let width = layers.iter().map(Vec::len).max().unwrap_or(0);
     if width <= 1 << 8 {
-        forward_backtrack::<M, u8>(model, layers, width)
+        forward_backtrack::<M, u8>(model, first, layers, width)
     } else if width <= 1 << 16 {
-        forward_backtrack::<M, u16>(model, layers, width)
+        forward_backtrack::<M, u16>(model, first, layers, width)
     } else {
-        forward_backtrack::<M, u32>(model, layers, width)
+        forward_backtrack::<M, u32>(model, first, layers, width)
     }
 }
 
@@ -217,7 +234,12 @@ impl Pred for u32 {
 }
 
 /// Forward pass over the layers of one stretch, then the backtrack.
-fn forward_backtrack<M: EdgeModel, P: Pred>(model: &M, layers: &[Vec<Candidate>], width: usize) -> (Vec<usize>, Cost) {
+fn forward_backtrack<M: EdgeModel, P: Pred>(
+    model: &M,
+    first: usize,
+    layers: &[Vec<Candidate>],
+    width: usize,
+) -> (Vec<usize>, Cost) {
     let n = layers.len();
     let mut offsets = Vec::with_capacity(n + 1);
     let mut total = 0usize;
@@ -236,7 +258,16 @@ fn forward_backtrack<M: EdgeModel, P: Pred>(model: &M, layers: &[Vec<Candidate>]
     for i in 1..n {
         let layer = &layers[i];
         let m = layer.len();
-        relax(model, &prev, layer, &mut cur_costs[..m], &mut local[..m], &mut scratch);
+        // The step into point `first + i` is step `first + i - 1` of the path.
+        relax(
+            model,
+            &prev,
+            first + i - 1,
+            layer,
+            &mut cur_costs[..m],
+            &mut local[..m],
+            &mut scratch,
+        );
         for (slot, &j) in pred[offsets[i]..offsets[i + 1]].iter_mut().zip(&local[..m]) {
             *slot = P::from_index(j);
         }

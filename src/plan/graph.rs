@@ -3,7 +3,7 @@
 //!
 //! One layer per path point, one node per available candidate at that point, an edge from every
 //! node of a layer to every node of the next with the transition's lexicographic [`Cost`]
-//! ([`Cost::transition`]), a virtual source before the first layer and a virtual sink after the
+//! ([`Cost::edge`]), a virtual source before the first layer and a virtual sink after the
 //! last. An uncovered point (an empty layer) breaks the path: the covered stretches on either side
 //! are independent, so the graph joins them through a zero-cost **gap** node (every node of the
 //! layer before the gap -> gap -> every node of the layer after it). A path with no covered point
@@ -18,7 +18,8 @@ use petgraph::algo::dijkstra;
 use petgraph::graph::{DiGraph, NodeIndex};
 
 use super::cost::Cost;
-use super::settings::PlanSettings;
+use super::settings::{Criterion, PlanSettings};
+use super::time::check_time;
 use crate::candidates::{Availability, Candidate, Run};
 use crate::error::{Error, Result};
 
@@ -73,6 +74,9 @@ impl LayeredGraph {
     /// `O(sum_i |C_i| |C_{i+1}|)` time and memory (all edges are stored with their cost).
     pub fn build(availability: &Availability, settings: &PlanSettings) -> Result<LayeredGraph> {
         settings.validate()?;
+        if let (Criterion::Time, Some(time)) = (settings.criterion, &settings.time) {
+            check_time(availability, time)?;
+        }
         let pts = availability.points();
         let nodes: usize = pts.iter().map(Vec::len).sum::<usize>() + pts.len() + 2;
         let edges: usize = pts.iter().map(Vec::len).sum::<usize>() * 2
@@ -114,7 +118,7 @@ impl LayeredGraph {
                             graph.add_edge(
                                 NodeIndex::new(p0 as usize + j),
                                 NodeIndex::new(first as usize + k),
-                                Cost::transition(settings, a, b),
+                                Cost::edge(settings, i - 1, a, b),
                             );
                         }
                     }

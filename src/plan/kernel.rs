@@ -124,14 +124,17 @@ pub(crate) struct Target {
     pub has_q: bool,
     /// Branch index.
     pub label: f64,
+    /// The path step this target ends (0-based index of the step from the previous point).
+    pub step: usize,
 }
 
 impl Target {
-    pub(crate) fn of(c: &Candidate) -> Target {
+    pub(crate) fn of(c: &Candidate, step: usize) -> Target {
         Target {
             q: c.q.unwrap_or([0.0; 6]),
             has_q: c.q.is_some(),
             label: f64::from(c.branch.index() as u8),
+            step,
         }
     }
 }
@@ -139,10 +142,24 @@ impl Target {
 /// What the kernel needs from a criterion: the cost of every edge, lane-wise, and lower bounds over
 /// groups. A criterion is data for the planner, not a branch inside it.
 pub(crate) trait EdgeModel: Sync {
+    /// Whether [`EdgeModel::chunk`] uses its `cutoff` (the kernel then keeps it up to date).
+    const PRUNES: bool = false;
+
     /// Lane-wise `(primary, secondary)` edge costs from the candidates of `c` to `t`, with the
-    /// arithmetic of the criterion's reference edge cost (for the count criteria
-    /// [`Cost::transition`]), so bit for bit the same (padding lanes: anything).
-    fn chunk<V: Lanes>(&self, c: &Chunk, t: &Target) -> (V, V);
+    /// arithmetic of the criterion's reference edge cost ([`Cost::edge`]), so bit for bit the same
+    /// (padding lanes: anything). A lane whose cost-to-come plus edge primary, as the kernel adds
+    /// them (`c.p + primary`), would exceed `cutoff` (a primary some predecessor already reaches)
+    /// may instead return any primary for which that sum still exceeds `cutoff`: such a lane
+    /// cannot be the minimum.
+    fn chunk<V: Lanes>(&self, c: &Chunk, t: &Target, cutoff: f64) -> (V, V);
+
+    /// A first cutoff for `t` over `chunks` (used when [`EdgeModel::PRUNES`]): a primary some
+    /// predecessor in `chunks` reaches exactly (cost-to-come plus edge, as the kernel adds them),
+    /// found cheaply; `+inf` when there is none.
+    #[inline(always)]
+    fn seed<V: Lanes>(&self, _chunks: &[Chunk], _t: &Target) -> f64 {
+        f64::INFINITY
+    }
 
     /// Lane-wise lower bounds `(primary, secondary)` on `cost-to-come + edge cost` over every member
     /// of each of the four groups of `g`, as the kernel computes them (see the module docs for why
@@ -299,7 +316,7 @@ impl CountModel {
 
 impl EdgeModel for CountModel {
     #[inline(always)]
-    fn chunk<V: Lanes>(&self, c: &Chunk, t: &Target) -> (V, V) {
+    fn chunk<V: Lanes>(&self, c: &Chunk, t: &Target, _cutoff: f64) -> (V, V) {
         if self.jump.is_some() {
             self.chunk_with::<V, true>(c, t)
         } else {
@@ -577,9 +594,18 @@ impl<V: Lanes> Best<V> {
 /// index order (lane `l` of chunk `c` is candidate `c * LANES + l`), so within a lane a later
 /// candidate has a higher index and a strict `<` on the cost alone keeps the lowest index.
 #[inline(always)]
-fn scan<M: EdgeModel, V: Lanes, const ORDERED: bool>(model: &M, chunks: &[Chunk], t: &Target, best: &mut Best<V>) {
+fn scan<M: EdgeModel, V: Lanes, const ORDERED: bool>(
+    model: &M,
+    chunks: &[Chunk],
+    t: &Target,
+    best: &mut Best<V>,
+    mut cutoff: f64,
+) {
+    if M::PRUNES {
+        cutoff = cutoff.min(model.seed::<V>(chunks, t));
+    }
     for c in chunks {
-        let (ep, es) = model.chunk::<V>(c, t);
+        let (ep, es) = model.chunk::<V>(c, t, cutoff);
         let p = V::load(&c.p).add(ep);
         let s = V::load(&c.s).add(es);
         let idx = V::load(&c.idx);
@@ -596,6 +622,11 @@ fn scan<M: EdgeModel, V: Lanes, const ORDERED: bool>(model: &M, chunks: &[Chunk]
         best.p = V::select(take, p, best.p);
         best.s = V::select(take, s, best.s);
         best.idx = V::select(take, idx, best.idx);
+        if M::PRUNES {
+            let mut p = [0.0; LANES];
+            best.p.store(&mut p);
+            cutoff = p.iter().fold(cutoff, |m, &x| m.min(x));
+        }
     }
 }
 
@@ -643,7 +674,7 @@ fn visit_super<M: EdgeModel, V: Lanes>(
             }
         }
         let (a, b) = prev.groups[g0 + first];
-        scan::<M, V, false>(model, &prev.chunks[a..b], t, best);
+        scan::<M, V, false>(model, &prev.chunks[a..b], t, best, f64::INFINITY);
         *incumbent = Some(best.reduce().0);
         bp[first] = f64::INFINITY;
     }
@@ -653,7 +684,7 @@ fn visit_super<M: EdgeModel, V: Lanes>(
             continue;
         }
         let (a, b) = prev.groups[g0 + g];
-        scan::<M, V, false>(model, &prev.chunks[a..b], t, best);
+        scan::<M, V, false>(model, &prev.chunks[a..b], t, best, inc.primary);
         *incumbent = Some(best.reduce().0);
     }
 }
@@ -668,7 +699,7 @@ fn best_predecessor<M: EdgeModel, V: Lanes>(
 ) -> (Cost, usize) {
     let mut best = Best::<V>::none();
     if prev.supers.is_empty() {
-        scan::<M, V, true>(model, &prev.chunks, t, &mut best);
+        scan::<M, V, true>(model, &prev.chunks, t, &mut best, f64::INFINITY);
     } else {
         let supers = prev.supers.len();
         scratch.p.clear();
@@ -707,6 +738,7 @@ fn best_predecessor<M: EdgeModel, V: Lanes>(
 pub(crate) fn relax<M: EdgeModel>(
     model: &M,
     prev: &PrevLayer,
+    step: usize,
     layer: &[Candidate],
     costs: &mut [Cost],
     preds: &mut [usize],
@@ -716,17 +748,18 @@ pub(crate) fn relax<M: EdgeModel>(
     {
         if std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the CPU has AVX2, checked just above.
-            unsafe { relax_avx2(model, prev, layer, costs, preds, scratch) };
+            unsafe { relax_avx2(model, prev, step, layer, costs, preds, scratch) };
             return;
         }
     }
-    relax_with::<M, Portable>(model, prev, layer, costs, preds, scratch);
+    relax_with::<M, Portable>(model, prev, step, layer, costs, preds, scratch);
 }
 
 #[inline(always)]
 fn relax_with<M: EdgeModel, V: Lanes>(
     model: &M,
     prev: &PrevLayer,
+    step: usize,
     layer: &[Candidate],
     costs: &mut [Cost],
     preds: &mut [usize],
@@ -735,7 +768,7 @@ fn relax_with<M: EdgeModel, V: Lanes>(
     // The targets first, in their own pass: building one right before its use stalls on store
     // forwarding (its joint values are stored and reloaded at other widths).
     scratch.targets.clear();
-    scratch.targets.extend(layer.iter().map(Target::of));
+    scratch.targets.extend(layer.iter().map(|c| Target::of(c, step)));
     let targets = std::mem::take(&mut scratch.targets);
     for (k, t) in targets.iter().enumerate() {
         let (cost, j) = best_predecessor::<M, V>(model, prev, t, scratch);
@@ -755,12 +788,13 @@ fn relax_with<M: EdgeModel, V: Lanes>(
 unsafe fn relax_avx2<M: EdgeModel>(
     model: &M,
     prev: &PrevLayer,
+    step: usize,
     layer: &[Candidate],
     costs: &mut [Cost],
     preds: &mut [usize],
     scratch: &mut Scratch,
 ) {
-    relax_with::<M, Avx>(model, prev, layer, costs, preds, scratch);
+    relax_with::<M, Avx>(model, prev, step, layer, costs, preds, scratch);
 }
 
 #[cfg(test)]
@@ -812,6 +846,7 @@ mod tests {
                     weights: [1.0, 0.5, 0.0, 2.0, 1.0, 1.0],
                     continuity: Some([0.6; 6]),
                     wrap: std::array::from_fn(|i| (seed >> i) & 1 == 1),
+                    time: None,
                 };
                 let model = CountModel::new(&settings);
                 let costs: Vec<Cost> = (0..a.len())
@@ -828,9 +863,9 @@ mod tests {
                     let mut scratch = Scratch::default();
                     if avx {
                         // SAFETY: AVX2 is present (checked above).
-                        unsafe { relax_avx2(&model, &prev, &b, &mut c, &mut p, &mut scratch) };
+                        unsafe { relax_avx2(&model, &prev, 0, &b, &mut c, &mut p, &mut scratch) };
                     } else {
-                        relax_with::<CountModel, Portable>(&model, &prev, &b, &mut c, &mut p, &mut scratch);
+                        relax_with::<CountModel, Portable>(&model, &prev, 0, &b, &mut c, &mut p, &mut scratch);
                     }
                     let bits: Vec<(u64, u64)> =
                         c.iter().map(|c| (c.primary.to_bits(), c.secondary.to_bits())).collect();

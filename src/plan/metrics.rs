@@ -54,6 +54,15 @@ pub struct Metrics {
     pub blocks: Vec<Block>,
     /// The label switches, in order.
     pub switches: Vec<Switch>,
+    /// The plan's duration under the timing model of [`crate::plan::time`], seconds: the sum of its
+    /// steps' durations over consecutive covered points ([`crate::plan::TimeModel::step`]), in path
+    /// order. `None` without a time model or without joint values.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub model_duration: Option<f64>,
+    /// The duration of the plan's executed trajectory (time-parameterised, verified), seconds, once
+    /// one has been computed from it ([`Metrics::with_executed_duration`]); `None` until then.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub executed_duration: Option<f64>,
 }
 
 impl Metrics {
@@ -71,8 +80,25 @@ impl Metrics {
         self.uncovered.iter().map(Run::len).sum()
     }
 
+    /// The metrics with the executed duration of the plan's trajectory (seconds) recorded.
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::candidates::{Availability, Candidate, CandidateSet};
+    /// use ikpath::plan::{evaluate, PlanSettings};
+    /// let c = Candidate::labelled(ikpath::Branch::PAPER[0]);
+    /// let a = Availability::new(CandidateSet::Paper4, vec![vec![c], vec![c]]).unwrap();
+    /// let m = evaluate(&a, &PlanSettings::default(), &[Some(0), Some(0)]).unwrap().with_executed_duration(2.5);
+    /// assert_eq!(m.executed_duration, Some(2.5));
+    /// ```
+    pub fn with_executed_duration(mut self, seconds: f64) -> Metrics {
+        self.executed_duration = Some(seconds);
+        self
+    }
+
     /// The primary count under a criterion: label switches, or reconfigurations (label switches
-    /// where no joint values are known).
+    /// where no joint values are known). Under [`Criterion::Time`](super::settings::Criterion::Time),
+    /// whose primary is a duration ([`Metrics::model_duration`]), the count of reconfigurations.
     ///
     /// # Example
     /// ```
@@ -86,7 +112,9 @@ impl Metrics {
     pub fn primary_count(&self, criterion: super::settings::Criterion) -> usize {
         match criterion {
             super::settings::Criterion::Label => self.label_switches,
-            super::settings::Criterion::Reconfiguration => self.reconfigurations.unwrap_or(self.label_switches),
+            super::settings::Criterion::Reconfiguration | super::settings::Criterion::Time => {
+                self.reconfigurations.unwrap_or(self.label_switches)
+            }
         }
     }
 }
@@ -95,7 +123,8 @@ impl Metrics {
 ///
 /// # Errors
 /// [`Error::InvalidSetting`] if the choice has the wrong length or names a candidate that does not
-/// exist at its point.
+/// exist at its point, or if the settings' time model does not fit the availability
+/// ([`crate::plan::TimeModel::validate_for`]).
 ///
 /// # Complexity
 /// `O(n)`.
@@ -113,16 +142,20 @@ impl Metrics {
 /// ```
 pub fn evaluate(availability: &Availability, settings: &PlanSettings, choice: &[Option<usize>]) -> Result<Metrics> {
     let chosen = chosen_candidates(availability, choice)?;
+    if let Some(t) = &settings.time {
+        t.validate_for(availability.len())?;
+    }
     Ok(evaluate_chosen(availability.has_joints(), settings, &chosen))
 }
 
 /// [`evaluate`] of checked chosen candidates (`has_joints`: whether the availability carries joint
-/// values everywhere).
+/// values everywhere; a time model of the settings fits the choice's length).
 pub(crate) fn evaluate_chosen(has_joints: bool, settings: &PlanSettings, chosen: &[Option<&Candidate>]) -> Metrics {
     let mut label_switches = 0;
     let mut jumps = 0;
     let mut reconfigurations = 0;
     let mut travel = 0.0;
+    let mut duration = 0.0;
     let mut blocks: Vec<Block> = Vec::new();
     let mut switches = Vec::new();
     for i in 0..chosen.len() {
@@ -138,6 +171,9 @@ pub(crate) fn evaluate_chosen(has_joints: bool, settings: &PlanSettings, chosen:
                     }
                     _ => false,
                 };
+                if let Some(t) = settings.time.as_ref().and_then(|m| m.step(settings, i - 1, p, c)) {
+                    duration += t;
+                }
                 label_switches += usize::from(switch);
                 jumps += usize::from(jump);
                 reconfigurations += usize::from(switch || jump);
@@ -174,6 +210,8 @@ pub(crate) fn evaluate_chosen(has_joints: bool, settings: &PlanSettings, chosen:
         joint_travel: has_joints.then_some(travel),
         blocks,
         switches,
+        model_duration: (has_joints && settings.time.is_some()).then_some(duration),
+        executed_duration: None,
     }
 }
 

@@ -3,7 +3,8 @@
 //! - [`plan_path`] with [`PlanOptions`]: robot + path -> [`Plan`] in one call;
 //! - the pieces it is made of: the criterion and settings ([`settings`]), the strategy interface
 //!   ([`strategy`]), the shared metrics ([`metrics`]), the plan type every strategy returns
-//!   ([`result`]), the exact planner ([`exact`]) and its cost ([`cost`]), the strategies by name
+//!   ([`result`]), the exact planner ([`exact`]) and its cost ([`cost`]), the timing model of the
+//!   time criterion ([`time`]), the strategies by name
 //!   ([`registry`]), the petgraph reference graph ([`graph`]) and plan comparison ([`compare()`]).
 
 pub mod compare;
@@ -18,6 +19,8 @@ pub mod registry;
 pub mod result;
 pub mod settings;
 pub mod strategy;
+pub mod time;
+mod time_kernel;
 
 pub use compare::{compare, Best, Comparison, ComparisonRow, Metric};
 pub use cost::Cost;
@@ -29,3 +32,4 @@ pub use registry::{StrategyKind, StrategyOptions};
 pub use result::{Certificate, ExactStatus, Plan, PlanPoint, StretchOptimum};
 pub use settings::{Criterion, PlanSettings};
 pub use strategy::{plan, Problem, Strategy};
+pub use time::TimeModel;

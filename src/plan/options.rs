@@ -90,10 +90,12 @@ impl PlanOptions {
     }
 
     /// The plan settings these options give on `path`: the criterion, the weights, wrap-awareness
-    /// from the limit set and the continuity bound from the nominal time step.
+    /// from the limit set, the continuity bound from the nominal time step and the path's timing
+    /// model ([`PlanSettings::for_path`]).
     ///
     /// # Errors
-    /// As [`PlanOptions::validate`].
+    /// As [`PlanOptions::validate`] and [`PlanSettings::for_path`] ([`Criterion::Time`] for a robot
+    /// without velocity or acceleration limits: [`crate::Error::MissingRates`] naming the field).
     ///
     /// # Example
     /// ```
@@ -103,8 +105,7 @@ impl PlanOptions {
     /// ```
     pub fn settings(&self, robot: &Robot, path: &ToolPath) -> Result<PlanSettings> {
         self.validate()?;
-        let dt = self.timing.time_step(path)?;
-        let mut s = PlanSettings::for_robot(robot, self.limits, self.criterion, Some(dt))?;
+        let mut s = PlanSettings::for_path(robot, self.limits, self.criterion, path, &self.timing)?;
         s.weights = self.weights;
         Ok(s)
     }

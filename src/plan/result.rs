@@ -100,7 +100,8 @@ impl Plan {
     /// [`crate::plan::evaluate`]. No certificate.
     ///
     /// # Errors
-    /// [`crate::Error::InvalidSetting`] for a choice of the wrong length or naming a missing candidate.
+    /// [`crate::Error::InvalidSetting`] for a choice of the wrong length or naming a missing candidate,
+    /// or a time model that does not fit the availability ([`crate::plan::TimeModel::validate_for`]).
     ///
     /// # Complexity
     /// `O(n)`.
@@ -114,6 +115,9 @@ impl Plan {
         choice: Vec<Option<usize>>,
     ) -> Result<Plan> {
         let chosen = chosen_candidates(availability, &choice)?;
+        if let Some(t) = &settings.time {
+            t.validate_for(availability.len())?;
+        }
         let metrics = evaluate_chosen(availability.has_joints(), settings, &chosen);
         let points = choice
             .iter()

@@ -7,9 +7,12 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::time::TimeModel;
 use crate::candidates::Candidate;
 use crate::error::{Error, Result};
+use crate::path::ToolPath;
 use crate::robot::{wrap, Joints, LimitSet, Robot};
+use crate::timing::Timing;
 
 /// What the first (primary) cost counts.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -20,6 +23,9 @@ pub enum Criterion {
     Label,
     /// Reconfigurations: label switches or jumps beyond the continuity bound.
     Reconfiguration,
+    /// Seconds: the plan's duration under the timing model of [`crate::plan::time`] (needs the
+    /// robot's velocity and acceleration limits, the path and joint values).
+    Time,
 }
 
 /// Settings shared by all strategies. Plain data with documented fields and [`PlanSettings::validate`].
@@ -43,6 +49,11 @@ pub struct PlanSettings {
     /// Which joints are continuous, so that their travel is measured the short way round (wrap-aware).
     /// Set from the limit set with [`PlanSettings::wrap_for`]: only unbounded joints wrap.
     pub wrap: [bool; 6],
+    /// The timing model of the path ([`crate::plan::time`]): the primary cost of
+    /// [`Criterion::Time`], and every plan's model duration. `None`: no durations (required by
+    /// [`Criterion::Time`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub time: Option<TimeModel>,
 }
 
 impl Default for PlanSettings {
@@ -52,6 +63,7 @@ impl Default for PlanSettings {
             weights: [1.0; 6],
             continuity: None,
             wrap: [false; 6],
+            time: None,
         }
     }
 }
@@ -61,7 +73,8 @@ impl PlanSettings {
     ///
     /// # Errors
     /// [`Error::InvalidSetting`] naming the first bad field (negative or non-finite weight,
-    /// non-positive or non-finite continuity bound).
+    /// non-positive or non-finite continuity bound, a bad time model ([`TimeModel::validate`]),
+    /// `criterion` time without a time model).
     ///
     /// # Example
     /// ```
@@ -91,6 +104,17 @@ impl PlanSettings {
                 }
             }
         }
+        match &self.time {
+            Some(t) => t.validate()?,
+            None if self.criterion == Criterion::Time => {
+                return Err(Error::InvalidSetting {
+                    field: "criterion".into(),
+                    value: "time".into(),
+                    reason: "the time criterion needs a timing model: the robot's rates and the path's steps (PlanSettings::for_path)".into(),
+                })
+            }
+            None => {}
+        }
         Ok(())
     }
 
@@ -99,16 +123,28 @@ impl PlanSettings {
     /// default continuity bound: what each joint's velocity limit allows in one step
     /// ([`crate::timing::continuity_bound`]).
     ///
+    /// Without a path there is no timing model: [`Criterion::Time`] needs
+    /// [`PlanSettings::for_path`].
+    ///
     /// # Errors
-    /// [`Error::InvalidSetting`] for a non-positive or non-finite `dt`.
+    /// [`Error::InvalidSetting`] for a non-positive or non-finite `dt`, or for [`Criterion::Time`]
+    /// (no path to time).
     ///
     /// # Example
     /// ```
     /// use ikpath::{plan::{Criterion, PlanSettings}, robot::{Robot, LimitSet}};
     /// let s = PlanSettings::for_robot(&Robot::akb_irv1(), LimitSet::Survey, Criterion::Reconfiguration, Some(0.01)).unwrap();
     /// assert!(s.continuity.is_some() && s.wrap == [false; 6]);
+    /// assert!(PlanSettings::for_robot(&Robot::akb_irv1(), LimitSet::Survey, Criterion::Time, None).is_err());
     /// ```
     pub fn for_robot(robot: &Robot, limits: LimitSet, criterion: Criterion, dt: Option<f64>) -> Result<PlanSettings> {
+        if criterion == Criterion::Time {
+            return Err(Error::InvalidSetting {
+                field: "criterion".into(),
+                value: "time".into(),
+                reason: "the time criterion needs a path to time (plan a path, not an availability table)".into(),
+            });
+        }
         Ok(PlanSettings {
             criterion,
             weights: [1.0; 6],
@@ -117,7 +153,67 @@ impl PlanSettings {
                 None => None,
             },
             wrap: PlanSettings::wrap_for(robot, limits),
+            time: None,
         })
+    }
+
+    /// The settings a run of `path` uses: as [`PlanSettings::for_robot`] with the nominal time step
+    /// of `timing` ([`Timing::time_step`]), and the path's timing model ([`TimeModel::for_path`])
+    /// whenever the robot has velocity and acceleration limits, so that every plan carries its
+    /// model duration.
+    ///
+    /// # Errors
+    /// As [`Timing::time_step`]; for [`Criterion::Time`], [`Error::MissingRates`] naming the missing
+    /// field of the robot file (`max_velocity`, `max_acceleration`).
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::{plan::{Criterion, PlanSettings}, robot::{Robot, LimitSet}, timing::Timing};
+    /// let path = ikpath::path::experiments::experiment(1, 20).unwrap();
+    /// let s = PlanSettings::for_path(&Robot::akb_irv1(), LimitSet::Survey, Criterion::Time, &path, &Timing::default()).unwrap();
+    /// assert_eq!(s.time.unwrap().step_time.len(), 19);
+    /// ```
+    pub fn for_path(
+        robot: &Robot,
+        limits: LimitSet,
+        criterion: Criterion,
+        path: &ToolPath,
+        timing: &Timing,
+    ) -> Result<PlanSettings> {
+        let dt = timing.time_step(path)?;
+        let base = if criterion == Criterion::Time {
+            Criterion::Reconfiguration
+        } else {
+            criterion
+        };
+        let mut s = PlanSettings::for_robot(robot, limits, base, Some(dt))?;
+        s.criterion = criterion;
+        s.time = match TimeModel::for_path(robot, path, timing) {
+            Ok(m) => Some(m),
+            Err(e) if criterion == Criterion::Time => return Err(e),
+            Err(Error::MissingRates { .. }) => None,
+            Err(e) => return Err(e),
+        };
+        Ok(s)
+    }
+
+    /// The settings of a stretch of the path, points `points` (0-based, half-open): the same, with
+    /// the time model's step times of that stretch only.
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::{plan::{Criterion, PlanSettings}, robot::{Robot, LimitSet}, timing::Timing};
+    /// let path = ikpath::path::experiments::experiment(1, 20).unwrap();
+    /// let s = PlanSettings::for_path(&Robot::akb_irv1(), LimitSet::Survey, Criterion::Time, &path, &Timing::default()).unwrap();
+    /// assert_eq!(s.restricted(5..10).time.unwrap().step_time.len(), 4);
+    /// ```
+    pub fn restricted(&self, points: std::ops::Range<usize>) -> PlanSettings {
+        let mut s = self.clone();
+        if let Some(t) = &mut s.time {
+            let last = points.end.saturating_sub(1).min(t.step_time.len());
+            t.step_time = t.step_time[points.start.min(last)..last].to_vec();
+        }
+        s
     }
 
     /// Wrap-awareness per joint for a limit set: a joint is continuous only when it is unbounded.
@@ -182,8 +278,10 @@ impl PlanSettings {
         }
     }
 
-    /// Primary cost of the transition between two candidates at consecutive points: 1 for a
-    /// label switch (either criterion) or, under [`Criterion::Reconfiguration`], for a jump; else 0.
+    /// Primary count of the transition between two candidates at consecutive points: 1 for a
+    /// label switch (any criterion) or, under [`Criterion::Reconfiguration`] and [`Criterion::Time`],
+    /// for a jump (a reconfiguration); else 0. The time criterion's primary cost is the step's
+    /// duration ([`TimeModel::step`]).
     ///
     /// # Example
     /// ```
@@ -196,7 +294,7 @@ impl PlanSettings {
             return 1;
         }
         match (self.criterion, a.q, b.q) {
-            (Criterion::Reconfiguration, Some(qa), Some(qb)) => u64::from(self.is_jump(&qa, &qb)),
+            (Criterion::Reconfiguration | Criterion::Time, Some(qa), Some(qb)) => u64::from(self.is_jump(&qa, &qb)),
             _ => 0,
         }
     }

@@ -89,6 +89,10 @@ pub struct SuiteEntry {
     /// for the scenario, the source has no joint values (random availability tables), the plan
     /// failed, or its trajectory could not be built.
     pub executed: Vec<Option<Executed>>,
+    /// The exact planner's plan under the time criterion, beside the scenario's own criterion
+    /// (`None` when the scenario's criterion is time, or without a timing model).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub exact_time: Option<TimePlan>,
 }
 
 /// What executing a plan took: its trajectories' durations summed over the plan's covered
@@ -112,6 +116,16 @@ impl Executed {
             verified: outcomes.iter().all(|o| o.trajectory.summary().verified.ok),
         })
     }
+}
+
+/// The exact planner's plan under the time criterion beside a suite's own criterion, and its
+/// execution.
+#[derive(Debug, Clone, Serialize)]
+pub struct TimePlan {
+    /// Its metrics (the model duration among them), or why it could not plan.
+    pub metrics: std::result::Result<Metrics, String>,
+    /// Its executed trajectory, as [`SuiteEntry::executed`].
+    pub executed: Option<Executed>,
 }
 
 /// A suite scenario's result.
@@ -144,12 +158,10 @@ pub struct ScenarioResult {
 }
 
 /// The primary count of a plan under a criterion: label switches, or reconfigurations (label
-/// switches where no joint values are known).
+/// switches where no joint values are known; also under the time criterion, whose primary is the
+/// model duration).
 pub fn primary_count(m: &Metrics, criterion: Criterion) -> usize {
-    match criterion {
-        Criterion::Label => m.label_switches,
-        Criterion::Reconfiguration => m.reconfigurations.unwrap_or(m.label_switches),
-    }
+    m.primary_count(criterion)
 }
 
 /// Runs one scenario.
@@ -239,7 +251,16 @@ fn run_path(
         (None, None) => unreachable!("a single scenario has a path or availability"),
     };
     let availability_time_s = t0.elapsed().as_secs_f64();
-    let plan_settings = PlanSettings::for_robot(&scenario.robot, scenario.limits, scenario.criterion, time_step)?;
+    let plan_settings = match &path {
+        Some(p) => PlanSettings::for_path(
+            &scenario.robot,
+            scenario.limits,
+            scenario.criterion,
+            p,
+            &scenario.timing,
+        )?,
+        None => PlanSettings::for_robot(&scenario.robot, scenario.limits, scenario.criterion, time_step)?,
+    };
     let mut smoothing = settings.trajectory.clone();
     smoothing.speed = scenario.timing.tool_speed;
     let options = StrategyOptions::default();
@@ -304,8 +325,13 @@ fn smooth_stretches(
         let sub_av = Availability::new(availability.set(), availability.points()[range.clone()].to_vec())
             .map_err(|e| e.to_string())?;
         let choice = plan.choice()[range.clone()].to_vec();
-        let sub_plan =
-            Plan::from_choice(plan.strategy.clone(), &sub_av, settings, choice).map_err(|e| e.to_string())?;
+        let sub_plan = Plan::from_choice(
+            plan.strategy.clone(),
+            &sub_av,
+            &settings.restricted(range.clone()),
+            choice,
+        )
+        .map_err(|e| e.to_string())?;
         let sub_path = ToolPath::new(path.name(), path.poses()[range].to_vec()).map_err(|e| e.to_string())?;
         let trajectory = trajectory::from_plan(
             &scenario.robot,
@@ -372,8 +398,14 @@ fn run_suite(
                     scenario.candidates,
                     scenario.tool_axis.as_ref(),
                 )?;
-                let dt = scenario.time_step(&path)?;
-                let st = PlanSettings::for_robot(&scenario.robot, scenario.limits, scenario.criterion, Some(dt))?;
+                scenario.time_step(&path)?; // the scenario's error (file and line) for a bad timing
+                let st = PlanSettings::for_path(
+                    &scenario.robot,
+                    scenario.limits,
+                    scenario.criterion,
+                    &path,
+                    &scenario.timing,
+                )?;
                 (a, st, Some(path))
             };
             let (metrics, executed) = scenario
@@ -392,11 +424,30 @@ fn run_suite(
                     ((kind, planned.map(|p| p.metrics).map_err(|e| e.to_string())), executed)
                 })
                 .unzip();
+            let exact_time = super::time::exact_time(&availability, &settings).map(|planned| {
+                let executed = match (&planned, &path) {
+                    (Ok(p), Some(path)) if scenario.smoothing.enabled && availability.has_joints() => {
+                        let time_settings = PlanSettings {
+                            criterion: Criterion::Time,
+                            ..settings.clone()
+                        };
+                        smooth_stretches(scenario, path, p, &availability, &time_settings, &smoothing)
+                            .ok()
+                            .and_then(|o| Executed::of(&o))
+                    }
+                    _ => None,
+                };
+                TimePlan {
+                    metrics: planned.map(|p| p.metrics),
+                    executed,
+                }
+            });
             Ok(SuiteEntry {
                 seed: s,
                 uncoverable: availability.uncovered().iter().map(|r| r.len()).sum(),
                 metrics,
                 executed,
+                exact_time,
             })
         })
         .collect();

@@ -11,7 +11,7 @@
 //! robot = "akb-irv1"          # preset name, or a robot file relative to the scenario file
 //! limits = "survey"           # none | survey | table1
 //! candidates = "8"            # "4" | "8"
-//! criterion = "label"         # label | reconfiguration
+//! criterion = "label"         # label | reconfiguration | time
 //! tool_axis_free = { step_deg = 10 }   # optional: rotation about the tool z axis free (range_deg = [min, max])
 //! quick = true                # part of `reproduce --quick`
 //!
@@ -397,6 +397,18 @@ impl Scenario {
                         .into(),
                 ));
             }
+        }
+        if f.criterion == Criterion::Time {
+            if matches!(
+                source,
+                PathSource::Availability(_) | PathSource::RandomAvailability { .. }
+            ) {
+                return Err(err(
+                    "criterion = \"time\" needs a path (experiment, file or random): availability tables have no step lengths or joint values to time"
+                        .into(),
+                ));
+            }
+            crate::trajectory::RateLimits::of_robot(&robot).map_err(|e| err(format!("criterion = \"time\": {e}")))?;
         }
         let strategies = f.strategies.unwrap_or_else(|| StrategyKind::ALL.to_vec());
         if strategies.is_empty() {

@@ -626,6 +626,7 @@ fn scenario_section(w: &mut Writer, md: &mut String, r: &ScenarioResult, s: &Sin
         match sc.criterion {
             Criterion::Label => "label",
             Criterion::Reconfiguration => "reconfiguration",
+            Criterion::Time => "time",
         },
         s.time_step
             .map_or(String::new(), |dt| format!(", nominal time step {dt:.4} s"))
@@ -977,6 +978,14 @@ fn suite_section(w: &mut Writer, md: &mut String, suites: &[&ScenarioResult]) ->
     md.push_str(&free_md);
     for (stem, t) in &free_tables {
         w.table(stem, t)?;
+    }
+    let seconds = super::time::section(suites)?;
+    md.push_str(&seconds.markdown);
+    for (stem, t) in &seconds.tables {
+        w.table(stem, t)?;
+    }
+    for (rel, svg) in &seconds.figures {
+        w.put(rel, svg)?;
     }
     Ok(())
 }

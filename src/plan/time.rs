@@ -1,0 +1,240 @@
+//! The timing model of [`Criterion::Time`](crate::plan::Criterion::Time): the duration, in seconds,
+//! of every step of a plan, separable (one step depends on its two candidates only), so that the
+//! exact planner minimises the plan's model duration exactly.
+//!
+//! # The model (docs/conventions.md, section "Plans in seconds")
+//! A path of points `1..n` has steps `i -> i + 1`. For the step from candidate `a` at point `i` to
+//! candidate `b` at point `i + 1`, with joint step `dq = |q_b - q_a|` per joint (the short way round
+//! on wrap-aware joints, as [`PlanSettings::step`]):
+//!
+//! - **continuous step** (same label, no jump beyond the continuity bound): the shortest time the
+//!   step can take under the tool-speed cap and the joint velocity limits,
+//!   `max(ds_i / v_tool, max_j dq_j / v_j)`, where `ds_i` is the tool point's distance between the
+//!   two points (metres; [`TimeModel::step_time`] holds `ds_i / v_tool`) and `v_j` the velocity
+//!   limit of joint `j` (rad/s; `dq_j / v_j` is computed as `dq_j * (1 / v_j)`);
+//! - **reconfiguration** (label switch or jump, [`PlanSettings::is_jump`]): stop on the path at `a`,
+//!   the rest-to-rest, time-optimal, jerk-limited joint motion from `a` to `b`, resume at `b`:
+//!   `t_stop + T(dq) + t_resume`. `T(dq)` is the exact duration of that motion: per joint the
+//!   closed form of the velocity-, acceleration- and (where the robot has them) jerk-limited
+//!   motion from rest to rest, the slowest joint's time (equal to Ruckig's, see
+//!   [`crate::trajectory::reconfigure`]). `t_stop` and `t_resume`, the extra time the tracking
+//!   motion spends decelerating to rest at `a` and re-accelerating from rest at `b`, are charged
+//!   **0**: a lower bound (the model never charges more than the robot needs for them).
+//!
+//! The model duration of a plan is the sum of its steps' durations over consecutive covered points
+//! (summed in path order). It is a model: the executed duration of a trajectory
+//! ([`crate::trajectory`]) also contains the accelerations at the ends of every tracking segment and
+//! the limits of the path's geometry, which no separable cost can hold.
+
+use serde::{Deserialize, Serialize};
+
+use super::settings::PlanSettings;
+use crate::candidates::{Availability, Candidate};
+use crate::error::{Error, Result};
+use crate::path::ToolPath;
+use crate::robot::{Joints, Robot};
+use crate::timing::Timing;
+use crate::trajectory::reconfigure::{RateLimits, RestToRest};
+
+/// The data of the timing model. Plain data with [`TimeModel::validate`].
+///
+/// # Example
+/// ```
+/// use ikpath::plan::TimeModel;
+/// let path = ikpath::path::experiments::experiment(1, 20).unwrap();
+/// let m = TimeModel::for_path(&ikpath::Robot::akb_irv1(), &path, &ikpath::timing::Timing::default()).unwrap();
+/// assert_eq!(m.step_time.len(), 19);
+/// // a small joint step takes the path's time; a large one the joint's
+/// assert_eq!(m.continuous(0, &[0.0; 6]), m.step_time[0]);
+/// assert!(m.continuous(0, &[3.0, 0.0, 0.0, 0.0, 0.0, 0.0]) > 1.0);
+/// ```
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TimeModel {
+    /// The joint rate limits (velocity rad/s, acceleration rad/s^2, optional jerk rad/s^3).
+    pub rates: RateLimits,
+    /// Per path step `i -> i + 1` (0-based `i`, one entry fewer than points): the time the tool
+    /// point needs at the tool-speed cap, seconds (`ds_i / v_tool`, `>= 0`).
+    pub step_time: Vec<f64>,
+}
+
+impl TimeModel {
+    /// The model of `path` for `robot`: its rate limits, and the step times at the timing's tool
+    /// speed (`timing.tool_speed`).
+    ///
+    /// # Errors
+    /// [`Error::MissingRates`] naming `max_velocity` or `max_acceleration` when the robot file has
+    /// no such limits; as [`Timing::validate`].
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::{plan::TimeModel, robot::Robot, timing::Timing};
+    /// let akb = Robot::akb_irv1();
+    /// let bare = Robot::new("bare", "test", *akb.dh().unwrap(), *akb.limits(), Default::default()).unwrap();
+    /// let path = ikpath::path::experiments::experiment(1, 20).unwrap();
+    /// let e = TimeModel::for_path(&bare, &path, &Timing::default()).unwrap_err().to_string();
+    /// assert!(e.contains("max_velocity"), "{e}");
+    /// ```
+    pub fn for_path(robot: &Robot, path: &ToolPath, timing: &Timing) -> Result<TimeModel> {
+        timing.validate()?;
+        let rates = RateLimits::of_robot(robot)?;
+        let speed = timing.tool_speed;
+        let step_time = path
+            .poses()
+            .windows(2)
+            .map(|w| {
+                let ds = (w[1].position - w[0].position).norm();
+                if ds == 0.0 {
+                    0.0
+                } else {
+                    ds / speed
+                }
+            })
+            .collect();
+        let m = TimeModel { rates, step_time };
+        m.validate()?;
+        Ok(m)
+    }
+
+    /// Checks every field.
+    ///
+    /// # Errors
+    /// As [`RateLimits::validate`]; [`Error::InvalidSetting`] naming `time.step_time[i]` for a
+    /// negative or non-finite step time.
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::{plan::TimeModel, trajectory::RateLimits};
+    /// let rates = RateLimits { velocity: [1.0; 6], acceleration: [1.0; 6], jerk: None };
+    /// let m = TimeModel { rates, step_time: vec![0.1, f64::NAN] };
+    /// assert!(m.validate().unwrap_err().to_string().contains("time.step_time[1]"));
+    /// ```
+    pub fn validate(&self) -> Result<()> {
+        self.rates.validate()?;
+        if let Some(i) = self.step_time.iter().position(|t| !(t.is_finite() && *t >= 0.0)) {
+            return Err(Error::InvalidSetting {
+                field: format!("time.step_time[{i}]"),
+                value: self.step_time[i].to_string(),
+                reason: "a step time must be finite and >= 0 seconds".into(),
+            });
+        }
+        Ok(())
+    }
+
+    /// Checks that the model fits a path of `points` points (one step time per step).
+    ///
+    /// # Errors
+    /// [`Error::InvalidSetting`] naming `time.step_time` when the lengths differ.
+    pub fn validate_for(&self, points: usize) -> Result<()> {
+        if self.step_time.len() + 1 != points.max(1) {
+            return Err(Error::InvalidSetting {
+                field: "time.step_time".into(),
+                value: format!("{} steps", self.step_time.len()),
+                reason: format!("the availability has {points} points: one step time per step expected"),
+            });
+        }
+        Ok(())
+    }
+
+    /// `1 / v_j` per joint, as the continuous step uses it.
+    pub(crate) fn inverse_velocity(&self) -> Joints {
+        self.rates.velocity.map(|v| 1.0 / v)
+    }
+
+    /// Duration of continuous step `step` (0-based) with joint step `dq` (magnitudes, radians):
+    /// `max(step_time[step], max_j dq_j * (1 / v_j))`, seconds. `step` must be below the number of
+    /// step times.
+    ///
+    /// # Complexity
+    /// Constant.
+    pub fn continuous(&self, step: usize, dq: &Joints) -> f64 {
+        let inv = self.inverse_velocity();
+        (0..6).fold(self.step_time[step], |t, j| t.max(dq[j] * inv[j]))
+    }
+
+    /// Duration of a reconfiguration with joint step `dq` (radians), seconds: the on-path stop (0, a
+    /// lower bound), the rest-to-rest motion ([`ReconfigurationTimer::time`]) and the resume (0, a
+    /// lower bound).
+    ///
+    /// # Complexity
+    /// Constant (builds a [`ReconfigurationTimer`]; keep one for repeated calls).
+    pub fn reconfiguration(&self, dq: &Joints) -> f64 {
+        ReconfigurationTimer::new(&self.rates).time(dq)
+    }
+
+    /// The duration of the step from `a` (point `step + 1`, 1-based) to `b` (the next point), seconds:
+    /// a reconfiguration when their labels differ or the step is a jump under `settings`, a
+    /// continuous step otherwise. `None` when a candidate has no joint values.
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::{candidates::Candidate, kinematics::Branch, plan::{PlanSettings, TimeModel}, trajectory::RateLimits};
+    /// let rates = RateLimits { velocity: [1.0; 6], acceleration: [1.0; 6], jerk: None };
+    /// let m = TimeModel { rates, step_time: vec![0.1] };
+    /// let s = PlanSettings::default();
+    /// let (a, b) = (Candidate::new(Branch::ALL[0], [0.0; 6]), Candidate::new(Branch::ALL[0], [0.05; 6]));
+    /// assert_eq!(m.step(&s, 0, &a, &b), Some(0.1)); // the path's time
+    /// let c = Candidate::new(Branch::ALL[1], [1.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
+    /// assert!((m.step(&s, 0, &a, &c).unwrap() - 2.0).abs() < 1e-12); // 1 rad from rest to rest at 1 rad/s^2
+    /// ```
+    pub fn step(&self, settings: &PlanSettings, step: usize, a: &Candidate, b: &Candidate) -> Option<f64> {
+        let (qa, qb) = (a.q.as_ref()?, b.q.as_ref()?);
+        let dq = settings.step(qa, qb);
+        let jump = settings.continuity.is_some_and(|c| (0..6).any(|j| dq[j] > c[j]));
+        Some(if a.branch != b.branch || jump {
+            self.reconfiguration(&dq)
+        } else {
+            self.continuous(step, &dq)
+        })
+    }
+}
+
+/// The rest-to-rest part of a reconfiguration's duration, with the per-joint constants of the rate
+/// limits computed once: the edge cost the planner evaluates per candidate pair.
+#[derive(Debug, Clone, Copy)]
+pub struct ReconfigurationTimer {
+    rest_to_rest: RestToRest,
+}
+
+impl ReconfigurationTimer {
+    /// The timer of `rates` (not validated here: see [`RateLimits::validate`]).
+    pub fn new(rates: &RateLimits) -> ReconfigurationTimer {
+        ReconfigurationTimer {
+            rest_to_rest: RestToRest::new(rates),
+        }
+    }
+
+    /// Duration, seconds, of the reconfiguration with joint step `dq` (radians, signs ignored):
+    /// `0 + T(dq) + 0`, with `T` the rest-to-rest time of
+    /// [`rest_to_rest_duration`](crate::trajectory::reconfigure::rest_to_rest_duration).
+    ///
+    /// # Complexity
+    /// Constant: six closed forms.
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::{plan::time::ReconfigurationTimer, trajectory::RateLimits};
+    /// let t = ReconfigurationTimer::new(&RateLimits { velocity: [1.0; 6], acceleration: [1.0; 6], jerk: None });
+    /// assert!((t.time(&[1.0, 0.0, 0.0, 0.0, 0.0, 0.0]) - 2.0).abs() < 1e-12);
+    /// ```
+    #[inline]
+    pub fn time(&self, dq: &Joints) -> f64 {
+        self.rest_to_rest.duration(&[0.0; 6], dq)
+    }
+}
+
+/// Checks that the time criterion can plan `availability` with `time`: joint values everywhere and
+/// one step time per step.
+///
+/// # Errors
+/// [`Error::InvalidSetting`] naming `criterion` (no joint values) or `time.step_time`.
+pub(crate) fn check_time(availability: &Availability, time: &TimeModel) -> Result<()> {
+    if !availability.has_joints() {
+        return Err(Error::InvalidSetting {
+            field: "criterion".into(),
+            value: "time".into(),
+            reason: "the time criterion needs joint values, which this availability (labels only) does not have".into(),
+        });
+    }
+    time.validate_for(availability.len())
+}

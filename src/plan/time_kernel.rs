@@ -1,0 +1,208 @@
+//! The time criterion's edges for the planner's kernel: the durations of [`TimeModel::step`],
+//! lane-wise and bit for bit, and their lower bounds over groups of predecessors.
+//!
+//! A continuous step is lane-wise arithmetic (`max(step time, dq_j * (1 / v_j))`). A
+//! reconfiguration's rest-to-rest time is a closed form per lane ([`ReconfigurationTimer::time`]);
+//! it is computed only for the lanes that can still be the minimum: the velocity bound
+//! `max_j dq_j / v_j` never exceeds it (a motion from rest to rest is never faster than its peak
+//! velocity), so a lane whose cost-to-come plus that bound already exceeds the best cost found for
+//! the target cannot win, and keeps the bound instead (the kernel's cutoff contract,
+//! [`EdgeModel::chunk`]).
+
+#![allow(clippy::needless_range_loop)]
+
+use super::cost::Cost;
+use super::kernel::{box_distance, wrapped_step, Chunk, EdgeModel, GroupLanes, Target, LANES};
+use super::lanes::Lanes;
+use super::settings::PlanSettings;
+use super::time::{ReconfigurationTimer, TimeModel};
+use crate::candidates::Candidate;
+
+/// Relative margin taken off a group's lower bound on an edge's duration: the bound and the edge
+/// are computed by different formulas (the velocity bound and the rest-to-rest closed form, the
+/// least jump and the actual one), each rounded, so the bound is kept this far below the
+/// mathematical one to stay below every computed duration.
+const TIME_BOUND_MARGIN: f64 = 1e-9;
+
+/// The time criterion's [`EdgeModel`].
+#[derive(Debug, Clone)]
+pub(crate) struct TimeEdges {
+    settings: PlanSettings,
+    model: TimeModel,
+    timer: ReconfigurationTimer,
+    inv_v: [f64; 6],
+    /// The continuity bound (a step beyond it in some joint is a jump), if any.
+    jump: Option<[f64; 6]>,
+    /// The least duration of any jump: `min_j T(c_j e_j)` (a jump moves some joint beyond its bound).
+    jump_floor: f64,
+}
+
+impl TimeEdges {
+    /// The edges of `settings` with its time model.
+    pub(crate) fn new(settings: &PlanSettings, model: &TimeModel) -> TimeEdges {
+        let timer = ReconfigurationTimer::new(&model.rates);
+        let jump = settings.continuity;
+        let jump_floor = jump.map_or(f64::INFINITY, |c| {
+            (0..6)
+                .map(|j| {
+                    let mut dq = [0.0; 6];
+                    dq[j] = c[j];
+                    timer.time(&dq)
+                })
+                .fold(f64::INFINITY, f64::min)
+        });
+        TimeEdges {
+            settings: settings.clone(),
+            model: model.clone(),
+            timer,
+            inv_v: model.inverse_velocity(),
+            jump,
+            jump_floor,
+        }
+    }
+
+    /// The edges through [`TimeModel::step`] itself, lane by lane (joint steps more than one period
+    /// away, which only hand-made joint values have).
+    #[cold]
+    fn chunk_scalar<V: Lanes>(&self, c: &Chunk, t: &Target) -> (V, V) {
+        let mut primary = [0.0f64; LANES];
+        let mut travel = [0.0f64; LANES];
+        let b = Candidate {
+            branch: crate::kinematics::Branch::ALL[usize::from(t.label as u8)],
+            q: Some(t.q),
+            tool_angle: 0.0,
+        };
+        for l in 0..LANES {
+            if !c.p[l].is_finite() {
+                continue; // padding
+            }
+            let a = Candidate {
+                branch: crate::kinematics::Branch::ALL[usize::from(c.label[l] as u8)],
+                q: Some(std::array::from_fn(|i| c.q[i][l])),
+                tool_angle: 0.0,
+            };
+            let e = Cost::edge(&self.settings, t.step, &a, &b);
+            primary[l] = e.primary;
+            travel[l] = e.secondary;
+        }
+        (V::load(&primary), V::load(&travel))
+    }
+}
+
+impl EdgeModel for TimeEdges {
+    const PRUNES: bool = true;
+
+    #[inline(always)]
+    fn chunk<V: Lanes>(&self, c: &Chunk, t: &Target, cutoff: f64) -> (V, V) {
+        let s = &self.settings;
+        let zero = V::splat(0.0);
+        let mut travel = zero;
+        let mut jump = V::splat(0.0).gt(zero); // all false
+        let mut vmax = zero;
+        let mut steps = [[0.0f64; LANES]; 6];
+        let mut far = false;
+        for i in 0..6 {
+            let mut d = V::splat(t.q[i]).sub(V::load(&c.q[i]));
+            if s.wrap[i] {
+                d = wrapped_step(d, &mut far);
+            }
+            let step = d.abs();
+            step.store(&mut steps[i]);
+            let term = V::splat(s.weights[i]).mul(step);
+            travel = if i == 0 { term } else { travel.add(term) };
+            if let Some(b) = &self.jump {
+                jump = V::or(jump, step.gt(V::splat(b[i])));
+            }
+            vmax = vmax.max(step.mul(V::splat(self.inv_v[i])));
+        }
+        if far {
+            return self.chunk_scalar::<V>(c, t);
+        }
+        let continuous = V::splat(self.model.step_time[t.step]).max(vmax);
+        let reconf = V::or(V::load(&c.label).ne(V::splat(t.label)), jump);
+        // Lanes whose rest-to-rest time is needed: reconfigurations that, at their velocity bound,
+        // do not already exceed the cutoff.
+        let exact = V::and(reconf, V::load(&c.p).add(vmax).le(V::splat(cutoff)));
+        let mut r = [0.0f64; LANES];
+        vmax.store(&mut r);
+        if V::any(exact) {
+            let mut flags = [0.0f64; LANES];
+            V::select(exact, V::splat(1.0), zero).store(&mut flags);
+            for l in 0..LANES {
+                if flags[l] != 0.0 {
+                    r[l] = self.timer.time(&std::array::from_fn(|i| steps[i][l]));
+                }
+            }
+        }
+        (V::select(reconf, V::load(&r), continuous), travel)
+    }
+
+    /// The least cost-to-come plus duration over the continuous steps (same label, no jump) into
+    /// `t`: the same arithmetic as [`EdgeModel::chunk`] on those lanes, so a value some predecessor
+    /// reaches exactly. Reconfigurations are left out (their rest-to-rest time is what the cutoff
+    /// spares).
+    #[inline(always)]
+    fn seed<V: Lanes>(&self, chunks: &[Chunk], t: &Target) -> f64 {
+        let s = &self.settings;
+        let zero = V::splat(0.0);
+        let inf = V::splat(f64::INFINITY);
+        let st = V::splat(self.model.step_time[t.step]);
+        let mut best = inf;
+        for c in chunks {
+            let mut jump = zero.gt(zero); // all false
+            let mut vmax = zero;
+            let mut far = false;
+            for i in 0..6 {
+                let mut d = V::splat(t.q[i]).sub(V::load(&c.q[i]));
+                if s.wrap[i] {
+                    d = wrapped_step(d, &mut far);
+                }
+                let step = d.abs();
+                if let Some(b) = &self.jump {
+                    jump = V::or(jump, step.gt(V::splat(b[i])));
+                }
+                vmax = vmax.max(step.mul(V::splat(self.inv_v[i])));
+            }
+            if far {
+                continue; // only a seed: leave such chunks to the exact pass
+            }
+            let reconf = V::or(V::load(&c.label).ne(V::splat(t.label)), jump);
+            let cost = V::load(&c.p).add(st.max(vmax));
+            best = best.min(V::select(reconf, inf, cost));
+        }
+        let mut b = [0.0; LANES];
+        best.store(&mut b);
+        b.iter().fold(f64::INFINITY, |m, &x| m.min(x))
+    }
+
+    #[inline(always)]
+    fn bound<V: Lanes>(&self, g: &GroupLanes, t: &Target) -> (V, V) {
+        let s = &self.settings;
+        let zero = V::splat(0.0);
+        let mut travel = zero;
+        let mut vmax = zero;
+        for i in 0..6 {
+            let d: V = box_distance(t.q[i], &g.lo[i], &g.hi[i], s.wrap[i]);
+            let term = V::splat(s.weights[i]).mul(d);
+            travel = if i == 0 { term } else { travel.add(term) };
+            vmax = vmax.max(d.mul(V::splat(self.inv_v[i])));
+        }
+        // Same label: a continuous step (at least the path's time) or a jump (at least the least
+        // jump); another label: a reconfiguration. Each at least the velocity bound.
+        let st = self.model.step_time[t.step];
+        let same = vmax.max(V::splat(st.min(self.jump_floor)));
+        let edge = V::select(V::load(&g.label).ne(V::splat(t.label)), vmax, same);
+        let edge = edge.mul(V::splat(1.0 - TIME_BOUND_MARGIN));
+        (V::load(&g.p).add(edge), V::load(&g.s).add(travel))
+    }
+
+    fn sort_joint(&self, lo: &[f64; 6], hi: &[f64; 6]) -> usize {
+        (0..6)
+            .max_by(|&a, &b| ((hi[a] - lo[a]) * self.inv_v[a]).total_cmp(&((hi[b] - lo[b]) * self.inv_v[b])))
+            .unwrap_or(0)
+    }
+
+    fn group_by_primary(&self) -> bool {
+        false
+    }
+}

@@ -1,0 +1,251 @@
+//! Plans in seconds: per random suite, the model duration of every strategy's plan and of the exact
+//! planner's plan under the time criterion, the seconds each saves against the paper's rule, and a
+//! histogram of the seconds the time plan saves per path.
+//!
+//! Durations are the timing model's ([`crate::plan::time`]): the time criterion's plan is the least
+//! of them on every path (certified), so its savings against any other plan are never negative.
+
+use std::fmt::Write as _;
+
+use serde::Serialize;
+
+use super::run::{Outcome, ScenarioResult, SuiteEntry, SuiteResult};
+use super::table::{int, num, text, Table};
+use crate::candidates::Availability;
+use crate::plan::registry::StrategyKind;
+use crate::plan::{plan, Criterion, Exact, Metrics, Plan, PlanSettings, Problem};
+
+/// The exact planner's plan under the time criterion on `availability`, beside a plan under
+/// `settings`' own criterion: `None` when that criterion is already time (the exact entry is the
+/// time plan) or the settings have no timing model.
+///
+/// # Example
+/// ```
+/// use ikpath::{plan::{Criterion, PlanSettings}, robot::{Robot, LimitSet}, timing::Timing, PlanOptions};
+/// let (robot, path) = (Robot::akb_irv1(), ikpath::path::experiments::experiment(3, 30).unwrap());
+/// let o = PlanOptions { limits: LimitSet::Survey, ..PlanOptions::default() };
+/// let (a, s) = (o.availability(&robot, &path).unwrap(), o.settings(&robot, &path).unwrap());
+/// let p = ikpath::report::time::exact_time(&a, &s).unwrap().unwrap();
+/// assert!(p.metrics.model_duration.unwrap() > 0.0);
+/// ```
+pub fn exact_time(availability: &Availability, settings: &PlanSettings) -> Option<std::result::Result<Plan, String>> {
+    if settings.criterion == Criterion::Time || settings.time.is_none() {
+        return None;
+    }
+    let s = PlanSettings {
+        criterion: Criterion::Time,
+        ..settings.clone()
+    };
+    Some(plan(&Exact::default(), &Problem::new(availability, &s)).map_err(|e| e.to_string()))
+}
+
+/// One plan's column of the seconds table: a strategy of the suite, or the exact planner under the
+/// time criterion.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Seconds {
+    /// The plan's name: the strategy (its plan under the suite's criterion), or `exact (time)`.
+    pub plan: String,
+    /// Paths where this plan and the paper's rule both cover every point.
+    pub paths: usize,
+    /// Sum of this plan's model durations over those paths, seconds.
+    pub total_s: f64,
+    /// Sum of the paper's rule's model durations over those paths, seconds.
+    pub paper_s: f64,
+    /// Paths where this plan is faster than the paper's rule (by more than a microsecond).
+    pub faster: usize,
+    /// Paths where it is slower (by more than a microsecond).
+    pub slower: usize,
+}
+
+/// The model duration of a feasible plan.
+fn duration(m: &std::result::Result<Metrics, String>) -> Option<f64> {
+    m.as_ref().ok().filter(|m| m.feasible).and_then(|m| m.model_duration)
+}
+
+/// The time plan of an entry: `exact_time`, or the exact entry when the suite's criterion is time.
+fn time_plan(e: &SuiteEntry, criterion: Criterion) -> Option<&std::result::Result<Metrics, String>> {
+    match &e.exact_time {
+        Some(t) => Some(&t.metrics),
+        None if criterion == Criterion::Time => e
+            .metrics
+            .iter()
+            .find(|(k, _)| *k == StrategyKind::Exact)
+            .map(|(_, m)| m),
+        None => None,
+    }
+}
+
+/// Per plan of the suite (each strategy, then the time plan when the suite's criterion is not time),
+/// its seconds against the paper's rule, and per path the seconds the time plan saves against it.
+/// Empty when the suite has no paper plan or no durations.
+///
+/// # Example
+/// ```
+/// use ikpath::report::{run::SuiteResult, time::seconds};
+/// let empty = SuiteResult { entries: vec![], time_s: 0.0 };
+/// assert!(seconds(&empty, ikpath::Criterion::Reconfiguration).0.is_empty());
+/// ```
+pub fn seconds(suite: &SuiteResult, criterion: Criterion) -> (Vec<Seconds>, Vec<f64>) {
+    let Some(first) = suite.entries.first() else {
+        return (Vec::new(), Vec::new());
+    };
+    let paper = |e: &SuiteEntry| {
+        e.metrics
+            .iter()
+            .find(|(k, _)| *k == StrategyKind::Paper)
+            .and_then(|(_, m)| duration(m))
+    };
+    if suite.entries.iter().all(|e| paper(e).is_none()) {
+        return (Vec::new(), Vec::new());
+    }
+    // A strategy of the suite, or (None) the time plan.
+    let mut columns: Vec<Option<StrategyKind>> = first.metrics.iter().map(|(k, _)| Some(*k)).collect();
+    if criterion != Criterion::Time {
+        columns.push(None);
+    }
+    let get = |column: Option<StrategyKind>, e: &SuiteEntry| match column {
+        Some(kind) => e
+            .metrics
+            .iter()
+            .find(|(k, _)| *k == kind)
+            .and_then(|(_, m)| duration(m)),
+        None => time_plan(e, criterion).and_then(duration),
+    };
+    let rows = columns
+        .iter()
+        .map(|&column| {
+            let name = match column {
+                Some(StrategyKind::Exact) => format!("exact ({})", criterion_name(criterion)),
+                Some(kind) => kind.name().to_string(),
+                None => "exact (time)".to_string(),
+            };
+            let mut s = Seconds {
+                plan: name,
+                paths: 0,
+                total_s: 0.0,
+                paper_s: 0.0,
+                faster: 0,
+                slower: 0,
+            };
+            for e in &suite.entries {
+                let (Some(d), Some(p)) = (get(column, e), paper(e)) else {
+                    continue;
+                };
+                s.paths += 1;
+                s.total_s += d;
+                s.paper_s += p;
+                s.faster += usize::from(d < p - 1e-6);
+                s.slower += usize::from(d > p + 1e-6);
+            }
+            s
+        })
+        .collect();
+    let saved = suite
+        .entries
+        .iter()
+        .filter_map(|e| Some(paper(e)? - time_plan(e, criterion).and_then(duration)?))
+        .collect();
+    (rows, saved)
+}
+
+fn criterion_name(c: Criterion) -> &'static str {
+    match c {
+        Criterion::Label => "label",
+        Criterion::Reconfiguration => "reconfiguration",
+        Criterion::Time => "time",
+    }
+}
+
+/// What [`section`] adds to the report.
+#[derive(Debug, Clone, Default)]
+pub struct Section {
+    /// The markdown (empty when no suite has durations).
+    pub markdown: String,
+    /// Tables for `data/`, by file stem.
+    pub tables: Vec<(String, Table)>,
+    /// Figures, by path in the report folder (`figures/*.svg`), with their SVG text.
+    pub figures: Vec<(String, String)>,
+}
+
+/// The report's section on seconds: per random suite with durations, the table of [`seconds`] and
+/// the histogram of the seconds the time plan saves against the paper's rule per path.
+///
+/// # Errors
+/// [`crate::Error::InvalidSetting`] if a figure cannot be drawn.
+///
+/// # Example
+/// ```
+/// assert!(ikpath::report::time::section(&[]).unwrap().markdown.is_empty());
+/// ```
+pub fn section(suites: &[&ScenarioResult]) -> crate::Result<Section> {
+    let mut md = String::new();
+    let mut tables = Vec::new();
+    let mut figures = Vec::new();
+    for r in suites {
+        let Outcome::Suite(suite) = &r.outcome else { continue };
+        let (rows, saved) = seconds(suite, r.scenario.criterion);
+        if rows.is_empty() {
+            continue;
+        }
+        if md.is_empty() {
+            let _ = writeln!(md, "### Plans in seconds\n");
+            let _ = writeln!(
+                md,
+                "The model duration of every plan (seconds; the timing model of docs/conventions.md section \
+                 10.2: continuous steps at the tool-speed cap or the joints' velocity limits, reconfigurations \
+                 as jerk-limited rest-to-rest motions), over the paths where the plan and the paper's rule both \
+                 cover every point. `exact (time)` is the exact planner under the time criterion: the least model \
+                 duration on every path, certified.\n"
+            );
+        }
+        let _ = writeln!(md, "**{}**:\n", r.scenario.name);
+        let mut t = Table::new(&[
+            "plan",
+            "paths",
+            "total s",
+            "paper total s",
+            "saved vs paper s",
+            "saved per path s",
+            "faster than paper",
+            "slower",
+        ]);
+        for s in &rows {
+            let per = if s.paths == 0 {
+                0.0
+            } else {
+                (s.paper_s - s.total_s) / s.paths as f64
+            };
+            t.push(vec![
+                text(s.plan.clone()),
+                int(s.paths),
+                num(s.total_s, 3),
+                num(s.paper_s, 3),
+                num(s.paper_s - s.total_s, 3),
+                num(per, 3),
+                int(s.faster),
+                int(s.slower),
+            ]);
+        }
+        let _ = writeln!(md, "{}", t.markdown());
+        tables.push((format!("data/{}/seconds", r.scenario.name), t));
+        if !saved.is_empty() {
+            let f = format!("figures/{}-seconds-saved.svg", r.scenario.name);
+            // Bins of a tenth of a second.
+            let tenths: Vec<i64> = saved.iter().map(|s| (s * 10.0).round() as i64).collect();
+            figures.push((
+                f.clone(),
+                super::svg::histogram(
+                    &tenths,
+                    "seconds saved by exact (time) vs paper, tenths of a second",
+                    "paths",
+                )?,
+            ));
+            let _ = writeln!(md, "![seconds saved]({f})\n");
+        }
+    }
+    Ok(Section {
+        markdown: md,
+        tables,
+        figures,
+    })
+}
