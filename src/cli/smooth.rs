@@ -124,6 +124,8 @@ struct PlanFile {
     _certified_cost: Option<serde::de::IgnoredAny>,
     #[serde(default, rename = "out")]
     _out: Option<serde::de::IgnoredAny>,
+    #[serde(default, rename = "model_duration")]
+    _model_duration: Option<serde::de::IgnoredAny>,
 }
 
 /// Reads a plan file and rebuilds its choice on `av` (see the module docs).
