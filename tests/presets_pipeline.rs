@@ -5,22 +5,23 @@
 //! on the branch of the motion, whatever the robot's dimensions), away from the wrist singularity:
 //! a smooth sweep of every joint, and the same sweep with a jump of joint 1 half way, which no
 //! joint motion within the rates can follow point to point and so is a reconfiguration the
-//! smoother must bridge. Properties checked on each preset: the exact plan covers every point,
+//! trajectory must bridge. Properties checked on each preset: the exact plan covers every point,
 //! each planned joint vector lies inside the limits and reproduces its pose under FK, and its
-//! certified cost is no worse than the generating motion's; the executed trajectory
-//! ([`ikpath::trajectory::from_plan`]) verifies on every sample (limits, rates, the tool on the
-//! path).
+//! certified cost is no worse than the generating motion's; the executed trajectory has the plan's
+//! reconfigurations and verifies on every sample (position, velocity, acceleration and jerk
+//! limits, tool speed, tool on the path, rest at both ends), and every sample is inside the
+//! position limits.
 
 use ikpath::kinematics::{fk, Pose};
 use ikpath::robot::{wrap, JointLimit, PRESETS};
 use ikpath::timing::Timing;
-use ikpath::trajectory;
+use ikpath::trajectory::{self, Settings};
 use ikpath::{plan_path, LimitSet, PlanOptions, Robot, ToolPath};
 
 /// Points per path: short, so the 28 presets plan and smooth in well under a second each.
 const POINTS: usize = 16;
 
-/// The duration of every path, seconds: a nominal step of 0.1 s, in which no preset's joint 1
+/// The nominal duration of every path at the planning tool speed, seconds: a step of 0.1 s, in which no preset's joint 1
 /// moves 1 rad within its velocity limit (so the jump below is a reconfiguration on every robot),
 /// while the sweep moves each joint about 0.2-0.5 rad in all.
 const DURATION: f64 = 1.5;
@@ -71,8 +72,8 @@ fn label_of(robot: &Robot, pose: &Pose, q: &[f64; 6]) -> Option<ikpath::Branch> 
 }
 
 /// Plans `path` (the FK images of `joints`) exactly under the robot's own limits and checks the
-/// plan's coverage, FK and optimality against the generating motion; then smooths it and checks
-/// the verified trajectory. Returns the number of transitions the smoother bridged, or what failed.
+/// plan's coverage, FK and optimality against the generating motion; then executes it and checks
+/// the verified trajectory. Returns the number of reconfigurations, or what failed.
 fn plan_and_smooth(robot: &Robot, path: &ToolPath, joints: &[[f64; 6]], jumps: usize) -> Result<usize, String> {
     let name = robot.name();
     let options = PlanOptions {
@@ -120,33 +121,32 @@ fn plan_and_smooth(robot: &Robot, path: &ToolPath, joints: &[[f64; 6]], jumps: u
             cert.cost.primary
         ));
     }
-    let settings = options
+    let ps = options
         .settings(robot, path)
         .map_err(|e| format!("{name}: settings: {e}"))?;
-    let t = trajectory::from_plan(
-        robot,
-        LimitSet::Table1,
-        path,
-        &plan,
-        &settings,
-        &trajectory::Settings {
-            speed: options.timing.tool_speed,
-            ..trajectory::Settings::default()
-        },
-    )
-    .map_err(|e| format!("{name}: trajectory: {e}"))?;
-    // Every sample verified: positions within the limits, velocities, accelerations and jerks
-    // within the rates, the tool on the path, at rest at both ends. The tool-speed cap is a process
-    // setting these joint sweeps do not have; its sampled check is left out here.
-    let s = t.summary();
-    let failed: Vec<_> = s
-        .verified
-        .failures
-        .iter()
-        .filter(|f| f.check != trajectory::Check::ToolSpeed)
-        .collect();
-    if !failed.is_empty() {
-        return Err(format!("{name}: the trajectory breaks a check: {failed:?}"));
+    let traj = trajectory::from_plan(robot, LimitSet::Table1, path, &plan, &ps, &Settings::default())
+        .map_err(|e| format!("{name}: trajectory: {e}"))?;
+    let s = traj.summary();
+    if Some(s.reconfigurations.len()) != plan.metrics.reconfigurations {
+        return Err(format!(
+            "{name}: {} reconfigurations executed, the plan counts {:?}",
+            s.reconfigurations.len(),
+            plan.metrics.reconfigurations
+        ));
+    }
+    if !s.verified.ok {
+        return Err(format!(
+            "{name}: the trajectory fails a check (reconfigurations at {:?}): {:?}",
+            s.reconfigurations.iter().map(|r| r.at).collect::<Vec<_>>(),
+            s.verified.failures
+        ));
+    }
+    let samples = traj.samples().map_err(|e| format!("{name}: samples: {e}"))?;
+    if let Some(sample) = samples.iter().find(|x| !robot.within_limits(&x.q, LimitSet::Table1)) {
+        return Err(format!(
+            "{name}: sample at {} s outside the limits: {:?}",
+            sample.time, sample.q
+        ));
     }
     Ok(s.reconfigurations.len())
 }

@@ -100,8 +100,9 @@ fn quick_report_is_deterministic_valid_and_the_librarys() {
     assert!(fa.contains_key(Path::new("REPORT.md")));
     // the industrial scenario is part of the quick report: its section, covered by the exact plan
     let report = std::str::from_utf8(&fa[Path::new("REPORT.md")]).unwrap();
+    // its own section (the strategies differ on it)
     let weld = report
-        .split("\n### ")
+        .split("\n#### ")
         .find(|s| s.starts_with("weld-box-kr10-c8-reconfiguration\n"))
         .expect("the weld scenario's section");
     assert!(weld.contains("KUKA KR 10 R1420"), "{weld}");
@@ -209,4 +210,205 @@ fn every_shipped_scenario_loads() {
         .filter(|s| matches!(s.source, ikpath::report::scenario::PathSource::Random { count, .. } if count >= 100))
         .count();
     assert!(suites >= 1);
+}
+
+/// The report opens with its summary, embeds its figures with a numbered caption under each, and
+/// every figure or file it names exists.
+#[test]
+fn report_opens_with_a_summary_and_captions_every_figure() {
+    let dir = std::env::temp_dir().join(format!("ikpath-reproduce-layout-{}", std::process::id()));
+    quick_report(&dir);
+    let md = std::fs::read_to_string(dir.join("REPORT.md")).unwrap();
+    let sections: Vec<&str> = md.lines().filter(|l| l.starts_with("## ")).collect();
+    assert_eq!(sections.first(), Some(&"## 1. Summary"), "{sections:?}");
+    let summary = &md[md.find("## 1. Summary").unwrap()..md.find("## 2.").unwrap()];
+    assert!(summary.contains("exact"), "{summary}");
+    let lines: Vec<&str> = md.lines().collect();
+    let mut embedded = 0;
+    for (k, l) in lines.iter().enumerate() {
+        if let Some(rest) = l.strip_prefix("![") {
+            let target = &rest[rest.find("](").unwrap() + 2..rest.rfind(')').unwrap()];
+            assert!(dir.join(target).is_file(), "embedded figure {target} missing");
+            embedded += 1;
+            assert!(
+                lines[k + 1].starts_with(&format!("*Figure {embedded}. ")),
+                "no caption under {target}: {}",
+                lines[k + 1]
+            );
+        }
+    }
+    assert!(embedded >= 5, "{embedded} embedded figures");
+    // every link to a file of the report resolves
+    for part in md.split("](").skip(1) {
+        let target = &part[..part.find(')').unwrap()];
+        if !target.starts_with("http") {
+            assert!(dir.join(target).exists(), "link to {target} does not resolve");
+        }
+    }
+    // the summary's figure is the first one
+    assert!(summary.contains("](figures/summary.svg)"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The summary table's numbers obey what the planners promise: the exact plan minimising
+/// reconfigurations has no more of them than any other strategy covering as many points, and the
+/// verdict column says what the numbers say.
+#[test]
+fn summary_table_is_consistent_with_optimality() {
+    let dir = std::env::temp_dir().join(format!("ikpath-reproduce-summary-{}", std::process::id()));
+    quick_report(&dir);
+    let rows: Vec<serde_json::Value> =
+        serde_json::from_slice(&std::fs::read(dir.join("data/summary-experiments.json")).unwrap()).unwrap();
+    assert!(!rows.is_empty());
+    let mut groups: Vec<Vec<&serde_json::Value>> = Vec::new();
+    for r in &rows {
+        if r["experiment"] != "" {
+            groups.push(Vec::new());
+        }
+        groups.last_mut().unwrap().push(r);
+    }
+    let n = |r: &serde_json::Value, k: &str| r[k].as_u64().unwrap();
+    for g in &groups {
+        let paper = g.iter().find(|r| r["strategy"] == "paper").unwrap();
+        for r in g {
+            let expected = match (n(r, "uncovered points"), n(r, "reconfigurations"))
+                .cmp(&(n(paper, "uncovered points"), n(paper, "reconfigurations")))
+            {
+                std::cmp::Ordering::Less => "win",
+                std::cmp::Ordering::Equal => "tie",
+                std::cmp::Ordering::Greater => "loss",
+            };
+            if r["strategy"] != "paper" {
+                assert_eq!(r["against the paper"], expected, "{r}");
+            }
+        }
+        if let Some(best) = g.iter().find(|r| r["strategy"] == "exact, fewest reconfigurations") {
+            for r in g {
+                if n(r, "uncovered points") == n(best, "uncovered points") {
+                    assert!(n(best, "reconfigurations") <= n(r, "reconfigurations"), "{best} vs {r}");
+                }
+            }
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Every suite's totals obey the exact planner's optimality: it leaves no more points uncovered than
+/// any strategy and, where a strategy leaves as many uncovered in all (so as many on every path), it
+/// has no more of its criterion's count; and the totals are the sums of the per-path file.
+#[test]
+fn suite_totals_are_sums_and_exact_is_never_behind() {
+    let dir = std::env::temp_dir().join(format!("ikpath-reproduce-totals-{}", std::process::id()));
+    quick_report(&dir);
+    let summary: Vec<serde_json::Value> =
+        serde_json::from_slice(&std::fs::read(dir.join("data/summary-suites.json")).unwrap()).unwrap();
+    let mut checked = 0;
+    for entry in std::fs::read_dir(dir.join("data")).unwrap() {
+        let d = entry.unwrap().path();
+        let Ok(bytes) = std::fs::read(d.join("totals.json")) else {
+            continue;
+        };
+        let name = d.file_name().unwrap().to_str().unwrap().to_string();
+        let rows: Vec<serde_json::Value> = serde_json::from_slice(&bytes).unwrap();
+        let paths: Vec<serde_json::Value> =
+            serde_json::from_slice(&std::fs::read(d.join("paths.json")).unwrap()).unwrap();
+        let criterion = &summary
+            .iter()
+            .find(|r| r["suite"] == name.as_str())
+            .expect("suite in the summary")["criterion"];
+        let primary = if criterion == "label" {
+            "label switches"
+        } else {
+            "reconfigurations"
+        };
+        let n = |r: &serde_json::Value, k: &str| r[k].as_u64();
+        let exact = rows.iter().find(|r| r["strategy"] == "exact").expect("exact row");
+        for r in &rows {
+            let s = r["strategy"].as_str().unwrap();
+            // the per-path file's columns: `<strategy> switches` is the primary count
+            let planned: Vec<&serde_json::Value> =
+                paths.iter().filter(|p| !p[format!("{s} switches")].is_null()).collect();
+            assert_eq!(n(r, "paths planned"), Some(planned.len() as u64), "{name} {s}");
+            let sum = |k: &str| {
+                planned
+                    .iter()
+                    .map(|p| p[format!("{s} {k}")].as_u64().unwrap())
+                    .sum::<u64>()
+            };
+            assert_eq!(n(r, "uncovered points"), Some(sum("uncovered")), "{name} {s}");
+            assert_eq!(n(r, primary), Some(sum("switches")), "{name} {s}: {primary}");
+            if n(r, "paths planned") != n(exact, "paths planned") {
+                continue;
+            }
+            assert!(
+                n(exact, "uncovered points") <= n(r, "uncovered points"),
+                "{name}: exact vs {s}"
+            );
+            if n(exact, "uncovered points") == n(r, "uncovered points") {
+                assert!(n(exact, primary) <= n(r, primary), "{name}: exact vs {s} on {primary}");
+            }
+        }
+        checked += 1;
+    }
+    assert!(checked >= 1, "no suite totals written");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The progress bar is drawn on a terminal only: with stderr a pipe, `reproduce` writes its one
+/// closing line; with `--quiet`, nothing; on a pseudo-terminal (util-linux `script`, where present)
+/// the bar with its step count, and with `--quiet` nothing there either.
+#[test]
+fn progress_bar_only_on_a_terminal_and_never_with_quiet() {
+    let dir = std::env::temp_dir().join(format!("ikpath-reproduce-progress-{}", std::process::id()));
+    let out_dir = dir.join("r");
+    let run = |quiet: bool| {
+        let mut c = bin();
+        c.args(["reproduce", "--quick", "--no-survey", "--out"]).arg(&out_dir);
+        if quiet {
+            c.arg("--quiet");
+        }
+        let o = c.output().unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        (
+            String::from_utf8(o.stdout).unwrap(),
+            String::from_utf8(o.stderr).unwrap(),
+        )
+    };
+    let (stdout, stderr) = run(false);
+    assert_eq!(stdout, "");
+    assert_eq!(stderr.lines().count(), 1, "{stderr:?}");
+    assert!(
+        stderr.starts_with("ikpath: wrote ") && !stderr.contains("steps"),
+        "{stderr:?}"
+    );
+    assert_eq!(run(true), (String::new(), String::new()));
+
+    let script = Path::new("/usr/bin/script");
+    if !script.is_file() {
+        eprintln!("skipped the terminal half: no /usr/bin/script");
+        let _ = std::fs::remove_dir_all(&dir);
+        return;
+    }
+    let on_terminal = |quiet: &str| {
+        let cmd = format!(
+            "{} reproduce --quick --no-survey {quiet} --out {}",
+            env!("CARGO_BIN_EXE_ikpath"),
+            out_dir.display()
+        );
+        let o = Command::new(script)
+            .args(["-qec", &cmd, "/dev/null"])
+            .env("COLUMNS", "100")
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{o:?}");
+        String::from_utf8_lossy(&o.stdout).into_owned()
+    };
+    let shown = on_terminal("");
+    assert!(shown.contains("reproduce [") && shown.contains("steps"), "{shown:?}");
+    let quick_steps = shown.matches(" steps ").count();
+    assert!(quick_steps >= 2, "the bar advanced: {shown:?}");
+    assert!(shown.contains("ikpath: wrote "), "{shown:?}");
+    let quiet = on_terminal("--quiet");
+    assert!(!quiet.contains("steps") && !quiet.contains("ikpath:"), "{quiet:?}");
+    let _ = std::fs::remove_dir_all(&dir);
 }

@@ -402,10 +402,26 @@ fn check_timed(
     let d = timed.duration();
     assert!(d.is_finite() && d >= 0.0);
     assert!(
-        matches!(timed.status(), ParamStatus::Solved { .. } | ParamStatus::Point),
+        matches!(
+            timed.status(),
+            ParamStatus::Solved { .. } | ParamStatus::Point | ParamStatus::Slowed
+        ),
         "status {:?}",
         timed.status()
     );
+    if timed.status() == ParamStatus::Slowed {
+        // The uniform slow-down past the tightening cap costs little: against many more tightenings.
+        let more = ParamSettings {
+            max_tightenings: 64,
+            ..Default::default()
+        };
+        let tighter = parameterize(robot, timed.path(), lim, &more).unwrap();
+        assert!(
+            d <= 1.001 * tighter.duration(),
+            "slowed down to {d}, {} with more tightenings",
+            tighter.duration()
+        );
+    }
     let (a, b) = (timed.state(0.0), timed.state(d));
     for j in 0..6 {
         assert!(a.qd[j] == 0.0 && b.qd[j].abs() < 1e-12, "rest at both ends");
@@ -575,5 +591,24 @@ fn speed_cap_without_bouncing() {
         tool_speed: None,
     };
     let timed = parameterize(&robot, &path, &lim, &ParamSettings::default()).unwrap();
+    check_timed(&robot, &timed, &lim, &poses, &joints, path.deviation().within_bound);
+}
+
+/// A seeded case whose jerk-stage end piece was cut by the acceleration at its inner end: the end
+/// piece's `sdddot` must follow the cut (it once did not, and `sdot` jumped where the piece
+/// starts, which only finite differences see). Coarse grid, no margin, tightening allowed.
+#[test]
+fn end_piece_cut_by_the_acceleration() {
+    let robot = Robot::akb_irv1();
+    let lim = TrackingLimits::from_robot(&robot, Some(0.1)).unwrap();
+    let (poses, joints) = support::segment(&robot, 10099167577844069373u64 % 100_000, 15, 0.32030381696718313);
+    let path = JointPath::through(&robot, &poses, &joints, &DeviationBound::default()).unwrap();
+    let settings = ParamSettings {
+        margin: 0.0,
+        min_grid_intervals: 20,
+        min_jerk_grid_intervals: 20,
+        ..Default::default()
+    };
+    let timed = parameterize(&robot, &path, &lim, &settings).unwrap();
     check_timed(&robot, &timed, &lim, &poses, &joints, path.deviation().within_bound);
 }

@@ -1,12 +1,13 @@
 //! `ikpath reproduce` and `ikpath run`.
 
+use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use anyhow::{bail, Result};
 use clap::Args;
 
-use ikpath::report::reproduce::{reproduce as run_reproduce, run_file, ReproduceSettings};
+use ikpath::report::reproduce::{reproduce_with_progress, run_file, Progress, ReproduceSettings};
 use ikpath::report::scenario::Scenario;
 
 use super::output::outln;
@@ -27,6 +28,10 @@ pub struct ReproduceArgs {
     /// Skip the workspace surveys (Tables 3 and 4).
     #[arg(long)]
     no_survey: bool,
+    /// No progress bar and no closing line on stderr. The bar (steps done of all: the surveys, each
+    /// scenario, the report) is drawn on stderr only when stderr is a terminal.
+    #[arg(long)]
+    quiet: bool,
 }
 
 /// Arguments of `ikpath run`.
@@ -46,6 +51,9 @@ pub struct RunArgs {
     /// Cut random suites to their `quick_count`.
     #[arg(long)]
     quick: bool,
+    /// No closing line on stderr.
+    #[arg(long)]
+    quiet: bool,
     #[command(flatten)]
     tool_axis: super::plan::ToolAxisArgs,
 }
@@ -70,12 +78,37 @@ pub fn reproduce(a: ReproduceArgs) -> Result<ExitCode> {
         commit: commit(),
         tool_axis: None,
     };
-    let files = run_reproduce(&settings)?;
-    eprintln!(
-        "ikpath: wrote {} files; the report is {}",
-        files.len(),
-        a.out.join("REPORT.md").display()
-    );
+    let bar = (!a.quiet && std::io::stderr().is_terminal()).then(|| {
+        let pb = indicatif::ProgressBar::new(0);
+        pb.set_style(
+            indicatif::ProgressStyle::with_template("reproduce [{bar:30}] {pos}/{len} steps {elapsed:>4} {wide_msg}")
+                .map(|st| st.progress_chars("=> "))
+                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        );
+        pb
+    });
+    let files = reproduce_with_progress(&settings, &|p| {
+        if let Some(pb) = &bar {
+            match p {
+                Progress::Start(n) => pb.set_length(n),
+                Progress::Done(what) => {
+                    pb.set_message(format!("done: {what}"));
+                    pb.inc(1);
+                }
+            }
+        }
+    });
+    if let Some(pb) = bar {
+        pb.finish_and_clear();
+    }
+    let files = files?;
+    if !a.quiet {
+        eprintln!(
+            "ikpath: wrote {} files; the report is {}",
+            files.len(),
+            a.out.join("REPORT.md").display()
+        );
+    }
     Ok(ExitCode::SUCCESS)
 }
 
@@ -128,10 +161,12 @@ pub fn run(a: RunArgs) -> Result<ExitCode> {
         ..ReproduceSettings::default()
     };
     let files = run_file(&file, &settings)?;
-    eprintln!(
-        "ikpath: wrote {} files; the report is {}",
-        files.len(),
-        out.join("REPORT.md").display()
-    );
+    if !a.quiet {
+        eprintln!(
+            "ikpath: wrote {} files; the report is {}",
+            files.len(),
+            out.join("REPORT.md").display()
+        );
+    }
     Ok(ExitCode::SUCCESS)
 }

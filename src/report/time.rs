@@ -232,15 +232,15 @@ pub fn section(suites: &[&ScenarioResult]) -> crate::Result<Section> {
             let f = format!("figures/{}-seconds-saved.svg", r.scenario.name);
             // Bins of a tenth of a second.
             let tenths: Vec<i64> = saved.iter().map(|s| (s * 10.0).round() as i64).collect();
-            figures.push((
-                f.clone(),
-                super::svg::histogram(
-                    &tenths,
-                    "seconds saved by exact (time) vs paper, tenths of a second",
-                    "paths",
-                )?,
-            ));
-            let _ = writeln!(md, "![seconds saved]({f})\n");
+            if let Some(svg) = super::svg::histogram(
+                &tenths,
+                &format!("{}: seconds exact (time) saves against paper", r.scenario.name),
+                "seconds saved, tenths of a second",
+                "paths",
+            )? {
+                figures.push((f.clone(), svg));
+                let _ = writeln!(md, "![seconds saved]({f})\n");
+            }
         }
     }
     Ok(Section {

@@ -21,9 +21,9 @@
 //! stage's one-dimensional problem is solved exactly in closed form (the largest root of a concave
 //! piecewise-linear function), not by an LP solver. Chosen over the convex formulation of
 //! Verscheure et al. (IEEE TAC 2009, an SOCP over the same variables) because it is `O(N)` with a
-//! small constant and needs no iterative solver: about 0.5-0.9 ms for a 1000-point segment here
-//! (`benches/timing.rs`), against about 18 ms CPU for the `toppra` package on the same segment and
-//! grid; the SOCP would cost an interior-point solve of several thousand variables.
+//! small constant and needs no iterative solver: about 0.6 ms for a 1000-point segment here, 0.9-1.3
+//! ms with the tool-speed cap (`benches/timing.rs`), against about 17 ms for the `toppra` package
+//! on the same segment and grid; the SOCP would cost an interior-point solve of several thousand variables.
 //!
 //! **Jerk: a second reachability pass over `(sdot^2, sddot)`** (`jerk`). Jerk is not linear in
 //! `(x, u)`, so the state becomes `z = (x, u)` with the control `v = d sddot / ds` constant per
@@ -56,7 +56,8 @@
 //!   Jacobian and the tool's deviation from the Cartesian path by FK.
 //! - Rest at both ends (zero acceleration too with jerk limits): by construction, and tested.
 //! - Optimality, velocity + acceleration (+ tool speed): TOPP-RA's greedy profile is optimal for the
-//!   grid problem (the paper's Theorem 2); the grid problem is slower than the continuous optimum
+//!   grid problem (the paper's Theorem 2) when the grid is fine against the path's curvature (see
+//!   `topp`: on grids of tens of intervals over a curved path it need not be); the grid problem is slower than the continuous optimum
 //!   by about `C / N` on `N` intervals. Tested against an independent slow reference (numerical
 //!   integration of the maximum acceleration and deceleration curves on a dense grid, the maximum
 //!   velocity curve by bisection, written in the test support): within 1 % of it (0.51 % at worst
@@ -72,7 +73,7 @@
 //! stage), plus one FK per grid point and midpoint for the tool speed; the continuous-time check
 //! `O(N)`; each tightening re-solves once. The jerk stage is `O(N V B)` per pass, `V <=`
 //! [`tol::JERK_MAX_VERTICES`] polygon vertices and `B` about 40 bounds per stage, times
-//! [`ParamSettings::jerk_iterations`]: about 10 ms for a 1000-point segment here.
+//! [`ParamSettings::jerk_iterations`]: about 9.5-10.5 ms for a 1000-point segment here.
 
 mod check;
 mod eliminate;
@@ -232,7 +233,7 @@ impl Default for ParamSettings {
             min_grid_intervals: 1000,
             min_jerk_grid_intervals: 100,
             margin: tol::PARAM_MARGIN,
-            max_tightenings: 8,
+            max_tightenings: 16,
             jerk_iterations: 2,
         }
     }
@@ -401,9 +402,11 @@ impl TimedPath {
 pub(crate) fn tool_velocity(robot: &Robot, q: &Joints, w: &Joints) -> nalgebra::Vector3<f64> {
     let frames = fk_frames(robot, q).expect("joint path values are finite");
     let pe = frames[6].position;
+    let sign = robot.opw().sign_corrections;
     let mut v = nalgebra::Vector3::zeros();
     for (i, f) in frames.iter().take(6).enumerate() {
-        let z = f.rotation.matrix().column(2).into_owned();
+        // joint i + 1's axis: the frame's z or y axis, as in kinematics::jacobian
+        let z = f.rotation.matrix().column(super::verify::JOINT_AXIS[i]) * f64::from(sign[i]);
         v += z.cross(&(pe - f.position)) * w[i];
     }
     v

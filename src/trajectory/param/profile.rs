@@ -227,8 +227,9 @@ pub(crate) fn derivative_bounds(path: &JointPath) -> [[f64; 6]; 3] {
     m
 }
 
-/// An upper bound on the distance of the tool point from any joint axis, metres: the sum of all
-/// OPW lengths and the tool frame's offset from the flange.
+/// An upper bound on the distance of the tool point from any joint axis, metres: the sum of the OPW
+/// lengths along the chain (every joint axis passes through a point of it) and the tool frame's
+/// offset from the flange.
 pub(crate) fn reach_bound(robot: &Robot) -> f64 {
     let o = robot.opw();
     let tool = robot.tool_frame().map_or(0.0, |t| t.position.norm());
