@@ -296,7 +296,13 @@ pub(super) fn section(w: &mut Writer, md: &mut String, suites: &[&ScenarioResult
         w.table(stem, t)?;
     }
     for (rel, svg) in &seconds.figures {
-        w.put(rel, svg)?;
+        w.figure(
+            md,
+            rel,
+            svg,
+            "seconds saved",
+            "Seconds the time plan (exact, time criterion) saves against the paper's rule per path, in the timing model.",
+        )?;
     }
     Ok(())
 }

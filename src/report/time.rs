@@ -163,7 +163,8 @@ pub struct Section {
     pub markdown: String,
     /// Tables for `data/`, by file stem.
     pub tables: Vec<(String, Table)>,
-    /// Figures, by path in the report folder (`figures/*.svg`), with their SVG text.
+    /// Figures (each to be embedded with a caption), by path in the report folder
+    /// (`figures/*.svg`), with their SVG text.
     pub figures: Vec<(String, String)>,
 }
 
@@ -239,7 +240,6 @@ pub fn section(suites: &[&ScenarioResult]) -> crate::Result<Section> {
                 "paths",
             )? {
                 figures.push((f.clone(), svg));
-                let _ = writeln!(md, "![seconds saved]({f})\n");
             }
         }
     }
