@@ -1,6 +1,7 @@
 //! The experiment runner and the reproducible comparison report: scenario files ([`scenario`]),
 //! running them ([`run`]), writing the report folder ([`mod@write`]): a one-screen summary, the
-//! paper's tables beside ours, the details of every scenario and suite, and their figures.
+//! paper's tables beside ours, the details of every scenario and suite, and their figures; the plans
+//! in seconds ([`time`]).
 mod arm;
 mod facts;
 pub mod freedom;
@@ -13,4 +14,5 @@ mod suites;
 mod summary;
 mod svg;
 pub(crate) mod table;
+pub mod time;
 pub mod write;

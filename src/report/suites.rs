@@ -290,6 +290,20 @@ pub(super) fn section(w: &mut Writer, md: &mut String, suites: &[&ScenarioResult
     for (stem, t) in &free_tables {
         w.table(stem, t)?;
     }
+    let seconds = super::time::section(suites)?;
+    md.push_str(&seconds.markdown);
+    for (stem, t) in &seconds.tables {
+        w.table(stem, t)?;
+    }
+    for (rel, svg) in &seconds.figures {
+        w.figure(
+            md,
+            rel,
+            svg,
+            "seconds saved",
+            "Seconds the time plan (exact, time criterion) saves against the paper's rule per path, in the timing model.",
+        )?;
+    }
     Ok(())
 }
 
@@ -350,6 +364,8 @@ mod tests {
             joint_travel: travel,
             blocks: Vec::new(),
             switches: Vec::new(),
+            model_duration: None,
+            executed_duration: None,
         }
     }
 
@@ -360,6 +376,7 @@ mod tests {
             uncoverable: 0,
             executed: vec![None; m.len()],
             metrics: m,
+            exact_time: None,
         };
         let entries = vec![
             e(vec![
