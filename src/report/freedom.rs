@@ -13,7 +13,7 @@ use crate::plan::Criterion;
 
 /// One strategy's primary counts with and without the freedom, over the paths of a suite pair
 /// where both plans exist and cover the same points.
-#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct FreedomSaving {
     /// The strategy.
     pub strategy: StrategyKind,
@@ -30,6 +30,13 @@ pub struct FreedomSaving {
     pub fixed_total: usize,
     /// Total primary count with the free axis.
     pub free_total: usize,
+    /// Paths among [`FreedomSaving::paths`] where both plans were executed and both trajectories
+    /// verified (none when the suites do not execute their plans).
+    pub timed_paths: usize,
+    /// Executed seconds at the fixed orientation, summed over the timed paths.
+    pub fixed_seconds: f64,
+    /// Executed seconds with the free axis, summed over the timed paths.
+    pub free_seconds: f64,
 }
 
 /// Whether two scenarios plan the same random suite with the same robot, limits, candidates and
@@ -91,6 +98,9 @@ pub fn savings(fixed: &SuiteResult, free: &SuiteResult, criterion: Criterion) ->
                 more: 0,
                 fixed_total: 0,
                 free_total: 0,
+                timed_paths: 0,
+                fixed_seconds: 0.0,
+                free_seconds: 0.0,
             };
             for e in &free.entries {
                 let Some(f) = fixed.entries.iter().find(|f| f.seed == e.seed) else {
@@ -104,6 +114,10 @@ pub fn savings(fixed: &SuiteResult, free: &SuiteResult, criterion: Criterion) ->
                         .and_then(|(_, m)| m.as_ref().ok())
                         .cloned()
                 };
+                let executed = |entry: &super::run::SuiteEntry| {
+                    let i = entry.metrics.iter().position(|(k, _)| *k == kind)?;
+                    entry.executed.get(i).copied().flatten().filter(|x| x.verified)
+                };
                 let (Some(a), Some(b)) = (get(f), get(e)) else { continue };
                 if a.uncovered != b.uncovered {
                     continue;
@@ -112,6 +126,11 @@ pub fn savings(fixed: &SuiteResult, free: &SuiteResult, criterion: Criterion) ->
                 s.paths += 1;
                 s.fixed_total += x;
                 s.free_total += y;
+                if let (Some(ta), Some(tb)) = (executed(f), executed(e)) {
+                    s.timed_paths += 1;
+                    s.fixed_seconds += ta.duration;
+                    s.free_seconds += tb.duration;
+                }
                 match y.cmp(&x) {
                     std::cmp::Ordering::Less => s.fewer += 1,
                     std::cmp::Ordering::Equal => s.equal += 1,
@@ -121,6 +140,15 @@ pub fn savings(fixed: &SuiteResult, free: &SuiteResult, criterion: Criterion) ->
             s
         })
         .collect()
+}
+
+/// A seconds cell: the value to 3 decimals, a dash where no path was timed.
+fn timed(paths: usize, seconds: f64) -> super::table::Cell {
+    if paths == 0 {
+        text("—")
+    } else {
+        num(seconds, 3)
+    }
 }
 
 /// The report's section on the free tool axis: per pair of suites, a table of what the freedom saves
@@ -139,8 +167,9 @@ pub fn section(suites: &[&ScenarioResult]) -> (String, Vec<(String, Table)>) {
         "Suites planned twice on the same seeds, at the path's fixed orientation and with the rotation about \
          the tool z axis free (candidates at every sampled angle). Per strategy: the paths where the freedom \
          gives fewer, as many or more primary switches (paths where both plans cover the same points), and \
-         the totals. The exact planner can never do worse with the freedom (its fixed plan is one of the free \
-         plans); the comparison of exact against each baseline *with* the freedom is the free suite's own \
+         the totals; where both suites execute their plans, the executed seconds over the paths where both \
+         trajectories verify. The exact planner can never do worse in switches with the freedom (its fixed \
+         plan is one of the free plans); the comparison of exact against each baseline *with* the freedom is the free suite's own \
          table above.\n"
     );
     for (fixed, free) in found {
@@ -166,6 +195,10 @@ pub fn section(suites: &[&ScenarioResult]) -> (String, Vec<(String, Table)>) {
             "total fixed",
             "total free",
             "saved per path",
+            "timed paths",
+            "executed fixed (s)",
+            "executed free (s)",
+            "seconds saved per timed path",
         ]);
         for s in savings(a, b, free.scenario.criterion) {
             let per = if s.paths == 0 {
@@ -182,6 +215,13 @@ pub fn section(suites: &[&ScenarioResult]) -> (String, Vec<(String, Table)>) {
                 int(s.fixed_total),
                 int(s.free_total),
                 num(per, 2),
+                int(s.timed_paths),
+                timed(s.timed_paths, s.fixed_seconds),
+                timed(s.timed_paths, s.free_seconds),
+                timed(
+                    s.timed_paths,
+                    (s.fixed_seconds - s.free_seconds) / s.timed_paths.max(1) as f64,
+                ),
             ]);
         }
         let _ = writeln!(md, "{}", t.markdown());
