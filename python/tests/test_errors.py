@@ -114,7 +114,7 @@ def test_short_paths():
 
 @pytest.mark.parametrize("kwargs,field", [
     ({"strategy": "best"}, "strategy"),
-    ({"criterion": "time"}, "criterion"),
+    ({"criterion": "seconds"}, "criterion"),
     ({"limits": "tight"}, "limits"),
     ({"candidates": 5}, "candidates"),
     ({"fixed": "9"}, "fixed"),
