@@ -146,8 +146,8 @@ pub(super) fn section(w: &mut Writer, md: &mut String, results: &[ScenarioResult
              over the paths (paper / exact / fixed / nearest; a dash where a strategy cannot plan every path or \
              has no joint values to count with), then the exact planner against each baseline as paths won / tied \
              / lost on (uncovered points, then the suite's criterion), in brackets the total of that criterion's \
-             count it saves. The suites are planned, not executed: no seconds or jerk (section 7 has the \
-             details).\n"
+             count it saves. Counts only: the seconds of the suites that execute their plans, and every plan's \
+             model duration, are in section 7.\n"
         );
         let _ = writeln!(md, "{}", suite_table.0.markdown());
         w.table("data/summary-suites", &suite_table.0)?;
