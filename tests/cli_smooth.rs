@@ -1,7 +1,8 @@
-//! `ikpath smooth` through the binary: the JSON summary's fields (the issue's, first and in order),
-//! the CSV (header, units, sample times, segments, rest at both ends, its finite differences within
-//! the JSON's limits), the exit codes (0 verified, 3 written but failing a check, 2 bad input), plan
-//! and smooth agreeing on the reconfiguration count for the same flags, and plan files.
+//! `ikpath smooth` through the binary: the JSON summary's fields (those of docs/conventions.md
+//! section 9, first and in order), the CSV (header, units, sample times, segments, rest at both
+//! ends, its finite differences within the JSON's limits), the exit codes (0 verified, 3 written but
+//! failing a check, 2 bad input), plan and smooth agreeing on the reconfiguration count for the same
+//! flags, and plan files.
 
 use std::process::Command;
 

@@ -214,7 +214,7 @@ fn dp_equals_brute_force_under_the_time_model() {
         .unwrap();
 }
 
-/// The largest instance the issue of exactness is stated for, 8 points x 8 candidates (16.7 million
+/// The largest instance the brute-force check covers, 8 points x 8 candidates (16.7 million
 /// sequences), once.
 #[test]
 fn dp_equals_brute_force_on_eight_by_eight() {
