@@ -2,18 +2,11 @@
 //! published availability through the same planners, and one-line errors with a non-zero exit for
 //! bad input.
 
-use std::process::Command;
-
 use serde_json::Value;
 
-fn ikpath(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_ikpath")).args(args).output().unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8(out.stdout).unwrap(),
-        String::from_utf8(out.stderr).unwrap(),
-    )
-}
+#[path = "common/cli.rs"]
+mod cli;
+use cli::ikpath;
 
 fn json(args: &[&str]) -> Value {
     let (code, out, err) = ikpath(args);

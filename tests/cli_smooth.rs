@@ -4,18 +4,11 @@
 //! failing a check, 2 bad input), plan and smooth agreeing on the reconfiguration count for the same
 //! flags, and plan files.
 
-use std::process::Command;
-
 use serde_json::Value;
 
-fn ikpath(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_ikpath")).args(args).output().unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8(out.stdout).unwrap(),
-        String::from_utf8(out.stderr).unwrap(),
-    )
-}
+#[path = "common/cli.rs"]
+mod cli;
+use cli::ikpath;
 
 fn json(args: &[&str]) -> Value {
     let (code, out, err) = ikpath(args);
