@@ -8,14 +8,14 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use super::scenario::{PathSource, Scenario};
-use crate::candidates::{runs_of, Availability, Run};
+use crate::candidates::Availability;
 use crate::error::Result;
 use crate::kinematics::fk;
 use crate::path::random::{random_path, RandomPathSettings};
 use crate::path::{experiments, io, ToolPath};
 use crate::plan::registry::{StrategyKind, StrategyOptions};
 use crate::plan::{plan, Cost, Criterion, Metrics, Plan, PlanSettings, Problem};
-use crate::trajectory::{self, Trajectory};
+use crate::trajectory;
 
 /// How scenarios are run. Plain data with `Default`.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -28,13 +28,7 @@ pub struct RunSettings {
 
 /// The executed trajectory of one covered stretch of a plan (the whole path when the plan is
 /// feasible).
-#[derive(Debug, Clone)]
-pub struct SmoothOutcome {
-    /// The stretch of path points, 1-based inclusive.
-    pub stretch: Run,
-    /// The trajectory, with its deterministic summary (duration, verification, reconfigurations).
-    pub trajectory: Trajectory,
-}
+pub type SmoothOutcome = trajectory::Stretch;
 
 /// One strategy on one path.
 #[derive(Debug, Clone)]
@@ -309,7 +303,8 @@ fn run_path(
     })
 }
 
-/// Builds the trajectory of every covered stretch (at least 2 points) of a plan on its own.
+/// Builds the trajectory of every covered stretch (at least 2 points) of a plan on its own
+/// ([`trajectory::from_plan_stretches`]).
 fn smooth_stretches(
     scenario: &Scenario,
     path: &ToolPath,
@@ -318,33 +313,8 @@ fn smooth_stretches(
     settings: &PlanSettings,
     smoothing: &trajectory::Settings,
 ) -> std::result::Result<Vec<SmoothOutcome>, String> {
-    let covered: Vec<bool> = plan.points().iter().map(Option::is_some).collect();
-    let mut out = Vec::new();
-    for stretch in runs_of(&covered).into_iter().filter(|r| r.len() >= 2) {
-        let range = stretch.first - 1..stretch.last;
-        let sub_av = Availability::new(availability.set(), availability.points()[range.clone()].to_vec())
-            .map_err(|e| e.to_string())?;
-        let choice = plan.choice()[range.clone()].to_vec();
-        let sub_plan = Plan::from_choice(
-            plan.strategy.clone(),
-            &sub_av,
-            &settings.restricted(range.clone()),
-            choice,
-        )
-        .map_err(|e| e.to_string())?;
-        let sub_path = ToolPath::new(path.name(), path.poses()[range].to_vec()).map_err(|e| e.to_string())?;
-        let trajectory = trajectory::from_plan(
-            &scenario.robot,
-            scenario.limits,
-            &sub_path,
-            &sub_plan,
-            settings,
-            smoothing,
-        )
-        .map_err(|e| e.to_string())?;
-        out.push(SmoothOutcome { stretch, trajectory });
-    }
-    Ok(out)
+    trajectory::from_plan_stretches(&scenario.robot, scenario.limits, path, plan, availability, settings, smoothing)
+        .map_err(|e| e.to_string())
 }
 
 /// Worst FK residual of a plan's joint values against the poses it reaches (the path's, turned by

@@ -59,6 +59,7 @@ pub mod param;
 pub mod path;
 pub mod reconfigure;
 pub mod sample;
+pub mod stretches;
 pub mod verify;
 
 use std::sync::Arc;
@@ -78,6 +79,7 @@ pub use param::{ParamSettings, State, TimedPath, TrackingLimits};
 pub use path::{DeviationBound, JointPath};
 pub use reconfigure::{rest_to_rest_duration, stop_resume_time, Motion, RateLimits};
 pub use sample::{Sample, SegmentId};
+pub use stretches::{from_plan_stretches, Stretch};
 pub use verify::{Check, Failure, Verified};
 
 /// Settings of the whole pipeline. Plain data with [`Default`] and [`Settings::validate`].
