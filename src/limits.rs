@@ -111,3 +111,12 @@ pub fn check_candidates_per_point(factors: &[u64], what: &str) -> crate::Result<
 /// The most output samples of one trajectory ([`crate::trajectory::sample::times`]): `10^7`
 /// samples are about 1.7 GB of joint states, 11 hours at 250 Hz.
 pub const MAX_TRAJECTORY_SAMPLES: usize = 10_000_000;
+
+/// The longest path, in points, on which the time criterion's executed selection
+/// ([`crate::plan::fastest`]) runs: above it the exact planner's model optimum is returned as it is,
+/// without executed duration, and the selection says it was skipped. The selection builds the
+/// trajectory of up to `k + 1` plans (the model optimum and its contenders, each a time
+/// parameterisation of every tracking segment and a blend attempt per reconfiguration); on a path
+/// of `10^4` points that is a few seconds per plan on this machine class, against milliseconds for
+/// the plan itself.
+pub const MAX_SELECTION_POINTS: usize = 10_000;

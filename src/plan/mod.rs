@@ -4,12 +4,13 @@
 //! - the pieces it is made of: the criterion and settings ([`settings`]), the strategy interface
 //!   ([`strategy`]), the shared metrics ([`metrics`]), the plan type every strategy returns
 //!   ([`result`]), the exact planner ([`exact`]) and its cost ([`cost`]), the timing model of the
-//!   time criterion ([`time`]), the strategies by name
+//!   time criterion ([`time`]) and its executed selection ([`fastest`]), the strategies by name
 //!   ([`registry`]), the petgraph reference graph ([`graph`]) and plan comparison ([`compare()`]).
 
 pub mod compare;
 pub mod cost;
 pub mod exact;
+pub mod fastest;
 pub mod graph;
 mod kernel;
 mod lanes;

@@ -46,6 +46,18 @@ pub struct PlanOptions {
     /// A free rotation about the tool z axis to sample; `None` (the default): the path's own
     /// declaration ([`ToolPath::tool_axis`]), fixed orientation if it declares none.
     pub tool_axis: Option<ToolAxis>,
+    /// Under [`Criterion::Time`] with the exact planner: return the executed selection's plan
+    /// ([`crate::plan::fastest`]), the fastest verified executed plan among the model optimum and
+    /// the other strategies' plans, per covered stretch (default `true`). `false`: the model
+    /// optimum itself, exactly the exact planner's plan. Ignored under the other criteria and
+    /// strategies.
+    #[serde(default = "executed_selection_default")]
+    pub executed_selection: bool,
+}
+
+/// The default of [`PlanOptions::executed_selection`]: on.
+fn executed_selection_default() -> bool {
+    true
 }
 
 impl Default for PlanOptions {
@@ -59,6 +71,7 @@ impl Default for PlanOptions {
             weights: [1.0; 6],
             strategy_options: StrategyOptions::default(),
             tool_axis: None,
+            executed_selection: true,
         }
     }
 }
@@ -138,13 +151,20 @@ impl PlanOptions {
 /// An uncoverable path is not an error: the plan says so (`metrics.feasible`, the uncovered runs,
 /// the certificate's status).
 ///
+/// Under [`Criterion::Time`] with the exact planner (and [`PlanOptions::executed_selection`], the
+/// default) the plan is the executed selection's ([`crate::plan::fastest::fastest_plan`], executed
+/// with [`crate::trajectory::Settings::default`] at `options.timing.tool_speed`): the fastest
+/// verified executed plan among the model optimum and the other strategies', with the model
+/// optimum's certificate and `metrics.executed_duration` filled.
+///
 /// # Errors
 /// [`crate::Error::InvalidSetting`] naming a bad option ([`PlanOptions::validate`]); a strategy that
 /// cannot run on this input (`nearest` needs joint values, `fixed` a label of the candidate set).
 ///
 /// # Complexity
 /// One IK per point and tool-angle sample, then the strategy's cost (the exact planner:
-/// `O(sum_i |C_i| |C_{i+1}|)`).
+/// `O(sum_i |C_i| |C_{i+1}|)`; with the executed selection, that of
+/// [`crate::plan::fastest::select`]: every contender planned and executed).
 ///
 /// # Example
 /// ```
@@ -162,6 +182,13 @@ impl PlanOptions {
 /// }
 /// ```
 pub fn plan_path(robot: &Robot, path: &ToolPath, options: &PlanOptions) -> Result<Plan> {
+    if options.criterion == Criterion::Time && options.strategy == StrategyKind::Exact && options.executed_selection {
+        let trajectory = crate::trajectory::Settings {
+            speed: options.timing.tool_speed,
+            ..crate::trajectory::Settings::default()
+        };
+        return Ok(super::fastest::fastest_plan(robot, path, options, &trajectory)?.plan);
+    }
     let availability = options.availability(robot, path)?;
     let settings = options.settings(robot, path)?;
     let strategy = options.strategy.build(&options.strategy_options);

@@ -1,0 +1,494 @@
+//! The executed selection of the time criterion: the plan whose executed trajectory is the
+//! fastest, among the model optimum and the other strategies' plans.
+//!
+//! Under [`Criterion::Time`] the exact planner minimises a separable timing model
+//! ([`crate::plan::time`]) and certifies that optimum. The model charges nothing for the
+//! accelerations at the ends of tracking segments and knows nothing of blends, so another plan with
+//! the same (or a slightly larger) model duration can execute faster. The selection closes that gap
+//! by measuring: it plans the **contenders** with the same availability and settings, executes
+//! each ([`crate::trajectory::stretches`]) and keeps, per covered stretch, the fastest verified one.
+//!
+//! # Contenders, in order
+//! 1. `exact (time)`: the model optimum (the exact planner under [`Criterion::Time`]);
+//! 2. `exact (reconfiguration)`, `exact (label)`: the exact planner under the count criteria;
+//! 3. `paper`, `nearest` (from the home joint vector of the [`StrategyOptions`]);
+//! 4. `fixed L` for every label `L` of the candidate set whose plan covers at least one point.
+//!
+//! Every contender is planned on the same availability (the same candidates at the same indices),
+//! so their choices can be combined point by point.
+//!
+//! # Per stretch
+//! A plan with uncovered points executes stretch by stretch (each maximal run of covered points of
+//! at least 2 points, from rest to rest). For each stretch of the model optimum, a contender
+//! qualifies when it covers every point of the stretch; its trajectory on the stretch is that of
+//! its choice restricted to the stretch. The fastest **verified** trajectory wins the stretch (ties
+//! go to the earlier contender, the model optimum first; when none verifies the model optimum's
+//! stays). Stretches execute independently, so choosing per stretch minimises the sum. The
+//! selected plan is the concatenation of the winners' choices (the model optimum's where no
+//! stretch is executed: single covered points).
+//!
+//! The selected plan keeps the model optimum's strategy name (`exact`) and its certificate,
+//! unchanged: `certificate.cost` is the model's certified optimum, and the selected plan's
+//! `metrics.model_duration` may exceed it (it is the executed duration that was minimised over the
+//! contenders). Its `metrics.executed_duration` is the sum of its stretches' executed durations.
+//!
+//! Above [`crate::limits::MAX_SELECTION_POINTS`] points the selection does not run: the model
+//! optimum is returned as it is, without executed duration, and [`Selection::skipped`] says so.
+
+use rayon::prelude::*;
+use serde::Serialize;
+
+use super::exact::Exact;
+use super::options::PlanOptions;
+use super::registry::{StrategyKind, StrategyOptions};
+use super::result::Plan;
+use super::settings::{Criterion, PlanSettings};
+use super::strategy::{plan, Problem};
+use crate::candidates::{Availability, Run};
+use crate::error::{Error, Result};
+use crate::limits::MAX_SELECTION_POINTS;
+use crate::path::ToolPath;
+use crate::robot::{LimitSet, Robot};
+use crate::trajectory::{self, stretches, Trajectory};
+
+/// The name of the model optimum among the contenders.
+pub const MODEL_OPTIMUM: &str = "exact (time)";
+
+/// What executing one stretch took.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Executed {
+    /// The trajectory's duration, seconds.
+    pub duration: f64,
+    /// Whether it verified on every sample ([`trajectory::Summary::verified`]).
+    pub verified: bool,
+}
+
+/// One contender of the selection: what its plan takes in the model and when executed.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Contender {
+    /// Its name: `exact (time)`, `exact (reconfiguration)`, `exact (label)`, `paper`, `nearest`,
+    /// `fixed 1`, `fixed 1f`, ...
+    pub name: String,
+    /// Its whole plan's model duration, seconds ([`crate::plan::Metrics::model_duration`]).
+    pub model_duration: Option<f64>,
+    /// The sum of its executed durations over the selection's stretches, seconds, when it covers
+    /// every one of them and each was executed; `None` otherwise.
+    pub executed_duration: Option<f64>,
+    /// Whether every stretch it executed verified.
+    pub verified: bool,
+    /// Per stretch of the selection ([`Selection::stretches`], same order): what executing it took,
+    /// `None` where the contender does not cover the stretch (or its trajectory could not be built).
+    pub stretches: Vec<Option<Executed>>,
+    /// The stretches it won.
+    pub chosen: Vec<Run>,
+}
+
+/// One stretch of the selected plan and the contender that won it.
+#[derive(Debug, Clone, Serialize)]
+pub struct SelectedStretch {
+    /// The stretch, 1-based inclusive.
+    pub stretch: Run,
+    /// The winner's index in [`Selection::contenders`].
+    pub contender: usize,
+    /// The winner's name.
+    pub name: String,
+    /// The winner's executed duration on the stretch, seconds.
+    pub executed_duration: f64,
+    /// Whether its trajectory verified (false only when no contender's did).
+    pub verified: bool,
+    /// The executed trajectory of the stretch (not serialised).
+    #[serde(skip)]
+    pub trajectory: Trajectory,
+}
+
+/// Why the selection did not run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub struct Skipped {
+    /// The path's points.
+    pub points: usize,
+    /// The most points the selection runs on ([`MAX_SELECTION_POINTS`]).
+    pub max_points: usize,
+}
+
+/// The result of the executed selection. Plain data; serialises without the trajectories.
+#[derive(Debug, Clone, Serialize)]
+pub struct Selection {
+    /// The selected plan (see the module docs): strategy `exact`, the model optimum's certificate,
+    /// `metrics.executed_duration` filled when the selection ran and executed a stretch. Serialised
+    /// as its `strategy`, `metrics` and `certificate` (the per-point candidates are not).
+    #[serde(serialize_with = "plan_summary")]
+    pub plan: Plan,
+    /// The selected plan's executed duration, seconds: the sum over its stretches; `None` when the
+    /// selection was skipped or the plan has no stretch of 2 points.
+    pub executed_duration: Option<f64>,
+    /// The selected plan's stretches, in path order.
+    pub stretches: Vec<SelectedStretch>,
+    /// The contenders, in the order of the module docs (empty when skipped).
+    pub contenders: Vec<Contender>,
+    /// `Some` when the path was too long for the selection ([`MAX_SELECTION_POINTS`]): the plan is
+    /// the model optimum, unexecuted.
+    pub skipped: Option<Skipped>,
+}
+
+/// Serialises a plan as its strategy, metrics and certificate.
+fn plan_summary<S: serde::Serializer>(plan: &Plan, s: S) -> std::result::Result<S::Ok, S::Error> {
+    use serde::ser::SerializeStruct;
+    let mut st = s.serialize_struct("Plan", 3)?;
+    st.serialize_field("strategy", &plan.strategy)?;
+    st.serialize_field("metrics", &plan.metrics)?;
+    st.serialize_field("certificate", &plan.certificate)?;
+    st.end()
+}
+
+impl Selection {
+    /// The selected stretches' executed trajectories, in path order.
+    pub fn trajectories(&self) -> Vec<trajectory::Stretch> {
+        self.stretches
+            .iter()
+            .map(|s| trajectory::Stretch {
+                stretch: s.stretch,
+                trajectory: s.trajectory.clone(),
+            })
+            .collect()
+    }
+
+    /// The names of the contenders that won a stretch, in contender order, each once.
+    pub fn chosen(&self) -> Vec<&str> {
+        self.contenders
+            .iter()
+            .filter(|c| !c.chosen.is_empty())
+            .map(|c| c.name.as_str())
+            .collect()
+    }
+}
+
+/// What the selection runs on. The availability must be the one `settings` and `path` belong to.
+#[derive(Debug, Clone, Copy)]
+pub struct SelectionInput<'a> {
+    /// The robot.
+    pub robot: &'a Robot,
+    /// The joint-limit set the availability was computed in (and trajectories are verified in).
+    pub limits: LimitSet,
+    /// The path, one pose per availability point.
+    pub path: &'a ToolPath,
+    /// The candidates per point (joint values required).
+    pub availability: &'a Availability,
+    /// The plan settings, with the path's timing model; the criterion is set per contender.
+    pub settings: &'a PlanSettings,
+    /// The options of `fixed` (its label is replaced per contender) and `nearest` (the home).
+    pub strategy_options: StrategyOptions,
+    /// How the plans are executed.
+    pub trajectory: &'a trajectory::Settings,
+}
+
+/// One contender's plan with the settings it was planned (and is executed) with.
+struct Planned {
+    name: String,
+    settings: PlanSettings,
+    plan: Plan,
+}
+
+/// The executed selection on `input` (see the module docs).
+///
+/// # Errors
+/// [`Error::InvalidSetting`] (field `availability`) when the availability and the path differ in
+/// length; as [`crate::plan::plan`] (a settings without timing model: `criterion`; an availability
+/// without joint values), [`trajectory::Settings::validate`], and the model optimum's trajectory
+/// ([`stretches::stretch`]). A contender that cannot plan is an error; one whose trajectory
+/// cannot be built only loses its stretch.
+///
+/// # Complexity
+/// `k + 1` plans (`k` = 3 + the labels of the candidate set: the exact planner three times, each
+/// `O(sum_i |C_i| |C_{i+1}|)`, and the baselines) and up to `k + 1` trajectory builds per stretch
+/// (identical choices are built once), run in parallel.
+///
+/// # Example
+/// ```
+/// use ikpath::plan::fastest::{select, SelectionInput, MODEL_OPTIMUM};
+/// use ikpath::{path::experiments::experiment, trajectory, Criterion, LimitSet, PlanOptions, Robot};
+/// let (robot, path) = (Robot::akb_irv1(), experiment(1, 20).unwrap());
+/// let o = PlanOptions { criterion: Criterion::Time, limits: LimitSet::Survey, ..Default::default() };
+/// let (av, s) = (o.availability(&robot, &path).unwrap(), o.settings(&robot, &path).unwrap());
+/// let ts = trajectory::Settings::default();
+/// let input = SelectionInput { robot: &robot, limits: LimitSet::Survey, path: &path, availability: &av,
+///     settings: &s, strategy_options: Default::default(), trajectory: &ts };
+/// let sel = select(&input).unwrap();
+/// assert_eq!(sel.contenders[0].name, MODEL_OPTIMUM);
+/// let fastest = sel.executed_duration.unwrap();
+/// for c in &sel.contenders {
+///     if let (Some(d), true) = (c.executed_duration, c.verified) {
+///         assert!(fastest <= d);
+///     }
+/// }
+/// assert_eq!(sel.plan.metrics.executed_duration, Some(fastest));
+/// ```
+pub fn select(input: &SelectionInput<'_>) -> Result<Selection> {
+    let av = input.availability;
+    if av.len() != input.path.len() {
+        return Err(Error::InvalidSetting {
+            field: "availability".into(),
+            value: format!("{} points", av.len()),
+            reason: format!("the path has {} points", input.path.len()),
+        });
+    }
+    let with = |criterion| PlanSettings {
+        criterion,
+        ..input.settings.clone()
+    };
+    let time_settings = with(Criterion::Time);
+    let model = plan(&Exact::default(), &Problem::new(av, &time_settings))?;
+    if av.len() > MAX_SELECTION_POINTS {
+        return Ok(Selection {
+            plan: model,
+            executed_duration: None,
+            stretches: Vec::new(),
+            contenders: Vec::new(),
+            skipped: Some(Skipped {
+                points: av.len(),
+                max_points: MAX_SELECTION_POINTS,
+            }),
+        });
+    }
+    input.trajectory.validate()?;
+    let contenders = contenders(input, model, &time_settings)?;
+    let runs = stretches::covered_stretches(&contenders[0].plan);
+    let executed = execute(input, &contenders, &runs)?;
+
+    // Per stretch, the fastest verified contender (ties to the earlier one, the model optimum first).
+    let winners: Vec<usize> = (0..runs.len())
+        .map(|s| {
+            let mut best: Option<(usize, f64)> = None;
+            for (c, row) in executed.iter().enumerate() {
+                if let Some(t) = row[s].as_ref().filter(|t| t.summary().verified.ok) {
+                    if best.is_none_or(|(_, d)| t.duration() < d) {
+                        best = Some((c, t.duration()));
+                    }
+                }
+            }
+            best.map_or(0, |(c, _)| c)
+        })
+        .collect();
+
+    let model = &contenders[0].plan;
+    let mut choice = model.choice();
+    for (s, &c) in winners.iter().enumerate() {
+        let range = runs[s].first - 1..runs[s].last;
+        choice[range.clone()].copy_from_slice(&contenders[c].plan.choice()[range]);
+    }
+    let mut selected = if winners.iter().all(|&c| c == 0) {
+        model.clone()
+    } else {
+        let p = Plan::from_choice(model.strategy.clone(), av, &time_settings, choice)?;
+        match &model.certificate {
+            Some(cert) => p.with_certificate(cert.clone()),
+            None => p,
+        }
+    };
+    let selected_stretches: Vec<SelectedStretch> = winners
+        .iter()
+        .enumerate()
+        .map(|(s, &c)| {
+            // The model optimum's own trajectory always exists (its errors were returned above).
+            let t = executed[c][s].clone().unwrap_or_else(|| unreachable!("a winner was executed"));
+            SelectedStretch {
+                stretch: runs[s],
+                contender: c,
+                name: contenders[c].name.clone(),
+                executed_duration: t.duration(),
+                verified: t.summary().verified.ok,
+                trajectory: t,
+            }
+        })
+        .collect();
+    let executed_duration =
+        (!selected_stretches.is_empty()).then(|| selected_stretches.iter().map(|s| s.executed_duration).sum());
+    if let Some(d) = executed_duration {
+        selected.metrics = selected.metrics.with_executed_duration(d);
+    }
+    let rows = contenders
+        .iter()
+        .zip(&executed)
+        .enumerate()
+        .map(|(c, (p, row))| {
+            let stretches: Vec<Option<Executed>> = row
+                .iter()
+                .map(|t| {
+                    t.as_ref().map(|t| Executed {
+                        duration: t.duration(),
+                        verified: t.summary().verified.ok,
+                    })
+                })
+                .collect();
+            let all = stretches.iter().all(Option::is_some);
+            Contender {
+                name: p.name.clone(),
+                model_duration: p.plan.metrics.model_duration,
+                executed_duration: (all && !stretches.is_empty())
+                    .then(|| stretches.iter().flatten().map(|e| e.duration).sum()),
+                verified: stretches.iter().flatten().all(|e| e.verified),
+                chosen: (0..runs.len()).filter(|&s| winners[s] == c).map(|s| runs[s]).collect(),
+                stretches,
+            }
+        })
+        .collect();
+    Ok(Selection {
+        plan: selected,
+        executed_duration,
+        stretches: selected_stretches,
+        contenders: rows,
+        skipped: None,
+    })
+}
+
+/// The contenders' plans, in the order of the module docs, the model optimum first.
+fn contenders(input: &SelectionInput<'_>, model: Plan, time_settings: &PlanSettings) -> Result<Vec<Planned>> {
+    let av = input.availability;
+    let mut out = vec![Planned {
+        name: MODEL_OPTIMUM.into(),
+        settings: time_settings.clone(),
+        plan: model,
+    }];
+    for criterion in [Criterion::Reconfiguration, Criterion::Label] {
+        let settings = PlanSettings {
+            criterion,
+            ..time_settings.clone()
+        };
+        let plan = plan(&Exact::default(), &Problem::new(av, &settings))?;
+        let name = format!("exact ({})", criterion_name(criterion));
+        out.push(Planned { name, settings, plan });
+    }
+    let problem = Problem::new(av, time_settings);
+    for kind in [StrategyKind::Paper, StrategyKind::Nearest] {
+        let plan = plan(&*kind.build(&input.strategy_options), &problem)?;
+        out.push(Planned {
+            name: kind.name().into(),
+            settings: time_settings.clone(),
+            plan,
+        });
+    }
+    for &label in av.set().branches() {
+        let options = StrategyOptions {
+            fixed: label,
+            ..input.strategy_options
+        };
+        let plan = plan(&*StrategyKind::Fixed.build(&options), &problem)?;
+        if plan.points().iter().any(Option::is_some) {
+            out.push(Planned {
+                name: format!("fixed {}", label.label()),
+                settings: time_settings.clone(),
+                plan,
+            });
+        }
+    }
+    Ok(out)
+}
+
+/// The criterion's name as on the command line.
+fn criterion_name(c: Criterion) -> &'static str {
+    match c {
+        Criterion::Label => "label",
+        Criterion::Reconfiguration => "reconfiguration",
+        Criterion::Time => "time",
+    }
+}
+
+/// Per contender, per stretch: its trajectory on the stretch, `None` where it does not cover the
+/// stretch or its trajectory could not be built. A contender whose choice on a stretch equals an
+/// earlier contender's shares that trajectory (a trajectory depends on the plan settings only
+/// through the continuity bound and the wrap-awareness, which all contenders share).
+fn execute(input: &SelectionInput<'_>, contenders: &[Planned], runs: &[Run]) -> Result<Vec<Vec<Option<Trajectory>>>> {
+    let choices: Vec<Vec<Option<usize>>> = contenders.iter().map(|p| p.plan.choice()).collect();
+    // For each (contender, stretch): the contender whose trajectory it uses, or None.
+    let source: Vec<Vec<Option<usize>>> = (0..contenders.len())
+        .map(|c| {
+            runs.iter()
+                .map(|r| {
+                    let range = r.first - 1..r.last;
+                    let mine = &choices[c][range.clone()];
+                    if mine.iter().any(Option::is_none) {
+                        return None;
+                    }
+                    Some((0..c).find(|&e| choices[e][range.clone()] == *mine).unwrap_or(c))
+                })
+                .collect()
+        })
+        .collect();
+    let jobs: Vec<(usize, usize)> = (0..contenders.len())
+        .flat_map(|c| (0..runs.len()).map(move |s| (c, s)))
+        .filter(|&(c, s)| source[c][s] == Some(c))
+        .collect();
+    let built: Vec<((usize, usize), Result<Trajectory>)> = jobs
+        .par_iter()
+        .map(|&(c, s)| {
+            let p = &contenders[c];
+            let t = stretches::stretch(
+                input.robot,
+                input.limits,
+                input.path,
+                &p.plan,
+                input.availability,
+                &p.settings,
+                input.trajectory,
+                runs[s],
+            );
+            ((c, s), t)
+        })
+        .collect();
+    let mut own: Vec<Vec<Option<Trajectory>>> = vec![vec![None; runs.len()]; contenders.len()];
+    for ((c, s), t) in built {
+        match t {
+            Ok(t) => own[c][s] = Some(t),
+            Err(e) if c == 0 => return Err(e),
+            Err(_) => {}
+        }
+    }
+    Ok((0..contenders.len())
+        .map(|c| (0..runs.len()).map(|s| source[c][s].and_then(|e| own[e][s].clone())).collect())
+        .collect())
+}
+
+/// The executed selection for [`crate::plan_path`]'s options: the availability and settings of
+/// `options` on `path` ([`PlanOptions::availability`], [`PlanOptions::settings`]) under the time
+/// criterion whatever `options.criterion` is, the contenders' strategy options from
+/// `options.strategy_options`, executed with `trajectory` ([`select`]).
+///
+/// # Errors
+/// As [`PlanOptions::availability`], [`PlanOptions::settings`] (a robot without rates:
+/// [`Error::MissingRates`]) and [`select`].
+///
+/// # Complexity
+/// As [`select`], plus one IK per point and tool-angle sample.
+///
+/// # Example
+/// ```
+/// use ikpath::plan::fastest::fastest_plan;
+/// use ikpath::{path::experiments::experiment, trajectory, Criterion, LimitSet, PlanOptions, Robot};
+/// let (robot, path) = (Robot::akb_irv1(), experiment(3, 40).unwrap());
+/// let o = PlanOptions { criterion: Criterion::Time, limits: LimitSet::Survey, ..Default::default() };
+/// let sel = fastest_plan(&robot, &path, &o, &trajectory::Settings::default()).unwrap();
+/// let cert = sel.plan.certificate.as_ref().unwrap();
+/// assert!(sel.plan.metrics.model_duration.unwrap() >= cert.cost.primary - 1e-9);
+/// println!("chosen: {:?}, {:.3} s", sel.chosen(), sel.executed_duration.unwrap());
+/// ```
+pub fn fastest_plan(
+    robot: &Robot,
+    path: &ToolPath,
+    options: &PlanOptions,
+    trajectory: &trajectory::Settings,
+) -> Result<Selection> {
+    let time = PlanOptions {
+        criterion: Criterion::Time,
+        ..options.clone()
+    };
+    let availability = time.availability(robot, path)?;
+    let settings = time.settings(robot, path)?;
+    select(&SelectionInput {
+        robot,
+        limits: options.limits,
+        path,
+        availability: &availability,
+        settings: &settings,
+        strategy_options: options.strategy_options,
+        trajectory,
+    })
+}
