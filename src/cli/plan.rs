@@ -262,10 +262,91 @@ struct PlanOut {
     /// The exact planner's certified optimum: the criterion's value, then the weighted joint travel
     /// (in `angle_unit`); `None` for the other strategies, which certify nothing.
     certified_cost: Option<CostOut>,
+    /// The duration of the plan's executed trajectory, seconds (the time criterion's executed
+    /// selection only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    executed_duration: Option<f64>,
     blocks: Vec<Block>,
     switches: Vec<Switch>,
+    /// The executed selection of `--criterion time` with the exact planner.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    time_selection: Option<TimeSelectionOut>,
     #[serde(skip_serializing_if = "Option::is_none")]
     out: Option<String>,
+}
+
+/// The executed selection as `plan --json` prints it: every contender with its model and executed
+/// seconds and the stretches it won, the chosen contenders, or why the selection was skipped.
+#[derive(Serialize)]
+struct TimeSelectionOut {
+    /// The contenders that won a stretch, in contender order.
+    chosen: Vec<String>,
+    /// The trajectory settings the plans were executed with: tool-speed cap (m/s), rate (Hz), blend.
+    speed: f64,
+    rate: f64,
+    blend: bool,
+    contenders: Vec<ContenderOut>,
+    /// Set when the path is longer than the selection runs on: the plan is the model optimum.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    skipped: Option<ikpath::plan::fastest::Skipped>,
+}
+
+#[derive(Serialize)]
+struct ContenderOut {
+    name: String,
+    model_duration: Option<f64>,
+    executed_duration: Option<f64>,
+    verified: bool,
+    chosen: Vec<Run>,
+}
+
+impl TimeSelectionOut {
+    fn new(sel: &ikpath::plan::fastest::Selection, ts: &ikpath::trajectory::Settings) -> TimeSelectionOut {
+        TimeSelectionOut {
+            chosen: sel.chosen().into_iter().map(String::from).collect(),
+            speed: ts.speed,
+            rate: ts.rate,
+            blend: ts.blend.enabled,
+            contenders: sel
+                .contenders
+                .iter()
+                .map(|c| ContenderOut {
+                    name: c.name.clone(),
+                    model_duration: c.model_duration,
+                    executed_duration: c.executed_duration,
+                    verified: c.verified,
+                    chosen: c.chosen.clone(),
+                })
+                .collect(),
+            skipped: sel.skipped,
+        }
+    }
+
+    /// One line: which plan was chosen and why (`executed`: the chosen plan's executed seconds).
+    fn line(&self, executed: Option<f64>) -> String {
+        if let Some(s) = &self.skipped {
+            return format!(
+                "executed selection skipped: {} points, above {}: the model optimum, not executed",
+                s.points, s.max_points
+            );
+        }
+        let secs = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.4} s"));
+        let model = self.contenders.first().and_then(|m| m.executed_duration);
+        match self.chosen.as_slice() {
+            [only] if only == ikpath::plan::fastest::MODEL_OPTIMUM => format!(
+                "chosen: the model optimum, the fastest executed of {} contenders ({})",
+                self.contenders.len(),
+                secs(executed)
+            ),
+            chosen => format!(
+                "chosen: {}, faster executed than the model optimum ({} against {}, {} contenders)",
+                chosen.join(" + "),
+                secs(executed),
+                secs(model),
+                self.contenders.len()
+            ),
+        }
+    }
 }
 
 #[derive(Serialize)]
@@ -366,7 +447,30 @@ pub fn plan(a: PlanArgs) -> Result<ExitCode> {
     };
     let options = StrategyOptions { fixed: a.fixed, home };
     let strategy = a.strategy.build(&options);
-    let planned = run_plan(strategy.as_ref(), &Problem::new(&av, &settings)).map(|p| {
+    // The time criterion's exact plan is the executed selection's (executed at the reference
+    // speed, as `smooth` executes by default).
+    let mut selection = None;
+    let planned = match &path {
+        Some(path) if a.criterion == Criterion::Time && a.strategy == StrategyKind::Exact => {
+            let ts = ikpath::trajectory::Settings::default();
+            ikpath::plan::fastest::select(&ikpath::plan::fastest::SelectionInput {
+                robot: &robot,
+                limits: a.path.limits,
+                path,
+                availability: &av,
+                settings: &settings,
+                strategy_options: options,
+                trajectory: &ts,
+            })
+            .map(|sel| {
+                let p = sel.plan.clone();
+                selection = Some(TimeSelectionOut::new(&sel, &ts));
+                p
+            })
+        }
+        _ => run_plan(strategy.as_ref(), &Problem::new(&av, &settings)),
+    }
+    .map(|p| {
         let cost = p.certificate.as_ref().map(|c| c.cost);
         (p, cost)
     });
@@ -395,6 +499,7 @@ pub fn plan(a: PlanArgs) -> Result<ExitCode> {
         reconfigurations: m.reconfigurations,
         joint_travel: m.joint_travel.map(|v| u.output(v)),
         model_duration: m.model_duration,
+        executed_duration: m.executed_duration,
         certified_cost: cost.map(|c| CostOut {
             primary: if a.criterion == Criterion::Time {
                 Primary::Seconds(c.primary)
@@ -406,6 +511,7 @@ pub fn plan(a: PlanArgs) -> Result<ExitCode> {
         }),
         blocks: m.blocks,
         switches: m.switches,
+        time_selection: selection,
         out: a.out.as_ref().map(|f| f.display().to_string()),
     };
     if a.json {
@@ -426,6 +532,12 @@ pub fn plan(a: PlanArgs) -> Result<ExitCode> {
         }
         if let Some(t) = out.model_duration {
             outln!("model duration {t:.6} s");
+        }
+        if let Some(t) = out.executed_duration {
+            outln!("executed duration {t:.6} s");
+        }
+        if let Some(sel) = &out.time_selection {
+            outln!("{}", sel.line(out.executed_duration));
         }
         if let Some(c) = &out.certified_cost {
             outln!(

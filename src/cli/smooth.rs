@@ -245,8 +245,30 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
             Err(_) => bail!("--home takes six joint values"),
         },
     };
+    // `--criterion time` with the exact planner: the executed selection, executed with these
+    // trajectory settings; its trajectory is the one written (it is not built twice).
+    let mut selected = None;
     let p = match &a.plan {
         Some(file) => read_plan(file, &av, &plan_settings)?,
+        None if a.criterion == Criterion::Time && a.strategy == StrategyKind::Exact => {
+            let sel = ikpath::plan::fastest::select(&ikpath::plan::fastest::SelectionInput {
+                robot: &robot,
+                limits: a.path.limits,
+                path: &path,
+                availability: &av,
+                settings: &plan_settings,
+                strategy_options: StrategyOptions { fixed: a.fixed, home },
+                trajectory: &settings,
+            });
+            match sel {
+                Ok(sel) => {
+                    let p = sel.plan.clone();
+                    selected = Some(sel);
+                    p
+                }
+                Err(e) => bail!("strategy {}: {e}", a.strategy),
+            }
+        }
         None => {
             let strategy = a.strategy.build(&StrategyOptions { fixed: a.fixed, home });
             match run_plan(strategy.as_ref(), &Problem::new(&av, &plan_settings)) {
@@ -265,7 +287,11 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
             av.set().size()
         );
     }
-    let traj = trajectory::from_plan(&robot, a.path.limits, &path, &p, &plan_settings, &settings)?;
+    let whole = |s: &&ikpath::plan::fastest::SelectedStretch| s.stretch.first == 1 && s.stretch.last == path.len();
+    let traj = match selected.as_ref().and_then(|sel| sel.stretches.iter().find(whole)) {
+        Some(s) => s.trajectory.clone(),
+        None => trajectory::from_plan(&robot, a.path.limits, &path, &p, &plan_settings, &settings)?,
+    };
     if let Some(file) = &a.out {
         let samples = traj.samples()?;
         ikpath::fsio::write_atomic(file, |w| {
