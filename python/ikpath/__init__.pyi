@@ -188,9 +188,24 @@ class Plan:
         the criterion's count, secondary = joint travel) and ``stretches`` (per covered stretch
         its ``run`` and optimal ``cost``). None for every other strategy."""
     @property
+    def executed_duration(self) -> Optional[float]:
+        """The duration of the plan's executed trajectory, seconds: set for the time criterion's
+        exact plan (the executed selection's, executed at the plan's tool speed), None otherwise."""
+    @property
+    def time_selection(self) -> Optional[dict[str, Any]]:
+        """The time criterion's executed selection (exact planner, ``criterion="time"``):
+        ``executed_duration``, ``stretches`` (per covered stretch the winning contender and its
+        executed seconds), ``contenders`` (``name``, ``model_duration``, ``executed_duration``,
+        ``verified``, ``stretches``, ``chosen``), ``skipped`` and ``plan``. None for every other
+        plan."""
+    @property
+    def chosen(self) -> list[str]:
+        """The contenders whose plans the executed selection kept (``"exact (time)"`` for the
+        model optimum, ``"paper"``, ``"fixed 1"``, ...); empty for every other plan."""
+    @property
     def options(self) -> dict[str, Any]:
         """The options the plan was made with (strategy, criterion, limits, candidates, timing,
-        weights, strategy_options, tool_axis)."""
+        weights, strategy_options, tool_axis, executed_selection)."""
 
 def plan(
     robot: _RobotLike,

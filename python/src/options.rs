@@ -145,6 +145,7 @@ impl PlanArgs<'_> {
                 home: self.home.unwrap_or(defaults.strategy_options.home),
             },
             tool_axis,
+            executed_selection: defaults.executed_selection,
         };
         options.validate().map_err(value_error)?;
         Ok(options)

@@ -8,7 +8,8 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
 use ikpath::path::ToolPath;
-use ikpath::plan::Metric;
+use ikpath::plan::fastest::Selection;
+use ikpath::plan::{Criterion, Metric, StrategyKind};
 use ikpath::{Plan, PlanOptions, Robot};
 
 use crate::boundary::{guard, value_error};
@@ -24,6 +25,8 @@ pub struct PyPlan {
     pub path: ToolPath,
     pub options: PlanOptions,
     pub robot: Robot,
+    /// The time criterion's executed selection the plan came from (exact planner only).
+    pub selection: Option<Selection>,
 }
 
 #[pymethods]
@@ -97,6 +100,34 @@ impl PyPlan {
         }
     }
 
+    /// The duration of the plan's executed trajectory, seconds: set for the time criterion's exact
+    /// plan (the executed selection's), None otherwise.
+    #[getter]
+    fn executed_duration(&self) -> Option<f64> {
+        self.plan.metrics.executed_duration
+    }
+
+    /// The time criterion's executed selection: {"executed_duration", "stretches" (per stretch the
+    /// winning contender), "contenders" (name, model_duration, executed_duration, verified,
+    /// stretches, chosen), "skipped", "plan"}; None for every other plan.
+    #[getter]
+    fn time_selection<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        match &self.selection {
+            Some(s) => to_python(py, s),
+            None => Ok(py.None().into_bound(py)),
+        }
+    }
+
+    /// The names of the contenders whose plans the time criterion's executed selection kept
+    /// ("exact (time)" for the model optimum, "paper", "fixed 1", ...); empty for every other plan.
+    #[getter]
+    fn chosen(&self) -> Vec<String> {
+        self.selection
+            .as_ref()
+            .map(|s| s.chosen().into_iter().map(String::from).collect())
+            .unwrap_or_default()
+    }
+
     /// The options the plan was made with: strategy, criterion, limits, candidates, timing, ...
     #[getter]
     fn options<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
@@ -160,12 +191,28 @@ pub fn plan(
         };
         let options = args.options(strategy)?;
         let path = tool_path(robot.get(), poses)?;
-        let plan = plan_detached(py, robot.get(), &path, &options)?;
+        let (plan, selection) = if options.criterion == Criterion::Time
+            && options.strategy == StrategyKind::Exact
+            && options.executed_selection
+        {
+            let trajectory = ikpath::trajectory::Settings {
+                speed: options.timing.tool_speed,
+                ..Default::default()
+            };
+            let r = robot.get();
+            let sel = py
+                .detach(|| ikpath::plan::fastest::fastest_plan(r, &path, &options, &trajectory))
+                .map_err(value_error)?;
+            (sel.plan.clone(), Some(sel))
+        } else {
+            (plan_detached(py, robot.get(), &path, &options)?, None)
+        };
         Ok(PyPlan {
             plan,
             path,
             options,
             robot: robot.get().clone(),
+            selection,
         })
     })
 }

@@ -215,3 +215,24 @@ def test_experiment_rows_are_the_paper_functions():
     np.testing.assert_allclose(rows[:, 3], 0.1 * np.sin(s) * np.cos(0.2 * s), atol=1e-15)  # roll = psi
     np.testing.assert_allclose(rows[:, 5], 0.1 * np.sin(s) * np.cos(0.1 * s), atol=1e-15)  # yaw = phi
     assert ikpath.experiment(3).shape == (1000, 6)
+
+
+def test_the_time_plan_executes_no_slower_than_any_other(rng, tmp_path):
+    """criterion="time" with the exact planner is the executed selection: its executed duration is
+    at most every other strategy's, each smoothed here on its own at the same speed."""
+    for poses in [ikpath.experiment(1, 80), random_path_file(rng, tmp_path, n=60)[0]]:
+        time_plan = ikpath.plan(ROBOT, poses, "exact", "time", "survey", 8)
+        if not time_plan.feasible:
+            continue
+        assert time_plan.chosen and time_plan.time_selection is not None
+        assert time_plan.time_selection["contenders"][0]["name"] == "exact (time)"
+        executed = time_plan.executed_duration
+        assert executed == pytest.approx(ikpath.smooth(ROBOT, time_plan).duration, abs=1e-9)
+        for strategy, criterion in [("paper", "time"), ("nearest", "time"), ("exact", "reconfiguration"),
+                                    ("exact", "label")]:
+            other = ikpath.plan(ROBOT, poses, strategy, criterion, "survey", 8)
+            assert other.time_selection is None and other.executed_duration is None
+            if other.feasible:
+                traj = ikpath.smooth(ROBOT, other)
+                if traj.verified:
+                    assert executed <= traj.duration + 1e-9, (strategy, criterion)
