@@ -101,10 +101,13 @@ fn plan_path_equals_the_step_by_step_route() {
         )
         .unwrap();
         for criterion in [Criterion::Label, Criterion::Reconfiguration, Criterion::Time] {
+            // The strategy's own plan (under the time criterion the executed selection would replace
+            // it: tests/time_selection.rs).
             let options = PlanOptions {
                 criterion,
                 limits: LimitSet::Survey,
                 candidates: CandidateSet::All8,
+                executed_selection: false,
                 ..PlanOptions::default()
             };
             let av = Availability::compute(&robot, &path, options.limits, options.candidates).unwrap();

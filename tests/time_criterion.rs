@@ -322,9 +322,11 @@ fn the_time_plan_is_never_slower_in_the_model() {
             },
         )
         .expect("a random path");
+        // The model optimum itself (the executed selection may pick a plan of larger model duration).
         let base = PlanOptions {
             limits: LimitSet::Survey,
             criterion: Criterion::Time,
+            executed_selection: false,
             ..PlanOptions::default()
         };
         let time = plan_path(&robot, &path, &base).expect("plans");
