@@ -116,7 +116,7 @@ pub const MAX_TRAJECTORY_SAMPLES: usize = 10_000_000;
 /// ([`crate::plan::fastest`]) runs: above it the exact planner's model optimum is returned as it is,
 /// without executed duration, and the selection says it was skipped. The selection builds the
 /// trajectory of up to `k + 1` plans (the model optimum and its contenders, each a time
-/// parameterisation of every tracking segment and a blend attempt per reconfiguration); on a path
-/// of `10^4` points that is a few seconds per plan on this machine class, against milliseconds for
-/// the plan itself.
+/// parameterisation of every tracking segment and a blend attempt per reconfiguration): measured
+/// on the paper's Experiment 4 (1000 points, 8 candidates) about 0.3 s against 7 ms for the plan
+/// alone, so a few seconds at this cap.
 pub const MAX_SELECTION_POINTS: usize = 10_000;

@@ -96,7 +96,10 @@ fn check(robot: &Robot, path: &ToolPath, base: &PlanOptions, what: &str) -> Sele
     let av = base.availability(robot, path).unwrap();
     let settings = base.settings(robot, path).unwrap();
     let dp = plan(&Exact::default(), &Problem::new(&av, &settings)).unwrap();
-    assert_eq!(selected.certificate, dp.certificate, "{what}: the certificate is unchanged");
+    assert_eq!(
+        selected.certificate, dp.certificate,
+        "{what}: the certificate is unchanged"
+    );
     let off = plan_path(
         robot,
         path,
@@ -109,7 +112,10 @@ fn check(robot: &Robot, path: &ToolPath, base: &PlanOptions, what: &str) -> Sele
     assert_eq!(off, dp, "{what}: without the selection, the dynamic programme's plan");
     let certified = common::cert(&dp).cost.primary;
     let model = selected.metrics.model_duration.unwrap();
-    assert!(model >= certified - 1e-9 * certified.max(1.0), "{what}: {model} below the optimum {certified}");
+    assert!(
+        model >= certified - 1e-9 * certified.max(1.0),
+        "{what}: {model} below the optimum {certified}"
+    );
 
     // The selected plan, executed here: it verifies, and its duration is the one recorded.
     let mine = executed(robot, path, base, &selected);
@@ -117,12 +123,19 @@ fn check(robot: &Robot, path: &ToolPath, base: &PlanOptions, what: &str) -> Sele
     for (s, (run, d, ok)) in sel.stretches.iter().zip(&mine) {
         assert_eq!(s.stretch, *run);
         assert!(ok, "{what}: stretch {run:?} of the selected plan verifies");
-        assert!((s.executed_duration - d).abs() <= SLACK, "{what}: {} vs {d}", s.executed_duration);
+        assert!(
+            (s.executed_duration - d).abs() <= SLACK,
+            "{what}: {} vs {d}",
+            s.executed_duration
+        );
     }
     let total: f64 = mine.iter().map(|m| m.1).sum();
     if !mine.is_empty() {
         let recorded = selected.metrics.executed_duration.unwrap();
-        assert!((recorded - total).abs() <= SLACK, "{what}: recorded {recorded} s, executed {total} s");
+        assert!(
+            (recorded - total).abs() <= SLACK,
+            "{what}: recorded {recorded} s, executed {total} s"
+        );
     }
 
     // Every other plan, executed here: per stretch of the selected plan it covers, no faster.
@@ -136,7 +149,10 @@ fn check(robot: &Robot, path: &ToolPath, base: &PlanOptions, what: &str) -> Sele
                 continue;
             };
             if *their_ok {
-                assert!(d <= &(t + SLACK), "{what}: stretch {run:?}: selected {d} s, {name} {t} s");
+                assert!(
+                    d <= &(t + SLACK),
+                    "{what}: stretch {run:?}: selected {d} s, {name} {t} s"
+                );
             }
         }
         if p.metrics.feasible && !mine.is_empty() {
@@ -180,7 +196,10 @@ fn akb_irv1_random_paths_survey_limits() {
             ..base
         };
         let sel = check(&robot, &path, &four, &format!("akb-irv1 4 candidates seed {seed}"));
-        assert!(sel.contenders.iter().all(|c| !c.name.ends_with('f')), "the paper's set has no wrist flips");
+        assert!(
+            sel.contenders.iter().all(|c| !c.name.ends_with('f')),
+            "the paper's set has no wrist flips"
+        );
     }
 }
 
@@ -218,8 +237,15 @@ fn a_path_with_uncovered_points_is_selected_stretch_by_stretch() {
         ..PlanOptions::default()
     };
     let sel = check(&robot, &path, &base, "experiment 3");
-    assert!(!sel.plan.metrics.feasible, "experiment 3 leaves points uncovered under the survey limits");
-    assert!(sel.stretches.len() >= 2, "{:?}", sel.stretches.iter().map(|s| s.stretch).collect::<Vec<_>>());
+    assert!(
+        !sel.plan.metrics.feasible,
+        "experiment 3 leaves points uncovered under the survey limits"
+    );
+    assert!(
+        sel.stretches.len() >= 2,
+        "{:?}",
+        sel.stretches.iter().map(|s| s.stretch).collect::<Vec<_>>()
+    );
     // Each stretch's winner covers it, and every contender's row has one entry per stretch.
     for (k, s) in sel.stretches.iter().enumerate() {
         let c = &sel.contenders[s.contender];
@@ -276,7 +302,16 @@ fn smooth_criterion_time_is_no_slower_than_smooth_paper() {
         ikpath::path::io::write(&path, &file).unwrap();
         let f = file.to_str().unwrap();
         let run = |extra: &[&str]| {
-            let mut args = vec!["smooth", "--path", f, "--limits", "survey", "--candidates", "8", "--json"];
+            let mut args = vec![
+                "smooth",
+                "--path",
+                f,
+                "--limits",
+                "survey",
+                "--candidates",
+                "8",
+                "--json",
+            ];
             args.extend_from_slice(extra);
             let (code, out, err) = cli::ikpath(&args);
             (code, out, err)
@@ -294,10 +329,22 @@ fn smooth_criterion_time_is_no_slower_than_smooth_paper() {
         assert_eq!(code, 0, "{err}");
         let paper: serde_json::Value = serde_json::from_str(&out).unwrap();
         let (t, p) = (time["duration"].as_f64().unwrap(), paper["duration"].as_f64().unwrap());
-        assert!(t <= p + SLACK, "seed {seed}: smooth --criterion time {t} s, --strategy paper {p} s");
+        assert!(
+            t <= p + SLACK,
+            "seed {seed}: smooth --criterion time {t} s, --strategy paper {p} s"
+        );
         // plan --criterion time --json reports the same executed seconds and its contenders.
         let (code, out, err) = cli::ikpath(&[
-            "plan", "--path", f, "--limits", "survey", "--candidates", "8", "--criterion", "time", "--json",
+            "plan",
+            "--path",
+            f,
+            "--limits",
+            "survey",
+            "--candidates",
+            "8",
+            "--criterion",
+            "time",
+            "--json",
         ]);
         assert_eq!(code, 0, "{err}");
         let plan: serde_json::Value = serde_json::from_str(&out).unwrap();
@@ -308,4 +355,42 @@ fn smooth_criterion_time_is_no_slower_than_smooth_paper() {
         assert!((paper_row["executed_duration"].as_f64().unwrap() - p).abs() <= SLACK);
     }
     std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn a_scenario_under_the_time_criterion_runs_the_selection() {
+    use ikpath::report::run::{run_scenario, Outcome, RunSettings};
+    use ikpath::report::scenario::Scenario;
+    let text = "name = \"t\"\nlimits = \"survey\"\ncandidates = \"8\"\ncriterion = \"time\"\n\
+                [path]\nexperiment = 3\npoints = 120\n";
+    let s = Scenario::from_toml_str(text, "t.toml".as_ref()).unwrap();
+    let r = run_scenario(&s, &RunSettings::default()).unwrap();
+    let Outcome::Single(single) = r.outcome else {
+        panic!("a single path")
+    };
+    let sum = |k: StrategyKind| -> Option<f64> {
+        let e = single.strategies.iter().find(|e| e.strategy == k)?;
+        let runs = e.smoothing.as_ref()?.as_ref().ok()?;
+        runs.iter()
+            .all(|o| o.trajectory.summary().verified.ok)
+            .then(|| runs.iter().map(|o| o.trajectory.duration()).sum())
+    };
+    let exact = single
+        .strategies
+        .iter()
+        .find(|e| e.strategy == StrategyKind::Exact)
+        .unwrap();
+    let p = exact.plan.as_ref().unwrap();
+    let mine = sum(StrategyKind::Exact).expect("the selected plan executes and verifies");
+    assert_eq!(p.metrics.executed_duration, Some(mine));
+    for k in [StrategyKind::Paper, StrategyKind::Nearest] {
+        let other = single.strategies.iter().find(|e| e.strategy == k).unwrap();
+        let covers_same = other
+            .plan
+            .as_ref()
+            .is_ok_and(|o| o.metrics.uncovered == p.metrics.uncovered);
+        if let (true, Some(t)) = (covers_same, sum(k)) {
+            assert!(mine <= t + SLACK, "{k}: {t} s, selected {mine} s");
+        }
+    }
 }

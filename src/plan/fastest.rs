@@ -289,7 +289,9 @@ pub fn select(input: &SelectionInput<'_>) -> Result<Selection> {
         .enumerate()
         .map(|(s, &c)| {
             // The model optimum's own trajectory always exists (its errors were returned above).
-            let t = executed[c][s].clone().unwrap_or_else(|| unreachable!("a winner was executed"));
+            let t = executed[c][s]
+                .clone()
+                .unwrap_or_else(|| unreachable!("a winner was executed"));
             SelectedStretch {
                 stretch: runs[s],
                 contender: c,
@@ -443,7 +445,11 @@ fn execute(input: &SelectionInput<'_>, contenders: &[Planned], runs: &[Run]) -> 
         }
     }
     Ok((0..contenders.len())
-        .map(|c| (0..runs.len()).map(|s| source[c][s].and_then(|e| own[e][s].clone())).collect())
+        .map(|c| {
+            (0..runs.len())
+                .map(|s| source[c][s].and_then(|e| own[e][s].clone()))
+                .collect()
+        })
         .collect())
 }
 

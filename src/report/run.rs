@@ -264,7 +264,18 @@ fn run_path(
         .map(|&kind| {
             let t = Instant::now();
             let problem = Problem::new(&availability, &plan_settings);
-            let planned = plan(&*kind.build(&options), &problem).map_err(|e| e.to_string());
+            // The time criterion's exact plan is its executed selection, whose trajectories are the
+            // plan's (built once).
+            let selection = match &path {
+                Some(path) if kind == StrategyKind::Exact && selects(scenario, &availability, &plan_settings) => Some(
+                    select_time(scenario, path, &availability, &plan_settings, &smoothing).map_err(|e| e.to_string()),
+                ),
+                _ => None,
+            };
+            let planned = match &selection {
+                Some(sel) => sel.as_ref().map(|s| s.plan.clone()).map_err(Clone::clone),
+                None => plan(&*kind.build(&options), &problem).map_err(|e| e.to_string()),
+            };
             let witness = planned
                 .as_ref()
                 .ok()
@@ -276,8 +287,9 @@ fn run_path(
                 _ => None,
             };
             let t = Instant::now();
-            let smoothed = match (&planned, &path) {
-                (Ok(p), Some(path)) if scenario.smoothing.enabled && availability.has_joints() => Some(
+            let smoothed = match (&planned, &path, &selection) {
+                (Ok(_), Some(_), Some(Ok(sel))) => Some(Ok(sel.trajectories())),
+                (Ok(p), Some(path), _) if scenario.smoothing.enabled && availability.has_joints() => Some(
                     smooth_stretches(scenario, path, p, &availability, &plan_settings, &smoothing),
                 ),
                 _ => None,
@@ -313,8 +325,44 @@ fn smooth_stretches(
     settings: &PlanSettings,
     smoothing: &trajectory::Settings,
 ) -> std::result::Result<Vec<SmoothOutcome>, String> {
-    trajectory::from_plan_stretches(&scenario.robot, scenario.limits, path, plan, availability, settings, smoothing)
-        .map_err(|e| e.to_string())
+    trajectory::from_plan_stretches(
+        &scenario.robot,
+        scenario.limits,
+        path,
+        plan,
+        availability,
+        settings,
+        smoothing,
+    )
+    .map_err(|e| e.to_string())
+}
+
+/// Whether the exact planner's plan under `settings` is the time criterion's executed selection: the
+/// time criterion, a timing model, joint values, and smoothing on (the selection executes plans).
+fn selects(scenario: &Scenario, availability: &Availability, settings: &PlanSettings) -> bool {
+    settings.criterion == Criterion::Time
+        && settings.time.is_some()
+        && scenario.smoothing.enabled
+        && availability.has_joints()
+}
+
+/// The time criterion's executed selection ([`crate::plan::fastest::select`]) of a scenario's path.
+fn select_time(
+    scenario: &Scenario,
+    path: &ToolPath,
+    availability: &Availability,
+    settings: &PlanSettings,
+    smoothing: &trajectory::Settings,
+) -> Result<crate::plan::fastest::Selection> {
+    crate::plan::fastest::select(&crate::plan::fastest::SelectionInput {
+        robot: &scenario.robot,
+        limits: scenario.limits,
+        path,
+        availability,
+        settings,
+        strategy_options: StrategyOptions::default(),
+        trajectory: smoothing,
+    })
 }
 
 /// Worst FK residual of a plan's joint values against the poses it reaches (the path's, turned by
@@ -382,6 +430,13 @@ fn run_suite(
                 .strategies
                 .iter()
                 .map(|&kind| {
+                    if let (StrategyKind::Exact, Some(path)) = (kind, &path) {
+                        if selects(scenario, &availability, &settings) {
+                            let sel = select_time(scenario, path, &availability, &settings, &smoothing);
+                            let executed = sel.as_ref().ok().and_then(|s| Executed::of(&s.trajectories()));
+                            return ((kind, sel.map(|s| s.plan.metrics).map_err(|e| e.to_string())), executed);
+                        }
+                    }
                     let planned = plan(&*kind.build(&options), &Problem::new(&availability, &settings));
                     let executed = match (&planned, &path) {
                         (Ok(p), Some(path)) if scenario.smoothing.enabled && availability.has_joints() => {
@@ -394,6 +449,7 @@ fn run_suite(
                     ((kind, planned.map(|p| p.metrics).map_err(|e| e.to_string())), executed)
                 })
                 .unzip();
+            // Beside another criterion: the model optimum (the seconds table compares model durations).
             let exact_time = super::time::exact_time(&availability, &settings).map(|planned| {
                 let executed = match (&planned, &path) {
                     (Ok(p), Some(path)) if scenario.smoothing.enabled && availability.has_joints() => {
