@@ -9,7 +9,8 @@
 //! - on seeded random paths the time plan's model duration is never above any other strategy's
 //!   (the paper's rule, fixed, nearest, exact under the count criteria);
 //! - the model's pieces: a continuous step is the larger of the path's time and the joints'
-//!   velocity-limited time; a reconfiguration is the rest-to-rest duration;
+//!   velocity-limited time; a reconfiguration is the rest-to-rest duration plus the stop and resume
+//!   charges, which are half of `stop_resume_time` at the continuous step's joint velocity;
 //! - bad input: no rates in the robot -> an error naming the missing field.
 //!
 //! Case count and seed come from the environment (`IKPATH_CASES`, `IKPATH_SEED`).
@@ -142,39 +143,106 @@ fn wide_instance() -> impl Strategy<Value = Instance> {
         })
 }
 
+/// The stop and resume charges of every candidate, from their definition (docs/conventions.md
+/// section 10.2), written out here rather than taken from the library's table: per candidate the
+/// least `TimeModel::end_charge` over the continuous steps (same label, no jump) into it (stop) and
+/// out of it (resume), 0 where there is none.
+fn charges(inst: &Instance) -> (Vec<Vec<f64>>, Vec<Vec<f64>>) {
+    let pts = inst.availability.points();
+    let s = &inst.settings;
+    let m = s.time.as_ref().expect("a time model");
+    let continuous = |a: &Candidate, b: &Candidate| {
+        let (qa, qb) = (a.q.expect("joints"), b.q.expect("joints"));
+        (a.branch == b.branch && !s.is_jump(&qa, &qb)).then(|| s.step(&qa, &qb))
+    };
+    let least = |it: &mut dyn Iterator<Item = f64>| {
+        let v = it.fold(f64::INFINITY, f64::min);
+        if v.is_finite() {
+            v
+        } else {
+            0.0
+        }
+    };
+    let stop = (0..pts.len())
+        .map(|i| {
+            pts[i]
+                .iter()
+                .map(|b| match i {
+                    0 => 0.0,
+                    _ => least(
+                        &mut pts[i - 1]
+                            .iter()
+                            .filter_map(|a| continuous(a, b))
+                            .map(|d| m.end_charge(i - 1, &d)),
+                    ),
+                })
+                .collect()
+        })
+        .collect();
+    let resume = (0..pts.len())
+        .map(|i| {
+            pts[i]
+                .iter()
+                .map(|a| match pts.get(i + 1) {
+                    None => 0.0,
+                    Some(next) => least(
+                        &mut next
+                            .iter()
+                            .filter_map(|b| continuous(a, b))
+                            .map(|d| m.end_charge(i, &d)),
+                    ),
+                })
+                .collect()
+        })
+        .collect();
+    (stop, resume)
+}
+
 /// The least cost over every candidate sequence, summed left to right as the DP sums (depth-first
-/// with the running sum), and one sequence reaching it.
+/// with the running sum: the resume charge of the first candidate, every step with the stop and
+/// resume charges of a reconfiguration, the stop charge of the last), and one sequence reaching it.
 fn brute_force(inst: &Instance) -> (Cost, Vec<usize>) {
     let pts = inst.availability.points();
     let s = &inst.settings;
+    let (stop, resume) = charges(inst);
     let mut best: Option<(Cost, Vec<usize>)> = None;
     let mut seq = Vec::with_capacity(pts.len());
+    let only = |primary: f64| Cost {
+        primary,
+        secondary: 0.0,
+    };
+    #[allow(clippy::too_many_arguments)]
     fn go(
         pts: &[Vec<Candidate>],
         s: &PlanSettings,
+        charges: (&[Vec<f64>], &[Vec<f64>]),
+        only: &dyn Fn(f64) -> Cost,
         seq: &mut Vec<usize>,
         cost: Cost,
         best: &mut Option<(Cost, Vec<usize>)>,
     ) {
+        let (stop, resume) = charges;
         let i = seq.len();
         if i == pts.len() {
-            if !matches!(best, Some((b, _)) if cost >= *b) {
-                *best = Some((cost, seq.clone()));
+            let total = cost + only(stop[i - 1][seq[i - 1]]);
+            if !matches!(best, Some((b, _)) if total >= *b) {
+                *best = Some((total, seq.clone()));
             }
             return;
         }
         for k in 0..pts[i].len() {
             let c = if i == 0 {
-                Cost::ZERO
+                Cost::ZERO + only(resume[0][k])
             } else {
-                cost + Cost::edge(s, i - 1, &pts[i - 1][seq[i - 1]], &pts[i][k])
+                let j = seq[i - 1];
+                cost + Cost::charged_edge(s, i - 1, &pts[i - 1][j], &pts[i][k], stop[i - 1][j], resume[i][k])
             };
             seq.push(k);
-            go(pts, s, seq, c, best);
+            go(pts, s, charges, only, seq, c, best);
             seq.pop();
         }
     }
-    go(pts, s, &mut seq, Cost::ZERO, &mut best);
+    go(pts, s, (&stop, &resume), &only, &mut seq, Cost::ZERO, &mut best);
     best.expect("every point has a candidate")
 }
 

@@ -106,9 +106,37 @@ impl Cost {
     /// ```
     #[inline]
     pub fn edge(settings: &PlanSettings, step: usize, a: &Candidate, b: &Candidate) -> Cost {
+        Cost::charged_edge(settings, step, a, b, 0.0, 0.0)
+    }
+
+    /// [`Cost::edge`] with the time criterion's stop charges of `a` (`stop`, braking at it) and `b`
+    /// (`resume`, starting from it) added to a reconfiguration ([`crate::plan::TimeModel::charged_step`];
+    /// [`crate::plan::StopCharges`] holds them per candidate). Under the count criteria the charges
+    /// are ignored.
+    ///
+    /// # Panics
+    /// As [`Cost::edge`].
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::{candidates::Candidate, kinematics::Branch, plan::{Cost, Criterion, PlanSettings, TimeModel}, trajectory::RateLimits};
+    /// let rates = RateLimits { velocity: [1.0; 6], acceleration: [1.0; 6], jerk: None };
+    /// let s = PlanSettings { criterion: Criterion::Time, time: Some(TimeModel { rates, step_time: vec![0.5] }), ..PlanSettings::default() };
+    /// let (a, b) = (Candidate::new(Branch::ALL[0], [0.0; 6]), Candidate::new(Branch::ALL[1], [1.0, 0.0, 0.0, 0.0, 0.0, 0.0]));
+    /// assert_eq!(Cost::charged_edge(&s, 0, &a, &b, 0.5, 0.25).primary, 0.5 + 2.0 + 0.25);
+    /// ```
+    #[inline]
+    pub fn charged_edge(
+        settings: &PlanSettings,
+        step: usize,
+        a: &Candidate,
+        b: &Candidate,
+        stop: f64,
+        resume: f64,
+    ) -> Cost {
         let t = Cost::transition(settings, a, b);
         match (settings.criterion, &settings.time) {
-            (Criterion::Time, Some(m)) => match m.step(settings, step, a, b) {
+            (Criterion::Time, Some(m)) => match m.charged_step(settings, step, a, b, stop, resume) {
                 Some(primary) => Cost {
                     primary,
                     secondary: t.secondary,

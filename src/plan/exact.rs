@@ -118,7 +118,7 @@ impl Exact {
         let (choice, stretches) = match (problem.settings.criterion, &problem.settings.time) {
             (Criterion::Time, Some(time)) => {
                 check_time(availability, time)?;
-                solve_stretches(&TimeEdges::new(problem.settings, time), availability)
+                solve_stretches(&TimeEdges::new(problem.settings, time, availability), availability)
             }
             _ => solve_stretches(&CountModel::new(problem.settings), availability),
         };
@@ -254,6 +254,9 @@ fn forward_backtrack<M: EdgeModel, P: Pred>(
     let mut local = vec![0usize; width];
     let mut scratch = Scratch::default();
     let mut prev = PrevLayer::default();
+    for (k, c) in prev_costs[..layers[0].len()].iter_mut().enumerate() {
+        c.primary = model.start_cost(first, k);
+    }
     prev.load(model, &layers[0], &prev_costs[..layers[0].len()]);
     for i in 1..n {
         let layer = &layers[i];
@@ -276,7 +279,17 @@ fn forward_backtrack<M: EdgeModel, P: Pred>(
         std::mem::swap(&mut prev_costs, &mut cur_costs);
     }
     // Lowest index among the minima at the last point: strict < while scanning in index order.
-    let last = &prev_costs[..layers[n - 1].len()];
+    let end = first + n - 1;
+    let last: Vec<Cost> = prev_costs[..layers[n - 1].len()]
+        .iter()
+        .enumerate()
+        .map(|(k, c)| {
+            *c + Cost {
+                primary: model.end_cost(end, k),
+                secondary: 0.0,
+            }
+        })
+        .collect();
     let mut k = 0;
     for j in 1..last.len() {
         if last[j] < last[k] {

@@ -3,12 +3,14 @@
 //!
 //! One layer per path point, one node per available candidate at that point, an edge from every
 //! node of a layer to every node of the next with the transition's lexicographic [`Cost`]
-//! ([`Cost::edge`]), a virtual source before the first layer and a virtual sink after the
+//! ([`Cost::charged_edge`]), a virtual source before the first layer and a virtual sink after the
 //! last. An uncovered point (an empty layer) breaks the path: the covered stretches on either side
-//! are independent, so the graph joins them through a zero-cost **gap** node (every node of the
-//! layer before the gap -> gap -> every node of the layer after it). A path with no covered point
-//! at all is a single zero-cost source -> sink edge. The shortest source -> sink distance is
-//! therefore the sum of the stretch optima.
+//! are independent, so the graph joins them through a **gap** node (every node of the layer before
+//! the gap -> gap -> every node of the layer after it). The edges into a stretch's first layer and
+//! out of its last carry the costs a stretch starts and ends with: 0 under the count criteria, the
+//! resume and stop charges ([`crate::plan::StopCharges`]) under the time criterion. A path with no
+//! covered point at all is a single zero-cost source -> sink edge. The shortest source -> sink
+//! distance is therefore the sum of the stretch optima.
 //!
 //! Size: `sum_i |C_i|` candidate nodes plus one per interior gap plus 2, and
 //! `sum_i |C_i| |C_{i+1}|` edges (64 per point at 8 candidates): about 32 bytes per edge, so this
@@ -19,7 +21,7 @@ use petgraph::graph::{DiGraph, NodeIndex};
 
 use super::cost::Cost;
 use super::settings::{Criterion, PlanSettings};
-use super::time::check_time;
+use super::time::{check_time, StopCharges};
 use crate::candidates::{Availability, Candidate, Run};
 use crate::error::{Error, Result};
 
@@ -74,9 +76,17 @@ impl LayeredGraph {
     /// `O(sum_i |C_i| |C_{i+1}|)` time and memory (all edges are stored with their cost).
     pub fn build(availability: &Availability, settings: &PlanSettings) -> Result<LayeredGraph> {
         settings.validate()?;
-        if let (Criterion::Time, Some(time)) = (settings.criterion, &settings.time) {
-            check_time(availability, time)?;
-        }
+        let charges = match (settings.criterion, &settings.time) {
+            (Criterion::Time, Some(time)) => {
+                check_time(availability, time)?;
+                StopCharges::of(settings, time, availability)
+            }
+            _ => StopCharges::default(), // no charges: every one is 0
+        };
+        let node_cost = |primary: f64| Cost {
+            primary,
+            secondary: 0.0,
+        };
         let pts = availability.points();
         let nodes: usize = pts.iter().map(Vec::len).sum::<usize>() + pts.len() + 2;
         let edges: usize = pts.iter().map(Vec::len).sum::<usize>() * 2
@@ -103,7 +113,8 @@ impl LayeredGraph {
             if layer.is_empty() {
                 // The first empty layer after a stretch: the gap node the next stretch starts from.
                 if let Some((p0, plen)) = prev.take() {
-                    junction = add_gap(&mut graph, p0, plen, i, pts);
+                    let ends: Vec<Cost> = (0..plen).map(|j| node_cost(charges.stop(i - 1, j))).collect();
+                    junction = add_gap(&mut graph, p0, &ends, i, pts);
                 }
                 continue;
             }
@@ -118,14 +129,18 @@ impl LayeredGraph {
                             graph.add_edge(
                                 NodeIndex::new(p0 as usize + j),
                                 NodeIndex::new(first as usize + k),
-                                Cost::edge(settings, i - 1, a, b),
+                                Cost::charged_edge(settings, i - 1, a, b, charges.stop(i - 1, j), charges.resume(i, k)),
                             );
                         }
                     }
                 }
                 None => {
                     for k in 0..layer.len() {
-                        graph.add_edge(junction, NodeIndex::new(first as usize + k), Cost::ZERO);
+                        graph.add_edge(
+                            junction,
+                            NodeIndex::new(first as usize + k),
+                            node_cost(charges.resume(i, k)),
+                        );
                     }
                 }
             }
@@ -135,8 +150,9 @@ impl LayeredGraph {
         let sink = graph.add_node(Node::Sink);
         match prev {
             Some((p0, plen)) => {
+                let last = pts.len() - 1;
                 for j in 0..plen {
-                    graph.add_edge(NodeIndex::new(p0 as usize + j), sink, Cost::ZERO);
+                    graph.add_edge(NodeIndex::new(p0 as usize + j), sink, node_cost(charges.stop(last, j)));
                 }
             }
             // The path ends uncovered: the last junction (source or a gap) leads to the sink.
@@ -191,12 +207,13 @@ impl LayeredGraph {
 }
 
 /// When a covered stretch ends at an uncovered point `gap_first`, adds the gap node for the
-/// uncovered run starting there, joined from every node of the stretch's last layer (`plen` nodes
-/// from `p0`); returns it (the junction the next stretch starts from).
+/// uncovered run starting there, joined from every node of the stretch's last layer (`ends.len()`
+/// nodes from `p0`, node `j` at cost `ends[j]`); returns it (the junction the next stretch starts
+/// from).
 fn add_gap(
     graph: &mut DiGraph<Node, Cost, u32>,
     p0: u32,
-    plen: usize,
+    ends: &[Cost],
     gap_first: usize,
     pts: &[Vec<Candidate>],
 ) -> NodeIndex<u32> {
@@ -208,8 +225,8 @@ fn add_gap(
         first: gap_first + 1,
         last: gap_last + 1,
     }));
-    for j in 0..plen {
-        graph.add_edge(NodeIndex::new(p0 as usize + j), gap, Cost::ZERO);
+    for (j, e) in ends.iter().enumerate() {
+        graph.add_edge(NodeIndex::new(p0 as usize + j), gap, *e);
     }
     gap
 }

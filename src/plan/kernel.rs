@@ -126,15 +126,18 @@ pub(crate) struct Target {
     pub label: f64,
     /// The path step this target ends (0-based index of the step from the previous point).
     pub step: usize,
+    /// Index of the candidate in its point's list.
+    pub idx: usize,
 }
 
 impl Target {
-    pub(crate) fn of(c: &Candidate, step: usize) -> Target {
+    pub(crate) fn of(c: &Candidate, step: usize, idx: usize) -> Target {
         Target {
             q: c.q.unwrap_or([0.0; 6]),
             has_q: c.q.is_some(),
             label: f64::from(c.branch.index() as u8),
             step,
+            idx,
         }
     }
 }
@@ -173,6 +176,20 @@ pub(crate) trait EdgeModel: Sync {
     /// Whether a group holds one primary cost-to-come only (true where primary costs are small
     /// integers, so that the bound's primary is tight).
     fn group_by_primary(&self) -> bool;
+
+    /// The primary cost a covered stretch starts with at candidate `k` of 0-based point `point`
+    /// (its first point): 0 unless the model charges the start (the time criterion's resume).
+    #[inline]
+    fn start_cost(&self, _point: usize, _k: usize) -> f64 {
+        0.0
+    }
+
+    /// The primary cost added at the end of a covered stretch at candidate `k` of 0-based point
+    /// `point` (its last point): 0 unless the model charges the end (the time criterion's stop).
+    #[inline]
+    fn end_cost(&self, _point: usize, _k: usize) -> f64 {
+        0.0
+    }
 }
 
 /// The count criteria ([`Criterion::Label`], [`Criterion::Reconfiguration`]): primary 1 for a label
@@ -768,7 +785,9 @@ fn relax_with<M: EdgeModel, V: Lanes>(
     // The targets first, in their own pass: building one right before its use stalls on store
     // forwarding (its joint values are stored and reloaded at other widths).
     scratch.targets.clear();
-    scratch.targets.extend(layer.iter().map(|c| Target::of(c, step)));
+    scratch
+        .targets
+        .extend(layer.iter().enumerate().map(|(k, c)| Target::of(c, step, k)));
     let targets = std::mem::take(&mut scratch.targets);
     for (k, t) in targets.iter().enumerate() {
         let (cost, j) = best_predecessor::<M, V>(model, prev, t, scratch);

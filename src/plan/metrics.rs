@@ -7,6 +7,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::settings::PlanSettings;
+use super::time::StopCharges;
 use crate::candidates::{Availability, Candidate, Run};
 use crate::error::{Error, Result};
 use crate::kinematics::Branch;
@@ -54,9 +55,10 @@ pub struct Metrics {
     pub blocks: Vec<Block>,
     /// The label switches, in order.
     pub switches: Vec<Switch>,
-    /// The plan's duration under the timing model of [`crate::plan::time`], seconds: the sum of its
-    /// steps' durations over consecutive covered points ([`crate::plan::TimeModel::step`]), in path
-    /// order. `None` without a time model or without joint values.
+    /// The plan's duration under the timing model of [`crate::plan::time`], seconds: per covered
+    /// stretch, in path order, the resume charge of its first point, its steps' durations
+    /// ([`crate::plan::TimeModel::charged_step`]) and the stop charge of its last point
+    /// ([`crate::plan::StopCharges`]). `None` without a time model or without joint values.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub model_duration: Option<f64>,
     /// The duration of the plan's executed trajectory (time-parameterised, verified), seconds, once
@@ -145,12 +147,27 @@ pub fn evaluate(availability: &Availability, settings: &PlanSettings, choice: &[
     if let Some(t) = &settings.time {
         t.validate_for(availability.len())?;
     }
-    Ok(evaluate_chosen(availability.has_joints(), settings, &chosen))
+    Ok(evaluate_chosen(availability, settings, choice, &chosen))
 }
 
-/// [`evaluate`] of checked chosen candidates (`has_joints`: whether the availability carries joint
-/// values everywhere; a time model of the settings fits the choice's length).
-pub(crate) fn evaluate_chosen(has_joints: bool, settings: &PlanSettings, chosen: &[Option<&Candidate>]) -> Metrics {
+/// [`evaluate`] of checked chosen candidates (`chosen[i]` is the candidate `choice[i]` names; a
+/// time model of the settings fits the availability).
+pub(crate) fn evaluate_chosen(
+    availability: &Availability,
+    settings: &PlanSettings,
+    choice: &[Option<usize>],
+    chosen: &[Option<&Candidate>],
+) -> Metrics {
+    let has_joints = availability.has_joints();
+    // The time model's stop charges of the chosen candidates (StopCharges::of, point by point).
+    let stop = |i: usize| match (&settings.time, choice[i]) {
+        (Some(m), Some(k)) => StopCharges::stop_of(settings, m, availability, i, k),
+        _ => 0.0,
+    };
+    let resume = |i: usize| match (&settings.time, choice[i]) {
+        (Some(m), Some(k)) => StopCharges::resume_of(settings, m, availability, i, k),
+        _ => 0.0,
+    };
     let mut label_switches = 0;
     let mut jumps = 0;
     let mut reconfigurations = 0;
@@ -171,7 +188,13 @@ pub(crate) fn evaluate_chosen(has_joints: bool, settings: &PlanSettings, chosen:
                     }
                     _ => false,
                 };
-                if let Some(t) = settings.time.as_ref().and_then(|m| m.step(settings, i - 1, p, c)) {
+                let charged = switch || jump;
+                let (s_p, r_c) = if charged { (stop(i - 1), resume(i)) } else { (0.0, 0.0) };
+                if let Some(t) = settings
+                    .time
+                    .as_ref()
+                    .and_then(|m| m.charged_step(settings, i - 1, p, c, s_p, r_c))
+                {
                     duration += t;
                 }
                 label_switches += usize::from(switch);
@@ -192,11 +215,19 @@ pub(crate) fn evaluate_chosen(has_joints: bool, settings: &PlanSettings, chosen:
                     b.last = i + 1;
                 }
             }
-            None => blocks.push(Block {
-                label: c.branch,
-                first: i + 1,
-                last: i + 1,
-            }),
+            None => {
+                // A covered stretch starts: the tracking segment starts from rest.
+                duration += resume(i);
+                blocks.push(Block {
+                    label: c.branch,
+                    first: i + 1,
+                    last: i + 1,
+                })
+            }
+        }
+        if chosen.get(i + 1).copied().flatten().is_none() {
+            // ... and ends at rest.
+            duration += stop(i);
         }
     }
     let mask: Vec<bool> = chosen.iter().map(|c| c.is_none()).collect();

@@ -32,4 +32,4 @@ pub use registry::{StrategyKind, StrategyOptions};
 pub use result::{Certificate, ExactStatus, Plan, PlanPoint, StretchOptimum};
 pub use settings::{Criterion, PlanSettings};
 pub use strategy::{plan, Problem, Strategy};
-pub use time::TimeModel;
+pub use time::{StopCharges, TimeModel};

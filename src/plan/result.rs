@@ -118,7 +118,7 @@ impl Plan {
         if let Some(t) = &settings.time {
             t.validate_for(availability.len())?;
         }
-        let metrics = evaluate_chosen(availability.has_joints(), settings, &chosen);
+        let metrics = evaluate_chosen(availability, settings, &choice, &chosen);
         let points = choice
             .iter()
             .zip(chosen)

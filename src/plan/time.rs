@@ -1,6 +1,7 @@
 //! The timing model of [`Criterion::Time`](crate::plan::Criterion::Time): the duration, in seconds,
-//! of every step of a plan, separable (one step depends on its two candidates only), so that the
-//! exact planner minimises the plan's model duration exactly.
+//! of every step of a plan, separable (one step depends on its two candidates only, plus per-candidate
+//! charges computed once from the availability), so that the exact planner minimises the plan's
+//! model duration exactly.
 //!
 //! # The model (docs/conventions.md, section "Plans in seconds")
 //! A path of points `1..n` has steps `i -> i + 1`. For the step from candidate `a` at point `i` to
@@ -9,22 +10,30 @@
 //!
 //! - **continuous step** (same label, no jump beyond the continuity bound): the shortest time the
 //!   step can take under the tool-speed cap and the joint velocity limits,
-//!   `max(ds_i / v_tool, max_j dq_j / v_j)`, where `ds_i` is the tool point's distance between the
-//!   two points (metres; [`TimeModel::step_time`] holds `ds_i / v_tool`) and `v_j` the velocity
+//!   `t_c = max(ds_i / v_tool, max_j dq_j / v_j)`, where `ds_i` is the tool point's distance between
+//!   the two points (metres; [`TimeModel::step_time`] holds `ds_i / v_tool`) and `v_j` the velocity
 //!   limit of joint `j` (rad/s; `dq_j / v_j` is computed as `dq_j * (1 / v_j)`);
 //! - **reconfiguration** (label switch or jump, [`PlanSettings::is_jump`]): stop on the path at `a`,
 //!   the rest-to-rest, time-optimal, jerk-limited joint motion from `a` to `b`, resume at `b`:
-//!   `t_stop + T(dq) + t_resume`. `T(dq)` is the exact duration of that motion: per joint the
+//!   `t_stop(a) + T(dq) + t_resume(b)`. `T(dq)` is the exact duration of that motion: per joint the
 //!   closed form of the velocity-, acceleration- and (where the robot has them) jerk-limited
 //!   motion from rest to rest, the slowest joint's time (equal to Ruckig's, see
-//!   [`crate::trajectory::reconfigure`]). `t_stop` and `t_resume`, the extra time the tracking
-//!   motion spends decelerating to rest at `a` and re-accelerating from rest at `b`, are charged
-//!   **0**: a lower bound (the model never charges more than the robot needs for them).
+//!   [`crate::trajectory::reconfigure`]).
+//! - **stops on the path** ([`StopCharges`]): `t_stop(a)` is the time braking to rest at `a` adds
+//!   over crossing at speed, `stop_resume_time(qd) / 2`
+//!   ([`crate::trajectory::reconfigure::stop_resume_time`]) for the joint velocity
+//!   `qd = dq / t_c` of the continuous step into `a`; `t_resume(b)` the same for the continuous step
+//!   out of `b`. A candidate has several possible neighbours, so each charge is the least over the
+//!   continuous steps into (out of) it: a lower bound on the charge of the step a plan takes, and
+//!   separable. Every tracking segment runs from rest to rest, so each covered stretch also pays
+//!   `t_resume` at its first point and `t_stop` at its last. A candidate without a continuous
+//!   neighbour on that side (it cannot be tracked through) is charged 0 there.
 //!
-//! The model duration of a plan is the sum of its steps' durations over consecutive covered points
-//! (summed in path order). It is a model: the executed duration of a trajectory
-//! ([`crate::trajectory`]) also contains the accelerations at the ends of every tracking segment and
-//! the limits of the path's geometry, which no separable cost can hold.
+//! The model duration of a plan is the sum of its stretches: per covered stretch `t_resume(first)`,
+//! then its steps' durations in path order, then `t_stop(last)`. It is a model: the executed
+//! duration of a trajectory ([`crate::trajectory`]) also follows the path's curvature and the jerk
+//! of the tracking motion, which no separable cost can hold; the charges are exact for a straight
+//! joint path at constant speed.
 
 use serde::{Deserialize, Serialize};
 
@@ -34,7 +43,7 @@ use crate::error::{Error, Result};
 use crate::path::ToolPath;
 use crate::robot::{Joints, Robot};
 use crate::timing::Timing;
-use crate::trajectory::reconfigure::{RateLimits, RestToRest};
+use crate::trajectory::reconfigure::{stop_resume_time, RateLimits, RestToRest};
 
 /// The data of the timing model. Plain data with [`TimeModel::validate`].
 ///
@@ -152,9 +161,9 @@ impl TimeModel {
         (0..6).fold(self.step_time[step], |t, j| t.max(dq[j] * inv[j]))
     }
 
-    /// Duration of a reconfiguration with joint step `dq` (radians), seconds: the on-path stop (0, a
-    /// lower bound), the rest-to-rest motion ([`ReconfigurationTimer::time`]) and the resume (0, a
-    /// lower bound).
+    /// Duration of the rest-to-rest motion of a reconfiguration with joint step `dq` (radians),
+    /// seconds ([`ReconfigurationTimer::time`]); the stop before it and the resume after it are the
+    /// candidates' [`StopCharges`].
     ///
     /// # Complexity
     /// Constant (builds a [`ReconfigurationTimer`]; keep one for repeated calls).
@@ -162,9 +171,10 @@ impl TimeModel {
         ReconfigurationTimer::new(&self.rates).time(dq)
     }
 
-    /// The duration of the step from `a` (point `step + 1`, 1-based) to `b` (the next point), seconds:
-    /// a reconfiguration when their labels differ or the step is a jump under `settings`, a
-    /// continuous step otherwise. `None` when a candidate has no joint values.
+    /// The duration of the step from `a` (point `step + 1`, 1-based) to `b` (the next point), seconds,
+    /// without stop charges: a reconfiguration's rest-to-rest motion when their labels differ or the
+    /// step is a jump under `settings`, a continuous step otherwise. `None` when a candidate has no
+    /// joint values. [`TimeModel::charged_step`] adds the charges.
     ///
     /// # Example
     /// ```
@@ -178,14 +188,61 @@ impl TimeModel {
     /// assert!((m.step(&s, 0, &a, &c).unwrap() - 2.0).abs() < 1e-12); // 1 rad from rest to rest at 1 rad/s^2
     /// ```
     pub fn step(&self, settings: &PlanSettings, step: usize, a: &Candidate, b: &Candidate) -> Option<f64> {
+        self.charged_step(settings, step, a, b, 0.0, 0.0)
+    }
+
+    /// [`TimeModel::step`] with the stop charges: a reconfiguration costs
+    /// `(stop + T(dq)) + resume` (summed in that order), with `stop` the charge of braking at `a`
+    /// ([`StopCharges::stop`]) and `resume` that of starting at `b` ([`StopCharges::resume`]); a
+    /// continuous step is unchanged.
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::{candidates::Candidate, kinematics::Branch, plan::{PlanSettings, TimeModel}, trajectory::RateLimits};
+    /// let rates = RateLimits { velocity: [1.0; 6], acceleration: [1.0; 6], jerk: None };
+    /// let m = TimeModel { rates, step_time: vec![0.1] };
+    /// let (a, b) = (Candidate::new(Branch::ALL[0], [0.0; 6]), Candidate::new(Branch::ALL[1], [1.0, 0.0, 0.0, 0.0, 0.0, 0.0]));
+    /// let s = PlanSettings::default();
+    /// assert_eq!(m.charged_step(&s, 0, &a, &b, 0.25, 0.5), Some(0.25 + 2.0 + 0.5));
+    /// ```
+    pub fn charged_step(
+        &self,
+        settings: &PlanSettings,
+        step: usize,
+        a: &Candidate,
+        b: &Candidate,
+        stop: f64,
+        resume: f64,
+    ) -> Option<f64> {
         let (qa, qb) = (a.q.as_ref()?, b.q.as_ref()?);
         let dq = settings.step(qa, qb);
         let jump = settings.continuity.is_some_and(|c| (0..6).any(|j| dq[j] > c[j]));
         Some(if a.branch != b.branch || jump {
-            self.reconfiguration(&dq)
+            stop + self.reconfiguration(&dq) + resume
         } else {
             self.continuous(step, &dq)
         })
+    }
+
+    /// The charge of stopping at one end of continuous step `step` with joint step `dq`: half of
+    /// [`stop_resume_time`] at the step's joint velocity `dq / t_c` (`t_c` =
+    /// [`TimeModel::continuous`]), seconds; 0 for a step of zero duration.
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::{plan::TimeModel, trajectory::RateLimits};
+    /// let rates = RateLimits { velocity: [1.0; 6], acceleration: [2.0; 6], jerk: None };
+    /// let m = TimeModel { rates, step_time: vec![0.2] };
+    /// // 0.1 rad in 0.2 s: 0.5 rad/s, braking at 2 rad/s^2 takes 0.25 s and adds half of it
+    /// assert!((m.end_charge(0, &[0.1, 0.0, 0.0, 0.0, 0.0, 0.0]) - 0.125).abs() < 1e-12);
+    /// ```
+    pub fn end_charge(&self, step: usize, dq: &Joints) -> f64 {
+        let t = self.continuous(step, dq);
+        if t <= 0.0 {
+            return 0.0;
+        }
+        let qd = dq.map(|d| d / t);
+        stop_resume_time(&self.rates, &qd) / 2.0
     }
 }
 
@@ -220,6 +277,135 @@ impl ReconfigurationTimer {
     #[inline]
     pub fn time(&self, dq: &Joints) -> f64 {
         self.rest_to_rest.duration(&[0.0; 6], dq)
+    }
+}
+
+/// Per candidate of an availability, the seconds the timing model charges for stopping on the path
+/// at it and for starting from rest at it (module docs): the least [`TimeModel::end_charge`] over
+/// the continuous steps into it (`stop`) and out of it (`resume`), 0 where there is none.
+///
+/// # Example
+/// ```
+/// use ikpath::{candidates::{Availability, Candidate, CandidateSet}, kinematics::Branch};
+/// use ikpath::{plan::{PlanSettings, StopCharges, TimeModel}, trajectory::RateLimits};
+/// let rates = RateLimits { velocity: [1.0; 6], acceleration: [2.0; 6], jerk: None };
+/// let m = TimeModel { rates, step_time: vec![0.2] };
+/// let c = |q1: f64| Candidate::new(Branch::ALL[0], [q1, 0.0, 0.0, 0.0, 0.0, 0.0]);
+/// let a = Availability::new(CandidateSet::All8, vec![vec![c(0.0)], vec![c(0.1)]]).unwrap();
+/// let ch = StopCharges::of(&PlanSettings::default(), &m, &a);
+/// assert!((ch.resume(0, 0) - 0.125).abs() < 1e-12); // the step out of point 1
+/// assert!((ch.stop(1, 0) - 0.125).abs() < 1e-12); // the step into point 2
+/// assert_eq!((ch.stop(0, 0), ch.resume(1, 0)), (0.0, 0.0)); // no step before / after
+/// ```
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct StopCharges {
+    stop: Vec<Vec<f64>>,
+    resume: Vec<Vec<f64>>,
+}
+
+impl StopCharges {
+    /// The charges of every candidate of `availability` (with joint values; a candidate without
+    /// has none) under `settings` (continuity bound, wrap) and `model` (which must fit the
+    /// availability: [`TimeModel::validate_for`]).
+    ///
+    /// # Complexity
+    /// `O(sum_i |C_i| |C_{i+1}|)` label comparisons, a joint step and a charge per same-label pair.
+    pub fn of(settings: &PlanSettings, model: &TimeModel, availability: &Availability) -> StopCharges {
+        let pts = availability.points();
+        let mut stop: Vec<Vec<f64>> = pts.iter().map(|p| vec![f64::INFINITY; p.len()]).collect();
+        let mut resume: Vec<Vec<f64>> = stop.clone();
+        for i in 1..pts.len() {
+            for (j, a) in pts[i - 1].iter().enumerate() {
+                let Some(qa) = &a.q else { continue };
+                for (k, b) in pts[i].iter().enumerate() {
+                    let Some(qb) = &b.q else { continue };
+                    if a.branch != b.branch || settings.is_jump(qa, qb) {
+                        continue;
+                    }
+                    let e = model.end_charge(i - 1, &settings.step(qa, qb));
+                    resume[i - 1][j] = resume[i - 1][j].min(e);
+                    stop[i][k] = stop[i][k].min(e);
+                }
+            }
+        }
+        let finite = |v: &mut Vec<Vec<f64>>| {
+            v.iter_mut()
+                .flatten()
+                .filter(|x| x.is_infinite())
+                .for_each(|x| *x = 0.0)
+        };
+        finite(&mut stop);
+        finite(&mut resume);
+        StopCharges { stop, resume }
+    }
+
+    /// The stop charge of candidate `k` at 0-based point `point` alone, as [`StopCharges::of`] gives
+    /// it (the same value), without the whole table: `O(|C_{point-1}|)`.
+    pub(crate) fn stop_of(
+        settings: &PlanSettings,
+        model: &TimeModel,
+        availability: &Availability,
+        point: usize,
+        k: usize,
+    ) -> f64 {
+        let pts = availability.points();
+        match (point.checked_sub(1), pts.get(point).and_then(|p| p.get(k))) {
+            (Some(i), Some(b)) => least_charge(settings, model, i, pts[i].iter().map(|a| (a, b))),
+            _ => 0.0,
+        }
+    }
+
+    /// The resume charge of candidate `k` at 0-based point `point` alone, as [`StopCharges::of`]
+    /// gives it (the same value): `O(|C_{point+1}|)`.
+    pub(crate) fn resume_of(
+        settings: &PlanSettings,
+        model: &TimeModel,
+        availability: &Availability,
+        point: usize,
+        k: usize,
+    ) -> f64 {
+        let pts = availability.points();
+        match (pts.get(point).and_then(|p| p.get(k)), pts.get(point + 1)) {
+            (Some(a), Some(next)) => least_charge(settings, model, point, next.iter().map(|b| (a, b))),
+            _ => 0.0,
+        }
+    }
+
+    /// The charge of braking to rest at candidate `k` of 0-based point `point`, seconds (0 for a
+    /// point or candidate the availability does not have).
+    #[inline]
+    pub fn stop(&self, point: usize, k: usize) -> f64 {
+        self.stop.get(point).and_then(|p| p.get(k)).copied().unwrap_or(0.0)
+    }
+
+    /// The charge of starting from rest at candidate `k` of 0-based point `point`, seconds (0 for a
+    /// point or candidate the availability does not have).
+    #[inline]
+    pub fn resume(&self, point: usize, k: usize) -> f64 {
+        self.resume.get(point).and_then(|p| p.get(k)).copied().unwrap_or(0.0)
+    }
+}
+
+/// The least [`TimeModel::end_charge`] over the continuous steps `a -> b` (same label, no jump,
+/// both with joint values) among `pairs` at path step `step`; 0 when there is none.
+fn least_charge<'a>(
+    settings: &PlanSettings,
+    model: &TimeModel,
+    step: usize,
+    pairs: impl Iterator<Item = (&'a Candidate, &'a Candidate)>,
+) -> f64 {
+    let least = pairs
+        .filter_map(|(a, b)| match (&a.q, &b.q) {
+            (Some(qa), Some(qb)) if a.branch == b.branch && !settings.is_jump(qa, qb) => {
+                Some(model.end_charge(step, &settings.step(qa, qb)))
+            }
+            _ => None,
+        })
+        .fold(f64::INFINITY, f64::min);
+    if least.is_finite() {
+        least
+    } else {
+        0.0
     }
 }
 

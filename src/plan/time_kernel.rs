@@ -1,13 +1,16 @@
-//! The time criterion's edges for the planner's kernel: the durations of [`TimeModel::step`],
-//! lane-wise and bit for bit, and their lower bounds over groups of predecessors.
+//! The time criterion's edges for the planner's kernel: the durations of
+//! [`TimeModel::charged_step`] with the availability's [`StopCharges`], lane-wise and bit for bit,
+//! and their lower bounds over groups of predecessors.
 //!
 //! A continuous step is lane-wise arithmetic (`max(step time, dq_j * (1 / v_j))`). A
-//! reconfiguration's rest-to-rest time is a closed form per lane ([`ReconfigurationTimer::time`]);
-//! it is computed only for the lanes that can still be the minimum: the velocity bound
-//! `max_j dq_j / v_j` never exceeds it (a motion from rest to rest is never faster than its peak
-//! velocity), so a lane whose cost-to-come plus that bound already exceeds the best cost found for
-//! the target cannot win, and keeps the bound instead (the kernel's cutoff contract,
-//! [`EdgeModel::chunk`]).
+//! reconfiguration's duration is the stop charge of its predecessor, the rest-to-rest closed form
+//! ([`ReconfigurationTimer::time`]) and the resume charge of its target, per lane; it is computed
+//! only for the lanes that can still be the minimum: the velocity bound `max_j dq_j / v_j` never
+//! exceeds it (a motion from rest to rest is never faster than its peak velocity, and the charges
+//! are not negative), so a lane whose cost-to-come plus that bound already exceeds the best cost
+//! found for the target cannot win, and keeps the bound instead (the kernel's cutoff contract,
+//! [`EdgeModel::chunk`]). A stretch starts with its first candidate's resume charge and ends with
+//! its last candidate's stop charge ([`EdgeModel::start_cost`], [`EdgeModel::end_cost`]).
 
 #![allow(clippy::needless_range_loop)]
 
@@ -15,8 +18,8 @@ use super::cost::Cost;
 use super::kernel::{box_distance, wrapped_step, Chunk, EdgeModel, GroupLanes, Target, LANES};
 use super::lanes::Lanes;
 use super::settings::PlanSettings;
-use super::time::{ReconfigurationTimer, TimeModel};
-use crate::candidates::Candidate;
+use super::time::{ReconfigurationTimer, StopCharges, TimeModel};
+use crate::candidates::{Availability, Candidate};
 
 /// Relative margin taken off a group's lower bound on an edge's duration: the bound and the edge
 /// are computed by different formulas (the velocity bound and the rest-to-rest closed form, the
@@ -35,11 +38,13 @@ pub(crate) struct TimeEdges {
     jump: Option<[f64; 6]>,
     /// The least duration of any jump: `min_j T(c_j e_j)` (a jump moves some joint beyond its bound).
     jump_floor: f64,
+    /// The stop and resume charges of the availability's candidates.
+    charges: StopCharges,
 }
 
 impl TimeEdges {
-    /// The edges of `settings` with its time model.
-    pub(crate) fn new(settings: &PlanSettings, model: &TimeModel) -> TimeEdges {
+    /// The edges of `settings` with its time model, on `availability` (for the stop charges).
+    pub(crate) fn new(settings: &PlanSettings, model: &TimeModel, availability: &Availability) -> TimeEdges {
         let timer = ReconfigurationTimer::new(&model.rates);
         let jump = settings.continuity;
         let jump_floor = jump.map_or(f64::INFINITY, |c| {
@@ -58,6 +63,7 @@ impl TimeEdges {
             inv_v: model.inverse_velocity(),
             jump,
             jump_floor,
+            charges: StopCharges::of(settings, model, availability),
         }
     }
 
@@ -81,7 +87,9 @@ impl TimeEdges {
                 q: Some(std::array::from_fn(|i| c.q[i][l])),
                 tool_angle: 0.0,
             };
-            let e = Cost::edge(&self.settings, t.step, &a, &b);
+            let stop = self.charges.stop(t.step, c.idx[l] as usize);
+            let resume = self.charges.resume(t.step + 1, t.idx);
+            let e = Cost::charged_edge(&self.settings, t.step, &a, &b, stop, resume);
             primary[l] = e.primary;
             travel[l] = e.secondary;
         }
@@ -128,9 +136,12 @@ impl EdgeModel for TimeEdges {
         if V::any(exact) {
             let mut flags = [0.0f64; LANES];
             V::select(exact, V::splat(1.0), zero).store(&mut flags);
+            let resume = self.charges.resume(t.step + 1, t.idx);
             for l in 0..LANES {
                 if flags[l] != 0.0 {
-                    r[l] = self.timer.time(&std::array::from_fn(|i| steps[i][l]));
+                    // As TimeModel::charged_step: (stop + T) + resume.
+                    let stop = self.charges.stop(t.step, c.idx[l] as usize);
+                    r[l] = stop + self.timer.time(&std::array::from_fn(|i| steps[i][l])) + resume;
                 }
             }
         }
@@ -204,5 +215,15 @@ impl EdgeModel for TimeEdges {
 
     fn group_by_primary(&self) -> bool {
         false
+    }
+
+    #[inline]
+    fn start_cost(&self, point: usize, k: usize) -> f64 {
+        self.charges.resume(point, k)
+    }
+
+    #[inline]
+    fn end_cost(&self, point: usize, k: usize) -> f64 {
+        self.charges.stop(point, k)
     }
 }
