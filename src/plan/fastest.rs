@@ -260,7 +260,7 @@ pub fn select(input: &SelectionInput<'_>) -> Result<Selection> {
             let mut best: Option<(usize, f64)> = None;
             for (c, row) in executed.iter().enumerate() {
                 if let Some(t) = row[s].as_ref().filter(|t| t.summary().verified.ok) {
-                    if best.is_none_or(|(_, d)| t.duration() < d) {
+                    if best.map_or(true, |(_, d)| t.duration() < d) {
                         best = Some((c, t.duration()));
                     }
                 }
