@@ -168,8 +168,8 @@ fn check(robot: &Robot, path: &ToolPath, base: &PlanOptions, what: &str) -> Sele
 /// Seeds of paths (50 points, akb-irv1, survey limits, 8 candidates; 40 points, kuka-kr6-r700-sixx,
 /// Table 1 limits) on which another strategy's plan was measured to execute faster than the model
 /// optimum by 5 ms or more: a selection that kept the model optimum fails on them.
-const AKB_SLOWER_OPTIMUM: [u64; 3] = [30, 40, 54];
-const KUKA_SLOWER_OPTIMUM: [u64; 3] = [0, 53, 55];
+const AKB_SLOWER_OPTIMUM: [u64; 2] = [30, 42];
+const KUKA_SLOWER_OPTIMUM: [u64; 3] = [19, 30, 55];
 
 #[test]
 fn akb_irv1_random_paths_survey_limits() {

@@ -2,9 +2,10 @@
 //! fastest, among the model optimum and the other strategies' plans.
 //!
 //! Under [`Criterion::Time`] the exact planner minimises a separable timing model
-//! ([`crate::plan::time`]) and certifies that optimum. The model charges nothing for the
-//! accelerations at the ends of tracking segments and knows nothing of blends, so another plan with
-//! the same (or a slightly larger) model duration can execute faster. The selection closes that gap
+//! ([`crate::plan::time`]) and certifies that optimum. The model is not the executed duration (it
+//! knows neither the path geometry's limits on the tracking speed nor the blends through
+//! reconfigurations), so another plan with the same (or a slightly larger) model duration can
+//! execute faster. The selection closes that gap
 //! by measuring: it plans the **contenders** with the same availability and settings, executes
 //! each ([`crate::trajectory::stretches`]) and keeps, per covered stretch, the fastest verified one.
 //!
