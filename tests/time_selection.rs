@@ -288,12 +288,13 @@ fn smooth_criterion_time_is_no_slower_than_smooth_paper() {
     let robot = Robot::akb_irv1();
     let dir = std::env::temp_dir().join(format!("ikpath-time-selection-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    for seed in seeds(2) {
+    let mut compared = 0;
+    for seed in seeds(2).into_iter().chain(AKB_SLOWER_OPTIMUM) {
         let path = random_path(
             &robot,
             &RandomPathSettings {
                 seed,
-                points: 40,
+                points: 50,
                 ..RandomPathSettings::default()
             },
         )
@@ -301,59 +302,55 @@ fn smooth_criterion_time_is_no_slower_than_smooth_paper() {
         let file = dir.join(format!("path-{seed}.csv"));
         ikpath::path::io::write(&path, &file).unwrap();
         let f = file.to_str().unwrap();
-        let run = |extra: &[&str]| {
-            let mut args = vec![
-                "smooth",
-                "--path",
-                f,
-                "--limits",
-                "survey",
-                "--candidates",
-                "8",
-                "--json",
-            ];
-            args.extend_from_slice(extra);
+        let common = ["--path", f, "--limits", "survey", "--candidates", "8"];
+        // smooth selects with its own trajectory settings: the defaults, and no blend at 0.15 m/s.
+        for flags in [&[][..], &["--no-blend", "--speed", "0.15"][..]] {
+            let run = |extra: &[&str]| {
+                let mut args = vec!["smooth", "--json"];
+                args.extend_from_slice(&common);
+                args.extend_from_slice(flags);
+                args.extend_from_slice(extra);
+                cli::ikpath(&args)
+            };
+            let (code, out, err) = run(&["--criterion", "time"]);
+            if code == 2 && err.contains("infeasible") {
+                continue; // nothing to smooth on this path
+            }
+            assert_eq!(code, 0, "seed {seed} {flags:?}: {err}");
+            let time: serde_json::Value = serde_json::from_str(&out).unwrap();
+            let (code, out, err) = run(&["--strategy", "paper"]);
+            if code == 3 || (code == 2 && err.contains("infeasible")) {
+                continue; // the paper's plan leaves points uncovered or does not verify: no comparison
+            }
+            assert_eq!(code, 0, "{err}");
+            let paper: serde_json::Value = serde_json::from_str(&out).unwrap();
+            let (t, p) = (time["duration"].as_f64().unwrap(), paper["duration"].as_f64().unwrap());
+            assert!(
+                t <= p + SLACK,
+                "seed {seed} {flags:?}: smooth --criterion time {t} s, --strategy paper {p} s"
+            );
+            compared += 1;
+            if !flags.is_empty() {
+                continue;
+            }
+            // plan --criterion time reports the same executed seconds, its contenders, and why.
+            let mut args = vec!["plan", "--criterion", "time"];
+            args.extend_from_slice(&common);
+            let (code, text, err) = cli::ikpath(&args);
+            assert_eq!(code, 0, "{err}");
+            assert!(text.lines().any(|l| l.starts_with("chosen: ")), "{text}");
+            args.push("--json");
             let (code, out, err) = cli::ikpath(&args);
-            (code, out, err)
-        };
-        let (code, out, err) = run(&["--criterion", "time"]);
-        if code == 2 && err.contains("infeasible") {
-            continue; // nothing to smooth on this path
+            assert_eq!(code, 0, "{err}");
+            let plan: serde_json::Value = serde_json::from_str(&out).unwrap();
+            assert!((plan["executed_duration"].as_f64().unwrap() - t).abs() <= SLACK);
+            let contenders = plan["time_selection"]["contenders"].as_array().unwrap();
+            assert_eq!(contenders[0]["name"], MODEL_OPTIMUM);
+            let paper_row = contenders.iter().find(|c| c["name"] == "paper").unwrap();
+            assert!((paper_row["executed_duration"].as_f64().unwrap() - p).abs() <= SLACK);
         }
-        assert_eq!(code, 0, "{err}");
-        let time: serde_json::Value = serde_json::from_str(&out).unwrap();
-        let (code, out, err) = run(&["--strategy", "paper"]);
-        if code == 3 || (code == 2 && err.contains("infeasible")) {
-            continue; // the paper's plan leaves points uncovered or does not verify: no comparison
-        }
-        assert_eq!(code, 0, "{err}");
-        let paper: serde_json::Value = serde_json::from_str(&out).unwrap();
-        let (t, p) = (time["duration"].as_f64().unwrap(), paper["duration"].as_f64().unwrap());
-        assert!(
-            t <= p + SLACK,
-            "seed {seed}: smooth --criterion time {t} s, --strategy paper {p} s"
-        );
-        // plan --criterion time --json reports the same executed seconds and its contenders.
-        let (code, out, err) = cli::ikpath(&[
-            "plan",
-            "--path",
-            f,
-            "--limits",
-            "survey",
-            "--candidates",
-            "8",
-            "--criterion",
-            "time",
-            "--json",
-        ]);
-        assert_eq!(code, 0, "{err}");
-        let plan: serde_json::Value = serde_json::from_str(&out).unwrap();
-        assert!((plan["executed_duration"].as_f64().unwrap() - t).abs() <= SLACK);
-        let contenders = plan["time_selection"]["contenders"].as_array().unwrap();
-        assert_eq!(contenders[0]["name"], MODEL_OPTIMUM);
-        let paper_row = contenders.iter().find(|c| c["name"] == "paper").unwrap();
-        assert!((paper_row["executed_duration"].as_f64().unwrap() - p).abs() <= SLACK);
     }
+    assert!(compared > 0, "no path had both plans smoothed");
     std::fs::remove_dir_all(&dir).ok();
 }
 
