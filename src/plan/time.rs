@@ -43,7 +43,7 @@ use crate::error::{Error, Result};
 use crate::path::ToolPath;
 use crate::robot::{Joints, Robot};
 use crate::timing::Timing;
-use crate::trajectory::reconfigure::{stop_resume_time, RateLimits, RestToRest};
+use crate::trajectory::reconfigure::{RateLimits, RestToRest};
 
 /// The data of the timing model. Plain data with [`TimeModel::validate`].
 ///
@@ -225,8 +225,9 @@ impl TimeModel {
     }
 
     /// The charge of stopping at one end of continuous step `step` with joint step `dq`: half of
-    /// [`stop_resume_time`] at the step's joint velocity `dq / t_c` (`t_c` =
-    /// [`TimeModel::continuous`]), seconds; 0 for a step of zero duration.
+    /// [`stop_resume_time`](crate::trajectory::reconfigure::stop_resume_time) at the step's joint
+    /// velocity `dq / t_c` (`t_c` = [`TimeModel::continuous`]), seconds (the same formulas, with the
+    /// divisions by the limits precomputed, so equal to rounding); 0 for a step of zero duration.
     ///
     /// # Example
     /// ```
@@ -237,12 +238,7 @@ impl TimeModel {
     /// assert!((m.end_charge(0, &[0.1, 0.0, 0.0, 0.0, 0.0, 0.0]) - 0.125).abs() < 1e-12);
     /// ```
     pub fn end_charge(&self, step: usize, dq: &Joints) -> f64 {
-        let t = self.continuous(step, dq);
-        if t <= 0.0 {
-            return 0.0;
-        }
-        let qd = dq.map(|d| d / t);
-        stop_resume_time(&self.rates, &qd) / 2.0
+        Braking::new(self).charge(self.step_time[step], dq)
     }
 }
 
@@ -299,8 +295,11 @@ impl ReconfigurationTimer {
 /// ```
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct StopCharges {
-    stop: Vec<Vec<f64>>,
-    resume: Vec<Vec<f64>>,
+    /// Per point, the index of its first candidate in `stop` and `resume` (one more entry at the
+    /// end: the total).
+    offsets: Vec<usize>,
+    stop: Vec<f64>,
+    resume: Vec<f64>,
 }
 
 impl StopCharges {
@@ -309,34 +308,54 @@ impl StopCharges {
     /// availability: [`TimeModel::validate_for`]).
     ///
     /// # Complexity
-    /// `O(sum_i |C_i| |C_{i+1}|)` label comparisons, a joint step and a charge per same-label pair.
+    /// `O(sum_i |C_i| |C_{i+1}|)` label comparisons, a joint step and a charge per same-label pair;
+    /// memory two numbers per candidate.
     pub fn of(settings: &PlanSettings, model: &TimeModel, availability: &Availability) -> StopCharges {
         let pts = availability.points();
-        let mut stop: Vec<Vec<f64>> = pts.iter().map(|p| vec![f64::INFINITY; p.len()]).collect();
-        let mut resume: Vec<Vec<f64>> = stop.clone();
+        let mut offsets = Vec::with_capacity(pts.len() + 1);
+        let mut total = 0;
+        for p in pts {
+            offsets.push(total);
+            total += p.len();
+        }
+        offsets.push(total);
+        let mut stop = vec![f64::INFINITY; total];
+        let mut resume = vec![f64::INFINITY; total];
+        let brake = Braking::new(model);
+        let bound = settings.continuity.unwrap_or([f64::INFINITY; 6]);
         for i in 1..pts.len() {
+            let (o_a, o_b) = (offsets[i - 1], offsets[i]);
             for (j, a) in pts[i - 1].iter().enumerate() {
                 let Some(qa) = &a.q else { continue };
                 for (k, b) in pts[i].iter().enumerate() {
                     let Some(qb) = &b.q else { continue };
-                    if a.branch != b.branch || settings.is_jump(qa, qb) {
+                    if a.branch != b.branch {
                         continue;
                     }
-                    let e = model.end_charge(i - 1, &settings.step(qa, qb));
-                    resume[i - 1][j] = resume[i - 1][j].min(e);
-                    stop[i][k] = stop[i][k].min(e);
+                    // As PlanSettings::is_jump, on the one joint step.
+                    let dq = settings.step(qa, qb);
+                    if (0..6).any(|m| dq[m] > bound[m]) {
+                        continue;
+                    }
+                    let e = brake.charge(model.step_time[i - 1], &dq);
+                    resume[o_a + j] = resume[o_a + j].min(e);
+                    stop[o_b + k] = stop[o_b + k].min(e);
                 }
             }
         }
-        let finite = |v: &mut Vec<Vec<f64>>| {
-            v.iter_mut()
-                .flatten()
-                .filter(|x| x.is_infinite())
-                .for_each(|x| *x = 0.0)
-        };
-        finite(&mut stop);
-        finite(&mut resume);
-        StopCharges { stop, resume }
+        for x in stop.iter_mut().chain(resume.iter_mut()) {
+            if x.is_infinite() {
+                *x = 0.0;
+            }
+        }
+        StopCharges { offsets, stop, resume }
+    }
+
+    /// The slot of candidate `k` at `point`, if the table has one.
+    #[inline]
+    fn slot(&self, point: usize, k: usize) -> Option<usize> {
+        let (first, end) = (*self.offsets.get(point)?, *self.offsets.get(point + 1)?);
+        (first + k < end).then_some(first + k)
     }
 
     /// The stop charge of candidate `k` at 0-based point `point` alone, as [`StopCharges::of`] gives
@@ -375,14 +394,68 @@ impl StopCharges {
     /// point or candidate the availability does not have).
     #[inline]
     pub fn stop(&self, point: usize, k: usize) -> f64 {
-        self.stop.get(point).and_then(|p| p.get(k)).copied().unwrap_or(0.0)
+        self.slot(point, k).map_or(0.0, |i| self.stop[i])
     }
 
     /// The charge of starting from rest at candidate `k` of 0-based point `point`, seconds (0 for a
     /// point or candidate the availability does not have).
     #[inline]
     pub fn resume(&self, point: usize, k: usize) -> f64 {
-        self.resume.get(point).and_then(|p| p.get(k)).copied().unwrap_or(0.0)
+        self.slot(point, k).map_or(0.0, |i| self.resume[i])
+    }
+}
+
+/// The per-joint constants of [`TimeModel::end_charge`], computed once: the formulas of
+/// [`stop_resume_time`] with the divisions by the rate limits taken out.
+#[derive(Debug, Clone, Copy)]
+struct Braking {
+    inv_v: Joints,
+    inv_a: Joints,
+    /// Per joint, with jerk limits: `(j, a^2, a / j, 1 / j)`.
+    jerk: Option<[(f64, f64, f64, f64); 6]>,
+}
+
+impl Braking {
+    fn new(model: &TimeModel) -> Braking {
+        let r = &model.rates;
+        Braking {
+            inv_v: model.inverse_velocity(),
+            inv_a: r.acceleration.map(|a| 1.0 / a),
+            jerk: r.jerk.map(|j| {
+                std::array::from_fn(|i| {
+                    let a = r.acceleration[i];
+                    (j[i], a * a, a / j[i], 1.0 / j[i])
+                })
+            }),
+        }
+    }
+
+    /// Half the time braking from the velocity of a continuous step (path time `step_time`, joint
+    /// step `dq`) and accelerating back adds: per joint at `w = dq / t`, `w / a` without jerk
+    /// limits, `w / a + a / j` once the deceleration reaches `a` (`w j >= a^2`), `2 sqrt(w / j)`
+    /// before; the slowest joint's; 0 for a step of zero duration.
+    #[inline]
+    fn charge(&self, step_time: f64, dq: &Joints) -> f64 {
+        let t = (0..6).fold(step_time, |t, j| t.max(dq[j] * self.inv_v[j]));
+        if t <= 0.0 {
+            return 0.0;
+        }
+        let inv_t = 1.0 / t;
+        let brake = |i: usize| {
+            let w = dq[i] * inv_t;
+            match &self.jerk {
+                None => w * self.inv_a[i],
+                Some(c) => {
+                    let (j, a2, a_j, inv_j) = c[i];
+                    if w * j >= a2 {
+                        w * self.inv_a[i] + a_j
+                    } else {
+                        2.0 * (w * inv_j).sqrt()
+                    }
+                }
+            }
+        };
+        0.5 * (0..6).map(brake).fold(0.0, f64::max)
     }
 }
 
