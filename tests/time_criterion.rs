@@ -11,6 +11,8 @@
 //! - the model's pieces: a continuous step is the larger of the path's time and the joints'
 //!   velocity-limited time; a reconfiguration is the rest-to-rest duration plus the stop and resume
 //!   charges, which are half of `stop_resume_time` at the continuous step's joint velocity;
+//! - executed against the model: a trajectory that stops at every reconfiguration never takes less
+//!   than the model without its stop charges (a lower bound), and the ratio to the model is printed;
 //! - bad input: no rates in the robot -> an error naming the missing field.
 //!
 //! Case count and seed come from the environment (`IKPATH_CASES`, `IKPATH_SEED`).
@@ -463,4 +465,74 @@ fn no_rates_is_an_error_naming_the_field() {
         ..PlanSettings::default()
     };
     assert!(s.validate().unwrap_err().to_string().contains("criterion"));
+}
+
+/// Executed against the model on seeded random paths (AKB-IRV1, survey limits), each time plan
+/// stopping at every reconfiguration (no blends):
+/// - the executed duration is never below the model without its stop charges (the tool never
+///   exceeds its cap, no joint its velocity limit, and a rest-to-rest motion is time-optimal), a
+///   real lower bound;
+/// - how close the model with its charges comes is printed (`--nocapture`): the report shows the
+///   same ratio per suite.
+#[test]
+fn executed_durations_against_the_model() {
+    use ikpath::plan::plan;
+    use ikpath::trajectory::{self, Settings};
+    let robot = Robot::akb_irv1();
+    let cases = std::env::var("IKPATH_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(8u64);
+    let mut settings = Settings::default();
+    settings.blend.enabled = false;
+    let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
+    for seed in 0..cases {
+        let path = ikpath::path::random::random_path(
+            &robot,
+            &ikpath::path::random::RandomPathSettings {
+                seed: 0x5eed + seed,
+                points: 60,
+                ..Default::default()
+            },
+        )
+        .expect("a random path");
+        let o = PlanOptions {
+            limits: LimitSet::Survey,
+            criterion: Criterion::Time,
+            ..PlanOptions::default()
+        };
+        let (a, s) = (
+            o.availability(&robot, &path).unwrap(),
+            o.settings(&robot, &path).unwrap(),
+        );
+        let p = plan(&Exact::default(), &Problem::new(&a, &s)).expect("plans");
+        if !p.metrics.feasible {
+            continue;
+        }
+        let t = trajectory::from_plan(&robot, LimitSet::Survey, &path, &p, &s, &settings).expect("executes");
+        assert!(
+            t.summary().verified.ok,
+            "seed {seed}: {:?}",
+            t.summary().verified.failures
+        );
+        // The model without charges, from its steps.
+        let m = s.time.as_ref().unwrap();
+        let uncharged: f64 = (1..p.len())
+            .map(|i| {
+                let (pa, pb) = (p.point(i - 1).unwrap(), p.point(i).unwrap());
+                let c = |x: &ikpath::plan::PlanPoint| Candidate::new(x.label, x.joints.unwrap());
+                m.step(&s, i - 1, &c(pa), &c(pb)).unwrap()
+            })
+            .sum();
+        let executed = t.duration();
+        assert!(
+            executed >= uncharged * (1.0 - 1e-6),
+            "seed {seed}: executed {executed} s below the uncharged model {uncharged} s"
+        );
+        let model = p.metrics.model_duration.unwrap();
+        lo = lo.min(executed / model);
+        hi = hi.max(executed / model);
+        assert!(model >= uncharged, "seed {seed}: the charges are not negative");
+    }
+    println!("executed / model (with charges), {cases} paths: {lo:.4} .. {hi:.4}");
 }
