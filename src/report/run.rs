@@ -72,6 +72,11 @@ pub struct SingleResult {
     pub time_step: Option<f64>,
     /// One result per strategy, in the scenario's order.
     pub strategies: Vec<StrategyResult>,
+    /// The exact planner under the time criterion beside the scenario's own criterion (its
+    /// `strategy` is [`StrategyKind::Exact`]), executed where the scenario executes its plans;
+    /// `None` when the scenario's criterion is time (its exact entry is the time plan) or without a
+    /// timing model ([`time_plan`]).
+    pub exact_time: Option<StrategyResult>,
     /// Wall time of computing availability, seconds (timings only).
     pub availability_time_s: f64,
 }
@@ -299,15 +304,72 @@ fn run_path(
             }
         })
         .collect();
+    let t = Instant::now();
+    let exact_time = time_plan(scenario, path.as_ref(), &availability, &plan_settings, &smoothing).map(
+        |(planned, smoothed)| {
+            let plan_time_s = t.elapsed().as_secs_f64();
+            StrategyResult {
+                strategy: StrategyKind::Exact,
+                witness: planned
+                    .as_ref()
+                    .ok()
+                    .and_then(|p| p.certificate.as_ref())
+                    .map(|c| c.cost),
+                fk_residual: match (&planned, &path) {
+                    (Ok(p), Some(path)) if availability.has_joints() => Some(residual(scenario, path, p)),
+                    _ => None,
+                },
+                plan: planned,
+                smoothing: smoothed,
+                plan_time_s,
+                smooth_time_s: 0.0,
+            }
+        },
+    );
     Ok(SingleResult {
         path,
         availability,
         settings: plan_settings,
         time_step,
         strategies,
+        exact_time,
         availability_time_s,
     })
 }
+
+/// The time plan of a path and its execution: the exact planner's plan under the time criterion
+/// beside a plan under `settings`' own criterion ([`super::time::exact_time`]), and, where the
+/// scenario executes its plans and the path has joint values, its trajectory per covered stretch.
+/// `None` when `settings`' criterion is already time or there is no timing model.
+///
+/// This is the one place the report obtains the time plan, for single scenarios and suites alike.
+fn time_plan(
+    scenario: &Scenario,
+    path: Option<&ToolPath>,
+    availability: &Availability,
+    settings: &PlanSettings,
+    smoothing: &trajectory::Settings,
+) -> Option<TimeOutcome> {
+    let planned = super::time::exact_time(availability, settings)?;
+    let smoothed = match (&planned, path) {
+        (Ok(p), Some(path)) if scenario.smoothing.enabled && availability.has_joints() => {
+            let time_settings = PlanSettings {
+                criterion: Criterion::Time,
+                ..settings.clone()
+            };
+            Some(smooth_stretches(scenario, path, p, availability, &time_settings, smoothing))
+        }
+        _ => None,
+    };
+    Some((planned, smoothed))
+}
+
+/// A time plan (or why it could not plan) and its executed stretches, as [`StrategyResult`]'s
+/// `plan` and `smoothing`.
+type TimeOutcome = (
+    std::result::Result<Plan, String>,
+    Option<std::result::Result<Vec<SmoothOutcome>, String>>,
+);
 
 /// Builds the trajectory of every covered stretch (at least 2 points) of a plan on its own.
 fn smooth_stretches(
@@ -424,24 +486,13 @@ fn run_suite(
                     ((kind, planned.map(|p| p.metrics).map_err(|e| e.to_string())), executed)
                 })
                 .unzip();
-            let exact_time = super::time::exact_time(&availability, &settings).map(|planned| {
-                let executed = match (&planned, &path) {
-                    (Ok(p), Some(path)) if scenario.smoothing.enabled && availability.has_joints() => {
-                        let time_settings = PlanSettings {
-                            criterion: Criterion::Time,
-                            ..settings.clone()
-                        };
-                        smooth_stretches(scenario, path, p, &availability, &time_settings, &smoothing)
-                            .ok()
-                            .and_then(|o| Executed::of(&o))
+            let exact_time =
+                time_plan(scenario, path.as_ref(), &availability, &settings, &smoothing).map(|(planned, smoothed)| {
+                    TimePlan {
+                        metrics: planned.map(|p| p.metrics),
+                        executed: smoothed.and_then(|o| o.ok()).and_then(|o| Executed::of(&o)),
                     }
-                    _ => None,
-                };
-                TimePlan {
-                    metrics: planned.map(|p| p.metrics),
-                    executed,
-                }
-            });
+                });
             Ok(SuiteEntry {
                 seed: s,
                 uncoverable: availability.uncovered().iter().map(|r| r.len()).sum(),
