@@ -282,7 +282,7 @@ fn summary_table_is_consistent_with_optimality() {
                 assert_eq!(r["against the paper"], expected, "{r}");
             }
         }
-        if let Some(best) = g.iter().find(|r| r["strategy"] == "exact, fewest reconfigurations") {
+        if let Some(best) = g.iter().find(|r| r["strategy"] == "exact (reconfiguration)") {
             for r in g {
                 if n(r, "uncovered points") == n(best, "uncovered points") {
                     assert!(n(best, "reconfigurations") <= n(r, "reconfigurations"), "{best} vs {r}");

@@ -10,7 +10,7 @@ use std::f64::consts::PI;
 use std::fmt::Write as _;
 
 use super::facts::{Facts, TIME};
-use super::run::{Outcome, ScenarioResult, SingleResult};
+use super::run::{Outcome, ScenarioResult, SingleResult, StrategyResult};
 use super::scenario::PathSource;
 use super::svg::{grouped_bars, BarPanel};
 use super::table::{int, num, opt_int, opt_num, text, Cell, Table};
@@ -30,16 +30,13 @@ struct Experiment<'a> {
 }
 
 /// The rows of the summary: the strategies, with the exact planner once per criterion.
-const ROWS: [(&str, StrategyKind, Criterion); 5] = [
+const ROWS: [(&str, StrategyKind, Criterion); 6] = [
     ("paper", StrategyKind::Paper, Criterion::Label),
-    ("exact, fewest label switches", StrategyKind::Exact, Criterion::Label),
-    (
-        "exact, fewest reconfigurations",
-        StrategyKind::Exact,
-        Criterion::Reconfiguration,
-    ),
-    ("fixed", StrategyKind::Fixed, Criterion::Label),
+    ("exact (label)", StrategyKind::Exact, Criterion::Label),
+    ("exact (reconfiguration)", StrategyKind::Exact, Criterion::Reconfiguration),
+    ("exact (time)", StrategyKind::Exact, Criterion::Time),
     ("nearest", StrategyKind::Nearest, Criterion::Label),
+    ("fixed", StrategyKind::Fixed, Criterion::Label),
 ];
 
 /// Per experiment 1-4, the scenarios on the survey limits with all 8 branches, at the largest point
@@ -83,16 +80,34 @@ fn experiments(results: &[ScenarioResult]) -> Vec<Experiment<'_>> {
 impl Experiment<'_> {
     /// The facts of one summary row, where its scenario ran and its strategy planned.
     fn row(&self, kind: StrategyKind, criterion: Criterion) -> Option<Facts> {
+        let (s, sr) = self.result(kind, criterion)?;
+        Facts::of(s, sr)
+    }
+
+    /// The result of one summary row: the exact planner under the reconfiguration criterion from
+    /// that scenario, under the time criterion the time plan run beside it, the others from the
+    /// label scenario (else the reconfiguration one).
+    fn result(&self, kind: StrategyKind, criterion: Criterion) -> Option<(&SingleResult, &StrategyResult)> {
         let (_, s) = match (kind, criterion) {
             (StrategyKind::Exact, Criterion::Reconfiguration) => self.reconfiguration?,
+            (StrategyKind::Exact, Criterion::Time) => {
+                let (_, s) = self.reconfiguration.or(self.label)?;
+                return Some((s, s.exact_time.as_ref()?));
+            }
             _ => self.label.or(self.reconfiguration)?,
         };
-        let sr = s.strategies.iter().find(|x| x.strategy == kind)?;
-        Facts::of(s, sr)
+        Some((s, s.strategies.iter().find(|x| x.strategy == kind)?))
     }
 
     fn robot(&self) -> Option<&Robot> {
         self.label.or(self.reconfiguration).map(|(r, _)| &r.scenario.robot)
+    }
+
+    /// Points of the path no candidate covers.
+    fn uncoverable(&self) -> usize {
+        self.label
+            .or(self.reconfiguration)
+            .map_or(0, |(_, s)| s.availability.uncovered().iter().map(|r| r.len()).sum())
     }
 
     fn availability_points(&self) -> usize {
@@ -127,7 +142,8 @@ pub(super) fn section(w: &mut Writer, md: &mut String, results: &[ScenarioResult
     }
     let _ = writeln!(md, "## 1. Summary\n");
     let suite_table = super::suites::summary_table(&suites);
-    let mut bottom = experiment_headline(&exps);
+    let mut bottom: Vec<String> = seconds_headline(&exps).into_iter().collect();
+    bottom.extend(experiment_headline(&exps));
     bottom.extend(suite_table.1.iter().cloned());
     for line in &bottom {
         let _ = writeln!(md, "- {line}");
@@ -186,19 +202,30 @@ fn experiments_summary(
         "### The paper's Experiments 1-4 (survey limits, all 8 branches, n = {})\n",
         uniq.join(", ")
     );
+    let names: Vec<&str> = ROWS.iter().map(|r| r.0).collect();
     let _ = writeln!(
         md,
         "Every strategy on the paper's paths under the limits of its Section 3.2.1{}, choosing among all 8 IK \
-         branches. *{}* is {}. *Against the paper*: win / tie / loss on (uncovered points, then \
-         reconfigurations).\n",
+         branches; the exact planner once per criterion (label switches, reconfigurations, time). The seconds \
+         are executed seconds: {}. A strategy that leaves more points uncovered than the others executes less \
+         path (marked). Every strategy's counts, joint travel and peak jerk: \
+         [`data/summary-experiments.csv`](data/summary-experiments.csv).\n",
         if table1_is_empty(results) {
             " (under its Table 1 limits no point of these paths has a candidate: nothing to plan, section 2)"
         } else {
             ""
         },
-        TIME.header(),
         TIME.meaning()
     );
+    let mut header = vec![
+        "experiment".to_string(),
+        "points no plan covers".to_string(),
+        format!("reconfigurations: {}", names.join(" / ")),
+    ];
+    header.extend(names.iter().map(|n| format!("{n} (s)")));
+    header.push("exact (time) saves vs paper (s)".to_string());
+    let hdr: Vec<&str> = header.iter().map(String::as_str).collect();
+    let mut compact = Table::new(&hdr);
     let mut t = Table::new(&[
         "experiment",
         "strategy",
@@ -206,14 +233,16 @@ fn experiments_summary(
         "reconfigurations",
         "label switches",
         TIME.header(),
+        "seconds saved vs paper",
         "joint travel (rad)",
         "peak jerk (rad/s³)",
         "against the paper",
     ]);
     for e in exps {
         let paper = e.row(StrategyKind::Paper, Criterion::Label);
-        for (k, (name, kind, criterion)) in ROWS.iter().enumerate() {
-            let Some(f) = e.row(*kind, *criterion) else { continue };
+        let facts: Vec<Option<Facts>> = ROWS.iter().map(|(_, k, c)| e.row(*k, *c)).collect();
+        for (k, ((name, kind, _), f)) in ROWS.iter().zip(&facts).enumerate() {
+            let Some(f) = f else { continue };
             let verdict = match (&paper, *kind) {
                 (_, StrategyKind::Paper) | (None, _) => text("—"),
                 (Some(p), _) => text(f.verdict(p).word()),
@@ -229,13 +258,33 @@ fn experiments_summary(
                 opt_int(f.reconfigurations),
                 int(f.label_switches),
                 f.seconds.map_or(Cell::Missing, |s| num(s.value, 2)),
+                opt_num(paper.as_ref().and_then(|p| saved_vs(p, f)), 2),
                 opt_num(f.joint_travel, 1),
                 f.peak_jerk.map_or(Cell::Missing, |j| num(j.value, 0)),
                 verdict,
             ]);
         }
+        let least = e.uncoverable();
+        let counts: Vec<String> = facts
+            .iter()
+            .map(|f| f.as_ref().map_or("—".to_string(), |f| f.count().to_string()))
+            .collect();
+        let mut row = vec![text(e.number.to_string()), int(least), text(counts.join(" / "))];
+        for f in &facts {
+            row.push(match f.as_ref().and_then(|f| secs(f).map(|v| (f, v))) {
+                None => Cell::Missing,
+                Some((f, v)) if f.uncovered > least => {
+                    text(format!("{} (+{} uncovered)", super::table::fixed(v, 2), f.uncovered - least))
+                }
+                Some((_, v)) => num(v, 2),
+            });
+        }
+        let time = facts[3].as_ref();
+        row.push(opt_num(paper.as_ref().zip(time).and_then(|(p, x)| saved_vs(p, x)), 2));
+        compact.push(row);
     }
-    let _ = writeln!(md, "{}", t.markdown());
+    let _ = writeln!(md, "{}", compact.markdown());
+    w.table("data/summary-seconds", &compact)?;
     w.table("data/summary-experiments", &t)?;
     for line in experiment_notes(exps) {
         let _ = writeln!(md, "- {line}");
@@ -243,6 +292,75 @@ fn experiments_summary(
     let _ = writeln!(md);
     headline_figure(w, md, exps)?;
     Ok(())
+}
+
+/// The executed seconds `x` saves against the paper's plan `p`, where both ran and cover the same
+/// points.
+fn saved_vs(p: &Facts, x: &Facts) -> Option<f64> {
+    (p.uncovered == x.uncovered).then_some(())?;
+    Some(secs(p)? - secs(x)?)
+}
+
+/// Where two durations count as the same, seconds: the summary prints hundredths.
+const SAME_SECONDS: f64 = 0.005;
+
+/// The bottom line of the experiments in seconds: what the exact planner under the time criterion
+/// saves against the paper's rule, in all and per experiment.
+fn seconds_headline(exps: &[Experiment<'_>]) -> Option<String> {
+    let (mut total_paper, mut total_time) = (0.0, 0.0);
+    let (mut saves, mut same, mut slower) = (Vec::new(), Vec::new(), Vec::new());
+    let mut numbers = Vec::new();
+    for e in exps {
+        let (Some(p), Some(x)) = (
+            e.row(StrategyKind::Paper, Criterion::Label),
+            e.row(StrategyKind::Exact, Criterion::Time),
+        ) else {
+            continue;
+        };
+        let (Some(d), Some(ps), Some(xs)) = (saved_vs(&p, &x), secs(&p), secs(&x)) else {
+            continue;
+        };
+        total_paper += ps;
+        total_time += xs;
+        numbers.push(e.number.to_string());
+        if d > SAME_SECONDS {
+            saves.push(format!("{d:.2} s in Experiment {} ({xs:.2} s instead of {ps:.2} s)", e.number));
+        } else if d < -SAME_SECONDS {
+            slower.push(format!("{:.2} s in Experiment {}", -d, e.number));
+        } else {
+            same.push(e.number.to_string());
+        }
+    }
+    if saves.is_empty() && same.is_empty() && slower.is_empty() {
+        return None;
+    }
+    let mut out = format!(
+        "**On the paper's Experiment{} {} the exact planner under the time criterion executes in {total_time:.2} s \
+         where the paper's rule takes {total_paper:.2} s ({:.2} s saved)**",
+        if numbers.len() > 1 { "s" } else { "" },
+        numbers.join(", "),
+        total_paper - total_time
+    );
+    if !saves.is_empty() {
+        let _ = write!(out, ": it saves {}", saves.join(", "));
+    }
+    if !same.is_empty() {
+        let _ = write!(
+            out,
+            "; as fast in Experiment{} {}",
+            if same.len() > 1 { "s" } else { "" },
+            same.join(", ")
+        );
+    }
+    if !slower.is_empty() {
+        let _ = write!(
+            out,
+            "; slower by {} (its timing model misjudges the executed trajectory there)",
+            slower.join(", ")
+        );
+    }
+    out.push('.');
+    Some(out)
 }
 
 /// The bottom line of the experiments: where the exact planner beats the paper's rule and by how
