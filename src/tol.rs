@@ -78,6 +78,10 @@ pub use crate::limits::*;
 /// term.
 pub const COMPARE_TRAVEL: f64 = 1e-9;
 
+/// Seconds within which two durations count as a tie where the report compares plans' durations
+/// path by path (model or executed): below a microsecond, float summation order, not the plan.
+pub const COMPARE_SECONDS: f64 = 1e-6;
+
 /// How far (radians) two URDF joint axes may be from perpendicular or parallel where the OPW class
 /// needs them so, for the file to be read as an OPW arm. URDFs written by xacro carry full double
 /// precision (`1.5707963267948966`); one with `1.5708` for a right angle is off by `3.7e-6` and is

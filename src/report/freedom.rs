@@ -5,11 +5,11 @@ use std::fmt::Write as _;
 
 use serde::Serialize;
 
-use super::run::{primary_count, Outcome, ScenarioResult, SuiteResult};
+use super::run::{primary_count, Executed, Outcome, ScenarioResult, SuiteEntry, SuiteResult};
 use super::scenario::{PathSource, Scenario};
 use super::table::{int, num, text, Table};
 use crate::plan::registry::StrategyKind;
-use crate::plan::Criterion;
+use crate::plan::{Criterion, Metrics};
 
 /// One strategy's primary counts with and without the freedom, over the paths of a suite pair
 /// where both plans exist and cover the same points.
@@ -17,6 +17,9 @@ use crate::plan::Criterion;
 pub struct FreedomSaving {
     /// The strategy.
     pub strategy: StrategyKind,
+    /// The plan's name: the strategy's (its plan under the suites' criterion), or `exact (time)`
+    /// for the exact planner under the time criterion planned beside it.
+    pub plan: String,
     /// Paths compared.
     pub paths: usize,
     /// Paths where the freedom gives fewer primary switches (reconfigurations or label switches).
@@ -83,15 +86,19 @@ pub fn pairs<'a>(suites: &[&'a ScenarioResult]) -> Vec<(&'a ScenarioResult, &'a 
 /// assert!(savings(&empty, &empty, ikpath::Criterion::Reconfiguration).is_empty());
 /// ```
 pub fn savings(fixed: &SuiteResult, free: &SuiteResult, criterion: Criterion) -> Vec<FreedomSaving> {
-    let kinds: Vec<StrategyKind> = free
+    let mut plans: Vec<Option<StrategyKind>> = free
         .entries
         .first()
-        .map_or(Vec::new(), |e| e.metrics.iter().map(|(k, _)| *k).collect());
-    kinds
+        .map_or(Vec::new(), |e| e.metrics.iter().map(|(k, _)| Some(*k)).collect());
+    if free.entries.first().is_some_and(|e| e.exact_time.is_some()) {
+        plans.push(None);
+    }
+    plans
         .into_iter()
-        .map(|kind| {
+        .map(|plan| {
             let mut s = FreedomSaving {
-                strategy: kind,
+                strategy: plan.unwrap_or(StrategyKind::Exact),
+                plan: plan.map_or("exact (time)".to_string(), |k| k.name().to_string()),
                 paths: 0,
                 fewer: 0,
                 equal: 0,
@@ -102,23 +109,25 @@ pub fn savings(fixed: &SuiteResult, free: &SuiteResult, criterion: Criterion) ->
                 fixed_seconds: 0.0,
                 free_seconds: 0.0,
             };
+            // the plan's metrics and its verified execution on one path
+            let of = |entry: &SuiteEntry| -> Option<(Metrics, Option<Executed>)> {
+                match plan {
+                    Some(kind) => {
+                        let i = entry.metrics.iter().position(|(k, _)| *k == kind)?;
+                        let m = entry.metrics[i].1.as_ref().ok()?.clone();
+                        Some((m, entry.executed.get(i).copied().flatten()))
+                    }
+                    None => {
+                        let t = entry.exact_time.as_ref()?;
+                        Some((t.metrics.as_ref().ok()?.clone(), t.executed))
+                    }
+                }
+            };
             for e in &free.entries {
                 let Some(f) = fixed.entries.iter().find(|f| f.seed == e.seed) else {
                     continue;
                 };
-                let get = |entry: &super::run::SuiteEntry| {
-                    entry
-                        .metrics
-                        .iter()
-                        .find(|(k, _)| *k == kind)
-                        .and_then(|(_, m)| m.as_ref().ok())
-                        .cloned()
-                };
-                let executed = |entry: &super::run::SuiteEntry| {
-                    let i = entry.metrics.iter().position(|(k, _)| *k == kind)?;
-                    entry.executed.get(i).copied().flatten().filter(|x| x.verified)
-                };
-                let (Some(a), Some(b)) = (get(f), get(e)) else { continue };
+                let (Some((a, ta)), Some((b, tb))) = (of(f), of(e)) else { continue };
                 if a.uncovered != b.uncovered {
                     continue;
                 }
@@ -126,7 +135,7 @@ pub fn savings(fixed: &SuiteResult, free: &SuiteResult, criterion: Criterion) ->
                 s.paths += 1;
                 s.fixed_total += x;
                 s.free_total += y;
-                if let (Some(ta), Some(tb)) = (executed(f), executed(e)) {
+                if let (Some(ta), Some(tb)) = (ta.filter(|t| t.verified), tb.filter(|t| t.verified)) {
                     s.timed_paths += 1;
                     s.fixed_seconds += ta.duration;
                     s.free_seconds += tb.duration;
@@ -140,6 +149,39 @@ pub fn savings(fixed: &SuiteResult, free: &SuiteResult, criterion: Criterion) ->
             s
         })
         .collect()
+}
+
+/// The time plan with the freedom against the paper's rule with it, and against the time plan at
+/// the fixed orientation, in executed seconds.
+fn time_line(fixed: &SuiteResult, free: &SuiteResult, criterion: Criterion) -> Option<String> {
+    let s = super::executed::suite_seconds(free, criterion)?;
+    let (v, t) = (s.versus("paper")?, s.versus("exact (time)")?);
+    let with = savings(fixed, free, criterion)
+        .into_iter()
+        .find(|x| x.plan == "exact (time)" && x.timed_paths > 0)
+        .map(|x| {
+            format!(
+                " At the fixed orientation the same plan takes {} s on its {} timed paths, with the freedom {} s: the \
+                 freedom saves {} s.",
+                super::table::fixed(x.fixed_seconds, 2),
+                x.timed_paths,
+                super::table::fixed(x.free_seconds, 2),
+                super::table::fixed(x.fixed_seconds - x.free_seconds, 2)
+            )
+        })
+        .unwrap_or_default();
+    Some(format!(
+        "With the freedom, the exact planner under the time criterion executes in {} s where the paper's rule (with \
+         the freedom too) takes {} s on the {} paths where both cover every point and verify: {} s saved, faster on \
+         {}, as fast on {}, slower on {}.{with}",
+        super::table::fixed(t.seconds, 2),
+        super::table::fixed(t.paper, 2),
+        t.paths,
+        super::table::fixed(t.paper - t.seconds, 2),
+        v.time.wins,
+        v.time.ties,
+        v.time.losses
+    ))
 }
 
 /// A seconds cell: the value to 3 decimals, a dash where no path was timed.
@@ -207,7 +249,7 @@ pub fn section(suites: &[&ScenarioResult]) -> (String, Vec<(String, Table)>) {
                 (s.fixed_total as f64 - s.free_total as f64) / s.paths as f64
             };
             t.push(vec![
-                text(s.strategy.name()),
+                text(s.plan.clone()),
                 int(s.paths),
                 int(s.fewer),
                 int(s.equal),
@@ -225,6 +267,9 @@ pub fn section(suites: &[&ScenarioResult]) -> (String, Vec<(String, Table)>) {
             ]);
         }
         let _ = writeln!(md, "{}", t.markdown());
+        if let Some(line) = time_line(a, b, free.scenario.criterion) {
+            let _ = writeln!(md, "{line}\n");
+        }
         tables.push((format!("data/{}/freedom", free.scenario.name), t));
     }
     (md, tables)

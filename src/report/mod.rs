@@ -3,6 +3,7 @@
 //! paper's tables beside ours, the details of every scenario and suite, and their figures; the plans
 //! in seconds ([`time`]).
 mod arm;
+pub mod executed;
 mod facts;
 pub mod freedom;
 mod paper;

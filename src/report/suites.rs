@@ -119,12 +119,15 @@ pub(super) fn summary_table(suites: &[&ScenarioResult]) -> (Table, Vec<String>) 
             .iter()
             .map(|b| format!("exact vs {}: W / T / L (saved)", b.name())),
     );
+    header.push("exact (time) vs paper, executed: s saved (timed paths; W / T / L)".to_string());
     let hdr: Vec<&str> = header.iter().map(String::as_str).collect();
     let mut t = Table::new(&hdr);
     let mut losses = 0;
     let mut paths = 0;
     // (suite, criterion, wins, ties, paths, saved) of the suite where exact saves most against the paper
     let mut best: Option<(String, crate::plan::Criterion, usize, usize, usize, i64)> = None;
+    // executed seconds the time plan saves against the paper's rule: (suite, saved, timed paths, W/T/L)
+    let mut seconds: Vec<(String, f64, usize, super::executed::WinTieLoss)> = Vec::new();
     for r in suites {
         let Outcome::Suite(s) = &r.outcome else { continue };
         let sc = &r.scenario;
@@ -155,9 +158,24 @@ pub(super) fn summary_table(suites: &[&ScenarioResult]) -> (Table, Vec<String>) 
                 None => row.push(Cell::Missing),
             }
         }
+        let timed = super::executed::suite_seconds(s, sc.criterion).and_then(|x| {
+            let v = x.versus("exact (time)")?;
+            let paper = x.versus("paper")?;
+            Some((v.paper - v.seconds, v.paths, paper.time))
+        });
+        row.push(match timed {
+            Some((saved, paths, w)) => {
+                seconds.push((sc.name.clone(), saved, paths, w));
+                text(format!("{} ({paths}; {} / {} / {})", fixed(saved, 2), w.wins, w.ties, w.losses))
+            }
+            None => Cell::Missing,
+        });
         t.push(row);
     }
     let mut lines = Vec::new();
+    if let Some(line) = seconds_line(&seconds) {
+        lines.push(line);
+    }
     if let Some((name, criterion, wins, ties, n, saved)) = best.filter(|b| b.2 > 0) {
         lines.push(format!(
             "**On the random suites the exact planner gains most in `{name}`**: it beats the paper's rule on {wins} of \
@@ -176,6 +194,42 @@ pub(super) fn summary_table(suites: &[&ScenarioResult]) -> (Table, Vec<String>) 
         });
     }
     (t, lines)
+}
+
+/// The summary's line on the random suites in executed seconds: what the time plan saves against
+/// the paper's rule in all and where it saves most.
+fn seconds_line(seconds: &[(String, f64, usize, super::executed::WinTieLoss)]) -> Option<String> {
+    let best = seconds
+        .iter()
+        .max_by(|a, b| a.1.partial_cmp(&b.1).unwrap_or(std::cmp::Ordering::Equal))?;
+    let total: f64 = seconds.iter().map(|x| x.1).sum();
+    let paths: usize = seconds.iter().map(|x| x.2).sum();
+    let losses: usize = seconds.iter().map(|x| x.3.losses).sum();
+    let names: Vec<String> = seconds.iter().map(|x| format!("`{}`", x.0)).collect();
+    Some(format!(
+        "**On the {} timed random suites the exact planner under the time criterion saves {} s of executed time \
+         against the paper's rule over {paths} paths ({} s per path)**, most in `{}`: {} s over {} paths, faster on \
+         {}, as fast on {}, slower on {}{}. Timed suites: {}.",
+        seconds.len(),
+        fixed(total, 2),
+        fixed(total / paths.max(1) as f64, 3),
+        best.0,
+        fixed(best.1, 2),
+        best.2,
+        best.3.wins,
+        best.3.ties,
+        best.3.losses,
+        if losses > 0 {
+            format!(
+                " ({losses} path{} slower over all suites: the plan minimises its timing model, not the executed \
+                 seconds)",
+                if losses == 1 { "" } else { "s" }
+            )
+        } else {
+            String::new()
+        },
+        names.join(", ")
+    ))
 }
 
 /// Section 7.
@@ -289,6 +343,14 @@ pub(super) fn section(w: &mut Writer, md: &mut String, suites: &[&ScenarioResult
     md.push_str(&free_md);
     for (stem, t) in &free_tables {
         w.table(stem, t)?;
+    }
+    let executed = super::executed::section(suites)?;
+    md.push_str(&executed.markdown);
+    for (stem, t) in &executed.tables {
+        w.table(stem, t)?;
+    }
+    for (rel, svg, alt, caption) in &executed.figures {
+        w.figure(md, rel, svg, alt, caption)?;
     }
     let seconds = super::time::section(suites)?;
     md.push_str(&seconds.markdown);

@@ -162,8 +162,9 @@ pub(super) fn section(w: &mut Writer, md: &mut String, results: &[ScenarioResult
              over the paths (paper / exact / fixed / nearest; a dash where a strategy cannot plan every path or \
              has no joint values to count with), then the exact planner against each baseline as paths won / tied \
              / lost on (uncovered points, then the suite's criterion), in brackets the total of that criterion's \
-             count it saves. Counts only: the seconds of the suites that execute their plans, and every plan's \
-             model duration, are in section 7.\n"
+             count it saves; the last column is in executed seconds: what the exact planner under the time criterion \
+             saves against the paper's rule over the paths where every plan covers every point and verifies \
+             (section 7 has every plan's executed and model seconds).\n"
         );
         let _ = writeln!(md, "{}", suite_table.0.markdown());
         w.table("data/summary-suites", &suite_table.0)?;

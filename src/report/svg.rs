@@ -142,6 +142,19 @@ pub(crate) fn availability_plot(availability: &Availability, plans: &[Plan], tit
 /// against one baseline, one value per path). `None` when there are no values: an empty histogram
 /// is not drawn.
 pub(crate) fn histogram(values: &[i64], title: &str, x_desc: &str, y_desc: &str) -> Result<Option<String>> {
+    histogram_binned(values, 1.0, title, x_desc, y_desc)
+}
+
+/// [`histogram`] of bin indices `values` of bins `width` wide: bin `k` holds the values nearest
+/// `k * width`, and the axis is labelled in the values' unit (`k * width`), with as many decimals
+/// as `width` needs.
+pub(crate) fn histogram_binned(
+    values: &[i64],
+    width: f64,
+    title: &str,
+    x_desc: &str,
+    y_desc: &str,
+) -> Result<Option<String>> {
     if values.is_empty() {
         return Ok(None);
     }
@@ -152,6 +165,7 @@ pub(crate) fn histogram(values: &[i64], title: &str, x_desc: &str, y_desc: &str)
         counts[(v - lo) as usize] += 1;
     }
     let top = counts.iter().copied().max().unwrap_or(1).max(1);
+    let decimals = (-width.log10()).ceil().max(0.0) as usize;
     let mut s = String::new();
     {
         let root = SVGBackend::with_string(&mut s, (760, 380)).into_drawing_area();
@@ -167,7 +181,7 @@ pub(crate) fn histogram(values: &[i64], title: &str, x_desc: &str, y_desc: &str)
             .configure_mesh()
             .disable_x_mesh()
             .x_labels(((hi - lo + 1) as usize).min(12))
-            .x_label_formatter(&|x| format!("{x:.0}"))
+            .x_label_formatter(&|x| super::table::fixed(x * width, decimals))
             .x_desc(x_desc)
             .y_desc(y_desc)
             .draw()

@@ -134,8 +134,8 @@ pub fn seconds(suite: &SuiteResult, criterion: Criterion) -> (Vec<Seconds>, Vec<
                 s.paths += 1;
                 s.total_s += d;
                 s.paper_s += p;
-                s.faster += usize::from(d < p - 1e-6);
-                s.slower += usize::from(d > p + 1e-6);
+                s.faster += usize::from(d < p - crate::tol::COMPARE_SECONDS);
+                s.slower += usize::from(d > p + crate::tol::COMPARE_SECONDS);
             }
             s
         })
