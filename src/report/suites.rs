@@ -357,15 +357,6 @@ pub(super) fn section(w: &mut Writer, md: &mut String, suites: &[&ScenarioResult
     for (stem, t) in &seconds.tables {
         w.table(stem, t)?;
     }
-    for (rel, svg) in &seconds.figures {
-        w.figure(
-            md,
-            rel,
-            svg,
-            "seconds saved",
-            "Seconds the time plan (exact, time criterion) saves against the paper's rule per path, in the timing model.",
-        )?;
-    }
     Ok(())
 }
 

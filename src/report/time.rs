@@ -1,6 +1,6 @@
-//! Plans in seconds: per random suite, the model duration of every strategy's plan and of the exact
-//! planner's plan under the time criterion, the seconds each saves against the paper's rule, and a
-//! histogram of the seconds the time plan saves per path.
+//! Plans in model seconds: per random suite, the model duration of every strategy's plan and of the
+//! exact planner's plan under the time criterion, the seconds each saves against the paper's rule,
+//! and how close the model is to the executed seconds (their ratio over the executed paths).
 //!
 //! Durations are the timing model's ([`crate::plan::time`]): the time criterion's plan is the least
 //! of them on every path (certified), so its savings against any other plan are never negative.
@@ -55,6 +55,12 @@ pub struct Seconds {
     pub faster: usize,
     /// Paths where it is slower (by more than a microsecond).
     pub slower: usize,
+    /// Among [`Seconds::paths`], those where the plan was also executed and its trajectory verified.
+    pub timed: usize,
+    /// Sum of the plan's model durations over the timed paths, seconds.
+    pub timed_model_s: f64,
+    /// Sum of its executed durations over the timed paths, seconds.
+    pub timed_executed_s: f64,
 }
 
 /// The model duration of a feasible plan.
@@ -111,6 +117,19 @@ pub fn seconds(suite: &SuiteResult, criterion: Criterion) -> (Vec<Seconds>, Vec<
             .and_then(|(_, m)| duration(m)),
         None => time_plan(e, criterion).and_then(duration),
     };
+    let executed = |column: Option<StrategyKind>, e: &SuiteEntry| {
+        let x = match column {
+            Some(kind) => {
+                let i = e.metrics.iter().position(|(k, _)| *k == kind)?;
+                e.executed.get(i).copied().flatten()
+            }
+            None => match &e.exact_time {
+                Some(t) => t.executed,
+                None => executed_exact(e),
+            },
+        }?;
+        x.verified.then_some(x.duration)
+    };
     let rows = columns
         .iter()
         .map(|&column| {
@@ -126,6 +145,9 @@ pub fn seconds(suite: &SuiteResult, criterion: Criterion) -> (Vec<Seconds>, Vec<
                 paper_s: 0.0,
                 faster: 0,
                 slower: 0,
+                timed: 0,
+                timed_model_s: 0.0,
+                timed_executed_s: 0.0,
             };
             for e in &suite.entries {
                 let (Some(d), Some(p)) = (get(column, e), paper(e)) else {
@@ -136,6 +158,11 @@ pub fn seconds(suite: &SuiteResult, criterion: Criterion) -> (Vec<Seconds>, Vec<
                 s.paper_s += p;
                 s.faster += usize::from(d < p - crate::tol::COMPARE_SECONDS);
                 s.slower += usize::from(d > p + crate::tol::COMPARE_SECONDS);
+                if let Some(x) = executed(column, e) {
+                    s.timed += 1;
+                    s.timed_model_s += d;
+                    s.timed_executed_s += x;
+                }
             }
             s
         })
@@ -146,6 +173,12 @@ pub fn seconds(suite: &SuiteResult, criterion: Criterion) -> (Vec<Seconds>, Vec<
         .filter_map(|e| Some(paper(e)? - time_plan(e, criterion).and_then(duration)?))
         .collect();
     (rows, saved)
+}
+
+/// The executed exact entry of a suite entry.
+fn executed_exact(e: &SuiteEntry) -> Option<super::run::Executed> {
+    let i = e.metrics.iter().position(|(k, _)| *k == StrategyKind::Exact)?;
+    e.executed.get(i).copied().flatten()
 }
 
 fn criterion_name(c: Criterion) -> &'static str {
@@ -163,13 +196,10 @@ pub struct Section {
     pub markdown: String,
     /// Tables for `data/`, by file stem.
     pub tables: Vec<(String, Table)>,
-    /// Figures (each to be embedded with a caption), by path in the report folder
-    /// (`figures/*.svg`), with their SVG text.
-    pub figures: Vec<(String, String)>,
 }
 
-/// The report's section on seconds: per random suite with durations, the table of [`seconds`] and
-/// the histogram of the seconds the time plan saves against the paper's rule per path.
+/// The report's section on model seconds: per random suite with durations, the table of [`seconds`]
+/// (the executed seconds and their histograms are [`super::executed`]'s).
 ///
 /// # Errors
 /// [`crate::Error::InvalidSetting`] if a figure cannot be drawn.
@@ -181,22 +211,22 @@ pub struct Section {
 pub fn section(suites: &[&ScenarioResult]) -> crate::Result<Section> {
     let mut md = String::new();
     let mut tables = Vec::new();
-    let mut figures = Vec::new();
     for r in suites {
         let Outcome::Suite(suite) = &r.outcome else { continue };
-        let (rows, saved) = seconds(suite, r.scenario.criterion);
+        let (rows, _) = seconds(suite, r.scenario.criterion);
         if rows.is_empty() {
             continue;
         }
         if md.is_empty() {
-            let _ = writeln!(md, "### Plans in seconds\n");
+            let _ = writeln!(md, "### Plans in model seconds\n");
             let _ = writeln!(
                 md,
                 "The model duration of every plan (seconds; the timing model of docs/conventions.md section \
                  10.2: continuous steps at the tool-speed cap or the joints' velocity limits, reconfigurations \
                  as jerk-limited rest-to-rest motions), over the paths where the plan and the paper's rule both \
                  cover every point. `exact (time)` is the exact planner under the time criterion: the least model \
-                 duration on every path, certified.\n"
+                 duration on every path, certified. *executed / model*: the plan's executed seconds over its model \
+                 seconds, summed over those paths where it was executed and verified (how close the model is).\n"
             );
         }
         let _ = writeln!(md, "**{}**:\n", r.scenario.name);
@@ -209,6 +239,7 @@ pub fn section(suites: &[&ScenarioResult]) -> crate::Result<Section> {
             "saved per path s",
             "faster than paper",
             "slower",
+            "executed / model",
         ]);
         for s in &rows {
             let per = if s.paths == 0 {
@@ -225,27 +256,18 @@ pub fn section(suites: &[&ScenarioResult]) -> crate::Result<Section> {
                 num(per, 3),
                 int(s.faster),
                 int(s.slower),
+                if s.timed == 0 {
+                    text("—")
+                } else {
+                    num(s.timed_executed_s / s.timed_model_s, 3)
+                },
             ]);
         }
         let _ = writeln!(md, "{}", t.markdown());
         tables.push((format!("data/{}/seconds", r.scenario.name), t));
-        if !saved.is_empty() {
-            let f = format!("figures/{}-seconds-saved.svg", r.scenario.name);
-            // Bins of a tenth of a second.
-            let tenths: Vec<i64> = saved.iter().map(|s| (s * 10.0).round() as i64).collect();
-            if let Some(svg) = super::svg::histogram(
-                &tenths,
-                &format!("{}: seconds exact (time) saves against paper", r.scenario.name),
-                "seconds saved, tenths of a second",
-                "paths",
-            )? {
-                figures.push((f.clone(), svg));
-            }
-        }
     }
     Ok(Section {
         markdown: md,
         tables,
-        figures,
     })
 }
