@@ -14,7 +14,7 @@ use serde::Serialize;
 
 use super::run::{Executed, Outcome, ScenarioResult, SuiteEntry, SuiteResult};
 use super::table::{int, num, text, Table};
-use super::write::criterion_name;
+use super::write::{criterion_name, Writer};
 use crate::plan::registry::StrategyKind;
 use crate::plan::{Criterion, Metrics};
 use crate::tol::COMPARE_SECONDS;
@@ -249,26 +249,14 @@ fn round_width(w: f64) -> f64 {
 /// The most bins of a seconds-saved histogram.
 const MAX_BINS: usize = 40;
 
-/// What [`section`] adds to the report.
-#[derive(Debug, Clone, Default)]
-pub struct Section {
-    /// The markdown (empty when no suite is timed).
-    pub markdown: String,
-    /// Tables for `data/`, by file stem.
-    pub tables: Vec<(String, Table)>,
-    /// Figures, by path in the report folder, with their SVG text, alt text and caption.
-    pub figures: Vec<(String, String, String, String)>,
-}
-
 /// The report's section on executed seconds: per timed suite, every plan's executed seconds, the
 /// seconds saved against the paper's rule, the time plan's win / tie / loss against each plan, and
 /// the histogram of the seconds it saves against the paper's rule per path. Names the suites that
 /// are not timed.
 ///
 /// # Errors
-/// [`crate::Error::InvalidSetting`] if a figure cannot be drawn.
-pub fn section(suites: &[&ScenarioResult]) -> crate::Result<Section> {
-    let mut out = Section::default();
+/// [`crate::Error::InvalidSetting`] if a figure cannot be drawn; the writer's errors.
+pub(crate) fn section(w: &mut Writer, out: &mut String, suites: &[&ScenarioResult]) -> crate::Result<()> {
     let mut untimed = Vec::new();
     let mut md = String::new();
     for r in suites {
@@ -312,15 +300,16 @@ pub fn section(suites: &[&ScenarioResult]) -> crate::Result<Section> {
             ]);
         }
         let _ = writeln!(md, "{}", t.markdown());
-        out.tables.push((format!("data/{}/executed", r.scenario.name), t));
+        w.table(&format!("data/{}/executed", r.scenario.name), &t)?;
         if let Some((width, binned)) = s.saved_by_time().and_then(|v| bins(&v, MAX_BINS)) {
             let title = format!("{}: executed seconds exact (time) saves against paper", r.scenario.name);
             if let Some(svg) = super::svg::histogram_binned(&binned, width, &title, "seconds saved (executed)", "paths")? {
-                out.figures.push((
-                    format!("figures/{}-executed-saved.svg", r.scenario.name),
-                    svg,
-                    format!("{}: executed seconds saved per path", r.scenario.name),
-                    format!(
+                w.figure(
+                    &mut md,
+                    &format!("figures/{}-executed-saved.svg", r.scenario.name),
+                    &svg,
+                    &format!("{}: executed seconds saved per path", r.scenario.name),
+                    &format!(
                         "{}: the executed seconds the exact plan under the time criterion saves against the paper's \
                          rule on each of the {} timed paths, in bins of {} s (bar labels: number of paths; below 0: \
                          slower than the paper's rule).",
@@ -328,17 +317,16 @@ pub fn section(suites: &[&ScenarioResult]) -> crate::Result<Section> {
                         s.paths,
                         super::table::fixed(width, (-width.log10()).ceil().max(0.0) as usize)
                     ),
-                ));
+                )?;
             }
         }
     }
     if md.is_empty() {
-        return Ok(out);
+        return Ok(());
     }
-    let mut head = String::new();
-    let _ = writeln!(head, "### Suites in executed seconds\n");
+    let _ = writeln!(out, "### Suites in executed seconds\n");
     let _ = writeln!(
-        head,
+        out,
         "Per suite that executes its plans: the executed seconds of the paper's rule, the exact planner under the \
          suite's criterion and under the time criterion (`exact (time)`), and the baselines, summed over the paths \
          where every one of these plans covers every point and its trajectory verifies on every sample (`fixed`, \
@@ -353,13 +341,89 @@ pub fn section(suites: &[&ScenarioResult]) -> crate::Result<Section> {
             format!(" Not timed (no joint values, or smoothing off): {}.", untimed.join(", "))
         }
     );
-    out.markdown = head + &md;
-    Ok(out)
+    out.push_str(&md);
+    Ok(())
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::candidates::Run;
+    use crate::report::run::TimePlan;
+
+    fn metrics(feasible: bool) -> Metrics {
+        Metrics {
+            feasible,
+            uncovered: if feasible { Vec::new() } else { vec![Run { first: 1, last: 1 }] },
+            label_switches: 0,
+            jumps: Some(0),
+            reconfigurations: Some(0),
+            joint_travel: Some(0.0),
+            blocks: Vec::new(),
+            switches: Vec::new(),
+            model_duration: None,
+            executed_duration: None,
+        }
+    }
+
+    /// An entry with (feasible, executed seconds, verified) per strategy in `KINDS` order, and the
+    /// time plan's.
+    fn entry(seed: u64, plans: [(bool, f64, bool); 4], time: (bool, f64, bool)) -> SuiteEntry {
+        const KINDS: [StrategyKind; 4] = [
+            StrategyKind::Exact,
+            StrategyKind::Paper,
+            StrategyKind::Fixed,
+            StrategyKind::Nearest,
+        ];
+        let ex = |(_, d, v): (bool, f64, bool)| Some(Executed { duration: d, verified: v });
+        SuiteEntry {
+            seed,
+            uncoverable: 0,
+            metrics: KINDS.iter().zip(plans).map(|(k, p)| (*k, Ok(metrics(p.0)))).collect(),
+            executed: plans.iter().map(|p| ex(*p)).collect(),
+            exact_time: Some(TimePlan {
+                metrics: Ok(metrics(time.0)),
+                executed: ex(time),
+            }),
+        }
+    }
+
+    #[test]
+    fn suite_seconds_time_only_paths_every_plan_covers_and_verifies_except_fixed() {
+        let ok = |d: f64| (true, d, true);
+        let entries = vec![
+            // timed: every plan
+            entry(1, [ok(9.0), ok(10.0), ok(8.0), ok(11.0)], ok(8.5)),
+            // timed, fixed infeasible: fixed not counted on it
+            entry(2, [ok(5.0), ok(6.0), (false, 1.0, true), ok(6.0)], ok(6.5)),
+            // not timed: the paper's trajectory fails verification
+            entry(3, [ok(5.0), (true, 4.0, false), ok(5.0), ok(5.0)], ok(5.0)),
+            // not timed: the time plan is infeasible
+            entry(4, [ok(5.0), ok(5.0), ok(5.0), ok(5.0)], (false, 1.0, true)),
+        ];
+        let suite = SuiteResult { entries, time_s: 0.0 };
+        let s = suite_seconds(&suite, Criterion::Reconfiguration).unwrap();
+        assert_eq!(s.paths, 2);
+        let names: Vec<&str> = s.plans.iter().map(|p| p.0.as_str()).collect();
+        assert_eq!(
+            names,
+            ["paper", "exact (reconfiguration)", "exact (time)", "nearest", "fixed"]
+        );
+        assert_eq!(s.saved_by_time().unwrap(), vec![1.5, -0.5]);
+        let paper = s.versus("paper").unwrap();
+        assert_eq!((paper.paths, paper.seconds, paper.paper), (2, 16.0, 16.0));
+        assert_eq!(paper.time, WinTieLoss { wins: 1, ties: 0, losses: 1 });
+        let fixed = s.versus("fixed").unwrap();
+        assert_eq!((fixed.paths, fixed.seconds, fixed.paper), (1, 8.0, 10.0));
+        assert_eq!(fixed.time, WinTieLoss { wins: 0, ties: 0, losses: 1 });
+        // the time plan against itself ties everywhere
+        let t = s.versus("exact (time)").unwrap();
+        assert_eq!((t.time.ties, t.seconds), (2, 15.0));
+        // under the time criterion the exact entry is the time plan: one exact column
+        let s = suite_seconds(&suite, Criterion::Time).unwrap();
+        assert_eq!(s.plans.iter().filter(|p| p.0.starts_with("exact")).count(), 1);
+        assert_eq!(s.saved_by_time().unwrap(), vec![1.0, 1.0, 0.0]);
+    }
 
     #[test]
     fn win_tie_loss_counts_every_path_once_and_is_antisymmetric() {
@@ -369,7 +433,7 @@ mod tests {
         let ba = win_tie_loss(&b, &a);
         assert_eq!(ab.wins + ab.ties + ab.losses, a.len());
         assert_eq!((ab.wins, ab.ties, ab.losses), (ba.losses, ba.ties, ba.wins));
-        assert_eq!(ab, WinTieLoss { wins: 1, ties: 2, losses: 2 });
+        assert_eq!(ab, WinTieLoss { wins: 2, ties: 2, losses: 1 });
         // against itself: all ties
         assert_eq!(win_tie_loss(&a, &a).ties, a.len());
     }

@@ -98,7 +98,11 @@ pub fn savings(fixed: &SuiteResult, free: &SuiteResult, criterion: Criterion) ->
         .map(|plan| {
             let mut s = FreedomSaving {
                 strategy: plan.unwrap_or(StrategyKind::Exact),
-                plan: plan.map_or("exact (time)".to_string(), |k| k.name().to_string()),
+                plan: match plan {
+                    None => "exact (time)".to_string(),
+                    Some(StrategyKind::Exact) => format!("exact ({})", super::write::criterion_name(criterion)),
+                    Some(k) => k.name().to_string(),
+                },
                 paths: 0,
                 fewer: 0,
                 equal: 0,
@@ -160,13 +164,25 @@ fn time_line(fixed: &SuiteResult, free: &SuiteResult, criterion: Criterion) -> O
         .into_iter()
         .find(|x| x.plan == "exact (time)" && x.timed_paths > 0)
         .map(|x| {
+            let d = x.fixed_seconds - x.free_seconds;
+            let model = model_seconds(fixed, free)
+                .map(|(n, a, b)| {
+                    format!(
+                        " In the timing model, which the plan minimises, the freedom can only help: {} s against {} s \
+                         on {n} paths.",
+                        super::table::fixed(b, 2),
+                        super::table::fixed(a, 2)
+                    )
+                })
+                .unwrap_or_default();
             format!(
                 " At the fixed orientation the same plan takes {} s on its {} timed paths, with the freedom {} s: the \
-                 freedom saves {} s.",
+                 freedom {} {} s of executed time.{model}",
                 super::table::fixed(x.fixed_seconds, 2),
                 x.timed_paths,
                 super::table::fixed(x.free_seconds, 2),
-                super::table::fixed(x.fixed_seconds - x.free_seconds, 2)
+                if d >= 0.0 { "saves" } else { "costs" },
+                super::table::fixed(d.abs(), 2)
             )
         })
         .unwrap_or_default();
@@ -182,6 +198,25 @@ fn time_line(fixed: &SuiteResult, free: &SuiteResult, criterion: Criterion) -> O
         v.time.ties,
         v.time.losses
     ))
+}
+
+/// The time plans' model seconds at the fixed orientation and with the freedom, summed over the
+/// seeds where both cover every point: (paths, fixed, free).
+fn model_seconds(fixed: &SuiteResult, free: &SuiteResult) -> Option<(usize, f64, f64)> {
+    let model = |e: &SuiteEntry| {
+        let m = e.exact_time.as_ref()?.metrics.as_ref().ok()?;
+        m.feasible.then_some(m.model_duration?)
+    };
+    let mut out = (0, 0.0, 0.0);
+    for e in &free.entries {
+        let Some(f) = fixed.entries.iter().find(|f| f.seed == e.seed) else {
+            continue;
+        };
+        if let (Some(a), Some(b)) = (model(f), model(e)) {
+            out = (out.0 + 1, out.1 + a, out.2 + b);
+        }
+    }
+    (out.0 > 0).then_some(out)
 }
 
 /// A seconds cell: the value to 3 decimals, a dash where no path was timed.

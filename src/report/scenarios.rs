@@ -369,6 +369,57 @@ pub(super) fn scenarios_section(w: &mut Writer, md: &mut String, results: &[Scen
     Ok(())
 }
 
+/// One executed plan of a joint-trajectory figure.
+pub(crate) struct Drawn<'a> {
+    /// The plan and its executed stretches.
+    pub result: &'a StrategyResult,
+    /// Its facts (the reconfiguration labels of the marks).
+    pub facts: &'a Facts,
+    /// Legend name.
+    pub name: String,
+    /// Index into the figure palette.
+    pub colour: usize,
+}
+
+/// The joint trajectories of executed plans on the same axes ([`svg::joint_comparison`]), with the
+/// legend names of the plans drawn; `None` when none of them was executed.
+///
+/// # Errors
+/// [`crate::Error::InvalidSetting`] if the figure cannot be drawn.
+pub(crate) fn joints_figure(plans: &[Drawn<'_>], title: &str) -> Result<Option<(String, Vec<String>)>> {
+    let smoothed: Vec<_> = plans.iter().map(|d| trajectory_of(d.result)).collect();
+    let series: Vec<JointSeries> = plans
+        .iter()
+        .zip(&smoothed)
+        .filter_map(|(d, sm)| {
+            let sm = sm.as_ref()?;
+            Some(JointSeries {
+                name: d.name.clone(),
+                segments: &sm.segments,
+                marks: sm
+                    .marks
+                    .iter()
+                    .map(|(t, at)| {
+                        let label = d
+                            .facts
+                            .list
+                            .iter()
+                            .find(|r| r.at == *at)
+                            .map_or(format!("@{at}"), Reconfiguration::short);
+                        (*t, label)
+                    })
+                    .collect(),
+                colour: d.colour,
+            })
+        })
+        .collect();
+    if series.is_empty() {
+        return Ok(None);
+    }
+    let names = series.iter().map(|x| x.name.clone()).collect();
+    Ok(Some((svg::joint_comparison(&series, title)?, names)))
+}
+
 fn scenario_detail(w: &mut Writer, md: &mut String, r: &ScenarioResult, s: &SingleResult, t: &Table) -> Result<()> {
     let sc = &r.scenario;
     let _ = writeln!(md, "#### {}\n", sc.name);
@@ -417,37 +468,20 @@ fn scenario_detail(w: &mut Writer, md: &mut String, r: &ScenarioResult, s: &Sing
         .filter(|x| matches!(x.strategy, StrategyKind::Paper | StrategyKind::Exact))
         .filter_map(|x| Facts::of(s, x).map(|f| (x, f)))
         .collect();
-    let smoothed: Vec<_> = pair.iter().map(|(x, _)| trajectory_of(x)).collect();
-    let series: Vec<JointSeries> = pair
+    let drawn: Vec<Drawn> = pair
         .iter()
-        .zip(&smoothed)
-        .filter_map(|((x, f), sm)| {
-            let sm = sm.as_ref()?;
-            Some(JointSeries {
-                name: x.strategy.name().to_string(),
-                segments: &sm.segments,
-                marks: sm
-                    .marks
-                    .iter()
-                    .map(|(t, at)| {
-                        let label = f
-                            .list
-                            .iter()
-                            .find(|r| r.at == *at)
-                            .map_or(format!("@{at}"), Reconfiguration::short);
-                        (*t, label)
-                    })
-                    .collect(),
-                colour: if x.strategy == StrategyKind::Paper { 0 } else { 1 },
-            })
+        .map(|(x, f)| Drawn {
+            result: x,
+            facts: f,
+            name: x.strategy.name().to_string(),
+            colour: if x.strategy == StrategyKind::Paper { 0 } else { 1 },
         })
         .collect();
-    if !series.is_empty() {
-        let names: Vec<&str> = series.iter().map(|x| x.name.as_str()).collect();
+    if let Some((svg, names)) = joints_figure(&drawn, &format!("{}: smoothed joint trajectories", sc.name))? {
         w.figure(
             md,
             &format!("figures/{}-joints.svg", sc.name),
-            &svg::joint_comparison(&series, &format!("{}: smoothed joint trajectories", sc.name))?,
+            &svg,
             &format!("{}: joint trajectories of the {} plans", sc.name, names.join(" and ")),
             &format!(
                 "{}: the smoothed joint trajectories of the {} plan{} on the same axes (degrees against seconds); \

@@ -344,14 +344,7 @@ pub(super) fn section(w: &mut Writer, md: &mut String, suites: &[&ScenarioResult
     for (stem, t) in &free_tables {
         w.table(stem, t)?;
     }
-    let executed = super::executed::section(suites)?;
-    md.push_str(&executed.markdown);
-    for (stem, t) in &executed.tables {
-        w.table(stem, t)?;
-    }
-    for (rel, svg, alt, caption) in &executed.figures {
-        w.figure(md, rel, svg, alt, caption)?;
-    }
+    super::executed::section(w, md, suites)?;
     let seconds = super::time::section(suites)?;
     md.push_str(&seconds.markdown);
     for (stem, t) in &seconds.tables {

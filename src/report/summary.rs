@@ -11,6 +11,7 @@ use std::fmt::Write as _;
 
 use super::facts::{Facts, TIME};
 use super::run::{Outcome, ScenarioResult, SingleResult, StrategyResult};
+use super::scenarios::{joints_figure, Drawn};
 use super::scenario::PathSource;
 use super::svg::{grouped_bars, BarPanel};
 use super::table::{int, num, opt_int, opt_num, text, Cell, Table};
@@ -292,7 +293,91 @@ fn experiments_summary(
     }
     let _ = writeln!(md);
     headline_figure(w, md, exps)?;
+    time_figure(w, md, exps)?;
     Ok(())
+}
+
+/// A figure of the experiment where the time plan and the count plan differ most in executed
+/// seconds: both plans' joint trajectories on the same axes, captioned with both durations.
+fn time_figure(w: &mut Writer, md: &mut String, exps: &[Experiment<'_>]) -> Result<()> {
+    let mut best: Option<(f64, &Experiment<'_>, &str, Facts, Facts, &StrategyResult, &StrategyResult)> = None;
+    for e in exps {
+        let Some((s, time)) = e.result(StrategyKind::Exact, Criterion::Time) else {
+            continue;
+        };
+        let Some((name, count)) = [
+            ("exact (reconfiguration)", Criterion::Reconfiguration),
+            ("exact (label)", Criterion::Label),
+        ]
+        .iter()
+        .find_map(|(n, c)| e.result(StrategyKind::Exact, *c).map(|(_, r)| (*n, r))) else {
+            continue;
+        };
+        let (Ok(a), Ok(b)) = (&count.plan, &time.plan) else { continue };
+        if a.choice() == b.choice() {
+            continue;
+        }
+        let (Some(fa), Some(fb)) = (Facts::of(s, count), Facts::of(s, time)) else {
+            continue;
+        };
+        let (Some(ta), Some(tb)) = (secs(&fa), secs(&fb)) else { continue };
+        let d = (ta - tb).abs();
+        if best.as_ref().map_or(true, |b| d > b.0) {
+            best = Some((d, e, name, fa, fb, count, time));
+        }
+    }
+    let Some((_, e, name, fa, fb, count, time)) = best else {
+        return Ok(());
+    };
+    let drawn = [
+        Drawn {
+            result: count,
+            facts: &fa,
+            name: name.to_string(),
+            colour: 1,
+        },
+        Drawn {
+            result: time,
+            facts: &fb,
+            name: "exact (time)".to_string(),
+            colour: 2,
+        },
+    ];
+    let title = format!("Experiment {}: the count plan and the time plan", e.number);
+    let Some((svg, _)) = joints_figure(&drawn, &title)? else {
+        return Ok(());
+    };
+    let describe = |f: &Facts| {
+        format!(
+            "{}, {} s executed",
+            count_text(f.count(), "reconfiguration"),
+            super::table::fixed(secs(f).unwrap_or(0.0), 2)
+        )
+    };
+    let _ = writeln!(
+        md,
+        "Where the time plan and the count plan differ most in executed seconds, Experiment {}: {} with {}, exact \
+         (time) with {}.\n",
+        e.number,
+        name,
+        describe(&fa),
+        describe(&fb)
+    );
+    w.figure(
+        md,
+        "figures/summary-time-plan.svg",
+        &svg,
+        &format!("Experiment {}: joint trajectories of the {name} and exact (time) plans", e.number),
+        &format!(
+            "Experiment {} (n = {}): the executed joint trajectories of the {name} plan ({}) and the exact (time) plan \
+             ({}) on the same axes (degrees against seconds); dashed lines mark each reconfiguration, labelled \
+             `from→to @point` in the top panel.",
+            e.number,
+            e.points,
+            describe(&fa),
+            describe(&fb)
+        ),
+    )
 }
 
 /// The executed seconds `x` saves against the paper's plan `p`, where both ran and cover the same
