@@ -98,6 +98,16 @@ fn quick_report_is_deterministic_valid_and_the_librarys() {
         assert!(fa.contains_key(t), "{} missing", t.display());
     }
     assert!(fa.contains_key(Path::new("REPORT.md")));
+    // the suite that executes its plans has its executed-seconds table, with the time plan in it
+    let executed: serde_json::Value =
+        serde_json::from_slice(&fa[Path::new("data/random-survey-c8/executed.json")]).unwrap();
+    let plans: Vec<&str> = executed
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r["plan"].as_str().unwrap())
+        .collect();
+    assert!(plans.contains(&"paper") && plans.contains(&"exact (time)"), "{plans:?}");
     // the industrial scenario is part of the quick report: its section, covered by the exact plan
     let report = std::str::from_utf8(&fa[Path::new("REPORT.md")]).unwrap();
     // its own section (the strategies differ on it)
@@ -280,6 +290,13 @@ fn summary_table_is_consistent_with_optimality() {
             };
             if r["strategy"] != "paper" {
                 assert_eq!(r["against the paper"], expected, "{r}");
+            }
+        }
+        // the seconds saved are the paper's executed seconds minus the plan's
+        let secs = |r: &serde_json::Value| r["executed (s)"].as_f64();
+        for r in g {
+            if let (Some(x), Some(p), Some(d)) = (secs(r), secs(paper), r["seconds saved vs paper"].as_f64()) {
+                assert!((p - x - d).abs() <= 0.011, "{r}");
             }
         }
         if let Some(best) = g.iter().find(|r| r["strategy"] == "exact (reconfiguration)") {

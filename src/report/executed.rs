@@ -303,7 +303,9 @@ pub(crate) fn section(w: &mut Writer, out: &mut String, suites: &[&ScenarioResul
         w.table(&format!("data/{}/executed", r.scenario.name), &t)?;
         if let Some((width, binned)) = s.saved_by_time().and_then(|v| bins(&v, MAX_BINS)) {
             let title = format!("{}: executed seconds exact (time) saves against paper", r.scenario.name);
-            if let Some(svg) = super::svg::histogram_binned(&binned, width, &title, "seconds saved (executed)", "paths")? {
+            if let Some(svg) =
+                super::svg::histogram_binned(&binned, width, &title, "seconds saved (executed)", "paths")?
+            {
                 w.figure(
                     &mut md,
                     &format!("figures/{}-executed-saved.svg", r.scenario.name),
@@ -338,7 +340,10 @@ pub(crate) fn section(w: &mut Writer, out: &mut String, suites: &[&ScenarioResul
         if untimed.is_empty() {
             String::new()
         } else {
-            format!(" Not timed (no joint values, or smoothing off): {}.", untimed.join(", "))
+            format!(
+                " Not timed (no joint values, or smoothing off): {}.",
+                untimed.join(", ")
+            )
         }
     );
     out.push_str(&md);
@@ -354,7 +359,11 @@ mod tests {
     fn metrics(feasible: bool) -> Metrics {
         Metrics {
             feasible,
-            uncovered: if feasible { Vec::new() } else { vec![Run { first: 1, last: 1 }] },
+            uncovered: if feasible {
+                Vec::new()
+            } else {
+                vec![Run { first: 1, last: 1 }]
+            },
             label_switches: 0,
             jumps: Some(0),
             reconfigurations: Some(0),
@@ -375,7 +384,12 @@ mod tests {
             StrategyKind::Fixed,
             StrategyKind::Nearest,
         ];
-        let ex = |(_, d, v): (bool, f64, bool)| Some(Executed { duration: d, verified: v });
+        let ex = |(_, d, v): (bool, f64, bool)| {
+            Some(Executed {
+                duration: d,
+                verified: v,
+            })
+        };
         SuiteEntry {
             seed,
             uncoverable: 0,
@@ -412,10 +426,24 @@ mod tests {
         assert_eq!(s.saved_by_time().unwrap(), vec![1.5, -0.5]);
         let paper = s.versus("paper").unwrap();
         assert_eq!((paper.paths, paper.seconds, paper.paper), (2, 16.0, 16.0));
-        assert_eq!(paper.time, WinTieLoss { wins: 1, ties: 0, losses: 1 });
+        assert_eq!(
+            paper.time,
+            WinTieLoss {
+                wins: 1,
+                ties: 0,
+                losses: 1
+            }
+        );
         let fixed = s.versus("fixed").unwrap();
         assert_eq!((fixed.paths, fixed.seconds, fixed.paper), (1, 8.0, 10.0));
-        assert_eq!(fixed.time, WinTieLoss { wins: 0, ties: 0, losses: 1 });
+        assert_eq!(
+            fixed.time,
+            WinTieLoss {
+                wins: 0,
+                ties: 0,
+                losses: 1
+            }
+        );
         // the time plan against itself ties everywhere
         let t = s.versus("exact (time)").unwrap();
         assert_eq!((t.time.ties, t.seconds), (2, 15.0));
@@ -433,7 +461,14 @@ mod tests {
         let ba = win_tie_loss(&b, &a);
         assert_eq!(ab.wins + ab.ties + ab.losses, a.len());
         assert_eq!((ab.wins, ab.ties, ab.losses), (ba.losses, ba.ties, ba.wins));
-        assert_eq!(ab, WinTieLoss { wins: 2, ties: 2, losses: 1 });
+        assert_eq!(
+            ab,
+            WinTieLoss {
+                wins: 2,
+                ties: 2,
+                losses: 1
+            }
+        );
         // against itself: all ties
         assert_eq!(win_tie_loss(&a, &a).ties, a.len());
     }
@@ -456,11 +491,18 @@ mod tests {
                 let hi = b.iter().copied().max().unwrap().max(0);
                 assert!((hi - lo + 1) as usize <= max, "{v:?} {max}: {w} {b:?}");
                 for (x, k) in v.iter().zip(&b) {
-                    assert!((x - *k as f64 * w).abs() <= 0.5 * w + 1e-12, "{x} not in bin {k} of {w}");
+                    assert!(
+                        (x - *k as f64 * w).abs() <= 0.5 * w + 1e-12,
+                        "{x} not in bin {k} of {w}"
+                    );
                 }
                 // the width is the smallest of its 1-2-5 ladder: the next smaller one needs more bins
                 let mantissa = w / 10f64.powf(w.log10().floor());
-                let smaller = if (mantissa - 5.0).abs() < 1e-9 { w * 0.4 } else { w * 0.5 };
+                let smaller = if (mantissa - 5.0).abs() < 1e-9 {
+                    w * 0.4
+                } else {
+                    w * 0.5
+                };
                 if smaller >= 1e-6 {
                     let count = (v.iter().fold(0.0f64, |a, b| a.max(*b)) / smaller).round()
                         - (v.iter().fold(0.0f64, |a, b| a.min(*b)) / smaller).round()

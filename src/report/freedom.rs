@@ -131,7 +131,9 @@ pub fn savings(fixed: &SuiteResult, free: &SuiteResult, criterion: Criterion) ->
                 let Some(f) = fixed.entries.iter().find(|f| f.seed == e.seed) else {
                     continue;
                 };
-                let (Some((a, ta)), Some((b, tb))) = (of(f), of(e)) else { continue };
+                let (Some((a, ta)), Some((b, tb))) = (of(f), of(e)) else {
+                    continue;
+                };
                 if a.uncovered != b.uncovered {
                     continue;
                 }

@@ -305,8 +305,8 @@ fn run_path(
         })
         .collect();
     let t = Instant::now();
-    let exact_time = time_plan(scenario, path.as_ref(), &availability, &plan_settings, &smoothing).map(
-        |(planned, smoothed)| {
+    let exact_time =
+        time_plan(scenario, path.as_ref(), &availability, &plan_settings, &smoothing).map(|(planned, smoothed)| {
             let plan_time_s = t.elapsed().as_secs_f64();
             StrategyResult {
                 strategy: StrategyKind::Exact,
@@ -324,8 +324,7 @@ fn run_path(
                 plan_time_s,
                 smooth_time_s: 0.0,
             }
-        },
-    );
+        });
     Ok(SingleResult {
         path,
         availability,
@@ -357,7 +356,14 @@ fn time_plan(
                 criterion: Criterion::Time,
                 ..settings.clone()
             };
-            Some(smooth_stretches(scenario, path, p, availability, &time_settings, smoothing))
+            Some(smooth_stretches(
+                scenario,
+                path,
+                p,
+                availability,
+                &time_settings,
+                smoothing,
+            ))
         }
         _ => None,
     };

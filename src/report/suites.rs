@@ -166,7 +166,13 @@ pub(super) fn summary_table(suites: &[&ScenarioResult]) -> (Table, Vec<String>) 
         row.push(match timed {
             Some((saved, paths, w)) => {
                 seconds.push((sc.name.clone(), saved, paths, w));
-                text(format!("{} ({paths}; {} / {} / {})", fixed(saved, 2), w.wins, w.ties, w.losses))
+                text(format!(
+                    "{} ({paths}; {} / {} / {})",
+                    fixed(saved, 2),
+                    w.wins,
+                    w.ties,
+                    w.losses
+                ))
             }
             None => Cell::Missing,
         });

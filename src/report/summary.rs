@@ -11,8 +11,8 @@ use std::fmt::Write as _;
 
 use super::facts::{Facts, TIME};
 use super::run::{Outcome, ScenarioResult, SingleResult, StrategyResult};
-use super::scenarios::{joints_figure, Drawn};
 use super::scenario::PathSource;
+use super::scenarios::{joints_figure, Drawn};
 use super::svg::{grouped_bars, BarPanel};
 use super::table::{int, num, opt_int, opt_num, text, Cell, Table};
 use super::write::Writer;
@@ -34,7 +34,11 @@ struct Experiment<'a> {
 const ROWS: [(&str, StrategyKind, Criterion); 6] = [
     ("paper", StrategyKind::Paper, Criterion::Label),
     ("exact (label)", StrategyKind::Exact, Criterion::Label),
-    ("exact (reconfiguration)", StrategyKind::Exact, Criterion::Reconfiguration),
+    (
+        "exact (reconfiguration)",
+        StrategyKind::Exact,
+        Criterion::Reconfiguration,
+    ),
     ("exact (time)", StrategyKind::Exact, Criterion::Time),
     ("nearest", StrategyKind::Nearest, Criterion::Label),
     ("fixed", StrategyKind::Fixed, Criterion::Label),
@@ -275,9 +279,11 @@ fn experiments_summary(
         for f in &facts {
             row.push(match f.as_ref().and_then(|f| secs(f).map(|v| (f, v))) {
                 None => Cell::Missing,
-                Some((f, v)) if f.uncovered > least => {
-                    text(format!("{} (+{} uncovered)", super::table::fixed(v, 2), f.uncovered - least))
-                }
+                Some((f, v)) if f.uncovered > least => text(format!(
+                    "{} (+{} uncovered)",
+                    super::table::fixed(v, 2),
+                    f.uncovered - least
+                )),
                 Some((_, v)) => num(v, 2),
             });
         }
@@ -300,7 +306,15 @@ fn experiments_summary(
 /// A figure of the experiment where the time plan and the count plan differ most in executed
 /// seconds: both plans' joint trajectories on the same axes, captioned with both durations.
 fn time_figure(w: &mut Writer, md: &mut String, exps: &[Experiment<'_>]) -> Result<()> {
-    let mut best: Option<(f64, &Experiment<'_>, &str, Facts, Facts, &StrategyResult, &StrategyResult)> = None;
+    let mut best: Option<(
+        f64,
+        &Experiment<'_>,
+        &str,
+        Facts,
+        Facts,
+        &StrategyResult,
+        &StrategyResult,
+    )> = None;
     for e in exps {
         let Some((s, time)) = e.result(StrategyKind::Exact, Criterion::Time) else {
             continue;
@@ -313,14 +327,18 @@ fn time_figure(w: &mut Writer, md: &mut String, exps: &[Experiment<'_>]) -> Resu
         .find_map(|(n, c)| e.result(StrategyKind::Exact, *c).map(|(_, r)| (*n, r))) else {
             continue;
         };
-        let (Ok(a), Ok(b)) = (&count.plan, &time.plan) else { continue };
+        let (Ok(a), Ok(b)) = (&count.plan, &time.plan) else {
+            continue;
+        };
         if a.choice() == b.choice() {
             continue;
         }
         let (Some(fa), Some(fb)) = (Facts::of(s, count), Facts::of(s, time)) else {
             continue;
         };
-        let (Some(ta), Some(tb)) = (secs(&fa), secs(&fb)) else { continue };
+        let (Some(ta), Some(tb)) = (secs(&fa), secs(&fb)) else {
+            continue;
+        };
         let d = (ta - tb).abs();
         if best.as_ref().map_or(true, |b| d > b.0) {
             best = Some((d, e, name, fa, fb, count, time));
@@ -367,7 +385,10 @@ fn time_figure(w: &mut Writer, md: &mut String, exps: &[Experiment<'_>]) -> Resu
         md,
         "figures/summary-time-plan.svg",
         &svg,
-        &format!("Experiment {}: joint trajectories of the {name} and exact (time) plans", e.number),
+        &format!(
+            "Experiment {}: joint trajectories of the {name} and exact (time) plans",
+            e.number
+        ),
         &format!(
             "Experiment {} (n = {}): the executed joint trajectories of the {name} plan ({}) and the exact (time) plan \
              ({}) on the same axes (degrees against seconds); dashed lines mark each reconfiguration, labelled \
@@ -410,7 +431,10 @@ fn seconds_headline(exps: &[Experiment<'_>]) -> Option<String> {
         total_time += xs;
         numbers.push(e.number.to_string());
         if d > SAME_SECONDS {
-            saves.push(format!("{d:.2} s in Experiment {} ({xs:.2} s instead of {ps:.2} s)", e.number));
+            saves.push(format!(
+                "{d:.2} s in Experiment {} ({xs:.2} s instead of {ps:.2} s)",
+                e.number
+            ));
         } else if d < -SAME_SECONDS {
             slower.push(format!("{:.2} s in Experiment {}", -d, e.number));
         } else {

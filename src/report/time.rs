@@ -266,8 +266,5 @@ pub fn section(suites: &[&ScenarioResult]) -> crate::Result<Section> {
         let _ = writeln!(md, "{}", t.markdown());
         tables.push((format!("data/{}/seconds", r.scenario.name), t));
     }
-    Ok(Section {
-        markdown: md,
-        tables,
-    })
+    Ok(Section { markdown: md, tables })
 }
