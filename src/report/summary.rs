@@ -500,10 +500,7 @@ fn experiment_headline(exps: &[Experiment<'_>]) -> Vec<String> {
         match (x.uncovered, xc).cmp(&(p.uncovered, pc)) {
             std::cmp::Ordering::Less => {
                 let time = match (secs(&x), secs(&p)) {
-                    (Some(a), Some(b)) => format!(
-                        ", {a:.2} s instead of {b:.2} s of {}",
-                        TIME.header().trim_end_matches(" (s)")
-                    ),
+                    (Some(a), Some(b)) => format!(", {a:.2} s instead of {b:.2} s executed"),
                     _ => String::new(),
                 };
                 wins.push(format!(
