@@ -170,8 +170,8 @@ fn time_line(fixed: &SuiteResult, free: &SuiteResult, criterion: Criterion) -> O
             let model = model_seconds(fixed, free)
                 .map(|(n, a, b)| {
                     format!(
-                        " In the timing model, which the plan minimises, the freedom can only help: {} s against {} s \
-                         on {n} paths.",
+                        " In the timing model, which the plan minimises, the freedom can only help: {} s with it \
+                         against {} s without, on {n} paths.",
                         super::table::fixed(b, 2),
                         super::table::fixed(a, 2)
                     )
