@@ -66,6 +66,11 @@ pub struct SingleResult {
     pub time_step: Option<f64>,
     /// One result per strategy, in the scenario's order.
     pub strategies: Vec<StrategyResult>,
+    /// The exact planner under the time criterion beside the scenario's own criterion (its
+    /// `strategy` is [`StrategyKind::Exact`]), executed where the scenario executes its plans;
+    /// `None` when the scenario's criterion is time (its exact entry is the time plan) or without a
+    /// timing model ([`time_plan`]).
+    pub exact_time: Option<StrategyResult>,
     /// Wall time of computing availability, seconds (timings only).
     pub availability_time_s: f64,
 }
@@ -120,6 +125,11 @@ pub struct TimePlan {
     pub metrics: std::result::Result<Metrics, String>,
     /// Its executed trajectory, as [`SuiteEntry::executed`].
     pub executed: Option<Executed>,
+    /// The certified least model duration (the exact planner's certificate under the time
+    /// criterion), seconds, for a plan covering every point; the plan itself is the executed
+    /// selection ([`crate::plan::fastest`]) where the scenario executes its plans, whose model
+    /// duration may exceed it.
+    pub model_optimum: Option<f64>,
 }
 
 /// A suite scenario's result.
@@ -305,15 +315,77 @@ fn run_path(
             }
         })
         .collect();
+    let t = Instant::now();
+    let exact_time =
+        time_plan(scenario, path.as_ref(), &availability, &plan_settings, &smoothing).map(|(planned, smoothed)| {
+            let plan_time_s = t.elapsed().as_secs_f64();
+            StrategyResult {
+                strategy: StrategyKind::Exact,
+                witness: planned
+                    .as_ref()
+                    .ok()
+                    .and_then(|p| p.certificate.as_ref())
+                    .map(|c| c.cost),
+                fk_residual: match (&planned, &path) {
+                    (Ok(p), Some(path)) if availability.has_joints() => Some(residual(scenario, path, p)),
+                    _ => None,
+                },
+                plan: planned,
+                smoothing: smoothed,
+                plan_time_s,
+                smooth_time_s: 0.0,
+            }
+        });
     Ok(SingleResult {
         path,
         availability,
         settings: plan_settings,
         time_step,
         strategies,
+        exact_time,
         availability_time_s,
     })
 }
+
+/// The time plan of a path and its execution, beside a plan under `settings`' own criterion:
+/// where the scenario executes its plans and the path has joint values, the time criterion's
+/// executed selection ([`crate::plan::fastest`]: the fastest verified executed plan among the model
+/// optimum and every other strategy's, with its certificate and its trajectories per covered
+/// stretch); elsewhere the model optimum ([`super::time::exact_time`]), unexecuted. `None` when
+/// `settings`' criterion is already time or there is no timing model.
+///
+/// This is the one place the report obtains the time plan, for single scenarios and suites alike.
+fn time_plan(
+    scenario: &Scenario,
+    path: Option<&ToolPath>,
+    availability: &Availability,
+    settings: &PlanSettings,
+    smoothing: &trajectory::Settings,
+) -> Option<TimeOutcome> {
+    if settings.criterion == Criterion::Time || settings.time.is_none() {
+        return None;
+    }
+    let time_settings = PlanSettings {
+        criterion: Criterion::Time,
+        ..settings.clone()
+    };
+    match path {
+        Some(path) if selects(scenario, availability, &time_settings) => Some(
+            match select_time(scenario, path, availability, &time_settings, smoothing) {
+                Ok(sel) => (Ok(sel.plan.clone()), Some(Ok(sel.trajectories()))),
+                Err(e) => (Err(e.to_string()), None),
+            },
+        ),
+        _ => super::time::exact_time(availability, settings).map(|planned| (planned, None)),
+    }
+}
+
+/// A time plan (or why it could not plan) and its executed stretches, as [`StrategyResult`]'s
+/// `plan` and `smoothing`.
+type TimeOutcome = (
+    std::result::Result<Plan, String>,
+    Option<std::result::Result<Vec<SmoothOutcome>, String>>,
+);
 
 /// Builds the trajectory of every covered stretch (at least 2 points) of a plan on its own
 /// ([`trajectory::from_plan_stretches`]).
@@ -449,25 +521,19 @@ fn run_suite(
                     ((kind, planned.map(|p| p.metrics).map_err(|e| e.to_string())), executed)
                 })
                 .unzip();
-            // Beside another criterion: the model optimum (the seconds table compares model durations).
-            let exact_time = super::time::exact_time(&availability, &settings).map(|planned| {
-                let executed = match (&planned, &path) {
-                    (Ok(p), Some(path)) if scenario.smoothing.enabled && availability.has_joints() => {
-                        let time_settings = PlanSettings {
-                            criterion: Criterion::Time,
-                            ..settings.clone()
-                        };
-                        smooth_stretches(scenario, path, p, &availability, &time_settings, &smoothing)
+            let exact_time =
+                time_plan(scenario, path.as_ref(), &availability, &settings, &smoothing).map(|(planned, smoothed)| {
+                    TimePlan {
+                        model_optimum: planned
+                            .as_ref()
                             .ok()
-                            .and_then(|o| Executed::of(&o))
+                            .filter(|p| p.metrics.feasible)
+                            .and_then(|p| p.certificate.as_ref())
+                            .map(|c| c.cost.primary),
+                        metrics: planned.map(|p| p.metrics),
+                        executed: smoothed.and_then(|o| o.ok()).and_then(|o| Executed::of(&o)),
                     }
-                    _ => None,
-                };
-                TimePlan {
-                    metrics: planned.map(|p| p.metrics),
-                    executed,
-                }
-            });
+                });
             Ok(SuiteEntry {
                 seed: s,
                 uncoverable: availability.uncovered().iter().map(|r| r.len()).sum(),
