@@ -281,9 +281,9 @@ fn solve(robot: &Robot, pose: &Pose) -> IkSolutions {
     let (cpsi, spsi) = model.forearm_dir;
     let s = cz - h;
 
-    // Stage 1: geometry. Pair k holds (y, x) of an output model angle: 0 = m1 (front), 1..3 = |beta|
-    // per shoulder, then per arm a: 3 + 4a + (0: m2, 1: m4, 2: m5, 3: m6), and 19 = m1 (rear).
-    // Lanes that stay unused (an unreachable shoulder's) hold (1, 1), an ordinary argument, so that
+    // Stage 1: geometry. Pair k holds (y, x) of an output model angle, joint-major so that the
+    // assembly below works on four arms at once: `M2 + a`, `M4 + a`, `M5 + a`, `M6 + a` per arm `a`,
+    // `M1 + sh` (m1) and `BETA + sh` (|beta|) per shoulder. Lanes that stay unused (an unreachable shoulder's) hold (1, 1), an ordinary argument, so that
     // they do not send the whole batch through the per-lane fix-up of `atan2_batch`.
     let mut ys = [1.0f64; ANGLES];
     let mut xs = [1.0f64; ANGLES];
@@ -294,17 +294,17 @@ fn solve(robot: &Robot, pose: &Pose) -> IkSolutions {
     // sine and cosine of it are exact.
     let (front, rear) = if b == 0.0 && ell > 1e-150 && ell.is_finite() {
         // the arm plane through the base axis (most arms): x1 = +-(cx, cy) / rho
-        (ys[0], xs[0], ys[19], xs[19]) = (cy, cx, -cy, -cx);
+        (ys[M1], xs[M1], ys[M1 + 1], xs[M1 + 1]) = (cy, cx, -cy, -cx);
         let (c, sn) = (cx / ell, cy / ell);
         ((c, sn), (-c, -sn))
     } else if b != 0.0 && rho2 > 1e-300 && rho2.is_finite() {
         let inv = 1.0 / rho2;
         let (fc, fs) = (ell * cx + b * cy, ell * cy - b * cx);
         let (rc, rs) = (-ell * cx + b * cy, -ell * cy - b * cx);
-        (ys[0], xs[0], ys[19], xs[19]) = (fs, fc, rs, rc);
+        (ys[M1], xs[M1], ys[M1 + 1], xs[M1 + 1]) = (fs, fc, rs, rc);
         ((fc * inv, fs * inv), (rc * inv, rs * inv))
     } else {
-        (ys[0], xs[0], ys[19], xs[19]) = (cy, cx, -cy, -cx);
+        (ys[M1], xs[M1], ys[M1 + 1], xs[M1 + 1]) = (cy, cx, -cy, -cx);
         let (sn, cs) = atan2(cy, cx).sin_cos();
         ((cs, sn), (-cs, -sn))
     };
@@ -326,8 +326,8 @@ fn solve(robot: &Robot, pose: &Pose) -> IkSolutions {
         reach[sh] = true;
         let cos_beta = cos_beta_raw.clamp(-1.0, 1.0);
         let sin_beta_abs = ((1.0 - cos_beta) * (1.0 + cos_beta)).sqrt();
-        ys[1 + sh] = sin_beta_abs;
-        xs[1 + sh] = cos_beta;
+        ys[BETA + sh] = sin_beta_abs;
+        xs[BETA + sh] = cos_beta;
         elbow_singular[sh] = sin_beta_abs < tol::ELBOW_SINGULAR;
         // The parts of Rce = R0c^T R06 that depend on the shoulder only: with R0c = Rz(m1) Ry(g),
         // its columns are x_c = (c1 cg, s1 cg, -sg), y_c = (-s1, c1, 0), z_c = (c1 sg, s1 sg, cg), so
@@ -361,10 +361,9 @@ fn solve(robot: &Robot, pose: &Pose) -> IkSolutions {
                     (1.0, 0.0, 1.0) // phi2 = 0, as atan2(0, 0)
                 }
             };
-            let kk = 3 + 4 * arm;
             // m2 = pi/2 - phi2 (measured from the vertical): the pair swapped.
-            ys[kk] = u;
-            xs[kk] = v;
+            ys[M2 + arm] = u;
+            xs[M2 + arm] = v;
             // (cos, sin) of beta + psi3, the forearm's angle past the upper arm's direction
             let (c, sn) = (cb * cpsi - sb * spsi, sb * cpsi + cb * spsi);
             // norm times (sin, cos) of g = m2 + m3 = pi/2 - (phi2 + beta + psi3)
@@ -379,15 +378,15 @@ fn solve(robot: &Robot, pose: &Pose) -> IkSolutions {
             wrist_singular[arm] = singular;
             // m4 = atan2(r23, r13), or pinned where the noflip joint 4 reads 0.
             let (c4p, s4p) = model.pin4;
-            (ys[kk + 1], xs[kk + 1]) = if singular { (s4p, c4p) } else { (r23, r13) };
-            ys[kk + 2] = s5;
-            xs[kk + 2] = r33;
+            (ys[M4 + arm], xs[M4 + arm]) = if singular { (s4p, c4p) } else { (r23, r13) };
+            ys[M5 + arm] = s5;
+            xs[M5 + arm] = r33;
             // m6 from what joints 4 and 5 leave: R56 = (R_c4 R_45)^T Rce = Rz(m6), with
             // Rz(m4) Ry(m5): first column (c4 c5, s4 c5, -s5), second (-s4, c4, 0), so
             // m6 = atan2(c4 r21 - s4 r11, c5 (c4 r11 + s4 r21) - s5 r31). With (c4, s4) = (r13, r23) / s5
             // (pinned: the pin's) and (c5, s5) = (r33, s5) / n5, both components times s5 n5 (pinned:
             // n5) need no division.
-            (ys[kk + 3], xs[kk + 3]) = if singular {
+            (ys[M6 + arm], xs[M6 + arm]) = if singular {
                 (n5 * (c4p * r21 - s4p * r11), r33 * (c4p * r11 + s4p * r21) - s5 * r31)
             } else {
                 (
@@ -402,23 +401,31 @@ fn solve(robot: &Robot, pose: &Pose) -> IkSolutions {
     let mut angle = [0.0f64; ANGLES];
     atan2_batch(&ys, &xs, &mut angle);
 
-    // Stage 3: assembly. Per arm nine joint values (q1..q3, the noflip wrist, the flip wrist), each
+    // Stage 3: assembly. Nine joint values per arm (q1..q3, the noflip wrist, the flip wrist), each
     // `mul * angle + add` with the robot's signs, offsets and wrist order folded into the constants
-    // (`Model::mul`), all 36 wrapped in one branch-free pass.
+    // (`Model::mul`), joint-major (`raw[4 j + arm]`: each joint's four arms in one vector), all 36
+    // wrapped in one branch-free pass.
     let (mul, add) = (&model.mul, &model.add);
+    let four = |at: usize| [angle[at], angle[at + 1], angle[at + 2], angle[at + 3]];
+    let m1 = [angle[M1], angle[M1], angle[M1 + 1], angle[M1 + 1]];
+    let m3: [f64; 4] =
+        std::array::from_fn(|arm| -(Branch::PAPER[arm].elbow_sign() * angle[BETA + arm / 2]) - model.psi3);
+    let (m4, m5, m6) = (four(M4), four(M5), four(M6));
+    let m = [m1, four(M2), m3, m4, m5, m6, m4, m5, m6];
     let mut raw = [0.0f64; 36];
-    for arm in 0..4 {
-        let sh = arm / 2;
-        let kk = 3 + 4 * arm;
-        let m1 = if sh == 0 { angle[0] } else { angle[19] };
-        let m3 = -(Branch::PAPER[arm].elbow_sign() * angle[1 + sh]) - model.psi3;
-        let (m2, m4, m5, m6) = (angle[kk], angle[kk + 1], angle[kk + 2], angle[kk + 3]);
-        let m = [m1, m2, m3, m4, m5, m6, m4, m5, m6];
-        for i in 0..9 {
-            raw[9 * arm + i] = mul[i] * m[i] + add[i];
+    for j in 0..9 {
+        for arm in 0..4 {
+            raw[4 * j + arm] = mul[j] * m[j][arm] + add[j];
         }
     }
     wrap_batch(&mut raw);
+    if wrist_singular != [false; 4] {
+        for (arm, _) in wrist_singular.iter().enumerate().filter(|(_, &w)| w) {
+            // pinned: exactly 0 and pi, not their images through the model's offset
+            (raw[4 * 3 + arm], raw[4 * 6 + arm]) = (0.0, PI);
+        }
+    }
+    let q = |j: usize, arm: usize| raw[4 * j + arm];
     let mut sols = IkSolutions { solutions: [None; 8] };
     for arm in 0..4 {
         let sh = arm / 2;
@@ -430,15 +437,10 @@ fn solve(robot: &Robot, pose: &Pose) -> IkSolutions {
             shoulder: shoulder_singular,
             elbow: elbow_singular[sh],
         };
-        let j = &raw[9 * arm..9 * arm + 9];
-        let (mut n, mut f) = (
-            [j[0], j[1], j[2], j[3], j[4], j[5]],
-            [j[0], j[1], j[2], j[6], j[7], j[8]],
+        let (n, f) = (
+            [q(0, arm), q(1, arm), q(2, arm), q(3, arm), q(4, arm), q(5, arm)],
+            [q(0, arm), q(1, arm), q(2, arm), q(6, arm), q(7, arm), q(8, arm)],
         );
-        if singularity.wrist {
-            // pinned: exactly 0 and pi, not their images through the model's offset
-            (n[3], f[3]) = (0.0, PI);
-        }
         sols.solutions[arm] = Some(IkSolution {
             branch: Branch::ALL[arm],
             q: n,
@@ -481,8 +483,21 @@ fn wrap_batch<const N: usize>(v: &mut [f64; N]) {
     }
 }
 
-/// Number of angles one IK call computes (20: q1 of each shoulder, |beta| of each, four per arm).
+/// Number of angles one IK call computes (20: four per arm, then m1 and |beta| of each shoulder).
 const ANGLES: usize = 20;
+/// Lanes of the angle batch: `M2 + arm` holds arm `arm`'s `m2` (likewise `M4`, `M5`, `M6`),
+/// `M1 + shoulder` the shoulder's `m1` and `BETA + shoulder` its `|beta|`.
+const M2: usize = 0;
+/// See [`M2`].
+const M4: usize = 4;
+/// See [`M2`].
+const M5: usize = 8;
+/// See [`M2`].
+const M6: usize = 12;
+/// See [`M2`].
+const M1: usize = 16;
+/// See [`M2`].
+const BETA: usize = 18;
 
 /// `out[i] = atan2(ys[i], xs[i])` for every lane, branch-free so that it vectorises; lanes with a
 /// zero, infinite or NaN argument are redone with `f64::atan2`.
