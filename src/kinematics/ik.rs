@@ -412,7 +412,7 @@ fn solve(robot: &Robot, pose: &Pose) -> IkSolutions {
         std::array::from_fn(|arm| -(Branch::PAPER[arm].elbow_sign() * angle[BETA + arm / 2]) - model.psi3);
     let (m4, m5, m6) = (four(M4), four(M5), four(M6));
     let m = [m1, four(M2), m3, m4, m5, m6, m4, m5, m6];
-    let mut raw = [0.0f64; 36];
+    let mut raw = [0.0f64; 40]; // 36 and four lanes of padding: ten vectors of four, no scalar tail
     for j in 0..9 {
         for arm in 0..4 {
             raw[4 * j + arm] = mul[j] * m[j][arm] + add[j];
