@@ -127,12 +127,24 @@ impl IkSolutions {
 /// assert!(front_above.q.iter().zip(q).all(|(a, b)| (a - b).abs() < 1e-9));
 /// ```
 pub fn ik(robot: &Robot, pose: &Pose) -> Result<IkSolutions> {
-    check_pose(pose)?;
-    Ok(ik_unchecked(robot, pose))
+    #[cfg(target_arch = "x86_64")]
+    if wide::available() {
+        // SAFETY: the CPU has AVX2, the feature `ik_wide` is compiled for (checked at run time).
+        return unsafe { wide::ik_wide(robot, pose) };
+    }
+    ik_portable(robot, pose)
 }
 
-/// The solver compiled a second time with AVX2 enabled, chosen at run time by
-/// [`ik_unchecked`]: the lane loops (`atan2_batch`, `wrap_batch`) then run four lanes wide instead of
+/// [`ik`] on the portable path, out of line so that the dispatch in [`ik`] stays a few
+/// instructions (its stack frame is this function's).
+#[inline(never)]
+fn ik_portable(robot: &Robot, pose: &Pose) -> Result<IkSolutions> {
+    check_pose(pose)?;
+    Ok(solve(robot, pose))
+}
+
+/// The solver compiled a second time with AVX2 enabled, chosen at run time by [`ik`] and
+/// [`ik_unchecked`] (with the pose checks, for [`ik`]): the lane loops (`atan2_batch`, `wrap_batch`) then run four lanes wide instead of
 /// SSE2's two (measured on the bench machine: about a sixth less time per pose; an AVX-512 copy was
 /// slower than this one, its wider divisions being no faster per lane). The answers are
 /// bit-identical to the portable path's: every operation is the same IEEE operation in wider
@@ -156,6 +168,16 @@ mod wide {
     #[target_feature(enable = "avx2")]
     pub(super) unsafe fn solve_wide(robot: &Robot, pose: &Pose) -> IkSolutions {
         solve(robot, pose)
+    }
+
+    /// [`super::ik`] for CPUs with AVX2: the pose checks and the solver in one function.
+    ///
+    /// # Safety
+    /// Only on a CPU where [`available`] is true.
+    #[target_feature(enable = "avx2")]
+    pub(super) unsafe fn ik_wide(robot: &Robot, pose: &Pose) -> Result<IkSolutions> {
+        check_pose(pose)?;
+        Ok(solve(robot, pose))
     }
 }
 
