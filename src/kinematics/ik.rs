@@ -424,10 +424,10 @@ fn solve(robot: &Robot, pose: &Pose) -> IkSolutions {
     atan2_batch(&ys, &xs, &mut angle);
 
     // Stage 3: assembly. Nine joint values per arm (q1..q3, the noflip wrist, the flip wrist), each
-    // `mul * angle + add` with the robot's signs, offsets and wrist order folded into the constants
-    // (`Model::mul`), joint-major (`raw[4 j + arm]`: each joint's four arms in one vector), all 36
+    // `+-angle + add` with the robot's signs, offsets and wrist order folded into the constants
+    // (`Model::negate`), joint-major (`raw[4 j + arm]`: each joint's four arms in one vector), all 36
     // wrapped in one branch-free pass.
-    let (mul, add) = (&model.mul, &model.add);
+    let (negate, add) = (&model.negate, &model.add);
     let four = |at: usize| [angle[at], angle[at + 1], angle[at + 2], angle[at + 3]];
     let m1 = [angle[M1], angle[M1], angle[M1 + 1], angle[M1 + 1]];
     let m3: [f64; 4] =
@@ -437,7 +437,7 @@ fn solve(robot: &Robot, pose: &Pose) -> IkSolutions {
     let mut raw = [0.0f64; 40]; // 36 and four lanes of padding: ten vectors of four, no scalar tail
     for j in 0..9 {
         for arm in 0..4 {
-            raw[4 * j + arm] = mul[j] * m[j][arm] + add[j];
+            raw[4 * j + arm] = f64::from_bits(m[j][arm].to_bits() ^ negate[j]) + add[j];
         }
     }
     wrap_batch(&mut raw);

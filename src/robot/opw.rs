@@ -163,11 +163,13 @@ pub(crate) struct Model {
     /// correction is `-1`): "noflip" means the bend of joint 5 in the direction its value increases.
     pub swap_wrist: bool,
     /// The IK's nine joint values of an arm, `q1, q2, q3`, the noflip wrist `q4, q5, q6` and the flip
-    /// wrist, are `mul[i] * angle_i + add[i]` of the model angles `m1, m2, m3, m4, m5, m6, m4, m5, m6`
-    /// (the model's wrist with `m5` in `[0, pi]`): `q = s (m + o)` with the flip `(m4 + pi, -m5, m6 +
-    /// pi)` and the swap of [`Model::swap_wrist`] folded in.
-    pub mul: [f64; 9],
-    /// See [`Model::mul`].
+    /// wrist, are `+-angle_i + add[i]` of the model angles `m1, m2, m3, m4, m5, m6, m4, m5, m6` (the
+    /// model's wrist with `m5` in `[0, pi]`): `q = s (m + o)` with the flip `(m4 + pi, -m5, m6 + pi)`
+    /// and the swap of [`Model::swap_wrist`] folded in. The sign is applied as a flip of the sign bit
+    /// (`negate[i]` is `1 << 63` or 0), which is what multiplying by `-1` or `1` gives for every
+    /// number but a NaN, without a multiplication's latency.
+    pub negate: [u64; 9],
+    /// See [`Model::negate`].
     pub add: [f64; 9],
     /// `(cos, sin)` of the model angle `m4` at which the noflip solution's joint 4 reads 0, used at
     /// the wrist singularity (`m4 = -o4`, or `pi - o4` when the wrists are swapped).
@@ -218,7 +220,7 @@ impl Model {
             forearm_dir: (opw.c3 / forearm, opw.a2 / forearm),
             psi3: opw.a2.atan2(opw.c3),
             swap_wrist,
-            mul,
+            negate: mul.map(|m| if m < 0.0 { 1 << 63 } else { 0 }),
             add,
             pin4: (c, s),
             base,
