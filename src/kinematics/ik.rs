@@ -297,7 +297,15 @@ fn solve(robot: &Robot, pose: &Pose) -> IkSolutions {
     let b = p.b;
     let ell2 = rho2 - b * b;
     let on_plane = ell2 >= -tol::SHOULDER_REACH * (b * b); // false for NaN
-    let ell = if ell2 > 0.0 { ell2.sqrt() } else { 0.0 };
+    // (b = 0: ell2 = rho2, and the square root comes one subtraction and one select sooner; only a
+    // NaN, which `on_plane` refuses, takes a different value)
+    let ell = if b == 0.0 {
+        rho2.sqrt()
+    } else if ell2 > 0.0 {
+        ell2.sqrt()
+    } else {
+        0.0
+    };
     let shoulder_singular = ell < tol::SHOULDER_SINGULAR;
     let (a1, h, c2, k) = (p.a1, p.c1, p.c2, model.forearm);
     let (cpsi, spsi) = model.forearm_dir;
