@@ -114,7 +114,7 @@ impl IkSolutions {
 /// # Complexity
 /// Constant time: four arm solutions, each with a few dozen multiplications, one square root and
 /// four `atan2` (no division; the 20 `atan2` of a pose are evaluated as one batch); the flips are
-/// derived from them. About 195-205 ns per pose for all eight on the bench machine with AVX2
+/// derived from them. About 190-200 ns per pose for all eight on the bench machine with AVX2
 /// (`benches/ik.rs`: AKB-IRV1, Staubli TX40, KUKA KR 6 R700 sixx).
 ///
 /// # Example
@@ -251,11 +251,12 @@ fn not_a_rotation(m: &nalgebra::Matrix3<f64>, worst: f64, det: f64) -> crate::Er
 ///    (no trigonometric call) and, past `q1` and `beta`, left unnormalised: each arm's `R36` is
 ///    computed times one positive factor (the length of `theta2`'s vector), which no `atan2` of a
 ///    pair of its entries sees, so the arm needs one square root and no division. This yields, for
-///    all four arms, the `(y, x)` pairs of the 19 output angles (`q1`; per shoulder `|beta|`; per
-///    arm `theta2`, `theta4`, `theta5`, `theta6`);
-/// 2. *angles*: one batched, branch-free [`atan2`] over the 19 pairs (the compiler vectorises it);
-/// 3. *assembly*: the nine joint values of each arm (its six and its flip's wrist `theta4 + pi`,
-///    `-theta5`, `theta6 + pi`), all 36 wrapped to `(-pi, pi]` in one branch-free pass.
+///    all four arms, the `(y, x)` pairs of the 20 output angles (per shoulder `m1` and `|beta|`; per
+///    arm `m2`, `m4`, `m5`, `m6`), laid out joint-major (each angle's four arms side by side);
+/// 2. *angles*: one batched, branch-free [`atan2`] over the 20 pairs (the compiler vectorises it);
+/// 3. *assembly*: the nine joint values of each arm (its six and its flip's wrist `m4 + pi`, `-m5`,
+///    `m6 + pi`, with the robot's signs and offsets), four arms per vector operation, all 36 wrapped
+///    to `(-pi, pi]` in one branch-free pass.
 ///
 /// Where the CPU has AVX2 it runs a copy of the solver compiled for it (`mod wide`), with the same
 /// results.
@@ -297,8 +298,8 @@ fn solve(robot: &Robot, pose: &Pose) -> IkSolutions {
     let b = p.b;
     let ell2 = rho2 - b * b;
     let on_plane = ell2 >= -tol::SHOULDER_REACH * (b * b); // false for NaN
-    // (b = 0: ell2 = rho2, and the square root comes one subtraction and one select sooner; only a
-    // NaN, which `on_plane` refuses, takes a different value)
+                                                           // (b = 0: ell2 = rho2, and the square root comes one subtraction and one select sooner; only a
+                                                           // NaN, which `on_plane` refuses, takes a different value)
     let ell = if b == 0.0 {
         rho2.sqrt()
     } else if ell2 > 0.0 {
@@ -313,8 +314,9 @@ fn solve(robot: &Robot, pose: &Pose) -> IkSolutions {
 
     // Stage 1: geometry. Pair k holds (y, x) of an output model angle, joint-major so that the
     // assembly below works on four arms at once: `M2 + a`, `M4 + a`, `M5 + a`, `M6 + a` per arm `a`,
-    // `M1 + sh` (m1) and `BETA + sh` (|beta|) per shoulder. Lanes that stay unused (an unreachable shoulder's) hold (1, 1), an ordinary argument, so that
-    // they do not send the whole batch through the per-lane fix-up of `atan2_batch`.
+    // `M1 + sh` (m1) and `BETA + sh` (|beta|) per shoulder. Lanes that stay unused (an unreachable
+    // shoulder's) hold (1, 1), an ordinary argument, so that they do not send the whole batch through
+    // the per-lane fix-up of `atan2_batch`.
     let mut ys = [1.0f64; ANGLES];
     let mut xs = [1.0f64; ANGLES];
     // (cos, sin) of m1 per shoulder, from the vectors themselves: the front arm's x1 satisfies
