@@ -459,13 +459,13 @@ fn solve(robot: &Robot, pose: &Pose) -> IkSolutions {
     }
     let q = |j: usize, arm: usize| raw[4 * j + arm];
     let mut sols = IkSolutions { solutions: [None; 8] };
-    for arm in 0..4 {
+    for (arm, &wrist) in wrist_singular.iter().enumerate() {
         let sh = arm / 2;
         if !reach[sh] {
             continue;
         }
         let singularity = Singularity {
-            wrist: wrist_singular[arm],
+            wrist,
             shoulder: shoulder_singular,
             elbow: elbow_singular[sh],
         };
