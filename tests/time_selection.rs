@@ -391,3 +391,54 @@ fn a_scenario_under_the_time_criterion_runs_the_selection() {
         }
     }
 }
+
+/// With a free tool axis the selection executes no slower than every strategy with the freedom,
+/// and no slower than the time plan at the path's own orientation (which the freedom contains):
+/// the freedom never costs executed seconds.
+#[test]
+fn a_free_tool_axis_never_makes_the_time_plan_slower() {
+    let robot = Robot::akb_irv1();
+    for seed in seeds(6) {
+        let path = random_path(
+            &robot,
+            &RandomPathSettings {
+                seed,
+                points: 40,
+                ..RandomPathSettings::default()
+            },
+        )
+        .unwrap();
+        let fixed = PlanOptions {
+            criterion: Criterion::Time,
+            limits: LimitSet::Survey,
+            candidates: CandidateSet::All8,
+            ..PlanOptions::default()
+        };
+        let free = PlanOptions {
+            tool_axis: Some(ikpath::tool_axis::ToolAxis {
+                step_deg: 30.0,
+                range_deg: None,
+            }),
+            ..fixed.clone()
+        };
+        let sel = check(&robot, &path, &free, &format!("free axis seed {seed}"));
+        let at_zero = plan_path(
+            &robot,
+            &path,
+            &PlanOptions {
+                executed_selection: false,
+                ..fixed.clone()
+            },
+        )
+        .unwrap();
+        if !(sel.plan.metrics.feasible && at_zero.metrics.feasible) {
+            continue;
+        }
+        let zero: f64 = executed(&robot, &path, &fixed, &at_zero).iter().map(|x| x.1).sum();
+        let d = sel.executed_duration.expect("executed");
+        assert!(
+            d <= zero + SLACK,
+            "seed {seed}: free-axis time plan {d} s, fixed-orientation time plan {zero} s"
+        );
+    }
+}

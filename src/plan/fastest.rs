@@ -12,6 +12,8 @@
 //! # Contenders, in order
 //! 1. `exact (time)`: the model optimum (the exact planner under [`Criterion::Time`]);
 //! 2. `exact (reconfiguration)`, `exact (label)`: the exact planner under the count criteria;
+//!    with a free tool axis also `exact (time, tool angle 0)`, the model optimum among the
+//!    candidates at the path's own orientation (so the freedom never makes the selection slower);
 //! 3. `paper`, `nearest` (from the home joint vector of the [`StrategyOptions`]);
 //! 4. `fixed L` for every label `L` of the candidate set whose plan covers at least one point.
 //!
@@ -54,6 +56,10 @@ use crate::trajectory::{self, stretches, Trajectory};
 
 /// The name of the model optimum among the contenders.
 pub const MODEL_OPTIMUM: &str = "exact (time)";
+
+/// The name of the model optimum at the path's own orientation, a contender when the tool axis is
+/// free.
+pub const FIXED_ORIENTATION: &str = "exact (time, tool angle 0)";
 
 /// What executing one stretch took.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -199,7 +205,8 @@ struct Planned {
 /// cannot be built only loses its stretch.
 ///
 /// # Complexity
-/// `k + 1` plans (`k` = 3 + the labels of the candidate set: the exact planner three times, each
+/// `k + 1` plans (`k` = 3 + the labels of the candidate set, + 1 with a free tool axis: the exact
+/// planner three or four times, each
 /// `O(sum_i |C_i| |C_{i+1}|)`, and the baselines) and up to `k + 1` trajectory builds per stretch
 /// (identical choices are built once), run in parallel.
 ///
@@ -360,6 +367,13 @@ fn contenders(input: &SelectionInput<'_>, model: Plan, time_settings: &PlanSetti
         let name = format!("exact ({})", criterion_name(criterion));
         out.push(Planned { name, settings, plan });
     }
+    if let Some(fixed) = fixed_orientation(av, time_settings)? {
+        out.push(Planned {
+            name: FIXED_ORIENTATION.into(),
+            settings: time_settings.clone(),
+            plan: fixed,
+        });
+    }
     let problem = Problem::new(av, time_settings);
     for kind in [StrategyKind::Paper, StrategyKind::Nearest] {
         let plan = plan(&*kind.build(&input.strategy_options), &problem)?;
@@ -384,6 +398,33 @@ fn contenders(input: &SelectionInput<'_>, model: Plan, time_settings: &PlanSetti
         }
     }
     Ok(out)
+}
+
+/// With a free tool axis (some candidate turned about the tool z axis), the model optimum among the
+/// candidates at the path's own orientation (tool angle 0) only, as a plan on the whole
+/// availability: the plan a fixed orientation gives, so that the freedom never makes the selection
+/// slower. `None` at a fixed orientation (every candidate at angle 0: it would be the model
+/// optimum itself).
+fn fixed_orientation(av: &Availability, time_settings: &PlanSettings) -> Result<Option<Plan>> {
+    if av.points().iter().flatten().all(|c| c.tool_angle == 0.0) {
+        return Ok(None);
+    }
+    // Per point, the indices of its angle-0 candidates in the whole availability.
+    let index: Vec<Vec<usize>> = av
+        .points()
+        .iter()
+        .map(|p| (0..p.len()).filter(|&k| p[k].tool_angle == 0.0).collect())
+        .collect();
+    let points = av
+        .points()
+        .iter()
+        .zip(&index)
+        .map(|(p, ks)| ks.iter().map(|&k| p[k]).collect())
+        .collect();
+    let sub = Availability::new(av.set(), points)?;
+    let p = plan(&Exact::default(), &Problem::new(&sub, time_settings))?;
+    let choice = p.choice().iter().zip(&index).map(|(k, ks)| k.map(|k| ks[k])).collect();
+    Ok(Some(Plan::from_choice(p.strategy, av, time_settings, choice)?))
 }
 
 /// The criterion's name as on the command line.
