@@ -4,6 +4,7 @@
 //! in seconds ([`time`]).
 mod arm;
 pub mod executed;
+mod experiment_notes;
 mod facts;
 pub mod freedom;
 mod paper;

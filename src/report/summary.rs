@@ -6,7 +6,6 @@
 //! where its peak jerk is higher than the paper's rule's and at which reconfiguration, which
 //! reconfigurations are joint unwindings rather than label switches.
 
-use std::f64::consts::PI;
 use std::fmt::Write as _;
 
 use super::facts::{Facts, TIME};
@@ -23,15 +22,15 @@ use crate::plan::Criterion;
 use crate::robot::{LimitSet, Robot};
 
 /// One experiment of the summary: its scenarios (label criterion, reconfiguration criterion).
-struct Experiment<'a> {
-    number: u8,
+pub(super) struct Experiment<'a> {
+    pub(super) number: u8,
     points: usize,
-    label: Option<(&'a ScenarioResult, &'a SingleResult)>,
-    reconfiguration: Option<(&'a ScenarioResult, &'a SingleResult)>,
+    pub(super) label: Option<(&'a ScenarioResult, &'a SingleResult)>,
+    pub(super) reconfiguration: Option<(&'a ScenarioResult, &'a SingleResult)>,
 }
 
 /// The rows of the summary: the strategies, with the exact planner once per criterion.
-const ROWS: [(&str, StrategyKind, Criterion); 6] = [
+pub(super) const ROWS: [(&str, StrategyKind, Criterion); 6] = [
     ("paper", StrategyKind::Paper, Criterion::Label),
     ("exact (label)", StrategyKind::Exact, Criterion::Label),
     (
@@ -84,7 +83,7 @@ fn experiments(results: &[ScenarioResult]) -> Vec<Experiment<'_>> {
 
 impl Experiment<'_> {
     /// The facts of one summary row, where its scenario ran and its strategy planned.
-    fn row(&self, kind: StrategyKind, criterion: Criterion) -> Option<Facts> {
+    pub(super) fn row(&self, kind: StrategyKind, criterion: Criterion) -> Option<Facts> {
         let (s, sr) = self.result(kind, criterion)?;
         Facts::of(s, sr)
     }
@@ -92,7 +91,7 @@ impl Experiment<'_> {
     /// The result of one summary row: the exact planner under the reconfiguration criterion from
     /// that scenario, under the time criterion the time plan run beside it, the others from the
     /// label scenario (else the reconfiguration one).
-    fn result(&self, kind: StrategyKind, criterion: Criterion) -> Option<(&SingleResult, &StrategyResult)> {
+    pub(super) fn result(&self, kind: StrategyKind, criterion: Criterion) -> Option<(&SingleResult, &StrategyResult)> {
         let (_, s) = match (kind, criterion) {
             (StrategyKind::Exact, Criterion::Reconfiguration) => self.reconfiguration?,
             (StrategyKind::Exact, Criterion::Time) => {
@@ -104,18 +103,18 @@ impl Experiment<'_> {
         Some((s, s.strategies.iter().find(|x| x.strategy == kind)?))
     }
 
-    fn robot(&self) -> Option<&Robot> {
+    pub(super) fn robot(&self) -> Option<&Robot> {
         self.label.or(self.reconfiguration).map(|(r, _)| &r.scenario.robot)
     }
 
     /// Points of the path no candidate covers.
-    fn uncoverable(&self) -> usize {
+    pub(super) fn uncoverable(&self) -> usize {
         self.label
             .or(self.reconfiguration)
             .map_or(0, |(_, s)| s.availability.uncovered().iter().map(|r| r.len()).sum())
     }
 
-    fn availability_points(&self) -> usize {
+    pub(super) fn availability_points(&self) -> usize {
         self.label
             .or(self.reconfiguration)
             .map_or(0, |(_, s)| s.availability.len())
@@ -127,7 +126,7 @@ fn secs(f: &Facts) -> Option<f64> {
 }
 
 /// `5 reconfigurations` / `1 reconfiguration`.
-fn count_text(n: usize, what: &str) -> String {
+pub(super) fn count_text(n: usize, what: &str) -> String {
     if n == 1 {
         format!("{n} {what}")
     } else {
@@ -294,7 +293,7 @@ fn experiments_summary(
     let _ = writeln!(md, "{}", compact.markdown());
     w.table("data/summary-seconds", &compact)?;
     w.table("data/summary-experiments", &t)?;
-    for line in experiment_notes(exps) {
+    for line in super::experiment_notes::experiment_notes(exps) {
         let _ = writeln!(md, "- {line}");
     }
     let _ = writeln!(md);
@@ -547,183 +546,6 @@ fn experiment_headline(exps: &[Experiment<'_>]) -> Vec<String> {
         );
     }
     out
-}
-
-/// What a reader asks about the experiments table, answered from the data.
-fn experiment_notes(exps: &[Experiment<'_>]) -> Vec<String> {
-    let mut notes = Vec::new();
-    notes.extend(jerk_notes(exps));
-    notes.extend(unwinding_note(exps));
-    notes.extend(uncovered_note(exps));
-    notes
-}
-
-/// Where an exact plan's peak jerk is clearly above the paper rule's: by how much, where, and why.
-fn jerk_notes(exps: &[Experiment<'_>]) -> Vec<String> {
-    let mut notes = Vec::new();
-    for e in exps {
-        let Some(p) = e.row(StrategyKind::Paper, Criterion::Label) else {
-            continue;
-        };
-        let Some(pj) = p.peak_jerk else { continue };
-        let mut higher: Vec<(&str, Facts)> = Vec::new();
-        for (name, criterion) in [
-            ("fewest label switches", Criterion::Label),
-            ("fewest reconfigurations", Criterion::Reconfiguration),
-        ] {
-            if let Some(x) = e.row(StrategyKind::Exact, criterion) {
-                if x.peak_jerk.is_some_and(|j| j.value > 1.05 * pj.value) {
-                    higher.push((name, x));
-                }
-            }
-        }
-        let same = higher.len() == 2 && higher[0].1.list == higher[1].1.list;
-        let which = match (higher.len(), same) {
-            (0, _) => continue,
-            (2, true) => "exact plan (both criteria give the same plan)".to_string(),
-            _ => higher
-                .iter()
-                .map(|(n, _)| format!("exact plan ({n})"))
-                .collect::<Vec<_>>()
-                .join(" and "),
-        };
-        let x = &higher[0].1;
-        let Some(xj) = x.peak_jerk else { continue };
-        let at = |f: &Facts| f.list.iter().map(|r| r.at.to_string()).collect::<Vec<_>>().join(", ");
-        let window = xj
-            .at
-            .map(|a| format!(", in the smoothing window of its reconfiguration at point {a}"))
-            .unwrap_or_default();
-        let travel = match (x.joint_travel, p.joint_travel) {
-            (Some(a), Some(b)) if a < b => format!(" and less joint travel ({a:.1} against {b:.1} rad)"),
-            _ => String::new(),
-        };
-        let counts = if x.count() == p.count() {
-            format!("for the same {}", count_text(x.count(), "reconfiguration"))
-        } else {
-            format!("for {} against {}", x.count(), p.count())
-        };
-        let limit = e
-            .robot()
-            .and_then(|r| r.max_jerk().map(|l| l[xj.joint - 1]))
-            .map(|l| {
-                let both = pj.value > l;
-                format!(
-                    " {} the robot's assumed jerk limit of joint {} ({l:.0} rad/s³).",
-                    if both && xj.value > l {
-                        "Both exceed"
-                    } else if xj.value > l {
-                        "It exceeds"
-                    } else {
-                        "Both stay within"
-                    },
-                    xj.joint
-                )
-            })
-            .unwrap_or_default();
-        notes.push(format!(
-            "Experiment {}: the {which} has a higher peak jerk than the paper's rule, {:.0} against {:.0} rad/s³ \
-             (joint {}{window}), {counts}{travel}. It reconfigures at points {} where the rule does at {}, and the \
-             planner weighs joint travel, not jerk.{limit}",
-            e.number,
-            xj.value,
-            pj.value,
-            xj.joint,
-            at(x),
-            at(&p),
-        ));
-    }
-    notes
-}
-
-/// The reconfigurations that are no label switch but a joint turning back almost a full turn.
-fn unwinding_note(exps: &[Experiment<'_>]) -> Option<String> {
-    let mut parts = Vec::new();
-    let mut count = 0;
-    for e in exps {
-        let Some(x) = e
-            .row(StrategyKind::Exact, Criterion::Reconfiguration)
-            .or_else(|| e.row(StrategyKind::Exact, Criterion::Label))
-        else {
-            continue;
-        };
-        let mut items = Vec::new();
-        for r in x.list.iter().filter(|r| r.is_jump_only()) {
-            let Some((joint, step)) = r.largest_step.filter(|(_, d)| d.abs() > PI) else {
-                continue;
-            };
-            let every = ROWS
-                .iter()
-                .filter_map(|(_, k, c)| e.row(*k, *c))
-                .all(|f| f.list.iter().any(|o| o.at == r.at && o.is_jump_only()));
-            count += 1;
-            items.push(format!(
-                "point {} (joint {joint}, {:+.0}° in label {}, {})",
-                r.at,
-                step.to_degrees(),
-                r.from,
-                if every { "every plan" } else { "exact plan" }
-            ));
-        }
-        if !items.is_empty() {
-            parts.push(format!("Experiment {}: {}", e.number, items.join(", ")));
-        }
-    }
-    (count > 0).then(|| {
-        format!(
-            "{} of the exact plans' reconfigurations {} no label switch but a joint turning back almost a full \
-             turn within one branch: the joint reaches the end of its range, the same angle lies {} away the \
-             other way, and no time step is long enough for that. {}.",
-            count,
-            if count == 1 { "is" } else { "are" },
-            "2π",
-            parts.join("; ")
-        )
-    })
-}
-
-/// The points no strategy can cover, and where a strategy leaves more uncovered.
-fn uncovered_note(exps: &[Experiment<'_>]) -> Option<String> {
-    let mut parts = Vec::new();
-    let mut more = Vec::new();
-    for e in exps {
-        let Some((_, s)) = e.label.or(e.reconfiguration) else {
-            continue;
-        };
-        let unc = s.availability.uncovered();
-        let n: usize = unc.iter().map(|r| r.len()).sum();
-        if n > 0 {
-            parts.push(format!(
-                "{n} of the {} points of Experiment {} ({})",
-                e.availability_points(),
-                e.number,
-                super::write::runs_text(&unc)
-            ));
-        }
-        for (name, k, c) in ROWS {
-            if let Some(f) = e.row(k, c) {
-                if f.uncovered > n {
-                    more.push(format!("{name} {} in Experiment {}", f.uncovered, e.number));
-                }
-            }
-        }
-    }
-    if parts.is_empty() {
-        return None;
-    }
-    Some(format!(
-        "No strategy can cover {}: no candidate is inside the limits there, so the robot leaves the path whatever \
-         it chooses{}.",
-        parts.join(", "),
-        if more.is_empty() {
-            String::new()
-        } else {
-            format!(
-                "; a strategy that keeps one label leaves more uncovered ({})",
-                more.join(", ")
-            )
-        }
-    ))
 }
 
 /// The summary's figure: reconfigurations and seconds per experiment and strategy.
