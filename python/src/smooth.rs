@@ -228,7 +228,18 @@ pub fn smooth(
                 };
                 let options = args.options(strategy.unwrap_or(STRATEGY))?;
                 let path = tool_path(robot, plan_or_poses)?;
-                let plan = plan_detached(py, robot, &path, &options)?;
+                // The time criterion's executed selection runs with these trajectory settings, as
+                // `ikpath smooth` does (plan_path's would use the defaults).
+                let plan = if options.criterion == ikpath::Criterion::Time
+                    && options.strategy == ikpath::plan::registry::StrategyKind::Exact
+                    && options.executed_selection
+                {
+                    py.detach(|| ikpath::plan::fastest::fastest_plan(robot, &path, &options, &settings))
+                        .map_err(value_error)?
+                        .plan
+                } else {
+                    plan_detached(py, robot, &path, &options)?
+                };
                 planned = (plan, path, options);
                 (&planned.0, &planned.1, &planned.2)
             }

@@ -40,6 +40,9 @@ CASES = [
       "--rate", "100"]),
     ({"limits": "survey", "candidates": 8, "strategy": "nearest", "blend": False},
      ["--limits", "survey", "--candidates", "8", "--strategy", "nearest", "--no-blend"]),
+    # the time criterion's executed selection runs with the smoothing's own speed and blend setting
+    ({"limits": "survey", "candidates": 8, "criterion": "time", "speed": 0.2, "blend": False},
+     ["--limits", "survey", "--candidates", "8", "--criterion", "time", "--speed", "0.2", "--no-blend"]),
 ]
 
 
