@@ -35,6 +35,19 @@ fn seeds(count: u32) -> Vec<u64> {
         .collect()
 }
 
+/// The seeded random path of `points` points for `robot`.
+fn seeded_path(robot: &Robot, seed: u64, points: usize) -> ToolPath {
+    random_path(
+        robot,
+        &RandomPathSettings {
+            seed,
+            points,
+            ..RandomPathSettings::default()
+        },
+    )
+    .unwrap()
+}
+
 /// Every other plan of `path`, planned independently through `plan_path`: each strategy under each
 /// criterion (the exact planner under the time criterion with the selection off: the model
 /// optimum), and `fixed` at every label of the candidate set.
@@ -175,15 +188,7 @@ const KUKA_SLOWER_OPTIMUM: [u64; 3] = [19, 30, 55];
 fn akb_irv1_random_paths_survey_limits() {
     let robot = Robot::akb_irv1();
     for seed in seeds(4).into_iter().chain(AKB_SLOWER_OPTIMUM) {
-        let path = random_path(
-            &robot,
-            &RandomPathSettings {
-                seed,
-                points: 50,
-                ..RandomPathSettings::default()
-            },
-        )
-        .unwrap();
+        let path = seeded_path(&robot, seed, 50);
         let base = PlanOptions {
             criterion: Criterion::Time,
             limits: LimitSet::Survey,
@@ -207,15 +212,7 @@ fn akb_irv1_random_paths_survey_limits() {
 fn an_opw_preset_random_paths_table1_limits() {
     let robot = Robot::load("kuka-kr6-r700-sixx").unwrap();
     for seed in seeds(3).into_iter().chain(KUKA_SLOWER_OPTIMUM) {
-        let path = random_path(
-            &robot,
-            &RandomPathSettings {
-                seed,
-                points: 40,
-                ..RandomPathSettings::default()
-            },
-        )
-        .unwrap();
+        let path = seeded_path(&robot, seed, 40);
         let base = PlanOptions {
             criterion: Criterion::Time,
             limits: LimitSet::Table1,
@@ -290,15 +287,7 @@ fn smooth_criterion_time_is_no_slower_than_smooth_paper() {
     std::fs::create_dir_all(&dir).unwrap();
     let mut compared = 0;
     for seed in seeds(2).into_iter().chain(AKB_SLOWER_OPTIMUM) {
-        let path = random_path(
-            &robot,
-            &RandomPathSettings {
-                seed,
-                points: 50,
-                ..RandomPathSettings::default()
-            },
-        )
-        .unwrap();
+        let path = seeded_path(&robot, seed, 50);
         let file = dir.join(format!("path-{seed}.csv"));
         ikpath::path::io::write(&path, &file).unwrap();
         let f = file.to_str().unwrap();
@@ -399,15 +388,7 @@ fn a_scenario_under_the_time_criterion_runs_the_selection() {
 fn a_free_tool_axis_never_makes_the_time_plan_slower() {
     let robot = Robot::akb_irv1();
     for seed in seeds(6) {
-        let path = random_path(
-            &robot,
-            &RandomPathSettings {
-                seed,
-                points: 40,
-                ..RandomPathSettings::default()
-            },
-        )
-        .unwrap();
+        let path = seeded_path(&robot, seed, 40);
         let fixed = PlanOptions {
             criterion: Criterion::Time,
             limits: LimitSet::Survey,

@@ -43,7 +43,7 @@ use crate::error::{Error, Result};
 use crate::path::ToolPath;
 use crate::robot::{Joints, Robot};
 use crate::timing::Timing;
-use crate::trajectory::reconfigure::{RateLimits, RestToRest};
+use crate::trajectory::reconfigure::{stop_resume_time, RateLimits, RestToRest};
 
 /// The data of the timing model. Plain data with [`TimeModel::validate`].
 ///
@@ -225,9 +225,9 @@ impl TimeModel {
     }
 
     /// The charge of stopping at one end of continuous step `step` with joint step `dq`: half of
-    /// [`stop_resume_time`](crate::trajectory::reconfigure::stop_resume_time) at the step's joint
-    /// velocity `dq / t_c` (`t_c` = [`TimeModel::continuous`]), seconds (the same formulas, with the
-    /// divisions by the limits precomputed, so equal to rounding); 0 for a step of zero duration.
+    /// [`stop_resume_time`] at the step's joint
+    /// velocity `dq / t_c` (`t_c` = [`TimeModel::continuous`]), seconds; 0 for a step of zero
+    /// duration.
     ///
     /// # Example
     /// ```
@@ -238,7 +238,11 @@ impl TimeModel {
     /// assert!((m.end_charge(0, &[0.1, 0.0, 0.0, 0.0, 0.0, 0.0]) - 0.125).abs() < 1e-12);
     /// ```
     pub fn end_charge(&self, step: usize, dq: &Joints) -> f64 {
-        Braking::new(self).charge(self.step_time[step], dq)
+        let t = self.continuous(step, dq);
+        if t <= 0.0 {
+            return 0.0;
+        }
+        stop_resume_time(&self.rates, &dq.map(|d| d / t)) / 2.0
     }
 }
 
@@ -321,7 +325,6 @@ impl StopCharges {
         offsets.push(total);
         let mut stop = vec![f64::INFINITY; total];
         let mut resume = vec![f64::INFINITY; total];
-        let brake = Braking::new(model);
         let bound = settings.continuity.unwrap_or([f64::INFINITY; 6]);
         for i in 1..pts.len() {
             let (o_a, o_b) = (offsets[i - 1], offsets[i]);
@@ -337,7 +340,7 @@ impl StopCharges {
                     if (0..6).any(|m| dq[m] > bound[m]) {
                         continue;
                     }
-                    let e = brake.charge(model.step_time[i - 1], &dq);
+                    let e = model.end_charge(i - 1, &dq);
                     resume[o_a + j] = resume[o_a + j].min(e);
                     stop[o_b + k] = stop[o_b + k].min(e);
                 }
@@ -402,60 +405,6 @@ impl StopCharges {
     #[inline]
     pub fn resume(&self, point: usize, k: usize) -> f64 {
         self.slot(point, k).map_or(0.0, |i| self.resume[i])
-    }
-}
-
-/// The per-joint constants of [`TimeModel::end_charge`], computed once: the formulas of
-/// [`stop_resume_time`] with the divisions by the rate limits taken out.
-#[derive(Debug, Clone, Copy)]
-struct Braking {
-    inv_v: Joints,
-    inv_a: Joints,
-    /// Per joint, with jerk limits: `(j, a^2, a / j, 1 / j)`.
-    jerk: Option<[(f64, f64, f64, f64); 6]>,
-}
-
-impl Braking {
-    fn new(model: &TimeModel) -> Braking {
-        let r = &model.rates;
-        Braking {
-            inv_v: model.inverse_velocity(),
-            inv_a: r.acceleration.map(|a| 1.0 / a),
-            jerk: r.jerk.map(|j| {
-                std::array::from_fn(|i| {
-                    let a = r.acceleration[i];
-                    (j[i], a * a, a / j[i], 1.0 / j[i])
-                })
-            }),
-        }
-    }
-
-    /// Half the time braking from the velocity of a continuous step (path time `step_time`, joint
-    /// step `dq`) and accelerating back adds: per joint at `w = dq / t`, `w / a` without jerk
-    /// limits, `w / a + a / j` once the deceleration reaches `a` (`w j >= a^2`), `2 sqrt(w / j)`
-    /// before; the slowest joint's; 0 for a step of zero duration.
-    #[inline]
-    fn charge(&self, step_time: f64, dq: &Joints) -> f64 {
-        let t = (0..6).fold(step_time, |t, j| t.max(dq[j] * self.inv_v[j]));
-        if t <= 0.0 {
-            return 0.0;
-        }
-        let inv_t = 1.0 / t;
-        let brake = |i: usize| {
-            let w = dq[i] * inv_t;
-            match &self.jerk {
-                None => w * self.inv_a[i],
-                Some(c) => {
-                    let (j, a2, a_j, inv_j) = c[i];
-                    if w * j >= a2 {
-                        w * self.inv_a[i] + a_j
-                    } else {
-                        2.0 * (w * inv_j).sqrt()
-                    }
-                }
-            }
-        };
-        0.5 * (0..6).map(brake).fold(0.0, f64::max)
     }
 }
 
