@@ -23,6 +23,13 @@ pub const ELBOW_REACH: f64 = 1e-10;
 /// At `1e-7` the two elbow solutions of a flagged pose differ by less than `2e-7` rad in `theta3`.
 pub const ELBOW_SINGULAR: f64 = 1e-7;
 
+/// Where IK may take the length of an arm's elbow vector from the law of cosines instead of a
+/// square root: for `|AC|^2 >= ELBOW_NORM_FLOOR * (a2^2 + L^2)` (`|AC|` the distance from joint 2's
+/// axis to the wrist centre, `a2` the upper arm, `L` the virtual forearm) the two agree to about
+/// `eps / ELBOW_NORM_FLOOR` relative, which moves no angle by more than `1e-12` rad. Closer in,
+/// which only an arm with `a2` near `L` reaches (near its fold), IK takes the square root.
+pub const ELBOW_NORM_FLOOR: f64 = 1e-3;
+
 /// Horizontal distance (metres) of the wrist centre from the arm plane's line through the base axis,
 /// `sqrt(rho^2 - b^2)`, below which the shoulder is flagged singular: for `b = 0` the wrist centre is
 /// on the base axis `z0` (`q1` is then free; ikpath keeps `atan2(Cy, Cx)`, which is exact); for

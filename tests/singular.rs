@@ -215,6 +215,31 @@ fn elbow_folded_onto_joint_two() {
     }
 }
 
+/// Near the fold of a robot whose upper arm equals its virtual forearm, the wrist centre comes
+/// arbitrarily close to joint 2's axis: the length of the arm's elbow vector, which IK takes from
+/// the law of cosines where that is accurate, must be computed directly there. Every branch stays
+/// FK-exact from a tenth of a radian before the fold down to a microradian (closer still, the
+/// resolution of `beta` near the fold, about `sqrt(2 eps)`, moves this robot's wrist by a few nm).
+#[test]
+fn elbow_nearly_folded_onto_joint_two() {
+    let akb = robot();
+    let mut dh = *akb.dh().unwrap();
+    dh[1].a = dh[2].a.hypot(dh[3].d);
+    let r = Robot::new("a2-equals-forearm", "test", dh, *akb.limits(), Default::default()).unwrap();
+    for e in 1..=6 {
+        for sign in [1.0, -1.0] {
+            let delta = sign * 10f64.powi(-e);
+            for q in [
+                [0.3, 0.2, stretched_q3(&r) + PI + delta, 0.4, 0.5, 0.6],
+                [-1.1, 1.2, stretched_q3(&r) + PI + delta, -0.4, 1.5, 2.6],
+            ] {
+                let (_, sols) = ik_of(&r, &q);
+                assert_eq!(sols.count(), 8, "{q:?}");
+            }
+        }
+    }
+}
+
 /// Beyond full stretch: 1e-12 m further out is treated as at full stretch (flagged, FK-exact to
 /// 1e-12 m); 1e-6 m further out is unreachable for the front arm (None, not an error, not NaN).
 #[test]

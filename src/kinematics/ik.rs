@@ -114,7 +114,7 @@ impl IkSolutions {
 /// # Complexity
 /// Constant time: four arm solutions, each with a few dozen multiplications, one square root and
 /// four `atan2` (no division; the 20 `atan2` of a pose are evaluated as one batch); the flips are
-/// derived from them. About 190-200 ns per pose for all eight on the bench machine with AVX2
+/// derived from them. About 160 ns per pose for all eight on the bench machine with AVX2
 /// (`benches/ik.rs`: AKB-IRV1, Staubli TX40, KUKA KR 6 R700 sixx).
 ///
 /// # Example
@@ -249,10 +249,13 @@ fn not_a_rotation(m: &nalgebra::Matrix3<f64>, worst: f64, det: f64) -> crate::Er
 /// times in the experiments), in three stages:
 /// 1. *geometry*: every sine and cosine is taken algebraically from the vector whose angle it is
 ///    (no trigonometric call) and, past `q1` and `beta`, left unnormalised: each arm's `R36` is
-///    computed times one positive factor (the length of `theta2`'s vector), which no `atan2` of a
-///    pair of its entries sees, so the arm needs one square root and no division. This yields, for
-///    all four arms, the `(y, x)` pairs of the 20 output angles (per shoulder `m1` and `|beta|`; per
-///    arm `m2`, `m4`, `m5`, `m6`), laid out joint-major (each angle's four arms side by side);
+///    computed times one positive factor (the length of `theta2`'s vector, which the law of
+///    cosines gives without a square root), which no `atan2` of a pair of its entries sees, so the
+///    arm needs one square root (for `m5`) and no division. The two shoulders, and then the four
+///    arms, are computed side by side as the lanes of small arrays, which the compiler keeps in
+///    vector registers. This yields, for all four arms, the `(y, x)` pairs of the 20 output angles
+///    (per shoulder `m1` and `|beta|`; per arm `m2`, `m4`, `m5`, `m6`), laid out joint-major (each
+///    angle's four arms side by side);
 /// 2. *angles*: one batched, branch-free [`atan2`] over the 20 pairs (the compiler vectorises it);
 /// 3. *assembly*: the nine joint values of each arm (its six and its flip's wrist `m4 + pi`, `-m5`,
 ///    `m6 + pi`, with the robot's signs and offsets), four arms per vector operation, all 36 wrapped
@@ -342,90 +345,125 @@ fn solve(robot: &Robot, pose: &Pose) -> IkSolutions {
     };
     // |z6|: 1 for a rotation, and the length of Rce's third column below up to the common scale.
     let zn = (z6[0] * z6[0] + z6[1] * z6[1] + z6[2] * z6[2]).sqrt();
-    let mut reach = [false; 2];
-    let mut elbow_singular = [false; 2];
-    let mut wrist_singular = [false; 4];
-    for sh in 0..2 {
-        // r: the wrist centre ahead of joint 2's axis along x1, in the arm plane
-        let (r, (c1, s1)) = if sh == 0 { (ell - a1, front) } else { (-ell - a1, rear) };
-        let dist2 = r * r + s * s;
-        // divided, as written (a reciprocal's last-bit rounding moves cos(beta) off -1 at the
-        // folded elbow of an arm with c2 = k, and beta by 1.5e-8)
-        let cos_beta_raw = (dist2 - c2 * c2 - k * k) / (2.0 * c2 * k);
-        if !on_plane || !cos_beta_raw.is_finite() || cos_beta_raw.abs() > 1.0 + tol::ELBOW_REACH {
-            continue;
+    // Both shoulders and all four arms are computed side by side, as lanes of small arrays
+    // (`[front, rear]`, and per arm `[front-above, front-below, rear-above, rear-below]`, the arm's
+    // shoulder being `arm / 2`), whether they reach or not: the compiler keeps each lane array in
+    // one vector register, and the lanes of a shoulder out of reach are reset to (1, 1) when the
+    // pairs are written.
+    let r_sh = [ell - a1, -ell - a1]; // the wrist centre ahead of joint 2's axis along x1
+    let (c1, s1) = ([front.0, rear.0], [front.1, rear.1]);
+    let dist2 = r_sh.map(|r| r * r + s * s);
+    // divided, as written (a reciprocal's last-bit rounding moves cos(beta) off -1 at the folded
+    // elbow of an arm with c2 = k, and beta by 1.5e-8)
+    let cos_beta_raw = dist2.map(|d| (d - c2 * c2 - k * k) / (2.0 * c2 * k));
+    let reach = cos_beta_raw.map(|c| on_plane & c.is_finite() & (c.abs() <= 1.0 + tol::ELBOW_REACH));
+    let cos_beta = cos_beta_raw.map(|c| c.clamp(-1.0, 1.0)); // NaN stays NaN (out of reach)
+    let sin_beta_abs = cos_beta.map(|c| ((1.0 - c) * (1.0 + c)).sqrt());
+    let elbow_singular = sin_beta_abs.map(|sb| sb < tol::ELBOW_SINGULAR);
+    // The parts of Rce = R0c^T R06 that depend on the shoulder only: with R0c = Rz(m1) Ry(g), its
+    // columns are x_c = (c1 cg, s1 cg, -sg), y_c = (-s1, c1, 0), z_c = (c1 sg, s1 sg, cg), so
+    // x_c.w = cg (c1 wx + s1 wy) - sg wz, z_c.w = sg (c1 wx + s1 wy) + cg wz, y_c.w = c1 wy - s1 wx.
+    let per_shoulder = |f: &dyn Fn(usize) -> f64| [f(0), f(1)];
+    let hx = per_shoulder(&|sh| c1[sh] * x6[0] + s1[sh] * x6[1]);
+    let hz = per_shoulder(&|sh| c1[sh] * z6[0] + s1[sh] * z6[1]);
+    let y_x = per_shoulder(&|sh| c1[sh] * x6[1] - s1[sh] * x6[0]);
+    let y_z = per_shoulder(&|sh| c1[sh] * z6[1] - s1[sh] * z6[0]);
+    // The upper arm's angle from x1, phi2 = atan2(s, r) - atan2(k sin(beta), c2 + k cos(beta)), is the
+    // angle of the complex product (r + i s)(X - i Y), whose length |r + i s| |X + i Y| is the same
+    // for both elbows. By the law of cosines X^2 + Y^2 = c2^2 + 2 c2 k cos(beta) + k^2 = dist2, so
+    // the length is dist2 itself, to a relative error of about eps (c2^2 + k^2) / dist2 (the
+    // rounding of cos(beta)), which every entry of Rce but r21 and r23 carries. It is computed
+    // directly where that bound is not small (near the fold of an arm with c2 close to k), and
+    // where the reach slack clamped cos(beta).
+    let bx = cos_beta.map(|cb| c2 + k * cb);
+    let by_abs = sin_beta_abs.map(|sb| k * sb);
+    let exact_below = tol::ELBOW_NORM_FLOOR * (c2 * c2 + k * k);
+    let shoulder_norm = per_shoulder(&|sh| {
+        if (cos_beta_raw[sh].abs() <= 1.0) & (dist2[sh] >= exact_below) {
+            dist2[sh]
+        } else {
+            (dist2[sh] * (bx[sh] * bx[sh] + by_abs[sh] * by_abs[sh])).sqrt()
         }
-        reach[sh] = true;
-        let cos_beta = cos_beta_raw.clamp(-1.0, 1.0);
-        let sin_beta_abs = ((1.0 - cos_beta) * (1.0 + cos_beta)).sqrt();
-        ys[BETA + sh] = sin_beta_abs;
-        xs[BETA + sh] = cos_beta;
-        elbow_singular[sh] = sin_beta_abs < tol::ELBOW_SINGULAR;
-        // The parts of Rce = R0c^T R06 that depend on the shoulder only: with R0c = Rz(m1) Ry(g),
-        // its columns are x_c = (c1 cg, s1 cg, -sg), y_c = (-s1, c1, 0), z_c = (c1 sg, s1 sg, cg), so
-        // x_c.w = cg (c1 wx + s1 wy) - sg wz, z_c.w = sg (c1 wx + s1 wy) + cg wz, y_c.w = c1 wy - s1 wx.
-        let (hx, hz) = (c1 * x6[0] + s1 * x6[1], c1 * z6[0] + s1 * z6[1]);
-        let (r21, r23) = (c1 * x6[1] - s1 * x6[0], c1 * z6[1] - s1 * z6[0]);
-        // The upper arm's angle from x1, phi2 = atan2(s, r) - atan2(k sin(beta), c2 + k cos(beta)), is
-        // the angle of the complex product (r + i s)(X - i Y), whose length |r + i s| |X + i Y| is the
-        // same for both elbows.
-        let (bx, by_abs) = (c2 + k * cos_beta, k * sin_beta_abs);
-        let shoulder_norm = (dist2 * (bx * bx + by_abs * by_abs)).sqrt();
-        for el in 0..2 {
-            let arm = sh * 2 + el;
-            let sign = Branch::PAPER[arm].elbow_sign();
-            let (sb, cb) = (sign * sin_beta_abs, cos_beta);
-            let by = sign * by_abs;
-            let (u, v) = (r * bx + s * by, s * bx - r * by);
-            // (u, v) = norm (cos phi2, sin phi2) is not normalised: R0c's columns x_c, z_c are built
-            // from it and y_c is scaled by `norm` too, so every entry of Rce below is `norm` times its
-            // value, and every (y, x) pair taken from it has a positive common factor, which atan2
-            // ignores. `norm` is bounded by the reach test (|r + i s| |X + i Y| <= (c2 + k)^2); outside
-            // a range where the products below (up to norm^3) neither overflow nor underflow, as at the
-            // folded elbow of a robot with c2 = k (norm = 0), the pair is normalised first.
-            let (u, v, norm) = if shoulder_norm > 1e-50 && shoulder_norm < 1e50 {
-                (u, v, shoulder_norm)
-            } else {
-                let n = (u * u + v * v).sqrt();
-                if n > 1e-150 && n.is_finite() {
-                    (u / n, v / n, 1.0)
+    });
+
+    // Per arm. `spread(v)` gives each arm its shoulder's value.
+    let spread = |v: [f64; 2]| [v[0], v[0], v[1], v[1]];
+    let per_arm = |f: &dyn Fn(usize) -> f64| [f(0), f(1), f(2), f(3)];
+    let sign = per_arm(&|arm| Branch::PAPER[arm].elbow_sign());
+    let (r, bx, cb) = (spread(r_sh), spread(bx), spread(cos_beta));
+    let sb = per_arm(&|arm| sign[arm] * sin_beta_abs[arm / 2]);
+    let by = per_arm(&|arm| sign[arm] * by_abs[arm / 2]);
+    let mut u = per_arm(&|arm| r[arm] * bx[arm] + s * by[arm]);
+    let mut v = per_arm(&|arm| s * bx[arm] - r[arm] * by[arm]);
+    // (u, v) = norm (cos phi2, sin phi2) is not normalised: R0c's columns x_c, z_c are built from it
+    // and y_c is scaled by `norm` too, so every entry of Rce below is `norm` times its value, and
+    // every (y, x) pair taken from it has a positive common factor, which atan2 ignores. `norm` is
+    // bounded by the reach test (|r + i s| |X + i Y| <= (c2 + k)^2); outside a range where the
+    // products below (up to norm^3) neither overflow nor underflow, as at the folded elbow of a
+    // robot with c2 = k (norm = 0), the pair is normalised first.
+    let mut norm = spread(shoulder_norm);
+    let in_range = |n: f64| (n > 1e-50) & (n < 1e50);
+    if !((in_range(shoulder_norm[0]) | !reach[0]) & (in_range(shoulder_norm[1]) | !reach[1])) {
+        for arm in 0..4 {
+            if !in_range(norm[arm]) {
+                let n = (u[arm] * u[arm] + v[arm] * v[arm]).sqrt();
+                (u[arm], v[arm], norm[arm]) = if n > 1e-150 && n.is_finite() {
+                    (u[arm] / n, v[arm] / n, 1.0)
                 } else {
                     (1.0, 0.0, 1.0) // phi2 = 0, as atan2(0, 0)
-                }
-            };
-            // m2 = pi/2 - phi2 (measured from the vertical): the pair swapped.
-            ys[M2 + arm] = u;
-            xs[M2 + arm] = v;
-            // (cos, sin) of beta + psi3, the forearm's angle past the upper arm's direction
-            let (c, sn) = (cb * cpsi - sb * spsi, sb * cpsi + cb * spsi);
-            // norm times (sin, cos) of g = m2 + m3 = pi/2 - (phi2 + beta + psi3)
-            let (sg, cg) = (u * c - v * sn, v * c + u * sn);
-            // Rce = R0c^T R06, times norm: its first and third columns.
-            let (r11, r21, r31) = (cg * hx - sg * x6[2], norm * r21, sg * hx + cg * x6[2]);
-            let (r13, r23, r33) = (cg * hz - sg * z6[2], norm * r23, sg * hz + cg * z6[2]);
-            let s5_sq = r13 * r13 + r23 * r23;
-            let s5 = s5_sq.sqrt(); // norm sin(m5), as Rce is scaled by norm
-            let n5 = norm * zn; // |(s5, r33)|: norm (cos, sin) of m5 scaled by |z6|
-            let singular = s5 < tol::WRIST_SINGULAR * norm;
-            wrist_singular[arm] = singular;
-            // m4 = atan2(r23, r13), or pinned where the noflip joint 4 reads 0.
-            let (c4p, s4p) = model.pin4;
-            (ys[M4 + arm], xs[M4 + arm]) = if singular { (s4p, c4p) } else { (r23, r13) };
-            ys[M5 + arm] = s5;
-            xs[M5 + arm] = r33;
-            // m6 from what joints 4 and 5 leave: R56 = (R_c4 R_45)^T Rce = Rz(m6), with
-            // Rz(m4) Ry(m5): first column (c4 c5, s4 c5, -s5), second (-s4, c4, 0), so
-            // m6 = atan2(c4 r21 - s4 r11, c5 (c4 r11 + s4 r21) - s5 r31). With (c4, s4) = (r13, r23) / s5
-            // (pinned: the pin's) and (c5, s5) = (r33, s5) / n5, both components times s5 n5 (pinned:
-            // n5) need no division.
-            (ys[M6 + arm], xs[M6 + arm]) = if singular {
-                (n5 * (c4p * r21 - s4p * r11), r33 * (c4p * r11 + s4p * r21) - s5 * r31)
-            } else {
-                (
-                    n5 * (r13 * r21 - r23 * r11),
-                    r33 * (r13 * r11 + r23 * r21) - s5_sq * r31,
-                )
-            };
+                };
+            }
+        }
+    }
+    // (cos, sin) of beta + psi3, the forearm's angle past the upper arm's direction
+    let c = per_arm(&|arm| cb[arm] * cpsi - sb[arm] * spsi);
+    let sn = per_arm(&|arm| sb[arm] * cpsi + cb[arm] * spsi);
+    // norm times (sin, cos) of g = m2 + m3 = pi/2 - (phi2 + beta + psi3)
+    let sg = per_arm(&|arm| u[arm] * c[arm] - v[arm] * sn[arm]);
+    let cg = per_arm(&|arm| v[arm] * c[arm] + u[arm] * sn[arm]);
+    // Rce = R0c^T R06, times norm: its first and third columns.
+    let (hx, hz, y_x, y_z) = (spread(hx), spread(hz), spread(y_x), spread(y_z));
+    let r11 = per_arm(&|arm| cg[arm] * hx[arm] - sg[arm] * x6[2]);
+    let r21 = per_arm(&|arm| norm[arm] * y_x[arm]);
+    let r31 = per_arm(&|arm| sg[arm] * hx[arm] + cg[arm] * x6[2]);
+    let r13 = per_arm(&|arm| cg[arm] * hz[arm] - sg[arm] * z6[2]);
+    let r23 = per_arm(&|arm| norm[arm] * y_z[arm]);
+    let r33 = per_arm(&|arm| sg[arm] * hz[arm] + cg[arm] * z6[2]);
+    let s5_sq = per_arm(&|arm| r13[arm] * r13[arm] + r23[arm] * r23[arm]);
+    let s5 = s5_sq.map(f64::sqrt); // norm sin(m5), as Rce is scaled by norm
+    let n5 = norm.map(|n| n * zn); // |(s5, r33)|: norm (cos, sin) of m5 scaled by |z6|
+    let wrist_singular: [bool; 4] =
+        std::array::from_fn(|arm| reach[arm / 2] & (s5[arm] < tol::WRIST_SINGULAR * norm[arm]));
+    // m2 = pi/2 - phi2 (measured from the vertical): the pair swapped; m4 = atan2(r23, r13); m5.
+    // m6 from what joints 4 and 5 leave: R56 = (R_c4 R_45)^T Rce = Rz(m6), with Rz(m4) Ry(m5):
+    // first column (c4 c5, s4 c5, -s5), second (-s4, c4, 0), so
+    // m6 = atan2(c4 r21 - s4 r11, c5 (c4 r11 + s4 r21) - s5 r31). With (c4, s4) = (r13, r23) / s5 and
+    // (c5, s5) = (r33, s5) / n5, both components times s5 n5 need no division.
+    for arm in 0..4 {
+        (ys[M2 + arm], xs[M2 + arm]) = (u[arm], v[arm]);
+        (ys[M4 + arm], xs[M4 + arm]) = (r23[arm], r13[arm]);
+        (ys[M5 + arm], xs[M5 + arm]) = (s5[arm], r33[arm]);
+        ys[M6 + arm] = n5[arm] * (r13[arm] * r21[arm] - r23[arm] * r11[arm]);
+        xs[M6 + arm] = r33[arm] * (r13[arm] * r11[arm] + r23[arm] * r21[arm]) - s5_sq[arm] * r31[arm];
+    }
+    if wrist_singular != [false; 4] {
+        // m4 pinned where the noflip joint 4 reads 0, (c4, s4) the pin's: m6's components times n5.
+        let (c4p, s4p) = model.pin4;
+        for arm in (0..4).filter(|&arm| wrist_singular[arm]) {
+            (ys[M4 + arm], xs[M4 + arm]) = (s4p, c4p);
+            ys[M6 + arm] = n5[arm] * (c4p * r21[arm] - s4p * r11[arm]);
+            xs[M6 + arm] = r33[arm] * (c4p * r11[arm] + s4p * r21[arm]) - s5[arm] * r31[arm];
+        }
+    }
+    for sh in 0..2 {
+        if reach[sh] {
+            (ys[BETA + sh], xs[BETA + sh]) = (sin_beta_abs[sh], cos_beta[sh]);
+        } else {
+            // an unreachable shoulder's lanes hold (1, 1)
+            for at in [M2, M4, M5, M6] {
+                (ys[at + 2 * sh], ys[at + 2 * sh + 1]) = (1.0, 1.0);
+                (xs[at + 2 * sh], xs[at + 2 * sh + 1]) = (1.0, 1.0);
+            }
         }
     }
 
@@ -610,9 +648,12 @@ fn atan2_core(y: f64, x: f64) -> f64 {
     let swapped = ay > ax;
     let num = if swapped { ax } else { ay };
     let den = if swapped { ay } else { ax };
-    // Above 0.66 (as Cephes) reduce to pi/4 + atan((num - den) / (num + den)): no extra division.
+    // Above 0.66 (as Cephes) reduce to pi/4 + atan((num - den) / (num + den)): no extra division
+    // (the operands are selected, then divided once: selecting between two quotients had the
+    // vectorised batch compute both).
     let reduced = num > 0.66 * den;
-    let t = if reduced { (num - den) / (num + den) } else { num / den };
+    let (n, d) = if reduced { (num - den, num + den) } else { (num, den) };
+    let t = n / d;
     let z = t * t;
     let p = (((P[0] * z + P[1]) * z + P[2]) * z + P[3]) * z + P[4];
     let q = ((((z + Q[0]) * z + Q[1]) * z + Q[2]) * z + Q[3]) * z + Q[4];
