@@ -369,10 +369,19 @@ fn a_trajectory_that_fails_a_check_is_written_and_exits_3() {
 #[test]
 fn a_plan_file_smooths_like_its_strategy() {
     // Two routes to one trajectory: plan and smooth in one call, or `ikpath plan --json` to a file
-    // and `ikpath smooth --plan FILE` on the same path, limits and candidates.
+    // and `ikpath smooth --plan FILE` on the same path, limits, candidates and criterion (every
+    // field `plan --json` prints is accepted in the file).
     for (e, limits) in [("1", "survey"), ("2", "none")] {
         for cands in ["4", "8"] {
-            for strategy in ["paper", "exact", "fixed", "nearest"] {
+            let runs = [
+                ("paper", "label"),
+                ("exact", "label"),
+                ("exact", "reconfiguration"),
+                ("exact", "time"),
+                ("fixed", "label"),
+                ("nearest", "label"),
+            ];
+            for (strategy, criterion) in runs {
                 let common = [
                     "--experiment",
                     e,
@@ -384,13 +393,42 @@ fn a_plan_file_smooths_like_its_strategy() {
                     cands,
                     "--json",
                 ];
-                let file = tmp(&format!("plan-{e}-{cands}-{strategy}.json"));
-                let (code, out, err) = ikpath(&[&["plan", "--strategy", strategy][..], &common[..]].concat());
+                let file = tmp(&format!("plan-{e}-{cands}-{strategy}-{criterion}.json"));
+                let planned = ["--strategy", strategy, "--criterion", criterion];
+                let (code, out, err) = ikpath(&[&["plan"][..], &planned, &common[..]].concat());
                 assert_eq!(code, 0, "{err}");
                 std::fs::write(&file, out).unwrap();
-                let direct = json(&[&["smooth", "--strategy", strategy][..], &common[..]].concat());
+                let mut direct = json(&[&["smooth"][..], &planned, &common[..]].concat());
                 let via_file = json(&[&["smooth", "--plan", file.to_str().unwrap()][..], &common[..]].concat());
-                assert_eq!(direct, via_file, "experiment {e} {limits} {cands} {strategy}");
+                // The time criterion's selection is reported by the call that ran it; a plan file
+                // holds its outcome, the plan.
+                let selection = direct.as_object_mut().unwrap().remove("time_selection");
+                assert_eq!(
+                    selection.is_some(),
+                    criterion == "time",
+                    "{e} {cands} {strategy} {criterion}"
+                );
+                assert!(via_file.get("time_selection").is_none());
+                assert_eq!(
+                    direct, via_file,
+                    "experiment {e} {limits} {cands} {strategy} {criterion}"
+                );
+                if let Some(sel) = selection {
+                    // The chosen contenders won the path's one stretch, and the trajectory smooth
+                    // wrote is theirs: its duration is theirs.
+                    let contenders = sel["contenders"].as_array().unwrap();
+                    let chosen = sel["chosen"].as_array().unwrap();
+                    assert_eq!(chosen.len(), 1, "{sel}");
+                    let winner = contenders.iter().find(|c| c["name"] == chosen[0]).unwrap();
+                    let d = winner["executed_duration"].as_f64().unwrap();
+                    assert!((d - direct["duration"].as_f64().unwrap()).abs() <= 1e-9, "{sel}");
+                    // and no verified contender covering the path executes faster
+                    for c in contenders.iter().filter(|c| c["verified"] == true) {
+                        if let Some(other) = c["executed_duration"].as_f64() {
+                            assert!(d <= other + 1e-9, "{} {other} s, chosen {d} s", c["name"]);
+                        }
+                    }
+                }
             }
         }
     }

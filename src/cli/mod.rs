@@ -10,6 +10,7 @@ pub(crate) mod output;
 mod plan;
 mod report;
 mod robots;
+mod selection;
 mod smooth;
 mod survey;
 mod units;

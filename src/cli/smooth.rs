@@ -28,6 +28,7 @@ use ikpath::trajectory::{self, Method, Settings, Summary};
 
 use super::output::{outln, print_json};
 use super::plan::PathArgs;
+use super::selection::TimeSelectionOut;
 use super::units::{AngleUnit, UnitArgs};
 
 /// Exit code of a trajectory that was written but fails a check.
@@ -92,6 +93,9 @@ struct SmoothOut<'a> {
     strategy: String,
     points: usize,
     label_switches: usize,
+    /// The executed selection of `--criterion time` with the exact planner.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    time_selection: Option<TimeSelectionOut>,
 }
 
 /// A plan file: the document `ikpath plan --json` prints. `strategy`, `points` and `blocks` are
@@ -126,6 +130,10 @@ struct PlanFile {
     _out: Option<serde::de::IgnoredAny>,
     #[serde(default, rename = "model_duration")]
     _model_duration: Option<serde::de::IgnoredAny>,
+    #[serde(default, rename = "executed_duration")]
+    _executed_duration: Option<serde::de::IgnoredAny>,
+    #[serde(default, rename = "time_selection")]
+    _time_selection: Option<serde::de::IgnoredAny>,
 }
 
 /// Reads a plan file and rebuilds its choice on `av` (see the module docs).
@@ -317,6 +325,7 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
         strategy: p.strategy.clone(),
         points: path.len(),
         label_switches: p.metrics.label_switches,
+        time_selection: selected.as_ref().map(|sel| TimeSelectionOut::new(sel, &settings)),
     };
     if a.json {
         print_json(&out)?;
@@ -338,6 +347,9 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
             s.speed,
             if v.ok { "yes" } else { "NO" }
         );
+        if let Some(sel) = &out.time_selection {
+            outln!("{}", sel.line(Some(s.duration)));
+        }
         outln!(
             "max tool speed {:.4} m/s, tool deviation {:.3e} m, {:.3e} rad",
             v.max_tool_speed,
