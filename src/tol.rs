@@ -227,3 +227,10 @@ pub const JERK_SPEED_STEP: f64 = 0.1;
 
 /// Rounds of that splitting.
 pub const JERK_REFINE_ROUNDS: usize = 3;
+
+/// Seconds by which a later contender of the time criterion's executed selection
+/// ([`crate::plan::fastest`]) must execute a stretch faster than an earlier one to take it: shorter
+/// differences are the rounding of two trajectories that are the same motion (two plans equal on
+/// the stretch up to candidates with the same joint values), and the earlier contender, the model
+/// optimum first, keeps the stretch.
+pub const SELECTION_TIE: f64 = 1e-12;

@@ -142,6 +142,20 @@ fn check(robot: &Robot, path: &ToolPath, base: &PlanOptions, what: &str) -> Sele
             s.executed_duration
         );
     }
+    // A stretch leaves the model optimum only for a contender faster by more than the tie bound.
+    for (k, s) in sel.stretches.iter().enumerate() {
+        let model_run = sel.contenders[0].stretches[k].as_ref().filter(|e| e.verified);
+        if let (true, Some(m)) = (s.contender != 0, model_run) {
+            assert!(
+                s.executed_duration < m.duration - ikpath::tol::SELECTION_TIE,
+                "{what}: stretch {:?} to {} at {} s, the model optimum {} s",
+                s.stretch,
+                s.name,
+                s.executed_duration,
+                m.duration
+            );
+        }
+    }
     let total: f64 = mine.iter().map(|m| m.1).sum();
     if !mine.is_empty() {
         let recorded = selected.metrics.executed_duration.unwrap();

@@ -24,9 +24,9 @@
 //! A plan with uncovered points executes stretch by stretch (each maximal run of covered points of
 //! at least 2 points, from rest to rest). For each stretch of the model optimum, a contender
 //! qualifies when it covers every point of the stretch; its trajectory on the stretch is that of
-//! its choice restricted to the stretch. The fastest **verified** trajectory wins the stretch (ties
-//! go to the earlier contender, the model optimum first; when none verifies the model optimum's
-//! stays). Stretches execute independently, so choosing per stretch minimises the sum. The
+//! its choice restricted to the stretch. The fastest **verified** trajectory wins the stretch (ties,
+//! within [`crate::tol::SELECTION_TIE`], go to the earlier contender, the model optimum first; when
+//! none verifies the model optimum's stays). Stretches execute independently, so choosing per stretch minimises the sum. The
 //! selected plan is the concatenation of the winners' choices (the model optimum's where no
 //! stretch is executed: single covered points).
 //!
@@ -262,13 +262,14 @@ pub fn select(input: &SelectionInput<'_>) -> Result<Selection> {
     let runs = stretches::covered_stretches(&contenders[0].plan);
     let executed = execute(input, &contenders, &runs)?;
 
-    // Per stretch, the fastest verified contender (ties to the earlier one, the model optimum first).
+    // Per stretch, the fastest verified contender (ties, within `tol::SELECTION_TIE`, to the earlier
+    // one, the model optimum first).
     let winners: Vec<usize> = (0..runs.len())
         .map(|s| {
             let mut best: Option<(usize, f64)> = None;
             for (c, row) in executed.iter().enumerate() {
                 if let Some(t) = row[s].as_ref().filter(|t| t.summary().verified.ok) {
-                    if best.map_or(true, |(_, d)| t.duration() < d) {
+                    if best.map_or(true, |(_, d)| t.duration() < d - crate::tol::SELECTION_TIE) {
                         best = Some((c, t.duration()));
                     }
                 }
