@@ -281,7 +281,9 @@ class Trajectory:
         ``limits``, ``verified``, ``reconfigurations`` (per reconfiguration ``at``, ``from``, ``to``,
         ``start``, ``end``, ``method``, ...), ``rate``, ``samples``, ``stop_duration``, ``segments``,
         ``angle_unit``, ``path``, ``robot``, ``limit_set``, ``strategy``, ``points``,
-        ``label_switches``."""
+        ``label_switches``; for the time criterion's exact plan also ``time_selection`` (``chosen``,
+        ``speed``, ``rate``, ``blend``, ``contenders``: per contender ``name``, ``model_duration``,
+        ``executed_duration``, ``verified``, ``chosen``; ``skipped`` when the path was too long)."""
     def sample(
         self, t: float
     ) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]]:

@@ -38,6 +38,8 @@ struct SmoothOut<'a> {
     strategy: &'a str,
     points: usize,
     label_switches: usize,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    time_selection: Option<ikpath::plan::fastest::SelectionReport>,
 }
 
 /// A time-optimal, jerk-limited trajectory along a plan, at rest at both ends: its samples at the
@@ -103,7 +105,8 @@ impl PyTrajectory {
 
     /// The summary, the document `ikpath smooth --json` prints (radians): duration, speed, limits,
     /// verified, reconfigurations, rate, samples, stop_duration, segments, angle_unit, path, robot,
-    /// limit_set, strategy, points, label_switches.
+    /// limit_set, strategy, points, label_switches, and for the time criterion's exact plan
+    /// time_selection (the chosen contenders and every contender's seconds).
     #[getter]
     fn summary<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         crate::convert::json_to_python(py, &self.summary)
@@ -195,6 +198,7 @@ pub fn smooth(
             ("home", home.is_some()),
         ];
         let planned;
+        let mut selection = None;
         let (plan, path, options) = match plan_or_poses.cast::<PyPlan>() {
             Ok(p) => {
                 let p = p.get();
@@ -234,9 +238,12 @@ pub fn smooth(
                     && options.strategy == ikpath::plan::registry::StrategyKind::Exact
                     && options.executed_selection
                 {
-                    py.detach(|| ikpath::plan::fastest::fastest_plan(robot, &path, &options, &settings))
-                        .map_err(value_error)?
-                        .plan
+                    let sel = py
+                        .detach(|| ikpath::plan::fastest::fastest_plan(robot, &path, &options, &settings))
+                        .map_err(value_error)?;
+                    let plan = sel.plan.clone();
+                    selection = Some(sel);
+                    plan
                 } else {
                     plan_detached(py, robot, &path, &options)?
                 };
@@ -258,8 +265,19 @@ pub fn smooth(
         }
         let (trajectory, samples) = py
             .detach(|| {
-                let plan_settings = options.settings(robot, path)?;
-                let t = trajectory::from_plan(robot, options.limits, path, plan, &plan_settings, &settings)?;
+                // The selection executed the plan already when it is one stretch (as `ikpath smooth`).
+                let whole = selection.as_ref().and_then(|sel| {
+                    sel.stretches
+                        .iter()
+                        .find(|s| s.stretch.first == 1 && s.stretch.last == path.len())
+                });
+                let t = match whole {
+                    Some(s) => s.trajectory.clone(),
+                    None => {
+                        let plan_settings = options.settings(robot, path)?;
+                        trajectory::from_plan(robot, options.limits, path, plan, &plan_settings, &settings)?
+                    }
+                };
                 let samples = t.samples()?;
                 Ok::<_, Error>((t, samples))
             })
@@ -273,6 +291,7 @@ pub fn smooth(
             strategy: &plan.strategy,
             points: path.len(),
             label_switches: plan.metrics.label_switches,
+            time_selection: selection.as_ref().map(|sel| sel.report(&settings)),
         };
         let summary = serde_json::to_value(&out).map_err(|e| {
             value_error(Error::InvalidSetting {

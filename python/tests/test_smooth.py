@@ -52,6 +52,12 @@ def test_smooth_equals_cli(cli, tmp_path, path_file, keywords, flags):
     out = tmp_path / "traj.csv"
     doc = cli.json("smooth", "--path", path_file, *flags, "--out", out)
     assert traj.summary == doc
+    # the time criterion's selection is reported, with the settings it executed with
+    if keywords.get("criterion") == "time":
+        sel = doc["time_selection"]
+        assert sel["chosen"] and (sel["speed"], sel["blend"]) == (keywords["speed"], keywords["blend"])
+    else:
+        assert "time_selection" not in doc
     time, q, qd, qdd, segment = read_trajectory_csv(out)
     np.testing.assert_array_equal(traj.time, time)
     np.testing.assert_array_equal(traj.q, q)

@@ -20,7 +20,6 @@ use ikpath::timing::Timing;
 use ikpath::tool_axis::ToolAxis;
 
 use super::output::{outln, print_json};
-use super::selection::TimeSelectionOut;
 use super::units::{AngleUnit, UnitArgs};
 
 /// Where the path comes from, and the robot, limit set and candidate set to use on it.
@@ -271,7 +270,7 @@ struct PlanOut {
     switches: Vec<Switch>,
     /// The executed selection of `--criterion time` with the exact planner.
     #[serde(skip_serializing_if = "Option::is_none")]
-    time_selection: Option<TimeSelectionOut>,
+    time_selection: Option<ikpath::plan::fastest::SelectionReport>,
     #[serde(skip_serializing_if = "Option::is_none")]
     out: Option<String>,
 }
@@ -391,7 +390,7 @@ pub fn plan(a: PlanArgs) -> Result<ExitCode> {
             })
             .map(|sel| {
                 let p = sel.plan.clone();
-                selection = Some(TimeSelectionOut::new(&sel, &ts));
+                selection = Some(sel.report(&ts));
                 p
             })
         }
@@ -464,7 +463,7 @@ pub fn plan(a: PlanArgs) -> Result<ExitCode> {
             outln!("executed duration {t:.6} s");
         }
         if let Some(sel) = &out.time_selection {
-            outln!("{}", sel.line(out.executed_duration));
+            outln!("{}", super::selection::line(sel, out.executed_duration));
         }
         if let Some(c) = &out.certified_cost {
             outln!(

@@ -28,7 +28,6 @@ use ikpath::trajectory::{self, Method, Settings, Summary};
 
 use super::output::{outln, print_json};
 use super::plan::PathArgs;
-use super::selection::TimeSelectionOut;
 use super::units::{AngleUnit, UnitArgs};
 
 /// Exit code of a trajectory that was written but fails a check.
@@ -95,7 +94,7 @@ struct SmoothOut<'a> {
     label_switches: usize,
     /// The executed selection of `--criterion time` with the exact planner.
     #[serde(skip_serializing_if = "Option::is_none")]
-    time_selection: Option<TimeSelectionOut>,
+    time_selection: Option<ikpath::plan::fastest::SelectionReport>,
 }
 
 /// A plan file: the document `ikpath plan --json` prints. `strategy`, `points` and `blocks` are
@@ -325,7 +324,7 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
         strategy: p.strategy.clone(),
         points: path.len(),
         label_switches: p.metrics.label_switches,
-        time_selection: selected.as_ref().map(|sel| TimeSelectionOut::new(sel, &settings)),
+        time_selection: selected.as_ref().map(|sel| sel.report(&settings)),
     };
     if a.json {
         print_json(&out)?;
@@ -348,7 +347,7 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
             if v.ok { "yes" } else { "NO" }
         );
         if let Some(sel) = &out.time_selection {
-            outln!("{}", sel.line(Some(s.duration)));
+            outln!("{}", super::selection::line(sel, Some(s.duration)));
         }
         outln!(
             "max tool speed {:.4} m/s, tool deviation {:.3e} m, {:.3e} rad",

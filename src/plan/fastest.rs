@@ -169,6 +169,79 @@ impl Selection {
     }
 }
 
+/// The selection in brief, as `ikpath plan --json` and `ikpath smooth --json` print it under
+/// `time_selection` (and the Python `smooth` summary): the chosen contenders, the trajectory
+/// settings of the execution, every contender without its per-stretch rows, why it was skipped.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SelectionReport {
+    /// The contenders that won a stretch, in contender order ([`Selection::chosen`]).
+    pub chosen: Vec<String>,
+    /// The tool-speed cap the plans were executed with, m/s.
+    pub speed: f64,
+    /// The sample rate, Hz.
+    pub rate: f64,
+    /// Whether reconfigurations could blend.
+    pub blend: bool,
+    /// Every contender: name, model and executed seconds, verified, the stretches it won.
+    pub contenders: Vec<ContenderReport>,
+    /// Set when the path is longer than the selection runs on: the plan is the model optimum.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub skipped: Option<Skipped>,
+}
+
+/// One contender in a [`SelectionReport`]: [`Contender`] without its per-stretch rows.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ContenderReport {
+    /// See [`Contender::name`].
+    pub name: String,
+    /// See [`Contender::model_duration`].
+    pub model_duration: Option<f64>,
+    /// See [`Contender::executed_duration`].
+    pub executed_duration: Option<f64>,
+    /// See [`Contender::verified`].
+    pub verified: bool,
+    /// See [`Contender::chosen`].
+    pub chosen: Vec<Run>,
+}
+
+impl Selection {
+    /// The selection in brief, with the trajectory settings it was executed with.
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::{path::experiments, plan::fastest::{fastest_plan, MODEL_OPTIMUM}, trajectory};
+    /// use ikpath::{CandidateSet, Criterion, LimitSet, PlanOptions, Robot};
+    /// let robot = Robot::akb_irv1();
+    /// let path = experiments::experiment(1, 30).unwrap();
+    /// let options = PlanOptions { limits: LimitSet::Survey, candidates: CandidateSet::All8,
+    ///     criterion: Criterion::Time, ..PlanOptions::default() };
+    /// let settings = trajectory::Settings::default();
+    /// let report = fastest_plan(&robot, &path, &options, &settings).unwrap().report(&settings);
+    /// assert_eq!(report.contenders[0].name, MODEL_OPTIMUM);
+    /// assert!(!report.chosen.is_empty() && report.skipped.is_none());
+    /// ```
+    pub fn report(&self, settings: &trajectory::Settings) -> SelectionReport {
+        SelectionReport {
+            chosen: self.chosen().into_iter().map(String::from).collect(),
+            speed: settings.speed,
+            rate: settings.rate,
+            blend: settings.blend.enabled,
+            contenders: self
+                .contenders
+                .iter()
+                .map(|c| ContenderReport {
+                    name: c.name.clone(),
+                    model_duration: c.model_duration,
+                    executed_duration: c.executed_duration,
+                    verified: c.verified,
+                    chosen: c.chosen.clone(),
+                })
+                .collect(),
+            skipped: self.skipped,
+        }
+    }
+}
+
 /// What the selection runs on. The availability must be the one `settings` and `path` belong to.
 #[derive(Debug, Clone, Copy)]
 pub struct SelectionInput<'a> {
