@@ -7,13 +7,7 @@ use serde_json::Value;
 
 #[path = "common/cli.rs"]
 mod cli;
-use cli::ikpath;
-
-fn json(args: &[&str]) -> Value {
-    let (code, out, err) = ikpath(args);
-    assert_eq!(code, 0, "{args:?}: {err}");
-    serde_json::from_str(&out).unwrap()
-}
+use cli::{ikpath, json};
 
 const EXP4: [&str; 10] = [
     "--experiment",

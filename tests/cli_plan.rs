@@ -2,25 +2,11 @@
 //! published availability through the same planners, and one-line errors with a non-zero exit for
 //! bad input.
 
-use serde_json::Value;
-
 #[path = "common/cli.rs"]
 mod cli;
-use cli::ikpath;
-
-fn json(args: &[&str]) -> Value {
-    let (code, out, err) = ikpath(args);
-    assert_eq!(code, 0, "{args:?}: {err}");
-    serde_json::from_str(&out).unwrap()
-}
+use cli::{ikpath, json, tmp};
 
 const TABLE5: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/baselines/data/table5.json");
-
-fn tmp(name: &str) -> std::path::PathBuf {
-    let d = std::env::temp_dir().join(format!("ikpath-cli-plan-{}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
-    d.join(name)
-}
 
 #[test]
 fn plan_table5_with_the_paper_rule() {

@@ -8,19 +8,7 @@ use serde_json::Value;
 
 #[path = "common/cli.rs"]
 mod cli;
-use cli::ikpath;
-
-fn json(args: &[&str]) -> Value {
-    let (code, out, err) = ikpath(args);
-    assert_eq!(code, 0, "{args:?}: {err}");
-    serde_json::from_str(&out).unwrap()
-}
-
-fn tmp(name: &str) -> std::path::PathBuf {
-    let d = std::env::temp_dir().join(format!("ikpath-cli-smooth-{}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
-    d.join(name)
-}
+use cli::{ikpath, json, tmp};
 
 /// Exit 2, nothing on stdout, one line on stderr containing `needle`.
 fn bad_input(args: &[&str], needle: &str) {

@@ -1,23 +1,9 @@
 //! `--criterion time` on the command line: the model duration in the JSON, the certified optimum in
 //! seconds, and clear one-line errors (exit code 2) where there is nothing to time.
 
-use serde_json::Value;
-
 #[path = "common/cli.rs"]
 mod cli;
-use cli::ikpath;
-
-fn json(args: &[&str]) -> Value {
-    let (code, out, err) = ikpath(args);
-    assert_eq!(code, 0, "{args:?}: {err}");
-    serde_json::from_str(&out).unwrap()
-}
-
-fn tmp(name: &str) -> std::path::PathBuf {
-    let d = std::env::temp_dir().join(format!("ikpath-cli-time-{}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
-    d.join(name)
-}
+use cli::{ikpath, json, tmp};
 
 const PLAN: [&str; 8] = [
     "plan",
