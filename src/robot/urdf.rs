@@ -424,8 +424,7 @@ fn fit(chain: &Chain) -> std::result::Result<(OpwParameters, Option<Pose>, Optio
     let miss45 = (c45a - c45b).norm();
     if miss45 > len {
         return Err(format!(
-            "joint {}: the wrist axes do not intersect (the axis of joint {} passes {} from the axis of joint {}): not a spherical wrist",
-            n(4),
+            "joint {}: the wrist axes do not intersect: its axis passes {} from the axis of joint {} (not a spherical wrist)",
             n(4),
             show_m(miss45),
             n(3)
@@ -435,8 +434,7 @@ fn fit(chain: &Chain) -> std::result::Result<(OpwParameters, Option<Pose>, Optio
     let miss6 = off_line(c, pt[5], d[5]);
     if miss6 > len {
         return Err(format!(
-            "joint {}: the wrist axes do not intersect (the axis of joint {} passes {} from where the axes of joints {} and {} meet): not a spherical wrist",
-            n(5),
+            "joint {}: the wrist axes do not intersect: its axis passes {} from where the axes of joints {} and {} meet (not a spherical wrist)",
             n(5),
             show_m(miss6),
             n(3),

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- expect: {path}: joint 'joint_a6': the wrist axes do not intersect (the axis of joint 'joint_a6' passes 0.0200 m from where the axes of joints 'joint_a4' and 'joint_a5' meet): not a spherical wrist -->
+<!-- expect: {path}: joint 'joint_a6': the wrist axes do not intersect: its axis passes 0.0200 m from where the axes of joints 'joint_a4' and 'joint_a5' meet (not a spherical wrist) -->
 <!-- KUKA KR 6 R700 sixx, in the layout of ROS-Industrial kuka_experimental's kr6r700sixx_macro.xacro (written for ikpath's tests) -->
 <robot name="kuka_kr6r700sixx">
   <link name="base_link"/>
