@@ -71,7 +71,7 @@ pub struct Executed {
 }
 
 /// One contender of the selection: what its plan takes in the model and when executed.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, Serialize)]
 pub struct Contender {
     /// Its name: `exact (time)`, `exact (reconfiguration)`, `exact (label)`, `paper`, `nearest`,
     /// `fixed 1`, `fixed 1f`, ...
@@ -88,6 +88,14 @@ pub struct Contender {
     pub stretches: Vec<Option<Executed>>,
     /// The stretches it won.
     pub chosen: Vec<Run>,
+    /// Its plan (not serialised).
+    #[serde(skip)]
+    pub plan: Plan,
+    /// Per stretch of the selection, its executed trajectory, `Some` exactly where
+    /// [`Contender::stretches`] is (not serialised). A caller that would execute the same plan on
+    /// the same stretches with the same trajectory settings gets these trajectories.
+    #[serde(skip)]
+    pub trajectories: Vec<Option<Trajectory>>,
 }
 
 /// One stretch of the selected plan and the contender that won it.
@@ -390,8 +398,8 @@ pub fn select(input: &SelectionInput<'_>) -> Result<Selection> {
         selected.metrics = selected.metrics.with_executed_duration(d);
     }
     let rows = contenders
-        .iter()
-        .zip(&executed)
+        .into_iter()
+        .zip(executed)
         .enumerate()
         .map(|(c, (p, row))| {
             let stretches: Vec<Option<Executed>> = row
@@ -405,13 +413,15 @@ pub fn select(input: &SelectionInput<'_>) -> Result<Selection> {
                 .collect();
             let all = stretches.iter().all(Option::is_some);
             Contender {
-                name: p.name.clone(),
+                name: p.name,
                 model_duration: p.plan.metrics.model_duration,
                 executed_duration: (all && !stretches.is_empty())
                     .then(|| stretches.iter().flatten().map(|e| e.duration).sum()),
                 verified: stretches.iter().flatten().all(|e| e.verified),
                 chosen: (0..runs.len()).filter(|&s| winners[s] == c).map(|s| runs[s]).collect(),
                 stretches,
+                plan: p.plan,
+                trajectories: row,
             }
         })
         .collect();

@@ -8,11 +8,12 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use super::scenario::{PathSource, Scenario};
-use crate::candidates::Availability;
+use crate::candidates::{Availability, Run};
 use crate::error::Result;
 use crate::kinematics::fk;
 use crate::path::random::{random_path, RandomPathSettings};
 use crate::path::{experiments, io, ToolPath};
+use crate::plan::fastest::Selection;
 use crate::plan::registry::{StrategyKind, StrategyOptions};
 use crate::plan::{plan, Cost, Criterion, Metrics, Plan, PlanSettings, Problem};
 use crate::trajectory;
@@ -316,8 +317,8 @@ fn run_path(
         })
         .collect();
     let t = Instant::now();
-    let exact_time =
-        time_plan(scenario, path.as_ref(), &availability, &plan_settings, &smoothing).map(|(planned, smoothed)| {
+    let exact_time = time_plan(scenario, path.as_ref(), &availability, &plan_settings, &smoothing).map(
+        |((planned, smoothed), _)| {
             let plan_time_s = t.elapsed().as_secs_f64();
             StrategyResult {
                 strategy: StrategyKind::Exact,
@@ -335,7 +336,8 @@ fn run_path(
                 plan_time_s,
                 smooth_time_s: 0.0,
             }
-        });
+        },
+    );
     Ok(SingleResult {
         path,
         availability,
@@ -355,13 +357,14 @@ fn run_path(
 /// `settings`' criterion is already time or there is no timing model.
 ///
 /// This is the one place the report obtains the time plan, for single scenarios and suites alike.
+/// The selection itself comes along where it ran (its contenders' trajectories, [`executed_in`]).
 fn time_plan(
     scenario: &Scenario,
     path: Option<&ToolPath>,
     availability: &Availability,
     settings: &PlanSettings,
     smoothing: &trajectory::Settings,
-) -> Option<TimeOutcome> {
+) -> Option<(TimeOutcome, Option<Selection>)> {
     if settings.criterion == Criterion::Time || settings.time.is_none() {
         return None;
     }
@@ -372,12 +375,30 @@ fn time_plan(
     match path {
         Some(path) if selects(scenario, availability, &time_settings) => Some(
             match select_time(scenario, path, availability, &time_settings, smoothing) {
-                Ok(sel) => (Ok(sel.plan.clone()), Some(Ok(sel.trajectories()))),
-                Err(e) => (Err(e.to_string()), None),
+                Ok(sel) => ((Ok(sel.plan.clone()), Some(Ok(sel.trajectories()))), Some(sel)),
+                Err(e) => ((Err(e.to_string()), None), None),
             },
         ),
-        _ => super::time::exact_time(availability, settings).map(|planned| (planned, None)),
+        _ => super::time::exact_time(availability, settings).map(|planned| ((planned, None), None)),
     }
+}
+
+/// The trajectories of `plan`'s covered stretches as an executed selection already built them:
+/// `Some` when one of its contenders has `plan`'s choice, `plan`'s covered stretches are the
+/// selection's and each was executed. They are the trajectories [`smooth_stretches`] builds for
+/// `plan` with the selection's trajectory settings (a stretch's trajectory depends on the plan only
+/// through its choice, and on the plan settings only through what the criteria share).
+fn executed_in(sel: &Selection, plan: &Plan) -> Option<Vec<SmoothOutcome>> {
+    let runs: Vec<Run> = sel.stretches.iter().map(|s| s.stretch).collect();
+    if runs.is_empty() || trajectory::stretches::covered_stretches(plan) != runs {
+        return None;
+    }
+    let choice = plan.choice();
+    let c = sel.contenders.iter().find(|c| c.plan.choice() == choice)?;
+    runs.iter()
+        .zip(&c.trajectories)
+        .map(|(&stretch, t)| t.clone().map(|trajectory| SmoothOutcome { stretch, trajectory }))
+        .collect()
 }
 
 /// A time plan (or why it could not plan) and its executed stretches, as [`StrategyResult`]'s
@@ -498,6 +519,10 @@ fn run_suite(
                 )?;
                 (a, st, Some(path))
             };
+            // The time plan first: its executed selection executes most of the strategies' plans
+            // as contenders, and their trajectories are taken from it below.
+            let timed = time_plan(scenario, path.as_ref(), &availability, &settings, &smoothing);
+            let selection = timed.as_ref().and_then(|(_, sel)| sel.as_ref());
             let (metrics, executed) = scenario
                 .strategies
                 .iter()
@@ -512,28 +537,28 @@ fn run_suite(
                     let planned = plan(&*kind.build(&options), &Problem::new(&availability, &settings));
                     let executed = match (&planned, &path) {
                         (Ok(p), Some(path)) if scenario.smoothing.enabled && availability.has_joints() => {
-                            smooth_stretches(scenario, path, p, &availability, &settings, &smoothing)
-                                .ok()
-                                .and_then(|o| Executed::of(&o))
+                            match selection.and_then(|sel| executed_in(sel, p)) {
+                                Some(o) => Ok(o),
+                                None => smooth_stretches(scenario, path, p, &availability, &settings, &smoothing),
+                            }
+                            .ok()
+                            .and_then(|o| Executed::of(&o))
                         }
                         _ => None,
                     };
                     ((kind, planned.map(|p| p.metrics).map_err(|e| e.to_string())), executed)
                 })
                 .unzip();
-            let exact_time =
-                time_plan(scenario, path.as_ref(), &availability, &settings, &smoothing).map(|(planned, smoothed)| {
-                    TimePlan {
-                        model_optimum: planned
-                            .as_ref()
-                            .ok()
-                            .filter(|p| p.metrics.feasible)
-                            .and_then(|p| p.certificate.as_ref())
-                            .map(|c| c.cost.primary),
-                        metrics: planned.map(|p| p.metrics),
-                        executed: smoothed.and_then(|o| o.ok()).and_then(|o| Executed::of(&o)),
-                    }
-                });
+            let exact_time = timed.map(|((planned, smoothed), _)| TimePlan {
+                model_optimum: planned
+                    .as_ref()
+                    .ok()
+                    .filter(|p| p.metrics.feasible)
+                    .and_then(|p| p.certificate.as_ref())
+                    .map(|c| c.cost.primary),
+                metrics: planned.map(|p| p.metrics),
+                executed: smoothed.and_then(|o| o.ok()).and_then(|o| Executed::of(&o)),
+            });
             Ok(SuiteEntry {
                 seed: s,
                 uncoverable: availability.uncovered().iter().map(|r| r.len()).sum(),
