@@ -194,16 +194,21 @@ fn elbow_folded_exact() {
     assert!(front.iter().all(|s| s.singularity.elbow));
 }
 
+/// The AKB-IRV1 with its upper arm as long as its virtual forearm (`a2 = L`).
+fn a2_equals_forearm() -> Robot {
+    let akb = robot();
+    let mut dh = *akb.dh().unwrap();
+    dh[1].a = dh[2].a.hypot(dh[3].d);
+    Robot::new("a2-equals-forearm", "test", dh, *akb.limits(), Default::default()).unwrap()
+}
+
 /// Regression: a robot whose upper arm equals its virtual forearm (`a2 = L`) puts the wrist centre
 /// on joint 2's axis at the folded elbow, where `theta2` is free. There the elbow vector `(u, v)`
 /// of `theta2` is a pair of signed zeros: IK once built `R03` for `theta2 = 0` but reported
 /// `atan2(0, -0) = pi`, an answer 0.2 m and pi rad away from the pose. Every branch is FK-exact.
 #[test]
 fn elbow_folded_onto_joint_two() {
-    let akb = robot();
-    let mut dh = *akb.dh().unwrap();
-    dh[1].a = dh[2].a.hypot(dh[3].d);
-    let r = Robot::new("a2-equals-forearm", "test", dh, *akb.limits(), Default::default()).unwrap();
+    let r = a2_equals_forearm();
     for q in [
         [0.3, 0.2, stretched_q3(&r) + PI, 0.4, 0.5, 0.6],
         [0.3, 1.2, stretched_q3(&r) + PI, -0.4, 1.5, 0.6],
@@ -222,10 +227,7 @@ fn elbow_folded_onto_joint_two() {
 /// resolution of `beta` near the fold, about `sqrt(2 eps)`, moves this robot's wrist by a few nm).
 #[test]
 fn elbow_nearly_folded_onto_joint_two() {
-    let akb = robot();
-    let mut dh = *akb.dh().unwrap();
-    dh[1].a = dh[2].a.hypot(dh[3].d);
-    let r = Robot::new("a2-equals-forearm", "test", dh, *akb.limits(), Default::default()).unwrap();
+    let r = a2_equals_forearm();
     for e in 1..=6 {
         for sign in [1.0, -1.0] {
             let delta = sign * 10f64.powi(-e);
