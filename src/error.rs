@@ -128,6 +128,25 @@ pub enum Error {
     },
 }
 
+impl Error {
+    /// The error of a setting outside its domain: [`Error::InvalidSetting`] naming the field, the
+    /// value as given and why it is refused. Every settings type's `validate()` builds its errors
+    /// with this one constructor.
+    ///
+    /// # Example
+    /// ```
+    /// let e = ikpath::Error::invalid_setting("speed", -1.0, "must be positive");
+    /// assert_eq!(e.to_string(), "invalid setting speed = -1: must be positive");
+    /// ```
+    pub fn invalid_setting(field: impl Into<String>, value: impl std::fmt::Display, reason: impl Into<String>) -> Error {
+        Error::InvalidSetting {
+            field: field.into(),
+            value: value.to_string(),
+            reason: reason.into(),
+        }
+    }
+}
+
 /// Shorthand for `Result<T, ikpath::Error>`.
 pub type Result<T> = std::result::Result<T, Error>;
 

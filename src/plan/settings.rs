@@ -28,6 +28,29 @@ pub enum Criterion {
     Time,
 }
 
+impl Criterion {
+    /// The name used on the command line, in scenario files and in JSON (`label`,
+    /// `reconfiguration`, `time`).
+    ///
+    /// # Example
+    /// ```
+    /// assert_eq!(ikpath::Criterion::Time.name(), "time");
+    /// ```
+    pub fn name(self) -> &'static str {
+        match self {
+            Criterion::Label => "label",
+            Criterion::Reconfiguration => "reconfiguration",
+            Criterion::Time => "time",
+        }
+    }
+}
+
+impl std::fmt::Display for Criterion {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
 /// Settings shared by all strategies. Plain data with documented fields and [`PlanSettings::validate`].
 ///
 /// # Example
