@@ -7,15 +7,19 @@
 pub mod baselines;
 pub mod builtin;
 pub mod candidates;
+pub mod collision;
 pub mod error;
 pub mod fsio;
+pub mod geometry;
 pub mod kinematics;
 pub mod limits;
+pub mod moveit;
 pub mod path;
 pub mod plan;
 #[cfg(feature = "report")]
 pub mod report;
 pub mod robot;
+pub mod scene;
 pub mod smooth;
 mod strict;
 pub mod survey;

@@ -120,3 +120,29 @@ pub const MAX_TRAJECTORY_SAMPLES: usize = 10_000_000;
 /// on the paper's Experiment 4 (1000 points, 8 candidates) about 0.3 s against 7 ms for the plan
 /// alone, so a few seconds at this cap.
 pub const MAX_SELECTION_POINTS: usize = 10_000;
+
+// Geometry: robot meshes, scene meshes, the collision checker.
+
+/// The largest mesh file ikpath reads (STL, OBJ), bytes: checked on the file's size before a byte
+/// is read. A binary STL is 50 bytes a triangle, so the cap holds [`MAX_MESH_TRIANGLES`] triangles
+/// with room; collision meshes of industrial arms are a few hundred kB.
+pub const MAX_MESH_BYTES: u64 = 256 << 20;
+
+/// The most triangles of one mesh: checked on a binary STL's header count (and its file size)
+/// before its triangles are read, on the facet count of an ASCII STL and the face lines of an OBJ
+/// before they are parsed. A million triangles is a fine scan of a workpiece; a collision model
+/// with more is almost surely a visual mesh given by mistake, and each query would be slow.
+pub const MAX_MESH_TRIANGLES: usize = 1_000_000;
+
+/// The most triangles of one robot model or one scene, over all its meshes together (checked as
+/// each mesh is added): bounds the memory of the checker's BVHs (about 150 bytes a triangle).
+pub const MAX_MODEL_TRIANGLES: usize = 4_000_000;
+
+/// The most objects of one scene.
+pub const MAX_SCENE_OBJECTS: usize = 10_000;
+
+/// The most configurations the continuous motion certificate evaluates on one motion
+/// ([`crate::collision::Checker::certify`]): conservative advancement on a clear motion takes a
+/// few to a few hundred steps (each step as long as the smallest distance allows); a motion that
+/// needs more runs along a surface at about its clearance, and is reported not certified.
+pub const MAX_MOTION_STEPS: usize = 100_000;

@@ -234,3 +234,10 @@ pub const JERK_REFINE_ROUNDS: usize = 3;
 /// the stretch up to candidates with the same joint values), and the earlier contender, the model
 /// optimum first, keeps the stretch.
 pub const SELECTION_TIE: f64 = 1e-12;
+
+/// The shortest step of the continuous motion certificate, as a fraction of the motion's parameter
+/// interval (`s` in `[0, 1]`): a motion whose conservative-advancement step falls below it passes
+/// within about `MOTION_MIN_STEP x (its largest point travel)` of its clearance somewhere; it is
+/// reported `NotCertified` (not clear) instead of being advanced in ever smaller steps. At `1e-9`
+/// and a point travel of a few metres the certificate stops a few nanometres from the clearance.
+pub const MOTION_MIN_STEP: f64 = 1e-9;
