@@ -261,7 +261,9 @@ impl Srdf {
     }
 }
 
-/// One joint's entry of `joint_limits.yaml`, as MoveIt names its keys.
+/// One joint's entry of `joint_limits.yaml`, as MoveIt names its keys. Every key MoveIt knows is
+/// accepted; ikpath uses the velocity, acceleration and jerk.
+#[allow(dead_code)]
 #[derive(Debug, Clone, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct Entry {

@@ -58,7 +58,7 @@ pub(super) fn parse(text: &str, origin: &Path, resolver: &PackageResolver) -> Re
     } else {
         let leaves: Vec<&str> = names.iter().copied().filter(|l| !parents.contains(l)).collect();
         match leaves.as_slice() {
-            [l] => l,
+            [l] => *l,
             _ => return Err(err("no link named tool0 or flange, and not one leaf link: name the tool link tool0".into())),
         }
     };
