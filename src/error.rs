@@ -118,6 +118,25 @@ pub enum Error {
         /// Which motion, with its end points.
         what: String,
     },
+    /// A mesh a robot file refers to is not found: the reference and every place it was looked for
+    /// (they do not fit the 190 characters of a [`Error::RobotFile`] message).
+    #[error(
+        "{}: {}: mesh '{}' not found; looked in {}",
+        clip(file, 50),
+        clip(element, 40),
+        clip(uri, 80),
+        clip(searched, 100)
+    )]
+    MeshNotFound {
+        /// The robot file (URDF).
+        file: String,
+        /// The element that refers to it (`link 'link_1' collision 1`).
+        element: String,
+        /// The reference as written (`package://...`, `file://...`, a name).
+        uri: String,
+        /// The places searched, in order.
+        searched: String,
+    },
     /// A file could not be read or written.
     #[error("{}: {}", clip(path, 100), clip(&cause.to_string(), 190))]
     Io {

@@ -189,7 +189,7 @@ impl Scene {
         let mut objects = Vec::with_capacity(form.object.len());
         let mut names: Vec<String> = Vec::new();
         let mut read = |o: &ObjectForm, what: &str| -> Result<SceneObject> {
-            let obj = object(o, what, dir).map_err(|m| fail(m))?;
+            let obj = object(o, what, dir).map_err(&fail)?;
             if names.contains(&o.name) {
                 return Err(fail(format!("{what}: the name is already used by another object")));
             }

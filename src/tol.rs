@@ -241,3 +241,20 @@ pub const SELECTION_TIE: f64 = 1e-12;
 /// reported `NotCertified` (not clear) instead of being advanced in ever smaller steps. At `1e-9`
 /// and a point travel of a few metres the certificate stops a few nanometres from the clearance.
 pub const MOTION_MIN_STEP: f64 = 1e-9;
+
+/// How far above the true distance parry3d's GJK may stop (metres, absolute part): its iteration
+/// ends within a relative tolerance, and on curved shapes (cylinders, the hulls' round neighbours)
+/// it converges from above, so a computed distance `d` may exceed the true one. The motion
+/// certificate takes `d - (DISTANCE_SLACK_ABS + DISTANCE_SLACK_REL * d)` as its lower bound
+/// (measured: 2e-6 m too long on capsules 0.12 m apart before capsules got their closed form).
+/// Pose checks use `d` as computed.
+pub const DISTANCE_SLACK_ABS: f64 = 1e-6;
+
+/// The relative part of [`DISTANCE_SLACK_ABS`].
+pub const DISTANCE_SLACK_REL: f64 = 1e-4;
+
+/// The smallest search margin the checker gives parry3d's `closest_points`, metres: its BVH search
+/// keeps nodes closer than the margin, so at a margin of 0 it would discard overlapping ones and
+/// report overlapping meshes as apart. A pair found within this margin but not touching has its
+/// distance (below 1e-9 m) compared with the clearance as any other.
+pub const QUERY_MARGIN_FLOOR: f64 = 1e-9;

@@ -181,9 +181,15 @@ fn package_path_finds_meshes_and_a_missing_mesh_names_uri_and_places() {
     .unwrap_err()
     .to_string();
     assert!(!e.contains('\n'));
-    assert!(e.contains("package://abb_irb2400_support/meshes/irb2400/collision/base_link.stl"), "{e}");
-    assert!(e.contains("--package-path (/nowhere)") && e.contains("ROS_PACKAGE_PATH (unset)"), "{e}");
-    assert!(e.contains(&tmp.path().display().to_string()) && e.contains("link 'base_link'"), "{e}");
+    assert_eq!(
+        e,
+        format!(
+            "{}: link 'base_link' collision 1: mesh 'package://abb_irb2400_support/meshes/irb2400/collision/base_link.stl' not found; \
+             looked in --package-path (/nowhere), ROS_PACKAGE_PATH (unset), {} and its ancestors",
+            urdf.display(),
+            tmp.path().display()
+        )
+    );
     // found through an explicit package path (the folder that holds the package)
     let g = RobotGeometry::from_urdf_str(
         &robot,

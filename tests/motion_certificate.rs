@@ -197,7 +197,7 @@ fn two_samples_and_a_travel_bound() {
 
 #[test]
 fn the_approximate_model_is_certified_too() {
-    for name in ["abb-irb2400", "kuka-kr6-r700-sixx", "akb-irv1"] {
+    for name in ["abb-irb2400-10", "kuka-kr6-r700-sixx", "akb-irv1"] {
         let robot = Robot::preset(name).unwrap();
         let g = RobotGeometry::approximate(&robot);
         let reach = robot.opw().c2 + robot.opw().c3;

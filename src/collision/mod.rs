@@ -38,7 +38,7 @@ mod motion;
 use std::collections::HashMap;
 use std::sync::Arc;
 
-use nalgebra::Isometry3;
+use nalgebra::{Isometry3, Point3};
 use parry3d_f64::bounding_volume::Aabb;
 use parry3d_f64::math::{Pose, Rotation, Vector};
 use parry3d_f64::query::{self, ClosestPoints};
@@ -71,6 +71,9 @@ struct Part {
     hull: Option<SharedShape>,
     /// The part in its body's frame.
     local: Pose,
+    /// For a capsule or a sphere: (half length along local z, radius), for the closed-form
+    /// distance between round shapes (GJK converges slowly on them).
+    round: Option<(f64, f64)>,
     /// Upper bounds on the distance of any point of the part from the axis of joint `j` (metres),
     /// for the joints that move it (zero for the others).
     reach: [f64; 6],
@@ -414,13 +417,31 @@ impl Checker {
         }
     }
 
+    /// The closed-form distance of two round parts (capsules, spheres): their segments' distance
+    /// less the radii.
+    fn round_distance(&self, at: &Placement, c: &Check) -> Option<f64> {
+        let ((ha, ra), (hb, rb)) = (self.part(c.a).round?, self.part(c.b).round?);
+        let ends = |pose: &Pose, h: f64| {
+            let (a, b) = (pose.transform_point(Vector::new(0.0, 0.0, -h)), pose.transform_point(Vector::new(0.0, 0.0, h)));
+            (Point3::new(a.x, a.y, a.z), Point3::new(b.x, b.y, b.z))
+        };
+        let (a0, a1) = ends(at.get(c.a).0, ha);
+        let (b0, b1) = ends(at.get(c.b).0, hb);
+        Some((crate::geometry::segment_distance(a0, a1, b0, b1) - ra - rb).max(0.0))
+    }
+
     /// One check's distance if it is at most `max`, else `None` (farther than `max`): parry's
     /// `closest_points` with `max` as its margin. An unsupported shape pair counts as touching.
     fn distance_within(&self, at: &Placement, c: &Check, max: f64) -> Option<f64> {
+        if let Some(d) = self.round_distance(at, c) {
+            return (d <= max).then_some(d);
+        }
         let (pa, _) = at.get(c.a);
         let (pb, _) = at.get(c.b);
         let (sa, sb) = (&self.part(c.a).shape, &self.part(c.b).shape);
-        match query::closest_points(pa, &**sa, pb, &**sb, max) {
+        // parry's BVH search prunes nodes at a distance not below the margin: at margin 0 it
+        // would prune overlapping nodes too and find nothing
+        match query::closest_points(pa, &**sa, pb, &**sb, max.max(crate::tol::QUERY_MARGIN_FLOOR)) {
             Ok(ClosestPoints::Disjoint) => None,
             Ok(ClosestPoints::WithinMargin(x, y)) => Some((x - y).length()),
             Ok(ClosestPoints::Intersecting) | Err(_) => Some(0.0),
@@ -429,6 +450,9 @@ impl Checker {
 
     /// One check's exact distance.
     fn distance(&self, at: &Placement, c: &Check) -> f64 {
+        if let Some(d) = self.round_distance(at, c) {
+            return d;
+        }
         let (pa, _) = at.get(c.a);
         let (pb, _) = at.get(c.b);
         let (sa, sb) = (&self.part(c.a).shape, &self.part(c.b).shape);
@@ -629,6 +653,11 @@ impl MeshCache {
     /// chain body `carrier`.
     fn part(&mut self, placed: &Placed, chain: &crate::geometry::Chain, carrier: usize, offset: &Isometry3<f64>) -> Part {
         let cylinder_turn = Isometry3::rotation(nalgebra::Vector3::x() * std::f64::consts::FRAC_PI_2);
+        let round = match placed.shape {
+            Shape::Capsule { radius, length } => Some((length / 2.0, radius)),
+            Shape::Sphere { radius } => Some((0.0, radius)),
+            _ => None,
+        };
         let (shape, hull, fix) = match &placed.shape {
             Shape::Box { size } => (SharedShape::cuboid(size[0] / 2.0, size[1] / 2.0, size[2] / 2.0), None, None),
             // parry's cylinder is along y; ours along z
@@ -695,6 +724,7 @@ impl MeshCache {
             shape,
             hull,
             local: to_pose(&Isometry3::from_parts(local.translation, local.rotation)),
+            round,
             reach,
         }
     }

@@ -15,8 +15,10 @@
 //! `ka < kb`, the joints `1..=ka` move both rigidly, so only joints `ka + 1 ..= kb` count, with the
 //! reach of the body on `kb`. Scene objects do not move.
 //!
-//! A pair at distance at least `l` (metres, a lower bound: the bounding boxes' distance, the convex
-//! hulls' distance, or the exact distance) at parameter `s` therefore stays at distance at least
+//! A pair at distance at least `l` (metres, a lower bound: the bounding boxes' distance, or the
+//! computed distance less its GJK slack `tol::DISTANCE_SLACK_ABS + tol::DISTANCE_SLACK_REL * d`,
+//! since GJK may stop a little above the true distance; capsules and spheres have a closed form)
+//! at parameter `s` therefore stays at distance at least
 //! `l - M(s, s')` until `s'`; it keeps its clearance `c` while `M(s, s') <= l - c`. The
 //! certificate evaluates the motion at `s = 0`, advances every pair to the largest `s'` its bound
 //! allows, evaluates again at the smallest of them (only the pairs whose horizon it reached), and
@@ -26,7 +28,9 @@
 //!   distance);
 //! - [`MotionStatus::NotCertified`]: a step fell below [`crate::tol::MOTION_MIN_STEP`] or the steps
 //!   exceeded [`crate::limits::MAX_MOTION_STEPS`] (the motion runs along a clearance, or the bound
-//!   is too loose there): not clear. Callers treat it as not clear; it is never "probably clear".
+//!   is too loose there) and no joint vector probed just beyond (`s + 1e-9` .. `s + 1e-2`)
+//!   violates (one that does makes it `Collides` there: conservative advancement approaches a
+//!   contact without passing it): not clear. Callers treat it as not clear; it is never "probably clear".
 //!
 //! For a straight joint motion `q(s) = qa + s (qb - qa)` the travel over `[s, s']` is
 //! `|qb_j - qa_j| (s' - s)` ([`Straight`]); a trajectory supplies its own `q(s)` and travel bound
@@ -37,7 +41,7 @@
 use super::{violates, Check, Checker, PairDistance, Placement};
 use crate::limits::MAX_MOTION_STEPS;
 use crate::robot::Joints;
-use crate::tol::MOTION_MIN_STEP;
+use crate::tol::{DISTANCE_SLACK_ABS, DISTANCE_SLACK_REL, MOTION_MIN_STEP};
 
 /// A joint-space motion over the parameter `s` in `[0, 1]` with a bound on each joint's travel.
 ///
@@ -192,17 +196,17 @@ impl Checker {
                     continue;
                 }
                 let to_end = c.required + bound(c, &rest);
-                let l = match self.motion_distance(&placed, c, to_end, &mut exact) {
+                let d = match self.motion_distance(&placed, c, to_end, &mut exact) {
                     Lower::Beyond => {
                         safe[k] = f64::INFINITY;
                         continue;
                     }
                     Lower::Exact(d) => d,
                 };
-                if violates(l, c.required) {
+                if violates(d, c.required) {
                     let at = PairDistance {
                         pair: c.pair,
-                        distance: l,
+                        distance: d,
                         required: c.required,
                     };
                     return MotionCertificate {
@@ -213,13 +217,13 @@ impl Checker {
                 }
                 let cand = PairDistance {
                     pair: c.pair,
-                    distance: l,
+                    distance: d,
                     required: c.required,
                 };
                 if closest.is_none_or(|b| cand.margin() < b.margin()) {
                     closest = Some(cand);
                 }
-                safe[k] = if l > to_end { f64::INFINITY } else { advance(motion, c, s, l - c.required) };
+                safe[k] = advance(motion, c, s, lower(d) - c.required);
             }
             if s >= 1.0 {
                 break;
@@ -239,6 +243,22 @@ impl Checker {
                 None
             };
             if let Some(reason) = stop {
+                // conservative advancement creeps up on a contact without passing it: look just
+                // beyond for a joint vector that violates
+                for probe in PROBES {
+                    let t = s + probe;
+                    if t > 1.0 {
+                        break;
+                    }
+                    points.push(t);
+                    if let Some(at) = self.first_violation(&self.place(&motion.at(t))) {
+                        return MotionCertificate {
+                            status: MotionStatus::Collides { s: t, at },
+                            points,
+                            exact_queries: exact,
+                        };
+                    }
+                }
                 let at = limiting.map(|k| {
                     let c = &self.checks[k];
                     PairDistance {
@@ -265,12 +285,14 @@ impl Checker {
     /// One check's distance at a placement: beyond `enough` (strictly), or exact: the broad
     /// phase first, then `closest_points` with `enough` as its margin.
     fn motion_distance(&self, at: &Placement, c: &Check, enough: f64, exact: &mut usize) -> Lower {
-        let lb = self.lower_bound(at, c, enough);
-        if lb > enough {
+        // GJK may stop a little above the distance: "beyond" must hold with that slack
+        let wide = enough + slack(enough);
+        let lb = self.lower_bound(at, c, wide);
+        if lb > wide {
             return Lower::Beyond;
         }
         *exact += 1;
-        match self.distance_within(at, c, enough) {
+        match self.distance_within(at, c, wide) {
             Some(d) => Lower::Exact(d),
             None => Lower::Beyond,
         }
@@ -308,11 +330,11 @@ impl Checker {
                 // one end is farther than the clearance plus the whole motion bound
                 continue;
             }
-            let [la, lb] = ends.map(|e| match e {
+            let [da, db] = ends.map(|e| match e {
                 Lower::Exact(d) => d,
                 Lower::Beyond => f64::INFINITY,
             });
-            for (s, l) in [(0.0, la), (1.0, lb)] {
+            for (s, l) in [(0.0, da), (1.0, db)] {
                 if violates(l, c.required) {
                     return MotionCertificate {
                         status: MotionStatus::Collides {
@@ -328,6 +350,7 @@ impl Checker {
                     };
                 }
             }
+            let (la, lb) = (lower(da), lower(db));
             let between = ((la + lb - m) / 2.0).max(la - m).max(lb - m);
             let cand = PairDistance {
                 pair: c.pair,
@@ -382,6 +405,19 @@ enum Lower {
     Beyond,
     /// Exactly this (metres).
     Exact(f64),
+}
+
+/// Where a stalled certificate looks for a violation beyond its last point (steps in `s`).
+const PROBES: [f64; 8] = [1e-9, 1e-8, 1e-7, 1e-6, 1e-5, 1e-4, 1e-3, 1e-2];
+
+/// The GJK slack of a distance ([`crate::tol::DISTANCE_SLACK_ABS`]).
+fn slack(d: f64) -> f64 {
+    DISTANCE_SLACK_ABS + DISTANCE_SLACK_REL * d.abs()
+}
+
+/// A computed distance as a certain lower bound: less its GJK slack.
+fn lower(d: f64) -> f64 {
+    d - slack(d)
 }
 
 /// The motion bound of one check for per-joint travels, metres.

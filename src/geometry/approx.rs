@@ -12,8 +12,9 @@
 //! - `link_2` (body 2, the upper arm): a capsule of radius `r` from `A` to joint 3's axis point
 //!   `B` (`c2` along the arm);
 //! - `link_3` (body 3, the elbow): a capsule of radius `r` over the elbow offset `a2`;
-//! - `link_4` (body 4, the forearm): a capsule of radius `r` from the elbow point to the wrist
-//!   centre `C` (`c3`);
+//! - `link_4` (body 4, the forearm): a capsule of radius `r` from the elbow point towards the
+//!   wrist centre `C`, ending `r` short of it (so that its end cap reaches `C`, and the wrist is
+//!   `link_5`'s);
 //! - `link_5` (body 5, the wrist): a capsule of radius `0.6 r` from `C` to the flange (`c4`);
 //! - `link_6` (body 6, the flange): a capsule of radius `0.5 r` over the last half of `c4`
 //!   (a sphere at the flange when `c4 = 0`).
@@ -84,7 +85,7 @@ pub(super) fn links(robot: &Robot) -> Vec<Link> {
         // bodies 2 .. 6 sit at the joint frames of the chain: A, B, the elbow point, C, the flange
         link("link_2", 2, vec![capsule(o, pt(0.0, 0.0, p.c2), r)]),
         link("link_3", 3, vec![capsule(o, pt(p.a2, 0.0, 0.0), r)]),
-        link("link_4", 4, vec![capsule(o, pt(0.0, 0.0, p.c3), r)]),
+        link("link_4", 4, vec![capsule(o, pt(0.0, 0.0, (p.c3.abs() - r).max(0.0).copysign(p.c3)), r)]),
         link("link_5", 5, vec![capsule(o, pt(0.0, 0.0, p.c4), 0.6 * r)]),
         link("link_6", 6, vec![capsule(pt(0.0, 0.0, -p.c4 / 2.0), o, 0.5 * r)]),
     ]

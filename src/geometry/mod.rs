@@ -412,8 +412,16 @@ fn approx_distance(a: &Link, fa: &Isometry3<f64>, b: &Link, fb: &Isometry3<f64>)
 }
 
 /// The distance between segments `[p0, p1]` and `[q0, q1]` (Ericson, Real-Time Collision
-/// Detection, 5.1.9).
-pub(crate) fn segment_distance(
+/// Detection, 5.1.9), metres.
+///
+/// # Example
+/// ```
+/// use nalgebra::Point3;
+/// let d = ikpath::geometry::segment_distance(Point3::origin(), Point3::new(1.0, 0.0, 0.0),
+///     Point3::new(0.5, 1.0, -1.0), Point3::new(0.5, 1.0, 1.0));
+/// assert!((d - 1.0).abs() < 1e-15);
+/// ```
+pub fn segment_distance(
     p0: nalgebra::Point3<f64>,
     p1: nalgebra::Point3<f64>,
     q0: nalgebra::Point3<f64>,

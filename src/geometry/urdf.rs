@@ -156,7 +156,7 @@ pub(super) fn parse(text: &str, origin: &Path, resolver: &PackageResolver) -> Re
         let mut collision = Vec::new();
         for (k, c) in l.collision.iter().enumerate() {
             let what = format!("link '{}' collision {}", l.name, k + 1);
-            let shape = shape_of(&c.geometry, &what, resolver, &mut cache).map_err(|m| err(m))?;
+            let shape = shape_of(&c.geometry, &what, origin, resolver, &mut cache)?;
             collision.push(Placed::new(shape, iso(&c.origin)));
         }
         let mut visual = Vec::new();
@@ -166,11 +166,11 @@ pub(super) fn parse(text: &str, origin: &Path, resolver: &PackageResolver) -> Re
                 urdf_rs::Geometry::Mesh { filename, scale } => VisualGeometry::File {
                     source: MeshSource {
                         uri: filename.clone(),
-                        file: resolver.resolve(filename).map_err(|m| err(format!("{what}: {m}")))?,
+                        file: find(filename, &what, origin, resolver)?,
                     },
                     scale: scale.map_or([1.0; 3], |s| s.0),
                 },
-                g => VisualGeometry::Primitive(shape_of(g, &what, resolver, &mut cache).map_err(|m| err(m))?),
+                g => VisualGeometry::Primitive(shape_of(g, &what, origin, resolver, &mut cache)?),
             };
             let color = v.material.as_ref().and_then(|m| {
                 m.color
@@ -203,13 +203,33 @@ pub(super) fn parse(text: &str, origin: &Path, resolver: &PackageResolver) -> Re
     })
 }
 
+/// The file a mesh reference names, or the error naming the reference and the places searched.
+fn find(uri: &str, what: &str, origin: &Path, resolver: &PackageResolver) -> Result<std::path::PathBuf> {
+    let err = |message: String| Error::RobotFile {
+        path: origin.display().to_string(),
+        message,
+    };
+    resolver.candidates(uri).map_err(|m| err(format!("{what}: {m}")))?;
+    resolver.resolve(uri).map_err(|_| Error::MeshNotFound {
+        file: origin.display().to_string(),
+        element: what.to_string(),
+        uri: uri.to_string(),
+        searched: resolver.searched(uri),
+    })
+}
+
 /// A URDF geometry element as a shape; meshes are read (once per file and scale).
 fn shape_of(
     g: &urdf_rs::Geometry,
     what: &str,
+    origin: &Path,
     resolver: &PackageResolver,
     cache: &mut HashMap<(std::path::PathBuf, [u64; 3]), Arc<Mesh>>,
-) -> std::result::Result<Shape, String> {
+) -> Result<Shape> {
+    let err = |message: String| Error::RobotFile {
+        path: origin.display().to_string(),
+        message,
+    };
     let shape = match g {
         urdf_rs::Geometry::Box { size } => Shape::Box { size: size.0 },
         urdf_rs::Geometry::Cylinder { radius, length } => Shape::Cylinder {
@@ -222,17 +242,17 @@ fn shape_of(
         },
         urdf_rs::Geometry::Sphere { radius } => Shape::Sphere { radius: *radius },
         urdf_rs::Geometry::Mesh { filename, scale } => {
-            let file = resolver.resolve(filename).map_err(|m| format!("{what}: {m}"))?;
+            let file = find(filename, what, origin, resolver)?;
             let scale = scale.map_or([1.0; 3], |s| s.0);
             let key = (file.clone(), scale.map(f64::to_bits));
             if let Some(m) = cache.get(&key) {
                 return Ok(Shape::Mesh(m.clone()));
             }
-            let mesh = Arc::new(Mesh::load(&file, scale).map_err(|e| format!("{what}: {e}"))?);
+            let mesh = Arc::new(Mesh::load(&file, scale).map_err(|e| err(format!("{what}: {e}")))?);
             cache.insert(key, mesh.clone());
             Shape::Mesh(mesh)
         }
     };
-    shape.validate(what).map_err(|e| e.to_string())?;
+    shape.validate(what).map_err(|e| err(e.to_string()))?;
     Ok(shape)
 }

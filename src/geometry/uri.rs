@@ -107,7 +107,39 @@ impl PackageResolver {
         if let Some(found) = candidates.iter().find(|p| p.is_file()) {
             return Ok(found.clone());
         }
-        Err(self.not_found(uri))
+        Err(format!("mesh '{uri}' not found; looked in {}", self.searched(uri)))
+    }
+
+    /// The places a reference is looked for, in one line: the package paths, `ROS_PACKAGE_PATH`
+    /// and the URDF's folder with its ancestors for `package://`, the file itself otherwise.
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::geometry::PackageResolver;
+    /// let r = PackageResolver::new("/w/urdf".as_ref(), &[]).with_ros_package_path(None);
+    /// assert_eq!(r.searched("package://p/m.stl"), "--package-path (none), ROS_PACKAGE_PATH (unset), /w/urdf and its ancestors");
+    /// ```
+    pub fn searched(&self, uri: &str) -> String {
+        let list = |v: &[PathBuf]| {
+            if v.is_empty() {
+                "none".to_string()
+            } else {
+                v.iter().map(|p| p.display().to_string()).collect::<Vec<_>>().join(", ")
+            }
+        };
+        if uri.starts_with("package://") {
+            let ros = match &self.ros {
+                None => "unset".to_string(),
+                Some(_) => list(&self.ros_dirs()),
+            };
+            format!(
+                "--package-path ({}), ROS_PACKAGE_PATH ({ros}), {} and its ancestors",
+                list(&self.explicit),
+                self.base.display()
+            )
+        } else {
+            self.relative(uri.strip_prefix("file://").unwrap_or(uri)).display().to_string()
+        }
     }
 
     fn ros_dirs(&self) -> Vec<PathBuf> {
@@ -123,30 +155,6 @@ impl PackageResolver {
             p.to_path_buf()
         } else {
             self.base.join(p)
-        }
-    }
-
-    fn not_found(&self, uri: &str) -> String {
-        let list = |v: &[PathBuf]| {
-            if v.is_empty() {
-                "none".to_string()
-            } else {
-                v.iter().map(|p| p.display().to_string()).collect::<Vec<_>>().join(", ")
-            }
-        };
-        if let Some(rest) = uri.strip_prefix("package://") {
-            let ros = match &self.ros {
-                None => "unset".to_string(),
-                Some(_) => list(&self.ros_dirs()),
-            };
-            format!(
-                "mesh '{uri}' not found: looked for {rest} in --package-path ({}), ROS_PACKAGE_PATH ({ros}), and {} and its ancestors",
-                list(&self.explicit),
-                self.base.display()
-            )
-        } else {
-            let file = self.relative(uri.strip_prefix("file://").unwrap_or(uri));
-            format!("mesh '{uri}' not found: no file {}", file.display())
         }
     }
 }
