@@ -278,6 +278,28 @@ fn a_mesh_over_the_byte_cap_is_refused_before_it_is_read() {
 }
 
 #[test]
+fn a_binary_stl_over_the_triangle_cap_is_refused_from_its_header() {
+    // a sparse file whose size agrees with a header of 10^6 + 1 triangles: refused before a
+    // triangle is read
+    let tmp = tempfile::tempdir().unwrap();
+    let p = tmp.path().join("over_cap.stl");
+    let n = ikpath::limits::MAX_MESH_TRIANGLES as u64 + 1;
+    let mut header = vec![0u8; 80];
+    header.extend_from_slice(&(n as u32).to_le_bytes());
+    std::fs::write(&p, &header).unwrap();
+    std::fs::OpenOptions::new().write(true).open(&p).unwrap().set_len(84 + 50 * n).unwrap();
+    let e = Mesh::load(&p, [1.0; 3]).unwrap_err().to_string();
+    assert_eq!(
+        e,
+        format!(
+            "{}: binary STL of {n} triangles (its header): more than the {} a mesh may have (limits::MAX_MESH_TRIANGLES)",
+            p.display(),
+            ikpath::limits::MAX_MESH_TRIANGLES
+        )
+    );
+}
+
+#[test]
 fn every_irb2400_mesh_is_finite_and_in_metres() {
     let (_, g) = irb2400();
     for l in g.links() {

@@ -444,7 +444,14 @@ impl Checker {
         match query::closest_points(pa, &**sa, pb, &**sb, max.max(crate::tol::QUERY_MARGIN_FLOOR)) {
             Ok(ClosestPoints::Disjoint) => None,
             Ok(ClosestPoints::WithinMargin(x, y)) => Some((x - y).length()),
-            Ok(ClosestPoints::Intersecting) | Err(_) => Some(0.0),
+            // parry's GJK closest points answers "intersecting" for some separated support-map
+            // pairs at large margins (a cylinder and a box 0.7 m apart, searched to 3 m): its
+            // distance query confirms or corrects it; a pair it cannot handle counts as touching
+            Ok(ClosestPoints::Intersecting) | Err(_) => match query::distance(pa, &**sa, pb, &**sb) {
+                Ok(d) if d.distance > max => None,
+                Ok(d) => Some(d.distance),
+                Err(_) => Some(0.0),
+            },
         }
     }
 

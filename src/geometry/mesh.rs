@@ -2,8 +2,9 @@
 //! `tobj`), each scaled per axis as a URDF `<mesh scale>` or a scene's `scale` says.
 //!
 //! A mesh file is checked before it is read: its size against [`MAX_MESH_BYTES`]; a binary STL's
-//! triangle count (its header) against [`MAX_MESH_TRIANGLES`] and against the file's size; an ASCII
-//! STL's facets and an OBJ's faces are counted in the text before they are parsed. Every vertex
+//! triangle count (its 84-byte header, read first) against [`MAX_MESH_TRIANGLES`] when the file's
+//! size agrees with it; an ASCII STL's facets and an OBJ's faces are counted in the text before
+//! they are parsed. Every vertex
 //! must be finite after scaling. Coordinates are in the file's own frame and units (metres for
 //! ROS packages); a mesh carries no pose, the element that uses it does.
 //!
@@ -201,8 +202,23 @@ fn read_capped(path: &Path) -> Result<Vec<u8>> {
             ),
         });
     }
-    let mut bytes = Vec::with_capacity(meta.len() as usize);
-    f.take(MAX_MESH_BYTES + 1).read_to_end(&mut bytes).map_err(io)?;
+    let mut bytes = Vec::with_capacity(meta.len().min(84) as usize);
+    let mut f = f.take(MAX_MESH_BYTES + 1);
+    (&mut f).take(84).read_to_end(&mut bytes).map_err(io)?;
+    // a binary STL (its size agrees with its header's count) over the triangle cap is refused
+    // before its triangles are read
+    if bytes.len() == 84 && MeshFormat::of(path) == Some(MeshFormat::Stl) {
+        let n = u32::from_le_bytes([bytes[80], bytes[81], bytes[82], bytes[83]]) as u64;
+        if 84 + 50 * n == meta.len() && n > MAX_MESH_TRIANGLES as u64 {
+            return Err(Error::InputFile {
+                path: path.display().to_string(),
+                message: format!(
+                    "binary STL of {n} triangles (its header): more than the {MAX_MESH_TRIANGLES} a mesh may have (limits::MAX_MESH_TRIANGLES)"
+                ),
+            });
+        }
+    }
+    f.read_to_end(&mut bytes).map_err(io)?;
     if bytes.len() as u64 > MAX_MESH_BYTES {
         return Err(Error::InputFile {
             path: path.display().to_string(),
@@ -224,20 +240,15 @@ fn parse_stl(bytes: &[u8]) -> std::result::Result<Parsed, String> {
     let mesh = if is_binary || !text_start {
         let Some(n) = binary_count else {
             return Err(format!(
-                "not a readable STL: {} bytes, shorter than a binary STL's 84-byte header, and no ASCII 'solid'",
+                "not a readable STL: not ASCII ('solid'), nor binary ({} bytes, less than its 84-byte header)",
                 bytes.len()
             ));
         };
-        if n as usize > MAX_MESH_TRIANGLES {
-            return Err(format!(
-                "binary STL of {n} triangles (its header): more than the {MAX_MESH_TRIANGLES} a mesh may have (limits::MAX_MESH_TRIANGLES)"
-            ));
-        }
         if !is_binary {
             return Err(format!(
-                "not a readable STL: {} bytes, while a binary STL of {n} triangles (its header) has {} and an ASCII STL begins with 'solid'",
-                bytes.len(),
-                84 + 50 * n as u64
+                "not a readable STL: not ASCII ('solid'), nor binary ({n} triangles in its header need {} bytes, not {})",
+                84 + 50 * n as u64,
+                bytes.len()
             ));
         }
         // stl_io tells ASCII from binary by a leading "solid": hide it from a binary header
