@@ -49,7 +49,10 @@ fn torus(n: usize, m: usize, big: f64, small: f64) -> Mesh {
 }
 
 fn iso(xyz: [f64; 3], rpy: [f64; 3]) -> Isometry3<f64> {
-    Isometry3::from_parts(Translation3::new(xyz[0], xyz[1], xyz[2]), UnitQuaternion::from_euler_angles(rpy[0], rpy[1], rpy[2]))
+    Isometry3::from_parts(
+        Translation3::new(xyz[0], xyz[1], xyz[2]),
+        UnitQuaternion::from_euler_angles(rpy[0], rpy[1], rpy[2]),
+    )
 }
 
 struct Cell {
@@ -62,7 +65,10 @@ struct Cell {
 fn cell() -> Cell {
     let urdf = repo("robots/abb_irb2400/abb_irb2400_support/urdf/irb2400.urdf");
     let robot = Robot::from_file(&urdf).unwrap();
-    let srdf = Srdf::from_file(repo("robots/abb_irb2400/abb_irb2400_moveit_config/config/abb_irb2400.srdf")).unwrap();
+    let srdf = Srdf::from_file(repo(
+        "robots/abb_irb2400/abb_irb2400_moveit_config/config/abb_irb2400.srdf",
+    ))
+    .unwrap();
     let geometry = RobotGeometry::from_urdf_file(&robot, &urdf, &[])
         .unwrap()
         .with_disabled_pairs(&srdf.disabled_pairs())
@@ -78,12 +84,34 @@ fn cell() -> Cell {
         self_clearance: 0.0,
         allow: vec![],
         objects: vec![
-            object("table", Shape::Box { size: [0.8, 1.6, 0.05] }, iso([1.3, 0.0, 0.375], [0.0; 3])),
-            object("post", Shape::Cylinder { radius: 0.08, length: 1.6 }, iso([0.9, 0.9, 0.8], [0.0; 3])),
+            object(
+                "table",
+                Shape::Box { size: [0.8, 1.6, 0.05] },
+                iso([1.3, 0.0, 0.375], [0.0; 3]),
+            ),
+            object(
+                "post",
+                Shape::Cylinder {
+                    radius: 0.08,
+                    length: 1.6,
+                },
+                iso([0.9, 0.9, 0.8], [0.0; 3]),
+            ),
             // a workpiece ring of 3000 triangles standing on the table
-            object("ring", Shape::Mesh(Arc::new(torus(60, 25, 0.2, 0.04))), iso([1.25, 0.0, 0.64], [1.5707963, 0.0, 0.0])),
+            object(
+                "ring",
+                Shape::Mesh(Arc::new(torus(60, 25, 0.2, 0.04))),
+                iso([1.25, 0.0, 0.64], [1.5707963, 0.0, 0.0]),
+            ),
         ],
-        tool: Some(object("torch", Shape::Cylinder { radius: 0.02, length: 0.12 }, iso([0.0, 0.0, 0.06], [0.0; 3]))),
+        tool: Some(object(
+            "torch",
+            Shape::Cylinder {
+                radius: 0.02,
+                length: 0.12,
+            },
+            iso([0.0, 0.0, 0.06], [0.0; 3]),
+        )),
     };
     Cell {
         robot,
@@ -125,8 +153,18 @@ fn tessellate(s: &Shape) -> (Vec<[f64; 3]>, Vec<[u32; 3]>) {
                     ]
                 })
                 .collect();
-            let q = [[0, 1, 3, 2], [4, 6, 7, 5], [0, 4, 5, 1], [2, 3, 7, 6], [0, 2, 6, 4], [1, 5, 7, 3]];
-            let t = q.iter().flat_map(|f| [[f[0], f[1], f[2]], [f[0], f[2], f[3]]]).collect();
+            let q = [
+                [0, 1, 3, 2],
+                [4, 6, 7, 5],
+                [0, 4, 5, 1],
+                [2, 3, 7, 6],
+                [0, 2, 6, 4],
+                [1, 5, 7, 3],
+            ];
+            let t = q
+                .iter()
+                .flat_map(|f| [[f[0], f[1], f[2]], [f[0], f[2], f[3]]])
+                .collect();
             (v, t)
         }
         Shape::Cylinder { radius, length } => {
@@ -257,7 +295,13 @@ impl Rng {
 fn bench(cr: &mut Criterion) {
     let c = cell();
     let (theirs, ours) = rs_opw(&c);
-    let triangles: usize = c.scene.objects.iter().filter_map(|o| o.placed.shape.mesh()).map(|m| m.triangles().len()).sum();
+    let triangles: usize = c
+        .scene
+        .objects
+        .iter()
+        .filter_map(|o| o.placed.shape.mesh())
+        .map(|m| m.triangles().len())
+        .sum();
     let robot_triangles: usize = c
         .geometry
         .links()
@@ -290,9 +334,15 @@ fn bench(cr: &mut Criterion) {
     println!("witness: of {} random poses, ikpath finds {ours_clear} clear, rs-opw-kinematics {theirs_clear}; they disagree on {disagree} ({near} of them within 2 mm of touching)", poses.len());
     let clear_pose = *poses.iter().find(|q| ours.is_clear(q) && !theirs.collides(q)).unwrap();
     let mut g = cr.benchmark_group("pose check (clear pose, all pairs)");
-    g.bench_function("ikpath is_clear", |b| b.iter(|| black_box(ours.is_clear(black_box(&clear_pose)))));
-    g.bench_function("rs-opw-kinematics collides", |b| b.iter(|| black_box(theirs.collides(black_box(&clear_pose)))));
-    g.bench_function("ikpath clearance (exact minimum)", |b| b.iter(|| black_box(ours.clearance(black_box(&clear_pose)))));
+    g.bench_function("ikpath is_clear", |b| {
+        b.iter(|| black_box(ours.is_clear(black_box(&clear_pose))))
+    });
+    g.bench_function("rs-opw-kinematics collides", |b| {
+        b.iter(|| black_box(theirs.collides(black_box(&clear_pose))))
+    });
+    g.bench_function("ikpath clearance (exact minimum)", |b| {
+        b.iter(|| black_box(ours.clearance(black_box(&clear_pose))))
+    });
     g.bench_function("ikpath is_clear, 2000 random poses", |b| {
         b.iter(|| poses.iter().filter(|q| ours.is_clear(q)).count())
     });
@@ -304,17 +354,26 @@ fn bench(cr: &mut Criterion) {
     let mut candidates = Vec::with_capacity(8000);
     for k in 0..1000 {
         let t = k as f64 / 999.0;
-        let pose = ikpath::kinematics::Pose::from_xyz_rpy([1.0, -0.5 + t, 0.55 + 0.1 * (6.0 * t).sin()], [0.0, std::f64::consts::PI, 0.0]).unwrap();
+        let pose = ikpath::kinematics::Pose::from_xyz_rpy(
+            [1.0, -0.5 + t, 0.55 + 0.1 * (6.0 * t).sin()],
+            [0.0, std::f64::consts::PI, 0.0],
+        )
+        .unwrap();
         let sols = ikpath::ik(&c.robot, &pose).unwrap();
         for s in sols.solutions.iter() {
             candidates.push(s.as_ref().map_or([0.0; 6], |s| s.q));
         }
     }
     let clear = ours.are_clear(&candidates).iter().filter(|c| **c).count();
-    println!("witness: availability batch of {} candidates (1000 points x 8 branches): {clear} clear", candidates.len());
+    println!(
+        "witness: availability batch of {} candidates (1000 points x 8 branches): {clear} clear",
+        candidates.len()
+    );
     let mut g = cr.benchmark_group("availability 1000 x 8");
     g.sample_size(10);
-    g.bench_function("ikpath are_clear (rayon)", |b| b.iter(|| black_box(ours.are_clear(black_box(&candidates)))));
+    g.bench_function("ikpath are_clear (rayon)", |b| {
+        b.iter(|| black_box(ours.are_clear(black_box(&candidates))))
+    });
     g.bench_function("ikpath is_clear (one thread)", |b| {
         b.iter(|| candidates.iter().filter(|q| ours.is_clear(q)).count())
     });
@@ -323,16 +382,27 @@ fn bench(cr: &mut Criterion) {
     let branch = (0..8)
         .max_by_key(|&b| (0..1000).filter(|k| ours.is_clear(&candidates[k * 8 + b])).count())
         .unwrap();
-    let motions: Vec<([f64; 6], [f64; 6])> = (0..1000).map(|k| (candidates[k * 8 + branch], candidates[(k + 1).min(999) * 8 + branch])).collect();
+    let motions: Vec<([f64; 6], [f64; 6])> = (0..1000)
+        .map(|k| (candidates[k * 8 + branch], candidates[(k + 1).min(999) * 8 + branch]))
+        .collect();
     let certs = ours.certify_all(&motions);
     let certified = certs.iter().filter(|m| m.is_clear()).count();
     let steps: usize = certs.iter().map(|m| m.points.len()).sum();
-    println!("witness: 1000 consecutive motions of branch {branch}: {certified} certified clear, {steps} evaluations in all");
+    println!(
+        "witness: 1000 consecutive motions of branch {branch}: {certified} certified clear, {steps} evaluations in all"
+    );
     let mut g = cr.benchmark_group("motion certificates 1000");
     g.sample_size(10);
-    g.bench_function("ikpath certify_all (rayon)", |b| b.iter(|| black_box(ours.certify_all(black_box(&motions)))));
+    g.bench_function("ikpath certify_all (rayon)", |b| {
+        b.iter(|| black_box(ours.certify_all(black_box(&motions))))
+    });
     g.bench_function("ikpath certify_straight (one thread)", |b| {
-        b.iter(|| motions.iter().filter(|(a, b)| ours.certify_straight(a, b).is_clear()).count())
+        b.iter(|| {
+            motions
+                .iter()
+                .filter(|(a, b)| ours.certify_straight(a, b).is_clear())
+                .count()
+        })
     });
     g.finish();
 }

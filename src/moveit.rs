@@ -71,7 +71,10 @@ fn attrs(e: &BytesStart<'_>) -> std::result::Result<BTreeMap<String, String>, St
     for a in e.attributes() {
         let a = a.map_err(|e| format!("malformed attribute: {e}"))?;
         let key = String::from_utf8_lossy(a.key.as_ref()).into_owned();
-        let value = a.unescape_value().map_err(|e| format!("attribute '{key}': {e}"))?.into_owned();
+        let value = a
+            .unescape_value()
+            .map_err(|e| format!("attribute '{key}': {e}"))?
+            .into_owned();
         out.insert(key, value);
     }
     Ok(out)
@@ -174,14 +177,22 @@ impl Srdf {
                     if let Some(s) = state.as_mut() {
                         let joint = need("name")?;
                         let value = need("value")?;
-                        let v: f64 = value.trim().parse().ok().filter(|v: &f64| v.is_finite()).ok_or_else(|| {
-                            fail(format!(
+                        let v: f64 = value
+                            .trim()
+                            .parse()
+                            .ok()
+                            .filter(|v: &f64| v.is_finite())
+                            .ok_or_else(|| {
+                                fail(format!(
                                 "group_state '{}': joint '{joint}' value '{value}' is not one finite number (radians)",
                                 s.name
                             ))
-                        })?;
+                            })?;
                         if s.joints.iter().any(|(n, _)| *n == joint) {
-                            return Err(fail(format!("group_state '{}': joint '{joint}' is given twice", s.name)));
+                            return Err(fail(format!(
+                                "group_state '{}': joint '{joint}' is given twice",
+                                s.name
+                            )));
                         }
                         s.joints.push((joint, v));
                     }
@@ -200,7 +211,10 @@ impl Srdf {
 
     fn push_state(&mut self, s: GroupState) -> std::result::Result<(), String> {
         if self.group_states.iter().any(|o| o.name == s.name && o.group == s.group) {
-            return Err(format!("group_state '{}' of group '{}' is given twice", s.name, s.group));
+            return Err(format!(
+                "group_state '{}' of group '{}' is given twice",
+                s.name, s.group
+            ));
         }
         self.group_states.push(s);
         Ok(())
@@ -208,7 +222,10 @@ impl Srdf {
 
     /// The disabled link pairs, in file order.
     pub fn disabled_pairs(&self) -> Vec<(String, String)> {
-        self.disabled.iter().map(|d| (d.link1.clone(), d.link2.clone())).collect()
+        self.disabled
+            .iter()
+            .map(|d| (d.link1.clone(), d.link2.clone()))
+            .collect()
     }
 
     /// The first group state of that name (any group).
@@ -237,7 +254,14 @@ impl Srdf {
             Error::invalid_setting(
                 "group_state",
                 name,
-                format!("the SRDF names no such state (states: {})", if known.is_empty() { "none".to_string() } else { known.join(", ") }),
+                format!(
+                    "the SRDF names no such state (states: {})",
+                    if known.is_empty() {
+                        "none".to_string()
+                    } else {
+                        known.join(", ")
+                    }
+                ),
             )
         })?;
         let mut q = [None; 6];
@@ -254,7 +278,11 @@ impl Srdf {
         let mut out = [0.0; 6];
         for (i, v) in q.iter().enumerate() {
             out[i] = v.ok_or_else(|| {
-                Error::invalid_setting("group_state", name, format!("gives no value for joint '{}'", joint_names[i]))
+                Error::invalid_setting(
+                    "group_state",
+                    name,
+                    format!("gives no value for joint '{}'", joint_names[i]),
+                )
             })?;
         }
         Ok(out)
@@ -375,9 +403,9 @@ impl JointLimitsFile {
             let rate = |flag: Option<bool>, value: Option<f64>, key: &str, flag_key: &str| -> Result<Option<f64>> {
                 match (flag, value) {
                     (Some(true), Some(v)) if v.is_finite() && v > 0.0 => Ok(Some(v)),
-                    (Some(true), Some(v)) => Err(fail(format!(
-                        "{name}.{key} = {v}: a rate limit is finite and positive"
-                    ))),
+                    (Some(true), Some(v)) => {
+                        Err(fail(format!("{name}.{key} = {v}: a rate limit is finite and positive")))
+                    }
                     (Some(true), None) => Err(fail(format!("{name}: {flag_key} is true but {key} is missing"))),
                     (Some(false), _) => Ok(None),
                     (None, Some(_)) => Err(fail(format!(
@@ -389,7 +417,12 @@ impl JointLimitsFile {
             joints.insert(
                 name.clone(),
                 JointRateLimits {
-                    velocity: rate(e.has_velocity_limits, e.max_velocity, "max_velocity", "has_velocity_limits")?,
+                    velocity: rate(
+                        e.has_velocity_limits,
+                        e.max_velocity,
+                        "max_velocity",
+                        "has_velocity_limits",
+                    )?,
                     acceleration: rate(
                         e.has_acceleration_limits,
                         e.max_acceleration,
@@ -402,7 +435,10 @@ impl JointLimitsFile {
         }
         for (key, v) in [
             ("default_velocity_scaling_factor", form.default_velocity_scaling_factor),
-            ("default_acceleration_scaling_factor", form.default_acceleration_scaling_factor),
+            (
+                "default_acceleration_scaling_factor",
+                form.default_acceleration_scaling_factor,
+            ),
         ] {
             if let Some(v) = v {
                 if !(v > 0.0 && v <= 1.0) {
@@ -434,13 +470,16 @@ impl JointLimitsFile {
     pub fn rates_for(&self, joint_names: [&str; 6]) -> Result<RateOverrides> {
         let mut out = RateOverrides::default();
         for (name, r) in &self.joints {
-            let i = joint_names.iter().position(|n| n == name).ok_or_else(|| Error::InputFile {
-                path: self.source.clone(),
-                message: format!(
-                    "joint '{name}' is not one of the robot's joints ({})",
-                    joint_names.join(", ")
-                ),
-            })?;
+            let i = joint_names
+                .iter()
+                .position(|n| n == name)
+                .ok_or_else(|| Error::InputFile {
+                    path: self.source.clone(),
+                    message: format!(
+                        "joint '{name}' is not one of the robot's joints ({})",
+                        joint_names.join(", ")
+                    ),
+                })?;
             out.velocity[i] = r.velocity;
             out.acceleration[i] = r.acceleration;
             out.jerk[i] = r.jerk;

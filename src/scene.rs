@@ -175,7 +175,9 @@ impl Scene {
         })?;
         for (key, v) in [("clearance", form.clearance), ("self_clearance", form.self_clearance)] {
             if !(v.is_finite() && v >= 0.0) {
-                return Err(fail(format!("{key} = {v}: a clearance is finite and not negative (metres)")));
+                return Err(fail(format!(
+                    "{key} = {v}: a clearance is finite and not negative (metres)"
+                )));
             }
         }
         if form.object.len() > MAX_SCENE_OBJECTS {
@@ -215,7 +217,11 @@ impl Scene {
         for (i, pair) in form.allow.iter().enumerate() {
             match pair.as_slice() {
                 [a, b] if a != b => allow.push((a.clone(), b.clone())),
-                [a, _] => return Err(fail(format!("allow[{i}] = ['{a}', '{a}']: a pair names two different things"))),
+                [a, _] => {
+                    return Err(fail(format!(
+                        "allow[{i}] = ['{a}', '{a}']: a pair names two different things"
+                    )))
+                }
                 _ => {
                     return Err(fail(format!(
                         "allow[{i}] has {} names: each entry is a pair [a, b]",
@@ -261,7 +267,11 @@ fn object(o: &ObjectForm, what: &str, dir: &Path) -> std::result::Result<SceneOb
     if given.len() != 1 {
         return Err(format!(
             "{what}: give exactly one shape (box, cylinder, sphere or mesh), not {}",
-            if given.is_empty() { "none".to_string() } else { given.join(" and ") }
+            if given.is_empty() {
+                "none".to_string()
+            } else {
+                given.join(" and ")
+            }
         ));
     }
     if o.scale.is_some() && o.mesh.is_none() {
@@ -299,7 +309,9 @@ fn object(o: &ObjectForm, what: &str, dir: &Path) -> std::result::Result<SceneOb
         };
         for (i, v) in scale.iter().enumerate() {
             if !(v.is_finite() && *v > 0.0) {
-                return Err(format!("{what}: scale[{i}] = {v}: a scale factor is finite and positive"));
+                return Err(format!(
+                    "{what}: scale[{i}] = {v}: a scale factor is finite and positive"
+                ));
             }
         }
         let p = Path::new(name);
@@ -320,7 +332,10 @@ fn object(o: &ObjectForm, what: &str, dir: &Path) -> std::result::Result<SceneOb
         name: o.name.clone(),
         placed: Placed::new(
             shape,
-            Isometry3::from_parts(Translation3::new(x, y, z), UnitQuaternion::from_euler_angles(roll, pitch, yaw)),
+            Isometry3::from_parts(
+                Translation3::new(x, y, z),
+                UnitQuaternion::from_euler_angles(roll, pitch, yaw),
+            ),
         ),
         file,
     })

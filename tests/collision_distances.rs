@@ -40,14 +40,24 @@ fn urdf(l2: &str, l6: &str) -> String {
 fn model(l2: &str, l6: &str) -> (Robot, RobotGeometry) {
     let text = urdf(l2, l6);
     let robot = Robot::from_urdf_str(&text, "kr6.urdf").unwrap();
-    let g = RobotGeometry::from_urdf_str(&robot, &text, "kr6.urdf".as_ref(), &PackageResolver::new(".".as_ref(), &[]))
-        .unwrap();
+    let g = RobotGeometry::from_urdf_str(
+        &robot,
+        &text,
+        "kr6.urdf".as_ref(),
+        &PackageResolver::new(".".as_ref(), &[]),
+    )
+    .unwrap();
     (robot, g)
 }
 
 fn scene(text: &str) -> Scene {
-    Scene::from_toml_str(text, std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/cell.toml").as_path())
-        .unwrap()
+    Scene::from_toml_str(
+        text,
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("tests/data/cell.toml")
+            .as_path(),
+    )
+    .unwrap()
 }
 
 struct Rng(u64);
@@ -108,7 +118,10 @@ fn sphere_box_and_sphere_mesh_cube() {
         let shape = if k % 2 == 0 {
             format!("box = [{}, {}, {}]", size[0], size[1], size[2])
         } else {
-            format!("mesh = \"meshes/cube.stl\"\nscale = [{}, {}, {}]", size[0], size[1], size[2])
+            format!(
+                "mesh = \"meshes/cube.stl\"\nscale = [{}, {}, {}]",
+                size[0], size[1], size[2]
+            )
         };
         let s = scene(&format!(
             "[[object]]\nname = \"block\"\n{shape}\npose = [{}, {}, {}, {}, {}, {}]\n\
@@ -169,7 +182,11 @@ fn box_box_along_an_axis() {
 fn segments(p0: Point3<f64>, p1: Point3<f64>, q0: Point3<f64>, q1: Point3<f64>) -> f64 {
     let point_segment = |x: Point3<f64>| {
         let d = q1 - q0;
-        let t = if d.norm_squared() > 0.0 { ((x - q0).dot(&d) / d.norm_squared()).clamp(0.0, 1.0) } else { 0.0 };
+        let t = if d.norm_squared() > 0.0 {
+            ((x - q0).dot(&d) / d.norm_squared()).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
         (x - (q0 + d * t)).norm()
     };
     let f = |s: f64| point_segment(p0 + (p1 - p0) * s);
@@ -188,10 +205,15 @@ fn segments(p0: Point3<f64>, p1: Point3<f64>, q0: Point3<f64>, q1: Point3<f64>) 
 #[test]
 fn capsule_capsule_between_links() {
     let cap = |r: f64, l: f64, xyz: &str, rpy: &str| {
-        format!(r#"<collision><origin xyz="{xyz}" rpy="{rpy}"/><geometry><capsule radius="{r}" length="{l}"/></geometry></collision>"#)
+        format!(
+            r#"<collision><origin xyz="{xyz}" rpy="{rpy}"/><geometry><capsule radius="{r}" length="{l}"/></geometry></collision>"#
+        )
     };
     let (r1, l1, r2, l2) = (0.04, 0.3, 0.03, 0.12);
-    let (g2, g6) = (cap(r1, l1, "0.15 0 0", "0 1.5707963267948966 0"), cap(r2, l2, "0.02 0.01 0", "0.3 0 0"));
+    let (g2, g6) = (
+        cap(r1, l1, "0.15 0 0", "0 1.5707963267948966 0"),
+        cap(r2, l2, "0.02 0.01 0", "0.3 0 0"),
+    );
     let (_, g) = model(&g2, &g6);
     let checker = Checker::new(&g, &Scene::empty()).unwrap();
     let (i2, i6) = (g.link_index("l2").unwrap(), g.link_index("l6").unwrap());
@@ -211,7 +233,10 @@ fn capsule_capsule_between_links() {
         assert!((got - want).abs() < 1e-7, "capsule-capsule: {got} vs {want}");
         close += usize::from(want < 0.05);
     }
-    assert!(close > 5, "the random joint vectors brought the capsules close {close} times only");
+    assert!(
+        close > 5,
+        "the random joint vectors brought the capsules close {close} times only"
+    );
 }
 
 #[test]
@@ -271,7 +296,13 @@ fn allow_removes_a_pair_and_unknown_names_are_refused() {
     assert_eq!(Checker::new(&g, &s).unwrap().pair_count(), 0);
     let s = scene("allow = [[\"tip\", \"nope\"]]\n[tool]\nname = \"tip\"\nsphere = { radius = 0.05 }\npose = [0, 0, 0, 0, 0, 0]\n");
     let e = Checker::new(&g, &s).unwrap_err().to_string();
-    assert_eq!(e, "invalid setting allow = [tip, nope]: 'nope' is no object, tool or link of robot kr6 in this scene");
+    assert_eq!(
+        e,
+        "invalid setting allow = [tip, nope]: 'nope' is no object, tool or link of robot kr6 in this scene"
+    );
     let s = scene("[[object]]\nname = \"l3\"\nsphere = { radius = 0.1 }\npose = [0, 0, 0, 0, 0, 0]\n");
-    assert!(Checker::new(&g, &s).unwrap_err().to_string().contains("has a link of that name"));
+    assert!(Checker::new(&g, &s)
+        .unwrap_err()
+        .to_string()
+        .contains("has a link of that name"));
 }

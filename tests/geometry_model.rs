@@ -30,7 +30,10 @@ impl Rng {
 }
 
 fn seed() -> u64 {
-    std::env::var("IKPATH_SEED").ok().and_then(|v| v.parse().ok()).unwrap_or(0x5eed_c011)
+    std::env::var("IKPATH_SEED")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(0x5eed_c011)
 }
 
 fn assert_chain_is_fk(robot: &Robot, g: &RobotGeometry, cases: usize) {
@@ -40,8 +43,14 @@ fn assert_chain_is_fk(robot: &Robot, g: &RobotGeometry, cases: usize) {
         let want = fk(robot, &q).unwrap();
         let got = g.chain().tool(&q);
         let dp = (got.translation.vector - want.position).norm();
-        let dr = (got.rotation.to_rotation_matrix().matrix() - want.rotation.matrix()).abs().max();
-        assert!(dp <= 1e-9 && dr <= 1e-9, "{}: chain tool frame off fk by {dp:e} m / {dr:e} at {q:?}", robot.name());
+        let dr = (got.rotation.to_rotation_matrix().matrix() - want.rotation.matrix())
+            .abs()
+            .max();
+        assert!(
+            dp <= 1e-9 && dr <= 1e-9,
+            "{}: chain tool frame off fk by {dp:e} m / {dr:e} at {q:?}",
+            robot.name()
+        );
     }
 }
 
@@ -79,7 +88,10 @@ fn preset_with_base_and_tool_frames_chain_is_fk() {
     use ikpath::kinematics::Pose;
     let base = Pose::from_xyz_rpy([0.5, -0.2, 0.8], [0.3, -0.2, 1.0]).unwrap();
     let tool = Pose::from_xyz_rpy([0.01, 0.02, 0.15], [0.0, 0.4, -0.3]).unwrap();
-    let robot = Robot::preset("kuka-kr6-r700-sixx").unwrap().with_frames(Some(base), Some(tool)).unwrap();
+    let robot = Robot::preset("kuka-kr6-r700-sixx")
+        .unwrap()
+        .with_frames(Some(base), Some(tool))
+        .unwrap();
     assert_chain_is_fk(&robot, &RobotGeometry::approximate(&robot), 500);
 }
 
@@ -88,15 +100,32 @@ fn irb2400_links_bodies_and_meshes() {
     let (_, g) = irb2400();
     let body = |n: &str| g.links()[g.link_index(n).unwrap()].body;
     assert_eq!(
-        ["base_link", "base", "link_1", "link_2", "link_3", "link_4", "link_5", "link_6", "tool0"].map(body),
+        [
+            "base_link",
+            "base",
+            "link_1",
+            "link_2",
+            "link_3",
+            "link_4",
+            "link_5",
+            "link_6",
+            "tool0"
+        ]
+        .map(body),
         [0, 0, 1, 2, 3, 4, 5, 6, 6]
     );
     // every arm link has one collision mesh and one visual mesh, resolved inside the repository
     for n in ["base_link", "link_1", "link_2", "link_3", "link_4", "link_5", "link_6"] {
         let l = &g.links()[g.link_index(n).unwrap()];
         assert_eq!((l.collision.len(), l.visual.len()), (1, 1), "{n}");
-        let Shape::Mesh(m) = &l.collision[0].shape else { panic!("{n}: not a mesh") };
-        assert!(m.name().contains("collision") && m.triangles().len() > 50, "{n}: {}", m.name());
+        let Shape::Mesh(m) = &l.collision[0].shape else {
+            panic!("{n}: not a mesh")
+        };
+        assert!(
+            m.name().contains("collision") && m.triangles().len() > 50,
+            "{n}: {}",
+            m.name()
+        );
         match &l.visual[0].geometry {
             ikpath::geometry::VisualGeometry::File { source, scale } => {
                 assert!(source.uri.starts_with("package://abb_irb2400_support/"));
@@ -109,7 +138,12 @@ fn irb2400_links_bodies_and_meshes() {
     }
     // link_2 takes link_2_whole.stl, as the URDF says
     let l2 = &g.links()[g.link_index("link_2").unwrap()];
-    assert!(l2.collision[0].shape.mesh().unwrap().name().ends_with("link_2_whole.stl"));
+    assert!(l2.collision[0]
+        .shape
+        .mesh()
+        .unwrap()
+        .name()
+        .ends_with("link_2_whole.stl"));
 }
 
 #[test]
@@ -129,12 +163,22 @@ fn srdf_pairs_and_adjacency() {
     // of the 21 pairs of the 7 arm links, 6 are adjacent and 15 disabled by the SRDF, some of them
     // the same: what is left is checked
     for (a, b) in &names {
-        assert!(!srdf.disabled_pairs().iter().any(|(x, y)| (x == a && y == b) || (x == b && y == a)));
+        assert!(!srdf
+            .disabled_pairs()
+            .iter()
+            .any(|(x, y)| (x == a && y == b) || (x == b && y == a)));
     }
-    let expected: Vec<(String, String)> = [("base_link", "link_4"), ("base_link", "link_5"), ("base_link", "link_6"), ("link_1", "link_4"), ("link_1", "link_5"), ("link_1", "link_6")]
-        .iter()
-        .map(|(a, b)| (a.to_string(), b.to_string()))
-        .collect();
+    let expected: Vec<(String, String)> = [
+        ("base_link", "link_4"),
+        ("base_link", "link_5"),
+        ("base_link", "link_6"),
+        ("link_1", "link_4"),
+        ("link_1", "link_5"),
+        ("link_1", "link_6"),
+    ]
+    .iter()
+    .map(|(a, b)| (a.to_string(), b.to_string()))
+    .collect();
     assert_eq!(names, expected);
 }
 
@@ -150,10 +194,22 @@ fn resolver_order_and_package_named_dirs() {
     assert_eq!(s[3], "/ros/pkg/meshes/m.stl"); // a ROS_PACKAGE_PATH entry that is the package
     assert_eq!(s[4], "/w/robots/pkg/urdf/pkg/meshes/m.stl");
     assert!(s.contains(&"/w/robots/pkg/meshes/m.stl".to_string())); // the URDF's package itself
-    assert_eq!(r.candidates("file:///abs/m.stl").unwrap(), vec![PathBuf::from("/abs/m.stl")]);
-    assert_eq!(r.candidates("file://rel/m.stl").unwrap(), vec![PathBuf::from("/w/robots/pkg/urdf/rel/m.stl")]);
-    assert_eq!(r.candidates("m.stl").unwrap(), vec![PathBuf::from("/w/robots/pkg/urdf/m.stl")]);
-    assert!(r.candidates("package://pkg").unwrap_err().contains("package://PACKAGE/PATH"));
+    assert_eq!(
+        r.candidates("file:///abs/m.stl").unwrap(),
+        vec![PathBuf::from("/abs/m.stl")]
+    );
+    assert_eq!(
+        r.candidates("file://rel/m.stl").unwrap(),
+        vec![PathBuf::from("/w/robots/pkg/urdf/rel/m.stl")]
+    );
+    assert_eq!(
+        r.candidates("m.stl").unwrap(),
+        vec![PathBuf::from("/w/robots/pkg/urdf/m.stl")]
+    );
+    assert!(r
+        .candidates("package://pkg")
+        .unwrap_err()
+        .contains("package://PACKAGE/PATH"));
     assert!(r.candidates("http://x/m.stl").unwrap_err().contains("'http'"));
 }
 
@@ -215,7 +271,9 @@ fn package_path_finds_meshes_and_a_missing_mesh_names_uri_and_places() {
 fn the_geometry_of_another_robot_is_refused() {
     let (_, _) = irb2400();
     let other = Robot::preset("kuka-kr6-r700-sixx").unwrap();
-    let e = RobotGeometry::from_urdf_file(&other, &repo(IRB2400), &[]).unwrap_err().to_string();
+    let e = RobotGeometry::from_urdf_file(&other, &repo(IRB2400), &[])
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("not this robot's"), "{e}");
 }
 
@@ -246,7 +304,11 @@ fn stl_binary_ascii_and_obj_read_the_same_cube() {
     // the OBJ's quads triangulate along another diagonal: compare the faces' vertex sets
     assert_eq!(obj.triangles().len(), 12);
     let corners = |m: &Mesh| {
-        let mut v: Vec<[i64; 3]> = m.vertices().iter().map(|c| c.map(|x| (x * 1e6).round() as i64)).collect();
+        let mut v: Vec<[i64; 3]> = m
+            .vertices()
+            .iter()
+            .map(|c| c.map(|x| (x * 1e6).round() as i64))
+            .collect();
         v.sort();
         v.dedup();
         v
@@ -287,7 +349,12 @@ fn a_binary_stl_over_the_triangle_cap_is_refused_from_its_header() {
     let mut header = vec![0u8; 80];
     header.extend_from_slice(&(n as u32).to_le_bytes());
     std::fs::write(&p, &header).unwrap();
-    std::fs::OpenOptions::new().write(true).open(&p).unwrap().set_len(84 + 50 * n).unwrap();
+    std::fs::OpenOptions::new()
+        .write(true)
+        .open(&p)
+        .unwrap()
+        .set_len(84 + 50 * n)
+        .unwrap();
     let e = Mesh::load(&p, [1.0; 3]).unwrap_err().to_string();
     assert_eq!(
         e,
@@ -305,7 +372,11 @@ fn every_irb2400_mesh_is_finite_and_in_metres() {
     for l in g.links() {
         for p in &l.collision {
             let m = p.shape.mesh().unwrap();
-            let r = m.vertices().iter().map(|v| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()).fold(0.0, f64::max);
+            let r = m
+                .vertices()
+                .iter()
+                .map(|v| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt())
+                .fold(0.0, f64::max);
             // metres: a link of an arm of 1.5 m reach is well under 1.5 m from its frame
             assert!(r > 0.05 && r < 1.5, "{}: {r}", l.name);
         }

@@ -19,7 +19,10 @@ fn repo(p: &str) -> PathBuf {
 fn model() -> (Robot, RobotGeometry) {
     let urdf = repo("robots/abb_irb2400/abb_irb2400_support/urdf/irb2400.urdf");
     let robot = Robot::from_file(&urdf).unwrap();
-    let srdf = Srdf::from_file(repo("robots/abb_irb2400/abb_irb2400_moveit_config/config/abb_irb2400.srdf")).unwrap();
+    let srdf = Srdf::from_file(repo(
+        "robots/abb_irb2400/abb_irb2400_moveit_config/config/abb_irb2400.srdf",
+    ))
+    .unwrap();
     let g = RobotGeometry::from_urdf_file(&robot, &urdf, &[])
         .unwrap()
         .with_disabled_pairs(&srdf.disabled_pairs())
@@ -31,7 +34,9 @@ fn model() -> (Robot, RobotGeometry) {
 fn world_triangles(g: &RobotGeometry, link: &str, q: &[f64; 6]) -> Vec<[Point3<f64>; 3]> {
     let i = g.link_index(link).unwrap();
     let f = g.link_frames(q)[i] * g.links()[i].collision[0].origin;
-    let Shape::Mesh(m) = &g.links()[i].collision[0].shape else { panic!() };
+    let Shape::Mesh(m) = &g.links()[i].collision[0].shape else {
+        panic!()
+    };
     m.triangles()
         .iter()
         .map(|t| t.map(|k| f * Point3::from(m.vertices()[k as usize])))
@@ -65,7 +70,8 @@ fn pierces(p: Point3<f64>, q: Point3<f64>, t: &[Point3<f64>; 3]) -> bool {
 /// Two triangle meshes intersect when an edge of one pierces a triangle of the other.
 fn meshes_intersect(a: &[[Point3<f64>; 3]], b: &[[Point3<f64>; 3]]) -> bool {
     let hit = |x: &[[Point3<f64>; 3]], y: &[[Point3<f64>; 3]]| {
-        x.iter().any(|t| (0..3).any(|e| y.iter().any(|u| pierces(t[e], t[(e + 1) % 3], u))))
+        x.iter()
+            .any(|t| (0..3).any(|e| y.iter().any(|u| pierces(t[e], t[(e + 1) % 3], u))))
     };
     hit(a, b) || hit(b, a)
 }
@@ -81,7 +87,10 @@ fn no_self_collision_at_zero() {
     // and the brute-force test agrees pair by pair
     for (i, j) in g.self_pairs() {
         let (a, b) = (&g.links()[i].name, &g.links()[j].name);
-        assert!(!meshes_intersect(&world_triangles(&g, a, &[0.0; 6]), &world_triangles(&g, b, &[0.0; 6])), "{a}-{b}");
+        assert!(
+            !meshes_intersect(&world_triangles(&g, a, &[0.0; 6]), &world_triangles(&g, b, &[0.0; 6])),
+            "{a}-{b}"
+        );
     }
 }
 
@@ -129,7 +138,10 @@ fn every_clear_grid_pose_has_no_intersection_by_brute_force() {
             if c.is_clear(&q) {
                 for (a, b) in g.self_pairs() {
                     let (a, b) = (&g.links()[a].name, &g.links()[b].name);
-                    assert!(!meshes_intersect(&world_triangles(&g, a, &q), &world_triangles(&g, b, &q)), "{a}-{b} at {q:?}");
+                    assert!(
+                        !meshes_intersect(&world_triangles(&g, a, &q), &world_triangles(&g, b, &q)),
+                        "{a}-{b} at {q:?}"
+                    );
                 }
             }
         }

@@ -19,7 +19,10 @@ fn repo(p: &str) -> PathBuf {
 fn irb2400_cell() -> (Robot, Checker) {
     let urdf = repo("robots/abb_irb2400/abb_irb2400_support/urdf/irb2400.urdf");
     let robot = Robot::from_file(&urdf).unwrap();
-    let srdf = Srdf::from_file(repo("robots/abb_irb2400/abb_irb2400_moveit_config/config/abb_irb2400.srdf")).unwrap();
+    let srdf = Srdf::from_file(repo(
+        "robots/abb_irb2400/abb_irb2400_moveit_config/config/abb_irb2400.srdf",
+    ))
+    .unwrap();
     let g = RobotGeometry::from_urdf_file(&robot, &urdf, &[])
         .unwrap()
         .with_disabled_pairs(&srdf.disabled_pairs())
@@ -47,7 +50,10 @@ impl Rng {
 }
 
 fn cases() -> usize {
-    std::env::var("IKPATH_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(150)
+    std::env::var("IKPATH_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(150)
 }
 
 /// Dense samples of a certified-clear motion are clear; a reported collision is real.
@@ -57,16 +63,26 @@ fn check_against_samples(c: &Checker, m: &impl JointMotion, what: &str) -> Motio
         MotionStatus::Clear { .. } => {
             for k in 0..=2000 {
                 let s = k as f64 / 2000.0;
-                assert!(c.is_clear(&m.at(s)), "{what}: certified clear, but s = {s} is not: {:?}", c.violation(&m.at(s)));
+                assert!(
+                    c.is_clear(&m.at(s)),
+                    "{what}: certified clear, but s = {s} is not: {:?}",
+                    c.violation(&m.at(s))
+                );
             }
             for &s in &cert.points {
-                assert!(c.is_clear(&m.at(s)), "{what}: certified clear, but its own step point s = {s} is not");
+                assert!(
+                    c.is_clear(&m.at(s)),
+                    "{what}: certified clear, but its own step point s = {s} is not"
+                );
             }
             assert!(cert.points.windows(2).all(|w| w[0] < w[1]) && cert.points[0] == 0.0);
         }
         MotionStatus::Collides { s, at } => {
             let v = c.violation(&m.at(s));
-            assert!(v.is_some(), "{what}: reported colliding at s = {s} ({at:?}), but the pose check finds it clear");
+            assert!(
+                v.is_some(),
+                "{what}: reported colliding at s = {s} ({at:?}), but the pose check finds it clear"
+            );
             assert!(at.violates());
         }
         MotionStatus::NotCertified { .. } => {}
@@ -98,7 +114,10 @@ fn certified_motions_are_clear_when_resampled_densely() {
         }
     }
     // both outcomes occur in this cell (the test would prove nothing otherwise)
-    assert!(clear >= cases() / 4 && collide >= 5, "clear {clear}, collide {collide}, not certified {other}");
+    assert!(
+        clear >= cases() / 4 && collide >= 5,
+        "clear {clear}, collide {collide}, not certified {other}"
+    );
     assert!(other <= (clear + collide) / 20, "too many not certified: {other}");
 }
 
@@ -108,7 +127,12 @@ fn clear_ends_with_an_obstacle_between_are_reported_colliding() {
     // the arm reaching forward over the table at table height, swung about joint 1 through the post
     let a = [1.35, 0.6, 0.1, 0.0, 0.6, 0.0];
     let b = [0.3, 0.6, 0.1, 0.0, 0.6, 0.0];
-    assert!(c.is_clear(&a) && c.is_clear(&b), "{:?} / {:?}", c.violation(&a), c.violation(&b));
+    assert!(
+        c.is_clear(&a) && c.is_clear(&b),
+        "{:?} / {:?}",
+        c.violation(&a),
+        c.violation(&b)
+    );
     let m = Straight { from: a, to: b };
     // dense sampling sees the post between them: the motion really collides
     let hit = (0..=2000).map(|k| k as f64 / 2000.0).find(|&s| !c.is_clear(&m.at(s)));
@@ -186,9 +210,13 @@ fn two_samples_and_a_travel_bound() {
                 let s = k as f64 / 200.0;
                 let q: [f64; 6] = std::array::from_fn(|j| a[j] + (b[j] - a[j]) * s);
                 let over: [f64; 6] = std::array::from_fn(|j| {
-                    a[j] + (b[j] - a[j]) * s + 0.5 * (travel[j] - (b[j] - a[j]).abs()) * (std::f64::consts::PI * s).sin()
+                    a[j] + (b[j] - a[j]) * s
+                        + 0.5 * (travel[j] - (b[j] - a[j]).abs()) * (std::f64::consts::PI * s).sin()
                 });
-                assert!(c.is_clear(&q) && c.is_clear(&over), "certified step not clear at s = {s}");
+                assert!(
+                    c.is_clear(&q) && c.is_clear(&over),
+                    "certified step not clear at s = {s}"
+                );
             }
         }
     }

@@ -28,12 +28,21 @@ fn irb2400_srdf() {
     assert_eq!(s.disabled.len(), 15);
     assert_eq!(s.disabled[0].link1, "base_link");
     assert_eq!(s.disabled[0].reason.as_deref(), Some("Adjacent"));
-    assert_eq!(s.disabled.iter().filter(|d| d.reason.as_deref() == Some("Never")).count(), 8);
+    assert_eq!(
+        s.disabled
+            .iter()
+            .filter(|d| d.reason.as_deref() == Some("Never"))
+            .count(),
+        8
+    );
     let (_, g) = irb2400();
     let names = g.chain().joint_names();
     assert_eq!(s.joints_of("all-zeros", names).unwrap(), [0.0; 6]);
     let e = s.joints_of("home", names).unwrap_err().to_string();
-    assert_eq!(e, "invalid setting group_state = home: the SRDF names no such state (states: all-zeros)");
+    assert_eq!(
+        e,
+        "invalid setting group_state = home: the SRDF names no such state (states: all-zeros)"
+    );
 }
 
 #[test]
@@ -51,7 +60,11 @@ fn irb2400_joint_limits_onto_the_robot() {
     assert_eq!(rates.velocity, Some([2.618, 2.618, 2.618, 6.2832, 6.2832, 7.854]));
     assert!(rates.jerk.is_none());
     // a joint the robot does not have
-    let bad = JointLimitsFile::from_str("joint_limits:\n  joint_7: {has_velocity_limits: true, max_velocity: 1}\n", "jl.yaml").unwrap();
+    let bad = JointLimitsFile::from_str(
+        "joint_limits:\n  joint_7: {has_velocity_limits: true, max_velocity: 1}\n",
+        "jl.yaml",
+    )
+    .unwrap();
     assert_eq!(
         bad.rates_for(g.chain().joint_names()).unwrap_err().to_string(),
         "jl.yaml: joint 'joint_7' is not one of the robot's joints (joint_1, joint_2, joint_3, joint_4, joint_5, joint_6)"
@@ -105,7 +118,14 @@ fn bad_srdf() {
     }
     // unknown links are named when the pairs meet a robot
     let (_, g) = irb2400();
-    let s = Srdf::from_str("<robot name=\"r\"><disable_collisions link1=\"link_1\" link2=\"link_9\"/></robot>", "r.srdf").unwrap();
+    let s = Srdf::from_str(
+        "<robot name=\"r\"><disable_collisions link1=\"link_1\" link2=\"link_9\"/></robot>",
+        "r.srdf",
+    )
+    .unwrap();
     let e = g.with_disabled_pairs(&s.disabled_pairs()).unwrap_err().to_string();
-    assert!(e.starts_with("invalid setting disable_collisions = link_1 link_9: robot abb_irb2400 has no link 'link_9'"), "{e}");
+    assert!(
+        e.starts_with("invalid setting disable_collisions = link_1 link_9: robot abb_irb2400 has no link 'link_9'"),
+        "{e}"
+    );
 }

@@ -19,16 +19,30 @@ fn the_cell_reads_as_written() {
     let names: Vec<&str> = s.names().collect();
     assert_eq!(names, ["table", "post", "fixture", "torch"]);
     assert_eq!(s.objects[0].placed.shape, Shape::Box { size: [0.8, 1.6, 0.05] });
-    assert_eq!(s.objects[0].placed.origin.translation.vector, nalgebra::Vector3::new(1.2, 0.0, 0.375));
-    let Shape::Mesh(m) = &s.objects[2].placed.shape else { panic!("fixture is a mesh") };
+    assert_eq!(
+        s.objects[0].placed.origin.translation.vector,
+        nalgebra::Vector3::new(1.2, 0.0, 0.375)
+    );
+    let Shape::Mesh(m) = &s.objects[2].placed.shape else {
+        panic!("fixture is a mesh")
+    };
     // the unit cube scaled per axis, relative to the scene file
     let max = |i: usize| m.vertices().iter().map(|v| v[i]).fold(f64::MIN, f64::max);
     assert!((max(0) - 0.1).abs() < 1e-7 && (max(1) - 0.15).abs() < 1e-7 && (max(2) - 0.075).abs() < 1e-7);
-    assert_eq!(s.objects[2].file.as_deref(), Some(data("cells/../meshes/cube.stl").as_path()));
+    assert_eq!(
+        s.objects[2].file.as_deref(),
+        Some(data("cells/../meshes/cube.stl").as_path())
+    );
     let yaw = s.objects[2].placed.origin.rotation.euler_angles().2;
     assert!((yaw - 0.3).abs() < 1e-12);
     let t = s.tool.as_ref().unwrap();
-    assert_eq!(t.placed.shape, Shape::Cylinder { radius: 0.02, length: 0.12 });
+    assert_eq!(
+        t.placed.shape,
+        Shape::Cylinder {
+            radius: 0.02,
+            length: 0.12
+        }
+    );
 }
 
 #[test]
@@ -60,7 +74,11 @@ fn bad_scenes_each_with_its_message() {
             println!("{}: {got}", f.display());
         }
         assert!(!got.contains('\n'), "{}: a message of more than one line", f.display());
-        assert!(got.chars().count() <= ikpath::limits::MAX_MESSAGE_CHARS, "{}: {got}", f.display());
+        assert!(
+            got.chars().count() <= ikpath::limits::MAX_MESSAGE_CHARS,
+            "{}: {got}",
+            f.display()
+        );
         if got != expect {
             wrong.push(format!("{}:\n  expected {expect}\n  got      {got}", f.display()));
         }

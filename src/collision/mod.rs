@@ -21,8 +21,8 @@
 //! Broad phase first: each shape's world AABB (from its local AABB and pose) gives a lower bound
 //! on every pair's distance (the distance between the boxes); a mesh's convex hull (GJK, a few
 //! microseconds at most) gives a better one. Only pairs that these bounds cannot clear reach the
-//! narrow phase, parry3d's BVH query on the triangle meshes (`closest_points` with the clearance
-//! as its search margin for [`Checker::is_clear`], exact `distance` for [`Checker::clearance`]).
+//! narrow phase: parry3d's exact `distance` (best-first over the meshes' BVHs, GJK on convex
+//! shapes), or the closed form for two capsules or spheres.
 //! Shapes are parry3d's f64 build (the STL's 32-bit vertices widened exactly).
 //!
 //! # Motions: conservative advancement
@@ -41,7 +41,7 @@ use std::sync::Arc;
 use nalgebra::{Isometry3, Point3};
 use parry3d_f64::bounding_volume::Aabb;
 use parry3d_f64::math::{Pose, Rotation, Vector};
-use parry3d_f64::query::{self, ClosestPoints};
+use parry3d_f64::query;
 use parry3d_f64::shape::SharedShape;
 use rayon::prelude::*;
 
@@ -225,7 +225,10 @@ impl Checker {
                 return Err(Error::invalid_setting(
                     "object",
                     name,
-                    format!("robot {} has a link of that name: scene names must differ from link names", geometry.name()),
+                    format!(
+                        "robot {} has a link of that name: scene names must differ from link names",
+                        geometry.name()
+                    ),
                 ));
             }
         }
@@ -235,12 +238,20 @@ impl Checker {
                     return Err(Error::invalid_setting(
                         "allow",
                         format!("[{a}, {b}]"),
-                        format!("'{n}' is no object, tool or link of robot {} in this scene", geometry.name()),
+                        format!(
+                            "'{n}' is no object, tool or link of robot {} in this scene",
+                            geometry.name()
+                        ),
                     ));
                 }
             }
         }
-        let allowed = |x: &str, y: &str| scene.allow.iter().any(|(a, b)| (a == x && b == y) || (a == y && b == x));
+        let allowed = |x: &str, y: &str| {
+            scene
+                .allow
+                .iter()
+                .any(|(a, b)| (a == x && b == y) || (a == y && b == x))
+        };
         let chain = geometry.chain();
         let fast = FastChain {
             origins: std::array::from_fn(|i| to_pose(&chain.joints[i].origin)),
@@ -355,10 +366,10 @@ impl Checker {
     /// # Example
     /// ```
     /// use ikpath::{collision::Checker, geometry::RobotGeometry, robot::Robot, scene::Scene};
-    /// let c = Checker::new(&RobotGeometry::approximate(&Robot::akb_irv1()), &Scene::empty()).unwrap();
-    /// let (a, b) = c.pair_names(0);
-    /// assert!(a.starts_with("base_link") || a.starts_with("link_"));
-    /// # let _ = b;
+    /// let scene = Scene::from_toml_str("[[object]]\nname = \"ball\"\nsphere = { radius = 0.1 }\npose = [2, 0, 0, 0, 0, 0]\n",
+    ///     "cell.toml".as_ref()).unwrap();
+    /// let c = Checker::new(&RobotGeometry::approximate(&Robot::akb_irv1()), &scene).unwrap();
+    /// assert_eq!(c.pair_names(0), ("base_link", "ball"));
     /// ```
     pub fn pair_names(&self, pair: usize) -> (&str, &str) {
         let (a, b) = self.pairs[pair];
@@ -422,7 +433,10 @@ impl Checker {
     fn round_distance(&self, at: &Placement, c: &Check) -> Option<f64> {
         let ((ha, ra), (hb, rb)) = (self.part(c.a).round?, self.part(c.b).round?);
         let ends = |pose: &Pose, h: f64| {
-            let (a, b) = (pose.transform_point(Vector::new(0.0, 0.0, -h)), pose.transform_point(Vector::new(0.0, 0.0, h)));
+            let (a, b) = (
+                pose.transform_point(Vector::new(0.0, 0.0, -h)),
+                pose.transform_point(Vector::new(0.0, 0.0, h)),
+            );
             (Point3::new(a.x, a.y, a.z), Point3::new(b.x, b.y, b.z))
         };
         let (a0, a1) = ends(at.get(c.a).0, ha);
@@ -430,29 +444,15 @@ impl Checker {
         Some((crate::geometry::segment_distance(a0, a1, b0, b1) - ra - rb).max(0.0))
     }
 
-    /// One check's distance if it is at most `max`, else `None` (farther than `max`): parry's
-    /// `closest_points` with `max` as its margin. An unsupported shape pair counts as touching.
+    /// One check's distance if it is at most `max`, else `None` (farther than `max`): the closed
+    /// form for round shapes, else parry's `distance` (BVH best-first on meshes, GJK on convex
+    /// shapes). Its `closest_points` with a search margin was faster but not consistent with
+    /// itself: at a margin of 0 its BVH search prunes overlapping nodes and finds nothing, and for
+    /// a cylinder and a capsule it answered "intersecting" at a margin of metres and "disjoint" at
+    /// 1e-9 on one pose. An unsupported shape pair counts as touching.
     fn distance_within(&self, at: &Placement, c: &Check, max: f64) -> Option<f64> {
-        if let Some(d) = self.round_distance(at, c) {
-            return (d <= max).then_some(d);
-        }
-        let (pa, _) = at.get(c.a);
-        let (pb, _) = at.get(c.b);
-        let (sa, sb) = (&self.part(c.a).shape, &self.part(c.b).shape);
-        // parry's BVH search prunes nodes at a distance not below the margin: at margin 0 it
-        // would prune overlapping nodes too and find nothing
-        match query::closest_points(pa, &**sa, pb, &**sb, max.max(crate::tol::QUERY_MARGIN_FLOOR)) {
-            Ok(ClosestPoints::Disjoint) => None,
-            Ok(ClosestPoints::WithinMargin(x, y)) => Some((x - y).length()),
-            // parry's GJK closest points answers "intersecting" for some separated support-map
-            // pairs at large margins (a cylinder and a box 0.7 m apart, searched to 3 m): its
-            // distance query confirms or corrects it; a pair it cannot handle counts as touching
-            Ok(ClosestPoints::Intersecting) | Err(_) => match query::distance(pa, &**sa, pb, &**sb) {
-                Ok(d) if d.distance > max => None,
-                Ok(d) => Some(d.distance),
-                Err(_) => Some(0.0),
-            },
-        }
+        let d = self.distance(at, c);
+        (d <= max).then_some(d)
     }
 
     /// One check's exact distance.
@@ -658,7 +658,13 @@ struct MeshCache {
 impl MeshCache {
     /// The part of a shape placed at `placed.origin` in a frame that is itself at `offset` on
     /// chain body `carrier`.
-    fn part(&mut self, placed: &Placed, chain: &crate::geometry::Chain, carrier: usize, offset: &Isometry3<f64>) -> Part {
+    fn part(
+        &mut self,
+        placed: &Placed,
+        chain: &crate::geometry::Chain,
+        carrier: usize,
+        offset: &Isometry3<f64>,
+    ) -> Part {
         let cylinder_turn = Isometry3::rotation(nalgebra::Vector3::x() * std::f64::consts::FRAC_PI_2);
         let round = match placed.shape {
             Shape::Capsule { radius, length } => Some((length / 2.0, radius)),
@@ -666,9 +672,15 @@ impl MeshCache {
             _ => None,
         };
         let (shape, hull, fix) = match &placed.shape {
-            Shape::Box { size } => (SharedShape::cuboid(size[0] / 2.0, size[1] / 2.0, size[2] / 2.0), None, None),
+            Shape::Box { size } => (
+                SharedShape::cuboid(size[0] / 2.0, size[1] / 2.0, size[2] / 2.0),
+                None,
+                None,
+            ),
             // parry's cylinder is along y; ours along z
-            Shape::Cylinder { radius, length } => (SharedShape::cylinder(length / 2.0, *radius), None, Some(cylinder_turn)),
+            Shape::Cylinder { radius, length } => {
+                (SharedShape::cylinder(length / 2.0, *radius), None, Some(cylinder_turn))
+            }
             Shape::Sphere { radius } => (SharedShape::ball(*radius), None, None),
             Shape::Capsule { radius, length } => (SharedShape::capsule_z(length / 2.0, *radius), None, None),
             Shape::Mesh(m) => {
@@ -676,7 +688,8 @@ impl MeshCache {
                 let (s, h) = match self.built.get(&key) {
                     Some(x) => x.clone(),
                     None => {
-                        let vertices: Vec<Vector> = m.vertices().iter().map(|v| Vector::new(v[0], v[1], v[2])).collect();
+                        let vertices: Vec<Vector> =
+                            m.vertices().iter().map(|v| Vector::new(v[0], v[1], v[2])).collect();
                         let trimesh = parry3d_f64::shape::TriMesh::new(vertices.clone(), m.triangles().to_vec());
                         let (s, bvh) = match trimesh {
                             Ok(t) => {

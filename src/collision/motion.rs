@@ -38,6 +38,8 @@
 //! `j`'s travel whatever happens between them ([`Checker::certify_step`] needs only the two
 //! samples and that bound).
 
+use rayon::prelude::*;
+
 use super::{violates, Check, Checker, PairDistance, Placement};
 use crate::limits::MAX_MOTION_STEPS;
 use crate::robot::Joints;
@@ -228,10 +230,11 @@ impl Checker {
             if s >= 1.0 {
                 break;
             }
-            let (next, limiting) = safe
-                .iter()
-                .enumerate()
-                .fold((f64::INFINITY, None), |(m, who), (k, &v)| if v < m { (v, Some(k)) } else { (m, who) });
+            let (next, limiting) =
+                safe.iter().enumerate().fold(
+                    (f64::INFINITY, None),
+                    |(m, who), (k, &v)| if v < m { (v, Some(k)) } else { (m, who) },
+                );
             if next > 1.0 {
                 break;
             }
@@ -283,7 +286,7 @@ impl Checker {
     }
 
     /// One check's distance at a placement: beyond `enough` (strictly), or exact: the broad
-    /// phase first, then `closest_points` with `enough` as its margin.
+    /// phase first, then the narrow phase.
     fn motion_distance(&self, at: &Placement, c: &Check, enough: f64, exact: &mut usize) -> Lower {
         // GJK may stop a little above the distance: "beyond" must hold with that slack
         let wide = enough + slack(enough);
@@ -396,8 +399,6 @@ impl Checker {
             .collect()
     }
 }
-
-use rayon::prelude::*;
 
 /// A distance as the certificate needs it.
 enum Lower {

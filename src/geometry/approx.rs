@@ -85,7 +85,11 @@ pub(super) fn links(robot: &Robot) -> Vec<Link> {
         // bodies 2 .. 6 sit at the joint frames of the chain: A, B, the elbow point, C, the flange
         link("link_2", 2, vec![capsule(o, pt(0.0, 0.0, p.c2), r)]),
         link("link_3", 3, vec![capsule(o, pt(p.a2, 0.0, 0.0), r)]),
-        link("link_4", 4, vec![capsule(o, pt(0.0, 0.0, (p.c3.abs() - r).max(0.0).copysign(p.c3)), r)]),
+        link(
+            "link_4",
+            4,
+            vec![capsule(o, pt(0.0, 0.0, (p.c3.abs() - r).max(0.0).copysign(p.c3)), r)],
+        ),
         link("link_5", 5, vec![capsule(o, pt(0.0, 0.0, p.c4), 0.6 * r)]),
         link("link_6", 6, vec![capsule(pt(0.0, 0.0, -p.c4 / 2.0), o, 0.5 * r)]),
     ]

@@ -84,7 +84,14 @@ impl Chain {
             t(0.0, 0.0, p.c3),
             t(0.0, 0.0, p.c4),
         ];
-        let axes = [Vector3::z_axis(), Vector3::y_axis(), Vector3::y_axis(), Vector3::z_axis(), Vector3::y_axis(), Vector3::z_axis()];
+        let axes = [
+            Vector3::z_axis(),
+            Vector3::y_axis(),
+            Vector3::y_axis(),
+            Vector3::z_axis(),
+            Vector3::y_axis(),
+            Vector3::z_axis(),
+        ];
         let joints = std::array::from_fn(|i| ChainJoint {
             name: format!("joint_{}", i + 1),
             origin: origins[i],

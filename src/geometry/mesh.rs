@@ -93,9 +93,8 @@ impl Mesh {
                 scale[i]
             )));
         }
-        let format = MeshFormat::of(path).ok_or_else(|| {
-            fail("not a mesh ikpath reads: collision meshes are STL (.stl) or OBJ (.obj)".into())
-        })?;
+        let format = MeshFormat::of(path)
+            .ok_or_else(|| fail("not a mesh ikpath reads: collision meshes are STL (.stl) or OBJ (.obj)".into()))?;
         let bytes = read_capped(path)?;
         let (vertices, triangles) = match format {
             MeshFormat::Stl => parse_stl(&bytes).map_err(fail)?,

@@ -23,8 +23,8 @@ mod approx;
 mod chain;
 mod mesh;
 mod shape;
-mod uri;
 mod urdf;
+mod uri;
 
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
@@ -148,7 +148,11 @@ impl RobotGeometry {
     pub fn from_urdf_str(robot: &Robot, text: &str, path: &Path, resolver: &PackageResolver) -> Result<RobotGeometry> {
         let u = urdf::parse(text, path, resolver)?;
         let g = RobotGeometry {
-            name: if u.name.is_empty() { robot.name().to_string() } else { u.name },
+            name: if u.name.is_empty() {
+                robot.name().to_string()
+            } else {
+                u.name
+            },
             source: format!("{} (URDF collision elements)", path.display()),
             approximate: false,
             chain: u.chain,
@@ -225,7 +229,11 @@ impl RobotGeometry {
                         format!(
                             "robot {} has no link '{n}' (links: {})",
                             self.name,
-                            self.links.iter().map(|l| l.name.as_str()).collect::<Vec<_>>().join(", ")
+                            self.links
+                                .iter()
+                                .map(|l| l.name.as_str())
+                                .collect::<Vec<_>>()
+                                .join(", ")
                         ),
                     ));
                 }
@@ -370,7 +378,9 @@ impl RobotGeometry {
             let want = crate::kinematics::fk(robot, &q).map_err(|e| e.to_string())?;
             let got = self.chain.tool(&q);
             let dp = (got.translation.vector - want.position).norm();
-            let dr = (got.rotation.to_rotation_matrix().matrix() - want.rotation.matrix()).abs().max();
+            let dr = (got.rotation.to_rotation_matrix().matrix() - want.rotation.matrix())
+                .abs()
+                .max();
             if dp > bound || dr > bound {
                 return Err(format!(
                     "its chain misses robot {}'s tool frame by {dp:.3e} m / {dr:.3e} at q = {q:?}: the geometry is not this robot's",
@@ -443,7 +453,11 @@ pub fn segment_distance(
         } else {
             let b = d1.dot(&d2);
             let denom = a * e - b * b;
-            let mut s = if denom > 0.0 { ((b * f - c * e) / denom).clamp(0.0, 1.0) } else { 0.0 };
+            let mut s = if denom > 0.0 {
+                ((b * f - c * e) / denom).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
             let mut t = (b * s + f) / e;
             if t < 0.0 {
                 t = 0.0;

@@ -70,7 +70,11 @@ impl Shape {
             if v.is_finite() && v > 0.0 {
                 Ok(())
             } else {
-                Err(crate::Error::invalid_setting(field, v, "a size is finite and positive (metres)"))
+                Err(crate::Error::invalid_setting(
+                    field,
+                    v,
+                    "a size is finite and positive (metres)",
+                ))
             }
         };
         match self {
@@ -132,7 +136,10 @@ impl Shape {
                 best
             }
             Shape::Cylinder { radius, length } | Shape::Capsule { radius, length } => {
-                let (a, b) = (Point3::new(0.0, 0.0, -length / 2.0), Point3::new(0.0, 0.0, length / 2.0));
+                let (a, b) = (
+                    Point3::new(0.0, 0.0, -length / 2.0),
+                    Point3::new(0.0, 0.0, length / 2.0),
+                );
                 f(&a).max(f(&b)) + radius
             }
             Shape::Sphere { radius } => f(&Point3::origin()) + radius,

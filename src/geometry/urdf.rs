@@ -48,7 +48,11 @@ pub(super) fn parse(text: &str, origin: &Path, resolver: &PackageResolver) -> Re
     let names: Vec<&str> = urdf.links.iter().map(|l| l.name.as_str()).collect();
     let roots: Vec<&str> = names.iter().copied().filter(|l| !by_child.contains_key(l)).collect();
     let [root] = roots.as_slice() else {
-        return Err(err(format!("{} root links ({}): a robot has one", roots.len(), roots.join(", "))));
+        return Err(err(format!(
+            "{} root links ({}): a robot has one",
+            roots.len(),
+            roots.join(", ")
+        )));
     };
     let parents: std::collections::HashSet<&str> = urdf.joints.iter().map(|j| j.parent.link.as_str()).collect();
     let tool = if names.contains(&"tool0") {
@@ -59,7 +63,11 @@ pub(super) fn parse(text: &str, origin: &Path, resolver: &PackageResolver) -> Re
         let leaves: Vec<&str> = names.iter().copied().filter(|l| !parents.contains(l)).collect();
         match leaves.as_slice() {
             [l] => *l,
-            _ => return Err(err("no link named tool0 or flange, and not one leaf link: name the tool link tool0".into())),
+            _ => {
+                return Err(err(
+                    "no link named tool0 or flange, and not one leaf link: name the tool link tool0".into(),
+                ))
+            }
         }
     };
     // the chain's movable joints, root to tool
@@ -80,12 +88,20 @@ pub(super) fn parse(text: &str, origin: &Path, resolver: &PackageResolver) -> Re
         )
     };
     let chain_joints: Vec<&urdf_rs::Joint> = path.iter().copied().filter(|j| movable(j)).collect();
-    if chain_joints.len() != 6 || path.iter().any(|j| !movable(j) && j.joint_type != urdf_rs::JointType::Fixed) {
+    if chain_joints.len() != 6
+        || path
+            .iter()
+            .any(|j| !movable(j) && j.joint_type != urdf_rs::JointType::Fixed)
+    {
         return Err(err(format!(
             "the chain from '{root}' to '{tool}' is not six revolute joints and fixed ones: not a six-axis arm"
         )));
     }
-    let chain_index: HashMap<&str, usize> = chain_joints.iter().enumerate().map(|(i, j)| (j.name.as_str(), i)).collect();
+    let chain_index: HashMap<&str, usize> = chain_joints
+        .iter()
+        .enumerate()
+        .map(|(i, j)| (j.name.as_str(), i))
+        .collect();
     // place every link: body and offset, walking down from the root
     let mut children: BTreeMap<&str, Vec<&urdf_rs::Joint>> = BTreeMap::new();
     for j in &urdf.joints {
@@ -101,7 +117,9 @@ pub(super) fn parse(text: &str, origin: &Path, resolver: &PackageResolver) -> Re
         for j in children.get(link).map(Vec::as_slice).unwrap_or(&[]) {
             let child = j.child.link.as_str();
             let next = match (at, chain_index.get(j.name.as_str())) {
-                (Some((body, off)), None) if j.joint_type == urdf_rs::JointType::Fixed => Some((body, off * iso(&j.origin))),
+                (Some((body, off)), None) if j.joint_type == urdf_rs::JointType::Fixed => {
+                    Some((body, off * iso(&j.origin)))
+                }
                 (Some((body, off)), Some(&k)) if body == k => {
                     origins[k] = off * iso(&j.origin);
                     Some((k + 1, Isometry3::identity()))

@@ -83,7 +83,9 @@ impl PackageResolver {
         } else if let Some(rest) = uri.strip_prefix("file://") {
             Ok(vec![self.relative(rest)])
         } else if let Some((scheme, _)) = uri.split_once("://") {
-            Err(format!("'{uri}': the URI scheme '{scheme}' is not package:// or file://"))
+            Err(format!(
+                "'{uri}': the URI scheme '{scheme}' is not package:// or file://"
+            ))
         } else {
             Ok(vec![self.relative(uri)])
         }
@@ -138,7 +140,9 @@ impl PackageResolver {
                 self.base.display()
             )
         } else {
-            self.relative(uri.strip_prefix("file://").unwrap_or(uri)).display().to_string()
+            self.relative(uri.strip_prefix("file://").unwrap_or(uri))
+                .display()
+                .to_string()
         }
     }
 
