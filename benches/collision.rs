@@ -255,7 +255,9 @@ fn rs_opw(c: &Cell) -> (rs_opw_kinematics::kinematics_with_shape::KinematicsWith
         .iter()
         .map(|(a, b)| {
             let (i, j) = (index(a), index(b));
-            ((i.min(j), i.max(j)), NEVER_COLLIDES)
+            // NEVER_COLLIDES (-1) itself is turned into "touch only" by rs-opw-kinematics 3.0's
+            // validation (its range NEVER_COLLIDES..TOUCH_ONLY includes -1): any value below it skips
+            ((i.min(j), i.max(j)), 2.0 * NEVER_COLLIDES)
         })
         .collect();
     let safety = SafetyDistances {
@@ -332,7 +334,13 @@ fn bench(cr: &mut Criterion) {
         }
     }
     println!("witness: of {} random poses, ikpath finds {ours_clear} clear, rs-opw-kinematics {theirs_clear}; they disagree on {disagree} ({near} of them within 2 mm of touching)", poses.len());
-    let clear_pose = *poses.iter().find(|q| ours.is_clear(q) && !theirs.collides(q)).unwrap();
+    if let Some(q) = poses.iter().find(|q| ours.is_clear(q) && theirs.collides(q)) {
+        println!("witness: a pose ikpath finds clear and rs-opw-kinematics colliding: pairs {:?} (its numbering: joints 0-5, tool 100, base 101, objects 1000+)", theirs.collision_details(q));
+    }
+    let clear_pose = *poses
+        .iter()
+        .find(|q| ours.is_clear(q) && !theirs.collides(q))
+        .unwrap_or_else(|| poses.iter().find(|q| ours.is_clear(q)).unwrap());
     let mut g = cr.benchmark_group("pose check (clear pose, all pairs)");
     g.bench_function("ikpath is_clear", |b| {
         b.iter(|| black_box(ours.is_clear(black_box(&clear_pose))))
