@@ -252,3 +252,9 @@ pub const DISTANCE_SLACK_ABS: f64 = 1e-6;
 
 /// The relative part of [`DISTANCE_SLACK_ABS`].
 pub const DISTANCE_SLACK_REL: f64 = 1e-4;
+
+/// The smallest search margin the checker gives parry3d's `closest_points` on meshes, metres: its
+/// BVH search keeps nodes closer than the margin, so at a margin of 0 it would discard overlapping
+/// ones and report overlapping meshes as apart. A pair found within this margin but not touching
+/// has its distance (below 1e-9 m) compared with the clearance as any other.
+pub const QUERY_MARGIN_FLOOR: f64 = 1e-9;

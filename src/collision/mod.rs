@@ -325,7 +325,7 @@ impl Checker {
                 }
             }
         }
-        pairs.sort_by(|x, y| (x.0, x.1).cmp(&(y.0, y.1)));
+        pairs.sort_by_key(|x| (x.0, x.1));
         let mut checks = Vec::new();
         for (k, &(a, b, required)) in pairs.iter().enumerate() {
             for pa in 0..bodies[a].parts.len() {
@@ -444,13 +444,24 @@ impl Checker {
         Some((crate::geometry::segment_distance(a0, a1, b0, b1) - ra - rb).max(0.0))
     }
 
-    /// One check's distance if it is at most `max`, else `None` (farther than `max`): the closed
-    /// form for round shapes, else parry's `distance` (BVH best-first on meshes, GJK on convex
-    /// shapes). Its `closest_points` with a search margin was faster but not consistent with
-    /// itself: at a margin of 0 its BVH search prunes overlapping nodes and finds nothing, and for
-    /// a cylinder and a capsule it answered "intersecting" at a margin of metres and "disjoint" at
-    /// 1e-9 on one pose. An unsupported shape pair counts as touching.
+    /// One check's distance if it is at most `max`, else `None` (farther than `max`): for meshes
+    /// parry's `closest_points` with `max` as its search margin (the BVH prunes what is farther);
+    /// for convex shapes the closed form (capsules, spheres) or parry's `distance` (GJK): its
+    /// `closest_points` on a cylinder and a capsule answered "intersecting" at a margin of metres
+    /// and "disjoint" at 1e-9 on one pose. An unsupported shape pair counts as touching.
     fn distance_within(&self, at: &Placement, c: &Check, max: f64) -> Option<f64> {
+        let (sa, sb) = (&self.part(c.a).shape, &self.part(c.b).shape);
+        if sa.as_composite_shape().is_some() || sb.as_composite_shape().is_some() {
+            // meshes: the BVH search bounded by the margin prunes what is farther (at a margin of
+            // 0 it would prune overlapping nodes too, hence the floor)
+            let (pa, _) = at.get(c.a);
+            let (pb, _) = at.get(c.b);
+            return match query::closest_points(pa, &**sa, pb, &**sb, max.max(crate::tol::QUERY_MARGIN_FLOOR)) {
+                Ok(query::ClosestPoints::Disjoint) => None,
+                Ok(query::ClosestPoints::WithinMargin(x, y)) => Some((x - y).length()),
+                Ok(query::ClosestPoints::Intersecting) | Err(_) => Some(0.0),
+            };
+        }
         let d = self.distance(at, c);
         (d <= max).then_some(d)
     }
@@ -578,7 +589,7 @@ impl Checker {
                 distance: d,
                 required: c.required,
             };
-            if best.is_none_or(|b| cand.margin() < b.margin()) {
+            if best.map_or(true, |b| cand.margin() < b.margin()) {
                 best = Some(cand);
             }
         }

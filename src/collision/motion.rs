@@ -222,7 +222,7 @@ impl Checker {
                     distance: d,
                     required: c.required,
                 };
-                if closest.is_none_or(|b| cand.margin() < b.margin()) {
+                if closest.map_or(true, |b| cand.margin() < b.margin()) {
                     closest = Some(cand);
                 }
                 safe[k] = advance(motion, c, s, lower(d) - c.required);
@@ -360,7 +360,7 @@ impl Checker {
                 distance: between,
                 required: c.required,
             };
-            if !(between > c.required) {
+            if between.is_nan() || between <= c.required {
                 return MotionCertificate {
                     status: MotionStatus::NotCertified {
                         s: 0.0,
@@ -371,7 +371,7 @@ impl Checker {
                     exact_queries: exact,
                 };
             }
-            if closest.is_none_or(|b| cand.margin() < b.margin()) {
+            if closest.map_or(true, |b| cand.margin() < b.margin()) {
                 closest = Some(cand);
             }
         }

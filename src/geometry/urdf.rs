@@ -142,7 +142,8 @@ pub(super) fn parse(text: &str, origin: &Path, resolver: &PackageResolver) -> Re
     });
     if let Some(j) = chain_joints.iter().find(|j| {
         let a = &j.axis.xyz;
-        !(a[0].hypot(a[1]).hypot(a[2]) > 1e-12)
+        let n = a[0].hypot(a[1]).hypot(a[2]);
+        n.is_nan() || n <= 1e-12
     }) {
         return Err(err(format!("joint '{}': its axis has no direction", j.name)));
     }
