@@ -7,6 +7,7 @@
 //! - an availability-like batch: 1000 points x 8 candidate configurations (target <= 50 ms);
 //! - motion certificates of 1000 consecutive-configuration motions (what a planner with motion
 //!   checks needs; the whole plan target is <= 250 ms).
+//!
 //! A correctness witness is printed before the timings: how many poses each library finds clear
 //! and where they disagree, how many motions are certified clear, and the checker's memory.
 
@@ -101,7 +102,7 @@ fn cell() -> Cell {
             object(
                 "ring",
                 Shape::Mesh(Arc::new(torus(60, 25, 0.2, 0.04))),
-                iso([1.25, 0.0, 0.64], [1.5707963, 0.0, 0.0]),
+                iso([1.25, 0.0, 0.64], [std::f64::consts::FRAC_PI_2, 0.0, 0.0]),
             ),
         ],
         tool: Some(object(
