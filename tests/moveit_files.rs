@@ -2,6 +2,9 @@
 //! use on the robot (named states by joint name, rates onto the robot's), and malformed variants
 //! refused with one-line messages naming the element or key.
 
+// 6.2832 is the file's velocity limit as written, not a rounded 2 pi
+#![allow(clippy::approx_constant)]
+
 use std::path::{Path, PathBuf};
 
 use ikpath::geometry::RobotGeometry;
