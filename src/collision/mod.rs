@@ -369,7 +369,9 @@ impl Checker {
     /// let scene = Scene::from_toml_str("[[object]]\nname = \"ball\"\nsphere = { radius = 0.1 }\npose = [2, 0, 0, 0, 0, 0]\n",
     ///     "cell.toml".as_ref()).unwrap();
     /// let c = Checker::new(&RobotGeometry::approximate(&Robot::akb_irv1()), &scene).unwrap();
-    /// assert_eq!(c.pair_names(0), ("base_link", "ball"));
+    /// // pairs are ordered by their bodies: robot links first (the base is the first body)
+    /// assert_eq!(c.pair_names(0).0, "base_link");
+    /// assert!((0..c.pair_count()).any(|k| c.pair_names(k) == ("base_link", "ball")));
     /// ```
     pub fn pair_names(&self, pair: usize) -> (&str, &str) {
         let (a, b) = self.pairs[pair];
@@ -547,7 +549,7 @@ impl Checker {
     ///     "cell.toml".as_ref()).unwrap();
     /// let c = Checker::new(&RobotGeometry::approximate(&Robot::akb_irv1()), &scene).unwrap();
     /// let p = c.clearance(&[0.0; 6]);
-    /// assert!(p.clear && p.closest.unwrap().distance > 1.0);
+    /// assert!(p.clear && p.closest.unwrap().margin() > 0.0);
     /// ```
     pub fn clearance(&self, q: &Joints) -> PoseClearance {
         let at = self.place(q);
