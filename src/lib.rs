@@ -23,6 +23,7 @@ pub mod timing;
 pub mod tol;
 pub mod tool_axis;
 pub mod trajectory;
+pub mod viewer;
 
 pub use candidates::{Availability, Candidate, CandidateSet, Run};
 pub use error::{Error, Result};

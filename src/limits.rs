@@ -120,3 +120,22 @@ pub const MAX_TRAJECTORY_SAMPLES: usize = 10_000_000;
 /// on the paper's Experiment 4 (1000 points, 8 candidates) about 0.3 s against 7 ms for the plan
 /// alone, so a few seconds at this cap.
 pub const MAX_SELECTION_POINTS: usize = 10_000;
+
+/// The display rate of a viewer page's trajectories, Hz ([`crate::viewer::StrategyData::from_samples`]):
+/// the page interpolates linearly between its samples, so 50 Hz is smooth playback and keeps the
+/// paper's Experiment 4 (1000 points, about 50 s) at about 2500 samples, some 300 kB of JSON.
+pub const VIEWER_SAMPLE_RATE: f64 = 50.0;
+
+/// The most samples the viewer keeps of one trajectory: a longer one is thinned to a lower rate so
+/// that it keeps at most this many (about 12 MB of JSON; the page loads 10^5 samples in well under a
+/// second).
+pub const VIEWER_MAX_STRATEGY_SAMPLES: usize = 100_000;
+
+/// The most samples one viewer page may embed over all its strategies
+/// ([`crate::viewer::ViewerData::validate`]): about 120 MB of JSON, beyond which a browser tab
+/// struggles.
+pub const VIEWER_MAX_SAMPLES: usize = 1_000_000;
+
+/// The most mesh bytes one viewer page may embed (before base64, which adds a third): real robots'
+/// visual meshes are a few MB (the ABB IRB 2400's COLLADA files are 1 MB).
+pub const VIEWER_MAX_MESH_BYTES: usize = 64 << 20;
