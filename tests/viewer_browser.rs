@@ -132,47 +132,45 @@ struct Executed {
     trajectories: Vec<(String, Trajectory)>,
 }
 
-fn execute(robot: &Robot, path: &ToolPath, limits: LimitSet, kind: StrategyKind) -> Option<Trajectory> {
+fn execute(robot: &Robot, path: &ToolPath, limits: LimitSet, kind: StrategyKind) -> ikpath::Result<Trajectory> {
     let options = PlanOptions {
         strategy: kind,
         limits,
         ..PlanOptions::default()
     };
-    let plan = plan_path(robot, path, &options).unwrap();
-    let settings = options.settings(robot, path).unwrap();
-    trajectory::from_plan(robot, limits, path, &plan, &settings, &trajectory::Settings::default()).ok()
+    let plan = plan_path(robot, path, &options)?;
+    let settings = options.settings(robot, path)?;
+    trajectory::from_plan(robot, limits, path, &plan, &settings, &trajectory::Settings::default())
 }
 
-/// The paper's Experiment 4 (1000 points) on the AKB-IRV1 under the survey limits, executed by
-/// the exact planner and by the paper's rule.
-fn experiment4() -> &'static Executed {
-    static E: OnceLock<Executed> = OnceLock::new();
-    E.get_or_init(|| {
-        let robot = Robot::akb_irv1();
-        let path = experiment(4, 1000).unwrap();
-        let trajectories = [("exact", StrategyKind::Exact), ("paper", StrategyKind::Paper)]
-            .into_iter()
-            .map(|(name, kind)| {
-                let t = execute(&robot, &path, LimitSet::Survey, kind).expect("Experiment 4 executes");
-                (name.to_string(), t)
-            })
-            .collect();
-        Executed {
-            robot,
-            path,
-            trajectories,
-        }
-    })
+/// A paper experiment (1000 points) on the AKB-IRV1 without joint limits (where every point is
+/// covered), executed by each of `strategies`.
+fn executed(number: u8, strategies: &[(&str, StrategyKind)]) -> Executed {
+    let robot = Robot::akb_irv1();
+    let path = experiment(number, 1000).unwrap();
+    let trajectories = strategies
+        .iter()
+        .map(|(name, kind)| {
+            let t = execute(&robot, &path, LimitSet::None, *kind)
+                .unwrap_or_else(|e| panic!("Experiment {number} executes with {name}: {e}"));
+            (name.to_string(), t)
+        })
+        .collect();
+    Executed {
+        robot,
+        path,
+        trajectories,
+    }
 }
 
 fn strategy_of(name: &str, t: &Trajectory) -> StrategyData {
     StrategyData::from_samples(name, &t.samples().unwrap(), None).unwrap()
 }
 
-fn preset_data(e: &Executed, strategies: usize) -> ViewerData {
-    let mut data = ViewerData::new("Experiment 4, 1000 points, survey limits", ViewerRobot::from_robot(&e.robot));
+fn preset_data(e: &Executed, title: &str) -> ViewerData {
+    let mut data = ViewerData::new(title, ViewerRobot::from_robot(&e.robot));
     data.path = Some(ViewerPath::from_path(&e.path));
-    for (name, t) in e.trajectories.iter().take(strategies) {
+    for (name, t) in &e.trajectories {
         data.strategies.push(strategy_of(name, t));
     }
     data
@@ -210,7 +208,7 @@ fn irb2400() -> &'static Irb2400 {
                     ..RandomPathSettings::default()
                 };
                 let path = random_path(&robot, &settings).ok()?;
-                let t = execute(&robot, &path, LimitSet::Table1, StrategyKind::Exact)?;
+                let t = execute(&robot, &path, LimitSet::Table1, StrategyKind::Exact).ok()?;
                 Some((path, t))
             })
             .expect("a random path the IRB 2400 executes");
@@ -242,12 +240,12 @@ fn irb_data(i: &Irb2400, urdf_text: &str) -> ViewerData {
 // ---- tests -------------------------------------------------------------------------------------
 
 /// A preset without meshes, drawn as capsules: the page's FK equals ikpath's at sample times
-/// (where its joints are the trajectory's own) and between samples; the Experiment 4 page stays
-/// under 5 MB.
+/// (where its joints are the trajectory's own) and between samples; the Experiment 4 page (1000
+/// points, 42 s) stays under 5 MB.
 #[test]
 fn preset_page_poses_the_arm_as_ikpath_does() {
-    let e = experiment4();
-    let data = preset_data(e, 1);
+    let e = &executed(4, &[("exact", StrategyKind::Exact)]);
+    let data = preset_data(e, "Experiment 4, 1000 points, no joint limits");
     let (page, bytes) = write_page("preset", &data);
     assert!(bytes < 5_000_000, "the Experiment 4 viewer is {bytes} bytes");
     println!("Experiment 4 viewer: {bytes} bytes, {} samples", data.strategies[0].times.len());
@@ -292,28 +290,32 @@ fn urdf_page_with_meshes_poses_and_draws_the_arm() {
         assert!((tool.fixed_view::<3, 1>(0, 3) - p).norm() < 1e-9);
     }
     let times = test_times(s);
-    let mut queries: Vec<String> = times.iter().map(|t| format!("t={t:?}")).collect();
+    let queries: Vec<String> = times.iter().map(|t| format!("t={t:?}")).collect();
     let mid = s.times[s.times.len() / 2];
-    queries.push(format!("t={mid:?}"));
-    let (w, h) = (1280, 800);
+    // The state's camera is the screenshot's when the page has the same inner size: the DOM is
+    // dumped in a window of 1280 x 800 (whose inner size headless Chromium makes smaller), then
+    // the screenshot is taken at exactly that inner size.
     let (shot, sized) = std::thread::scope(|sc| {
-        let shot = sc.spawn(|| browser().screenshot(&page, &format!("t={mid:?}"), w, h));
-        let sized = sc.spawn(|| {
-            let (dom, _) = browser().dump_dom_sized(&page, &format!("t={mid:?}"), w, h);
-            viewer_support::state_of(&dom).unwrap()
+        let pictured = sc.spawn(|| {
+            let (dom, _) = browser().dump_dom_sized(&page, &format!("t={mid:?}"), 1280, 800);
+            let sized = viewer_support::state_of(&dom).unwrap();
+            let inner = numbers(&sized["camera"]["window"]);
+            let shot = browser().screenshot(&page, &format!("t={mid:?}"), inner[0] as u32, inner[1] as u32);
+            (shot, sized)
         });
-        let loaded = states(&page, &queries[..times.len()]);
+        let loaded = states(&page, &queries);
         for (state, &t) in loaded.iter().zip(&times) {
             check_state(state, &i.robot, s, t, &frames);
         }
-        (shot.join().unwrap(), sized.join().unwrap())
+        pictured.join().unwrap()
     });
     check_state(&sized, &i.robot, s, mid, &frames);
     assert_eq!(sized["webgl"], Value::Bool(true), "WebGL renders in headless Chromium");
     if let Some(f) = std::env::var_os("IKPATH_VIEWER_SCREENSHOT") {
         shot.write(Path::new(&f));
     }
-    assert_eq!((shot.width, shot.height), (w, h));
+    let inner = numbers(&sized["camera"]["window"]);
+    assert_eq!((f64::from(shot.width), f64::from(shot.height)), (inner[0], inner[1]));
     let colours = shot.distinct_colours();
     assert!(colours > 1000, "a blank-looking screenshot: {colours} colours");
     // the arm's pixels where the camera projects the middle of the upper arm and of the forearm
@@ -345,12 +347,14 @@ fn urdf_page_with_meshes_poses_and_draws_the_arm() {
     assert!(r < 60 && g < 60 && b < 60, "background at the corner: rgb({r}, {g}, {b})");
 }
 
-/// Two strategies on one path: `&strategy=NAME` switches, each with its own duration and joints;
+/// Two strategies on one path (the exact planner without reconfiguration, the nearest-neighbour
+/// baseline with several): `&strategy=NAME` switches, each with its own duration and joints;
 /// an unknown strategy or a time that is not a number is an error state, not a silent default.
 #[test]
 fn two_strategies_switch_by_name() {
-    let e = experiment4();
-    let data = preset_data(e, 2);
+    let e = &executed(1, &[("exact", StrategyKind::Exact), ("nearest", StrategyKind::Nearest)]);
+    let data = preset_data(e, "Experiment 1, 1000 points, no joint limits");
+    assert!(data.strategies[1].ghosts.len() >= 2, "the nearest strategy reconfigures");
     assert_ne!(data.strategies[0].duration, data.strategies[1].duration, "the strategies differ");
     let (page, _) = write_page("two", &data);
     let vr = &data.robot;

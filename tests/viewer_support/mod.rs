@@ -9,10 +9,45 @@ pub mod urdf;
 use std::io::Read;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
+use std::sync::{Condvar, Mutex};
 use std::time::{Duration, Instant};
 
 /// The longest a single page load may take in wall time before the test fails (a hung browser).
 const LOAD_TIMEOUT: Duration = Duration::from_secs(150);
+
+/// At most this many browsers run at once (`IKPATH_BROWSERS`, default the number of cores, at
+/// least 2): the test threads start page loads in parallel, and a browser is CPU-bound.
+fn max_browsers() -> usize {
+    std::env::var("IKPATH_BROWSERS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(2, |n| n.get()).max(2))
+}
+
+/// A running browser's slot, returned when dropped.
+struct Slot;
+
+static SLOTS: (Mutex<usize>, Condvar) = (Mutex::new(0), Condvar::new());
+
+impl Slot {
+    fn take() -> Slot {
+        let (lock, cv) = &SLOTS;
+        let mut busy = lock.lock().unwrap_or_else(|e| e.into_inner());
+        while *busy >= max_browsers() {
+            busy = cv.wait(busy).unwrap_or_else(|e| e.into_inner());
+        }
+        *busy += 1;
+        Slot
+    }
+}
+
+impl Drop for Slot {
+    fn drop(&mut self) {
+        let (lock, cv) = &SLOTS;
+        *lock.lock().unwrap_or_else(|e| e.into_inner()) -= 1;
+        cv.notify_one();
+    }
+}
 
 /// A Chromium binary that runs headless here.
 #[derive(Debug, Clone)]
@@ -47,6 +82,7 @@ impl Browser {
     }
 
     fn run(&self, extra: &[String], url: &str) -> (String, Duration) {
+        let _slot = Slot::take();
         let profile = tempfile::tempdir().unwrap();
         let mut cmd = Command::new(&self.binary);
         cmd.args([

@@ -18,7 +18,8 @@ export function readQuery(search) {
 /**
  * The state document of the arm as posed: every link's world matrix (column-major, robot base
  * frame), the tool position, the time, the strategy, and, so that a test can find a link on a
- * screenshot, the camera's view-projection matrix and the canvas rectangle in CSS pixels.
+ * screenshot, the camera's view-projection matrix, the canvas rectangle and the window's inner
+ * size in CSS pixels.
  */
 export function stateOf(view) {
   const links = {};

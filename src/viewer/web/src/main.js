@@ -9,6 +9,8 @@ import {
   BufferGeometry,
   CanvasTexture,
   Color,
+  ColorManagement,
+  LinearSRGBColorSpace,
   DirectionalLight,
   Float32BufferAttribute,
   GridHelper,
@@ -56,6 +58,10 @@ function warn(text) {
   }
 }
 
+// Colours are used as the files give them and lit without colour management, as RViz (Ogre)
+// draws them: a URDF or COLLADA colour looks here as it looks there.
+ColorManagement.enabled = false;
+
 // ---- materials -------------------------------------------------------------------------------
 
 /** A colour of the data ([r, g, b, a], sRGB as in URDF and RViz) as a three.js Color. */
@@ -90,15 +96,30 @@ function solidStyle(fallback) {
       }
       return cache.get(key);
     },
-    // a mesh file's own colours are sRGB values too (ColladaLoader reads them as linear)
+    // A mesh file's own material becomes a standard one of its colour and texture, so that
+    // meshes and primitives are lit alike; its colours are sRGB values like URDF's (ColladaLoader
+    // reads them as linear). One replacement per source material, shared by every copy.
     tint(material) {
       const list = Array.isArray(material) ? material : [material];
       const out = list.map((m) => {
-        if (m.userData.srgbFixed) return m;
-        const copy = m.clone();
-        if (copy.color) copy.color.convertSRGBToLinear();
-        copy.userData.srgbFixed = true;
-        return copy;
+        if (!cache.has(m)) {
+          const colour = m.color ? m.color.clone() : new Color(1, 1, 1);
+          const opacity = m.opacity === undefined ? 1 : m.opacity;
+          cache.set(
+            m,
+            new MeshStandardMaterial({
+              color: colour,
+              map: m.map || null,
+              vertexColors: !!m.vertexColors,
+              roughness: 0.55,
+              metalness: 0.1,
+              transparent: opacity < 1,
+              opacity,
+              side: m.side,
+            }),
+          );
+        }
+        return cache.get(m);
       });
       return Array.isArray(material) ? out : out[0];
     },
@@ -143,10 +164,10 @@ $('title').textContent = data.title || '';
 
 const scene = new Scene();
 scene.background = new Color(0x181c21);
-scene.add(new HemisphereLight(0xf2f5ff, 0x3a3f47, 1.4));
+scene.add(new HemisphereLight(0xf2f5ff, 0x4a505a, 1.2));
 scene.children[0].position.set(0, 0, 1);
 scene.add(new AmbientLight(0xffffff, 0.25));
-const key = new DirectionalLight(0xffffff, 2.2);
+const key = new DirectionalLight(0xffffff, 1.6);
 key.position.set(2.5, -3.5, 5);
 scene.add(key);
 const fill = new DirectionalLight(0xdfe8ff, 0.7);
@@ -279,12 +300,19 @@ const canvas = $('canvas');
 const viewBox = $('view');
 const camera = new PerspectiveCamera(40, 1, reach.radius / 200, reach.radius * 200);
 camera.up.set(0, 0, 1);
+// a headlight from just above the camera, as CAD viewers have, so that what is looked at is lit
+const headlight = new DirectionalLight(0xffffff, 1.3);
+headlight.position.set(0.3, 0.8, 0);
+headlight.target.position.set(0, 0, -1);
+camera.add(headlight, headlight.target);
+scene.add(camera);
 const HOME_DIRECTION = new Vector3(1.25, -1.7, 0.95).normalize();
 
 let renderer = null;
 try {
   renderer = new WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
   renderer.setPixelRatio(window.devicePixelRatio || 1);
+  renderer.outputColorSpace = LinearSRGBColorSpace;
 } catch (e) {
   renderer = null;
   $('message').hidden = false;
@@ -403,10 +431,21 @@ function cameraState() {
   camera.updateMatrixWorld(true);
   const vp = new Matrix4().multiplyMatrices(camera.projectionMatrix, camera.matrixWorldInverse);
   const r = canvas.getBoundingClientRect();
-  return { view_projection: Array.from(vp.elements), viewport: [r.left, r.top, r.width, r.height] };
+  return {
+    view_projection: Array.from(vp.elements),
+    viewport: [r.left, r.top, r.width, r.height],
+    window: [window.innerWidth, window.innerHeight],
+  };
 }
 
+// a bad query (unknown strategy, t not a number) is the state until the page is reloaded
+let failure = null;
+
 function publish() {
+  if (failure) {
+    writeState(document, { ready: false, error: failure });
+    return;
+  }
   view.camera = cameraState();
   writeState(document, stateOf(view));
 }
@@ -808,7 +847,7 @@ resize();
 homeView();
 
 let startIndex = 0;
-let failure = query.error;
+failure = query.error;
 if (!failure && query.strategy !== null) {
   startIndex = strategies.findIndex((s) => s.name === query.strategy);
   if (startIndex < 0) {
@@ -822,10 +861,6 @@ if (strategies.length) {
 selectStrategy(startIndex);
 setTime(query.t === null ? 0 : query.t);
 render();
-if (failure) {
-  writeState(document, { ready: false, error: failure });
-  warn(failure);
-} else {
-  publish();
-}
+publish();
+if (failure) warn(failure);
 if (query.t === null && !failure && strategies.length) setPlaying(true);
