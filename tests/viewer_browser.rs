@@ -348,8 +348,9 @@ fn urdf_page_with_meshes_poses_and_draws_the_arm() {
 }
 
 /// Two strategies on one path (the exact planner without reconfiguration, the nearest-neighbour
-/// baseline with several): `&strategy=NAME` switches, each with its own duration and joints;
-/// an unknown strategy or a time that is not a number is an error state, not a silent default.
+/// baseline with several): `&strategy=NAME` switches, each with its own duration and joints, the
+/// other drawn as the overlay unless `&overlay=none`; an unknown strategy or overlay, or a time that
+/// is not a number, is an error state, not a silent default.
 #[test]
 fn two_strategies_switch_by_name() {
     let e = &executed(1, &[("exact", StrategyKind::Exact), ("nearest", StrategyKind::Nearest)]);
@@ -362,18 +363,25 @@ fn two_strategies_switch_by_name() {
         let f = vr.link_frames(q).unwrap();
         vr.links.iter().zip(f).map(|(l, m)| (l.name.clone(), m)).collect()
     };
-    let mut cases = Vec::new();
-    for s in &data.strategies {
-        for t in test_times(s).into_iter().skip(1).take(2) {
-            cases.push((format!("t={t:?}&strategy={}", s.name), Some((s, t))));
-        }
+    // (query, the strategy and time it poses, the overlay it must report)
+    let mut cases: Vec<(String, Option<(&StrategyData, f64)>, Value)> = Vec::new();
+    for (k, s) in data.strategies.iter().enumerate() {
+        let other = &data.strategies[1 - k].name;
+        let t = test_times(s);
+        // by default the other strategy is the overlay; `overlay=none` removes it
+        cases.push((format!("t={:?}&strategy={}", t[1], s.name), Some((s, t[1])), Value::from(other.as_str())));
+        cases.push((format!("t={:?}&strategy={}&overlay=none", t[2], s.name), Some((s, t[2])), Value::Null));
     }
-    cases.push(("t=1&strategy=nope".to_string(), None));
-    cases.push(("t=abc".to_string(), None));
-    let queries: Vec<String> = cases.iter().map(|(q, _)| q.clone()).collect();
-    for (state, (query, case)) in states(&page, &queries).iter().zip(&cases) {
+    for bad in ["t=1&strategy=nope", "t=abc", "t=1&overlay=nope"] {
+        cases.push((bad.to_string(), None, Value::Null));
+    }
+    let queries: Vec<String> = cases.iter().map(|(q, _, _)| q.clone()).collect();
+    for (state, (query, case, overlay)) in states(&page, &queries).iter().zip(&cases) {
         match case {
-            Some((s, t)) => check_state(state, &e.robot, s, *t, &frames),
+            Some((s, t)) => {
+                check_state(state, &e.robot, s, *t, &frames);
+                assert_eq!(&state["overlay"], overlay, "{query}");
+            }
             None => {
                 assert_eq!(state["ready"], Value::Bool(false), "{query}: {state}");
                 let error = state["error"].as_str().unwrap();

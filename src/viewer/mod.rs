@@ -41,8 +41,10 @@
 //! y, z], "links": {LINK: [16 numbers, the column-major world transform]}, ...}` read from its own
 //! scene graph; the extra fields are `joints` (the interpolated joint vector), `segment`,
 //! `clearance`, `overlay`, `webgl` (whether it could render) and `camera` (`view_projection`,
-//! column-major, and `viewport` `[left, top, width, height]` of the canvas in CSS pixels, so a test
-//! can find a link on a screenshot). A bad query writes `{"ready": false, "error": "..."}`.
+//! column-major, `viewport` `[left, top, width, height]` of the canvas and `window`, the page's
+//! inner size, in CSS pixels, so a test can find a link on a screenshot of that size).
+//! `&overlay=NAME` (or `none`) picks the strategy drawn as a translucent overlay (by default the
+//! first other one). A bad query writes `{"ready": false, "error": "..."}`.
 //!
 //! # Example
 //! ```

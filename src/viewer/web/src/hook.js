@@ -2,10 +2,13 @@
 // the page then writes its state into <pre id="ikpath-state"> as JSON (as text: the DOM escapes
 // it), read from its own scene graph.
 
-/** The query: { t: number | null, strategy: string | null, error: string | null }. */
+/**
+ * The query: { t: number | null, strategy, overlay: string | null, error: string | null }
+ * (`overlay` is an extra of this page: the strategy drawn as a translucent arm, or `none`).
+ */
 export function readQuery(search) {
   const params = new URLSearchParams(search);
-  const out = { t: null, strategy: params.get('strategy'), error: null };
+  const out = { t: null, strategy: params.get('strategy'), overlay: params.get('overlay'), error: null };
   const t = params.get('t');
   if (t !== null) {
     const v = Number(t);

@@ -129,6 +129,7 @@ function solidStyle(fallback) {
 function glassStyle(hex, opacity) {
   const material = new MeshLambertMaterial({
     color: new Color(hex),
+    emissive: new Color(hex).multiplyScalar(0.35),
     transparent: true,
     opacity,
     depthWrite: false,
@@ -240,7 +241,7 @@ function reachSphere() {
   for (const f of probe.links) pts.push(new Vector3().setFromMatrixPosition(f.matrixWorld));
   pts.push(new Vector3(0, 0, 0));
   const s = boundingSphere(pts);
-  s.radius *= 1.15;
+  s.radius *= 1.25;
   return s;
 }
 const reach = reachSphere();
@@ -399,6 +400,7 @@ function resize() {
 }
 window.addEventListener('resize', () => {
   resize();
+  buildTimeline();
   publish();
 });
 controls.addEventListener('change', () => {
@@ -465,8 +467,8 @@ function buildGhosts() {
   const s = view.strategy;
   if (!s) return;
   for (const ghost of s.ghosts || []) {
-    const a = new Arm(robot, templates, glassStyle(ARM_COLOURS[ghost.when] || ARM_COLOURS.before, 0.2));
-    attachTool(a, glassStyle(ARM_COLOURS[ghost.when] || ARM_COLOURS.before, 0.2));
+    const a = new Arm(robot, templates, glassStyle(ARM_COLOURS[ghost.when] || ARM_COLOURS.before, 0.28));
+    attachTool(a, glassStyle(ARM_COLOURS[ghost.when] || ARM_COLOURS.before, 0.28));
     a.setJoints(ghost.joints);
     a.root.visible = false;
     scene.add(a.root);
@@ -599,8 +601,10 @@ function buildTimeline() {
     div.style.width = `${Math.max(((span.end - span.start) / d) * 100, 0.15)}%`;
     div.style.background = KIND_COLOURS[span.kind] || KIND_COLOURS.other;
     div.title = `${span.name}: ${span.start.toFixed(2)} to ${span.end.toFixed(2)} s`;
-    const label = el('span', 'seglabel', span.name);
-    div.append(label);
+    // a name only where it fits; every span has it as its tooltip
+    if (((span.end - span.start) / d) * segs.clientWidth > 8 * span.name.length + 8) {
+      div.append(el('span', 'seglabel', span.name));
+    }
     segs.append(div);
   }
   const legend = $('legend');
@@ -859,6 +863,23 @@ if (strategies.length) {
   $('strategy').value = String(startIndex);
 }
 selectStrategy(startIndex);
+// the overlay: `&overlay=NAME` or `none`; by default the first other strategy
+let overlayIndex = strategies.length > 1 ? (startIndex === 0 ? 1 : 0) : null;
+if (!failure && query.overlay !== null) {
+  if (query.overlay === 'none') {
+    overlayIndex = null;
+  } else {
+    overlayIndex = strategies.findIndex((s) => s.name === query.overlay);
+    if (overlayIndex < 0) {
+      failure = `unknown overlay strategy '${query.overlay}' (the page has: ${strategies.map((s) => s.name).join(', ') || 'none'})`;
+      overlayIndex = null;
+    }
+  }
+}
+if (overlayIndex !== null && overlayIndex !== startIndex) {
+  $('overlay').value = String(overlayIndex);
+  buildOverlay(overlayIndex);
+}
 setTime(query.t === null ? 0 : query.t);
 render();
 publish();
