@@ -84,17 +84,29 @@ fn check_state(
 ) {
     assert_eq!(state["ready"], Value::Bool(true), "{state}");
     assert_eq!(state["strategy"].as_str(), Some(strategy.name.as_str()));
-    assert!((state["time"].as_f64().unwrap() - t).abs() < 1e-12, "time {} != {t}", state["time"]);
+    assert!(
+        (state["time"].as_f64().unwrap() - t).abs() < 1e-12,
+        "time {} != {t}",
+        state["time"]
+    );
     assert!((state["duration"].as_f64().unwrap() - strategy.duration).abs() < 1e-12);
     let q = joints_at(strategy, t);
     let shown = numbers(&state["joints"]);
     for k in 0..6 {
-        assert!((shown[k] - q[k]).abs() < 1e-12, "joint {k} at t = {t}: {} vs {}", shown[k], q[k]);
+        assert!(
+            (shown[k] - q[k]).abs() < 1e-12,
+            "joint {k} at t = {t}: {} vs {}",
+            shown[k],
+            q[k]
+        );
     }
     let tool = fk(robot, &q).unwrap().position;
     let p = numbers(&state["tool_position"]);
     let err = ((p[0] - tool.x).powi(2) + (p[1] - tool.y).powi(2) + (p[2] - tool.z).powi(2)).sqrt();
-    assert!(err <= AGREE, "tool position at t = {t}: {p:?} vs ikpath's FK {tool:?} ({err:e} m)");
+    assert!(
+        err <= AGREE,
+        "tool position at t = {t}: {p:?} vs ikpath's FK {tool:?} ({err:e} m)"
+    );
     let want = frames(&q);
     let links = state["links"].as_object().unwrap();
     assert_eq!(links.len(), want.len(), "the state has every link once");
@@ -102,14 +114,20 @@ fn check_state(
         let got = numbers(links.get(name).unwrap_or_else(|| panic!("link {name} in the state")));
         let w = column_major(m);
         let worst = got.iter().zip(&w).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
-        assert!(worst <= AGREE, "link {name} at t = {t}: off by {worst:e}\n page {got:?}\n want {w:?}");
+        assert!(
+            worst <= AGREE,
+            "link {name} at t = {t}: off by {worst:e}\n page {got:?}\n want {w:?}"
+        );
     }
 }
 
 /// Loads every query in parallel: the states in query order.
 fn states(page: &Path, queries: &[String]) -> Vec<Value> {
     std::thread::scope(|s| {
-        let handles: Vec<_> = queries.iter().map(|q| s.spawn(move || browser().state(page, q))).collect();
+        let handles: Vec<_> = queries
+            .iter()
+            .map(|q| s.spawn(move || browser().state(page, q)))
+            .collect();
         handles.into_iter().map(|h| h.join().unwrap()).collect()
     })
 }
@@ -196,10 +214,16 @@ fn irb2400() -> &'static Irb2400 {
         let urdf_text = std::fs::read_to_string(&file).unwrap();
         let from_urdf = Robot::from_file(&file).unwrap();
         let rates = *Robot::preset("abb-irb2400-10").unwrap().rates();
-        let robot = Robot::from_opw("abb_irb2400", "urdf + preset rates", *from_urdf.opw(), *from_urdf.limits(), rates)
-            .unwrap()
-            .with_frames(from_urdf.base_frame().copied(), from_urdf.tool_frame().copied())
-            .unwrap();
+        let robot = Robot::from_opw(
+            "abb_irb2400",
+            "urdf + preset rates",
+            *from_urdf.opw(),
+            *from_urdf.limits(),
+            rates,
+        )
+        .unwrap()
+        .with_frames(from_urdf.base_frame().copied(), from_urdf.tool_frame().copied())
+        .unwrap();
         let (path, trajectory) = (0..40)
             .find_map(|seed| {
                 let settings = RandomPathSettings {
@@ -248,7 +272,10 @@ fn preset_page_poses_the_arm_as_ikpath_does() {
     let data = preset_data(e, "Experiment 4, 1000 points, no joint limits");
     let (page, bytes) = write_page("preset", &data);
     assert!(bytes < 5_000_000, "the Experiment 4 viewer is {bytes} bytes");
-    println!("Experiment 4 viewer: {bytes} bytes, {} samples", data.strategies[0].times.len());
+    println!(
+        "Experiment 4 viewer: {bytes} bytes, {} samples",
+        data.strategies[0].times.len()
+    );
     let s = &data.strategies[0];
     let (_, traj) = &e.trajectories[0];
     let times = test_times(s);
@@ -344,7 +371,10 @@ fn urdf_page_with_meshes_poses_and_draws_the_arm() {
     assert_eq!(orange, probes.len(), "the arm's colour where its links project");
     // and the background where nothing is (the top left corner of the canvas, above the floor)
     let [r, g, b] = shot.at(viewport[0] as u32 + 12, viewport[1] as u32 + 12);
-    assert!(r < 60 && g < 60 && b < 60, "background at the corner: rgb({r}, {g}, {b})");
+    assert!(
+        r < 60 && g < 60 && b < 60,
+        "background at the corner: rgb({r}, {g}, {b})"
+    );
 }
 
 /// Two strategies on one path (the exact planner without reconfiguration, the nearest-neighbour
@@ -355,8 +385,14 @@ fn urdf_page_with_meshes_poses_and_draws_the_arm() {
 fn two_strategies_switch_by_name() {
     let e = &executed(1, &[("exact", StrategyKind::Exact), ("nearest", StrategyKind::Nearest)]);
     let data = preset_data(e, "Experiment 1, 1000 points, no joint limits");
-    assert!(data.strategies[1].ghosts.len() >= 2, "the nearest strategy reconfigures");
-    assert_ne!(data.strategies[0].duration, data.strategies[1].duration, "the strategies differ");
+    assert!(
+        data.strategies[1].ghosts.len() >= 2,
+        "the nearest strategy reconfigures"
+    );
+    assert_ne!(
+        data.strategies[0].duration, data.strategies[1].duration,
+        "the strategies differ"
+    );
     let (page, _) = write_page("two", &data);
     let vr = &data.robot;
     let frames = |q: &Joints| -> HashMap<String, Matrix4<f64>> {
@@ -364,13 +400,22 @@ fn two_strategies_switch_by_name() {
         vr.links.iter().zip(f).map(|(l, m)| (l.name.clone(), m)).collect()
     };
     // (query, the strategy and time it poses, the overlay it must report)
-    let mut cases: Vec<(String, Option<(&StrategyData, f64)>, Value)> = Vec::new();
+    type Case<'a> = (String, Option<(&'a StrategyData, f64)>, Value);
+    let mut cases: Vec<Case> = Vec::new();
     for (k, s) in data.strategies.iter().enumerate() {
         let other = &data.strategies[1 - k].name;
         let t = test_times(s);
         // by default the other strategy is the overlay; `overlay=none` removes it
-        cases.push((format!("t={:?}&strategy={}", t[1], s.name), Some((s, t[1])), Value::from(other.as_str())));
-        cases.push((format!("t={:?}&strategy={}&overlay=none", t[2], s.name), Some((s, t[2])), Value::Null));
+        cases.push((
+            format!("t={:?}&strategy={}", t[1], s.name),
+            Some((s, t[1])),
+            Value::from(other.as_str()),
+        ));
+        cases.push((
+            format!("t={:?}&strategy={}&overlay=none", t[2], s.name),
+            Some((s, t[2])),
+            Value::Null,
+        ));
     }
     for bad in ["t=1&strategy=nope", "t=abc", "t=1&overlay=nope"] {
         cases.push((bad.to_string(), None, Value::Null));
@@ -398,7 +443,12 @@ fn hostile_names_run_no_script() {
     let i = irb2400();
     let hostile = "</script><img src=x onerror=\"document.documentElement.setAttribute('data-pwned','1')\">";
     let link = "<b id=\"pwned-link\">link_6</b>";
-    let xml = |s: &str| s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;");
+    let xml = |s: &str| {
+        s.replace('&', "&amp;")
+            .replace('<', "&lt;")
+            .replace('>', "&gt;")
+            .replace('"', "&quot;")
+    };
     let text = i
         .urdf_text
         .replace("name=\"abb_irb2400\"", &format!("name=\"{}\"", xml(hostile)))
@@ -417,13 +467,25 @@ fn hostile_names_run_no_script() {
     assert_eq!(state["ready"], Value::Bool(true));
     assert!(state["links"].get(link).is_some(), "the state names the link exactly");
     for injected in ["<img", "data-pwned=\"1\"", "<b id=", "<i id="] {
-        assert!(!dom.contains(injected), "the DOM holds '{injected}': a name became markup");
+        assert!(
+            !dom.contains(injected),
+            "the DOM holds '{injected}': a name became markup"
+        );
     }
     // shown as text, escaped by the DOM serializer
     let shown = "&lt;/script&gt;&lt;img src=x onerror=\"document.documentElement.setAttribute('data-pwned','1')\"&gt;";
-    assert!(dom.contains(&format!("<h1 id=\"robot-name\">{shown}</h1>")), "the robot's name as text");
-    assert!(dom.contains("&lt;b id=\"pwned-link\"&gt;link_6&lt;/b&gt;"), "the link's name as text");
-    assert!(dom.contains("&lt;i id=\"pwned-strategy\"&gt;exact&lt;/i&gt;"), "the strategy's name as text");
+    assert!(
+        dom.contains(&format!("<h1 id=\"robot-name\">{shown}</h1>")),
+        "the robot's name as text"
+    );
+    assert!(
+        dom.contains("&lt;b id=\"pwned-link\"&gt;link_6&lt;/b&gt;"),
+        "the link's name as text"
+    );
+    assert!(
+        dom.contains("&lt;i id=\"pwned-strategy\"&gt;exact&lt;/i&gt;"),
+        "the strategy's name as text"
+    );
 }
 
 /// 10^5 samples in one strategy (over 2000 s at 50 Hz): the page is ready within the budget and

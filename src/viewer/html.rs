@@ -210,7 +210,9 @@ mod tests {
         for bad in ["</script", "<script", "<!--"] {
             assert!(!lower.contains(bad), "the bundle contains {bad}");
         }
-        assert!(SCRIPT.starts_with(&format!("/* ikpath viewer: three.js {THREE_VERSION} bundled by esbuild")));
+        assert!(SCRIPT.starts_with(&format!(
+            "/* ikpath viewer: three.js {THREE_VERSION} bundled by esbuild"
+        )));
         assert_eq!(THREE_VERSION, "0.187.0");
         assert!(THREE_LICENCE.starts_with("The MIT License"));
     }
@@ -230,7 +232,9 @@ mod tests {
             colour: None,
         });
         let page = to_html(&data).unwrap();
-        let start = page.find("<script type=\"application/json\" id=\"ikpath-data\">").unwrap();
+        let start = page
+            .find("<script type=\"application/json\" id=\"ikpath-data\">")
+            .unwrap();
         let body = &page[start..];
         let json_start = body.find('>').unwrap() + 1;
         let json_end = body.find("</script>").unwrap();

@@ -631,7 +631,11 @@ impl ViewerRobot {
                 finite(&format!("{at}.joint.axis"), &j.axis)?;
                 let n = Vector3::from(j.axis).norm();
                 if (n - 1.0).abs() > tol::ROTATION_ORTHONORMAL {
-                    return Err(bad(format!("{at}.joint.axis"), format!("{:?}", j.axis), "not a unit vector"));
+                    return Err(bad(
+                        format!("{at}.joint.axis"),
+                        format!("{:?}", j.axis),
+                        "not a unit vector",
+                    ));
                 }
                 finite(&format!("{at}.joint.sign"), &[j.sign, j.offset])?;
             }
@@ -799,12 +803,26 @@ mod tests {
         let robot = crate::Robot::akb_irv1();
         let base = ViewerData::new("t", ViewerRobot::from_robot(&robot));
         let cases: Vec<(Box<dyn Fn(&mut ViewerData)>, &str)> = vec![
-            (Box::new(|d| d.robot.links[2].joint.as_mut().unwrap().axis = [0.0, 2.0, 0.0]), "links[2].joint.axis"),
-            (Box::new(|d| d.robot.links[1].parent = Some(3)), "links[1].parent"),
-            (Box::new(|d| d.robot.links[3].name = d.robot.links[0].name.clone()), "links[3].name"),
-            (Box::new(|d| d.robot.links[0].origin.quaternion = [0.0, 0.0, 0.0, 2.0]), "links[0].origin.quaternion"),
             (
-                Box::new(|d| d.robot.links[0].visuals[0].geometry = Geometry::Mesh { mesh: 0, scale: [1.0; 3] }),
+                Box::new(|d| d.robot.links[2].joint.as_mut().unwrap().axis = [0.0, 2.0, 0.0]),
+                "links[2].joint.axis",
+            ),
+            (Box::new(|d| d.robot.links[1].parent = Some(3)), "links[1].parent"),
+            (
+                Box::new(|d| d.robot.links[3].name = d.robot.links[0].name.clone()),
+                "links[3].name",
+            ),
+            (
+                Box::new(|d| d.robot.links[0].origin.quaternion = [0.0, 0.0, 0.0, 2.0]),
+                "links[0].origin.quaternion",
+            ),
+            (
+                Box::new(|d| {
+                    d.robot.links[0].visuals[0].geometry = Geometry::Mesh {
+                        mesh: 0,
+                        scale: [1.0; 3],
+                    }
+                }),
                 "visuals[0].geometry.mesh",
             ),
             (
@@ -818,14 +836,17 @@ mod tests {
             ),
             (
                 Box::new(|d| {
-                    let s = StrategyData::from_columns("a", &[0.0, 1.0], &[[0.0; 6]; 2], &["track1"; 2], None, 50.0).unwrap();
+                    let s = StrategyData::from_columns("a", &[0.0, 1.0], &[[0.0; 6]; 2], &["track1"; 2], None, 50.0)
+                        .unwrap();
                     d.strategies = vec![s.clone(), s];
                 }),
                 "viewer.strategies[1].name",
             ),
             (
                 Box::new(|d| {
-                    let mut s = StrategyData::from_columns("a", &[0.0, 1.0], &[[0.0; 6]; 2], &["track1"; 2], None, 50.0).unwrap();
+                    let mut s =
+                        StrategyData::from_columns("a", &[0.0, 1.0], &[[0.0; 6]; 2], &["track1"; 2], None, 50.0)
+                            .unwrap();
                     s.times[1] = -1.0;
                     d.strategies = vec![s];
                 }),
@@ -833,7 +854,9 @@ mod tests {
             ),
             (
                 Box::new(|d| {
-                    let mut s = StrategyData::from_columns("a", &[0.0, 1.0], &[[0.0; 6]; 2], &["track1"; 2], None, 50.0).unwrap();
+                    let mut s =
+                        StrategyData::from_columns("a", &[0.0, 1.0], &[[0.0; 6]; 2], &["track1"; 2], None, 50.0)
+                            .unwrap();
                     s.joints[0][3] = f64::NAN;
                     d.strategies = vec![s];
                 }),

@@ -42,15 +42,16 @@ impl ViewerRobot {
             })
         };
         let (z, y) = ([0.0, 0.0, 1.0], [0.0, 1.0, 0.0]);
-        let link = |name: &str, parent: Option<usize>, origin: Transform, joint: Option<LinkJoint>, visuals: Vec<Visual>| {
-            ViewerLink {
-                name: name.to_string(),
-                parent,
-                origin,
-                joint,
-                visuals,
-            }
-        };
+        let link =
+            |name: &str, parent: Option<usize>, origin: Transform, joint: Option<LinkJoint>, visuals: Vec<Visual>| {
+                ViewerLink {
+                    name: name.to_string(),
+                    parent,
+                    origin,
+                    joint,
+                    visuals,
+                }
+            };
         let pedestal = 0.55 * p.c1;
         let links = vec![
             link(
@@ -108,7 +109,9 @@ impl ViewerRobot {
                 Some(3),
                 Transform::translation([p.a2, 0.0, p.c3]),
                 joint(3, z),
-                capsule([0.0, 0.0, -0.45 * p.c3], [0.0; 3], 0.7 * r, ORANGE).into_iter().collect(),
+                capsule([0.0, 0.0, -0.45 * p.c3], [0.0; 3], 0.7 * r, ORANGE)
+                    .into_iter()
+                    .collect(),
             ),
             link(
                 "link_5",
@@ -122,7 +125,9 @@ impl ViewerRobot {
                 Some(5),
                 Transform::IDENTITY,
                 joint(5, z),
-                capsule([0.0; 3], [0.0, 0.0, p.c4 - 0.5 * r], 0.5 * r, ORANGE).into_iter().collect(),
+                capsule([0.0; 3], [0.0, 0.0, p.c4 - 0.5 * r], 0.5 * r, ORANGE)
+                    .into_iter()
+                    .collect(),
             ),
             link(
                 "flange",
@@ -154,7 +159,8 @@ impl ViewerRobot {
             name: robot.name().to_string(),
             joints: std::array::from_fn(|i| JointInfo {
                 name: format!("q{}", i + 1),
-                limits: (limits[i].min.is_finite() && limits[i].max.is_finite()).then_some([limits[i].min, limits[i].max]),
+                limits: (limits[i].min.is_finite() && limits[i].max.is_finite())
+                    .then_some([limits[i].min, limits[i].max]),
             }),
             links,
             tool_link: 8,
@@ -215,7 +221,12 @@ mod tests {
         let tool = Pose::from_xyz_rpy([0.01, 0.02, 0.15], [0.0, 0.5, -0.3]).unwrap();
         let mut robots: Vec<Robot> = PRESETS.iter().map(|name| Robot::preset(name).unwrap()).collect();
         robots.push(Robot::akb_irv1().with_frames(Some(base), Some(tool)).unwrap());
-        robots.push(Robot::preset("abb-irb2400-10").unwrap().with_frames(None, Some(tool)).unwrap());
+        robots.push(
+            Robot::preset("abb-irb2400-10")
+                .unwrap()
+                .with_frames(None, Some(tool))
+                .unwrap(),
+        );
         let mut rng = crate::path::random::SplitMix64::new(7);
         for robot in &robots {
             let v = ViewerRobot::from_robot(robot);
@@ -231,9 +242,18 @@ mod tests {
                 let rot = |m: &Matrix4<f64>| m.fixed_view::<3, 3>(0, 0).into_owned();
                 for k in 1..=5 {
                     let link_k = &f[k];
-                    assert!((rot(link_k) - frames[k].rotation.matrix()).abs().max() < 1e-12, "{} link_{k}", robot.name());
+                    assert!(
+                        (rot(link_k) - frames[k].rotation.matrix()).abs().max() < 1e-12,
+                        "{} link_{k}",
+                        robot.name()
+                    );
                     let next = &f[k + 1];
-                    assert!((pos(next) - frames[k].position).norm() < 1e-12, "{} link_{}", robot.name(), k + 1);
+                    assert!(
+                        (pos(next) - frames[k].position).norm() < 1e-12,
+                        "{} link_{}",
+                        robot.name(),
+                        k + 1
+                    );
                 }
                 assert!((pos(&f[0]) - frames[0].position).norm() < 1e-12);
             }

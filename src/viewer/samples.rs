@@ -120,18 +120,26 @@ impl StrategyData {
         rate: f64,
     ) -> Result<StrategyData> {
         let n = times.len();
-        let bad = |value: String, reason: &str| Error::invalid_setting("viewer.strategy", value, format!("{name}: {reason}"));
+        let bad =
+            |value: String, reason: &str| Error::invalid_setting("viewer.strategy", value, format!("{name}: {reason}"));
         if n == 0 {
             return Err(bad("0 samples".into(), "a trajectory has at least one sample"));
         }
         if joints.len() != n || segments.len() != n || clearance.is_some_and(|c| c.len() != n) {
             return Err(bad(
-                format!("{n} times, {} joint vectors, {} segment names", joints.len(), segments.len()),
+                format!(
+                    "{n} times, {} joint vectors, {} segment names",
+                    joints.len(),
+                    segments.len()
+                ),
                 "one of each per sample",
             ));
         }
         if !(rate.is_finite() && rate > 0.0) {
-            return Err(bad(format!("rate {rate}"), "the display rate is a positive number of Hz"));
+            return Err(bad(
+                format!("rate {rate}"),
+                "the display rate is a positive number of Hz",
+            ));
         }
         if let Some(i) = (0..n).find(|&i| !times[i].is_finite() || times[i] < if i == 0 { 0.0 } else { times[i - 1] }) {
             return Err(bad(
@@ -222,7 +230,11 @@ mod tests {
     /// display period (except where the input's own spacing is larger); every boundary sample is kept.
     #[test]
     fn thinning_keeps_input_samples_boundaries_and_the_rate() {
-        let (times, joints, names) = columns(2001, 250.0, &[(613, "reconf1"), (700, "track2"), (1500, "reconf2"), (1503, "track3")]);
+        let (times, joints, names) = columns(
+            2001,
+            250.0,
+            &[(613, "reconf1"), (700, "track2"), (1500, "reconf2"), (1503, "track3")],
+        );
         let s = StrategyData::from_columns("x", &times, &joints, &names, None, 50.0).unwrap();
         for (t, q) in s.times.iter().zip(&s.joints) {
             let k = q[0] as usize;
@@ -248,7 +260,11 @@ mod tests {
         let n = 3 * limits::VIEWER_MAX_STRATEGY_SAMPLES;
         let (times, joints, names) = columns(n, 1000.0, &[]);
         let s = StrategyData::from_columns("x", &times, &joints, &names, None, 1000.0).unwrap();
-        assert!(s.times.len() <= limits::VIEWER_MAX_STRATEGY_SAMPLES + 2, "{}", s.times.len());
+        assert!(
+            s.times.len() <= limits::VIEWER_MAX_STRATEGY_SAMPLES + 2,
+            "{}",
+            s.times.len()
+        );
     }
 
     #[test]

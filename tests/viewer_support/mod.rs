@@ -61,7 +61,10 @@ impl Browser {
     pub fn find() -> Browser {
         let candidates: Vec<PathBuf> = match std::env::var_os("IKPATH_CHROMIUM") {
             Some(b) => vec![PathBuf::from(b)],
-            None => ["chromium", "chromium-browser", "google-chrome"].iter().map(PathBuf::from).collect(),
+            None => ["chromium", "chromium-browser", "google-chrome"]
+                .iter()
+                .map(PathBuf::from)
+                .collect(),
         };
         for binary in candidates {
             let ok = Command::new(&binary)
@@ -139,7 +142,10 @@ impl Browser {
     /// time, and the wall time it took.
     pub fn dump_dom(&self, page: &Path, query: &str, budget_ms: u32) -> (String, Duration) {
         let url = file_url(page, query);
-        self.run(&[format!("--virtual-time-budget={budget_ms}"), "--dump-dom".into()], &url)
+        self.run(
+            &[format!("--virtual-time-budget={budget_ms}"), "--dump-dom".into()],
+            &url,
+        )
     }
 
     /// [`Browser::dump_dom`] in a window of `width` x `height` CSS pixels (the size of
@@ -147,7 +153,11 @@ impl Browser {
     pub fn dump_dom_sized(&self, page: &Path, query: &str, width: u32, height: u32) -> (String, Duration) {
         let url = file_url(page, query);
         self.run(
-            &["--virtual-time-budget=3000".into(), format!("--window-size={width},{height}"), "--dump-dom".into()],
+            &[
+                "--virtual-time-budget=3000".into(),
+                format!("--window-size={width},{height}"),
+                "--dump-dom".into(),
+            ],
             &url,
         )
     }
@@ -263,7 +273,9 @@ pub struct Image {
 
 impl Image {
     fn read(file: &Path) -> Image {
-        let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(file).expect("a screenshot file")));
+        let decoder = png::Decoder::new(std::io::BufReader::new(
+            std::fs::File::open(file).expect("a screenshot file"),
+        ));
         let mut reader = decoder.read_info().expect("a PNG");
         let mut buf = vec![0; reader.output_buffer_size().expect("a size")];
         let info = reader.next_frame(&mut buf).expect("a PNG frame");

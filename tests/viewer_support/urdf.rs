@@ -7,7 +7,9 @@ use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
 use ikpath::robot::Joints;
-use ikpath::viewer::{Geometry, JointInfo, LinkJoint, MeshFormat, Transform, ViewerData, ViewerLink, ViewerRobot, Visual};
+use ikpath::viewer::{
+    Geometry, JointInfo, LinkJoint, MeshFormat, Transform, ViewerData, ViewerLink, ViewerRobot, Visual,
+};
 use nalgebra::{Matrix4, Rotation3, Translation3, Unit, UnitQuaternion, Vector3};
 
 /// The movable joints of the chain from the root link to `tool`, in chain order (joint vector
@@ -90,7 +92,8 @@ pub fn viewer_data(urdf_text: &str, urdf_dir: &Path, packages: &Path, tool: &str
                 (Some(index[j.parent.link.as_str()]), transform_of(&j.origin), lj)
             }
         };
-        let shapes: Vec<(&urdf_rs::Geometry, &urdf_rs::Pose, Option<[f64; 4]>)> = if collision || link.visual.is_empty() {
+        let shapes: Vec<(&urdf_rs::Geometry, &urdf_rs::Pose, Option<[f64; 4]>)> = if collision || link.visual.is_empty()
+        {
             link.collision.iter().map(|c| (&c.geometry, &c.origin, None)).collect()
         } else {
             link.visual
