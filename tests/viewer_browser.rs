@@ -417,6 +417,8 @@ fn two_strategies_switch_by_name() {
             Value::Null,
         ));
     }
+    // without `t` the page plays: its state moves on and stays the arm's at the time it reports
+    cases.push(("strategy=nearest".to_string(), None, Value::from("exact")));
     for bad in ["t=1&strategy=nope", "t=abc", "t=1&overlay=nope"] {
         cases.push((bad.to_string(), None, Value::Null));
     }
@@ -425,6 +427,12 @@ fn two_strategies_switch_by_name() {
         match case {
             Some((s, t)) => {
                 check_state(state, &e.robot, s, *t, &frames);
+                assert_eq!(&state["overlay"], overlay, "{query}");
+            }
+            None if query == "strategy=nearest" => {
+                let t = state["time"].as_f64().unwrap();
+                assert!(t > 0.0, "playing: {state}");
+                check_state(state, &e.robot, &data.strategies[1], t, &frames);
                 assert_eq!(&state["overlay"], overlay, "{query}");
             }
             None => {

@@ -787,7 +787,8 @@ function tick(now) {
   }
   if (lastFrame !== null) {
     const d = view.strategy ? view.strategy.duration : 0;
-    let t = view.time + ((now - lastFrame) / 1000) * speed;
+    // at most 0.1 s of trajectory time per frame: a tab that was hidden resumes where it was
+    let t = view.time + Math.min((now - lastFrame) / 1000, 0.1) * speed;
     if (t >= d) {
       t = d;
       playing = false;
