@@ -224,18 +224,32 @@ fn irb2400() -> &'static Irb2400 {
         .unwrap()
         .with_frames(from_urdf.base_frame().copied(), from_urdf.tool_frame().copied())
         .unwrap();
-        let (path, trajectory) = (0..40)
-            .find_map(|seed| {
-                let settings = RandomPathSettings {
-                    seed,
-                    points: 80,
-                    ..RandomPathSettings::default()
-                };
-                let path = random_path(&robot, &settings).ok()?;
-                let t = execute(&robot, &path, LimitSet::Table1, StrategyKind::Exact).ok()?;
-                Some((path, t))
-            })
-            .expect("a random path the IRB 2400 executes");
+        // the first seeded random path it executes with a reconfiguration (for its ghosts), else
+        // the first it executes
+        let mut first = None;
+        for seed in 0..12 {
+            let settings = RandomPathSettings {
+                seed,
+                points: 80,
+                position_amplitude: 0.5,
+                orientation_amplitude: 1.5,
+                ..RandomPathSettings::default()
+            };
+            let Ok(path) = random_path(&robot, &settings) else {
+                continue;
+            };
+            let Ok(t) = execute(&robot, &path, LimitSet::Table1, StrategyKind::Exact) else {
+                continue;
+            };
+            let reconfigures = !t.summary().reconfigurations.is_empty();
+            if reconfigures || first.is_none() {
+                first = Some((path, t));
+            }
+            if reconfigures {
+                break;
+            }
+        }
+        let (path, trajectory) = first.expect("a random path the IRB 2400 executes");
         Irb2400 {
             urdf_text,
             urdf_dir,
@@ -252,10 +266,15 @@ fn irb_data(i: &Irb2400, urdf_text: &str) -> ViewerData {
     data.title = "random path, exact planner".into();
     data.path = Some(ViewerPath::from_path(&i.path));
     data.strategies.push(strategy_of("exact", &i.trajectory));
+    // a plate under the path, as a workpiece
+    let points = &data.path.as_ref().unwrap().points;
+    let n = points.len() as f64;
+    let centre = |k: usize| points.iter().map(|p| p[k]).sum::<f64>() / n;
+    let low = points.iter().map(|p| p[2]).fold(f64::INFINITY, f64::min);
     data.scene.objects.push(SceneObject {
-        name: "table".into(),
-        geometry: ikpath::viewer::Geometry::Box { size: [0.6, 1.2, 0.04] },
-        pose: Transform::translation([1.3, 0.0, 0.2]),
+        name: "workpiece".into(),
+        geometry: ikpath::viewer::Geometry::Box { size: [0.6, 0.6, 0.03] },
+        pose: Transform::translation([centre(0), centre(1), low - 0.1]),
         colour: None,
     });
     data
@@ -322,12 +341,14 @@ fn urdf_page_with_meshes_poses_and_draws_the_arm() {
     // The state's camera is the screenshot's when the page has the same inner size: the DOM is
     // dumped in a window of 1280 x 800 (whose inner size headless Chromium makes smaller), then
     // the screenshot is taken at exactly that inner size.
+    // without the ghosts, which may be drawn over the arm
+    let query = format!("t={mid:?}&ghosts=off");
     let (shot, sized) = std::thread::scope(|sc| {
         let pictured = sc.spawn(|| {
-            let (dom, _) = browser().dump_dom_sized(&page, &format!("t={mid:?}"), 1280, 800);
+            let (dom, _) = browser().dump_dom_sized(&page, &query, 1280, 800);
             let sized = viewer_support::state_of(&dom).unwrap();
             let inner = numbers(&sized["camera"]["window"]);
-            let shot = browser().screenshot(&page, &format!("t={mid:?}"), inner[0] as u32, inner[1] as u32);
+            let shot = browser().screenshot(&page, &query, inner[0] as u32, inner[1] as u32);
             (shot, sized)
         });
         let loaded = states(&page, &queries);
@@ -338,6 +359,7 @@ fn urdf_page_with_meshes_poses_and_draws_the_arm() {
     });
     check_state(&sized, &i.robot, s, mid, &frames);
     assert_eq!(sized["webgl"], Value::Bool(true), "WebGL renders in headless Chromium");
+    assert_eq!(sized["ghosts"], Value::from("off"));
     if let Some(f) = std::env::var_os("IKPATH_VIEWER_SCREENSHOT") {
         shot.write(Path::new(&f));
     }

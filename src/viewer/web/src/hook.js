@@ -3,12 +3,22 @@
 // it), read from its own scene graph.
 
 /**
- * The query: { t: number | null, strategy, overlay: string | null, error: string | null }
- * (`overlay` is an extra of this page: the strategy drawn as a translucent arm, or `none`).
+ * The query: { t: number | null, strategy, overlay, ghosts: string | null, error: string | null }
+ * (extras of this page: `overlay`, the strategy drawn as a translucent arm, or `none`; `ghosts`,
+ * which reconfiguration ghosts are drawn: `near`, `all` or `off`).
  */
 export function readQuery(search) {
   const params = new URLSearchParams(search);
-  const out = { t: null, strategy: params.get('strategy'), overlay: params.get('overlay'), error: null };
+  const out = {
+    t: null,
+    strategy: params.get('strategy'),
+    overlay: params.get('overlay'),
+    ghosts: params.get('ghosts'),
+    error: null,
+  };
+  if (out.ghosts !== null && !['near', 'all', 'off'].includes(out.ghosts)) {
+    out.error = `ghosts=${out.ghosts} is not near, all or off`;
+  }
   const t = params.get('t');
   if (t !== null) {
     const v = Number(t);
@@ -42,6 +52,7 @@ export function stateOf(view) {
     segment: segment ? segment.name : null,
     clearance: view.clearance,
     overlay: view.overlay ? view.overlay.name : null,
+    ghosts: view.ghosts,
     webgl: view.webgl,
     camera: view.camera,
   };

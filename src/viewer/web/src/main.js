@@ -419,13 +419,14 @@ const view = {
   joints: [0, 0, 0, 0, 0, 0],
   segment: null,
   clearance: null,
+  ghosts: 'near',
   webgl: renderer !== null,
   camera: null,
 };
 
 let overlayArm = null;
 let ghostArms = [];
-let ghostMode = 'near';
+let ghostMode = query.ghosts || 'near';
 let speed = 1;
 let playing = false;
 
@@ -478,6 +479,7 @@ function buildGhosts() {
 }
 
 function updateGhosts() {
+  view.ghosts = ghostMode;
   const s = view.strategy;
   let near = null;
   if (ghostMode === 'near' && s) {
