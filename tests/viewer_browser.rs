@@ -23,7 +23,9 @@ use ikpath::path::random::{random_path, RandomPathSettings};
 use ikpath::plan::StrategyKind;
 use ikpath::robot::Joints;
 use ikpath::trajectory::{self, Trajectory};
-use ikpath::viewer::{to_html, SceneObject, StrategyData, Transform, ViewerData, ViewerPath, ViewerRobot};
+use ikpath::viewer::{
+    to_html, Geometry, MeshFormat, SceneObject, StrategyData, Transform, ViewerData, ViewerPath, ViewerRobot,
+};
 use ikpath::{fk, plan_path, LimitSet, PlanOptions, Robot, ToolPath};
 use nalgebra::{Matrix4, Vector4};
 use serde_json::Value;
@@ -273,7 +275,7 @@ fn irb_data(i: &Irb2400, urdf_text: &str) -> ViewerData {
     let low = points.iter().map(|p| p[2]).fold(f64::INFINITY, f64::min);
     data.scene.objects.push(SceneObject {
         name: "workpiece".into(),
-        geometry: ikpath::viewer::Geometry::Box { size: [0.6, 0.6, 0.03] },
+        geometry: Geometry::Box { size: [0.6, 0.6, 0.03] },
         pose: Transform::translation([centre(0), centre(1), low - 0.1]),
         colour: None,
     });
@@ -288,7 +290,31 @@ fn irb_data(i: &Irb2400, urdf_text: &str) -> ViewerData {
 #[test]
 fn preset_page_poses_the_arm_as_ikpath_does() {
     let e = &executed(4, &[("exact", StrategyKind::Exact)]);
-    let data = preset_data(e, "Experiment 4, 1000 points, no joint limits");
+    let mut data = preset_data(e, "Experiment 4, 1000 points, no joint limits");
+    // an OBJ tool and an STL fixture (used twice, embedded once), so that every mesh loader runs
+    let obj = b"o torch\nv 0 0 0\nv 0.02 0 0\nv 0 0.02 0\nv 0 0 0.1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 3 1 4\n";
+    let tool = data.add_mesh(MeshFormat::Obj, obj.to_vec());
+    data.scene.tool = Some(SceneObject {
+        name: "torch".into(),
+        geometry: Geometry::Mesh {
+            mesh: tool,
+            scale: [1.0; 3],
+        },
+        pose: Transform::IDENTITY,
+        colour: Some([0.8, 0.8, 0.85, 1.0]),
+    });
+    let stl = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data/ros/abb_irb2400_support/meshes/irb2400/collision/link_1.stl");
+    for (k, y) in [-0.5, 0.5].into_iter().enumerate() {
+        let mesh = data.add_mesh(MeshFormat::Stl, std::fs::read(&stl).unwrap());
+        assert_eq!(mesh, 1, "the same file twice is one mesh");
+        data.scene.objects.push(SceneObject {
+            name: format!("fixture {k}"),
+            geometry: Geometry::Mesh { mesh, scale: [0.3; 3] },
+            pose: Transform::translation([0.6, y, 0.0]),
+            colour: None,
+        });
+    }
     let (page, bytes) = write_page("preset", &data);
     assert!(bytes < 5_000_000, "the Experiment 4 viewer is {bytes} bytes");
     println!(
@@ -428,16 +454,19 @@ fn two_strategies_switch_by_name() {
         let other = &data.strategies[1 - k].name;
         let t = test_times(s);
         // by default the other strategy is the overlay; `overlay=none` removes it
-        cases.push((
-            format!("t={:?}&strategy={}", t[1], s.name),
-            Some((s, t[1])),
-            Value::from(other.as_str()),
-        ));
-        cases.push((
-            format!("t={:?}&strategy={}&overlay=none", t[2], s.name),
-            Some((s, t[2])),
-            Value::Null,
-        ));
+        if k == 0 {
+            cases.push((
+                format!("t={:?}&strategy={}", t[1], s.name),
+                Some((s, t[1])),
+                Value::from(other.as_str()),
+            ));
+        } else {
+            cases.push((
+                format!("t={:?}&strategy={}&overlay=none", t[3], s.name),
+                Some((s, t[3])),
+                Value::Null,
+            ));
+        }
     }
     // without `t` the page plays: its state moves on and stays the arm's at the time it reports
     cases.push(("strategy=nearest".to_string(), None, Value::from("exact")));

@@ -163,9 +163,20 @@ impl Browser {
     }
 
     /// The page's state document at `query` ([`state_of`]).
+    /// A page that is ready has shown no warning (every embedded mesh decoded, every shape drawn).
     pub fn state(&self, page: &Path, query: &str) -> serde_json::Value {
         let (dom, _) = self.dump_dom(page, query, 3000);
-        state_of(&dom).unwrap_or_else(|e| panic!("{} ?{query}: {e}", page.display()))
+        let state = state_of(&dom).unwrap_or_else(|e| panic!("{} ?{query}: {e}", page.display()));
+        if state["ready"] == serde_json::Value::Bool(true) {
+            if let Some(at) = dom.find("class=\"warning\"") {
+                panic!(
+                    "{} ?{query} warns: {}",
+                    page.display(),
+                    &dom[at..(at + 300).min(dom.len())]
+                );
+            }
+        }
+        state
     }
 
     /// A screenshot of `page` at `query`, `width` x `height` CSS pixels: RGBA rows.

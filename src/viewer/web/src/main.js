@@ -498,11 +498,19 @@ function updateGhosts() {
   }
 }
 
+const overlayTraceGroup = new Group();
+traceGroup.add(overlayTraceGroup);
+
 function buildOverlay(index) {
   if (overlayArm) scene.remove(overlayArm.root);
   overlayArm = null;
+  overlayTraceGroup.clear();
   view.overlay = index === null ? null : strategies[index];
   if (view.overlay) {
+    const g = new BufferGeometry().setFromPoints(traces[index].points);
+    overlayTraceGroup.add(
+      new Line(g, new LineBasicMaterial({ color: ARM_COLOURS.overlay, transparent: true, opacity: 0.8 })),
+    );
     overlayArm = new Arm(robot, templates, glassStyle(ARM_COLOURS.overlay, 0.35));
     attachTool(overlayArm, glassStyle(ARM_COLOURS.overlay, 0.35));
     scene.add(overlayArm.root);
@@ -624,6 +632,7 @@ function buildTimeline() {
 function selectStrategy(index) {
   view.strategy = strategies[index] || null;
   traceGroup.clear();
+  traceGroup.add(overlayTraceGroup);
   if (view.strategy) traceGroup.add(traceLine(traces[index]));
   const s = view.strategy;
   $('summary').textContent = s
