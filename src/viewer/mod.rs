@@ -802,7 +802,8 @@ mod tests {
     fn validate_names_the_bad_field() {
         let robot = crate::Robot::akb_irv1();
         let base = ViewerData::new("t", ViewerRobot::from_robot(&robot));
-        let cases: Vec<(Box<dyn Fn(&mut ViewerData)>, &str)> = vec![
+        type Edit = Box<dyn Fn(&mut ViewerData)>;
+        let cases: Vec<(Edit, &str)> = vec![
             (
                 Box::new(|d| d.robot.links[2].joint.as_mut().unwrap().axis = [0.0, 2.0, 0.0]),
                 "links[2].joint.axis",
