@@ -210,7 +210,7 @@ struct Irb2400 {
 fn irb2400() -> &'static Irb2400 {
     static I: OnceLock<Irb2400> = OnceLock::new();
     I.get_or_init(|| {
-        let packages = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/ros");
+        let packages = Path::new(env!("CARGO_MANIFEST_DIR")).join("robots/abb_irb2400");
         let urdf_dir = packages.join("abb_irb2400_support/urdf");
         let file = urdf_dir.join("irb2400.urdf");
         let urdf_text = std::fs::read_to_string(&file).unwrap();
@@ -304,7 +304,7 @@ fn preset_page_poses_the_arm_as_ikpath_does() {
         colour: Some([0.8, 0.8, 0.85, 1.0]),
     });
     let stl = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("tests/data/ros/abb_irb2400_support/meshes/irb2400/collision/link_1.stl");
+        .join("robots/abb_irb2400/abb_irb2400_support/meshes/irb2400/collision/link_1.stl");
     for (k, y) in [-0.5, 0.5].into_iter().enumerate() {
         let mesh = data.add_mesh(MeshFormat::Stl, std::fs::read(&stl).unwrap());
         assert_eq!(mesh, 1, "the same file twice is one mesh");
