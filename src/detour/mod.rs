@@ -165,7 +165,7 @@ impl DetourProblem {
     /// The sampling box: the limits, with unbounded sides replaced by the ends' extent `+- pi`.
     fn sampling_box(&self) -> [(f64, f64); 6] {
         let mut out = [(0.0, 0.0); 6];
-        for j in 0..6 {
+        for (j, slot) in out.iter_mut().enumerate() {
             let lo_end = self.start[j].min(self.goal[j]) - std::f64::consts::PI;
             let hi_end = self.start[j].max(self.goal[j]) + std::f64::consts::PI;
             let lo = if self.limits[j].min.is_finite() {
@@ -178,7 +178,7 @@ impl DetourProblem {
             } else {
                 hi_end
             };
-            out[j] = (lo, hi);
+            *slot = (lo, hi);
         }
         out
     }
