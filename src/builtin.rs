@@ -11,6 +11,7 @@
 use std::path::{Component, Path, PathBuf};
 
 use crate::candidates::Availability;
+use crate::error::Result;
 
 /// One compiled-in file: its path in the repository and its text.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -211,7 +212,7 @@ pub fn is_file(path: &Path) -> bool {
 /// let p = std::path::Path::new(ikpath::builtin::ROOT).join("baselines/data/table5.json");
 /// assert!(ikpath::builtin::read_to_string(&p).unwrap().contains("\"points\": 1000"));
 /// ```
-pub fn read_to_string(path: &Path) -> crate::Result<String> {
+pub fn read_to_string(path: &Path) -> Result<String> {
     match lookup(path) {
         Some(f) => Ok(f.text.to_string()),
         None => crate::fsio::read_text(path),

@@ -138,14 +138,14 @@ impl<'de> Deserialize<'de> for Run {
 /// candidates; `what` says which count, for the message.
 fn check_max_candidates(total: u64, what: &str) -> Result<()> {
     if total > crate::limits::MAX_CANDIDATES {
-        return Err(Error::InvalidSetting {
-            field: "candidates".into(),
-            value: total.to_string(),
-            reason: format!(
+        return Err(Error::invalid_setting(
+            "candidates",
+            total,
+            format!(
                 "{what}: at most {} candidates in one table (limits::MAX_CANDIDATES)",
                 crate::limits::MAX_CANDIDATES
             ),
-        });
+        ));
     }
     Ok(())
 }
@@ -153,25 +153,13 @@ fn check_max_candidates(total: u64, what: &str) -> Result<()> {
 /// [`Error::InvalidSetting`] on `points` above [`crate::tol::MAX_POINTS`], before anything is allocated.
 fn check_max_points(n: usize) -> Result<()> {
     if n > crate::tol::MAX_POINTS {
-        return Err(Error::InvalidSetting {
-            field: "points".into(),
-            value: n.to_string(),
-            reason: format!("at most {} points (tol::MAX_POINTS)", crate::tol::MAX_POINTS),
-        });
+        return Err(Error::invalid_setting(
+            "points",
+            n,
+            format!("at most {} points (tol::MAX_POINTS)", crate::tol::MAX_POINTS),
+        ));
     }
     Ok(())
-}
-
-/// The most `2pi` copies of one joint value inside a joint range of `width` radians that
-/// [`crate::kinematics::expand_copies`] generates: 1 for an unbounded joint or a range of at most
-/// `2pi`, else the multiples of `2pi` the range can hold, at most 5 (copies at `-2pi..=2pi`).
-fn most_copies(width: f64, unbounded: bool) -> u64 {
-    let two_pi = 2.0 * std::f64::consts::PI;
-    if unbounded || width <= two_pi {
-        1
-    } else {
-        ((width / two_pi).floor() as u64 + 1).min(5)
-    }
 }
 
 /// Maximal runs of `true` in a per-point mask, as 1-based inclusive runs.
@@ -231,20 +219,20 @@ impl Availability {
     /// ```
     pub fn new(set: CandidateSet, points: Vec<Vec<Candidate>>) -> Result<Availability> {
         if points.len() < 2 {
-            return Err(Error::InvalidSetting {
-                field: "points".into(),
-                value: points.len().to_string(),
-                reason: "availability needs at least 2 points".into(),
-            });
+            return Err(Error::invalid_setting(
+                "points",
+                points.len(),
+                "availability needs at least 2 points",
+            ));
         }
         for (i, p) in points.iter().enumerate() {
             for c in p {
                 if !set.branches().contains(&c.branch) {
-                    return Err(Error::InvalidSetting {
-                        field: format!("point {} candidate", i + 1),
-                        value: c.branch.label().into(),
-                        reason: format!("not in the {}-candidate set", set.size()),
-                    });
+                    return Err(Error::invalid_setting(
+                        format!("point {} candidate", i + 1),
+                        c.branch.label(),
+                        format!("not in the {}-candidate set", set.size()),
+                    ));
                 }
                 if let Some(q) = c.q {
                     crate::error::check_finite(&format!("point {} joints", i + 1), &q)?;
@@ -277,11 +265,11 @@ impl Availability {
         for (&branch, rs) in runs {
             for r in rs {
                 if r.first == 0 || r.last < r.first || r.last > n {
-                    return Err(Error::InvalidSetting {
-                        field: format!("runs.{}", branch.label()),
-                        value: format!("[{}, {}]", r.first, r.last),
-                        reason: format!("runs are 1-based inclusive within 1..={n}"),
-                    });
+                    return Err(Error::invalid_setting(
+                        format!("runs.{}", branch.label()),
+                        format!("[{}, {}]", r.first, r.last),
+                        format!("runs are 1-based inclusive within 1..={n}"),
+                    ));
                 }
                 total = total.saturating_add(r.len() as u64);
             }
@@ -466,22 +454,19 @@ impl Availability {
         // is computed.
         let mut factors = vec![set.size() as u64, angles.len() as u64];
         if set == CandidateSet::All8 {
-            factors.extend(
-                robot
-                    .limits_for(limits)
-                    .iter()
-                    .map(|l| most_copies(l.width(), l.is_unbounded())),
-            );
+            factors.extend(robot.limits_for(limits).iter().map(|l| l.most_copies()));
         }
         crate::limits::check_candidates_per_point(&factors, "branches x tool-axis samples x 2pi copies")?;
-        let too_many = |count: u64| Error::InvalidSetting {
-            field: "candidates".into(),
-            value: count.to_string(),
-            reason: format!(
+        let too_many = |count: u64| {
+            Error::invalid_setting(
+                "candidates",
+                count,
+                format!(
                 "more than {} candidates in total (limits::MAX_CANDIDATES): use fewer points, a coarser tool-axis step \
                  or a narrower tool-axis range",
                 crate::limits::MAX_CANDIDATES
             ),
+            )
         };
         let worst = (path.len() as u64)
             .saturating_mul(angles.len() as u64)
@@ -502,7 +487,7 @@ impl Availability {
                 let turned = if angle == 0.0 {
                     *pose
                 } else {
-                    crate::kinematics::Pose {
+                    crate::pose::Pose {
                         position: pose.position,
                         rotation: pose.rotation * turn,
                     }
@@ -602,19 +587,19 @@ impl Availability {
             CandidateSet::Paper4
         });
         if record.points < 2 {
-            return Err(Error::InvalidSetting {
-                field: "points".into(),
-                value: record.points.to_string(),
-                reason: "availability needs at least 2 points".into(),
-            });
+            return Err(Error::invalid_setting(
+                "points",
+                record.points,
+                "availability needs at least 2 points",
+            ));
         }
         for branch in record.runs.keys() {
             if !set.branches().contains(branch) {
-                return Err(Error::InvalidSetting {
-                    field: format!("runs.{}", branch.label()),
-                    value: branch.label().into(),
-                    reason: format!("label not in the {}-candidate set", set.size()),
-                });
+                return Err(Error::invalid_setting(
+                    format!("runs.{}", branch.label()),
+                    branch.label(),
+                    format!("label not in the {}-candidate set", set.size()),
+                ));
             }
         }
         // Ranges first (inside `from_runs`): after it every `last <= points`, so `last + 1` below
@@ -623,24 +608,24 @@ impl Availability {
         for (branch, runs) in &record.runs {
             for w in runs.windows(2) {
                 if w[1].first <= w[0].last + 1 {
-                    return Err(Error::InvalidSetting {
-                        field: format!("runs.{}", branch.label()),
-                        value: format!("[{}, {}], [{}, {}]", w[0].first, w[0].last, w[1].first, w[1].last),
-                        reason: "runs of one label must be sorted, disjoint and not adjacent".into(),
-                    });
+                    return Err(Error::invalid_setting(
+                        format!("runs.{}", branch.label()),
+                        format!("[{}, {}], [{}, {}]", w[0].first, w[0].last, w[1].first, w[1].last),
+                        "runs of one label must be sorted, disjoint and not adjacent",
+                    ));
                 }
             }
         }
         let derived = a.uncovered();
         if uncovered_present && record.uncovered != derived {
-            return Err(Error::InvalidSetting {
-                field: "uncovered".into(),
-                value: serde_json::to_string(&record.uncovered).unwrap_or_default(),
-                reason: format!(
+            return Err(Error::invalid_setting(
+                "uncovered",
+                serde_json::to_string(&record.uncovered).unwrap_or_default(),
+                format!(
                     "inconsistent with the runs, which leave {} uncovered",
                     serde_json::to_string(&derived).unwrap_or_default()
                 ),
-            });
+            ));
         }
         Ok(a)
     }
@@ -747,11 +732,11 @@ impl Availability {
     /// ```
     pub fn random(seed: u64, points: usize, set: CandidateSet, max_runs: usize) -> Result<Availability> {
         if points < 2 {
-            return Err(Error::InvalidSetting {
-                field: "points".into(),
-                value: points.to_string(),
-                reason: "availability needs at least 2 points".into(),
-            });
+            return Err(Error::invalid_setting(
+                "points",
+                points,
+                "availability needs at least 2 points",
+            ));
         }
         check_max_points(points)?;
         check_max_candidates(

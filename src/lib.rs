@@ -13,6 +13,7 @@ pub mod kinematics;
 pub mod limits;
 pub mod path;
 pub mod plan;
+mod pose;
 #[cfg(feature = "report")]
 pub mod report;
 pub mod robot;

@@ -7,6 +7,8 @@
 //! (the paper's paths have 20 and 1000 points, its surveys 27 000 grid points) and far below what a
 //! 2-core, 24 GB machine can hold.
 
+use crate::error::{Error, Result};
+
 /// The most path points any input may ask for (path files, availability files, scenario files,
 /// `--points`). `10^7` points is about 240 MB of empty availability lists and about a minute of IK,
 /// far beyond the paper's `n = 1000`; above it a file's number is almost surely a typo.
@@ -96,15 +98,15 @@ pub const MAX_LIMIT_ANGLE: f64 = 64.0 * std::f64::consts::PI;
 /// assert_eq!(check_candidates_per_point(&[8, 2, 3], "branches x copies").unwrap(), 48);
 /// assert!(check_candidates_per_point(&[8, 6, 6, 6, 6, 6, 6], "branches x copies").is_err());
 /// ```
-pub fn check_candidates_per_point(factors: &[u64], what: &str) -> crate::Result<u64> {
+pub fn check_candidates_per_point(factors: &[u64], what: &str) -> Result<u64> {
     let product = factors.iter().try_fold(1u64, |acc, &f| acc.checked_mul(f));
     match product {
         Some(p) if p <= MAX_CANDIDATES_PER_POINT => Ok(p),
-        _ => Err(crate::Error::InvalidSetting {
-            field: "candidates per point".into(),
-            value: product.map_or_else(|| "more than 2^64".to_string(), |p| p.to_string()),
-            reason: format!("{what}: at most {MAX_CANDIDATES_PER_POINT} (limits::MAX_CANDIDATES_PER_POINT)"),
-        }),
+        _ => Err(Error::invalid_setting(
+            "candidates per point",
+            product.map_or_else(|| "more than 2^64".to_string(), |p| p.to_string()),
+            format!("{what}: at most {MAX_CANDIDATES_PER_POINT} (limits::MAX_CANDIDATES_PER_POINT)"),
+        )),
     }
 }
 

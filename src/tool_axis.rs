@@ -15,7 +15,7 @@ use nalgebra::{Rotation3, Vector3};
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
-use crate::kinematics::Pose;
+use crate::pose::Pose;
 
 /// Largest number of angle samples a free tool axis may ask for (a step of 0.1 degree over the whole
 /// turn); a resource bound, not a tolerance.
@@ -75,11 +75,11 @@ impl ToolAxis {
     fn sample_degrees(&self) -> Result<Vec<f64>> {
         let step = self.step_deg;
         if !(step.is_finite() && step > 0.0 && step <= 360.0) {
-            return Err(Error::InvalidSetting {
-                field: "tool_axis_free.step_deg".into(),
-                value: step.to_string(),
-                reason: "the sampling step must be a number of degrees in (0, 360]".into(),
-            });
+            return Err(Error::invalid_setting(
+                "tool_axis_free.step_deg",
+                step,
+                "the sampling step must be a number of degrees in (0, 360]",
+            ));
         }
         let (lo, hi, open_low) = match self.range_deg {
             None => (-180.0, 180.0, true),
@@ -90,11 +90,11 @@ impl ToolAxis {
                     && (-180.0..=180.0).contains(&hi))
                     || lo > hi
                 {
-                    return Err(Error::InvalidSetting {
-                        field: "tool_axis_free.range_deg".into(),
-                        value: format!("[{lo}, {hi}]"),
-                        reason: "the range must be [min, max] in degrees with -180 <= min <= max <= 180".into(),
-                    });
+                    return Err(Error::invalid_setting(
+                        "tool_axis_free.range_deg",
+                        format!("[{lo}, {hi}]"),
+                        "the range must be [min, max] in degrees with -180 <= min <= max <= 180",
+                    ));
                 }
                 (lo, hi, false)
             }
@@ -105,19 +105,19 @@ impl ToolAxis {
         }
         let k_max = (hi / step).floor();
         if k_max < k_min {
-            return Err(Error::InvalidSetting {
-                field: "tool_axis_free.range_deg".into(),
-                value: format!("[{lo}, {hi}]"),
-                reason: format!("no multiple of the step {step} degrees lies in the range"),
-            });
+            return Err(Error::invalid_setting(
+                "tool_axis_free.range_deg",
+                format!("[{lo}, {hi}]"),
+                format!("no multiple of the step {step} degrees lies in the range"),
+            ));
         }
         let count = (k_max - k_min) as usize + 1;
         if count > MAX_SAMPLES {
-            return Err(Error::InvalidSetting {
-                field: "tool_axis_free.step_deg".into(),
-                value: step.to_string(),
-                reason: format!("{count} angle samples; at most {MAX_SAMPLES} (tool_axis::MAX_SAMPLES)"),
-            });
+            return Err(Error::invalid_setting(
+                "tool_axis_free.step_deg",
+                step,
+                format!("{count} angle samples; at most {MAX_SAMPLES} (tool_axis::MAX_SAMPLES)"),
+            ));
         }
         Ok((0..count).map(|j| (k_min + j as f64) * step).collect())
     }

@@ -699,7 +699,9 @@ fn graph(crates: &[Crate], faces: bool) -> Graph {
         }
         for (id, m) in c.modules.iter().enumerate() {
             for r in &m.refs {
-                let Some(t) = c.resolve(id, &r.segs, &mut BTreeSet::new()) else { continue };
+                let Some(t) = c.resolve(id, &r.segs, &mut BTreeSet::new()) else {
+                    continue;
+                };
                 let written = r.segs.join("::");
                 let through = if faces { t.via.as_slice() } else { &[] };
                 for to in t.definer.iter().chain(through) {
@@ -824,18 +826,17 @@ struct Layer {
 /// The rows of the table between `<!-- layers -->` and `<!-- /layers -->` in docs/architecture.md:
 /// `| number | name | places |`, places as backticked paths.
 fn layers(doc: &str) -> Vec<Layer> {
-    let start = doc.find("<!-- layers -->").expect("docs/architecture.md: no <!-- layers --> marker");
-    let end = doc.find("<!-- /layers -->").expect("docs/architecture.md: no <!-- /layers --> marker");
+    let start = doc
+        .find("<!-- layers -->")
+        .expect("docs/architecture.md: no <!-- layers --> marker");
+    let end = doc
+        .find("<!-- /layers -->")
+        .expect("docs/architecture.md: no <!-- /layers --> marker");
     let mut out = Vec::new();
     for row in doc[start..end].lines().filter(|l| l.trim_start().starts_with('|')) {
         let cells: Vec<&str> = row.trim().trim_matches('|').split('|').map(str::trim).collect();
         let Ok(number) = cells[0].parse::<u32>() else { continue };
-        let places = cells[2]
-            .split('`')
-            .skip(1)
-            .step_by(2)
-            .map(str::to_string)
-            .collect();
+        let places = cells[2].split('`').skip(1).step_by(2).map(str::to_string).collect();
         out.push(Layer {
             number,
             name: cells[1].to_string(),
@@ -850,7 +851,11 @@ fn layer_of<'a>(layers: &'a [Layer], file: &str) -> Option<&'a Layer> {
     let mut best: Option<(&Layer, usize)> = None;
     for l in layers {
         for p in &l.places {
-            let fits = if p.ends_with('/') { file.starts_with(p.as_str()) } else { file == p };
+            let fits = if p.ends_with('/') {
+                file.starts_with(p.as_str())
+            } else {
+                file == p
+            };
             let weight = if p.ends_with('/') { p.len() } else { usize::MAX };
             if fits && best.is_none_or(|(_, w)| weight > w) {
                 best = Some((l, weight));
@@ -945,7 +950,13 @@ fn no_import_cycle_among_files() {
     let mut text = String::new();
     for (k, comp) in found.iter().enumerate() {
         let lp = one_loop(&g, comp);
-        text += &format!("cycle {}: {} files: {}\n  loop: {}\n", k + 1, comp.len(), comp.join(", "), lp.join(" -> "));
+        text += &format!(
+            "cycle {}: {} files: {}\n  loop: {}\n",
+            k + 1,
+            comp.len(),
+            comp.join(", "),
+            lp.join(" -> ")
+        );
         for pair in lp.windows(2) {
             text += &format!("    {}\n", describe(&g, &pair[0], &pair[1]));
         }
@@ -960,7 +971,11 @@ fn no_import_from_a_lower_layer_into_a_higher_one() {
     assert!(!table.is_empty(), "docs/architecture.md: the layer table is empty");
     let full = graph(&load_all(), true);
     let g = checked_graph(&full).unwrap_or_else(|e| panic!("{e}"));
-    let unplaced: Vec<&str> = g.keys().filter(|f| layer_of(&table, f).is_none()).map(String::as_str).collect();
+    let unplaced: Vec<&str> = g
+        .keys()
+        .filter(|f| layer_of(&table, f).is_none())
+        .map(String::as_str)
+        .collect();
     assert!(
         unplaced.is_empty(),
         "files in no layer of docs/architecture.md (add them to its table):\n{}",
@@ -983,5 +998,10 @@ fn no_import_from_a_lower_layer_into_a_higher_one() {
             }
         }
     }
-    assert!(up.is_empty(), "{} imports run from a lower layer up to a higher one:\n{}", up.len(), up.join("\n"));
+    assert!(
+        up.is_empty(),
+        "{} imports run from a lower layer up to a higher one:\n{}",
+        up.len(),
+        up.join("\n")
+    );
 }

@@ -71,11 +71,7 @@ pub fn folder_owner(dir: &Path) -> FolderOwner {
 
 /// Whether `command` may replace the folder in state `owner`; the refusal names `flag` and `target`.
 fn may_replace(owner: &FolderOwner, command: &str, target: &Path, flag: &str) -> Result<()> {
-    let refuse = |reason: String| Error::InvalidSetting {
-        field: flag.into(),
-        value: target.display().to_string(),
-        reason,
-    };
+    let refuse = |reason: String| Error::invalid_setting(flag, target.display(), reason);
     match owner {
         FolderOwner::Missing | FolderOwner::Empty => Ok(()),
         FolderOwner::Command(c) if c == command => Ok(()),
@@ -161,11 +157,7 @@ pub fn replace_dir<T>(
     let name = target
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
-        .ok_or_else(|| Error::InvalidSetting {
-            field: flag.into(),
-            value: target.display().to_string(),
-            reason: "names no folder".into(),
-        })?;
+        .ok_or_else(|| Error::invalid_setting(flag, target.display(), "names no folder"))?;
     let staging = hidden_dir(parent, &format!(".{name}.new-"))?;
     let value = build(staging.path())?;
     let manifest = serde_json::to_string(&Manifest {
@@ -245,11 +237,11 @@ fn swap_in(
             }
         }
     }
-    Err(Error::InvalidSetting {
-        field: flag.into(),
-        value: target.display().to_string(),
-        reason: format!("other runs replaced it {SWAP_ATTEMPTS} times while this one tried to swap its report in"),
-    })
+    Err(Error::invalid_setting(
+        flag,
+        target.display(),
+        format!("other runs replaced it {SWAP_ATTEMPTS} times while this one tried to swap its report in"),
+    ))
 }
 
 /// Renames the folder moved aside back to `target`; if that fails, the aside folder is kept (it

@@ -290,11 +290,11 @@ pub fn check_not_input(flag: &str, output: &Path, inputs: &[&Path]) -> Result<()
     };
     for input in inputs {
         if identity(input).is_some_and(|i| i == out) {
-            return Err(Error::InvalidSetting {
-                field: flag.into(),
-                value: output.display().to_string(),
-                reason: format!("is the input file {}; write the output elsewhere", input.display()),
-            });
+            return Err(Error::invalid_setting(
+                flag,
+                output.display(),
+                format!("is the input file {}; write the output elsewhere", input.display()),
+            ));
         }
     }
     Ok(())
@@ -321,14 +321,14 @@ pub fn check_dir_holds_no_input(flag: &str, dir: &Path, inputs: &[&Path]) -> Res
     for input in inputs {
         if let Ok(i) = std::fs::canonicalize(input) {
             if i.starts_with(&d) {
-                return Err(Error::InvalidSetting {
-                    field: flag.into(),
-                    value: dir.display().to_string(),
-                    reason: format!(
+                return Err(Error::invalid_setting(
+                    flag,
+                    dir.display(),
+                    format!(
                         "holds the input {}; the folder is replaced as a whole, choose another",
                         input.display()
                     ),
-                });
+                ));
             }
         }
     }

@@ -1,54 +1,14 @@
-//! Forward kinematics of the OPW model: tool pose, the frames on every joint axis, the geometric
-//! Jacobian.
+//! Forward kinematics: the tool pose, the frames on every joint axis, the geometric Jacobian.
 //!
-//! In model angles `m = s q - o` ([`crate::robot::OpwParameters`]): `C = Rz(m1) (a1 + c2 sin m2 +
-//! a2 cos g + c3 sin g, b, c2 cos m2 - a2 sin g + c3 cos g) + (0, 0, c1)` with `g = m2 + m3`, the
-//! forearm frame `R0c = Rz(m1) Ry(g)`, the wrist `Rce = Rz(m4) Ry(m5) Rz(m6)`, the flange at
-//! `C + c4 z_e`; the robot's base and tool frames, where set, wrap the model's.
+//! The closed-form chain is the robot model's own ([`crate::robot::opw`]: the flange and the axis
+//! frames of the OPW arm, wrapped in the robot's base and tool frames); these functions check their
+//! input and add what is derived from it.
 
-use nalgebra::{Matrix3, Matrix4, Matrix6, Rotation3, Vector3};
+use nalgebra::{Matrix4, Matrix6};
 
-use super::pose::Pose;
 use crate::error::{check_finite, Result};
+use crate::pose::Pose;
 use crate::robot::{Joints, Robot};
-
-#[inline]
-fn rz(t: f64) -> Matrix3<f64> {
-    let (s, c) = t.sin_cos();
-    Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0)
-}
-
-#[inline]
-fn ry(t: f64) -> Matrix3<f64> {
-    let (s, c) = t.sin_cos();
-    Matrix3::new(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c)
-}
-
-/// The frames of the model chain in the model base frame: `[base, A, B, C (forearm), C (after joint
-/// 4), C (after joint 5), flange]`.
-fn model_frames(robot: &Robot, q: &Joints) -> [(Matrix3<f64>, Vector3<f64>); 7] {
-    let p = robot.opw();
-    let m = p.model_angles(q);
-    let r1 = rz(m[0]);
-    let a = r1 * Vector3::new(p.a1, p.b, p.c1);
-    let r2 = r1 * ry(m[1]);
-    let b = a + r2 * Vector3::new(0.0, 0.0, p.c2);
-    let r3 = r2 * ry(m[2]);
-    let c = b + r3 * Vector3::new(p.a2, 0.0, p.c3);
-    let r4 = r3 * rz(m[3]);
-    let r5 = r4 * ry(m[4]);
-    let r6 = r5 * rz(m[5]);
-    let f = c + p.c4 * r6.column(2);
-    [
-        (Matrix3::identity(), Vector3::zeros()),
-        (r1, a),
-        (r2, b),
-        (r3, c),
-        (r4, c),
-        (r5, c),
-        (r6, f),
-    ]
-}
 
 /// One frame on every joint axis, in the base frame, at joint vector `q` (radians): `frames[0]` is
 /// the base (the model base frame, identity unless the robot has a base frame), `frames[1]` sits on
@@ -73,22 +33,7 @@ fn model_frames(robot: &Robot, q: &Joints) -> [(Matrix3<f64>, Vector3<f64>); 7] 
 /// ```
 pub fn fk_frames(robot: &Robot, q: &Joints) -> Result<[Pose; 7]> {
     check_finite("joints", q)?;
-    let model = robot.model();
-    let frames = model_frames(robot, q);
-    let mut out = frames.map(|(r, p)| Pose {
-        position: p,
-        rotation: Rotation3::from_matrix_unchecked(r),
-    });
-    out[6] = model.tool_of(&out[6]);
-    if let Some(b) = &model.base {
-        for f in out.iter_mut().take(6) {
-            *f = Pose {
-                position: b.position + b.rotation * f.position,
-                rotation: b.rotation * f.rotation,
-            };
-        }
-    }
-    Ok(out)
+    Ok(robot.model().frames(q))
 }
 
 /// The tool pose `base_T_tool` at joint vector `q` (radians).
@@ -108,43 +53,7 @@ pub fn fk_frames(robot: &Robot, q: &Joints) -> Result<[Pose; 7]> {
 /// ```
 pub fn fk(robot: &Robot, q: &Joints) -> Result<Pose> {
     check_finite("joints", q)?;
-    let model = robot.model();
-    let p = &model.opw;
-    let m = p.model_angles(q);
-    let (s1, c1) = m[0].sin_cos();
-    let (s2, c2) = m[1].sin_cos();
-    let (s3, c3) = m[2].sin_cos();
-    // g = m2 + m3 by angle addition: the sum of two huge finite angles may overflow
-    let (sg, cg) = (s2 * c3 + c2 * s3, c2 * c3 - s2 * s3);
-    let (s4, c4) = m[3].sin_cos();
-    let (s5, c5) = m[4].sin_cos();
-    let (s6, c6) = m[5].sin_cos();
-    // wrist centre in the arm plane (x1, z), then turned by m1
-    let x = p.a1 + p.c2 * s2 + p.a2 * cg + p.c3 * sg;
-    let z = p.c1 + p.c2 * c2 - p.a2 * sg + p.c3 * cg;
-    let c = Vector3::new(c1 * x - s1 * p.b, s1 * x + c1 * p.b, z);
-    #[rustfmt::skip]
-    let r0c = Matrix3::new(
-        c1 * cg, -s1, c1 * sg,
-        s1 * cg, c1, s1 * sg,
-        -sg, 0.0, cg,
-    );
-    #[rustfmt::skip]
-    let rce = Matrix3::new(
-        c4 * c5 * c6 - s4 * s6, -c4 * c5 * s6 - s4 * c6, c4 * s5,
-        s4 * c5 * c6 + c4 * s6, -s4 * c5 * s6 + c4 * c6, s4 * s5,
-        -s5 * c6, s5 * s6, c5,
-    );
-    let r = r0c * rce;
-    let flange = Pose {
-        position: c + p.c4 * r.column(2),
-        rotation: Rotation3::from_matrix_unchecked(r),
-    };
-    Ok(if model.has_frames() {
-        model.tool_of(&flange)
-    } else {
-        flange
-    })
+    Ok(robot.model().tool_pose(q))
 }
 
 /// The tool pose as a 4x4 homogeneous matrix.
@@ -198,6 +107,7 @@ pub fn jacobian(robot: &Robot, q: &Joints) -> Result<Matrix6<f64>> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use nalgebra::Vector3;
 
     /// Two routes to the same quantity: the Jacobian against central differences of FK.
     #[test]

@@ -24,8 +24,8 @@
 use serde::Serialize;
 
 use super::branch::Branch;
-use super::pose::Pose;
-use crate::error::{check_finite, Result};
+use crate::error::{check_finite, Error, Result};
+use crate::pose::Pose;
 use crate::robot::{wrap, Joints, LimitSet, Robot};
 use crate::tol;
 
@@ -232,15 +232,15 @@ fn name_non_finite(pose: &Pose) -> Result<()> {
 /// The error [`check_pose`] returns for a matrix that is not a rotation.
 #[cold]
 #[inline(never)]
-fn not_a_rotation(m: &nalgebra::Matrix3<f64>, worst: f64, det: f64) -> crate::Error {
-    crate::Error::InvalidSetting {
-        field: "pose.rotation".into(),
-        value: format!("{:?}", m.as_slice()),
-        reason: format!(
+fn not_a_rotation(m: &nalgebra::Matrix3<f64>, worst: f64, det: f64) -> Error {
+    Error::invalid_setting(
+        "pose.rotation",
+        format!("{:?}", m.as_slice()),
+        format!(
             "not a rotation matrix (max |R^T R - I| = {worst:e}, det = {det:e}; tolerance {:e})",
             tol::ROTATION_ORTHONORMAL
         ),
-    }
+    )
 }
 
 /// [`ik`] without the finiteness and rotation checks, for callers that have validated their poses.
@@ -673,20 +673,11 @@ fn atan2_core(y: f64, x: f64) -> f64 {
 }
 
 /// Whether `expand_copies(robot, set, q)` is non-empty, without building the copies: every joint
-/// has a copy `q_i + 2 pi k` inside its limit (the same candidate values, computed by the same
-/// arithmetic, as [`expand_copies`]). At most a few turns per joint for a robot that `Robot::new`
-/// accepted; no allocation (this is the per-branch check of [`IkSolutions::within_limits`]).
+/// has a copy `q_i + 2 pi k` inside its limit ([`JointLimit::contains_copy`](crate::robot::JointLimit::contains_copy)). Constant time, no
+/// allocation (this is the per-branch check of [`IkSolutions::within_limits`]).
 fn has_copy_within(robot: &Robot, set: LimitSet, q: &Joints) -> bool {
     let limits = robot.limits_for(set);
-    let two_pi = 2.0 * std::f64::consts::PI;
-    (0..6).all(|i| {
-        let l = limits[i];
-        if l.is_unbounded() {
-            return true;
-        }
-        let reach = ((l.min - q[i]).abs().max((l.max - q[i]).abs()) / two_pi).ceil() as i64;
-        (0..=reach).any(|k| l.contains(q[i] + k as f64 * two_pi) || (k > 0 && l.contains(q[i] - k as f64 * two_pi)))
-    })
+    (0..6).all(|i| limits[i].contains_copy(q[i]))
 }
 
 /// The joint vector `q` and its copies at whole turns (`+-2pi`, `+-4pi`, ...) in every joint whose
@@ -723,32 +714,11 @@ fn has_copy_within(robot: &Robot, set: LimitSet, q: &Joints) -> bool {
 /// ```
 pub fn expand_copies(robot: &Robot, set: LimitSet, q: &Joints) -> Vec<Joints> {
     let limits = robot.limits_for(set);
-    let two_pi = 2.0 * std::f64::consts::PI;
     let mut options: [Vec<f64>; 6] = Default::default();
     for i in 0..6 {
-        let l = limits[i];
-        let mut v = Vec::with_capacity(3);
-        if l.is_unbounded() {
-            v.push(q[i]);
-        } else {
-            // The copies inside the limits, in the order 0, -1, 1, -2, 2, ... turns: every one of
-            // them for a range wider than 2pi, the first one otherwise (a range of at most one turn
-            // holds one value of each angle, but it need not contain the wrapped value: limits of
-            // [190, 350] degrees hold q = -90 degrees as 270). `Robot::new` refuses limits on one
-            // side only, limits beyond `limits::MAX_LIMIT_ANGLE` and copies beyond
-            // `limits::MAX_CANDIDATES_PER_POINT`, so this range is finite and small.
-            let one = l.width() <= two_pi;
-            let reach = ((l.min - q[i]).abs().max((l.max - q[i]).abs()) / two_pi).ceil() as i64;
-            for k in (0..=reach).flat_map(|k| if k == 0 { vec![0] } else { vec![-k, k] }) {
-                let c = q[i] + k as f64 * two_pi;
-                if l.contains(c) {
-                    v.push(c);
-                    if one {
-                        break;
-                    }
-                }
-            }
-        }
+        // Each joint's copies inside its limits ([`JointLimit::copies`](crate::robot::JointLimit::copies)); `Robot::new` refuses
+        // copies beyond `limits::MAX_CANDIDATES_PER_POINT`, so there are few.
+        let v: Vec<f64> = limits[i].copies(q[i]).collect();
         if v.is_empty() {
             return Vec::new();
         }

@@ -5,11 +5,10 @@ mod branch;
 mod fk;
 mod ik;
 mod nearest;
-mod pose;
 
+pub use crate::pose::{Pose, PoseRecord};
 pub use branch::{Branch, Elbow, Shoulder, Wrist};
 pub use fk::{fk, fk_frames, fk_matrix, jacobian};
 #[allow(unused_imports)]
 pub(crate) use ik::ik_unchecked;
 pub use ik::{expand_copies, ik, IkSolution, IkSolutions, Singularity};
-pub use pose::{Pose, PoseRecord};

@@ -13,8 +13,8 @@
 use std::f64::consts::PI;
 
 use crate::error::{Error, Result};
-use crate::kinematics::Pose;
 use crate::path::ToolPath;
+use crate::pose::Pose;
 
 /// Default number of points (the paper's n = 1000; it also uses n = 20).
 pub const DEFAULT_POINTS: usize = 1000;
@@ -128,18 +128,15 @@ fn sample(a: f64, b: f64, i: usize, n: usize) -> f64 {
 /// assert!(rpy.iter().all(|v| v.abs() < 1e-15));
 /// ```
 pub fn sample_point(number: u8, n: usize, point: usize) -> Result<([f64; 3], [f64; 3])> {
-    let (pos, (a, b), ori) = definition(number).ok_or_else(|| Error::InvalidSetting {
-        field: "experiment".into(),
-        value: number.to_string(),
-        reason: "the paper's experiments are numbered 1 to 4".into(),
-    })?;
+    let (pos, (a, b), ori) = definition(number)
+        .ok_or_else(|| Error::invalid_setting("experiment", number, "the paper's experiments are numbered 1 to 4"))?;
     check_points(n)?;
     if point == 0 || point > n {
-        return Err(Error::InvalidSetting {
-            field: "point".into(),
-            value: point.to_string(),
-            reason: format!("points are 1-based within 1..={n}"),
-        });
+        return Err(Error::invalid_setting(
+            "point",
+            point,
+            format!("points are 1-based within 1..={n}"),
+        ));
     }
     let xyz = pos(sample(a, b, point - 1, n));
     let [phi, theta, psi] = ori(sample(0.0, 2.0 * PI, point - 1, n));
@@ -148,18 +145,18 @@ pub fn sample_point(number: u8, n: usize, point: usize) -> Result<([f64; 3], [f6
 
 fn check_points(n: usize) -> Result<()> {
     if n < 2 {
-        return Err(Error::InvalidSetting {
-            field: "points".into(),
-            value: n.to_string(),
-            reason: "an experiment path needs at least 2 points".into(),
-        });
+        return Err(Error::invalid_setting(
+            "points",
+            n,
+            "an experiment path needs at least 2 points",
+        ));
     }
     if n > crate::tol::MAX_POINTS {
-        return Err(Error::InvalidSetting {
-            field: "points".into(),
-            value: n.to_string(),
-            reason: format!("at most {} points (tol::MAX_POINTS)", crate::tol::MAX_POINTS),
-        });
+        return Err(Error::invalid_setting(
+            "points",
+            n,
+            format!("at most {} points (tol::MAX_POINTS)", crate::tol::MAX_POINTS),
+        ));
     }
     Ok(())
 }

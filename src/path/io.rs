@@ -8,9 +8,9 @@
 use std::path::Path as FsPath;
 
 use crate::error::{Error, Result};
-use crate::kinematics::Pose;
 use crate::limits::MAX_POINTS;
 use crate::path::{PathRecord, ToolPath};
+use crate::pose::Pose;
 
 /// The CSV header line, exactly.
 pub const CSV_HEADER: &str = "x,y,z,roll,pitch,yaw";

@@ -6,7 +6,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
-use crate::kinematics::{Pose, PoseRecord};
+use crate::pose::{Pose, PoseRecord};
 use crate::tool_axis::ToolAxis;
 
 /// A tool path: at least two poses, all finite. Points are 1-based in everything a user sees.
@@ -34,11 +34,11 @@ impl ToolPath {
     /// ```
     pub fn new(name: &str, poses: Vec<Pose>) -> Result<ToolPath> {
         if poses.len() < 2 {
-            return Err(Error::InvalidSetting {
-                field: "path".into(),
-                value: format!("{} point(s)", poses.len()),
-                reason: "a path needs at least 2 points".into(),
-            });
+            return Err(Error::invalid_setting(
+                "path",
+                format!("{} point(s)", poses.len()),
+                "a path needs at least 2 points",
+            ));
         }
         Ok(ToolPath {
             name: name.to_string(),

@@ -28,8 +28,9 @@ use std::f64::consts::PI;
 use nalgebra::Rotation3;
 
 use crate::error::{Error, Result};
-use crate::kinematics::{fk, ik, Pose};
+use crate::kinematics::{fk, ik};
 use crate::path::ToolPath;
+use crate::pose::Pose;
 use crate::robot::Robot;
 
 /// How many draws [`random_path`] tries before giving up.
@@ -137,13 +138,7 @@ impl RandomPathSettings {
     /// assert!(RandomPathSettings { points: 1, ..Default::default() }.validate().is_err());
     /// ```
     pub fn validate(&self) -> Result<()> {
-        let bad = |field: &str, value: String, reason: &str| {
-            Err(Error::InvalidSetting {
-                field: field.into(),
-                value,
-                reason: reason.into(),
-            })
-        };
+        let bad = |field: &str, value: String, reason: &str| Err(Error::invalid_setting(field, value, reason));
         if self.points < 2 {
             return bad("points", self.points.to_string(), "a path needs at least 2 points");
         }
@@ -265,9 +260,9 @@ pub fn random_path(robot: &Robot, settings: &RandomPathSettings) -> Result<ToolP
             return ToolPath::new(&format!("random-{}", settings.seed), poses);
         }
     }
-    Err(Error::InvalidSetting {
-        field: "position_amplitude".into(),
-        value: settings.position_amplitude.to_string(),
-        reason: format!("no draw out of {MAX_ATTEMPTS} stayed inside the reachable workspace"),
-    })
+    Err(Error::invalid_setting(
+        "position_amplitude",
+        settings.position_amplitude,
+        format!("no draw out of {MAX_ATTEMPTS} stayed inside the reachable workspace"),
+    ))
 }

@@ -15,6 +15,7 @@ use serde::Serialize;
 use super::run::{Executed, Outcome, ScenarioResult, SuiteEntry, SuiteResult};
 use super::table::{int, num, text, Table};
 use super::write::{criterion_name, Writer};
+use crate::error::Result;
 use crate::plan::registry::StrategyKind;
 use crate::plan::{Criterion, Metrics};
 use crate::tol::COMPARE_SECONDS;
@@ -256,7 +257,7 @@ const MAX_BINS: usize = 40;
 ///
 /// # Errors
 /// [`crate::Error::InvalidSetting`] if a figure cannot be drawn; the writer's errors.
-pub(crate) fn section(w: &mut Writer, out: &mut String, suites: &[&ScenarioResult]) -> crate::Result<()> {
+pub(crate) fn section(w: &mut Writer, out: &mut String, suites: &[&ScenarioResult]) -> Result<()> {
     let mut untimed = Vec::new();
     let mut md = String::new();
     for r in suites {

@@ -23,6 +23,28 @@ use serde::Deserialize;
 use super::{DhRow, JointLimit, OpwParameters, Provenance, Rates, Robot};
 use crate::error::{Error, Result};
 
+impl Robot {
+    /// Parses robot TOML text; `origin` names it in errors. Two forms: DH rows (`[[joints]]` with
+    /// `a`, `alpha`, `d`, `offset` and per-joint limits and rates, `robots/akb-irv1.toml`) or OPW
+    /// parameters (`[opw]`, `[limits]`, `[rates]`, `robots/presets/*.toml`); `[sources]` may name
+    /// where each group of numbers comes from.
+    ///
+    /// # Errors
+    /// [`Error::RobotFile`] naming the line or field for a syntax error, an unknown key, a wrong
+    /// joint count, a mix of the two forms; the validation errors of [`Robot::new`] /
+    /// [`Robot::from_opw`], wrapped in [`Error::RobotFile`] with the origin.
+    ///
+    /// # Example
+    /// ```
+    /// let text = ikpath::builtin::AKB_IRV1_TOML; // the repository's robots/akb-irv1.toml
+    /// assert!(ikpath::robot::Robot::from_toml_str(text, "akb-irv1.toml").is_ok());
+    /// assert!(ikpath::robot::Robot::from_toml_str("name = 1", "bad.toml").is_err());
+    /// ```
+    pub fn from_toml_str(text: &str, origin: &str) -> Result<Robot> {
+        parse(text, origin)
+    }
+}
+
 #[derive(Debug, Deserialize, Default, Clone, Copy)]
 #[serde(rename_all = "lowercase")]
 enum AngleUnit {
@@ -107,7 +129,7 @@ struct RatesFile {
 }
 
 /// See [`Robot::from_toml_str`].
-pub(super) fn parse(text: &str, origin: &str) -> Result<Robot> {
+fn parse(text: &str, origin: &str) -> Result<Robot> {
     let text = crate::fsio::strip_bom(text);
     let file_err = |message: String| Error::RobotFile {
         path: origin.to_string(),
@@ -172,10 +194,10 @@ pub(super) fn parse(text: &str, origin: &str) -> Result<Robot> {
             dh_robot(joints, scale, &name, &source).map_err(&file_err)?
         }
     };
-    let frame = |f: &Option<FrameFile>, what: &str| -> Result<Option<crate::kinematics::Pose>> {
+    let frame = |f: &Option<FrameFile>, what: &str| -> Result<Option<crate::pose::Pose>> {
         f.as_ref()
             .map(|f| {
-                crate::kinematics::Pose::from_xyz_rpy(f.xyz, f.rpy.map(|a| a * scale))
+                crate::pose::Pose::from_xyz_rpy(f.xyz, f.rpy.map(|a| a * scale))
                     .map_err(|e| file_err(format!("[{what}]: {e}")))
             })
             .transpose()

@@ -13,13 +13,22 @@
 //! (joint 2 to joint 3, both axes parallel); `a2` the elbow offset and `c3` the forearm, from joint
 //! 3 to the wrist centre `C` where the axes of joints 4, 5, 6 meet; `c4` is the distance from `C`
 //! to the flange along joint 6's axis. The flange frame is the tool frame of an OPW robot.
+//!
+//! The chain's forward kinematics lives with the model (`Model::tool_pose`, `Model::frames`):
+//! in model angles, `C = Rz(m1) (a1 + c2 sin m2 + a2 cos g + c3 sin g, b, c2 cos m2 - a2 sin g + c3
+//! cos g) + (0, 0, c1)` with `g = m2 + m3`, the forearm frame `R0c = Rz(m1) Ry(g)`, the wrist `Rce =
+//! Rz(m4) Ry(m5) Rz(m6)`, the flange at `C + c4 z_e`; the robot's base and tool frames, where set,
+//! wrap the model's. The kinematics functions ([`crate::kinematics::fk`]) and the loaders that check
+//! a fitted model against its source (URDF) both read it here.
 
 use std::f64::consts::PI;
+
+use nalgebra::{Matrix3, Rotation3, Vector3};
 
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
-use crate::kinematics::Pose;
+use crate::pose::Pose;
 use crate::tol;
 
 /// The OPW parameters of one arm: seven lengths (metres), six joint offsets (radians) and six sign
@@ -110,25 +119,25 @@ impl OpwParameters {
         }
         crate::error::check_finite("opw.offsets", &self.offsets)?;
         if let Some(i) = self.sign_corrections.iter().position(|s| *s != 1 && *s != -1) {
-            return Err(Error::InvalidSetting {
-                field: format!("opw.sign_corrections[{i}]"),
-                value: self.sign_corrections[i].to_string(),
-                reason: "a sign correction is 1 or -1".into(),
-            });
+            return Err(Error::invalid_setting(
+                format!("opw.sign_corrections[{i}]"),
+                self.sign_corrections[i],
+                "a sign correction is 1 or -1",
+            ));
         }
         if self.c2 <= tol::STRUCTURE {
-            return Err(Error::InvalidSetting {
-                field: "opw.c2".into(),
-                value: self.c2.to_string(),
-                reason: "the upper arm (distance between the axes of joints 2 and 3) must be positive".into(),
-            });
+            return Err(Error::invalid_setting(
+                "opw.c2",
+                self.c2,
+                "the upper arm (distance between the axes of joints 2 and 3) must be positive",
+            ));
         }
         if self.a2.hypot(self.c3) <= tol::STRUCTURE {
-            return Err(Error::InvalidSetting {
-                field: "opw.c3".into(),
-                value: self.c3.to_string(),
-                reason: "the forearm from joint 3 to the wrist centre (a2, c3) must not vanish".into(),
-            });
+            return Err(Error::invalid_setting(
+                "opw.c3",
+                self.c3,
+                "the forearm from joint 3 to the wrist centre (a2, c3) must not vanish",
+            ));
         }
         Ok(())
     }
@@ -273,6 +282,110 @@ impl Model {
         }
         p
     }
+}
+
+impl Model {
+    /// The model flange pose (model base frame) at joint vector `q` (radians, finite): the
+    /// closed-form chain of the module docs.
+    #[inline]
+    pub fn flange(&self, q: &[f64; 6]) -> Pose {
+        let p = &self.opw;
+        let m = p.model_angles(q);
+        let (s1, c1) = m[0].sin_cos();
+        let (s2, c2) = m[1].sin_cos();
+        let (s3, c3) = m[2].sin_cos();
+        // g = m2 + m3 by angle addition: the sum of two huge finite angles may overflow
+        let (sg, cg) = (s2 * c3 + c2 * s3, c2 * c3 - s2 * s3);
+        let (s4, c4) = m[3].sin_cos();
+        let (s5, c5) = m[4].sin_cos();
+        let (s6, c6) = m[5].sin_cos();
+        // wrist centre in the arm plane (x1, z), then turned by m1
+        let x = p.a1 + p.c2 * s2 + p.a2 * cg + p.c3 * sg;
+        let z = p.c1 + p.c2 * c2 - p.a2 * sg + p.c3 * cg;
+        let c = Vector3::new(c1 * x - s1 * p.b, s1 * x + c1 * p.b, z);
+        #[rustfmt::skip]
+        let r0c = Matrix3::new(
+            c1 * cg, -s1, c1 * sg,
+            s1 * cg, c1, s1 * sg,
+            -sg, 0.0, cg,
+        );
+        #[rustfmt::skip]
+        let rce = Matrix3::new(
+            c4 * c5 * c6 - s4 * s6, -c4 * c5 * s6 - s4 * c6, c4 * s5,
+            s4 * c5 * c6 + c4 * s6, -s4 * c5 * s6 + c4 * c6, s4 * s5,
+            -s5 * c6, s5 * s6, c5,
+        );
+        let r = r0c * rce;
+        Pose {
+            position: c + p.c4 * r.column(2),
+            rotation: Rotation3::from_matrix_unchecked(r),
+        }
+    }
+
+    /// The tool pose `base_T_tool` (the robot's base frame) at joint vector `q` (radians, finite).
+    #[inline]
+    pub fn tool_pose(&self, q: &[f64; 6]) -> Pose {
+        let flange = self.flange(q);
+        if self.has_frames() {
+            self.tool_of(&flange)
+        } else {
+            flange
+        }
+    }
+
+    /// One frame on every joint axis, in the robot's base frame, at joint vector `q` (radians,
+    /// finite): the base, then the frames at `A` (joint 2's axis along `y`), `B` (joint 3's, `y`),
+    /// the wrist centre `C` (joint 4's, `z`), `C` after joint 4 (joint 5's, `y`), `C` after joint
+    /// 5 (joint 6's, `z`), and the tool pose.
+    pub fn frames(&self, q: &[f64; 6]) -> [Pose; 7] {
+        let p = &self.opw;
+        let m = p.model_angles(q);
+        let r1 = rz(m[0]);
+        let a = r1 * Vector3::new(p.a1, p.b, p.c1);
+        let r2 = r1 * ry(m[1]);
+        let b = a + r2 * Vector3::new(0.0, 0.0, p.c2);
+        let r3 = r2 * ry(m[2]);
+        let c = b + r3 * Vector3::new(p.a2, 0.0, p.c3);
+        let r4 = r3 * rz(m[3]);
+        let r5 = r4 * ry(m[4]);
+        let r6 = r5 * rz(m[5]);
+        let f = c + p.c4 * r6.column(2);
+        let frames = [
+            (Matrix3::identity(), Vector3::zeros()),
+            (r1, a),
+            (r2, b),
+            (r3, c),
+            (r4, c),
+            (r5, c),
+            (r6, f),
+        ];
+        let mut out = frames.map(|(r, p)| Pose {
+            position: p,
+            rotation: Rotation3::from_matrix_unchecked(r),
+        });
+        out[6] = self.tool_of(&out[6]);
+        if let Some(b) = &self.base {
+            for f in out.iter_mut().take(6) {
+                *f = Pose {
+                    position: b.position + b.rotation * f.position,
+                    rotation: b.rotation * f.rotation,
+                };
+            }
+        }
+        out
+    }
+}
+
+#[inline]
+fn rz(t: f64) -> Matrix3<f64> {
+    let (s, c) = t.sin_cos();
+    Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0)
+}
+
+#[inline]
+fn ry(t: f64) -> Matrix3<f64> {
+    let (s, c) = t.sin_cos();
+    Matrix3::new(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c)
 }
 
 /// The joint value `q_i = s_i (m_i + o_i)` (radians) of joint `joint` (0-based) at model angle

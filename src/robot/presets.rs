@@ -1,4 +1,5 @@
-//! The built-in robots: the paper's AKB-IRV1 (built in code, [`Robot::akb_irv1`]) and every arm
+//! The built-in robots: the paper's AKB-IRV1 (built in code, [`Robot::akb_irv1`], and with the
+//! paper's survey limits, [`Robot::akb_irv1_survey`]) and every arm
 //! parameter set rs-opw-kinematics 3.0.0 ships, as OPW-form robot TOML compiled into the binary
 //! (`robots/presets/*.toml`, each naming the source of every group of numbers).
 //!
@@ -7,8 +8,117 @@
 
 use serde::Serialize;
 
-use super::Robot;
+use super::{DhRow, JointLimit, Provenance, Rates, Robot, SURVEY_LIMITS};
 use crate::error::{Error, Result};
+
+impl Robot {
+    /// The AKB-IRV1 exactly as in the paper's Table 1 (docs/conventions.md section 2): all offsets 0, Table 1
+    /// limits, and assumed rates (not in the paper; see `robots/akb-irv1.toml`).
+    ///
+    /// # Example
+    /// ```
+    /// let r = ikpath::robot::Robot::akb_irv1();
+    /// assert_eq!(r.dh().unwrap()[0].d, 0.370);
+    /// assert_eq!(r.limits()[2].max, 60f64.to_radians());
+    /// ```
+    pub fn akb_irv1() -> Robot {
+        let lim = |min: f64, max: f64| JointLimit {
+            min: min.to_radians(),
+            max: max.to_radians(),
+        };
+        let table1 = [
+            lim(-132.0, 132.0),
+            lim(-90.0, 90.0),
+            lim(-90.0, 60.0),
+            lim(-130.0, 130.0),
+            lim(-100.0, 100.0),
+            lim(-180.0, 180.0),
+        ];
+        akb("akb-irv1", table1, "the paper's Table 1")
+    }
+
+    /// The AKB-IRV1 with the paper's Section 3.2.1 survey limits as its own limits.
+    ///
+    /// # Example
+    /// ```
+    /// let r = ikpath::robot::Robot::akb_irv1_survey();
+    /// assert_eq!(r.limits()[1].max, 5.0 * std::f64::consts::PI / 6.0);
+    /// ```
+    pub fn akb_irv1_survey() -> Robot {
+        akb(
+            "akb-irv1-survey",
+            SURVEY_LIMITS,
+            "the paper's Section 3.2.1 (survey limits)",
+        )
+    }
+
+    /// A preset by name: `akb-irv1`, `akb-irv1-survey`, or one of the industrial arms of
+    /// [`PRESETS`] (compiled into the binary from `robots/presets/*.toml`).
+    ///
+    /// # Errors
+    /// [`Error::UnknownPreset`] for any other name.
+    ///
+    /// # Example
+    /// ```
+    /// assert!(ikpath::robot::Robot::preset("akb-irv1").is_ok());
+    /// assert_eq!(ikpath::robot::Robot::preset("staubli-tx40").unwrap().opw().b, 0.035);
+    /// assert!(ikpath::robot::Robot::preset("puma").is_err());
+    /// ```
+    pub fn preset(name: &str) -> Result<Robot> {
+        match name {
+            "akb-irv1" => Ok(Robot::akb_irv1()),
+            "akb-irv1-survey" => Ok(Robot::akb_irv1_survey()),
+            _ => load(name),
+        }
+    }
+}
+
+const AKB_SOURCE: &str = "Table 1 of 'Automated inverse kinematics configuration selection for path planning of a 6-DOF robot' (AKB-IRV1); rates are assumptions, see robots/akb-irv1.toml";
+
+/// Assumed AKB-IRV1 velocity limits, deg/s (not in the paper; see `robots/akb-irv1.toml`).
+const AKB_VELOCITY_DEG: [f64; 6] = [156.0, 156.0, 156.0, 330.0, 330.0, 615.0];
+/// Assumed AKB-IRV1 acceleration limits, deg/s^2 (not in the paper; see `robots/akb-irv1.toml`).
+const AKB_ACCELERATION_DEG: [f64; 6] = [500.0, 500.0, 500.0, 1000.0, 1000.0, 1500.0];
+/// Assumed AKB-IRV1 jerk limits, deg/s^3 (not in the paper; see `robots/akb-irv1.toml`).
+const AKB_JERK_DEG: [f64; 6] = [5000.0, 5000.0, 5000.0, 10000.0, 10000.0, 15000.0];
+
+/// The paper's Table 1 arm (DH rows, all offsets 0) with the assumed rates, under `name` with
+/// `limits` whose source `limits_source` names.
+fn akb(name: &str, limits: [JointLimit; 6], limits_source: &str) -> Robot {
+    let deg = |v: f64| v.to_radians();
+    let row = |a: f64, alpha: f64, d: f64| DhRow {
+        a,
+        alpha,
+        d,
+        offset: 0.0,
+    };
+    let dh = [
+        row(0.100, std::f64::consts::PI / 2.0, 0.370),
+        row(0.300, 0.0, 0.0),
+        row(0.11136, std::f64::consts::PI / 2.0, 0.0),
+        row(0.0, -std::f64::consts::PI / 2.0, 0.300),
+        row(0.0, std::f64::consts::PI / 2.0, 0.0),
+        row(0.0, 0.0, 0.105),
+    ];
+    let rates = Rates {
+        velocity: Some(AKB_VELOCITY_DEG.map(deg)),
+        acceleration: Some(AKB_ACCELERATION_DEG.map(deg)),
+        jerk: Some(AKB_JERK_DEG.map(deg)),
+    };
+    let assumed = "assumed: see robots/akb-irv1.toml (of the order of 15 kg-class arms)";
+    let provenance = Provenance {
+        maker: None,
+        model: Some("AKB-IRV1".into()),
+        geometry: Some("the paper's Table 1 (standard DH)".into()),
+        limits: Some(limits_source.into()),
+        velocity: Some(assumed.into()),
+        acceleration: Some(assumed.into()),
+        jerk: Some(assumed.into()),
+    };
+    Robot::new(name, AKB_SOURCE, dh, limits, rates)
+        .expect("the paper's Table 1 is of the supported class, with its own and the survey limits")
+        .with_provenance(name, provenance)
+}
 
 /// The industrial presets' files, by name (sorted).
 const FILES: [(&str, &str); 26] = [
@@ -203,7 +313,7 @@ fn known_like(name: &str) -> String {
 }
 
 /// An industrial preset by name.
-pub(super) fn load(name: &str) -> Result<Robot> {
+fn load(name: &str) -> Result<Robot> {
     match FILES.iter().find(|(n, _)| *n == name) {
         Some((n, text)) => Robot::from_toml_str(text, &format!("robots/presets/{n}.toml")),
         None => Err(Error::UnknownPreset {
@@ -216,6 +326,30 @@ pub(super) fn load(name: &str) -> Result<Robot> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The AKB-IRV1 built in code equals the repository's robot files.
+    #[test]
+    fn shipped_files_equal_presets() {
+        let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/robots/");
+        for name in ["akb-irv1", "akb-irv1-survey"] {
+            let file = Robot::from_file(format!("{dir}{name}.toml")).unwrap();
+            let preset = Robot::preset(name).unwrap();
+            assert_eq!(file.name(), preset.name());
+            for i in 0..6 {
+                let (f, p) = (file.dh().unwrap()[i], preset.dh().unwrap()[i]);
+                assert!((f.a - p.a).abs() < 1e-15 && (f.d - p.d).abs() < 1e-15);
+                assert!((f.alpha - p.alpha).abs() < 1e-15 && (f.offset - p.offset).abs() < 1e-15);
+                assert!((file.limits()[i].min - preset.limits()[i].min).abs() < 1e-15);
+                assert!((file.limits()[i].max - preset.limits()[i].max).abs() < 1e-15);
+                let (fv, pv) = (file.max_velocity().unwrap(), preset.max_velocity().unwrap());
+                assert!((fv[i] - pv[i]).abs() < 1e-12);
+                let (fa, pa) = (file.max_acceleration().unwrap(), preset.max_acceleration().unwrap());
+                assert!((fa[i] - pa[i]).abs() < 1e-12);
+                let (fj, pj) = (file.max_jerk().unwrap(), preset.max_jerk().unwrap());
+                assert!((fj[i] - pj[i]).abs() < 1e-9);
+            }
+        }
+    }
 
     /// Every preset loads, is named as its file, and states every source.
     #[test]

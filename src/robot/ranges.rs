@@ -5,8 +5,6 @@
 //! [`check_ranges`] runs for every robot ([`super::Robot::from_opw`], which every loader calls);
 //! [`check_dh_ranges`] runs first for DH rows, so that a DH file's error names its own fields.
 
-use std::f64::consts::PI;
-
 use super::{DhRow, JointLimit, OpwParameters};
 use crate::error::{Error, Result};
 use crate::limits::{
@@ -71,18 +69,6 @@ fn check_angles(angles: &[(String, f64)]) -> Result<()> {
     Ok(())
 }
 
-/// Number of `2pi` copies of one joint value that limits of width `w` can hold, at most:
-/// `floor(w / 2pi) + 1` for a joint limited on both sides and wider than one turn, else 1 (an
-/// unlimited joint is wrap-aware and has one value).
-fn copies_within(l: &JointLimit) -> u64 {
-    let two_pi = 2.0 * PI;
-    if l.is_unbounded() || l.width() <= two_pi {
-        1
-    } else {
-        (l.width() / two_pi).floor() as u64 + 1
-    }
-}
-
 /// Limits on both sides or neither, finite ones within `MAX_LIMIT_ANGLE`, and the 8 branches times
 /// the joints' `2pi` copies within `MAX_CANDIDATES_PER_POINT`.
 fn check_limit_ranges(limits: &[JointLimit; 6]) -> Result<()> {
@@ -109,7 +95,7 @@ fn check_limit_ranges(limits: &[JointLimit; 6]) -> Result<()> {
             }
         }
     }
-    let copies: [u64; 6] = std::array::from_fn(|i| copies_within(&limits[i]));
+    let copies: [u64; 6] = limits.map(|l| l.most_copies());
     let mut factors = vec![8u64];
     factors.extend(&copies);
     if let Err(e) = check_candidates_per_point(&factors, "8 branches x each joint's 2pi copies") {
@@ -120,10 +106,7 @@ fn check_limit_ranges(limits: &[JointLimit; 6]) -> Result<()> {
             .map(|(i, n)| (i, *n))
             .expect("six joints");
         let l = limits[i];
-        return Err(Error::InvalidSetting {
-            field: format!("joint {} limits", i + 1),
-            value: format!("[{:.4}, {:.4}] rad", l.min, l.max),
-            reason: format!(
+        return Err(Error::invalid_setting(format!("joint {} limits", i + 1), format!("[{:.4}, {:.4}] rad", l.min, l.max), format!(
                 "{n} copies 2pi apart fit; 8 branches x copies ({}) = {} per point > limits::MAX_CANDIDATES_PER_POINT = {}",
                 copies.map(|c| c.to_string()).join(" x "),
                 match e {
@@ -131,8 +114,7 @@ fn check_limit_ranges(limits: &[JointLimit; 6]) -> Result<()> {
                     other => other.to_string(),
                 },
                 MAX_CANDIDATES_PER_POINT
-            ),
-        });
+            )));
     }
     Ok(())
 }

@@ -26,8 +26,38 @@ use nalgebra::{Matrix3, Rotation3, Unit, Vector3};
 
 use super::{JointLimit, OpwParameters, Provenance, Rates, Robot};
 use crate::error::{Error, Result};
-use crate::kinematics::Pose;
+use crate::pose::Pose;
 use crate::tol;
+
+impl Robot {
+    /// Parses a URDF: the serial chain from the root link to the tool link (`tool0` if the file has
+    /// it, else `flange`, else the chain's one leaf) must have six revolute joints forming an OPW arm;
+    /// the OPW parameters are extracted from the joint origins and axes, the tool link becomes the
+    /// tool frame (FK reports its pose in the root link's frame), and the `<limit>`s become joint
+    /// limits and velocity limits.
+    ///
+    /// # Errors
+    /// [`Error::RobotFile`] with a one-line message naming the joint that puts the arm outside the
+    /// class (a prismatic joint, a seventh axis, wrist axes that do not intersect, non-parallel or
+    /// non-perpendicular axes, ...) or the XML error; then the errors of [`Robot::from_opw`].
+    ///
+    /// # Example
+    /// ```
+    /// // the KUKA KR 6 R700 sixx's chain, joint by joint: origin (metres) and axis
+    /// let joint = |n: usize, xyz: &str, axis: &str| format!(
+    ///     r#"<joint name="a{n}" type="revolute"><origin xyz="{xyz}"/><parent link="l{}"/><child link="l{n}"/>
+    ///        <axis xyz="{axis}"/><limit lower="-3" upper="3" effort="0" velocity="6"/></joint>"#, n - 1);
+    /// let links: String = (0..7).map(|i| format!(r#"<link name="l{i}"/>"#)).collect();
+    /// let urdf = format!(r#"<robot name="kr6">{links}{}{}{}{}{}{}</robot>"#,
+    ///     joint(1, "0 0 0.4", "0 0 -1"), joint(2, "0.025 0 0", "0 1 0"), joint(3, "0.315 0 0", "0 1 0"),
+    ///     joint(4, "0 0 0.035", "-1 0 0"), joint(5, "0.365 0 0", "0 1 0"), joint(6, "0.08 0 0", "-1 0 0"));
+    /// let r = ikpath::robot::Robot::from_urdf_str(&urdf, "kr6.urdf").unwrap();
+    /// assert!((r.opw().c2 - 0.315).abs() < 1e-12);
+    /// ```
+    pub fn from_urdf_str(text: &str, origin: &str) -> Result<Robot> {
+        parse(text, origin)
+    }
+}
 
 /// A rigid transform (rotation, translation).
 #[derive(Debug, Clone, Copy)]
@@ -127,7 +157,7 @@ impl Chain {
 }
 
 /// See [`Robot::from_urdf_str`].
-pub(super) fn parse(text: &str, origin: &str) -> Result<Robot> {
+fn parse(text: &str, origin: &str) -> Result<Robot> {
     let text = crate::fsio::strip_bom(text);
     let err = |message: String| Error::RobotFile {
         path: origin.to_string(),
@@ -560,8 +590,8 @@ fn fit(chain: &Chain) -> std::result::Result<(OpwParameters, Option<Pose>, Optio
     Ok((opw, base, tool))
 }
 
-/// The fitted robot against the URDF chain, by FK on a spread of joint vectors; on a mismatch, the
-/// first joint whose axis line the model misplaces is named.
+/// The fitted robot against the URDF chain, by the model's own FK on a spread of joint vectors; on
+/// a mismatch, the first joint whose axis line the model misplaces is named.
 fn verify(robot: &Robot, chain: &Chain) -> std::result::Result<(), String> {
     let scale = robot.opw().lengths().iter().map(|(_, v)| v.abs()).sum::<f64>().max(1.0);
     let bound = 10.0 * tol::URDF_LENGTH.max(tol::URDF_ANGLE * scale);
@@ -578,11 +608,11 @@ fn verify(robot: &Robot, chain: &Chain) -> std::result::Result<(), String> {
             }
         });
         let want = chain.fk(&q);
-        let got = crate::kinematics::fk(robot, &q).map_err(|e| e.to_string())?;
+        let got = robot.model().tool_pose(&q);
         let dp = (got.position - want.p).norm();
         let dr = (got.rotation.matrix() - want.r).abs().max();
         if dp > bound || dr > bound {
-            let frames = crate::kinematics::fk_frames(robot, &q).map_err(|e| e.to_string())?;
+            let frames = robot.model().frames(&q);
             let model_axes = [(0, 2), (1, 1), (2, 1), (3, 2), (4, 1), (5, 2)];
             let urdf_axes = chain.axes(&q);
             for (i, (f, col)) in model_axes.into_iter().enumerate() {

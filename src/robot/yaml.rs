@@ -29,6 +29,31 @@ use serde_norway::Value;
 use super::{JointLimit, OpwParameters, Provenance, Rates, Robot};
 use crate::error::{Error, Result};
 
+impl Robot {
+    /// Parses a ROS-Industrial opw_kinematics parameter YAML (`opw_kinematics_geometric_parameters`
+    /// with `a1, a2, b, c1, c2, c3, c4`; optional `opw_kinematics_joint_offsets` and
+    /// `opw_kinematics_joint_sign_corrections`, six each; numbers or rosparam's `deg(x)` / `rad(x)`);
+    /// `origin` names it in errors and, by its file stem, names the robot. The optional `dof: 6` and
+    /// rs-opw-kinematics' `constraints: {from: [...], to: [...]}` (joint limits) are read too.
+    ///
+    /// # Errors
+    /// [`Error::RobotFile`] naming the key for a missing parameter, an unknown key, a wrong count, a
+    /// value that is not a number, a YAML syntax error (with its line); then the errors of
+    /// [`Robot::from_opw`].
+    ///
+    /// # Example
+    /// ```
+    /// let yaml = "opw_kinematics_geometric_parameters: {a1: 0.1, a2: -0.135, b: 0, c1: 0.615, c2: 0.705, c3: 0.755, c4: 0.085}\n\
+    ///             opw_kinematics_joint_offsets: [0, 0, deg(-90), 0, 0, 0]\n";
+    /// let r = ikpath::robot::Robot::from_yaml_str(yaml, "irb2400.yaml").unwrap();
+    /// assert_eq!(r.name(), "irb2400");
+    /// assert!((r.opw().offsets[2] + std::f64::consts::FRAC_PI_2).abs() < 1e-15);
+    /// ```
+    pub fn from_yaml_str(text: &str, origin: &str) -> Result<Robot> {
+        parse(text, origin)
+    }
+}
+
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct Root {
@@ -60,7 +85,7 @@ struct Constraints {
 }
 
 /// See [`Robot::from_yaml_str`].
-pub(super) fn parse(text: &str, origin: &str) -> Result<Robot> {
+fn parse(text: &str, origin: &str) -> Result<Robot> {
     let text = crate::fsio::strip_bom(text);
     let err = |message: String| Error::RobotFile {
         path: origin.to_string(),

@@ -10,7 +10,8 @@ use super::result::{PointBits, SurveyResult};
 use super::settings::{SurveyKind, SurveySettings};
 use super::{set_mask, set_slot};
 use crate::error::Result;
-use crate::kinematics::{ik_unchecked, Branch, Pose};
+use crate::kinematics::{ik_unchecked, Branch};
+use crate::pose::Pose;
 use crate::robot::{JointLimit, LimitSet, Robot};
 
 /// The position survey (the paper's Table 3) of `robot` over `settings`' grid at its fixed orientation.
@@ -154,16 +155,12 @@ struct LimitCheck {
 }
 
 impl LimitCheck {
-    /// Whether joint `i` at `q` (wrapped), or one of its `2pi` copies, is inside the limits: joint by
-    /// joint, the test of [`crate::kinematics::expand_copies`] returning a non-empty list.
+    /// Whether joint `i` at `q` (wrapped), or one of its `2pi` copies, is inside the limits
+    /// ([`JointLimit::contains_copy`]): joint by joint, the test of
+    /// [`crate::kinematics::expand_copies`] returning a non-empty list.
+    #[inline]
     fn joint_ok(&self, i: usize, q: f64) -> bool {
-        let l = self.limits[i];
-        if !self.needs[i] || l.contains(q) {
-            return true;
-        }
-        // The smallest copy at or above `min` is `q + k0 2pi`; one turn less covers the slack.
-        let k0 = ((l.min - q) / (2.0 * PI)).ceil();
-        [k0 - 1.0, k0].iter().any(|k| l.contains(q + k * (2.0 * PI)))
+        !self.needs[i] || self.limits[i].contains_copy(q)
     }
 }
 

@@ -483,11 +483,7 @@ fn merge_impl(parts: &[(String, &SurveyResult)]) -> Result<SurveyResult> {
         message,
     };
     let Some((first_name, first)) = parts.first() else {
-        return Err(Error::InvalidSetting {
-            field: "shard".into(),
-            value: "[]".into(),
-            reason: "nothing to merge".into(),
-        });
+        return Err(Error::invalid_setting("shard", "[]", "nothing to merge"));
     };
     let n = first.settings.shard.count;
     let whole = first.settings.with_shard(Shard::WHOLE);

@@ -80,11 +80,8 @@ impl Axis {
     /// assert!(Axis::new(0.0, 1.0, 0).validate("x").is_err());
     /// ```
     pub fn validate(&self, field: &str) -> Result<()> {
-        let bad = |what: &str, value: String, reason: &str| Error::InvalidSetting {
-            field: format!("{field}.{what}"),
-            value,
-            reason: reason.into(),
-        };
+        let bad =
+            |what: &str, value: String, reason: &str| Error::invalid_setting(format!("{field}.{what}"), value, reason);
         for (what, v) in [("min", self.min), ("max", self.max)] {
             if !v.is_finite() {
                 return Err(bad(what, v.to_string(), "must be a finite number"));
@@ -148,11 +145,7 @@ impl Shard {
     /// [`Error::InvalidSetting`] naming `shard`.
     pub fn validate(&self) -> Result<()> {
         if self.count == 0 || self.index == 0 || self.index > self.count {
-            return Err(Error::InvalidSetting {
-                field: "shard".into(),
-                value: self.to_string(),
-                reason: "expected K/N with 1 <= K <= N".into(),
-            });
+            return Err(Error::invalid_setting("shard", self, "expected K/N with 1 <= K <= N"));
         }
         Ok(())
     }
@@ -175,11 +168,7 @@ impl FromStr for Shard {
     /// assert!("0/5".parse::<ikpath::survey::Shard>().is_err());
     /// ```
     fn from_str(s: &str) -> Result<Shard> {
-        let bad = || Error::InvalidSetting {
-            field: "shard".into(),
-            value: s.into(),
-            reason: "expected K/N with 1 <= K <= N".into(),
-        };
+        let bad = || Error::invalid_setting("shard", s, "expected K/N with 1 <= K <= N");
         let (k, n) = s.split_once('/').ok_or_else(bad)?;
         let shard = Shard {
             index: k.trim().parse().map_err(|_| bad())?,
@@ -261,58 +250,54 @@ impl SurveySettings {
         self.pitch.validate("pitch")?;
         self.yaw.validate("yaw")?;
         if let Some(i) = self.orientation.iter().position(|v| !v.is_finite()) {
-            return Err(Error::InvalidSetting {
-                field: format!("orientation[{i}]"),
-                value: self.orientation[i].to_string(),
-                reason: "must be a finite angle (radians)".into(),
-            });
+            return Err(Error::invalid_setting(
+                format!("orientation[{i}]"),
+                self.orientation[i],
+                "must be a finite angle (radians)",
+            ));
         }
         if self.limit_sets.is_empty() {
-            return Err(Error::InvalidSetting {
-                field: "limit_sets".into(),
-                value: "[]".into(),
-                reason: "name at least one limit set".into(),
-            });
+            return Err(Error::invalid_setting(
+                "limit_sets",
+                "[]",
+                "name at least one limit set",
+            ));
         }
         for (i, s) in self.limit_sets.iter().enumerate() {
             if self.limit_sets[..i].contains(s) {
-                return Err(Error::InvalidSetting {
-                    field: "limit_sets".into(),
-                    value: s.to_string(),
-                    reason: "named twice".into(),
-                });
+                return Err(Error::invalid_setting("limit_sets", s, "named twice"));
             }
         }
         self.shard.validate()?;
         let product = |a: &Axis, b: &Axis, c: &Axis| (a.samples as u128) * (b.samples as u128) * (c.samples as u128);
         let total = product(&self.x, &self.y, &self.z);
         if total > crate::limits::MAX_GRID_POINTS as u128 {
-            return Err(Error::InvalidSetting {
-                field: "grid".into(),
-                value: total.to_string(),
-                reason: format!(
+            return Err(Error::invalid_setting(
+                "grid",
+                total,
+                format!(
                     "more than {} grid points (limits::MAX_GRID_POINTS)",
                     crate::limits::MAX_GRID_POINTS
                 ),
-            });
+            ));
         }
         let orientations = product(&self.roll, &self.pitch, &self.yaw);
         if orientations > crate::limits::MAX_ORIENTATIONS as u128 {
-            return Err(Error::InvalidSetting {
-                field: "orientations".into(),
-                value: orientations.to_string(),
-                reason: format!(
+            return Err(Error::invalid_setting(
+                "orientations",
+                orientations,
+                format!(
                     "more than {} orientations (limits::MAX_ORIENTATIONS)",
                     crate::limits::MAX_ORIENTATIONS
                 ),
-            });
+            ));
         }
         if self.shard.count as u128 > total {
-            return Err(Error::InvalidSetting {
-                field: "shard".into(),
-                value: self.shard.to_string(),
-                reason: format!("more shards than the {total} grid points (each shard holds at least one)"),
-            });
+            return Err(Error::invalid_setting(
+                "shard",
+                self.shard,
+                format!("more shards than the {total} grid points (each shard holds at least one)"),
+            ));
         }
         Ok(())
     }
