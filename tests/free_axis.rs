@@ -94,6 +94,37 @@ fn sampling_counts_and_ranges() {
     }
 }
 
+/// The cap on candidates per point counts every `2pi` copy a wide joint holds: joint 6 in
+/// `[-6.5pi, 6.5pi]` holds 7 copies of every `|q6| <= pi/2` (the count once stopped at 5), so 20
+/// tool-axis samples (8 x 20 x 7 = 1120 > 1024 candidates per point) are refused before any IK.
+#[test]
+fn the_cap_per_point_counts_every_copy_of_a_wide_joint() {
+    use ikpath::limits::MAX_CANDIDATES_PER_POINT;
+    use ikpath::robot::JointLimit;
+    let akb = Robot::akb_irv1();
+    let mut limits = *akb.limits();
+    limits[5] = JointLimit {
+        min: -6.5 * std::f64::consts::PI,
+        max: 6.5 * std::f64::consts::PI,
+    };
+    let wide = Robot::new("wide", "test", *akb.dh().unwrap(), limits, Default::default()).unwrap();
+    assert_eq!(limits[5].most_copies(), 7);
+    let q = [0.1, 0.2, -0.3, 0.1, 0.5, 0.3];
+    let mut q2 = q;
+    q2[0] += 0.05;
+    let path = ToolPath::new("two", vec![fk(&wide, &q).unwrap(), fk(&wide, &q2).unwrap()]).unwrap();
+    // the count is attained: the branch of `q` has 7 candidates at the first point
+    let av = Availability::compute_with(&wide, &path, LimitSet::Table1, CandidateSet::All8, None).unwrap();
+    let first = &av.points()[0];
+    let most = first.iter().map(|c| first.iter().filter(|d| d.branch == c.branch).count()).max();
+    assert_eq!(most, Some(7));
+    let samples = axis(18.0, None);
+    assert_eq!(samples.samples().unwrap().len(), 20);
+    assert!(8 * 20 * 7 > MAX_CANDIDATES_PER_POINT && 8 * 20 * 5 <= MAX_CANDIDATES_PER_POINT);
+    let e = Availability::compute_with(&wide, &path, LimitSet::Table1, CandidateSet::All8, Some(&samples)).unwrap_err();
+    assert!(e.to_string().contains("candidates per point = 1120"), "{e}");
+}
+
 #[test]
 fn candidates_reach_the_turned_poses_and_contain_the_fixed_ones() {
     let robot = Robot::akb_irv1();
