@@ -51,6 +51,6 @@ impl Strategy for Fixed {
             });
         }
         let labels = vec![Some(self.label); a.len()];
-        Ok(super::indices_for_labels(a.points(), &labels, problem.settings))
+        Ok(super::pick::indices_for_labels(a.points(), &labels, problem.settings))
     }
 }

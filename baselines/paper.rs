@@ -272,6 +272,6 @@ impl Strategy for Paper {
     fn choose(&self, problem: &Problem<'_>) -> Result<Vec<Option<usize>>> {
         let a = problem.availability;
         let t = self.trace(a);
-        Ok(super::indices_for_labels(a.points(), &t.step4, problem.settings))
+        Ok(super::pick::indices_for_labels(a.points(), &t.step4, problem.settings))
     }
 }

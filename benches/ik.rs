@@ -29,6 +29,10 @@ use opw::{opw_parameters, to_opw};
 #[path = "../tests/common/ik_dh_reference.rs"]
 mod reference;
 
+#[path = "support/thread_cpu.rs"]
+mod thread_cpu;
+use thread_cpu::thread_cpu_ns;
+
 const POSES: usize = 1000;
 
 /// xorshift64*: a few lines of seeded randomness, no dependency.
@@ -185,26 +189,6 @@ fn bench_ik(c: &mut Criterion) {
             );
         }
     }
-}
-
-#[repr(C)]
-struct Timespec {
-    sec: i64,
-    nsec: i64,
-}
-
-extern "C" {
-    fn clock_gettime(clock: i32, ts: *mut Timespec) -> i32;
-}
-
-/// CPU time consumed by the calling thread, nanoseconds (Linux `CLOCK_THREAD_CPUTIME_ID`).
-fn thread_cpu_ns() -> i64 {
-    const CLOCK_THREAD_CPUTIME_ID: i32 = 3;
-    let mut ts = Timespec { sec: 0, nsec: 0 };
-    // SAFETY: clock_gettime writes one timespec into the valid pointer we pass.
-    let rc = unsafe { clock_gettime(CLOCK_THREAD_CPUTIME_ID, &mut ts) };
-    assert_eq!(rc, 0);
-    ts.sec * 1_000_000_000 + ts.nsec
 }
 
 criterion_group!(benches, bench_ik);

@@ -33,6 +33,10 @@ use ikpath::plan::{graph::LayeredGraph, Exact, Problem};
 mod plan_instance;
 use plan_instance::{free_axis_instance, instance, settings, time_settings};
 
+#[path = "support/thread_cpu.rs"]
+mod thread_cpu;
+use thread_cpu::thread_cpu;
+
 fn cert(p: &ikpath::Plan) -> &ikpath::plan::Certificate {
     p.certificate.as_ref().expect("an exact plan carries its certificate")
 }
@@ -43,26 +47,6 @@ fn sizes() -> (Vec<usize>, usize) {
         vec![1_000, 10_000, 100_000, 1_000_000],
         if big { 1_000_000 } else { 100_000 },
     )
-}
-
-#[repr(C)]
-struct Timespec {
-    sec: i64,
-    nsec: i64,
-}
-
-extern "C" {
-    fn clock_gettime(clock: i32, ts: *mut Timespec) -> i32;
-}
-
-/// CPU time consumed by the calling thread, seconds (Linux `CLOCK_THREAD_CPUTIME_ID`).
-fn thread_cpu() -> f64 {
-    const CLOCK_THREAD_CPUTIME_ID: i32 = 3;
-    let mut ts = Timespec { sec: 0, nsec: 0 };
-    // SAFETY: clock_gettime writes one timespec into the valid pointer we pass.
-    let rc = unsafe { clock_gettime(CLOCK_THREAD_CPUTIME_ID, &mut ts) };
-    assert_eq!(rc, 0);
-    ts.sec as f64 + ts.nsec as f64 * 1e-9
 }
 
 /// The least thread CPU time of `reps` runs of `f`, seconds.

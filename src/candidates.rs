@@ -109,6 +109,30 @@ impl Run {
     }
 }
 
+impl std::fmt::Display for Run {
+    /// `first-last`, the form of the paper's Table 5 (`5-245`).
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}-{}", self.first, self.last)
+    }
+}
+
+/// Runs as text, in their order, comma-separated (`1-20, 31-40`); `none` when there are none
+/// (the report writes an em dash, the command line `-`).
+///
+/// # Example
+/// ```
+/// use ikpath::candidates::{runs_text, Run};
+/// let runs = [Run { first: 1, last: 20 }, Run { first: 31, last: 40 }];
+/// assert_eq!(runs_text(&runs, "-"), "1-20, 31-40");
+/// assert_eq!(runs_text(&[], "-"), "-");
+/// ```
+pub fn runs_text(runs: &[Run], none: &str) -> String {
+    if runs.is_empty() {
+        return none.to_string();
+    }
+    runs.iter().map(Run::to_string).collect::<Vec<_>>().join(", ")
+}
+
 impl Serialize for Run {
     fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
         [self.first, self.last].serialize(s)

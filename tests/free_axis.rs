@@ -116,7 +116,10 @@ fn the_cap_per_point_counts_every_copy_of_a_wide_joint() {
     // the count is attained: the branch of `q` has 7 candidates at the first point
     let av = Availability::compute_with(&wide, &path, LimitSet::Table1, CandidateSet::All8, None).unwrap();
     let first = &av.points()[0];
-    let most = first.iter().map(|c| first.iter().filter(|d| d.branch == c.branch).count()).max();
+    let most = first
+        .iter()
+        .map(|c| first.iter().filter(|d| d.branch == c.branch).count())
+        .max();
     assert_eq!(most, Some(7));
     let samples = axis(18.0, None);
     assert_eq!(samples.samples().unwrap().len(), 20);

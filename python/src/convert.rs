@@ -120,11 +120,11 @@ impl<'a> PoseView<'a> {
                 let m = v.index_axis(Axis(0), i);
                 let bottom = [m[[3, 0]], m[[3, 1]], m[[3, 2]], m[[3, 3]]];
                 if bottom != [0.0, 0.0, 0.0, 1.0] {
-                    return Err(ikpath::Error::InvalidSetting {
-                        field: "pose.matrix".into(),
-                        value: format!("last row {bottom:?}"),
-                        reason: "a homogeneous pose has last row [0, 0, 0, 1]".into(),
-                    });
+                    return Err(ikpath::Error::invalid_setting(
+                        "pose.matrix",
+                        format!("last row {bottom:?}"),
+                        "a homogeneous pose has last row [0, 0, 0, 1]",
+                    ));
                 }
                 let rotation = Matrix3::from_fn(|r, c| m[[r, c]]);
                 Pose::from_parts(Vector3::new(m[[0, 3]], m[[1, 3]], m[[2, 3]]), rotation)
@@ -178,11 +178,11 @@ pub fn row_error(what: &str, i: usize, e: ikpath::Error) -> PyErr {
 /// objects as dicts, arrays as lists, integers as int, null as None.
 pub fn to_python<'py>(py: Python<'py>, value: &impl serde::Serialize) -> PyResult<Bound<'py, PyAny>> {
     let v = serde_json::to_value(value).map_err(|e| {
-        value_error(ikpath::Error::InvalidSetting {
-            field: "output".into(),
-            value: "a library value".into(),
-            reason: format!("not serialisable: {e}"),
-        })
+        value_error(ikpath::Error::invalid_setting(
+            "output",
+            "a library value",
+            format!("not serialisable: {e}"),
+        ))
     })?;
     json_to_python(py, &v)
 }

@@ -9,7 +9,8 @@ use ikpath::{LimitSet, Robot};
 
 use crate::boundary::guard;
 use crate::convert::{float64_array, joint_view, joints_at, row_error, PoseView};
-use crate::options::{limit_set, RobotArg};
+use crate::names::limit_set;
+use crate::options::RobotArg;
 
 /// Per pose, all eight branches in [`ikpath::Branch::ALL`] order into `out` (48 numbers per
 /// pose): a branch's joint vector where it has a solution inside `set`, NaN elsewhere. The first

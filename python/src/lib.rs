@@ -9,6 +9,7 @@
 mod boundary;
 mod convert;
 mod kin;
+mod names;
 mod options;
 mod paths;
 mod plan;

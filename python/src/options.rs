@@ -1,74 +1,19 @@
-//! Python arguments as the library's option types: names as on the command line and in JSON
-//! (`"survey"`, `"exact"`, `"reconfiguration"`, `8`), parsed by the library's own `FromStr` or
-//! serde names, so the accepted spellings are the CLI's.
+//! The arguments every function shares: the robot (an `ikpath.Robot`, a preset name or a robot
+//! file) and the planning keywords, as the library's option types (their names parsed in
+//! `names.rs`).
 
 use std::path::PathBuf;
 
 use pyo3::prelude::*;
 
-use ikpath::candidates::CandidateSet;
-use ikpath::plan::registry::{StrategyKind, StrategyOptions};
-use ikpath::plan::Criterion;
+use ikpath::plan::registry::StrategyOptions;
 use ikpath::timing::Timing;
 use ikpath::tool_axis::ToolAxis;
-use ikpath::{Branch, Error, LimitSet, PlanOptions, Robot};
+use ikpath::{Error, PlanOptions, Robot};
 
 use crate::boundary::value_error;
+use crate::names::{candidates, criterion, label, limit_set, strategy};
 use crate::robot::PyRobot;
-
-/// `value` parsed by the library's serde name for `T` (the names of the JSON outputs and of the
-/// command-line flags); an error names `field`.
-fn by_serde_name<T: serde::de::DeserializeOwned>(field: &str, value: &str) -> PyResult<T> {
-    serde_json::from_value(serde_json::Value::String(value.to_string())).map_err(|e| {
-        value_error(Error::InvalidSetting {
-            field: field.into(),
-            value: value.into(),
-            reason: e.to_string(),
-        })
-    })
-}
-
-/// A limit set: `"none"`, `"survey"`, `"table1"` (alias `"robot"`).
-pub fn limit_set(value: &str) -> PyResult<LimitSet> {
-    value.parse().map_err(value_error)
-}
-
-/// A strategy: `"paper"`, `"exact"`, `"fixed"`, `"nearest"`.
-pub fn strategy(value: &str) -> PyResult<StrategyKind> {
-    by_serde_name("strategy", value)
-}
-
-/// A criterion: `"label"` or `"reconfiguration"`.
-pub fn criterion(value: &str) -> PyResult<Criterion> {
-    by_serde_name("criterion", value)
-}
-
-/// A candidate set: `4` (the paper's configurations) or `8` (all branches with their 2pi copies).
-pub fn candidates(value: i64) -> PyResult<CandidateSet> {
-    by_serde_name("candidates", &value.to_string())
-}
-
-/// A branch label, `"1"`..`"4"`, `"1f"`..`"4f"`.
-pub fn label(field: &str, value: &str) -> PyResult<Branch> {
-    Branch::from_label(value).ok_or_else(|| {
-        value_error(Error::InvalidSetting {
-            field: field.into(),
-            value: value.into(),
-            reason: "expected a branch label 1..4 or 1f..4f".into(),
-        })
-    })
-}
-
-/// A non-negative Python integer as a count, an error naming `field` otherwise.
-pub fn count(field: &str, value: i64) -> PyResult<usize> {
-    usize::try_from(value).map_err(|_| {
-        value_error(Error::InvalidSetting {
-            field: field.into(),
-            value: value.to_string(),
-            reason: "must be a non-negative integer".into(),
-        })
-    })
-}
 
 /// The robot argument of every function: a [`PyRobot`], or a preset name or robot file as
 /// `ikpath.Robot` takes it.
@@ -126,11 +71,11 @@ impl PlanArgs<'_> {
             (None, None) => None,
             (Some(step_deg), range_deg) => Some(ToolAxis { step_deg, range_deg }),
             (None, Some([lo, hi])) => {
-                return Err(value_error(Error::InvalidSetting {
-                    field: "tool_axis_range_deg".into(),
-                    value: format!("({lo}, {hi})"),
-                    reason: "a range needs tool_axis_step_deg (the sampling step)".into(),
-                }))
+                return Err(value_error(Error::invalid_setting(
+                    "tool_axis_range_deg",
+                    format!("({lo}, {hi})"),
+                    "a range needs tool_axis_step_deg (the sampling step)",
+                )))
             }
         };
         let options = PlanOptions {

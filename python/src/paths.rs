@@ -12,7 +12,7 @@ use ikpath::Robot;
 
 use crate::boundary::{guard, value_error};
 use crate::convert::{float64_array, row_error, PoseView};
-use crate::options::count;
+use crate::names::count;
 
 /// The paper's Experiment `number` (1-4) at `points` points: `(points, 6)` rows
 /// `[x, y, z, roll, pitch, yaw]`, the numbers the library samples (so that planning these rows
@@ -22,11 +22,11 @@ use crate::options::count;
 pub fn experiment<'py>(py: Python<'py>, number: i64, points: i64) -> PyResult<Bound<'py, PyArray2<f64>>> {
     guard(|| {
         let number = u8::try_from(number).map_err(|_| {
-            value_error(ikpath::Error::InvalidSetting {
-                field: "experiment".into(),
-                value: number.to_string(),
-                reason: "the paper's experiments are numbered 1 to 4".into(),
-            })
+            value_error(ikpath::Error::invalid_setting(
+                "experiment",
+                number,
+                "the paper's experiments are numbered 1 to 4",
+            ))
         })?;
         let n = count("points", points)?;
         // The library's own checks first (number, point count and its cap), before allocating.

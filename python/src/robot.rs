@@ -11,7 +11,7 @@ use ikpath::robot::JointLimit;
 use ikpath::Robot;
 
 use crate::boundary::{guard, input_error, value_error};
-use crate::options::limit_set;
+use crate::names::limit_set;
 
 /// Loads a robot the way `--robot` does ([`Robot::load`]).
 pub fn load(name_or_file: &Path) -> PyResult<Robot> {

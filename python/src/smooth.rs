@@ -145,14 +145,6 @@ impl PyTrajectory {
     }
 }
 
-/// The 1-based runs `first-last, ...` of uncovered points, as the command line prints them.
-fn runs_text(runs: &[ikpath::candidates::Run]) -> String {
-    runs.iter()
-        .map(|r| format!("{}-{}", r.first, r.last))
-        .collect::<Vec<_>>()
-        .join(", ")
-}
-
 /// Turns a plan, or poses planned here, into a trajectory: `ikpath smooth` with every option as
 /// a keyword.
 #[pyfunction]
@@ -257,7 +249,7 @@ pub fn smooth(
                 value: format!("the {} plan of path {}", plan.strategy, path.name()),
                 reason: format!(
                     "infeasible, uncovered points {} (limits {}, candidates {}); nothing to smooth",
-                    runs_text(&plan.metrics.uncovered),
+                    ikpath::candidates::runs_text(&plan.metrics.uncovered, ""),
                     options.limits,
                     options.candidates.size()
                 ),

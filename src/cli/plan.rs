@@ -10,7 +10,7 @@ use anyhow::{bail, Result};
 use clap::Args;
 use serde::Serialize;
 
-use ikpath::candidates::{Availability, CandidateSet, Run};
+use ikpath::candidates::{runs_text, Availability, CandidateSet, Run};
 use ikpath::kinematics::Branch;
 use ikpath::path::{experiments, io, ToolPath};
 use ikpath::plan::registry::{StrategyKind, StrategyOptions};
@@ -182,7 +182,7 @@ fn read_availability(arg: &Path) -> Result<Availability> {
 }
 
 fn parse_label(s: &str) -> std::result::Result<Branch, String> {
-    Branch::from_label(s).ok_or_else(|| format!("unknown label '{s}' (expected 1..4 or 1f..4f)"))
+    s.parse::<Branch>().map_err(|e| e.to_string())
 }
 
 #[derive(Serialize)]
@@ -196,17 +196,6 @@ struct AvailabilityOut {
     points: usize,
     runs: BTreeMap<Branch, Vec<Run>>,
     uncovered: Vec<Run>,
-}
-
-fn runs_text(runs: &[Run]) -> String {
-    if runs.is_empty() {
-        "-".into()
-    } else {
-        runs.iter()
-            .map(|r| format!("{}-{}", r.first, r.last))
-            .collect::<Vec<_>>()
-            .join(", ")
-    }
 }
 
 /// `ikpath availability`.
@@ -236,9 +225,9 @@ pub fn availability(a: AvailabilityArgs) -> Result<ExitCode> {
         );
         outln!("label  available points (runs)");
         for (b, r) in &out.runs {
-            outln!("{:<6} {}", b.label(), runs_text(r));
+            outln!("{:<6} {}", b.label(), runs_text(r, "-"));
         }
-        outln!("uncovered: {}", runs_text(&out.uncovered));
+        outln!("uncovered: {}", runs_text(&out.uncovered, "-"));
     }
     Ok(ExitCode::SUCCESS)
 }
@@ -474,7 +463,7 @@ pub fn plan(a: PlanArgs) -> Result<ExitCode> {
                 u.short()
             );
         }
-        outln!("uncovered: {}", runs_text(&out.uncovered));
+        outln!("uncovered: {}", runs_text(&out.uncovered, "-"));
         outln!("label  first  last");
         for b in &out.blocks {
             outln!("{:<6} {:>5}  {:>4}", b.label.label(), b.first, b.last);

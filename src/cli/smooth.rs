@@ -18,7 +18,7 @@ use anyhow::{bail, Result};
 use clap::Args;
 use serde::Serialize;
 
-use ikpath::candidates::{Availability, Run};
+use ikpath::candidates::Availability;
 use ikpath::kinematics::Branch;
 use ikpath::plan::registry::{StrategyKind, StrategyOptions};
 use ikpath::plan::{plan as run_plan, Block, Criterion, Plan, PlanSettings, Problem};
@@ -76,7 +76,7 @@ pub struct SmoothArgs {
 }
 
 fn parse_label(s: &str) -> std::result::Result<Branch, String> {
-    Branch::from_label(s).ok_or_else(|| format!("unknown label '{s}' (expected 1..4 or 1f..4f)"))
+    s.parse::<Branch>().map_err(|e| e.to_string())
 }
 
 /// The JSON document: the trajectory's summary (its fields first; `limits` in the angle unit of
@@ -202,13 +202,6 @@ fn read_plan(file: &FsPath, av: &Availability, settings: &PlanSettings) -> Resul
     Ok(Plan::from_choice(pf.strategy.name(), av, settings, choice)?)
 }
 
-fn runs_text(runs: &[Run]) -> String {
-    runs.iter()
-        .map(|r| format!("{}-{}", r.first, r.last))
-        .collect::<Vec<_>>()
-        .join(", ")
-}
-
 /// A flag that must be a positive finite number.
 fn positive(flag: &str, value: f64, unit: &str) -> Result<()> {
     if !(value.is_finite() && value > 0.0) {
@@ -289,7 +282,7 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
             "path {}: the {} plan is infeasible, uncovered points {} (limits {}, candidates {}); nothing to smooth",
             path.name(),
             p.strategy,
-            runs_text(&p.metrics.uncovered),
+            ikpath::candidates::runs_text(&p.metrics.uncovered, ""),
             a.path.limits,
             av.set().size()
         );

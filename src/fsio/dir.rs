@@ -2,7 +2,7 @@
 
 use std::path::{Path, PathBuf};
 
-use super::{io_error, parent_of, write_file};
+use super::write::{io_error, parent_of, write_file};
 use crate::error::{Error, Result};
 
 /// The manifest file every output folder of ikpath carries: `{"command": "<command>"}`, naming the

@@ -8,6 +8,8 @@
 
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
+use crate::error::Error;
+
 /// Front shoulder: the wrist centre `C` lies ahead of the base axis along the arm plane's `x1` (the
 /// direction of the shoulder offset `a1`; for an arm plane on the base axis, `b = 0`, this is
 /// `q1 = atan2(Cy, Cx)` in model angle); rear shoulder: behind it (`atan2(Cy, Cx) + pi`). With a
@@ -207,6 +209,26 @@ impl Branch {
 impl std::fmt::Display for Branch {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str(self.label())
+    }
+}
+
+impl std::str::FromStr for Branch {
+    type Err = Error;
+
+    /// The branch with a short label ([`Branch::from_label`]).
+    ///
+    /// # Errors
+    /// [`Error::InvalidSetting`] (field `label`) for anything but `1`..`4`, `1f`..`4f`.
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::kinematics::Branch;
+    /// assert_eq!("2f".parse::<Branch>().unwrap().label(), "2f");
+    /// assert!("5".parse::<Branch>().unwrap_err().to_string().contains("expected a branch label"));
+    /// ```
+    fn from_str(s: &str) -> Result<Branch, Error> {
+        Branch::from_label(s)
+            .ok_or_else(|| Error::invalid_setting("label", s, "expected a branch label 1..4 or 1f..4f"))
     }
 }
 

@@ -12,9 +12,9 @@ use std::fmt::Write as _;
 
 use serde::Serialize;
 
+use super::folder::Writer;
 use super::run::{Executed, Outcome, ScenarioResult, SuiteEntry, SuiteResult};
 use super::table::{int, num, text, Table};
-use super::write::{criterion_name, Writer};
 use crate::error::Result;
 use crate::plan::registry::StrategyKind;
 use crate::plan::{Criterion, Metrics};
@@ -53,7 +53,7 @@ fn columns(first: &SuiteEntry, criterion: Criterion) -> Vec<Column> {
 
 fn column_name(c: Column, criterion: Criterion) -> String {
     match c {
-        Column::Strategy(StrategyKind::Exact) => format!("exact ({})", criterion_name(criterion)),
+        Column::Strategy(StrategyKind::Exact) => format!("exact ({})", criterion.name()),
         Column::Strategy(k) => k.name().to_string(),
         Column::Time => "exact (time)".to_string(),
     }

@@ -4,8 +4,9 @@
 
 use std::f64::consts::PI;
 
+use super::experiments::{Experiment, ROWS};
 use super::facts::Facts;
-use super::summary::{count_text, Experiment, ROWS};
+use super::text::count_text;
 use crate::plan::registry::StrategyKind;
 use crate::plan::Criterion;
 
@@ -157,7 +158,7 @@ fn uncovered_note(exps: &[Experiment<'_>]) -> Option<String> {
                 "{n} of the {} points of Experiment {} ({})",
                 e.availability_points(),
                 e.number,
-                super::write::runs_text(&unc)
+                crate::candidates::runs_text(&unc, "—")
             ));
         }
         for (name, k, c) in ROWS {

@@ -12,7 +12,7 @@
 use std::cmp::Ordering;
 
 use super::run::{SingleResult, SmoothOutcome, StrategyResult};
-use super::write::json;
+use super::text::json;
 use crate::error::Result;
 use crate::kinematics::Branch;
 use crate::plan::registry::StrategyKind;

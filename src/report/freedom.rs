@@ -100,7 +100,7 @@ pub fn savings(fixed: &SuiteResult, free: &SuiteResult, criterion: Criterion) ->
                 strategy: plan.unwrap_or(StrategyKind::Exact),
                 plan: match plan {
                     None => "exact (time)".to_string(),
-                    Some(StrategyKind::Exact) => format!("exact ({})", super::write::criterion_name(criterion)),
+                    Some(StrategyKind::Exact) => format!("exact ({})", criterion.name()),
                     Some(k) => k.name().to_string(),
                 },
                 paths: 0,

@@ -4,15 +4,17 @@
 
 use std::fmt::Write as _;
 
+use super::folder::Writer;
 use super::run::{Outcome, ScenarioResult, SingleResult};
 use super::table::{int, num, opt_int, opt_num, text, Cell, Table};
-use super::write::{runs_text, sequence_text, switches_text, SurveyBundle, Writer};
+use super::text::{sequence_text, switches_text};
+use crate::candidates::runs_text;
 use crate::error::{Error, Result};
 use crate::kinematics::Branch;
 use crate::plan::registry::StrategyKind;
 use crate::plan::Plan;
 use crate::robot::{LimitSet, Robot};
-use crate::survey::paper_comparison;
+use crate::survey::{paper_comparison, SurveyResult};
 
 /// Section 5: the robot, its DH table, limits and assumed rates, and the conventions in brief.
 pub(super) fn robot_section(md: &mut String, robot: &Robot) {
@@ -101,9 +103,15 @@ pub(super) fn robot_section(md: &mut String, robot: &Robot) {
 }
 
 /// Section 3: the workspace surveys beside the paper's Tables 3 and 4, with the projections.
-pub(super) fn survey_section(w: &mut Writer, md: &mut String, robot: &Robot, s: &SurveyBundle) -> Result<()> {
+pub(super) fn survey_section(
+    w: &mut Writer,
+    md: &mut String,
+    robot: &Robot,
+    position: &SurveyResult,
+    full: &SurveyResult,
+) -> Result<()> {
     let _ = writeln!(md, "## 3. Workspace surveys: the paper's Tables 3 and 4 beside ours\n");
-    let g = &s.position.settings;
+    let g = &position.settings;
     let _ = writeln!(
         md,
         "Grid: x {:.2}..{:.2} m ({} samples), y {:.2}..{:.2} m ({}), z {:.2}..{:.2} m ({}), both ends included; \
@@ -122,11 +130,11 @@ pub(super) fn survey_section(w: &mut Writer, md: &mut String, robot: &Robot, s: 
         g.orientation[0],
         g.orientation[1],
         g.orientation[2],
-        s.full.settings.roll.samples,
-        s.full.settings.pitch.samples,
-        s.full.settings.yaw.samples
+        full.settings.roll.samples,
+        full.settings.pitch.samples,
+        full.settings.yaw.samples
     );
-    for (k, (result, name)) in [(&s.position, "position"), (&s.full, "full")].iter().enumerate() {
+    for (k, (result, name)) in [(position, "position"), (full, "full")].iter().enumerate() {
         let cmp = paper_comparison(robot, result)?;
         let _ = writeln!(md, "### 3.{} {} ({} survey)\n", k + 1, cmp.table, name);
         let mut t = Table::new(&[
@@ -335,7 +343,7 @@ pub(super) fn table5_section(w: &mut Writer, md: &mut String, results: &[Scenari
     for b in Branch::ALL {
         let mut row = vec![text(b.label())];
         row.push(match paper5 {
-            Some(p) if b.is_paper() => text(runs_text(&p.availability.runs()[&b])),
+            Some(p) if b.is_paper() => text(runs_text(&p.availability.runs()[&b], "—")),
             _ => text("—"),
         });
         for (name, _) in cols {
@@ -344,7 +352,7 @@ pub(super) fn table5_section(w: &mut Writer, md: &mut String, results: &[Scenari
                     .availability
                     .runs()
                     .get(&b)
-                    .map_or(Cell::Missing, |r| text(runs_text(r))),
+                    .map_or(Cell::Missing, |r| text(runs_text(r, "—"))),
                 None => Cell::Missing,
             });
         }
@@ -352,10 +360,10 @@ pub(super) fn table5_section(w: &mut Writer, md: &mut String, results: &[Scenari
     }
     let mut row = vec![
         text("uncovered"),
-        text(paper5.map_or("—".into(), |p| runs_text(&p.availability.uncovered()))),
+        text(paper5.map_or("—".into(), |p| runs_text(&p.availability.uncovered(), "—"))),
     ];
     for (name, _) in cols {
-        row.push(find(results, name).map_or(Cell::Missing, |s| text(runs_text(&s.availability.uncovered()))));
+        row.push(find(results, name).map_or(Cell::Missing, |s| text(runs_text(&s.availability.uncovered(), "—"))));
     }
     t.push(row);
     let _ = writeln!(md, "{}", t.markdown());

@@ -13,11 +13,12 @@ use serde::Serialize;
 
 use super::arm::{arm_figure, ArmRow};
 use super::facts::{time_of, trajectory_files, trajectory_of, trajectory_status, Facts, Reconfiguration, TIME};
+use super::folder::Writer;
 use super::run::{Outcome, ScenarioResult, SingleResult, StrategyResult};
 use super::svg::{self, JointSeries};
 use super::table::{int, num, opt_int, opt_num, text, Cell, Table};
-use super::write::{criterion_name, json, runs_text, Writer};
-use crate::candidates::Run;
+use super::text::json;
+use crate::candidates::{runs_text, Run};
 use crate::error::Result;
 use crate::plan::registry::StrategyKind;
 use crate::plan::Plan;
@@ -430,19 +431,19 @@ fn scenario_detail(w: &mut Writer, md: &mut String, r: &ScenarioResult, s: &Sing
         sc.robot.name(),
         sc.limits,
         sc.candidates.size(),
-        criterion_name(sc.criterion),
+        sc.criterion.name(),
         s.time_step
             .map_or(String::new(), |dt| format!(", nominal time step {dt:.4} s"))
     );
     let mut av = String::new();
     for (b, rs) in &s.availability.runs() {
-        let _ = write!(av, "`{}`: {}; ", b, runs_text(rs));
+        let _ = write!(av, "`{}`: {}; ", b, runs_text(rs, "—"));
     }
     let _ = writeln!(
         md,
         "Availability: {}uncovered: {}.\n",
         av,
-        runs_text(&s.availability.uncovered())
+        runs_text(&s.availability.uncovered(), "—")
     );
     let _ = writeln!(md, "{}", t.markdown());
     let plans: Vec<Plan> = s

@@ -6,10 +6,10 @@
 
 use std::fmt::Write as _;
 
+use super::folder::Writer;
 use super::run::{compare_suite, primary_count, Comparison, Outcome, ScenarioResult, SuiteEntry};
 use super::svg;
 use super::table::{fixed, int, opt_int, opt_num, text, Cell, Table};
-use super::write::{criterion_name, Writer};
 use crate::error::Result;
 use crate::plan::registry::StrategyKind;
 use crate::plan::Metrics;
@@ -92,7 +92,7 @@ fn per_strategy(all: &[(StrategyKind, Totals)], paths: usize, f: impl Fn(&Totals
 
 /// What the suite's criterion counts, in words.
 fn counted(criterion: crate::plan::Criterion) -> String {
-    match criterion_name(criterion).as_str() {
+    match criterion.name() {
         "label" => "label switches".to_string(),
         "reconfiguration" => "reconfigurations".to_string(),
         other => format!("{other} (primary count)"),
@@ -140,7 +140,7 @@ pub(super) fn summary_table(suites: &[&ScenarioResult]) -> (Table, Vec<String>) 
             int(n),
             text(sc.limits.name()),
             int(sc.candidates.size()),
-            text(criterion_name(sc.criterion)),
+            text(sc.criterion.name()),
             per_strategy(&all, n, |t| t.reconfigurations.map(|v| v.to_string())),
             per_strategy(&all, n, |t| Some(t.label_switches.to_string())),
             per_strategy(&all, n, |t| t.joint_travel.map(|v| fixed(v, 0))),
@@ -265,7 +265,7 @@ pub(super) fn section(w: &mut Writer, md: &mut String, suites: &[&ScenarioResult
             feasible,
             sc.limits,
             sc.candidates.size(),
-            criterion_name(sc.criterion)
+            sc.criterion.name()
         );
         let mut t = Table::new(&[
             "strategy",

@@ -10,12 +10,12 @@ use std::path::{Path as FsPath, PathBuf};
 
 use serde::Serialize;
 
+use super::folder::Writer;
 use super::run::{Outcome, ScenarioResult};
 use super::table::{num, opt_num, text, Table};
+use super::text::json;
 use super::{paper, scenarios, suites, summary};
-use crate::candidates::Run;
-use crate::error::{Error, Result};
-use crate::plan::Plan;
+use crate::error::Result;
 use crate::robot::Robot;
 use crate::survey::SurveyResult;
 
@@ -45,118 +45,6 @@ pub struct Environment {
     pub total_s: f64,
 }
 
-/// The report folder being written: its files, in order, and the figure counter of `REPORT.md`.
-pub(crate) struct Writer {
-    root: PathBuf,
-    files: Vec<PathBuf>,
-    figures: usize,
-}
-
-impl Writer {
-    /// The folder written into.
-    pub(crate) fn root(&self) -> &FsPath {
-        &self.root
-    }
-
-    /// Writes `content` to `rel` (a `/`-separated path inside the folder).
-    pub(crate) fn put(&mut self, rel: &str, content: &str) -> Result<()> {
-        let p = self.root.join(rel);
-        if let Some(dir) = p.parent() {
-            std::fs::create_dir_all(dir).map_err(|cause| Error::Io {
-                path: dir.display().to_string(),
-                cause,
-            })?;
-        }
-        // Each file atomically; no fsync each: `reproduce` and `run` build the folder beside the
-        // target and swap it in whole (`fsio::replace_dir`).
-        crate::fsio::write_file_unsynced(&p, content.as_bytes())?;
-        self.files.push(p);
-        Ok(())
-    }
-
-    /// Records files written by someone else (the survey's SVG writer) into the folder.
-    pub(crate) fn extend(&mut self, files: impl IntoIterator<Item = PathBuf>) {
-        self.files.extend(files);
-    }
-
-    /// Writes a table as `rel_stem.csv` and `rel_stem.json`.
-    pub(crate) fn table(&mut self, rel_stem: &str, t: &Table) -> Result<()> {
-        self.put(&format!("{rel_stem}.csv"), &t.csv())?;
-        self.put(&format!("{rel_stem}.json"), &json(&t.json())?)
-    }
-
-    /// Writes a figure to `rel` and embeds it in `md`: the image (with `alt` as its text), then its
-    /// numbered caption on the line below.
-    pub(crate) fn figure(&mut self, md: &mut String, rel: &str, svg: &str, alt: &str, caption: &str) -> Result<()> {
-        self.put(rel, svg)?;
-        self.embed(md, rel, alt, caption);
-        Ok(())
-    }
-
-    /// Embeds the figure at `rel` (already written) in `md` with its numbered caption.
-    pub(crate) fn embed(&mut self, md: &mut String, rel: &str, alt: &str, caption: &str) {
-        self.figures += 1;
-        let alt = alt.replace(['[', ']'], "");
-        let _ = writeln!(md, "![{alt}]({rel})\n*Figure {}. {caption}*\n", self.figures);
-    }
-}
-
-/// Pretty JSON with a final newline.
-pub(crate) fn json<T: Serialize>(v: &T) -> Result<String> {
-    serde_json::to_string_pretty(v)
-        .map(|s| s + "\n")
-        .map_err(|e| Error::InvalidSetting {
-            field: "report".into(),
-            value: String::new(),
-            reason: format!("serialising failed: {e}"),
-        })
-}
-
-/// `1-20, 31-40`, or an em dash for none.
-pub(crate) fn runs_text(runs: &[Run]) -> String {
-    if runs.is_empty() {
-        return "—".into();
-    }
-    runs.iter()
-        .map(|r| format!("{}-{}", r.first, r.last))
-        .collect::<Vec<_>>()
-        .join(", ")
-}
-
-/// `3 [5-245] → 1 [246-475]`, or an em dash for an empty plan.
-pub(crate) fn sequence_text(plan: &Plan) -> String {
-    if plan.metrics.blocks.is_empty() {
-        return "—".into();
-    }
-    plan.metrics
-        .blocks
-        .iter()
-        .map(|b| format!("{} [{}-{}]", b.label, b.first, b.last))
-        .collect::<Vec<_>>()
-        .join(" → ")
-}
-
-/// `3→1 @246, 1f→3f @753`, or an em dash for none.
-pub(crate) fn switches_text(plan: &Plan) -> String {
-    if plan.metrics.switches.is_empty() {
-        return "—".into();
-    }
-    plan.metrics
-        .switches
-        .iter()
-        .map(|s| format!("{}→{} @{}", s.from, s.to, s.at))
-        .collect::<Vec<_>>()
-        .join(", ")
-}
-
-/// The name of a criterion as in scenario files and on the command line (`label`, ...).
-pub(crate) fn criterion_name(c: crate::plan::Criterion) -> String {
-    serde_json::to_value(c)
-        .ok()
-        .and_then(|v| v.as_str().map(str::to_string))
-        .unwrap_or_default()
-}
-
 /// Writes the whole report into `out` and returns the files written, in order. Each file is
 /// written atomically, but the folder is filled file by file: [`super::reproduce::reproduce`] and
 /// [`super::reproduce::run_file`] call this on a fresh folder that they then swap in whole
@@ -179,11 +67,7 @@ pub fn write_report(
     env: &Environment,
     quick: bool,
 ) -> Result<Vec<PathBuf>> {
-    let mut w = Writer {
-        root: out.to_path_buf(),
-        files: Vec::new(),
-        figures: 0,
-    };
+    let mut w = Writer::new(out);
     let mut md = String::new();
     let _ = writeln!(md, "# ikpath comparison report\n");
     let _ = writeln!(
@@ -205,7 +89,7 @@ pub fn write_report(
     summary::section(&mut w, &mut md, results)?;
     paper::measured_section(&mut md, robot, results);
     if let Some(s) = survey {
-        paper::survey_section(&mut w, &mut md, robot, s)?;
+        paper::survey_section(&mut w, &mut md, robot, &s.position, &s.full)?;
     }
     paper::table5_section(&mut w, &mut md, results)?;
     paper::robot_section(&mut md, robot);
@@ -228,7 +112,7 @@ pub fn write_report(
     );
     w.put("REPORT.md", &md)?;
     timings(&mut w, survey, results, env)?;
-    Ok(w.files)
+    Ok(w.into_files())
 }
 
 fn timings(w: &mut Writer, survey: Option<&SurveyBundle>, results: &[ScenarioResult], env: &Environment) -> Result<()> {

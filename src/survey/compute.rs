@@ -5,10 +5,10 @@ use std::f64::consts::PI;
 use nalgebra::{Rotation3, Vector3};
 use rayon::prelude::*;
 
+use super::bits::{set_mask, set_slot};
 use super::reach::{full_cull, full_safe, position_cull, ReachBound};
 use super::result::{PointBits, SurveyResult};
 use super::settings::{SurveyKind, SurveySettings};
-use super::{set_mask, set_slot};
 use crate::error::Result;
 use crate::kinematics::{ik_unchecked, Branch};
 use crate::pose::Pose;
@@ -346,7 +346,7 @@ mod tests {
                 for b in Branch::ALL {
                     if let Some(s) = sols.get(b) {
                         if !crate::kinematics::expand_copies(&robot, set, &s.q).is_empty() {
-                            want |= super::super::bit(set, b);
+                            want |= super::super::bits::bit(set, b);
                         }
                     }
                 }

@@ -25,6 +25,7 @@
 //! orientations, so the order cannot change it). `tests/survey.rs` checks the result against a
 //! direct per-point, per-orientation IK loop.
 
+mod bits;
 mod compute;
 mod paper;
 mod reach;
@@ -42,40 +43,3 @@ pub use result::{
 pub use settings::{Axis, Shard, SurveyKind, SurveySettings};
 #[cfg(feature = "report")]
 pub use svg::write_svgs;
-
-use crate::kinematics::Branch;
-use crate::robot::LimitSet;
-
-/// Slot of a limit set in a point's bit mask: `none` 0, `survey` 1, `table1` 2 (fixed, whatever the
-/// settings ask for).
-pub(crate) fn set_slot(set: LimitSet) -> usize {
-    match set {
-        LimitSet::None => 0,
-        LimitSet::Survey => 1,
-        LimitSet::Table1 => 2,
-    }
-}
-
-/// The bit of (limit set, branch) in a point's mask: `1 << (8 * set_slot + branch.index())`.
-pub(crate) fn bit(set: LimitSet, branch: Branch) -> u32 {
-    1u32 << (8 * set_slot(set) + branch.index())
-}
-
-/// The 8 bits of one limit set in a point's mask.
-pub(crate) fn set_mask(set: LimitSet) -> u32 {
-    0xffu32 << (8 * set_slot(set))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn bit_layout() {
-        assert_eq!(bit(LimitSet::None, Branch::ALL[0]), 1);
-        assert_eq!(bit(LimitSet::Table1, Branch::ALL[7]), 1 << 23);
-        assert_eq!(set_mask(LimitSet::Survey), 0xff00);
-        let all = LimitSet::ALL.iter().flat_map(|s| Branch::ALL.map(|b| bit(*s, b)));
-        assert_eq!(all.fold(0, |m, b| m | b), 0x00ff_ffff);
-    }
-}

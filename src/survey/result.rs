@@ -5,8 +5,8 @@ use std::io::{Read, Write};
 
 use serde::{Deserialize, Serialize};
 
+use super::bits::{bit, set_slot};
 use super::settings::{Shard, SurveyKind, SurveySettings};
-use super::{bit, set_slot};
 use crate::error::{Error, Result};
 use crate::kinematics::Branch;
 use crate::robot::LimitSet;

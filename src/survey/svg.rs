@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 
 use plotters::prelude::*;
 
-use super::bit;
+use super::bits::bit;
 use super::result::SurveyResult;
 use crate::error::{Error, Result};
 use crate::kinematics::Branch;
