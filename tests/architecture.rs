@@ -886,7 +886,7 @@ fn layer_of<'a>(layers: &'a [Layer], file: &str) -> Option<&'a Layer> {
                 file == p
             };
             let weight = if p.ends_with('/') { p.len() } else { usize::MAX };
-            if fits && best.is_none_or(|(_, w)| weight > w) {
+            if fits && best.map_or(true, |(_, w)| weight > w) {
                 best = Some((l, weight));
             }
         }

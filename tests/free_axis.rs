@@ -123,7 +123,7 @@ fn the_cap_per_point_counts_every_copy_of_a_wide_joint() {
     assert_eq!(most, Some(7));
     let samples = axis(18.0, None);
     assert_eq!(samples.samples().unwrap().len(), 20);
-    assert!(8 * 20 * 7 > MAX_CANDIDATES_PER_POINT && 8 * 20 * 5 <= MAX_CANDIDATES_PER_POINT);
+    const { assert!(8 * 20 * 7 > MAX_CANDIDATES_PER_POINT && 8 * 20 * 5 <= MAX_CANDIDATES_PER_POINT) };
     let e = Availability::compute_with(&wide, &path, LimitSet::Table1, CandidateSet::All8, Some(&samples)).unwrap_err();
     assert!(e.to_string().contains("candidates per point = 1120"), "{e}");
 }

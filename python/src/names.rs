@@ -16,7 +16,7 @@ use crate::boundary::value_error;
 /// command-line flags); an error names `field`.
 fn by_serde_name<T: serde::de::DeserializeOwned>(field: &str, value: &str) -> PyResult<T> {
     serde_json::from_value(serde_json::Value::String(value.to_string()))
-        .map_err(|e| value_error(Error::invalid_setting(field, value, e)))
+        .map_err(|e| value_error(Error::invalid_setting(field, value, e.to_string())))
 }
 
 /// A limit set: `"none"`, `"survey"`, `"table1"` (alias `"robot"`).

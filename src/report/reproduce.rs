@@ -256,14 +256,14 @@ pub fn run_file(file: &FsPath, settings: &ReproduceSettings) -> Result<Vec<PathB
             crate::report::scenario::PathSource::Availability(_)
                 | crate::report::scenario::PathSource::RandomAvailability { .. }
         ) {
-            return Err(crate::error::Error::InvalidSetting {
-                field: "--tool-axis-free".into(),
-                value: t.step_deg.to_string(),
-                reason: format!(
+            return Err(crate::error::Error::invalid_setting(
+                "--tool-axis-free",
+                t.step_deg,
+                format!(
                     "scenario {} plans availability tables, which have no poses to turn",
                     scenario.name
                 ),
-            });
+            ));
         }
         scenario.tool_axis = Some(t);
     }

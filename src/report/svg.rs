@@ -22,11 +22,7 @@ pub(crate) const PALETTE: [RGBColor; 6] = [
 ];
 
 pub(crate) fn draw_err<E: std::fmt::Debug>(e: E) -> Error {
-    Error::InvalidSetting {
-        field: "figure".into(),
-        value: String::new(),
-        reason: format!("drawing failed: {e:?}"),
-    }
+    Error::invalid_setting("figure", "", format!("drawing failed: {e:?}"))
 }
 
 /// The paper's Figure 10 for every strategy: per candidate label a grey band where it is available
@@ -230,11 +226,7 @@ pub(crate) struct JointSeries<'a> {
 pub(crate) fn joint_comparison(series: &[JointSeries<'_>], title: &str) -> Result<String> {
     let all = || series.iter().flat_map(|s| s.segments.iter().flatten());
     if all().next().is_none() {
-        return Err(Error::InvalidSetting {
-            field: "figure".into(),
-            value: title.into(),
-            reason: "no samples to draw".into(),
-        });
+        return Err(Error::invalid_setting("figure", title, "no samples to draw"));
     }
     let t_max = all().map(|s| s.0).fold(0.0f64, f64::max).max(1e-6);
     let marks = label_rows(series, t_max);

@@ -13,11 +13,8 @@ use crate::limits::{
 };
 
 fn bad(field: String, value: f64, reason: String) -> Error {
-    Error::InvalidSetting {
-        field,
-        value: format!("{value:?}"), // shortest form: 1e100, not a hundred digits
-        reason,
-    }
+    // shortest form: 1e100, not a hundred digits
+    Error::invalid_setting(field, format!("{value:?}"), reason)
 }
 
 /// The largest length in `[MIN_ARM_SCALE, MAX_ARM_SCALE]`, every non-zero one at least
