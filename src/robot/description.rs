@@ -2,10 +2,6 @@
 //! limits, rates and provenance, validated once when it is built ([`Robot::new`] from DH rows,
 //! [`Robot::from_opw`] from OPW parameters; the loaders and presets call one of the two).
 
-use crate::error::{Error, Result};
-use crate::pose::Pose;
-use crate::tol;
-
 use super::dh::{check_dh_class, check_dh_finite, to_opw, DhRow};
 use super::joint_limits::{check_limits, JointLimit, LimitSet, LimitViolation, SURVEY_LIMITS};
 use super::joints::Joints;
@@ -13,6 +9,9 @@ use super::opw::{Model, OpwParameters};
 use super::provenance::Provenance;
 use super::ranges::{check_dh_ranges, check_ranges};
 use super::rates::{check_rates, Rates};
+use crate::error::{Error, Result};
+use crate::pose::Pose;
+use crate::tol;
 
 /// An immutable, validated 6-axis robot of the OPW class.
 ///

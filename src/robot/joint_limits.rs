@@ -64,10 +64,12 @@ impl JointLimit {
     /// them for a range wider than one turn; only the first for a range of at most one turn, which
     /// holds each angle once, though not necessarily as the wrapped value (limits of `[190, 350]`
     /// degrees hold `q = -90` degrees as 270); `q` itself for an unbounded joint, which is
-    /// continuous (its travel is wrap-aware instead). Empty when no copy is inside.
+    /// continuous (its travel is wrap-aware instead). Empty when no copy is inside; at most
+    /// [`crate::limits::MAX_CANDIDATES_PER_POINT`] copies (a limit open on one side only, which no
+    /// robot has, would hold infinitely many).
     ///
     /// # Complexity
-    /// `O(w / 2pi)` for a range of width `w`; a robot that loaded holds a few turns at most
+    /// `O(w / 2pi)` for a range of width `w`: a few turns for a robot that loaded
     /// ([`crate::robot::check_ranges`]).
     ///
     /// # Example
@@ -85,22 +87,33 @@ impl JointLimit {
     pub fn copies(&self, q: f64) -> impl Iterator<Item = f64> + '_ {
         let two_pi = 2.0 * PI;
         let unbounded = self.is_unbounded();
-        // `Robot::new` refuses limits on one side only and limits beyond `limits::MAX_LIMIT_ANGLE`,
-        // so this range of turns is finite and small.
-        let reach = if unbounded {
-            0
+        // The turns k that can hold a copy, one more on each side for the slack and the rounding:
+        // [lo, hi] (saturating for an open side); visited by |k|, -k before k.
+        let (lo, hi) = if unbounded {
+            (0, 0)
         } else {
-            ((self.min - q).abs().max((self.max - q).abs()) / two_pi).ceil() as i64
+            (
+                (((self.min - q) / two_pi).ceil() as i64).saturating_sub(1),
+                (((self.max - q) / two_pi).floor() as i64).saturating_add(1),
+            )
+        };
+        let (near, far) = if lo > 0 {
+            (lo, hi)
+        } else if hi < 0 {
+            (hi.saturating_neg(), lo.saturating_neg())
+        } else {
+            (0, lo.saturating_neg().max(hi))
         };
         let take = if unbounded || self.width() <= two_pi {
             1
         } else {
-            usize::MAX
+            crate::limits::MAX_CANDIDATES_PER_POINT as usize
         };
-        (0..=reach)
-            .flat_map(|k| if k == 0 { [Some(0), None] } else { [Some(-k), Some(k)] })
+        (near..=far)
+            .flat_map(|d| if d == 0 { [Some(0), None] } else { [Some(-d), Some(d)] })
             .flatten()
-            .map(move |k| q + k as f64 * two_pi)
+            .filter(move |k| (lo..=hi).contains(k))
+            .map(move |k| if unbounded { q } else { q + k as f64 * two_pi })
             .filter(move |&c| unbounded || self.contains(c))
             .take(take)
     }
@@ -141,7 +154,7 @@ impl JointLimit {
         if self.is_unbounded() || self.width() <= two_pi {
             1
         } else {
-            (self.width() / two_pi).floor() as u64 + 1
+            ((self.width() / two_pi).floor() as u64).saturating_add(1)
         }
     }
 }
@@ -236,4 +249,98 @@ pub(super) fn check_limits(limits: &[JointLimit; 6]) -> Result<()> {
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The copies by the definition: every turn `k` in `0, -1, 1, -2, 2, ...` up to the farthest
+    /// limit, kept when inside, the first only for a range of at most one turn.
+    fn copies_by_definition(l: &JointLimit, q: f64) -> Vec<f64> {
+        if l.is_unbounded() {
+            return vec![q];
+        }
+        let two_pi = 2.0 * PI;
+        let reach = ((l.min - q).abs().max((l.max - q).abs()) / two_pi).ceil() as i64;
+        let mut out = Vec::new();
+        for k in (0..=reach).flat_map(|k| if k == 0 { vec![0] } else { vec![-k, k] }) {
+            let c = q + k as f64 * two_pi;
+            if l.contains(c) {
+                out.push(c);
+                if l.width() <= two_pi {
+                    break;
+                }
+            }
+        }
+        out
+    }
+
+    /// `copies`, `contains_copy` and `most_copies` against the definition, bit for bit, on random
+    /// limits within the robots' `+-64 pi` and joint values within a few turns, limits on exact
+    /// multiples of `pi` included.
+    #[test]
+    fn copies_agree_with_the_definition() {
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut unit = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for case in 0..20_000 {
+            let (a, b) = if case % 4 == 0 {
+                // on whole multiples of pi, where copies sit exactly on a limit
+                ((unit() * 16.0).floor() - 8.0, (unit() * 16.0).floor() - 8.0)
+            } else {
+                (unit() * 40.0 - 20.0, unit() * 40.0 - 20.0)
+            };
+            let l = JointLimit {
+                min: a.min(b) * PI,
+                max: a.max(b) * PI,
+            };
+            let q = if case % 3 == 0 {
+                (unit() * 8.0).floor() * PI / 4.0 - PI
+            } else {
+                (unit() * 6.0 - 3.0) * PI
+            };
+            let want = copies_by_definition(&l, q);
+            let got: Vec<f64> = l.copies(q).collect();
+            assert_eq!(
+                got.iter().map(|c| c.to_bits()).collect::<Vec<_>>(),
+                want.iter().map(|c| c.to_bits()).collect::<Vec<_>>(),
+                "{l:?} at {q}"
+            );
+            assert_eq!(l.contains_copy(q), !want.is_empty(), "{l:?} at {q}");
+            assert!(want.len() as u64 <= l.most_copies(), "{l:?} at {q}");
+        }
+        assert_eq!(
+            JointLimit::NONE.copies(-0.0).next().map(f64::to_bits),
+            Some((-0.0f64).to_bits())
+        );
+    }
+
+    /// Limits no robot has (open on one side, NaN, far beyond any turn count) give a bounded answer.
+    #[test]
+    fn copies_are_bounded_for_any_limit() {
+        let open = JointLimit {
+            min: 0.0,
+            max: f64::INFINITY,
+        };
+        assert_eq!(open.copies(1.0).count() as u64, crate::limits::MAX_CANDIDATES_PER_POINT);
+        assert!(open.contains_copy(-1.0));
+        assert_eq!(open.most_copies(), u64::MAX);
+        let nan = JointLimit {
+            min: f64::NAN,
+            max: 1.0,
+        };
+        assert_eq!(nan.copies(0.5).count(), 0);
+        let far = JointLimit { min: 1e300, max: 1e300 };
+        assert_eq!(far.copies(0.0).count(), 0);
+        let huge = JointLimit {
+            min: -1e300,
+            max: 1e300,
+        };
+        assert_eq!(huge.copies(0.0).count() as u64, crate::limits::MAX_CANDIDATES_PER_POINT);
+    }
 }
