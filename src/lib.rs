@@ -17,6 +17,7 @@ pub mod limits;
 pub mod moveit;
 pub mod path;
 pub mod plan;
+mod pose;
 #[cfg(feature = "report")]
 pub mod report;
 pub mod robot;

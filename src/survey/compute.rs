@@ -5,12 +5,13 @@ use std::f64::consts::PI;
 use nalgebra::{Rotation3, Vector3};
 use rayon::prelude::*;
 
+use super::bits::{set_mask, set_slot};
 use super::reach::{full_cull, full_safe, position_cull, ReachBound};
 use super::result::{PointBits, SurveyResult};
 use super::settings::{SurveyKind, SurveySettings};
-use super::{set_mask, set_slot};
 use crate::error::Result;
-use crate::kinematics::{ik_unchecked, Branch, Pose};
+use crate::kinematics::{ik_unchecked, Branch};
+use crate::pose::Pose;
 use crate::robot::{JointLimit, LimitSet, Robot};
 
 /// The position survey (the paper's Table 3) of `robot` over `settings`' grid at its fixed orientation.
@@ -154,16 +155,12 @@ struct LimitCheck {
 }
 
 impl LimitCheck {
-    /// Whether joint `i` at `q` (wrapped), or one of its `2pi` copies, is inside the limits: joint by
-    /// joint, the test of [`crate::kinematics::expand_copies`] returning a non-empty list.
+    /// Whether joint `i` at `q` (wrapped), or one of its `2pi` copies, is inside the limits
+    /// ([`JointLimit::contains_copy`]): joint by joint, the test of
+    /// [`crate::kinematics::expand_copies`] returning a non-empty list.
+    #[inline]
     fn joint_ok(&self, i: usize, q: f64) -> bool {
-        let l = self.limits[i];
-        if !self.needs[i] || l.contains(q) {
-            return true;
-        }
-        // The smallest copy at or above `min` is `q + k0 2pi`; one turn less covers the slack.
-        let k0 = ((l.min - q) / (2.0 * PI)).ceil();
-        [k0 - 1.0, k0].iter().any(|k| l.contains(q + k * (2.0 * PI)))
+        !self.needs[i] || self.limits[i].contains_copy(q)
     }
 }
 
@@ -349,7 +346,7 @@ mod tests {
                 for b in Branch::ALL {
                     if let Some(s) = sols.get(b) {
                         if !crate::kinematics::expand_copies(&robot, set, &s.q).is_empty() {
-                            want |= super::super::bit(set, b);
+                            want |= super::super::bits::bit(set, b);
                         }
                     }
                 }

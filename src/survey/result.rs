@@ -5,8 +5,8 @@ use std::io::{Read, Write};
 
 use serde::{Deserialize, Serialize};
 
+use super::bits::{bit, set_slot};
 use super::settings::{Shard, SurveyKind, SurveySettings};
-use super::{bit, set_slot};
 use crate::error::{Error, Result};
 use crate::kinematics::Branch;
 use crate::robot::LimitSet;
@@ -483,11 +483,7 @@ fn merge_impl(parts: &[(String, &SurveyResult)]) -> Result<SurveyResult> {
         message,
     };
     let Some((first_name, first)) = parts.first() else {
-        return Err(Error::InvalidSetting {
-            field: "shard".into(),
-            value: "[]".into(),
-            reason: "nothing to merge".into(),
-        });
+        return Err(Error::invalid_setting("shard", "[]", "nothing to merge"));
     };
     let n = first.settings.shard.count;
     let whole = first.settings.with_shard(Shard::WHOLE);
