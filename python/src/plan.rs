@@ -1,16 +1,17 @@
-//! `ikpath.plan` and `ikpath.compare` through the library's planning API
-//! ([`ikpath::plan_path`] with [`ikpath::PlanOptions`], [`ikpath::compare`]), and `ikpath.Plan`,
-//! the library's plan with the path and options it was made with (so `smooth` can run it).
+//! `ikpath.plan` and `ikpath.compare` through the library's execute layer
+//! ([`ikpath::execute::execute`], [`ikpath::plan_path`] with [`ikpath::PlanOptions`],
+//! [`ikpath::compare`]), and `ikpath.Plan`, the library's plan with the path and options it was
+//! made with (so `smooth` can run it).
 
 use numpy::ndarray::{Array1, Array2};
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
+use ikpath::execute::{execute, ExecuteProblem, ExecuteSettings, ExecutedPlan, Selection, Source};
 use ikpath::path::ToolPath;
-use ikpath::plan::fastest::Selection;
-use ikpath::plan::{Criterion, Metric, StrategyKind};
-use ikpath::{Plan, PlanOptions, Robot};
+use ikpath::plan::Metric;
+use ikpath::{Error, Plan, PlanOptions, Robot};
 
 use crate::boundary::{guard, value_error};
 use crate::convert::to_python;
@@ -147,6 +148,28 @@ impl PyPlan {
     }
 }
 
+/// Plans `source` on `path` with `options` (its availability and plan settings) and executes it
+/// as `settings` say ([`ikpath::execute::execute`]), without the interpreter lock.
+pub fn execute_detached(
+    py: Python<'_>,
+    robot: &Robot,
+    path: &ToolPath,
+    options: &PlanOptions,
+    source: Source,
+    settings: &ExecuteSettings,
+) -> PyResult<ExecutedPlan> {
+    py.detach(|| {
+        let availability = options.availability(robot, path)?;
+        let plan_settings = options.settings(robot, path)?;
+        let problem = ExecuteProblem::new(robot, options.limits, Some(path), &availability, &plan_settings, vec![source]);
+        execute(&problem, settings)?
+            .plans
+            .pop()
+            .ok_or_else(|| Error::invalid_setting("sources", "one source", "no plan was made"))
+    })
+    .map_err(value_error)
+}
+
 /// Plans `path` with `options` without the interpreter lock.
 pub fn plan_detached(py: Python<'_>, robot: &Robot, path: &ToolPath, options: &PlanOptions) -> PyResult<Plan> {
     py.detach(|| ikpath::plan_path(robot, path, options))
@@ -191,28 +214,16 @@ pub fn plan(
         };
         let options = args.options(strategy)?;
         let path = tool_path(robot.get(), poses)?;
-        let (plan, selection) = if options.criterion == Criterion::Time
-            && options.strategy == StrategyKind::Exact
-            && options.executed_selection
-        {
-            let trajectory = ikpath::trajectory::Settings {
-                speed: options.timing.tool_speed,
-                ..Default::default()
-            };
-            let r = robot.get();
-            let sel = py
-                .detach(|| ikpath::plan::fastest::fastest_plan(r, &path, &options, &trajectory))
-                .map_err(value_error)?;
-            (sel.plan.clone(), Some(sel))
-        } else {
-            (plan_detached(py, robot.get(), &path, &options)?, None)
-        };
+        // Under the time criterion with the exact planner, the executed selection (executed at
+        // the options' tool speed, as `plan_path`).
+        let source = Source::strategy(options.strategy);
+        let run = execute_detached(py, robot.get(), &path, &options, source, &ExecuteSettings::of_options(&options))?;
         Ok(PyPlan {
-            plan,
+            plan: run.plan.map_err(value_error)?,
             path,
             options,
             robot: robot.get().clone(),
-            selection,
+            selection: run.selection,
         })
     })
 }

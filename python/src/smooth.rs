@@ -1,4 +1,4 @@
-//! `ikpath.smooth` through the library's trajectory API ([`ikpath::trajectory::from_plan`]), and
+//! `ikpath.smooth` through the library's execute layer ([`ikpath::execute::execute`]), and
 //! `ikpath.Trajectory`: the trajectory's samples as arrays, its summary as `ikpath smooth --json`
 //! prints it, and its continuous-time evaluation.
 
@@ -7,15 +7,16 @@ use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 use serde::Serialize;
 
+use ikpath::execute::{ExecuteSettings, ExecutedPlan, Execution, SelectionReport, Source};
 use ikpath::robot::LimitSet;
 use ikpath::timing::DEFAULT_SPEED;
-use ikpath::trajectory::{self, BlendSettings, Sample, Settings, Summary, Trajectory};
+use ikpath::trajectory::{BlendSettings, Sample, Settings, Summary, Trajectory};
 use ikpath::Error;
 
 use crate::boundary::{guard, value_error};
 use crate::options::{PlanArgs, RobotArg};
 use crate::paths::tool_path;
-use crate::plan::{plan_detached, PyPlan};
+use crate::plan::{execute_detached, PyPlan};
 
 /// The planning defaults of `ikpath smooth` (those of `ikpath plan`), used when poses are given.
 const STRATEGY: &str = "exact";
@@ -39,7 +40,7 @@ struct SmoothOut<'a> {
     points: usize,
     label_switches: usize,
     #[serde(skip_serializing_if = "Option::is_none")]
-    time_selection: Option<ikpath::plan::fastest::SelectionReport>,
+    time_selection: Option<SelectionReport>,
 }
 
 /// A time-optimal, jerk-limited trajectory along a plan, at rest at both ends: its samples at the
@@ -198,8 +199,14 @@ pub fn smooth(
             ("home", home.is_some()),
         ];
         let planned;
-        let mut selection = None;
-        let (plan, path, options) = match plan_or_poses.cast::<PyPlan>() {
+        // Executed when the plan covers every point, with these trajectory settings (the time
+        // criterion's executed selection too, as `ikpath smooth` does).
+        let execute_settings = |options: &ikpath::PlanOptions| ExecuteSettings {
+            execution: Execution::Feasible,
+            trajectory: settings.clone(),
+            ..ExecuteSettings::of_options(options)
+        };
+        let (source, path, options) = match plan_or_poses.cast::<PyPlan>() {
             Ok(p) => {
                 let p = p.get();
                 if let Some((field, _)) = given.iter().find(|(_, g)| *g) {
@@ -216,7 +223,7 @@ pub fn smooth(
                         reason: format!("the plan was made for robot {}", p.robot.name()),
                     }));
                 }
-                (&p.plan, &p.path, &p.options)
+                (Source::Plan(p.plan.clone()), &p.path, &p.options)
             }
             Err(_) => {
                 let args = PlanArgs {
@@ -232,25 +239,17 @@ pub fn smooth(
                 };
                 let options = args.options(strategy.unwrap_or(STRATEGY))?;
                 let path = tool_path(robot, plan_or_poses)?;
-                // The time criterion's executed selection runs with these trajectory settings, as
-                // `ikpath smooth` does (plan_path's would use the defaults).
-                let plan = if options.criterion == ikpath::Criterion::Time
-                    && options.strategy == ikpath::plan::registry::StrategyKind::Exact
-                    && options.executed_selection
-                {
-                    let sel = py
-                        .detach(|| ikpath::plan::fastest::fastest_plan(robot, &path, &options, &settings))
-                        .map_err(value_error)?;
-                    let plan = sel.plan.clone();
-                    selection = Some(sel);
-                    plan
-                } else {
-                    plan_detached(py, robot, &path, &options)?
-                };
-                planned = (plan, path, options);
-                (&planned.0, &planned.1, &planned.2)
+                planned = (path, options);
+                (Source::strategy(planned.1.strategy), &planned.0, &planned.1)
             }
         };
+        let ExecutedPlan {
+            plan,
+            selection,
+            stretches,
+            ..
+        } = execute_detached(py, robot, path, options, source, &execute_settings(options))?;
+        let plan = plan.map_err(value_error)?;
         if !plan.metrics.feasible {
             return Err(value_error(Error::InvalidSetting {
                 field: "plan".into(),
@@ -263,25 +262,18 @@ pub fn smooth(
                 ),
             }));
         }
-        let (trajectory, samples) = py
-            .detach(|| {
-                // The selection executed the plan already when it is one stretch (as `ikpath smooth`).
-                let whole = selection.as_ref().and_then(|sel| {
-                    sel.stretches
-                        .iter()
-                        .find(|s| s.stretch.first == 1 && s.stretch.last == path.len())
-                });
-                let t = match whole {
-                    Some(s) => s.trajectory.clone(),
-                    None => {
-                        let plan_settings = options.settings(robot, path)?;
-                        trajectory::from_plan(robot, options.limits, path, plan, &plan_settings, &settings)?
-                    }
-                };
-                let samples = t.samples()?;
-                Ok::<_, Error>((t, samples))
-            })
-            .map_err(value_error)?;
+        let trajectory = match stretches.map(|r| r.map(|s| s.into_iter().next())) {
+            Some(Ok(Some(s))) => s.trajectory,
+            Some(Err(e)) => return Err(value_error(e)),
+            _ => {
+                return Err(value_error(Error::invalid_setting(
+                    "plan",
+                    format!("the {} plan of path {}", plan.strategy, path.name()),
+                    "was not executed",
+                )))
+            }
+        };
+        let samples = py.detach(|| trajectory.samples()).map_err(value_error)?;
         let out = SmoothOut {
             summary: trajectory.summary(),
             angle_unit: "radians",

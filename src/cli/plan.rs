@@ -11,10 +11,11 @@ use clap::Args;
 use serde::Serialize;
 
 use ikpath::candidates::{Availability, CandidateSet, Run};
+use ikpath::execute::{execute, ExecuteProblem, ExecuteSettings, ExecutedPlan, Execution, SelectionReport, Source};
 use ikpath::kinematics::Branch;
 use ikpath::path::{experiments, io, ToolPath};
 use ikpath::plan::registry::{StrategyKind, StrategyOptions};
-use ikpath::plan::{plan as run_plan, Block, Criterion, Plan, PlanSettings, Problem, Switch};
+use ikpath::plan::{Block, Criterion, Plan, PlanSettings, Switch};
 use ikpath::robot::{LimitSet, Robot};
 use ikpath::timing::Timing;
 use ikpath::tool_axis::ToolAxis;
@@ -270,7 +271,7 @@ struct PlanOut {
     switches: Vec<Switch>,
     /// The executed selection of `--criterion time` with the exact planner.
     #[serde(skip_serializing_if = "Option::is_none")]
-    time_selection: Option<ikpath::plan::fastest::SelectionReport>,
+    time_selection: Option<SelectionReport>,
     #[serde(skip_serializing_if = "Option::is_none")]
     out: Option<String>,
 }
@@ -371,39 +372,24 @@ pub fn plan(a: PlanArgs) -> Result<ExitCode> {
             Err(_) => bail!("--home takes six joint values"),
         },
     };
-    let options = StrategyOptions { fixed: a.fixed, home };
-    let strategy = a.strategy.build(&options);
-    // The time criterion's exact plan is the executed selection's (executed at the reference
-    // speed, as `smooth` executes by default).
-    let mut selection = None;
-    let planned = match &path {
-        Some(path) if a.criterion == Criterion::Time && a.strategy == StrategyKind::Exact => {
-            let ts = ikpath::trajectory::Settings::default();
-            ikpath::plan::fastest::select(&ikpath::plan::fastest::SelectionInput {
-                robot: &robot,
-                limits: a.path.limits,
-                path,
-                availability: &av,
-                settings: &settings,
-                strategy_options: options,
-                trajectory: &ts,
-            })
-            .map(|sel| {
-                let p = sel.plan.clone();
-                selection = Some(sel.report(&ts));
-                p
-            })
-        }
-        _ => run_plan(strategy.as_ref(), &Problem::new(&av, &settings)),
-    }
-    .map(|p| {
-        let cost = p.certificate.as_ref().map(|c| c.cost);
-        (p, cost)
-    });
-    let (p, cost) = match planned {
+    // The plan; under `--criterion time` with the exact planner on a path, the executed selection
+    // (executed at the reference speed, as `smooth` executes by default).
+    let problem = ExecuteProblem::new(&robot, a.path.limits, path.as_ref(), &av, &settings, vec![Source::strategy(a.strategy)]);
+    let execute_settings = ExecuteSettings {
+        execution: Execution::Never,
+        trajectory: ikpath::trajectory::Settings::default(),
+        executed_selection: true,
+        strategy_options: StrategyOptions { fixed: a.fixed, home },
+    };
+    let Some(ExecutedPlan { plan, selection, .. }) = execute(&problem, &execute_settings)?.plans.pop() else {
+        bail!("nothing was planned");
+    };
+    let p = match plan {
         Ok(p) => p,
         Err(e) => bail!("strategy {}: {e}", a.strategy),
     };
+    let cost = p.certificate.as_ref().map(|c| c.cost);
+    let selection = selection.map(|sel| sel.report(&execute_settings.trajectory));
     if let Some(f) = &a.out {
         let inputs: Vec<&Path> = [a.path.path.as_deref(), a.availability.as_deref()]
             .into_iter()

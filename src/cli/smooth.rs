@@ -1,7 +1,7 @@
 //! `ikpath smooth`: plan a path with a strategy (the options and defaults of `ikpath plan`), or read
 //! the plan that `ikpath plan --json` printed (`--plan FILE`), then turn it into the trajectory a
-//! controller can run ([`ikpath::trajectory::from_plan`]): sampled at `--rate` Hz as CSV with
-//! `--out`, the summary as JSON with `--json`.
+//! controller can run (the execute layer, [`ikpath::execute::execute`]): sampled at `--rate` Hz as
+//! CSV with `--out`, the summary as JSON with `--json`.
 //!
 //! Exit codes: 0 when the trajectory verifies on every sample; 3 when a trajectory was made (and
 //! written with `--out`) but fails a check, each failed check named on stderr; 2 on bad input (a
@@ -19,9 +19,10 @@ use clap::Args;
 use serde::Serialize;
 
 use ikpath::candidates::{Availability, Run};
+use ikpath::execute::{execute, ExecuteProblem, ExecuteSettings, ExecutedPlan, Execution, SelectionReport, Source};
 use ikpath::kinematics::Branch;
 use ikpath::plan::registry::{StrategyKind, StrategyOptions};
-use ikpath::plan::{plan as run_plan, Block, Criterion, Plan, PlanSettings, Problem};
+use ikpath::plan::{Block, Criterion, Plan, PlanSettings};
 use ikpath::robot::LimitSet;
 use ikpath::timing::{Timing, DEFAULT_SPEED};
 use ikpath::trajectory::{self, Method, Settings, Summary};
@@ -94,7 +95,7 @@ struct SmoothOut<'a> {
     label_switches: usize,
     /// The executed selection of `--criterion time` with the exact planner.
     #[serde(skip_serializing_if = "Option::is_none")]
-    time_selection: Option<ikpath::plan::fastest::SelectionReport>,
+    time_selection: Option<SelectionReport>,
 }
 
 /// A plan file: the document `ikpath plan --json` prints. `strategy`, `points` and `blocks` are
@@ -252,37 +253,28 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
             Err(_) => bail!("--home takes six joint values"),
         },
     };
-    // `--criterion time` with the exact planner: the executed selection, executed with these
-    // trajectory settings; its trajectory is the one written (it is not built twice).
-    let mut selected = None;
-    let p = match &a.plan {
-        Some(file) => read_plan(file, &av, &plan_settings)?,
-        None if a.criterion == Criterion::Time && a.strategy == StrategyKind::Exact => {
-            let sel = ikpath::plan::fastest::select(&ikpath::plan::fastest::SelectionInput {
-                robot: &robot,
-                limits: a.path.limits,
-                path: &path,
-                availability: &av,
-                settings: &plan_settings,
-                strategy_options: StrategyOptions { fixed: a.fixed, home },
-                trajectory: &settings,
-            });
-            match sel {
-                Ok(sel) => {
-                    let p = sel.plan.clone();
-                    selected = Some(sel);
-                    p
-                }
-                Err(e) => bail!("strategy {}: {e}", a.strategy),
-            }
-        }
-        None => {
-            let strategy = a.strategy.build(&StrategyOptions { fixed: a.fixed, home });
-            match run_plan(strategy.as_ref(), &Problem::new(&av, &plan_settings)) {
-                Ok(p) => p,
-                Err(e) => bail!("strategy {}: {e}", a.strategy),
-            }
-        }
+    let source = match &a.plan {
+        Some(file) => Source::Plan(read_plan(file, &av, &plan_settings)?),
+        None => Source::strategy(a.strategy),
+    };
+    // The plan, executed when it covers every point; under `--criterion time` with the exact
+    // planner, the executed selection, executed with these trajectory settings.
+    let problem = ExecuteProblem::new(&robot, a.path.limits, Some(&path), &av, &plan_settings, vec![source]);
+    let execute_settings = ExecuteSettings {
+        execution: Execution::Feasible,
+        trajectory: settings.clone(),
+        executed_selection: true,
+        strategy_options: StrategyOptions { fixed: a.fixed, home },
+    };
+    let Some(ExecutedPlan {
+        plan, selection, stretches, ..
+    }) = execute(&problem, &execute_settings)?.plans.pop()
+    else {
+        bail!("path {}: nothing was planned", path.name());
+    };
+    let p = match plan {
+        Ok(p) => p,
+        Err(e) => bail!("strategy {}: {e}", a.strategy),
     };
     if !p.metrics.feasible {
         bail!(
@@ -294,10 +286,10 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
             av.set().size()
         );
     }
-    let whole = |s: &&ikpath::plan::fastest::SelectedStretch| s.stretch.first == 1 && s.stretch.last == path.len();
-    let traj = match selected.as_ref().and_then(|sel| sel.stretches.iter().find(whole)) {
-        Some(s) => s.trajectory.clone(),
-        None => trajectory::from_plan(&robot, a.path.limits, &path, &p, &plan_settings, &settings)?,
+    let traj = match stretches.map(|r| r.map(|s| s.into_iter().next())) {
+        Some(Ok(Some(s))) => s.trajectory,
+        Some(Err(e)) => return Err(e.into()),
+        _ => bail!("path {}: the {} plan was not executed", path.name(), p.strategy),
     };
     if let Some(file) = &a.out {
         let samples = traj.samples()?;
@@ -324,7 +316,7 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
         strategy: p.strategy.clone(),
         points: path.len(),
         label_switches: p.metrics.label_switches,
-        time_selection: selected.as_ref().map(|sel| sel.report(&settings)),
+        time_selection: selection.as_ref().map(|sel| sel.report(&settings)),
     };
     if a.json {
         print_json(&out)?;

@@ -7,7 +7,6 @@ use serde::Serialize;
 
 use super::settings::{Criterion, PlanSettings};
 use crate::candidates::Candidate;
-use crate::robot::wrap;
 
 /// A lexicographic plan cost: the primary criterion, then weighted joint travel (radians).
 ///
@@ -64,20 +63,10 @@ impl Cost {
                 secondary: 0.0,
             };
         };
-        // Same expressions as PlanSettings::step / travel / is_jump, so the results are identical.
-        let step: [f64; 6] = std::array::from_fn(|i| {
-            let d = qb[i] - qa[i];
-            if settings.wrap[i] {
-                wrap(d).abs()
-            } else {
-                d.abs()
-            }
-        });
-        let secondary: f64 = (0..6).map(|i| settings.weights[i] * step[i]).sum();
-        let jump = match (settings.criterion, &settings.continuity) {
-            (Criterion::Reconfiguration | Criterion::Time, Some(c)) => (0..6).any(|i| step[i] > c[i]),
-            _ => false,
-        };
+        let joints = settings.joint_step();
+        let dq = joints.step(qa, qb);
+        let secondary = joints.travel_of(&dq);
+        let jump = matches!(settings.criterion, Criterion::Reconfiguration | Criterion::Time) && joints.exceeds(&dq);
         Cost {
             primary: f64::from(u8::from(switch || jump)),
             secondary,
@@ -96,7 +85,7 @@ impl Cost {
     ///
     /// # Example
     /// ```
-    /// use ikpath::{candidates::Candidate, kinematics::Branch, plan::{Cost, Criterion, PlanSettings, TimeModel}, trajectory::RateLimits};
+    /// use ikpath::{candidates::Candidate, kinematics::Branch, plan::{Cost, Criterion, PlanSettings, TimeModel}, motion_time::RateLimits};
     /// let rates = RateLimits { velocity: [1.0; 6], acceleration: [1.0; 6], jerk: None };
     /// let s = PlanSettings { criterion: Criterion::Time, time: Some(TimeModel { rates, step_time: vec![0.5] }), ..PlanSettings::default() };
     /// let (a, b) = (Candidate::new(Branch::ALL[0], [0.0; 6]), Candidate::new(Branch::ALL[0], [0.1; 6]));
@@ -119,7 +108,7 @@ impl Cost {
     ///
     /// # Example
     /// ```
-    /// use ikpath::{candidates::Candidate, kinematics::Branch, plan::{Cost, Criterion, PlanSettings, TimeModel}, trajectory::RateLimits};
+    /// use ikpath::{candidates::Candidate, kinematics::Branch, plan::{Cost, Criterion, PlanSettings, TimeModel}, motion_time::RateLimits};
     /// let rates = RateLimits { velocity: [1.0; 6], acceleration: [1.0; 6], jerk: None };
     /// let s = PlanSettings { criterion: Criterion::Time, time: Some(TimeModel { rates, step_time: vec![0.5] }), ..PlanSettings::default() };
     /// let (a, b) = (Candidate::new(Branch::ALL[0], [0.0; 6]), Candidate::new(Branch::ALL[1], [1.0, 0.0, 0.0, 0.0, 0.0, 0.0]));
@@ -136,7 +125,7 @@ impl Cost {
     ) -> Cost {
         let t = Cost::transition(settings, a, b);
         match (settings.criterion, &settings.time) {
-            (Criterion::Time, Some(m)) => match m.charged_step(settings, step, a, b, stop, resume) {
+            (Criterion::Time, Some(m)) => match m.charged_step(&settings.joint_step(), step, a, b, stop, resume) {
                 Some(primary) => Cost {
                     primary,
                     secondary: t.secondary,

@@ -79,7 +79,7 @@ impl LayeredGraph {
         let charges = match (settings.criterion, &settings.time) {
             (Criterion::Time, Some(time)) => {
                 check_time(availability, time)?;
-                StopCharges::of(settings, time, availability)
+                StopCharges::of(&settings.joint_step(), time, availability)
             }
             _ => StopCharges::default(), // no charges: every one is 0
         };

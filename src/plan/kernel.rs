@@ -38,6 +38,7 @@
 #![allow(clippy::needless_range_loop)]
 
 use super::cost::Cost;
+use super::joint_step::JointStep;
 use super::settings::{Criterion, PlanSettings};
 use crate::candidates::Candidate;
 
@@ -198,33 +199,22 @@ pub(crate) trait EdgeModel: Sync {
 #[derive(Debug, Clone)]
 pub(crate) struct CountModel {
     settings: PlanSettings,
-    jump: Option<[f64; 6]>,
+    /// The settings' joint step, with the continuity bound only where a jump counts (the
+    /// reconfiguration criterion).
+    joints: JointStep,
 }
 
 impl CountModel {
     pub(crate) fn new(settings: &PlanSettings) -> CountModel {
-        let jump = match (settings.criterion, settings.continuity) {
-            (Criterion::Reconfiguration, Some(c)) => Some(c),
-            _ => None,
-        };
+        let mut joints = settings.joint_step();
+        if settings.criterion != Criterion::Reconfiguration {
+            joints.continuity = None;
+        }
         CountModel {
             settings: settings.clone(),
-            jump,
+            joints,
         }
     }
-}
-
-/// Lane-wise joint step `t - q` the short way round on a wrap-aware joint: one period away, `wrap`
-/// is one exact subtraction, and this is it; `far` collects lanes further away (hand-made joint
-/// values only), which the caller recomputes with `wrap` itself.
-#[inline(always)]
-pub(crate) fn wrapped_step<V: Lanes>(d: V, far: &mut bool) -> V {
-    let two_pi = V::splat(2.0 * PI);
-    let zero = V::splat(0.0);
-    *far |= V::any(V::or(d.le(V::splat(-3.0 * PI)), d.gt(V::splat(3.0 * PI))));
-    let up = V::select(d.gt(V::splat(PI)), two_pi, zero);
-    let down = V::select(d.le(V::splat(-PI)), two_pi, zero);
-    d.sub(up).add(down)
 }
 
 /// Lane-wise distance from `v` to each box interval `[lo, hi]` on one joint: `lo - v` below, `v - hi`
@@ -247,32 +237,29 @@ pub(crate) fn box_distance<V: Lanes>(v: f64, lo: &[f64; LANES], hi: &[f64; LANES
     }
 }
 
+/// Per joint, the lane-wise distance from the target's joint values to a group's boxes
+/// ([`box_distance`]): a lower bound on every member's joint step, which [`JointStep::lane_travel`]
+/// and [`JointStep::lane_exceeds`] turn into lower bounds on its travel and its jump.
+#[inline(always)]
+pub(crate) fn box_step<V: Lanes>(joints: &JointStep, g: &GroupLanes, t: &Target) -> [V; 6] {
+    std::array::from_fn(|i| box_distance(t.q[i], &g.lo[i], &g.hi[i], joints.wrap[i]))
+}
+
 impl CountModel {
     #[inline(always)]
     fn chunk_with<V: Lanes, const JUMP: bool>(&self, c: &Chunk, t: &Target) -> (V, V) {
-        let s = &self.settings;
-        let bound = self.jump.unwrap_or([0.0; 6]);
         let zero = V::splat(0.0);
         let one = V::splat(1.0);
         let mut travel = zero;
         let mut jump = zero;
         if t.has_q {
-            let mut far = false;
-            for i in 0..6 {
-                let mut d = V::splat(t.q[i]).sub(V::load(&c.q[i]));
-                if s.wrap[i] {
-                    d = wrapped_step(d, &mut far);
-                }
-                let step = d.abs();
-                let term = V::splat(s.weights[i]).mul(step);
-                // The first term alone: `-0.0 + x == x` bit for bit, as in `Iterator::sum`.
-                travel = if i == 0 { term } else { travel.add(term) };
-                if JUMP {
-                    jump = V::select(step.gt(V::splat(bound[i])), one, jump);
-                }
-            }
-            if far {
+            let step = self.joints.lanes::<V>(&t.q, &c.q);
+            if step.far {
                 return self.chunk_wrapped_far::<V>(c, t);
+            }
+            travel = self.joints.lane_travel(&step.dq);
+            if JUMP {
+                jump = V::select(self.joints.lane_exceeds(&step.dq), one, zero);
             }
             let has = V::load(&c.has_q).ne(zero);
             travel = V::select(has, travel, zero);
@@ -310,20 +297,15 @@ impl CountModel {
 
     #[inline(always)]
     fn bound_with<V: Lanes, const JUMP: bool>(&self, g: &GroupLanes, t: &Target) -> (V, V) {
-        let s = &self.settings;
-        let bound = self.jump.unwrap_or([0.0; 6]);
         let zero = V::splat(0.0);
         let one = V::splat(1.0);
         let mut travel = zero;
         let mut jump = zero;
         if t.has_q {
-            for i in 0..6 {
-                let d: V = box_distance(t.q[i], &g.lo[i], &g.hi[i], s.wrap[i]);
-                let term = V::splat(s.weights[i]).mul(d);
-                travel = if i == 0 { term } else { travel.add(term) };
-                if JUMP {
-                    jump = V::select(d.gt(V::splat(bound[i])), one, jump);
-                }
+            let d = box_step::<V>(&self.joints, g, t);
+            travel = self.joints.lane_travel(&d);
+            if JUMP {
+                jump = V::select(self.joints.lane_exceeds(&d), one, zero);
             }
         }
         let edge = V::select(V::load(&g.label).ne(V::splat(t.label)), one, jump);
@@ -334,7 +316,7 @@ impl CountModel {
 impl EdgeModel for CountModel {
     #[inline(always)]
     fn chunk<V: Lanes>(&self, c: &Chunk, t: &Target, _cutoff: f64) -> (V, V) {
-        if self.jump.is_some() {
+        if self.joints.continuity.is_some() {
             self.chunk_with::<V, true>(c, t)
         } else {
             self.chunk_with::<V, false>(c, t)
@@ -343,7 +325,7 @@ impl EdgeModel for CountModel {
 
     #[inline(always)]
     fn bound<V: Lanes>(&self, g: &GroupLanes, t: &Target) -> (V, V) {
-        if self.jump.is_some() {
+        if self.joints.continuity.is_some() {
             self.bound_with::<V, true>(g, t)
         } else {
             self.bound_with::<V, false>(g, t)
@@ -351,9 +333,9 @@ impl EdgeModel for CountModel {
     }
 
     fn sort_joint(&self, lo: &[f64; 6], hi: &[f64; 6]) -> usize {
-        let scale = |i: usize| match &self.jump {
+        let scale = |i: usize| match &self.joints.continuity {
             Some(b) => b[i],
-            None => 1.0 / self.settings.weights[i].max(f64::MIN_POSITIVE),
+            None => 1.0 / self.joints.weights[i].max(f64::MIN_POSITIVE),
         };
         (0..6)
             .max_by(|&a, &b| ((hi[a] - lo[a]) / scale(a)).total_cmp(&((hi[b] - lo[b]) / scale(b))))

@@ -159,13 +159,14 @@ pub(crate) fn evaluate_chosen(
     chosen: &[Option<&Candidate>],
 ) -> Metrics {
     let has_joints = availability.has_joints();
+    let joints = settings.joint_step();
     // The time model's stop charges of the chosen candidates (StopCharges::of, point by point).
     let stop = |i: usize| match (&settings.time, choice[i]) {
-        (Some(m), Some(k)) => StopCharges::stop_of(settings, m, availability, i, k),
+        (Some(m), Some(k)) => StopCharges::stop_of(&joints, m, availability, i, k),
         _ => 0.0,
     };
     let resume = |i: usize| match (&settings.time, choice[i]) {
-        (Some(m), Some(k)) => StopCharges::resume_of(settings, m, availability, i, k),
+        (Some(m), Some(k)) => StopCharges::resume_of(&joints, m, availability, i, k),
         _ => 0.0,
     };
     let mut label_switches = 0;
@@ -183,8 +184,9 @@ pub(crate) fn evaluate_chosen(
                 let switch = p.branch != c.branch;
                 let jump = match (p.q, c.q) {
                     (Some(a), Some(b)) => {
-                        travel += settings.travel(&a, &b);
-                        settings.is_jump(&a, &b)
+                        let dq = joints.step(&a, &b);
+                        travel += joints.travel_of(&dq);
+                        joints.exceeds(&dq)
                     }
                     _ => false,
                 };
@@ -193,7 +195,7 @@ pub(crate) fn evaluate_chosen(
                 if let Some(t) = settings
                     .time
                     .as_ref()
-                    .and_then(|m| m.charged_step(settings, i - 1, p, c, s_p, r_c))
+                    .and_then(|m| m.charged_step(&joints, i - 1, p, c, s_p, r_c))
                 {
                     duration += t;
                 }

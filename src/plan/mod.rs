@@ -1,17 +1,20 @@
 //! Planning: choose one candidate per path point.
 //!
-//! - [`plan_path`] with [`PlanOptions`]: robot + path -> [`Plan`] in one call;
-//! - the pieces it is made of: the criterion and settings ([`settings`]), the strategy interface
-//!   ([`strategy`]), the shared metrics ([`metrics`]), the plan type every strategy returns
-//!   ([`result`]), the exact planner ([`exact`]) and its cost ([`cost`]), the timing model of the
-//!   time criterion ([`time`]) and its executed selection ([`fastest`]), the strategies by name
-//!   ([`registry`]), the petgraph reference graph ([`graph`]) and plan comparison ([`compare()`]).
+//! - the criterion and settings ([`settings`]) and the joint step they measure ([`joint_step`]), the
+//!   options of planning a path in one call ([`options`]), the strategy interface ([`strategy`]),
+//!   the shared metrics ([`metrics`]), the plan type every strategy returns ([`result`]), the exact
+//!   planner ([`exact`]) and its cost ([`cost`]), the timing model of the time criterion
+//!   ([`time`]), the strategies by name ([`registry`]), the petgraph reference graph ([`graph`])
+//!   and plan comparison ([`compare()`]).
+//!
+//! Planning knows nothing of trajectories: the execute layer (`crate::execute`) plans a path in
+//! one call (`plan_path`), executes plans, and makes the time criterion's executed selection.
 
 pub mod compare;
 pub mod cost;
 pub mod exact;
-pub mod fastest;
 pub mod graph;
+pub mod joint_step;
 mod kernel;
 mod lanes;
 pub mod metrics;
@@ -27,8 +30,9 @@ pub use compare::{compare, Best, Comparison, ComparisonRow, Metric};
 pub use cost::Cost;
 pub use exact::Exact;
 pub use graph::LayeredGraph;
+pub use joint_step::JointStep;
 pub use metrics::{evaluate, Block, Metrics, Switch};
-pub use options::{plan_path, PlanOptions};
+pub use options::PlanOptions;
 pub use registry::{StrategyKind, StrategyOptions};
 pub use result::{Certificate, ExactStatus, Plan, PlanPoint, StretchOptimum};
 pub use settings::{Criterion, PlanSettings};

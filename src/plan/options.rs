@@ -1,11 +1,10 @@
-//! Planning a path in one call: [`plan_path`] with [`PlanOptions`].
+//! The options of planning a path in one call (`ikpath::plan_path`): [`PlanOptions`], and the
+//! availability and plan settings they give on a path.
 
 use serde::{Deserialize, Serialize};
 
 use super::registry::{StrategyKind, StrategyOptions};
-use super::result::Plan;
 use super::settings::{Criterion, PlanSettings};
-use super::strategy::{plan, Problem};
 use crate::candidates::{Availability, CandidateSet};
 use crate::error::Result;
 use crate::path::ToolPath;
@@ -13,7 +12,7 @@ use crate::robot::{LimitSet, Robot};
 use crate::timing::Timing;
 use crate::tool_axis::ToolAxis;
 
-/// Everything [`plan_path`] needs besides the robot and the path. Plain data with `Default` and
+/// Everything `ikpath::plan_path` needs besides the robot and the path. Plain data with `Default` and
 /// [`PlanOptions::validate`].
 ///
 /// The defaults plan what a cell would run: the exact planner, minimising reconfigurations (the
@@ -46,9 +45,9 @@ pub struct PlanOptions {
     /// A free rotation about the tool z axis to sample; `None` (the default): the path's own
     /// declaration ([`ToolPath::tool_axis`]), fixed orientation if it declares none.
     pub tool_axis: Option<ToolAxis>,
-    /// Under [`Criterion::Time`] with the exact planner: return the executed selection's plan
-    /// ([`crate::plan::fastest`]), the fastest verified executed plan among the model optimum and
-    /// the other strategies' plans, per covered stretch (default `true`). `false`: the model
+    /// Under [`Criterion::Time`] with the exact planner: return the executed selection's plan (the
+    /// execute layer's, `ikpath::execute::selection`), the fastest verified executed plan among the
+    /// model optimum and the other strategies' plans, per covered stretch (default `true`). `false`: the model
     /// optimum itself, exactly the exact planner's plan. Ignored under the other criteria and
     /// strategies.
     #[serde(default = "executed_selection_default")]
@@ -141,56 +140,4 @@ impl PlanOptions {
         let axis = self.tool_axis.or(path.tool_axis());
         Availability::compute_with(robot, path, self.limits, self.candidates, axis.as_ref())
     }
-}
-
-/// Plans a path in one call: availability of the chosen candidates along `path`, the plan settings
-/// from the robot and the timing, then the chosen strategy. The plan carries per point the label,
-/// joint vector and tool angle ([`Plan::point`]), the metrics, and for the exact planner its
-/// certificate of optimality.
-///
-/// An uncoverable path is not an error: the plan says so (`metrics.feasible`, the uncovered runs,
-/// the certificate's status).
-///
-/// Under [`Criterion::Time`] with the exact planner (and [`PlanOptions::executed_selection`], the
-/// default) the plan is the executed selection's ([`crate::plan::fastest::fastest_plan`], executed
-/// with [`crate::trajectory::Settings::default`] at `options.timing.tool_speed`): the fastest
-/// verified executed plan among the model optimum and the other strategies', with the model
-/// optimum's certificate and `metrics.executed_duration` filled.
-///
-/// # Errors
-/// [`crate::Error::InvalidSetting`] naming a bad option ([`PlanOptions::validate`]); a strategy that
-/// cannot run on this input (`nearest` needs joint values, `fixed` a label of the candidate set).
-///
-/// # Complexity
-/// One IK per point and tool-angle sample, then the strategy's cost (the exact planner:
-/// `O(sum_i |C_i| |C_{i+1}|)`; with the executed selection, that of
-/// [`crate::plan::fastest::select`]: every contender planned and executed).
-///
-/// # Example
-/// ```
-/// use ikpath::{plan_path, PlanOptions, LimitSet, Robot};
-/// let robot = Robot::akb_irv1();
-/// let path = ikpath::path::experiments::experiment(3, 200).unwrap();
-/// let plan = plan_path(&robot, &path, &PlanOptions { limits: LimitSet::Survey, ..PlanOptions::default() }).unwrap();
-/// let cert = plan.certificate.as_ref().unwrap();
-/// assert_eq!(cert.cost.primary as usize, plan.metrics.reconfigurations.unwrap());
-/// for i in 0..plan.len() {
-///     if let Some(q) = plan.joints(i) {
-///         let (dp, _) = ikpath::fk(&robot, &q).unwrap().distance(&path.poses()[i]);
-///         assert!(dp < 1e-9);
-///     }
-/// }
-/// ```
-pub fn plan_path(robot: &Robot, path: &ToolPath, options: &PlanOptions) -> Result<Plan> {
-    if options.criterion == Criterion::Time && options.strategy == StrategyKind::Exact && options.executed_selection {
-        let trajectory = crate::trajectory::Settings {
-            speed: options.timing.tool_speed,
-            ..crate::trajectory::Settings::default()
-        };
-        return Ok(super::fastest::fastest_plan(robot, path, options, &trajectory)?.plan);
-    }
-    let availability = options.availability(robot, path)?;
-    let settings = options.settings(robot, path)?;
-    let strategy = options.strategy.build(&options.strategy_options);
-    plan(strategy.as_ref(), &Problem::new(&availability, &settings))
 }

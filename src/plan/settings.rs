@@ -7,11 +7,12 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::joint_step::JointStep;
 use super::time::TimeModel;
 use crate::candidates::Candidate;
 use crate::error::{Error, Result};
 use crate::path::ToolPath;
-use crate::robot::{wrap, Joints, LimitSet, Robot};
+use crate::robot::{Joints, LimitSet, Robot};
 use crate::timing::Timing;
 
 /// What the first (primary) cost counts.
@@ -252,7 +253,25 @@ impl PlanSettings {
         robot.limits_for(set).map(|l| l.is_unbounded())
     }
 
-    /// Joint step `|q_b - q_a|` per joint (radians), the short way round on wrap-aware joints.
+    /// The joint step these settings measure: their weights, wrap-awareness and continuity bound
+    /// ([`JointStep`], the one definition of the weighted, wrap-aware step and of a jump).
+    ///
+    /// # Example
+    /// ```
+    /// let s = ikpath::plan::PlanSettings { continuity: Some([0.1; 6]), ..Default::default() };
+    /// assert_eq!(s.joint_step().continuity, Some([0.1; 6]));
+    /// ```
+    #[inline]
+    pub fn joint_step(&self) -> JointStep {
+        JointStep {
+            weights: self.weights,
+            wrap: self.wrap,
+            continuity: self.continuity,
+        }
+    }
+
+    /// Joint step `|q_b - q_a|` per joint (radians), the short way round on wrap-aware joints
+    /// ([`JointStep::step`]).
     ///
     /// # Example
     /// ```
@@ -260,45 +279,35 @@ impl PlanSettings {
     /// let d = s.step(&[3.0; 6], &[-3.0; 6]);
     /// assert!((d[0] - (2.0 * std::f64::consts::PI - 6.0)).abs() < 1e-12);
     /// ```
+    #[inline]
     pub fn step(&self, a: &Joints, b: &Joints) -> Joints {
-        std::array::from_fn(|i| {
-            let d = b[i] - a[i];
-            if self.wrap[i] {
-                wrap(d).abs()
-            } else {
-                d.abs()
-            }
-        })
+        self.joint_step().step(a, b)
     }
 
     /// Weighted joint travel between two joint vectors, radians: `sum_i w_i |dq_i|` (summed in joint
-    /// order).
+    /// order; [`JointStep::travel`]).
     ///
     /// # Example
     /// ```
     /// let s = ikpath::plan::PlanSettings::default();
     /// assert_eq!(s.travel(&[0.0; 6], &[0.5; 6]), 3.0);
     /// ```
+    #[inline]
     pub fn travel(&self, a: &Joints, b: &Joints) -> f64 {
-        let s = self.step(a, b);
-        (0..6).map(|i| self.weights[i] * s[i]).sum()
+        self.joint_step().travel(a, b)
     }
 
-    /// Whether the step `a -> b` is a jump (exceeds the continuity bound in some joint).
+    /// Whether the step `a -> b` is a jump (exceeds the continuity bound in some joint;
+    /// [`JointStep::is_jump`]).
     ///
     /// # Example
     /// ```
     /// let s = ikpath::plan::PlanSettings { continuity: Some([0.1; 6]), ..Default::default() };
     /// assert!(!s.is_jump(&[0.0; 6], &[0.1; 6]));
     /// ```
+    #[inline]
     pub fn is_jump(&self, a: &Joints, b: &Joints) -> bool {
-        match &self.continuity {
-            None => false,
-            Some(c) => {
-                let s = self.step(a, b);
-                (0..6).any(|i| s[i] > c[i])
-            }
-        }
+        self.joint_step().is_jump(a, b)
     }
 
     /// Primary count of the transition between two candidates at consecutive points: 1 for a

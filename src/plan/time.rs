@@ -6,22 +6,22 @@
 //! # The model (docs/conventions.md, section "Plans in seconds")
 //! A path of points `1..n` has steps `i -> i + 1`. For the step from candidate `a` at point `i` to
 //! candidate `b` at point `i + 1`, with joint step `dq = |q_b - q_a|` per joint (the short way round
-//! on wrap-aware joints, as [`PlanSettings::step`]):
+//! on wrap-aware joints, as [`JointStep::step`]):
 //!
 //! - **continuous step** (same label, no jump beyond the continuity bound): the shortest time the
 //!   step can take under the tool-speed cap and the joint velocity limits,
 //!   `t_c = max(ds_i / v_tool, max_j dq_j / v_j)`, where `ds_i` is the tool point's distance between
 //!   the two points (metres; [`TimeModel::step_time`] holds `ds_i / v_tool`) and `v_j` the velocity
 //!   limit of joint `j` (rad/s; `dq_j / v_j` is computed as `dq_j * (1 / v_j)`);
-//! - **reconfiguration** (label switch or jump, [`PlanSettings::is_jump`]): stop on the path at `a`,
+//! - **reconfiguration** (label switch or jump, [`JointStep::is_jump`]): stop on the path at `a`,
 //!   the rest-to-rest, time-optimal, jerk-limited joint motion from `a` to `b`, resume at `b`:
 //!   `t_stop(a) + T(dq) + t_resume(b)`. `T(dq)` is the exact duration of that motion: per joint the
 //!   closed form of the velocity-, acceleration- and (where the robot has them) jerk-limited
 //!   motion from rest to rest, the slowest joint's time (equal to Ruckig's, see
-//!   [`crate::trajectory::reconfigure`]).
+//!   [`crate::motion_time`]).
 //! - **stops on the path** ([`StopCharges`]): `t_stop(a)` is the time braking to rest at `a` adds
 //!   over crossing at speed, `stop_resume_time(qd) / 2`
-//!   ([`crate::trajectory::reconfigure::stop_resume_time`]) for the joint velocity
+//!   ([`crate::motion_time::stop_resume_time`]) for the joint velocity
 //!   `qd = dq / t_c` of the continuous step into `a`; `t_resume(b)` the same for the continuous step
 //!   out of `b`. A candidate has several possible neighbours, so each charge is the least over the
 //!   continuous steps into (out of) it: a lower bound on the charge of the step a plan takes, and
@@ -31,19 +31,19 @@
 //!
 //! The model duration of a plan is the sum of its stretches: per covered stretch `t_resume(first)`,
 //! then its steps' durations in path order, then `t_stop(last)`. It is a model: the executed
-//! duration of a trajectory ([`crate::trajectory`]) also follows the path's curvature and the jerk
+//! duration of a trajectory (`crate::trajectory`) also follows the path's curvature and the jerk
 //! of the tracking motion, which no separable cost can hold; the charges are exact for a straight
 //! joint path at constant speed.
 
 use serde::{Deserialize, Serialize};
 
-use super::settings::PlanSettings;
+use super::joint_step::JointStep;
 use crate::candidates::{Availability, Candidate};
 use crate::error::{Error, Result};
 use crate::path::ToolPath;
 use crate::robot::{Joints, Robot};
 use crate::timing::Timing;
-use crate::trajectory::reconfigure::{stop_resume_time, RateLimits, RestToRest};
+use crate::motion_time::{stop_resume_time, RateLimits, RestToRest};
 
 /// The data of the timing model. Plain data with [`TimeModel::validate`].
 ///
@@ -113,7 +113,7 @@ impl TimeModel {
     ///
     /// # Example
     /// ```
-    /// use ikpath::{plan::TimeModel, trajectory::RateLimits};
+    /// use ikpath::{plan::TimeModel, motion_time::RateLimits};
     /// let rates = RateLimits { velocity: [1.0; 6], acceleration: [1.0; 6], jerk: None };
     /// let m = TimeModel { rates, step_time: vec![0.1, f64::NAN] };
     /// assert!(m.validate().unwrap_err().to_string().contains("time.step_time[1]"));
@@ -173,22 +173,22 @@ impl TimeModel {
 
     /// The duration of the step from `a` (point `step + 1`, 1-based) to `b` (the next point), seconds,
     /// without stop charges: a reconfiguration's rest-to-rest motion when their labels differ or the
-    /// step is a jump under `settings`, a continuous step otherwise. `None` when a candidate has no
-    /// joint values. [`TimeModel::charged_step`] adds the charges.
+    /// step is a jump under `joints` (the plan settings' [`JointStep`]), a continuous step otherwise.
+    /// `None` when a candidate has no joint values. [`TimeModel::charged_step`] adds the charges.
     ///
     /// # Example
     /// ```
-    /// use ikpath::{candidates::Candidate, kinematics::Branch, plan::{PlanSettings, TimeModel}, trajectory::RateLimits};
+    /// use ikpath::{candidates::Candidate, kinematics::Branch, plan::{PlanSettings, TimeModel}, motion_time::RateLimits};
     /// let rates = RateLimits { velocity: [1.0; 6], acceleration: [1.0; 6], jerk: None };
     /// let m = TimeModel { rates, step_time: vec![0.1] };
-    /// let s = PlanSettings::default();
+    /// let s = PlanSettings::default().joint_step();
     /// let (a, b) = (Candidate::new(Branch::ALL[0], [0.0; 6]), Candidate::new(Branch::ALL[0], [0.05; 6]));
     /// assert_eq!(m.step(&s, 0, &a, &b), Some(0.1)); // the path's time
     /// let c = Candidate::new(Branch::ALL[1], [1.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
     /// assert!((m.step(&s, 0, &a, &c).unwrap() - 2.0).abs() < 1e-12); // 1 rad from rest to rest at 1 rad/s^2
     /// ```
-    pub fn step(&self, settings: &PlanSettings, step: usize, a: &Candidate, b: &Candidate) -> Option<f64> {
-        self.charged_step(settings, step, a, b, 0.0, 0.0)
+    pub fn step(&self, joints: &JointStep, step: usize, a: &Candidate, b: &Candidate) -> Option<f64> {
+        self.charged_step(joints, step, a, b, 0.0, 0.0)
     }
 
     /// [`TimeModel::step`] with the stop charges: a reconfiguration costs
@@ -198,16 +198,16 @@ impl TimeModel {
     ///
     /// # Example
     /// ```
-    /// use ikpath::{candidates::Candidate, kinematics::Branch, plan::{PlanSettings, TimeModel}, trajectory::RateLimits};
+    /// use ikpath::{candidates::Candidate, kinematics::Branch, plan::{PlanSettings, TimeModel}, motion_time::RateLimits};
     /// let rates = RateLimits { velocity: [1.0; 6], acceleration: [1.0; 6], jerk: None };
     /// let m = TimeModel { rates, step_time: vec![0.1] };
     /// let (a, b) = (Candidate::new(Branch::ALL[0], [0.0; 6]), Candidate::new(Branch::ALL[1], [1.0, 0.0, 0.0, 0.0, 0.0, 0.0]));
-    /// let s = PlanSettings::default();
+    /// let s = PlanSettings::default().joint_step();
     /// assert_eq!(m.charged_step(&s, 0, &a, &b, 0.25, 0.5), Some(0.25 + 2.0 + 0.5));
     /// ```
     pub fn charged_step(
         &self,
-        settings: &PlanSettings,
+        joints: &JointStep,
         step: usize,
         a: &Candidate,
         b: &Candidate,
@@ -215,9 +215,8 @@ impl TimeModel {
         resume: f64,
     ) -> Option<f64> {
         let (qa, qb) = (a.q.as_ref()?, b.q.as_ref()?);
-        let dq = settings.step(qa, qb);
-        let jump = settings.continuity.is_some_and(|c| (0..6).any(|j| dq[j] > c[j]));
-        Some(if a.branch != b.branch || jump {
+        let dq = joints.step(qa, qb);
+        Some(if a.branch != b.branch || joints.exceeds(&dq) {
             stop + self.reconfiguration(&dq) + resume
         } else {
             self.continuous(step, &dq)
@@ -231,7 +230,7 @@ impl TimeModel {
     ///
     /// # Example
     /// ```
-    /// use ikpath::{plan::TimeModel, trajectory::RateLimits};
+    /// use ikpath::{plan::TimeModel, motion_time::RateLimits};
     /// let rates = RateLimits { velocity: [1.0; 6], acceleration: [2.0; 6], jerk: None };
     /// let m = TimeModel { rates, step_time: vec![0.2] };
     /// // 0.1 rad in 0.2 s: 0.5 rad/s, braking at 2 rad/s^2 takes 0.25 s and adds half of it
@@ -263,14 +262,14 @@ impl ReconfigurationTimer {
 
     /// Duration, seconds, of the reconfiguration with joint step `dq` (radians, signs ignored):
     /// `0 + T(dq) + 0`, with `T` the rest-to-rest time of
-    /// [`rest_to_rest_duration`](crate::trajectory::reconfigure::rest_to_rest_duration).
+    /// [`rest_to_rest_duration`](crate::motion_time::rest_to_rest_duration).
     ///
     /// # Complexity
     /// Constant: six closed forms.
     ///
     /// # Example
     /// ```
-    /// use ikpath::{plan::time::ReconfigurationTimer, trajectory::RateLimits};
+    /// use ikpath::{plan::time::ReconfigurationTimer, motion_time::RateLimits};
     /// let t = ReconfigurationTimer::new(&RateLimits { velocity: [1.0; 6], acceleration: [1.0; 6], jerk: None });
     /// assert!((t.time(&[1.0, 0.0, 0.0, 0.0, 0.0, 0.0]) - 2.0).abs() < 1e-12);
     /// ```
@@ -287,12 +286,12 @@ impl ReconfigurationTimer {
 /// # Example
 /// ```
 /// use ikpath::{candidates::{Availability, Candidate, CandidateSet}, kinematics::Branch};
-/// use ikpath::{plan::{PlanSettings, StopCharges, TimeModel}, trajectory::RateLimits};
+/// use ikpath::{plan::{PlanSettings, StopCharges, TimeModel}, motion_time::RateLimits};
 /// let rates = RateLimits { velocity: [1.0; 6], acceleration: [2.0; 6], jerk: None };
 /// let m = TimeModel { rates, step_time: vec![0.2] };
 /// let c = |q1: f64| Candidate::new(Branch::ALL[0], [q1, 0.0, 0.0, 0.0, 0.0, 0.0]);
 /// let a = Availability::new(CandidateSet::All8, vec![vec![c(0.0)], vec![c(0.1)]]).unwrap();
-/// let ch = StopCharges::of(&PlanSettings::default(), &m, &a);
+/// let ch = StopCharges::of(&PlanSettings::default().joint_step(), &m, &a);
 /// assert!((ch.resume(0, 0) - 0.125).abs() < 1e-12); // the step out of point 1
 /// assert!((ch.stop(1, 0) - 0.125).abs() < 1e-12); // the step into point 2
 /// assert_eq!((ch.stop(0, 0), ch.resume(1, 0)), (0.0, 0.0)); // no step before / after
@@ -308,13 +307,13 @@ pub struct StopCharges {
 
 impl StopCharges {
     /// The charges of every candidate of `availability` (with joint values; a candidate without
-    /// has none) under `settings` (continuity bound, wrap) and `model` (which must fit the
+    /// has none) under `joints` (continuity bound, wrap) and `model` (which must fit the
     /// availability: [`TimeModel::validate_for`]).
     ///
     /// # Complexity
     /// `O(sum_i |C_i| |C_{i+1}|)` label comparisons, a joint step and a charge per same-label pair;
     /// memory two numbers per candidate.
-    pub fn of(settings: &PlanSettings, model: &TimeModel, availability: &Availability) -> StopCharges {
+    pub fn of(joints: &JointStep, model: &TimeModel, availability: &Availability) -> StopCharges {
         let pts = availability.points();
         let mut offsets = Vec::with_capacity(pts.len() + 1);
         let mut total = 0;
@@ -325,7 +324,6 @@ impl StopCharges {
         offsets.push(total);
         let mut stop = vec![f64::INFINITY; total];
         let mut resume = vec![f64::INFINITY; total];
-        let bound = settings.continuity.unwrap_or([f64::INFINITY; 6]);
         for i in 1..pts.len() {
             let (o_a, o_b) = (offsets[i - 1], offsets[i]);
             for (j, a) in pts[i - 1].iter().enumerate() {
@@ -335,9 +333,8 @@ impl StopCharges {
                     if a.branch != b.branch {
                         continue;
                     }
-                    // As PlanSettings::is_jump, on the one joint step.
-                    let dq = settings.step(qa, qb);
-                    if (0..6).any(|m| dq[m] > bound[m]) {
+                    let dq = joints.step(qa, qb);
+                    if joints.exceeds(&dq) {
                         continue;
                     }
                     let e = model.end_charge(i - 1, &dq);
@@ -364,7 +361,7 @@ impl StopCharges {
     /// The stop charge of candidate `k` at 0-based point `point` alone, as [`StopCharges::of`] gives
     /// it (the same value), without the whole table: `O(|C_{point-1}|)`.
     pub(crate) fn stop_of(
-        settings: &PlanSettings,
+        joints: &JointStep,
         model: &TimeModel,
         availability: &Availability,
         point: usize,
@@ -372,7 +369,7 @@ impl StopCharges {
     ) -> f64 {
         let pts = availability.points();
         match (point.checked_sub(1), pts.get(point).and_then(|p| p.get(k))) {
-            (Some(i), Some(b)) => least_charge(settings, model, i, pts[i].iter().map(|a| (a, b))),
+            (Some(i), Some(b)) => least_charge(joints, model, i, pts[i].iter().map(|a| (a, b))),
             _ => 0.0,
         }
     }
@@ -380,7 +377,7 @@ impl StopCharges {
     /// The resume charge of candidate `k` at 0-based point `point` alone, as [`StopCharges::of`]
     /// gives it (the same value): `O(|C_{point+1}|)`.
     pub(crate) fn resume_of(
-        settings: &PlanSettings,
+        joints: &JointStep,
         model: &TimeModel,
         availability: &Availability,
         point: usize,
@@ -388,7 +385,7 @@ impl StopCharges {
     ) -> f64 {
         let pts = availability.points();
         match (pts.get(point).and_then(|p| p.get(k)), pts.get(point + 1)) {
-            (Some(a), Some(next)) => least_charge(settings, model, point, next.iter().map(|b| (a, b))),
+            (Some(a), Some(next)) => least_charge(joints, model, point, next.iter().map(|b| (a, b))),
             _ => 0.0,
         }
     }
@@ -411,15 +408,16 @@ impl StopCharges {
 /// The least [`TimeModel::end_charge`] over the continuous steps `a -> b` (same label, no jump,
 /// both with joint values) among `pairs` at path step `step`; 0 when there is none.
 fn least_charge<'a>(
-    settings: &PlanSettings,
+    joints: &JointStep,
     model: &TimeModel,
     step: usize,
     pairs: impl Iterator<Item = (&'a Candidate, &'a Candidate)>,
 ) -> f64 {
     let least = pairs
         .filter_map(|(a, b)| match (&a.q, &b.q) {
-            (Some(qa), Some(qb)) if a.branch == b.branch && !settings.is_jump(qa, qb) => {
-                Some(model.end_charge(step, &settings.step(qa, qb)))
+            (Some(qa), Some(qb)) if a.branch == b.branch => {
+                let dq = joints.step(qa, qb);
+                (!joints.exceeds(&dq)).then(|| model.end_charge(step, &dq))
             }
             _ => None,
         })

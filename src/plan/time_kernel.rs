@@ -15,7 +15,8 @@
 #![allow(clippy::needless_range_loop)]
 
 use super::cost::Cost;
-use super::kernel::{box_distance, wrapped_step, Chunk, EdgeModel, GroupLanes, Target, LANES};
+use super::joint_step::JointStep;
+use super::kernel::{box_step, Chunk, EdgeModel, GroupLanes, Target, LANES};
 use super::lanes::Lanes;
 use super::settings::PlanSettings;
 use super::time::{ReconfigurationTimer, StopCharges, TimeModel};
@@ -31,11 +32,11 @@ const TIME_BOUND_MARGIN: f64 = 1e-9;
 #[derive(Debug, Clone)]
 pub(crate) struct TimeEdges {
     settings: PlanSettings,
+    /// The settings' joint step (a step beyond its continuity bound in some joint is a jump).
+    joints: JointStep,
     model: TimeModel,
     timer: ReconfigurationTimer,
     inv_v: [f64; 6],
-    /// The continuity bound (a step beyond it in some joint is a jump), if any.
-    jump: Option<[f64; 6]>,
     /// The least duration of any jump: `min_j T(c_j e_j)` (a jump moves some joint beyond its bound).
     jump_floor: f64,
     /// The stop and resume charges of the availability's candidates.
@@ -46,8 +47,8 @@ impl TimeEdges {
     /// The edges of `settings` with its time model, on `availability` (for the stop charges).
     pub(crate) fn new(settings: &PlanSettings, model: &TimeModel, availability: &Availability) -> TimeEdges {
         let timer = ReconfigurationTimer::new(&model.rates);
-        let jump = settings.continuity;
-        let jump_floor = jump.map_or(f64::INFINITY, |c| {
+        let joints = settings.joint_step();
+        let jump_floor = joints.continuity.map_or(f64::INFINITY, |c| {
             (0..6)
                 .map(|j| {
                     let mut dq = [0.0; 6];
@@ -58,12 +59,12 @@ impl TimeEdges {
         });
         TimeEdges {
             settings: settings.clone(),
+            joints,
             model: model.clone(),
             timer,
             inv_v: model.inverse_velocity(),
-            jump,
             jump_floor,
-            charges: StopCharges::of(settings, model, availability),
+            charges: StopCharges::of(&joints, model, availability),
         }
     }
 
@@ -102,29 +103,16 @@ impl EdgeModel for TimeEdges {
 
     #[inline(always)]
     fn chunk<V: Lanes>(&self, c: &Chunk, t: &Target, cutoff: f64) -> (V, V) {
-        let s = &self.settings;
         let zero = V::splat(0.0);
-        let mut travel = zero;
-        let mut jump = V::splat(0.0).gt(zero); // all false
-        let mut vmax = zero;
-        let mut steps = [[0.0f64; LANES]; 6];
-        let mut far = false;
-        for i in 0..6 {
-            let mut d = V::splat(t.q[i]).sub(V::load(&c.q[i]));
-            if s.wrap[i] {
-                d = wrapped_step(d, &mut far);
-            }
-            let step = d.abs();
-            step.store(&mut steps[i]);
-            let term = V::splat(s.weights[i]).mul(step);
-            travel = if i == 0 { term } else { travel.add(term) };
-            if let Some(b) = &self.jump {
-                jump = V::or(jump, step.gt(V::splat(b[i])));
-            }
-            vmax = vmax.max(step.mul(V::splat(self.inv_v[i])));
-        }
-        if far {
+        let step = self.joints.lanes::<V>(&t.q, &c.q);
+        if step.far {
             return self.chunk_scalar::<V>(c, t);
+        }
+        let travel = self.joints.lane_travel(&step.dq);
+        let jump = self.joints.lane_exceeds(&step.dq);
+        let mut vmax = zero;
+        for i in 0..6 {
+            vmax = vmax.max(step.dq[i].mul(V::splat(self.inv_v[i])));
         }
         let continuous = V::splat(self.model.step_time[t.step]).max(vmax);
         let reconf = V::or(V::load(&c.label).ne(V::splat(t.label)), jump);
@@ -134,6 +122,10 @@ impl EdgeModel for TimeEdges {
         let mut r = [0.0f64; LANES];
         vmax.store(&mut r);
         if V::any(exact) {
+            let mut steps = [[0.0f64; LANES]; 6];
+            for i in 0..6 {
+                step.dq[i].store(&mut steps[i]);
+            }
             let mut flags = [0.0f64; LANES];
             V::select(exact, V::splat(1.0), zero).store(&mut flags);
             let resume = self.charges.resume(t.step + 1, t.idx);
@@ -154,28 +146,19 @@ impl EdgeModel for TimeEdges {
     /// spares).
     #[inline(always)]
     fn seed<V: Lanes>(&self, chunks: &[Chunk], t: &Target) -> f64 {
-        let s = &self.settings;
         let zero = V::splat(0.0);
         let inf = V::splat(f64::INFINITY);
         let st = V::splat(self.model.step_time[t.step]);
         let mut best = inf;
         for c in chunks {
-            let mut jump = zero.gt(zero); // all false
-            let mut vmax = zero;
-            let mut far = false;
-            for i in 0..6 {
-                let mut d = V::splat(t.q[i]).sub(V::load(&c.q[i]));
-                if s.wrap[i] {
-                    d = wrapped_step(d, &mut far);
-                }
-                let step = d.abs();
-                if let Some(b) = &self.jump {
-                    jump = V::or(jump, step.gt(V::splat(b[i])));
-                }
-                vmax = vmax.max(step.mul(V::splat(self.inv_v[i])));
-            }
-            if far {
+            let step = self.joints.lanes::<V>(&t.q, &c.q);
+            if step.far {
                 continue; // only a seed: leave such chunks to the exact pass
+            }
+            let jump = self.joints.lane_exceeds(&step.dq);
+            let mut vmax = zero;
+            for i in 0..6 {
+                vmax = vmax.max(step.dq[i].mul(V::splat(self.inv_v[i])));
             }
             let reconf = V::or(V::load(&c.label).ne(V::splat(t.label)), jump);
             let cost = V::load(&c.p).add(st.max(vmax));
@@ -188,15 +171,12 @@ impl EdgeModel for TimeEdges {
 
     #[inline(always)]
     fn bound<V: Lanes>(&self, g: &GroupLanes, t: &Target) -> (V, V) {
-        let s = &self.settings;
         let zero = V::splat(0.0);
-        let mut travel = zero;
+        let d = box_step::<V>(&self.joints, g, t);
+        let travel = self.joints.lane_travel(&d);
         let mut vmax = zero;
         for i in 0..6 {
-            let d: V = box_distance(t.q[i], &g.lo[i], &g.hi[i], s.wrap[i]);
-            let term = V::splat(s.weights[i]).mul(d);
-            travel = if i == 0 { term } else { travel.add(term) };
-            vmax = vmax.max(d.mul(V::splat(self.inv_v[i])));
+            vmax = vmax.max(d[i].mul(V::splat(self.inv_v[i])));
         }
         // Same label: a continuous step (at least the path's time) or a jump (at least the least
         // jump); another label: a reconfiguration. Each at least the velocity bound.

@@ -1,6 +1,6 @@
-//! Running scenarios: sample -> availability -> every strategy's plan -> its executed trajectory
-//! ([`crate::trajectory`]), with the timings kept apart from the results (results are
-//! deterministic, timings are not).
+//! Running scenarios: sample -> availability -> every strategy's plan and its executed
+//! trajectories (the execute layer, [`crate::execute::execute`]), with the timings kept apart from
+//! the results (results are deterministic, timings are not).
 
 use std::time::Instant;
 
@@ -8,15 +8,17 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use super::scenario::{PathSource, Scenario};
-use crate::candidates::{Availability, Run};
+use crate::candidates::Availability;
 use crate::error::Result;
+use crate::execute::{execute, ExecuteProblem, ExecuteSettings, ExecuteSolution, ExecutedPlan, Execution, Source};
 use crate::kinematics::fk;
 use crate::path::random::{random_path, RandomPathSettings};
 use crate::path::{experiments, io, ToolPath};
-use crate::plan::fastest::Selection;
 use crate::plan::registry::{StrategyKind, StrategyOptions};
-use crate::plan::{plan, Cost, Criterion, Metrics, Plan, PlanSettings, Problem};
+use crate::plan::{Cost, Criterion, Metrics, Plan, PlanSettings};
 use crate::trajectory;
+
+pub use crate::execute::Executed;
 
 /// How scenarios are run. Plain data with `Default`.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -70,7 +72,7 @@ pub struct SingleResult {
     /// The exact planner under the time criterion beside the scenario's own criterion (its
     /// `strategy` is [`StrategyKind::Exact`]), executed where the scenario executes its plans;
     /// `None` when the scenario's criterion is time (its exact entry is the time plan) or without a
-    /// timing model ([`time_plan`]).
+    /// timing model ([`time_beside`]).
     pub exact_time: Option<StrategyResult>,
     /// Wall time of computing availability, seconds (timings only).
     pub availability_time_s: f64,
@@ -95,29 +97,6 @@ pub struct SuiteEntry {
     pub exact_time: Option<TimePlan>,
 }
 
-/// What executing a plan took: its trajectories' durations summed over the plan's covered
-/// stretches (each of at least 2 points, timed on its own).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Executed {
-    /// Seconds.
-    pub duration: f64,
-    /// Whether every trajectory verified on every sample.
-    pub verified: bool,
-}
-
-impl Executed {
-    /// A plan's executed stretches summed; `None` for no stretch.
-    fn of(outcomes: &[SmoothOutcome]) -> Option<Executed> {
-        if outcomes.is_empty() {
-            return None;
-        }
-        Some(Executed {
-            duration: outcomes.iter().map(|o| o.trajectory.duration()).sum(),
-            verified: outcomes.iter().all(|o| o.trajectory.summary().verified.ok),
-        })
-    }
-}
-
 /// The exact planner's plan under the time criterion beside a suite's own criterion, and its
 /// execution.
 #[derive(Debug, Clone, Serialize)]
@@ -128,7 +107,7 @@ pub struct TimePlan {
     pub executed: Option<Executed>,
     /// The certified least model duration (the exact planner's certificate under the time
     /// criterion), seconds, for a plan covering every point; the plan itself is the executed
-    /// selection ([`crate::plan::fastest`]) where the scenario executes its plans, whose model
+    /// selection ([`crate::execute::selection`]) where the scenario executes its plans, whose model
     /// duration may exceed it.
     pub model_optimum: Option<f64>,
 }
@@ -176,8 +155,8 @@ pub fn primary_count(m: &Metrics, criterion: Criterion) -> usize {
 /// that cannot plan, or a smoothing that cannot run, is recorded in the result, not an error.
 ///
 /// # Complexity
-/// Availability `O(n)` IK calls; each strategy its own cost; per plan its trajectory
-/// ([`crate::trajectory::build`]).
+/// Availability `O(n)` IK calls; then [`crate::execute::execute`]: each strategy its own cost, per
+/// plan its trajectory ([`crate::trajectory::build`]).
 ///
 /// # Example
 /// ```
@@ -266,196 +245,90 @@ fn run_path(
         )?,
         None => PlanSettings::for_robot(&scenario.robot, scenario.limits, scenario.criterion, time_step)?,
     };
-    let mut smoothing = settings.trajectory.clone();
-    smoothing.speed = scenario.timing.tool_speed;
-    let options = StrategyOptions::default();
-    let strategies = scenario
+    let solution = execute_all(scenario, settings, path.as_ref(), &availability, &plan_settings)?;
+    let kinds = scenario
         .strategies
-        .par_iter()
-        .map(|&kind| {
-            let t = Instant::now();
-            let problem = Problem::new(&availability, &plan_settings);
-            // The time criterion's exact plan is its executed selection, whose trajectories are the
-            // plan's (built once).
-            let selection = match &path {
-                Some(path) if kind == StrategyKind::Exact && selects(scenario, &availability, &plan_settings) => Some(
-                    select_time(scenario, path, &availability, &plan_settings, &smoothing).map_err(|e| e.to_string()),
-                ),
-                _ => None,
-            };
-            let planned = match &selection {
-                Some(sel) => sel.as_ref().map(|s| s.plan.clone()).map_err(Clone::clone),
-                None => plan(&*kind.build(&options), &problem).map_err(|e| e.to_string()),
-            };
-            let witness = planned
-                .as_ref()
-                .ok()
-                .and_then(|p| p.certificate.as_ref())
-                .map(|c| c.cost);
-            let plan_time_s = t.elapsed().as_secs_f64();
-            let fk_residual = match (&planned, &path) {
-                (Ok(p), Some(path)) if availability.has_joints() => Some(residual(scenario, path, p)),
-                _ => None,
-            };
-            let t = Instant::now();
-            let smoothed = match (&planned, &path, &selection) {
-                (Ok(_), Some(_), Some(Ok(sel))) => Some(Ok(sel.trajectories())),
-                (Ok(p), Some(path), _) if scenario.smoothing.enabled && availability.has_joints() => Some(
-                    smooth_stretches(scenario, path, p, &availability, &plan_settings, &smoothing),
-                ),
-                _ => None,
-            };
-            StrategyResult {
-                strategy: kind,
-                plan: planned,
-                smoothing: smoothed,
-                witness,
-                fk_residual,
-                plan_time_s,
-                smooth_time_s: t.elapsed().as_secs_f64(),
-            }
-        })
+        .iter()
+        .copied()
+        .chain(time_beside(&plan_settings).then_some(StrategyKind::Exact));
+    let mut results: Vec<StrategyResult> = solution
+        .plans
+        .into_iter()
+        .zip(kinds)
+        .map(|(run, kind)| strategy_result(scenario, path.as_ref(), &availability, kind, run))
         .collect();
-    let t = Instant::now();
-    let exact_time = time_plan(scenario, path.as_ref(), &availability, &plan_settings, &smoothing).map(
-        |((planned, smoothed), _)| {
-            let plan_time_s = t.elapsed().as_secs_f64();
-            StrategyResult {
-                strategy: StrategyKind::Exact,
-                witness: planned
-                    .as_ref()
-                    .ok()
-                    .and_then(|p| p.certificate.as_ref())
-                    .map(|c| c.cost),
-                fk_residual: match (&planned, &path) {
-                    (Ok(p), Some(path)) if availability.has_joints() => Some(residual(scenario, path, p)),
-                    _ => None,
-                },
-                plan: planned,
-                smoothing: smoothed,
-                plan_time_s,
-                smooth_time_s: 0.0,
-            }
-        },
-    );
+    let exact_time = time_beside(&plan_settings).then(|| results.pop()).flatten();
     Ok(SingleResult {
         path,
         availability,
         settings: plan_settings,
         time_step,
-        strategies,
+        strategies: results,
         exact_time,
         availability_time_s,
     })
 }
 
-/// The time plan of a path and its execution, beside a plan under `settings`' own criterion:
-/// where the scenario executes its plans and the path has joint values, the time criterion's
-/// executed selection ([`crate::plan::fastest`]: the fastest verified executed plan among the model
-/// optimum and every other strategy's, with its certificate and its trajectories per covered
-/// stretch); elsewhere the model optimum ([`super::time::exact_time`]), unexecuted. `None` when
-/// `settings`' criterion is already time or there is no timing model.
-///
-/// This is the one place the report obtains the time plan, for single scenarios and suites alike.
-/// The selection itself comes along where it ran (its contenders' trajectories, [`executed_in`]).
-fn time_plan(
+/// Whether the report plans the exact planner under the time criterion beside plans under
+/// `settings`' own criterion: when that criterion is not time and there is a timing model.
+fn time_beside(settings: &PlanSettings) -> bool {
+    settings.criterion != Criterion::Time && settings.time.is_some()
+}
+
+/// Plans and executes every plan of a scenario on one path or availability table
+/// ([`crate::execute::execute`]): every strategy of the scenario under its criterion, then the time
+/// plan beside it ([`time_beside`]); executed where the scenario executes its plans (smoothing on),
+/// the time criterion's exact plan being the executed selection there.
+fn execute_all(
+    scenario: &Scenario,
+    settings: &RunSettings,
+    path: Option<&ToolPath>,
+    availability: &Availability,
+    plan_settings: &PlanSettings,
+) -> Result<ExecuteSolution> {
+    let mut sources: Vec<Source> = scenario.strategies.iter().map(|&k| Source::strategy(k)).collect();
+    if time_beside(plan_settings) {
+        sources.push(Source::exact_time());
+    }
+    let problem = ExecuteProblem::new(&scenario.robot, scenario.limits, path, availability, plan_settings, sources);
+    let enabled = scenario.smoothing.enabled;
+    let execute_settings = ExecuteSettings {
+        execution: if enabled { Execution::Stretches } else { Execution::Never },
+        trajectory: trajectory::Settings {
+            speed: scenario.timing.tool_speed,
+            ..settings.trajectory.clone()
+        },
+        executed_selection: enabled,
+        strategy_options: StrategyOptions::default(),
+    };
+    execute(&problem, &execute_settings)
+}
+
+/// One plan's entry in a single scenario's result, with its correctness witnesses.
+fn strategy_result(
     scenario: &Scenario,
     path: Option<&ToolPath>,
     availability: &Availability,
-    settings: &PlanSettings,
-    smoothing: &trajectory::Settings,
-) -> Option<(TimeOutcome, Option<Selection>)> {
-    if settings.criterion == Criterion::Time || settings.time.is_none() {
-        return None;
-    }
-    let time_settings = PlanSettings {
-        criterion: Criterion::Time,
-        ..settings.clone()
-    };
-    match path {
-        Some(path) if selects(scenario, availability, &time_settings) => Some(
-            match select_time(scenario, path, availability, &time_settings, smoothing) {
-                Ok(sel) => ((Ok(sel.plan.clone()), Some(Ok(sel.trajectories()))), Some(sel)),
-                Err(e) => ((Err(e.to_string()), None), None),
-            },
-        ),
-        _ => super::time::exact_time(availability, settings).map(|planned| ((planned, None), None)),
-    }
-}
-
-/// The trajectories of `plan`'s covered stretches as an executed selection already built them:
-/// `Some` when one of its contenders has `plan`'s choice, `plan`'s covered stretches are the
-/// selection's and each was executed. They are the trajectories [`smooth_stretches`] builds for
-/// `plan` with the selection's trajectory settings (a stretch's trajectory depends on the plan only
-/// through its choice, and on the plan settings only through what the criteria share).
-fn executed_in(sel: &Selection, plan: &Plan) -> Option<Vec<SmoothOutcome>> {
-    let runs: Vec<Run> = sel.stretches.iter().map(|s| s.stretch).collect();
-    if runs.is_empty() || trajectory::stretches::covered_stretches(plan) != runs {
-        return None;
-    }
-    let choice = plan.choice();
-    let c = sel.contenders.iter().find(|c| c.plan.choice() == choice)?;
-    runs.iter()
-        .zip(&c.trajectories)
-        .map(|(&stretch, t)| t.clone().map(|trajectory| SmoothOutcome { stretch, trajectory }))
-        .collect()
-}
-
-/// A time plan (or why it could not plan) and its executed stretches, as [`StrategyResult`]'s
-/// `plan` and `smoothing`.
-type TimeOutcome = (
-    std::result::Result<Plan, String>,
-    Option<std::result::Result<Vec<SmoothOutcome>, String>>,
-);
-
-/// Builds the trajectory of every covered stretch (at least 2 points) of a plan on its own
-/// ([`trajectory::from_plan_stretches`]).
-fn smooth_stretches(
-    scenario: &Scenario,
-    path: &ToolPath,
-    plan: &Plan,
-    availability: &Availability,
-    settings: &PlanSettings,
-    smoothing: &trajectory::Settings,
-) -> std::result::Result<Vec<SmoothOutcome>, String> {
-    trajectory::from_plan_stretches(
-        &scenario.robot,
-        scenario.limits,
-        path,
+    strategy: StrategyKind,
+    run: ExecutedPlan,
+) -> StrategyResult {
+    let plan = run.plan.map_err(|e| e.to_string());
+    StrategyResult {
+        strategy,
+        witness: plan
+            .as_ref()
+            .ok()
+            .and_then(|p| p.certificate.as_ref())
+            .map(|c| c.cost),
+        fk_residual: match (&plan, path) {
+            (Ok(p), Some(path)) if availability.has_joints() => Some(residual(scenario, path, p)),
+            _ => None,
+        },
         plan,
-        availability,
-        settings,
-        smoothing,
-    )
-    .map_err(|e| e.to_string())
-}
-
-/// Whether the exact planner's plan under `settings` is the time criterion's executed selection: the
-/// time criterion, a timing model, joint values, and smoothing on (the selection executes plans).
-fn selects(scenario: &Scenario, availability: &Availability, settings: &PlanSettings) -> bool {
-    settings.criterion == Criterion::Time
-        && settings.time.is_some()
-        && scenario.smoothing.enabled
-        && availability.has_joints()
-}
-
-/// The time criterion's executed selection ([`crate::plan::fastest::select`]) of a scenario's path.
-fn select_time(
-    scenario: &Scenario,
-    path: &ToolPath,
-    availability: &Availability,
-    settings: &PlanSettings,
-    smoothing: &trajectory::Settings,
-) -> Result<crate::plan::fastest::Selection> {
-    crate::plan::fastest::select(&crate::plan::fastest::SelectionInput {
-        robot: &scenario.robot,
-        limits: scenario.limits,
-        path,
-        availability,
-        settings,
-        strategy_options: StrategyOptions::default(),
-        trajectory: smoothing,
-    })
+        smoothing: run.stretches.map(|r| r.map_err(|e| e.to_string())),
+        plan_time_s: run.plan_time_s,
+        smooth_time_s: run.execute_time_s,
+    }
 }
 
 /// Worst FK residual of a plan's joint values against the poses it reaches (the path's, turned by
@@ -482,9 +355,6 @@ fn run_suite(
     tables: bool,
 ) -> Result<SuiteResult> {
     let start = Instant::now();
-    let options = StrategyOptions::default();
-    let mut smoothing = run.trajectory.clone();
-    smoothing.speed = scenario.timing.tool_speed;
     let entries: Vec<Result<SuiteEntry>> = (0..count as u64)
         .into_par_iter()
         .map(|k| {
@@ -519,46 +389,30 @@ fn run_suite(
                 )?;
                 (a, st, Some(path))
             };
-            // The time plan first: its executed selection executes most of the strategies' plans
-            // as contenders, and their trajectories are taken from it below.
-            let timed = time_plan(scenario, path.as_ref(), &availability, &settings, &smoothing);
-            let selection = timed.as_ref().and_then(|(_, sel)| sel.as_ref());
+            let mut plans = execute_all(scenario, run, path.as_ref(), &availability, &settings)?.plans;
+            let exact_time = time_beside(&settings).then(|| plans.pop()).flatten().map(|t| {
+                let executed = t.executed();
+                let planned = t.plan.map_err(|e| e.to_string());
+                TimePlan {
+                    model_optimum: planned
+                        .as_ref()
+                        .ok()
+                        .filter(|p| p.metrics.feasible)
+                        .and_then(|p| p.certificate.as_ref())
+                        .map(|c| c.cost.primary),
+                    metrics: planned.map(|p| p.metrics),
+                    executed,
+                }
+            });
             let (metrics, executed) = scenario
                 .strategies
                 .iter()
-                .map(|&kind| {
-                    if let (StrategyKind::Exact, Some(path)) = (kind, &path) {
-                        if selects(scenario, &availability, &settings) {
-                            let sel = select_time(scenario, path, &availability, &settings, &smoothing);
-                            let executed = sel.as_ref().ok().and_then(|s| Executed::of(&s.trajectories()));
-                            return ((kind, sel.map(|s| s.plan.metrics).map_err(|e| e.to_string())), executed);
-                        }
-                    }
-                    let planned = plan(&*kind.build(&options), &Problem::new(&availability, &settings));
-                    let executed = match (&planned, &path) {
-                        (Ok(p), Some(path)) if scenario.smoothing.enabled && availability.has_joints() => {
-                            match selection.and_then(|sel| executed_in(sel, p)) {
-                                Some(o) => Ok(o),
-                                None => smooth_stretches(scenario, path, p, &availability, &settings, &smoothing),
-                            }
-                            .ok()
-                            .and_then(|o| Executed::of(&o))
-                        }
-                        _ => None,
-                    };
-                    ((kind, planned.map(|p| p.metrics).map_err(|e| e.to_string())), executed)
+                .zip(plans)
+                .map(|(&kind, p)| {
+                    let executed = p.executed();
+                    ((kind, p.plan.map(|p| p.metrics).map_err(|e| e.to_string())), executed)
                 })
                 .unzip();
-            let exact_time = timed.map(|((planned, smoothed), _)| TimePlan {
-                model_optimum: planned
-                    .as_ref()
-                    .ok()
-                    .filter(|p| p.metrics.feasible)
-                    .and_then(|p| p.certificate.as_ref())
-                    .map(|c| c.cost.primary),
-                metrics: planned.map(|p| p.metrics),
-                executed: smoothed.and_then(|o| o.ok()).and_then(|o| Executed::of(&o)),
-            });
             Ok(SuiteEntry {
                 seed: s,
                 uncoverable: availability.uncovered().iter().map(|r| r.len()).sum(),

@@ -11,33 +11,8 @@ use serde::Serialize;
 
 use super::run::{Outcome, ScenarioResult, SuiteEntry, SuiteResult};
 use super::table::{int, num, text, Table};
-use crate::candidates::Availability;
 use crate::plan::registry::StrategyKind;
-use crate::plan::{plan, Criterion, Exact, Metrics, Plan, PlanSettings, Problem};
-
-/// The exact planner's plan under the time criterion on `availability`, beside a plan under
-/// `settings`' own criterion: `None` when that criterion is already time (the exact entry is the
-/// time plan) or the settings have no timing model.
-///
-/// # Example
-/// ```
-/// use ikpath::{plan::{Criterion, PlanSettings}, robot::{Robot, LimitSet}, timing::Timing, PlanOptions};
-/// let (robot, path) = (Robot::akb_irv1(), ikpath::path::experiments::experiment(3, 30).unwrap());
-/// let o = PlanOptions { limits: LimitSet::Survey, ..PlanOptions::default() };
-/// let (a, s) = (o.availability(&robot, &path).unwrap(), o.settings(&robot, &path).unwrap());
-/// let p = ikpath::report::time::exact_time(&a, &s).unwrap().unwrap();
-/// assert!(p.metrics.model_duration.unwrap() > 0.0);
-/// ```
-pub fn exact_time(availability: &Availability, settings: &PlanSettings) -> Option<std::result::Result<Plan, String>> {
-    if settings.criterion == Criterion::Time || settings.time.is_none() {
-        return None;
-    }
-    let s = PlanSettings {
-        criterion: Criterion::Time,
-        ..settings.clone()
-    };
-    Some(plan(&Exact::default(), &Problem::new(availability, &s)).map_err(|e| e.to_string()))
-}
+use crate::plan::{Criterion, Metrics};
 
 /// One plan's column of the seconds table: a strategy of the suite, or the exact planner under the
 /// time criterion.
@@ -138,7 +113,7 @@ pub fn seconds(suite: &SuiteResult, criterion: Criterion) -> (Vec<Seconds>, Vec<
         .iter()
         .map(|&column| {
             let name = match column {
-                Some(StrategyKind::Exact) => format!("exact ({})", criterion_name(criterion)),
+                Some(StrategyKind::Exact) => format!("exact ({criterion})"),
                 Some(kind) => kind.name().to_string(),
                 None => "exact (time)".to_string(),
             };
@@ -183,14 +158,6 @@ pub fn seconds(suite: &SuiteResult, criterion: Criterion) -> (Vec<Seconds>, Vec<
 fn executed_exact(e: &SuiteEntry) -> Option<super::run::Executed> {
     let i = e.metrics.iter().position(|(k, _)| *k == StrategyKind::Exact)?;
     e.executed.get(i).copied().flatten()
-}
-
-fn criterion_name(c: Criterion) -> &'static str {
-    match c {
-        Criterion::Label => "label",
-        Criterion::Reconfiguration => "reconfiguration",
-        Criterion::Time => "time",
-    }
 }
 
 /// What [`section`] adds to the report.

@@ -47,7 +47,8 @@ use crate::smooth::{solve_window, SmoothSettings};
 use crate::tol;
 
 use super::path::DeviationBound;
-use super::reconfigure::{state_to_state_duration, JointState, Motion, RateLimits};
+use super::reconfigure::{state_to_state_duration, JointState, Motion};
+use crate::motion_time::RateLimits;
 use super::{deviation_at, TimedPath};
 
 /// Settings of the blend. Plain data with [`Default`] and [`BlendSettings::validate`].

@@ -34,7 +34,7 @@ use crate::robot::{JointLimit, Joints, Robot};
 use crate::tol;
 
 use super::path::DeviationBound;
-use super::reconfigure::RateLimits;
+use crate::motion_time::RateLimits;
 use super::sample::{Sample, SegmentId};
 use super::Trajectory;
 

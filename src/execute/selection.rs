@@ -41,18 +41,14 @@
 use rayon::prelude::*;
 use serde::Serialize;
 
-use super::exact::Exact;
-use super::options::PlanOptions;
-use super::registry::{StrategyKind, StrategyOptions};
-use super::result::Plan;
-use super::settings::{Criterion, PlanSettings};
-use super::strategy::{plan, Problem};
 use crate::candidates::{Availability, Run};
 use crate::error::{Error, Result};
 use crate::limits::MAX_SELECTION_POINTS;
 use crate::path::ToolPath;
+use crate::plan::registry::{StrategyKind, StrategyOptions};
+use crate::plan::{plan, Criterion, Exact, Plan, PlanSettings, Problem};
 use crate::robot::{LimitSet, Robot};
-use crate::trajectory::{self, stretches, Trajectory};
+use crate::trajectory::{self, stretches, Stretch, Trajectory};
 
 /// The name of the model optimum among the contenders.
 pub const MODEL_OPTIMUM: &str = "exact (time)";
@@ -61,13 +57,58 @@ pub const MODEL_OPTIMUM: &str = "exact (time)";
 /// free.
 pub const FIXED_ORIENTATION: &str = "exact (time, tool angle 0)";
 
-/// What executing one stretch took.
+/// What executing took: one stretch's trajectory, or a plan's stretches summed (each covered
+/// stretch of at least 2 points timed on its own, from rest to rest).
+///
+/// # Example
+/// ```
+/// use ikpath::execute::{execute, Executed, ExecuteProblem, ExecuteSettings, Execution, Source};
+/// use ikpath::{path::experiments::experiment, LimitSet, PlanOptions, Robot};
+/// let (robot, path) = (Robot::akb_irv1(), experiment(1, 20).unwrap());
+/// let o = PlanOptions { limits: LimitSet::Survey, ..Default::default() };
+/// let (av, s) = (o.availability(&robot, &path).unwrap(), o.settings(&robot, &path).unwrap());
+/// let problem = ExecuteProblem::new(&robot, LimitSet::Survey, Some(&path), &av, &s, vec![Source::strategy(o.strategy)]);
+/// let settings = ExecuteSettings { execution: Execution::Stretches, ..Default::default() };
+/// let run = execute(&problem, &settings).unwrap().plans.remove(0);
+/// let stretches = run.stretches.unwrap().unwrap();
+/// let e = Executed::of(&stretches).unwrap();
+/// assert_eq!(e, Executed::of_trajectory(&stretches[0].trajectory));
+/// assert!(e.verified && e.duration > 0.0);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Executed {
-    /// The trajectory's duration, seconds.
+    /// The trajectories' duration, seconds (summed over the stretches).
     pub duration: f64,
-    /// Whether it verified on every sample ([`trajectory::Summary::verified`]).
+    /// Whether every trajectory verified on every sample ([`trajectory::Summary::verified`]).
     pub verified: bool,
+}
+
+impl Executed {
+    /// What executing one trajectory took.
+    ///
+    /// # Complexity
+    /// Constant.
+    pub fn of_trajectory(t: &Trajectory) -> Executed {
+        Executed {
+            duration: t.duration(),
+            verified: t.summary().verified.ok,
+        }
+    }
+
+    /// What executing a plan's stretches took: their durations summed (in path order), verified
+    /// when every one verified; `None` for no stretch.
+    ///
+    /// # Complexity
+    /// `O(stretches)`.
+    pub fn of(stretches: &[Stretch]) -> Option<Executed> {
+        if stretches.is_empty() {
+            return None;
+        }
+        Some(Executed {
+            duration: stretches.iter().map(|s| s.trajectory.duration()).sum(),
+            verified: stretches.iter().all(|s| s.trajectory.summary().verified.ok),
+        })
+    }
 }
 
 /// One contender of the selection: what its plan takes in the model and when executed.
@@ -157,10 +198,10 @@ fn plan_summary<S: serde::Serializer>(plan: &Plan, s: S) -> std::result::Result<
 
 impl Selection {
     /// The selected stretches' executed trajectories, in path order.
-    pub fn trajectories(&self) -> Vec<trajectory::Stretch> {
+    pub fn trajectories(&self) -> Vec<Stretch> {
         self.stretches
             .iter()
-            .map(|s| trajectory::Stretch {
+            .map(|s| Stretch {
                 stretch: s.stretch,
                 trajectory: s.trajectory.clone(),
             })
@@ -173,6 +214,28 @@ impl Selection {
             .iter()
             .filter(|c| !c.chosen.is_empty())
             .map(|c| c.name.as_str())
+            .collect()
+    }
+
+    /// The trajectories of `plan`'s covered stretches as this selection already built them: `Some`
+    /// when one of its contenders has `plan`'s choice, `plan`'s covered stretches are the
+    /// selection's and each was executed. They are the trajectories
+    /// [`stretches::from_plan_stretches`] builds for `plan` on the selection's input (a stretch's
+    /// trajectory depends on the plan only through its choice, and on the plan settings only through
+    /// the continuity bound and the wrap-awareness, which every criterion shares).
+    ///
+    /// # Complexity
+    /// `O(contenders n)` choice comparisons, then one clone per stretch (cheap: shared data).
+    pub fn executed_for(&self, plan: &Plan) -> Option<Vec<Stretch>> {
+        let runs: Vec<Run> = self.stretches.iter().map(|s| s.stretch).collect();
+        if runs.is_empty() || stretches::covered_stretches(plan) != runs {
+            return None;
+        }
+        let choice = plan.choice();
+        let c = self.contenders.iter().find(|c| c.plan.choice() == choice)?;
+        runs.iter()
+            .zip(&c.trajectories)
+            .map(|(&stretch, t)| t.clone().map(|trajectory| Stretch { stretch, trajectory }))
             .collect()
     }
 }
@@ -217,14 +280,17 @@ impl Selection {
     ///
     /// # Example
     /// ```
-    /// use ikpath::{path::experiments, plan::fastest::{fastest_plan, MODEL_OPTIMUM}, trajectory};
-    /// use ikpath::{CandidateSet, Criterion, LimitSet, PlanOptions, Robot};
+    /// use ikpath::execute::selection::{select, SelectionInput, MODEL_OPTIMUM};
+    /// use ikpath::{path::experiments, trajectory, CandidateSet, Criterion, LimitSet, PlanOptions, Robot};
     /// let robot = Robot::akb_irv1();
     /// let path = experiments::experiment(1, 30).unwrap();
     /// let options = PlanOptions { limits: LimitSet::Survey, candidates: CandidateSet::All8,
     ///     criterion: Criterion::Time, ..PlanOptions::default() };
-    /// let settings = trajectory::Settings::default();
-    /// let report = fastest_plan(&robot, &path, &options, &settings).unwrap().report(&settings);
+    /// let (av, s) = (options.availability(&robot, &path).unwrap(), options.settings(&robot, &path).unwrap());
+    /// let ts = trajectory::Settings::default();
+    /// let input = SelectionInput { robot: &robot, limits: LimitSet::Survey, path: &path, availability: &av,
+    ///     settings: &s, strategy_options: Default::default(), trajectory: &ts };
+    /// let report = select(&input).unwrap().report(&ts);
     /// assert_eq!(report.contenders[0].name, MODEL_OPTIMUM);
     /// assert!(!report.chosen.is_empty() && report.skipped.is_none());
     /// ```
@@ -293,7 +359,7 @@ struct Planned {
 ///
 /// # Example
 /// ```
-/// use ikpath::plan::fastest::{select, SelectionInput, MODEL_OPTIMUM};
+/// use ikpath::execute::selection::{select, SelectionInput, MODEL_OPTIMUM};
 /// use ikpath::{path::experiments::experiment, trajectory, Criterion, LimitSet, PlanOptions, Robot};
 /// let (robot, path) = (Robot::akb_irv1(), experiment(1, 20).unwrap());
 /// let o = PlanOptions { criterion: Criterion::Time, limits: LimitSet::Survey, ..Default::default() };
@@ -314,11 +380,11 @@ struct Planned {
 pub fn select(input: &SelectionInput<'_>) -> Result<Selection> {
     let av = input.availability;
     if av.len() != input.path.len() {
-        return Err(Error::InvalidSetting {
-            field: "availability".into(),
-            value: format!("{} points", av.len()),
-            reason: format!("the path has {} points", input.path.len()),
-        });
+        return Err(Error::invalid_setting(
+            "availability",
+            format!("{} points", av.len()),
+            format!("the path has {} points", input.path.len()),
+        ));
     }
     let with = |criterion| PlanSettings {
         criterion,
@@ -341,7 +407,7 @@ pub fn select(input: &SelectionInput<'_>) -> Result<Selection> {
     input.trajectory.validate()?;
     let contenders = contenders(input, model, &time_settings)?;
     let runs = stretches::covered_stretches(&contenders[0].plan);
-    let executed = execute(input, &contenders, &runs)?;
+    let executed = execute_contenders(input, &contenders, &runs)?;
 
     // Per stretch, the fastest verified contender (ties, within `tol::SELECTION_TIE`, to the earlier
     // one, the model optimum first).
@@ -404,12 +470,7 @@ pub fn select(input: &SelectionInput<'_>) -> Result<Selection> {
         .map(|(c, (p, row))| {
             let stretches: Vec<Option<Executed>> = row
                 .iter()
-                .map(|t| {
-                    t.as_ref().map(|t| Executed {
-                        duration: t.duration(),
-                        verified: t.summary().verified.ok,
-                    })
-                })
+                .map(|t| t.as_ref().map(Executed::of_trajectory))
                 .collect();
             let all = stretches.iter().all(Option::is_some);
             Contender {
@@ -448,7 +509,7 @@ fn contenders(input: &SelectionInput<'_>, model: Plan, time_settings: &PlanSetti
             ..time_settings.clone()
         };
         let plan = plan(&Exact::default(), &Problem::new(av, &settings))?;
-        let name = format!("exact ({})", criterion_name(criterion));
+        let name = format!("exact ({})", criterion.name());
         out.push(Planned { name, settings, plan });
     }
     if let Some(fixed) = fixed_orientation(av, time_settings)? {
@@ -511,20 +572,15 @@ fn fixed_orientation(av: &Availability, time_settings: &PlanSettings) -> Result<
     Ok(Some(Plan::from_choice(p.strategy, av, time_settings, choice)?))
 }
 
-/// The criterion's name as on the command line.
-fn criterion_name(c: Criterion) -> &'static str {
-    match c {
-        Criterion::Label => "label",
-        Criterion::Reconfiguration => "reconfiguration",
-        Criterion::Time => "time",
-    }
-}
-
 /// Per contender, per stretch: its trajectory on the stretch, `None` where it does not cover the
 /// stretch or its trajectory could not be built. A contender whose choice on a stretch equals an
 /// earlier contender's shares that trajectory (a trajectory depends on the plan settings only
 /// through the continuity bound and the wrap-awareness, which all contenders share).
-fn execute(input: &SelectionInput<'_>, contenders: &[Planned], runs: &[Run]) -> Result<Vec<Vec<Option<Trajectory>>>> {
+fn execute_contenders(
+    input: &SelectionInput<'_>,
+    contenders: &[Planned],
+    runs: &[Run],
+) -> Result<Vec<Vec<Option<Trajectory>>>> {
     let choices: Vec<Vec<Option<usize>>> = contenders.iter().map(|p| p.plan.choice()).collect();
     // For each (contender, stretch): the contender whose trajectory it uses, or None.
     let source: Vec<Vec<Option<usize>>> = (0..contenders.len())
@@ -577,50 +633,4 @@ fn execute(input: &SelectionInput<'_>, contenders: &[Planned], runs: &[Run]) -> 
                 .collect()
         })
         .collect())
-}
-
-/// The executed selection for [`crate::plan_path`]'s options: the availability and settings of
-/// `options` on `path` ([`PlanOptions::availability`], [`PlanOptions::settings`]) under the time
-/// criterion whatever `options.criterion` is, the contenders' strategy options from
-/// `options.strategy_options`, executed with `trajectory` ([`select`]).
-///
-/// # Errors
-/// As [`PlanOptions::availability`], [`PlanOptions::settings`] (a robot without rates:
-/// [`Error::MissingRates`]) and [`select`].
-///
-/// # Complexity
-/// As [`select`], plus one IK per point and tool-angle sample.
-///
-/// # Example
-/// ```
-/// use ikpath::plan::fastest::fastest_plan;
-/// use ikpath::{path::experiments::experiment, trajectory, Criterion, LimitSet, PlanOptions, Robot};
-/// let (robot, path) = (Robot::akb_irv1(), experiment(3, 40).unwrap());
-/// let o = PlanOptions { criterion: Criterion::Time, limits: LimitSet::Survey, ..Default::default() };
-/// let sel = fastest_plan(&robot, &path, &o, &trajectory::Settings::default()).unwrap();
-/// let cert = sel.plan.certificate.as_ref().unwrap();
-/// assert!(sel.plan.metrics.model_duration.unwrap() >= cert.cost.primary - 1e-9);
-/// println!("chosen: {:?}, {:.3} s", sel.chosen(), sel.executed_duration.unwrap());
-/// ```
-pub fn fastest_plan(
-    robot: &Robot,
-    path: &ToolPath,
-    options: &PlanOptions,
-    trajectory: &trajectory::Settings,
-) -> Result<Selection> {
-    let time = PlanOptions {
-        criterion: Criterion::Time,
-        ..options.clone()
-    };
-    let availability = time.availability(robot, path)?;
-    let settings = time.settings(robot, path)?;
-    select(&SelectionInput {
-        robot,
-        limits: options.limits,
-        path,
-        availability: &availability,
-        settings: &settings,
-        strategy_options: options.strategy_options,
-        trajectory,
-    })
 }
