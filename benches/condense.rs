@@ -1,4 +1,4 @@
-//! The condensing's banded Cholesky (`src/smooth/condense.rs`, compiled into this bench as it is)
+//! The condensing's banded Cholesky (`src/trajectory/blend/window/condense.rs`, compiled into this bench as it is)
 //! against faer's Cholesky factorisations of the same systems, in the same run.
 //!
 //! Each instance is one eliminated run as the smoother produces it: `len` consecutive positions of
@@ -22,7 +22,7 @@ use faer::sparse::{SparseColMat, Triplet};
 use faer::{Mat, Side};
 
 #[allow(dead_code, unused_imports)] // only the factorisation is measured here (and its unit test is not run)
-#[path = "../src/smooth/condense.rs"]
+#[path = "../src/trajectory/blend/window/condense.rs"]
 mod condense;
 
 /// One run of `len` eliminated variables between three kept neighbours on each side.

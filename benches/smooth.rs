@@ -10,7 +10,7 @@
 //! - `reconfiguration/ruckig_rest_to_rest`: Ruckig's own calculation of one of those
 //!   reconfigurations (the peer of the closed form beside it, `closed_form_duration`, which the
 //!   time criterion uses as an edge cost; `closed_form_precomputed` with the limits' constants kept,
-//!   `reconfigure::RestToRest`).
+//!   `motion_time::RestToRest`).
 //! - `smooth_window/6xN`: one blend window program (a wrist flip with jerk limits at the blend's
 //!   default 20 ms knots, 40 tracking samples per side: about N = 150 samples).
 //!
@@ -23,11 +23,12 @@ use ikpath::kinematics::{fk, ik, jacobian, Branch};
 use ikpath::path::{experiments, ToolPath};
 use ikpath::plan::{plan, Criterion as PlanCriterion, Exact, Plan, PlanSettings, Problem};
 use ikpath::robot::{Joints, LimitSet, Robot};
-use ikpath::smooth::problem::{SampleKind, WindowLimits, WindowProblem, WindowSample};
-use ikpath::smooth::{solve_window, SmoothSettings};
+use ikpath::trajectory::blend::window::problem::{SampleKind, WindowLimits, WindowProblem, WindowSample};
+use ikpath::trajectory::blend::window::{solve_window, WindowSettings};
 use ikpath::timing::Timing;
-use ikpath::trajectory::reconfigure::{Motion, RestToRest};
-use ikpath::trajectory::{self, rest_to_rest_duration, stop_resume_time, RateLimits, Settings, Trajectory};
+use ikpath::motion_time::{rest_to_rest_duration, stop_resume_time, RateLimits, RestToRest};
+use ikpath::trajectory::reconfigure::Motion;
+use ikpath::trajectory::{self, Settings, Trajectory};
 
 /// The trajectory of the covered stretch of a plan (the whole path when it is feasible).
 fn covered_trajectory(
@@ -181,7 +182,7 @@ fn bench(cr: &mut Criterion) {
     g.finish();
 
     let w = wrist_flip_window(&robot, 40);
-    let ws = SmoothSettings::default();
+    let ws = WindowSettings::default();
     let sol = solve_window(&w, &ws).unwrap();
     eprintln!(
         "window: {} samples x 6 joints, status {:?}, {} iterations, {} rounds, {} of {} rows to Clarabel",

@@ -18,7 +18,6 @@ pub mod plan;
 #[cfg(feature = "report")]
 pub mod report;
 pub mod robot;
-pub mod smooth;
 mod strict;
 pub mod survey;
 pub mod timing;

@@ -4,8 +4,8 @@
 
 mod common;
 
-use ikpath::trajectory::reconfigure::{rest_to_rest_time, state_to_state_duration, Motion};
-use ikpath::trajectory::{rest_to_rest_duration, stop_resume_time, RateLimits};
+use ikpath::motion_time::{rest_to_rest_duration, rest_to_rest_time, stop_resume_time, RateLimits};
+use ikpath::trajectory::reconfigure::{state_to_state_duration, Motion};
 use proptest::prelude::*;
 
 fn joints(range: f64) -> impl Strategy<Value = [f64; 6]> {

@@ -11,8 +11,8 @@ use clarabel::solver::SupportedConeT::ZeroConeT as ClarabelZero;
 use ikpath::error::Error;
 use ikpath::kinematics::{fk, ik, Branch, Pose};
 use ikpath::robot::{JointLimit, Joints, LimitSet, Robot};
-use ikpath::smooth::problem::{assemble, SampleKind, WindowLimits, WindowProblem, WindowSample};
-use ikpath::smooth::{solve_window, LinearSolver, SmoothSettings, Status};
+use ikpath::trajectory::blend::window::problem::{assemble, SampleKind, WindowLimits, WindowProblem, WindowSample};
+use ikpath::trajectory::blend::window::{solve_window, LinearSolver, WindowSettings, Status};
 use proptest::prelude::*;
 
 /// A dense row-major copy of a CSC matrix.
@@ -90,7 +90,7 @@ fn rest_to_rest_approaches_the_quintic() {
     let mut errors = Vec::new();
     for n in [51usize, 101, 201] {
         let h = total / (n - 1) as f64;
-        let sol = solve_window(&rest_to_rest(n, h, d, None), &SmoothSettings::default()).unwrap();
+        let sol = solve_window(&rest_to_rest(n, h, d, None), &WindowSettings::default()).unwrap();
         assert_eq!(sol.status, Status::Solved);
         let q = sol.joints.unwrap();
         let tol = 1.875 * d / (n - 5) as f64; // peak velocity * h, with h / T' = 1 / (n - 5)
@@ -110,7 +110,7 @@ fn velocity_limited_rest_to_rest_touches_the_limit() {
     let h = total / (n - 1) as f64;
     let tp = (n - 5) as f64 * h;
     let vmax = 0.75 * 1.875 * d / tp;
-    let sol = solve_window(&rest_to_rest(n, h, d, Some(vmax)), &SmoothSettings::default()).unwrap();
+    let sol = solve_window(&rest_to_rest(n, h, d, Some(vmax)), &WindowSettings::default()).unwrap();
     assert_eq!(sol.status, Status::Solved);
     let q = sol.joints.unwrap();
     let peak = q
@@ -131,17 +131,17 @@ fn infeasible_window_is_a_status() {
     // D = 1 rad in ~0.2 s at 0.1 rad/s: impossible.
     let w = rest_to_rest(21, 0.01, 1.0, Some(0.1));
     assert_eq!(
-        solve_window(&w, &SmoothSettings::default()).unwrap().status,
+        solve_window(&w, &WindowSettings::default()).unwrap().status,
         Status::Infeasible
     );
     // A velocity limit of exactly 0 is a valid (infeasible) program, not a panic or an error.
     let w = rest_to_rest(21, 0.01, 1.0, Some(0.0));
     assert_eq!(
-        solve_window(&w, &SmoothSettings::default()).unwrap().status,
+        solve_window(&w, &WindowSettings::default()).unwrap().status,
         Status::Infeasible
     );
     // An iteration limit is a status too.
-    let mut s = SmoothSettings::default();
+    let mut s = WindowSettings::default();
     s.solver.max_iter = 1;
     let w = rest_to_rest(101, 0.01, 1.0, None);
     assert_eq!(solve_window(&w, &s).unwrap().status, Status::IterationLimit);
@@ -181,10 +181,10 @@ fn assembly_matches_a_dense_reference() {
         acceleration: robot.max_acceleration().copied(),
         jerk: robot.max_jerk().copied(),
     };
-    let settings = SmoothSettings {
+    let settings = WindowSettings {
         deviation_weight: 0.3,
         jerk_weight: 2.0,
-        ..SmoothSettings::default()
+        ..WindowSettings::default()
     };
     let w = WindowProblem {
         h: 0.05,
@@ -382,7 +382,7 @@ fn jerk_window(n: usize, h: f64, d: Joints, v: f64, a: f64, j: f64) -> WindowPro
 
 #[test]
 fn jerk_limited_windows_never_beat_ruckig_and_hold_the_jerk_bound() {
-    use ikpath::trajectory::{rest_to_rest_duration, RateLimits};
+    use ikpath::motion_time::{rest_to_rest_duration, RateLimits};
     let strategy = (
         prop::array::uniform6(-1.5f64..1.5),
         0.5f64..3.0,
@@ -406,7 +406,7 @@ fn jerk_limited_windows_never_beat_ruckig_and_hold_the_jerk_bound() {
                 (steps_min + steps_min / 5 + 6, true),
             ] {
                 let w = jerk_window(steps + 3, h, d, v, a, j);
-                let sol = solve_window(&w, &SmoothSettings::default()).unwrap();
+                let sol = solve_window(&w, &WindowSettings::default()).unwrap();
                 if steps as f64 * h < t_min {
                     prop_assert!(
                         !sol.status.is_solved(),
@@ -456,7 +456,7 @@ fn jerk_limited_windows_never_beat_ruckig_and_hold_the_jerk_bound() {
 
 #[test]
 fn faer_backend_is_refused_without_the_feature_and_accepted_with_it() {
-    let mut s = SmoothSettings::default();
+    let mut s = WindowSettings::default();
     s.solver.linear_solver = LinearSolver::Faer;
     let with_feature = cfg!(feature = "faer-sparse");
     match s.validate() {
@@ -484,7 +484,7 @@ fn faer_backend_is_refused_without_the_feature_and_accepted_with_it() {
 /// `sqrt(tol_gap_rel)` of the window's largest joint excursion (an interior-point solution is
 /// accurate to about the square root of its objective accuracy, relative to the problem's scale).
 #[cfg(feature = "faer-sparse")]
-fn backends_agree(w: &WindowProblem, settings: &SmoothSettings) {
+fn backends_agree(w: &WindowProblem, settings: &WindowSettings) {
     let with = |b: LinearSolver| {
         let mut s = settings.clone();
         s.solver.linear_solver = b;
@@ -530,7 +530,7 @@ fn qdldl_and_faer_give_the_same_window_solution() {
     let (d, total, n) = (1.0, 1.0, 201usize);
     let h = total / (n - 1) as f64;
     let vmax = 0.75 * 1.875 * d / ((n - 5) as f64 * h);
-    backends_agree(&rest_to_rest(n, h, d, Some(vmax)), &SmoothSettings::default());
+    backends_agree(&rest_to_rest(n, h, d, Some(vmax)), &WindowSettings::default());
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -643,7 +643,7 @@ fn working_set_matches_the_whole_program() {
                     jerk: scale(robot.max_jerk()),
                 },
             };
-            let on = SmoothSettings::default();
+            let on = WindowSettings::default();
             let mut off = on.clone();
             off.solver.working_set = false;
             let (ws, whole) = (solve_window(&w, &on).unwrap(), solve_window(&w, &off).unwrap());
@@ -708,7 +708,7 @@ fn all_pinned_window_is_solved_without_a_solver() {
             jerk: Some([1.0; 6]),
         },
     };
-    let sol = solve_window(&w, &SmoothSettings::default()).unwrap();
+    let sol = solve_window(&w, &WindowSettings::default()).unwrap();
     assert_eq!(sol.status, Status::Solved);
     assert_eq!((sol.iterations, sol.rows_solved), (0, 0));
     let q = sol.joints.unwrap();
@@ -745,7 +745,7 @@ fn window_with_an_empty_working_set_is_solved_in_closed_form() {
             jerk: None,
         },
     };
-    let on = SmoothSettings::default();
+    let on = WindowSettings::default();
     let mut off = on.clone();
     off.solver.working_set = false;
     let (ws, whole) = (solve_window(&w, &on).unwrap(), solve_window(&w, &off).unwrap());

@@ -22,7 +22,7 @@ use ikpath::kinematics::Branch;
 use ikpath::plan::graph::LayeredGraph;
 use ikpath::plan::registry::StrategyKind;
 use ikpath::plan::{Cost, Criterion, Exact, PlanSettings, Problem, TimeModel};
-use ikpath::trajectory::{rest_to_rest_duration, RateLimits};
+use ikpath::motion_time::{rest_to_rest_duration, RateLimits};
 use ikpath::{plan_path, LimitSet, PlanOptions, Robot};
 use proptest::prelude::*;
 use proptest::strategy::ValueTree;
@@ -358,13 +358,13 @@ fn the_model_steps_are_as_documented() {
     let a = c(0, [0.0; 6]);
     // Continuous: the path's 0.25 s, unless a joint needs longer (0.4 rad at 1 rad/s: 0.4 s;
     // 0.4 rad on joint 2 at 2 rad/s: 0.2 s).
-    assert_eq!(m.step(&s, 0, &a, &c(0, [0.1; 6])), Some(0.25));
-    assert_eq!(m.step(&s, 0, &a, &c(0, [0.4, 0.0, 0.0, 0.0, 0.0, 0.0])), Some(0.4));
-    assert_eq!(m.step(&s, 0, &a, &c(0, [0.0, 0.4, 0.0, 0.0, 0.0, 0.0])), Some(0.25));
+    assert_eq!(m.step(&s.joint_step(), 0, &a, &c(0, [0.1; 6])), Some(0.25));
+    assert_eq!(m.step(&s.joint_step(), 0, &a, &c(0, [0.4, 0.0, 0.0, 0.0, 0.0, 0.0])), Some(0.4));
+    assert_eq!(m.step(&s.joint_step(), 0, &a, &c(0, [0.0, 0.4, 0.0, 0.0, 0.0, 0.0])), Some(0.25));
     // A label switch or a jump (0.6 > 0.5 rad): the rest-to-rest duration.
     for b in [c(1, [0.1; 6]), c(0, [0.6, 0.0, 0.0, 0.0, 0.0, 0.0])] {
         let want = rest_to_rest_duration(&rates, &[0.0; 6], &b.q.unwrap());
-        assert_eq!(m.step(&s, 1, &a, &b), Some(want));
+        assert_eq!(m.step(&s.joint_step(), 1, &a, &b), Some(want));
     }
     // The DP's edge is the same.
     assert_eq!(
@@ -523,7 +523,7 @@ fn executed_durations_against_the_model() {
             .map(|i| {
                 let (pa, pb) = (p.point(i - 1).unwrap(), p.point(i).unwrap());
                 let c = |x: &ikpath::plan::PlanPoint| Candidate::new(x.label, x.joints.unwrap());
-                m.step(&s, i - 1, &c(pa), &c(pb)).unwrap()
+                m.step(&s.joint_step(), i - 1, &c(pa), &c(pb)).unwrap()
             })
             .sum();
         let executed = t.duration();

@@ -1,4 +1,4 @@
-//! The time criterion's executed selection (`ikpath::plan::fastest`, conventions section 10.2): on
+//! The time criterion's executed selection (`ikpath::execute::selection`, conventions section 10.2): on
 //! seeded random paths the exact planner's time plan executes no slower than any other strategy's
 //! plan, each executed here on its own (`plan_path` with that strategy and criterion, then
 //! `trajectory::from_plan`), its trajectory verifies, its certificate is the model optimum's, and
@@ -16,7 +16,8 @@ use ikpath::candidates::Run;
 use ikpath::path::experiments::experiment;
 use ikpath::path::random::{random_path, RandomPathSettings};
 use ikpath::path::ToolPath;
-use ikpath::plan::fastest::{fastest_plan, Selection, MODEL_OPTIMUM};
+use ikpath::execute::selection::{Selection, MODEL_OPTIMUM};
+use ikpath::execute::{execute, ExecuteProblem, ExecuteSettings, Source};
 use ikpath::plan::registry::{StrategyKind, StrategyOptions};
 use ikpath::plan::{plan, Exact, Problem};
 use ikpath::trajectory::{self, from_plan_stretches};
@@ -94,6 +95,24 @@ fn executed(robot: &Robot, path: &ToolPath, o: &PlanOptions, p: &ikpath::Plan) -
         .collect()
 }
 
+/// The executed selection of `path` under `options` with the time criterion, executed with
+/// `trajectory`, through the execute layer (the selection `plan_path` makes).
+fn fastest_plan(robot: &Robot, path: &ToolPath, options: &PlanOptions, trajectory: &trajectory::Settings) -> Selection {
+    let time = PlanOptions {
+        criterion: Criterion::Time,
+        ..options.clone()
+    };
+    let av = time.availability(robot, path).unwrap();
+    let s = time.settings(robot, path).unwrap();
+    let problem = ExecuteProblem::new(robot, time.limits, Some(path), &av, &s, vec![Source::exact_time()]);
+    let settings = ExecuteSettings {
+        trajectory: trajectory.clone(),
+        ..ExecuteSettings::of_options(&time)
+    };
+    let mut solution = execute(&problem, &settings).unwrap();
+    solution.plans.pop().unwrap().selection.expect("the executed selection")
+}
+
 /// The properties of one path: see the module docs.
 fn check(robot: &Robot, path: &ToolPath, base: &PlanOptions, what: &str) -> Selection {
     let selected = plan_path(robot, path, base).unwrap();
@@ -101,7 +120,7 @@ fn check(robot: &Robot, path: &ToolPath, base: &PlanOptions, what: &str) -> Sele
         speed: base.timing.tool_speed,
         ..Default::default()
     };
-    let sel = fastest_plan(robot, path, base, &ts).unwrap();
+    let sel = fastest_plan(robot, path, base, &ts);
     assert_eq!(sel.plan, selected, "{what}: plan_path returns the selection's plan");
     assert_eq!(sel.contenders[0].name, MODEL_OPTIMUM);
 
@@ -278,7 +297,7 @@ fn above_the_cap_the_model_optimum_is_returned_unexecuted() {
         limits: LimitSet::Survey,
         ..PlanOptions::default()
     };
-    let sel = fastest_plan(&robot, &path, &base, &trajectory::Settings::default()).unwrap();
+    let sel = fastest_plan(&robot, &path, &base, &trajectory::Settings::default());
     let skipped = sel.skipped.expect("skipped");
     assert_eq!(skipped.points, path.len());
     assert!(sel.contenders.is_empty() && sel.executed_duration.is_none());

@@ -25,72 +25,8 @@ use crate::error::{Error, Result};
 use crate::robot::Joints;
 use crate::tol;
 
-use super::Trajectory;
-
-/// Which piece of the trajectory a time belongs to (the CSV's `segment` column).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum SegmentId {
-    /// The `k`-th tracking segment (1-based, in path order).
-    Track(usize),
-    /// The `k`-th reconfiguration (1-based), between `Track(k)` and `Track(k + 1)`.
-    Reconf(usize),
-}
-
-impl SegmentId {
-    /// Whether the tool follows the path here.
-    pub fn is_tracking(self) -> bool {
-        matches!(self, SegmentId::Track(_))
-    }
-}
-
-impl std::fmt::Display for SegmentId {
-    /// `track1`, `reconf2`, ...
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            SegmentId::Track(k) => write!(f, "track{k}"),
-            SegmentId::Reconf(k) => write!(f, "reconf{k}"),
-        }
-    }
-}
-
-impl Serialize for SegmentId {
-    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
-        s.collect_str(self)
-    }
-}
-
-impl<'de> Deserialize<'de> for SegmentId {
-    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
-        let text = String::deserialize(d)?;
-        text.parse().map_err(serde::de::Error::custom)
-    }
-}
-
-impl std::str::FromStr for SegmentId {
-    type Err = String;
-
-    /// Parses `trackK` / `reconfK` (`K >= 1`).
-    ///
-    /// # Example
-    /// ```
-    /// use ikpath::trajectory::sample::SegmentId;
-    /// assert_eq!("reconf3".parse::<SegmentId>(), Ok(SegmentId::Reconf(3)));
-    /// assert!("track0".parse::<SegmentId>().is_err());
-    /// ```
-    fn from_str(s: &str) -> std::result::Result<SegmentId, String> {
-        let (kind, digits) = if let Some(d) = s.strip_prefix("track") {
-            (SegmentId::Track as fn(usize) -> SegmentId, d)
-        } else if let Some(d) = s.strip_prefix("reconf") {
-            (SegmentId::Reconf as fn(usize) -> SegmentId, d)
-        } else {
-            return Err(format!("segment '{s}' is neither trackK nor reconfK"));
-        };
-        match digits.parse::<usize>() {
-            Ok(k) if k >= 1 && digits.chars().all(|c| c.is_ascii_digit()) => Ok(kind(k)),
-            _ => Err(format!("segment '{s}': expected a number >= 1 after the name")),
-        }
-    }
-}
+use super::joint_trajectory::Trajectory;
+use super::summary::SegmentId;
 
 /// One output sample.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -186,6 +122,22 @@ pub fn uniform(trajectory: &Trajectory, rate: f64) -> Result<Vec<Sample>> {
             }
         })
         .collect())
+}
+
+impl Trajectory {
+    /// The output samples at the summary's rate ([`uniform`]).
+    ///
+    /// # Errors
+    /// As [`times`] (not for a trajectory [`super::build()`] returned).
+    ///
+    /// # Complexity
+    /// As [`uniform`].
+    ///
+    /// # Example
+    /// See [`Trajectory`].
+    pub fn samples(&self) -> Result<Vec<Sample>> {
+        uniform(self, self.summary.rate)
+    }
 }
 
 /// The CSV header (see the module docs).

@@ -7,7 +7,9 @@
 //! ([`PlanSettings::restricted`]), the stretch's poses. A feasible plan has one stretch, the whole
 //! path, whose trajectory is exactly [`from_plan`] of the plan.
 
-use super::{from_plan, Settings, Trajectory};
+use super::build::from_plan;
+use super::joint_trajectory::Trajectory;
+use super::settings::Settings;
 use crate::candidates::{runs_of, Availability, Run};
 use crate::error::{Error, Result};
 use crate::path::ToolPath;

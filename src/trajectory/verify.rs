@@ -26,87 +26,15 @@
 //! [`tol::TRAJECTORY_POSITION_SLACK`], deviations within the bound plus [`tol::FK_POSITION`] /
 //! [`tol::FK_ROTATION`], rest within [`tol::TRAJECTORY_REST`].
 
-use serde::{Deserialize, Serialize};
-
-use crate::error::Result;
-use crate::kinematics::{fk_frames, Pose};
-use crate::robot::{JointLimit, Joints, Robot};
-use crate::tol;
-
+use super::joint_trajectory::Trajectory;
 use super::path::DeviationBound;
+use super::sample::Sample;
+use super::summary::{Check, Failure, SegmentId, Verified};
+use super::tool::tool_pose_and_speed;
+use crate::error::Result;
 use crate::motion_time::RateLimits;
-use super::sample::{Sample, SegmentId};
-use super::Trajectory;
-
-/// A verification check, by name (the names printed on failure and written in JSON).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Check {
-    /// Joint velocity limits.
-    Velocity,
-    /// Joint acceleration limits.
-    Acceleration,
-    /// Joint jerk limits.
-    Jerk,
-    /// The tool-speed cap on tracking samples.
-    ToolSpeed,
-    /// The tool-point deviation bound on tracking samples.
-    ToolPositionDeviation,
-    /// The tool-orientation deviation bound on tracking samples.
-    ToolOrientationDeviation,
-    /// Joint position limits.
-    PositionLimits,
-    /// Rest (velocity 0, and acceleration 0 under jerk limits) at the first sample.
-    RestAtStart,
-    /// Rest at the last sample.
-    RestAtEnd,
-}
-
-impl std::fmt::Display for Check {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        let s = serde_json::to_value(self)
-            .ok()
-            .and_then(|v| v.as_str().map(str::to_string))
-            .unwrap_or_default();
-        f.write_str(&s)
-    }
-}
-
-/// One failed check: the worst excess found.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Failure {
-    /// Which check.
-    pub check: Check,
-    /// Where and by how much, in words (time, joint, value, limit).
-    pub message: String,
-}
-
-/// What the verification found on the samples.
-#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
-pub struct Verified {
-    /// Every check passed.
-    pub ok: bool,
-    /// Per joint, the largest `|velocity| / limit` over the `qd` column and the finite differences.
-    pub max_velocity_ratio: Joints,
-    /// Per joint, the largest `|acceleration| / limit` (column and finite differences).
-    pub max_acceleration_ratio: Joints,
-    /// Per joint, the largest `|jerk| / limit` from finite differences; `None` without jerk limits.
-    pub max_jerk_ratio: Option<Joints>,
-    /// Largest tool-point speed on tracking samples, m/s (Jacobian and chord).
-    pub max_tool_speed: f64,
-    /// Largest FK distance of the tool point from the path on tracking samples, metres.
-    pub max_tool_position_deviation_m: f64,
-    /// Largest FK rotation angle of the tool from the path on tracking samples, radians.
-    pub max_tool_orientation_deviation_rad: f64,
-    /// Largest excess of a joint value over its position limit, radians (0 when inside).
-    pub max_position_limit_excess_rad: f64,
-    /// Largest per-joint jerk from finite differences, rad/s^3 (reported with or without limits).
-    pub max_abs_jerk: Joints,
-    /// Number of samples checked.
-    pub samples: usize,
-    /// The failed checks, in [`Check`] order (empty when `ok`).
-    pub failures: Vec<Failure>,
-}
+use crate::robot::JointLimit;
+use crate::tol;
 
 /// The bounds the samples are checked against.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -172,28 +100,6 @@ impl Worst {
             ),
         })
     }
-}
-
-/// Which axis of [`fk_frames`]' frame `i` is joint `i + 1`'s (`z`, `y`, `y`, `z`, `y`, `z`), as in
-/// [`crate::kinematics::jacobian`].
-pub(crate) const JOINT_AXIS: [usize; 6] = [2, 1, 1, 2, 1, 2];
-
-/// The tool pose by FK at `q` and the tool point's speed `|J_p(q) qd|` (m/s), from one pass over
-/// the frames (the linear rows of the geometric Jacobian: `s_i a_i x (p_tool - p_i)` per joint, with
-/// `a_i` joint `i`'s axis and `s_i` its sign correction).
-///
-/// # Errors
-/// [`crate::Error::NonFinite`] for a NaN joint value.
-pub(crate) fn tool_pose_and_speed(robot: &Robot, q: &Joints, qd: &Joints) -> Result<(Pose, f64)> {
-    let frames = fk_frames(robot, q)?;
-    let tool = frames[6];
-    let sign = robot.opw().sign_corrections;
-    let mut v = nalgebra::Vector3::zeros();
-    for (i, f) in frames.iter().take(6).enumerate() {
-        let axis = f.rotation.matrix().column(JOINT_AXIS[i]) * f64::from(sign[i]);
-        v += axis.cross(&(tool.position - f.position)) * qd[i];
-    }
-    Ok((tool, v.norm()))
 }
 
 /// Verifies `samples` of `trajectory` against `bounds` (see the module docs).

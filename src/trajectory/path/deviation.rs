@@ -123,6 +123,26 @@ fn arc_angle(a: &Pose, b: &Pose, x: &Pose) -> f64 {
     angle_between(&qx, &p)
 }
 
+/// Deviation (metres, radians) of `pose` from a tracking segment's Cartesian path (`poses`, with
+/// the joint path's parameter of each, `waypoint_s`) where the path parameter is `s`: the smallest
+/// [`segment_deviation`] over the waypoint interval containing `s` and its two neighbours,
+/// each component minimised on its own.
+pub(crate) fn deviation_at(poses: &[Pose], waypoint_s: &[f64], s: f64, pose: &Pose) -> (f64, f64) {
+    if poses.len() < 2 {
+        return poses.first().map_or((0.0, 0.0), |p| p.distance(pose));
+    }
+    let i = waypoint_s
+        .partition_point(|&w| w <= s)
+        .saturating_sub(1)
+        .min(poses.len() - 2);
+    let mut best = (f64::INFINITY, f64::INFINITY);
+    for j in i.saturating_sub(1)..=(i + 1).min(poses.len() - 2) {
+        let (dp, dr) = segment_deviation(&poses[j], &poses[j + 1], pose);
+        best = (best.0.min(dp), best.1.min(dr));
+    }
+    best
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

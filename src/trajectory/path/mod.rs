@@ -33,6 +33,7 @@ pub(crate) mod spline;
 use std::sync::Arc;
 
 pub use deviation::{interpolate_pose, segment_deviation};
+pub(crate) use deviation::deviation_at;
 use spline::{eval_poly, Piece};
 
 use crate::error::{check_finite, Error, Result};

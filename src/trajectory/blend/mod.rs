@@ -4,7 +4,7 @@
 //! motion, and accelerates the new segment from rest at point `at`. A blend instead keeps the tool
 //! moving along the path up to point `at - 1`, leaves it there at speed, and joins the new
 //! segment at point `at` already moving; the joint motion in between is a window of the conic
-//! program of [`crate::smooth`] (squared jerk plus deviation, under position, velocity,
+//! program of [`window`] (squared jerk plus deviation, under position, velocity,
 //! acceleration and jerk limits). The blend is kept only where it verifies on its own samples and
 //! beats stop-move-resume by at least [`BlendSettings::min_saving`]; each reconfiguration reports
 //! which [`super::Method`] it used.
@@ -37,19 +37,21 @@
 //! [`BlendSettings::max_free_steps`] steps is not blended. So no window grows without bound, and
 //! none is ever "infeasible": stop-move-resume always remains.
 
+pub mod window;
+
 use serde::{Deserialize, Serialize};
 
+use self::window::problem::{SampleKind, WindowLimits, WindowProblem, WindowSample};
+use self::window::{solve_window, WindowSettings};
+use super::param::TimedPath;
+use super::path::{deviation_at, DeviationBound};
+use super::reconfigure::{state_to_state_duration, JointState, Motion};
+use super::tool::tool_pose_and_speed;
 use crate::error::{Error, Result};
 use crate::kinematics::{jacobian, Pose};
-use crate::robot::{JointLimit, Joints, Robot};
-use crate::smooth::problem::{SampleKind, WindowLimits, WindowProblem, WindowSample};
-use crate::smooth::{solve_window, SmoothSettings};
-use crate::tol;
-
-use super::path::DeviationBound;
-use super::reconfigure::{state_to_state_duration, JointState, Motion};
 use crate::motion_time::RateLimits;
-use super::{deviation_at, TimedPath};
+use crate::robot::{JointLimit, Joints, Robot};
+use crate::tol;
 
 /// Settings of the blend. Plain data with [`Default`] and [`BlendSettings::validate`].
 ///
@@ -85,7 +87,7 @@ pub struct BlendSettings {
     pub cone_fraction: f64,
     /// The window program's weights, trust region and solver (its deviation bounds are replaced by
     /// `cone_fraction` of the trajectory's).
-    pub window: SmoothSettings,
+    pub window: WindowSettings,
 }
 
 impl Default for BlendSettings {
@@ -98,7 +100,7 @@ impl Default for BlendSettings {
             max_track_steps: 50,
             min_saving: 0.02,
             cone_fraction: 0.5,
-            window: SmoothSettings::default(),
+            window: WindowSettings::default(),
         }
     }
 }
@@ -527,7 +529,7 @@ fn verifies(
         } else {
             (b, poses_b)
         };
-        let (pose, speed) = super::verify::tool_pose_and_speed(cx.robot, &q, &qd)?;
+        let (pose, speed) = tool_pose_and_speed(cx.robot, &q, &qd)?;
         let (dp, dr) = deviation_at(poses, timed.path().waypoint_s(), s, &pose);
         if dp > cx.deviation.position || dr > cx.deviation.orientation || speed > cx.speed * slack {
             return Ok(false);

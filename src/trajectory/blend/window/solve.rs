@@ -8,7 +8,7 @@ use crate::robot::Joints;
 
 use super::condense::{condense, objective};
 use super::problem::{assemble, ConicProgram, RowKind, RowTag, SampleKind, WindowProblem, WindowSample};
-use super::{SmoothSettings, Status};
+use super::{WindowSettings, Status};
 
 /// One window's solve.
 #[derive(Debug, Clone, PartialEq)]
@@ -200,8 +200,8 @@ fn grow_working_set(
 /// # Example
 /// ```
 /// use ikpath::robot::JointLimit;
-/// use ikpath::smooth::{solve_window, Status, SmoothSettings};
-/// use ikpath::smooth::problem::{SampleKind, WindowLimits, WindowProblem, WindowSample};
+/// use ikpath::trajectory::blend::window::{solve_window, Status, WindowSettings};
+/// use ikpath::trajectory::blend::window::problem::{SampleKind, WindowLimits, WindowProblem, WindowSample};
 /// let pin = |v: f64| WindowSample { reference: [v; 6], kind: SampleKind::Fixed };
 /// let free = WindowSample { reference: [0.0; 6], kind: SampleKind::Free };
 /// let mut samples = vec![pin(0.0); 3];
@@ -209,11 +209,11 @@ fn grow_working_set(
 /// samples.extend(vec![pin(1.0); 3]);
 /// let limits = WindowLimits { position: [JointLimit::NONE; 6], velocity: Some([1.0; 6]), acceleration: None, jerk: None };
 /// let w = WindowProblem { h: 0.1, samples, limits };
-/// assert_eq!(solve_window(&w, &SmoothSettings::default()).unwrap().status, Status::Solved);
+/// assert_eq!(solve_window(&w, &WindowSettings::default()).unwrap().status, Status::Solved);
 /// let slow = WindowProblem { limits: WindowLimits { velocity: Some([0.1; 6]), ..limits }, ..w };
-/// assert_eq!(solve_window(&slow, &SmoothSettings::default()).unwrap().status, Status::Infeasible);
+/// assert_eq!(solve_window(&slow, &WindowSettings::default()).unwrap().status, Status::Infeasible);
 /// ```
-pub fn solve_window(problem: &WindowProblem, settings: &SmoothSettings) -> Result<WindowSolution> {
+pub fn solve_window(problem: &WindowProblem, settings: &WindowSettings) -> Result<WindowSolution> {
     let prog = assemble(problem, settings)?;
     let s = &settings.solver;
     let cs = DefaultSettings {

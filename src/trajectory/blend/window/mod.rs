@@ -38,9 +38,9 @@ pub use solve::{solve_window, WindowSolution};
 ///
 /// # Example
 /// ```
-/// use ikpath::smooth::{LinearSolver, SmoothSettings};
+/// use ikpath::trajectory::blend::window::{LinearSolver, WindowSettings};
 /// assert_eq!(LinearSolver::Qdldl.method(), "qdldl");
-/// let mut s = SmoothSettings::default();
+/// let mut s = WindowSettings::default();
 /// s.solver.linear_solver = LinearSolver::Faer;
 /// // Accepted exactly when the crate is built with `--features faer-sparse`.
 /// assert_eq!(s.validate().is_ok(), LinearSolver::Faer.is_available());
@@ -56,7 +56,7 @@ pub enum LinearSolver {
     /// Clarabel's QDLDL.
     Qdldl,
     /// Clarabel's faer-based sparse LDL (`"faer"`). Available only when ikpath is built with
-    /// `--features faer-sparse`; without it, [`SmoothSettings::validate`] refuses it with
+    /// `--features faer-sparse`; without it, [`WindowSettings::validate`] refuses it with
     /// [`Error::InvalidSetting`] naming `solver.linear_solver` (never a panic).
     Faer,
 }
@@ -122,9 +122,9 @@ impl Default for SolverSettings {
     }
 }
 
-/// Settings of the window program. Plain data with [`SmoothSettings::validate`].
+/// Settings of the window program. Plain data with [`WindowSettings::validate`].
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct SmoothSettings {
+pub struct WindowSettings {
     /// Weight of squared third differences (scaled units, see [`problem`]), `> 0`.
     pub jerk_weight: f64,
     /// Weight of squared deviation from the references on tracking samples (scaled units), `>= 0`.
@@ -140,9 +140,9 @@ pub struct SmoothSettings {
     pub solver: SolverSettings,
 }
 
-impl Default for SmoothSettings {
+impl Default for WindowSettings {
     fn default() -> Self {
-        SmoothSettings {
+        WindowSettings {
             jerk_weight: 1.0,
             deviation_weight: 1e-2,
             max_position_deviation: 1e-3,
@@ -153,7 +153,7 @@ impl Default for SmoothSettings {
     }
 }
 
-impl SmoothSettings {
+impl WindowSettings {
     /// Checks every field.
     ///
     /// # Errors
@@ -161,7 +161,7 @@ impl SmoothSettings {
     ///
     /// # Example
     /// ```
-    /// let mut s = ikpath::smooth::SmoothSettings::default();
+    /// let mut s = ikpath::trajectory::blend::window::WindowSettings::default();
     /// assert!(s.validate().is_ok());
     /// s.max_position_deviation = -1.0;
     /// assert!(s.validate().is_err());

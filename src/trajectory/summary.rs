@@ -1,0 +1,233 @@
+//! The deterministic summary of a trajectory (the JSON of `ikpath smooth`, without timings): the
+//! names of its segments ([`SegmentId`]), per reconfiguration how it was executed, per tracking
+//! segment its span, the limits, and what the verification found on the output samples
+//! ([`Verified`]).
+
+use serde::{Deserialize, Serialize};
+
+use crate::kinematics::Branch;
+use crate::robot::Joints;
+
+/// Which piece of the trajectory a time belongs to (the CSV's `segment` column).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum SegmentId {
+    /// The `k`-th tracking segment (1-based, in path order).
+    Track(usize),
+    /// The `k`-th reconfiguration (1-based), between `Track(k)` and `Track(k + 1)`.
+    Reconf(usize),
+}
+
+impl SegmentId {
+    /// Whether the tool follows the path here.
+    pub fn is_tracking(self) -> bool {
+        matches!(self, SegmentId::Track(_))
+    }
+}
+
+impl std::fmt::Display for SegmentId {
+    /// `track1`, `reconf2`, ...
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            SegmentId::Track(k) => write!(f, "track{k}"),
+            SegmentId::Reconf(k) => write!(f, "reconf{k}"),
+        }
+    }
+}
+
+impl Serialize for SegmentId {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        s.collect_str(self)
+    }
+}
+
+impl<'de> Deserialize<'de> for SegmentId {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
+        let text = String::deserialize(d)?;
+        text.parse().map_err(serde::de::Error::custom)
+    }
+}
+
+impl std::str::FromStr for SegmentId {
+    type Err = String;
+
+    /// Parses `trackK` / `reconfK` (`K >= 1`).
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::trajectory::sample::SegmentId;
+    /// assert_eq!("reconf3".parse::<SegmentId>(), Ok(SegmentId::Reconf(3)));
+    /// assert!("track0".parse::<SegmentId>().is_err());
+    /// ```
+    fn from_str(s: &str) -> std::result::Result<SegmentId, String> {
+        let (kind, digits) = if let Some(d) = s.strip_prefix("track") {
+            (SegmentId::Track as fn(usize) -> SegmentId, d)
+        } else if let Some(d) = s.strip_prefix("reconf") {
+            (SegmentId::Reconf as fn(usize) -> SegmentId, d)
+        } else {
+            return Err(format!("segment '{s}' is neither trackK nor reconfK"));
+        };
+        match digits.parse::<usize>() {
+            Ok(k) if k >= 1 && digits.chars().all(|c| c.is_ascii_digit()) => Ok(kind(k)),
+            _ => Err(format!("segment '{s}': expected a number >= 1 after the name")),
+        }
+    }
+}
+
+/// How a reconfiguration was executed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Method {
+    /// Stop on the path, rest-to-rest joint motion (Ruckig), resume.
+    Stop,
+    /// A verified window through the reconfiguration without stopping ([`blend`]).
+    Blend,
+}
+
+/// One reconfiguration in the summary.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Reconfiguration {
+    /// 1-based point where the new branch starts (the tool leaves the path after point `at - 1`).
+    pub at: usize,
+    /// Label before.
+    pub from: Branch,
+    /// Label from `at` on.
+    pub to: Branch,
+    /// When the tool leaves the path at point `at - 1`, seconds.
+    pub start: f64,
+    /// When it is back on the path at point `at`, seconds.
+    pub end: f64,
+    /// How it was executed.
+    pub method: Method,
+    /// Duration of the rest-to-rest joint motion between the two joint vectors (Ruckig's), seconds.
+    pub rest_to_rest_duration: f64,
+    /// Seconds stop-move-resume needs over the stretch the kept method covers: the rest-to-rest
+    /// motion for [`Method::Stop`]; for [`Method::Blend`], its window's stretch (braking to rest on
+    /// the old segment, the rest-to-rest motion, accelerating on the new one).
+    pub stop_time: f64,
+    /// Seconds the kept method saves against stop-move-resume (0 for [`Method::Stop`]; the blend's
+    /// window takes `stop_time - saved`, which includes its time off the path, `end - start`).
+    pub saved: f64,
+}
+
+/// One tracking segment in the summary.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TrackSummary {
+    /// Its name (`track1`, ...).
+    pub name: SegmentId,
+    /// First path point, 1-based.
+    pub first: usize,
+    /// Last path point, 1-based.
+    pub last: usize,
+    /// When it starts, seconds.
+    pub start: f64,
+    /// When it ends, seconds.
+    pub end: f64,
+    /// IK solutions the joint path inserted between waypoints to keep the tool on the path.
+    pub inserted_points: usize,
+    /// How the time parameterisation ended (`point`, `solved`, `slowed`, `conservative`).
+    pub timing: String,
+}
+
+/// The limits the trajectory was timed and verified under (the JSON summary's `limits`).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct LimitsSummary {
+    /// Velocity limits, rad/s.
+    pub velocity: Joints,
+    /// Acceleration limits, rad/s^2.
+    pub acceleration: Joints,
+    /// Jerk limits, rad/s^3 (`null` without).
+    pub jerk: Option<Joints>,
+}
+
+/// The deterministic summary of a trajectory (the JSON summary of `ikpath smooth`; no timings).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Summary {
+    /// Duration, seconds.
+    pub duration: f64,
+    /// The tool-speed cap, m/s.
+    pub speed: f64,
+    /// The joint rate limits.
+    pub limits: LimitsSummary,
+    /// What the verification found on the output samples.
+    pub verified: Verified,
+    /// Per reconfiguration, in order.
+    pub reconfigurations: Vec<Reconfiguration>,
+    /// Output sample rate, Hz.
+    pub rate: f64,
+    /// Number of output samples.
+    pub samples: usize,
+    /// Duration had every reconfiguration stopped, seconds (`>= duration`).
+    pub stop_duration: f64,
+    /// Per tracking segment, in order.
+    pub segments: Vec<TrackSummary>,
+}
+
+/// A verification check, by name (the names printed on failure and written in JSON).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Check {
+    /// Joint velocity limits.
+    Velocity,
+    /// Joint acceleration limits.
+    Acceleration,
+    /// Joint jerk limits.
+    Jerk,
+    /// The tool-speed cap on tracking samples.
+    ToolSpeed,
+    /// The tool-point deviation bound on tracking samples.
+    ToolPositionDeviation,
+    /// The tool-orientation deviation bound on tracking samples.
+    ToolOrientationDeviation,
+    /// Joint position limits.
+    PositionLimits,
+    /// Rest (velocity 0, and acceleration 0 under jerk limits) at the first sample.
+    RestAtStart,
+    /// Rest at the last sample.
+    RestAtEnd,
+}
+
+impl std::fmt::Display for Check {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let s = serde_json::to_value(self)
+            .ok()
+            .and_then(|v| v.as_str().map(str::to_string))
+            .unwrap_or_default();
+        f.write_str(&s)
+    }
+}
+
+/// One failed check: the worst excess found.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Failure {
+    /// Which check.
+    pub check: Check,
+    /// Where and by how much, in words (time, joint, value, limit).
+    pub message: String,
+}
+
+/// What the verification found on the samples.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct Verified {
+    /// Every check passed.
+    pub ok: bool,
+    /// Per joint, the largest `|velocity| / limit` over the `qd` column and the finite differences.
+    pub max_velocity_ratio: Joints,
+    /// Per joint, the largest `|acceleration| / limit` (column and finite differences).
+    pub max_acceleration_ratio: Joints,
+    /// Per joint, the largest `|jerk| / limit` from finite differences; `None` without jerk limits.
+    pub max_jerk_ratio: Option<Joints>,
+    /// Largest tool-point speed on tracking samples, m/s (Jacobian and chord).
+    pub max_tool_speed: f64,
+    /// Largest FK distance of the tool point from the path on tracking samples, metres.
+    pub max_tool_position_deviation_m: f64,
+    /// Largest FK rotation angle of the tool from the path on tracking samples, radians.
+    pub max_tool_orientation_deviation_rad: f64,
+    /// Largest excess of a joint value over its position limit, radians (0 when inside).
+    pub max_position_limit_excess_rad: f64,
+    /// Largest per-joint jerk from finite differences, rad/s^3 (reported with or without limits).
+    pub max_abs_jerk: Joints,
+    /// Number of samples checked.
+    pub samples: usize,
+    /// The failed checks, in [`Check`] order (empty when `ok`).
+    pub failures: Vec<Failure>,
+}
