@@ -20,13 +20,13 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use ikpath::candidates::{Availability, CandidateSet};
 use ikpath::kinematics::{fk, ik, jacobian, Branch};
+use ikpath::motion_time::{rest_to_rest_duration, stop_resume_time, RateLimits, RestToRest};
 use ikpath::path::{experiments, ToolPath};
 use ikpath::plan::{plan, Criterion as PlanCriterion, Exact, Plan, PlanSettings, Problem};
 use ikpath::robot::{Joints, LimitSet, Robot};
+use ikpath::timing::Timing;
 use ikpath::trajectory::blend::window::problem::{SampleKind, WindowLimits, WindowProblem, WindowSample};
 use ikpath::trajectory::blend::window::{solve_window, WindowSettings};
-use ikpath::timing::Timing;
-use ikpath::motion_time::{rest_to_rest_duration, stop_resume_time, RateLimits, RestToRest};
 use ikpath::trajectory::reconfigure::Motion;
 use ikpath::trajectory::{self, Settings, Trajectory};
 

@@ -27,8 +27,8 @@ pub mod trajectory;
 
 pub use candidates::{Availability, Candidate, CandidateSet, Run};
 pub use error::{Error, Result};
+pub use execute::plan_path;
 pub use kinematics::{fk, ik, Branch, IkSolution, IkSolutions, Pose};
 pub use path::ToolPath;
-pub use execute::plan_path;
 pub use plan::{compare, plan, Criterion, Plan, PlanOptions, PlanSettings, Problem, Strategy};
 pub use robot::{Joints, LimitSet, Robot};

@@ -98,11 +98,11 @@ impl RateLimits {
         }
         for (what, values) in fields {
             if let Some(i) = (0..6).find(|&i| !(values[i].is_finite() && values[i] > 0.0)) {
-                return Err(Error::InvalidSetting {
-                    field: format!("limits.{what}[{i}]"),
-                    value: values[i].to_string(),
-                    reason: "a rate limit must be finite and > 0".into(),
-                });
+                return Err(Error::invalid_setting(
+                    format!("limits.{what}[{i}]"),
+                    values[i],
+                    "a rate limit must be finite and > 0",
+                ));
             }
         }
         Ok(())

@@ -52,11 +52,11 @@ impl Timing {
     /// ```
     pub fn validate(&self) -> Result<()> {
         if !(self.tool_speed.is_finite() && self.tool_speed > 0.0) {
-            return Err(Error::InvalidSetting {
-                field: "timing.tool_speed".into(),
-                value: self.tool_speed.to_string(),
-                reason: "must be a positive speed in m/s".into(),
-            });
+            return Err(Error::invalid_setting(
+                "timing.tool_speed",
+                self.tool_speed,
+                "must be a positive speed in m/s",
+            ));
         }
         Ok(())
     }
@@ -82,15 +82,15 @@ impl Timing {
         let duration = path.length() / self.tool_speed;
         let dt = (duration / (path.len() - 1) as f64).max(tol::MIN_TIME_STEP);
         if !dt.is_finite() {
-            return Err(Error::InvalidSetting {
-                field: "timing.tool_speed".into(),
-                value: format!("{:?}", self.tool_speed),
-                reason: format!(
+            return Err(Error::invalid_setting(
+                "timing.tool_speed",
+                format!("{:?}", self.tool_speed),
+                format!(
                     "gives a time step of {dt} s on this path of {} points and {:.3} m",
                     path.len(),
                     path.length()
                 ),
-            });
+            ));
         }
         Ok(dt)
     }
@@ -111,11 +111,11 @@ impl Timing {
 /// ```
 pub fn continuity_bound(robot: &Robot, dt: f64) -> Result<Option<[f64; 6]>> {
     if !(dt.is_finite() && dt > 0.0) {
-        return Err(Error::InvalidSetting {
-            field: "time_step".into(),
-            value: dt.to_string(),
-            reason: "must be a positive number of seconds".into(),
-        });
+        return Err(Error::invalid_setting(
+            "time_step",
+            dt,
+            "must be a positive number of seconds",
+        ));
     }
     Ok(robot.max_velocity().map(|v| v.map(|v| v * dt)))
 }

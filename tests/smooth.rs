@@ -12,7 +12,7 @@ use ikpath::error::Error;
 use ikpath::kinematics::{fk, ik, Branch, Pose};
 use ikpath::robot::{JointLimit, Joints, LimitSet, Robot};
 use ikpath::trajectory::blend::window::problem::{assemble, SampleKind, WindowLimits, WindowProblem, WindowSample};
-use ikpath::trajectory::blend::window::{solve_window, LinearSolver, WindowSettings, Status};
+use ikpath::trajectory::blend::window::{solve_window, LinearSolver, Status, WindowSettings};
 use proptest::prelude::*;
 
 /// A dense row-major copy of a CSC matrix.

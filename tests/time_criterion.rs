@@ -19,10 +19,10 @@
 
 use ikpath::candidates::{Availability, Candidate, CandidateSet};
 use ikpath::kinematics::Branch;
+use ikpath::motion_time::{rest_to_rest_duration, RateLimits};
 use ikpath::plan::graph::LayeredGraph;
 use ikpath::plan::registry::StrategyKind;
 use ikpath::plan::{Cost, Criterion, Exact, PlanSettings, Problem, TimeModel};
-use ikpath::motion_time::{rest_to_rest_duration, RateLimits};
 use ikpath::{plan_path, LimitSet, PlanOptions, Robot};
 use proptest::prelude::*;
 use proptest::strategy::ValueTree;
@@ -359,8 +359,14 @@ fn the_model_steps_are_as_documented() {
     // Continuous: the path's 0.25 s, unless a joint needs longer (0.4 rad at 1 rad/s: 0.4 s;
     // 0.4 rad on joint 2 at 2 rad/s: 0.2 s).
     assert_eq!(m.step(&s.joint_step(), 0, &a, &c(0, [0.1; 6])), Some(0.25));
-    assert_eq!(m.step(&s.joint_step(), 0, &a, &c(0, [0.4, 0.0, 0.0, 0.0, 0.0, 0.0])), Some(0.4));
-    assert_eq!(m.step(&s.joint_step(), 0, &a, &c(0, [0.0, 0.4, 0.0, 0.0, 0.0, 0.0])), Some(0.25));
+    assert_eq!(
+        m.step(&s.joint_step(), 0, &a, &c(0, [0.4, 0.0, 0.0, 0.0, 0.0, 0.0])),
+        Some(0.4)
+    );
+    assert_eq!(
+        m.step(&s.joint_step(), 0, &a, &c(0, [0.0, 0.4, 0.0, 0.0, 0.0, 0.0])),
+        Some(0.25)
+    );
     // A label switch or a jump (0.6 > 0.5 rad): the rest-to-rest duration.
     for b in [c(1, [0.1; 6]), c(0, [0.6, 0.0, 0.0, 0.0, 0.0, 0.0])] {
         let want = rest_to_rest_duration(&rates, &[0.0; 6], &b.q.unwrap());

@@ -13,11 +13,11 @@ mod common;
 mod cli;
 
 use ikpath::candidates::Run;
+use ikpath::execute::selection::{Selection, MODEL_OPTIMUM};
+use ikpath::execute::{execute, ExecuteProblem, ExecuteSettings, Source};
 use ikpath::path::experiments::experiment;
 use ikpath::path::random::{random_path, RandomPathSettings};
 use ikpath::path::ToolPath;
-use ikpath::execute::selection::{Selection, MODEL_OPTIMUM};
-use ikpath::execute::{execute, ExecuteProblem, ExecuteSettings, Source};
 use ikpath::plan::registry::{StrategyKind, StrategyOptions};
 use ikpath::plan::{plan, Exact, Problem};
 use ikpath::trajectory::{self, from_plan_stretches};

@@ -21,17 +21,15 @@
 
 use ikpath::candidates::{Availability, CandidateSet};
 use ikpath::kinematics::{fk, jacobian};
+use ikpath::motion_time::{rest_to_rest_duration, RateLimits};
 use ikpath::path::random::{random_path, RandomPathSettings};
 use ikpath::path::{experiments, ToolPath};
 use ikpath::plan::registry::{StrategyKind, StrategyOptions};
 use ikpath::plan::{plan, Criterion, Plan, PlanSettings, Problem};
-use ikpath::motion_time::{rest_to_rest_duration, RateLimits};
 use ikpath::robot::{LimitSet, Robot};
 use ikpath::timing::Timing;
 use ikpath::trajectory::path::segment_deviation;
-use ikpath::trajectory::{
-    self, reconfiguration_points, Method, PlanData, SegmentId, Settings, Trajectory,
-};
+use ikpath::trajectory::{self, reconfiguration_points, Method, PlanData, SegmentId, Settings, Trajectory};
 use nalgebra::Vector3;
 
 mod common;

@@ -161,7 +161,14 @@ pub fn execute_detached(
     py.detach(|| {
         let availability = options.availability(robot, path)?;
         let plan_settings = options.settings(robot, path)?;
-        let problem = ExecuteProblem::new(robot, options.limits, Some(path), &availability, &plan_settings, vec![source]);
+        let problem = ExecuteProblem::new(
+            robot,
+            options.limits,
+            Some(path),
+            &availability,
+            &plan_settings,
+            vec![source],
+        );
         execute(&problem, settings)?
             .plans
             .pop()
@@ -217,7 +224,14 @@ pub fn plan(
         // Under the time criterion with the exact planner, the executed selection (executed at
         // the options' tool speed, as `plan_path`).
         let source = Source::strategy(options.strategy);
-        let run = execute_detached(py, robot.get(), &path, &options, source, &ExecuteSettings::of_options(&options))?;
+        let run = execute_detached(
+            py,
+            robot.get(),
+            &path,
+            &options,
+            source,
+            &ExecuteSettings::of_options(&options),
+        )?;
         Ok(PyPlan {
             plan: run.plan.map_err(value_error)?,
             path,

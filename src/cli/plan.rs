@@ -374,7 +374,14 @@ pub fn plan(a: PlanArgs) -> Result<ExitCode> {
     };
     // The plan; under `--criterion time` with the exact planner on a path, the executed selection
     // (executed at the reference speed, as `smooth` executes by default).
-    let problem = ExecuteProblem::new(&robot, a.path.limits, path.as_ref(), &av, &settings, vec![Source::strategy(a.strategy)]);
+    let problem = ExecuteProblem::new(
+        &robot,
+        a.path.limits,
+        path.as_ref(),
+        &av,
+        &settings,
+        vec![Source::strategy(a.strategy)],
+    );
     let execute_settings = ExecuteSettings {
         execution: Execution::Never,
         trajectory: ikpath::trajectory::Settings::default(),

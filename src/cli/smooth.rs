@@ -267,7 +267,10 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
         strategy_options: StrategyOptions { fixed: a.fixed, home },
     };
     let Some(ExecutedPlan {
-        plan, selection, stretches, ..
+        plan,
+        selection,
+        stretches,
+        ..
     }) = execute(&problem, &execute_settings)?.plans.pop()
     else {
         bail!("path {}: nothing was planned", path.name());

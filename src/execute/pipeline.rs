@@ -348,13 +348,15 @@ pub fn execute(problem: &ExecuteProblem<'_>, settings: &ExecuteSettings) -> Resu
     let plans = planned
         .into_iter()
         .zip(executed)
-        .map(|((plan, selection, _, plan_time_s), (stretches, execute_time_s))| ExecutedPlan {
-            plan,
-            selection,
-            stretches,
-            plan_time_s,
-            execute_time_s,
-        })
+        .map(
+            |((plan, selection, _, plan_time_s), (stretches, execute_time_s))| ExecutedPlan {
+                plan,
+                selection,
+                stretches,
+                plan_time_s,
+                execute_time_s,
+            },
+        )
         .collect();
     Ok(ExecuteSolution { plans })
 }

@@ -468,10 +468,8 @@ pub fn select(input: &SelectionInput<'_>) -> Result<Selection> {
         .zip(executed)
         .enumerate()
         .map(|(c, (p, row))| {
-            let stretches: Vec<Option<Executed>> = row
-                .iter()
-                .map(|t| t.as_ref().map(Executed::of_trajectory))
-                .collect();
+            let stretches: Vec<Option<Executed>> =
+                row.iter().map(|t| t.as_ref().map(Executed::of_trajectory)).collect();
             let all = stretches.iter().all(Option::is_some);
             Contender {
                 name: p.name,

@@ -109,11 +109,11 @@ impl Exact {
         let availability = problem.availability;
         let width = availability.points().iter().map(Vec::len).max().unwrap_or(0);
         if u32::try_from(width).is_err() {
-            return Err(Error::InvalidSetting {
-                field: "availability".into(),
-                value: width.to_string(),
-                reason: "more than u32::MAX candidates at one point".into(),
-            });
+            return Err(Error::invalid_setting(
+                "availability",
+                width,
+                "more than u32::MAX candidates at one point",
+            ));
         }
         let (choice, stretches) = match (problem.settings.criterion, &problem.settings.time) {
             (Criterion::Time, Some(time)) => {

@@ -94,11 +94,11 @@ impl LayeredGraph {
             + 1;
         let limit = u32::MAX as usize;
         if nodes >= limit || edges >= limit {
-            return Err(Error::InvalidSetting {
-                field: "availability".into(),
-                value: format!("{nodes} nodes, {edges} edges"),
-                reason: "too large for the petgraph reference graph (u32 indices)".into(),
-            });
+            return Err(Error::invalid_setting(
+                "availability",
+                format!("{nodes} nodes, {edges} edges"),
+                "too large for the petgraph reference graph (u32 indices)",
+            ));
         }
         let mut graph = DiGraph::with_capacity(nodes, edges);
         let source = graph.add_node(Node::Source);

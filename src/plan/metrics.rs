@@ -256,21 +256,23 @@ pub(crate) fn chosen_candidates<'a>(
 ) -> Result<Vec<Option<&'a Candidate>>> {
     let pts = availability.points();
     if choice.len() != pts.len() {
-        return Err(Error::InvalidSetting {
-            field: "choice".into(),
-            value: choice.len().to_string(),
-            reason: format!("expected one entry per point ({})", pts.len()),
-        });
+        return Err(Error::invalid_setting(
+            "choice",
+            choice.len(),
+            format!("expected one entry per point ({})", pts.len()),
+        ));
     }
     choice
         .iter()
         .enumerate()
         .map(|(i, c)| match c {
             None => Ok(None),
-            Some(k) => pts[i].get(*k).map(Some).ok_or_else(|| Error::InvalidSetting {
-                field: format!("choice[point {}]", i + 1),
-                value: k.to_string(),
-                reason: format!("only {} candidate(s) available there", pts[i].len()),
+            Some(k) => pts[i].get(*k).map(Some).ok_or_else(|| {
+                Error::invalid_setting(
+                    format!("choice[point {}]", i + 1),
+                    k,
+                    format!("only {} candidate(s) available there", pts[i].len()),
+                )
             }),
         })
         .collect()

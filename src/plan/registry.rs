@@ -5,7 +5,8 @@ use serde::{Deserialize, Serialize};
 
 use crate::baselines::{Fixed, Nearest, Paper};
 use crate::kinematics::Branch;
-use crate::plan::{Exact, Strategy};
+use super::exact::Exact;
+use super::strategy::Strategy;
 use crate::robot::Joints;
 
 /// A strategy name, as on the command line (`--strategy`) and in JSON: [`crate::baselines::Paper`],

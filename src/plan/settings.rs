@@ -110,32 +110,28 @@ impl PlanSettings {
     pub fn validate(&self) -> Result<()> {
         for (i, w) in self.weights.iter().enumerate() {
             if !(w.is_finite() && *w >= 0.0) {
-                return Err(Error::InvalidSetting {
-                    field: format!("weights[{i}]"),
-                    value: w.to_string(),
-                    reason: "a joint weight must be finite and >= 0".into(),
-                });
+                return Err(Error::invalid_setting(
+                    format!("weights[{i}]"),
+                    w,
+                    "a joint weight must be finite and >= 0",
+                ));
             }
         }
         if let Some(c) = &self.continuity {
             for (i, b) in c.iter().enumerate() {
                 if !(b.is_finite() && *b > 0.0) {
-                    return Err(Error::InvalidSetting {
-                        field: format!("continuity[{i}]"),
-                        value: b.to_string(),
-                        reason: "a continuity bound must be finite and > 0 (radians per step)".into(),
-                    });
+                    return Err(Error::invalid_setting(
+                        format!("continuity[{i}]"),
+                        b,
+                        "a continuity bound must be finite and > 0 (radians per step)",
+                    ));
                 }
             }
         }
         match &self.time {
             Some(t) => t.validate()?,
             None if self.criterion == Criterion::Time => {
-                return Err(Error::InvalidSetting {
-                    field: "criterion".into(),
-                    value: "time".into(),
-                    reason: "the time criterion needs a timing model: the robot's rates and the path's steps (PlanSettings::for_path)".into(),
-                })
+                return Err(Error::invalid_setting("criterion", "time", "the time criterion needs a timing model: the robot's rates and the path's steps (PlanSettings::for_path)"))
             }
             None => {}
         }
@@ -163,11 +159,11 @@ impl PlanSettings {
     /// ```
     pub fn for_robot(robot: &Robot, limits: LimitSet, criterion: Criterion, dt: Option<f64>) -> Result<PlanSettings> {
         if criterion == Criterion::Time {
-            return Err(Error::InvalidSetting {
-                field: "criterion".into(),
-                value: "time".into(),
-                reason: "the time criterion needs a path to time (plan a path, not an availability table)".into(),
-            });
+            return Err(Error::invalid_setting(
+                "criterion",
+                "time",
+                "the time criterion needs a path to time (plan a path, not an availability table)",
+            ));
         }
         Ok(PlanSettings {
             criterion,

@@ -40,10 +40,10 @@ use serde::{Deserialize, Serialize};
 use super::joint_step::JointStep;
 use crate::candidates::{Availability, Candidate};
 use crate::error::{Error, Result};
+use crate::motion_time::{stop_resume_time, RateLimits, RestToRest};
 use crate::path::ToolPath;
 use crate::robot::{Joints, Robot};
 use crate::timing::Timing;
-use crate::motion_time::{stop_resume_time, RateLimits, RestToRest};
 
 /// The data of the timing model. Plain data with [`TimeModel::validate`].
 ///
@@ -121,11 +121,11 @@ impl TimeModel {
     pub fn validate(&self) -> Result<()> {
         self.rates.validate()?;
         if let Some(i) = self.step_time.iter().position(|t| !(t.is_finite() && *t >= 0.0)) {
-            return Err(Error::InvalidSetting {
-                field: format!("time.step_time[{i}]"),
-                value: self.step_time[i].to_string(),
-                reason: "a step time must be finite and >= 0 seconds".into(),
-            });
+            return Err(Error::invalid_setting(
+                format!("time.step_time[{i}]"),
+                self.step_time[i],
+                "a step time must be finite and >= 0 seconds",
+            ));
         }
         Ok(())
     }
@@ -136,11 +136,11 @@ impl TimeModel {
     /// [`Error::InvalidSetting`] naming `time.step_time` when the lengths differ.
     pub fn validate_for(&self, points: usize) -> Result<()> {
         if self.step_time.len() + 1 != points.max(1) {
-            return Err(Error::InvalidSetting {
-                field: "time.step_time".into(),
-                value: format!("{} steps", self.step_time.len()),
-                reason: format!("the availability has {points} points: one step time per step expected"),
-            });
+            return Err(Error::invalid_setting(
+                "time.step_time",
+                format!("{} steps", self.step_time.len()),
+                format!("the availability has {points} points: one step time per step expected"),
+            ));
         }
         Ok(())
     }
@@ -436,11 +436,11 @@ fn least_charge<'a>(
 /// [`Error::InvalidSetting`] naming `criterion` (no joint values) or `time.step_time`.
 pub(crate) fn check_time(availability: &Availability, time: &TimeModel) -> Result<()> {
     if !availability.has_joints() {
-        return Err(Error::InvalidSetting {
-            field: "criterion".into(),
-            value: "time".into(),
-            reason: "the time criterion needs joint values, which this availability (labels only) does not have".into(),
-        });
+        return Err(Error::invalid_setting(
+            "criterion",
+            "time",
+            "the time criterion needs joint values, which this availability (labels only) does not have",
+        ));
     }
     time.validate_for(availability.len())
 }

@@ -290,10 +290,21 @@ fn execute_all(
     if time_beside(plan_settings) {
         sources.push(Source::exact_time());
     }
-    let problem = ExecuteProblem::new(&scenario.robot, scenario.limits, path, availability, plan_settings, sources);
+    let problem = ExecuteProblem::new(
+        &scenario.robot,
+        scenario.limits,
+        path,
+        availability,
+        plan_settings,
+        sources,
+    );
     let enabled = scenario.smoothing.enabled;
     let execute_settings = ExecuteSettings {
-        execution: if enabled { Execution::Stretches } else { Execution::Never },
+        execution: if enabled {
+            Execution::Stretches
+        } else {
+            Execution::Never
+        },
         trajectory: trajectory::Settings {
             speed: scenario.timing.tool_speed,
             ..settings.trajectory.clone()
@@ -315,11 +326,7 @@ fn strategy_result(
     let plan = run.plan.map_err(|e| e.to_string());
     StrategyResult {
         strategy,
-        witness: plan
-            .as_ref()
-            .ok()
-            .and_then(|p| p.certificate.as_ref())
-            .map(|c| c.cost),
+        witness: plan.as_ref().ok().and_then(|p| p.certificate.as_ref()).map(|c| c.cost),
         fk_residual: match (&plan, path) {
             (Ok(p), Some(path)) if availability.has_joints() => Some(residual(scenario, path, p)),
             _ => None,

@@ -30,7 +30,7 @@
 //!    ([`sample`]) and every check of [`verify`] run on those samples: the [`Summary`] says what
 //!    they found.
 //!
-//! [`build`] runs the stages ([`mod@build`] names each after its step); [`from_plan`] takes a
+//! [`build`] runs the stages (`stages.rs` names each after its step); [`from_plan`] takes a
 //! strategy's [`crate::plan::Plan`]; [`stretches`] executes a plan with uncovered points stretch by
 //! stretch. The files follow the ideas: [`Settings`] (`settings.rs`), the plan data consumed
 //! ([`PlanData`], `plan_data.rs`), the summary ([`Summary`], `summary.rs`), the [`Trajectory`] and
@@ -62,7 +62,6 @@
 //! ```
 
 pub mod blend;
-pub mod build;
 mod joint_trajectory;
 pub mod param;
 pub mod path;
@@ -70,13 +69,14 @@ mod plan_data;
 pub mod reconfigure;
 pub mod sample;
 mod settings;
+mod stages;
 pub mod stretches;
 mod summary;
 mod tool;
 pub mod verify;
 
 pub use blend::BlendSettings;
-pub use build::{build, from_plan};
+pub use stages::{build, from_plan};
 pub use joint_trajectory::{Piece, Trajectory};
 pub use param::{ParamSettings, State, TimedPath, TrackingLimits};
 pub use path::{DeviationBound, JointPath};

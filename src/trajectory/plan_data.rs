@@ -38,11 +38,11 @@ impl PlanData {
     /// ```
     pub fn from_plan(plan: &Plan, path: &ToolPath) -> Result<PlanData> {
         if plan.len() != path.len() {
-            return Err(Error::InvalidSetting {
-                field: "plan".into(),
-                value: format!("{} points", plan.len()),
-                reason: format!("the path has {} points", path.len()),
-            });
+            return Err(Error::invalid_setting(
+                "plan",
+                format!("{} points", plan.len()),
+                format!("the path has {} points", path.len()),
+            ));
         }
         let mut data = PlanData {
             poses: Vec::with_capacity(plan.len()),
@@ -57,11 +57,11 @@ impl PlanData {
                     data.labels.push(p.label);
                 }
                 _ => {
-                    return Err(Error::InvalidSetting {
-                        field: "plan".into(),
-                        value: format!("point {}", i + 1),
-                        reason: "no joint vector at this point (uncovered, or availability without joints)".into(),
-                    })
+                    return Err(Error::invalid_setting(
+                        "plan",
+                        format!("point {}", i + 1),
+                        "no joint vector at this point (uncovered, or availability without joints)",
+                    ))
                 }
             }
         }

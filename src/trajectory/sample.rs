@@ -57,11 +57,11 @@ pub struct Sample {
 /// ```
 pub fn times(duration: f64, rate: f64) -> Result<Vec<f64>> {
     if !(rate.is_finite() && rate > 0.0) {
-        return Err(Error::InvalidSetting {
-            field: "rate".into(),
-            value: rate.to_string(),
-            reason: "the sample rate must be a positive number of Hz".into(),
-        });
+        return Err(Error::invalid_setting(
+            "rate",
+            rate,
+            "the sample rate must be a positive number of Hz",
+        ));
     }
     let duration = duration.max(0.0);
     let steps = check_count(duration, rate)?;
@@ -86,14 +86,14 @@ pub(crate) fn check_count(duration: f64, rate: f64) -> Result<f64> {
     let duration = duration.max(0.0);
     let steps = (duration * rate).floor();
     if steps.is_nan() || steps >= tol::MAX_TRAJECTORY_SAMPLES as f64 {
-        return Err(Error::InvalidSetting {
-            field: "rate".into(),
-            value: format!("{rate:?}"),
-            reason: format!(
+        return Err(Error::invalid_setting(
+            "rate",
+            format!("{rate:?}"),
+            format!(
                 "a trajectory of {duration:?} s at this rate is more than {} samples (the output cap)",
                 tol::MAX_TRAJECTORY_SAMPLES
             ),
-        });
+        ));
     }
     Ok(steps)
 }
@@ -128,7 +128,7 @@ impl Trajectory {
     /// The output samples at the summary's rate ([`uniform`]).
     ///
     /// # Errors
-    /// As [`times`] (not for a trajectory [`super::build()`] returned).
+    /// As [`times`] (not for a trajectory [`super::build`] returned).
     ///
     /// # Complexity
     /// As [`uniform`].

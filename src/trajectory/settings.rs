@@ -55,11 +55,11 @@ impl Settings {
     pub fn validate(&self) -> Result<()> {
         for (field, v, unit) in [("speed", self.speed, "m/s"), ("rate", self.rate, "Hz")] {
             if !(v.is_finite() && v > 0.0) {
-                return Err(Error::InvalidSetting {
-                    field: field.into(),
-                    value: v.to_string(),
-                    reason: format!("must be a positive number of {unit}"),
-                });
+                return Err(Error::invalid_setting(
+                    field,
+                    v,
+                    format!("must be a positive number of {unit}"),
+                ));
             }
         }
         self.deviation.validate()?;

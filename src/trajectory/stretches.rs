@@ -7,7 +7,7 @@
 //! ([`PlanSettings::restricted`]), the stretch's poses. A feasible plan has one stretch, the whole
 //! path, whose trajectory is exactly [`from_plan`] of the plan.
 
-use super::build::from_plan;
+use super::stages::from_plan;
 use super::joint_trajectory::Trajectory;
 use super::settings::Settings;
 use crate::candidates::{runs_of, Availability, Run};
@@ -77,11 +77,7 @@ pub fn stretch(
     stretch: Run,
 ) -> Result<Trajectory> {
     let n = plan.len();
-    let bad = |reason: String| Error::InvalidSetting {
-        field: "stretch".into(),
-        value: format!("{}-{}", stretch.first, stretch.last),
-        reason,
-    };
+    let bad = |reason: String| Error::invalid_setting("stretch", format!("{}-{}", stretch.first, stretch.last), reason);
     if stretch.first < 1 || stretch.first > stretch.last || stretch.last > n {
         return Err(bad(format!("outside the plan's points 1..={n}")));
     }

@@ -112,13 +112,7 @@ impl BlendSettings {
     /// [`Error::InvalidSetting`] naming the first bad field (`blend.step`, `blend.max_solves`,
     /// `blend.max_free_steps`, `blend.min_saving`, `blend.cone_fraction`, `blend.window.*`).
     pub fn validate(&self) -> Result<()> {
-        let bad = |field: &str, value: String, reason: &str| {
-            Err(Error::InvalidSetting {
-                field: field.into(),
-                value,
-                reason: reason.into(),
-            })
-        };
+        let bad = |field: &str, value: String, reason: &str| Err(Error::invalid_setting(field, value, reason));
         if !(self.step.is_finite() && self.step > 0.0) {
             return bad(
                 "blend.step",
@@ -161,11 +155,9 @@ impl BlendSettings {
             );
         }
         self.window.validate().map_err(|e| match e {
-            Error::InvalidSetting { field, value, reason } => Error::InvalidSetting {
-                field: format!("blend.window.{field}"),
-                value,
-                reason,
-            },
+            Error::InvalidSetting { field, value, reason } => {
+                Error::invalid_setting(format!("blend.window.{field}"), value, reason)
+            }
             e => e,
         })
     }

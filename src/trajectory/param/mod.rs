@@ -132,11 +132,8 @@ impl TrackingLimits {
     /// [`Error::InvalidSetting`] (field `limits.velocity` or `limits.acceleration`) when the robot has
     /// no such rates, and as [`TrackingLimits::validate`].
     pub fn from_robot(robot: &Robot, tool_speed: Option<f64>) -> Result<TrackingLimits> {
-        let missing = |field: &str| Error::InvalidSetting {
-            field: field.into(),
-            value: "none".into(),
-            reason: format!("robot '{}' has no such rates", robot.name()),
-        };
+        let missing =
+            |field: &str| Error::invalid_setting(field, "none", format!("robot '{}' has no such rates", robot.name()));
         let limits = TrackingLimits {
             velocity: *robot.max_velocity().ok_or_else(|| missing("limits.velocity"))?,
             acceleration: *robot.max_acceleration().ok_or_else(|| missing("limits.acceleration"))?,
@@ -163,11 +160,7 @@ impl TrackingLimits {
     /// assert!(l.validate().unwrap_err().to_string().contains("limits.acceleration"));
     /// ```
     pub fn validate(&self) -> Result<()> {
-        let bad = |field: &str, value: String| Error::InvalidSetting {
-            field: field.into(),
-            value,
-            reason: "must be a positive finite number".into(),
-        };
+        let bad = |field: &str, value: String| Error::invalid_setting(field, value, "must be a positive finite number");
         let mut groups = vec![
             ("limits.velocity", self.velocity),
             ("limits.acceleration", self.acceleration),
@@ -254,13 +247,7 @@ impl ParamSettings {
     /// assert!(s.validate().unwrap_err().to_string().contains("param.margin"));
     /// ```
     pub fn validate(&self) -> Result<()> {
-        let bad = |field: &str, value: String, reason: &str| {
-            Err(Error::InvalidSetting {
-                field: field.into(),
-                value,
-                reason: reason.into(),
-            })
-        };
+        let bad = |field: &str, value: String, reason: &str| Err(Error::invalid_setting(field, value, reason));
         if self.subdivisions == 0 || self.subdivisions > tol::PARAM_MAX_GRID {
             return bad(
                 "param.subdivisions",

@@ -32,8 +32,8 @@ pub(crate) mod spline;
 
 use std::sync::Arc;
 
-pub use deviation::{interpolate_pose, segment_deviation};
 pub(crate) use deviation::deviation_at;
+pub use deviation::{interpolate_pose, segment_deviation};
 use spline::{eval_poly, Piece};
 
 use crate::error::{check_finite, Error, Result};
@@ -86,11 +86,7 @@ impl DeviationBound {
             ("deviation.orientation", self.orientation),
         ] {
             if !(v.is_finite() && v > 0.0) {
-                return Err(Error::InvalidSetting {
-                    field: field.into(),
-                    value: v.to_string(),
-                    reason: "must be a positive finite number".into(),
-                });
+                return Err(Error::invalid_setting(field, v, "must be a positive finite number"));
             }
         }
         Ok(())
@@ -184,21 +180,21 @@ impl JointPath {
     pub fn through(robot: &Robot, poses: &[Pose], joints: &[Joints], deviation: &DeviationBound) -> Result<JointPath> {
         deviation.validate()?;
         if joints.is_empty() || joints.len() != poses.len() {
-            return Err(Error::InvalidSetting {
-                field: "joints".into(),
-                value: format!("{} joint vectors for {} poses", joints.len(), poses.len()),
-                reason: "need one joint vector per pose, at least one".into(),
-            });
+            return Err(Error::invalid_setting(
+                "joints",
+                format!("{} joint vectors for {} poses", joints.len(), poses.len()),
+                "need one joint vector per pose, at least one",
+            ));
         }
         for (i, (q, pose)) in joints.iter().zip(poses).enumerate() {
             check_finite(&format!("joints[{i}]"), q)?;
             let (dp, dr) = fk(robot, q)?.distance(pose);
             if !(dp <= tol::PATH_WAYPOINT_POSITION && dr <= tol::PATH_WAYPOINT_ROTATION) {
-                return Err(Error::InvalidSetting {
-                    field: format!("joints[{i}]"),
-                    value: format!("{q:?}"),
-                    reason: format!("FK is {dp:.3e} m and {dr:.3e} rad from pose {i}"),
-                });
+                return Err(Error::invalid_setting(
+                    format!("joints[{i}]"),
+                    format!("{q:?}"),
+                    format!("FK is {dp:.3e} m and {dr:.3e} rad from pose {i}"),
+                ));
             }
         }
         let mut knots: Vec<Knot> = Vec::with_capacity(joints.len());

@@ -167,13 +167,7 @@ impl WindowSettings {
     /// assert!(s.validate().is_err());
     /// ```
     pub fn validate(&self) -> Result<()> {
-        let bad = |field: &str, value: String, reason: &str| {
-            Err(Error::InvalidSetting {
-                field: field.into(),
-                value,
-                reason: reason.into(),
-            })
-        };
+        let bad = |field: &str, value: String, reason: &str| Err(Error::invalid_setting(field, value, reason));
         let pos = |v: f64| v.is_finite() && v > 0.0;
         if !pos(self.jerk_weight) {
             return bad("jerk_weight", self.jerk_weight.to_string(), "must be finite and > 0");

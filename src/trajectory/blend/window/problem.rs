@@ -497,19 +497,19 @@ pub fn assemble(problem: &WindowProblem, settings: &WindowSettings) -> Result<Co
     settings.validate()?;
     let n = problem.samples.len();
     if n < 4 {
-        return Err(Error::InvalidSetting {
-            field: "window.samples".into(),
-            value: n.to_string(),
-            reason: "a window needs at least 4 samples (one third difference)".into(),
-        });
+        return Err(Error::invalid_setting(
+            "window.samples",
+            n,
+            "a window needs at least 4 samples (one third difference)",
+        ));
     }
     let h = problem.h;
     if !(h.is_finite() && h > 0.0) {
-        return Err(Error::InvalidSetting {
-            field: "window.h".into(),
-            value: h.to_string(),
-            reason: "the sample step must be a positive number of seconds".into(),
-        });
+        return Err(Error::invalid_setting(
+            "window.h",
+            h,
+            "the sample step must be a positive number of seconds",
+        ));
     }
     for s in &problem.samples {
         check_finite("window.reference", &s.reference)?;
@@ -525,11 +525,11 @@ pub fn assemble(problem: &WindowProblem, settings: &WindowSettings) -> Result<Co
     ] {
         if let Some(r) = rates {
             if let Some(i) = (0..6).find(|&i| !(r[i].is_finite() && r[i] >= 0.0)) {
-                return Err(Error::InvalidSetting {
-                    field: format!("window.limits.{what}[{i}]"),
-                    value: r[i].to_string(),
-                    reason: "a rate limit must be finite and >= 0".into(),
-                });
+                return Err(Error::invalid_setting(
+                    format!("window.limits.{what}[{i}]"),
+                    r[i],
+                    "a rate limit must be finite and >= 0",
+                ));
             }
         }
     }
