@@ -256,7 +256,7 @@ mod tests {
             assert_eq!(jump[l], s.exceeds(&dq), "lane {l}");
         }
         // More than one period away on a wrap-aware joint: flagged for the scalar form.
-        q[0][2] = 12.0;
+        q[0][2] = 20.0;
         assert!(s.lanes::<Portable>(&target, &q).far);
     }
 }

@@ -355,7 +355,9 @@ impl StopCharges {
     #[inline]
     fn slot(&self, point: usize, k: usize) -> Option<usize> {
         let (first, end) = (*self.offsets.get(point)?, *self.offsets.get(point + 1)?);
-        (first + k < end).then_some(first + k)
+        // `k` may be a padding lane's index of the kernel (`usize::MAX`): no slot.
+        let slot = first.checked_add(k)?;
+        (slot < end).then_some(slot)
     }
 
     /// The stop charge of candidate `k` at 0-based point `point` alone, as [`StopCharges::of`] gives
