@@ -223,7 +223,7 @@ pub fn smooth(
                         reason: format!("the plan was made for robot {}", p.robot.name()),
                     }));
                 }
-                (Source::Plan(p.plan.clone()), &p.path, &p.options)
+                (Source::plan(p.plan.clone()), &p.path, &p.options)
             }
             Err(_) => {
                 let args = PlanArgs {

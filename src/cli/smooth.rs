@@ -254,7 +254,7 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
         },
     };
     let source = match &a.plan {
-        Some(file) => Source::Plan(read_plan(file, &av, &plan_settings)?),
+        Some(file) => Source::plan(read_plan(file, &av, &plan_settings)?),
         None => Source::strategy(a.strategy),
     };
     // The plan, executed when it covers every point; under `--criterion time` with the exact

@@ -28,8 +28,8 @@ pub enum Source {
         criterion: Option<Criterion>,
     },
     /// A plan made elsewhere (read from a file, or an earlier call's) on the problem's
-    /// availability, executed as it is.
-    Plan(Plan),
+    /// availability, executed as it is ([`Source::plan`]).
+    Plan(Box<Plan>),
 }
 
 impl Source {
@@ -42,6 +42,19 @@ impl Source {
     /// ```
     pub fn strategy(kind: StrategyKind) -> Source {
         Source::Strategy { kind, criterion: None }
+    }
+
+    /// A plan made elsewhere, executed as it is.
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::{execute::Source, path::experiments::experiment, plan_path, LimitSet, PlanOptions, Robot};
+    /// let o = PlanOptions { limits: LimitSet::Survey, ..Default::default() };
+    /// let p = plan_path(&Robot::akb_irv1(), &experiment(1, 20).unwrap(), &o).unwrap();
+    /// assert!(matches!(Source::plan(p), Source::Plan(_)));
+    /// ```
+    pub fn plan(plan: Plan) -> Source {
+        Source::Plan(Box::new(plan))
     }
 
     /// The exact planner under [`Criterion::Time`], whatever the problem's criterion (the time plan
@@ -373,7 +386,7 @@ fn plan_source(
     source: &Source,
 ) -> (Result<Plan>, Option<Selection>, PlanSettings) {
     let (kind, criterion) = match source {
-        Source::Plan(p) => return (Ok(p.clone()), None, problem.settings.clone()),
+        Source::Plan(p) => return (Ok(p.as_ref().clone()), None, problem.settings.clone()),
         Source::Strategy { kind, criterion } => (*kind, criterion.unwrap_or(problem.settings.criterion)),
     };
     let plan_settings = PlanSettings {

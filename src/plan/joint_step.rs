@@ -180,8 +180,8 @@ impl JointStep {
     #[inline(always)]
     pub(crate) fn lane_travel<V: Lanes>(&self, dq: &[V; 6]) -> V {
         let mut travel = V::splat(self.weights[0]).mul(dq[0]);
-        for j in 1..6 {
-            travel = travel.add(V::splat(self.weights[j]).mul(dq[j]));
+        for (w, d) in self.weights.iter().zip(dq).skip(1) {
+            travel = travel.add(V::splat(*w).mul(*d));
         }
         travel
     }
@@ -193,8 +193,8 @@ impl JointStep {
         let zero = V::splat(0.0);
         let mut jump = zero.gt(zero); // all false
         if let Some(c) = &self.continuity {
-            for j in 0..6 {
-                jump = V::or(jump, dq[j].gt(V::splat(c[j])));
+            for (d, c) in dq.iter().zip(c) {
+                jump = V::or(jump, d.gt(V::splat(*c)));
             }
         }
         jump
@@ -232,7 +232,7 @@ mod tests {
             [-3.0, 0.1, 3.1, 0.5, 0.2, -2.9],
             [2.9, -0.2, -3.0, 1.0, 0.1, 2.4],
             [0.0, 1.0, 0.0, -1.0, 0.0, 0.0],
-            [-2.5, -0.4, 2.0, 1.3, -0.3, -3.14],
+            [-2.5, -0.4, 2.0, 1.3, -0.3, -3.125],
         ];
         let mut q = [[0.0; LANES]; 6];
         for (l, v) in lanes.iter().enumerate() {
@@ -247,10 +247,10 @@ mod tests {
         let jump = s.lane_exceeds(&st.dq);
         for (l, v) in lanes.iter().enumerate() {
             let dq = s.step(v, &target);
-            for j in 0..6 {
+            for (j, (lane, want)) in st.dq.iter().zip(dq).enumerate() {
                 let mut got = [0.0; LANES];
-                st.dq[j].store(&mut got);
-                assert_eq!(got[l].to_bits(), dq[j].to_bits(), "lane {l} joint {j}");
+                lane.store(&mut got);
+                assert_eq!(got[l].to_bits(), want.to_bits(), "lane {l} joint {j}");
             }
             assert_eq!(travel[l].to_bits(), s.travel_of(&dq).to_bits(), "lane {l}");
             assert_eq!(jump[l], s.exceeds(&dq), "lane {l}");

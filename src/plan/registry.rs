@@ -3,10 +3,10 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::baselines::{Fixed, Nearest, Paper};
-use crate::kinematics::Branch;
 use super::exact::Exact;
 use super::strategy::Strategy;
+use crate::baselines::{Fixed, Nearest, Paper};
+use crate::kinematics::Branch;
 use crate::robot::Joints;
 
 /// A strategy name, as on the command line (`--strategy`) and in JSON: [`crate::baselines::Paper`],

@@ -76,7 +76,6 @@ mod tool;
 pub mod verify;
 
 pub use blend::BlendSettings;
-pub use stages::{build, from_plan};
 pub use joint_trajectory::{Piece, Trajectory};
 pub use param::{ParamSettings, State, TimedPath, TrackingLimits};
 pub use path::{DeviationBound, JointPath};
@@ -84,6 +83,7 @@ pub use plan_data::{reconfiguration_points, PlanData};
 pub use reconfigure::Motion;
 pub use sample::Sample;
 pub use settings::Settings;
+pub use stages::{build, from_plan};
 pub use stretches::{from_plan_stretches, Stretch};
 pub use summary::{Check, Failure, LimitsSummary, Method, Reconfiguration, SegmentId, Summary, TrackSummary, Verified};
 

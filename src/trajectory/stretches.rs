@@ -7,9 +7,9 @@
 //! ([`PlanSettings::restricted`]), the stretch's poses. A feasible plan has one stretch, the whole
 //! path, whose trajectory is exactly [`from_plan`] of the plan.
 
-use super::stages::from_plan;
 use super::joint_trajectory::Trajectory;
 use super::settings::Settings;
+use super::stages::from_plan;
 use crate::candidates::{runs_of, Availability, Run};
 use crate::error::{Error, Result};
 use crate::path::ToolPath;
