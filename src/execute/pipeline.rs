@@ -93,7 +93,10 @@ pub struct ExecuteProblem<'a> {
 }
 
 impl<'a> ExecuteProblem<'a> {
-    /// A problem from its parts.
+    /// A problem from its parts (checked by [`execute`], see [`ExecuteProblem::validate`]).
+    ///
+    /// # Complexity
+    /// Constant.
     ///
     /// # Example
     /// See [`execute`].
@@ -120,6 +123,9 @@ impl<'a> ExecuteProblem<'a> {
     /// # Errors
     /// [`Error::InvalidSetting`] naming `availability` when it and the path differ in length, or
     /// `sources` for a given plan whose length is not the availability's.
+    ///
+    /// # Complexity
+    /// `O(sources)`.
     ///
     /// # Example
     /// ```
@@ -209,6 +215,9 @@ impl ExecuteSettings {
     /// as `options.executed_selection` says, executed at `options.timing.tool_speed` with the
     /// other trajectory settings at their defaults, and `options.strategy_options`.
     ///
+    /// # Complexity
+    /// Constant.
+    ///
     /// # Example
     /// ```
     /// use ikpath::{execute::ExecuteSettings, timing::Timing, PlanOptions};
@@ -231,6 +240,16 @@ impl ExecuteSettings {
     ///
     /// # Errors
     /// As [`trajectory::Settings::validate`].
+    ///
+    /// # Complexity
+    /// Constant.
+    ///
+    /// # Example
+    /// ```
+    /// let mut s = ikpath::execute::ExecuteSettings::default();
+    /// s.trajectory.rate = -1.0;
+    /// assert!(s.validate().unwrap_err().to_string().contains("rate"));
+    /// ```
     pub fn validate(&self) -> Result<()> {
         self.trajectory.validate()
     }
@@ -279,6 +298,9 @@ impl ExecutedPlan {
     ///
     /// # Complexity
     /// `O(stretches)`.
+    ///
+    /// # Example
+    /// See [`Executed`].
     pub fn executed(&self) -> Option<Executed> {
         Executed::of(self.stretches.as_ref()?.as_ref().ok()?)
     }

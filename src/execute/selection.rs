@@ -88,6 +88,9 @@ impl Executed {
     ///
     /// # Complexity
     /// Constant.
+    ///
+    /// # Example
+    /// See [`Executed`].
     pub fn of_trajectory(t: &Trajectory) -> Executed {
         Executed {
             duration: t.duration(),
@@ -100,6 +103,9 @@ impl Executed {
     ///
     /// # Complexity
     /// `O(stretches)`.
+    ///
+    /// # Example
+    /// See [`Executed`].
     pub fn of(stretches: &[Stretch]) -> Option<Executed> {
         if stretches.is_empty() {
             return None;
@@ -226,6 +232,24 @@ impl Selection {
     ///
     /// # Complexity
     /// `O(contenders n)` choice comparisons, then one clone per stretch (cheap: shared data).
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::execute::selection::{select, SelectionInput};
+    /// use ikpath::{path::experiments::experiment, plan::StrategyKind, trajectory, Criterion, LimitSet, PlanOptions, Robot};
+    /// let (robot, path) = (Robot::akb_irv1(), experiment(1, 20).unwrap());
+    /// let o = PlanOptions { criterion: Criterion::Time, limits: LimitSet::Survey, ..Default::default() };
+    /// let (av, s) = (o.availability(&robot, &path).unwrap(), o.settings(&robot, &path).unwrap());
+    /// let ts = trajectory::Settings::default();
+    /// let input = SelectionInput { robot: &robot, limits: LimitSet::Survey, path: &path, availability: &av,
+    ///     settings: &s, strategy_options: Default::default(), trajectory: &ts };
+    /// let sel = select(&input).unwrap();
+    /// // the paper's plan is a contender: its trajectories are the ones its own execution builds
+    /// let paper = ikpath::plan(&*StrategyKind::Paper.build(&Default::default()), &ikpath::Problem::new(&av, &s)).unwrap();
+    /// let reused = sel.executed_for(&paper).unwrap();
+    /// let built = trajectory::from_plan_stretches(&robot, LimitSet::Survey, &path, &paper, &av, &s, &ts).unwrap();
+    /// assert_eq!(reused[0].trajectory.duration(), built[0].trajectory.duration());
+    /// ```
     pub fn executed_for(&self, plan: &Plan) -> Option<Vec<Stretch>> {
         let runs: Vec<Run> = self.stretches.iter().map(|s| s.stretch).collect();
         if runs.is_empty() || stretches::covered_stretches(plan) != runs {

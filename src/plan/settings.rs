@@ -252,6 +252,9 @@ impl PlanSettings {
     /// The joint step these settings measure: their weights, wrap-awareness and continuity bound
     /// ([`JointStep`], the one definition of the weighted, wrap-aware step and of a jump).
     ///
+    /// # Complexity
+    /// Constant (a copy of 13 numbers).
+    ///
     /// # Example
     /// ```
     /// let s = ikpath::plan::PlanSettings { continuity: Some([0.1; 6]), ..Default::default() };
