@@ -27,36 +27,7 @@ use std::path::{Component, Path, PathBuf};
 /// imported)`. Each one is refused once it no longer exists, so this list only shrinks.
 ///
 /// THE LEAD EMPTIES THIS LIST when the branches that move these files are merged.
-const KNOWN_EXCEPTIONS: &[(&str, &str)] = &[
-    // plan/ executes plans and reads the trajectory's motion timing: the execute layer and the
-    // timing below plan take these over
-    ("src/plan/fastest.rs", "src/trajectory/mod.rs"),
-    ("src/plan/fastest.rs", "src/trajectory/stretches.rs"),
-    ("src/plan/options.rs", "src/trajectory/mod.rs"),
-    ("src/plan/options.rs", "src/plan/fastest.rs"),
-    ("src/plan/registry.rs", "baselines/mod.rs"),
-    ("src/plan/registry.rs", "baselines/fixed.rs"),
-    ("src/plan/registry.rs", "baselines/nearest.rs"),
-    ("src/plan/registry.rs", "baselines/paper.rs"),
-    ("src/plan/time.rs", "src/trajectory/reconfigure.rs"),
-    ("src/plan/time.rs", "src/plan/settings.rs"),
-    // the report's own planning (exact_time) moves to the execute layer
-    ("src/report/run.rs", "src/report/time.rs"),
-    ("src/report/time.rs", "src/lib.rs"),
-    // folders whose mod.rs both re-exports its files and defines what they import
-    ("src/smooth/problem.rs", "src/smooth/mod.rs"),
-    ("src/smooth/solve.rs", "src/smooth/mod.rs"),
-    ("src/trajectory/blend.rs", "src/trajectory/mod.rs"),
-    ("src/trajectory/sample.rs", "src/trajectory/mod.rs"),
-    ("src/trajectory/stretches.rs", "src/trajectory/mod.rs"),
-    ("src/trajectory/verify.rs", "src/trajectory/mod.rs"),
-    ("src/trajectory/param/check.rs", "src/trajectory/param/mod.rs"),
-    ("src/trajectory/param/grid.rs", "src/trajectory/param/mod.rs"),
-    ("src/trajectory/param/jerk.rs", "src/trajectory/param/mod.rs"),
-    ("src/trajectory/param/profile.rs", "src/trajectory/param/mod.rs"),
-    ("src/trajectory/param/solve.rs", "src/trajectory/param/mod.rs"),
-    ("src/trajectory/param/topp.rs", "src/trajectory/param/mod.rs"),
-];
+const KNOWN_EXCEPTIONS: &[(&str, &str)] = &[];
 
 // ---------------------------------------------------------------------------------------------
 // Tokens
