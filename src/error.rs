@@ -138,7 +138,11 @@ impl Error {
     /// let e = ikpath::Error::invalid_setting("speed", -1.0, "must be positive");
     /// assert_eq!(e.to_string(), "invalid setting speed = -1: must be positive");
     /// ```
-    pub fn invalid_setting(field: impl Into<String>, value: impl std::fmt::Display, reason: impl Into<String>) -> Error {
+    pub fn invalid_setting(
+        field: impl Into<String>,
+        value: impl std::fmt::Display,
+        reason: impl Into<String>,
+    ) -> Error {
         Error::InvalidSetting {
             field: field.into(),
             value: value.to_string(),

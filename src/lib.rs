@@ -16,6 +16,7 @@ pub mod plan;
 #[cfg(feature = "report")]
 pub mod report;
 pub mod robot;
+pub mod ros;
 pub mod smooth;
 mod strict;
 pub mod survey;

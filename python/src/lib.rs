@@ -8,11 +8,13 @@
 
 mod boundary;
 mod convert;
+mod defaults;
 mod kin;
 mod options;
 mod paths;
 mod plan;
 mod robot;
+mod ros;
 mod smooth;
 
 use pyo3::prelude::*;
@@ -31,6 +33,7 @@ fn _ikpath(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("BRANCHES", Branch::ALL.iter().map(|b| b.label()).collect::<Vec<_>>())?;
     m.add("PRESETS", ikpath::robot::PRESETS.to_vec())?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add("DEFAULTS", defaults::dict(m.py())?)?;
     m.add_class::<robot::PyRobot>()?;
     m.add_class::<plan::PyPlan>()?;
     m.add_class::<smooth::PyTrajectory>()?;
@@ -41,6 +44,7 @@ fn _ikpath(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(plan::plan, m)?)?;
     m.add_function(wrap_pyfunction!(plan::compare, m)?)?;
     m.add_function(wrap_pyfunction!(smooth::smooth, m)?)?;
+    m.add_function(wrap_pyfunction!(ros::to_ros, m)?)?;
     m.add_function(wrap_pyfunction!(_panic_for_tests, m)?)?;
     Ok(())
 }

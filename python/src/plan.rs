@@ -14,6 +14,7 @@ use ikpath::{Plan, PlanOptions, Robot};
 
 use crate::boundary::{guard, value_error};
 use crate::convert::to_python;
+use crate::defaults;
 use crate::options::{PlanArgs, RobotArg};
 use crate::paths::tool_path;
 
@@ -156,10 +157,11 @@ pub fn plan_detached(py: Python<'_>, robot: &Robot, path: &ToolPath, options: &P
 /// Plans a path: `ikpath plan` with every option as a keyword.
 #[pyfunction]
 #[pyo3(signature = (
-    robot, poses, strategy = "exact", criterion = "reconfiguration", limits = "survey", candidates = 8,
-    *, fixed = "1", home = None, weights = None, tool_speed = None,
+    robot, poses, strategy = defaults::strategy(), criterion = defaults::criterion(), limits = defaults::limits(),
+    candidates = defaults::candidates(), *, fixed = defaults::fixed(), home = None, weights = None, tool_speed = None,
     tool_axis_step_deg = None, tool_axis_range_deg = None
-))]
+), text_signature = "(robot, poses, strategy='exact', criterion='reconfiguration', limits='table1', candidates=8, \
+    *, fixed='1', home=None, weights=None, tool_speed=None, tool_axis_step_deg=None, tool_axis_range_deg=None)")]
 #[allow(clippy::too_many_arguments)] // the keywords of the Python signature
 pub fn plan(
     py: Python<'_>,
@@ -221,11 +223,11 @@ pub fn plan(
 #[pyfunction]
 #[pyo3(signature = (
     robot, poses, strategies = vec!["paper".to_string(), "exact".to_string(), "fixed".to_string(), "nearest".to_string()],
-    criterion = "reconfiguration", limits = "survey", candidates = 8,
-    *, fixed = "1", home = None, weights = None, tool_speed = None,
+    criterion = defaults::criterion(), limits = defaults::limits(), candidates = defaults::candidates(),
+    *, fixed = defaults::fixed(), home = None, weights = None, tool_speed = None,
     tool_axis_step_deg = None, tool_axis_range_deg = None
 ), text_signature = "(robot, poses, strategies=('paper', 'exact', 'fixed', 'nearest'), criterion='reconfiguration', \
-    limits='survey', candidates=8, *, fixed='1', home=None, weights=None, tool_speed=None, \
+    limits='table1', candidates=8, *, fixed='1', home=None, weights=None, tool_speed=None, \
     tool_axis_step_deg=None, tool_axis_range_deg=None)")]
 #[allow(clippy::too_many_arguments)] // the keywords of the Python signature
 pub fn compare<'py>(

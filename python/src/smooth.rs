@@ -8,22 +8,14 @@ use pyo3::prelude::*;
 use serde::Serialize;
 
 use ikpath::robot::LimitSet;
-use ikpath::timing::DEFAULT_SPEED;
 use ikpath::trajectory::{self, BlendSettings, Sample, Settings, Summary, Trajectory};
 use ikpath::Error;
 
 use crate::boundary::{guard, value_error};
+use crate::defaults;
 use crate::options::{PlanArgs, RobotArg};
 use crate::paths::tool_path;
 use crate::plan::{plan_detached, PyPlan};
-
-/// The planning defaults of `ikpath smooth` (those of `ikpath plan`), used when poses are given.
-const STRATEGY: &str = "exact";
-const CRITERION: &str = "label";
-const LIMITS: &str = "table1";
-const CANDIDATES: i64 = 4;
-/// The output sample rate of `ikpath smooth`, Hz.
-const RATE: f64 = 250.0;
 
 /// The summary document of `ikpath smooth --json` (in radians): the trajectory's summary, then
 /// what was smoothed.
@@ -52,6 +44,16 @@ pub struct PyTrajectory {
 }
 
 impl PyTrajectory {
+    /// The trajectory itself (for the writers of other formats).
+    pub(crate) fn trajectory(&self) -> &Trajectory {
+        &self.trajectory
+    }
+
+    /// The name of the robot it was made for.
+    pub(crate) fn robot_name(&self) -> Option<&str> {
+        self.summary["robot"].as_str()
+    }
+
     fn columns<'py>(&self, py: Python<'py>, f: impl Fn(&Sample) -> &[f64; 6]) -> Bound<'py, PyArray2<f64>> {
         let a = Array2::from_shape_fn((self.samples.len(), 6), |(i, k)| f(&self.samples[i])[k]);
         PyArray2::from_owned_array(py, a)
@@ -157,7 +159,7 @@ fn runs_text(runs: &[ikpath::candidates::Run]) -> String {
 /// a keyword.
 #[pyfunction]
 #[pyo3(signature = (
-    robot, plan_or_poses, speed = DEFAULT_SPEED, rate = RATE, *, blend = true, strategy = None, criterion = None,
+    robot, plan_or_poses, speed = defaults::speed(), rate = defaults::rate(), *, blend = defaults::blend(), strategy = None, criterion = None,
     limits = None, candidates = None, fixed = None, home = None
 ), text_signature = "(robot, plan_or_poses, speed=0.1, rate=250.0, *, blend=True, strategy=None, criterion=None, \
     limits=None, candidates=None, fixed=None, home=None)")]
@@ -220,17 +222,17 @@ pub fn smooth(
             }
             Err(_) => {
                 let args = PlanArgs {
-                    criterion: criterion.unwrap_or(CRITERION),
-                    limits: limits.unwrap_or(LIMITS),
-                    candidates: candidates.unwrap_or(CANDIDATES),
-                    fixed: fixed.unwrap_or("1"),
+                    criterion: criterion.unwrap_or_else(defaults::criterion),
+                    limits: limits.unwrap_or_else(defaults::limits),
+                    candidates: candidates.unwrap_or_else(defaults::candidates),
+                    fixed: fixed.unwrap_or_else(defaults::fixed),
                     home,
                     weights: None,
                     tool_speed: None,
                     tool_axis_step_deg: None,
                     tool_axis_range_deg: None,
                 };
-                let options = args.options(strategy.unwrap_or(STRATEGY))?;
+                let options = args.options(strategy.unwrap_or_else(defaults::strategy))?;
                 let path = tool_path(robot, plan_or_poses)?;
                 // The time criterion's executed selection runs with these trajectory settings, as
                 // `ikpath smooth` does (plan_path's would use the defaults).

@@ -18,7 +18,7 @@ pub struct FkArgs {
     /// Six joint values, radians (degrees with --degrees).
     #[arg(long, num_args = 6, allow_negative_numbers = true, allow_hyphen_values = true, value_names = ["Q1", "Q2", "Q3", "Q4", "Q5", "Q6"])]
     joints: Vec<f64>,
-    /// Robot: a preset name (`ikpath robots` lists them) or a robot file (.toml, .yaml, .urdf).
+    /// Robot: a preset name (ikpath robots lists them) or a robot file (.toml, .yaml, .urdf).
     #[arg(long, default_value = "akb-irv1")]
     robot: String,
     #[command(flatten)]
@@ -35,11 +35,11 @@ pub struct IkArgs {
     /// R = Rz(yaw) Ry(pitch) Rx(roll).
     #[arg(long, num_args = 6, allow_negative_numbers = true, allow_hyphen_values = true, value_names = ["X", "Y", "Z", "ROLL", "PITCH", "YAW"])]
     pose: Vec<f64>,
-    /// Robot: a preset name (`ikpath robots` lists them) or a robot file (.toml, .yaml, .urdf).
+    /// Robot: a preset name (ikpath robots lists them) or a robot file (.toml, .yaml, .urdf).
     #[arg(long, default_value = "akb-irv1")]
     robot: String,
     /// Limit set of the "in limits" column (within_limits in JSON).
-    #[arg(long, value_enum, default_value_t = LimitSet::Table1)]
+    #[arg(long, value_enum, value_parser = super::values::limits(), default_value_t = ikpath::PlanOptions::default().limits)]
     limits: LimitSet,
     #[command(flatten)]
     units: UnitArgs,

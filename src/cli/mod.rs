@@ -14,6 +14,7 @@ mod selection;
 mod smooth;
 mod survey;
 mod units;
+mod values;
 
 /// ikpath: optimal IK configuration selection along Cartesian paths for 6-axis arms.
 #[derive(Debug, Parser)]
@@ -31,15 +32,15 @@ enum Command {
     Ik(kin::IkArgs),
     /// Availability of every candidate along a path: runs per label, uncovered runs.
     Availability(plan::AvailabilityArgs),
-    /// Choose a candidate per path point with a strategy and report the plan's metrics.
+    /// Choose a candidate per path point (the exact planner by default) and report the plan's metrics.
     Plan(plan::PlanArgs),
-    /// Smooth a plan into a limit-respecting sampled joint trajectory (CSV) with per-switch added durations.
+    /// Plan and execute a path: a time-optimal, jerk-limited joint trajectory, verified on every sample, as CSV or a ROS JointTrajectory.
     Smooth(smooth::SmoothArgs),
     /// Workspace surveys (the paper's Tables 3 and 4): per grid point, which branches are available.
     Survey(survey::SurveyArgs),
-    /// The whole comparison: every scenario in experiments/, the surveys, the report in report/.
+    /// The whole comparison: every built-in scenario (or --experiments DIR), the surveys, the report in report/.
     Reproduce(report::ReproduceArgs),
-    /// Run one scenario file into a report folder.
+    /// Run one scenario (a file or a built-in name) into a report folder.
     Run(report::RunArgs),
     /// The built-in robots (presets): name, maker, model, and whether limits and rates are sourced or assumed.
     Robots(robots::RobotsArgs),

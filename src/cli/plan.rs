@@ -18,9 +18,11 @@ use ikpath::plan::{plan as run_plan, Block, Criterion, Plan, PlanSettings, Probl
 use ikpath::robot::{LimitSet, Robot};
 use ikpath::timing::Timing;
 use ikpath::tool_axis::ToolAxis;
+use ikpath::PlanOptions;
 
 use super::output::{outln, print_json};
 use super::units::{AngleUnit, UnitArgs};
+use super::values;
 
 /// Where the path comes from, and the robot, limit set and candidate set to use on it.
 #[derive(Debug, Clone, Args)]
@@ -31,17 +33,17 @@ pub struct PathArgs {
     /// Number of points of an experiment path (the paper uses 1000 and 20).
     #[arg(long, default_value_t = experiments::DEFAULT_POINTS)]
     pub points: usize,
-    /// A path file: CSV (`x,y,z,roll,pitch,yaw`, metres/radians, header line) or JSON (`.json`).
+    /// A path file: CSV (header x,y,z,roll,pitch,yaw; metres, radians) or JSON (.json).
     #[arg(long)]
     pub path: Option<PathBuf>,
-    /// Robot: a preset name (`ikpath robots` lists them) or a robot file (.toml, .yaml, .urdf).
+    /// Robot: a preset name (ikpath robots lists them) or a robot file (.toml, .yaml, .urdf).
     #[arg(long, default_value = "akb-irv1")]
     pub robot: String,
-    /// Joint-limit set.
-    #[arg(long, value_enum, default_value_t = LimitSet::Table1)]
+    /// The joint limits candidates must lie in.
+    #[arg(long, value_enum, value_parser = values::limits(), default_value_t = PlanOptions::default().limits)]
     pub limits: LimitSet,
-    /// Candidate set: the paper's 4 configurations, or all 8 branches with their 2pi copies.
-    #[arg(long, value_enum, default_value_t = CandidateSet::Paper4)]
+    /// The candidates at each point: IK branches, with their 2pi copies where the limits allow.
+    #[arg(long, value_enum, value_parser = values::candidates(), default_value_t = PlanOptions::default().candidates)]
     pub candidates: CandidateSet,
     #[command(flatten)]
     pub tool_axis: ToolAxisArgs,
@@ -52,7 +54,7 @@ pub struct PathArgs {
 pub struct ToolAxisArgs {
     /// Let the rotation about the tool z axis free, sampled every STEP_DEG degrees (360 / STEP_DEG
     /// angles, 0 among them) for tools symmetric about their axis (welding, gluing, deburring,
-    /// drilling); overrides a path file's `tool_axis_free`.
+    /// drilling); overrides a path file's tool_axis_free.
     #[arg(long, value_name = "STEP_DEG", allow_negative_numbers = true)]
     pub tool_axis_free: Option<f64>,
     /// Admit only rotations about the tool axis between MIN_DEG and MAX_DEG (a partly symmetric tool);
@@ -134,21 +136,21 @@ pub struct AvailabilityArgs {
 pub struct PlanArgs {
     #[command(flatten)]
     path: PathArgs,
-    /// Published or computed availability (the JSON of `ikpath availability --json`) instead of a
-    /// path; `table5` (or `baselines/data/table5.json` where no such file exists) is the paper's
+    /// Published or computed availability (the JSON of ikpath availability --json) instead of a
+    /// path; table5 (or baselines/data/table5.json where no such file exists) is the paper's
     /// published Table 5, built in.
     #[arg(long, conflicts_with_all = ["experiment", "path"], value_name = "FILE")]
     availability: Option<PathBuf>,
     /// The selection strategy.
-    #[arg(long, value_enum, default_value_t = StrategyKind::Exact)]
+    #[arg(long, value_enum, value_parser = values::strategy(), default_value_t = PlanOptions::default().strategy)]
     strategy: StrategyKind,
     /// The primary criterion (the exact planner minimises it; the baselines are only measured by it).
-    #[arg(long, value_enum, default_value_t = Criterion::Label)]
+    #[arg(long, value_enum, value_parser = values::criterion(), default_value_t = PlanOptions::default().criterion)]
     criterion: Criterion,
-    /// Label of the `fixed` strategy.
-    #[arg(long, default_value = "1", value_parser = parse_label)]
+    /// Label of the fixed strategy: 1-4 or 1f-4f.
+    #[arg(long, default_value_t = PlanOptions::default().strategy_options.fixed, value_parser = parse_label)]
     fixed: Branch,
-    /// Home joint vector of the `nearest` strategy, radians (degrees with --degrees).
+    /// Home joint vector of the nearest strategy, radians (degrees with --degrees).
     #[arg(long, num_args = 6, allow_negative_numbers = true, allow_hyphen_values = true, value_names = ["Q1", "Q2", "Q3", "Q4", "Q5", "Q6"])]
     home: Option<Vec<f64>>,
     /// Write the plan per point as CSV: point,label,q1..q6,tool_angle (1-based points, joints in

@@ -15,7 +15,7 @@ use super::output::outln;
 /// Arguments of `ikpath reproduce`.
 #[derive(Debug, Args)]
 pub struct ReproduceArgs {
-    /// Reduced run for CI: scenarios marked `quick = true`, small random suites, a small survey grid.
+    /// Reduced run for CI: scenarios marked quick = true, small random suites, a small survey grid.
     #[arg(long)]
     quick: bool,
     /// The report folder.
@@ -38,17 +38,17 @@ pub struct ReproduceArgs {
 #[derive(Debug, Args)]
 pub struct RunArgs {
     /// A scenario file (TOML, format in docs/conventions.md), or the name of a built-in scenario
-    /// (`exp3-n1000-survey-c8`, or `experiments/exp3-n1000-survey-c8.toml` where no such file exists:
+    /// (exp3-n1000-survey-c8, or experiments/exp3-n1000-survey-c8.toml where no such file exists:
     /// see --list).
     #[arg(required_unless_present = "list", value_name = "FILE|NAME")]
     file: Option<PathBuf>,
     /// List the built-in scenarios (name and description) and exit.
     #[arg(long, conflicts_with = "file")]
     list: bool,
-    /// The report folder (default `runs/<scenario name>`; never `reproduce`'s `report/`).
+    /// The report folder (default runs/SCENARIO_NAME; never the report/ of reproduce).
     #[arg(long)]
     out: Option<PathBuf>,
-    /// Cut random suites to their `quick_count`.
+    /// Cut random suites to their quick_count.
     #[arg(long)]
     quick: bool,
     /// No closing line on stderr.

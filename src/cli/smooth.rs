@@ -23,15 +23,28 @@ use ikpath::kinematics::Branch;
 use ikpath::plan::registry::{StrategyKind, StrategyOptions};
 use ikpath::plan::{plan as run_plan, Block, Criterion, Plan, PlanSettings, Problem};
 use ikpath::robot::LimitSet;
-use ikpath::timing::{Timing, DEFAULT_SPEED};
+use ikpath::timing::Timing;
 use ikpath::trajectory::{self, Method, Settings, Summary};
+use ikpath::PlanOptions;
 
 use super::output::{outln, print_json};
 use super::plan::PathArgs;
 use super::units::{AngleUnit, UnitArgs};
+use super::values;
 
 /// Exit code of a trajectory that was written but fails a check.
 const EXIT_UNVERIFIED: u8 = 3;
+
+/// The forms `smooth --out` writes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum OutFormat {
+    /// The samples as CSV: time,q1..q6,qd1..qd6,qdd1..qdd6,segment (seconds, radians, rad/s,
+    /// rad/s^2; segment track1, reconf1, track2, ...).
+    Csv,
+    /// A ROS trajectory_msgs/JointTrajectory: JSON, or YAML when the file name ends in .yaml or
+    /// .yml (joint names from the robot, one point per sample).
+    Ros,
+}
 
 /// Arguments of `ikpath smooth`.
 #[derive(Debug, Args)]
@@ -39,35 +52,37 @@ pub struct SmoothArgs {
     #[command(flatten)]
     path: PathArgs,
     /// The selection strategy that makes the plan.
-    #[arg(long, value_enum, default_value_t = StrategyKind::Exact)]
+    #[arg(long, value_enum, value_parser = values::strategy(), default_value_t = PlanOptions::default().strategy)]
     strategy: StrategyKind,
-    /// A plan as printed by `ikpath plan --json` (its `points`, `strategy` and `blocks`), on the
-    /// path, limits and candidates given here, instead of planning with --strategy.
+    /// A plan as printed by ikpath plan --json (its points, strategy and blocks), on the path,
+    /// limits and candidates given here, instead of planning with --strategy.
     #[arg(long, conflicts_with_all = ["strategy", "criterion", "fixed", "home"])]
     plan: Option<PathBuf>,
-    /// The primary criterion of the plan (as in `ikpath plan`).
-    #[arg(long, value_enum, default_value_t = Criterion::Label)]
+    /// The primary criterion of the plan (as in ikpath plan).
+    #[arg(long, value_enum, value_parser = values::criterion(), default_value_t = PlanOptions::default().criterion)]
     criterion: Criterion,
-    /// Label of the `fixed` strategy.
-    #[arg(long, default_value = "1", value_parser = parse_label)]
+    /// Label of the fixed strategy: 1-4 or 1f-4f.
+    #[arg(long, default_value_t = PlanOptions::default().strategy_options.fixed, value_parser = parse_label)]
     fixed: Branch,
-    /// Home joint vector of the `nearest` strategy, radians (degrees with --degrees).
+    /// Home joint vector of the nearest strategy, radians (degrees with --degrees).
     #[arg(long, num_args = 6, allow_negative_numbers = true, value_names = ["Q1", "Q2", "Q3", "Q4", "Q5", "Q6"])]
     home: Option<Vec<f64>>,
     /// Cap on the tool speed while tracking the path, m/s (a process speed is an upper bound; the
     /// trajectory is slower where the joints need it).
-    #[arg(long, default_value_t = DEFAULT_SPEED, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = Settings::default().speed, allow_negative_numbers = true)]
     speed: f64,
     /// Output sample rate, Hz.
-    #[arg(long, default_value_t = 250.0, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = Settings::default().rate, allow_negative_numbers = true)]
     rate: f64,
     /// Stop at every reconfiguration (no blends through them).
     #[arg(long)]
     no_blend: bool,
-    /// Write the trajectory as CSV to this file: time,q1..q6,qd1..qd6,qdd1..qdd6,segment (seconds,
-    /// radians, rad/s, rad/s^2; segment track1, reconf1, track2, ...).
+    /// Write the trajectory to this file, in the form --format names.
     #[arg(long)]
     out: Option<PathBuf>,
+    /// The form of --out.
+    #[arg(long, value_enum, default_value_t = OutFormat::Csv, requires = "out")]
+    format: OutFormat,
     #[command(flatten)]
     units: UnitArgs,
     /// Print one JSON document instead of a table.
@@ -217,10 +232,47 @@ fn positive(flag: &str, value: f64, unit: &str) -> Result<()> {
     Ok(())
 }
 
+/// Refuses an `--out` name that contradicts `--format` (a ROS document named `.csv`).
+fn check_out_name(out: &FsPath, format: OutFormat) -> Result<()> {
+    let csv = out.extension().is_some_and(|e| e.eq_ignore_ascii_case("csv"));
+    if format == OutFormat::Ros && csv {
+        bail!(
+            "--out {}: --format ros writes JSON or YAML; name the file .json, .yaml or .yml",
+            out.display()
+        );
+    }
+    Ok(())
+}
+
+/// Writes the trajectory to `file` in `format` (atomically: a reader never sees half a file).
+fn write_trajectory(
+    file: &FsPath,
+    format: OutFormat,
+    robot: &ikpath::Robot,
+    traj: &trajectory::Trajectory,
+) -> Result<()> {
+    match format {
+        OutFormat::Csv => {
+            let samples = traj.samples()?;
+            ikpath::fsio::write_atomic(file, |w| {
+                trajectory::sample::write_csv(&samples, w).map_err(|e| match e {
+                    ikpath::Error::Io { cause, .. } => cause,
+                    e => std::io::Error::other(e),
+                })
+            })?;
+        }
+        OutFormat::Ros => ikpath::ros::JointTrajectory::from_trajectory(robot, traj)?.write(file)?,
+    }
+    Ok(())
+}
+
 /// `ikpath smooth`.
 pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
     positive("speed", a.speed, "m/s")?;
     positive("rate", a.rate, "Hz")?;
+    if let Some(out) = &a.out {
+        check_out_name(out, a.format)?;
+    }
     if let Some(out) = &a.out {
         let robot_file = std::path::Path::new(&a.path.robot);
         let inputs: Vec<&FsPath> = [a.path.path.as_deref(), a.plan.as_deref(), Some(robot_file)]
@@ -235,7 +287,7 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
         speed: a.speed,
         rate: a.rate,
         blend: trajectory::BlendSettings {
-            enabled: !a.no_blend,
+            enabled: Settings::default().blend.enabled && !a.no_blend,
             ..Default::default()
         },
         ..Settings::default()
@@ -300,13 +352,7 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
         None => trajectory::from_plan(&robot, a.path.limits, &path, &p, &plan_settings, &settings)?,
     };
     if let Some(file) = &a.out {
-        let samples = traj.samples()?;
-        ikpath::fsio::write_atomic(file, |w| {
-            trajectory::sample::write_csv(&samples, w).map_err(|e| match e {
-                ikpath::Error::Io { cause, .. } => cause,
-                e => std::io::Error::other(e),
-            })
-        })?;
+        write_trajectory(file, a.format, &robot, &traj)?;
     }
     let s = traj.summary();
     let mut shown = s.clone();

@@ -38,11 +38,11 @@ enum SurveyCommand {
 
 #[derive(Debug, Args)]
 struct RunArgs {
-    /// Robot: a preset name (`ikpath robots` lists them) or a robot file (.toml, .yaml, .urdf).
+    /// Robot: a preset name (ikpath robots lists them) or a robot file (.toml, .yaml, .urdf).
     #[arg(long, default_value = "akb-irv1")]
     robot: String,
     /// Evaluate only this limit set (default: none, survey and table1).
-    #[arg(long, value_enum)]
+    #[arg(long, value_enum, value_parser = super::values::limits())]
     limits: Option<LimitSet>,
     /// Tool-point x grid: MIN MAX SAMPLES (metres; both ends included).
     #[arg(long, num_args = 3, allow_negative_numbers = true, value_names = ["MIN", "MAX", "N"])]
@@ -66,7 +66,7 @@ struct RunArgs {
     /// Full survey's yaw grid: MIN MAX SAMPLES (radians; degrees with --degrees).
     #[arg(long, num_args = 3, allow_negative_numbers = true, value_names = ["MIN", "MAX", "N"])]
     yaw: Option<Vec<f64>>,
-    /// Compute only shard K of N (1-based; interleaved points); combine with `ikpath survey merge`.
+    /// Compute only shard K of N (1-based; interleaved points); combine with ikpath survey merge.
     #[arg(long, value_name = "K/N")]
     shard: Option<Shard>,
     #[command(flatten)]
@@ -77,7 +77,7 @@ struct RunArgs {
 
 #[derive(Debug, Args)]
 struct MergeArgs {
-    /// Shard results written with `--out`.
+    /// Shard results written with --out.
     #[arg(required = true)]
     files: Vec<PathBuf>,
     /// Robot the shards were computed with (for the paper comparison's Table 1 note).
@@ -94,7 +94,7 @@ struct OutputArgs {
     /// Print one JSON summary document instead of tables.
     #[arg(long)]
     json: bool,
-    /// Write the full result (settings, per-point bits, counts) as JSON; input of `survey merge`.
+    /// Write the full result (settings, per-point bits, counts) as JSON; input of survey merge.
     #[arg(long, value_name = "FILE")]
     out: Option<PathBuf>,
     /// Write a CSV of the points with one 0/1 column per (limit set, branch).

@@ -182,14 +182,16 @@ struct RandomSection {
 fn default_robot() -> String {
     "akb-irv1".into()
 }
+// The planning defaults of scenario files are the library's (`PlanOptions::default()`), as on the
+// command line and in Python.
 fn default_limits() -> LimitSet {
-    LimitSet::Table1
+    crate::PlanOptions::default().limits
 }
 fn default_candidates() -> CandidateSet {
-    CandidateSet::Paper4
+    crate::PlanOptions::default().candidates
 }
 fn default_criterion() -> Criterion {
-    Criterion::Label
+    crate::PlanOptions::default().criterion
 }
 
 impl Scenario {

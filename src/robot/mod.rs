@@ -228,7 +228,13 @@ pub struct Robot {
     model: Model,
     limits: [JointLimit; 6],
     rates: Rates,
+    /// The joints' own names (a URDF's), `None` for robots that do not name them.
+    joint_names: Option<[String; 6]>,
 }
+
+/// The joint names of a robot whose description does not name its joints: ROS-Industrial's
+/// `joint_1` .. `joint_6` (the names its support packages give most six-axis arms).
+pub const DEFAULT_JOINT_NAMES: [&str; 6] = ["joint_1", "joint_2", "joint_3", "joint_4", "joint_5", "joint_6"];
 
 /// Per-joint rate limits (magnitudes), where known: velocity rad/s, acceleration rad/s^2, jerk
 /// rad/s^3. Each is given for all six joints or not at all.
@@ -321,6 +327,7 @@ impl Robot {
             model: Model::new(opw, None, None),
             limits,
             rates,
+            joint_names: None,
         })
     }
 
@@ -361,6 +368,48 @@ impl Robot {
         self.dh = self.dh.filter(|_| base.is_none() && tool.is_none());
         self.model = Model::new(self.model.opw, base, tool);
         Ok(self)
+    }
+
+    /// The same robot with its joints named (joint 1 first), as a URDF names them.
+    ///
+    /// # Errors
+    /// [`Error::InvalidSetting`] (field `joint_names`) for an empty name or a name given twice.
+    ///
+    /// # Example
+    /// ```
+    /// let names = ["a1", "a2", "a3", "a4", "a5", "a6"].map(String::from);
+    /// let r = ikpath::robot::Robot::akb_irv1().with_joint_names(names).unwrap();
+    /// assert_eq!(r.joint_names()[5], "a6");
+    /// let twice = ["a", "a", "b", "c", "d", "e"].map(String::from);
+    /// assert!(ikpath::robot::Robot::akb_irv1().with_joint_names(twice).is_err());
+    /// ```
+    pub fn with_joint_names(mut self, names: [String; 6]) -> Result<Robot> {
+        for (i, n) in names.iter().enumerate() {
+            if n.is_empty() || names[..i].contains(n) {
+                return Err(Error::invalid_setting(
+                    format!("joint_names[{i}]"),
+                    format!("'{n}'"),
+                    "every joint needs a name of its own",
+                ));
+            }
+        }
+        self.joint_names = Some(names);
+        Ok(self)
+    }
+
+    /// The joints' names, joint 1 first: the robot file's own (a URDF's joint names), else
+    /// [`DEFAULT_JOINT_NAMES`] (`joint_1` .. `joint_6`; the presets and the other robot files name
+    /// no joints).
+    ///
+    /// # Example
+    /// ```
+    /// assert_eq!(ikpath::robot::Robot::akb_irv1().joint_names()[0], "joint_1");
+    /// ```
+    pub fn joint_names(&self) -> [&str; 6] {
+        match &self.joint_names {
+            Some(names) => std::array::from_fn(|i| names[i].as_str()),
+            None => DEFAULT_JOINT_NAMES,
+        }
     }
 
     /// The same robot with another name and provenance (where each number comes from).

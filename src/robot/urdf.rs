@@ -162,7 +162,11 @@ pub(super) fn parse(text: &str, origin: &str) -> Result<Robot> {
         velocity: velocity.map(|_| format!("{origin}: <limit velocity>")),
         ..Default::default()
     };
-    Ok(robot.with_provenance(&name, provenance))
+    let names: [String; 6] = std::array::from_fn(|i| chain.names[i].clone());
+    robot
+        .with_provenance(&name, provenance)
+        .with_joint_names(names)
+        .map_err(|e| err(e.to_string()))
 }
 
 /// The serial chain from the root link to the tool link (`tool0`, else `flange`, else the one leaf).

@@ -1,0 +1,8 @@
+# builtin_interfaces/msg/Time (ROS 2)
+# This message communicates ROS Time, which can be the system time or a simulated time.
+
+# The seconds component, valid over all int32 values.
+int32 sec
+
+# The nanoseconds component, valid in the range [0, 1e9), to be added to the seconds component.
+uint32 nanosec
