@@ -454,7 +454,7 @@ impl JointTrajectory {
 }
 
 /// A finite float as YAML 1.1 and 1.2 read it back, bit for bit: the shortest round-trip digits
-/// with a decimal point always, and an exponent, where there is one, with its sign (`1.0e-5`,
+/// with a decimal point always, and an exponent, where there is one, with its sign (`1.0e-7`,
 /// `2.5e+20`, `-0.0`).
 fn yaml_float(v: f64) -> String {
     // serde_json writes the shortest round-trip form (ryu): `1.0`, `0.25`, `1e-5`, `2.5e20`
@@ -538,7 +538,16 @@ mod tests {
         assert_eq!(yaml_float(1e-7), "1.0e-7");
         assert_eq!(yaml_float(2.5e20), "2.5e+20");
         assert_eq!(yaml_float(0.25), "0.25");
-        for v in [1e-5, 1e-7, 2.5e20, 0.1, -3.0e-17, 1.0 / 3.0, f64::MIN_POSITIVE, f64::MAX] {
+        for v in [
+            1e-5,
+            1e-7,
+            2.5e20,
+            0.1,
+            -3.0e-17,
+            1.0 / 3.0,
+            f64::MIN_POSITIVE,
+            f64::MAX,
+        ] {
             let back: f64 = serde_norway::from_str(&yaml_float(v)).unwrap();
             assert_eq!(back.to_bits(), v.to_bits(), "{v}");
         }

@@ -51,6 +51,8 @@ fn availability_round_trip_through_plan() {
         "200",
         "--limits",
         "survey",
+        "--candidates",
+        "4",
         "--json",
     ]);
     assert_eq!(av["points"], 200);
@@ -66,7 +68,16 @@ fn availability_round_trip_through_plan() {
     std::fs::write(&f, serde_json::to_string(&av).unwrap()).unwrap();
     let fs = f.to_str().unwrap();
     for s in ["paper", "exact", "fixed"] {
-        let a = json(&["plan", "--availability", fs, "--strategy", s, "--json"]);
+        let a = json(&[
+            "plan",
+            "--availability",
+            fs,
+            "--strategy",
+            s,
+            "--criterion",
+            "label",
+            "--json",
+        ]);
         let b = json(&[
             "plan",
             "--experiment",
@@ -75,6 +86,10 @@ fn availability_round_trip_through_plan() {
             "200",
             "--limits",
             "survey",
+            "--candidates",
+            "4",
+            "--criterion",
+            "label",
             "--strategy",
             s,
             "--json",
@@ -174,7 +189,17 @@ fn bad_inputs_fail_with_one_line() {
         ),
         (vec!["availability"], "--experiment"),
         (
-            vec!["plan", "--experiment", "1", "--strategy", "fixed", "--fixed", "2f"],
+            vec![
+                "plan",
+                "--experiment",
+                "1",
+                "--candidates",
+                "4",
+                "--strategy",
+                "fixed",
+                "--fixed",
+                "2f",
+            ],
             "candidate set",
         ),
     ];

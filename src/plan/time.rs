@@ -358,7 +358,9 @@ impl StopCharges {
     #[inline]
     fn slot(&self, point: usize, k: usize) -> Option<usize> {
         let (first, end) = (*self.offsets.get(point)?, *self.offsets.get(point + 1)?);
-        (first + k < end).then_some(first + k)
+        // `k` may be a padding lane's index (`usize::MAX`), which has no slot
+        let i = first.checked_add(k)?;
+        (i < end).then_some(i)
     }
 
     /// The stop charge of candidate `k` at 0-based point `point` alone, as [`StopCharges::of`] gives
