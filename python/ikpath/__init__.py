@@ -7,6 +7,7 @@ for every signature, shape and unit.
 
 from ikpath._ikpath import (
     BRANCHES,
+    DEFAULTS,
     PRESETS,
     Plan,
     Robot,
@@ -19,10 +20,12 @@ from ikpath._ikpath import (
     plan,
     read_path,
     smooth,
+    to_ros,
 )
 
 __all__ = [
     "BRANCHES",
+    "DEFAULTS",
     "PRESETS",
     "Plan",
     "Robot",
@@ -35,4 +38,5 @@ __all__ = [
     "plan",
     "read_path",
     "smooth",
+    "to_ros",
 ]

@@ -38,6 +38,7 @@ import numpy.typing as npt
 
 __all__ = [
     "BRANCHES",
+    "DEFAULTS",
     "PRESETS",
     "Plan",
     "Robot",
@@ -50,6 +51,7 @@ __all__ = [
     "plan",
     "read_path",
     "smooth",
+    "to_ros",
 ]
 
 __version__: str
@@ -61,9 +63,17 @@ Axis 1 of :func:`ik`'s answer follows this order."""
 PRESETS: list[str]
 """The built-in robot names accepted by :class:`Robot` (``'akb-irv1'``, ...)."""
 
+DEFAULTS: dict[str, Any]
+"""What every keyword left out means, by keyword name, taken from the Rust library's defaults (the
+command line's too; docs/conventions.md section 7.5): ``strategy`` ``'exact'``, ``criterion``
+``'reconfiguration'``, ``limits`` ``'table1'`` (the robot's own), ``candidates`` ``8``, ``fixed``
+``'1'``, ``home`` zeros, ``weights`` ones, ``tool_speed`` 0.1 m/s, ``speed`` 0.1 m/s, ``rate``
+250.0 Hz, ``blend`` True, ``points`` 1000. A keyword whose default is ``None`` takes its value
+from here."""
+
 _LimitSetName = Literal["none", "survey", "table1", "robot"]
 _StrategyName = Literal["paper", "exact", "fixed", "nearest"]
-_CriterionName = Literal["label", "reconfiguration"]
+_CriterionName = Literal["label", "reconfiguration", "time"]
 _PathLike = Union[str, "os.PathLike[str]"]
 _ArrayLike = npt.ArrayLike
 _RobotLike = Union["Robot", _PathLike]
@@ -212,7 +222,7 @@ def plan(
     poses: _PosesLike,
     strategy: _StrategyName = "exact",
     criterion: _CriterionName = "reconfiguration",
-    limits: _LimitSetName = "survey",
+    limits: _LimitSetName = "table1",
     candidates: Literal[4, 8] = 8,
     *,
     fixed: str = "1",
@@ -230,7 +240,8 @@ def plan(
       in joint space from ``home``, radians, default zeros).
     - ``criterion``: ``"reconfiguration"`` (label switches or joint jumps beyond what the velocity
       limits allow in one nominal time step) or ``"label"`` (label switches only).
-    - ``limits``, ``candidates``: the limit set and candidate set (module docs).
+    - ``limits``, ``candidates``: the limit set and candidate set (module docs); by default the
+      robot's own limits and all eight branches.
     - ``weights``: per-joint weights of joint travel (default all 1).
     - ``tool_speed`` (m/s, default 0.1): the nominal timing that sets the
       continuity bound of the reconfiguration criterion.
@@ -239,8 +250,8 @@ def plan(
       declaration is used when not given).
 
     The same plan as ``ikpath plan --strategy S --criterion C --limits L --candidates K --json``
-    on the same path. Raises ValueError for bad input; an uncoverable path gives an infeasible
-    plan, not an error.
+    on the same path, with the same defaults (:data:`DEFAULTS`). Raises ValueError for bad input;
+    an uncoverable path gives an infeasible plan, not an error.
     """
 
 @final
@@ -310,9 +321,10 @@ def smooth(
 
     - ``plan_or_poses``: a :class:`Plan` (smoothed on its own path, limits and options; no
       planning keyword may then be given), or poses / a path file, planned here with the planning
-      keywords and the defaults of ``ikpath smooth``: ``strategy="exact"``,
-      ``criterion="label"``, ``limits="table1"``, ``candidates=4``, ``fixed="1"``, ``home`` zeros
-      (meanings as in :func:`plan`).
+      keywords and the defaults of :func:`plan` and ``ikpath smooth`` (:data:`DEFAULTS`:
+      ``strategy="exact"``, ``criterion="reconfiguration"``, ``limits="table1"``,
+      ``candidates=8``, ``fixed="1"``, ``home`` zeros), so ``smooth(robot, poses)`` executes
+      ``plan(robot, poses)``.
     - ``speed``: cap on the tool speed while tracking, m/s; ``rate``: sample rate, Hz.
     - ``blend``: try a verified blend through each reconfiguration instead of stopping
       (``False``: ``--no-blend``, stop at every reconfiguration).
@@ -323,12 +335,22 @@ def smooth(
     writes it and exits 3. Raises ValueError for bad input and for an infeasible plan.
     """
 
+def to_ros(robot: _RobotLike, trajectory: Trajectory, path: Optional[_PathLike] = None) -> dict[str, Any]:
+    """The trajectory as a ROS 2 ``trajectory_msgs/msg/JointTrajectory`` (the document of
+    ``ikpath smooth --format ros``), as a dict with every field of the message: ``header`` (stamp
+    zero, empty ``frame_id``), ``joint_names`` (the robot's: a URDF's joint names, else
+    ``joint_1`` .. ``joint_6``), ``points`` (one per sample: ``positions``, ``velocities``,
+    ``accelerations`` of 6, ``effort`` empty, ``time_from_start`` ``{sec, nanosec}`` rounded to
+    the nearest nanosecond; the first point at 0). Written to ``path`` too when given: YAML for a
+    name ending in ``.yaml`` / ``.yml``, JSON otherwise. Raises ValueError when the trajectory was
+    made for another robot."""
+
 def compare(
     robot: _RobotLike,
     poses: _PosesLike,
     strategies: Sequence[_StrategyName] = ("paper", "exact", "fixed", "nearest"),
     criterion: _CriterionName = "reconfiguration",
-    limits: _LimitSetName = "survey",
+    limits: _LimitSetName = "table1",
     candidates: Literal[4, 8] = 8,
     *,
     fixed: str = "1",
