@@ -2,7 +2,7 @@
 //! orientation) and the full survey at 12^3 positions x 8^3 orientations, all three limit sets. Each
 //! benchmark prints its counts once, as the correctness witness next to the timing. The full
 //! paper-resolution run is timed with the release binary (`ikpath reproduce` writes it to `timings.md`;
-//! the README's benchmark table has the figure).
+//! docs/benchmarks.md has the figure).
 use std::f64::consts::PI;
 
 use criterion::{criterion_group, criterion_main, Criterion};

@@ -201,7 +201,7 @@ fn readme_commands_work_from_the_repository_root_writing_elsewhere() {
     }
     // what they write when run as written is what .gitignore lists
     let ignore = std::fs::read_to_string(root().join(".gitignore")).unwrap();
-    for w in ["/out/", "/plan.csv", "/traj.csv", "/report/"] {
+    for w in ["/out/", "/plan.csv", "/traj.csv", "/traj.yaml", "/report/"] {
         assert!(ignore.lines().any(|l| l == w), ".gitignore lacks {w}");
     }
     let _ = std::fs::remove_dir_all(&out);
@@ -293,4 +293,34 @@ fn readme_ik_pose_is_inside_the_default_limits_somewhere() {
         inside >= 1,
         "the README's ik pose is outside the default limits on every branch"
     );
+}
+
+#[test]
+fn readme_first_plan_is_feasible_and_its_first_smooth_verifies() {
+    // a new user's first commands must show the method working, not an empty plan
+    let first = |command: &str| {
+        readme_lines()
+            .into_iter()
+            .find_map(|l| match action(&l) {
+                Action::Binary(a) if a.first().map(String::as_str) == Some(command) => Some((l.number, a)),
+                _ => None,
+            })
+            .unwrap_or_else(|| panic!("the README has no {command} line"))
+    };
+    let scratch_dir = scratch("first");
+    for command in ["plan", "smooth"] {
+        let (number, args) = first(command);
+        assert!(args.iter().any(|a| a == "--json"), "README.md:{number}: the first {command} prints JSON");
+        let out = Command::new(env!("CARGO_BIN_EXE_ikpath"))
+            .args(outputs_under(&args, &scratch_dir))
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "README.md:{number}: {}", String::from_utf8_lossy(&out.stderr));
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        match command {
+            "plan" => assert_eq!(v["feasible"], true, "README.md:{number}: the first plan is infeasible"),
+            _ => assert_eq!(v["verified"]["ok"], true, "README.md:{number}: the first trajectory fails a check"),
+        }
+    }
+    let _ = std::fs::remove_dir_all(&scratch_dir);
 }
