@@ -310,16 +310,26 @@ fn readme_first_plan_is_feasible_and_its_first_smooth_verifies() {
     let scratch_dir = scratch("first");
     for command in ["plan", "smooth"] {
         let (number, args) = first(command);
-        assert!(args.iter().any(|a| a == "--json"), "README.md:{number}: the first {command} prints JSON");
+        assert!(
+            args.iter().any(|a| a == "--json"),
+            "README.md:{number}: the first {command} prints JSON"
+        );
         let out = Command::new(env!("CARGO_BIN_EXE_ikpath"))
             .args(outputs_under(&args, &scratch_dir))
             .output()
             .unwrap();
-        assert!(out.status.success(), "README.md:{number}: {}", String::from_utf8_lossy(&out.stderr));
+        assert!(
+            out.status.success(),
+            "README.md:{number}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
         let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
         match command {
             "plan" => assert_eq!(v["feasible"], true, "README.md:{number}: the first plan is infeasible"),
-            _ => assert_eq!(v["verified"]["ok"], true, "README.md:{number}: the first trajectory fails a check"),
+            _ => assert_eq!(
+                v["verified"]["ok"], true,
+                "README.md:{number}: the first trajectory fails a check"
+            ),
         }
     }
     let _ = std::fs::remove_dir_all(&scratch_dir);

@@ -372,7 +372,8 @@ fn the_validator_refuses_what_ros_would_refuse() {
         f(&mut d);
         check_trajectory(&d)
     };
-    let cases: Vec<(&str, Box<dyn Fn(&mut Value)>)> = vec![
+    type Breakage = Box<dyn Fn(&mut Value)>;
+    let cases: Vec<(&str, Breakage)> = vec![
         (
             "unknown field",
             Box::new(|d| d["points"][3]["jerks"] = Value::from(vec![0.0; 6])),

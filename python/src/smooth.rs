@@ -222,17 +222,17 @@ pub fn smooth(
             }
             Err(_) => {
                 let args = PlanArgs {
-                    criterion: criterion.unwrap_or_else(defaults::criterion),
-                    limits: limits.unwrap_or_else(defaults::limits),
-                    candidates: candidates.unwrap_or_else(defaults::candidates),
-                    fixed: fixed.unwrap_or_else(defaults::fixed),
+                    criterion: criterion.unwrap_or(defaults::criterion()),
+                    limits: limits.unwrap_or(defaults::limits()),
+                    candidates: candidates.unwrap_or(defaults::candidates()),
+                    fixed: fixed.unwrap_or(defaults::fixed()),
                     home,
                     weights: None,
                     tool_speed: None,
                     tool_axis_step_deg: None,
                     tool_axis_range_deg: None,
                 };
-                let options = args.options(strategy.unwrap_or_else(defaults::strategy))?;
+                let options = args.options(strategy.unwrap_or(defaults::strategy()))?;
                 let path = tool_path(robot, plan_or_poses)?;
                 // The time criterion's executed selection runs with these trajectory settings, as
                 // `ikpath smooth` does (plan_path's would use the defaults).
