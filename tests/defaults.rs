@@ -215,3 +215,39 @@ fn smooth_executes_what_plan_plans_with_the_defaults() {
     );
     assert_eq!(smooth["label_switches"], plan["label_switches"]);
 }
+
+#[test]
+fn an_uncovered_default_plan_names_what_would_cover_it() {
+    // the default robot is the paper's, whose Table 1 limits no point of Experiment 1 satisfies
+    let args = ["plan", "--experiment", "1", "--points", "20", "--json"];
+    let (code, out, err) = ikpath(&args);
+    assert_eq!(code, 0, "an infeasible plan is an answer: {err}");
+    let v: Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["feasible"], false);
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.contains("--limits survey") && err.contains("akb-irv1"), "{err}");
+    // and what it suggests does cover the path
+    let survey = json(&[
+        "plan",
+        "--experiment",
+        "1",
+        "--points",
+        "20",
+        "--limits",
+        "survey",
+        "--json",
+    ]);
+    assert_eq!(survey["feasible"], true);
+    // a covered plan says nothing on stderr
+    let (_, _, quiet) = ikpath(&[
+        "plan",
+        "--robot",
+        "abb-irb2400-10",
+        "--experiment",
+        "1",
+        "--points",
+        "20",
+        "--json",
+    ]);
+    assert!(quiet.is_empty(), "{quiet}");
+}

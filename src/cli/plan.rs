@@ -488,5 +488,13 @@ pub fn plan(a: PlanArgs) -> Result<ExitCode> {
             outln!("wrote {f}");
         }
     }
+    let uncovered: usize = out.uncovered.iter().map(|r| r.last + 1 - r.first).sum();
+    if out.points > 0 && uncovered == out.points && a.availability.is_none() {
+        eprintln!(
+            "ikpath: no candidate is inside the {} limits of robot {} at any point; other limits (--limits survey, --limits none) or another --robot may cover the path",
+            a.path.limits,
+            robot.name()
+        );
+    }
     Ok(ExitCode::SUCCESS)
 }
