@@ -85,7 +85,7 @@ def test_random_paths_equal_cli(cli, rng, tmp_path, case):
 def test_plan_is_consistent(rng):
     for number, strategy in itertools.product([1, 2, 3, 4], STRATEGIES):
         poses = ikpath.experiment(number, 200)
-        p = ikpath.plan(ROBOT, poses, strategy)
+        p = ikpath.plan(ROBOT, poses, strategy, limits="survey")
         labels, joints = p.labels, p.joints
         assert len(labels) == len(p) == 200 and joints.shape == (200, 6)
         covered = np.array([l is not None for l in labels])
@@ -133,10 +133,10 @@ def test_exact_is_never_worse_and_certifies_its_optimum(rng, tmp_path):
 
 def test_compare_rows_are_the_plans():
     poses = ikpath.experiment(4, 150)
-    rows = ikpath.compare(ROBOT, poses)
+    rows = ikpath.compare(ROBOT, poses, limits="survey")
     assert [r["strategy"] for r in rows] == STRATEGIES
     for r in rows:
-        p = ikpath.plan(ROBOT, poses, r["strategy"])
+        p = ikpath.plan(ROBOT, poses, r["strategy"], limits="survey")
         m = p.metrics
         assert r["feasible"] == m["feasible"]
         assert r["uncovered_points"] == sum(last - first + 1 for first, last in m["uncovered"])
@@ -159,21 +159,21 @@ def test_compare_rows_are_the_plans():
 
 def test_plan_options_reach_the_library(cli):
     poses = ikpath.experiment(3, 100)
-    fixed = ikpath.plan(ROBOT, poses, "fixed", fixed="3")
+    fixed = ikpath.plan(ROBOT, poses, "fixed", limits="survey", fixed="3")
     assert set(fixed.labels) <= {"3", None}
     out = cli.json("plan", "--experiment", "3", "--points", "100", "--strategy", "fixed", "--fixed", "3",
                    "--criterion", "reconfiguration", "--limits", "survey", "--candidates", "8")
     assert_same_plan(fixed, out)
     home = [0.1, -0.2, 0.3, 0.0, 0.5, 0.0]
-    near = ikpath.plan(ROBOT, poses, "nearest", home=home)
+    near = ikpath.plan(ROBOT, poses, "nearest", limits="survey", home=home)
     out = cli.json("plan", "--experiment", "3", "--points", "100", "--strategy", "nearest", "--home",
                    *map(num, home), "--criterion", "reconfiguration", "--limits", "survey", "--candidates", "8")
     assert_same_plan(near, out)
     assert near.options["strategy_options"]["home"] == home
-    slow = ikpath.plan(ROBOT, poses, tool_speed=0.01)
-    fast = ikpath.plan(ROBOT, poses, tool_speed=1.0)
+    slow = ikpath.plan(ROBOT, poses, limits="survey", tool_speed=0.01)
+    fast = ikpath.plan(ROBOT, poses, limits="survey", tool_speed=1.0)
     assert slow.metrics["jumps"] <= fast.metrics["jumps"]
-    heavy = ikpath.plan(ROBOT, poses, criterion="label", weights=[1, 1, 1, 0, 0, 0])
+    heavy = ikpath.plan(ROBOT, poses, criterion="label", limits="survey", weights=[1, 1, 1, 0, 0, 0])
     assert heavy.options["weights"] == [1, 1, 1, 0, 0, 0]
 
 
@@ -183,12 +183,12 @@ def test_free_tool_axis_equals_a_declaring_file(cli, tmp_path):
               "points": [{"position": list(r[:3]), "rpy": list(r[3:])} for r in poses]}
     f = tmp_path / "free.json"
     f.write_text(json.dumps(record))
-    free = ikpath.plan(ROBOT, poses, tool_axis_step_deg=30.0)
-    from_file = ikpath.plan(ROBOT, f)
+    free = ikpath.plan(ROBOT, poses, limits="survey", tool_axis_step_deg=30.0)
+    from_file = ikpath.plan(ROBOT, f, limits="survey")
     out = cli_plan(cli, ["--path", f], "exact", "reconfiguration", "survey", 8)
     assert_same_plan(free, out)
     assert_same_plan(from_file, out)
-    fixed = ikpath.plan(ROBOT, poses)
+    fixed = ikpath.plan(ROBOT, poses, limits="survey")
     assert free.certificate["cost"]["primary"] <= fixed.certificate["cost"]["primary"]
     angles = free.tool_angles[~np.isnan(free.tool_angles)]
     assert np.allclose(np.mod(np.rad2deg(angles) + 1e-9, 30.0), 0.0, atol=1e-6)
