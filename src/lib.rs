@@ -23,6 +23,7 @@ mod pose;
 #[cfg(feature = "report")]
 pub mod report;
 pub mod robot;
+pub mod ros;
 pub mod scene;
 mod strict;
 pub mod survey;

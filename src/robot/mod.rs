@@ -39,7 +39,7 @@ mod rates;
 mod urdf;
 mod yaml;
 
-pub use description::Robot;
+pub use description::{Robot, DEFAULT_JOINT_NAMES};
 pub use dh::{check_dh_class, to_opw, DhRow, DH_TWISTS};
 pub use file::to_opw_toml;
 pub use joint_limits::{JointLimit, LimitSet, LimitViolation, SURVEY_LIMITS};
