@@ -320,8 +320,8 @@ fn object(o: &ObjectForm, what: &str, dir: &Path) -> std::result::Result<SceneOb
             return Err(format!("{what}: mesh '{name}': no file {}", path.display()));
         }
         let mesh = Mesh::load(&path, scale).map_err(|e| match e {
-            crate::Error::InputFile { message, .. } => format!("{what}: mesh '{name}': {message}"),
-            crate::Error::Io { cause, .. } => format!("{what}: mesh '{name}': {cause}"),
+            crate::error::Error::InputFile { message, .. } => format!("{what}: mesh '{name}': {message}"),
+            crate::error::Error::Io { cause, .. } => format!("{what}: mesh '{name}': {cause}"),
             other => format!("{what}: mesh '{name}': {other}"),
         })?;
         file = Some(path);

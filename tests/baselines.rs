@@ -6,6 +6,7 @@ use std::collections::BTreeMap;
 use ikpath::baselines::paper::{Pair, Paper};
 use ikpath::baselines::{Fixed, Nearest};
 use ikpath::candidates::{Availability, Candidate, CandidateSet, Run};
+use ikpath::execute::strategy;
 use ikpath::kinematics::Branch;
 use ikpath::path::random::{random_path, RandomPathSettings};
 use ikpath::plan::registry::{StrategyKind, StrategyOptions};
@@ -378,7 +379,7 @@ fn all_strategies_on_random_paths() {
             let pr = Problem::new(&a, &settings);
             let exact = plan(&Exact::default(), &pr).unwrap();
             for k in StrategyKind::ALL {
-                let p = plan(k.build(&StrategyOptions::default()).as_ref(), &pr).unwrap();
+                let p = plan(strategy(k, &StrategyOptions::default()).as_ref(), &pr).unwrap();
                 assert_eq!(p.strategy, k.name());
                 if k != StrategyKind::Fixed {
                     assert_eq!(p.metrics.uncovered, a.uncovered(), "{k} seed {seed}");

@@ -10,6 +10,7 @@ use std::path::PathBuf;
 use std::process::Command;
 
 use ikpath::candidates::{Availability, CandidateSet, Run};
+use ikpath::execute::strategy;
 use ikpath::kinematics::{fk, Pose};
 use ikpath::path::{io, ToolPath};
 use ikpath::plan::registry::{StrategyKind, StrategyOptions};
@@ -37,7 +38,7 @@ fn all_plans(robot: &Robot, path: &ToolPath, limits: LimitSet) -> (Availability,
     let problem = Problem::new(&av, &settings);
     let plans = StrategyKind::ALL
         .iter()
-        .map(|&k| (k, plan(&*k.build(&StrategyOptions::default()), &problem).unwrap()))
+        .map(|&k| (k, plan(&*strategy(k, &StrategyOptions::default()), &problem).unwrap()))
         .collect();
     (av, plans)
 }

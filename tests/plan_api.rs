@@ -11,6 +11,7 @@
 //! - bad options are errors naming the field.
 
 use ikpath::candidates::{Availability, CandidateSet};
+use ikpath::execute::strategy;
 use ikpath::path::experiments::experiment;
 use ikpath::path::random::{random_path, RandomPathSettings};
 use ikpath::plan::{plan, Metric, Plan, PlanSettings, Problem, StrategyKind};
@@ -122,7 +123,7 @@ fn plan_path_equals_the_step_by_step_route() {
                     },
                 )
                 .unwrap();
-                let steps = plan(&*kind.build(&Default::default()), &Problem::new(&av, &settings)).unwrap();
+                let steps = plan(&*strategy(kind, &Default::default()), &Problem::new(&av, &settings)).unwrap();
                 assert_eq!(one, steps, "seed {seed} {kind}");
             }
         }

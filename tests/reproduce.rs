@@ -6,6 +6,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use ikpath::candidates::{Availability, CandidateSet};
+use ikpath::execute::strategy;
 use ikpath::path::experiments::experiment;
 use ikpath::plan::registry::{StrategyKind, StrategyOptions};
 use ikpath::plan::{plan, Criterion, PlanSettings, Problem};
@@ -140,7 +141,11 @@ fn quick_report_is_deterministic_valid_and_the_librarys() {
     let rows = table.as_array().unwrap();
     assert_eq!(rows.len(), StrategyKind::ALL.len());
     for (row, kind) in rows.iter().zip(StrategyKind::ALL) {
-        let p = plan(&*kind.build(&StrategyOptions::default()), &Problem::new(&av, &settings)).unwrap();
+        let p = plan(
+            &*strategy(kind, &StrategyOptions::default()),
+            &Problem::new(&av, &settings),
+        )
+        .unwrap();
         assert_eq!(row["strategy"], kind.name());
         assert_eq!(row["label switches"], p.metrics.label_switches as u64);
         assert_eq!(row["reconfigurations"], p.metrics.reconfigurations.unwrap() as u64);

@@ -20,6 +20,7 @@
 #![allow(clippy::needless_range_loop)]
 
 use ikpath::candidates::{Availability, CandidateSet};
+use ikpath::execute::strategy;
 use ikpath::kinematics::{fk, jacobian};
 use ikpath::motion_time::{rest_to_rest_duration, RateLimits};
 use ikpath::path::random::{random_path, RandomPathSettings};
@@ -55,7 +56,7 @@ fn plan_of(
     let dt = Timing::default().time_step(path).unwrap();
     let ps = PlanSettings::for_robot(robot, limits, criterion, Some(dt)).unwrap();
     let p = plan(
-        kind.build(&StrategyOptions::default()).as_ref(),
+        strategy(kind, &StrategyOptions::default()).as_ref(),
         &Problem::new(&av, &ps),
     )
     .unwrap();

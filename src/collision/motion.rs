@@ -40,7 +40,7 @@
 
 use rayon::prelude::*;
 
-use super::{violates, Check, Checker, PairDistance, Placement};
+use super::checker::{violates, Check, Checker, PairDistance, Placement};
 use crate::limits::MAX_MOTION_STEPS;
 use crate::robot::Joints;
 use crate::tol::{DISTANCE_SLACK_ABS, DISTANCE_SLACK_REL, MOTION_MIN_STEP};
@@ -239,9 +239,9 @@ impl Checker {
                 break;
             }
             let stop = if next - s < MOTION_MIN_STEP {
-                Some(super::NotCertified::StepFloor)
+                Some(NotCertified::StepFloor)
             } else if points.len() >= MAX_MOTION_STEPS {
-                Some(super::NotCertified::StepCap)
+                Some(NotCertified::StepCap)
             } else {
                 None
             };
@@ -364,7 +364,7 @@ impl Checker {
                 return MotionCertificate {
                     status: MotionStatus::NotCertified {
                         s: 0.0,
-                        reason: super::NotCertified::Samples,
+                        reason: NotCertified::Samples,
                         at: Some(cand),
                     },
                     points: vec![0.0, 1.0],

@@ -48,8 +48,10 @@
 
 mod pipeline;
 pub mod selection;
+mod strategies;
 
 pub use pipeline::{
     execute, plan_path, ExecuteProblem, ExecuteSettings, ExecuteSolution, ExecutedPlan, Execution, Source,
 };
 pub use selection::{Executed, Selection, SelectionReport};
+pub use strategies::strategy;

@@ -7,6 +7,7 @@ use std::time::Instant;
 use rayon::prelude::*;
 
 use super::selection::{select, Executed, Selection, SelectionInput};
+use super::strategies::strategy;
 use crate::candidates::Availability;
 use crate::error::{Error, Result};
 use crate::path::ToolPath;
@@ -432,7 +433,7 @@ fn plan_source(
             }
         }
         _ => {
-            let strategy = kind.build(&settings.strategy_options);
+            let strategy = strategy(kind, &settings.strategy_options);
             let p = plan(strategy.as_ref(), &Problem::new(problem.availability, &plan_settings));
             (p, None, plan_settings)
         }

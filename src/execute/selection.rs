@@ -41,6 +41,7 @@
 use rayon::prelude::*;
 use serde::Serialize;
 
+use super::strategies::strategy;
 use crate::candidates::{Availability, Run};
 use crate::error::{Error, Result};
 use crate::limits::MAX_SELECTION_POINTS;
@@ -245,7 +246,7 @@ impl Selection {
     ///     settings: &s, strategy_options: Default::default(), trajectory: &ts };
     /// let sel = select(&input).unwrap();
     /// // the paper's plan is a contender: its trajectories are the ones its own execution builds
-    /// let paper = ikpath::plan(&*StrategyKind::Paper.build(&Default::default()), &ikpath::Problem::new(&av, &s)).unwrap();
+    /// let paper = ikpath::plan(&*ikpath::execute::strategy(StrategyKind::Paper, &Default::default()), &ikpath::Problem::new(&av, &s)).unwrap();
     /// let reused = sel.executed_for(&paper).unwrap();
     /// let built = trajectory::from_plan_stretches(&robot, LimitSet::Survey, &path, &paper, &av, &s, &ts).unwrap();
     /// assert_eq!(reused[0].trajectory.duration(), built[0].trajectory.duration());
@@ -543,7 +544,7 @@ fn contenders(input: &SelectionInput<'_>, model: Plan, time_settings: &PlanSetti
     }
     let problem = Problem::new(av, time_settings);
     for kind in [StrategyKind::Paper, StrategyKind::Nearest] {
-        let plan = plan(&*kind.build(&input.strategy_options), &problem)?;
+        let plan = plan(&*strategy(kind, &input.strategy_options), &problem)?;
         out.push(Planned {
             name: kind.name().into(),
             settings: time_settings.clone(),
@@ -555,7 +556,7 @@ fn contenders(input: &SelectionInput<'_>, model: Plan, time_settings: &PlanSetti
             fixed: label,
             ..input.strategy_options
         };
-        let plan = plan(&*StrategyKind::Fixed.build(&options), &problem)?;
+        let plan = plan(&*strategy(StrategyKind::Fixed, &options), &problem)?;
         if plan.points().iter().any(Option::is_some) {
             out.push(Planned {
                 name: format!("fixed {}", label.label()),

@@ -28,8 +28,8 @@
 
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 
+use super::link::Link;
 use super::shape::{Placed, Shape};
-use super::Link;
 use crate::robot::Robot;
 
 /// A capsule between two points of one frame.

@@ -21,6 +21,7 @@
 
 mod approx;
 mod chain;
+mod link;
 mod mesh;
 mod shape;
 mod urdf;
@@ -32,6 +33,7 @@ use std::path::{Path, PathBuf};
 use nalgebra::Isometry3;
 
 pub use chain::{Chain, ChainJoint};
+pub use link::Link;
 pub use mesh::{Mesh, MeshFormat, MeshSource};
 pub use shape::{Placed, Shape, Visual, VisualGeometry};
 pub use uri::PackageResolver;
@@ -39,28 +41,6 @@ pub use uri::PackageResolver;
 use crate::error::{Error, Result};
 use crate::limits::MAX_MODEL_TRIANGLES;
 use crate::robot::{Joints, Robot};
-
-/// One link: its body, its frame on that body, its shapes.
-///
-/// # Example
-/// ```
-/// let g = ikpath::geometry::RobotGeometry::approximate(&ikpath::robot::Robot::akb_irv1());
-/// let l = &g.links()[2];
-/// assert_eq!((l.name.as_str(), l.body), ("link_2", 2));
-/// ```
-#[derive(Debug, Clone, PartialEq)]
-pub struct Link {
-    /// The link's name (the URDF's).
-    pub name: String,
-    /// The body that carries it: 0 the base, `i` what joint `i` moves.
-    pub body: usize,
-    /// The link frame in the body's frame.
-    pub offset: Isometry3<f64>,
-    /// Collision shapes, in the link frame.
-    pub collision: Vec<Placed>,
-    /// Visual elements, in the link frame.
-    pub visual: Vec<Visual>,
-}
 
 /// The immutable geometry model of one robot.
 ///

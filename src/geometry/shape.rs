@@ -70,7 +70,7 @@ impl Shape {
             if v.is_finite() && v > 0.0 {
                 Ok(())
             } else {
-                Err(crate::Error::invalid_setting(
+                Err(crate::error::Error::invalid_setting(
                     field,
                     v,
                     "a size is finite and positive (metres)",
@@ -94,7 +94,7 @@ impl Shape {
                 if length.is_finite() && *length >= 0.0 {
                     Ok(())
                 } else {
-                    Err(crate::Error::invalid_setting(
+                    Err(crate::error::Error::invalid_setting(
                         format!("{what}.capsule.length"),
                         length,
                         "a capsule's length is finite and not negative (metres)",

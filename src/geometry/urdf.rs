@@ -14,10 +14,10 @@ use std::sync::Arc;
 use nalgebra::{Isometry3, Translation3, Unit, UnitQuaternion, Vector3};
 
 use super::chain::{Chain, ChainJoint};
+use super::link::Link;
 use super::mesh::{Mesh, MeshSource};
 use super::shape::{Placed, Shape, Visual, VisualGeometry};
 use super::uri::PackageResolver;
-use super::Link;
 use crate::error::{Error, Result};
 
 /// The parts of a URDF that [`super::RobotGeometry`] keeps.

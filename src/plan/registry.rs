@@ -1,11 +1,9 @@
-//! The strategies by name: one enum that the command line and serde understand, and a constructor, so that new
-//! strategies slot in and every report compares all of them.
+//! The strategies by name: one enum that the command line and serde understand (built by
+//! `crate::execute::strategy`, above the baselines), so that new strategies slot in and every report
+//! compares all of them.
 
 use serde::{Deserialize, Serialize};
 
-use super::exact::Exact;
-use super::strategy::Strategy;
-use crate::baselines::{Fixed, Nearest, Paper};
 use crate::kinematics::Branch;
 use crate::robot::Joints;
 
@@ -59,24 +57,6 @@ impl StrategyKind {
             StrategyKind::Exact => "exact",
             StrategyKind::Fixed => "fixed",
             StrategyKind::Nearest => "nearest",
-        }
-    }
-
-    /// The strategy itself.
-    ///
-    /// # Example
-    /// ```
-    /// use ikpath::plan::registry::{StrategyKind, StrategyOptions};
-    /// for k in StrategyKind::ALL {
-    ///     assert_eq!(k.build(&StrategyOptions::default()).name(), k.name());
-    /// }
-    /// ```
-    pub fn build(&self, options: &StrategyOptions) -> Box<dyn Strategy> {
-        match self {
-            StrategyKind::Paper => Box::new(Paper::default()),
-            StrategyKind::Exact => Box::new(Exact::default()),
-            StrategyKind::Fixed => Box::new(Fixed { label: options.fixed }),
-            StrategyKind::Nearest => Box::new(Nearest { home: options.home }),
         }
     }
 }

@@ -185,13 +185,13 @@ fn default_robot() -> String {
 // The planning defaults of scenario files are the library's (`PlanOptions::default()`), as on the
 // command line and in Python.
 fn default_limits() -> LimitSet {
-    crate::PlanOptions::default().limits
+    crate::plan::PlanOptions::default().limits
 }
 fn default_candidates() -> CandidateSet {
-    crate::PlanOptions::default().candidates
+    crate::plan::PlanOptions::default().candidates
 }
 fn default_criterion() -> Criterion {
-    crate::PlanOptions::default().criterion
+    crate::plan::PlanOptions::default().criterion
 }
 
 impl Scenario {

@@ -179,7 +179,7 @@ pub struct Section {
 /// ```
 /// assert!(ikpath::report::time::section(&[]).unwrap().markdown.is_empty());
 /// ```
-pub fn section(suites: &[&ScenarioResult]) -> crate::Result<Section> {
+pub fn section(suites: &[&ScenarioResult]) -> crate::error::Result<Section> {
     let mut md = String::new();
     let mut tables = Vec::new();
     for r in suites {

@@ -33,9 +33,7 @@ pub struct Robot {
 
 /// The joint names of a robot whose description does not name its joints: ROS-Industrial's
 /// `joint_1` .. `joint_6` (the names its support packages give most six-axis arms).
-pub const DEFAULT_JOINT_NAMES: [&str; 6] = [
-    "joint_1", "joint_2", "joint_3", "joint_4", "joint_5", "joint_6",
-];
+pub const DEFAULT_JOINT_NAMES: [&str; 6] = ["joint_1", "joint_2", "joint_3", "joint_4", "joint_5", "joint_6"];
 
 impl Robot {
     /// Builds and validates a robot from standard-DH rows of the paper's class (converted to OPW

@@ -3,7 +3,7 @@
 
 use nalgebra::{UnitQuaternion, Vector3};
 
-use super::{Geometry, JointInfo, LinkJoint, Transform, ViewerLink, ViewerRobot, Visual};
+use super::data::{Geometry, JointInfo, LinkJoint, Transform, ViewerLink, ViewerRobot, Visual};
 use crate::robot::Robot;
 
 const ORANGE: [f64; 4] = [0.93, 0.46, 0.12, 1.0];

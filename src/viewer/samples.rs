@@ -1,60 +1,11 @@
 //! A strategy's trajectory as the page plays it: the samples thinned to a display rate, the
 //! segment spans and their kinds, the ghost configurations around each reconfiguration.
 
-use serde::{Deserialize, Serialize};
-
-use super::{Ghost, GhostWhen, SegmentSpan, StrategyData};
+use super::data::{Ghost, GhostWhen, SegmentKind, SegmentSpan, StrategyData};
 use crate::error::{Error, Result};
 use crate::limits;
 use crate::robot::Joints;
 use crate::trajectory::Sample;
-
-/// What a segment does, read from its name: the colour the page gives it.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum SegmentKind {
-    /// `trackN`: the tool follows the path.
-    Track,
-    /// `reconfN`: the arm changes configuration off the path.
-    Reconf,
-    /// `transitN`: a free-space motion between covered stretches.
-    Transit,
-    /// `approach` or `retreat`: onto the path and off it.
-    ApproachRetreat,
-    /// `home`: back to the home configuration.
-    Home,
-    /// Any other name.
-    Other,
-}
-
-impl SegmentKind {
-    /// The kind of a segment name: `track*`, `reconf*`, `transit*`, `approach*` / `retreat*`,
-    /// `home*`, else [`SegmentKind::Other`].
-    ///
-    /// # Example
-    /// ```
-    /// use ikpath::viewer::SegmentKind;
-    /// assert_eq!(SegmentKind::of_name("reconf3"), SegmentKind::Reconf);
-    /// assert_eq!(SegmentKind::of_name("retreat"), SegmentKind::ApproachRetreat);
-    /// assert_eq!(SegmentKind::of_name("start"), SegmentKind::Other);
-    /// ```
-    pub fn of_name(name: &str) -> SegmentKind {
-        let starts = |p: &str| name.starts_with(p);
-        if starts("track") {
-            SegmentKind::Track
-        } else if starts("reconf") {
-            SegmentKind::Reconf
-        } else if starts("transit") {
-            SegmentKind::Transit
-        } else if starts("approach") || starts("retreat") {
-            SegmentKind::ApproachRetreat
-        } else if starts("home") {
-            SegmentKind::Home
-        } else {
-            SegmentKind::Other
-        }
-    }
-}
 
 impl StrategyData {
     /// The page's form of a sampled trajectory ([`crate::trajectory::sample::uniform`] or
@@ -179,11 +130,11 @@ impl StrategyData {
             let end_index = next.unwrap_or(n - 1);
             let span = SegmentSpan {
                 name: seg(s).to_string(),
-                kind: super::SegmentKind::of_name(seg(s)),
+                kind: SegmentKind::of_name(seg(s)),
                 start: times[s],
                 end: if next.is_some() { times[end_index] } else { duration },
             };
-            if span.kind == super::SegmentKind::Reconf {
+            if span.kind == SegmentKind::Reconf {
                 for (when, i) in [(GhostWhen::Before, s), (GhostWhen::After, end_index)] {
                     ghosts.push(Ghost {
                         segment: span.name.clone(),

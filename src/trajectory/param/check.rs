@@ -13,7 +13,7 @@
 #![allow(clippy::needless_range_loop)]
 
 use super::grid::Grid;
-use super::TrackingLimits;
+use super::settings::TrackingLimits;
 
 /// Halvings of an interval's Bernstein bound where it exceeds a limit (its error then shrinks by
 /// `4^REFINE`).

@@ -10,7 +10,7 @@
 // Per-joint loops index several arrays by the joint number, as the formulas are written.
 #![allow(clippy::needless_range_loop)]
 
-use super::{tool_velocity, ParamSettings};
+use super::settings::{tool_velocity, ParamSettings};
 use crate::robot::{Joints, Robot};
 use crate::tol;
 use crate::trajectory::path::{spline::eval_poly, JointPath};

@@ -34,7 +34,7 @@ use super::check::{bernstein_range, path_polys, IntervalRatios};
 use super::eliminate::{eliminate, VBound};
 use super::grid::Grid;
 use super::polygon::{Half, Polygon, P2};
-use super::TrackingLimits;
+use super::settings::TrackingLimits;
 use crate::tol;
 
 /// Per grid point, the fraction of each limit the jerk stage may use.

@@ -1,6 +1,6 @@
 //! The time profile `s(t)` of a timed path, and the conservative closed-form profile.
 
-use super::{LimitRatios, ParamStatus, TrackingLimits};
+use super::settings::{LimitRatios, ParamStatus, TrackingLimits};
 use crate::robot::Robot;
 use crate::trajectory::path::JointPath;
 

@@ -33,7 +33,7 @@
 #![allow(clippy::needless_range_loop)]
 
 use super::grid::Grid;
-use super::TrackingLimits;
+use super::settings::TrackingLimits;
 use crate::tol;
 
 /// Per grid point, the fraction of each limit the grid problem may use (`1 - margin`, lowered where

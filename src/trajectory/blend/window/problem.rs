@@ -65,7 +65,7 @@ use nalgebra::Matrix6;
 use crate::error::{check_finite, Error, Result};
 use crate::robot::{JointLimit, Joints};
 
-use super::WindowSettings;
+use super::settings::WindowSettings;
 
 /// What a window sample is.
 #[derive(Debug, Clone, Copy, PartialEq)]

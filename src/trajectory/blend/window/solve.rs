@@ -8,7 +8,7 @@ use crate::robot::Joints;
 
 use super::condense::{condense, objective};
 use super::problem::{assemble, ConicProgram, RowKind, RowTag, SampleKind, WindowProblem, WindowSample};
-use super::{Status, WindowSettings};
+use super::settings::{Status, WindowSettings};
 
 /// One window's solve.
 #[derive(Debug, Clone, PartialEq)]
