@@ -35,6 +35,7 @@
 
 use std::time::Instant;
 
+use crate::collision::Checker;
 use crate::error::{Error, Result};
 use crate::path::random::SplitMix64;
 use crate::robot::{JointLimit, Joints};
@@ -505,6 +506,38 @@ fn shortcut<M: FnMut(&Joints, &Joints) -> bool>(
         i = next;
     }
     out
+}
+
+/// [`plan_detour`] with a collision checker: a joint vector is clear when
+/// [`Checker::is_clear`] says so, a straight edge when [`Checker::certify_straight`] certifies it
+/// clear (the continuous certificate: clear between the ends too, not only at them).
+///
+/// # Errors
+/// Those of [`plan_detour`] (settings or problem out of their domain).
+///
+/// # Complexity
+/// That of [`plan_detour`], with one certificate per motion check.
+///
+/// # Example
+/// ```
+/// use ikpath::{collision::Checker, geometry::RobotGeometry, scene::Scene, Robot};
+/// use ikpath::detour::{plan_detour_checked, DetourProblem, DetourSettings};
+/// let robot = Robot::preset("kuka-kr6-r700-sixx").unwrap();
+/// let c = Checker::new(&RobotGeometry::approximate(&robot), &Scene::empty()).unwrap();
+/// let a = [0.0, -1.0, 1.4, 0.0, 0.8, 0.0];
+/// let mut b = a;
+/// b[0] = 1.0;
+/// let problem = DetourProblem::new(a, b, *robot.limits());
+/// let d = plan_detour_checked(&problem, &DetourSettings::default(), &c).unwrap();
+/// assert_eq!(d.waypoints().unwrap(), &[a, b]); // the direct motion is clear
+/// ```
+pub fn plan_detour_checked(problem: &DetourProblem, settings: &DetourSettings, checker: &Checker) -> Result<Detour> {
+    plan_detour(
+        problem,
+        settings,
+        |q| checker.is_clear(q),
+        |a, b| checker.certify_straight(a, b).is_clear(),
+    )
 }
 
 /// The length of a polyline in the problem's weighted metric.
