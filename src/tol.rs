@@ -258,3 +258,7 @@ pub const DISTANCE_SLACK_REL: f64 = 1e-4;
 /// ones and report overlapping meshes as apart. A pair found within this margin but not touching
 /// has its distance (below 1e-9 m) compared with the clearance as any other.
 pub const QUERY_MARGIN_FLOOR: f64 = 1e-9;
+
+/// Radians of the largest joint travel between the pose probes of a detour search's discrete edge
+/// check (`detour::plan_detour_checked`), which runs before the continuous certificate.
+pub const DETOUR_PROBE_STEP: f64 = 0.1;

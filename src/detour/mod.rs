@@ -509,14 +509,23 @@ fn shortcut<M: FnMut(&Joints, &Joints) -> bool>(
 }
 
 /// [`plan_detour`] with a collision checker: a joint vector is clear when
-/// [`Checker::is_clear`] says so, a straight edge when [`Checker::certify_straight`] certifies it
-/// clear (the continuous certificate: clear between the ends too, not only at them).
+/// [`Checker::is_clear`] says so, and every edge of the returned path is certified clear by
+/// [`Checker::certify_straight`] (the continuous certificate: clear between the ends too, not only
+/// at them).
+///
+/// Certificates of long motions cost far more than pose checks, so the search is lazy: it first
+/// runs with a discrete edge check (poses every [`crate::tol::DETOUR_PROBE_STEP`] radians of the
+/// largest joint travel), then certifies the edges of the path it found; when every edge is
+/// certified that path is returned, otherwise the search runs again with the discrete check and
+/// the certificate on every edge, so the answer is certified either way and deterministic for a
+/// seed.
 ///
 /// # Errors
 /// Those of [`plan_detour`] (settings or problem out of their domain).
 ///
 /// # Complexity
-/// That of [`plan_detour`], with one certificate per motion check.
+/// That of [`plan_detour`] with `O(travel / DETOUR_PROBE_STEP)` pose checks per motion check,
+/// plus one certificate per edge of the path found (twice the search when one fails).
 ///
 /// # Example
 /// ```
@@ -532,12 +541,33 @@ fn shortcut<M: FnMut(&Joints, &Joints) -> bool>(
 /// assert_eq!(d.waypoints().unwrap(), &[a, b]); // the direct motion is clear
 /// ```
 pub fn plan_detour_checked(problem: &DetourProblem, settings: &DetourSettings, checker: &Checker) -> Result<Detour> {
-    plan_detour(
+    let probes_clear = |a: &Joints, b: &Joints| {
+        let travel = a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
+        let n = (travel / crate::tol::DETOUR_PROBE_STEP).ceil().max(1.0) as usize;
+        (1..n).all(|k| {
+            let s = k as f64 / n as f64;
+            checker.is_clear(&std::array::from_fn(|j| a[j] + s * (b[j] - a[j])))
+        })
+    };
+    let certified = |a: &Joints, b: &Joints| checker.certify_straight(a, b).is_clear();
+    let mut lazy = plan_detour(problem, settings, |q| checker.is_clear(q), probes_clear)?;
+    let Ok(path) = &lazy.path else {
+        return Ok(lazy);
+    };
+    if path.windows(2).all(|e| certified(&e[0], &e[1])) {
+        lazy.motion_checks += path.len() - 1;
+        return Ok(lazy);
+    }
+    let mut full = plan_detour(
         problem,
         settings,
         |q| checker.is_clear(q),
-        |a, b| checker.certify_straight(a, b).is_clear(),
-    )
+        |a, b| probes_clear(a, b) && certified(a, b),
+    )?;
+    full.iterations += lazy.iterations;
+    full.motion_checks += lazy.motion_checks + path.len() - 1;
+    full.planning_seconds += lazy.planning_seconds;
+    Ok(full)
 }
 
 /// The length of a polyline in the problem's weighted metric.
