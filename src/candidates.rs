@@ -3,11 +3,17 @@
 //!
 //! Published availability (runs without joint values, such as the paper's Table 5) is an
 //! [`Availability`] too, whose candidates carry `q = None`, so every planner runs on both.
+//!
+//! In a cell with a scene, a candidate that violates a clearance is unavailable too
+//! ([`Availability::without_collisions`]: the vertex filter); [`Unavailable`] says per point and
+//! branch why a candidate is missing (no IK solution, the limits, or a collision with the pair and
+//! its distance).
 
 use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
 
+use crate::collision::Checker;
 use crate::error::{Error, Result};
 use crate::kinematics::Branch;
 use crate::robot::Joints;
@@ -394,6 +400,53 @@ pub struct AvailabilityRecord {
     /// Runs where no candidate is available (derived; checked on reading when present).
     #[serde(default)]
     pub uncovered: Vec<Run>,
+    /// Why candidates are unavailable, as `ikpath availability --json` prints it ([`Unavailable`];
+    /// informational, not checked).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub unavailable: Option<serde_json::Value>,
+}
+
+/// Why a candidate of the set is missing at one point.
+///
+/// # Example
+/// ```
+/// use ikpath::candidates::{Reason, Unavailable};
+/// let u = Unavailable { point: 3, label: ikpath::Branch::PAPER[1], reason: Reason::Limits };
+/// assert_eq!(serde_json::to_string(&u).unwrap(), r#"{"point":3,"label":"2","reason":"limits"}"#);
+/// ```
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Unavailable {
+    /// The point, 1-based.
+    pub point: usize,
+    /// The candidate's branch label.
+    pub label: Branch,
+    /// Why.
+    #[serde(flatten)]
+    pub reason: Reason,
+}
+
+/// Why a candidate is unavailable ([`Unavailable`]).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(tag = "reason", rename_all = "lowercase")]
+pub enum Reason {
+    /// The branch has no IK solution at the point (at no sampled tool angle): out of reach or
+    /// singular.
+    Unreachable,
+    /// The branch has a solution, but neither it nor any `2pi` copy lies inside the limits.
+    Limits,
+    /// This candidate violates a clearance of the scene.
+    Collision {
+        /// Its joint values, radians.
+        joints: Joints,
+        /// Its tool angle, radians (0 unless the tool axis is free).
+        tool_angle: f64,
+        /// The violating pair (robot side first: a link or the tool; then an object or a link).
+        pair: [String; 2],
+        /// Their distance, metres (0 when touching or overlapping).
+        distance: f64,
+        /// The pair's required clearance, metres.
+        required: f64,
+    },
 }
 
 impl Availability {
@@ -556,6 +609,143 @@ impl Availability {
         Availability::new(set, points)
     }
 
+    /// The vertex filter: the same availability without the candidates that violate a clearance
+    /// of `checker`'s scene ([`Checker::violation`]), and per removed candidate why (the pair and
+    /// its distance), in point order. Candidate indices of the result are positions in its own
+    /// lists.
+    ///
+    /// # Errors
+    /// [`Error::InvalidSetting`] (field `availability`) for candidates without joint values
+    /// (published availability has nothing to check).
+    ///
+    /// # Complexity
+    /// One pose check per candidate, in parallel (rayon).
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::{candidates::{Availability, Candidate, CandidateSet}, collision::Checker, geometry::RobotGeometry};
+    /// use ikpath::{robot::Robot, scene::Scene, Branch};
+    /// let scene = Scene::from_toml_str("[[object]]\nname = \"post\"\ncylinder = { radius = 0.05, length = 1.0 }\n\
+    ///     pose = [0.45, 0, 0.5, 0, 0, 0]\n", "cell.toml".as_ref()).unwrap();
+    /// let checker = Checker::new(&RobotGeometry::approximate(&Robot::akb_irv1()), &scene).unwrap();
+    /// let c = |q1: f64| Candidate::new(Branch::PAPER[0], [q1, 0.0, 0.0, 0.0, 0.0, 0.0]);
+    /// let av = Availability::new(CandidateSet::Paper4, vec![vec![c(0.0)], vec![c(1.5)]]).unwrap();
+    /// let (clear, removed) = av.without_collisions(&checker).unwrap();
+    /// assert_eq!((clear.points()[0].len(), clear.points()[1].len()), (0, 1)); // q1 = 0 reaches through the post
+    /// assert_eq!(removed[0].point, 1);
+    /// ```
+    pub fn without_collisions(&self, checker: &Checker) -> Result<(Availability, Vec<Unavailable>)> {
+        if !self.has_joints() {
+            return Err(Error::invalid_setting(
+                "availability",
+                "labels only",
+                "collisions are checked on joint values, which published availability does not have",
+            ));
+        }
+        let flat: Vec<Joints> = self.points.iter().flatten().filter_map(|c| c.q).collect();
+        let mut verdicts = checker.violations(&flat).into_iter();
+        let mut points = Vec::with_capacity(self.points.len());
+        let mut removed = Vec::new();
+        for (i, p) in self.points.iter().enumerate() {
+            let mut here = Vec::with_capacity(p.len());
+            for c in p {
+                match verdicts.next().flatten() {
+                    None => here.push(*c),
+                    Some(v) => {
+                        let (a, b) = checker.pair_names(v.pair);
+                        removed.push(Unavailable {
+                            point: i + 1,
+                            label: c.branch,
+                            reason: Reason::Collision {
+                                joints: c.q.unwrap_or_default(),
+                                tool_angle: c.tool_angle,
+                                pair: [a.to_string(), b.to_string()],
+                                distance: v.distance,
+                                required: v.required,
+                            },
+                        });
+                    }
+                }
+            }
+            points.push(here);
+        }
+        Ok((Availability { set: self.set, points }, removed))
+    }
+
+    /// Why branches of the set have no candidate at points of `path` in `self` (computed by
+    /// [`Availability::compute_with`] on `path` with this tool axis, before any collision filter):
+    /// [`Reason::Unreachable`] where IK has no solution of the branch at any sampled tool angle,
+    /// [`Reason::Limits`] where it has one but no copy lies inside the limits; in point order, then
+    /// branch order.
+    ///
+    /// # Errors
+    /// [`Error::InvalidSetting`] (field `availability`) when `self` and the path differ in length;
+    /// as [`Availability::compute_with`].
+    ///
+    /// # Complexity
+    /// One IK per point with a missing branch and tool-angle sample.
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::{candidates::{Availability, CandidateSet, Reason}, path::experiments::experiment, robot::{LimitSet, Robot}};
+    /// let (r, path) = (Robot::akb_irv1(), experiment(1, 20).unwrap());
+    /// let av = Availability::compute(&r, &path, LimitSet::Table1, CandidateSet::Paper4).unwrap();
+    /// let why = av.missing_branches(&r, &path, None).unwrap();
+    /// let missing: usize = av.points().iter().map(|p| 4 - p.len()).sum();
+    /// assert_eq!(why.len(), missing);
+    /// assert!(why.iter().all(|u| matches!(u.reason, Reason::Limits | Reason::Unreachable)));
+    /// ```
+    pub fn missing_branches(
+        &self,
+        robot: &crate::robot::Robot,
+        path: &crate::path::ToolPath,
+        tool_axis: Option<&crate::tool_axis::ToolAxis>,
+    ) -> Result<Vec<Unavailable>> {
+        if path.len() != self.len() {
+            return Err(Error::invalid_setting(
+                "availability",
+                format!("{} points", self.len()),
+                format!("the path has {} points", path.len()),
+            ));
+        }
+        let angles = match tool_axis {
+            Some(t) => t.samples()?,
+            None => vec![0.0],
+        };
+        let mut out = Vec::new();
+        for (i, (pose, here)) in path.poses().iter().zip(&self.points).enumerate() {
+            let missing: Vec<Branch> = self
+                .set
+                .branches()
+                .iter()
+                .copied()
+                .filter(|b| !here.iter().any(|c| c.branch == *b))
+                .collect();
+            if missing.is_empty() {
+                continue;
+            }
+            let mut solved = vec![false; missing.len()];
+            for &angle in &angles {
+                let turned = crate::pose::Pose {
+                    position: pose.position,
+                    rotation: pose.rotation * nalgebra::Rotation3::from_axis_angle(&nalgebra::Vector3::z_axis(), angle),
+                };
+                let sols = crate::kinematics::ik(robot, if angle == 0.0 { pose } else { &turned })?;
+                for (k, b) in missing.iter().enumerate() {
+                    solved[k] |= sols.get(*b).is_some();
+                }
+            }
+            for (b, s) in missing.into_iter().zip(solved) {
+                out.push(Unavailable {
+                    point: i + 1,
+                    label: b,
+                    reason: if s { Reason::Limits } else { Reason::Unreachable },
+                });
+            }
+        }
+        Ok(out)
+    }
+
     /// The JSON form (docs/conventions.md section 7): `points`, `candidates`, `runs` for every label of the set
     /// (empty lists included), `uncovered`.
     ///
@@ -579,6 +769,7 @@ impl Availability {
             candidates: Some(self.set),
             runs: self.runs(),
             uncovered: self.uncovered(),
+            unavailable: None,
         }
     }
 

@@ -7,6 +7,7 @@
 pub mod baselines;
 pub mod builtin;
 pub mod candidates;
+pub mod cell;
 pub mod collision;
 pub mod detour;
 pub mod error;

@@ -7,7 +7,7 @@ use clap::Args;
 use serde::Serialize;
 
 use ikpath::kinematics::{fk as fk_pose, ik as ik_solve, Branch, Elbow, Pose, Shoulder};
-use ikpath::robot::{LimitSet, Robot};
+use ikpath::robot::LimitSet;
 
 use super::output::{fixed, outln, print_json};
 use super::units::{AngleUnit, UnitArgs};
@@ -21,6 +21,8 @@ pub struct FkArgs {
     /// Robot: a preset name (ikpath robots lists them) or a robot file (.toml, .yaml, .urdf).
     #[arg(long, default_value = "akb-irv1")]
     robot: String,
+    #[command(flatten)]
+    robot_files: super::cell::RobotFileArgs,
     #[command(flatten)]
     units: UnitArgs,
     /// Print one JSON document instead of a table.
@@ -38,6 +40,8 @@ pub struct IkArgs {
     /// Robot: a preset name (ikpath robots lists them) or a robot file (.toml, .yaml, .urdf).
     #[arg(long, default_value = "akb-irv1")]
     robot: String,
+    #[command(flatten)]
+    robot_files: super::cell::RobotFileArgs,
     /// Limit set of the "in limits" column (within_limits in JSON).
     #[arg(long, value_enum, value_parser = super::values::limits(), default_value_t = ikpath::PlanOptions::default().limits)]
     limits: LimitSet,
@@ -58,7 +62,7 @@ struct FkOut {
 }
 
 pub fn fk(a: FkArgs) -> Result<ExitCode> {
-    let robot = Robot::load(&a.robot)?;
+    let robot = a.robot_files.load_robot(&a.robot)?;
     let q: [f64; 6] = a.joints.as_slice().try_into().context("--joints takes six values")?;
     let pose = fk_pose(&robot, &q.map(|v| a.units.input(v)))?;
     let m = pose.matrix();
@@ -108,7 +112,7 @@ struct IkOut {
 }
 
 pub fn ik(a: IkArgs) -> Result<ExitCode> {
-    let robot = Robot::load(&a.robot)?;
+    let robot = a.robot_files.load_robot(&a.robot)?;
     let p: [f64; 6] = a.pose.as_slice().try_into().context("--pose takes six values")?;
     let u = a.units;
     let pose = Pose::from_xyz_rpy([p[0], p[1], p[2]], [u.input(p[3]), u.input(p[4]), u.input(p[5])])?;

@@ -5,6 +5,7 @@ use std::process::ExitCode;
 use anyhow::Result;
 use clap::{Parser, Subcommand};
 
+mod cell;
 mod kin;
 pub(crate) mod output;
 mod plan;

@@ -10,7 +10,7 @@ use anyhow::{bail, Result};
 use clap::Args;
 use serde::Serialize;
 
-use ikpath::candidates::{runs_text, Availability, CandidateSet, Run};
+use ikpath::candidates::{runs_text, Availability, CandidateSet, Run, Unavailable};
 use ikpath::execute::{execute, ExecuteProblem, ExecuteSettings, ExecutedPlan, Execution, SelectionReport, Source};
 use ikpath::kinematics::Branch;
 use ikpath::path::{experiments, io, ToolPath};
@@ -40,6 +40,12 @@ pub struct PathArgs {
     /// Robot: a preset name (ikpath robots lists them) or a robot file (.toml, .yaml, .urdf).
     #[arg(long, default_value = "akb-irv1")]
     pub robot: String,
+    #[command(flatten)]
+    pub robot_files: super::cell::RobotFileArgs,
+    /// A scene file (TOML: clearances, allowed pairs, objects, the tool): candidates and motions
+    /// closer than its clearances are not used, trajectories are verified against it.
+    #[arg(long, value_name = "FILE")]
+    pub scene: Option<PathBuf>,
     /// The joint limits candidates must lie in.
     #[arg(long, value_enum, value_parser = values::limits(), default_value_t = PlanOptions::default().limits)]
     pub limits: LimitSet,
@@ -116,9 +122,75 @@ impl PathArgs {
         }
     }
 
-    /// The robot named by `--robot`.
-    pub fn load_robot(&self) -> Result<Robot> {
-        Ok(Robot::load(&self.robot)?)
+    /// The cell of `--robot`, its files and `--scene` (the checker with a scene only).
+    pub fn load_cell(&self) -> Result<ikpath::cell::Cell> {
+        self.robot_files.load(&self.robot, self.scene.as_deref())
+    }
+
+    /// The files of `--robot`, `--srdf`, `--joint-limits`, `--scene` and `--path` (what `--out`
+    /// must not overwrite).
+    pub fn input_files(&self) -> Vec<&Path> {
+        let mut out: Vec<&Path> = vec![Path::new(&self.robot)];
+        out.extend(self.path.as_deref());
+        out.extend(self.robot_files.srdf.as_deref());
+        out.extend(self.robot_files.joint_limits.as_deref());
+        out.extend(self.scene.as_deref());
+        out
+    }
+}
+
+/// Availability in a cell: the candidates inside the limits, less those that violate a clearance
+/// of the scene (with a checker), and per point and branch why a candidate is missing.
+pub fn cell_availability(
+    cell: &ikpath::cell::Cell,
+    path: &ToolPath,
+    limits: LimitSet,
+    candidates: CandidateSet,
+) -> Result<(Availability, Vec<Unavailable>)> {
+    let robot = cell.robot();
+    let av = Availability::compute(robot, path, limits, candidates)?;
+    let mut why = av.missing_branches(robot, path, path.tool_axis().as_ref())?;
+    let av = match cell.checker() {
+        Some(c) => {
+            let (clear, removed) = av.without_collisions(c)?;
+            why.extend(removed);
+            why.sort_by_key(|u| (u.point, u.label));
+            clear
+        }
+        None => av,
+    };
+    Ok((av, why))
+}
+
+/// What a cell's scene is, for the JSON outputs.
+#[derive(Serialize)]
+pub struct CellOut {
+    /// The scene file.
+    pub scene: String,
+    /// Where the robot's shapes come from.
+    pub geometry: String,
+    /// Whether they are the approximate capsule model.
+    pub approximate: bool,
+    /// How many body pairs are checked.
+    pub pairs: usize,
+    /// How many candidates the scene removed.
+    pub colliding_candidates: usize,
+}
+
+impl CellOut {
+    /// The cell's summary, `None` without a scene.
+    pub fn of(cell: &ikpath::cell::Cell, why: &[Unavailable]) -> Option<CellOut> {
+        let (g, s, c) = (cell.geometry()?, cell.scene()?, cell.checker()?);
+        Some(CellOut {
+            scene: s.source.clone(),
+            geometry: g.source().to_string(),
+            approximate: g.is_approximate(),
+            pairs: c.pair_count(),
+            colliding_candidates: why
+                .iter()
+                .filter(|u| matches!(u.reason, ikpath::candidates::Reason::Collision { .. }))
+                .count(),
+        })
     }
 }
 
@@ -199,13 +271,19 @@ struct AvailabilityOut {
     points: usize,
     runs: BTreeMap<Branch, Vec<Run>>,
     uncovered: Vec<Run>,
+    /// Per point and branch, why a candidate is missing (no IK solution, the limits, a collision).
+    unavailable: Vec<Unavailable>,
+    /// The cell's scene, with a scene.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    cell: Option<CellOut>,
 }
 
 /// `ikpath availability`.
 pub fn availability(a: AvailabilityArgs) -> Result<ExitCode> {
-    let robot = a.path.load_robot()?;
+    let cell = a.path.load_cell()?;
+    let robot = cell.robot();
     let path = a.path.load_path()?;
-    let av = Availability::compute(&robot, &path, a.path.limits, a.path.candidates)?;
+    let (av, why) = cell_availability(&cell, &path, a.path.limits, a.path.candidates)?;
     let out = AvailabilityOut {
         path: path.name().to_string(),
         robot: robot.name().to_string(),
@@ -215,6 +293,8 @@ pub fn availability(a: AvailabilityArgs) -> Result<ExitCode> {
         points: av.len(),
         runs: av.runs(),
         uncovered: av.uncovered(),
+        cell: CellOut::of(&cell, &why),
+        unavailable: why,
     };
     if a.json {
         print_json(&out)?;
@@ -231,6 +311,34 @@ pub fn availability(a: AvailabilityArgs) -> Result<ExitCode> {
             outln!("{:<6} {}", b.label(), runs_text(r, "-"));
         }
         outln!("uncovered: {}", runs_text(&out.uncovered, "-"));
+        if let Some(c) = &out.cell {
+            outln!(
+                "scene {}: {} candidates collide ({} pairs checked; robot shapes: {})",
+                c.scene,
+                c.colliding_candidates,
+                c.pairs,
+                c.geometry
+            );
+            for u in &out.unavailable {
+                if let ikpath::candidates::Reason::Collision {
+                    pair,
+                    distance,
+                    required,
+                    ..
+                } = &u.reason
+                {
+                    outln!(
+                        "point {:>5} label {:<3} {} - {} at {:.4} m (clearance {:.4} m)",
+                        u.point,
+                        u.label.label(),
+                        pair[0],
+                        pair[1],
+                        distance,
+                        required
+                    );
+                }
+            }
+        }
     }
     Ok(ExitCode::SUCCESS)
 }
@@ -265,6 +373,15 @@ struct PlanOut {
     time_selection: Option<SelectionReport>,
     #[serde(skip_serializing_if = "Option::is_none")]
     out: Option<String>,
+    /// The cell's scene, with a scene.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    cell: Option<CellOut>,
+    /// The exact planner's motion checks in a cell.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    motions: Option<ikpath::plan::MotionChecks>,
+    /// Points (1-based) that no clear motion reaches from the start of their stretch.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    blocked: Vec<usize>,
 }
 
 #[derive(Serialize)]
@@ -312,11 +429,20 @@ fn plan_csv(plan: &Plan) -> String {
 
 /// `ikpath plan`.
 pub fn plan(a: PlanArgs) -> Result<ExitCode> {
-    let robot = a.path.load_robot()?;
+    let cell = a.path.load_cell()?;
+    let robot = cell.robot().clone();
+    let mut why = Vec::new();
     let (av, path) = match &a.availability {
         Some(f) => {
             if a.path.has_path() {
                 bail!("--availability excludes --experiment and --path");
+            }
+            if let Some(s) = &a.path.scene {
+                bail!(
+                    "--scene {} needs a path (--experiment or --path): --availability {} has no joint values to check",
+                    s.display(),
+                    f.display()
+                );
             }
             if a.path.tool_axis.tool_axis_free.is_some() {
                 bail!(
@@ -340,10 +466,9 @@ pub fn plan(a: PlanArgs) -> Result<ExitCode> {
         }
         None => {
             let path = a.path.load_path()?;
-            (
-                Availability::compute(&robot, &path, a.path.limits, a.path.candidates)?,
-                Some(path),
-            )
+            let (av, w) = cell_availability(&cell, &path, a.path.limits, a.path.candidates)?;
+            why = w;
+            (av, Some(path))
         }
     };
     let settings = match &path {
@@ -372,7 +497,8 @@ pub fn plan(a: PlanArgs) -> Result<ExitCode> {
         &av,
         &settings,
         vec![Source::strategy(a.strategy)],
-    );
+    )
+    .with_checker(cell.shared_checker().map(ikpath::trajectory::SharedChecker));
     let execute_settings = ExecuteSettings {
         execution: Execution::Never,
         trajectory: ikpath::trajectory::Settings::default(),
@@ -387,12 +513,12 @@ pub fn plan(a: PlanArgs) -> Result<ExitCode> {
         Err(e) => bail!("strategy {}: {e}", a.strategy),
     };
     let cost = p.certificate.as_ref().map(|c| c.cost);
+    let motions = p.certificate.as_ref().and_then(|c| c.motions);
+    let blocked = p.certificate.as_ref().map(|c| c.blocked.clone()).unwrap_or_default();
     let selection = selection.map(|sel| sel.report(&execute_settings.trajectory));
     if let Some(f) = &a.out {
-        let inputs: Vec<&Path> = [a.path.path.as_deref(), a.availability.as_deref()]
-            .into_iter()
-            .flatten()
-            .collect();
+        let mut inputs = a.path.input_files();
+        inputs.extend(a.availability.as_deref());
         ikpath::fsio::check_not_input("--out", f, &inputs)?;
         ikpath::fsio::write_file(f, plan_csv(&p).as_bytes())?;
     }
@@ -423,6 +549,9 @@ pub fn plan(a: PlanArgs) -> Result<ExitCode> {
         switches: m.switches,
         time_selection: selection,
         out: a.out.as_ref().map(|f| f.display().to_string()),
+        cell: CellOut::of(&cell, &why),
+        motions,
+        blocked,
     };
     if a.json {
         print_json(&out)?;
@@ -468,6 +597,34 @@ pub fn plan(a: PlanArgs) -> Result<ExitCode> {
         }
         if let Some(f) = &out.out {
             outln!("wrote {f}");
+        }
+        if let Some(c) = &out.cell {
+            outln!(
+                "scene {}: {} candidates collide; robot shapes: {}",
+                c.scene,
+                c.colliding_candidates,
+                c.geometry
+            );
+        }
+        if let Some(m) = &out.motions {
+            outln!(
+                "motions certified {} ({} not clear) in {} rounds; the plan's motions are all clear{}",
+                m.certified,
+                m.colliding,
+                m.rounds,
+                if out.blocked.is_empty() {
+                    ""
+                } else {
+                    " except into the blocked points"
+                }
+            );
+        }
+        if !out.blocked.is_empty() {
+            outln!(
+                "blocked: no clear motion reaches point{} {}",
+                if out.blocked.len() == 1 { "" } else { "s" },
+                out.blocked.iter().map(|b| b.to_string()).collect::<Vec<_>>().join(", ")
+            );
         }
     }
     let uncovered: usize = out.uncovered.iter().map(|r| r.last + 1 - r.first).sum();

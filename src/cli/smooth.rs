@@ -268,14 +268,12 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
         check_out_name(out, a.format)?;
     }
     if let Some(out) = &a.out {
-        let robot_file = std::path::Path::new(&a.path.robot);
-        let inputs: Vec<&FsPath> = [a.path.path.as_deref(), a.plan.as_deref(), Some(robot_file)]
-            .into_iter()
-            .flatten()
-            .collect();
+        let mut inputs = a.path.input_files();
+        inputs.extend(a.plan.as_deref());
         ikpath::fsio::check_not_input("--out", out, &inputs)?;
     }
-    let robot = a.path.load_robot()?;
+    let cell = a.path.load_cell()?;
+    let robot = cell.robot().clone();
     let path = a.path.load_path()?;
     let settings = Settings {
         speed: a.speed,
@@ -290,7 +288,7 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
     // The plan's settings exactly as `ikpath plan` makes them: the continuity bound and the time
     // model are measured at the reference speed whatever --speed is, so both make the same plan.
     let plan_settings = PlanSettings::for_path(&robot, a.path.limits, a.criterion, &path, &Timing::default())?;
-    let av = Availability::compute(&robot, &path, a.path.limits, a.path.candidates)?;
+    let (av, _) = super::plan::cell_availability(&cell, &path, a.path.limits, a.path.candidates)?;
     let home: [f64; 6] = match &a.home {
         None => [0.0; 6],
         Some(v) => match <[f64; 6]>::try_from(v.as_slice()) {
@@ -304,7 +302,8 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
     };
     // The plan, executed when it covers every point; under `--criterion time` with the exact
     // planner, the executed selection, executed with these trajectory settings.
-    let problem = ExecuteProblem::new(&robot, a.path.limits, Some(&path), &av, &plan_settings, vec![source]);
+    let problem = ExecuteProblem::new(&robot, a.path.limits, Some(&path), &av, &plan_settings, vec![source])
+        .with_checker(cell.shared_checker().map(trajectory::SharedChecker));
     let execute_settings = ExecuteSettings {
         execution: Execution::Feasible,
         trajectory: settings.clone(),

@@ -41,6 +41,8 @@ struct RunArgs {
     /// Robot: a preset name (ikpath robots lists them) or a robot file (.toml, .yaml, .urdf).
     #[arg(long, default_value = "akb-irv1")]
     robot: String,
+    #[command(flatten)]
+    robot_files: super::cell::RobotFileArgs,
     /// Evaluate only this limit set (default: none, survey and table1).
     #[arg(long, value_enum, value_parser = super::values::limits())]
     limits: Option<LimitSet>,
@@ -83,6 +85,8 @@ struct MergeArgs {
     /// Robot the shards were computed with (for the paper comparison's Table 1 note).
     #[arg(long, default_value = "akb-irv1")]
     robot: String,
+    #[command(flatten)]
+    robot_files: super::cell::RobotFileArgs,
     #[command(flatten)]
     units: UnitArgs,
     #[command(flatten)]
@@ -161,7 +165,7 @@ fn settings(r: &RunArgs) -> Result<SurveySettings> {
 }
 
 fn run_survey(kind: SurveyKind, r: RunArgs) -> Result<ExitCode> {
-    let robot = Robot::load(&r.robot)?;
+    let robot = r.robot_files.load_robot(&r.robot)?;
     let s = settings(&r)?;
     let total = s.grid_points().div_ceil(s.shard.count);
     let bar = if !r.out.quiet && std::io::stderr().is_terminal() {
@@ -196,7 +200,7 @@ fn run_merge(m: MergeArgs) -> Result<ExitCode> {
             ikpath::fsio::check_not_input(flag, out, &inputs)?;
         }
     }
-    let robot = Robot::load(&m.robot)?;
+    let robot = m.robot_files.load_robot(&m.robot)?;
     let mut parts = Vec::new();
     for f in &m.files {
         let text = ikpath::fsio::read_text(f)?;

@@ -14,7 +14,7 @@ use crate::path::ToolPath;
 use crate::plan::registry::{StrategyKind, StrategyOptions};
 use crate::plan::{plan, Criterion, Plan, PlanOptions, PlanSettings, Problem};
 use crate::robot::{LimitSet, Robot};
-use crate::trajectory::{self, stretches, Stretch, Trajectory};
+use crate::trajectory::{self, stretches, SharedChecker, Stretch, Trajectory};
 
 /// What makes one plan of an [`ExecuteProblem`].
 #[derive(Debug, Clone, PartialEq)]
@@ -91,6 +91,11 @@ pub struct ExecuteProblem<'a> {
     pub settings: &'a PlanSettings,
     /// The plans to make, in the order of [`ExecuteSolution::plans`].
     pub sources: Vec<Source>,
+    /// The collision checker of the cell (`None`: nothing is checked). With one, the exact
+    /// planner keeps only motions it certifies clear ([`crate::plan::clear`]) and every trajectory
+    /// is verified against the scene ([`crate::trajectory::clearance`]). The availability should
+    /// hold clear candidates only ([`Availability::without_collisions`]).
+    pub checker: Option<SharedChecker>,
 }
 
 impl<'a> ExecuteProblem<'a> {
@@ -116,7 +121,29 @@ impl<'a> ExecuteProblem<'a> {
             availability,
             settings,
             sources,
+            checker: None,
         }
+    }
+
+    /// The same problem in a cell: with the collision checker of its scene (or none).
+    ///
+    /// # Complexity
+    /// Constant.
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::{collision::Checker, execute::ExecuteProblem, geometry::RobotGeometry, scene::Scene};
+    /// use ikpath::{path::experiments::experiment, trajectory::SharedChecker, LimitSet, PlanOptions, Robot};
+    /// let (robot, path) = (Robot::akb_irv1(), experiment(1, 20).unwrap());
+    /// let o = PlanOptions { limits: LimitSet::Survey, ..Default::default() };
+    /// let (av, s) = (o.availability(&robot, &path).unwrap(), o.settings(&robot, &path).unwrap());
+    /// let c = SharedChecker::new(Checker::new(&RobotGeometry::approximate(&robot), &Scene::empty()).unwrap());
+    /// let p = ExecuteProblem::new(&robot, LimitSet::Survey, Some(&path), &av, &s, vec![]).with_checker(Some(c));
+    /// assert!(p.checker.is_some());
+    /// ```
+    pub fn with_checker(mut self, checker: Option<SharedChecker>) -> ExecuteProblem<'a> {
+        self.checker = checker;
+        self
     }
 
     /// Checks that the parts fit together.
@@ -358,6 +385,21 @@ pub struct ExecuteSolution {
 pub fn execute(problem: &ExecuteProblem<'_>, settings: &ExecuteSettings) -> Result<ExecuteSolution> {
     problem.validate()?;
     settings.validate()?;
+    // In a cell, the problem's checker verifies every trajectory too.
+    let in_cell;
+    let settings = match &problem.checker {
+        Some(c) => {
+            in_cell = ExecuteSettings {
+                trajectory: trajectory::Settings {
+                    checker: Some(c.clone()),
+                    ..settings.trajectory.clone()
+                },
+                ..settings.clone()
+            };
+            &in_cell
+        }
+        None => settings,
+    };
     // Plan every source (the executed selection where it applies).
     let planned: Vec<(Result<Plan>, Option<Selection>, PlanSettings, f64)> = problem
         .sources
@@ -434,7 +476,11 @@ fn plan_source(
         }
         _ => {
             let strategy = strategy(kind, &settings.strategy_options);
-            let p = plan(strategy.as_ref(), &Problem::new(problem.availability, &plan_settings));
+            let p = plan(
+                strategy.as_ref(),
+                &Problem::new(problem.availability, &plan_settings)
+                    .with_checker(settings.trajectory.checker.as_deref()),
+            );
             (p, None, plan_settings)
         }
     }

@@ -356,7 +356,8 @@ pub struct SelectionInput<'a> {
     pub settings: &'a PlanSettings,
     /// The options of `fixed` (its label is replaced per contender) and `nearest` (the home).
     pub strategy_options: StrategyOptions,
-    /// How the plans are executed.
+    /// How the plans are executed; in a cell its checker ([`trajectory::Settings::checker`]) also
+    /// checks the exact planner's motions.
     pub trajectory: &'a trajectory::Settings,
 }
 
@@ -416,7 +417,11 @@ pub fn select(input: &SelectionInput<'_>) -> Result<Selection> {
         ..input.settings.clone()
     };
     let time_settings = with(Criterion::Time);
-    let model = plan(&Exact::default(), &Problem::new(av, &time_settings))?;
+    let checker = input.trajectory.checker.as_deref();
+    let model = plan(
+        &Exact::default(),
+        &Problem::new(av, &time_settings).with_checker(checker),
+    )?;
     if av.len() > MAX_SELECTION_POINTS {
         return Ok(Selection {
             plan: model,
@@ -531,11 +536,12 @@ fn contenders(input: &SelectionInput<'_>, model: Plan, time_settings: &PlanSetti
             criterion,
             ..time_settings.clone()
         };
-        let plan = plan(&Exact::default(), &Problem::new(av, &settings))?;
+        let checker = input.trajectory.checker.as_deref();
+        let plan = plan(&Exact::default(), &Problem::new(av, &settings).with_checker(checker))?;
         let name = format!("exact ({})", criterion.name());
         out.push(Planned { name, settings, plan });
     }
-    if let Some(fixed) = fixed_orientation(av, time_settings)? {
+    if let Some(fixed) = fixed_orientation(av, time_settings, input.trajectory.checker.as_deref())? {
         out.push(Planned {
             name: FIXED_ORIENTATION.into(),
             settings: time_settings.clone(),
@@ -573,7 +579,11 @@ fn contenders(input: &SelectionInput<'_>, model: Plan, time_settings: &PlanSetti
 /// availability: the plan a fixed orientation gives, so that the freedom never makes the selection
 /// slower. `None` at a fixed orientation (every candidate at angle 0: it would be the model
 /// optimum itself).
-fn fixed_orientation(av: &Availability, time_settings: &PlanSettings) -> Result<Option<Plan>> {
+fn fixed_orientation(
+    av: &Availability,
+    time_settings: &PlanSettings,
+    checker: Option<&crate::collision::Checker>,
+) -> Result<Option<Plan>> {
     if av.points().iter().flatten().all(|c| c.tool_angle == 0.0) {
         return Ok(None);
     }
@@ -590,7 +600,10 @@ fn fixed_orientation(av: &Availability, time_settings: &PlanSettings) -> Result<
         .map(|(p, ks)| ks.iter().map(|&k| p[k]).collect())
         .collect();
     let sub = Availability::new(av.set(), points)?;
-    let p = plan(&Exact::default(), &Problem::new(&sub, time_settings))?;
+    let p = plan(
+        &Exact::default(),
+        &Problem::new(&sub, time_settings).with_checker(checker),
+    )?;
     let choice = p.choice().iter().zip(&index).map(|(k, ks)| k.map(|k| ks[k])).collect();
     Ok(Some(Plan::from_choice(p.strategy, av, time_settings, choice)?))
 }

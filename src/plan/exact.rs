@@ -43,7 +43,7 @@
 //! - End of a stretch: the **lowest-indexed** candidate among the minimal ones at its last point.
 //! - Backtrack: follows the stored predecessors, so the plan is a function of the input alone.
 //!
-//! Candidate indices are positions in [`Availability::points`], which orders candidates by branch
+//! Candidate indices are positions in [`Availability::points`](crate::candidates::Availability::points), which orders candidates by branch
 //! index, then tool angle, then copy order; the same input always gives the same plan.
 //!
 //! # Speed and memory
@@ -53,16 +53,15 @@
 //! figures are in `benches/plan.rs` and the README; petgraph's Dijkstra on the same graph is an order
 //! of magnitude slower and needs `O(n c^2)` memory for the edges.
 
-use rayon::prelude::*;
-
+use super::clear::solve_clear;
 use super::cost::Cost;
-use super::kernel::{relax, CountModel, EdgeModel, PrevLayer, Scratch};
-use super::result::{Certificate, ExactStatus, Plan, StretchOptimum};
+use super::dp::{solve_stretches, Solved};
+use super::kernel::{CountModel, EdgeModel};
+use super::result::{Certificate, ExactStatus, Plan};
 use super::settings::Criterion;
 use super::strategy::{Problem, Strategy};
 use super::time::check_time;
 use super::time_kernel::TimeEdges;
-use crate::candidates::{runs_of, Availability, Candidate};
 use crate::error::{Error, Result};
 
 /// The exact planner (lexicographic: primary criterion, then weighted joint travel). Strategy name
@@ -115,14 +114,21 @@ impl Exact {
                 "more than u32::MAX candidates at one point",
             ));
         }
-        let (choice, stretches) = match (problem.settings.criterion, &problem.settings.time) {
+        if problem.checker.is_some() && !availability.has_joints() {
+            return Err(Error::invalid_setting(
+                "availability",
+                "labels only",
+                "motions are checked for collisions on joint values, which published availability does not have",
+            ));
+        }
+        let solved = match (problem.settings.criterion, &problem.settings.time) {
             (Criterion::Time, Some(time)) => {
                 check_time(availability, time)?;
-                solve_stretches(&TimeEdges::new(problem.settings, time, availability), availability)
+                solve_all(&TimeEdges::new(problem.settings, time, availability), problem)
             }
-            _ => solve_stretches(&CountModel::new(problem.settings), availability),
+            _ => solve_all(&CountModel::new(problem.settings), problem),
         };
-        let plan = Plan::from_choice(self.name(), availability, problem.settings, choice)?;
+        let plan = Plan::from_choice(self.name(), availability, problem.settings, solved.choice.clone())?;
         let status = if plan.metrics.feasible {
             ExactStatus::Optimal
         } else {
@@ -130,12 +136,30 @@ impl Exact {
                 uncovered: plan.metrics.uncovered.clone(),
             }
         };
-        let cost = stretches.iter().fold(Cost::ZERO, |acc, s| acc + s.cost);
+        let cost = solved.stretches.iter().fold(Cost::ZERO, |acc, s| acc + s.cost);
         Ok(plan.with_certificate(Certificate {
             status,
             cost,
-            stretches,
+            stretches: solved.stretches,
+            blocked: solved.blocked,
+            motions: solved.motions,
         }))
+    }
+}
+
+/// Every stretch, with the lazy edge checks where the problem has a checker.
+fn solve_all<M: EdgeModel>(model: &M, problem: &Problem<'_>) -> Solved {
+    match problem.checker {
+        Some(checker) => solve_clear(model, problem.availability, problem.settings, checker),
+        None => {
+            let (choice, stretches) = solve_stretches(model, problem.availability);
+            Solved {
+                choice,
+                stretches,
+                blocked: Vec::new(),
+                motions: None,
+            }
+        }
     }
 }
 
@@ -151,158 +175,4 @@ impl Strategy for Exact {
     fn plan(&self, problem: &Problem<'_>) -> Result<Plan> {
         self.solve(problem)
     }
-}
-
-/// Solves every covered stretch (in parallel when there are several) and joins their choices.
-pub(crate) fn solve_stretches<M: EdgeModel>(
-    model: &M,
-    availability: &Availability,
-) -> (Vec<Option<usize>>, Vec<StretchOptimum>) {
-    let pts = availability.points();
-    let covered: Vec<bool> = pts.iter().map(|p| !p.is_empty()).collect();
-    let runs = runs_of(&covered);
-    let solved: Vec<(Vec<usize>, Cost)> = if runs.len() > 1 {
-        runs.par_iter()
-            .map(|r| solve_stretch(model, r.first - 1, &pts[r.first - 1..r.last]))
-            .collect()
-    } else {
-        runs.iter()
-            .map(|r| solve_stretch(model, r.first - 1, &pts[r.first - 1..r.last]))
-            .collect()
-    };
-    let mut choice = vec![None; pts.len()];
-    let mut stretches = Vec::with_capacity(runs.len());
-    for (run, (local, cost)) in runs.iter().zip(solved) {
-        for (slot, k) in choice[run.first - 1..run.last].iter_mut().zip(local) {
-            *slot = Some(k);
-        }
-        stretches.push(StretchOptimum { run: *run, cost });
-    }
-    (choice, stretches)
-}
-
-/// The optimum of one covered stretch (every layer non-empty; `first` is the 0-based index of its
-/// first point along the path): per point the chosen candidate, and the optimal cost.
-fn solve_stretch<M: EdgeModel>(model: &M, first: usize, layers: &[Vec<Candidate>]) -> (Vec<usize>, Cost) {
-    let width = layers.iter().map(Vec::len).max().unwrap_or(0);
-    if width <= 1 << 8 {
-        forward_backtrack::<M, u8>(model, first, layers, width)
-    } else if width <= 1 << 16 {
-        forward_backtrack::<M, u16>(model, first, layers, width)
-    } else {
-        forward_backtrack::<M, u32>(model, first, layers, width)
-    }
-}
-
-/// A compact predecessor index (local candidate index at the previous point).
-trait Pred: Copy + Default + Send {
-    fn from_index(k: usize) -> Self;
-    fn index(self) -> usize;
-}
-
-impl Pred for u8 {
-    #[inline]
-    fn from_index(k: usize) -> u8 {
-        k as u8 // width <= 256 checked by the caller
-    }
-    #[inline]
-    fn index(self) -> usize {
-        usize::from(self)
-    }
-}
-
-impl Pred for u16 {
-    #[inline]
-    fn from_index(k: usize) -> u16 {
-        k as u16 // width <= 65536 checked by the caller
-    }
-    #[inline]
-    fn index(self) -> usize {
-        usize::from(self)
-    }
-}
-
-impl Pred for u32 {
-    #[inline]
-    fn from_index(k: usize) -> u32 {
-        k as u32 // width <= u32::MAX checked by the caller
-    }
-    #[inline]
-    fn index(self) -> usize {
-        self as usize
-    }
-}
-
-/// Forward pass over the layers of one stretch, then the backtrack.
-fn forward_backtrack<M: EdgeModel, P: Pred>(
-    model: &M,
-    first: usize,
-    layers: &[Vec<Candidate>],
-    width: usize,
-) -> (Vec<usize>, Cost) {
-    let n = layers.len();
-    let mut offsets = Vec::with_capacity(n + 1);
-    let mut total = 0usize;
-    for l in layers {
-        offsets.push(total);
-        total += l.len();
-    }
-    offsets.push(total);
-    let mut pred: Vec<P> = vec![P::default(); total];
-    let mut prev_costs = vec![Cost::ZERO; width];
-    let mut cur_costs = vec![Cost::ZERO; width];
-    let mut local = vec![0usize; width];
-    let mut scratch = Scratch::default();
-    let mut prev = PrevLayer::default();
-    for (k, c) in prev_costs[..layers[0].len()].iter_mut().enumerate() {
-        c.primary = model.start_cost(first, k);
-    }
-    prev.load(model, &layers[0], &prev_costs[..layers[0].len()]);
-    for i in 1..n {
-        let layer = &layers[i];
-        let m = layer.len();
-        // The step into point `first + i` is step `first + i - 1` of the path.
-        relax(
-            model,
-            &prev,
-            first + i - 1,
-            layer,
-            &mut cur_costs[..m],
-            &mut local[..m],
-            &mut scratch,
-        );
-        for (slot, &j) in pred[offsets[i]..offsets[i + 1]].iter_mut().zip(&local[..m]) {
-            *slot = P::from_index(j);
-        }
-        debug_assert!(prev.len() == layers[i - 1].len());
-        prev.load(model, layer, &cur_costs[..m]);
-        std::mem::swap(&mut prev_costs, &mut cur_costs);
-    }
-    // Lowest index among the minima at the last point: strict < while scanning in index order.
-    let end = first + n - 1;
-    let last: Vec<Cost> = prev_costs[..layers[n - 1].len()]
-        .iter()
-        .enumerate()
-        .map(|(k, c)| {
-            *c + Cost {
-                primary: model.end_cost(end, k),
-                secondary: 0.0,
-            }
-        })
-        .collect();
-    let mut k = 0;
-    for j in 1..last.len() {
-        if last[j] < last[k] {
-            k = j;
-        }
-    }
-    let optimum = last[k];
-    let mut choice = vec![0usize; n];
-    for i in (0..n).rev() {
-        choice[i] = k;
-        if i > 0 {
-            k = pred[offsets[i] + k].index();
-        }
-    }
-    (choice, optimum)
 }

@@ -5,13 +5,16 @@
 //!   the shared metrics ([`metrics`]), the plan type every strategy returns ([`result`]), the exact
 //!   planner ([`exact`]) and its cost ([`cost`]), the timing model of the time criterion
 //!   ([`time`]), the strategies by name ([`registry`]), the petgraph reference graph ([`graph`])
-//!   and plan comparison ([`compare()`]).
+//!   and plan comparison ([`compare()`]); in a cell, the exact planner's lazy edge checks against
+//!   the collision checker ([`clear`]).
 //!
 //! Planning knows nothing of trajectories: the execute layer (`crate::execute`) plans a path in
 //! one call (`plan_path`), executes plans, and makes the time criterion's executed selection.
 
+pub mod clear;
 pub mod compare;
 pub mod cost;
+mod dp;
 pub mod exact;
 pub mod graph;
 pub mod joint_step;
@@ -34,7 +37,7 @@ pub use joint_step::JointStep;
 pub use metrics::{evaluate, Block, Metrics, Switch};
 pub use options::PlanOptions;
 pub use registry::{StrategyKind, StrategyOptions};
-pub use result::{Certificate, ExactStatus, Plan, PlanPoint, StretchOptimum};
+pub use result::{Certificate, ExactStatus, MotionChecks, Plan, PlanPoint, StretchOptimum};
 pub use settings::{Criterion, PlanSettings};
 pub use strategy::{plan, Problem, Strategy};
 pub use time::{StopCharges, TimeModel};

@@ -61,6 +61,32 @@ pub struct Certificate {
     pub cost: Cost,
     /// Per covered stretch, in path order, its optimal cost.
     pub stretches: Vec<StretchOptimum>,
+    /// In a cell (a plan made with a collision checker): the 1-based points `at` such that no
+    /// clear motion reaches any candidate of point `at` from the start of its stretch; the stretch
+    /// is planned as two, before and from `at`, and the motion from `at - 1` to `at` is not clear
+    /// ([`crate::plan::clear`]). Empty otherwise.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub blocked: Vec<usize>,
+    /// In a cell: what the lazy edge checks took ([`crate::plan::clear`]); `None` without a checker.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub motions: Option<MotionChecks>,
+}
+
+/// The exact planner's motion checks in a cell ([`crate::plan::clear`]).
+///
+/// # Example
+/// ```
+/// let m = ikpath::plan::MotionChecks { certified: 10, colliding: 2, rounds: 3 };
+/// assert!(m.colliding <= m.certified);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+pub struct MotionChecks {
+    /// Straight joint motions certified (each edge once).
+    pub certified: usize,
+    /// Of those, the ones that collide or could not be certified clear (no longer edges).
+    pub colliding: usize,
+    /// Dynamic programmes solved (the last one's plan is clear).
+    pub rounds: usize,
 }
 
 /// A strategy's plan: per point the chosen candidate (label, joint values, tool angle), the metrics

@@ -8,9 +8,12 @@
 use super::result::Plan;
 use super::settings::PlanSettings;
 use crate::candidates::Availability;
+use crate::collision::Checker;
 use crate::error::Result;
 
-/// What a strategy plans on: the availability and the settings. Built with [`Problem::new`].
+/// What a strategy plans on: the availability, the settings and, in a cell with a scene, the
+/// collision checker the exact planner certifies its motions with. Built with [`Problem::new`]
+/// (and [`Problem::with_checker`]).
 ///
 /// # Example
 /// ```
@@ -27,12 +30,35 @@ pub struct Problem<'a> {
     pub availability: &'a Availability,
     /// Settings (validated by [`plan`]).
     pub settings: &'a PlanSettings,
+    /// The collision checker of a cell: the exact planner then keeps only motions it certifies
+    /// clear ([`crate::plan::clear`]); the other strategies choose on the availability alone.
+    /// `None` (the default): nothing is checked.
+    pub checker: Option<&'a Checker>,
 }
 
 impl<'a> Problem<'a> {
-    /// A problem from availability and settings.
+    /// A problem from availability and settings, without a checker.
     pub fn new(availability: &'a Availability, settings: &'a PlanSettings) -> Problem<'a> {
-        Problem { availability, settings }
+        Problem {
+            availability,
+            settings,
+            checker: None,
+        }
+    }
+
+    /// The same problem with a collision checker (or none).
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::{candidates::{Availability, Candidate, CandidateSet}, plan::{PlanSettings, Problem}};
+    /// let c = Candidate::labelled(ikpath::Branch::PAPER[0]);
+    /// let a = Availability::new(CandidateSet::Paper4, vec![vec![c], vec![c]]).unwrap();
+    /// let s = PlanSettings::default();
+    /// assert!(Problem::new(&a, &s).with_checker(None).checker.is_none());
+    /// ```
+    pub fn with_checker(mut self, checker: Option<&'a Checker>) -> Problem<'a> {
+        self.checker = checker;
+        self
     }
 }
 

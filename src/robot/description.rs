@@ -191,6 +191,25 @@ impl Robot {
         }
     }
 
+    /// The same robot with other rate limits (a MoveIt `joint_limits.yaml` over a URDF's, see
+    /// [`crate::moveit::RateOverrides::apply`]), validated as [`Robot::new`] validates them.
+    ///
+    /// # Errors
+    /// [`Error::InvalidSetting`] for a rate that is not positive and finite.
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::robot::{Rates, Robot};
+    /// let r = Robot::akb_irv1().with_rates(Rates { velocity: Some([1.0; 6]), ..Default::default() }).unwrap();
+    /// assert_eq!(r.max_velocity(), Some(&[1.0; 6]));
+    /// assert!(Robot::akb_irv1().with_rates(Rates { jerk: Some([0.0; 6]), ..Default::default() }).is_err());
+    /// ```
+    pub fn with_rates(mut self, rates: Rates) -> Result<Robot> {
+        check_rates(&rates)?;
+        self.rates = rates;
+        Ok(self)
+    }
+
     /// The same robot with another name and provenance (where each number comes from).
     ///
     /// # Example

@@ -29,6 +29,10 @@
 //! 6. **Samples and verification**: the trajectory sampled uniformly at [`Settings::rate`]
 //!    ([`sample`]) and every check of [`verify`] run on those samples: the [`Summary`] says what
 //!    they found.
+//! 7. **The scene** (in a cell, [`Settings::checker`]): every sample and the motion between every
+//!    two consecutive samples checked against the scene's clearances ([`clearance`]); where a
+//!    blend's window is not clear and the stop-move-resume motions are, the trajectory without
+//!    blends is kept.
 //!
 //! [`build`] runs the stages (`stages.rs` names each after its step); [`from_plan`] takes a
 //! strategy's [`crate::plan::Plan`]; [`stretches`] executes a plan with uncovered points stretch by
@@ -62,6 +66,7 @@
 //! ```
 
 pub mod blend;
+pub mod clearance;
 mod joint_trajectory;
 pub mod param;
 pub mod path;
@@ -82,7 +87,7 @@ pub use path::{DeviationBound, JointPath};
 pub use plan_data::{reconfiguration_points, PlanData};
 pub use reconfigure::Motion;
 pub use sample::Sample;
-pub use settings::Settings;
+pub use settings::{Settings, SharedChecker};
 pub use stages::{build, from_plan};
 pub use stretches::{from_plan_stretches, Stretch};
 pub use summary::{Check, Failure, LimitsSummary, Method, Reconfiguration, SegmentId, Summary, TrackSummary, Verified};

@@ -1,11 +1,46 @@
 //! The settings of the whole trajectory pipeline: tool-speed cap, output rate, deviation bound,
 //! the time parameterisation's settings and the blend's.
 
+use std::sync::Arc;
+
 use super::blend::BlendSettings;
 use super::param::ParamSettings;
 use super::path::DeviationBound;
+use crate::collision::Checker;
 use crate::error::{Error, Result};
 use crate::timing;
+
+/// A collision checker shared by reference count, so that settings that carry one stay cheap to
+/// clone; two are equal when they are the same checker.
+///
+/// # Example
+/// ```
+/// use ikpath::{collision::Checker, geometry::RobotGeometry, robot::Robot, scene::Scene, trajectory::SharedChecker};
+/// let c = SharedChecker::new(Checker::new(&RobotGeometry::approximate(&Robot::akb_irv1()), &Scene::empty()).unwrap());
+/// assert_eq!(c.clone(), c);
+/// ```
+#[derive(Debug, Clone)]
+pub struct SharedChecker(pub Arc<Checker>);
+
+impl SharedChecker {
+    /// Shares a checker.
+    pub fn new(checker: Checker) -> SharedChecker {
+        SharedChecker(Arc::new(checker))
+    }
+}
+
+impl std::ops::Deref for SharedChecker {
+    type Target = Checker;
+    fn deref(&self) -> &Checker {
+        &self.0
+    }
+}
+
+impl PartialEq for SharedChecker {
+    fn eq(&self, other: &SharedChecker) -> bool {
+        Arc::ptr_eq(&self.0, &other.0)
+    }
+}
 
 /// Settings of the whole pipeline. Plain data with [`Default`] and [`Settings::validate`].
 ///
@@ -30,6 +65,11 @@ pub struct Settings {
     pub param: ParamSettings,
     /// The optional blend through reconfigurations.
     pub blend: BlendSettings,
+    /// The collision checker of the cell (`None`, the default: nothing is checked): every
+    /// trajectory is then verified against it on every sample and between samples
+    /// ([`super::clearance`]), and the exact planner's motions are checked with it where a plan is
+    /// made for these settings (the execute layer's selection).
+    pub checker: Option<SharedChecker>,
 }
 
 impl Default for Settings {
@@ -42,6 +82,7 @@ impl Default for Settings {
             deviation: DeviationBound::default(),
             param: ParamSettings::default(),
             blend: BlendSettings::default(),
+            checker: None,
         }
     }
 }

@@ -16,6 +16,7 @@ use std::sync::Arc;
 use rayon::prelude::*;
 
 use super::blend::{self, Blend};
+use super::clearance;
 use super::joint_trajectory::{Piece, Segment, Source, Trajectory};
 use super::param::{self, TrackingLimits};
 use super::path::JointPath;
@@ -25,6 +26,7 @@ use super::sample;
 use super::settings::Settings;
 use super::summary::{LimitsSummary, Method, Reconfiguration, SegmentId, Summary, TrackSummary, Verified};
 use super::verify;
+use crate::collision::Checker;
 use crate::error::{check_finite, Error, Result};
 use crate::motion_time::RateLimits;
 use crate::path::ToolPath;
@@ -117,7 +119,42 @@ pub fn build(
     )?;
     traj.summary.samples = samples.len();
     traj.summary.verified = v;
+    // 7. The scene.
+    if let Some(checker) = &settings.checker {
+        scene_check(&mut traj, &samples, checker, &rates.acceleration);
+        let blended = traj.summary.reconfigurations.iter().any(|r| r.method == Method::Blend);
+        if traj.summary.verified.collision_ok == Some(false) && blended {
+            let stops = Settings {
+                blend: blend::BlendSettings {
+                    enabled: false,
+                    ..settings.blend.clone()
+                },
+                ..settings.clone()
+            };
+            let other = build(robot, limits, plan, plan_settings, &stops)?;
+            if other.summary.verified.collision_ok == Some(true) {
+                return Ok(other);
+            }
+        }
+    }
     Ok(traj)
+}
+
+/// Stage 7: the scene's clearances on `samples` and between them, into the summary.
+fn scene_check(traj: &mut Trajectory, samples: &[sample::Sample], checker: &Checker, acceleration: &Joints) {
+    let c = clearance::check(traj, samples, checker, acceleration);
+    let v = &mut traj.summary.verified;
+    v.collision_ok = Some(c.ok);
+    v.collision_approximate = Some(checker.is_approximate());
+    if let Some((d, pair, t)) = c.min {
+        v.min_clearance = Some(d);
+        v.min_clearance_pair = Some(pair);
+        v.min_clearance_time = Some(t);
+    }
+    if let Some(f) = c.failure {
+        v.ok = false;
+        v.failures.push(f);
+    }
 }
 
 /// [`build`] for a strategy's [`Plan`] on `path` ([`PlanData::from_plan`]).

@@ -184,6 +184,8 @@ pub enum Check {
     RestAtStart,
     /// Rest at the last sample.
     RestAtEnd,
+    /// The scene's clearances on every sample and between samples (a cell's trajectory only).
+    Collision,
 }
 
 impl std::fmt::Display for Check {
@@ -230,4 +232,23 @@ pub struct Verified {
     pub samples: usize,
     /// The failed checks, in [`Check`] order (empty when `ok`).
     pub failures: Vec<Failure>,
+    /// In a cell (a trajectory built with a checker): whether every sample and the motion between
+    /// every two consecutive samples keep every clearance of the scene
+    /// ([`super::clearance`]); `None` without a checker.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub collision_ok: Option<bool>,
+    /// In a cell: the distance, metres, of the pair closest to its required clearance (least
+    /// margin) over the samples.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub min_clearance: Option<f64>,
+    /// In a cell: that pair (robot side first).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub min_clearance_pair: Option<[String; 2]>,
+    /// In a cell: the time of that sample, seconds.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub min_clearance_time: Option<f64>,
+    /// In a cell: whether the robot's shapes are the approximate capsule model (a robot without
+    /// meshes of its own), so that the clearances are the model's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub collision_approximate: Option<bool>,
 }

@@ -325,5 +325,6 @@ pub fn verify(trajectory: &Trajectory, samples: &[Sample], bounds: &Bounds) -> R
         max_abs_jerk,
         samples: n,
         failures,
+        ..Verified::default()
     })
 }

@@ -1,0 +1,270 @@
+//! The exact planner in a cell: lazy edge checking over the layered graph, so that the plan is
+//! optimal among the plans whose every motion is clear.
+//!
+//! # The problem
+//! With a collision checker ([`crate::collision::Checker`], [`crate::plan::Problem::checker`]) the candidates
+//! are already clear (the vertex filter, [`crate::candidates::Availability::without_collisions`]);
+//! an edge of the layered graph, candidate `j` at point `i` to candidate `k` at point `i + 1`, is
+//! an edge only when the straight joint motion between them is certified clear
+//! ([`Checker::certify_straight`]: conservative advancement, so clear at every point of the motion,
+//! not at samples; on wrap-aware joints the short way round, as the trajectory moves). That motion
+//! is the planner's model of both kinds of step: the along-path motion between consecutive points
+//! and a reconfiguration's rest-to-rest move. The exact planner then minimises its criterion
+//! (module [`crate::plan::exact`]) over the plans whose every motion is an edge.
+//!
+//! # The algorithm: lazy edge evaluation
+//! Certifying all `sum_i |C_i| |C_{i+1}|` edges up front would cost a certificate each, and almost
+//! none of them is ever on an optimum. Per covered stretch:
+//! 1. solve the dynamic programme on the graph without the edges known to collide (a removed edge
+//!    costs `+inf`);
+//! 2. certify the plan's motions not certified before (in parallel; every certificate is kept, by
+//!    step and candidate pair, for the rounds that follow);
+//! 3. if every motion of the plan is clear, stop: it is the optimum among clear plans. Otherwise
+//!    remove the motions that collide (or that the certificate could not prove clear) and go to 1.
+//!
+//! **Why it is exact.** Every removed edge collides, so every clear plan is a plan of the reduced
+//! graph, and the programme returns the reduced graph's optimum exactly (with its tie-break rule);
+//! the plan it stops at is clear, hence optimal among clear plans. Each round removes at least one
+//! edge, so it stops. The tests compare it with enumeration of every clear plan.
+//!
+//! # Blocked steps
+//! Where no candidate of a point can be reached from the start of its stretch by clear motions
+//! (every cost-to-come there is `+inf`), no clear plan crosses the step into that point. The
+//! stretch is then planned as two, before and from that point, each as above, and the point is
+//! listed in [`crate::plan::Certificate::blocked`]: the motion into it is not clear, and the
+//! trajectory's collision check says so. (What an edge is, is decided in one place, the verdicts
+//! of [`EdgeCheck`]; a planner of detours around obstacles would make a blocked motion an edge
+//! with the detour's cost there.)
+
+use std::collections::HashMap;
+
+use rayon::prelude::*;
+
+use super::cost::Cost;
+use super::dp::{solve_stretch_blocked, Solved};
+use super::kernel::{Chunk, EdgeModel, GroupLanes, Target, LANES};
+use super::lanes::Lanes;
+use super::result::{MotionChecks, StretchOptimum};
+use super::settings::PlanSettings;
+use crate::candidates::{runs_of, Availability, Candidate};
+use crate::collision::Checker;
+use crate::robot::{wrap, Joints};
+
+/// The motions the planner asks about, and what it is told: per motion (from, to, radians) whether
+/// it is an edge. Today the straight joint motion certified by the checker.
+struct EdgeCheck<'a> {
+    checker: &'a Checker,
+    wrap: [bool; 6],
+}
+
+impl EdgeCheck<'_> {
+    /// The motion the trajectory makes from `a` to `b`: straight in joint space, the short way round
+    /// on wrap-aware joints.
+    fn motion(&self, a: &Joints, b: &Joints) -> (Joints, Joints) {
+        let to = std::array::from_fn(|j| {
+            let d = b[j] - a[j];
+            a[j] + if self.wrap[j] { wrap(d) } else { d }
+        });
+        (*a, to)
+    }
+
+    /// Per motion, whether it is an edge (certified clear).
+    fn verdicts(&self, motions: &[(Joints, Joints)]) -> Vec<bool> {
+        let straight: Vec<(Joints, Joints)> = motions.iter().map(|(a, b)| self.motion(a, b)).collect();
+        self.checker
+            .certify_all(&straight)
+            .iter()
+            .map(|m| m.is_clear())
+            .collect()
+    }
+}
+
+/// A model with some edges removed: `forbidden[s]` lists the (predecessor, target) index pairs
+/// removed from path step `base + s`.
+struct Forbidding<'m, M> {
+    inner: &'m M,
+    base: usize,
+    forbidden: &'m [Vec<(u32, u32)>],
+}
+
+impl<M: EdgeModel> Forbidding<'_, M> {
+    fn at(&self, t: &Target) -> &[(u32, u32)] {
+        t.step
+            .checked_sub(self.base)
+            .and_then(|s| self.forbidden.get(s))
+            .map_or(&[], Vec::as_slice)
+    }
+}
+
+impl<M: EdgeModel> EdgeModel for Forbidding<'_, M> {
+    // No cutoff: the inner model's seed could come from a removed edge.
+    const PRUNES: bool = false;
+
+    #[inline(always)]
+    fn chunk<V: Lanes>(&self, c: &Chunk, t: &Target, _cutoff: f64) -> (V, V) {
+        let (p, s) = self.inner.chunk::<V>(c, t, f64::INFINITY);
+        let removed = self.at(t);
+        if removed.is_empty() {
+            return (p, s);
+        }
+        let mut lanes = [0.0; LANES];
+        p.store(&mut lanes);
+        for &(j, k) in removed {
+            if k as usize == t.idx {
+                for (l, p) in lanes.iter_mut().enumerate() {
+                    if c.idx[l] == f64::from(j) {
+                        *p = f64::INFINITY;
+                    }
+                }
+            }
+        }
+        (V::load(&lanes), s)
+    }
+
+    #[inline(always)]
+    fn bound<V: Lanes>(&self, g: &GroupLanes, t: &Target) -> (V, V) {
+        // removing edges only raises costs: the inner bound stays a lower bound
+        self.inner.bound::<V>(g, t)
+    }
+
+    fn sort_joint(&self, lo: &[f64; 6], hi: &[f64; 6]) -> usize {
+        self.inner.sort_joint(lo, hi)
+    }
+
+    fn group_by_primary(&self) -> bool {
+        self.inner.group_by_primary()
+    }
+
+    fn start_cost(&self, point: usize, k: usize) -> f64 {
+        self.inner.start_cost(point, k)
+    }
+
+    fn end_cost(&self, point: usize, k: usize) -> f64 {
+        self.inner.end_cost(point, k)
+    }
+}
+
+/// One covered stretch solved among clear plans: its pieces (0-based first point, choice, cost),
+/// the blocked points (1-based), and the checks.
+struct StretchClear {
+    pieces: Vec<(usize, Vec<usize>, Cost)>,
+    blocked: Vec<usize>,
+    checks: MotionChecks,
+}
+
+/// Every covered stretch of `availability`, solved among clear plans (module docs), stretches in
+/// parallel.
+pub(crate) fn solve_clear<M: EdgeModel>(
+    model: &M,
+    availability: &Availability,
+    settings: &PlanSettings,
+    checker: &Checker,
+) -> Solved {
+    let edges = EdgeCheck {
+        checker,
+        wrap: settings.wrap,
+    };
+    let pts = availability.points();
+    let covered: Vec<bool> = pts.iter().map(|p| !p.is_empty()).collect();
+    let runs = runs_of(&covered);
+    let solved: Vec<StretchClear> = runs
+        .par_iter()
+        .map(|r| solve_stretch_clear(model, &edges, r.first - 1, &pts[r.first - 1..r.last]))
+        .collect();
+    let mut choice = vec![None; pts.len()];
+    let mut stretches = Vec::with_capacity(runs.len());
+    let mut blocked = Vec::new();
+    let mut checks = MotionChecks::default();
+    for (run, s) in runs.iter().zip(solved) {
+        let mut cost = Cost::ZERO;
+        for (first, local, c) in s.pieces {
+            for (slot, k) in choice[first..first + local.len()].iter_mut().zip(local) {
+                *slot = Some(k);
+            }
+            cost = cost + c;
+        }
+        stretches.push(StretchOptimum { run: *run, cost });
+        blocked.extend(s.blocked);
+        checks.certified += s.checks.certified;
+        checks.colliding += s.checks.colliding;
+        checks.rounds += s.checks.rounds;
+    }
+    Solved {
+        choice,
+        stretches,
+        blocked,
+        motions: Some(checks),
+    }
+}
+
+/// One covered stretch (0-based first point `first`, its layers): lazy edge evaluation on each
+/// piece, a piece split where it is blocked.
+fn solve_stretch_clear<M: EdgeModel>(
+    model: &M,
+    edges: &EdgeCheck<'_>,
+    first: usize,
+    layers: &[Vec<Candidate>],
+) -> StretchClear {
+    let mut forbidden: Vec<Vec<(u32, u32)>> = vec![Vec::new(); layers.len().saturating_sub(1)];
+    let mut known: HashMap<(usize, u32, u32), bool> = HashMap::new();
+    let mut checks = MotionChecks::default();
+    let mut pieces = Vec::new();
+    let mut blocked = Vec::new();
+    // pieces still to solve, as local layer ranges; solved in path order
+    let mut todo = vec![(0usize, layers.len())];
+    while let Some((lo, hi)) = todo.pop() {
+        loop {
+            checks.rounds += 1;
+            let model = Forbidding {
+                inner: model,
+                base: first + lo,
+                forbidden: &forbidden[lo..hi.saturating_sub(1).max(lo)],
+            };
+            let (choice, cost, cut) = solve_stretch_blocked(&model, first + lo, &layers[lo..hi]);
+            if let Some(b) = cut {
+                // no clear motion reaches local layer lo + b: two pieces (the earlier one solved first)
+                blocked.push(first + lo + b + 1);
+                todo.push((lo + b, hi));
+                todo.push((lo, lo + b));
+                break;
+            }
+            let unknown: Vec<(usize, u32, u32)> = (0..choice.len().saturating_sub(1))
+                .map(|i| (lo + i, choice[i] as u32, choice[i + 1] as u32))
+                .filter(|key| !known.contains_key(key))
+                .collect();
+            if unknown.is_empty() {
+                pieces.push((first + lo, choice, cost));
+                break;
+            }
+            let motions: Vec<(Joints, Joints)> = unknown
+                .iter()
+                .map(|&(i, j, k)| {
+                    let q = |layer: usize, c: u32| layers[layer][c as usize].q.unwrap_or_default();
+                    (q(i, j), q(i + 1, k))
+                })
+                .collect();
+            let verdicts = edges.verdicts(&motions);
+            checks.certified += unknown.len();
+            let mut all_clear = true;
+            for (&(i, j, k), clear) in unknown.iter().zip(verdicts) {
+                known.insert((i, j, k), clear);
+                if !clear {
+                    checks.colliding += 1;
+                    forbidden[i].push((j, k));
+                    all_clear = false;
+                }
+            }
+            if all_clear {
+                pieces.push((first + lo, choice, cost));
+                break;
+            }
+        }
+    }
+    pieces.sort_by_key(|p| p.0);
+    blocked.sort_unstable();
+    StretchClear {
+        pieces,
+        blocked,
+        checks,
+    }
+}
