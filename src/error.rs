@@ -99,7 +99,7 @@ pub enum Error {
     /// The robot lacks a rate limit that timing a trajectory needs (velocity and acceleration
     /// limits per joint; jerk limits are optional).
     #[error(
-        "robot {}: no {field} in its description: a trajectory cannot be timed without velocity and acceleration limits (give {field} for every joint)",
+        "robot {}: no {field} in its description: a trajectory cannot be timed without velocity and acceleration limits (give {field} for every joint, or a MoveIt joint_limits.yaml: --joint-limits FILE)",
         one_line(robot)
     )]
     MissingRates {

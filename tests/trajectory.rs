@@ -269,6 +269,7 @@ fn check(
     let order = |id: SegmentId| match id {
         SegmentId::Track(k) => 2 * k - 2,
         SegmentId::Reconf(k) => 2 * k - 1,
+        SegmentId::Transit(_) => unreachable!("{what}: a plan that covers every point has no transit"),
     };
     assert!(
         samples.windows(2).all(|w| order(w[0].segment) <= order(w[1].segment)),

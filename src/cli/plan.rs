@@ -16,7 +16,7 @@ use ikpath::kinematics::Branch;
 use ikpath::path::{experiments, io, ToolPath};
 use ikpath::plan::registry::{StrategyKind, StrategyOptions};
 use ikpath::plan::{Block, Criterion, Plan, PlanSettings, Switch};
-use ikpath::robot::{LimitSet, Robot};
+use ikpath::robot::LimitSet;
 use ikpath::timing::Timing;
 use ikpath::tool_axis::ToolAxis;
 use ikpath::PlanOptions;

@@ -305,7 +305,7 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
     let problem = ExecuteProblem::new(&robot, a.path.limits, Some(&path), &av, &plan_settings, vec![source])
         .with_checker(cell.shared_checker().map(trajectory::SharedChecker));
     let execute_settings = ExecuteSettings {
-        execution: Execution::Feasible,
+        execution: Execution::Joined,
         trajectory: settings.clone(),
         executed_selection: true,
         strategy_options: StrategyOptions { fixed: a.fixed, home },
@@ -314,6 +314,7 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
         plan,
         selection,
         stretches,
+        joined,
         ..
     }) = execute(&problem, &execute_settings)?.plans.pop()
     else {
@@ -323,20 +324,19 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
         Ok(p) => p,
         Err(e) => bail!("strategy {}: {e}", a.strategy),
     };
-    if !p.metrics.feasible {
-        bail!(
-            "path {}: the {} plan is infeasible, uncovered points {} (limits {}, candidates {}); nothing to smooth",
+    // The covered stretches, joined by transits across the uncovered points.
+    let traj = match (stretches, joined) {
+        (Some(Err(e)), _) | (_, Some(Err(e))) => return Err(e.into()),
+        (_, Some(Ok(t))) => t,
+        _ => bail!(
+            "path {}: the {} plan covers no two consecutive points, uncovered points {} (limits {}, candidates {}{}); nothing to smooth",
             path.name(),
             p.strategy,
-            ikpath::candidates::runs_text(&p.metrics.uncovered, ""),
+            ikpath::candidates::runs_text(&p.metrics.uncovered, "-"),
             a.path.limits,
-            av.set().size()
-        );
-    }
-    let traj = match stretches.map(|r| r.map(|s| s.into_iter().next())) {
-        Some(Ok(Some(s))) => s.trajectory,
-        Some(Err(e)) => return Err(e.into()),
-        _ => bail!("path {}: the {} plan was not executed", path.name(), p.strategy),
+            av.set().size(),
+            if cell.checker().is_some() { ", scene" } else { "" }
+        ),
     };
     if let Some(file) = &a.out {
         write_trajectory(file, a.format, &robot, &traj)?;
@@ -399,6 +399,35 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
                 t.end
             );
         }
+        for t in &s.transits {
+            outln!(
+                "{:<8} {:>5}-{:<5} {:>8.4} {:>9.4}  (points {}-{} skipped)",
+                t.name.to_string(),
+                t.from_point,
+                t.to_point,
+                t.start,
+                t.end,
+                t.from_point + 1,
+                t.to_point - 1
+            );
+        }
+        if let (Some(d), Some(pair), Some(t)) = (v.min_clearance, &v.min_clearance_pair, v.min_clearance_time) {
+            outln!(
+                "min clearance {d:.4} m ({} - {}) at t = {t:.4} s, collision check {}{}",
+                pair[0],
+                pair[1],
+                if v.collision_ok == Some(true) {
+                    "passed"
+                } else {
+                    "FAILED"
+                },
+                if v.collision_approximate == Some(true) {
+                    " (approximate robot shapes)"
+                } else {
+                    ""
+                }
+            );
+        }
         outln!("at     from to    start s     end s  method  rest-to-rest s");
         for r in &s.reconfigurations {
             outln!(
@@ -425,6 +454,12 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
                 jerk.map_or("-".to_string(), |j| format!("{:.3}", j[i]))
             );
         }
+    }
+    if !s.uncovered.is_empty() {
+        eprintln!(
+            "ikpath: points {} are not tracked (no clear candidate, or a covered point alone between them): the trajectory crosses them by transit motions",
+            ikpath::candidates::runs_text(&s.uncovered, "-")
+        );
     }
     if s.verified.ok {
         return Ok(ExitCode::SUCCESS);

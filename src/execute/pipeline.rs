@@ -202,6 +202,10 @@ pub enum Execution {
     /// Every plan, stretch by stretch: each covered stretch of at least 2 points on its own, from
     /// rest to rest ([`stretches::from_plan_stretches`]).
     Stretches,
+    /// Every plan as [`Execution::Stretches`], and as one trajectory of the whole path: the
+    /// stretches joined by transits across the uncovered points ([`stretches::join`],
+    /// [`ExecutedPlan::joined`]); for a plan that covers every point, its one trajectory.
+    Joined,
 }
 
 /// How [`execute`] plans and executes. Plain data with [`Default`] and
@@ -297,6 +301,9 @@ pub struct ExecutedPlan {
     /// whole path, for a plan that covers every point), or why they could not be built; `None`
     /// where the plan was not executed ([`Execution`], no path, no joint values, no plan).
     pub stretches: Option<Result<Vec<Stretch>>>,
+    /// Under [`Execution::Joined`]: the one trajectory of the whole path, or why it could not be
+    /// built; `None` otherwise, and where the plan was not executed or has no stretch.
+    pub joined: Option<Result<Trajectory>>,
     /// Wall time of planning, seconds (the executed selection's execution of its contenders
     /// included).
     pub plan_time_s: f64,
@@ -412,7 +419,7 @@ pub fn execute(problem: &ExecuteProblem<'_>, settings: &ExecuteSettings) -> Resu
         .collect();
     // Execute, taking the trajectories a selection built.
     let built = planned.iter().find_map(|(_, selection, _, _)| selection.as_ref());
-    let executed: Vec<(Option<Result<Vec<Stretch>>>, f64)> = planned
+    let executed: Vec<ExecutedParts> = planned
         .par_iter()
         .map(|(plan, selection, plan_settings, _)| {
             let start = Instant::now();
@@ -420,17 +427,24 @@ pub fn execute(problem: &ExecuteProblem<'_>, settings: &ExecuteSettings) -> Resu
                 Ok(p) => execute_plan(problem, settings, p, plan_settings, selection.as_ref(), built),
                 Err(_) => None,
             };
-            (stretches, start.elapsed().as_secs_f64())
+            let joined = match (&stretches, problem.path) {
+                (Some(Ok(parts)), Some(path)) if settings.execution == Execution::Joined && !parts.is_empty() => Some(
+                    stretches::join(problem.robot, problem.limits, path, parts, &settings.trajectory),
+                ),
+                _ => None,
+            };
+            (stretches, joined, start.elapsed().as_secs_f64())
         })
         .collect();
     let plans = planned
         .into_iter()
         .zip(executed)
         .map(
-            |((plan, selection, _, plan_time_s), (stretches, execute_time_s))| ExecutedPlan {
+            |((plan, selection, _, plan_time_s), (stretches, joined, execute_time_s))| ExecutedPlan {
                 plan,
                 selection,
                 stretches,
+                joined,
                 plan_time_s,
                 execute_time_s,
             },
@@ -438,6 +452,9 @@ pub fn execute(problem: &ExecuteProblem<'_>, settings: &ExecuteSettings) -> Resu
         .collect();
     Ok(ExecuteSolution { plans })
 }
+
+/// One plan's execution: its stretches, their join, the wall time.
+type ExecutedParts = (Option<Result<Vec<Stretch>>>, Option<Result<Trajectory>>, f64);
 
 /// Whether the exact planner's plan under `criterion` is the executed selection.
 fn selects(problem: &ExecuteProblem<'_>, settings: &ExecuteSettings, kind: StrategyKind, criterion: Criterion) -> bool {
@@ -499,7 +516,7 @@ fn execute_plan(
     let wanted = match settings.execution {
         Execution::Never => false,
         Execution::Feasible => plan.metrics.feasible,
-        Execution::Stretches => true,
+        Execution::Stretches | Execution::Joined => true,
     };
     if !wanted || !problem.availability.has_joints() {
         return None;

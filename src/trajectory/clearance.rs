@@ -159,7 +159,7 @@ pub fn check(
         .min_by(|a, b| a.0.total_cmp(&b.0))
         .map(|(t, message)| Failure {
             check: Check::Collision,
-            message: format!("t = {t:.6} s: {message}"),
+            message: format!("t = {t:.6} s ({}): {message}", trajectory.segment_at(t)),
         });
     ClearanceCheck {
         ok: failure.is_none(),

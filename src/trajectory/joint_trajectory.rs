@@ -160,23 +160,20 @@ impl Trajectory {
     }
 
     /// The time (seconds) at which the tool passes each path point (one per plan point, in order):
-    /// the first time its tracking segment's path parameter reaches the point's.
+    /// the first time its tracking segment's path parameter reaches the point's. A point the
+    /// trajectory does not track ([`Summary::uncovered`]) gets the time the tool left the path
+    /// before it (the start of the transit across it).
     ///
     /// # Complexity
     /// `O(n log(1/eps))` piece evaluations (a bisection per point).
     pub fn point_times(&self) -> Vec<f64> {
         let mut out = vec![0.0; self.poses.len()];
         for (k, seg) in self.segments.iter().enumerate() {
-            let lo = if k == 0 {
-                0.0
-            } else {
-                self.summary.reconfigurations[k - 1].end
-            };
-            let hi = self
-                .summary
-                .reconfigurations
-                .get(k)
-                .map_or(self.duration(), |r| r.start);
+            // the time span of the segment's pieces (a blend window's included)
+            let mine = self.pieces.iter().filter(|p| p.segment == SegmentId::Track(k + 1));
+            let (lo, hi) = mine.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
+                (a.min(p.start), b.max(p.end))
+            });
             let reached = |t: f64, s: f64| match self.locate(t) {
                 Some((j, x)) if j == k => x >= s,
                 _ => t >= hi,
@@ -198,6 +195,22 @@ impl Trajectory {
                     }
                 }
                 out[seg.first + i] = b;
+            }
+        }
+        for run in &self.summary.uncovered {
+            // points `first..=last` (1-based): the transit that crosses them, else an end
+            let t = match self
+                .summary
+                .transits
+                .iter()
+                .find(|t| t.from_point < run.first && run.last < t.to_point)
+            {
+                Some(t) => t.start,
+                None if run.first == 1 => 0.0,
+                None => self.duration(),
+            };
+            for slot in &mut out[run.first - 1..run.last.min(self.poses.len())] {
+                *slot = t;
             }
         }
         out

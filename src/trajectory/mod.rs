@@ -90,7 +90,9 @@ pub use sample::Sample;
 pub use settings::{Settings, SharedChecker};
 pub use stages::{build, from_plan};
 pub use stretches::{from_plan_stretches, Stretch};
-pub use summary::{Check, Failure, LimitsSummary, Method, Reconfiguration, SegmentId, Summary, TrackSummary, Verified};
+pub use summary::{
+    Check, Failure, LimitsSummary, Method, Reconfiguration, SegmentId, Summary, TrackSummary, Transit, Verified,
+};
 
 // Re-exported where callers found them before the closed forms moved below the planner.
 pub use crate::motion_time::{rest_to_rest_duration, stop_resume_time, RateLimits};

@@ -102,26 +102,13 @@ pub fn build(
             samples: 0,
             stop_duration: chained.stop_duration,
             segments: chained.tracks,
+            transits: Vec::new(),
+            uncovered: Vec::new(),
         },
     };
     traj.summary.duration = traj.duration();
-    // 6. Samples and verification.
-    let samples = traj.samples()?;
-    let v = verify::verify(
-        &traj,
-        &samples,
-        &verify::Bounds {
-            rates,
-            position: robot.limits_for(limits),
-            tool_speed: settings.speed,
-            deviation: settings.deviation,
-        },
-    )?;
-    traj.summary.samples = samples.len();
-    traj.summary.verified = v;
-    // 7. The scene.
-    if let Some(checker) = &settings.checker {
-        scene_check(&mut traj, &samples, checker, &rates.acceleration);
+    verify_all(&mut traj, limits, &rates, settings)?;
+    if settings.checker.is_some() {
         let blended = traj.summary.reconfigurations.iter().any(|r| r.method == Method::Blend);
         if traj.summary.verified.collision_ok == Some(false) && blended {
             let stops = Settings {
@@ -138,6 +125,35 @@ pub fn build(
         }
     }
     Ok(traj)
+}
+
+/// Stages 6 and 7: the samples at the rate, every check of [`verify`] on them, and in a cell the
+/// scene's clearances on them and between them, into the summary.
+pub(crate) fn verify_all(
+    traj: &mut Trajectory,
+    limits: LimitSet,
+    rates: &RateLimits,
+    settings: &Settings,
+) -> Result<()> {
+    // 6. Samples and verification.
+    let samples = traj.samples()?;
+    let v = verify::verify(
+        traj,
+        &samples,
+        &verify::Bounds {
+            rates: *rates,
+            position: traj.robot.limits_for(limits),
+            tool_speed: settings.speed,
+            deviation: settings.deviation,
+        },
+    )?;
+    traj.summary.samples = samples.len();
+    traj.summary.verified = v;
+    // 7. The scene.
+    if let Some(checker) = &settings.checker {
+        scene_check(traj, &samples, checker, &rates.acceleration);
+    }
+    Ok(())
 }
 
 /// Stage 7: the scene's clearances on `samples` and between them, into the summary.

@@ -13,8 +13,11 @@ use crate::robot::Joints;
 pub enum SegmentId {
     /// The `k`-th tracking segment (1-based, in path order).
     Track(usize),
-    /// The `k`-th reconfiguration (1-based), between `Track(k)` and `Track(k + 1)`.
+    /// The `k`-th reconfiguration (1-based), between two tracking segments of one covered stretch.
     Reconf(usize),
+    /// The `k`-th transit (1-based): the rest-to-rest joint motion from the end of one covered
+    /// stretch of the path to the start of the next, across points no candidate covers.
+    Transit(usize),
 }
 
 impl SegmentId {
@@ -25,11 +28,12 @@ impl SegmentId {
 }
 
 impl std::fmt::Display for SegmentId {
-    /// `track1`, `reconf2`, ...
+    /// `track1`, `reconf2`, `transit1`, ...
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             SegmentId::Track(k) => write!(f, "track{k}"),
             SegmentId::Reconf(k) => write!(f, "reconf{k}"),
+            SegmentId::Transit(k) => write!(f, "transit{k}"),
         }
     }
 }
@@ -50,7 +54,7 @@ impl<'de> Deserialize<'de> for SegmentId {
 impl std::str::FromStr for SegmentId {
     type Err = String;
 
-    /// Parses `trackK` / `reconfK` (`K >= 1`).
+    /// Parses `trackK` / `reconfK` / `transitK` (`K >= 1`).
     ///
     /// # Example
     /// ```
@@ -63,8 +67,10 @@ impl std::str::FromStr for SegmentId {
             (SegmentId::Track as fn(usize) -> SegmentId, d)
         } else if let Some(d) = s.strip_prefix("reconf") {
             (SegmentId::Reconf as fn(usize) -> SegmentId, d)
+        } else if let Some(d) = s.strip_prefix("transit") {
+            (SegmentId::Transit as fn(usize) -> SegmentId, d)
         } else {
-            return Err(format!("segment '{s}' is neither trackK nor reconfK"));
+            return Err(format!("segment '{s}' is none of trackK, reconfK, transitK"));
         };
         match digits.parse::<usize>() {
             Ok(k) if k >= 1 && digits.chars().all(|c| c.is_ascii_digit()) => Ok(kind(k)),
@@ -160,6 +166,31 @@ pub struct Summary {
     pub stop_duration: f64,
     /// Per tracking segment, in order.
     pub segments: Vec<TrackSummary>,
+    /// The transits, in order: a plan with uncovered points executed as one trajectory, its
+    /// covered stretches joined by rest-to-rest joint motions ([`super::stretches::join`]).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub transits: Vec<Transit>,
+    /// The runs of path points (1-based) the trajectory does not track: no candidate covers them,
+    /// or a covered point stands alone between them. Empty for a plan that covers every point.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub uncovered: Vec<crate::candidates::Run>,
+}
+
+/// One transit in the summary: the motion across uncovered points.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Transit {
+    /// `transitK`.
+    pub name: SegmentId,
+    /// The last tracked point before it, 1-based.
+    pub from_point: usize,
+    /// The first tracked point after it, 1-based.
+    pub to_point: usize,
+    /// Start time, seconds.
+    pub start: f64,
+    /// End time, seconds.
+    pub end: f64,
+    /// How it moves: `direct` (the rest-to-rest, time-optimal, jerk-limited joint motion).
+    pub method: String,
 }
 
 /// A verification check, by name (the names printed on failure and written in JSON).
