@@ -29,9 +29,11 @@
 //!
 //! # Blocked steps
 //! Where no candidate of a point can be reached from the start of its stretch by clear motions
-//! (every cost-to-come there is `+inf`), no clear plan crosses the step into that point. The
-//! stretch is then planned as two, before and from that point, each as above, and the point is
-//! listed in [`crate::plan::Certificate::blocked`]: the motion into it is not clear, and the
+//! (every cost-to-come there is `+inf` while only motions known to collide are removed, so also
+//! when every collision is known), no clear plan crosses the step into that point. The stretch is
+//! then planned in pieces, left to right: a piece runs from its start up to the first point its
+//! clear motions cannot reach (solved as above), the next piece starts at that point, which is
+//! listed in [`crate::plan::Certificate::blocked`]: the plan's motion into it is not clear, and the
 //! trajectory's collision check says so. (What an edge is, is decided in one place, the verdicts
 //! of [`EdgeCheck`]; a planner of detours around obstacles would make a blocked motion an edge
 //! with the detour's cost there.)
@@ -198,7 +200,8 @@ pub(crate) fn solve_clear<M: EdgeModel>(
 }
 
 /// One covered stretch (0-based first point `first`, its layers): lazy edge evaluation on each
-/// piece, a piece split where it is blocked.
+/// piece, from the stretch's start, a piece ending before the first layer that no clear motion
+/// reaches from its start, the next piece starting there.
 fn solve_stretch_clear<M: EdgeModel>(
     model: &M,
     edges: &EdgeCheck<'_>,
@@ -210,30 +213,30 @@ fn solve_stretch_clear<M: EdgeModel>(
     let mut checks = MotionChecks::default();
     let mut pieces = Vec::new();
     let mut blocked = Vec::new();
-    // pieces still to solve, as local layer ranges; solved in path order
-    let mut todo = vec![(0usize, layers.len())];
-    while let Some((lo, hi)) = todo.pop() {
+    // pieces left to right: each from `start` up to the first point no clear motion reaches
+    let mut start = 0;
+    while start < layers.len() {
+        let mut end = layers.len();
         loop {
             checks.rounds += 1;
             let model = Forbidding {
                 inner: model,
-                base: first + lo,
-                forbidden: &forbidden[lo..hi.saturating_sub(1).max(lo)],
+                base: first + start,
+                forbidden: &forbidden[start..end.saturating_sub(1).max(start)],
             };
-            let (choice, cost, cut) = solve_stretch_blocked(&model, first + lo, &layers[lo..hi]);
+            let (choice, cost, cut) = solve_stretch_blocked(&model, first + start, &layers[start..end]);
             if let Some(b) = cut {
-                // no clear motion reaches local layer lo + b: two pieces (the earlier one solved first)
-                blocked.push(first + lo + b + 1);
-                todo.push((lo + b, hi));
-                todo.push((lo, lo + b));
-                break;
+                // nothing reaches layer start + b along motions not known to collide: nor along
+                // clear ones (the known collisions only grow), so the piece ends before it
+                end = start + b;
+                continue;
             }
             let unknown: Vec<(usize, u32, u32)> = (0..choice.len().saturating_sub(1))
-                .map(|i| (lo + i, choice[i] as u32, choice[i + 1] as u32))
+                .map(|i| (start + i, choice[i] as u32, choice[i + 1] as u32))
                 .filter(|key| !known.contains_key(key))
                 .collect();
             if unknown.is_empty() {
-                pieces.push((first + lo, choice, cost));
+                pieces.push((first + start, choice, cost));
                 break;
             }
             let motions: Vec<(Joints, Joints)> = unknown
@@ -255,10 +258,14 @@ fn solve_stretch_clear<M: EdgeModel>(
                 }
             }
             if all_clear {
-                pieces.push((first + lo, choice, cost));
+                pieces.push((first + start, choice, cost));
                 break;
             }
         }
+        if end < layers.len() {
+            blocked.push(first + end + 1);
+        }
+        start = end;
     }
     pieces.sort_by_key(|p| p.0);
     blocked.sort_unstable();
