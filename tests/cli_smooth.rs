@@ -174,12 +174,12 @@ fn plan_and_smooth_count_the_same_reconfigurations() {
                     ];
                     let p = json(&[&["plan", "--strategy", "exact"][..], &common[..]].concat());
                     let (code, out, err) = ikpath(&[&["smooth", "--no-blend"][..], &common[..]].concat());
-                    if p["feasible"] == false {
-                        assert_eq!(code, 2, "experiment {e} {limits}: an infeasible plan is refused: {err}");
-                        continue;
-                    }
+                    // an infeasible plan executes its covered stretches, joined by transits
                     assert_eq!(code, 0, "experiment {e} {limits} {cands} {criterion}: {err}");
                     let s: Value = serde_json::from_str(&out).unwrap();
+                    if p["feasible"] == false {
+                        assert_eq!(s["uncovered"], p["uncovered"], "experiment {e} {limits} {cands} {criterion}");
+                    }
                     assert_eq!(
                         p["reconfigurations"].as_u64().unwrap(),
                         s["reconfigurations"].as_array().unwrap().len() as u64,
@@ -258,11 +258,18 @@ fn bad_input_is_exit_2_naming_the_flag_or_field() {
         &[&e1[..], &["--robot", no_rates.to_str().unwrap()]].concat(),
         "max_velocity",
     );
-    // Experiment 2 under the survey limits has uncovered points: nothing to execute.
-    bad_input(
-        &["smooth", "--experiment", "2", "--points", "20", "--limits", "survey"],
-        "uncovered points",
-    );
+    // Experiment 2 under the survey limits has uncovered points: the covered stretches are
+    // executed (joined by transits across uncovered points between them), and stderr names them
+    // (docs/conventions.md section 12).
+    let (code, out, err) = ikpath(&["smooth", "--experiment", "2", "--points", "20", "--limits", "survey", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let v: Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["uncovered"], serde_json::json!([[1, 5]]), "points 1-5 are out of the survey limits");
+    assert!(err.contains("not tracked"), "{err}");
+    // No two consecutive covered points: nothing to execute.
+    let far = tmp("far.csv");
+    std::fs::write(&far, "x,y,z,roll,pitch,yaw\n5,0,0,0,0,0\n5,0.1,0,0,0,0\n5,0.2,0,0,0,0\n").unwrap();
+    bad_input(&["smooth", "--path", far.to_str().unwrap()], "nothing to smooth");
     bad_input(&["smooth", "--path", "/nonexistent/path.csv"], "/nonexistent/path.csv");
     bad_input(
         &[&e1[..], &["--out", "/nonexistent/dir/t.csv"]].concat(),
