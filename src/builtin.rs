@@ -71,6 +71,7 @@ pub const AKB_IRV1_TOML: &str = include_str!("../robots/akb-irv1.toml");
 /// `--experiments DIR` names another folder.
 #[cfg(feature = "report")]
 pub const EXPERIMENTS: &[BuiltinFile] = &[
+    embed!("experiments/cell-irb2400-seam.toml"),
     embed!("experiments/exp1-n1000-survey-c4.toml"),
     embed!("experiments/exp1-n1000-survey-c8-reconfiguration.toml"),
     embed!("experiments/exp1-n1000-survey-c8.toml"),
@@ -133,9 +134,95 @@ pub const EXPERIMENTS: &[BuiltinFile] = &[
 /// ```
 #[cfg(feature = "report")]
 pub const EXPERIMENT_INPUTS: &[BuiltinFile] = &[
+    embed!("experiments/cells/irb2400-seam.toml"),
+    embed!("experiments/paths/irb2400-seam.csv"),
     embed!("experiments/paths/weld-box-seam.csv"),
     embed!("experiments/robots/kuka-kr10-r1420-torch.toml"),
+    embed!("robots/abb_irb2400/abb_irb2400_moveit_config/config/abb_irb2400.srdf"),
+    embed!("robots/abb_irb2400/abb_irb2400_moveit_config/config/joint_limits.yaml"),
+    embed!("robots/abb_irb2400/abb_irb2400_support/urdf/irb2400.urdf"),
 ];
+
+/// A compiled-in binary file: its path in the repository and its bytes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct BuiltinBytes {
+    /// Path relative to the repository root, `/`-separated.
+    pub path: &'static str,
+    /// The file's bytes, as in the repository when the library was built.
+    pub bytes: &'static [u8],
+}
+
+macro_rules! embed_bytes {
+    ($path:literal) => {
+        BuiltinBytes {
+            path: $path,
+            bytes: include_bytes!(concat!("../", $path)),
+        }
+    };
+}
+
+/// The binary files the scenarios of [`EXPERIMENTS`] read: the IRB 2400's collision meshes (binary
+/// STL, 120 kB), found through its compiled-in URDF's `package://` references
+/// ([`crate::geometry::PackageResolver::with_embedded`] with [`bytes`]). Its visual meshes are not
+/// compiled in.
+#[cfg(feature = "report")]
+pub const EXPERIMENT_BINARIES: &[BuiltinBytes] = &[
+    embed_bytes!("robots/abb_irb2400/abb_irb2400_support/meshes/irb2400/collision/base_link.stl"),
+    embed_bytes!("robots/abb_irb2400/abb_irb2400_support/meshes/irb2400/collision/link_1.stl"),
+    embed_bytes!("robots/abb_irb2400/abb_irb2400_support/meshes/irb2400/collision/link_2_whole.stl"),
+    embed_bytes!("robots/abb_irb2400/abb_irb2400_support/meshes/irb2400/collision/link_3.stl"),
+    embed_bytes!("robots/abb_irb2400/abb_irb2400_support/meshes/irb2400/collision/link_4.stl"),
+    embed_bytes!("robots/abb_irb2400/abb_irb2400_support/meshes/irb2400/collision/link_5.stl"),
+    embed_bytes!("robots/abb_irb2400/abb_irb2400_support/meshes/irb2400/collision/link_6.stl"),
+];
+
+/// The repository path (`/`-separated) a path under [`ROOT`] names, `..` and `.` resolved
+/// lexically; `None` for a path not under [`ROOT`].
+fn relative(path: &Path) -> Option<String> {
+    let mut parts = path.components();
+    if parts.next() != Some(Component::Normal(ROOT.as_ref())) {
+        return None;
+    }
+    let mut rel: Vec<&str> = Vec::new();
+    for c in parts {
+        match c {
+            Component::Normal(s) => rel.push(s.to_str()?),
+            Component::ParentDir => {
+                rel.pop()?;
+            }
+            Component::CurDir => {}
+            Component::RootDir | Component::Prefix(_) => return None,
+        }
+    }
+    Some(rel.join("/"))
+}
+
+/// The bytes of the built-in file at `path` (a binary one of [`EXPERIMENT_BINARIES`], or a text
+/// one), if `path` lies under [`ROOT`] and names one: the lookup a
+/// [`crate::geometry::PackageResolver`] of a compiled-in robot file takes.
+///
+/// # Example
+/// ```
+/// let p = std::path::Path::new(ikpath::builtin::ROOT)
+///     .join("robots/abb_irb2400/abb_irb2400_support/meshes/irb2400/collision/link_3.stl");
+/// assert_eq!(ikpath::builtin::bytes(&p).unwrap().len(), 12184);
+/// assert!(ikpath::builtin::bytes(std::path::Path::new("robots/x.stl")).is_none());
+/// ```
+pub fn bytes(path: &Path) -> Option<&'static [u8]> {
+    if let Some(f) = lookup(path) {
+        return Some(f.text.as_bytes());
+    }
+    #[cfg(feature = "report")]
+    {
+        let rel = relative(path)?;
+        EXPERIMENT_BINARIES.iter().find(|f| f.path == rel).map(|f| f.bytes)
+    }
+    #[cfg(not(feature = "report"))]
+    {
+        let _ = relative(path)?;
+        None
+    }
+}
 
 /// The paper's published Table 5 (availability of its four configurations on Experiment 1,
 /// n = 1000): labels only, no joint values.
@@ -174,22 +261,7 @@ pub fn data(name: &str) -> Option<&'static BuiltinFile> {
 /// assert!(ikpath::builtin::lookup(Path::new("baselines/data/table5.json")).is_none()); // a disk path
 /// ```
 pub fn lookup(path: &Path) -> Option<&'static BuiltinFile> {
-    let mut parts = path.components();
-    if parts.next() != Some(Component::Normal(ROOT.as_ref())) {
-        return None;
-    }
-    let mut rel: Vec<&str> = Vec::new();
-    for c in parts {
-        match c {
-            Component::Normal(s) => rel.push(s.to_str()?),
-            Component::ParentDir => {
-                rel.pop()?;
-            }
-            Component::CurDir => {}
-            Component::RootDir | Component::Prefix(_) => return None,
-        }
-    }
-    let rel = rel.join("/");
+    let rel = relative(path)?;
     let all = DATA.iter();
     #[cfg(feature = "report")]
     let all = all.chain(EXPERIMENTS).chain(EXPERIMENT_INPUTS);

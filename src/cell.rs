@@ -23,7 +23,7 @@ use std::sync::Arc;
 
 use crate::collision::Checker;
 use crate::error::{Error, Result};
-use crate::geometry::{PackageResolver, RobotGeometry};
+use crate::geometry::{Embedded, PackageResolver, RobotGeometry};
 use crate::moveit::{JointLimitsFile, Srdf};
 use crate::robot::{Provenance, Robot};
 use crate::scene::Scene;
@@ -117,12 +117,13 @@ impl Cell {
         let r = Robot::load(robot)?;
         let file = Path::new(robot);
         let urdf = is_urdf(file).then_some(file);
-        Cell::with_robot(r, urdf, files, &|p| crate::fsio::read_text(p))
+        Cell::with_robot(r, urdf, files, &|p| crate::fsio::read_text(p), None)
     }
 
     /// A cell of an already loaded robot; `urdf` is its URDF file when it is a URDF robot (its
     /// collision elements are the geometry), `read` reads the text files (the URDF, SRDF,
-    /// `joint_limits.yaml` and scene).
+    /// `joint_limits.yaml` and scene), `embedded` finds compiled-in mesh files
+    /// ([`PackageResolver::with_embedded`]).
     ///
     /// # Errors
     /// [`Error::InvalidSetting`] as [`CellFiles::validate`], and (field `package_path`) for package
@@ -143,12 +144,18 @@ impl Cell {
     /// let f = std::env::temp_dir().join(format!("ikpath-doc-cell-{}.toml", std::process::id()));
     /// std::fs::write(&f, "[[object]]\nname = \"post\"\ncylinder = { radius = 0.05, length = 1.0 }\npose = [0.45, 0, 0.5, 0, 0, 0]\n").unwrap();
     /// let files = CellFiles { scene: Some(f.clone()), ..Default::default() };
-    /// let cell = Cell::with_robot(Robot::akb_irv1(), None, &files, &read).unwrap();
+    /// let cell = Cell::with_robot(Robot::akb_irv1(), None, &files, &read, None).unwrap();
     /// assert!(cell.geometry().unwrap().is_approximate());
     /// assert!(!cell.checker().unwrap().is_clear(&[0.0; 6])); // stretched through the post
     /// # std::fs::remove_file(&f).unwrap();
     /// ```
-    pub fn with_robot(robot: Robot, urdf: Option<&Path>, files: &CellFiles, read: ReadText<'_>) -> Result<Cell> {
+    pub fn with_robot(
+        robot: Robot,
+        urdf: Option<&Path>,
+        files: &CellFiles,
+        read: ReadText<'_>,
+        embedded: Option<Embedded>,
+    ) -> Result<Cell> {
         files.validate()?;
         if urdf.is_none() && !files.package_paths.is_empty() {
             return Err(Error::invalid_setting(
@@ -182,6 +189,10 @@ impl Cell {
             Some(u) => {
                 let base = u.parent().unwrap_or(Path::new("."));
                 let resolver = PackageResolver::new(base, &files.package_paths);
+                let resolver = match embedded {
+                    Some(e) => resolver.with_embedded(e),
+                    None => resolver,
+                };
                 RobotGeometry::from_urdf_str(&robot, &read(u)?, u, &resolver)?
             }
             None => RobotGeometry::approximate(&robot),

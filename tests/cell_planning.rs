@@ -312,7 +312,7 @@ fn irb2400_cell() -> Cell {
         joint_limits: Some(repo(
             "robots/abb_irb2400/abb_irb2400_moveit_config/config/joint_limits.yaml",
         )),
-        scene: Some(repo("tests/data/cells/irb2400_seam.toml")),
+        scene: Some(repo("experiments/cells/irb2400-seam.toml")),
         ..Default::default()
     };
     let urdf = repo("robots/abb_irb2400/abb_irb2400_support/urdf/irb2400.urdf");
@@ -326,7 +326,7 @@ fn the_clamp_changes_the_irb2400_plan() {
     let cell = irb2400_cell();
     let (robot, checker) = (cell.robot(), cell.checker().unwrap());
     assert!(!cell.geometry().unwrap().is_approximate());
-    let path = ikpath::path::io::read(repo("tests/data/cells/irb2400_seam.csv")).unwrap();
+    let path = ikpath::path::io::read(repo("experiments/paths/irb2400-seam.csv")).unwrap();
     let full = Availability::compute(robot, &path, LimitSet::Table1, CandidateSet::All8).unwrap();
     let (av, removed) = full.without_collisions(checker).unwrap();
     assert!(!removed.is_empty());
@@ -370,7 +370,7 @@ fn certified_trajectory_resampled_densely_is_clear() {
     let cell = irb2400_cell();
     let robot = cell.robot().clone();
     let checker: Arc<Checker> = cell.shared_checker().unwrap();
-    let path = ikpath::path::io::read(repo("tests/data/cells/irb2400_seam.csv")).unwrap();
+    let path = ikpath::path::io::read(repo("experiments/paths/irb2400-seam.csv")).unwrap();
     let full = Availability::compute(&robot, &path, LimitSet::Table1, CandidateSet::All8).unwrap();
     let (av, _) = full.without_collisions(&checker).unwrap();
     let s = PlanSettings::for_path(
@@ -437,7 +437,7 @@ fn urdf_robot_with_joint_limits_is_timed() {
     let urdf = repo("robots/abb_irb2400/abb_irb2400_support/urdf/irb2400.urdf");
     let bare = Robot::from_file(&urdf).unwrap();
     assert!(bare.max_acceleration().is_none());
-    let path = ikpath::path::io::read(repo("tests/data/cells/irb2400_seam.csv")).unwrap();
+    let path = ikpath::path::io::read(repo("experiments/paths/irb2400-seam.csv")).unwrap();
     let timed = |robot: &Robot| -> ikpath::Result<f64> {
         let av = Availability::compute(robot, &path, LimitSet::Table1, CandidateSet::All8)?;
         let s = PlanSettings::for_path(

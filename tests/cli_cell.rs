@@ -13,8 +13,8 @@ use cli::{ikpath, json, tmp};
 const URDF: &str = "robots/abb_irb2400/abb_irb2400_support/urdf/irb2400.urdf";
 const SRDF: &str = "robots/abb_irb2400/abb_irb2400_moveit_config/config/abb_irb2400.srdf";
 const LIMITS: &str = "robots/abb_irb2400/abb_irb2400_moveit_config/config/joint_limits.yaml";
-const SCENE: &str = "tests/data/cells/irb2400_seam.toml";
-const SEAM: &str = "tests/data/cells/irb2400_seam.csv";
+const SCENE: &str = "experiments/cells/irb2400-seam.toml";
+const SEAM: &str = "experiments/paths/irb2400-seam.csv";
 
 fn repo(p: &str) -> String {
     std::path::Path::new(env!("CARGO_MANIFEST_DIR"))

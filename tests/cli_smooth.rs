@@ -178,7 +178,10 @@ fn plan_and_smooth_count_the_same_reconfigurations() {
                     assert_eq!(code, 0, "experiment {e} {limits} {cands} {criterion}: {err}");
                     let s: Value = serde_json::from_str(&out).unwrap();
                     if p["feasible"] == false {
-                        assert_eq!(s["uncovered"], p["uncovered"], "experiment {e} {limits} {cands} {criterion}");
+                        assert_eq!(
+                            s["uncovered"], p["uncovered"],
+                            "experiment {e} {limits} {cands} {criterion}"
+                        );
                     }
                     assert_eq!(
                         p["reconfigurations"].as_u64().unwrap(),
@@ -261,14 +264,31 @@ fn bad_input_is_exit_2_naming_the_flag_or_field() {
     // Experiment 2 under the survey limits has uncovered points: the covered stretches are
     // executed (joined by transits across uncovered points between them), and stderr names them
     // (docs/conventions.md section 12).
-    let (code, out, err) = ikpath(&["smooth", "--experiment", "2", "--points", "20", "--limits", "survey", "--json"]);
+    let (code, out, err) = ikpath(&[
+        "smooth",
+        "--experiment",
+        "2",
+        "--points",
+        "20",
+        "--limits",
+        "survey",
+        "--json",
+    ]);
     assert_eq!(code, 0, "{err}");
     let v: Value = serde_json::from_str(&out).unwrap();
-    assert_eq!(v["uncovered"], serde_json::json!([[1, 5]]), "points 1-5 are out of the survey limits");
+    assert_eq!(
+        v["uncovered"],
+        serde_json::json!([[1, 5]]),
+        "points 1-5 are out of the survey limits"
+    );
     assert!(err.contains("not tracked"), "{err}");
     // No two consecutive covered points: nothing to execute.
     let far = tmp("far.csv");
-    std::fs::write(&far, "x,y,z,roll,pitch,yaw\n5,0,0,0,0,0\n5,0.1,0,0,0,0\n5,0.2,0,0,0,0\n").unwrap();
+    std::fs::write(
+        &far,
+        "x,y,z,roll,pitch,yaw\n5,0,0,0,0,0\n5,0.1,0,0,0,0\n5,0.2,0,0,0,0\n",
+    )
+    .unwrap();
     bad_input(&["smooth", "--path", far.to_str().unwrap()], "nothing to smooth");
     bad_input(&["smooth", "--path", "/nonexistent/path.csv"], "/nonexistent/path.csv");
     bad_input(

@@ -83,6 +83,37 @@ impl Mesh {
     /// # std::fs::remove_file(&f).unwrap();
     /// ```
     pub fn load(path: &Path, scale: [f64; 3]) -> Result<Mesh> {
+        Mesh::check_name_and_scale(path, scale)?;
+        let bytes = read_capped(path)?;
+        Mesh::parse(path, &bytes, scale)
+    }
+
+    /// [`Mesh::load`] on bytes already in memory (a compiled-in file); `path` names it and its
+    /// extension chooses the format.
+    ///
+    /// # Errors
+    /// As [`Mesh::load`], without the I/O errors.
+    ///
+    /// # Example
+    /// ```
+    /// let stl = b"solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n";
+    /// let m = ikpath::geometry::Mesh::from_bytes("t.stl".as_ref(), stl, [1.0; 3]).unwrap();
+    /// assert_eq!(m.triangles().len(), 1);
+    /// ```
+    pub fn from_bytes(path: &Path, bytes: &[u8], scale: [f64; 3]) -> Result<Mesh> {
+        Mesh::check_name_and_scale(path, scale)?;
+        if bytes.len() as u64 > MAX_MESH_BYTES {
+            return Err(Error::InputFile {
+                path: path.display().to_string(),
+                message: format!(
+                    "larger than the {MAX_MESH_BYTES} bytes a mesh file may have (limits::MAX_MESH_BYTES)"
+                ),
+            });
+        }
+        Mesh::parse(path, bytes, scale)
+    }
+
+    fn check_name_and_scale(path: &Path, scale: [f64; 3]) -> Result<MeshFormat> {
         let fail = |message: String| Error::InputFile {
             path: path.display().to_string(),
             message,
@@ -93,12 +124,19 @@ impl Mesh {
                 scale[i]
             )));
         }
-        let format = MeshFormat::of(path)
-            .ok_or_else(|| fail("not a mesh ikpath reads: collision meshes are STL (.stl) or OBJ (.obj)".into()))?;
-        let bytes = read_capped(path)?;
+        MeshFormat::of(path)
+            .ok_or_else(|| fail("not a mesh ikpath reads: collision meshes are STL (.stl) or OBJ (.obj)".into()))
+    }
+
+    fn parse(path: &Path, bytes: &[u8], scale: [f64; 3]) -> Result<Mesh> {
+        let fail = |message: String| Error::InputFile {
+            path: path.display().to_string(),
+            message,
+        };
+        let format = Mesh::check_name_and_scale(path, scale)?;
         let (vertices, triangles) = match format {
-            MeshFormat::Stl => parse_stl(&bytes).map_err(fail)?,
-            MeshFormat::Obj => parse_obj(&bytes).map_err(fail)?,
+            MeshFormat::Stl => parse_stl(bytes).map_err(fail)?,
+            MeshFormat::Obj => parse_obj(bytes).map_err(fail)?,
         };
         let vertices = vertices
             .into_iter()

@@ -36,7 +36,7 @@ pub use chain::{Chain, ChainJoint};
 pub use link::Link;
 pub use mesh::{Mesh, MeshFormat, MeshSource};
 pub use shape::{Placed, Shape, Visual, VisualGeometry};
-pub use uri::PackageResolver;
+pub use uri::{Embedded, PackageResolver};
 
 use crate::error::{Error, Result};
 use crate::limits::MAX_MODEL_TRIANGLES;

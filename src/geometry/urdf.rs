@@ -185,7 +185,12 @@ pub(super) fn parse(text: &str, origin: &Path, resolver: &PackageResolver) -> Re
                 urdf_rs::Geometry::Mesh { filename, scale } => VisualGeometry::File {
                     source: MeshSource {
                         uri: filename.clone(),
-                        file: find(filename, &what, origin, resolver)?,
+                        file: match find(filename, &what, origin, resolver) {
+                            Ok(f) => f,
+                            // compiled-in robot files carry no visual meshes: the checks do not use them
+                            Err(_) if resolver.is_embedded() => continue,
+                            Err(e) => return Err(e),
+                        },
                     },
                     scale: scale.map_or([1.0; 3], |s| s.0),
                 },
@@ -267,7 +272,11 @@ fn shape_of(
             if let Some(m) = cache.get(&key) {
                 return Ok(Shape::Mesh(m.clone()));
             }
-            let mesh = Arc::new(Mesh::load(&file, scale).map_err(|e| err(format!("{what}: {e}")))?);
+            let loaded = match resolver.embedded_bytes(&file) {
+                Some(bytes) => Mesh::from_bytes(&file, bytes, scale),
+                None => Mesh::load(&file, scale),
+            };
+            let mesh = Arc::new(loaded.map_err(|e| err(format!("{what}: {e}")))?);
             cache.insert(key, mesh.clone());
             Shape::Mesh(mesh)
         }

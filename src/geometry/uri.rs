@@ -19,12 +19,17 @@ use std::path::{Path, PathBuf};
 /// let r = PackageResolver::new("/robots/urdf".as_ref(), &[]).with_ros_package_path(None);
 /// assert_eq!(r.candidates("meshes/a.stl").unwrap(), vec![std::path::PathBuf::from("/robots/urdf/meshes/a.stl")]);
 /// ```
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone)]
 pub struct PackageResolver {
     base: PathBuf,
     explicit: Vec<PathBuf>,
     ros: Option<String>,
+    embedded: Option<Embedded>,
 }
+
+/// Files compiled into a program, by path: the bytes a path names, if it names one
+/// ([`PackageResolver::with_embedded`]).
+pub type Embedded = fn(&Path) -> Option<&'static [u8]>;
 
 impl PackageResolver {
     /// A resolver for a file in folder `base` (the URDF's folder), with explicit package paths
@@ -34,7 +39,35 @@ impl PackageResolver {
             base: base.to_path_buf(),
             explicit: package_paths.to_vec(),
             ros: std::env::var("ROS_PACKAGE_PATH").ok(),
+            embedded: None,
         }
+    }
+
+    /// The same resolver that also finds files compiled into the program: a candidate path that
+    /// `lookup` knows resolves before any file on disk is looked for, and its mesh is read from
+    /// those bytes. (A robot file read from compiled-in files: its visual meshes that are not
+    /// compiled in are left out, see [`super::RobotGeometry::from_urdf_str`].)
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::geometry::PackageResolver;
+    /// fn lookup(p: &std::path::Path) -> Option<&'static [u8]> { (p == std::path::Path::new("/in/p/m.stl")).then_some(b"") }
+    /// let r = PackageResolver::new("/in/p/urdf".as_ref(), &[]).with_ros_package_path(None).with_embedded(lookup);
+    /// assert_eq!(r.resolve("package://p/m.stl").unwrap(), std::path::PathBuf::from("/in/p/m.stl"));
+    /// ```
+    pub fn with_embedded(mut self, lookup: Embedded) -> PackageResolver {
+        self.embedded = Some(lookup);
+        self
+    }
+
+    /// The compiled-in bytes of `file`, where the resolver has compiled-in files and `file` is one.
+    pub fn embedded_bytes(&self, file: &Path) -> Option<&'static [u8]> {
+        self.embedded.and_then(|f| f(file))
+    }
+
+    /// Whether the resolver reads compiled-in files.
+    pub fn is_embedded(&self) -> bool {
+        self.embedded.is_some()
     }
 
     /// The same resolver with another `ROS_PACKAGE_PATH` value (`None`: unset).
@@ -106,7 +139,10 @@ impl PackageResolver {
     /// ```
     pub fn resolve(&self, uri: &str) -> std::result::Result<PathBuf, String> {
         let candidates = self.candidates(uri)?;
-        if let Some(found) = candidates.iter().find(|p| p.is_file()) {
+        if let Some(found) = candidates
+            .iter()
+            .find(|p| self.embedded_bytes(p).is_some() || p.is_file())
+        {
             return Ok(found.clone());
         }
         Err(format!("mesh '{uri}' not found; looked in {}", self.searched(uri)))

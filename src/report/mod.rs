@@ -3,11 +3,12 @@
 //! paper's tables beside ours, the details of every scenario and suite, and their figures; the plans
 //! in seconds ([`time`]).
 //!
-//! `write.rs` drives the sections (`summary.rs`, `paper.rs`, `scenarios.rs`, `suites.rs` and the
+//! `write.rs` drives the sections (`summary.rs`, `paper.rs`, `scenarios.rs`, `cells.rs`, `suites.rs` and the
 //! parts they call); the sections take their helpers from below them: the folder being written
 //! (`folder.rs`), text (`text.rs`), tables (`table.rs`), figures (`svg.rs`, `arm.rs`), never from
 //! `write.rs`.
 mod arm;
+mod cells;
 pub mod executed;
 mod experiment_notes;
 mod experiments;

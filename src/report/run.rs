@@ -76,6 +76,24 @@ pub struct SingleResult {
     pub exact_time: Option<StrategyResult>,
     /// Wall time of computing availability, seconds (timings only).
     pub availability_time_s: f64,
+    /// In a cell (a scenario with a `scene`): the plans made without it, executed in the cell.
+    /// [`SingleResult::availability`] and [`SingleResult::strategies`] are then the cell's (clear
+    /// candidates, certified motions, trajectories verified against the scene).
+    pub cell: Option<CellResult>,
+}
+
+/// A single scenario in a cell: the same strategies planned without the scene (on every
+/// candidate, as the paper's rule is published), their trajectories checked against it.
+#[derive(Debug, Clone)]
+pub struct CellResult {
+    /// The candidates the scene removed (its vertex filter).
+    pub colliding_candidates: usize,
+    /// Per strategy (scenario order), its plan without the scene and its executed stretches (their
+    /// summaries without the scene check).
+    pub blind: Vec<StrategyResult>,
+    /// Per blind strategy, per executed stretch, the scene check of its trajectory
+    /// ([`trajectory::clearance::check`]).
+    pub blind_checks: Vec<Vec<trajectory::clearance::ClearanceCheck>>,
 }
 
 /// One path of a suite: the metrics of every strategy.
@@ -234,6 +252,15 @@ fn run_path(
         (None, Some(a)) => (a, None),
         (None, None) => unreachable!("a single scenario has a path or availability"),
     };
+    // In a cell: the clear candidates (the full availability is the blind plans')
+    let checker = scenario.cell.shared_checker();
+    let (availability, full, colliding) = match &checker {
+        Some(c) => {
+            let (clear, removed) = availability.without_collisions(c)?;
+            (clear, Some(availability), removed.len())
+        }
+        None => (availability, None, 0),
+    };
     let availability_time_s = t0.elapsed().as_secs_f64();
     let plan_settings = match &path {
         Some(p) => PlanSettings::for_path(
@@ -245,7 +272,20 @@ fn run_path(
         )?,
         None => PlanSettings::for_robot(&scenario.robot, scenario.limits, scenario.criterion, time_step)?,
     };
-    let solution = execute_all(scenario, settings, path.as_ref(), &availability, &plan_settings)?;
+    let shared = checker.clone().map(trajectory::SharedChecker);
+    let solution = execute_all(scenario, settings, path.as_ref(), &availability, &plan_settings, shared)?;
+    let cell = match (&checker, &full) {
+        (Some(c), Some(full)) => Some(blind_in_cell(
+            scenario,
+            settings,
+            path.as_ref(),
+            full,
+            &plan_settings,
+            c,
+            colliding,
+        )?),
+        _ => None,
+    };
     let kinds = scenario
         .strategies
         .iter()
@@ -266,6 +306,48 @@ fn run_path(
         strategies: results,
         exact_time,
         availability_time_s,
+        cell,
+    })
+}
+
+/// The scenario's strategies planned without the scene on every candidate, executed as without
+/// it, each executed stretch then checked against the scene.
+fn blind_in_cell(
+    scenario: &Scenario,
+    settings: &RunSettings,
+    path: Option<&ToolPath>,
+    full: &Availability,
+    plan_settings: &PlanSettings,
+    checker: &crate::collision::Checker,
+    colliding_candidates: usize,
+) -> Result<CellResult> {
+    let mut plans = execute_all(scenario, settings, path, full, plan_settings, None)?.plans;
+    plans.truncate(scenario.strategies.len());
+    let blind: Vec<StrategyResult> = plans
+        .into_iter()
+        .zip(scenario.strategies.iter().copied())
+        .map(|(run, kind)| strategy_result(scenario, path, full, kind, run))
+        .collect();
+    let acceleration = trajectory::RateLimits::of_robot(&scenario.robot)
+        .ok()
+        .map(|r| r.acceleration);
+    let blind_checks = blind
+        .iter()
+        .map(|b| match (&b.smoothing, &acceleration) {
+            (Some(Ok(parts)), Some(a)) => parts
+                .iter()
+                .map(|p| {
+                    let samples = p.trajectory.samples()?;
+                    Ok(trajectory::clearance::check(&p.trajectory, &samples, checker, a))
+                })
+                .collect::<Result<Vec<_>>>(),
+            _ => Ok(Vec::new()),
+        })
+        .collect::<Result<Vec<_>>>()?;
+    Ok(CellResult {
+        colliding_candidates,
+        blind,
+        blind_checks,
     })
 }
 
@@ -285,6 +367,7 @@ fn execute_all(
     path: Option<&ToolPath>,
     availability: &Availability,
     plan_settings: &PlanSettings,
+    checker: Option<trajectory::SharedChecker>,
 ) -> Result<ExecuteSolution> {
     let mut sources: Vec<Source> = scenario.strategies.iter().map(|&k| Source::strategy(k)).collect();
     if time_beside(plan_settings) {
@@ -297,7 +380,8 @@ fn execute_all(
         availability,
         plan_settings,
         sources,
-    );
+    )
+    .with_checker(checker);
     let enabled = scenario.smoothing.enabled;
     let execute_settings = ExecuteSettings {
         execution: if enabled {
@@ -386,6 +470,10 @@ fn run_suite(
                     scenario.candidates,
                     scenario.tool_axis.as_ref(),
                 )?;
+                let a = match scenario.cell.checker() {
+                    Some(c) => a.without_collisions(c)?.0,
+                    None => a,
+                };
                 scenario.time_step(&path)?; // the scenario's error (file and line) for a bad timing
                 let st = PlanSettings::for_path(
                     &scenario.robot,
@@ -396,7 +484,8 @@ fn run_suite(
                 )?;
                 (a, st, Some(path))
             };
-            let mut plans = execute_all(scenario, run, path.as_ref(), &availability, &settings)?.plans;
+            let checker = scenario.cell.shared_checker().map(trajectory::SharedChecker);
+            let mut plans = execute_all(scenario, run, path.as_ref(), &availability, &settings, checker)?.plans;
             let exact_time = time_beside(&settings).then(|| plans.pop()).flatten().map(|t| {
                 let executed = t.executed();
                 let planned = t.plan.map_err(|e| e.to_string());

@@ -22,12 +22,19 @@
 //! [smoothing]
 //! enabled = true
 //! ```
+//!
+//! A scenario in a cell names the robot's other files and the scene, relative to the scenario file
+//! (docs/conventions.md section 12): `package_path = ["..."]`, `srdf = "..."`, `joint_limits =
+//! "..."`, `scene = "..."`. With a scene every strategy plans on the clear candidates, the exact
+//! planner certifies its motions, every trajectory is verified against the scene, and the report
+//! compares the plans made without the scene, executed in the cell.
 
 use std::path::{Path as FsPath, PathBuf};
 
 use serde::Deserialize;
 
 use crate::candidates::CandidateSet;
+use crate::cell::{Cell, CellFiles};
 use crate::error::{Error, Result};
 use crate::plan::registry::StrategyKind;
 use crate::plan::Criterion;
@@ -130,6 +137,14 @@ pub struct Scenario {
     pub smoothing: SmoothingSection,
     /// The file it was read from.
     pub file: PathBuf,
+    /// The robot's other files (`package_path`, `srdf`, `joint_limits`) and the `scene`, resolved
+    /// against the scenario file's folder.
+    pub cell_files: CellFiles,
+    /// The cell they load (its robot is [`Scenario::robot`]): with a `scene`, the checker every
+    /// plan is made and executed with ([`crate::cell`]).
+    pub cell: Cell,
+    /// The robot as its file or preset gives it (before `joint_limits`).
+    base_robot: Robot,
 }
 
 #[derive(Debug, Deserialize)]
@@ -157,6 +172,11 @@ struct ScenarioFile {
     timing: Option<toml::Spanned<Timing>>,
     #[serde(default)]
     smoothing: SmoothingSection,
+    #[serde(default)]
+    package_path: Vec<String>,
+    srdf: Option<String>,
+    joint_limits: Option<String>,
+    scene: Option<String>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -177,6 +197,20 @@ struct RandomSection {
     count: i64,
     quick_count: Option<i64>,
     points: i64,
+}
+
+/// The cell of a scenario's robot: its files read from disk or compiled in
+/// ([`crate::builtin::read_to_string`], [`crate::builtin::bytes`]).
+fn load_cell(robot: Robot, robot_file: Option<&FsPath>, files: &CellFiles) -> Result<Cell> {
+    let urdf = robot_file.filter(|p| crate::cell::is_urdf(p));
+    let embedded = robot_file.is_some_and(|p| crate::builtin::lookup(p).is_some());
+    Cell::with_robot(
+        robot,
+        urdf,
+        files,
+        &|p| crate::builtin::read_to_string(p),
+        embedded.then_some(crate::builtin::bytes as crate::geometry::Embedded),
+    )
 }
 
 fn default_robot() -> String {
@@ -276,6 +310,26 @@ impl Scenario {
         } else {
             (Robot::preset(&f.robot).map_err(|e| err(format!("robot: {e}")))?, None)
         };
+        for (key, given) in [
+            ("srdf", &f.srdf),
+            ("joint_limits", &f.joint_limits),
+            ("scene", &f.scene),
+        ] {
+            if let Some(g) = given {
+                if !crate::builtin::is_file(&resolve(g)) {
+                    return Err(err(format!("{key} = '{g}': no such file")));
+                }
+            }
+        }
+        let cell_files = CellFiles {
+            package_paths: f.package_path.iter().map(|p| resolve(p)).collect(),
+            srdf: f.srdf.as_deref().map(resolve),
+            joint_limits: f.joint_limits.as_deref().map(resolve),
+            scene: f.scene.as_deref().map(resolve),
+        };
+        let base_robot = robot.clone();
+        let cell = load_cell(robot, robot_file.as_deref(), &cell_files).map_err(|e| err(e.to_string()))?;
+        let robot = cell.robot().clone();
         let p = &f.path;
         let given = [
             p.experiment.is_some(),
@@ -412,6 +466,17 @@ impl Scenario {
             }
             crate::trajectory::RateLimits::of_robot(&robot).map_err(|e| err(format!("criterion = \"time\": {e}")))?;
         }
+        if cell.checker().is_some()
+            && matches!(
+                source,
+                PathSource::Availability(_) | PathSource::RandomAvailability { .. }
+            )
+        {
+            return Err(err(
+                "scene needs a path (experiment, file or random): availability tables have no joint values to check"
+                    .into(),
+            ));
+        }
         let strategies = f.strategies.unwrap_or_else(|| StrategyKind::ALL.to_vec());
         if strategies.is_empty() {
             return Err(err("strategies = []: name at least one strategy".into()));
@@ -432,7 +497,34 @@ impl Scenario {
             timing_line,
             smoothing: f.smoothing,
             file: file.to_path_buf(),
+            cell_files,
+            cell,
+            base_robot,
         })
+    }
+
+    /// The same scenario in another scene (`ikpath run --scene`), or in none.
+    ///
+    /// # Errors
+    /// [`Error::InputFile`] naming the scenario file for a scene that cannot be loaded
+    /// ([`crate::cell::Cell::with_robot`]).
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::report::scenario::Scenario;
+    /// let s = Scenario::from_toml_str("name = \"x\"\n[path]\nexperiment = 2\npoints = 20\n", "x.toml".as_ref()).unwrap();
+    /// assert!(s.with_scene(None).unwrap().cell.checker().is_none());
+    /// ```
+    pub fn with_scene(mut self, scene: Option<PathBuf>) -> Result<Scenario> {
+        self.cell_files.scene = scene;
+        self.cell = load_cell(self.base_robot.clone(), self.robot_file.as_deref(), &self.cell_files).map_err(|e| {
+            Error::InputFile {
+                path: self.file.display().to_string(),
+                message: e.to_string(),
+            }
+        })?;
+        self.robot = self.cell.robot().clone();
+        Ok(self)
     }
 
     /// The nominal time step of `path` under the scenario's timing ([`Timing::time_step`]), with

@@ -14,7 +14,7 @@ use super::folder::Writer;
 use super::run::{Outcome, ScenarioResult};
 use super::table::{num, opt_num, text, Table};
 use super::text::json;
-use super::{paper, scenarios, suites, summary};
+use super::{cells, paper, scenarios, suites, summary};
 use crate::error::Result;
 use crate::robot::Robot;
 use crate::survey::SurveyResult;
@@ -94,6 +94,7 @@ pub fn write_report(
     paper::table5_section(&mut w, &mut md, results)?;
     paper::robot_section(&mut md, robot);
     scenarios::scenarios_section(&mut w, &mut md, results)?;
+    cells::section(&mut w, &mut md, results)?;
     let suites: Vec<&ScenarioResult> = results
         .iter()
         .filter(|r| matches!(r.outcome, Outcome::Suite(_)))
