@@ -56,6 +56,10 @@ pub struct RunArgs {
     quiet: bool,
     #[command(flatten)]
     tool_axis: super::plan::ToolAxisArgs,
+    /// A scene file (TOML) that replaces the scenario's scene: its plans are made and executed in
+    /// that cell.
+    #[arg(long, value_name = "FILE")]
+    scene: Option<PathBuf>,
 }
 
 fn commit() -> Option<String> {
@@ -77,6 +81,7 @@ pub fn reproduce(a: ReproduceArgs) -> Result<ExitCode> {
         survey: !a.no_survey,
         commit: commit(),
         tool_axis: None,
+        scene: None,
     };
     let bar = (!a.quiet && std::io::stderr().is_terminal()).then(|| {
         let pb = indicatif::ProgressBar::new(0);
@@ -158,8 +163,14 @@ pub fn run(a: RunArgs) -> Result<ExitCode> {
         survey: false,
         commit: commit(),
         tool_axis: a.tool_axis.tool_axis()?,
+        scene: a.scene.clone(),
         ..ReproduceSettings::default()
     };
+    if let Some(s) = &a.scene {
+        if !s.is_file() {
+            bail!("--scene {}: no such file", s.display());
+        }
+    }
     let files = run_file(&file, &settings)?;
     if !a.quiet {
         eprintln!(

@@ -31,6 +31,8 @@ pub struct ReproduceSettings {
     /// A free rotation about the tool z axis that replaces the scenario's (`ikpath run
     /// --tool-axis-free`); `None`: each scenario's own.
     pub tool_axis: Option<crate::tool_axis::ToolAxis>,
+    /// A scene file that replaces the scenario's (`ikpath run --scene`); `None`: each scenario's own.
+    pub scene: Option<PathBuf>,
 }
 
 impl Default for ReproduceSettings {
@@ -42,6 +44,7 @@ impl Default for ReproduceSettings {
             survey: true,
             commit: None,
             tool_axis: None,
+            scene: None,
         }
     }
 }
@@ -226,6 +229,9 @@ fn check_out(out: &FsPath, command: &str) -> Result<()> {
 fn scenario_inputs(s: &Scenario) -> Vec<PathBuf> {
     let mut v = vec![s.file.clone()];
     v.extend(s.robot_file.clone());
+    v.extend(s.cell_files.srdf.clone());
+    v.extend(s.cell_files.joint_limits.clone());
+    v.extend(s.cell_files.scene.clone());
     match &s.source {
         super::scenario::PathSource::File(f) | super::scenario::PathSource::Availability(f) => v.push(f.clone()),
         _ => {}
@@ -266,6 +272,24 @@ pub fn run_file(file: &FsPath, settings: &ReproduceSettings) -> Result<Vec<PathB
             ));
         }
         scenario.tool_axis = Some(t);
+    }
+    if let Some(scene) = &settings.scene {
+        check_inputs(&settings.out, std::slice::from_ref(scene))?;
+        scenario = scenario.with_scene(Some(scene.clone()))?;
+        if matches!(
+            scenario.source,
+            crate::report::scenario::PathSource::Availability(_)
+                | crate::report::scenario::PathSource::RandomAvailability { .. }
+        ) {
+            return Err(crate::error::Error::invalid_setting(
+                "--scene",
+                scene.display(),
+                format!(
+                    "scenario {} plans availability tables, which have no joint values to check",
+                    scenario.name
+                ),
+            ));
+        }
     }
     let run = RunSettings {
         quick: settings.quick,
