@@ -152,6 +152,7 @@ pub struct BuiltinBytes {
     pub bytes: &'static [u8],
 }
 
+#[cfg(feature = "report")]
 macro_rules! embed_bytes {
     ($path:literal) => {
         BuiltinBytes {

@@ -91,10 +91,20 @@ class Robot:
 
     ``Robot(name_or_file)`` takes a preset name (:data:`PRESETS`) or a robot file, exactly as the
     command line's ``--robot``. Raises ``ValueError`` naming the file, line or field for an unknown
-    preset or a bad file.
+    preset or a bad file. ``package_path`` (folders where a URDF's ``package://`` meshes are found),
+    ``srdf`` (MoveIt's SRDF: link pairs never checked) and ``joint_limits`` (MoveIt's
+    ``joint_limits.yaml``: the rates it gives replace the robot's, so a URDF robot can be timed)
+    are the command line's ``--package-path``, ``--srdf``, ``--joint-limits``; the robot's geometry
+    is loaded from them where ``plan`` or ``smooth`` get a ``scene``.
     """
 
-    def __new__(cls, name_or_file: _PathLike) -> "Robot": ...
+    def __new__(
+        cls,
+        name_or_file: _PathLike,
+        package_path: Optional[Sequence[_PathLike]] = None,
+        srdf: Optional[_PathLike] = None,
+        joint_limits: Optional[_PathLike] = None,
+    ) -> "Robot": ...
     @property
     def name(self) -> str:
         """The robot's name."""
@@ -231,6 +241,7 @@ def plan(
     tool_speed: Optional[float] = None,
     tool_axis_step_deg: Optional[float] = None,
     tool_axis_range_deg: Optional[Tuple[float, float]] = None,
+    scene: Optional[_PathLike] = None,
 ) -> Plan:
     """Plans a path: per point one available candidate, chosen by ``strategy``.
 
@@ -243,6 +254,8 @@ def plan(
     - ``limits``, ``candidates``: the limit set and candidate set (module docs); by default the
       robot's own limits and all eight branches.
     - ``weights``: per-joint weights of joint travel (default all 1).
+    - ``scene``: a scene file (``--scene``): candidates that violate its clearances are not used,
+      and the exact planner keeps only motions it certifies clear (optimal among clear plans).
     - ``tool_speed`` (m/s, default 0.1): the nominal timing that sets the
       continuity bound of the reconfiguration criterion.
     - ``tool_axis_step_deg`` (and optionally ``tool_axis_range_deg``, degrees): declare the
@@ -316,6 +329,7 @@ def smooth(
     candidates: Optional[Literal[4, 8]] = None,
     fixed: Optional[str] = None,
     home: Optional[Sequence[float]] = None,
+    scene: Optional[_PathLike] = None,
 ) -> Trajectory:
     """Turns a plan into a trajectory a controller can run: ``ikpath smooth``.
 
@@ -328,6 +342,9 @@ def smooth(
     - ``speed``: cap on the tool speed while tracking, m/s; ``rate``: sample rate, Hz.
     - ``blend``: try a verified blend through each reconfiguration instead of stopping
       (``False``: ``--no-blend``, stop at every reconfiguration).
+    - ``scene``: a scene file (``--scene``): poses are planned in the cell, and the trajectory is
+      verified against the scene on every sample and between samples (the summary's
+      ``verified.collision_ok``, ``min_clearance``, ``min_clearance_pair``, ``min_clearance_time``).
 
     The same trajectory as ``ikpath smooth`` with the same options on the same path: ``summary``
     is its ``--json`` document, the arrays the rows of its ``--out`` CSV. A trajectory that fails

@@ -45,6 +45,21 @@ impl<'py> RobotArg<'py> {
             RobotArg::Loaded(r) => r,
         }
     }
+
+    /// The collision checker of the robot in `scene` (`None` without a scene): the robot's geometry
+    /// from the files it was loaded with ([`crate::robot::load_cell`]).
+    pub fn checker(
+        &self,
+        obj: &Bound<'py, PyAny>,
+        scene: Option<&std::path::Path>,
+    ) -> PyResult<Option<std::sync::Arc<ikpath::collision::Checker>>> {
+        let Some(scene) = scene else { return Ok(None) };
+        let (origin, files) = match self {
+            RobotArg::Object(r) => (r.get().origin.clone(), r.get().files.clone()),
+            RobotArg::Loaded(_) => (obj.extract::<PathBuf>()?, Default::default()),
+        };
+        Ok(crate::robot::load_cell(&origin, &files, Some(scene))?.shared_checker())
+    }
 }
 
 /// The planning keyword arguments shared by `plan`, `compare` and `smooth`.

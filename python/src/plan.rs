@@ -8,9 +8,14 @@ use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
+use std::path::PathBuf;
+use std::sync::Arc;
+
+use ikpath::collision::Checker;
 use ikpath::execute::{execute, ExecuteProblem, ExecuteSettings, ExecutedPlan, Selection, Source};
 use ikpath::path::ToolPath;
 use ikpath::plan::Metric;
+use ikpath::trajectory::SharedChecker;
 use ikpath::{Error, Plan, PlanOptions, Robot};
 
 use crate::boundary::{guard, value_error};
@@ -151,6 +156,7 @@ impl PyPlan {
 
 /// Plans `source` on `path` with `options` (its availability and plan settings) and executes it
 /// as `settings` say ([`ikpath::execute::execute`]), without the interpreter lock.
+#[allow(clippy::too_many_arguments)] // the execute layer's inputs
 pub fn execute_detached(
     py: Python<'_>,
     robot: &Robot,
@@ -158,9 +164,15 @@ pub fn execute_detached(
     options: &PlanOptions,
     source: Source,
     settings: &ExecuteSettings,
+    checker: Option<Arc<Checker>>,
 ) -> PyResult<ExecutedPlan> {
     py.detach(|| {
         let availability = options.availability(robot, path)?;
+        // in a cell: the clear candidates, the checker for the motions and trajectories
+        let availability = match &checker {
+            Some(c) => availability.without_collisions(c)?.0,
+            None => availability,
+        };
         let plan_settings = options.settings(robot, path)?;
         let problem = ExecuteProblem::new(
             robot,
@@ -169,7 +181,8 @@ pub fn execute_detached(
             &availability,
             &plan_settings,
             vec![source],
-        );
+        )
+        .with_checker(checker.map(SharedChecker));
         execute(&problem, settings)?
             .plans
             .pop()
@@ -189,9 +202,10 @@ pub fn plan_detached(py: Python<'_>, robot: &Robot, path: &ToolPath, options: &P
 #[pyo3(signature = (
     robot, poses, strategy = defaults::strategy(), criterion = defaults::criterion(), limits = defaults::limits(),
     candidates = defaults::candidates(), *, fixed = defaults::fixed(), home = None, weights = None, tool_speed = None,
-    tool_axis_step_deg = None, tool_axis_range_deg = None
+    tool_axis_step_deg = None, tool_axis_range_deg = None, scene = None
 ), text_signature = "(robot, poses, strategy='exact', criterion='reconfiguration', limits='table1', candidates=8, \
-    *, fixed='1', home=None, weights=None, tool_speed=None, tool_axis_step_deg=None, tool_axis_range_deg=None)")]
+    *, fixed='1', home=None, weights=None, tool_speed=None, tool_axis_step_deg=None, tool_axis_range_deg=None, \
+    scene=None)")]
 #[allow(clippy::too_many_arguments)] // the keywords of the Python signature
 pub fn plan(
     py: Python<'_>,
@@ -207,9 +221,12 @@ pub fn plan(
     tool_speed: Option<f64>,
     tool_axis_step_deg: Option<f64>,
     tool_axis_range_deg: Option<[f64; 2]>,
+    scene: Option<PathBuf>,
 ) -> PyResult<PyPlan> {
     guard(|| {
+        let robot_obj = robot;
         let robot = RobotArg::from_py(robot)?;
+        let checker = robot.checker(robot_obj, scene.as_deref())?;
         let args = PlanArgs {
             criterion,
             limits,
@@ -233,6 +250,7 @@ pub fn plan(
             &options,
             source,
             &ExecuteSettings::of_options(&options),
+            checker,
         )?;
         Ok(PyPlan {
             plan: run.plan.map_err(value_error)?,

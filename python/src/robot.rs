@@ -1,12 +1,13 @@
 //! `ikpath.Robot`: an immutable robot (DH rows, limits, rates) from a preset name or a robot file,
 //! as the command line's `--robot` takes it.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use numpy::ndarray::Array2;
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 
+use ikpath::cell::{Cell, CellFiles};
 use ikpath::robot::JointLimit;
 use ikpath::Robot;
 
@@ -15,10 +16,23 @@ use crate::names::limit_set;
 
 /// Loads a robot the way `--robot` does ([`Robot::load`]).
 pub fn load(name_or_file: &Path) -> PyResult<Robot> {
-    let name = name_or_file
+    Robot::load(utf8(name_or_file)?).map_err(value_error)
+}
+
+fn utf8(name_or_file: &Path) -> PyResult<&str> {
+    name_or_file
         .to_str()
-        .ok_or_else(|| input_error("robot", format!("{} is not valid UTF-8", name_or_file.display())))?;
-    Robot::load(name).map_err(value_error)
+        .ok_or_else(|| input_error("robot", format!("{} is not valid UTF-8", name_or_file.display())))
+}
+
+/// The cell of a robot loaded with its files (`--robot` with `--package-path`, `--srdf`,
+/// `--joint-limits`) and `scene` ([`Cell::load`]).
+pub fn load_cell(name_or_file: &Path, files: &CellFiles, scene: Option<&Path>) -> PyResult<Cell> {
+    let files = CellFiles {
+        scene: scene.map(Path::to_path_buf),
+        ..files.clone()
+    };
+    Cell::load(utf8(name_or_file)?, &files).map_err(value_error)
 }
 
 fn limits_array<'py>(py: Python<'py>, limits: &[JointLimit; 6]) -> Bound<'py, PyArray2<f64>> {
@@ -31,18 +45,40 @@ fn rates_array<'py>(py: Python<'py>, rates: Option<&[f64; 6]>) -> Option<Bound<'
 }
 
 /// A 6-axis robot of the supported class: immutable, validated, cheap to pass around.
+/// With `package_path`, `srdf` and `joint_limits` (MoveIt's and ROS's files about it, as the
+/// command line's `--package-path`, `--srdf`, `--joint-limits`): the rates of the
+/// `joint_limits.yaml` over the robot's own, and the files `scene=` of `plan` and `smooth` loads
+/// the robot's geometry with.
 #[pyclass(frozen, module = "ikpath", name = "Robot")]
 pub struct PyRobot {
     pub robot: Robot,
+    /// The name or file it was loaded from.
+    pub origin: PathBuf,
+    /// Its other files.
+    pub files: CellFiles,
 }
 
 #[pymethods]
 impl PyRobot {
     #[new]
-    fn new(name_or_file: std::path::PathBuf) -> PyResult<Self> {
+    #[pyo3(signature = (name_or_file, package_path = None, srdf = None, joint_limits = None))]
+    fn new(
+        name_or_file: PathBuf,
+        package_path: Option<Vec<PathBuf>>,
+        srdf: Option<PathBuf>,
+        joint_limits: Option<PathBuf>,
+    ) -> PyResult<Self> {
         guard(|| {
+            let files = CellFiles {
+                package_paths: package_path.unwrap_or_default(),
+                srdf,
+                joint_limits,
+                scene: None,
+            };
             Ok(PyRobot {
-                robot: load(&name_or_file)?,
+                robot: load_cell(&name_or_file, &files, None)?.into_parts().0,
+                origin: name_or_file,
+                files,
             })
         })
     }

@@ -153,9 +153,9 @@ impl PyTrajectory {
 #[pyfunction]
 #[pyo3(signature = (
     robot, plan_or_poses, speed = defaults::speed(), rate = defaults::rate(), *, blend = defaults::blend(), strategy = None, criterion = None,
-    limits = None, candidates = None, fixed = None, home = None
+    limits = None, candidates = None, fixed = None, home = None, scene = None
 ), text_signature = "(robot, plan_or_poses, speed=0.1, rate=250.0, *, blend=True, strategy=None, criterion=None, \
-    limits=None, candidates=None, fixed=None, home=None)")]
+    limits=None, candidates=None, fixed=None, home=None, scene=None)")]
 #[allow(clippy::too_many_arguments)] // the keywords of the Python signature
 pub fn smooth(
     py: Python<'_>,
@@ -170,9 +170,12 @@ pub fn smooth(
     candidates: Option<i64>,
     fixed: Option<&str>,
     home: Option<[f64; 6]>,
+    scene: Option<std::path::PathBuf>,
 ) -> PyResult<PyTrajectory> {
     guard(|| {
+        let robot_obj = robot;
         let robot = RobotArg::from_py(robot)?;
+        let checker = robot.checker(robot_obj, scene.as_deref())?;
         let robot = robot.get();
         let settings = Settings {
             speed,
@@ -242,7 +245,7 @@ pub fn smooth(
             selection,
             stretches,
             ..
-        } = execute_detached(py, robot, path, options, source, &execute_settings(options))?;
+        } = execute_detached(py, robot, path, options, source, &execute_settings(options), checker)?;
         let plan = plan.map_err(value_error)?;
         if !plan.metrics.feasible {
             return Err(value_error(Error::InvalidSetting {
