@@ -6,7 +6,7 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use ikpath::builtin::{BuiltinFile, DATA, EXPERIMENTS, EXPERIMENT_INPUTS};
+use ikpath::builtin::{BuiltinFile, DATA, EXPERIMENTS, EXPERIMENT_BINARIES, EXPERIMENT_INPUTS};
 
 fn root() -> &'static Path {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -55,11 +55,33 @@ fn same_as_folder(files: &[BuiltinFile], folder: &str, ext: &str) {
 fn compiled_in_files_are_the_repository_files() {
     same_as_folder(EXPERIMENTS, "experiments", ".toml");
     same_as_folder(DATA, "baselines/data", ".json");
-    let (paths, robots): (Vec<BuiltinFile>, Vec<BuiltinFile>) = EXPERIMENT_INPUTS
-        .iter()
-        .partition(|f| f.path.starts_with("experiments/paths/"));
-    same_as_folder(&paths, "experiments/paths", "");
-    same_as_folder(&robots, "experiments/robots", "");
+    let inside = |folder: &str| -> Vec<BuiltinFile> {
+        EXPERIMENT_INPUTS
+            .iter()
+            .filter(|f| f.path.starts_with(folder))
+            .copied()
+            .collect()
+    };
+    same_as_folder(&inside("experiments/paths/"), "experiments/paths", "");
+    same_as_folder(&inside("experiments/robots/"), "experiments/robots", "");
+    same_as_folder(&inside("experiments/cells/"), "experiments/cells", "");
+    // the IRB 2400's files the cell scenario reads, as in robots/abb_irb2400
+    for f in inside("robots/") {
+        assert_eq!(f.text, std::fs::read_to_string(root().join(f.path)).unwrap(), "{}", f.path);
+    }
+    let urdf = std::fs::read_to_string(root().join("robots/abb_irb2400/abb_irb2400_support/urdf/irb2400.urdf")).unwrap();
+    let collision: Vec<&str> = urdf
+        .split("<collision>")
+        .skip(1)
+        .filter_map(|c| c.split("filename=\"package://").nth(1)?.split('"').next())
+        .collect();
+    let mut meshes: Vec<String> = collision.iter().map(|m| format!("robots/abb_irb2400/{m}")).collect();
+    meshes.sort();
+    let binaries: Vec<String> = EXPERIMENT_BINARIES.iter().map(|b| b.path.to_string()).collect();
+    assert_eq!(binaries, meshes, "the compiled-in meshes are the URDF's collision meshes (src/builtin.rs)");
+    for b in EXPERIMENT_BINARIES {
+        assert_eq!(b.bytes, std::fs::read(root().join(b.path)).unwrap().as_slice(), "{}", b.path);
+    }
     assert_eq!(
         ikpath::builtin::AKB_IRV1_TOML,
         std::fs::read_to_string(root().join("robots/akb-irv1.toml")).unwrap()
