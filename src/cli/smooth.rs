@@ -268,14 +268,12 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
         check_out_name(out, a.format)?;
     }
     if let Some(out) = &a.out {
-        let robot_file = std::path::Path::new(&a.path.robot);
-        let inputs: Vec<&FsPath> = [a.path.path.as_deref(), a.plan.as_deref(), Some(robot_file)]
-            .into_iter()
-            .flatten()
-            .collect();
+        let mut inputs = a.path.input_files();
+        inputs.extend(a.plan.as_deref());
         ikpath::fsio::check_not_input("--out", out, &inputs)?;
     }
-    let robot = a.path.load_robot()?;
+    let cell = a.path.load_cell()?;
+    let robot = cell.robot().clone();
     let path = a.path.load_path()?;
     let settings = Settings {
         speed: a.speed,
@@ -290,7 +288,7 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
     // The plan's settings exactly as `ikpath plan` makes them: the continuity bound and the time
     // model are measured at the reference speed whatever --speed is, so both make the same plan.
     let plan_settings = PlanSettings::for_path(&robot, a.path.limits, a.criterion, &path, &Timing::default())?;
-    let av = Availability::compute(&robot, &path, a.path.limits, a.path.candidates)?;
+    let (av, _) = super::plan::cell_availability(&cell, &path, a.path.limits, a.path.candidates)?;
     let home: [f64; 6] = match &a.home {
         None => [0.0; 6],
         Some(v) => match <[f64; 6]>::try_from(v.as_slice()) {
@@ -304,9 +302,10 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
     };
     // The plan, executed when it covers every point; under `--criterion time` with the exact
     // planner, the executed selection, executed with these trajectory settings.
-    let problem = ExecuteProblem::new(&robot, a.path.limits, Some(&path), &av, &plan_settings, vec![source]);
+    let problem = ExecuteProblem::new(&robot, a.path.limits, Some(&path), &av, &plan_settings, vec![source])
+        .with_checker(cell.shared_checker().map(trajectory::SharedChecker));
     let execute_settings = ExecuteSettings {
-        execution: Execution::Feasible,
+        execution: Execution::Joined,
         trajectory: settings.clone(),
         executed_selection: true,
         strategy_options: StrategyOptions { fixed: a.fixed, home },
@@ -315,6 +314,7 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
         plan,
         selection,
         stretches,
+        joined,
         ..
     }) = execute(&problem, &execute_settings)?.plans.pop()
     else {
@@ -324,20 +324,19 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
         Ok(p) => p,
         Err(e) => bail!("strategy {}: {e}", a.strategy),
     };
-    if !p.metrics.feasible {
-        bail!(
-            "path {}: the {} plan is infeasible, uncovered points {} (limits {}, candidates {}); nothing to smooth",
+    // The covered stretches, joined by transits across the uncovered points.
+    let traj = match (stretches, joined) {
+        (Some(Err(e)), _) | (_, Some(Err(e))) => return Err(e.into()),
+        (_, Some(Ok(t))) => t,
+        _ => bail!(
+            "path {}: the {} plan covers no two consecutive points, uncovered points {} (limits {}, candidates {}{}); nothing to smooth",
             path.name(),
             p.strategy,
-            ikpath::candidates::runs_text(&p.metrics.uncovered, ""),
+            ikpath::candidates::runs_text(&p.metrics.uncovered, "-"),
             a.path.limits,
-            av.set().size()
-        );
-    }
-    let traj = match stretches.map(|r| r.map(|s| s.into_iter().next())) {
-        Some(Ok(Some(s))) => s.trajectory,
-        Some(Err(e)) => return Err(e.into()),
-        _ => bail!("path {}: the {} plan was not executed", path.name(), p.strategy),
+            av.set().size(),
+            if cell.checker().is_some() { ", scene" } else { "" }
+        ),
     };
     if let Some(file) = &a.out {
         write_trajectory(file, a.format, &robot, &traj)?;
@@ -400,6 +399,35 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
                 t.end
             );
         }
+        for t in &s.transits {
+            outln!(
+                "{:<8} {:>5}-{:<5} {:>8.4} {:>9.4}  (points {}-{} skipped)",
+                t.name.to_string(),
+                t.from_point,
+                t.to_point,
+                t.start,
+                t.end,
+                t.from_point + 1,
+                t.to_point - 1
+            );
+        }
+        if let (Some(d), Some(pair), Some(t)) = (v.min_clearance, &v.min_clearance_pair, v.min_clearance_time) {
+            outln!(
+                "min clearance {d:.4} m ({} - {}) at t = {t:.4} s, collision check {}{}",
+                pair[0],
+                pair[1],
+                if v.collision_ok == Some(true) {
+                    "passed"
+                } else {
+                    "FAILED"
+                },
+                if v.collision_approximate == Some(true) {
+                    " (approximate robot shapes)"
+                } else {
+                    ""
+                }
+            );
+        }
         outln!("at     from to    start s     end s  method  rest-to-rest s");
         for r in &s.reconfigurations {
             outln!(
@@ -426,6 +454,12 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
                 jerk.map_or("-".to_string(), |j| format!("{:.3}", j[i]))
             );
         }
+    }
+    if !s.uncovered.is_empty() {
+        eprintln!(
+            "ikpath: points {} are not tracked (no clear candidate, or a covered point alone between them): the trajectory crosses them by transit motions",
+            ikpath::candidates::runs_text(&s.uncovered, "-")
+        );
     }
     if s.verified.ok {
         return Ok(ExitCode::SUCCESS);

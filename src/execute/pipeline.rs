@@ -14,7 +14,7 @@ use crate::path::ToolPath;
 use crate::plan::registry::{StrategyKind, StrategyOptions};
 use crate::plan::{plan, Criterion, Plan, PlanOptions, PlanSettings, Problem};
 use crate::robot::{LimitSet, Robot};
-use crate::trajectory::{self, stretches, Stretch, Trajectory};
+use crate::trajectory::{self, stretches, SharedChecker, Stretch, Trajectory};
 
 /// What makes one plan of an [`ExecuteProblem`].
 #[derive(Debug, Clone, PartialEq)]
@@ -91,6 +91,11 @@ pub struct ExecuteProblem<'a> {
     pub settings: &'a PlanSettings,
     /// The plans to make, in the order of [`ExecuteSolution::plans`].
     pub sources: Vec<Source>,
+    /// The collision checker of the cell (`None`: nothing is checked). With one, the exact
+    /// planner keeps only motions it certifies clear ([`crate::plan::clear`]) and every trajectory
+    /// is verified against the scene ([`crate::trajectory::clearance`]). The availability should
+    /// hold clear candidates only ([`Availability::without_collisions`]).
+    pub checker: Option<SharedChecker>,
 }
 
 impl<'a> ExecuteProblem<'a> {
@@ -116,7 +121,29 @@ impl<'a> ExecuteProblem<'a> {
             availability,
             settings,
             sources,
+            checker: None,
         }
+    }
+
+    /// The same problem in a cell: with the collision checker of its scene (or none).
+    ///
+    /// # Complexity
+    /// Constant.
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::{collision::Checker, execute::ExecuteProblem, geometry::RobotGeometry, scene::Scene};
+    /// use ikpath::{path::experiments::experiment, trajectory::SharedChecker, LimitSet, PlanOptions, Robot};
+    /// let (robot, path) = (Robot::akb_irv1(), experiment(1, 20).unwrap());
+    /// let o = PlanOptions { limits: LimitSet::Survey, ..Default::default() };
+    /// let (av, s) = (o.availability(&robot, &path).unwrap(), o.settings(&robot, &path).unwrap());
+    /// let c = SharedChecker::new(Checker::new(&RobotGeometry::approximate(&robot), &Scene::empty()).unwrap());
+    /// let p = ExecuteProblem::new(&robot, LimitSet::Survey, Some(&path), &av, &s, vec![]).with_checker(Some(c));
+    /// assert!(p.checker.is_some());
+    /// ```
+    pub fn with_checker(mut self, checker: Option<SharedChecker>) -> ExecuteProblem<'a> {
+        self.checker = checker;
+        self
     }
 
     /// Checks that the parts fit together.
@@ -175,6 +202,10 @@ pub enum Execution {
     /// Every plan, stretch by stretch: each covered stretch of at least 2 points on its own, from
     /// rest to rest ([`stretches::from_plan_stretches`]).
     Stretches,
+    /// Every plan as [`Execution::Stretches`], and as one trajectory of the whole path: the
+    /// stretches joined by transits across the uncovered points ([`stretches::join`],
+    /// [`ExecutedPlan::joined`]); for a plan that covers every point, its one trajectory.
+    Joined,
 }
 
 /// How [`execute`] plans and executes. Plain data with [`Default`] and
@@ -270,6 +301,9 @@ pub struct ExecutedPlan {
     /// whole path, for a plan that covers every point), or why they could not be built; `None`
     /// where the plan was not executed ([`Execution`], no path, no joint values, no plan).
     pub stretches: Option<Result<Vec<Stretch>>>,
+    /// Under [`Execution::Joined`]: the one trajectory of the whole path, or why it could not be
+    /// built; `None` otherwise, and where the plan was not executed or has no stretch.
+    pub joined: Option<Result<Trajectory>>,
     /// Wall time of planning, seconds (the executed selection's execution of its contenders
     /// included).
     pub plan_time_s: f64,
@@ -358,6 +392,21 @@ pub struct ExecuteSolution {
 pub fn execute(problem: &ExecuteProblem<'_>, settings: &ExecuteSettings) -> Result<ExecuteSolution> {
     problem.validate()?;
     settings.validate()?;
+    // In a cell, the problem's checker verifies every trajectory too.
+    let in_cell;
+    let settings = match &problem.checker {
+        Some(c) => {
+            in_cell = ExecuteSettings {
+                trajectory: trajectory::Settings {
+                    checker: Some(c.clone()),
+                    ..settings.trajectory.clone()
+                },
+                ..settings.clone()
+            };
+            &in_cell
+        }
+        None => settings,
+    };
     // Plan every source (the executed selection where it applies).
     let planned: Vec<(Result<Plan>, Option<Selection>, PlanSettings, f64)> = problem
         .sources
@@ -370,7 +419,7 @@ pub fn execute(problem: &ExecuteProblem<'_>, settings: &ExecuteSettings) -> Resu
         .collect();
     // Execute, taking the trajectories a selection built.
     let built = planned.iter().find_map(|(_, selection, _, _)| selection.as_ref());
-    let executed: Vec<(Option<Result<Vec<Stretch>>>, f64)> = planned
+    let executed: Vec<ExecutedParts> = planned
         .par_iter()
         .map(|(plan, selection, plan_settings, _)| {
             let start = Instant::now();
@@ -378,17 +427,24 @@ pub fn execute(problem: &ExecuteProblem<'_>, settings: &ExecuteSettings) -> Resu
                 Ok(p) => execute_plan(problem, settings, p, plan_settings, selection.as_ref(), built),
                 Err(_) => None,
             };
-            (stretches, start.elapsed().as_secs_f64())
+            let joined = match (&stretches, problem.path) {
+                (Some(Ok(parts)), Some(path)) if settings.execution == Execution::Joined && !parts.is_empty() => Some(
+                    stretches::join(problem.robot, problem.limits, path, parts, &settings.trajectory),
+                ),
+                _ => None,
+            };
+            (stretches, joined, start.elapsed().as_secs_f64())
         })
         .collect();
     let plans = planned
         .into_iter()
         .zip(executed)
         .map(
-            |((plan, selection, _, plan_time_s), (stretches, execute_time_s))| ExecutedPlan {
+            |((plan, selection, _, plan_time_s), (stretches, joined, execute_time_s))| ExecutedPlan {
                 plan,
                 selection,
                 stretches,
+                joined,
                 plan_time_s,
                 execute_time_s,
             },
@@ -396,6 +452,9 @@ pub fn execute(problem: &ExecuteProblem<'_>, settings: &ExecuteSettings) -> Resu
         .collect();
     Ok(ExecuteSolution { plans })
 }
+
+/// One plan's execution: its stretches, their join, the wall time.
+type ExecutedParts = (Option<Result<Vec<Stretch>>>, Option<Result<Trajectory>>, f64);
 
 /// Whether the exact planner's plan under `criterion` is the executed selection.
 fn selects(problem: &ExecuteProblem<'_>, settings: &ExecuteSettings, kind: StrategyKind, criterion: Criterion) -> bool {
@@ -434,7 +493,11 @@ fn plan_source(
         }
         _ => {
             let strategy = strategy(kind, &settings.strategy_options);
-            let p = plan(strategy.as_ref(), &Problem::new(problem.availability, &plan_settings));
+            let p = plan(
+                strategy.as_ref(),
+                &Problem::new(problem.availability, &plan_settings)
+                    .with_checker(settings.trajectory.checker.as_deref()),
+            );
             (p, None, plan_settings)
         }
     }
@@ -453,7 +516,7 @@ fn execute_plan(
     let wanted = match settings.execution {
         Execution::Never => false,
         Execution::Feasible => plan.metrics.feasible,
-        Execution::Stretches => true,
+        Execution::Stretches | Execution::Joined => true,
     };
     if !wanted || !problem.availability.has_joints() {
         return None;

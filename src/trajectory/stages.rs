@@ -16,6 +16,7 @@ use std::sync::Arc;
 use rayon::prelude::*;
 
 use super::blend::{self, Blend};
+use super::clearance;
 use super::joint_trajectory::{Piece, Segment, Source, Trajectory};
 use super::param::{self, TrackingLimits};
 use super::path::JointPath;
@@ -25,6 +26,7 @@ use super::sample;
 use super::settings::Settings;
 use super::summary::{LimitsSummary, Method, Reconfiguration, SegmentId, Summary, TrackSummary, Verified};
 use super::verify;
+use crate::collision::Checker;
 use crate::error::{check_finite, Error, Result};
 use crate::motion_time::RateLimits;
 use crate::path::ToolPath;
@@ -100,24 +102,75 @@ pub fn build(
             samples: 0,
             stop_duration: chained.stop_duration,
             segments: chained.tracks,
+            transits: Vec::new(),
+            uncovered: Vec::new(),
         },
     };
     traj.summary.duration = traj.duration();
+    verify_all(&mut traj, limits, &rates, settings)?;
+    if settings.checker.is_some() {
+        let blended = traj.summary.reconfigurations.iter().any(|r| r.method == Method::Blend);
+        if traj.summary.verified.collision_ok == Some(false) && blended {
+            let stops = Settings {
+                blend: blend::BlendSettings {
+                    enabled: false,
+                    ..settings.blend.clone()
+                },
+                ..settings.clone()
+            };
+            let other = build(robot, limits, plan, plan_settings, &stops)?;
+            if other.summary.verified.collision_ok == Some(true) {
+                return Ok(other);
+            }
+        }
+    }
+    Ok(traj)
+}
+
+/// Stages 6 and 7: the samples at the rate, every check of [`verify`] on them, and in a cell the
+/// scene's clearances on them and between them, into the summary.
+pub(crate) fn verify_all(
+    traj: &mut Trajectory,
+    limits: LimitSet,
+    rates: &RateLimits,
+    settings: &Settings,
+) -> Result<()> {
     // 6. Samples and verification.
     let samples = traj.samples()?;
     let v = verify::verify(
-        &traj,
+        traj,
         &samples,
         &verify::Bounds {
-            rates,
-            position: robot.limits_for(limits),
+            rates: *rates,
+            position: traj.robot.limits_for(limits),
             tool_speed: settings.speed,
             deviation: settings.deviation,
         },
     )?;
     traj.summary.samples = samples.len();
     traj.summary.verified = v;
-    Ok(traj)
+    // 7. The scene.
+    if let Some(checker) = &settings.checker {
+        scene_check(traj, &samples, checker, &rates.acceleration);
+    }
+    Ok(())
+}
+
+/// Stage 7: the scene's clearances on `samples` and between them, into the summary.
+fn scene_check(traj: &mut Trajectory, samples: &[sample::Sample], checker: &Checker, acceleration: &Joints) {
+    let c = clearance::check(traj, samples, checker, acceleration);
+    let v = &mut traj.summary.verified;
+    v.collision_ok = Some(c.ok);
+    v.collision_approximate = Some(checker.is_approximate());
+    if let Some((d, pair, t)) = c.min {
+        v.min_clearance = Some(d);
+        v.min_clearance_pair = Some(pair);
+        v.min_clearance_time = Some(t);
+    }
+    if let Some(f) = c.failure {
+        v.ok = false;
+        v.failures.push(f);
+    }
 }
 
 /// [`build`] for a strategy's [`Plan`] on `path` ([`PlanData::from_plan`]).
