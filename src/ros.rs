@@ -240,7 +240,7 @@ impl JointTrajectory {
     /// # Example
     /// ```
     /// use ikpath::{ros::JointTrajectory, robot::DEFAULT_JOINT_NAMES};
-    /// use ikpath::trajectory::{sample::SegmentId, Sample};
+    /// use ikpath::trajectory::{SegmentId, Sample};
     /// let at = |time: f64| Sample { time, q: [0.1; 6], qd: [0.0; 6], qdd: [0.0; 6], segment: SegmentId::Track(1) };
     /// let doc = JointTrajectory::from_samples(DEFAULT_JOINT_NAMES, &[at(0.0), at(0.004)]).unwrap();
     /// assert_eq!(doc.points[1].time_from_start.nanosec, 4_000_000);

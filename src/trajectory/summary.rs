@@ -54,7 +54,7 @@ impl std::str::FromStr for SegmentId {
     ///
     /// # Example
     /// ```
-    /// use ikpath::trajectory::sample::SegmentId;
+    /// use ikpath::trajectory::SegmentId;
     /// assert_eq!("reconf3".parse::<SegmentId>(), Ok(SegmentId::Reconf(3)));
     /// assert!("track0".parse::<SegmentId>().is_err());
     /// ```
