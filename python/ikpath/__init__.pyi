@@ -300,6 +300,21 @@ class Trajectory:
     ) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]]:
         """Position (rad), velocity (rad/s) and acceleration (rad/s^2) at ``t`` seconds (clamped to
         ``[0, duration]``), three arrays of shape (6,)."""
+    def to_html(
+        self,
+        path: _PathLike,
+        *,
+        urdf: Optional[_PathLike] = None,
+        scene: Optional[_PathLike] = None,
+        title: Optional[str] = None,
+    ) -> None:
+        """Writes a 3D viewer of the trajectory to ``path``: one self-contained HTML page that opens
+        offline in any browser, the page ``ikpath smooth --view`` writes (docs/conventions.md
+        section 13): the robot from the visual meshes of ``urdf`` (the trajectory's robot's URDF
+        file; capsules without it), the path, the trajectory with play, scrub, orbit. ``scene``, a
+        scene TOML file, adds its objects and tool and the clearance of every sample. The URL query
+        ``?t=SECONDS`` poses the arm and writes its state into ``<pre id="ikpath-state">``. Raises
+        ``ValueError`` naming the file for a URDF of another robot, a missing mesh, a bad scene."""
     def __len__(self) -> int:
         """Number of samples."""
 

@@ -17,6 +17,7 @@ mod plan;
 mod robot;
 mod ros;
 mod smooth;
+mod viewer;
 
 use pyo3::prelude::*;
 

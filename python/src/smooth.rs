@@ -55,6 +55,11 @@ impl PyTrajectory {
         self.summary["robot"].as_str()
     }
 
+    /// The name of the strategy whose plan it executes.
+    pub(crate) fn strategy(&self) -> Option<&str> {
+        self.summary["strategy"].as_str()
+    }
+
     fn columns<'py>(&self, py: Python<'py>, f: impl Fn(&Sample) -> &[f64; 6]) -> Bound<'py, PyArray2<f64>> {
         let a = Array2::from_shape_fn((self.samples.len(), 6), |(i, k)| f(&self.samples[i])[k]);
         PyArray2::from_owned_array(py, a)
@@ -130,6 +135,23 @@ impl PyTrajectory {
         let (q, qd, qdd) = self.trajectory.sample(t);
         let a = |v: [f64; 6]| PyArray1::from_owned_array(py, Array1::from_iter(v));
         (a(q), a(qd), a(qdd))
+    }
+
+    /// Writes a 3D viewer of the trajectory to `path`: one self-contained HTML page that opens
+    /// offline in any browser (`ikpath smooth --view`; docs/conventions.md section 13). The robot
+    /// is drawn from the visual meshes of `urdf` (the trajectory's robot's URDF file) or as
+    /// capsules; `scene` (a scene TOML file) adds its objects and tool and the clearance per
+    /// sample.
+    #[pyo3(signature = (path, *, urdf = None, scene = None, title = None))]
+    fn to_html(
+        &self,
+        py: Python<'_>,
+        path: std::path::PathBuf,
+        urdf: Option<std::path::PathBuf>,
+        scene: Option<std::path::PathBuf>,
+        title: Option<String>,
+    ) -> PyResult<()> {
+        guard(|| crate::viewer::to_html(py, self, path, urdf, scene, title))
     }
 
     fn __len__(&self) -> usize {

@@ -15,6 +15,7 @@ mod smooth;
 mod survey;
 mod units;
 mod values;
+mod view;
 
 /// ikpath: optimal IK configuration selection along Cartesian paths for 6-axis arms.
 #[derive(Debug, Parser)]

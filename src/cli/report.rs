@@ -56,6 +56,8 @@ pub struct RunArgs {
     quiet: bool,
     #[command(flatten)]
     tool_axis: super::plan::ToolAxisArgs,
+    #[command(flatten)]
+    view: super::view::ViewArgs,
 }
 
 fn commit() -> Option<String> {
@@ -77,6 +79,7 @@ pub fn reproduce(a: ReproduceArgs) -> Result<ExitCode> {
         survey: !a.no_survey,
         commit: commit(),
         tool_axis: None,
+        view: None,
     };
     let bar = (!a.quiet && std::io::stderr().is_terminal()).then(|| {
         let pb = indicatif::ProgressBar::new(0);
@@ -148,6 +151,7 @@ pub fn run(a: RunArgs) -> Result<ExitCode> {
         bail!("give a scenario file or name (or --list)")
     };
     let file = scenario_file(&arg)?;
+    a.view.check(&[file.as_path()], &[])?;
     let out = a.out.unwrap_or_else(|| {
         let stem = file.file_stem().map_or_else(|| "run".into(), |s| s.to_os_string());
         PathBuf::from("runs").join(stem)
@@ -158,6 +162,7 @@ pub fn run(a: RunArgs) -> Result<ExitCode> {
         survey: false,
         commit: commit(),
         tool_axis: a.tool_axis.tool_axis()?,
+        view: a.view.view.clone(),
         ..ReproduceSettings::default()
     };
     let files = run_file(&file, &settings)?;

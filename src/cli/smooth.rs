@@ -85,6 +85,8 @@ pub struct SmoothArgs {
     #[arg(long, value_enum, default_value_t = OutFormat::Csv, requires = "out")]
     format: OutFormat,
     #[command(flatten)]
+    view: super::view::ViewArgs,
+    #[command(flatten)]
     units: UnitArgs,
     /// Print one JSON document instead of a table.
     #[arg(long)]
@@ -275,6 +277,14 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
             .collect();
         ikpath::fsio::check_not_input("--out", out, &inputs)?;
     }
+    {
+        let robot_file = std::path::Path::new(&a.path.robot);
+        let inputs: Vec<&FsPath> = [a.path.path.as_deref(), a.plan.as_deref(), Some(robot_file)]
+            .into_iter()
+            .flatten()
+            .collect();
+        a.view.check(&inputs, &[("--out", a.out.as_deref())])?;
+    }
     let robot = a.path.load_robot()?;
     let path = a.path.load_path()?;
     let settings = Settings {
@@ -341,6 +351,17 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
     };
     if let Some(file) = &a.out {
         write_trajectory(file, a.format, &robot, &traj)?;
+    }
+    if let Some(file) = &a.view.view {
+        let geometry = super::view::geometry_of(&a.path.robot, &robot)?;
+        let mut input = ikpath::viewer::ViewerInput::new(
+            &format!("path {}, {} points, {} plan", path.name(), path.len(), p.strategy),
+            &robot,
+        );
+        input.geometry = geometry.as_ref();
+        input.path = Some(&path);
+        input.strategies.push((p.strategy.clone(), &traj));
+        ikpath::viewer::write_html(file, &ikpath::viewer::ViewerData::build(&input)?)?;
     }
     let s = traj.summary();
     let mut shown = s.clone();

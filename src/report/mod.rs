@@ -25,4 +25,5 @@ mod svg;
 pub(crate) mod table;
 mod text;
 pub mod time;
+mod viewer;
 pub mod write;

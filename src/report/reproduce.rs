@@ -31,6 +31,9 @@ pub struct ReproduceSettings {
     /// A free rotation about the tool z axis that replaces the scenario's (`ikpath run
     /// --tool-axis-free`); `None`: each scenario's own.
     pub tool_axis: Option<crate::tool_axis::ToolAxis>,
+    /// `ikpath run --view FILE`: [`run_file`] also writes the scenario's viewer page there (outside
+    /// the report folder); `None` for none. [`reproduce`] ignores it.
+    pub view: Option<PathBuf>,
 }
 
 impl Default for ReproduceSettings {
@@ -42,6 +45,7 @@ impl Default for ReproduceSettings {
             survey: true,
             commit: None,
             tool_axis: None,
+            view: None,
         }
     }
 }
@@ -271,9 +275,50 @@ pub fn run_file(file: &FsPath, settings: &ReproduceSettings) -> Result<Vec<PathB
         quick: settings.quick,
         ..RunSettings::default()
     };
+    if let Some(view) = &settings.view {
+        check_view(view, &settings.out, &scenario)?;
+    }
     let robot = scenario.robot.clone();
     let results = vec![run_scenario(&scenario, &run)?];
-    write(RUN, &robot, None, &results, settings, start)
+    let mut files = write(RUN, &robot, None, &results, settings, start)?;
+    if let Some(view) = &settings.view {
+        super::viewer::write_run_page(view, &results[0])?;
+        files.push(view.clone());
+    }
+    Ok(files)
+}
+
+/// Refuses, before the scenario runs, a `--view` page that cannot be written: a scenario without
+/// one path of poses (a suite, published availability), a file inside the report folder (which is
+/// replaced whole), or one of the scenario's inputs.
+fn check_view(view: &FsPath, out: &FsPath, scenario: &Scenario) -> Result<()> {
+    use super::scenario::PathSource;
+    let refuse = |reason: String| crate::error::Error::invalid_setting("--view", view.display(), reason);
+    match scenario.source {
+        PathSource::Experiment { .. } | PathSource::File(_) => {}
+        PathSource::Availability(_) => {
+            return Err(refuse(format!(
+                "scenario {} plans published availability, which has no poses to show",
+                scenario.name
+            )))
+        }
+        PathSource::Random { .. } | PathSource::RandomAvailability { .. } => {
+            return Err(refuse(format!(
+                "scenario {} is a suite of paths; the viewer shows one path",
+                scenario.name
+            )))
+        }
+    }
+    let absolute = |p: &FsPath| std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf());
+    if absolute(view).starts_with(absolute(out)) {
+        return Err(refuse(format!(
+            "is inside the report folder {}, which is replaced whole; write the page elsewhere",
+            out.display()
+        )));
+    }
+    let inputs = scenario_inputs(scenario);
+    let refs: Vec<&FsPath> = inputs.iter().map(PathBuf::as_path).collect();
+    crate::fsio::check_not_input("--view", view, &refs)
 }
 
 fn write(

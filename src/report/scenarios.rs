@@ -446,6 +446,13 @@ fn scenario_detail(w: &mut Writer, md: &mut String, r: &ScenarioResult, s: &Sing
         runs_text(&s.availability.uncovered(), "—")
     );
     let _ = writeln!(md, "{}", t.markdown());
+    if let Some(page) = super::viewer::write_report_page(w, r, s)? {
+        let _ = writeln!(
+            md,
+            "3D viewer: [`{page}`]({page}) (one self-contained page, offline in any browser: the arm playing each \
+             executed plan along the path, with a switch between the strategies and the other one as an overlay).\n"
+        );
+    }
     let plans: Vec<Plan> = s
         .strategies
         .iter()

@@ -154,6 +154,11 @@ impl Trajectory {
         &self.robot
     }
 
+    /// The poses of the path it follows (base frame), one per plan point, in order.
+    pub fn poses(&self) -> &[Pose] {
+        &self.poses
+    }
+
     /// The tracking segments' timed paths, in order.
     pub fn tracking_segments(&self) -> impl Iterator<Item = &TimedPath> {
         self.segments.iter().map(|s| s.timed.as_ref())

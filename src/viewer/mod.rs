@@ -1,10 +1,13 @@
 //! The 3D viewer: one self-contained HTML file that shows the robot, its scene, the Cartesian path
 //! and the executed trajectories, and plays them, offline from `file://` with nothing installed.
 //!
-//! The viewer is an output like the trajectory CSV: a writer over plain data. A caller (the command
-//! line, the Python module, the report) fills a [`ViewerData`] from the models and the executed
-//! trajectory, and [`to_html`] / [`write_html`] turn it into the page; nothing in here plans, times
-//! or checks anything.
+//! The viewer is an output like the trajectory CSV: a writer over plain data. Its callers (the
+//! command line's `smooth --view` and `run --view`, the report's `viewer/` folder, the Python
+//! module's `Trajectory.to_html`) describe a page as a [`ViewerInput`] (the robot, its geometry
+//! model, the scene, a collision checker for the clearance, the path, the executed trajectories by
+//! strategy) and call the one [`ViewerData::build`]; [`to_html`] / [`write_html`] turn the data
+//! into the page. Nothing in here plans or times anything; with a checker the clearance of every
+//! sample the page keeps is the checker's.
 //!
 //! # What the page embeds
 //! - The viewer's script (`src/viewer/assets/viewer.js`): three.js 0.187.0 with its STL, COLLADA
@@ -64,8 +67,11 @@
 mod base64;
 mod data;
 mod html;
+mod input;
+mod models;
 mod opw;
 mod samples;
 
 pub use data::*;
 pub use html::{to_html, write_html, THREE_VERSION};
+pub use input::ViewerInput;

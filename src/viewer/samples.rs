@@ -18,7 +18,7 @@ impl StrategyData {
     ///
     /// # Example
     /// ```
-    /// use ikpath::trajectory::{sample::SegmentId, Sample};
+    /// use ikpath::trajectory::{SegmentId, Sample};
     /// use ikpath::viewer::StrategyData;
     /// let samples: Vec<Sample> = (0..=500)
     ///     .map(|k| Sample { time: k as f64 / 250.0, q: [k as f64 * 1e-3; 6], qd: [0.0; 6], qdd: [0.0; 6],
