@@ -18,13 +18,18 @@ use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
+use ikpath::collision::Checker;
+use ikpath::geometry::RobotGeometry;
+use ikpath::moveit::Srdf;
 use ikpath::path::experiments::experiment;
 use ikpath::path::random::{random_path, RandomPathSettings};
 use ikpath::plan::StrategyKind;
 use ikpath::robot::Joints;
+use ikpath::scene::Scene;
 use ikpath::trajectory::{self, Trajectory};
 use ikpath::viewer::{
-    to_html, Geometry, MeshFormat, SceneObject, StrategyData, Transform, ViewerData, ViewerPath, ViewerRobot,
+    to_html, Geometry, MeshFormat, SceneObject, StrategyData, Transform, ViewerData, ViewerInput, ViewerPath,
+    ViewerRobot,
 };
 use ikpath::{fk, plan_path, LimitSet, PlanOptions, Robot, ToolPath};
 use nalgebra::{Matrix4, Vector4};
@@ -423,6 +428,70 @@ fn urdf_page_with_meshes_poses_and_draws_the_arm() {
         r < 60 && g < 60 && b < 60,
         "background at the corner: rgb({r}, {g}, {b})"
     );
+}
+
+/// The library's page builder ([`ViewerData::build`], what `smooth --view`, `reproduce` and Python
+/// call) on the IRB 2400's geometry model (its URDF's COLLADA visuals, the SRDF's disabled pairs)
+/// in a cell (tests/data/cells/irb2400_cell.toml): the page's link frames are the model's own
+/// (`RobotGeometry::link_frames`, its chain), its tool ikpath's FK, its clearance at a sample the
+/// checker's; the cell's objects and the torch are in the page and draw without a warning.
+#[test]
+fn the_page_builder_draws_the_urdf_model_in_its_cell() {
+    let i = irb2400();
+    let geometry = RobotGeometry::from_urdf_file(&i.robot, &i.urdf_dir.join("irb2400.urdf"), &[])
+        .unwrap()
+        .with_disabled_pairs(
+            &Srdf::from_file(i.packages.join("abb_irb2400_moveit_config/config/abb_irb2400.srdf"))
+                .unwrap()
+                .disabled_pairs(),
+        )
+        .unwrap();
+    let scene =
+        Scene::from_file(Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/cells/irb2400_cell.toml")).unwrap();
+    let checker = Checker::new(&geometry, &scene).unwrap();
+    let mut input = ViewerInput::new("random path in the cell", &i.robot);
+    input.geometry = Some(&geometry);
+    input.scene = Some(&scene);
+    input.checker = Some(&checker);
+    input.path = Some(&i.path);
+    input.strategies.push(("exact".into(), &i.trajectory));
+    let data = ViewerData::build(&input).unwrap();
+    let formats: Vec<MeshFormat> = data.meshes.iter().map(|m| m.format).collect();
+    assert_eq!(
+        formats.iter().filter(|f| **f == MeshFormat::Dae).count(),
+        7,
+        "the seven visual meshes"
+    );
+    assert_eq!(
+        formats.iter().filter(|f| **f == MeshFormat::Stl).count(),
+        1,
+        "the fixture's mesh"
+    );
+    let names: Vec<&str> = data.scene.objects.iter().map(|o| o.name.as_str()).collect();
+    assert_eq!(names, ["table", "post", "fixture"]);
+    assert_eq!(data.scene.tool.as_ref().map(|t| t.name.as_str()), Some("torch"));
+    let (page, bytes) = write_page("builder", &data);
+    assert!(bytes < 10_000_000, "the IRB 2400 cell viewer is {bytes} bytes");
+    println!("IRB 2400 cell viewer: {bytes} bytes");
+    let s = &data.strategies[0];
+    let frames = |q: &Joints| -> HashMap<String, Matrix4<f64>> {
+        geometry
+            .links()
+            .iter()
+            .zip(geometry.link_frames(q))
+            .map(|(l, f)| (l.name.clone(), f.to_homogeneous()))
+            .collect()
+    };
+    let times = test_times(s);
+    let queries: Vec<String> = times.iter().map(|t| format!("t={t:?}")).collect();
+    for (state, &t) in states(&page, &queries).iter().zip(&times) {
+        check_state(state, &i.robot, s, t, &frames);
+        if s.times.contains(&t) {
+            let want = checker.clearance(&joints_at(s, t)).closest.unwrap().distance;
+            let shown = state["clearance"].as_f64().unwrap();
+            assert!((shown - want).abs() < 1e-12, "clearance at {t}: {shown} vs {want}");
+        }
+    }
 }
 
 /// Two strategies on one path (the exact planner without reconfiguration, the nearest-neighbour

@@ -199,7 +199,7 @@ fn view_refuses_names_that_would_lose_a_file() {
     // an input file named .html is refused too
     let input = dir.join("path.html");
     std::fs::copy(&path, &input).unwrap();
-    let (code, _, err) = smooth(&["--view", s(&input)]);
+    let (code, _, err) = cli::ikpath(&["smooth", "--path", s(&input), "--limits", "none", "--view", s(&input)]);
     assert_eq!(code, 2);
     assert!(err.contains("--view") && err.contains("input"), "{err}");
     assert!(!html.exists());
