@@ -111,7 +111,7 @@ fn outputs_under(args: &[String], out_dir: &Path) -> Vec<String> {
         } else {
             out.push(a.clone());
         }
-        next_is_output = matches!(a.as_str(), "--out" | "--svg");
+        next_is_output = matches!(a.as_str(), "--out" | "--svg" | "--view");
     }
     out
 }
@@ -187,7 +187,7 @@ fn readme_commands_work_from_the_repository_root_writing_elsewhere() {
     let mut written: Vec<PathBuf> = vec![root().join("report")];
     for l in readme_lines() {
         if let Action::Binary(args) = action(&l) {
-            for w in args.windows(2).filter(|w| w[0] == "--out" || w[0] == "--svg") {
+            for w in args.windows(2).filter(|w| ["--out", "--svg", "--view"].contains(&w[0].as_str())) {
                 written.push(root().join(&w[1]));
             }
         }
