@@ -187,7 +187,10 @@ fn readme_commands_work_from_the_repository_root_writing_elsewhere() {
     let mut written: Vec<PathBuf> = vec![root().join("report")];
     for l in readme_lines() {
         if let Action::Binary(args) = action(&l) {
-            for w in args.windows(2).filter(|w| ["--out", "--svg", "--view"].contains(&w[0].as_str())) {
+            for w in args
+                .windows(2)
+                .filter(|w| ["--out", "--svg", "--view"].contains(&w[0].as_str()))
+            {
                 written.push(root().join(&w[1]));
             }
         }

@@ -446,11 +446,13 @@ fn scenario_detail(w: &mut Writer, md: &mut String, r: &ScenarioResult, s: &Sing
         runs_text(&s.availability.uncovered(), "—")
     );
     let _ = writeln!(md, "{}", t.markdown());
-    if let Some(page) = super::viewer::write_report_page(w, r, s)? {
+    if let Some((page, shown)) = super::viewer::write_report_page(w, r, s)? {
         let _ = writeln!(
             md,
-            "3D viewer: [`{page}`]({page}) (one self-contained page, offline in any browser: the arm playing each \
-             executed plan along the path, with a switch between the strategies and the other one as an overlay).\n"
+            "3D viewer: [`{page}`]({page}), one self-contained page that opens offline in any browser: the arm \
+             playing the executed plans of {} along the path (a switch between them, the other one as an overlay; \
+             a plan executed stretch by stretch around uncovered points is not shown).\n",
+            shown.iter().map(|n| format!("`{n}`")).collect::<Vec<_>>().join(", ")
         );
     }
     let plans: Vec<Plan> = s

@@ -15,11 +15,13 @@ use crate::viewer::{ViewerData, ViewerInput};
 /// The name the page gives the exact planner's plan under the time criterion.
 const TIME_PLAN: &str = "exact (time)";
 
-/// The trajectory of a strategy that executed over the whole path in one piece (every point
-/// covered); `None` for a plan with uncovered points, not executed, or without a path.
-fn whole_path(sr: &StrategyResult, points: usize) -> Option<&Trajectory> {
+/// The trajectory of a strategy that executed in one piece: over the whole path, or over its one
+/// covered stretch where the points before or after it are uncovered; `None` for a plan executed
+/// stretch by stretch around uncovered points inside the path (the page plays one continuous
+/// motion), not executed, or without a path.
+fn one_piece(sr: &StrategyResult) -> Option<&Trajectory> {
     match sr.smoothing.as_ref()?.as_ref().ok()?.as_slice() {
-        [one] if one.stretch.first == 1 && one.stretch.last == points => Some(&one.trajectory),
+        [one] => Some(&one.trajectory),
         _ => None,
     }
 }
@@ -27,9 +29,8 @@ fn whole_path(sr: &StrategyResult, points: usize) -> Option<&Trajectory> {
 /// The strategies a scenario's page offers, in its order: the paper's rule first and the exact
 /// planner second (so that it is the first one's overlay), then the others in the scenario's
 /// order, then the exact planner under the time criterion where its plan differs from the exact
-/// planner's; each only where it executed over the whole path.
+/// planner's; each only where it executed in one piece.
 pub(crate) fn page_strategies(s: &SingleResult) -> Vec<(String, &Trajectory)> {
-    let points = s.availability.len();
     let rank = |k: StrategyKind| match k {
         StrategyKind::Paper => 0,
         StrategyKind::Exact => 1,
@@ -39,7 +40,7 @@ pub(crate) fn page_strategies(s: &SingleResult) -> Vec<(String, &Trajectory)> {
     order.sort_by_key(|x| rank(x.strategy)); // stable: the scenario's order among the others
     let mut out: Vec<(String, &Trajectory)> = order
         .iter()
-        .filter_map(|x| whole_path(x, points).map(|t| (x.strategy.name().to_string(), t)))
+        .filter_map(|x| one_piece(x).map(|t| (x.strategy.name().to_string(), t)))
         .collect();
     if let Some(t) = &s.exact_time {
         let exact = s
@@ -51,7 +52,7 @@ pub(crate) fn page_strategies(s: &SingleResult) -> Vec<(String, &Trajectory)> {
             (Ok(p), Some(e)) => p.choice() != e.choice(),
             _ => true,
         };
-        if let (true, Some(traj)) = (differs, whole_path(t, points)) {
+        if let (true, Some(traj)) = (differs, one_piece(t)) {
             out.push((TIME_PLAN.to_string(), traj));
         }
     }
@@ -74,8 +75,8 @@ pub(crate) fn geometry_of(scenario: &Scenario) -> Result<Option<RobotGeometry>> 
 
 /// The page of a single-path scenario: its robot (from its URDF's meshes, else capsules), its
 /// path with the points no candidate covers, and the strategies of [`page_strategies`]; `None`
-/// when the scenario has no path (published availability) or none of its strategies executed
-/// over the whole path.
+/// when the scenario has no path (published availability) or none of its strategies executed in
+/// one piece.
 ///
 /// # Errors
 /// As [`geometry_of`] and [`ViewerData::build`].
@@ -104,7 +105,7 @@ pub(crate) fn scenario_page(r: &ScenarioResult, s: &SingleResult) -> Result<Opti
 ///
 /// # Errors
 /// [`Error::InvalidSetting`] (field `--view`) for a suite, a scenario without a path, or one
-/// none of whose strategies executed over the whole path; the errors of [`scenario_page`] and
+/// none of whose strategies executed in one piece; the errors of [`scenario_page`] and
 /// [`crate::viewer::write_html`].
 pub(crate) fn write_run_page(file: &FsPath, r: &ScenarioResult) -> Result<()> {
     let refuse = |reason: String| Error::invalid_setting("--view", file.display(), reason);
@@ -117,15 +118,15 @@ pub(crate) fn write_run_page(file: &FsPath, r: &ScenarioResult) -> Result<()> {
     match scenario_page(r, s)? {
         Some(data) => crate::viewer::write_html(file, &data),
         None => Err(refuse(format!(
-            "scenario {}: no strategy executed over the whole path (a path with poses, every point covered, smoothing enabled)",
+            "scenario {}: no strategy executed in one piece (a path with poses, no uncovered point inside its covered stretch, smoothing enabled)",
             r.scenario.name
         ))),
     }
 }
 
 /// Writes the page of a scenario whose strategies differ into the report folder, as
-/// `viewer/<scenario>.html`, and returns that relative path; `None` where [`scenario_page`] has
-/// no page.
+/// `viewer/<scenario>.html`, and returns that relative path and the strategies it shows; `None`
+/// where [`scenario_page`] has no page.
 ///
 /// # Errors
 /// As [`scenario_page`]; [`Error::Io`] when the file cannot be written.
@@ -133,11 +134,11 @@ pub(super) fn write_report_page(
     w: &mut super::folder::Writer,
     r: &ScenarioResult,
     s: &SingleResult,
-) -> Result<Option<String>> {
+) -> Result<Option<(String, Vec<String>)>> {
     let Some(data) = scenario_page(r, s)? else {
         return Ok(None);
     };
     let rel = format!("viewer/{}.html", r.scenario.name);
     w.put(&rel, &crate::viewer::to_html(&data)?)?;
-    Ok(Some(rel))
+    Ok(Some((rel, data.strategies.into_iter().map(|x| x.name).collect())))
 }
