@@ -60,6 +60,8 @@ pub struct RunArgs {
     /// that cell.
     #[arg(long, value_name = "FILE")]
     scene: Option<PathBuf>,
+    #[command(flatten)]
+    view: super::view::ViewArgs,
 }
 
 fn commit() -> Option<String> {
@@ -82,6 +84,7 @@ pub fn reproduce(a: ReproduceArgs) -> Result<ExitCode> {
         commit: commit(),
         tool_axis: None,
         scene: None,
+        view: None,
     };
     let bar = (!a.quiet && std::io::stderr().is_terminal()).then(|| {
         let pb = indicatif::ProgressBar::new(0);
@@ -153,6 +156,7 @@ pub fn run(a: RunArgs) -> Result<ExitCode> {
         bail!("give a scenario file or name (or --list)")
     };
     let file = scenario_file(&arg)?;
+    a.view.check(&[file.as_path()], &[])?;
     let out = a.out.unwrap_or_else(|| {
         let stem = file.file_stem().map_or_else(|| "run".into(), |s| s.to_os_string());
         PathBuf::from("runs").join(stem)
@@ -164,6 +168,7 @@ pub fn run(a: RunArgs) -> Result<ExitCode> {
         commit: commit(),
         tool_axis: a.tool_axis.tool_axis()?,
         scene: a.scene.clone(),
+        view: a.view.view.clone(),
         ..ReproduceSettings::default()
     };
     if let Some(s) = &a.scene {

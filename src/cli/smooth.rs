@@ -85,6 +85,8 @@ pub struct SmoothArgs {
     #[arg(long, value_enum, default_value_t = OutFormat::Csv, requires = "out")]
     format: OutFormat,
     #[command(flatten)]
+    view: super::view::ViewArgs,
+    #[command(flatten)]
     units: UnitArgs,
     /// Print one JSON document instead of a table.
     #[arg(long)]
@@ -272,6 +274,11 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
         inputs.extend(a.plan.as_deref());
         ikpath::fsio::check_not_input("--out", out, &inputs)?;
     }
+    {
+        let mut inputs = a.path.input_files();
+        inputs.extend(a.plan.as_deref());
+        a.view.check(&inputs, &[("--out", a.out.as_deref())])?;
+    }
     let cell = a.path.load_cell()?;
     let robot = cell.robot().clone();
     let path = a.path.load_path()?;
@@ -340,6 +347,24 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
     };
     if let Some(file) = &a.out {
         write_trajectory(file, a.format, &robot, &traj)?;
+    }
+    if let Some(file) = &a.view.view {
+        // the cell's geometry model (its package paths resolved) when a scene was given, else the
+        // URDF's own
+        let own = match cell.geometry() {
+            Some(_) => None,
+            None => super::view::geometry_of(&a.path.robot, &robot)?,
+        };
+        let mut input = ikpath::viewer::ViewerInput::new(
+            &format!("path {}, {} points, {} plan", path.name(), path.len(), p.strategy),
+            &robot,
+        );
+        input.geometry = cell.geometry().or(own.as_ref());
+        input.scene = cell.scene();
+        input.checker = cell.checker();
+        input.path = Some(&path);
+        input.strategies.push((p.strategy.clone(), &traj));
+        ikpath::viewer::write_html(file, &ikpath::viewer::ViewerData::build(&input)?)?;
     }
     let s = traj.summary();
     let mut shown = s.clone();
