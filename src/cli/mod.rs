@@ -6,6 +6,7 @@ use anyhow::Result;
 use clap::{Parser, Subcommand};
 
 mod kin;
+mod merge;
 pub(crate) mod output;
 mod plan;
 mod report;
@@ -42,6 +43,8 @@ enum Command {
     Reproduce(report::ReproduceArgs),
     /// Run one scenario (a file or a built-in name) into a report folder.
     Run(report::RunArgs),
+    /// Merge the shard folders of one suite (ikpath run --shard K/N) into the whole suite's report.
+    Merge(merge::MergeArgs),
     /// The built-in robots (presets): name, maker, model, and whether limits and rates are sourced or assumed.
     Robots(robots::RobotsArgs),
 }
@@ -58,6 +61,7 @@ pub fn run() -> Result<ExitCode> {
         Command::Survey(a) => survey::run(a),
         Command::Reproduce(a) => report::reproduce(a),
         Command::Run(a) => report::run(a),
+        Command::Merge(a) => merge::merge(a),
         Command::Robots(a) => robots::robots(a),
     }
 }

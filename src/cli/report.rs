@@ -32,6 +32,10 @@ pub struct ReproduceArgs {
     /// scenario, the report) is drawn on stderr only when stderr is a terminal.
     #[arg(long)]
     quiet: bool,
+    /// Append every suite's rows to this SQLite results database (created when absent; schema in
+    /// docs/conventions.md). Seeds it already holds for a suite are refused.
+    #[arg(long, value_name = "FILE.sqlite")]
+    db: Option<PathBuf>,
 }
 
 /// Arguments of `ikpath run`.
@@ -54,11 +58,19 @@ pub struct RunArgs {
     /// No closing line on stderr.
     #[arg(long)]
     quiet: bool,
+    /// Run only shard K of N of a suite's seed range (contiguous, 1 <= K <= N); the folder then
+    /// also holds suite-part.json, which ikpath merge combines into the whole suite's report.
+    #[arg(long, value_name = "K/N")]
+    shard: Option<ikpath::survey::Shard>,
+    /// Append the suite's rows to this SQLite results database (created when absent; schema in
+    /// docs/conventions.md). Seeds it already holds for the suite are refused.
+    #[arg(long, value_name = "FILE.sqlite")]
+    db: Option<PathBuf>,
     #[command(flatten)]
     tool_axis: super::plan::ToolAxisArgs,
 }
 
-fn commit() -> Option<String> {
+pub(super) fn commit() -> Option<String> {
     let out = std::process::Command::new("git")
         .args(["rev-parse", "HEAD"])
         .output()
@@ -77,6 +89,7 @@ pub fn reproduce(a: ReproduceArgs) -> Result<ExitCode> {
         survey: !a.no_survey,
         commit: commit(),
         tool_axis: None,
+        db: a.db,
     };
     let bar = (!a.quiet && std::io::stderr().is_terminal()).then(|| {
         let pb = indicatif::ProgressBar::new(0);
@@ -158,9 +171,13 @@ pub fn run(a: RunArgs) -> Result<ExitCode> {
         survey: false,
         commit: commit(),
         tool_axis: a.tool_axis.tool_axis()?,
+        db: a.db,
         ..ReproduceSettings::default()
     };
-    let files = run_file(&file, &settings)?;
+    let files = match a.shard {
+        Some(shard) => ikpath::report::shard::run_shard(&file, &settings, shard)?,
+        None => run_file(&file, &settings)?,
+    };
     if !a.quiet {
         eprintln!(
             "ikpath: wrote {} files; the report is {}",

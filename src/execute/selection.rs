@@ -39,7 +39,7 @@
 //! optimum is returned as it is, without executed duration, and [`Selection::skipped`] says so.
 
 use rayon::prelude::*;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::strategies::strategy;
 use crate::candidates::{Availability, Run};
@@ -76,7 +76,8 @@ pub const FIXED_ORIENTATION: &str = "exact (time, tool angle 0)";
 /// assert_eq!(e, Executed::of_trajectory(&stretches[0].trajectory));
 /// assert!(e.verified && e.duration > 0.0);
 /// ```
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Executed {
     /// The trajectories' duration, seconds (summed over the stretches).
     pub duration: f64,

@@ -183,7 +183,7 @@ impl SuiteSeconds {
 /// # Example
 /// ```
 /// use ikpath::report::{executed::suite_seconds, run::SuiteResult};
-/// let empty = SuiteResult { entries: vec![], time_s: 0.0 };
+/// let empty = SuiteResult { entries: vec![], times: vec![], time_s: 0.0 };
 /// assert!(suite_seconds(&empty, ikpath::Criterion::Label).is_none());
 /// ```
 pub fn suite_seconds(suite: &SuiteResult, criterion: Criterion) -> Option<SuiteSeconds> {
@@ -417,7 +417,11 @@ mod tests {
             // not timed: the time plan is infeasible
             entry(4, [ok(5.0), ok(5.0), ok(5.0), ok(5.0)], (false, 1.0, true)),
         ];
-        let suite = SuiteResult { entries, time_s: 0.0 };
+        let suite = SuiteResult {
+            entries,
+            times: vec![],
+            time_s: 0.0,
+        };
         let s = suite_seconds(&suite, Criterion::Reconfiguration).unwrap();
         assert_eq!(s.paths, 2);
         let names: Vec<&str> = s.plans.iter().map(|p| p.0.as_str()).collect();

@@ -82,7 +82,7 @@ pub fn pairs<'a>(suites: &[&'a ScenarioResult]) -> Vec<(&'a ScenarioResult, &'a 
 /// # Example
 /// ```
 /// use ikpath::report::{freedom::savings, run::SuiteResult};
-/// let empty = SuiteResult { entries: vec![], time_s: 0.0 };
+/// let empty = SuiteResult { entries: vec![], times: vec![], time_s: 0.0 };
 /// assert!(savings(&empty, &empty, ikpath::Criterion::Reconfiguration).is_empty());
 /// ```
 pub fn savings(fixed: &SuiteResult, free: &SuiteResult, criterion: Criterion) -> Vec<FreedomSaving> {

@@ -31,6 +31,8 @@ pub struct ReproduceSettings {
     /// A free rotation about the tool z axis that replaces the scenario's (`ikpath run
     /// --tool-axis-free`); `None`: each scenario's own.
     pub tool_axis: Option<crate::tool_axis::ToolAxis>,
+    /// A results database (SQLite) to append every suite's rows to (`--db`; [`super::db`]).
+    pub db: Option<PathBuf>,
 }
 
 impl Default for ReproduceSettings {
@@ -42,6 +44,7 @@ impl Default for ReproduceSettings {
             survey: true,
             commit: None,
             tool_axis: None,
+            db: None,
         }
     }
 }
@@ -182,6 +185,7 @@ pub fn reproduce_with_progress(
     if settings.quick {
         scenarios.retain(|s| s.quick);
     }
+    check_db(settings, &scenarios)?;
     let robot = Robot::akb_irv1();
     let surveys = if settings.survey { 2 } else { 0 };
     progress(Progress::Start(surveys + scenarios.len() as u64 + 1));
@@ -217,13 +221,13 @@ const REPRODUCE: &str = "reproduce";
 const RUN: &str = "run";
 
 /// Refuses, before any work, an output folder the command may not replace.
-fn check_out(out: &FsPath, command: &str) -> Result<()> {
+pub(super) fn check_out(out: &FsPath, command: &str) -> Result<()> {
     // The same check runs again at the swap; here it saves a run whose output would be refused.
     crate::fsio::replace_dir_check(out, command, "--out")
 }
 
 /// The files a scenario reads besides itself.
-fn scenario_inputs(s: &Scenario) -> Vec<PathBuf> {
+pub(super) fn scenario_inputs(s: &Scenario) -> Vec<PathBuf> {
     let mut v = vec![s.file.clone()];
     v.extend(s.robot_file.clone());
     match &s.source {
@@ -233,7 +237,7 @@ fn scenario_inputs(s: &Scenario) -> Vec<PathBuf> {
     v
 }
 
-fn check_inputs(out: &FsPath, inputs: &[PathBuf]) -> Result<()> {
+pub(super) fn check_inputs(out: &FsPath, inputs: &[PathBuf]) -> Result<()> {
     let refs: Vec<&FsPath> = inputs.iter().map(PathBuf::as_path).collect();
     crate::fsio::check_dir_holds_no_input("--out", out, &refs)
 }
@@ -250,23 +254,9 @@ pub fn run_file(file: &FsPath, settings: &ReproduceSettings) -> Result<Vec<PathB
     let mut scenario = Scenario::from_file(file)?;
     check_inputs(&settings.out, &scenario_inputs(&scenario))?;
     if let Some(t) = settings.tool_axis {
-        t.validate()?;
-        if matches!(
-            scenario.source,
-            crate::report::scenario::PathSource::Availability(_)
-                | crate::report::scenario::PathSource::RandomAvailability { .. }
-        ) {
-            return Err(crate::error::Error::invalid_setting(
-                "--tool-axis-free",
-                t.step_deg,
-                format!(
-                    "scenario {} plans availability tables, which have no poses to turn",
-                    scenario.name
-                ),
-            ));
-        }
-        scenario.tool_axis = Some(t);
+        apply_tool_axis(&mut scenario, t)?;
     }
+    check_db(settings, std::slice::from_ref(&scenario))?;
     let run = RunSettings {
         quick: settings.quick,
         ..RunSettings::default()
@@ -274,6 +264,57 @@ pub fn run_file(file: &FsPath, settings: &ReproduceSettings) -> Result<Vec<PathB
     let robot = scenario.robot.clone();
     let results = vec![run_scenario(&scenario, &run)?];
     write(RUN, &robot, None, &results, settings, start)
+}
+
+/// Replaces `scenario`'s free tool axis with `t` (`ikpath run --tool-axis-free`).
+///
+/// # Errors
+/// As [`crate::tool_axis::ToolAxis::validate`]; [`crate::error::Error::InvalidSetting`] (field
+/// `--tool-axis-free`) for a scenario that plans availability tables.
+pub(super) fn apply_tool_axis(scenario: &mut Scenario, t: crate::tool_axis::ToolAxis) -> Result<()> {
+    t.validate()?;
+    if matches!(
+        scenario.source,
+        crate::report::scenario::PathSource::Availability(_)
+            | crate::report::scenario::PathSource::RandomAvailability { .. }
+    ) {
+        return Err(crate::error::Error::invalid_setting(
+            "--tool-axis-free",
+            t.step_deg,
+            format!(
+                "scenario {} plans availability tables, which have no poses to turn",
+                scenario.name
+            ),
+        ));
+    }
+    scenario.tool_axis = Some(t);
+    Ok(())
+}
+
+/// The environment of a run that started at `start` (its timings' header).
+pub(super) fn environment(commit: Option<String>, start: Instant) -> Environment {
+    Environment {
+        version: env!("CARGO_PKG_VERSION").to_string(),
+        commit,
+        cpus: std::thread::available_parallelism().map_or(1, |n| n.get()),
+        os: format!("{} {}", std::env::consts::OS, std::env::consts::ARCH),
+        total_s: start.elapsed().as_secs_f64(),
+    }
+}
+
+/// Refuses, before any work, a results database the suites of `scenarios` cannot be appended to
+/// ([`super::db::check`]): one that is not ikpath's, one that holds some of their seeds already,
+/// one inside the output folder.
+fn check_db(settings: &ReproduceSettings, scenarios: &[Scenario]) -> Result<()> {
+    let Some(db) = &settings.db else { return Ok(()) };
+    let planned: Vec<(String, u64, u64)> = scenarios
+        .iter()
+        .filter_map(|s| {
+            let spec = super::seeds::SuiteSpec::of(s, settings.quick)?;
+            Some((s.name.clone(), spec.seed_of(0), spec.seed_of(spec.count - 1)))
+        })
+        .collect();
+    super::db::check(db, &settings.out, &planned)
 }
 
 fn write(
@@ -284,13 +325,7 @@ fn write(
     settings: &ReproduceSettings,
     start: Instant,
 ) -> Result<Vec<PathBuf>> {
-    let env = Environment {
-        version: env!("CARGO_PKG_VERSION").to_string(),
-        commit: settings.commit.clone(),
-        cpus: std::thread::available_parallelism().map_or(1, |n| n.get()),
-        os: format!("{} {}", std::env::consts::OS, std::env::consts::ARCH),
-        total_s: start.elapsed().as_secs_f64(),
-    };
+    let env = environment(settings.commit.clone(), start);
     let out = &settings.out;
     let files = crate::fsio::replace_dir(out, command, "--out", |dir| {
         write_report(dir, robot, survey, results, &env, settings.quick).map(|files| {
@@ -300,5 +335,20 @@ fn write(
                 .collect::<Vec<_>>()
         })
     })?;
+    if let Some(db) = &settings.db {
+        let experiments: Vec<super::db::Experiment> = results
+            .iter()
+            .filter(|r| matches!(r.outcome, super::run::Outcome::Suite(_)))
+            .map(|r| {
+                Ok(super::db::Experiment {
+                    result: r,
+                    setup: crate::builtin::read_to_string(&r.scenario.file)?,
+                    shard: None,
+                    quick: settings.quick,
+                })
+            })
+            .collect::<Result<_>>()?;
+        super::db::append(db, &experiments, &env)?;
+    }
     Ok(files)
 }

@@ -5,7 +5,7 @@
 use std::time::Instant;
 
 use rayon::prelude::*;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::scenario::{PathSource, Scenario};
 use crate::candidates::Availability;
@@ -79,7 +79,8 @@ pub struct SingleResult {
 }
 
 /// One path of a suite: the metrics of every strategy.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct SuiteEntry {
     /// The seed of this path (or availability table).
     pub seed: u64,
@@ -99,7 +100,8 @@ pub struct SuiteEntry {
 
 /// The exact planner's plan under the time criterion beside a suite's own criterion, and its
 /// execution.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct TimePlan {
     /// Its metrics (the model duration among them), or why it could not plan.
     pub metrics: std::result::Result<Metrics, String>,
@@ -117,6 +119,8 @@ pub struct TimePlan {
 pub struct SuiteResult {
     /// One entry per path, in seed order.
     pub entries: Vec<SuiteEntry>,
+    /// Per path (as `entries`), what each of its plans took ([`SuitePath::times`]; timings only).
+    pub times: Vec<Vec<PlanTimes>>,
     /// Wall time of the whole suite, seconds (timings only).
     pub time_s: f64,
 }
@@ -361,77 +365,157 @@ fn run_suite(
     points: usize,
     tables: bool,
 ) -> Result<SuiteResult> {
+    run_paths(scenario, run, seed, 0..count, points, tables)
+}
+
+/// The paths `range` (0-based; path `k` has seed `seed + k`, wrapping at `2^64`) of a suite of
+/// `points`-point random paths (random availability tables with `tables`), in parallel on the
+/// current rayon pool, in seed order ([`suite_path`] each).
+///
+/// # Errors
+/// The first path's error, in seed order.
+///
+/// # Complexity
+/// One [`suite_path`] per path.
+///
+/// # Example
+/// See [`crate::report::seeds::run_range`].
+pub fn run_paths(
+    scenario: &Scenario,
+    run: &RunSettings,
+    seed: u64,
+    range: std::ops::Range<usize>,
+    points: usize,
+    tables: bool,
+) -> Result<SuiteResult> {
     let start = Instant::now();
-    let entries: Vec<Result<SuiteEntry>> = (0..count as u64)
+    let paths: Vec<Result<SuitePath>> = range
         .into_par_iter()
-        .map(|k| {
-            let s = seed.wrapping_add(k); // documented as seed + k; wraps at 2^64
-            let (availability, settings, path) = if tables {
-                let a = Availability::random_coverable(s, points, scenario.candidates, 3)?;
-                let st = PlanSettings::for_robot(&scenario.robot, scenario.limits, scenario.criterion, None)?;
-                (a, st, None)
-            } else {
-                let path = random_path(
-                    &scenario.robot,
-                    &RandomPathSettings {
-                        seed: s,
-                        points,
-                        ..RandomPathSettings::default()
-                    },
-                )?;
-                let a = Availability::compute_with(
-                    &scenario.robot,
-                    &path,
-                    scenario.limits,
-                    scenario.candidates,
-                    scenario.tool_axis.as_ref(),
-                )?;
-                scenario.time_step(&path)?; // the scenario's error (file and line) for a bad timing
-                let st = PlanSettings::for_path(
-                    &scenario.robot,
-                    scenario.limits,
-                    scenario.criterion,
-                    &path,
-                    &scenario.timing,
-                )?;
-                (a, st, Some(path))
-            };
-            let mut plans = execute_all(scenario, run, path.as_ref(), &availability, &settings)?.plans;
-            let exact_time = time_beside(&settings).then(|| plans.pop()).flatten().map(|t| {
-                let executed = t.executed();
-                let planned = t.plan.map_err(|e| e.to_string());
-                TimePlan {
-                    model_optimum: planned
-                        .as_ref()
-                        .ok()
-                        .filter(|p| p.metrics.feasible)
-                        .and_then(|p| p.certificate.as_ref())
-                        .map(|c| c.cost.primary),
-                    metrics: planned.map(|p| p.metrics),
-                    executed,
-                }
-            });
-            let (metrics, executed) = scenario
-                .strategies
-                .iter()
-                .zip(plans)
-                .map(|(&kind, p)| {
-                    let executed = p.executed();
-                    ((kind, p.plan.map(|p| p.metrics).map_err(|e| e.to_string())), executed)
-                })
-                .unzip();
-            Ok(SuiteEntry {
+        // documented as seed + k; wraps at 2^64
+        .map(|k| suite_path(scenario, run, seed.wrapping_add(k as u64), points, tables))
+        .collect();
+    let (entries, times) = paths
+        .into_iter()
+        .collect::<Result<Vec<_>>>()?
+        .into_iter()
+        .map(|p| (p.entry, p.times))
+        .unzip();
+    Ok(SuiteResult {
+        entries,
+        times,
+        time_s: start.elapsed().as_secs_f64(),
+    })
+}
+
+/// What one plan of a suite path took, seconds (timings only: they vary from run to run).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct PlanTimes {
+    /// Planning ([`ExecutedPlan::plan_time_s`]).
+    pub plan_s: f64,
+    /// Executing ([`ExecutedPlan::execute_time_s`]).
+    pub execute_s: f64,
+}
+
+/// One path of a suite with what its plans took.
+#[derive(Debug, Clone)]
+pub struct SuitePath {
+    /// The path's result, a function of the scenario and the seed alone.
+    pub entry: SuiteEntry,
+    /// Per plan, in the order of [`SuiteEntry::metrics`], then the time plan where there is one.
+    pub times: Vec<PlanTimes>,
+}
+
+/// One path of a suite scenario: the random path (or availability table, `tables`) of `seed` with
+/// `points` points, every strategy's plan of it and, where the scenario executes its plans, their
+/// executed trajectories. The result depends on the scenario and the seed alone, so a suite run
+/// over any partition of its seeds gives the same entries, bit for bit.
+///
+/// # Errors
+/// As [`run_scenario`] (a path that cannot be generated, invalid settings); a strategy that cannot
+/// plan is recorded in the entry.
+///
+/// # Complexity
+/// Availability `O(points)` IK calls, then every strategy's plan and execution.
+///
+/// # Example
+/// ```
+/// use ikpath::report::{run::{suite_path, RunSettings}, scenario::Scenario};
+/// let s = Scenario::from_toml_str("name = \"s\"\nlimits = \"survey\"\n[path]\nrandom = { seed = 7, count = 3, points = 20 }\n[smoothing]\nenabled = false\n", "s.toml".as_ref()).unwrap();
+/// let p = suite_path(&s, &RunSettings::default(), 8, 20, false).unwrap();
+/// assert_eq!((p.entry.seed, p.entry.metrics.len()), (8, 4));
+/// ```
+pub fn suite_path(scenario: &Scenario, run: &RunSettings, seed: u64, points: usize, tables: bool) -> Result<SuitePath> {
+    let s = seed;
+    let (availability, settings, path) = if tables {
+        let a = Availability::random_coverable(s, points, scenario.candidates, 3)?;
+        let st = PlanSettings::for_robot(&scenario.robot, scenario.limits, scenario.criterion, None)?;
+        (a, st, None)
+    } else {
+        let path = random_path(
+            &scenario.robot,
+            &RandomPathSettings {
                 seed: s,
-                uncoverable: availability.uncovered().iter().map(|r| r.len()).sum(),
-                metrics,
-                executed,
-                exact_time,
-            })
+                points,
+                ..RandomPathSettings::default()
+            },
+        )?;
+        let a = Availability::compute_with(
+            &scenario.robot,
+            &path,
+            scenario.limits,
+            scenario.candidates,
+            scenario.tool_axis.as_ref(),
+        )?;
+        scenario.time_step(&path)?; // the scenario's error (file and line) for a bad timing
+        let st = PlanSettings::for_path(
+            &scenario.robot,
+            scenario.limits,
+            scenario.criterion,
+            &path,
+            &scenario.timing,
+        )?;
+        (a, st, Some(path))
+    };
+    let mut plans = execute_all(scenario, run, path.as_ref(), &availability, &settings)?.plans;
+    let times: Vec<PlanTimes> = plans
+        .iter()
+        .map(|p| PlanTimes {
+            plan_s: p.plan_time_s,
+            execute_s: p.execute_time_s,
         })
         .collect();
-    Ok(SuiteResult {
-        entries: entries.into_iter().collect::<Result<Vec<_>>>()?,
-        time_s: start.elapsed().as_secs_f64(),
+    let exact_time = time_beside(&settings).then(|| plans.pop()).flatten().map(|t| {
+        let executed = t.executed();
+        let planned = t.plan.map_err(|e| e.to_string());
+        TimePlan {
+            model_optimum: planned
+                .as_ref()
+                .ok()
+                .filter(|p| p.metrics.feasible)
+                .and_then(|p| p.certificate.as_ref())
+                .map(|c| c.cost.primary),
+            metrics: planned.map(|p| p.metrics),
+            executed,
+        }
+    });
+    let (metrics, executed) = scenario
+        .strategies
+        .iter()
+        .zip(plans)
+        .map(|(&kind, p)| {
+            let executed = p.executed();
+            ((kind, p.plan.map(|p| p.metrics).map_err(|e| e.to_string())), executed)
+        })
+        .unzip();
+    Ok(SuitePath {
+        entry: SuiteEntry {
+            seed: s,
+            uncoverable: availability.uncovered().iter().map(|r| r.len()).sum(),
+            metrics,
+            executed,
+            exact_time,
+        },
+        times,
     })
 }
 

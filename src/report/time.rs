@@ -63,7 +63,7 @@ fn time_plan(e: &SuiteEntry, criterion: Criterion) -> Option<&std::result::Resul
 /// # Example
 /// ```
 /// use ikpath::report::{run::SuiteResult, time::seconds};
-/// let empty = SuiteResult { entries: vec![], time_s: 0.0 };
+/// let empty = SuiteResult { entries: vec![], times: vec![], time_s: 0.0 };
 /// assert!(seconds(&empty, ikpath::Criterion::Reconfiguration).0.is_empty());
 /// ```
 pub fn seconds(suite: &SuiteResult, criterion: Criterion) -> (Vec<Seconds>, Vec<f64>) {

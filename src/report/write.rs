@@ -100,6 +100,7 @@ pub fn write_report(
         .collect();
     if !suites.is_empty() {
         suites::section(&mut w, &mut md, &suites)?;
+        super::rows::section(&mut w, &mut md, &suites)?;
     }
     let _ = writeln!(md, "## 8. Reproducibility and timings\n");
     let _ = writeln!(
