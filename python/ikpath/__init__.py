@@ -22,6 +22,7 @@ from ikpath._ikpath import (
     smooth,
     to_ros,
 )
+from ikpath._suite import suite, suite_rows
 
 __all__ = [
     "BRANCHES",
@@ -38,5 +39,7 @@ __all__ = [
     "plan",
     "read_path",
     "smooth",
+    "suite",
+    "suite_rows",
     "to_ros",
 ]

@@ -51,6 +51,8 @@ __all__ = [
     "plan",
     "read_path",
     "smooth",
+    "suite",
+    "suite_rows",
     "to_ros",
 ]
 
@@ -366,3 +368,42 @@ def compare(
     ``joint_travel`` (None where unknown) and ``best``: the metrics (``"uncovered_points"``,
     ``"label_switches"``, ``"reconfigurations"``, ``"joint_travel"``) for which this strategy is
     among the best (lowest; compared among the plans covering the most points)."""
+
+def suite_rows(
+    scenario: _PathLike,
+    client: Optional[Any] = None,
+    partitions: Optional[int] = None,
+    *,
+    quick: bool = False,
+) -> dict[str, Any]:
+    """Runs the suite ``scenario`` (a scenario file, or a built-in name as ``ikpath run`` takes
+    it: a ``random`` or ``random_availability`` path source) and returns ``{"name", "rows",
+    "totals"}``: one dict per path and plan (the strategies, then the time plan ``"exact
+    (time)"``; the columns of the results database's ``runs`` table: ``suite``, ``seed``,
+    ``robot``, ``strategy``, ``criterion``, ``points``, ``uncoverable``, ``planned``, ``error``,
+    ``solved``, ``uncovered``, ``label_switches``, ``jumps``, ``reconfigurations``,
+    ``primary_count``, ``joint_travel``, ``model_seconds``, ``executed_seconds``, ``verified``,
+    ``plan_time_s``, ``execute_time_s``), in seed order, and per plan its totals over the paths.
+
+    - ``client``: None runs locally, every core; a ``dask.distributed.Client`` runs one task per
+      part on its workers (each task on one thread).
+    - ``partitions``: the number of contiguous parts of the seed range (the shards ``K/N`` of
+      ``ikpath run --shard``); default 1 locally, four per worker thread on a cluster, at most one
+      per path.
+    - ``quick``: the suite cut to its ``quick_count`` (``--quick``).
+
+    Every row but its two timings is a function of the scenario and the seed: the same rows
+    locally, on a cluster, in any partition and from ``ikpath run --db``. Needs neither pandas
+    nor Dask (unless ``client`` is given). Raises ValueError for a scenario that is not a suite."""
+
+def suite(
+    scenario: _PathLike,
+    client: Optional[Any] = None,
+    partitions: Optional[int] = None,
+    *,
+    quick: bool = False,
+) -> Any:
+    """:func:`suite_rows` as a ``pandas.DataFrame``: one row per path and plan, its columns those
+    of :func:`suite_rows`' rows, in that order; ``attrs["totals"]`` the totals per plan,
+    ``attrs["suite"]`` the suite's name. Needs pandas (``pip install './python[dask]'``, which
+    brings Dask too); raises ImportError naming :func:`suite_rows` without it."""

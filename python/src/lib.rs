@@ -13,10 +13,13 @@ mod kin;
 mod names;
 mod options;
 mod paths;
+mod pickle;
 mod plan;
 mod robot;
 mod ros;
 mod smooth;
+mod state;
+mod suite;
 
 use pyo3::prelude::*;
 
@@ -46,6 +49,13 @@ fn _ikpath(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(plan::compare, m)?)?;
     m.add_function(wrap_pyfunction!(smooth::smooth, m)?)?;
     m.add_function(wrap_pyfunction!(ros::to_ros, m)?)?;
+    m.add_function(wrap_pyfunction!(pickle::_robot_from_state, m)?)?;
+    m.add_function(wrap_pyfunction!(pickle::_plan_from_state, m)?)?;
+    m.add_function(wrap_pyfunction!(pickle::_trajectory_from_state, m)?)?;
+    m.add_function(wrap_pyfunction!(suite::_scenario_text, m)?)?;
+    m.add_function(wrap_pyfunction!(suite::_suite_info, m)?)?;
+    m.add_function(wrap_pyfunction!(suite::_suite_part, m)?)?;
+    m.add_function(wrap_pyfunction!(suite::_suite_merge, m)?)?;
     m.add_function(wrap_pyfunction!(_panic_for_tests, m)?)?;
     Ok(())
 }

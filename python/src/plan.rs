@@ -136,6 +136,16 @@ impl PyPlan {
         to_python(py, &self.options)
     }
 
+    /// Pickling: the robot, path and options the plan was made with (serde bytes); unpickling
+    /// makes the plan again from them, the same plan bit for bit.
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, pyo3::types::PyBytes>,))> {
+        crate::state::reduce(
+            py,
+            "_plan_from_state",
+            &crate::state::PlanState::new(&self.robot, &self.path, &self.options),
+        )
+    }
+
     fn __repr__(&self) -> String {
         let m = &self.plan.metrics;
         format!(
@@ -223,24 +233,30 @@ pub fn plan(
         };
         let options = args.options(strategy)?;
         let path = tool_path(robot.get(), poses)?;
-        // Under the time criterion with the exact planner, the executed selection (executed at
-        // the options' tool speed, as `plan_path`).
-        let source = Source::strategy(options.strategy);
-        let run = execute_detached(
-            py,
-            robot.get(),
-            &path,
-            &options,
-            source,
-            &ExecuteSettings::of_options(&options),
-        )?;
-        Ok(PyPlan {
-            plan: run.plan.map_err(value_error)?,
-            path,
-            options,
-            robot: robot.get().clone(),
-            selection: run.selection,
-        })
+        make_plan(py, robot.get(), path, options)
+    })
+}
+
+/// The plan `ikpath.plan` makes of `path` with `options` (also what an unpickled `Plan` is made
+/// again from).
+pub fn make_plan(py: Python<'_>, robot: &Robot, path: ToolPath, options: PlanOptions) -> PyResult<PyPlan> {
+    // Under the time criterion with the exact planner, the executed selection (executed at
+    // the options' tool speed, as `plan_path`).
+    let source = Source::strategy(options.strategy);
+    let run = execute_detached(
+        py,
+        robot,
+        &path,
+        &options,
+        source,
+        &ExecuteSettings::of_options(&options),
+    )?;
+    Ok(PyPlan {
+        plan: run.plan.map_err(value_error)?,
+        path,
+        options,
+        robot: robot.clone(),
+        selection: run.selection,
     })
 }
 

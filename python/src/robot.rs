@@ -97,6 +97,12 @@ impl PyRobot {
         rates_array(py, self.robot.max_jerk())
     }
 
+    /// Pickling: every field of the robot as serde bytes ([`ikpath::robot::RobotRecord`]), rebuilt
+    /// and validated on unpickling, equal to this one.
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, pyo3::types::PyBytes>,))> {
+        crate::state::reduce(py, "_robot_from_state", &self.robot.to_record())
+    }
+
     fn __repr__(&self) -> String {
         format!("ikpath.Robot('{}')", self.robot.name())
     }

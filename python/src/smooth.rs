@@ -42,6 +42,8 @@ pub struct PyTrajectory {
     trajectory: Trajectory,
     samples: Vec<Sample>,
     summary: serde_json::Value,
+    /// What it was made from, for pickling.
+    recipe: crate::state::TrajectoryState,
 }
 
 impl PyTrajectory {
@@ -136,6 +138,12 @@ impl PyTrajectory {
         self.samples.len()
     }
 
+    /// Pickling: the robot, path, options and trajectory settings it was made from (serde bytes);
+    /// unpickling makes it again, the same samples bit for bit.
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, pyo3::types::PyBytes>,))> {
+        crate::state::reduce(py, "_trajectory_from_state", &self.recipe)
+    }
+
     fn __repr__(&self) -> String {
         let s = self.trajectory.summary();
         format!(
@@ -193,14 +201,7 @@ pub fn smooth(
             ("home", home.is_some()),
         ];
         let planned;
-        // Executed when the plan covers every point, with these trajectory settings (the time
-        // criterion's executed selection too, as `ikpath smooth` does).
-        let execute_settings = |options: &ikpath::PlanOptions| ExecuteSettings {
-            execution: Execution::Feasible,
-            trajectory: settings.clone(),
-            ..ExecuteSettings::of_options(options)
-        };
-        let (source, path, options) = match plan_or_poses.cast::<PyPlan>() {
+        let (source, path, options, from_plan) = match plan_or_poses.cast::<PyPlan>() {
             Ok(p) => {
                 let p = p.get();
                 if let Some((field, _)) = given.iter().find(|(_, g)| *g) {
@@ -217,7 +218,7 @@ pub fn smooth(
                         reason: format!("the plan was made for robot {}", p.robot.name()),
                     }));
                 }
-                (Source::plan(p.plan.clone()), &p.path, &p.options)
+                (Source::plan(p.plan.clone()), &p.path, &p.options, true)
             }
             Err(_) => {
                 let args = PlanArgs {
@@ -234,62 +235,85 @@ pub fn smooth(
                 let options = args.options(strategy.unwrap_or(defaults::strategy()))?;
                 let path = tool_path(robot, plan_or_poses)?;
                 planned = (path, options);
-                (Source::strategy(planned.1.strategy), &planned.0, &planned.1)
+                (Source::strategy(planned.1.strategy), &planned.0, &planned.1, false)
             }
         };
-        let ExecutedPlan {
-            plan,
-            selection,
-            stretches,
-            ..
-        } = execute_detached(py, robot, path, options, source, &execute_settings(options))?;
-        let plan = plan.map_err(value_error)?;
-        if !plan.metrics.feasible {
-            return Err(value_error(Error::InvalidSetting {
-                field: "plan".into(),
-                value: format!("the {} plan of path {}", plan.strategy, path.name()),
-                reason: format!(
-                    "infeasible, uncovered points {} (limits {}, candidates {}); nothing to smooth",
-                    ikpath::candidates::runs_text(&plan.metrics.uncovered, ""),
-                    options.limits,
-                    options.candidates.size()
-                ),
-            }));
+        execute_trajectory(py, robot, path, options, source, from_plan, &settings)
+    })
+}
+
+/// Executes `source` on `path` with `options` and the trajectory `settings` into a
+/// [`PyTrajectory`] (`from_plan`: the source is a `Plan` made with `options`, not a strategy to
+/// plan with; recorded for pickling).
+pub(crate) fn execute_trajectory(
+    py: Python<'_>,
+    robot: &ikpath::Robot,
+    path: &ikpath::path::ToolPath,
+    options: &ikpath::PlanOptions,
+    source: Source,
+    from_plan: bool,
+    settings: &Settings,
+) -> PyResult<PyTrajectory> {
+    // Executed when the plan covers every point, with these trajectory settings (the time
+    // criterion's executed selection too, as `ikpath smooth` does).
+    let execute_settings = |options: &ikpath::PlanOptions| ExecuteSettings {
+        execution: Execution::Feasible,
+        trajectory: settings.clone(),
+        ..ExecuteSettings::of_options(options)
+    };
+    let ExecutedPlan {
+        plan,
+        selection,
+        stretches,
+        ..
+    } = execute_detached(py, robot, path, options, source, &execute_settings(options))?;
+    let plan = plan.map_err(value_error)?;
+    if !plan.metrics.feasible {
+        return Err(value_error(Error::InvalidSetting {
+            field: "plan".into(),
+            value: format!("the {} plan of path {}", plan.strategy, path.name()),
+            reason: format!(
+                "infeasible, uncovered points {} (limits {}, candidates {}); nothing to smooth",
+                ikpath::candidates::runs_text(&plan.metrics.uncovered, ""),
+                options.limits,
+                options.candidates.size()
+            ),
+        }));
+    }
+    let trajectory = match stretches.map(|r| r.map(|s| s.into_iter().next())) {
+        Some(Ok(Some(s))) => s.trajectory,
+        Some(Err(e)) => return Err(value_error(e)),
+        _ => {
+            return Err(value_error(Error::invalid_setting(
+                "plan",
+                format!("the {} plan of path {}", plan.strategy, path.name()),
+                "was not executed",
+            )))
         }
-        let trajectory = match stretches.map(|r| r.map(|s| s.into_iter().next())) {
-            Some(Ok(Some(s))) => s.trajectory,
-            Some(Err(e)) => return Err(value_error(e)),
-            _ => {
-                return Err(value_error(Error::invalid_setting(
-                    "plan",
-                    format!("the {} plan of path {}", plan.strategy, path.name()),
-                    "was not executed",
-                )))
-            }
-        };
-        let samples = py.detach(|| trajectory.samples()).map_err(value_error)?;
-        let out = SmoothOut {
-            summary: trajectory.summary(),
-            angle_unit: "radians",
-            path: path.name(),
-            robot: robot.name(),
-            limit_set: options.limits,
-            strategy: &plan.strategy,
-            points: path.len(),
-            label_switches: plan.metrics.label_switches,
-            time_selection: selection.as_ref().map(|sel| sel.report(&settings)),
-        };
-        let summary = serde_json::to_value(&out).map_err(|e| {
-            value_error(Error::InvalidSetting {
-                field: "summary".into(),
-                value: "the trajectory's summary".into(),
-                reason: format!("not serialisable: {e}"),
-            })
-        })?;
-        Ok(PyTrajectory {
-            trajectory,
-            samples,
-            summary,
+    };
+    let samples = py.detach(|| trajectory.samples()).map_err(value_error)?;
+    let out = SmoothOut {
+        summary: trajectory.summary(),
+        angle_unit: "radians",
+        path: path.name(),
+        robot: robot.name(),
+        limit_set: options.limits,
+        strategy: &plan.strategy,
+        points: path.len(),
+        label_switches: plan.metrics.label_switches,
+        time_selection: selection.as_ref().map(|sel| sel.report(settings)),
+    };
+    let summary = serde_json::to_value(&out).map_err(|e| {
+        value_error(Error::InvalidSetting {
+            field: "summary".into(),
+            value: "the trajectory's summary".into(),
+            reason: format!("not serialisable: {e}"),
         })
+    })?;
+    Ok(PyTrajectory {
+        trajectory,
+        samples,
+        summary,
+        recipe: crate::state::TrajectoryState::new(robot, path, options, from_plan, settings),
     })
 }

@@ -254,6 +254,7 @@ pub fn query_totals(db: &Path) -> Result<Vec<RowTotals>> {
 }
 
 /// The machine's name, where the system tells it.
+#[cfg(feature = "db")]
 fn hostname() -> String {
     std::fs::read_to_string("/proc/sys/kernel/hostname")
         .ok()
@@ -265,6 +266,7 @@ fn hostname() -> String {
 }
 
 /// Now, UTC, as `YYYY-MM-DD HH:MM:SS` (days to civil date: Howard Hinnant's algorithm).
+#[cfg(feature = "db")]
 fn utc_now() -> String {
     let secs = std::time::SystemTime::now()
         .duration_since(std::time::UNIX_EPOCH)

@@ -137,3 +137,38 @@ pub fn run_range(
     }
     run_paths(scenario, settings, spec.seed, range, spec.points, spec.tables)
 }
+
+/// The scenario `ikpath run` means by `arg`, as its file (as given, or the built-in file's
+/// virtual path) and text: the file if it exists, else the built-in scenario of that name, bare
+/// (`random-survey-c8`, `random-survey-c8.toml`) or as its repository path
+/// (`experiments/random-survey-c8.toml`).
+///
+/// # Errors
+/// [`Error::InputFile`] naming `arg` when it is neither; the file's read errors.
+///
+/// # Example
+/// ```
+/// let (file, text) = ikpath::report::seeds::scenario_text("random-tables-c8".as_ref()).unwrap();
+/// assert!(file.ends_with("experiments/random-tables-c8.toml") && text.contains("name = \"random-tables-c8\""));
+/// assert!(ikpath::report::seeds::scenario_text("no-such-suite".as_ref()).is_err());
+/// ```
+pub fn scenario_text(arg: &std::path::Path) -> Result<(std::path::PathBuf, String)> {
+    if arg.is_file() {
+        return Ok((arg.to_path_buf(), crate::builtin::read_to_string(arg)?));
+    }
+    let text = arg.to_string_lossy();
+    let bare = text.strip_prefix("experiments/").unwrap_or(&text);
+    let name = bare.strip_suffix(".toml").unwrap_or(bare);
+    if !name.contains(['/', '\\']) {
+        if let Some(f) = crate::builtin::EXPERIMENTS
+            .iter()
+            .find(|f| f.file_name().strip_suffix(".toml") == Some(name))
+        {
+            return Ok((f.virtual_path(), f.text.to_string()));
+        }
+    }
+    Err(Error::InputFile {
+        path: arg.display().to_string(),
+        message: "no such scenario file, and no built-in scenario of that name (`ikpath run --list` lists them)".into(),
+    })
+}

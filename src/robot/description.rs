@@ -20,15 +20,15 @@ use crate::tol;
 /// same validation and produce the same model.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Robot {
-    name: String,
-    source: String,
-    provenance: Provenance,
-    dh: Option<[DhRow; 6]>,
-    model: Model,
-    limits: [JointLimit; 6],
-    rates: Rates,
+    pub(super) name: String,
+    pub(super) source: String,
+    pub(super) provenance: Provenance,
+    pub(super) dh: Option<[DhRow; 6]>,
+    pub(super) model: Model,
+    pub(super) limits: [JointLimit; 6],
+    pub(super) rates: Rates,
     /// The joints' own names (a URDF's), `None` for robots that do not name them.
-    joint_names: Option<[String; 6]>,
+    pub(super) joint_names: Option<[String; 6]>,
 }
 
 /// The joint names of a robot whose description does not name its joints: ROS-Industrial's

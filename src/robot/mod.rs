@@ -21,7 +21,7 @@
 //! One idea per file: [`Robot`] itself (`description.rs`), joint vectors and [`wrap`] (`joints.rs`),
 //! [`JointLimit`] and [`LimitSet`] (`joint_limits.rs`), [`Rates`], [`Provenance`], the OPW model
 //! and its forward kinematics (`opw.rs`), DH rows and their conversion (`dh.rs`), the scale checks
-//! every robot passes (`ranges.rs`); the loaders, each adding its constructor to `Robot`: robot
+//! every robot passes (`ranges.rs`), the robot as plain data for other processes (`record.rs`); the loaders, each adding its constructor to `Robot`: robot
 //! TOML (`file.rs`), YAML (`yaml.rs`), URDF (`urdf.rs`), a name or a file by its extension
 //! (`load.rs`), the presets (`presets.rs`).
 
@@ -36,6 +36,7 @@ mod presets;
 mod provenance;
 mod ranges;
 mod rates;
+mod record;
 mod urdf;
 mod yaml;
 
@@ -49,3 +50,4 @@ pub use presets::{preset_info, PresetInfo, PRESETS};
 pub use provenance::Provenance;
 pub use ranges::{check_dh_ranges, check_ranges};
 pub use rates::Rates;
+pub use record::{FrameRecord, RobotRecord};
