@@ -15,10 +15,12 @@ and Dask); ``suite_rows`` needs neither.
 
 from __future__ import annotations
 
+import importlib
 import os
 from typing import Any, Optional, Union
 
-from ikpath import _ikpath
+# The extension module, typed as Any: its private functions have no stubs.
+_ikpath: Any = importlib.import_module("ikpath._ikpath")
 
 _Scenario = Union[str, "os.PathLike[str]"]
 
@@ -110,7 +112,7 @@ def suite(
     ``DataFrame.attrs["totals"]`` holds the totals per plan and ``attrs["suite"]`` the suite's
     name. Needs pandas (``pip install ./python[dask]``)."""
     try:
-        import pandas as pd
+        pd: Any = importlib.import_module("pandas")
     except ImportError as e:  # pragma: no cover - depends on the environment
         raise ImportError(
             "ikpath.suite returns a pandas DataFrame: pip install './python[dask]' (or pandas), "
