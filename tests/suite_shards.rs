@@ -3,12 +3,13 @@
 //! rows however they were appended, its schema has OMPL's tables, and its documented query gives
 //! the report's suite totals.
 
-mod common;
+#[path = "common/cli.rs"]
+mod cli;
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use common::cli::ikpath;
+use cli::ikpath;
 use ikpath::report::rows::{totals, RowTotals, SuiteRow};
 use ikpath::report::run::RunSettings;
 use ikpath::report::scenario::Scenario;
@@ -16,10 +17,10 @@ use ikpath::report::seeds::{run_range, SuiteSpec};
 
 /// A suite that executes its plans (so rows carry executed seconds and the time plan) and is
 /// small enough for the dev profile: 7 random paths of 40 points.
-const PATHS: &str = "name = \"shards-paths\"\ndescription = \"7 random paths\"\nlimits = \"survey\"\ncandidates = \"8\"\ncriterion = \"reconfiguration\"\n[path]\nrandom = { seed = 4242, count = 7, quick_count = 2, points = 40 }\n[smoothing]\nenabled = true\n";
+const PATHS: &str = "name = \"shards-paths\"\ndescription = \"7 random paths\"\nlimits = \"survey\"\ncandidates = \"8\"\ncriterion = \"reconfiguration\"\nquick = true\n[path]\nrandom = { seed = 4242, count = 7, quick_count = 2, points = 40 }\n[smoothing]\nenabled = true\n";
 
 /// Labels only (random availability tables): many paths, cheap.
-const TABLES: &str = "name = \"shards-tables\"\ndescription = \"12 random tables\"\nlimits = \"table1\"\ncandidates = \"8\"\ncriterion = \"label\"\nstrategies = [\"paper\", \"exact\", \"fixed\"]\n[path]\nrandom_availability = { seed = 77, count = 12, points = 80 }\n[smoothing]\nenabled = false\n";
+const TABLES: &str = "name = \"shards-tables\"\ndescription = \"12 random tables\"\nlimits = \"table1\"\ncandidates = \"8\"\ncriterion = \"label\"\nstrategies = [\"paper\", \"exact\", \"fixed\"]\nquick = true\n[path]\nrandom_availability = { seed = 77, count = 12, points = 80 }\n[smoothing]\nenabled = false\n";
 
 fn scratch(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("ikpath-suite-shards-{name}-{}", std::process::id()));
@@ -598,7 +599,7 @@ fn reproduce_appends_every_suite_and_its_rows_section_is_the_query() {
     write(
         &experiments,
         "single.toml",
-        "name = \"single\"\nlimits = \"survey\"\n[path]\nexperiment = 1\npoints = 20\n[smoothing]\nenabled = false\n",
+        "name = \"single\"\nlimits = \"survey\"\nquick = true\n[path]\nexperiment = 1\npoints = 20\n[smoothing]\nenabled = false\n",
     );
     let (out, db) = (d.join("report"), d.join("results.sqlite"));
     ok(&[
