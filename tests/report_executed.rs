@@ -49,7 +49,7 @@ fn suite_entries_carry_each_plans_executed_duration() {
         let dt = scenario.time_step(&path).unwrap();
         let ps = PlanSettings::for_robot(&scenario.robot, scenario.limits, scenario.criterion, Some(dt)).unwrap();
         for (k, kind) in scenario.strategies.iter().enumerate() {
-            let Ok(p) = plan(&*strategy(kind, &StrategyOptions::default()), &Problem::new(&av, &ps)) else {
+            let Ok(p) = plan(&*strategy(*kind, &StrategyOptions::default()), &Problem::new(&av, &ps)) else {
                 assert!(e.executed[k].is_none(), "seed {}: {kind:?} did not plan", e.seed);
                 continue;
             };

@@ -478,7 +478,7 @@ fn ros_format_needs_an_output_file_of_its_own_kind() {
 #[test]
 fn a_urdf_robot_names_the_joints_of_its_document() {
     use ikpath::ros::JointTrajectory;
-    use ikpath::trajectory::{sample::SegmentId, Sample};
+    use ikpath::trajectory::{Sample, SegmentId};
     let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/urdf/kuka-kr6-r700-sixx.urdf");
     let robot = ikpath::Robot::load(file.to_str().unwrap()).unwrap();
     // the URDF's revolute joints, read here from the XML text, in the order of the chain

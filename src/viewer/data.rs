@@ -572,7 +572,7 @@ impl ViewerRobot {
         Ok(out)
     }
 
-    fn validate(&self, meshes: usize) -> Result<()> {
+    pub(super) fn validate(&self, meshes: usize) -> Result<()> {
         if self.links.is_empty() {
             return Err(bad("viewer.robot.links", "[]", "a robot has at least one link"));
         }
@@ -767,6 +767,7 @@ fn colour(field: &str, c: Option<[f64; 4]>) -> Result<()> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::viewer::to_html;
 
     #[test]
     fn transform_matrix_matches_nalgebra_isometry() {
