@@ -113,7 +113,7 @@ impl SuiteRow {
     }
 }
 
-/// Per path of a suite, its seed and the points of its path (or table).
+/// The points of every path (or table) of a suite scenario; 0 for a scenario of one path.
 fn points_of(scenario: &Scenario) -> usize {
     match scenario.source {
         super::scenario::PathSource::Random { points, .. }
