@@ -67,9 +67,15 @@ fn compiled_in_files_are_the_repository_files() {
     same_as_folder(&inside("experiments/cells/"), "experiments/cells", "");
     // the IRB 2400's files the cell scenario reads, as in robots/abb_irb2400
     for f in inside("robots/") {
-        assert_eq!(f.text, std::fs::read_to_string(root().join(f.path)).unwrap(), "{}", f.path);
+        assert_eq!(
+            f.text,
+            std::fs::read_to_string(root().join(f.path)).unwrap(),
+            "{}",
+            f.path
+        );
     }
-    let urdf = std::fs::read_to_string(root().join("robots/abb_irb2400/abb_irb2400_support/urdf/irb2400.urdf")).unwrap();
+    let urdf =
+        std::fs::read_to_string(root().join("robots/abb_irb2400/abb_irb2400_support/urdf/irb2400.urdf")).unwrap();
     let collision: Vec<&str> = urdf
         .split("<collision>")
         .skip(1)
@@ -78,9 +84,17 @@ fn compiled_in_files_are_the_repository_files() {
     let mut meshes: Vec<String> = collision.iter().map(|m| format!("robots/abb_irb2400/{m}")).collect();
     meshes.sort();
     let binaries: Vec<String> = EXPERIMENT_BINARIES.iter().map(|b| b.path.to_string()).collect();
-    assert_eq!(binaries, meshes, "the compiled-in meshes are the URDF's collision meshes (src/builtin.rs)");
+    assert_eq!(
+        binaries, meshes,
+        "the compiled-in meshes are the URDF's collision meshes (src/builtin.rs)"
+    );
     for b in EXPERIMENT_BINARIES {
-        assert_eq!(b.bytes, std::fs::read(root().join(b.path)).unwrap().as_slice(), "{}", b.path);
+        assert_eq!(
+            b.bytes,
+            std::fs::read(root().join(b.path)).unwrap().as_slice(),
+            "{}",
+            b.path
+        );
     }
     assert_eq!(
         ikpath::builtin::AKB_IRV1_TOML,

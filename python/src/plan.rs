@@ -34,6 +34,8 @@ pub struct PyPlan {
     pub robot: Robot,
     /// The time criterion's executed selection the plan came from (exact planner only).
     pub selection: Option<Selection>,
+    /// Made in a scene (`scene=`): not picklable, its copy would be made without the scene.
+    pub in_scene: bool,
 }
 
 #[pymethods]
@@ -141,6 +143,21 @@ impl PyPlan {
         to_python(py, &self.options)
     }
 
+    /// Pickling: the robot, path and options the plan was made with (serde bytes); unpickling
+    /// makes the plan again from them, the same plan bit for bit.
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, pyo3::types::PyBytes>,))> {
+        if self.in_scene {
+            return Err(pyo3::exceptions::PyTypeError::new_err(
+                "a Plan made with scene= cannot be pickled: its copy would be made without the scene",
+            ));
+        }
+        crate::state::reduce(
+            py,
+            "_plan_from_state",
+            &crate::state::PlanState::new(&self.robot, &self.path, &self.options),
+        )
+    }
+
     fn __repr__(&self) -> String {
         let m = &self.plan.metrics;
         format!(
@@ -240,25 +257,39 @@ pub fn plan(
         };
         let options = args.options(strategy)?;
         let path = tool_path(robot.get(), poses)?;
-        // Under the time criterion with the exact planner, the executed selection (executed at
-        // the options' tool speed, as `plan_path`).
-        let source = Source::strategy(options.strategy);
-        let run = execute_detached(
-            py,
-            robot.get(),
-            &path,
-            &options,
-            source,
-            &ExecuteSettings::of_options(&options),
-            checker,
-        )?;
-        Ok(PyPlan {
-            plan: run.plan.map_err(value_error)?,
-            path,
-            options,
-            robot: robot.get().clone(),
-            selection: run.selection,
-        })
+        make_plan(py, robot.get(), path, options, checker)
+    })
+}
+
+/// The plan `ikpath.plan` makes of `path` with `options` (also what an unpickled `Plan` is made
+/// again from).
+pub fn make_plan(
+    py: Python<'_>,
+    robot: &Robot,
+    path: ToolPath,
+    options: PlanOptions,
+    checker: Option<Arc<Checker>>,
+) -> PyResult<PyPlan> {
+    let in_scene = checker.is_some();
+    // Under the time criterion with the exact planner, the executed selection (executed at
+    // the options' tool speed, as `plan_path`).
+    let source = Source::strategy(options.strategy);
+    let run = execute_detached(
+        py,
+        robot,
+        &path,
+        &options,
+        source,
+        &ExecuteSettings::of_options(&options),
+        checker,
+    )?;
+    Ok(PyPlan {
+        plan: run.plan.map_err(value_error)?,
+        path,
+        options,
+        robot: robot.clone(),
+        selection: run.selection,
+        in_scene,
     })
 }
 

@@ -7,6 +7,7 @@ use clap::{Parser, Subcommand};
 
 mod cell;
 mod kin;
+mod merge;
 pub(crate) mod output;
 mod plan;
 mod report;
@@ -44,6 +45,8 @@ enum Command {
     Reproduce(report::ReproduceArgs),
     /// Run one scenario (a file or a built-in name) into a report folder.
     Run(report::RunArgs),
+    /// Merge the shard folders of one suite (ikpath run --shard K/N) into the whole suite's report.
+    Merge(merge::MergeArgs),
     /// The built-in robots (presets): name, maker, model, and whether limits and rates are sourced or assumed.
     Robots(robots::RobotsArgs),
 }
@@ -60,6 +63,7 @@ pub fn run() -> Result<ExitCode> {
         Command::Survey(a) => survey::run(a),
         Command::Reproduce(a) => report::reproduce(a),
         Command::Run(a) => report::run(a),
+        Command::Merge(a) => merge::merge(a),
         Command::Robots(a) => robots::robots(a),
     }
 }

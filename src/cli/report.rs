@@ -32,6 +32,10 @@ pub struct ReproduceArgs {
     /// scenario, the report) is drawn on stderr only when stderr is a terminal.
     #[arg(long)]
     quiet: bool,
+    /// Append every suite's rows to this SQLite results database (created when absent; schema in
+    /// docs/conventions.md). Seeds it already holds for a suite are refused.
+    #[arg(long, value_name = "FILE.sqlite")]
+    db: Option<PathBuf>,
 }
 
 /// Arguments of `ikpath run`.
@@ -54,6 +58,14 @@ pub struct RunArgs {
     /// No closing line on stderr.
     #[arg(long)]
     quiet: bool,
+    /// Run only shard K of N of a suite's seed range (contiguous, 1 <= K <= N); the folder then
+    /// also holds suite-part.json, which ikpath merge combines into the whole suite's report.
+    #[arg(long, value_name = "K/N")]
+    shard: Option<ikpath::survey::Shard>,
+    /// Append the suite's rows to this SQLite results database (created when absent; schema in
+    /// docs/conventions.md). Seeds it already holds for the suite are refused.
+    #[arg(long, value_name = "FILE.sqlite")]
+    db: Option<PathBuf>,
     #[command(flatten)]
     tool_axis: super::plan::ToolAxisArgs,
     /// A scene file (TOML) that replaces the scenario's scene: its plans are made and executed in
@@ -64,7 +76,7 @@ pub struct RunArgs {
     view: super::view::ViewArgs,
 }
 
-fn commit() -> Option<String> {
+pub(super) fn commit() -> Option<String> {
     let out = std::process::Command::new("git")
         .args(["rev-parse", "HEAD"])
         .output()
@@ -85,6 +97,7 @@ pub fn reproduce(a: ReproduceArgs) -> Result<ExitCode> {
         tool_axis: None,
         scene: None,
         view: None,
+        db: a.db,
     };
     let bar = (!a.quiet && std::io::stderr().is_terminal()).then(|| {
         let pb = indicatif::ProgressBar::new(0);
@@ -169,6 +182,7 @@ pub fn run(a: RunArgs) -> Result<ExitCode> {
         tool_axis: a.tool_axis.tool_axis()?,
         scene: a.scene.clone(),
         view: a.view.view.clone(),
+        db: a.db,
         ..ReproduceSettings::default()
     };
     if let Some(s) = &a.scene {
@@ -176,7 +190,13 @@ pub fn run(a: RunArgs) -> Result<ExitCode> {
             bail!("--scene {}: no such file", s.display());
         }
     }
-    let files = run_file(&file, &settings)?;
+    if a.shard.is_some() && (a.scene.is_some() || a.view.view.is_some()) {
+        bail!("--shard: a shard runs the scenario as written; --scene and --view are not taken with it");
+    }
+    let files = match a.shard {
+        Some(shard) => ikpath::report::shard::run_shard(&file, &settings, shard)?,
+        None => run_file(&file, &settings)?,
+    };
     if !a.quiet {
         eprintln!(
             "ikpath: wrote {} files; the report is {}",
