@@ -155,7 +155,7 @@ impl PyTrajectory {
         scene: Option<std::path::PathBuf>,
         title: Option<String>,
     ) -> PyResult<()> {
-        guard(|| crate::viewer::to_html(py, self, path, urdf, scene, title))
+        guard(|| crate::viewer::to_html(py, self.trajectory(), self.strategy(), path, urdf, scene, title))
     }
 
     fn __len__(&self) -> usize {

@@ -12,22 +12,21 @@ use ikpath::viewer::{write_html, ViewerData, ViewerInput};
 use ikpath::Error;
 
 use crate::boundary::value_error;
-use crate::smooth::PyTrajectory;
 
 /// Writes the viewer page of `t` to `path`: the robot from `urdf`'s meshes (the trajectory's robot's
 /// URDF) or as capsules, the path the trajectory follows, the scene of the `scene` file with the
 /// clearance of every sample the page keeps.
 pub fn to_html(
     py: Python<'_>,
-    t: &PyTrajectory,
+    trajectory: &ikpath::trajectory::Trajectory,
+    strategy: Option<&str>,
     path: PathBuf,
     urdf: Option<PathBuf>,
     scene: Option<PathBuf>,
     title: Option<String>,
 ) -> PyResult<()> {
-    let trajectory = t.trajectory();
     let robot = trajectory.robot();
-    let strategy = t.strategy().unwrap_or("trajectory").to_string();
+    let strategy = strategy.unwrap_or("trajectory").to_string();
     py.detach(|| {
         let geometry = match &urdf {
             Some(f) => Some(RobotGeometry::from_urdf_file(robot, f, &[])?),

@@ -223,6 +223,21 @@ impl RobotGeometry {
         Ok(self)
     }
 
+    /// The same model without visual elements (drawn by its collision shapes): what a page made
+    /// from a compiled-in robot and one made from the robot's files have in common.
+    ///
+    /// # Example
+    /// ```
+    /// let g = ikpath::geometry::RobotGeometry::approximate(&ikpath::Robot::akb_irv1()).without_visuals();
+    /// assert!(g.links().iter().all(|l| l.visual.is_empty()));
+    /// ```
+    pub fn without_visuals(mut self) -> RobotGeometry {
+        for l in &mut self.links {
+            l.visual.clear();
+        }
+        self
+    }
+
     /// The robot's name.
     pub fn name(&self) -> &str {
         &self.name

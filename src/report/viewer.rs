@@ -59,12 +59,18 @@ pub(crate) fn page_strategies(s: &SingleResult) -> Vec<(String, &Trajectory)> {
     out
 }
 
-/// The robot's geometry model for the page: a URDF robot file's (visual meshes, else collision
-/// shapes); `None` (capsules) for a preset or another robot file.
+/// The robot's geometry model for the page: a cell's (its collision shapes), else a URDF robot
+/// file's (visual meshes, else collision shapes); `None` (capsules) for a preset or another robot
+/// file.
 ///
 /// # Errors
 /// As [`RobotGeometry::from_urdf_file`] (a mesh that cannot be found or read).
 pub(crate) fn geometry_of(scenario: &Scenario) -> Result<Option<RobotGeometry>> {
+    // a cell's model is drawn by its collision shapes, so that the page of a compiled-in cell
+    // (whose robot carries no visual meshes) is the page of the same cell read from its files
+    if let Some(g) = scenario.cell.geometry() {
+        return Ok(Some(g.clone().without_visuals()));
+    }
     match &scenario.robot_file {
         Some(f) if f.extension().is_some_and(|e| e.eq_ignore_ascii_case("urdf")) && f.is_file() => {
             RobotGeometry::from_urdf_file(&scenario.robot, f, &[]).map(Some)
