@@ -54,8 +54,9 @@ def test_to_html_writes_a_self_contained_page_with_the_state_hook(tmp_path, traj
 
 def test_to_html_draws_a_urdf_and_a_scene(tmp_path):
     urdf = ROOT / "robots/abb_irb2400/abb_irb2400_support/urdf/irb2400.urdf"
-    robot = ikpath.Robot(urdf)
-    traj = ikpath.smooth(robot, ikpath.experiment(3, 30), limits="none")
+    # the preset of the same arm (the URDF has no acceleration limits to time a trajectory with),
+    # drawn with the URDF's meshes: the URDF's chain is the preset's kinematics
+    traj = ikpath.smooth(ikpath.Robot("abb-irb2400-10"), ikpath.experiment(3, 30))
     scene = tmp_path / "cell.toml"
     scene.write_text('[[object]]\nname = "wall"\nbox = [0.05, 2, 2]\npose = [-1.5, 0, 1, 0, 0, 0]\n')
     out = tmp_path / "irb.html"
