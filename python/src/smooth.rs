@@ -151,7 +151,14 @@ impl PyTrajectory {
         scene: Option<std::path::PathBuf>,
         title: Option<String>,
     ) -> PyResult<()> {
-        guard(|| crate::viewer::to_html(py, self, path, urdf, scene, title))
+        let strategy = self.strategy().unwrap_or("trajectory");
+        let files = crate::viewer::PageFiles {
+            path,
+            urdf,
+            scene,
+            title,
+        };
+        guard(|| crate::viewer::to_html(py, &self.trajectory, strategy, files))
     }
 
     fn __len__(&self) -> usize {

@@ -8,26 +8,37 @@ use pyo3::prelude::*;
 use ikpath::collision::Checker;
 use ikpath::geometry::RobotGeometry;
 use ikpath::scene::Scene;
+use ikpath::trajectory::Trajectory;
 use ikpath::viewer::{write_html, ViewerData, ViewerInput};
 use ikpath::Error;
 
 use crate::boundary::value_error;
-use crate::smooth::PyTrajectory;
 
-/// Writes the viewer page of `t` to `path`: the robot from `urdf`'s meshes (the trajectory's robot's
-/// URDF) or as capsules, the path the trajectory follows, the scene of the `scene` file with the
-/// clearance of every sample the page keeps.
-pub fn to_html(
-    py: Python<'_>,
-    t: &PyTrajectory,
-    path: PathBuf,
-    urdf: Option<PathBuf>,
-    scene: Option<PathBuf>,
-    title: Option<String>,
-) -> PyResult<()> {
-    let trajectory = t.trajectory();
+/// The parts of a page a caller chooses: the file, the URDF whose meshes draw the robot, the scene
+/// file, the caption.
+pub struct PageFiles {
+    /// The page to write.
+    pub path: PathBuf,
+    /// The URDF of the trajectory's robot, for its meshes; `None`: capsules.
+    pub urdf: Option<PathBuf>,
+    /// A scene file (TOML): its objects, its tool, the clearance per sample.
+    pub scene: Option<PathBuf>,
+    /// The caption; `None`: the strategy, the points and the duration.
+    pub title: Option<String>,
+}
+
+/// Writes the viewer page of `trajectory` (the plan of `strategy`): the robot from the URDF's
+/// meshes (the trajectory's robot's URDF) or as capsules, the path the trajectory follows, the
+/// scene file's objects and tool with the clearance of every sample the page keeps.
+pub fn to_html(py: Python<'_>, trajectory: &Trajectory, strategy: &str, files: PageFiles) -> PyResult<()> {
+    let PageFiles {
+        path,
+        urdf,
+        scene,
+        title,
+    } = files;
     let robot = trajectory.robot();
-    let strategy = t.strategy().unwrap_or("trajectory").to_string();
+    let strategy = strategy.to_string();
     py.detach(|| {
         let geometry = match &urdf {
             Some(f) => Some(RobotGeometry::from_urdf_file(robot, f, &[])?),
