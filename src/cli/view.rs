@@ -12,9 +12,10 @@ use ikpath::Robot;
 /// The `--view` flag.
 #[derive(Debug, Clone, Args)]
 pub struct ViewArgs {
-    /// Also write a 3D viewer of the executed trajectory: one self-contained HTML page that opens
-    /// offline in any browser (the robot from its URDF's meshes, else capsules; the path; play,
-    /// scrub, orbit). Written atomically; the name must end in .html or .htm.
+    /// Also write a 3D viewer of what was executed (smooth: the trajectory; run: every strategy of
+    /// the scenario, switchable): one self-contained HTML page that opens offline in any browser
+    /// (the robot from its URDF's meshes, else capsules; the path; play, scrub, orbit). Written
+    /// atomically; the name must end in .html or .htm.
     #[arg(long, value_name = "FILE.html")]
     pub view: Option<PathBuf>,
 }
