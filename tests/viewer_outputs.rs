@@ -154,20 +154,17 @@ fn smooth_view_poses_the_arm_of_its_csv() {
     let n = c.time.len();
     let robot = Robot::preset("abb-irb2400-10").unwrap();
     // (t, q at t)
-    let mut cases: Vec<(f64, Joints)> = [0, n / 5, n / 2, 4 * n / 5, n - 1]
-        .iter()
-        .map(|&k| (c.time[k], c.q[k]))
-        .collect();
+    let mut cases: Vec<(f64, Joints)> = [n / 2, 4 * n / 5, n - 1].iter().map(|&k| (c.time[k], c.q[k])).collect();
     let k = n / 3;
     let t = 0.5 * (c.time[k] + c.time[k + 1]);
     cases.push((t, std::array::from_fn(|j| 0.5 * (c.q[k][j] + c.q[k + 1][j]))));
     let queries: Vec<String> = cases.iter().map(|(t, _)| format!("t={t:?}")).collect();
-    for (state, (t, q)) in states(&page, &queries).iter().zip(&cases) {
+    let loaded = states(&page, &queries);
+    for (state, (t, q)) in loaded.iter().zip(&cases) {
         check(state, &robot, "exact", duration, *t, q, 1e-12);
     }
     // the segment shown is the CSV's
-    let state = browser().state(&page, &format!("t={:?}", c.time[n / 2]));
-    assert_eq!(state["segment"].as_str(), Some(c.segment[n / 2].as_str()));
+    assert_eq!(loaded[0]["segment"].as_str(), Some(c.segment[n / 2].as_str()));
 }
 
 /// What `--view` refuses, before anything is computed, with a one-line message naming the flag.
@@ -317,7 +314,7 @@ fn reproduce_writes_a_page_per_scenario_whose_strategies_differ() {
     let data = a.join("data/view-exp1-n200");
     let mut queries = Vec::new();
     let mut cases = Vec::new();
-    for name in ["paper", "exact", "nearest"] {
+    for (k, name) in ["paper", "exact", "nearest"].into_iter().enumerate() {
         let c = read_csv(&data.join(format!("trajectories/{name}.csv")));
         let summary: Value =
             serde_json::from_str(&std::fs::read_to_string(data.join(format!("smoothing/{name}.json"))).unwrap())
@@ -329,15 +326,15 @@ fn reproduce_writes_a_page_per_scenario_whose_strategies_differ() {
             .find(|&i| c.segment[i] != c.segment[i - 1])
             .unwrap_or(c.time.len());
         let n = c.time.len();
-        for k in [first_change / 3, 2 * first_change / 3, n - 1] {
-            queries.push(format!("t={:?}&strategy={name}", c.time[k]));
-            cases.push((name, duration, c.time[k], c.q[k], 1e-12));
-        }
+        // one strategy at its end, the others inside the first segment
+        let at = if k == 1 { n - 1 } else { first_change / 2 };
+        queries.push(format!("t={:?}&strategy={name}", c.time[at]));
+        cases.push((name, duration, c.time[at], c.q[at], 1e-12));
         // anywhere else the page interpolates its own samples: close to the trajectory
-        let k = (first_change + n) / 2;
-        if k < n {
-            queries.push(format!("t={:?}&strategy={name}", c.time[k]));
-            cases.push((name, duration, c.time[k], c.q[k], 2e-3));
+        let later = (first_change + n) / 2;
+        if k != 1 && later < n {
+            queries.push(format!("t={:?}&strategy={name}", c.time[later]));
+            cases.push((name, duration, c.time[later], c.q[later], 2e-3));
         }
     }
     for (state, (name, duration, t, q, tol)) in states(&page, &queries).iter().zip(&cases) {

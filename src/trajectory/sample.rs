@@ -150,7 +150,8 @@ pub const CSV_HEADER: &str = "time,q1,q2,q3,q4,q5,q6,qd1,qd2,qd3,qd4,qd5,qd6,qdd
 ///
 /// # Example
 /// ```
-/// use ikpath::trajectory::sample::{write_csv, Sample, SegmentId};
+/// use ikpath::trajectory::sample::{write_csv, Sample};
+/// use ikpath::trajectory::SegmentId;
 /// let s = Sample { time: 0.0, q: [0.5; 6], qd: [0.0; 6], qdd: [0.0; 6], segment: SegmentId::Track(1) };
 /// let mut out = Vec::new();
 /// write_csv(&[s], &mut out).unwrap();
