@@ -341,3 +341,32 @@ fn reproduce_writes_a_page_per_scenario_whose_strategies_differ() {
         check(state, &robot, name, *duration, *t, q, *tol);
     }
 }
+
+/// The report's page of the paper's Experiment 4 (1000 points, five strategies executed in one
+/// piece, capsules) stays under 5 MB, the bound of the viewer's caps.
+#[test]
+fn the_experiment_4_page_stays_under_5_mb() {
+    let dir = scratch("exp4");
+    let page = dir.join("exp4.html");
+    let (code, _, err) = cli::ikpath(&[
+        "run",
+        "exp4-n1000-survey-c8",
+        "--out",
+        s(&dir.join("run")),
+        "--view",
+        s(&page),
+        "--quiet",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let html = std::fs::read_to_string(&page).unwrap();
+    for name in ["\"paper\"", "\"exact\"", "\"nearest\""] {
+        assert!(html.contains(&format!("\"name\":{name}")), "the page has {name}");
+    }
+    println!("Experiment 4 page: {} bytes", html.len());
+    assert!(html.len() < 5_000_000, "{} bytes", html.len());
+    // the same bytes as the report folder's copy
+    assert_eq!(
+        std::fs::read(dir.join("run/viewer/exp4-n1000-survey-c8.html")).unwrap(),
+        html.as_bytes()
+    );
+}
