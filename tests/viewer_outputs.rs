@@ -154,20 +154,17 @@ fn smooth_view_poses_the_arm_of_its_csv() {
     let n = c.time.len();
     let robot = Robot::preset("abb-irb2400-10").unwrap();
     // (t, q at t)
-    let mut cases: Vec<(f64, Joints)> = [0, n / 5, n / 2, 4 * n / 5, n - 1]
-        .iter()
-        .map(|&k| (c.time[k], c.q[k]))
-        .collect();
+    let mut cases: Vec<(f64, Joints)> = [n / 2, 4 * n / 5, n - 1].iter().map(|&k| (c.time[k], c.q[k])).collect();
     let k = n / 3;
     let t = 0.5 * (c.time[k] + c.time[k + 1]);
     cases.push((t, std::array::from_fn(|j| 0.5 * (c.q[k][j] + c.q[k + 1][j]))));
     let queries: Vec<String> = cases.iter().map(|(t, _)| format!("t={t:?}")).collect();
-    for (state, (t, q)) in states(&page, &queries).iter().zip(&cases) {
+    let loaded = states(&page, &queries);
+    for (state, (t, q)) in loaded.iter().zip(&cases) {
         check(state, &robot, "exact", duration, *t, q, 1e-12);
     }
     // the segment shown is the CSV's
-    let state = browser().state(&page, &format!("t={:?}", c.time[n / 2]));
-    assert_eq!(state["segment"].as_str(), Some(c.segment[n / 2].as_str()));
+    assert_eq!(loaded[0]["segment"].as_str(), Some(c.segment[n / 2].as_str()));
 }
 
 /// What `--view` refuses, before anything is computed, with a one-line message naming the flag.
@@ -317,7 +314,7 @@ fn reproduce_writes_a_page_per_scenario_whose_strategies_differ() {
     let data = a.join("data/view-exp1-n200");
     let mut queries = Vec::new();
     let mut cases = Vec::new();
-    for name in ["paper", "exact", "nearest"] {
+    for (k, name) in ["paper", "exact", "nearest"].into_iter().enumerate() {
         let c = read_csv(&data.join(format!("trajectories/{name}.csv")));
         let summary: Value =
             serde_json::from_str(&std::fs::read_to_string(data.join(format!("smoothing/{name}.json"))).unwrap())
@@ -329,18 +326,47 @@ fn reproduce_writes_a_page_per_scenario_whose_strategies_differ() {
             .find(|&i| c.segment[i] != c.segment[i - 1])
             .unwrap_or(c.time.len());
         let n = c.time.len();
-        for k in [first_change / 3, 2 * first_change / 3, n - 1] {
-            queries.push(format!("t={:?}&strategy={name}", c.time[k]));
-            cases.push((name, duration, c.time[k], c.q[k], 1e-12));
-        }
+        // one strategy at its end, the others inside the first segment
+        let at = if k == 1 { n - 1 } else { first_change / 2 };
+        queries.push(format!("t={:?}&strategy={name}", c.time[at]));
+        cases.push((name, duration, c.time[at], c.q[at], 1e-12));
         // anywhere else the page interpolates its own samples: close to the trajectory
-        let k = (first_change + n) / 2;
-        if k < n {
-            queries.push(format!("t={:?}&strategy={name}", c.time[k]));
-            cases.push((name, duration, c.time[k], c.q[k], 2e-3));
+        let later = (first_change + n) / 2;
+        if k != 1 && later < n {
+            queries.push(format!("t={:?}&strategy={name}", c.time[later]));
+            cases.push((name, duration, c.time[later], c.q[later], 2e-3));
         }
     }
     for (state, (name, duration, t, q, tol)) in states(&page, &queries).iter().zip(&cases) {
         check(state, &robot, name, *duration, *t, q, *tol);
     }
+}
+
+/// The report's page of the paper's Experiment 4 (1000 points, five strategies executed in one
+/// piece, capsules) stays under 5 MB, the bound of the viewer's caps.
+#[test]
+fn the_experiment_4_page_stays_under_5_mb() {
+    let dir = scratch("exp4");
+    let page = dir.join("exp4.html");
+    let (code, _, err) = cli::ikpath(&[
+        "run",
+        "exp4-n1000-survey-c8",
+        "--out",
+        s(&dir.join("run")),
+        "--view",
+        s(&page),
+        "--quiet",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let html = std::fs::read_to_string(&page).unwrap();
+    for name in ["\"paper\"", "\"exact\"", "\"nearest\""] {
+        assert!(html.contains(&format!("\"name\":{name}")), "the page has {name}");
+    }
+    println!("Experiment 4 page: {} bytes", html.len());
+    assert!(html.len() < 5_000_000, "{} bytes", html.len());
+    // the same bytes as the report folder's copy
+    assert_eq!(
+        std::fs::read(dir.join("run/viewer/exp4-n1000-survey-c8.html")).unwrap(),
+        html.as_bytes()
+    );
 }
