@@ -308,8 +308,21 @@ pub fn merge(parts: &[(String, SuitePart)]) -> Result<SuitePart> {
         ));
     };
     let ours = env!("CARGO_PKG_VERSION");
-    let mut seen: Vec<Option<&str>> = vec![None; first.shard.count as usize];
+    let mut seen: Vec<Option<&str>> = Vec::new();
     for (name, p) in parts {
+        // a part made by `run_part` or read by `SuitePart::from_json` is a shard its suite can have
+        if p.shard.validate().is_err()
+            || p.shard.count > p.paths as u64
+            || p.paths as u64 > crate::limits::MAX_SUITE_COUNT
+        {
+            return Err(bad(
+                name,
+                format!(
+                    "shard {} of a suite of {} paths: not a shard it can have",
+                    p.shard, p.paths
+                ),
+            ));
+        }
         if p.version != ours {
             return Err(bad(
                 name,
@@ -352,6 +365,15 @@ pub fn merge(parts: &[(String, SuitePart)]) -> Result<SuitePart> {
                 ),
             ));
         }
+        if p.paths != first.paths {
+            return Err(bad(
+                name,
+                format!(
+                    "holds a suite of {} paths, {first_name} one of {}",
+                    p.paths, first.paths
+                ),
+            ));
+        }
         if p.shard.count != first.shard.count {
             return Err(bad(
                 name,
@@ -361,6 +383,7 @@ pub fn merge(parts: &[(String, SuitePart)]) -> Result<SuitePart> {
                 ),
             ));
         }
+        seen.resize(first.shard.count as usize, None);
         let slot = seen
             .get_mut(p.shard.index as usize - 1)
             .ok_or_else(|| bad(name, format!("shard {} is outside 1..={}", p.shard, p.shard.count)))?;
