@@ -69,15 +69,20 @@ impl JointMotion for Between<'_> {
 /// ```
 /// use ikpath::{collision::Checker, geometry::RobotGeometry, plan_path, path::experiments::experiment, scene::Scene};
 /// use ikpath::{trajectory::{self, clearance}, LimitSet, PlanOptions, Robot};
-/// let (robot, path) = (Robot::akb_irv1(), experiment(1, 20).unwrap());
-/// let o = PlanOptions { limits: LimitSet::Survey, ..Default::default() };
+/// let (robot, path) = (Robot::preset("abb-irb2400-10").unwrap(), experiment(3, 20).unwrap());
+/// let o = PlanOptions { limits: LimitSet::Table1, ..Default::default() };
 /// let p = plan_path(&robot, &path, &o).unwrap();
-/// let t = trajectory::from_plan(&robot, LimitSet::Survey, &path, &p, &o.settings(&robot, &path).unwrap(),
+/// let t = trajectory::from_plan(&robot, LimitSet::Table1, &path, &p, &o.settings(&robot, &path).unwrap(),
 ///     &trajectory::Settings::default()).unwrap();
-/// let far = Scene::from_toml_str("[[object]]\nname = \"wall\"\nbox = [0.1, 2, 2]\npose = [3, 0, 0, 0, 0, 0]\n", "cell.toml".as_ref()).unwrap();
-/// let c = Checker::new(&RobotGeometry::approximate(&robot), &far).unwrap();
+/// // a post standing where the tool starts: the trajectory begins inside it
+/// let x = path.poses()[0].position;
+/// let post = format!("[[object]]\nname = \"post\"\nbox = [0.05, 0.05, 0.05]\npose = [{}, {}, {}, 0, 0, 0]\n", x[0], x[1], x[2]);
+/// let scene = Scene::from_toml_str(&post, "cell.toml".as_ref()).unwrap();
+/// let c = Checker::new(&RobotGeometry::approximate(&robot), &scene).unwrap();
 /// let check = clearance::check(&t, &t.samples().unwrap(), &c, robot.max_acceleration().unwrap());
-/// assert!(check.ok && check.min.unwrap().0 > 1.0);
+/// assert!(!check.ok);
+/// assert_eq!(check.min.unwrap().0, 0.0);
+/// assert!(check.failure.unwrap().message.starts_with("t = 0.000000 s"));
 /// ```
 pub fn check(
     trajectory: &Trajectory,

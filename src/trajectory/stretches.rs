@@ -170,7 +170,7 @@ pub fn from_plan_stretches(
 /// // points 11-15 uncovered
 /// let points = full.points().iter().enumerate().map(|(i, p)| if (10..15).contains(&i) { vec![] } else { p.clone() }).collect();
 /// let av = Availability::new(CandidateSet::Paper4, points).unwrap();
-/// let s = PlanSettings::for_path(&robot, LimitSet::Survey, Default::default(), &path, &Default::default()).unwrap();
+/// let s = PlanSettings::for_path(&robot, LimitSet::Survey, ikpath::plan::Criterion::Reconfiguration, &path, &Default::default()).unwrap();
 /// let p = plan(&Exact::default(), &Problem::new(&av, &s)).unwrap();
 /// let ts = trajectory::Settings::default();
 /// let parts = trajectory::from_plan_stretches(&robot, LimitSet::Survey, &path, &p, &av, &s, &ts).unwrap();
