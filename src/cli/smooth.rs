@@ -462,10 +462,7 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
                 r.to.label(),
                 r.start,
                 r.end,
-                match r.method {
-                    Method::Stop => "stop",
-                    Method::Blend => "blend",
-                },
+                r.method.name(),
                 r.rest_to_rest_duration
             );
         }

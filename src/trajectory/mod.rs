@@ -67,6 +67,7 @@
 
 pub mod blend;
 pub mod clearance;
+mod free_space;
 mod joint_trajectory;
 pub mod param;
 pub mod path;
@@ -81,6 +82,7 @@ mod tool;
 pub mod verify;
 
 pub use blend::BlendSettings;
+pub use free_space::DetourSummary;
 pub use joint_trajectory::{Piece, Trajectory};
 pub use param::{ParamSettings, State, TimedPath, TrackingLimits};
 pub use path::{DeviationBound, JointPath};

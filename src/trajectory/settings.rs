@@ -7,6 +7,7 @@ use super::blend::BlendSettings;
 use super::param::ParamSettings;
 use super::path::DeviationBound;
 use crate::collision::Checker;
+use crate::detour::DetourSettings;
 use crate::error::{Error, Result};
 use crate::timing;
 
@@ -70,6 +71,9 @@ pub struct Settings {
     /// ([`super::clearance`]), and the exact planner's motions are checked with it where a plan is
     /// made for these settings (the execute layer's selection).
     pub checker: Option<SharedChecker>,
+    /// The detour search of a motion off the path whose direct motion is not clear (in a cell
+    /// only; [`super::free_space`]): its seed, iteration cap and time budget.
+    pub detour: DetourSettings,
 }
 
 impl Default for Settings {
@@ -83,6 +87,7 @@ impl Default for Settings {
             param: ParamSettings::default(),
             blend: BlendSettings::default(),
             checker: None,
+            detour: DetourSettings::default(),
         }
     }
 }
@@ -92,7 +97,7 @@ impl Settings {
     ///
     /// # Errors
     /// [`Error::InvalidSetting`] naming the first bad field (`speed`, `rate`, `deviation.*`,
-    /// `param.*`, `blend.*`).
+    /// `param.*`, `blend.*`, `detour *`).
     pub fn validate(&self) -> Result<()> {
         for (field, v, unit) in [("speed", self.speed, "m/s"), ("rate", self.rate, "Hz")] {
             if !(v.is_finite() && v > 0.0) {
@@ -105,6 +110,7 @@ impl Settings {
         }
         self.deviation.validate()?;
         self.param.validate()?;
-        self.blend.validate()
+        self.blend.validate()?;
+        self.detour.validate()
     }
 }

@@ -17,11 +17,11 @@ use rayon::prelude::*;
 
 use super::blend::{self, Blend};
 use super::clearance;
+use super::free_space::{free_motion, DetourContext, FreeMotion};
 use super::joint_trajectory::{Piece, Segment, Source, Trajectory};
 use super::param::{self, TrackingLimits};
 use super::path::JointPath;
 use super::plan_data::{reconfiguration_points, unwrap_joints, PlanData};
-use super::reconfigure::Motion;
 use super::sample;
 use super::settings::Settings;
 use super::summary::{LimitsSummary, Method, Reconfiguration, SegmentId, Summary, TrackSummary, Verified};
@@ -72,12 +72,17 @@ pub fn build(
     let q = unwrap_joints(&plan.joints, &plan_settings.wrap);
     // 2. Tracking segments.
     let segments = tracking_segments(robot, &plan.poses, &q, &at, &rates, settings)?;
-    // 3. Reconfigurations.
-    let motions = reconfiguration_motions(&segments, &rates)?;
+    // 3. Reconfigurations (detours where the direct motion is not clear).
+    let context = settings.checker.as_ref().map(|c| DetourContext {
+        checker: c,
+        limits: robot.limits_for(limits),
+        settings: &settings.detour,
+    });
+    let motions = reconfiguration_motions(&segments, &rates, context.as_ref())?;
     // The output's sample count is known up to the blends' savings: refuse a rate beyond the cap
     // now, before the blends sample their windows at that rate.
-    let longest =
-        segments.iter().map(|s| s.timed.duration()).sum::<f64>() + motions.iter().map(Motion::duration).sum::<f64>();
+    let longest = segments.iter().map(|s| s.timed.duration()).sum::<f64>()
+        + motions.iter().map(FreeMotion::duration).sum::<f64>();
     sample::check_count(longest, settings.rate)?;
     // 5. Blends.
     let blends = blends(robot, limits, &plan.poses, &segments, &motions, &rates, settings)?;
@@ -254,15 +259,20 @@ fn tracking_segments(
 }
 
 /// Stage 3: per reconfiguration, the rest-to-rest joint motion between the end state of the
-/// segment before and the start state of the segment after.
-fn reconfiguration_motions(segments: &[Segment], rates: &RateLimits) -> Result<Vec<Motion>> {
+/// segment before and the start state of the segment after: direct, or in a cell a detour where
+/// the direct motion is not clear ([`free_motion`]).
+fn reconfiguration_motions(
+    segments: &[Segment],
+    rates: &RateLimits,
+    context: Option<&DetourContext<'_>>,
+) -> Result<Vec<FreeMotion>> {
     (0..segments.len().saturating_sub(1))
         .into_par_iter()
         .map(|j| {
             let a = &segments[j].timed;
             let from = a.state(a.duration()).q;
             let to = segments[j + 1].timed.state(0.0).q;
-            Motion::rest_to_rest(rates, &from, &to)
+            free_motion(rates, &from, &to, context)
         })
         .collect()
 }
@@ -274,7 +284,7 @@ fn blends(
     limits: LimitSet,
     poses: &[crate::kinematics::Pose],
     segments: &[Segment],
-    motions: &[Motion],
+    motions: &[FreeMotion],
     rates: &RateLimits,
     settings: &Settings,
 ) -> Result<Vec<Option<Blend>>> {
@@ -292,6 +302,10 @@ fn blends(
     (0..motions.len())
         .into_par_iter()
         .map(|j| {
+            // a blend replaces the direct motion only: never a detour, nor a motion that needed one
+            let Some(direct) = motions[j].direct().filter(|_| motions[j].detour.is_none()) else {
+                return Ok(None);
+            };
             let (a, b) = (&segments[j], &segments[j + 1]);
             blend::try_blend(
                 &cx,
@@ -301,7 +315,7 @@ fn blends(
                 &poses[a.first..=a.last],
                 &b.timed,
                 &poses[b.first..=b.last],
-                &motions[j],
+                direct,
             )
         })
         .collect()
@@ -322,7 +336,7 @@ fn chain(
     labels: &[crate::kinematics::Branch],
     at: &[usize],
     segments: &[Segment],
-    motions: &[Motion],
+    motions: &[FreeMotion],
     blends: &[Option<Blend>],
 ) -> Chained {
     let mut pieces: Vec<Piece> = Vec::with_capacity(2 * segments.len() + 2 * at.len());
@@ -386,13 +400,8 @@ fn chain(
                     end = clock + m.duration();
                     saved = 0.0;
                     stop_time = m.duration();
-                    method = Method::Stop;
-                    pieces.push(Piece {
-                        segment: SegmentId::Reconf(k + 1),
-                        start,
-                        end,
-                        source: Source::Stop(m.clone()),
-                    });
+                    method = if m.is_detour() { Method::Detour } else { Method::Direct };
+                    push_legs(&mut pieces, SegmentId::Reconf(k + 1), clock, m);
                     clock = end;
                     resume = 0.0;
                 }
@@ -404,9 +413,10 @@ fn chain(
                 start,
                 end,
                 method,
-                rest_to_rest_duration: m.duration(),
+                rest_to_rest_duration: m.direct_duration,
                 stop_time,
                 saved,
+                detour: m.detour.clone(),
             });
         }
         let jp = seg.timed.path();
@@ -425,6 +435,20 @@ fn chain(
         reconfigurations,
         tracks,
         stop_duration,
+    }
+}
+
+/// The legs of a motion as pieces of `segment` from `clock` on, one per leg, each from rest to rest.
+pub(crate) fn push_legs(pieces: &mut Vec<Piece>, segment: SegmentId, clock: f64, m: &FreeMotion) {
+    let mut t = clock;
+    for leg in &m.legs {
+        pieces.push(Piece {
+            segment,
+            start: t,
+            end: t + leg.duration(),
+            source: Source::Stop(leg.clone()),
+        });
+        t += leg.duration();
     }
 }
 

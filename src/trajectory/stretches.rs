@@ -13,9 +13,9 @@
 use std::sync::Arc;
 
 use super::joint_trajectory::{Piece, Segment, Source, Trajectory};
-use super::reconfigure::Motion;
+use super::free_space::{free_motion, DetourContext};
 use super::settings::Settings;
-use super::stages::{from_plan, verify_all};
+use super::stages::{from_plan, push_legs, verify_all};
 use super::summary::{Reconfiguration, SegmentId, Summary, TrackSummary, Transit};
 use crate::candidates::{runs_of, Availability, Run};
 use crate::error::{Error, Result};
@@ -147,8 +147,8 @@ pub fn from_plan_stretches(
 /// One trajectory of a whole plan with uncovered points: its executed stretches (in path order,
 /// as [`from_plan_stretches`] returns them) chained in time, each joined to the next by a
 /// **transit** (`transit1`, ...: the rest-to-rest, time-optimal, jerk-limited joint motion from
-/// the last joint vector of one stretch to the first of the next, [`Motion::rest_to_rest`], as a
-/// reconfiguration moves), then sampled and verified as one ([`super::build`]'s stages 6 and 7: in
+/// the last joint vector of one stretch to the first of the next, as a reconfiguration moves; in a
+/// cell a detour where that direct motion is not clear, [`super::free_space`]), then sampled and verified as one ([`super::build`]'s stages 6 and 7: in
 /// a cell the transits are checked against the scene like every other sample). Segment numbers run
 /// on along the path (`track1`, `reconf1`, `track2`, `transit1`, `track3`, ...); the summary lists
 /// the transits and the points the trajectory does not track ([`super::Summary::uncovered`]). A
@@ -202,6 +202,11 @@ pub fn join(
     }
     settings.validate()?;
     let rates = RateLimits::of_robot(robot)?;
+    let context = settings.checker.as_ref().map(|c| DetourContext {
+        checker: c,
+        limits: robot.limits_for(limits),
+        settings: &settings.detour,
+    });
     let mut segments = Vec::new();
     let mut pieces = Vec::new();
     let mut reconfigurations = Vec::new();
@@ -265,21 +270,17 @@ pub fn join(
         if let Some(next) = stretches.get(i + 1) {
             let from = t.sample(t.duration()).0;
             let to = next.trajectory.sample(0.0).0;
-            let m = Motion::rest_to_rest(&rates, &from, &to)?;
+            let m = free_motion(&rates, &from, &to, context.as_ref())?;
             let name = SegmentId::Transit(transits.len() + 1);
-            pieces.push(Piece {
-                segment: name,
-                start: clock,
-                end: clock + m.duration(),
-                source: Source::Stop(m.clone()),
-            });
+            push_legs(&mut pieces, name, clock, &m);
             transits.push(Transit {
                 name,
                 from_point: st.stretch.last,
                 to_point: next.stretch.first,
                 start: clock,
                 end: clock + m.duration(),
-                method: "direct".into(),
+                method: m.method_name().into(),
+                detour: m.detour.clone(),
             });
             stop_duration += m.duration();
             clock += m.duration();

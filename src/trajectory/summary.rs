@@ -5,6 +5,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::free_space::DetourSummary;
 use crate::kinematics::Branch;
 use crate::robot::Joints;
 
@@ -79,14 +80,33 @@ impl std::str::FromStr for SegmentId {
     }
 }
 
-/// How a reconfiguration was executed.
+/// How a reconfiguration was executed (the JSON's `method`: `direct`, `detour`, `blend`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Method {
-    /// Stop on the path, rest-to-rest joint motion (Ruckig), resume.
-    Stop,
+    /// Stop on the path, the direct rest-to-rest joint motion (Ruckig), resume.
+    Direct,
+    /// Stop on the path, a clear detour through joint-space waypoints (each edge rest to rest,
+    /// [`super::free_space`]), resume: the direct motion is not clear.
+    Detour,
     /// A verified window through the reconfiguration without stopping ([`blend`]).
     Blend,
+}
+
+impl Method {
+    /// The name the JSON and the tables write.
+    ///
+    /// # Example
+    /// ```
+    /// assert_eq!(ikpath::trajectory::Method::Detour.name(), "detour");
+    /// ```
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::Direct => "direct",
+            Method::Detour => "detour",
+            Method::Blend => "blend",
+        }
+    }
 }
 
 /// One reconfiguration in the summary.
@@ -104,15 +124,23 @@ pub struct Reconfiguration {
     pub end: f64,
     /// How it was executed.
     pub method: Method,
-    /// Duration of the rest-to-rest joint motion between the two joint vectors (Ruckig's), seconds.
+    /// Duration of the direct rest-to-rest joint motion between the two joint vectors (Ruckig's),
+    /// seconds (also for a detour, which takes `stop_time`).
     pub rest_to_rest_duration: f64,
     /// Seconds stop-move-resume needs over the stretch the kept method covers: the rest-to-rest
-    /// motion for [`Method::Stop`]; for [`Method::Blend`], its window's stretch (braking to rest on
-    /// the old segment, the rest-to-rest motion, accelerating on the new one).
+    /// motion for [`Method::Direct`], the detour's legs for [`Method::Detour`]; for
+    /// [`Method::Blend`], its window's stretch (braking to rest on the old segment, the
+    /// rest-to-rest motion, accelerating on the new one).
     pub stop_time: f64,
-    /// Seconds the kept method saves against stop-move-resume (0 for [`Method::Stop`]; the blend's
-    /// window takes `stop_time - saved`, which includes its time off the path, `end - start`).
+    /// Seconds the kept method saves against stop-move-resume (0 for [`Method::Direct`] and
+    /// [`Method::Detour`]; the blend's window takes `stop_time - saved`, which includes its time
+    /// off the path, `end - start`).
     pub saved: f64,
+    /// In a cell, where the direct motion is not clear: what the detour search found (the
+    /// detour's waypoints, or why none was found: the direct motion is then kept and fails the
+    /// collision check).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub detour: Option<DetourSummary>,
 }
 
 /// One tracking segment in the summary.
@@ -189,8 +217,13 @@ pub struct Transit {
     pub start: f64,
     /// End time, seconds.
     pub end: f64,
-    /// How it moves: `direct` (the rest-to-rest, time-optimal, jerk-limited joint motion).
+    /// How it moves: `direct` (the rest-to-rest, time-optimal, jerk-limited joint motion) or
+    /// `detour` (in a cell, where the direct motion is not clear: rest to rest along a clear
+    /// polyline, [`super::free_space`]).
     pub method: String,
+    /// Where the direct motion is not clear: what the detour search found.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub detour: Option<DetourSummary>,
 }
 
 /// A verification check, by name (the names printed on failure and written in JSON).
