@@ -25,7 +25,7 @@ use ikpath::plan::registry::{StrategyKind, StrategyOptions};
 use ikpath::plan::{Block, Criterion, Plan, PlanSettings};
 use ikpath::robot::LimitSet;
 use ikpath::timing::Timing;
-use ikpath::trajectory::{self, Method, Settings, Summary};
+use ikpath::trajectory::{self, Settings, Summary};
 use ikpath::PlanOptions;
 
 use super::output::{outln, print_json};

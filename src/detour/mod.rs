@@ -104,6 +104,23 @@ impl DetourSettings {
     }
 }
 
+/// Detours for a caller that plans many (the planner's edges, a trajectory's motions): the
+/// search's settings and the joint limits every detour stays inside.
+///
+/// # Example
+/// ```
+/// use ikpath::detour::{DetourOptions, DetourSettings};
+/// let o = DetourOptions { settings: DetourSettings::default(), limits: *ikpath::Robot::akb_irv1().limits() };
+/// assert!(o.settings.validate().is_ok());
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DetourOptions {
+    /// How each search runs.
+    pub settings: DetourSettings,
+    /// The joint limits (inclusive) the detours stay inside.
+    pub limits: [JointLimit; 6],
+}
+
 /// What to connect: two joint vectors and the box samples are drawn from.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DetourProblem {

@@ -9,6 +9,7 @@ use rayon::prelude::*;
 use super::selection::{select, Executed, Selection, SelectionInput};
 use super::strategies::strategy;
 use crate::candidates::Availability;
+use crate::detour::DetourOptions;
 use crate::error::{Error, Result};
 use crate::path::ToolPath;
 use crate::plan::registry::{StrategyKind, StrategyOptions};
@@ -493,10 +494,15 @@ fn plan_source(
         }
         _ => {
             let strategy = strategy(kind, &settings.strategy_options);
+            let detours = DetourOptions {
+                settings: settings.trajectory.detour,
+                limits: problem.robot.limits_for(problem.limits),
+            };
             let p = plan(
                 strategy.as_ref(),
                 &Problem::new(problem.availability, &plan_settings)
-                    .with_checker(settings.trajectory.checker.as_deref()),
+                    .with_checker(settings.trajectory.checker.as_deref())
+                    .with_detours(Some(&detours)),
             );
             (p, None, plan_settings)
         }

@@ -42,6 +42,7 @@ use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use super::strategies::strategy;
+use crate::detour::DetourOptions;
 use crate::candidates::{Availability, Run};
 use crate::error::{Error, Result};
 use crate::limits::MAX_SELECTION_POINTS;
@@ -419,9 +420,15 @@ pub fn select(input: &SelectionInput<'_>) -> Result<Selection> {
     };
     let time_settings = with(Criterion::Time);
     let checker = input.trajectory.checker.as_deref();
+    let detours = DetourOptions {
+        settings: input.trajectory.detour,
+        limits: input.robot.limits_for(input.limits),
+    };
     let model = plan(
         &Exact::default(),
-        &Problem::new(av, &time_settings).with_checker(checker),
+        &Problem::new(av, &time_settings)
+            .with_checker(checker)
+            .with_detours(Some(&detours)),
     )?;
     if av.len() > MAX_SELECTION_POINTS {
         return Ok(Selection {
@@ -538,7 +545,16 @@ fn contenders(input: &SelectionInput<'_>, model: Plan, time_settings: &PlanSetti
             ..time_settings.clone()
         };
         let checker = input.trajectory.checker.as_deref();
-        let plan = plan(&Exact::default(), &Problem::new(av, &settings).with_checker(checker))?;
+        let detours = DetourOptions {
+            settings: input.trajectory.detour,
+            limits: input.robot.limits_for(input.limits),
+        };
+        let plan = plan(
+            &Exact::default(),
+            &Problem::new(av, &settings)
+                .with_checker(checker)
+                .with_detours(Some(&detours)),
+        )?;
         let name = format!("exact ({})", criterion.name());
         out.push(Planned { name, settings, plan });
     }

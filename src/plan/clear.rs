@@ -49,14 +49,34 @@ use super::lanes::Lanes;
 use super::result::{MotionChecks, StretchOptimum};
 use super::settings::PlanSettings;
 use crate::candidates::{runs_of, Availability, Candidate};
+use super::settings::Criterion;
 use crate::collision::Checker;
+use crate::detour::{plan_detour_checked, DetourOptions, DetourProblem};
+use crate::motion_time::{rest_to_rest_duration, RateLimits};
 use crate::robot::{wrap, Joints};
 
 /// The motions the planner asks about, and what it is told: per motion (from, to, radians) whether
-/// it is an edge. Today the straight joint motion certified by the checker.
+/// it is an edge. The straight joint motion certified by the checker; with detours, a
+/// reconfiguration whose straight motion is not clear is an edge where a detour is found, charged
+/// under the time criterion the seconds its detour takes beyond the direct motion.
 struct EdgeCheck<'a> {
     checker: &'a Checker,
     wrap: [bool; 6],
+    detours: Option<&'a DetourOptions>,
+    /// The rates of the time criterion (a detour's extra seconds are charged under it only).
+    rates: Option<RateLimits>,
+}
+
+/// What the planner is told about one motion.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Verdict {
+    /// Certified clear.
+    Clear,
+    /// Not clear, but a reconfiguration with a detour: an edge costing this much more (seconds
+    /// under the time criterion, else 0).
+    Detour(f64),
+    /// Not an edge.
+    Refused,
 }
 
 impl EdgeCheck<'_> {
@@ -79,6 +99,38 @@ impl EdgeCheck<'_> {
             .map(|m| m.is_clear())
             .collect()
     }
+
+    /// Per motion (from, to, whether it is a reconfiguration), its [`Verdict`]: the certificate,
+    /// then for a reconfiguration that is not clear the detour search (in parallel; deterministic
+    /// for the detour settings' seed).
+    fn verdicts_with_detours(&self, motions: &[(Joints, Joints, bool)]) -> Vec<Verdict> {
+        let pairs: Vec<(Joints, Joints)> = motions.iter().map(|m| (m.0, m.1)).collect();
+        let clear = self.verdicts(&pairs);
+        motions
+            .par_iter()
+            .zip(clear)
+            .map(|(&(a, b, reconf), clear)| {
+                if clear {
+                    return Verdict::Clear;
+                }
+                let Some(options) = self.detours.filter(|_| reconf) else {
+                    return Verdict::Refused;
+                };
+                let (from, to) = self.motion(&a, &b);
+                let problem = DetourProblem::new(from, to, options.limits);
+                match plan_detour_checked(&problem, &options.settings, self.checker) {
+                    Ok(d) => match d.waypoints() {
+                        Some(w) => Verdict::Detour(self.rates.map_or(0.0, |r| {
+                            let legs: f64 = w.windows(2).map(|e| rest_to_rest_duration(&r, &e[0], &e[1])).sum();
+                            (legs - rest_to_rest_duration(&r, &from, &to)).max(0.0)
+                        })),
+                        None => Verdict::Refused,
+                    },
+                    Err(_) => Verdict::Refused,
+                }
+            })
+            .collect()
+    }
 }
 
 /// A model with some edges removed: `forbidden[s]` lists the (predecessor, target) index pairs
@@ -87,6 +139,8 @@ struct Forbidding<'m, M> {
     inner: &'m M,
     base: usize,
     forbidden: &'m [Vec<(u32, u32)>],
+    /// Per path step `base + s`, edges (predecessor, target, extra cost) kept by a detour.
+    charged: &'m [Vec<(u32, u32, f64)>],
 }
 
 impl<M: EdgeModel> Forbidding<'_, M> {
@@ -94,6 +148,13 @@ impl<M: EdgeModel> Forbidding<'_, M> {
         t.step
             .checked_sub(self.base)
             .and_then(|s| self.forbidden.get(s))
+            .map_or(&[], Vec::as_slice)
+    }
+
+    fn charged_at(&self, t: &Target) -> &[(u32, u32, f64)] {
+        t.step
+            .checked_sub(self.base)
+            .and_then(|s| self.charged.get(s))
             .map_or(&[], Vec::as_slice)
     }
 }
@@ -106,11 +167,21 @@ impl<M: EdgeModel> EdgeModel for Forbidding<'_, M> {
     fn chunk<V: Lanes>(&self, c: &Chunk, t: &Target, _cutoff: f64) -> (V, V) {
         let (p, s) = self.inner.chunk::<V>(c, t, f64::INFINITY);
         let removed = self.at(t);
-        if removed.is_empty() {
+        let charged = self.charged_at(t);
+        if removed.is_empty() && charged.is_empty() {
             return (p, s);
         }
         let mut lanes = [0.0; LANES];
         p.store(&mut lanes);
+        for &(j, k, extra) in charged {
+            if k as usize == t.idx {
+                for (l, p) in lanes.iter_mut().enumerate() {
+                    if c.idx[l] == f64::from(j) {
+                        *p += extra;
+                    }
+                }
+            }
+        }
         for &(j, k) in removed {
             if k as usize == t.idx {
                 for (l, p) in lanes.iter_mut().enumerate() {
@@ -125,7 +196,7 @@ impl<M: EdgeModel> EdgeModel for Forbidding<'_, M> {
 
     #[inline(always)]
     fn bound<V: Lanes>(&self, g: &GroupLanes, t: &Target) -> (V, V) {
-        // removing edges only raises costs: the inner bound stays a lower bound
+        // removing edges and charging detours only raise costs: the inner bound stays a lower bound
         self.inner.bound::<V>(g, t)
     }
 
@@ -161,17 +232,23 @@ pub(crate) fn solve_clear<M: EdgeModel>(
     availability: &Availability,
     settings: &PlanSettings,
     checker: &Checker,
+    detours: Option<&DetourOptions>,
 ) -> Solved {
     let edges = EdgeCheck {
         checker,
         wrap: settings.wrap,
+        detours,
+        rates: match settings.criterion {
+            Criterion::Time => settings.time.as_ref().map(|t| t.rates),
+            _ => None,
+        },
     };
     let pts = availability.points();
     let covered: Vec<bool> = pts.iter().map(|p| !p.is_empty()).collect();
     let runs = runs_of(&covered);
     let solved: Vec<StretchClear> = runs
         .par_iter()
-        .map(|r| solve_stretch_clear(model, &edges, r.first - 1, &pts[r.first - 1..r.last]))
+        .map(|r| solve_stretch_clear(model, &edges, settings, r.first - 1, &pts[r.first - 1..r.last]))
         .collect();
     let mut choice = vec![None; pts.len()];
     let mut stretches = Vec::with_capacity(runs.len());
@@ -190,6 +267,8 @@ pub(crate) fn solve_clear<M: EdgeModel>(
         checks.certified += s.checks.certified;
         checks.colliding += s.checks.colliding;
         checks.rounds += s.checks.rounds;
+        checks.detours_found += s.checks.detours_found;
+        checks.detours += s.checks.detours;
     }
     Solved {
         choice,
@@ -199,17 +278,29 @@ pub(crate) fn solve_clear<M: EdgeModel>(
     }
 }
 
+/// The motions of a piece's `choice` (its layers from `start` on) kept by a detour.
+fn count_detours(choice: &[usize], start: usize, detoured: &HashMap<(usize, u32, u32), ()>) -> usize {
+    choice
+        .windows(2)
+        .enumerate()
+        .filter(|(i, w)| detoured.contains_key(&(start + i, w[0] as u32, w[1] as u32)))
+        .count()
+}
+
 /// One covered stretch (0-based first point `first`, its layers): lazy edge evaluation on each
 /// piece, from the stretch's start, a piece ending before the first layer that no clear motion
 /// reaches from its start, the next piece starting there.
 fn solve_stretch_clear<M: EdgeModel>(
     model: &M,
     edges: &EdgeCheck<'_>,
+    settings: &PlanSettings,
     first: usize,
     layers: &[Vec<Candidate>],
 ) -> StretchClear {
     let mut forbidden: Vec<Vec<(u32, u32)>> = vec![Vec::new(); layers.len().saturating_sub(1)];
+    let mut charged: Vec<Vec<(u32, u32, f64)>> = vec![Vec::new(); layers.len().saturating_sub(1)];
     let mut known: HashMap<(usize, u32, u32), bool> = HashMap::new();
+    let mut detoured: HashMap<(usize, u32, u32), ()> = HashMap::new();
     let mut checks = MotionChecks::default();
     let mut pieces = Vec::new();
     let mut blocked = Vec::new();
@@ -223,6 +314,7 @@ fn solve_stretch_clear<M: EdgeModel>(
                 inner: model,
                 base: first + start,
                 forbidden: &forbidden[start..end.saturating_sub(1).max(start)],
+                charged: &charged[start..end.saturating_sub(1).max(start)],
             };
             let (choice, cost, cut) = solve_stretch_blocked(&model, first + start, &layers[start..end]);
             if let Some(b) = cut {
@@ -236,28 +328,44 @@ fn solve_stretch_clear<M: EdgeModel>(
                 .filter(|key| !known.contains_key(key))
                 .collect();
             if unknown.is_empty() {
+                checks.detours += count_detours(&choice, start, &detoured);
                 pieces.push((first + start, choice, cost));
                 break;
             }
-            let motions: Vec<(Joints, Joints)> = unknown
+            let motions: Vec<(Joints, Joints, bool)> = unknown
                 .iter()
                 .map(|&(i, j, k)| {
-                    let q = |layer: usize, c: u32| layers[layer][c as usize].q.unwrap_or_default();
-                    (q(i, j), q(i + 1, k))
+                    let (a, b) = (&layers[i][j as usize], &layers[i + 1][k as usize]);
+                    let (qa, qb) = (a.q.unwrap_or_default(), b.q.unwrap_or_default());
+                    (qa, qb, a.branch != b.branch || settings.is_jump(&qa, &qb))
                 })
                 .collect();
-            let verdicts = edges.verdicts(&motions);
+            let verdicts = edges.verdicts_with_detours(&motions);
             checks.certified += unknown.len();
             let mut all_clear = true;
-            for (&(i, j, k), clear) in unknown.iter().zip(verdicts) {
-                known.insert((i, j, k), clear);
-                if !clear {
-                    checks.colliding += 1;
-                    forbidden[i].push((j, k));
-                    all_clear = false;
+            for (&(i, j, k), verdict) in unknown.iter().zip(verdicts) {
+                known.insert((i, j, k), verdict != Verdict::Refused);
+                match verdict {
+                    Verdict::Clear => {}
+                    Verdict::Detour(extra) => {
+                        checks.colliding += 1;
+                        checks.detours_found += 1;
+                        detoured.insert((i, j, k), ());
+                        if extra > 0.0 {
+                            // the plan's cost changes: solve again with the charge
+                            charged[i].push((j, k, extra));
+                            all_clear = false;
+                        }
+                    }
+                    Verdict::Refused => {
+                        checks.colliding += 1;
+                        forbidden[i].push((j, k));
+                        all_clear = false;
+                    }
                 }
             }
             if all_clear {
+                checks.detours += count_detours(&choice, start, &detoured);
                 pieces.push((first + start, choice, cost));
                 break;
             }

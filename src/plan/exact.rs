@@ -150,7 +150,7 @@ impl Exact {
 /// Every stretch, with the lazy edge checks where the problem has a checker.
 fn solve_all<M: EdgeModel>(model: &M, problem: &Problem<'_>) -> Solved {
     match problem.checker {
-        Some(checker) => solve_clear(model, problem.availability, problem.settings, checker),
+        Some(checker) => solve_clear(model, problem.availability, problem.settings, checker, problem.detours),
         None => {
             let (choice, stretches) = solve_stretches(model, problem.availability);
             Solved {

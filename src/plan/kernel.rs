@@ -848,6 +848,8 @@ mod tests {
                     continuity: Some([0.6; 6]),
                     wrap: std::array::from_fn(|i| (seed >> i) & 1 == 1),
                     time: None,
+                    start: None,
+                    home: None,
                 };
                 let model = CountModel::new(&settings);
                 let costs: Vec<Cost> = (0..a.len())

@@ -232,6 +232,21 @@ pub(crate) fn evaluate_chosen(
             duration += stop(i);
         }
     }
+    // The moves from the start and to home, where the settings have them (as the time criterion's
+    // start and end charges: the first and last covered points).
+    if let Some(m) = &settings.time {
+        let q_of = |c: Option<&Option<&Candidate>>| c.and_then(|c| c.and_then(|c| c.q));
+        let covered = |i: &usize| !availability.points()[*i].is_empty();
+        let first = (0..chosen.len()).find(covered);
+        let last = (0..chosen.len()).rev().find(covered);
+        let timer = crate::motion_time::RestToRest::new(&m.rates);
+        if let (Some(s), Some(q)) = (&settings.start, q_of(first.and_then(|i| chosen.get(i)))) {
+            duration += timer.duration(s, &q);
+        }
+        if let (Some(h), Some(q)) = (&settings.home, q_of(last.and_then(|i| chosen.get(i)))) {
+            duration += timer.duration(&q, h);
+        }
+    }
     let mask: Vec<bool> = chosen.iter().map(|c| c.is_none()).collect();
     let uncovered = crate::candidates::runs_of(&mask);
     Metrics {

@@ -76,7 +76,7 @@ pub struct Certificate {
 ///
 /// # Example
 /// ```
-/// let m = ikpath::plan::MotionChecks { certified: 10, colliding: 2, rounds: 3 };
+/// let m = ikpath::plan::MotionChecks { certified: 10, colliding: 2, rounds: 3, ..Default::default() };
 /// assert!(m.colliding <= m.certified);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
@@ -87,6 +87,17 @@ pub struct MotionChecks {
     pub colliding: usize,
     /// Dynamic programmes solved (the last one's plan is clear).
     pub rounds: usize,
+    /// Of the colliding ones, the reconfigurations kept as edges by a detour found around the
+    /// obstacle (with detours, [`crate::plan::Problem::detours`]).
+    #[serde(skip_serializing_if = "is_zero")]
+    pub detours_found: usize,
+    /// The plan's reconfigurations that are detours (their direct motion is not clear).
+    #[serde(skip_serializing_if = "is_zero")]
+    pub detours: usize,
+}
+
+fn is_zero(n: &usize) -> bool {
+    *n == 0
 }
 
 /// A strategy's plan: per point the chosen candidate (label, joint values, tool angle), the metrics

@@ -78,6 +78,15 @@ pub struct PlanSettings {
     /// [`Criterion::Time`]).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub time: Option<TimeModel>,
+    /// The configuration the robot stands in before the path, radians (`--start`): under
+    /// [`Criterion::Time`] the first covered point's candidate is charged the rest-to-rest time
+    /// of the move from it (the move is part of the plan's duration). `None`: no move.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub start: Option<Joints>,
+    /// The configuration the robot goes to after the path (`--home`): under [`Criterion::Time`]
+    /// the last covered point's candidate is charged the move to it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub home: Option<Joints>,
 }
 
 impl Default for PlanSettings {
@@ -88,6 +97,8 @@ impl Default for PlanSettings {
             continuity: None,
             wrap: [false; 6],
             time: None,
+            start: None,
+            home: None,
         }
     }
 }
@@ -115,6 +126,11 @@ impl PlanSettings {
                     w,
                     "a joint weight must be finite and >= 0",
                 ));
+            }
+        }
+        for (field, q) in [("start", &self.start), ("home", &self.home)] {
+            if let Some(q) = q {
+                crate::error::check_finite(field, q)?;
             }
         }
         if let Some(c) = &self.continuity {
@@ -174,6 +190,8 @@ impl PlanSettings {
             },
             wrap: PlanSettings::wrap_for(robot, limits),
             time: None,
+            start: None,
+            home: None,
         })
     }
 
@@ -229,6 +247,13 @@ impl PlanSettings {
     /// ```
     pub fn restricted(&self, points: std::ops::Range<usize>) -> PlanSettings {
         let mut s = self.clone();
+        // the start move leads into the first point only, the home move out of the last
+        if points.start > 0 {
+            s.start = None;
+        }
+        if self.time.as_ref().is_some_and(|t| points.end <= t.step_time.len()) {
+            s.home = None;
+        }
         if let Some(t) = &mut s.time {
             let last = points.end.saturating_sub(1).min(t.step_time.len());
             t.step_time = t.step_time[points.start.min(last)..last].to_vec();

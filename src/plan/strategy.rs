@@ -9,6 +9,7 @@ use super::result::Plan;
 use super::settings::PlanSettings;
 use crate::candidates::Availability;
 use crate::collision::Checker;
+use crate::detour::DetourOptions;
 use crate::error::Result;
 
 /// What a strategy plans on: the availability, the settings and, in a cell with a scene, the
@@ -34,6 +35,11 @@ pub struct Problem<'a> {
     /// clear ([`crate::plan::clear`]); the other strategies choose on the availability alone.
     /// `None` (the default): nothing is checked.
     pub checker: Option<&'a Checker>,
+    /// With a checker: detours for reconfigurations whose direct motion is not clear
+    /// ([`crate::plan::clear`]: such a reconfiguration stays an edge, under the time criterion
+    /// charged its detour's duration, while a detour is found). `None` (the default): a motion
+    /// that is not clear is no edge.
+    pub detours: Option<&'a DetourOptions>,
 }
 
 impl<'a> Problem<'a> {
@@ -43,6 +49,7 @@ impl<'a> Problem<'a> {
             availability,
             settings,
             checker: None,
+            detours: None,
         }
     }
 
@@ -58,6 +65,22 @@ impl<'a> Problem<'a> {
     /// ```
     pub fn with_checker(mut self, checker: Option<&'a Checker>) -> Problem<'a> {
         self.checker = checker;
+        self
+    }
+
+    /// The same problem with detours for the reconfigurations whose direct motion is not clear
+    /// (or none).
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::{candidates::{Availability, Candidate, CandidateSet}, plan::{PlanSettings, Problem}};
+    /// let c = Candidate::labelled(ikpath::Branch::PAPER[0]);
+    /// let a = Availability::new(CandidateSet::Paper4, vec![vec![c], vec![c]]).unwrap();
+    /// let s = PlanSettings::default();
+    /// assert!(Problem::new(&a, &s).with_detours(None).detours.is_none());
+    /// ```
+    pub fn with_detours(mut self, detours: Option<&'a DetourOptions>) -> Problem<'a> {
+        self.detours = detours;
         self
     }
 }

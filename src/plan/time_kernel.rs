@@ -21,6 +21,8 @@ use super::lanes::Lanes;
 use super::settings::PlanSettings;
 use super::time::{ReconfigurationTimer, StopCharges, TimeModel};
 use crate::candidates::{Availability, Candidate};
+use crate::motion_time::RestToRest;
+use crate::robot::Joints;
 
 /// Relative margin taken off a group's lower bound on an edge's duration: the bound and the edge
 /// are computed by different formulas (the velocity bound and the rest-to-rest closed form, the
@@ -41,6 +43,31 @@ pub(crate) struct TimeEdges {
     jump_floor: f64,
     /// The stop and resume charges of the availability's candidates.
     charges: StopCharges,
+    /// The move from the settings' start to each candidate of the first covered point: (point,
+    /// per candidate seconds).
+    from_start: Option<(usize, Vec<f64>)>,
+    /// The move from each candidate of the last covered point to the settings' home.
+    to_home: Option<(usize, Vec<f64>)>,
+}
+
+/// Per candidate of the `first` (or last) covered point of `availability`, the rest-to-rest
+/// seconds between it and `q` (a candidate without joint values: 0).
+fn end_moves(model: &TimeModel, availability: &Availability, q: Option<&Joints>, last: bool) -> Option<(usize, Vec<f64>)> {
+    let q = q?;
+    let pts = availability.points();
+    let i = if last {
+        pts.iter().rposition(|p| !p.is_empty())?
+    } else {
+        pts.iter().position(|p| !p.is_empty())?
+    };
+    let timer = RestToRest::new(&model.rates);
+    Some((
+        i,
+        pts[i]
+            .iter()
+            .map(|c| c.q.map_or(0.0, |qc| timer.duration(q, &qc)))
+            .collect(),
+    ))
 }
 
 impl TimeEdges {
@@ -65,6 +92,8 @@ impl TimeEdges {
             inv_v: model.inverse_velocity(),
             jump_floor,
             charges: StopCharges::of(&joints, model, availability),
+            from_start: end_moves(model, availability, settings.start.as_ref(), false),
+            to_home: end_moves(model, availability, settings.home.as_ref(), true),
         }
     }
 
@@ -199,11 +228,19 @@ impl EdgeModel for TimeEdges {
 
     #[inline]
     fn start_cost(&self, point: usize, k: usize) -> f64 {
-        self.charges.resume(point, k)
+        let start = match &self.from_start {
+            Some((i, t)) if *i == point => t.get(k).copied().unwrap_or(0.0),
+            _ => 0.0,
+        };
+        self.charges.resume(point, k) + start
     }
 
     #[inline]
     fn end_cost(&self, point: usize, k: usize) -> f64 {
-        self.charges.stop(point, k)
+        let home = match &self.to_home {
+            Some((i, t)) if *i == point => t.get(k).copied().unwrap_or(0.0),
+            _ => 0.0,
+        };
+        self.charges.stop(point, k) + home
     }
 }

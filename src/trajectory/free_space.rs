@@ -53,8 +53,6 @@ pub(crate) struct FreeMotion {
     pub(crate) direct_duration: f64,
     /// `Some` where the direct motion is not clear: the search's result.
     pub(crate) detour: Option<DetourSummary>,
-    /// Wall time of the detour search, seconds (0 without one).
-    pub(crate) planning_seconds: f64,
 }
 
 impl FreeMotion {
@@ -112,7 +110,6 @@ pub(crate) fn free_motion(
         legs: vec![direct],
         direct_duration,
         detour: None,
-        planning_seconds: 0.0,
     };
     let Some(cx) = context else {
         return Ok(plain(direct));
@@ -154,6 +151,5 @@ pub(crate) fn free_motion(
         legs,
         direct_duration,
         detour: Some(summary),
-        planning_seconds: d.planning_seconds,
     })
 }

@@ -65,12 +65,14 @@ impl Piece {
     }
 }
 
-/// One tracking segment's data: its points (0-based, inclusive) and its timed path.
+/// One tracking segment's data: its points (0-based, inclusive) and its timed path. A line off
+/// the path (approach, retreat) carries its own poses (`own`; `first..=last` index them).
 #[derive(Debug, Clone)]
 pub(crate) struct Segment {
     pub(crate) first: usize,
     pub(crate) last: usize,
     pub(crate) timed: Arc<TimedPath>,
+    pub(crate) own: Option<Arc<Vec<Pose>>>,
 }
 
 /// A timed joint trajectory: pieces chained in time, from rest to rest, with its summary.
@@ -174,6 +176,9 @@ impl Trajectory {
     pub fn point_times(&self) -> Vec<f64> {
         let mut out = vec![0.0; self.poses.len()];
         for (k, seg) in self.segments.iter().enumerate() {
+            if seg.own.is_some() {
+                continue; // a line off the path: no path point on it
+            }
             // the time span of the segment's pieces (a blend window's included)
             let mine = self.pieces.iter().filter(|p| p.segment == SegmentId::Track(k + 1));
             let (lo, hi) = mine.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
@@ -221,6 +226,12 @@ impl Trajectory {
         out
     }
 
+    /// Whether the tool follows a tracked line at `t` (a tracking segment, or an approach or
+    /// retreat line), so that the tool checks apply.
+    pub(crate) fn tracks_at(&self, t: f64) -> bool {
+        self.locate(t.clamp(0.0, self.duration())).is_some()
+    }
+
     fn piece_index(&self, t: f64) -> usize {
         self.pieces.partition_point(|p| p.start <= t).saturating_sub(1)
     }
@@ -244,7 +255,10 @@ impl Trajectory {
     pub(crate) fn path_deviation(&self, t: f64, pose: &Pose) -> Option<(f64, f64)> {
         let (k, s) = self.locate(t)?;
         let seg = &self.segments[k];
-        let poses = &self.poses[seg.first..=seg.last];
+        let poses = match &seg.own {
+            Some(own) => &own[seg.first..=seg.last],
+            None => &self.poses[seg.first..=seg.last],
+        };
         Some(deviation_at(poses, seg.timed.path().waypoint_s(), s, pose))
     }
 }

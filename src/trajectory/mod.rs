@@ -67,6 +67,7 @@
 
 pub mod blend;
 pub mod clearance;
+mod ends;
 mod free_space;
 mod joint_trajectory;
 pub mod param;
@@ -82,6 +83,7 @@ mod tool;
 pub mod verify;
 
 pub use blend::BlendSettings;
+pub use ends::{with_ends, Ends};
 pub use free_space::DetourSummary;
 pub use joint_trajectory::{Piece, Trajectory};
 pub use param::{ParamSettings, State, TimedPath, TrackingLimits};
@@ -93,7 +95,7 @@ pub use settings::{Settings, SharedChecker};
 pub use stages::{build, from_plan};
 pub use stretches::{from_plan_stretches, Stretch};
 pub use summary::{
-    Check, Failure, LimitsSummary, Method, Reconfiguration, SegmentId, Summary, TrackSummary, Transit, Verified,
+    Check, EndMotion, Failure, LimitsSummary, Method, Reconfiguration, SegmentId, Summary, TrackSummary, Transit, Verified,
 };
 
 // Re-exported where callers found them before the closed forms moved below the planner.

@@ -109,6 +109,7 @@ pub fn build(
             segments: chained.tracks,
             transits: Vec::new(),
             uncovered: Vec::new(),
+            ends: Vec::new(),
         },
     };
     traj.summary.duration = traj.duration();
@@ -253,6 +254,7 @@ fn tracking_segments(
                 first,
                 last,
                 timed: Arc::new(timed),
+                own: None,
             })
         })
         .collect()

@@ -222,6 +222,7 @@ pub fn join(
             SegmentId::Track(k) => SegmentId::Track(k + track0),
             SegmentId::Reconf(k) => SegmentId::Reconf(k + reconf0),
             SegmentId::Transit(k) => SegmentId::Transit(k + transits.len()),
+            end => end,
         };
         for p in &t.pieces {
             pieces.push(Piece {
@@ -264,6 +265,7 @@ pub fn join(
             first: g.first + at,
             last: g.last + at,
             timed: g.timed.clone(),
+            own: g.own.clone(),
         }));
         stop_duration += s.stop_duration;
         clock += t.duration();
@@ -309,6 +311,7 @@ pub fn join(
             segments: tracks,
             transits,
             uncovered,
+            ends: Vec::new(),
         },
     };
     traj.summary.duration = traj.duration();

@@ -19,12 +19,25 @@ pub enum SegmentId {
     /// The `k`-th transit (1-based): the rest-to-rest joint motion from the end of one covered
     /// stretch of the path to the start of the next, across points no candidate covers.
     Transit(usize),
+    /// From the start configuration to the first covered point: the joint motion from the start
+    /// (direct or a detour) and the line along the tool axis onto the path (`--approach`).
+    Approach,
+    /// The line along the tool axis off the last covered point (`--retreat`).
+    Retreat,
+    /// The joint motion to the home configuration (direct or a detour).
+    Home,
 }
 
 impl SegmentId {
     /// Whether the tool follows the path here.
     pub fn is_tracking(self) -> bool {
         matches!(self, SegmentId::Track(_))
+    }
+
+    /// Whether the segment is off the path at one of its ends (approach, retreat, home): it may
+    /// hold a tracked line along the tool axis beside joint motions.
+    pub fn is_end(self) -> bool {
+        matches!(self, SegmentId::Approach | SegmentId::Retreat | SegmentId::Home)
     }
 }
 
@@ -35,6 +48,9 @@ impl std::fmt::Display for SegmentId {
             SegmentId::Track(k) => write!(f, "track{k}"),
             SegmentId::Reconf(k) => write!(f, "reconf{k}"),
             SegmentId::Transit(k) => write!(f, "transit{k}"),
+            SegmentId::Approach => f.write_str("approach"),
+            SegmentId::Retreat => f.write_str("retreat"),
+            SegmentId::Home => f.write_str("home"),
         }
     }
 }
@@ -55,7 +71,7 @@ impl<'de> Deserialize<'de> for SegmentId {
 impl std::str::FromStr for SegmentId {
     type Err = String;
 
-    /// Parses `trackK` / `reconfK` / `transitK` (`K >= 1`).
+    /// Parses `trackK` / `reconfK` / `transitK` (`K >= 1`), `approach`, `retreat`, `home`.
     ///
     /// # Example
     /// ```
@@ -64,6 +80,12 @@ impl std::str::FromStr for SegmentId {
     /// assert!("track0".parse::<SegmentId>().is_err());
     /// ```
     fn from_str(s: &str) -> std::result::Result<SegmentId, String> {
+        match s {
+            "approach" => return Ok(SegmentId::Approach),
+            "retreat" => return Ok(SegmentId::Retreat),
+            "home" => return Ok(SegmentId::Home),
+            _ => {}
+        }
         let (kind, digits) = if let Some(d) = s.strip_prefix("track") {
             (SegmentId::Track as fn(usize) -> SegmentId, d)
         } else if let Some(d) = s.strip_prefix("reconf") {
@@ -71,7 +93,7 @@ impl std::str::FromStr for SegmentId {
         } else if let Some(d) = s.strip_prefix("transit") {
             (SegmentId::Transit as fn(usize) -> SegmentId, d)
         } else {
-            return Err(format!("segment '{s}' is none of trackK, reconfK, transitK"));
+            return Err(format!("segment '{s}' is none of trackK, reconfK, transitK, approach, retreat, home"));
         };
         match digits.parse::<usize>() {
             Ok(k) if k >= 1 && digits.chars().all(|c| c.is_ascii_digit()) => Ok(kind(k)),
@@ -202,6 +224,33 @@ pub struct Summary {
     /// or a covered point stands alone between them. Empty for a plan that covers every point.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub uncovered: Vec<crate::candidates::Run>,
+    /// The motions off the path at its ends, in time order (a trajectory with a start, approach,
+    /// retreat or home, [`super::with_ends`]); empty otherwise.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub ends: Vec<EndMotion>,
+}
+
+/// One motion off the path at an end of the trajectory (the JSON summary's `ends`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct EndMotion {
+    /// `approach`, `retreat` or `home`.
+    pub name: SegmentId,
+    /// `direct` or `detour` (a joint motion, rest to rest), `line` (tracked along the tool axis).
+    pub method: String,
+    /// Start time, seconds.
+    pub start: f64,
+    /// End time, seconds.
+    pub end: f64,
+    /// Joint vector at the start, radians.
+    pub from: Joints,
+    /// Joint vector at the end, radians.
+    pub to: Joints,
+    /// A line's length along the tool axis, metres (`None` for a joint motion).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub distance_m: Option<f64>,
+    /// Where the direct joint motion is not clear: what the detour search found.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub detour: Option<DetourSummary>,
 }
 
 /// One transit in the summary: the motion across uncovered points.

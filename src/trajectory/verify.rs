@@ -215,7 +215,7 @@ pub fn verify(trajectory: &Trajectory, samples: &[Sample], bounds: &Bounds) -> R
                 position_worst = Some((excess, i, s.time, s.q[i]));
             }
         }
-        if !s.segment.is_tracking() {
+        if !(s.segment.is_tracking() || s.segment.is_end() && trajectory.tracks_at(s.time)) {
             prev_tool = None;
             continue;
         }
