@@ -25,7 +25,7 @@ use crate::collision::Checker;
 use crate::error::{Error, Result};
 use crate::geometry::{Embedded, PackageResolver, RobotGeometry};
 use crate::moveit::{JointLimitsFile, Srdf};
-use crate::robot::{Provenance, Robot};
+use crate::robot::{Joints, Provenance, Robot};
 use crate::scene::Scene;
 
 /// The files of a cell besides the robot: plain data with `Default` (no files) and
@@ -241,6 +241,60 @@ impl Cell {
     /// The checker, shared (what [`crate::trajectory::SharedChecker`] wraps).
     pub fn shared_checker(&self) -> Option<Arc<Checker>> {
         self.checker.clone()
+    }
+
+    /// A configuration given as six joint values or as the name of a `group_state` of the SRDF
+    /// (what `--start` and `--home` take): `values` are the words typed, `to_radians` converts a
+    /// typed angle (degrees with `--degrees`). `what` names the flag or field in errors.
+    ///
+    /// # Errors
+    /// [`Error::InvalidSetting`] naming `what` for a word count other than 1 or 6, a value that
+    /// is not a finite number, a name without an SRDF or not in it ([`Srdf::joints_of`]).
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::cell::{Cell, CellFiles};
+    /// let cell = Cell::load("akb-irv1", &CellFiles::default()).unwrap();
+    /// let q = cell.configuration("--start", &["0", "0.5", "0", "0", "0", "0"], |v| v).unwrap();
+    /// assert_eq!(q[1], 0.5);
+    /// assert!(cell.configuration("--start", &["home"], |v| v).unwrap_err().to_string().contains("--srdf"));
+    /// ```
+    pub fn configuration(&self, what: &str, values: &[&str], to_radians: impl Fn(f64) -> f64) -> Result<Joints> {
+        match values {
+            [name] if name.parse::<f64>().is_err() => {
+                let Some(srdf) = &self.srdf else {
+                    return Err(Error::invalid_setting(
+                        what,
+                        name,
+                        "a named configuration is a group_state of the SRDF: give --srdf (srdf = in a scenario)",
+                    ));
+                };
+                srdf.joints_of(name, self.robot.joint_names()).map_err(|e| {
+                    Error::invalid_setting(what, name, e.to_string())
+                })
+            }
+            _ if values.len() == 6 => {
+                let mut q = [0.0; 6];
+                for (slot, v) in q.iter_mut().zip(values) {
+                    match v.parse::<f64>() {
+                        Ok(x) if x.is_finite() => *slot = to_radians(x),
+                        _ => {
+                            return Err(Error::invalid_setting(
+                                what,
+                                v,
+                                "a joint value must be a finite number",
+                            ))
+                        }
+                    }
+                }
+                Ok(q)
+            }
+            _ => Err(Error::invalid_setting(
+                what,
+                values.join(" "),
+                "takes six joint values or the name of a group_state of the SRDF",
+            )),
+        }
     }
 
     /// The robot and the shared checker: what planning and execution take.

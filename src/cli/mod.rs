@@ -6,6 +6,7 @@ use anyhow::Result;
 use clap::{Parser, Subcommand};
 
 mod cell;
+mod ends;
 mod kin;
 mod merge;
 pub(crate) mod output;

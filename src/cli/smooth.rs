@@ -57,7 +57,7 @@ pub struct SmoothArgs {
     strategy: StrategyKind,
     /// A plan as printed by ikpath plan --json (its points, strategy and blocks), on the path,
     /// limits and candidates given here, instead of planning with --strategy.
-    #[arg(long, conflicts_with_all = ["strategy", "criterion", "fixed", "home"])]
+    #[arg(long, conflicts_with_all = ["strategy", "criterion", "fixed"])]
     plan: Option<PathBuf>,
     /// The primary criterion of the plan (as in ikpath plan).
     #[arg(long, value_enum, value_parser = values::criterion(), default_value_t = PlanOptions::default().criterion)]
@@ -65,9 +65,8 @@ pub struct SmoothArgs {
     /// Label of the fixed strategy: 1-4 or 1f-4f.
     #[arg(long, default_value_t = PlanOptions::default().strategy_options.fixed, value_parser = parse_label)]
     fixed: Branch,
-    /// Home joint vector of the nearest strategy, radians (degrees with --degrees).
-    #[arg(long, num_args = 6, allow_negative_numbers = true, value_names = ["Q1", "Q2", "Q3", "Q4", "Q5", "Q6"])]
-    home: Option<Vec<f64>>,
+    #[command(flatten)]
+    ends: super::ends::EndsArgs,
     /// Cap on the tool speed while tracking the path, m/s (a process speed is an upper bound; the
     /// trajectory is slower where the joints need it).
     #[arg(long, default_value_t = Settings::default().speed, allow_negative_numbers = true)]
@@ -110,6 +109,8 @@ struct SmoothOut<'a> {
     strategy: String,
     points: usize,
     label_switches: usize,
+    /// Motions off the path executed as detours (reconfigurations, transits, the ends).
+    detours: usize,
     /// The executed selection of `--criterion time` with the exact planner.
     #[serde(skip_serializing_if = "Option::is_none")]
     time_selection: Option<SelectionReport>,
@@ -282,6 +283,7 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
     let cell = a.path.load_cell()?;
     let robot = cell.robot().clone();
     let path = a.path.load_path()?;
+    let ends = a.ends.ends(&cell, a.units)?;
     let settings = Settings {
         speed: a.speed,
         rate: a.rate,
@@ -289,6 +291,8 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
             enabled: Settings::default().blend.enabled && !a.no_blend,
             ..Default::default()
         },
+        detour: a.ends.detour()?,
+        ends,
         ..Settings::default()
     };
     settings.validate()?;
@@ -296,13 +300,8 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
     // model are measured at the reference speed whatever --speed is, so both make the same plan.
     let plan_settings = PlanSettings::for_path(&robot, a.path.limits, a.criterion, &path, &Timing::default())?;
     let (av, _) = super::plan::cell_availability(&cell, &path, a.path.limits, a.path.candidates)?;
-    let home: [f64; 6] = match &a.home {
-        None => [0.0; 6],
-        Some(v) => match <[f64; 6]>::try_from(v.as_slice()) {
-            Ok(h) => h.map(|v| a.units.input(v)),
-            Err(_) => bail!("--home takes six joint values"),
-        },
-    };
+    // the nearest strategy starts its search where the robot stands
+    let home: [f64; 6] = ends.start.or(ends.home).unwrap_or([0.0; 6]);
     let source = match &a.plan {
         Some(file) => Source::plan(read_plan(file, &av, &plan_settings)?),
         None => Source::strategy(a.strategy),
@@ -382,6 +381,7 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
         strategy: p.strategy.clone(),
         points: path.len(),
         label_switches: p.metrics.label_switches,
+        detours: trajectory::detours_of(s).iter().filter(|(_, d)| d.found).count(),
         time_selection: selection.as_ref().map(|sel| sel.report(&settings)),
     };
     if a.json {
@@ -422,6 +422,16 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
                 t.last,
                 t.start,
                 t.end
+            );
+        }
+        for m in &s.ends {
+            outln!(
+                "{:<8} {:<6} {:>12} {:>8.4} {:>9.4}",
+                m.name.to_string(),
+                m.method,
+                m.distance_m.map_or(String::new(), |d| format!("{d} m")),
+                m.start,
+                m.end
             );
         }
         for t in &s.transits {
@@ -474,6 +484,17 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
                 v.max_velocity_ratio[i],
                 v.max_acceleration_ratio[i],
                 jerk.map_or("-".to_string(), |j| format!("{:.3}", j[i]))
+            );
+        }
+    }
+    for (name, d) in trajectory::detours_of(s) {
+        if !d.found {
+            eprintln!(
+                "ikpath: {name}: no detour found ({}; {} iterations, seed {}, --detour-budget {} ms): the direct motion is kept and is not clear",
+                d.reason.as_deref().unwrap_or("no clear path"),
+                d.iterations,
+                d.seed,
+                a.ends.detour_budget
             );
         }
     }

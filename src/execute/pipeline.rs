@@ -430,7 +430,9 @@ pub fn execute(problem: &ExecuteProblem<'_>, settings: &ExecuteSettings) -> Resu
             };
             let joined = match (&stretches, problem.path) {
                 (Some(Ok(parts)), Some(path)) if settings.execution == Execution::Joined && !parts.is_empty() => Some(
-                    stretches::join(problem.robot, problem.limits, path, parts, &settings.trajectory),
+                    stretches::join(problem.robot, problem.limits, path, parts, &settings.trajectory).and_then(|t| {
+                        trajectory::with_ends(problem.robot, problem.limits, &t, &settings.trajectory.ends, &settings.trajectory)
+                    }),
                 ),
                 _ => None,
             };
@@ -472,8 +474,11 @@ fn plan_source(
         Source::Plan(p) => return (Ok(p.as_ref().clone()), None, problem.settings.clone()),
         Source::Strategy { kind, criterion } => (*kind, criterion.unwrap_or(problem.settings.criterion)),
     };
+    let ends = &settings.trajectory.ends;
     let plan_settings = PlanSettings {
         criterion,
+        start: ends.start.or(problem.settings.start),
+        home: ends.home.or(problem.settings.home),
         ..problem.settings.clone()
     };
     match problem.path {

@@ -95,6 +95,7 @@ pub use settings::{Settings, SharedChecker};
 pub use stages::{build, from_plan};
 pub use stretches::{from_plan_stretches, Stretch};
 pub use summary::{
+    detours_of,
     Check, EndMotion, Failure, LimitsSummary, Method, Reconfiguration, SegmentId, Summary, TrackSummary, Transit, Verified,
 };
 

@@ -74,6 +74,11 @@ pub struct Settings {
     /// The detour search of a motion off the path whose direct motion is not clear (in a cell
     /// only; [`super::free_space`]): its seed, iteration cap and time budget.
     pub detour: DetourSettings,
+    /// Where the executed trajectory of a whole plan starts and ends off the path (start,
+    /// approach, retreat, home; default none): the execute layer adds them to the joined
+    /// trajectory ([`super::with_ends`]) and plans knowing them. [`super::build`] of a stretch
+    /// ignores them.
+    pub ends: super::Ends,
 }
 
 impl Default for Settings {
@@ -88,6 +93,7 @@ impl Default for Settings {
             blend: BlendSettings::default(),
             checker: None,
             detour: DetourSettings::default(),
+            ends: super::Ends::default(),
         }
     }
 }
@@ -111,6 +117,7 @@ impl Settings {
         self.deviation.validate()?;
         self.param.validate()?;
         self.blend.validate()?;
-        self.detour.validate()
+        self.detour.validate()?;
+        self.ends.validate()
     }
 }

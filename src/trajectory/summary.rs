@@ -185,7 +185,7 @@ pub struct TrackSummary {
 }
 
 /// The limits the trajectory was timed and verified under (the JSON summary's `limits`).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct LimitsSummary {
     /// Velocity limits, rad/s.
     pub velocity: Joints,
@@ -196,7 +196,7 @@ pub struct LimitsSummary {
 }
 
 /// The deterministic summary of a trajectory (the JSON summary of `ikpath smooth`; no timings).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct Summary {
     /// Duration, seconds.
     pub duration: f64,
@@ -364,4 +364,33 @@ pub struct Verified {
     /// meshes of its own), so that the clearances are the model's.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub collision_approximate: Option<bool>,
+}
+
+/// Every motion of `summary` off the path whose direct motion was not clear, with its segment
+/// name: what its detour search found (found or not), in the order reconfigurations, transits,
+/// ends.
+///
+/// # Example
+/// ```
+/// let s = ikpath::trajectory::Summary::default();
+/// assert!(ikpath::trajectory::detours_of(&s).is_empty());
+/// ```
+pub fn detours_of(summary: &Summary) -> Vec<(SegmentId, &DetourSummary)> {
+    let mut out = Vec::new();
+    for (k, r) in summary.reconfigurations.iter().enumerate() {
+        if let Some(d) = &r.detour {
+            out.push((SegmentId::Reconf(k + 1), d));
+        }
+    }
+    for t in &summary.transits {
+        if let Some(d) = &t.detour {
+            out.push((t.name, d));
+        }
+    }
+    for m in &summary.ends {
+        if let Some(d) = &m.detour {
+            out.push((m.name, d));
+        }
+    }
+    out
 }
