@@ -143,6 +143,22 @@ pub(super) fn section(w: &mut Writer, md: &mut String, results: &[ScenarioResult
             c.colliding_candidates,
             c.colliding_candidates + s.availability.points().iter().map(Vec::len).sum::<usize>()
         );
+        if !sc.ends.is_empty() {
+            let q = |q: Option<crate::robot::Joints>| {
+                q.map_or("the path".to_string(), |q| {
+                    format!("[{}]", q.map(|v| format!("{:.3}", v)).join(", "))
+                })
+            };
+            let _ = writeln!(
+                md,
+                "Every trajectory starts at {} (radians){}, tracks the path{} and ends at {} (docs/conventions.md \
+                 section 12: the motions off the path are direct, or detours where the direct motion is not clear).\n",
+                q(sc.ends.start),
+                sc.ends.approach.map_or(String::new(), |d| format!(", approaches the first point along the tool axis from {d} m back")),
+                sc.ends.retreat.map_or(String::new(), |d| format!(", retreats {d} m along the tool axis")),
+                q(sc.ends.home),
+            );
+        }
         let mut t = Table::new(&[
             "plan",
             "feasible",
@@ -206,7 +222,9 @@ pub(super) fn section(w: &mut Writer, md: &mut String, results: &[ScenarioResult
                 &format!(
                     "{}: at {FIGURE_RATE} samples per second, the distance of the pair closest to its clearance (m) \
                      against time, for every plan made without the scene and in it; the dashed line is the scene's \
-                     clearance. Below it (0: touching or overlapping) the trajectory collides.",
+                     clearance. Below it (0: touching or overlapping) the trajectory collides. Bands along the time \
+                     axis mark a plan's detours (motions off the path whose direct motion is not clear, timed along a \
+                     clear polyline; none where there is no band).",
                     sc.name
                 ),
             )?;
@@ -289,7 +307,7 @@ fn display_path(p: &str) -> String {
 }
 
 /// The clearance of each trajectory against time (stretches one after the other), one line each,
-/// with the clearance as a dashed line.
+/// with the clearance as a dashed line and each plan's detours as bands along the time axis.
 fn clearance_figure(checker: &Checker, plans: &[(&str, &[Stretch])], clearance: f64, title: &str) -> Result<String> {
     let lines: Vec<Vec<(f64, f64)>> = plans
         .iter()
@@ -306,6 +324,27 @@ fn clearance_figure(checker: &Checker, plans: &[(&str, &[Stretch])], clearance: 
                     }
                 }
                 offset += d;
+            }
+            out
+        })
+        .collect();
+    // the time intervals of each plan's detours (stretches one after the other)
+    let detours: Vec<Vec<(f64, f64)>> = plans
+        .iter()
+        .map(|(_, parts)| {
+            let mut out = Vec::new();
+            let mut offset = 0.0;
+            for p in parts.iter() {
+                let s = p.trajectory.summary();
+                let reconf = s
+                    .reconfigurations
+                    .iter()
+                    .filter(|r| r.method == crate::trajectory::Method::Detour)
+                    .map(|r| (r.start, r.end));
+                let transits = s.transits.iter().filter(|t| t.method == "detour").map(|t| (t.start, t.end));
+                let ends = s.ends.iter().filter(|m| m.method == "detour").map(|m| (m.start, m.end));
+                out.extend(reconf.chain(transits).chain(ends).map(|(a, b)| (offset + a, offset + b)));
+                offset += p.trajectory.duration();
             }
             out
         })
@@ -341,6 +380,23 @@ fn clearance_figure(checker: &Checker, plans: &[(&str, &[Stretch])], clearance: 
             .map_err(draw_err)?
             .label(format!("clearance {clearance} m"))
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK.stroke_width(1)));
+        for (k, ((name, _), spans)) in plans.iter().zip(&detours).enumerate() {
+            if spans.is_empty() {
+                continue;
+            }
+            // a band along the time axis where the plan runs a detour
+            let colour = PALETTE[k % PALETTE.len()];
+            let (lo, hi) = (d_max * 0.01 * (1 + 3 * k) as f64, d_max * 0.01 * (3 + 3 * k) as f64);
+            chart
+                .draw_series(
+                    spans
+                        .iter()
+                        .map(|&(a, b)| Rectangle::new([(a, lo), (b, hi)], colour.mix(0.5).filled())),
+                )
+                .map_err(draw_err)?
+                .label(format!("{name}: detour"))
+                .legend(move |(x, y)| Rectangle::new([(x, y - 4), (x + 20, y + 4)], colour.mix(0.5).filled()));
+        }
         for (k, ((name, _), line)) in plans.iter().zip(&lines).enumerate() {
             let colour = PALETTE[k % PALETTE.len()];
             chart

@@ -16,7 +16,7 @@ use crate::path::random::{random_path, RandomPathSettings};
 use crate::path::{experiments, io, ToolPath};
 use crate::plan::registry::{StrategyKind, StrategyOptions};
 use crate::plan::{Cost, Criterion, Metrics, Plan, PlanSettings};
-use crate::trajectory;
+use crate::trajectory::{self, Stretch};
 
 pub use crate::execute::Executed;
 
@@ -388,13 +388,19 @@ fn execute_all(
     .with_checker(checker);
     let enabled = scenario.smoothing.enabled;
     let execute_settings = ExecuteSettings {
-        execution: if enabled {
-            Execution::Stretches
-        } else {
-            Execution::Never
+        execution: match (enabled, scenario.ends.is_empty()) {
+            (false, _) => Execution::Never,
+            (true, true) => Execution::Stretches,
+            // from the start to home: one trajectory of the whole path per plan
+            (true, false) => Execution::Joined,
         },
         trajectory: trajectory::Settings {
             speed: scenario.timing.tool_speed,
+            ends: scenario.ends,
+            detour: crate::detour::DetourSettings {
+                budget_ms: scenario.detour_budget.or(settings.trajectory.detour.budget_ms),
+                ..settings.trajectory.detour
+            },
             ..settings.trajectory.clone()
         },
         executed_selection: enabled,
@@ -419,8 +425,20 @@ fn strategy_result(
             (Ok(p), Some(path)) if availability.has_joints() => Some(residual(scenario, path, p)),
             _ => None,
         },
+        smoothing: match run.joined {
+            // from the start to home: the one trajectory, as one stretch of the whole path
+            Some(joined) if !scenario.ends.is_empty() => Some(joined.map_err(|e| e.to_string()).map(|t| {
+                vec![Stretch {
+                    stretch: crate::candidates::Run {
+                        first: 1,
+                        last: availability.len(),
+                    },
+                    trajectory: t,
+                }]
+            })),
+            _ => run.stretches.map(|r| r.map_err(|e| e.to_string())),
+        },
         plan,
-        smoothing: run.stretches.map(|r| r.map_err(|e| e.to_string())),
         plan_time_s: run.plan_time_s,
         smooth_time_s: run.execute_time_s,
     }

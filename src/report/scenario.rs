@@ -143,6 +143,14 @@ pub struct Scenario {
     /// The cell they load (its robot is [`Scenario::robot`]): with a `scene`, the checker every
     /// plan is made and executed with ([`crate::cell`]).
     pub cell: Cell,
+    /// Where each executed trajectory starts and ends off the path (`start`, `approach`,
+    /// `retreat`, `home`; a configuration is six joint values in radians or a `group_state` of the
+    /// `srdf`): with any of them the plans are executed as one trajectory each, from the start to
+    /// home.
+    pub ends: crate::trajectory::Ends,
+    /// The wall-time budget of one detour search, milliseconds (`detour_budget`; `None`: the
+    /// default of [`crate::detour::DetourSettings`]).
+    pub detour_budget: Option<f64>,
     /// The robot as its file or preset gives it (before `joint_limits`).
     base_robot: Robot,
 }
@@ -177,6 +185,24 @@ struct ScenarioFile {
     srdf: Option<String>,
     joint_limits: Option<String>,
     scene: Option<String>,
+    #[serde(default)]
+    start: Option<Configuration>,
+    #[serde(default)]
+    approach: Option<f64>,
+    #[serde(default)]
+    retreat: Option<f64>,
+    #[serde(default)]
+    home: Option<Configuration>,
+    #[serde(default)]
+    detour_budget: Option<f64>,
+}
+
+/// A configuration in a scenario file: six joint values (radians) or a `group_state` name.
+#[derive(Debug, Deserialize)]
+#[serde(untagged)]
+enum Configuration {
+    Joints([f64; 6]),
+    Name(String),
 }
 
 #[derive(Debug, Deserialize)]
@@ -481,7 +507,37 @@ impl Scenario {
         if strategies.is_empty() {
             return Err(err("strategies = []: name at least one strategy".into()));
         }
+        let conf = |key: &str, c: &Option<Configuration>| -> Result<Option<crate::robot::Joints>> {
+            match c {
+                None => Ok(None),
+                Some(Configuration::Joints(q)) => {
+                    let words = q.map(|v| v.to_string());
+                    let words: Vec<&str> = words.iter().map(String::as_str).collect();
+                    Ok(Some(cell.configuration(key, &words, |v| v).map_err(|e| err(e.to_string()))?))
+                }
+                Some(Configuration::Name(n)) => Ok(Some(cell.configuration(key, &[n.as_str()], |v| v).map_err(|e| err(e.to_string()))?)),
+            }
+        };
+        let ends = crate::trajectory::Ends {
+            start: conf("start", &f.start)?,
+            approach: f.approach,
+            retreat: f.retreat,
+            home: conf("home", &f.home)?,
+        };
+        ends.validate().map_err(|e| err(e.to_string()))?;
+        if let Some(ms) = f.detour_budget {
+            if !(ms.is_finite() && ms > 0.0) {
+                return Err(err(format!("detour_budget = {ms}: must be a positive number of milliseconds")));
+            }
+        }
+        if !ends.is_empty() && !matches!(source, PathSource::Experiment { .. } | PathSource::File(_)) {
+            return Err(err(
+                "start, approach, retreat and home need one path (experiment or file) to execute".to_string(),
+            ));
+        }
         Ok(Scenario {
+            ends,
+            detour_budget: f.detour_budget,
             name: f.name,
             description: f.description,
             robot,
