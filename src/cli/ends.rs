@@ -31,9 +31,9 @@ pub struct EndsArgs {
     #[arg(long, num_args = 1..=6, allow_negative_numbers = true, value_name = "Q1..Q6|NAME")]
     pub home: Option<Vec<String>>,
     /// Wall-time budget of one detour search, milliseconds (in a cell, where a motion off the
-    /// path is not clear directly).
-    #[arg(long, value_name = "MS", allow_negative_numbers = true, default_value_t = DetourSettings::default().budget_ms.unwrap_or(500.0))]
-    pub detour_budget: f64,
+    /// path is not clear directly; default 500).
+    #[arg(long, value_name = "MS", allow_negative_numbers = true)]
+    pub detour_budget: Option<f64>,
 }
 
 impl EndsArgs {
@@ -65,13 +65,34 @@ impl EndsArgs {
 
     /// The detour search's settings.
     pub fn detour(&self) -> Result<DetourSettings> {
-        let ms = self.detour_budget;
+        let d = DetourSettings::default();
+        let Some(ms) = self.detour_budget else {
+            return Ok(d);
+        };
         if !(ms.is_finite() && ms > 0.0) {
             bail!("--detour-budget must be a positive number of milliseconds, got {ms}");
         }
         Ok(DetourSettings {
             budget_ms: Some(ms),
-            ..DetourSettings::default()
+            ..d
         })
+    }
+
+    /// The budget in use, milliseconds.
+    pub fn budget_ms(&self) -> f64 {
+        self.detour_budget
+            .or(DetourSettings::default().budget_ms)
+            .unwrap_or(f64::INFINITY)
+    }
+
+    /// What `run` replaces in its scenario (checked when the scenario is loaded).
+    pub fn overrides(&self) -> ikpath::report::scenario::EndsOverride {
+        ikpath::report::scenario::EndsOverride {
+            start: self.start.clone(),
+            approach: self.approach,
+            retreat: self.retreat,
+            home: self.home.clone(),
+            detour_budget: self.detour_budget,
+        }
     }
 }

@@ -74,6 +74,8 @@ pub struct RunArgs {
     scene: Option<PathBuf>,
     #[command(flatten)]
     view: super::view::ViewArgs,
+    #[command(flatten)]
+    ends: super::ends::EndsArgs,
 }
 
 pub(super) fn commit() -> Option<String> {
@@ -98,6 +100,7 @@ pub fn reproduce(a: ReproduceArgs) -> Result<ExitCode> {
         scene: None,
         view: None,
         db: a.db,
+        ends: Default::default(),
     };
     let bar = (!a.quiet && std::io::stderr().is_terminal()).then(|| {
         let pb = indicatif::ProgressBar::new(0);
@@ -183,12 +186,16 @@ pub fn run(a: RunArgs) -> Result<ExitCode> {
         scene: a.scene.clone(),
         view: a.view.view.clone(),
         db: a.db,
+        ends: a.ends.overrides(),
         ..ReproduceSettings::default()
     };
     if let Some(s) = &a.scene {
         if !s.is_file() {
             bail!("--scene {}: no such file", s.display());
         }
+    }
+    if a.shard.is_some() && !settings.ends.is_empty() {
+        bail!("--shard: a shard runs the scenario as written; --start, --approach, --retreat, --home and --detour-budget are not taken with it");
     }
     if a.shard.is_some() && (a.scene.is_some() || a.view.view.is_some()) {
         bail!("--shard: a shard runs the scenario as written; --scene and --view are not taken with it");

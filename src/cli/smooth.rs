@@ -494,7 +494,7 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
                 d.reason.as_deref().unwrap_or("no clear path"),
                 d.iterations,
                 d.seed,
-                a.ends.detour_budget
+                a.ends.budget_ms()
             );
         }
     }

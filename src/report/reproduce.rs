@@ -38,6 +38,9 @@ pub struct ReproduceSettings {
     pub view: Option<PathBuf>,
     /// A results database (SQLite) to append every suite's rows to (`--db`; [`super::db`]).
     pub db: Option<PathBuf>,
+    /// `ikpath run --start`, `--approach`, `--retreat`, `--home`, `--detour-budget`: replace the
+    /// scenario's keys in [`run_file`] (default: none). [`reproduce`] ignores them.
+    pub ends: super::scenario::EndsOverride,
 }
 
 impl Default for ReproduceSettings {
@@ -52,6 +55,7 @@ impl Default for ReproduceSettings {
             scene: None,
             view: None,
             db: None,
+            ends: Default::default(),
         }
     }
 }
@@ -265,6 +269,9 @@ pub fn run_file(file: &FsPath, settings: &ReproduceSettings) -> Result<Vec<PathB
     check_inputs(&settings.out, &scenario_inputs(&scenario))?;
     if let Some(t) = settings.tool_axis {
         apply_tool_axis(&mut scenario, t)?;
+    }
+    if !settings.ends.is_empty() {
+        scenario = scenario.with_ends(&settings.ends)?;
     }
     if let Some(scene) = &settings.scene {
         check_inputs(&settings.out, std::slice::from_ref(scene))?;

@@ -197,6 +197,30 @@ struct ScenarioFile {
     detour_budget: Option<f64>,
 }
 
+/// The ends of a scenario's trajectories given on the command line (`ikpath run --start ...`),
+/// replacing the scenario file's keys where given: configurations as typed (six joint values in
+/// radians, or a `group_state` name of the scenario's SRDF).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct EndsOverride {
+    /// `--start`.
+    pub start: Option<Vec<String>>,
+    /// `--approach`, metres.
+    pub approach: Option<f64>,
+    /// `--retreat`, metres.
+    pub retreat: Option<f64>,
+    /// `--home`.
+    pub home: Option<Vec<String>>,
+    /// `--detour-budget`, milliseconds.
+    pub detour_budget: Option<f64>,
+}
+
+impl EndsOverride {
+    /// Whether nothing is replaced.
+    pub fn is_empty(&self) -> bool {
+        *self == EndsOverride::default()
+    }
+}
+
 /// A configuration in a scenario file: six joint values (radians) or a `group_state` name.
 #[derive(Debug, Deserialize)]
 #[serde(untagged)]
@@ -557,6 +581,58 @@ impl Scenario {
             cell,
             base_robot,
         })
+    }
+
+    /// The same scenario with the ends `o` gives replacing its own (`ikpath run --start ...`).
+    ///
+    /// # Errors
+    /// [`Error::InvalidSetting`] naming the flag (`--start`, `--home`: as
+    /// [`crate::cell::Cell::configuration`]; `--approach`, `--retreat`, `--detour-budget`: not
+    /// positive), or a scenario without one path to execute.
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::report::scenario::{EndsOverride, Scenario};
+    /// let s = Scenario::from_toml_str("name = \"x\"\n[path]\nexperiment = 2\npoints = 20\n", "x.toml".as_ref()).unwrap();
+    /// let o = EndsOverride { approach: Some(0.02), ..Default::default() };
+    /// assert_eq!(s.with_ends(&o).unwrap().ends.approach, Some(0.02));
+    /// ```
+    pub fn with_ends(mut self, o: &EndsOverride) -> Result<Scenario> {
+        let conf = |flag: &str, words: &Option<Vec<String>>| -> Result<Option<crate::robot::Joints>> {
+            match words {
+                None => Ok(None),
+                Some(w) => {
+                    let w: Vec<&str> = w.iter().map(String::as_str).collect();
+                    Ok(Some(self.cell.configuration(flag, &w, |v| v)?))
+                }
+            }
+        };
+        let start = conf("--start", &o.start)?;
+        let home = conf("--home", &o.home)?;
+        for (flag, v, unit) in [
+            ("--approach", o.approach, "metres"),
+            ("--retreat", o.retreat, "metres"),
+            ("--detour-budget", o.detour_budget, "milliseconds"),
+        ] {
+            if let Some(v) = v {
+                if !(v.is_finite() && v > 0.0) {
+                    return Err(Error::invalid_setting(flag, v, format!("must be a positive number of {unit}")));
+                }
+            }
+        }
+        self.ends.start = start.or(self.ends.start);
+        self.ends.home = home.or(self.ends.home);
+        self.ends.approach = o.approach.or(self.ends.approach);
+        self.ends.retreat = o.retreat.or(self.ends.retreat);
+        self.detour_budget = o.detour_budget.or(self.detour_budget);
+        if !self.ends.is_empty() && !matches!(self.source, PathSource::Experiment { .. } | PathSource::File(_)) {
+            return Err(Error::invalid_setting(
+                "--start",
+                &self.name,
+                "start, approach, retreat and home need a scenario with one path (experiment or file)",
+            ));
+        }
+        Ok(self)
     }
 
     /// The same scenario in another scene (`ikpath run --scene`), or in none.
