@@ -107,6 +107,9 @@ class Robot:
         srdf: Optional[_PathLike] = None,
         joint_limits: Optional[_PathLike] = None,
     ) -> "Robot": ...
+    def group_state(self, name: str) -> npt.NDArray[np.float64]:
+        """The joint vector (radians, shape (6,)) of a ``group_state`` of the robot's SRDF, as
+        ``smooth(start=NAME, home=NAME)`` takes it; ValueError without an SRDF or such a state."""
     @property
     def name(self) -> str:
         """The robot's name."""
@@ -345,8 +348,12 @@ def smooth(
     limits: Optional[_LimitSetName] = None,
     candidates: Optional[Literal[4, 8]] = None,
     fixed: Optional[str] = None,
-    home: Optional[Sequence[float]] = None,
+    home: Optional[Union[Sequence[float], str]] = None,
     scene: Optional[_PathLike] = None,
+    start: Optional[Union[Sequence[float], str]] = None,
+    approach: Optional[float] = None,
+    retreat: Optional[float] = None,
+    detour_budget: Optional[float] = None,
 ) -> Trajectory:
     """Turns a plan into a trajectory a controller can run: ``ikpath smooth``.
 
@@ -362,6 +369,16 @@ def smooth(
     - ``scene``: a scene file (``--scene``): poses are planned in the cell, and the trajectory is
       verified against the scene on every sample and between samples (the summary's
       ``verified.collision_ok``, ``min_clearance``, ``min_clearance_pair``, ``min_clearance_time``).
+    - ``start`` / ``home``: the configuration the robot starts in / goes to at the end
+      (``--start`` / ``--home``): six joint values, radians, or the name of a ``group_state`` of
+      the robot's SRDF (``Robot(..., srdf=)``); the trajectory begins at ``start`` and ends at
+      ``home`` (segments ``approach`` and ``home``), and the plan knows the move from the start
+      (the nearest strategy starts its search there, else at ``home``). ``approach`` /
+      ``retreat``: metres along the tool's -z onto the first point / off the last (tracked lines,
+      segments ``approach`` and ``retreat``). In a cell every motion off the path is a detour where
+      its direct motion is not clear; ``detour_budget``: milliseconds per detour search
+      (``--detour-budget``, default 500). The summary's ``ends`` lists the motions with their
+      ``method`` (``direct``, ``detour``, ``line``).
 
     The same trajectory as ``ikpath smooth`` with the same options on the same path: ``summary``
     is its ``--json`` document, the arrays the rows of its ``--out`` CSV. A trajectory that fails

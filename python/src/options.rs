@@ -46,6 +46,34 @@ impl<'py> RobotArg<'py> {
         }
     }
 
+    /// A configuration given as six joint values (radians) or the name of a `group_state` of the
+    /// robot's SRDF (`Robot(..., srdf=)`), for the keyword `what`.
+    pub fn configuration(
+        &self,
+        obj: &Bound<'py, PyAny>,
+        what: &str,
+        value: &Bound<'py, PyAny>,
+    ) -> PyResult<ikpath::robot::Joints> {
+        let (origin, files) = match self {
+            RobotArg::Object(r) => (r.get().origin.clone(), r.get().files.clone()),
+            RobotArg::Loaded(_) => (obj.extract::<PathBuf>()?, Default::default()),
+        };
+        let words: Vec<String> = match value.extract::<String>() {
+            Ok(name) => vec![name],
+            Err(_) => {
+                let q: Vec<f64> = value.extract().map_err(|_| {
+                    pyo3::exceptions::PyTypeError::new_err(format!(
+                        "{what}: expected six joint values (radians) or the name of a group_state of the robot's SRDF"
+                    ))
+                })?;
+                q.iter().map(|v| v.to_string()).collect()
+            }
+        };
+        let words: Vec<&str> = words.iter().map(String::as_str).collect();
+        let cell = crate::robot::load_cell(&origin, &files, None)?;
+        cell.configuration(what, &words, |v| v).map_err(value_error)
+    }
+
     /// The collision checker of the robot in `scene` (`None` without a scene): the robot's geometry
     /// from the files it was loaded with ([`crate::robot::load_cell`]).
     pub fn checker(

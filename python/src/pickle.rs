@@ -68,6 +68,16 @@ pub fn _trajectory_from_state(py: Python<'_>, state: &[u8]) -> PyResult<PyTrajec
                 enabled: s.blend,
                 ..Default::default()
             },
+            detour: ikpath::detour::DetourSettings {
+                budget_ms: s.detour_budget_ms,
+                ..Default::default()
+            },
+            ends: ikpath::trajectory::Ends {
+                start: s.start,
+                approach: s.approach,
+                retreat: s.retreat,
+                home: s.home,
+            },
             ..Settings::default()
         };
         settings.validate().map_err(value_error)?;

@@ -83,6 +83,16 @@ impl PyRobot {
         })
     }
 
+    /// The joint vector (radians, shape (6,)) of a named state of the robot's SRDF
+    /// (`<group_state>`, as `smooth(start=NAME, home=NAME)` takes it).
+    fn group_state<'py>(&self, py: Python<'py>, name: &str) -> PyResult<Bound<'py, numpy::PyArray1<f64>>> {
+        guard(|| {
+            let cell = load_cell(&self.origin, &self.files, None)?;
+            let q = cell.configuration("group_state", &[name], |v| v).map_err(crate::boundary::value_error)?;
+            Ok(numpy::PyArray1::from_vec(py, q.to_vec()))
+        })
+    }
+
     /// The robot's name.
     #[getter]
     fn name(&self) -> &str {

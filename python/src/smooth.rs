@@ -9,7 +9,7 @@ use serde::Serialize;
 
 use ikpath::execute::{ExecuteSettings, ExecutedPlan, Execution, SelectionReport, Source};
 use ikpath::robot::LimitSet;
-use ikpath::trajectory::{BlendSettings, Sample, Settings, Summary, Trajectory};
+use ikpath::trajectory::{BlendSettings, Ends, Sample, Settings, Summary, Trajectory};
 use ikpath::Error;
 
 use crate::boundary::{guard, value_error};
@@ -190,9 +190,11 @@ impl PyTrajectory {
 #[pyfunction]
 #[pyo3(signature = (
     robot, plan_or_poses, speed = defaults::speed(), rate = defaults::rate(), *, blend = defaults::blend(), strategy = None, criterion = None,
-    limits = None, candidates = None, fixed = None, home = None, scene = None
+    limits = None, candidates = None, fixed = None, home = None, scene = None, start = None, approach = None,
+    retreat = None, detour_budget = None
 ), text_signature = "(robot, plan_or_poses, speed=0.1, rate=250.0, *, blend=True, strategy=None, criterion=None, \
-    limits=None, candidates=None, fixed=None, home=None, scene=None)")]
+    limits=None, candidates=None, fixed=None, home=None, scene=None, start=None, approach=None, retreat=None, \
+    detour_budget=None)")]
 #[allow(clippy::too_many_arguments)] // the keywords of the Python signature
 pub fn smooth(
     py: Python<'_>,
@@ -206,14 +208,28 @@ pub fn smooth(
     limits: Option<&str>,
     candidates: Option<i64>,
     fixed: Option<&str>,
-    home: Option<[f64; 6]>,
+    home: Option<Bound<'_, PyAny>>,
     scene: Option<std::path::PathBuf>,
+    start: Option<Bound<'_, PyAny>>,
+    approach: Option<f64>,
+    retreat: Option<f64>,
+    detour_budget: Option<f64>,
 ) -> PyResult<PyTrajectory> {
     guard(|| {
         let robot_obj = robot;
         let robot = RobotArg::from_py(robot)?;
         let checker = robot.checker(robot_obj, scene.as_deref())?;
+        let ends = Ends {
+            start: start.as_ref().map(|v| robot.configuration(robot_obj, "start", v)).transpose()?,
+            approach,
+            retreat,
+            home: home.as_ref().map(|v| robot.configuration(robot_obj, "home", v)).transpose()?,
+        };
         let robot = robot.get();
+        let mut detour = ikpath::detour::DetourSettings::default();
+        if let Some(ms) = detour_budget {
+            detour.budget_ms = Some(ms);
+        }
         let settings = Settings {
             speed,
             rate,
@@ -221,6 +237,8 @@ pub fn smooth(
                 enabled: blend,
                 ..Default::default()
             },
+            detour,
+            ends,
             ..Settings::default()
         };
         settings.validate().map_err(value_error)?;
@@ -230,7 +248,6 @@ pub fn smooth(
             ("limits", limits.is_some()),
             ("candidates", candidates.is_some()),
             ("fixed", fixed.is_some()),
-            ("home", home.is_some()),
         ];
         let planned;
         let (source, path, options, from_plan) = match plan_or_poses.cast::<PyPlan>() {
@@ -258,7 +275,8 @@ pub fn smooth(
                     limits: limits.unwrap_or(defaults::limits()),
                     candidates: candidates.unwrap_or(defaults::candidates()),
                     fixed: fixed.unwrap_or(defaults::fixed()),
-                    home,
+                    // the nearest strategy starts its search where the robot stands
+                    home: ends.start.or(ends.home),
                     weights: None,
                     tool_speed: None,
                     tool_axis_step_deg: None,
@@ -291,7 +309,12 @@ pub(crate) fn execute_trajectory(
     // Executed when the plan covers every point, with these trajectory settings (the time
     // criterion's executed selection too, as `ikpath smooth` does).
     let execute_settings = |options: &ikpath::PlanOptions| ExecuteSettings {
-        execution: Execution::Feasible,
+        // with ends off the path, the plan's trajectory from the start to home
+        execution: if settings.ends.is_empty() {
+            Execution::Feasible
+        } else {
+            Execution::Joined
+        },
         trajectory: settings.clone(),
         ..ExecuteSettings::of_options(options)
     };
@@ -299,6 +322,7 @@ pub(crate) fn execute_trajectory(
         plan,
         selection,
         stretches,
+        joined,
         ..
     } = execute_detached(py, robot, path, options, source, &execute_settings(options), checker)?;
     let plan = plan.map_err(value_error)?;
@@ -314,8 +338,13 @@ pub(crate) fn execute_trajectory(
             ),
         }));
     }
-    let trajectory = match stretches.map(|r| r.map(|s| s.into_iter().next())) {
-        Some(Ok(Some(s))) => s.trajectory,
+    let trajectory = match joined {
+        Some(Ok(t)) => Some(Ok(Some(t))),
+        Some(Err(e)) => Some(Err(e)),
+        None => stretches.map(|r| r.map(|s| s.into_iter().next().map(|s| s.trajectory))),
+    };
+    let trajectory = match trajectory {
+        Some(Ok(Some(t))) => t,
         Some(Err(e)) => return Err(value_error(e)),
         _ => {
             return Err(value_error(Error::invalid_setting(

@@ -72,6 +72,16 @@ pub struct TrajectoryState {
     pub speed: f64,
     pub rate: f64,
     pub blend: bool,
+    #[serde(default)]
+    pub start: Option<[f64; 6]>,
+    #[serde(default)]
+    pub approach: Option<f64>,
+    #[serde(default)]
+    pub retreat: Option<f64>,
+    #[serde(default)]
+    pub home: Option<[f64; 6]>,
+    #[serde(default)]
+    pub detour_budget_ms: Option<f64>,
 }
 
 impl TrajectoryState {
@@ -83,6 +93,11 @@ impl TrajectoryState {
             speed: settings.speed,
             rate: settings.rate,
             blend: settings.blend.enabled,
+            start: settings.ends.start,
+            approach: settings.ends.approach,
+            retreat: settings.ends.retreat,
+            home: settings.ends.home,
+            detour_budget_ms: settings.detour.budget_ms,
         }
     }
 }
