@@ -132,13 +132,35 @@ fn smooth_verifies_against_the_scene() {
 #[test]
 fn uncovered_points_are_crossed_by_a_transit_checked_against_the_scene() {
     let f = files();
-    // label 1 only: the clamp takes points 25-30 away; the direct transit across them hits it
-    let out = tmp("fixed1.csv");
+    // label 1 only: the clamp takes points 25-30 away; the direct transit across them hits it, and
+    // a detour around the clamp is found: the trajectory verifies
+    let out = tmp("fixed1-detour.csv");
     let o = out.display().to_string();
     let mut args = vec!["smooth", "--json", "--strategy", "fixed", "--fixed", "1", "--out", &o];
     args.extend(cell_args(&f));
     let (code, stdout, stderr) = ikpath(&args);
+    assert_eq!(code, 0, "{stderr}");
+    let v: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    let t = &v["transits"][0];
+    assert_eq!((t["name"].as_str(), t["method"].as_str()), (Some("transit1"), Some("detour")));
+    assert_eq!(t["detour"]["found"], true);
+    assert!(t["detour"]["waypoints"].as_array().unwrap().len() >= 3);
+    assert_eq!(v["verified"]["collision_ok"], true);
+    assert_eq!(v["detours"], 1);
+    let csv = std::fs::read_to_string(&out).unwrap();
+    assert!(csv.lines().any(|l| l.ends_with(",transit1")));
+    // with no time to search (a detour budget of a microsecond) the direct transit is kept: it
+    // hits the clamp, the search's failure is named in one line, exit 3
+    let out = tmp("fixed1.csv");
+    let o = out.display().to_string();
+    let mut args = vec!["smooth", "--json", "--strategy", "fixed", "--fixed", "1", "--out", &o, "--detour-budget", "0.001"];
+    args.extend(cell_args(&f));
+    let (code, stdout, stderr) = ikpath(&args);
     assert_eq!(code, 3, "{stderr}");
+    assert!(
+        stderr.lines().any(|l| l.contains("transit1: no detour found") && l.contains("time budget")),
+        "{stderr}"
+    );
     let v: serde_json::Value = serde_json::from_str(&stdout).unwrap();
     assert_eq!(v["uncovered"], serde_json::json!([[25, 30]]));
     assert_eq!(v["transits"][0]["name"], "transit1");
