@@ -77,7 +77,7 @@ fn experiment_1_json_and_csv_agree() {
         for f in ["at", "from", "to", "start", "end", "method"] {
             assert!(!r[f].is_null(), "reconfiguration field {f}: {r}");
         }
-        assert!(["stop", "blend"].contains(&r["method"].as_str().unwrap()), "{r}");
+        assert!(["direct", "blend"].contains(&r["method"].as_str().unwrap()), "{r}");
         assert!(r["start"].as_f64().unwrap() < r["end"].as_f64().unwrap());
     }
     // The CSV: header, one row per sample at k / 250 s, the last at the duration, at rest at both ends.

@@ -54,6 +54,7 @@ fn settings() -> impl Strategy<Value = PlanSettings> {
             continuity,
             wrap,
             time: None,
+            ..PlanSettings::default()
         })
 }
 

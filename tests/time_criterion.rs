@@ -82,6 +82,7 @@ fn instance(points: std::ops::RangeInclusive<usize>, width: usize) -> impl Strat
                     continuity,
                     wrap,
                     time: Some(TimeModel { rates, step_time }),
+                    ..PlanSettings::default()
                 },
             }
         })
@@ -140,6 +141,7 @@ fn wide_instance() -> impl Strategy<Value = Instance> {
                         rates,
                         step_time: vec![0.02; n - 1],
                     }),
+                    ..PlanSettings::default()
                 },
             }
         })

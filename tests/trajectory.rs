@@ -269,7 +269,7 @@ fn check(
     let order = |id: SegmentId| match id {
         SegmentId::Track(k) => 2 * k - 2,
         SegmentId::Reconf(k) => 2 * k - 1,
-        SegmentId::Transit(_) => unreachable!("{what}: a plan that covers every point has no transit"),
+        other => unreachable!("{what}: a plan that covers every point, without ends, has no {other}"),
     };
     assert!(
         samples.windows(2).all(|w| order(w[0].segment) <= order(w[1].segment)),
@@ -312,7 +312,7 @@ fn check(
             closed
         );
         match r.method {
-            Method::Stop => {
+            Method::Direct | Method::Detour => {
                 assert!(
                     close(&traj.sample(r.start).0, &qa) && close(&traj.sample(r.end).0, &qb),
                     "{what}: at {}",

@@ -45,6 +45,7 @@ pub fn settings() -> PlanSettings {
         continuity: Some([0.02; 6]),
         wrap: [false, false, false, true, false, true],
         time: None,
+        ..PlanSettings::default()
     }
 }
 

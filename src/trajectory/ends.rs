@@ -28,65 +28,16 @@ use super::free_space::{free_motion, DetourContext, FreeMotion};
 use super::joint_trajectory::{Piece, Segment, Source, Trajectory};
 use super::param::{self, TrackingLimits};
 use super::path::JointPath;
-use super::settings::Settings;
+use super::settings::{Ends, Settings};
 use super::stages::{push_legs, verify_all};
 use super::summary::{EndMotion, Reconfiguration, SegmentId, TrackSummary, Transit};
-use crate::error::{check_finite, Error, Result};
+use crate::error::{Error, Result};
 use crate::kinematics::{fk, ik, Branch, Pose};
 use crate::motion_time::RateLimits;
 use crate::robot::{Joints, LimitSet, Robot};
 
 /// Spacing of the IK solutions an approach or retreat line is built through, metres.
 pub const LINE_STEP: f64 = 0.005;
-
-/// Where the trajectory starts and ends off the path. Plain data; all `None` is the path's
-/// trajectory alone.
-///
-/// # Example
-/// ```
-/// let e = ikpath::trajectory::Ends { approach: Some(0.05), ..Default::default() };
-/// assert!(e.validate().is_ok() && !e.is_empty());
-/// ```
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct Ends {
-    /// The configuration the robot stands in before the trajectory, radians (`--start`).
-    pub start: Option<Joints>,
-    /// Length of the approach line onto the first tracked point, metres (`--approach`, `> 0`).
-    pub approach: Option<f64>,
-    /// Length of the retreat line off the last tracked point, metres (`--retreat`, `> 0`).
-    pub retreat: Option<f64>,
-    /// The configuration the robot goes to after the trajectory, radians (`--home`).
-    pub home: Option<Joints>,
-}
-
-impl Ends {
-    /// Whether nothing is added to the path's trajectory.
-    pub fn is_empty(&self) -> bool {
-        *self == Ends::default()
-    }
-
-    /// Checks every field.
-    ///
-    /// # Errors
-    /// [`Error::InvalidSetting`] naming `approach` or `retreat` for a length that is not a positive
-    /// number of metres; [`Error::NonFinite`] naming `start` or `home`.
-    pub fn validate(&self) -> Result<()> {
-        for (field, d) in [("approach", self.approach), ("retreat", self.retreat)] {
-            if let Some(d) = d {
-                if !(d.is_finite() && d > 0.0) {
-                    return Err(Error::invalid_setting(field, d, "must be a positive number of metres"));
-                }
-            }
-        }
-        if let Some(q) = &self.start {
-            check_finite("start", q)?;
-        }
-        if let Some(q) = &self.home {
-            check_finite("home", q)?;
-        }
-        Ok(())
-    }
-}
 
 /// The branch whose IK solution of `pose` is `q` (modulo full turns of each joint).
 fn branch_of(robot: &Robot, pose: &Pose, q: &Joints) -> Result<Option<(Branch, Joints)>> {

@@ -83,7 +83,7 @@ mod tool;
 pub mod verify;
 
 pub use blend::BlendSettings;
-pub use ends::{with_ends, Ends};
+pub use ends::with_ends;
 pub use free_space::DetourSummary;
 pub use joint_trajectory::{Piece, Trajectory};
 pub use param::{ParamSettings, State, TimedPath, TrackingLimits};
@@ -91,7 +91,7 @@ pub use path::{DeviationBound, JointPath};
 pub use plan_data::{reconfiguration_points, PlanData};
 pub use reconfigure::Motion;
 pub use sample::Sample;
-pub use settings::{Settings, SharedChecker};
+pub use settings::{Ends, Settings, SharedChecker};
 pub use stages::{build, from_plan};
 pub use stretches::{from_plan_stretches, Stretch};
 pub use summary::{

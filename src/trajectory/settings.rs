@@ -8,7 +8,8 @@ use super::param::ParamSettings;
 use super::path::DeviationBound;
 use crate::collision::Checker;
 use crate::detour::DetourSettings;
-use crate::error::{Error, Result};
+use crate::error::{check_finite, Error, Result};
+use crate::robot::Joints;
 use crate::timing;
 
 /// A collision checker shared by reference count, so that settings that carry one stay cheap to
@@ -78,7 +79,7 @@ pub struct Settings {
     /// approach, retreat, home; default none): the execute layer adds them to the joined
     /// trajectory ([`super::with_ends`]) and plans knowing them. [`super::build`] of a stretch
     /// ignores them.
-    pub ends: super::Ends,
+    pub ends: Ends,
 }
 
 impl Default for Settings {
@@ -93,7 +94,7 @@ impl Default for Settings {
             blend: BlendSettings::default(),
             checker: None,
             detour: DetourSettings::default(),
-            ends: super::Ends::default(),
+            ends: Ends::default(),
         }
     }
 }
@@ -119,5 +120,54 @@ impl Settings {
         self.blend.validate()?;
         self.detour.validate()?;
         self.ends.validate()
+    }
+}
+
+/// Where the trajectory starts and ends off the path. Plain data; all `None` is the path's
+/// trajectory alone.
+///
+/// # Example
+/// ```
+/// let e = ikpath::trajectory::Ends { approach: Some(0.05), ..Default::default() };
+/// assert!(e.validate().is_ok() && !e.is_empty());
+/// ```
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Ends {
+    /// The configuration the robot stands in before the trajectory, radians (`--start`).
+    pub start: Option<Joints>,
+    /// Length of the approach line onto the first tracked point, metres (`--approach`, `> 0`).
+    pub approach: Option<f64>,
+    /// Length of the retreat line off the last tracked point, metres (`--retreat`, `> 0`).
+    pub retreat: Option<f64>,
+    /// The configuration the robot goes to after the trajectory, radians (`--home`).
+    pub home: Option<Joints>,
+}
+
+impl Ends {
+    /// Whether nothing is added to the path's trajectory.
+    pub fn is_empty(&self) -> bool {
+        *self == Ends::default()
+    }
+
+    /// Checks every field.
+    ///
+    /// # Errors
+    /// [`Error::InvalidSetting`] naming `approach` or `retreat` for a length that is not a positive
+    /// number of metres; [`Error::NonFinite`] naming `start` or `home`.
+    pub fn validate(&self) -> Result<()> {
+        for (field, d) in [("approach", self.approach), ("retreat", self.retreat)] {
+            if let Some(d) = d {
+                if !(d.is_finite() && d > 0.0) {
+                    return Err(Error::invalid_setting(field, d, "must be a positive number of metres"));
+                }
+            }
+        }
+        if let Some(q) = &self.start {
+            check_finite("start", q)?;
+        }
+        if let Some(q) = &self.home {
+            check_finite("home", q)?;
+        }
+        Ok(())
     }
 }
