@@ -618,6 +618,13 @@ pub fn plan(a: PlanArgs) -> Result<ExitCode> {
                     " except into the blocked points"
                 }
             );
+            if m.detours_found > 0 {
+                outln!(
+                    "detours: {} reconfigurations not clear directly have a clear detour; {} of the plan's are detours",
+                    m.detours_found,
+                    m.detours
+                );
+            }
         }
         if !out.blocked.is_empty() {
             outln!(
