@@ -269,22 +269,15 @@ impl Cell {
                         "a named configuration is a group_state of the SRDF: give --srdf (srdf = in a scenario)",
                     ));
                 };
-                srdf.joints_of(name, self.robot.joint_names()).map_err(|e| {
-                    Error::invalid_setting(what, name, e.to_string())
-                })
+                srdf.joints_of(name, self.robot.joint_names())
+                    .map_err(|e| Error::invalid_setting(what, name, e.to_string()))
             }
             _ if values.len() == 6 => {
                 let mut q = [0.0; 6];
                 for (slot, v) in q.iter_mut().zip(values) {
                     match v.parse::<f64>() {
                         Ok(x) if x.is_finite() => *slot = to_radians(x),
-                        _ => {
-                            return Err(Error::invalid_setting(
-                                what,
-                                v,
-                                "a joint value must be a finite number",
-                            ))
-                        }
+                        _ => return Err(Error::invalid_setting(what, v, "a joint value must be a finite number")),
                     }
                 }
                 Ok(q)

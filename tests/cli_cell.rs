@@ -142,7 +142,10 @@ fn uncovered_points_are_crossed_by_a_transit_checked_against_the_scene() {
     assert_eq!(code, 0, "{stderr}");
     let v: serde_json::Value = serde_json::from_str(&stdout).unwrap();
     let t = &v["transits"][0];
-    assert_eq!((t["name"].as_str(), t["method"].as_str()), (Some("transit1"), Some("detour")));
+    assert_eq!(
+        (t["name"].as_str(), t["method"].as_str()),
+        (Some("transit1"), Some("detour"))
+    );
     assert_eq!(t["detour"]["found"], true);
     assert!(t["detour"]["waypoints"].as_array().unwrap().len() >= 3);
     assert_eq!(v["verified"]["collision_ok"], true);
@@ -153,12 +156,25 @@ fn uncovered_points_are_crossed_by_a_transit_checked_against_the_scene() {
     // hits the clamp, the search's failure is named in one line, exit 3
     let out = tmp("fixed1.csv");
     let o = out.display().to_string();
-    let mut args = vec!["smooth", "--json", "--strategy", "fixed", "--fixed", "1", "--out", &o, "--detour-budget", "0.001"];
+    let mut args = vec![
+        "smooth",
+        "--json",
+        "--strategy",
+        "fixed",
+        "--fixed",
+        "1",
+        "--out",
+        &o,
+        "--detour-budget",
+        "0.001",
+    ];
     args.extend(cell_args(&f));
     let (code, stdout, stderr) = ikpath(&args);
     assert_eq!(code, 3, "{stderr}");
     assert!(
-        stderr.lines().any(|l| l.contains("transit1: no detour found") && l.contains("time budget")),
+        stderr
+            .lines()
+            .any(|l| l.contains("transit1: no detour found") && l.contains("time budget")),
         "{stderr}"
     );
     let v: serde_json::Value = serde_json::from_str(&stdout).unwrap();

@@ -54,8 +54,28 @@ fn smooth_starts_at_start_approaches_tracks_retreats_and_goes_home() {
     let o = out.display().to_string();
     let home_deg = ["10", "-5", "5", "0", "20", "0"];
     let mut args = vec![
-        "smooth", "--json", "--robot", &urdf, "--srdf", &srdf, "--joint-limits", &limits, "--scene", &scene, "--path",
-        &seam, "--start", "all-zeros", "--approach", "0.05", "--retreat", "0.04", "--degrees", "--out", &o, "--home",
+        "smooth",
+        "--json",
+        "--robot",
+        &urdf,
+        "--srdf",
+        &srdf,
+        "--joint-limits",
+        &limits,
+        "--scene",
+        &scene,
+        "--path",
+        &seam,
+        "--start",
+        "all-zeros",
+        "--approach",
+        "0.05",
+        "--retreat",
+        "0.04",
+        "--degrees",
+        "--out",
+        &o,
+        "--home",
     ];
     args.extend(home_deg);
     let v = json(&args);
@@ -86,7 +106,9 @@ fn smooth_starts_at_start_approaches_tracks_retreats_and_goes_home() {
     }
     assert_eq!(order.first(), Some(&"approach"));
     assert_eq!(&order[order.len() - 2..], ["retreat", "home"]);
-    assert!(order[1..order.len() - 2].iter().all(|s| s.starts_with("track") || s.starts_with("reconf") || s.starts_with("transit")));
+    assert!(order[1..order.len() - 2]
+        .iter()
+        .all(|s| s.starts_with("track") || s.starts_with("reconf") || s.starts_with("transit")));
     // the approach line: onto the path's first point from 5 cm back along the tool's -z
     let robot = Robot::from_file(&urdf).unwrap();
     let line_to: Joints = serde_json::from_value(ends[1]["to"].clone()).unwrap();
@@ -115,7 +137,11 @@ fn the_move_from_the_start_detours_around_an_obstacle() {
     let g = RobotGeometry::approximate(&robot);
     let mid: Joints = std::array::from_fn(|j| 0.5 * (start[j] + goal[j]));
     let frames = g.link_frames(&mid);
-    let origin = |body: usize| frames[g.links().iter().position(|l| l.body == body).unwrap()].translation.vector;
+    let origin = |body: usize| {
+        frames[g.links().iter().position(|l| l.body == body).unwrap()]
+            .translation
+            .vector
+    };
     let m = (origin(3) + origin(4)) * 0.5;
     let scene_text = format!(
         "clearance = 0.005\n[[object]]\nname = \"ball\"\nsphere = {{ radius = 0.06 }}\npose = [{}, {}, {}, 0, 0, 0]\n",
@@ -128,7 +154,15 @@ fn the_move_from_the_start_detours_around_an_obstacle() {
     for dz in [0.0, 0.002, 0.004] {
         let p = fk(&robot, &goal).unwrap();
         let rpy = p.rotation.euler_angles();
-        csv.push_str(&format!("{},{},{},{},{},{}\n", p.position.x, p.position.y, p.position.z + dz, rpy.0, rpy.1, rpy.2));
+        csv.push_str(&format!(
+            "{},{},{},{},{},{}\n",
+            p.position.x,
+            p.position.y,
+            p.position.z + dz,
+            rpy.0,
+            rpy.1,
+            rpy.2
+        ));
     }
     let path_file = tmp("short.csv");
     std::fs::write(&path_file, csv).unwrap();
@@ -143,12 +177,30 @@ fn the_move_from_the_start_detours_around_an_obstacle() {
     let sols = ikpath::ik(&robot, &fk(&robot, &goal).unwrap()).unwrap();
     let label = ikpath::Branch::ALL
         .into_iter()
-        .find(|&b| sols.get(b).is_some_and(|x| x.q.iter().zip(&goal).all(|(a, b)| (a - b).abs() < 1e-6)))
+        .find(|&b| {
+            sols.get(b)
+                .is_some_and(|x| x.q.iter().zip(&goal).all(|(a, b)| (a - b).abs() < 1e-6))
+        })
         .unwrap()
         .label();
     let mut args = vec![
-        "smooth", "--json", "--robot", "kuka-kr6-r700-sixx", "--scene", &s, "--path", &p, "--strategy", "fixed", "--fixed",
-        &label, "--out", &o, "--detour-budget", "5000", "--start",
+        "smooth",
+        "--json",
+        "--robot",
+        "kuka-kr6-r700-sixx",
+        "--scene",
+        &s,
+        "--path",
+        &p,
+        "--strategy",
+        "fixed",
+        "--fixed",
+        &label,
+        "--out",
+        &o,
+        "--detour-budget",
+        "5000",
+        "--start",
     ];
     args.extend(q.iter().map(String::as_str));
     let v = json(&args);
@@ -159,9 +211,16 @@ fn the_move_from_the_start_detours_around_an_obstacle() {
         serde_json::from_value(first["to"].clone()).unwrap(),
     );
     assert_eq!(from, start);
-    let c = Checker::new(&g, &Scene::from_toml_str(&scene_text, std::path::Path::new("ball.toml")).unwrap()).unwrap();
+    let c = Checker::new(
+        &g,
+        &Scene::from_toml_str(&scene_text, std::path::Path::new("ball.toml")).unwrap(),
+    )
+    .unwrap();
     let direct_clear = c.certify_straight(&from, &to).is_clear();
-    assert!(!direct_clear, "the construction puts the sphere in the way of the move from the start");
+    assert!(
+        !direct_clear,
+        "the construction puts the sphere in the way of the move from the start"
+    );
     assert_eq!(first["method"], "detour", "{first}");
     assert_eq!(first["detour"]["found"], true);
     assert_eq!(v["detours"], 1);
@@ -177,7 +236,10 @@ fn bad_ends_are_refused_in_one_line_naming_the_flag() {
     let (urdf, srdf, limits, seam) = (repo(URDF), repo(SRDF), repo(LIMITS), repo(SEAM));
     let base = ["smooth", "--robot", &urdf, "--joint-limits", &limits, "--path", &seam];
     let cases: [(&[&str], &[&str]); 6] = [
-        (&["--srdf", &srdf, "--start", "nowhere"], &["--start", "nowhere", "all-zeros"]),
+        (
+            &["--srdf", &srdf, "--start", "nowhere"],
+            &["--start", "nowhere", "all-zeros"],
+        ),
         (&["--start", "all-zeros"], &["--start", "--srdf"]),
         (&["--start", "1", "2", "3"], &["--start", "six joint values"]),
         (&["--home", "1", "2", "x", "4", "5", "6"], &["--home", "x"]),

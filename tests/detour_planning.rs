@@ -35,13 +35,21 @@ fn x_goal() -> Joints {
 fn cell(robot: &Robot) -> Checker {
     let g = RobotGeometry::approximate(robot);
     let frames = g.link_frames(&lerp(&START, &x_goal(), 0.5));
-    let origin = |body: usize| frames[g.links().iter().position(|l| l.body == body).unwrap()].translation.vector;
+    let origin = |body: usize| {
+        frames[g.links().iter().position(|l| l.body == body).unwrap()]
+            .translation
+            .vector
+    };
     let m = (origin(3) + origin(4)) * 0.5;
     let text = format!(
         "clearance = 0.005\n[[object]]\nname = \"ball\"\nsphere = {{ radius = 0.06 }}\npose = [{}, {}, {}, 0, 0, 0]\n",
         m.x, m.y, m.z
     );
-    Checker::new(&g, &Scene::from_toml_str(&text, std::path::Path::new("ball.toml")).unwrap()).unwrap()
+    Checker::new(
+        &g,
+        &Scene::from_toml_str(&text, std::path::Path::new("ball.toml")).unwrap(),
+    )
+    .unwrap()
 }
 
 fn detour_settings() -> DetourSettings {
@@ -72,7 +80,10 @@ fn label(robot: &Robot) -> Branch {
     let sols = ik(robot, &fk(robot, &START).unwrap()).unwrap();
     Branch::ALL
         .into_iter()
-        .find(|&b| sols.get(b).is_some_and(|s| s.q.iter().zip(&START).all(|(a, b)| (a - b).abs() < 1e-6)))
+        .find(|&b| {
+            sols.get(b)
+                .is_some_and(|s| s.q.iter().zip(&START).all(|(a, b)| (a - b).abs() < 1e-6))
+        })
         .unwrap()
 }
 
@@ -106,7 +117,12 @@ fn case() -> Case {
         q[2] += d3;
         let t = rest_to_rest_duration(&rates, &START, &q);
         let inside = q.iter().zip(robot.limits()).all(|(v, l)| l.contains(*v));
-        if inside && c.is_clear(&q) && c.is_clear(&nudge(q)) && c.certify_straight(&START, &q).is_clear() && t < t_x - 1e-3 {
+        if inside
+            && c.is_clear(&q)
+            && c.is_clear(&nudge(q))
+            && c.certify_straight(&START, &q).is_clear()
+            && t < t_x - 1e-3
+        {
             y = Some(q);
             break;
         }
@@ -120,7 +136,11 @@ fn case() -> Case {
     };
     let av = Availability::new(
         CandidateSet::Paper4,
-        vec![vec![cand(START)], vec![cand(x), cand(y)], vec![cand(nudge(x)), cand(nudge(y))]],
+        vec![
+            vec![cand(START)],
+            vec![cand(x), cand(y)],
+            vec![cand(nudge(x)), cand(nudge(y))],
+        ],
     )
     .unwrap();
     Case {
@@ -151,7 +171,9 @@ fn exact(case: &Case, s: &PlanSettings) -> Plan {
     };
     plan(
         &Exact::default(),
-        &Problem::new(&case.av, s).with_checker(Some(&case.checker)).with_detours(Some(&o)),
+        &Problem::new(&case.av, s)
+            .with_checker(Some(&case.checker))
+            .with_detours(Some(&o)),
     )
     .unwrap()
 }
@@ -189,7 +211,11 @@ fn the_time_criterion_charges_detours_and_avoids_a_slower_one() {
     let by_time = exact(&case, &settings(&case, Criterion::Time));
     // one reconfiguration either way; by count the least travel, through X's detour
     assert_eq!(by_count.metrics.reconfigurations, Some(1));
-    assert_eq!(by_count.choice()[1], Some(0), "the count criterion takes X (less travel)");
+    assert_eq!(
+        by_count.choice()[1],
+        Some(0),
+        "the count criterion takes X (less travel)"
+    );
     let m = by_count.certificate.as_ref().unwrap().motions.unwrap();
     assert_eq!(m.detours, 1, "{m:?}");
     // by time, Y: its direct motion beats X's detour
@@ -232,6 +258,10 @@ fn the_exact_plan_with_detours_is_the_brute_force_optimum() {
 fn without_detours_the_colliding_motion_is_no_edge() {
     let case = case();
     let s = settings(&case, Criterion::Reconfiguration);
-    let p = plan(&Exact::default(), &Problem::new(&case.av, &s).with_checker(Some(&case.checker))).unwrap();
+    let p = plan(
+        &Exact::default(),
+        &Problem::new(&case.av, &s).with_checker(Some(&case.checker)),
+    )
+    .unwrap();
     assert_eq!(p.choice()[1], Some(1), "only Y is reachable");
 }

@@ -16,12 +16,12 @@
 use ikpath::collision::Checker;
 use ikpath::detour::DetourSettings;
 use ikpath::geometry::RobotGeometry;
+use ikpath::ik;
 use ikpath::kinematics::{fk, Branch};
 use ikpath::plan::PlanSettings;
 use ikpath::robot::{Joints, LimitSet, Robot};
 use ikpath::scene::Scene;
 use ikpath::trajectory::{self, Ends, Method, PlanData, SegmentId, Settings, SharedChecker, Trajectory};
-use ikpath::ik;
 
 fn lerp(a: &Joints, b: &Joints, s: f64) -> Joints {
     std::array::from_fn(|j| a[j] + s * (b[j] - a[j]))
@@ -40,14 +40,32 @@ fn enclosed_robot() -> Robot {
     let text = include_str!("../robots/presets/kuka-kr6-r700-sixx.toml");
     let deg = |r: f64| r.to_degrees();
     let min: Vec<String> = (0..6)
-        .map(|j| if j == 0 { "-170".into() } else { format!("{}", deg(START[j] - 0.01)) })
+        .map(|j| {
+            if j == 0 {
+                "-170".into()
+            } else {
+                format!("{}", deg(START[j] - 0.01))
+            }
+        })
         .collect();
     let max: Vec<String> = (0..6)
-        .map(|j| if j == 0 { "170".into() } else { format!("{}", deg(START[j] + 0.01)) })
+        .map(|j| {
+            if j == 0 {
+                "170".into()
+            } else {
+                format!("{}", deg(START[j] + 0.01))
+            }
+        })
         .collect();
     let text = text
-        .replace("min = [-170, -190, -120, -185, -120, -350]", &format!("min = [{}]", min.join(", ")))
-        .replace("max = [170, 45, 156, 185, 120, 350]", &format!("max = [{}]", max.join(", ")));
+        .replace(
+            "min = [-170, -190, -120, -185, -120, -350]",
+            &format!("min = [{}]", min.join(", ")),
+        )
+        .replace(
+            "max = [170, 45, 156, 185, 120, 350]",
+            &format!("max = [{}]", max.join(", ")),
+        );
     assert!(text.contains(&min.join(", ")), "the limits were replaced");
     Robot::from_toml_str(&text, "enclosed.toml").unwrap()
 }
@@ -69,7 +87,10 @@ fn cell(robot: &Robot) -> Checker {
     let scene = Scene::from_toml_str(&text, std::path::Path::new("ball.toml")).unwrap();
     let c = Checker::new(&g, &scene).unwrap();
     assert!(c.is_clear(&START) && c.is_clear(&goal()));
-    assert!(!c.certify_straight(&START, &goal()).is_clear(), "the direct motion collides");
+    assert!(
+        !c.certify_straight(&START, &goal()).is_clear(),
+        "the direct motion collides"
+    );
     c
 }
 
@@ -79,8 +100,11 @@ fn branch(robot: &Robot, q: &Joints) -> Branch {
     Branch::ALL
         .into_iter()
         .find(|&b| {
-            sols.get(b)
-                .is_some_and(|s| s.q.iter().zip(q).all(|(a, b)| (ikpath::robot::wrap(a - b)).abs() < 1e-6))
+            sols.get(b).is_some_and(|s| {
+                s.q.iter()
+                    .zip(q)
+                    .all(|(a, b)| (ikpath::robot::wrap(a - b)).abs() < 1e-6)
+            })
         })
         .unwrap()
 }
@@ -140,7 +164,14 @@ fn a_colliding_reconfiguration_is_executed_as_a_verified_detour() {
     let robot = Robot::preset("kuka-kr6-r700-sixx").unwrap();
     let c = cell(&robot);
     let data = plan_data(&robot);
-    let t = trajectory::build(&robot, LimitSet::Table1, &data, &plan_settings(), &settings(c.clone(), 5)).unwrap();
+    let t = trajectory::build(
+        &robot,
+        LimitSet::Table1,
+        &data,
+        &plan_settings(),
+        &settings(c.clone(), 5),
+    )
+    .unwrap();
     let s = t.summary();
     assert_eq!(s.reconfigurations.len(), 1);
     let r = &s.reconfigurations[0];
@@ -171,7 +202,14 @@ fn the_same_seed_gives_the_same_trajectory() {
     let robot = Robot::preset("kuka-kr6-r700-sixx").unwrap();
     let c = cell(&robot);
     let data = plan_data(&robot);
-    let a = trajectory::build(&robot, LimitSet::Table1, &data, &plan_settings(), &settings(c.clone(), 9)).unwrap();
+    let a = trajectory::build(
+        &robot,
+        LimitSet::Table1,
+        &data,
+        &plan_settings(),
+        &settings(c.clone(), 9),
+    )
+    .unwrap();
     let b = trajectory::build(&robot, LimitSet::Table1, &data, &plan_settings(), &settings(c, 9)).unwrap();
     assert_eq!(a.summary(), b.summary());
     let (sa, sb) = (a.samples().unwrap(), b.samples().unwrap());
@@ -221,7 +259,10 @@ fn start_approach_and_home_with_detours_verify() {
     assert_eq!(sum.verified.collision_ok, Some(true));
     assert_eq!(t.sample(0.0).0, START);
     let end = t.sample(t.duration()).0;
-    assert!(end.iter().zip(START).all(|(a, b)| (a - b).abs() < 1e-9), "ends at {end:?}");
+    assert!(
+        end.iter().zip(START).all(|(a, b)| (a - b).abs() < 1e-9),
+        "ends at {end:?}"
+    );
     let names: Vec<String> = sum.ends.iter().map(|m| m.name.to_string()).collect();
     assert_eq!(names, ["approach", "approach", "retreat", "home"]);
     // a joint motion is a detour exactly where its direct motion is not clear
@@ -230,8 +271,15 @@ fn start_approach_and_home_with_detours_verify() {
         assert_eq!(m.method, if direct_clear { "direct" } else { "detour" }, "{m:?}");
         assert_eq!(m.detour.is_some(), !direct_clear);
     }
-    assert!(sum.ends.iter().any(|m| m.method == "detour"), "the construction needs a detour: {:?}", sum.ends);
-    assert_eq!((sum.ends[1].method.as_str(), sum.ends[2].method.as_str()), ("line", "line"));
+    assert!(
+        sum.ends.iter().any(|m| m.method == "detour"),
+        "the construction needs a detour: {:?}",
+        sum.ends
+    );
+    assert_eq!(
+        (sum.ends[1].method.as_str(), sum.ends[2].method.as_str()),
+        ("line", "line")
+    );
     // the approach line ends on the first point, starting 3 cm back along the tool's -z
     let line = &sum.ends[1];
     let on = fk(&robot, &line.to).unwrap();

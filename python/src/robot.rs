@@ -88,7 +88,9 @@ impl PyRobot {
     fn group_state<'py>(&self, py: Python<'py>, name: &str) -> PyResult<Bound<'py, numpy::PyArray1<f64>>> {
         guard(|| {
             let cell = load_cell(&self.origin, &self.files, None)?;
-            let q = cell.configuration("group_state", &[name], |v| v).map_err(crate::boundary::value_error)?;
+            let q = cell
+                .configuration("group_state", &[name], |v| v)
+                .map_err(crate::boundary::value_error)?;
             Ok(numpy::PyArray1::from_vec(py, q.to_vec()))
         })
     }

@@ -220,10 +220,16 @@ pub fn smooth(
         let robot = RobotArg::from_py(robot)?;
         let checker = robot.checker(robot_obj, scene.as_deref())?;
         let ends = Ends {
-            start: start.as_ref().map(|v| robot.configuration(robot_obj, "start", v)).transpose()?,
+            start: start
+                .as_ref()
+                .map(|v| robot.configuration(robot_obj, "start", v))
+                .transpose()?,
             approach,
             retreat,
-            home: home.as_ref().map(|v| robot.configuration(robot_obj, "home", v)).transpose()?,
+            home: home
+                .as_ref()
+                .map(|v| robot.configuration(robot_obj, "home", v))
+                .transpose()?,
         };
         let robot = robot.get();
         let mut detour = ikpath::detour::DetourSettings::default();

@@ -431,7 +431,13 @@ pub fn execute(problem: &ExecuteProblem<'_>, settings: &ExecuteSettings) -> Resu
             let joined = match (&stretches, problem.path) {
                 (Some(Ok(parts)), Some(path)) if settings.execution == Execution::Joined && !parts.is_empty() => Some(
                     stretches::join(problem.robot, problem.limits, path, parts, &settings.trajectory).and_then(|t| {
-                        trajectory::with_ends(problem.robot, problem.limits, &t, &settings.trajectory.ends, &settings.trajectory)
+                        trajectory::with_ends(
+                            problem.robot,
+                            problem.limits,
+                            &t,
+                            &settings.trajectory.ends,
+                            &settings.trajectory,
+                        )
                     }),
                 ),
                 _ => None,

@@ -42,8 +42,8 @@ use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use super::strategies::strategy;
-use crate::detour::DetourOptions;
 use crate::candidates::{Availability, Run};
+use crate::detour::DetourOptions;
 use crate::error::{Error, Result};
 use crate::limits::MAX_SELECTION_POINTS;
 use crate::path::ToolPath;

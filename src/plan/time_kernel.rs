@@ -52,7 +52,12 @@ pub(crate) struct TimeEdges {
 
 /// Per candidate of the `first` (or last) covered point of `availability`, the rest-to-rest
 /// seconds between it and `q` (a candidate without joint values: 0).
-fn end_moves(model: &TimeModel, availability: &Availability, q: Option<&Joints>, last: bool) -> Option<(usize, Vec<f64>)> {
+fn end_moves(
+    model: &TimeModel,
+    availability: &Availability,
+    q: Option<&Joints>,
+    last: bool,
+) -> Option<(usize, Vec<f64>)> {
     let q = q?;
     let pts = availability.points();
     let i = if last {

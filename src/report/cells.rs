@@ -154,8 +154,12 @@ pub(super) fn section(w: &mut Writer, md: &mut String, results: &[ScenarioResult
                 "Every trajectory starts at {} (radians){}, tracks the path{} and ends at {} (docs/conventions.md \
                  section 12: the motions off the path are direct, or detours where the direct motion is not clear).\n",
                 q(sc.ends.start),
-                sc.ends.approach.map_or(String::new(), |d| format!(", approaches the first point along the tool axis from {d} m back")),
-                sc.ends.retreat.map_or(String::new(), |d| format!(", retreats {d} m along the tool axis")),
+                sc.ends.approach.map_or(String::new(), |d| format!(
+                    ", approaches the first point along the tool axis from {d} m back"
+                )),
+                sc.ends
+                    .retreat
+                    .map_or(String::new(), |d| format!(", retreats {d} m along the tool axis")),
                 q(sc.ends.home),
             );
         }
@@ -341,9 +345,18 @@ fn clearance_figure(checker: &Checker, plans: &[(&str, &[Stretch])], clearance: 
                     .iter()
                     .filter(|r| r.method == crate::trajectory::Method::Detour)
                     .map(|r| (r.start, r.end));
-                let transits = s.transits.iter().filter(|t| t.method == "detour").map(|t| (t.start, t.end));
+                let transits = s
+                    .transits
+                    .iter()
+                    .filter(|t| t.method == "detour")
+                    .map(|t| (t.start, t.end));
                 let ends = s.ends.iter().filter(|m| m.method == "detour").map(|m| (m.start, m.end));
-                out.extend(reconf.chain(transits).chain(ends).map(|(a, b)| (offset + a, offset + b)));
+                out.extend(
+                    reconf
+                        .chain(transits)
+                        .chain(ends)
+                        .map(|(a, b)| (offset + a, offset + b)),
+                );
                 offset += p.trajectory.duration();
             }
             out

@@ -537,9 +537,14 @@ impl Scenario {
                 Some(Configuration::Joints(q)) => {
                     let words = q.map(|v| v.to_string());
                     let words: Vec<&str> = words.iter().map(String::as_str).collect();
-                    Ok(Some(cell.configuration(key, &words, |v| v).map_err(|e| err(e.to_string()))?))
+                    Ok(Some(
+                        cell.configuration(key, &words, |v| v).map_err(|e| err(e.to_string()))?,
+                    ))
                 }
-                Some(Configuration::Name(n)) => Ok(Some(cell.configuration(key, &[n.as_str()], |v| v).map_err(|e| err(e.to_string()))?)),
+                Some(Configuration::Name(n)) => Ok(Some(
+                    cell.configuration(key, &[n.as_str()], |v| v)
+                        .map_err(|e| err(e.to_string()))?,
+                )),
             }
         };
         let ends = crate::trajectory::Ends {
@@ -551,7 +556,9 @@ impl Scenario {
         ends.validate().map_err(|e| err(e.to_string()))?;
         if let Some(ms) = f.detour_budget {
             if !(ms.is_finite() && ms > 0.0) {
-                return Err(err(format!("detour_budget = {ms}: must be a positive number of milliseconds")));
+                return Err(err(format!(
+                    "detour_budget = {ms}: must be a positive number of milliseconds"
+                )));
             }
         }
         if !ends.is_empty() && !matches!(source, PathSource::Experiment { .. } | PathSource::File(_)) {
@@ -616,7 +623,11 @@ impl Scenario {
         ] {
             if let Some(v) = v {
                 if !(v.is_finite() && v > 0.0) {
-                    return Err(Error::invalid_setting(flag, v, format!("must be a positive number of {unit}")));
+                    return Err(Error::invalid_setting(
+                        flag,
+                        v,
+                        format!("must be a positive number of {unit}"),
+                    ));
                 }
             }
         }

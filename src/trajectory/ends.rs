@@ -132,7 +132,13 @@ fn line_from(robot: &Robot, which: &str, on: &Pose, q_on: &Joints, d: f64) -> Re
 /// assert_eq!(framed.sample(framed.duration()).0, start);
 /// assert_eq!(framed.segment_at(0.0), trajectory::SegmentId::Approach);
 /// ```
-pub fn with_ends(robot: &Robot, limits: LimitSet, traj: &Trajectory, ends: &Ends, settings: &Settings) -> Result<Trajectory> {
+pub fn with_ends(
+    robot: &Robot,
+    limits: LimitSet,
+    traj: &Trajectory,
+    ends: &Ends,
+    settings: &Settings,
+) -> Result<Trajectory> {
     ends.validate()?;
     settings.validate()?;
     if ends.is_empty() {
@@ -172,12 +178,12 @@ pub fn with_ends(robot: &Robot, limits: LimitSet, traj: &Trajectory, ends: &Ends
     };
     let on_path_from = approach.as_ref().map_or(q_first, |(_, _, j)| j[0]);
     let push_motion = |pieces: &mut Vec<Piece>,
-                           motions: &mut Vec<EndMotion>,
-                           clock: &mut f64,
-                           name: SegmentId,
-                           m: FreeMotion,
-                           from: Joints,
-                           to: Joints| {
+                       motions: &mut Vec<EndMotion>,
+                       clock: &mut f64,
+                       name: SegmentId,
+                       m: FreeMotion,
+                       from: Joints,
+                       to: Joints| {
         push_legs(pieces, name, *clock, &m);
         motions.push(EndMotion {
             name,
@@ -192,13 +198,13 @@ pub fn with_ends(robot: &Robot, limits: LimitSet, traj: &Trajectory, ends: &Ends
         *clock += m.duration();
     };
     let push_line = |pieces: &mut Vec<Piece>,
-                         motions: &mut Vec<EndMotion>,
-                         segments: &mut Vec<Segment>,
-                         clock: &mut f64,
-                         name: SegmentId,
-                         d: f64,
-                         poses: Vec<Pose>,
-                         joints: &[Joints]|
+                     motions: &mut Vec<EndMotion>,
+                     segments: &mut Vec<Segment>,
+                     clock: &mut f64,
+                     name: SegmentId,
+                     d: f64,
+                     poses: Vec<Pose>,
+                     joints: &[Joints]|
      -> Result<()> {
         let timed = timed_line(&poses, joints)?;
         let duration = timed.duration();
@@ -232,10 +238,27 @@ pub fn with_ends(robot: &Robot, limits: LimitSet, traj: &Trajectory, ends: &Ends
     };
     if let Some(start) = ends.start {
         let m = free_motion(&rates, &start, &on_path_from, context.as_ref())?;
-        push_motion(&mut pieces, &mut motions, &mut clock, SegmentId::Approach, m, start, on_path_from);
+        push_motion(
+            &mut pieces,
+            &mut motions,
+            &mut clock,
+            SegmentId::Approach,
+            m,
+            start,
+            on_path_from,
+        );
     }
     if let Some((d, poses, joints)) = approach {
-        push_line(&mut pieces, &mut motions, &mut segments, &mut clock, SegmentId::Approach, d, poses, &joints)?;
+        push_line(
+            &mut pieces,
+            &mut motions,
+            &mut segments,
+            &mut clock,
+            SegmentId::Approach,
+            d,
+            poses,
+            &joints,
+        )?;
     }
     // The path's trajectory, later by the approach's time.
     let t0 = clock;
@@ -258,11 +281,28 @@ pub fn with_ends(robot: &Robot, limits: LimitSet, traj: &Trajectory, ends: &Ends
     if let Some(d) = ends.retreat {
         let (poses, joints) = line_from(robot, "retreat", &fk(robot, &q_last)?, &q_last, d)?;
         off_path_to = joints[joints.len() - 1];
-        push_line(&mut pieces, &mut motions, &mut segments, &mut clock, SegmentId::Retreat, d, poses, &joints)?;
+        push_line(
+            &mut pieces,
+            &mut motions,
+            &mut segments,
+            &mut clock,
+            SegmentId::Retreat,
+            d,
+            poses,
+            &joints,
+        )?;
     }
     if let Some(home) = ends.home {
         let m = free_motion(&rates, &off_path_to, &home, context.as_ref())?;
-        push_motion(&mut pieces, &mut motions, &mut clock, SegmentId::Home, m, off_path_to, home);
+        push_motion(
+            &mut pieces,
+            &mut motions,
+            &mut clock,
+            SegmentId::Home,
+            m,
+            off_path_to,
+            home,
+        );
     }
     let s = &traj.summary;
     let mut summary = s.clone();

@@ -95,8 +95,8 @@ pub use settings::{Ends, Settings, SharedChecker};
 pub use stages::{build, from_plan};
 pub use stretches::{from_plan_stretches, Stretch};
 pub use summary::{
-    detours_of,
-    Check, EndMotion, Failure, LimitsSummary, Method, Reconfiguration, SegmentId, Summary, TrackSummary, Transit, Verified,
+    detours_of, Check, EndMotion, Failure, LimitsSummary, Method, Reconfiguration, SegmentId, Summary, TrackSummary,
+    Transit, Verified,
 };
 
 // Re-exported where callers found them before the closed forms moved below the planner.

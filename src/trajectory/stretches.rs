@@ -12,8 +12,8 @@
 
 use std::sync::Arc;
 
-use super::joint_trajectory::{Piece, Segment, Source, Trajectory};
 use super::free_space::{free_motion, DetourContext};
+use super::joint_trajectory::{Piece, Segment, Source, Trajectory};
 use super::settings::Settings;
 use super::stages::{from_plan, push_legs, verify_all};
 use super::summary::{Reconfiguration, SegmentId, Summary, TrackSummary, Transit};

@@ -93,7 +93,9 @@ impl std::str::FromStr for SegmentId {
         } else if let Some(d) = s.strip_prefix("transit") {
             (SegmentId::Transit as fn(usize) -> SegmentId, d)
         } else {
-            return Err(format!("segment '{s}' is none of trackK, reconfK, transitK, approach, retreat, home"));
+            return Err(format!(
+                "segment '{s}' is none of trackK, reconfK, transitK, approach, retreat, home"
+            ));
         };
         match digits.parse::<usize>() {
             Ok(k) if k >= 1 && digits.chars().all(|c| c.is_ascii_digit()) => Ok(kind(k)),
