@@ -31,6 +31,8 @@ struct SmoothOut<'a> {
     strategy: &'a str,
     points: usize,
     label_switches: usize,
+    /// Motions off the path executed as detours, as `ikpath smooth --json` counts them.
+    detours: usize,
     #[serde(skip_serializing_if = "Option::is_none")]
     time_selection: Option<SelectionReport>,
 }
@@ -371,6 +373,10 @@ pub(crate) fn execute_trajectory(
         strategy: &plan.strategy,
         points: path.len(),
         label_switches: plan.metrics.label_switches,
+        detours: ikpath::trajectory::detours_of(trajectory.summary())
+            .iter()
+            .filter(|(_, d)| d.found)
+            .count(),
         time_selection: selection.as_ref().map(|sel| sel.report(settings)),
     };
     let summary = serde_json::to_value(&out).map_err(|e| {

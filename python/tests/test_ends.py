@@ -45,7 +45,7 @@ def test_start_approach_track_retreat_home_in_the_cell():
 def test_the_summary_is_the_command_lines(cli):
     t = ikpath.smooth(robot(), SEAM, scene=SCENE, start="all-zeros", approach=0.05, home="all-zeros")
     out = cli.json(
-        "smooth", "--json", "--robot", str(URDF), "--srdf", str(SRDF), "--joint-limits", str(LIMITS),
+        "smooth", "--robot", str(URDF), "--srdf", str(SRDF), "--joint-limits", str(LIMITS),
         "--scene", str(SCENE), "--path", str(SEAM), "--start", "all-zeros", "--approach", "0.05",
         "--home", "all-zeros",
     )
