@@ -9,7 +9,7 @@
 //! The folder sits at the top level of the repository (the layout is fixed by the project), and is
 //! compiled as the module `ikpath::baselines` of the library. `baselines/data/` holds the paper's
 //! published data: its Table 5 availability runs (`table5.json`, readable with
-//! [`crate::Availability::read_json`]) and its reported selected sequences (`paper_sequences.json`).
+//! [`crate::candidates::Availability::read_json`]) and its reported selected sequences (`paper_sequences.json`).
 //!
 //! Within one label, when several candidates are available at a point (`2pi` copies, and with a
 //! free tool axis the sampled tool angles), every baseline picks deterministically: the one with
@@ -18,11 +18,11 @@
 //! stretch) or no joint values, the one closest to the path's own orientation (least `|tool angle|`);
 //! ties go to the first in order (`pick.rs`).
 
-pub mod fixed;
-pub mod nearest;
-pub mod paper;
+pub(crate) mod fixed;
+pub(crate) mod nearest;
+pub(crate) mod paper;
 mod pick;
 
 pub use fixed::Fixed;
 pub use nearest::Nearest;
-pub use paper::Paper;
+pub use paper::{Pair, Paper};

@@ -38,8 +38,8 @@ use crate::plan::{Problem, Strategy};
 ///
 /// # Example
 /// ```
-/// let a = ikpath::builtin::table5();
-/// let p = ikpath::plan(&ikpath::baselines::Paper::default(), &ikpath::Problem::new(&a, &Default::default())).unwrap();
+/// let a = ikpath::candidates::Availability::read_json(concat!(env!("CARGO_MANIFEST_DIR"), "/baselines/data/table5.json")).unwrap();
+/// let p = ikpath::plan::plan(&ikpath::baselines::Paper::default(), &ikpath::plan::Problem::new(&a, &Default::default())).unwrap();
 /// assert_eq!(p.metrics.label_switches, 2);
 /// assert_eq!(p.metrics.switches.iter().map(|s| s.at).collect::<Vec<_>>(), vec![458, 532]);
 /// ```
@@ -244,8 +244,8 @@ impl Paper {
     ///
     /// # Example
     /// ```
-    /// use ikpath::baselines::paper::{Paper, Pair};
-    /// let t = Paper::default().trace(&ikpath::builtin::table5());
+    /// use ikpath::baselines::{Pair, Paper};
+    /// let t = Paper::default().trace(&ikpath::candidates::Availability::read_json(concat!(env!("CARGO_MANIFEST_DIR"), "/baselines/data/table5.json")).unwrap());
     /// assert_eq!(t.priority, Pair::Front);
     /// assert_eq!(t.coverage, (926, 706));
     /// ```

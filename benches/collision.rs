@@ -91,7 +91,7 @@ fn bench(cr: &mut Criterion) {
             [0.0, std::f64::consts::PI, 0.0],
         )
         .unwrap();
-        let sols = ikpath::ik(&c.robot, &pose).unwrap();
+        let sols = ikpath::kinematics::ik(&c.robot, &pose).unwrap();
         for s in sols.solutions.iter() {
             candidates.push(s.as_ref().map_or([0.0; 6], |s| s.q));
         }

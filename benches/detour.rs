@@ -20,9 +20,9 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use ikpath::collision::Checker;
 use ikpath::detour::{plan_detour_checked, DetourProblem, DetourSettings};
 use ikpath::geometry::{Placed, Shape};
+use ikpath::kinematics::{fk, ik};
 use ikpath::robot::Joints;
 use ikpath::scene::SceneObject;
-use ikpath::{fk, ik};
 
 #[path = "support/irb2400_cell.rs"]
 mod irb2400_cell;

@@ -1,4 +1,4 @@
-//! IK throughput: all eight branches per pose with `ikpath::ik`, beside rs-opw-kinematics'
+//! IK throughput: all eight branches per pose with `ikpath::kinematics::ik`, beside rs-opw-kinematics'
 //! `inverse` on the same poses in the same run (conversion to its glam pose done outside the timed
 //! loop), on three robots: the AKB-IRV1 (with, as well, the previous DH-only solver frozen in
 //! `tests/common/ik_dh_reference.rs`, timed with the pose checks of its public `ik` as callers

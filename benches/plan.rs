@@ -27,7 +27,7 @@ use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use ikpath::plan::{graph::LayeredGraph, Exact, Problem};
+use ikpath::plan::{Exact, LayeredGraph, Problem};
 
 #[path = "support/plan_instance.rs"]
 mod plan_instance;
@@ -37,7 +37,7 @@ use plan_instance::{free_axis_instance, instance, settings, time_settings};
 mod thread_cpu;
 use thread_cpu::thread_cpu;
 
-fn cert(p: &ikpath::Plan) -> &ikpath::plan::Certificate {
+fn cert(p: &ikpath::plan::Plan) -> &ikpath::plan::Certificate {
     p.certificate.as_ref().expect("an exact plan carries its certificate")
 }
 

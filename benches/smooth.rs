@@ -20,15 +20,15 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use ikpath::candidates::{Availability, CandidateSet};
 use ikpath::kinematics::{fk, ik, jacobian, Branch};
-use ikpath::motion_time::{rest_to_rest_duration, stop_resume_time, RateLimits, RestToRest};
 use ikpath::path::{experiments, ToolPath};
+use ikpath::plan::Timing;
 use ikpath::plan::{plan, Criterion as PlanCriterion, Exact, Plan, PlanSettings, Problem};
 use ikpath::robot::{Joints, LimitSet, Robot};
-use ikpath::timing::Timing;
-use ikpath::trajectory::blend::window::problem::{SampleKind, WindowLimits, WindowProblem, WindowSample};
-use ikpath::trajectory::blend::window::{solve_window, WindowSettings};
-use ikpath::trajectory::reconfigure::Motion;
+use ikpath::trajectory::window::{solve_window, WindowSettings};
+use ikpath::trajectory::window::{SampleKind, WindowLimits, WindowProblem, WindowSample};
+use ikpath::trajectory::Motion;
 use ikpath::trajectory::{self, Settings, Trajectory};
+use ikpath::trajectory::{rest_to_rest_duration, stop_resume_time, RateLimits, RestToRest};
 
 /// The trajectory of the covered stretch of a plan (the whole path when it is feasible).
 fn covered_trajectory(

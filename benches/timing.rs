@@ -38,8 +38,8 @@ use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use ikpath::robot::Robot;
-use ikpath::trajectory::param::{parameterize, ParamSettings, ParamStatus, TrackingLimits};
-use ikpath::trajectory::path::{DeviationBound, JointPath};
+use ikpath::trajectory::{parameterize, ParamSettings, ParamStatus, TrackingLimits};
+use ikpath::trajectory::{DeviationBound, JointPath};
 
 #[path = "../tests/trajectory_support/mod.rs"]
 mod support;

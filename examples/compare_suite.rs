@@ -5,8 +5,8 @@
 //! `experiments/` folder holds), given here inline: 20 random tables of 200 points, the paper's 4
 //! configurations. The exact planner is optimal, so it never loses: a loss would be a bug.
 
-use ikpath::report::run::{compare_suite, run_scenario, Outcome, RunSettings};
-use ikpath::report::scenario::Scenario;
+use ikpath::report::Scenario;
+use ikpath::report::{compare_suite, run_scenario, Outcome, RunSettings};
 
 const SCENARIO: &str = r#"
 name = "example-suite"

@@ -9,7 +9,13 @@
 
 use ikpath::path::{experiments, io};
 use ikpath::plan::StrategyKind;
-use ikpath::{compare, fk, plan_path, CandidateSet, Criterion, LimitSet, PlanOptions, Robot};
+use ikpath::{
+    candidates::CandidateSet,
+    execute::plan_path,
+    kinematics::fk,
+    plan::{compare, Criterion, PlanOptions},
+    robot::{LimitSet, Robot},
+};
 
 fn main() -> Result<(), ikpath::Error> {
     let file = match std::env::args().nth(1) {

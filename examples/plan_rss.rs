@@ -9,7 +9,7 @@
 
 use std::time::Instant;
 
-use ikpath::plan::{graph::LayeredGraph, Exact, Problem};
+use ikpath::plan::{Exact, LayeredGraph, Problem};
 
 #[path = "../benches/support/plan_instance.rs"]
 mod plan_instance;

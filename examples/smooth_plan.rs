@@ -9,7 +9,11 @@
 
 use ikpath::path::experiments;
 use ikpath::trajectory::{self, Settings};
-use ikpath::{plan_path, LimitSet, PlanOptions, Robot};
+use ikpath::{
+    execute::plan_path,
+    plan::PlanOptions,
+    robot::{LimitSet, Robot},
+};
 
 fn main() -> Result<(), ikpath::Error> {
     let robot = Robot::akb_irv1();

@@ -10,7 +10,6 @@
 
 use std::path::{Component, Path, PathBuf};
 
-use crate::candidates::Availability;
 use crate::error::Result;
 
 /// One compiled-in file: its path in the repository and its text.
@@ -56,16 +55,6 @@ pub const DATA: &[BuiltinFile] = &[
     embed!("baselines/data/paper_tables_3_4.json"),
     embed!("baselines/data/table5.json"),
 ];
-
-/// The AKB-IRV1 robot file (`robots/akb-irv1.toml`): Table 1 of the paper in the robot-file format,
-/// with its assumed rates commented. A template for describing another robot of the same class.
-///
-/// # Example
-/// ```
-/// let r = ikpath::Robot::from_toml_str(ikpath::builtin::AKB_IRV1_TOML, "akb-irv1.toml").unwrap();
-/// assert_eq!(r.dh(), ikpath::Robot::akb_irv1().dh());
-/// ```
-pub const AKB_IRV1_TOML: &str = include_str!("../robots/akb-irv1.toml");
 
 /// The scenario files of `experiments/`, sorted by file name: what `ikpath reproduce` runs unless
 /// `--experiments DIR` names another folder.
@@ -126,12 +115,6 @@ pub const EXPERIMENTS: &[BuiltinFile] = &[
 /// The files the scenarios of [`EXPERIMENTS`] read besides the paper's data: path files
 /// (`experiments/paths/`) and robot files (`experiments/robots/`), found by the scenarios' relative
 /// paths as [`DATA`] is.
-///
-/// # Example
-/// ```
-/// let p = std::path::Path::new(ikpath::builtin::ROOT).join("experiments/paths/weld-box-seam.csv");
-/// assert!(ikpath::builtin::read_to_string(&p).unwrap().starts_with("x,y,z,roll,pitch,yaw"));
-/// ```
 #[cfg(feature = "report")]
 pub const EXPERIMENT_INPUTS: &[BuiltinFile] = &[
     embed!("experiments/cells/irb2400-seam.toml"),
@@ -201,14 +184,6 @@ fn relative(path: &Path) -> Option<String> {
 /// The bytes of the built-in file at `path` (a binary one of [`EXPERIMENT_BINARIES`], or a text
 /// one), if `path` lies under [`ROOT`] and names one: the lookup a
 /// [`crate::geometry::PackageResolver`] of a compiled-in robot file takes.
-///
-/// # Example
-/// ```
-/// let p = std::path::Path::new(ikpath::builtin::ROOT)
-///     .join("robots/abb_irb2400/abb_irb2400_support/meshes/irb2400/collision/link_3.stl");
-/// assert_eq!(ikpath::builtin::bytes(&p).unwrap().len(), 12184);
-/// assert!(ikpath::builtin::bytes(std::path::Path::new("robots/x.stl")).is_none());
-/// ```
 pub fn bytes(path: &Path) -> Option<&'static [u8]> {
     if let Some(f) = lookup(path) {
         return Some(f.text.as_bytes());
@@ -225,27 +200,7 @@ pub fn bytes(path: &Path) -> Option<&'static [u8]> {
     }
 }
 
-/// The paper's published Table 5 (availability of its four configurations on Experiment 1,
-/// n = 1000): labels only, no joint values.
-///
-/// # Example
-/// ```
-/// let a = ikpath::builtin::table5();
-/// assert_eq!(a.len(), 1000);
-/// assert_eq!(a.runs()[&ikpath::Branch::PAPER[1]], vec![ikpath::Run { first: 1, last: 457 }]);
-/// ```
-pub fn table5() -> Availability {
-    let f = data("table5.json").expect("table5.json is compiled in");
-    Availability::parse_json(f.text, f.path).expect("the compiled-in Table 5 parses (tested)")
-}
-
 /// A data file of [`DATA`] by file name (`table5.json`) or by name without the extension (`table5`).
-///
-/// # Example
-/// ```
-/// assert_eq!(ikpath::builtin::data("table5").unwrap().path, "baselines/data/table5.json");
-/// assert!(ikpath::builtin::data("table6").is_none());
-/// ```
 pub fn data(name: &str) -> Option<&'static BuiltinFile> {
     DATA.iter()
         .find(|f| f.file_name() == name || f.file_name().strip_suffix(".json") == Some(name))
@@ -253,14 +208,6 @@ pub fn data(name: &str) -> Option<&'static BuiltinFile> {
 
 /// The built-in file at `path`, if `path` lies under [`ROOT`] and names one (`..` and `.` are
 /// resolved lexically, so a scenario's `../baselines/data/table5.json` is found).
-///
-/// # Example
-/// ```
-/// use std::path::Path;
-/// let p = Path::new(ikpath::builtin::ROOT).join("experiments/../baselines/data/table5.json");
-/// assert!(ikpath::builtin::lookup(&p).is_some());
-/// assert!(ikpath::builtin::lookup(Path::new("baselines/data/table5.json")).is_none()); // a disk path
-/// ```
 pub fn lookup(path: &Path) -> Option<&'static BuiltinFile> {
     let rel = relative(path)?;
     let all = DATA.iter();
@@ -279,12 +226,6 @@ pub fn is_file(path: &Path) -> bool {
 ///
 /// # Errors
 /// As [`crate::fsio::read_text`] (naming the path) when it is not built in.
-///
-/// # Example
-/// ```
-/// let p = std::path::Path::new(ikpath::builtin::ROOT).join("baselines/data/table5.json");
-/// assert!(ikpath::builtin::read_to_string(&p).unwrap().contains("\"points\": 1000"));
-/// ```
 pub fn read_to_string(path: &Path) -> Result<String> {
     match lookup(path) {
         Some(f) => Ok(f.text.to_string()),
@@ -295,6 +236,85 @@ pub fn read_to_string(path: &Path) -> Result<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::candidates::Availability;
+
+    fn root() -> &'static Path {
+        Path::new(env!("CARGO_MANIFEST_DIR"))
+    }
+
+    fn same_as_folder(files: &[BuiltinFile], folder: &str, ext: &str) {
+        let mut on_disk: Vec<String> = std::fs::read_dir(root().join(folder))
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .filter(|n| n.ends_with(ext))
+            .map(|n| format!("{folder}/{n}"))
+            .collect();
+        on_disk.sort();
+        let built_in: Vec<String> = files.iter().map(|f| f.path.to_string()).collect();
+        assert_eq!(
+            built_in, on_disk,
+            "the compiled-in list of {folder}/ is out of date (src/builtin.rs)"
+        );
+        for f in files {
+            assert_eq!(
+                f.text,
+                std::fs::read_to_string(root().join(f.path)).unwrap(),
+                "{}",
+                f.path
+            );
+        }
+    }
+
+    #[test]
+    fn compiled_in_files_are_the_repository_files() {
+        same_as_folder(EXPERIMENTS, "experiments", ".toml");
+        same_as_folder(DATA, "baselines/data", ".json");
+        let inside = |folder: &str| -> Vec<BuiltinFile> {
+            EXPERIMENT_INPUTS
+                .iter()
+                .filter(|f| f.path.starts_with(folder))
+                .copied()
+                .collect()
+        };
+        same_as_folder(&inside("experiments/paths/"), "experiments/paths", "");
+        same_as_folder(&inside("experiments/robots/"), "experiments/robots", "");
+        same_as_folder(&inside("experiments/cells/"), "experiments/cells", "");
+        // the IRB 2400's files the cell scenario reads, as in robots/abb_irb2400
+        for f in inside("robots/") {
+            assert_eq!(
+                f.text,
+                std::fs::read_to_string(root().join(f.path)).unwrap(),
+                "{}",
+                f.path
+            );
+        }
+        let urdf =
+            std::fs::read_to_string(root().join("robots/abb_irb2400/abb_irb2400_support/urdf/irb2400.urdf")).unwrap();
+        let collision: Vec<&str> = urdf
+            .split("<collision>")
+            .skip(1)
+            .filter_map(|c| c.split("filename=\"package://").nth(1)?.split('"').next())
+            .collect();
+        let mut meshes: Vec<String> = collision.iter().map(|m| format!("robots/abb_irb2400/{m}")).collect();
+        meshes.sort();
+        let binaries: Vec<String> = EXPERIMENT_BINARIES.iter().map(|b| b.path.to_string()).collect();
+        assert_eq!(
+            binaries, meshes,
+            "the compiled-in meshes are the URDF's collision meshes (src/builtin.rs)"
+        );
+        for b in EXPERIMENT_BINARIES {
+            assert_eq!(
+                b.bytes,
+                std::fs::read(root().join(b.path)).unwrap().as_slice(),
+                "{}",
+                b.path
+            );
+        }
+        assert_eq!(
+            include_str!("../robots/akb-irv1.toml"),
+            std::fs::read_to_string(root().join("robots/akb-irv1.toml")).unwrap()
+        );
+    }
 
     #[test]
     fn every_data_file_is_found_by_its_virtual_path() {
@@ -307,6 +327,47 @@ mod tests {
 
     #[test]
     fn table5_parses() {
-        assert_eq!(table5().set(), crate::CandidateSet::Paper4);
+        let f = data("table5.json").unwrap();
+        let a = Availability::parse_json(f.text, f.path).unwrap();
+        assert_eq!(a.set(), crate::candidates::CandidateSet::Paper4);
+        assert_eq!(a.len(), 1000);
+        assert_eq!(
+            a.runs()[&crate::kinematics::Branch::PAPER[1]],
+            vec![crate::candidates::Run { first: 1, last: 457 }]
+        );
+    }
+}
+
+#[cfg(test)]
+mod doc_examples {
+    #[test]
+    fn experiment_inputs_121() {
+        let p = std::path::Path::new(super::ROOT).join("experiments/paths/weld-box-seam.csv");
+        assert!(super::read_to_string(&p).unwrap().starts_with("x,y,z,roll,pitch,yaw"));
+    }
+    #[test]
+    fn bytes_196() {
+        let p = std::path::Path::new(super::ROOT)
+            .join("robots/abb_irb2400/abb_irb2400_support/meshes/irb2400/collision/link_3.stl");
+        assert_eq!(super::bytes(&p).unwrap().len(), 12184);
+        assert!(super::bytes(std::path::Path::new("robots/x.stl")).is_none());
+    }
+    #[test]
+    fn data_221() {
+        assert_eq!(super::data("table5").unwrap().path, "baselines/data/table5.json");
+        assert!(super::data("table6").is_none());
+    }
+    #[test]
+    fn lookup_234() {
+        use std::path::Path;
+        let p = Path::new(super::ROOT).join("experiments/../baselines/data/table5.json");
+        assert!(super::lookup(&p).is_some());
+        assert!(super::lookup(Path::new("baselines/data/table5.json")).is_none());
+        // a disk path
+    }
+    #[test]
+    fn read_to_string_260() {
+        let p = std::path::Path::new(super::ROOT).join("baselines/data/table5.json");
+        assert!(super::read_to_string(&p).unwrap().contains("\"points\": 1000"));
     }
 }

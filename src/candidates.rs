@@ -164,16 +164,16 @@ impl<'de> Deserialize<'de> for Run {
     }
 }
 
-/// [`Error::InvalidSetting`] when a table would hold more than [`crate::limits::MAX_CANDIDATES`]
+/// [`Error::InvalidSetting`] when a table would hold more than [`crate::tol::MAX_CANDIDATES`]
 /// candidates; `what` says which count, for the message.
 fn check_max_candidates(total: u64, what: &str) -> Result<()> {
-    if total > crate::limits::MAX_CANDIDATES {
+    if total > crate::tol::MAX_CANDIDATES {
         return Err(Error::invalid_setting(
             "candidates",
             total,
             format!(
-                "{what}: at most {} candidates in one table (limits::MAX_CANDIDATES)",
-                crate::limits::MAX_CANDIDATES
+                "{what}: at most {} candidates in one table (tol::MAX_CANDIDATES)",
+                crate::tol::MAX_CANDIDATES
             ),
         ));
     }
@@ -276,7 +276,7 @@ impl Availability {
     ///
     /// # Errors
     /// [`Error::InvalidSetting`] for a run beyond `n`, `n < 2`, `n` above [`crate::tol::MAX_POINTS`],
-    /// runs whose lengths add up to more than [`crate::limits::MAX_CANDIDATES`] (both checked
+    /// runs whose lengths add up to more than [`crate::tol::MAX_CANDIDATES`] (both checked
     /// before anything is allocated), or a label outside `set`.
     ///
     /// # Example
@@ -411,7 +411,7 @@ pub struct AvailabilityRecord {
 /// # Example
 /// ```
 /// use ikpath::candidates::{Reason, Unavailable};
-/// let u = Unavailable { point: 3, label: ikpath::Branch::PAPER[1], reason: Reason::Limits };
+/// let u = Unavailable { point: 3, label: ikpath::kinematics::Branch::PAPER[1], reason: Reason::Limits };
 /// assert_eq!(serde_json::to_string(&u).unwrap(), r#"{"point":3,"label":"2","reason":"limits"}"#);
 /// ```
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -474,7 +474,7 @@ impl Availability {
     /// let a = fk(&r, &[0.1, 0.2, -0.3, 0.1, 0.5, 0.0]).unwrap();
     /// let b = fk(&r, &[0.2, 0.2, -0.3, 0.1, 0.5, 0.0]).unwrap();
     /// let av = Availability::compute(&r, &ToolPath::new("two", vec![a, b]).unwrap(), LimitSet::Table1, CandidateSet::Paper4).unwrap();
-    /// assert_eq!(av.runs()[&ikpath::Branch::PAPER[0]], vec![ikpath::Run { first: 1, last: 2 }]);
+    /// assert_eq!(av.runs()[&ikpath::kinematics::Branch::PAPER[0]], vec![ikpath::candidates::Run { first: 1, last: 2 }]);
     /// assert!(av.has_joints());
     /// ```
     pub fn compute(
@@ -495,8 +495,8 @@ impl Availability {
     /// # Errors
     /// [`Error::InvalidSetting`] for an invalid tool axis ([`crate::tool_axis::ToolAxis::validate`]);
     /// when branches x angle samples x each joint's most `2pi` copies exceed
-    /// [`crate::limits::MAX_CANDIDATES_PER_POINT`] (field `candidates per point`, checked before
-    /// anything is computed); when the candidates would exceed [`crate::limits::MAX_CANDIDATES`] in
+    /// [`crate::tol::MAX_CANDIDATES_PER_POINT`] (field `candidates per point`, checked before
+    /// anything is computed); when the candidates would exceed [`crate::tol::MAX_CANDIDATES`] in
     /// total (field `candidates`: checked first from one candidate per branch and sample, then as
     /// points are computed); the errors of [`crate::kinematics::ik`] are passed on (none in practice
     /// for a validated path).
@@ -506,7 +506,7 @@ impl Availability {
     ///
     /// # Example
     /// ```
-    /// use ikpath::{candidates::{Availability, CandidateSet}, robot::{Robot, LimitSet}, tool_axis::ToolAxis};
+    /// use ikpath::{candidates::{Availability, CandidateSet}, path::ToolAxis, robot::{LimitSet, Robot}};
     /// let (r, path) = (Robot::akb_irv1(), ikpath::path::experiments::experiment(1, 20).unwrap());
     /// let fixed = Availability::compute_with(&r, &path, LimitSet::Survey, CandidateSet::All8, None).unwrap();
     /// let axis = ToolAxis { step_deg: 30.0, range_deg: None };
@@ -533,22 +533,22 @@ impl Availability {
         if set == CandidateSet::All8 {
             factors.extend(robot.limits_for(limits).iter().map(|l| l.most_copies()));
         }
-        crate::limits::check_candidates_per_point(&factors, "branches x tool-axis samples x 2pi copies")?;
+        crate::tol::check_candidates_per_point(&factors, "branches x tool-axis samples x 2pi copies")?;
         let too_many = |count: u64| {
             Error::invalid_setting(
                 "candidates",
                 count,
                 format!(
-                "more than {} candidates in total (limits::MAX_CANDIDATES): use fewer points, a coarser tool-axis step \
+                "more than {} candidates in total (tol::MAX_CANDIDATES): use fewer points, a coarser tool-axis step \
                  or a narrower tool-axis range",
-                crate::limits::MAX_CANDIDATES
+                crate::tol::MAX_CANDIDATES
             ),
             )
         };
         let worst = (path.len() as u64)
             .saturating_mul(angles.len() as u64)
             .saturating_mul(set.size() as u64);
-        if worst > crate::limits::MAX_CANDIDATES {
+        if worst > crate::tol::MAX_CANDIDATES {
             return Err(too_many(worst));
         }
         let turns: Vec<_> = angles
@@ -601,7 +601,7 @@ impl Availability {
                 }
             }
             total += here.len() as u64;
-            if total > crate::limits::MAX_CANDIDATES {
+            if total > crate::tol::MAX_CANDIDATES {
                 return Err(too_many(total));
             }
             points.push(here);
@@ -624,7 +624,7 @@ impl Availability {
     /// # Example
     /// ```
     /// use ikpath::{candidates::{Availability, Candidate, CandidateSet}, collision::Checker, geometry::RobotGeometry};
-    /// use ikpath::{robot::Robot, scene::Scene, Branch};
+    /// use ikpath::{kinematics::Branch, robot::Robot, scene::Scene};
     /// let scene = Scene::from_toml_str("[[object]]\nname = \"post\"\ncylinder = { radius = 0.05, length = 1.0 }\n\
     ///     pose = [0.45, 0, 0.5, 0, 0, 0]\n", "cell.toml".as_ref()).unwrap();
     /// let checker = Checker::new(&RobotGeometry::approximate(&Robot::akb_irv1()), &scene).unwrap();
@@ -752,11 +752,11 @@ impl Availability {
     /// # Example
     /// ```
     /// use ikpath::candidates::{Availability, AvailabilityRecord, CandidateSet, Candidate};
-    /// let c = Candidate::labelled(ikpath::Branch::PAPER[1]);
+    /// let c = Candidate::labelled(ikpath::kinematics::Branch::PAPER[1]);
     /// let a = Availability::new(CandidateSet::Paper4, vec![vec![c], vec![]]).unwrap();
     /// let r = a.to_record();
     /// assert_eq!(r.points, 2);
-    /// assert_eq!(r.uncovered, vec![ikpath::Run { first: 2, last: 2 }]);
+    /// assert_eq!(r.uncovered, vec![ikpath::candidates::Run { first: 2, last: 2 }]);
     /// assert_eq!(Availability::from_record(&r).unwrap(), a);
     /// ```
     pub fn to_record(&self) -> AvailabilityRecord {
@@ -786,7 +786,7 @@ impl Availability {
     /// ```
     /// let text = r#"{"points": 4, "runs": {"1": [[1, 2]], "3": [[2, 4]]}, "uncovered": []}"#;
     /// let rec: ikpath::candidates::AvailabilityRecord = serde_json::from_str(text).unwrap();
-    /// let a = ikpath::Availability::from_record(&rec).unwrap();
+    /// let a = ikpath::candidates::Availability::from_record(&rec).unwrap();
     /// assert_eq!(a.points()[1].len(), 2);
     /// ```
     pub fn from_record(record: &AvailabilityRecord) -> Result<Availability> {
@@ -857,7 +857,7 @@ impl Availability {
     /// ```
     /// let f = std::env::temp_dir().join("ikpath-doc-availability.json");
     /// std::fs::write(&f, r#"{"points": 3, "runs": {"2": [[1, 3]]}}"#).unwrap();
-    /// assert_eq!(ikpath::Availability::read_json(&f).unwrap().len(), 3);
+    /// assert_eq!(ikpath::candidates::Availability::read_json(&f).unwrap().len(), 3);
     /// ```
     pub fn read_json(file: impl AsRef<std::path::Path>) -> Result<Availability> {
         let file = file.as_ref();
@@ -873,7 +873,7 @@ impl Availability {
     ///
     /// # Example
     /// ```
-    /// let e = ikpath::Availability::parse_json(r#"{"points": 3, "runs": {"9": [[1, 3]]}}"#, "a.json").unwrap_err();
+    /// let e = ikpath::candidates::Availability::parse_json(r#"{"points": 3, "runs": {"9": [[1, 3]]}}"#, "a.json").unwrap_err();
     /// assert!(e.to_string().starts_with("a.json: line 1 column"));
     /// ```
     pub fn parse_json(text: &str, origin: &str) -> Result<Availability> {
@@ -936,7 +936,7 @@ impl Availability {
     ///
     /// # Errors
     /// [`Error::InvalidSetting`] for `points < 2` or above [`crate::tol::MAX_POINTS`], or `points`
-    /// times the labels of `set` above [`crate::limits::MAX_CANDIDATES`].
+    /// times the labels of `set` above [`crate::tol::MAX_CANDIDATES`].
     ///
     /// # Example
     /// ```

@@ -177,12 +177,6 @@ pub type Result<T> = std::result::Result<T, Error>;
 ///
 /// # Errors
 /// [`Error::NonFinite`] naming `what` and the index of the first NaN or infinite value.
-///
-/// # Example
-/// ```
-/// assert!(ikpath::error::check_finite("joints", &[0.0, 1.0]).is_ok());
-/// assert!(ikpath::error::check_finite("joints", &[0.0, f64::NAN]).is_err());
-/// ```
 pub fn check_finite(what: &str, values: &[f64]) -> Result<()> {
     match values.iter().position(|v| !v.is_finite()) {
         None => Ok(()),
@@ -198,12 +192,6 @@ pub fn check_finite(what: &str, values: &[f64]) -> Result<()> {
 /// (`\n`, `\r`, `\t`, `\u{..}`), so that an error's `Display` stays one line whatever the input
 /// file held: messages quote names, labels and values taken from the file (a JSON key or a TOML
 /// string may contain an escaped newline; found by the availability_json fuzz target).
-///
-/// # Example
-/// ```
-/// assert_eq!(ikpath::error::one_line("a\nb"), "a\\nb");
-/// assert_eq!(ikpath::error::one_line("plain"), "plain");
-/// ```
 pub fn one_line(s: &str) -> std::borrow::Cow<'_, str> {
     if s.chars().any(char::is_control) {
         s.chars()
@@ -224,11 +212,11 @@ pub fn one_line(s: &str) -> std::borrow::Cow<'_, str> {
 /// `s` on one line ([`one_line`]) and at most `max` characters: a longer text keeps its first two
 /// thirds and its end, joined by `...`, so that a message quoting an 18 MB value or a line of
 /// zeros still fits a terminal line and still starts with the file, line and field it names
-/// ([`crate::limits::MAX_MESSAGE_CHARS`] bounds a whole message).
+/// ([`crate::tol::MAX_MESSAGE_CHARS`] bounds a whole message).
 ///
 /// # Example
 /// ```
-/// use ikpath::error::clip;
+/// use ikpath::tol::clip;
 /// assert_eq!(clip("short", 10), "short");
 /// let long = "0".repeat(1000);
 /// let c = clip(&long, 40);
@@ -250,4 +238,18 @@ pub fn clip(s: &str, max: usize) -> std::borrow::Cow<'_, str> {
     out.push_str(DOTS);
     out.extend(s.chars().skip(n - tail));
     out.into()
+}
+
+#[cfg(test)]
+mod doc_examples {
+    #[test]
+    fn check_finite_182() {
+        assert!(super::check_finite("joints", &[0.0, 1.0]).is_ok());
+        assert!(super::check_finite("joints", &[0.0, f64::NAN]).is_err());
+    }
+    #[test]
+    fn one_line_203() {
+        assert_eq!(super::one_line("a\nb"), "a\\nb");
+        assert_eq!(super::one_line("plain"), "plain");
+    }
 }

@@ -1,22 +1,27 @@
 #![doc = include_str!("../README.md")]
 #![warn(missing_docs)]
 
+// Each item has one path: the modules below are the public surface, their own submodules are
+// private behind the re-exports of each module's face. `Error` and `Result` sit at the root.
+
 // `baselines/` sits at the top level of the repository because the user fixed the layout; its
 // strategies implement the library's `Strategy` trait, so they compile as a module of the library.
 #[path = "../baselines/mod.rs"]
 pub mod baselines;
-pub mod builtin;
+pub(crate) mod builtin;
 pub mod candidates;
 pub mod cell;
+#[cfg(feature = "cli")]
+pub mod cli;
 pub mod collision;
 pub mod detour;
-pub mod error;
+mod error;
 pub mod execute;
-pub mod fsio;
+pub(crate) mod fsio;
 pub mod geometry;
 pub mod kinematics;
-pub mod limits;
-pub mod motion_time;
+mod limits;
+mod motion_time;
 pub mod moveit;
 pub mod path;
 pub mod plan;
@@ -28,16 +33,10 @@ pub mod ros;
 pub mod scene;
 mod strict;
 pub mod survey;
-pub mod timing;
+mod timing;
 pub mod tol;
-pub mod tool_axis;
+mod tool_axis;
 pub mod trajectory;
 pub mod viewer;
 
-pub use candidates::{Availability, Candidate, CandidateSet, Run};
 pub use error::{Error, Result};
-pub use execute::plan_path;
-pub use kinematics::{fk, ik, Branch, IkSolution, IkSolutions, Pose};
-pub use path::ToolPath;
-pub use plan::{compare, plan, Criterion, Plan, PlanOptions, PlanSettings, Problem, Strategy};
-pub use robot::{Joints, LimitSet, Robot};

@@ -1,4 +1,4 @@
-//! Every resource cap of ikpath, named and documented in one place (re-exported by [`crate::tol`]).
+//! Every resource cap of ikpath, named and documented in one place (public as [`crate::tol`]).
 //!
 //! A cap is not a tolerance but a bound on what one input may make ikpath allocate or compute. Each
 //! is checked *before* the allocation it bounds, with checked arithmetic, so that a number in a file
@@ -8,6 +8,10 @@
 //! 2-core, 24 GB machine can hold.
 
 use crate::error::{Error, Result};
+
+/// Messages that quote input are clipped to a cap with this function (the middle elided, so the
+/// message still names its file and field).
+pub use crate::error::clip;
 
 /// The most path points any input may ask for (path files, availability files, scenario files,
 /// `--points`). `10^7` points is about 240 MB of empty availability lists and about a minute of IK,
@@ -94,7 +98,7 @@ pub const MAX_LIMIT_ANGLE: f64 = 64.0 * std::f64::consts::PI;
 ///
 /// # Example
 /// ```
-/// use ikpath::limits::check_candidates_per_point;
+/// use ikpath::tol::check_candidates_per_point;
 /// assert_eq!(check_candidates_per_point(&[8, 2, 3], "branches x copies").unwrap(), 48);
 /// assert!(check_candidates_per_point(&[8, 6, 6, 6, 6, 6, 6], "branches x copies").is_err());
 /// ```

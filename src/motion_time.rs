@@ -35,8 +35,8 @@ use crate::robot::{Joints, Robot};
 ///
 /// # Example
 /// ```
-/// use ikpath::motion_time::RateLimits;
-/// let r = RateLimits::of_robot(&ikpath::Robot::akb_irv1()).unwrap();
+/// use ikpath::trajectory::RateLimits;
+/// let r = RateLimits::of_robot(&ikpath::robot::Robot::akb_irv1()).unwrap();
 /// assert!(r.jerk.is_some() && r.validate().is_ok());
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -58,7 +58,7 @@ impl RateLimits {
     ///
     /// # Example
     /// ```
-    /// use ikpath::{motion_time::RateLimits, robot::Robot};
+    /// use ikpath::{robot::Robot, trajectory::RateLimits};
     /// let akb = Robot::akb_irv1();
     /// let bare = Robot::new("bare", "test", *akb.dh().unwrap(), *akb.limits(), Default::default()).unwrap();
     /// let e = RateLimits::of_robot(&bare).unwrap_err().to_string();
@@ -87,7 +87,7 @@ impl RateLimits {
     ///
     /// # Example
     /// ```
-    /// use ikpath::motion_time::RateLimits;
+    /// use ikpath::trajectory::RateLimits;
     /// let bad = RateLimits { velocity: [1.0; 6], acceleration: [0.0; 6], jerk: None };
     /// assert!(bad.validate().unwrap_err().to_string().contains("limits.acceleration[0]"));
     /// ```
@@ -128,7 +128,7 @@ impl RateLimits {
 ///
 /// # Example
 /// ```
-/// use ikpath::motion_time::rest_to_rest_time;
+/// use ikpath::trajectory::rest_to_rest_time;
 /// // acceleration-limited: 1 rad at 1 rad/s^2 without reaching v = 10 rad/s takes 2 s
 /// assert!((rest_to_rest_time(1.0, 10.0, 1.0, None) - 2.0).abs() < 1e-12);
 /// // a jerk limit only adds time
@@ -156,7 +156,7 @@ pub fn rest_to_rest_time(distance: f64, v: f64, a: f64, j: Option<f64>) -> f64 {
 ///
 /// # Example
 /// ```
-/// use ikpath::motion_time::{rest_to_rest_duration, RateLimits};
+/// use ikpath::trajectory::{RateLimits, rest_to_rest_duration};
 /// let limits = RateLimits { velocity: [1.0; 6], acceleration: [1.0; 6], jerk: None };
 /// let mut to = [0.0; 6];
 /// to[2] = 1.0; // 1 rad at 1 rad/s^2, never reaching 1 rad/s: 2 s
@@ -171,8 +171,8 @@ pub fn rest_to_rest_duration(limits: &RateLimits, from: &Joints, to: &Joints) ->
 ///
 /// # Example
 /// ```
-/// use ikpath::motion_time::{rest_to_rest_duration, RateLimits, RestToRest};
-/// let limits = RateLimits::of_robot(&ikpath::Robot::akb_irv1()).unwrap();
+/// use ikpath::trajectory::{RateLimits, rest_to_rest_duration, RestToRest};
+/// let limits = RateLimits::of_robot(&ikpath::robot::Robot::akb_irv1()).unwrap();
 /// let timer = RestToRest::new(&limits);
 /// let (a, b) = ([0.0; 6], [0.4, -1.0, 0.2, 3.0, 0.001, -2.5]);
 /// assert_eq!(timer.duration(&a, &b), rest_to_rest_duration(&limits, &a, &b));
@@ -280,7 +280,7 @@ impl RestToRest {
 ///
 /// # Example
 /// ```
-/// use ikpath::motion_time::{stop_resume_time, RateLimits};
+/// use ikpath::trajectory::{RateLimits, stop_resume_time};
 /// let limits = RateLimits { velocity: [1.0; 6], acceleration: [2.0; 6], jerk: None };
 /// let mut qd = [0.0; 6];
 /// qd[1] = 0.5; // braking from 0.5 rad/s at 2 rad/s^2 takes 0.25 s and adds 0.125 s; twice that

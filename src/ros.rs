@@ -300,7 +300,7 @@ impl JointTrajectory {
     /// # Example
     /// ```
     /// use ikpath::path::experiments::experiment;
-    /// use ikpath::{plan_path, ros::JointTrajectory, trajectory, LimitSet, PlanOptions, Robot};
+    /// use ikpath::{trajectory, execute::plan_path, plan::PlanOptions, robot::{LimitSet, Robot}, ros::JointTrajectory};
     /// let robot = Robot::akb_irv1();
     /// let path = experiment(1, 20).unwrap();
     /// let options = PlanOptions { limits: LimitSet::Survey, ..PlanOptions::default() };

@@ -17,8 +17,8 @@
 //!
 //! Strict: an unknown field, a duplicate name, a number that is not finite, a size that is not
 //! positive, a clearance that is negative, an object with no shape or two, a mesh that is missing,
-//! malformed or over the caps ([`crate::limits::MAX_MESH_BYTES`],
-//! [`crate::limits::MAX_MESH_TRIANGLES`], [`crate::limits::MAX_MODEL_TRIANGLES`] over the scene)
+//! malformed or over the caps ([`crate::tol::MAX_MESH_BYTES`],
+//! [`crate::tol::MAX_MESH_TRIANGLES`], [`crate::tol::MAX_MODEL_TRIANGLES`] over the scene)
 //! are errors naming the file and the field. Mesh paths are relative to the scene file (a mesh's
 //! own coordinates are its frame, placed by `pose`; `scale` is one factor or three). Names in
 //! `allow` are checked against a robot when a [`crate::collision::Checker`] is built. The tool is
@@ -182,7 +182,7 @@ impl Scene {
         }
         if form.object.len() > MAX_SCENE_OBJECTS {
             return Err(fail(format!(
-                "{} objects: more than the {MAX_SCENE_OBJECTS} a scene may have (limits::MAX_SCENE_OBJECTS)",
+                "{} objects: more than the {MAX_SCENE_OBJECTS} a scene may have (tol::MAX_SCENE_OBJECTS)",
                 form.object.len()
             )));
         }
@@ -200,7 +200,7 @@ impl Scene {
                 triangles += m.triangles().len();
                 if triangles > MAX_MODEL_TRIANGLES {
                     return Err(fail(format!(
-                        "{what}: the scene's meshes hold more than the {MAX_MODEL_TRIANGLES} triangles a scene may have (limits::MAX_MODEL_TRIANGLES)"
+                        "{what}: the scene's meshes hold more than the {MAX_MODEL_TRIANGLES} triangles a scene may have (tol::MAX_MODEL_TRIANGLES)"
                     )));
                 }
             }

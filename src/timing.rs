@@ -47,8 +47,8 @@ impl Timing {
     ///
     /// # Example
     /// ```
-    /// assert!(ikpath::timing::Timing::default().validate().is_ok());
-    /// assert!(ikpath::timing::Timing { tool_speed: 0.0 }.validate().is_err());
+    /// assert!(ikpath::plan::Timing::default().validate().is_ok());
+    /// assert!(ikpath::plan::Timing { tool_speed: 0.0 }.validate().is_err());
     /// ```
     pub fn validate(&self) -> Result<()> {
         if !(self.tool_speed.is_finite() && self.tool_speed > 0.0) {
@@ -71,7 +71,7 @@ impl Timing {
     ///
     /// # Example
     /// ```
-    /// use ikpath::{path::ToolPath, kinematics::Pose, timing::Timing};
+    /// use ikpath::{kinematics::Pose, path::ToolPath, plan::Timing};
     /// let a = Pose::from_xyz_rpy([0.5, 0.0, 0.6], [0.0; 3]).unwrap();
     /// let b = Pose::from_xyz_rpy([0.5, 0.1, 0.6], [0.0; 3]).unwrap();
     /// let path = ToolPath::new("two", vec![a, b]).unwrap();
@@ -106,7 +106,7 @@ impl Timing {
 /// # Example
 /// ```
 /// let r = ikpath::robot::Robot::akb_irv1();
-/// let b = ikpath::timing::continuity_bound(&r, 0.01).unwrap().unwrap();
+/// let b = ikpath::plan::continuity_bound(&r, 0.01).unwrap().unwrap();
 /// assert!((b[0] - 156f64.to_radians() * 0.01).abs() < 1e-12);
 /// ```
 pub fn continuity_bound(robot: &Robot, dt: f64) -> Result<Option<[f64; 6]>> {

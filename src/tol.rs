@@ -3,6 +3,9 @@
 //! Lengths are in metres, angles in radians. A tolerance used by the library's decisions (is a pose
 //! singular, is a joint inside its limit) lives here; so do the acceptance bounds that the tests and
 //! the report's correctness witnesses check against, so that "FK-exact" means one number everywhere.
+//!
+//! The resource caps (the most points, candidates, mesh bytes, message characters, ... any input
+//! may ask for, each checked before the allocation it bounds) are here too, from `MAX_POINTS` on.
 
 /// Slack on inclusive joint limits, radians. A joint value `q` is inside `[min, max]` when
 /// `min - LIMIT_SLACK <= q <= max + LIMIT_SLACK`. It absorbs the last-bit rounding of an IK
@@ -76,8 +79,8 @@ pub const SURVEY_CULL_MARGIN: f64 = 1e-9;
 /// this admits matrices read from files with about seven significant digits.
 pub const ROTATION_ORTHONORMAL: f64 = 1e-6;
 
-/// The resource caps ([`crate::limits`]) are re-exported here, so that every named bound of ikpath is
-/// found from this module.
+// The resource caps (src/limits.rs) are public from this module, so that every named bound of
+// ikpath has one path: `ikpath::tol::MAX_POINTS`, ...
 pub use crate::limits::*;
 
 /// Relative tolerance within which two plans' joint travels count as a tie when plans are compared

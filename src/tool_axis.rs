@@ -27,7 +27,7 @@ pub const MAX_SAMPLES: usize = 3600;
 ///
 /// # Example
 /// ```
-/// use ikpath::tool_axis::ToolAxis;
+/// use ikpath::path::ToolAxis;
 /// let t = ToolAxis { step_deg: 10.0, range_deg: None };
 /// let a = t.samples().unwrap();
 /// assert_eq!(a.len(), 36);
@@ -56,7 +56,7 @@ impl ToolAxis {
     ///
     /// # Example
     /// ```
-    /// use ikpath::tool_axis::ToolAxis;
+    /// use ikpath::path::ToolAxis;
     /// assert!(ToolAxis { step_deg: 0.0, range_deg: None }.validate().is_err());
     /// assert!(ToolAxis { step_deg: 50.0, range_deg: Some([10.0, 40.0]) }.validate().is_err());
     /// ```
@@ -128,7 +128,7 @@ impl ToolAxis {
 ///
 /// # Example
 /// ```
-/// use ikpath::{kinematics::Pose, tool_axis::rotated};
+/// use ikpath::{kinematics::Pose, path::rotated};
 /// let p = Pose::from_xyz_rpy([0.5, 0.0, 0.6], [0.3, 0.2, 0.1]).unwrap();
 /// let r = rotated(&p, 0.7);
 /// assert_eq!(r.position, p.position);
@@ -150,7 +150,7 @@ pub fn rotated(pose: &Pose, angle: f64) -> Pose {
 ///
 /// # Example
 /// ```
-/// use ikpath::{kinematics::Pose, tool_axis::{angle_about_z, rotated}};
+/// use ikpath::{kinematics::Pose, path::{angle_about_z, rotated}};
 /// let p = Pose::from_xyz_rpy([0.5, 0.0, 0.6], [0.3, 0.2, 0.1]).unwrap();
 /// assert!((angle_about_z(&p, &rotated(&p, -1.2)) + 1.2).abs() < 1e-12);
 /// ```

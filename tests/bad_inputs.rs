@@ -17,7 +17,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use ikpath::candidates::Availability;
-use ikpath::report::scenario::Scenario;
+use ikpath::report::Scenario;
 use ikpath::Error;
 
 fn data(dir: &str) -> PathBuf {
@@ -211,6 +211,6 @@ fn huge_point_counts_are_refused_not_allocated() {
         "ikpath: error: invalid setting points = 1000000000000: at most 10000000 points (tol::MAX_POINTS)\n"
     );
     let runs = std::collections::BTreeMap::new();
-    assert!(Availability::from_runs(ikpath::CandidateSet::Paper4, usize::MAX, &runs).is_err());
-    assert!(Availability::random(1, usize::MAX, ikpath::CandidateSet::Paper4, 3).is_err());
+    assert!(Availability::from_runs(ikpath::candidates::CandidateSet::Paper4, usize::MAX, &runs).is_err());
+    assert!(Availability::random(1, usize::MAX, ikpath::candidates::CandidateSet::Paper4, 3).is_err());
 }

@@ -3,14 +3,14 @@
 
 use std::collections::BTreeMap;
 
-use ikpath::baselines::paper::{Pair, Paper};
 use ikpath::baselines::{Fixed, Nearest};
+use ikpath::baselines::{Pair, Paper};
 use ikpath::candidates::{Availability, Candidate, CandidateSet, Run};
 use ikpath::execute::strategy;
 use ikpath::kinematics::Branch;
 use ikpath::path::random::{random_path, RandomPathSettings};
-use ikpath::plan::registry::{StrategyKind, StrategyOptions};
 use ikpath::plan::{plan, Exact, Plan, PlanSettings, Problem, Strategy};
+use ikpath::plan::{StrategyKind, StrategyOptions};
 use ikpath::robot::{LimitSet, Robot};
 use ikpath::Error;
 use proptest::prelude::*;
@@ -455,12 +455,14 @@ fn computed_availability_matches_ik_and_limits() {
     for limits in LimitSet::ALL {
         let a = Availability::compute(&robot, &path, limits, CandidateSet::Paper4).unwrap();
         for (i, pose) in path.poses().iter().enumerate() {
-            let inside = ikpath::ik(&robot, pose).unwrap().within_limits(&robot, limits);
+            let inside = ikpath::kinematics::ik(&robot, pose)
+                .unwrap()
+                .within_limits(&robot, limits);
             for br in Branch::PAPER {
                 assert_eq!(a.points()[i].iter().any(|c| c.branch == br), inside[br.index()]);
             }
             for c in &a.points()[i] {
-                let (dp, dr) = ikpath::fk(&robot, &c.q.unwrap()).unwrap().distance(pose);
+                let (dp, dr) = ikpath::kinematics::fk(&robot, &c.q.unwrap()).unwrap().distance(pose);
                 assert!(dp < 1e-9 && dr < 1e-9);
             }
         }
@@ -496,7 +498,7 @@ fn copies_in_computed_availability() {
     let a = Availability::compute(&wide, &path, LimitSet::Table1, CandidateSet::All8).unwrap();
     let mut copies = 0;
     for (i, pose) in path.poses().iter().enumerate() {
-        let sols = ikpath::ik(&wide, pose).unwrap();
+        let sols = ikpath::kinematics::ik(&wide, pose).unwrap();
         for br in Branch::ALL {
             let want = sols.get(br).map_or(0, |s| {
                 ikpath::kinematics::expand_copies(&wide, LimitSet::Table1, &s.q).len()

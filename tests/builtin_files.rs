@@ -1,12 +1,11 @@
-//! The compiled-in files are the repository's files, and the binary works from any directory:
+//! The binary works from any directory (the compiled-in files equal the repository's: unit tests
+//! of `src/builtin.rs`):
 //! `reproduce` with the built-in scenarios writes the same bytes as with `--experiments experiments`,
 //! `run NAME` finds a built-in scenario, `plan --availability table5` the paper's Table 5.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
-
-use ikpath::builtin::{BuiltinFile, DATA, EXPERIMENTS, EXPERIMENT_BINARIES, EXPERIMENT_INPUTS};
 
 fn root() -> &'static Path {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -26,80 +25,6 @@ fn ikpath(dir: &Path, args: &[&str]) -> std::process::Output {
         .args(args)
         .output()
         .unwrap()
-}
-
-fn same_as_folder(files: &[BuiltinFile], folder: &str, ext: &str) {
-    let mut on_disk: Vec<String> = std::fs::read_dir(root().join(folder))
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .filter(|n| n.ends_with(ext))
-        .map(|n| format!("{folder}/{n}"))
-        .collect();
-    on_disk.sort();
-    let built_in: Vec<String> = files.iter().map(|f| f.path.to_string()).collect();
-    assert_eq!(
-        built_in, on_disk,
-        "the compiled-in list of {folder}/ is out of date (src/builtin.rs)"
-    );
-    for f in files {
-        assert_eq!(
-            f.text,
-            std::fs::read_to_string(root().join(f.path)).unwrap(),
-            "{}",
-            f.path
-        );
-    }
-}
-
-#[test]
-fn compiled_in_files_are_the_repository_files() {
-    same_as_folder(EXPERIMENTS, "experiments", ".toml");
-    same_as_folder(DATA, "baselines/data", ".json");
-    let inside = |folder: &str| -> Vec<BuiltinFile> {
-        EXPERIMENT_INPUTS
-            .iter()
-            .filter(|f| f.path.starts_with(folder))
-            .copied()
-            .collect()
-    };
-    same_as_folder(&inside("experiments/paths/"), "experiments/paths", "");
-    same_as_folder(&inside("experiments/robots/"), "experiments/robots", "");
-    same_as_folder(&inside("experiments/cells/"), "experiments/cells", "");
-    // the IRB 2400's files the cell scenario reads, as in robots/abb_irb2400
-    for f in inside("robots/") {
-        assert_eq!(
-            f.text,
-            std::fs::read_to_string(root().join(f.path)).unwrap(),
-            "{}",
-            f.path
-        );
-    }
-    let urdf =
-        std::fs::read_to_string(root().join("robots/abb_irb2400/abb_irb2400_support/urdf/irb2400.urdf")).unwrap();
-    let collision: Vec<&str> = urdf
-        .split("<collision>")
-        .skip(1)
-        .filter_map(|c| c.split("filename=\"package://").nth(1)?.split('"').next())
-        .collect();
-    let mut meshes: Vec<String> = collision.iter().map(|m| format!("robots/abb_irb2400/{m}")).collect();
-    meshes.sort();
-    let binaries: Vec<String> = EXPERIMENT_BINARIES.iter().map(|b| b.path.to_string()).collect();
-    assert_eq!(
-        binaries, meshes,
-        "the compiled-in meshes are the URDF's collision meshes (src/builtin.rs)"
-    );
-    for b in EXPERIMENT_BINARIES {
-        assert_eq!(
-            b.bytes,
-            std::fs::read(root().join(b.path)).unwrap().as_slice(),
-            "{}",
-            b.path
-        );
-    }
-    assert_eq!(
-        ikpath::builtin::AKB_IRV1_TOML,
-        std::fs::read_to_string(root().join("robots/akb-irv1.toml")).unwrap()
-    );
 }
 
 fn files(dir: &Path) -> BTreeMap<PathBuf, Vec<u8>> {
@@ -161,7 +86,11 @@ fn run_finds_built_in_scenarios_by_name() {
     let out = ikpath(&away, &["run", "--list"]);
     assert!(out.status.success());
     let list = String::from_utf8(out.stdout).unwrap();
-    assert_eq!(list.lines().count(), EXPERIMENTS.len());
+    let scenarios = std::fs::read_dir(root().join("experiments"))
+        .unwrap()
+        .filter(|e| e.as_ref().unwrap().file_name().to_string_lossy().ends_with(".toml"))
+        .count();
+    assert_eq!(list.lines().count(), scenarios);
     assert!(list.lines().any(|l| l.starts_with("table5 ")), "{list}");
     for arg in ["table5", "table5.toml", "experiments/table5.toml"] {
         let out = ikpath(&away, &["run", arg, "--out", "t5"]);

@@ -82,7 +82,7 @@ fn a_path_file_declares_the_free_axis() {
     let file = dir.join("exp4.json");
     let p = ikpath::path::experiments::experiment(4, 300)
         .unwrap()
-        .with_tool_axis(Some(ikpath::tool_axis::ToolAxis {
+        .with_tool_axis(Some(ikpath::path::ToolAxis {
             step_deg: 10.0,
             range_deg: None,
         }))

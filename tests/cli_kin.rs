@@ -66,7 +66,7 @@ fn ik_json_fields_and_order() {
         let sols = v["solutions"].as_array().expect("solutions array");
         assert_eq!(sols.len(), 8);
         let target = Pose::from_xyz_rpy([pose[0], pose[1], pose[2]], [pose[3], pose[4], pose[5]]).unwrap();
-        let lib = ikpath::ik(&robot, &target).unwrap();
+        let lib = ikpath::kinematics::ik(&robot, &target).unwrap();
         let set: LimitSet = limits.parse().unwrap();
         let inside = lib.within_limits(&robot, set);
         for (e, b) in sols.iter().zip(Branch::ALL) {

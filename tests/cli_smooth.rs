@@ -304,7 +304,7 @@ fn coarse_path_beyond_a_limit() -> (std::path::PathBuf, String) {
     use ikpath::kinematics::{fk, ik};
     use ikpath::path::random::SplitMix64;
     use ikpath::robot::{LimitSet, Robot};
-    use ikpath::trajectory::path::interpolate_pose;
+    use ikpath::trajectory::interpolate_pose;
     let robot = Robot::akb_irv1();
     let lim = robot.limits_for(LimitSet::Table1);
     let mut rng = SplitMix64::new(7);

@@ -12,7 +12,7 @@ use serde_json::Value;
 
 use cli::{ikpath, json};
 use ikpath::path::experiments::DEFAULT_POINTS;
-use ikpath::{trajectory, PlanOptions};
+use ikpath::{plan::PlanOptions, trajectory};
 
 /// The rows of the defaults table: setting -> default (backticks removed).
 fn table() -> BTreeMap<String, String> {
@@ -87,9 +87,9 @@ fn the_table_is_the_library_s_defaults() {
     }
     // what the issue that unified them asked for, in the library's own types
     let o = PlanOptions::default();
-    assert_eq!(o.limits, ikpath::LimitSet::Table1);
-    assert_eq!(o.candidates, ikpath::CandidateSet::All8);
-    assert_eq!(o.criterion, ikpath::Criterion::Reconfiguration);
+    assert_eq!(o.limits, ikpath::robot::LimitSet::Table1);
+    assert_eq!(o.candidates, ikpath::candidates::CandidateSet::All8);
+    assert_eq!(o.criterion, ikpath::plan::Criterion::Reconfiguration);
 }
 
 /// `[default: X]` of `--flag` in `ikpath SUBCOMMAND --help`.

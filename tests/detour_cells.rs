@@ -15,9 +15,9 @@
 use ikpath::collision::Checker;
 use ikpath::detour::{plan_detour, Detour, DetourProblem, DetourSettings};
 use ikpath::geometry::RobotGeometry;
+use ikpath::kinematics::{fk, ik};
 use ikpath::robot::{JointLimit, Joints, Robot};
 use ikpath::scene::Scene;
-use ikpath::{fk, ik};
 
 const ROBOT: &str = "kuka-kr6-r700-sixx";
 

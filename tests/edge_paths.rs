@@ -13,11 +13,11 @@ use ikpath::candidates::{Availability, CandidateSet, Run};
 use ikpath::execute::strategy;
 use ikpath::kinematics::{fk, Pose};
 use ikpath::path::{io, ToolPath};
-use ikpath::plan::registry::{StrategyKind, StrategyOptions};
 use ikpath::plan::ExactStatus;
+use ikpath::plan::Timing;
 use ikpath::plan::{plan, Criterion, Exact, PlanSettings, Problem};
+use ikpath::plan::{StrategyKind, StrategyOptions};
 use ikpath::robot::{LimitSet, Robot};
-use ikpath::timing::Timing;
 use ikpath::tol;
 
 /// Joint vectors well inside Table 1's limits for configuration 1 (front-above, noflip).
@@ -31,7 +31,11 @@ fn path_of(poses: Vec<Pose>) -> ToolPath {
 }
 
 /// Plans with every strategy; returns (kind, plan) pairs.
-fn all_plans(robot: &Robot, path: &ToolPath, limits: LimitSet) -> (Availability, Vec<(StrategyKind, ikpath::Plan)>) {
+fn all_plans(
+    robot: &Robot,
+    path: &ToolPath,
+    limits: LimitSet,
+) -> (Availability, Vec<(StrategyKind, ikpath::plan::Plan)>) {
     let av = Availability::compute(robot, path, limits, CandidateSet::Paper4).unwrap();
     let dt = Timing::default().time_step(path).unwrap();
     let settings = PlanSettings::for_robot(robot, limits, Criterion::Label, Some(dt)).unwrap();

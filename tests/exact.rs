@@ -17,9 +17,9 @@ use std::collections::BTreeMap;
 
 use ikpath::candidates::{Availability, Candidate, CandidateSet, Run};
 use ikpath::kinematics::Branch;
-use ikpath::plan::graph::{LayeredGraph, Node};
 use ikpath::plan::{plan, Criterion, Metrics, PlanSettings, Problem, Strategy as PlanStrategy};
 use ikpath::plan::{Cost, Exact, ExactStatus};
+use ikpath::plan::{LayeredGraph, Node};
 use proptest::prelude::*;
 
 mod common;

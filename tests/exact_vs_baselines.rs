@@ -14,9 +14,9 @@ use ikpath::baselines::{Fixed, Nearest, Paper};
 use ikpath::candidates::{Availability, CandidateSet, Run};
 use ikpath::kinematics::Branch;
 use ikpath::path::random::{random_path, RandomPathSettings};
+use ikpath::plan::Timing;
 use ikpath::plan::{plan, Criterion, Exact, Metrics, PlanSettings, Problem, Strategy as PlanStrategy};
 use ikpath::robot::{LimitSet, Robot};
-use ikpath::timing::Timing;
 use proptest::prelude::*;
 
 mod common;

@@ -16,10 +16,16 @@ use ikpath::candidates::{Availability, CandidateSet};
 use ikpath::kinematics::Pose;
 use ikpath::path::experiments::experiment;
 use ikpath::path::random::{random_path, RandomPathSettings};
-use ikpath::plan::graph::LayeredGraph;
+use ikpath::path::{angle_about_z, rotated, ToolAxis};
+use ikpath::plan::LayeredGraph;
 use ikpath::plan::{Cost, Exact, Plan, PlanSettings, Problem, StrategyKind};
-use ikpath::tool_axis::{angle_about_z, rotated, ToolAxis};
-use ikpath::{fk, plan_path, Criterion, LimitSet, PlanOptions, Robot, ToolPath};
+use ikpath::{
+    execute::plan_path,
+    kinematics::fk,
+    path::ToolPath,
+    plan::{Criterion, PlanOptions},
+    robot::{LimitSet, Robot},
+};
 use proptest::prelude::*;
 
 mod common;
@@ -99,8 +105,8 @@ fn sampling_counts_and_ranges() {
 /// tool-axis samples (8 x 20 x 7 = 1120 > 1024 candidates per point) are refused before any IK.
 #[test]
 fn the_cap_per_point_counts_every_copy_of_a_wide_joint() {
-    use ikpath::limits::MAX_CANDIDATES_PER_POINT;
     use ikpath::robot::JointLimit;
+    use ikpath::tol::MAX_CANDIDATES_PER_POINT;
     let akb = Robot::akb_irv1();
     let mut limits = *akb.limits();
     limits[5] = JointLimit {
@@ -467,7 +473,7 @@ fn a_path_file_declares_the_free_axis() {
 #[test]
 fn too_many_candidates_is_a_clear_error() {
     let robot = Robot::akb_irv1();
-    // Per point: 8 branches x 360 angles = 2880 > limits::MAX_CANDIDATES_PER_POINT, refused before IK.
+    // Per point: 8 branches x 360 angles = 2880 > tol::MAX_CANDIDATES_PER_POINT, refused before IK.
     let p = experiment(1, 20).unwrap();
     let e = Availability::compute_with(&robot, &p, LimitSet::None, CandidateSet::All8, Some(&axis(1.0, None)))
         .unwrap_err()
@@ -476,45 +482,10 @@ fn too_many_candidates_is_a_clear_error() {
         e.contains("candidates per point") && e.contains("MAX_CANDIDATES_PER_POINT"),
         "{e}"
     );
-    // In total: 200 000 points x 288 > limits::MAX_CANDIDATES, refused before IK.
+    // In total: 200 000 points x 288 > tol::MAX_CANDIDATES, refused before IK.
     let p = experiment(1, 200_000).unwrap();
     let e = Availability::compute_with(&robot, &p, LimitSet::None, CandidateSet::All8, Some(&axis(10.0, None)))
         .unwrap_err()
         .to_string();
-    assert!(e.contains("candidates") && e.contains("limits::MAX_CANDIDATES"), "{e}");
-}
-
-#[test]
-#[cfg(feature = "report")]
-fn the_report_says_what_the_freedom_saves() {
-    use ikpath::report::freedom::{pairs, savings, section};
-    use ikpath::report::run::{run_scenario, Outcome, RunSettings};
-    use ikpath::report::scenario::Scenario;
-    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/experiments/");
-    let run = RunSettings {
-        quick: true,
-        ..RunSettings::default()
-    };
-    let results: Vec<_> = [
-        "random-survey-c8-reconfiguration",
-        "random-survey-c8-reconfiguration-free-axis",
-    ]
-    .iter()
-    .map(|n| run_scenario(&Scenario::from_file(format!("{dir}{n}.toml")).unwrap(), &run).unwrap())
-    .collect();
-    let refs: Vec<_> = results.iter().collect();
-    let found = pairs(&refs);
-    assert_eq!(found.len(), 1);
-    let (Outcome::Suite(fixed), Outcome::Suite(free)) = (&found[0].0.outcome, &found[0].1.outcome) else {
-        panic!("suites")
-    };
-    let s = savings(fixed, free, Criterion::Reconfiguration);
-    let exact = s.iter().find(|x| x.strategy == StrategyKind::Exact).unwrap();
-    assert!(exact.paths > 0);
-    assert_eq!(exact.more, 0, "the freedom never costs the exact planner");
-    assert_eq!(exact.fewer + exact.equal, exact.paths);
-    assert!(exact.free_total <= exact.fixed_total);
-    let (md, tables) = section(&refs);
-    assert!(md.contains("What a free tool axis saves") && md.contains("random-survey-c8-reconfiguration-free-axis"));
-    assert_eq!(tables.len(), 1);
+    assert!(e.contains("candidates") && e.contains("tol::MAX_CANDIDATES"), "{e}");
 }

@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 
 use ikpath::candidates::Availability;
 use ikpath::path::io::{parse_csv, parse_json};
-use ikpath::report::scenario::Scenario;
+use ikpath::report::Scenario;
 
 fn files(target: &str) -> Vec<PathBuf> {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/fuzz_regressions");
@@ -128,8 +128,8 @@ fn robot_availability_findings() {
                     robot.within_limits(&q, LimitSet::Table1),
                     "{origin}: the case is in the limits"
                 );
-                let pose = ikpath::fk(&robot, &q).unwrap();
-                let path = ikpath::ToolPath::new("fuzz", vec![pose, pose]).unwrap();
+                let pose = ikpath::kinematics::fk(&robot, &q).unwrap();
+                let path = ikpath::path::ToolPath::new("fuzz", vec![pose, pose]).unwrap();
                 for set in [CandidateSet::Paper4, CandidateSet::All8] {
                     let av = Availability::compute(&robot, &path, LimitSet::Table1, set).unwrap();
                     let found = av.points()[0].iter().any(|c| {

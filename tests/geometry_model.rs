@@ -326,15 +326,15 @@ fn a_mesh_over_the_byte_cap_is_refused_before_it_is_read() {
     let tmp = tempfile::tempdir().unwrap();
     let p = tmp.path().join("huge.stl");
     let f = std::fs::File::create(&p).unwrap();
-    f.set_len(ikpath::limits::MAX_MESH_BYTES + 1).unwrap();
+    f.set_len(ikpath::tol::MAX_MESH_BYTES + 1).unwrap();
     let e = Mesh::load(&p, [1.0; 3]).unwrap_err().to_string();
     assert_eq!(
         e,
         format!(
-            "{}: {} bytes: larger than the {} bytes a mesh file may have (limits::MAX_MESH_BYTES)",
+            "{}: {} bytes: larger than the {} bytes a mesh file may have (tol::MAX_MESH_BYTES)",
             p.display(),
-            ikpath::limits::MAX_MESH_BYTES + 1,
-            ikpath::limits::MAX_MESH_BYTES
+            ikpath::tol::MAX_MESH_BYTES + 1,
+            ikpath::tol::MAX_MESH_BYTES
         )
     );
 }
@@ -345,7 +345,7 @@ fn a_binary_stl_over_the_triangle_cap_is_refused_from_its_header() {
     // triangle is read
     let tmp = tempfile::tempdir().unwrap();
     let p = tmp.path().join("over_cap.stl");
-    let n = ikpath::limits::MAX_MESH_TRIANGLES as u64 + 1;
+    let n = ikpath::tol::MAX_MESH_TRIANGLES as u64 + 1;
     let mut header = vec![0u8; 80];
     header.extend_from_slice(&(n as u32).to_le_bytes());
     std::fs::write(&p, &header).unwrap();
@@ -359,9 +359,9 @@ fn a_binary_stl_over_the_triangle_cap_is_refused_from_its_header() {
     assert_eq!(
         e,
         format!(
-            "{}: binary STL of {n} triangles (its header): more than the {} a mesh may have (limits::MAX_MESH_TRIANGLES)",
+            "{}: binary STL of {n} triangles (its header): more than the {} a mesh may have (tol::MAX_MESH_TRIANGLES)",
             p.display(),
-            ikpath::limits::MAX_MESH_TRIANGLES
+            ikpath::tol::MAX_MESH_TRIANGLES
         )
     );
 }

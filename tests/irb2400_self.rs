@@ -119,7 +119,7 @@ fn folding_the_forearm_into_the_base_is_detected_and_real() {
             );
             if ["base_link", "link_1"].contains(&a) {
                 folded += 1;
-                within_limits += usize::from(robot.within_limits(&q, ikpath::LimitSet::Table1));
+                within_limits += usize::from(robot.within_limits(&q, ikpath::robot::LimitSet::Table1));
             }
         }
     }

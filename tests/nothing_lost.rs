@@ -2,15 +2,14 @@
 //! destroys an earlier output. In each case the previous outputs are byte-identical afterwards, or
 //! the new outputs are complete.
 //!
-//! - disk full: the library writer with an injected writer that fails after N bytes (every N over
-//!   the file), and the binary on a tiny tmpfs mounted in a user namespace (`unshare -rm`, no root
-//!   needed; where user namespaces are not allowed the test says so and checks nothing more);
+//! - disk full: the binary on a tiny tmpfs mounted in a user namespace (`unshare -rm`, no root
+//!   needed; where user namespaces are not allowed the test says so and checks nothing more; the
+//!   writer itself with an injected failure at every byte is a unit test of `src/fsio/`);
 //! - interrupt: `reproduce --quick` killed (SIGKILL and SIGINT) at several points of its run;
 //! - concurrent runs of `reproduce --quick` into one folder;
 //! - an output equal to an input, and `run` into `reproduce`'s folder, refused.
 
 use std::collections::BTreeMap;
-use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::Instant;
@@ -28,26 +27,6 @@ fn scratch(name: &str) -> PathBuf {
     let _ = std::fs::remove_dir_all(&d);
     std::fs::create_dir_all(&d).unwrap();
     d
-}
-
-/// A writer that accepts `left` bytes, then fails as a full disk does.
-struct FailAfter<'a> {
-    inner: &'a mut dyn Write,
-    left: usize,
-}
-
-impl Write for FailAfter<'_> {
-    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
-        if self.left == 0 {
-            return Err(std::io::Error::other("injected: no space left"));
-        }
-        let n = buf.len().min(self.left);
-        self.left -= n;
-        self.inner.write(&buf[..n])
-    }
-    fn flush(&mut self) -> std::io::Result<()> {
-        self.inner.flush()
-    }
 }
 
 /// Every file in a folder tree with its bytes, relative paths.
@@ -73,72 +52,6 @@ fn stable(t: &BTreeMap<PathBuf, Vec<u8>>) -> BTreeMap<PathBuf, Vec<u8>> {
         .filter(|(p, _)| !p.starts_with("timings.json") && !p.starts_with("timings.md"))
         .map(|(p, b)| (p.clone(), b.clone()))
         .collect()
-}
-
-#[test]
-fn injected_disk_full_keeps_the_old_file_at_every_byte() {
-    let d = scratch("inject");
-    let f = d.join("traj.csv");
-    let old = ikpath::path::io::to_csv(&ikpath::path::experiments::experiment(1, 20).unwrap());
-    ikpath::fsio::write_file(&f, old.as_bytes()).unwrap();
-    let new = ikpath::path::io::to_csv(&ikpath::path::experiments::experiment(2, 40).unwrap());
-    for n in (0..new.len()).step_by(97).chain([new.len() - 1]) {
-        let e = ikpath::fsio::write_atomic(&f, |w| {
-            let mut w = FailAfter { inner: w, left: n };
-            w.write_all(new.as_bytes())
-        })
-        .unwrap_err();
-        assert!(
-            e.to_string().contains("traj.csv") && e.to_string().contains("no space"),
-            "{e}"
-        );
-        assert_eq!(std::fs::read_to_string(&f).unwrap(), old, "after a failure at byte {n}");
-        let names: Vec<_> = std::fs::read_dir(&d).unwrap().map(|e| e.unwrap().file_name()).collect();
-        assert_eq!(
-            names,
-            vec![std::ffi::OsString::from("traj.csv")],
-            "no temporary file is left"
-        );
-    }
-    // The same writer given room for all of it writes the new file whole.
-    ikpath::fsio::write_atomic(&f, |w| {
-        let mut w = FailAfter {
-            inner: w,
-            left: new.len(),
-        };
-        w.write_all(new.as_bytes())
-    })
-    .unwrap();
-    assert_eq!(std::fs::read_to_string(&f).unwrap(), new);
-    std::fs::remove_dir_all(&d).unwrap();
-}
-
-#[test]
-fn injected_failure_while_building_a_report_folder_keeps_the_old_one() {
-    let d = scratch("inject-dir");
-    let out = d.join("report");
-    ikpath::fsio::replace_dir(&out, "reproduce", "--out", |dir| {
-        ikpath::fsio::write_file(dir.join("REPORT.md"), b"old report\n")?;
-        ikpath::fsio::write_file(dir.join("data.csv"), b"a,b\n1,2\n")
-    })
-    .unwrap();
-    let before = tree(&out);
-    let e = ikpath::fsio::replace_dir(&out, "reproduce", "--out", |dir| {
-        ikpath::fsio::write_file(dir.join("REPORT.md"), b"new report\n")?;
-        ikpath::fsio::write_atomic(dir.join("data.csv"), |w| {
-            FailAfter { inner: w, left: 3 }.write_all(b"a,b\n3,4\n")
-        })
-    })
-    .unwrap_err();
-    assert!(e.to_string().contains("data.csv"), "{e}");
-    assert_eq!(tree(&out), before, "the old report folder is untouched");
-    let names: Vec<_> = std::fs::read_dir(&d).unwrap().map(|e| e.unwrap().file_name()).collect();
-    assert_eq!(
-        names,
-        vec![std::ffi::OsString::from("report")],
-        "the new folder is removed"
-    );
-    std::fs::remove_dir_all(&d).unwrap();
 }
 
 #[test]
@@ -224,7 +137,7 @@ fn run_never_replaces_reproduces_report() {
     let o = reproduce(&out, false);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let before = tree(&out);
-    assert!(before.contains_key(Path::new(ikpath::fsio::MANIFEST)));
+    assert!(before.contains_key(Path::new("ikpath-manifest.json")));
     let o = bin()
         .args(["run", "experiments/table5.toml", "--out"])
         .arg(&out)

@@ -11,7 +11,7 @@ use std::path::Path as FsPath;
 
 use ikpath::candidates::Availability;
 use ikpath::path::{experiments, io};
-use ikpath::report::scenario::Scenario;
+use ikpath::report::Scenario;
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;
 

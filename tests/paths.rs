@@ -85,7 +85,7 @@ fn experiment_bad_arguments() {
     assert!(sample_point(1, 10, 0).is_err() && sample_point(1, 10, 11).is_err());
 }
 
-fn assert_same_path(a: &ikpath::ToolPath, b: &ikpath::ToolPath) {
+fn assert_same_path(a: &ikpath::path::ToolPath, b: &ikpath::path::ToolPath) {
     assert_eq!(a.len(), b.len());
     for (p, q) in a.poses().iter().zip(b.poses()) {
         let (dp, dr) = p.distance(q);

@@ -15,12 +15,17 @@ use ikpath::execute::strategy;
 use ikpath::path::experiments::experiment;
 use ikpath::path::random::{random_path, RandomPathSettings};
 use ikpath::plan::{plan, Metric, Plan, PlanSettings, Problem, StrategyKind};
-use ikpath::{compare, fk, plan_path, Criterion, LimitSet, PlanOptions, Robot};
+use ikpath::{
+    execute::plan_path,
+    kinematics::fk,
+    plan::{compare, Criterion, PlanOptions},
+    robot::{LimitSet, Robot},
+};
 
 mod common;
 use common::cert;
 
-fn all_plans(robot: &Robot, path: &ikpath::ToolPath, options: &PlanOptions) -> Vec<Plan> {
+fn all_plans(robot: &Robot, path: &ikpath::path::ToolPath, options: &PlanOptions) -> Vec<Plan> {
     StrategyKind::ALL
         .iter()
         .map(|&strategy| {
@@ -38,7 +43,7 @@ fn all_plans(robot: &Robot, path: &ikpath::ToolPath, options: &PlanOptions) -> V
 }
 
 /// The accessors agree with the availability the plan was made on, and FK agrees with the path.
-fn check_accessors(robot: &Robot, path: &ikpath::ToolPath, av: &Availability, p: &Plan) {
+fn check_accessors(robot: &Robot, path: &ikpath::path::ToolPath, av: &Availability, p: &Plan) {
     assert_eq!(p.len(), path.len());
     for i in 0..p.len() {
         match p.point(i) {
@@ -226,13 +231,13 @@ fn bad_options_name_the_field() {
     let e = plan_path(&robot, &path, &o).unwrap_err().to_string();
     assert!(e.contains("weights[3]"), "{e}");
     let o = PlanOptions {
-        timing: ikpath::timing::Timing { tool_speed: 0.0 },
+        timing: ikpath::plan::Timing { tool_speed: 0.0 },
         ..PlanOptions::default()
     };
     let e = plan_path(&robot, &path, &o).unwrap_err().to_string();
     assert!(e.contains("tool_speed"), "{e}");
     let o = PlanOptions {
-        tool_axis: Some(ikpath::tool_axis::ToolAxis {
+        tool_axis: Some(ikpath::path::ToolAxis {
             step_deg: -5.0,
             range_deg: None,
         }),
@@ -245,7 +250,7 @@ fn bad_options_name_the_field() {
         strategy: StrategyKind::Fixed,
         candidates: CandidateSet::Paper4,
         strategy_options: ikpath::plan::StrategyOptions {
-            fixed: ikpath::Branch::from_label("1f").unwrap(),
+            fixed: ikpath::kinematics::Branch::from_label("1f").unwrap(),
             home: [0.0; 6],
         },
         ..PlanOptions::default()

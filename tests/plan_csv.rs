@@ -4,7 +4,7 @@
 use std::process::Command;
 
 use ikpath::path::experiments::experiment;
-use ikpath::{fk, Robot};
+use ikpath::{kinematics::fk, robot::Robot};
 use serde_json::Value;
 
 fn plan(args: &[&str]) -> Value {
@@ -139,7 +139,7 @@ fn out_csv_has_every_point_with_its_label_and_joints() {
             .expect("a covered point lies in a block");
         assert_eq!(block["label"], label.as_str());
         let q = q.expect("a covered point has joints");
-        assert!(robot.within_limits(&q, ikpath::LimitSet::Survey));
+        assert!(robot.within_limits(&q, ikpath::robot::LimitSet::Survey));
         let (dp, dr) = fk(&robot, &q).unwrap().distance(&path.poses()[k]);
         assert!(
             dp < 1e-9 && dr < 1e-9,

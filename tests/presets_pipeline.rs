@@ -13,10 +13,15 @@
 //! position limits.
 
 use ikpath::kinematics::{fk, Pose};
+use ikpath::plan::Timing;
 use ikpath::robot::{wrap, JointLimit, PRESETS};
-use ikpath::timing::Timing;
 use ikpath::trajectory::{self, Settings};
-use ikpath::{plan_path, LimitSet, PlanOptions, Robot, ToolPath};
+use ikpath::{
+    execute::plan_path,
+    path::ToolPath,
+    plan::PlanOptions,
+    robot::{LimitSet, Robot},
+};
 
 /// Points per path: short, so the 28 presets plan and smooth in well under a second each.
 const POINTS: usize = 16;
@@ -62,8 +67,8 @@ fn path_of(robot: &Robot, joints: &[[f64; 6]]) -> ToolPath {
 }
 
 /// The branch of `q` at `pose` (the IK solution equal to `q` modulo whole turns).
-fn label_of(robot: &Robot, pose: &Pose, q: &[f64; 6]) -> Option<ikpath::Branch> {
-    let sols = ikpath::ik(robot, pose).unwrap();
+fn label_of(robot: &Robot, pose: &Pose, q: &[f64; 6]) -> Option<ikpath::kinematics::Branch> {
+    let sols = ikpath::kinematics::ik(robot, pose).unwrap();
     sols.solutions
         .iter()
         .flatten()

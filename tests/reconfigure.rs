@@ -4,8 +4,8 @@
 
 mod common;
 
-use ikpath::motion_time::{rest_to_rest_duration, rest_to_rest_time, stop_resume_time, RateLimits};
-use ikpath::trajectory::reconfigure::{state_to_state_duration, Motion};
+use ikpath::trajectory::{rest_to_rest_duration, rest_to_rest_time, stop_resume_time, RateLimits};
+use ikpath::trajectory::{state_to_state_duration, Motion};
 use proptest::prelude::*;
 
 fn joints(range: f64) -> impl Strategy<Value = [f64; 6]> {
@@ -131,7 +131,7 @@ fn motion_respects_limits_and_rests_at_both_ends() {
 
 #[test]
 fn zero_move_takes_no_time() {
-    let limits = RateLimits::of_robot(&ikpath::Robot::akb_irv1()).unwrap();
+    let limits = RateLimits::of_robot(&ikpath::robot::Robot::akb_irv1()).unwrap();
     let q = [0.3, -0.2, 0.1, 1.0, 0.5, -1.0];
     assert_eq!(rest_to_rest_duration(&limits, &q, &q), 0.0);
     let m = Motion::rest_to_rest(&limits, &q, &q).unwrap();
@@ -155,12 +155,12 @@ fn closed_form_known_answers() {
 
 #[test]
 fn robot_without_rates_is_refused_naming_the_field() {
-    let akb = ikpath::Robot::akb_irv1();
+    let akb = ikpath::robot::Robot::akb_irv1();
     let only_v = ikpath::robot::Rates {
         velocity: akb.max_velocity().copied(),
         ..Default::default()
     };
-    let r = ikpath::Robot::new("v-only", "test", *akb.dh().unwrap(), *akb.limits(), only_v).unwrap();
+    let r = ikpath::robot::Robot::new("v-only", "test", *akb.dh().unwrap(), *akb.limits(), only_v).unwrap();
     let e = RateLimits::of_robot(&r).unwrap_err().to_string();
     assert!(e.contains("max_acceleration") && e.contains("v-only"), "{e}");
 }

@@ -5,10 +5,10 @@
 use ikpath::candidates::Availability;
 use ikpath::execute::strategy;
 use ikpath::path::random::{random_path, RandomPathSettings};
-use ikpath::plan::registry::StrategyOptions;
+use ikpath::plan::StrategyOptions;
 use ikpath::plan::{plan, PlanSettings, Problem};
-use ikpath::report::run::{run_scenario, Outcome, RunSettings};
-use ikpath::report::scenario::Scenario;
+use ikpath::report::Scenario;
+use ikpath::report::{run_scenario, Outcome, RunSettings};
 use ikpath::trajectory;
 
 const SUITE: &str = r#"

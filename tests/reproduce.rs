@@ -8,10 +8,10 @@ use std::process::Command;
 use ikpath::candidates::{Availability, CandidateSet};
 use ikpath::execute::strategy;
 use ikpath::path::experiments::experiment;
-use ikpath::plan::registry::{StrategyKind, StrategyOptions};
+use ikpath::plan::Timing;
 use ikpath::plan::{plan, Criterion, PlanSettings, Problem};
+use ikpath::plan::{StrategyKind, StrategyOptions};
 use ikpath::robot::{LimitSet, Robot};
-use ikpath::timing::Timing;
 
 fn bin() -> Command {
     let mut c = Command::new(env!("CARGO_BIN_EXE_ikpath"));
@@ -206,8 +206,7 @@ fn bad_scenarios_name_the_file_and_key() {
 
 #[test]
 fn every_shipped_scenario_loads() {
-    let all =
-        ikpath::report::scenario::Scenario::load_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/experiments")).unwrap();
+    let all = ikpath::report::Scenario::load_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/experiments")).unwrap();
     // Experiments 1-4 x n in {20, 1000} x {table1, survey} x {4, 8}, Table 5, >= 100-path suites.
     for e in 1..=4 {
         for n in [20, 1000] {
@@ -222,7 +221,7 @@ fn every_shipped_scenario_loads() {
     assert!(all.iter().any(|s| s.name == "table5"));
     let suites = all
         .iter()
-        .filter(|s| matches!(s.source, ikpath::report::scenario::PathSource::Random { count, .. } if count >= 100))
+        .filter(|s| matches!(s.source, ikpath::report::PathSource::Random { count, .. } if count >= 100))
         .count();
     assert!(suites >= 1);
 }

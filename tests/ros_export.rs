@@ -480,7 +480,7 @@ fn a_urdf_robot_names_the_joints_of_its_document() {
     use ikpath::ros::JointTrajectory;
     use ikpath::trajectory::{Sample, SegmentId};
     let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/urdf/kuka-kr6-r700-sixx.urdf");
-    let robot = ikpath::Robot::load(file.to_str().unwrap()).unwrap();
+    let robot = ikpath::robot::Robot::load(file.to_str().unwrap()).unwrap();
     // the URDF's revolute joints, read here from the XML text, in the order of the chain
     let text = std::fs::read_to_string(&file).unwrap();
     let urdf_names: Vec<&str> = text

@@ -75,7 +75,7 @@ fn bad_scenes_each_with_its_message() {
         }
         assert!(!got.contains('\n'), "{}: a message of more than one line", f.display());
         assert!(
-            got.chars().count() <= ikpath::limits::MAX_MESSAGE_CHARS,
+            got.chars().count() <= ikpath::tol::MAX_MESSAGE_CHARS,
             "{}: {got}",
             f.display()
         );

@@ -8,11 +8,11 @@
 #![allow(clippy::needless_range_loop)]
 
 use clarabel::solver::SupportedConeT::ZeroConeT as ClarabelZero;
-use ikpath::error::Error;
 use ikpath::kinematics::{fk, ik, Branch, Pose};
 use ikpath::robot::{JointLimit, Joints, LimitSet, Robot};
-use ikpath::trajectory::blend::window::problem::{assemble, SampleKind, WindowLimits, WindowProblem, WindowSample};
-use ikpath::trajectory::blend::window::{solve_window, LinearSolver, Status, WindowSettings};
+use ikpath::trajectory::window::{assemble, SampleKind, WindowLimits, WindowProblem, WindowSample};
+use ikpath::trajectory::window::{solve_window, LinearSolver, Status, WindowSettings};
+use ikpath::Error;
 use proptest::prelude::*;
 
 /// A dense row-major copy of a CSC matrix.
@@ -382,7 +382,7 @@ fn jerk_window(n: usize, h: f64, d: Joints, v: f64, a: f64, j: f64) -> WindowPro
 
 #[test]
 fn jerk_limited_windows_never_beat_ruckig_and_hold_the_jerk_bound() {
-    use ikpath::motion_time::{rest_to_rest_duration, RateLimits};
+    use ikpath::trajectory::{rest_to_rest_duration, RateLimits};
     let strategy = (
         prop::array::uniform6(-1.5f64..1.5),
         0.5f64..3.0,

@@ -1,18 +1,18 @@
 //! Strict and bounded input: every reader accepts a byte-order mark, refuses repeated keys and
 //! unknown fields, checks what it can recompute, and refuses numbers that would size an allocation
 //! or a loop beyond the caps of `ikpath::limits` before allocating; every message is one line of at
-//! most `limits::MAX_MESSAGE_CHARS` characters naming the file, line, field or flag.
+//! most `tol::MAX_MESSAGE_CHARS` characters naming the file, line, field or flag.
 //! (The bad-file corpus with exact messages is `bad_inputs.rs` / `robot_files.rs`.)
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use ikpath::candidates::Availability;
-use ikpath::limits::MAX_MESSAGE_CHARS;
 use ikpath::path::{experiments::experiment, io};
-use ikpath::report::scenario::Scenario;
+use ikpath::report::Scenario;
 use ikpath::robot::{JointLimit, LimitSet, Robot};
 use ikpath::survey::{survey_position, Axis, Shard, SurveyResult, SurveySettings};
+use ikpath::tol::MAX_MESSAGE_CHARS;
 
 const BOM: &str = "\u{feff}";
 
@@ -397,8 +397,8 @@ fn a_robot_with_a_badly_scaled_length_is_refused_not_silently_wrong() {
     }
     let big = Robot::new("big", "test", dh, *akb.limits(), Default::default()).unwrap();
     let q = [0.1, 0.2, -0.3, 0.4, 0.5, -0.6];
-    let pose = ikpath::fk(&big, &q).unwrap();
-    let sols = ikpath::ik(&big, &pose).unwrap();
+    let pose = ikpath::kinematics::fk(&big, &q).unwrap();
+    let sols = ikpath::kinematics::ik(&big, &pose).unwrap();
     assert!(sols
         .solutions
         .iter()
@@ -428,8 +428,8 @@ fn suite_sizes_are_refused_before_allocation() {
             Ok(s) => {
                 assert!(needle.is_empty(), "{src} accepted");
                 // seed + k wraps instead of overflowing.
-                let r = ikpath::report::run::run_scenario(&s, &Default::default()).unwrap();
-                assert!(matches!(r.outcome, ikpath::report::run::Outcome::Suite(_)));
+                let r = ikpath::report::run_scenario(&s, &Default::default()).unwrap();
+                assert!(matches!(r.outcome, ikpath::report::Outcome::Suite(_)));
             }
         }
     }
@@ -437,7 +437,7 @@ fn suite_sizes_are_refused_before_allocation() {
 
 #[test]
 fn a_path_file_with_more_lines_than_points_is_refused_before_parsing() {
-    let text = format!("x,y,z,roll,pitch,yaw\n{}", "\n".repeat(ikpath::limits::MAX_POINTS + 1));
+    let text = format!("x,y,z,roll,pitch,yaw\n{}", "\n".repeat(ikpath::tol::MAX_POINTS + 1));
     let e = io::parse_csv(&text, "many.csv").unwrap_err().to_string();
     assert!(e.starts_with("many.csv:") && e.contains("MAX_POINTS"), "{e}");
 }

@@ -10,10 +10,10 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use cli::ikpath;
-use ikpath::report::rows::{totals, RowTotals, SuiteRow};
-use ikpath::report::run::RunSettings;
-use ikpath::report::scenario::Scenario;
-use ikpath::report::seeds::{run_range, SuiteSpec};
+use ikpath::report::RunSettings;
+use ikpath::report::Scenario;
+use ikpath::report::{run_range, SuiteSpec};
+use ikpath::report::{totals, RowTotals, SuiteRow};
 
 /// A suite that executes its plans (so rows carry executed seconds and the time plan) and is
 /// small enough for the dev profile: 7 random paths of 40 points.

@@ -1,5 +1,5 @@
 //! The time criterion: the exact planner minimises the plan's model duration (seconds, the timing
-//! model of `ikpath::plan::time`), exactly.
+//! model of `ikpath::plan::`), exactly.
 //!
 //! - brute force: on random instances up to 8 points x 8 candidates the DP's duration is the least
 //!   over every candidate sequence (bit for bit), and its plan reaches it;
@@ -19,11 +19,15 @@
 
 use ikpath::candidates::{Availability, Candidate, CandidateSet};
 use ikpath::kinematics::Branch;
-use ikpath::motion_time::{rest_to_rest_duration, RateLimits};
-use ikpath::plan::graph::LayeredGraph;
-use ikpath::plan::registry::StrategyKind;
+use ikpath::plan::LayeredGraph;
+use ikpath::plan::StrategyKind;
 use ikpath::plan::{Cost, Criterion, Exact, PlanSettings, Problem, TimeModel};
-use ikpath::{plan_path, LimitSet, PlanOptions, Robot};
+use ikpath::trajectory::{rest_to_rest_duration, RateLimits};
+use ikpath::{
+    execute::plan_path,
+    plan::PlanOptions,
+    robot::{LimitSet, Robot},
+};
 use proptest::prelude::*;
 use proptest::strategy::ValueTree;
 

@@ -1,4 +1,4 @@
-//! The time criterion's executed selection (`ikpath::execute::selection`, conventions section 10.2): on
+//! The time criterion's executed selection (`ikpath::execute::`, conventions section 10.2): on
 //! seeded random paths the exact planner's time plan executes no slower than any other strategy's
 //! plan, each executed here on its own (`plan_path` with that strategy and criterion, then
 //! `trajectory::from_plan`), its trajectory verifies, its certificate is the model optimum's, and
@@ -13,15 +13,20 @@ mod common;
 mod cli;
 
 use ikpath::candidates::Run;
-use ikpath::execute::selection::{Selection, MODEL_OPTIMUM};
 use ikpath::execute::{execute, ExecuteProblem, ExecuteSettings, Source};
+use ikpath::execute::{Selection, MODEL_OPTIMUM};
 use ikpath::path::experiments::experiment;
 use ikpath::path::random::{random_path, RandomPathSettings};
 use ikpath::path::ToolPath;
-use ikpath::plan::registry::{StrategyKind, StrategyOptions};
 use ikpath::plan::{plan, Exact, Problem};
+use ikpath::plan::{StrategyKind, StrategyOptions};
 use ikpath::trajectory::{self, from_plan_stretches};
-use ikpath::{plan_path, CandidateSet, Criterion, LimitSet, PlanOptions, Robot};
+use ikpath::{
+    candidates::CandidateSet,
+    execute::plan_path,
+    plan::{Criterion, PlanOptions},
+    robot::{LimitSet, Robot},
+};
 use proptest::strategy::{Strategy as _, ValueTree as _};
 
 /// Slack on comparing executed durations, seconds.
@@ -81,7 +86,7 @@ fn others(base: &PlanOptions) -> Vec<(String, PlanOptions)> {
 }
 
 /// A plan's executed stretches, as (stretch, duration, verified), executed independently.
-fn executed(robot: &Robot, path: &ToolPath, o: &PlanOptions, p: &ikpath::Plan) -> Vec<(Run, f64, bool)> {
+fn executed(robot: &Robot, path: &ToolPath, o: &PlanOptions, p: &ikpath::plan::Plan) -> Vec<(Run, f64, bool)> {
     let av = o.availability(robot, path).unwrap();
     let s = o.settings(robot, path).unwrap();
     let ts = trajectory::Settings {
@@ -291,7 +296,7 @@ fn a_path_with_uncovered_points_is_selected_stretch_by_stretch() {
 #[test]
 fn above_the_cap_the_model_optimum_is_returned_unexecuted() {
     let robot = Robot::akb_irv1();
-    let path = experiment(1, ikpath::limits::MAX_SELECTION_POINTS + 1).unwrap();
+    let path = experiment(1, ikpath::tol::MAX_SELECTION_POINTS + 1).unwrap();
     let base = PlanOptions {
         criterion: Criterion::Time,
         limits: LimitSet::Survey,
@@ -378,8 +383,8 @@ fn smooth_criterion_time_is_no_slower_than_smooth_paper() {
 
 #[test]
 fn a_scenario_under_the_time_criterion_runs_the_selection() {
-    use ikpath::report::run::{run_scenario, Outcome, RunSettings};
-    use ikpath::report::scenario::Scenario;
+    use ikpath::report::Scenario;
+    use ikpath::report::{run_scenario, Outcome, RunSettings};
     let text = "name = \"t\"\nlimits = \"survey\"\ncandidates = \"8\"\ncriterion = \"time\"\n\
                 [path]\nexperiment = 3\npoints = 120\n";
     let s = Scenario::from_toml_str(text, "t.toml".as_ref()).unwrap();
@@ -429,7 +434,7 @@ fn a_free_tool_axis_never_makes_the_time_plan_slower() {
             ..PlanOptions::default()
         };
         let free = PlanOptions {
-            tool_axis: Some(ikpath::tool_axis::ToolAxis {
+            tool_axis: Some(ikpath::path::ToolAxis {
                 step_deg: 30.0,
                 range_deg: None,
             }),

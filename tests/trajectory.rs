@@ -22,15 +22,15 @@
 use ikpath::candidates::{Availability, CandidateSet};
 use ikpath::execute::strategy;
 use ikpath::kinematics::{fk, jacobian};
-use ikpath::motion_time::{rest_to_rest_duration, RateLimits};
 use ikpath::path::random::{random_path, RandomPathSettings};
 use ikpath::path::{experiments, ToolPath};
-use ikpath::plan::registry::{StrategyKind, StrategyOptions};
+use ikpath::plan::Timing;
 use ikpath::plan::{plan, Criterion, Plan, PlanSettings, Problem};
+use ikpath::plan::{StrategyKind, StrategyOptions};
 use ikpath::robot::{LimitSet, Robot};
-use ikpath::timing::Timing;
-use ikpath::trajectory::path::segment_deviation;
+use ikpath::trajectory::segment_deviation;
 use ikpath::trajectory::{self, reconfiguration_points, Method, PlanData, SegmentId, Settings, Trajectory};
+use ikpath::trajectory::{rest_to_rest_duration, RateLimits};
 use nalgebra::Vector3;
 
 mod common;

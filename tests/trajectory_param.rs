@@ -9,11 +9,11 @@ mod common;
 #[path = "trajectory_support/mod.rs"]
 mod support;
 
-use ikpath::error::Error;
 use ikpath::kinematics::{fk, Pose};
 use ikpath::robot::{Joints, Robot};
-use ikpath::trajectory::param::{parameterize, ParamSettings, ParamStatus, TimedPath, TrackingLimits};
-use ikpath::trajectory::path::{DeviationBound, JointPath};
+use ikpath::trajectory::{parameterize, ParamSettings, ParamStatus, TimedPath, TrackingLimits};
+use ikpath::trajectory::{DeviationBound, JointPath};
+use ikpath::Error;
 use proptest::prelude::*;
 
 const Q0: Joints = [0.1, 0.2, -0.3, 0.4, 0.8, -0.2];

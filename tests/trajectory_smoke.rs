@@ -5,8 +5,8 @@
 
 use ikpath::kinematics::{fk, ik, Branch, Pose};
 use ikpath::robot::Robot;
-use ikpath::trajectory::param::{parameterize, ParamSettings, TrackingLimits};
-use ikpath::trajectory::path::{DeviationBound, JointPath};
+use ikpath::trajectory::{parameterize, ParamSettings, TrackingLimits};
+use ikpath::trajectory::{DeviationBound, JointPath};
 
 #[test]
 fn straight_line_rest_to_rest_within_limits() {

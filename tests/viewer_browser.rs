@@ -1,7 +1,7 @@
 //! The viewer page (`ikpath::viewer`) in a real headless Chromium.
 //!
 //! Each page is loaded at `?t=SECONDS` (SPEC 8.4) and its state document is compared with ikpath:
-//! the tool position with `ikpath::fk` of the trajectory's joints at that time, every link's
+//! the tool position with `ikpath::kinematics::fk` of the trajectory's joints at that time, every link's
 //! world transform with a second route to the same frames (the OPW adapter's chain checked against
 //! `fk_frames` in the library's tests; for the URDF, the URDF's own joint chain composed here from
 //! urdf-rs), all within 1e-6. A screenshot must show the arm where its projection says; a hostile
@@ -31,7 +31,13 @@ use ikpath::viewer::{
     to_html, Geometry, MeshFormat, SceneObject, StrategyData, Transform, ViewerData, ViewerInput, ViewerPath,
     ViewerRobot,
 };
-use ikpath::{fk, plan_path, LimitSet, PlanOptions, Robot, ToolPath};
+use ikpath::{
+    execute::plan_path,
+    kinematics::fk,
+    path::ToolPath,
+    plan::PlanOptions,
+    robot::{LimitSet, Robot},
+};
 use nalgebra::{Matrix4, Vector4};
 use serde_json::Value;
 use viewer_support::{urdf, Browser};

@@ -4,7 +4,7 @@
 //! Each page is loaded at `?t=SECONDS` (SPEC 8.4) and its state compared with what ikpath wrote
 //! beside it, not with the page's own data: the trajectory CSV of `smooth --out` and of the
 //! report's `data/<scenario>/trajectories/`, the durations of the JSON summaries, and
-//! `ikpath::fk` of those joint vectors for the tool position (within 1e-6 m). The refusals of
+//! `ikpath::kinematics::fk` of those joint vectors for the tool position (within 1e-6 m). The refusals of
 //! `--view` (a name that is not HTML, an input, the file of `--out`, a page inside the report
 //! folder, a suite) are checked on the command line.
 
@@ -17,7 +17,7 @@ use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
 use ikpath::robot::Joints;
-use ikpath::{fk, Robot};
+use ikpath::{kinematics::fk, robot::Robot};
 use serde_json::Value;
 use viewer_support::Browser;
 

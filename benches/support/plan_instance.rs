@@ -52,7 +52,8 @@ pub fn settings() -> PlanSettings {
 /// rest-to-rest reconfigurations) and 10 ms per path step.
 #[allow(dead_code)] // not every includer uses it
 pub fn time_settings(n: usize) -> PlanSettings {
-    let rates = ikpath::trajectory::RateLimits::of_robot(&ikpath::Robot::akb_irv1()).expect("the preset has rates");
+    let rates =
+        ikpath::trajectory::RateLimits::of_robot(&ikpath::robot::Robot::akb_irv1()).expect("the preset has rates");
     PlanSettings {
         criterion: Criterion::Time,
         time: Some(ikpath::plan::TimeModel {
@@ -69,15 +70,15 @@ pub fn time_settings(n: usize) -> PlanSettings {
 /// criterion, continuity bound from the default tool speed).
 #[allow(dead_code)] // not every includer uses both instances
 pub fn free_axis_instance(n: usize) -> (Availability, PlanSettings) {
-    let robot = ikpath::Robot::akb_irv1();
+    let robot = ikpath::robot::Robot::akb_irv1();
     let path = ikpath::path::experiments::experiment(4, n).expect("a valid experiment");
-    let options = ikpath::PlanOptions {
-        limits: ikpath::LimitSet::None,
-        tool_axis: Some(ikpath::tool_axis::ToolAxis {
+    let options = ikpath::plan::PlanOptions {
+        limits: ikpath::robot::LimitSet::None,
+        tool_axis: Some(ikpath::path::ToolAxis {
             step_deg: 10.0,
             range_deg: None,
         }),
-        ..ikpath::PlanOptions::default()
+        ..ikpath::plan::PlanOptions::default()
     };
     let a = options.availability(&robot, &path).expect("valid options");
     assert!(

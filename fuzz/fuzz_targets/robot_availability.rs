@@ -2,8 +2,8 @@
 //! joint, a length exponent (1e-12 .. 1e12 m), an offset (up to +-4 turns), limits (up to +-2000
 //! degrees, sometimes one-sided or none) and a joint value; the robot is written as a robot file and
 //! loaded. Properties: no panic and no unbounded work; a refused robot gets one line of at most
-//! `limits::MAX_MESSAGE_CHARS` characters naming the file and a joint; an accepted robot keeps every
-//! point within `limits::MAX_CANDIDATES_PER_POINT` candidates, every candidate inside the limits and
+//! `tol::MAX_MESSAGE_CHARS` characters naming the file and a joint; an accepted robot keeps every
+//! point within `tol::MAX_CANDIDATES_PER_POINT` candidates, every candidate inside the limits and
 //! reproducing its pose under FK, and a pose made by FK from joint values inside the limits is
 //! available (a reachable pose is never reported unreachable) when every joint is at least 1e-6 rad
 //! inside its limits (IK's rounding on a robot whose lengths span the accepted ratio of 10^6 is
@@ -14,7 +14,7 @@
 
 use ikpath::candidates::{Availability, CandidateSet};
 use ikpath::kinematics::fk;
-use ikpath::limits::{MAX_CANDIDATES_PER_POINT, MAX_MESSAGE_CHARS};
+use ikpath::tol::{MAX_CANDIDATES_PER_POINT, MAX_MESSAGE_CHARS};
 use ikpath::path::ToolPath;
 use ikpath::robot::{LimitSet, Robot};
 use libfuzzer_sys::fuzz_target;
@@ -73,7 +73,7 @@ fuzz_target!(|data: &[u8]| {
         }
     }
     let inside = robot.limits().iter().zip(q).all(|(l, v)| v >= l.min + 1e-6 && v <= l.max - 1e-6);
-    let singular = ikpath::ik(&robot, &pose)
+    let singular = ikpath::kinematics::ik(&robot, &pose)
         .expect("an FK pose is valid")
         .solutions
         .iter()

@@ -1,14 +1,14 @@
 //! Scenario file to run, with the caps in place. Properties: loading never allocates what the file
 //! merely claims (the caps refuse it first: libFuzzer's -rss_limit_mb catches a breach); an error is
-//! one line of at most `limits::MAX_MESSAGE_CHARS` characters naming the file; a small accepted
+//! one line of at most `tol::MAX_MESSAGE_CHARS` characters naming the file; a small accepted
 //! scenario runs without panic, every strategy of the file gets a result, and where both the exact
 //! planner and a baseline planned the same availability, the exact primary count is never larger.
 #![no_main]
 
-use ikpath::limits::MAX_MESSAGE_CHARS;
-use ikpath::plan::registry::StrategyKind;
-use ikpath::report::run::{primary_count, run_scenario, Outcome, RunSettings};
-use ikpath::report::scenario::{PathSource, Scenario};
+use ikpath::tol::MAX_MESSAGE_CHARS;
+use ikpath::plan::StrategyKind;
+use ikpath::report::{Outcome, primary_count, run_scenario, RunSettings};
+use ikpath::report::{PathSource, Scenario};
 use libfuzzer_sys::fuzz_target;
 
 fn one_line(msg: &str) {

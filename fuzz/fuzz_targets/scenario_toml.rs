@@ -3,7 +3,7 @@
 //! path source with at least 2 points.
 #![no_main]
 
-use ikpath::report::scenario::{PathSource, Scenario};
+use ikpath::report::{PathSource, Scenario};
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {

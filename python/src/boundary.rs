@@ -32,7 +32,7 @@ pub fn guard<T>(f: impl FnOnce() -> PyResult<T>) -> PyResult<T> {
                 .unwrap_or_else(|| "a panic without a message".to_string());
             Err(PyRuntimeError::new_err(format!(
                 "ikpath: internal error (a bug, please report it): {}",
-                ikpath::error::clip(&message, ikpath::limits::MAX_MESSAGE_CHARS)
+                ikpath::tol::clip(&message, ikpath::tol::MAX_MESSAGE_CHARS)
             )))
         }
     }

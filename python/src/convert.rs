@@ -10,7 +10,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
 use ikpath::kinematics::Pose;
-use ikpath::Joints;
+use ikpath::robot::Joints;
 
 use crate::boundary::{input_error, value_error};
 

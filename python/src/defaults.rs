@@ -7,8 +7,8 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use ikpath::path::experiments;
+use ikpath::plan::PlanOptions;
 use ikpath::trajectory;
-use ikpath::PlanOptions;
 
 /// The default strategy's name (`"exact"`).
 pub fn strategy() -> &'static str {

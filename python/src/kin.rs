@@ -5,14 +5,14 @@ use numpy::prelude::*;
 use numpy::{PyArray3, PyReadonlyArrayDyn};
 use pyo3::prelude::*;
 
-use ikpath::{LimitSet, Robot};
+use ikpath::robot::{LimitSet, Robot};
 
 use crate::boundary::guard;
 use crate::convert::{float64_array, joint_view, joints_at, row_error, PoseView};
 use crate::names::limit_set;
 use crate::options::RobotArg;
 
-/// Per pose, all eight branches in [`ikpath::Branch::ALL`] order into `out` (48 numbers per
+/// Per pose, all eight branches in [`ikpath::kinematics::Branch::ALL`] order into `out` (48 numbers per
 /// pose): a branch's joint vector where it has a solution inside `set`, NaN elsewhere. The first
 /// failing pose stops the batch with its index.
 fn solve_batch(
@@ -23,7 +23,7 @@ fn solve_batch(
 ) -> Result<(), (usize, ikpath::Error)> {
     for (i, block) in out.chunks_exact_mut(48).enumerate() {
         let pose = poses.pose(i).map_err(|e| (i, e))?;
-        let solutions = ikpath::ik(robot, &pose).map_err(|e| (i, e))?;
+        let solutions = ikpath::kinematics::ik(robot, &pose).map_err(|e| (i, e))?;
         let inside = solutions.within_limits(robot, set);
         for ((slot, solution), ok) in block.chunks_exact_mut(6).zip(&solutions.solutions).zip(inside) {
             match solution {

@@ -24,7 +24,7 @@ mod viewer;
 
 use pyo3::prelude::*;
 
-use ikpath::Branch;
+use ikpath::kinematics::Branch;
 
 /// Raises the panic `message` inside the boundary guard: lets the tests check that a panic comes
 /// back as `RuntimeError`, not as an unwinding across the FFI boundary.

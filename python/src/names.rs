@@ -6,9 +6,9 @@
 use pyo3::prelude::*;
 
 use ikpath::candidates::CandidateSet;
-use ikpath::plan::registry::StrategyKind;
 use ikpath::plan::Criterion;
-use ikpath::{Branch, Error, LimitSet};
+use ikpath::plan::StrategyKind;
+use ikpath::{kinematics::Branch, robot::LimitSet, Error};
 
 use crate::boundary::value_error;
 

@@ -6,10 +6,10 @@ use std::path::PathBuf;
 
 use pyo3::prelude::*;
 
-use ikpath::plan::registry::StrategyOptions;
-use ikpath::timing::Timing;
-use ikpath::tool_axis::ToolAxis;
-use ikpath::{Error, PlanOptions, Robot};
+use ikpath::path::ToolAxis;
+use ikpath::plan::StrategyOptions;
+use ikpath::plan::Timing;
+use ikpath::{plan::PlanOptions, robot::Robot, Error};
 
 use crate::boundary::value_error;
 use crate::names::{candidates, criterion, label, limit_set, strategy};

@@ -8,7 +8,7 @@ use numpy::PyArray2;
 use pyo3::prelude::*;
 
 use ikpath::path::{experiments, io, ToolPath};
-use ikpath::Robot;
+use ikpath::robot::Robot;
 
 use crate::boundary::{guard, value_error};
 use crate::convert::{float64_array, row_error, PoseView};
@@ -80,7 +80,7 @@ pub fn tool_path(robot: &Robot, obj: &Bound<'_, PyAny>) -> PyResult<ToolPath> {
     let poses = view.poses("poses")?;
     if matches!(view, PoseView::Matrix(_)) {
         for (i, pose) in poses.iter().enumerate() {
-            ikpath::ik(robot, pose).map_err(|e| row_error("poses", i, e))?;
+            ikpath::kinematics::ik(robot, pose).map_err(|e| row_error("poses", i, e))?;
         }
     }
     ToolPath::new("poses", poses).map_err(value_error)

@@ -9,9 +9,9 @@ use pyo3::prelude::*;
 use serde::Deserialize;
 
 use ikpath::execute::Source;
+use ikpath::robot::Robot;
 use ikpath::robot::RobotRecord;
 use ikpath::trajectory::{BlendSettings, Settings};
-use ikpath::Robot;
 
 use crate::boundary::{guard, input_error, value_error};
 use crate::plan::{make_plan, PyPlan};

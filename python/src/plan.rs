@@ -1,6 +1,6 @@
 //! `ikpath.plan` and `ikpath.compare` through the library's execute layer
-//! ([`ikpath::execute::execute`], [`ikpath::plan_path`] with [`ikpath::PlanOptions`],
-//! [`ikpath::compare`]), and `ikpath.Plan`, the library's plan with the path and options it was
+//! ([`ikpath::execute::execute`], [`ikpath::execute::plan_path`] with [`ikpath::plan::PlanOptions`],
+//! [`ikpath::plan::`]), and `ikpath.Plan`, the library's plan with the path and options it was
 //! made with (so `smooth` can run it).
 
 use numpy::ndarray::{Array1, Array2};
@@ -16,7 +16,11 @@ use ikpath::execute::{execute, ExecuteProblem, ExecuteSettings, ExecutedPlan, Se
 use ikpath::path::ToolPath;
 use ikpath::plan::Metric;
 use ikpath::trajectory::SharedChecker;
-use ikpath::{Error, Plan, PlanOptions, Robot};
+use ikpath::{
+    plan::{Plan, PlanOptions},
+    robot::Robot,
+    Error,
+};
 
 use crate::boundary::{guard, value_error};
 use crate::convert::to_python;
@@ -210,7 +214,7 @@ pub fn execute_detached(
 
 /// Plans `path` with `options` without the interpreter lock.
 pub fn plan_detached(py: Python<'_>, robot: &Robot, path: &ToolPath, options: &PlanOptions) -> PyResult<Plan> {
-    py.detach(|| ikpath::plan_path(robot, path, options))
+    py.detach(|| ikpath::execute::plan_path(robot, path, options))
         .map_err(value_error)
 }
 
@@ -338,7 +342,7 @@ pub fn compare<'py>(
             .iter()
             .map(|o| plan_detached(py, robot.get(), &path, o))
             .collect::<PyResult<_>>()?;
-        let table = ikpath::compare(&plans);
+        let table = ikpath::plan::compare(&plans);
         let rows = PyList::empty(py);
         for (i, row) in table.rows.iter().enumerate() {
             let dict = to_python(py, row)?.cast_into::<PyDict>()?;

@@ -9,7 +9,7 @@ use pyo3::prelude::*;
 
 use ikpath::cell::{Cell, CellFiles};
 use ikpath::robot::JointLimit;
-use ikpath::Robot;
+use ikpath::robot::Robot;
 
 use crate::boundary::{guard, input_error, value_error};
 use crate::names::limit_set;

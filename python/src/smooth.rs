@@ -279,9 +279,9 @@ pub fn smooth(
 /// plan with; recorded for pickling).
 pub(crate) fn execute_trajectory(
     py: Python<'_>,
-    robot: &ikpath::Robot,
+    robot: &ikpath::robot::Robot,
     path: &ikpath::path::ToolPath,
-    options: &ikpath::PlanOptions,
+    options: &ikpath::plan::PlanOptions,
     source: Source,
     from_plan: bool,
     settings: &Settings,
@@ -290,7 +290,7 @@ pub(crate) fn execute_trajectory(
     let in_scene = checker.is_some();
     // Executed when the plan covers every point, with these trajectory settings (the time
     // criterion's executed selection too, as `ikpath smooth` does).
-    let execute_settings = |options: &ikpath::PlanOptions| ExecuteSettings {
+    let execute_settings = |options: &ikpath::plan::PlanOptions| ExecuteSettings {
         execution: Execution::Feasible,
         trajectory: settings.clone(),
         ..ExecuteSettings::of_options(options)

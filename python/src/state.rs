@@ -6,11 +6,11 @@ use pyo3::prelude::*;
 use pyo3::types::PyBytes;
 use serde::{Deserialize, Serialize};
 
+use ikpath::path::ToolAxis;
 use ikpath::path::ToolPath;
 use ikpath::robot::{FrameRecord, RobotRecord};
-use ikpath::tool_axis::ToolAxis;
 use ikpath::trajectory::Settings;
-use ikpath::{PlanOptions, Robot};
+use ikpath::{plan::PlanOptions, robot::Robot};
 
 use crate::boundary::input_error;
 

@@ -1,6 +1,6 @@
 //! The Rust half of `ikpath.suite` (`python/ikpath/suite.py`): a suite scenario's seed range, one
 //! part of it run into serde bytes (what a Dask task returns), and the parts merged into rows and
-//! totals ([`ikpath::report::shard`], [`ikpath::report::rows`]). Workers receive the scenario's
+//! totals ([`ikpath::report::`], [`ikpath::report::`]). Workers receive the scenario's
 //! text and rebuild every Rust object from it.
 
 use std::path::PathBuf;
@@ -8,10 +8,10 @@ use std::path::PathBuf;
 use pyo3::prelude::*;
 use pyo3::types::{PyBytes, PyDict};
 
-use ikpath::report::rows::{suite_rows, totals};
-use ikpath::report::scenario::Scenario;
-use ikpath::report::seeds::{scenario_text, SuiteSpec};
-use ikpath::report::shard::{merge, run_part, PartSettings, SuitePart};
+use ikpath::report::Scenario;
+use ikpath::report::{merge, run_part, PartSettings, SuitePart};
+use ikpath::report::{scenario_text, SuiteSpec};
+use ikpath::report::{suite_rows, totals};
 use ikpath::survey::Shard;
 use ikpath::Error;
 
@@ -112,7 +112,7 @@ pub fn _suite_merge<'py>(py: Python<'py>, parts: Vec<Vec<u8>>) -> PyResult<Bound
                 let Ok(r) = whole.into_result() else {
                     return Err(Error::invalid_setting("parts", "", "the merged suite does not load"));
                 };
-                let ikpath::report::run::Outcome::Suite(s) = &r.outcome else {
+                let ikpath::report::Outcome::Suite(s) = &r.outcome else {
                     return Err(Error::invalid_setting("parts", "", "not a suite"));
                 };
                 Ok((scenario.name.clone(), suite_rows(&scenario, s)))

@@ -1,12 +1,12 @@
 //! The robot's other files (`--package-path`, `--srdf`, `--joint-limits`) beside every `--robot`,
-//! and the cell they load with `--scene` ([`ikpath::cell::Cell`]).
+//! and the cell they load with `--scene` ([`crate::cell::Cell`]).
 
 use std::path::{Path, PathBuf};
 
 use anyhow::{bail, Result};
 use clap::Args;
 
-use ikpath::cell::{is_urdf, Cell, CellFiles};
+use crate::cell::{is_urdf, Cell, CellFiles};
 
 /// MoveIt's and ROS's files about the robot of `--robot`.
 #[derive(Debug, Clone, Args)]
@@ -59,7 +59,7 @@ impl RobotFileArgs {
     }
 
     /// The robot of `robot` with these files (no scene).
-    pub fn load_robot(&self, robot: &str) -> Result<ikpath::Robot> {
+    pub fn load_robot(&self, robot: &str) -> Result<crate::robot::Robot> {
         Ok(self.load(robot, None)?.into_parts().0)
     }
 }

@@ -6,8 +6,8 @@ use anyhow::{Context, Result};
 use clap::Args;
 use serde::Serialize;
 
-use ikpath::kinematics::{fk as fk_pose, ik as ik_solve, Branch, Elbow, Pose, Shoulder};
-use ikpath::robot::LimitSet;
+use crate::kinematics::{fk as fk_pose, ik as ik_solve, Branch, Elbow, Pose, Shoulder};
+use crate::robot::LimitSet;
 
 use super::output::{fixed, outln, print_json};
 use super::units::{AngleUnit, UnitArgs};
@@ -43,7 +43,7 @@ pub struct IkArgs {
     #[command(flatten)]
     robot_files: super::cell::RobotFileArgs,
     /// Limit set of the "in limits" column (within_limits in JSON).
-    #[arg(long, value_enum, value_parser = super::values::limits(), default_value_t = ikpath::PlanOptions::default().limits)]
+    #[arg(long, value_enum, value_parser = super::values::limits(), default_value_t = crate::plan::PlanOptions::default().limits)]
     limits: LimitSet,
     #[command(flatten)]
     units: UnitArgs,
@@ -100,7 +100,7 @@ struct IkEntry {
     elbow: &'static str,
     q: Option<[f64; 6]>,
     within_limits: bool,
-    singular: Option<ikpath::kinematics::Singularity>,
+    singular: Option<crate::kinematics::Singularity>,
 }
 
 #[derive(Serialize)]

@@ -6,7 +6,7 @@ use std::process::ExitCode;
 use anyhow::Result;
 use clap::Args;
 
-use ikpath::report::reproduce::ReproduceSettings;
+use crate::report::ReproduceSettings;
 
 /// Arguments of `ikpath merge`.
 #[derive(Debug, Args)]
@@ -35,7 +35,7 @@ pub fn merge(a: MergeArgs) -> Result<ExitCode> {
         db: a.db,
         ..ReproduceSettings::default()
     };
-    let files = ikpath::report::shard::merge_dirs(&a.dirs, &settings)?;
+    let files = crate::report::shard::merge_dirs(&a.dirs, &settings)?;
     if !a.quiet {
         eprintln!(
             "ikpath: merged {} shards; wrote {} files; the report is {}",

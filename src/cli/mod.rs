@@ -1,4 +1,5 @@
-//! Command-line definitions (clap) and dispatch. Each subcommand's handler lives in its own file.
+//! The `ikpath` command line (feature `cli`): clap definitions and dispatch, each subcommand's
+//! handler in its own file. The binary `src/main.rs` only calls [`main`].
 
 use std::process::ExitCode;
 
@@ -8,7 +9,7 @@ use clap::{Parser, Subcommand};
 mod cell;
 mod kin;
 mod merge;
-pub(crate) mod output;
+mod output;
 mod plan;
 mod report;
 mod robots;
@@ -22,7 +23,7 @@ mod view;
 /// ikpath: optimal IK configuration selection along Cartesian paths for 6-axis arms.
 #[derive(Debug, Parser)]
 #[command(name = "ikpath", version, about, long_about = None)]
-pub struct Cli {
+struct Cli {
     #[command(subcommand)]
     command: Command,
 }
@@ -51,8 +52,38 @@ enum Command {
     Robots(robots::RobotsArgs),
 }
 
+/// Runs the command line of this process: parses `std::env::args`, runs the subcommand and
+/// prints its output; an error is one line on stderr, at most `tol::MAX_MESSAGE_CHARS`
+/// characters whatever the input held, with exit code 2. A reader of stdout that went away
+/// (`ikpath ... | head`) is not a failure.
+///
+/// # Errors
+/// None returned: every error becomes its message and exit code (2 for bad input, 3 for a
+/// trajectory written that fails a check).
+///
+/// # Example
+/// ```no_run
+/// fn main() -> std::process::ExitCode {
+///     ikpath::cli::main()
+/// }
+/// ```
+pub fn main() -> ExitCode {
+    match run() {
+        Ok(code) => code,
+        Err(e) if output::is_broken_pipe(&e) => ExitCode::SUCCESS,
+        Err(e) => {
+            let message = format!("{e:#}");
+            eprintln!(
+                "ikpath: error: {}",
+                crate::tol::clip(&message, crate::tol::MAX_MESSAGE_CHARS - "ikpath: error: ".len())
+            );
+            ExitCode::from(2)
+        }
+    }
+}
+
 /// Parses the command line and runs the subcommand.
-pub fn run() -> Result<ExitCode> {
+fn run() -> Result<ExitCode> {
     let cli = Cli::parse();
     match cli.command {
         Command::Fk(a) => kin::fk(a),

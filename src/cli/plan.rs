@@ -10,16 +10,16 @@ use anyhow::{bail, Result};
 use clap::Args;
 use serde::Serialize;
 
-use ikpath::candidates::{runs_text, Availability, CandidateSet, Run, Unavailable};
-use ikpath::execute::{execute, ExecuteProblem, ExecuteSettings, ExecutedPlan, Execution, SelectionReport, Source};
-use ikpath::kinematics::Branch;
-use ikpath::path::{experiments, io, ToolPath};
-use ikpath::plan::registry::{StrategyKind, StrategyOptions};
-use ikpath::plan::{Block, Criterion, Plan, PlanSettings, Switch};
-use ikpath::robot::LimitSet;
-use ikpath::timing::Timing;
-use ikpath::tool_axis::ToolAxis;
-use ikpath::PlanOptions;
+use crate::candidates::{runs_text, Availability, CandidateSet, Run, Unavailable};
+use crate::execute::{execute, ExecuteProblem, ExecuteSettings, ExecutedPlan, Execution, SelectionReport, Source};
+use crate::kinematics::Branch;
+use crate::path::ToolAxis;
+use crate::path::{experiments, io, ToolPath};
+use crate::plan::PlanOptions;
+use crate::plan::Timing;
+use crate::plan::{Block, Criterion, Plan, PlanSettings, Switch};
+use crate::plan::{StrategyKind, StrategyOptions};
+use crate::robot::LimitSet;
 
 use super::output::{outln, print_json};
 use super::units::{AngleUnit, UnitArgs};
@@ -123,7 +123,7 @@ impl PathArgs {
     }
 
     /// The cell of `--robot`, its files and `--scene` (the checker with a scene only).
-    pub fn load_cell(&self) -> Result<ikpath::cell::Cell> {
+    pub fn load_cell(&self) -> Result<crate::cell::Cell> {
         self.robot_files.load(&self.robot, self.scene.as_deref())
     }
 
@@ -142,7 +142,7 @@ impl PathArgs {
 /// Availability in a cell: the candidates inside the limits, less those that violate a clearance
 /// of the scene (with a checker), and per point and branch why a candidate is missing.
 pub fn cell_availability(
-    cell: &ikpath::cell::Cell,
+    cell: &crate::cell::Cell,
     path: &ToolPath,
     limits: LimitSet,
     candidates: CandidateSet,
@@ -179,7 +179,7 @@ pub struct CellOut {
 
 impl CellOut {
     /// The cell's summary, `None` without a scene.
-    pub fn of(cell: &ikpath::cell::Cell, why: &[Unavailable]) -> Option<CellOut> {
+    pub fn of(cell: &crate::cell::Cell, why: &[Unavailable]) -> Option<CellOut> {
         let (g, s, c) = (cell.geometry()?, cell.scene()?, cell.checker()?);
         Some(CellOut {
             scene: s.source.clone(),
@@ -188,7 +188,7 @@ impl CellOut {
             pairs: c.pair_count(),
             colliding_candidates: why
                 .iter()
-                .filter(|u| matches!(u.reason, ikpath::candidates::Reason::Collision { .. }))
+                .filter(|u| matches!(u.reason, crate::candidates::Reason::Collision { .. }))
                 .count(),
         })
     }
@@ -248,7 +248,7 @@ fn read_availability(arg: &Path) -> Result<Availability> {
     let text = arg.to_string_lossy();
     let bare = text.strip_prefix("baselines/data/").unwrap_or(&text);
     if !bare.contains(['/', '\\']) {
-        if let Some(f) = ikpath::builtin::data(bare) {
+        if let Some(f) = crate::builtin::data(bare) {
             return Ok(Availability::parse_json(f.text, f.path)?);
         }
     }
@@ -320,7 +320,7 @@ pub fn availability(a: AvailabilityArgs) -> Result<ExitCode> {
                 c.geometry
             );
             for u in &out.unavailable {
-                if let ikpath::candidates::Reason::Collision {
+                if let crate::candidates::Reason::Collision {
                     pair,
                     distance,
                     required,
@@ -378,7 +378,7 @@ struct PlanOut {
     cell: Option<CellOut>,
     /// The exact planner's motion checks in a cell.
     #[serde(skip_serializing_if = "Option::is_none")]
-    motions: Option<ikpath::plan::MotionChecks>,
+    motions: Option<crate::plan::MotionChecks>,
     /// Points (1-based) that no clear motion reaches from the start of their stretch.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     blocked: Vec<usize>,
@@ -498,10 +498,10 @@ pub fn plan(a: PlanArgs) -> Result<ExitCode> {
         &settings,
         vec![Source::strategy(a.strategy)],
     )
-    .with_checker(cell.shared_checker().map(ikpath::trajectory::SharedChecker));
+    .with_checker(cell.shared_checker().map(crate::trajectory::SharedChecker));
     let execute_settings = ExecuteSettings {
         execution: Execution::Never,
-        trajectory: ikpath::trajectory::Settings::default(),
+        trajectory: crate::trajectory::Settings::default(),
         executed_selection: true,
         strategy_options: StrategyOptions { fixed: a.fixed, home },
     };
@@ -519,8 +519,8 @@ pub fn plan(a: PlanArgs) -> Result<ExitCode> {
     if let Some(f) = &a.out {
         let mut inputs = a.path.input_files();
         inputs.extend(a.availability.as_deref());
-        ikpath::fsio::check_not_input("--out", f, &inputs)?;
-        ikpath::fsio::write_file(f, plan_csv(&p).as_bytes())?;
+        crate::fsio::check_not_input("--out", f, &inputs)?;
+        crate::fsio::write_file(f, plan_csv(&p).as_bytes())?;
     }
     let m = p.metrics;
     let out = PlanOut {

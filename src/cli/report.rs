@@ -7,8 +7,9 @@ use std::process::ExitCode;
 use anyhow::{bail, Result};
 use clap::Args;
 
-use ikpath::report::reproduce::{reproduce_with_progress, run_file, Progress, ReproduceSettings};
-use ikpath::report::scenario::Scenario;
+use crate::report::reproduce::run_file;
+use crate::report::Scenario;
+use crate::report::{reproduce_with_progress, Progress, ReproduceSettings};
 
 use super::output::outln;
 
@@ -61,7 +62,7 @@ pub struct RunArgs {
     /// Run only shard K of N of a suite's seed range (contiguous, 1 <= K <= N); the folder then
     /// also holds suite-part.json, which ikpath merge combines into the whole suite's report.
     #[arg(long, value_name = "K/N")]
-    shard: Option<ikpath::survey::Shard>,
+    shard: Option<crate::survey::Shard>,
     /// Append the suite's rows to this SQLite results database (created when absent; schema in
     /// docs/conventions.md). Seeds it already holds for the suite are refused.
     #[arg(long, value_name = "FILE.sqlite")]
@@ -144,7 +145,7 @@ fn scenario_file(arg: &Path) -> Result<PathBuf> {
     let bare = text.strip_prefix("experiments/").unwrap_or(&text);
     let name = bare.strip_suffix(".toml").unwrap_or(bare);
     if !name.contains(['/', '\\']) {
-        if let Some(f) = ikpath::builtin::EXPERIMENTS
+        if let Some(f) = crate::builtin::EXPERIMENTS
             .iter()
             .find(|f| f.file_name().strip_suffix(".toml") == Some(name))
         {
@@ -194,7 +195,7 @@ pub fn run(a: RunArgs) -> Result<ExitCode> {
         bail!("--shard: a shard runs the scenario as written; --scene and --view are not taken with it");
     }
     let files = match a.shard {
-        Some(shard) => ikpath::report::shard::run_shard(&file, &settings, shard)?,
+        Some(shard) => crate::report::shard::run_shard(&file, &settings, shard)?,
         None => run_file(&file, &settings)?,
     };
     if !a.quiet {

@@ -5,7 +5,7 @@ use std::process::ExitCode;
 use anyhow::Result;
 use clap::Args;
 
-use ikpath::robot::preset_info;
+use crate::robot::preset_info;
 
 use super::output::{outln, print_json};
 

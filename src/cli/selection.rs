@@ -1,6 +1,6 @@
 //! The one-line summary of the time criterion's executed selection that `plan` and `smooth` print.
 
-use ikpath::execute::selection::{SelectionReport, MODEL_OPTIMUM};
+use crate::execute::{SelectionReport, MODEL_OPTIMUM};
 
 /// Which plan was chosen and why (`executed`: the chosen plan's executed seconds).
 pub(super) fn line(report: &SelectionReport, executed: Option<f64>) -> String {

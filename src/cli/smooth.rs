@@ -1,6 +1,6 @@
 //! `ikpath smooth`: plan a path with a strategy (the options and defaults of `ikpath plan`), or read
 //! the plan that `ikpath plan --json` printed (`--plan FILE`), then turn it into the trajectory a
-//! controller can run (the execute layer, [`ikpath::execute::execute`]): sampled at `--rate` Hz as
+//! controller can run (the execute layer, [`crate::execute::execute`]): sampled at `--rate` Hz as
 //! CSV with `--out`, the summary as JSON with `--json`.
 //!
 //! Exit codes: 0 when the trajectory verifies on every sample; 3 when a trajectory was made (and
@@ -18,15 +18,15 @@ use anyhow::{bail, Result};
 use clap::Args;
 use serde::Serialize;
 
-use ikpath::candidates::Availability;
-use ikpath::execute::{execute, ExecuteProblem, ExecuteSettings, ExecutedPlan, Execution, SelectionReport, Source};
-use ikpath::kinematics::Branch;
-use ikpath::plan::registry::{StrategyKind, StrategyOptions};
-use ikpath::plan::{Block, Criterion, Plan, PlanSettings};
-use ikpath::robot::LimitSet;
-use ikpath::timing::Timing;
-use ikpath::trajectory::{self, Method, Settings, Summary};
-use ikpath::PlanOptions;
+use crate::candidates::Availability;
+use crate::execute::{execute, ExecuteProblem, ExecuteSettings, ExecutedPlan, Execution, SelectionReport, Source};
+use crate::kinematics::Branch;
+use crate::plan::PlanOptions;
+use crate::plan::Timing;
+use crate::plan::{Block, Criterion, Plan, PlanSettings};
+use crate::plan::{StrategyKind, StrategyOptions};
+use crate::robot::LimitSet;
+use crate::trajectory::{self, Method, Settings, Summary};
 
 use super::output::{outln, print_json};
 use super::plan::PathArgs;
@@ -156,8 +156,8 @@ struct PlanFile {
 /// Reads a plan file and rebuilds its choice on `av` (see the module docs).
 fn read_plan(file: &FsPath, av: &Availability, settings: &PlanSettings) -> Result<Plan> {
     let f = file.display();
-    let text = ikpath::fsio::read_text(file)?;
-    let pf: PlanFile = serde_json::from_str(ikpath::fsio::strip_bom(&text)).map_err(|e| {
+    let text = crate::fsio::read_text(file)?;
+    let pf: PlanFile = serde_json::from_str(crate::fsio::strip_bom(&text)).map_err(|e| {
         anyhow::anyhow!(
             "{f}: line {} column {}: not a plan (ikpath plan --json): {e}",
             e.line(),
@@ -244,20 +244,20 @@ fn check_out_name(out: &FsPath, format: OutFormat) -> Result<()> {
 fn write_trajectory(
     file: &FsPath,
     format: OutFormat,
-    robot: &ikpath::Robot,
+    robot: &crate::robot::Robot,
     traj: &trajectory::Trajectory,
 ) -> Result<()> {
     match format {
         OutFormat::Csv => {
             let samples = traj.samples()?;
-            ikpath::fsio::write_atomic(file, |w| {
+            crate::fsio::write_atomic(file, |w| {
                 trajectory::sample::write_csv(&samples, w).map_err(|e| match e {
-                    ikpath::Error::Io { cause, .. } => cause,
+                    crate::Error::Io { cause, .. } => cause,
                     e => std::io::Error::other(e),
                 })
             })?;
         }
-        OutFormat::Ros => ikpath::ros::JointTrajectory::from_trajectory(robot, traj)?.write(file)?,
+        OutFormat::Ros => crate::ros::JointTrajectory::from_trajectory(robot, traj)?.write(file)?,
     }
     Ok(())
 }
@@ -272,7 +272,7 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
     if let Some(out) = &a.out {
         let mut inputs = a.path.input_files();
         inputs.extend(a.plan.as_deref());
-        ikpath::fsio::check_not_input("--out", out, &inputs)?;
+        crate::fsio::check_not_input("--out", out, &inputs)?;
     }
     {
         let mut inputs = a.path.input_files();
@@ -339,7 +339,7 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
             "path {}: the {} plan covers no two consecutive points, uncovered points {} (limits {}, candidates {}{}); nothing to smooth",
             path.name(),
             p.strategy,
-            ikpath::candidates::runs_text(&p.metrics.uncovered, "-"),
+            crate::candidates::runs_text(&p.metrics.uncovered, "-"),
             a.path.limits,
             av.set().size(),
             if cell.checker().is_some() { ", scene" } else { "" }
@@ -355,7 +355,7 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
             Some(_) => None,
             None => super::view::geometry_of(&a.path.robot, &robot)?,
         };
-        let mut input = ikpath::viewer::ViewerInput::new(
+        let mut input = crate::viewer::ViewerInput::new(
             &format!("path {}, {} points, {} plan", path.name(), path.len(), p.strategy),
             &robot,
         );
@@ -364,7 +364,7 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
         input.checker = cell.checker();
         input.path = Some(&path);
         input.strategies.push((p.strategy.clone(), &traj));
-        ikpath::viewer::write_html(file, &ikpath::viewer::ViewerData::build(&input)?)?;
+        crate::viewer::write_html(file, &crate::viewer::ViewerData::build(&input)?)?;
     }
     let s = traj.summary();
     let mut shown = s.clone();
@@ -483,7 +483,7 @@ pub fn smooth(a: SmoothArgs) -> Result<ExitCode> {
     if !s.uncovered.is_empty() {
         eprintln!(
             "ikpath: points {} are not tracked (no clear candidate, or a covered point alone between them): the trajectory crosses them by transit motions",
-            ikpath::candidates::runs_text(&s.uncovered, "-")
+            crate::candidates::runs_text(&s.uncovered, "-")
         );
     }
     if s.verified.ok {

@@ -10,8 +10,8 @@ use anyhow::{bail, Result};
 use clap::{Args, Subcommand};
 use serde::Serialize;
 
-use ikpath::robot::{LimitSet, Robot};
-use ikpath::survey::{
+use crate::robot::{LimitSet, Robot};
+use crate::survey::{
     merge_files, paper_comparison, survey_with_progress, write_svgs, Axis, LabelCounts, PaperComparison, Shard,
     SurveyKind, SurveyResult, SurveySettings,
 };
@@ -197,13 +197,13 @@ fn run_merge(m: MergeArgs) -> Result<ExitCode> {
     let inputs: Vec<&std::path::Path> = m.files.iter().map(PathBuf::as_path).collect();
     for (flag, out) in [("--out", &m.out.out), ("--csv", &m.out.csv)] {
         if let Some(out) = out {
-            ikpath::fsio::check_not_input(flag, out, &inputs)?;
+            crate::fsio::check_not_input(flag, out, &inputs)?;
         }
     }
     let robot = m.robot_files.load_robot(&m.robot)?;
     let mut parts = Vec::new();
     for f in &m.files {
-        let text = ikpath::fsio::read_text(f)?;
+        let text = crate::fsio::read_text(f)?;
         let name = f.display().to_string();
         let part = SurveyResult::from_json_str(&text, &name)?;
         parts.push((name, part));
@@ -258,11 +258,11 @@ fn finish(robot: &Robot, result: &SurveyResult, elapsed: Option<f64>, u: UnitArg
     let mut files = Vec::new();
     if let Some(p) = &o.out {
         let text = serde_json::to_string(result)?;
-        ikpath::fsio::write_file(p, (text + "\n").as_bytes())?;
+        crate::fsio::write_file(p, (text + "\n").as_bytes())?;
         files.push(p.display().to_string());
     }
     if let Some(p) = &o.csv {
-        ikpath::fsio::write_atomic(p, |w| result.write_csv(w).map_err(std::io::Error::other))?;
+        crate::fsio::write_atomic(p, |w| result.write_csv(w).map_err(std::io::Error::other))?;
         files.push(p.display().to_string());
     }
     if let Some(dir) = &o.svg {
@@ -348,7 +348,7 @@ fn print_human(s: &Summary) -> Result<()> {
     }
     outln!();
     out!("{:<8}", "limits");
-    for b in ikpath::Branch::ALL {
+    for b in crate::kinematics::Branch::ALL {
         out!("{:>7}", b.label());
     }
     outln!("{:>8}{:>8}{:>9}{:>9}", "any4", "any8", "only1of4", "only1of8");

@@ -5,10 +5,10 @@
 use clap::builder::{EnumValueParser, PossibleValue, TypedValueParser};
 use clap::ValueEnum;
 
-use ikpath::candidates::CandidateSet;
-use ikpath::plan::registry::StrategyKind;
-use ikpath::plan::Criterion;
-use ikpath::robot::LimitSet;
+use crate::candidates::CandidateSet;
+use crate::plan::Criterion;
+use crate::plan::StrategyKind;
+use crate::robot::LimitSet;
 
 /// A value parser of the enum `T` that shows `help` beside each of its values.
 pub struct Described<T> {

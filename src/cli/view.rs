@@ -1,4 +1,4 @@
-//! `--view FILE.html` of `smooth` and `run`: the 3D viewer page ([`ikpath::viewer`]) of what the
+//! `--view FILE.html` of `smooth` and `run`: the 3D viewer page ([`crate::viewer`]) of what the
 //! command executed, one self-contained HTML file per call.
 
 use std::path::{Path, PathBuf};
@@ -6,8 +6,8 @@ use std::path::{Path, PathBuf};
 use anyhow::{bail, Result};
 use clap::Args;
 
-use ikpath::geometry::RobotGeometry;
-use ikpath::Robot;
+use crate::geometry::RobotGeometry;
+use crate::robot::Robot;
 
 /// The `--view` flag.
 #[derive(Debug, Clone, Args)]
@@ -35,11 +35,11 @@ impl ViewArgs {
                 view.display()
             );
         }
-        ikpath::fsio::check_not_input("--view", view, inputs)?;
+        crate::fsio::check_not_input("--view", view, inputs)?;
         let absolute = |p: &Path| std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf());
         for (flag, other) in others {
             let Some(other) = other else { continue };
-            let same_file = ikpath::fsio::check_not_input("--view", view, &[other]).is_err();
+            let same_file = crate::fsio::check_not_input("--view", view, &[other]).is_err();
             if same_file || absolute(view) == absolute(other) {
                 bail!(
                     "--view {} and {flag} {} name the same file; give each its own",

@@ -27,7 +27,7 @@
 //! - [`MotionStatus::Collides`]: an evaluated joint vector violates a clearance (its `s`, pair and
 //!   distance);
 //! - [`MotionStatus::NotCertified`]: a step fell below [`crate::tol::MOTION_MIN_STEP`] or the steps
-//!   exceeded [`crate::limits::MAX_MOTION_STEPS`] (the motion runs along a clearance, or the bound
+//!   exceeded [`crate::tol::MAX_MOTION_STEPS`] (the motion runs along a clearance, or the bound
 //!   is too loose there) and no joint vector probed just beyond (`s + 1e-9` .. `s + 1e-2`)
 //!   violates (one that does makes it `Collides` there: conservative advancement approaches a
 //!   contact without passing it): not clear. Callers treat it as not clear; it is never "probably clear".
@@ -41,8 +41,8 @@
 use rayon::prelude::*;
 
 use super::checker::{violates, Check, Checker, PairDistance, Placement};
-use crate::limits::MAX_MOTION_STEPS;
 use crate::robot::Joints;
+use crate::tol::MAX_MOTION_STEPS;
 use crate::tol::{DISTANCE_SLACK_ABS, DISTANCE_SLACK_REL, MOTION_MIN_STEP};
 
 /// A joint-space motion over the parameter `s` in `[0, 1]` with a bound on each joint's travel.
@@ -90,7 +90,7 @@ impl JointMotion for Straight {
 pub enum NotCertified {
     /// The step fell below [`crate::tol::MOTION_MIN_STEP`].
     StepFloor,
-    /// More than [`crate::limits::MAX_MOTION_STEPS`] evaluations.
+    /// More than [`crate::tol::MAX_MOTION_STEPS`] evaluations.
     StepCap,
     /// Two samples whose distances do not cover the travel between them
     /// ([`Checker::certify_step`], which cannot evaluate in between).

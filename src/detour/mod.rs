@@ -529,7 +529,7 @@ fn shortcut<M: FnMut(&Joints, &Joints) -> bool>(
 ///
 /// # Example
 /// ```
-/// use ikpath::{collision::Checker, geometry::RobotGeometry, scene::Scene, Robot};
+/// use ikpath::{collision::Checker, geometry::RobotGeometry, robot::Robot, scene::Scene};
 /// use ikpath::detour::{plan_detour_checked, DetourProblem, DetourSettings};
 /// let robot = Robot::preset("kuka-kr6-r700-sixx").unwrap();
 /// let c = Checker::new(&RobotGeometry::approximate(&robot), &Scene::empty()).unwrap();

@@ -27,12 +27,12 @@
 //! only; a strategy that cannot plan and a trajectory that cannot be built are recorded in the
 //! solution.
 //!
-//! [`plan_path`] is the one call from [`crate::PlanOptions`] to a plan, on top of [`execute`].
+//! [`plan_path`] is the one call from [`crate::plan::PlanOptions`] to a plan, on top of [`execute`].
 //!
 //! # Example
 //! ```
 //! use ikpath::execute::{execute, ExecuteProblem, ExecuteSettings, Execution, Source};
-//! use ikpath::{path::experiments::experiment, plan::StrategyKind, LimitSet, PlanOptions, Robot};
+//! use ikpath::{path::experiments::experiment, plan::{PlanOptions, StrategyKind}, robot::{LimitSet, Robot}};
 //! let (robot, path) = (Robot::akb_irv1(), experiment(3, 100).unwrap());
 //! let o = PlanOptions { limits: LimitSet::Survey, ..Default::default() };
 //! let (av, s) = (o.availability(&robot, &path).unwrap(), o.settings(&robot, &path).unwrap());
@@ -42,16 +42,16 @@
 //! for run in execute(&problem, &settings).unwrap().plans {
 //!     let plan = run.plan.unwrap();
 //!     let stretches = run.stretches.unwrap().unwrap();
-//!     assert_eq!(stretches.len(), ikpath::trajectory::stretches::covered_stretches(&plan).len());
+//!     assert_eq!(stretches.len(), ikpath::trajectory::covered_stretches(&plan).len());
 //! }
 //! ```
 
 mod pipeline;
-pub mod selection;
+pub(crate) mod selection;
 mod strategies;
 
 pub use pipeline::{
     execute, plan_path, ExecuteProblem, ExecuteSettings, ExecuteSolution, ExecutedPlan, Execution, Source,
 };
-pub use selection::{Executed, Selection, SelectionReport};
+pub use selection::{select, Executed, Selection, SelectionInput, SelectionReport, MODEL_OPTIMUM};
 pub use strategies::strategy;

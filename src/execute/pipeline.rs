@@ -49,7 +49,7 @@ impl Source {
     ///
     /// # Example
     /// ```
-    /// use ikpath::{execute::Source, path::experiments::experiment, plan_path, LimitSet, PlanOptions, Robot};
+    /// use ikpath::{execute::{plan_path, Source}, path::experiments::experiment, plan::PlanOptions, robot::{LimitSet, Robot}};
     /// let o = PlanOptions { limits: LimitSet::Survey, ..Default::default() };
     /// let p = plan_path(&Robot::akb_irv1(), &experiment(1, 20).unwrap(), &o).unwrap();
     /// assert!(matches!(Source::plan(p), Source::Plan(_)));
@@ -133,7 +133,7 @@ impl<'a> ExecuteProblem<'a> {
     /// # Example
     /// ```
     /// use ikpath::{collision::Checker, execute::ExecuteProblem, geometry::RobotGeometry, scene::Scene};
-    /// use ikpath::{path::experiments::experiment, trajectory::SharedChecker, LimitSet, PlanOptions, Robot};
+    /// use ikpath::{path::experiments::experiment, plan::PlanOptions, robot::{LimitSet, Robot}, trajectory::SharedChecker};
     /// let (robot, path) = (Robot::akb_irv1(), experiment(1, 20).unwrap());
     /// let o = PlanOptions { limits: LimitSet::Survey, ..Default::default() };
     /// let (av, s) = (o.availability(&robot, &path).unwrap(), o.settings(&robot, &path).unwrap());
@@ -157,7 +157,7 @@ impl<'a> ExecuteProblem<'a> {
     ///
     /// # Example
     /// ```
-    /// use ikpath::{execute::ExecuteProblem, path::experiments::experiment, LimitSet, PlanOptions, Robot};
+    /// use ikpath::{execute::ExecuteProblem, path::experiments::experiment, plan::PlanOptions, robot::{LimitSet, Robot}};
     /// let (robot, path, short) = (Robot::akb_irv1(), experiment(1, 20).unwrap(), experiment(1, 10).unwrap());
     /// let o = PlanOptions { limits: LimitSet::Survey, ..Default::default() };
     /// let (av, s) = (o.availability(&robot, &short).unwrap(), o.settings(&robot, &path).unwrap());
@@ -200,10 +200,10 @@ pub enum Execution {
     /// plan is returned unexecuted.
     Feasible,
     /// Every plan, stretch by stretch: each covered stretch of at least 2 points on its own, from
-    /// rest to rest ([`stretches::from_plan_stretches`]).
+    /// rest to rest ([`crate::trajectory::from_plan_stretches`]).
     Stretches,
     /// Every plan as [`Execution::Stretches`], and as one trajectory of the whole path: the
-    /// stretches joined by transits across the uncovered points ([`stretches::join`],
+    /// stretches joined by transits across the uncovered points ([`crate::trajectory::join_stretches`],
     /// [`ExecutedPlan::joined`]); for a plan that covers every point, its one trajectory.
     Joined,
 }
@@ -252,7 +252,7 @@ impl ExecuteSettings {
     ///
     /// # Example
     /// ```
-    /// use ikpath::{execute::ExecuteSettings, timing::Timing, PlanOptions};
+    /// use ikpath::{execute::ExecuteSettings, plan::{PlanOptions, Timing}};
     /// let o = PlanOptions { timing: Timing { tool_speed: 0.25 }, ..Default::default() };
     /// assert_eq!(ExecuteSettings::of_options(&o).trajectory.speed, 0.25);
     /// ```
@@ -355,7 +355,7 @@ pub struct ExecuteSolution {
 /// is the executed selection ([`select`]), whose executed stretches are that plan's execution. Any
 /// other plan whose choice and covered stretches some contender of a selection of this call
 /// shares takes that contender's trajectories (they are the ones its own execution would build);
-/// every other plan is executed stretch by stretch ([`stretches::from_plan_stretches`], one
+/// every other plan is executed stretch by stretch ([`crate::trajectory::from_plan_stretches`], one
 /// trajectory for a plan that covers every point), with the plan settings it was made under.
 ///
 /// # Errors
@@ -372,7 +372,7 @@ pub struct ExecuteSolution {
 /// # Example
 /// ```
 /// use ikpath::execute::{execute, ExecuteProblem, ExecuteSettings, Execution, Source};
-/// use ikpath::{path::experiments::experiment, plan::StrategyKind, Criterion, LimitSet, PlanOptions, Robot};
+/// use ikpath::{path::experiments::experiment, plan::{Criterion, PlanOptions, StrategyKind}, robot::{LimitSet, Robot}};
 /// let (robot, path) = (Robot::akb_irv1(), experiment(1, 30).unwrap());
 /// let o = PlanOptions { limits: LimitSet::Survey, criterion: Criterion::Time, ..Default::default() };
 /// let (av, s) = (o.availability(&robot, &path).unwrap(), o.settings(&robot, &path).unwrap());
@@ -564,7 +564,7 @@ fn execute_plan(
 ///
 /// # Example
 /// ```
-/// use ikpath::{plan_path, PlanOptions, LimitSet, Robot};
+/// use ikpath::{execute::plan_path, plan::PlanOptions, robot::{LimitSet, Robot}};
 /// let robot = Robot::akb_irv1();
 /// let path = ikpath::path::experiments::experiment(3, 200).unwrap();
 /// let plan = plan_path(&robot, &path, &PlanOptions { limits: LimitSet::Survey, ..PlanOptions::default() }).unwrap();
@@ -572,7 +572,7 @@ fn execute_plan(
 /// assert_eq!(cert.cost.primary as usize, plan.metrics.reconfigurations.unwrap());
 /// for i in 0..plan.len() {
 ///     if let Some(q) = plan.joints(i) {
-///         let (dp, _) = ikpath::fk(&robot, &q).unwrap().distance(&path.poses()[i]);
+///         let (dp, _) = ikpath::kinematics::fk(&robot, &q).unwrap().distance(&path.poses()[i]);
 ///         assert!(dp < 1e-9);
 ///     }
 /// }

@@ -35,7 +35,7 @@
 //! `metrics.model_duration` may exceed it (it is the executed duration that was minimised over the
 //! contenders). Its `metrics.executed_duration` is the sum of its stretches' executed durations.
 //!
-//! Above [`crate::limits::MAX_SELECTION_POINTS`] points the selection does not run: the model
+//! Above [`crate::tol::MAX_SELECTION_POINTS`] points the selection does not run: the model
 //! optimum is returned as it is, without executed duration, and [`Selection::skipped`] says so.
 
 use rayon::prelude::*;
@@ -44,11 +44,11 @@ use serde::{Deserialize, Serialize};
 use super::strategies::strategy;
 use crate::candidates::{Availability, Run};
 use crate::error::{Error, Result};
-use crate::limits::MAX_SELECTION_POINTS;
 use crate::path::ToolPath;
 use crate::plan::registry::{StrategyKind, StrategyOptions};
 use crate::plan::{plan, Criterion, Exact, Plan, PlanSettings, Problem};
 use crate::robot::{LimitSet, Robot};
+use crate::tol::MAX_SELECTION_POINTS;
 use crate::trajectory::{self, stretches, Stretch, Trajectory};
 
 /// The name of the model optimum among the contenders.
@@ -64,7 +64,7 @@ pub const FIXED_ORIENTATION: &str = "exact (time, tool angle 0)";
 /// # Example
 /// ```
 /// use ikpath::execute::{execute, Executed, ExecuteProblem, ExecuteSettings, Execution, Source};
-/// use ikpath::{path::experiments::experiment, LimitSet, PlanOptions, Robot};
+/// use ikpath::{path::experiments::experiment, plan::PlanOptions, robot::{LimitSet, Robot}};
 /// let (robot, path) = (Robot::akb_irv1(), experiment(1, 20).unwrap());
 /// let o = PlanOptions { limits: LimitSet::Survey, ..Default::default() };
 /// let (av, s) = (o.availability(&robot, &path).unwrap(), o.settings(&robot, &path).unwrap());
@@ -228,7 +228,7 @@ impl Selection {
     /// The trajectories of `plan`'s covered stretches as this selection already built them: `Some`
     /// when one of its contenders has `plan`'s choice, `plan`'s covered stretches are the
     /// selection's and each was executed. They are the trajectories
-    /// [`stretches::from_plan_stretches`] builds for `plan` on the selection's input (a stretch's
+    /// [`crate::trajectory::from_plan_stretches`] builds for `plan` on the selection's input (a stretch's
     /// trajectory depends on the plan only through its choice, and on the plan settings only through
     /// the continuity bound and the wrap-awareness, which every criterion shares).
     ///
@@ -237,8 +237,8 @@ impl Selection {
     ///
     /// # Example
     /// ```
-    /// use ikpath::execute::selection::{select, SelectionInput};
-    /// use ikpath::{path::experiments::experiment, plan::StrategyKind, trajectory, Criterion, LimitSet, PlanOptions, Robot};
+    /// use ikpath::execute::{select, SelectionInput};
+    /// use ikpath::{trajectory, path::experiments::experiment, plan::{Criterion, PlanOptions, StrategyKind}, robot::{LimitSet, Robot}};
     /// let (robot, path) = (Robot::akb_irv1(), experiment(1, 20).unwrap());
     /// let o = PlanOptions { criterion: Criterion::Time, limits: LimitSet::Survey, ..Default::default() };
     /// let (av, s) = (o.availability(&robot, &path).unwrap(), o.settings(&robot, &path).unwrap());
@@ -247,7 +247,7 @@ impl Selection {
     ///     settings: &s, strategy_options: Default::default(), trajectory: &ts };
     /// let sel = select(&input).unwrap();
     /// // the paper's plan is a contender: its trajectories are the ones its own execution builds
-    /// let paper = ikpath::plan(&*ikpath::execute::strategy(StrategyKind::Paper, &Default::default()), &ikpath::Problem::new(&av, &s)).unwrap();
+    /// let paper = ikpath::plan::plan(&*ikpath::execute::strategy(StrategyKind::Paper, &Default::default()), &ikpath::plan::Problem::new(&av, &s)).unwrap();
     /// let reused = sel.executed_for(&paper).unwrap();
     /// let built = trajectory::from_plan_stretches(&robot, LimitSet::Survey, &path, &paper, &av, &s, &ts).unwrap();
     /// assert_eq!(reused[0].trajectory.duration(), built[0].trajectory.duration());
@@ -306,8 +306,8 @@ impl Selection {
     ///
     /// # Example
     /// ```
-    /// use ikpath::execute::selection::{select, SelectionInput, MODEL_OPTIMUM};
-    /// use ikpath::{path::experiments, trajectory, CandidateSet, Criterion, LimitSet, PlanOptions, Robot};
+    /// use ikpath::execute::{MODEL_OPTIMUM, select, SelectionInput};
+    /// use ikpath::{trajectory, candidates::CandidateSet, path::experiments, plan::{Criterion, PlanOptions}, robot::{LimitSet, Robot}};
     /// let robot = Robot::akb_irv1();
     /// let path = experiments::experiment(1, 30).unwrap();
     /// let options = PlanOptions { limits: LimitSet::Survey, candidates: CandidateSet::All8,
@@ -375,7 +375,7 @@ struct Planned {
 /// [`Error::InvalidSetting`] (field `availability`) when the availability and the path differ in
 /// length; as [`crate::plan::plan`] (a settings without timing model: `criterion`; an availability
 /// without joint values), [`trajectory::Settings::validate`], and the model optimum's trajectory
-/// ([`stretches::stretch`]). A contender that cannot plan is an error; one whose trajectory
+/// ([`crate::trajectory::stretch`]). A contender that cannot plan is an error; one whose trajectory
 /// cannot be built only loses its stretch.
 ///
 /// # Complexity
@@ -386,8 +386,8 @@ struct Planned {
 ///
 /// # Example
 /// ```
-/// use ikpath::execute::selection::{select, SelectionInput, MODEL_OPTIMUM};
-/// use ikpath::{path::experiments::experiment, trajectory, Criterion, LimitSet, PlanOptions, Robot};
+/// use ikpath::execute::{MODEL_OPTIMUM, select, SelectionInput};
+/// use ikpath::{trajectory, path::experiments::experiment, plan::{Criterion, PlanOptions}, robot::{LimitSet, Robot}};
 /// let (robot, path) = (Robot::akb_irv1(), experiment(1, 20).unwrap());
 /// let o = PlanOptions { criterion: Criterion::Time, limits: LimitSet::Survey, ..Default::default() };
 /// let (av, s) = (o.availability(&robot, &path).unwrap(), o.settings(&robot, &path).unwrap());

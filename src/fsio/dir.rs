@@ -32,18 +32,6 @@ struct Manifest {
 }
 
 /// Who wrote the folder `dir` (see [`FolderOwner`]).
-///
-/// # Example
-/// ```
-/// use ikpath::fsio::{folder_owner, FolderOwner};
-/// let dir = std::env::temp_dir().join(format!("ikpath-doc-owner-{}", std::process::id()));
-/// assert_eq!(folder_owner(&dir), FolderOwner::Missing);
-/// std::fs::create_dir_all(&dir).unwrap();
-/// assert_eq!(folder_owner(&dir), FolderOwner::Empty);
-/// std::fs::write(dir.join("notes.txt"), "mine").unwrap();
-/// assert_eq!(folder_owner(&dir), FolderOwner::Foreign);
-/// # std::fs::remove_dir_all(&dir).unwrap();
-/// ```
 pub fn folder_owner(dir: &Path) -> FolderOwner {
     let Ok(meta) = std::fs::symlink_metadata(dir) else {
         return FolderOwner::Missing;
@@ -89,16 +77,6 @@ fn may_replace(owner: &FolderOwner, command: &str, target: &Path, flag: &str) ->
 ///
 /// # Errors
 /// As [`replace_dir`]'s refusal.
-///
-/// # Example
-/// ```
-/// let dir = std::env::temp_dir().join(format!("ikpath-doc-check-{}", std::process::id()));
-/// assert!(ikpath::fsio::replace_dir_check(&dir, "run", "--out").is_ok()); // absent
-/// std::fs::create_dir_all(&dir).unwrap();
-/// std::fs::write(dir.join("notes.txt"), "mine").unwrap();
-/// assert!(ikpath::fsio::replace_dir_check(&dir, "run", "--out").is_err()); // not ikpath's
-/// # std::fs::remove_dir_all(&dir).unwrap();
-/// ```
 pub fn replace_dir_check(target: &Path, command: &str, flag: &str) -> Result<()> {
     may_replace(&folder_owner(target), command, target, flag)
 }
@@ -131,19 +109,6 @@ pub fn replace_dir_check(target: &Path, command: &str, flag: &str) -> Result<()>
 /// [`Error::InvalidSetting`] naming `flag` when `target` holds another command's output or a
 /// folder ikpath did not write; [`Error::Io`] when the parent folder cannot be created or a rename
 /// fails; `build`'s own error.
-///
-/// # Example
-/// ```
-/// use ikpath::fsio::{replace_dir, write_file};
-/// let out = std::env::temp_dir().join(format!("ikpath-doc-replace-dir-{}", std::process::id()));
-/// for round in ["old", "new"] {
-///     replace_dir(&out, "demo", "--out", |dir| write_file(dir.join("a.txt"), round.as_bytes())).unwrap();
-/// }
-/// assert_eq!(std::fs::read_to_string(out.join("a.txt")).unwrap(), "new");
-/// // Another command does not replace it.
-/// assert!(replace_dir(&out, "other", "--out", |_| Ok(())).is_err());
-/// # std::fs::remove_dir_all(&out).unwrap();
-/// ```
 pub fn replace_dir<T>(
     target: impl AsRef<Path>,
     command: &str,
@@ -249,5 +214,46 @@ fn swap_in(
 fn put_back(aside: tempfile::TempDir, old: &Path, target: &Path) {
     if std::fs::rename(old, target).is_err() {
         let _ = aside.keep();
+    }
+}
+
+#[cfg(test)]
+mod doc_examples {
+    #[allow(unused_imports)]
+    use super::*;
+
+    #[test]
+    fn folder_owner_37() {
+        let dir = std::env::temp_dir().join(format!("ikpath-doc-owner-{}", std::process::id()));
+        assert_eq!(folder_owner(&dir), FolderOwner::Missing);
+        std::fs::create_dir_all(&dir).unwrap();
+        assert_eq!(folder_owner(&dir), FolderOwner::Empty);
+        std::fs::write(dir.join("notes.txt"), "mine").unwrap();
+        assert_eq!(folder_owner(&dir), FolderOwner::Foreign);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+    #[test]
+    fn replace_dir_check_94() {
+        let dir = std::env::temp_dir().join(format!("ikpath-doc-check-{}", std::process::id()));
+        assert!(super::replace_dir_check(&dir, "run", "--out").is_ok()); // absent
+        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::write(dir.join("notes.txt"), "mine").unwrap();
+        assert!(super::replace_dir_check(&dir, "run", "--out").is_err()); // not ikpath's
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+    #[test]
+    fn replace_dir_136() {
+        use crate::fsio::{replace_dir, write_file};
+        let out = std::env::temp_dir().join(format!("ikpath-doc-replace-dir-{}", std::process::id()));
+        for round in ["old", "new"] {
+            replace_dir(&out, "demo", "--out", |dir| {
+                write_file(dir.join("a.txt"), round.as_bytes())
+            })
+            .unwrap();
+        }
+        assert_eq!(std::fs::read_to_string(out.join("a.txt")).unwrap(), "new");
+        // Another command does not replace it.
+        assert!(replace_dir(&out, "other", "--out", |_| Ok(())).is_err());
+        std::fs::remove_dir_all(&out).unwrap();
     }
 }

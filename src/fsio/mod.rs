@@ -10,7 +10,7 @@
 //!   there for the one rename window); folders are marked with a manifest naming the command that
 //!   wrote them, and a folder holding another command's output is never replaced.
 //! - **Input** ([`read_text`]): every input file is read with a size cap
-//!   ([`crate::limits::MAX_INPUT_BYTES`]); a NUL byte or invalid UTF-8 stops the read at once (so
+//!   ([`crate::tol::MAX_INPUT_BYTES`]); a NUL byte or invalid UTF-8 stops the read at once (so
 //!   `/dev/zero` is refused after its first block); a UTF-8 byte-order mark is dropped.
 //! - **Outputs are not inputs** ([`check_not_input`], [`check_dir_holds_no_input`]): an output
 //!   path that names an input file (after resolving links, or the same file by another name) is
@@ -21,7 +21,10 @@ mod not_input;
 mod read;
 mod write;
 
-pub use dir::{folder_owner, replace_dir, replace_dir_check, FolderOwner, MANIFEST};
+#[cfg(test)]
+mod tests;
+
+pub use dir::{replace_dir, replace_dir_check};
 pub use not_input::{check_dir_holds_no_input, check_not_input};
 pub use read::{read_text, strip_bom};
 #[cfg(feature = "report")]

@@ -26,15 +26,6 @@ fn identity(path: &Path) -> Option<(u64, u64, PathBuf)> {
 ///
 /// # Errors
 /// [`Error::InvalidSetting`] naming `flag` and both paths.
-///
-/// # Example
-/// ```
-/// let f = std::env::temp_dir().join(format!("ikpath-doc-same-{}.csv", std::process::id()));
-/// std::fs::write(&f, "x").unwrap();
-/// assert!(ikpath::fsio::check_not_input("--out", &f, &[f.as_path()]).is_err());
-/// assert!(ikpath::fsio::check_not_input("--out", &f.with_extension("json"), &[f.as_path()]).is_ok());
-/// # std::fs::remove_file(&f).unwrap();
-/// ```
 pub fn check_not_input(flag: &str, output: &Path, inputs: &[&Path]) -> Result<()> {
     let Some(out) = identity(output) else {
         return Ok(()); // an output that does not exist yet is no input
@@ -57,14 +48,6 @@ pub fn check_not_input(flag: &str, output: &Path, inputs: &[&Path]) -> Result<()
 ///
 /// # Errors
 /// [`Error::InvalidSetting`] naming `flag`, the folder and the input.
-///
-/// # Example
-/// ```
-/// use std::path::Path;
-/// let here = std::env::current_dir().unwrap();
-/// assert!(ikpath::fsio::check_dir_holds_no_input("--out", &here, &[Path::new("Cargo.toml")]).is_err());
-/// assert!(ikpath::fsio::check_dir_holds_no_input("--out", &here.join("no-such-dir"), &[Path::new("Cargo.toml")]).is_ok());
-/// ```
 pub fn check_dir_holds_no_input(flag: &str, dir: &Path, inputs: &[&Path]) -> Result<()> {
     let Ok(d) = std::fs::canonicalize(dir) else {
         return Ok(()); // a folder that does not exist yet holds nothing
@@ -84,4 +67,25 @@ pub fn check_dir_holds_no_input(flag: &str, dir: &Path, inputs: &[&Path]) -> Res
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod doc_examples {
+    #[test]
+    fn check_not_input_31() {
+        let f = std::env::temp_dir().join(format!("ikpath-doc-same-{}.csv", std::process::id()));
+        std::fs::write(&f, "x").unwrap();
+        assert!(super::check_not_input("--out", &f, &[f.as_path()]).is_err());
+        assert!(super::check_not_input("--out", &f.with_extension("json"), &[f.as_path()]).is_ok());
+        std::fs::remove_file(&f).unwrap();
+    }
+    #[test]
+    fn check_dir_holds_no_input_62() {
+        use std::path::Path;
+        let here = std::env::current_dir().unwrap();
+        assert!(super::check_dir_holds_no_input("--out", &here, &[Path::new("Cargo.toml")]).is_err());
+        assert!(
+            super::check_dir_holds_no_input("--out", &here.join("no-such-dir"), &[Path::new("Cargo.toml")]).is_ok()
+        );
+    }
 }

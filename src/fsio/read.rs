@@ -7,16 +7,10 @@ use std::path::Path;
 
 use super::write::io_error;
 use crate::error::{Error, Result};
-use crate::limits::MAX_INPUT_BYTES;
+use crate::tol::MAX_INPUT_BYTES;
 
 /// `text` without a leading UTF-8 byte-order mark (some editors write one; it is not part of any
 /// ikpath format).
-///
-/// # Example
-/// ```
-/// assert_eq!(ikpath::fsio::strip_bom("\u{feff}x,y"), "x,y");
-/// assert_eq!(ikpath::fsio::strip_bom("x,y"), "x,y");
-/// ```
 pub fn strip_bom(text: &str) -> &str {
     text.strip_prefix('\u{feff}').unwrap_or(text)
 }
@@ -33,16 +27,6 @@ pub fn strip_bom(text: &str) -> &str {
 ///
 /// # Complexity
 /// `O(size)` time and memory, size at most [`MAX_INPUT_BYTES`].
-///
-/// # Example
-/// ```
-/// let f = std::env::temp_dir().join(format!("ikpath-doc-read-text-{}.csv", std::process::id()));
-/// std::fs::write(&f, "\u{feff}x,y\n").unwrap();
-/// assert_eq!(ikpath::fsio::read_text(&f).unwrap(), "x,y\n");
-/// # #[cfg(target_os = "linux")]
-/// assert!(ikpath::fsio::read_text("/dev/zero").unwrap_err().to_string().contains("NUL"));
-/// # std::fs::remove_file(&f).unwrap();
-/// ```
 pub fn read_text(path: impl AsRef<Path>) -> Result<String> {
     read_text_capped(path.as_ref(), MAX_INPUT_BYTES)
 }
@@ -52,7 +36,7 @@ fn read_text_capped(path: &Path, cap: u64) -> Result<String> {
     let mut f = File::open(path).map_err(|e| io_error(path, e))?;
     let too_big = |size: String| Error::InputFile {
         path: path.display().to_string(),
-        message: format!("{size} bytes: larger than the {cap} bytes an input file may have (limits::MAX_INPUT_BYTES)"),
+        message: format!("{size} bytes: larger than the {cap} bytes an input file may have (tol::MAX_INPUT_BYTES)"),
     };
     let meta = f.metadata().map_err(|e| io_error(path, e))?;
     if meta.is_file() && meta.len() > cap {
@@ -152,5 +136,23 @@ mod tests {
         std::fs::write(&f, b"ok\n\xc3").unwrap();
         assert!(read_text(&f).unwrap_err().to_string().contains("UTF-8"));
         std::fs::remove_dir_all(&d).unwrap();
+    }
+}
+
+#[cfg(test)]
+mod doc_examples {
+    #[test]
+    fn strip_bom_16() {
+        assert_eq!(super::strip_bom("\u{feff}x,y"), "x,y");
+        assert_eq!(super::strip_bom("x,y"), "x,y");
+    }
+    #[test]
+    fn read_text_38() {
+        let f = std::env::temp_dir().join(format!("ikpath-doc-read-text-{}.csv", std::process::id()));
+        std::fs::write(&f, "\u{feff}x,y\n").unwrap();
+        assert_eq!(super::read_text(&f).unwrap(), "x,y\n");
+        #[cfg(target_os = "linux")]
+        assert!(super::read_text("/dev/zero").unwrap_err().to_string().contains("NUL"));
+        std::fs::remove_file(&f).unwrap();
     }
 }

@@ -61,24 +61,6 @@ fn temp_beside(dir: &Path, target: &Path) -> std::io::Result<tempfile::NamedTemp
 ///
 /// # Complexity
 /// The writes of `write`, one `fsync` and one rename.
-///
-/// # Example
-/// ```
-/// use std::io::Write;
-/// let dir = std::env::temp_dir().join(format!("ikpath-doc-fsio-{}", std::process::id()));
-/// std::fs::create_dir_all(&dir).unwrap();
-/// let f = dir.join("table.csv");
-/// ikpath::fsio::write_atomic(&f, |w| writeln!(w, "a,b\n1,2")).unwrap();
-/// assert_eq!(std::fs::read_to_string(&f).unwrap(), "a,b\n1,2\n");
-/// // A failing writer leaves the old content in place.
-/// let e = ikpath::fsio::write_atomic(&f, |w| {
-///     w.write_all(b"half")?;
-///     Err(std::io::Error::other("disk full"))
-/// });
-/// assert!(e.is_err());
-/// assert_eq!(std::fs::read_to_string(&f).unwrap(), "a,b\n1,2\n");
-/// # std::fs::remove_dir_all(&dir).unwrap();
-/// ```
 pub fn write_atomic<F>(path: impl AsRef<Path>, write: F) -> Result<()>
 where
     F: FnOnce(&mut dyn Write) -> std::io::Result<()>,
@@ -119,14 +101,6 @@ where
 ///
 /// # Errors
 /// As [`write_atomic`].
-///
-/// # Example
-/// ```
-/// let f = std::env::temp_dir().join(format!("ikpath-doc-write-file-{}.txt", std::process::id()));
-/// ikpath::fsio::write_file(&f, b"hello\n").unwrap();
-/// assert_eq!(std::fs::read(&f).unwrap(), b"hello\n");
-/// # std::fs::remove_file(&f).unwrap();
-/// ```
 pub fn write_file(path: impl AsRef<Path>, bytes: &[u8]) -> Result<()> {
     write_atomic(path, |w| w.write_all(bytes))
 }
@@ -174,5 +148,33 @@ mod tests {
         );
         assert!(check_not_input("--out", &link, &[real.as_path()]).is_err());
         std::fs::remove_dir_all(&d).unwrap();
+    }
+}
+
+#[cfg(test)]
+mod doc_examples {
+    #[test]
+    fn write_atomic_66() -> Result<(), Box<dyn std::error::Error>> {
+        let dir = std::env::temp_dir().join(format!("ikpath-doc-fsio-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let f = dir.join("table.csv");
+        super::write_atomic(&f, |w| writeln!(w, "a,b\n1,2")).unwrap();
+        assert_eq!(std::fs::read_to_string(&f).unwrap(), "a,b\n1,2\n");
+        // A failing writer leaves the old content in place.
+        let e = super::write_atomic(&f, |w| {
+            w.write_all(b"half")?;
+            Err(std::io::Error::other("disk full"))
+        });
+        assert!(e.is_err());
+        assert_eq!(std::fs::read_to_string(&f).unwrap(), "a,b\n1,2\n");
+        std::fs::remove_dir_all(&dir).unwrap();
+        Ok(())
+    }
+    #[test]
+    fn write_file_124() {
+        let f = std::env::temp_dir().join(format!("ikpath-doc-write-file-{}.txt", std::process::id()));
+        super::write_file(&f, b"hello\n").unwrap();
+        assert_eq!(std::fs::read(&f).unwrap(), b"hello\n");
+        std::fs::remove_file(&f).unwrap();
     }
 }

@@ -105,9 +105,7 @@ impl Mesh {
         if bytes.len() as u64 > MAX_MESH_BYTES {
             return Err(Error::InputFile {
                 path: path.display().to_string(),
-                message: format!(
-                    "larger than the {MAX_MESH_BYTES} bytes a mesh file may have (limits::MAX_MESH_BYTES)"
-                ),
+                message: format!("larger than the {MAX_MESH_BYTES} bytes a mesh file may have (tol::MAX_MESH_BYTES)"),
             });
         }
         Mesh::parse(path, bytes, scale)
@@ -170,7 +168,7 @@ impl Mesh {
         }
         if triangles.len() > MAX_MESH_TRIANGLES {
             return Err(fail(format!(
-                "{} triangles: more than the {MAX_MESH_TRIANGLES} a mesh may have (limits::MAX_MESH_TRIANGLES)",
+                "{} triangles: more than the {MAX_MESH_TRIANGLES} a mesh may have (tol::MAX_MESH_TRIANGLES)",
                 triangles.len()
             )));
         }
@@ -234,7 +232,7 @@ fn read_capped(path: &Path) -> Result<Vec<u8>> {
         return Err(Error::InputFile {
             path: path.display().to_string(),
             message: format!(
-                "{} bytes: larger than the {MAX_MESH_BYTES} bytes a mesh file may have (limits::MAX_MESH_BYTES)",
+                "{} bytes: larger than the {MAX_MESH_BYTES} bytes a mesh file may have (tol::MAX_MESH_BYTES)",
                 meta.len()
             ),
         });
@@ -250,7 +248,7 @@ fn read_capped(path: &Path) -> Result<Vec<u8>> {
             return Err(Error::InputFile {
                 path: path.display().to_string(),
                 message: format!(
-                    "binary STL of {n} triangles (its header): more than the {MAX_MESH_TRIANGLES} a mesh may have (limits::MAX_MESH_TRIANGLES)"
+                    "binary STL of {n} triangles (its header): more than the {MAX_MESH_TRIANGLES} a mesh may have (tol::MAX_MESH_TRIANGLES)"
                 ),
             });
         }
@@ -259,7 +257,7 @@ fn read_capped(path: &Path) -> Result<Vec<u8>> {
     if bytes.len() as u64 > MAX_MESH_BYTES {
         return Err(Error::InputFile {
             path: path.display().to_string(),
-            message: format!("larger than the {MAX_MESH_BYTES} bytes a mesh file may have (limits::MAX_MESH_BYTES)"),
+            message: format!("larger than the {MAX_MESH_BYTES} bytes a mesh file may have (tol::MAX_MESH_BYTES)"),
         });
     }
     Ok(bytes)
@@ -297,7 +295,7 @@ fn parse_stl(bytes: &[u8]) -> std::result::Result<Parsed, String> {
         let facets = text.lines().filter(|l| l.trim_start().starts_with("facet")).count();
         if facets > MAX_MESH_TRIANGLES {
             return Err(format!(
-                "ASCII STL of {facets} facets: more than the {MAX_MESH_TRIANGLES} triangles a mesh may have (limits::MAX_MESH_TRIANGLES)"
+                "ASCII STL of {facets} facets: more than the {MAX_MESH_TRIANGLES} triangles a mesh may have (tol::MAX_MESH_TRIANGLES)"
             ));
         }
         // stl_io wants "solid " with a space at the very start; the name after it is optional
@@ -325,7 +323,7 @@ fn parse_obj(bytes: &[u8]) -> std::result::Result<Parsed, String> {
     }
     if count > MAX_MESH_TRIANGLES {
         return Err(format!(
-            "OBJ of {count} triangles (its faces as fans): more than the {MAX_MESH_TRIANGLES} a mesh may have (limits::MAX_MESH_TRIANGLES)"
+            "OBJ of {count} triangles (its faces as fans): more than the {MAX_MESH_TRIANGLES} a mesh may have (tol::MAX_MESH_TRIANGLES)"
         ));
     }
     let options = tobj::LoadOptions {

@@ -39,8 +39,8 @@ pub use shape::{Placed, Shape, Visual, VisualGeometry};
 pub use uri::{Embedded, PackageResolver};
 
 use crate::error::{Error, Result};
-use crate::limits::MAX_MODEL_TRIANGLES;
 use crate::robot::{Joints, Robot};
+use crate::tol::MAX_MODEL_TRIANGLES;
 
 /// The immutable geometry model of one robot.
 ///
@@ -80,8 +80,8 @@ impl RobotGeometry {
     /// # Errors
     /// [`Error::Io`] / [`Error::InputFile`] for an unreadable URDF; [`Error::RobotFile`] naming the
     /// URDF and the link for a mesh that cannot be found (the message names the URI and the
-    /// places searched), cannot be read or is over the caps ([`crate::limits::MAX_MESH_BYTES`],
-    /// [`crate::limits::MAX_MESH_TRIANGLES`], [`crate::limits::MAX_MODEL_TRIANGLES`]), a size
+    /// places searched), cannot be read or is over the caps ([`crate::tol::MAX_MESH_BYTES`],
+    /// [`crate::tol::MAX_MESH_TRIANGLES`], [`crate::tol::MAX_MODEL_TRIANGLES`]), a size
     /// that is not finite and positive, a link with geometry that hangs on a joint outside the
     /// arm, and a chain that disagrees with `robot` (not the robot of this file).
     ///
@@ -228,7 +228,7 @@ impl RobotGeometry {
     ///
     /// # Example
     /// ```
-    /// let g = ikpath::geometry::RobotGeometry::approximate(&ikpath::Robot::akb_irv1()).without_visuals();
+    /// let g = ikpath::geometry::RobotGeometry::approximate(&ikpath::robot::Robot::akb_irv1()).without_visuals();
     /// assert!(g.links().iter().all(|l| l.visual.is_empty()));
     /// ```
     pub fn without_visuals(mut self) -> RobotGeometry {
@@ -347,7 +347,7 @@ impl RobotGeometry {
             return Err(Error::RobotFile {
                 path: what.to_string(),
                 message: format!(
-                    "{total} collision triangles: more than the {MAX_MODEL_TRIANGLES} a robot model may have (limits::MAX_MODEL_TRIANGLES)"
+                    "{total} collision triangles: more than the {MAX_MODEL_TRIANGLES} a robot model may have (tol::MAX_MODEL_TRIANGLES)"
                 ),
             });
         }

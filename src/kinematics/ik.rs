@@ -692,7 +692,7 @@ fn has_copy_within(robot: &Robot, set: LimitSet, q: &Joints) -> bool {
 ///
 /// # Complexity
 /// The product over the joints of the copies inside each joint's limits, at most
-/// [`crate::limits::MAX_CANDIDATES_PER_POINT`] / 8 for a robot that loaded (see
+/// [`crate::tol::MAX_CANDIDATES_PER_POINT`] / 8 for a robot that loaded (see
 /// [`crate::robot::check_ranges`]).
 ///
 /// # Example
@@ -717,7 +717,7 @@ pub fn expand_copies(robot: &Robot, set: LimitSet, q: &Joints) -> Vec<Joints> {
     let mut options: [Vec<f64>; 6] = Default::default();
     for i in 0..6 {
         // Each joint's copies inside its limits ([`JointLimit::copies`](crate::robot::JointLimit::copies)); `Robot::new` refuses
-        // copies beyond `limits::MAX_CANDIDATES_PER_POINT`, so there are few.
+        // copies beyond `tol::MAX_CANDIDATES_PER_POINT`, so there are few.
         let v: Vec<f64> = limits[i].copies(q[i]).collect();
         if v.is_empty() {
             return Vec::new();

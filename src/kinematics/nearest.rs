@@ -32,7 +32,7 @@ impl IkSolutions {
     /// The solution nearest to the joint vector `q` (radians), every joint treated as continuous:
     /// each joint of each solution is taken at its copy `v + 2 k pi` nearest `q` (within `pi` of it),
     /// and the branch with the least Euclidean distance `sqrt(sum_i (v_i - q_i)^2)` wins; ties go to
-    /// the lower branch index ([`crate::Branch::index`]). The returned joint values are those copies,
+    /// the lower branch index ([`crate::kinematics::Branch::index`]). The returned joint values are those copies,
     /// so they may lie outside `(-pi, pi]`: the motion from `q` to them is the shortest a continuous
     /// joint can make, and FK gives the same pose. Limits are not applied: see
     /// [`IkSolutions::nearest_within`].
@@ -45,7 +45,7 @@ impl IkSolutions {
     ///
     /// # Example
     /// ```
-    /// use ikpath::{fk, ik, Robot};
+    /// use ikpath::{kinematics::{fk, ik}, robot::Robot};
     /// let robot = Robot::akb_irv1();
     /// let q = [0.2, 0.3, -0.4, 0.5, 0.6, 3.1];
     /// let sols = ik(&robot, &fk(&robot, &q).unwrap()).unwrap();
@@ -80,7 +80,7 @@ impl IkSolutions {
     ///
     /// # Example
     /// ```
-    /// use ikpath::{fk, ik, LimitSet, Robot};
+    /// use ikpath::{kinematics::{fk, ik}, robot::{LimitSet, Robot}};
     /// let robot = Robot::akb_irv1();
     /// let q = [0.2, 0.3, -0.4, 0.5, 0.6, 0.7];
     /// let sols = ik(&robot, &fk(&robot, &q).unwrap()).unwrap();
@@ -183,7 +183,8 @@ mod tests {
         let near = sols.nearest_within(&akb, LimitSet::Table1, &here).unwrap();
         assert!(akb.within_limits(&near.q, LimitSet::Table1));
         // Without any solution inside the limits, there is nothing to return.
-        let outside = crate::Pose::from_xyz_rpy([0.12, -0.24, 0.82], [PI / 3.0, PI / 5.0, PI / 4.0]).unwrap();
+        let outside =
+            crate::kinematics::Pose::from_xyz_rpy([0.12, -0.24, 0.82], [PI / 3.0, PI / 5.0, PI / 4.0]).unwrap();
         let none = ik(&akb, &outside).unwrap();
         assert_eq!(none.count(), 8);
         assert_eq!(none.within_limits(&akb, LimitSet::Table1), [false; 8]);

@@ -8,9 +8,9 @@
 use std::path::Path as FsPath;
 
 use crate::error::{Error, Result};
-use crate::limits::MAX_POINTS;
 use crate::path::{PathRecord, ToolPath};
 use crate::pose::Pose;
+use crate::tol::MAX_POINTS;
 
 /// The CSV header line, exactly.
 pub const CSV_HEADER: &str = "x,y,z,roll,pitch,yaw";
@@ -38,7 +38,7 @@ fn name_of(origin: &str) -> String {
 /// # Errors
 /// [`Error::PathFile`] for a missing or repeated header, a wrong column count, a field that is not a
 /// number or not finite, an empty line, fewer than 2 points or more than
-/// [`crate::limits::MAX_POINTS`]. A leading byte-order mark is ignored.
+/// [`crate::tol::MAX_POINTS`]. A leading byte-order mark is ignored.
 ///
 /// # Example
 /// ```
@@ -58,7 +58,7 @@ pub fn parse_csv(text: &str, origin: &str) -> Result<ToolPath> {
             origin,
             MAX_POINTS + 2,
             1,
-            format!("{} lines: more than {MAX_POINTS} points (limits::MAX_POINTS)", lines),
+            format!("{} lines: more than {MAX_POINTS} points (tol::MAX_POINTS)", lines),
         ));
     }
     let mut poses = Vec::new();
@@ -94,7 +94,7 @@ pub fn parse_csv(text: &str, origin: &str) -> Result<ToolPath> {
                 origin,
                 line,
                 1,
-                format!("more than {MAX_POINTS} points (limits::MAX_POINTS)"),
+                format!("more than {MAX_POINTS} points (tol::MAX_POINTS)"),
             ));
         }
         if fields.len() != 6 {
@@ -170,7 +170,7 @@ pub fn to_csv(path: &ToolPath) -> String {
 ///
 /// # Errors
 /// [`Error::PathFile`] with serde's line and column for malformed JSON, unknown or repeated fields,
-/// out-of-range numbers or more than [`crate::limits::MAX_POINTS`] points (refused as they are read,
+/// out-of-range numbers or more than [`crate::tol::MAX_POINTS`] points (refused as they are read,
 /// before more are allocated); with the line 0 / column 0 convention ("not tied to a line") when the
 /// document is well-formed but has fewer than 2 points.
 ///

@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
 use crate::pose::{Pose, PoseRecord};
-use crate::tool_axis::ToolAxis;
+pub use crate::tool_axis::{angle_about_z, rotated, ToolAxis};
 
 /// A tool path: at least two poses, all finite. Points are 1-based in everything a user sees.
 #[derive(Debug, Clone, PartialEq)]
@@ -55,7 +55,7 @@ impl ToolPath {
     ///
     /// # Example
     /// ```
-    /// use ikpath::tool_axis::ToolAxis;
+    /// use ikpath::path::ToolAxis;
     /// let p = ikpath::path::experiments::experiment(1, 20).unwrap();
     /// let axis = ToolAxis { step_deg: 10.0, range_deg: None };
     /// assert_eq!(p.with_tool_axis(Some(axis)).unwrap().tool_axis(), Some(axis));
@@ -124,15 +124,15 @@ pub struct PathRecord {
     /// A free rotation about the tool z axis ([`ToolPath::tool_axis`]).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tool_axis_free: Option<ToolAxis>,
-    /// Points in order (at most [`crate::limits::MAX_POINTS`] on reading).
+    /// Points in order (at most [`crate::tol::MAX_POINTS`] on reading).
     #[serde(deserialize_with = "capped_points")]
     pub points: Vec<PoseRecord>,
 }
 
-/// Reads the `points` list, refusing it as soon as it holds more than [`crate::limits::MAX_POINTS`]
+/// Reads the `points` list, refusing it as soon as it holds more than [`crate::tol::MAX_POINTS`]
 /// records (so a huge file is refused before its records are all allocated).
 fn capped_points<'de, D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Vec<PoseRecord>, D::Error> {
-    capped_points_at(d, crate::limits::MAX_POINTS)
+    capped_points_at(d, crate::tol::MAX_POINTS)
 }
 
 fn capped_points_at<'de, D: serde::Deserializer<'de>>(
@@ -151,7 +151,7 @@ fn capped_points_at<'de, D: serde::Deserializer<'de>>(
             while let Some(p) = seq.next_element()? {
                 if v.len() == cap {
                     return Err(serde::de::Error::custom(format!(
-                        "points: more than {cap} points (limits::MAX_POINTS)"
+                        "points: more than {cap} points (tol::MAX_POINTS)"
                     )));
                 }
                 v.push(p);

@@ -111,7 +111,7 @@ impl Comparison {
 ///
 /// # Example
 /// ```
-/// use ikpath::{compare, plan_path, PlanOptions, LimitSet, Robot, plan::{registry::StrategyKind, Metric}};
+/// use ikpath::{execute::plan_path, plan::{compare, Metric, PlanOptions, StrategyKind}, robot::{LimitSet, Robot}};
 /// let (robot, path) = (Robot::akb_irv1(), ikpath::path::experiments::experiment(4, 60).unwrap());
 /// let plans: Vec<_> = [StrategyKind::Exact, StrategyKind::Paper, StrategyKind::Nearest]
 ///     .into_iter()

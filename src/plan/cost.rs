@@ -85,7 +85,7 @@ impl Cost {
     ///
     /// # Example
     /// ```
-    /// use ikpath::{candidates::Candidate, kinematics::Branch, plan::{Cost, Criterion, PlanSettings, TimeModel}, motion_time::RateLimits};
+    /// use ikpath::{candidates::Candidate, kinematics::Branch, plan::{Cost, Criterion, PlanSettings, TimeModel}, trajectory::RateLimits};
     /// let rates = RateLimits { velocity: [1.0; 6], acceleration: [1.0; 6], jerk: None };
     /// let s = PlanSettings { criterion: Criterion::Time, time: Some(TimeModel { rates, step_time: vec![0.5] }), ..PlanSettings::default() };
     /// let (a, b) = (Candidate::new(Branch::ALL[0], [0.0; 6]), Candidate::new(Branch::ALL[0], [0.1; 6]));
@@ -108,7 +108,7 @@ impl Cost {
     ///
     /// # Example
     /// ```
-    /// use ikpath::{candidates::Candidate, kinematics::Branch, plan::{Cost, Criterion, PlanSettings, TimeModel}, motion_time::RateLimits};
+    /// use ikpath::{candidates::Candidate, kinematics::Branch, plan::{Cost, Criterion, PlanSettings, TimeModel}, trajectory::RateLimits};
     /// let rates = RateLimits { velocity: [1.0; 6], acceleration: [1.0; 6], jerk: None };
     /// let s = PlanSettings { criterion: Criterion::Time, time: Some(TimeModel { rates, step_time: vec![0.5] }), ..PlanSettings::default() };
     /// let (a, b) = (Candidate::new(Branch::ALL[0], [0.0; 6]), Candidate::new(Branch::ALL[1], [1.0, 0.0, 0.0, 0.0, 0.0, 0.0]));

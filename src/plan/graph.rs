@@ -49,7 +49,7 @@ pub enum Node {
 /// ```
 /// use ikpath::candidates::{Availability, Candidate, CandidateSet};
 /// use ikpath::kinematics::Branch;
-/// use ikpath::plan::{graph::LayeredGraph, PlanSettings};
+/// use ikpath::plan::{LayeredGraph, PlanSettings};
 /// let c = |k: usize| Candidate::labelled(Branch::PAPER[k]);
 /// let a = Availability::new(CandidateSet::Paper4, vec![vec![c(0), c(1)], vec![c(1)], vec![c(0), c(1)]]).unwrap();
 /// let g = LayeredGraph::build(&a, &PlanSettings::default()).unwrap();

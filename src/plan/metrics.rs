@@ -74,7 +74,7 @@ impl Metrics {
     /// ```
     /// use ikpath::candidates::{Availability, Candidate, CandidateSet};
     /// use ikpath::plan::{evaluate, PlanSettings};
-    /// let c = Candidate::labelled(ikpath::Branch::PAPER[0]);
+    /// let c = Candidate::labelled(ikpath::kinematics::Branch::PAPER[0]);
     /// let a = Availability::new(CandidateSet::Paper4, vec![vec![c], vec![], vec![]]).unwrap();
     /// assert_eq!(evaluate(&a, &PlanSettings::default(), &[Some(0), None, None]).unwrap().uncovered_points(), 2);
     /// ```
@@ -88,7 +88,7 @@ impl Metrics {
     /// ```
     /// use ikpath::candidates::{Availability, Candidate, CandidateSet};
     /// use ikpath::plan::{evaluate, PlanSettings};
-    /// let c = Candidate::labelled(ikpath::Branch::PAPER[0]);
+    /// let c = Candidate::labelled(ikpath::kinematics::Branch::PAPER[0]);
     /// let a = Availability::new(CandidateSet::Paper4, vec![vec![c], vec![c]]).unwrap();
     /// let m = evaluate(&a, &PlanSettings::default(), &[Some(0), Some(0)]).unwrap().with_executed_duration(2.5);
     /// assert_eq!(m.executed_duration, Some(2.5));
@@ -106,7 +106,7 @@ impl Metrics {
     /// ```
     /// use ikpath::candidates::{Availability, Candidate, CandidateSet};
     /// use ikpath::plan::{evaluate, Criterion, PlanSettings};
-    /// let c = |k| Candidate::labelled(ikpath::Branch::PAPER[k]);
+    /// let c = |k| Candidate::labelled(ikpath::kinematics::Branch::PAPER[k]);
     /// let a = Availability::new(CandidateSet::Paper4, vec![vec![c(0)], vec![c(1)]]).unwrap();
     /// let m = evaluate(&a, &PlanSettings::default(), &[Some(0), Some(0)]).unwrap();
     /// assert_eq!(m.primary_count(Criterion::Reconfiguration), 1);

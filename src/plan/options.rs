@@ -1,4 +1,4 @@
-//! The options of planning a path in one call (`ikpath::plan_path`): [`PlanOptions`], and the
+//! The options of planning a path in one call (`ikpath::execute::plan_path`): [`PlanOptions`], and the
 //! availability and plan settings they give on a path.
 
 use serde::{Deserialize, Serialize};
@@ -12,7 +12,7 @@ use crate::robot::{LimitSet, Robot};
 use crate::timing::Timing;
 use crate::tool_axis::ToolAxis;
 
-/// Everything `ikpath::plan_path` needs besides the robot and the path. Plain data with `Default` and
+/// Everything `ikpath::execute::plan_path` needs besides the robot and the path. Plain data with `Default` and
 /// [`PlanOptions::validate`].
 ///
 /// The defaults plan what a cell would run: the exact planner, minimising reconfigurations (the
@@ -21,7 +21,7 @@ use crate::tool_axis::ToolAxis;
 ///
 /// # Example
 /// ```
-/// use ikpath::{PlanOptions, LimitSet, plan::registry::StrategyKind};
+/// use ikpath::{plan::{PlanOptions, StrategyKind}, robot::LimitSet};
 /// let o = PlanOptions { strategy: StrategyKind::Paper, limits: LimitSet::Survey, ..PlanOptions::default() };
 /// assert!(o.validate().is_ok());
 /// ```
@@ -46,7 +46,7 @@ pub struct PlanOptions {
     /// declaration ([`ToolPath::tool_axis`]), fixed orientation if it declares none.
     pub tool_axis: Option<ToolAxis>,
     /// Under [`Criterion::Time`] with the exact planner: return the executed selection's plan (the
-    /// execute layer's, `ikpath::execute::selection`), the fastest verified executed plan among the
+    /// execute layer's, `ikpath::execute::`), the fastest verified executed plan among the
     /// model optimum and the other strategies' plans, per covered stretch (default `true`). `false`: the model
     /// optimum itself, exactly the exact planner's plan. Ignored under the other criteria and
     /// strategies.
@@ -84,7 +84,7 @@ impl PlanOptions {
     ///
     /// # Example
     /// ```
-    /// let mut o = ikpath::PlanOptions::default();
+    /// let mut o = ikpath::plan::PlanOptions::default();
     /// o.weights[0] = f64::NAN;
     /// assert!(o.validate().unwrap_err().to_string().contains("weights[0]"));
     /// ```
@@ -112,7 +112,7 @@ impl PlanOptions {
     /// # Example
     /// ```
     /// let path = ikpath::path::experiments::experiment(1, 20).unwrap();
-    /// let s = ikpath::PlanOptions::default().settings(&ikpath::Robot::akb_irv1(), &path).unwrap();
+    /// let s = ikpath::plan::PlanOptions::default().settings(&ikpath::robot::Robot::akb_irv1(), &path).unwrap();
     /// assert!(s.continuity.is_some());
     /// ```
     pub fn settings(&self, robot: &Robot, path: &ToolPath) -> Result<PlanSettings> {
@@ -132,8 +132,8 @@ impl PlanOptions {
     /// # Example
     /// ```
     /// let path = ikpath::path::experiments::experiment(1, 20).unwrap();
-    /// let o = ikpath::PlanOptions { limits: ikpath::LimitSet::Survey, ..Default::default() };
-    /// assert_eq!(o.availability(&ikpath::Robot::akb_irv1(), &path).unwrap().len(), 20);
+    /// let o = ikpath::plan::PlanOptions { limits: ikpath::robot::LimitSet::Survey, ..Default::default() };
+    /// assert_eq!(o.availability(&ikpath::robot::Robot::akb_irv1(), &path).unwrap().len(), 20);
     /// ```
     pub fn availability(&self, robot: &Robot, path: &ToolPath) -> Result<Availability> {
         self.validate()?;

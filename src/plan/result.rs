@@ -245,7 +245,7 @@ impl Plan {
     ///
     /// # Example
     /// ```
-    /// use ikpath::{plan_path, PlanOptions, LimitSet, Robot, path::experiments::experiment};
+    /// use ikpath::{execute::plan_path, path::experiments::experiment, plan::PlanOptions, robot::{LimitSet, Robot}};
     /// let path = experiment(1, 20).unwrap();
     /// let p = plan_path(&Robot::akb_irv1(), &path, &PlanOptions { limits: LimitSet::Survey, ..PlanOptions::default() }).unwrap();
     /// assert_eq!(p.pose(0, &path), Some(path.poses()[0]));

@@ -35,7 +35,7 @@ impl Criterion {
     ///
     /// # Example
     /// ```
-    /// assert_eq!(ikpath::Criterion::Time.name(), "time");
+    /// assert_eq!(ikpath::plan::Criterion::Time.name(), "time");
     /// ```
     pub fn name(self) -> &'static str {
         match self {
@@ -188,7 +188,7 @@ impl PlanSettings {
     ///
     /// # Example
     /// ```
-    /// use ikpath::{plan::{Criterion, PlanSettings}, robot::{Robot, LimitSet}, timing::Timing};
+    /// use ikpath::{plan::{Criterion, PlanSettings, Timing}, robot::{LimitSet, Robot}};
     /// let path = ikpath::path::experiments::experiment(1, 20).unwrap();
     /// let s = PlanSettings::for_path(&Robot::akb_irv1(), LimitSet::Survey, Criterion::Time, &path, &Timing::default()).unwrap();
     /// assert_eq!(s.time.unwrap().step_time.len(), 19);
@@ -222,7 +222,7 @@ impl PlanSettings {
     ///
     /// # Example
     /// ```
-    /// use ikpath::{plan::{Criterion, PlanSettings}, robot::{Robot, LimitSet}, timing::Timing};
+    /// use ikpath::{plan::{Criterion, PlanSettings, Timing}, robot::{LimitSet, Robot}};
     /// let path = ikpath::path::experiments::experiment(1, 20).unwrap();
     /// let s = PlanSettings::for_path(&Robot::akb_irv1(), LimitSet::Survey, Criterion::Time, &path, &Timing::default()).unwrap();
     /// assert_eq!(s.restricted(5..10).time.unwrap().step_time.len(), 4);

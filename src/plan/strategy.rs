@@ -18,7 +18,7 @@ use crate::error::Result;
 /// # Example
 /// ```
 /// use ikpath::{candidates::{Availability, Candidate, CandidateSet}, plan::{PlanSettings, Problem}};
-/// let c = Candidate::labelled(ikpath::Branch::PAPER[0]);
+/// let c = Candidate::labelled(ikpath::kinematics::Branch::PAPER[0]);
 /// let a = Availability::new(CandidateSet::Paper4, vec![vec![c], vec![c]]).unwrap();
 /// let s = PlanSettings::default();
 /// assert_eq!(Problem::new(&a, &s).availability.len(), 2);
@@ -51,7 +51,7 @@ impl<'a> Problem<'a> {
     /// # Example
     /// ```
     /// use ikpath::{candidates::{Availability, Candidate, CandidateSet}, plan::{PlanSettings, Problem}};
-    /// let c = Candidate::labelled(ikpath::Branch::PAPER[0]);
+    /// let c = Candidate::labelled(ikpath::kinematics::Branch::PAPER[0]);
     /// let a = Availability::new(CandidateSet::Paper4, vec![vec![c], vec![c]]).unwrap();
     /// let s = PlanSettings::default();
     /// assert!(Problem::new(&a, &s).with_checker(None).checker.is_none());
@@ -76,7 +76,7 @@ impl<'a> Problem<'a> {
 ///         Ok(p.availability.points().iter().map(|c| (!c.is_empty()).then_some(0)).collect())
 ///     }
 /// }
-/// let c = Candidate::labelled(ikpath::Branch::PAPER[0]);
+/// let c = Candidate::labelled(ikpath::kinematics::Branch::PAPER[0]);
 /// let a = Availability::new(CandidateSet::Paper4, vec![vec![c], vec![c]]).unwrap();
 /// let p = plan(&First, &Problem::new(&a, &PlanSettings::default())).unwrap();
 /// assert_eq!((p.strategy.as_str(), p.metrics.feasible), ("first", true));

@@ -51,7 +51,7 @@ use crate::timing::Timing;
 /// ```
 /// use ikpath::plan::TimeModel;
 /// let path = ikpath::path::experiments::experiment(1, 20).unwrap();
-/// let m = TimeModel::for_path(&ikpath::Robot::akb_irv1(), &path, &ikpath::timing::Timing::default()).unwrap();
+/// let m = TimeModel::for_path(&ikpath::robot::Robot::akb_irv1(), &path, &ikpath::plan::Timing::default()).unwrap();
 /// assert_eq!(m.step_time.len(), 19);
 /// // a small joint step takes the path's time; a large one the joint's
 /// assert_eq!(m.continuous(0, &[0.0; 6]), m.step_time[0]);
@@ -77,7 +77,7 @@ impl TimeModel {
     ///
     /// # Example
     /// ```
-    /// use ikpath::{plan::TimeModel, robot::Robot, timing::Timing};
+    /// use ikpath::{plan::{TimeModel, Timing}, robot::Robot};
     /// let akb = Robot::akb_irv1();
     /// let bare = Robot::new("bare", "test", *akb.dh().unwrap(), *akb.limits(), Default::default()).unwrap();
     /// let path = ikpath::path::experiments::experiment(1, 20).unwrap();
@@ -113,7 +113,7 @@ impl TimeModel {
     ///
     /// # Example
     /// ```
-    /// use ikpath::{plan::TimeModel, motion_time::RateLimits};
+    /// use ikpath::{plan::TimeModel, trajectory::RateLimits};
     /// let rates = RateLimits { velocity: [1.0; 6], acceleration: [1.0; 6], jerk: None };
     /// let m = TimeModel { rates, step_time: vec![0.1, f64::NAN] };
     /// assert!(m.validate().unwrap_err().to_string().contains("time.step_time[1]"));
@@ -178,7 +178,7 @@ impl TimeModel {
     ///
     /// # Example
     /// ```
-    /// use ikpath::{candidates::Candidate, kinematics::Branch, plan::{PlanSettings, TimeModel}, motion_time::RateLimits};
+    /// use ikpath::{candidates::Candidate, kinematics::Branch, plan::{PlanSettings, TimeModel}, trajectory::RateLimits};
     /// let rates = RateLimits { velocity: [1.0; 6], acceleration: [1.0; 6], jerk: None };
     /// let m = TimeModel { rates, step_time: vec![0.1] };
     /// let s = PlanSettings::default().joint_step();
@@ -198,7 +198,7 @@ impl TimeModel {
     ///
     /// # Example
     /// ```
-    /// use ikpath::{candidates::Candidate, kinematics::Branch, plan::{PlanSettings, TimeModel}, motion_time::RateLimits};
+    /// use ikpath::{candidates::Candidate, kinematics::Branch, plan::{PlanSettings, TimeModel}, trajectory::RateLimits};
     /// let rates = RateLimits { velocity: [1.0; 6], acceleration: [1.0; 6], jerk: None };
     /// let m = TimeModel { rates, step_time: vec![0.1] };
     /// let (a, b) = (Candidate::new(Branch::ALL[0], [0.0; 6]), Candidate::new(Branch::ALL[1], [1.0, 0.0, 0.0, 0.0, 0.0, 0.0]));
@@ -230,7 +230,7 @@ impl TimeModel {
     ///
     /// # Example
     /// ```
-    /// use ikpath::{plan::TimeModel, motion_time::RateLimits};
+    /// use ikpath::{plan::TimeModel, trajectory::RateLimits};
     /// let rates = RateLimits { velocity: [1.0; 6], acceleration: [2.0; 6], jerk: None };
     /// let m = TimeModel { rates, step_time: vec![0.2] };
     /// // 0.1 rad in 0.2 s: 0.5 rad/s, braking at 2 rad/s^2 takes 0.25 s and adds half of it
@@ -266,13 +266,6 @@ impl ReconfigurationTimer {
     ///
     /// # Complexity
     /// Constant: six closed forms.
-    ///
-    /// # Example
-    /// ```
-    /// use ikpath::{plan::time::ReconfigurationTimer, motion_time::RateLimits};
-    /// let t = ReconfigurationTimer::new(&RateLimits { velocity: [1.0; 6], acceleration: [1.0; 6], jerk: None });
-    /// assert!((t.time(&[1.0, 0.0, 0.0, 0.0, 0.0, 0.0]) - 2.0).abs() < 1e-12);
-    /// ```
     #[inline]
     pub fn time(&self, dq: &Joints) -> f64 {
         self.rest_to_rest.duration(&[0.0; 6], dq)
@@ -286,7 +279,7 @@ impl ReconfigurationTimer {
 /// # Example
 /// ```
 /// use ikpath::{candidates::{Availability, Candidate, CandidateSet}, kinematics::Branch};
-/// use ikpath::{plan::{PlanSettings, StopCharges, TimeModel}, motion_time::RateLimits};
+/// use ikpath::{plan::{PlanSettings, StopCharges, TimeModel}, trajectory::RateLimits};
 /// let rates = RateLimits { velocity: [1.0; 6], acceleration: [2.0; 6], jerk: None };
 /// let m = TimeModel { rates, step_time: vec![0.2] };
 /// let c = |q1: f64| Candidate::new(Branch::ALL[0], [q1, 0.0, 0.0, 0.0, 0.0, 0.0]);
@@ -445,4 +438,21 @@ pub(crate) fn check_time(availability: &Availability, time: &TimeModel) -> Resul
         ));
     }
     time.validate_for(availability.len())
+}
+
+#[cfg(test)]
+mod doc_examples {
+    #[allow(unused_imports)]
+    use super::*;
+
+    #[test]
+    fn time_271() {
+        use crate::trajectory::RateLimits;
+        let t = ReconfigurationTimer::new(&RateLimits {
+            velocity: [1.0; 6],
+            acceleration: [1.0; 6],
+            jerk: None,
+        });
+        assert!((t.time(&[1.0, 0.0, 0.0, 0.0, 0.0, 0.0]) - 2.0).abs() < 1e-12);
+    }
 }

@@ -203,7 +203,7 @@ pub fn check(db: &Path, out: &Path, planned: &[(String, u64, u64)]) -> Result<()
 ///
 /// # Example
 /// ```
-/// use ikpath::report::{db, rows, run::run_scenario, scenario::Scenario, write::Environment};
+/// use ikpath::report::{db, rows, run_scenario, Environment, Scenario};
 /// let s = Scenario::from_toml_str("name = \"s\"\nlimits = \"survey\"\n[path]\nrandom_availability = { seed = 1, count = 3, points = 30 }\n", "s.toml".as_ref()).unwrap();
 /// let r = run_scenario(&s, &Default::default()).unwrap();
 /// let file = std::env::temp_dir().join(format!("ikpath-doc-db-{}.sqlite", std::process::id()));
@@ -211,7 +211,7 @@ pub fn check(db: &Path, out: &Path, planned: &[(String, u64, u64)]) -> Result<()
 /// let e = db::Experiment { result: &r, setup: String::new(), shard: None, quick: false };
 /// assert_eq!(db::append(&file, &[e], &env).unwrap(), 3 * 4);
 /// let back = db::read_rows(&file).unwrap();
-/// assert!(back.iter().zip(rows::rows(&r)).all(|(a, b)| a.same_result(&b)));
+/// assert!(back.iter().zip(rows(&r)).all(|(a, b)| a.same_result(&b)));
 /// // the same seeds again are refused
 /// let e = db::Experiment { result: &r, setup: String::new(), shard: None, quick: false };
 /// assert!(db::append(&file, &[e], &env).is_err());
@@ -240,13 +240,13 @@ pub fn read_rows(db: &Path) -> Result<Vec<SuiteRow>> {
 ///
 /// # Example
 /// ```
-/// use ikpath::report::{db, rows, run::run_scenario, scenario::Scenario, write::Environment};
+/// use ikpath::report::{db, rows, run_scenario, Environment, Scenario};
 /// let s = Scenario::from_toml_str("name = \"s\"\nlimits = \"survey\"\n[path]\nrandom_availability = { seed = 1, count = 3, points = 30 }\n", "s.toml".as_ref()).unwrap();
 /// let r = run_scenario(&s, &Default::default()).unwrap();
 /// let file = std::env::temp_dir().join(format!("ikpath-doc-dbq-{}.sqlite", std::process::id()));
 /// let env = Environment { version: "0".into(), commit: None, cpus: 1, os: "doc".into(), total_s: 0.0 };
 /// db::append(&file, &[db::Experiment { result: &r, setup: String::new(), shard: None, quick: false }], &env).unwrap();
-/// assert_eq!(db::query_totals(&file).unwrap(), rows::totals(&rows::rows(&r)));
+/// assert_eq!(db::query_totals(&file).unwrap(), ikpath::report::totals(&rows(&r)));
 /// # std::fs::remove_file(&file).unwrap();
 /// ```
 pub fn query_totals(db: &Path) -> Result<Vec<RowTotals>> {

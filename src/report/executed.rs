@@ -94,13 +94,6 @@ pub struct WinTieLoss {
 ///
 /// # Panics
 /// If the slices differ in length.
-///
-/// # Example
-/// ```
-/// use ikpath::report::executed::{win_tie_loss, WinTieLoss};
-/// let w = win_tie_loss(&[1.0, 2.0, 3.0], &[2.0, 2.0, 1.0]);
-/// assert_eq!(w, WinTieLoss { wins: 1, ties: 1, losses: 1 });
-/// ```
 pub fn win_tie_loss(a: &[f64], b: &[f64]) -> WinTieLoss {
     assert_eq!(a.len(), b.len(), "one duration per path on both sides");
     let mut w = WinTieLoss::default();
@@ -179,13 +172,6 @@ impl SuiteSeconds {
 
 /// The executed seconds of every plan of `suite` over its timed paths ([`SuiteSeconds::paths`]);
 /// `None` when no path is timed (the suite does not execute its plans, or has no joint values).
-///
-/// # Example
-/// ```
-/// use ikpath::report::{executed::suite_seconds, run::SuiteResult};
-/// let empty = SuiteResult { entries: vec![], times: vec![], time_s: 0.0 };
-/// assert!(suite_seconds(&empty, ikpath::Criterion::Label).is_none());
-/// ```
 pub fn suite_seconds(suite: &SuiteResult, criterion: Criterion) -> Option<SuiteSeconds> {
     let cols = columns(suite.entries.first()?, criterion);
     let mut plans: Vec<(String, Vec<Option<f64>>)> =
@@ -213,13 +199,6 @@ pub fn suite_seconds(suite: &SuiteResult, criterion: Criterion) -> Option<SuiteS
 ///
 /// # Panics
 /// If `max_bins` is 0.
-///
-/// # Example
-/// ```
-/// let (width, bins) = ikpath::report::executed::bins(&[0.0, 0.12, 0.9], 20).unwrap();
-/// assert_eq!(width, 0.05);
-/// assert_eq!(bins, vec![0, 2, 18]);
-/// ```
 pub fn bins(values: &[f64], max_bins: usize) -> Option<(f64, Vec<i64>)> {
     assert!(max_bins > 0, "a histogram has at least one bin");
     let finite: Vec<f64> = values.iter().copied().filter(|v| v.is_finite()).collect();
@@ -519,5 +498,40 @@ mod tests {
         }
         assert!(bins(&[], 10).is_none());
         assert!(bins(&[f64::NAN], 10).is_none());
+    }
+}
+
+#[cfg(test)]
+mod doc_examples {
+    #[allow(unused_imports)]
+    use super::*;
+
+    #[test]
+    fn win_tie_loss_99() {
+        let w = win_tie_loss(&[1.0, 2.0, 3.0], &[2.0, 2.0, 1.0]);
+        assert_eq!(
+            w,
+            WinTieLoss {
+                wins: 1,
+                ties: 1,
+                losses: 1
+            }
+        );
+    }
+    #[test]
+    fn suite_seconds_184() {
+        use crate::report::SuiteResult;
+        let empty = SuiteResult {
+            entries: vec![],
+            times: vec![],
+            time_s: 0.0,
+        };
+        assert!(suite_seconds(&empty, crate::plan::Criterion::Label).is_none());
+    }
+    #[test]
+    fn bins_218() {
+        let (width, bins) = super::bins(&[0.0, 0.12, 0.9], 20).unwrap();
+        assert_eq!(width, 0.05);
+        assert_eq!(bins, vec![0, 2, 18]);
     }
 }

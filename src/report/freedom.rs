@@ -78,13 +78,6 @@ pub fn pairs<'a>(suites: &[&'a ScenarioResult]) -> Vec<(&'a ScenarioResult, &'a 
 }
 
 /// Per strategy, what the freedom changes on the seeds both suites ran.
-///
-/// # Example
-/// ```
-/// use ikpath::report::{freedom::savings, run::SuiteResult};
-/// let empty = SuiteResult { entries: vec![], times: vec![], time_s: 0.0 };
-/// assert!(savings(&empty, &empty, ikpath::Criterion::Reconfiguration).is_empty());
-/// ```
 pub fn savings(fixed: &SuiteResult, free: &SuiteResult, criterion: Criterion) -> Vec<FreedomSaving> {
     let mut plans: Vec<Option<StrategyKind>> = free
         .entries
@@ -310,4 +303,60 @@ pub fn section(suites: &[&ScenarioResult]) -> (String, Vec<(String, Table)>) {
         tables.push((format!("data/{}/freedom", free.scenario.name), t));
     }
     (md, tables)
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn the_report_says_what_the_freedom_saves() {
+        use super::{pairs, savings, section};
+        use crate::plan::{Criterion, StrategyKind};
+        use crate::report::{run_scenario, Outcome, RunSettings, Scenario};
+        let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/experiments/");
+        let run = RunSettings {
+            quick: true,
+            ..RunSettings::default()
+        };
+        let results: Vec<_> = [
+            "random-survey-c8-reconfiguration",
+            "random-survey-c8-reconfiguration-free-axis",
+        ]
+        .iter()
+        .map(|n| run_scenario(&Scenario::from_file(format!("{dir}{n}.toml")).unwrap(), &run).unwrap())
+        .collect();
+        let refs: Vec<_> = results.iter().collect();
+        let found = pairs(&refs);
+        assert_eq!(found.len(), 1);
+        let (Outcome::Suite(fixed), Outcome::Suite(free)) = (&found[0].0.outcome, &found[0].1.outcome) else {
+            panic!("suites")
+        };
+        let s = savings(fixed, free, Criterion::Reconfiguration);
+        let exact = s.iter().find(|x| x.strategy == StrategyKind::Exact).unwrap();
+        assert!(exact.paths > 0);
+        assert_eq!(exact.more, 0, "the freedom never costs the exact planner");
+        assert_eq!(exact.fewer + exact.equal, exact.paths);
+        assert!(exact.free_total <= exact.fixed_total);
+        let (md, tables) = section(&refs);
+        assert!(
+            md.contains("What a free tool axis saves") && md.contains("random-survey-c8-reconfiguration-free-axis")
+        );
+        assert_eq!(tables.len(), 1);
+    }
+}
+
+#[cfg(test)]
+mod doc_examples {
+    #[allow(unused_imports)]
+    use super::*;
+
+    #[test]
+    fn savings_83() {
+        use crate::report::SuiteResult;
+        let empty = SuiteResult {
+            entries: vec![],
+            times: vec![],
+            time_s: 0.0,
+        };
+        assert!(savings(&empty, &empty, crate::plan::Criterion::Reconfiguration).is_empty());
+    }
 }

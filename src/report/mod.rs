@@ -1,8 +1,9 @@
-//! The experiment runner and the reproducible comparison report: scenario files ([`scenario`]),
-//! running them ([`run`]), writing the report folder ([`mod@write`]): a one-screen summary, the
-//! paper's tables beside ours, the details of every scenario and suite, and their figures; the plans
-//! in seconds ([`time`]). Suites as data: their seed ranges ([`seeds`]), shards and their merge
-//! ([`shard`]), their results as rows ([`rows`]) and the results database ([`db`]).
+//! The experiment runner and the reproducible comparison report: scenario files ([`Scenario`]),
+//! running them ([`run_scenario`]), the whole comparison into its report folder ([`reproduce()`]):
+//! a one-screen summary, the paper's tables beside ours, the details of every scenario and suite,
+//! and their figures. Suites as data: their seed ranges ([`SuiteSpec`]), shards and their merge
+//! ([`run_part`], [`merge`]), their results as rows ([`suite_rows`]) and the results database
+//! ([`db`]).
 //!
 //! `write.rs` drives the sections (`summary.rs`, `paper.rs`, `scenarios.rs`, `cells.rs`, `suites.rs` and the
 //! parts they call); the sections take their helpers from below them: the folder being written
@@ -11,25 +12,36 @@
 mod arm;
 mod cells;
 pub mod db;
-pub mod executed;
+pub(crate) mod executed;
 mod experiment_notes;
 mod experiments;
 mod facts;
 mod folder;
-pub mod freedom;
+pub(crate) mod freedom;
 mod paper;
-pub mod reproduce;
-pub mod rows;
-pub mod run;
-pub mod scenario;
+pub(crate) mod reproduce;
+pub(crate) mod rows;
+pub(crate) mod run;
+pub(crate) mod scenario;
 mod scenarios;
-pub mod seeds;
-pub mod shard;
+pub(crate) mod seeds;
+pub(crate) mod shard;
 mod suites;
 mod summary;
 mod svg;
 pub(crate) mod table;
 mod text;
-pub mod time;
+pub(crate) mod time;
 mod viewer;
-pub mod write;
+pub(crate) mod write;
+
+pub use reproduce::{reproduce, reproduce_with_progress, Progress, ReproduceSettings};
+pub use rows::{rows, suite_rows, totals, RowTotals, SuiteRow};
+pub use run::{
+    compare_suite, primary_count, run_scenario, CellResult, Comparison, Outcome, RunSettings, ScenarioResult,
+    SingleResult, SmoothOutcome, StrategyResult, SuiteEntry, SuitePath, SuiteResult,
+};
+pub use scenario::{PathSource, Scenario, SmoothingSection};
+pub use seeds::{run_range, scenario_text, SuiteSpec};
+pub use shard::{merge, run_part, PartSettings, SuitePart};
+pub use write::Environment;

@@ -58,12 +58,6 @@ impl Default for ReproduceSettings {
 
 /// The survey grid of a run: the paper's (30 samples per position axis, 30 per angle), or for
 /// `--quick` 10 per position axis and 4 per angle.
-///
-/// # Example
-/// ```
-/// let s = ikpath::report::reproduce::survey_settings(true);
-/// assert_eq!(s.x.samples, 10);
-/// ```
 pub fn survey_settings(quick: bool) -> SurveySettings {
     let mut s = SurveySettings::default();
     if quick {
@@ -75,32 +69,6 @@ pub fn survey_settings(quick: bool) -> SurveySettings {
         s.yaw = Axis::new(s.yaw.min, s.yaw.max, 4);
     }
     s
-}
-
-/// Runs the surveys for the report.
-///
-/// # Errors
-/// As [`survey_position`] and [`survey_full`].
-pub fn run_surveys(robot: &Robot, quick: bool) -> Result<SurveyBundle> {
-    let settings = survey_settings(quick);
-    let t = Instant::now();
-    let position = survey_position(robot, &settings)?;
-    let tp = t.elapsed().as_secs_f64();
-    let t = Instant::now();
-    let full = survey_full(robot, &settings)?;
-    Ok(SurveyBundle {
-        position,
-        full,
-        times_s: (tp, t.elapsed().as_secs_f64()),
-    })
-}
-
-/// Runs scenarios in parallel, results in the given order.
-///
-/// # Errors
-/// The first scenario error, in scenario order.
-pub fn run_all(scenarios: &[Scenario], settings: &RunSettings) -> Result<Vec<ScenarioResult>> {
-    run_all_with_progress(scenarios, settings, &|_| {})
 }
 
 fn run_all_with_progress(
@@ -162,7 +130,7 @@ pub fn reproduce(settings: &ReproduceSettings) -> Result<Vec<PathBuf>> {
 /// # Example
 /// ```
 /// use std::sync::atomic::{AtomicU64, Ordering};
-/// use ikpath::report::reproduce::{reproduce_with_progress, Progress, ReproduceSettings};
+/// use ikpath::report::{Progress, reproduce_with_progress, ReproduceSettings};
 /// let out = std::env::temp_dir().join(format!("ikpath-doc-progress-{}", std::process::id()));
 /// let settings = ReproduceSettings { out: out.clone(), quick: true, survey: false, ..Default::default() };
 /// let (steps, done) = (AtomicU64::new(0), AtomicU64::new(0));
@@ -420,4 +388,16 @@ fn write(
         super::db::append(db, &experiments, &env)?;
     }
     Ok(files)
+}
+
+#[cfg(test)]
+mod doc_examples {
+    #[allow(unused_imports)]
+    use super::*;
+
+    #[test]
+    fn survey_settings_63() {
+        let s = super::survey_settings(true);
+        assert_eq!(s.x.samples, 10);
+    }
 }

@@ -79,9 +79,9 @@ impl SuiteRow {
     ///
     /// # Example
     /// ```
-    /// let s = ikpath::report::scenario::Scenario::from_toml_str("name = \"s\"\nlimits = \"survey\"\n[path]\nrandom_availability = { seed = 1, count = 2, points = 30 }\n", "s.toml".as_ref()).unwrap();
-    /// let r = ikpath::report::run::run_scenario(&s, &Default::default()).unwrap();
-    /// let rows = ikpath::report::rows::rows(&r);
+    /// let s = ikpath::report::Scenario::from_toml_str("name = \"s\"\nlimits = \"survey\"\n[path]\nrandom_availability = { seed = 1, count = 2, points = 30 }\n", "s.toml".as_ref()).unwrap();
+    /// let r = ikpath::report::run_scenario(&s, &Default::default()).unwrap();
+    /// let rows = ikpath::report::rows(&r);
     /// let mut other = rows[0].clone();
     /// other.plan_time_s += 1.0;
     /// assert!(rows[0].same_result(&other) && !rows[0].same_result(&rows[1]));
@@ -167,7 +167,7 @@ fn row(
 ///
 /// # Example
 /// ```
-/// use ikpath::report::{rows::suite_rows, run::run_scenario, scenario::Scenario, run::Outcome};
+/// use ikpath::report::{Outcome, run_scenario, Scenario, suite_rows};
 /// let s = Scenario::from_toml_str("name = \"s\"\nlimits = \"survey\"\nstrategies = [\"exact\", \"paper\"]\n[path]\nrandom_availability = { seed = 1, count = 3, points = 30 }\n", "s.toml".as_ref()).unwrap();
 /// let r = run_scenario(&s, &Default::default()).unwrap();
 /// let Outcome::Suite(suite) = &r.outcome else { panic!() };
@@ -255,7 +255,7 @@ pub struct RowTotals {
 ///
 /// # Example
 /// ```
-/// use ikpath::report::{rows::{rows, totals}, run::run_scenario, scenario::Scenario};
+/// use ikpath::report::{rows, run_scenario, totals, Scenario};
 /// let s = Scenario::from_toml_str("name = \"s\"\nlimits = \"survey\"\nstrategies = [\"exact\", \"paper\"]\n[path]\nrandom_availability = { seed = 1, count = 3, points = 30 }\n", "s.toml".as_ref()).unwrap();
 /// let t = totals(&rows(&run_scenario(&s, &Default::default()).unwrap()));
 /// assert_eq!((t.len(), t[0].strategy.as_str(), t[0].paths, t[0].planned), (2, "exact", 3, 3));

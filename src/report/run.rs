@@ -182,7 +182,7 @@ pub fn primary_count(m: &Metrics, criterion: Criterion) -> usize {
 ///
 /// # Example
 /// ```
-/// use ikpath::report::{run::{run_scenario, RunSettings, Outcome}, scenario::Scenario};
+/// use ikpath::report::{Outcome, run_scenario, RunSettings, Scenario};
 /// let s = Scenario::from_toml_str("name = \"demo\"\nlimits = \"survey\"\n[path]\nexperiment = 1\npoints = 20\n[smoothing]\nenabled = false\n", "demo.toml".as_ref()).unwrap();
 /// let r = run_scenario(&s, &RunSettings::default()).unwrap();
 /// let Outcome::Single(single) = r.outcome else { panic!() };
@@ -520,14 +520,6 @@ pub struct SuitePath {
 ///
 /// # Complexity
 /// Availability `O(points)` IK calls, then every strategy's plan and execution.
-///
-/// # Example
-/// ```
-/// use ikpath::report::{run::{suite_path, RunSettings}, scenario::Scenario};
-/// let s = Scenario::from_toml_str("name = \"s\"\nlimits = \"survey\"\n[path]\nrandom = { seed = 7, count = 3, points = 20 }\n[smoothing]\nenabled = false\n", "s.toml".as_ref()).unwrap();
-/// let p = suite_path(&s, &RunSettings::default(), 8, 20, false).unwrap();
-/// assert_eq!((p.entry.seed, p.entry.metrics.len()), (8, 4));
-/// ```
 pub fn suite_path(scenario: &Scenario, run: &RunSettings, seed: u64, points: usize, tables: bool) -> Result<SuitePath> {
     let s = seed;
     let (availability, settings, path) = if tables {
@@ -633,7 +625,7 @@ pub struct Comparison {
 ///
 /// # Example
 /// ```
-/// let r = ikpath::report::run::compare_suite(&[], ikpath::plan::Criterion::Label);
+/// let r = ikpath::report::compare_suite(&[], ikpath::plan::Criterion::Label);
 /// assert!(r.is_empty());
 /// ```
 pub fn compare_suite(entries: &[SuiteEntry], criterion: Criterion) -> Vec<Comparison> {
@@ -680,4 +672,18 @@ pub fn compare_suite(entries: &[SuiteEntry], criterion: Criterion) -> Vec<Compar
             c
         })
         .collect()
+}
+
+#[cfg(test)]
+mod doc_examples {
+    #[allow(unused_imports)]
+    use super::*;
+
+    #[test]
+    fn suite_path_525() {
+        use crate::report::{RunSettings, Scenario};
+        let s = Scenario::from_toml_str("name = \"s\"\nlimits = \"survey\"\n[path]\nrandom = { seed = 7, count = 3, points = 20 }\n[smoothing]\nenabled = false\n", "s.toml".as_ref()).unwrap();
+        let p = suite_path(&s, &RunSettings::default(), 8, 20, false).unwrap();
+        assert_eq!((p.entry.seed, p.entry.metrics.len()), (8, 4));
+    }
 }

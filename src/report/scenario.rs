@@ -244,7 +244,7 @@ impl Scenario {
     /// ```
     /// let f = std::env::temp_dir().join("ikpath-doc-scenario.toml");
     /// std::fs::write(&f, "name = \"demo\"\nlimits = \"survey\"\n[path]\nexperiment = 3\npoints = 20\n").unwrap();
-    /// let s = ikpath::report::scenario::Scenario::from_file(&f).unwrap();
+    /// let s = ikpath::report::Scenario::from_file(&f).unwrap();
     /// assert_eq!(s.name, "demo");
     /// ```
     pub fn from_file(path: impl AsRef<FsPath>) -> Result<Scenario> {
@@ -260,7 +260,7 @@ impl Scenario {
     ///
     /// # Example
     /// ```
-    /// use ikpath::report::scenario::Scenario;
+    /// use ikpath::report::Scenario;
     /// let s = Scenario::from_toml_str("name = \"x\"\n[path]\nexperiment = 2\npoints = 20\n", "x.toml".as_ref()).unwrap();
     /// assert_eq!(s.strategies.len(), 4);
     /// assert!(Scenario::from_toml_str("name = \"x\"\ncolour = 1\n[path]\nexperiment = 2\n", "x.toml".as_ref()).is_err());
@@ -401,17 +401,17 @@ impl Scenario {
                 return Err(err(format!("path.{key}.quick_count = {quick} exceeds count = {full}")));
             }
             let points = points_count(&format!("{key}.points"), r.points)?;
-            if full as u64 > crate::limits::MAX_SUITE_COUNT {
+            if full as u64 > crate::tol::MAX_SUITE_COUNT {
                 return Err(err(format!(
-                    "path.{key}.count = {full}: at most {} per suite (limits::MAX_SUITE_COUNT)",
-                    crate::limits::MAX_SUITE_COUNT
+                    "path.{key}.count = {full}: at most {} per suite (tol::MAX_SUITE_COUNT)",
+                    crate::tol::MAX_SUITE_COUNT
                 )));
             }
             let total = (full as u64).checked_mul(points as u64);
-            if !matches!(total, Some(t) if t <= crate::limits::MAX_SUITE_POINTS) {
+            if !matches!(total, Some(t) if t <= crate::tol::MAX_SUITE_POINTS) {
                 return Err(err(format!(
-                    "path.{key}: count x points = {full} x {points} exceeds {} points per suite (limits::MAX_SUITE_POINTS)",
-                    crate::limits::MAX_SUITE_POINTS
+                    "path.{key}: count x points = {full} x {points} exceeds {} points per suite (tol::MAX_SUITE_POINTS)",
+                    crate::tol::MAX_SUITE_POINTS
                 )));
             }
             if key == "random" {
@@ -511,7 +511,7 @@ impl Scenario {
     ///
     /// # Example
     /// ```
-    /// use ikpath::report::scenario::Scenario;
+    /// use ikpath::report::Scenario;
     /// let s = Scenario::from_toml_str("name = \"x\"\n[path]\nexperiment = 2\npoints = 20\n", "x.toml".as_ref()).unwrap();
     /// assert!(s.with_scene(None).unwrap().cell.checker().is_none());
     /// ```
@@ -536,7 +536,7 @@ impl Scenario {
     ///
     /// # Example
     /// ```
-    /// use ikpath::report::scenario::Scenario;
+    /// use ikpath::report::Scenario;
     /// let s = Scenario::from_toml_str("name = \"x\"\n[path]\nexperiment = 1\npoints = 20\n[timing]\ntool_speed = 1e-310\n", "x.toml".as_ref()).unwrap();
     /// let path = ikpath::path::experiments::experiment(1, 20).unwrap();
     /// let e = s.time_step(&path).unwrap_err().to_string();
@@ -563,7 +563,7 @@ impl Scenario {
     /// let dir = std::env::temp_dir().join("ikpath-doc-scenarios");
     /// std::fs::create_dir_all(&dir).unwrap();
     /// std::fs::write(dir.join("a.toml"), "name = \"a\"\n[path]\nexperiment = 1\npoints = 20\n").unwrap();
-    /// let all = ikpath::report::scenario::Scenario::load_dir(&dir).unwrap();
+    /// let all = ikpath::report::Scenario::load_dir(&dir).unwrap();
     /// assert_eq!(all[0].name, "a");
     /// ```
     pub fn load_dir(dir: impl AsRef<FsPath>) -> Result<Vec<Scenario>> {
@@ -601,7 +601,7 @@ impl Scenario {
     ///
     /// # Example
     /// ```
-    /// let all = ikpath::report::scenario::Scenario::builtin().unwrap();
+    /// let all = ikpath::report::Scenario::builtin().unwrap();
     /// assert!(all.iter().any(|s| s.name == "table5"));
     /// ```
     pub fn builtin() -> Result<Vec<Scenario>> {

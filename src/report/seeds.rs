@@ -30,7 +30,7 @@ impl SuiteSpec {
     ///
     /// # Example
     /// ```
-    /// use ikpath::report::{scenario::Scenario, seeds::SuiteSpec};
+    /// use ikpath::report::{Scenario, SuiteSpec};
     /// let s = Scenario::from_toml_str("name = \"s\"\n[path]\nrandom = { seed = 10, count = 8, quick_count = 2, points = 50 }\n", "s.toml".as_ref()).unwrap();
     /// let spec = SuiteSpec::of(&s, false).unwrap();
     /// assert_eq!((spec.seed, spec.count, spec.points), (10, 8, 50));
@@ -64,7 +64,7 @@ impl SuiteSpec {
     ///
     /// # Example
     /// ```
-    /// let spec = ikpath::report::seeds::SuiteSpec { seed: u64::MAX, count: 2, points: 10, tables: true };
+    /// let spec = ikpath::report::SuiteSpec { seed: u64::MAX, count: 2, points: 10, tables: true };
     /// assert_eq!(spec.seed_of(1), 0);
     /// ```
     pub fn seed_of(&self, k: usize) -> u64 {
@@ -81,7 +81,7 @@ impl SuiteSpec {
     ///
     /// # Example
     /// ```
-    /// use ikpath::{report::seeds::SuiteSpec, survey::Shard};
+    /// use ikpath::{report::SuiteSpec, survey::Shard};
     /// let spec = SuiteSpec { seed: 0, count: 10, points: 10, tables: true };
     /// let parts: Vec<_> = (1..=4).map(|k| spec.range(Shard { index: k, count: 4 }).unwrap()).collect();
     /// assert_eq!(parts, vec![0..2, 2..5, 5..7, 7..10]);
@@ -115,7 +115,7 @@ impl SuiteSpec {
 ///
 /// # Example
 /// ```
-/// use ikpath::report::{run::RunSettings, scenario::Scenario, seeds::{run_range, SuiteSpec}};
+/// use ikpath::report::{run_range, RunSettings, Scenario, SuiteSpec};
 /// let s = Scenario::from_toml_str("name = \"s\"\nlimits = \"survey\"\n[path]\nrandom_availability = { seed = 3, count = 6, points = 30 }\n", "s.toml".as_ref()).unwrap();
 /// let spec = SuiteSpec::of(&s, false).unwrap();
 /// let whole = run_range(&s, &RunSettings::default(), &spec, 0..6).unwrap();
@@ -148,9 +148,9 @@ pub fn run_range(
 ///
 /// # Example
 /// ```
-/// let (file, text) = ikpath::report::seeds::scenario_text("random-tables-c8".as_ref()).unwrap();
+/// let (file, text) = ikpath::report::scenario_text("random-tables-c8".as_ref()).unwrap();
 /// assert!(file.ends_with("experiments/random-tables-c8.toml") && text.contains("name = \"random-tables-c8\""));
-/// assert!(ikpath::report::seeds::scenario_text("no-such-suite".as_ref()).is_err());
+/// assert!(ikpath::report::scenario_text("no-such-suite".as_ref()).is_err());
 /// ```
 pub fn scenario_text(arg: &std::path::Path) -> Result<(std::path::PathBuf, String)> {
     if arg.is_file() {

@@ -117,7 +117,7 @@ fn not_a_suite(s: &Scenario) -> Error {
 ///
 /// # Example
 /// ```
-/// use ikpath::report::shard::{merge, run_part, PartSettings};
+/// use ikpath::report::{merge, PartSettings, run_part};
 /// use ikpath::survey::Shard;
 /// let text = "name = \"s\"\nlimits = \"survey\"\n[path]\nrandom_availability = { seed = 1, count = 5, points = 30 }\n";
 /// let part = |k| run_part(text, "s.toml", &PartSettings { shard: Shard { index: k, count: 2 }, ..Default::default() }).unwrap();
@@ -196,7 +196,7 @@ impl SuitePart {
     ///
     /// # Example
     /// ```
-    /// use ikpath::report::shard::{run_part, PartSettings, SuitePart};
+    /// use ikpath::report::{PartSettings, run_part, SuitePart};
     /// let text = "name = \"s\"\nlimits = \"survey\"\n[path]\nrandom_availability = { seed = 1, count = 2, points = 30 }\n";
     /// let part = run_part(text, "s.toml", &PartSettings::default()).unwrap();
     /// assert_eq!(SuitePart::from_json(&part.to_json().unwrap(), "p.json").unwrap(), part);
@@ -311,9 +311,7 @@ pub fn merge(parts: &[(String, SuitePart)]) -> Result<SuitePart> {
     let mut seen: Vec<Option<&str>> = Vec::new();
     for (name, p) in parts {
         // a part made by `run_part` or read by `SuitePart::from_json` is a shard its suite can have
-        if p.shard.validate().is_err()
-            || p.shard.count > p.paths as u64
-            || p.paths as u64 > crate::limits::MAX_SUITE_COUNT
+        if p.shard.validate().is_err() || p.shard.count > p.paths as u64 || p.paths as u64 > crate::tol::MAX_SUITE_COUNT
         {
             return Err(bad(
                 name,
@@ -497,26 +495,6 @@ fn check_db(
 /// # Errors
 /// As [`super::reproduce::run_file`] and [`run_part`]; the database's ([`super::db::check`], checked
 /// before anything runs).
-///
-/// # Example
-/// ```
-/// use ikpath::report::{reproduce::ReproduceSettings, shard::{merge_dirs, run_shard, PART_FILE}};
-/// let dir = std::env::temp_dir().join(format!("ikpath-doc-shards-{}", std::process::id()));
-/// std::fs::create_dir_all(&dir).unwrap();
-/// let file = dir.join("s.toml");
-/// std::fs::write(&file, "name = \"s\"\nlimits = \"survey\"\n[path]\nrandom_availability = { seed = 1, count = 4, points = 30 }\n").unwrap();
-/// let shard = |k: u64| {
-///     let out = dir.join(format!("shard{k}"));
-///     run_shard(&file, &ReproduceSettings { out: out.clone(), survey: false, ..Default::default() }, format!("{k}/2").parse().unwrap()).unwrap();
-///     out
-/// };
-/// let parts = [shard(1), shard(2)];
-/// assert!(parts[0].join(PART_FILE).is_file());
-/// let merged = ReproduceSettings { out: dir.join("merged"), survey: false, ..Default::default() };
-/// merge_dirs(&parts, &merged).unwrap();
-/// assert!(std::fs::read_to_string(dir.join("merged/REPORT.md")).unwrap().contains("4 instances"));
-/// # std::fs::remove_dir_all(&dir).unwrap();
-/// ```
 pub fn run_shard(file: &FsPath, settings: &ReproduceSettings, shard: Shard) -> Result<Vec<PathBuf>> {
     let start = Instant::now();
     check_inputs(&settings.out, &[file.to_path_buf()])?;
@@ -583,4 +561,49 @@ pub fn merge_dirs(dirs: &[PathBuf], settings: &ReproduceSettings) -> Result<Vec<
     let setup = whole.text.clone();
     let result = whole.into_result()?;
     write_folder(MERGE, result, None, None, setup, settings, start)
+}
+
+#[cfg(test)]
+mod doc_examples {
+    #[allow(unused_imports)]
+    use super::*;
+
+    #[test]
+    fn run_shard_502() {
+        use crate::report::ReproduceSettings;
+        let dir = std::env::temp_dir().join(format!("ikpath-doc-shards-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let file = dir.join("s.toml");
+        std::fs::write(
+            &file,
+            "name = \"s\"\nlimits = \"survey\"\n[path]\nrandom_availability = { seed = 1, count = 4, points = 30 }\n",
+        )
+        .unwrap();
+        let shard = |k: u64| {
+            let out = dir.join(format!("shard{k}"));
+            run_shard(
+                &file,
+                &ReproduceSettings {
+                    out: out.clone(),
+                    survey: false,
+                    ..Default::default()
+                },
+                format!("{k}/2").parse().unwrap(),
+            )
+            .unwrap();
+            out
+        };
+        let parts = [shard(1), shard(2)];
+        assert!(parts[0].join(PART_FILE).is_file());
+        let merged = ReproduceSettings {
+            out: dir.join("merged"),
+            survey: false,
+            ..Default::default()
+        };
+        merge_dirs(&parts, &merged).unwrap();
+        assert!(std::fs::read_to_string(dir.join("merged/REPORT.md"))
+            .unwrap()
+            .contains("4 instances"));
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
 }

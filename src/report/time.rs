@@ -59,13 +59,6 @@ fn time_plan(e: &SuiteEntry, criterion: Criterion) -> Option<&std::result::Resul
 /// Per plan of the suite (each strategy, then the time plan when the suite's criterion is not time),
 /// its seconds against the paper's rule, and per path the seconds the time plan saves against it.
 /// Empty when the suite has no paper plan or no durations.
-///
-/// # Example
-/// ```
-/// use ikpath::report::{run::SuiteResult, time::seconds};
-/// let empty = SuiteResult { entries: vec![], times: vec![], time_s: 0.0 };
-/// assert!(seconds(&empty, ikpath::Criterion::Reconfiguration).0.is_empty());
-/// ```
 pub fn seconds(suite: &SuiteResult, criterion: Criterion) -> (Vec<Seconds>, Vec<f64>) {
     let Some(first) = suite.entries.first() else {
         return (Vec::new(), Vec::new());
@@ -174,11 +167,6 @@ pub struct Section {
 ///
 /// # Errors
 /// [`crate::Error::InvalidSetting`] if a figure cannot be drawn.
-///
-/// # Example
-/// ```
-/// assert!(ikpath::report::time::section(&[]).unwrap().markdown.is_empty());
-/// ```
 pub fn section(suites: &[&ScenarioResult]) -> crate::error::Result<Section> {
     let mut md = String::new();
     let mut tables = Vec::new();
@@ -240,4 +228,25 @@ pub fn section(suites: &[&ScenarioResult]) -> crate::error::Result<Section> {
         tables.push((format!("data/{}/seconds", r.scenario.name), t));
     }
     Ok(Section { markdown: md, tables })
+}
+
+#[cfg(test)]
+mod doc_examples {
+    #[allow(unused_imports)]
+    use super::*;
+
+    #[test]
+    fn seconds_64() {
+        use crate::report::SuiteResult;
+        let empty = SuiteResult {
+            entries: vec![],
+            times: vec![],
+            time_s: 0.0,
+        };
+        assert!(seconds(&empty, crate::plan::Criterion::Reconfiguration).0.is_empty());
+    }
+    #[test]
+    fn section_179() {
+        assert!(super::section(&[]).unwrap().markdown.is_empty());
+    }
 }

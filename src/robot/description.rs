@@ -46,7 +46,7 @@ impl Robot {
     /// [`Error::NonFinite`] for a NaN in any row or rate; [`Error::InvalidSetting`] naming the field
     /// for a badly scaled number ([`check_dh_ranges`](super::check_dh_ranges), then [`check_ranges`](super::check_ranges): lengths, offsets,
     /// twists, limits, and limits whose `2pi` copies would exceed
-    /// [`crate::limits::MAX_CANDIDATES_PER_POINT`]); [`Error::UnsupportedStructure`] naming the
+    /// [`crate::tol::MAX_CANDIDATES_PER_POINT`]); [`Error::UnsupportedStructure`] naming the
     /// first DH entry outside the supported class; [`Error::InvalidLimits`] for `min > max` or a NaN
     /// limit; [`Error::InvalidSetting`] for a non-positive rate.
     ///
@@ -72,7 +72,7 @@ impl Robot {
     /// # Errors
     /// The errors of [`OpwParameters::validate`]; [`Error::InvalidSetting`] naming the field for a
     /// badly scaled number ([`check_ranges`](super::check_ranges): lengths, offsets, one-sided or far-off limits, limits
-    /// whose `2pi` copies would exceed [`crate::limits::MAX_CANDIDATES_PER_POINT`]);
+    /// whose `2pi` copies would exceed [`crate::tol::MAX_CANDIDATES_PER_POINT`]);
     /// [`Error::InvalidLimits`] for `min > max` or a NaN limit; [`Error::InvalidSetting`] for a
     /// non-positive or NaN rate.
     ///

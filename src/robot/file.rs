@@ -36,7 +36,7 @@ impl Robot {
     ///
     /// # Example
     /// ```
-    /// let text = ikpath::builtin::AKB_IRV1_TOML; // the repository's robots/akb-irv1.toml
+    /// let text = &std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/robots/akb-irv1.toml")).unwrap(); // the repository's robots/akb-irv1.toml
     /// assert!(ikpath::robot::Robot::from_toml_str(text, "akb-irv1.toml").is_ok());
     /// assert!(ikpath::robot::Robot::from_toml_str("name = 1", "bad.toml").is_err());
     /// ```

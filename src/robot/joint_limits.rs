@@ -65,7 +65,7 @@ impl JointLimit {
     /// holds each angle once, though not necessarily as the wrapped value (limits of `[190, 350]`
     /// degrees hold `q = -90` degrees as 270); `q` itself for an unbounded joint, which is
     /// continuous (its travel is wrap-aware instead). Empty when no copy is inside; at most
-    /// [`crate::limits::MAX_CANDIDATES_PER_POINT`] copies (a limit open on one side only, which no
+    /// [`crate::tol::MAX_CANDIDATES_PER_POINT`] copies (a limit open on one side only, which no
     /// robot has, would hold infinitely many).
     ///
     /// # Complexity
@@ -107,7 +107,7 @@ impl JointLimit {
         let take = if unbounded || self.width() <= two_pi {
             1
         } else {
-            crate::limits::MAX_CANDIDATES_PER_POINT as usize
+            crate::tol::MAX_CANDIDATES_PER_POINT as usize
         };
         (near..=far)
             .flat_map(|d| if d == 0 { [Some(0), None] } else { [Some(-d), Some(d)] })
@@ -327,7 +327,7 @@ mod tests {
             min: 0.0,
             max: f64::INFINITY,
         };
-        assert_eq!(open.copies(1.0).count() as u64, crate::limits::MAX_CANDIDATES_PER_POINT);
+        assert_eq!(open.copies(1.0).count() as u64, crate::tol::MAX_CANDIDATES_PER_POINT);
         assert!(open.contains_copy(-1.0));
         assert_eq!(open.most_copies(), u64::MAX);
         let nan = JointLimit {
@@ -341,6 +341,6 @@ mod tests {
             min: -1e300,
             max: 1e300,
         };
-        assert_eq!(huge.copies(0.0).count() as u64, crate::limits::MAX_CANDIDATES_PER_POINT);
+        assert_eq!(huge.copies(0.0).count() as u64, crate::tol::MAX_CANDIDATES_PER_POINT);
     }
 }

@@ -42,7 +42,7 @@ impl Robot {
     /// # Example
     /// ```
     /// let f = std::env::temp_dir().join("ikpath-doc-akb-irv1.toml");
-    /// std::fs::write(&f, ikpath::builtin::AKB_IRV1_TOML).unwrap(); // the repository's robots/akb-irv1.toml
+    /// std::fs::write(&f, &std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/robots/akb-irv1.toml")).unwrap()).unwrap(); // the repository's robots/akb-irv1.toml
     /// let r = ikpath::robot::Robot::from_file(&f).unwrap();
     /// assert_eq!(r.dh(), ikpath::robot::Robot::akb_irv1().dh());
     /// ```
@@ -60,7 +60,7 @@ impl Robot {
     ///
     /// # Example
     /// ```
-    /// let r = ikpath::robot::Robot::from_file_text(ikpath::builtin::AKB_IRV1_TOML, "akb-irv1.toml".as_ref()).unwrap();
+    /// let r = ikpath::robot::Robot::from_file_text(&std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/robots/akb-irv1.toml")).unwrap(), "akb-irv1.toml".as_ref()).unwrap();
     /// assert_eq!(r.name(), "akb-irv1");
     /// ```
     pub fn from_file_text(text: &str, path: &Path) -> Result<Robot> {

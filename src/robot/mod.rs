@@ -31,7 +31,7 @@ mod file;
 mod joint_limits;
 mod joints;
 mod load;
-pub mod opw;
+pub(crate) mod opw;
 mod presets;
 mod provenance;
 mod ranges;

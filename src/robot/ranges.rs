@@ -32,7 +32,7 @@ fn check_lengths(lengths: &[(String, f64)]) -> Result<()> {
         return Err(bad(
             lf.clone(),
             signed(lf),
-            format!("the largest length of an arm may be at most {MAX_ARM_SCALE} m (limits::MAX_ARM_SCALE)"),
+            format!("the largest length of an arm may be at most {MAX_ARM_SCALE} m (tol::MAX_ARM_SCALE)"),
         ));
     }
     if largest < MIN_ARM_SCALE {
@@ -87,7 +87,7 @@ fn check_limit_ranges(limits: &[JointLimit; 6]) -> Result<()> {
                 return Err(bad(
                     format!("joint {} {f}", i + 1),
                     v,
-                    "beyond 32 turns (limits::MAX_LIMIT_ANGLE); give an endless joint no limits".into(),
+                    "beyond 32 turns (tol::MAX_LIMIT_ANGLE); give an endless joint no limits".into(),
                 ));
             }
         }
@@ -104,7 +104,7 @@ fn check_limit_ranges(limits: &[JointLimit; 6]) -> Result<()> {
             .expect("six joints");
         let l = limits[i];
         return Err(Error::invalid_setting(format!("joint {} limits", i + 1), format!("[{:.4}, {:.4}] rad", l.min, l.max), format!(
-                "{n} copies 2pi apart fit; 8 branches x copies ({}) = {} per point > limits::MAX_CANDIDATES_PER_POINT = {}",
+                "{n} copies 2pi apart fit; 8 branches x copies ({}) = {} per point > tol::MAX_CANDIDATES_PER_POINT = {}",
                 copies.map(|c| c.to_string()).join(" x "),
                 match e {
                     Error::InvalidSetting { value, .. } => value,

@@ -27,7 +27,7 @@ use crate::robot::{JointLimit, LimitSet, Robot};
 /// use ikpath::survey::{survey_position, Axis, SurveySettings};
 /// let mut s = SurveySettings::default();
 /// (s.x, s.y, s.z) = (Axis::new(0.3, 0.6, 4), Axis::new(-0.2, 0.2, 3), Axis::new(0.2, 0.6, 3));
-/// let r = survey_position(&ikpath::Robot::akb_irv1(), &s).unwrap();
+/// let r = survey_position(&ikpath::robot::Robot::akb_irv1(), &s).unwrap();
 /// assert_eq!(r.computed, 36);
 /// ```
 pub fn survey_position(robot: &Robot, settings: &SurveySettings) -> Result<SurveyResult> {
@@ -50,7 +50,7 @@ pub fn survey_position(robot: &Robot, settings: &SurveySettings) -> Result<Surve
 /// let mut s = SurveySettings::default();
 /// (s.x, s.y, s.z) = (Axis::new(0.3, 0.6, 2), Axis::new(0.0, 0.0, 1), Axis::new(0.4, 0.4, 1));
 /// (s.roll, s.pitch, s.yaw) = (Axis::new(-0.5, 0.5, 3), Axis::new(-0.5, 0.5, 3), Axis::new(-0.5, 0.5, 3));
-/// let r = survey_full(&ikpath::Robot::akb_irv1(), &s).unwrap();
+/// let r = survey_full(&ikpath::robot::Robot::akb_irv1(), &s).unwrap();
 /// assert_eq!(r.computed, 2);
 /// ```
 pub fn survey_full(robot: &Robot, settings: &SurveySettings) -> Result<SurveyResult> {
@@ -78,7 +78,7 @@ pub fn survey(kind: SurveyKind, robot: &Robot, settings: &SurveySettings) -> Res
 /// let mut s = SurveySettings::default();
 /// (s.x, s.y, s.z) = (Axis::new(0.3, 0.6, 4), Axis::new(-0.2, 0.2, 3), Axis::new(0.2, 0.6, 3));
 /// let done = AtomicU64::new(0);
-/// let r = survey_with_progress(SurveyKind::Position, &ikpath::Robot::akb_irv1(), &s, &|n| {
+/// let r = survey_with_progress(SurveyKind::Position, &ikpath::robot::Robot::akb_irv1(), &s, &|n| {
 ///     done.fetch_add(n, Ordering::Relaxed);
 /// }).unwrap();
 /// assert_eq!(done.load(Ordering::Relaxed), r.computed);

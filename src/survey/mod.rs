@@ -15,7 +15,7 @@
 //!
 //! Grid points are numbered `index = ix + nx * (iy + ny * iz)` (x fastest), 0-based, and a sample
 //! `i` of an axis is `min + i * (max - min) / (samples - 1)` (both ends included). Orientations are
-//! `(roll, pitch, yaw)` with `R = Rz(yaw) Ry(pitch) Rx(roll)` ([`crate::Pose::from_xyz_rpy`]).
+//! `(roll, pitch, yaw)` with `R = Rz(yaw) Ry(pitch) Rx(roll)` ([`crate::kinematics::Pose::from_xyz_rpy`]).
 //!
 //! Speed without changing any answer: rayon over points; IK is solved once per (position,
 //! orientation) and all 8 branches x 3 limit sets are tested from that one answer; a point whose tool
@@ -36,7 +36,6 @@ mod svg;
 
 pub use compute::{survey, survey_full, survey_position, survey_with_progress};
 pub use paper::{paper_comparison, PaperComparison, PaperRow, PaperTableRow, PaperTables, PAPER_TABLES_JSON};
-pub use reach::{full_cull, full_safe, position_cull, ReachBound};
 pub use result::{
     merge, merge_files, read_csv, LabelCounts, PointBits, SetCounts, SurveyCounts, SurveyResult, CSV_HEADER,
 };

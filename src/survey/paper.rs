@@ -114,7 +114,7 @@ pub struct PaperComparison {
 /// # Example
 /// ```
 /// use ikpath::survey::{paper_comparison, survey_position, Axis, SurveySettings};
-/// let robot = ikpath::Robot::akb_irv1();
+/// let robot = ikpath::robot::Robot::akb_irv1();
 /// let mut s = SurveySettings::default();
 /// (s.x, s.y, s.z) = (Axis::new(0.3, 0.6, 4), Axis::new(-0.2, 0.2, 3), Axis::new(0.2, 0.6, 3));
 /// let c = paper_comparison(&robot, &survey_position(&robot, &s).unwrap()).unwrap();

@@ -39,12 +39,6 @@ pub struct ReachBound {
 
 impl ReachBound {
     /// The bound of a robot.
-    ///
-    /// # Example
-    /// ```
-    /// let b = ikpath::survey::ReachBound::of(&ikpath::Robot::akb_irv1());
-    /// assert!((b.outer - (0.3 + 0.11136f64.hypot(0.3))).abs() < 1e-15);
-    /// ```
     pub fn of(robot: &Robot) -> ReachBound {
         let p = robot.opw();
         let k = p.a2.hypot(p.c3);
@@ -67,13 +61,6 @@ impl ReachBound {
 /// Whether the wrist centre `c` (metres, OPW model base frame) is out of reach of both shoulders
 /// (exact annulus test with a safe margin): a grid point of the position survey whose `C` this
 /// rejects has no IK solution on any branch.
-///
-/// # Example
-/// ```
-/// let b = ikpath::survey::ReachBound::of(&ikpath::Robot::akb_irv1());
-/// assert!(ikpath::survey::position_cull(&b, [2.0, 0.0, 0.4]));
-/// assert!(!ikpath::survey::position_cull(&b, [0.5, 0.0, 0.4]));
-/// ```
 pub fn position_cull(b: &ReachBound, c: [f64; 3]) -> bool {
     let m = tol::SURVEY_CULL_MARGIN;
     let rho2 = c[0] * c[0] + c[1] * c[1];
@@ -92,13 +79,6 @@ pub fn position_cull(b: &ReachBound, c: [f64; 3]) -> bool {
 /// Whether the tool point `e` (metres, OPW model base frame) is farther than `c2 + k + w` (plus a
 /// safe margin) from the circle of joint-2 points: then no orientation has an IK solution on any
 /// branch.
-///
-/// # Example
-/// ```
-/// let b = ikpath::survey::ReachBound::of(&ikpath::Robot::akb_irv1());
-/// assert!(ikpath::survey::full_cull(&b, [1.2, 1.2, 1.2]));
-/// assert!(!ikpath::survey::full_cull(&b, [0.5, 0.0, 0.4]));
-/// ```
 pub fn full_cull(b: &ReachBound, e: [f64; 3]) -> bool {
     let rho = e[0].hypot(e[1]);
     let d = (rho - b.a1.hypot(b.b)).hypot(e[2] - b.c1);
@@ -113,13 +93,6 @@ pub fn full_cull(b: &ReachBound, e: [f64; 3]) -> bool {
 /// holds. For an arm plane off the base axis (`b != 0`) the map `C -> sqrt(rho^2 - b^2)` is not
 /// Lipschitz near the cylinder, and no bits are proven. The full survey uses it to skip the
 /// per-orientation test of no-limit bits; limits still need IK.
-///
-/// # Example
-/// ```
-/// let b = ikpath::survey::ReachBound::of(&ikpath::Robot::akb_irv1());
-/// assert_ne!(ikpath::survey::full_safe(&b, [0.5, 0.0, 0.4]), 0);
-/// assert_eq!(ikpath::survey::full_safe(&b, [1.0, 0.0, 0.4]), 0);
-/// ```
 pub fn full_safe(b: &ReachBound, e: [f64; 3]) -> u32 {
     if b.b != 0.0 {
         return 0;
@@ -134,4 +107,34 @@ pub fn full_safe(b: &ReachBound, e: [f64; 3]) -> u32 {
     let front = if safe(rho - b.a1) { 0x33 * 0x010101 } else { 0 };
     let rear = if safe(rho + b.a1) { 0xcc * 0x010101 } else { 0 };
     front | rear
+}
+
+#[cfg(test)]
+mod doc_examples {
+    #[allow(unused_imports)]
+    use super::*;
+
+    #[test]
+    fn of_44() {
+        let b = super::ReachBound::of(&crate::robot::Robot::akb_irv1());
+        assert!((b.outer - (0.3 + 0.11136f64.hypot(0.3))).abs() < 1e-15);
+    }
+    #[test]
+    fn position_cull_72() {
+        let b = super::ReachBound::of(&crate::robot::Robot::akb_irv1());
+        assert!(super::position_cull(&b, [2.0, 0.0, 0.4]));
+        assert!(!super::position_cull(&b, [0.5, 0.0, 0.4]));
+    }
+    #[test]
+    fn full_cull_97() {
+        let b = super::ReachBound::of(&crate::robot::Robot::akb_irv1());
+        assert!(super::full_cull(&b, [1.2, 1.2, 1.2]));
+        assert!(!super::full_cull(&b, [0.5, 0.0, 0.4]));
+    }
+    #[test]
+    fn full_safe_118() {
+        let b = super::ReachBound::of(&crate::robot::Robot::akb_irv1());
+        assert_ne!(super::full_safe(&b, [0.5, 0.0, 0.4]), 0);
+        assert_eq!(super::full_safe(&b, [1.0, 0.0, 0.4]), 0);
+    }
 }

@@ -28,7 +28,7 @@ impl PointBits {
     ///
     /// # Example
     /// ```
-    /// use ikpath::{survey::PointBits, robot::LimitSet, Branch};
+    /// use ikpath::{kinematics::Branch, robot::LimitSet, survey::PointBits};
     /// let p = PointBits { index: 0, bits: 1 << 8 }; // branch 1 under the survey limits
     /// assert!(p.has(LimitSet::Survey, Branch::ALL[0]));
     /// assert!(!p.has(LimitSet::None, Branch::ALL[0]));
@@ -196,7 +196,7 @@ impl SurveyResult {
     /// use ikpath::survey::{survey_position, Axis, SurveyResult, SurveySettings};
     /// let mut s = SurveySettings::default();
     /// (s.x, s.y, s.z) = (Axis::new(0.3, 0.6, 4), Axis::new(-0.2, 0.2, 3), Axis::new(0.2, 0.6, 3));
-    /// let r = survey_position(&ikpath::Robot::akb_irv1(), &s).unwrap();
+    /// let r = survey_position(&ikpath::robot::Robot::akb_irv1(), &s).unwrap();
     /// let text = serde_json::to_string(&r).unwrap();
     /// assert_eq!(SurveyResult::from_json_str(&text, "s.json").unwrap(), r);
     /// let tampered = text.replace("\"computed\":36", "\"computed\":35");
@@ -305,7 +305,7 @@ pub const CSV_HEADER: [&str; 7] = ["index", "ix", "iy", "iz", "x", "y", "z"];
 /// use ikpath::survey::{read_csv, survey_position, Axis, SurveySettings};
 /// let mut s = SurveySettings::default();
 /// (s.x, s.y, s.z) = (Axis::new(0.3, 0.6, 4), Axis::new(-0.2, 0.2, 3), Axis::new(0.2, 0.6, 3));
-/// let r = survey_position(&ikpath::Robot::akb_irv1(), &s).unwrap();
+/// let r = survey_position(&ikpath::robot::Robot::akb_irv1(), &s).unwrap();
 /// let mut buf = Vec::new();
 /// r.write_csv(&mut buf).unwrap();
 /// assert_eq!(read_csv(buf.as_slice(), "mem").unwrap(), r.points);
@@ -398,7 +398,7 @@ fn count(settings: &SurveySettings, points: &[PointBits]) -> SurveyCounts {
 /// # Example
 /// ```
 /// use ikpath::survey::{merge, survey_position, Axis, Shard, SurveySettings};
-/// let robot = ikpath::Robot::akb_irv1();
+/// let robot = ikpath::robot::Robot::akb_irv1();
 /// let mut s = SurveySettings::default();
 /// (s.x, s.y, s.z) = (Axis::new(0.3, 0.6, 4), Axis::new(-0.2, 0.2, 3), Axis::new(0.2, 0.6, 3));
 /// let whole = survey_position(&robot, &s).unwrap();
@@ -431,7 +431,7 @@ pub fn merge(parts: &[SurveyResult]) -> Result<SurveyResult> {
 /// # Example
 /// ```
 /// use ikpath::survey::{merge_files, survey_position, Axis, Shard, SurveySettings};
-/// let robot = ikpath::Robot::akb_irv1();
+/// let robot = ikpath::robot::Robot::akb_irv1();
 /// let mut s = SurveySettings::default();
 /// (s.x, s.y, s.z) = (Axis::new(0.3, 0.6, 4), Axis::new(-0.2, 0.2, 3), Axis::new(0.2, 0.6, 3));
 /// let a = survey_position(&robot, &s.with_shard(Shard { index: 1, count: 2 })).unwrap();

@@ -230,8 +230,8 @@ impl SurveySettings {
     /// # Errors
     /// [`Error::InvalidSetting`] naming the first bad field (`x.min`, `roll.samples`, `orientation`,
     /// `limit_sets`, `shard`, ...), as [`Axis::validate`] and [`Shard::validate`]; a grid with more
-    /// than [`crate::limits::MAX_GRID_POINTS`] points (`grid`), an orientation grid with more than
-    /// [`crate::limits::MAX_ORIENTATIONS`] (`orientations`), and more shards than grid points
+    /// than [`crate::tol::MAX_GRID_POINTS`] points (`grid`), an orientation grid with more than
+    /// [`crate::tol::MAX_ORIENTATIONS`] (`orientations`), and more shards than grid points
     /// (`shard`: every shard holds at least one point) are refused; the products are computed with
     /// checked arithmetic.
     ///
@@ -271,24 +271,24 @@ impl SurveySettings {
         self.shard.validate()?;
         let product = |a: &Axis, b: &Axis, c: &Axis| (a.samples as u128) * (b.samples as u128) * (c.samples as u128);
         let total = product(&self.x, &self.y, &self.z);
-        if total > crate::limits::MAX_GRID_POINTS as u128 {
+        if total > crate::tol::MAX_GRID_POINTS as u128 {
             return Err(Error::invalid_setting(
                 "grid",
                 total,
                 format!(
-                    "more than {} grid points (limits::MAX_GRID_POINTS)",
-                    crate::limits::MAX_GRID_POINTS
+                    "more than {} grid points (tol::MAX_GRID_POINTS)",
+                    crate::tol::MAX_GRID_POINTS
                 ),
             ));
         }
         let orientations = product(&self.roll, &self.pitch, &self.yaw);
-        if orientations > crate::limits::MAX_ORIENTATIONS as u128 {
+        if orientations > crate::tol::MAX_ORIENTATIONS as u128 {
             return Err(Error::invalid_setting(
                 "orientations",
                 orientations,
                 format!(
-                    "more than {} orientations (limits::MAX_ORIENTATIONS)",
-                    crate::limits::MAX_ORIENTATIONS
+                    "more than {} orientations (tol::MAX_ORIENTATIONS)",
+                    crate::tol::MAX_ORIENTATIONS
                 ),
             ));
         }

@@ -28,7 +28,7 @@ use crate::kinematics::Branch;
 /// let mut s = SurveySettings::default();
 /// (s.x, s.y, s.z) = (Axis::new(0.3, 0.6, 4), Axis::new(-0.2, 0.2, 3), Axis::new(0.2, 0.6, 3));
 /// s.limit_sets = vec![ikpath::robot::LimitSet::None];
-/// let r = survey_position(&ikpath::Robot::akb_irv1(), &s).unwrap();
+/// let r = survey_position(&ikpath::robot::Robot::akb_irv1(), &s).unwrap();
 /// let dir = std::env::temp_dir().join("ikpath-doc-svg");
 /// let files = write_svgs(&r, &dir).unwrap();
 /// assert_eq!(files.len(), 8);
@@ -176,7 +176,7 @@ mod tests {
         let mut s = SurveySettings::default();
         (s.x, s.y, s.z) = (Axis::new(0.3, 0.6, 4), Axis::new(-0.2, 0.2, 3), Axis::new(0.2, 0.6, 3));
         s.limit_sets = vec![LimitSet::None];
-        let r = survey_position(&crate::Robot::akb_irv1(), &s).unwrap();
+        let r = survey_position(&crate::robot::Robot::akb_irv1(), &s).unwrap();
         let b = Branch::ALL[0];
         let svg = render(&r, bit(LimitSet::None, b), "demo survey");
         assert!(svg.contains("demo survey"));

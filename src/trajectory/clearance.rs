@@ -67,8 +67,8 @@ impl JointMotion for Between<'_> {
 ///
 /// # Example
 /// ```
-/// use ikpath::{collision::Checker, geometry::RobotGeometry, plan_path, path::experiments::experiment, scene::Scene};
-/// use ikpath::{trajectory::{self, clearance}, LimitSet, PlanOptions, Robot};
+/// use ikpath::{collision::Checker, execute::plan_path, geometry::RobotGeometry, path::experiments::experiment, scene::Scene};
+/// use ikpath::{plan::PlanOptions, robot::{LimitSet, Robot}, trajectory};
 /// let (robot, path) = (Robot::preset("abb-irb2400-10").unwrap(), experiment(3, 20).unwrap());
 /// let o = PlanOptions { limits: LimitSet::Table1, ..Default::default() };
 /// let p = plan_path(&robot, &path, &o).unwrap();
@@ -79,7 +79,7 @@ impl JointMotion for Between<'_> {
 /// let post = format!("[[object]]\nname = \"post\"\nbox = [0.05, 0.05, 0.05]\npose = [{}, {}, {}, 0, 0, 0]\n", x[0], x[1], x[2]);
 /// let scene = Scene::from_toml_str(&post, "cell.toml".as_ref()).unwrap();
 /// let c = Checker::new(&RobotGeometry::approximate(&robot), &scene).unwrap();
-/// let check = clearance::check(&t, &t.samples().unwrap(), &c, robot.max_acceleration().unwrap());
+/// let check = trajectory::check_clearance(&t, &t.samples().unwrap(), &c, robot.max_acceleration().unwrap());
 /// assert!(!check.ok);
 /// assert_eq!(check.min.unwrap().0, 0.0);
 /// assert!(check.failure.unwrap().message.starts_with("t = 0.000000 s"));

@@ -80,7 +80,7 @@ pub(crate) struct Segment {
 /// ```
 /// use ikpath::path::experiments::experiment;
 /// use ikpath::trajectory::{self, SegmentId, Settings};
-/// use ikpath::{plan_path, LimitSet, PlanOptions, Robot};
+/// use ikpath::{execute::plan_path, plan::PlanOptions, robot::{LimitSet, Robot}};
 /// let robot = Robot::akb_irv1();
 /// let path = experiment(1, 20).unwrap();
 /// let options = PlanOptions { limits: LimitSet::Survey, ..PlanOptions::default() };

@@ -49,7 +49,7 @@
 //! ```
 //! use ikpath::path::experiments::experiment;
 //! use ikpath::trajectory::{self, Settings};
-//! use ikpath::{plan_path, LimitSet, PlanOptions, Robot};
+//! use ikpath::{execute::plan_path, plan::PlanOptions, robot::{LimitSet, Robot}};
 //!
 //! let robot = Robot::akb_irv1();
 //! let path = experiment(1, 20).unwrap();
@@ -65,20 +65,20 @@
 //! # let _ = q;
 //! ```
 
-pub mod blend;
-pub mod clearance;
+pub(crate) mod blend;
+pub(crate) mod clearance;
 mod joint_trajectory;
-pub mod param;
-pub mod path;
+pub(crate) mod param;
+pub(crate) mod path;
 mod plan_data;
-pub mod reconfigure;
-pub mod sample;
+pub(crate) mod reconfigure;
+pub(crate) mod sample;
 mod settings;
 mod stages;
-pub mod stretches;
+pub(crate) mod stretches;
 mod summary;
 mod tool;
-pub mod verify;
+pub(crate) mod verify;
 
 pub use blend::BlendSettings;
 pub use joint_trajectory::{Piece, Trajectory};
@@ -89,10 +89,15 @@ pub use reconfigure::Motion;
 pub use sample::Sample;
 pub use settings::{Settings, SharedChecker};
 pub use stages::{build, from_plan};
-pub use stretches::{from_plan_stretches, Stretch};
+pub use stretches::{covered_stretches, from_plan_stretches, join as join_stretches, stretch, Stretch};
 pub use summary::{
     Check, Failure, LimitsSummary, Method, Reconfiguration, SegmentId, Summary, TrackSummary, Transit, Verified,
 };
 
-// Re-exported where callers found them before the closed forms moved below the planner.
-pub use crate::motion_time::{rest_to_rest_duration, stop_resume_time, RateLimits};
+pub use blend::window;
+pub use clearance::{check as check_clearance, ClearanceCheck};
+pub use param::{parameterize, ParamStatus};
+pub use path::{interpolate_pose, segment_deviation};
+pub use reconfigure::state_to_state_duration;
+// The closed forms of rest-to-rest motions live below the planner, which charges them.
+pub use crate::motion_time::{rest_to_rest_duration, rest_to_rest_time, stop_resume_time, RateLimits, RestToRest};

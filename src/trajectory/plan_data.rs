@@ -30,7 +30,7 @@ impl PlanData {
     ///
     /// # Example
     /// ```
-    /// use ikpath::{plan_path, PlanOptions, LimitSet, Robot, path::experiments::experiment};
+    /// use ikpath::{execute::plan_path, path::experiments::experiment, plan::PlanOptions, robot::{LimitSet, Robot}};
     /// let path = experiment(1, 20).unwrap();
     /// let plan = plan_path(&Robot::akb_irv1(), &path, &PlanOptions { limits: LimitSet::Survey, ..Default::default() }).unwrap();
     /// let d = ikpath::trajectory::PlanData::from_plan(&plan, &path).unwrap();

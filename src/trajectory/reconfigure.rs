@@ -42,8 +42,8 @@ pub type JointState = (Joints, Joints, Joints);
 ///
 /// # Example
 /// ```
-/// use ikpath::motion_time::{rest_to_rest_duration, RateLimits};
-/// use ikpath::trajectory::reconfigure::state_to_state_duration;
+/// use ikpath::trajectory::{RateLimits, rest_to_rest_duration};
+/// use ikpath::trajectory::state_to_state_duration;
 /// let limits = RateLimits { velocity: [1.0; 6], acceleration: [1.0; 6], jerk: None };
 /// let (a, b) = ([0.0; 6], [0.5; 6]);
 /// let still = state_to_state_duration(&limits, &(a, [0.0; 6], [0.0; 6]), &(b, [0.0; 6], [0.0; 6])).unwrap();
@@ -140,9 +140,9 @@ impl Motion {
     ///
     /// # Example
     /// ```
-    /// use ikpath::motion_time::{rest_to_rest_duration, RateLimits};
-    /// use ikpath::trajectory::reconfigure::Motion;
-    /// let limits = RateLimits::of_robot(&ikpath::Robot::akb_irv1()).unwrap();
+    /// use ikpath::trajectory::{RateLimits, rest_to_rest_duration};
+    /// use ikpath::trajectory::Motion;
+    /// let limits = RateLimits::of_robot(&ikpath::robot::Robot::akb_irv1()).unwrap();
     /// let (a, b) = ([0.0; 6], [0.5, -0.2, 0.1, 3.0, 0.4, -2.0]);
     /// let m = Motion::rest_to_rest(&limits, &a, &b).unwrap();
     /// assert!((m.duration() - rest_to_rest_duration(&limits, &a, &b)).abs() < 1e-9);

@@ -48,13 +48,6 @@ pub struct Sample {
 /// # Errors
 /// [`Error::InvalidSetting`] (field `rate`) for a rate that is not a positive finite number, or one
 /// that would give more than [`tol::MAX_TRAJECTORY_SAMPLES`] samples.
-///
-/// # Example
-/// ```
-/// let t = ikpath::trajectory::sample::times(0.01, 250.0).unwrap();
-/// assert_eq!(t, vec![0.0, 0.004, 0.008, 0.01]);
-/// assert_eq!(ikpath::trajectory::sample::times(0.0, 250.0).unwrap(), vec![0.0]);
-/// ```
 pub fn times(duration: f64, rate: f64) -> Result<Vec<f64>> {
     if !(rate.is_finite() && rate > 0.0) {
         return Err(Error::invalid_setting(
@@ -147,17 +140,6 @@ pub const CSV_HEADER: &str = "time,q1,q2,q3,q4,q5,q6,qd1,qd2,qd3,qd4,qd5,qd6,qdd
 ///
 /// # Errors
 /// [`Error::Io`] (path `"<trajectory csv>"`) when the writer fails.
-///
-/// # Example
-/// ```
-/// use ikpath::trajectory::{sample::write_csv, Sample, SegmentId};
-/// let s = Sample { time: 0.0, q: [0.5; 6], qd: [0.0; 6], qdd: [0.0; 6], segment: SegmentId::Track(1) };
-/// let mut out = Vec::new();
-/// write_csv(&[s], &mut out).unwrap();
-/// let text = String::from_utf8(out).unwrap();
-/// assert!(text.starts_with("time,q1,"));
-/// assert!(text.ends_with("\n0,0.5,0.5,0.5,0.5,0.5,0.5,0,0,0,0,0,0,0,0,0,0,0,0,track1\n"));
-/// ```
 pub fn write_csv(samples: &[Sample], mut out: impl Write) -> Result<()> {
     let io = |cause| Error::Io {
         path: "<trajectory csv>".into(),
@@ -176,4 +158,33 @@ pub fn write_csv(samples: &[Sample], mut out: impl Write) -> Result<()> {
         out.write_all(line.as_bytes()).map_err(io)?;
     }
     out.flush().map_err(io)
+}
+
+#[cfg(test)]
+mod doc_examples {
+    #[allow(unused_imports)]
+    use super::*;
+
+    #[test]
+    fn times_53() {
+        let t = super::times(0.01, 250.0).unwrap();
+        assert_eq!(t, vec![0.0, 0.004, 0.008, 0.01]);
+        assert_eq!(super::times(0.0, 250.0).unwrap(), vec![0.0]);
+    }
+    #[test]
+    fn write_csv_152() {
+        use crate::trajectory::{Sample, SegmentId};
+        let s = Sample {
+            time: 0.0,
+            q: [0.5; 6],
+            qd: [0.0; 6],
+            qdd: [0.0; 6],
+            segment: SegmentId::Track(1),
+        };
+        let mut out = Vec::new();
+        write_csv(&[s], &mut out).unwrap();
+        let text = String::from_utf8(out).unwrap();
+        assert!(text.starts_with("time,q1,"));
+        assert!(text.ends_with("\n0,0.5,0.5,0.5,0.5,0.5,0.5,0,0,0,0,0,0,0,0,0,0,0,0,track1\n"));
+    }
 }

@@ -41,10 +41,10 @@ pub struct Stretch {
 ///
 /// # Example
 /// ```
-/// use ikpath::{plan_path, LimitSet, PlanOptions, Robot, path::experiments::experiment};
+/// use ikpath::{execute::plan_path, path::experiments::experiment, plan::PlanOptions, robot::{LimitSet, Robot}};
 /// let path = experiment(1, 20).unwrap();
 /// let plan = plan_path(&Robot::akb_irv1(), &path, &PlanOptions { limits: LimitSet::Survey, ..Default::default() }).unwrap();
-/// let s = ikpath::trajectory::stretches::covered_stretches(&plan);
+/// let s = ikpath::trajectory::covered_stretches(&plan);
 /// assert_eq!((s.len(), s[0].first, s[0].last), (1, 1, 20));
 /// ```
 pub fn covered_stretches(plan: &Plan) -> Vec<Run> {
@@ -64,13 +64,13 @@ pub fn covered_stretches(plan: &Plan) -> Vec<Run> {
 ///
 /// # Example
 /// ```
-/// use ikpath::{candidates::Run, plan_path, trajectory, LimitSet, PlanOptions, Robot, path::experiments::experiment};
+/// use ikpath::{trajectory, candidates::Run, execute::plan_path, path::experiments::experiment, plan::PlanOptions, robot::{LimitSet, Robot}};
 /// let (robot, path) = (Robot::akb_irv1(), experiment(1, 20).unwrap());
 /// let o = PlanOptions { limits: LimitSet::Survey, ..Default::default() };
 /// let (av, s) = (o.availability(&robot, &path).unwrap(), o.settings(&robot, &path).unwrap());
 /// let plan = plan_path(&robot, &path, &o).unwrap();
 /// let ts = trajectory::Settings::default();
-/// let part = trajectory::stretches::stretch(&robot, LimitSet::Survey, &path, &plan, &av, &s, &ts, Run { first: 5, last: 12 }).unwrap();
+/// let part = trajectory::stretch(&robot, LimitSet::Survey, &path, &plan, &av, &s, &ts, Run { first: 5, last: 12 }).unwrap();
 /// assert!(part.summary().verified.ok);
 /// ```
 #[allow(clippy::too_many_arguments)] // the inputs of `from_plan`, the availability and the stretch
@@ -115,14 +115,14 @@ pub fn stretch(
 ///
 /// # Example
 /// ```
-/// use ikpath::{plan_path, trajectory, LimitSet, PlanOptions, Robot, path::experiments::experiment};
+/// use ikpath::{trajectory, execute::plan_path, path::experiments::experiment, plan::PlanOptions, robot::{LimitSet, Robot}};
 /// let (robot, path) = (Robot::akb_irv1(), experiment(3, 100).unwrap());
 /// let o = PlanOptions { limits: LimitSet::Survey, ..Default::default() };
 /// let (av, s) = (o.availability(&robot, &path).unwrap(), o.settings(&robot, &path).unwrap());
 /// let plan = plan_path(&robot, &path, &o).unwrap();
 /// let ts = trajectory::Settings::default();
-/// let parts = trajectory::stretches::from_plan_stretches(&robot, LimitSet::Survey, &path, &plan, &av, &s, &ts).unwrap();
-/// assert_eq!(parts.len(), trajectory::stretches::covered_stretches(&plan).len());
+/// let parts = trajectory::from_plan_stretches(&robot, LimitSet::Survey, &path, &plan, &av, &s, &ts).unwrap();
+/// assert_eq!(parts.len(), trajectory::covered_stretches(&plan).len());
 /// ```
 pub fn from_plan_stretches(
     robot: &Robot,
@@ -174,10 +174,10 @@ pub fn from_plan_stretches(
 /// let p = plan(&Exact::default(), &Problem::new(&av, &s)).unwrap();
 /// let ts = trajectory::Settings::default();
 /// let parts = trajectory::from_plan_stretches(&robot, LimitSet::Survey, &path, &p, &av, &s, &ts).unwrap();
-/// let t = trajectory::stretches::join(&robot, LimitSet::Survey, &path, &parts, &ts).unwrap();
+/// let t = trajectory::join_stretches(&robot, LimitSet::Survey, &path, &parts, &ts).unwrap();
 /// assert!(t.summary().verified.ok);
 /// assert_eq!(t.summary().transits.len(), 1);
-/// assert_eq!(t.summary().uncovered, vec![ikpath::Run { first: 11, last: 15 }]);
+/// assert_eq!(t.summary().uncovered, vec![ikpath::candidates::Run { first: 11, last: 15 }]);
 /// assert!(t.pieces().iter().any(|p| p.segment() == SegmentId::Transit(1)));
 /// ```
 pub fn join(

@@ -167,7 +167,7 @@ pub struct Summary {
     /// Per tracking segment, in order.
     pub segments: Vec<TrackSummary>,
     /// The transits, in order: a plan with uncovered points executed as one trajectory, its
-    /// covered stretches joined by rest-to-rest joint motions ([`super::stretches::join`]).
+    /// covered stretches joined by rest-to-rest joint motions ([`crate::trajectory::join_stretches`]).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub transits: Vec<Transit>,
     /// The runs of path points (1-based) the trajectory does not track: no candidate covers them,

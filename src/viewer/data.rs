@@ -430,7 +430,7 @@ impl ViewerData {
     /// # Example
     /// ```
     /// use ikpath::viewer::{MeshFormat, ViewerData, ViewerRobot};
-    /// let mut d = ViewerData::new("t", ViewerRobot::from_robot(&ikpath::Robot::akb_irv1()));
+    /// let mut d = ViewerData::new("t", ViewerRobot::from_robot(&ikpath::robot::Robot::akb_irv1()));
     /// let a = d.add_mesh(MeshFormat::Stl, b"solid a\nendsolid a\n".to_vec());
     /// let b = d.add_mesh(MeshFormat::Stl, b"solid a\nendsolid a\n".to_vec());
     /// assert_eq!((a, b, d.meshes.len()), (0, 0, 1));
@@ -461,7 +461,7 @@ impl ViewerData {
     /// # Example
     /// ```
     /// use ikpath::viewer::{ViewerData, ViewerRobot};
-    /// let mut d = ViewerData::new("t", ViewerRobot::from_robot(&ikpath::Robot::akb_irv1()));
+    /// let mut d = ViewerData::new("t", ViewerRobot::from_robot(&ikpath::robot::Robot::akb_irv1()));
     /// assert!(d.validate().is_ok());
     /// d.robot.tool_link = 99;
     /// assert!(d.validate().unwrap_err().to_string().contains("viewer.robot.tool_link"));
@@ -544,7 +544,7 @@ impl ViewerRobot {
     ///
     /// # Example
     /// ```
-    /// use ikpath::{fk, viewer::ViewerRobot, Robot};
+    /// use ikpath::{kinematics::fk, robot::Robot, viewer::ViewerRobot};
     /// let robot = Robot::akb_irv1();
     /// let v = ViewerRobot::from_robot(&robot);
     /// let q = [0.3, -0.2, 0.4, 0.5, -0.6, 0.7];
@@ -781,7 +781,7 @@ mod tests {
 
     #[test]
     fn validate_names_the_bad_field() {
-        let robot = crate::Robot::akb_irv1();
+        let robot = crate::robot::Robot::akb_irv1();
         let base = ViewerData::new("t", ViewerRobot::from_robot(&robot));
         type Edit = Box<dyn Fn(&mut ViewerData)>;
         let cases: Vec<(Edit, &str)> = vec![

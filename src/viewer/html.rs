@@ -30,7 +30,7 @@ const VERSION_MARK: &str = "<!--ikpath:three-version-->";
 /// # Example
 /// ```
 /// use ikpath::viewer::{to_html, ViewerData, ViewerRobot};
-/// let mut data = ViewerData::new("x", ViewerRobot::from_robot(&ikpath::Robot::akb_irv1()));
+/// let mut data = ViewerData::new("x", ViewerRobot::from_robot(&ikpath::robot::Robot::akb_irv1()));
 /// data.robot.name = "</script><b>".into();
 /// let page = to_html(&data).unwrap();
 /// assert!(page.contains(r"\u003c/script\u003e\u003cb\u003e") && !page.contains("<b>"));
@@ -68,7 +68,7 @@ pub fn to_html(data: &ViewerData) -> Result<String> {
 /// ```
 /// use ikpath::viewer::{write_html, ViewerData, ViewerRobot};
 /// let f = std::env::temp_dir().join(format!("ikpath-doc-viewer-{}.html", std::process::id()));
-/// write_html(&f, &ViewerData::new("x", ViewerRobot::from_robot(&ikpath::Robot::akb_irv1()))).unwrap();
+/// write_html(&f, &ViewerData::new("x", ViewerRobot::from_robot(&ikpath::robot::Robot::akb_irv1()))).unwrap();
 /// assert!(std::fs::read_to_string(&f).unwrap().contains("ikpath-state"));
 /// # std::fs::remove_file(&f).unwrap();
 /// ```
@@ -159,7 +159,7 @@ mod tests {
     #[test]
     fn hostile_names_stay_inside_the_json() {
         let hostile = "</script><img src=x onerror=alert(1)>&amp;\u{2028}\u{2029}\"'<!--";
-        let mut data = ViewerData::new(hostile, ViewerRobot::from_robot(&crate::Robot::akb_irv1()));
+        let mut data = ViewerData::new(hostile, ViewerRobot::from_robot(&crate::robot::Robot::akb_irv1()));
         data.robot.name = hostile.into();
         data.robot.links[1].name = hostile.into();
         data.scene.objects.push(SceneObject {
@@ -188,7 +188,7 @@ mod tests {
 
     #[test]
     fn the_same_data_gives_the_same_bytes() {
-        let data = ViewerData::new("x", ViewerRobot::from_robot(&crate::Robot::akb_irv1()));
+        let data = ViewerData::new("x", ViewerRobot::from_robot(&crate::robot::Robot::akb_irv1()));
         assert_eq!(to_html(&data).unwrap(), to_html(&data).unwrap());
     }
 }

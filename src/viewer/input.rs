@@ -78,7 +78,7 @@ impl ViewerData {
     ///
     /// # Example
     /// ```
-    /// use ikpath::{path::experiments::experiment, plan_path, trajectory, LimitSet, PlanOptions, Robot};
+    /// use ikpath::{trajectory, execute::plan_path, path::experiments::experiment, plan::PlanOptions, robot::{LimitSet, Robot}};
     /// use ikpath::viewer::{to_html, ViewerData, ViewerInput};
     /// let (robot, path) = (Robot::akb_irv1(), experiment(1, 20).unwrap());
     /// let o = PlanOptions { limits: LimitSet::Survey, ..Default::default() };

@@ -52,7 +52,7 @@
 //! # Example
 //! ```
 //! use ikpath::viewer::{to_html, StrategyData, ViewerData, ViewerRobot};
-//! use ikpath::Robot;
+//! use ikpath::robot::Robot;
 //!
 //! let robot = Robot::akb_irv1();
 //! let mut data = ViewerData::new("demo", ViewerRobot::from_robot(&robot));

@@ -44,7 +44,7 @@ impl ViewerData {
     ///
     /// # Example
     /// ```
-    /// use ikpath::{geometry::RobotGeometry, viewer::ViewerData, Robot};
+    /// use ikpath::{geometry::RobotGeometry, robot::Robot, viewer::ViewerData};
     /// let robot = Robot::akb_irv1();
     /// let capsules = ViewerData::of_robot("demo", &robot, Some(&RobotGeometry::approximate(&robot))).unwrap();
     /// assert_eq!(capsules.robot, ikpath::viewer::ViewerRobot::from_robot(&robot));
@@ -71,7 +71,7 @@ impl ViewerData {
     /// use ikpath::{scene::Scene, viewer::{ViewerData, ViewerRobot}};
     /// let scene = Scene::from_toml_str("[[object]]\nname = \"table\"\nbox = [1, 1, 0.05]\npose = [1, 0, 0, 0, 0, 0]\n",
     ///     "cell.toml".as_ref()).unwrap();
-    /// let mut d = ViewerData::new("t", ViewerRobot::from_robot(&ikpath::Robot::akb_irv1()));
+    /// let mut d = ViewerData::new("t", ViewerRobot::from_robot(&ikpath::robot::Robot::akb_irv1()));
     /// d.add_scene(&scene).unwrap();
     /// assert_eq!(d.scene.objects[0].name, "table");
     /// ```

@@ -20,7 +20,7 @@ impl ViewerRobot {
     ///
     /// # Example
     /// ```
-    /// use ikpath::{fk, viewer::ViewerRobot, Robot};
+    /// use ikpath::{kinematics::fk, robot::Robot, viewer::ViewerRobot};
     /// let robot = Robot::preset("abb-irb2400-10").unwrap();
     /// let v = ViewerRobot::from_robot(&robot);
     /// assert_eq!(v.links[v.tool_link].name, "tool");

@@ -30,7 +30,7 @@ impl DhRobot {
 /// The old `ik`: the pose checks of the public entry point (the same arithmetic as ikpath's
 /// `check_pose`; its errors are built out of line there, here they are one fixed error), then
 /// [`ik_reference`]. This is what
-/// the previous solver's callers paid per pose, so `benches/ik.rs` times it against `ikpath::ik`.
+/// the previous solver's callers paid per pose, so `benches/ik.rs` times it against `ikpath::kinematics::ik`.
 pub fn ik_reference_checked(robot: &DhRobot, pose: &Pose) -> ikpath::Result<IkSolutions> {
     let (p, m) = (pose.position.as_slice(), pose.rotation.matrix());
     let r = m.as_slice();

@@ -34,6 +34,6 @@ pub fn runner_seeded(default_cases: u32, default_seed: u64) -> TestRunner {
 
 /// The certificate of an exact plan (a test failure when there is none).
 #[allow(dead_code)] // each test binary compiles its own copy of this module
-pub fn cert(p: &ikpath::Plan) -> &ikpath::plan::Certificate {
+pub fn cert(p: &ikpath::plan::Plan) -> &ikpath::plan::Certificate {
     p.certificate.as_ref().expect("an exact plan carries its certificate")
 }

@@ -99,8 +99,8 @@ pub fn segment(robot: &Robot, seed: u64, points: usize, scale: f64) -> (Vec<Pose
 }
 
 use ikpath::kinematics::{fk, jacobian};
-use ikpath::trajectory::param::{TimedPath, TrackingLimits};
-use ikpath::trajectory::path::segment_deviation;
+use ikpath::trajectory::segment_deviation;
+use ikpath::trajectory::{TimedPath, TrackingLimits};
 
 /// Relative slack of the dense checks: rounding only (the limits hold exactly in continuous time).
 pub const SLACK: f64 = 1e-9;

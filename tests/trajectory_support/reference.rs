@@ -18,7 +18,7 @@
 
 use ikpath::kinematics::jacobian;
 use ikpath::robot::Robot;
-use ikpath::trajectory::path::JointPath;
+use ikpath::trajectory::JointPath;
 
 /// Limits of the reference (jerk is not part of it).
 #[derive(Debug, Clone, Copy)]

@@ -73,7 +73,7 @@ pub fn viewer_data(urdf_text: &str, urdf_dir: &Path, packages: &Path, tool: &str
     let robot = urdf_rs::read_from_string(urdf_text).expect("a URDF");
     let t = tree(&robot, tool);
     let index: HashMap<&str, usize> = t.order.iter().enumerate().map(|(i, (n, _))| (*n, i)).collect();
-    let mut data = ViewerData::new("", ViewerRobot::from_robot(&ikpath::Robot::akb_irv1()));
+    let mut data = ViewerData::new("", ViewerRobot::from_robot(&ikpath::robot::Robot::akb_irv1()));
     let mut links = Vec::new();
     for (name, joint) in &t.order {
         let link = robot.links.iter().find(|l| l.name == *name).unwrap();

@@ -125,19 +125,19 @@ impl BlendSettings {
         }
         // The upper caps keep the window's sample arithmetic (`free + 2 * track` steps) far from
         // overflow and its allocation within the trajectory's own sample cap.
-        let cap = crate::limits::MAX_TRAJECTORY_SAMPLES;
+        let cap = crate::tol::MAX_TRAJECTORY_SAMPLES;
         if !(3..=cap).contains(&self.max_free_steps) {
             return bad(
                 "blend.max_free_steps",
                 self.max_free_steps.to_string(),
-                "must be at least 3 and at most limits::MAX_TRAJECTORY_SAMPLES",
+                "must be at least 3 and at most tol::MAX_TRAJECTORY_SAMPLES",
             );
         }
         if !(4..=cap).contains(&self.max_track_steps) {
             return bad(
                 "blend.max_track_steps",
                 self.max_track_steps.to_string(),
-                "must be at least 4 and at most limits::MAX_TRAJECTORY_SAMPLES",
+                "must be at least 4 and at most tol::MAX_TRAJECTORY_SAMPLES",
             );
         }
         if !(self.min_saving.is_finite() && self.min_saving >= 0.0) {

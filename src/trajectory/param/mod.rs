@@ -177,7 +177,7 @@ impl TimedPath {
 /// # Example
 /// ```
 /// use ikpath::{robot::Robot, kinematics::fk};
-/// use ikpath::trajectory::{path::JointPath, param::{parameterize, TrackingLimits}};
+/// use ikpath::trajectory::{JointPath, parameterize, TrackingLimits};
 /// let robot = Robot::akb_irv1();
 /// let joints = [[0.0, 0.1, -0.2, 0.3, 0.5, 0.0], [0.3, 0.1, -0.2, 0.3, 0.5, 0.0]];
 /// let poses: Vec<_> = joints.iter().map(|q| fk(&robot, q).unwrap()).collect();

@@ -21,7 +21,7 @@ pub struct State {
 ///
 /// # Example
 /// ```
-/// use ikpath::{robot::Robot, trajectory::param::TrackingLimits};
+/// use ikpath::{robot::Robot, trajectory::TrackingLimits};
 /// let limits = TrackingLimits::from_robot(&Robot::akb_irv1(), Some(0.1)).unwrap();
 /// assert!(limits.jerk.is_some() && limits.validate().is_ok());
 /// ```
@@ -67,7 +67,7 @@ impl TrackingLimits {
     ///
     /// # Example
     /// ```
-    /// use ikpath::trajectory::param::TrackingLimits;
+    /// use ikpath::trajectory::TrackingLimits;
     /// let mut l = TrackingLimits { velocity: [1.0; 6], acceleration: [1.0; 6], jerk: None, tool_speed: Some(0.1) };
     /// assert!(l.validate().is_ok());
     /// l.acceleration[2] = f64::NAN;
@@ -103,7 +103,7 @@ impl TrackingLimits {
 ///
 /// # Example
 /// ```
-/// let s = ikpath::trajectory::param::ParamSettings::default();
+/// let s = ikpath::trajectory::ParamSettings::default();
 /// assert!(s.validate().is_ok());
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -156,7 +156,7 @@ impl ParamSettings {
     ///
     /// # Example
     /// ```
-    /// use ikpath::trajectory::param::ParamSettings;
+    /// use ikpath::trajectory::ParamSettings;
     /// let s = ParamSettings { margin: -0.1, ..Default::default() };
     /// assert!(s.validate().unwrap_err().to_string().contains("param.margin"));
     /// ```

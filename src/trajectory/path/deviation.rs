@@ -17,7 +17,7 @@ use crate::kinematics::Pose;
 /// # Example
 /// ```
 /// use ikpath::kinematics::Pose;
-/// use ikpath::trajectory::path::interpolate_pose;
+/// use ikpath::trajectory::interpolate_pose;
 /// let a = Pose::from_xyz_rpy([0.5, 0.0, 0.5], [0.0, 0.0, 0.0]).unwrap();
 /// let b = Pose::from_xyz_rpy([0.5, 0.2, 0.5], [0.0, 0.0, 0.4]).unwrap();
 /// let m = interpolate_pose(&a, &b, 0.5);
@@ -57,7 +57,7 @@ pub fn interpolate_pose(a: &Pose, b: &Pose, lambda: f64) -> Pose {
 /// # Example
 /// ```
 /// use ikpath::kinematics::Pose;
-/// use ikpath::trajectory::path::segment_deviation;
+/// use ikpath::trajectory::segment_deviation;
 /// let a = Pose::from_xyz_rpy([0.5, 0.0, 0.5], [0.0, 0.0, 0.0]).unwrap();
 /// let b = Pose::from_xyz_rpy([0.5, 0.2, 0.5], [0.0, 0.0, 0.4]).unwrap();
 /// let x = Pose::from_xyz_rpy([0.501, 0.1, 0.5], [0.0, 0.003, 0.3]).unwrap();

@@ -45,7 +45,7 @@ use crate::tol;
 ///
 /// # Example
 /// ```
-/// let d = ikpath::trajectory::path::DeviationBound::default();
+/// let d = ikpath::trajectory::DeviationBound::default();
 /// assert_eq!((d.position, d.orientation), (1e-3, 5e-3));
 /// assert!(d.validate().is_ok());
 /// ```
@@ -76,7 +76,7 @@ impl DeviationBound {
     ///
     /// # Example
     /// ```
-    /// use ikpath::trajectory::path::DeviationBound;
+    /// use ikpath::trajectory::DeviationBound;
     /// let e = DeviationBound { position: 0.0, orientation: 1e-3 }.validate().unwrap_err();
     /// assert!(e.to_string().contains("deviation.position"));
     /// ```
@@ -168,7 +168,7 @@ impl JointPath {
     /// # Example
     /// ```
     /// use ikpath::{robot::Robot, kinematics::fk};
-    /// use ikpath::trajectory::path::{JointPath, DeviationBound};
+    /// use ikpath::trajectory::{DeviationBound, JointPath};
     /// let robot = Robot::akb_irv1();
     /// let joints = [[0.0, 0.1, -0.2, 0.3, 0.5, 0.0], [0.02, 0.1, -0.2, 0.3, 0.5, 0.01]];
     /// let poses: Vec<_> = joints.iter().map(|q| fk(&robot, q).unwrap()).collect();
@@ -287,7 +287,7 @@ impl JointPath {
     /// # Example
     /// ```
     /// use ikpath::{robot::Robot, kinematics::fk};
-    /// use ikpath::trajectory::path::{JointPath, DeviationBound};
+    /// use ikpath::trajectory::{DeviationBound, JointPath};
     /// let robot = Robot::akb_irv1();
     /// let joints = [[0.0, 0.1, -0.2, 0.3, 0.5, 0.0], [0.01, 0.1, -0.2, 0.3, 0.5, 0.0]];
     /// let poses: Vec<_> = joints.iter().map(|q| fk(&robot, q).unwrap()).collect();

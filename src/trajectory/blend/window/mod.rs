@@ -5,7 +5,7 @@
 //! values: the boundary states and the reconfiguration's end points), **tracking** samples (the tool
 //! stays near the pose of a reference joint vector, through two second-order cones on the
 //! linearised tool deviation) and **free** samples (only joint limits apply: the tool leaves the
-//! path). The program ([`problem`]) minimises squared jerk plus weighted deviation from the
+//! path). The program ([`WindowProblem`], assembled by [`assemble`]) minimises squared jerk plus weighted deviation from the
 //! references subject to position, velocity, acceleration and jerk limits on the samples'
 //! differences. [`solve_window`] solves it by a working set (only the rows likely to bind go to
 //! Clarabel, every row left out is checked, violated ones are added) on a condensed program (the
@@ -20,9 +20,13 @@
 //! A mathematical outcome (infeasible, iteration limit) is a [`Status`], never an `Err`.
 
 mod condense;
-pub mod problem;
+pub(crate) mod problem;
 mod settings;
-pub mod solve;
+pub(crate) mod solve;
 
+pub use problem::{
+    assemble, cone_joint_bound, ConicProgram, Constraints, RowKind, RowTag, SampleKind, WindowLimits, WindowProblem,
+    WindowSample, JERK_FLOOR,
+};
 pub use settings::{LinearSolver, SolverSettings, Status, WindowSettings};
 pub use solve::{solve_window, WindowSolution};

@@ -322,7 +322,7 @@ impl ConicProgram {
     /// # Example
     /// ```
     /// use ikpath::robot::JointLimit;
-    /// use ikpath::trajectory::blend::window::problem::{assemble, SampleKind, WindowLimits, WindowProblem, WindowSample};
+    /// use ikpath::trajectory::window::{assemble, SampleKind, WindowLimits, WindowProblem, WindowSample};
     /// let fixed = |v: f64| WindowSample { reference: [v; 6], kind: SampleKind::Fixed };
     /// let free = WindowSample { reference: [0.0; 6], kind: SampleKind::Free };
     /// let samples = vec![fixed(0.0), fixed(0.0), fixed(0.0), free, free, fixed(1.0), fixed(1.0), fixed(1.0)];
@@ -445,7 +445,7 @@ const JERK: [f64; 4] = [-1.0, 3.0, -3.0, 1.0];
 /// # Example
 /// ```
 /// use nalgebra::Matrix6;
-/// use ikpath::trajectory::blend::window::problem::cone_joint_bound;
+/// use ikpath::trajectory::window::cone_joint_bound;
 /// // J = I: joint i moves the tool by dq_i (m or rad), so |dq| <= eps per joint.
 /// let b = cone_joint_bound(&Matrix6::identity(), 1e-3, 5e-3);
 /// assert!((b[0] - 1e-3).abs() < 1e-15 && (b[5] - 5e-3).abs() < 1e-15);
@@ -482,7 +482,7 @@ pub fn cone_joint_bound(jacobian: &Matrix6<f64>, eps_p: f64, eps_w: f64) -> Join
 /// # Example
 /// ```
 /// use ikpath::robot::JointLimit;
-/// use ikpath::trajectory::blend::window::problem::{assemble, SampleKind, WindowLimits, WindowProblem, WindowSample};
+/// use ikpath::trajectory::window::{assemble, SampleKind, WindowLimits, WindowProblem, WindowSample};
 /// let fixed = |v: f64| WindowSample { reference: [v; 6], kind: SampleKind::Fixed };
 /// let free = WindowSample { reference: [0.0; 6], kind: SampleKind::Free };
 /// let samples = vec![fixed(0.0), fixed(0.0), fixed(0.0), free, free, fixed(1.0), fixed(1.0), fixed(1.0)];

@@ -13,7 +13,7 @@ use crate::error::{Error, Result};
 ///
 /// # Example
 /// ```
-/// use ikpath::trajectory::blend::window::{LinearSolver, WindowSettings};
+/// use ikpath::trajectory::window::{LinearSolver, WindowSettings};
 /// assert_eq!(LinearSolver::Qdldl.method(), "qdldl");
 /// let mut s = WindowSettings::default();
 /// s.solver.linear_solver = LinearSolver::Faer;
@@ -136,7 +136,7 @@ impl WindowSettings {
     ///
     /// # Example
     /// ```
-    /// let mut s = ikpath::trajectory::blend::window::WindowSettings::default();
+    /// let mut s = ikpath::trajectory::window::WindowSettings::default();
     /// assert!(s.validate().is_ok());
     /// s.max_position_deviation = -1.0;
     /// assert!(s.validate().is_err());

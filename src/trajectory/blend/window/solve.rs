@@ -200,8 +200,8 @@ fn grow_working_set(
 /// # Example
 /// ```
 /// use ikpath::robot::JointLimit;
-/// use ikpath::trajectory::blend::window::{solve_window, Status, WindowSettings};
-/// use ikpath::trajectory::blend::window::problem::{SampleKind, WindowLimits, WindowProblem, WindowSample};
+/// use ikpath::trajectory::window::{solve_window, Status, WindowSettings};
+/// use ikpath::trajectory::window::{SampleKind, WindowLimits, WindowProblem, WindowSample};
 /// let pin = |v: f64| WindowSample { reference: [v; 6], kind: SampleKind::Fixed };
 /// let free = WindowSample { reference: [0.0; 6], kind: SampleKind::Free };
 /// let mut samples = vec![pin(0.0); 3];
