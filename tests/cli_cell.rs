@@ -23,7 +23,7 @@ fn repo(p: &str) -> String {
         .to_string()
 }
 
-fn cell_args<'a>(files: &'a [String; 5]) -> Vec<&'a str> {
+fn cell_args(files: &[String; 5]) -> Vec<&str> {
     vec![
         "--robot",
         &files[0],
