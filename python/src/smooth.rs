@@ -277,6 +277,7 @@ pub fn smooth(
 /// Executes `source` on `path` with `options` and the trajectory `settings` into a
 /// [`PyTrajectory`] (`from_plan`: the source is a `Plan` made with `options`, not a strategy to
 /// plan with; recorded for pickling).
+#[allow(clippy::too_many_arguments)] // the execute layer's inputs and the Python keywords
 pub(crate) fn execute_trajectory(
     py: Python<'_>,
     robot: &ikpath::Robot,
