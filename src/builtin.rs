@@ -242,6 +242,7 @@ mod tests {
         Path::new(env!("CARGO_MANIFEST_DIR"))
     }
 
+    #[cfg(feature = "report")]
     fn same_as_folder(files: &[BuiltinFile], folder: &str, ext: &str) {
         let mut on_disk: Vec<String> = std::fs::read_dir(root().join(folder))
             .unwrap()
@@ -266,6 +267,7 @@ mod tests {
     }
 
     #[test]
+    #[cfg(feature = "report")]
     fn compiled_in_files_are_the_repository_files() {
         same_as_folder(EXPERIMENTS, "experiments", ".toml");
         same_as_folder(DATA, "baselines/data", ".json");
@@ -338,7 +340,7 @@ mod tests {
     }
 }
 
-#[cfg(test)]
+#[cfg(all(test, feature = "report"))]
 mod doc_examples {
     #[test]
     fn experiment_inputs_121() {

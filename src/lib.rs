@@ -8,6 +8,8 @@
 // strategies implement the library's `Strategy` trait, so they compile as a module of the library.
 #[path = "../baselines/mod.rs"]
 pub mod baselines;
+// Without the report (`default-features = false`) only part of these is used.
+#[cfg_attr(not(feature = "report"), allow(dead_code, unused_imports))]
 pub(crate) mod builtin;
 pub mod candidates;
 pub mod cell;
@@ -17,6 +19,7 @@ pub mod collision;
 pub mod detour;
 mod error;
 pub mod execute;
+#[cfg_attr(not(feature = "report"), allow(dead_code, unused_imports))]
 pub(crate) mod fsio;
 pub mod geometry;
 pub mod kinematics;

@@ -86,7 +86,7 @@ pub use param::{ParamSettings, State, TimedPath, TrackingLimits};
 pub use path::{DeviationBound, JointPath};
 pub use plan_data::{reconfiguration_points, PlanData};
 pub use reconfigure::Motion;
-pub use sample::Sample;
+pub use sample::{write_csv, Sample, CSV_HEADER};
 pub use settings::{Settings, SharedChecker};
 pub use stages::{build, from_plan};
 pub use stretches::{covered_stretches, from_plan_stretches, join as join_stretches, stretch, Stretch};
