@@ -174,8 +174,8 @@ fn the_move_from_the_start_detours_around_an_obstacle() {
     );
     let q: Vec<String> = start.iter().map(|v| v.to_string()).collect();
     // the goal's own branch (the fixed strategy): the plan starts at the goal configuration
-    let sols = ikpath::ik(&robot, &fk(&robot, &goal).unwrap()).unwrap();
-    let label = ikpath::Branch::ALL
+    let sols = ikpath::kinematics::ik(&robot, &fk(&robot, &goal).unwrap()).unwrap();
+    let label = ikpath::kinematics::Branch::ALL
         .into_iter()
         .find(|&b| {
             sols.get(b)

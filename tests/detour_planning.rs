@@ -15,10 +15,10 @@ use ikpath::collision::Checker;
 use ikpath::detour::{plan_detour_checked, DetourOptions, DetourProblem, DetourSettings};
 use ikpath::geometry::RobotGeometry;
 use ikpath::kinematics::{fk, ik, Branch};
-use ikpath::motion_time::{rest_to_rest_duration, RateLimits};
 use ikpath::plan::{plan, Criterion, Exact, Plan, PlanSettings, Problem, TimeModel};
 use ikpath::robot::{Joints, Robot};
 use ikpath::scene::Scene;
+use ikpath::trajectory::{rest_to_rest_duration, RateLimits};
 
 const START: Joints = [-0.8, -1.1, 1.5, 0.0, 0.7, 0.0];
 

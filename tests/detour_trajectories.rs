@@ -16,7 +16,7 @@
 use ikpath::collision::Checker;
 use ikpath::detour::DetourSettings;
 use ikpath::geometry::RobotGeometry;
-use ikpath::ik;
+use ikpath::kinematics::ik;
 use ikpath::kinematics::{fk, Branch};
 use ikpath::plan::PlanSettings;
 use ikpath::robot::{Joints, LimitSet, Robot};

@@ -303,12 +303,12 @@ pub fn smooth(
 /// Executes `source` on `path` with `options` and the trajectory `settings` into a
 /// [`PyTrajectory`] (`from_plan`: the source is a `Plan` made with `options`, not a strategy to
 /// plan with; recorded for pickling).
-#[allow(clippy::too_many_arguments)] // what one Python call resolved, and the pickling recipe's flag
+#[allow(clippy::too_many_arguments)] // the execute layer's inputs and the Python keywords
 pub(crate) fn execute_trajectory(
     py: Python<'_>,
-    robot: &ikpath::Robot,
+    robot: &ikpath::robot::Robot,
     path: &ikpath::path::ToolPath,
-    options: &ikpath::PlanOptions,
+    options: &ikpath::plan::PlanOptions,
     source: Source,
     from_plan: bool,
     settings: &Settings,
@@ -317,7 +317,7 @@ pub(crate) fn execute_trajectory(
     let in_scene = checker.is_some();
     // Executed when the plan covers every point, with these trajectory settings (the time
     // criterion's executed selection too, as `ikpath smooth` does).
-    let execute_settings = |options: &ikpath::PlanOptions| ExecuteSettings {
+    let execute_settings = |options: &ikpath::plan::PlanOptions| ExecuteSettings {
         // with ends off the path, the plan's trajectory from the start to home
         execution: if settings.ends.is_empty() {
             Execution::Feasible

@@ -5,9 +5,9 @@
 use anyhow::{bail, Result};
 use clap::Args;
 
-use ikpath::cell::Cell;
-use ikpath::detour::DetourSettings;
-use ikpath::trajectory::Ends;
+use crate::cell::Cell;
+use crate::detour::DetourSettings;
+use crate::trajectory::Ends;
 
 use super::units::UnitArgs;
 
@@ -86,8 +86,8 @@ impl EndsArgs {
     }
 
     /// What `run` replaces in its scenario (checked when the scenario is loaded).
-    pub fn overrides(&self) -> ikpath::report::scenario::EndsOverride {
-        ikpath::report::scenario::EndsOverride {
+    pub fn overrides(&self) -> crate::report::scenario::EndsOverride {
+        crate::report::scenario::EndsOverride {
             start: self.start.clone(),
             approach: self.approach,
             retreat: self.retreat,

@@ -110,7 +110,7 @@ impl DetourSettings {
 /// # Example
 /// ```
 /// use ikpath::detour::{DetourOptions, DetourSettings};
-/// let o = DetourOptions { settings: DetourSettings::default(), limits: *ikpath::Robot::akb_irv1().limits() };
+/// let o = DetourOptions { settings: DetourSettings::default(), limits: *ikpath::robot::Robot::akb_irv1().limits() };
 /// assert!(o.settings.validate().is_ok());
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -546,7 +546,7 @@ fn shortcut<M: FnMut(&Joints, &Joints) -> bool>(
 ///
 /// # Example
 /// ```
-/// use ikpath::{collision::Checker, geometry::RobotGeometry, scene::Scene, Robot};
+/// use ikpath::{collision::Checker, geometry::RobotGeometry, robot::Robot, scene::Scene};
 /// use ikpath::detour::{plan_detour_checked, DetourProblem, DetourSettings};
 /// let robot = Robot::preset("kuka-kr6-r700-sixx").unwrap();
 /// let c = Checker::new(&RobotGeometry::approximate(&robot), &Scene::empty()).unwrap();

@@ -117,7 +117,7 @@ fn line_from(robot: &Robot, which: &str, on: &Pose, q_on: &Joints, d: f64) -> Re
 ///
 /// # Example
 /// ```
-/// use ikpath::{path::experiments::experiment, plan_path, trajectory, LimitSet, PlanOptions, Robot};
+/// use ikpath::{execute::plan_path, path::experiments::experiment, plan::PlanOptions, robot::{LimitSet, Robot}, trajectory};
 /// let (robot, path) = (Robot::akb_irv1(), experiment(1, 20).unwrap());
 /// let o = PlanOptions { limits: LimitSet::Survey, ..Default::default() };
 /// let plan = plan_path(&robot, &path, &o).unwrap();
