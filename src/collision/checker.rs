@@ -8,9 +8,12 @@ use nalgebra::{Isometry3, Point3};
 use parry3d_f64::bounding_volume::Aabb;
 use parry3d_f64::math::{Pose, Rotation, Vector};
 use parry3d_f64::query;
-use parry3d_f64::shape::SharedShape;
+use parry3d_f64::query::gjk::{self, CsoPoint, VoronoiSimplex};
+use parry3d_f64::shape::{SharedShape, SupportMap};
 use rayon::prelude::*;
 
+use super::hull::Hull;
+use super::mesh_pair;
 use crate::error::{Error, Result};
 use crate::geometry::{Mesh, Placed, RobotGeometry, Shape};
 use crate::robot::Joints;
@@ -32,7 +35,7 @@ pub enum BodyKind {
 struct Part {
     shape: SharedShape,
     /// The mesh's convex hull (a lower bound on distances), for meshes.
-    hull: Option<SharedShape>,
+    hull: Option<Arc<Hull>>,
     /// The part in its body's frame.
     local: Pose,
     /// For a capsule or a sphere: (half length along local z, radius), for the closed-form
@@ -41,6 +44,17 @@ struct Part {
     /// Upper bounds on the distance of any point of the part from the axis of joint `j` (metres),
     /// for the joints that move it (zero for the others).
     reach: [f64; 6],
+}
+
+impl Part {
+    /// The convex volume the broad phase bounds the part by (the hull of a mesh, the shape itself
+    /// otherwise), with the allowance its support function needs ([`Hull::pad`]).
+    fn support(&self) -> Option<(&dyn SupportMap, f64)> {
+        match &self.hull {
+            Some(h) => Some((&**h as &dyn SupportMap, h.pad())),
+            None => self.shape.as_support_map().map(|g| (g, 0.0)),
+        }
+    }
 }
 
 #[derive(Debug, Clone)]
@@ -373,25 +387,24 @@ impl Checker {
         Placement { poses, start }
     }
 
-    /// A lower bound on one check's distance from the broad phase: the AABBs, then the hulls.
-    /// Stops as soon as the bound reaches `enough`.
-    pub(super) fn lower_bound(&self, at: &Placement, c: &Check, enough: f64) -> f64 {
+    /// Whether the broad phase proves one check's distance greater than `t` (metres, `t >= 0`):
+    /// the world AABBs' gap, then GJK on the convex hulls (meshes) or the convex shapes, stopped
+    /// as soon as a support direction separates them by more than `t`. `false` says nothing.
+    pub(super) fn beyond(&self, at: &Placement, c: &Check, t: f64) -> bool {
         let (pa, aa) = at.get(c.a);
         let (pb, ab) = at.get(c.b);
-        let lb = aabb_distance(aa, ab);
-        if lb > enough {
-            return lb;
+        if aabb_distance(aa, ab) > t {
+            return true;
         }
         let (sa, sb) = (self.part(c.a), self.part(c.b));
-        if sa.hull.is_none() && sb.hull.is_none() {
-            return lb;
+        if sa.round.is_some() && sb.round.is_some() {
+            // the closed form is cheaper than any bound
+            return false;
         }
-        let ha = sa.hull.as_ref().unwrap_or(&sa.shape);
-        let hb = sb.hull.as_ref().unwrap_or(&sb.shape);
-        match query::distance(pa, &**ha, pb, &**hb) {
-            Ok(d) => lb.max(d.distance),
-            Err(_) => lb,
-        }
+        let (Some((ga, pad_a)), Some((gb, pad_b))) = (sa.support(), sb.support()) else {
+            return false;
+        };
+        separated(pa, ga, pb, gb, t + pad_a + pad_b)
     }
 
     /// The closed-form distance of two round parts (capsules, spheres): their segments' distance
@@ -422,7 +435,11 @@ impl Checker {
             // 0 it would prune overlapping nodes too, hence the floor)
             let (pa, _) = at.get(c.a);
             let (pb, _) = at.get(c.b);
-            return match query::closest_points(pa, &**sa, pb, &**sb, max.max(crate::tol::QUERY_MARGIN_FLOOR)) {
+            let margin = max.max(crate::tol::QUERY_MARGIN_FLOOR);
+            if let (Some(ma), Some(mb)) = (sa.as_trimesh(), sb.as_trimesh()) {
+                return mesh_pair::within(pa, ma, pb, mb, margin);
+            }
+            return match query::closest_points(pa, &**sa, pb, &**sb, margin) {
                 Ok(query::ClosestPoints::Disjoint) => None,
                 Ok(query::ClosestPoints::WithinMargin(x, y)) => Some((x - y).length()),
                 Ok(query::ClosestPoints::Intersecting) | Err(_) => Some(0.0),
@@ -451,8 +468,7 @@ impl Checker {
     /// violates when closer than its clearance, or touching).
     pub(super) fn first_violation(&self, at: &Placement) -> Option<PairDistance> {
         for c in &self.checks {
-            let lb = self.lower_bound(at, c, c.required);
-            if !violates(lb, c.required) {
+            if self.beyond(at, c, c.required) {
                 continue;
             }
             if let Some(d) = self.distance_within(at, c, c.required) {
@@ -541,8 +557,7 @@ impl Checker {
                 if lb_margin > b.margin() || (lb_margin == b.margin() && lb > 0.0) {
                     break;
                 }
-                let hull = self.lower_bound(at, c, b.margin() + c.required);
-                if hull - c.required > b.margin() && hull > 0.0 {
+                if self.beyond(at, c, (b.margin() + c.required).max(0.0)) {
                     continue;
                 }
             }
@@ -618,6 +633,19 @@ impl Placement {
     }
 }
 
+/// Whether GJK proves two convex shapes farther apart than `t` (metres): a support direction
+/// whose lower bound on the distance exceeds `t` (exact support functions, so the bound is one).
+fn separated(pa: &Pose, ga: &dyn SupportMap, pb: &Pose, gb: &dyn SupportMap, t: f64) -> bool {
+    let pos12 = pa.inv_mul(pb);
+    let dir = (-pos12.translation).try_normalize().unwrap_or(Vector::X);
+    let mut simplex = VoronoiSimplex::new();
+    simplex.reset(CsoPoint::from_shapes(&pos12, ga, gb, dir));
+    matches!(
+        gjk::closest_points(&pos12, ga, gb, t, false, &mut simplex),
+        gjk::GJKResult::NoIntersection(_)
+    )
+}
+
 /// The distance between two boxes (0 when they overlap): a lower bound on the distance of any
 /// shapes inside them.
 fn aabb_distance(a: &Aabb, b: &Aabb) -> f64 {
@@ -628,7 +656,7 @@ fn aabb_distance(a: &Aabb, b: &Aabb) -> f64 {
 /// Builds parry shapes once per mesh (by the `Arc`), with BVHs and hulls, and the parts' reach.
 #[derive(Default)]
 struct MeshCache {
-    built: HashMap<*const Mesh, (SharedShape, Option<SharedShape>)>,
+    built: HashMap<*const Mesh, (SharedShape, Option<Arc<Hull>>)>,
     bytes: usize,
 }
 
@@ -677,13 +705,9 @@ impl MeshCache {
                             // every distance is a lower bound)
                             Err(_) => (SharedShape::convex_hull(&vertices).unwrap_or(SharedShape::ball(0.0)), 0),
                         };
-                        let h = SharedShape::convex_hull(&vertices);
+                        let h = Hull::new(&vertices).map(Arc::new);
                         self.bytes += vertices.len() * 24 + m.triangles().len() * 12 + bvh;
-                        if let Some(h) = &h {
-                            if let Some(c) = h.as_convex_polyhedron() {
-                                self.bytes += c.points().len() * 24;
-                            }
-                        }
+                        self.bytes += h.as_ref().map_or(0, |h| h.bytes());
                         self.built.insert(key, (s.clone(), h.clone()));
                         (s, h)
                     }
@@ -734,3 +758,4 @@ impl Checker {
         self.bodies.iter().map(|b| (b.name.as_str(), b.kind))
     }
 }
+

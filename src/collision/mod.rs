@@ -34,6 +34,8 @@
 //! centimetres apart, and scene objects given as primitives are solid.
 
 mod checker;
+mod hull;
+mod mesh_pair;
 mod motion;
 
 pub use checker::{BodyKind, Checker, PairDistance, PoseClearance};

@@ -290,8 +290,7 @@ impl Checker {
     fn motion_distance(&self, at: &Placement, c: &Check, enough: f64, exact: &mut usize) -> Lower {
         // GJK may stop a little above the distance: "beyond" must hold with that slack
         let wide = enough + slack(enough);
-        let lb = self.lower_bound(at, c, wide);
-        if lb > wide {
+        if self.beyond(at, c, wide) {
             return Lower::Beyond;
         }
         *exact += 1;
