@@ -13,7 +13,7 @@ use parry3d_f64::shape::{SharedShape, SupportMap};
 use rayon::prelude::*;
 
 use super::hull::Hull;
-use super::mesh_pair;
+use super::mesh_pair::{self, TriTree};
 use crate::error::{Error, Result};
 use crate::geometry::{Mesh, Placed, RobotGeometry, Shape};
 use crate::robot::Joints;
@@ -36,6 +36,8 @@ struct Part {
     shape: SharedShape,
     /// The mesh's convex hull (a lower bound on distances), for meshes.
     hull: Option<Arc<Hull>>,
+    /// The mesh's tree of triangles, for the narrow phase of two meshes.
+    tree: Option<Arc<TriTree>>,
     /// The part in its body's frame.
     local: Pose,
     /// For a capsule or a sphere: (half length along local z, radius), for the closed-form
@@ -127,6 +129,13 @@ pub struct PoseClearance {
     /// The pair with the smallest margin, with its exact distance; `None` when nothing is checked.
     pub closest: Option<PairDistance>,
 }
+
+/// Search margins (metres) above which a mesh pair's narrow phase walks the meshes' own trees
+/// ([`mesh_pair`]) rather than parry3d's search: parry3d's is faster where the margin is small
+/// (an intersection test, what pose checks ask at a clearance of a few millimetres), its cost
+/// grows with the margin (every triangle within it is queried to the margin), the trees' do not
+/// (measured in `benches/collision.rs`).
+const WIDE_MARGIN: f64 = 1e-2;
 
 /// The chain in parry's math, for the checker's hot path.
 #[derive(Debug, Clone)]
@@ -407,6 +416,22 @@ impl Checker {
         separated(pa, ga, pb, gb, t + pad_a + pad_b)
     }
 
+    /// A lower bound on one check's distance from the parts' convex hulls (for meshes; the
+    /// shapes themselves otherwise): GJK's distance between them less the climbing hulls'
+    /// allowance; `None` for two round parts (their closed form is exact) or a shape without a
+    /// support function. Meshes inside each other's hull get 0.
+    pub(super) fn hull_distance(&self, at: &Placement, c: &Check) -> Option<f64> {
+        let (sa, sb) = (self.part(c.a), self.part(c.b));
+        if sa.round.is_some() && sb.round.is_some() {
+            return None;
+        }
+        let ((ga, pad_a), (gb, pad_b)) = (sa.support()?, sb.support()?);
+        let (pa, _) = at.get(c.a);
+        let (pb, _) = at.get(c.b);
+        let d = query::details::distance_support_map_support_map(&pa.inv_mul(pb), ga, gb);
+        Some((d - pad_a - pad_b).max(0.0))
+    }
+
     /// The closed-form distance of two round parts (capsules, spheres): their segments' distance
     /// less the radii.
     fn round_distance(&self, at: &Placement, c: &Check) -> Option<f64> {
@@ -436,8 +461,10 @@ impl Checker {
             let (pa, _) = at.get(c.a);
             let (pb, _) = at.get(c.b);
             let margin = max.max(crate::tol::QUERY_MARGIN_FLOOR);
-            if let (Some(ma), Some(mb)) = (sa.as_trimesh(), sb.as_trimesh()) {
-                return mesh_pair::within(pa, ma, pb, mb, margin);
+            if margin > WIDE_MARGIN {
+                if let Some(d) = self.tree_distance(at, c, margin) {
+                    return d;
+                }
             }
             return match query::closest_points(pa, &**sa, pb, &**sb, margin) {
                 Ok(query::ClosestPoints::Disjoint) => None,
@@ -449,6 +476,20 @@ impl Checker {
         (d <= max).then_some(d)
     }
 
+    /// One check's distance within `margin` by the meshes' own trees ([`mesh_pair`]), for a mesh
+    /// against a mesh or a convex shape; `None` for other pairs (the outer `Option`).
+    fn tree_distance(&self, at: &Placement, c: &Check, margin: f64) -> Option<Option<f64>> {
+        let (pa, _) = at.get(c.a);
+        let (pb, _) = at.get(c.b);
+        let (a, b) = (self.part(c.a), self.part(c.b));
+        match (&a.tree, &b.tree) {
+            (Some(ta), Some(tb)) => Some(mesh_pair::within(pa, ta, pb, tb, margin)),
+            (Some(ta), None) if b.shape.is_convex() => Some(mesh_pair::within_shape(pa, ta, pb, &*b.shape, margin)),
+            (None, Some(tb)) if a.shape.is_convex() => Some(mesh_pair::within_shape(pb, tb, pa, &*a.shape, margin)),
+            _ => None,
+        }
+    }
+
     /// One check's exact distance.
     pub(super) fn distance(&self, at: &Placement, c: &Check) -> f64 {
         if let Some(d) = self.round_distance(at, c) {
@@ -456,6 +497,9 @@ impl Checker {
         }
         let (pa, _) = at.get(c.a);
         let (pb, _) = at.get(c.b);
+        if let Some(d) = self.tree_distance(at, c, f64::INFINITY) {
+            return d.unwrap_or(f64::INFINITY);
+        }
         let (sa, sb) = (&self.part(c.a).shape, &self.part(c.b).shape);
         query::distance(pa, &**sa, pb, &**sb).map_or(0.0, |d| d.distance)
     }
@@ -551,10 +595,13 @@ impl Checker {
         order.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.2.cmp(&y.2)));
         let mut best: Option<PairDistance> = None;
         let mut clear = true;
+        // no margin is below minus the largest clearance (a distance is not negative): once the
+        // best reaches it, no later pair can take its place
+        let floor = -self.checks.iter().map(|c| c.required).fold(0.0, f64::max);
         for (lb_margin, lb, k) in order {
             let c = &self.checks[k];
             if let Some(b) = best {
-                if lb_margin > b.margin() || (lb_margin == b.margin() && lb > 0.0) {
+                if lb_margin > b.margin() || (lb_margin == b.margin() && lb > 0.0) || b.margin() <= floor {
                     break;
                 }
                 if self.beyond(at, c, (b.margin() + c.required).max(0.0)) {
@@ -653,10 +700,13 @@ fn aabb_distance(a: &Aabb, b: &Aabb) -> f64 {
     gap.length()
 }
 
+/// What a mesh is built into: parry's shape, its hull, its tree of triangles.
+type Built = (SharedShape, Option<Arc<Hull>>, Option<Arc<TriTree>>);
+
 /// Builds parry shapes once per mesh (by the `Arc`), with BVHs and hulls, and the parts' reach.
 #[derive(Default)]
 struct MeshCache {
-    built: HashMap<*const Mesh, (SharedShape, Option<Arc<Hull>>)>,
+    built: HashMap<*const Mesh, Built>,
     bytes: usize,
 }
 
@@ -676,43 +726,50 @@ impl MeshCache {
             Shape::Sphere { radius } => Some((0.0, radius)),
             _ => None,
         };
-        let (shape, hull, fix) = match &placed.shape {
+        let ((shape, hull, tree), fix) = match &placed.shape {
             Shape::Box { size } => (
-                SharedShape::cuboid(size[0] / 2.0, size[1] / 2.0, size[2] / 2.0),
-                None,
+                (SharedShape::cuboid(size[0] / 2.0, size[1] / 2.0, size[2] / 2.0), None, None),
                 None,
             ),
             // parry's cylinder is along y; ours along z
-            Shape::Cylinder { radius, length } => {
-                (SharedShape::cylinder(length / 2.0, *radius), None, Some(cylinder_turn))
-            }
-            Shape::Sphere { radius } => (SharedShape::ball(*radius), None, None),
-            Shape::Capsule { radius, length } => (SharedShape::capsule_z(length / 2.0, *radius), None, None),
+            Shape::Cylinder { radius, length } => (
+                (SharedShape::cylinder(length / 2.0, *radius), None, None),
+                Some(cylinder_turn),
+            ),
+            Shape::Sphere { radius } => ((SharedShape::ball(*radius), None, None), None),
+            Shape::Capsule { radius, length } => ((SharedShape::capsule_z(length / 2.0, *radius), None, None), None),
             Shape::Mesh(m) => {
                 let key = Arc::as_ptr(m);
-                let (s, h) = match self.built.get(&key) {
+                let built = match self.built.get(&key) {
                     Some(x) => x.clone(),
                     None => {
                         let vertices: Vec<Vector> =
                             m.vertices().iter().map(|v| Vector::new(v[0], v[1], v[2])).collect();
                         let trimesh = parry3d_f64::shape::TriMesh::new(vertices.clone(), m.triangles().to_vec());
-                        let (s, bvh) = match trimesh {
+                        let (s, bvh, tree) = match trimesh {
                             Ok(t) => {
                                 let bvh = t.bvh().total_memory_size();
-                                (SharedShape::new(t), bvh)
+                                let tree = TriTree::new(t.vertices(), t.indices()).map(Arc::new);
+                                (SharedShape::new(t), bvh, tree)
                             }
                             // a mesh whose triangles parry refuses: its hull stands in (larger, so
                             // every distance is a lower bound)
-                            Err(_) => (SharedShape::convex_hull(&vertices).unwrap_or(SharedShape::ball(0.0)), 0),
+                            Err(_) => (
+                                SharedShape::convex_hull(&vertices).unwrap_or(SharedShape::ball(0.0)),
+                                0,
+                                None,
+                            ),
                         };
                         let h = Hull::new(&vertices).map(Arc::new);
                         self.bytes += vertices.len() * 24 + m.triangles().len() * 12 + bvh;
                         self.bytes += h.as_ref().map_or(0, |h| h.bytes());
-                        self.built.insert(key, (s.clone(), h.clone()));
-                        (s, h)
+                        self.bytes += tree.as_ref().map_or(0, |t| t.bytes());
+                        let built = (s, h, tree);
+                        self.built.insert(key, built.clone());
+                        built
                     }
                 };
-                (s, h, None)
+                (built, None)
             }
         };
         let local = match fix {
@@ -744,6 +801,7 @@ impl MeshCache {
         Part {
             shape,
             hull,
+            tree,
             local: to_pose(&Isometry3::from_parts(local.translation, local.rotation)),
             round,
             reach,
@@ -758,4 +816,5 @@ impl Checker {
         self.bodies.iter().map(|b| (b.name.as_str(), b.kind))
     }
 }
+
 

@@ -285,13 +285,19 @@ impl Checker {
         }
     }
 
-    /// One check's distance at a placement: beyond `enough` (strictly), or exact: the broad
-    /// phase first, then the narrow phase.
+    /// One check's distance at a placement: beyond `enough` (strictly), or a distance: the broad
+    /// phase first; then, when the convex hulls keep the clearance, the hulls' distance (a lower
+    /// bound on the meshes', equal to it for convex meshes), else the narrow phase's exact one.
     fn motion_distance(&self, at: &Placement, c: &Check, enough: f64, exact: &mut usize) -> Lower {
         // GJK may stop a little above the distance: "beyond" must hold with that slack
         let wide = enough + slack(enough);
         if self.beyond(at, c, wide) {
             return Lower::Beyond;
+        }
+        if let Some(h) = self.hull_distance(at, c) {
+            if !violates(h, c.required) {
+                return if h > wide { Lower::Beyond } else { Lower::Exact(h) };
+            }
         }
         *exact += 1;
         match self.distance_within(at, c, wide) {

@@ -50,6 +50,7 @@ use super::result::{MotionChecks, StretchOptimum};
 use super::settings::PlanSettings;
 use crate::candidates::{runs_of, Availability, Candidate};
 use crate::collision::Checker;
+use crate::kinematics::Branch;
 use crate::robot::{wrap, Joints};
 
 /// The motions the planner asks about, and what it is told: per motion (from, to, radians) whether
@@ -146,6 +147,50 @@ impl<M: EdgeModel> EdgeModel for Forbidding<'_, M> {
     }
 }
 
+/// A kind of motion: the label and tool angle (its bits) of the candidate at each end, and which
+/// `2 pi` copy (its joint values' turns, `round(q / 2 pi)` per joint) each is.
+type Kind = (Branch, u64, [i8; 6], Branch, u64, [i8; 6]);
+
+/// The joint values of candidate `c` of layer `layer`.
+fn q(layers: &[Vec<Candidate>], layer: usize, c: u32) -> Joints {
+    layers[layer][c as usize].q.unwrap_or_default()
+}
+
+/// The kind of motion `j -> k` from layer `i`.
+fn kind(layers: &[Vec<Candidate>], i: usize, j: u32, k: u32) -> Kind {
+    let (a, b) = (&layers[i][j as usize], &layers[i + 1][k as usize]);
+    let turns = |c: &Candidate| c.q.unwrap_or_default().map(|x| (x / std::f64::consts::TAU).round() as i8);
+    (a.branch, a.tool_angle.to_bits(), turns(a), b.branch, b.tool_angle.to_bits(), turns(b))
+}
+
+/// The motions of the same kind as `(i, j, k)` (motion `j -> k` from layer `i`) from the layers
+/// `steps`: between the candidates of the same labels and tool angles, of their `2 pi` copies
+/// the nearest in joint space to `j` and `k` (where both ends have one).
+fn same_kind(
+    layers: &[Vec<Candidate>],
+    (i, j, k): (usize, u32, u32),
+    steps: std::ops::Range<usize>,
+) -> Vec<(usize, u32, u32)> {
+    let (a, b) = (&layers[i][j as usize], &layers[i + 1][k as usize]);
+    let find = |layer: usize, c: &Candidate| {
+        let q0 = c.q.unwrap_or_default();
+        let far = |x: &Candidate| {
+            let q = x.q.unwrap_or_default();
+            (0..6).map(|m| (q[m] - q0[m]).abs()).fold(0.0, f64::max)
+        };
+        layers[layer]
+            .iter()
+            .enumerate()
+            .filter(|(_, x)| x.branch == c.branch && x.tool_angle.to_bits() == c.tool_angle.to_bits())
+            .min_by(|x, y| far(x.1).total_cmp(&far(y.1)))
+            .map(|(p, _)| p as u32)
+    };
+    let last = layers.len().saturating_sub(1);
+    (steps.start.min(last)..steps.end.min(last))
+        .filter_map(|s| Some((s, find(s, a)?, find(s + 1, b)?)))
+        .collect()
+}
+
 /// One covered stretch solved among clear plans: its pieces (0-based first point, choice, cost),
 /// the blocked points (1-based), and the checks.
 struct StretchClear {
@@ -239,24 +284,58 @@ fn solve_stretch_clear<M: EdgeModel>(
                 pieces.push((first + start, choice, cost));
                 break;
             }
-            let motions: Vec<(Joints, Joints)> = unknown
-                .iter()
-                .map(|&(i, j, k)| {
-                    let q = |layer: usize, c: u32| layers[layer][c as usize].q.unwrap_or_default();
-                    (q(i, j), q(i + 1, k))
-                })
-                .collect();
-            let verdicts = edges.verdicts(&motions);
-            checks.certified += unknown.len();
-            let mut all_clear = true;
-            for (&(i, j, k), clear) in unknown.iter().zip(verdicts) {
-                known.insert((i, j, k), clear);
-                if !clear {
-                    checks.colliding += 1;
-                    forbidden[i].push((j, k));
-                    all_clear = false;
+            // the plan's motions not certified before; where some collide, the motions of the same
+            // kind (labels and tool angles) on either side of them, over windows that double
+            // until no motion of the window collides (a colliding motion's neighbours along the
+            // path usually collide too, and the programme would otherwise find them one per round)
+            let mut asked = unknown;
+            let mut found = 0;
+            let mut w = 1usize;
+            loop {
+                let motions: Vec<(Joints, Joints)> = asked
+                    .iter()
+                    .map(|&(i, j, k)| (q(layers, i, j), q(layers, i + 1, k)))
+                    .collect();
+                let verdicts = edges.verdicts(&motions);
+                checks.certified += asked.len();
+                // per kind, the first and last colliding motion of this batch
+                let mut ends: HashMap<Kind, ((usize, u32, u32), (usize, u32, u32))> = HashMap::new();
+                for (&(i, j, k), clear) in asked.iter().zip(verdicts) {
+                    known.insert((i, j, k), clear);
+                    if !clear {
+
+                        checks.colliding += 1;
+                        found += 1;
+                        forbidden[i].push((j, k));
+                        let e = ends.entry(kind(layers, i, j, k)).or_insert(((i, j, k), (i, j, k)));
+                        if i < e.0 .0 {
+                            e.0 = (i, j, k);
+                        }
+                        if i > e.1 .0 {
+                            e.1 = (i, j, k);
+                        }
+                    }
                 }
+                let mut around: Vec<(usize, u32, u32)> = ends
+                    .values()
+                    .flat_map(|&(lo, hi)| {
+                        let before = lo.0.saturating_sub(w)..lo.0;
+                        let after = hi.0 + 1..hi.0 + 1 + w;
+                        same_kind(layers, lo, before)
+                            .into_iter()
+                            .chain(same_kind(layers, hi, after))
+                    })
+                    .filter(|key| !known.contains_key(key))
+                    .collect();
+                around.sort_unstable();
+                around.dedup();
+                if around.is_empty() {
+                    break;
+                }
+                asked = around;
+                w = w.saturating_mul(2);
             }
+            let all_clear = found == 0;
             if all_clear {
                 pieces.push((first + start, choice, cost));
                 break;
