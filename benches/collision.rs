@@ -4,12 +4,20 @@
 //!   rs-opw-kinematics 3.0's `collides()` on the same meshes, the same pairs (its `SafetyDistances`
 //!   told the SRDF's disabled pairs) and the same touch-only rule, in the same run; its meshes are
 //!   parry3d's f32 build (vertices rounded to 24-bit mantissas, about 1e-7 m at 1 m), ours f64;
-//! - an availability-like batch: 1000 points x 8 candidate configurations (target <= 50 ms);
-//! - motion certificates of 1000 consecutive-configuration motions (what a planner with motion
-//!   checks needs; the whole plan target is <= 250 ms).
+//! - availability: 1000 points x 8 candidate configurations of a stroke over the table, as a batch
+//!   of pose checks and as the availability filter itself, beside rs-opw-kinematics' `collides()`
+//!   on the same candidates (target <= 50 ms);
+//! - motion certificates of 1000 consecutive-configuration motions;
+//! - the exact plan with motion checks over 1000 points of a seam in the welding cell of
+//!   `experiments/cells/irb2400-seam.toml` with a second clamp (target <= 250 ms), and the same
+//!   with a ball on the sweep of the plan's wrist flip, where the flip collides at hundreds of
+//!   consecutive points.
 //!
 //! A correctness witness is printed before the timings: how many poses each library finds clear
-//! and where they disagree, how many motions are certified clear, and the checker's memory.
+//! and where they disagree, how many motions are certified clear, each plan's motion checks and
+//! its motions re-certified, the checker's memory. Process CPU figures (every thread) are printed
+//! beside criterion's wall clock: the machine is shared, and rs-opw-kinematics and the planner run
+//! threads of their own.
 
 use std::hint::black_box;
 
@@ -21,10 +29,28 @@ use ikpath::plan::{Criterion, Exact, PlanSettings, Problem};
 use ikpath::robot::LimitSet;
 #[path = "support/irb2400_cell.rs"]
 mod irb2400_cell;
-#[path = "support/thread_cpu.rs"]
-mod thread_cpu;
+use ikpath::collision::Checker;
+use ikpath::scene::Scene;
 use irb2400_cell::{cell, rs_opw, Rng};
-use thread_cpu::thread_cpu;
+
+/// CPU time of the whole process, every thread (rs-opw-kinematics' `collides` and the planner
+/// use rayon's), seconds.
+fn process_cpu() -> f64 {
+    #[repr(C)]
+    struct Timespec {
+        sec: i64,
+        nsec: i64,
+    }
+    extern "C" {
+        fn clock_gettime(clock: i32, ts: *mut Timespec) -> i32;
+    }
+    const CLOCK_PROCESS_CPUTIME_ID: i32 = 2;
+    let mut ts = Timespec { sec: 0, nsec: 0 };
+    // SAFETY: clock_gettime writes one timespec into the valid pointer we pass.
+    let rc = unsafe { clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &mut ts) };
+    assert_eq!(rc, 0);
+    ts.sec as f64 + ts.nsec as f64 * 1e-9
+}
 
 fn bench(cr: &mut criterion::Criterion) {
     let c = cell();
@@ -141,9 +167,9 @@ fn bench(cr: &mut criterion::Criterion) {
     let cpu = |f: &mut dyn FnMut()| {
         let mut best = f64::INFINITY;
         for _ in 0..5 {
-            let t = thread_cpu();
+            let t = process_cpu();
             f();
-            best = best.min(thread_cpu() - t);
+            best = best.min(process_cpu() - t);
         }
         best * 1e3
     };
@@ -154,7 +180,7 @@ fn bench(cr: &mut criterion::Criterion) {
         black_box(candidates.iter().filter(|q| !theirs.collides(q)).count());
     });
     println!(
-        "thread CPU, best of 5: ikpath is_clear over the 8000 candidates {ours_cpu:.1} ms, rs-opw-kinematics collides {theirs_cpu:.1} ms ({:.1}x)",
+        "process CPU (every thread), best of 5: ikpath is_clear over the 8000 candidates {ours_cpu:.1} ms, rs-opw-kinematics collides {theirs_cpu:.1} ms ({:.1}x)",
         theirs_cpu / ours_cpu
     );
     // motion certificates: consecutive configurations of one branch along the stroke
@@ -184,7 +210,41 @@ fn bench(cr: &mut criterion::Criterion) {
         })
     });
     g.finish();
-    // the exact plan among clear plans: lazy edge checks over the stroke's clear candidates
+    // the exact plan among clear plans, 1000 points of a seam in the welding cell
+    for (name, scene) in seam_cells() {
+        plan_bench(cr, &c, name, &scene, &cpu);
+    }
+}
+
+/// The welding cell of `experiments/cells/irb2400-seam.toml` with a second clamp on the other
+/// side of the seam (the plan reconfigures once, its wrist flip certified clear), and the same with
+/// a ball of 2 cm on the torch tip's sweep half way through that flip (the flip collides at
+/// every one of about 540 consecutive points, and the lazy edge checks must find where it does not).
+fn seam_cells() -> Vec<(&'static str, Scene)> {
+    let base = std::fs::read_to_string(irb2400_cell::repo("experiments/cells/irb2400-seam.toml")).unwrap();
+    let clamp2 = "[[object]]\nname = \"clamp2\"\nbox = [0.06, 0.06, 0.33]\npose = [0.75, -0.2, 0.435, 0, 0, 0]\n";
+    let ball = "[[object]]\nname = \"ball\"\nsphere = { radius = 0.02 }\npose = [0.9509, 0.0217, 0.3076, 0, 0, 0]\n";
+    let scene = |extra: &str| Scene::from_toml_str(&format!("{base}\n{extra}"), "seam.toml".as_ref()).unwrap();
+    vec![
+        ("two clamps", scene(clamp2)),
+        ("two clamps and a ball on the wrist flip's sweep", scene(&format!("{clamp2}{ball}"))),
+    ]
+}
+
+fn plan_bench(
+    cr: &mut criterion::Criterion,
+    c: &irb2400_cell::Cell,
+    name: &str,
+    scene: &Scene,
+    cpu: &dyn Fn(&mut dyn FnMut()) -> f64,
+) {
+    let checker = Checker::new(&c.geometry, scene).unwrap();
+    let seam: Vec<Pose> = (0..1000)
+        .map(|k| Pose::from_xyz_rpy([0.9, -0.4 + 0.8 * k as f64 / 999.0, 0.42], [std::f64::consts::PI, 0.0, 0.0]).unwrap())
+        .collect();
+    let path = ToolPath::new("seam", seam).unwrap();
+    let full = Availability::compute(&c.robot, &path, LimitSet::Table1, CandidateSet::All8).unwrap();
+    let (av, removed) = full.without_collisions(&checker).unwrap();
     let s = PlanSettings::for_path(
         &c.robot,
         LimitSet::Table1,
@@ -193,38 +253,38 @@ fn bench(cr: &mut criterion::Criterion) {
         &Default::default(),
     )
     .unwrap();
-    let problem = Problem::new(&av, &s).with_checker(Some(&ours));
+    let problem = Problem::new(&av, &s).with_checker(Some(&checker));
     let p = Exact::default().solve(&problem).unwrap();
     let cert = p.certificate.as_ref().unwrap();
     let m = cert.motions.unwrap();
     let blind = Exact::default().solve(&Problem::new(&av, &s)).unwrap();
-    let unclear = (0..av.points().len().saturating_sub(1))
-        .filter(|&i| match (blind.joints(i), blind.joints(i + 1)) {
-            (Some(a), Some(b)) => !ours.certify_straight(&a, &b).is_clear(),
-            _ => false,
-        })
-        .count();
-    let recheck = (0..av.points().len().saturating_sub(1))
-        .filter(|&i| !cert.blocked.contains(&(i + 2)))
-        .filter(|&i| match (p.joints(i), p.joints(i + 1)) {
-            (Some(a), Some(b)) => !ours.certify_straight(&a, &b).is_clear(),
-            _ => false,
-        })
-        .count();
+    let steps = av.points().len().saturating_sub(1);
+    let unclear = |plan: &ikpath::plan::Plan| {
+        (0..steps)
+            .filter(|&i| match (plan.joints(i), plan.joints(i + 1)) {
+                (Some(a), Some(b)) => !checker.certify_straight(&a, &b).is_clear(),
+                _ => false,
+            })
+            .count()
+    };
     println!(
-        "witness: exact plan among clear plans: {:?} reconfigurations, {} motions certified ({} colliding) in {} rounds, blocked points {:?}; motions of the plan not clear on re-check: {recheck}; the same plan without motion checks has {:?} reconfigurations and {unclear} motions that are not clear",
+        "witness ({name}): {} of {} candidates removed by the scene; the exact plan among clear plans: {:?} reconfigurations, {} motions certified ({} colliding) in {} rounds, blocked points {:?}, motions not clear on re-check {}; the plan without motion checks: {:?} reconfigurations, {} motions not clear",
+        removed.len(),
+        removed.len() + av.points().iter().map(Vec::len).sum::<usize>(),
         p.metrics.reconfigurations,
         m.certified,
         m.colliding,
         m.rounds,
         cert.blocked,
-        blind.metrics.reconfigurations
+        unclear(&p),
+        blind.metrics.reconfigurations,
+        unclear(&blind),
     );
     let plan_cpu = cpu(&mut || {
         black_box(Exact::default().solve(&problem).unwrap());
     });
-    println!("thread CPU, best of 5: the exact plan with motion checks {plan_cpu:.1} ms");
-    let mut g = cr.benchmark_group("exact plan with motion checks, 1000 points");
+    println!("process CPU, best of 5 ({name}): the exact plan with motion checks {plan_cpu:.1} ms (both threads)");
+    let mut g = cr.benchmark_group(format!("exact plan with motion checks, 1000 points, {name}"));
     g.sample_size(10);
     g.bench_function("ikpath Exact::solve with the checker", |b| {
         b.iter(|| black_box(Exact::default().solve(black_box(&problem)).unwrap()))

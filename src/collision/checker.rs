@@ -624,6 +624,39 @@ impl Checker {
         PoseClearance { clear, closest: best }
     }
 
+    /// Every checked pair's exact distance at `q`, in pair order ([`Checker::pair_names`]): no
+    /// broad phase, every part pair's narrow phase (the smallest over a pair's parts). The
+    /// exhaustive reference the fast queries ([`Checker::is_clear`], [`Checker::violation`],
+    /// [`Checker::clearance`]) agree with, and a full report of a pose.
+    ///
+    /// # Complexity
+    /// One narrow-phase query per part pair.
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::{collision::Checker, geometry::RobotGeometry, robot::Robot, scene::Scene};
+    /// let c = Checker::new(&RobotGeometry::approximate(&Robot::akb_irv1()), &Scene::empty()).unwrap();
+    /// let all = c.pair_distances(&[0.0; 6]);
+    /// assert_eq!(all.len(), c.pair_count());
+    /// assert_eq!(c.is_clear(&[0.0; 6]), all.iter().all(|d| !d.violates()));
+    /// ```
+    pub fn pair_distances(&self, q: &Joints) -> Vec<PairDistance> {
+        let at = self.place(q);
+        let mut out: Vec<PairDistance> = Vec::with_capacity(self.pairs.len());
+        for c in &self.checks {
+            let d = self.distance(&at, c);
+            match out.last_mut() {
+                Some(last) if last.pair == c.pair => last.distance = last.distance.min(d),
+                _ => out.push(PairDistance {
+                    pair: c.pair,
+                    distance: d,
+                    required: c.required,
+                }),
+            }
+        }
+        out
+    }
+
     /// [`Checker::is_clear`] for many joint vectors, in parallel (rayon).
     ///
     /// # Example

@@ -18,11 +18,20 @@
 //! **margin** is `d - c`. A joint vector is clear when no pair violates.
 //!
 //! # The algorithm
-//! Broad phase first: each shape's world AABB (from its local AABB and pose) gives a lower bound
-//! on every pair's distance (the distance between the boxes); a mesh's convex hull (GJK, a few
-//! microseconds at most) gives a better one. Only pairs that these bounds cannot clear reach the
-//! narrow phase: parry3d's exact `distance` (best-first over the meshes' BVHs, GJK on convex
-//! shapes), or the closed form for two capsules or spheres.
+//! One forward kinematics per joint vector places every part (its world pose and AABB). A query
+//! asks of each pair whether its distance is above a threshold (the clearance for a pose check,
+//! the clearance plus the motion bound for a certificate step, the best margin so far for the
+//! exact minimum), and the broad phase answers with proofs only: the world AABBs' gap, then
+//! parry3d's GJK on the convex hulls of meshes (the convex shapes themselves otherwise) stopped at
+//! the first support direction that separates them by more than the threshold. A mesh's hull
+//! ([`hull`](self)) climbs its edges for the support point instead of scanning every vertex. Only
+//! pairs these bounds cannot clear reach the narrow phase: for meshes parry3d's `closest_points`
+//! with the threshold as its search margin, or where the margin is wide and for exact distances a
+//! traversal of the meshes' own box trees, tight in a common frame ([`mesh_pair`](self)); GJK on
+//! convex shapes; the closed form for two capsules or spheres. A pose check stops at the first
+//! violating pair in pair order; the exact minimum takes pairs by their boxes' gap and stops when
+//! no pair left can beat the best margin. [`Checker::pair_distances`] is the exhaustive reference
+//! (every part pair's narrow phase, no broad phase) the tests hold the fast queries to.
 //! Shapes are parry3d's f64 build (the STL's 32-bit vertices widened exactly).
 //!
 //! # Motions: conservative advancement

@@ -15,9 +15,12 @@
 //! `ka < kb`, the joints `1..=ka` move both rigidly, so only joints `ka + 1 ..= kb` count, with the
 //! reach of the body on `kb`. Scene objects do not move.
 //!
-//! A pair at distance at least `l` (metres, a lower bound: the bounding boxes' distance, or the
+//! A pair at distance at least `l` (metres, a lower bound: the bounding boxes' distance, or a
 //! computed distance less its GJK slack `tol::DISTANCE_SLACK_ABS + tol::DISTANCE_SLACK_REL * d`,
-//! since GJK may stop a little above the true distance; capsules and spheres have a closed form)
+//! since GJK may stop a little above the true distance; capsules and spheres have a closed form;
+//! while the parts' convex hulls keep the clearance the computed distance is the hulls' (GJK on
+//! the hulls, a lower bound on the meshes' distance and equal to it for convex meshes), and the
+//! meshes' own narrow phase runs only where the hulls come within the clearance)
 //! at parameter `s` therefore stays at distance at least
 //! `l - M(s, s')` until `s'`; it keeps its clearance `c` while `M(s, s') <= l - c`. The
 //! certificate evaluates the motion at `s = 0`, advances every pair to the largest `s'` its bound

@@ -21,11 +21,25 @@
 //!    step and candidate pair, for the rounds that follow);
 //! 3. if every motion of the plan is clear, stop: it is the optimum among clear plans. Otherwise
 //!    remove the motions that collide (or that the certificate could not prove clear) and go to 1.
+//!    Before going back, where a motion collides, the motions of the same kind (the same labels,
+//!    tool angles and `2 pi` copies at both ends) at the steps on either side are certified too,
+//!    over windows that double while they hold colliding motions: a motion that sweeps through an
+//!    obstacle usually does so at the neighbouring points as well, and the programme would find
+//!    them one per round.
 //!
 //! **Why it is exact.** Every removed edge collides, so every clear plan is a plan of the reduced
 //! graph, and the programme returns the reduced graph's optimum exactly (with its tie-break rule);
 //! the plan it stops at is clear, hence optimal among clear plans. Each round removes at least one
 //! edge, so it stops. The tests compare it with enumeration of every clear plan.
+//!
+//! **Which colliding edges were found does not change the plan.** With `G` the graph of clear
+//! edges and `G'` any graph between it and the full graph (the rounds' reduced graphs), every
+//! cost-to-come in `G'` is at most `G`'s. At the stop the plan is clear and optimal in `G'`, so
+//! its end candidate and, step by step back, each predecessor it keeps reach `G'`'s minima with
+//! clear motions, hence `G`'s equal minima; and of the candidates minimal in `G'`, those minimal in
+//! `G` are a subset holding it. The lowest index among them is then the same in both, so the plan
+//! is the programme's on `G` alone, tie-break included, however many colliding edges the windows
+//! above removed beforehand.
 //!
 //! # Blocked steps
 //! Where no candidate of a point can be reached from the start of its stretch by clear motions
