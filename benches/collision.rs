@@ -227,7 +227,10 @@ fn seam_cells() -> Vec<(&'static str, Scene)> {
     let scene = |extra: &str| Scene::from_toml_str(&format!("{base}\n{extra}"), "seam.toml".as_ref()).unwrap();
     vec![
         ("two clamps", scene(clamp2)),
-        ("two clamps and a ball on the wrist flip's sweep", scene(&format!("{clamp2}{ball}"))),
+        (
+            "two clamps and a ball on the wrist flip's sweep",
+            scene(&format!("{clamp2}{ball}")),
+        ),
     ]
 }
 
@@ -240,7 +243,13 @@ fn plan_bench(
 ) {
     let checker = Checker::new(&c.geometry, scene).unwrap();
     let seam: Vec<Pose> = (0..1000)
-        .map(|k| Pose::from_xyz_rpy([0.9, -0.4 + 0.8 * k as f64 / 999.0, 0.42], [std::f64::consts::PI, 0.0, 0.0]).unwrap())
+        .map(|k| {
+            Pose::from_xyz_rpy(
+                [0.9, -0.4 + 0.8 * k as f64 / 999.0, 0.42],
+                [std::f64::consts::PI, 0.0, 0.0],
+            )
+            .unwrap()
+        })
         .collect();
     let path = ToolPath::new("seam", seam).unwrap();
     let full = Availability::compute(&c.robot, &path, LimitSet::Table1, CandidateSet::All8).unwrap();

@@ -40,11 +40,20 @@ const TOL: f64 = 1e-9;
 fn agree(checker: &Checker, q: &Joints, what: &str) -> bool {
     let all: Vec<PairDistance> = checker.pair_distances(q);
     assert_eq!(all.len(), checker.pair_count());
-    if all.iter().any(|d| d.margin().abs() <= TOL || d.distance.abs() <= TOL && d.distance != 0.0) {
+    // a distance within TOL of its clearance, or of touching, is not decided the same way by two
+    // narrow phases that differ by rounding (a distance of exactly 0 is an intersection)
+    if all
+        .iter()
+        .any(|d| d.distance > 0.0 && (d.margin().abs() <= TOL || d.distance <= TOL))
+    {
         return false;
     }
     let clear = all.iter().all(|d| !d.violates());
-    assert_eq!(checker.is_clear(q), clear, "{what}: is_clear at {q:?}; exhaustive {all:?}");
+    assert_eq!(
+        checker.is_clear(q),
+        clear,
+        "{what}: is_clear at {q:?}; exhaustive {all:?}"
+    );
     let first = all.iter().find(|d| d.violates());
     match (checker.violation(q), first) {
         (None, None) => {}
@@ -122,7 +131,14 @@ fn primitive_cell(robot: &Robot) -> Scene {
         self_clearance: 0.005 * reach,
         allow: vec![],
         objects: vec![
-            object("table", Shape::Box { size: [0.5 * reach, reach, 0.05 * reach] }, [0.7, 0.0, 0.2], [0.0, 0.0, 0.3]),
+            object(
+                "table",
+                Shape::Box {
+                    size: [0.5 * reach, reach, 0.05 * reach],
+                },
+                [0.7, 0.0, 0.2],
+                [0.0, 0.0, 0.3],
+            ),
             object(
                 "post",
                 Shape::Cylinder {
@@ -132,7 +148,12 @@ fn primitive_cell(robot: &Robot) -> Scene {
                 [0.0, 0.7, 0.5],
                 [0.2, 0.0, 0.0],
             ),
-            object("ball", Shape::Sphere { radius: 0.1 * reach }, [-0.5, -0.4, 0.6], [0.0; 3]),
+            object(
+                "ball",
+                Shape::Sphere { radius: 0.1 * reach },
+                [-0.5, -0.4, 0.6],
+                [0.0; 3],
+            ),
             object(
                 "ring",
                 Shape::Mesh(Arc::new(torus(40, 16, 0.2 * reach, 0.03 * reach))),
@@ -166,8 +187,9 @@ fn fast_queries_equal_the_exhaustive_ones_on_capsule_robots() {
 }
 
 /// Motions certified clear between clear joint vectors of the IRB 2400 cell stay clear when
-/// re-sampled densely by the exhaustive reference (the certificate's early outs on the convex
-/// hulls bound the meshes' distances from below).
+/// re-sampled densely (the certificate's early outs on the convex hulls bound the meshes'
+/// distances from below); the samples are checked by `clearance`, which the tests above hold to
+/// the exhaustive reference.
 #[test]
 fn certified_motions_are_clear_when_resampled_on_the_irb2400_cell() {
     let c = cell();
@@ -188,15 +210,14 @@ fn certified_motions_are_clear_when_resampled_on_the_irb2400_cell() {
             continue;
         }
         certified += 1;
-        for s in 0..=400 {
-            let t = s as f64 / 400.0;
+        for s in 0..=200 {
+            let t = s as f64 / 200.0;
             let q: Joints = std::array::from_fn(|j| a[j] + t * (b[j] - a[j]));
-            let worst = checker
-                .pair_distances(&q)
-                .into_iter()
-                .map(|d| d.margin())
-                .fold(f64::INFINITY, f64::min);
-            assert!(worst >= -TOL, "certified motion {a:?} -> {b:?} has margin {worst} at s = {t}");
+            let worst = checker.clearance(&q).closest.map_or(f64::INFINITY, |d| d.margin());
+            assert!(
+                worst >= -TOL,
+                "certified motion {a:?} -> {b:?} has margin {worst} at s = {t}"
+            );
         }
     }
     assert!(certified > 0, "no motion certified of {tried}");

@@ -761,7 +761,11 @@ impl MeshCache {
         };
         let ((shape, hull, tree), fix) = match &placed.shape {
             Shape::Box { size } => (
-                (SharedShape::cuboid(size[0] / 2.0, size[1] / 2.0, size[2] / 2.0), None, None),
+                (
+                    SharedShape::cuboid(size[0] / 2.0, size[1] / 2.0, size[2] / 2.0),
+                    None,
+                    None,
+                ),
                 None,
             ),
             // parry's cylinder is along y; ours along z
@@ -849,5 +853,3 @@ impl Checker {
         self.bodies.iter().map(|b| (b.name.as_str(), b.kind))
     }
 }
-
-

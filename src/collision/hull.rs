@@ -216,7 +216,10 @@ mod tests {
     use super::*;
 
     fn sphere_points(n: usize, r: f64) -> Vec<Vector> {
-        directions(n).into_iter().map(|d| d * r + Vector::new(0.3, -0.1, 0.2)).collect()
+        directions(n)
+            .into_iter()
+            .map(|d| d * r + Vector::new(0.3, -0.1, 0.2))
+            .collect()
     }
 
     #[test]
@@ -254,6 +257,9 @@ mod tests {
             .collect();
         let h = Hull::new(&cube).unwrap();
         assert!(!h.climb);
-        assert_eq!(h.local_support_point(Vector::new(1.0, 1.0, 1.0)), Vector::new(1.0, 1.0, 1.0));
+        assert_eq!(
+            h.local_support_point(Vector::new(1.0, 1.0, 1.0)),
+            Vector::new(1.0, 1.0, 1.0)
+        );
     }
 }

@@ -173,8 +173,18 @@ fn q(layers: &[Vec<Candidate>], layer: usize, c: u32) -> Joints {
 /// The kind of motion `j -> k` from layer `i`.
 fn kind(layers: &[Vec<Candidate>], i: usize, j: u32, k: u32) -> Kind {
     let (a, b) = (&layers[i][j as usize], &layers[i + 1][k as usize]);
-    let turns = |c: &Candidate| c.q.unwrap_or_default().map(|x| (x / std::f64::consts::TAU).round() as i8);
-    (a.branch, a.tool_angle.to_bits(), turns(a), b.branch, b.tool_angle.to_bits(), turns(b))
+    let turns = |c: &Candidate| {
+        c.q.unwrap_or_default()
+            .map(|x| (x / std::f64::consts::TAU).round() as i8)
+    };
+    (
+        a.branch,
+        a.tool_angle.to_bits(),
+        turns(a),
+        b.branch,
+        b.tool_angle.to_bits(),
+        turns(b),
+    )
 }
 
 /// The motions of the same kind as `(i, j, k)` (motion `j -> k` from layer `i`) from the layers
@@ -317,7 +327,6 @@ fn solve_stretch_clear<M: EdgeModel>(
                 for (&(i, j, k), clear) in asked.iter().zip(verdicts) {
                     known.insert((i, j, k), clear);
                     if !clear {
-
                         checks.colliding += 1;
                         found += 1;
                         forbidden[i].push((j, k));
