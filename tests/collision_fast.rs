@@ -22,7 +22,6 @@ use ikpath::robot::{Joints, Robot};
 use ikpath::scene::{Scene, SceneObject};
 
 #[path = "../benches/support/irb2400_cell.rs"]
-#[allow(dead_code)]
 mod irb2400_cell;
 use irb2400_cell::{cell, iso, torus, Rng};
 

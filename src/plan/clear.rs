@@ -161,6 +161,9 @@ impl<M: EdgeModel> EdgeModel for Forbidding<'_, M> {
     }
 }
 
+/// A motion of the layered graph: from candidate `j` of layer `i` to candidate `k` of layer `i + 1`.
+type Motion = (usize, u32, u32);
+
 /// A kind of motion: the label and tool angle (its bits) of the candidate at each end, and which
 /// `2 pi` copy (its joint values' turns, `round(q / 2 pi)` per joint) each is.
 type Kind = (Branch, u64, [i8; 6], Branch, u64, [i8; 6]);
@@ -323,7 +326,7 @@ fn solve_stretch_clear<M: EdgeModel>(
                 let verdicts = edges.verdicts(&motions);
                 checks.certified += asked.len();
                 // per kind, the first and last colliding motion of this batch
-                let mut ends: HashMap<Kind, ((usize, u32, u32), (usize, u32, u32))> = HashMap::new();
+                let mut ends: HashMap<Kind, (Motion, Motion)> = HashMap::new();
                 for (&(i, j, k), clear) in asked.iter().zip(verdicts) {
                     known.insert((i, j, k), clear);
                     if !clear {
