@@ -8,9 +8,12 @@ use nalgebra::{Isometry3, Point3};
 use parry3d_f64::bounding_volume::Aabb;
 use parry3d_f64::math::{Pose, Rotation, Vector};
 use parry3d_f64::query;
-use parry3d_f64::shape::SharedShape;
+use parry3d_f64::query::gjk::{self, CsoPoint, VoronoiSimplex};
+use parry3d_f64::shape::{SharedShape, SupportMap};
 use rayon::prelude::*;
 
+use super::hull::Hull;
+use super::mesh_pair::{self, TriTree};
 use crate::error::{Error, Result};
 use crate::geometry::{Mesh, Placed, RobotGeometry, Shape};
 use crate::robot::Joints;
@@ -32,7 +35,9 @@ pub enum BodyKind {
 struct Part {
     shape: SharedShape,
     /// The mesh's convex hull (a lower bound on distances), for meshes.
-    hull: Option<SharedShape>,
+    hull: Option<Arc<Hull>>,
+    /// The mesh's tree of triangles, for the narrow phase of two meshes.
+    tree: Option<Arc<TriTree>>,
     /// The part in its body's frame.
     local: Pose,
     /// For a capsule or a sphere: (half length along local z, radius), for the closed-form
@@ -41,6 +46,17 @@ struct Part {
     /// Upper bounds on the distance of any point of the part from the axis of joint `j` (metres),
     /// for the joints that move it (zero for the others).
     reach: [f64; 6],
+}
+
+impl Part {
+    /// The convex volume the broad phase bounds the part by (the hull of a mesh, the shape itself
+    /// otherwise), with the allowance its support function needs ([`Hull::pad`]).
+    fn support(&self) -> Option<(&dyn SupportMap, f64)> {
+        match &self.hull {
+            Some(h) => Some((&**h as &dyn SupportMap, h.pad())),
+            None => self.shape.as_support_map().map(|g| (g, 0.0)),
+        }
+    }
 }
 
 #[derive(Debug, Clone)]
@@ -113,6 +129,13 @@ pub struct PoseClearance {
     /// The pair with the smallest margin, with its exact distance; `None` when nothing is checked.
     pub closest: Option<PairDistance>,
 }
+
+/// Search margins (metres) above which a mesh pair's narrow phase walks the meshes' own trees
+/// ([`mesh_pair`]) rather than parry3d's search: parry3d's is faster where the margin is small
+/// (an intersection test, what pose checks ask at a clearance of a few millimetres), its cost
+/// grows with the margin (every triangle within it is queried to the margin), the trees' do not
+/// (measured in `benches/collision.rs`).
+const WIDE_MARGIN: f64 = 1e-2;
 
 /// The chain in parry's math, for the checker's hot path.
 #[derive(Debug, Clone)]
@@ -373,25 +396,40 @@ impl Checker {
         Placement { poses, start }
     }
 
-    /// A lower bound on one check's distance from the broad phase: the AABBs, then the hulls.
-    /// Stops as soon as the bound reaches `enough`.
-    pub(super) fn lower_bound(&self, at: &Placement, c: &Check, enough: f64) -> f64 {
+    /// Whether the broad phase proves one check's distance greater than `t` (metres, `t >= 0`):
+    /// the world AABBs' gap, then GJK on the convex hulls (meshes) or the convex shapes, stopped
+    /// as soon as a support direction separates them by more than `t`. `false` says nothing.
+    pub(super) fn beyond(&self, at: &Placement, c: &Check, t: f64) -> bool {
         let (pa, aa) = at.get(c.a);
         let (pb, ab) = at.get(c.b);
-        let lb = aabb_distance(aa, ab);
-        if lb > enough {
-            return lb;
+        if aabb_distance(aa, ab) > t {
+            return true;
         }
         let (sa, sb) = (self.part(c.a), self.part(c.b));
-        if sa.hull.is_none() && sb.hull.is_none() {
-            return lb;
+        if sa.round.is_some() && sb.round.is_some() {
+            // the closed form is cheaper than any bound
+            return false;
         }
-        let ha = sa.hull.as_ref().unwrap_or(&sa.shape);
-        let hb = sb.hull.as_ref().unwrap_or(&sb.shape);
-        match query::distance(pa, &**ha, pb, &**hb) {
-            Ok(d) => lb.max(d.distance),
-            Err(_) => lb,
+        let (Some((ga, pad_a)), Some((gb, pad_b))) = (sa.support(), sb.support()) else {
+            return false;
+        };
+        separated(pa, ga, pb, gb, t + pad_a + pad_b)
+    }
+
+    /// A lower bound on one check's distance from the parts' convex hulls (for meshes; the
+    /// shapes themselves otherwise): GJK's distance between them less the climbing hulls'
+    /// allowance; `None` for two round parts (their closed form is exact) or a shape without a
+    /// support function. Meshes inside each other's hull get 0.
+    pub(super) fn hull_distance(&self, at: &Placement, c: &Check) -> Option<f64> {
+        let (sa, sb) = (self.part(c.a), self.part(c.b));
+        if sa.round.is_some() && sb.round.is_some() {
+            return None;
         }
+        let ((ga, pad_a), (gb, pad_b)) = (sa.support()?, sb.support()?);
+        let (pa, _) = at.get(c.a);
+        let (pb, _) = at.get(c.b);
+        let d = query::details::distance_support_map_support_map(&pa.inv_mul(pb), ga, gb);
+        Some((d - pad_a - pad_b).max(0.0))
     }
 
     /// The closed-form distance of two round parts (capsules, spheres): their segments' distance
@@ -422,7 +460,13 @@ impl Checker {
             // 0 it would prune overlapping nodes too, hence the floor)
             let (pa, _) = at.get(c.a);
             let (pb, _) = at.get(c.b);
-            return match query::closest_points(pa, &**sa, pb, &**sb, max.max(crate::tol::QUERY_MARGIN_FLOOR)) {
+            let margin = max.max(crate::tol::QUERY_MARGIN_FLOOR);
+            if margin > WIDE_MARGIN {
+                if let Some(d) = self.tree_distance(at, c, margin) {
+                    return d;
+                }
+            }
+            return match query::closest_points(pa, &**sa, pb, &**sb, margin) {
                 Ok(query::ClosestPoints::Disjoint) => None,
                 Ok(query::ClosestPoints::WithinMargin(x, y)) => Some((x - y).length()),
                 Ok(query::ClosestPoints::Intersecting) | Err(_) => Some(0.0),
@@ -432,6 +476,20 @@ impl Checker {
         (d <= max).then_some(d)
     }
 
+    /// One check's distance within `margin` by the meshes' own trees ([`mesh_pair`]), for a mesh
+    /// against a mesh or a convex shape; `None` for other pairs (the outer `Option`).
+    fn tree_distance(&self, at: &Placement, c: &Check, margin: f64) -> Option<Option<f64>> {
+        let (pa, _) = at.get(c.a);
+        let (pb, _) = at.get(c.b);
+        let (a, b) = (self.part(c.a), self.part(c.b));
+        match (&a.tree, &b.tree) {
+            (Some(ta), Some(tb)) => Some(mesh_pair::within(pa, ta, pb, tb, margin)),
+            (Some(ta), None) if b.shape.is_convex() => Some(mesh_pair::within_shape(pa, ta, pb, &*b.shape, margin)),
+            (None, Some(tb)) if a.shape.is_convex() => Some(mesh_pair::within_shape(pb, tb, pa, &*a.shape, margin)),
+            _ => None,
+        }
+    }
+
     /// One check's exact distance.
     pub(super) fn distance(&self, at: &Placement, c: &Check) -> f64 {
         if let Some(d) = self.round_distance(at, c) {
@@ -439,6 +497,9 @@ impl Checker {
         }
         let (pa, _) = at.get(c.a);
         let (pb, _) = at.get(c.b);
+        if let Some(d) = self.tree_distance(at, c, f64::INFINITY) {
+            return d.unwrap_or(f64::INFINITY);
+        }
         let (sa, sb) = (&self.part(c.a).shape, &self.part(c.b).shape);
         query::distance(pa, &**sa, pb, &**sb).map_or(0.0, |d| d.distance)
     }
@@ -451,8 +512,7 @@ impl Checker {
     /// violates when closer than its clearance, or touching).
     pub(super) fn first_violation(&self, at: &Placement) -> Option<PairDistance> {
         for c in &self.checks {
-            let lb = self.lower_bound(at, c, c.required);
-            if !violates(lb, c.required) {
+            if self.beyond(at, c, c.required) {
                 continue;
             }
             if let Some(d) = self.distance_within(at, c, c.required) {
@@ -535,14 +595,16 @@ impl Checker {
         order.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.2.cmp(&y.2)));
         let mut best: Option<PairDistance> = None;
         let mut clear = true;
+        // no margin is below minus the largest clearance (a distance is not negative): once the
+        // best reaches it, no later pair can take its place
+        let floor = -self.checks.iter().map(|c| c.required).fold(0.0, f64::max);
         for (lb_margin, lb, k) in order {
             let c = &self.checks[k];
             if let Some(b) = best {
-                if lb_margin > b.margin() || (lb_margin == b.margin() && lb > 0.0) {
+                if lb_margin > b.margin() || (lb_margin == b.margin() && lb > 0.0) || b.margin() <= floor {
                     break;
                 }
-                let hull = self.lower_bound(at, c, b.margin() + c.required);
-                if hull - c.required > b.margin() && hull > 0.0 {
+                if self.beyond(at, c, (b.margin() + c.required).max(0.0)) {
                     continue;
                 }
             }
@@ -560,6 +622,39 @@ impl Checker {
             }
         }
         PoseClearance { clear, closest: best }
+    }
+
+    /// Every checked pair's exact distance at `q`, in pair order ([`Checker::pair_names`]): no
+    /// broad phase, every part pair's narrow phase (the smallest over a pair's parts). The
+    /// exhaustive reference the fast queries ([`Checker::is_clear`], [`Checker::violation`],
+    /// [`Checker::clearance`]) agree with, and a full report of a pose.
+    ///
+    /// # Complexity
+    /// One narrow-phase query per part pair.
+    ///
+    /// # Example
+    /// ```
+    /// use ikpath::{collision::Checker, geometry::RobotGeometry, robot::Robot, scene::Scene};
+    /// let c = Checker::new(&RobotGeometry::approximate(&Robot::akb_irv1()), &Scene::empty()).unwrap();
+    /// let all = c.pair_distances(&[0.0; 6]);
+    /// assert_eq!(all.len(), c.pair_count());
+    /// assert_eq!(c.is_clear(&[0.0; 6]), all.iter().all(|d| !d.violates()));
+    /// ```
+    pub fn pair_distances(&self, q: &Joints) -> Vec<PairDistance> {
+        let at = self.place(q);
+        let mut out: Vec<PairDistance> = Vec::with_capacity(self.pairs.len());
+        for c in &self.checks {
+            let d = self.distance(&at, c);
+            match out.last_mut() {
+                Some(last) if last.pair == c.pair => last.distance = last.distance.min(d),
+                _ => out.push(PairDistance {
+                    pair: c.pair,
+                    distance: d,
+                    required: c.required,
+                }),
+            }
+        }
+        out
     }
 
     /// [`Checker::is_clear`] for many joint vectors, in parallel (rayon).
@@ -618,6 +713,19 @@ impl Placement {
     }
 }
 
+/// Whether GJK proves two convex shapes farther apart than `t` (metres): a support direction
+/// whose lower bound on the distance exceeds `t` (exact support functions, so the bound is one).
+fn separated(pa: &Pose, ga: &dyn SupportMap, pb: &Pose, gb: &dyn SupportMap, t: f64) -> bool {
+    let pos12 = pa.inv_mul(pb);
+    let dir = (-pos12.translation).try_normalize().unwrap_or(Vector::X);
+    let mut simplex = VoronoiSimplex::new();
+    simplex.reset(CsoPoint::from_shapes(&pos12, ga, gb, dir));
+    matches!(
+        gjk::closest_points(&pos12, ga, gb, t, false, &mut simplex),
+        gjk::GJKResult::NoIntersection(_)
+    )
+}
+
 /// The distance between two boxes (0 when they overlap): a lower bound on the distance of any
 /// shapes inside them.
 fn aabb_distance(a: &Aabb, b: &Aabb) -> f64 {
@@ -625,10 +733,13 @@ fn aabb_distance(a: &Aabb, b: &Aabb) -> f64 {
     gap.length()
 }
 
+/// What a mesh is built into: parry's shape, its hull, its tree of triangles.
+type Built = (SharedShape, Option<Arc<Hull>>, Option<Arc<TriTree>>);
+
 /// Builds parry shapes once per mesh (by the `Arc`), with BVHs and hulls, and the parts' reach.
 #[derive(Default)]
 struct MeshCache {
-    built: HashMap<*const Mesh, (SharedShape, Option<SharedShape>)>,
+    built: HashMap<*const Mesh, Built>,
     bytes: usize,
 }
 
@@ -648,47 +759,54 @@ impl MeshCache {
             Shape::Sphere { radius } => Some((0.0, radius)),
             _ => None,
         };
-        let (shape, hull, fix) = match &placed.shape {
+        let ((shape, hull, tree), fix) = match &placed.shape {
             Shape::Box { size } => (
-                SharedShape::cuboid(size[0] / 2.0, size[1] / 2.0, size[2] / 2.0),
-                None,
+                (
+                    SharedShape::cuboid(size[0] / 2.0, size[1] / 2.0, size[2] / 2.0),
+                    None,
+                    None,
+                ),
                 None,
             ),
             // parry's cylinder is along y; ours along z
-            Shape::Cylinder { radius, length } => {
-                (SharedShape::cylinder(length / 2.0, *radius), None, Some(cylinder_turn))
-            }
-            Shape::Sphere { radius } => (SharedShape::ball(*radius), None, None),
-            Shape::Capsule { radius, length } => (SharedShape::capsule_z(length / 2.0, *radius), None, None),
+            Shape::Cylinder { radius, length } => (
+                (SharedShape::cylinder(length / 2.0, *radius), None, None),
+                Some(cylinder_turn),
+            ),
+            Shape::Sphere { radius } => ((SharedShape::ball(*radius), None, None), None),
+            Shape::Capsule { radius, length } => ((SharedShape::capsule_z(length / 2.0, *radius), None, None), None),
             Shape::Mesh(m) => {
                 let key = Arc::as_ptr(m);
-                let (s, h) = match self.built.get(&key) {
+                let built = match self.built.get(&key) {
                     Some(x) => x.clone(),
                     None => {
                         let vertices: Vec<Vector> =
                             m.vertices().iter().map(|v| Vector::new(v[0], v[1], v[2])).collect();
                         let trimesh = parry3d_f64::shape::TriMesh::new(vertices.clone(), m.triangles().to_vec());
-                        let (s, bvh) = match trimesh {
+                        let (s, bvh, tree) = match trimesh {
                             Ok(t) => {
                                 let bvh = t.bvh().total_memory_size();
-                                (SharedShape::new(t), bvh)
+                                let tree = TriTree::new(t.vertices(), t.indices()).map(Arc::new);
+                                (SharedShape::new(t), bvh, tree)
                             }
                             // a mesh whose triangles parry refuses: its hull stands in (larger, so
                             // every distance is a lower bound)
-                            Err(_) => (SharedShape::convex_hull(&vertices).unwrap_or(SharedShape::ball(0.0)), 0),
+                            Err(_) => (
+                                SharedShape::convex_hull(&vertices).unwrap_or(SharedShape::ball(0.0)),
+                                0,
+                                None,
+                            ),
                         };
-                        let h = SharedShape::convex_hull(&vertices);
+                        let h = Hull::new(&vertices).map(Arc::new);
                         self.bytes += vertices.len() * 24 + m.triangles().len() * 12 + bvh;
-                        if let Some(h) = &h {
-                            if let Some(c) = h.as_convex_polyhedron() {
-                                self.bytes += c.points().len() * 24;
-                            }
-                        }
-                        self.built.insert(key, (s.clone(), h.clone()));
-                        (s, h)
+                        self.bytes += h.as_ref().map_or(0, |h| h.bytes());
+                        self.bytes += tree.as_ref().map_or(0, |t| t.bytes());
+                        let built = (s, h, tree);
+                        self.built.insert(key, built.clone());
+                        built
                     }
                 };
-                (s, h, None)
+                (built, None)
             }
         };
         let local = match fix {
@@ -720,6 +838,7 @@ impl MeshCache {
         Part {
             shape,
             hull,
+            tree,
             local: to_pose(&Isometry3::from_parts(local.translation, local.rotation)),
             round,
             reach,
