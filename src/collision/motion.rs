@@ -15,9 +15,12 @@
 //! `ka < kb`, the joints `1..=ka` move both rigidly, so only joints `ka + 1 ..= kb` count, with the
 //! reach of the body on `kb`. Scene objects do not move.
 //!
-//! A pair at distance at least `l` (metres, a lower bound: the bounding boxes' distance, or the
+//! A pair at distance at least `l` (metres, a lower bound: the bounding boxes' distance, or a
 //! computed distance less its GJK slack `tol::DISTANCE_SLACK_ABS + tol::DISTANCE_SLACK_REL * d`,
-//! since GJK may stop a little above the true distance; capsules and spheres have a closed form)
+//! since GJK may stop a little above the true distance; capsules and spheres have a closed form;
+//! while the parts' convex hulls keep the clearance the computed distance is the hulls' (GJK on
+//! the hulls, a lower bound on the meshes' distance and equal to it for convex meshes), and the
+//! meshes' own narrow phase runs only where the hulls come within the clearance)
 //! at parameter `s` therefore stays at distance at least
 //! `l - M(s, s')` until `s'`; it keeps its clearance `c` while `M(s, s') <= l - c`. The
 //! certificate evaluates the motion at `s = 0`, advances every pair to the largest `s'` its bound
@@ -285,14 +288,19 @@ impl Checker {
         }
     }
 
-    /// One check's distance at a placement: beyond `enough` (strictly), or exact: the broad
-    /// phase first, then the narrow phase.
+    /// One check's distance at a placement: beyond `enough` (strictly), or a distance: the broad
+    /// phase first; then, when the convex hulls keep the clearance, the hulls' distance (a lower
+    /// bound on the meshes', equal to it for convex meshes), else the narrow phase's exact one.
     fn motion_distance(&self, at: &Placement, c: &Check, enough: f64, exact: &mut usize) -> Lower {
         // GJK may stop a little above the distance: "beyond" must hold with that slack
         let wide = enough + slack(enough);
-        let lb = self.lower_bound(at, c, wide);
-        if lb > wide {
+        if self.beyond(at, c, wide) {
             return Lower::Beyond;
+        }
+        if let Some(h) = self.hull_distance(at, c) {
+            if !violates(h, c.required) {
+                return if h > wide { Lower::Beyond } else { Lower::Exact(h) };
+            }
         }
         *exact += 1;
         match self.distance_within(at, c, wide) {
