@@ -19,7 +19,8 @@ pub mod collision;
 pub mod detour;
 mod error;
 pub mod execute;
-#[cfg_attr(not(feature = "report"), allow(dead_code, unused_imports))]
+// Only the command line uses all of it (its output checks); the report and the library less.
+#[cfg_attr(not(feature = "cli"), allow(dead_code, unused_imports))]
 pub(crate) mod fsio;
 pub mod geometry;
 pub mod kinematics;

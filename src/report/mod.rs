@@ -19,12 +19,16 @@ mod facts;
 mod folder;
 pub(crate) mod freedom;
 mod paper;
+// The command line's folder commands (run FILE, --shard, merge, --view) are used by `cli` alone.
+#[cfg_attr(not(feature = "cli"), allow(dead_code, unused_imports))]
 pub(crate) mod reproduce;
 pub(crate) mod rows;
 pub(crate) mod run;
 pub(crate) mod scenario;
 mod scenarios;
 pub(crate) mod seeds;
+// The command line's folder commands (run FILE, --shard, merge, --view) are used by `cli` alone.
+#[cfg_attr(not(feature = "cli"), allow(dead_code, unused_imports))]
 pub(crate) mod shard;
 mod suites;
 mod summary;
@@ -32,6 +36,8 @@ mod svg;
 pub(crate) mod table;
 mod text;
 pub(crate) mod time;
+// The command line's folder commands (run FILE, --shard, merge, --view) are used by `cli` alone.
+#[cfg_attr(not(feature = "cli"), allow(dead_code, unused_imports))]
 mod viewer;
 pub(crate) mod write;
 
