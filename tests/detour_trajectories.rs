@@ -197,6 +197,18 @@ fn a_colliding_reconfiguration_is_executed_as_a_verified_detour() {
     }
 }
 
+/// `v` without its `planning_seconds` fields (the one part of a summary that is not deterministic).
+fn strip_planning_seconds(v: &mut serde_json::Value) {
+    match v {
+        serde_json::Value::Object(m) => {
+            m.remove("planning_seconds");
+            m.values_mut().for_each(strip_planning_seconds);
+        }
+        serde_json::Value::Array(a) => a.iter_mut().for_each(strip_planning_seconds),
+        _ => {}
+    }
+}
+
 #[test]
 fn the_same_seed_gives_the_same_trajectory() {
     let robot = Robot::preset("kuka-kr6-r700-sixx").unwrap();
@@ -211,7 +223,13 @@ fn the_same_seed_gives_the_same_trajectory() {
     )
     .unwrap();
     let b = trajectory::build(&robot, LimitSet::Table1, &data, &plan_settings(), &settings(c, 9)).unwrap();
-    assert_eq!(a.summary(), b.summary());
+    // everything but the searches' wall times
+    let untimed = |t: &Trajectory| {
+        let mut v = serde_json::to_value(t.summary()).unwrap();
+        strip_planning_seconds(&mut v);
+        v
+    };
+    assert_eq!(untimed(&a), untimed(&b));
     let (sa, sb) = (a.samples().unwrap(), b.samples().unwrap());
     assert_eq!(sa.len(), sb.len());
     assert!(sa.iter().zip(&sb).all(|(x, y)| x.q == y.q && x.qd == y.qd));

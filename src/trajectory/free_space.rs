@@ -41,6 +41,9 @@ pub struct DetourSummary {
     pub motion_checks: usize,
     /// The seed of the search.
     pub seed: u64,
+    /// Wall time of the search, seconds (the one field that is not deterministic).
+    #[serde(default)]
+    pub planning_seconds: f64,
 }
 
 /// A motion from rest to rest: its legs (one for a direct motion) and what the detour search
@@ -132,6 +135,7 @@ pub(crate) fn free_motion(
                 iterations: d.iterations,
                 motion_checks: d.motion_checks,
                 seed: cx.settings.seed,
+                planning_seconds: d.planning_seconds,
             };
             (legs, s)
         }
@@ -143,6 +147,7 @@ pub(crate) fn free_motion(
                 iterations: d.iterations,
                 motion_checks: d.motion_checks,
                 seed: cx.settings.seed,
+                planning_seconds: d.planning_seconds,
             };
             (vec![direct], s)
         }
