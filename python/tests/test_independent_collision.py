@@ -145,9 +145,11 @@ class UrdfRobot:
         assert len(self.movable) == 6, self.movable
         lim = {j.get("name"): j.find("limit") for j in xml.findall("joint")}
         self.lower = np.array([float(lim[n].get("lower")) for n in self.movable])
-        self.upper = np.array([float(lim[n].get("upper")) for n in self.movable])
         # every link's parent and its body (the number of movable joints from the root)
         self.parent = {c: j.find("parent").get("link") for c, j in self.joints.items()}
+        self.placement = {c: _origin(j) for c, j in self.joints.items()}
+        self.axis = {c: _floats(j.find("axis").get("xyz") if j.find("axis") is not None else None, [1, 0, 0])
+                     for c, j in self.joints.items()}
         self.order = sorted(links, key=self._depth)
         self.body = {}
         for name in self.order:
@@ -178,11 +180,11 @@ class UrdfRobot:
             if j is None:
                 frames[name] = np.eye(4)
                 continue
-            m = frames[self.parent[name]] @ _origin(j)
+            m = frames[self.parent[name]] @ self.placement[name]
             kind = j.get("type")
             if kind in ("revolute", "continuous"):
                 assert j.get("name") in value, f"{j.get('name')}: a movable joint outside the chain"
-                m = m @ _axis_rotation(_floats(j.find("axis").get("xyz"), [1, 0, 0]), value[j.get("name")])
+                m = m @ _axis_rotation(self.axis[name], value[j.get("name")])
             else:
                 assert kind == "fixed", kind
             frames[name] = m
@@ -279,7 +281,8 @@ class FclCell:
         tool = []
         if t is not None:
             geom, centre, radius = _geometry(t, scene_file)
-            self.moving.append((t["name"], robot.tool, pose_matrix(t["pose"]), fcl.CollisionObject(geom), centre, radius))
+            on_tool = pose_matrix(t["pose"])
+            self.moving.append((t["name"], robot.tool, on_tool, fcl.CollisionObject(geom), centre, radius))
             tool = [t["name"]]
         disabled = srdf_disabled(srdf)
         links = robot.geometric
@@ -312,7 +315,8 @@ class FclCell:
                         d = min(d, gap)
                         continue
                     di = fcl.distance(oa, ob, fcl.DistanceRequest(), fcl.DistanceResult())
-                    hit = di <= 0.0 or (di < self.NEAR and fcl.collide(oa, ob, fcl.CollisionRequest(), fcl.CollisionResult()) > 0)
+                    hit = di <= 0.0 or (
+                        di < self.NEAR and fcl.collide(oa, ob, fcl.CollisionRequest(), fcl.CollisionResult()) > 0)
                     d, contact = min(d, max(di, 0.0)), contact or hit
             out.append((a, b, c, d, contact))
         return out
@@ -428,7 +432,8 @@ def check_detour(cell: FclCell, rows, motion: dict, segment: str):
     waypoints = [np.array(w) for w in motion["detour"]["waypoints"]]
     assert len(waypoints) >= 3
     if "from" in motion:
-        assert np.allclose(waypoints[0], motion["from"], atol=1e-9) and np.allclose(waypoints[-1], motion["to"], atol=1e-9)
+        assert np.allclose(waypoints[0], motion["from"], atol=1e-9)
+        assert np.allclose(waypoints[-1], motion["to"], atol=1e-9)
     mine = [r for r in rows if r[2] == segment]
     assert mine, segment
     found = all_violations(cell, rows)
@@ -467,7 +472,7 @@ def test_the_transit_across_the_clamp_detours_and_its_direct_motion_collides(cli
     assert best[2] == w["min_clearance_pair"] and abs(best[3] - w["min_clearance"]) <= TOL, (best, w)
 
 
-def test_a_sphere_in_the_way_of_the_move_from_the_start_makes_it_a_detour(cli, robot, seam_cell, tmp_path):
+def test_a_sphere_in_the_way_of_the_move_from_the_start_makes_it_a_detour(cli, robot, tmp_path):
     # where the move from the start goes: the seam's first configuration (ikpath's plan, without
     # the sphere); the start: that configuration turned 1.4 rad about the base
     first = cli.json("smooth", *cell_flags(), "--start", *map(num, [0.0] * 6))["ends"][0]["to"]
