@@ -24,9 +24,9 @@ checks the samples it writes with nothing of ikpath's but the CSV and JSON it pr
 ``TOL`` = 1e-5 m: at a sample both sides evaluate the same joint vector on the same float32 STL
 vertices (widened exactly), so the distances differ only by the two libraries' GJK stopping
 criteria (FCL's 1e-6 m; parry's documented ``1e-6 m + 1e-4 d`` on curved shapes, a few microns at
-the distances of this cell). Nothing here checks between the samples (the 4 ms sampling moves any
-point of the arm by about a millimetre, well under this cell's margins); the straight motions a
-detour replaces are sampled densely instead.
+the distances of this cell). Nothing here checks between the samples (no point of the arm's meshes
+moves more than about 3 mm between two 4 ms samples in these runs); the detours' edges and the
+straight motions they replace are sampled densely instead (every ``DENSE`` rad).
 
 Tests:
 
