@@ -7,7 +7,11 @@
 //! urdf-rs), all within 1e-6. A screenshot must show the arm where its projection says; a hostile
 //! robot name must run nothing; a page of 10^5 samples must load within the virtual-time budget.
 //!
-//! Without Chromium the tests fail and say how to install it (`apt-get install -y chromium`).
+//! The same pages load in headless Firefox (`viewer_support::firefox`, over WebDriver BiDi): the
+//! IRB 2400's state and picture, the strategy switch and its errors, the hostile names.
+//!
+//! Without Chromium or Firefox the tests fail and say how to install them (`apt-get install -y
+//! chromium firefox-esr`).
 //! Page loads run in parallel threads; set `IKPATH_VIEWER_SCREENSHOT=FILE.png` to keep the IRB 2400
 //! screenshot (the README's `docs/viewer.png`).
 
@@ -40,6 +44,7 @@ use ikpath::{
 };
 use nalgebra::{Matrix4, Vector4};
 use serde_json::Value;
+use viewer_support::firefox::Firefox;
 use viewer_support::{urdf, Browser};
 
 /// Every position the page reports agrees with ikpath to this, metres (and rotation entries).
@@ -395,11 +400,18 @@ fn urdf_page_with_meshes_poses_and_draws_the_arm() {
         pictured.join().unwrap()
     });
     check_state(&sized, &i.robot, s, mid, &frames);
-    assert_eq!(sized["webgl"], Value::Bool(true), "WebGL renders in headless Chromium");
-    assert_eq!(sized["ghosts"], Value::from("off"));
     if let Some(f) = std::env::var_os("IKPATH_VIEWER_SCREENSHOT") {
         shot.write(Path::new(&f));
     }
+    check_picture(&shot, &sized, "Chromium");
+}
+
+/// A screenshot of the IRB 2400 page (at `ghosts=off`) against its state: WebGL rendered, the
+/// picture the state's camera size, the arm's orange where the camera projects its links, the
+/// dark background in the canvas' corner.
+fn check_picture(shot: &viewer_support::Image, sized: &Value, browser: &str) {
+    assert_eq!(sized["webgl"], Value::Bool(true), "WebGL renders in headless {browser}");
+    assert_eq!(sized["ghosts"], Value::from("off"));
     let inner = numbers(&sized["camera"]["window"]);
     assert_eq!((f64::from(shot.width), f64::from(shot.height)), (inner[0], inner[1]));
     let colours = shot.distinct_colours();
@@ -422,17 +434,21 @@ fn urdf_page_with_meshes_poses_and_draws_the_arm() {
         let y = viewport[1] + (1.0 - ny) / 2.0 * viewport[3];
         let [r, g, bl] = shot.at(x.round() as u32, y.round() as u32);
         let is_orange = r > 90 && i32::from(r) > i32::from(g) + 30 && g >= bl;
-        println!("{a}-{b} at ({x:.0}, {y:.0}): rgb({r}, {g}, {bl})");
+        println!("{browser}: {a}-{b} at ({x:.0}, {y:.0}): rgb({r}, {g}, {bl})");
         if is_orange {
             orange += 1;
         }
     }
-    assert_eq!(orange, probes.len(), "the arm's colour where its links project");
+    assert_eq!(
+        orange,
+        probes.len(),
+        "the arm's colour where its links project in {browser}"
+    );
     // and the background where nothing is (the top left corner of the canvas, above the floor)
     let [r, g, b] = shot.at(viewport[0] as u32 + 12, viewport[1] as u32 + 12);
     assert!(
         r < 60 && g < 60 && b < 60,
-        "background at the corner: rgb({r}, {g}, {b})"
+        "background at the corner in {browser}: rgb({r}, {g}, {b})"
     );
 }
 
@@ -574,9 +590,16 @@ fn two_strategies_switch_by_name() {
 /// creates no element from them, and its state names the link exactly.
 #[test]
 fn hostile_names_run_no_script() {
+    let (page, t) = hostile_page("hostile");
+    let (dom, _) = browser().dump_dom(&page, &format!("t={t:?}"), 3000);
+    check_hostile_dom(&dom);
+}
+
+/// The IRB 2400 page with markup in its robot, link, object, strategy names and title, written
+/// as `name`; and a time to load it at.
+fn hostile_page(name: &str) -> (PathBuf, f64) {
     let i = irb2400();
-    let hostile = "</script><img src=x onerror=\"document.documentElement.setAttribute('data-pwned','1')\">";
-    let link = "<b id=\"pwned-link\">link_6</b>";
+    let (hostile, link) = (HOSTILE, HOSTILE_LINK);
     let xml = |s: &str| {
         s.replace('&', "&amp;")
             .replace('<', "&lt;")
@@ -593,11 +616,20 @@ fn hostile_names_run_no_script() {
     data.scene.objects[0].name = hostile.into();
     data.strategies[0].name = "<i id=\"pwned-strategy\">exact</i>".into();
     data.title = hostile.into();
-    let (page, _) = write_page("hostile", &data);
+    let (page, _) = write_page(name, &data);
     let s = &data.strategies[0];
-    let t = s.times[s.times.len() / 2];
-    let (dom, _) = browser().dump_dom(&page, &format!("t={t:?}"), 3000);
-    let state = viewer_support::state_of(&dom).unwrap();
+    (page, s.times[s.times.len() / 2])
+}
+
+/// The hostile page's robot, link, object and strategy names.
+const HOSTILE: &str = "</script><img src=x onerror=\"document.documentElement.setAttribute('data-pwned','1')\">";
+const HOSTILE_LINK: &str = "<b id=\"pwned-link\">link_6</b>";
+
+/// The DOM of the hostile page once ready: the names are text, never markup, and the state
+/// names the link exactly.
+fn check_hostile_dom(dom: &str) {
+    let link = HOSTILE_LINK;
+    let state = viewer_support::state_of(dom).unwrap();
     assert_eq!(state["ready"], Value::Bool(true));
     assert!(state["links"].get(link).is_some(), "the state names the link exactly");
     for injected in ["<img", "data-pwned=\"1\"", "<b id=", "<i id="] {
@@ -651,4 +683,61 @@ fn a_page_of_1e5_samples_loads_within_the_budget() {
         vr.links.iter().zip(f).map(|(l, m)| (l.name.clone(), m)).collect()
     };
     check_state(&state, &robot, &data.strategies[0], t, &frames);
+}
+
+// ---- the same pages in Firefox ------------------------------------------------------------------
+
+/// The IRB 2400 page in headless Firefox: its state equals ikpath's at the test times (the
+/// URDF's own chain, ikpath's FK), and its picture shows the arm where the camera projects it.
+#[test]
+fn firefox_poses_and_draws_the_urdf_arm() {
+    let i = irb2400();
+    let data = irb_data(i, &i.urdf_text);
+    let (page, _) = write_page("irb2400-firefox", &data);
+    let s = &data.strategies[0];
+    let frames = |q: &Joints| urdf::link_frames(&i.urdf_text, "tool0", q);
+    let firefox = Firefox::start();
+    for t in test_times(s) {
+        let state = firefox.state(&page, &format!("t={t:?}"));
+        check_state(&state, &i.robot, s, t, &frames);
+    }
+    let mid = s.times[s.times.len() / 2];
+    let (sized, shot) = firefox.state_and_screenshot(&page, &format!("t={mid:?}&ghosts=off"), 1200, 760);
+    check_state(&sized, &i.robot, s, mid, &frames);
+    check_picture(&shot, &sized, "Firefox");
+}
+
+/// Two strategies on one page in Firefox: `&strategy=NAME` switches, and a bad query is an
+/// error state.
+#[test]
+fn firefox_switches_strategies_and_refuses_bad_queries() {
+    let e = &executed(1, &[("exact", StrategyKind::Exact), ("nearest", StrategyKind::Nearest)]);
+    let data = preset_data(e, "Experiment 1, 1000 points, no joint limits");
+    let (page, _) = write_page("two-firefox", &data);
+    let vr = &data.robot;
+    let frames = |q: &Joints| -> HashMap<String, Matrix4<f64>> {
+        let f = vr.link_frames(q).unwrap();
+        vr.links.iter().zip(f).map(|(l, m)| (l.name.clone(), m)).collect()
+    };
+    let firefox = Firefox::start();
+    for s in &data.strategies {
+        let t = test_times(s)[3];
+        let state = firefox.state(&page, &format!("t={t:?}&strategy={}", s.name));
+        check_state(&state, &e.robot, s, t, &frames);
+    }
+    for bad in ["t=1&strategy=nope", "t=abc"] {
+        let state = firefox.state(&page, bad);
+        assert_eq!(state["ready"], Value::Bool(false), "{bad}: {state}");
+        assert!(state["error"]
+            .as_str()
+            .is_some_and(|e| e.contains("nope") || e.contains("abc")));
+    }
+}
+
+/// The hostile page in Firefox: no name becomes markup or runs.
+#[test]
+fn firefox_runs_no_script_from_hostile_names() {
+    let (page, t) = hostile_page("hostile-firefox");
+    let dom = Firefox::start().dom(&page, &format!("t={t:?}"));
+    check_hostile_dom(&dom);
 }

@@ -1,9 +1,11 @@
 //! Headless Chromium for the viewer tests: load a page at a query and read its state document
-//! (`<pre id="ikpath-state">`, SPEC 8.4) from the DOM Chromium dumps, or take a screenshot.
+//! (`<pre id="ikpath-state">`, SPEC 8.4) from the DOM Chromium dumps, or take a screenshot; the
+//! same of headless Firefox in [`firefox`].
 //! Included with `#[path]` by `tests/viewer_browser.rs`.
 
 #![allow(dead_code)] // each including target uses part of it
 
+pub mod firefox;
 pub mod urdf;
 
 use std::io::Read;
@@ -284,9 +286,12 @@ pub struct Image {
 
 impl Image {
     fn read(file: &Path) -> Image {
-        let decoder = png::Decoder::new(std::io::BufReader::new(
-            std::fs::File::open(file).expect("a screenshot file"),
-        ));
+        Image::from_png(&std::fs::read(file).expect("a screenshot file"))
+    }
+
+    /// A PNG file's bytes decoded (8-bit RGB or RGBA).
+    pub fn from_png(bytes: &[u8]) -> Image {
+        let decoder = png::Decoder::new(std::io::Cursor::new(bytes));
         let mut reader = decoder.read_info().expect("a PNG");
         let mut buf = vec![0; reader.output_buffer_size().expect("a size")];
         let info = reader.next_frame(&mut buf).expect("a PNG frame");
