@@ -101,17 +101,20 @@ fn action(line: &Line) -> Action {
     );
 }
 
-/// The arguments with every output flag's value moved under `out_dir` (relative values only).
+/// The arguments with every output flag's value moved under `out_dir` (relative values only), and
+/// `merge`'s folders (what earlier lines wrote) with them.
 fn outputs_under(args: &[String], out_dir: &Path) -> Vec<String> {
+    let merge = args.first().is_some_and(|a| a == "merge");
     let mut out = Vec::new();
     let mut next_is_output = false;
-    for a in args {
-        if next_is_output && Path::new(a).is_relative() {
+    for (i, a) in args.iter().enumerate() {
+        let merged_folder = merge && i > 0 && !a.starts_with("--");
+        if (next_is_output || merged_folder) && Path::new(a).is_relative() {
             out.push(out_dir.join(a).to_string_lossy().into_owned());
         } else {
             out.push(a.clone());
         }
-        next_is_output = matches!(a.as_str(), "--out" | "--svg" | "--view");
+        next_is_output = matches!(a.as_str(), "--out" | "--svg" | "--view" | "--db");
     }
     out
 }
