@@ -32,6 +32,8 @@ struct Met {
     min: Option<(f64, [String; 2], f64, Joints)>,
     /// Executed duration, seconds.
     duration: Option<f64>,
+    /// The motions off the path executed as detours.
+    detours: Option<usize>,
 }
 
 /// The stretches of a result, if it was executed.
@@ -52,6 +54,7 @@ fn met(sr: &StrategyResult, checks: Option<&[ClearanceCheck]>) -> Met {
             clear: None,
             min: None,
             duration: None,
+            detours: None,
         };
     };
     let mut min: Option<(f64, [String; 2], f64, Joints)> = None;
@@ -85,6 +88,17 @@ fn met(sr: &StrategyResult, checks: Option<&[ClearanceCheck]>) -> Met {
                 .all(|f| f.check == crate::trajectory::Check::Collision)
         })),
         clear: Some(clear),
+        detours: Some(
+            parts
+                .iter()
+                .map(|p| {
+                    crate::trajectory::detours_of(p.trajectory.summary())
+                        .iter()
+                        .filter(|(_, d)| d.found)
+                        .count()
+                })
+                .sum(),
+        ),
         min,
         duration: Some(offset),
     }
@@ -168,6 +182,7 @@ pub(super) fn section(w: &mut Writer, md: &mut String, results: &[ScenarioResult
             "feasible",
             "label switches",
             "reconfigurations",
+            "detours",
             "executed (s)",
             "verified (own checks)",
             "clear of the scene",
@@ -193,6 +208,7 @@ pub(super) fn section(w: &mut Writer, md: &mut String, results: &[ScenarioResult
                 text(p.map_or("—", |p| if p.metrics.feasible { "yes" } else { "no" })),
                 p.map_or(text("—"), |p| int(p.metrics.label_switches)),
                 opt_int(p.and_then(|p| p.metrics.reconfigurations)),
+                opt_int(m.detours),
                 text(m.duration.map_or("—".into(), |d| fixed(d, 3))),
                 yes_no(m.verified),
                 yes_no(m.clear),
