@@ -381,6 +381,7 @@ fn smooth_criterion_time_is_no_slower_than_smooth_paper() {
     std::fs::remove_dir_all(&dir).ok();
 }
 
+#[cfg(feature = "report")]
 #[test]
 fn a_scenario_under_the_time_criterion_runs_the_selection() {
     use ikpath::report::Scenario;
