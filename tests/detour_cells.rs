@@ -15,18 +15,24 @@
 //! - **A wall with a window** (the narrow passage): a thin wall through the base axis that every
 //!   base rotation between the ends must cross, reaching beyond the arm's reach on every side, with
 //!   one opening built from the robot's own geometry in one pass posture (upper arm upright,
-//!   forearm level): around the base, turret and upper arm, and the window the forearm and wrist
-//!   pass through, 3 cm to spare around each. A detour through the window is found for several
-//!   seeds, verified as above and repeatable; with the window closed (its panes added) none is
-//!   claimed.
+//!   forearm level): around the base, turret, upper arm and elbow, and the window the forearm and
+//!   wrist pass through, 3 cm to spare around each (`window_wall` and `window_passage` of
+//!   `benches/support/irb2400_cell.rs`, which the detour bench builds the same way on the IRB 2400,
+//!   and which assert what makes it a narrow passage). A detour through the window is found for
+//!   five seeds, verified as above, repeatable, and where it crosses the wall's base angle the arm
+//!   is in the window; with the window closed (its panes added) none is claimed within 10000
+//!   iterations.
 
 use ikpath::collision::Checker;
 use ikpath::detour::{plan_detour, plan_detour_checked, Detour, DetourProblem, DetourSettings, NotFound};
-use ikpath::geometry::{Placed, RobotGeometry, Shape};
+use ikpath::geometry::RobotGeometry;
 use ikpath::kinematics::{fk, ik};
 use ikpath::robot::{JointLimit, Joints, Robot};
-use ikpath::scene::{Scene, SceneObject};
-use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
+use ikpath::scene::Scene;
+
+#[path = "../benches/support/irb2400_cell.rs"]
+mod irb2400_cell;
+use irb2400_cell::{window_passage, WindowPassage};
 
 const ROBOT: &str = "kuka-kr6-r700-sixx";
 
@@ -203,302 +209,27 @@ fn a_detour_bends_past_the_obstacle_when_the_joints_are_free() {
     }
 }
 
-/// Points whose convex hull, widened by the returned radius, holds `p`'s shape when `p` is placed
-/// in `frame`.
-fn hull(p: &Placed, frame: &Isometry3<f64>) -> (Vec<Point3<f64>>, f64) {
-    let at = |v: [f64; 3]| frame * (p.origin * Point3::from(v));
-    let corners = |h: [f64; 3]| -> Vec<Point3<f64>> {
-        (0..8)
-            .map(|i| {
-                let s = |bit: usize, x: f64| if i & bit == 0 { -x } else { x };
-                at([s(1, h[0]), s(2, h[1]), s(4, h[2])])
-            })
-            .collect()
-    };
-    match &p.shape {
-        Shape::Box { size } => (corners(size.map(|x| x / 2.0)), 0.0),
-        Shape::Cylinder { radius, length } => (corners([*radius, *radius, length / 2.0]), 0.0),
-        Shape::Sphere { radius } => (vec![at([0.0; 3])], *radius),
-        Shape::Capsule { radius, length } => (
-            vec![at([0.0, 0.0, -length / 2.0]), at([0.0, 0.0, length / 2.0])],
-            *radius,
-        ),
-        Shape::Mesh(m) => (m.vertices().iter().map(|v| at(*v)).collect(), 0.0),
-    }
-}
-
-/// Every collision shape of the robot at `q`, the links' and the tool's (which rides on body 6),
-/// as its body and [`hull`].
-fn robot_parts(g: &RobotGeometry, tool: Option<&Placed>, q: &Joints) -> Vec<(usize, Vec<Point3<f64>>, f64)> {
-    let frames = g.link_frames(q);
-    let mut out = Vec::new();
-    for (l, f) in g.links().iter().zip(&frames) {
-        for p in &l.collision {
-            let (points, radius) = hull(p, f);
-            out.push((l.body, points, radius));
-        }
-    }
-    if let Some(t) = tool {
-        let (points, radius) = hull(t, &g.chain().tool(q));
-        out.push((6, points, radius));
-    }
-    out
-}
-
-/// A rectangle in the wall's plane: `x` along the wall from the base axis, `z` up (metres).
-#[derive(Debug, Clone, Copy)]
-struct Rect {
-    x: (f64, f64),
-    z: (f64, f64),
-}
-
-impl Rect {
-    const EMPTY: Rect = Rect {
-        x: (f64::INFINITY, f64::NEG_INFINITY),
-        z: (f64::INFINITY, f64::NEG_INFINITY),
-    };
-
-    fn holds(&self, x: f64, z: f64) -> bool {
-        (self.x.0..=self.x.1).contains(&x) && (self.z.0..=self.z.1).contains(&z)
-    }
-
-    fn widened(self, x: f64, z: f64, by: f64) -> Rect {
-        Rect {
-            x: (self.x.0.min(x - by), self.x.1.max(x + by)),
-            z: (self.z.0.min(z - by), self.z.1.max(z + by)),
-        }
-    }
-}
-
-/// A wall of thin boxes with one window, built by [`window_wall`].
-struct WindowWall {
-    /// The wall's boxes (the window open).
-    wall: Vec<SceneObject>,
-    /// The boxes that close the window.
-    panes: Vec<SceneObject>,
-    /// The wall's plane: its direction along the wall from the base axis (horizontal).
-    along: Vector3<f64>,
-    /// The opening around the base and turret (their radius about the axis, both sides), the
-    /// upper arm and the elbow.
-    around_base: Vec<Rect>,
-    /// The window: around the forearm, the wrist and the flange with the tool.
-    window: Vec<Rect>,
-}
-
-/// The wall through the base axis in the plane of the arm at `pass`, which every base rotation
-/// from one side of that plane to the other must cross (the arm's chain, `b = 0`, lies in a plane
-/// of the base axis at every configuration, so at the wall's base angle the whole chain from
-/// shoulder to wrist lies in the wall's middle plane). The wall reaches beyond anything the robot
-/// can reach, on both sides of the base, above and below: a bound from the robot's own geometry,
-/// the distances between consecutive joint origins (fixed) plus each body's extent from its
-/// joint. It is open, with `spare` metres to spare around the robot's parts in the wall's plane,
-/// in one rectangle per body: around the base and turret at every base angle (their radius about
-/// the axis), and around the upper arm and the elbow at `pass`; and the window, around the
-/// forearm, the wrist and the flange with the tool at `pass`. Everything else is boxes
-/// `thickness` thick: the cells of the grid of the rectangles' edges, merged.
-fn window_wall(g: &RobotGeometry, tool: Option<&Placed>, pass: &Joints, spare: f64, thickness: f64) -> WindowWall {
-    let bodies = g.chain().frames(pass);
-    let wrist = bodies[5].translation.vector;
-    let along = Vector3::new(wrist.x, wrist.y, 0.0).normalize();
-    let parts = robot_parts(g, tool, pass);
-    let of_body = |k: usize| parts.iter().filter(move |(b, _, _)| *b == k);
-    let bound = |k: usize| {
-        of_body(k).fold(Rect::EMPTY, |r, (_, points, radius)| {
-            points
-                .iter()
-                .fold(r, |r, p| r.widened(p.coords.dot(&along), p.z, radius + spare))
-        })
-    };
-    let turret_radius = parts
-        .iter()
-        .filter(|(b, _, _)| *b <= 1)
-        .flat_map(|(_, points, radius)| points.iter().map(move |p| p.x.hypot(p.y) + radius))
-        .fold(0.0, f64::max);
-    let turret = Rect {
-        x: (-turret_radius - spare, turret_radius + spare),
-        z: (bound(0).z.0.min(bound(1).z.0), bound(0).z.1.max(bound(1).z.1)),
-    };
-    let around_base = vec![turret, bound(2), bound(3)];
-    let window: Vec<Rect> = (4..7).map(bound).collect();
-    // the reach: a point of body k is within the joint distances up to joint k plus its distance
-    // from joint k, at every configuration
-    let (mut chain, mut reach) = (0.0, 0.0_f64);
-    for (k, frame) in bodies.iter().enumerate() {
-        let joint = Point3::from(frame.translation.vector);
-        let extent = of_body(k)
-            .flat_map(|(_, points, radius)| points.iter().map(move |p| (p - joint).norm() + radius))
-            .fold(0.0, f64::max);
-        reach = reach.max(chain + extent);
-        if let Some(next) = bodies.get(k + 1) {
-            chain += (next.translation.vector - frame.translation.vector).norm();
-        }
-    }
-    let outer = reach + spare;
-    let opening: Vec<Rect> = around_base.iter().chain(&window).copied().collect();
-    let edges = |f: &dyn Fn(&Rect) -> [f64; 2]| {
-        let mut e: Vec<f64> = opening.iter().flat_map(f).chain([-outer, outer]).collect();
-        e.sort_by(f64::total_cmp);
-        // edges that differ by rounding only (the same joint's offset reached two ways) are one
-        e.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
-        e
-    };
-    let xs = edges(&|r| [r.x.0, r.x.1]);
-    let zs = edges(&|r| [r.z.0, r.z.1]);
-    let slab = |name: String, x: (f64, f64), z: (f64, f64)| SceneObject {
-        name,
-        placed: Placed::new(
-            Shape::Box {
-                size: [x.1 - x.0, thickness, z.1 - z.0],
-            },
-            Isometry3::from_parts(
-                Translation3::from(along * ((x.0 + x.1) / 2.0) + Vector3::z() * ((z.0 + z.1) / 2.0)),
-                UnitQuaternion::from_euler_angles(0.0, 0.0, along.y.atan2(along.x)),
-            ),
-        ),
-        file: None,
-    };
-    // the grid's cells for which `solid` holds (at their centres): runs along x, then runs of the
-    // same extent in consecutive rows, merged
-    let boxes = |solid: &dyn Fn(f64, f64) -> bool, name: &str| {
-        let mut runs: Vec<((f64, f64), (f64, f64))> = Vec::new();
-        for z in zs.windows(2) {
-            let mut run: Option<(f64, f64)> = None;
-            for x in xs.windows(2) {
-                if solid((x[0] + x[1]) / 2.0, (z[0] + z[1]) / 2.0) {
-                    run = Some((run.map_or(x[0], |r| r.0), x[1]));
-                } else if let Some(r) = run.take() {
-                    runs.push((r, (z[0], z[1])));
-                }
-            }
-            runs.extend(run.map(|r| (r, (z[0], z[1]))));
-        }
-        let mut merged: Vec<((f64, f64), (f64, f64))> = Vec::new();
-        for (x, z) in runs {
-            match merged.iter_mut().find(|(mx, mz)| *mx == x && mz.1 == z.0) {
-                Some(m) => m.1 .1 = z.1,
-                None => merged.push((x, z)),
-            }
-        }
-        merged
-            .into_iter()
-            .enumerate()
-            .map(|(i, (x, z))| slab(format!("{name} {i}"), x, z))
-            .collect::<Vec<_>>()
-    };
-    let inside = |rs: &[Rect], x: f64, z: f64| rs.iter().any(|r| r.holds(x, z));
-    WindowWall {
-        wall: boxes(&|x, z| !inside(&opening, x, z), "wall"),
-        panes: boxes(&|x, z| inside(&window, x, z) && !inside(&around_base, x, z), "pane"),
-        along,
-        around_base,
-        window,
-    }
-}
-
 /// The spare room around the robot's parts in the wall's opening, metres.
 const SPARE: f64 = 0.03;
 
-/// The wall-with-a-window cell: the checker with the window open and with it closed, the ends of
-/// a base rotation through the wall's plane, and the pass posture.
-struct WindowCell {
-    robot: Robot,
-    open: Checker,
-    closed: Checker,
-    start: Joints,
-    goal: Joints,
-    pass: Joints,
-}
-
-/// At `q` with joint 1 set to `base`.
-fn turned(q: &Joints, base: f64) -> Joints {
-    let mut out = *q;
-    out[0] = base;
-    out
-}
-
-fn window_cell() -> WindowCell {
+/// The wall-with-a-window cell on the KUKA-style arm: a base rotation by 1.8 rad across the wall in
+/// a working posture (wrist low, bent), the pass posture with the upper arm upright, the forearm
+/// level and the wrist straight (OPW model angles (0, 0, pi/2, 0, 0) on joints 2..6, in the
+/// preset's joint coordinates); a wall 2 cm thick. `window_passage` asserts what makes it a narrow
+/// passage.
+fn window_cell() -> (Robot, WindowPassage) {
     let robot = Robot::preset(ROBOT).unwrap();
     let g = RobotGeometry::approximate(&robot);
-    // Upper arm upright, forearm level and the wrist straight: OPW model angles (0, 0, pi/2, 0, 0)
-    // on joints 2..6, in the preset's joint coordinates.
     let p = robot.opw();
     let model = [0.0, 0.0, std::f64::consts::FRAC_PI_2, 0.0, 0.0, 0.0];
     let pass: Joints = std::array::from_fn(|i| (model[i] + p.offsets[i]) / f64::from(p.sign_corrections[i]));
-    let bodies = g.chain().frames(&pass);
-    let at = |k: usize| bodies[k].translation.vector;
-    assert!(
-        (at(3).x - at(2).x).abs() < 1e-12,
-        "the upper arm is upright at the pass"
-    );
-    assert!((at(5).z - at(4).z).abs() < 1e-12, "the forearm is level at the pass");
-    let w = window_wall(&g, None, &pass, SPARE, 0.02);
-    let normal = Vector3::z().cross(&w.along);
-    assert!(
-        (1..7).all(|k| at(k).dot(&normal).abs() < 1e-12),
-        "the chain lies in the wall's plane at the pass"
-    );
-    let reach_x = |rs: &[Rect]| rs.iter().map(|r| r.x.1).fold(f64::NEG_INFINITY, f64::max);
-    assert!(
-        reach_x(&w.window) > reach_x(&w.around_base) + 0.1,
-        "the window reaches out of the opening around the base"
-    );
-    let scene = |objects: Vec<SceneObject>| Scene {
+    let base = Scene {
         clearance: 0.005,
-        objects,
         ..Scene::empty()
     };
-    let open = Checker::new(&g, &scene(w.wall.clone())).unwrap();
-    let closed = Checker::new(&g, &scene([w.wall.clone(), w.panes.clone()].concat())).unwrap();
-    // a base rotation by 1.8 rad across the wall in a working posture (wrist low, bent)
     let posture: Joints = [0.0, -1.1, 1.5, 0.0, 0.7, 0.0];
-    let (start, goal) = (turned(&posture, pass[0] - 0.9), turned(&posture, pass[0] + 0.9));
-    for c in [&open, &closed] {
-        assert!(
-            c.is_clear(&start) && c.is_clear(&goal),
-            "the ends are clear (the base is off the wall)"
-        );
-        assert!(
-            !c.is_clear(&lerp(&start, &goal, 0.5)),
-            "the direct motion collides where it crosses the wall"
-        );
-    }
-    // A detour exists: into the pass posture, through the window, out of it (re-sampled at 2000
-    // points per edge; the detours the planner finds are also certified)
-    let witness = [start, turned(&pass, start[0]), turned(&pass, goal[0]), goal];
-    for (k, e) in witness.windows(2).enumerate() {
-        for i in 0..=2000 {
-            let q = lerp(&e[0], &e[1], i as f64 / 2000.0);
-            assert!(
-                open.is_clear(&q),
-                "the way through the window, edge {k}, collides at {q:?}"
-            );
-        }
-    }
-    // The window is narrow: with the forearm tilted so that the wrist centre moves by twice the
-    // spare room, up or down, the arm hits the wall at the wall's base angle; with the window
-    // closed the pass posture does.
-    let tilt = 2.0 * SPARE / (at(5) - at(3)).norm();
-    for sign in [-1.0, 1.0] {
-        let mut q = pass;
-        q[2] += sign * tilt;
-        assert!(
-            !open.is_clear(&q),
-            "the forearm tilted by {:.3} rad passes",
-            sign * tilt
-        );
-    }
-    assert!(
-        open.is_clear(&pass) && !closed.is_clear(&pass),
-        "the arm passes through the window"
-    );
-    WindowCell {
-        robot,
-        open,
-        closed,
-        start,
-        goal,
-        pass,
-    }
+    let cell = window_passage(&g, &base, &pass, &posture, 0.9, SPARE, 0.02);
+    (robot, cell)
 }
 
 fn search_checked(c: &Checker, start: Joints, goal: Joints, limits: [JointLimit; 6], seed: u64) -> Detour {
@@ -513,12 +244,12 @@ fn search_checked(c: &Checker, start: Joints, goal: Joints, limits: [JointLimit;
 
 #[test]
 fn a_detour_through_a_window_in_a_wall_is_found_verified_and_repeatable() {
-    let cell = window_cell();
-    let limits = *cell.robot.limits();
+    let (robot, cell) = window_cell();
+    let limits = *robot.limits();
     for seed in [1, 2, 3, 4, 5] {
-        let d = search_checked(&cell.open, cell.start, cell.goal, limits, seed);
+        let d = search_checked(&cell.open_checker, cell.start, cell.goal, limits, seed);
         let what = format!("window, seed {seed}");
-        assert_verified(&cell.open, &d, &cell.start, &cell.goal, &what);
+        assert_verified(&cell.open_checker, &d, &cell.start, &cell.goal, &what);
         // where the detour crosses the wall's base angle the arm is in the window: closing it
         // blocks that configuration
         let w = d.waypoints().unwrap();
@@ -530,10 +261,10 @@ fn a_detour_through_a_window_in_a_wall_is_found_verified_and_repeatable() {
             })
             .unwrap_or_else(|| panic!("{what}: the detour does not cross the wall's base angle"));
         assert!(
-            !cell.closed.is_clear(&crossing),
+            !cell.closed_checker.is_clear(&crossing),
             "{what}: the crossing {crossing:?} is not in the window"
         );
-        let again = search_checked(&cell.open, cell.start, cell.goal, limits, seed);
+        let again = search_checked(&cell.open_checker, cell.start, cell.goal, limits, seed);
         assert_eq!(d.path, again.path, "{what}: the same seed gives the same detour");
         assert_eq!(d.iterations, again.iterations);
     }
@@ -541,10 +272,10 @@ fn a_detour_through_a_window_in_a_wall_is_found_verified_and_repeatable() {
 
 #[test]
 fn no_detour_is_claimed_when_the_window_is_closed() {
-    let cell = window_cell();
-    let limits = *cell.robot.limits();
+    let (robot, cell) = window_cell();
+    let limits = *robot.limits();
     for seed in [1, 2] {
-        let d = search_checked(&cell.closed, cell.start, cell.goal, limits, seed);
+        let d = search_checked(&cell.closed_checker, cell.start, cell.goal, limits, seed);
         assert_eq!(
             d.path,
             Err(NotFound::Iterations),
