@@ -39,8 +39,18 @@ Tests:
    joint motion between its first and last waypoint collides in FCL; so does the direct transit
    ikpath keeps, and reports colliding (exit 3), when the detour search has no time.
 3. The kinematics here agree with the path file and with ``ikpath fk`` (so the frames match).
+4. The vertex filter and the coverage, on the seam cell and on a constructed one (the seam cell and
+   a sphere on the flipped wrist's forearm at the middle point, clear of the other wrist there,
+   which removes one label at some points and, with the other label's removals, every candidate at
+   others): every candidate (the labelled solutions of ``ikpath ik`` with their 2 pi copies inside
+   the URDF's limits) checked in FCL against ``availability --json`` (kept ones not violating,
+   removed ones violating, their pair and distance FCL's, ``band`` counted: the least margin within
+   TOL of 0, where the two libraries may disagree); the points FCL finds coverable are ikpath's
+   covered points and the labelled points of ``plan --scene``, whose motions (straight joint
+   motions sampled every ``DENSE`` rad) are clear in FCL but into a point the plan calls blocked.
 """
 
+import itertools
 import json
 import math
 import pathlib
@@ -145,6 +155,7 @@ class UrdfRobot:
         assert len(self.movable) == 6, self.movable
         lim = {j.get("name"): j.find("limit") for j in xml.findall("joint")}
         self.lower = np.array([float(lim[n].get("lower")) for n in self.movable])
+        self.upper = np.array([float(lim[n].get("upper")) for n in self.movable])
         # every link's parent and its body (the number of movable joints from the root)
         self.parent = {c: j.find("parent").get("link") for c, j in self.joints.items()}
         self.placement = {c: _origin(j) for c, j in self.joints.items()}
@@ -526,3 +537,228 @@ def test_the_kinematics_here_put_the_tool_where_ikpath_does(cli, robot, ends_run
         m = np.array(cli.json("fk", "--robot", URDF, "--joints", *map(num, q))["matrix"])
         mine = robot.fk(q)[robot.tool]
         assert np.abs(mine - m).max() < 1e-9, (t, seg, mine, m)
+
+
+# --- 4. the vertex filter and the coverage -----------------------------------------------------
+
+
+def in_limit_copies(robot: UrdfRobot, q) -> list[np.ndarray]:
+    """The candidates one IK solution gives (docs/conventions.md section 4): every joint vector
+    ``q + 2 pi k`` (an integer ``k`` per joint) inside the URDF's joint limits."""
+    per_joint = []
+    for v, lo, hi in zip(q, robot.lower, robot.upper):
+        turns = range(math.ceil((lo - v) / (2 * math.pi)) - 1, math.floor((hi - v) / (2 * math.pi)) + 2)
+        per_joint.append([v + k * 2 * math.pi for k in turns if lo <= v + k * 2 * math.pi <= hi])
+    return [np.array(c) for c in itertools.product(*per_joint)]
+
+
+def verdict(pairs) -> tuple[str, float]:
+    """FCL's verdict on a joint vector from its pairs and its least margin (``d - c``, -inf on
+    contact): ``violates`` (contact, or a margin below -TOL), ``clear`` (every margin at least
+    TOL), else ``band`` (the least margin within TOL of 0: the two libraries may differ)."""
+    least = min((-math.inf if hit else d - c) for _, _, c, d, hit in pairs)
+    return ("violates" if least < -TOL else "clear" if least >= TOL else "band"), least
+
+
+@pytest.fixture(scope="module")
+def seam_solutions(cli) -> list[list[dict]]:
+    """``ikpath ik --json`` at every pose of the seam: per point its eight labelled solutions (the
+    joint values ``availability --json`` lists only for the candidates it removes)."""
+    poses = np.loadtxt(SEAM, delimiter=",", skiprows=1)
+    return [cli.json("ik", "--robot", URDF, "--pose", *map(num, p))["solutions"] for p in poses]
+
+
+def ball_scene(robot: UrdfRobot, solutions, folder: pathlib.Path):
+    """The seam cell and a sphere ``ball`` where, at the path's middle point ``P``, the second
+    candidate there (label ``lb``, joints ``qb``) meets it and the first (``la``, ``qa``) clears it:
+    over the vertices of ``qb``'s meshes on the wrist's bodies (4 to 6, where the two differ), the
+    one farthest (FCL's distance) from ``qa``'s arm and tool, the sphere centred on it with a third
+    of that distance as its radius. Returns the scene file and ``(P, la, qa, lb, qb, gap)``."""
+    p = (len(solutions) + 1) // 2
+    there = [(s["label"], in_limit_copies(robot, s["q"])) for s in solutions[p - 1] if s["q"] is not None]
+    (la, (qa, *_)), (lb, (qb, *_)) = [(label, c) for label, c in there if c][:2]
+    seam = FclCell(robot, SCENE, SRDF)
+    arm_a = [o for name, placed in seam.place(qa).items() if name not in seam.objects for o, _, _ in placed]
+    frames = robot.fk(qb)
+    vertices = []
+    for link, meshes in robot.mesh_files.items():
+        if robot.body[link] >= 4:
+            for origin, mesh in meshes:
+                v, _ = read_stl(mesh)
+                vertices.append((frames[link] @ origin @ np.c_[v, np.ones(len(v))].T).T[:, :3])
+    vertices = np.vstack(vertices)
+
+    def gap(v):
+        point = fcl.CollisionObject(fcl.Sphere(1e-9), fcl.Transform(v))
+        return min(fcl.distance(o, point, fcl.DistanceRequest(), fcl.DistanceResult()) for o in arm_a)
+
+    gaps = np.array([gap(v) for v in vertices])
+    centre, far = vertices[np.argmax(gaps)], float(gaps.max())
+    scene = folder / "ball.toml"
+    scene.write_text(SCENE.read_text() + (
+        f'\n[[object]]\nname = "ball"\nsphere = {{ radius = {num(far / 3)} }}\n'
+        f"pose = [{num(centre[0])}, {num(centre[1])}, {num(centre[2])}, 0, 0, 0]\n"))
+    return scene, (p, la, qa, lb, qb, far)
+
+
+def survey(cli, robot: UrdfRobot, solutions, scene: pathlib.Path, folder: pathlib.Path) -> dict:
+    """Every candidate of the seam in the cell of `scene` with FCL's pairs and verdict, ikpath's
+    availability and plan there."""
+    cell = FclCell(robot, scene, SRDF)
+    candidates = [{"point": i, "label": s["label"], "q": q, "pairs": (pairs := cell.distances(q)),
+                   "verdict": verdict(pairs)}
+                  for i, here in enumerate(solutions, 1) for s in here if s["q"] is not None
+                  for q in in_limit_copies(robot, s["q"])]
+    out = folder / f"{scene.stem}-plan.csv"
+    plan = cli.json("plan", *cell_flags(scene), "--out", out)
+    rows = [r.split(",") for r in out.read_text().splitlines()[1:]]
+    planned = {int(r[0]): (r[1], np.array([float(v) for v in r[2:8]])) for r in rows if r[1]}
+    return {"scene": scene, "cell": cell, "candidates": candidates, "plan": plan, "planned": planned,
+            "availability": cli.json("availability", *cell_flags(scene))}
+
+
+@pytest.fixture(scope="module")
+def ball(robot, seam_solutions, tmp_path_factory):
+    return ball_scene(robot, seam_solutions, tmp_path_factory.mktemp("ball"))
+
+
+@pytest.fixture(scope="module", params=["seam", "ball"])
+def surveyed(request, cli, robot, seam_solutions, tmp_path_factory):
+    scene = SCENE if request.param == "seam" else request.getfixturevalue("ball")[0]
+    return survey(cli, robot, seam_solutions, scene, tmp_path_factory.mktemp(request.param))
+
+
+def removed_for_collision(s) -> dict[int, dict]:
+    """ikpath's collision entries of `availability --json`, each matched to the one candidate here
+    at its point, of its label, with its joints (to 1e-9 rad): candidate index -> entry."""
+    matched = {}
+    for u in s["availability"]["unavailable"]:
+        if u["reason"] != "collision":
+            continue
+        at = [k for k, c in enumerate(s["candidates"]) if (c["point"], c["label"]) == (u["point"], u["label"])
+              and np.abs(c["q"] - u["joints"]).max() < 1e-9]
+        assert len(at) == 1 and at[0] not in matched, f"ikpath removes a candidate not enumerated here: {u}"
+        matched[at[0]] = u
+    return matched
+
+
+def test_the_vertex_filter_removes_exactly_the_candidates_fcl_finds_too_close(surveyed, robot, seam_solutions):
+    """Per candidate (one IK solution of ``ikpath ik`` at one point, each of its 2 pi copies inside
+    the URDF's limits), FCL's verdict here against ikpath's (``availability --json``):
+
+    - the candidates are IK solutions: the kinematics here put the tool on the point's pose (1e-6);
+    - a (point, label) ikpath lists as ``limits`` or ``unreachable`` has no candidate here, and
+      every (point, label) without one is so listed (``unreachable`` where ``ik`` has no solution);
+    - each ``collision`` entry is a candidate here (point, label, joints); FCL finds it violating
+      (contact, or a pair closer than its clearance by more than TOL) or in the band (least margin
+      within TOL of 0); its pair is a checked pair that FCL finds too close, at ikpath's distance
+      (to TOL; ikpath's 0 is FCL's contact) and with the scene's clearance for it;
+    - every other candidate (ikpath keeps it) is not violating in FCL: every pair at its clearance
+      less TOL or farther, no contact;
+    - a label is in ikpath's runs at a point exactly when one of its candidates there is kept.
+    Prints the counts compared, removed and in the band."""
+    s = surveyed
+    cands, av = s["candidates"], s["availability"]
+    poses = np.loadtxt(SEAM, delimiter=",", skiprows=1)
+    for c in cands:
+        tool = robot.fk(c["q"])[robot.tool]
+        want = pose_matrix(poses[c["point"] - 1])
+        assert np.abs(tool - want).max() < 1e-6, (c["point"], c["label"], c["q"])
+    enumerated = {(c["point"], c["label"]) for c in cands}
+    every = {(i, sol["label"]) for i, here in enumerate(seam_solutions, 1) for sol in here}
+    none_here = {(u["point"], u["label"]) for u in av["unavailable"] if u["reason"] != "collision"}
+    assert none_here == every - enumerated, sorted(none_here ^ (every - enumerated))[:10]
+    unreachable = {(i, sol["label"]) for i, here in enumerate(seam_solutions, 1) for sol in here if sol["q"] is None}
+    assert {(u["point"], u["label"]) for u in av["unavailable"] if u["reason"] == "unreachable"} == unreachable
+    removed = removed_for_collision(s)
+    assert av["cell"]["colliding_candidates"] == len(removed)
+    problems = []
+    for k, u in removed.items():
+        c = cands[k]
+        kind, least = c["verdict"]
+        if kind == "clear":
+            problems.append(f"point {c['point']} label {c['label']}: removed ({u['pair']} at {u['distance']:.6g} m), "
+                            f"clear in FCL by {least:.6g} m")
+        named = [(req, d, hit) for a, b, req, d, hit in c["pairs"] if frozenset((a, b)) == frozenset(u["pair"])]
+        assert len(named) == 1, f"ikpath names a pair not checked here: {u}"
+        req, d, hit = named[0]
+        assert u["required"] == req, (u, req)
+        agrees = (hit or d <= TOL) if u["distance"] == 0 else (not hit and abs(d - u["distance"]) <= TOL)
+        if not agrees or (not hit and d >= req + TOL):
+            problems.append(f"point {c['point']} label {c['label']}: ikpath {u['pair']} at {u['distance']:.6g} m, "
+                            f"FCL {d:.6g} m (contact {hit}), required {req}")
+    for k, c in enumerate(cands):
+        if k not in removed and c["verdict"][0] == "violates":
+            a, b, req, d, hit = min(c["pairs"], key=lambda p: -math.inf if p[4] else p[3] - p[2])
+            problems.append(f"point {c['point']} label {c['label']}: kept, FCL {a} - {b} at {d:.6g} m "
+                            f"(contact {hit}), required {req}")
+    assert not problems, "; ".join(problems[:10])
+    kept = {(c["point"], c["label"]) for k, c in enumerate(cands) if k not in removed}
+    runs = {(i, label) for label, rs in av["runs"].items() for first, last in rs for i in range(first, last + 1)}
+    assert runs == kept, sorted(runs ^ kept)[:10]
+    band = [c for c in cands if c["verdict"][0] == "band"]
+    print(f"{s['scene'].name}: {len(cands)} candidates compared, {len(removed)} removed for collision, "
+          f"{sum(c['verdict'][0] == 'violates' for c in cands)} violating in FCL, {len(band)} in the band")
+
+
+def test_the_plan_covers_every_point_fcl_finds_coverable_and_its_motions_are_clear_in_fcl(surveyed):
+    """Coverage, FCL against ikpath: the points where FCL finds a clear candidate (every margin at
+    least TOL) are among those ikpath's availability covers, and those among the points where FCL
+    finds a candidate not violating (printed: the points between, decided in the band); ``plan
+    --scene --json`` labels every covered point and no other (its CSV), each with a candidate here
+    of its label (to 1e-9 rad) that FCL does not find violating; between consecutive labelled
+    points, the straight joint motion (the planner's motion model, along the path and across a
+    reconfiguration alike) sampled every DENSE rad is clear in FCL, except the motion into a point
+    the plan calls ``blocked`` (no clear motion reaches it), which must violate in FCL somewhere."""
+    s = surveyed
+    cell, cands, av, plan, planned = s["cell"], s["candidates"], s["availability"], s["plan"], s["planned"]
+    n = av["points"]
+    uncovered = {i for first, last in av["uncovered"] for i in range(first, last + 1)}
+    covered = set(range(1, n + 1)) - uncovered
+    surely = {c["point"] for c in cands if c["verdict"][0] == "clear"}
+    maybe = {c["point"] for c in cands if c["verdict"][0] != "violates"}
+    assert surely <= covered <= maybe, (sorted(surely - covered), sorted(covered - maybe))
+    assert set(planned) == covered, sorted(set(planned) ^ covered)
+    assert {i for first, last in plan["uncovered"] for i in range(first, last + 1)} == uncovered
+    assert not plan["motions"].get("detours"), "a detour in the plan: its motion is not the straight one"
+    for i, (label, q) in planned.items():
+        mine = [c for c in cands if (c["point"], c["label"]) == (i, label) and np.abs(c["q"] - q).max() < 1e-9]
+        assert len(mine) == 1 and mine[0]["verdict"][0] != "violates", (i, label, q)
+    blocked = set(plan.get("blocked", []))
+    assert blocked <= covered
+    found, motions = [], 0
+    for i in sorted(planned):
+        if i - 1 in planned:
+            motions += 1
+            hits = [(a, b, d) for q in straight(planned[i - 1][1], planned[i][1]) for a, b, c, d in cell.violations(q)]
+            if bool(hits) != (i in blocked):
+                found.append((i - 1, i, planned[i - 1][0], planned[i][0], i in blocked, hits[:3]))
+    assert not found, found[:5]
+    print(f"{s['scene'].name}: {len(covered)} of {n} points covered, {len(maybe - surely)} decided in the band, "
+          f"{motions} motions sampled, {len(blocked)} blocked")
+
+
+def test_the_ball_cell_removes_some_candidates_at_some_points_and_every_candidate_at_others(cli, robot, ball):
+    """The constructed cell is the harder case. The construction, in FCL: at the middle point the
+    second candidate touches the ball, and every part of the first is at least two thirds of the
+    vertex's distance from it (less TOL), which exceeds the clearance. ikpath there: it removes
+    the second candidate for the ball (naming it), keeps a candidate at that point, and leaves
+    points uncovered (every candidate removed) where the seam cell covers every point."""
+    scene, (p, la, qa, lb, qb, far) = ball
+    cell = FclCell(robot, scene, SRDF)
+    at_b = [(a, b, d, hit) for a, b, c, d, hit in cell.distances(qb) if "ball" in (a, b)]
+    assert any(hit for *_, hit in at_b), at_b
+    assert 2 * far / 3 > cell.clearance + TOL, (far, cell.clearance)
+    at_a = [(a, b, d) for a, b, c, d, hit in cell.distances(qa) if "ball" in (a, b) and (hit or d < 2 * far / 3 - TOL)]
+    assert not at_a, at_a
+    av = cli.json("availability", *cell_flags(scene))
+    by_ball = {(u["point"], u["label"]) for u in av["unavailable"] if "ball" in u.get("pair", [])}
+    assert (p, lb) in by_ball, sorted(by_ball)
+    runs = av["runs"]
+    kept = {i for rs in runs.values() for f, l in rs for i in range(f, l + 1)}
+    assert any(f <= p <= l for f, l in runs[la]), runs[la]
+    assert av["uncovered"] and not cli.json("availability", *cell_flags())["uncovered"]
+    mixed = sorted({i for i, _ in by_ball} & kept)
+    print(f"ball at the middle point {p}: touches {lb}, clears {la} by {2 * far / 3:.4g} m (clearance "
+          f"{cell.clearance}); removed for the ball at {len(by_ball)} (point, label) pairs; points where the "
+          f"ball removes a label and another is kept: {mixed}; uncovered: {av['uncovered']}")
