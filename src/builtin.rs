@@ -60,6 +60,7 @@ pub const DATA: &[BuiltinFile] = &[
 /// `--experiments DIR` names another folder.
 #[cfg(feature = "report")]
 pub const EXPERIMENTS: &[BuiltinFile] = &[
+    embed!("experiments/cell-irb2400-detour.toml"),
     embed!("experiments/cell-irb2400-seam.toml"),
     embed!("experiments/exp1-n1000-survey-c4.toml"),
     embed!("experiments/exp1-n1000-survey-c8-reconfiguration.toml"),
@@ -117,6 +118,7 @@ pub const EXPERIMENTS: &[BuiltinFile] = &[
 /// paths as [`DATA`] is.
 #[cfg(feature = "report")]
 pub const EXPERIMENT_INPUTS: &[BuiltinFile] = &[
+    embed!("experiments/cells/irb2400-detour.toml"),
     embed!("experiments/cells/irb2400-seam.toml"),
     embed!("experiments/paths/irb2400-seam.csv"),
     embed!("experiments/paths/weld-box-seam.csv"),
