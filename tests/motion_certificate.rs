@@ -256,3 +256,46 @@ fn the_approximate_model_is_certified_too() {
         assert!(seen[0] > 3 && seen[1] > 0, "{name}: {seen:?}");
     }
 }
+
+/// Two checks whose distances agree to 1e-13 but are not equal: each proves a step to a hair
+/// apart from the other's. The certificate advances past both instead of stopping at a step below
+/// the floor far from any contact (a symmetric pair of walls the arm turns between).
+#[test]
+fn nearly_equal_limits_of_two_checks_do_not_stop_the_certificate() {
+    let robot = Robot::preset("kuka-kr6-r700-sixx").unwrap();
+    let g = RobotGeometry::approximate(&robot);
+    let walls = |dx: f64| {
+        Scene::from_toml_str(
+            &format!(
+                "clearance = 0.005\n\
+                 [[object]]\nname = \"low\"\nbox = [1.2, 0.02, 0.16]\npose = [-1.0, 0.0, 0.56, 0, 0, 0]\n\
+                 [[object]]\nname = \"high\"\nbox = [1.2, 0.02, 0.18]\npose = [{}, 0.0, 0.75, 0, 0, 0]\n",
+                -1.0 + dx
+            ),
+            "walls.toml".as_ref(),
+        )
+        .unwrap()
+    };
+    let pose = |t: f64| {
+        [
+            t,
+            -std::f64::consts::FRAC_PI_2,
+            std::f64::consts::FRAC_PI_2,
+            0.0,
+            0.0,
+            0.0,
+        ]
+    };
+    let m = Straight {
+        from: pose(-0.9),
+        to: pose(0.9),
+    };
+    for dx in [0.0, 1e-13, 1e-9] {
+        let c = Checker::new(&g, &walls(dx)).unwrap();
+        let status = check_against_samples(&c, &m, &format!("walls {dx:e} apart"));
+        assert!(
+            matches!(status, MotionStatus::Clear { .. }),
+            "walls {dx:e} apart: {status:?}"
+        );
+    }
+}

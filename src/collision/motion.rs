@@ -197,7 +197,9 @@ impl Checker {
             let placed = self.place(&motion.at(s));
             let rest = motion.travel(s, 1.0);
             for (k, c) in self.checks.iter().enumerate() {
-                if safe[k] > s {
+                // a check proven clear to within the step floor of `s` is evaluated again here:
+                // left alone, it would be the next step's limit, a step below the floor
+                if safe[k] > s + MOTION_MIN_STEP {
                     continue;
                 }
                 let to_end = c.required + bound(c, &rest);

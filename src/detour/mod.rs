@@ -532,17 +532,20 @@ fn shortcut<M: FnMut(&Joints, &Joints) -> bool>(
 ///
 /// Certificates of long motions cost far more than pose checks, so the search is lazy: it first
 /// runs with a discrete edge check (poses every [`crate::tol::DETOUR_PROBE_STEP`] radians of the
-/// largest joint travel), then certifies the edges of the path it found; when every edge is
-/// certified that path is returned, otherwise the search runs again with the discrete check and
-/// the certificate on every edge, so the answer is certified either way and deterministic for a
-/// seed.
+/// largest joint travel), then certifies the edges of the path it found. An edge the certificate
+/// refuses (the probes stepped over a thin obstacle) is searched again between its own two ends
+/// with the certificate on every edge, and the piece found is spliced in; only when such a piece
+/// is not found does the whole search run again with the certificate on every edge. The answer
+/// is certified either way and deterministic for a seed (each search is bounded by the budget on
+/// its own).
 ///
 /// # Errors
 /// Those of [`plan_detour`] (settings or problem out of their domain).
 ///
 /// # Complexity
 /// That of [`plan_detour`] with `O(travel / DETOUR_PROBE_STEP)` pose checks per motion check,
-/// plus one certificate per edge of the path found (twice the search when one fails).
+/// plus one certificate per edge of the path found, a short certified search per refused edge,
+/// and at worst the whole search again with certificates.
 ///
 /// # Example
 /// ```
@@ -571,8 +574,41 @@ pub fn plan_detour_checked(problem: &DetourProblem, settings: &DetourSettings, c
     let Ok(path) = &lazy.path else {
         return Ok(lazy);
     };
-    if path.windows(2).all(|e| certified(&e[0], &e[1])) {
-        lazy.motion_checks += path.len() - 1;
+    // each edge the certificate refuses is searched again between its own ends (clear poses,
+    // near each other) with the certificate on every edge, and the pieces are spliced in
+    let path = path.clone();
+    let mut spliced = vec![path[0]];
+    let mut repaired = true;
+    for e in path.windows(2) {
+        lazy.motion_checks += 1;
+        if certified(&e[0], &e[1]) {
+            spliced.push(e[1]);
+            continue;
+        }
+        let piece = DetourProblem {
+            start: e[0],
+            goal: e[1],
+            ..*problem
+        };
+        let d = plan_detour(
+            &piece,
+            settings,
+            |q| checker.is_clear(q),
+            |a, b| probes_clear(a, b) && certified(a, b),
+        )?;
+        lazy.iterations += d.iterations;
+        lazy.motion_checks += d.motion_checks;
+        lazy.planning_seconds += d.planning_seconds;
+        match d.path {
+            Ok(w) => spliced.extend_from_slice(&w[1..]),
+            Err(_) => {
+                repaired = false;
+                break;
+            }
+        }
+    }
+    if repaired {
+        lazy.path = Ok(spliced);
         return Ok(lazy);
     }
     let mut full = plan_detour(
@@ -582,7 +618,7 @@ pub fn plan_detour_checked(problem: &DetourProblem, settings: &DetourSettings, c
         |a, b| probes_clear(a, b) && certified(a, b),
     )?;
     full.iterations += lazy.iterations;
-    full.motion_checks += lazy.motion_checks + path.len() - 1;
+    full.motion_checks += lazy.motion_checks;
     full.planning_seconds += lazy.planning_seconds;
     Ok(full)
 }
