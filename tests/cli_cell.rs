@@ -99,6 +99,15 @@ fn plan_in_the_scene_avoids_the_clamp() {
     let m = &cell["motions"];
     assert!(m["certified"].as_u64().unwrap() >= 40, "{m}");
     assert!(cell.get("blocked").is_none());
+    // the cell's plan, read back by smooth --plan, executes as the same choice and clears the clamp
+    let file = tmp("cell-plan.json");
+    std::fs::write(&file, serde_json::to_string(&cell).unwrap()).unwrap();
+    let plan_file = file.display().to_string();
+    let mut args = vec!["smooth", "--json", "--plan", &plan_file];
+    args.extend(cell_args(&f));
+    let v = json(&args);
+    assert_eq!(v["verified"]["collision_ok"], true, "{}", v["verified"]);
+    assert_eq!(v["label_switches"], cell["label_switches"]);
 }
 
 #[test]

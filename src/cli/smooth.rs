@@ -152,6 +152,12 @@ struct PlanFile {
     _executed_duration: Option<serde::de::IgnoredAny>,
     #[serde(default, rename = "time_selection")]
     _time_selection: Option<serde::de::IgnoredAny>,
+    #[serde(default, rename = "cell")]
+    _cell: Option<serde::de::IgnoredAny>,
+    #[serde(default, rename = "motions")]
+    _motions: Option<serde::de::IgnoredAny>,
+    #[serde(default, rename = "blocked")]
+    _blocked: Option<serde::de::IgnoredAny>,
 }
 
 /// Reads a plan file and rebuilds its choice on `av` (see the module docs).

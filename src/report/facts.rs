@@ -111,10 +111,24 @@ fn report_samples(t: &crate::trajectory::Trajectory) -> Result<Vec<crate::trajec
 pub(crate) fn trajectory_files(o: &SmoothOutcome) -> Result<(String, String)> {
     let mut csv = Vec::new();
     crate::trajectory::sample::write_csv(&report_samples(&o.trajectory)?, &mut csv)?;
-    Ok((
-        String::from_utf8_lossy(&csv).into_owned(),
-        json(o.trajectory.summary())?,
-    ))
+    // the report's data is the same from run to run: the detour searches' wall times are left out
+    let mut summary = serde_json::to_value(o.trajectory.summary())
+        .map_err(|e| crate::error::Error::invalid_setting("report", "", format!("serialising failed: {e}")))?;
+    strip_wall_times(&mut summary);
+    Ok((String::from_utf8_lossy(&csv).into_owned(), json(&summary)?))
+}
+
+/// `v` without its `planning_seconds` fields (a detour search's wall time, the one field of a
+/// trajectory's summary that is not a function of its inputs).
+fn strip_wall_times(v: &mut serde_json::Value) {
+    match v {
+        serde_json::Value::Object(m) => {
+            m.remove("planning_seconds");
+            m.values_mut().for_each(strip_wall_times);
+        }
+        serde_json::Value::Array(a) => a.iter_mut().for_each(strip_wall_times),
+        _ => {}
+    }
 }
 
 /// The largest |jerk| over joints and samples of the smoothed trajectory, rad/s^3, with the joint

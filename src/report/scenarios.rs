@@ -451,8 +451,13 @@ fn scenario_detail(w: &mut Writer, md: &mut String, r: &ScenarioResult, s: &Sing
             md,
             "3D viewer: [`{page}`]({page}), one self-contained page that opens offline in any browser: the arm \
              playing the executed plans of {} along the path (a switch between them, the other one as an overlay; \
-             a plan executed stretch by stretch around uncovered points is not shown).\n",
-            shown.iter().map(|n| format!("`{n}`")).collect::<Vec<_>>().join(", ")
+             a plan executed stretch by stretch around uncovered points is not shown{}).\n",
+            shown.iter().map(|n| format!("`{n}`")).collect::<Vec<_>>().join(", "),
+            if shown.iter().any(|n| n == super::viewer::TIME_PLAN) {
+                "; `exact (time)` is the exact planner under the time criterion, where its plan differs from                  the `exact` row's"
+            } else {
+                ""
+            }
         );
     }
     let plans: Vec<Plan> = s

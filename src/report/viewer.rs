@@ -13,7 +13,7 @@ use crate::trajectory::Trajectory;
 use crate::viewer::{ViewerData, ViewerInput};
 
 /// The name the page gives the exact planner's plan under the time criterion.
-const TIME_PLAN: &str = "exact (time)";
+pub(crate) const TIME_PLAN: &str = "exact (time)";
 
 /// The trajectory of a strategy that executed in one piece: over the whole path, or over its one
 /// covered stretch where the points before or after it are uncovered; `None` for a plan executed
