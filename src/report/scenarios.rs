@@ -118,7 +118,13 @@ fn smoothing_cells(r: &ScenarioResult, s: &SingleResult, sr: &StrategyResult) ->
 fn witness_text(sr: &StrategyResult) -> String {
     let mut witness = Vec::new();
     if let Some(c) = sr.witness {
-        witness.push(format!("DP optimum ({}, {:.3})", c.primary, c.secondary));
+        // a count as an integer, a duration (the time criterion) in seconds to the millisecond
+        let primary = if c.primary.fract() == 0.0 {
+            format!("{}", c.primary)
+        } else {
+            format!("{:.3} s", c.primary)
+        };
+        witness.push(format!("DP optimum ({primary}, {:.3})", c.secondary));
     }
     if let Some((dp, dr)) = sr.fk_residual {
         witness.push(format!("FK residual {dp:.1e} m, {dr:.1e} rad"));
