@@ -263,5 +263,8 @@ pub const DISTANCE_SLACK_REL: f64 = 1e-4;
 pub const QUERY_MARGIN_FLOOR: f64 = 1e-9;
 
 /// Radians of the largest joint travel between the pose probes of a detour search's discrete edge
-/// check (`detour::plan_detour_checked`), which runs before the continuous certificate.
-pub const DETOUR_PROBE_STEP: f64 = 0.1;
+/// check (`detour::plan_detour_checked`), which runs before the continuous certificate: at a
+/// metre's reach 4 cm between probes, so the first search rarely steps over an obstacle of a few
+/// centimetres (a thinner one is caught by the certificate, and the edge is searched again).
+/// Measured on `benches/detour.rs`: 0.1 rad stepped over a 2 cm wall on 75 of 100 seeds.
+pub const DETOUR_PROBE_STEP: f64 = 0.04;

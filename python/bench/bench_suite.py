@@ -16,6 +16,7 @@ each time). Needs the dask extra (pip install './python[dask]'); --shards needs 
 """
 
 import argparse
+import importlib
 import os
 import pathlib
 import sqlite3
@@ -99,6 +100,9 @@ def main() -> None:
         for n in (1, 2):
             with LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
                 with Client(cluster) as client:
+                    # the workers started and ikpath imported in each before the clock starts: the
+                    # figure is the suite's, not the cluster's start-up
+                    client.run(lambda: importlib.import_module("ikpath") and None)
                     rows, times[n] = timed(
                         f"Dask, {n} worker process(es), {a.partitions} parts",
                         lambda: ikpath.suite_rows(scenario, client=client, partitions=a.partitions)["rows"],
