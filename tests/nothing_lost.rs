@@ -8,6 +8,9 @@
 //! - interrupt: `reproduce --quick` killed (SIGKILL and SIGINT) at several points of its run;
 //! - concurrent runs of `reproduce --quick` into one folder;
 //! - an output equal to an input, and `run` into `reproduce`'s folder, refused.
+//!
+//! The `reproduce` runs report two of the repository's quick scenarios (`--experiments`): the
+//! report folder is written the same way whatever it holds.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -121,9 +124,26 @@ fn survey_merge_out_equal_to_a_shard_is_refused() {
     std::fs::remove_dir_all(&d).unwrap();
 }
 
+/// A folder of two of the repository's quick scenarios: what these tests check is how the report
+/// folder is written, which a small report shows as well as the whole one (and many times faster).
+fn small_experiments() -> &'static Path {
+    static DIR: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+    DIR.get_or_init(|| {
+        let d = scratch("experiments");
+        let repo = Path::new(env!("CARGO_MANIFEST_DIR")).join("experiments");
+        for f in ["exp1-n20-survey-c4.toml", "exp3-n20-table1-c8.toml"] {
+            std::fs::copy(repo.join(f), d.join(f)).unwrap();
+        }
+        d
+    })
+}
+
 fn reproduce(out: &Path, survey: bool) -> std::process::Output {
     let mut c = bin();
-    c.args(["reproduce", "--quick", "--out"]).arg(out);
+    c.args(["reproduce", "--quick", "--experiments"])
+        .arg(small_experiments())
+        .arg("--out")
+        .arg(out);
     if !survey {
         c.arg("--no-survey");
     }
@@ -351,7 +371,10 @@ fn concurrent_reproduce_runs_into_one_folder_leave_one_whole_report() {
         let children: Vec<_> = (0..4)
             .map(|k| {
                 let mut c = bin();
-                c.args(["reproduce", "--quick", "--out"]).arg(&out);
+                c.args(["reproduce", "--quick", "--experiments"])
+                    .arg(small_experiments())
+                    .arg("--out")
+                    .arg(&out);
                 if k % 2 == 1 {
                     c.arg("--no-survey");
                 }
