@@ -247,6 +247,13 @@ pub struct Detour {
 }
 
 impl Detour {
+    /// Adds `other`'s search effort (iterations, motion checks, wall time) to this one's.
+    fn add_effort(&mut self, other: &Detour) {
+        self.iterations += other.iterations;
+        self.motion_checks += other.motion_checks;
+        self.planning_seconds += other.planning_seconds;
+    }
+
     /// The waypoints, if a path was found.
     pub fn waypoints(&self) -> Option<&[Joints]> {
         self.path.as_deref().ok()
@@ -575,52 +582,39 @@ pub fn plan_detour_checked(problem: &DetourProblem, settings: &DetourSettings, c
         return Ok(lazy);
     };
     // each edge the certificate refuses is searched again between its own ends (clear poses,
-    // near each other) with the certificate on every edge, and the pieces are spliced in
+    // near each other) with the certificate on every edge, and the pieces are spliced in; where
+    // a piece is not found, the whole search runs again with certificates
+    let certified_search = |p: &DetourProblem| {
+        plan_detour(
+            p,
+            settings,
+            |q| checker.is_clear(q),
+            |a, b| probes_clear(a, b) && certified(a, b),
+        )
+    };
     let path = path.clone();
     let mut spliced = vec![path[0]];
-    let mut repaired = true;
     for e in path.windows(2) {
         lazy.motion_checks += 1;
         if certified(&e[0], &e[1]) {
             spliced.push(e[1]);
             continue;
         }
-        let piece = DetourProblem {
+        let piece = certified_search(&DetourProblem {
             start: e[0],
             goal: e[1],
             ..*problem
+        })?;
+        lazy.add_effort(&piece);
+        let Ok(w) = &piece.path else {
+            let mut full = certified_search(problem)?;
+            full.add_effort(&lazy);
+            return Ok(full);
         };
-        let d = plan_detour(
-            &piece,
-            settings,
-            |q| checker.is_clear(q),
-            |a, b| probes_clear(a, b) && certified(a, b),
-        )?;
-        lazy.iterations += d.iterations;
-        lazy.motion_checks += d.motion_checks;
-        lazy.planning_seconds += d.planning_seconds;
-        match d.path {
-            Ok(w) => spliced.extend_from_slice(&w[1..]),
-            Err(_) => {
-                repaired = false;
-                break;
-            }
-        }
+        spliced.extend_from_slice(&w[1..]);
     }
-    if repaired {
-        lazy.path = Ok(spliced);
-        return Ok(lazy);
-    }
-    let mut full = plan_detour(
-        problem,
-        settings,
-        |q| checker.is_clear(q),
-        |a, b| probes_clear(a, b) && certified(a, b),
-    )?;
-    full.iterations += lazy.iterations;
-    full.motion_checks += lazy.motion_checks;
-    full.planning_seconds += lazy.planning_seconds;
-    Ok(full)
+    lazy.path = Ok(spliced);
+    Ok(lazy)
 }
 
 /// The length of a polyline in the problem's weighted metric.
